@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.22)
+# C is enabled because idlc generates C sources for the DDS types (DDS-NOTES.md).
+project(bikeofc VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(BIKEOFC_NATIVE "Tune for this CPU (-march=native); results then match only builds on the same CPU" OFF)
+option(BIKEOFC_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(BIKEOFC_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(BIKEOFC_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+include(cmake/CompilerFlags.cmake)
+include(cmake/BuildInfo.cmake)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+add_subdirectory(core)
+# The runner's parts; each is added once it exists in the tree.
+foreach(part spec storage protocol worker coordinator)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()
+add_subdirectory(cli)
+
+if(BIKEOFC_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+if(BIKEOFC_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,13 @@
+file(GLOB BIKEOFC_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+foreach(source ${BIKEOFC_BENCH_SOURCES})
+  get_filename_component(name ${source} NAME_WE)
+  # The SQLite ingest benchmark needs the result store; skip it in a tree without one.
+  if(name STREQUAL "ingest_bench" AND NOT TARGET bikeofc_storage)
+    continue()
+  endif()
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE bikeofc::core benchmark::benchmark)
+  if(TARGET bikeofc_storage)
+    target_link_libraries(${name} PRIVATE bikeofc_storage)
+  endif()
+endforeach()

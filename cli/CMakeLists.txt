@@ -1,0 +1,13 @@
+# The product's command line: one file per subcommand, registered in main.cpp.
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+file(GLOB BIKEOFC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(bikeofc ${BIKEOFC_CLI_SOURCES})
+target_link_libraries(bikeofc PRIVATE bikeofc::core CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
+foreach(library bikeofc_spec bikeofc_storage bikeofc_protocol)
+  if(TARGET ${library})
+    target_link_libraries(bikeofc PRIVATE ${library})
+  endif()
+endforeach()
+install(TARGETS bikeofc RUNTIME DESTINATION bin)

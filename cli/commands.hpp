@@ -1,0 +1,27 @@
+#pragma once
+// The subcommands of `bikeofc`, one file each. Every register_* adds its subcommand to the
+// app and sets its callback; errors in a callback are reported as exceptions (below).
+
+#include <stdexcept>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace bikeofc::cli {
+
+/// Bad usage that CLI11 cannot catch (e.g. an option combination): exit code 2.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Exit status that a subcommand asks main to return (set by the callback; default 0).
+int& exit_status();
+
+void register_model_command(CLI::App& app);
+void register_trial_command(CLI::App& app);
+// The runner (run, submit, status, cancel: the coordinator and workers over DDS).
+/// The text of a spec file. @throws UsageError if it cannot be read (submit_command.cpp).
+std::string read_spec_file(const std::string& path);
+
+}  // namespace bikeofc::cli

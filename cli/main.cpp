@@ -1,0 +1,42 @@
+// bikeofc: the command line of the bicycle balance-control experiment service.
+// Exit codes: 0 success, 2 bad usage or bad spec, 1 anything else.
+
+#include <iostream>
+
+#include "commands.hpp"
+
+namespace bikeofc::cli {
+int& exit_status() {
+  static int status = 0;
+  return status;
+}
+}  // namespace bikeofc::cli
+
+int main(int argc, char** argv) {
+  using namespace bikeofc::cli;
+  CLI::App app{"bikeofc: Monte-Carlo experiments on models of human bicycle balance control"};
+  app.require_subcommand(1);
+  app.fallthrough(false);
+  register_model_command(app);
+  register_trial_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& help) {
+    return app.exit(help);
+  } catch (const CLI::CallForAllHelp& help) {
+    return app.exit(help);
+  } catch (const CLI::ParseError& error) {
+    app.exit(error);  // prints the message naming the option and the allowed range
+    return 2;
+  } catch (const UsageError& error) {
+    std::cerr << "error: " << error.what() << "\n";
+    return 2;
+  } catch (const std::invalid_argument& error) {
+    std::cerr << "error: " << error.what() << "\n";
+    return 2;
+  } catch (const std::exception& error) {
+    std::cerr << "error: " << error.what() << "\n";
+    return 1;
+  }
+  return exit_status();
+}

@@ -1,0 +1,104 @@
+// `bikeofc trial`: closed-loop trials of one point, run in process on a few threads.
+
+#include <algorithm>
+#include <atomic>
+#include <cstdint>
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "bikeofc/core/trial.hpp"
+#include "commands.hpp"
+#include "point_options.hpp"
+
+namespace bikeofc::cli {
+namespace {
+
+struct TrialCommandOptions {
+  PointOptions point;
+  std::uint64_t seed = 1;
+  std::uint64_t point_index = 0;
+  std::int64_t trials = 1;
+  int threads = 1;
+  bool json = false;
+};
+
+nlohmann::json to_json(std::int64_t trial, const core::TrialResult& r) {
+  return {{"trial", trial},
+          {"skid", r.skid},
+          {"fell", r.fell},
+          {"skid_time", r.skid ? nlohmann::json(r.skid_time) : nlohmann::json(nullptr)},
+          {"rms_cog_lean", r.rms_cog_lean},
+          {"max_curvature", r.max_curvature},
+          {"max_steer_rate", r.max_steer_rate},
+          {"rms_steer", r.rms_steer},
+          {"rms_upper_lean", r.rms_upper_lean},
+          {"intervals", r.intervals}};
+}
+
+void run(const TrialCommandOptions& options) {
+  const core::PreparedPoint point = core::prepare_point(resolve_point(options.point));
+  std::vector<core::TrialResult> results(static_cast<std::size_t>(options.trials));
+  // Trials are independent and keyed by their index, so the split over threads cannot
+  // change any result.
+  std::atomic<std::int64_t> next{0};
+  auto work = [&] {
+    for (std::int64_t i = next++; i < options.trials; i = next++) {
+      results[static_cast<std::size_t>(i)] =
+          core::run_trial(point, {options.seed, options.point_index, static_cast<std::uint64_t>(i)});
+    }
+  };
+  std::vector<std::thread> pool;
+  const int threads = static_cast<int>(std::min<std::int64_t>(options.threads, options.trials));
+  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (auto& thread : pool) thread.join();
+
+  if (options.json) {
+    for (std::int64_t i = 0; i < options.trials; ++i) {
+      std::cout << to_json(i, results[static_cast<std::size_t>(i)]).dump() << "\n";
+    }
+    return;
+  }
+  std::cout << std::setw(6) << "trial" << std::setw(6) << "skid" << std::setw(11) << "skid_time"
+            << std::setw(14) << "rms_cog_lean" << std::setw(15) << "max_curvature" << std::setw(16)
+            << "max_steer_rate" << "\n";
+  std::int64_t skids = 0;
+  for (std::int64_t i = 0; i < options.trials; ++i) {
+    const core::TrialResult& r = results[static_cast<std::size_t>(i)];
+    skids += r.skid ? 1 : 0;
+    char line[160];
+    std::snprintf(line, sizeof line, "%6lld%6s%11s%14.6f%15.6f%16.6f\n", static_cast<long long>(i),
+                  r.skid ? (r.fell ? "fall" : "yes") : "no",
+                  r.skid ? std::to_string(r.skid_time).substr(0, 7).c_str() : "-", r.rms_cog_lean,
+                  r.max_curvature, r.max_steer_rate);
+    std::cout << line;
+  }
+  std::cout << skids << " of " << options.trials << " trials skidded ("
+            << 100.0 * static_cast<double>(skids) / static_cast<double>(options.trials) << "%)\n";
+}
+
+}  // namespace
+
+void register_trial_command(CLI::App& app) {
+  auto* command = app.add_subcommand("trial", "Run closed-loop trials of one point and print per-trial results");
+  auto options = std::make_shared<TrialCommandOptions>();
+  add_model_options(*command, options->point);
+  add_trial_options(*command, options->point);
+  command->add_option("--seed", options->seed, "Experiment seed")->capture_default_str();
+  command->add_option("--point", options->point_index, "Sweep point index of the random streams")->capture_default_str();
+  command->add_option("--trials", options->trials, "Number of trials, in [1, 1000000]")
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{1000000}))
+      ->capture_default_str();
+  command->add_option("--threads", options->threads, "Threads, in [1, 256]")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  command->add_flag("--json", options->json, "One JSON object per trial and line");
+  command->callback([options] { run(*options); });
+}
+
+}  // namespace bikeofc::cli

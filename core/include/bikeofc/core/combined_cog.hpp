@@ -1,0 +1,28 @@
+#pragma once
+// The lean angle of the combined centre of gravity of the lower and upper body, the
+// quantity that [M] balances and reports (MODEL.md section 1).
+
+#include <cmath>
+
+namespace bikeofc::core {
+
+struct CombinedCog {
+  double m1;  // lower body mass [kg]
+  double l1;  // its CoG height above the ground [m]
+  double L1;  // hip height [m]
+  double m2;  // upper body mass [kg]
+  double l2;  // its CoG distance above the hip [m]
+
+  /// theta_c = atan2(m1 l1 sin phi1 + m2 (L1 sin phi1 + l2 sin phi2), same with cos).
+  double lean(double phi1, double phi2) const {
+    const double horizontal = m1 * l1 * std::sin(phi1) + m2 * (L1 * std::sin(phi1) + l2 * std::sin(phi2));
+    const double vertical = m1 * l1 * std::cos(phi1) + m2 * (L1 * std::cos(phi1) + l2 * std::cos(phi2));
+    return std::atan2(horizontal, vertical);
+  }
+  /// d theta_c / d phi1 at upright (0.821 for the SDP); the phi2 weight is 1 minus it.
+  double linear_weight_lower() const {
+    return (m1 * l1 + m2 * L1) / (m1 * l1 + m2 * (L1 + l2));
+  }
+};
+
+}  // namespace bikeofc::core

@@ -1,0 +1,113 @@
+#pragma once
+// Integration of the plant over one control interval with the input held constant
+// (MODEL.md section 4). Templates over the plant type: no virtual call per step, no
+// allocation, fixed-size vectors.
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Core>
+
+namespace bikeofc::core {
+
+using State = Eigen::Matrix<double, 6, 1>;
+using Input = Eigen::Vector2d;
+
+/// Classical fourth-order Runge-Kutta with a fixed number of equal steps per interval.
+class Rk4Integrator {
+ public:
+  explicit Rk4Integrator(int substeps) : substeps_(substeps) {}
+
+  template <typename Plant>
+  State advance(const Plant& plant, const State& x0, const Input& z, double interval) {
+    const double step = interval / substeps_;
+    State x = x0;
+    for (int i = 0; i < substeps_; ++i) {
+      const State k1 = plant.derivative(x, z);
+      const State k2 = plant.derivative(x + (0.5 * step) * k1, z);
+      const State k3 = plant.derivative(x + (0.5 * step) * k2, z);
+      const State k4 = plant.derivative(x + step * k3, z);
+      x += (step / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    }
+    return x;
+  }
+
+ private:
+  int substeps_;
+};
+
+/// Adaptive Dormand-Prince 5(4) (the method of MATLAB's ode45) with the error norm and
+/// step-size control of Hairer, Norsett and Wanner (Solving ODEs I, II.4). The step size is
+/// carried from one interval to the next; each interval starts afresh because the input
+/// jumps at its start (so the FSAL stage is reused only within an interval).
+class DormandPrinceIntegrator {
+ public:
+  DormandPrinceIntegrator(double relative_tolerance, double absolute_tolerance)
+      : rtol_(relative_tolerance), atol_(absolute_tolerance) {}
+
+  template <typename Plant>
+  State advance(const Plant& plant, const State& x0, const Input& z, double interval) {
+    // Butcher tableau of Dormand and Prince (1980).
+    constexpr double a21 = 1.0 / 5.0;
+    constexpr double a31 = 3.0 / 40.0, a32 = 9.0 / 40.0;
+    constexpr double a41 = 44.0 / 45.0, a42 = -56.0 / 15.0, a43 = 32.0 / 9.0;
+    constexpr double a51 = 19372.0 / 6561.0, a52 = -25360.0 / 2187.0, a53 = 64448.0 / 6561.0,
+                     a54 = -212.0 / 729.0;
+    constexpr double a61 = 9017.0 / 3168.0, a62 = -355.0 / 33.0, a63 = 46732.0 / 5247.0,
+                     a64 = 49.0 / 176.0, a65 = -5103.0 / 18656.0;
+    constexpr double b1 = 35.0 / 384.0, b3 = 500.0 / 1113.0, b4 = 125.0 / 192.0,
+                     b5 = -2187.0 / 6784.0, b6 = 11.0 / 84.0;
+    // Differences between the 5th- and 4th-order weights: the local error estimate.
+    constexpr double e1 = 71.0 / 57600.0, e3 = -71.0 / 16695.0, e4 = 71.0 / 1920.0,
+                     e5 = -17253.0 / 339200.0, e6 = 22.0 / 525.0, e7 = -1.0 / 40.0;
+
+    if (step_ <= 0.0) step_ = interval;
+    State x = x0;
+    State k1 = plant.derivative(x, z);
+    double t = 0.0;
+    while (interval - t > 1e-12 * interval) {
+      const bool last = step_ >= interval - t;
+      const double h = last ? interval - t : step_;
+      const State k2 = plant.derivative(x + h * (a21 * k1), z);
+      const State k3 = plant.derivative(x + h * (a31 * k1 + a32 * k2), z);
+      const State k4 = plant.derivative(x + h * (a41 * k1 + a42 * k2 + a43 * k3), z);
+      const State k5 = plant.derivative(x + h * (a51 * k1 + a52 * k2 + a53 * k3 + a54 * k4), z);
+      const State k6 =
+          plant.derivative(x + h * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5), z);
+      const State x_new = x + h * (b1 * k1 + b3 * k3 + b4 * k4 + b5 * k5 + b6 * k6);
+      const State k7 = plant.derivative(x_new, z);
+      const State error = h * (e1 * k1 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6 + e7 * k7);
+      const State scale =
+          (atol_ + rtol_ * x.cwiseAbs().cwiseMax(x_new.cwiseAbs()).array()).matrix();
+      const double norm = std::sqrt(error.cwiseQuotient(scale).squaredNorm() / 6.0);
+      if (!std::isfinite(norm)) return State::Constant(std::nan(""));
+      // Step-size factor, with the safety factor and bounds of Hairer et al.
+      const double factor = norm == 0.0 ? 5.0 : std::clamp(0.9 * std::pow(norm, -0.2), 0.2, 5.0);
+      if (norm <= 1.0) {
+        t += h;
+        x = x_new;
+        k1 = k7;
+        ++accepted_steps_;
+        // A step cut short to land on the interval end says nothing about the next step.
+        if (!last || h == step_) step_ = h * factor;
+      } else {
+        ++rejected_steps_;
+        step_ = h * std::min(1.0, factor);
+        if (step_ < 1e-14 * interval) return State::Constant(std::nan(""));
+      }
+    }
+    return x;
+  }
+
+  long accepted_steps() const { return accepted_steps_; }
+  long rejected_steps() const { return rejected_steps_; }
+
+ private:
+  double rtol_;
+  double atol_;
+  double step_ = 0.0;
+  long accepted_steps_ = 0;
+  long rejected_steps_ = 0;
+};
+
+}  // namespace bikeofc::core

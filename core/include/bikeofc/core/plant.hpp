@@ -1,0 +1,44 @@
+#pragma once
+// The simulated plants of a trial, as concrete types (no virtual dispatch in the trial loop):
+// each gives x' = f(x, z), the path curvature and the combined CoG lean angle.
+
+#include <Eigen/Core>
+
+#include "bikeofc/core/bdp_model.hpp"
+#include "bikeofc/core/combined_cog.hpp"
+#include "bikeofc/core/sdp_model.hpp"
+
+namespace bikeofc::core {
+
+using State = Eigen::Matrix<double, 6, 1>;
+using Input = Eigen::Vector2d;
+
+class SdpPlant {
+ public:
+  explicit SdpPlant(const ModelSpec& model) : constants_(sdp_constants(model, model.speed)) {}
+  State derivative(const State& x, const Input& z) const { return sdp_derivative<double>(constants_, x, z); }
+  double curvature(const State& x) const { return sdp_curvature(constants_, x(0)); }
+  double cog_lean(const State& x) const { return constants_.cog.lean(x(1), x(2)); }
+
+ private:
+  SdpConstants constants_;
+};
+
+class BdpPlant {
+ public:
+  explicit BdpPlant(const ModelSpec& model);
+  State derivative(const State& x, const Input& z) const { return A_ * x + B_ * z; }
+  double curvature(const State& x) const { return bdp_curvature(model_, x(0), x(1)); }
+  double cog_lean(const State& x) const { return cog_.lean(x(1), x(2)); }
+
+ private:
+  Eigen::Matrix<double, 6, 6> A_;
+  Eigen::Matrix<double, 6, 2> B_;
+  ModelSpec model_;
+  CombinedCog cog_;
+};
+
+/// The combined CoG of the BDP: the benchmark's parts as the lower body, plus the upper body.
+CombinedCog bdp_combined_cog(const BdpGeometry& geometry);
+
+}  // namespace bikeofc::core

@@ -1,0 +1,79 @@
+#pragma once
+// Per-trial random numbers that depend on (seed, point, trial) alone, so that a trial is
+// bit-identical on any worker, thread or re-run of the same build. The generator and the
+// normal transform are written out here rather than taken from <random>, whose
+// distributions are implementation-defined and may differ between standard libraries.
+
+#include <cmath>
+#include <cstdint>
+
+#include "bikeofc/core/trial_result.hpp"
+
+namespace bikeofc::core {
+
+/// SplitMix64 (Steele, Lea, Flood 2014): a bijective 64-bit mixer, used to derive
+/// well-separated generator states from the trial key.
+constexpr std::uint64_t splitmix64(std::uint64_t& state) {
+  std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+/// xoshiro256++ (Blackman and Vigna 2019) seeded from the trial key, with standard normal
+/// variates by Marsaglia's polar method (uses only +, *, /, log and sqrt).
+class NormalStream {
+ public:
+  explicit NormalStream(const TrialKey& key) {
+    // Chain the three key parts through the mixer so that neighbouring keys give
+    // unrelated states.
+    std::uint64_t mix = key.seed;
+    mix = splitmix64(mix) ^ key.point;
+    mix = splitmix64(mix) ^ key.trial;
+    for (auto& word : state_) word = splitmix64(mix);
+  }
+
+  std::uint64_t next_bits() {
+    const std::uint64_t result = rotl(state_[0] + state_[3], 23) + state_[0];
+    const std::uint64_t t = state_[1] << 17;
+    state_[2] ^= state_[0];
+    state_[3] ^= state_[1];
+    state_[1] ^= state_[2];
+    state_[0] ^= state_[3];
+    state_[2] ^= t;
+    state_[3] = rotl(state_[3], 45);
+    return result;
+  }
+
+  /// Uniform in (-1, 1), 53 random bits.
+  double next_symmetric_uniform() {
+    return static_cast<double>(static_cast<std::int64_t>(next_bits() >> 10) - (std::int64_t{1} << 53)) *
+           0x1.0p-53;
+  }
+
+  /// A standard normal variate.
+  double next_normal() {
+    if (has_spare_) {
+      has_spare_ = false;
+      return spare_;
+    }
+    double u, v, s;
+    do {
+      u = next_symmetric_uniform();
+      v = next_symmetric_uniform();
+      s = u * u + v * v;
+    } while (s >= 1.0 || s == 0.0);
+    const double factor = std::sqrt(-2.0 * std::log(s) / s);
+    spare_ = v * factor;
+    has_spare_ = true;
+    return u * factor;
+  }
+
+ private:
+  static constexpr std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+  std::uint64_t state_[4];
+  double spare_ = 0.0;
+  bool has_spare_ = false;
+};
+
+}  // namespace bikeofc::core

@@ -1,0 +1,103 @@
+#pragma once
+// The nonlinear steered double pendulum (SDP) of [M] (MODEL.md section 1).
+// State x = [delta, phi1, phi2, delta', phi1', phi2'], input z = [T_delta, T_phi].
+
+#include <cmath>
+
+#include <Eigen/Core>
+
+#include "bikeofc/core/combined_cog.hpp"
+#include "bikeofc/core/model_spec.hpp"
+
+namespace bikeofc::core {
+
+/// The constants of the equations of motion, derived once from a ModelSpec.
+/// A plain struct so that tests can switch terms off (e.g. stiffness and damping for the
+/// energy-conservation check).
+struct SdpConstants {
+  double gravity, speed, wheelbase, rear_contact_to_cog;
+  CombinedCog cog;
+  double d1, d2, d3, d4, d5;      // [M]: d1 = m1 l1 + m2 L1, d2 = m2 l2, d3 = m1 l1^2 + m2 L1^2 + I1,
+                                  //      d4 = m2 L1 l2, d5 = m2 l2^2 + I2
+  double f1, f2;                  // d1 g, d2 g
+  double steer_inertia, steer_stiffness, steer_damping;
+  double hip_stiffness, hip_damping;
+  HipTorqueForm hip_torque;
+  SlipAngleForm slip_angle;
+};
+
+/// @param speed the forward speed to use (the plant's, or the internal model's).
+SdpConstants sdp_constants(const ModelSpec& model, double speed);
+
+/// Joint damping coefficient by MODEL.md section 6 item 1.
+double joint_damping(const JointSettings& joints, double inertia);
+
+/// beta(delta): the slip angle at the combined CoG ([M]'s linear form, or the exact one).
+template <typename Scalar>
+Scalar sdp_slip_angle(const SdpConstants& c, const Scalar& delta) {
+  using std::atan2;
+  using std::tan;
+  // Expressions are materialised as Scalar for automatic differentiation; atan2 with W > 0
+  // is atan(w_r tan(delta) / W), and unlike atan it exists for Eigen's AutoDiffScalar.
+  if (c.slip_angle == SlipAngleForm::linear) return Scalar(c.rear_contact_to_cog * delta / c.wheelbase);
+  const Scalar lateral = c.rear_contact_to_cog * tan(delta);
+  return atan2(lateral, Scalar(c.wheelbase));
+}
+
+/// kappa(delta) = tan(delta) cos(beta(delta)) / W: path curvature [1/m].
+inline double sdp_curvature(const SdpConstants& c, double delta) {
+  return std::tan(delta) * std::cos(sdp_slip_angle(c, delta)) / c.wheelbase;
+}
+
+/// x' = Omega(x, z): the Lagrangian equations of a double compound pendulum on a base with
+/// the steering-induced lateral acceleration alpha(delta) = v^2 cos(beta) tan(delta) / W.
+/// Templated on the scalar so that the Jacobian can be taken by automatic differentiation.
+template <typename Scalar>
+Eigen::Matrix<Scalar, 6, 1> sdp_derivative(const SdpConstants& c,
+                                           const Eigen::Matrix<Scalar, 6, 1>& x,
+                                           const Eigen::Matrix<Scalar, 2, 1>& z) {
+  using std::cos;
+  using std::sin;
+  using std::tan;
+  const Scalar& delta = x(0);
+  const Scalar& phi1 = x(1);
+  const Scalar& phi2 = x(2);
+  const Scalar& delta_rate = x(3);
+  const Scalar& phi1_rate = x(4);
+  const Scalar& phi2_rate = x(5);
+
+  const Scalar sin1 = sin(phi1), cos1 = cos(phi1);
+  const Scalar sin2 = sin(phi2), cos2 = cos(phi2);
+  // sin and cos of phi1 - phi2 from the four above: two trigonometric calls fewer per step.
+  const Scalar sin12 = sin1 * cos2 - cos1 * sin2;
+  const Scalar cos12 = cos1 * cos2 + sin1 * sin2;
+  const Scalar alpha = c.speed * c.speed * cos(sdp_slip_angle(c, delta)) * tan(delta) / c.wheelbase;
+
+  // Hip torque: internal (equal and opposite on both bodies) or on the upper body only.
+  const Scalar hip_on_lower = c.hip_torque == HipTorqueForm::internal ? Scalar(-z(1)) : Scalar(0.0);
+  const Scalar& hip_on_upper = z(1);
+  const Scalar hip_spring = c.hip_stiffness * (phi1 - phi2) + c.hip_damping * (phi1_rate - phi2_rate);
+
+  // [M] Eq 3 (with the minus sign the PDF lost restored), solved for phi1'' and phi2''.
+  const Scalar rhs1 = hip_on_lower - c.d4 * sin12 * phi2_rate * phi2_rate + c.f1 * sin1 -
+                      c.d1 * cos1 * alpha - hip_spring;
+  const Scalar rhs2 = hip_on_upper + c.d4 * sin12 * phi1_rate * phi1_rate + c.f2 * sin2 -
+                      c.d2 * cos2 * alpha + hip_spring;
+  const Scalar m12 = c.d4 * cos12;
+  const Scalar determinant = c.d3 * c.d5 - m12 * m12;
+
+  Eigen::Matrix<Scalar, 6, 1> derivative;
+  derivative(0) = delta_rate;
+  derivative(1) = phi1_rate;
+  derivative(2) = phi2_rate;
+  derivative(3) = (z(0) - c.steer_damping * delta_rate - c.steer_stiffness * delta) / c.steer_inertia;
+  derivative(4) = (c.d5 * rhs1 - m12 * rhs2) / determinant;
+  derivative(5) = (c.d3 * rhs2 - m12 * rhs1) / determinant;
+  return derivative;
+}
+
+/// Total mechanical energy of the unforced pendulum (kinetic + gravitational + joint springs);
+/// conserved when damping, inputs and the base acceleration (speed 0) are removed.
+double sdp_energy(const SdpConstants& c, const Eigen::Matrix<double, 6, 1>& x);
+
+}  // namespace bikeofc::core

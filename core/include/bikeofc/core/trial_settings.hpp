@@ -1,0 +1,22 @@
+#pragma once
+// How one closed-loop trial is run (MODEL.md section 4).
+
+namespace bikeofc::core {
+
+enum class IntegratorKind { dopri5, rk4 };
+
+struct TrialSettings {
+  double duration = 60.0;  // [s]
+  double dt = 0.01;        // [s]; the control interval is h = 2 dt
+  IntegratorKind integrator = IntegratorKind::dopri5;
+  int rk4_substeps = 2;         // RK4 steps per control interval
+  double relative_tolerance = 1e-3;  // Dormand-Prince, as ode45's defaults
+  double absolute_tolerance = 1e-6;
+  double max_curvature = 0.3969;  // [1/m]: skid threshold of [M]
+  double max_steer_angle = 1.4;   // [rad]: beyond it the trial has failed (section 6 item 5)
+  double control_interval() const { return 2.0 * dt; }
+};
+
+const char* to_string(IntegratorKind kind);
+
+}  // namespace bikeofc::core

@@ -1,0 +1,85 @@
+// Range checks of a sweep point, in one place: the CLI, the spec parser and the worker all
+// rely on them, so a value that passes here can be simulated.
+
+#include "bikeofc/core/point_spec.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace bikeofc::core {
+namespace {
+
+class RangeChecker {
+ public:
+  explicit RangeChecker(std::vector<FieldError>& errors) : errors_(errors) {}
+
+  // Open or closed interval check; `low_open`/`high_open` say which ends are excluded.
+  void check(const char* field, double value, double low, double high, bool low_open,
+             bool high_open) {
+    const bool ok = std::isfinite(value) && (low_open ? value > low : value >= low) &&
+                    (high_open ? value < high : value <= high);
+    if (ok) return;
+    std::ostringstream message;
+    message.precision(10);
+    message << field << " = " << value << ": must be in " << (low_open ? "(" : "[") << low << ", "
+            << high << (high_open ? ")" : "]");
+    errors_.push_back({field, message.str()});
+  }
+  void positive(const char* field, double value, double high) {
+    check(field, value, 0.0, high, true, false);
+  }
+  void non_negative(const char* field, double value, double high) {
+    check(field, value, 0.0, high, false, false);
+  }
+
+ private:
+  std::vector<FieldError>& errors_;
+};
+
+}  // namespace
+
+std::vector<FieldError> validate(const PointSpec& spec) {
+  std::vector<FieldError> errors;
+  RangeChecker range(errors);
+  const ModelSpec& model = spec.model;
+  range.positive("speed", model.speed, 20.0);
+  range.positive("gravity", model.gravity, 100.0);
+  range.non_negative("damping_ratio", model.joints.damping_ratio, 10.0);
+  range.positive("time_constant", model.joints.time_constant, 10.0);
+
+  const ControllerSpec& controller = spec.controller;
+  // Motor noise may be zero; the sensor noise may not, since the learned sensor covariance
+  // is the "R" of the Kalman DARE and must be positive definite.
+  range.non_negative("noise_steer", controller.noise.steer, 10.0);
+  range.non_negative("noise_hip", controller.noise.hip, 10.0);
+  range.positive("noise_sensor", controller.noise.sensor, 10.0);
+  range.positive("motor_fraction", controller.motor_fraction, 1000.0);
+  range.positive("sensor_fraction", controller.sensor_fraction, 1000.0);
+  range.positive("speed_fraction", controller.speed_fraction, 10.0);
+  range.non_negative("cost_steer", controller.cost.steer, 1e6);
+  range.non_negative("cost_upper_body", controller.cost.upper_body, 1e6);
+  range.non_negative("cost_cog_lower", controller.cost.cog_lower, 1e6);
+  range.non_negative("cost_cog_upper", controller.cost.cog_upper, 1e6);
+  range.positive("effort_steer", controller.cost.effort_steer, 1e6);
+  range.positive("effort_hip", controller.cost.effort_hip, 1e6);
+  // Delays arrive with MODEL.md section 5; until then only the undelayed loop exists.
+  range.check("motor_delay", controller.motor_delay, 0.0, 0.0, false, false);
+  range.check("sensory_delay", controller.sensory_delay, 0.0, 0.0, false, false);
+
+  const TrialSettings& trial = spec.trial;
+  range.positive("dt", trial.dt, 0.1);
+  range.positive("duration", trial.duration, 3600.0);
+  if (std::isfinite(trial.duration) && std::isfinite(trial.dt) && trial.dt > 0 &&
+      trial.duration < trial.control_interval()) {
+    errors.push_back({"duration", "duration = " + std::to_string(trial.duration) +
+                                      ": must be at least one control interval (2 dt)"});
+  }
+  range.check("substeps", trial.rk4_substeps, 1, 1000, false, false);
+  range.check("rtol", trial.relative_tolerance, 1e-12, 0.1, false, false);
+  range.check("atol", trial.absolute_tolerance, 1e-15, 0.1, false, false);
+  range.positive("max_curvature", trial.max_curvature, 100.0);
+  range.positive("max_steer_angle", trial.max_steer_angle, 1.5707963267948966);
+  return errors;
+}
+
+}  // namespace bikeofc::core

@@ -1,0 +1,149 @@
+// The closed-loop trial of [M] Fig 4 (MODEL.md section 4).
+
+#include "bikeofc/core/trial.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+#include "bikeofc/core/integrators.hpp"
+#include "bikeofc/core/plant.hpp"
+#include "bikeofc/core/random_stream.hpp"
+
+namespace bikeofc::core {
+namespace {
+
+// Per-interval noise standard deviations, MODEL.md section 6 item 4.
+struct NoiseScales {
+  double steer, hip, sensor;
+};
+
+NoiseScales noise_scales(const ControllerSpec& controller, double h) {
+  const NoiseAmplitudes& c = controller.noise;
+  if (controller.noise_model == NoiseModel::paper) {
+    return {std::sqrt(h * c.steer), std::sqrt(h * c.hip), std::sqrt(h * c.sensor)};
+  }
+  return {std::sqrt(c.steer / h), std::sqrt(c.hip / h), std::sqrt(c.sensor / h)};
+}
+
+struct NoTrace {
+  void record(double, const State&, const State&, const Input&, double, double) {}
+};
+
+struct VectorTrace {
+  std::vector<TraceSample>& samples;
+  void record(double t, const State& x, const State& xhat, const Input& z, double kappa,
+              double lean) {
+    samples.push_back({t, x, xhat, z, kappa, lean});
+  }
+};
+
+template <typename Plant, typename Integrator, typename Trace>
+TrialResult simulate(const PreparedPoint& point, const Plant& plant, Integrator integrator,
+                     const TrialKey& key, Trace& trace) {
+  const TrialSettings& settings = point.spec.trial;
+  const LqgDesign& d = point.design;
+  const double h = settings.control_interval();
+  const int intervals = static_cast<int>(std::llround(settings.duration / h));
+  const NoiseScales noise = noise_scales(point.spec.controller, h);
+  const bool predictor = point.spec.controller.kalman_form == KalmanForm::predictor;
+  NormalStream random(key);
+
+  State x = State::Zero();
+  State xhat = State::Zero();
+  Input u_prev = Input::Zero();
+  TrialResult result;
+  double sum_lean2 = 0.0, sum_steer2 = 0.0, sum_upper2 = 0.0;
+  trace.record(0.0, x, xhat, Input::Zero(), 0.0, 0.0);
+
+  for (int k = 0; k < intervals; ++k) {
+    // Sensory input at t: y = C x + sqrt(h Xi) n2, C = I.
+    State y;
+    for (int i = 0; i < 6; ++i) y(i) = x(i) + noise.sensor * random.next_normal();
+    if (predictor) {
+      // As [M] prints the update: xhat <- Ah xhat + Bh u_prev + L (y - C xhat).
+      xhat = d.Ah * xhat + d.Bh * u_prev + d.kalman_gain * (y - xhat);
+    } else {
+      const State predicted = d.Ah * xhat + d.Bh * u_prev;
+      xhat = predicted + d.kalman_gain * (y - predicted);
+    }
+    const Input u = -d.lqr_gain * xhat;
+    u_prev = u;
+    Input z;
+    z(0) = u(0) + noise.steer * random.next_normal();
+    z(1) = u(1) + noise.hip * random.next_normal();
+    x = integrator.advance(plant, x, z, h);
+
+    const double t = (k + 1) * h;
+    const double kappa = plant.curvature(x);
+    const double lean = plant.cog_lean(x);
+    trace.record(t, x, xhat, z, kappa, lean);
+    result.intervals = k + 1;
+    const bool finite = x.allFinite() && std::isfinite(kappa) && std::isfinite(lean);
+    const bool fell = !finite || std::abs(x(1)) > std::numbers::pi / 2 ||
+                      std::abs(x(0)) > settings.max_steer_angle;
+    if (finite) {
+      sum_lean2 += lean * lean;
+      sum_steer2 += x(0) * x(0);
+      sum_upper2 += x(2) * x(2);
+      result.max_curvature = std::max(result.max_curvature, std::abs(kappa));
+      result.max_steer_rate = std::max(result.max_steer_rate, std::abs(x(3)));
+    }
+    if (fell || std::abs(kappa) > settings.max_curvature) {
+      result.skid = true;
+      result.fell = fell;
+      result.skid_time = t;
+      break;
+    }
+  }
+  const double samples = std::max(1, result.intervals);
+  result.rms_cog_lean = std::sqrt(sum_lean2 / samples);
+  result.rms_steer = std::sqrt(sum_steer2 / samples);
+  result.rms_upper_lean = std::sqrt(sum_upper2 / samples);
+  return result;
+}
+
+template <typename Trace>
+TrialResult dispatch(const PreparedPoint& point, const TrialKey& key, Trace& trace) {
+  const TrialSettings& settings = point.spec.trial;
+  const ModelSpec& model = point.spec.model;
+  // Plant and integrator are chosen once per trial; the loop itself is monomorphic.
+  auto with_plant = [&](const auto& plant) {
+    if (settings.integrator == IntegratorKind::rk4) {
+      return simulate(point, plant, Rk4Integrator(settings.rk4_substeps), key, trace);
+    }
+    return simulate(point, plant,
+                    DormandPrinceIntegrator(settings.relative_tolerance, settings.absolute_tolerance),
+                    key, trace);
+  };
+  if (model.kind == ModelKind::sdp) return with_plant(SdpPlant(model));
+  return with_plant(BdpPlant(model));
+}
+
+}  // namespace
+
+PreparedPoint prepare_point(const PointSpec& spec) {
+  const std::vector<FieldError> errors = validate(spec);
+  if (!errors.empty()) {
+    std::ostringstream message;
+    for (std::size_t i = 0; i < errors.size(); ++i) message << (i ? "; " : "") << errors[i].message;
+    throw std::invalid_argument(message.str());
+  }
+  return PreparedPoint{spec, design_lqg(spec)};
+}
+
+TrialResult run_trial(const PreparedPoint& point, const TrialKey& key) {
+  NoTrace trace;
+  return dispatch(point, key, trace);
+}
+
+TrialResult run_trial_traced(const PreparedPoint& point, const TrialKey& key,
+                             std::vector<TraceSample>& trace) {
+  trace.clear();
+  trace.reserve(static_cast<std::size_t>(point.spec.trial.duration / point.spec.trial.control_interval()) + 2);
+  VectorTrace recorder{trace};
+  return dispatch(point, key, recorder);
+}
+
+}  // namespace bikeofc::core

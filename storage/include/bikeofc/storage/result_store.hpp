@@ -1,0 +1,128 @@
+#pragma once
+// The SQLite result database (schemas/results.sql): experiments, sweep points, trials and
+// the per-point aggregate views. WAL mode, a busy timeout, prepared statements only.
+// One ResultStore per thread; several processes may open the same file.
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "bikeofc/core/trial_result.hpp"
+#include "bikeofc/spec/experiment_spec.hpp"
+
+namespace bikeofc::storage {
+
+/// Experiment status: "queued", "running", "done", "failed", "cancelled".
+struct ExperimentRow {
+  std::int64_t id = 0;
+  std::string name;
+  std::string status;
+  std::string spec_json;
+  std::string spec_hash;
+  std::string core_version;
+  std::string created_at;  // ISO 8601 UTC
+  std::string updated_at;
+  std::int64_t trials_total = 0;
+  std::int64_t trials_done = 0;
+  std::int64_t trials_failed = 0;  // trials of jobs that failed after all retries
+  // Additions:
+  std::vector<std::string> axes;   // swept parameter names in expansion order
+  std::int64_t trials_per_point = 0;
+  std::uint64_t seed = 0;
+};
+
+struct StoredTrial {
+  std::int64_t experiment_id = 0;
+  std::int64_t point = 0;
+  std::int64_t trial = 0;
+  std::uint64_t seed = 0;
+  core::TrialResult result;
+  std::string worker;
+  double run_seconds = 0.0;
+  std::string core_version;
+  std::string build_flags;
+};
+
+/// Aggregates of one sweep point over its stored trials, as [M] reports them.
+struct PointSummary {
+  std::int64_t point = 0;
+  nlohmann::json values;  // swept values by axis name
+  std::int64_t trials = 0;
+  std::int64_t skids = 0;
+  double skid_pct = 0.0;
+  double skid_ci_low = 0.0;   // Wilson 95% interval, in %
+  double skid_ci_high = 0.0;
+  // Over the trials without skid; NaN (null in JSON) when there are none.
+  double rms_cog_lean_mean = 0.0, rms_cog_lean_sd = 0.0;
+  double max_curvature_mean = 0.0, max_curvature_sd = 0.0;
+  double max_steer_rate_mean = 0.0;
+  std::int64_t steady_trials = 0;  // addition: trials without skid (n of the means and sds)
+};
+
+/// Addition: the schema version (PRAGMA user_version) this build reads and writes.
+inline constexpr int kResultSchemaVersion = 1;
+
+/// Addition: Wilson score interval of k successes in n trials, in % (z = 1.959963984540054
+/// for 95%): centre (p + z^2/2n) / (1 + z^2/n) +- z / (1 + z^2/n) sqrt(p(1-p)/n + z^2/4n^2).
+/// NaN for both ends when n = 0.
+struct WilsonInterval {
+  double low = 0.0;
+  double high = 0.0;
+};
+WilsonInterval wilson_interval_percent(std::int64_t successes, std::int64_t trials,
+                                       double z = 1.959963984540054);
+
+/// Addition: how a ResultStore opens its file.
+enum class OpenMode {
+  read_write,  // creates the file and the schema if needed
+  read_only,   // the file must exist and hold a bikeofc database; nothing is ever written
+};
+
+class ResultStore {
+ public:
+  /// Opens or creates the database and applies the schema. @throws std::runtime_error.
+  explicit ResultStore(const std::string& path);
+  /// Addition: as above with an open mode; read_only never creates or writes the file.
+  /// @throws std::runtime_error if the file is missing (read_only), cannot be opened, or is
+  ///         not a bikeofc database of schema version kResultSchemaVersion.
+  ResultStore(const std::string& path, OpenMode mode);
+  ~ResultStore();
+  ResultStore(const ResultStore&) = delete;
+  ResultStore& operator=(const ResultStore&) = delete;
+
+  /// Stores the experiment and all its sweep points in one transaction; returns its id.
+  std::int64_t create_experiment(const spec::ExperimentSpec& experiment, std::string_view core_version);
+  /// Stores a batch in one transaction; a trial already stored (same experiment, point,
+  /// trial) is ignored. Returns the number of rows newly stored.
+  /// @throws std::runtime_error (and stores nothing of the batch) if a trial names an
+  ///         experiment or point that does not exist.
+  std::int64_t insert_trials(std::span<const StoredTrial> trials);
+  /// Records that trials [first_trial, first_trial + count) of a point failed for good.
+  void record_failed_job(std::int64_t experiment_id, std::int64_t point, std::int64_t first_trial,
+                         std::int64_t count, std::string_view error);
+  /// @throws std::invalid_argument for a status not listed above, std::runtime_error for an
+  ///         unknown experiment.
+  void set_status(std::int64_t experiment_id, std::string_view status);
+
+  std::vector<ExperimentRow> experiments();
+  std::optional<ExperimentRow> experiment(std::int64_t id);
+  /// (point, trial) of every stored trial of an experiment, sorted; for resuming.
+  std::vector<std::pair<std::int64_t, std::int64_t>> stored_trial_keys(std::int64_t experiment_id);
+  /// Every point of the experiment in index order, also those without stored trials
+  /// (trials = 0, NaN aggregates). The same numbers as the point_summary view.
+  std::vector<PointSummary> point_summaries(std::int64_t experiment_id);
+  /// Raw rows, ordered by point then trial.
+  std::vector<StoredTrial> trials(std::int64_t experiment_id);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace bikeofc::storage

@@ -1,0 +1,12 @@
+set(BIKEOFC_REFERENCE_DIR "${PROJECT_SOURCE_DIR}/../shared/reference" CACHE PATH
+    "Reference data for the tests (../shared/reference beside the checkout)")
+if(NOT EXISTS "${BIKEOFC_REFERENCE_DIR}/meijaard2007.json")
+  message(FATAL_ERROR "Reference data not found in ${BIKEOFC_REFERENCE_DIR}; set BIKEOFC_REFERENCE_DIR")
+endif()
+find_package(nlohmann_json 3 REQUIRED)
+
+foreach(part core cli spec storage runner)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()

@@ -1,0 +1,180 @@
+// The closed-loop trial (MODEL.md section 4): determinism, integrator agreement, the
+// learned-noise invariant and [M]'s sanity results.
+
+#include "bikeofc/core/trial.hpp"
+
+#include <cstring>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "bikeofc/core/random_stream.hpp"
+
+namespace bikeofc::core {
+namespace {
+
+PointSpec sdp_point(double speed_fraction = 1.0, double noise = 0.015) {
+  PointSpec spec;
+  spec.controller.speed_fraction = speed_fraction;
+  spec.controller.noise = NoiseAmplitudes::uniform(noise);
+  return spec;
+}
+
+bool bit_identical(const TrialResult& a, const TrialResult& b) {
+  return a.skid == b.skid && a.fell == b.fell && a.intervals == b.intervals &&
+         std::memcmp(&a.skid_time, &b.skid_time, sizeof(double)) == 0 &&
+         std::memcmp(&a.rms_cog_lean, &b.rms_cog_lean, sizeof(double)) == 0 &&
+         std::memcmp(&a.max_curvature, &b.max_curvature, sizeof(double)) == 0 &&
+         std::memcmp(&a.max_steer_rate, &b.max_steer_rate, sizeof(double)) == 0 &&
+         std::memcmp(&a.rms_steer, &b.rms_steer, sizeof(double)) == 0 &&
+         std::memcmp(&a.rms_upper_lean, &b.rms_upper_lean, sizeof(double)) == 0;
+}
+
+TEST(Trial, SameKeyGivesBitIdenticalResultsAcrossRunsAndThreads) {
+  const PreparedPoint point = prepare_point(sdp_point(0.95, 0.03));
+  std::vector<TrialResult> serial(16), threaded(16);
+  for (std::uint64_t i = 0; i < 16; ++i) serial[i] = run_trial(point, {7, 3, i});
+  // Threads take trials in reverse, interleaved order, with a fresh design of the same point.
+  const PreparedPoint again = prepare_point(sdp_point(0.95, 0.03));
+  std::vector<std::thread> pool;
+  for (int t = 0; t < 4; ++t) {
+    pool.emplace_back([&, t] {
+      for (int i = 15 - t; i >= 0; i -= 4) threaded[i] = run_trial(again, {7, 3, static_cast<std::uint64_t>(i)});
+    });
+  }
+  for (auto& thread : pool) thread.join();
+  for (int i = 0; i < 16; ++i) EXPECT_TRUE(bit_identical(serial[i], threaded[i])) << "trial " << i;
+  // And the key matters: another trial index or point gives other noise.
+  EXPECT_NE(serial[0].rms_cog_lean, serial[1].rms_cog_lean);
+  EXPECT_NE(run_trial(point, {7, 4, 0}).rms_cog_lean, serial[0].rms_cog_lean);
+  EXPECT_NE(run_trial(point, {8, 3, 0}).rms_cog_lean, serial[0].rms_cog_lean);
+}
+
+TEST(Trial, TracedTrialEqualsUntracedTrial) {
+  const PreparedPoint point = prepare_point(sdp_point());
+  std::vector<TraceSample> trace;
+  const TrialResult traced = run_trial_traced(point, {1, 0, 2}, trace);
+  EXPECT_TRUE(bit_identical(traced, run_trial(point, {1, 0, 2})));
+  ASSERT_EQ(trace.size(), 3001u);
+  EXPECT_DOUBLE_EQ(trace.back().time, 60.0);
+}
+
+TEST(Trial, IntegratorsAgreeOnOneTrialWithinTheAdaptiveTolerance) {
+  PointSpec dopri = sdp_point();
+  dopri.trial.duration = 20;
+  PointSpec rk4 = dopri;
+  rk4.trial.integrator = IntegratorKind::rk4;
+  rk4.trial.rk4_substeps = 16;  // effectively exact against a 1e-3 tolerance
+  std::vector<TraceSample> a, b;
+  run_trial_traced(prepare_point(dopri), {1, 0, 0}, a);
+  const TrialResult rb = run_trial_traced(prepare_point(rk4), {1, 0, 0}, b);
+  ASSERT_EQ(a.size(), b.size());
+  double worst = 0.0, scale = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    worst = std::max(worst, (a[k].state - b[k].state).cwiseAbs().maxCoeff());
+    scale = std::max(scale, b[k].state.cwiseAbs().maxCoeff());
+  }
+  // Same noise, stable loop: the trajectories differ by no more than the tolerance allows
+  // (rtol 1e-3 of the state's magnitude, plus atol).
+  EXPECT_LT(worst, 1e-3 * scale + 1e-6) << "scale " << scale;
+  EXPECT_GT(scale, 0.01);
+  // Tightening Dormand-Prince brings it onto RK4 much more closely.
+  dopri.trial.relative_tolerance = 1e-9;
+  dopri.trial.absolute_tolerance = 1e-12;
+  const TrialResult tight = run_trial(prepare_point(dopri), {1, 0, 0});
+  EXPECT_NEAR(tight.rms_cog_lean, rb.rms_cog_lean, 1e-8 * rb.rms_cog_lean);
+}
+
+TEST(Trial, SensorFractionFEqualsMotorFractionOneOverF) {
+  for (const double f : {0.1, 0.3162, 3.0, 10.0}) {
+    PointSpec sensor = sdp_point(1.0, 0.035), motor = sensor;
+    sensor.controller.sensor_fraction = f;
+    motor.controller.motor_fraction = 1.0 / f;
+    const PreparedPoint a = prepare_point(sensor), b = prepare_point(motor);
+    for (std::uint64_t i = 0; i < 10; ++i) {
+      const TrialResult ra = run_trial(a, {1, 0, i}), rb = run_trial(b, {1, 0, i});
+      EXPECT_EQ(ra.skid, rb.skid) << "f " << f << " trial " << i;
+      EXPECT_NEAR(ra.rms_cog_lean, rb.rms_cog_lean, 1e-9);
+      EXPECT_NEAR(ra.max_curvature, rb.max_curvature, 1e-9);
+      EXPECT_NEAR(ra.max_steer_rate, rb.max_steer_rate, 1e-9);
+    }
+  }
+}
+
+TEST(Trial, SdpAtTrueSpeedNeverSkidsAtLowNoiseAsPublished) {
+  // [M] study 3: c = 0.015 with the true speed gives no skid in 100 trials of 60 s.
+  const PreparedPoint point = prepare_point(sdp_point(1.0, 0.015));
+  int skids = 0;
+  double max_lean = 0.0, max_rate = 0.0;
+  for (std::uint64_t i = 0; i < 100; ++i) {
+    const TrialResult r = run_trial(point, {1, 0, i});
+    skids += r.skid;
+    max_lean = std::max(max_lean, r.rms_cog_lean);
+    max_rate = std::max(max_rate, r.max_steer_rate);
+    EXPECT_EQ(r.intervals, 3000);
+  }
+  EXPECT_EQ(skids, 0);
+  EXPECT_LT(max_lean, 0.2637);     // [M]'s comfortable lean angle
+  EXPECT_LT(max_rate, 13.33 / 10); // an order of magnitude below the hand-speed bound
+}
+
+TEST(Trial, SdpWithUnderestimatedSpeedMostlySkidsAsPublished) {
+  // [M] study 3: at speed fraction 0.9 the internal model is too wrong to balance.
+  const PreparedPoint point = prepare_point(sdp_point(0.9, 0.015));
+  int skids = 0;
+  for (std::uint64_t i = 0; i < 100; ++i) {
+    const TrialResult r = run_trial(point, {1, 0, i});
+    skids += r.skid;
+    if (r.skid) {
+      EXPECT_GT(r.skid_time, 0.0);
+      EXPECT_LT(r.intervals, 3000);
+    }
+  }
+  EXPECT_GT(skids, 50);
+}
+
+TEST(Trial, BdpIsBalancedAtItsStudyThreeNoise) {
+  PointSpec spec;
+  spec.model.kind = ModelKind::bdp;
+  spec.controller.noise = NoiseAmplitudes::uniform(0.1944);
+  const PreparedPoint point = prepare_point(spec);
+  int skids = 0;
+  for (std::uint64_t i = 0; i < 20; ++i) skids += run_trial(point, {1, 0, i}).skid;
+  EXPECT_EQ(skids, 0);
+}
+
+TEST(Trial, InvalidSpecIsRefusedNamingTheField) {
+  PointSpec spec;
+  spec.controller.speed_fraction = -1;
+  try {
+    prepare_point(spec);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("speed_fraction = -1: must be in (0, 10]"), std::string::npos)
+        << error.what();
+  }
+  spec = PointSpec{};
+  spec.controller.motor_delay = 0.1;
+  EXPECT_THROW(prepare_point(spec), std::invalid_argument);
+}
+
+TEST(NormalStream, GivesStandardNormalsThatDependOnTheWholeKey) {
+  NormalStream stream({1, 2, 3});
+  double sum = 0, sum2 = 0;
+  const int n = 200000;
+  for (int i = 0; i < n; ++i) {
+    const double x = stream.next_normal();
+    sum += x;
+    sum2 += x * x;
+  }
+  EXPECT_NEAR(sum / n, 0.0, 0.01);
+  EXPECT_NEAR(sum2 / n, 1.0, 0.01);
+  NormalStream a({1, 2, 3}), b({1, 2, 3}), c({1, 3, 2}), d({2, 2, 3});
+  const double first = a.next_normal();
+  EXPECT_EQ(first, b.next_normal());
+  EXPECT_NE(first, c.next_normal());
+  EXPECT_NE(first, d.next_normal());
+}
+
+}  // namespace
+}  // namespace bikeofc::core

@@ -85,6 +85,21 @@ TEST(Trial, IntegratorsAgreeOnOneTrialWithinTheAdaptiveTolerance) {
   EXPECT_NEAR(tight.rms_cog_lean, rb.rms_cog_lean, 1e-8 * rb.rms_cog_lean);
 }
 
+TEST(Trial, DefaultRk4StepMatchesAFineRk4) {
+  PointSpec coarse = sdp_point();
+  coarse.trial.integrator = IntegratorKind::rk4;
+  PointSpec fine = coarse;
+  fine.trial.rk4_substeps = 16;
+  ASSERT_EQ(coarse.trial.rk4_substeps, 1);
+  const PreparedPoint a = prepare_point(coarse), b = prepare_point(fine);
+  for (std::uint64_t i = 0; i < 5; ++i) {
+    const TrialResult ra = run_trial(a, {1, 0, i}), rb = run_trial(b, {1, 0, i});
+    EXPECT_NEAR(ra.rms_cog_lean, rb.rms_cog_lean, 1e-5 * rb.rms_cog_lean);
+    EXPECT_NEAR(ra.max_curvature, rb.max_curvature, 1e-5 * rb.max_curvature);
+    EXPECT_NEAR(ra.max_steer_rate, rb.max_steer_rate, 1e-5 * rb.max_steer_rate);
+  }
+}
+
 TEST(Trial, SensorFractionFEqualsMotorFractionOneOverF) {
   for (const double f : {0.1, 0.3162, 3.0, 10.0}) {
     PointSpec sensor = sdp_point(1.0, 0.035), motor = sensor;

@@ -9,7 +9,10 @@ struct TrialSettings {
   double duration = 60.0;  // [s]
   double dt = 0.01;        // [s]; the control interval is h = 2 dt
   IntegratorKind integrator = IntegratorKind::dopri5;
-  int rk4_substeps = 2;         // RK4 steps per control interval
+  // RK4 steps per control interval. One step of h = 0.02 s is enough: the fastest plant
+  // modes have |lambda h| < 0.2, and the trial metrics agree with 16 steps to ~1e-7
+  // (tests/core/trial_test.cpp), far inside Dormand-Prince's default tolerance.
+  int rk4_substeps = 1;
   double relative_tolerance = 1e-3;  // Dormand-Prince, as ode45's defaults
   double absolute_tolerance = 1e-6;
   double max_curvature = 0.3969;  // [1/m]: skid threshold of [M]

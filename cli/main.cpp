@@ -19,12 +19,6 @@ int main(int argc, char** argv) {
   app.fallthrough(false);
   register_model_command(app);
   register_trial_command(app);
-  register_results_command(app);
-  register_experiments_command(app);
-  register_run_command(app);
-  register_submit_command(app);
-  register_status_command(app);
-  register_cancel_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& help) {

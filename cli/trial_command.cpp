@@ -14,6 +14,7 @@
 #include "bikeofc/core/trial.hpp"
 #include "commands.hpp"
 #include "point_options.hpp"
+#include "trace_csv.hpp"
 
 namespace bikeofc::cli {
 namespace {
@@ -25,6 +26,7 @@ struct TrialCommandOptions {
   std::int64_t trials = 1;
   int threads = 1;
   bool json = false;
+  std::string trace_file;
 };
 
 nlohmann::json to_json(std::int64_t trial, const core::TrialResult& r) {
@@ -57,6 +59,12 @@ void run(const TrialCommandOptions& options) {
   for (int t = 1; t < threads; ++t) pool.emplace_back(work);
   work();
   for (auto& thread : pool) thread.join();
+  if (!options.trace_file.empty()) {
+    // The traced run gives the same result as the untraced one (a tested invariant).
+    std::vector<core::TraceSample> trace;
+    core::run_trial_traced(point, {options.seed, options.point_index, 0}, trace);
+    write_trace_csv(options.trace_file, trace);
+  }
 
   if (options.json) {
     for (std::int64_t i = 0; i < options.trials; ++i) {
@@ -98,6 +106,8 @@ void register_trial_command(CLI::App& app) {
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
   command->add_flag("--json", options->json, "One JSON object per trial and line");
+  command->add_option("--trace", options->trace_file,
+                      "Write the time series of trial 0 (t, states, estimate, inputs, curvature, CoG lean) to this CSV file");
   command->callback([options] { run(*options); });
 }
 

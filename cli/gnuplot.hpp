@@ -1,0 +1,20 @@
+#pragma once
+// Plots are drawn by gnuplot (Debian's gnuplot-nox): we write a data file and a script,
+// and run gnuplot on them. The terminal follows the output file's extension.
+
+#include <string>
+
+namespace bikeofc::cli {
+
+/// "pngcairo ..." or "svg ..." for the file name's extension.
+/// @throws UsageError for any other extension.
+std::string gnuplot_terminal(const std::string& output_file, int width, int height);
+
+/// Runs `gnuplot script_file`. @throws std::runtime_error with gnuplot's exit status if it fails
+/// or is not installed.
+void run_gnuplot(const std::string& script_file);
+
+/// Quotes a string for a gnuplot script (single quotes, doubled inside).
+std::string gnuplot_quote(const std::string& text);
+
+}  // namespace bikeofc::cli

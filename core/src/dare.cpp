@@ -21,14 +21,14 @@
 #pragma GCC diagnostic pop
 #endif
 
-#include "bikeofc/core/dare.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <complex>
 #include <limits>
 #include <stdexcept>
 #include <string>
+
+#include "bikeofc/core/dare.hpp"
 
 namespace bikeofc::core {
 namespace {
@@ -51,8 +51,7 @@ std::string shape(const MatrixXd& M) {
 
 void require_finite(const MatrixXd& M, const char* name) {
   if (!M.allFinite()) {
-    throw std::invalid_argument(std::string("solve_dare: ") + name +
-                                " has a non-finite entry");
+    throw std::invalid_argument(std::string("solve_dare: ") + name + " has a non-finite entry");
   }
 }
 
@@ -62,9 +61,9 @@ void require_symmetric(const MatrixXd& M, const char* name) {
   const double asymmetry = (M - M.transpose()).norm();
   const double tolerance = 100.0 * std::numeric_limits<double>::epsilon() * M.norm();
   if (!(asymmetry <= tolerance)) {
-    throw std::invalid_argument(std::string("solve_dare: ") + name +
-                                " is not symmetric (||" + name + " - " + name +
-                                "^T||_F = " + std::to_string(asymmetry) + ")");
+    throw std::invalid_argument(std::string("solve_dare: ") + name + " is not symmetric (||" +
+                                name + " - " + name + "^T||_F = " + std::to_string(asymmetry) +
+                                ")");
   }
 }
 
@@ -74,8 +73,8 @@ void validate(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q, const Mat
   }
   const Eigen::Index n = A.rows();
   if (B.rows() != n || B.cols() == 0) {
-    throw std::invalid_argument("solve_dare: B is " + shape(B) + ": must be " +
-                                std::to_string(n) + "xm with m >= 1 (A is " + shape(A) + ")");
+    throw std::invalid_argument("solve_dare: B is " + shape(B) + ": must be " + std::to_string(n) +
+                                "xm with m >= 1 (A is " + shape(A) + ")");
   }
   const Eigen::Index m = B.cols();
   if (Q.rows() != n || Q.cols() != n) {
@@ -83,9 +82,9 @@ void validate(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q, const Mat
                                 " like A");
   }
   if (R.rows() != m || R.cols() != m) {
-    throw std::invalid_argument("solve_dare: R is " + shape(R) + ": must be " +
-                                std::to_string(m) + "x" + std::to_string(m) +
-                                " (B has m = " + std::to_string(m) + " columns)");
+    throw std::invalid_argument("solve_dare: R is " + shape(R) + ": must be " + std::to_string(m) +
+                                "x" + std::to_string(m) + " (B has m = " + std::to_string(m) +
+                                " columns)");
   }
   require_finite(A, "A");
   require_finite(B, "B");
@@ -103,8 +102,7 @@ void validate(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q, const Mat
 }
 
 // K = (R + B^T X B)^-1 B^T X A, the optimal feedback for the cost-to-go X.
-MatrixXd feedback_gain(const MatrixXd& A, const MatrixXd& B, const MatrixXd& R,
-                       const MatrixXd& X) {
+MatrixXd feedback_gain(const MatrixXd& A, const MatrixXd& B, const MatrixXd& R, const MatrixXd& X) {
   const MatrixXd XB = X * B;
   const MatrixXd S = symmetric_part(R + B.transpose() * XB);
   return S.partialPivLu().solve(XB.transpose() * A);

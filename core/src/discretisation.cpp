@@ -43,8 +43,7 @@ void validate(const MatrixXd& A, const MatrixXd& B, const MatrixXd& G, double h)
 
 }  // namespace
 
-DiscretisedSystem discretise(const MatrixXd& A, const MatrixXd& B, const MatrixXd& G,
-                             double h) {
+DiscretisedSystem discretise(const MatrixXd& A, const MatrixXd& B, const MatrixXd& G, double h) {
   validate(A, B, G, h);
   const Eigen::Index n = A.rows();
   const Eigen::Index m = B.cols();
@@ -63,8 +62,8 @@ DiscretisedSystem discretise(const MatrixXd& A, const MatrixXd& B, const MatrixX
   noise_block.topRightCorner(n, n) = G * h;
   noise_block.bottomRightCorner(n, n) = A.transpose() * h;
   const MatrixXd noise_exponential = noise_block.exp();
-  const MatrixXd Wh =
-      noise_exponential.bottomRightCorner(n, n).transpose() * noise_exponential.topRightCorner(n, n);
+  const MatrixXd Wh = noise_exponential.bottomRightCorner(n, n).transpose() *
+                      noise_exponential.topRightCorner(n, n);
 
   // The integral is symmetric; the product above is so only up to rounding.
   return {input_exponential.topLeftCorner(n, n), input_exponential.topRightCorner(n, m),

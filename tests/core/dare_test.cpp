@@ -6,16 +6,14 @@
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
-#include <Eigen/Core>
 #include <Eigen/Cholesky>
+#include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <unsupported/Eigen/MatrixFunctions>
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
 #endif
-
-#include "bikeofc/core/dare.hpp"
 
 #include <gtest/gtest.h>
 
@@ -29,6 +27,8 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "bikeofc/core/dare.hpp"
 
 namespace bikeofc::core {
 namespace {
@@ -122,8 +122,8 @@ TEST(DarexReference, OnlyDarex4DisagreesWithItsPositiveDefiniteFlag) {
   // Guards the reason for not trusting the flag: if the file is corrected or changes, this
   // says so instead of the suite silently testing something else.
   for (const DarexCase& c : darex_cases()) {
-    const bool expected = c.label == "darex #4" ? !c.R_flagged_positive_definite
-                                                : c.R_flagged_positive_definite;
+    const bool expected =
+        c.label == "darex #4" ? !c.R_flagged_positive_definite : c.R_flagged_positive_definite;
     EXPECT_EQ(is_positive_definite(c.R), expected) << c.label;
   }
 }

@@ -14,8 +14,6 @@
 #pragma GCC diagnostic pop
 #endif
 
-#include "bikeofc/core/discretisation.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -25,6 +23,8 @@
 #include <unsupported/Eigen/MatrixFunctions>
 #include <utility>
 #include <vector>
+
+#include "bikeofc/core/discretisation.hpp"
 
 namespace bikeofc::core {
 namespace {
@@ -66,8 +66,8 @@ struct QuadratureIntegrals {
 
 // Composite Gauss-Legendre, 16 points on each of `panels` equal panels. Each node's
 // exponential is computed afresh from A s, independently of the augmented matrices under test.
-QuadratureIntegrals quadrature(const MatrixXd& A, const MatrixXd& B, const MatrixXd& G,
-                               double h, int panels) {
+QuadratureIntegrals quadrature(const MatrixXd& A, const MatrixXd& B, const MatrixXd& G, double h,
+                               int panels) {
   const auto rule = gauss_legendre(16);
   const double width = h / panels;
   QuadratureIntegrals result{MatrixXd::Zero(A.rows(), B.cols()),
@@ -149,8 +149,7 @@ TEST_P(DiscretiseAgainstQuadrature, QuadratureItselfHasConverged) {
   EXPECT_LE(relative_error(coarse.noise, fine.noise), 1e-13);
 }
 
-INSTANTIATE_TEST_SUITE_P(ControlIntervals, DiscretiseAgainstQuadrature,
-                         testing::Values(0.02, 0.5));
+INSTANTIATE_TEST_SUITE_P(ControlIntervals, DiscretiseAgainstQuadrature, testing::Values(0.02, 0.5));
 
 TEST(Discretise, ZeroDynamicsGiveLinearIntegrals) {
   // A = 0: expm(A s) = I, so Bh = h B and Wh = h G.
@@ -168,8 +167,7 @@ TEST(Discretise, ScalarSystemMatchesClosedForms) {
   // Bh = (e^{a h} - 1) / a b, Wh = g (e^{2 a h} - 1) / (2 a), for a of either sign.
   for (const double a : {-3.0, 1.3}) {
     const double b = 0.8, g = 2.5, h = 0.2;
-    const DiscretisedSystem d = discretise(MatrixXd::Constant(1, 1, a),
-                                           MatrixXd::Constant(1, 1, b),
+    const DiscretisedSystem d = discretise(MatrixXd::Constant(1, 1, a), MatrixXd::Constant(1, 1, b),
                                            MatrixXd::Constant(1, 1, g), h);
     EXPECT_NEAR(d.Ah(0, 0), std::exp(a * h), 1e-15 * std::exp(a * h)) << "a = " << a;
     const double Bh = std::expm1(a * h) / a * b;
@@ -182,8 +180,8 @@ TEST(Discretise, ScalarSystemMatchesClosedForms) {
 TEST(Discretise, DiagonalDynamicsExponentiateElementwise) {
   const Eigen::Vector4d lambda(-20.0, -0.3, 0.0, 5.0);
   const double h = 0.1;
-  const DiscretisedSystem d = discretise(MatrixXd(lambda.asDiagonal()), MatrixXd::Ones(4, 1),
-                                         MatrixXd::Identity(4, 4), h);
+  const DiscretisedSystem d =
+      discretise(MatrixXd(lambda.asDiagonal()), MatrixXd::Ones(4, 1), MatrixXd::Identity(4, 4), h);
   const MatrixXd expected = (lambda * h).array().exp().matrix().asDiagonal();
   EXPECT_LE(relative_error(d.Ah, expected), 1e-15);
   EXPECT_LE((d.Ah - MatrixXd(d.Ah.diagonal().asDiagonal())).norm(), 0.0);  // stays diagonal

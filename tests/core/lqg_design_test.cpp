@@ -3,6 +3,8 @@
 
 #include "bikeofc/core/lqg_design.hpp"
 
+#include <cmath>
+
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
@@ -48,7 +50,11 @@ TEST_P(LqgAcrossSpeeds, RiccatiResidualsAreSmallAndLoopsAreStable) {
 
 INSTANTIATE_TEST_SUITE_P(SpeedFractions, LqgAcrossSpeeds,
                          ::testing::Combine(::testing::Values(ModelKind::sdp, ModelKind::bdp),
-                                            ::testing::Values(0.9, 0.95, 1.0, 1.05, 1.1)));
+                                            ::testing::Values(0.9, 0.95, 1.0, 1.05, 1.1)),
+                         [](const auto& info) {
+                           return std::string(to_string(std::get<0>(info.param))) + "_speed_fraction_" +
+                                  std::to_string(static_cast<int>(std::lround(100 * std::get<1>(info.param))));
+                         });
 
 TEST(LqgDesign, KalmanGainDependsOnlyOnTheRatioOfLearnedCovariances) {
   PointSpec sensor = point(ModelKind::sdp, 1.0, 0.035);

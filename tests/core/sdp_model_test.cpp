@@ -75,7 +75,11 @@ INSTANTIATE_TEST_SUITE_P(
     AllConventions, SdpJacobian,
     ::testing::Combine(::testing::Values(DampingConvention::literal, DampingConvention::critical),
                        ::testing::Values(HipTorqueForm::internal, HipTorqueForm::upper_body),
-                       ::testing::Values(SlipAngleForm::linear, SlipAngleForm::exact)));
+                       ::testing::Values(SlipAngleForm::linear, SlipAngleForm::exact)),
+    [](const auto& info) {
+      return std::string(to_string(std::get<0>(info.param))) + "_" + to_string(std::get<1>(info.param)) + "_" +
+             to_string(std::get<2>(info.param));
+    });
 
 TEST(SteeredDoublePendulum, JacobianIsTakenAwayFromUprightToo) {
   // Automatic differentiation at a non-trivial state, against central differences.

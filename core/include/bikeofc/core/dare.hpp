@@ -6,9 +6,9 @@
 namespace bikeofc::core {
 
 struct DareSolution {
-  Eigen::MatrixXd X;          // the stabilising solution, symmetric
-  double relative_residual;   // dare_relative_residual(A, B, Q, R, X)
-  int iterations;             // doubling iterations + accepted Newton refinement steps
+  Eigen::MatrixXd X;         // the stabilising solution, symmetric
+  double relative_residual;  // dare_relative_residual(A, B, Q, R, X)
+  int iterations;            // doubling iterations + accepted Newton refinement steps
 };
 
 /// Solves X = A^T X A - A^T X B (R + B^T X B)^-1 B^T X A + Q for the stabilising X

@@ -21,7 +21,10 @@ int& exit_status();
 void register_model_command(CLI::App& app);
 void register_trial_command(CLI::App& app);
 void register_plot_trace_command(CLI::App& app);
+void register_plot_command(CLI::App& app);
 // Read-only queries of the result database (no DDS).
+void register_results_command(CLI::App& app);
+void register_experiments_command(CLI::App& app);
 // The runner (run, submit, status, cancel: the coordinator and workers over DDS).
 /// The text of a spec file. @throws UsageError if it cannot be read (submit_command.cpp).
 std::string read_spec_file(const std::string& path);

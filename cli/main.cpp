@@ -20,6 +20,9 @@ int main(int argc, char** argv) {
   register_model_command(app);
   register_trial_command(app);
   register_plot_trace_command(app);
+  register_plot_command(app);
+  register_results_command(app);
+  register_experiments_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& help) {

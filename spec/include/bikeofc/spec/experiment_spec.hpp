@@ -27,12 +27,11 @@
 // or sweep) overrides it. A name may be in "parameters" or be an axis, not both.
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "bikeofc/core/point_spec.hpp"
 
@@ -63,19 +62,19 @@ struct SpecLimits {
 };
 
 struct SweepPoint {
-  std::int64_t index = 0;     // 0-based, in expansion order
-  nlohmann::json values;      // the swept values by axis name, e.g. {"speed_fraction": 0.9}
-  core::PointSpec point;      // base parameters with this point's values applied
+  std::int64_t index = 0;  // 0-based, in expansion order
+  nlohmann::json values;   // the swept values by axis name, e.g. {"speed_fraction": 0.9}
+  core::PointSpec point;   // base parameters with this point's values applied
 };
 
 struct ExperimentSpec {
   std::string name;
-  nlohmann::json document;          // the spec as submitted (one experiment)
-  std::string hash;                 // hex hash of the canonical dump of `document`
+  nlohmann::json document;  // the spec as submitted (one experiment)
+  std::string hash;         // hex hash of the canonical dump of `document`
   std::uint64_t seed = 0;
   std::int64_t trials_per_point = 0;
-  std::int64_t job_size = 0;        // 0: let the coordinator choose
-  std::vector<std::string> axes;    // swept parameter names, in document order
+  std::int64_t job_size = 0;      // 0: let the coordinator choose
+  std::vector<std::string> axes;  // swept parameter names, in expansion order (see top)
   std::vector<SweepPoint> points;
   std::int64_t trials_total() const {
     return trials_per_point * static_cast<std::int64_t>(points.size());
@@ -119,7 +118,6 @@ std::string spec_hash(const nlohmann::json& document);
 /// (a swept field to its axis under /sweep, a parameter to /parameters/<field>, a top-level
 /// trial field to /<field>). Used by parse_experiment when core::validate is available.
 std::vector<SpecError> map_field_errors(const std::vector<core::FieldError>& errors,
-                                        const nlohmann::json& document,
-                                        const SweepPoint& point);
+                                        const nlohmann::json& document, const SweepPoint& point);
 
 }  // namespace bikeofc::spec

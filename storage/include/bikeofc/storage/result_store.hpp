@@ -5,13 +5,12 @@
 
 #include <cstdint>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "bikeofc/core/trial_result.hpp"
 #include "bikeofc/spec/experiment_spec.hpp"
@@ -32,7 +31,7 @@ struct ExperimentRow {
   std::int64_t trials_done = 0;
   std::int64_t trials_failed = 0;  // trials of jobs that failed after all retries
   // Additions:
-  std::vector<std::string> axes;   // swept parameter names in expansion order
+  std::vector<std::string> axes;  // swept parameter names in expansion order
   std::int64_t trials_per_point = 0;
   std::uint64_t seed = 0;
 };
@@ -56,7 +55,7 @@ struct PointSummary {
   std::int64_t trials = 0;
   std::int64_t skids = 0;
   double skid_pct = 0.0;
-  double skid_ci_low = 0.0;   // Wilson 95% interval, in %
+  double skid_ci_low = 0.0;  // Wilson 95% interval, in %
   double skid_ci_high = 0.0;
   // Over the trials without skid; NaN (null in JSON) when there are none.
   double rms_cog_lean_mean = 0.0, rms_cog_lean_sd = 0.0;
@@ -97,7 +96,8 @@ class ResultStore {
   ResultStore& operator=(const ResultStore&) = delete;
 
   /// Stores the experiment and all its sweep points in one transaction; returns its id.
-  std::int64_t create_experiment(const spec::ExperimentSpec& experiment, std::string_view core_version);
+  std::int64_t create_experiment(const spec::ExperimentSpec& experiment,
+                                 std::string_view core_version);
   /// Stores a batch in one transaction; a trial already stored (same experiment, point,
   /// trial) is ignored. Returns the number of rows newly stored.
   /// @throws std::runtime_error (and stores nothing of the batch) if a trial names an

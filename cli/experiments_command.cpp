@@ -1,0 +1,78 @@
+// `bikeofc experiments [--db FILE] [--format table|json]`: every experiment in the result
+// database with its progress. Reads the database only (no DDS), opened read-only.
+
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "bikeofc/storage/result_store.hpp"
+#include "commands.hpp"
+#include "table_format.hpp"
+
+namespace bikeofc::cli {
+namespace {
+
+struct ExperimentsOptions {
+  std::string db = "bikeofc.db";
+  std::string format = "table";
+};
+
+}  // namespace
+
+void register_experiments_command(CLI::App& app) {
+  auto options = std::make_shared<ExperimentsOptions>();
+  CLI::App* command =
+      app.add_subcommand("experiments", "List the experiments in a result database (no DDS)");
+  command->add_option("--db", options->db, "Result database (opened read-only)")
+      ->capture_default_str();
+  command->add_option("--format", options->format, "table, or json (one object per line)")
+      ->check(CLI::IsMember({"table", "json"}))
+      ->capture_default_str();
+  command->callback([options] {
+    storage::ResultStore store(options->db, storage::OpenMode::read_only);
+    const auto experiments = store.experiments();
+    if (options->format == "json") {
+      for (const auto& e : experiments) {
+        nlohmann::ordered_json row;
+        row["id"] = e.id;
+        row["name"] = e.name;
+        row["status"] = e.status;
+        row["trials_done"] = e.trials_done;
+        row["trials_total"] = e.trials_total;
+        row["trials_failed"] = e.trials_failed;
+        row["created_at"] = e.created_at;
+        row["updated_at"] = e.updated_at;
+        row["core_version"] = e.core_version;
+        row["spec_hash"] = e.spec_hash;
+        row["axes"] = e.axes;
+        std::cout << row.dump() << '\n';
+      }
+      return;
+    }
+    if (experiments.empty()) {
+      std::cout << "no experiments in '" << options->db << "'\n";
+      return;
+    }
+    Table table({{"id"},
+                 {"name", Align::left},
+                 {"status", Align::left},
+                 {"trials"},
+                 {"done %"},
+                 {"failed"},
+                 {"created", Align::left},
+                 {"updated", Align::left},
+                 {"core", Align::left}});
+    for (const auto& e : experiments) {
+      const double percent = e.trials_total > 0 ? 100.0 * static_cast<double>(e.trials_done) /
+                                                      static_cast<double>(e.trials_total)
+                                                : 0.0;
+      table.add_row({std::to_string(e.id), e.name, e.status,
+                     std::to_string(e.trials_done) + "/" + std::to_string(e.trials_total),
+                     format_number(percent, "%.1f"), std::to_string(e.trials_failed), e.created_at,
+                     e.updated_at, e.core_version});
+    }
+    table.print_aligned(std::cout);
+  });
+}
+
+}  // namespace bikeofc::cli

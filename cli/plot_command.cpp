@@ -1,0 +1,168 @@
+// `bikeofc plot ID [--db FILE] [--out FILE.png|.svg]`: the paper-style figure of one
+// experiment ([M] Figs 6 to 9). Panel A: % of trials with skid against the swept parameter,
+// with its Wilson 95% interval. Panel B: over the trials without skid, the mean RMS
+// combined-CoG lean angle and the mean maximum curvature with their standard deviations,
+// and [M]'s realism bounds.
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+
+#include <nlohmann/json.hpp>
+
+#include "bikeofc/storage/result_store.hpp"
+#include "commands.hpp"
+#include "gnuplot.hpp"
+
+namespace bikeofc::cli {
+namespace {
+
+struct PlotOptions {
+  std::int64_t id = 0;
+  std::string db = "bikeofc.db";
+  std::string out;
+  std::string title;
+};
+
+// Units and readable names of the sweepable parameters, for axis labels.
+std::string axis_label(const std::string& axis) {
+  static const std::map<std::string, std::string> labels{
+      {"noise", "noise amplitude c"},
+      {"noise_steer", "steering noise amplitude c_{/Symbol d}"},
+      {"noise_hip", "hip noise amplitude c_{/Symbol f}"},
+      {"noise_sensor", "sensor noise amplitude c_y"},
+      {"motor_fraction", "learned motor noise fraction f_{motor}"},
+      {"sensor_fraction", "learned sensor noise fraction f_{sensor}"},
+      {"speed_fraction", "internal model speed / actual speed"},
+      {"speed", "forward speed v [m/s]"},
+      {"motor_delay", "motor delay [s]"},
+      {"sensory_delay", "sensory delay [s]"}};
+  const auto found = labels.find(axis);
+  return found == labels.end() ? axis : found->second;
+}
+
+bool is_log_spaced(const nlohmann::json& spec, const std::string& axis,
+                   const std::vector<storage::PointSummary>& points) {
+  const nlohmann::json* sweep = spec.contains("sweep") ? &spec["sweep"] : nullptr;
+  if (sweep && sweep->contains(axis) && (*sweep)[axis].is_object() && (*sweep)[axis].contains("logspace")) return true;
+  // A list of values spanning more than a decade of positive numbers reads best on a log axis.
+  double low = INFINITY, high = 0;
+  for (const auto& p : points) {
+    if (!p.values.contains(axis) || !p.values[axis].is_number()) return false;
+    const double v = p.values[axis].get<double>();
+    if (v <= 0) return false;
+    low = std::min(low, v);
+    high = std::max(high, v);
+  }
+  return high / low > 20.0;
+}
+
+std::string number_or_nan(double value) {
+  if (!std::isfinite(value)) return "NaN";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.10g", value);
+  return text;
+}
+
+void run(const PlotOptions& options) {
+  storage::ResultStore store(options.db, storage::OpenMode::read_only);
+  const auto experiment = store.experiment(options.id);
+  if (!experiment) throw std::runtime_error("no experiment " + std::to_string(options.id) + " in " + options.db);
+  const std::vector<storage::PointSummary> points = store.point_summaries(options.id);
+  if (points.empty()) throw std::runtime_error("experiment " + std::to_string(options.id) + " has no sweep points");
+  const nlohmann::json spec = nlohmann::json::parse(experiment->spec_json);
+  const std::vector<std::string>& axes = experiment->axes;
+  if (axes.empty()) throw UsageError("experiment " + std::to_string(options.id) + " has no swept parameter to plot against");
+  const std::string& x_axis = axes.front();
+
+  // One series per combination of the other axes' values (a single series for one axis).
+  std::map<std::string, std::vector<const storage::PointSummary*>> series;
+  for (const auto& p : points) {
+    std::string key;
+    for (std::size_t i = 1; i < axes.size(); ++i) {
+      key += (key.empty() ? "" : ", ") + axes[i] + " = " + p.values.value(axes[i], nlohmann::json()).dump();
+    }
+    series[key].push_back(&p);
+  }
+
+  const std::string out = options.out.empty() ? "experiment-" + std::to_string(options.id) + ".png" : options.out;
+  const std::string terminal = gnuplot_terminal(out, 900, 900);
+  const std::string data_file = out + ".dat";
+  {
+    std::ofstream data(data_file);
+    // Columns: x, skid %, CI low, CI high, lean mean, lean sd, curvature mean, curvature sd.
+    for (const auto& [name, members] : series) {
+      data << "# " << (name.empty() ? "all" : name) << "\n";
+      for (const auto* p : members) {
+        data << number_or_nan(p->values[x_axis].get<double>()) << ' ' << number_or_nan(p->skid_pct) << ' '
+             << number_or_nan(p->skid_ci_low) << ' ' << number_or_nan(p->skid_ci_high) << ' '
+             << number_or_nan(p->rms_cog_lean_mean) << ' ' << number_or_nan(p->rms_cog_lean_sd) << ' '
+             << number_or_nan(p->max_curvature_mean) << ' ' << number_or_nan(p->max_curvature_sd) << "\n";
+      }
+      data << "\n\n";  // gnuplot data blocks, selected with `index`
+    }
+  }
+  const bool log_x = is_log_spaced(spec, x_axis, points);
+  const std::string model = spec.value("model", std::string("sdp"));
+  const std::string damping = spec.contains("parameters") ? spec["parameters"].value("damping", std::string("literal")) : "literal";
+  const std::string title =
+      options.title.empty()
+          ? experiment->name + " (" + model + ", " + std::to_string(points.front().trials) + " trials per point, damping " + damping + ")"
+          : options.title;
+  const std::string script_file = out + ".gp";
+  {
+    std::ofstream gp(script_file);
+    const std::string data = gnuplot_quote(data_file);
+    gp << "set terminal " << terminal << "\nset output " << gnuplot_quote(out) << "\n"
+       << "set multiplot layout 2,1 title " << gnuplot_quote(title) << " font ',12'\n"
+       << "set grid\nset key outside right top\nset lmargin 10\nset rmargin 30\n"
+       << (log_x ? "set logscale x\n" : "")
+       << "set xlabel " << gnuplot_quote(axis_label(x_axis)) << "\n"
+       << "set title 'A: trials with skid (95% Wilson interval)'\n"
+       << "set ylabel 'trials with skid [%]'\nset yrange [-2:102]\n";
+    gp << "plot ";
+    int index = 0;
+    for (const auto& [name, members] : series) {
+      const std::string label = name.empty() ? "% skid" : name;
+      gp << (index ? ", " : "") << data << " index " << index
+         << " using 1:2:3:4 with yerrorlines lw 2 pt 7 title " << gnuplot_quote(label);
+      ++index;
+    }
+    gp << "\nset title 'B: trials without skid (mean ± sd)'\nset autoscale y\nset yrange [0:*]\n"
+       << "set ylabel 'RMS combined-CoG lean angle [rad]'\nset y2label 'max curvature [1/m]'\n"
+       << "set y2range [0:*]\nset ytics nomirror\nset y2tics\n";
+    gp << "plot ";
+    index = 0;
+    for (const auto& [name, members] : series) {
+      const std::string suffix = name.empty() ? "" : " (" + name + ")";
+      gp << (index ? ", " : "") << data << " index " << index
+         << " using 1:5:6 with yerrorlines lw 2 pt 7 title " << gnuplot_quote("RMS CoG lean" + suffix) << ", "
+         << data << " index " << index << " using 1:7:8 axes x1y2 with yerrorlines lw 2 pt 5 title "
+         << gnuplot_quote("max curvature" + suffix);
+      ++index;
+    }
+    gp << ", 0.2637 with lines dt 2 lw 1.5 lc 'dark-red' title 'comfortable lean 0.2637 rad', "
+       << "0.3969 axes x1y2 with lines dt 3 lw 1.5 lc 'black' title 'skid curvature 0.3969 1/m'\n"
+       << "unset multiplot\n";
+  }
+  run_gnuplot(script_file);
+  std::filesystem::remove(script_file);
+  std::filesystem::remove(data_file);
+  std::cout << out << "\n";
+}
+
+}  // namespace
+
+void register_plot_command(CLI::App& app) {
+  auto* command = app.add_subcommand("plot", "Draw the paper-style figure of an experiment (PNG or SVG)");
+  auto options = std::make_shared<PlotOptions>();
+  command->add_option("ID", options->id, "Experiment id")->required();
+  command->add_option("--db", options->db, "Result database")->capture_default_str();
+  command->add_option("--out", options->out, "Output image (.png or .svg); default experiment-ID.png");
+  command->add_option("--title", options->title, "Figure title");
+  command->callback([options] { run(*options); });
+}
+
+}  // namespace bikeofc::cli

@@ -1,0 +1,728 @@
+// Parsing, validation and expansion of experiment specs (experiment_spec.hpp).
+// Validation walks the whole document and collects every error before throwing, so that a
+// user fixes a spec in one round.
+
+#include "bikeofc/spec/experiment_spec.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <set>
+
+#include "parameters.hpp"
+
+namespace bikeofc::spec {
+namespace {
+
+using detail::Parameter;
+using detail::ParameterType;
+using detail::pointer_child;
+using detail::Range;
+using detail::show;
+using nlohmann::json;
+
+constexpr std::int64_t kMaxTrialsPerPoint = 100'000;
+constexpr std::int64_t kMaxSubsteps = 1000;
+constexpr std::int64_t kMaxJobSize = 100'000;
+constexpr std::size_t kMaxNameLength = 200;
+constexpr std::size_t kMaxCoreErrors = 50;
+
+const std::vector<std::string_view> kTopLevelFields = {
+    "name", "model", "trials",     "duration", "dt",      "integrator",  "substeps", "rtol",
+    "atol", "seed",  "parameters", "sweep",    "combine", "description", "job_size"};
+
+std::string joined_errors(const std::vector<SpecError>& errors) {
+  std::string text;
+  for (const auto& error : errors) {
+    if (!text.empty()) text += '\n';
+    text +=
+        (error.pointer.empty() ? std::string("(document)") : error.pointer) + ": " + error.message;
+  }
+  return text.empty() ? std::string("invalid experiment spec") : text;
+}
+
+class Errors {
+ public:
+  void add(std::string pointer, std::string message) {
+    errors_.push_back({std::move(pointer), std::move(message)});
+  }
+  std::size_t size() const { return errors_.size(); }
+  std::vector<SpecError>& list() { return errors_; }
+
+ private:
+  std::vector<SpecError> errors_;
+};
+
+std::vector<std::string_view> parameter_names_view() {
+  std::vector<std::string_view> names;
+  for (const auto& parameter : detail::parameters()) names.push_back(parameter.name);
+  return names;
+}
+
+void report_unknown(const std::string& pointer, std::string_view key, std::string_view what,
+                    const std::vector<std::string_view>& allowed, Errors& errors) {
+  std::string message = "unknown " + std::string(what) + " \"" + std::string(key) + "\"";
+  if (auto hint = detail::closest_name(key, allowed)) {
+    message += "; did you mean \"" + *hint + "\"?";
+  } else {
+    message += "; allowed: " + detail::quoted_list(allowed);
+  }
+  errors.add(pointer, message);
+}
+
+/// An integer in [low, high]; a float with an integral value counts (as in JSON Schema).
+std::optional<std::int64_t> read_integer(const json& value, const std::string& pointer,
+                                         std::string_view name, std::int64_t low, std::int64_t high,
+                                         Errors& errors) {
+  const std::string range = "[" + std::to_string(low) + ", " + std::to_string(high) + "]";
+  std::optional<std::int64_t> result;
+  bool out_of_range = false;
+  if (value.is_number_unsigned()) {
+    const auto v = value.get<std::uint64_t>();
+    if (v > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max())) {
+      out_of_range = true;
+    } else {
+      result = static_cast<std::int64_t>(v);
+    }
+  } else if (value.is_number_integer()) {
+    result = value.get<std::int64_t>();
+  } else if (value.is_number_float()) {
+    const double v = value.get<double>();
+    if (std::isfinite(v) && v == std::floor(v)) {
+      if (std::fabs(v) >= 9.2e18) {
+        out_of_range = true;
+      } else {
+        result = static_cast<std::int64_t>(v);
+      }
+    }
+  }
+  if (!result && !out_of_range) {
+    errors.add(pointer, std::string(name) + " = " + show(value) + ": must be an integer in " +
+                            range + " (got " + detail::type_name(value) + ")");
+    return std::nullopt;
+  }
+  if (out_of_range || *result < low || *result > high) {
+    errors.add(pointer, std::string(name) + " = " + show(value) + ": must be in " + range);
+    return std::nullopt;
+  }
+  return result;
+}
+
+std::optional<double> read_number(const json& value, const std::string& pointer,
+                                  std::string_view name, const Range& range, Errors& errors) {
+  if (!value.is_number()) {
+    errors.add(pointer, std::string(name) + " = " + show(value) + ": must be a number " +
+                            range.describe() + " (got " + detail::type_name(value) + ")");
+    return std::nullopt;
+  }
+  const double v = value.get<double>();
+  if (!range.contains(v)) {
+    errors.add(
+        pointer,
+        std::string(name) + " = " + show(value) + ": must be " +
+            (range.describe().front() == '[' || range.describe().front() == '(' ? "in " : "") +
+            range.describe());
+    return std::nullopt;
+  }
+  return v;
+}
+
+std::optional<std::string> read_choice(const json& value, const std::string& pointer,
+                                       std::string_view name,
+                                       const std::vector<std::string_view>& choices,
+                                       Errors& errors) {
+  if (!value.is_string() ||
+      std::find(choices.begin(), choices.end(), value.get<std::string>()) == choices.end()) {
+    errors.add(pointer, std::string(name) + " = " + show(value) + ": must be one of " +
+                            detail::quoted_list(choices));
+    return std::nullopt;
+  }
+  return value.get<std::string>();
+}
+
+std::string delay_message(std::string_view name, const json& value) {
+  return std::string(name) + " = " + show(value) +
+         ": sensorimotor delays are not supported yet (they come with the delay feature); "
+         "must be 0";
+}
+
+/// Checks one value of a point parameter (a parameters entry or one value of an axis).
+bool check_parameter_value(const Parameter& parameter, const json& value,
+                           const std::string& pointer, Errors& errors) {
+  if (parameter.type == ParameterType::choice) {
+    return read_choice(value, pointer, parameter.name, parameter.choices, errors).has_value();
+  }
+  const auto number = read_number(value, pointer, parameter.name, parameter.range, errors);
+  if (!number) return false;
+  if (parameter.must_be_zero && *number != 0.0) {
+    errors.add(pointer, delay_message(parameter.name, value));
+    return false;
+  }
+  return true;
+}
+
+struct Axis {
+  const Parameter* parameter = nullptr;
+  std::string pointer;  // of the axis' value, e.g. /sweep/speed_fraction
+  std::vector<json> values;
+};
+
+std::optional<Axis> parse_axis(const Parameter& parameter, const json& spec,
+                               const std::string& pointer, const SpecLimits& limits,
+                               Errors& errors) {
+  Axis axis{&parameter, pointer, {}};
+  const std::string name(parameter.name);
+  if (spec.is_array()) {
+    if (spec.empty()) {
+      errors.add(pointer, "axis " + name + ": must list at least one value");
+      return std::nullopt;
+    }
+    if (static_cast<std::int64_t>(spec.size()) > limits.max_points) {
+      errors.add(pointer, "axis " + name + " has " + std::to_string(spec.size()) +
+                              " values: more than the limit of " +
+                              std::to_string(limits.max_points) + " points");
+      return std::nullopt;
+    }
+    bool ok = true;
+    for (std::size_t i = 0; i < spec.size(); ++i) {
+      ok = check_parameter_value(parameter, spec[i], pointer_child(pointer, i), errors) && ok;
+    }
+    if (!ok) return std::nullopt;
+    axis.values.assign(spec.begin(), spec.end());
+    return axis;
+  }
+  const std::string shape =
+      "must be a list of values, {\"linspace\": [a, b, n]} or {\"logspace\": [a, b, n]}";
+  if (!spec.is_object() || spec.size() != 1 ||
+      (!spec.contains("linspace") && !spec.contains("logspace"))) {
+    if (spec.is_object() && spec.size() == 1) {
+      report_unknown(pointer_child(pointer, spec.begin().key()), spec.begin().key(),
+                     "axis generator", {"linspace", "logspace"}, errors);
+    } else {
+      errors.add(pointer, "axis " + name + " = " + show(spec) + ": " + shape);
+    }
+    return std::nullopt;
+  }
+  const std::string generator = spec.begin().key();
+  const std::string generator_pointer = pointer_child(pointer, generator);
+  const json& arguments = spec.begin().value();
+  if (parameter.type != ParameterType::number) {
+    errors.add(generator_pointer, "axis " + name + ": " + generator +
+                                      " needs a numeric parameter; list the values of " + name +
+                                      " (" + detail::quoted_list(parameter.choices) + ")");
+    return std::nullopt;
+  }
+  if (!arguments.is_array() || arguments.size() != 3) {
+    errors.add(generator_pointer, generator + " = " + show(arguments) +
+                                      ": must be [a, b, n] (first value, last "
+                                      "value, number of values)");
+    return std::nullopt;
+  }
+  bool ok = true;
+  std::array<double, 2> ends{};
+  for (std::size_t i = 0; i < 2; ++i) {
+    const std::string end_pointer = pointer_child(generator_pointer, i);
+    if (!check_parameter_value(parameter, arguments[i], end_pointer, errors)) {
+      ok = false;
+      continue;
+    }
+    ends[i] = arguments[i].get<double>();
+    if (generator == "logspace" && !(ends[i] > 0.0)) {
+      errors.add(end_pointer, name + " = " + show(arguments[i]) +
+                                  ": a logspace runs geometrically between its values, which "
+                                  "must be > 0");
+      ok = false;
+    }
+  }
+  const auto count = read_integer(arguments[2], pointer_child(generator_pointer, std::size_t{2}),
+                                  generator + " count n", 1, limits.max_points, errors);
+  if (!ok || !count) return std::nullopt;
+  const std::vector<double> values = generator == "linspace" ? linspace(ends[0], ends[1], *count)
+                                                             : logspace(ends[0], ends[1], *count);
+  for (double v : values) {
+    // Monotone between in-range ends, so this only guards against rounding at the ends.
+    if (!parameter.range.contains(v)) {
+      errors.add(generator_pointer,
+                 name + " = " + show(json(v)) + ": must be in " + parameter.range.describe());
+      return std::nullopt;
+    }
+    axis.values.emplace_back(v);
+  }
+  return axis;
+}
+
+/// a * b, saturated at the int64 maximum.
+std::int64_t saturating_product(std::int64_t a, std::int64_t b) {
+  if (a != 0 && b > std::numeric_limits<std::int64_t>::max() / a) {
+    return std::numeric_limits<std::int64_t>::max();
+  }
+  return a * b;
+}
+
+/// Applies parameter values (by table index) in table order, so "noise" comes before the
+/// noise_* that override it.
+void apply_values(core::PointSpec& point, const std::vector<const json*>& by_index) {
+  const auto& table = detail::parameters();
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    const json* value = by_index[i];
+    if (value == nullptr) continue;
+    if (table[i].type == ParameterType::number) {
+      table[i].set_number(point, value->get<double>());
+    } else {
+      table[i].set_choice(point, value->get<std::string>());
+    }
+  }
+}
+
+std::size_t parameter_index(const Parameter* parameter) {
+  return static_cast<std::size_t>(parameter - detail::parameters().data());
+}
+
+std::optional<ExperimentSpec> parse_one(const json& document, const std::string& prefix,
+                                        const SpecLimits& limits, Errors& errors) {
+  const std::size_t errors_before = errors.size();
+  if (!document.is_object()) {
+    errors.add(prefix,
+               "an experiment must be a JSON object (got " + detail::type_name(document) + ")");
+    return std::nullopt;
+  }
+  auto at = [&](std::string_view key) { return pointer_child(prefix, key); };
+  for (const auto& [key, value] : document.items()) {
+    if (std::find(kTopLevelFields.begin(), kTopLevelFields.end(), key) == kTopLevelFields.end()) {
+      report_unknown(at(key), key, "field", kTopLevelFields, errors);
+    }
+  }
+  auto require = [&](std::string_view key) -> const json* {
+    if (!document.contains(key)) {
+      errors.add(at(key), "required field \"" + std::string(key) + "\" is missing");
+      return nullptr;
+    }
+    return &document.at(std::string(key));
+  };
+  auto optional_field = [&](std::string_view key) -> const json* {
+    auto it = document.find(key);
+    return it == document.end() ? nullptr : &*it;
+  };
+
+  ExperimentSpec spec;
+  core::PointSpec base;
+  if (const json* name = require("name")) {
+    if (!name->is_string() || name->get<std::string>().empty() ||
+        name->get<std::string>().size() > kMaxNameLength) {
+      errors.add(at("name"), "name = " + show(*name) + ": must be a non-empty string of at most " +
+                                 std::to_string(kMaxNameLength) + " characters");
+    } else {
+      spec.name = name->get<std::string>();
+    }
+  }
+  if (const json* model = require("model")) {
+    if (auto choice = read_choice(*model, at("model"), "model", {"sdp", "bdp"}, errors)) {
+      base.model.kind = *detail::parse_model(*choice);
+    }
+  }
+  std::optional<std::int64_t> trials;
+  if (const json* value = require("trials")) {
+    trials = read_integer(*value, at("trials"), "trials", 1, kMaxTrialsPerPoint, errors);
+  }
+  std::optional<double> duration = base.trial.duration;
+  std::optional<double> dt = base.trial.dt;
+  if (const json* value = optional_field("duration")) {
+    duration = read_number(*value, at("duration"), "duration", {0, true, 3600, false}, errors);
+  }
+  if (const json* value = optional_field("dt")) {
+    dt = read_number(*value, at("dt"), "dt", {0, true, 0.1, false}, errors);
+  }
+  if (duration && dt) {
+    base.trial.duration = *duration;
+    base.trial.dt = *dt;
+    const double intervals = *duration / (2.0 * *dt);
+    if (intervals < 1.0) {
+      errors.add(at("duration"), "duration = " + show(json(*duration)) +
+                                     ": must be at least one control interval (2 dt = " +
+                                     show(json(2.0 * *dt)) + ")");
+    } else if (intervals > static_cast<double>(limits.max_intervals_per_trial)) {
+      errors.add(at("dt"), "duration / (2 dt) = " + show(json(std::floor(intervals))) +
+                               " control intervals: more than the limit of " +
+                               std::to_string(limits.max_intervals_per_trial) + " per trial");
+    }
+  }
+  if (const json* value = optional_field("integrator")) {
+    if (auto choice =
+            read_choice(*value, at("integrator"), "integrator", {"dopri5", "rk4"}, errors)) {
+      base.trial.integrator = *detail::parse_integrator(*choice);
+    }
+  }
+  if (const json* value = optional_field("substeps")) {
+    if (auto v = read_integer(*value, at("substeps"), "substeps", 1, kMaxSubsteps, errors)) {
+      base.trial.rk4_substeps = static_cast<int>(*v);
+    }
+  }
+  if (const json* value = optional_field("rtol")) {
+    if (auto v = read_number(*value, at("rtol"), "rtol", {1e-12, false, 0.1, false}, errors)) {
+      base.trial.relative_tolerance = *v;
+    }
+  }
+  if (const json* value = optional_field("atol")) {
+    if (auto v = read_number(*value, at("atol"), "atol", {1e-15, false, 0.1, false}, errors)) {
+      base.trial.absolute_tolerance = *v;
+    }
+  }
+  spec.seed = 1;
+  if (const json* value = optional_field("seed")) {
+    if (auto v = read_integer(*value, at("seed"), "seed", 0,
+                              std::numeric_limits<std::int64_t>::max(), errors)) {
+      spec.seed = static_cast<std::uint64_t>(*v);
+    }
+  }
+  if (const json* value = optional_field("job_size")) {
+    if (auto v = read_integer(*value, at("job_size"), "job_size", 1, kMaxJobSize, errors)) {
+      spec.job_size = *v;
+    }
+  }
+  if (const json* value = optional_field("description")) {
+    if (!value->is_string()) {
+      errors.add(at("description"), "description = " + show(*value) + ": must be a string");
+    }
+  }
+  std::string combine = "grid";
+  if (const json* value = optional_field("combine")) {
+    combine =
+        read_choice(*value, at("combine"), "combine", {"grid", "zip"}, errors).value_or("grid");
+  }
+
+  // Base parameters.
+  const auto& table = detail::parameters();
+  const auto names = parameter_names_view();
+  std::vector<const json*> base_values(table.size(), nullptr);
+  const json* parameters = optional_field("parameters");
+  if (parameters != nullptr) {
+    if (!parameters->is_object()) {
+      errors.add(at("parameters"),
+                 "parameters = " + show(*parameters) + ": must be an object of parameter values");
+    } else {
+      for (const auto& [key, value] : parameters->items()) {
+        const std::string pointer = pointer_child(at("parameters"), key);
+        const Parameter* parameter = detail::find_parameter(key);
+        if (parameter == nullptr) {
+          report_unknown(pointer, key, "parameter", names, errors);
+        } else if (check_parameter_value(*parameter, value, pointer, errors)) {
+          base_values[parameter_index(parameter)] = &value;
+        }
+      }
+    }
+  }
+
+  // Sweep axes.
+  std::vector<Axis> axes;
+  bool sweep_ok = true;
+  if (const json* sweep = optional_field("sweep")) {
+    std::vector<std::pair<std::string, const json*>> entries;  // (pointer of the axis, key)
+    std::vector<std::string> keys;
+    if (sweep->is_object()) {
+      for (const auto& [key, value] : sweep->items()) {
+        entries.emplace_back(pointer_child(at("sweep"), key), &value);
+        keys.push_back(key);
+      }
+    } else if (sweep->is_array()) {
+      for (std::size_t i = 0; i < sweep->size(); ++i) {
+        const json& element = (*sweep)[i];
+        const std::string pointer = pointer_child(at("sweep"), i);
+        if (!element.is_object() || element.size() != 1) {
+          errors.add(pointer, "sweep axis = " + show(element) +
+                                  ": must be an object with one key, the parameter name");
+          sweep_ok = false;
+          continue;
+        }
+        entries.emplace_back(pointer_child(pointer, element.begin().key()),
+                             &element.begin().value());
+        keys.push_back(element.begin().key());
+      }
+    } else {
+      errors.add(at("sweep"), "sweep = " + show(*sweep) +
+                                  ": must be an object of axes by parameter name, or an array "
+                                  "of one-axis objects");
+      sweep_ok = false;
+    }
+    std::set<std::string> seen;
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+      const auto& [pointer, value] = entries[i];
+      const Parameter* parameter = detail::find_parameter(keys[i]);
+      if (parameter == nullptr) {
+        report_unknown(pointer, keys[i], "sweep parameter", names, errors);
+        sweep_ok = false;
+        continue;
+      }
+      if (!seen.insert(keys[i]).second) {
+        errors.add(pointer, "axis " + keys[i] + " is given twice");
+        sweep_ok = false;
+        continue;
+      }
+      if (parameters != nullptr && parameters->is_object() && parameters->contains(keys[i])) {
+        errors.add(pointer,
+                   "axis " + keys[i] + " is also set in /parameters; give it in one place");
+        sweep_ok = false;
+      }
+      if (auto axis = parse_axis(*parameter, *value, pointer, limits, errors)) {
+        axes.push_back(std::move(*axis));
+      } else {
+        sweep_ok = false;
+      }
+    }
+  }
+
+  // Size of the sweep.
+  std::int64_t point_count = 1;
+  if (sweep_ok && !axes.empty()) {
+    if (combine == "zip") {
+      const std::size_t length = axes.front().values.size();
+      bool same = true;
+      for (const auto& axis : axes) same = same && axis.values.size() == length;
+      if (!same) {
+        std::string lengths;
+        for (const auto& axis : axes) {
+          if (!lengths.empty()) lengths += ", ";
+          lengths +=
+              std::string(axis.parameter->name) + " has " + std::to_string(axis.values.size());
+        }
+        errors.add(at("sweep"), "combine = \"zip\" needs axes of the same length: " + lengths);
+        sweep_ok = false;
+      }
+      point_count = static_cast<std::int64_t>(length);
+    } else {
+      for (const auto& axis : axes) {
+        point_count =
+            saturating_product(point_count, static_cast<std::int64_t>(axis.values.size()));
+      }
+    }
+  }
+  if (sweep_ok && point_count > limits.max_points) {
+    errors.add(at("sweep"), "the sweep has " + std::to_string(point_count) +
+                                " points: more than the limit of " +
+                                std::to_string(limits.max_points));
+    sweep_ok = false;
+  }
+  if (sweep_ok && trials) {
+    const std::int64_t total = saturating_product(point_count, *trials);
+    if (total > limits.max_trials_total) {
+      errors.add(axes.empty() ? at("trials") : at("sweep"),
+                 std::to_string(point_count) + " points x " + std::to_string(*trials) +
+                     " trials = " + std::to_string(total) + " trials: more than the limit of " +
+                     std::to_string(limits.max_trials_total) + " per experiment");
+    }
+  }
+  if (errors.size() != errors_before) return std::nullopt;
+
+  // Expansion: first axis slowest in a grid; all axes together in a zip.
+  spec.document = document;
+  spec.hash = spec_hash(document);
+  spec.trials_per_point = *trials;
+  for (const auto& axis : axes) spec.axes.emplace_back(axis.parameter->name);
+  spec.points.reserve(static_cast<std::size_t>(point_count));
+  std::vector<const json*> values = base_values;
+  std::set<std::pair<std::string, std::string>> core_errors_seen;
+  for (std::int64_t index = 0; index < point_count; ++index) {
+    SweepPoint point;
+    point.index = index;
+    point.values = json::object();
+    std::int64_t rest = index;
+    std::vector<std::size_t> choice(axes.size());
+    for (std::size_t k = axes.size(); k-- > 0;) {
+      const auto length = static_cast<std::int64_t>(axes[k].values.size());
+      choice[k] = static_cast<std::size_t>(combine == "zip" ? index : rest % length);
+      rest = combine == "zip" ? rest : rest / length;
+    }
+    for (std::size_t k = 0; k < axes.size(); ++k) {
+      const json& value = axes[k].values[choice[k]];
+      values[parameter_index(axes[k].parameter)] = &value;
+      point.values[std::string(axes[k].parameter->name)] = value;
+    }
+    point.point = base;
+    apply_values(point.point, values);
+#ifdef BIKEOFC_SPEC_USE_CORE_VALIDATE
+    if (core_errors_seen.size() < kMaxCoreErrors) {
+      for (auto& error : map_field_errors(core::validate(point.point), document, point)) {
+        error.pointer = prefix + error.pointer;
+        if (core_errors_seen.insert({error.pointer, error.message}).second) {
+          errors.add(error.pointer, error.message);
+        }
+      }
+    }
+#endif
+    spec.points.push_back(std::move(point));
+  }
+  if (errors.size() != errors_before) return std::nullopt;
+  return spec;
+}
+
+}  // namespace
+
+SpecInvalid::SpecInvalid(std::vector<SpecError> errors)
+    : std::invalid_argument(joined_errors(errors)), errors_(std::move(errors)) {}
+
+ExperimentSpec parse_experiment(const nlohmann::json& document, const SpecLimits& limits) {
+  Errors errors;
+  auto spec = parse_one(document, "", limits, errors);
+  if (!spec) throw SpecInvalid(std::move(errors.list()));
+  return std::move(*spec);
+}
+
+std::vector<ExperimentSpec> parse_spec_text(const std::string& text, const SpecLimits& limits) {
+  json document;
+  try {
+    document = json::parse(text);
+  } catch (const json::parse_error& error) {
+    std::string message = error.what();
+    // Drop nlohmann's "[json.exception.parse_error.101] " prefix: the rest says where.
+    if (auto end = message.find("] ");
+        message.starts_with("[json.exception") && end != std::string::npos) {
+      message = message.substr(end + 2);
+    }
+    throw SpecInvalid({{"", "malformed JSON: " + message}});
+  }
+  Errors errors;
+  std::vector<ExperimentSpec> specs;
+  if (document.is_object() && document.contains("experiments")) {
+    for (const auto& [key, value] : document.items()) {
+      if (key != "experiments") {
+        report_unknown(pointer_child("", key), key, "field of a file of experiments",
+                       {"experiments"}, errors);
+      }
+    }
+    const json& list = document.at("experiments");
+    if (!list.is_array() || list.empty()) {
+      errors.add("/experiments", "experiments = " + show(list) +
+                                     ": must be a non-empty array of experiment objects");
+    } else {
+      for (std::size_t i = 0; i < list.size(); ++i) {
+        if (auto spec = parse_one(list[i], pointer_child("/experiments", i), limits, errors)) {
+          specs.push_back(std::move(*spec));
+        }
+      }
+    }
+  } else if (auto spec = parse_one(document, "", limits, errors)) {
+    specs.push_back(std::move(*spec));
+  }
+  if (errors.size() > 0) throw SpecInvalid(std::move(errors.list()));
+  return specs;
+}
+
+const std::vector<std::string>& point_parameter_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const auto& parameter : detail::parameters()) out.emplace_back(parameter.name);
+    return out;
+  }();
+  return names;
+}
+
+const std::vector<std::string>& top_level_fields() {
+  static const std::vector<std::string> names(kTopLevelFields.begin(), kTopLevelFields.end());
+  return names;
+}
+
+std::vector<double> linspace(double a, double b, std::int64_t n) {
+  std::vector<double> values;
+  if (n <= 0) return values;
+  values.reserve(static_cast<std::size_t>(n));
+  if (n == 1) return {a};
+  const double step = (b - a) / static_cast<double>(n - 1);
+  for (std::int64_t i = 0; i + 1 < n; ++i) values.push_back(a + static_cast<double>(i) * step);
+  values.push_back(b);  // exact, whatever the rounding of the steps
+  return values;
+}
+
+std::vector<double> logspace(double a, double b, std::int64_t n) {
+  std::vector<double> values;
+  if (n <= 0) return values;
+  values.reserve(static_cast<std::size_t>(n));
+  if (n == 1) return {a};
+  const double log_ratio = std::log(b / a);
+  values.push_back(a);
+  for (std::int64_t i = 1; i + 1 < n; ++i) {
+    values.push_back(a * std::exp(log_ratio * static_cast<double>(i) / static_cast<double>(n - 1)));
+  }
+  values.push_back(b);
+  return values;
+}
+
+std::string fnv1a_hex(std::string_view bytes) {
+  std::uint64_t hash = 0xcbf29ce484222325ULL;  // FNV-1a 64-bit offset basis
+  for (unsigned char c : bytes) {
+    hash ^= c;
+    hash *= 0x100000001b3ULL;  // FNV prime
+  }
+  static constexpr char kDigits[] = "0123456789abcdef";
+  std::string out(16, '0');
+  for (int i = 15; i >= 0; --i) {
+    out[static_cast<std::size_t>(i)] = kDigits[hash & 0xF];
+    hash >>= 4;
+  }
+  return out;
+}
+
+std::string spec_hash(const nlohmann::json& document) { return fnv1a_hex(document.dump()); }
+
+std::vector<SpecError> map_field_errors(const std::vector<core::FieldError>& errors,
+                                        const nlohmann::json& document, const SweepPoint& point) {
+  // The core's names of trial settings, where they differ from the spec's.
+  auto spec_name = [](const std::string& field) -> std::string {
+    if (field == "rk4_substeps") return "substeps";
+    if (field == "relative_tolerance") return "rtol";
+    if (field == "absolute_tolerance") return "atol";
+    if (field == "kalman_form") return "kalman";
+    return field;
+  };
+  // Pointer of the axis of `name` (object or array form), with the value's list index or
+  // its generator; empty if `name` is not swept.
+  auto axis_pointer = [&](const std::string& name) -> std::string {
+    const auto sweep = document.find("sweep");
+    if (sweep == document.end() || !point.values.contains(name)) return "";
+    std::string pointer;
+    const json* axis = nullptr;
+    if (sweep->is_object() && sweep->contains(name)) {
+      pointer = pointer_child("/sweep", name);
+      axis = &sweep->at(name);
+    } else if (sweep->is_array()) {
+      for (std::size_t i = 0; i < sweep->size(); ++i) {
+        if ((*sweep)[i].is_object() && (*sweep)[i].contains(name)) {
+          pointer = pointer_child(pointer_child("/sweep", i), name);
+          axis = &(*sweep)[i].at(name);
+        }
+      }
+    }
+    if (axis == nullptr) return "";
+    if (axis->is_array()) {
+      for (std::size_t k = 0; k < axis->size(); ++k) {
+        if ((*axis)[k] == point.values.at(name)) return pointer_child(pointer, k);
+      }
+    } else if (axis->is_object() && !axis->empty()) {
+      return pointer_child(pointer, axis->begin().key());
+    }
+    return pointer;
+  };
+  const auto parameters = document.find("parameters");
+  auto in_parameters = [&](const std::string& name) {
+    return parameters != document.end() && parameters->is_object() && parameters->contains(name);
+  };
+  std::vector<SpecError> mapped;
+  for (const auto& error : errors) {
+    const std::string field = spec_name(error.field);
+    const bool is_noise_part = field.starts_with("noise_") && field != "noise_model";
+    std::string pointer = axis_pointer(field);
+    if (pointer.empty() && is_noise_part && !in_parameters(field)) pointer = axis_pointer("noise");
+    if (pointer.empty() && in_parameters(field)) pointer = pointer_child("/parameters", field);
+    if (pointer.empty() && is_noise_part && in_parameters("noise")) {
+      pointer = "/parameters/noise";
+    }
+    if (pointer.empty()) {
+      pointer = detail::find_parameter(field) != nullptr ? pointer_child("/parameters", field)
+                                                         : pointer_child("", field);
+    }
+    mapped.push_back({pointer, error.message});
+  }
+  return mapped;
+}
+
+}  // namespace bikeofc::spec

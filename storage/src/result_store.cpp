@@ -1,0 +1,511 @@
+// The SQLite result database (result_store.hpp, schemas/results.sql).
+
+#include "bikeofc/storage/result_store.hpp"
+
+#include <sqlite3.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <limits>
+#include <stdexcept>
+
+#include "sqlite_connection.hpp"
+
+namespace bikeofc::storage {
+namespace detail {
+extern const std::string_view kResultsSchemaSql;  // schemas/results.sql, embedded by CMake
+}  // namespace detail
+
+namespace {
+
+using detail::Connection;
+using detail::Transaction;
+using nlohmann::json;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// ISO 8601 UTC with milliseconds, e.g. 2026-01-31T12:00:00.123Z.
+std::string utc_now() {
+  const auto now = std::chrono::system_clock::now();
+  const auto millis =
+      std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count() % 1000;
+  const std::time_t seconds = std::chrono::system_clock::to_time_t(now);
+  std::tm utc{};
+  gmtime_r(&seconds, &utc);
+  char text[64];
+  std::snprintf(text, sizeof text, "%04d-%02d-%02dT%02d:%02d:%02d.%03dZ", utc.tm_year + 1900,
+                utc.tm_mon + 1, utc.tm_mday, utc.tm_hour, utc.tm_min, utc.tm_sec,
+                static_cast<int>(millis));
+  return text;
+}
+
+// sqrt for the point_summary view where SQLite was built without its math functions.
+void sqrt_function(sqlite3_context* context, int, sqlite3_value** arguments) {
+  if (sqlite3_value_type(arguments[0]) == SQLITE_NULL) {
+    sqlite3_result_null(context);
+    return;
+  }
+  const double x = sqlite3_value_double(arguments[0]);
+  if (x < 0) {
+    sqlite3_result_null(context);  // as SQLite's own sqrt
+  } else {
+    sqlite3_result_double(context, std::sqrt(x));
+  }
+}
+
+void ensure_sqrt(Connection& connection) {
+  sqlite3_stmt* probe = nullptr;
+  const bool available =
+      sqlite3_prepare_v2(connection.handle(), "SELECT sqrt(4.0)", -1, &probe, nullptr) == SQLITE_OK;
+  sqlite3_finalize(probe);
+  if (!available) {
+    sqlite3_create_function_v2(connection.handle(), "sqrt", 1, SQLITE_UTF8 | SQLITE_DETERMINISTIC,
+                               nullptr, sqrt_function, nullptr, nullptr, nullptr);
+  }
+}
+
+const std::vector<std::string_view> kStatuses = {"queued", "running", "done", "failed",
+                                                 "cancelled"};
+
+const char* const kExperimentColumns =
+    "SELECT e.id, e.name, e.status, e.spec_json, e.spec_hash, e.core_version, e.created_at, "
+    "e.updated_at, e.trials_total, e.trials_done, "
+    "COALESCE((SELECT SUM(f.count) FROM failed_jobs f WHERE f.experiment_id = e.id), 0), "
+    "e.axes_json, e.trials_per_point, e.seed FROM experiments e";
+
+ExperimentRow read_experiment(detail::StatementUse& row) {
+  ExperimentRow out;
+  out.id = row->column_int64(0);
+  out.name = row->column_text(1);
+  out.status = row->column_text(2);
+  out.spec_json = row->column_text(3);
+  out.spec_hash = row->column_text(4);
+  out.core_version = row->column_text(5);
+  out.created_at = row->column_text(6);
+  out.updated_at = row->column_text(7);
+  out.trials_total = row->column_int64(8);
+  out.trials_done = row->column_int64(9);
+  out.trials_failed = row->column_int64(10);
+  out.axes = json::parse(row->column_text(11)).get<std::vector<std::string>>();
+  out.trials_per_point = row->column_int64(12);
+  out.seed = static_cast<std::uint64_t>(row->column_int64(13));
+  return out;
+}
+
+std::string points_insert_sql() {
+  std::string columns = "experiment_id, point, values_json, point_json, model";
+  std::string placeholders = "?, ?, ?, ?, ?";
+  for (const auto& name : spec::point_parameter_names()) {
+    columns += ", " + name;  // identifiers from the fixed parameter table, never user text
+    placeholders += ", ?";
+  }
+  return "INSERT INTO points (" + columns + ") VALUES (" + placeholders + ")";
+}
+
+const char* const kTrialInsertSql =
+    "INSERT INTO trials (experiment_id, point, trial, seed, skid, fell, skid_time, rms_cog_lean, "
+    "max_curvature, max_steer_rate, rms_steer, rms_upper_lean, intervals, worker, run_seconds, "
+    "core_version, build_flags, stored_at) "
+    "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?) "
+    "ON CONFLICT (experiment_id, point, trial) DO NOTHING";
+
+// Streaming mean and sum of squared deviations (Welford).
+struct Moments {
+  std::int64_t n = 0;
+  double mean = 0.0;
+  double ss = 0.0;
+  void add(double x) {
+    if (std::isnan(x)) return;
+    ++n;
+    const double delta = x - mean;
+    mean += delta / static_cast<double>(n);
+    ss += delta * (x - mean);
+  }
+  double mean_or_nan() const { return n > 0 ? mean : kNaN; }
+  double sd_or_nan() const { return n > 1 ? std::sqrt(ss / static_cast<double>(n - 1)) : kNaN; }
+};
+
+}  // namespace
+
+WilsonInterval wilson_interval_percent(std::int64_t successes, std::int64_t trials, double z) {
+  if (trials <= 0) return {kNaN, kNaN};
+  const double n = static_cast<double>(trials);
+  const double p = static_cast<double>(successes) / n;
+  const double z2 = z * z;
+  const double denominator = 1.0 + z2 / n;
+  const double centre = (p + z2 / (2.0 * n)) / denominator;
+  const double half = z / denominator * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n));
+  return {100.0 * std::max(0.0, centre - half), 100.0 * std::min(1.0, centre + half)};
+}
+
+struct ResultStore::Impl {
+  Connection connection;
+  bool read_only;
+  std::string points_insert = points_insert_sql();
+
+  Impl(const std::string& path, OpenMode mode)
+      : connection(checked_path(path, mode), mode == OpenMode::read_only),
+        read_only(mode == OpenMode::read_only) {
+    connection.execute_script("PRAGMA busy_timeout = 10000; PRAGMA foreign_keys = ON;");
+    ensure_sqrt(connection);
+    if (read_only) {
+      check_version(user_version());
+      return;
+    }
+    // WAL: readers (the CLI) never block the coordinator's writes. synchronous = NORMAL is
+    // durable against a crash of the process; a power cut may lose the last transactions,
+    // which are then simply run again.
+    {
+      auto mode_row = connection.cached("PRAGMA journal_mode = WAL");
+      mode_row->step();
+      const std::string journal = mode_row->column_text(0);
+      if (journal != "wal" && path != ":memory:") {
+        throw std::runtime_error("result database '" + path +
+                                 "': cannot use WAL mode (journal_mode is " + journal + ")");
+      }
+    }
+    connection.execute_script("PRAGMA synchronous = NORMAL; PRAGMA cache_size = -65536;");
+    // Two processes may open a new file at once: the immediate transaction serialises them
+    // and the second sees the first one's schema.
+    Transaction transaction(connection);
+    const std::int64_t version = user_version();
+    if (version == 0) {
+      auto tables = connection.cached("SELECT COUNT(*) FROM sqlite_schema");
+      tables->step();
+      if (tables->column_int64(0) != 0) {
+        throw std::runtime_error("'" + path +
+                                 "' is an SQLite database but not a bikeofc one "
+                                 "(it has tables but no schema version)");
+      }
+      connection.execute_script(detail::kResultsSchemaSql);
+      check_version(user_version());
+    } else {
+      check_version(version);
+    }
+    transaction.commit();
+  }
+
+  static const std::string& checked_path(const std::string& path, OpenMode mode) {
+    if (mode == OpenMode::read_only && !std::filesystem::exists(path)) {
+      throw std::runtime_error("result database '" + path + "' does not exist");
+    }
+    return path;
+  }
+
+  std::int64_t user_version() {
+    auto row = connection.cached("PRAGMA user_version");
+    row->step();
+    return row->column_int64(0);
+  }
+
+  void check_version(std::int64_t version) {
+    if (version == kResultSchemaVersion) return;
+    if (version == 0) {
+      throw std::runtime_error("'" + connection.path() + "' is not a bikeofc result database");
+    }
+    throw std::runtime_error("result database '" + connection.path() + "' has schema version " +
+                             std::to_string(version) + "; this build reads version " +
+                             std::to_string(kResultSchemaVersion));
+  }
+
+  void require_writable(const char* what) {
+    if (read_only) {
+      throw std::logic_error(std::string(what) + " on a result database opened read-only");
+    }
+  }
+};
+
+ResultStore::ResultStore(const std::string& path) : ResultStore(path, OpenMode::read_write) {}
+
+ResultStore::ResultStore(const std::string& path, OpenMode mode)
+    : impl_(std::make_unique<Impl>(path, mode)) {}
+
+ResultStore::~ResultStore() = default;
+
+std::int64_t ResultStore::create_experiment(const spec::ExperimentSpec& experiment,
+                                            std::string_view core_version) {
+  impl_->require_writable("create_experiment");
+  Connection& db = impl_->connection;
+  const std::string now = utc_now();
+  Transaction transaction(db);
+  std::int64_t id = 0;
+  {
+    auto insert = db.cached(
+        "INSERT INTO experiments (name, status, spec_json, spec_hash, core_version, axes_json, "
+        "seed, trials_per_point, trials_total, created_at, updated_at) "
+        "VALUES (?, 'queued', ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+    insert->bind(1, experiment.name);
+    insert->bind(2, experiment.document.dump());
+    insert->bind(3, experiment.hash);
+    insert->bind(4, core_version);
+    insert->bind(5, json(experiment.axes).dump());
+    insert->bind(6, static_cast<std::int64_t>(experiment.seed));
+    insert->bind(7, experiment.trials_per_point);
+    insert->bind(8, experiment.trials_total());
+    insert->bind(9, now);
+    insert->bind(10, now);
+    insert->step();
+    id = db.last_insert_id();
+  }
+  const auto& names = spec::point_parameter_names();
+  for (const auto& point : experiment.points) {
+    auto insert = db.cached(impl_->points_insert);
+    const json resolved = spec::point_to_json(point.point);
+    insert->bind(1, id);
+    insert->bind(2, point.index);
+    insert->bind(3, point.values.dump());
+    insert->bind(4, resolved.dump());
+    insert->bind(5, resolved.at("model").get<std::string>());
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      const int column = static_cast<int>(6 + i);
+      const auto& noise = point.point.controller.noise;
+      const json* value = nullptr;
+      json common;
+      if (names[i] == "noise") {
+        // The common amplitude, NULL when the three differ.
+        if (noise.steer == noise.hip && noise.hip == noise.sensor) common = noise.steer;
+        value = &common;
+      } else if (auto it = resolved.find(names[i]); it != resolved.end()) {
+        value = &*it;
+      }
+      if (value == nullptr || value->is_null()) {
+        insert->bind_null(column);
+      } else if (value->is_string()) {
+        insert->bind(column, value->get<std::string>());
+      } else {
+        insert->bind(column, value->get<double>());
+      }
+    }
+    insert->step();
+  }
+  transaction.commit();
+  return id;
+}
+
+std::int64_t ResultStore::insert_trials(std::span<const StoredTrial> trials) {
+  impl_->require_writable("insert_trials");
+  if (trials.empty()) return 0;
+  Connection& db = impl_->connection;
+  const std::string now = utc_now();
+  std::int64_t stored = 0;
+  std::vector<std::pair<std::int64_t, std::int64_t>> new_rows;  // (experiment, rows stored)
+  Transaction transaction(db);
+  auto insert = db.cached(kTrialInsertSql);
+  for (const StoredTrial& trial : trials) {
+    const core::TrialResult& r = trial.result;
+    insert->bind(1, trial.experiment_id);
+    insert->bind(2, trial.point);
+    insert->bind(3, trial.trial);
+    insert->bind(4, static_cast<std::int64_t>(trial.seed));  // two's complement, read back exactly
+    insert->bind(5, std::int64_t{r.skid ? 1 : 0});
+    insert->bind(6, std::int64_t{r.fell ? 1 : 0});
+    if (r.skid_time == -1.0) {
+      insert->bind_null(7);  // no skid
+    } else {
+      insert->bind(7, r.skid_time);
+    }
+    insert->bind(8, r.rms_cog_lean);
+    insert->bind(9, r.max_curvature);
+    insert->bind(10, r.max_steer_rate);
+    insert->bind(11, r.rms_steer);
+    insert->bind(12, r.rms_upper_lean);
+    insert->bind(13, std::int64_t{r.intervals});
+    insert->bind(14, trial.worker);
+    insert->bind(15, trial.run_seconds);
+    insert->bind(16, trial.core_version);
+    insert->bind(17, trial.build_flags);
+    insert->bind(18, now);
+    try {
+      insert->step();
+    } catch (const std::runtime_error& error) {
+      throw std::runtime_error(
+          "cannot store trial (experiment " + std::to_string(trial.experiment_id) + ", point " +
+          std::to_string(trial.point) + ", trial " + std::to_string(trial.trial) +
+          "): " + error.what() + " (unknown experiment or point?); nothing of the batch stored");
+    }
+    const std::int64_t added = db.changes();
+    stored += added;
+    if (added > 0) {
+      // Batches are usually of one experiment: count runs of the same id.
+      if (new_rows.empty() || new_rows.back().first != trial.experiment_id) {
+        new_rows.emplace_back(trial.experiment_id, 0);
+      }
+      new_rows.back().second += added;
+    }
+    insert->reset();
+  }
+  for (const auto& [experiment_id, added] : new_rows) {
+    auto count = db.cached("UPDATE experiments SET trials_done = trials_done + ? WHERE id = ?");
+    count->bind(1, added);
+    count->bind(2, experiment_id);
+    count->step();
+  }
+  transaction.commit();
+  return stored;
+}
+
+void ResultStore::record_failed_job(std::int64_t experiment_id, std::int64_t point,
+                                    std::int64_t first_trial, std::int64_t count,
+                                    std::string_view error) {
+  impl_->require_writable("record_failed_job");
+  Connection& db = impl_->connection;
+  const std::string now = utc_now();
+  Transaction transaction(db);
+  {
+    auto insert = db.cached(
+        "INSERT INTO failed_jobs (experiment_id, point, first_trial, count, error, failed_at) "
+        "VALUES (?, ?, ?, ?, ?, ?) ON CONFLICT (experiment_id, point, first_trial) DO UPDATE "
+        "SET count = excluded.count, error = excluded.error, failed_at = excluded.failed_at");
+    insert->bind(1, experiment_id);
+    insert->bind(2, point);
+    insert->bind(3, first_trial);
+    insert->bind(4, count);
+    insert->bind(5, error);
+    insert->bind(6, now);
+    insert->step();
+  }
+  {
+    auto touch = db.cached("UPDATE experiments SET updated_at = ? WHERE id = ?");
+    touch->bind(1, now);
+    touch->bind(2, experiment_id);
+    touch->step();
+  }
+  transaction.commit();
+}
+
+void ResultStore::set_status(std::int64_t experiment_id, std::string_view status) {
+  impl_->require_writable("set_status");
+  if (std::find(kStatuses.begin(), kStatuses.end(), status) == kStatuses.end()) {
+    throw std::invalid_argument("experiment status \"" + std::string(status) +
+                                "\": must be queued, running, done, failed or cancelled");
+  }
+  auto update =
+      impl_->connection.cached("UPDATE experiments SET status = ?, updated_at = ? WHERE id = ?");
+  update->bind(1, status);
+  update->bind(2, utc_now());
+  update->bind(3, experiment_id);
+  update->step();
+  if (impl_->connection.changes() == 0) {
+    throw std::runtime_error("no experiment " + std::to_string(experiment_id));
+  }
+}
+
+std::vector<ExperimentRow> ResultStore::experiments() {
+  std::vector<ExperimentRow> rows;
+  auto select = impl_->connection.cached(std::string(kExperimentColumns) + " ORDER BY e.id");
+  while (select->step()) rows.push_back(read_experiment(select));
+  return rows;
+}
+
+std::optional<ExperimentRow> ResultStore::experiment(std::int64_t id) {
+  auto select = impl_->connection.cached(std::string(kExperimentColumns) + " WHERE e.id = ?");
+  select->bind(1, id);
+  if (!select->step()) return std::nullopt;
+  return read_experiment(select);
+}
+
+std::vector<std::pair<std::int64_t, std::int64_t>> ResultStore::stored_trial_keys(
+    std::int64_t experiment_id) {
+  std::vector<std::pair<std::int64_t, std::int64_t>> keys;
+  auto select = impl_->connection.cached(
+      "SELECT point, trial FROM trials WHERE experiment_id = ? ORDER BY point, trial");
+  select->bind(1, experiment_id);
+  while (select->step()) keys.emplace_back(select->column_int64(0), select->column_int64(1));
+  return keys;
+}
+
+std::vector<PointSummary> ResultStore::point_summaries(std::int64_t experiment_id) {
+  std::vector<PointSummary> summaries;
+  {
+    auto points = impl_->connection.cached(
+        "SELECT point, values_json FROM points WHERE experiment_id = ? ORDER BY point");
+    points->bind(1, experiment_id);
+    while (points->step()) {
+      PointSummary summary;
+      summary.point = points->column_int64(0);
+      summary.values = json::parse(points->column_text(1));
+      summaries.push_back(std::move(summary));
+    }
+  }
+  // One pass over the trials in key order; the same sums as the point_sums view, finished
+  // here so that no SQLite math function is needed.
+  struct Accumulator {
+    std::int64_t trials = 0, skids = 0;
+    Moments lean, curvature, steer_rate;
+  };
+  std::vector<Accumulator> sums(summaries.size());
+  auto trials = impl_->connection.cached(
+      "SELECT point, skid, rms_cog_lean, max_curvature, max_steer_rate FROM trials "
+      "WHERE experiment_id = ? ORDER BY point, trial");
+  trials->bind(1, experiment_id);
+  std::size_t slot = 0;
+  while (trials->step()) {
+    const std::int64_t point = trials->column_int64(0);
+    while (slot < summaries.size() && summaries[slot].point < point) ++slot;
+    if (slot == summaries.size() || summaries[slot].point != point) continue;  // FK prevents it
+    Accumulator& a = sums[slot];
+    ++a.trials;
+    if (trials->column_int64(1) != 0) {
+      ++a.skids;
+      continue;
+    }
+    a.lean.add(trials->column_double(2));
+    a.curvature.add(trials->column_double(3));
+    a.steer_rate.add(trials->column_double(4));
+  }
+  for (std::size_t i = 0; i < summaries.size(); ++i) {
+    PointSummary& s = summaries[i];
+    const Accumulator& a = sums[i];
+    s.trials = a.trials;
+    s.skids = a.skids;
+    s.steady_trials = a.trials - a.skids;
+    s.skid_pct =
+        a.trials > 0 ? 100.0 * static_cast<double>(a.skids) / static_cast<double>(a.trials) : kNaN;
+    const WilsonInterval interval = wilson_interval_percent(a.skids, a.trials);
+    s.skid_ci_low = interval.low;
+    s.skid_ci_high = interval.high;
+    s.rms_cog_lean_mean = a.lean.mean_or_nan();
+    s.rms_cog_lean_sd = a.lean.sd_or_nan();
+    s.max_curvature_mean = a.curvature.mean_or_nan();
+    s.max_curvature_sd = a.curvature.sd_or_nan();
+    s.max_steer_rate_mean = a.steer_rate.mean_or_nan();
+  }
+  return summaries;
+}
+
+std::vector<StoredTrial> ResultStore::trials(std::int64_t experiment_id) {
+  std::vector<StoredTrial> rows;
+  auto select = impl_->connection.cached(
+      "SELECT experiment_id, point, trial, seed, skid, fell, skid_time, rms_cog_lean, "
+      "max_curvature, max_steer_rate, rms_steer, rms_upper_lean, intervals, worker, run_seconds, "
+      "core_version, build_flags FROM trials WHERE experiment_id = ? ORDER BY point, trial");
+  select->bind(1, experiment_id);
+  while (select->step()) {
+    StoredTrial t;
+    t.experiment_id = select->column_int64(0);
+    t.point = select->column_int64(1);
+    t.trial = select->column_int64(2);
+    t.seed = static_cast<std::uint64_t>(select->column_int64(3));
+    t.result.skid = select->column_int64(4) != 0;
+    t.result.fell = select->column_int64(5) != 0;
+    t.result.skid_time = select->is_null(6) ? -1.0 : select->column_double(6);
+    t.result.rms_cog_lean = select->column_double(7);
+    t.result.max_curvature = select->column_double(8);
+    t.result.max_steer_rate = select->column_double(9);
+    t.result.rms_steer = select->column_double(10);
+    t.result.rms_upper_lean = select->column_double(11);
+    t.result.intervals = static_cast<std::int32_t>(select->column_int64(12));
+    t.worker = select->column_text(13);
+    t.run_seconds = select->column_double(14);
+    t.core_version = select->column_text(15);
+    t.build_flags = select->column_text(16);
+    rows.push_back(std::move(t));
+  }
+  return rows;
+}
+
+}  // namespace bikeofc::storage

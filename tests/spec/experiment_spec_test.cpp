@@ -1,0 +1,542 @@
+// The experiment-spec parser: every kind of error is reported at the JSON pointer of the
+// bad field, all errors at once; sweeps expand in the documented order and values.
+
+#include "bikeofc/spec/experiment_spec.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace bikeofc::spec {
+namespace {
+
+using nlohmann::json;
+
+json speed_window() {
+  return json::parse(R"({"name": "speed-window", "model": "sdp", "trials": 100, "duration": 60,
+    "dt": 0.01, "seed": 1, "parameters": {"noise": 0.015, "damping": "literal"},
+    "sweep": {"speed_fraction": {"linspace": [0.9, 1.1, 13]}}, "combine": "grid"})");
+}
+
+json minimal() { return json{{"name", "m"}, {"model", "sdp"}, {"trials", 10}}; }
+
+std::vector<SpecError> errors_of(const json& document, const SpecLimits& limits = {}) {
+  try {
+    parse_experiment(document, limits);
+  } catch (const SpecInvalid& invalid) {
+    return invalid.errors();
+  }
+  return {};
+}
+
+const SpecError* find_error(const std::vector<SpecError>& errors, const std::string& pointer) {
+  auto it = std::find_if(errors.begin(), errors.end(),
+                         [&](const SpecError& e) { return e.pointer == pointer; });
+  return it == errors.end() ? nullptr : &*it;
+}
+
+std::string describe(const std::vector<SpecError>& errors) {
+  std::string text;
+  for (const auto& e : errors) text += "  " + e.pointer + ": " + e.message + "\n";
+  return text;
+}
+
+TEST(ExperimentSpec, IssueExampleExpandsIntoThirteenSpeedFractions) {
+  const ExperimentSpec spec = parse_experiment(speed_window());
+  EXPECT_EQ(spec.name, "speed-window");
+  EXPECT_EQ(spec.trials_per_point, 100);
+  EXPECT_EQ(spec.seed, 1u);
+  ASSERT_EQ(spec.axes, std::vector<std::string>{"speed_fraction"});
+  ASSERT_EQ(spec.points.size(), 13u);
+  EXPECT_EQ(spec.trials_total(), 1300);
+  EXPECT_EQ(spec.points.front().point.controller.speed_fraction, 0.9);  // exact
+  EXPECT_EQ(spec.points.back().point.controller.speed_fraction, 1.1);
+  EXPECT_EQ(spec.points[6].values,
+            json({{"speed_fraction", spec.points[6].point.controller.speed_fraction}}));
+  EXPECT_NEAR(spec.points[6].point.controller.speed_fraction, 1.0, 1e-15);  // absolute
+  for (const auto& point : spec.points) {
+    EXPECT_EQ(point.index, &point - spec.points.data());
+    EXPECT_EQ(point.point.controller.noise.steer, 0.015);
+    EXPECT_EQ(point.point.controller.noise.hip, 0.015);
+    EXPECT_EQ(point.point.controller.noise.sensor, 0.015);
+    EXPECT_EQ(point.point.model.joints.damping, core::DampingConvention::literal);
+    EXPECT_EQ(point.point.trial.duration, 60.0);
+    EXPECT_EQ(point.point.trial.dt, 0.01);
+  }
+  EXPECT_EQ(spec.hash.size(), 16u);
+  EXPECT_EQ(spec.document, speed_window());
+}
+
+TEST(ExperimentSpec, DefaultsAreASinglePointWithModelMdSettings) {
+  const ExperimentSpec spec = parse_experiment(minimal());
+  ASSERT_EQ(spec.points.size(), 1u);
+  EXPECT_TRUE(spec.axes.empty());
+  EXPECT_EQ(spec.points[0].values, json::object());
+  const core::PointSpec& p = spec.points[0].point;
+  EXPECT_EQ(p.trial.duration, 60.0);
+  EXPECT_EQ(p.trial.dt, 0.01);
+  EXPECT_EQ(p.trial.integrator, core::IntegratorKind::dopri5);
+  EXPECT_EQ(spec.seed, 1u);
+  EXPECT_EQ(spec.job_size, 0);
+  EXPECT_EQ(p.model.speed, 4.3);
+}
+
+TEST(ExperimentSpec, TopLevelTrialFieldsReachEveryPoint) {
+  json doc = minimal();
+  doc.update(json{{"model", "bdp"},
+                  {"duration", 10},
+                  {"dt", 0.005},
+                  {"integrator", "rk4"},
+                  {"substeps", 4},
+                  {"rtol", 1e-6},
+                  {"atol", 1e-9},
+                  {"seed", 42},
+                  {"job_size", 5}});
+  const ExperimentSpec spec = parse_experiment(doc);
+  const core::PointSpec& p = spec.points.at(0).point;
+  EXPECT_EQ(p.model.kind, core::ModelKind::bdp);
+  EXPECT_EQ(p.trial.duration, 10.0);
+  EXPECT_EQ(p.trial.dt, 0.005);
+  EXPECT_EQ(p.trial.integrator, core::IntegratorKind::rk4);
+  EXPECT_EQ(p.trial.rk4_substeps, 4);
+  EXPECT_EQ(p.trial.relative_tolerance, 1e-6);
+  EXPECT_EQ(p.trial.absolute_tolerance, 1e-9);
+  EXPECT_EQ(spec.seed, 42u);
+  EXPECT_EQ(spec.job_size, 5);
+}
+
+// One bad document per row: the pointer the error must carry and a word of its message.
+struct ErrorCase {
+  std::string label;
+  json document;
+  std::string pointer;
+  std::string message_part;
+};
+
+class SpecErrorIsReportedAt : public testing::TestWithParam<ErrorCase> {};
+
+TEST_P(SpecErrorIsReportedAt, ItsJsonPointer) {
+  const auto errors = errors_of(GetParam().document);
+  const SpecError* error = find_error(errors, GetParam().pointer);
+  ASSERT_NE(error, nullptr) << "errors were:\n" << describe(errors);
+  EXPECT_NE(error->message.find(GetParam().message_part), std::string::npos) << error->message;
+}
+
+json with(json document, const json& patch) {
+  document.update(patch);
+  return document;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    EveryKind, SpecErrorIsReportedAt,
+    testing::Values(
+        ErrorCase{"TrialsAsString", with(minimal(), {{"trials", "ten"}}), "/trials",
+                  "must be an integer"},
+        ErrorCase{"TrialsFractional", with(minimal(), {{"trials", 2.5}}), "/trials",
+                  "must be an integer"},
+        ErrorCase{"TrialsZero", with(minimal(), {{"trials", 0}}), "/trials", "[1, 100000]"},
+        ErrorCase{"DurationAsBoolean", with(minimal(), {{"duration", true}}), "/duration",
+                  "must be a number"},
+        ErrorCase{"DtTooLarge", with(minimal(), {{"dt", 0.5}}), "/dt",
+                  "dt = 0.5: must be in (0, 0.1]"},
+        ErrorCase{"DurationShorterThanAnInterval", with(minimal(), {{"duration", 0.01}}),
+                  "/duration", "control interval"},
+        ErrorCase{"TooManyIntervals", with(minimal(), {{"duration", 3600}, {"dt", 1e-6}}), "/dt",
+                  "control intervals"},
+        ErrorCase{"UnknownTopLevelField", with(minimal(), {{"trails", 3}}), "/trails",
+                  "did you mean \"trials\""},
+        ErrorCase{"UnknownParameter", with(minimal(), {{"parameters", {{"nosie", 0.01}}}}),
+                  "/parameters/nosie", "did you mean \"noise\""},
+        ErrorCase{"ParametersNotAnObject", with(minimal(), {{"parameters", json::array()}}),
+                  "/parameters", "must be an object"},
+        ErrorCase{"ParameterOutOfRange", with(minimal(), {{"parameters", {{"speed", 25}}}}),
+                  "/parameters/speed", "speed = 25: must be in (0, 20]"},
+        ErrorCase{"ParameterWrongType", with(minimal(), {{"parameters", {{"speed", "fast"}}}}),
+                  "/parameters/speed", "must be a number"},
+        ErrorCase{"InvalidModel", with(minimal(), {{"model", "sdx"}}), "/model",
+                  "\"sdp\" or \"bdp\""},
+        ErrorCase{"InvalidIntegrator", with(minimal(), {{"integrator", "euler"}}), "/integrator",
+                  "\"dopri5\" or \"rk4\""},
+        ErrorCase{"InvalidCombine", with(minimal(), {{"combine", "zipp"}}), "/combine",
+                  "\"grid\" or \"zip\""},
+        ErrorCase{"InvalidEnumParameter", with(minimal(), {{"parameters", {{"damping", "over"}}}}),
+                  "/parameters/damping", "\"literal\" or \"critical\""},
+        ErrorCase{"LinspaceStartOutOfRange",
+                  with(minimal(), {{"sweep", {{"speed_fraction", {{"linspace", {-1, 1.1, 13}}}}}}}),
+                  "/sweep/speed_fraction/linspace/0", "speed_fraction = -1: must be in (0, 10]"},
+        ErrorCase{"LinspaceCountZero",
+                  with(minimal(), {{"sweep", {{"speed_fraction", {{"linspace", {0.9, 1.1, 0}}}}}}}),
+                  "/sweep/speed_fraction/linspace/2", "must be in [1, "},
+        ErrorCase{
+            "LinspaceCountFractional",
+            with(minimal(), {{"sweep", {{"speed_fraction", {{"linspace", {0.9, 1.1, 2.5}}}}}}}),
+            "/sweep/speed_fraction/linspace/2", "must be an integer"},
+        ErrorCase{"LinspaceWrongArity",
+                  with(minimal(), {{"sweep", {{"speed_fraction", {{"linspace", {0.9, 1.1}}}}}}}),
+                  "/sweep/speed_fraction/linspace", "[a, b, n]"},
+        ErrorCase{"LogspaceThroughZero",
+                  with(minimal(), {{"sweep", {{"noise_steer", {{"logspace", {0, 0.05, 11}}}}}}}),
+                  "/sweep/noise_steer/logspace/0", "must be > 0"},
+        ErrorCase{"UnknownGenerator",
+                  with(minimal(), {{"sweep", {{"speed_fraction", {{"linspce", {0.9, 1.1, 3}}}}}}}),
+                  "/sweep/speed_fraction/linspce", "did you mean \"linspace\""},
+        ErrorCase{"GeneratorOverAChoice",
+                  with(minimal(), {{"sweep", {{"damping", {{"linspace", {0, 1, 3}}}}}}}),
+                  "/sweep/damping/linspace", "list the values"},
+        ErrorCase{"ListValueWrongType",
+                  with(minimal(), {{"sweep", {{"speed_fraction", {0.9, 1.0, "fast"}}}}}),
+                  "/sweep/speed_fraction/2", "must be a number"},
+        ErrorCase{"ListValueInvalidChoice",
+                  with(minimal(), {{"sweep", {{"damping", {"literal", "critcal"}}}}}),
+                  "/sweep/damping/1", "must be one of"},
+        ErrorCase{"EmptyAxis", with(minimal(), {{"sweep", {{"speed_fraction", json::array()}}}}),
+                  "/sweep/speed_fraction", "at least one value"},
+        ErrorCase{"UnknownSweepParameter", with(minimal(), {{"sweep", {{"sped_fraction", {1.0}}}}}),
+                  "/sweep/sped_fraction", "did you mean \"speed_fraction\""},
+        ErrorCase{"AxisAlsoAParameter",
+                  with(minimal(),
+                       {{"parameters", {{"noise", 0.01}}}, {"sweep", {{"noise", {0.01, 0.02}}}}}),
+                  "/sweep/noise", "give it in one place"},
+        ErrorCase{
+            "AxisGivenTwiceInArrayForm",
+            with(minimal(), {{"sweep", json::array({{{"noise", {0.01}}}, {{"noise", {0.02}}}})}}),
+            "/sweep/1/noise", "given twice"},
+        ErrorCase{
+            "ArrayFormElementWithTwoKeys",
+            with(minimal(), {{"sweep", json::array({{{"noise", {0.01}}, {"speed", {4.0}}}})}}),
+            "/sweep/0", "one key"},
+        ErrorCase{"ZipLengthMismatch",
+                  with(minimal(),
+                       {{"combine", "zip"},
+                        {"sweep", {{"noise", {0.01, 0.02}}, {"speed_fraction", {0.9, 1.0, 1.1}}}}}),
+                  "/sweep", "noise has 2, speed_fraction has 3"},
+        ErrorCase{
+            "SweepTooLarge",
+            with(minimal(), {{"trials", 100000},
+                             {"sweep", {{"speed_fraction", {{"linspace", {0.5, 1.5, 101}}}}}}}),
+            "/sweep",
+            "101 points x 100000 trials = 10100000 trials: more than the limit of 10000000"},
+        ErrorCase{"MissingName", json{{"model", "sdp"}, {"trials", 1}}, "/name", "missing"},
+        ErrorCase{"MissingModel", json{{"name", "x"}, {"trials", 1}}, "/model", "missing"},
+        ErrorCase{"MissingTrials", json{{"name", "x"}, {"model", "sdp"}}, "/trials", "missing"},
+        ErrorCase{"EmptyName", with(minimal(), {{"name", ""}}), "/name", "non-empty"},
+        ErrorCase{"NegativeSeed", with(minimal(), {{"seed", -1}}), "/seed", "must be in [0, "},
+        ErrorCase{"NotAnObject", json::array(), "", "must be a JSON object"},
+        ErrorCase{"SensorNoiseZero", with(minimal(), {{"parameters", {{"noise_sensor", 0}}}}),
+                  "/parameters/noise_sensor", "must be in (0, 10]"}),
+    [](const testing::TestParamInfo<ErrorCase>& info) { return info.param.label; });
+
+TEST(ExperimentSpec, NonZeroMotorDelayIsRefusedWithTheDelayMessage) {
+  const auto errors = errors_of(with(minimal(), {{"parameters", {{"motor_delay", 0.1}}}}));
+  ASSERT_EQ(errors.size(), 1u) << describe(errors);
+  EXPECT_EQ(errors[0].pointer, "/parameters/motor_delay");
+  EXPECT_EQ(errors[0].message,
+            "motor_delay = 0.1: sensorimotor delays are not supported yet (they come with the "
+            "delay feature); must be 0");
+}
+
+TEST(ExperimentSpec, NonZeroSensoryDelayInASweepIsRefusedAtItsListIndex) {
+  const auto errors = errors_of(with(minimal(), {{"sweep", {{"sensory_delay", {0, 0.05}}}}}));
+  ASSERT_EQ(errors.size(), 1u) << describe(errors);
+  EXPECT_EQ(errors[0].pointer, "/sweep/sensory_delay/1");
+  EXPECT_EQ(errors[0].message,
+            "sensory_delay = 0.05: sensorimotor delays are not supported yet (they come with "
+            "the delay feature); must be 0");
+}
+
+TEST(ExperimentSpec, ZeroDelaysAreAcceptedAndStored) {
+  const auto spec = parse_experiment(with(
+      minimal(), {{"parameters", {{"motor_delay", 0}}}, {"sweep", {{"sensory_delay", {0.0}}}}}));
+  EXPECT_EQ(spec.points.at(0).point.controller.motor_delay, 0.0);
+  EXPECT_EQ(spec.points.at(0).values, json({{"sensory_delay", 0.0}}));
+}
+
+TEST(ExperimentSpec, DelayOutsideItsRangeIsAnOrdinaryRangeError) {
+  const auto errors = errors_of(with(minimal(), {{"parameters", {{"motor_delay", 3}}}}));
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].message, "motor_delay = 3: must be in [0, 2]");
+}
+
+TEST(ExperimentSpec, EveryErrorIsCollectedNotOnlyTheFirst) {
+  const json doc = {{"name", 5},
+                    {"model", "sdx"},
+                    {"trials", "ten"},
+                    {"parameters", {{"nosie", 1}, {"speed", -1}}},
+                    {"sweep", {{"speed_fraction", {{"linspace", {-1, 20, 3}}}}}},
+                    {"extra", true}};
+  const auto errors = errors_of(doc);
+  for (const char* pointer :
+       {"/name", "/model", "/trials", "/parameters/nosie", "/parameters/speed",
+        "/sweep/speed_fraction/linspace/0", "/sweep/speed_fraction/linspace/1", "/extra"}) {
+    EXPECT_NE(find_error(errors, pointer), nullptr) << pointer << "\n" << describe(errors);
+  }
+  EXPECT_EQ(errors.size(), 8u) << describe(errors);
+}
+
+TEST(ExperimentSpec, WhatListsEveryErrorOnItsOwnLine) {
+  try {
+    parse_experiment(json{{"name", "x"}, {"model", "sdx"}, {"trials", 0}});
+    FAIL() << "no exception";
+  } catch (const SpecInvalid& invalid) {
+    const std::string what = invalid.what();
+    EXPECT_NE(what.find("/model: model = \"sdx\": must be one of \"sdp\" or \"bdp\""),
+              std::string::npos)
+        << what;
+    EXPECT_NE(what.find("\n/trials: trials = 0: must be in [1, 100000]"), std::string::npos)
+        << what;
+  }
+}
+
+TEST(ExperimentSpec, SingleLargePointReportsTheLimitAtTrials) {
+  SpecLimits limits;
+  limits.max_trials_total = 50;
+  const auto errors = errors_of(with(minimal(), {{"trials", 51}}), limits);
+  const SpecError* error = find_error(errors, "/trials");
+  ASSERT_NE(error, nullptr) << describe(errors);
+  EXPECT_NE(error->message.find("1 points x 51 trials = 51 trials: more than the limit of 50"),
+            std::string::npos);
+}
+
+TEST(ExperimentSpec, TooManyPointsIsRefusedBeforeExpansion) {
+  SpecLimits limits;
+  limits.max_points = 1000;
+  const auto errors =
+      errors_of(with(minimal(), {{"sweep",
+                                  {{"noise", {{"linspace", {0.01, 0.02, 100}}}},
+                                   {"speed_fraction", {{"linspace", {0.5, 1.5, 100}}}}}}}),
+                limits);
+  const SpecError* error = find_error(errors, "/sweep");
+  ASSERT_NE(error, nullptr) << describe(errors);
+  EXPECT_NE(error->message.find("10000 points"), std::string::npos) << error->message;
+}
+
+TEST(ExperimentSpec, GridVariesTheFirstAxisSlowest) {
+  const json sweep =
+      json::array({{{"speed_fraction", {0.9, 1.1}}}, {{"noise", {0.01, 0.02, 0.03}}}});
+  const auto spec = parse_experiment(with(minimal(), {{"sweep", sweep}}));
+  ASSERT_EQ(spec.axes, (std::vector<std::string>{"speed_fraction", "noise"}));
+  ASSERT_EQ(spec.points.size(), 6u);
+  const double expected[6][2] = {{0.9, 0.01}, {0.9, 0.02}, {0.9, 0.03},
+                                 {1.1, 0.01}, {1.1, 0.02}, {1.1, 0.03}};
+  for (std::size_t i = 0; i < 6; ++i) {
+    EXPECT_EQ(spec.points[i].point.controller.speed_fraction, expected[i][0]) << i;
+    EXPECT_EQ(spec.points[i].point.controller.noise.steer, expected[i][1]) << i;
+    EXPECT_EQ(spec.points[i].values,
+              json({{"speed_fraction", expected[i][0]}, {"noise", expected[i][1]}}));
+  }
+}
+
+TEST(ExperimentSpec, ObjectFormCombinesAxesInNameOrder) {
+  // nlohmann::json sorts object keys: noise comes before speed_fraction whatever the text.
+  const auto spec = parse_spec_text(
+                        R"({"name": "x", "model": "sdp", "trials": 1,
+          "sweep": {"speed_fraction": [0.9, 1.1], "noise": [0.01, 0.02]}})")
+                        .at(0);
+  ASSERT_EQ(spec.axes, (std::vector<std::string>{"noise", "speed_fraction"}));
+  EXPECT_EQ(spec.points[1].point.controller.noise.steer, 0.01);
+  EXPECT_EQ(spec.points[1].point.controller.speed_fraction, 1.1);
+}
+
+TEST(ExperimentSpec, ZipPairsTheIthValuesOfEveryAxis) {
+  const auto spec = parse_experiment(
+      with(minimal(),
+           {{"combine", "zip"},
+            {"sweep",
+             {{"noise", {0.01, 0.02, 0.03}}, {"speed_fraction", {{"linspace", {0.8, 1.2, 3}}}}}}}));
+  ASSERT_EQ(spec.points.size(), 3u);
+  const double expected[3][2] = {{0.01, 0.8}, {0.02, 1.0}, {0.03, 1.2}};
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(spec.points[i].point.controller.noise.sensor, expected[i][0]);
+    EXPECT_NEAR(spec.points[i].point.controller.speed_fraction, expected[i][1], 1e-15);  // absolute
+  }
+  EXPECT_EQ(spec.points[2].point.controller.speed_fraction, 1.2);  // an end: exact
+}
+
+TEST(ExperimentSpec, ChoiceAxesSweepEnumOptions) {
+  const auto spec =
+      parse_experiment(with(minimal(), {{"sweep", {{"damping", {"literal", "critical"}}}}}));
+  ASSERT_EQ(spec.points.size(), 2u);
+  EXPECT_EQ(spec.points[0].point.model.joints.damping, core::DampingConvention::literal);
+  EXPECT_EQ(spec.points[1].point.model.joints.damping, core::DampingConvention::critical);
+}
+
+TEST(Linspace, EndsExactlyOnBothValues) {
+  for (auto [a, b, n] :
+       {std::tuple{0.9, 1.1, 13}, {0.1, 0.7, 7}, {1.0 / 3.0, 2.0 / 3.0, 10}, {5.0, -5.0, 4}}) {
+    const auto values = linspace(a, b, n);
+    ASSERT_EQ(values.size(), static_cast<std::size_t>(n));
+    EXPECT_EQ(values.front(), a);
+    EXPECT_EQ(values.back(), b);
+    for (int i = 0; i < n; ++i) {
+      EXPECT_NEAR(values[i], a + (b - a) * i / (n - 1),
+                  1e-15 * std::max(std::fabs(a), std::fabs(b)));
+    }
+  }
+  EXPECT_EQ(linspace(0.3, 0.7, 1), std::vector<double>{0.3});
+}
+
+TEST(Logspace, RunsGeometricallyBetweenTheValuesThemselves) {
+  const auto values = logspace(0.001, 0.05, 11);
+  ASSERT_EQ(values.size(), 11u);
+  EXPECT_EQ(values.front(), 0.001);
+  EXPECT_EQ(values.back(), 0.05);
+  const double ratio = std::pow(50.0, 0.1);
+  for (std::size_t i = 1; i < values.size(); ++i) {
+    EXPECT_NEAR(values[i] / values[i - 1], ratio, 1e-13);  // relative, as a ratio
+  }
+  EXPECT_EQ(logspace(2.0, 8.0, 1), std::vector<double>{2.0});
+}
+
+TEST(ExperimentSpec, LogspaceAxisSetsTheExactEnds) {
+  const auto spec = parse_experiment(
+      with(minimal(), {{"sweep", {{"noise", {{"logspace", {0.001, 0.05, 11}}}}}}}));
+  ASSERT_EQ(spec.points.size(), 11u);
+  EXPECT_EQ(spec.points.front().point.controller.noise.hip, 0.001);
+  EXPECT_EQ(spec.points.back().point.controller.noise.hip, 0.05);
+}
+
+TEST(ExperimentSpec, SeparateNoiseParameterOverridesNoise) {
+  const auto spec =
+      parse_experiment(with(minimal(), {{"parameters", {{"noise", 0.02}, {"noise_hip", 0.5}}}}));
+  const auto& noise = spec.points.at(0).point.controller.noise;
+  EXPECT_EQ(noise.steer, 0.02);
+  EXPECT_EQ(noise.hip, 0.5);
+  EXPECT_EQ(noise.sensor, 0.02);
+}
+
+TEST(ExperimentSpec, BaseNoisePartOverridesASweptNoise) {
+  const auto spec = parse_experiment(with(
+      minimal(), {{"parameters", {{"noise_steer", 0.0}}}, {"sweep", {{"noise", {0.01, 0.03}}}}}));
+  for (const auto& point : spec.points) EXPECT_EQ(point.point.controller.noise.steer, 0.0);
+  EXPECT_EQ(spec.points[1].point.controller.noise.hip, 0.03);
+  EXPECT_EQ(spec.points[1].point.controller.noise.sensor, 0.03);
+}
+
+TEST(ParseSpecText, SeveralExperimentsPrefixTheirPointers) {
+  const std::string text = R"({"experiments": [
+      {"name": "a", "model": "sdp", "trials": 1},
+      {"name": "b", "model": "sdp", "trials": "ten", "parameters": {"nosie": 1}}]})";
+  try {
+    parse_spec_text(text);
+    FAIL() << "no exception";
+  } catch (const SpecInvalid& invalid) {
+    ASSERT_EQ(invalid.errors().size(), 2u) << describe(invalid.errors());
+    EXPECT_EQ(invalid.errors()[0].pointer, "/experiments/1/trials");
+    EXPECT_EQ(invalid.errors()[1].pointer, "/experiments/1/parameters/nosie");
+  }
+}
+
+TEST(ParseSpecText, SeveralValidExperimentsParseInOrder) {
+  const auto specs = parse_spec_text(R"({"experiments": [
+      {"name": "a", "model": "sdp", "trials": 1}, {"name": "b", "model": "bdp", "trials": 2}]})");
+  ASSERT_EQ(specs.size(), 2u);
+  EXPECT_EQ(specs[0].name, "a");
+  EXPECT_EQ(specs[1].points.at(0).point.model.kind, core::ModelKind::bdp);
+}
+
+TEST(ParseSpecText, UnknownFieldBesideExperimentsIsReported) {
+  try {
+    parse_spec_text(
+        R"({"experiments": [{"name": "a", "model": "sdp", "trials": 1}], "trials": 3})");
+    FAIL() << "no exception";
+  } catch (const SpecInvalid& invalid) {
+    ASSERT_EQ(invalid.errors().size(), 1u);
+    EXPECT_EQ(invalid.errors()[0].pointer, "/trials");
+  }
+}
+
+TEST(ParseSpecText, EmptyExperimentsListIsReported) {
+  try {
+    parse_spec_text(R"({"experiments": []})");
+    FAIL() << "no exception";
+  } catch (const SpecInvalid& invalid) {
+    EXPECT_EQ(invalid.errors().at(0).pointer, "/experiments");
+  }
+}
+
+TEST(ParseSpecText, MalformedJsonIsReportedAtTheRootWithTheParsersPosition) {
+  try {
+    parse_spec_text("{\"name\": \"x\",\n \"trials\": }");
+    FAIL() << "no exception";
+  } catch (const SpecInvalid& invalid) {
+    ASSERT_EQ(invalid.errors().size(), 1u);
+    EXPECT_EQ(invalid.errors()[0].pointer, "");
+    EXPECT_NE(invalid.errors()[0].message.find("malformed JSON"), std::string::npos);
+    EXPECT_NE(invalid.errors()[0].message.find("line 2"), std::string::npos)
+        << invalid.errors()[0].message;
+  }
+}
+
+TEST(ParseSpecText, SpecInvalidIsAnInvalidArgumentSoTheCliExitsTwo) {
+  EXPECT_THROW(parse_spec_text("[1, 2"), std::invalid_argument);
+}
+
+TEST(SpecHash, IsFnv1aOfTheCanonicalDump) {
+  EXPECT_EQ(fnv1a_hex(""), "cbf29ce484222325");
+  EXPECT_EQ(fnv1a_hex("a"), "af63dc4c8601ec8c");
+  EXPECT_EQ(spec_hash(minimal()), fnv1a_hex(minimal().dump()));
+}
+
+TEST(SpecHash, DoesNotDependOnKeyOrderOrWhitespaceOfTheText) {
+  const auto a = parse_spec_text(R"({"name": "x", "model": "sdp", "trials": 3})").at(0);
+  const auto b = parse_spec_text("{\"trials\":3,\n\"model\":\"sdp\",  \"name\":\"x\"}").at(0);
+  EXPECT_EQ(a.hash, b.hash);
+  const auto c = parse_spec_text(R"({"name": "x", "model": "sdp", "trials": 4})").at(0);
+  EXPECT_NE(a.hash, c.hash);
+}
+
+TEST(PointParameterNames, ListEveryNameOfTheHeaderInOrder) {
+  const std::vector<std::string> expected = {
+      "speed",        "gravity",        "damping",         "damping_ratio",  "time_constant",
+      "hip_torque",   "slip_angle",     "noise",           "noise_steer",    "noise_hip",
+      "noise_sensor", "motor_fraction", "sensor_fraction", "speed_fraction", "kalman",
+      "noise_model",  "motor_delay",    "sensory_delay",   "cost_steer",     "cost_upper_body",
+      "effort_steer", "effort_hip",     "max_curvature",   "max_steer_angle"};
+  EXPECT_EQ(point_parameter_names(), expected);
+}
+
+}  // namespace
+}  // namespace bikeofc::spec
+
+namespace bikeofc::spec {
+namespace {
+
+// The core's FieldErrors (core::validate, authoritative for ranges) land on the pointer of
+// the place in the document that set the value.
+TEST(MapFieldErrors, PointsAtTheAxisValueParameterOrTopLevelField) {
+  const nlohmann::json document = nlohmann::json::parse(R"({"name": "x", "model": "sdp",
+      "trials": 1, "dt": 0.01, "parameters": {"speed": 4.0, "noise": 0.02},
+      "sweep": [{"speed_fraction": [0.9, 1.1]}, {"motor_fraction": {"linspace": [1, 2, 3]}}]})");
+  const ExperimentSpec spec = parse_experiment(document);
+  const SweepPoint& point = spec.points.at(4);  // speed_fraction 1.1, motor_fraction 1.5
+  const std::vector<core::FieldError> errors = {{"speed_fraction", "a"},
+                                                {"motor_fraction", "b"},
+                                                {"speed", "c"},
+                                                {"noise_hip", "d"},
+                                                {"dt", "e"},
+                                                {"rk4_substeps", "f"},
+                                                {"gravity", "g"}};
+  const auto mapped = map_field_errors(errors, document, point);
+  ASSERT_EQ(mapped.size(), errors.size());
+  EXPECT_EQ(mapped[0].pointer, "/sweep/0/speed_fraction/1");
+  EXPECT_EQ(mapped[1].pointer, "/sweep/1/motor_fraction/linspace");
+  EXPECT_EQ(mapped[2].pointer, "/parameters/speed");
+  EXPECT_EQ(mapped[3].pointer, "/parameters/noise");
+  EXPECT_EQ(mapped[4].pointer, "/dt");
+  EXPECT_EQ(mapped[5].pointer, "/substeps");
+  EXPECT_EQ(mapped[6].pointer, "/parameters/gravity");
+  EXPECT_EQ(mapped[0].message, "a");
+}
+
+TEST(MapFieldErrors, NoisePartOfASweptNoisePointsAtTheNoiseAxis) {
+  const nlohmann::json document = nlohmann::json::parse(
+      R"({"name": "x", "model": "sdp", "trials": 1, "sweep": {"noise": [0.01, 0.02]}})");
+  const ExperimentSpec spec = parse_experiment(document);
+  const auto mapped = map_field_errors({{"noise_sensor", "m"}}, document, spec.points.at(1));
+  ASSERT_EQ(mapped.size(), 1u);
+  EXPECT_EQ(mapped[0].pointer, "/sweep/noise/1");
+}
+
+}  // namespace
+}  // namespace bikeofc::spec

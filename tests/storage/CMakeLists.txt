@@ -1,0 +1,7 @@
+# The SQLite result store, on real database files in per-test temporary directories.
+find_package(SQLite3 REQUIRED)
+file(GLOB BIKEOFC_STORAGE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(storage_tests ${BIKEOFC_STORAGE_TEST_SOURCES})
+# SQLite directly too: the tests read the views as a user of the sqlite3 shell would.
+target_link_libraries(storage_tests PRIVATE bikeofc_storage SQLite::SQLite3 GTest::gtest_main)
+gtest_discover_tests(storage_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS storage)

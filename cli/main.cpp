@@ -23,6 +23,10 @@ int main(int argc, char** argv) {
   register_plot_command(app);
   register_results_command(app);
   register_experiments_command(app);
+  register_run_command(app);
+  register_submit_command(app);
+  register_status_command(app);
+  register_cancel_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& help) {

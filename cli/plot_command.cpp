@@ -117,7 +117,8 @@ void run(const PlotOptions& options) {
     const std::string data = gnuplot_quote(data_file);
     gp << "set terminal " << terminal << "\nset output " << gnuplot_quote(out) << "\n"
        << "set multiplot layout 2,1 title " << gnuplot_quote(title) << " font ',12'\n"
-       << "set grid\nset key outside right top\nset lmargin 10\nset rmargin 30\n"
+       << "set grid\nset key below horizontal\nset lmargin 10\nset rmargin 10\n"
+       << "set offsets graph 0.03, graph 0.03, 0, 0\n"
        << (log_x ? "set logscale x\n" : "")
        << "set xlabel " << gnuplot_quote(axis_label(x_axis)) << "\n"
        << "set title 'A: trials with skid (95% Wilson interval)'\n"

@@ -1,0 +1,37 @@
+// `bikeofc cancel ID [--domain N]`: the coordinator stops assigning the experiment's jobs
+// and marks it cancelled (results of jobs still running are dropped). Exit 2 when there is
+// no such running experiment.
+
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "bikeofc/protocol/coordinator_client.hpp"
+#include "commands.hpp"
+
+namespace bikeofc::cli {
+
+void register_cancel_command(CLI::App& app) {
+  struct Options {
+    std::int64_t id = 0;
+    int domain = 0;
+    double timeout = 20.0;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* command = app.add_subcommand("cancel", "Cancel a running experiment");
+  command->add_option("ID", options->id, "Experiment id")->required()->check(CLI::PositiveNumber);
+  command->add_option("--domain", options->domain, "DDS domain id of the coordinator")->check(CLI::Range(0, 232));
+  command->add_option("--timeout", options->timeout, "Seconds to wait for the coordinator")->check(CLI::PositiveNumber);
+  command->callback([options] {
+    protocol::CoordinatorClient client(options->domain);
+    const protocol::Reply reply =
+        client.call(protocol::RequestKind::cancel, options->id, "",
+                    std::chrono::milliseconds(static_cast<long long>(options->timeout * 1000)));
+    if (reply.status == protocol::ReplyStatus::invalid) throw UsageError(reply.message);
+    if (reply.status != protocol::ReplyStatus::ok) throw std::runtime_error("coordinator: " + reply.message);
+    const auto answer = nlohmann::json::parse(reply.text);
+    std::cout << "cancelled experiment " << options->id << " (" << answer.value("trials_done", 0) << " trials done)\n";
+  });
+}
+
+}  // namespace bikeofc::cli

@@ -1,0 +1,272 @@
+// `bikeofc run SPEC.json [--db FILE] [--workers N] [--threads-per-worker T] [--domain N]`:
+// the embedded default. Validates the spec (exit 2 before anything starts), starts a
+// coordinator and N local workers on loopback DDS (deploy/cyclonedds-loopback.xml unless
+// CYCLONEDDS_URI is set; a random domain in 100..230 unless given), submits every
+// experiment of the file, shows progress (a bar on a terminal, a line every 5 s
+// otherwise), stops the services cleanly and prints each experiment's per-point table.
+// The services' logs go to FILE.log. Exit 1 if an experiment failed or was cancelled.
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <deque>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <random>
+#include <set>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "bikeofc/protocol/child_process.hpp"
+#include "bikeofc/protocol/coordinator_client.hpp"
+#include "bikeofc/protocol/deployment.hpp"
+#include "bikeofc/spec/experiment_spec.hpp"
+#include "commands.hpp"
+
+namespace bikeofc::cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::atomic<bool> interrupted{false};
+extern "C" void on_interrupt(int) { interrupted = true; }
+
+struct RunOptions {
+  std::string spec_path;
+  std::string database_path = "bikeofc.db";
+  std::string log_path;
+  int workers = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  int threads_per_worker = 1;
+  int domain = -1;
+  bool quiet = false;
+};
+
+struct Progress {
+  std::int64_t done = 0;
+  std::int64_t total = 0;
+  std::int64_t failed = 0;
+  std::size_t finished = 0;  // experiments done, failed or cancelled
+  std::size_t workers = 0;
+  std::map<std::int64_t, std::string> status;
+};
+
+Progress read_progress(protocol::CoordinatorClient& client, const std::set<std::int64_t>& ids) {
+  const protocol::Reply reply = client.call(protocol::RequestKind::status, 0, "", std::chrono::seconds(20));
+  if (reply.status != protocol::ReplyStatus::ok) throw std::runtime_error("coordinator: " + reply.message);
+  const auto answer = nlohmann::json::parse(reply.text);
+  Progress progress;
+  progress.workers = answer.value("workers", std::size_t{0});
+  for (const auto& experiment : answer.at("experiments")) {
+    const auto id = experiment.at("id").get<std::int64_t>();
+    if (!ids.contains(id)) continue;
+    progress.done += experiment.value("trials_done", std::int64_t{0});
+    progress.total += experiment.value("trials_total", std::int64_t{0});
+    progress.failed += experiment.value("trials_failed", std::int64_t{0});
+    const std::string status = experiment.value("status", "");
+    progress.status[id] = status;
+    if (status == "done" || status == "failed" || status == "cancelled") ++progress.finished;
+  }
+  return progress;
+}
+
+std::string format_seconds(double seconds) {
+  char text[32];
+  if (seconds < 100) std::snprintf(text, sizeof text, "%.0f s", seconds);
+  else if (seconds < 6000) std::snprintf(text, sizeof text, "%.1f min", seconds / 60);
+  else std::snprintf(text, sizeof text, "%.1f h", seconds / 3600);
+  return text;
+}
+
+/// Trials done, rate and ETA: a redrawn bar on a terminal, plain lines every 5 s otherwise.
+class ProgressDisplay {
+ public:
+  explicit ProgressDisplay(bool quiet) : quiet_(quiet), terminal_(isatty(STDERR_FILENO) != 0) {}
+
+  void update(const Progress& progress) {
+    const auto now = Clock::now();
+    samples_.emplace_back(now, progress.done);
+    while (samples_.size() > 2 && now - samples_.front().first > std::chrono::seconds(10)) samples_.pop_front();
+    if (quiet_) return;
+    const double span = std::chrono::duration<double>(samples_.back().first - samples_.front().first).count();
+    const double rate = span > 0.5 ? static_cast<double>(samples_.back().second - samples_.front().second) / span : 0;
+    const double fraction = progress.total > 0 ? static_cast<double>(progress.done) / static_cast<double>(progress.total) : 0;
+    const std::string eta = rate > 0 ? format_seconds(static_cast<double>(progress.total - progress.done) / rate) : "?";
+    char text[256];
+    if (terminal_) {
+      constexpr int width = 30;
+      const int filled = static_cast<int>(fraction * width);
+      std::string bar(static_cast<std::size_t>(filled), '#');
+      bar.append(static_cast<std::size_t>(width - filled), '.');
+      std::snprintf(text, sizeof text, "\r[%s] %lld/%lld trials %5.1f%%  %.0f/s  ETA %s  (%zu workers)   ", bar.c_str(),
+                    static_cast<long long>(progress.done), static_cast<long long>(progress.total), fraction * 100, rate,
+                    eta.c_str(), progress.workers);
+      std::cerr << text << std::flush;
+      drawn_ = true;
+    } else if (now - last_line_ >= std::chrono::seconds(5)) {
+      std::snprintf(text, sizeof text, "progress: %lld/%lld trials (%.1f%%), %.0f trials/s, ETA %s, %zu workers\n",
+                    static_cast<long long>(progress.done), static_cast<long long>(progress.total), fraction * 100, rate,
+                    eta.c_str(), progress.workers);
+      std::cerr << text << std::flush;
+      last_line_ = now;
+    }
+  }
+  void finish() {
+    if (drawn_) std::cerr << "\n";
+    drawn_ = false;
+  }
+
+ private:
+  bool quiet_;
+  bool terminal_;
+  bool drawn_ = false;
+  Clock::time_point last_line_ = Clock::now();
+  std::deque<std::pair<Clock::time_point, std::int64_t>> samples_;
+};
+
+std::string log_tail(const std::string& path) {
+  std::ifstream file(path);
+  std::deque<std::string> lines;
+  for (std::string line; std::getline(file, line);) {
+    lines.push_back(line);
+    if (lines.size() > 15) lines.pop_front();
+  }
+  std::string text;
+  for (const auto& line : lines) text += "  " + line + "\n";
+  return text;
+}
+
+/// The per-point table of one experiment: the same code path as `bikeofc results ID`
+/// (this executable, run as a child that writes to our stdout).
+void print_results(std::int64_t id, const std::string& database_path) {
+  std::error_code error;
+  const std::string self = std::filesystem::read_symlink("/proc/self/exe", error).string();
+  if (error) throw std::runtime_error("cannot find this executable to print the results");
+  std::cout << std::flush;
+  protocol::ChildProcess results({self, "results", std::to_string(id), "--db", database_path}, "");
+  const std::optional<int> code = results.wait_for(std::chrono::minutes(10));
+  if (code != 0) {
+    throw std::runtime_error("bikeofc results " + std::to_string(id) + " failed with status " +
+                             (code ? std::to_string(*code) : std::string("(timed out)")));
+  }
+}
+
+void run(const RunOptions& options) {
+  // Validate first: a bad spec exits 2 with nothing started and no database created.
+  const std::string text = read_spec_file(options.spec_path);
+  const std::vector<spec::ExperimentSpec> experiments = spec::parse_spec_text(text);
+  const std::string dds_uri = protocol::use_loopback_config_unless_set();
+  int domain = options.domain;
+  if (domain < 0) domain = std::uniform_int_distribution<int>(100, 230)(*std::make_unique<std::random_device>());
+  const std::string log_path = options.log_path.empty() ? options.database_path + ".log" : options.log_path;
+  const std::string coordinator_path = protocol::service_binary_path("bikeofc-coordinator");
+  const std::string worker_path = protocol::service_binary_path("bikeofc-worker");
+  if (!options.quiet) {
+    std::cerr << "bikeofc run: " << experiments.size() << " experiment(s), " << options.workers << " workers x "
+              << options.threads_per_worker << " threads, DDS domain " << domain
+              << (dds_uri.empty() ? "" : " (" + dds_uri + ")") << "; service logs: " << log_path << "\n";
+  }
+
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+  // The services get SIGTERM (a clean stop) should this process die without stopping them.
+  protocol::ChildProcess coordinator(
+      {coordinator_path, "--db", options.database_path, "--domain", std::to_string(domain)}, log_path, {}, SIGTERM);
+  std::vector<protocol::ChildProcess> workers;
+  for (int i = 0; i < options.workers; ++i) {
+    workers.emplace_back(std::vector<std::string>{worker_path, "--threads", std::to_string(options.threads_per_worker),
+                                                  "--domain", std::to_string(domain)},
+                         log_path, std::vector<std::string>{}, SIGTERM);
+  }
+  // Stops the services: SIGTERM to all at once (each leaves the domain cleanly; the
+  // coordinator stores what it has), then SIGKILL whatever still runs after a grace period.
+  auto stop_services = [&] {
+    for (auto& worker : workers) worker.send_signal(SIGTERM);
+    coordinator.send_signal(SIGTERM);
+    for (auto& worker : workers) worker.stop(std::chrono::seconds(10));
+    return coordinator.stop(std::chrono::seconds(20));
+  };
+  auto fail = [&](const std::string& message) {
+    stop_services();
+    throw std::runtime_error(message + "\nlast lines of " + log_path + ":\n" + log_tail(log_path));
+  };
+
+  protocol::CoordinatorClient client(domain);
+  const auto start_deadline = Clock::now() + std::chrono::seconds(30);
+  while (!client.wait_for_coordinator(std::chrono::milliseconds(100))) {
+    if (!coordinator.running()) fail("the coordinator exited at start");
+    if (Clock::now() > start_deadline) fail("the coordinator did not come up within 30 s");
+  }
+  const protocol::Reply reply = client.call(protocol::RequestKind::submit, 0, text, std::chrono::seconds(30));
+  if (reply.status == protocol::ReplyStatus::invalid) {
+    stop_services();
+    throw std::invalid_argument("the coordinator refused the spec:\n" + reply.message);
+  }
+  if (reply.status != protocol::ReplyStatus::ok) fail("coordinator: " + reply.message);
+  std::set<std::int64_t> ids;
+  const nlohmann::json answer = nlohmann::json::parse(reply.text);
+  for (const auto& id : answer.at("experiments")) ids.insert(id.get<std::int64_t>());
+  if (ids.empty()) fail("the coordinator accepted no experiment");
+
+  ProgressDisplay display(options.quiet);
+  Progress progress;
+  for (;;) {
+    progress = read_progress(client, ids);
+    display.update(progress);
+    if (progress.finished == ids.size()) break;
+    if (interrupted.load()) {
+      display.finish();
+      stop_services();
+      std::cerr << "interrupted; the experiments resume when a coordinator starts again on " << options.database_path
+                << "\n";
+      exit_status() = 1;
+      return;
+    }
+    if (!coordinator.running()) fail("the coordinator exited during the run");
+    const bool any_worker = std::any_of(workers.begin(), workers.end(), [](auto& worker) { return worker.running(); });
+    if (!any_worker) fail("every worker exited during the run");
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  display.finish();
+  if (const int code = stop_services(); code != 0) {
+    std::cerr << "warning: the coordinator exited with status " << code << " (see " << log_path << ")\n";
+  }
+
+  bool all_done = true;
+  for (const std::int64_t id : ids) {
+    if (id != *ids.begin()) std::cout << "\n";
+    print_results(id, options.database_path);
+    if (progress.status[id] != "done") all_done = false;
+  }
+  if (!all_done) {
+    std::cerr << "bikeofc run: not every experiment is done (see the status lines above)\n";
+    exit_status() = 1;
+  }
+}
+
+}  // namespace
+
+void register_run_command(CLI::App& app) {
+  auto options = std::make_shared<RunOptions>();
+  CLI::App* command = app.add_subcommand("run", "Run experiments with a local coordinator and workers (embedded)");
+  command->add_option("SPEC", options->spec_path, "Experiment spec (JSON; one experiment or {\"experiments\": [...]})")
+      ->required();
+  command->add_option("--db", options->database_path, "Result database (default bikeofc.db)");
+  command->add_option("--workers", options->workers, "Local worker processes (default: hardware cores)")
+      ->check(CLI::Range(1, 256));
+  command->add_option("--threads-per-worker", options->threads_per_worker, "Threads per worker (default 1)")
+      ->check(CLI::Range(1, 256));
+  command->add_option("--domain", options->domain, "DDS domain id (default: random in 100..230)")
+      ->check(CLI::Range(0, 232));
+  command->add_option("--log", options->log_path, "Service log file (default: the database path + .log)");
+  command->add_flag("--quiet", options->quiet, "No progress display");
+  command->callback([options] { run(*options); });
+}
+
+}  // namespace bikeofc::cli

@@ -1,0 +1,106 @@
+// `bikeofc status [ID] [--domain N | --db FILE] [--format table|json]`: progress per
+// experiment. By default it asks the coordinator on the DDS domain (which also knows the
+// current rate and results not yet stored); with --db it reads the database, without DDS.
+
+#include <cstdio>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "bikeofc/protocol/coordinator_client.hpp"
+#include "bikeofc/storage/result_store.hpp"
+#include "commands.hpp"
+
+namespace bikeofc::cli {
+namespace {
+
+std::string format_duration(double seconds) {
+  char text[32];
+  if (seconds < 90) std::snprintf(text, sizeof text, "%.0f s", seconds);
+  else if (seconds < 5400) std::snprintf(text, sizeof text, "%.1f min", seconds / 60);
+  else std::snprintf(text, sizeof text, "%.1f h", seconds / 3600);
+  return text;
+}
+
+void print_table(const nlohmann::json& experiments, std::ostream& out) {
+  char line[256];
+  std::snprintf(line, sizeof line, "%-5s %-24s %-10s %21s %8s %10s %10s\n", "ID", "NAME", "STATUS", "DONE/TOTAL",
+                "FAILED", "RATE/s", "ETA");
+  out << line;
+  for (const auto& e : experiments) {
+    const auto done = e.value("trials_done", std::int64_t{0});
+    const auto total = e.value("trials_total", std::int64_t{0});
+    const double rate = e.value("rate", 0.0);
+    const std::string status = e.value("status", "");
+    const bool active = status == "running" || status == "queued";
+    const std::string eta = active && rate > 0 ? format_duration(static_cast<double>(total - done) / rate) : "-";
+    const std::string rate_text = active && rate > 0 ? std::to_string(static_cast<long long>(rate)) : "-";
+    const std::string progress = std::to_string(done) + "/" + std::to_string(total);
+    std::snprintf(line, sizeof line, "%-5lld %-24.24s %-10s %21s %8lld %10s %10s\n",
+                  static_cast<long long>(e.value("id", std::int64_t{0})), e.value("name", "").c_str(), status.c_str(),
+                  progress.c_str(), static_cast<long long>(e.value("trials_failed", std::int64_t{0})),
+                  rate_text.c_str(), eta.c_str());
+    out << line;
+  }
+}
+
+nlohmann::json experiment_status_from_database(const std::string& database_path, std::int64_t id) {
+  storage::ResultStore store(database_path);
+  nlohmann::json list = nlohmann::json::array();
+  for (const storage::ExperimentRow& row : store.experiments()) {
+    if (id != 0 && row.id != id) continue;
+    list.push_back({{"id", row.id},
+                    {"name", row.name},
+                    {"status", row.status},
+                    {"trials_done", row.trials_done},
+                    {"trials_total", row.trials_total},
+                    {"trials_failed", row.trials_failed},
+                    {"created_at", row.created_at},
+                    {"updated_at", row.updated_at}});
+  }
+  return list;
+}
+
+}  // namespace
+
+void register_status_command(CLI::App& app) {
+  struct Options {
+    std::int64_t id = 0;
+    int domain = 0;
+    std::string database_path;
+    std::string format = "table";
+    double timeout = 20.0;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* command = app.add_subcommand("status", "Progress of experiments (all, or one)");
+  command->add_option("ID", options->id, "Experiment id (default: all)")->check(CLI::PositiveNumber);
+  auto* domain = command->add_option("--domain", options->domain, "Ask the coordinator on this DDS domain (default 0)")
+                     ->check(CLI::Range(0, 232));
+  command->add_option("--db", options->database_path, "Read this database instead of asking the coordinator")
+      ->excludes(domain);
+  command->add_option("--format", options->format, "table, or json (one object per line)")
+      ->check(CLI::IsMember({"table", "json"}));
+  command->add_option("--timeout", options->timeout, "Seconds to wait for the coordinator")->check(CLI::PositiveNumber);
+  command->callback([options] {
+    nlohmann::json experiments;
+    if (!options->database_path.empty()) {
+      experiments = experiment_status_from_database(options->database_path, options->id);
+      if (options->id != 0 && experiments.empty()) throw UsageError("no experiment " + std::to_string(options->id));
+    } else {
+      protocol::CoordinatorClient client(options->domain);
+      const protocol::Reply reply =
+          client.call(protocol::RequestKind::status, options->id, "",
+                      std::chrono::milliseconds(static_cast<long long>(options->timeout * 1000)));
+      if (reply.status == protocol::ReplyStatus::invalid) throw UsageError(reply.message);
+      if (reply.status != protocol::ReplyStatus::ok) throw std::runtime_error("coordinator: " + reply.message);
+      experiments = nlohmann::json::parse(reply.text).at("experiments");
+    }
+    if (options->format == "json") {
+      for (const auto& experiment : experiments) std::cout << experiment.dump() << "\n";
+    } else {
+      print_table(experiments, std::cout);
+    }
+  });
+}
+
+}  // namespace bikeofc::cli

@@ -1,0 +1,14 @@
+# bikeofc-coordinator: the service that owns the result database and hands out jobs
+# (coordinator_service.hpp). The logic is a library so that it can also run in-process.
+find_package(CLI11 REQUIRED)
+if(NOT TARGET bikeofc_storage)
+  message(STATUS "bikeofc-coordinator: skipped until storage/ exists")
+  return()
+endif()
+add_library(bikeofc_coordinator STATIC src/coordinator_service.cpp src/job_plan.cpp)
+target_include_directories(bikeofc_coordinator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(bikeofc_coordinator PUBLIC bikeofc_protocol bikeofc_spec bikeofc_storage bikeofc::core)
+
+add_executable(bikeofc-coordinator src/coordinator_main.cpp)
+target_link_libraries(bikeofc-coordinator PRIVATE bikeofc_coordinator CLI11::CLI11)
+install(TARGETS bikeofc-coordinator RUNTIME DESTINATION bin)

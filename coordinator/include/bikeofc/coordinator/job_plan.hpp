@@ -1,0 +1,39 @@
+#pragma once
+// How an experiment is cut into jobs: a job is a run of consecutive trials of one sweep
+// point, executed by one worker and returned as one message. Big enough that messaging
+// costs stay small (target: about 0.3 s of work), small enough that the work spreads over
+// the workers and a lost worker costs little.
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "bikeofc/spec/experiment_spec.hpp"
+
+namespace bikeofc::coordinator {
+
+struct Job {
+  std::int64_t experiment_id = 0;
+  std::int64_t point = 0;
+  std::int64_t first_trial = 0;
+  std::int32_t count = 0;
+};
+
+/// Trials per job: the spec's job_size when set; otherwise about 0.3 s of estimated work
+/// (see estimated_trial_seconds), at most 1/64 of the experiment's trials (so that even a
+/// small sweep spreads over many workers), then evened out so that a point's jobs have
+/// nearly equal sizes. Depends only on the spec, so a restarted coordinator cuts the same
+/// jobs. Always in [1, min(trials_per_point, protocol::max_job_trials)].
+std::int64_t job_size_for(const spec::ExperimentSpec& experiment);
+
+/// Rough cost of one trial on one core [s]: control intervals x a per-interval cost of the
+/// model (measured on the development machine; only used for job sizing).
+double estimated_trial_seconds(const spec::ExperimentSpec& experiment);
+
+/// The jobs covering every trial of `experiment` that is not in `stored` ((point, trial)
+/// pairs, sorted, as ResultStore::stored_trial_keys returns them), in point order. Jobs
+/// never cross a point and never exceed job_size_for(experiment) trials.
+std::vector<Job> plan_jobs(const spec::ExperimentSpec& experiment, std::int64_t experiment_id,
+                           const std::vector<std::pair<std::int64_t, std::int64_t>>& stored = {});
+
+}  // namespace bikeofc::coordinator

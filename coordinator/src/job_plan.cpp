@@ -1,0 +1,67 @@
+#include "bikeofc/coordinator/job_plan.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "bikeofc/protocol/messages.hpp"
+
+namespace bikeofc::coordinator {
+namespace {
+
+constexpr double target_job_seconds = 0.3;
+constexpr std::int64_t min_jobs_per_experiment = 64;
+
+}  // namespace
+
+double estimated_trial_seconds(const spec::ExperimentSpec& experiment) {
+  if (experiment.points.empty()) return 1e-3;
+  const core::PointSpec& point = experiment.points.front().point;
+  const double intervals = point.trial.duration / std::max(point.trial.control_interval(), 1e-9);
+  // Measured: about 1 us per control interval for the SDP with Dormand-Prince, 3 us for the BDP.
+  const double per_interval = point.model.kind == core::ModelKind::bdp ? 3e-6 : 1e-6;
+  return std::max(intervals * per_interval, 1e-6);
+}
+
+std::int64_t job_size_for(const spec::ExperimentSpec& experiment) {
+  const std::int64_t trials_per_point = std::max<std::int64_t>(experiment.trials_per_point, 1);
+  std::int64_t size = experiment.job_size;
+  if (size <= 0) {
+    size = static_cast<std::int64_t>(target_job_seconds / estimated_trial_seconds(experiment));
+    const std::int64_t spread = (experiment.trials_total() + min_jobs_per_experiment - 1) / min_jobs_per_experiment;
+    size = std::min(size, std::max<std::int64_t>(spread, 1));
+  }
+  size = std::clamp<std::int64_t>(size, 1, std::min<std::int64_t>(trials_per_point, protocol::max_job_trials));
+  // Even out: ceil(T / ceil(T / size)) gives the same number of jobs, of nearly equal size.
+  const std::int64_t jobs = (trials_per_point + size - 1) / size;
+  return (trials_per_point + jobs - 1) / jobs;
+}
+
+std::vector<Job> plan_jobs(const spec::ExperimentSpec& experiment, std::int64_t experiment_id,
+                           const std::vector<std::pair<std::int64_t, std::int64_t>>& stored) {
+  const std::int64_t size = job_size_for(experiment);
+  std::vector<Job> jobs;
+  auto next_stored = stored.begin();
+  for (const spec::SweepPoint& point : experiment.points) {
+    // Jobs are aligned to multiples of `size` so a resumed experiment cuts the same jobs.
+    for (std::int64_t start = 0; start < experiment.trials_per_point; start += size) {
+      const std::int64_t end = std::min(start + size, experiment.trials_per_point);
+      std::int64_t run_start = start;
+      for (std::int64_t trial = start; trial < end; ++trial) {
+        while (next_stored != stored.end() && *next_stored < std::make_pair(point.index, trial)) ++next_stored;
+        const bool is_stored = next_stored != stored.end() && *next_stored == std::make_pair(point.index, trial);
+        if (is_stored) {
+          if (trial > run_start) {
+            jobs.push_back({experiment_id, point.index, run_start, static_cast<std::int32_t>(trial - run_start)});
+          }
+          run_start = trial + 1;
+        }
+      }
+      if (end > run_start) {
+        jobs.push_back({experiment_id, point.index, run_start, static_cast<std::int32_t>(end - run_start)});
+      }
+    }
+  }
+  return jobs;
+}
+
+}  // namespace bikeofc::coordinator

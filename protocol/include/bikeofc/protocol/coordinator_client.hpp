@@ -1,0 +1,36 @@
+#pragma once
+// The client side of the request topics (`bikeofc submit`, `status`, `cancel`, `run`):
+// sends a Request and waits for the coordinator's Reply with the same request id.
+
+#include <chrono>
+#include <cstdint>
+#include <string>
+
+#include "bikeofc/protocol/endpoints.hpp"
+
+namespace bikeofc::protocol {
+
+class CoordinatorClient {
+ public:
+  /// @throws DdsError if the domain cannot be joined.
+  explicit CoordinatorClient(dds_domainid_t domain);
+
+  /// Waits until a coordinator's request reader and reply writer are matched.
+  /// Returns false on timeout (no coordinator running on this domain).
+  bool wait_for_coordinator(std::chrono::milliseconds timeout);
+
+  /// Sends the request (repeated every second until answered: the coordinator answers a
+  /// repeated request id without redoing it) and returns the reply.
+  /// @throws std::runtime_error if no coordinator answers within `timeout`.
+  Reply call(RequestKind kind, std::int64_t experiment_id, const std::string& text,
+             std::chrono::milliseconds timeout);
+
+ private:
+  dds_domainid_t domain_;
+  Participant participant_;
+  Writer<Request> request_writer_;
+  Reader<Reply> reply_reader_;
+  WaitSet waitset_;
+};
+
+}  // namespace bikeofc::protocol

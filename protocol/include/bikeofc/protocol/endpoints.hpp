@@ -1,0 +1,76 @@
+#pragma once
+// Typed writers and readers of the protocol's topics. Each message type has one topic with
+// one QoS, chosen in endpoints.cpp and summarised here:
+//
+//   topic                  key                 reliability  durability       history
+//   bikeofc_worker_status  worker_id           reliable     transient-local  keep-last 1
+//   bikeofc_job            worker_id, slot     reliable     transient-local  keep-last 1
+//                          (written in the worker's partition, partition_for_worker)
+//   bikeofc_job_result     none                reliable     volatile         keep-all
+//   bikeofc_request        none                reliable     volatile         keep-all
+//   bikeofc_reply          none                reliable     transient-local  keep-last 32
+//   bikeofc_worker_notice  none                reliable     transient-local  keep-last 32
+//
+// Liveliness is the participant's lease (deploy/cyclonedds-loopback.xml: 1 s): when a
+// worker dies its WorkerStatus instance becomes not-alive-no-writers at the coordinator.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bikeofc/protocol/dds_handles.hpp"
+#include "bikeofc/protocol/messages.hpp"
+
+namespace bikeofc::protocol {
+
+/// The partition of the job topic in which the coordinator writes one worker's jobs, so
+/// that only that worker receives them (DDS-NOTES.md: every reader gets every sample).
+std::string partition_for_worker(const std::string& worker_id);
+
+/// One sample taken from a reader.
+template <class Message>
+struct Received {
+  std::optional<Message> message;  // absent: an instance-state change, or malformed
+  std::string malformed;           // why the sample was dropped; empty when it was fine
+  dds_instance_handle_t instance = 0;
+  bool alive = true;  // false: the instance's writers are gone or it was disposed
+};
+
+/// Each endpoint owns its topic entity (Cyclone shares the topic underneath).
+template <class Message>
+class Writer {
+ public:
+  /// `partition`: empty for the default partition.
+  explicit Writer(const Participant& participant, const std::string& partition = "");
+  /// @throws DdsError if the write fails (e.g. a reliable write blocked too long).
+  void write(const Message& message) const;
+  /// Unregisters the instance of `message`'s key (keyed topics), freeing its history.
+  void unregister(const Message& message) const;
+  /// Readers currently matched (publication-matched status).
+  std::int32_t matched_readers() const;
+  dds_entity_t handle() const { return entity_.handle(); }
+
+ private:
+  Entity topic_;  // members are destroyed in reverse order: writer, publisher, topic
+  Entity publisher_;
+  Entity entity_;
+};
+
+template <class Message>
+class Reader {
+ public:
+  explicit Reader(const Participant& participant, const std::string& partition = "");
+  /// Takes every available sample. A sample that fails validation (wrong protocol
+  /// version, out-of-range fields) comes back with `malformed` set and no message.
+  std::vector<Received<Message>> take() const;
+  std::int32_t matched_writers() const;
+  dds_entity_t handle() const { return entity_.handle(); }
+
+ private:
+  Entity topic_;
+  Entity subscriber_;
+  Entity entity_;
+};
+
+}  // namespace bikeofc::protocol

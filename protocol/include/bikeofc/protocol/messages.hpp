@@ -1,0 +1,103 @@
+#pragma once
+// The messages of schemas/bikeofc.idl as C++ values. The wire types stay inside the
+// protocol library; endpoints.hpp converts on write and validates on take.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "bikeofc/core/trial_result.hpp"
+
+namespace bikeofc::protocol {
+
+/// Must equal PROTOCOL_VERSION of schemas/bikeofc.idl (checked at compile time). Bump both
+/// whenever a message changes meaning; receivers drop other versions.
+inline constexpr std::int32_t protocol_version = 1;
+
+/// The most trials one job may hold: bounds a JobResult to about 9 MB.
+inline constexpr std::int32_t max_job_trials = 100'000;
+
+enum class WorkerState { ready, stopping };
+
+/// Worker -> coordinator, keyed by worker_id: "I exist, with these slots and this build".
+struct WorkerStatus {
+  std::string worker_id;    // unique per process: "<host>-<pid>-<random hex>"
+  std::string worker_name;  // "<host>:<pid>", stored with every trial
+  std::string core_version;
+  std::string build_flags;
+  std::int32_t slots = 0;
+  WorkerState state = WorkerState::ready;
+  std::int64_t trials_executed = 0;
+};
+
+/// Coordinator -> worker (in the worker's partition), keyed by (worker_id, slot).
+struct JobAssignment {
+  std::string worker_id;
+  std::int32_t slot = 0;
+  std::string coordinator_id;
+  std::uint64_t assignment_id = 0;
+  std::int64_t experiment_id = 0;
+  std::int64_t point = 0;
+  std::uint64_t seed = 0;
+  std::int64_t first_trial = 0;
+  std::int32_t count = 0;
+  std::string point_json;
+};
+
+struct TrialOutcome {
+  std::int64_t trial = 0;
+  core::TrialResult result;
+  double run_seconds = 0.0;
+};
+
+/// Worker -> coordinator, keyless: the outcome of one whole job.
+struct JobResult {
+  std::string worker_id;
+  std::string worker_name;
+  std::string coordinator_id;
+  std::uint64_t assignment_id = 0;
+  std::int32_t slot = 0;
+  std::int64_t experiment_id = 0;
+  std::int64_t point = 0;
+  std::int64_t first_trial = 0;
+  std::int32_t count = 0;
+  bool ok = false;
+  std::string error;  // the worker's error text when !ok
+  std::string core_version;
+  std::string build_flags;
+  std::vector<TrialOutcome> trials;  // `count` entries, trials first_trial.. in order, when ok
+};
+
+enum class RequestKind { submit, cancel, status };
+
+/// Client -> coordinator.
+struct Request {
+  std::string request_id;
+  std::string client;
+  RequestKind kind = RequestKind::status;
+  std::int64_t experiment_id = 0;
+  std::string text;
+};
+
+enum class ReplyStatus { ok, invalid, error };
+
+/// Coordinator -> client, keyless; the client keeps the replies with its request_id.
+struct Reply {
+  std::string request_id;
+  std::string coordinator_id;
+  ReplyStatus status = ReplyStatus::ok;
+  std::string message;
+  std::string text;
+};
+
+enum class NoticeKind { rejected };
+
+/// Coordinator -> worker, keyless; the worker keeps the notices with its worker_id.
+struct WorkerNotice {
+  std::string worker_id;
+  std::string coordinator_id;
+  NoticeKind kind = NoticeKind::rejected;
+  std::string message;
+};
+
+}  // namespace bikeofc::protocol

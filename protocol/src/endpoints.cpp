@@ -1,0 +1,435 @@
+#include "bikeofc/protocol/endpoints.hpp"
+
+#include <array>
+#include <cmath>
+
+#include "bikeofc.h"  // generated from schemas/bikeofc.idl
+
+namespace bikeofc::protocol {
+
+static_assert(protocol_version == bikeofc_msg_PROTOCOL_VERSION,
+              "messages.hpp and schemas/bikeofc.idl disagree on the protocol version");
+
+std::string partition_for_worker(const std::string& worker_id) {
+  return "bikeofc.w." + worker_id;
+}
+
+namespace {
+
+// The wire structs point into the message's own strings: dds_write only reads them.
+char* wire_string(const std::string& text) { return const_cast<char*>(text.c_str()); }
+std::string from_wire_string(const char* text) { return text ? std::string(text) : std::string(); }
+
+bool version_ok(std::int32_t version, std::string& why) {
+  if (version == protocol_version) return true;
+  why = "protocol version " + std::to_string(version) + ", expected " +
+        std::to_string(protocol_version);
+  return false;
+}
+
+template <class Message>
+struct Traits;
+
+template <>
+struct Traits<WorkerStatus> {
+  using Wire = bikeofc_msg_WorkerStatus;
+  static constexpr const char* topic = "bikeofc_worker_status";
+  static const dds_topic_descriptor_t* descriptor() { return &bikeofc_msg_WorkerStatus_desc; }
+  static void qos(Qos& qos) { qos.reliable().transient_local().keep_last(1); }
+  static Wire to_wire(const WorkerStatus& m) {
+    Wire w{};
+    w.worker_id = wire_string(m.worker_id);
+    w.protocol_version = protocol_version;
+    w.worker_name = wire_string(m.worker_name);
+    w.core_version = wire_string(m.core_version);
+    w.build_flags = wire_string(m.build_flags);
+    w.slots = m.slots;
+    w.state = m.state == WorkerState::ready ? bikeofc_msg_WORKER_READY : bikeofc_msg_WORKER_STOPPING;
+    w.trials_executed = m.trials_executed;
+    return w;
+  }
+  static std::optional<WorkerStatus> from_wire(const Wire& w, std::string& why) {
+    if (!version_ok(w.protocol_version, why)) return std::nullopt;
+    WorkerStatus m;
+    m.worker_id = from_wire_string(w.worker_id);
+    m.worker_name = from_wire_string(w.worker_name);
+    m.core_version = from_wire_string(w.core_version);
+    m.build_flags = from_wire_string(w.build_flags);
+    m.slots = w.slots;
+    m.trials_executed = w.trials_executed;
+    if (m.worker_id.empty()) why = "empty worker_id";
+    else if (w.slots < 0 || w.slots > 4096) why = "slots = " + std::to_string(w.slots) + ": must be in [0, 4096]";
+    else if (w.state != bikeofc_msg_WORKER_READY && w.state != bikeofc_msg_WORKER_STOPPING) why = "bad state";
+    if (!why.empty()) return std::nullopt;
+    m.state = w.state == bikeofc_msg_WORKER_READY ? WorkerState::ready : WorkerState::stopping;
+    return m;
+  }
+};
+
+template <>
+struct Traits<JobAssignment> {
+  using Wire = bikeofc_msg_JobAssignment;
+  static constexpr const char* topic = "bikeofc_job";
+  static const dds_topic_descriptor_t* descriptor() { return &bikeofc_msg_JobAssignment_desc; }
+  // Keep-last 1 per (worker, slot) loses nothing: a slot's next job is written only after
+  // the previous job's result arrived. Transient-local covers a reader not yet matched.
+  static void qos(Qos& qos) { qos.reliable().transient_local().keep_last(1); }
+  static Wire to_wire(const JobAssignment& m) {
+    Wire w{};
+    w.worker_id = wire_string(m.worker_id);
+    w.slot = m.slot;
+    w.protocol_version = protocol_version;
+    w.coordinator_id = wire_string(m.coordinator_id);
+    w.assignment_id = m.assignment_id;
+    w.experiment_id = m.experiment_id;
+    w.point = m.point;
+    w.seed = m.seed;
+    w.first_trial = m.first_trial;
+    w.count = m.count;
+    w.point_json = wire_string(m.point_json);
+    return w;
+  }
+  static std::optional<JobAssignment> from_wire(const Wire& w, std::string& why) {
+    if (!version_ok(w.protocol_version, why)) return std::nullopt;
+    JobAssignment m;
+    m.worker_id = from_wire_string(w.worker_id);
+    m.slot = w.slot;
+    m.coordinator_id = from_wire_string(w.coordinator_id);
+    m.assignment_id = w.assignment_id;
+    m.experiment_id = w.experiment_id;
+    m.point = w.point;
+    m.seed = w.seed;
+    m.first_trial = w.first_trial;
+    m.count = w.count;
+    m.point_json = from_wire_string(w.point_json);
+    if (w.slot < 0) why = "slot = " + std::to_string(w.slot) + ": must be >= 0";
+    else if (w.point < 0 || w.first_trial < 0) why = "negative point or first_trial";
+    else if (w.count <= 0 || w.count > max_job_trials) {
+      why = "count = " + std::to_string(w.count) + ": must be in [1, " + std::to_string(max_job_trials) + "]";
+    }
+    if (!why.empty()) return std::nullopt;
+    return m;
+  }
+};
+
+template <>
+struct Traits<JobResult> {
+  using Wire = bikeofc_msg_JobResult;
+  static constexpr const char* topic = "bikeofc_job_result";
+  static const dds_topic_descriptor_t* descriptor() { return &bikeofc_msg_JobResult_desc; }
+  static void qos(Qos& qos) { qos.reliable(DDS_SECS(1)).volatile_durability().keep_all(); }
+  struct Holder {
+    Wire wire{};
+    std::vector<bikeofc_msg_TrialOutcome> outcomes;
+  };
+  static void to_wire(const JobResult& m, Holder& h) {
+    Wire& w = h.wire;
+    w.protocol_version = protocol_version;
+    w.worker_id = wire_string(m.worker_id);
+    w.worker_name = wire_string(m.worker_name);
+    w.coordinator_id = wire_string(m.coordinator_id);
+    w.assignment_id = m.assignment_id;
+    w.slot = m.slot;
+    w.experiment_id = m.experiment_id;
+    w.point = m.point;
+    w.first_trial = m.first_trial;
+    w.count = m.count;
+    w.ok = m.ok;
+    w.error = wire_string(m.error);
+    w.core_version = wire_string(m.core_version);
+    w.build_flags = wire_string(m.build_flags);
+    h.outcomes.resize(m.trials.size());
+    for (std::size_t i = 0; i < m.trials.size(); ++i) {
+      const TrialOutcome& t = m.trials[i];
+      bikeofc_msg_TrialOutcome& o = h.outcomes[i];
+      o.trial = t.trial;
+      o.skid = t.result.skid;
+      o.fell = t.result.fell;
+      o.skid_time = t.result.skid_time;
+      o.rms_cog_lean = t.result.rms_cog_lean;
+      o.max_curvature = t.result.max_curvature;
+      o.max_steer_rate = t.result.max_steer_rate;
+      o.rms_steer = t.result.rms_steer;
+      o.rms_upper_lean = t.result.rms_upper_lean;
+      o.intervals = t.result.intervals;
+      o.run_seconds = t.run_seconds;
+    }
+    w.trials._maximum = w.trials._length = static_cast<std::uint32_t>(h.outcomes.size());
+    w.trials._buffer = h.outcomes.data();
+    w.trials._release = false;
+  }
+  static std::optional<JobResult> from_wire(const Wire& w, std::string& why) {
+    if (!version_ok(w.protocol_version, why)) return std::nullopt;
+    JobResult m;
+    m.worker_id = from_wire_string(w.worker_id);
+    m.worker_name = from_wire_string(w.worker_name);
+    m.coordinator_id = from_wire_string(w.coordinator_id);
+    m.assignment_id = w.assignment_id;
+    m.slot = w.slot;
+    m.experiment_id = w.experiment_id;
+    m.point = w.point;
+    m.first_trial = w.first_trial;
+    m.count = w.count;
+    m.ok = w.ok;
+    m.error = from_wire_string(w.error);
+    m.core_version = from_wire_string(w.core_version);
+    m.build_flags = from_wire_string(w.build_flags);
+    if (m.ok && w.trials._length != static_cast<std::uint32_t>(std::max(w.count, 0))) {
+      why = "ok result with " + std::to_string(w.trials._length) + " trials, count " +
+            std::to_string(w.count);
+      return std::nullopt;
+    }
+    m.trials.reserve(w.trials._length);
+    for (std::uint32_t i = 0; i < w.trials._length; ++i) {
+      const bikeofc_msg_TrialOutcome& o = w.trials._buffer[i];
+      TrialOutcome t;
+      t.trial = o.trial;
+      t.result.skid = o.skid;
+      t.result.fell = o.fell;
+      t.result.skid_time = o.skid_time;
+      t.result.rms_cog_lean = o.rms_cog_lean;
+      t.result.max_curvature = o.max_curvature;
+      t.result.max_steer_rate = o.max_steer_rate;
+      t.result.rms_steer = o.rms_steer;
+      t.result.rms_upper_lean = o.rms_upper_lean;
+      t.result.intervals = o.intervals;
+      t.run_seconds = o.run_seconds;
+      if (t.trial != m.first_trial + i) {
+        why = "trial " + std::to_string(t.trial) + " out of order (expected " +
+              std::to_string(m.first_trial + i) + ")";
+        return std::nullopt;
+      }
+      m.trials.push_back(t);
+    }
+    return m;
+  }
+};
+
+template <>
+struct Traits<Request> {
+  using Wire = bikeofc_msg_Request;
+  static constexpr const char* topic = "bikeofc_request";
+  static const dds_topic_descriptor_t* descriptor() { return &bikeofc_msg_Request_desc; }
+  static void qos(Qos& qos) { qos.reliable().volatile_durability().keep_all(); }
+  static Wire to_wire(const Request& m) {
+    Wire w{};
+    w.protocol_version = protocol_version;
+    w.request_id = wire_string(m.request_id);
+    w.client = wire_string(m.client);
+    w.kind = m.kind == RequestKind::submit   ? bikeofc_msg_REQUEST_SUBMIT
+             : m.kind == RequestKind::cancel ? bikeofc_msg_REQUEST_CANCEL
+                                             : bikeofc_msg_REQUEST_STATUS;
+    w.experiment_id = m.experiment_id;
+    w.text = wire_string(m.text);
+    return w;
+  }
+  static std::optional<Request> from_wire(const Wire& w, std::string& why) {
+    if (!version_ok(w.protocol_version, why)) return std::nullopt;
+    Request m;
+    m.request_id = from_wire_string(w.request_id);
+    m.client = from_wire_string(w.client);
+    m.experiment_id = w.experiment_id;
+    m.text = from_wire_string(w.text);
+    switch (w.kind) {
+      case bikeofc_msg_REQUEST_SUBMIT: m.kind = RequestKind::submit; break;
+      case bikeofc_msg_REQUEST_CANCEL: m.kind = RequestKind::cancel; break;
+      case bikeofc_msg_REQUEST_STATUS: m.kind = RequestKind::status; break;
+      default: why = "unknown request kind " + std::to_string(static_cast<int>(w.kind)); return std::nullopt;
+    }
+    if (m.request_id.empty()) {
+      why = "empty request_id";
+      return std::nullopt;
+    }
+    return m;
+  }
+};
+
+template <>
+struct Traits<Reply> {
+  using Wire = bikeofc_msg_Reply;
+  static constexpr const char* topic = "bikeofc_reply";
+  // Transient-local with a short history: a client whose reader matched a moment after
+  // the coordinator replied still gets its reply.
+  static void qos(Qos& qos) { qos.reliable().transient_local().keep_last(32); }
+  static const dds_topic_descriptor_t* descriptor() { return &bikeofc_msg_Reply_desc; }
+  static Wire to_wire(const Reply& m) {
+    Wire w{};
+    w.protocol_version = protocol_version;
+    w.request_id = wire_string(m.request_id);
+    w.coordinator_id = wire_string(m.coordinator_id);
+    w.status = m.status == ReplyStatus::ok        ? bikeofc_msg_REPLY_OK
+               : m.status == ReplyStatus::invalid ? bikeofc_msg_REPLY_INVALID
+                                                  : bikeofc_msg_REPLY_ERROR;
+    w.message = wire_string(m.message);
+    w.text = wire_string(m.text);
+    return w;
+  }
+  static std::optional<Reply> from_wire(const Wire& w, std::string& why) {
+    if (!version_ok(w.protocol_version, why)) return std::nullopt;
+    Reply m;
+    m.request_id = from_wire_string(w.request_id);
+    m.coordinator_id = from_wire_string(w.coordinator_id);
+    m.message = from_wire_string(w.message);
+    m.text = from_wire_string(w.text);
+    switch (w.status) {
+      case bikeofc_msg_REPLY_OK: m.status = ReplyStatus::ok; break;
+      case bikeofc_msg_REPLY_INVALID: m.status = ReplyStatus::invalid; break;
+      case bikeofc_msg_REPLY_ERROR: m.status = ReplyStatus::error; break;
+      default: why = "unknown reply status"; return std::nullopt;
+    }
+    return m;
+  }
+};
+
+template <>
+struct Traits<WorkerNotice> {
+  using Wire = bikeofc_msg_WorkerNotice;
+  static constexpr const char* topic = "bikeofc_worker_notice";
+  static void qos(Qos& qos) { qos.reliable().transient_local().keep_last(32); }
+  static const dds_topic_descriptor_t* descriptor() { return &bikeofc_msg_WorkerNotice_desc; }
+  static Wire to_wire(const WorkerNotice& m) {
+    Wire w{};
+    w.protocol_version = protocol_version;
+    w.worker_id = wire_string(m.worker_id);
+    w.coordinator_id = wire_string(m.coordinator_id);
+    w.kind = bikeofc_msg_NOTICE_REJECTED;
+    w.message = wire_string(m.message);
+    return w;
+  }
+  static std::optional<WorkerNotice> from_wire(const Wire& w, std::string& why) {
+    if (!version_ok(w.protocol_version, why)) return std::nullopt;
+    if (w.kind != bikeofc_msg_NOTICE_REJECTED) {
+      why = "unknown notice kind";
+      return std::nullopt;
+    }
+    WorkerNotice m;
+    m.worker_id = from_wire_string(w.worker_id);
+    m.coordinator_id = from_wire_string(w.coordinator_id);
+    m.kind = NoticeKind::rejected;
+    m.message = from_wire_string(w.message);
+    return m;
+  }
+};
+
+// Writing: JobResult needs storage for its sequence; the others convert in place.
+template <class Message>
+dds_return_t write_message(dds_entity_t writer, const Message& message, bool unregister) {
+  if constexpr (std::is_same_v<Message, JobResult>) {
+    typename Traits<JobResult>::Holder holder;
+    Traits<JobResult>::to_wire(message, holder);
+    return unregister ? dds_unregister_instance(writer, &holder.wire) : dds_write(writer, &holder.wire);
+  } else {
+    const auto wire = Traits<Message>::to_wire(message);
+    return unregister ? dds_unregister_instance(writer, &wire) : dds_write(writer, &wire);
+  }
+}
+
+Entity create_topic(const Participant& participant, const dds_topic_descriptor_t* descriptor,
+                    const char* name) {
+  return Entity(check_dds(dds_create_topic(participant.handle(), descriptor, name, nullptr, nullptr),
+                          "dds_create_topic"));
+}
+
+}  // namespace
+
+template <class Message>
+Writer<Message>::Writer(const Participant& participant, const std::string& partition)
+    : topic_(create_topic(participant, Traits<Message>::descriptor(), Traits<Message>::topic)) {
+  dds_entity_t parent = participant.handle();
+  if (!partition.empty()) {
+    Qos publisher_qos;
+    publisher_qos.partition(partition);
+    publisher_ = Entity(check_dds(dds_create_publisher(participant.handle(), publisher_qos.get(), nullptr),
+                                  "dds_create_publisher"));
+    parent = publisher_.handle();
+  }
+  Qos qos;
+  Traits<Message>::qos(qos);
+  entity_ = Entity(check_dds(dds_create_writer(parent, topic_.handle(), qos.get(), nullptr),
+                             "dds_create_writer"));
+}
+
+template <class Message>
+void Writer<Message>::write(const Message& message) const {
+  check_dds(write_message(entity_.handle(), message, false), Traits<Message>::topic);
+}
+
+template <class Message>
+void Writer<Message>::unregister(const Message& message) const {
+  // An instance never written cannot be unregistered; that is not an error here.
+  (void)write_message(entity_.handle(), message, true);
+}
+
+template <class Message>
+std::int32_t Writer<Message>::matched_readers() const {
+  dds_publication_matched_status_t status{};
+  check_dds(dds_get_publication_matched_status(entity_.handle(), &status),
+            "dds_get_publication_matched_status");
+  return static_cast<std::int32_t>(status.current_count);
+}
+
+template <class Message>
+Reader<Message>::Reader(const Participant& participant, const std::string& partition)
+    : topic_(create_topic(participant, Traits<Message>::descriptor(), Traits<Message>::topic)) {
+  dds_entity_t parent = participant.handle();
+  if (!partition.empty()) {
+    Qos subscriber_qos;
+    subscriber_qos.partition(partition);
+    subscriber_ = Entity(check_dds(dds_create_subscriber(participant.handle(), subscriber_qos.get(), nullptr),
+                                   "dds_create_subscriber"));
+    parent = subscriber_.handle();
+  }
+  Qos qos;
+  Traits<Message>::qos(qos);
+  entity_ = Entity(check_dds(dds_create_reader(parent, topic_.handle(), qos.get(), nullptr),
+                             "dds_create_reader"));
+}
+
+template <class Message>
+std::vector<Received<Message>> Reader<Message>::take() const {
+  using Wire = typename Traits<Message>::Wire;
+  constexpr std::size_t batch = 64;
+  std::vector<Received<Message>> received;
+  for (;;) {
+    std::array<void*, batch> samples{};  // null: Cyclone lends its buffers
+    std::array<dds_sample_info_t, batch> infos{};
+    const dds_return_t count = dds_take(entity_.handle(), samples.data(), infos.data(), batch, batch);
+    if (count <= 0) break;
+    for (dds_return_t i = 0; i < count; ++i) {
+      Received<Message> r;
+      r.instance = infos[i].instance_handle;
+      r.alive = infos[i].instance_state == DDS_IST_ALIVE;
+      if (infos[i].valid_data) {
+        r.message = Traits<Message>::from_wire(*static_cast<const Wire*>(samples[i]), r.malformed);
+        if (!r.message && r.malformed.empty()) r.malformed = "invalid message";
+      }
+      received.push_back(std::move(r));
+    }
+    dds_return_loan(entity_.handle(), samples.data(), count);
+    if (static_cast<std::size_t>(count) < batch) break;
+  }
+  return received;
+}
+
+template <class Message>
+std::int32_t Reader<Message>::matched_writers() const {
+  dds_subscription_matched_status_t status{};
+  check_dds(dds_get_subscription_matched_status(entity_.handle(), &status),
+            "dds_get_subscription_matched_status");
+  return static_cast<std::int32_t>(status.current_count);
+}
+
+template class Writer<WorkerStatus>;
+template class Writer<JobAssignment>;
+template class Writer<JobResult>;
+template class Writer<Request>;
+template class Writer<Reply>;
+template class Writer<WorkerNotice>;
+template class Reader<WorkerStatus>;
+template class Reader<JobAssignment>;
+template class Reader<JobResult>;
+template class Reader<Request>;
+template class Reader<Reply>;
+template class Reader<WorkerNotice>;
+
+}  // namespace bikeofc::protocol

@@ -1,0 +1,71 @@
+// How experiments are cut into jobs, including a resumed experiment's missing trials.
+
+#include "bikeofc/coordinator/job_plan.hpp"
+
+#include <gtest/gtest.h>
+
+namespace bikeofc::coordinator {
+namespace {
+
+spec::ExperimentSpec experiment(int trials, int points, int job_size, double duration = 10) {
+  nlohmann::json document{{"name", "plan"},   {"model", "sdp"}, {"trials", trials}, {"duration", duration},
+                          {"dt", 0.01},       {"seed", 1},      {"parameters", {{"noise", 0.015}}},
+                          {"sweep", {{"speed_fraction", {{"linspace", {0.9, 1.1, points}}}}}}};
+  if (job_size > 0) document["job_size"] = job_size;
+  return spec::parse_experiment(document);
+}
+
+std::int64_t covered(const std::vector<Job>& jobs) {
+  std::int64_t trials = 0;
+  for (const Job& job : jobs) trials += job.count;
+  return trials;
+}
+
+TEST(JobPlan, SpecJobSizeIsEvenedOutWithinAPoint) {
+  const auto spec = experiment(100, 3, 30);
+  EXPECT_EQ(job_size_for(spec), 25);  // ceil(100 / ceil(100 / 30))
+  const auto jobs = plan_jobs(spec, 7);
+  ASSERT_EQ(jobs.size(), 12u);
+  EXPECT_EQ(covered(jobs), 300);
+  for (const Job& job : jobs) {
+    EXPECT_EQ(job.experiment_id, 7);
+    EXPECT_EQ(job.count, 25);
+    EXPECT_EQ(job.first_trial % 25, 0);
+  }
+}
+
+TEST(JobPlan, DefaultSizeTargetsAFractionOfASecondAndSpreadsSmallSweeps) {
+  const auto big = experiment(1000, 13, 0, 60);  // 3 ms per trial: ~100 trials per job
+  EXPECT_GE(job_size_for(big), 50);
+  EXPECT_LE(job_size_for(big), 200);
+  const auto small = experiment(8, 3, 0);  // 24 trials: one trial per job
+  EXPECT_EQ(job_size_for(small), 1);
+}
+
+TEST(JobPlan, ResumePlansExactlyTheMissingTrials) {
+  const auto spec = experiment(10, 2, 5);
+  // Point 0 fully stored, point 1 has trials 0, 1 and 7 stored.
+  std::vector<std::pair<std::int64_t, std::int64_t>> stored;
+  for (int t = 0; t < 10; ++t) stored.emplace_back(0, t);
+  stored.emplace_back(1, 0);
+  stored.emplace_back(1, 1);
+  stored.emplace_back(1, 7);
+  const auto jobs = plan_jobs(spec, 1, stored);
+  ASSERT_EQ(jobs.size(), 3u);
+  EXPECT_EQ(jobs[0].point, 1);
+  EXPECT_EQ(jobs[0].first_trial, 2);
+  EXPECT_EQ(jobs[0].count, 3);  // 2, 3, 4
+  EXPECT_EQ(jobs[1].first_trial, 5);
+  EXPECT_EQ(jobs[1].count, 2);  // 5, 6
+  EXPECT_EQ(jobs[2].first_trial, 8);
+  EXPECT_EQ(jobs[2].count, 2);  // 8, 9
+  EXPECT_TRUE(plan_jobs(spec, 1, [] {
+                std::vector<std::pair<std::int64_t, std::int64_t>> all;
+                for (int p = 0; p < 2; ++p)
+                  for (int t = 0; t < 10; ++t) all.emplace_back(p, t);
+                return all;
+              }()).empty());
+}
+
+}  // namespace
+}  // namespace bikeofc::coordinator

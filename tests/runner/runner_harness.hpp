@@ -1,0 +1,117 @@
+#pragma once
+// What every multi-process runner test owns, and releases even when it fails: a DDS
+// domain id no concurrent test run uses (a lock file per id), a temporary directory, and
+// the child processes (protocol::ChildProcess kills and reaps by PID on destruction).
+
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <list>
+#include <string>
+#include <vector>
+
+#include "bikeofc/protocol/child_process.hpp"
+#include "bikeofc/storage/result_store.hpp"
+
+namespace bikeofc::testing {
+
+/// A DDS domain id in 1..230 held for the lifetime of this object: the search starts at a
+/// hash of the test name and the PID, and takes the first id whose lock file
+/// (/tmp/bikeofc-test-domain-<id>.lock, flock) no other process holds.
+class DomainLease {
+ public:
+  explicit DomainLease(const std::string& test_name);
+  ~DomainLease();
+  DomainLease(const DomainLease&) = delete;
+  DomainLease& operator=(const DomainLease&) = delete;
+  int id() const { return id_; }
+
+ private:
+  int id_ = 0;
+  int fd_ = -1;
+};
+
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+/// One test's processes, domain and files. On destruction, kills the children still
+/// running; if the test failed, prints every log first.
+class RunnerHarness {
+ public:
+  RunnerHarness();
+  ~RunnerHarness();
+
+  int domain() const { return domain_.id(); }
+  /// A second domain, for runs that must not meet this test's coordinator (references).
+  int other_domain() const { return other_domain_.id(); }
+  std::filesystem::path file(const std::string& name) const { return dir_.path() / name; }
+  std::string write_file(const std::string& name, const std::string& text) const;
+  /// Every child's environment: CYCLONEDDS_URI (the loopback config) plus `extra`.
+  std::vector<std::string> environment(const std::vector<std::string>& extra = {}) const;
+
+  protocol::ChildProcess& start_coordinator(const std::string& database, const std::string& log_name,
+                                            const std::vector<std::string>& extra_env = {});
+  protocol::ChildProcess& start_worker(int threads, const std::string& log_name,
+                                       const std::vector<std::string>& extra_env = {});
+  /// Runs `bikeofc args...` to completion (killed after `timeout`).
+  CommandResult run_cli(const std::vector<std::string>& args, const std::vector<std::string>& extra_env = {},
+                        std::chrono::seconds timeout = std::chrono::seconds(120));
+  /// Starts `bikeofc args...` without waiting.
+  protocol::ChildProcess& start_cli(const std::vector<std::string>& args, const std::string& log_name);
+  std::string read_log(const std::string& log_name) const;
+
+ private:
+  std::string log_path(const std::string& log_name);
+  DomainLease domain_;
+  DomainLease other_domain_;
+  TempDir dir_;
+  std::list<protocol::ChildProcess> children_;
+  std::vector<std::string> logs_;
+};
+
+/// Polls `condition` every 50 ms until it holds (true) or `timeout` passes (false).
+bool wait_until(const std::function<bool()>& condition, std::chrono::milliseconds timeout);
+
+/// The experiment's row, read with a fresh connection (the coordinator writes meanwhile).
+std::optional<storage::ExperimentRow> read_experiment(const std::string& database, std::int64_t id);
+
+/// Every result column of every trial, in (point, trial) order, as exact values: the
+/// worker name and the run time are left out (they legitimately differ between runs).
+struct TrialRow {
+  std::int64_t point, trial;
+  std::uint64_t seed;
+  bool skid, fell;
+  double skid_time, rms_cog_lean, max_curvature, max_steer_rate, rms_steer, rms_upper_lean;
+  std::int32_t intervals;
+  std::string core_version, build_flags;
+  bool operator==(const TrialRow&) const = default;
+};
+std::vector<TrialRow> trial_rows(const std::string& database, std::int64_t experiment_id);
+
+/// rowid, point, trial, stored_at of every stored trial (to show rows are never rewritten).
+struct StoredRowIdentity {
+  std::int64_t rowid, point, trial;
+  std::string stored_at;
+  bool operator==(const StoredRowIdentity&) const = default;
+};
+std::vector<StoredRowIdentity> stored_row_identities(const std::string& database, std::int64_t experiment_id);
+
+/// The sum of "executed N trials" over a log's worker "stopping" lines.
+std::int64_t trials_executed_in_log(const std::string& log_text);
+
+}  // namespace bikeofc::testing

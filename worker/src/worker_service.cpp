@@ -1,0 +1,280 @@
+#include "bikeofc/worker/worker_service.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+#include "bikeofc/core/build_info.hpp"
+#include "bikeofc/core/trial.hpp"
+#include "bikeofc/protocol/endpoints.hpp"
+#include "bikeofc/protocol/process_identity.hpp"
+#include "bikeofc/protocol/service_log.hpp"
+#include "bikeofc/worker/prepared_point_cache.hpp"
+
+namespace bikeofc::worker {
+namespace {
+
+using protocol::JobAssignment;
+using protocol::JobResult;
+
+void log(const std::string& text) { protocol::log_line("worker", text); }
+
+std::string job_name(const JobAssignment& job) {
+  return "experiment " + std::to_string(job.experiment_id) + " point " + std::to_string(job.point) +
+         " trials " + std::to_string(job.first_trial) + "+" + std::to_string(job.count);
+}
+
+/// One slot: the job waiting for it and the thread that runs its jobs.
+struct Slot {
+  std::mutex mutex;
+  std::condition_variable wake;
+  std::optional<JobAssignment> pending;
+  // The job being run or last run, to ignore a duplicate delivery of the same assignment.
+  std::string current_coordinator;
+  std::uint64_t current_assignment = 0;
+  std::atomic<bool> preempt{false};
+};
+
+class Worker {
+ public:
+  Worker(const WorkerOptions& options, const std::atomic<bool>& stop)
+      : options_(options),
+        stop_(stop),
+        worker_id_(protocol::host_name() + "-" + std::to_string(getpid()) + "-" + protocol::random_hex(8)),
+        worker_name_(protocol::process_name()),
+        core_version_(options.core_version_override.empty() ? core::core_version()
+                                                            : options.core_version_override),
+        participant_(options.domain),
+        status_writer_(participant_),
+        result_writer_(participant_),
+        job_reader_(participant_, protocol::partition_for_worker(worker_id_)),
+        notice_reader_(participant_),
+        waitset_(participant_),
+        slots_(static_cast<std::size_t>(options.threads)) {
+    waitset_.attach_reader(job_reader_.handle());
+    waitset_.attach_reader(notice_reader_.handle());
+  }
+
+  WorkerSummary run() {
+    log(worker_name_ + " (id " + worker_id_ + ") starting: " + std::to_string(options_.threads) +
+        " threads, domain " + std::to_string(options_.domain) + ", core " + core_version_ + " [" +
+        core::build_flags() + "]");
+    std::vector<std::thread> threads;
+    for (std::size_t i = 0; i < slots_.size(); ++i) threads.emplace_back([this, i] { run_slot(i); });
+    announce(protocol::WorkerState::ready);
+    auto last_announce = std::chrono::steady_clock::now();
+    std::int64_t announced_trials = 0;
+    while (!stop_.load()) {
+      try {
+        waitset_.wait(DDS_MSECS(100));
+        take_jobs();
+        take_notices();
+        // The executed-trial count is informational; refresh it at most every 2 s.
+        const auto now = std::chrono::steady_clock::now();
+        if (now - last_announce > std::chrono::seconds(2) && announced_trials != trials_executed_.load()) {
+          announced_trials = trials_executed_.load();
+          announce(protocol::WorkerState::ready);
+          last_announce = now;
+        }
+      } catch (const std::exception& error) {
+        log(std::string("error (continuing): ") + error.what());
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      }
+    }
+    for (Slot& slot : slots_) {
+      std::lock_guard lock(slot.mutex);
+      slot.wake.notify_all();
+    }
+    for (std::thread& thread : threads) thread.join();
+    try {
+      announce(protocol::WorkerState::stopping);
+    } catch (const std::exception&) {
+      // Leaving anyway; the coordinator notices the participant going away.
+    }
+    WorkerSummary summary;
+    summary.trials_executed = trials_executed_.load();
+    summary.jobs_done = jobs_done_.load();
+    summary.jobs_failed = jobs_failed_.load();
+    summary.malformed_messages = malformed_;
+    log("stopping: executed " + std::to_string(summary.trials_executed) + " trials in " +
+        std::to_string(summary.jobs_done) + " jobs (" + std::to_string(summary.jobs_failed) +
+        " failed), " + std::to_string(summary.malformed_messages) + " malformed messages");
+    return summary;
+  }
+
+ private:
+  void announce(protocol::WorkerState state) {
+    protocol::WorkerStatus status;
+    status.worker_id = worker_id_;
+    status.worker_name = worker_name_;
+    status.core_version = core_version_;
+    status.build_flags = core::build_flags();
+    status.slots = static_cast<std::int32_t>(slots_.size());
+    status.state = state;
+    status.trials_executed = trials_executed_.load();
+    status_writer_.write(status);
+  }
+
+  void take_jobs() {
+    for (auto& received : job_reader_.take()) {
+      if (!received.malformed.empty()) {
+        ++malformed_;
+        log("dropped a malformed job assignment: " + received.malformed);
+        continue;
+      }
+      if (!received.message) continue;  // instance state change: the coordinator went away
+      JobAssignment& job = *received.message;
+      if (job.worker_id != worker_id_ || job.slot < 0 ||
+          static_cast<std::size_t>(job.slot) >= slots_.size()) {
+        ++malformed_;
+        log("dropped a job for worker " + job.worker_id + " slot " + std::to_string(job.slot));
+        continue;
+      }
+      Slot& slot = slots_[static_cast<std::size_t>(job.slot)];
+      std::lock_guard lock(slot.mutex);
+      if (job.coordinator_id == slot.current_coordinator && job.assignment_id == slot.current_assignment) {
+        continue;  // a duplicate of the job running or just run
+      }
+      if (!slot.current_coordinator.empty() && job.coordinator_id != slot.current_coordinator) {
+        slot.preempt = true;
+      }
+      slot.pending = std::move(job);
+      slot.wake.notify_all();
+    }
+  }
+
+  void take_notices() {
+    for (auto& received : notice_reader_.take()) {
+      if (!received.malformed.empty()) {
+        ++malformed_;
+        log("dropped a malformed notice: " + received.malformed);
+        continue;
+      }
+      if (!received.message || received.message->worker_id != worker_id_) continue;
+      const auto& notice = *received.message;
+      if (rejected_by_.insert(notice.coordinator_id).second) {
+        log("rejected by coordinator " + notice.coordinator_id + ": " + notice.message +
+            "; this worker gets no work from it");
+      }
+    }
+  }
+
+  void run_slot(std::size_t index) {
+    Slot& slot = slots_[index];
+    for (;;) {
+      JobAssignment job;
+      {
+        std::unique_lock lock(slot.mutex);
+        slot.wake.wait(lock, [&] { return stop_.load() || slot.pending.has_value(); });
+        if (stop_.load()) return;
+        job = std::move(*slot.pending);
+        slot.pending.reset();
+        slot.current_coordinator = job.coordinator_id;
+        slot.current_assignment = job.assignment_id;
+        slot.preempt = false;
+      }
+      run_job(job, slot);
+    }
+  }
+
+  void run_job(const JobAssignment& job, Slot& slot) {
+    JobResult result;
+    result.worker_id = worker_id_;
+    result.worker_name = worker_name_;
+    result.coordinator_id = job.coordinator_id;
+    result.assignment_id = job.assignment_id;
+    result.slot = job.slot;
+    result.experiment_id = job.experiment_id;
+    result.point = job.point;
+    result.first_trial = job.first_trial;
+    result.count = job.count;
+    result.core_version = core_version_;
+    result.build_flags = core::build_flags();
+    result.ok = true;
+    try {
+      const auto point = cache_.get(job.point_json);
+      result.trials.reserve(static_cast<std::size_t>(job.count));
+      for (std::int64_t trial = job.first_trial; trial < job.first_trial + job.count; ++trial) {
+        if (stop_.load() || slot.preempt.load()) {
+          log("abandoned " + job_name(job) + (stop_.load() ? " (stopping)" : " (coordinator changed)"));
+          return;
+        }
+        if (job.point == options_.fail_point) {
+          throw std::runtime_error("testing failure (BIKEOFC_TESTING_FAIL_POINT=" +
+                                   std::to_string(options_.fail_point) + ")");
+        }
+        const auto start = std::chrono::steady_clock::now();
+        protocol::TrialOutcome outcome;
+        outcome.trial = trial;
+        outcome.result = core::run_trial(
+            *point, core::TrialKey{job.seed, static_cast<std::uint64_t>(job.point), static_cast<std::uint64_t>(trial)});
+        if (options_.trial_sleep_us > 0) {
+          std::this_thread::sleep_for(std::chrono::microseconds(options_.trial_sleep_us));
+        }
+        outcome.run_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        result.trials.push_back(outcome);
+        ++trials_executed_;
+      }
+      ++jobs_done_;
+    } catch (const std::exception& error) {
+      result.ok = false;
+      result.error = error.what();
+      result.trials.clear();
+      ++jobs_failed_;
+      log("job failed, " + job_name(job) + ": " + result.error);
+    }
+    send(result);
+  }
+
+  // A reliable keep-all write blocks (up to 1 s) while the coordinator's reader is full;
+  // keep trying until stopped: the result is the job's only output.
+  void send(const JobResult& result) {
+    for (;;) {
+      try {
+        result_writer_.write(result);
+        return;
+      } catch (const protocol::DdsError& error) {
+        if (stop_.load()) return;
+        log(std::string("result write failed, retrying: ") + error.what());
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      }
+    }
+  }
+
+  const WorkerOptions options_;
+  const std::atomic<bool>& stop_;
+  const std::string worker_id_;
+  const std::string worker_name_;
+  const std::string core_version_;
+  protocol::Participant participant_;
+  protocol::Writer<protocol::WorkerStatus> status_writer_;
+  protocol::Writer<protocol::JobResult> result_writer_;
+  protocol::Reader<protocol::JobAssignment> job_reader_;
+  protocol::Reader<protocol::WorkerNotice> notice_reader_;
+  protocol::WaitSet waitset_;
+  std::vector<Slot> slots_;
+  PreparedPointCache cache_;
+  std::atomic<std::int64_t> trials_executed_{0};
+  std::atomic<std::int64_t> jobs_done_{0};
+  std::atomic<std::int64_t> jobs_failed_{0};
+  std::int64_t malformed_ = 0;
+  std::set<std::string> rejected_by_;
+};
+
+}  // namespace
+
+WorkerSummary run_worker(const WorkerOptions& options, const std::atomic<bool>& stop) {
+  if (options.threads < 1) throw std::invalid_argument("threads must be >= 1");
+  Worker worker(options, stop);
+  return worker.run();
+}
+
+}  // namespace bikeofc::worker

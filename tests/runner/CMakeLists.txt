@@ -2,13 +2,14 @@
 # start the real binaries (coordinator, workers, bikeofc) on loopback DDS, each test on
 # its own DDS domain and in its own temporary directory (runner_harness.hpp).
 find_package(SQLite3 REQUIRED)
-add_executable(runner_tests job_plan_test.cpp protocol_test.cpp runner_test.cpp runner_harness.cpp)
+add_executable(runner_tests job_plan_test.cpp protocol_test.cpp runner_test.cpp reproduction_test.cpp runner_harness.cpp)
 target_link_libraries(runner_tests PRIVATE bikeofc_coordinator bikeofc_protocol bikeofc_storage bikeofc_spec
-                      SQLite::SQLite3 GTest::gtest_main)
+                      SQLite::SQLite3 nlohmann_json::nlohmann_json GTest::gtest_main)
 add_dependencies(runner_tests bikeofc bikeofc-coordinator bikeofc-worker)
 target_compile_definitions(runner_tests PRIVATE
   BIKEOFC_TEST_CLI="$<TARGET_FILE:bikeofc>"
   BIKEOFC_TEST_COORDINATOR="$<TARGET_FILE:bikeofc-coordinator>"
   BIKEOFC_TEST_WORKER="$<TARGET_FILE:bikeofc-worker>"
-  BIKEOFC_TEST_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/cyclonedds-loopback.xml")
+  BIKEOFC_TEST_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/cyclonedds-loopback.xml"
+  BIKEOFC_TEST_SCHEMAS="${PROJECT_SOURCE_DIR}/schemas")
 gtest_discover_tests(runner_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS runner TIMEOUT 120)

@@ -1,0 +1,132 @@
+// The whole-paper spec (schemas/examples/maris2023/all.json) at 20 trials per point through
+// `bikeofc run`: the qualitative claims of Maris (2023) that already hold at that size.
+// docs/REPRODUCTION.md has the full-size numbers.
+
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "runner_harness.hpp"
+
+namespace bikeofc::testing {
+namespace {
+
+using Summaries = std::vector<storage::PointSummary>;
+
+double value(const storage::PointSummary& point, const std::string& axis) { return point.values.at(axis).get<double>(); }
+
+using Paper = std::map<std::string, Summaries>;
+
+const Summaries& experiment(const Paper& paper, const std::string& name) {
+  const auto found = paper.find(name);
+  if (found == paper.end()) throw std::runtime_error("no experiment " + name);
+  return found->second;
+}
+
+void every_study_of_both_models_completes(const Paper& paper) {
+  EXPECT_EQ(paper.size(), 10u);
+  for (const auto& [name, points] : paper) {
+    for (const auto& point : points) EXPECT_EQ(point.trials, 20) << name;
+  }
+}
+
+void skid_rate_rises_with_noise_on_both_models(const Paper& paper) {
+  for (const char* name : {"maris2023-fig6-sdp-noise", "maris2023-fig6-bdp-noise"}) {
+    const Summaries& points = experiment(paper, name);
+    EXPECT_EQ(points.front().skids, 0) << name << ": no skid at the lowest noise";
+    EXPECT_GE(points.back().skid_pct, 30.0) << name << ": skids at the highest noise";
+    // Rising: the upper half of the noise range skids more than the lower half.
+    double lower = 0, upper = 0;
+    for (std::size_t i = 0; i < points.size(); ++i) (i < points.size() / 2 ? lower : upper) += points[i].skids;
+    EXPECT_GT(upper, lower) << name;
+  }
+}
+
+void sdp_is_balanced_only_near_the_true_speed(const Paper& paper) {
+  for (const auto& point : experiment(paper, "maris2023-fig9-sdp-speed-literal")) {
+    const double fraction = value(point, "speed_fraction");
+    if (std::abs(fraction - 1.0) < 1e-9) {
+      EXPECT_EQ(point.skids, 0) << "success at the true speed";
+    }
+    if (fraction < 0.905 || fraction > 1.02) {
+      EXPECT_GE(point.skid_pct, 90.0) << "failure at " << fraction;
+    }
+  }
+}
+
+void bdp_tolerates_a_wider_speed_window_than_the_sdp(const Paper& paper) {
+  for (const auto& point : experiment(paper, "maris2023-fig9-bdp-speed-literal")) {
+    const double fraction = value(point, "speed_fraction");
+    if (fraction > 0.9 && fraction < 1.05) {
+      EXPECT_EQ(point.skids, 0) << fraction;
+    }
+    if (fraction < 0.61) {
+      EXPECT_GE(point.skid_pct, 90.0) << fraction;
+    }
+  }
+}
+
+void critical_damping_makes_the_sdp_hardly_ever_skid(const Paper& paper) {
+  // MODEL.md section 6 item 1: the damping convention decides [M]'s study 3 conclusion.
+  for (const auto& point : experiment(paper, "maris2023-fig9-sdp-speed-critical")) EXPECT_EQ(point.skids, 0);
+}
+
+void lean_angles_stay_far_below_the_comfort_bound(const Paper& paper) {
+  for (const auto& [name, points] : paper) {
+    for (const auto& point : points) {
+      if (point.skids < point.trials) {
+        EXPECT_LT(point.rms_cog_lean_mean, 0.2637 / 2) << name;
+      }
+    }
+  }
+}
+
+TEST(PaperAtReducedSize, ReproducesThePublishedQualitativeClaims) {
+  RunnerHarness harness;
+  std::ifstream in(std::string(BIKEOFC_TEST_SCHEMAS) + "/examples/maris2023/all.json");
+  nlohmann::json spec = nlohmann::json::parse(in);
+  for (auto& study : spec["experiments"]) study["trials"] = 20;
+  const std::string spec_file = harness.write_file("paper-20.json", spec.dump(2));
+  const std::string database = harness.file("paper.db").string();
+  const CommandResult run = harness.run_cli(
+      {"run", spec_file, "--db", database, "--workers", "2", "--domain", std::to_string(harness.domain())}, {},
+      std::chrono::seconds(600));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  Paper paper;
+  storage::ResultStore store(database, storage::OpenMode::read_only);
+  for (const auto& study : store.experiments()) {
+    EXPECT_EQ(study.status, "done") << study.name;
+    paper[study.name] = store.point_summaries(study.id);
+  }
+  // One run, several claims: each is reported on its own when it fails.
+  {
+    SCOPED_TRACE("every study of both models completes");
+    every_study_of_both_models_completes(paper);
+  }
+  {
+    SCOPED_TRACE("skid rate rises with noise on both models");
+    skid_rate_rises_with_noise_on_both_models(paper);
+  }
+  {
+    SCOPED_TRACE("SDP balanced only near the true speed");
+    sdp_is_balanced_only_near_the_true_speed(paper);
+  }
+  {
+    SCOPED_TRACE("BDP tolerates a wider speed window");
+    bdp_tolerates_a_wider_speed_window_than_the_sdp(paper);
+  }
+  {
+    SCOPED_TRACE("critical damping makes the SDP hardly ever skid");
+    critical_damping_makes_the_sdp_hardly_ever_skid(paper);
+  }
+  {
+    SCOPED_TRACE("lean angles stay far below the comfort bound");
+    lean_angles_stay_far_below_the_comfort_bound(paper);
+  }
+}
+
+}  // namespace
+}  // namespace bikeofc::testing

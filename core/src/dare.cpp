@@ -5,21 +5,10 @@
 // G. Hewer, "An iterative technique for the computation of the steady state gains for the
 // discrete optimal regulator", IEEE Trans. Automatic Control 16 (1971).
 
-// Eigen is included before our own header, inside this pragma, because GCC 12 reports a
-// -Wmaybe-uninitialized false positive in Eigen 3.4's blocked Householder product (used by
-// the Schur factorisation). Builds that see Eigen as a system header (CMake's imported
-// Eigen3::Eigen) never show it; the pragma keeps a plain -I build warning-free too.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
 
 #include <algorithm>
 #include <cmath>

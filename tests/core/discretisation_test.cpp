@@ -1,18 +1,9 @@
 // Tests of the zero-order-hold discretisation: against independent quadrature, closed forms,
 // and input errors.
 
-// Eigen's Schur code trips a GCC 12 -Wmaybe-uninitialized false positive when Eigen is not
-// a system header (see core/src/dare.cpp); the pragma keeps a plain -I build warning-free.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
 
 #include <gtest/gtest.h>
 

@@ -4,6 +4,7 @@
 
 #include <fstream>
 #include <map>
+#include <cmath>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -126,6 +127,39 @@ TEST(PaperAtReducedSize, ReproducesThePublishedQualitativeClaims) {
     SCOPED_TRACE("lean angles stay far below the comfort bound");
     lean_angles_stay_far_below_the_comfort_bound(paper);
   }
+}
+
+TEST(ShippedExample, ResultsPrintThePerPointTableWithWilsonIntervals) {
+  RunnerHarness harness;
+  const std::string database = harness.file("quick.db").string();
+  const CommandResult run =
+      harness.run_cli({"run", std::string(BIKEOFC_TEST_SCHEMAS) + "/examples/quick.json", "--db", database,
+                       "--workers", "2", "--domain", std::to_string(harness.domain())});
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const CommandResult table = harness.run_cli({"results", "1", "--db", database});
+  ASSERT_EQ(table.exit_code, 0) << table.output;
+  EXPECT_NE(table.output.find("95% CI"), std::string::npos) << table.output;
+  EXPECT_NE(table.output.find("speed_fraction"), std::string::npos) << table.output;
+  const CommandResult json = harness.run_cli({"results", "1", "--db", database, "--format", "json"});
+  ASSERT_EQ(json.exit_code, 0) << json.output;
+  std::istringstream lines(json.output);
+  std::string line;
+  int points = 0;
+  while (std::getline(lines, line)) {
+    if (line.empty() || line.front() != '{') continue;
+    const nlohmann::json point = nlohmann::json::parse(line);
+    ++points;
+    const int trials = point.at("trials").get<int>();
+    const int skids = point.at("skids").get<int>();
+    // Wilson 95% interval of skids out of trials, computed here independently.
+    const double z = 1.959963984540054, n = trials, p = skids / n;
+    const double centre = (p + z * z / (2 * n)) / (1 + z * z / n);
+    const double half = z / (1 + z * z / n) * std::sqrt(p * (1 - p) / n + z * z / (4 * n * n));
+    EXPECT_NEAR(point.at("skid_ci_low").get<double>(), 100 * (centre - half), 1e-9);
+    EXPECT_NEAR(point.at("skid_ci_high").get<double>(), 100 * (centre + half), 1e-9);
+    EXPECT_TRUE(point.contains("speed_fraction"));
+  }
+  EXPECT_EQ(points, 3);
 }
 
 }  // namespace

@@ -20,6 +20,7 @@ int& exit_status();
 
 void register_model_command(CLI::App& app);
 void register_trial_command(CLI::App& app);
+void register_stability_command(CLI::App& app);
 void register_plot_trace_command(CLI::App& app);
 void register_plot_command(CLI::App& app);
 // Read-only queries of the result database (no DDS).

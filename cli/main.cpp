@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   app.fallthrough(false);
   register_model_command(app);
   register_trial_command(app);
+  register_stability_command(app);
   register_plot_trace_command(app);
   register_plot_command(app);
   register_results_command(app);

@@ -21,6 +21,7 @@ std::string option_name(std::string field) {
   }
   if (field == "noise-steer" || field == "noise-hip" || field == "noise-sensor") return "--noise";
   if (field == "kalman-form") return "--kalman";
+  if (field == "delay-compensation") return "--compensation";
   return "--" + field;
 }
 
@@ -64,7 +65,23 @@ void add_model_options(CLI::App& command, PointOptions& options) {
       ->capture_default_str();
 }
 
+void add_delay_options(CLI::App& command, PointOptions& options) {
+  core::ControllerSpec& c = options.spec.controller;
+  command.add_option("--motor-delay", c.motor_delay,
+                     "Motor delay d_m [s], in [0, 2], rounded to the nearest control interval 2 dt")
+      ->capture_default_str();
+  command.add_option("--sensory-delay", c.sensory_delay,
+                     "Sensory delay d_s [s], in [0, 2], rounded to the nearest control interval 2 dt")
+      ->capture_default_str();
+  command.add_option("--compensation", c.delay_compensation,
+                     "Delayed OFC: naive (delayed signals) or predictive (delay-compensating estimator)")
+      ->transform(choices<core::DelayCompensation>(
+          {{"naive", core::DelayCompensation::naive}, {"predictive", core::DelayCompensation::predictive}}))
+      ->capture_default_str();
+}
+
 void add_trial_options(CLI::App& command, PointOptions& options) {
+  add_delay_options(command, options);
   core::TrialSettings& t = options.spec.trial;
   command.add_option("--duration", t.duration, "Trial duration [s], in (0, 3600]")->capture_default_str();
   command.add_option("--integrator", t.integrator, "Plant integrator: dopri5 (adaptive) or rk4 (fixed step)")

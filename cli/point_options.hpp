@@ -15,7 +15,9 @@ struct PointOptions {
 
 /// Options of the model and controller (both commands).
 void add_model_options(CLI::App& command, PointOptions& options);
-/// Options of the closed-loop trial (`trial` only).
+/// The sensorimotor delays and their compensation (MODEL.md section 5; `trial`, `stability`).
+void add_delay_options(CLI::App& command, PointOptions& options);
+/// Options of the closed-loop trial (`trial` only; includes add_delay_options).
 void add_trial_options(CLI::App& command, PointOptions& options);
 
 /// The spec the options describe, validated by the core's range checks.

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 namespace bikeofc::core {
 namespace {
@@ -38,6 +39,10 @@ class RangeChecker {
 
 }  // namespace
 
+int delay_intervals(double delay, double control_interval) {
+  return static_cast<int>(std::lround(delay / control_interval));
+}
+
 std::vector<FieldError> validate(const PointSpec& spec) {
   std::vector<FieldError> errors;
   RangeChecker range(errors);
@@ -62,11 +67,26 @@ std::vector<FieldError> validate(const PointSpec& spec) {
   range.non_negative("cost_cog_upper", controller.cost.cog_upper, 1e6);
   range.positive("effort_steer", controller.cost.effort_steer, 1e6);
   range.positive("effort_hip", controller.cost.effort_hip, 1e6);
-  // Delays arrive with MODEL.md section 5; until then only the undelayed loop exists.
-  range.check("motor_delay", controller.motor_delay, 0.0, 0.0, false, false);
-  range.check("sensory_delay", controller.sensory_delay, 0.0, 0.0, false, false);
-
   const TrialSettings& trial = spec.trial;
+  // MODEL.md section 5: delays in [0, 2] s, and no more intervals than the delay lines hold.
+  range.non_negative("motor_delay", controller.motor_delay, 2.0);
+  range.non_negative("sensory_delay", controller.sensory_delay, 2.0);
+  if (std::isfinite(trial.dt) && trial.dt > 0 && trial.dt <= 0.1) {
+    const std::pair<const char*, double> delays[] = {{"motor_delay", controller.motor_delay},
+                                                     {"sensory_delay", controller.sensory_delay}};
+    for (const auto& [field, delay] : delays) {
+      if (!(std::isfinite(delay) && delay >= 0 && delay <= 2.0)) continue;
+      const int intervals = delay_intervals(delay, trial.control_interval());
+      if (intervals <= max_delay_intervals) continue;
+      std::ostringstream message;
+      message.precision(10);
+      message << field << " = " << delay << ": is " << intervals << " control intervals of h = 2 dt = "
+              << trial.control_interval() << " s; at most " << max_delay_intervals
+              << " are supported (delay <= " << max_delay_intervals * trial.control_interval() << " s)";
+      errors.push_back({field, message.str()});
+    }
+  }
+
   range.positive("dt", trial.dt, 0.1);
   range.positive("duration", trial.duration, 3600.0);
   if (std::isfinite(trial.duration) && std::isfinite(trial.dt) && trial.dt > 0 &&
@@ -79,6 +99,7 @@ std::vector<FieldError> validate(const PointSpec& spec) {
   range.check("atol", trial.absolute_tolerance, 1e-15, 0.1, false, false);
   range.positive("max_curvature", trial.max_curvature, 100.0);
   range.positive("max_steer_angle", trial.max_steer_angle, 1.5707963267948966);
+  range.check("initial_lean", trial.initial_lean, -0.5, 0.5, false, false);
   return errors;
 }
 

@@ -16,6 +16,9 @@ const char* to_string(HipTorqueForm form) {
 const char* to_string(SlipAngleForm form) { return form == SlipAngleForm::linear ? "linear" : "exact"; }
 const char* to_string(KalmanForm form) { return form == KalmanForm::predictor ? "predictor" : "current"; }
 const char* to_string(NoiseModel model) { return model == NoiseModel::paper ? "paper" : "white"; }
+const char* to_string(DelayCompensation compensation) {
+  return compensation == DelayCompensation::naive ? "naive" : "predictive";
+}
 const char* to_string(IntegratorKind kind) { return kind == IntegratorKind::dopri5 ? "dopri5" : "rk4"; }
 
 }  // namespace bikeofc::core

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "bikeofc/core/delay_line.hpp"
 #include "bikeofc/core/integrators.hpp"
 #include "bikeofc/core/plant.hpp"
 #include "bikeofc/core/random_stream.hpp"
@@ -50,35 +51,67 @@ TrialResult simulate(const PreparedPoint& point, const Plant& plant, Integrator 
   const bool predictor = point.spec.controller.kalman_form == KalmanForm::predictor;
   NormalStream random(key);
 
+  // MODEL.md section 5: delays in whole control intervals. A zero delay passes values through
+  // as plain copies, so the undelayed loop of section 4 is reproduced bit for bit
+  // (tests/core/trial_golden_test.cpp).
+  const ControllerSpec& controller = point.spec.controller;
+  const int motor_delay = delay_intervals(controller.motor_delay, h);
+  const int sensory_delay = delay_intervals(controller.sensory_delay, h);
+  const bool predictive = controller.delay_compensation == DelayCompensation::predictive;
+
   State x = State::Zero();
+  x(1) = settings.initial_lean;
   State xhat = State::Zero();
   Input u_prev = Input::Zero();
+  // Measurements on their way to the estimator; before t = 0 the sensors report the
+  // (noise-free) initial state.
+  DelayLine<State, max_delay_intervals> sensed(sensory_delay, x);
+  // Efference copies of the issued commands u_{k-1}, ..., u_{k-d_s-d_m-1}: the plant receives
+  // u_{k-d_m}; the predictive estimator needs all of them. No command before t = 0.
+  DelayLine<Input, 2 * max_delay_intervals + 1> issued(sensory_delay + motor_delay + 1, Input::Zero());
   TrialResult result;
   double sum_lean2 = 0.0, sum_steer2 = 0.0, sum_upper2 = 0.0;
   trace.record(0.0, x, xhat, Input::Zero(), 0.0, 0.0);
 
   for (int k = 0; k < intervals; ++k) {
-    // Sensory input at t: y = C x + sqrt(h Xi) n2, C = I.
-    State y;
-    for (int i = 0; i < 6; ++i) y(i) = x(i) + noise.sensor * random.next_normal();
+    // Sensory input at t: y = C x + sqrt(h Xi) n2, C = I; the estimator gets the one from d_s earlier.
+    State y_now;
+    for (int i = 0; i < 6; ++i) y_now(i) = x(i) + noise.sensor * random.next_normal();
+    const State y = sensed.step(y_now);
+    // The input the internal model applies in the update (docs/DELAYS-DERIVATION.md):
+    // naive OFC uses the controller's own previous command, [M]'s u_prev. Predictive OFC uses
+    // the command the plant actually received over the interval the update steps across:
+    // u_{k-d_s-d_m} in the predictor form (whose xhat is the one-step prediction of x at
+    // t - d_s + h) and u_{k-d_s-d_m-1} in the current form (xhat estimates x at t - d_s).
+    // With no delay the predictor form would need u_k itself, not yet computed, and
+    // predictive OFC is [M]'s loop unchanged.
+    const int total_delay = sensory_delay + motor_delay;
+    const int horizon = !predictive || total_delay == 0 ? 0 : predictor ? total_delay - 1 : total_delay;
+    const Input& model_input = predictive && total_delay > 0 ? issued.ago(horizon + 1) : u_prev;
     if (predictor) {
       // As [M] prints the update: xhat <- Ah xhat + Bh u_prev + L (y - C xhat).
-      xhat = d.Ah * xhat + d.Bh * u_prev + d.kalman_gain * (y - xhat);
+      xhat = d.Ah * xhat + d.Bh * model_input + d.kalman_gain * (y - xhat);
     } else {
-      const State predicted = d.Ah * xhat + d.Bh * u_prev;
+      const State predicted = d.Ah * xhat + d.Bh * model_input;
       xhat = predicted + d.kalman_gain * (y - predicted);
     }
-    const Input u = -d.lqr_gain * xhat;
+    // Predictive OFC: carry the estimate forward to t + d_m, when the command issued now
+    // reaches the plant, with the commands already applied and those still in flight.
+    State estimate = xhat;
+    for (int age = horizon; age >= 1; --age) estimate = d.Ah * estimate + d.Bh * issued.ago(age);
+    const Input u = -d.lqr_gain * estimate;
     u_prev = u;
+    const Input applied = motor_delay == 0 ? u : issued.ago(motor_delay);
+    issued.step(u);
     Input z;
-    z(0) = u(0) + noise.steer * random.next_normal();
-    z(1) = u(1) + noise.hip * random.next_normal();
+    z(0) = applied(0) + noise.steer * random.next_normal();
+    z(1) = applied(1) + noise.hip * random.next_normal();
     x = integrator.advance(plant, x, z, h);
 
     const double t = (k + 1) * h;
     const double kappa = plant.curvature(x);
     const double lean = plant.cog_lean(x);
-    trace.record(t, x, xhat, z, kappa, lean);
+    trace.record(t, x, estimate, z, kappa, lean);
     result.intervals = k + 1;
     const bool finite = x.allFinite() && std::isfinite(kappa) && std::isfinite(lean);
     const bool fell = !finite || std::abs(x(1)) > std::numbers::pi / 2 ||

@@ -169,7 +169,7 @@ TEST(Trial, InvalidSpecIsRefusedNamingTheField) {
         << error.what();
   }
   spec = PointSpec{};
-  spec.controller.motor_delay = 0.1;
+  spec.controller.motor_delay = 2.5;  // delays are allowed in [0, 2] s (MODEL.md section 5)
   EXPECT_THROW(prepare_point(spec), std::invalid_argument);
 }
 

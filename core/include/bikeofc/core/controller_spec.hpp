@@ -9,6 +9,12 @@ enum class KalmanForm { predictor, current };
 /// MODEL.md section 6 item 4: noise scaled as [M] writes it ("paper") or as the discrete
 /// equivalent of continuous white noise ("white").
 enum class NoiseModel { paper, white };
+/// MODEL.md section 5: how the controller treats the sensorimotor delays. `naive`: the loop
+/// of section 4 fed with the delayed measurement (its plant receives the delayed command);
+/// `predictive`: the estimator estimates the state at t - d_s and predicts it forward over
+/// d_s + d_m intervals with the efference copies of the commands in flight, then applies
+/// the LQR gain (docs/DELAYS-DERIVATION.md). Identical when both delays are zero.
+enum class DelayCompensation { naive, predictive };
 
 /// Noise amplitudes: Phi = diag(steer, hip) for the motor noise, Xi = sensor * I6.
 struct NoiseAmplitudes {
@@ -37,11 +43,22 @@ struct ControllerSpec {
   CostWeights cost;
   KalmanForm kalman_form = KalmanForm::predictor;
   NoiseModel noise_model = NoiseModel::paper;
-  double motor_delay = 0.0;    // [s]; MODEL.md section 5 (not honoured yet: must be 0)
-  double sensory_delay = 0.0;  // [s]; as above
+  // MODEL.md section 5. Rounded to the nearest whole number of control intervals h = 2 dt
+  // (delay_intervals()); at most 2 s and at most max_delay_intervals intervals (validate()).
+  double motor_delay = 0.0;    // [s] d_m: the plant receives the command issued d_m earlier
+  double sensory_delay = 0.0;  // [s] d_s: the estimator receives the measurement from d_s earlier
+  DelayCompensation delay_compensation = DelayCompensation::naive;
 };
+
+/// Capacity of the trial's delay lines, per delay: 2 s at the default h = 0.02 s.
+inline constexpr int max_delay_intervals = 100;
+
+/// A delay in seconds as whole control intervals: round(delay / h), halves away from zero
+/// (std::lround). The delay actually simulated is delay_intervals(delay, h) * h.
+int delay_intervals(double delay, double control_interval);
 
 const char* to_string(KalmanForm form);
 const char* to_string(NoiseModel model);
+const char* to_string(DelayCompensation compensation);
 
 }  // namespace bikeofc::core

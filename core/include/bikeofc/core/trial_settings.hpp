@@ -17,6 +17,10 @@ struct TrialSettings {
   double absolute_tolerance = 1e-6;
   double max_curvature = 0.3969;  // [1/m]: skid threshold of [M]
   double max_steer_angle = 1.4;   // [rad]: beyond it the trial has failed (section 6 item 5)
+  // [rad] phi1 at t = 0 (the rest of the state starts at 0; the delay lines hold the
+  // noise-free measurement of this initial state). For stability tests started off upright;
+  // [M]'s trials start upright (0).
+  double initial_lean = 0.0;
   double control_interval() const { return 2.0 * dt; }
 };
 

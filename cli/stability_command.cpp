@@ -1,0 +1,98 @@
+// `bikeofc stability`: linear stability of one point's delayed closed loop, without
+// simulation (MODEL.md section 5), or the rightmost root of a test delay equation.
+
+#include <cmath>
+#include <iostream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "bikeofc/core/delay_stability.hpp"
+#include "commands.hpp"
+#include "point_options.hpp"
+
+namespace bikeofc::cli {
+namespace {
+
+struct StabilityOptions {
+  PointOptions point;
+  bool json = false;
+  double dde_scalar_delay = -1.0;  // > 0: analyse x'(t) = -x(t - tau) instead of the point
+};
+
+void run_dde_test(const StabilityOptions& options) {
+  core::DelayEquation equation;
+  equation.A0 = Eigen::MatrixXd::Zero(1, 1);
+  equation.terms.push_back({Eigen::MatrixXd::Constant(1, 1, -1.0), options.dde_scalar_delay});
+  const core::CharacteristicRoots roots = core::rightmost_roots(equation);
+  const std::complex<double> s = roots.roots.front();
+  if (options.json) {
+    nlohmann::json out{{"equation", "x'(t) = -x(t - tau)"},
+                       {"tau", options.dde_scalar_delay},
+                       {"rightmost_root", {s.real(), std::abs(s.imag())}},
+                       {"spectral_abscissa", roots.spectral_abscissa},
+                       {"stable", roots.stable},
+                       {"residual", roots.residual}};
+    std::cout << out.dump() << "\n";
+    return;
+  }
+  std::cout.precision(10);
+  std::cout << "x'(t) = -x(t - tau), tau = " << options.dde_scalar_delay << " s\n"
+            << "rightmost roots " << s.real() << " +- " << std::abs(s.imag()) << " i (relative residual "
+            << roots.residual << ")\n"
+            << "stable: " << (roots.stable ? "yes" : "no") << "\n";
+}
+
+void run(const StabilityOptions& options) {
+  if (options.dde_scalar_delay > 0) return run_dde_test(options);
+  const core::PointSpec spec = resolve_point(options.point);
+  const core::DiscreteStability result = core::discrete_stability(spec);
+  const double h = result.control_interval;
+  if (options.json) {
+    nlohmann::json out{
+        {"model", core::to_string(spec.model.kind)},
+        {"compensation", core::to_string(spec.controller.delay_compensation)},
+        {"kalman_form", core::to_string(spec.controller.kalman_form)},
+        {"speed_fraction", spec.controller.speed_fraction},
+        {"control_interval", h},
+        {"motor_delay", spec.controller.motor_delay},
+        {"sensory_delay", spec.controller.sensory_delay},
+        {"motor_delay_intervals", result.motor_intervals},
+        {"sensory_delay_intervals", result.sensory_intervals},
+        {"motor_delay_simulated", result.motor_intervals * h},
+        {"sensory_delay_simulated", result.sensory_intervals * h},
+        {"augmented_dimension", result.dimension},
+        {"spectral_radius", result.spectral_radius},
+        {"stable", result.stable},
+    };
+    std::cout << out.dump() << "\n";
+    return;
+  }
+  std::cout.precision(8);
+  std::cout << "model " << core::to_string(spec.model.kind) << ", "
+            << core::to_string(spec.controller.delay_compensation) << " OFC, h = " << h << " s\n"
+            << "motor delay " << spec.controller.motor_delay << " s -> " << result.motor_intervals
+            << " intervals (" << result.motor_intervals * h << " s); sensory delay "
+            << spec.controller.sensory_delay << " s -> " << result.sensory_intervals << " intervals ("
+            << result.sensory_intervals * h << " s)\n"
+            << "augmented discrete loop: " << result.dimension << " states, spectral radius "
+            << result.spectral_radius << "\n"
+            << "stable: " << (result.stable ? "yes" : "no") << "\n";
+}
+
+}  // namespace
+
+void register_stability_command(CLI::App& app) {
+  auto* command = app.add_subcommand(
+      "stability", "Linear stability of the delayed closed loop at one point (spectral radius, no simulation)");
+  auto options = std::make_shared<StabilityOptions>();
+  add_model_options(*command, options->point);
+  add_delay_options(*command, options->point);
+  command->add_option("--dde-scalar", options->dde_scalar_delay,
+                      "Test mode: rightmost characteristic root of x'(t) = -x(t - TAU) (stable iff TAU < pi/2)")
+      ->check(CLI::PositiveNumber);
+  command->add_flag("--json", options->json, "One JSON object instead of text");
+  command->callback([options] { run(*options); });
+}
+
+}  // namespace bikeofc::cli

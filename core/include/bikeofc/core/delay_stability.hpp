@@ -1,0 +1,86 @@
+#pragma once
+// Linear stability of delayed closed loops without simulation (MODEL.md section 5):
+// (a) the discrete OFC loop of the trial with its delay lines, as one finite linear system;
+// (b) continuous-time delay equations x'(t) = A0 x(t) + sum_i A_i x(t - tau_i), by the
+//     rightmost roots of their characteristic quasi-polynomial.
+
+#include <complex>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "bikeofc/core/lqg_design.hpp"
+#include "bikeofc/core/point_spec.hpp"
+
+namespace bikeofc::core {
+
+// ---------------------------------------------------------------------------------------
+// (a) The discrete closed loop of run_trial, linearised, noise-free.
+
+/// The augmented state s_k at the start of control interval k, in this order:
+///   x_k (6, the plant), xhat (6, the estimator state after interval k-1),
+///   y_{k-1}, ..., y_{k-n_s} (6 n_s, measurements on their way to the estimator),
+///   u_{k-1}, ..., u_{k-n_c} (2 n_c, issued commands: in flight or needed by the predictor),
+/// with n_c = max(n_m, 1) for naive OFC and n_s + n_m + 1 for predictive OFC. The plant is
+/// the linearisation of the simulated plant at its own speed, discretised over h (ZOH); the
+/// controller is the design of `design` (internal model at the model speed).
+struct DelayedLoop {
+  Eigen::MatrixXd matrix;  // s_{k+1} = matrix s_k
+  int motor_intervals;     // n_m = delay_intervals(motor_delay, h)
+  int sensory_intervals;   // n_s
+  int command_slots;       // n_c
+};
+
+/// The exact one-interval map of the implemented loop (trial.cpp with noise removed and the
+/// plant linearised), built column by column from that map.
+/// @throws std::invalid_argument if validate(spec) fails.
+DelayedLoop delayed_closed_loop(const PointSpec& spec, const LqgDesign& design);
+
+struct DiscreteStability {
+  double spectral_radius;  // largest |eigenvalue| of DelayedLoop::matrix
+  bool stable;             // spectral_radius < 1
+  int motor_intervals;
+  int sensory_intervals;
+  double control_interval;  // h [s]
+  int dimension;            // size of the augmented state
+};
+
+/// Designs the controller of `spec` and analyses its delayed closed loop.
+/// @throws std::invalid_argument if validate(spec) fails; std::runtime_error if a DARE fails.
+DiscreteStability discrete_stability(const PointSpec& spec);
+
+/// Spectral radius of a square matrix (Eigen's real Schur based EigenSolver).
+double spectral_radius(const Eigen::MatrixXd& matrix);
+
+// ---------------------------------------------------------------------------------------
+// (b) Continuous-time linear delay equations.
+
+/// x'(t) = A0 x(t) + sum_i terms[i].matrix x(t - terms[i].delay), delays > 0.
+struct DelayTerm {
+  Eigen::MatrixXd matrix;
+  double delay;  // [s]
+};
+struct DelayEquation {
+  Eigen::MatrixXd A0;
+  std::vector<DelayTerm> terms;
+};
+
+struct CharacteristicRoots {
+  /// Rightmost roots, refined by Newton, by decreasing real part (complex pairs both kept).
+  std::vector<std::complex<double>> roots;
+  double spectral_abscissa;  // max real part of `roots` (the rightmost root's)
+  bool stable;               // spectral_abscissa < 0
+  /// Smallest singular value of Delta(s) at the rightmost root, relative to |s| + |A0| +
+  /// sum_i |A_i| |exp(-s tau_i)| (Frobenius norms): about machine precision when converged.
+  double residual;
+};
+
+/// Rightmost characteristic roots of `equation`: the eigenvalues of the Chebyshev
+/// collocation of the infinitesimal generator on [-tau_max, 0] with `nodes` + 1 nodes
+/// (Breda, Maset and Vermiglio 2005), the `count` rightmost of them each refined by Newton
+/// on det Delta(s) = 0, Delta(s) = s I - A0 - sum_i A_i exp(-s tau_i), with the step
+/// 1 / trace(Delta(s)^-1 Delta'(s)) (Jacobi's formula), which needs no determinant.
+/// @throws std::invalid_argument for mismatched sizes, a delay <= 0 or not finite, nodes < 2.
+CharacteristicRoots rightmost_roots(const DelayEquation& equation, int nodes = 40, int count = 8);
+
+}  // namespace bikeofc::core

@@ -1,5 +1,5 @@
 -- The bikeofc result database (SQLite 3.35+; storage/ embeds this file at build time).
--- ResultStore applies it to a new database and then sets PRAGMA user_version = 1 (the last
+-- ResultStore applies it to a new database and then sets PRAGMA user_version = 2 (the last
 -- statement); a database with another user_version is refused rather than guessed at.
 -- Connections use WAL mode, a busy timeout and foreign keys (set per connection).
 
@@ -53,6 +53,7 @@ CREATE TABLE IF NOT EXISTS points (
   noise_model     TEXT,
   motor_delay     REAL,
   sensory_delay   REAL,
+  delay_compensation TEXT,
   cost_steer      REAL,
   cost_upper_body REAL,
   effort_steer    REAL,
@@ -182,4 +183,4 @@ SELECT e.id, e.name, e.status, e.trials_total, e.trials_done,
        e.created_at, e.updated_at, e.core_version
 FROM experiments e;
 
-PRAGMA user_version = 1;
+PRAGMA user_version = 2;

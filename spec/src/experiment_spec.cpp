@@ -142,25 +142,13 @@ std::optional<std::string> read_choice(const json& value, const std::string& poi
   return value.get<std::string>();
 }
 
-std::string delay_message(std::string_view name, const json& value) {
-  return std::string(name) + " = " + show(value) +
-         ": sensorimotor delays are not supported yet (they come with the delay feature); "
-         "must be 0";
-}
-
 /// Checks one value of a point parameter (a parameters entry or one value of an axis).
 bool check_parameter_value(const Parameter& parameter, const json& value,
                            const std::string& pointer, Errors& errors) {
   if (parameter.type == ParameterType::choice) {
     return read_choice(value, pointer, parameter.name, parameter.choices, errors).has_value();
   }
-  const auto number = read_number(value, pointer, parameter.name, parameter.range, errors);
-  if (!number) return false;
-  if (parameter.must_be_zero && *number != 0.0) {
-    errors.add(pointer, delay_message(parameter.name, value));
-    return false;
-  }
-  return true;
+  return read_number(value, pointer, parameter.name, parameter.range, errors).has_value();
 }
 
 struct Axis {

@@ -14,13 +14,13 @@ Range closed(double low, double high) { return {low, false, high, false}; }
 
 // Shorthands for the table below: a number or a choice parameter with its accessors.
 Parameter number(std::string_view name, Range range, void (*set)(core::PointSpec&, double),
-                 double (*get)(const core::PointSpec&), bool must_be_zero = false) {
-  return {name, ParameterType::number, range, {}, must_be_zero, set, get, nullptr, nullptr};
+                 double (*get)(const core::PointSpec&)) {
+  return {name, ParameterType::number, range, {}, set, get, nullptr, nullptr};
 }
 Parameter choice(std::string_view name, std::vector<std::string_view> choices,
                  void (*set)(core::PointSpec&, std::string_view),
                  std::string_view (*get)(const core::PointSpec&)) {
-  return {name, ParameterType::choice, {}, std::move(choices), false, nullptr, nullptr, set, get};
+  return {name, ParameterType::choice, {}, std::move(choices), nullptr, nullptr, set, get};
 }
 
 // Ranges as core::validate (core/src/point_spec.cpp) checks them, which is authoritative;
@@ -119,10 +119,19 @@ std::vector<Parameter> make_parameters() {
       }));
   table.push_back(number(
       "motor_delay", closed(0, 2), [](PointSpec& p, double v) { p.controller.motor_delay = v; },
-      [](const PointSpec& p) { return p.controller.motor_delay; }, true));
+      [](const PointSpec& p) { return p.controller.motor_delay; }));
   table.push_back(number(
       "sensory_delay", closed(0, 2), [](PointSpec& p, double v) { p.controller.sensory_delay = v; },
-      [](const PointSpec& p) { return p.controller.sensory_delay; }, true));
+      [](const PointSpec& p) { return p.controller.sensory_delay; }));
+  table.push_back(choice(
+      "delay_compensation", {"naive", "predictive"},
+      [](PointSpec& p, std::string_view s) {
+        p.controller.delay_compensation =
+            s == "predictive" ? core::DelayCompensation::predictive : core::DelayCompensation::naive;
+      },
+      [](const PointSpec& p) -> std::string_view {
+        return p.controller.delay_compensation == core::DelayCompensation::predictive ? "predictive" : "naive";
+      }));
   table.push_back(number(
       "cost_steer", closed(0, 1e6), [](PointSpec& p, double v) { p.controller.cost.steer = v; },
       [](const PointSpec& p) { return p.controller.cost.steer; }));

@@ -30,7 +30,6 @@ struct Parameter {
   ParameterType type;
   Range range;                            // numbers only
   std::vector<std::string_view> choices;  // choices only
-  bool must_be_zero;                      // the delays: accepted, refused unless 0
   // Exactly one pair is set, by type. For "noise", get_number returns the common amplitude
   // of the three noise_* (NaN when they differ).
   void (*set_number)(core::PointSpec&, double);

@@ -227,22 +227,29 @@ INSTANTIATE_TEST_SUITE_P(
                   "/parameters/noise_sensor", "must be in (0, 10]"}),
     [](const testing::TestParamInfo<ErrorCase>& info) { return info.param.label; });
 
-TEST(ExperimentSpec, NonZeroMotorDelayIsRefusedWithTheDelayMessage) {
-  const auto errors = errors_of(with(minimal(), {{"parameters", {{"motor_delay", 0.1}}}}));
-  ASSERT_EQ(errors.size(), 1u) << describe(errors);
-  EXPECT_EQ(errors[0].pointer, "/parameters/motor_delay");
-  EXPECT_EQ(errors[0].message,
-            "motor_delay = 0.1: sensorimotor delays are not supported yet (they come with the "
-            "delay feature); must be 0");
+TEST(ExperimentSpec, DelaysAndTheirCompensationAreAcceptedAndApplied) {
+  const auto spec = parse_experiment(with(
+      minimal(), {{"parameters", {{"motor_delay", 0.1}, {"delay_compensation", "predictive"}}},
+                  {"sweep", {{"sensory_delay", {0, 0.05}}}}}));
+  ASSERT_EQ(spec.points.size(), 2u);
+  EXPECT_EQ(spec.points[1].point.controller.motor_delay, 0.1);
+  EXPECT_EQ(spec.points[1].point.controller.sensory_delay, 0.05);
+  EXPECT_EQ(spec.points[1].point.controller.delay_compensation, core::DelayCompensation::predictive);
+  EXPECT_EQ(spec.points[1].values, json({{"sensory_delay", 0.05}}));
 }
 
-TEST(ExperimentSpec, NonZeroSensoryDelayInASweepIsRefusedAtItsListIndex) {
-  const auto errors = errors_of(with(minimal(), {{"sweep", {{"sensory_delay", {0, 0.05}}}}}));
+TEST(ExperimentSpec, DelayOfMoreControlIntervalsThanTheLinesHoldIsRefusedAtItsField) {
+  // 0.5 s at dt = 0.001 is 250 intervals of h = 0.002 s; the delay lines hold 100.
+  const auto errors = errors_of(with(minimal(), {{"dt", 0.001}, {"parameters", {{"sensory_delay", 0.5}}}}));
+  ASSERT_FALSE(errors.empty());
+  EXPECT_EQ(errors[0].pointer, "/parameters/sensory_delay") << describe(errors);
+}
+
+TEST(ExperimentSpec, UnknownDelayCompensationListsTheChoices) {
+  const auto errors = errors_of(with(minimal(), {{"parameters", {{"delay_compensation", "smith"}}}}));
   ASSERT_EQ(errors.size(), 1u) << describe(errors);
-  EXPECT_EQ(errors[0].pointer, "/sweep/sensory_delay/1");
-  EXPECT_EQ(errors[0].message,
-            "sensory_delay = 0.05: sensorimotor delays are not supported yet (they come with "
-            "the delay feature); must be 0");
+  EXPECT_EQ(errors[0].pointer, "/parameters/delay_compensation");
+  EXPECT_NE(errors[0].message.find("\"naive\""), std::string::npos) << errors[0].message;
 }
 
 TEST(ExperimentSpec, ZeroDelaysAreAcceptedAndStored) {
@@ -491,8 +498,8 @@ TEST(PointParameterNames, ListEveryNameOfTheHeaderInOrder) {
       "speed",        "gravity",        "damping",         "damping_ratio",  "time_constant",
       "hip_torque",   "slip_angle",     "noise",           "noise_steer",    "noise_hip",
       "noise_sensor", "motor_fraction", "sensor_fraction", "speed_fraction", "kalman",
-      "noise_model",  "motor_delay",    "sensory_delay",   "cost_steer",     "cost_upper_body",
-      "effort_steer", "effort_hip",     "max_curvature",   "max_steer_angle"};
+      "noise_model",  "motor_delay",    "sensory_delay",   "delay_compensation", "cost_steer",
+      "cost_upper_body", "effort_steer", "effort_hip",     "max_curvature",   "max_steer_angle"};
   EXPECT_EQ(point_parameter_names(), expected);
 }
 

@@ -130,9 +130,17 @@ TEST(PointJson, WrongTypeAndOutOfRangeAreRefused) {
   }
 }
 
-TEST(PointJson, NonZeroDelayIsRefusedAsInASpec) {
+TEST(PointJson, DelaysTravelWithThePointAndAreRangeCheckedAsInASpec) {
+  core::PointSpec delayed;
+  delayed.controller.motor_delay = 0.1;
+  delayed.controller.sensory_delay = 0.04;
+  delayed.controller.delay_compensation = core::DelayCompensation::predictive;
+  const core::PointSpec decoded = point_from_json(point_to_json(delayed));
+  EXPECT_EQ(decoded.controller.motor_delay, 0.1);
+  EXPECT_EQ(decoded.controller.sensory_delay, 0.04);
+  EXPECT_EQ(decoded.controller.delay_compensation, core::DelayCompensation::predictive);
   json encoded = point_to_json(core::PointSpec{});
-  encoded["motor_delay"] = 0.1;
+  encoded["motor_delay"] = 2.5;
   EXPECT_THROW(point_from_json(encoded), SpecInvalid);
 }
 

@@ -9,7 +9,7 @@
 //   controller:       noise (sets the three below), noise_steer, noise_hip, noise_sensor,
 //                     motor_fraction, sensor_fraction, speed_fraction, kalman
 //                     ("predictor"|"current"), noise_model ("paper"|"white"), motor_delay,
-//                     sensory_delay, cost_steer, cost_upper_body, effort_steer, effort_hip
+//                     sensory_delay, delay_compensation ("naive"|"predictive"), cost_steer, cost_upper_body, effort_steer, effort_hip
 //   trial:            max_curvature, max_steer_angle (added: the fall criterion |delta| >
 //                     max_steer_angle of MODEL.md section 6 item 5)
 // Top-level spec fields: name, model ("sdp"|"bdp"), trials, duration, dt, integrator

@@ -65,7 +65,7 @@ struct PointSummary {
 };
 
 /// Addition: the schema version (PRAGMA user_version) this build reads and writes.
-inline constexpr int kResultSchemaVersion = 1;
+inline constexpr int kResultSchemaVersion = 2;  // 2: points.delay_compensation
 
 /// Addition: Wilson score interval of k successes in n trials, in % (z = 1.959963984540054
 /// for 95%): centre (p + z^2/2n) / (1 + z^2/n) +- z / (1 + z^2/n) sqrt(p(1-p)/n + z^2/4n^2).

@@ -330,19 +330,26 @@ Entity create_topic(const Participant& participant, const dds_topic_descriptor_t
                           "dds_create_topic"));
 }
 
+// The parent of a writer or reader: a publisher or subscriber in `partition` (DDS sets
+// partitions on those, not on the endpoints), kept alive in `holder`; or the participant
+// itself when there is no partition.
+dds_entity_t partition_parent(const Participant& participant, const std::string& partition,
+                              dds_entity_t (*create)(dds_entity_t, const dds_qos_t*, const dds_listener_t*),
+                              const char* what, Entity& holder) {
+  if (partition.empty()) return participant.handle();
+  Qos qos;
+  qos.partition(partition);
+  holder = Entity(check_dds(create(participant.handle(), qos.get(), nullptr), what));
+  return holder.handle();
+}
+
 }  // namespace
 
 template <class Message>
 Writer<Message>::Writer(const Participant& participant, const std::string& partition)
     : topic_(create_topic(participant, Traits<Message>::descriptor(), Traits<Message>::topic)) {
-  dds_entity_t parent = participant.handle();
-  if (!partition.empty()) {
-    Qos publisher_qos;
-    publisher_qos.partition(partition);
-    publisher_ = Entity(check_dds(dds_create_publisher(participant.handle(), publisher_qos.get(), nullptr),
-                                  "dds_create_publisher"));
-    parent = publisher_.handle();
-  }
+  const dds_entity_t parent =
+      partition_parent(participant, partition, dds_create_publisher, "dds_create_publisher", publisher_);
   Qos qos;
   Traits<Message>::qos(qos);
   entity_ = Entity(check_dds(dds_create_writer(parent, topic_.handle(), qos.get(), nullptr),
@@ -371,14 +378,8 @@ std::int32_t Writer<Message>::matched_readers() const {
 template <class Message>
 Reader<Message>::Reader(const Participant& participant, const std::string& partition)
     : topic_(create_topic(participant, Traits<Message>::descriptor(), Traits<Message>::topic)) {
-  dds_entity_t parent = participant.handle();
-  if (!partition.empty()) {
-    Qos subscriber_qos;
-    subscriber_qos.partition(partition);
-    subscriber_ = Entity(check_dds(dds_create_subscriber(participant.handle(), subscriber_qos.get(), nullptr),
-                                   "dds_create_subscriber"));
-    parent = subscriber_.handle();
-  }
+  const dds_entity_t parent =
+      partition_parent(participant, partition, dds_create_subscriber, "dds_create_subscriber", subscriber_);
   Qos qos;
   Traits<Message>::qos(qos);
   entity_ = Entity(check_dds(dds_create_reader(parent, topic_.handle(), qos.get(), nullptr),

@@ -72,6 +72,7 @@ TrialResult simulate(const PreparedPoint& point, const Plant& plant, Integrator 
   TrialResult result;
   double sum_lean2 = 0.0, sum_steer2 = 0.0, sum_upper2 = 0.0;
   trace.record(0.0, x, xhat, Input::Zero(), 0.0, 0.0);
+  typename Plant::Cache cache = plant.cache(x);
 
   for (int k = 0; k < intervals; ++k) {
     // Sensory input at t: y = C x + sqrt(h Xi) n2, C = I; the estimator gets the one from d_s earlier.
@@ -106,11 +107,13 @@ TrialResult simulate(const PreparedPoint& point, const Plant& plant, Integrator 
     Input z;
     z(0) = applied(0) + noise.steer * random.next_normal();
     z(1) = applied(1) + noise.hip * random.next_normal();
-    x = integrator.advance(plant, x, z, h);
+    x = integrator.advance(plant, x, plant.derivative(x, z, cache), z, h);
+    // The end state's cache serves its outputs here and the first stage of the next interval.
+    cache = plant.cache(x);
 
     const double t = (k + 1) * h;
-    const double kappa = plant.curvature(x);
-    const double lean = plant.cog_lean(x);
+    const double kappa = plant.curvature(x, cache);
+    const double lean = plant.cog_lean(x, cache);
     trace.record(t, x, estimate, z, kappa, lean);
     result.intervals = k + 1;
     const bool finite = x.allFinite() && std::isfinite(kappa) && std::isfinite(lean);

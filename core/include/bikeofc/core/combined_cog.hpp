@@ -15,8 +15,12 @@ struct CombinedCog {
 
   /// theta_c = atan2(m1 l1 sin phi1 + m2 (L1 sin phi1 + l2 sin phi2), same with cos).
   double lean(double phi1, double phi2) const {
-    const double horizontal = m1 * l1 * std::sin(phi1) + m2 * (L1 * std::sin(phi1) + l2 * std::sin(phi2));
-    const double vertical = m1 * l1 * std::cos(phi1) + m2 * (L1 * std::cos(phi1) + l2 * std::cos(phi2));
+    return lean(std::sin(phi1), std::cos(phi1), std::sin(phi2), std::cos(phi2));
+  }
+  /// The same from the sines and cosines of phi1 and phi2.
+  double lean(double sin1, double cos1, double sin2, double cos2) const {
+    const double horizontal = m1 * l1 * sin1 + m2 * (L1 * sin1 + l2 * sin2);
+    const double vertical = m1 * l1 * cos1 + m2 * (L1 * cos1 + l2 * cos2);
     return std::atan2(horizontal, vertical);
   }
   /// d theta_c / d phi1 at upright (0.821 for the SDP); the phi2 weight is 1 minus it.

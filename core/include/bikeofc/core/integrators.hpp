@@ -20,10 +20,16 @@ class Rk4Integrator {
 
   template <typename Plant>
   State advance(const Plant& plant, const State& x0, const Input& z, double interval) {
+    return advance(plant, x0, plant.derivative(x0, z), z, interval);
+  }
+
+  /// As above, with f(x0, z) already known (the trial loop computes it with cached values).
+  template <typename Plant>
+  State advance(const Plant& plant, const State& x0, const State& rate0, const Input& z, double interval) {
     const double step = interval / substeps_;
     State x = x0;
     for (int i = 0; i < substeps_; ++i) {
-      const State k1 = plant.derivative(x, z);
+      const State k1 = i == 0 ? rate0 : plant.derivative(x, z);
       const State k2 = plant.derivative(x + (0.5 * step) * k1, z);
       const State k3 = plant.derivative(x + (0.5 * step) * k2, z);
       const State k4 = plant.derivative(x + step * k3, z);
@@ -47,6 +53,12 @@ class DormandPrinceIntegrator {
 
   template <typename Plant>
   State advance(const Plant& plant, const State& x0, const Input& z, double interval) {
+    return advance(plant, x0, plant.derivative(x0, z), z, interval);
+  }
+
+  /// As above, with f(x0, z) already known (the trial loop computes it with cached values).
+  template <typename Plant>
+  State advance(const Plant& plant, const State& x0, const State& rate0, const Input& z, double interval) {
     // Butcher tableau of Dormand and Prince (1980).
     constexpr double a21 = 1.0 / 5.0;
     constexpr double a31 = 3.0 / 40.0, a32 = 9.0 / 40.0;
@@ -63,7 +75,7 @@ class DormandPrinceIntegrator {
 
     if (step_ <= 0.0) step_ = interval;
     State x = x0;
-    State k1 = plant.derivative(x, z);
+    State k1 = rate0;
     double t = 0.0;
     while (interval - t > 1e-12 * interval) {
       const bool last = step_ >= interval - t;

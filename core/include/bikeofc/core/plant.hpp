@@ -13,12 +13,22 @@ namespace bikeofc::core {
 using State = Eigen::Matrix<double, 6, 1>;
 using Input = Eigen::Vector2d;
 
+// Each plant also has a Cache: what f, the curvature and the lean angle of one state have in
+// common (the SDP's trigonometric values), so that the trial loop computes it once per state.
+
 class SdpPlant {
  public:
+  using Cache = SdpTrig<double>;
   explicit SdpPlant(const ModelSpec& model) : constants_(sdp_constants(model, model.speed)) {}
   State derivative(const State& x, const Input& z) const { return sdp_derivative<double>(constants_, x, z); }
+  Cache cache(const State& x) const { return sdp_trig<double>(constants_, x); }
+  State derivative(const State& x, const Input& z, const Cache& cache) const {
+    return sdp_derivative<double>(constants_, x, z, cache);
+  }
   double curvature(const State& x) const { return sdp_curvature(constants_, x(0)); }
+  double curvature(const State&, const Cache& cache) const { return sdp_curvature(constants_, cache); }
   double cog_lean(const State& x) const { return constants_.cog.lean(x(1), x(2)); }
+  double cog_lean(const State&, const Cache& c) const { return constants_.cog.lean(c.sin1, c.cos1, c.sin2, c.cos2); }
 
  private:
   SdpConstants constants_;
@@ -26,10 +36,15 @@ class SdpPlant {
 
 class BdpPlant {
  public:
+  struct Cache {};  // the linear plant shares nothing between f and the outputs
   explicit BdpPlant(const ModelSpec& model);
   State derivative(const State& x, const Input& z) const { return A_ * x + B_ * z; }
+  Cache cache(const State&) const { return {}; }
+  State derivative(const State& x, const Input& z, const Cache&) const { return derivative(x, z); }
   double curvature(const State& x) const { return bdp_curvature(model_, x(0), x(1)); }
+  double curvature(const State& x, const Cache&) const { return curvature(x); }
   double cog_lean(const State& x) const { return cog_.lean(x(1), x(2)); }
+  double cog_lean(const State& x, const Cache&) const { return cog_lean(x); }
 
  private:
   Eigen::Matrix<double, 6, 6> A_;

@@ -49,16 +49,39 @@ inline double sdp_curvature(const SdpConstants& c, double delta) {
   return std::tan(delta) * std::cos(sdp_slip_angle(c, delta)) / c.wheelbase;
 }
 
-/// x' = Omega(x, z): the Lagrangian equations of a double compound pendulum on a base with
-/// the steering-induced lateral acceleration alpha(delta) = v^2 cos(beta) tan(delta) / W.
-/// Templated on the scalar so that the Jacobian can be taken by automatic differentiation.
+/// The trigonometric values of one state that the equations of motion, the curvature and the
+/// CoG lean angle all use: computed once per state, so that the trial loop can reuse those
+/// of the state at the end of an interval for the first stage of the next (the values are
+/// the same calls on the same inputs, so results are bit-identical either way).
 template <typename Scalar>
-Eigen::Matrix<Scalar, 6, 1> sdp_derivative(const SdpConstants& c,
-                                           const Eigen::Matrix<Scalar, 6, 1>& x,
-                                           const Eigen::Matrix<Scalar, 2, 1>& z) {
+struct SdpTrig {
+  Scalar sin1, cos1, sin2, cos2;  // of phi1 and phi2
+  Scalar cos_slip;                // cos(beta(delta))
+  Scalar tan_delta;
+};
+
+template <typename Scalar>
+SdpTrig<Scalar> sdp_trig(const SdpConstants& c, const Eigen::Matrix<Scalar, 6, 1>& x) {
   using std::cos;
   using std::sin;
   using std::tan;
+  return {sin(x(1)), cos(x(1)), sin(x(2)), cos(x(2)), cos(sdp_slip_angle(c, x(0))), tan(x(0))};
+}
+
+/// kappa from the state's trigonometric values (the same as sdp_curvature(c, delta)).
+inline double sdp_curvature(const SdpConstants& c, const SdpTrig<double>& trig) {
+  return trig.tan_delta * trig.cos_slip / c.wheelbase;
+}
+
+/// x' = Omega(x, z): the Lagrangian equations of a double compound pendulum on a base with
+/// the steering-induced lateral acceleration alpha(delta) = v^2 cos(beta) tan(delta) / W.
+/// Templated on the scalar so that the Jacobian can be taken by automatic differentiation.
+/// `trig` must be sdp_trig(c, x).
+template <typename Scalar>
+Eigen::Matrix<Scalar, 6, 1> sdp_derivative(const SdpConstants& c,
+                                           const Eigen::Matrix<Scalar, 6, 1>& x,
+                                           const Eigen::Matrix<Scalar, 2, 1>& z,
+                                           const SdpTrig<Scalar>& trig) {
   const Scalar& delta = x(0);
   const Scalar& phi1 = x(1);
   const Scalar& phi2 = x(2);
@@ -66,12 +89,14 @@ Eigen::Matrix<Scalar, 6, 1> sdp_derivative(const SdpConstants& c,
   const Scalar& phi1_rate = x(4);
   const Scalar& phi2_rate = x(5);
 
-  const Scalar sin1 = sin(phi1), cos1 = cos(phi1);
-  const Scalar sin2 = sin(phi2), cos2 = cos(phi2);
+  const Scalar& sin1 = trig.sin1;
+  const Scalar& cos1 = trig.cos1;
+  const Scalar& sin2 = trig.sin2;
+  const Scalar& cos2 = trig.cos2;
   // sin and cos of phi1 - phi2 from the four above: two trigonometric calls fewer per step.
   const Scalar sin12 = sin1 * cos2 - cos1 * sin2;
   const Scalar cos12 = cos1 * cos2 + sin1 * sin2;
-  const Scalar alpha = c.speed * c.speed * cos(sdp_slip_angle(c, delta)) * tan(delta) / c.wheelbase;
+  const Scalar alpha = c.speed * c.speed * trig.cos_slip * trig.tan_delta / c.wheelbase;
 
   // Hip torque: internal (equal and opposite on both bodies) or on the upper body only.
   const Scalar hip_on_lower = c.hip_torque == HipTorqueForm::internal ? Scalar(-z(1)) : Scalar(0.0);
@@ -94,6 +119,13 @@ Eigen::Matrix<Scalar, 6, 1> sdp_derivative(const SdpConstants& c,
   derivative(4) = (c.d5 * rhs1 - m12 * rhs2) / determinant;
   derivative(5) = (c.d3 * rhs2 - m12 * rhs1) / determinant;
   return derivative;
+}
+
+template <typename Scalar>
+Eigen::Matrix<Scalar, 6, 1> sdp_derivative(const SdpConstants& c,
+                                           const Eigen::Matrix<Scalar, 6, 1>& x,
+                                           const Eigen::Matrix<Scalar, 2, 1>& z) {
+  return sdp_derivative<Scalar>(c, x, z, sdp_trig<Scalar>(c, x));
 }
 
 /// Total mechanical energy of the unforced pendulum (kinetic + gravitational + joint springs);

@@ -29,6 +29,7 @@
 #include "bikeofc/protocol/deployment.hpp"
 #include "bikeofc/spec/experiment_spec.hpp"
 #include "commands.hpp"
+#include "table_format.hpp"
 
 namespace bikeofc::cli {
 namespace {
@@ -76,14 +77,6 @@ Progress read_progress(protocol::CoordinatorClient& client, const std::set<std::
   return progress;
 }
 
-std::string format_seconds(double seconds) {
-  char text[32];
-  if (seconds < 100) std::snprintf(text, sizeof text, "%.0f s", seconds);
-  else if (seconds < 6000) std::snprintf(text, sizeof text, "%.1f min", seconds / 60);
-  else std::snprintf(text, sizeof text, "%.1f h", seconds / 3600);
-  return text;
-}
-
 /// Trials done, rate and ETA: a redrawn bar on a terminal, plain lines every 5 s otherwise.
 class ProgressDisplay {
  public:
@@ -97,7 +90,7 @@ class ProgressDisplay {
     const double span = std::chrono::duration<double>(samples_.back().first - samples_.front().first).count();
     const double rate = span > 0.5 ? static_cast<double>(samples_.back().second - samples_.front().second) / span : 0;
     const double fraction = progress.total > 0 ? static_cast<double>(progress.done) / static_cast<double>(progress.total) : 0;
-    const std::string eta = rate > 0 ? format_seconds(static_cast<double>(progress.total - progress.done) / rate) : "?";
+    const std::string eta = rate > 0 ? format_duration(static_cast<double>(progress.total - progress.done) / rate) : "?";
     char text[256];
     if (terminal_) {
       constexpr int width = 30;

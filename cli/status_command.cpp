@@ -10,17 +10,10 @@
 #include "bikeofc/protocol/coordinator_client.hpp"
 #include "bikeofc/storage/result_store.hpp"
 #include "commands.hpp"
+#include "table_format.hpp"
 
 namespace bikeofc::cli {
 namespace {
-
-std::string format_duration(double seconds) {
-  char text[32];
-  if (seconds < 90) std::snprintf(text, sizeof text, "%.0f s", seconds);
-  else if (seconds < 5400) std::snprintf(text, sizeof text, "%.1f min", seconds / 60);
-  else std::snprintf(text, sizeof text, "%.1f h", seconds / 3600);
-  return text;
-}
 
 void print_table(const nlohmann::json& experiments, std::ostream& out) {
   char line[256];

@@ -41,6 +41,8 @@ std::string exact_number(double value);
 std::string format_value(const nlohmann::json& value);
 /// A swept value for CSV: numbers exactly, strings as they are.
 std::string exact_value(const nlohmann::json& value);
+/// A duration for progress lines and ETAs: "42 s", "3.5 min", "1.2 h".
+std::string format_duration(double seconds);
 /// A double for JSON output: the number, or null for NaN and infinities.
 nlohmann::ordered_json json_number(double value);
 std::string csv_field(std::string_view text);

@@ -80,8 +80,51 @@ void add_delay_options(CLI::App& command, PointOptions& options) {
       ->capture_default_str();
 }
 
+namespace {
+
+// The 13 rider values in PointOptions::rider_values order, with where each lives.
+double& rider_value(core::PdRider& rider, std::size_t index) {
+  core::PdRiderGains& k = rider.gains;
+  core::PdRiderDelays& d = rider.delays;
+  double* fields[] = {&k.kh0, &k.kh1, &k.kh2, &k.kh3, &k.kh4, &k.kb1, &k.kb2,
+                      &k.kb3, &k.kb4, &d.tau1, &d.tau2, &d.tau3, &d.tau4};
+  return *fields[index];
+}
+
+constexpr const char* kRiderValueNames[] = {"kh0", "kh1", "kh2", "kh3", "kh4", "kb1", "kb2",
+                                            "kb3", "kb4", "tau1", "tau2", "tau3", "tau4"};
+constexpr const char* kRiderValueHelp[] = {
+    "[W] hip gain on phi_h(t) [N m/rad]", "[W] hip gain on phi_b(t - tau1) [N m/rad]",
+    "[W] hip gain on phi_b'(t - tau2) [N m s/rad]", "[W] hip gain on phi_h(t - tau1) [N m/rad]",
+    "[W] hip gain on phi_h'(t - tau2) [N m s/rad]", "[W] steering gain on phi_b(t - tau3) [m^2/s^2]",
+    "[W] steering gain on phi_b'(t - tau4) [m^2/s]", "[W] steering gain on phi_h(t - tau3) [m^2/s^2]",
+    "[W] steering gain on phi_h'(t - tau4) [m^2/s]", "[W] hip angle delay tau1 [s], in [0, 2]",
+    "[W] hip rate delay tau2 [s], in [0, 2]", "[W] steering angle delay tau3 [s], in [0, 2]",
+    "[W] steering rate delay tau4 [s], in [0, 2]"};
+
+}  // namespace
+
+void add_rider_options(CLI::App& command, PointOptions& options) {
+  command.add_option("--controller", options.spec.controller.kind,
+                     "Controller: ofc ([M]'s optimal feedback control) or pd_delay ([W]'s delayed PD rider, SDP only)")
+      ->transform(choices<core::ControllerKind>(
+          {{"ofc", core::ControllerKind::ofc}, {"pd_delay", core::ControllerKind::pd_delay}}))
+      ->capture_default_str();
+  std::map<std::string, core::RiderSubject> subjects;
+  for (core::RiderSubject subject : core::rider_subjects) subjects[core::to_string(subject)] = subject;
+  command.add_option("--subject", options.subject,
+                     "pd_delay: [W]'s rider A..E, whose mean gains and delays (Tables I-II) are used")
+      ->transform(CLI::CheckedTransformer(subjects))
+      ->capture_default_str();
+  for (std::size_t i = 0; i < options.rider_values.size(); ++i) {
+    command.add_option(std::string("--") + kRiderValueNames[i], options.rider_values[i],
+                       std::string(kRiderValueHelp[i]) + "; overrides --subject");
+  }
+}
+
 void add_trial_options(CLI::App& command, PointOptions& options) {
   add_delay_options(command, options);
+  add_rider_options(command, options);
   core::TrialSettings& t = options.spec.trial;
   command.add_option("--duration", t.duration, "Trial duration [s], in (0, 3600]")->capture_default_str();
   command.add_option("--integrator", t.integrator, "Plant integrator: dopri5 (adaptive) or rk4 (fixed step)")
@@ -100,6 +143,10 @@ void add_trial_options(CLI::App& command, PointOptions& options) {
 core::PointSpec resolve_point(const PointOptions& options) {
   core::PointSpec spec = options.spec;
   spec.controller.noise = core::NoiseAmplitudes::uniform(options.noise);
+  spec.controller.rider = core::wang_yi_liu_subject(options.subject);
+  for (std::size_t i = 0; i < options.rider_values.size(); ++i) {
+    if (options.rider_values[i]) rider_value(spec.controller.rider, i) = *options.rider_values[i];
+  }
   const std::vector<core::FieldError> errors = core::validate(spec);
   if (!errors.empty()) {
     const core::FieldError& first = errors.front();

@@ -43,9 +43,47 @@ void run_dde_test(const StabilityOptions& options) {
             << "stable: " << (roots.stable ? "yes" : "no") << "\n";
 }
 
+// [W]'s rider: the sampled loop that `bikeofc trial` simulates, and the continuous-time loop
+// of [W] with the delays as given.
+void run_pd_rider(const core::PointSpec& spec, bool json) {
+  const core::DiscreteStability sampled = core::discrete_stability(spec);
+  const core::CharacteristicRoots continuous = core::pd_rider_continuous_stability(spec);
+  const std::complex<double> root = continuous.roots.front();
+  const core::PdRiderDelays& tau = spec.controller.rider.delays;
+  const auto subject = core::matching_subject(spec.controller.rider);
+  if (json) {
+    nlohmann::json out{{"model", core::to_string(spec.model.kind)},
+                       {"controller", "pd_delay"},
+                       {"subject", subject ? core::to_string(*subject) : "custom"},
+                       {"speed", spec.model.speed},
+                       {"delays", {tau.tau1, tau.tau2, tau.tau3, tau.tau4}},
+                       {"control_interval", sampled.control_interval},
+                       {"augmented_dimension", sampled.dimension},
+                       {"spectral_radius", sampled.spectral_radius},
+                       {"stable", sampled.stable},
+                       {"rightmost_root", {root.real(), std::abs(root.imag())}},
+                       {"spectral_abscissa", continuous.spectral_abscissa},
+                       {"continuous_stable", continuous.stable},
+                       {"residual", continuous.residual}};
+    std::cout << out.dump() << "\n";
+    return;
+  }
+  std::cout.precision(8);
+  std::cout << "model sdp, [W] PD rider " << (subject ? core::to_string(*subject) : "(custom)") << ", v = "
+            << spec.model.speed << " m/s, delays tau1..tau4 = " << tau.tau1 << ", " << tau.tau2 << ", " << tau.tau3
+            << ", " << tau.tau4 << " s\n"
+            << "sampled loop (h = " << sampled.control_interval << " s, delays rounded to intervals): "
+            << sampled.dimension << " states, spectral radius " << sampled.spectral_radius << ", stable: "
+            << (sampled.stable ? "yes" : "no") << "\n"
+            << "continuous loop: rightmost root " << root.real() << " +- " << std::abs(root.imag())
+            << " i (relative residual " << continuous.residual << "), stable: " << (continuous.stable ? "yes" : "no")
+            << "\n";
+}
+
 void run(const StabilityOptions& options) {
   if (options.dde_scalar_delay > 0) return run_dde_test(options);
   const core::PointSpec spec = resolve_point(options.point);
+  if (spec.controller.kind == core::ControllerKind::pd_delay) return run_pd_rider(spec, options.json);
   const core::DiscreteStability result = core::discrete_stability(spec);
   const double h = result.control_interval;
   if (options.json) {
@@ -88,6 +126,7 @@ void register_stability_command(CLI::App& app) {
   auto options = std::make_shared<StabilityOptions>();
   add_model_options(*command, options->point);
   add_delay_options(*command, options->point);
+  add_rider_options(*command, options->point);
   command->add_option("--dde-scalar", options->dde_scalar_delay,
                       "Test mode: rightmost characteristic root of x'(t) = -x(t - TAU) (stable iff TAU < pi/2)")
       ->check(CLI::PositiveNumber);

@@ -148,8 +148,76 @@ double spectral_radius(const Eigen::MatrixXd& matrix) {
   return solver.eigenvalues().cwiseAbs().maxCoeff();
 }
 
+PdRiderLinearModel pd_rider_linear_model(const PointSpec& spec) {
+  require_valid(spec);
+  if (spec.controller.kind != ControllerKind::pd_delay) {
+    throw std::invalid_argument("pd_rider_linear_model: the point's controller is not pd_delay");
+  }
+  // The lean rows and columns of the SDP's linearisation; the steering angle's column
+  // becomes the first input (it is imposed), the hip torque's column the second.
+  const LinearStateSpace sdp = linearise(spec.model, spec.model.speed);
+  constexpr std::array<int, 4> lean{1, 2, 4, 5};
+  PdRiderLinearModel out;
+  for (int i = 0; i < 4; ++i) {
+    for (int j = 0; j < 4; ++j) out.A(i, j) = sdp.A(lean[i], lean[j]);
+    out.B(i, 0) = sdp.A(lean[i], 0);
+    out.B(i, 1) = sdp.B(lean[i], 1);
+  }
+  const auto terms = pd_feedback_terms(spec.controller.rider, spec.controller.speed_fraction * spec.model.speed);
+  for (std::size_t t = 0; t < terms.size(); ++t) {
+    for (int j = 0; j < 4; ++j) out.gains[t].col(j) = terms[t].gain.col(lean[j]);
+    out.delays[t] = terms[t].delay;
+  }
+  return out;
+}
+
+Eigen::MatrixXd pd_rider_discrete_loop(const PointSpec& spec) {
+  const PdRiderLinearModel model = pd_rider_linear_model(spec);
+  const double h = spec.trial.control_interval();
+  const DiscretisedSystem discrete = discretise(model.A, model.B, Eigen::MatrixXd::Zero(4, 4), h);
+  std::array<int, 5> age{};
+  int longest = 0;
+  for (std::size_t t = 0; t < age.size(); ++t) {
+    age[t] = delay_intervals(model.delays[t], h);
+    longest = std::max(longest, age[t]);
+  }
+  const Eigen::Index n = 4 * (longest + 1);
+  Eigen::MatrixXd loop = Eigen::MatrixXd::Zero(n, n);
+  loop.topLeftCorner(4, 4) = discrete.Ah;
+  for (std::size_t t = 0; t < age.size(); ++t) {
+    loop.block(0, 4 * age[t], 4, 4) += discrete.Bh * model.gains[t];
+  }
+  for (int a = 1; a <= longest; ++a) loop.block(4 * a, 4 * (a - 1), 4, 4).setIdentity();  // the shift
+  return loop;
+}
+
+DelayEquation pd_rider_delay_equation(const PointSpec& spec) {
+  const PdRiderLinearModel model = pd_rider_linear_model(spec);
+  DelayEquation equation;
+  equation.A0 = model.A;
+  for (std::size_t t = 0; t < model.delays.size(); ++t) {
+    const Eigen::MatrixXd path = model.B * model.gains[t];
+    if (model.delays[t] > 0.0) {
+      equation.terms.push_back({path, model.delays[t]});
+    } else {
+      equation.A0 += path;
+    }
+  }
+  return equation;
+}
+
+CharacteristicRoots pd_rider_continuous_stability(const PointSpec& spec, int nodes) {
+  return rightmost_roots(pd_rider_delay_equation(spec), nodes);
+}
+
 DiscreteStability discrete_stability(const PointSpec& spec) {
   require_valid(spec);
+  if (spec.controller.kind == ControllerKind::pd_delay) {
+    const Eigen::MatrixXd loop = pd_rider_discrete_loop(spec);
+    const double radius = spectral_radius(loop);
+    const double h = spec.trial.control_interval();
+    return {radius, radius < 1.0, 0, 0, h, static_cast<int>(loop.rows())};
+  }
   const LqgDesign design = design_lqg(spec);
   const DelayedLoop loop = delayed_closed_loop(spec, design);
   const double radius = spectral_radius(loop.matrix);

@@ -71,9 +71,33 @@ std::vector<FieldError> validate(const PointSpec& spec) {
   // MODEL.md section 5: delays in [0, 2] s, and no more intervals than the delay lines hold.
   range.non_negative("motor_delay", controller.motor_delay, 2.0);
   range.non_negative("sensory_delay", controller.sensory_delay, 2.0);
+  // [W]'s rider: its gains as finite numbers of a plausible magnitude (both signs: [W]'s kh
+  // are negative), its four delays as the OFC's.
+  const PdRider& rider = controller.rider;
+  const std::pair<const char*, double> gains[] = {
+      {"kh0", rider.gains.kh0}, {"kh1", rider.gains.kh1}, {"kh2", rider.gains.kh2},
+      {"kh3", rider.gains.kh3}, {"kh4", rider.gains.kh4}, {"kb1", rider.gains.kb1},
+      {"kb2", rider.gains.kb2}, {"kb3", rider.gains.kb3}, {"kb4", rider.gains.kb4}};
+  for (const auto& [field, gain] : gains) range.check(field, gain, -1e4, 1e4, false, false);
+  const std::pair<const char*, double> rider_delays[] = {{"tau1", rider.delays.tau1},
+                                                         {"tau2", rider.delays.tau2},
+                                                         {"tau3", rider.delays.tau3},
+                                                         {"tau4", rider.delays.tau4}};
+  for (const auto& [field, delay] : rider_delays) range.non_negative(field, delay, 2.0);
+  if (controller.kind == ControllerKind::pd_delay && model.kind != ModelKind::sdp) {
+    // The SDP's lean equations see the steering angle only (through alpha(delta)); the BDP's
+    // also see its rate and acceleration, which an imposed delayed steering angle would turn
+    // into a neutral delay equation with impulses at every sample.
+    errors.push_back({"controller", "controller = pd_delay: needs model \"sdp\" (the steering angle is imposed, "
+                                    "and the BDP's lean equation also needs its rate and acceleration)"});
+  }
   if (std::isfinite(trial.dt) && trial.dt > 0 && trial.dt <= 0.1) {
     const std::pair<const char*, double> delays[] = {{"motor_delay", controller.motor_delay},
-                                                     {"sensory_delay", controller.sensory_delay}};
+                                                     {"sensory_delay", controller.sensory_delay},
+                                                     {"tau1", rider.delays.tau1},
+                                                     {"tau2", rider.delays.tau2},
+                                                     {"tau3", rider.delays.tau3},
+                                                     {"tau4", rider.delays.tau4}};
     for (const auto& [field, delay] : delays) {
       if (!(std::isfinite(delay) && delay >= 0 && delay <= 2.0)) continue;
       const int intervals = delay_intervals(delay, trial.control_interval());

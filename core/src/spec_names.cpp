@@ -14,6 +14,7 @@ const char* to_string(HipTorqueForm form) {
   return form == HipTorqueForm::internal ? "internal" : "upper_body";
 }
 const char* to_string(SlipAngleForm form) { return form == SlipAngleForm::linear ? "linear" : "exact"; }
+const char* to_string(ControllerKind kind) { return kind == ControllerKind::ofc ? "ofc" : "pd_delay"; }
 const char* to_string(KalmanForm form) { return form == KalmanForm::predictor ? "predictor" : "current"; }
 const char* to_string(NoiseModel model) { return model == NoiseModel::paper ? "paper" : "white"; }
 const char* to_string(DelayCompensation compensation) {

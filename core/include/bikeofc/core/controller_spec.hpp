@@ -2,7 +2,13 @@
 // The computational system of [M] (MODEL.md section 3): noise, what the controller has
 // learned about it, its internal model's speed, and its cost.
 
+#include "bikeofc/core/pd_rider.hpp"
+
 namespace bikeofc::core {
+
+/// What balances the bicycle: [M]'s stochastic optimal feedback control (LQR gain on a
+/// Kalman estimate, sections 3-4) or [W]'s delayed PD rider (section 5; SDP only).
+enum class ControllerKind { ofc, pd_delay };
 
 /// MODEL.md section 6 item 3: predictor form (as [M] prints the update) or current form.
 enum class KalmanForm { predictor, current };
@@ -36,6 +42,7 @@ struct CostWeights {
 };
 
 struct ControllerSpec {
+  ControllerKind kind = ControllerKind::ofc;
   NoiseAmplitudes noise;
   double motor_fraction = 1.0;   // f of the learned motor covariance Sigma_h
   double sensor_fraction = 1.0;  // f of the learned sensor covariance Psi_h
@@ -48,6 +55,13 @@ struct ControllerSpec {
   double motor_delay = 0.0;    // [s] d_m: the plant receives the command issued d_m earlier
   double sensory_delay = 0.0;  // [s] d_s: the estimator receives the measurement from d_s earlier
   DelayCompensation delay_compensation = DelayCompensation::naive;
+  // ControllerKind::pd_delay only: [W]'s gains and delays (delays rounded to whole control
+  // intervals as above), subject A by default. The noise amplitudes act on it too: sensor
+  // noise on the fed-back signals, motor noise on the imposed steering angle [rad] and on the
+  // hip torque, each N(0, h c) per interval as for the OFC loop (noise_model applies).
+  // The motor_fraction, sensor_fraction, kalman, delay and cost fields do not apply;
+  // speed_fraction scales the speed the rider divides its steering gains by.
+  PdRider rider = wang_yi_liu_subject(RiderSubject::A);
 };
 
 /// Capacity of the trial's delay lines, per delay: 2 s at the default h = 0.02 s.
@@ -57,6 +71,7 @@ inline constexpr int max_delay_intervals = 100;
 /// (std::lround). The delay actually simulated is delay_intervals(delay, h) * h.
 int delay_intervals(double delay, double control_interval);
 
+const char* to_string(ControllerKind kind);
 const char* to_string(KalmanForm form);
 const char* to_string(NoiseModel model);
 const char* to_string(DelayCompensation compensation);

@@ -4,6 +4,7 @@
 // (b) continuous-time delay equations x'(t) = A0 x(t) + sum_i A_i x(t - tau_i), by the
 //     rightmost roots of their characteristic quasi-polynomial.
 
+#include <array>
 #include <complex>
 #include <vector>
 
@@ -45,7 +46,8 @@ struct DiscreteStability {
   int dimension;            // size of the augmented state
 };
 
-/// Designs the controller of `spec` and analyses its delayed closed loop.
+/// Designs the controller of `spec` and analyses its delayed closed loop (for a pd_delay
+/// point: the sampled PD loop, pd_rider_discrete_loop).
 /// @throws std::invalid_argument if validate(spec) fails; std::runtime_error if a DARE fails.
 DiscreteStability discrete_stability(const PointSpec& spec);
 
@@ -82,5 +84,33 @@ struct CharacteristicRoots {
 /// 1 / trace(Delta(s)^-1 Delta'(s)) (Jacobi's formula), which needs no determinant.
 /// @throws std::invalid_argument for mismatched sizes, a delay <= 0 or not finite, nodes < 2.
 CharacteristicRoots rightmost_roots(const DelayEquation& equation, int nodes = 40, int count = 8);
+
+// ---------------------------------------------------------------------------------------
+// (c) [W]'s PD rider, in both forms.
+
+/// [W]'s PD rider on the SDP with the steering angle imposed, linearised at upright: the
+/// lean state X = (phi1, phi2, phi1', phi2') with X' = A X + B [delta, T_phi], and the rider's
+/// feedback paths u(t) = sum_i gains[i] X(t - delays[i]) (pd_feedback_terms restricted to X).
+struct PdRiderLinearModel {
+  Eigen::Matrix4d A;
+  Eigen::Matrix<double, 4, 2> B;
+  std::array<Eigen::Matrix<double, 2, 4>, 5> gains;
+  std::array<double, 5> delays;  // [s]
+};
+/// @throws std::invalid_argument if validate(spec) fails or spec is not a pd_delay point.
+PdRiderLinearModel pd_rider_linear_model(const PointSpec& spec);
+
+/// The sampled PD loop of run_trial (laws evaluated every h on measurements n_i = round(tau_i
+/// / h) intervals old, held over the interval), linearised and noise-free, on the state
+/// (X_k, X_{k-1}, ..., X_{k-N}), N the longest delay in intervals.
+Eigen::MatrixXd pd_rider_discrete_loop(const PointSpec& spec);
+
+/// The continuous-time PD loop with [W]'s delays as they are (not rounded):
+/// X'(t) = (A + B G_0) X(t) + sum_{i: tau_i > 0} B G_i X(t - tau_i).
+DelayEquation pd_rider_delay_equation(const PointSpec& spec);
+
+/// Rightmost roots of pd_rider_delay_equation(spec). `nodes` as for rightmost_roots: 24 is
+/// enough for [W]'s delays (tests compare with 60).
+CharacteristicRoots pd_rider_continuous_stability(const PointSpec& spec, int nodes = 24);
 
 }  // namespace bikeofc::core

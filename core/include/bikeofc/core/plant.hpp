@@ -34,6 +34,30 @@ class SdpPlant {
   SdpConstants constants_;
 };
 
+/// The SDP with its steering angle imposed ([W]'s rider, MODEL.md section 5): x(0) holds the
+/// steering angle set by the controller for the interval, which the plant leaves unchanged
+/// (delta' = delta'' = 0 over the interval); the lean equations see it through alpha(delta),
+/// their only dependence on the steering. x(3) is not used by the dynamics; the trial keeps
+/// the imposed steering's rate of change there for the record.
+class SdpImposedSteerPlant {
+ public:
+  using Cache = SdpTrig<double>;
+  explicit SdpImposedSteerPlant(const ModelSpec& model) : plant_(model) {}
+  State derivative(const State& x, const Input& z, const Cache& cache) const {
+    State rate = plant_.derivative(x, z, cache);
+    rate(0) = 0.0;
+    rate(3) = 0.0;
+    return rate;
+  }
+  State derivative(const State& x, const Input& z) const { return derivative(x, z, cache(x)); }
+  Cache cache(const State& x) const { return plant_.cache(x); }
+  double curvature(const State& x, const Cache& c) const { return plant_.curvature(x, c); }
+  double cog_lean(const State& x, const Cache& c) const { return plant_.cog_lean(x, c); }
+
+ private:
+  SdpPlant plant_;
+};
+
 class BdpPlant {
  public:
   struct Cache {};  // the linear plant shares nothing between f and the outputs

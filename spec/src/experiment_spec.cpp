@@ -31,7 +31,7 @@ constexpr std::size_t kMaxCoreErrors = 50;
 
 const std::vector<std::string_view> kTopLevelFields = {
     "name", "model", "trials",     "duration", "dt",      "integrator",  "substeps", "rtol",
-    "atol", "seed",  "parameters", "sweep",    "combine", "description", "job_size"};
+    "atol", "seed",  "parameters", "sweep",    "combine", "description", "job_size", "kind"};
 
 std::string joined_errors(const std::vector<SpecError>& errors) {
   std::string text;
@@ -310,8 +310,21 @@ std::optional<ExperimentSpec> parse_one(const json& document, const std::string&
       base.model.kind = *detail::parse_model(*choice);
     }
   }
+  // "kind": "stability" analyses each point's linearised delayed loop instead of simulating
+  // it (MODEL.md section 5): one result per point, so "trials" is 1 and may be left out.
+  if (const json* kind = optional_field("kind")) {
+    if (auto choice = read_choice(*kind, at("kind"), "kind", {"trials", "stability"}, errors)) {
+      spec.kind = *choice == "stability" ? ExperimentKind::stability : ExperimentKind::trials;
+    }
+  }
   std::optional<std::int64_t> trials;
-  if (const json* value = require("trials")) {
+  if (spec.kind == ExperimentKind::stability) {
+    trials = 1;
+    if (const json* value = optional_field("trials"); value && !(value->is_number_integer() && *value == 1)) {
+      errors.add(at("trials"), "trials = " + show(*value) +
+                                   ": a stability experiment has one analysis per point (leave \"trials\" out, or 1)");
+    }
+  } else if (const json* value = require("trials")) {
     trials = read_integer(*value, at("trials"), "trials", 1, kMaxTrialsPerPoint, errors);
   }
   std::optional<double> duration = base.trial.duration;

@@ -70,7 +70,13 @@ std::vector<Parameter> make_parameters() {
       [](const PointSpec& p) -> std::string_view {
         return p.model.slip_angle == core::SlipAngleForm::exact ? "exact" : "linear";
       }));
-  // Controller (MODEL.md section 3).
+  // Controller (MODEL.md sections 3 and 5).
+  table.push_back(choice(
+      "controller", {"ofc", "pd_delay"},
+      [](PointSpec& p, std::string_view s) {
+        p.controller.kind = s == "pd_delay" ? core::ControllerKind::pd_delay : core::ControllerKind::ofc;
+      },
+      [](const PointSpec& p) -> std::string_view { return core::to_string(p.controller.kind); }));
   table.push_back(number(
       "noise", open_closed(0, 10),
       [](PointSpec& p, double v) { p.controller.noise = core::NoiseAmplitudes::uniform(v); },
@@ -147,6 +153,43 @@ std::vector<Parameter> make_parameters() {
       "effort_hip", open_closed(0, 1e6),
       [](PointSpec& p, double v) { p.controller.cost.effort_hip = v; },
       [](const PointSpec& p) { return p.controller.cost.effort_hip; }));
+  // [W]'s PD rider (MODEL.md section 5): "subject" sets all thirteen values below, which
+  // override it (they come after it in this table).
+  table.push_back(choice(
+      "subject", {"A", "B", "C", "D", "E", "custom"},
+      [](PointSpec& p, std::string_view s) {
+        if (const auto subject = core::parse_rider_subject(s)) p.controller.rider = core::wang_yi_liu_subject(*subject);
+      },
+      [](const PointSpec& p) -> std::string_view {
+        const auto subject = core::matching_subject(p.controller.rider);
+        return subject ? core::to_string(*subject) : "custom";
+      }));
+  using Gains = core::PdRiderGains;
+  using Delays = core::PdRiderDelays;
+  // Members as template arguments: a captureless lambda per field, as the table stores.
+  const auto gain = [&table]<double Gains::*field>(std::string_view name) {
+    table.push_back(number(
+        name, closed(-1e4, 1e4), [](PointSpec& p, double v) { p.controller.rider.gains.*field = v; },
+        [](const PointSpec& p) { return p.controller.rider.gains.*field; }));
+  };
+  gain.operator()<&Gains::kh0>("kh0");
+  gain.operator()<&Gains::kh1>("kh1");
+  gain.operator()<&Gains::kh2>("kh2");
+  gain.operator()<&Gains::kh3>("kh3");
+  gain.operator()<&Gains::kh4>("kh4");
+  gain.operator()<&Gains::kb1>("kb1");
+  gain.operator()<&Gains::kb2>("kb2");
+  gain.operator()<&Gains::kb3>("kb3");
+  gain.operator()<&Gains::kb4>("kb4");
+  const auto delay = [&table]<double Delays::*field>(std::string_view name) {
+    table.push_back(number(
+        name, closed(0, 2), [](PointSpec& p, double v) { p.controller.rider.delays.*field = v; },
+        [](const PointSpec& p) { return p.controller.rider.delays.*field; }));
+  };
+  delay.operator()<&Delays::tau1>("tau1");
+  delay.operator()<&Delays::tau2>("tau2");
+  delay.operator()<&Delays::tau3>("tau3");
+  delay.operator()<&Delays::tau4>("tau4");
   // Trial (MODEL.md sections 4 and 6 item 5).
   table.push_back(number(
       "max_curvature", open_closed(0, 100),

@@ -167,7 +167,8 @@ nlohmann::json point_to_json(const core::PointSpec& point) {
   out["rtol"] = point.trial.relative_tolerance;
   out["atol"] = point.trial.absolute_tolerance;
   for (const Parameter& parameter : detail::parameters()) {
-    if (parameter.name == "noise") continue;  // the three noise_* say it exactly
+    // The three noise_* say "noise" exactly, and the thirteen rider values "subject".
+    if (parameter.name == "noise" || parameter.name == "subject") continue;
     if (parameter.type == ParameterType::number) {
       out[std::string(parameter.name)] = parameter.get_number(point);
     } else {

@@ -496,10 +496,13 @@ TEST(SpecHash, DoesNotDependOnKeyOrderOrWhitespaceOfTheText) {
 TEST(PointParameterNames, ListEveryNameOfTheHeaderInOrder) {
   const std::vector<std::string> expected = {
       "speed",        "gravity",        "damping",         "damping_ratio",  "time_constant",
-      "hip_torque",   "slip_angle",     "noise",           "noise_steer",    "noise_hip",
-      "noise_sensor", "motor_fraction", "sensor_fraction", "speed_fraction", "kalman",
-      "noise_model",  "motor_delay",    "sensory_delay",   "delay_compensation", "cost_steer",
-      "cost_upper_body", "effort_steer", "effort_hip",     "max_curvature",   "max_steer_angle"};
+      "hip_torque",   "slip_angle",     "controller",      "noise",          "noise_steer",
+      "noise_hip",    "noise_sensor",   "motor_fraction",  "sensor_fraction", "speed_fraction",
+      "kalman",       "noise_model",    "motor_delay",     "sensory_delay",  "delay_compensation",
+      "cost_steer",   "cost_upper_body", "effort_steer",   "effort_hip",     "subject",
+      "kh0",          "kh1",            "kh2",             "kh3",            "kh4",
+      "kb1",          "kb2",            "kb3",             "kb4",            "tau1",
+      "tau2",         "tau3",           "tau4",            "max_curvature",  "max_steer_angle"};
   EXPECT_EQ(point_parameter_names(), expected);
 }
 

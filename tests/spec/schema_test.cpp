@@ -72,7 +72,12 @@ TEST(ExperimentSchema, IsDraft202012AndListsTheParsersTopLevelFields) {
   const json& experiment = s.at("$defs").at("experiment");
   const std::set<std::string> parser(top_level_fields().begin(), top_level_fields().end());
   EXPECT_EQ(keys(experiment.at("properties")), parser);
-  EXPECT_EQ(experiment.at("required"), json({"name", "model", "trials"}));
+  // "trials" is required too, unless the experiment is a stability one (then it is 1 or absent).
+  EXPECT_EQ(experiment.at("required"), json({"name", "model"}));
+  const json& condition = experiment.at("allOf").at(0);
+  EXPECT_EQ(condition.at("if").at("properties").at("kind").at("const"), "stability");
+  EXPECT_EQ(condition.at("then").at("properties").at("trials").at("const"), 1);
+  EXPECT_EQ(condition.at("else").at("required"), json({"trials"}));
   EXPECT_FALSE(experiment.at("additionalProperties").get<bool>());
 }
 

@@ -6,15 +6,18 @@
 //   model options:    speed, gravity, damping ("literal"|"critical"), damping_ratio,
 //                     time_constant, hip_torque ("internal"|"upper_body"),
 //                     slip_angle ("linear"|"exact")
-//   controller:       noise (sets the three below), noise_steer, noise_hip, noise_sensor,
+//   controller:       controller ("ofc"|"pd_delay"), noise (sets the three below), noise_steer, noise_hip, noise_sensor,
 //                     motor_fraction, sensor_fraction, speed_fraction, kalman
 //                     ("predictor"|"current"), noise_model ("paper"|"white"), motor_delay,
 //                     sensory_delay, delay_compensation ("naive"|"predictive"), cost_steer, cost_upper_body, effort_steer, effort_hip
+//   PD rider [W]:     subject ("A".."E": [W]'s mean gains and delays; sets the thirteen that
+//                     follow, which override it), kh0..kh4, kb1..kb4, tau1..tau4 (seconds)
 //   trial:            max_curvature, max_steer_angle (added: the fall criterion |delta| >
 //                     max_steer_angle of MODEL.md section 6 item 5)
 // Top-level spec fields: name, model ("sdp"|"bdp"), trials, duration, dt, integrator
 // ("dopri5"|"rk4"), substeps, rtol, atol, seed, parameters, sweep, combine ("grid"|"zip"),
-// description, job_size (trials per job; default chosen by the coordinator).
+// description, job_size (trials per job; default chosen by the coordinator), kind ("trials",
+// the default, or "stability": one linear stability analysis per point, no trials).
 //
 // Sweep axes are combined in the order of the "sweep" object's keys as nlohmann::json holds
 // them, i.e. sorted by name (nlohmann::json does not keep the order of the text, and the
@@ -67,8 +70,13 @@ struct SweepPoint {
   core::PointSpec point;   // base parameters with this point's values applied
 };
 
+/// What an experiment computes at each point: closed-loop trials, or the linear stability
+/// of its delayed closed loop (core::point_stability; "kind": "stability", one per point).
+enum class ExperimentKind { trials, stability };
+
 struct ExperimentSpec {
   std::string name;
+  ExperimentKind kind = ExperimentKind::trials;
   nlohmann::json document;  // the spec as submitted (one experiment)
   std::string hash;         // hex hash of the canonical dump of `document`
   std::uint64_t seed = 0;

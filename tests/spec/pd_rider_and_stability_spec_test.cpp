@@ -1,0 +1,119 @@
+// Specs of [W]'s PD rider ("controller": "pd_delay", "subject", kh*/kb*/tau*) and of
+// stability experiments ("kind": "stability").
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "bikeofc/core/pd_rider.hpp"
+#include "bikeofc/spec/experiment_spec.hpp"
+
+namespace bikeofc::spec {
+namespace {
+
+using nlohmann::json;
+
+std::vector<SpecError> errors_of(const json& document) {
+  try {
+    parse_experiment(document);
+  } catch (const SpecInvalid& invalid) {
+    return invalid.errors();
+  }
+  return {};
+}
+
+json rider_spec() {
+  return json{{"name", "rider"}, {"model", "sdp"}, {"trials", 2},
+              {"parameters", {{"controller", "pd_delay"}, {"subject", "C"}, {"speed", 2.0}}}};
+}
+
+TEST(PdRiderSpec, SubjectSetsEveryGainAndDelayAndExplicitValuesOverrideIt) {
+  json document = rider_spec();
+  document["sweep"] = {{"kb2", {1.0, 5.0}}};
+  const ExperimentSpec spec = parse_experiment(document);
+  ASSERT_EQ(spec.points.size(), 2u);
+  const core::PdRider c = core::wang_yi_liu_subject(core::RiderSubject::C);
+  for (const SweepPoint& point : spec.points) {
+    const core::PdRider& rider = point.point.controller.rider;
+    EXPECT_EQ(point.point.controller.kind, core::ControllerKind::pd_delay);
+    EXPECT_EQ(rider.gains.kb1, c.gains.kb1);
+    EXPECT_EQ(rider.gains.kh3, c.gains.kh3);
+    EXPECT_EQ(rider.delays.tau3, c.delays.tau3);
+  }
+  EXPECT_EQ(spec.points[0].point.controller.rider.gains.kb2, 1.0);
+  EXPECT_EQ(spec.points[1].point.controller.rider.gains.kb2, 5.0);
+}
+
+TEST(PdRiderSpec, SubjectsCanBeASweepAxisAndTheRiderRoundTripsThroughPointJson) {
+  json document = rider_spec();
+  document["parameters"].erase("subject");
+  document["sweep"] = {{"subject", {"A", "B", "C", "D", "E"}}};
+  const ExperimentSpec spec = parse_experiment(document);
+  ASSERT_EQ(spec.points.size(), 5u);
+  for (std::size_t i = 0; i < 5; ++i) {
+    const core::PointSpec& point = spec.points[i].point;
+    EXPECT_EQ(core::matching_subject(point.controller.rider), core::rider_subjects[i]);
+    const core::PointSpec back = point_from_json(point_to_json(point));
+    EXPECT_EQ(core::matching_subject(back.controller.rider), core::rider_subjects[i]);
+    EXPECT_EQ(back.controller.kind, core::ControllerKind::pd_delay);
+    EXPECT_EQ(back.controller.rider.gains.kb4, point.controller.rider.gains.kb4);
+  }
+}
+
+TEST(PdRiderSpec, BadRiderValuesNameTheirFieldAndRange) {
+  json document = rider_spec();
+  document["parameters"]["tau4"] = 3.0;
+  document["parameters"]["subject"] = "F";
+  const std::vector<SpecError> errors = errors_of(document);
+  ASSERT_EQ(errors.size(), 2u);
+  EXPECT_EQ(errors[0].pointer, "/parameters/subject");
+  EXPECT_NE(errors[0].message.find("\"A\", \"B\", \"C\", \"D\", \"E\" or \"custom\""), std::string::npos)
+      << errors[0].message;
+  EXPECT_EQ(errors[1].pointer, "/parameters/tau4");
+  EXPECT_NE(errors[1].message.find("[0, 2]"), std::string::npos) << errors[1].message;
+  document = rider_spec();
+  document["model"] = "bdp";
+  const std::vector<SpecError> bdp = errors_of(document);
+  ASSERT_EQ(bdp.size(), 1u);
+  EXPECT_EQ(bdp[0].pointer, "/parameters/controller");
+  EXPECT_NE(bdp[0].message.find("needs model \"sdp\""), std::string::npos) << bdp[0].message;
+}
+
+TEST(StabilitySpec, HasOneAnalysisPerPointAndNeedsNoTrials) {
+  json document = rider_spec();
+  document.erase("trials");
+  document["kind"] = "stability";
+  document["sweep"] = {{"kb1", {{"linspace", {5, 15, 3}}}}, {"kb2", {1.0, 3.0}}};
+  const ExperimentSpec spec = parse_experiment(document);
+  EXPECT_EQ(spec.kind, ExperimentKind::stability);
+  EXPECT_EQ(spec.trials_per_point, 1);
+  EXPECT_EQ(spec.trials_total(), 6);
+  document["trials"] = 1;
+  EXPECT_EQ(parse_experiment(document).trials_total(), 6);
+  EXPECT_EQ(parse_experiment(rider_spec()).kind, ExperimentKind::trials);
+}
+
+TEST(StabilitySpec, RefusesTrialsAndUnknownKinds) {
+  json document = rider_spec();
+  document["kind"] = "stability";
+  document["trials"] = 100;
+  std::vector<SpecError> errors = errors_of(document);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].pointer, "/trials");
+  EXPECT_NE(errors[0].message.find("one analysis per point"), std::string::npos) << errors[0].message;
+  document["trials"] = 1;
+  document["kind"] = "simulation";
+  errors = errors_of(document);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].pointer, "/kind");
+  EXPECT_NE(errors[0].message.find("\"trials\" or \"stability\""), std::string::npos) << errors[0].message;
+  // Without a kind, trials stay required.
+  document.erase("kind");
+  document.erase("trials");
+  errors = errors_of(document);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].pointer, "/trials");
+}
+
+}  // namespace
+}  // namespace bikeofc::spec

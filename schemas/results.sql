@@ -1,12 +1,13 @@
 -- The bikeofc result database (SQLite 3.35+; storage/ embeds this file at build time).
--- ResultStore applies it to a new database and then sets PRAGMA user_version = 2 (the last
+-- ResultStore applies it to a new database and then sets PRAGMA user_version = 3 (the last
 -- statement); a database with another user_version is refused rather than guessed at.
 -- Connections use WAL mode, a busy timeout and foreign keys (set per connection).
 
 -- One row per submitted experiment. spec_json is the spec as submitted; spec_hash the FNV-1a
 -- 64-bit hex hash of its canonical dump; axes_json the swept parameter names in expansion
 -- order (first varies slowest in a grid). trials_done is kept equal to the number of stored
--- trials (see the trials table).
+-- trials (see the trials table). kind 'stability': one analysis per point instead of trials
+-- (trials_per_point = 1, trials_done counts the rows of the stability table).
 CREATE TABLE IF NOT EXISTS experiments (
   id               INTEGER PRIMARY KEY,
   name             TEXT    NOT NULL,
@@ -17,6 +18,7 @@ CREATE TABLE IF NOT EXISTS experiments (
   core_version     TEXT    NOT NULL,
   axes_json        TEXT    NOT NULL DEFAULT '[]',
   seed             INTEGER NOT NULL,
+  kind             TEXT    NOT NULL DEFAULT 'trials' CHECK (kind IN ('trials', 'stability')),
   trials_per_point INTEGER NOT NULL CHECK (trials_per_point >= 1),
   trials_total     INTEGER NOT NULL CHECK (trials_total >= 0),
   trials_done      INTEGER NOT NULL DEFAULT 0,
@@ -54,6 +56,11 @@ CREATE TABLE IF NOT EXISTS points (
   motor_delay     REAL,
   sensory_delay   REAL,
   delay_compensation TEXT,
+  controller      TEXT,
+  subject         TEXT,              -- [W]'s rider whose values the point has, or 'custom'
+  kh0 REAL, kh1 REAL, kh2 REAL, kh3 REAL, kh4 REAL,
+  kb1 REAL, kb2 REAL, kb3 REAL, kb4 REAL,
+  tau1 REAL, tau2 REAL, tau3 REAL, tau4 REAL,
   cost_steer      REAL,
   cost_upper_body REAL,
   effort_steer    REAL,
@@ -91,6 +98,37 @@ CREATE TABLE IF NOT EXISTS trials (
 );
 -- A rowid table (rows are appended; only the key index takes the scattered inserts): about
 -- twice the ingest rate of WITHOUT ROWID for these ~200-byte rows.
+
+-- One row per point of a "kind": "stability" experiment: core::point_stability, the linear
+-- stability of the point's delayed closed loop (MODEL.md section 5), stored once.
+--   spectral_radius, stable, dimension, control_interval: the sampled loop that the trials
+--     simulate (delays in whole intervals), with its delay lines as one linear system;
+--   spectral_abscissa, rightmost_frequency, continuous_stable, residual: the PD rider's
+--     continuous-time loop (rightmost characteristic root; NULL for OFC points).
+CREATE TABLE IF NOT EXISTS stability (
+  experiment_id       INTEGER NOT NULL,
+  point               INTEGER NOT NULL,
+  spectral_radius     REAL,
+  stable              INTEGER NOT NULL CHECK (stable IN (0, 1)),
+  dimension           INTEGER NOT NULL,
+  control_interval    REAL    NOT NULL,  -- [s]
+  spectral_abscissa   REAL,              -- [1/s]
+  rightmost_frequency REAL,              -- [rad/s]
+  continuous_stable   INTEGER CHECK (continuous_stable IN (0, 1)),
+  residual            REAL,
+  worker              TEXT    NOT NULL,
+  run_seconds         REAL    NOT NULL,
+  core_version        TEXT    NOT NULL,
+  build_flags         TEXT    NOT NULL,
+  stored_at           TEXT    NOT NULL,
+  PRIMARY KEY (experiment_id, point),
+  FOREIGN KEY (experiment_id, point) REFERENCES points (experiment_id, point) ON DELETE CASCADE
+);
+
+CREATE TRIGGER IF NOT EXISTS stability_count_delete AFTER DELETE ON stability
+BEGIN
+  UPDATE experiments SET trials_done = trials_done - 1 WHERE id = OLD.experiment_id;
+END;
 
 -- ResultStore adds each batch's newly stored rows to experiments.trials_done in the batch's
 -- transaction (cheaper than a per-row trigger); a deletion by hand is counted here.
@@ -183,4 +221,4 @@ SELECT e.id, e.name, e.status, e.trials_total, e.trials_done,
        e.created_at, e.updated_at, e.core_version
 FROM experiments e;
 
-PRAGMA user_version = 2;
+PRAGMA user_version = 3;

@@ -134,8 +134,8 @@ class Coordinator {
         take_results();
         take_requests();
         assign_jobs();
-        if (!rows_.empty() &&
-            (rows_.size() >= options_.flush_rows || seconds_since(first_row_at_) >= options_.flush_seconds)) {
+        const std::size_t unstored = rows_.size() + stability_rows_.size();
+        if (unstored > 0 && (unstored >= options_.flush_rows || seconds_since(first_row_at_) >= options_.flush_seconds)) {
           flush();
         }
         finish_experiments();
@@ -201,8 +201,8 @@ class Coordinator {
         ++it;
         continue;
       }
-      if (!rows_.empty()) flush();
-      if (!rows_.empty()) return;  // the store failed; try again later
+      if (!rows_.empty() || !stability_rows_.empty()) flush();
+      if (!rows_.empty() || !stability_rows_.empty()) return;  // the store failed; try again later
       const std::string status = experiment.trials_failed > 0 ? "failed" : "done";
       try {
         store_.set_status(experiment.id, status);
@@ -375,6 +375,8 @@ class Coordinator {
         message.first_trial = pending.job.first_trial;
         message.count = pending.job.count;
         message.point_json = experiment->point_json(pending.job.point);
+        message.kind = experiment->spec.kind == spec::ExperimentKind::stability ? protocol::JobKind::stability
+                                                                                : protocol::JobKind::trials;
         try {
           worker.job_writer->write(message);
         } catch (const std::exception& error) {
@@ -446,8 +448,21 @@ class Coordinator {
     if (result.ok && result.core_version != core_version_) {
       error = "result computed by core " + result.core_version + ", coordinator has " + core_version_;
     }
+    const bool stability = experiment->spec.kind == spec::ExperimentKind::stability;
+    if (error.empty() && stability != !result.stability.empty()) {
+      error = stability ? "trial results for a stability job" : "stability results for a trial job";
+    }
+    if (error.empty() && stability) {
+      if (rows_.empty() && stability_rows_.empty()) first_row_at_ = Clock::now();
+      for (const protocol::StabilityOutcome& outcome : result.stability) {
+        stability_rows_.push_back({job.experiment_id, job.point, outcome.stability, result.worker_name,
+                                   outcome.run_seconds, result.core_version, result.build_flags});
+      }
+      experiment->trials_done += job.count;
+      return;
+    }
     if (error.empty()) {
-      if (rows_.empty()) first_row_at_ = Clock::now();
+      if (rows_.empty() && stability_rows_.empty()) first_row_at_ = Clock::now();
       for (const protocol::TrialOutcome& outcome : result.trials) {
         storage::StoredTrial row;
         row.experiment_id = job.experiment_id;
@@ -487,10 +502,15 @@ class Coordinator {
   }
 
   void flush() {
-    if (rows_.empty()) return;
     try {
-      store_.insert_trials(rows_);
-      rows_.clear();
+      if (!rows_.empty()) {
+        store_.insert_trials(rows_);
+        rows_.clear();
+      }
+      if (!stability_rows_.empty()) {
+        store_.insert_stability(stability_rows_);
+        stability_rows_.clear();
+      }
     } catch (const std::exception& error) {
       log(std::string("storing results failed, will retry: ") + error.what());
     }
@@ -627,6 +647,7 @@ class Coordinator {
   std::map<std::string, Worker> workers_;
   std::map<dds_instance_handle_t, std::string> instances_;  // WorkerStatus instance -> worker id
   std::vector<storage::StoredTrial> rows_;
+  std::vector<storage::StoredStability> stability_rows_;
   Clock::time_point first_row_at_;
   std::map<std::string, Reply> replies_by_request_;
   std::deque<std::string> reply_order_;

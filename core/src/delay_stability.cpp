@@ -374,4 +374,18 @@ CharacteristicRoots rightmost_roots(const DelayEquation& equation, int nodes, in
   return out;
 }
 
+PointStability point_stability(const PointSpec& spec) {
+  PointStability out;
+  out.sampled = discrete_stability(spec);
+  if (spec.controller.kind == ControllerKind::pd_delay) {
+    const CharacteristicRoots roots = pd_rider_continuous_stability(spec);
+    out.has_continuous = true;
+    out.spectral_abscissa = roots.spectral_abscissa;
+    out.rightmost_frequency = std::abs(roots.roots.front().imag());
+    out.continuous_stable = roots.stable;
+    out.residual = roots.residual;
+  }
+  return out;
+}
+
 }  // namespace bikeofc::core

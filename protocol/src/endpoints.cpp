@@ -87,6 +87,7 @@ struct Traits<JobAssignment> {
     w.first_trial = m.first_trial;
     w.count = m.count;
     w.point_json = wire_string(m.point_json);
+    w.kind = m.kind == JobKind::stability ? bikeofc_msg_JOB_STABILITY : bikeofc_msg_JOB_TRIALS;
     return w;
   }
   static std::optional<JobAssignment> from_wire(const Wire& w, std::string& why) {
@@ -102,7 +103,9 @@ struct Traits<JobAssignment> {
     m.first_trial = w.first_trial;
     m.count = w.count;
     m.point_json = from_wire_string(w.point_json);
-    if (w.slot < 0) why = "slot = " + std::to_string(w.slot) + ": must be >= 0";
+    m.kind = w.kind == bikeofc_msg_JOB_STABILITY ? JobKind::stability : JobKind::trials;
+    if (w.kind != bikeofc_msg_JOB_TRIALS && w.kind != bikeofc_msg_JOB_STABILITY) why = "bad job kind";
+    else if (w.slot < 0) why = "slot = " + std::to_string(w.slot) + ": must be >= 0";
     else if (w.point < 0 || w.first_trial < 0) why = "negative point or first_trial";
     else if (w.count <= 0 || w.count > max_job_trials) {
       why = "count = " + std::to_string(w.count) + ": must be in [1, " + std::to_string(max_job_trials) + "]";
@@ -121,6 +124,7 @@ struct Traits<JobResult> {
   struct Holder {
     Wire wire{};
     std::vector<bikeofc_msg_TrialOutcome> outcomes;
+    std::vector<bikeofc_msg_StabilityOutcome> stability;
   };
   static void to_wire(const JobResult& m, Holder& h) {
     Wire& w = h.wire;
@@ -157,6 +161,24 @@ struct Traits<JobResult> {
     w.trials._maximum = w.trials._length = static_cast<std::uint32_t>(h.outcomes.size());
     w.trials._buffer = h.outcomes.data();
     w.trials._release = false;
+    h.stability.resize(m.stability.size());
+    for (std::size_t i = 0; i < m.stability.size(); ++i) {
+      const core::PointStability& a = m.stability[i].stability;
+      bikeofc_msg_StabilityOutcome& o = h.stability[i];
+      o.spectral_radius = a.sampled.spectral_radius;
+      o.stable = a.sampled.stable;
+      o.dimension = a.sampled.dimension;
+      o.control_interval = a.sampled.control_interval;
+      o.has_continuous = a.has_continuous;
+      o.spectral_abscissa = a.spectral_abscissa;
+      o.rightmost_frequency = a.rightmost_frequency;
+      o.continuous_stable = a.continuous_stable;
+      o.residual = a.residual;
+      o.run_seconds = m.stability[i].run_seconds;
+    }
+    w.stability._maximum = w.stability._length = static_cast<std::uint32_t>(h.stability.size());
+    w.stability._buffer = h.stability.data();
+    w.stability._release = false;
   }
   static std::optional<JobResult> from_wire(const Wire& w, std::string& why) {
     if (!version_ok(w.protocol_version, why)) return std::nullopt;
@@ -174,10 +196,29 @@ struct Traits<JobResult> {
     m.error = from_wire_string(w.error);
     m.core_version = from_wire_string(w.core_version);
     m.build_flags = from_wire_string(w.build_flags);
-    if (m.ok && w.trials._length != static_cast<std::uint32_t>(std::max(w.count, 0))) {
-      why = "ok result with " + std::to_string(w.trials._length) + " trials, count " +
-            std::to_string(w.count);
+    // An ok result holds `count` outcomes of its job's kind, and none of the other.
+    const std::uint32_t count = static_cast<std::uint32_t>(std::max(w.count, 0));
+    const bool trials_ok = w.trials._length == count && w.stability._length == 0;
+    const bool stability_ok = w.stability._length == count && w.trials._length == 0;
+    if (m.ok && !trials_ok && !stability_ok) {
+      why = "ok result with " + std::to_string(w.trials._length) + " trials and " +
+            std::to_string(w.stability._length) + " stability outcomes, count " + std::to_string(w.count);
       return std::nullopt;
+    }
+    for (std::uint32_t i = 0; i < w.stability._length; ++i) {
+      const bikeofc_msg_StabilityOutcome& o = w.stability._buffer[i];
+      StabilityOutcome a;
+      a.stability.sampled.spectral_radius = o.spectral_radius;
+      a.stability.sampled.stable = o.stable;
+      a.stability.sampled.dimension = o.dimension;
+      a.stability.sampled.control_interval = o.control_interval;
+      a.stability.has_continuous = o.has_continuous;
+      a.stability.spectral_abscissa = o.spectral_abscissa;
+      a.stability.rightmost_frequency = o.rightmost_frequency;
+      a.stability.continuous_stable = o.continuous_stable;
+      a.stability.residual = o.residual;
+      a.run_seconds = o.run_seconds;
+      m.stability.push_back(a);
     }
     m.trials.reserve(w.trials._length);
     for (std::uint32_t i = 0; i < w.trials._length; ++i) {

@@ -11,6 +11,7 @@
 #include <ctime>
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <stdexcept>
 
 #include "sqlite_connection.hpp"
@@ -75,7 +76,7 @@ const char* const kExperimentColumns =
     "SELECT e.id, e.name, e.status, e.spec_json, e.spec_hash, e.core_version, e.created_at, "
     "e.updated_at, e.trials_total, e.trials_done, "
     "COALESCE((SELECT SUM(f.count) FROM failed_jobs f WHERE f.experiment_id = e.id), 0), "
-    "e.axes_json, e.trials_per_point, e.seed FROM experiments e";
+    "e.axes_json, e.trials_per_point, e.seed, e.kind FROM experiments e";
 
 ExperimentRow read_experiment(detail::StatementUse& row) {
   ExperimentRow out;
@@ -93,6 +94,7 @@ ExperimentRow read_experiment(detail::StatementUse& row) {
   out.axes = json::parse(row->column_text(11)).get<std::vector<std::string>>();
   out.trials_per_point = row->column_int64(12);
   out.seed = static_cast<std::uint64_t>(row->column_int64(13));
+  out.kind = row->column_text(14);
   return out;
 }
 
@@ -236,8 +238,8 @@ std::int64_t ResultStore::create_experiment(const spec::ExperimentSpec& experime
   {
     auto insert = db.cached(
         "INSERT INTO experiments (name, status, spec_json, spec_hash, core_version, axes_json, "
-        "seed, trials_per_point, trials_total, created_at, updated_at) "
-        "VALUES (?, 'queued', ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+        "seed, trials_per_point, trials_total, created_at, updated_at, kind) "
+        "VALUES (?, 'queued', ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
     insert->bind(1, experiment.name);
     insert->bind(2, experiment.document.dump());
     insert->bind(3, experiment.hash);
@@ -248,6 +250,7 @@ std::int64_t ResultStore::create_experiment(const spec::ExperimentSpec& experime
     insert->bind(8, experiment.trials_total());
     insert->bind(9, now);
     insert->bind(10, now);
+    insert->bind(11, experiment.kind == spec::ExperimentKind::stability ? "stability" : "trials");
     insert->step();
     id = db.last_insert_id();
   }
@@ -268,6 +271,10 @@ std::int64_t ResultStore::create_experiment(const spec::ExperimentSpec& experime
       if (names[i] == "noise") {
         // The common amplitude, NULL when the three differ.
         if (noise.steer == noise.hip && noise.hip == noise.sensor) common = noise.steer;
+        value = &common;
+      } else if (names[i] == "subject") {
+        const auto subject = core::matching_subject(point.point.controller.rider);
+        common = subject ? core::to_string(*subject) : "custom";
         value = &common;
       } else if (auto it = resolved.find(names[i]); it != resolved.end()) {
         value = &*it;
@@ -348,6 +355,95 @@ std::int64_t ResultStore::insert_trials(std::span<const StoredTrial> trials) {
   return stored;
 }
 
+std::int64_t ResultStore::insert_stability(std::span<const StoredStability> rows) {
+  impl_->require_writable("insert_stability");
+  if (rows.empty()) return 0;
+  Connection& db = impl_->connection;
+  const std::string now = utc_now();
+  std::int64_t stored = 0;
+  std::map<std::int64_t, std::int64_t> new_rows;  // experiment -> rows stored
+  Transaction transaction(db);
+  auto insert = db.cached(
+      "INSERT INTO stability (experiment_id, point, spectral_radius, stable, dimension, control_interval, "
+      "spectral_abscissa, rightmost_frequency, continuous_stable, residual, worker, run_seconds, core_version, "
+      "build_flags, stored_at) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?) "
+      "ON CONFLICT (experiment_id, point) DO NOTHING");
+  for (const StoredStability& row : rows) {
+    const core::PointStability& a = row.stability;
+    insert->bind(1, row.experiment_id);
+    insert->bind(2, row.point);
+    insert->bind(3, a.sampled.spectral_radius);
+    insert->bind(4, std::int64_t{a.sampled.stable ? 1 : 0});
+    insert->bind(5, std::int64_t{a.sampled.dimension});
+    insert->bind(6, a.sampled.control_interval);
+    if (a.has_continuous) {
+      insert->bind(7, a.spectral_abscissa);
+      insert->bind(8, a.rightmost_frequency);
+      insert->bind(9, std::int64_t{a.continuous_stable ? 1 : 0});
+      insert->bind(10, a.residual);
+    } else {
+      for (int column = 7; column <= 10; ++column) insert->bind_null(column);
+    }
+    insert->bind(11, row.worker);
+    insert->bind(12, row.run_seconds);
+    insert->bind(13, row.core_version);
+    insert->bind(14, row.build_flags);
+    insert->bind(15, now);
+    try {
+      insert->step();
+    } catch (const std::runtime_error& error) {
+      throw std::runtime_error("cannot store the stability of experiment " + std::to_string(row.experiment_id) +
+                               " point " + std::to_string(row.point) + ": " + error.what() +
+                               " (unknown experiment or point?); nothing of the batch stored");
+    }
+    const std::int64_t added = db.changes();
+    stored += added;
+    new_rows[row.experiment_id] += added;
+    insert->reset();
+  }
+  for (const auto& [experiment_id, added] : new_rows) {
+    if (added == 0) continue;
+    auto count = db.cached("UPDATE experiments SET trials_done = trials_done + ? WHERE id = ?");
+    count->bind(1, added);
+    count->bind(2, experiment_id);
+    count->step();
+  }
+  transaction.commit();
+  return stored;
+}
+
+std::vector<PointStabilityRow> ResultStore::point_stabilities(std::int64_t experiment_id) {
+  std::vector<PointStabilityRow> out;
+  auto select = impl_->connection.cached(
+      "SELECT p.point, p.values_json, s.point IS NOT NULL, s.spectral_radius, s.stable, s.dimension, "
+      "s.control_interval, s.spectral_abscissa IS NOT NULL, s.spectral_abscissa, s.rightmost_frequency, "
+      "s.continuous_stable, s.residual FROM points p LEFT JOIN stability s "
+      "ON s.experiment_id = p.experiment_id AND s.point = p.point WHERE p.experiment_id = ? ORDER BY p.point");
+  select->bind(1, experiment_id);
+  while (select->step()) {
+    PointStabilityRow row;
+    row.point = select->column_int64(0);
+    row.values = json::parse(select->column_text(1));
+    if (select->column_int64(2) != 0) {
+      core::PointStability a;
+      a.sampled.spectral_radius = select->column_double(3);
+      a.sampled.stable = select->column_int64(4) != 0;
+      a.sampled.dimension = static_cast<int>(select->column_int64(5));
+      a.sampled.control_interval = select->column_double(6);
+      a.has_continuous = select->column_int64(7) != 0;
+      if (a.has_continuous) {
+        a.spectral_abscissa = select->column_double(8);
+        a.rightmost_frequency = select->column_double(9);
+        a.continuous_stable = select->column_int64(10) != 0;
+        a.residual = select->column_double(11);
+      }
+      row.stability = a;
+    }
+    out.push_back(std::move(row));
+  }
+  return out;
+}
+
 void ResultStore::record_failed_job(std::int64_t experiment_id, std::int64_t point,
                                     std::int64_t first_trial, std::int64_t count,
                                     std::string_view error) {
@@ -412,7 +508,8 @@ std::vector<std::pair<std::int64_t, std::int64_t>> ResultStore::stored_trial_key
     std::int64_t experiment_id) {
   std::vector<std::pair<std::int64_t, std::int64_t>> keys;
   auto select = impl_->connection.cached(
-      "SELECT point, trial FROM trials WHERE experiment_id = ? ORDER BY point, trial");
+      "SELECT point, trial FROM trials WHERE experiment_id = ?1 UNION ALL "
+      "SELECT point, 0 FROM stability WHERE experiment_id = ?1 ORDER BY 1, 2");
   select->bind(1, experiment_id);
   while (select->step()) keys.emplace_back(select->column_int64(0), select->column_int64(1));
   return keys;

@@ -2,7 +2,7 @@
 # start the real binaries (coordinator, workers, bikeofc) on loopback DDS, each test on
 # its own DDS domain and in its own temporary directory (runner_harness.hpp).
 find_package(SQLite3 REQUIRED)
-add_executable(runner_tests job_plan_test.cpp protocol_test.cpp runner_test.cpp reproduction_test.cpp runner_harness.cpp)
+add_executable(runner_tests job_plan_test.cpp protocol_test.cpp runner_test.cpp reproduction_test.cpp stability_runner_test.cpp runner_harness.cpp)
 target_link_libraries(runner_tests PRIVATE bikeofc_coordinator bikeofc_protocol bikeofc_storage bikeofc_spec
                       SQLite::SQLite3 nlohmann_json::nlohmann_json GTest::gtest_main)
 add_dependencies(runner_tests bikeofc bikeofc-coordinator bikeofc-worker)

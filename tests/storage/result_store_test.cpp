@@ -439,3 +439,100 @@ TEST_F(ResultStoreTest, TwoStoresOnOneFileSeeEachOthersTrials) {
 
 }  // namespace
 }  // namespace bikeofc::storage
+
+// ---- Stability experiments ("kind": "stability") ----------------------------------------
+
+namespace bikeofc::storage {
+namespace {
+
+spec::ExperimentSpec stability_sweep() {
+  return spec::parse_experiment(json{{"name", "map"},
+                                     {"model", "sdp"},
+                                     {"kind", "stability"},
+                                     {"parameters", {{"controller", "pd_delay"}, {"speed", 2.0}}},
+                                     {"sweep", {{"kb2", {1.0, 3.0, 5.0}}}}});
+}
+
+StoredStability analysis(std::int64_t experiment, std::int64_t point, bool continuous) {
+  StoredStability row;
+  row.experiment_id = experiment;
+  row.point = point;
+  row.stability.sampled = {1.0 - 0.1 / 3.0, true, 0, 0, 0.01, 84};
+  row.stability.has_continuous = continuous;
+  if (continuous) {
+    row.stability.spectral_abscissa = -1.0 / 7.0;
+    row.stability.rightmost_frequency = 6.5;
+    row.stability.continuous_stable = true;
+    row.stability.residual = 1e-17;
+  }
+  row.worker = "w";
+  row.run_seconds = 0.002;
+  row.core_version = "0.1.0";
+  row.build_flags = "flags";
+  return row;
+}
+
+TEST_F(ResultStoreTest, StabilityRowsRoundTripAreStoredOnceAndCountAsDone) {
+  ResultStore store(path_);
+  const std::int64_t id = store.create_experiment(stability_sweep(), "0.1.0");
+  const auto experiment = store.experiment(id);
+  ASSERT_TRUE(experiment);
+  EXPECT_EQ(experiment->kind, "stability");
+  EXPECT_EQ(experiment->trials_total, 3);
+  const std::vector<StoredStability> rows = {analysis(id, 0, true), analysis(id, 2, false)};
+  EXPECT_EQ(store.insert_stability(rows), 2);
+  EXPECT_EQ(store.insert_stability(rows), 0);  // already stored: ignored, not counted again
+  EXPECT_EQ(store.experiment(id)->trials_done, 2);
+  using Keys = std::vector<std::pair<std::int64_t, std::int64_t>>;
+  EXPECT_EQ(store.stored_trial_keys(id), (Keys{{0, 0}, {2, 0}}));
+
+  const std::vector<PointStabilityRow> read = store.point_stabilities(id);
+  ASSERT_EQ(read.size(), 3u);
+  EXPECT_EQ(read[1].values, json({{"kb2", 3.0}}));
+  EXPECT_FALSE(read[1].stability.has_value());  // not analysed yet
+  ASSERT_TRUE(read[0].stability && read[2].stability);
+  const core::PointStability& a = *read[0].stability;
+  EXPECT_EQ(bits(a.sampled.spectral_radius), bits(1.0 - 0.1 / 3.0));
+  EXPECT_TRUE(a.sampled.stable);
+  EXPECT_EQ(a.sampled.dimension, 84);
+  EXPECT_TRUE(a.has_continuous);
+  EXPECT_EQ(bits(a.spectral_abscissa), bits(-1.0 / 7.0));
+  EXPECT_EQ(a.rightmost_frequency, 6.5);
+  EXPECT_FALSE(read[2].stability->has_continuous);  // an OFC point: NULL continuous columns
+}
+
+TEST_F(ResultStoreTest, StabilityOfAnUnknownPointFailsTheWholeBatch) {
+  ResultStore store(path_);
+  const std::int64_t id = store.create_experiment(stability_sweep(), "0.1.0");
+  const std::vector<StoredStability> rows = {analysis(id, 0, true), analysis(id, 7, true)};
+  EXPECT_THROW(store.insert_stability(rows), std::runtime_error);
+  EXPECT_EQ(store.experiment(id)->trials_done, 0);
+  EXPECT_FALSE(store.point_stabilities(id)[0].stability.has_value());
+}
+
+TEST_F(ResultStoreTest, RiderPointsStoreTheirSubjectAndGains) {
+  ResultStore store(path_);
+  json document{{"name", "riders"}, {"model", "sdp"}, {"trials", 1},
+                {"parameters", {{"controller", "pd_delay"}, {"kb2", 5.0}}},
+                {"sweep", {{"subject", {"D", "E"}}}}};
+  const std::int64_t id = store.create_experiment(spec::parse_experiment(document), "0.1.0");
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open_v2(path_.c_str(), &db, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK);
+  sqlite3_stmt* statement = nullptr;
+  ASSERT_EQ(sqlite3_prepare_v2(db, "SELECT controller, subject, kb1, kb2, tau3 FROM points WHERE experiment_id = ? "
+                                   "ORDER BY point", -1, &statement, nullptr), SQLITE_OK);
+  sqlite3_bind_int64(statement, 1, id);
+  std::vector<std::string> subjects;
+  while (sqlite3_step(statement) == SQLITE_ROW) {
+    EXPECT_STREQ(reinterpret_cast<const char*>(sqlite3_column_text(statement, 0)), "pd_delay");
+    // kb2 differs from both subjects' published value: the point is a custom rider.
+    subjects.emplace_back(reinterpret_cast<const char*>(sqlite3_column_text(statement, 1)));
+    EXPECT_EQ(sqlite3_column_double(statement, 3), 5.0);
+  }
+  sqlite3_finalize(statement);
+  sqlite3_close(db);
+  EXPECT_EQ(subjects, (std::vector<std::string>{"custom", "custom"}));
+}
+
+}  // namespace
+}  // namespace bikeofc::storage

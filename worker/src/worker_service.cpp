@@ -12,11 +12,15 @@
 #include <thread>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "bikeofc/core/build_info.hpp"
+#include "bikeofc/core/delay_stability.hpp"
 #include "bikeofc/core/trial.hpp"
 #include "bikeofc/protocol/endpoints.hpp"
 #include "bikeofc/protocol/process_identity.hpp"
 #include "bikeofc/protocol/service_log.hpp"
+#include "bikeofc/spec/experiment_spec.hpp"
 #include "bikeofc/worker/prepared_point_cache.hpp"
 
 namespace bikeofc::worker {
@@ -200,6 +204,11 @@ class Worker {
     result.build_flags = core::build_flags();
     result.ok = true;
     try {
+      if (job.kind == protocol::JobKind::stability) {
+        run_stability(job, result);
+        send(result);
+        return;
+      }
       const auto point = cache_.get(job.point_json);
       result.trials.reserve(static_cast<std::size_t>(job.count));
       for (std::int64_t trial = job.first_trial; trial < job.first_trial + job.count; ++trial) {
@@ -228,10 +237,27 @@ class Worker {
       result.ok = false;
       result.error = error.what();
       result.trials.clear();
+      result.stability.clear();
       ++jobs_failed_;
       log("job failed, " + job_name(job) + ": " + result.error);
     }
     send(result);
+  }
+
+  // A stability job: the linear analysis of its one point (no trials, no controller cache:
+  // each point is analysed once). Throws like a trial job.
+  void run_stability(const JobAssignment& job, JobResult& result) {
+    if (job.point == options_.fail_point) {
+      throw std::runtime_error("testing failure (BIKEOFC_TESTING_FAIL_POINT=" + std::to_string(options_.fail_point) +
+                               ")");
+    }
+    const auto start = std::chrono::steady_clock::now();
+    protocol::StabilityOutcome outcome;
+    outcome.stability = core::point_stability(spec::point_from_json(nlohmann::json::parse(job.point_json)));
+    outcome.run_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    result.stability.push_back(outcome);
+    ++trials_executed_;
+    ++jobs_done_;
   }
 
   // A reliable keep-all write blocks (up to 1 s) while the coordinator's reader is full;

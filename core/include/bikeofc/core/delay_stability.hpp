@@ -113,4 +113,21 @@ DelayEquation pd_rider_delay_equation(const PointSpec& spec);
 /// enough for [W]'s delays (tests compare with 60).
 CharacteristicRoots pd_rider_continuous_stability(const PointSpec& spec, int nodes = 24);
 
+// ---------------------------------------------------------------------------------------
+// What a stability experiment ("kind": "stability") computes at each sweep point.
+
+struct PointStability {
+  DiscreteStability sampled;  // the discrete loop that run_trial simulates
+  // The PD rider only: its continuous-time loop with the delays as given.
+  bool has_continuous = false;
+  double spectral_abscissa = 0.0;  // real part of the rightmost root
+  double rightmost_frequency = 0.0;  // |imaginary part| of it [rad/s]
+  bool continuous_stable = false;
+  double residual = 0.0;
+};
+
+/// discrete_stability(spec), plus pd_rider_continuous_stability(spec) for a pd_delay point.
+/// @throws as those do.
+PointStability point_stability(const PointSpec& spec);
+
 }  // namespace bikeofc::core

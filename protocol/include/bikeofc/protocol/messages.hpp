@@ -6,18 +6,22 @@
 #include <string>
 #include <vector>
 
+#include "bikeofc/core/delay_stability.hpp"
 #include "bikeofc/core/trial_result.hpp"
 
 namespace bikeofc::protocol {
 
 /// Must equal PROTOCOL_VERSION of schemas/bikeofc.idl (checked at compile time). Bump both
 /// whenever a message changes meaning; receivers drop other versions.
-inline constexpr std::int32_t protocol_version = 1;
+inline constexpr std::int32_t protocol_version = 2;
 
 /// The most trials one job may hold: bounds a JobResult to about 9 MB.
 inline constexpr std::int32_t max_job_trials = 100'000;
 
 enum class WorkerState { ready, stopping };
+
+/// What a job computes: trials, or the linear stability of its point (count 1).
+enum class JobKind { trials, stability };
 
 /// Worker -> coordinator, keyed by worker_id: "I exist, with these slots and this build".
 struct WorkerStatus {
@@ -42,11 +46,17 @@ struct JobAssignment {
   std::int64_t first_trial = 0;
   std::int32_t count = 0;
   std::string point_json;
+  JobKind kind = JobKind::trials;
 };
 
 struct TrialOutcome {
   std::int64_t trial = 0;
   core::TrialResult result;
+  double run_seconds = 0.0;
+};
+
+struct StabilityOutcome {
+  core::PointStability stability;
   double run_seconds = 0.0;
 };
 
@@ -66,6 +76,7 @@ struct JobResult {
   std::string core_version;
   std::string build_flags;
   std::vector<TrialOutcome> trials;  // `count` entries, trials first_trial.. in order, when ok
+  std::vector<StabilityOutcome> stability;  // instead, for a stability job: `count` (1) entries
 };
 
 enum class RequestKind { submit, cancel, status };

@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "bikeofc/core/delay_stability.hpp"
 #include "bikeofc/core/trial_result.hpp"
 #include "bikeofc/spec/experiment_spec.hpp"
 
@@ -34,6 +35,25 @@ struct ExperimentRow {
   std::vector<std::string> axes;  // swept parameter names in expansion order
   std::int64_t trials_per_point = 0;
   std::uint64_t seed = 0;
+  std::string kind = "trials";  // or "stability"
+};
+
+/// One point's stored stability analysis (a "kind": "stability" experiment).
+struct StoredStability {
+  std::int64_t experiment_id = 0;
+  std::int64_t point = 0;
+  core::PointStability stability;
+  std::string worker;
+  double run_seconds = 0.0;
+  std::string core_version;
+  std::string build_flags;
+};
+
+/// A point of a stability experiment with its swept values and, once stored, its analysis.
+struct PointStabilityRow {
+  std::int64_t point = 0;
+  nlohmann::json values;
+  std::optional<core::PointStability> stability;
 };
 
 struct StoredTrial {
@@ -65,7 +85,7 @@ struct PointSummary {
 };
 
 /// Addition: the schema version (PRAGMA user_version) this build reads and writes.
-inline constexpr int kResultSchemaVersion = 2;  // 2: points.delay_compensation
+inline constexpr int kResultSchemaVersion = 3;  // 2: points.delay_compensation; 3: PD rider, stability
 
 /// Addition: Wilson score interval of k successes in n trials, in % (z = 1.959963984540054
 /// for 95%): centre (p + z^2/2n) / (1 + z^2/n) +- z / (1 + z^2/n) sqrt(p(1-p)/n + z^2/4n^2).
@@ -103,6 +123,11 @@ class ResultStore {
   /// @throws std::runtime_error (and stores nothing of the batch) if a trial names an
   ///         experiment or point that does not exist.
   std::int64_t insert_trials(std::span<const StoredTrial> trials);
+  /// As insert_trials, for stability analyses: a point already analysed is ignored; each new
+  /// row counts as one done "trial" of its experiment. Returns the rows newly stored.
+  std::int64_t insert_stability(std::span<const StoredStability> rows);
+  /// Every point of a stability experiment in index order, with its analysis if stored.
+  std::vector<PointStabilityRow> point_stabilities(std::int64_t experiment_id);
   /// Records that trials [first_trial, first_trial + count) of a point failed for good.
   void record_failed_job(std::int64_t experiment_id, std::int64_t point, std::int64_t first_trial,
                          std::int64_t count, std::string_view error);
@@ -112,7 +137,8 @@ class ResultStore {
 
   std::vector<ExperimentRow> experiments();
   std::optional<ExperimentRow> experiment(std::int64_t id);
-  /// (point, trial) of every stored trial of an experiment, sorted; for resuming.
+  /// (point, trial) of every stored trial of an experiment, sorted; for resuming. A stored
+  /// stability analysis counts as trial 0 of its point.
   std::vector<std::pair<std::int64_t, std::int64_t>> stored_trial_keys(std::int64_t experiment_id);
   /// Every point of the experiment in index order, also those without stored trials
   /// (trials = 0, NaN aggregates). The same numbers as the point_summary view.

@@ -44,4 +44,13 @@ std::string gnuplot_quote(const std::string& text) {
   return out + "'";
 }
 
+std::string gnuplot_plain(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '_' || c == '^' || c == '{' || c == '}' || c == '@' || c == '&' || c == '~') out += '\\';
+    out += c;
+  }
+  return out;
+}
+
 }  // namespace bikeofc::cli

@@ -14,6 +14,9 @@ std::string gnuplot_terminal(const std::string& output_file, int width, int heig
 /// or is not installed.
 void run_gnuplot(const std::string& script_file);
 
+/// Escapes the characters of gnuplot's enhanced text mode (_ ^ { } @ & ~) so that names such
+/// as "delay_compensation" print as written in titles, labels and legends (then quote it).
+std::string gnuplot_plain(const std::string& text);
 /// Quotes a string for a gnuplot script (single quotes, doubled inside).
 std::string gnuplot_quote(const std::string& text);
 

@@ -2,7 +2,7 @@
 // experiment ([M] Figs 6 to 9). Panel A: % of trials with skid against the swept parameter,
 // with its Wilson 95% interval. Panel B: over the trials without skid, the mean RMS
 // combined-CoG lean angle and the mean maximum curvature with their standard deviations,
-// and [M]'s realism bounds.
+// and [M]'s realism bounds. A stability experiment gets a stability map (stability_plot.hpp).
 
 #include <cmath>
 #include <filesystem>
@@ -15,6 +15,7 @@
 #include "bikeofc/storage/result_store.hpp"
 #include "commands.hpp"
 #include "gnuplot.hpp"
+#include "stability_plot.hpp"
 
 namespace bikeofc::cli {
 namespace {
@@ -40,7 +41,7 @@ std::string axis_label(const std::string& axis) {
       {"motor_delay", "motor delay [s]"},
       {"sensory_delay", "sensory delay [s]"}};
   const auto found = labels.find(axis);
-  return found == labels.end() ? axis : found->second;
+  return found == labels.end() ? gnuplot_plain(axis) : found->second;
 }
 
 bool is_log_spaced(const nlohmann::json& spec, const std::string& axis,
@@ -70,6 +71,13 @@ void run(const PlotOptions& options) {
   storage::ResultStore store(options.db, storage::OpenMode::read_only);
   const auto experiment = store.experiment(options.id);
   if (!experiment) throw std::runtime_error("no experiment " + std::to_string(options.id) + " in " + options.db);
+  if (experiment->kind == "stability") {
+    const std::string out = options.out.empty() ? "experiment-" + std::to_string(options.id) + ".png" : options.out;
+    plot_stability_map(*experiment, store.point_stabilities(options.id), out,
+                       options.title.empty() ? experiment->name + " (linear stability)" : options.title);
+    std::cout << out << "\n";
+    return;
+  }
   const std::vector<storage::PointSummary> points = store.point_summaries(options.id);
   if (points.empty()) throw std::runtime_error("experiment " + std::to_string(options.id) + " has no sweep points");
   const nlohmann::json spec = nlohmann::json::parse(experiment->spec_json);
@@ -116,7 +124,7 @@ void run(const PlotOptions& options) {
     std::ofstream gp(script_file);
     const std::string data = gnuplot_quote(data_file);
     gp << "set terminal " << terminal << "\nset output " << gnuplot_quote(out) << "\n"
-       << "set multiplot layout 2,1 title " << gnuplot_quote(title) << " font ',12'\n"
+       << "set multiplot layout 2,1 title " << gnuplot_quote(gnuplot_plain(title)) << " font ',12'\n"
        << "set grid\nset key below horizontal\nset lmargin 10\nset rmargin 10\n"
        << "set offsets graph 0.03, graph 0.03, 0, 0\n"
        << (log_x ? "set logscale x\n" : "")
@@ -126,7 +134,7 @@ void run(const PlotOptions& options) {
     gp << "plot ";
     int index = 0;
     for (const auto& [name, members] : series) {
-      const std::string label = name.empty() ? "% skid" : name;
+      const std::string label = name.empty() ? "% skid" : gnuplot_plain(name);
       gp << (index ? ", " : "") << data << " index " << index
          << " using 1:2:3:4 with yerrorlines lw 2 pt 7 title " << gnuplot_quote(label);
       ++index;
@@ -137,7 +145,7 @@ void run(const PlotOptions& options) {
     gp << "plot ";
     index = 0;
     for (const auto& [name, members] : series) {
-      const std::string suffix = name.empty() ? "" : " (" + name + ")";
+      const std::string suffix = name.empty() ? "" : " (" + gnuplot_plain(name) + ")";
       gp << (index ? ", " : "") << data << " index " << index
          << " using 1:5:6 with yerrorlines lw 2 pt 7 title " << gnuplot_quote("RMS CoG lean" + suffix) << ", "
          << data << " index " << index << " using 1:7:8 axes x1y2 with yerrorlines lw 2 pt 5 title "

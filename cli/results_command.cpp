@@ -12,6 +12,7 @@
 
 #include "bikeofc/storage/result_store.hpp"
 #include "commands.hpp"
+#include "stability_results.hpp"
 #include "table_format.hpp"
 
 namespace bikeofc::cli {
@@ -191,7 +192,11 @@ void register_results_command(CLI::App& app) {
                                options->db + "' (see `bikeofc experiments --db " + options->db +
                                "`)");
     }
-    if (options->trials) {
+    if (experiment->kind == "stability") {
+      if (options->trials) throw UsageError("--trials: experiment " + std::to_string(options->id) +
+                                            " is a stability experiment; it has no trials");
+      print_stability_results(*experiment, store.point_stabilities(options->id), options->format, std::cout);
+    } else if (options->trials) {
       print_trials(*experiment, store.trials(options->id), options->format, std::cout);
     } else {
       print_summaries(*experiment, store.point_summaries(options->id), options->format, std::cout);

@@ -86,6 +86,11 @@ void run(const StabilityOptions& options) {
   if (spec.controller.kind == core::ControllerKind::pd_delay) return run_pd_rider(spec, options.json);
   const core::DiscreteStability result = core::discrete_stability(spec);
   const double h = result.control_interval;
+  // docs/DELAYS.md section 2: the balanced dense eigensolver loses the predictive loop's
+  // radius beyond about 150 intervals of total delay (2e-4 off at 150, above 1 at ~190).
+  const int total_intervals = result.motor_intervals + result.sensory_intervals;
+  const bool reliable =
+      spec.controller.delay_compensation != core::DelayCompensation::predictive || total_intervals <= 150;
   if (options.json) {
     nlohmann::json out{
         {"model", core::to_string(spec.model.kind)},
@@ -102,6 +107,7 @@ void run(const StabilityOptions& options) {
         {"augmented_dimension", result.dimension},
         {"spectral_radius", result.spectral_radius},
         {"stable", result.stable},
+        {"reliable", reliable},
     };
     std::cout << out.dump() << "\n";
     return;
@@ -116,6 +122,12 @@ void run(const StabilityOptions& options) {
             << "augmented discrete loop: " << result.dimension << " states, spectral radius "
             << result.spectral_radius << "\n"
             << "stable: " << (result.stable ? "yes" : "no") << "\n";
+  if (!reliable) {
+    std::cout << "warning: total delay " << total_intervals
+              << " intervals > 150: the dense eigensolver is not accurate for predictive loops this long "
+                 "(docs/DELAYS.md section 2); with speed_fraction = 1 the exact radius is "
+                 "max(rho(A_h - B_h M), rho(A_h - L))\n";
+  }
 }
 
 }  // namespace

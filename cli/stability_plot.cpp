@@ -1,0 +1,163 @@
+#include "stability_plot.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+
+#include "bikeofc/core/pd_rider.hpp"
+#include "commands.hpp"
+#include "gnuplot.hpp"
+
+namespace bikeofc::cli {
+namespace {
+
+// The growth rate [1/s] of a point's loop (see the header), NaN if not analysed.
+double growth_rate(const storage::PointStabilityRow& row) {
+  if (!row.stability) return NAN;
+  const core::PointStability& a = *row.stability;
+  if (a.has_continuous) return a.spectral_abscissa;
+  return std::log(a.sampled.spectral_radius) / a.sampled.control_interval;
+}
+
+std::string number(double value) {
+  if (!std::isfinite(value)) return "NaN";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.10g", value);
+  return text;
+}
+
+double value_of(const core::PdRider& rider, const std::string& name) {
+  const core::PdRiderGains& k = rider.gains;
+  const core::PdRiderDelays& d = rider.delays;
+  const std::map<std::string, double> values{{"kh0", k.kh0}, {"kh1", k.kh1}, {"kh2", k.kh2}, {"kh3", k.kh3},
+                                             {"kh4", k.kh4}, {"kb1", k.kb1}, {"kb2", k.kb2}, {"kb3", k.kb3},
+                                             {"kb4", k.kb4}, {"tau1", d.tau1}, {"tau2", d.tau2}, {"tau3", d.tau3},
+                                             {"tau4", d.tau4}};
+  const auto found = values.find(name);
+  return found == values.end() ? NAN : found->second;
+}
+
+std::string label(const std::string& axis) {
+  static const std::map<std::string, std::string> labels{
+      {"kb1", "k_{b1} [m^2/s^2]"}, {"kb2", "k_{b2} [m^2/s]"}, {"kb3", "k_{b3} [m^2/s^2]"}, {"kb4", "k_{b4} [m^2/s]"},
+      {"tau1", "{/Symbol t}_1 [s]"}, {"tau2", "{/Symbol t}_2 [s]"}, {"tau3", "{/Symbol t}_3 [s]"},
+      {"tau4", "{/Symbol t}_4 [s]"}, {"motor_delay", "motor delay [s]"}, {"sensory_delay", "sensory delay [s]"},
+      {"speed", "forward speed v [m/s]"}, {"speed_fraction", "internal model speed / actual speed"}};
+  const auto found = labels.find(axis);
+  return found == labels.end() ? gnuplot_plain(axis) : found->second;
+}
+
+}  // namespace
+
+void plot_stability_map(const storage::ExperimentRow& experiment, const std::vector<storage::PointStabilityRow>& rows,
+                        const std::string& out, const std::string& title) {
+  const std::vector<std::string>& axes = experiment.axes;
+  if (axes.empty()) throw UsageError("experiment " + std::to_string(experiment.id) + " has no swept parameter to plot");
+  for (const auto& row : rows) {
+    for (const auto& axis : axes) {
+      if (!row.values.contains(axis) || !row.values[axis].is_number()) {
+        throw UsageError("axis " + axis + " is not numeric; a stability map needs numeric axes");
+      }
+    }
+  }
+  const bool map = axes.size() >= 2;
+  // Panels: one per combination of the axes after the plotted ones.
+  std::map<std::string, std::vector<const storage::PointStabilityRow*>> panels;
+  for (const auto& row : rows) {
+    std::string key;
+    for (std::size_t i = map ? 2 : 1; i < axes.size(); ++i) {
+      key += (key.empty() ? "" : ", ") + axes[i] + " = " + row.values[axes[i]].dump();
+    }
+    panels[key].push_back(&row);
+  }
+  double largest = 0.0;
+  for (const auto& row : rows) {
+    if (std::isfinite(growth_rate(row))) largest = std::max(largest, std::abs(growth_rate(row)));
+  }
+  const double colour_limit = largest > 0 ? std::min(largest, 2.0) : 1.0;  // 1/s; beyond saturates
+
+  const std::string data_file = out + ".dat";
+  const std::string riders_file = out + ".riders.dat";
+  {
+    std::ofstream data(data_file);
+    for (const auto& [name, members] : panels) {
+      data << "# " << (name.empty() ? "all" : name) << "\n";
+      double previous_x = NAN;
+      for (const auto* row : members) {
+        const double x = row->values[axes[0]].get<double>();
+        if (map && std::isfinite(previous_x) && x != previous_x) data << "\n";  // a new scan line
+        previous_x = x;
+        data << number(x) << ' ';
+        if (map) data << number(row->values[axes[1]].get<double>()) << ' ';
+        data << number(growth_rate(*row)) << "\n";
+      }
+      data << "\n\n";
+    }
+  }
+  // [W]'s riders, where both plotted axes are rider parameters.
+  bool riders = false;
+  if (map) {
+    std::ofstream data(riders_file);
+    for (core::RiderSubject subject : core::rider_subjects) {
+      const core::PdRider rider = core::wang_yi_liu_subject(subject);
+      const double x = value_of(rider, axes[0]), y = value_of(rider, axes[1]);
+      if (!std::isfinite(x) || !std::isfinite(y)) continue;
+      data << number(x) << ' ' << number(y) << ' ' << core::to_string(subject) << "\n";
+      riders = true;
+    }
+  }
+  const int columns = static_cast<int>(std::min<std::size_t>(panels.size(), 3));
+  const int panel_rows = static_cast<int>((panels.size() + columns - 1) / columns);
+  const std::string terminal = gnuplot_terminal(out, 560 * columns + 80, 520 * panel_rows + 60);
+  const std::string script_file = out + ".gp";
+  {
+    std::ofstream gp(script_file);
+    gp << "set terminal " << terminal << "\nset output " << gnuplot_quote(out) << "\n"
+       << "set multiplot layout " << panel_rows << "," << columns << " title " << gnuplot_quote(gnuplot_plain(title))
+       << " font ',12'\n"
+       << "set xlabel " << gnuplot_quote(label(axes[0])) << "\n";
+    if (map) {
+      gp << "set ylabel " << gnuplot_quote(label(axes[1])) << "\n"
+         << "set palette defined (-1 '#2166ac', -0.02 '#d1e5f0', 0 'white', 0.02 '#fddbc7', 1 '#b2182b')\n"
+         << "set cbrange [" << -colour_limit << ":" << colour_limit << "]\n"
+         << "set cblabel 'growth rate [1/s] (< 0: stable)'\nset key off\nset tics out\n";
+    } else {
+      gp << "set ylabel 'growth rate [1/s] (< 0: stable)'\nset grid\nset key below\n";
+    }
+    int index = 0;
+    for (const auto& [name, members] : panels) {
+      gp << "set title " << gnuplot_quote(name.empty() ? "stability" : gnuplot_plain(name)) << "\n";
+      const std::string data = gnuplot_quote(data_file) + " index " + std::to_string(index);
+      if (map) {
+        // A full grid draws as an image; anything else as coloured squares.
+        std::set<double> xs, ys;
+        for (const auto* row : members) {
+          xs.insert(row->values[axes[0]].get<double>());
+          ys.insert(row->values[axes[1]].get<double>());
+        }
+        const bool grid = xs.size() * ys.size() == members.size() && xs.size() > 1 && ys.size() > 1;
+        gp << "plot " << data << (grid ? " using 1:2:3 with image" : " using 1:2:3 with points pt 5 ps 1.5 palette");
+        if (riders) {
+          gp << ", " << gnuplot_quote(riders_file) << " using 1:2 with points pt 7 ps 1.4 lc 'black', "
+             << gnuplot_quote(riders_file) << " using 1:2:3 with labels offset 1.2,0.8 font ',11'";
+        }
+        gp << "\n";
+      } else {
+        gp << "plot " << data << " using 1:2 with linespoints lw 2 pt 7 title 'growth rate', 0 with lines dt 2 lc "
+           << "'black' title 'stability boundary'\n";
+      }
+      ++index;
+    }
+    gp << "unset multiplot\n";
+  }
+  run_gnuplot(script_file);
+  std::filesystem::remove(script_file);
+  std::filesystem::remove(data_file);
+  std::filesystem::remove(riders_file);
+}
+
+}  // namespace bikeofc::cli

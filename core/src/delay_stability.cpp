@@ -175,19 +175,38 @@ Eigen::MatrixXd pd_rider_discrete_loop(const PointSpec& spec) {
   const PdRiderLinearModel model = pd_rider_linear_model(spec);
   const double h = spec.trial.control_interval();
   const DiscretisedSystem discrete = discretise(model.A, model.B, Eigen::MatrixXd::Zero(4, 4), h);
-  std::array<int, 5> age{};
-  int longest = 0;
-  for (std::size_t t = 0; t < age.size(); ++t) {
-    age[t] = delay_intervals(model.delays[t], h);
-    longest = std::max(longest, age[t]);
+  // Each feedback path feeds one input (a row of its gain) with one scalar signal c X, so
+  // its delay line needs that scalar only: n_i numbers rather than n_i lean states. This
+  // keeps the matrix about a third smaller than (X_k, ..., X_{k-N}) (the eigenvalue solve,
+  // cubic in the size, is what a stability map spends its time on).
+  struct Channel {
+    int input;                      // 0: steering angle, 1: hip torque
+    Eigen::Matrix<double, 1, 4> c;  // the signal, c X
+    int age;                        // its delay in intervals
+    Eigen::Index offset;            // where its line starts (ages 1..age) in the state
+  };
+  std::vector<Channel> channels;
+  Eigen::Index n = 4;
+  for (std::size_t t = 0; t < model.delays.size(); ++t) {
+    for (int input = 0; input < 2; ++input) {
+      if (model.gains[t].row(input).isZero(0.0)) continue;
+      const int age = delay_intervals(model.delays[t], h);
+      channels.push_back({input, model.gains[t].row(input), age, n});
+      n += age;
+    }
   }
-  const Eigen::Index n = 4 * (longest + 1);
   Eigen::MatrixXd loop = Eigen::MatrixXd::Zero(n, n);
   loop.topLeftCorner(4, 4) = discrete.Ah;
-  for (std::size_t t = 0; t < age.size(); ++t) {
-    loop.block(0, 4 * age[t], 4, 4) += discrete.Bh * model.gains[t];
+  for (const Channel& channel : channels) {
+    const Eigen::Vector4d b = discrete.Bh.col(channel.input);
+    if (channel.age == 0) {
+      loop.topLeftCorner(4, 4) += b * channel.c;  // X_{k+1} += b c X_k
+      continue;
+    }
+    loop.block(0, channel.offset + channel.age - 1, 4, 1) += b;  // the signal from age intervals ago
+    loop.block(channel.offset, 0, 1, 4) = channel.c;             // the line's newest entry: c X_k
+    for (int a = 2; a <= channel.age; ++a) loop(channel.offset + a - 1, channel.offset + a - 2) = 1.0;  // shift
   }
-  for (int a = 1; a <= longest; ++a) loop.block(4 * a, 4 * (a - 1), 4, 4).setIdentity();  // the shift
   return loop;
 }
 

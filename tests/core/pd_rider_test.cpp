@@ -148,8 +148,21 @@ TEST(PdRider, LoopMatrixIteratesReproduceTheNoiseFreeTrial) {
   std::vector<TraceSample> trace;
   run_trial_traced(prepare_point(spec), {1, 0, 0}, trace);
   const Eigen::MatrixXd loop = pd_rider_discrete_loop(spec);
+  // The delay lines hold the signals of the initial state (the sensors' history before t = 0).
+  const PdRiderLinearModel model = pd_rider_linear_model(spec);
+  const Eigen::Vector4d x0(lean, 0.0, 0.0, 0.0);
   Eigen::VectorXd s = Eigen::VectorXd::Zero(loop.rows());
-  for (Eigen::Index block = 0; block < loop.rows() / 4; ++block) s(4 * block) = lean;  // history = x0
+  s.head<4>() = x0;
+  Eigen::Index offset = 4;
+  for (std::size_t t = 0; t < model.delays.size(); ++t) {
+    for (int input = 0; input < 2; ++input) {
+      if (model.gains[t].row(input).isZero(0.0)) continue;
+      const int age = delay_intervals(model.delays[t], spec.trial.control_interval());
+      s.segment(offset, age).setConstant(model.gains[t].row(input).dot(x0));
+      offset += age;
+    }
+  }
+  ASSERT_EQ(offset, loop.rows());
   double worst = 0.0, scale = 0.0;
   for (std::size_t k = 1; k < trace.size(); ++k) {
     s = loop * s;

@@ -101,8 +101,10 @@ struct PdRiderLinearModel {
 PdRiderLinearModel pd_rider_linear_model(const PointSpec& spec);
 
 /// The sampled PD loop of run_trial (laws evaluated every h on measurements n_i = round(tau_i
-/// / h) intervals old, held over the interval), linearised and noise-free, on the state
-/// (X_k, X_{k-1}, ..., X_{k-N}), N the longest delay in intervals.
+/// / h) intervals old, held over the interval), linearised and noise-free. State: X_k, then
+/// for each feedback path with n_i > 0 and each input it drives (in pd_feedback_terms order,
+/// steering before hip), the scalar signal c X of that path at ages 1..n_i (c the path's
+/// gain row restricted to X).
 Eigen::MatrixXd pd_rider_discrete_loop(const PointSpec& spec);
 
 /// The continuous-time PD loop with [W]'s delays as they are (not rounded):

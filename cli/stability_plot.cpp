@@ -74,11 +74,16 @@ void plot_stability_map(const storage::ExperimentRow& experiment, const std::vec
     }
     panels[key].push_back(&row);
   }
-  double largest = 0.0;
+  // The colour scale spans the stable side's rates, so that the stable region shows with its
+  // depth (its rates are often a tenth of the unstable ones); larger growth rates saturate.
+  double most_stable = 0.0, largest = 0.0;
   for (const auto& row : rows) {
-    if (std::isfinite(growth_rate(row))) largest = std::max(largest, std::abs(growth_rate(row)));
+    const double rate = growth_rate(row);
+    if (!std::isfinite(rate)) continue;
+    most_stable = std::min(most_stable, rate);
+    largest = std::max(largest, std::abs(rate));
   }
-  const double colour_limit = largest > 0 ? std::min(largest, 2.0) : 1.0;  // 1/s; beyond saturates
+  const double colour_limit = most_stable < 0 ? std::max(-most_stable, 0.05) : (largest > 0 ? largest : 1.0);
 
   const std::string data_file = out + ".dat";
   const std::string riders_file = out + ".riders.dat";
@@ -117,20 +122,23 @@ void plot_stability_map(const storage::ExperimentRow& experiment, const std::vec
   {
     std::ofstream gp(script_file);
     gp << "set terminal " << terminal << "\nset output " << gnuplot_quote(out) << "\n"
-       << "set multiplot layout " << panel_rows << "," << columns << " title " << gnuplot_quote(gnuplot_plain(title))
+       << "set multiplot layout " << panel_rows << "," << columns << " title "
+       << gnuplot_quote(gnuplot_plain(title))
        << " font ',12'\n"
        << "set xlabel " << gnuplot_quote(label(axes[0])) << "\n";
     if (map) {
       gp << "set ylabel " << gnuplot_quote(label(axes[1])) << "\n"
          << "set palette defined (-1 '#2166ac', -0.02 '#d1e5f0', 0 'white', 0.02 '#fddbc7', 1 '#b2182b')\n"
          << "set cbrange [" << -colour_limit << ":" << colour_limit << "]\n"
-         << "set cblabel 'growth rate [1/s] (< 0: stable)'\nset key off\nset tics out\n";
+         << "set key off\nset tics out\nset autoscale fix\n";
     } else {
       gp << "set ylabel 'growth rate [1/s] (< 0: stable)'\nset grid\nset key below\n";
     }
     int index = 0;
     for (const auto& [name, members] : panels) {
-      gp << "set title " << gnuplot_quote(name.empty() ? "stability" : gnuplot_plain(name)) << "\n";
+      const std::string legend = map ? "colour: growth rate [1/s], < 0 (blue) is stable" : "";
+      gp << "set title " << gnuplot_quote(name.empty() ? legend : gnuplot_plain(name) + (map ? "; " + legend : ""))
+         << " font ',10'\n";
       const std::string data = gnuplot_quote(data_file) + " index " + std::to_string(index);
       if (map) {
         // A full grid draws as an image; anything else as coloured squares.

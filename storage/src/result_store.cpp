@@ -131,6 +131,18 @@ struct Moments {
   double sd_or_nan() const { return n > 1 ? std::sqrt(ss / static_cast<double>(n - 1)) : kNaN; }
 };
 
+// Adds newly stored rows (trials or stability analyses) to experiments.trials_done, in the
+// caller's transaction: cheaper than a per-row trigger.
+void count_done(Connection& db, const std::vector<std::pair<std::int64_t, std::int64_t>>& added_by_experiment) {
+  for (const auto& [experiment_id, added] : added_by_experiment) {
+    if (added == 0) continue;
+    auto count = db.cached("UPDATE experiments SET trials_done = trials_done + ? WHERE id = ?");
+    count->bind(1, added);
+    count->bind(2, experiment_id);
+    count->step();
+  }
+}
+
 }  // namespace
 
 WilsonInterval wilson_interval_percent(std::int64_t successes, std::int64_t trials, double z) {
@@ -345,12 +357,7 @@ std::int64_t ResultStore::insert_trials(std::span<const StoredTrial> trials) {
     }
     insert->reset();
   }
-  for (const auto& [experiment_id, added] : new_rows) {
-    auto count = db.cached("UPDATE experiments SET trials_done = trials_done + ? WHERE id = ?");
-    count->bind(1, added);
-    count->bind(2, experiment_id);
-    count->step();
-  }
+  count_done(db, new_rows);
   transaction.commit();
   return stored;
 }
@@ -401,13 +408,7 @@ std::int64_t ResultStore::insert_stability(std::span<const StoredStability> rows
     new_rows[row.experiment_id] += added;
     insert->reset();
   }
-  for (const auto& [experiment_id, added] : new_rows) {
-    if (added == 0) continue;
-    auto count = db.cached("UPDATE experiments SET trials_done = trials_done + ? WHERE id = ?");
-    count->bind(1, added);
-    count->bind(2, experiment_id);
-    count->step();
-  }
+  count_done(db, {new_rows.begin(), new_rows.end()});
   transaction.commit();
   return stored;
 }

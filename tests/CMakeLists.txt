@@ -5,7 +5,7 @@ if(NOT EXISTS "${BIKEOFC_REFERENCE_DIR}/meijaard2007.json")
 endif()
 find_package(nlohmann_json 3 REQUIRED)
 
-foreach(part core cli spec storage runner)
+foreach(part core cli spec storage runner deploy)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

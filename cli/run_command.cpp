@@ -44,7 +44,11 @@ struct RunOptions {
   std::string database_path = "bikeofc.db";
   std::string log_path;
   int workers = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  int threads_per_worker = 1;
+  // Two slots per core: a worker thread whose job just finished waits a round trip for the
+  // next one, and the other thread's job fills that gap. Measured: the 10,000-point stability
+  // map (4 ms jobs) in 21.5 s instead of 34.9 s, and 60 s trial sweeps 6% faster
+  // (bench/scaling_bench.sh: 2 x 2 against 2 x 1 on 2 cores). Results do not depend on it.
+  int threads_per_worker = 2;
   int domain = -1;
   bool quiet = false;
 };
@@ -253,7 +257,7 @@ void register_run_command(CLI::App& app) {
   command->add_option("--db", options->database_path, "Result database (default bikeofc.db)");
   command->add_option("--workers", options->workers, "Local worker processes (default: hardware cores)")
       ->check(CLI::Range(1, 256));
-  command->add_option("--threads-per-worker", options->threads_per_worker, "Threads per worker (default 1)")
+  command->add_option("--threads-per-worker", options->threads_per_worker, "Threads (job slots) per worker (default 2: two per core with the default --workers)")
       ->check(CLI::Range(1, 256));
   command->add_option("--domain", options->domain, "DDS domain id (default: random in 100..230)")
       ->check(CLI::Range(0, 232));

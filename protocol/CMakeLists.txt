@@ -32,5 +32,14 @@ target_link_libraries(bikeofc_protocol PRIVATE bikeofc_idl
                       PUBLIC CycloneDDS::ddsc bikeofc::core nlohmann_json::nlohmann_json)
 set_target_properties(bikeofc_protocol PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-install(FILES ${PROJECT_SOURCE_DIR}/deploy/cyclonedds-loopback.xml
+# The deployment files, laid out as deploy/install-host lays them out (the systemd units
+# find bikeofc-launch at <datadir>/bikeofc/deploy/bin; with the /usr/local prefix that is
+# the path they name).
+file(GLOB BIKEOFC_DEPLOY_XML ${PROJECT_SOURCE_DIR}/deploy/*.xml)
+install(FILES ${BIKEOFC_DEPLOY_XML} ${PROJECT_SOURCE_DIR}/deploy/bikeofc.env ${PROJECT_SOURCE_DIR}/deploy/README.md
         DESTINATION ${CMAKE_INSTALL_DATADIR}/bikeofc/deploy)
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/deploy/make-security DESTINATION ${CMAKE_INSTALL_DATADIR}/bikeofc/deploy)
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/deploy/bin/bikeofc-launch DESTINATION ${CMAKE_INSTALL_DATADIR}/bikeofc/deploy/bin)
+install(FILES ${PROJECT_SOURCE_DIR}/deploy/systemd/bikeofc-coordinator@.service
+              ${PROJECT_SOURCE_DIR}/deploy/systemd/bikeofc-worker@.service
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/bikeofc/deploy/systemd)

@@ -207,8 +207,7 @@ TrialResult simulate_pd_rider(const PreparedPoint& point, const SdpImposedSteerP
     // Impose the steering angle; its mean rate of change since the last interval is kept in
     // x(3) for the steering-rate record (the plant's dynamics do not read it).
     x(3) = (z(0) - x(0)) / h;
-    x(0) = z(0);
-    cache = plant.cache(x);
+    plant.impose_steering(x, cache, z(0));
     x = integrator.advance(plant, x, plant.derivative(x, z, cache), z, h);
     cache = plant.cache(x);
 

@@ -2,6 +2,8 @@
 // The simulated plants of a trial, as concrete types (no virtual dispatch in the trial loop):
 // each gives x' = f(x, z), the path curvature and the combined CoG lean angle.
 
+#include <cmath>
+
 #include <Eigen/Core>
 
 #include "bikeofc/core/bdp_model.hpp"
@@ -29,6 +31,12 @@ class SdpPlant {
   double curvature(const State&, const Cache& cache) const { return sdp_curvature(constants_, cache); }
   double cog_lean(const State& x) const { return constants_.cog.lean(x(1), x(2)); }
   double cog_lean(const State&, const Cache& c) const { return constants_.cog.lean(c.sin1, c.cos1, c.sin2, c.cos2); }
+  /// The cache of the same state with its steering angle set to `delta`: only the steering's
+  /// two values change (the same calls as sdp_trig, so the same bits).
+  void set_steering(Cache& c, double delta) const {
+    c.cos_slip = std::cos(sdp_slip_angle(constants_, delta));
+    c.tan_delta = std::tan(delta);
+  }
 
  private:
   SdpConstants constants_;
@@ -51,6 +59,11 @@ class SdpImposedSteerPlant {
   }
   State derivative(const State& x, const Input& z) const { return derivative(x, z, cache(x)); }
   Cache cache(const State& x) const { return plant_.cache(x); }
+  /// Imposes the steering angle `delta` on x and its cache (two trigonometric calls, not six).
+  void impose_steering(State& x, Cache& c, double delta) const {
+    x(0) = delta;
+    plant_.set_steering(c, delta);
+  }
   double curvature(const State& x, const Cache& c) const { return plant_.curvature(x, c); }
   double cog_lean(const State& x, const Cache& c) const { return plant_.cog_lean(x, c); }
 

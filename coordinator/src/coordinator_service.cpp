@@ -79,7 +79,7 @@ struct Experiment {
 
   const std::string& point_json(std::int64_t point) {
     if (point != cached_point) {
-      cached_point_json = spec::point_to_json(spec.points.at(static_cast<std::size_t>(point)).point).dump();
+      cached_point_json = spec::point_to_json(spec.point(point).point).dump();
       cached_point = point;
     }
     return cached_point_json;
@@ -578,7 +578,7 @@ class Coordinator {
       const std::int64_t id = store_.create_experiment(experiment, core_version_);
       const auto jobs = plan_jobs(experiment, id);
       log("experiment " + std::to_string(id) + " (" + experiment.name + "): " +
-          std::to_string(experiment.points.size()) + " points x " + std::to_string(experiment.trials_per_point) +
+          std::to_string(experiment.point_count()) + " points x " + std::to_string(experiment.trials_per_point) +
           " trials, " + std::to_string(jobs.size()) + " jobs of up to " + std::to_string(job_size_for(experiment)) +
           " trials");
       add_experiment(id, std::move(experiment), 0, jobs);

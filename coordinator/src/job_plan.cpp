@@ -14,8 +14,8 @@ constexpr std::int64_t min_jobs_per_experiment = 64;
 }  // namespace
 
 double estimated_trial_seconds(const spec::ExperimentSpec& experiment) {
-  if (experiment.points.empty()) return 1e-3;
-  const core::PointSpec& point = experiment.points.front().point;
+  if (experiment.point_count() == 0) return 1e-3;
+  const core::PointSpec point = experiment.point(0).point;
   const double intervals = point.trial.duration / std::max(point.trial.control_interval(), 1e-9);
   // Measured: about 1 us per control interval for the SDP with Dormand-Prince, 3 us for the BDP.
   const double per_interval = point.model.kind == core::ModelKind::bdp ? 3e-6 : 1e-6;
@@ -41,7 +41,8 @@ std::vector<Job> plan_jobs(const spec::ExperimentSpec& experiment, std::int64_t 
   const std::int64_t size = job_size_for(experiment);
   std::vector<Job> jobs;
   auto next_stored = stored.begin();
-  for (const spec::SweepPoint& point : experiment.points) {
+  for (std::int64_t index = 0; index < experiment.point_count(); ++index) {
+    const spec::SweepPoint& point = experiment.point(index);
     // Jobs are aligned to multiples of `size` so a resumed experiment cuts the same jobs.
     for (std::int64_t start = 0; start < experiment.trials_per_point; start += size) {
       const std::int64_t end = std::min(start + size, experiment.trials_per_point);

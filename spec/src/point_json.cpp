@@ -206,7 +206,7 @@ core::PointSpec point_from_json(const nlohmann::json& json_point) {
   }
   experiment["parameters"] = parameters;
   try {
-    point = parse_experiment(experiment).points.at(0).point;
+    point = parse_experiment(experiment).point(0).point;
   } catch (const SpecInvalid& invalid) {
     for (auto error : invalid.errors()) {
       // "/parameters/x" of the wrapper is "/x" of the point.

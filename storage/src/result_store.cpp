@@ -267,7 +267,8 @@ std::int64_t ResultStore::create_experiment(const spec::ExperimentSpec& experime
     id = db.last_insert_id();
   }
   const auto& names = spec::point_parameter_names();
-  for (const auto& point : experiment.points) {
+  for (std::int64_t index = 0; index < experiment.point_count(); ++index) {
+    const spec::SweepPoint& point = experiment.point(index);
     auto insert = db.cached(impl_->points_insert);
     const json resolved = spec::point_to_json(point.point);
     insert->bind(1, id);

@@ -83,10 +83,11 @@ struct ExperimentSpec {
   std::int64_t trials_per_point = 0;
   std::int64_t job_size = 0;      // 0: let the coordinator choose
   std::vector<std::string> axes;  // swept parameter names, in expansion order (see top)
-  std::vector<SweepPoint> points;
-  std::int64_t trials_total() const {
-    return trials_per_point * static_cast<std::int64_t>(points.size());
-  }
+  std::vector<SweepPoint> points;  // use point_count() and point(i): expansion may become lazy
+  std::int64_t point_count() const { return static_cast<std::int64_t>(points.size()); }
+  /// The sweep point of index `index` in [0, point_count()).
+  SweepPoint point(std::int64_t index) const { return points.at(static_cast<std::size_t>(index)); }
+  std::int64_t trials_total() const { return trials_per_point * point_count(); }
 };
 
 /// Validates and expands one experiment. @throws SpecInvalid listing every error.

@@ -36,8 +36,12 @@ struct Traits<WorkerStatus> {
   static constexpr const char* topic = "bikeofc_worker_status";
   static const dds_topic_descriptor_t* descriptor() { return &bikeofc_msg_WorkerStatus_desc; }
   static void qos(Qos& qos) { qos.reliable().transient_local().keep_last(1); }
-  static Wire to_wire(const WorkerStatus& m) {
-    Wire w{};
+  struct Holder {
+    Wire wire{};
+    std::vector<bikeofc_msg_SlotProgress> progress;
+  };
+  static void to_wire(const WorkerStatus& m, Holder& h) {
+    Wire& w = h.wire;
     w.worker_id = wire_string(m.worker_id);
     w.protocol_version = protocol_version;
     w.worker_name = wire_string(m.worker_name);
@@ -46,7 +50,15 @@ struct Traits<WorkerStatus> {
     w.slots = m.slots;
     w.state = m.state == WorkerState::ready ? bikeofc_msg_WORKER_READY : bikeofc_msg_WORKER_STOPPING;
     w.trials_executed = m.trials_executed;
-    return w;
+    h.progress.resize(m.progress.size());
+    for (std::size_t i = 0; i < m.progress.size(); ++i) {
+      h.progress[i].slot = m.progress[i].slot;
+      h.progress[i].assignment_id = m.progress[i].assignment_id;
+      h.progress[i].trials_done = m.progress[i].trials_done;
+    }
+    w.progress._maximum = w.progress._length = static_cast<std::uint32_t>(h.progress.size());
+    w.progress._buffer = h.progress.data();
+    w.progress._release = false;
   }
   static std::optional<WorkerStatus> from_wire(const Wire& w, std::string& why) {
     if (!version_ok(w.protocol_version, why)) return std::nullopt;
@@ -60,7 +72,17 @@ struct Traits<WorkerStatus> {
     if (m.worker_id.empty()) why = "empty worker_id";
     else if (w.slots < 0 || w.slots > 4096) why = "slots = " + std::to_string(w.slots) + ": must be in [0, 4096]";
     else if (w.state != bikeofc_msg_WORKER_READY && w.state != bikeofc_msg_WORKER_STOPPING) why = "bad state";
+    else if (w.progress._length > static_cast<std::uint32_t>(w.slots)) why = "more progress entries than slots";
     if (!why.empty()) return std::nullopt;
+    for (std::uint32_t i = 0; i < w.progress._length; ++i) {
+      const bikeofc_msg_SlotProgress& p = w.progress._buffer[i];
+      if (p.slot < 0 || p.slot >= w.slots || p.trials_done < 0) {
+        why = "slot progress out of range (slot " + std::to_string(p.slot) + ", trials_done " +
+              std::to_string(p.trials_done) + ")";
+        return std::nullopt;
+      }
+      m.progress.push_back({p.slot, p.assignment_id, p.trials_done});
+    }
     m.state = w.state == bikeofc_msg_WORKER_READY ? WorkerState::ready : WorkerState::stopping;
     return m;
   }
@@ -88,6 +110,7 @@ struct Traits<JobAssignment> {
     w.count = m.count;
     w.point_json = wire_string(m.point_json);
     w.kind = m.kind == JobKind::stability ? bikeofc_msg_JOB_STABILITY : bikeofc_msg_JOB_TRIALS;
+    w.nonce = m.nonce;
     return w;
   }
   static std::optional<JobAssignment> from_wire(const Wire& w, std::string& why) {
@@ -104,6 +127,7 @@ struct Traits<JobAssignment> {
     m.count = w.count;
     m.point_json = from_wire_string(w.point_json);
     m.kind = w.kind == bikeofc_msg_JOB_STABILITY ? JobKind::stability : JobKind::trials;
+    m.nonce = w.nonce;
     if (w.kind != bikeofc_msg_JOB_TRIALS && w.kind != bikeofc_msg_JOB_STABILITY) why = "bad job kind";
     else if (w.slot < 0) why = "slot = " + std::to_string(w.slot) + ": must be >= 0";
     else if (w.point < 0 || w.first_trial < 0) why = "negative point or first_trial";
@@ -133,6 +157,7 @@ struct Traits<JobResult> {
     w.worker_name = wire_string(m.worker_name);
     w.coordinator_id = wire_string(m.coordinator_id);
     w.assignment_id = m.assignment_id;
+    w.nonce = m.nonce;
     w.slot = m.slot;
     w.experiment_id = m.experiment_id;
     w.point = m.point;
@@ -187,6 +212,7 @@ struct Traits<JobResult> {
     m.worker_name = from_wire_string(w.worker_name);
     m.coordinator_id = from_wire_string(w.coordinator_id);
     m.assignment_id = w.assignment_id;
+    m.nonce = w.nonce;
     m.slot = w.slot;
     m.experiment_id = w.experiment_id;
     m.point = w.point;
@@ -257,9 +283,13 @@ struct Traits<Request> {
     w.protocol_version = protocol_version;
     w.request_id = wire_string(m.request_id);
     w.client = wire_string(m.client);
-    w.kind = m.kind == RequestKind::submit   ? bikeofc_msg_REQUEST_SUBMIT
-             : m.kind == RequestKind::cancel ? bikeofc_msg_REQUEST_CANCEL
-                                             : bikeofc_msg_REQUEST_STATUS;
+    switch (m.kind) {
+      case RequestKind::submit: w.kind = bikeofc_msg_REQUEST_SUBMIT; break;
+      case RequestKind::cancel: w.kind = bikeofc_msg_REQUEST_CANCEL; break;
+      case RequestKind::status: w.kind = bikeofc_msg_REQUEST_STATUS; break;
+      case RequestKind::workers: w.kind = bikeofc_msg_REQUEST_WORKERS; break;
+      case RequestKind::resume: w.kind = bikeofc_msg_REQUEST_RESUME; break;
+    }
     w.experiment_id = m.experiment_id;
     w.text = wire_string(m.text);
     return w;
@@ -275,6 +305,8 @@ struct Traits<Request> {
       case bikeofc_msg_REQUEST_SUBMIT: m.kind = RequestKind::submit; break;
       case bikeofc_msg_REQUEST_CANCEL: m.kind = RequestKind::cancel; break;
       case bikeofc_msg_REQUEST_STATUS: m.kind = RequestKind::status; break;
+      case bikeofc_msg_REQUEST_WORKERS: m.kind = RequestKind::workers; break;
+      case bikeofc_msg_REQUEST_RESUME: m.kind = RequestKind::resume; break;
       default: why = "unknown request kind " + std::to_string(static_cast<int>(w.kind)); return std::nullopt;
     }
     if (m.request_id.empty()) {
@@ -352,12 +384,13 @@ struct Traits<WorkerNotice> {
   }
 };
 
-// Writing: JobResult needs storage for its sequence; the others convert in place.
+// Writing: messages with sequences need storage for them (a Holder); the others convert
+// in place.
 template <class Message>
 dds_return_t write_message(dds_entity_t writer, const Message& message, bool unregister) {
-  if constexpr (std::is_same_v<Message, JobResult>) {
-    typename Traits<JobResult>::Holder holder;
-    Traits<JobResult>::to_wire(message, holder);
+  if constexpr (requires { typename Traits<Message>::Holder; }) {
+    typename Traits<Message>::Holder holder;
+    Traits<Message>::to_wire(message, holder);
     return unregister ? dds_unregister_instance(writer, &holder.wire) : dds_write(writer, &holder.wire);
   } else {
     const auto wire = Traits<Message>::to_wire(message);
@@ -441,6 +474,7 @@ std::vector<Received<Message>> Reader<Message>::take() const {
       Received<Message> r;
       r.instance = infos[i].instance_handle;
       r.alive = infos[i].instance_state == DDS_IST_ALIVE;
+      r.sender = sender_of(infos[i].publication_handle);
       if (infos[i].valid_data) {
         r.message = Traits<Message>::from_wire(*static_cast<const Wire*>(samples[i]), r.malformed);
         if (!r.message && r.malformed.empty()) r.malformed = "invalid message";
@@ -451,6 +485,19 @@ std::vector<Received<Message>> Reader<Message>::take() const {
     if (static_cast<std::size_t>(count) < batch) break;
   }
   return received;
+}
+
+template <class Message>
+std::uint64_t Reader<Message>::sender_of(dds_instance_handle_t publication) const {
+  if (publication == 0) return 0;
+  if (auto known = senders_.find(publication); known != senders_.end()) return known->second;
+  dds_builtintopic_endpoint_t* endpoint = dds_get_matched_publication_data(entity_.handle(), publication);
+  if (endpoint == nullptr) return 0;  // the writer is already gone: unknown, never trusted
+  const std::uint64_t participant = endpoint->participant_instance_handle;
+  dds_builtintopic_free_endpoint(endpoint);
+  if (senders_.size() > 4096) senders_.clear();  // writers come and go; stay bounded
+  senders_[publication] = participant;
+  return participant;
 }
 
 template <class Message>

@@ -1,5 +1,6 @@
 #include "bikeofc/worker/worker_service.hpp"
 
+#include <pthread.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -45,6 +46,9 @@ struct Slot {
   std::string current_coordinator;
   std::uint64_t current_assignment = 0;
   std::atomic<bool> preempt{false};
+  // Progress of the running job, read by the DDS thread for WorkerStatus (0: idle).
+  std::atomic<std::uint64_t> running_assignment{0};
+  std::atomic<std::int32_t> trials_done{0};
 };
 
 class Worker {
@@ -72,20 +76,31 @@ class Worker {
         " threads, domain " + std::to_string(options_.domain) + ", core " + core_version_ + " [" +
         core::build_flags() + "]");
     std::vector<std::thread> threads;
-    for (std::size_t i = 0; i < slots_.size(); ++i) threads.emplace_back([this, i] { run_slot(i); });
+    for (std::size_t i = 0; i < slots_.size(); ++i) {
+      threads.emplace_back([this, i] {
+        // Named so that an operator (or a test) can tell the slot threads from DDS's own.
+        pthread_setname_np(pthread_self(), ("bikeofc-slot-" + std::to_string(i)).substr(0, 15).c_str());
+        run_slot(i);
+      });
+    }
     announce(protocol::WorkerState::ready);
     auto last_announce = std::chrono::steady_clock::now();
-    std::int64_t announced_trials = 0;
+    std::vector<protocol::SlotProgress> announced_progress;
     while (!stop_.load()) {
       try {
         waitset_.wait(DDS_MSECS(100));
         take_jobs();
         take_notices();
-        // The executed-trial count is informational; refresh it at most every 2 s.
+        // Progress feeds the coordinator's job deadlines: republish it about every second
+        // while it changes. A slot that stopped progressing shows the same numbers again,
+        // which is how a hung slot is told from a slow one.
         const auto now = std::chrono::steady_clock::now();
-        if (now - last_announce > std::chrono::seconds(2) && announced_trials != trials_executed_.load()) {
-          announced_trials = trials_executed_.load();
-          announce(protocol::WorkerState::ready);
+        if (now - last_announce >= progress_interval) {
+          auto progress = slot_progress();
+          if (progress != announced_progress) {
+            announce(protocol::WorkerState::ready, progress);
+            announced_progress = std::move(progress);
+          }
           last_announce = now;
         }
       } catch (const std::exception& error) {
@@ -115,8 +130,21 @@ class Worker {
   }
 
  private:
-  void announce(protocol::WorkerState state) {
+  static constexpr auto progress_interval = std::chrono::milliseconds(1000);
+
+  std::vector<protocol::SlotProgress> slot_progress() const {
+    std::vector<protocol::SlotProgress> progress;
+    for (std::size_t i = 0; i < slots_.size(); ++i) {
+      const std::uint64_t assignment = slots_[i].running_assignment.load();
+      if (assignment == 0) continue;
+      progress.push_back({static_cast<std::int32_t>(i), assignment, slots_[i].trials_done.load()});
+    }
+    return progress;
+  }
+
+  void announce(protocol::WorkerState state, std::vector<protocol::SlotProgress> progress = {}) {
     protocol::WorkerStatus status;
+    status.progress = std::move(progress);
     status.worker_id = worker_id_;
     status.worker_name = worker_name_;
     status.core_version = core_version_;
@@ -184,8 +212,11 @@ class Worker {
         slot.current_coordinator = job.coordinator_id;
         slot.current_assignment = job.assignment_id;
         slot.preempt = false;
+        slot.trials_done = 0;
+        slot.running_assignment = job.assignment_id;
       }
       run_job(job, slot);
+      slot.running_assignment = 0;
     }
   }
 
@@ -195,6 +226,7 @@ class Worker {
     result.worker_name = worker_name_;
     result.coordinator_id = job.coordinator_id;
     result.assignment_id = job.assignment_id;
+    result.nonce = job.nonce;
     result.slot = job.slot;
     result.experiment_id = job.experiment_id;
     result.point = job.point;
@@ -231,6 +263,7 @@ class Worker {
         outcome.run_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         result.trials.push_back(outcome);
         ++trials_executed_;
+        ++slot.trials_done;
       }
       ++jobs_done_;
     } catch (const std::exception& error) {

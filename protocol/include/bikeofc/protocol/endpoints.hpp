@@ -15,6 +15,7 @@
 // worker dies its WorkerStatus instance becomes not-alive-no-writers at the coordinator.
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,6 +36,9 @@ struct Received {
   std::string malformed;           // why the sample was dropped; empty when it was fine
   dds_instance_handle_t instance = 0;
   bool alive = true;  // false: the instance's writers are gone or it was disposed
+  // The DDS participant that wrote the sample (its instance handle in our participant's
+  // discovery data; 0 if unknown): who sent it, whatever the message claims.
+  std::uint64_t sender = 0;
 };
 
 /// Each endpoint owns its topic entity (Cyclone shares the topic underneath).
@@ -68,9 +72,13 @@ class Reader {
   dds_entity_t handle() const { return entity_.handle(); }
 
  private:
+  std::uint64_t sender_of(dds_instance_handle_t publication) const;
+
   Entity topic_;
   Entity subscriber_;
   Entity entity_;
+  // publication handle -> participant handle, filled as writers are first heard from
+  mutable std::map<dds_instance_handle_t, std::uint64_t> senders_;
 };
 
 }  // namespace bikeofc::protocol

@@ -13,7 +13,7 @@ namespace bikeofc::protocol {
 
 /// Must equal PROTOCOL_VERSION of schemas/bikeofc.idl (checked at compile time). Bump both
 /// whenever a message changes meaning; receivers drop other versions.
-inline constexpr std::int32_t protocol_version = 2;
+inline constexpr std::int32_t protocol_version = 3;
 
 /// The most trials one job may hold: bounds a JobResult to about 9 MB.
 inline constexpr std::int32_t max_job_trials = 100'000;
@@ -22,6 +22,14 @@ enum class WorkerState { ready, stopping };
 
 /// What a job computes: trials, or the linear stability of its point (count 1).
 enum class JobKind { trials, stability };
+
+/// What one busy slot is doing: its job and how many of the job's trials are finished.
+struct SlotProgress {
+  std::int32_t slot = 0;
+  std::uint64_t assignment_id = 0;
+  std::int32_t trials_done = 0;
+  bool operator==(const SlotProgress&) const = default;
+};
 
 /// Worker -> coordinator, keyed by worker_id: "I exist, with these slots and this build".
 struct WorkerStatus {
@@ -32,6 +40,7 @@ struct WorkerStatus {
   std::int32_t slots = 0;
   WorkerState state = WorkerState::ready;
   std::int64_t trials_executed = 0;
+  std::vector<SlotProgress> progress;  // busy slots only
 };
 
 /// Coordinator -> worker (in the worker's partition), keyed by (worker_id, slot).
@@ -47,6 +56,7 @@ struct JobAssignment {
   std::int32_t count = 0;
   std::string point_json;
   JobKind kind = JobKind::trials;
+  std::uint64_t nonce = 0;  // random per assignment; only the assigned worker learns it
 };
 
 struct TrialOutcome {
@@ -66,6 +76,7 @@ struct JobResult {
   std::string worker_name;
   std::string coordinator_id;
   std::uint64_t assignment_id = 0;
+  std::uint64_t nonce = 0;  // echoed from the assignment
   std::int32_t slot = 0;
   std::int64_t experiment_id = 0;
   std::int64_t point = 0;
@@ -79,7 +90,7 @@ struct JobResult {
   std::vector<StabilityOutcome> stability;  // instead, for a stability job: `count` (1) entries
 };
 
-enum class RequestKind { submit, cancel, status };
+enum class RequestKind { submit, cancel, status, workers, resume };
 
 /// Client -> coordinator.
 struct Request {

@@ -36,31 +36,64 @@ std::int64_t job_size_for(const spec::ExperimentSpec& experiment) {
   return (trials_per_point + jobs - 1) / jobs;
 }
 
-std::vector<Job> plan_jobs(const spec::ExperimentSpec& experiment, std::int64_t experiment_id,
-                           const std::vector<std::pair<std::int64_t, std::int64_t>>& stored) {
-  const std::int64_t size = job_size_for(experiment);
+std::vector<Job> plan_point_jobs(std::int64_t experiment_id, std::int64_t point_begin, std::int64_t point_end,
+                                 std::int64_t trials_per_point, std::int64_t size,
+                                 const std::vector<std::pair<std::int64_t, std::int64_t>>& stored) {
   std::vector<Job> jobs;
   auto next_stored = stored.begin();
-  for (std::int64_t index = 0; index < experiment.point_count(); ++index) {
-    const spec::SweepPoint& point = experiment.point(index);
+  for (std::int64_t point = point_begin; point < point_end; ++point) {
     // Jobs are aligned to multiples of `size` so a resumed experiment cuts the same jobs.
-    for (std::int64_t start = 0; start < experiment.trials_per_point; start += size) {
-      const std::int64_t end = std::min(start + size, experiment.trials_per_point);
+    for (std::int64_t start = 0; start < trials_per_point; start += size) {
+      const std::int64_t end = std::min(start + size, trials_per_point);
       std::int64_t run_start = start;
       for (std::int64_t trial = start; trial < end; ++trial) {
-        while (next_stored != stored.end() && *next_stored < std::make_pair(point.index, trial)) ++next_stored;
-        const bool is_stored = next_stored != stored.end() && *next_stored == std::make_pair(point.index, trial);
+        while (next_stored != stored.end() && *next_stored < std::make_pair(point, trial)) ++next_stored;
+        const bool is_stored = next_stored != stored.end() && *next_stored == std::make_pair(point, trial);
         if (is_stored) {
           if (trial > run_start) {
-            jobs.push_back({experiment_id, point.index, run_start, static_cast<std::int32_t>(trial - run_start)});
+            jobs.push_back({experiment_id, point, run_start, static_cast<std::int32_t>(trial - run_start)});
           }
           run_start = trial + 1;
         }
       }
-      if (end > run_start) {
-        jobs.push_back({experiment_id, point.index, run_start, static_cast<std::int32_t>(end - run_start)});
-      }
+      if (end > run_start) jobs.push_back({experiment_id, point, run_start, static_cast<std::int32_t>(end - run_start)});
     }
+  }
+  return jobs;
+}
+
+std::vector<Job> plan_jobs(const spec::ExperimentSpec& experiment, std::int64_t experiment_id,
+                           const std::vector<std::pair<std::int64_t, std::int64_t>>& stored) {
+  return plan_point_jobs(experiment_id, 0, experiment.point_count(), experiment.trials_per_point,
+                         job_size_for(experiment), stored);
+}
+
+JobCursor::JobCursor(std::int64_t experiment_id, std::int64_t point_count, std::int64_t trials_per_point,
+                     std::int64_t job_size, StoredKeys stored_keys)
+    : experiment_id_(experiment_id),
+      point_count_(point_count),
+      trials_per_point_(trials_per_point),
+      job_size_(std::max<std::int64_t>(job_size, 1)),
+      stored_keys_(std::move(stored_keys)) {}
+
+std::vector<Job> JobCursor::next(std::size_t max) {
+  std::vector<Job> jobs;
+  while (jobs.size() < max) {
+    if (buffered_.empty()) {
+      if (next_point_ >= point_count_) break;
+      // Enough points for about `max` jobs, at least one point.
+      const std::int64_t jobs_per_point = (trials_per_point_ + job_size_ - 1) / job_size_;
+      const std::int64_t points =
+          std::clamp<std::int64_t>(static_cast<std::int64_t>(max) / std::max<std::int64_t>(jobs_per_point, 1), 1, 4096);
+      const std::int64_t end = std::min(point_count_, next_point_ + points);
+      buffered_ = plan_point_jobs(experiment_id_, next_point_, end, trials_per_point_, job_size_,
+                                  stored_keys_(next_point_, end));
+      std::reverse(buffered_.begin(), buffered_.end());
+      next_point_ = end;
+      continue;
+    }
+    jobs.push_back(buffered_.back());
+    buffered_.pop_back();
   }
   return jobs;
 }

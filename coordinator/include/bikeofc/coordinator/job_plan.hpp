@@ -5,6 +5,7 @@
 // the workers and a lost worker costs little.
 
 #include <cstdint>
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -35,5 +36,34 @@ double estimated_trial_seconds(const spec::ExperimentSpec& experiment);
 /// never cross a point and never exceed job_size_for(experiment) trials.
 std::vector<Job> plan_jobs(const spec::ExperimentSpec& experiment, std::int64_t experiment_id,
                            const std::vector<std::pair<std::int64_t, std::int64_t>>& stored = {});
+
+/// As plan_jobs, for the points [point_begin, point_end) only (`stored` holds keys of those
+/// points); plan_jobs is this over every point.
+std::vector<Job> plan_point_jobs(std::int64_t experiment_id, std::int64_t point_begin, std::int64_t point_end,
+                                 std::int64_t trials_per_point, std::int64_t job_size,
+                                 const std::vector<std::pair<std::int64_t, std::int64_t>>& stored);
+
+/// Plans an experiment's jobs a few points at a time, so that a sweep of a million points
+/// never has all its jobs in memory, and a resumed one never loads every stored key: the
+/// same jobs as plan_jobs, in the same order.
+class JobCursor {
+ public:
+  /// Stored (point, trial) keys of the points [begin, end), sorted.
+  using StoredKeys = std::function<std::vector<std::pair<std::int64_t, std::int64_t>>(std::int64_t, std::int64_t)>;
+  JobCursor(std::int64_t experiment_id, std::int64_t point_count, std::int64_t trials_per_point, std::int64_t job_size,
+            StoredKeys stored_keys);
+  /// Up to `max` next jobs; fewer only when the experiment has no more.
+  std::vector<Job> next(std::size_t max);
+  bool done() const { return next_point_ >= point_count_ && buffered_.empty(); }
+
+ private:
+  std::int64_t experiment_id_;
+  std::int64_t point_count_;
+  std::int64_t trials_per_point_;
+  std::int64_t job_size_;
+  StoredKeys stored_keys_;
+  std::int64_t next_point_ = 0;
+  std::vector<Job> buffered_;  // planned, not yet handed out (in reverse order)
+};
 
 }  // namespace bikeofc::coordinator

@@ -1,0 +1,32 @@
+#pragma once
+// What a result must look like before it is stored: the coordinator trusts no worker's
+// numbers blindly (a forged or corrupted result must never become a stored trial).
+//
+// A trial outcome of a point must be consistent with how core::run_trial ends a trial
+// (core/src/trial.cpp, MODEL.md section 6 item 5):
+//   - every number finite, RMS and maxima >= 0, run_seconds in [0, 1 day];
+//   - fell implies skid; skid_time is -1 exactly when there was no skid, and otherwise
+//     the end of the last interval, intervals x h;
+//   - intervals in [1, N] (N = round(duration / h)), and N when the trial did not skid;
+//   - a trial that did not fall stayed within the fall criterion at every recorded
+//     interval: rms_steer <= max_steer_angle, and without a skid max_curvature <=
+//     max_curvature; its lean RMS values are below 2 pi (a body that turned over is a fall).
+// A stability outcome: finite non-negative spectral radius, residual and frequency, a
+// finite abscissa, a positive dimension and the point's control interval.
+
+#include <optional>
+#include <string>
+
+#include "bikeofc/core/point_spec.hpp"
+#include "bikeofc/protocol/messages.hpp"
+
+namespace bikeofc::coordinator {
+
+/// Why `outcome` cannot be a trial of `point`; nullopt when it can.
+std::optional<std::string> implausible_trial(const protocol::TrialOutcome& outcome, const core::PointSpec& point);
+
+/// Why `outcome` cannot be the stability analysis of `point`; nullopt when it can.
+std::optional<std::string> implausible_stability(const protocol::StabilityOutcome& outcome,
+                                                 const core::PointSpec& point);
+
+}  // namespace bikeofc::coordinator

@@ -1,0 +1,66 @@
+#include "bikeofc/coordinator/result_buffer.hpp"
+
+#include <exception>
+
+namespace bikeofc::coordinator {
+
+ResultBuffer::ResultBuffer(ResultSink& sink, double flush_seconds, std::size_t flush_rows)
+    : sink_(sink), flush_seconds_(flush_seconds), flush_rows_(flush_rows) {}
+
+void ResultBuffer::add_trials(std::int64_t experiment_id, std::vector<storage::StoredTrial> rows,
+                              Clock::time_point now) {
+  if (rows.empty()) return;
+  if (!oldest_) oldest_ = now;
+  waiting_rows_ += rows.size();
+  auto& trials = waiting_[experiment_id].trials;
+  trials.insert(trials.end(), std::make_move_iterator(rows.begin()), std::make_move_iterator(rows.end()));
+}
+
+void ResultBuffer::add_stability(std::int64_t experiment_id, std::vector<storage::StoredStability> rows,
+                                 Clock::time_point now) {
+  if (rows.empty()) return;
+  if (!oldest_) oldest_ = now;
+  waiting_rows_ += rows.size();
+  auto& stability = waiting_[experiment_id].stability;
+  stability.insert(stability.end(), std::make_move_iterator(rows.begin()), std::make_move_iterator(rows.end()));
+}
+
+bool ResultBuffer::due(Clock::time_point now) const {
+  if (waiting_rows_ == 0) return false;
+  return waiting_rows_ >= flush_rows_ || std::chrono::duration<double>(now - *oldest_).count() >= flush_seconds_;
+}
+
+std::vector<FlushResult> ResultBuffer::flush() {
+  std::vector<FlushResult> results;
+  for (auto& [experiment_id, rows] : waiting_) {
+    FlushResult result;
+    result.experiment_id = experiment_id;
+    result.attempted = static_cast<std::int64_t>(rows.trials.size() + rows.stability.size());
+    try {
+      if (!rows.trials.empty()) result.stored += sink_.store_trials(rows.trials);
+      if (!rows.stability.empty()) result.stored += sink_.store_stability(rows.stability);
+    } catch (const std::exception& error) {
+      result.failure = error.what();
+    }
+    results.push_back(std::move(result));
+  }
+  waiting_.clear();
+  waiting_rows_ = 0;
+  oldest_.reset();
+  return results;
+}
+
+std::size_t ResultBuffer::waiting(std::int64_t experiment_id) const {
+  auto it = waiting_.find(experiment_id);
+  return it == waiting_.end() ? 0 : it->second.trials.size() + it->second.stability.size();
+}
+
+void ResultBuffer::discard(std::int64_t experiment_id) {
+  auto it = waiting_.find(experiment_id);
+  if (it == waiting_.end()) return;
+  waiting_rows_ -= it->second.trials.size() + it->second.stability.size();
+  waiting_.erase(it);
+  if (waiting_rows_ == 0) oldest_.reset();
+}
+
+}  // namespace bikeofc::coordinator

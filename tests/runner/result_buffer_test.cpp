@@ -1,0 +1,159 @@
+// Results on their way to the store: batching, and what a failing store does to them; and
+// the plausibility checks every result passes before it may be stored.
+
+#include "bikeofc/coordinator/result_buffer.hpp"
+#include "bikeofc/coordinator/result_checks.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <gtest/gtest.h>
+
+namespace bikeofc::coordinator {
+namespace {
+
+using namespace std::chrono_literals;
+
+class ScriptedSink final : public ResultSink {
+ public:
+  std::int64_t store_trials(std::span<const storage::StoredTrial> rows) override {
+    if (fail) throw std::runtime_error("the disk holding test.db is full");
+    stored.insert(stored.end(), rows.begin(), rows.end());
+    return static_cast<std::int64_t>(rows.size());
+  }
+  std::int64_t store_stability(std::span<const storage::StoredStability> rows) override {
+    return static_cast<std::int64_t>(rows.size());
+  }
+  bool fail = false;
+  std::vector<storage::StoredTrial> stored;
+};
+
+std::vector<storage::StoredTrial> rows(std::int64_t experiment, int count) {
+  std::vector<storage::StoredTrial> result(static_cast<std::size_t>(count));
+  for (int i = 0; i < count; ++i) {
+    result[static_cast<std::size_t>(i)].experiment_id = experiment;
+    result[static_cast<std::size_t>(i)].trial = i;
+  }
+  return result;
+}
+
+TEST(ResultBuffer, FlushesWhenOldEnoughOrFullEnough) {
+  ScriptedSink sink;
+  ResultBuffer buffer(sink, 0.05, 100);
+  const auto start = ResultBuffer::Clock::now();
+  buffer.add_trials(1, rows(1, 10), start);
+  EXPECT_FALSE(buffer.due(start + 10ms));
+  EXPECT_TRUE(buffer.due(start + 60ms));
+  buffer.add_trials(1, rows(1, 90), start);
+  EXPECT_TRUE(buffer.due(start));
+  const auto flushed = buffer.flush();
+  ASSERT_EQ(flushed.size(), 1u);
+  EXPECT_EQ(flushed[0].stored, 100);
+  EXPECT_FALSE(flushed[0].failure);
+  EXPECT_EQ(buffer.waiting(), 0u);
+}
+
+TEST(ResultBuffer, AFailedFlushReportsTheStoresMessagePerExperimentAndKeepsNothing) {
+  ScriptedSink sink;
+  ResultBuffer buffer(sink, 0.05, 100);
+  const auto now = ResultBuffer::Clock::now();
+  buffer.add_trials(1, rows(1, 5), now);
+  buffer.add_trials(2, rows(2, 7), now);
+  sink.fail = true;
+  const auto flushed = buffer.flush();
+  ASSERT_EQ(flushed.size(), 2u);
+  for (const FlushResult& result : flushed) {
+    ASSERT_TRUE(result.failure);
+    EXPECT_NE(result.failure->find("full"), std::string::npos);
+    EXPECT_EQ(result.stored, 0);
+  }
+  EXPECT_EQ(flushed[1].attempted, 7);
+  EXPECT_EQ(buffer.waiting(), 0u) << "rows never stored are recomputed on resume, not held";
+  sink.fail = false;
+  buffer.add_trials(1, rows(1, 3), now);
+  EXPECT_EQ(buffer.flush().at(0).stored, 3);
+}
+
+TEST(ResultBuffer, DiscardDropsOneExperimentsRows) {
+  ScriptedSink sink;
+  ResultBuffer buffer(sink, 0.05, 100);
+  const auto now = ResultBuffer::Clock::now();
+  buffer.add_trials(1, rows(1, 5), now);
+  buffer.add_trials(2, rows(2, 7), now);
+  buffer.discard(1);
+  EXPECT_EQ(buffer.waiting(1), 0u);
+  EXPECT_EQ(buffer.waiting(), 7u);
+  buffer.flush();
+  EXPECT_EQ(sink.stored.size(), 7u);
+}
+
+// ---- plausibility ----
+
+core::PointSpec point() {
+  core::PointSpec spec;
+  spec.trial.duration = 1.0;  // 50 intervals of 0.02 s
+  spec.trial.dt = 0.01;
+  return spec;
+}
+
+protocol::TrialOutcome steady_trial() {
+  protocol::TrialOutcome outcome;
+  outcome.result.intervals = 50;
+  outcome.result.rms_cog_lean = 0.01;
+  outcome.result.max_curvature = 0.1;
+  outcome.result.rms_steer = 0.01;
+  outcome.run_seconds = 0.001;
+  return outcome;
+}
+
+TEST(ResultChecks, ARealTrialPasses) {
+  EXPECT_FALSE(implausible_trial(steady_trial(), point()));
+  protocol::TrialOutcome skid = steady_trial();
+  skid.result.skid = true;
+  skid.result.intervals = 20;
+  skid.result.skid_time = 0.4;
+  skid.result.max_curvature = 0.5;
+  EXPECT_FALSE(implausible_trial(skid, point()));
+  skid.result.fell = true;
+  skid.result.rms_cog_lean = 50.0;  // a fall may end anywhere
+  EXPECT_FALSE(implausible_trial(skid, point()));
+}
+
+TEST(ResultChecks, ForgedOrCorruptedTrialsAreRefusedNamingTheField) {
+  auto refused = [](auto change) {
+    protocol::TrialOutcome outcome = steady_trial();
+    change(outcome.result);
+    return implausible_trial(outcome, point()).value_or("");
+  };
+  EXPECT_NE(refused([](auto& r) { r.rms_cog_lean = 42.0; }).find("rms_cog_lean"), std::string::npos);
+  EXPECT_NE(refused([](auto& r) { r.rms_cog_lean = NAN; }).find("rms_cog_lean"), std::string::npos);
+  EXPECT_NE(refused([](auto& r) { r.max_curvature = INFINITY; }).find("max_curvature"), std::string::npos);
+  EXPECT_NE(refused([](auto& r) { r.max_curvature = 0.5; }).find("max_curvature"), std::string::npos);
+  EXPECT_NE(refused([](auto& r) { r.rms_steer = -1; }).find("rms_steer"), std::string::npos);
+  EXPECT_NE(refused([](auto& r) { r.intervals = 51; }).find("intervals"), std::string::npos);
+  EXPECT_NE(refused([](auto& r) { r.intervals = 10; }).find("intervals"), std::string::npos);
+  EXPECT_NE(refused([](auto& r) { r.fell = true; }).find("fell"), std::string::npos);
+  EXPECT_NE(refused([](auto& r) { r.skid_time = 0.3; }).find("skid_time"), std::string::npos);
+  EXPECT_NE(refused([](auto& r) {
+              r.skid = true;
+              r.intervals = 20;
+              r.skid_time = 0.9;
+            }).find("skid_time"),
+            std::string::npos);
+}
+
+TEST(ResultChecks, StabilityOutcomesMustBeFiniteAndOfThePointsInterval) {
+  protocol::StabilityOutcome outcome;
+  outcome.stability.sampled.spectral_radius = 0.9;
+  outcome.stability.sampled.dimension = 6;
+  outcome.stability.sampled.control_interval = 0.02;
+  EXPECT_FALSE(implausible_stability(outcome, point()));
+  outcome.stability.sampled.control_interval = 0.04;
+  EXPECT_TRUE(implausible_stability(outcome, point()));
+  outcome.stability.sampled.control_interval = 0.02;
+  outcome.stability.sampled.spectral_radius = NAN;
+  EXPECT_TRUE(implausible_stability(outcome, point()));
+}
+
+}  // namespace
+}  // namespace bikeofc::coordinator

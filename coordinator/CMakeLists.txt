@@ -5,7 +5,8 @@ if(NOT TARGET bikeofc_storage)
   message(STATUS "bikeofc-coordinator: skipped until storage/ exists")
   return()
 endif()
-add_library(bikeofc_coordinator STATIC src/coordinator_service.cpp src/job_plan.cpp)
+add_library(bikeofc_coordinator STATIC src/coordinator_service.cpp src/experiment_intake.cpp src/job_plan.cpp
+            src/job_scheduler.cpp src/result_buffer.cpp src/result_checks.cpp)
 target_include_directories(bikeofc_coordinator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(bikeofc_coordinator PUBLIC bikeofc_protocol bikeofc_spec bikeofc_storage bikeofc::core)
 

@@ -26,12 +26,30 @@ int main(int argc, char** argv) {
   CLI::App app{"bikeofc-coordinator: expands experiments into jobs for bikeofc workers and stores their results"};
   app.add_option("--db", options.database_path, "SQLite result database (created if absent)")->required();
   app.add_option("--domain", options.domain, "DDS domain id")->check(CLI::Range(0, 232));
-  app.add_option("--max-trials", options.max_trials_total, "Largest experiment accepted, in trials")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--max-attempts", options.max_attempts, "Attempts per job before it is recorded as failed")
+  app.add_option("--max-trials", options.limits.max_trials_total, "Largest experiment accepted, in trials")
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{1'000'000'000'000}));
+  app.add_option("--max-points", options.limits.max_points, "Most sweep points of one experiment")
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{1'000'000'000}));
+  app.add_option("--max-attempts", options.scheduling.max_attempts,
+                 "Attempts per job (failures and missed deadlines) before it is recorded as failed")
       ->check(CLI::Range(1, 100));
+  auto& deadlines = options.scheduling.deadlines;
+  app.add_option("--deadline-floor", deadlines.floor_seconds,
+                 "Least time a job may go without a result or progress report before it is run elsewhere [s]")
+      ->check(CLI::Range(1.0, 86400.0));
+  app.add_option("--deadline-cap", deadlines.cap_seconds, "Most time a job's deadline allows [s]")
+      ->check(CLI::Range(1.0, 864000.0));
+  app.add_option("--deadline-factor", deadlines.safety_factor,
+                 "A job's allowance in multiples of its expected run time (from measured trial times)")
+      ->check(CLI::Range(1.0, 1000.0));
+  app.add_option("--quarantine-after", deadlines.quarantine_after,
+                 "Missed deadlines in a row after which a worker gets no more jobs")
+      ->check(CLI::Range(1, 1000));
   try {
     app.parse(argc, argv);
+    if (options.scheduling.deadlines.cap_seconds < options.scheduling.deadlines.floor_seconds) {
+      throw CLI::ValidationError("--deadline-cap", "must be at least --deadline-floor");
+    }
   } catch (const CLI::ParseError& error) {
     const int code = app.exit(error);
     return code == 0 ? 0 : 2;

@@ -1,31 +1,35 @@
 #include "bikeofc/coordinator/coordinator_service.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <deque>
 #include <map>
 #include <memory>
 #include <optional>
-#include <set>
+#include <random>
 #include <stdexcept>
 #include <thread>
-#include <unistd.h>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "bikeofc/coordinator/job_plan.hpp"
+#include "bikeofc/coordinator/result_buffer.hpp"
+#include "bikeofc/coordinator/result_checks.hpp"
 #include "bikeofc/core/build_info.hpp"
 #include "bikeofc/protocol/endpoints.hpp"
 #include "bikeofc/protocol/process_identity.hpp"
 #include "bikeofc/protocol/service_log.hpp"
-#include "bikeofc/spec/experiment_spec.hpp"
 #include "bikeofc/storage/result_store.hpp"
+#include "experiment_intake.hpp"
 
 namespace bikeofc::coordinator {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+using nlohmann::json;
 using protocol::JobAssignment;
 using protocol::JobResult;
 using protocol::Reply;
@@ -36,52 +40,58 @@ using protocol::WorkerStatus;
 
 void log(const std::string& text) { protocol::log_line("coordinator", text); }
 
-std::int64_t trials_in(const std::vector<Job>& jobs) {
-  std::int64_t trials = 0;
-  for (const Job& job : jobs) trials += job.count;
-  return trials;
-}
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+/// Counts refused messages by reason and logs the first few of each, then every 1000th:
+/// a flood of forged results must not flood the log.
+class RefusalLog {
+ public:
+  void refused(const std::string& reason, const std::string& detail) {
+    const std::int64_t count = ++counts_[reason];
+    if (count <= 10 || count % 1000 == 0) {
+      log("refused (" + reason + ", " + std::to_string(count) + " so far): " + detail);
+    }
+  }
+  json summary() const { return json(counts_); }
+  std::int64_t total() const {
+    std::int64_t total = 0;
+    for (const auto& [reason, count] : counts_) total += count;
+    return total;
+  }
 
-/// A job waiting for a worker, with its failure history.
-struct PendingJob {
-  Job job;
-  int attempts = 0;                   // failed attempts so far
-  std::set<std::string> failed_on;    // worker ids
-  std::string last_error;
+ private:
+  std::map<std::string, std::int64_t> counts_;
 };
 
-struct Assignment {
-  PendingJob pending;
-  std::string worker_id;
-  std::int32_t slot = 0;
-  Clock::time_point sent;
-};
-
+/// One experiment the coordinator is running (or has just failed, for status to show).
 struct Experiment {
   std::int64_t id = 0;
   spec::ExperimentSpec spec;
+  std::unique_ptr<JobCursor> cursor;
   std::int64_t trials_total = 0;
-  std::int64_t trials_done = 0;    // stored, or received and waiting to be stored
+  std::int64_t trials_stored = 0;  // rows in the database: progress counts these only
   std::int64_t trials_failed = 0;
-  std::int64_t queued_jobs = 0;
-  std::int64_t outstanding_jobs = 0;
-  bool started = false;            // status set to "running"
-  bool cancelled = false;
+  double estimated_trial_seconds = 1e-3;
+  bool started = false;           // status set to "running"
+  std::optional<std::string> failure;  // failed for good (e.g. the disk is full)
+  bool failure_persisted = false;
   Clock::time_point since = Clock::now();
-  std::deque<std::pair<Clock::time_point, std::int64_t>> progress;  // (time, trials_done)
+  std::deque<std::pair<Clock::time_point, std::int64_t>> progress;  // (time, trials_stored)
   // The JSON of the last point shipped: consecutive jobs are mostly of the same point.
   std::int64_t cached_point = -1;
   std::string cached_point_json;
+  core::PointSpec cached_point_spec;
 
-  const std::string& point_json(std::int64_t point) {
+  const core::PointSpec& point_spec(std::int64_t point) {
     if (point != cached_point) {
-      cached_point_json = spec::point_to_json(spec.point(point).point).dump();
+      cached_point_spec = spec.point(point).point;
+      cached_point_json = spec::point_to_json(cached_point_spec).dump();
       cached_point = point;
     }
+    return cached_point_spec;
+  }
+  const std::string& point_json(std::int64_t point) {
+    point_spec(point);
     return cached_point_json;
   }
   double rate() const {  // trials per second over the last ~10 s
@@ -91,12 +101,26 @@ struct Experiment {
   }
 };
 
-struct Worker {
+/// The DDS side of a worker: its partition's job writer, and what we learned of it.
+struct WorkerLink {
   WorkerStatus status;
+  std::uint64_t sender = 0;  // its DDS participant
   bool accepted = false;
   bool matched = false;  // its job reader matched our writer in its partition
   std::unique_ptr<protocol::Writer<JobAssignment>> job_writer;
-  std::vector<std::optional<std::uint64_t>> slots;  // the assignment each slot is running
+};
+
+/// The store as the result buffer sees it.
+class StoreSink final : public ResultSink {
+ public:
+  explicit StoreSink(storage::ResultStore& store) : store_(store) {}
+  std::int64_t store_trials(std::span<const storage::StoredTrial> rows) override { return store_.insert_trials(rows); }
+  std::int64_t store_stability(std::span<const storage::StoredStability> rows) override {
+    return store_.insert_stability(rows);
+  }
+
+ private:
+  storage::ResultStore& store_;
 };
 
 class Coordinator {
@@ -109,6 +133,10 @@ class Coordinator {
         core_version_(options.core_version_override.empty() ? core::core_version()
                                                             : options.core_version_override),
         store_(options.database_path),
+        sink_(store_),
+        buffer_(sink_, options.flush_seconds, options.flush_rows),
+        scheduler_(options.scheduling, std::random_device{}() ^ (std::uint64_t{std::random_device{}()} << 32)),
+        intake_(options.database_path, options.limits, core_version_),
         participant_(options.domain),
         status_reader_(participant_),
         result_reader_(participant_),
@@ -119,7 +147,6 @@ class Coordinator {
     waitset_.attach_reader(status_reader_.handle());
     waitset_.attach_reader(result_reader_.handle());
     waitset_.attach_reader(request_reader_.handle());
-    limits_.max_trials_total = options.max_trials_total;
   }
 
   void run() {
@@ -130,18 +157,20 @@ class Coordinator {
     while (!stop_.load()) {
       try {
         waitset_.wait(DDS_MSECS(20));
-        take_worker_statuses();
+        const auto now = Clock::now();
+        take_worker_statuses(now);
         take_results();
         take_requests();
-        assign_jobs();
-        const std::size_t unstored = rows_.size() + stability_rows_.size();
-        if (unstored > 0 && (unstored >= options_.flush_rows || seconds_since(first_row_at_) >= options_.flush_seconds)) {
-          flush();
-        }
+        take_accepted();
+        expire_deadlines(now);
+        refill_queue();
+        assign_jobs(now);
+        if (buffer_.due(now)) flush();
         finish_experiments();
         record_progress();
         if (seconds_since(last_progress_log) >= options_.progress_log_seconds) {
           log_progress();
+          persist_failures();
           last_progress_log = Clock::now();
         }
       } catch (const std::exception& error) {
@@ -152,8 +181,8 @@ class Coordinator {
     }
     flush();
     finish_experiments();
-    log("stopping: " + std::to_string(malformed_) + " malformed and " + std::to_string(stale_) +
-        " stale messages dropped; unfinished experiments resume at the next start");
+    log("stopping: " + std::to_string(malformed_) + " malformed and " + std::to_string(refusals_.total()) +
+        " refused messages dropped; unfinished experiments resume at the next start");
   }
 
  private:
@@ -163,57 +192,123 @@ class Coordinator {
     for (const storage::ExperimentRow& row : store_.experiments()) {
       if (row.status != "queued" && row.status != "running") continue;
       try {
-        spec::SpecLimits generous;  // a stored spec was accepted once; do not refuse it now
-        generous.max_trials_total = std::numeric_limits<std::int64_t>::max();
-        generous.max_points = std::numeric_limits<std::int64_t>::max();
-        spec::ExperimentSpec experiment = spec::parse_experiment(nlohmann::json::parse(row.spec_json), generous);
-        const auto stored = store_.stored_trial_keys(row.id);
-        const auto jobs = plan_jobs(experiment, row.id, stored);
-        log("resuming experiment " + std::to_string(row.id) + " (" + row.name + "): " +
-            std::to_string(stored.size()) + " of " + std::to_string(experiment.trials_total()) +
-            " trials stored, " + std::to_string(trials_in(jobs)) + " trials in " + std::to_string(jobs.size()) +
-            " jobs to run");
-        add_experiment(row.id, std::move(experiment), static_cast<std::int64_t>(stored.size()), jobs);
+        start_experiment(row);
       } catch (const std::exception& error) {
-        log("cannot resume experiment " + std::to_string(row.id) + ": " + error.what() + "; marking it failed");
-        store_.set_status(row.id, "failed");
+        log("cannot resume experiment " + std::to_string(row.id) + ": " + error.what());
       }
     }
   }
 
-  void add_experiment(std::int64_t id, spec::ExperimentSpec spec, std::int64_t trials_stored,
-                      const std::vector<Job>& jobs) {
+  /// Starts (or restarts) a stored experiment from its spec and its stored trials.
+  /// @throws std::invalid_argument if it cannot run here (another core version).
+  void start_experiment(const storage::ExperimentRow& row) {
+    if (row.core_version != core_version_) {
+      const std::string why = "experiment " + std::to_string(row.id) + " was started by core " + row.core_version +
+                              " and this coordinator and its workers run core " + core_version_ +
+                              "; resume it with a build of that core (its results never mix versions)";
+      not_resumable_[row.id] = why;
+      throw std::invalid_argument(why);
+    }
+    spec::SpecLimits generous;  // a stored spec was accepted once; do not refuse it now
+    generous.max_trials_total = std::numeric_limits<std::int64_t>::max();
+    generous.max_points = std::numeric_limits<std::int64_t>::max();
+    spec::ExperimentSpec experiment = spec::parse_experiment(json::parse(row.spec_json), generous);
+    log("resuming experiment " + std::to_string(row.id) + " (" + row.name + "): " + std::to_string(row.trials_done) +
+        " of " + std::to_string(experiment.trials_total()) + " trials stored, " +
+        std::to_string(experiment.trials_total() - row.trials_done) + " to run");
+    add_experiment(row.id, std::move(experiment), row.trials_done);
+  }
+
+  void add_experiment(std::int64_t id, spec::ExperimentSpec spec, std::int64_t trials_stored) {
     auto experiment = std::make_unique<Experiment>();
     experiment->id = id;
     experiment->trials_total = spec.trials_total();
-    experiment->trials_done = trials_stored;
+    experiment->trials_stored = trials_stored;
+    experiment->estimated_trial_seconds = estimated_trial_seconds(spec);
+    experiment->cursor = std::make_unique<JobCursor>(
+        id, spec.point_count(), spec.trials_per_point, job_size_for(spec),
+        [this, id](std::int64_t begin, std::int64_t end) { return stored_keys(id, begin, end); });
     experiment->spec = std::move(spec);
-    experiment->queued_jobs = static_cast<std::int64_t>(jobs.size());
-    for (const Job& job : jobs) queue_.push_back(PendingJob{job, 0, {}, {}});
+    not_resumable_.erase(id);
     experiments_[id] = std::move(experiment);
   }
 
-  /// An experiment with nothing queued or outstanding is finished once its rows are stored.
+  std::vector<std::pair<std::int64_t, std::int64_t>> stored_keys(std::int64_t id, std::int64_t begin,
+                                                                 std::int64_t end) {
+    // TODO(merge storage-integrity): store_.stored_trial_keys(id, begin, end)
+    std::vector<std::pair<std::int64_t, std::int64_t>> keys;
+    for (const auto& key : store_.stored_trial_keys(id)) {
+      if (key.first >= begin && key.first < end) keys.push_back(key);
+    }
+    return keys;
+  }
+
+  /// Keeps enough jobs queued for every slot and a margin, planning them lazily, oldest
+  /// experiment first.
+  void refill_queue() {
+    std::size_t slots = 0;
+    for (const auto& [id, link] : workers_) slots += link.accepted ? static_cast<std::size_t>(link.status.slots) : 0;
+    const std::size_t target = 2 * slots + 64;
+    for (auto& [id, experiment] : experiments_) {
+      if (scheduler_.queued() >= target) return;
+      if (experiment->failure || experiment->cursor->done()) continue;
+      scheduler_.enqueue(experiment->cursor->next(target - scheduler_.queued()), experiment->estimated_trial_seconds);
+    }
+  }
+
+  /// An experiment with nothing left to plan, queued, outstanding or waiting to be stored
+  /// is finished.
   void finish_experiments() {
     for (auto it = experiments_.begin(); it != experiments_.end();) {
       Experiment& experiment = *it->second;
-      if (experiment.queued_jobs > 0 || experiment.outstanding_jobs > 0 || experiment.cancelled) {
+      if (experiment.failure || !experiment.cursor->done() || scheduler_.queued_jobs(experiment.id) > 0 ||
+          scheduler_.outstanding_jobs(experiment.id) > 0) {
         ++it;
         continue;
       }
-      if (!rows_.empty() || !stability_rows_.empty()) flush();
-      if (!rows_.empty() || !stability_rows_.empty()) return;  // the store failed; try again later
+      if (buffer_.waiting(experiment.id) > 0) flush();
+      if (experiment.failure || buffer_.waiting(experiment.id) > 0) {
+        ++it;
+        continue;
+      }
       const std::string status = experiment.trials_failed > 0 ? "failed" : "done";
       try {
         store_.set_status(experiment.id, status);
       } catch (const std::exception& error) {
         log("cannot set the status of experiment " + std::to_string(experiment.id) + ": " + error.what());
-        return;
+        ++it;
+        continue;
       }
       log("experiment " + std::to_string(experiment.id) + " (" + experiment.spec.name + ") " + status + ": " +
-          std::to_string(experiment.trials_done) + " trials stored, " + std::to_string(experiment.trials_failed) +
+          std::to_string(experiment.trials_stored) + " trials stored, " + std::to_string(experiment.trials_failed) +
           " failed, " + std::to_string(static_cast<long long>(seconds_since(experiment.since) * 1000)) + " ms");
       it = experiments_.erase(it);
+    }
+  }
+
+  /// Fails an experiment for good, e.g. because its results cannot be stored: nothing more
+  /// runs for it; status shows `why` until a resume request starts it again.
+  void fail_experiment(Experiment& experiment, const std::string& why) {
+    if (experiment.failure) return;
+    log("experiment " + std::to_string(experiment.id) + " (" + experiment.spec.name + ") failed: " + why +
+        "; its stored trials are kept, `bikeofc resume " + std::to_string(experiment.id) + "` continues it");
+    experiment.failure = why;
+    scheduler_.drop_experiment(experiment.id);
+    buffer_.discard(experiment.id);
+    persist_failures();
+  }
+
+  /// Records failed experiments' status in the store, retried until it works (a full disk
+  /// may refuse that too; the experiment then shows as failed here and stays resumable).
+  void persist_failures() {
+    for (auto& [id, experiment] : experiments_) {
+      if (!experiment->failure || experiment->failure_persisted) continue;
+      try {
+        store_.set_status(id, "failed");
+        experiment->failure_persisted = true;
+      } catch (const std::exception&) {
+        // Left for the next attempt.
+      }
     }
   }
 
@@ -222,28 +317,29 @@ class Coordinator {
     for (auto& [id, experiment] : experiments_) {
       auto& progress = experiment->progress;
       if (!progress.empty() && now - progress.back().first < std::chrono::milliseconds(250)) continue;
-      progress.emplace_back(now, experiment->trials_done);
+      progress.emplace_back(now, experiment->trials_stored);
       while (progress.size() > 2 && now - progress.front().first > std::chrono::seconds(10)) progress.pop_front();
     }
   }
 
   void log_progress() {
     for (const auto& [id, experiment] : experiments_) {
-      log("experiment " + std::to_string(id) + ": " + std::to_string(experiment->trials_done) + "/" +
+      if (experiment->failure) continue;
+      log("experiment " + std::to_string(id) + ": " + std::to_string(experiment->trials_stored) + "/" +
           std::to_string(experiment->trials_total) + " trials, " +
           std::to_string(static_cast<long long>(experiment->rate())) + "/s, " +
-          std::to_string(workers_accepted()) + " workers");
+          std::to_string(scheduler_.active_workers()) + " workers");
     }
   }
 
-  std::size_t workers_accepted() const {
-    return static_cast<std::size_t>(std::count_if(workers_.begin(), workers_.end(),
-                                                  [](const auto& entry) { return entry.second.accepted; }));
+  Experiment* find_experiment(std::int64_t id) {
+    auto it = experiments_.find(id);
+    return it == experiments_.end() ? nullptr : it->second.get();
   }
 
   // ---- workers ----------------------------------------------------------------------
 
-  void take_worker_statuses() {
+  void take_worker_statuses(Clock::time_point now) {
     for (auto& received : status_reader_.take()) {
       if (!received.malformed.empty()) {
         ++malformed_;
@@ -257,7 +353,7 @@ class Coordinator {
           worker_gone(status.worker_id, "is stopping");
           continue;
         }
-        worker_seen(status);
+        worker_seen(status, received.sender, now);
       }
       if (!received.alive) {
         if (auto it = instances_.find(received.instance); it != instances_.end()) {
@@ -268,14 +364,27 @@ class Coordinator {
     }
   }
 
-  void worker_seen(const WorkerStatus& status) {
+  void worker_seen(const WorkerStatus& status, std::uint64_t sender, Clock::time_point now) {
     auto [it, is_new] = workers_.try_emplace(status.worker_id);
-    Worker& worker = it->second;
-    worker.status = status;
+    WorkerLink& link = it->second;
     if (!is_new) {
-      if (worker.accepted && static_cast<std::size_t>(status.slots) > worker.slots.size()) {
-        worker.slots.resize(static_cast<std::size_t>(status.slots));
+      if (sender != link.sender) {
+        refusals_.refused("worker status from another participant",
+                          "worker id " + status.worker_id + " claimed by a second DDS participant");
+        return;
       }
+      link.status = status;
+      if (link.accepted) {
+        scheduler_.add_worker(status.worker_id, status.worker_name, status.slots, sender);
+        scheduler_.report_progress(status.worker_id, status.progress, now);
+      }
+      return;
+    }
+    link.status = status;
+    link.sender = sender;
+    if (sender == 0) {
+      // Unknown sender (its writer already gone): never trusted with work.
+      workers_.erase(it);
       return;
     }
     if (status.core_version != core_version_) {
@@ -297,13 +406,13 @@ class Coordinator {
     if (status.build_flags != core::build_flags()) {
       // Accepted (the core version matches), but say so: bit-identical results across
       // workers hold only between identical builds. Every trial row records its flags.
-      log("note: worker " + status.worker_name + " was built with [" + status.build_flags + "], the coordinator with [" +
-          core::build_flags() + "]");
+      log("note: worker " + status.worker_name + " was built with [" + status.build_flags +
+          "], the coordinator with [" + core::build_flags() + "]");
     }
-    worker.accepted = true;
-    worker.job_writer = std::make_unique<protocol::Writer<JobAssignment>>(
+    link.accepted = true;
+    link.job_writer = std::make_unique<protocol::Writer<JobAssignment>>(
         participant_, protocol::partition_for_worker(status.worker_id));
-    worker.slots.assign(static_cast<std::size_t>(status.slots), std::nullopt);
+    scheduler_.add_worker(status.worker_id, status.worker_name, status.slots, sender);
     log("worker " + status.worker_name + " (" + status.worker_id + ") joined with " + std::to_string(status.slots) +
         " slots");
   }
@@ -311,99 +420,85 @@ class Coordinator {
   void worker_gone(const std::string& worker_id, const std::string& why) {
     auto it = workers_.find(worker_id);
     if (it == workers_.end()) return;
-    std::int64_t requeued = 0;
-    for (auto& slot : it->second.slots) {
-      if (!slot) continue;
-      if (auto assignment = assignments_.find(*slot); assignment != assignments_.end()) {
-        Experiment* experiment = find_experiment(assignment->second.pending.job.experiment_id);
-        if (experiment) {
-          --experiment->outstanding_jobs;
-          if (!experiment->cancelled) {
-            ++experiment->queued_jobs;
-            queue_.push_front(assignment->second.pending);
-            ++requeued;
-          }
-        }
-        assignments_.erase(assignment);
-      }
-    }
+    const std::size_t requeued = scheduler_.remove_worker(worker_id);
     log("worker " + it->second.status.worker_name + " (" + worker_id + ") " + why + "; " + std::to_string(requeued) +
         " unfinished jobs re-queued");
     workers_.erase(it);  // deleting its job writer also drops the worker's job instances
   }
 
-  // ---- assignment -------------------------------------------------------------------
+  // ---- assignment and deadlines -------------------------------------------------------
 
-  /// The queue position of a job for `worker_id`: the first job that has not failed on it,
-  /// else the first that has failed on every accepted worker (then any worker will do).
-  std::deque<PendingJob>::iterator choose_job(const std::string& worker_id) {
-    for (auto it = queue_.begin(); it != queue_.end(); ++it) {
-      if (!it->failed_on.contains(worker_id)) return it;
-      const bool failed_everywhere = std::all_of(workers_.begin(), workers_.end(), [&](const auto& entry) {
-        return !entry.second.accepted || it->failed_on.contains(entry.first);
-      });
-      if (failed_everywhere) return it;
-    }
-    return queue_.end();
-  }
-
-  void assign_jobs() {
-    if (queue_.empty()) return;
-    for (auto& [worker_id, worker] : workers_) {
-      if (!worker.accepted) continue;
-      if (!worker.matched) {
-        worker.matched = worker.job_writer->matched_readers() > 0;
-        if (!worker.matched) continue;
+  void assign_jobs(Clock::time_point now) {
+    if (scheduler_.queued() == 0) return;
+    const auto can_send = [this](const std::string& worker_id) {
+      auto it = workers_.find(worker_id);
+      if (it == workers_.end() || !it->second.accepted) return false;
+      WorkerLink& link = it->second;
+      if (!link.matched) link.matched = link.job_writer->matched_readers() > 0;
+      return link.matched;
+    };
+    for (const Placement& placement : scheduler_.place(now, can_send)) {
+      Experiment* experiment = find_experiment(placement.job.experiment_id);
+      WorkerLink& link = workers_.at(placement.worker_id);
+      JobAssignment message;
+      message.worker_id = placement.worker_id;
+      message.slot = placement.slot;
+      message.coordinator_id = coordinator_id_;
+      message.assignment_id = placement.assignment_id;
+      message.nonce = placement.nonce;
+      message.experiment_id = placement.job.experiment_id;
+      message.point = placement.job.point;
+      message.seed = experiment->spec.seed;
+      message.first_trial = placement.job.first_trial;
+      message.count = placement.job.count;
+      message.point_json = experiment->point_json(placement.job.point);
+      message.kind = experiment->spec.kind == spec::ExperimentKind::stability ? protocol::JobKind::stability
+                                                                              : protocol::JobKind::trials;
+      try {
+        link.job_writer->write(message);
+      } catch (const std::exception& error) {
+        log("cannot send a job to " + link.status.worker_name + ": " + error.what());
+        scheduler_.unplace(placement);
+        continue;
       }
-      for (std::size_t slot = 0; slot < worker.slots.size() && !queue_.empty(); ++slot) {
-        if (worker.slots[slot]) continue;
-        auto chosen = choose_job(worker_id);
-        if (chosen == queue_.end()) break;
-        PendingJob pending = std::move(*chosen);
-        queue_.erase(chosen);
-        Experiment* experiment = find_experiment(pending.job.experiment_id);
-        if (!experiment || experiment->cancelled) continue;
-        --experiment->queued_jobs;
-        JobAssignment message;
-        message.worker_id = worker_id;
-        message.slot = static_cast<std::int32_t>(slot);
-        message.coordinator_id = coordinator_id_;
-        message.assignment_id = ++last_assignment_id_;
-        message.experiment_id = pending.job.experiment_id;
-        message.point = pending.job.point;
-        message.seed = experiment->spec.seed;
-        message.first_trial = pending.job.first_trial;
-        message.count = pending.job.count;
-        message.point_json = experiment->point_json(pending.job.point);
-        message.kind = experiment->spec.kind == spec::ExperimentKind::stability ? protocol::JobKind::stability
-                                                                                : protocol::JobKind::trials;
+      if (!experiment->started) {
+        experiment->started = true;
         try {
-          worker.job_writer->write(message);
+          store_.set_status(experiment->id, "running");
         } catch (const std::exception& error) {
-          log("cannot send a job to " + worker.status.worker_name + ": " + error.what());
-          ++experiment->queued_jobs;
-          queue_.push_front(std::move(pending));
-          break;
-        }
-        ++experiment->outstanding_jobs;
-        worker.slots[slot] = message.assignment_id;
-        assignments_[message.assignment_id] =
-            Assignment{std::move(pending), worker_id, message.slot, Clock::now()};
-        if (!experiment->started) {
-          experiment->started = true;
-          try {
-            store_.set_status(experiment->id, "running");
-          } catch (const std::exception& error) {
-            log(std::string("cannot mark the experiment running: ") + error.what());
-          }
+          log(std::string("cannot mark the experiment running: ") + error.what());
         }
       }
     }
   }
 
-  Experiment* find_experiment(std::int64_t id) {
-    auto it = experiments_.find(id);
-    return it == experiments_.end() ? nullptr : it->second.get();
+  void expire_deadlines(Clock::time_point now) {
+    for (const Expiry& expiry : scheduler_.expire(now)) {
+      const Job& job = expiry.placement.job;
+      std::string worker = expiry.placement.worker_id;
+      if (auto it = workers_.find(worker); it != workers_.end()) worker = it->second.status.worker_name;
+      log("job past its deadline on " + worker + " after " + std::to_string(expiry.waited_seconds).substr(0, 5) +
+          " s without a result, experiment " + std::to_string(job.experiment_id) + " point " +
+          std::to_string(job.point) + " trials " + std::to_string(job.first_trial) + "+" + std::to_string(job.count) +
+          (expiry.given_up ? "; given up" : "; re-queued") +
+          (expiry.quarantined ? "; worker " + worker + " quarantined (missed deadlines in a row)" : ""));
+      if (expiry.given_up) give_up(*expiry.given_up);
+    }
+  }
+
+  void give_up(const GivenUp& given_up) {
+    const Job& job = given_up.job;
+    log("job failed for good after " + std::to_string(given_up.attempts) + " attempts, experiment " +
+        std::to_string(job.experiment_id) + " point " + std::to_string(job.point) + " trials " +
+        std::to_string(job.first_trial) + "+" + std::to_string(job.count) + ": " + given_up.error);
+    Experiment* experiment = find_experiment(job.experiment_id);
+    if (!experiment) return;
+    try {
+      store_.record_failed_job(job.experiment_id, job.point, job.first_trial, job.count, given_up.error);
+    } catch (const std::exception& store_error) {
+      log(std::string("cannot record the failed job: ") + store_error.what());
+    }
+    experiment->trials_failed += job.count;
   }
 
   // ---- results ----------------------------------------------------------------------
@@ -415,34 +510,32 @@ class Coordinator {
         log("dropped a malformed job result: " + received.malformed);
         continue;
       }
-      if (received.message) handle_result(*received.message);
+      if (received.message) handle_result(*received.message, received.sender);
     }
   }
 
-  void handle_result(const JobResult& result) {
-    auto it = assignments_.find(result.assignment_id);
-    if (result.coordinator_id != coordinator_id_ || it == assignments_.end()) {
-      ++stale_;  // for an earlier coordinator, or re-offered after its worker was lost
+  void handle_result(const JobResult& result, std::uint64_t sender) {
+    if (result.coordinator_id != coordinator_id_) return;  // for an earlier coordinator: stale, not suspect
+    ResultClaim claim;
+    claim.assignment_id = result.assignment_id;
+    claim.nonce = result.nonce;
+    claim.worker_id = result.worker_id;
+    claim.sender = sender;
+    claim.job = {result.experiment_id, result.point, result.first_trial, result.count};
+    ScheduledJob settled;
+    const Verdict verdict = scheduler_.settle(claim, settled);
+    if (verdict != Verdict::accepted) {
+      if (verdict != Verdict::unknown) {
+        refusals_.refused(to_string(verdict), "a result for assignment " + std::to_string(result.assignment_id) +
+                                                  " claiming worker " + result.worker_name);
+      } else {
+        ++stale_;  // retired, cancelled, or re-placed after its worker was lost
+      }
       return;
     }
-    Assignment& assignment = it->second;
-    const Job job = assignment.pending.job;  // a copy: the assignment is erased below
-    if (result.worker_id != assignment.worker_id || result.experiment_id != job.experiment_id ||
-        result.point != job.point || result.first_trial != job.first_trial || result.count != job.count) {
-      ++malformed_;
-      log("dropped a job result that does not match its assignment " + std::to_string(result.assignment_id));
-      return;
-    }
-    PendingJob pending = std::move(assignment.pending);
-    if (auto worker = workers_.find(assignment.worker_id); worker != workers_.end()) {
-      auto& slots = worker->second.slots;
-      if (static_cast<std::size_t>(assignment.slot) < slots.size()) slots[static_cast<std::size_t>(assignment.slot)].reset();
-    }
-    assignments_.erase(it);
+    const Job job = settled.job;  // a copy: settled moves on when the job failed
     Experiment* experiment = find_experiment(job.experiment_id);
-    if (!experiment) return;
-    --experiment->outstanding_jobs;
-    if (experiment->cancelled) return;
+    if (!experiment || experiment->failure) return;
 
     std::string error = result.ok ? "" : result.error;
     if (result.ok && result.core_version != core_version_) {
@@ -452,67 +545,75 @@ class Coordinator {
     if (error.empty() && stability != !result.stability.empty()) {
       error = stability ? "trial results for a stability job" : "stability results for a trial job";
     }
-    if (error.empty() && stability) {
-      if (rows_.empty() && stability_rows_.empty()) first_row_at_ = Clock::now();
-      for (const protocol::StabilityOutcome& outcome : result.stability) {
-        stability_rows_.push_back({job.experiment_id, job.point, outcome.stability, result.worker_name,
-                                   outcome.run_seconds, result.core_version, result.build_flags});
-      }
-      experiment->trials_done += job.count;
-      return;
-    }
     if (error.empty()) {
-      if (rows_.empty() && stability_rows_.empty()) first_row_at_ = Clock::now();
-      for (const protocol::TrialOutcome& outcome : result.trials) {
-        storage::StoredTrial row;
-        row.experiment_id = job.experiment_id;
-        row.point = job.point;
-        row.trial = outcome.trial;
-        row.seed = experiment->spec.seed;
-        row.result = outcome.result;
-        row.worker = result.worker_name;
-        row.run_seconds = outcome.run_seconds;
-        row.core_version = result.core_version;
-        row.build_flags = result.build_flags;
-        rows_.push_back(std::move(row));
+      const core::PointSpec& point = experiment->point_spec(job.point);
+      for (const auto& outcome : result.trials) {
+        if (auto why = implausible_trial(outcome, point)) {
+          error = "implausible result of trial " + std::to_string(outcome.trial) + ": " + *why;
+          break;
+        }
       }
-      experiment->trials_done += job.count;
+      for (const auto& outcome : result.stability) {
+        if (auto why = implausible_stability(outcome, point)) error = "implausible stability result: " + *why;
+      }
+      if (!error.empty()) {
+        refusals_.refused("implausible values", error + " from " + result.worker_name);
+      }
+    }
+    if (!error.empty()) {
+      const int attempt = settled.attempts + 1;
+      if (auto given_up = scheduler_.job_failed(std::move(settled), result.worker_id, error)) {
+        give_up(*given_up);
+      } else {
+        log("job failed on " + result.worker_name + " (attempt " + std::to_string(attempt) + " of " +
+            std::to_string(options_.scheduling.max_attempts) + "), experiment " + std::to_string(job.experiment_id) +
+            " point " + std::to_string(job.point) + " trials " + std::to_string(job.first_trial) + "+" +
+            std::to_string(job.count) + ": " + error + "; retrying");
+      }
       return;
     }
-    ++pending.attempts;
-    pending.failed_on.insert(result.worker_id);
-    pending.last_error = error;
-    const std::string where = "experiment " + std::to_string(job.experiment_id) + " point " +
-                              std::to_string(job.point) + " trials " + std::to_string(job.first_trial) + "+" +
-                              std::to_string(job.count);
-    if (pending.attempts < options_.max_attempts) {
-      log("job failed on " + result.worker_name + " (attempt " + std::to_string(pending.attempts) + " of " +
-          std::to_string(options_.max_attempts) + "), " + where + ": " + error + "; retrying");
-      ++experiment->queued_jobs;
-      queue_.push_front(std::move(pending));
+    const auto now = Clock::now();
+    if (stability) {
+      std::vector<storage::StoredStability> rows;
+      for (const protocol::StabilityOutcome& outcome : result.stability) {
+        rows.push_back({job.experiment_id, job.point, outcome.stability, result.worker_name, outcome.run_seconds,
+                        result.core_version, result.build_flags});
+      }
+      buffer_.add_stability(job.experiment_id, std::move(rows), now);
       return;
     }
-    log("job failed for good after " + std::to_string(pending.attempts) + " attempts, " + where + ": " + error);
-    try {
-      store_.record_failed_job(job.experiment_id, job.point, job.first_trial, job.count, error);
-    } catch (const std::exception& store_error) {
-      log(std::string("cannot record the failed job: ") + store_error.what());
+    double seconds = 0.0;
+    std::vector<storage::StoredTrial> rows;
+    rows.reserve(result.trials.size());
+    for (const protocol::TrialOutcome& outcome : result.trials) {
+      storage::StoredTrial row;
+      row.experiment_id = job.experiment_id;
+      row.point = job.point;
+      row.trial = outcome.trial;
+      row.seed = experiment->spec.seed;
+      row.result = outcome.result;
+      row.worker = result.worker_name;
+      row.run_seconds = outcome.run_seconds;
+      row.core_version = result.core_version;
+      row.build_flags = result.build_flags;
+      seconds += outcome.run_seconds;
+      rows.push_back(std::move(row));
     }
-    experiment->trials_failed += job.count;
+    if (!rows.empty()) {
+      scheduler_.record_trial_seconds(job.experiment_id, job.point, seconds / static_cast<double>(rows.size()));
+    }
+    buffer_.add_trials(job.experiment_id, std::move(rows), now);
   }
 
   void flush() {
-    try {
-      if (!rows_.empty()) {
-        store_.insert_trials(rows_);
-        rows_.clear();
+    for (const FlushResult& flushed : buffer_.flush()) {
+      Experiment* experiment = find_experiment(flushed.experiment_id);
+      if (!experiment) continue;
+      experiment->trials_stored += flushed.stored;
+      if (flushed.failure) {
+        fail_experiment(*experiment, "storing " + std::to_string(flushed.attempted) + " results failed: " +
+                                         *flushed.failure);
       }
-      if (!stability_rows_.empty()) {
-        store_.insert_stability(stability_rows_);
-        stability_rows_.clear();
-      }
-    } catch (const std::exception& error) {
-      log(std::string("storing results failed, will retry: ") + error.what());
     }
   }
 
@@ -532,33 +633,72 @@ class Coordinator {
         send_reply(done->second);
         continue;
       }
+      if (request.kind == RequestKind::submit) {
+        if (!intake_.pending(request.request_id)) {
+          log("request " + request.request_id + " from " + request.client + ": submit (" +
+              std::to_string(request.text.size()) + " bytes)");
+          intake_.submit(request.request_id, request.text);
+        }
+        continue;  // answered when the intake has accepted it
+      }
       Reply reply;
       reply.request_id = request.request_id;
       reply.coordinator_id = coordinator_id_;
       try {
         switch (request.kind) {
-          case RequestKind::submit: reply.text = submit(request); break;
+          case RequestKind::submit: break;
           case RequestKind::cancel: reply.text = cancel(request.experiment_id); break;
+          case RequestKind::resume: reply.text = resume(request.experiment_id); break;
           case RequestKind::status: reply.text = status(request.experiment_id); break;
+          case RequestKind::workers: reply.text = workers(); break;
         }
-      } catch (const std::invalid_argument& error) {  // SpecInvalid and bad arguments
+      } catch (const std::invalid_argument& error) {  // bad arguments
         reply.status = ReplyStatus::invalid;
         reply.message = error.what();
       } catch (const std::exception& error) {
         reply.status = ReplyStatus::error;
         reply.message = error.what();
       }
-      if (request.kind != RequestKind::status) {
+      if (request.kind == RequestKind::cancel || request.kind == RequestKind::resume) {
         log("request " + request.request_id + " from " + request.client + ": " +
             (reply.status == ReplyStatus::ok ? reply.text : reply.message));
-        replies_by_request_[request.request_id] = reply;
-        reply_order_.push_back(request.request_id);
-        if (reply_order_.size() > 1024) {
-          replies_by_request_.erase(reply_order_.front());
-          reply_order_.pop_front();
-        }
+        remember_reply(reply);
       }
       send_reply(reply);
+    }
+  }
+
+  void take_accepted() {
+    for (ExperimentIntake::Finished& finished : intake_.take_finished()) {
+      Reply reply;
+      reply.request_id = finished.request_id;
+      reply.coordinator_id = coordinator_id_;
+      json ids = json::array();
+      for (auto& [id, experiment] : finished.experiments) {
+        log("experiment " + std::to_string(id) + " (" + experiment.name + "): " +
+            std::to_string(experiment.point_count()) + " points x " + std::to_string(experiment.trials_per_point) +
+            " trials, jobs of up to " + std::to_string(job_size_for(experiment)) + " trials");
+        add_experiment(id, std::move(experiment), 0);
+        ids.push_back(id);
+      }
+      if (!finished.error.empty()) {
+        reply.status = finished.invalid ? ReplyStatus::invalid : ReplyStatus::error;
+        reply.message = finished.error;
+        if (!ids.empty()) reply.message += " (experiments " + ids.dump() + " were stored and run)";
+      }
+      reply.text = json{{"experiments", ids}}.dump();
+      log("request " + reply.request_id + ": " + (reply.status == ReplyStatus::ok ? reply.text : reply.message));
+      remember_reply(reply);
+      send_reply(reply);
+    }
+  }
+
+  void remember_reply(const Reply& reply) {
+    replies_by_request_[reply.request_id] = reply;
+    reply_order_.push_back(reply.request_id);
+    if (reply_order_.size() > 1024) {
+      replies_by_request_.erase(reply_order_.front());
+      reply_order_.pop_front();
     }
   }
 
@@ -570,68 +710,135 @@ class Coordinator {
     }
   }
 
-  std::string submit(const Request& request) {
-    // Validated again here: the client's check is a courtesy, the network is not trusted.
-    std::vector<spec::ExperimentSpec> experiments = spec::parse_spec_text(request.text, limits_);
-    nlohmann::json ids = nlohmann::json::array();
-    for (spec::ExperimentSpec& experiment : experiments) {
-      const std::int64_t id = store_.create_experiment(experiment, core_version_);
-      const auto jobs = plan_jobs(experiment, id);
-      log("experiment " + std::to_string(id) + " (" + experiment.name + "): " +
-          std::to_string(experiment.point_count()) + " points x " + std::to_string(experiment.trials_per_point) +
-          " trials, " + std::to_string(jobs.size()) + " jobs of up to " + std::to_string(job_size_for(experiment)) +
-          " trials");
-      add_experiment(id, std::move(experiment), 0, jobs);
-      ids.push_back(id);
-    }
-    return nlohmann::json{{"experiments", ids}}.dump();
-  }
-
   std::string cancel(std::int64_t id) {
     Experiment* experiment = find_experiment(id);
-    if (!experiment) {
+    if (!experiment || experiment->failure) {
       const auto row = store_.experiment(id);
       if (!row) throw std::invalid_argument("no experiment " + std::to_string(id));
-      throw std::invalid_argument("experiment " + std::to_string(id) + " is " + row->status + ", not running");
+      throw std::invalid_argument("experiment " + std::to_string(id) + " is " +
+                                  (experiment ? std::string("failed") : row->status) + ", not running");
     }
-    experiment->cancelled = true;
-    std::erase_if(queue_, [&](const PendingJob& pending) { return pending.job.experiment_id == id; });
-    experiment->queued_jobs = 0;
     flush();
+    scheduler_.drop_experiment(id);
+    buffer_.discard(id);
     store_.set_status(id, "cancelled");
-    const std::int64_t done = experiment->trials_done;
-    // Outstanding jobs finish on their workers; their results are dropped on arrival.
-    // The slots stay busy until then, so the record stays until its last result.
+    const std::int64_t done = experiment->trials_stored;
+    // Outstanding jobs finish on their workers; their results are refused on arrival.
     experiments_.erase(id);
-    return nlohmann::json{{"cancelled", id}, {"trials_done", done}}.dump();
+    return json{{"cancelled", id}, {"trials_done", done}}.dump();
+  }
+
+  std::string resume(std::int64_t id) {
+    if (Experiment* live = find_experiment(id); live && !live->failure) {
+      throw std::invalid_argument("experiment " + std::to_string(id) + " is running already");
+    }
+    const auto row = store_.experiment(id);
+    if (!row) throw std::invalid_argument("no experiment " + std::to_string(id));
+    if (row->status == "done") throw std::invalid_argument("experiment " + std::to_string(id) + " is done");
+    experiments_.erase(id);
+    store_.set_status(id, "queued");  // throws if the disk is still full: say so, change nothing
+    auto stored = *store_.experiment(id);
+    start_experiment(stored);
+    return json{{"resumed", id}, {"trials_stored", stored.trials_done}, {"trials_total", stored.trials_total}}.dump();
   }
 
   std::string status(std::int64_t id) {
-    nlohmann::json list = nlohmann::json::array();
+    json list = json::array();
     for (const storage::ExperimentRow& row : store_.experiments()) {
       if (id != 0 && row.id != id) continue;
-      nlohmann::json entry{{"id", row.id},           {"name", row.name},
-                           {"status", row.status},   {"trials_done", row.trials_done},
-                           {"trials_total", row.trials_total}, {"trials_failed", row.trials_failed},
-                           {"rate", 0.0},            {"created_at", row.created_at},
-                           {"updated_at", row.updated_at}};
+      json entry{{"id", row.id},
+                 {"name", row.name},
+                 {"status", row.status},
+                 {"trials_done", row.trials_done},
+                 {"trials_total", row.trials_total},
+                 {"trials_failed", row.trials_failed},
+                 {"rate", 0.0},
+                 {"created_at", row.created_at},
+                 {"updated_at", row.updated_at}};
       if (const Experiment* live = find_experiment(row.id)) {
-        entry["trials_done"] = live->trials_done;  // including results not yet stored
+        entry["trials_done"] = live->trials_stored;
         entry["trials_failed"] = live->trials_failed;
         entry["rate"] = live->rate();
+        if (live->failure) {
+          entry["status"] = "failed";
+          entry["message"] = *live->failure;
+        }
+      } else if (auto why = not_resumable_.find(row.id); why != not_resumable_.end()) {
+        entry["message"] = why->second;
       }
       list.push_back(std::move(entry));
     }
     if (id != 0 && list.empty()) throw std::invalid_argument("no experiment " + std::to_string(id));
-    return nlohmann::json{{"workers", workers_accepted()}, {"experiments", list}}.dump();
+    return json{{"workers", scheduler_.active_workers()},
+                {"workers_quarantined", scheduler_.quarantined_workers()},
+                {"blocked_slots", scheduler_.blocked_slots()},
+                {"stuck_jobs", stuck_jobs()},
+                {"refused_messages", refusals_.summary()},
+                {"experiments", list}}
+        .dump();
+  }
+
+  /// Placements with less than a third of their allowance left, or overdue.
+  json stuck_jobs() const {
+    json stuck = json::array();
+    for (const WorkerView& worker : scheduler_.workers(Clock::now())) {
+      for (const PlacementView& current : worker.current) {
+        if (current.seconds_to_deadline > options_.scheduling.deadlines.floor_seconds / 3) continue;
+        const Job& job = current.placement.job;
+        stuck.push_back({{"experiment", job.experiment_id},
+                         {"point", job.point},
+                         {"first_trial", job.first_trial},
+                         {"count", job.count},
+                         {"worker", worker.name},
+                         {"trials_done", current.trials_done},
+                         {"running_seconds", current.running_seconds},
+                         {"seconds_to_deadline", current.seconds_to_deadline}});
+      }
+    }
+    return stuck;
+  }
+
+  std::string workers() const {
+    json list = json::array();
+    for (const WorkerView& worker : scheduler_.workers(Clock::now())) {
+      json current = json::array();
+      for (const PlacementView& placed : worker.current) {
+        const Job& job = placed.placement.job;
+        current.push_back({{"experiment", job.experiment_id},
+                           {"point", job.point},
+                           {"first_trial", job.first_trial},
+                           {"count", job.count},
+                           {"trials_done", placed.trials_done},
+                           {"running_seconds", placed.running_seconds},
+                           {"seconds_to_deadline", placed.seconds_to_deadline}});
+      }
+      const auto link = workers_.find(worker.worker_id);
+      const std::string host = worker.name.substr(0, worker.name.rfind(':'));
+      list.push_back({{"id", worker.worker_id},
+                      {"name", worker.name},
+                      {"host", host},
+                      {"slots", worker.slots},
+                      {"blocked_slots", worker.blocked_slots},
+                      {"jobs_done", worker.jobs_done},
+                      {"trials_executed", link != workers_.end() ? link->second.status.trials_executed : 0},
+                      {"deadlines_missed", worker.deadlines_missed},
+                      {"state", worker.blocked_slots > 0 && worker.state == WorkerState::active
+                                    ? "blocked"
+                                    : to_string(worker.state)},
+                      {"current", current}});
+    }
+    return json{{"coordinator", coordinator_id_}, {"workers", list}}.dump();
   }
 
   const CoordinatorOptions options_;
   const std::atomic<bool>& stop_;
   const std::string coordinator_id_;
   const std::string core_version_;
-  spec::SpecLimits limits_;
   storage::ResultStore store_;
+  StoreSink sink_;
+  ResultBuffer buffer_;
+  JobScheduler scheduler_;
+  ExperimentIntake intake_;
   protocol::Participant participant_;
   protocol::Reader<WorkerStatus> status_reader_;
   protocol::Reader<JobResult> result_reader_;
@@ -641,16 +848,12 @@ class Coordinator {
   protocol::WaitSet waitset_;
 
   std::map<std::int64_t, std::unique_ptr<Experiment>> experiments_;
-  std::deque<PendingJob> queue_;
-  std::map<std::uint64_t, Assignment> assignments_;
-  std::uint64_t last_assignment_id_ = 0;
-  std::map<std::string, Worker> workers_;
+  std::map<std::int64_t, std::string> not_resumable_;  // experiment id -> why
+  std::map<std::string, WorkerLink> workers_;
   std::map<dds_instance_handle_t, std::string> instances_;  // WorkerStatus instance -> worker id
-  std::vector<storage::StoredTrial> rows_;
-  std::vector<storage::StoredStability> stability_rows_;
-  Clock::time_point first_row_at_;
   std::map<std::string, Reply> replies_by_request_;
   std::deque<std::string> reply_order_;
+  RefusalLog refusals_;
   std::int64_t malformed_ = 0;
   std::int64_t stale_ = 0;
 };

@@ -148,7 +148,7 @@ TEST(Runner, RestartedCoordinatorResumesWithoutRedoingTrials) {
   const std::string log = harness.read_log("coordinator-2.log");
   EXPECT_NE(log.find("resuming experiment " + std::to_string(id) + " (kill-coordinator): " +
                      std::to_string(before.size()) + " of " + std::to_string(total) + " trials stored, " +
-                     std::to_string(total - static_cast<int>(before.size())) + " trials in"),
+                     std::to_string(total - static_cast<int>(before.size())) + " to run"),
             std::string::npos)
       << log;
 

@@ -1,24 +1,28 @@
 #pragma once
 // The coordinator service: owns the result database, expands submitted specs into jobs,
 // gives each job to exactly one worker slot at a time, stores the results, and answers
-// submit / cancel / status requests.
+// submit / cancel / resume / status / workers requests.
+//
+// It is a thin DDS layer around plain parts that are tested without DDS:
+//   - ExperimentIntake (src/experiment_intake.hpp): parses and stores submissions on a
+//     thread of its own, so that a million-point sweep never stalls the loop;
+//   - JobCursor (job_plan.hpp): plans each experiment's jobs a few points at a time;
+//   - JobScheduler (job_scheduler.hpp): placement, nonces, deadlines, retries, quarantine;
+//   - result_checks.hpp: whether a result's numbers can be a trial of its point at all;
+//   - ResultBuffer (result_buffer.hpp): batching into the store, and what a failed write
+//     (a full disk) means: the experiment fails with the store's message, nothing stored
+//     is lost, and `resume` continues it later.
 //
 // Assignment: workers announce slots (WorkerStatus); the coordinator writes a job to the
 // (worker_id, slot) instance in that worker's partition and writes nothing more to that
-// slot until the job's result came back or the worker is gone. A job is outstanding in at
-// most one assignment; a result whose assignment is no longer outstanding is ignored.
-//
-// Failures:
-//   - a worker whose participant lease ends (SIGKILL: about 1 s with the shipped config) or
-//     that leaves: its outstanding jobs go back to the front of the queue;
-//   - a job that fails on a worker is retried up to max_attempts times in all, on another
-//     worker when one is available; then its trials are recorded as failed with the last
-//     worker's error text. The rest of the experiment still runs; it ends "failed" (its
-//     stored trials stay usable), otherwise "done";
-//   - a worker with another core version is told so (WorkerNotice) and gets no work;
-//   - a malformed message is logged and counted, never trusted.
+// slot until the job's result came back, the worker is gone, or the job missed its
+// deadline (then the slot stays blocked until the worker answers for it).
+// A result is stored only when it comes from the assigned worker's DDS participant with
+// the assignment's nonce, from the coordinator's core version, and with plausible numbers;
+// anything else is counted and logged, never stored.
 // Restart: experiments left queued or running are resumed at start, from their stored
-// spec, skipping the trials already stored.
+// spec, skipping the trials already stored (an experiment of another core version is not
+// resumed: its results would mix versions; the log and status say so).
 
 #include <atomic>
 #include <cstdint>
@@ -26,13 +30,16 @@
 
 #include <dds/dds.h>
 
+#include "bikeofc/coordinator/job_scheduler.hpp"
+#include "bikeofc/spec/experiment_spec.hpp"
+
 namespace bikeofc::coordinator {
 
 struct CoordinatorOptions {
   std::string database_path;
   dds_domainid_t domain = 0;
-  std::int64_t max_trials_total = 10'000'000;  // per experiment (spec::SpecLimits)
-  int max_attempts = 3;                        // per job, counting the first
+  spec::SpecLimits limits;                     // what one submission may ask for
+  SchedulerOptions scheduling;                 // attempts per job, deadlines, quarantine
   double flush_seconds = 0.05;                 // results are stored at least this often...
   std::size_t flush_rows = 1000;               // ...and whenever this many are waiting
   double progress_log_seconds = 5.0;

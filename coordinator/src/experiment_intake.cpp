@@ -1,0 +1,94 @@
+#include "experiment_intake.hpp"
+
+#include <exception>
+
+#include "bikeofc/protocol/service_log.hpp"
+#include "bikeofc/storage/result_store.hpp"
+
+namespace bikeofc::coordinator {
+
+ExperimentIntake::ExperimentIntake(std::string database_path, spec::SpecLimits limits, std::string core_version)
+    : database_path_(std::move(database_path)),
+      limits_(limits),
+      core_version_(std::move(core_version)),
+      thread_([this] { run(); }) {}
+
+ExperimentIntake::~ExperimentIntake() {
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+  }
+  wake_.notify_all();
+  thread_.join();
+}
+
+void ExperimentIntake::submit(const std::string& request_id, std::string text) {
+  {
+    std::lock_guard lock(mutex_);
+    queued_.emplace_back(request_id, std::move(text));
+  }
+  wake_.notify_all();
+}
+
+bool ExperimentIntake::pending(const std::string& request_id) const {
+  std::lock_guard lock(mutex_);
+  if (working_on_ == request_id) return true;
+  for (const auto& [id, text] : queued_) {
+    if (id == request_id) return true;
+  }
+  return false;
+}
+
+std::vector<ExperimentIntake::Finished> ExperimentIntake::take_finished() {
+  std::lock_guard lock(mutex_);
+  return std::exchange(finished_, {});
+}
+
+void ExperimentIntake::run() {
+  for (;;) {
+    std::pair<std::string, std::string> next;
+    {
+      std::unique_lock lock(mutex_);
+      wake_.wait(lock, [&] { return stopping_ || !queued_.empty(); });
+      if (stopping_) return;
+      next = std::move(queued_.front());
+      queued_.pop_front();
+      working_on_ = next.first;
+    }
+    Finished finished = accept(next.first, next.second);
+    std::lock_guard lock(mutex_);
+    working_on_.reset();
+    finished_.push_back(std::move(finished));
+  }
+}
+
+ExperimentIntake::Finished ExperimentIntake::accept(const std::string& request_id, const std::string& text) {
+  Finished finished;
+  finished.request_id = request_id;
+  std::vector<spec::ExperimentSpec> experiments;
+  try {
+    // Validated again here: the client's check is a courtesy, the network is not trusted.
+    experiments = spec::parse_spec_text(text, limits_);
+  } catch (const std::invalid_argument& error) {
+    finished.invalid = true;
+    finished.error = error.what();
+    return finished;
+  } catch (const std::exception& error) {
+    finished.error = error.what();
+    return finished;
+  }
+  try {
+    storage::ResultStore store(database_path_);
+    for (spec::ExperimentSpec& experiment : experiments) {
+      const std::int64_t id = store.create_experiment(experiment, core_version_);
+      finished.experiments.push_back({id, std::move(experiment)});
+    }
+  } catch (const std::exception& error) {
+    // The experiments created so far stay (they are complete and queued); say what failed.
+    finished.error = std::string("storing the experiment failed: ") + error.what();
+    protocol::log_line("coordinator", finished.error);
+  }
+  return finished;
+}
+
+}  // namespace bikeofc::coordinator

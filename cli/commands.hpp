@@ -26,11 +26,12 @@ void register_plot_command(CLI::App& app);
 // Read-only queries of the result database (no DDS).
 void register_results_command(CLI::App& app);
 void register_experiments_command(CLI::App& app);
-// The runner (run, submit, status, cancel: the coordinator and workers over DDS).
+// The runner (run and resume, submit, status, cancel, workers: the coordinator and workers over DDS).
 void register_run_command(CLI::App& app);
 void register_submit_command(CLI::App& app);
 void register_status_command(CLI::App& app);
 void register_cancel_command(CLI::App& app);
+void register_workers_command(CLI::App& app);
 /// The text of a spec file. @throws UsageError if it cannot be read (submit_command.cpp).
 std::string read_spec_file(const std::string& path);
 

@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   register_submit_command(app);
   register_status_command(app);
   register_cancel_command(app);
+  register_workers_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& help) {

@@ -1,10 +1,15 @@
-// `bikeofc run SPEC.json [--db FILE] [--workers N] [--threads-per-worker T] [--domain N]`:
+// `bikeofc run SPEC.json [--db FILE] [--workers N] [--threads-per-worker T] [--domain N] [--new]`:
 // the embedded default. Validates the spec (exit 2 before anything starts), starts a
 // coordinator and N local workers on loopback DDS (deploy/cyclonedds-loopback.xml unless
 // CYCLONEDDS_URI is set; a random domain in 100..230 unless given), submits every
 // experiment of the file, shows progress (a bar on a terminal, a line every 5 s
 // otherwise), stops the services cleanly and prints each experiment's per-point table.
-// The services' logs go to FILE.log. Exit 1 if an experiment failed or was cancelled.
+// Resume, never redo: an experiment of the file whose spec hash matches an unfinished one
+// in FILE (interrupted, or failed for lack of space) continues that one (it says so);
+// --new submits fresh copies instead.
+// `bikeofc resume ID --db FILE` continues one stored experiment the same way.
+// The services' logs go to FILE.log. Exit 1 if an experiment failed or was cancelled,
+// 130 when interrupted (SIGINT; the experiments resume at the next run).
 
 #include <unistd.h>
 
@@ -18,6 +23,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <random>
 #include <set>
 #include <thread>
@@ -28,6 +34,7 @@
 #include "bikeofc/protocol/coordinator_client.hpp"
 #include "bikeofc/protocol/deployment.hpp"
 #include "bikeofc/spec/experiment_spec.hpp"
+#include "bikeofc/storage/result_store.hpp"
 #include "commands.hpp"
 #include "table_format.hpp"
 
@@ -51,6 +58,7 @@ struct RunOptions {
   int threads_per_worker = 2;
   int domain = -1;
   bool quiet = false;
+  bool fresh = false;  // --new
 };
 
 struct Progress {
@@ -60,6 +68,7 @@ struct Progress {
   std::size_t finished = 0;  // experiments done, failed or cancelled
   std::size_t workers = 0;
   std::map<std::int64_t, std::string> status;
+  std::map<std::int64_t, std::string> message;  // why an experiment failed, when known
 };
 
 Progress read_progress(protocol::CoordinatorClient& client, const std::set<std::int64_t>& ids) {
@@ -76,6 +85,7 @@ Progress read_progress(protocol::CoordinatorClient& client, const std::set<std::
     progress.failed += experiment.value("trials_failed", std::int64_t{0});
     const std::string status = experiment.value("status", "");
     progress.status[id] = status;
+    progress.message[id] = experiment.value("message", "");
     if (status == "done" || status == "failed" || status == "cancelled") ++progress.finished;
   }
   return progress;
@@ -154,97 +164,222 @@ void print_results(std::int64_t id, const std::string& database_path) {
   }
 }
 
-void run(const RunOptions& options) {
-  // Validate first: a bad spec exits 2 with nothing started and no database created.
-  const std::string text = read_spec_file(options.spec_path);
-  const std::vector<spec::ExperimentSpec> experiments = spec::parse_spec_text(text);
-  const std::string dds_uri = protocol::use_loopback_config_unless_set();
-  int domain = options.domain;
-  if (domain < 0) domain = std::uniform_int_distribution<int>(100, 230)(*std::make_unique<std::random_device>());
-  const std::string log_path = options.log_path.empty() ? options.database_path + ".log" : options.log_path;
-  const std::string coordinator_path = protocol::service_binary_path("bikeofc-coordinator");
-  const std::string worker_path = protocol::service_binary_path("bikeofc-worker");
-  if (!options.quiet) {
-    std::cerr << "bikeofc run: " << experiments.size() << " experiment(s), " << options.workers << " workers x "
-              << options.threads_per_worker << " threads, DDS domain " << domain
-              << (dds_uri.empty() ? "" : " (" + dds_uri + ")") << "; service logs: " << log_path << "\n";
+/// A coordinator and local workers on loopback DDS, stopped cleanly on destruction.
+class EmbeddedServices {
+ public:
+  EmbeddedServices(const RunOptions& options, std::size_t experiments)
+      : log_path_(options.log_path.empty() ? options.database_path + ".log" : options.log_path) {
+    const std::string dds_uri = protocol::use_loopback_config_unless_set();
+    domain_ = options.domain;
+    if (domain_ < 0) domain_ = std::uniform_int_distribution<int>(100, 230)(*std::make_unique<std::random_device>());
+    const std::string coordinator_path = protocol::service_binary_path("bikeofc-coordinator");
+    const std::string worker_path = protocol::service_binary_path("bikeofc-worker");
+    if (!options.quiet) {
+      std::cerr << "bikeofc run: " << experiments << " experiment(s), " << options.workers << " workers x "
+                << options.threads_per_worker << " threads, DDS domain " << domain_
+                << (dds_uri.empty() ? "" : " (" + dds_uri + ")") << "; service logs: " << log_path_ << "\n";
+    }
+    // The services get SIGTERM (a clean stop) should this process die without stopping them.
+    coordinator_.emplace(std::vector<std::string>{coordinator_path, "--db", options.database_path, "--domain",
+                                                  std::to_string(domain_)},
+                         log_path_, std::vector<std::string>{}, SIGTERM);
+    for (int i = 0; i < options.workers; ++i) {
+      workers_.emplace_back(std::vector<std::string>{worker_path, "--threads", std::to_string(options.threads_per_worker),
+                                                     "--domain", std::to_string(domain_)},
+                            log_path_, std::vector<std::string>{}, SIGTERM);
+    }
+    client_.emplace(domain_);
+    const auto start_deadline = Clock::now() + std::chrono::seconds(30);
+    while (!client_->wait_for_coordinator(std::chrono::milliseconds(100))) {
+      if (!coordinator_->running()) fail("the coordinator exited at start");
+      if (Clock::now() > start_deadline) fail("the coordinator did not come up within 30 s");
+    }
+  }
+  ~EmbeddedServices() { stop(); }
+
+  protocol::CoordinatorClient& client() { return *client_; }
+  const std::string& log_path() const { return log_path_; }
+
+  /// Stops the services: SIGTERM to all at once (each leaves the domain cleanly; the
+  /// coordinator stores what it has), then SIGKILL whatever still runs after a grace period.
+  /// Returns the coordinator's exit code.
+  int stop() {
+    if (stopped_) return coordinator_code_;
+    stopped_ = true;
+    for (auto& worker : workers_) worker.send_signal(SIGTERM);
+    coordinator_->send_signal(SIGTERM);
+    for (auto& worker : workers_) worker.stop(std::chrono::seconds(10));
+    coordinator_code_ = coordinator_->stop(std::chrono::seconds(20));
+    return coordinator_code_;
+  }
+  /// Stops the services and throws `message` with the end of the services' log.
+  [[noreturn]] void fail(const std::string& message) {
+    stop();
+    throw std::runtime_error(message + "\nlast lines of " + log_path_ + ":\n" + log_tail(log_path_));
+  }
+  /// Throws (through fail) if the services died.
+  void check_alive() {
+    if (!coordinator_->running()) fail("the coordinator exited during the run");
+    const bool any_worker = std::any_of(workers_.begin(), workers_.end(), [](auto& worker) { return worker.running(); });
+    if (!any_worker) fail("every worker exited during the run");
   }
 
-  std::signal(SIGINT, on_interrupt);
-  std::signal(SIGTERM, on_interrupt);
-  // The services get SIGTERM (a clean stop) should this process die without stopping them.
-  protocol::ChildProcess coordinator(
-      {coordinator_path, "--db", options.database_path, "--domain", std::to_string(domain)}, log_path, {}, SIGTERM);
-  std::vector<protocol::ChildProcess> workers;
-  for (int i = 0; i < options.workers; ++i) {
-    workers.emplace_back(std::vector<std::string>{worker_path, "--threads", std::to_string(options.threads_per_worker),
-                                                  "--domain", std::to_string(domain)},
-                         log_path, std::vector<std::string>{}, SIGTERM);
-  }
-  // Stops the services: SIGTERM to all at once (each leaves the domain cleanly; the
-  // coordinator stores what it has), then SIGKILL whatever still runs after a grace period.
-  auto stop_services = [&] {
-    for (auto& worker : workers) worker.send_signal(SIGTERM);
-    coordinator.send_signal(SIGTERM);
-    for (auto& worker : workers) worker.stop(std::chrono::seconds(10));
-    return coordinator.stop(std::chrono::seconds(20));
-  };
-  auto fail = [&](const std::string& message) {
-    stop_services();
-    throw std::runtime_error(message + "\nlast lines of " + log_path + ":\n" + log_tail(log_path));
-  };
+ private:
+  std::string log_path_;
+  int domain_ = 0;
+  std::optional<protocol::ChildProcess> coordinator_;
+  std::vector<protocol::ChildProcess> workers_;
+  std::optional<protocol::CoordinatorClient> client_;
+  bool stopped_ = false;
+  int coordinator_code_ = 0;
+};
 
-  protocol::CoordinatorClient client(domain);
-  const auto start_deadline = Clock::now() + std::chrono::seconds(30);
-  while (!client.wait_for_coordinator(std::chrono::milliseconds(100))) {
-    if (!coordinator.running()) fail("the coordinator exited at start");
-    if (Clock::now() > start_deadline) fail("the coordinator did not come up within 30 s");
-  }
-  const protocol::Reply reply = client.call(protocol::RequestKind::submit, 0, text, std::chrono::seconds(30));
-  if (reply.status == protocol::ReplyStatus::invalid) {
-    stop_services();
-    throw std::invalid_argument("the coordinator refused the spec:\n" + reply.message);
-  }
-  if (reply.status != protocol::ReplyStatus::ok) fail("coordinator: " + reply.message);
-  std::set<std::int64_t> ids;
-  const nlohmann::json answer = nlohmann::json::parse(reply.text);
-  for (const auto& id : answer.at("experiments")) ids.insert(id.get<std::int64_t>());
-  if (ids.empty()) fail("the coordinator accepted no experiment");
-
+/// Follows the experiments until each is finished, then prints their tables. Exit 1 if one
+/// did not end done; 130 if interrupted.
+void follow(EmbeddedServices& services, const std::set<std::int64_t>& ids, const RunOptions& options) {
   ProgressDisplay display(options.quiet);
   Progress progress;
   for (;;) {
-    progress = read_progress(client, ids);
+    progress = read_progress(services.client(), ids);
     display.update(progress);
     if (progress.finished == ids.size()) break;
     if (interrupted.load()) {
       display.finish();
-      stop_services();
-      std::cerr << "interrupted; the experiments resume when a coordinator starts again on " << options.database_path
-                << "\n";
-      exit_status() = 1;
+      services.stop();
+      std::cerr << "interrupted; `bikeofc run` with the same spec and database continues where this stopped\n";
+      exit_status() = 130;
       return;
     }
-    if (!coordinator.running()) fail("the coordinator exited during the run");
-    const bool any_worker = std::any_of(workers.begin(), workers.end(), [](auto& worker) { return worker.running(); });
-    if (!any_worker) fail("every worker exited during the run");
+    services.check_alive();
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
   display.finish();
-  if (const int code = stop_services(); code != 0) {
-    std::cerr << "warning: the coordinator exited with status " << code << " (see " << log_path << ")\n";
+  if (const int code = services.stop(); code != 0) {
+    std::cerr << "warning: the coordinator exited with status " << code << " (see " << services.log_path() << ")\n";
   }
-
   bool all_done = true;
   for (const std::int64_t id : ids) {
     if (id != *ids.begin()) std::cout << "\n";
     print_results(id, options.database_path);
-    if (progress.status[id] != "done") all_done = false;
+    if (progress.status[id] != "done") {
+      all_done = false;
+      std::cerr << "bikeofc run: experiment " << id << " is " << progress.status[id]
+                << (progress.message[id].empty() ? "" : ": " + progress.message[id]) << "\n";
+    }
   }
-  if (!all_done) {
-    std::cerr << "bikeofc run: not every experiment is done (see the status lines above)\n";
-    exit_status() = 1;
+  if (!all_done) exit_status() = 1;
+}
+
+/// Asks the coordinator to continue stored experiment `id`. @throws on refusal.
+void request_resume(protocol::CoordinatorClient& client, std::int64_t id) {
+  const protocol::Reply reply = client.call(protocol::RequestKind::resume, id, "", std::chrono::seconds(30));
+  if (reply.status == protocol::ReplyStatus::invalid) throw std::invalid_argument(reply.message);
+  if (reply.status != protocol::ReplyStatus::ok) throw std::runtime_error("coordinator: " + reply.message);
+}
+
+/// The stored experiments this run continues instead of submitting again: for each
+/// experiment of the file, the newest unfinished one in the database with the same spec
+/// hash (none when the database does not exist yet).
+std::vector<std::optional<storage::ExperimentRow>> unfinished_matches(const std::vector<spec::ExperimentSpec>& experiments,
+                                                                      const std::string& database_path) {
+  std::vector<std::optional<storage::ExperimentRow>> matches(experiments.size());
+  std::error_code error;
+  if (!std::filesystem::exists(database_path, error)) return matches;
+  storage::ResultStore store(database_path, storage::OpenMode::read_only);
+  std::set<std::int64_t> taken;  // a file may hold the same experiment twice: match each once
+  for (std::size_t i = 0; i < experiments.size(); ++i) {
+    const auto rows = store.experiments();
+    for (auto row = rows.rbegin(); row != rows.rend(); ++row) {
+      const bool unfinished = row->status != "done" && row->status != "cancelled";
+      if (unfinished && row->spec_hash == experiments[i].hash && !taken.contains(row->id)) {
+        matches[i] = *row;
+        taken.insert(row->id);
+        break;
+      }
+    }
   }
+  return matches;
+}
+
+void run(const RunOptions& options) {
+  // Validate first: a bad spec exits 2 with nothing started and no database created.
+  if (options.database_path.empty()) throw UsageError("--db: must name a file");
+  const std::string text = read_spec_file(options.spec_path);
+  const std::vector<spec::ExperimentSpec> experiments = spec::parse_spec_text(text);
+  std::vector<std::optional<storage::ExperimentRow>> resumed(experiments.size());
+  if (!options.fresh) resumed = unfinished_matches(experiments, options.database_path);
+
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+  EmbeddedServices services(options, experiments.size());
+  std::set<std::int64_t> ids;
+  nlohmann::json to_submit = nlohmann::json::array();
+  for (std::size_t i = 0; i < experiments.size(); ++i) {
+    if (!resumed[i]) {
+      to_submit.push_back(experiments[i].document);
+      continue;
+    }
+    const storage::ExperimentRow& row = *resumed[i];
+    std::cerr << "bikeofc run: continuing experiment " << row.id << " (" << row.name << ", " << row.status << ", "
+              << row.trials_done << "/" << row.trials_total << " trials stored); --new runs a fresh copy\n";
+    // Queued and running experiments resume when the coordinator starts; others on request.
+    if (row.status != "queued" && row.status != "running") request_resume(services.client(), row.id);
+    ids.insert(row.id);
+  }
+  if (!to_submit.empty()) {
+    // The experiments not resumed, as one file: each keeps its own document (and hash).
+    const std::string submitted = to_submit.size() == experiments.size()
+                                      ? text
+                                      : nlohmann::json{{"experiments", to_submit}}.dump();
+    const protocol::Reply reply =
+        services.client().call(protocol::RequestKind::submit, 0, submitted, std::chrono::minutes(10));
+    if (reply.status == protocol::ReplyStatus::invalid) {
+      services.stop();
+      throw std::invalid_argument("the coordinator refused the spec:\n" + reply.message);
+    }
+    if (reply.status != protocol::ReplyStatus::ok) services.fail("coordinator: " + reply.message);
+    const nlohmann::json answer = nlohmann::json::parse(reply.text);  // named: the loop must not outlive it
+    for (const auto& id : answer.at("experiments")) ids.insert(id.get<std::int64_t>());
+  }
+  if (ids.empty()) services.fail("the coordinator accepted no experiment");
+  follow(services, ids, options);
+}
+
+void resume(const RunOptions& options, std::int64_t id) {
+  if (options.database_path.empty()) throw UsageError("--db: must name a file");
+  {
+    std::error_code error;
+    if (!std::filesystem::exists(options.database_path, error)) {
+      throw UsageError("--db: no database " + options.database_path);
+    }
+    storage::ResultStore store(options.database_path, storage::OpenMode::read_only);
+    const auto row = store.experiment(id);
+    if (!row) throw UsageError("no experiment " + std::to_string(id) + " in " + options.database_path);
+    if (row->status == "done") throw UsageError("experiment " + std::to_string(id) + " is done already");
+  }
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+  EmbeddedServices services(options, 1);
+  // A queued or running experiment resumed when the coordinator started: asking again is
+  // refused as running, which is what we want.
+  try {
+    request_resume(services.client(), id);
+  } catch (const std::invalid_argument& error) {
+    if (std::string(error.what()).find("running already") == std::string::npos) throw;
+  }
+  follow(services, {id}, options);
+}
+
+void add_service_options(CLI::App* command, RunOptions& options) {
+  command->add_option("--db", options.database_path, "Result database (default bikeofc.db)");
+  command->add_option("--workers", options.workers, "Local worker processes (default: hardware cores)")
+      ->check(CLI::Range(1, 256));
+  command->add_option("--threads-per-worker", options.threads_per_worker,
+                      "Threads (job slots) per worker (default 2: two per core with the default --workers)")
+      ->check(CLI::Range(1, 256));
+  command->add_option("--domain", options.domain, "DDS domain id (default: random in 100..230)")->check(CLI::Range(0, 232));
+  command->add_option("--log", options.log_path, "Service log file (default: the database path + .log)");
+  command->add_flag("--quiet", options.quiet, "No progress display");
 }
 
 }  // namespace
@@ -254,16 +389,18 @@ void register_run_command(CLI::App& app) {
   CLI::App* command = app.add_subcommand("run", "Run experiments with a local coordinator and workers (embedded)");
   command->add_option("SPEC", options->spec_path, "Experiment spec (JSON; one experiment or {\"experiments\": [...]})")
       ->required();
-  command->add_option("--db", options->database_path, "Result database (default bikeofc.db)");
-  command->add_option("--workers", options->workers, "Local worker processes (default: hardware cores)")
-      ->check(CLI::Range(1, 256));
-  command->add_option("--threads-per-worker", options->threads_per_worker, "Threads (job slots) per worker (default 2: two per core with the default --workers)")
-      ->check(CLI::Range(1, 256));
-  command->add_option("--domain", options->domain, "DDS domain id (default: random in 100..230)")
-      ->check(CLI::Range(0, 232));
-  command->add_option("--log", options->log_path, "Service log file (default: the database path + .log)");
-  command->add_flag("--quiet", options->quiet, "No progress display");
+  add_service_options(command, *options);
+  command->add_flag("--new", options->fresh,
+                    "Submit fresh copies even where the database holds an unfinished experiment of the same spec");
   command->callback([options] { run(*options); });
+
+  auto resume_options = std::make_shared<RunOptions>();
+  auto id = std::make_shared<std::int64_t>(0);
+  CLI::App* resume_command =
+      app.add_subcommand("resume", "Continue a stored experiment (interrupted, or failed when the disk was full)");
+  resume_command->add_option("ID", *id, "Experiment id")->required()->check(CLI::Range(std::int64_t{1}, std::int64_t{1} << 53));
+  add_service_options(resume_command, *resume_options);
+  resume_command->callback([resume_options, id] { resume(*resume_options, *id); });
 }
 
 }  // namespace bikeofc::cli

@@ -98,10 +98,16 @@ protocol::ChildProcess& RunnerHarness::start_worker(int threads, const std::stri
                                 log_path(log_name), environment(extra_env));
 }
 
-protocol::ChildProcess& RunnerHarness::start_cli(const std::vector<std::string>& args, const std::string& log_name) {
+protocol::ChildProcess& RunnerHarness::start_cli(const std::vector<std::string>& args, const std::string& log_name,
+                                                 const std::vector<std::string>& extra_env) {
   std::vector<std::string> argv{BIKEOFC_TEST_CLI};
   argv.insert(argv.end(), args.begin(), args.end());
-  return children_.emplace_back(argv, log_path(log_name), environment());
+  return children_.emplace_back(argv, log_path(log_name), environment(extra_env));
+}
+
+protocol::ChildProcess& RunnerHarness::start_child(const std::vector<std::string>& argv, const std::string& log_name,
+                                                   const std::vector<std::string>& extra_env) {
+  return children_.emplace_back(argv, log_path(log_name), environment(extra_env));
 }
 
 CommandResult RunnerHarness::run_cli(const std::vector<std::string>& args, const std::vector<std::string>& extra_env,

@@ -72,7 +72,11 @@ class RunnerHarness {
   CommandResult run_cli(const std::vector<std::string>& args, const std::vector<std::string>& extra_env = {},
                         std::chrono::seconds timeout = std::chrono::seconds(120));
   /// Starts `bikeofc args...` without waiting.
-  protocol::ChildProcess& start_cli(const std::vector<std::string>& args, const std::string& log_name);
+  protocol::ChildProcess& start_cli(const std::vector<std::string>& args, const std::string& log_name,
+                                    const std::vector<std::string>& extra_env = {});
+  /// Starts any program (argv[0] a path) with the test's environment.
+  protocol::ChildProcess& start_child(const std::vector<std::string>& argv, const std::string& log_name,
+                                      const std::vector<std::string>& extra_env = {});
   std::string read_log(const std::string& log_name) const;
 
  private:

@@ -37,6 +37,34 @@ void print_table(const nlohmann::json& experiments, std::ostream& out) {
   }
 }
 
+/// Below the table: why experiments failed, and what holds the sweep up (jobs near or past
+/// their deadline, slots held by hung threads, quarantined workers, refused messages).
+void print_notes(const nlohmann::json& experiments, const nlohmann::json& coordinator, std::ostream& out) {
+  for (const auto& e : experiments) {
+    const std::string message = e.value("message", "");
+    if (!message.empty()) out << "experiment " << e.value("id", std::int64_t{0}) << ": " << message << "\n";
+  }
+  if (coordinator.empty()) return;
+  const auto quarantined = coordinator.value("workers_quarantined", std::int64_t{0});
+  const auto blocked = coordinator.value("blocked_slots", std::int64_t{0});
+  out << coordinator.value("workers", std::int64_t{0}) << " workers";
+  if (quarantined > 0) out << ", " << quarantined << " quarantined (missed deadlines; see `bikeofc workers`)";
+  if (blocked > 0) out << ", " << blocked << " slots held by jobs past their deadline";
+  out << "\n";
+  for (const auto& job : coordinator.value("stuck_jobs", nlohmann::json::array())) {
+    out << "stuck: experiment " << job.value("experiment", std::int64_t{0}) << " point "
+        << job.value("point", std::int64_t{0}) << " trials " << job.value("first_trial", std::int64_t{0}) << "+"
+        << job.value("count", 0) << " on " << job.value("worker", "") << ", " << job.value("trials_done", 0)
+        << " done after " << static_cast<long long>(job.value("running_seconds", 0.0)) << " s, deadline in "
+        << static_cast<long long>(job.value("seconds_to_deadline", 0.0)) << " s\n";
+  }
+  std::int64_t refused = 0;
+  for (const auto& [reason, count] : coordinator.value("refused_messages", nlohmann::json::object()).items()) {
+    refused += count.get<std::int64_t>();
+  }
+  if (refused > 0) out << refused << " results refused (not from their assigned worker, a wrong nonce, or implausible values; see the coordinator's log)\n";
+}
+
 nlohmann::json experiment_status_from_database(const std::string& database_path, std::int64_t id) {
   storage::ResultStore store(database_path);
   nlohmann::json list = nlohmann::json::array();
@@ -76,6 +104,7 @@ void register_status_command(CLI::App& app) {
   command->add_option("--timeout", options->timeout, "Seconds to wait for the coordinator")->check(CLI::PositiveNumber);
   command->callback([options] {
     nlohmann::json experiments;
+    nlohmann::json coordinator = nlohmann::json::object();  // workers, stuck jobs (from a coordinator only)
     if (!options->database_path.empty()) {
       experiments = experiment_status_from_database(options->database_path, options->id);
       if (options->id != 0 && experiments.empty()) throw UsageError("no experiment " + std::to_string(options->id));
@@ -86,12 +115,16 @@ void register_status_command(CLI::App& app) {
                       std::chrono::milliseconds(static_cast<long long>(options->timeout * 1000)));
       if (reply.status == protocol::ReplyStatus::invalid) throw UsageError(reply.message);
       if (reply.status != protocol::ReplyStatus::ok) throw std::runtime_error("coordinator: " + reply.message);
-      experiments = nlohmann::json::parse(reply.text).at("experiments");
+      const nlohmann::json answer = nlohmann::json::parse(reply.text);
+      experiments = answer.at("experiments");
+      coordinator = answer;
+      coordinator.erase("experiments");
     }
     if (options->format == "json") {
       for (const auto& experiment : experiments) std::cout << experiment.dump() << "\n";
     } else {
       print_table(experiments, std::cout);
+      print_notes(experiments, coordinator, std::cout);
     }
   });
 }

@@ -36,7 +36,7 @@ void register_experiments_command(CLI::App& app) {
         nlohmann::ordered_json row;
         row["id"] = e.id;
         row["name"] = e.name;
-        row["status"] = e.status;
+        row["status"] = storage::to_string(e.status);
         row["trials_done"] = e.trials_done;
         row["trials_total"] = e.trials_total;
         row["trials_failed"] = e.trials_failed;
@@ -66,7 +66,7 @@ void register_experiments_command(CLI::App& app) {
       const double percent = e.trials_total > 0 ? 100.0 * static_cast<double>(e.trials_done) /
                                                       static_cast<double>(e.trials_total)
                                                 : 0.0;
-      table.add_row({std::to_string(e.id), e.name, e.status,
+      table.add_row({std::to_string(e.id), e.name, std::string(storage::to_string(e.status)),
                      std::to_string(e.trials_done) + "/" + std::to_string(e.trials_total),
                      format_number(percent, "%.1f"), std::to_string(e.trials_failed), e.created_at,
                      e.updated_at, e.core_version});

@@ -81,7 +81,7 @@ void print_summaries(const storage::ExperimentRow& experiment,
     table.print_csv(out);
     return;
   }
-  out << "experiment " << experiment.id << " \"" << experiment.name << "\": " << experiment.status
+  out << "experiment " << experiment.id << " \"" << experiment.name << "\": " << storage::to_string(experiment.status)
       << ", " << experiment.trials_done << " of " << experiment.trials_total << " trials stored";
   if (experiment.trials_failed > 0) out << ", " << experiment.trials_failed << " failed";
   out << "\n\n";

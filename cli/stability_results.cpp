@@ -101,7 +101,7 @@ void print_stability_results(const storage::ExperimentRow& experiment,
     table.print_csv(out);
     return;
   }
-  out << "experiment " << experiment.id << " \"" << experiment.name << "\" (stability): " << experiment.status
+  out << "experiment " << experiment.id << " \"" << experiment.name << "\" (stability): " << storage::to_string(experiment.status)
       << ", " << analysed << " of " << rows.size() << " points analysed";
   if (experiment.trials_failed > 0) out << ", " << experiment.trials_failed << " failed";
   out << "\n\n";

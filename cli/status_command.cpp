@@ -44,7 +44,7 @@ nlohmann::json experiment_status_from_database(const std::string& database_path,
     if (id != 0 && row.id != id) continue;
     list.push_back({{"id", row.id},
                     {"name", row.name},
-                    {"status", row.status},
+                    {"status", storage::to_string(row.status)},
                     {"trials_done", row.trials_done},
                     {"trials_total", row.trials_total},
                     {"trials_failed", row.trials_failed},

@@ -1,6 +1,7 @@
 -- The bikeofc result database (SQLite 3.35+; storage/ embeds this file at build time).
--- ResultStore applies it to a new database and then sets PRAGMA user_version = 3 (the last
--- statement); a database with another user_version is refused rather than guessed at.
+-- ResultStore applies it to a new database and then sets PRAGMA user_version = 4 (the last
+-- statement). A database of version 3 is migrated in place (storage/src/schema_migration.cpp);
+-- one of another user_version is refused rather than guessed at.
 -- Connections use WAL mode, a busy timeout and foreign keys (set per connection).
 
 -- One row per submitted experiment. spec_json is the spec as submitted; spec_hash the FNV-1a
@@ -8,11 +9,16 @@
 -- order (first varies slowest in a grid). trials_done is kept equal to the number of stored
 -- trials (see the trials table). kind 'stability': one analysis per point instead of trials
 -- (trials_per_point = 1, trials_done counts the rows of the stability table).
+-- status: storage::ExperimentStatus; 'accepting' while its points are being stored (never
+-- acknowledged: such rows are discarded after a crash). status_message says why, mostly why
+-- it failed (e.g. a full disk); '' when there is nothing to say. (Version 4 added both.)
 CREATE TABLE IF NOT EXISTS experiments (
   id               INTEGER PRIMARY KEY,
   name             TEXT    NOT NULL,
   status           TEXT    NOT NULL DEFAULT 'queued'
-                     CHECK (status IN ('queued', 'running', 'done', 'failed', 'cancelled')),
+                     CHECK (status IN ('accepting', 'queued', 'running', 'done', 'failed',
+                                       'cancelled')),
+  status_message   TEXT    NOT NULL DEFAULT '',
   spec_json        TEXT    NOT NULL,
   spec_hash        TEXT    NOT NULL,
   core_version     TEXT    NOT NULL,
@@ -215,10 +221,10 @@ FROM s CROSS JOIN z;
 
 -- Progress per experiment.
 CREATE VIEW IF NOT EXISTS experiment_progress AS
-SELECT e.id, e.name, e.status, e.trials_total, e.trials_done,
+SELECT e.id, e.name, e.status, e.status_message, e.trials_total, e.trials_done,
        COALESCE((SELECT SUM(f.count) FROM failed_jobs f WHERE f.experiment_id = e.id), 0)
          AS trials_failed,
        e.created_at, e.updated_at, e.core_version
 FROM experiments e;
 
-PRAGMA user_version = 3;
+PRAGMA user_version = 4;

@@ -160,8 +160,11 @@ class Coordinator {
   // ---- experiments ------------------------------------------------------------------
 
   void resume_unfinished() {
+    store_.discard_accepting();  // never acknowledged: a crash while their points were stored
     for (const storage::ExperimentRow& row : store_.experiments()) {
-      if (row.status != "queued" && row.status != "running") continue;
+      if (row.status != storage::ExperimentStatus::queued && row.status != storage::ExperimentStatus::running) {
+        continue;
+      }
       try {
         spec::SpecLimits generous;  // a stored spec was accepted once; do not refuse it now
         generous.max_trials_total = std::numeric_limits<std::int64_t>::max();
@@ -176,7 +179,7 @@ class Coordinator {
         add_experiment(row.id, std::move(experiment), static_cast<std::int64_t>(stored.size()), jobs);
       } catch (const std::exception& error) {
         log("cannot resume experiment " + std::to_string(row.id) + ": " + error.what() + "; marking it failed");
-        store_.set_status(row.id, "failed");
+        store_.set_status(row.id, storage::ExperimentStatus::failed, error.what());
       }
     }
   }
@@ -203,14 +206,16 @@ class Coordinator {
       }
       if (!rows_.empty() || !stability_rows_.empty()) flush();
       if (!rows_.empty() || !stability_rows_.empty()) return;  // the store failed; try again later
-      const std::string status = experiment.trials_failed > 0 ? "failed" : "done";
+      const storage::ExperimentStatus status =
+          experiment.trials_failed > 0 ? storage::ExperimentStatus::failed : storage::ExperimentStatus::done;
       try {
         store_.set_status(experiment.id, status);
       } catch (const std::exception& error) {
         log("cannot set the status of experiment " + std::to_string(experiment.id) + ": " + error.what());
         return;
       }
-      log("experiment " + std::to_string(experiment.id) + " (" + experiment.spec.name + ") " + status + ": " +
+      log("experiment " + std::to_string(experiment.id) + " (" + experiment.spec.name + ") " +
+          std::string(storage::to_string(status)) + ": " +
           std::to_string(experiment.trials_done) + " trials stored, " + std::to_string(experiment.trials_failed) +
           " failed, " + std::to_string(static_cast<long long>(seconds_since(experiment.since) * 1000)) + " ms");
       it = experiments_.erase(it);
@@ -392,7 +397,7 @@ class Coordinator {
         if (!experiment->started) {
           experiment->started = true;
           try {
-            store_.set_status(experiment->id, "running");
+            store_.set_status(experiment->id, storage::ExperimentStatus::running);
           } catch (const std::exception& error) {
             log(std::string("cannot mark the experiment running: ") + error.what());
           }
@@ -592,13 +597,14 @@ class Coordinator {
     if (!experiment) {
       const auto row = store_.experiment(id);
       if (!row) throw std::invalid_argument("no experiment " + std::to_string(id));
-      throw std::invalid_argument("experiment " + std::to_string(id) + " is " + row->status + ", not running");
+      throw std::invalid_argument("experiment " + std::to_string(id) + " is " + std::string(storage::to_string(row->status)) +
+                                  ", not running");
     }
     experiment->cancelled = true;
     std::erase_if(queue_, [&](const PendingJob& pending) { return pending.job.experiment_id == id; });
     experiment->queued_jobs = 0;
     flush();
-    store_.set_status(id, "cancelled");
+    store_.set_status(id, storage::ExperimentStatus::cancelled);
     const std::int64_t done = experiment->trials_done;
     // Outstanding jobs finish on their workers; their results are dropped on arrival.
     // The slots stay busy until then, so the record stays until its last result.
@@ -611,7 +617,7 @@ class Coordinator {
     for (const storage::ExperimentRow& row : store_.experiments()) {
       if (id != 0 && row.id != id) continue;
       nlohmann::json entry{{"id", row.id},           {"name", row.name},
-                           {"status", row.status},   {"trials_done", row.trials_done},
+                           {"status", storage::to_string(row.status)}, {"trials_done", row.trials_done},
                            {"trials_total", row.trials_total}, {"trials_failed", row.trials_failed},
                            {"rate", 0.0},            {"created_at", row.created_at},
                            {"updated_at", row.updated_at}};

@@ -14,6 +14,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "schema_migration.hpp"
 #include "sqlite_connection.hpp"
 
 namespace bikeofc::storage {
@@ -69,20 +70,21 @@ void ensure_sqrt(Connection& connection) {
   }
 }
 
-const std::vector<std::string_view> kStatuses = {"queued", "running", "done", "failed",
-                                                 "cancelled"};
-
-const char* const kExperimentColumns =
-    "SELECT e.id, e.name, e.status, e.spec_json, e.spec_hash, e.core_version, e.created_at, "
-    "e.updated_at, e.trials_total, e.trials_done, "
-    "COALESCE((SELECT SUM(f.count) FROM failed_jobs f WHERE f.experiment_id = e.id), 0), "
-    "e.axes_json, e.trials_per_point, e.seed, e.kind FROM experiments e";
+// The columns of read_experiment. A version-3 file (opened read-only, so not migrated) has
+// no status_message.
+std::string experiment_columns(std::int64_t schema_version) {
+  return std::string("SELECT e.id, e.name, e.status, e.spec_json, e.spec_hash, e.core_version, e.created_at, "
+                     "e.updated_at, e.trials_total, e.trials_done, "
+                     "COALESCE((SELECT SUM(f.count) FROM failed_jobs f WHERE f.experiment_id = e.id), 0), "
+                     "e.axes_json, e.trials_per_point, e.seed, e.kind, ") +
+         (schema_version >= 4 ? "e.status_message" : "''") + " FROM experiments e";
+}
 
 ExperimentRow read_experiment(detail::StatementUse& row) {
   ExperimentRow out;
   out.id = row->column_int64(0);
   out.name = row->column_text(1);
-  out.status = row->column_text(2);
+  out.status = experiment_status_from_string(row->column_text(2));
   out.spec_json = row->column_text(3);
   out.spec_hash = row->column_text(4);
   out.core_version = row->column_text(5);
@@ -95,6 +97,7 @@ ExperimentRow read_experiment(detail::StatementUse& row) {
   out.trials_per_point = row->column_int64(12);
   out.seed = static_cast<std::uint64_t>(row->column_int64(13));
   out.kind = row->column_text(14);
+  out.status_message = row->column_text(15);
   return out;
 }
 
@@ -156,9 +159,81 @@ WilsonInterval wilson_interval_percent(std::int64_t successes, std::int64_t tria
   return {100.0 * std::max(0.0, centre - half), 100.0 * std::min(1.0, centre + half)};
 }
 
+// Runs `body`; a StorageUnavailable from it is thrown again with `what` in front, so that the
+// message says what was not stored.
+template <typename Body>
+auto saying_what_failed(const std::string& what, Body&& body) {
+  try {
+    return body();
+  } catch (const StorageUnavailable& error) {
+    throw StorageUnavailable(error.problem(), what + ": " + error.what());
+  }
+}
+
+// Stores one sweep point (the parameter columns of points_insert_sql()).
+void insert_point(Connection& db, const std::string& points_insert, std::int64_t experiment_id,
+                  const spec::SweepPoint& point) {
+  const auto& names = spec::point_parameter_names();
+  auto insert = db.cached(points_insert);
+  const json resolved = spec::point_to_json(point.point);
+  insert->bind(1, experiment_id);
+  insert->bind(2, point.index);
+  insert->bind(3, point.values.dump());
+  insert->bind(4, resolved.dump());
+  insert->bind(5, resolved.at("model").get<std::string>());
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const int column = static_cast<int>(6 + i);
+    const auto& noise = point.point.controller.noise;
+    const json* value = nullptr;
+    json common;
+    if (names[i] == "noise") {
+      // The common amplitude, NULL when the three differ.
+      if (noise.steer == noise.hip && noise.hip == noise.sensor) common = noise.steer;
+      value = &common;
+    } else if (names[i] == "subject") {
+      const auto subject = core::matching_subject(point.point.controller.rider);
+      common = subject ? core::to_string(*subject) : "custom";
+      value = &common;
+    } else if (auto it = resolved.find(names[i]); it != resolved.end()) {
+      value = &*it;
+    }
+    if (value == nullptr || value->is_null()) {
+      insert->bind_null(column);
+    } else if (value->is_string()) {
+      insert->bind(column, value->get<std::string>());
+    } else {
+      insert->bind(column, value->get<double>());
+    }
+  }
+  insert->step();
+}
+
+// Deletes an experiment that is accepting, with its points, kPointsPerTransaction at a time.
+void delete_accepting_experiment(Connection& db, std::int64_t experiment_id) {
+  std::int64_t last_point = -1;
+  {
+    auto max_point = db.cached("SELECT MAX(point) FROM points WHERE experiment_id = ?");
+    max_point->bind(1, experiment_id);
+    if (max_point->step() && !max_point->is_null(0)) last_point = max_point->column_int64(0);
+  }
+  for (std::int64_t begin = 0; begin <= last_point; begin += kPointsPerTransaction) {
+    Transaction transaction(db);
+    auto remove = db.cached("DELETE FROM points WHERE experiment_id = ? AND point >= ? AND point < ?");
+    remove->bind(1, experiment_id);
+    remove->bind(2, begin);
+    remove->bind(3, begin + kPointsPerTransaction);
+    remove->step();
+    transaction.commit();
+  }
+  auto remove = db.cached("DELETE FROM experiments WHERE id = ? AND status = 'accepting'");
+  remove->bind(1, experiment_id);
+  remove->step();
+}
+
 struct ResultStore::Impl {
   Connection connection;
   bool read_only;
+  std::int64_t schema_version = kResultSchemaVersion;
   std::string points_insert = points_insert_sql();
 
   Impl(const std::string& path, OpenMode mode)
@@ -167,7 +242,11 @@ struct ResultStore::Impl {
     connection.execute_script("PRAGMA busy_timeout = 10000; PRAGMA foreign_keys = ON;");
     ensure_sqrt(connection);
     if (read_only) {
-      check_version(user_version());
+      schema_version = user_version();
+      // An older file is read as it is: migrating it would write.
+      if (schema_version < detail::kOldestMigratedSchemaVersion || schema_version > kResultSchemaVersion) {
+        check_version(schema_version);
+      }
       return;
     }
     // WAL: readers (the CLI) never block the coordinator's writes. synchronous = NORMAL is
@@ -183,6 +262,7 @@ struct ResultStore::Impl {
       }
     }
     connection.execute_script("PRAGMA synchronous = NORMAL; PRAGMA cache_size = -65536;");
+    detail::migrate_to_current(connection);  // a no-op for a new file or a current one
     // Two processes may open a new file at once: the immediate transaction serialises them
     // and the second sees the first one's schema.
     Transaction transaction(connection);
@@ -221,6 +301,12 @@ struct ResultStore::Impl {
     if (version == 0) {
       throw std::runtime_error("'" + connection.path() + "' is not a bikeofc result database");
     }
+    if (version > kResultSchemaVersion) {
+      throw std::runtime_error("result database '" + connection.path() + "' has schema version " +
+                               std::to_string(version) + ", written by a newer bikeofc; this build reads versions " +
+                               std::to_string(detail::kOldestMigratedSchemaVersion) + " to " +
+                               std::to_string(kResultSchemaVersion) + ": use a newer bikeofc");
+    }
     throw std::runtime_error("result database '" + connection.path() + "' has schema version " +
                              std::to_string(version) + "; this build reads version " +
                              std::to_string(kResultSchemaVersion));
@@ -241,17 +327,17 @@ ResultStore::ResultStore(const std::string& path, OpenMode mode)
 ResultStore::~ResultStore() = default;
 
 std::int64_t ResultStore::create_experiment(const spec::ExperimentSpec& experiment,
-                                            std::string_view core_version) {
+                                            std::string_view core_version,
+                                            const PointProgress& progress) {
   impl_->require_writable("create_experiment");
   Connection& db = impl_->connection;
   const std::string now = utc_now();
-  Transaction transaction(db);
-  std::int64_t id = 0;
-  {
+  const std::int64_t id = saying_what_failed("cannot store experiment \"" + experiment.name + "\"", [&] {
+    Transaction transaction(db);
     auto insert = db.cached(
         "INSERT INTO experiments (name, status, spec_json, spec_hash, core_version, axes_json, "
         "seed, trials_per_point, trials_total, created_at, updated_at, kind) "
-        "VALUES (?, 'queued', ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+        "VALUES (?, 'accepting', ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
     insert->bind(1, experiment.name);
     insert->bind(2, experiment.document.dump());
     insert->bind(3, experiment.hash);
@@ -264,46 +350,54 @@ std::int64_t ResultStore::create_experiment(const spec::ExperimentSpec& experime
     insert->bind(10, now);
     insert->bind(11, experiment.kind == spec::ExperimentKind::stability ? "stability" : "trials");
     insert->step();
-    id = db.last_insert_id();
-  }
-  const auto& names = spec::point_parameter_names();
-  for (std::int64_t index = 0; index < experiment.point_count(); ++index) {
-    const spec::SweepPoint& point = experiment.point(index);
-    auto insert = db.cached(impl_->points_insert);
-    const json resolved = spec::point_to_json(point.point);
-    insert->bind(1, id);
-    insert->bind(2, point.index);
-    insert->bind(3, point.values.dump());
-    insert->bind(4, resolved.dump());
-    insert->bind(5, resolved.at("model").get<std::string>());
-    for (std::size_t i = 0; i < names.size(); ++i) {
-      const int column = static_cast<int>(6 + i);
-      const auto& noise = point.point.controller.noise;
-      const json* value = nullptr;
-      json common;
-      if (names[i] == "noise") {
-        // The common amplitude, NULL when the three differ.
-        if (noise.steer == noise.hip && noise.hip == noise.sensor) common = noise.steer;
-        value = &common;
-      } else if (names[i] == "subject") {
-        const auto subject = core::matching_subject(point.point.controller.rider);
-        common = subject ? core::to_string(*subject) : "custom";
-        value = &common;
-      } else if (auto it = resolved.find(names[i]); it != resolved.end()) {
-        value = &*it;
+    const std::int64_t new_id = db.last_insert_id();
+    transaction.commit();
+    return new_id;
+  });
+  try {
+    saying_what_failed("cannot store the points of experiment " + std::to_string(id), [&] {
+      const std::int64_t total = experiment.point_count();
+      for (std::int64_t begin = 0; begin < total; begin += kPointsPerTransaction) {
+        const std::int64_t end = std::min(total, begin + kPointsPerTransaction);
+        Transaction transaction(db);
+        for (std::int64_t index = begin; index < end; ++index) {
+          insert_point(db, impl_->points_insert, id, experiment.point(index));
+        }
+        transaction.commit();
+        if (progress && !progress(end, total)) {
+          throw ExperimentCreationStopped("creating experiment \"" + experiment.name + "\" was stopped after " +
+                                          std::to_string(end) + " of " + std::to_string(total) + " points");
+        }
       }
-      if (value == nullptr || value->is_null()) {
-        insert->bind_null(column);
-      } else if (value->is_string()) {
-        insert->bind(column, value->get<std::string>());
-      } else {
-        insert->bind(column, value->get<double>());
-      }
+      // Acknowledged from here on. updated_at stays the creation time.
+      auto queue = db.cached("UPDATE experiments SET status = 'queued' WHERE id = ?");
+      queue->bind(1, id);
+      queue->step();
+    });
+  } catch (...) {
+    try {
+      delete_accepting_experiment(db, id);
+    } catch (const std::exception&) {
+      // Left accepting (e.g. the disk is still full): never resumed; discard_accepting()
+      // removes it at the next start.
     }
-    insert->step();
+    throw;
   }
-  transaction.commit();
   return id;
+}
+
+std::int64_t ResultStore::discard_accepting() {
+  impl_->require_writable("discard_accepting");
+  Connection& db = impl_->connection;
+  std::vector<std::int64_t> ids;
+  {
+    auto select = db.cached("SELECT id FROM experiments WHERE status = 'accepting' ORDER BY id");
+    while (select->step()) ids.push_back(select->column_int64(0));
+  }
+  saying_what_failed("cannot discard experiments left accepting", [&] {
+    for (const std::int64_t id : ids) delete_accepting_experiment(db, id);
+  });
+  return static_cast<std::int64_t>(ids.size());
 }
 
 std::int64_t ResultStore::insert_trials(std::span<const StoredTrial> trials) {
@@ -313,54 +407,58 @@ std::int64_t ResultStore::insert_trials(std::span<const StoredTrial> trials) {
   const std::string now = utc_now();
   std::int64_t stored = 0;
   std::vector<std::pair<std::int64_t, std::int64_t>> new_rows;  // (experiment, rows stored)
-  Transaction transaction(db);
-  auto insert = db.cached(kTrialInsertSql);
-  for (const StoredTrial& trial : trials) {
-    const core::TrialResult& r = trial.result;
-    insert->bind(1, trial.experiment_id);
-    insert->bind(2, trial.point);
-    insert->bind(3, trial.trial);
-    insert->bind(4, static_cast<std::int64_t>(trial.seed));  // two's complement, read back exactly
-    insert->bind(5, std::int64_t{r.skid ? 1 : 0});
-    insert->bind(6, std::int64_t{r.fell ? 1 : 0});
-    if (r.skid_time == -1.0) {
-      insert->bind_null(7);  // no skid
-    } else {
-      insert->bind(7, r.skid_time);
-    }
-    insert->bind(8, r.rms_cog_lean);
-    insert->bind(9, r.max_curvature);
-    insert->bind(10, r.max_steer_rate);
-    insert->bind(11, r.rms_steer);
-    insert->bind(12, r.rms_upper_lean);
-    insert->bind(13, std::int64_t{r.intervals});
-    insert->bind(14, trial.worker);
-    insert->bind(15, trial.run_seconds);
-    insert->bind(16, trial.core_version);
-    insert->bind(17, trial.build_flags);
-    insert->bind(18, now);
-    try {
-      insert->step();
-    } catch (const std::runtime_error& error) {
-      throw std::runtime_error(
-          "cannot store trial (experiment " + std::to_string(trial.experiment_id) + ", point " +
-          std::to_string(trial.point) + ", trial " + std::to_string(trial.trial) +
-          "): " + error.what() + " (unknown experiment or point?); nothing of the batch stored");
-    }
-    const std::int64_t added = db.changes();
-    stored += added;
-    if (added > 0) {
-      // Batches are usually of one experiment: count runs of the same id.
-      if (new_rows.empty() || new_rows.back().first != trial.experiment_id) {
-        new_rows.emplace_back(trial.experiment_id, 0);
+  return saying_what_failed("cannot store " + std::to_string(trials.size()) + " trials (nothing of the batch stored)", [&] {
+    Transaction transaction(db);
+    auto insert = db.cached(kTrialInsertSql);
+    for (const StoredTrial& trial : trials) {
+      const core::TrialResult& r = trial.result;
+      insert->bind(1, trial.experiment_id);
+      insert->bind(2, trial.point);
+      insert->bind(3, trial.trial);
+      insert->bind(4, static_cast<std::int64_t>(trial.seed));  // two's complement, read back exactly
+      insert->bind(5, std::int64_t{r.skid ? 1 : 0});
+      insert->bind(6, std::int64_t{r.fell ? 1 : 0});
+      if (r.skid_time == -1.0) {
+        insert->bind_null(7);  // no skid
+      } else {
+        insert->bind(7, r.skid_time);
       }
-      new_rows.back().second += added;
+      insert->bind(8, r.rms_cog_lean);
+      insert->bind(9, r.max_curvature);
+      insert->bind(10, r.max_steer_rate);
+      insert->bind(11, r.rms_steer);
+      insert->bind(12, r.rms_upper_lean);
+      insert->bind(13, std::int64_t{r.intervals});
+      insert->bind(14, trial.worker);
+      insert->bind(15, trial.run_seconds);
+      insert->bind(16, trial.core_version);
+      insert->bind(17, trial.build_flags);
+      insert->bind(18, now);
+      try {
+        insert->step();
+      } catch (const StorageUnavailable&) {
+        throw;  // saying_what_failed names the batch
+      } catch (const std::runtime_error& error) {
+        throw std::runtime_error(
+            "cannot store trial (experiment " + std::to_string(trial.experiment_id) + ", point " +
+            std::to_string(trial.point) + ", trial " + std::to_string(trial.trial) +
+            "): " + error.what() + " (unknown experiment or point?); nothing of the batch stored");
+      }
+      const std::int64_t added = db.changes();
+      stored += added;
+      if (added > 0) {
+        // Batches are usually of one experiment: count runs of the same id.
+        if (new_rows.empty() || new_rows.back().first != trial.experiment_id) {
+          new_rows.emplace_back(trial.experiment_id, 0);
+        }
+        new_rows.back().second += added;
+      }
+      insert->reset();
     }
-    insert->reset();
-  }
-  count_done(db, new_rows);
-  transaction.commit();
-  return stored;
+    count_done(db, new_rows);
+    transaction.commit();
+    return stored;
+  });
 }
 
 std::int64_t ResultStore::insert_stability(std::span<const StoredStability> rows) {
@@ -370,48 +468,52 @@ std::int64_t ResultStore::insert_stability(std::span<const StoredStability> rows
   const std::string now = utc_now();
   std::int64_t stored = 0;
   std::map<std::int64_t, std::int64_t> new_rows;  // experiment -> rows stored
-  Transaction transaction(db);
-  auto insert = db.cached(
-      "INSERT INTO stability (experiment_id, point, spectral_radius, stable, dimension, control_interval, "
-      "spectral_abscissa, rightmost_frequency, continuous_stable, residual, worker, run_seconds, core_version, "
-      "build_flags, stored_at) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?) "
-      "ON CONFLICT (experiment_id, point) DO NOTHING");
-  for (const StoredStability& row : rows) {
-    const core::PointStability& a = row.stability;
-    insert->bind(1, row.experiment_id);
-    insert->bind(2, row.point);
-    insert->bind(3, a.sampled.spectral_radius);
-    insert->bind(4, std::int64_t{a.sampled.stable ? 1 : 0});
-    insert->bind(5, std::int64_t{a.sampled.dimension});
-    insert->bind(6, a.sampled.control_interval);
-    if (a.has_continuous) {
-      insert->bind(7, a.spectral_abscissa);
-      insert->bind(8, a.rightmost_frequency);
-      insert->bind(9, std::int64_t{a.continuous_stable ? 1 : 0});
-      insert->bind(10, a.residual);
-    } else {
-      for (int column = 7; column <= 10; ++column) insert->bind_null(column);
+  return saying_what_failed("cannot store " + std::to_string(rows.size()) + " stability analyses (nothing of the batch stored)", [&] {
+    Transaction transaction(db);
+    auto insert = db.cached(
+        "INSERT INTO stability (experiment_id, point, spectral_radius, stable, dimension, control_interval, "
+        "spectral_abscissa, rightmost_frequency, continuous_stable, residual, worker, run_seconds, core_version, "
+        "build_flags, stored_at) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?) "
+        "ON CONFLICT (experiment_id, point) DO NOTHING");
+    for (const StoredStability& row : rows) {
+      const core::PointStability& a = row.stability;
+      insert->bind(1, row.experiment_id);
+      insert->bind(2, row.point);
+      insert->bind(3, a.sampled.spectral_radius);
+      insert->bind(4, std::int64_t{a.sampled.stable ? 1 : 0});
+      insert->bind(5, std::int64_t{a.sampled.dimension});
+      insert->bind(6, a.sampled.control_interval);
+      if (a.has_continuous) {
+        insert->bind(7, a.spectral_abscissa);
+        insert->bind(8, a.rightmost_frequency);
+        insert->bind(9, std::int64_t{a.continuous_stable ? 1 : 0});
+        insert->bind(10, a.residual);
+      } else {
+        for (int column = 7; column <= 10; ++column) insert->bind_null(column);
+      }
+      insert->bind(11, row.worker);
+      insert->bind(12, row.run_seconds);
+      insert->bind(13, row.core_version);
+      insert->bind(14, row.build_flags);
+      insert->bind(15, now);
+      try {
+        insert->step();
+      } catch (const StorageUnavailable&) {
+        throw;  // saying_what_failed names the batch
+      } catch (const std::runtime_error& error) {
+        throw std::runtime_error("cannot store the stability of experiment " + std::to_string(row.experiment_id) +
+                                 " point " + std::to_string(row.point) + ": " + error.what() +
+                                 " (unknown experiment or point?); nothing of the batch stored");
+      }
+      const std::int64_t added = db.changes();
+      stored += added;
+      new_rows[row.experiment_id] += added;
+      insert->reset();
     }
-    insert->bind(11, row.worker);
-    insert->bind(12, row.run_seconds);
-    insert->bind(13, row.core_version);
-    insert->bind(14, row.build_flags);
-    insert->bind(15, now);
-    try {
-      insert->step();
-    } catch (const std::runtime_error& error) {
-      throw std::runtime_error("cannot store the stability of experiment " + std::to_string(row.experiment_id) +
-                               " point " + std::to_string(row.point) + ": " + error.what() +
-                               " (unknown experiment or point?); nothing of the batch stored");
-    }
-    const std::int64_t added = db.changes();
-    stored += added;
-    new_rows[row.experiment_id] += added;
-    insert->reset();
-  }
-  count_done(db, {new_rows.begin(), new_rows.end()});
-  transaction.commit();
-  return stored;
+    count_done(db, {new_rows.begin(), new_rows.end()});
+    transaction.commit();
+    return stored;
+  });
 }
 
 std::vector<PointStabilityRow> ResultStore::point_stabilities(std::int64_t experiment_id) {
@@ -452,41 +554,44 @@ void ResultStore::record_failed_job(std::int64_t experiment_id, std::int64_t poi
   impl_->require_writable("record_failed_job");
   Connection& db = impl_->connection;
   const std::string now = utc_now();
-  Transaction transaction(db);
-  {
-    auto insert = db.cached(
-        "INSERT INTO failed_jobs (experiment_id, point, first_trial, count, error, failed_at) "
-        "VALUES (?, ?, ?, ?, ?, ?) ON CONFLICT (experiment_id, point, first_trial) DO UPDATE "
-        "SET count = excluded.count, error = excluded.error, failed_at = excluded.failed_at");
-    insert->bind(1, experiment_id);
-    insert->bind(2, point);
-    insert->bind(3, first_trial);
-    insert->bind(4, count);
-    insert->bind(5, error);
-    insert->bind(6, now);
-    insert->step();
-  }
-  {
-    auto touch = db.cached("UPDATE experiments SET updated_at = ? WHERE id = ?");
-    touch->bind(1, now);
-    touch->bind(2, experiment_id);
-    touch->step();
-  }
-  transaction.commit();
+  saying_what_failed("cannot record a failed job of experiment " + std::to_string(experiment_id), [&] {
+    Transaction transaction(db);
+    {
+      auto insert = db.cached(
+          "INSERT INTO failed_jobs (experiment_id, point, first_trial, count, error, failed_at) "
+          "VALUES (?, ?, ?, ?, ?, ?) ON CONFLICT (experiment_id, point, first_trial) DO UPDATE "
+          "SET count = excluded.count, error = excluded.error, failed_at = excluded.failed_at");
+      insert->bind(1, experiment_id);
+      insert->bind(2, point);
+      insert->bind(3, first_trial);
+      insert->bind(4, count);
+      insert->bind(5, error);
+      insert->bind(6, now);
+      insert->step();
+    }
+    {
+      auto touch = db.cached("UPDATE experiments SET updated_at = ? WHERE id = ?");
+      touch->bind(1, now);
+      touch->bind(2, experiment_id);
+      touch->step();
+    }
+    transaction.commit();
+  });
 }
 
-void ResultStore::set_status(std::int64_t experiment_id, std::string_view status) {
+void ResultStore::set_status(std::int64_t experiment_id, ExperimentStatus status,
+                             std::string_view message) {
   impl_->require_writable("set_status");
-  if (std::find(kStatuses.begin(), kStatuses.end(), status) == kStatuses.end()) {
-    throw std::invalid_argument("experiment status \"" + std::string(status) +
-                                "\": must be queued, running, done, failed or cancelled");
-  }
-  auto update =
-      impl_->connection.cached("UPDATE experiments SET status = ?, updated_at = ? WHERE id = ?");
-  update->bind(1, status);
-  update->bind(2, utc_now());
-  update->bind(3, experiment_id);
-  update->step();
+  saying_what_failed("cannot set experiment " + std::to_string(experiment_id) + " " + std::string(to_string(status)),
+                     [&] {
+                       auto update = impl_->connection.cached(
+                           "UPDATE experiments SET status = ?, status_message = ?, updated_at = ? WHERE id = ?");
+                       update->bind(1, to_string(status));
+                       update->bind(2, message);
+                       update->bind(3, utc_now());
+                       update->bind(4, experiment_id);
+                       update->step();
+                     });
   if (impl_->connection.changes() == 0) {
     throw std::runtime_error("no experiment " + std::to_string(experiment_id));
   }
@@ -494,16 +599,30 @@ void ResultStore::set_status(std::int64_t experiment_id, std::string_view status
 
 std::vector<ExperimentRow> ResultStore::experiments() {
   std::vector<ExperimentRow> rows;
-  auto select = impl_->connection.cached(std::string(kExperimentColumns) + " ORDER BY e.id");
+  auto select = impl_->connection.cached(experiment_columns(impl_->schema_version) + " ORDER BY e.id");
   while (select->step()) rows.push_back(read_experiment(select));
   return rows;
 }
 
 std::optional<ExperimentRow> ResultStore::experiment(std::int64_t id) {
-  auto select = impl_->connection.cached(std::string(kExperimentColumns) + " WHERE e.id = ?");
+  auto select = impl_->connection.cached(experiment_columns(impl_->schema_version) + " WHERE e.id = ?");
   select->bind(1, id);
   if (!select->step()) return std::nullopt;
   return read_experiment(select);
+}
+
+std::optional<ExperimentRow> ResultStore::unfinished_experiment_with_hash(std::string_view spec_hash,
+                                                                          std::string_view core_version) {
+  // Newest first; the statuses are checked here, with is_resumable, so that they are listed once.
+  auto select = impl_->connection.cached(experiment_columns(impl_->schema_version) +
+                                         " WHERE e.spec_hash = ? AND e.core_version = ? ORDER BY e.id DESC");
+  select->bind(1, spec_hash);
+  select->bind(2, core_version);
+  while (select->step()) {
+    ExperimentRow row = read_experiment(select);
+    if (is_resumable(row.status)) return row;
+  }
+  return std::nullopt;
 }
 
 std::vector<std::pair<std::int64_t, std::int64_t>> ResultStore::stored_trial_keys(
@@ -513,6 +632,20 @@ std::vector<std::pair<std::int64_t, std::int64_t>> ResultStore::stored_trial_key
       "SELECT point, trial FROM trials WHERE experiment_id = ?1 UNION ALL "
       "SELECT point, 0 FROM stability WHERE experiment_id = ?1 ORDER BY 1, 2");
   select->bind(1, experiment_id);
+  while (select->step()) keys.emplace_back(select->column_int64(0), select->column_int64(1));
+  return keys;
+}
+
+std::vector<std::pair<std::int64_t, std::int64_t>> ResultStore::stored_trial_keys(std::int64_t experiment_id,
+                                                                                  std::int64_t point_begin,
+                                                                                  std::int64_t point_end) {
+  std::vector<std::pair<std::int64_t, std::int64_t>> keys;
+  auto select = impl_->connection.cached(
+      "SELECT point, trial FROM trials WHERE experiment_id = ?1 AND point >= ?2 AND point < ?3 UNION ALL "
+      "SELECT point, 0 FROM stability WHERE experiment_id = ?1 AND point >= ?2 AND point < ?3 ORDER BY 1, 2");
+  select->bind(1, experiment_id);
+  select->bind(2, point_begin);
+  select->bind(3, point_end);
   while (select->step()) keys.emplace_back(select->column_int64(0), select->column_int64(1));
   return keys;
 }

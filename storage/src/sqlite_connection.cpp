@@ -6,11 +6,48 @@
 #include <limits>
 #include <stdexcept>
 
+#include "bikeofc/storage/storage_unavailable.hpp"
+
+namespace bikeofc::storage {
+
+std::string_view to_string(StorageProblem problem) {
+  switch (problem) {
+    case StorageProblem::disk_full: return "disk_full";
+    case StorageProblem::io_error: return "io_error";
+    case StorageProblem::read_only: return "read_only";
+  }
+  throw std::logic_error("StorageProblem out of range");
+}
+
+}  // namespace bikeofc::storage
+
 namespace bikeofc::storage::detail {
+
+void throw_sqlite_error(sqlite3* db, const std::string& what) {
+  if (db == nullptr) throw std::runtime_error(what + ": out of memory");
+  const std::string reason = sqlite3_errmsg(db);
+  const char* name = sqlite3_db_filename(db, "main");
+  const std::string file = name != nullptr && *name != '\0' ? name : "(in memory)";
+  // The primary result code; the extended ones (SQLITE_IOERR_WRITE, ...) share its low byte.
+  switch (sqlite3_extended_errcode(db) & 0xff) {
+    case SQLITE_FULL:
+      throw StorageUnavailable(StorageProblem::disk_full, what + ": the disk holding '" + file +
+                                                              "' is full (SQLite: " + reason + ")");
+    case SQLITE_IOERR:
+    case SQLITE_CANTOPEN:
+      throw StorageUnavailable(StorageProblem::io_error,
+                               what + ": I/O error on '" + file + "' or its -wal/-shm files (SQLite: " + reason + ")");
+    case SQLITE_READONLY:
+      throw StorageUnavailable(StorageProblem::read_only,
+                               what + ": '" + file + "' cannot be written (SQLite: " + reason + ")");
+    default: throw std::runtime_error(what + ": " + reason);
+  }
+}
+
 namespace {
 
 [[noreturn]] void fail(sqlite3* db, const std::string& what) {
-  throw std::runtime_error(what + ": " + (db != nullptr ? sqlite3_errmsg(db) : "out of memory"));
+  throw_sqlite_error(db, what);
 }
 
 }  // namespace
@@ -93,9 +130,8 @@ void Connection::execute_script(std::string_view sql) {
   char* message = nullptr;
   const std::string text(sql);
   if (sqlite3_exec(db_, text.c_str(), nullptr, nullptr, &message) != SQLITE_OK) {
-    std::string reason = message != nullptr ? message : sqlite3_errmsg(db_);
-    sqlite3_free(message);
-    throw std::runtime_error("result database '" + path_ + "': " + reason);
+    sqlite3_free(message);  // the same text as sqlite3_errmsg
+    fail(db_, "result database '" + path_ + "'");
   }
 }
 
@@ -115,7 +151,9 @@ Transaction::Transaction(Connection& connection) : connection_(connection) {
 }
 
 Transaction::~Transaction() {
-  if (open_) {
+  // SQLite may have rolled the transaction back itself (e.g. after SQLITE_FULL); a second
+  // ROLLBACK would only fail.
+  if (open_ && sqlite3_get_autocommit(connection_.handle()) == 0) {
     try {
       connection_.cached("ROLLBACK")->step();
     } catch (...) {

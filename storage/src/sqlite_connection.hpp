@@ -13,6 +13,10 @@ struct sqlite3_stmt;
 
 namespace bikeofc::storage::detail {
 
+/// Throws the connection's last error: StorageUnavailable for a full disk, an I/O error or a
+/// read-only file (naming the file), std::runtime_error otherwise; `what` comes first.
+[[noreturn]] void throw_sqlite_error(sqlite3* db, const std::string& what);
+
 class Statement {
  public:
   Statement(sqlite3* db, std::string_view sql);

@@ -99,7 +99,7 @@ TEST(PaperAtReducedSize, ReproducesThePublishedQualitativeClaims) {
   Paper paper;
   storage::ResultStore store(database, storage::OpenMode::read_only);
   for (const auto& study : store.experiments()) {
-    EXPECT_EQ(study.status, "done") << study.name;
+    EXPECT_EQ(study.status, storage::ExperimentStatus::done) << study.name;
     paper[study.name] = store.point_summaries(study.id);
   }
   // One run, several claims: each is reported on its own when it fails.

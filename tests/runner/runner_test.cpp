@@ -46,7 +46,7 @@ std::int64_t first_id(const std::string& output) {
 
 bool has_status(const std::string& database, std::int64_t id, const std::string& status) {
   const auto row = read_experiment(database, id);
-  return row && row->status == status;
+  return row && storage::to_string(row->status) == status;
 }
 
 std::int64_t stored_trials(const std::string& database, std::int64_t id) {

@@ -47,7 +47,7 @@ TEST(StabilityRunner, WorkersComputeWhatTheCoreComputesAndResultsAndPlotShowIt) 
   for (std::int64_t id : {1, 2}) {
     const auto experiment = store.experiment(id);
     ASSERT_TRUE(experiment);
-    EXPECT_EQ(experiment->status, "done");
+    EXPECT_EQ(experiment->status, storage::ExperimentStatus::done);
     EXPECT_EQ(experiment->kind, "stability");
     const auto rows = store.point_stabilities(id);
     const spec::ExperimentSpec& spec = specs[static_cast<std::size_t>(id - 1)];

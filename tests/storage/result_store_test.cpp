@@ -301,7 +301,8 @@ TEST_F(ResultStoreTest, ExperimentRowDescribesTheSpec) {
   const auto row = store.experiment(id);
   ASSERT_TRUE(row.has_value());
   EXPECT_EQ(row->name, "window");
-  EXPECT_EQ(row->status, "queued");
+  EXPECT_EQ(row->status, ExperimentStatus::queued);
+  EXPECT_EQ(row->status_message, "");
   EXPECT_EQ(row->spec_hash, spec.hash);
   EXPECT_EQ(json::parse(row->spec_json), spec.document);
   EXPECT_EQ(row->core_version, "0.1.0");
@@ -317,10 +318,10 @@ TEST_F(ResultStoreTest, ExperimentRowDescribesTheSpec) {
 TEST_F(ResultStoreTest, StatusChangesAndUnknownStatusIsRefused) {
   ResultStore store(path_);
   const auto id = store.create_experiment(speed_sweep(), "0.1.0");
-  store.set_status(id, "running");
-  EXPECT_EQ(store.experiment(id)->status, "running");
-  EXPECT_THROW(store.set_status(id, "paused"), std::invalid_argument);
-  EXPECT_THROW(store.set_status(id + 5, "done"), std::runtime_error);
+  store.set_status(id, ExperimentStatus::running);
+  EXPECT_EQ(store.experiment(id)->status, ExperimentStatus::running);
+  EXPECT_THROW(experiment_status_from_string("paused"), std::invalid_argument);
+  EXPECT_THROW(store.set_status(id + 5, ExperimentStatus::done), std::runtime_error);
 }
 
 TEST_F(ResultStoreTest, FailedJobsCountTheirTrialsOnce) {
@@ -359,11 +360,11 @@ TEST_F(ResultStoreTest, ReopeningTheFileKeepsEverything) {
     ResultStore store(path_);
     id = store.create_experiment(speed_sweep(), "0.1.0");
     store.insert_trials(std::vector{trial(id, 0, 0), trial(id, 1, 0, true)});
-    store.set_status(id, "done");
+    store.set_status(id, ExperimentStatus::done);
   }
   ResultStore reopened(path_);
   ASSERT_TRUE(reopened.experiment(id).has_value());
-  EXPECT_EQ(reopened.experiment(id)->status, "done");
+  EXPECT_EQ(reopened.experiment(id)->status, ExperimentStatus::done);
   EXPECT_EQ(reopened.experiment(id)->trials_done, 2);
   EXPECT_EQ(reopened.trials(id).size(), 2u);
   EXPECT_EQ(reopened.insert_trials(std::vector{trial(id, 0, 0)}), 0);  // still known

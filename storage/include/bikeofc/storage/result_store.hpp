@@ -4,6 +4,7 @@
 // One ResultStore per thread; several processes may open the same file.
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -15,21 +16,23 @@
 #include "bikeofc/core/delay_stability.hpp"
 #include "bikeofc/core/trial_result.hpp"
 #include "bikeofc/spec/experiment_spec.hpp"
+#include "bikeofc/storage/experiment_status.hpp"
+#include "bikeofc/storage/storage_unavailable.hpp"
 
 namespace bikeofc::storage {
 
-/// Experiment status: "queued", "running", "done", "failed", "cancelled".
 struct ExperimentRow {
   std::int64_t id = 0;
   std::string name;
-  std::string status;
+  ExperimentStatus status = ExperimentStatus::queued;
+  std::string status_message;  // why it has its status (e.g. why it failed); often ""
   std::string spec_json;
   std::string spec_hash;
   std::string core_version;
   std::string created_at;  // ISO 8601 UTC
   std::string updated_at;
   std::int64_t trials_total = 0;
-  std::int64_t trials_done = 0;
+  std::int64_t trials_done = 0;     // rows actually stored (trials, or stability analyses)
   std::int64_t trials_failed = 0;  // trials of jobs that failed after all retries
   // Additions:
   std::vector<std::string> axes;  // swept parameter names in expansion order
@@ -85,7 +88,24 @@ struct PointSummary {
 };
 
 /// Addition: the schema version (PRAGMA user_version) this build reads and writes.
-inline constexpr int kResultSchemaVersion = 3;  // 2: points.delay_compensation; 3: PD rider, stability
+/// 2: points.delay_compensation; 3: PD rider, stability; 4: experiments.status_message and
+/// the status 'accepting'. A version-3 file is migrated when opened read-write, and read as
+/// it is (status_message "") when opened read-only.
+inline constexpr int kResultSchemaVersion = 4;
+
+/// create_experiment stores the points in transactions of at most this many rows, so that
+/// other connections' writes (the coordinator's trials) interleave with a large experiment's.
+inline constexpr std::int64_t kPointsPerTransaction = 2000;
+
+/// Told after each transaction of points (points stored so far, points in all); returns false
+/// to stop: create_experiment then removes what it stored and throws
+/// ExperimentCreationStopped.
+using PointProgress = std::function<bool(std::int64_t stored, std::int64_t total)>;
+
+class ExperimentCreationStopped : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 /// Addition: Wilson score interval of k successes in n trials, in % (z = 1.959963984540054
 /// for 95%): centre (p + z^2/2n) / (1 + z^2/n) +- z / (1 + z^2/n) sqrt(p(1-p)/n + z^2/4n^2).
@@ -105,6 +125,10 @@ enum class OpenMode {
 
 class ResultStore {
  public:
+  /// Every method that writes may throw StorageUnavailable (a full disk, an I/O error, a
+  /// read-only file): its transaction is then rolled back whole, the file stays intact, and
+  /// the same ResultStore works again once the cause is gone.
+
   /// Opens or creates the database and applies the schema. @throws std::runtime_error.
   explicit ResultStore(const std::string& path);
   /// Addition: as above with an open mode; read_only never creates or writes the file.
@@ -115,9 +139,21 @@ class ResultStore {
   ResultStore(const ResultStore&) = delete;
   ResultStore& operator=(const ResultStore&) = delete;
 
-  /// Stores the experiment and all its sweep points in one transaction; returns its id.
+  /// Stores the experiment and all its sweep points; returns its id. The experiment row comes
+  /// first, with status accepting; then its points (experiment.point(i)) in transactions of
+  /// kPointsPerTransaction rows, so that the write lock is never held long; then the status
+  /// becomes queued. Only then is the experiment acknowledged: one left accepting (a crash,
+  /// a failed write) is never resumed, and discard_accepting() removes it. On an exception
+  /// the partial experiment is removed if the disk allows it (else left accepting).
+  /// @throws StorageUnavailable, ExperimentCreationStopped (progress returned false).
   std::int64_t create_experiment(const spec::ExperimentSpec& experiment,
-                                 std::string_view core_version);
+                                 std::string_view core_version,
+                                 const PointProgress& progress = {});
+  /// Deletes every experiment left with status accepting, with its points (in transactions
+  /// of kPointsPerTransaction rows); returns how many. For a coordinator's start, before it
+  /// accepts anything: an experiment that another connection is accepting right now would be
+  /// deleted too.
+  std::int64_t discard_accepting();
   /// Stores a batch in one transaction; a trial already stored (same experiment, point,
   /// trial) is ignored. Returns the number of rows newly stored.
   /// @throws std::runtime_error (and stores nothing of the batch) if a trial names an
@@ -131,15 +167,27 @@ class ResultStore {
   /// Records that trials [first_trial, first_trial + count) of a point failed for good.
   void record_failed_job(std::int64_t experiment_id, std::int64_t point, std::int64_t first_trial,
                          std::int64_t count, std::string_view error);
-  /// @throws std::invalid_argument for a status not listed above, std::runtime_error for an
-  ///         unknown experiment.
-  void set_status(std::int64_t experiment_id, std::string_view status);
+  /// Sets the status and its message (replacing the previous message, "" clears it).
+  /// @throws std::runtime_error for an unknown experiment.
+  void set_status(std::int64_t experiment_id, ExperimentStatus status,
+                  std::string_view message = "");
 
   std::vector<ExperimentRow> experiments();
   std::optional<ExperimentRow> experiment(std::int64_t id);
+  /// For `bikeofc run SPEC` to resume rather than redo: the newest experiment (highest id)
+  /// with this spec hash and core version whose status is queued, running or failed
+  /// (is_resumable: e.g. failed for lack of disk space). Never one that is accepting (never
+  /// acknowledged), done or cancelled.
+  std::optional<ExperimentRow> unfinished_experiment_with_hash(std::string_view spec_hash,
+                                                               std::string_view core_version);
   /// (point, trial) of every stored trial of an experiment, sorted; for resuming. A stored
   /// stability analysis counts as trial 0 of its point.
   std::vector<std::pair<std::int64_t, std::int64_t>> stored_trial_keys(std::int64_t experiment_id);
+  /// As above for the points in [point_begin, point_end) only, so that resuming a large
+  /// experiment can go through its keys a range at a time.
+  std::vector<std::pair<std::int64_t, std::int64_t>> stored_trial_keys(std::int64_t experiment_id,
+                                                                       std::int64_t point_begin,
+                                                                       std::int64_t point_end);
   /// Every point of the experiment in index order, also those without stored trials
   /// (trials = 0, NaN aggregates). The same numbers as the point_summary view.
   std::vector<PointSummary> point_summaries(std::int64_t experiment_id);

@@ -1,0 +1,87 @@
+#include "schema_migration.hpp"
+
+#include <stdexcept>
+#include <string>
+
+#include "bikeofc/storage/result_store.hpp"
+
+namespace bikeofc::storage::detail {
+extern const std::string_view kResultsSchemaSql;  // schemas/results.sql, embedded by CMake
+
+namespace {
+
+std::int64_t user_version(Connection& connection) {
+  auto row = connection.cached("PRAGMA user_version");
+  row->step();
+  return row->column_int64(0);
+}
+
+// Foreign keys off and the legacy ALTER TABLE RENAME while the experiments table is rebuilt:
+// with them, renaming the old table does not rewrite the references of points, trials'
+// triggers and the views to the old name, and dropping it cascades nothing. Restored on every
+// exit, also by an exception.
+class RebuildPragmas {
+ public:
+  explicit RebuildPragmas(Connection& connection) : connection_(connection) {
+    connection_.execute_script("PRAGMA foreign_keys = OFF; PRAGMA legacy_alter_table = ON;");
+  }
+  ~RebuildPragmas() {
+    try {
+      connection_.execute_script("PRAGMA legacy_alter_table = OFF; PRAGMA foreign_keys = ON;");
+    } catch (...) {
+      // Only fails on a broken connection, which the caller's next statement reports.
+    }
+  }
+  RebuildPragmas(const RebuildPragmas&) = delete;
+  RebuildPragmas& operator=(const RebuildPragmas&) = delete;
+
+ private:
+  Connection& connection_;
+};
+
+// Version 4: experiments.status may be 'accepting', and experiments.status_message. SQLite
+// cannot change a CHECK constraint in place, so the table is rebuilt (the procedure of
+// https://sqlite.org/lang_altertable.html#otheralter): the old one renamed, the new one made
+// by the schema file itself (so the DDL exists once), the rows copied, the old one dropped.
+void migrate_3_to_4(Connection& connection) {
+  connection.execute_script(
+      "ALTER TABLE experiments RENAME TO experiments_v3;"
+      "DROP INDEX experiments_by_hash;"  // moved with the renamed table; the schema remakes it
+      "DROP VIEW experiment_progress;");  // gained a column
+  connection.execute_script(kResultsSchemaSql);  // every other object exists: IF NOT EXISTS
+  connection.execute_script(
+      "INSERT INTO experiments (id, name, status, spec_json, spec_hash, core_version, axes_json, "
+      "seed, kind, trials_per_point, trials_total, trials_done, created_at, updated_at) "
+      "SELECT id, name, status, spec_json, spec_hash, core_version, axes_json, seed, kind, "
+      "trials_per_point, trials_total, trials_done, created_at, updated_at FROM experiments_v3;"
+      "DROP TABLE experiments_v3;");
+}
+
+}  // namespace
+
+void migrate_to_current(Connection& connection) {
+  const std::int64_t found = user_version(connection);
+  if (found < kOldestMigratedSchemaVersion || found >= kResultSchemaVersion) return;
+  RebuildPragmas pragmas(connection);
+  Transaction transaction(connection);
+  std::int64_t version = user_version(connection);  // another process may have migrated it
+  if (version == 3) {
+    migrate_3_to_4(connection);
+    version = user_version(connection);
+  }
+  if (version != kResultSchemaVersion) {
+    throw std::logic_error("result database '" + connection.path() + "': migration ended at version " +
+                           std::to_string(version));
+  }
+  {
+    auto violations = connection.cached("PRAGMA foreign_key_check");
+    if (violations->step()) {
+      throw std::runtime_error("result database '" + connection.path() + "': migration to schema version " +
+                               std::to_string(kResultSchemaVersion) + " would break a foreign key in table " +
+                               violations->column_text(0) + "; the file is unchanged");
+    }
+  }
+  transaction.commit();
+}
+
+}  // namespace bikeofc::storage::detail

@@ -38,7 +38,7 @@ void print_table(const nlohmann::json& experiments, std::ostream& out) {
 }
 
 nlohmann::json experiment_status_from_database(const std::string& database_path, std::int64_t id) {
-  storage::ResultStore store(database_path);
+  storage::ResultStore store(database_path, storage::OpenMode::read_only);
   nlohmann::json list = nlohmann::json::array();
   for (const storage::ExperimentRow& row : store.experiments()) {
     if (id != 0 && row.id != id) continue;

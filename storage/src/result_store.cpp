@@ -261,6 +261,10 @@ struct ResultStore::Impl {
                                  "': cannot use WAL mode (journal_mode is " + journal + ")");
       }
     }
+    // No journal_size_limit: the WAL keeps the size it reached, so on a full disk a small
+    // write (set_status after a failed batch) reuses its frames instead of needing new space.
+    // A checkpoint that finds no room for the database file to grow fails quietly (the
+    // automatic one) and loses nothing: the rows stay in the WAL (tests/storage/disk_full_test).
     connection.execute_script("PRAGMA synchronous = NORMAL; PRAGMA cache_size = -65536;");
     detail::migrate_to_current(connection);  // a no-op for a new file or a current one
     // Two processes may open a new file at once: the immediate transaction serialises them

@@ -164,5 +164,26 @@ TEST_F(DiskFullTest, CheckpointOnAFullDiskLosesNoCommittedRow) {
   EXPECT_EQ(query_text(path_, "PRAGMA integrity_check"), "ok");
 }
 
+TEST_F(DiskFullTest, ExperimentThatDoesNotFitIsNeitherAcknowledgedNorLeftBehindOnceThereIsSpace) {
+  ResultStore store(path_);
+  const auto small = store.create_experiment(testing_support::speed_sweep(3, 10), "0.1.0");
+  const auto big = testing_support::speed_sweep(50000, 1, "big");  // points of ~1 KB each
+  try {
+    store.create_experiment(big, "0.1.0");
+    FAIL() << "50,000 points fitted on 2 MB";
+  } catch (const StorageUnavailable& error) {
+    EXPECT_EQ(error.problem(), StorageProblem::disk_full);
+    EXPECT_NE(std::string(error.what()).find("cannot store the points of experiment"), std::string::npos)
+        << error.what();
+  }
+  EXPECT_FALSE(store.unfinished_experiment_with_hash(big.hash, "0.1.0").has_value());
+  EXPECT_EQ(query_text(path_, "PRAGMA integrity_check"), "ok");
+  grow_disk("size=64m");
+  store.discard_accepting();  // whatever the full disk kept create_experiment from removing
+  ASSERT_EQ(store.experiments().size(), 1u);
+  EXPECT_EQ(store.experiments()[0].id, small);
+  EXPECT_EQ(query_text(path_, "SELECT COUNT(*) FROM points"), "3");
+}
+
 }  // namespace
 }  // namespace bikeofc::storage

@@ -9,8 +9,9 @@
 #include <bit>
 #include <cmath>
 #include <filesystem>
-#include <random>
 #include <set>
+
+#include "storage_test_support.hpp"
 
 namespace bikeofc::storage {
 namespace {
@@ -18,29 +19,11 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-// A fresh directory per test, removed afterwards even when the test fails.
 class ResultStoreTest : public testing::Test {
  protected:
-  void SetUp() override {
-    const auto* info = testing::UnitTest::GetInstance()->current_test_info();
-    std::random_device random;
-    directory_ = fs::temp_directory_path() /
-                 ("bikeofc-storage-" + std::string(info->name()) + "-" + std::to_string(random()));
-    fs::create_directories(directory_);
-    path_ = (directory_ / "results.db").string();
-  }
-  void TearDown() override {
-    std::error_code ignored;
-    fs::remove_all(directory_, ignored);
-  }
-
   static spec::ExperimentSpec speed_sweep(int points = 3, int trials = 10,
                                           const std::string& name = "speed") {
-    return spec::parse_experiment(
-        json{{"name", name},
-             {"model", "sdp"},
-             {"trials", trials},
-             {"sweep", {{"speed_fraction", {{"linspace", {0.9, 1.1, points}}}}}}});
+    return testing_support::speed_sweep(points, trials, name);
   }
 
   static StoredTrial trial(std::int64_t experiment, std::int64_t point, std::int64_t index,
@@ -86,8 +69,9 @@ class ResultStoreTest : public testing::Test {
     return value;
   }
 
-  fs::path directory_;
-  std::string path_;
+  testing_support::TemporaryDirectory temporary_;  // removed afterwards, also after a failure
+  const fs::path& directory_ = temporary_.path();
+  std::string path_ = (directory_ / "results.db").string();
 };
 
 std::uint64_t bits(double value) { return std::bit_cast<std::uint64_t>(value); }
@@ -455,22 +439,24 @@ spec::ExperimentSpec stability_sweep() {
 }
 
 StoredStability analysis(std::int64_t experiment, std::int64_t point, bool continuous) {
-  StoredStability row;
-  row.experiment_id = experiment;
-  row.point = point;
-  row.stability.sampled = {1.0 - 0.1 / 3.0, true, 0, 0, 0.01, 84};
-  row.stability.has_continuous = continuous;
+  core::PointStability stability;
+  stability.sampled = {1.0 - 0.1 / 3.0, true, 0, 0, 0.01, 84};
+  stability.has_continuous = continuous;
   if (continuous) {
-    row.stability.spectral_abscissa = -1.0 / 7.0;
-    row.stability.rightmost_frequency = 6.5;
-    row.stability.continuous_stable = true;
-    row.stability.residual = 1e-17;
+    stability.spectral_abscissa = -1.0 / 7.0;
+    stability.rightmost_frequency = 6.5;
+    stability.continuous_stable = true;
+    stability.residual = 1e-17;
   }
-  row.worker = "w";
-  row.run_seconds = 0.002;
-  row.core_version = "0.1.0";
-  row.build_flags = "flags";
-  return row;
+  // Strings initialised rather than assigned: GCC 12 at -O3 warns falsely (-Wrestrict) about
+  // assigning these short literals.
+  return StoredStability{.experiment_id = experiment,
+                         .point = point,
+                         .stability = stability,
+                         .worker = "w",
+                         .run_seconds = 0.002,
+                         .core_version = "0.1.0",
+                         .build_flags = "flags"};
 }
 
 TEST_F(ResultStoreTest, StabilityRowsRoundTripAreStoredOnceAndCountAsDone) {

@@ -1,8 +1,8 @@
 file(GLOB BIKEOFC_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
 foreach(source ${BIKEOFC_BENCH_SOURCES})
   get_filename_component(name ${source} NAME_WE)
-  # The SQLite ingest benchmark needs the result store; skip it in a tree without one.
-  if(name STREQUAL "ingest_bench" AND NOT TARGET bikeofc_storage)
+  # The SQLite benchmarks need the result store; skip them in a tree without one.
+  if(name MATCHES "^(ingest|create_experiment)_bench$" AND NOT TARGET bikeofc_storage)
     continue()
   endif()
   add_executable(${name} ${source})

@@ -53,8 +53,19 @@ void migrate_3_to_4(Connection& connection) {
       "INSERT INTO experiments (id, name, status, spec_json, spec_hash, core_version, axes_json, "
       "seed, kind, trials_per_point, trials_total, trials_done, created_at, updated_at) "
       "SELECT id, name, status, spec_json, spec_hash, core_version, axes_json, seed, kind, "
-      "trials_per_point, trials_total, trials_done, created_at, updated_at FROM experiments_v3;"
-      "DROP TABLE experiments_v3;");
+      "trials_per_point, trials_total, trials_done, created_at, updated_at FROM experiments_v3");
+  // Every row copied with its id, so that points, trials and failed jobs still have their
+  // experiment (cheaper than PRAGMA foreign_key_check over millions of trials).
+  {
+    auto missing = connection.cached(
+        "SELECT COUNT(*) FROM experiments_v3 o WHERE NOT EXISTS (SELECT 1 FROM experiments e WHERE e.id = o.id)");
+    missing->step();
+    if (missing->column_int64(0) != 0) {
+      throw std::runtime_error("result database '" + connection.path() + "': migration to schema version 4 lost " +
+                               std::to_string(missing->column_int64(0)) + " experiments; the file is unchanged");
+    }
+  }
+  connection.execute_script("DROP TABLE experiments_v3");
 }
 
 }  // namespace
@@ -72,14 +83,6 @@ void migrate_to_current(Connection& connection) {
   if (version != kResultSchemaVersion) {
     throw std::logic_error("result database '" + connection.path() + "': migration ended at version " +
                            std::to_string(version));
-  }
-  {
-    auto violations = connection.cached("PRAGMA foreign_key_check");
-    if (violations->step()) {
-      throw std::runtime_error("result database '" + connection.path() + "': migration to schema version " +
-                               std::to_string(kResultSchemaVersion) + " would break a foreign key in table " +
-                               violations->column_text(0) + "; the file is unchanged");
-    }
   }
   transaction.commit();
 }

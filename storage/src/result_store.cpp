@@ -588,6 +588,7 @@ void ResultStore::set_status(std::int64_t experiment_id, ExperimentStatus status
   impl_->require_writable("set_status");
   saying_what_failed("cannot set experiment " + std::to_string(experiment_id) + " " + std::string(to_string(status)),
                      [&] {
+                       Transaction transaction(impl_->connection);
                        auto update = impl_->connection.cached(
                            "UPDATE experiments SET status = ?, status_message = ?, updated_at = ? WHERE id = ?");
                        update->bind(1, to_string(status));
@@ -595,6 +596,7 @@ void ResultStore::set_status(std::int64_t experiment_id, ExperimentStatus status
                        update->bind(3, utc_now());
                        update->bind(4, experiment_id);
                        update->step();
+                       transaction.commit();
                      });
   if (impl_->connection.changes() == 0) {
     throw std::runtime_error("no experiment " + std::to_string(experiment_id));

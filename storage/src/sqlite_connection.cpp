@@ -146,7 +146,18 @@ StatementUse Connection::cached(const std::string& sql) {
 std::int64_t Connection::changes() const { return sqlite3_changes64(db_); }
 std::int64_t Connection::last_insert_id() const { return sqlite3_last_insert_rowid(db_); }
 
+void Connection::require_file_in_place() {
+  int moved = 0;
+  if (sqlite3_file_control(db_, "main", SQLITE_FCNTL_HAS_MOVED, &moved) == SQLITE_OK && moved != 0) {
+    throw StorageUnavailable(StorageProblem::read_only,
+                             "result database '" + path_ +
+                                 "' was deleted or replaced since it was opened: it cannot be written (rows stored "
+                                 "into it would be lost)");
+  }
+}
+
 Transaction::Transaction(Connection& connection) : connection_(connection) {
+  connection_.require_file_in_place();
   connection_.cached("BEGIN IMMEDIATE")->step();
 }
 

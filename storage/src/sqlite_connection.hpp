@@ -71,6 +71,9 @@ class Connection {
   void execute_script(std::string_view sql);
   /// The prepared statement for `sql`, prepared once per connection and reused.
   StatementUse cached(const std::string& sql);
+  /// SQLite writes on into a database file that was deleted or renamed while open, and the
+  /// rows are lost with the last descriptor. @throws StorageUnavailable (read_only) if so.
+  void require_file_in_place();
   std::int64_t changes() const;
   std::int64_t last_insert_id() const;
   const std::string& path() const { return path_; }
@@ -81,7 +84,8 @@ class Connection {
   std::unordered_map<std::string, std::unique_ptr<Statement>> statements_;
 };
 
-/// BEGIN IMMEDIATE ... COMMIT; rolls back unless commit() was called.
+/// BEGIN IMMEDIATE ... COMMIT; rolls back unless commit() was called. Checks first that the
+/// file is still in place (Connection::require_file_in_place).
 class Transaction {
  public:
   explicit Transaction(Connection& connection);

@@ -185,5 +185,24 @@ TEST_F(DiskFullTest, ExperimentThatDoesNotFitIsNeitherAcknowledgedNorLeftBehindO
   EXPECT_EQ(query_text(path_, "SELECT COUNT(*) FROM points"), "3");
 }
 
+TEST(StorageUnavailableTest, DatabaseFileDeletedUnderARunningStoreIsReportedAsReadOnlyNamingIt) {
+  // Someone removes the file while the coordinator runs: SQLite would write on into the
+  // unlinked file, and the rows would be lost with it.
+  testing_support::TemporaryDirectory directory;
+  const std::string path = (directory.path() / "results.db").string();
+  ResultStore store(path);
+  const auto id = store.create_experiment(testing_support::speed_sweep(), "0.1.0");
+  std::filesystem::remove(path);
+  try {
+    store.insert_trials(std::vector{make_trial(id, 0, 0)});
+    FAIL() << "stored into a deleted file";
+  } catch (const StorageUnavailable& error) {
+    EXPECT_EQ(error.problem(), StorageProblem::read_only) << error.what();
+    EXPECT_NE(std::string(error.what()).find("'" + path + "' was deleted or replaced since it was opened"),
+              std::string::npos)
+        << error.what();
+  }
+}
+
 }  // namespace
 }  // namespace bikeofc::storage

@@ -126,7 +126,7 @@ enum class OpenMode {
 class ResultStore {
  public:
   /// Every method that writes may throw StorageUnavailable (a full disk, an I/O error, a
-  /// read-only file): its transaction is then rolled back whole, the file stays intact, and
+  /// read-only file, a file deleted or replaced while open): its transaction is then rolled back whole, the file stays intact, and
   /// the same ResultStore works again once the cause is gone.
 
   /// Opens or creates the database and applies the schema. @throws std::runtime_error.

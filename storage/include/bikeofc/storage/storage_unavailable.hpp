@@ -14,7 +14,8 @@ namespace bikeofc::storage {
 enum class StorageProblem {
   disk_full,  // SQLITE_FULL: "the disk holding FILE is full"
   io_error,   // SQLITE_IOERR_*, SQLITE_CANTOPEN after the open (e.g. a vanished directory)
-  read_only,  // SQLITE_READONLY_*: the file or its directory cannot be written
+  read_only,  // SQLITE_READONLY_*: the file or its directory cannot be written; or the file
+              // was deleted or replaced while open (writing on would lose the rows)
 };
 
 std::string_view to_string(StorageProblem problem);

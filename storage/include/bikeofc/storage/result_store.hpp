@@ -126,14 +126,16 @@ enum class OpenMode {
 class ResultStore {
  public:
   /// Every method that writes may throw StorageUnavailable (a full disk, an I/O error, a
-  /// read-only file, a file deleted or replaced while open): its transaction is then rolled back whole, the file stays intact, and
-  /// the same ResultStore works again once the cause is gone.
+  /// read-only file, a file deleted or replaced while open): its transaction is then rolled
+  /// back whole, the file stays intact, and the same ResultStore works again once the cause
+  /// is gone.
 
   /// Opens or creates the database and applies the schema. @throws std::runtime_error.
   explicit ResultStore(const std::string& path);
   /// Addition: as above with an open mode; read_only never creates or writes the file.
-  /// @throws std::runtime_error if the file is missing (read_only), cannot be opened, or is
-  ///         not a bikeofc database of schema version kResultSchemaVersion.
+  /// @throws std::runtime_error if the file is missing (read_only; "result database 'FILE'
+  ///         does not exist"), cannot be opened, or is not a bikeofc database of schema
+  ///         version 3 (read as it is, or migrated when read_write) or kResultSchemaVersion.
   ResultStore(const std::string& path, OpenMode mode);
   ~ResultStore();
   ResultStore(const ResultStore&) = delete;
@@ -156,6 +158,8 @@ class ResultStore {
   std::int64_t discard_accepting();
   /// Stores a batch in one transaction; a trial already stored (same experiment, point,
   /// trial) is ignored. Returns the number of rows newly stored.
+  /// Adds the newly stored rows to experiments.trials_done in the same transaction, so that
+  /// progress counts rows stored, never rows received.
   /// @throws std::runtime_error (and stores nothing of the batch) if a trial names an
   ///         experiment or point that does not exist.
   std::int64_t insert_trials(std::span<const StoredTrial> trials);

@@ -30,6 +30,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bikeofc/core/build_info.hpp"
 #include "bikeofc/protocol/child_process.hpp"
 #include "bikeofc/protocol/coordinator_client.hpp"
 #include "bikeofc/protocol/deployment.hpp"
@@ -279,24 +280,18 @@ void request_resume(protocol::CoordinatorClient& client, std::int64_t id) {
 
 /// The stored experiments this run continues instead of submitting again: for each
 /// experiment of the file, the newest unfinished one in the database with the same spec
-/// hash (none when the database does not exist yet).
+/// hash and core version (ResultStore::unfinished_experiment_with_hash); none when the
+/// database does not exist yet. A file holding one experiment twice continues it once.
 std::vector<std::optional<storage::ExperimentRow>> unfinished_matches(const std::vector<spec::ExperimentSpec>& experiments,
                                                                       const std::string& database_path) {
   std::vector<std::optional<storage::ExperimentRow>> matches(experiments.size());
   std::error_code error;
   if (!std::filesystem::exists(database_path, error)) return matches;
   storage::ResultStore store(database_path, storage::OpenMode::read_only);
-  std::set<std::int64_t> taken;  // a file may hold the same experiment twice: match each once
+  std::set<std::int64_t> taken;
   for (std::size_t i = 0; i < experiments.size(); ++i) {
-    const auto rows = store.experiments();
-    for (auto row = rows.rbegin(); row != rows.rend(); ++row) {
-      const bool unfinished = row->status != "done" && row->status != "cancelled";
-      if (unfinished && row->spec_hash == experiments[i].hash && !taken.contains(row->id)) {
-        matches[i] = *row;
-        taken.insert(row->id);
-        break;
-      }
-    }
+    auto row = store.unfinished_experiment_with_hash(experiments[i].hash, core::core_version());
+    if (row && taken.insert(row->id).second) matches[i] = std::move(row);
   }
   return matches;
 }
@@ -320,10 +315,13 @@ void run(const RunOptions& options) {
       continue;
     }
     const storage::ExperimentRow& row = *resumed[i];
-    std::cerr << "bikeofc run: continuing experiment " << row.id << " (" << row.name << ", " << row.status << ", "
+    std::cerr << "bikeofc run: continuing experiment " << row.id << " (" << row.name << ", "
+              << storage::to_string(row.status) << ", "
               << row.trials_done << "/" << row.trials_total << " trials stored); --new runs a fresh copy\n";
     // Queued and running experiments resume when the coordinator starts; others on request.
-    if (row.status != "queued" && row.status != "running") request_resume(services.client(), row.id);
+    if (row.status != storage::ExperimentStatus::queued && row.status != storage::ExperimentStatus::running) {
+      request_resume(services.client(), row.id);
+    }
     ids.insert(row.id);
   }
   if (!to_submit.empty()) {
@@ -355,7 +353,9 @@ void resume(const RunOptions& options, std::int64_t id) {
     storage::ResultStore store(options.database_path, storage::OpenMode::read_only);
     const auto row = store.experiment(id);
     if (!row) throw UsageError("no experiment " + std::to_string(id) + " in " + options.database_path);
-    if (row->status == "done") throw UsageError("experiment " + std::to_string(id) + " is done already");
+    if (row->status == storage::ExperimentStatus::done) {
+      throw UsageError("experiment " + std::to_string(id) + " is done already");
+    }
   }
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);

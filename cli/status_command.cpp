@@ -66,13 +66,13 @@ void print_notes(const nlohmann::json& experiments, const nlohmann::json& coordi
 }
 
 nlohmann::json experiment_status_from_database(const std::string& database_path, std::int64_t id) {
-  storage::ResultStore store(database_path);
+  storage::ResultStore store(database_path, storage::OpenMode::read_only);
   nlohmann::json list = nlohmann::json::array();
   for (const storage::ExperimentRow& row : store.experiments()) {
     if (id != 0 && row.id != id) continue;
     list.push_back({{"id", row.id},
                     {"name", row.name},
-                    {"status", row.status},
+                    {"status", storage::to_string(row.status)},
                     {"trials_done", row.trials_done},
                     {"trials_total", row.trials_total},
                     {"trials_failed", row.trials_failed},

@@ -22,7 +22,9 @@
 #include "bikeofc/protocol/endpoints.hpp"
 #include "bikeofc/protocol/process_identity.hpp"
 #include "bikeofc/protocol/service_log.hpp"
+#include "bikeofc/storage/database_lock.hpp"
 #include "bikeofc/storage/result_store.hpp"
+#include "bikeofc/storage/storage_unavailable.hpp"
 #include "experiment_intake.hpp"
 
 namespace bikeofc::coordinator {
@@ -30,6 +32,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 using nlohmann::json;
+using storage::ExperimentStatus;
 using protocol::JobAssignment;
 using protocol::JobResult;
 using protocol::Reply;
@@ -72,7 +75,7 @@ struct Experiment {
   std::int64_t trials_stored = 0;  // rows in the database: progress counts these only
   std::int64_t trials_failed = 0;
   double estimated_trial_seconds = 1e-3;
-  bool started = false;           // status set to "running"
+  bool started = false;           // status set to running
   std::optional<std::string> failure;  // failed for good (e.g. the disk is full)
   bool failure_persisted = false;
   Clock::time_point since = Clock::now();
@@ -128,6 +131,7 @@ class Coordinator {
   explicit Coordinator(const CoordinatorOptions& options, const std::atomic<bool>& stop)
       : options_(options),
         stop_(stop),
+        database_lock_(options.database_path),
         coordinator_id_("coordinator-" + protocol::host_name() + "-" + std::to_string(getpid()) + "-" +
                         protocol::random_hex(8)),
         core_version_(options.core_version_override.empty() ? core::core_version()
@@ -189,8 +193,12 @@ class Coordinator {
   // ---- experiments ------------------------------------------------------------------
 
   void resume_unfinished() {
+    // An experiment left half accepted by a crash was never acknowledged: it goes.
+    if (const std::int64_t discarded = store_.discard_accepting(); discarded > 0) {
+      log("discarded " + std::to_string(discarded) + " experiment(s) whose acceptance was interrupted");
+    }
     for (const storage::ExperimentRow& row : store_.experiments()) {
-      if (row.status != "queued" && row.status != "running") continue;
+      if (row.status != ExperimentStatus::queued && row.status != ExperimentStatus::running) continue;
       try {
         start_experiment(row);
       } catch (const std::exception& error) {
@@ -235,12 +243,7 @@ class Coordinator {
 
   std::vector<std::pair<std::int64_t, std::int64_t>> stored_keys(std::int64_t id, std::int64_t begin,
                                                                  std::int64_t end) {
-    // TODO(merge storage-integrity): store_.stored_trial_keys(id, begin, end)
-    std::vector<std::pair<std::int64_t, std::int64_t>> keys;
-    for (const auto& key : store_.stored_trial_keys(id)) {
-      if (key.first >= begin && key.first < end) keys.push_back(key);
-    }
-    return keys;
+    return store_.stored_trial_keys(id, begin, end);
   }
 
   /// Keeps enough jobs queued for every slot and a margin, planning them lazily, oldest
@@ -271,7 +274,7 @@ class Coordinator {
         ++it;
         continue;
       }
-      const std::string status = experiment.trials_failed > 0 ? "failed" : "done";
+      const ExperimentStatus status = experiment.trials_failed > 0 ? ExperimentStatus::failed : ExperimentStatus::done;
       try {
         store_.set_status(experiment.id, status);
       } catch (const std::exception& error) {
@@ -279,7 +282,8 @@ class Coordinator {
         ++it;
         continue;
       }
-      log("experiment " + std::to_string(experiment.id) + " (" + experiment.spec.name + ") " + status + ": " +
+      log("experiment " + std::to_string(experiment.id) + " (" + experiment.spec.name + ") " +
+          std::string(storage::to_string(status)) + ": " +
           std::to_string(experiment.trials_stored) + " trials stored, " + std::to_string(experiment.trials_failed) +
           " failed, " + std::to_string(static_cast<long long>(seconds_since(experiment.since) * 1000)) + " ms");
       it = experiments_.erase(it);
@@ -304,7 +308,7 @@ class Coordinator {
     for (auto& [id, experiment] : experiments_) {
       if (!experiment->failure || experiment->failure_persisted) continue;
       try {
-        store_.set_status(id, "failed");
+        store_.set_status(id, ExperimentStatus::failed, *experiment->failure);
         experiment->failure_persisted = true;
       } catch (const std::exception&) {
         // Left for the next attempt.
@@ -464,7 +468,7 @@ class Coordinator {
       if (!experiment->started) {
         experiment->started = true;
         try {
-          store_.set_status(experiment->id, "running");
+          store_.set_status(experiment->id, ExperimentStatus::running);
         } catch (const std::exception& error) {
           log(std::string("cannot mark the experiment running: ") + error.what());
         }
@@ -716,12 +720,13 @@ class Coordinator {
       const auto row = store_.experiment(id);
       if (!row) throw std::invalid_argument("no experiment " + std::to_string(id));
       throw std::invalid_argument("experiment " + std::to_string(id) + " is " +
-                                  (experiment ? std::string("failed") : row->status) + ", not running");
+                                  std::string(storage::to_string(experiment ? ExperimentStatus::failed : row->status)) +
+                                  ", not running");
     }
     flush();
     scheduler_.drop_experiment(id);
     buffer_.discard(id);
-    store_.set_status(id, "cancelled");
+    store_.set_status(id, ExperimentStatus::cancelled);
     const std::int64_t done = experiment->trials_stored;
     // Outstanding jobs finish on their workers; their results are refused on arrival.
     experiments_.erase(id);
@@ -734,9 +739,14 @@ class Coordinator {
     }
     const auto row = store_.experiment(id);
     if (!row) throw std::invalid_argument("no experiment " + std::to_string(id));
-    if (row->status == "done") throw std::invalid_argument("experiment " + std::to_string(id) + " is done");
+    if (row->status == ExperimentStatus::done) {
+      throw std::invalid_argument("experiment " + std::to_string(id) + " is done");
+    }
+    if (row->status == ExperimentStatus::accepting) {
+      throw std::invalid_argument("experiment " + std::to_string(id) + " was never accepted");
+    }
     experiments_.erase(id);
-    store_.set_status(id, "queued");  // throws if the disk is still full: say so, change nothing
+    store_.set_status(id, ExperimentStatus::queued);  // throws if the disk is still full: say so, change nothing
     auto stored = *store_.experiment(id);
     start_experiment(stored);
     return json{{"resumed", id}, {"trials_stored", stored.trials_done}, {"trials_total", stored.trials_total}}.dump();
@@ -748,7 +758,7 @@ class Coordinator {
       if (id != 0 && row.id != id) continue;
       json entry{{"id", row.id},
                  {"name", row.name},
-                 {"status", row.status},
+                 {"status", storage::to_string(row.status)},
                  {"trials_done", row.trials_done},
                  {"trials_total", row.trials_total},
                  {"trials_failed", row.trials_failed},
@@ -760,9 +770,11 @@ class Coordinator {
         entry["trials_failed"] = live->trials_failed;
         entry["rate"] = live->rate();
         if (live->failure) {
-          entry["status"] = "failed";
+          entry["status"] = storage::to_string(ExperimentStatus::failed);
           entry["message"] = *live->failure;
         }
+      } else if (!row.status_message.empty()) {
+        entry["message"] = row.status_message;
       } else if (auto why = not_resumable_.find(row.id); why != not_resumable_.end()) {
         entry["message"] = why->second;
       }
@@ -832,6 +844,7 @@ class Coordinator {
 
   const CoordinatorOptions options_;
   const std::atomic<bool>& stop_;
+  storage::DatabaseLock database_lock_;  // first: a second coordinator on this file stops here
   const std::string coordinator_id_;
   const std::string core_version_;
   storage::ResultStore store_;

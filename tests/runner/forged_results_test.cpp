@@ -30,7 +30,7 @@ TEST(RunnerIntegrity, ForgedResultsAreNeverStored) {
   ASSERT_TRUE(wait_until(
       [&] {
         const auto row = read_experiment(database, 1);
-        return row && row->status == "done";
+        return row && row->status == storage::ExperimentStatus::done;
       },
       seconds(120)))
       << harness.read_log("coordinator.log");

@@ -45,7 +45,7 @@ std::int64_t stored_trials(const std::string& database, std::int64_t id) {
 
 bool has_status(const std::string& database, std::int64_t id, const std::string& status) {
   const auto row = read_experiment(database, id);
-  return row && row->status == status;
+  return row && storage::to_string(row->status) == status;
 }
 
 std::vector<TrialRow> reference_rows(RunnerHarness& harness, const std::string& spec_path, const std::string& db_name) {

@@ -9,8 +9,9 @@
 #include <bit>
 #include <cmath>
 #include <filesystem>
-#include <random>
 #include <set>
+
+#include "storage_test_support.hpp"
 
 namespace bikeofc::storage {
 namespace {
@@ -18,29 +19,11 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-// A fresh directory per test, removed afterwards even when the test fails.
 class ResultStoreTest : public testing::Test {
  protected:
-  void SetUp() override {
-    const auto* info = testing::UnitTest::GetInstance()->current_test_info();
-    std::random_device random;
-    directory_ = fs::temp_directory_path() /
-                 ("bikeofc-storage-" + std::string(info->name()) + "-" + std::to_string(random()));
-    fs::create_directories(directory_);
-    path_ = (directory_ / "results.db").string();
-  }
-  void TearDown() override {
-    std::error_code ignored;
-    fs::remove_all(directory_, ignored);
-  }
-
   static spec::ExperimentSpec speed_sweep(int points = 3, int trials = 10,
                                           const std::string& name = "speed") {
-    return spec::parse_experiment(
-        json{{"name", name},
-             {"model", "sdp"},
-             {"trials", trials},
-             {"sweep", {{"speed_fraction", {{"linspace", {0.9, 1.1, points}}}}}}});
+    return testing_support::speed_sweep(points, trials, name);
   }
 
   static StoredTrial trial(std::int64_t experiment, std::int64_t point, std::int64_t index,
@@ -86,8 +69,9 @@ class ResultStoreTest : public testing::Test {
     return value;
   }
 
-  fs::path directory_;
-  std::string path_;
+  testing_support::TemporaryDirectory temporary_;  // removed afterwards, also after a failure
+  const fs::path& directory_ = temporary_.path();
+  std::string path_ = (directory_ / "results.db").string();
 };
 
 std::uint64_t bits(double value) { return std::bit_cast<std::uint64_t>(value); }
@@ -301,7 +285,8 @@ TEST_F(ResultStoreTest, ExperimentRowDescribesTheSpec) {
   const auto row = store.experiment(id);
   ASSERT_TRUE(row.has_value());
   EXPECT_EQ(row->name, "window");
-  EXPECT_EQ(row->status, "queued");
+  EXPECT_EQ(row->status, ExperimentStatus::queued);
+  EXPECT_EQ(row->status_message, "");
   EXPECT_EQ(row->spec_hash, spec.hash);
   EXPECT_EQ(json::parse(row->spec_json), spec.document);
   EXPECT_EQ(row->core_version, "0.1.0");
@@ -317,10 +302,10 @@ TEST_F(ResultStoreTest, ExperimentRowDescribesTheSpec) {
 TEST_F(ResultStoreTest, StatusChangesAndUnknownStatusIsRefused) {
   ResultStore store(path_);
   const auto id = store.create_experiment(speed_sweep(), "0.1.0");
-  store.set_status(id, "running");
-  EXPECT_EQ(store.experiment(id)->status, "running");
-  EXPECT_THROW(store.set_status(id, "paused"), std::invalid_argument);
-  EXPECT_THROW(store.set_status(id + 5, "done"), std::runtime_error);
+  store.set_status(id, ExperimentStatus::running);
+  EXPECT_EQ(store.experiment(id)->status, ExperimentStatus::running);
+  EXPECT_THROW(experiment_status_from_string("paused"), std::invalid_argument);
+  EXPECT_THROW(store.set_status(id + 5, ExperimentStatus::done), std::runtime_error);
 }
 
 TEST_F(ResultStoreTest, FailedJobsCountTheirTrialsOnce) {
@@ -359,11 +344,11 @@ TEST_F(ResultStoreTest, ReopeningTheFileKeepsEverything) {
     ResultStore store(path_);
     id = store.create_experiment(speed_sweep(), "0.1.0");
     store.insert_trials(std::vector{trial(id, 0, 0), trial(id, 1, 0, true)});
-    store.set_status(id, "done");
+    store.set_status(id, ExperimentStatus::done);
   }
   ResultStore reopened(path_);
   ASSERT_TRUE(reopened.experiment(id).has_value());
-  EXPECT_EQ(reopened.experiment(id)->status, "done");
+  EXPECT_EQ(reopened.experiment(id)->status, ExperimentStatus::done);
   EXPECT_EQ(reopened.experiment(id)->trials_done, 2);
   EXPECT_EQ(reopened.trials(id).size(), 2u);
   EXPECT_EQ(reopened.insert_trials(std::vector{trial(id, 0, 0)}), 0);  // still known
@@ -454,22 +439,24 @@ spec::ExperimentSpec stability_sweep() {
 }
 
 StoredStability analysis(std::int64_t experiment, std::int64_t point, bool continuous) {
-  StoredStability row;
-  row.experiment_id = experiment;
-  row.point = point;
-  row.stability.sampled = {1.0 - 0.1 / 3.0, true, 0, 0, 0.01, 84};
-  row.stability.has_continuous = continuous;
+  core::PointStability stability;
+  stability.sampled = {1.0 - 0.1 / 3.0, true, 0, 0, 0.01, 84};
+  stability.has_continuous = continuous;
   if (continuous) {
-    row.stability.spectral_abscissa = -1.0 / 7.0;
-    row.stability.rightmost_frequency = 6.5;
-    row.stability.continuous_stable = true;
-    row.stability.residual = 1e-17;
+    stability.spectral_abscissa = -1.0 / 7.0;
+    stability.rightmost_frequency = 6.5;
+    stability.continuous_stable = true;
+    stability.residual = 1e-17;
   }
-  row.worker = "w";
-  row.run_seconds = 0.002;
-  row.core_version = "0.1.0";
-  row.build_flags = "flags";
-  return row;
+  // Strings initialised rather than assigned: GCC 12 at -O3 warns falsely (-Wrestrict) about
+  // assigning these short literals.
+  return StoredStability{.experiment_id = experiment,
+                         .point = point,
+                         .stability = stability,
+                         .worker = "w",
+                         .run_seconds = 0.002,
+                         .core_version = "0.1.0",
+                         .build_flags = "flags"};
 }
 
 TEST_F(ResultStoreTest, StabilityRowsRoundTripAreStoredOnceAndCountAsDone) {

@@ -1,4 +1,4 @@
-// `bikeofc cancel ID [--domain N]`: the coordinator stops assigning the experiment's jobs
+// `bikeofc cancel ID [--deployment NAME] [--domain N]`: the deployment's coordinator stops assigning the experiment's jobs
 // and marks it cancelled (results of jobs still running are dropped). Exit 2 when there is
 // no such running experiment.
 
@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bikeofc/protocol/coordinator_client.hpp"
+#include "bikeofc/protocol/deployment_options.hpp"
 #include "commands.hpp"
 
 namespace bikeofc::cli {
@@ -14,16 +15,16 @@ namespace bikeofc::cli {
 void register_cancel_command(CLI::App& app) {
   struct Options {
     std::int64_t id = 0;
-    int domain = 0;
+    protocol::DeploymentOptions deployment;
     double timeout = 20.0;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("cancel", "Cancel a running experiment");
   command->add_option("ID", options->id, "Experiment id")->required()->check(CLI::PositiveNumber);
-  command->add_option("--domain", options->domain, "DDS domain id of the coordinator")->check(CLI::Range(0, 232));
+  protocol::add_deployment_options(*command, options->deployment);
   command->add_option("--timeout", options->timeout, "Seconds to wait for the coordinator")->check(CLI::PositiveNumber);
   command->callback([options] {
-    protocol::CoordinatorClient client(options->domain);
+    protocol::CoordinatorClient client(protocol::resolve_deployment(options->deployment));
     const protocol::Reply reply =
         client.call(protocol::RequestKind::cancel, options->id, "",
                     std::chrono::milliseconds(static_cast<long long>(options->timeout * 1000)));

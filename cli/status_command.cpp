@@ -1,6 +1,7 @@
-// `bikeofc status [ID] [--domain N | --db FILE] [--format table|json]`: progress per
-// experiment. By default it asks the coordinator on the DDS domain (which also knows the
-// current rate and results not yet stored); with --db it reads the database, without DDS.
+// `bikeofc status [ID] [--deployment NAME] [--domain N | --db FILE] [--format table|json]`:
+// progress per experiment. By default it asks the deployment's coordinator
+// (protocol/deployment.hpp: how the deployment is found), which also knows the current
+// rate and results not yet stored; with --db it reads the database, without DDS.
 
 #include <cstdio>
 #include <iostream>
@@ -8,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bikeofc/protocol/coordinator_client.hpp"
+#include "bikeofc/protocol/deployment_options.hpp"
 #include "bikeofc/storage/result_store.hpp"
 #include "commands.hpp"
 #include "table_format.hpp"
@@ -59,7 +61,7 @@ nlohmann::json experiment_status_from_database(const std::string& database_path,
 void register_status_command(CLI::App& app) {
   struct Options {
     std::int64_t id = 0;
-    int domain = 0;
+    protocol::DeploymentOptions deployment;
     std::string database_path;
     std::string format = "table";
     double timeout = 20.0;
@@ -67,10 +69,10 @@ void register_status_command(CLI::App& app) {
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("status", "Progress of experiments (all, or one)");
   command->add_option("ID", options->id, "Experiment id (default: all)")->check(CLI::PositiveNumber);
-  auto* domain = command->add_option("--domain", options->domain, "Ask the coordinator on this DDS domain (default 0)")
-                     ->check(CLI::Range(0, 232));
+  const auto deployment = protocol::add_deployment_options(*command, options->deployment);
   command->add_option("--db", options->database_path, "Read this database instead of asking the coordinator")
-      ->excludes(domain);
+      ->excludes(deployment.deployment)
+      ->excludes(deployment.domain);
   command->add_option("--format", options->format, "table, or json (one object per line)")
       ->check(CLI::IsMember({"table", "json"}));
   command->add_option("--timeout", options->timeout, "Seconds to wait for the coordinator")->check(CLI::PositiveNumber);
@@ -80,7 +82,7 @@ void register_status_command(CLI::App& app) {
       experiments = experiment_status_from_database(options->database_path, options->id);
       if (options->id != 0 && experiments.empty()) throw UsageError("no experiment " + std::to_string(options->id));
     } else {
-      protocol::CoordinatorClient client(options->domain);
+      protocol::CoordinatorClient client(protocol::resolve_deployment(options->deployment));
       const protocol::Reply reply =
           client.call(protocol::RequestKind::status, options->id, "",
                       std::chrono::milliseconds(static_cast<long long>(options->timeout * 1000)));

@@ -1,5 +1,5 @@
-// `bikeofc submit SPEC.json [--domain N]`: validates the spec, sends it to the coordinator
-// running on the DDS domain, waits for its acknowledgement and prints the experiment ids
+// `bikeofc submit SPEC.json [--deployment NAME] [--domain N]`: validates the spec, sends it
+// to the deployment's coordinator (protocol/deployment.hpp: how the deployment is found), waits for its acknowledgement and prints the experiment ids
 // (one per line). A bad spec exits 2 before anything is sent; a spec the coordinator
 // refuses (it validates again) exits 2 with its message.
 
@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bikeofc/protocol/coordinator_client.hpp"
+#include "bikeofc/protocol/deployment_options.hpp"
 #include "bikeofc/spec/experiment_spec.hpp"
 #include "commands.hpp"
 
@@ -26,21 +27,21 @@ std::string read_spec_file(const std::string& path) {
 void register_submit_command(CLI::App& app) {
   struct Options {
     std::string spec_path;
-    int domain = 0;
+    protocol::DeploymentOptions deployment;
     double timeout = 20.0;
     bool skip_local_check = false;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("submit", "Submit an experiment spec to a running coordinator");
   command->add_option("SPEC", options->spec_path, "Experiment spec (JSON)")->required();
-  command->add_option("--domain", options->domain, "DDS domain id of the coordinator")->check(CLI::Range(0, 232));
+  protocol::add_deployment_options(*command, options->deployment);
   command->add_option("--timeout", options->timeout, "Seconds to wait for the coordinator")->check(CLI::PositiveNumber);
   // Testing only: lets the tests check that the coordinator validates what it receives.
   command->add_flag("--testing-skip-local-check", options->skip_local_check)->group("");
   command->callback([options] {
     const std::string text = read_spec_file(options->spec_path);
     if (!options->skip_local_check) spec::parse_spec_text(text);  // throws SpecInvalid: exit 2
-    protocol::CoordinatorClient client(options->domain);
+    protocol::CoordinatorClient client(protocol::resolve_deployment(options->deployment));
     const protocol::Reply reply =
         client.call(protocol::RequestKind::submit, 0, text,
                     std::chrono::milliseconds(static_cast<long long>(options->timeout * 1000)));

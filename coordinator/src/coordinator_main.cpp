@@ -1,9 +1,14 @@
-// bikeofc-coordinator --db FILE [--domain N]: the coordinator service
-// (coordinator_service.hpp). Stops cleanly on SIGTERM/SIGINT; unfinished experiments are
-// resumed by the next start on the same database.
-// Testing only: BIKEOFC_TESTING_CORE_VERSION=V makes it claim core version V.
+// bikeofc-coordinator --db FILE [--deployment NAME] [--domain N]: the coordinator service
+// (coordinator_service.hpp) of one deployment (protocol/deployment.hpp says how it is
+// found). Before serving it makes sure it is the deployment's only coordinator
+// (protocol/coordinator_presence.hpp): with another one live it exits 1, naming it.
+// Stops cleanly on SIGTERM/SIGINT; unfinished experiments are resumed by the next start
+// on the same database.
+// Testing only: BIKEOFC_TESTING_CORE_VERSION=V makes it claim core version V;
+// BIKEOFC_TESTING_ALLOW_SECOND_COORDINATOR=1 makes it start beside another coordinator.
 // Exit codes: 0 after SIGTERM/SIGINT, 2 bad usage, 1 anything else.
 
+#include <chrono>
 #include <csignal>
 #include <cstdlib>
 #include <iostream>
@@ -12,6 +17,8 @@
 #include <CLI/CLI.hpp>
 
 #include "bikeofc/coordinator/coordinator_service.hpp"
+#include "bikeofc/protocol/coordinator_presence.hpp"
+#include "bikeofc/protocol/deployment_options.hpp"
 #include "bikeofc/protocol/service_log.hpp"
 
 namespace {
@@ -25,7 +32,14 @@ int main(int argc, char** argv) {
   bikeofc::coordinator::CoordinatorOptions options;
   CLI::App app{"bikeofc-coordinator: expands experiments into jobs for bikeofc workers and stores their results"};
   app.add_option("--db", options.database_path, "SQLite result database (created if absent)")->required();
-  app.add_option("--domain", options.domain, "DDS domain id")->check(CLI::Range(0, 232));
+  bikeofc::protocol::DeploymentOptions deployment_options;
+  bikeofc::protocol::add_deployment_options(app, deployment_options);
+  double presence_listen = std::chrono::duration<double>(bikeofc::protocol::presence_listen).count();
+  // 0 only for a deployment nobody else can have: `bikeofc run`'s fresh private one.
+  app.add_option("--presence-listen", presence_listen,
+                 "Seconds to listen for another coordinator of the deployment, twice, before serving")
+      ->check(CLI::Range(0.0, 60.0))
+      ->group("");
   app.add_option("--max-trials", options.max_trials_total, "Largest experiment accepted, in trials")
       ->check(CLI::PositiveNumber);
   app.add_option("--max-attempts", options.max_attempts, "Attempts per job before it is recorded as failed")
@@ -37,9 +51,27 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   if (const char* version = std::getenv("BIKEOFC_TESTING_CORE_VERSION")) options.core_version_override = version;
+  const char* allow_second = std::getenv("BIKEOFC_TESTING_ALLOW_SECOND_COORDINATOR");
+  const bool refuse_second = !(allow_second && std::string(allow_second) == "1");
+  try {
+    options.deployment = bikeofc::protocol::resolve_deployment(deployment_options);
+  } catch (const std::invalid_argument& error) {
+    std::cerr << "error: " << error.what() << "\n";
+    return 2;
+  } catch (const std::exception& error) {
+    std::cerr << "error: " << error.what() << "\n";
+    return 1;
+  }
   std::signal(SIGTERM, request_stop);
   std::signal(SIGINT, request_stop);
   try {
+    if (!refuse_second) bikeofc::protocol::log_line("coordinator", "WARNING: BIKEOFC_TESTING_ALLOW_SECOND_COORDINATOR set (for tests only)");
+    // Held for the coordinator's lifetime: the deployment knows it serves.
+    const bikeofc::protocol::CoordinatorPresence presence(
+        options.deployment, bikeofc::protocol::announcement_of_this_process(options.database_path),
+        std::chrono::milliseconds(static_cast<long long>(presence_listen * 1000)), refuse_second);
+    bikeofc::protocol::log_line("coordinator", "the only coordinator of " + options.deployment.describe() + ": " +
+                                                   bikeofc::protocol::describe(presence.self()));
     bikeofc::coordinator::run_coordinator(options, stop_requested);
   } catch (const std::exception& error) {
     bikeofc::protocol::log_line("coordinator", std::string("fatal: ") + error.what());

@@ -109,7 +109,7 @@ class Coordinator {
         core_version_(options.core_version_override.empty() ? core::core_version()
                                                             : options.core_version_override),
         store_(options.database_path),
-        participant_(options.domain),
+        participant_(options.deployment),
         status_reader_(participant_),
         result_reader_(participant_),
         request_reader_(participant_),
@@ -123,8 +123,8 @@ class Coordinator {
   }
 
   void run() {
-    log(coordinator_id_ + " starting: database " + options_.database_path + ", domain " +
-        std::to_string(options_.domain) + ", core " + core_version_ + " [" + core::build_flags() + "]");
+    log(coordinator_id_ + " starting: database " + options_.database_path + ", " +
+        options_.deployment.describe() + ", core " + core_version_ + " [" + core::build_flags() + "]");
     resume_unfinished();
     auto last_progress_log = Clock::now();
     while (!stop_.load()) {

@@ -7,9 +7,10 @@
 
 namespace bikeofc::protocol {
 
-CoordinatorClient::CoordinatorClient(dds_domainid_t domain)
-    : domain_(domain),
-      participant_(domain),
+CoordinatorClient::CoordinatorClient(const Deployment& deployment)
+    : deployment_(deployment),
+      participant_(deployment),
+      coordinators_(participant_),
       request_writer_(participant_),
       reply_reader_(participant_),
       waitset_(participant_) {
@@ -18,11 +19,30 @@ CoordinatorClient::CoordinatorClient(dds_domainid_t domain)
 
 bool CoordinatorClient::wait_for_coordinator(std::chrono::milliseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (request_writer_.matched_readers() == 0 || reply_reader_.matched_writers() == 0) {
+  while (request_writer_.matched_readers() == 0 || reply_reader_.matched_writers() == 0 ||
+         coordinators_.live().empty()) {
     if (std::chrono::steady_clock::now() >= deadline) return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
+  refuse_several_coordinators();
   return true;
+}
+
+void CoordinatorClient::refuse_several_coordinators() {
+  // Each coordinator has one request reader: more of them matched than announcements
+  // heard means an announcement is still on its way (first samples can take 200 ms).
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
+  auto live = coordinators_.live();
+  while (static_cast<std::size_t>(request_writer_.matched_readers()) > live.size() &&
+         std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    live = coordinators_.live();
+  }
+  if (live.size() <= 1) return;
+  std::string names;
+  for (const auto& coordinator : live) names += "\n  " + describe(coordinator);
+  throw std::runtime_error(std::to_string(live.size()) + " coordinators serve " + deployment_.describe() + ":" + names +
+                           "\nrefusing to act (which one would answer is random): stop all but one of them");
 }
 
 Reply CoordinatorClient::call(RequestKind kind, std::int64_t experiment_id, const std::string& text,
@@ -33,9 +53,9 @@ Reply CoordinatorClient::call(RequestKind kind, std::int64_t experiment_id, cons
     return std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
   };
   if (!wait_for_coordinator(remaining())) {
-    throw std::runtime_error("no coordinator found on DDS domain " + std::to_string(domain_) + " within " +
+    throw std::runtime_error("no coordinator of " + deployment_.describe() + " found within " +
                              std::to_string(timeout.count() / 1000.0).substr(0, 4) +
-                             " s (is bikeofc-coordinator running there, with the same CYCLONEDDS_URI?)");
+                             " s (is bikeofc-coordinator running there, with the same deployment and CYCLONEDDS_URI?)");
   }
   Request request;
   request.request_id = process_name() + "-" + random_hex(16);
@@ -54,7 +74,7 @@ Reply CoordinatorClient::call(RequestKind kind, std::int64_t experiment_id, cons
       if (received.message && received.message->request_id == request.request_id) return *received.message;
     }
   }
-  throw std::runtime_error("no reply from the coordinator on DDS domain " + std::to_string(domain_));
+  throw std::runtime_error("no reply from the coordinator of " + deployment_.describe());
 }
 
 }  // namespace bikeofc::protocol

@@ -1,5 +1,7 @@
 #include "bikeofc/protocol/dds_handles.hpp"
 
+#include <map>
+#include <mutex>
 #include <string>
 
 namespace bikeofc::protocol {
@@ -11,8 +13,42 @@ dds_return_t check_dds(dds_return_t result, const char* what) {
   return result;
 }
 
-Participant::Participant(dds_domainid_t domain)
-    : entity_(check_dds(dds_create_participant(domain, nullptr, nullptr),
+namespace {
+
+/// The domains this process created, by id, with the configuration each was created with:
+/// Cyclone creates a domain id once per process (dds_create_domain refuses a second time),
+/// so participants on one id share it, and it goes when the last of them goes.
+struct CreatedDomain {
+  std::weak_ptr<const Entity> entity;
+  std::string config;
+};
+
+std::shared_ptr<const Entity> join_domain(const Deployment& deployment) {
+  static std::mutex mutex;
+  static std::map<dds_domainid_t, CreatedDomain> domains;
+  const std::string config = deployment.cyclone_config();
+  const std::lock_guard lock(mutex);
+  CreatedDomain& created = domains[deployment.domain];
+  if (auto shared = created.entity.lock()) {
+    if (created.config != config) {
+      throw DdsError("DDS domain " + std::to_string(deployment.domain) +
+                     " is already in use in this process by another deployment");
+    }
+    return shared;
+  }
+  auto entity = std::make_shared<const Entity>(
+      check_dds(dds_create_domain(deployment.domain, config.c_str()),
+                "dds_create_domain (check CYCLONEDDS_URI and the domain id)"));
+  created = {entity, config};
+  return entity;
+}
+
+}  // namespace
+
+Participant::Participant(const Deployment& deployment)
+    : deployment_(deployment),
+      domain_(join_domain(deployment)),
+      entity_(check_dds(dds_create_participant(deployment.domain, nullptr, nullptr),
                         "dds_create_participant (check CYCLONEDDS_URI and the domain id)")) {}
 
 GuardCondition::GuardCondition(const Participant& participant)

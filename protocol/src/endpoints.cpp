@@ -10,9 +10,7 @@ namespace bikeofc::protocol {
 static_assert(protocol_version == bikeofc_msg_PROTOCOL_VERSION,
               "messages.hpp and schemas/bikeofc.idl disagree on the protocol version");
 
-std::string partition_for_worker(const std::string& worker_id) {
-  return "bikeofc.w." + worker_id;
-}
+std::string partition_for_worker(const std::string& worker_id) { return "worker/" + worker_id; }
 
 namespace {
 
@@ -352,6 +350,40 @@ struct Traits<WorkerNotice> {
   }
 };
 
+template <>
+struct Traits<CoordinatorAnnouncement> {
+  using Wire = bikeofc_msg_CoordinatorAnnouncement;
+  static constexpr const char* topic = "bikeofc_coordinator";
+  static const dds_topic_descriptor_t* descriptor() { return &bikeofc_msg_CoordinatorAnnouncement_desc; }
+  // Transient-local: a coordinator or client that starts later still hears of every live
+  // coordinator; the instance ends with its writer (the participant's lease).
+  static void qos(Qos& qos) { qos.reliable().transient_local().keep_last(1); }
+  static Wire to_wire(const CoordinatorAnnouncement& m) {
+    Wire w{};
+    w.coordinator_id = wire_string(m.coordinator_id);
+    w.protocol_version = protocol_version;
+    w.host = wire_string(m.host);
+    w.pid = m.pid;
+    w.database_path = wire_string(m.database_path);
+    w.started_at = wire_string(m.started_at);
+    return w;
+  }
+  static std::optional<CoordinatorAnnouncement> from_wire(const Wire& w, std::string& why) {
+    if (!version_ok(w.protocol_version, why)) return std::nullopt;
+    CoordinatorAnnouncement m;
+    m.coordinator_id = from_wire_string(w.coordinator_id);
+    m.host = from_wire_string(w.host);
+    m.pid = w.pid;
+    m.database_path = from_wire_string(w.database_path);
+    m.started_at = from_wire_string(w.started_at);
+    if (m.coordinator_id.empty()) {
+      why = "empty coordinator_id";
+      return std::nullopt;
+    }
+    return m;
+  }
+};
+
 // Writing: JobResult needs storage for its sequence; the others convert in place.
 template <class Message>
 dds_return_t write_message(dds_entity_t writer, const Message& message, bool unregister) {
@@ -371,15 +403,14 @@ Entity create_topic(const Participant& participant, const dds_topic_descriptor_t
                           "dds_create_topic"));
 }
 
-// The parent of a writer or reader: a publisher or subscriber in `partition` (DDS sets
-// partitions on those, not on the endpoints), kept alive in `holder`; or the participant
-// itself when there is no partition.
+// The parent of a writer or reader: a publisher or subscriber in the deployment's
+// partition, or in `partition` within it (DDS sets partitions on those, not on the
+// endpoints), kept alive in `holder`. Nothing is in DDS's default partition.
 dds_entity_t partition_parent(const Participant& participant, const std::string& partition,
                               dds_entity_t (*create)(dds_entity_t, const dds_qos_t*, const dds_listener_t*),
                               const char* what, Entity& holder) {
-  if (partition.empty()) return participant.handle();
   Qos qos;
-  qos.partition(partition);
+  qos.partition(participant.deployment().partition(partition));
   holder = Entity(check_dds(create(participant.handle(), qos.get(), nullptr), what));
   return holder.handle();
 }
@@ -467,11 +498,13 @@ template class Writer<JobResult>;
 template class Writer<Request>;
 template class Writer<Reply>;
 template class Writer<WorkerNotice>;
+template class Writer<CoordinatorAnnouncement>;
 template class Reader<WorkerStatus>;
 template class Reader<JobAssignment>;
 template class Reader<JobResult>;
 template class Reader<Request>;
 template class Reader<Reply>;
 template class Reader<WorkerNotice>;
+template class Reader<CoordinatorAnnouncement>;
 
 }  // namespace bikeofc::protocol

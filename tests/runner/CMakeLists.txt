@@ -13,3 +13,21 @@ target_compile_definitions(runner_tests PRIVATE
   BIKEOFC_TEST_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/cyclonedds-loopback.xml"
   BIKEOFC_TEST_SCHEMAS="${PROJECT_SOURCE_DIR}/schemas")
 gtest_discover_tests(runner_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS runner TIMEOUT 120)
+
+# Deployments (issue 10): how a process finds its deployment, private runs, one coordinator
+# per deployment, and what an outsider on the domain sees. The process tests start the
+# real binaries, each test on its own DDS domain and in its own temporary directory.
+add_executable(deployment_tests deployment_resolution_test.cpp private_run_test.cpp coordinator_presence_test.cpp
+               runner_harness.cpp)
+target_link_libraries(deployment_tests PRIVATE bikeofc_protocol bikeofc_storage bikeofc_spec
+                      SQLite::SQLite3 nlohmann_json::nlohmann_json GTest::gtest_main)
+add_dependencies(deployment_tests bikeofc bikeofc-coordinator bikeofc-worker dds_outsider)
+target_compile_definitions(deployment_tests PRIVATE
+  BIKEOFC_TEST_CLI="$<TARGET_FILE:bikeofc>"
+  BIKEOFC_TEST_COORDINATOR="$<TARGET_FILE:bikeofc-coordinator>"
+  BIKEOFC_TEST_WORKER="$<TARGET_FILE:bikeofc-worker>"
+  BIKEOFC_TEST_OUTSIDER="$<TARGET_FILE:dds_outsider>"
+  BIKEOFC_TEST_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/cyclonedds-loopback.xml"
+  BIKEOFC_TEST_DEPLOY_DIR="${PROJECT_SOURCE_DIR}/deploy"
+  BIKEOFC_TEST_SCHEMAS="${PROJECT_SOURCE_DIR}/schemas")
+gtest_discover_tests(deployment_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS runner TIMEOUT 120)

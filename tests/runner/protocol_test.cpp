@@ -32,10 +32,12 @@ class ProtocolTest : public ::testing::Test {
     setenv("CYCLONEDDS_URI", (std::string("file://") + BIKEOFC_TEST_DDS_CONFIG).c_str(), 1);
   }
   testing::DomainLease domain_{::testing::UnitTest::GetInstance()->current_test_info()->name()};
+  /// This test's deployment: its own domain, the loopback configuration (set in SetUp).
+  Deployment deployment() const { return resolve_deployment({.name = "protocol-test", .domain = domain_.id()}); }
 };
 
 TEST_F(ProtocolTest, JobResultArrivesBitForBit) {
-  Participant sender(domain_.id()), receiver(domain_.id());
+  Participant sender(deployment()), receiver(deployment());
   Reader<JobResult> reader(receiver);
   Writer<JobResult> writer(sender);
   ASSERT_TRUE(testing::wait_until([&] { return writer.matched_readers() > 0; }, std::chrono::seconds(5)));
@@ -68,7 +70,7 @@ TEST_F(ProtocolTest, JobResultArrivesBitForBit) {
 }
 
 TEST_F(ProtocolTest, InconsistentResultIsReportedAsMalformed) {
-  Participant sender(domain_.id()), receiver(domain_.id());
+  Participant sender(deployment()), receiver(deployment());
   Reader<JobResult> reader(receiver);
   Writer<JobResult> writer(sender);
   ASSERT_TRUE(testing::wait_until([&] { return writer.matched_readers() > 0; }, std::chrono::seconds(5)));
@@ -83,7 +85,7 @@ TEST_F(ProtocolTest, InconsistentResultIsReportedAsMalformed) {
 }
 
 TEST_F(ProtocolTest, JobsReachOnlyTheWorkerOfTheirPartition) {
-  Participant coordinator(domain_.id()), worker_a(domain_.id()), worker_b(domain_.id());
+  Participant coordinator(deployment()), worker_a(deployment()), worker_b(deployment());
   Reader<JobAssignment> reader_a(worker_a, partition_for_worker("a"));
   Reader<JobAssignment> reader_b(worker_b, partition_for_worker("b"));
   Writer<JobAssignment> to_a(coordinator, partition_for_worker("a"));
@@ -99,9 +101,9 @@ TEST_F(ProtocolTest, JobsReachOnlyTheWorkerOfTheirPartition) {
 }
 
 TEST_F(ProtocolTest, WorkerDeathEndsItsStatusInstanceWithinTheLease) {
-  Participant coordinator(domain_.id());
+  Participant coordinator(deployment());
   Reader<WorkerStatus> reader(coordinator);
-  auto worker = std::make_unique<Participant>(domain_.id());
+  auto worker = std::make_unique<Participant>(deployment());
   Writer<WorkerStatus> writer(*worker);
   ASSERT_TRUE(testing::wait_until([&] { return writer.matched_readers() > 0; }, std::chrono::seconds(5)));
   WorkerStatus status;

@@ -1,4 +1,5 @@
-// bikeofc-worker [--threads N] [--domain N]: the worker service (worker_service.hpp).
+// bikeofc-worker [--threads N] [--deployment NAME] [--domain N]: the worker service
+// (worker_service.hpp) of one deployment (protocol/deployment.hpp says how it is found).
 //
 // Testing only (never set these in production; the worker logs a warning when they are):
 //   BIKEOFC_TESTING_CORE_VERSION=V   announce core version V (tests the version check)
@@ -14,6 +15,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "bikeofc/protocol/deployment_options.hpp"
 #include "bikeofc/protocol/service_log.hpp"
 #include "bikeofc/worker/worker_service.hpp"
 
@@ -35,12 +37,22 @@ int main(int argc, char** argv) {
   CLI::App app{"bikeofc-worker: runs the trial jobs of a bikeofc coordinator"};
   app.add_option("--threads", options.threads, "Jobs (trials) run at once; default: hardware cores")
       ->check(CLI::Range(1, 1024));
-  app.add_option("--domain", options.domain, "DDS domain id")->check(CLI::Range(0, 232));
+  bikeofc::protocol::DeploymentOptions deployment_options;
+  bikeofc::protocol::add_deployment_options(app, deployment_options);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
     const int code = app.exit(error);
     return code == 0 ? 0 : 2;
+  }
+  try {
+    options.deployment = bikeofc::protocol::resolve_deployment(deployment_options);
+  } catch (const std::invalid_argument& error) {
+    std::cerr << "error: " << error.what() << "\n";
+    return 2;
+  } catch (const std::exception& error) {
+    std::cerr << "error: " << error.what() << "\n";
+    return 1;
   }
   try {
     options.core_version_override = environment("BIKEOFC_TESTING_CORE_VERSION");

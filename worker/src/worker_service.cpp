@@ -56,7 +56,7 @@ class Worker {
         worker_name_(protocol::process_name()),
         core_version_(options.core_version_override.empty() ? core::core_version()
                                                             : options.core_version_override),
-        participant_(options.domain),
+        participant_(options.deployment),
         status_writer_(participant_),
         result_writer_(participant_),
         job_reader_(participant_, protocol::partition_for_worker(worker_id_)),
@@ -69,7 +69,7 @@ class Worker {
 
   WorkerSummary run() {
     log(worker_name_ + " (id " + worker_id_ + ") starting: " + std::to_string(options_.threads) +
-        " threads, domain " + std::to_string(options_.domain) + ", core " + core_version_ + " [" +
+        " threads, " + options_.deployment.describe() + ", core " + core_version_ + " [" +
         core::build_flags() + "]");
     std::vector<std::thread> threads;
     for (std::size_t i = 0; i < slots_.size(); ++i) threads.emplace_back([this, i] { run_slot(i); });

@@ -24,13 +24,13 @@
 #include <cstdint>
 #include <string>
 
-#include <dds/dds.h>
+#include "bikeofc/protocol/deployment.hpp"
 
 namespace bikeofc::coordinator {
 
 struct CoordinatorOptions {
   std::string database_path;
-  dds_domainid_t domain = 0;
+  protocol::Deployment deployment;  // protocol::resolve_deployment
   std::int64_t max_trials_total = 10'000'000;  // per experiment (spec::SpecLimits)
   int max_attempts = 3;                        // per job, counting the first
   double flush_seconds = 0.05;                 // results are stored at least this often...

@@ -1,11 +1,13 @@
 #pragma once
 // The client side of the request topics (`bikeofc submit`, `status`, `cancel`, `run`):
-// sends a Request and waits for the coordinator's Reply with the same request id.
+// sends a Request and waits for the coordinator's Reply with the same request id. It acts
+// only when it hears exactly one coordinator of its deployment (coordinator_presence.hpp).
 
 #include <chrono>
 #include <cstdint>
 #include <string>
 
+#include "bikeofc/protocol/coordinator_presence.hpp"
 #include "bikeofc/protocol/endpoints.hpp"
 
 namespace bikeofc::protocol {
@@ -13,10 +15,11 @@ namespace bikeofc::protocol {
 class CoordinatorClient {
  public:
   /// @throws DdsError if the domain cannot be joined.
-  explicit CoordinatorClient(dds_domainid_t domain);
+  explicit CoordinatorClient(const Deployment& deployment);
 
-  /// Waits until a coordinator's request reader and reply writer are matched.
-  /// Returns false on timeout (no coordinator running on this domain).
+  /// Waits until a coordinator's request reader and reply writer are matched and its
+  /// announcement heard. Returns false on timeout (no coordinator in the deployment).
+  /// @throws std::runtime_error naming both when two coordinators serve the deployment.
   bool wait_for_coordinator(std::chrono::milliseconds timeout);
 
   /// Sends the request (repeated every second until answered: the coordinator answers a
@@ -26,8 +29,12 @@ class CoordinatorClient {
              std::chrono::milliseconds timeout);
 
  private:
-  dds_domainid_t domain_;
+  /// @throws std::runtime_error naming them when more than one coordinator is live.
+  void refuse_several_coordinators();
+
+  Deployment deployment_;
   Participant participant_;
+  CoordinatorWatch coordinators_;
   Writer<Request> request_writer_;
   Reader<Reply> reply_reader_;
   WaitSet waitset_;

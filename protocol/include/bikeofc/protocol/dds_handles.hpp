@@ -4,12 +4,15 @@
 // entity only, and must not outlive their participant.
 
 #include <cstdint>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include <dds/dds.h>
+
+#include "bikeofc/protocol/deployment.hpp"
 
 namespace bikeofc::protocol {
 
@@ -89,15 +92,24 @@ class Qos {
   dds_qos_t* qos_;
 };
 
-/// A domain participant. The lease (how soon others notice this process is gone) comes
-/// from the Cyclone configuration (deploy/cyclonedds-loopback.xml: 1 s).
+/// A domain participant of one deployment. Its domain is created with the deployment's
+/// Cyclone configuration and discovery tag (Deployment::cyclone_config), so that it
+/// discovers only participants of the same deployment; its endpoints are in the
+/// deployment's partitions (endpoints.hpp). The lease (how soon others notice this process
+/// is gone) comes from the configuration (deploy/cyclonedds-loopback.xml: 1 s).
+/// Participants of one process on one domain id share the domain, and must then be of the
+/// same deployment.
 class Participant {
  public:
-  /// @throws DdsError if the domain cannot be joined (e.g. a bad CYCLONEDDS_URI).
-  explicit Participant(dds_domainid_t domain);
+  /// @throws DdsError if the domain cannot be joined (e.g. a bad CYCLONEDDS_URI, or this
+  /// process already has the domain id with another deployment).
+  explicit Participant(const Deployment& deployment);
   dds_entity_t handle() const { return entity_.handle(); }
+  const Deployment& deployment() const { return deployment_; }
 
  private:
+  Deployment deployment_;
+  std::shared_ptr<const Entity> domain_;  // deleted after the participant (declared before it)
   Entity entity_;
 };
 

@@ -10,6 +10,11 @@
 //   bikeofc_request        none                reliable     volatile         keep-all
 //   bikeofc_reply          none                reliable     transient-local  keep-last 32
 //   bikeofc_worker_notice  none                reliable     transient-local  keep-last 32
+//   bikeofc_coordinator    coordinator_id      reliable     transient-local  keep-last 1
+//
+// Every endpoint is in its deployment's partition "bikeofc/<deployment>" (the job topic in
+// "bikeofc/<deployment>/worker/<worker_id>"), and its participant carries the deployment's
+// discovery tag (deployment.hpp): processes of other deployments never meet it.
 //
 // Liveliness is the participant's lease (deploy/cyclonedds-loopback.xml: 1 s): when a
 // worker dies its WorkerStatus instance becomes not-alive-no-writers at the coordinator.
@@ -24,8 +29,9 @@
 
 namespace bikeofc::protocol {
 
-/// The partition of the job topic in which the coordinator writes one worker's jobs, so
-/// that only that worker receives them (DDS-NOTES.md: every reader gets every sample).
+/// The partition, within the deployment's (Deployment::partition), of the job topic in which
+/// the coordinator writes one worker's jobs, so that only that worker receives them
+/// (DDS-NOTES.md: every reader gets every sample): "worker/<worker_id>".
 std::string partition_for_worker(const std::string& worker_id);
 
 /// One sample taken from a reader.
@@ -41,7 +47,8 @@ struct Received {
 template <class Message>
 class Writer {
  public:
-  /// `partition`: empty for the default partition.
+  /// In the participant's deployment's partition, or in `partition` within it
+  /// (Deployment::partition(partition)); never in DDS's default partition.
   explicit Writer(const Participant& participant, const std::string& partition = "");
   /// @throws DdsError if the write fails (e.g. a reliable write blocked too long).
   void write(const Message& message) const;

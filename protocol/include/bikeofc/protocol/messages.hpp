@@ -111,4 +111,14 @@ struct WorkerNotice {
   std::string message;
 };
 
+/// Coordinator -> coordinators and clients, keyed by coordinator_id: "I serve this
+/// deployment" (coordinator_presence.hpp), alive as long as the coordinator is.
+struct CoordinatorAnnouncement {
+  std::string coordinator_id;
+  std::string host;
+  std::int64_t pid = 0;
+  std::string database_path;
+  std::string started_at;  // UTC, ISO 8601 with microseconds: orders simultaneous starts
+};
+
 }  // namespace bikeofc::protocol

@@ -13,13 +13,13 @@
 #include <cstdint>
 #include <string>
 
-#include <dds/dds.h>
+#include "bikeofc/protocol/deployment.hpp"
 
 namespace bikeofc::worker {
 
 struct WorkerOptions {
   int threads = 1;  // slots: jobs (and so trials) run at once
-  dds_domainid_t domain = 0;
+  protocol::Deployment deployment;  // protocol::resolve_deployment
   // Testing only (set from BIKEOFC_TESTING_* environment variables by worker_main):
   std::string core_version_override;  // announce this core version instead of the build's
   std::int64_t trial_sleep_us = 0;    // sleep this long after each trial (slow sweeps)

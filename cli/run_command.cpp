@@ -1,7 +1,9 @@
 // `bikeofc run SPEC.json [--db FILE] [--workers N] [--threads-per-worker T] [--domain N]`:
 // the embedded default. Validates the spec (exit 2 before anything starts), starts a
-// coordinator and N local workers on loopback DDS (deploy/cyclonedds-loopback.xml unless
-// CYCLONEDDS_URI is set; a random domain in 100..230 unless given), submits every
+// coordinator and N local workers of a fresh private deployment (a random name: its DDS
+// discovery tag and partitions, protocol/deployment.hpp) on loopback DDS only
+// (deploy/cyclonedds-loopback.xml, whatever CYCLONEDDS_URI says; a random domain in
+// 100..230 unless given), so that no other run or process meets them; submits every
 // experiment of the file, shows progress (a bar on a terminal, a line every 5 s
 // otherwise), stops the services cleanly and prints each experiment's per-point table.
 // The services' logs go to FILE.log. Exit 1 if an experiment failed or was cancelled.
@@ -158,28 +160,37 @@ void run(const RunOptions& options) {
   // Validate first: a bad spec exits 2 with nothing started and no database created.
   const std::string text = read_spec_file(options.spec_path);
   const std::vector<spec::ExperimentSpec> experiments = spec::parse_spec_text(text);
-  const std::string dds_uri = protocol::use_loopback_config_unless_set();
   int domain = options.domain;
   if (domain < 0) domain = std::uniform_int_distribution<int>(100, 230)(*std::make_unique<std::random_device>());
+  // The services inherit the loopback configuration and get the private name: only they
+  // and this process have it, whatever the domain.
+  const protocol::Deployment deployment = protocol::private_run_deployment(static_cast<dds_domainid_t>(domain));
+  setenv("CYCLONEDDS_URI", deployment.dds_uri.c_str(), 1);
+  const std::vector<std::string> deployment_arguments{"--deployment", deployment.name, "--domain",
+                                                      std::to_string(domain)};
+  const std::string& dds_uri = deployment.dds_uri;
   const std::string log_path = options.log_path.empty() ? options.database_path + ".log" : options.log_path;
   const std::string coordinator_path = protocol::service_binary_path("bikeofc-coordinator");
   const std::string worker_path = protocol::service_binary_path("bikeofc-worker");
   if (!options.quiet) {
     std::cerr << "bikeofc run: " << experiments.size() << " experiment(s), " << options.workers << " workers x "
-              << options.threads_per_worker << " threads, DDS domain " << domain
+              << options.threads_per_worker << " threads, DDS domain " << domain << ", private deployment "
+              << deployment.name
               << (dds_uri.empty() ? "" : " (" + dds_uri + ")") << "; service logs: " << log_path << "\n";
   }
 
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
   // The services get SIGTERM (a clean stop) should this process die without stopping them.
-  protocol::ChildProcess coordinator(
-      {coordinator_path, "--db", options.database_path, "--domain", std::to_string(domain)}, log_path, {}, SIGTERM);
+  // No other coordinator can have the fresh private identity: no need to listen for one.
+  std::vector<std::string> coordinator_argv{coordinator_path, "--db", options.database_path, "--presence-listen", "0"};
+  coordinator_argv.insert(coordinator_argv.end(), deployment_arguments.begin(), deployment_arguments.end());
+  protocol::ChildProcess coordinator(coordinator_argv, log_path, {}, SIGTERM);
   std::vector<protocol::ChildProcess> workers;
   for (int i = 0; i < options.workers; ++i) {
-    workers.emplace_back(std::vector<std::string>{worker_path, "--threads", std::to_string(options.threads_per_worker),
-                                                  "--domain", std::to_string(domain)},
-                         log_path, std::vector<std::string>{}, SIGTERM);
+    std::vector<std::string> worker_argv{worker_path, "--threads", std::to_string(options.threads_per_worker)};
+    worker_argv.insert(worker_argv.end(), deployment_arguments.begin(), deployment_arguments.end());
+    workers.emplace_back(worker_argv, log_path, std::vector<std::string>{}, SIGTERM);
   }
   // Stops the services: SIGTERM to all at once (each leaves the domain cleanly; the
   // coordinator stores what it has), then SIGKILL whatever still runs after a grace period.
@@ -194,7 +205,7 @@ void run(const RunOptions& options) {
     throw std::runtime_error(message + "\nlast lines of " + log_path + ":\n" + log_tail(log_path));
   };
 
-  protocol::CoordinatorClient client(domain);
+  protocol::CoordinatorClient client(deployment);
   const auto start_deadline = Clock::now() + std::chrono::seconds(30);
   while (!client.wait_for_coordinator(std::chrono::milliseconds(100))) {
     if (!coordinator.running()) fail("the coordinator exited at start");
@@ -259,7 +270,9 @@ void register_run_command(CLI::App& app) {
       ->check(CLI::Range(1, 256));
   command->add_option("--threads-per-worker", options->threads_per_worker, "Threads (job slots) per worker (default 2: two per core with the default --workers)")
       ->check(CLI::Range(1, 256));
-  command->add_option("--domain", options->domain, "DDS domain id (default: random in 100..230)")
+  command->add_option("--domain", options->domain,
+                      "DDS domain id (default: random in 100..230; the run's private identity keeps it apart "
+                      "from anything else on the domain)")
       ->check(CLI::Range(0, 232));
   command->add_option("--log", options->log_path, "Service log file (default: the database path + .log)");
   command->add_flag("--quiet", options->quiet, "No progress display");

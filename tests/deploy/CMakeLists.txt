@@ -30,3 +30,9 @@ target_compile_definitions(deploy_tests PRIVATE
 # A test that cannot make its network lab reports SKIPPED, and ctest counts it so.
 gtest_discover_tests(deploy_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS deploy TIMEOUT 120
                      SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+
+# An outsider: built only from schemas/bikeofc.idl's generated types and the Cyclone C API
+# (outsider_test.cpp in tests/runner).
+find_package(CycloneDDS REQUIRED)
+add_executable(dds_outsider dds_outsider.cpp)
+target_link_libraries(dds_outsider PRIVATE bikeofc_idl CycloneDDS::ddsc nlohmann_json::nlohmann_json)

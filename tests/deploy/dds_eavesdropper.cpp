@@ -1,6 +1,8 @@
 // dds_eavesdropper --domain N: a participant that tries to read a deployment's traffic.
-// It joins the domain with whatever CYCLONEDDS_URI it is given (no certificate, another
-// CA's, or a valid one as the control) and subscribes to the topics that carry work and
+// It joins the domain as a member of the deployment named in its environment
+// (BIKEOFC_DEPLOYMENT: the deployment's discovery tag and partitions), with whatever
+// CYCLONEDDS_URI it is given (no certificate, another CA's, or a valid one as the
+// control), and subscribes to the topics that carry work and
 // results: worker status, jobs (every worker's partition), job results and replies.
 // Prints "listening" once its readers exist, "<topic> writers matched: N" whenever that
 // changes, and on SIGTERM one JSON line: per topic the samples read ("denied" where DDS
@@ -71,9 +73,11 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, request_stop);
   std::signal(SIGINT, request_stop);
   try {
-    const bikeofc::protocol::Participant participant(std::atoi(argv[2]));
+    bikeofc::protocol::DeploymentChoice choice;
+    choice.domain = std::atoi(argv[2]);
+    const bikeofc::protocol::Participant participant(bikeofc::protocol::resolve_deployment(choice));
     Tap<bikeofc::protocol::WorkerStatus> status(participant, "worker_status", "");
-    // A wildcard partition matches every worker's job partition "bikeofc.w.<id>".
+    // A wildcard partition matches every worker's job partition.
     Tap<bikeofc::protocol::JobAssignment> jobs(participant, "job",
                                                bikeofc::protocol::partition_for_worker("*"));
     Tap<bikeofc::protocol::JobResult> results(participant, "job_result", "");

@@ -62,6 +62,8 @@ std::vector<std::string> DeploymentHarness::settings(const LabHost& host,
       "BIKEOFC_DDS_PEERS=" + lab_->coordinator_host().address,
       "BIKEOFC_DATABASE=" + database(),
       "BIKEOFC_SECURITY_DIR=",
+      // The lab is closed; the security test sets BIKEOFC_SECURITY_DIR where it matters.
+      "BIKEOFC_INSECURE=true",
       "BIKEOFC_DEPLOY_DIR=" BIKEOFC_TEST_DEPLOY_DIR,
       "BIKEOFC_COORDINATOR=" BIKEOFC_TEST_COORDINATOR,
       "BIKEOFC_WORKER=" BIKEOFC_TEST_WORKER,

@@ -41,7 +41,7 @@ class DeploymentResolution : public ::testing::Test {
   std::string write_env_file(const std::filesystem::path& path, const std::string& name, int domain) const {
     std::filesystem::create_directories(path.parent_path());
     std::ofstream(path) << "# test deployment\nBIKEOFC_DEPLOYMENT=" << name << "\nBIKEOFC_DOMAIN=" << domain
-                        << "\nBIKEOFC_DDS_INTERFACE=lo\nBIKEOFC_DDS_PEERS=\"127.0.0.1\"\n";
+                        << "\nBIKEOFC_DDS_INTERFACE=lo\nBIKEOFC_DDS_PEERS=\"127.0.0.1\"\nBIKEOFC_INSECURE=true\n";
     return path.string();
   }
 

@@ -22,7 +22,9 @@
     </General>
     <Discovery>
       <!-- Two deployments on one network: each has its own domain id (own ports) and its own
-           tag; a participant whose tag differs is ignored even on a reused domain id. -->
+           tag; a participant whose tag differs is ignored even on a reused domain id. The
+           bikeofc programs add this same tag themselves (protocol/deployment.hpp); it is
+           here for other tools run through `bikeofc-launch ENV exec`, e.g. ddsperf. -->
       <Tag>${BIKEOFC_DEPLOYMENT}</Tag>
       <!-- Unicast peer discovery only matches with a fixed participant index per process;
            indices 0 to 32, so up to 33 bikeofc processes of one deployment per host (the

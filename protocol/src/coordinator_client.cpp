@@ -53,7 +53,7 @@ Reply CoordinatorClient::call(RequestKind kind, std::int64_t experiment_id, cons
     return std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
   };
   if (!wait_for_coordinator(remaining())) {
-    throw std::runtime_error("no coordinator of " + deployment_.describe() + " found within " +
+    throw std::runtime_error("no coordinator found in " + deployment_.describe() + " within " +
                              std::to_string(timeout.count() / 1000.0).substr(0, 4) +
                              " s (is bikeofc-coordinator running there, with the same deployment and CYCLONEDDS_URI?)");
   }

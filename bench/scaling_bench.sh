@@ -69,7 +69,7 @@ for id in $(seq 1 230); do
 done
 [ -n "${domain:-}" ] || { echo "no free DDS domain id" >&2; exit 1; }
 
-export BIKEOFC_DEPLOYMENT="bench-$$" BIKEOFC_DOMAIN="$domain" BIKEOFC_SECURITY_DIR='' BIKEOFC_DEPLOY_DIR="$root/deploy"
+export BIKEOFC_DEPLOYMENT="bench-$$" BIKEOFC_DOMAIN="$domain" BIKEOFC_SECURITY_DIR='' BIKEOFC_INSECURE=true BIKEOFC_DEPLOY_DIR="$root/deploy"
 export BIKEOFC_COORDINATOR="$build/coordinator/bikeofc-coordinator" BIKEOFC_WORKER="$build/worker/bikeofc-worker"
 export BIKEOFC_CLI="$bikeofc"
 

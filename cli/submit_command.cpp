@@ -1,7 +1,8 @@
 // `bikeofc submit SPEC.json [--deployment NAME] [--domain N]`: validates the spec, sends it
-// to the deployment's coordinator (protocol/deployment.hpp: how the deployment is found), waits for its acknowledgement and prints the experiment ids
-// (one per line). A bad spec exits 2 before anything is sent; a spec the coordinator
-// refuses (it validates again) exits 2 with its message.
+// to the deployment's coordinator (protocol/deployment.hpp: how the deployment is found),
+// waits for its acknowledgement and prints the experiment ids (one per line). A bad spec
+// exits 2 before anything is sent; a spec the coordinator refuses (it validates again)
+// exits 2 with its message.
 
 #include <fstream>
 #include <iostream>

@@ -15,17 +15,20 @@ std::string utc_now_with_microseconds() {
   const auto now = std::chrono::system_clock::now();
   const std::time_t seconds = std::chrono::system_clock::to_time_t(now);
   const auto micros =
-      std::chrono::duration_cast<std::chrono::microseconds>(now.time_since_epoch()).count() % 1'000'000;
+      std::chrono::duration_cast<std::chrono::microseconds>(now.time_since_epoch()).count() %
+      1'000'000;
   std::tm utc{};
   gmtime_r(&seconds, &utc);
   char text[64];
-  std::snprintf(text, sizeof text, "%04d-%02d-%02dT%02d:%02d:%02d.%06lldZ", utc.tm_year + 1900, utc.tm_mon + 1,
-                utc.tm_mday, utc.tm_hour, utc.tm_min, utc.tm_sec, static_cast<long long>(micros));
+  std::snprintf(text, sizeof text, "%04d-%02d-%02dT%02d:%02d:%02d.%06lldZ", utc.tm_year + 1900,
+                utc.tm_mon + 1, utc.tm_mday, utc.tm_hour, utc.tm_min, utc.tm_sec,
+                static_cast<long long>(micros));
   return text;
 }
 
 /// The live coordinators other than `self` heard within `listen`.
-std::vector<CoordinatorAnnouncement> others_within(CoordinatorWatch& watch, const std::string& self_id,
+std::vector<CoordinatorAnnouncement> others_within(CoordinatorWatch& watch,
+                                                   const std::string& self_id,
                                                    std::chrono::milliseconds listen) {
   const auto deadline = std::chrono::steady_clock::now() + listen;
   for (;;) {
@@ -48,15 +51,17 @@ CoordinatorAnnouncement announcement_of_this_process(const std::string& database
   CoordinatorAnnouncement self;
   self.host = host_name();
   self.pid = getpid();
-  self.coordinator_id = "coordinator-" + self.host + "-" + std::to_string(self.pid) + "-" + random_hex(8);
+  self.coordinator_id =
+      "coordinator-" + self.host + "-" + std::to_string(self.pid) + "-" + random_hex(8);
   self.database_path = database_path;
   self.started_at = utc_now_with_microseconds();
   return self;
 }
 
 std::string describe(const CoordinatorAnnouncement& coordinator) {
-  return "host " + coordinator.host + ", pid " + std::to_string(coordinator.pid) + " (" + coordinator.coordinator_id +
-         ", database " + coordinator.database_path + ", started " + coordinator.started_at + ")";
+  return "host " + coordinator.host + ", pid " + std::to_string(coordinator.pid) + " (" +
+         coordinator.coordinator_id + ", database " + coordinator.database_path + ", started " +
+         coordinator.started_at + ")";
 }
 
 CoordinatorWatch::CoordinatorWatch(const Participant& participant) : reader_(participant) {}
@@ -76,11 +81,13 @@ std::vector<CoordinatorAnnouncement> CoordinatorWatch::live() {
   return list;
 }
 
-CoordinatorPresence::CoordinatorPresence(const Deployment& deployment, const CoordinatorAnnouncement& self,
+CoordinatorPresence::CoordinatorPresence(const Deployment& deployment,
+                                         const CoordinatorAnnouncement& self,
                                          std::chrono::milliseconds listen, bool refuse)
     : self_(self), participant_(deployment), watch_(participant_), writer_(participant_) {
   const auto refusal = [&](const CoordinatorAnnouncement& other) {
-    return AnotherCoordinatorRunning("another coordinator serves " + deployment.describe() + ": " + describe(other) +
+    return AnotherCoordinatorRunning("another coordinator serves " + deployment.describe() + ": " +
+                                     describe(other) +
                                      "; refusing to start a second one (stop it first)");
   };
   if (listen.count() > 0) {

@@ -42,7 +42,8 @@ std::string first_existing(const std::vector<fs::path>& candidates) {
 /// share/bikeofc/deploy beside this executable, the source tree's deploy/, the prefix's.
 std::string deploy_file(const fs::path& relative) {
   std::vector<fs::path> candidates;
-  if (const auto dir = environment("BIKEOFC_DEPLOY_DIR")) candidates.push_back(fs::path(*dir) / relative);
+  if (const auto dir = environment("BIKEOFC_DEPLOY_DIR"))
+    candidates.push_back(fs::path(*dir) / relative);
   if (const fs::path dir = executable_dir(); !dir.empty()) {
     candidates.push_back(dir / ".." / "share" / "bikeofc" / "deploy" / relative);
   }
@@ -75,10 +76,13 @@ void import_environment_file(const std::string& path) {
   if (!pipe) throw std::runtime_error("cannot run " + launcher);
   std::string output;
   char buffer[4096];
-  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) output.append(buffer, n);
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;)
+    output.append(buffer, n);
   const int status = ::pclose(pipe);
   if (status != 0) {
-    const std::string message = output.empty() ? "bikeofc-launch failed" : output.substr(0, output.find_last_not_of('\n') + 1);
+    const std::string message = output.empty()
+                                    ? "bikeofc-launch failed"
+                                    : output.substr(0, output.find_last_not_of('\n') + 1);
     // The launcher's exit 2 is a bad setting in the file: the user's to fix.
     if (WIFEXITED(status) && WEXITSTATUS(status) == 2) throw std::invalid_argument(message);
     throw std::runtime_error(message);
@@ -108,17 +112,21 @@ int parse_domain(const std::string& text, const std::string& setting) {
 }
 
 fs::path user_default_file() {
-  if (const auto config = environment("XDG_CONFIG_HOME")) return fs::path(*config) / "bikeofc" / "default.env";
-  if (const auto home = environment("HOME")) return fs::path(*home) / ".config" / "bikeofc" / "default.env";
+  if (const auto config = environment("XDG_CONFIG_HOME"))
+    return fs::path(*config) / "bikeofc" / "default.env";
+  if (const auto home = environment("HOME"))
+    return fs::path(*home) / ".config" / "bikeofc" / "default.env";
   return {};
 }
 
 std::string how_to_name_a_deployment() {
   return "no bikeofc deployment named: give --deployment NAME (its settings in " +
-         (fs::path(environment("BIKEOFC_CONFIG_DIR").value_or("/etc/bikeofc")) / "NAME.env").string() +
+         (fs::path(environment("BIKEOFC_CONFIG_DIR").value_or("/etc/bikeofc")) / "NAME.env")
+             .string() +
          "), or --domain N for an unnamed one, or set BIKEOFC_DEPLOYMENT=NAME, or BIKEOFC_ENV=FILE "
          "(an environment file, deploy/bikeofc.env), or make a default in " +
-         (user_default_file().empty() ? std::string("~/.config/bikeofc/default.env") : user_default_file().string()) +
+         (user_default_file().empty() ? std::string("~/.config/bikeofc/default.env")
+                                      : user_default_file().string()) +
          " (deploy/README.md)";
 }
 
@@ -138,14 +146,15 @@ std::string Deployment::cyclone_config() const {
 }
 
 std::string Deployment::describe() const {
-  return "deployment " + name + " (DDS domain " + std::to_string(domain) + (source.empty() ? "" : ", from " + source) + ")";
+  return "deployment " + name + " (DDS domain " + std::to_string(domain) +
+         (source.empty() ? "" : ", from " + source) + ")";
 }
 
 void check_deployment_name(const std::string& name, std::string_view setting) {
   bool ok = !name.empty() && name.size() <= 64;
   for (const char c : name) {
-    const bool allowed = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
-                         c == '_' || c == '-';
+    const bool allowed = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
+                         (c >= '0' && c <= '9') || c == '.' || c == '_' || c == '-';
     if (!allowed) ok = false;
   }
   if (!ok) {
@@ -166,14 +175,17 @@ Deployment resolve_deployment(const DeploymentChoice& choice) {
     const bool domain_given = choice.domain || environment("BIKEOFC_DOMAIN");
     if (name && !domain_given) {
       check_deployment_name(*name, choice.name ? "--deployment" : "BIKEOFC_DEPLOYMENT");
-      file = (fs::path(environment("BIKEOFC_CONFIG_DIR").value_or("/etc/bikeofc")) / (*name + ".env")).string();
+      file =
+          (fs::path(environment("BIKEOFC_CONFIG_DIR").value_or("/etc/bikeofc")) / (*name + ".env"))
+              .string();
       if (!fs::is_regular_file(file)) {
         throw std::invalid_argument("deployment " + *name + ": no " + file +
                                     " and no domain id (--domain N or BIKEOFC_DOMAIN)");
       }
     } else if (!name && !domain_given) {
       const fs::path user_file = user_default_file();
-      if (user_file.empty() || !fs::exists(user_file)) throw std::invalid_argument(how_to_name_a_deployment());
+      if (user_file.empty() || !fs::exists(user_file))
+        throw std::invalid_argument(how_to_name_a_deployment());
       file = user_file.string();
     } else {
       deployment.source = choice.domain ? "--domain" : "BIKEOFC_DOMAIN";
@@ -194,7 +206,8 @@ Deployment resolve_deployment(const DeploymentChoice& choice) {
     deployment.name = unnamed_deployment;
   }
   if (choice.domain) {
-    deployment.domain = static_cast<dds_domainid_t>(parse_domain(std::to_string(*choice.domain), "--domain"));
+    deployment.domain =
+        static_cast<dds_domainid_t>(parse_domain(std::to_string(*choice.domain), "--domain"));
   } else if (const auto domain = environment("BIKEOFC_DOMAIN")) {
     deployment.domain = static_cast<dds_domainid_t>(parse_domain(*domain, "BIKEOFC_DOMAIN"));
   } else {
@@ -224,7 +237,8 @@ std::string launcher_path() { return deploy_file(fs::path("bin") / "bikeofc-laun
 std::string service_binary_path(std::string_view name) {
   std::vector<fs::path> candidates;
   const bool worker = name == "bikeofc-worker";
-  if (const auto path = environment(worker ? "BIKEOFC_WORKER" : "BIKEOFC_COORDINATOR")) candidates.emplace_back(*path);
+  if (const auto path = environment(worker ? "BIKEOFC_WORKER" : "BIKEOFC_COORDINATOR"))
+    candidates.emplace_back(*path);
   if (const fs::path dir = executable_dir(); !dir.empty()) candidates.push_back(dir / name);
   candidates.emplace_back(worker ? BIKEOFC_BUILD_WORKER_PATH : BIKEOFC_BUILD_COORDINATOR_PATH);
   candidates.push_back(fs::path(BIKEOFC_INSTALL_BIN_DIR) / name);

@@ -8,18 +8,18 @@
 // writers and readers it discovered (with the topic names of the endpoints) and the
 // samples it read. Used by outsider_test.cpp.
 
+#include <dds/dds.h>
+
 #include <atomic>
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <string>
 #include <thread>
 #include <vector>
-
-#include <dds/dds.h>
-#include <nlohmann/json.hpp>
 
 #include "bikeofc.h"  // generated from schemas/bikeofc.idl
 
@@ -67,8 +67,10 @@ int main(int argc, char** argv) {
   std::string tag;
   int domain = -1;
   for (int i = 1; i + 1 < argc; i += 2) {
-    if (std::string(argv[i]) == "--domain") domain = std::atoi(argv[i + 1]);
-    else if (std::string(argv[i]) == "--tag") tag = argv[i + 1];
+    if (std::string(argv[i]) == "--domain")
+      domain = std::atoi(argv[i + 1]);
+    else if (std::string(argv[i]) == "--tag")
+      tag = argv[i + 1];
   }
   if (domain < 0 || argc % 2 == 0) {
     std::cerr << "usage: dds_outsider --domain N [--tag TAG]\n";
@@ -79,11 +81,14 @@ int main(int argc, char** argv) {
   if (!tag.empty()) {
     const char* uri = std::getenv("CYCLONEDDS_URI");
     std::string config = uri ? std::string(uri) + "," : std::string();
-    config += "<CycloneDDS><Domain id=\"any\"><Discovery><Tag>" + tag + "</Tag></Discovery></Domain></CycloneDDS>";
-    check(dds_create_domain(static_cast<dds_domainid_t>(domain), config.c_str()), "dds_create_domain");
+    config += "<CycloneDDS><Domain id=\"any\"><Discovery><Tag>" + tag +
+              "</Tag></Discovery></Domain></CycloneDDS>";
+    check(dds_create_domain(static_cast<dds_domainid_t>(domain), config.c_str()),
+          "dds_create_domain");
   }
   const dds_entity_t participant =
-      check(dds_create_participant(static_cast<dds_domainid_t>(domain), nullptr, nullptr), "dds_create_participant");
+      check(dds_create_participant(static_cast<dds_domainid_t>(domain), nullptr, nullptr),
+            "dds_create_participant");
   dds_guid_t own{};
   dds_get_guid(participant, &own);
 
@@ -101,7 +106,8 @@ int main(int argc, char** argv) {
   dds_qos_t* partitions = dds_create_qos();
   const char* names[] = {"", "*"};
   dds_qset_partition(partitions, 2, names);
-  const dds_entity_t subscriber = check(dds_create_subscriber(participant, partitions, nullptr), "dds_create_subscriber");
+  const dds_entity_t subscriber =
+      check(dds_create_subscriber(participant, partitions, nullptr), "dds_create_subscriber");
   dds_delete_qos(partitions);
   dds_qos_t* qos = dds_create_qos();
   dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
@@ -109,16 +115,21 @@ int main(int argc, char** argv) {
   std::vector<dds_entity_t> readers;
   for (const auto& topic : topics) {
     const dds_entity_t entity =
-        check(dds_create_topic(participant, topic.descriptor, topic.name, nullptr, nullptr), "dds_create_topic");
-    readers.push_back(check(dds_create_reader(subscriber, entity, qos, nullptr), "dds_create_reader"));
+        check(dds_create_topic(participant, topic.descriptor, topic.name, nullptr, nullptr),
+              "dds_create_topic");
+    readers.push_back(
+        check(dds_create_reader(subscriber, entity, qos, nullptr), "dds_create_reader"));
   }
   dds_delete_qos(qos);
   const dds_entity_t participants_reader =
-      check(dds_create_reader(participant, DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, nullptr, nullptr), "participants");
+      check(dds_create_reader(participant, DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, nullptr, nullptr),
+            "participants");
   const dds_entity_t publications_reader =
-      check(dds_create_reader(participant, DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr), "publications");
+      check(dds_create_reader(participant, DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr),
+            "publications");
   const dds_entity_t subscriptions_reader =
-      check(dds_create_reader(participant, DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, nullptr, nullptr), "subscriptions");
+      check(dds_create_reader(participant, DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, nullptr, nullptr),
+            "subscriptions");
   std::cout << "listening" << std::endl;
 
   std::set<std::string> other_participants, other_writers, other_readers, topics_seen;

@@ -3,11 +3,11 @@
 // error that says how to name one. And the identity's DDS side: the discovery tag and
 // every partition come from the name.
 
+#include <gtest/gtest.h>
+
 #include <cstdlib>
 #include <fstream>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "bikeofc/protocol/deployment.hpp"
 #include "bikeofc/protocol/endpoints.hpp"
@@ -38,10 +38,12 @@ class DeploymentResolution : public ::testing::Test {
   }
 
   /// An environment file of a deployment on loopback, as deploy/bikeofc.env would be.
-  std::string write_env_file(const std::filesystem::path& path, const std::string& name, int domain) const {
+  std::string write_env_file(const std::filesystem::path& path, const std::string& name,
+                             int domain) const {
     std::filesystem::create_directories(path.parent_path());
-    std::ofstream(path) << "# test deployment\nBIKEOFC_DEPLOYMENT=" << name << "\nBIKEOFC_DOMAIN=" << domain
-                        << "\nBIKEOFC_DDS_INTERFACE=lo\nBIKEOFC_DDS_PEERS=\"127.0.0.1\"\nBIKEOFC_INSECURE=true\n";
+    std::ofstream(path)
+        << "# test deployment\nBIKEOFC_DEPLOYMENT=" << name << "\nBIKEOFC_DOMAIN=" << domain
+        << "\nBIKEOFC_DDS_INTERFACE=lo\nBIKEOFC_DDS_PEERS=\"127.0.0.1\"\nBIKEOFC_INSECURE=true\n";
     return path.string();
   }
 
@@ -92,8 +94,10 @@ TEST_F(DeploymentResolution, ANameFindsItsEnvironmentFileAndItsCycloneConfigurat
   EXPECT_EQ(deployment.domain, 42u);
   EXPECT_EQ(deployment.source, file);
   // Composed by bikeofc-launch, as for the services: the multi-host file and the peers.
-  EXPECT_NE(deployment.dds_uri.find("cyclonedds-multihost.xml"), std::string::npos) << deployment.dds_uri;
-  EXPECT_NE(deployment.dds_uri.find("<Peer address=\"127.0.0.1\"/>"), std::string::npos) << deployment.dds_uri;
+  EXPECT_NE(deployment.dds_uri.find("cyclonedds-multihost.xml"), std::string::npos)
+      << deployment.dds_uri;
+  EXPECT_NE(deployment.dds_uri.find("<Peer address=\"127.0.0.1\"/>"), std::string::npos)
+      << deployment.dds_uri;
   // The file's settings are in the environment, for Cyclone's ${BIKEOFC_DDS_INTERFACE}.
   EXPECT_STREQ(std::getenv("BIKEOFC_DDS_INTERFACE"), "lo");
 }
@@ -119,10 +123,12 @@ TEST_F(DeploymentResolution, ANameWithoutFileOrDomainIsRefusedNamingWhatIsMissin
 }
 
 TEST_F(DeploymentResolution, BadNamesAndDomainsAreRefusedNamingTheSetting) {
-  EXPECT_NE(message_of({.name = "a b", .domain = 1}).find("--deployment = 'a b'"), std::string::npos);
+  EXPECT_NE(message_of({.name = "a b", .domain = 1}).find("--deployment = 'a b'"),
+            std::string::npos);
   EXPECT_NE(message_of({.name = "x<y", .domain = 1}).find("letters, digits"), std::string::npos);
   setenv("BIKEOFC_DOMAIN", "233", 1);
-  EXPECT_NE(message_of({}).find("BIKEOFC_DOMAIN = '233': must be a DDS domain id in [0, 232]"), std::string::npos)
+  EXPECT_NE(message_of({}).find("BIKEOFC_DOMAIN = '233': must be a DDS domain id in [0, 232]"),
+            std::string::npos)
       << message_of({});
 }
 
@@ -134,7 +140,8 @@ TEST_F(DeploymentResolution, TheTagAndEveryPartitionComeFromTheName) {
   EXPECT_EQ(deployment.partition(), "bikeofc/lab-a");
   EXPECT_EQ(deployment.partition(partition_for_worker("w1")), "bikeofc/lab-a/worker/w1");
   EXPECT_EQ(deployment.cyclone_config(),
-            "file:///x.xml,<CycloneDDS><Domain id=\"any\"><Discovery><Tag>lab-a</Tag></Discovery></Domain></CycloneDDS>");
+            "file:///x.xml,<CycloneDDS><Domain "
+            "id=\"any\"><Discovery><Tag>lab-a</Tag></Discovery></Domain></CycloneDDS>");
 }
 
 TEST_F(DeploymentResolution, EachPrivateRunHasAFreshNameOnLoopbackOnly) {

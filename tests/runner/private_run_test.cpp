@@ -4,11 +4,10 @@
 // IDL alone) discovers nothing of them; the same outsider told a deployment's tag does
 // discover it, so the nothing is the tag's doing and not a blind outsider's.
 
-#include <sstream>
-
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "bikeofc/storage/result_store.hpp"
 #include "runner_harness.hpp"
@@ -37,7 +36,8 @@ std::vector<std::string> experiment_names(const std::string& database) {
 }
 
 /// The outsider's report: its JSON line, after SIGTERM.
-nlohmann::json outsider_report(RunnerHarness& harness, protocol::ChildProcess& outsider, const std::string& log) {
+nlohmann::json outsider_report(RunnerHarness& harness, protocol::ChildProcess& outsider,
+                               const std::string& log) {
   outsider.stop(std::chrono::seconds(10));
   std::istringstream lines(harness.read_log(log));
   nlohmann::json found;
@@ -50,11 +50,13 @@ nlohmann::json outsider_report(RunnerHarness& harness, protocol::ChildProcess& o
 
 protocol::ChildProcess start_outsider(RunnerHarness& harness, const std::string& log,
                                       const std::vector<std::string>& extra_arguments = {}) {
-  std::vector<std::string> argv{BIKEOFC_TEST_OUTSIDER, "--domain", std::to_string(harness.domain())};
+  std::vector<std::string> argv{BIKEOFC_TEST_OUTSIDER, "--domain",
+                                std::to_string(harness.domain())};
   argv.insert(argv.end(), extra_arguments.begin(), extra_arguments.end());
   protocol::ChildProcess outsider(argv, harness.file(log).string(), harness.environment());
-  EXPECT_TRUE(wait_until([&] { return harness.read_log(log).find("listening") != std::string::npos; },
-                         std::chrono::seconds(10)));
+  EXPECT_TRUE(
+      wait_until([&] { return harness.read_log(log).find("listening") != std::string::npos; },
+                 std::chrono::seconds(10)));
   return outsider;
 }
 
@@ -63,12 +65,13 @@ TEST(PrivateRun, TwoRunsForcedOntoOneDomainEachStoreOnlyTheirOwnExperiment) {
   const std::string domain = std::to_string(harness.domain());
   const std::string spec_a = harness.write_file("A.json", spec("experiment-a", 200, 10));
   const std::string spec_b = harness.write_file("B.json", spec("experiment-b", 200, 10));
-  const std::string db_a = harness.file("runA.db").string(), db_b = harness.file("runB.db").string();
+  const std::string db_a = harness.file("runA.db").string(),
+                    db_b = harness.file("runB.db").string();
   // The reproduction: before, run B's experiment landed in runA.db and B never ended.
-  auto& run_a = harness.start_cli({"run", spec_a, "--db", db_a, "--domain", domain, "--workers", "1", "--quiet"},
-                                  "run-a.log");
-  auto& run_b = harness.start_cli({"run", spec_b, "--db", db_b, "--domain", domain, "--workers", "1", "--quiet"},
-                                  "run-b.log");
+  auto& run_a = harness.start_cli(
+      {"run", spec_a, "--db", db_a, "--domain", domain, "--workers", "1", "--quiet"}, "run-a.log");
+  auto& run_b = harness.start_cli(
+      {"run", spec_b, "--db", db_b, "--domain", domain, "--workers", "1", "--quiet"}, "run-b.log");
   EXPECT_EQ(run_a.wait_for(std::chrono::seconds(100)), 0) << harness.read_log("run-a.log");
   EXPECT_EQ(run_b.wait_for(std::chrono::seconds(100)), 0) << harness.read_log("run-b.log");
   EXPECT_EQ(experiment_names(db_a), std::vector<std::string>{"experiment-a:done"});
@@ -79,8 +82,9 @@ TEST(PrivateRun, AnOutsiderOnTheDomainOfARunDiscoversNothing) {
   RunnerHarness harness;
   auto outsider = start_outsider(harness, "outsider.log");
   const std::string spec_file = harness.write_file("sweep.json", spec("watched", 200, 10));
-  const CommandResult run = harness.run_cli({"run", spec_file, "--db", harness.file("run.db").string(), "--domain",
-                                             std::to_string(harness.domain()), "--workers", "1", "--quiet"});
+  const CommandResult run =
+      harness.run_cli({"run", spec_file, "--db", harness.file("run.db").string(), "--domain",
+                       std::to_string(harness.domain()), "--workers", "1", "--quiet"});
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const nlohmann::json report = outsider_report(harness, outsider, "outsider.log");
   EXPECT_EQ(report.value("participants", -1), 0) << report.dump();
@@ -92,11 +96,16 @@ TEST(PrivateRun, AnOutsiderOnTheDomainOfARunDiscoversNothing) {
 TEST(PrivateRun, AnOutsiderDiscoversADeploymentOnlyWhenItKnowsItsTag) {
   RunnerHarness harness;
   const std::string domain = std::to_string(harness.domain());
-  protocol::ChildProcess coordinator({BIKEOFC_TEST_COORDINATOR, "--db", harness.file("c.db").string(), "--deployment",
-                                      "known", "--domain", domain},
-                                     harness.file("coordinator.log").string(), harness.environment());
-  ASSERT_TRUE(wait_until([&] { return harness.read_log("coordinator.log").find("the only coordinator") != std::string::npos; },
-                         std::chrono::seconds(20)))
+  protocol::ChildProcess coordinator(
+      {BIKEOFC_TEST_COORDINATOR, "--db", harness.file("c.db").string(), "--deployment", "known",
+       "--domain", domain},
+      harness.file("coordinator.log").string(), harness.environment());
+  ASSERT_TRUE(wait_until(
+      [&] {
+        return harness.read_log("coordinator.log").find("the only coordinator") !=
+               std::string::npos;
+      },
+      std::chrono::seconds(20)))
       << harness.read_log("coordinator.log");
   auto blind = start_outsider(harness, "blind.log");
   auto told = start_outsider(harness, "told.log", {"--tag", "known"});
@@ -109,7 +118,8 @@ TEST(PrivateRun, AnOutsiderDiscoversADeploymentOnlyWhenItKnowsItsTag) {
   // its announcement, which is why the tag alone is no security: deploy/README.md).
   EXPECT_GE(with_tag.value("participants", 0), 1) << with_tag.dump();
   const auto topics = with_tag.value("topics", std::vector<std::string>{});
-  EXPECT_NE(std::find(topics.begin(), topics.end(), "bikeofc_request"), topics.end()) << with_tag.dump();
+  EXPECT_NE(std::find(topics.begin(), topics.end(), "bikeofc_request"), topics.end())
+      << with_tag.dump();
   EXPECT_GE(with_tag.value("samples", 0), 1) << with_tag.dump();
 }
 

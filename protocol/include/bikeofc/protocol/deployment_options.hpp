@@ -3,9 +3,8 @@
 // bikeofc-worker and the `bikeofc` clients (submit, status, cancel, workers). Header-only:
 // included by programs that link CLI11; the protocol library itself does not.
 
-#include <string>
-
 #include <CLI/CLI.hpp>
+#include <string>
 
 #include "bikeofc/protocol/deployment.hpp"
 
@@ -22,16 +21,19 @@ struct DeploymentOptionHandles {
 };
 
 /// Adds --deployment NAME and --domain N to `command`.
-inline DeploymentOptionHandles add_deployment_options(CLI::App& command, DeploymentOptions& options) {
+inline DeploymentOptionHandles add_deployment_options(CLI::App& command,
+                                                      DeploymentOptions& options) {
   DeploymentOptionHandles handles{};
   handles.deployment = command.add_option(
       "--deployment", options.name,
       "The deployment (settings in /etc/bikeofc/NAME.env unless --domain is given); default: "
       "$BIKEOFC_DEPLOYMENT, $BIKEOFC_ENV, ~/.config/bikeofc/default.env (deploy/README.md)");
-  handles.domain = command
-                       .add_option("--domain", options.domain,
-                                   "DDS domain id (default: the deployment's; alone: the deployment \"default\")")
-                       ->check(CLI::Range(0, 232));
+  handles.domain =
+      command
+          .add_option(
+              "--domain", options.domain,
+              "DDS domain id (default: the deployment's; alone: the deployment \"default\")")
+          ->check(CLI::Range(0, 232));
   return handles;
 }
 

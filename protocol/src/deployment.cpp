@@ -133,8 +133,10 @@ std::string how_to_name_a_deployment() {
 }  // namespace
 
 std::string Deployment::partition(std::string_view within) const {
-  std::string name_of_partition = "bikeofc/" + name;
-  if (!within.empty()) name_of_partition += "/" + std::string(within);
+  // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on "/" + string.
+  std::string name_of_partition = "bikeofc/";
+  name_of_partition.append(name);
+  if (!within.empty()) name_of_partition.append(1, '/').append(within);
   return name_of_partition;
 }
 

@@ -29,13 +29,27 @@ bool CoordinatorClient::wait_for_coordinator(std::chrono::milliseconds timeout) 
 }
 
 void CoordinatorClient::refuse_several_coordinators() {
+  // The first time, give the other coordinators, discovered along with the first one, time
+  // to be heard: first samples can take 200 ms after discovery (DDS-NOTES.md).
+  if (!heard_all_once_) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    heard_all_once_ = true;
+  }
   // Each coordinator has one request reader: more of them matched than announcements
-  // heard means an announcement is still on its way (first samples can take 200 ms).
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
+  // heard means an announcement is still on its way.
+  const auto announced = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
   auto live = coordinators_.live();
   while (static_cast<std::size_t>(request_writer_.matched_readers()) > live.size() &&
-         std::chrono::steady_clock::now() < deadline) {
+         std::chrono::steady_clock::now() < announced) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    live = coordinators_.live();
+  }
+  // Two for longer than a lease: a coordinator killed a moment ago and its successor
+  // overlap here until the dead one's lease ends (shipped: 1 s on loopback, 2 s across
+  // hosts); two live ones stay.
+  const auto lease_over = std::chrono::steady_clock::now() + std::chrono::milliseconds(2500);
+  while (live.size() > 1 && std::chrono::steady_clock::now() < lease_over) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
     live = coordinators_.live();
   }
   if (live.size() <= 1) return;

@@ -29,7 +29,8 @@ class CoordinatorClient {
              std::chrono::milliseconds timeout);
 
  private:
-  /// @throws std::runtime_error naming them when more than one coordinator is live.
+  /// @throws std::runtime_error naming them when more than one coordinator stays live for
+  /// longer than a participant lease.
   void refuse_several_coordinators();
 
   Deployment deployment_;
@@ -38,6 +39,7 @@ class CoordinatorClient {
   Writer<Request> request_writer_;
   Reader<Reply> reply_reader_;
   WaitSet waitset_;
+  bool heard_all_once_ = false;  // the first check waited for every coordinator to be heard
 };
 
 }  // namespace bikeofc::protocol

@@ -1,7 +1,9 @@
 // `bikeofc run SPEC.json [--db FILE] [--workers N] [--threads-per-worker T] [--domain N] [--new]`:
 // the embedded default. Validates the spec (exit 2 before anything starts), starts a
-// coordinator and N local workers on loopback DDS (deploy/cyclonedds-loopback.xml unless
-// CYCLONEDDS_URI is set; a random domain in 100..230 unless given), submits every
+// coordinator and N local workers of a fresh private deployment (a random name: its DDS
+// discovery tag and partitions, protocol/deployment.hpp) on loopback DDS only
+// (deploy/cyclonedds-loopback.xml, whatever CYCLONEDDS_URI says; a random domain in
+// 100..230 unless given), so that no other run or process meets them; submits every
 // experiment of the file, shows progress (a bar on a terminal, a line every 5 s
 // otherwise), stops the services cleanly and prints each experiment's per-point table.
 // Resume, never redo: an experiment of the file whose spec hash matches an unfinished one
@@ -170,26 +172,32 @@ class EmbeddedServices {
  public:
   EmbeddedServices(const RunOptions& options, std::size_t experiments)
       : log_path_(options.log_path.empty() ? options.database_path + ".log" : options.log_path) {
-    const std::string dds_uri = protocol::use_loopback_config_unless_set();
-    domain_ = options.domain;
-    if (domain_ < 0) domain_ = std::uniform_int_distribution<int>(100, 230)(*std::make_unique<std::random_device>());
+    int domain = options.domain;
+    if (domain < 0) domain = std::uniform_int_distribution<int>(100, 230)(*std::make_unique<std::random_device>());
+    // The services inherit the loopback configuration and get the private name: only they
+    // and this process have it, whatever the domain.
+    const protocol::Deployment deployment = protocol::private_run_deployment(static_cast<dds_domainid_t>(domain));
+    setenv("CYCLONEDDS_URI", deployment.dds_uri.c_str(), 1);
+    const std::vector<std::string> deployment_arguments{"--deployment", deployment.name, "--domain",
+                                                        std::to_string(domain)};
     const std::string coordinator_path = protocol::service_binary_path("bikeofc-coordinator");
     const std::string worker_path = protocol::service_binary_path("bikeofc-worker");
     if (!options.quiet) {
       std::cerr << "bikeofc run: " << experiments << " experiment(s), " << options.workers << " workers x "
-                << options.threads_per_worker << " threads, DDS domain " << domain_
-                << (dds_uri.empty() ? "" : " (" + dds_uri + ")") << "; service logs: " << log_path_ << "\n";
+                << options.threads_per_worker << " threads, DDS domain " << domain << ", private deployment "
+                << deployment.name << " (" << deployment.dds_uri << "); service logs: " << log_path_ << "\n";
     }
     // The services get SIGTERM (a clean stop) should this process die without stopping them.
-    coordinator_.emplace(std::vector<std::string>{coordinator_path, "--db", options.database_path, "--domain",
-                                                  std::to_string(domain_)},
-                         log_path_, std::vector<std::string>{}, SIGTERM);
+    // No other coordinator can have the fresh private identity: no need to listen for one.
+    std::vector<std::string> coordinator_argv{coordinator_path, "--db", options.database_path, "--presence-listen", "0"};
+    coordinator_argv.insert(coordinator_argv.end(), deployment_arguments.begin(), deployment_arguments.end());
+    coordinator_.emplace(coordinator_argv, log_path_, std::vector<std::string>{}, SIGTERM);
     for (int i = 0; i < options.workers; ++i) {
-      workers_.emplace_back(std::vector<std::string>{worker_path, "--threads", std::to_string(options.threads_per_worker),
-                                                     "--domain", std::to_string(domain_)},
-                            log_path_, std::vector<std::string>{}, SIGTERM);
+      std::vector<std::string> worker_argv{worker_path, "--threads", std::to_string(options.threads_per_worker)};
+      worker_argv.insert(worker_argv.end(), deployment_arguments.begin(), deployment_arguments.end());
+      workers_.emplace_back(worker_argv, log_path_, std::vector<std::string>{}, SIGTERM);
     }
-    client_.emplace(domain_);
+    client_.emplace(deployment);
     const auto start_deadline = Clock::now() + std::chrono::seconds(30);
     while (!client_->wait_for_coordinator(std::chrono::milliseconds(100))) {
       if (!coordinator_->running()) fail("the coordinator exited at start");
@@ -227,7 +235,6 @@ class EmbeddedServices {
 
  private:
   std::string log_path_;
-  int domain_ = 0;
   std::optional<protocol::ChildProcess> coordinator_;
   std::vector<protocol::ChildProcess> workers_;
   std::optional<protocol::CoordinatorClient> client_;
@@ -377,7 +384,10 @@ void add_service_options(CLI::App* command, RunOptions& options) {
   command->add_option("--threads-per-worker", options.threads_per_worker,
                       "Threads (job slots) per worker (default 2: two per core with the default --workers)")
       ->check(CLI::Range(1, 256));
-  command->add_option("--domain", options.domain, "DDS domain id (default: random in 100..230)")->check(CLI::Range(0, 232));
+  command->add_option("--domain", options.domain,
+                      "DDS domain id (default: random in 100..230; the run's private identity keeps it apart "
+                      "from anything else on the domain)")
+      ->check(CLI::Range(0, 232));
   command->add_option("--log", options.log_path, "Service log file (default: the database path + .log)");
   command->add_flag("--quiet", options.quiet, "No progress display");
 }

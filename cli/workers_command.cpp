@@ -1,4 +1,4 @@
-// `bikeofc workers [--domain N] [--format table|json]`: the workers the coordinator knows,
+// `bikeofc workers [--deployment NAME] [--domain N] [--format table|json]`: the workers the coordinator knows,
 // as HTCondor's condor_status lists machines: host, slots, jobs done, the jobs running
 // now with their progress and time to deadline, and each worker's state (active;
 // blocked: some slots hold jobs that missed their deadline; quarantined: it missed
@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bikeofc/protocol/coordinator_client.hpp"
+#include "bikeofc/protocol/deployment_options.hpp"
 #include "commands.hpp"
 
 namespace bikeofc::cli {
@@ -43,18 +44,18 @@ void print_table(const nlohmann::json& workers, std::ostream& out) {
 
 void register_workers_command(CLI::App& app) {
   struct Options {
-    int domain = 0;
+    protocol::DeploymentOptions deployment;
     std::string format = "table";
     double timeout = 20.0;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("workers", "Workers of the coordinator, their slots, jobs and state");
-  command->add_option("--domain", options->domain, "DDS domain id of the coordinator")->check(CLI::Range(0, 232));
+  protocol::add_deployment_options(*command, options->deployment);
   command->add_option("--format", options->format, "table, or json (one object per line)")
       ->check(CLI::IsMember({"table", "json"}));
   command->add_option("--timeout", options->timeout, "Seconds to wait for the coordinator")->check(CLI::Range(0.1, 3600.0));
   command->callback([options] {
-    protocol::CoordinatorClient client(options->domain);
+    protocol::CoordinatorClient client(protocol::resolve_deployment(options->deployment));
     const protocol::Reply reply = client.call(protocol::RequestKind::workers, 0, "",
                                               std::chrono::milliseconds(static_cast<long long>(options->timeout * 1000)));
     if (reply.status == protocol::ReplyStatus::invalid) throw UsageError(reply.message);

@@ -141,7 +141,7 @@ class Coordinator {
         buffer_(sink_, options.flush_seconds, options.flush_rows),
         scheduler_(options.scheduling, std::random_device{}() ^ (std::uint64_t{std::random_device{}()} << 32)),
         intake_(options.database_path, options.limits, core_version_),
-        participant_(options.domain),
+        participant_(options.deployment),
         status_reader_(participant_),
         result_reader_(participant_),
         request_reader_(participant_),
@@ -154,8 +154,8 @@ class Coordinator {
   }
 
   void run() {
-    log(coordinator_id_ + " starting: database " + options_.database_path + ", domain " +
-        std::to_string(options_.domain) + ", core " + core_version_ + " [" + core::build_flags() + "]");
+    log(coordinator_id_ + " starting: database " + options_.database_path + ", " +
+        options_.deployment.describe() + ", core " + core_version_ + " [" + core::build_flags() + "]");
     resume_unfinished();
     auto last_progress_log = Clock::now();
     while (!stop_.load()) {

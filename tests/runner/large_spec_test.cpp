@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bikeofc/protocol/coordinator_client.hpp"
+#include "bikeofc/protocol/deployment.hpp"
 #include "runner_harness.hpp"
 
 namespace bikeofc::testing {
@@ -36,7 +37,9 @@ TEST(RunnerIntegrity, AMillionPointSpecNeverStallsStatus) {
   const std::string database = harness.file("million.db").string();
   protocol::ChildProcess& coordinator = harness.start_coordinator(database, "coordinator.log");
   setenv("CYCLONEDDS_URI", (std::string("file://") + BIKEOFC_TEST_DDS_CONFIG).c_str(), 1);
-  protocol::CoordinatorClient client(harness.domain());
+  protocol::DeploymentChoice choice;
+  choice.domain = harness.domain();
+  protocol::CoordinatorClient client(protocol::resolve_deployment(choice));
   ASSERT_TRUE(client.wait_for_coordinator(std::chrono::seconds(30)));
   protocol::ChildProcess& submit =
       harness.start_cli({"submit", spec_path, "--domain", std::to_string(harness.domain()), "--timeout", "300"},

@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bikeofc/protocol/deployment.hpp"
 #include "bikeofc/protocol/endpoints.hpp"
 
 using namespace bikeofc::protocol;
@@ -59,7 +60,11 @@ int main(int argc, char** argv) {
     if (flag == "--seconds") seconds = std::stod(argv[i + 1]);
   }
   const std::string my_id = "forger-" + std::to_string(::getpid());
-  Participant participant(domain);
+  // It knows the deployment's name (here the unnamed "default" one on the domain): on an
+  // insecure deployment the name keeps nobody out.
+  DeploymentChoice choice;
+  choice.domain = domain;
+  Participant participant(resolve_deployment(choice));
   Reader<WorkerStatus> statuses(participant);
   Writer<WorkerStatus> my_status(participant);
   Writer<JobResult> results(participant);

@@ -28,7 +28,7 @@
 #include <cstdint>
 #include <string>
 
-#include <dds/dds.h>
+#include "bikeofc/protocol/deployment.hpp"
 
 #include "bikeofc/coordinator/job_scheduler.hpp"
 #include "bikeofc/spec/experiment_spec.hpp"
@@ -37,7 +37,7 @@ namespace bikeofc::coordinator {
 
 struct CoordinatorOptions {
   std::string database_path;
-  dds_domainid_t domain = 0;
+  protocol::Deployment deployment;             // protocol::resolve_deployment
   spec::SpecLimits limits;                     // what one submission may ask for
   SchedulerOptions scheduling;                 // attempts per job, deadlines, quarantine
   double flush_seconds = 0.05;                 // results are stored at least this often...

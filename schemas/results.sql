@@ -1,5 +1,5 @@
 -- The bikeofc result database (SQLite 3.35+; storage/ embeds this file at build time).
--- ResultStore applies it to a new database and then sets PRAGMA user_version = 4 (the last
+-- ResultStore applies it to a new database and then sets PRAGMA user_version = 5 (the last
 -- statement). A database of version 3 is migrated in place (storage/src/schema_migration.cpp);
 -- one of another user_version is refused rather than guessed at.
 -- Connections use WAL mode, a busy timeout and foreign keys (set per connection).
@@ -35,13 +35,14 @@ CREATE INDEX IF NOT EXISTS experiments_by_hash ON experiments (spec_hash);
 
 -- One row per sweep point: the resolved parameter values as columns (one per point parameter
 -- of the spec; enum-like options as TEXT; noise is the common amplitude of noise_steer,
--- noise_hip and noise_sensor, NULL when they differ), values_json the swept values by axis
--- name, point_json the full resolved point as a job carries it.
+-- noise_hip and noise_sensor, NULL when they differ) and values_json the swept values by axis
+-- name. The resolved point a job carries is not stored again: the experiment's spec_json
+-- gives it (spec::ExperimentSpec::point), and a copy made the points of a million-point
+-- sweep 4.7 GB (schema version 5 dropped it).
 CREATE TABLE IF NOT EXISTS points (
   experiment_id   INTEGER NOT NULL REFERENCES experiments (id) ON DELETE CASCADE,
   point           INTEGER NOT NULL CHECK (point >= 0),
   values_json     TEXT    NOT NULL,
-  point_json      TEXT    NOT NULL,
   model           TEXT    NOT NULL CHECK (model IN ('sdp', 'bdp')),
   speed           REAL,
   gravity         REAL,
@@ -227,4 +228,4 @@ SELECT e.id, e.name, e.status, e.status_message, e.trials_total, e.trials_done,
        e.created_at, e.updated_at, e.core_version
 FROM experiments e;
 
-PRAGMA user_version = 4;
+PRAGMA user_version = 5;

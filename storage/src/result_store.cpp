@@ -102,8 +102,8 @@ ExperimentRow read_experiment(detail::StatementUse& row) {
 }
 
 std::string points_insert_sql() {
-  std::string columns = "experiment_id, point, values_json, point_json, model";
-  std::string placeholders = "?, ?, ?, ?, ?";
+  std::string columns = "experiment_id, point, values_json, model";
+  std::string placeholders = "?, ?, ?, ?";
   for (const auto& name : spec::point_parameter_names()) {
     columns += ", " + name;  // identifiers from the fixed parameter table, never user text
     placeholders += ", ?";
@@ -179,10 +179,9 @@ void insert_point(Connection& db, const std::string& points_insert, std::int64_t
   insert->bind(1, experiment_id);
   insert->bind(2, point.index);
   insert->bind(3, point.values.dump());
-  insert->bind(4, resolved.dump());
-  insert->bind(5, resolved.at("model").get<std::string>());
+  insert->bind(4, resolved.at("model").get<std::string>());
   for (std::size_t i = 0; i < names.size(); ++i) {
-    const int column = static_cast<int>(6 + i);
+    const int column = static_cast<int>(5 + i);
     const auto& noise = point.point.controller.noise;
     const json* value = nullptr;
     json common;

@@ -68,6 +68,16 @@ void migrate_3_to_4(Connection& connection) {
   connection.execute_script("DROP TABLE experiments_v3");
 }
 
+// Version 5: points.point_json is gone (the experiment's spec gives every point; the copy
+// was most of a large sweep's database). Also run after migrate_3_to_4, whose schema script
+// keeps the version-3 points table as it is.
+void drop_point_json(Connection& connection) {
+  auto column = connection.cached("SELECT COUNT(*) FROM pragma_table_info('points') WHERE name = 'point_json'");
+  column->step();
+  if (column->column_int64(0) != 0) connection.execute_script("ALTER TABLE points DROP COLUMN point_json");
+  connection.execute_script("PRAGMA user_version = 5");
+}
+
 }  // namespace
 
 void migrate_to_current(Connection& connection) {
@@ -76,10 +86,9 @@ void migrate_to_current(Connection& connection) {
   RebuildPragmas pragmas(connection);
   Transaction transaction(connection);
   std::int64_t version = user_version(connection);  // another process may have migrated it
-  if (version == 3) {
-    migrate_3_to_4(connection);
-    version = user_version(connection);
-  }
+  if (version == 3) migrate_3_to_4(connection);
+  drop_point_json(connection);
+  version = user_version(connection);
   if (version != kResultSchemaVersion) {
     throw std::logic_error("result database '" + connection.path() + "': migration ended at version " +
                            std::to_string(version));

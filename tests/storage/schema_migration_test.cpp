@@ -67,6 +67,9 @@ TEST_F(SchemaMigrationTest, Version3FileIsMigratedWithEveryRowIntact) {
   EXPECT_EQ(query_text(path_, "PRAGMA user_version"), std::to_string(kResultSchemaVersion));
   EXPECT_EQ(query_text(path_, "PRAGMA integrity_check"), "ok");
   EXPECT_EQ(query_text(path_, "SELECT COUNT(*) FROM pragma_foreign_key_check"), "0");
+  // Version 5: the copy of each resolved point is gone, the points themselves stay.
+  EXPECT_EQ(query_text(path_, "SELECT COUNT(*) FROM pragma_table_info('points') WHERE name = 'point_json'"), "0");
+  EXPECT_EQ(query_text(path_, "SELECT COUNT(*) FROM points"), "3");
   // The rebuilt table's references are still to "experiments", not to the renamed old one.
   EXPECT_EQ(query_text(path_, "SELECT COUNT(*) FROM sqlite_schema WHERE sql LIKE '%experiments_v3%'"), "0");
 

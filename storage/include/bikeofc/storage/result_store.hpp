@@ -91,7 +91,7 @@ struct PointSummary {
 /// 2: points.delay_compensation; 3: PD rider, stability; 4: experiments.status_message and
 /// the status 'accepting'. A version-3 file is migrated when opened read-write, and read as
 /// it is (status_message "") when opened read-only.
-inline constexpr int kResultSchemaVersion = 4;
+inline constexpr int kResultSchemaVersion = 5;
 
 /// create_experiment stores the points in transactions of at most this many rows, so that
 /// other connections' writes (the coordinator's trials) interleave with a large experiment's.

@@ -100,6 +100,9 @@ std::vector<FieldError> validate(const PointSpec& spec) {
                                                      {"tau4", rider.delays.tau4}};
     for (const auto& [field, delay] : delays) {
       if (!(std::isfinite(delay) && delay >= 0 && delay <= 2.0)) continue;
+      // The rider's delays fill delay lines only when the rider steers (pd_delay); an OFC
+      // point carries subject A's defaults, which must not refuse its dt.
+      if (std::string_view(field).starts_with("tau") && controller.kind != ControllerKind::pd_delay) continue;
       const int intervals = delay_intervals(delay, trial.control_interval());
       if (intervals <= max_delay_intervals) continue;
       std::ostringstream message;

@@ -12,10 +12,14 @@
 #include <set>
 
 #include "parameters.hpp"
+#include "sweep_expansion.hpp"
+#include "text_rules.hpp"
 
 namespace bikeofc::spec {
 namespace {
 
+using detail::Axis;
+using detail::AxisGenerator;
 using detail::Parameter;
 using detail::ParameterType;
 using detail::pointer_child;
@@ -26,8 +30,15 @@ using nlohmann::json;
 constexpr std::int64_t kMaxTrialsPerPoint = 100'000;
 constexpr std::int64_t kMaxSubsteps = 1000;
 constexpr std::int64_t kMaxJobSize = 100'000;
-constexpr std::size_t kMaxNameLength = 200;
+constexpr std::size_t kMaxNameLength = 200;  // characters (code points), not bytes
+constexpr std::size_t kMaxDescriptionLength = 10'000;
 constexpr std::size_t kMaxCoreErrors = 50;
+
+// The ranges of the top-level trial fields (core::validate checks the same).
+const Range kDurationRange{0, true, 3600, false};
+const Range kDtRange{0, true, 0.1, false};
+const Range kRtolRange{1e-12, false, 0.1, false};
+const Range kAtolRange{1e-15, false, 0.1, false};
 
 const std::vector<std::string_view> kTopLevelFields = {
     "name", "model", "trials",     "duration", "dt",      "integrator",  "substeps", "rtol",
@@ -73,9 +84,10 @@ void report_unknown(const std::string& pointer, std::string_view key, std::strin
 }
 
 /// An integer in [low, high]; a float with an integral value counts (as in JSON Schema).
+/// `limit`: the SpecLimits member that sets `high`, named when the value is over it.
 std::optional<std::int64_t> read_integer(const json& value, const std::string& pointer,
                                          std::string_view name, std::int64_t low, std::int64_t high,
-                                         Errors& errors) {
+                                         Errors& errors, std::string_view limit = {}) {
   const std::string range = "[" + std::to_string(low) + ", " + std::to_string(high) + "]";
   std::optional<std::int64_t> result;
   bool out_of_range = false;
@@ -104,7 +116,11 @@ std::optional<std::int64_t> read_integer(const json& value, const std::string& p
     return std::nullopt;
   }
   if (out_of_range || *result < low || *result > high) {
-    errors.add(pointer, std::string(name) + " = " + show(value) + ": must be in " + range);
+    const bool over_limit = !limit.empty() && (out_of_range ? value.get<double>() > 0 : *result > high);
+    errors.add(pointer, std::string(name) + " = " + show(value) + ": must be in " + range +
+                            (over_limit ? " (more than the limit " + std::string(limit) + " = " +
+                                              std::to_string(high) + ")"
+                                        : ""));
     return std::nullopt;
   }
   return result;
@@ -142,6 +158,39 @@ std::optional<std::string> read_choice(const json& value, const std::string& poi
   return value.get<std::string>();
 }
 
+/// Checks a free-text field: a string of well-formed UTF-8, at most `max_length` characters
+/// (code points, not bytes), without control characters (tab and newlines allowed with
+/// `allow_layout`, for a description); a name must not be empty.
+bool check_text(const json& value, const std::string& pointer, std::string_view name,
+                std::size_t max_length, bool allow_layout, Errors& errors) {
+  const std::string rule =
+      std::string(allow_layout ? "a string" : "a non-empty string") + " of at most " +
+      std::to_string(max_length) + " characters, without control characters" +
+      (allow_layout ? " other than tab and newlines" : "");
+  const std::string field(name);
+  if (!value.is_string()) {
+    errors.add(pointer, field + " = " + show(value) + ": must be " + rule + " (got " +
+                            detail::type_name(value) + ")");
+    return false;
+  }
+  const std::string& text = value.get_ref<const std::string&>();
+  const auto length = detail::utf8_length(text);
+  if (!length) {
+    errors.add(pointer, field + ": is not well-formed UTF-8; must be " + rule);
+    return false;
+  }
+  if ((!allow_layout && *length == 0) || *length > max_length) {
+    errors.add(pointer, field + " has " + std::to_string(*length) + " characters: must be " + rule);
+    return false;
+  }
+  if (const auto control = detail::first_control_character(text, allow_layout)) {
+    errors.add(pointer, field + " = " + show(value) + ": contains the control character " +
+                            *control + "; must be " + rule);
+    return false;
+  }
+  return true;
+}
+
 /// Checks one value of a point parameter (a parameters entry or one value of an axis).
 bool check_parameter_value(const Parameter& parameter, const json& value,
                            const std::string& pointer, Errors& errors) {
@@ -151,16 +200,12 @@ bool check_parameter_value(const Parameter& parameter, const json& value,
   return read_number(value, pointer, parameter.name, parameter.range, errors).has_value();
 }
 
-struct Axis {
-  const Parameter* parameter = nullptr;
-  std::string pointer;  // of the axis' value, e.g. /sweep/speed_fraction
-  std::vector<json> values;
-};
-
 std::optional<Axis> parse_axis(const Parameter& parameter, const json& spec,
                                const std::string& pointer, const SpecLimits& limits,
                                Errors& errors) {
-  Axis axis{&parameter, pointer, {}};
+  Axis axis;
+  axis.parameter = &parameter;
+  axis.pointer = pointer;
   const std::string name(parameter.name);
   if (spec.is_array()) {
     if (spec.empty()) {
@@ -169,8 +214,8 @@ std::optional<Axis> parse_axis(const Parameter& parameter, const json& spec,
     }
     if (static_cast<std::int64_t>(spec.size()) > limits.max_points) {
       errors.add(pointer, "axis " + name + " has " + std::to_string(spec.size()) +
-                              " values: more than the limit of " +
-                              std::to_string(limits.max_points) + " points");
+                              " values: more than the limit max_points = " +
+                              std::to_string(limits.max_points));
       return std::nullopt;
     }
     bool ok = true;
@@ -225,18 +270,21 @@ std::optional<Axis> parse_axis(const Parameter& parameter, const json& spec,
     }
   }
   const auto count = read_integer(arguments[2], pointer_child(generator_pointer, std::size_t{2}),
-                                  generator + " count n", 1, limits.max_points, errors);
+                                  generator + " count n", 1, limits.max_points, errors, "max_points");
   if (!ok || !count) return std::nullopt;
-  const std::vector<double> values = generator == "linspace" ? linspace(ends[0], ends[1], *count)
-                                                             : logspace(ends[0], ends[1], *count);
-  for (double v : values) {
-    // Monotone between in-range ends, so this only guards against rounding at the ends.
+  axis.generator = generator == "linspace" ? AxisGenerator::linspace : AxisGenerator::logspace;
+  axis.first = ends[0];
+  axis.last = ends[1];
+  axis.count = *count;
+  // Monotone between in-range ends, so this only guards against rounding at the ends (and
+  // against a value that is not finite); one value at a time, none kept.
+  for (std::int64_t i = 0; i < axis.count; ++i) {
+    const double v = axis.value(i).get<double>();
     if (!parameter.range.contains(v)) {
       errors.add(generator_pointer,
                  name + " = " + show(json(v)) + ": must be in " + parameter.range.describe());
       return std::nullopt;
     }
-    axis.values.emplace_back(v);
   }
   return axis;
 }
@@ -247,21 +295,6 @@ std::int64_t saturating_product(std::int64_t a, std::int64_t b) {
     return std::numeric_limits<std::int64_t>::max();
   }
   return a * b;
-}
-
-/// Applies parameter values (by table index) in table order, so "noise" comes before the
-/// noise_* that override it.
-void apply_values(core::PointSpec& point, const std::vector<const json*>& by_index) {
-  const auto& table = detail::parameters();
-  for (std::size_t i = 0; i < table.size(); ++i) {
-    const json* value = by_index[i];
-    if (value == nullptr) continue;
-    if (table[i].type == ParameterType::number) {
-      table[i].set_number(point, value->get<double>());
-    } else {
-      table[i].set_choice(point, value->get<std::string>());
-    }
-  }
 }
 
 std::size_t parameter_index(const Parameter* parameter) {
@@ -297,11 +330,7 @@ std::optional<ExperimentSpec> parse_one(const json& document, const std::string&
   ExperimentSpec spec;
   core::PointSpec base;
   if (const json* name = require("name")) {
-    if (!name->is_string() || name->get<std::string>().empty() ||
-        name->get<std::string>().size() > kMaxNameLength) {
-      errors.add(at("name"), "name = " + show(*name) + ": must be a non-empty string of at most " +
-                                 std::to_string(kMaxNameLength) + " characters");
-    } else {
+    if (check_text(*name, at("name"), "name", kMaxNameLength, false, errors)) {
       spec.name = name->get<std::string>();
     }
   }
@@ -330,10 +359,10 @@ std::optional<ExperimentSpec> parse_one(const json& document, const std::string&
   std::optional<double> duration = base.trial.duration;
   std::optional<double> dt = base.trial.dt;
   if (const json* value = optional_field("duration")) {
-    duration = read_number(*value, at("duration"), "duration", {0, true, 3600, false}, errors);
+    duration = read_number(*value, at("duration"), "duration", kDurationRange, errors);
   }
   if (const json* value = optional_field("dt")) {
-    dt = read_number(*value, at("dt"), "dt", {0, true, 0.1, false}, errors);
+    dt = read_number(*value, at("dt"), "dt", kDtRange, errors);
   }
   if (duration && dt) {
     base.trial.duration = *duration;
@@ -345,8 +374,11 @@ std::optional<ExperimentSpec> parse_one(const json& document, const std::string&
                                      show(json(2.0 * *dt)) + ")");
     } else if (intervals > static_cast<double>(limits.max_intervals_per_trial)) {
       errors.add(at("dt"), "duration / (2 dt) = " + show(json(std::floor(intervals))) +
-                               " control intervals: more than the limit of " +
-                               std::to_string(limits.max_intervals_per_trial) + " per trial");
+                               " control intervals per trial: more than the limit "
+                               "max_intervals_per_trial = " +
+                               std::to_string(limits.max_intervals_per_trial) + "; dt must be >= " +
+                               show(json(*duration / (2.0 * static_cast<double>(limits.max_intervals_per_trial)))) +
+                               " for duration = " + show(json(*duration)));
     }
   }
   if (const json* value = optional_field("integrator")) {
@@ -361,12 +393,12 @@ std::optional<ExperimentSpec> parse_one(const json& document, const std::string&
     }
   }
   if (const json* value = optional_field("rtol")) {
-    if (auto v = read_number(*value, at("rtol"), "rtol", {1e-12, false, 0.1, false}, errors)) {
+    if (auto v = read_number(*value, at("rtol"), "rtol", kRtolRange, errors)) {
       base.trial.relative_tolerance = *v;
     }
   }
   if (const json* value = optional_field("atol")) {
-    if (auto v = read_number(*value, at("atol"), "atol", {1e-15, false, 0.1, false}, errors)) {
+    if (auto v = read_number(*value, at("atol"), "atol", kAtolRange, errors)) {
       base.trial.absolute_tolerance = *v;
     }
   }
@@ -383,9 +415,7 @@ std::optional<ExperimentSpec> parse_one(const json& document, const std::string&
     }
   }
   if (const json* value = optional_field("description")) {
-    if (!value->is_string()) {
-      errors.add(at("description"), "description = " + show(*value) + ": must be a string");
-    }
+    check_text(*value, at("description"), "description", kMaxDescriptionLength, true, errors);
   }
   std::string combine = "grid";
   if (const json* value = optional_field("combine")) {
@@ -477,30 +507,29 @@ std::optional<ExperimentSpec> parse_one(const json& document, const std::string&
   std::int64_t point_count = 1;
   if (sweep_ok && !axes.empty()) {
     if (combine == "zip") {
-      const std::size_t length = axes.front().values.size();
+      const std::int64_t length = axes.front().size();
       bool same = true;
-      for (const auto& axis : axes) same = same && axis.values.size() == length;
+      for (const auto& axis : axes) same = same && axis.size() == length;
       if (!same) {
         std::string lengths;
         for (const auto& axis : axes) {
           if (!lengths.empty()) lengths += ", ";
           lengths +=
-              std::string(axis.parameter->name) + " has " + std::to_string(axis.values.size());
+              std::string(axis.parameter->name) + " has " + std::to_string(axis.size());
         }
         errors.add(at("sweep"), "combine = \"zip\" needs axes of the same length: " + lengths);
         sweep_ok = false;
       }
-      point_count = static_cast<std::int64_t>(length);
+      point_count = length;
     } else {
       for (const auto& axis : axes) {
-        point_count =
-            saturating_product(point_count, static_cast<std::int64_t>(axis.values.size()));
+        point_count = saturating_product(point_count, axis.size());
       }
     }
   }
   if (sweep_ok && point_count > limits.max_points) {
     errors.add(at("sweep"), "the sweep has " + std::to_string(point_count) +
-                                " points: more than the limit of " +
+                                " points: more than the limit max_points = " +
                                 std::to_string(limits.max_points));
     sweep_ok = false;
   }
@@ -509,55 +538,113 @@ std::optional<ExperimentSpec> parse_one(const json& document, const std::string&
     if (total > limits.max_trials_total) {
       errors.add(axes.empty() ? at("trials") : at("sweep"),
                  std::to_string(point_count) + " points x " + std::to_string(*trials) +
-                     " trials = " + std::to_string(total) + " trials: more than the limit of " +
+                     " trials = " + std::to_string(total) +
+                     " trials: more than the limit max_trials_total = " +
                      std::to_string(limits.max_trials_total) + " per experiment");
     }
   }
   if (errors.size() != errors_before) return std::nullopt;
 
-  // Expansion: first axis slowest in a grid; all axes together in a zip.
+  // The expansion (first axis slowest in a grid; all axes together in a zip), kept as the
+  // axes: point(i) computes a point when it is asked for.
+  auto expansion = std::make_shared<SweepExpansion>();
+  expansion->base = base;
+  expansion->base_values.resize(table.size());
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    if (base_values[i] != nullptr) expansion->base_values[i] = *base_values[i];
+  }
+  expansion->axes = std::move(axes);
+  expansion->zip = combine == "zip";
+  expansion->count = point_count;
   spec.document = document;
   spec.hash = spec_hash(document);
   spec.trials_per_point = *trials;
-  for (const auto& axis : axes) spec.axes.emplace_back(axis.parameter->name);
-  spec.points.reserve(static_cast<std::size_t>(point_count));
-  std::vector<const json*> values = base_values;
-  std::set<std::pair<std::string, std::string>> core_errors_seen;
-  for (std::int64_t index = 0; index < point_count; ++index) {
-    SweepPoint point;
-    point.index = index;
-    point.values = json::object();
-    std::int64_t rest = index;
-    std::vector<std::size_t> choice(axes.size());
-    for (std::size_t k = axes.size(); k-- > 0;) {
-      const auto length = static_cast<std::int64_t>(axes[k].values.size());
-      choice[k] = static_cast<std::size_t>(combine == "zip" ? index : rest % length);
-      rest = combine == "zip" ? rest : rest / length;
-    }
-    for (std::size_t k = 0; k < axes.size(); ++k) {
-      const json& value = axes[k].values[choice[k]];
-      values[parameter_index(axes[k].parameter)] = &value;
-      point.values[std::string(axes[k].parameter->name)] = value;
-    }
-    point.point = base;
-    apply_values(point.point, values);
+  for (const auto& axis : expansion->axes) spec.axes.emplace_back(axis.parameter->name);
+  spec.expansion = expansion;
+
 #ifdef BIKEOFC_SPEC_USE_CORE_VALIDATE
-    if (core_errors_seen.size() < kMaxCoreErrors) {
-      for (auto& error : map_field_errors(core::validate(point.point), document, point)) {
-        error.pointer = prefix + error.pointer;
-        if (core_errors_seen.insert({error.pointer, error.message}).second) {
-          errors.add(error.pointer, error.message);
-        }
+  // Every point is checked by the core's rules, one at a time (none is kept), until
+  // kMaxCoreErrors different errors are found.
+  std::set<std::pair<std::string, std::string>> core_errors_seen;
+  for (std::int64_t index = 0; index < point_count && core_errors_seen.size() < kMaxCoreErrors;
+       ++index) {
+    const auto field_errors = core::validate(expansion->point_spec(index));
+    if (field_errors.empty()) continue;
+    for (auto& error : map_field_errors(field_errors, document, expansion->point(index))) {
+      error.pointer = prefix + error.pointer;
+      if (core_errors_seen.insert({error.pointer, error.message}).second) {
+        errors.add(error.pointer, error.message);
       }
     }
-#endif
-    spec.points.push_back(std::move(point));
   }
+#endif
   if (errors.size() != errors_before) return std::nullopt;
   return spec;
 }
 
+/// The integer top-level fields and their ranges (read_integer's calls below).
+struct IntegerField {
+  std::string_view name;
+  std::int64_t low, high;
+};
+const IntegerField kIntegerFields[] = {{"trials", 1, kMaxTrialsPerPoint},
+                                       {"substeps", 1, kMaxSubsteps},
+                                       {"seed", 0, std::numeric_limits<std::int64_t>::max()},
+                                       {"job_size", 1, kMaxJobSize}};
+
+/// The segments of a JSON pointer, unescaped (RFC 6901).
+std::vector<std::string> pointer_segments(std::string_view pointer) {
+  std::vector<std::string> segments;
+  while (pointer.starts_with('/')) {
+    pointer.remove_prefix(1);
+    const std::size_t end = std::min(pointer.find('/'), pointer.size());
+    std::string segment;
+    for (std::size_t i = 0; i < end; ++i) {
+      if (pointer[i] == '~' && i + 1 < end && (pointer[i + 1] == '0' || pointer[i + 1] == '1')) {
+        segment += pointer[i + 1] == '0' ? '~' : '/';
+        ++i;
+      } else {
+        segment += pointer[i];
+      }
+    }
+    segments.push_back(std::move(segment));
+    pointer.remove_prefix(end);
+  }
+  return segments;
+}
+
+/// The innermost segment of `pointer` that names a field with a known rule, and that rule.
+std::pair<std::string, std::string> field_rule_at(std::string_view pointer) {
+  const auto segments = pointer_segments(pointer);
+  for (std::size_t i = segments.size(); i-- > 0;) {
+    const std::string& name = segments[i];
+    if (const Parameter* parameter = detail::find_parameter(name)) {
+      if (parameter->type == ParameterType::choice) {
+        return {name, "one of " + detail::quoted_list(parameter->choices)};
+      }
+      const std::string range = parameter->range.describe();
+      return {name, (range.front() == '(' || range.front() == '[' ? "a number in " : "a number ") + range};
+    }
+    const std::pair<std::string_view, const Range*> numbers[] = {
+        {"duration", &kDurationRange}, {"dt", &kDtRange}, {"rtol", &kRtolRange}, {"atol", &kAtolRange}};
+    for (const auto& [field, range] : numbers) {
+      if (name == field) return {name, "a number in " + range->describe()};
+    }
+    for (const auto& field : kIntegerFields) {
+      if (name == field.name) {
+        return {name, "an integer in [" + std::to_string(field.low) + ", " + std::to_string(field.high) + "]"};
+      }
+    }
+  }
+  return {"", ""};
+}
+
 }  // namespace
+
+namespace detail {
+std::string field_name_at(std::string_view pointer) { return field_rule_at(pointer).first; }
+std::string allowed_values_at(std::string_view pointer) { return field_rule_at(pointer).second; }
+}  // namespace detail
 
 SpecInvalid::SpecInvalid(std::vector<SpecError> errors)
     : std::invalid_argument(joined_errors(errors)), errors_(std::move(errors)) {}
@@ -570,18 +657,7 @@ ExperimentSpec parse_experiment(const nlohmann::json& document, const SpecLimits
 }
 
 std::vector<ExperimentSpec> parse_spec_text(const std::string& text, const SpecLimits& limits) {
-  json document;
-  try {
-    document = json::parse(text);
-  } catch (const json::parse_error& error) {
-    std::string message = error.what();
-    // Drop nlohmann's "[json.exception.parse_error.101] " prefix: the rest says where.
-    if (auto end = message.find("] ");
-        message.starts_with("[json.exception") && end != std::string::npos) {
-      message = message.substr(end + 2);
-    }
-    throw SpecInvalid({{"", "malformed JSON: " + message}});
-  }
+  const json document = parse_json_text(text, limits);
   Errors errors;
   std::vector<ExperimentSpec> specs;
   if (document.is_object() && document.contains("experiments")) {
@@ -595,6 +671,10 @@ std::vector<ExperimentSpec> parse_spec_text(const std::string& text, const SpecL
     if (!list.is_array() || list.empty()) {
       errors.add("/experiments", "experiments = " + show(list) +
                                      ": must be a non-empty array of experiment objects");
+    } else if (static_cast<std::int64_t>(list.size()) > limits.max_experiments) {
+      errors.add("/experiments", "the file has " + std::to_string(list.size()) +
+                                     " experiments: more than the limit max_experiments = " +
+                                     std::to_string(limits.max_experiments));
     } else {
       for (std::size_t i = 0; i < list.size(); ++i) {
         if (auto spec = parse_one(list[i], pointer_child("/experiments", i), limits, errors)) {
@@ -605,8 +685,30 @@ std::vector<ExperimentSpec> parse_spec_text(const std::string& text, const SpecL
   } else if (auto spec = parse_one(document, "", limits, errors)) {
     specs.push_back(std::move(*spec));
   }
+  if (errors.size() == 0) {
+    std::int64_t total = 0;
+    for (const auto& spec : specs) {
+      total = total > std::numeric_limits<std::int64_t>::max() - spec.trials_total()
+                  ? std::numeric_limits<std::int64_t>::max()
+                  : total + spec.trials_total();
+    }
+    if (total > limits.max_trials_per_submission) {
+      errors.add(specs.size() > 1 ? "/experiments" : "",
+                 "the file's " + std::to_string(specs.size()) + " experiment(s) hold " +
+                     std::to_string(total) +
+                     " trials in all: more than the limit max_trials_per_submission = " +
+                     std::to_string(limits.max_trials_per_submission));
+    }
+  }
   if (errors.size() > 0) throw SpecInvalid(std::move(errors.list()));
   return specs;
+}
+
+std::int64_t ExperimentSpec::point_count() const { return expansion ? expansion->count : 0; }
+
+SweepPoint ExperimentSpec::point(std::int64_t index) const {
+  if (!expansion) throw std::out_of_range("sweep point " + std::to_string(index) + " of an experiment of no points");
+  return expansion->point(index);
 }
 
 const std::vector<std::string>& point_parameter_names() {
@@ -623,14 +725,27 @@ const std::vector<std::string>& top_level_fields() {
   return names;
 }
 
+// linspace and logspace compute each value alone (linspace_value, logspace_value): the
+// lazy expansion of an axis gives the same bits as the whole list.
+double linspace_value(double a, double b, std::int64_t n, std::int64_t i) {
+  if (n == 1) return a;
+  if (i + 1 == n) return b;  // exact, whatever the rounding of the steps
+  const double step = (b - a) / static_cast<double>(n - 1);
+  return a + static_cast<double>(i) * step;  // also for i = 0: a + 0 is +0 for a = -0
+}
+
+double logspace_value(double a, double b, std::int64_t n, std::int64_t i) {
+  if (n == 1 || i == 0) return a;
+  if (i + 1 == n) return b;
+  const double log_ratio = std::log(b / a);
+  return a * std::exp(log_ratio * static_cast<double>(i) / static_cast<double>(n - 1));
+}
+
 std::vector<double> linspace(double a, double b, std::int64_t n) {
   std::vector<double> values;
   if (n <= 0) return values;
   values.reserve(static_cast<std::size_t>(n));
-  if (n == 1) return {a};
-  const double step = (b - a) / static_cast<double>(n - 1);
-  for (std::int64_t i = 0; i + 1 < n; ++i) values.push_back(a + static_cast<double>(i) * step);
-  values.push_back(b);  // exact, whatever the rounding of the steps
+  for (std::int64_t i = 0; i < n; ++i) values.push_back(linspace_value(a, b, n, i));
   return values;
 }
 
@@ -638,13 +753,7 @@ std::vector<double> logspace(double a, double b, std::int64_t n) {
   std::vector<double> values;
   if (n <= 0) return values;
   values.reserve(static_cast<std::size_t>(n));
-  if (n == 1) return {a};
-  const double log_ratio = std::log(b / a);
-  values.push_back(a);
-  for (std::int64_t i = 1; i + 1 < n; ++i) {
-    values.push_back(a * std::exp(log_ratio * static_cast<double>(i) / static_cast<double>(n - 1)));
-  }
-  values.push_back(b);
+  for (std::int64_t i = 0; i < n; ++i) values.push_back(logspace_value(a, b, n, i));
   return values;
 }
 
@@ -664,6 +773,51 @@ std::string fnv1a_hex(std::string_view bytes) {
 }
 
 std::string spec_hash(const nlohmann::json& document) { return fnv1a_hex(document.dump()); }
+
+namespace {
+
+/// A delay's error from core::validate when the delay itself is in range: then it is the rule
+/// that a delay spans at most core::max_delay_intervals control intervals h = 2 dt, broken by
+/// a small dt (the delay may be a default the user never set, e.g. a PD rider's tau3 of
+/// subject A). Reported at /dt, with the dt that this delay allows.
+std::optional<SpecError> delay_intervals_error(const std::string& field, const core::PointSpec& point,
+                                               bool delay_given) {
+  static const std::set<std::string> kDelays = {"motor_delay", "sensory_delay", "tau1", "tau2", "tau3", "tau4"};
+  if (!kDelays.contains(field)) return std::nullopt;
+  const double delay = detail::find_parameter(field)->get_number(point);
+  const double dt = point.trial.dt;
+  if (!std::isfinite(delay) || !(delay > 0) || delay > 2.0 || !std::isfinite(dt) || !(dt > 0)) {
+    return std::nullopt;
+  }
+  // The smallest dt of four significant digits at which the delay fits (round(delay / h)
+  // <= max_delay_intervals), found upwards from the exact bound delay / (2 (max + 1/2)), as
+  // an integer over a power of ten so that it prints as those four digits.
+  const double exact = delay / (2.0 * (core::max_delay_intervals + 0.5));
+  const double scale = std::pow(10.0, 3.0 - std::floor(std::log10(exact)));
+  double digits = std::ceil(exact * scale);
+  while (core::delay_intervals(delay, 2.0 * (digits / scale)) > core::max_delay_intervals) digits += 1;
+  const double lowest = digits / scale;
+  const std::string intervals = std::to_string(core::delay_intervals(delay, 2.0 * dt));
+  const std::string dt_rule = "dt must be in [" + show(json(lowest)) + ", " +
+                              kDtRange.describe().substr(kDtRange.describe().find(", ") + 2);
+  const std::string span = "a delay spans at most " + std::to_string(core::max_delay_intervals) +
+                           " control intervals of h = 2 dt";
+  if (delay_given) {
+    // Reported at the delay, as its other errors (the caller's pointer), naming both ranges.
+    return SpecError{"", field + " = " + show(json(delay)) + ": " + span + ", and at dt = " + show(json(dt)) +
+                             " this one would span " + intervals + ": it must be in [0, " +
+                             show(json(core::max_delay_intervals * 2.0 * dt)) + "] s, or " + dt_rule +
+                             " for it"};
+  }
+  return SpecError{"/dt", "dt = " + show(json(dt)) + ": must be in [" + show(json(lowest)) + ", " +
+                              kDtRange.describe().substr(kDtRange.describe().find(", ") + 2) + " for " + field +
+                              " = " + show(json(delay)) +
+                              " s (not set in the spec: the default" +
+                              std::string(field.starts_with("tau") ? " of the PD rider's subject" : "") +
+                              "): " + span + ", and this one would span " + intervals};
+}
+
+}  // namespace
 
 std::vector<SpecError> map_field_errors(const std::vector<core::FieldError>& errors,
                                         const nlohmann::json& document, const SweepPoint& point) {
@@ -710,6 +864,13 @@ std::vector<SpecError> map_field_errors(const std::vector<core::FieldError>& err
   std::vector<SpecError> mapped;
   for (const auto& error : errors) {
     const std::string field = spec_name(error.field);
+    auto intervals_error =
+        delay_intervals_error(field, point.point, in_parameters(field) || !axis_pointer(field).empty());
+    if (intervals_error && !intervals_error->pointer.empty()) {
+      mapped.push_back(std::move(*intervals_error));
+      continue;
+    }
+    const std::string message = intervals_error ? intervals_error->message : error.message;
     const bool is_noise_part = field.starts_with("noise_") && field != "noise_model";
     std::string pointer = axis_pointer(field);
     if (pointer.empty() && is_noise_part && !in_parameters(field)) pointer = axis_pointer("noise");
@@ -721,7 +882,7 @@ std::vector<SpecError> map_field_errors(const std::vector<core::FieldError>& err
       pointer = detail::find_parameter(field) != nullptr ? pointer_child("/parameters", field)
                                                          : pointer_child("", field);
     }
-    mapped.push_back({pointer, error.message});
+    mapped.push_back({pointer, message});
   }
   return mapped;
 }

@@ -277,7 +277,8 @@ std::string quoted_list(const std::vector<std::string_view>& names) {
 }
 
 std::string show(const nlohmann::json& value) {
-  std::string text = value.dump();
+  // Ill-formed UTF-8 (possible in a document built in code) is shown replaced, not thrown.
+  std::string text = value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   if (text.size() > 60) text = text.substr(0, 57) + "...";
   return text;
 }

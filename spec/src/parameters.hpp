@@ -54,6 +54,13 @@ std::string show(const nlohmann::json& value);
 /// The JSON type's name for messages: "a string", "a boolean", ...
 std::string type_name(const nlohmann::json& value);
 
+/// The innermost field of a JSON pointer whose rule the spec knows (a point parameter or a
+/// numeric top-level field: "/sweep/noise/linspace/1" is "noise"), and that rule as a
+/// phrase ("a number in (0, 10]"); both empty when there is none. For messages about a
+/// value that could not even be read (an overflowing number, a NaN).
+std::string field_name_at(std::string_view pointer);
+std::string allowed_values_at(std::string_view pointer);
+
 /// "/a/b" + "/" + key with ~ and / escaped as RFC 6901 says.
 std::string pointer_child(const std::string& pointer, std::string_view key);
 std::string pointer_child(const std::string& pointer, std::size_t index);

@@ -51,12 +51,12 @@ TEST(StabilityRunner, WorkersComputeWhatTheCoreComputesAndResultsAndPlotShowIt) 
     EXPECT_EQ(experiment->kind, "stability");
     const auto rows = store.point_stabilities(id);
     const spec::ExperimentSpec& spec = specs[static_cast<std::size_t>(id - 1)];
-    ASSERT_EQ(rows.size(), spec.points.size());
+    ASSERT_EQ(static_cast<std::int64_t>(rows.size()), spec.point_count());
     EXPECT_EQ(experiment->trials_done, static_cast<std::int64_t>(rows.size()));
     for (std::size_t i = 0; i < rows.size(); ++i) {
       ASSERT_TRUE(rows[i].stability) << "experiment " << id << " point " << i;
       const core::PointStability& stored = *rows[i].stability;
-      const core::PointStability expected = core::point_stability(spec.points[i].point);
+      const core::PointStability expected = core::point_stability(spec.point(static_cast<std::int64_t>(i)).point);
       // Bit for bit: the same build computes the same doubles on any worker.
       EXPECT_EQ(stored.sampled.spectral_radius, expected.sampled.spectral_radius) << id << "/" << i;
       EXPECT_EQ(stored.sampled.stable, expected.sampled.stable);

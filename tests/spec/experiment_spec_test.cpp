@@ -48,15 +48,16 @@ TEST(ExperimentSpec, IssueExampleExpandsIntoThirteenSpeedFractions) {
   EXPECT_EQ(spec.trials_per_point, 100);
   EXPECT_EQ(spec.seed, 1u);
   ASSERT_EQ(spec.axes, std::vector<std::string>{"speed_fraction"});
-  ASSERT_EQ(spec.points.size(), 13u);
+  ASSERT_EQ(spec.point_count(), 13);
   EXPECT_EQ(spec.trials_total(), 1300);
-  EXPECT_EQ(spec.points.front().point.controller.speed_fraction, 0.9);  // exact
-  EXPECT_EQ(spec.points.back().point.controller.speed_fraction, 1.1);
-  EXPECT_EQ(spec.points[6].values,
-            json({{"speed_fraction", spec.points[6].point.controller.speed_fraction}}));
-  EXPECT_NEAR(spec.points[6].point.controller.speed_fraction, 1.0, 1e-15);  // absolute
-  for (const auto& point : spec.points) {
-    EXPECT_EQ(point.index, &point - spec.points.data());
+  EXPECT_EQ(spec.point(0).point.controller.speed_fraction, 0.9);  // exact
+  EXPECT_EQ(spec.point(spec.point_count() - 1).point.controller.speed_fraction, 1.1);
+  EXPECT_EQ(spec.point(6).values,
+            json({{"speed_fraction", spec.point(6).point.controller.speed_fraction}}));
+  EXPECT_NEAR(spec.point(6).point.controller.speed_fraction, 1.0, 1e-15);  // absolute
+  for (std::int64_t index = 0; index < spec.point_count(); ++index) {
+    const SweepPoint point = spec.point(index);
+    EXPECT_EQ(point.index, index);
     EXPECT_EQ(point.point.controller.noise.steer, 0.015);
     EXPECT_EQ(point.point.controller.noise.hip, 0.015);
     EXPECT_EQ(point.point.controller.noise.sensor, 0.015);
@@ -70,10 +71,10 @@ TEST(ExperimentSpec, IssueExampleExpandsIntoThirteenSpeedFractions) {
 
 TEST(ExperimentSpec, DefaultsAreASinglePointWithModelMdSettings) {
   const ExperimentSpec spec = parse_experiment(minimal());
-  ASSERT_EQ(spec.points.size(), 1u);
+  ASSERT_EQ(spec.point_count(), 1);
   EXPECT_TRUE(spec.axes.empty());
-  EXPECT_EQ(spec.points[0].values, json::object());
-  const core::PointSpec& p = spec.points[0].point;
+  EXPECT_EQ(spec.point(0).values, json::object());
+  const core::PointSpec p = spec.point(0).point;
   EXPECT_EQ(p.trial.duration, 60.0);
   EXPECT_EQ(p.trial.dt, 0.01);
   EXPECT_EQ(p.trial.integrator, core::IntegratorKind::dopri5);
@@ -94,7 +95,7 @@ TEST(ExperimentSpec, TopLevelTrialFieldsReachEveryPoint) {
                   {"seed", 42},
                   {"job_size", 5}});
   const ExperimentSpec spec = parse_experiment(doc);
-  const core::PointSpec& p = spec.points.at(0).point;
+  const core::PointSpec p = spec.point(0).point;
   EXPECT_EQ(p.model.kind, core::ModelKind::bdp);
   EXPECT_EQ(p.trial.duration, 10.0);
   EXPECT_EQ(p.trial.dt, 0.005);
@@ -216,7 +217,7 @@ INSTANTIATE_TEST_SUITE_P(
             with(minimal(), {{"trials", 100000},
                              {"sweep", {{"speed_fraction", {{"linspace", {0.5, 1.5, 101}}}}}}}),
             "/sweep",
-            "101 points x 100000 trials = 10100000 trials: more than the limit of 10000000"},
+            "101 points x 100000 trials = 10100000 trials: more than the limit max_trials_total = 10000000"},
         ErrorCase{"MissingName", json{{"model", "sdp"}, {"trials", 1}}, "/name", "missing"},
         ErrorCase{"MissingModel", json{{"name", "x"}, {"trials", 1}}, "/model", "missing"},
         ErrorCase{"MissingTrials", json{{"name", "x"}, {"model", "sdp"}}, "/trials", "missing"},
@@ -231,11 +232,11 @@ TEST(ExperimentSpec, DelaysAndTheirCompensationAreAcceptedAndApplied) {
   const auto spec = parse_experiment(with(
       minimal(), {{"parameters", {{"motor_delay", 0.1}, {"delay_compensation", "predictive"}}},
                   {"sweep", {{"sensory_delay", {0, 0.05}}}}}));
-  ASSERT_EQ(spec.points.size(), 2u);
-  EXPECT_EQ(spec.points[1].point.controller.motor_delay, 0.1);
-  EXPECT_EQ(spec.points[1].point.controller.sensory_delay, 0.05);
-  EXPECT_EQ(spec.points[1].point.controller.delay_compensation, core::DelayCompensation::predictive);
-  EXPECT_EQ(spec.points[1].values, json({{"sensory_delay", 0.05}}));
+  ASSERT_EQ(spec.point_count(), 2);
+  EXPECT_EQ(spec.point(1).point.controller.motor_delay, 0.1);
+  EXPECT_EQ(spec.point(1).point.controller.sensory_delay, 0.05);
+  EXPECT_EQ(spec.point(1).point.controller.delay_compensation, core::DelayCompensation::predictive);
+  EXPECT_EQ(spec.point(1).values, json({{"sensory_delay", 0.05}}));
 }
 
 TEST(ExperimentSpec, DelayOfMoreControlIntervalsThanTheLinesHoldIsRefusedAtItsField) {
@@ -255,8 +256,8 @@ TEST(ExperimentSpec, UnknownDelayCompensationListsTheChoices) {
 TEST(ExperimentSpec, ZeroDelaysAreAcceptedAndStored) {
   const auto spec = parse_experiment(with(
       minimal(), {{"parameters", {{"motor_delay", 0}}}, {"sweep", {{"sensory_delay", {0.0}}}}}));
-  EXPECT_EQ(spec.points.at(0).point.controller.motor_delay, 0.0);
-  EXPECT_EQ(spec.points.at(0).values, json({{"sensory_delay", 0.0}}));
+  EXPECT_EQ(spec.point(0).point.controller.motor_delay, 0.0);
+  EXPECT_EQ(spec.point(0).values, json({{"sensory_delay", 0.0}}));
 }
 
 TEST(ExperimentSpec, DelayOutsideItsRangeIsAnOrdinaryRangeError) {
@@ -301,7 +302,7 @@ TEST(ExperimentSpec, SingleLargePointReportsTheLimitAtTrials) {
   const auto errors = errors_of(with(minimal(), {{"trials", 51}}), limits);
   const SpecError* error = find_error(errors, "/trials");
   ASSERT_NE(error, nullptr) << describe(errors);
-  EXPECT_NE(error->message.find("1 points x 51 trials = 51 trials: more than the limit of 50"),
+  EXPECT_NE(error->message.find("1 points x 51 trials = 51 trials: more than the limit max_trials_total = 50"),
             std::string::npos);
 }
 
@@ -323,13 +324,13 @@ TEST(ExperimentSpec, GridVariesTheFirstAxisSlowest) {
       json::array({{{"speed_fraction", {0.9, 1.1}}}, {{"noise", {0.01, 0.02, 0.03}}}});
   const auto spec = parse_experiment(with(minimal(), {{"sweep", sweep}}));
   ASSERT_EQ(spec.axes, (std::vector<std::string>{"speed_fraction", "noise"}));
-  ASSERT_EQ(spec.points.size(), 6u);
+  ASSERT_EQ(spec.point_count(), 6);
   const double expected[6][2] = {{0.9, 0.01}, {0.9, 0.02}, {0.9, 0.03},
                                  {1.1, 0.01}, {1.1, 0.02}, {1.1, 0.03}};
   for (std::size_t i = 0; i < 6; ++i) {
-    EXPECT_EQ(spec.points[i].point.controller.speed_fraction, expected[i][0]) << i;
-    EXPECT_EQ(spec.points[i].point.controller.noise.steer, expected[i][1]) << i;
-    EXPECT_EQ(spec.points[i].values,
+    EXPECT_EQ(spec.point(i).point.controller.speed_fraction, expected[i][0]) << i;
+    EXPECT_EQ(spec.point(i).point.controller.noise.steer, expected[i][1]) << i;
+    EXPECT_EQ(spec.point(i).values,
               json({{"speed_fraction", expected[i][0]}, {"noise", expected[i][1]}}));
   }
 }
@@ -341,8 +342,8 @@ TEST(ExperimentSpec, ObjectFormCombinesAxesInNameOrder) {
           "sweep": {"speed_fraction": [0.9, 1.1], "noise": [0.01, 0.02]}})")
                         .at(0);
   ASSERT_EQ(spec.axes, (std::vector<std::string>{"noise", "speed_fraction"}));
-  EXPECT_EQ(spec.points[1].point.controller.noise.steer, 0.01);
-  EXPECT_EQ(spec.points[1].point.controller.speed_fraction, 1.1);
+  EXPECT_EQ(spec.point(1).point.controller.noise.steer, 0.01);
+  EXPECT_EQ(spec.point(1).point.controller.speed_fraction, 1.1);
 }
 
 TEST(ExperimentSpec, ZipPairsTheIthValuesOfEveryAxis) {
@@ -351,21 +352,21 @@ TEST(ExperimentSpec, ZipPairsTheIthValuesOfEveryAxis) {
            {{"combine", "zip"},
             {"sweep",
              {{"noise", {0.01, 0.02, 0.03}}, {"speed_fraction", {{"linspace", {0.8, 1.2, 3}}}}}}}));
-  ASSERT_EQ(spec.points.size(), 3u);
+  ASSERT_EQ(spec.point_count(), 3);
   const double expected[3][2] = {{0.01, 0.8}, {0.02, 1.0}, {0.03, 1.2}};
   for (std::size_t i = 0; i < 3; ++i) {
-    EXPECT_EQ(spec.points[i].point.controller.noise.sensor, expected[i][0]);
-    EXPECT_NEAR(spec.points[i].point.controller.speed_fraction, expected[i][1], 1e-15);  // absolute
+    EXPECT_EQ(spec.point(i).point.controller.noise.sensor, expected[i][0]);
+    EXPECT_NEAR(spec.point(i).point.controller.speed_fraction, expected[i][1], 1e-15);  // absolute
   }
-  EXPECT_EQ(spec.points[2].point.controller.speed_fraction, 1.2);  // an end: exact
+  EXPECT_EQ(spec.point(2).point.controller.speed_fraction, 1.2);  // an end: exact
 }
 
 TEST(ExperimentSpec, ChoiceAxesSweepEnumOptions) {
   const auto spec =
       parse_experiment(with(minimal(), {{"sweep", {{"damping", {"literal", "critical"}}}}}));
-  ASSERT_EQ(spec.points.size(), 2u);
-  EXPECT_EQ(spec.points[0].point.model.joints.damping, core::DampingConvention::literal);
-  EXPECT_EQ(spec.points[1].point.model.joints.damping, core::DampingConvention::critical);
+  ASSERT_EQ(spec.point_count(), 2);
+  EXPECT_EQ(spec.point(0).point.model.joints.damping, core::DampingConvention::literal);
+  EXPECT_EQ(spec.point(1).point.model.joints.damping, core::DampingConvention::critical);
 }
 
 TEST(Linspace, EndsExactlyOnBothValues) {
@@ -398,15 +399,15 @@ TEST(Logspace, RunsGeometricallyBetweenTheValuesThemselves) {
 TEST(ExperimentSpec, LogspaceAxisSetsTheExactEnds) {
   const auto spec = parse_experiment(
       with(minimal(), {{"sweep", {{"noise", {{"logspace", {0.001, 0.05, 11}}}}}}}));
-  ASSERT_EQ(spec.points.size(), 11u);
-  EXPECT_EQ(spec.points.front().point.controller.noise.hip, 0.001);
-  EXPECT_EQ(spec.points.back().point.controller.noise.hip, 0.05);
+  ASSERT_EQ(spec.point_count(), 11);
+  EXPECT_EQ(spec.point(0).point.controller.noise.hip, 0.001);
+  EXPECT_EQ(spec.point(spec.point_count() - 1).point.controller.noise.hip, 0.05);
 }
 
 TEST(ExperimentSpec, SeparateNoiseParameterOverridesNoise) {
   const auto spec =
       parse_experiment(with(minimal(), {{"parameters", {{"noise", 0.02}, {"noise_hip", 0.5}}}}));
-  const auto& noise = spec.points.at(0).point.controller.noise;
+  const auto noise = spec.point(0).point.controller.noise;
   EXPECT_EQ(noise.steer, 0.02);
   EXPECT_EQ(noise.hip, 0.5);
   EXPECT_EQ(noise.sensor, 0.02);
@@ -415,9 +416,9 @@ TEST(ExperimentSpec, SeparateNoiseParameterOverridesNoise) {
 TEST(ExperimentSpec, BaseNoisePartOverridesASweptNoise) {
   const auto spec = parse_experiment(with(
       minimal(), {{"parameters", {{"noise_steer", 0.0}}}, {"sweep", {{"noise", {0.01, 0.03}}}}}));
-  for (const auto& point : spec.points) EXPECT_EQ(point.point.controller.noise.steer, 0.0);
-  EXPECT_EQ(spec.points[1].point.controller.noise.hip, 0.03);
-  EXPECT_EQ(spec.points[1].point.controller.noise.sensor, 0.03);
+  for (std::int64_t i = 0; i < spec.point_count(); ++i) EXPECT_EQ(spec.point(i).point.controller.noise.steer, 0.0);
+  EXPECT_EQ(spec.point(1).point.controller.noise.hip, 0.03);
+  EXPECT_EQ(spec.point(1).point.controller.noise.sensor, 0.03);
 }
 
 TEST(ParseSpecText, SeveralExperimentsPrefixTheirPointers) {
@@ -439,7 +440,7 @@ TEST(ParseSpecText, SeveralValidExperimentsParseInOrder) {
       {"name": "a", "model": "sdp", "trials": 1}, {"name": "b", "model": "bdp", "trials": 2}]})");
   ASSERT_EQ(specs.size(), 2u);
   EXPECT_EQ(specs[0].name, "a");
-  EXPECT_EQ(specs[1].points.at(0).point.model.kind, core::ModelKind::bdp);
+  EXPECT_EQ(specs[1].point(0).point.model.kind, core::ModelKind::bdp);
 }
 
 TEST(ParseSpecText, UnknownFieldBesideExperimentsIsReported) {
@@ -462,13 +463,13 @@ TEST(ParseSpecText, EmptyExperimentsListIsReported) {
   }
 }
 
-TEST(ParseSpecText, MalformedJsonIsReportedAtTheRootWithTheParsersPosition) {
+TEST(ParseSpecText, MalformedJsonIsReportedAtTheFieldBeingReadWithTheParsersPosition) {
   try {
     parse_spec_text("{\"name\": \"x\",\n \"trials\": }");
     FAIL() << "no exception";
   } catch (const SpecInvalid& invalid) {
     ASSERT_EQ(invalid.errors().size(), 1u);
-    EXPECT_EQ(invalid.errors()[0].pointer, "");
+    EXPECT_EQ(invalid.errors()[0].pointer, "/trials");
     EXPECT_NE(invalid.errors()[0].message.find("malformed JSON"), std::string::npos);
     EXPECT_NE(invalid.errors()[0].message.find("line 2"), std::string::npos)
         << invalid.errors()[0].message;
@@ -519,7 +520,7 @@ TEST(MapFieldErrors, PointsAtTheAxisValueParameterOrTopLevelField) {
       "trials": 1, "dt": 0.01, "parameters": {"speed": 4.0, "noise": 0.02},
       "sweep": [{"speed_fraction": [0.9, 1.1]}, {"motor_fraction": {"linspace": [1, 2, 3]}}]})");
   const ExperimentSpec spec = parse_experiment(document);
-  const SweepPoint& point = spec.points.at(4);  // speed_fraction 1.1, motor_fraction 1.5
+  const SweepPoint point = spec.point(4);  // speed_fraction 1.1, motor_fraction 1.5
   const std::vector<core::FieldError> errors = {{"speed_fraction", "a"},
                                                 {"motor_fraction", "b"},
                                                 {"speed", "c"},
@@ -543,7 +544,7 @@ TEST(MapFieldErrors, NoisePartOfASweptNoisePointsAtTheNoiseAxis) {
   const nlohmann::json document = nlohmann::json::parse(
       R"({"name": "x", "model": "sdp", "trials": 1, "sweep": {"noise": [0.01, 0.02]}})");
   const ExperimentSpec spec = parse_experiment(document);
-  const auto mapped = map_field_errors({{"noise_sensor", "m"}}, document, spec.points.at(1));
+  const auto mapped = map_field_errors({{"noise_sensor", "m"}}, document, spec.point(1));
   ASSERT_EQ(mapped.size(), 1u);
   EXPECT_EQ(mapped[0].pointer, "/sweep/noise/1");
 }

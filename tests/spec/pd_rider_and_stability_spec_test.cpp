@@ -31,17 +31,18 @@ TEST(PdRiderSpec, SubjectSetsEveryGainAndDelayAndExplicitValuesOverrideIt) {
   json document = rider_spec();
   document["sweep"] = {{"kb2", {1.0, 5.0}}};
   const ExperimentSpec spec = parse_experiment(document);
-  ASSERT_EQ(spec.points.size(), 2u);
+  ASSERT_EQ(spec.point_count(), 2);
   const core::PdRider c = core::wang_yi_liu_subject(core::RiderSubject::C);
-  for (const SweepPoint& point : spec.points) {
+  for (std::int64_t index = 0; index < spec.point_count(); ++index) {
+    const SweepPoint point = spec.point(index);
     const core::PdRider& rider = point.point.controller.rider;
     EXPECT_EQ(point.point.controller.kind, core::ControllerKind::pd_delay);
     EXPECT_EQ(rider.gains.kb1, c.gains.kb1);
     EXPECT_EQ(rider.gains.kh3, c.gains.kh3);
     EXPECT_EQ(rider.delays.tau3, c.delays.tau3);
   }
-  EXPECT_EQ(spec.points[0].point.controller.rider.gains.kb2, 1.0);
-  EXPECT_EQ(spec.points[1].point.controller.rider.gains.kb2, 5.0);
+  EXPECT_EQ(spec.point(0).point.controller.rider.gains.kb2, 1.0);
+  EXPECT_EQ(spec.point(1).point.controller.rider.gains.kb2, 5.0);
 }
 
 TEST(PdRiderSpec, SubjectsCanBeASweepAxisAndTheRiderRoundTripsThroughPointJson) {
@@ -49,9 +50,9 @@ TEST(PdRiderSpec, SubjectsCanBeASweepAxisAndTheRiderRoundTripsThroughPointJson) 
   document["parameters"].erase("subject");
   document["sweep"] = {{"subject", {"A", "B", "C", "D", "E"}}};
   const ExperimentSpec spec = parse_experiment(document);
-  ASSERT_EQ(spec.points.size(), 5u);
+  ASSERT_EQ(spec.point_count(), 5);
   for (std::size_t i = 0; i < 5; ++i) {
-    const core::PointSpec& point = spec.points[i].point;
+    const core::PointSpec point = spec.point(i).point;
     EXPECT_EQ(core::matching_subject(point.controller.rider), core::rider_subjects[i]);
     const core::PointSpec back = point_from_json(point_to_json(point));
     EXPECT_EQ(core::matching_subject(back.controller.rider), core::rider_subjects[i]);

@@ -98,8 +98,10 @@ TEST(PointJson, EveryPointOfASpecRoundTrips) {
   const auto spec = parse_experiment(json::parse(R"({"name": "x", "model": "sdp", "trials": 1,
       "sweep": [{"speed_fraction": {"linspace": [0.9, 1.1, 13]}},
                 {"noise": {"logspace": [0.001, 0.05, 11]}}]})"));
-  for (const auto& point : spec.points)
+  for (std::int64_t index = 0; index < spec.point_count(); ++index) {
+    const SweepPoint point = spec.point(index);
     expect_same_bits(point_from_json(point_to_json(point.point)), point.point);
+  }
 }
 
 TEST(PointJson, UnknownFieldIsRefusedAtItsPointer) {

@@ -53,17 +53,17 @@ TEST(ShippedExamples, EveryExampleSpecIsAcceptedByTheParser) {
 
 TEST(ShippedExamples, HaveTheDocumentedShapes) {
   const auto window = parse_spec_text(read_text(kSchemas / "examples/speed-window.json")).at(0);
-  EXPECT_EQ(window.points.size(), 13u);
+  EXPECT_EQ(window.point_count(), 13);
   EXPECT_EQ(window.trials_per_point, 100);
   const auto quick = parse_spec_text(read_text(kSchemas / "examples/quick.json")).at(0);
-  EXPECT_EQ(quick.points.size(), 3u);
+  EXPECT_EQ(quick.point_count(), 3);
   EXPECT_EQ(quick.trials_per_point, 8);
-  EXPECT_EQ(quick.points[0].point.trial.duration, 10.0);
+  EXPECT_EQ(quick.point(0).point.trial.duration, 10.0);
   const auto noise = parse_spec_text(read_text(kSchemas / "examples/noise-sweep.json")).at(0);
-  EXPECT_EQ(noise.points.size(), 11u);
+  EXPECT_EQ(noise.point_count(), 11);
   EXPECT_EQ(noise.trials_per_point, 20);
-  EXPECT_EQ(noise.points.front().point.controller.noise.sensor, 0.001);
-  EXPECT_EQ(noise.points.back().point.controller.noise.sensor, 0.05);
+  EXPECT_EQ(noise.point(0).point.controller.noise.sensor, 0.001);
+  EXPECT_EQ(noise.point(noise.point_count() - 1).point.controller.noise.sensor, 0.05);
 }
 
 TEST(ExperimentSchema, IsDraft202012AndListsTheParsersTopLevelFields) {

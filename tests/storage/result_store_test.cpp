@@ -260,7 +260,7 @@ TEST_F(ResultStoreTest, PointsHaveTheirParameterColumnsFilled) {
   sqlite3_bind_int64(statement, 1, id);
   int rows = 0;
   while (sqlite3_step(statement) == SQLITE_ROW) {
-    const auto& point = spec.points.at(static_cast<std::size_t>(rows));
+    const auto point = spec.point(rows);
     EXPECT_EQ(sqlite3_column_int64(statement, 0), rows);
     EXPECT_EQ(sqlite3_column_double(statement, 1), point.point.controller.speed_fraction);
     EXPECT_EQ(sqlite3_column_double(statement, 2), 4.3);

@@ -30,6 +30,7 @@
 // or sweep) overrides it. A name may be in "parameters" or be an axis, not both.
 
 #include <cstdint>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
@@ -58,9 +59,37 @@ class SpecInvalid : public std::invalid_argument {
   std::vector<SpecError> errors_;
 };
 
+/// The bounds on what one submission may ask for, each refused as a SpecInvalid whose message
+/// names the limit as "<name> = <value>" (so the CLI exits 2 naming it). All are plain
+/// members, so that a coordinator can expose each as an option.
+///
+///   limit                      default     bounds
+///   max_spec_bytes             4 MiB       bytes of one submitted text (parse_spec_text and
+///                                          parse_json_text refuse it before parsing). The
+///                                          shipped specs are at most 17 KB; a DOM of nlohmann
+///                                          JSON takes up to ~16 bytes per byte of text, so a
+///                                          4 MiB text costs at most ~64 MB while it is read,
+///                                          and lists of some 400,000 explicit values still fit
+///                                          (a linspace or logspace gives any count).
+///   max_nesting_depth          32          levels of nested arrays and objects (a spec needs 7:
+///                                          experiments/sweep/axis/linspace). nlohmann::json's
+///                                          copy, comparison and dump recurse, so depth must be
+///                                          bounded for them not to exhaust the stack.
+///   max_experiments            1000        experiments in one file ({"experiments": [...]}).
+///   max_points                 1,000,000   sweep points of one experiment (and values of an axis).
+///   max_trials_total           10,000,000  points x trials of one experiment (about 4.4 GB of
+///                                          database per 10 million trial rows).
+///   max_trials_per_submission  10,000,000  the sum of max_trials_total's product over all
+///                                          experiments of one file: a file of many experiments
+///                                          may not ask for more than one large experiment.
+///   max_intervals_per_trial    10,000,000  control intervals of one trial, duration / (2 dt).
 struct SpecLimits {
-  std::int64_t max_trials_total = 10'000'000;  // points x trials per experiment
+  std::int64_t max_spec_bytes = 4 * 1024 * 1024;
+  std::int64_t max_nesting_depth = 32;
+  std::int64_t max_experiments = 1000;
   std::int64_t max_points = 1'000'000;
+  std::int64_t max_trials_total = 10'000'000;  // points x trials per experiment
+  std::int64_t max_trials_per_submission = 10'000'000;
   std::int64_t max_intervals_per_trial = 10'000'000;  // duration / (2 dt)
 };
 
@@ -74,6 +103,9 @@ struct SweepPoint {
 /// of its delayed closed loop (core::point_stability; "kind": "stability", one per point).
 enum class ExperimentKind { trials, stability };
 
+/// How ExperimentSpec::point computes its points (spec/src/sweep_expansion.hpp).
+struct SweepExpansion;
+
 struct ExperimentSpec {
   std::string name;
   ExperimentKind kind = ExperimentKind::trials;
@@ -83,10 +115,15 @@ struct ExperimentSpec {
   std::int64_t trials_per_point = 0;
   std::int64_t job_size = 0;      // 0: let the coordinator choose
   std::vector<std::string> axes;  // swept parameter names, in expansion order (see top)
-  std::vector<SweepPoint> points;  // use point_count() and point(i): expansion may become lazy
-  std::int64_t point_count() const { return static_cast<std::int64_t>(points.size()); }
-  /// The sweep point of index `index` in [0, point_count()).
-  SweepPoint point(std::int64_t index) const { return points.at(static_cast<std::size_t>(index)); }
+  // The axes and the base point, shared (immutable) by the copies of this spec: the points
+  // are computed on demand by point(i), never stored, so that memory does not grow with the
+  // number of points. Null in a default-constructed spec, which has no points.
+  std::shared_ptr<const SweepExpansion> expansion;
+
+  std::int64_t point_count() const;
+  /// The sweep point of index `index` in [0, point_count()), computed from the axes (the
+  /// same values bit for bit whenever it is asked). @throws std::out_of_range otherwise.
+  SweepPoint point(std::int64_t index) const;
   std::int64_t trials_total() const { return trials_per_point * point_count(); }
 };
 
@@ -96,7 +133,15 @@ ExperimentSpec parse_experiment(const nlohmann::json& document, const SpecLimits
 /// A spec file holds one experiment object, or {"experiments": [ ... ]}.
 /// @throws SpecInvalid (pointers are relative to the file, e.g. "/experiments/1/trials"),
 ///         including for malformed JSON (pointer "" and the parser's message).
+///         A text over limits.max_spec_bytes is refused before it is parsed.
 std::vector<ExperimentSpec> parse_spec_text(const std::string& text, const SpecLimits& limits = {});
+
+/// Reads JSON text as the spec layer accepts it (used by parse_spec_text; also for point
+/// JSON): at most limits.max_spec_bytes and limits.max_nesting_depth, no duplicate keys
+/// ("/parameters/noise: duplicate key ..."), every number finite (1e400, NaN and Infinity are
+/// refused at the field's pointer with its allowed values), well-formed UTF-8.
+/// @throws SpecInvalid listing every error found.
+nlohmann::json parse_json_text(std::string_view text, const SpecLimits& limits = {});
 
 /// The resolved settings of a point as the flat parameter object above plus the top-level
 /// trial fields (model, duration, dt, integrator, substeps, rtol, atol): what a job carries
@@ -117,6 +162,9 @@ const std::vector<std::string>& top_level_fields();
 std::vector<double> linspace(double a, double b, std::int64_t n);
 /// n values geometric from a to b (a, b > 0): a (b / a)^(i / (n - 1)); ends exactly on a, b.
 std::vector<double> logspace(double a, double b, std::int64_t n);
+/// linspace(a, b, n)[i] and logspace(a, b, n)[i], computed alone (bit for bit the same).
+double linspace_value(double a, double b, std::int64_t n, std::int64_t i);
+double logspace_value(double a, double b, std::int64_t n, std::int64_t i);
 
 /// FNV-1a 64-bit of `bytes` as 16 lowercase hex digits.
 std::string fnv1a_hex(std::string_view bytes);

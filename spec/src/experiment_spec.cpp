@@ -565,11 +565,17 @@ std::optional<ExperimentSpec> parse_one(const json& document, const std::string&
 #ifdef BIKEOFC_SPEC_USE_CORE_VALIDATE
   // Every point is checked by the core's rules, one at a time (none is kept), until
   // kMaxCoreErrors different errors are found.
+  // A point whose core errors were all seen at an earlier point adds nothing (the pointer of
+  // an error depends on the field and the value, which its message shows), so it is not mapped
+  // again: a sweep whose half breaks one rule costs one validation per point, no more.
   std::set<std::pair<std::string, std::string>> core_errors_seen;
+  std::set<std::pair<std::string, std::string>> field_errors_seen;
   for (std::int64_t index = 0; index < point_count && core_errors_seen.size() < kMaxCoreErrors;
        ++index) {
     const auto field_errors = core::validate(expansion->point_spec(index));
-    if (field_errors.empty()) continue;
+    bool new_error = false;
+    for (const auto& error : field_errors) new_error = field_errors_seen.insert({error.field, error.message}).second || new_error;
+    if (!new_error) continue;
     for (auto& error : map_field_errors(field_errors, document, expansion->point(index))) {
       error.pointer = prefix + error.pointer;
       if (core_errors_seen.insert({error.pointer, error.message}).second) {

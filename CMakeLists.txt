@@ -15,12 +15,19 @@ option(BIKEOFC_SANITIZE "Build with address and undefined-behaviour sanitizers" 
 option(BIKEOFC_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(BIKEOFC_BUILD_BENCH "Build the Google Benchmark programs" ON)
 
+option(BIKEOFC_FUZZ "Build only the libFuzzer targets of fuzz/ and what they need (core, spec); needs clang" OFF)
+
 include(cmake/CompilerFlags.cmake)
 include(cmake/BuildInfo.cmake)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_subdirectory(core)
+if(BIKEOFC_FUZZ)
+  add_subdirectory(spec)
+  add_subdirectory(fuzz)
+  return()
+endif()
 # The runner's parts; each is added once it exists in the tree.
 foreach(part spec storage protocol worker coordinator)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)

@@ -1,6 +1,9 @@
 #pragma once
 // Experiment specs (schemas/experiment.schema.json): parsing, validation with JSON-pointer
-// errors, and expansion into sweep points. Shared by the CLI, coordinator and worker.
+// errors, and expansion into sweep points (lazily: ExperimentSpec::point computes point i
+// from the axes, so that a 1e6-point sweep costs no memory per point). Shared by the CLI,
+// coordinator and worker. Input is read strictly (parse_json_text): duplicate keys,
+// overflowing numbers, NaN and Infinity are refused at their pointer; bounded by SpecLimits.
 //
 // Point parameter names (the keys of "parameters", of "sweep" axes, and of point JSON):
 //   model options:    speed, gravity, damping ("literal"|"critical"), damping_ratio,

@@ -120,6 +120,9 @@ class Coordinator {
     waitset_.attach_reader(result_reader_.handle());
     waitset_.attach_reader(request_reader_.handle());
     limits_.max_trials_total = options.max_trials_total;
+    // A file may hold at least one experiment as large as --max-trials allows (until the
+    // coordinator has an option of its own for spec::SpecLimits::max_trials_per_submission).
+    limits_.max_trials_per_submission = std::max(limits_.max_trials_per_submission, options.max_trials_total);
   }
 
   void run() {

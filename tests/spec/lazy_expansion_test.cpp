@@ -15,6 +15,20 @@ namespace {
 
 using nlohmann::json;
 
+// AddressSanitizer keeps freed blocks resident (its quarantine, 256 MB by default), so that
+// the RSS under it says nothing about what the parser keeps.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kAddressSanitizer = true;
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+
 /// Resident set size of this process in bytes (/proc/self/statm, second field).
 std::int64_t resident_bytes() {
   std::ifstream statm("/proc/self/statm");
@@ -50,6 +64,7 @@ TEST(LazyExpansion, MillionPointSpecParsesWithoutMemoryProportionalToItsPoints) 
   EXPECT_EQ(specs[0].point_count(), 1'000'000);
   EXPECT_EQ(specs[0].trials_total(), 10'000'000);
   // The materialised points took about 1 KB each (1 GB); the axes take a few bytes.
+  if (kAddressSanitizer) GTEST_SKIP() << "RSS under AddressSanitizer includes its quarantine";
   EXPECT_LT(growth, 50 * 1024 * 1024) << growth << " bytes";
 }
 

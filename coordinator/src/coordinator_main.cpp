@@ -8,6 +8,7 @@
 // BIKEOFC_TESTING_ALLOW_SECOND_COORDINATOR=1 makes it start beside another coordinator.
 // Exit codes: 0 after SIGTERM/SIGINT, 2 bad usage, 1 anything else.
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
@@ -44,6 +45,15 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{1'000'000'000'000}));
   app.add_option("--max-points", options.limits.max_points, "Most sweep points of one experiment")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{1'000'000'000}));
+  auto* per_submission =
+      app.add_option("--max-trials-per-submission", options.limits.max_trials_per_submission,
+                     "Most trials of one submitted file, over its experiments (default: the larger of 10,000,000 "
+                     "and --max-trials)")
+          ->check(CLI::Range(std::int64_t{1}, std::int64_t{1'000'000'000'000}));
+  app.add_option("--max-spec-bytes", options.limits.max_spec_bytes, "Largest spec text accepted [bytes]")
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{1} << 30));
+  app.add_option("--max-experiments", options.limits.max_experiments, "Most experiments in one submitted file")
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{1'000'000}));
   app.add_option("--max-attempts", options.scheduling.max_attempts,
                  "Attempts per job (failures and missed deadlines) before it is recorded as failed")
       ->check(CLI::Range(1, 100));
@@ -61,6 +71,11 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1000));
   try {
     app.parse(argc, argv);
+    if (per_submission->count() == 0) {
+      // A file may hold at least one experiment as large as --max-trials allows.
+      options.limits.max_trials_per_submission =
+          std::max(options.limits.max_trials_per_submission, options.limits.max_trials_total);
+    }
     if (options.scheduling.deadlines.cap_seconds < options.scheduling.deadlines.floor_seconds) {
       throw CLI::ValidationError("--deadline-cap", "must be at least --deadline-floor");
     }

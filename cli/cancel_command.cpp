@@ -22,7 +22,8 @@ void register_cancel_command(CLI::App& app) {
   CLI::App* command = app.add_subcommand("cancel", "Cancel a running experiment");
   command->add_option("ID", options->id, "Experiment id")->required()->check(CLI::PositiveNumber);
   protocol::add_deployment_options(*command, options->deployment);
-  command->add_option("--timeout", options->timeout, "Seconds to wait for the coordinator")->check(CLI::PositiveNumber);
+  command->add_option("--timeout", options->timeout, "Seconds to wait for the coordinator")
+      ->check(CLI::Range(0.1, 86400.0));
   command->callback([options] {
     protocol::CoordinatorClient client(protocol::resolve_deployment(options->deployment));
     const protocol::Reply reply =

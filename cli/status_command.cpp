@@ -103,7 +103,8 @@ void register_status_command(CLI::App& app) {
       ->excludes(deployment.domain);
   command->add_option("--format", options->format, "table, or json (one object per line)")
       ->check(CLI::IsMember({"table", "json"}));
-  command->add_option("--timeout", options->timeout, "Seconds to wait for the coordinator")->check(CLI::PositiveNumber);
+  command->add_option("--timeout", options->timeout, "Seconds to wait for the coordinator")
+      ->check(CLI::Range(0.1, 86400.0));
   command->callback([options] {
     nlohmann::json experiments;
     nlohmann::json coordinator = nlohmann::json::object();  // workers, stuck jobs (from a coordinator only)

@@ -36,7 +36,8 @@ void register_submit_command(CLI::App& app) {
   CLI::App* command = app.add_subcommand("submit", "Submit an experiment spec to a running coordinator");
   command->add_option("SPEC", options->spec_path, "Experiment spec (JSON)")->required();
   protocol::add_deployment_options(*command, options->deployment);
-  command->add_option("--timeout", options->timeout, "Seconds to wait for the coordinator")->check(CLI::PositiveNumber);
+  command->add_option("--timeout", options->timeout, "Seconds to wait for the coordinator")
+      ->check(CLI::Range(0.1, 86400.0));
   // Testing only: lets the tests check that the coordinator validates what it receives.
   command->add_flag("--testing-skip-local-check", options->skip_local_check)->group("");
   command->callback([options] {

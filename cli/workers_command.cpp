@@ -53,7 +53,8 @@ void register_workers_command(CLI::App& app) {
   protocol::add_deployment_options(*command, options->deployment);
   command->add_option("--format", options->format, "table, or json (one object per line)")
       ->check(CLI::IsMember({"table", "json"}));
-  command->add_option("--timeout", options->timeout, "Seconds to wait for the coordinator")->check(CLI::Range(0.1, 3600.0));
+  command->add_option("--timeout", options->timeout, "Seconds to wait for the coordinator")
+      ->check(CLI::Range(0.1, 86400.0));
   command->callback([options] {
     protocol::CoordinatorClient client(protocol::resolve_deployment(options->deployment));
     const protocol::Reply reply = client.call(protocol::RequestKind::workers, 0, "",

@@ -214,3 +214,31 @@ TEST(RunnerIntegrity, AnInterruptedRunContinuesWhenRunAgainAndComputesNoTrialTwi
 
 }  // namespace
 }  // namespace bikeofc::testing
+
+namespace bikeofc::testing {
+namespace {
+
+TEST(RunnerIntegrity, BadOptionsAndMissingDatabasesAreRefusedNamingThem) {
+  RunnerHarness harness;
+  const std::string spec = harness.write_file("spec.json", sweep_spec("options", 2, 1, 1));
+  const std::string domain = std::to_string(harness.domain());
+  const CommandResult timeout = harness.run_cli({"submit", spec, "--timeout", "1e308", "--domain", domain});
+  EXPECT_EQ(timeout.exit_code, 2) << timeout.output;
+  EXPECT_NE(timeout.output.find("--timeout"), std::string::npos) << timeout.output;
+  const CommandResult empty_db = harness.run_cli({"run", spec, "--db", "", "--domain", domain, "--quiet"});
+  EXPECT_EQ(empty_db.exit_code, 2) << empty_db.output;
+  EXPECT_NE(empty_db.output.find("--db"), std::string::npos) << empty_db.output;
+  EXPECT_FALSE(std::filesystem::exists(harness.file(".log")));
+  const std::string missing = harness.file("missing.db").string();
+  for (const std::vector<std::string>& command : std::vector<std::vector<std::string>>{
+           {"status", "--db", missing}, {"results", "1", "--db", missing}, {"experiments", "--db", missing},
+           {"resume", "1", "--db", missing, "--domain", domain}}) {
+    const CommandResult result = harness.run_cli(command);
+    EXPECT_NE(result.exit_code, 0) << command[0] << ": " << result.output;
+    EXPECT_NE(result.output.find("missing.db"), std::string::npos) << command[0] << ": " << result.output;
+    EXPECT_FALSE(std::filesystem::exists(missing)) << command[0] << " created the database";
+  }
+}
+
+}  // namespace
+}  // namespace bikeofc::testing

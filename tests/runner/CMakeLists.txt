@@ -1,53 +1,50 @@
-# The runner: job planning and the protocol in process, then the acceptance tests that
-# start the real binaries (coordinator, workers, bikeofc) on loopback DDS, each test on
-# its own DDS domain and in its own temporary directory (runner_harness.hpp).
+# The runner: job planning, scheduling and the protocol in process, then the acceptance
+# tests that start the real binaries (coordinator, workers, bikeofc) on loopback DDS, each
+# test on its own DDS domain and in its own temporary directory (runner_harness.hpp).
 find_package(SQLite3 REQUIRED)
-add_executable(runner_tests job_plan_test.cpp job_scheduler_test.cpp result_buffer_test.cpp protocol_test.cpp runner_test.cpp reproduction_test.cpp stability_runner_test.cpp runner_harness.cpp)
-target_link_libraries(runner_tests PRIVATE bikeofc_coordinator bikeofc_protocol bikeofc_storage bikeofc_spec
-                      SQLite::SQLite3 nlohmann_json::nlohmann_json GTest::gtest_main)
+
 # An outsider that forges results (forged_results_test.cpp), from the message types alone.
 add_executable(result_forger result_forger.cpp)
 target_link_libraries(result_forger PRIVATE bikeofc_protocol nlohmann_json::nlohmann_json)
-add_dependencies(runner_tests bikeofc bikeofc-coordinator bikeofc-worker)
-target_compile_definitions(runner_tests PRIVATE
-  BIKEOFC_TEST_CLI="$<TARGET_FILE:bikeofc>"
-  BIKEOFC_TEST_COORDINATOR="$<TARGET_FILE:bikeofc-coordinator>"
-  BIKEOFC_TEST_WORKER="$<TARGET_FILE:bikeofc-worker>"
-  BIKEOFC_TEST_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/cyclonedds-loopback.xml"
-  BIKEOFC_TEST_SCHEMAS="${PROJECT_SOURCE_DIR}/schemas")
-gtest_discover_tests(runner_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS runner TIMEOUT 120)
+
+# One runner test executable: its sources plus the harness, the real binaries it starts
+# and the helper programs of HELPERS (NAME=target: the path as BIKEOFC_TEST_<NAME>),
+# discovered by ctest with LABELS and a per-test TIMEOUT.
+function(bikeofc_runner_tests name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "TIMEOUT" "SOURCES;LABELS;HELPERS")
+  add_executable(${name} ${arg_SOURCES} runner_harness.cpp)
+  target_link_libraries(${name} PRIVATE bikeofc_coordinator bikeofc_protocol bikeofc_storage bikeofc_spec
+                        SQLite::SQLite3 nlohmann_json::nlohmann_json GTest::gtest_main)
+  add_dependencies(${name} bikeofc bikeofc-coordinator bikeofc-worker)
+  set(helper_definitions)
+  foreach(helper ${arg_HELPERS})
+    string(REPLACE "=" ";" pair "${helper}")
+    list(GET pair 0 variable)
+    list(GET pair 1 target)
+    add_dependencies(${name} ${target})
+    list(APPEND helper_definitions "BIKEOFC_TEST_${variable}=\"$<TARGET_FILE:${target}>\"")
+  endforeach()
+  target_compile_definitions(${name} PRIVATE
+    BIKEOFC_TEST_CLI="$<TARGET_FILE:bikeofc>"
+    BIKEOFC_TEST_COORDINATOR="$<TARGET_FILE:bikeofc-coordinator>"
+    BIKEOFC_TEST_WORKER="$<TARGET_FILE:bikeofc-worker>"
+    BIKEOFC_TEST_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/cyclonedds-loopback.xml"
+    BIKEOFC_TEST_DEPLOY_DIR="${PROJECT_SOURCE_DIR}/deploy"
+    BIKEOFC_TEST_SCHEMAS="${PROJECT_SOURCE_DIR}/schemas"
+    ${helper_definitions})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${arg_LABELS}" TIMEOUT ${arg_TIMEOUT})
+endfunction()
+
+bikeofc_runner_tests(runner_tests LABELS runner TIMEOUT 120
+  SOURCES job_plan_test.cpp job_scheduler_test.cpp result_buffer_test.cpp protocol_test.cpp runner_test.cpp
+          reproduction_test.cpp stability_runner_test.cpp)
 
 # The runner's integrity under faults and adversaries (issue 10): hung threads, kill storms,
-# forged results, a full disk, a million-point spec. Longer than the others: their own
-# executable and time limit.
-add_executable(runner_integrity_tests integrity_test.cpp forged_results_test.cpp disk_full_test.cpp
-               large_spec_test.cpp runner_harness.cpp)
-target_link_libraries(runner_integrity_tests PRIVATE bikeofc_coordinator bikeofc_protocol bikeofc_storage
-                      bikeofc_spec SQLite::SQLite3 nlohmann_json::nlohmann_json GTest::gtest_main)
-add_dependencies(runner_integrity_tests bikeofc bikeofc-coordinator bikeofc-worker result_forger)
-target_compile_definitions(runner_integrity_tests PRIVATE
-  BIKEOFC_TEST_CLI="$<TARGET_FILE:bikeofc>"
-  BIKEOFC_TEST_COORDINATOR="$<TARGET_FILE:bikeofc-coordinator>"
-  BIKEOFC_TEST_WORKER="$<TARGET_FILE:bikeofc-worker>"
-  BIKEOFC_TEST_FORGER="$<TARGET_FILE:result_forger>"
-  BIKEOFC_TEST_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/cyclonedds-loopback.xml"
-  BIKEOFC_TEST_SCHEMAS="${PROJECT_SOURCE_DIR}/schemas")
-gtest_discover_tests(runner_integrity_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "runner;integrity" TIMEOUT 400)
+# forged results, a full disk, a million-point spec. Longer than the others.
+bikeofc_runner_tests(runner_integrity_tests LABELS runner integrity TIMEOUT 400 HELPERS FORGER=result_forger
+  SOURCES integrity_test.cpp forged_results_test.cpp disk_full_test.cpp large_spec_test.cpp)
 
 # Deployments (issue 10): how a process finds its deployment, private runs, one coordinator
-# per deployment, and what an outsider on the domain sees. The process tests start the
-# real binaries, each test on its own DDS domain and in its own temporary directory.
-add_executable(deployment_tests deployment_resolution_test.cpp private_run_test.cpp coordinator_presence_test.cpp
-               runner_harness.cpp)
-target_link_libraries(deployment_tests PRIVATE bikeofc_protocol bikeofc_storage bikeofc_spec
-                      SQLite::SQLite3 nlohmann_json::nlohmann_json GTest::gtest_main)
-add_dependencies(deployment_tests bikeofc bikeofc-coordinator bikeofc-worker dds_outsider)
-target_compile_definitions(deployment_tests PRIVATE
-  BIKEOFC_TEST_CLI="$<TARGET_FILE:bikeofc>"
-  BIKEOFC_TEST_COORDINATOR="$<TARGET_FILE:bikeofc-coordinator>"
-  BIKEOFC_TEST_WORKER="$<TARGET_FILE:bikeofc-worker>"
-  BIKEOFC_TEST_OUTSIDER="$<TARGET_FILE:dds_outsider>"
-  BIKEOFC_TEST_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/cyclonedds-loopback.xml"
-  BIKEOFC_TEST_DEPLOY_DIR="${PROJECT_SOURCE_DIR}/deploy"
-  BIKEOFC_TEST_SCHEMAS="${PROJECT_SOURCE_DIR}/schemas")
-gtest_discover_tests(deployment_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS runner TIMEOUT 120)
+# per deployment, and what an outsider on the domain sees.
+bikeofc_runner_tests(deployment_tests LABELS runner TIMEOUT 120 HELPERS OUTSIDER=dds_outsider
+  SOURCES deployment_resolution_test.cpp private_run_test.cpp coordinator_presence_test.cpp)

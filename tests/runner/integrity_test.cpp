@@ -25,37 +25,6 @@ using std::chrono::milliseconds;
 using std::chrono::seconds;
 using Clock = std::chrono::steady_clock;
 
-std::string sweep_spec(const std::string& name, int trials, int points, int job_size, double duration = 5) {
-  nlohmann::json spec{{"name", name},
-                      {"model", "sdp"},
-                      {"trials", trials},
-                      {"duration", duration},
-                      {"dt", 0.01},
-                      {"seed", 7},
-                      {"job_size", job_size},
-                      {"parameters", {{"noise", 0.015}, {"damping", "literal"}}},
-                      {"sweep", {{"speed_fraction", {{"linspace", {0.95, 1.05, points}}}}}}};
-  return spec.dump(2);
-}
-
-std::int64_t stored_trials(const std::string& database, std::int64_t id) {
-  const auto row = read_experiment(database, id);
-  return row ? row->trials_done : 0;
-}
-
-bool has_status(const std::string& database, std::int64_t id, const std::string& status) {
-  const auto row = read_experiment(database, id);
-  return row && storage::to_string(row->status) == status;
-}
-
-std::vector<TrialRow> reference_rows(RunnerHarness& harness, const std::string& spec_path, const std::string& db_name) {
-  const std::string database = harness.file(db_name).string();
-  const CommandResult run = harness.run_cli({"run", spec_path, "--db", database, "--workers", "2", "--domain",
-                                             std::to_string(harness.other_domain()), "--quiet"});
-  EXPECT_EQ(run.exit_code, 0) << run.output;
-  return trial_rows(database, 1);
-}
-
 /// Stops every thread of `pid` whose name starts with "bikeofc-slot" (ptrace: the other
 /// threads, DDS's among them, run on), for the lifetime of this object.
 class FrozenSlotThreads {

@@ -1,5 +1,7 @@
 #include "runner_harness.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <fcntl.h>
 #include <sqlite3.h>
 #include <sys/file.h>
@@ -196,6 +198,39 @@ std::vector<StoredRowIdentity> stored_row_identities(const std::string& database
   }
   sqlite3_finalize(statement);
   return rows;
+}
+
+std::string sweep_spec(const std::string& name, int trials, int points, int job_size, int seed, double noise) {
+  nlohmann::json spec{{"name", name},
+                      {"model", "sdp"},
+                      {"trials", trials},
+                      {"duration", 5},
+                      {"dt", 0.01},
+                      {"seed", seed},
+                      {"job_size", job_size},
+                      {"parameters", {{"noise", noise}, {"damping", "literal"}}},
+                      {"sweep", {{"speed_fraction", {{"linspace", {0.95, 1.05, points}}}}}},
+                      {"combine", "grid"}};
+  return spec.dump(2);
+}
+
+bool has_status(const std::string& database, std::int64_t id, const std::string& status) {
+  const auto row = read_experiment(database, id);
+  return row && storage::to_string(row->status) == status;
+}
+
+std::int64_t stored_trials(const std::string& database, std::int64_t id) {
+  const auto row = read_experiment(database, id);
+  return row ? row->trials_done : 0;
+}
+
+std::vector<TrialRow> reference_rows(RunnerHarness& harness, const std::string& spec_path, const std::string& db_name,
+                                     int workers) {
+  const std::string database = harness.file(db_name).string();
+  const CommandResult run = harness.run_cli({"run", spec_path, "--db", database, "--workers", std::to_string(workers),
+                                             "--domain", std::to_string(harness.other_domain()), "--quiet"});
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  return trial_rows(database, 1);
 }
 
 std::int64_t trials_executed_in_log(const std::string& log_text) {

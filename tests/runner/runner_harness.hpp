@@ -115,6 +115,17 @@ struct StoredRowIdentity {
 };
 std::vector<StoredRowIdentity> stored_row_identities(const std::string& database, std::int64_t experiment_id);
 
+/// An SDP sweep over speed_fraction with `points` points of `trials` trials of 5 s.
+std::string sweep_spec(const std::string& name, int trials, int points, int job_size, int seed = 1,
+                       double noise = 0.015);
+bool has_status(const std::string& database, std::int64_t id, const std::string& status);
+/// The experiment's stored trials (0 before it exists).
+std::int64_t stored_trials(const std::string& database, std::int64_t id);
+/// `bikeofc run` of `spec` on a database of its own (on other_domain()), as the undisturbed
+/// reference of a disturbed run: its rows.
+std::vector<TrialRow> reference_rows(RunnerHarness& harness, const std::string& spec_path, const std::string& db_name,
+                                     int workers = 2);
+
 /// The sum of "executed N trials" over a log's worker "stopping" lines.
 std::int64_t trials_executed_in_log(const std::string& log_text);
 

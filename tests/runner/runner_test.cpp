@@ -21,47 +21,11 @@ namespace {
 using std::chrono::milliseconds;
 using std::chrono::seconds;
 
-/// An SDP sweep over speed_fraction with `points` points of `trials` trials of 5 s.
-std::string sweep_spec(const std::string& name, int trials, int points, int job_size, int seed = 1,
-                       double noise = 0.015) {
-  nlohmann::json spec{{"name", name},
-                      {"model", "sdp"},
-                      {"trials", trials},
-                      {"duration", 5},
-                      {"dt", 0.01},
-                      {"seed", seed},
-                      {"job_size", job_size},
-                      {"parameters", {{"noise", noise}, {"damping", "literal"}}},
-                      {"sweep", {{"speed_fraction", {{"linspace", {0.95, 1.05, points}}}}}},
-                      {"combine", "grid"}};
-  return spec.dump(2);
-}
-
 std::int64_t first_id(const std::string& output) {
   static const std::regex line("(^|\n)([0-9]+)\n");
   std::smatch match;
   if (!std::regex_search(output, match, line)) return 0;
   return std::stoll(match[2].str());
-}
-
-bool has_status(const std::string& database, std::int64_t id, const std::string& status) {
-  const auto row = read_experiment(database, id);
-  return row && storage::to_string(row->status) == status;
-}
-
-std::int64_t stored_trials(const std::string& database, std::int64_t id) {
-  const auto row = read_experiment(database, id);
-  return row ? row->trials_done : 0;
-}
-
-/// `bikeofc run` of `spec` on a database of its own, as the undisturbed reference.
-std::vector<TrialRow> reference_rows(RunnerHarness& harness, const std::string& spec_path, const std::string& db_name,
-                                     int workers = 2) {
-  const std::string database = harness.file(db_name).string();
-  const CommandResult run = harness.run_cli({"run", spec_path, "--db", database, "--workers", std::to_string(workers),
-                                             "--domain", std::to_string(harness.other_domain()), "--quiet"});
-  EXPECT_EQ(run.exit_code, 0) << run.output;
-  return trial_rows(database, 1);
 }
 
 TEST(Runner, OneAndThreeWorkersGiveBitIdenticalTrials) {

@@ -6,6 +6,7 @@
 #include <sys/mount.h>
 #include <unistd.h>
 
+#include <ctime>
 #include <filesystem>
 #include <regex>
 
@@ -40,6 +41,14 @@ class SmallDisk {
   bool mounted_ = false;
 };
 
+/// A service log's timestamp, "2026-12-15T21:05:36.596" (UTC), as a time point.
+std::chrono::system_clock::time_point log_time(const std::string& stamp) {
+  std::tm utc{};
+  strptime(stamp.substr(0, 19).c_str(), "%Y-%m-%dT%H:%M:%S", &utc);
+  const auto whole = std::chrono::system_clock::from_time_t(timegm(&utc));
+  return whole + std::chrono::milliseconds(std::stoi(stamp.substr(20, 3)));
+}
+
 std::string integrity_check(const std::string& database) {
   sqlite3* db = nullptr;
   sqlite3_open_v2(database.c_str(), &db, SQLITE_OPEN_READONLY, nullptr);
@@ -67,6 +76,7 @@ TEST(RunnerIntegrity, AFullDiskFailsTheRunWithinSecondsAndResumeCompletesIt) {
   const CommandResult run = harness.run_cli({"run", spec_path, "--db", database, "--log", log, "--workers", "2",
                                              "--domain", std::to_string(harness.domain()), "--quiet"},
                                             {}, std::chrono::seconds(90));
+  const auto exited = std::chrono::system_clock::now();
   EXPECT_EQ(run.exit_code, 1) << run.output;
   EXPECT_NE(run.output.find("full"), std::string::npos) << run.output;
   const std::string service_log = harness.read_log("services.log");
@@ -75,6 +85,9 @@ TEST(RunnerIntegrity, AFullDiskFailsTheRunWithinSecondsAndResumeCompletesIt) {
   ASSERT_TRUE(std::regex_search(service_log, failed, std::regex("([0-9:T.-]+)Z coordinator: experiment 1 \\(disk-full\\) failed")))
       << service_log;
   EXPECT_NE(service_log.find("full"), std::string::npos);
+  const double seconds_to_exit = std::chrono::duration<double>(exited - log_time(failed[1].str())).count();
+  std::cout << "run exited " << seconds_to_exit << " s after the experiment failed\n";
+  EXPECT_LT(seconds_to_exit, 10.0);
   EXPECT_EQ(integrity_check(database), "ok");
   const auto before = trial_rows(database, 1);
   EXPECT_LT(before.size(), 12000u);

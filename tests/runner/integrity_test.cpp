@@ -211,3 +211,26 @@ TEST(RunnerIntegrity, BadOptionsAndMissingDatabasesAreRefusedNamingThem) {
 
 }  // namespace
 }  // namespace bikeofc::testing
+
+namespace bikeofc::testing {
+namespace {
+
+TEST(RunnerIntegrity, ASecondCoordinatorOnTheSameDatabaseFileIsRefusedNamingTheFirst) {
+  RunnerHarness harness;
+  const std::string database = harness.file("shared.db").string();
+  protocol::ChildProcess& first = harness.start_coordinator(database, "first.log");
+  ASSERT_TRUE(wait_until([&] { return harness.read_log("first.log").find("starting") != std::string::npos; },
+                         std::chrono::seconds(30)));
+  // Another deployment (domain), the same file: only the database lock can stop it.
+  protocol::ChildProcess& second = harness.start_child(
+      {BIKEOFC_TEST_COORDINATOR, "--db", database, "--domain", std::to_string(harness.other_domain())}, "second.log");
+  const auto code = second.wait_for(std::chrono::seconds(30));
+  ASSERT_TRUE(code.has_value()) << "the second coordinator kept running";
+  EXPECT_EQ(*code, 1);
+  const std::string log = harness.read_log("second.log");
+  EXPECT_NE(log.find("pid " + std::to_string(first.pid())), std::string::npos) << log;
+  EXPECT_TRUE(first.running());
+}
+
+}  // namespace
+}  // namespace bikeofc::testing

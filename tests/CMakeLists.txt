@@ -1,5 +1,5 @@
-set(BIKEOFC_REFERENCE_DIR "${PROJECT_SOURCE_DIR}/../shared/reference" CACHE PATH
-    "Reference data for the tests (../shared/reference beside the checkout)")
+set(BIKEOFC_REFERENCE_DIR "${PROJECT_SOURCE_DIR}/tests/reference" CACHE PATH
+    "Reference data for the tests (tests/reference: copies of the published data, see its README)")
 if(NOT EXISTS "${BIKEOFC_REFERENCE_DIR}/meijaard2007.json")
   message(FATAL_ERROR "Reference data not found in ${BIKEOFC_REFERENCE_DIR}; set BIKEOFC_REFERENCE_DIR")
 endif()

@@ -1,4 +1,4 @@
-// The BDP against the reference values of ../shared/reference/bdp_parameters.json.
+// The BDP against the reference values of tests/reference/bdp_parameters.json.
 
 #include "bikeofc/core/bdp_model.hpp"
 

@@ -1,6 +1,6 @@
 // Tests of the [MP] benchmark bicycle (core/meijaard_benchmark.hpp) against the published
-// numbers of [MP] Tables 1 and 2 (shared/reference/meijaard2007.json) and the BDP parameter
-// set (shared/reference/bdp_parameters.json).
+// numbers of [MP] Tables 1 and 2 (tests/reference/meijaard2007.json) and the BDP parameter
+// set (tests/reference/bdp_parameters.json).
 
 #include "bikeofc/core/meijaard_benchmark.hpp"
 

@@ -57,7 +57,7 @@ MatrixXd matrix_from_json(const nlohmann::json& rows) {
   return M;
 }
 
-std::string darex_path() { return std::string(BIKEOFC_REFERENCE_DIR) + "/darex.json"; }
+std::string darex_path() { return std::string(BIKEOFC_TEST_DATA_DIR) + "/darex.json"; }
 
 // Read once; an unreadable file gives no cases, which GoogleTest reports as an
 // uninstantiated suite, and DarexReference.FileHoldsSixteenCases fails with the reason.

@@ -22,7 +22,7 @@ namespace {
 using nlohmann::json;
 
 json load_reference(const std::string& file_name) {
-  const std::string path = std::string(BIKEOFC_REFERENCE_DIR) + "/" + file_name;
+  const std::string path = std::string(BIKEOFC_TEST_DATA_DIR) + "/" + file_name;
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot open reference file " + path);
   return json::parse(in);

@@ -12,7 +12,7 @@
 namespace bikeofc::test {
 
 inline nlohmann::json reference(const std::string& file) {
-  std::ifstream in(std::string(BIKEOFC_REFERENCE_DIR) + "/" + file);
+  std::ifstream in(std::string(BIKEOFC_TEST_DATA_DIR) + "/" + file);
   if (!in) throw std::runtime_error("cannot open reference file " + file);
   return nlohmann::json::parse(in);
 }

@@ -31,6 +31,7 @@ function(bikeofc_runner_tests name)
     BIKEOFC_TEST_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/cyclonedds-loopback.xml"
     BIKEOFC_TEST_DEPLOY_DIR="${PROJECT_SOURCE_DIR}/deploy"
     BIKEOFC_TEST_SCHEMAS="${PROJECT_SOURCE_DIR}/schemas"
+    BIKEOFC_TEST_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"
     ${helper_definitions})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${arg_LABELS}" TIMEOUT ${arg_TIMEOUT})
 endfunction()
@@ -40,8 +41,9 @@ add_executable(coordinator_tests job_plan_test.cpp job_scheduler_test.cpp result
 target_link_libraries(coordinator_tests PRIVATE bikeofc_coordinator GTest::gtest_main)
 gtest_discover_tests(coordinator_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS coordinator TIMEOUT 60)
 
-bikeofc_runner_tests(runner_tests LABELS runner TIMEOUT 120
-  SOURCES protocol_test.cpp runner_test.cpp reproduction_test.cpp stability_runner_test.cpp)
+bikeofc_runner_tests(runner_tests LABELS runner TIMEOUT 300
+  SOURCES protocol_test.cpp runner_test.cpp reproduction_test.cpp stability_runner_test.cpp
+          shipped_specs_golden_test.cpp)
 
 # The runner's integrity under faults and adversaries (issue 10): hung threads, kill storms,
 # forged results, a full disk, a million-point spec. Longer than the others.

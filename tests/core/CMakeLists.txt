@@ -4,3 +4,10 @@ add_executable(core_tests ${BIKEOFC_CORE_TEST_SOURCES})
 target_link_libraries(core_tests PRIVATE bikeofc::core GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(core_tests PRIVATE BIKEOFC_TEST_DATA_DIR="${BIKEOFC_TEST_DATA_DIR}")
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
+
+# The core version follows every edit of core's sources (item 6 of issue 11).
+add_test(NAME CoreSourceHash.FollowsEveryEditOfTheSources
+         COMMAND ${CMAKE_COMMAND} -DPROJECT_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/core-source-hash-test
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/core_source_hash_test.cmake)
+set_tests_properties(CoreSourceHash.FollowsEveryEditOfTheSources PROPERTIES LABELS core TIMEOUT 60)

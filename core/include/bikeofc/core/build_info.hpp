@@ -4,7 +4,14 @@
 
 namespace bikeofc::core {
 
-/// The core's semantic version; bump it whenever a trial's numbers can change.
+/// The core's semantic version (the project version); bump it whenever a trial's numbers
+/// are meant to change.
+const char* core_semantic_version();
+/// The SHA-256 (first 16 hex digits) of core's sources and headers at build time
+/// (cmake/CoreSourceHash.cmake): it changes whenever core's code does, bumped or not.
+const char* core_source_hash();
+/// What identifies the computing core in every stored result: "<semantic>+<source hash>",
+/// e.g. "0.1.0+3f2a9c0d1e4b5a67". Results of two cores are never mixed in one experiment.
 const char* core_version();
 /// Compiler, build type and the flags that affect floating-point results.
 const char* build_flags();

@@ -19,6 +19,7 @@ class UsageError : public std::runtime_error {
 int& exit_status();
 
 void register_model_command(CLI::App& app);
+void register_eigen_command(CLI::App& app);
 void register_trial_command(CLI::App& app);
 void register_stability_command(CLI::App& app);
 void register_plot_trace_command(CLI::App& app);

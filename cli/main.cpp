@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.fallthrough(false);
   register_model_command(app);
+  register_eigen_command(app);
   register_trial_command(app);
   register_stability_command(app);
   register_plot_trace_command(app);

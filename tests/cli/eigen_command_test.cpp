@@ -1,0 +1,68 @@
+// `bikeofc eigen` as a user runs it: the benchmark bicycle's weave and capsize speeds equal
+// Meijaard et al. (2007)'s, and bad options are refused naming the option.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace {
+
+struct Output {
+  int exit_code;
+  std::string text;  // stdout and stderr
+};
+
+Output bikeofc(const std::string& arguments) {
+  const std::string command = std::string(BIKEOFC_TEST_CLI) + " " + arguments + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) throw std::runtime_error("popen failed");
+  std::string text;
+  std::array<char, 4096> buffer;
+  for (std::size_t n; (n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0;)
+    text.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text};
+}
+
+TEST(EigenCommand, TheBenchmarkBicycleAloneHasMeijaardsWeaveAndCapsizeSpeeds) {
+  std::ifstream in(std::string(BIKEOFC_TEST_DATA_DIR) + "/meijaard2007.json");
+  const nlohmann::json speeds = nlohmann::json::parse(in)["speeds_m_per_s"];
+  const Output run =
+      bikeofc("eigen --model bdp --bicycle meijaard2007 --no-upper-body --format json");
+  ASSERT_EQ(run.exit_code, 0) << run.text;
+  const nlohmann::json out = nlohmann::json::parse(run.text);
+  ASSERT_EQ(out["changes"].size(), 2u) << run.text;
+  EXPECT_EQ(out["changes"][0]["name"], "weave");
+  EXPECT_NEAR(out["changes"][0]["speed"].get<double>(), speeds["weave"].get<double>(), 1e-6);
+  EXPECT_EQ(out["changes"][1]["name"], "capsize");
+  EXPECT_NEAR(out["changes"][1]["speed"].get<double>(), speeds["capsize"].get<double>(), 1e-6);
+  EXPECT_EQ(out["speeds"].size(), 101u);
+  EXPECT_EQ(out["speeds"][0]["eigenvalues"].size(), 4u);
+}
+
+TEST(EigenCommand, TheTablePrintsTheSpeedsOfStabilityChange) {
+  const Output run = bikeofc("eigen --model bdp --bicycle meijaard2007 --no-upper-body");
+  ASSERT_EQ(run.exit_code, 0) << run.text;
+  EXPECT_NE(run.text.find("# weave speed 4.29238"), std::string::npos) << run.text;
+  EXPECT_NE(run.text.find("# capsize speed 6.02426"), std::string::npos) << run.text;
+}
+
+TEST(EigenCommand, BadOptionsAreRefusedNamingTheOptionWithExitCode2) {
+  const Output model = bikeofc("eigen --model tricycle");
+  EXPECT_EQ(model.exit_code, 2);
+  EXPECT_NE(model.text.find("--model"), std::string::npos) << model.text;
+  EXPECT_NE(model.text.find("{sdp,bdp}"), std::string::npos) << model.text;
+  const Output speeds = bikeofc("eigen --speeds 3,2");
+  EXPECT_EQ(speeds.exit_code, 2);
+  EXPECT_NE(speeds.text.find("--speeds 3,2: speeds must ascend"), std::string::npos) << speeds.text;
+  const Output upper = bikeofc("eigen --model sdp --no-upper-body");
+  EXPECT_EQ(upper.exit_code, 2);
+  EXPECT_NE(upper.text.find("--no-upper-body"), std::string::npos) << upper.text;
+}
+
+}  // namespace

@@ -2,6 +2,11 @@
 // Exit codes: 0 success, 2 bad usage or bad spec, 1 anything else.
 
 #include <iostream>
+#include <string>
+
+#include "bikeofc/core/build_info.hpp"
+#include "bikeofc/protocol/messages.hpp"
+#include "command_suggestions.hpp"
 
 #include "commands.hpp"
 
@@ -16,6 +21,9 @@ int main(int argc, char** argv) {
   using namespace bikeofc::cli;
   CLI::App app{"bikeofc: Monte-Carlo experiments on models of human bicycle balance control"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("bikeofc ") + bikeofc::core::core_semantic_version() + "\ncore " +
+                                        bikeofc::core::core_version() + "\nbuild flags " + bikeofc::core::build_flags() +
+                                        "\nDDS protocol " + std::to_string(bikeofc::protocol::protocol_version));
   app.fallthrough(false);
   register_model_command(app);
   register_eigen_command(app);
@@ -30,12 +38,18 @@ int main(int argc, char** argv) {
   register_status_command(app);
   register_cancel_command(app);
   register_workers_command(app);
+  if (const std::string unknown = unknown_subcommand_message(app, argc, argv); !unknown.empty()) {
+    std::cerr << unknown << "\n";
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& help) {
     return app.exit(help);
   } catch (const CLI::CallForAllHelp& help) {
     return app.exit(help);
+  } catch (const CLI::CallForVersion& version) {
+    return app.exit(version);
   } catch (const CLI::ParseError& error) {
     app.exit(error);  // prints the message naming the option and the allowed range
     return 2;

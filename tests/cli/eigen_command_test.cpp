@@ -2,32 +2,14 @@
 // Meijaard et al. (2007)'s, and bad options are refused naming the option.
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "cli_process.hpp"
+
 namespace {
-
-struct Output {
-  int exit_code;
-  std::string text;  // stdout and stderr
-};
-
-Output bikeofc(const std::string& arguments) {
-  const std::string command = std::string(BIKEOFC_TEST_CLI) + " " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) throw std::runtime_error("popen failed");
-  std::string text;
-  std::array<char, 4096> buffer;
-  for (std::size_t n; (n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0;)
-    text.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text};
-}
 
 TEST(EigenCommand, TheBenchmarkBicycleAloneHasMeijaardsWeaveAndCapsizeSpeeds) {
   std::ifstream in(std::string(BIKEOFC_TEST_DATA_DIR) + "/meijaard2007.json");

@@ -213,7 +213,7 @@ BenchmarkDesignParameters BenchmarkDesignParameters::meijaard2007() {
 }
 
 BenchmarkDesignParameters BenchmarkDesignParameters::bdp_default() {
-  // shared/reference/bdp_parameters.json "benchmark_design_parameters": the benchmark with
+  // tests/reference/bdp_parameters.json "benchmark_design_parameters": the benchmark with
   // the rear frame carrying only the lower body (mass 0.45*85 + 6 kg, CoG at L1/2 = 0.55 m,
   // inertias a quarter of MP's) and the front frame carrying the arms (IHxx, IHyy x 12).
   BenchmarkDesignParameters p = meijaard2007();

@@ -42,7 +42,7 @@ TEST(Conventions, CriticalDampingOfTheHipIsCriticalForTheUpperBody) {
   critical.joints.damping = DampingConvention::critical;
   const SdpConstants c = sdp_constants(critical, 4.3);
   EXPECT_NEAR(c.hip_damping / (2.0 * std::sqrt(c.hip_stiffness * c.d5)), 1.0, 1e-12);
-  EXPECT_NEAR(c.steer_damping, 2.0 * 0.8665 / 0.33, 1e-12);  // 5.25, MODEL.md section 6
+  EXPECT_NEAR(c.steer_damping, 2.0 * 0.8665 / 0.33, 1e-12);  // 5.25, MODEL.md section 6 item 1
 }
 
 TEST(Conventions, InternalHipTorqueCannotMoveTheCombinedCogAtFirstOrder) {

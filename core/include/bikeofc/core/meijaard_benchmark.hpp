@@ -21,7 +21,7 @@ struct BenchmarkDesignParameters {
 
   /// [MP] Table 1: the published benchmark bicycle.
   static BenchmarkDesignParameters meijaard2007();
-  /// ../shared/reference/bdp_parameters.json: the benchmark with [M]'s changes made concrete.
+  /// tests/reference/bdp_parameters.json: the benchmark with [M]'s changes made concrete.
   static BenchmarkDesignParameters bdp_default();
 };
 

@@ -33,7 +33,7 @@ struct SdpGeometry {
 };
 
 /// The benchmark double pendulum: a Meijaard benchmark bicycle plus the upper body
-/// (MODEL.md section 2, ../shared/reference/bdp_parameters.json).
+/// (MODEL.md section 2, tests/reference/bdp_parameters.json).
 struct BdpGeometry {
   BenchmarkDesignParameters bicycle = BenchmarkDesignParameters::bdp_default();
   double rear_contact_to_cog = 0.3;  // w_r [m] for the slip angle in the curvature

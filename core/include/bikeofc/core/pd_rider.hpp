@@ -36,7 +36,7 @@ inline constexpr std::array<RiderSubject, 5> rider_subjects{RiderSubject::A, Rid
                                                            RiderSubject::D, RiderSubject::E};
 
 /// A subject's mean identified gains and delays ([W] Tables I-II; tests compare them with
-/// ../shared/reference/wang_yi_liu_tables.json).
+/// tests/reference/wang_yi_liu_tables.json).
 PdRider wang_yi_liu_subject(RiderSubject subject);
 const char* to_string(RiderSubject subject);
 std::optional<RiderSubject> parse_rider_subject(std::string_view name);

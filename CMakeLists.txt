@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.22)
-# C is enabled because idlc generates C sources for the DDS types (DDS-NOTES.md).
+# C is enabled because idlc generates C sources for the DDS types (docs/DDS.md).
 project(bikeofc VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -28,11 +28,9 @@ if(BIKEOFC_FUZZ)
   add_subdirectory(fuzz)
   return()
 endif()
-# The runner's parts; each is added once it exists in the tree.
+# The runner's parts.
 foreach(part spec storage protocol worker coordinator)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
-    add_subdirectory(${part})
-  endif()
+  add_subdirectory(${part})
 endforeach()
 add_subdirectory(cli)
 

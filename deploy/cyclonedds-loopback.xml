@@ -3,7 +3,7 @@
   Cyclone DDS configuration for the embedded run (`bikeofc run`) and for tests: every
   participant on this host, over the loopback interface only. Select it with
   CYCLONEDDS_URI=file:///path/to/cyclonedds-loopback.xml (`bikeofc run` does so itself
-  when CYCLONEDDS_URI is unset). Measured facts behind each setting: ../shared/docs/DDS-NOTES.md.
+  when CYCLONEDDS_URI is unset). Measured facts behind each setting: docs/DDS.md.
 -->
 <CycloneDDS xmlns="https://cdds.io/config">
   <Domain id="any">

@@ -7,7 +7,7 @@
   CYCLONEDDS_URI=file://.../cyclonedds-multihost.xml (Cyclone expands ${NAME} and
   ${NAME:-default} from the environment when it reads this file). bikeofc-launch adds the
   discovery peers (BIKEOFC_DDS_PEERS) and, when BIKEOFC_SECURITY_DIR is set,
-  cyclonedds-security.xml. Measured facts behind each setting: ../shared/docs/DDS-NOTES.md.
+  cyclonedds-security.xml. Measured facts behind each setting: docs/DDS.md.
 -->
 <CycloneDDS xmlns="https://cdds.io/config">
   <Domain id="any">

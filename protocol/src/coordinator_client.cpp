@@ -30,7 +30,7 @@ bool CoordinatorClient::wait_for_coordinator(std::chrono::milliseconds timeout) 
 
 void CoordinatorClient::refuse_several_coordinators() {
   // The first time, give the other coordinators, discovered along with the first one, time
-  // to be heard: first samples can take 200 ms after discovery (DDS-NOTES.md).
+  // to be heard: first samples can take 200 ms after discovery (docs/DDS.md).
   if (!heard_all_once_) {
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
     heard_all_once_ = true;

@@ -23,7 +23,7 @@
 namespace bikeofc::protocol {
 
 /// How long each phase listens: discovery and the first samples take 7 to 38 ms and up to
-/// 200 ms on loopback and a LAN, about 0.4 s more with DDS Security (DDS-NOTES.md); twice
+/// 200 ms on loopback and a LAN, about 0.4 s more with DDS Security (docs/DDS.md); twice
 /// the worst of that, rounded up.
 inline constexpr std::chrono::milliseconds presence_listen{1000};
 

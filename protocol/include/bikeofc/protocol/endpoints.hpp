@@ -32,7 +32,7 @@ namespace bikeofc::protocol {
 
 /// The partition, within the deployment's (Deployment::partition), of the job topic in which
 /// the coordinator writes one worker's jobs, so that only that worker receives them
-/// (DDS-NOTES.md: every reader gets every sample): "worker/<worker_id>".
+/// (docs/DDS.md: every reader gets every sample): "worker/<worker_id>".
 std::string partition_for_worker(const std::string& worker_id);
 
 /// One sample taken from a reader.

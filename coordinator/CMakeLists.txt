@@ -1,10 +1,6 @@
 # bikeofc-coordinator: the service that owns the result database and hands out jobs
 # (coordinator_service.hpp). The logic is a library so that it can also run in-process.
 find_package(CLI11 REQUIRED)
-if(NOT TARGET bikeofc_storage)
-  message(STATUS "bikeofc-coordinator: skipped until storage/ exists")
-  return()
-endif()
 add_library(bikeofc_coordinator STATIC src/coordinator_service.cpp src/experiment_intake.cpp src/job_plan.cpp
             src/job_scheduler.cpp src/result_buffer.cpp src/result_checks.cpp)
 target_include_directories(bikeofc_coordinator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

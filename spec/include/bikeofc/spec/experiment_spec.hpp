@@ -153,8 +153,6 @@ nlohmann::json point_to_json(const core::PointSpec& point);
 /// @throws SpecInvalid for unknown fields, wrong types or values out of range.
 core::PointSpec point_from_json(const nlohmann::json& json);
 
-// ---- Additions (beyond the first contract) ----
-
 /// The point parameter names listed at the top of this file, in that order (storage makes one
 /// column of each).
 const std::vector<std::string>& point_parameter_names();

@@ -34,7 +34,6 @@ struct ExperimentRow {
   std::int64_t trials_total = 0;
   std::int64_t trials_done = 0;     // rows actually stored (trials, or stability analyses)
   std::int64_t trials_failed = 0;  // trials of jobs that failed after all retries
-  // Additions:
   std::vector<std::string> axes;  // swept parameter names in expansion order
   std::int64_t trials_per_point = 0;
   std::uint64_t seed = 0;
@@ -84,10 +83,10 @@ struct PointSummary {
   double rms_cog_lean_mean = 0.0, rms_cog_lean_sd = 0.0;
   double max_curvature_mean = 0.0, max_curvature_sd = 0.0;
   double max_steer_rate_mean = 0.0;
-  std::int64_t steady_trials = 0;  // addition: trials without skid (n of the means and sds)
+  std::int64_t steady_trials = 0;  // trials without skid (n of the means and sds)
 };
 
-/// Addition: the schema version (PRAGMA user_version) this build reads and writes.
+/// The schema version (PRAGMA user_version) this build reads and writes.
 /// 2: points.delay_compensation; 3: PD rider, stability; 4: experiments.status_message and
 /// the status 'accepting'. A version-3 file is migrated when opened read-write, and read as
 /// it is (status_message "") when opened read-only.
@@ -107,7 +106,7 @@ class ExperimentCreationStopped : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Addition: Wilson score interval of k successes in n trials, in % (z = 1.959963984540054
+/// Wilson score interval of k successes in n trials, in % (z = 1.959963984540054
 /// for 95%): centre (p + z^2/2n) / (1 + z^2/n) +- z / (1 + z^2/n) sqrt(p(1-p)/n + z^2/4n^2).
 /// NaN for both ends when n = 0.
 struct WilsonInterval {
@@ -117,7 +116,7 @@ struct WilsonInterval {
 WilsonInterval wilson_interval_percent(std::int64_t successes, std::int64_t trials,
                                        double z = 1.959963984540054);
 
-/// Addition: how a ResultStore opens its file.
+/// How a ResultStore opens its file.
 enum class OpenMode {
   read_write,  // creates the file and the schema if needed
   read_only,   // the file must exist and hold a bikeofc database; nothing is ever written
@@ -132,7 +131,7 @@ class ResultStore {
 
   /// Opens or creates the database and applies the schema. @throws std::runtime_error.
   explicit ResultStore(const std::string& path);
-  /// Addition: as above with an open mode; read_only never creates or writes the file.
+  /// As above with an open mode; read_only never creates or writes the file.
   /// @throws std::runtime_error if the file is missing (read_only; "result database 'FILE'
   ///         does not exist"), cannot be opened, or is not a bikeofc database of schema
   ///         version 3 (read as it is, or migrated when read_write) or kResultSchemaVersion.

@@ -110,7 +110,7 @@ void register_model_command(CLI::App& app) {
   auto* command = app.add_subcommand("model", "Print the internal model, its discretisation, the LQR and Kalman gains and eigenvalues");
   auto options = std::make_shared<PointOptions>();
   auto json = std::make_shared<bool>(false);
-  add_model_options(*command, *options);
+  add_point_options(*command, *options);
   command->add_flag("--json", *json, "One JSON object instead of text");
   command->callback([options, json] { run(*options, *json); });
 }

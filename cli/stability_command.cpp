@@ -136,9 +136,7 @@ void register_stability_command(CLI::App& app) {
   auto* command = app.add_subcommand(
       "stability", "Linear stability of the delayed closed loop at one point (spectral radius, no simulation)");
   auto options = std::make_shared<StabilityOptions>();
-  add_model_options(*command, options->point);
-  add_delay_options(*command, options->point);
-  add_rider_options(*command, options->point);
+  add_point_options(*command, options->point);
   command->add_option("--dde-scalar", options->dde_scalar_delay,
                       "Test mode: rightmost characteristic root of x'(t) = -x(t - TAU) (stable iff TAU < pi/2)")
       ->check(CLI::PositiveNumber);

@@ -95,8 +95,7 @@ void run(const TrialCommandOptions& options) {
 void register_trial_command(CLI::App& app) {
   auto* command = app.add_subcommand("trial", "Run closed-loop trials of one point and print per-trial results");
   auto options = std::make_shared<TrialCommandOptions>();
-  add_model_options(*command, options->point);
-  add_trial_options(*command, options->point);
+  add_point_options(*command, options->point);
   command->add_option("--seed", options->seed, "Experiment seed")->capture_default_str();
   command->add_option("--point", options->point_index, "Sweep point index of the random streams")->capture_default_str();
   command->add_option("--trials", options->trials, "Number of trials, in [1, 1000000]")

@@ -35,7 +35,8 @@ CREATE INDEX IF NOT EXISTS experiments_by_hash ON experiments (spec_hash);
 
 -- One row per sweep point: the resolved parameter values as columns (one per point parameter
 -- of the spec; enum-like options as TEXT; noise is the common amplitude of noise_steer,
--- noise_hip and noise_sensor, NULL when they differ) and values_json the swept values by axis
+-- noise_hip and noise_sensor, NULL when they differ; subject [W]'s rider whose values the
+-- point has, or 'custom') and values_json the swept values by axis
 -- name. The resolved point a job carries is not stored again: the experiment's spec_json
 -- gives it (spec::ExperimentSpec::point), and a copy made the points of a million-point
 -- sweep 4.7 GB (schema version 5 dropped it).
@@ -44,36 +45,9 @@ CREATE TABLE IF NOT EXISTS points (
   point           INTEGER NOT NULL CHECK (point >= 0),
   values_json     TEXT    NOT NULL,
   model           TEXT    NOT NULL CHECK (model IN ('sdp', 'bdp')),
-  speed           REAL,
-  gravity         REAL,
-  damping         TEXT,
-  damping_ratio   REAL,
-  time_constant   REAL,
-  hip_torque      TEXT,
-  slip_angle      TEXT,
-  noise           REAL,
-  noise_steer     REAL,
-  noise_hip       REAL,
-  noise_sensor    REAL,
-  motor_fraction  REAL,
-  sensor_fraction REAL,
-  speed_fraction  REAL,
-  kalman          TEXT,
-  noise_model     TEXT,
-  motor_delay     REAL,
-  sensory_delay   REAL,
-  delay_compensation TEXT,
-  controller      TEXT,
-  subject         TEXT,              -- [W]'s rider whose values the point has, or 'custom'
-  kh0 REAL, kh1 REAL, kh2 REAL, kh3 REAL, kh4 REAL,
-  kb1 REAL, kb2 REAL, kb3 REAL, kb4 REAL,
-  tau1 REAL, tau2 REAL, tau3 REAL, tau4 REAL,
-  cost_steer      REAL,
-  cost_upper_body REAL,
-  effort_steer    REAL,
-  effort_hip      REAL,
-  max_curvature   REAL,
-  max_steer_angle REAL,
+  -- @point_parameter_columns@: one per point parameter of core's parameter registry, in its
+  -- order (REAL for numbers, INTEGER for integers, TEXT for choices), written in here by
+  -- storage (storage/src/results_schema.cpp) and added to an existing database that lacks one.
   PRIMARY KEY (experiment_id, point)
 ) WITHOUT ROWID;
 

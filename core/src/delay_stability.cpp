@@ -1,5 +1,6 @@
 // Linear stability of delayed closed loops (MODEL.md section 5; docs/DELAYS-DERIVATION.md).
 
+#include "bikeofc/core/check.hpp"
 #include "bikeofc/core/delay_stability.hpp"
 
 #include <algorithm>
@@ -17,14 +18,6 @@
 
 namespace bikeofc::core {
 namespace {
-
-void require_valid(const PointSpec& spec) {
-  const std::vector<FieldError> errors = validate(spec);
-  if (errors.empty()) return;
-  std::ostringstream message;
-  for (std::size_t i = 0; i < errors.size(); ++i) message << (i ? "; " : "") << errors[i].message;
-  throw std::invalid_argument(message.str());
-}
 
 // The noise-free, linearised step of trial.cpp's loop on the augmented state (layout in the
 // header). Kept line for line parallel to simulate() so that the matrix is the implemented
@@ -78,7 +71,7 @@ struct LoopStep {
 }  // namespace
 
 DelayedLoop delayed_closed_loop(const PointSpec& spec, const LqgDesign& design) {
-  require_valid(spec);
+  throw_if_invalid(spec);
   const double h = spec.trial.control_interval();
   const LinearStateSpace plant = linearise(spec.model, spec.model.speed);
   const DiscretisedSystem discrete = discretise(plant.A, plant.B, Eigen::MatrixXd::Zero(6, 6), h);
@@ -149,10 +142,9 @@ double spectral_radius(const Eigen::MatrixXd& matrix) {
 }
 
 PdRiderLinearModel pd_rider_linear_model(const PointSpec& spec) {
-  require_valid(spec);
-  if (spec.controller.kind != ControllerKind::pd_delay) {
-    throw std::invalid_argument("pd_rider_linear_model: the point's controller is not pd_delay");
-  }
+  throw_if_invalid(spec);
+  BIKEOFC_CHECK(spec.controller.kind == ControllerKind::pd_delay,
+                "pd_rider_linear_model: the point's controller is not pd_delay");
   // The lean rows and columns of the SDP's linearisation; the steering angle's column
   // becomes the first input (it is imposed), the hip torque's column the second.
   const LinearStateSpace sdp = linearise(spec.model, spec.model.speed);
@@ -230,7 +222,7 @@ CharacteristicRoots pd_rider_continuous_stability(const PointSpec& spec, int nod
 }
 
 DiscreteStability discrete_stability(const PointSpec& spec) {
-  require_valid(spec);
+  throw_if_invalid(spec);
   if (spec.controller.kind == ControllerKind::pd_delay) {
     const Eigen::MatrixXd loop = pd_rider_discrete_loop(spec);
     const double radius = spectral_radius(loop);
@@ -253,11 +245,11 @@ using ComplexMatrix = Eigen::MatrixXcd;
 
 void check_equation(const DelayEquation& equation, int nodes) {
   const Eigen::Index d = equation.A0.rows();
-  if (d == 0 || equation.A0.cols() != d) throw std::invalid_argument("A0 must be square and non-empty");
+  BIKEOFC_CHECK(d != 0 && equation.A0.cols() == d, "A0 must be square and non-empty");
   if (!equation.A0.allFinite()) throw std::invalid_argument("A0 has non-finite entries");
   for (const DelayTerm& term : equation.terms) {
-    if (term.matrix.rows() != d || term.matrix.cols() != d)
-      throw std::invalid_argument("every delayed term's matrix must have the size of A0");
+    BIKEOFC_CHECK(term.matrix.rows() == d && term.matrix.cols() == d,
+                  "every delayed term's matrix must have the size of A0");
     if (!term.matrix.allFinite()) throw std::invalid_argument("a delayed term's matrix has non-finite entries");
     if (!(std::isfinite(term.delay) && term.delay > 0)) {
       std::ostringstream message;
@@ -265,7 +257,7 @@ void check_equation(const DelayEquation& equation, int nodes) {
       throw std::invalid_argument(message.str());
     }
   }
-  if (nodes < 2) throw std::invalid_argument("nodes must be at least 2");
+  BIKEOFC_CHECK(nodes >= 2, "nodes must be at least 2");
 }
 
 // Delta(s) = s I - A0 - sum_i A_i exp(-s tau_i) and its derivative I + sum_i tau_i A_i exp(-s tau_i).

@@ -3,6 +3,7 @@
 // Reference: C. F. Van Loan, "Computing integrals involving the matrix exponential",
 // IEEE Trans. Automatic Control 23 (1978).
 
+#include "bikeofc/core/check.hpp"
 #include "bikeofc/core/discretisation.hpp"
 
 #include <cmath>
@@ -20,18 +21,12 @@ std::string shape(const MatrixXd& M) {
 }
 
 void validate(const MatrixXd& A, const MatrixXd& B, const MatrixXd& G, double h) {
-  if (A.rows() == 0 || A.rows() != A.cols()) {
-    throw std::invalid_argument("discretise: A is " + shape(A) + ": must be square, n >= 1");
-  }
+  // Dimensions are the caller's invariant; h and the values are checked as arguments below.
+  BIKEOFC_CHECK(A.rows() != 0 && A.rows() == A.cols(), "discretise: A is " + shape(A) + ": must be square, n >= 1");
   const Eigen::Index n = A.rows();
-  if (B.rows() != n) {
-    throw std::invalid_argument("discretise: B is " + shape(B) + ": must have " +
-                                std::to_string(n) + " rows (A is " + shape(A) + ")");
-  }
-  if (G.rows() != n || G.cols() != n) {
-    throw std::invalid_argument("discretise: G is " + shape(G) + ": must be " + shape(A) +
-                                " like A");
-  }
+  BIKEOFC_CHECK(B.rows() == n,
+                "discretise: B is " + shape(B) + ": must have " + std::to_string(n) + " rows (A is " + shape(A) + ")");
+  BIKEOFC_CHECK(G.rows() == n && G.cols() == n, "discretise: G is " + shape(G) + ": must be " + shape(A) + " like A");
   if (!(h > 0.0) || !std::isfinite(h)) {
     throw std::invalid_argument("discretise: h = " + std::to_string(h) +
                                 ": must be finite and > 0");

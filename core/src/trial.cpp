@@ -249,12 +249,7 @@ TrialResult dispatch(const PreparedPoint& point, const TrialKey& key, Trace& tra
 }  // namespace
 
 PreparedPoint prepare_point(const PointSpec& spec) {
-  const std::vector<FieldError> errors = validate(spec);
-  if (!errors.empty()) {
-    std::ostringstream message;
-    for (std::size_t i = 0; i < errors.size(); ++i) message << (i ? "; " : "") << errors[i].message;
-    throw std::invalid_argument(message.str());
-  }
+  throw_if_invalid(spec);
   // The PD rider has no internal model; its PreparedPoint carries no design.
   if (spec.controller.kind == ControllerKind::pd_delay) return PreparedPoint{spec, LqgDesign{}};
   return PreparedPoint{spec, design_lqg(spec)};

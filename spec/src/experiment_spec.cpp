@@ -11,6 +11,7 @@
 #include <optional>
 #include <set>
 
+#include "bikeofc/core/check.hpp"
 #include "parameters.hpp"
 #include "sweep_expansion.hpp"
 #include "text_rules.hpp"
@@ -28,21 +29,27 @@ using detail::show;
 using nlohmann::json;
 
 constexpr std::int64_t kMaxTrialsPerPoint = 100'000;
-constexpr std::int64_t kMaxSubsteps = 1000;
 constexpr std::int64_t kMaxJobSize = 100'000;
 constexpr std::size_t kMaxNameLength = 200;  // characters (code points), not bytes
 constexpr std::size_t kMaxDescriptionLength = 10'000;
 constexpr std::size_t kMaxCoreErrors = 50;
 
-// The ranges of the top-level trial fields (core::validate checks the same).
-const Range kDurationRange{0, true, 3600, false};
-const Range kDtRange{0, true, 0.1, false};
-const Range kRtolRange{1e-12, false, 0.1, false};
-const Range kAtolRange{1e-15, false, 0.1, false};
+// The top-level fields of an experiment: its own, then the registry's fields that are the
+// same for all its points (model, duration, dt, integrator, substeps, rtol, atol).
+const std::vector<std::string_view> kTopLevelFields = [] {
+  std::vector<std::string_view> fields = {"name",    "trials",      "seed",     "parameters", "sweep",
+                                          "combine", "description", "job_size", "kind"};
+  for (const Parameter& parameter : core::parameters()) {
+    if (!parameter.sweepable) fields.push_back(parameter.name);
+  }
+  return fields;
+}();
 
-const std::vector<std::string_view> kTopLevelFields = {
-    "name", "model", "trials",     "duration", "dt",      "integrator",  "substeps", "rtol",
-    "atol", "seed",  "parameters", "sweep",    "combine", "description", "job_size", "kind"};
+const Parameter& registry_entry(std::string_view name) {
+  const Parameter* parameter = core::find_parameter(name);
+  BIKEOFC_CHECK(parameter != nullptr, "no parameter " + std::string(name) + " in the registry");
+  return *parameter;
+}
 
 std::string joined_errors(const std::vector<SpecError>& errors) {
   std::string text;
@@ -65,12 +72,6 @@ class Errors {
  private:
   std::vector<SpecError> errors_;
 };
-
-std::vector<std::string_view> parameter_names_view() {
-  std::vector<std::string_view> names;
-  for (const auto& parameter : detail::parameters()) names.push_back(parameter.name);
-  return names;
-}
 
 void report_unknown(const std::string& pointer, std::string_view key, std::string_view what,
                     const std::vector<std::string_view>& allowed, Errors& errors) {
@@ -191,13 +192,30 @@ bool check_text(const json& value, const std::string& pointer, std::string_view 
   return true;
 }
 
-/// Checks one value of a point parameter (a parameters entry or one value of an axis).
+/// Checks one value of a parameter (a top-level field, a parameters entry or one value of an
+/// axis) by its registry entry.
 bool check_parameter_value(const Parameter& parameter, const json& value,
                            const std::string& pointer, Errors& errors) {
-  if (parameter.type == ParameterType::choice) {
-    return read_choice(value, pointer, parameter.name, parameter.choices, errors).has_value();
+  switch (parameter.type) {
+    case ParameterType::choice:
+      return read_choice(value, pointer, parameter.name, parameter.choices, errors).has_value();
+    case ParameterType::integer:
+      return read_integer(value, pointer, parameter.name, static_cast<std::int64_t>(parameter.range.low),
+                          static_cast<std::int64_t>(parameter.range.high), errors)
+          .has_value();
+    case ParameterType::number:
+      return read_number(value, pointer, parameter.name, parameter.range, errors).has_value();
   }
-  return read_number(value, pointer, parameter.name, parameter.range, errors).has_value();
+  return false;
+}
+
+/// Applies a value that check_parameter_value accepted.
+void apply_parameter_value(const Parameter& parameter, const json& value, core::PointSpec& point) {
+  if (parameter.is_numeric()) {
+    parameter.set_number(point, value.get<double>());
+  } else {
+    parameter.set_choice(point, value.get_ref<const std::string&>());
+  }
 }
 
 std::optional<Axis> parse_axis(const Parameter& parameter, const json& spec,
@@ -241,7 +259,7 @@ std::optional<Axis> parse_axis(const Parameter& parameter, const json& spec,
   const std::string generator = spec.begin().key();
   const std::string generator_pointer = pointer_child(pointer, generator);
   const json& arguments = spec.begin().value();
-  if (parameter.type != ParameterType::number) {
+  if (!parameter.is_numeric()) {
     errors.add(generator_pointer, "axis " + name + ": " + generator +
                                       " needs a numeric parameter; list the values of " + name +
                                       " (" + detail::quoted_list(parameter.choices) + ")");
@@ -297,10 +315,6 @@ std::int64_t saturating_product(std::int64_t a, std::int64_t b) {
   return a * b;
 }
 
-std::size_t parameter_index(const Parameter* parameter) {
-  return static_cast<std::size_t>(parameter - detail::parameters().data());
-}
-
 std::optional<ExperimentSpec> parse_one(const json& document, const std::string& prefix,
                                         const SpecLimits& limits, Errors& errors) {
   const std::size_t errors_before = errors.size();
@@ -334,9 +348,33 @@ std::optional<ExperimentSpec> parse_one(const json& document, const std::string&
       spec.name = name->get<std::string>();
     }
   }
-  if (const json* model = require("model")) {
-    if (auto choice = read_choice(*model, at("model"), "model", {"sdp", "bdp"}, errors)) {
-      base.model.kind = *detail::parse_model(*choice);
+  // The registry's top-level fields (model, duration, dt, integrator, substeps, rtol, atol).
+  std::set<std::string_view> bad_fields;
+  for (const Parameter& parameter : core::parameters()) {
+    if (parameter.sweepable) continue;
+    const json* value = parameter.name == "model" ? require("model") : optional_field(parameter.name);
+    if (value == nullptr) continue;
+    if (check_parameter_value(parameter, *value, at(parameter.name), errors)) {
+      apply_parameter_value(parameter, *value, base);
+    } else {
+      bad_fields.insert(parameter.name);
+    }
+  }
+  if (!bad_fields.contains("duration") && !bad_fields.contains("dt")) {
+    const double duration = base.trial.duration;
+    const double dt = base.trial.dt;
+    const double intervals = duration / (2.0 * dt);
+    if (intervals < 1.0) {
+      errors.add(at("duration"), "duration = " + show(json(duration)) +
+                                     ": must be at least one control interval (2 dt = " +
+                                     show(json(2.0 * dt)) + ")");
+    } else if (intervals > static_cast<double>(limits.max_intervals_per_trial)) {
+      errors.add(at("dt"), "duration / (2 dt) = " + show(json(std::floor(intervals))) +
+                               " control intervals per trial: more than the limit "
+                               "max_intervals_per_trial = " +
+                               std::to_string(limits.max_intervals_per_trial) + "; dt must be >= " +
+                               show(json(duration / (2.0 * static_cast<double>(limits.max_intervals_per_trial)))) +
+                               " for duration = " + show(json(duration)));
     }
   }
   // "kind": "stability" analyses each point's linearised delayed loop instead of simulating
@@ -355,52 +393,6 @@ std::optional<ExperimentSpec> parse_one(const json& document, const std::string&
     }
   } else if (const json* value = require("trials")) {
     trials = read_integer(*value, at("trials"), "trials", 1, kMaxTrialsPerPoint, errors);
-  }
-  std::optional<double> duration = base.trial.duration;
-  std::optional<double> dt = base.trial.dt;
-  if (const json* value = optional_field("duration")) {
-    duration = read_number(*value, at("duration"), "duration", kDurationRange, errors);
-  }
-  if (const json* value = optional_field("dt")) {
-    dt = read_number(*value, at("dt"), "dt", kDtRange, errors);
-  }
-  if (duration && dt) {
-    base.trial.duration = *duration;
-    base.trial.dt = *dt;
-    const double intervals = *duration / (2.0 * *dt);
-    if (intervals < 1.0) {
-      errors.add(at("duration"), "duration = " + show(json(*duration)) +
-                                     ": must be at least one control interval (2 dt = " +
-                                     show(json(2.0 * *dt)) + ")");
-    } else if (intervals > static_cast<double>(limits.max_intervals_per_trial)) {
-      errors.add(at("dt"), "duration / (2 dt) = " + show(json(std::floor(intervals))) +
-                               " control intervals per trial: more than the limit "
-                               "max_intervals_per_trial = " +
-                               std::to_string(limits.max_intervals_per_trial) + "; dt must be >= " +
-                               show(json(*duration / (2.0 * static_cast<double>(limits.max_intervals_per_trial)))) +
-                               " for duration = " + show(json(*duration)));
-    }
-  }
-  if (const json* value = optional_field("integrator")) {
-    if (auto choice =
-            read_choice(*value, at("integrator"), "integrator", {"dopri5", "rk4"}, errors)) {
-      base.trial.integrator = *detail::parse_integrator(*choice);
-    }
-  }
-  if (const json* value = optional_field("substeps")) {
-    if (auto v = read_integer(*value, at("substeps"), "substeps", 1, kMaxSubsteps, errors)) {
-      base.trial.rk4_substeps = static_cast<int>(*v);
-    }
-  }
-  if (const json* value = optional_field("rtol")) {
-    if (auto v = read_number(*value, at("rtol"), "rtol", kRtolRange, errors)) {
-      base.trial.relative_tolerance = *v;
-    }
-  }
-  if (const json* value = optional_field("atol")) {
-    if (auto v = read_number(*value, at("atol"), "atol", kAtolRange, errors)) {
-      base.trial.absolute_tolerance = *v;
-    }
   }
   spec.seed = 1;
   if (const json* value = optional_field("seed")) {
@@ -424,8 +416,8 @@ std::optional<ExperimentSpec> parse_one(const json& document, const std::string&
   }
 
   // Base parameters.
-  const auto& table = detail::parameters();
-  const auto names = parameter_names_view();
+  const auto& table = core::parameters();
+  const auto& names = detail::point_parameter_names_view();
   std::vector<const json*> base_values(table.size(), nullptr);
   const json* parameters = optional_field("parameters");
   if (parameters != nullptr) {
@@ -435,11 +427,11 @@ std::optional<ExperimentSpec> parse_one(const json& document, const std::string&
     } else {
       for (const auto& [key, value] : parameters->items()) {
         const std::string pointer = pointer_child(at("parameters"), key);
-        const Parameter* parameter = detail::find_parameter(key);
+        const Parameter* parameter = detail::find_point_parameter(key);
         if (parameter == nullptr) {
           report_unknown(pointer, key, "parameter", names, errors);
         } else if (check_parameter_value(*parameter, value, pointer, errors)) {
-          base_values[parameter_index(parameter)] = &value;
+          base_values[detail::parameter_index(parameter)] = &value;
         }
       }
     }
@@ -479,7 +471,7 @@ std::optional<ExperimentSpec> parse_one(const json& document, const std::string&
     std::set<std::string> seen;
     for (std::size_t i = 0; i < entries.size(); ++i) {
       const auto& [pointer, value] = entries[i];
-      const Parameter* parameter = detail::find_parameter(keys[i]);
+      const Parameter* parameter = detail::find_point_parameter(keys[i]);
       if (parameter == nullptr) {
         report_unknown(pointer, keys[i], "sweep parameter", names, errors);
         sweep_ok = false;
@@ -562,7 +554,6 @@ std::optional<ExperimentSpec> parse_one(const json& document, const std::string&
   for (const auto& axis : expansion->axes) spec.axes.emplace_back(axis.parameter->name);
   spec.expansion = expansion;
 
-#ifdef BIKEOFC_SPEC_USE_CORE_VALIDATE
   // Every point is checked by the core's rules, one at a time (none is kept), until
   // kMaxCoreErrors different errors are found.
   // A point whose core errors were all seen at an earlier point adds nothing (the pointer of
@@ -583,7 +574,6 @@ std::optional<ExperimentSpec> parse_one(const json& document, const std::string&
       }
     }
   }
-#endif
   if (errors.size() != errors_before) return std::nullopt;
   return spec;
 }
@@ -594,7 +584,6 @@ struct IntegerField {
   std::int64_t low, high;
 };
 const IntegerField kIntegerFields[] = {{"trials", 1, kMaxTrialsPerPoint},
-                                       {"substeps", 1, kMaxSubsteps},
                                        {"seed", 0, std::numeric_limits<std::int64_t>::max()},
                                        {"job_size", 1, kMaxJobSize}};
 
@@ -624,17 +613,17 @@ std::pair<std::string, std::string> field_rule_at(std::string_view pointer) {
   const auto segments = pointer_segments(pointer);
   for (std::size_t i = segments.size(); i-- > 0;) {
     const std::string& name = segments[i];
-    if (const Parameter* parameter = detail::find_parameter(name)) {
-      if (parameter->type == ParameterType::choice) {
-        return {name, "one of " + detail::quoted_list(parameter->choices)};
+    if (const Parameter* parameter = core::find_parameter(name)) {
+      switch (parameter->type) {
+        case ParameterType::choice:
+          return {name, "one of " + detail::quoted_list(parameter->choices)};
+        case ParameterType::integer:
+          return {name, "an integer in " + parameter->range.describe()};
+        case ParameterType::number: {
+          const std::string range = parameter->range.describe();
+          return {name, (range.front() == '(' || range.front() == '[' ? "a number in " : "a number ") + range};
+        }
       }
-      const std::string range = parameter->range.describe();
-      return {name, (range.front() == '(' || range.front() == '[' ? "a number in " : "a number ") + range};
-    }
-    const std::pair<std::string_view, const Range*> numbers[] = {
-        {"duration", &kDurationRange}, {"dt", &kDtRange}, {"rtol", &kRtolRange}, {"atol", &kAtolRange}};
-    for (const auto& [field, range] : numbers) {
-      if (name == field) return {name, "a number in " + range->describe()};
     }
     for (const auto& field : kIntegerFields) {
       if (name == field.name) {
@@ -718,11 +707,8 @@ SweepPoint ExperimentSpec::point(std::int64_t index) const {
 }
 
 const std::vector<std::string>& point_parameter_names() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> out;
-    for (const auto& parameter : detail::parameters()) out.emplace_back(parameter.name);
-    return out;
-  }();
+  static const std::vector<std::string> names(detail::point_parameter_names_view().begin(),
+                                              detail::point_parameter_names_view().end());
   return names;
 }
 
@@ -790,7 +776,7 @@ std::optional<SpecError> delay_intervals_error(const std::string& field, const c
                                                bool delay_given) {
   static const std::set<std::string> kDelays = {"motor_delay", "sensory_delay", "tau1", "tau2", "tau3", "tau4"};
   if (!kDelays.contains(field)) return std::nullopt;
-  const double delay = detail::find_parameter(field)->get_number(point);
+  const double delay = registry_entry(field).get_number(point);
   const double dt = point.trial.dt;
   if (!std::isfinite(delay) || !(delay > 0) || delay > 2.0 || !std::isfinite(dt) || !(dt > 0)) {
     return std::nullopt;
@@ -804,8 +790,8 @@ std::optional<SpecError> delay_intervals_error(const std::string& field, const c
   while (core::delay_intervals(delay, 2.0 * (digits / scale)) > core::max_delay_intervals) digits += 1;
   const double lowest = digits / scale;
   const std::string intervals = std::to_string(core::delay_intervals(delay, 2.0 * dt));
-  const std::string dt_rule = "dt must be in [" + show(json(lowest)) + ", " +
-                              kDtRange.describe().substr(kDtRange.describe().find(", ") + 2);
+  const std::string dt_range = registry_entry("dt").range.describe();
+  const std::string dt_rule = "dt must be in [" + show(json(lowest)) + ", " + dt_range.substr(dt_range.find(", ") + 2);
   const std::string span = "a delay spans at most " + std::to_string(core::max_delay_intervals) +
                            " control intervals of h = 2 dt";
   if (delay_given) {
@@ -816,7 +802,7 @@ std::optional<SpecError> delay_intervals_error(const std::string& field, const c
                              " for it"};
   }
   return SpecError{"/dt", "dt = " + show(json(dt)) + ": must be in [" + show(json(lowest)) + ", " +
-                              kDtRange.describe().substr(kDtRange.describe().find(", ") + 2) + " for " + field +
+                              dt_range.substr(dt_range.find(", ") + 2) + " for " + field +
                               " = " + show(json(delay)) +
                               " s (not set in the spec: the default" +
                               std::string(field.starts_with("tau") ? " of the PD rider's subject" : "") +
@@ -827,14 +813,6 @@ std::optional<SpecError> delay_intervals_error(const std::string& field, const c
 
 std::vector<SpecError> map_field_errors(const std::vector<core::FieldError>& errors,
                                         const nlohmann::json& document, const SweepPoint& point) {
-  // The core's names of trial settings, where they differ from the spec's.
-  auto spec_name = [](const std::string& field) -> std::string {
-    if (field == "rk4_substeps") return "substeps";
-    if (field == "relative_tolerance") return "rtol";
-    if (field == "absolute_tolerance") return "atol";
-    if (field == "kalman_form") return "kalman";
-    return field;
-  };
   // Pointer of the axis of `name` (object or array form), with the value's list index or
   // its generator; empty if `name` is not swept.
   auto axis_pointer = [&](const std::string& name) -> std::string {
@@ -869,7 +847,7 @@ std::vector<SpecError> map_field_errors(const std::vector<core::FieldError>& err
   };
   std::vector<SpecError> mapped;
   for (const auto& error : errors) {
-    const std::string field = spec_name(error.field);
+    const std::string& field = error.field;  // the registry's name, as the spec's
     auto intervals_error =
         delay_intervals_error(field, point.point, in_parameters(field) || !axis_pointer(field).empty());
     if (intervals_error && !intervals_error->pointer.empty()) {
@@ -885,8 +863,8 @@ std::vector<SpecError> map_field_errors(const std::vector<core::FieldError>& err
       pointer = "/parameters/noise";
     }
     if (pointer.empty()) {
-      pointer = detail::find_parameter(field) != nullptr ? pointer_child("/parameters", field)
-                                                         : pointer_child("", field);
+      pointer = detail::find_point_parameter(field) != nullptr ? pointer_child("/parameters", field)
+                                                               : pointer_child("", field);
     }
     mapped.push_back({pointer, message});
   }

@@ -1,7 +1,6 @@
 #pragma once
-// The point parameters of an experiment spec (experiment_spec.hpp): their types, allowed
-// values and where each lives in core::PointSpec. One table, used by the parser, the point
-// JSON and the storage columns, so that the names and ranges are written down once.
+// The spec's view of core's parameter registry (bikeofc/core/parameter_registry.hpp), and the
+// helpers its messages share: names, "did you mean" hints, values shown as written.
 
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -9,38 +8,21 @@
 #include <string_view>
 #include <vector>
 
-#include "bikeofc/core/point_spec.hpp"
+#include "bikeofc/core/parameter_registry.hpp"
 
 namespace bikeofc::spec::detail {
 
-/// An interval of allowed numbers; infinite ends are written as +-infinity.
-struct Range {
-  double low;
-  bool low_open;
-  double high;
-  bool high_open;
-  bool contains(double value) const;
-  std::string describe() const;  // "(0, 10]", ">= 0", "> 0"
-};
+using core::Parameter;
+using core::ParameterType;
+using core::Range;
 
-enum class ParameterType { number, choice };
-
-struct Parameter {
-  std::string_view name;
-  ParameterType type;
-  Range range;                            // numbers only
-  std::vector<std::string_view> choices;  // choices only
-  // Exactly one pair is set, by type. For "noise", get_number returns the common amplitude
-  // of the three noise_* (NaN when they differ).
-  void (*set_number)(core::PointSpec&, double);
-  double (*get_number)(const core::PointSpec&);
-  void (*set_choice)(core::PointSpec&, std::string_view);
-  std::string_view (*get_choice)(const core::PointSpec&);
-};
-
-/// Every point parameter, in the order of experiment_spec.hpp.
-const std::vector<Parameter>& parameters();
-const Parameter* find_parameter(std::string_view name);
+/// The point parameters (the sweepable entries of core's registry, core/parameter_registry.hpp):
+/// the keys of "parameters", of "sweep" axes and of point JSON, in the registry's order.
+const std::vector<std::string_view>& point_parameter_names_view();
+/// The point parameter named `name` (a sweepable registry entry), or nullptr.
+const Parameter* find_point_parameter(std::string_view name);
+/// The index of `parameter` in core::parameters().
+std::size_t parameter_index(const Parameter* parameter);
 
 /// The closest name of `candidates` within two edits, for "did you mean" hints.
 std::optional<std::string> closest_name(std::string_view name,
@@ -64,11 +46,5 @@ std::string allowed_values_at(std::string_view pointer);
 /// "/a/b" + "/" + key with ~ and / escaped as RFC 6901 says.
 std::string pointer_child(const std::string& pointer, std::string_view key);
 std::string pointer_child(const std::string& pointer, std::size_t index);
-
-// Enum strings (the spec's and the point JSON's spelling).
-std::string_view model_name(core::ModelKind kind);
-std::optional<core::ModelKind> parse_model(std::string_view name);
-std::string_view integrator_name(core::IntegratorKind kind);
-std::optional<core::IntegratorKind> parse_integrator(std::string_view name);
 
 }  // namespace bikeofc::spec::detail

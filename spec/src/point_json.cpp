@@ -17,16 +17,17 @@ using nlohmann::json;
 
 // Constants that no spec parameter sets; written under "constants" only when they differ
 // from the defaults, so that any PointSpec round-trips and the usual one stays small.
-#define BIKEOFC_SDP_GEOMETRY_FIELDS(X)                                               \
-  X(wheelbase)                                                                       \
-  X(rear_contact_to_cog) X(lower_mass) X(lower_length) X(upper_mass) X(upper_length) \
-      X(steer_inertia)
+#define BIKEOFC_SDP_GEOMETRY_FIELDS(X) \
+  X(wheelbase)                         \
+  X(rear_contact_to_cog)               \
+  X(lower_mass) X(lower_length) X(upper_mass) X(upper_length) X(steer_inertia)
 #define BIKEOFC_BDP_GEOMETRY_FIELDS(X) \
   X(rear_contact_to_cog) X(upper_mass) X(lower_length) X(upper_length)
-#define BIKEOFC_BENCHMARK_FIELDS(X)                                                         \
-  X(w)                                                                                      \
-  X(c) X(lambda) X(g) X(rR) X(mR) X(IRxx) X(IRyy) X(xB) X(zB) X(mB) X(IBxx) X(IByy) X(IBzz) \
-      X(IBxz) X(xH) X(zH) X(mH) X(IHxx) X(IHyy) X(IHzz) X(IHxz) X(rF) X(mF) X(IFxx) X(IFyy)
+#define BIKEOFC_BENCHMARK_FIELDS(X)                                                            \
+  X(w)                                                                                         \
+  X(c)                                                                                         \
+  X(lambda) X(g) X(rR) X(mR) X(IRxx) X(IRyy) X(xB) X(zB) X(mB) X(IBxx) X(IByy) X(IBzz) X(IBxz) \
+      X(xH) X(zH) X(mH) X(IHxx) X(IHyy) X(IHzz) X(IHxz) X(rF) X(mF) X(IFxx) X(IFyy)
 
 bool same_bits(double a, double b) {
   return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
@@ -159,20 +160,21 @@ void read_constants(const json& constants, core::PointSpec& point, Reader& reade
 
 nlohmann::json point_to_json(const core::PointSpec& point) {
   json out = json::object();
-  out["model"] = detail::model_name(point.model.kind);
-  out["duration"] = point.trial.duration;
-  out["dt"] = point.trial.dt;
-  out["integrator"] = detail::integrator_name(point.trial.integrator);
-  out["substeps"] = point.trial.rk4_substeps;
-  out["rtol"] = point.trial.relative_tolerance;
-  out["atol"] = point.trial.absolute_tolerance;
-  for (const Parameter& parameter : detail::parameters()) {
-    // The three noise_* say "noise" exactly, and the thirteen rider values "subject".
-    if (parameter.name == "noise" || parameter.name == "subject") continue;
-    if (parameter.type == ParameterType::number) {
-      out[std::string(parameter.name)] = parameter.get_number(point);
-    } else {
-      out[std::string(parameter.name)] = parameter.get_choice(point);
+  // Every registry entry but the shorthands (the three noise_* say "noise" exactly, and the
+  // thirteen rider values "subject").
+  for (const Parameter& parameter : core::parameters()) {
+    if (parameter.shorthand) continue;
+    json& value = out[std::string(parameter.name)];
+    switch (parameter.type) {
+      case ParameterType::number:
+        value = parameter.get_number(point);
+        break;
+      case ParameterType::integer:
+        value = static_cast<std::int64_t>(parameter.get_number(point));
+        break;
+      case ParameterType::choice:
+        value = parameter.get_choice(point);
+        break;
     }
   }
   json constants = constants_json(point);
@@ -195,10 +197,10 @@ core::PointSpec point_from_json(const nlohmann::json& json_point) {
   json parameters = json::object();
   for (const auto& [key, value] : json_point.items()) {
     if (key == "constants") continue;
-    if (key == "model" || key == "duration" || key == "dt" || key == "integrator" ||
-        key == "substeps" || key == "rtol" || key == "atol") {
+    const Parameter* parameter = core::find_parameter(key);
+    if (parameter != nullptr && !parameter->sweepable) {
       experiment[key] = value;
-    } else if (detail::find_parameter(key) != nullptr) {
+    } else if (parameter != nullptr) {
       parameters[key] = value;
     } else {
       reader.unknown(detail::pointer_child("", key));

@@ -51,22 +51,24 @@ std::vector<std::int64_t> SweepExpansion::choices(std::int64_t index) const {
 
 namespace {
 
-/// Applies the base values and this point's axis values in parameter table order, so that
+/// Applies the base values and this point's axis values in registry order, so that
 /// "noise" comes before the noise_* that override it (and "subject" before its thirteen).
-core::PointSpec resolve(const SweepExpansion& expansion, const std::vector<nlohmann::json>& axis_values) {
-  const auto& table = detail::parameters();
+core::PointSpec resolve(const SweepExpansion& expansion,
+                        const std::vector<nlohmann::json>& axis_values) {
+  const auto& table = core::parameters();
   std::vector<const nlohmann::json*> by_index(table.size(), nullptr);
   for (std::size_t i = 0; i < table.size(); ++i) {
     if (!expansion.base_values[i].is_null()) by_index[i] = &expansion.base_values[i];
   }
   for (std::size_t k = 0; k < expansion.axes.size(); ++k) {
-    by_index[static_cast<std::size_t>(expansion.axes[k].parameter - table.data())] = &axis_values[k];
+    by_index[static_cast<std::size_t>(expansion.axes[k].parameter - table.data())] =
+        &axis_values[k];
   }
   core::PointSpec point = expansion.base;
   for (std::size_t i = 0; i < table.size(); ++i) {
     const nlohmann::json* value = by_index[i];
     if (value == nullptr) continue;
-    if (table[i].type == detail::ParameterType::number) {
+    if (table[i].is_numeric()) {
       table[i].set_number(point, value->get<double>());
     } else {
       table[i].set_choice(point, value->get_ref<const std::string&>());
@@ -83,7 +85,8 @@ std::vector<nlohmann::json> axis_values(const SweepExpansion& expansion, std::in
   const std::vector<std::int64_t> choice = expansion.choices(index);
   std::vector<nlohmann::json> values;
   values.reserve(expansion.axes.size());
-  for (std::size_t k = 0; k < expansion.axes.size(); ++k) values.push_back(expansion.axes[k].value(choice[k]));
+  for (std::size_t k = 0; k < expansion.axes.size(); ++k)
+    values.push_back(expansion.axes[k].value(choice[k]));
   return values;
 }
 
@@ -98,7 +101,8 @@ SweepPoint SweepExpansion::point(std::int64_t index) const {
   SweepPoint out;
   out.index = index;
   out.values = nlohmann::json::object();
-  for (std::size_t k = 0; k < axes.size(); ++k) out.values[std::string(axes[k].parameter->name)] = values[k];
+  for (std::size_t k = 0; k < axes.size(); ++k)
+    out.values[std::string(axes[k].parameter->name)] = values[k];
   out.point = resolve(*this, values);
   return out;
 }

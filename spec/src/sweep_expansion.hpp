@@ -40,7 +40,7 @@ struct Axis {
 
 struct SweepExpansion {
   core::PointSpec base;                     // the model and trial fields of the experiment
-  std::vector<nlohmann::json> base_values;  // by parameter table index; null: not given
+  std::vector<nlohmann::json> base_values;  // by core::parameters() index; null: not given
   std::vector<detail::Axis> axes;           // in expansion order
   bool zip = false;                         // combine "zip"; otherwise "grid"
   std::int64_t count = 0;                   // the number of points

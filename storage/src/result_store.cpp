@@ -14,14 +14,12 @@
 #include <map>
 #include <stdexcept>
 
+#include "bikeofc/core/parameter_registry.hpp"
+#include "results_schema.hpp"
 #include "schema_migration.hpp"
 #include "sqlite_connection.hpp"
 
 namespace bikeofc::storage {
-namespace detail {
-extern const std::string_view kResultsSchemaSql;  // schemas/results.sql, embedded by CMake
-}  // namespace detail
-
 namespace {
 
 using detail::Connection;
@@ -104,8 +102,9 @@ ExperimentRow read_experiment(detail::StatementUse& row) {
 std::string points_insert_sql() {
   std::string columns = "experiment_id, point, values_json, model";
   std::string placeholders = "?, ?, ?, ?";
-  for (const auto& name : spec::point_parameter_names()) {
-    columns += ", " + name;  // identifiers from the fixed parameter table, never user text
+  for (const core::Parameter& parameter : core::parameters()) {
+    if (!parameter.sweepable) continue;
+    columns += ", " + std::string(parameter.name);  // identifiers from the registry, never user text
     placeholders += ", ?";
   }
   return "INSERT INTO points (" + columns + ") VALUES (" + placeholders + ")";
@@ -170,38 +169,27 @@ auto saying_what_failed(const std::string& what, Body&& body) {
   }
 }
 
-// Stores one sweep point (the parameter columns of points_insert_sql()).
+// Stores one sweep point (the parameter columns of points_insert_sql(), by the registry's
+// getters: a shorthand's is what the point has in common, NaN, so NULL, when nothing).
 void insert_point(Connection& db, const std::string& points_insert, std::int64_t experiment_id,
                   const spec::SweepPoint& point) {
-  const auto& names = spec::point_parameter_names();
   auto insert = db.cached(points_insert);
-  const json resolved = spec::point_to_json(point.point);
   insert->bind(1, experiment_id);
   insert->bind(2, point.index);
   insert->bind(3, point.values.dump());
-  insert->bind(4, resolved.at("model").get<std::string>());
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    const int column = static_cast<int>(5 + i);
-    const auto& noise = point.point.controller.noise;
-    const json* value = nullptr;
-    json common;
-    if (names[i] == "noise") {
-      // The common amplitude, NULL when the three differ.
-      if (noise.steer == noise.hip && noise.hip == noise.sensor) common = noise.steer;
-      value = &common;
-    } else if (names[i] == "subject") {
-      const auto subject = core::matching_subject(point.point.controller.rider);
-      common = subject ? core::to_string(*subject) : "custom";
-      value = &common;
-    } else if (auto it = resolved.find(names[i]); it != resolved.end()) {
-      value = &*it;
+  insert->bind(4, std::string(core::to_string(point.point.model.kind)));
+  int column = 5;
+  for (const core::Parameter& parameter : core::parameters()) {
+    if (!parameter.sweepable) continue;
+    if (!parameter.is_numeric()) {
+      insert->bind(column++, std::string(parameter.get_choice(point.point)));
+      continue;
     }
-    if (value == nullptr || value->is_null()) {
-      insert->bind_null(column);
-    } else if (value->is_string()) {
-      insert->bind(column, value->get<std::string>());
+    const double value = parameter.get_number(point.point);
+    if (std::isnan(value)) {
+      insert->bind_null(column++);
     } else {
-      insert->bind(column, value->get<double>());
+      insert->bind(column++, value);
     }
   }
   insert->step();
@@ -278,10 +266,11 @@ struct ResultStore::Impl {
                                  "' is an SQLite database but not a bikeofc one "
                                  "(it has tables but no schema version)");
       }
-      connection.execute_script(detail::kResultsSchemaSql);
+      connection.execute_script(detail::results_schema_sql());
       check_version(user_version());
     } else {
       check_version(version);
+      detail::add_missing_point_parameter_columns(connection);
     }
     transaction.commit();
   }

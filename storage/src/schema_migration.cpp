@@ -4,9 +4,9 @@
 #include <string>
 
 #include "bikeofc/storage/result_store.hpp"
+#include "results_schema.hpp"
 
 namespace bikeofc::storage::detail {
-extern const std::string_view kResultsSchemaSql;  // schemas/results.sql, embedded by CMake
 
 namespace {
 
@@ -48,7 +48,7 @@ void migrate_3_to_4(Connection& connection) {
       "ALTER TABLE experiments RENAME TO experiments_v3;"
       "DROP INDEX experiments_by_hash;"  // moved with the renamed table; the schema remakes it
       "DROP VIEW experiment_progress;");  // gained a column
-  connection.execute_script(kResultsSchemaSql);  // every other object exists: IF NOT EXISTS
+  connection.execute_script(results_schema_sql());  // every other object exists: IF NOT EXISTS
   connection.execute_script(
       "INSERT INTO experiments (id, name, status, spec_json, spec_hash, core_version, axes_json, "
       "seed, kind, trials_per_point, trials_total, trials_done, created_at, updated_at) "

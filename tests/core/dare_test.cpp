@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "bikeofc/core/check.hpp"
 #include "bikeofc/core/dare.hpp"
 
 namespace bikeofc::core {
@@ -231,16 +232,31 @@ void expect_invalid_argument_naming(const MatrixXd& A, const MatrixXd& B, const 
   }
 }
 
+// Wrong dimensions are the caller's bug: an InternalError naming the matrix, never an
+// invalid_argument that a handler of bad input would report as a bad spec.
+void expect_internal_error_naming(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q, const MatrixXd& R,
+                                  const std::string& name) {
+  try {
+    solve_dare(A, B, Q, R);
+    ADD_FAILURE() << "expected InternalError naming " << name;
+  } catch (const std::invalid_argument& error) {
+    ADD_FAILURE() << "a dimension error reads as bad input: " << error.what();
+  } catch (const InternalError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find(" " + name + " "), std::string::npos) << "message does not name " << name << ": " << message;
+  }
+}
+
 TEST(Dare, RejectsBadArgumentsNamingTheArgument) {
   const MatrixXd A = (MatrixXd(2, 2) << 1.1, 0.2, 0.0, 0.9).finished();
   const MatrixXd B = (MatrixXd(2, 1) << 0.0, 1.0).finished();
   const MatrixXd Q = MatrixXd::Identity(2, 2);
   const MatrixXd R = MatrixXd::Identity(1, 1);
 
-  expect_invalid_argument_naming(MatrixXd::Ones(2, 3), B, Q, R, "A");  // not square
-  expect_invalid_argument_naming(A, MatrixXd::Ones(3, 1), Q, R, "B");  // wrong rows
-  expect_invalid_argument_naming(A, B, MatrixXd::Identity(3, 3), R, "Q");
-  expect_invalid_argument_naming(A, B, Q, MatrixXd::Identity(2, 2), "R");
+  expect_internal_error_naming(MatrixXd::Ones(2, 3), B, Q, R, "A");  // not square
+  expect_internal_error_naming(A, MatrixXd::Ones(3, 1), Q, R, "B");  // wrong rows
+  expect_internal_error_naming(A, B, MatrixXd::Identity(3, 3), R, "Q");
+  expect_internal_error_naming(A, B, Q, MatrixXd::Identity(2, 2), "R");
   const MatrixXd asymmetric_Q = (MatrixXd(2, 2) << 1.0, 0.5, 0.0, 1.0).finished();
   expect_invalid_argument_naming(A, B, asymmetric_Q, R, "Q");
   expect_invalid_argument_naming(A, B, Q, MatrixXd::Constant(1, 1, -1.0), "R");  // indefinite

@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "bikeofc/core/check.hpp"
 #include "bikeofc/core/discretisation.hpp"
 
 namespace bikeofc::core {
@@ -195,13 +196,14 @@ TEST(Discretise, DoubleIntegratorNeedsNoInverseOfA) {
   EXPECT_LE(relative_error(d.Wh, Wh), 1e-13);
 }
 
-TEST(Discretise, RejectsMismatchedDimensionsAndNonPositiveStep) {
+// Mismatched dimensions are a programmer's mistake (InternalError, not a bad argument).
+TEST(Discretise, RejectsMismatchedDimensionsAsInternalErrorsAndNonPositiveStepAsBadArgument) {
   const MatrixXd A = MatrixXd::Identity(2, 2);
   const MatrixXd B = MatrixXd::Ones(2, 1);
   const MatrixXd G = MatrixXd::Identity(2, 2);
-  EXPECT_THROW(discretise(MatrixXd::Ones(2, 3), B, G, 0.02), std::invalid_argument);
-  EXPECT_THROW(discretise(A, MatrixXd::Ones(3, 1), G, 0.02), std::invalid_argument);
-  EXPECT_THROW(discretise(A, B, MatrixXd::Identity(3, 3), 0.02), std::invalid_argument);
+  EXPECT_THROW(discretise(MatrixXd::Ones(2, 3), B, G, 0.02), InternalError);
+  EXPECT_THROW(discretise(A, MatrixXd::Ones(3, 1), G, 0.02), InternalError);
+  EXPECT_THROW(discretise(A, B, MatrixXd::Identity(3, 3), 0.02), InternalError);
   EXPECT_THROW(discretise(A, B, G, 0.0), std::invalid_argument);
   EXPECT_THROW(discretise(A, B, G, -0.02), std::invalid_argument);
   EXPECT_THROW(discretise(A, B, G, std::nan("")), std::invalid_argument);

@@ -494,16 +494,18 @@ TEST(SpecHash, DoesNotDependOnKeyOrderOrWhitespaceOfTheText) {
   EXPECT_NE(a.hash, c.hash);
 }
 
-TEST(PointParameterNames, ListEveryNameOfTheHeaderInOrder) {
+// The registry's point parameters in its order, which is that of the points table's columns
+// (schema version 5) and applies "noise" before the noise_* and "subject" before its values.
+TEST(PointParameterNames, ListTheRegistrysPointParametersInTheOrderOfThePointsColumns) {
   const std::vector<std::string> expected = {
-      "speed",        "gravity",        "damping",         "damping_ratio",  "time_constant",
-      "hip_torque",   "slip_angle",     "controller",      "noise",          "noise_steer",
-      "noise_hip",    "noise_sensor",   "motor_fraction",  "sensor_fraction", "speed_fraction",
-      "kalman",       "noise_model",    "motor_delay",     "sensory_delay",  "delay_compensation",
-      "cost_steer",   "cost_upper_body", "effort_steer",   "effort_hip",     "subject",
-      "kh0",          "kh1",            "kh2",             "kh3",            "kh4",
-      "kb1",          "kb2",            "kb3",             "kb4",            "tau1",
-      "tau2",         "tau3",           "tau4",            "max_curvature",  "max_steer_angle"};
+      "speed",          "gravity",        "damping",         "damping_ratio",  "time_constant",
+      "hip_torque",     "slip_angle",     "noise",           "noise_steer",    "noise_hip",
+      "noise_sensor",   "motor_fraction", "sensor_fraction", "speed_fraction", "kalman",
+      "noise_model",    "motor_delay",    "sensory_delay",   "delay_compensation", "controller",
+      "subject",        "kh0",            "kh1",             "kh2",            "kh3",
+      "kh4",            "kb1",            "kb2",             "kb3",            "kb4",
+      "tau1",           "tau2",           "tau3",            "tau4",           "cost_steer",
+      "cost_upper_body", "effort_steer",  "effort_hip",      "max_curvature",  "max_steer_angle"};
   EXPECT_EQ(point_parameter_names(), expected);
 }
 
@@ -526,7 +528,7 @@ TEST(MapFieldErrors, PointsAtTheAxisValueParameterOrTopLevelField) {
                                                 {"speed", "c"},
                                                 {"noise_hip", "d"},
                                                 {"dt", "e"},
-                                                {"rk4_substeps", "f"},
+                                                {"substeps", "f"},
                                                 {"gravity", "g"}};
   const auto mapped = map_field_errors(errors, document, point);
   ASSERT_EQ(mapped.size(), errors.size());

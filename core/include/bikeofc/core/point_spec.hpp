@@ -27,4 +27,10 @@ struct FieldError {
 /// Every range violation in `spec`; empty when it can be simulated. Pure and cheap.
 std::vector<FieldError> validate(const PointSpec& spec);
 
+/// The field errors as one message, "<message>; <message>" (each message names its field).
+std::string describe(const std::vector<FieldError>& errors);
+
+/// @throws std::invalid_argument with describe(validate(spec)) if `spec` has any field error.
+void throw_if_invalid(const PointSpec& spec);
+
 }  // namespace bikeofc::core

@@ -5,21 +5,13 @@
 // coordinator and worker. Input is read strictly (parse_json_text): duplicate keys,
 // overflowing numbers, NaN and Infinity are refused at their pointer; bounded by SpecLimits.
 //
-// Point parameter names (the keys of "parameters", of "sweep" axes, and of point JSON):
-//   model options:    speed, gravity, damping ("literal"|"critical"), damping_ratio,
-//                     time_constant, hip_torque ("internal"|"upper_body"),
-//                     slip_angle ("linear"|"exact")
-//   controller:       controller ("ofc"|"pd_delay"), noise (sets the three below), noise_steer, noise_hip, noise_sensor,
-//                     motor_fraction, sensor_fraction, speed_fraction, kalman
-//                     ("predictor"|"current"), noise_model ("paper"|"white"), motor_delay,
-//                     sensory_delay, delay_compensation ("naive"|"predictive"), cost_steer, cost_upper_body, effort_steer, effort_hip
-//   PD rider [W]:     subject ("A".."E": [W]'s mean gains and delays; sets the thirteen that
-//                     follow, which override it), kh0..kh4, kb1..kb4, tau1..tau4 (seconds)
-//   trial:            max_curvature, max_steer_angle (added: the fall criterion |delta| >
-//                     max_steer_angle of MODEL.md section 6 item 5)
-// Top-level spec fields: name, model ("sdp"|"bdp"), trials, duration, dt, integrator
-// ("dopri5"|"rk4"), substeps, rtol, atol, seed, parameters, sweep, combine ("grid"|"zip"),
-// description, job_size (trials per job; default chosen by the coordinator), kind ("trials",
+// The point parameters (the keys of "parameters", of "sweep" axes, and of point JSON) and the
+// top-level trial fields (model, duration, dt, integrator, substeps, rtol, atol) are core's
+// parameter registry (bikeofc/core/parameter_registry.hpp): names, types, ranges and choices.
+// "noise" sets noise_steer, noise_hip and noise_sensor; "subject" ("A".."E": [W]'s mean gains
+// and delays) sets kh0..kh4, kb1..kb4 and tau1..tau4; either is overridden by what it sets.
+// Top-level spec fields: name, the registry's top-level fields, trials, seed, parameters,
+// sweep, combine ("grid"|"zip"), description, job_size (trials per job; default chosen by the coordinator), kind ("trials",
 // the default, or "stability": one linear stability analysis per point, no trials).
 //
 // Sweep axes are combined in the order of the "sweep" object's keys as nlohmann::json holds
@@ -146,17 +138,16 @@ std::vector<ExperimentSpec> parse_spec_text(const std::string& text, const SpecL
 /// @throws SpecInvalid listing every error found.
 nlohmann::json parse_json_text(std::string_view text, const SpecLimits& limits = {});
 
-/// The resolved settings of a point as the flat parameter object above plus the top-level
-/// trial fields (model, duration, dt, integrator, substeps, rtol, atol): what a job carries
-/// to a worker. point_from_json(point_to_json(p)) == p, bit for bit.
+/// The resolved settings of a point as a flat object of every registry entry but the
+/// shorthands (noise, subject), plus the constants no parameter sets, under "constants" when
+/// they differ from the defaults: what a job carries to a worker.
+/// point_from_json(point_to_json(p)) == p, bit for bit, for any p that validate() accepts.
 nlohmann::json point_to_json(const core::PointSpec& point);
 /// @throws SpecInvalid for unknown fields, wrong types or values out of range.
 core::PointSpec point_from_json(const nlohmann::json& json);
 
-// ---- Additions (beyond the first contract) ----
-
-/// The point parameter names listed at the top of this file, in that order (storage makes one
-/// column of each).
+/// The point parameter names (the registry's sweepable entries), in the registry's order
+/// (storage makes one column of each).
 const std::vector<std::string>& point_parameter_names();
 /// The top-level fields of an experiment object listed at the top of this file.
 const std::vector<std::string>& top_level_fields();
@@ -176,7 +167,7 @@ std::string spec_hash(const nlohmann::json& document);
 
 /// Maps the core's FieldErrors of one sweep point to the pointers of `experiment`'s document
 /// (a swept field to its axis under /sweep, a parameter to /parameters/<field>, a top-level
-/// trial field to /<field>). Used by parse_experiment when core::validate is available.
+/// trial field to /<field>). Used by parse_experiment.
 std::vector<SpecError> map_field_errors(const std::vector<core::FieldError>& errors,
                                         const nlohmann::json& document, const SweepPoint& point);
 

@@ -1,0 +1,464 @@
+// The parameter registry (parameter_registry.hpp): each point parameter once.
+
+#include "bikeofc/core/parameter_registry.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <limits>
+
+#include "bikeofc/core/check.hpp"
+#include "bikeofc/core/enum_names.hpp"
+
+namespace bikeofc::core {
+namespace {
+
+Range open_closed(double low, double high) { return {low, true, high, false}; }
+Range closed(double low, double high) { return {low, false, high, false}; }
+
+template <typename Enum>
+Enum checked_choice(std::string_view name) {
+  const std::optional<Enum> value = parse_enum<Enum>(name);
+  BIKEOFC_CHECK(value.has_value(), "a choice setter was given \"" + std::string(name) +
+                                       "\", which is none of its choices");
+  return *value;
+}
+
+std::vector<std::string_view> subject_choices() {
+  std::vector<std::string_view> choices = enum_names<RiderSubject>();
+  choices.emplace_back("custom");  // keeps the rider values as they are
+  return choices;
+}
+
+// The accessors of a field of PointSpec, as Parameter's members.
+#define BIKEOFC_NUMBER(member)                                \
+  .set_number = [](PointSpec& p, double v) { p.member = v; }, \
+  .get_number = [](const PointSpec& p) { return static_cast<double>(p.member); }
+#define BIKEOFC_INTEGER(member)                                                 \
+  .set_number = [](PointSpec& p, double v) { p.member = static_cast<int>(v); }, \
+  .get_number = [](const PointSpec& p) { return static_cast<double>(p.member); }
+#define BIKEOFC_CHOICE(member)                                                                \
+  .set_choice = [](PointSpec& p,                                                              \
+                   std::string_view s) { p.member = checked_choice<decltype(p.member)>(s); }, \
+  .get_choice = [](const PointSpec& p) -> std::string_view { return to_string(p.member); }
+
+std::vector<Parameter> make_parameters() {
+  return {
+      // Top-level fields of an experiment: the plant and how its trials are integrated.
+      {.name = "model",
+       .type = ParameterType::choice,
+       .choices = enum_names<ModelKind>(),
+       .help = "The plant: \"sdp\" the steered double pendulum (MODEL.md section 1), \"bdp\" the "
+               "benchmark double pendulum (section 2).",
+       .sweepable = false,
+       BIKEOFC_CHOICE(model.kind)},
+      {.name = "duration",
+       .type = ParameterType::number,
+       .unit = "s",
+       .range = open_closed(0, 3600),
+       .help = "Length of a trial [s]; at least one control interval 2 dt, and at most 10,000,000 "
+               "control intervals.",
+       .sweepable = false,
+       BIKEOFC_NUMBER(trial.duration)},
+      {.name = "dt",
+       .type = ParameterType::number,
+       .unit = "s",
+       .range = open_closed(0, 0.1),
+       .help = "Time step [s]; the control interval is h = 2 dt.",
+       .sweepable = false,
+       BIKEOFC_NUMBER(trial.dt)},
+      {.name = "integrator",
+       .type = ParameterType::choice,
+       .choices = enum_names<IntegratorKind>(),
+       .help = "Plant integrator: adaptive Dormand-Prince 5(4) (ode45) or fixed-step RK4.",
+       .sweepable = false,
+       BIKEOFC_CHOICE(trial.integrator)},
+      {.name = "substeps",
+       .type = ParameterType::integer,
+       .range = closed(1, 1000),
+       .help = "RK4 steps per control interval (integrator rk4).",
+       .sweepable = false,
+       BIKEOFC_INTEGER(trial.rk4_substeps)},
+      {.name = "rtol",
+       .type = ParameterType::number,
+       .range = closed(1e-12, 0.1),
+       .help = "Relative tolerance of dopri5.",
+       .sweepable = false,
+       BIKEOFC_NUMBER(trial.relative_tolerance)},
+      {.name = "atol",
+       .type = ParameterType::number,
+       .range = closed(1e-15, 0.1),
+       .help = "Absolute tolerance of dopri5.",
+       .sweepable = false,
+       BIKEOFC_NUMBER(trial.absolute_tolerance)},
+      // Point parameters: the model (MODEL.md sections 1, 2 and 6).
+      {.name = "speed",
+       .type = ParameterType::number,
+       .unit = "m/s",
+       .range = open_closed(0, 20),
+       .help = "Forward speed v of the plant [m/s] (MODEL.md section 1).",
+       .sweepable = true,
+       BIKEOFC_NUMBER(model.speed)},
+      {.name = "gravity",
+       .type = ParameterType::number,
+       .unit = "m/s^2",
+       .range = open_closed(0, 100),
+       .help = "Gravity g [m/s^2]; for the BDP also the benchmark's g.",
+       .sweepable = true,
+       BIKEOFC_NUMBER(model.gravity)},
+      {.name = "damping",
+       .type = ParameterType::choice,
+       .choices = enum_names<DampingConvention>(),
+       .help = "Joint damping convention (MODEL.md section 6 item 1): \"literal\" C = 2 zeta tau "
+               "as [M] prints it (reproduces [M]); \"critical\" C = 2 zeta I / tau. Reports must "
+               "say which one they used.",
+       .sweepable = true,
+       BIKEOFC_CHOICE(model.joints.damping)},
+      {.name = "damping_ratio",
+       .type = ParameterType::number,
+       .range = closed(0, 10),
+       .help = "Damping ratio zeta of both actuated joints.",
+       .sweepable = true,
+       BIKEOFC_NUMBER(model.joints.damping_ratio)},
+      {.name = "time_constant",
+       .type = ParameterType::number,
+       .unit = "s",
+       .range = open_closed(0, 10),
+       .help = "Time constant tau [s] of both actuated joints; stiffness K = I / tau^2.",
+       .sweepable = true,
+       BIKEOFC_NUMBER(model.joints.time_constant)},
+      {.name = "hip_torque",
+       .type = ParameterType::choice,
+       .choices = enum_names<HipTorqueForm>(),
+       .help = "How the hip torque enters (MODEL.md section 1): \"internal\" [-T, T] on the two "
+               "bodies, or \"upper_body\" [0, T] as [M] Eq 3 prints it.",
+       .sweepable = true,
+       BIKEOFC_CHOICE(model.hip_torque)},
+      {.name = "slip_angle",
+       .type = ParameterType::choice,
+       .choices = enum_names<SlipAngleForm>(),
+       .help = "Slip angle beta(delta): \"linear\" w_r delta / W ([M]) or \"exact\" atan(w_r "
+               "tan(delta) / W).",
+       .sweepable = true,
+       BIKEOFC_CHOICE(model.slip_angle)},
+      // The controller (MODEL.md sections 3 and 5).
+      {.name = "noise",
+       .type = ParameterType::number,
+       .range = open_closed(0, 10),
+       .help = "One noise amplitude c for all three: sets noise_steer, noise_hip and noise_sensor "
+               "(the study default). A noise_* given anywhere (parameters or sweep) overrides it. "
+               "Must be > 0 since noise_sensor must be; to switch the motor noise off, set "
+               "noise_steer and noise_hip to 0.",
+       .sweepable = true,
+       .shorthand = true,
+       .set_number = [](PointSpec& p,
+                        double v) { p.controller.noise = NoiseAmplitudes::uniform(v); },
+       .get_number =
+           [](const PointSpec& p) {
+             const NoiseAmplitudes& n = p.controller.noise;
+             return n.steer == n.hip && n.hip == n.sensor
+                        ? n.steer
+                        : std::numeric_limits<double>::quiet_NaN();
+           }},
+      {.name = "noise_steer",
+       .type = ParameterType::number,
+       .range = closed(0, 10),
+       .help =
+           "Motor noise amplitude c_delta of the steering torque (Phi = diag(c_delta, c_phi2)).",
+       .sweepable = true,
+       BIKEOFC_NUMBER(controller.noise.steer)},
+      {.name = "noise_hip",
+       .type = ParameterType::number,
+       .range = closed(0, 10),
+       .help = "Motor noise amplitude c_phi2 of the hip torque.",
+       .sweepable = true,
+       BIKEOFC_NUMBER(controller.noise.hip)},
+      {.name = "noise_sensor",
+       .type = ParameterType::number,
+       .range = open_closed(0, 10),
+       .help = "Sensor noise amplitude c_y (Xi = c_y I6); must be > 0 (the Kalman DARE needs a "
+               "positive definite sensor covariance).",
+       .sweepable = true,
+       BIKEOFC_NUMBER(controller.noise.sensor)},
+      {.name = "motor_fraction",
+       .type = ParameterType::number,
+       .range = open_closed(0, 1000),
+       .help = "f of the learned motor noise covariance Sigma_h (MODEL.md section 3).",
+       .sweepable = true,
+       BIKEOFC_NUMBER(controller.motor_fraction)},
+      {.name = "sensor_fraction",
+       .type = ParameterType::number,
+       .range = open_closed(0, 1000),
+       .help = "f of the learned sensor noise covariance Psi_h (MODEL.md section 3).",
+       .sweepable = true,
+       BIKEOFC_NUMBER(controller.sensor_fraction)},
+      {.name = "speed_fraction",
+       .type = ParameterType::number,
+       .range = open_closed(0, 10),
+       .help = "Speed of the controller's internal model as a fraction of the plant speed: v_model "
+               "= speed_fraction * v ([M] study 3).",
+       .sweepable = true,
+       BIKEOFC_NUMBER(controller.speed_fraction)},
+      {.name = "kalman",
+       .type = ParameterType::choice,
+       .choices = enum_names<KalmanForm>(),
+       .help = "Kalman gain form (MODEL.md section 6 item 3).",
+       .sweepable = true,
+       BIKEOFC_CHOICE(controller.kalman_form)},
+      {.name = "noise_model",
+       .type = ParameterType::choice,
+       .choices = enum_names<NoiseModel>(),
+       .help = "Noise scaling (MODEL.md section 6 item 4): \"paper\" as [M] writes it, \"white\" "
+               "the discrete equivalent of continuous white noise.",
+       .sweepable = true,
+       BIKEOFC_CHOICE(controller.noise_model)},
+      {.name = "motor_delay",
+       .type = ParameterType::number,
+       .unit = "s",
+       .range = closed(0, 2),
+       .help = "Motor delay d_m [s] (MODEL.md section 5): the plant receives the command issued "
+               "d_m earlier. Rounded to the nearest whole control interval h = 2 dt (halves away "
+               "from zero); at most 100 intervals.",
+       .sweepable = true,
+       BIKEOFC_NUMBER(controller.motor_delay)},
+      {.name = "sensory_delay",
+       .type = ParameterType::number,
+       .unit = "s",
+       .range = closed(0, 2),
+       .help = "Sensory delay d_s [s] (MODEL.md section 5): the estimator receives the sensory "
+               "input from d_s earlier. Rounded to the nearest whole control interval h = 2 dt "
+               "(halves away from zero); at most 100 intervals.",
+       .sweepable = true,
+       BIKEOFC_NUMBER(controller.sensory_delay)},
+      {.name = "delay_compensation",
+       .type = ParameterType::choice,
+       .choices = enum_names<DelayCompensation>(),
+       .help =
+           "How the controller treats delays (MODEL.md section 5): \"naive\" feeds [M]'s loop the "
+           "delayed signals; \"predictive\" estimates the delayed state and predicts it forward "
+           "over d_s + d_m with the commands still in flight (docs/DELAYS-DERIVATION.md).",
+       .sweepable = true,
+       BIKEOFC_CHOICE(controller.delay_compensation)},
+      {.name = "controller",
+       .type = ParameterType::choice,
+       .choices = enum_names<ControllerKind>(),
+       .help = "What balances the bicycle (MODEL.md sections 3-5): \"ofc\", [M]'s stochastic "
+               "optimal feedback control, or \"pd_delay\", [W]'s delayed PD rider (steering angle "
+               "imposed; model sdp only).",
+       .sweepable = true,
+       BIKEOFC_CHOICE(controller.kind)},
+      // [W]'s PD rider (MODEL.md section 5).
+      {.name = "subject",
+       .type = ParameterType::choice,
+       .choices = subject_choices(),
+       .help = "pd_delay: [W]'s rider A..E, whose mean identified gains and delays ([W] Tables "
+               "I-II) set kh0..kh4, kb1..kb4 and tau1..tau4; any of those given explicitly "
+               "overrides it. \"custom\" changes nothing.",
+       .sweepable = true,
+       .shorthand = true,
+       .set_choice =
+           [](PointSpec& p, std::string_view s) {
+             if (const auto subject = parse_enum<RiderSubject>(s))
+               p.controller.rider = wang_yi_liu_subject(*subject);
+           },
+       .get_choice = [](const PointSpec& p) -> std::string_view {
+         const auto subject = matching_subject(p.controller.rider);
+         return subject ? to_string(*subject) : "custom";
+       }},
+      {.name = "kh0",
+       .type = ParameterType::number,
+       .unit = "N m/rad",
+       .range = closed(-1e4, 1e4),
+       .help = "pd_delay: [W]'s gain in the hip torque u_h [N m/rad, on phi_h(t)]; phi_b = phi1, "
+               "phi_h = phi2 - phi1. Default: subject A's.",
+       .sweepable = true,
+       BIKEOFC_NUMBER(controller.rider.gains.kh0)},
+      {.name = "kh1",
+       .type = ParameterType::number,
+       .unit = "N m/rad",
+       .range = closed(-1e4, 1e4),
+       .help = "pd_delay: [W]'s gain in the hip torque u_h [N m/rad, on phi_b(t - tau1)]; phi_b = "
+               "phi1, phi_h = phi2 - phi1. Default: subject A's.",
+       .sweepable = true,
+       BIKEOFC_NUMBER(controller.rider.gains.kh1)},
+      {.name = "kh2",
+       .type = ParameterType::number,
+       .unit = "N m s/rad",
+       .range = closed(-1e4, 1e4),
+       .help = "pd_delay: [W]'s gain in the hip torque u_h [N m s/rad, on phi_b'(t - tau2)]; phi_b "
+               "= phi1, phi_h = phi2 - phi1. Default: subject A's.",
+       .sweepable = true,
+       BIKEOFC_NUMBER(controller.rider.gains.kh2)},
+      {.name = "kh3",
+       .type = ParameterType::number,
+       .unit = "N m/rad",
+       .range = closed(-1e4, 1e4),
+       .help = "pd_delay: [W]'s gain in the hip torque u_h [N m/rad, on phi_h(t - tau1)]; phi_b = "
+               "phi1, phi_h = phi2 - phi1. Default: subject A's.",
+       .sweepable = true,
+       BIKEOFC_NUMBER(controller.rider.gains.kh3)},
+      {.name = "kh4",
+       .type = ParameterType::number,
+       .unit = "N m s/rad",
+       .range = closed(-1e4, 1e4),
+       .help = "pd_delay: [W]'s gain in the hip torque u_h [N m s/rad, on phi_h'(t - tau2)]; phi_b "
+               "= phi1, phi_h = phi2 - phi1. Default: subject A's.",
+       .sweepable = true,
+       BIKEOFC_NUMBER(controller.rider.gains.kh4)},
+      {.name = "kb1",
+       .type = ParameterType::number,
+       .unit = "m^2/s^2",
+       .range = closed(-1e4, 1e4),
+       .help = "pd_delay: [W]'s gain in the steering angle delta = (1/v^2) (...) [m^2/s^2, on "
+               "phi_b(t - tau3)]; phi_b = phi1, phi_h = phi2 - phi1. Default: subject A's.",
+       .sweepable = true,
+       BIKEOFC_NUMBER(controller.rider.gains.kb1)},
+      {.name = "kb2",
+       .type = ParameterType::number,
+       .unit = "m^2/s",
+       .range = closed(-1e4, 1e4),
+       .help = "pd_delay: [W]'s gain in the steering angle delta = (1/v^2) (...) [m^2/s, on "
+               "phi_b'(t - tau4)]; phi_b = phi1, phi_h = phi2 - phi1. Default: subject A's.",
+       .sweepable = true,
+       BIKEOFC_NUMBER(controller.rider.gains.kb2)},
+      {.name = "kb3",
+       .type = ParameterType::number,
+       .unit = "m^2/s^2",
+       .range = closed(-1e4, 1e4),
+       .help = "pd_delay: [W]'s gain in the steering angle delta = (1/v^2) (...) [m^2/s^2, on "
+               "phi_h(t - tau3)]; phi_b = phi1, phi_h = phi2 - phi1. Default: subject A's.",
+       .sweepable = true,
+       BIKEOFC_NUMBER(controller.rider.gains.kb3)},
+      {.name = "kb4",
+       .type = ParameterType::number,
+       .unit = "m^2/s",
+       .range = closed(-1e4, 1e4),
+       .help = "pd_delay: [W]'s gain in the steering angle delta = (1/v^2) (...) [m^2/s, on "
+               "phi_h'(t - tau4)]; phi_b = phi1, phi_h = phi2 - phi1. Default: subject A's.",
+       .sweepable = true,
+       BIKEOFC_NUMBER(controller.rider.gains.kb4)},
+      {.name = "tau1",
+       .type = ParameterType::number,
+       .unit = "s",
+       .range = closed(0, 2),
+       .help = "pd_delay: [W]'s delay of the hip angle feedback [s], rounded to whole control "
+               "intervals in trials and in the sampled stability analysis, used as given in the "
+               "continuous one; at most 100 intervals. Default: subject A's.",
+       .sweepable = true,
+       BIKEOFC_NUMBER(controller.rider.delays.tau1)},
+      {.name = "tau2",
+       .type = ParameterType::number,
+       .unit = "s",
+       .range = closed(0, 2),
+       .help = "pd_delay: [W]'s delay of the hip rate feedback [s], rounded to whole control "
+               "intervals in trials and in the sampled stability analysis, used as given in the "
+               "continuous one; at most 100 intervals. Default: subject A's.",
+       .sweepable = true,
+       BIKEOFC_NUMBER(controller.rider.delays.tau2)},
+      {.name = "tau3",
+       .type = ParameterType::number,
+       .unit = "s",
+       .range = closed(0, 2),
+       .help = "pd_delay: [W]'s delay of the steering angle feedback [s], rounded to whole control "
+               "intervals in trials and in the sampled stability analysis, used as given in the "
+               "continuous one; at most 100 intervals. Default: subject A's.",
+       .sweepable = true,
+       BIKEOFC_NUMBER(controller.rider.delays.tau3)},
+      {.name = "tau4",
+       .type = ParameterType::number,
+       .unit = "s",
+       .range = closed(0, 2),
+       .help = "pd_delay: [W]'s delay of the steering rate feedback [s], rounded to whole control "
+               "intervals in trials and in the sampled stability analysis, used as given in the "
+               "continuous one; at most 100 intervals. Default: subject A's.",
+       .sweepable = true,
+       BIKEOFC_NUMBER(controller.rider.delays.tau4)},
+      // The OFC cost (MODEL.md section 3).
+      {.name = "cost_steer",
+       .type = ParameterType::number,
+       .range = closed(0, 1e6),
+       .help = "Cost weight w_delta of the steering angle in Q.",
+       .sweepable = true,
+       BIKEOFC_NUMBER(controller.cost.steer)},
+      {.name = "cost_upper_body",
+       .type = ParameterType::number,
+       .range = closed(0, 1e6),
+       .help = "Cost weight w_phi2 of the upper-body lean angle in Q.",
+       .sweepable = true,
+       BIKEOFC_NUMBER(controller.cost.upper_body)},
+      {.name = "effort_steer",
+       .type = ParameterType::number,
+       .range = open_closed(0, 1e6),
+       .help = "Effort weight of the steering torque (R = diag(effort_steer, effort_hip)).",
+       .sweepable = true,
+       BIKEOFC_NUMBER(controller.cost.effort_steer)},
+      {.name = "effort_hip",
+       .type = ParameterType::number,
+       .range = open_closed(0, 1e6),
+       .help = "Effort weight of the hip torque.",
+       .sweepable = true,
+       BIKEOFC_NUMBER(controller.cost.effort_hip)},
+      // The trial (MODEL.md sections 4 and 6 item 5).
+      {.name = "max_curvature",
+       .type = ParameterType::number,
+       .unit = "1/m",
+       .range = open_closed(0, 100),
+       .help = "Skid threshold: a trial skids when |kappa| exceeds it [1/m] ([M]: 0.3969).",
+       .sweepable = true,
+       BIKEOFC_NUMBER(trial.max_curvature)},
+      {.name = "max_steer_angle",
+       .type = ParameterType::number,
+       .unit = "rad",
+       .range = open_closed(0, 1.5707963267948966),
+       .help = "A trial has failed (and counts as a skid) when |delta| exceeds it [rad] (MODEL.md "
+               "section 6 item 5).",
+       .sweepable = true,
+       BIKEOFC_NUMBER(trial.max_steer_angle)},
+  };
+}
+
+#undef BIKEOFC_NUMBER
+#undef BIKEOFC_INTEGER
+#undef BIKEOFC_CHOICE
+
+// Integral bounds as integers (1000000, not 1e+06); others the shortest exact decimal.
+std::string shortest(double value) {
+  if (value == std::floor(value) && std::fabs(value) < 1e15)
+    return std::to_string(static_cast<long long>(value));
+  char text[32];
+  const auto result = std::to_chars(text, text + sizeof text, value);
+  return std::string(text, result.ptr);
+}
+
+}  // namespace
+
+bool Range::contains(double value) const {
+  if (!std::isfinite(value)) return false;
+  const bool low_ok = low_open ? value > low : value >= low;
+  const bool high_ok = high_open ? value < high : value <= high;
+  return low_ok && high_ok;
+}
+
+std::string Range::describe() const {
+  // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) about "literal" + std::string.
+  std::string text;
+  if (std::isinf(high)) {
+    text.append(low_open ? "> " : ">= ").append(shortest(low));
+    return text;
+  }
+  text.append(low_open ? "(" : "[").append(shortest(low)).append(", ").append(shortest(high));
+  return text.append(high_open ? ")" : "]");
+}
+
+const std::vector<Parameter>& parameters() {
+  static const std::vector<Parameter> table = make_parameters();
+  return table;
+}
+
+const Parameter* find_parameter(std::string_view name) {
+  for (const Parameter& parameter : parameters()) {
+    if (parameter.name == name) return &parameter;
+  }
+  return nullptr;
+}
+
+}  // namespace bikeofc::core

@@ -67,7 +67,10 @@ json value_schema(const Parameter& parameter) {
 // {"$ref": "#/$defs/<where>/<name>"}, or "#/$defs/<name>" for an empty `where`.
 json reference(const std::string& where, std::string_view name) {
   json out;
-  out["$ref"] = "#/$defs/" + (where.empty() ? std::string() : where + "/") + std::string(name);
+  // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) about "literal" + std::string.
+  std::string target = "#/$defs/";
+  if (!where.empty()) target.append(where).append("/");
+  out["$ref"] = target.append(name);
   return out;
 }
 
@@ -95,12 +98,12 @@ json axis_schema(const Parameter& parameter) {
   json out;
   if (!parameter.is_numeric()) {
     out["description"] =
-        "Sweep axis over " + std::string(parameter.name) + ": a list of its values.";
+        std::string("Sweep axis over ").append(parameter.name).append(": a list of its values.");
     for (auto& [key, value] : list.items()) out[key] = value;
     return out;
   }
   list["description"] = "The values, in order.";
-  out["description"] = "Sweep axis over " + std::string(parameter.name) + ".";
+  out["description"] = std::string("Sweep axis over ").append(parameter.name).append(".");
   out["oneOf"] = json::array(
       {list,
        generator("linspace",
@@ -232,23 +235,30 @@ json experiment_schema() {
   schema["$schema"] = "https://json-schema.org/draft/2020-12/schema";
   schema["$id"] = "https://github.com/bikeofc/bikeofc/schemas/experiment.schema.json";
   schema["title"] = "bikeofc experiment spec";
-  schema["description"] =
+  std::string description =
       "A spec file holds one experiment object, or {\"experiments\": [...]} with several. "
-      "Generated from the parameter "
-      "registry (core/src/parameter_registry.cpp) by spec/tools/generate_experiment_schema.cpp: do "
-      "not edit. Limits "
-      "checked beyond this schema (defaults; configurable in the coordinator, spec::SpecLimits): a "
-      "text of at most " +
-      std::to_string(limits.max_spec_bytes / (1024 * 1024)) +
-      " MiB (max_spec_bytes) nested at most " + std::to_string(limits.max_nesting_depth) +
-      " levels deep (max_nesting_depth), at most " + with_thousands(limits.max_experiments) +
-      " experiments per file (max_experiments), at most " + with_thousands(limits.max_points) +
-      " points (max_points) and " + with_thousands(limits.max_trials_total) +
-      " points x trials (max_trials_total) per experiment, and " +
-      with_thousands(limits.max_trials_per_submission) +
-      " trials per file (max_trials_per_submission). Keys appear once per object; numbers are "
-      "finite; a name may be "
-      "in \"parameters\" or be a sweep axis, not both.";
+      "Generated from the "
+      "parameter registry (core/src/parameter_registry.cpp) by "
+      "spec/tools/generate_experiment_schema.cpp: do not "
+      "edit. Limits checked beyond this schema (defaults; configurable in the coordinator, "
+      "spec::SpecLimits): a text "
+      "of at most ";
+  description.append(std::to_string(limits.max_spec_bytes / (1024 * 1024)))
+      .append(" MiB (max_spec_bytes) nested at most ")
+      .append(std::to_string(limits.max_nesting_depth))
+      .append(" levels deep (max_nesting_depth), at most ")
+      .append(with_thousands(limits.max_experiments))
+      .append(" experiments per file (max_experiments), at most ")
+      .append(with_thousands(limits.max_points))
+      .append(" points (max_points) and ")
+      .append(with_thousands(limits.max_trials_total))
+      .append(" points x trials (max_trials_total) per experiment, and ")
+      .append(with_thousands(limits.max_trials_per_submission))
+      .append(
+          " trials per file (max_trials_per_submission). Keys appear once per object; numbers are "
+          "finite; a name may "
+          "be in \"parameters\" or be a sweep axis, not both.");
+  schema["description"] = description;
   json experiments_list;
   experiments_list["type"] = "array";
   experiments_list["minItems"] = 1;

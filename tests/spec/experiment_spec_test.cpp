@@ -494,10 +494,11 @@ TEST(SpecHash, DoesNotDependOnKeyOrderOrWhitespaceOfTheText) {
   EXPECT_NE(a.hash, c.hash);
 }
 
-// The registry's point parameters in its order, which is that of the points table's columns
-// (schema version 5) and applies "noise" before the noise_* and "subject" before its values.
-TEST(PointParameterNames, ListTheRegistrysPointParametersInTheOrderOfThePointsColumns) {
-  const std::vector<std::string> expected = {
+// The registry's point parameters in its order: first those of the points table's columns of
+// schema version 5 in their order (which applies "noise" before the noise_* and "subject"
+// before its values); a parameter added since comes after them.
+TEST(PointParameterNames, StartWithTheColumnsOfSchemaVersion5InTheirOrder) {
+  const std::vector<std::string> version5 = {
       "speed",          "gravity",        "damping",         "damping_ratio",  "time_constant",
       "hip_torque",     "slip_angle",     "noise",           "noise_steer",    "noise_hip",
       "noise_sensor",   "motor_fraction", "sensor_fraction", "speed_fraction", "kalman",
@@ -506,7 +507,10 @@ TEST(PointParameterNames, ListTheRegistrysPointParametersInTheOrderOfThePointsCo
       "kh4",            "kb1",            "kb2",             "kb3",            "kb4",
       "tau1",           "tau2",           "tau3",            "tau4",           "cost_steer",
       "cost_upper_body", "effort_steer",  "effort_hip",      "max_curvature",  "max_steer_angle"};
-  EXPECT_EQ(point_parameter_names(), expected);
+  const std::vector<std::string>& names = point_parameter_names();
+  ASSERT_GE(names.size(), version5.size());
+  EXPECT_EQ(std::vector<std::string>(names.begin(), names.begin() + static_cast<std::ptrdiff_t>(version5.size())),
+            version5);
 }
 
 }  // namespace

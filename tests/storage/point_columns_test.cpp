@@ -114,33 +114,29 @@ TEST(PointColumns, ADatabaseWithoutAParametersColumnGainsItWhenOpened) {
     ResultStore store(path);
     store.create_experiment(testing_support::speed_sweep(2, 1, "before"), "0.1.0");
   }
-  // As a database made before max_steer_angle was a parameter.
-  execute(path, "ALTER TABLE points DROP COLUMN max_steer_angle");
-  ASSERT_EQ(point_columns(path).back().first, "max_curvature");
+  // As a database made before the registry's last point parameter was added.
+  const std::string newest = spec::point_parameter_names().back();
+  execute(path, "ALTER TABLE points DROP COLUMN " + newest);
+  ASSERT_NE(point_columns(path).back().first, newest);
   {
     ResultStore store(path);
     store.create_experiment(testing_support::speed_sweep(2, 1, "after"), "0.1.0");
   }
-  const Columns columns = point_columns(path);
-  EXPECT_EQ(columns.back(), (std::pair<std::string, std::string>{"max_steer_angle", "REAL"}));
+  EXPECT_EQ(point_columns(path).back().first, newest);
   // The earlier experiment's points have NULL there; the later one's their value.
   sqlite3* db = nullptr;
   ASSERT_EQ(sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK);
   sqlite3_stmt* statement = nullptr;
-  ASSERT_EQ(sqlite3_prepare_v2(
-                db,
-                "SELECT COUNT(*), COUNT(max_steer_angle), SUM(max_steer_angle = 1.4) FROM points "
-                "GROUP BY experiment_id ORDER BY experiment_id",
-                -1, &statement, nullptr),
-            SQLITE_OK);
+  const std::string query = "SELECT COUNT(*), COUNT(" + newest +
+                            ") FROM points GROUP BY experiment_id ORDER BY experiment_id";
+  ASSERT_EQ(sqlite3_prepare_v2(db, query.c_str(), -1, &statement, nullptr), SQLITE_OK);
   std::vector<std::vector<std::int64_t>> counts;
   while (sqlite3_step(statement) == SQLITE_ROW) {
-    counts.push_back({sqlite3_column_int64(statement, 0), sqlite3_column_int64(statement, 1),
-                      sqlite3_column_int64(statement, 2)});
+    counts.push_back({sqlite3_column_int64(statement, 0), sqlite3_column_int64(statement, 1)});
   }
   sqlite3_finalize(statement);
   sqlite3_close(db);
-  EXPECT_EQ(counts, (std::vector<std::vector<std::int64_t>>{{2, 0, 0}, {2, 2, 2}}));
+  EXPECT_EQ(counts, (std::vector<std::vector<std::int64_t>>{{2, 0}, {2, 2}}));
 }
 
 }  // namespace

@@ -413,6 +413,17 @@ std::vector<Parameter> make_parameters() {
                "section 6 item 5).",
        .sweepable = true,
        BIKEOFC_NUMBER(trial.max_steer_angle)},
+      {.name = "initial_lean",
+       .type = ParameterType::number,
+       .unit = "rad",
+       .range = closed(-0.5, 0.5),
+       .help = "Lean angle phi1 at t = 0 [rad]; the rest of the state starts at 0, and the delay "
+               "lines hold the "
+               "noise-free measurement of this initial state. For stability tests started off "
+               "upright; [M]'s "
+               "trials start upright (0).",
+       .sweepable = true,
+       BIKEOFC_NUMBER(trial.initial_lean)},
   };
 }
 

@@ -186,3 +186,30 @@ TEST(PointJson, DelaysTravelWithThePointAndAreRangeCheckedAsInASpec) {
 
 }  // namespace
 }  // namespace bikeofc::spec
+
+namespace bikeofc::spec {
+namespace {
+
+// experiment_spec.hpp promises a bit-exact round trip of any valid point: initial_lean, once
+// dropped by the point JSON, is a registry parameter like the others.
+TEST(PointJson, InitialLeanRoundTripsAndIsASweepableParameter) {
+  core::PointSpec point;
+  point.trial.initial_lean = 0.1 + 0.2;
+  EXPECT_EQ(bits(point_from_json(point_to_json(point)).trial.initial_lean), bits(0.1 + 0.2));
+  const ExperimentSpec swept = parse_experiment(nlohmann::json::parse(
+      R"({"name": "x", "model": "sdp", "trials": 1, "sweep": {"initial_lean": {"linspace": [-0.5, 0.5, 3]}}})"));
+  EXPECT_EQ(swept.point(0).point.trial.initial_lean, -0.5);
+  EXPECT_EQ(swept.point(2).point.trial.initial_lean, 0.5);
+  try {
+    parse_experiment(nlohmann::json::parse(
+        R"({"name": "x", "model": "sdp", "trials": 1, "parameters": {"initial_lean": 0.6}})"));
+    FAIL() << "initial_lean = 0.6 accepted";
+  } catch (const SpecInvalid& invalid) {
+    ASSERT_EQ(invalid.errors().size(), 1u) << invalid.what();
+    EXPECT_EQ(invalid.errors()[0].pointer, "/parameters/initial_lean");
+    EXPECT_EQ(invalid.errors()[0].message, "initial_lean = 0.6: must be in [-0.5, 0.5]");
+  }
+}
+
+}  // namespace
+}  // namespace bikeofc::spec

@@ -12,9 +12,11 @@ TEST(PointOptions, HelpShowsEachChoiceByName) {
   const Output help = bikeofc("model --help");
   EXPECT_EQ(help.exit_code, 0) << help.text;
   EXPECT_NE(help.text.find("--model TEXT:{sdp,bdp}"), std::string::npos) << help.text;
-  EXPECT_NE(help.text.find("--delay-compensation TEXT:{naive,predictive}"), std::string::npos) << help.text;
+  EXPECT_NE(help.text.find("--delay-compensation TEXT:{naive,predictive}"), std::string::npos)
+      << help.text;
   EXPECT_NE(help.text.find("--subject TEXT:{A,B,C,D,E,custom}"), std::string::npos) << help.text;
-  EXPECT_EQ(help.text.find("->"), std::string::npos) << "a choice is shown with a number: " << help.text;
+  EXPECT_EQ(help.text.find("->"), std::string::npos)
+      << "a choice is shown with a number: " << help.text;
 }
 
 TEST(PointOptions, ANumberIsNoChoice) {
@@ -27,11 +29,13 @@ TEST(PointOptions, ANumberIsNoChoice) {
 TEST(PointOptions, AValueOutOfRangeIsBadInputNamingTheOptionAndItsRange) {
   const Output run = bikeofc("model --speed-fraction -1");
   EXPECT_EQ(run.exit_code, 2) << run.text;
-  EXPECT_NE(run.text.find("--speed-fraction: speed_fraction = -1: must be in (0, 10]"), std::string::npos)
+  EXPECT_NE(run.text.find("--speed-fraction: speed_fraction = -1: must be in (0, 10]"),
+            std::string::npos)
       << run.text;
   const Output noise = bikeofc("stability --noise 0");
   EXPECT_EQ(noise.exit_code, 2) << noise.text;
-  EXPECT_NE(noise.text.find("--noise: noise = 0: must be in (0, 10]"), std::string::npos) << noise.text;
+  EXPECT_NE(noise.text.find("--noise: noise = 0: must be in (0, 10]"), std::string::npos)
+      << noise.text;
 }
 
 }  // namespace

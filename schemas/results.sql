@@ -1,7 +1,8 @@
 -- The bikeofc result database (SQLite 3.35+; storage/ embeds this file at build time).
--- ResultStore applies it to a new database and then sets PRAGMA user_version = 5 (the last
--- statement). A database of version 3 is migrated in place (storage/src/schema_migration.cpp);
--- one of another user_version is refused rather than guessed at.
+-- ResultStore applies it to a new database; its last statements stamp the schema version
+-- (PRAGMA user_version = 6) and the compatible version (schema_meta). An older database
+-- (version 3 or later) is migrated forward in one transaction, and a newer one is opened if
+-- its compatible version is not newer than this build's (storage/src/schema_migration.hpp).
 -- Connections use WAL mode, a busy timeout and foreign keys (set per connection).
 
 -- One row per submitted experiment. spec_json is the spec as submitted; spec_hash the FNV-1a
@@ -188,8 +189,10 @@ FROM means m;
 --     half   = z / (1 + z^2 / n) * sqrt(p (1 - p) / n + z^2 / (4 n^2)),   in %;
 --   over the trials without skid: mean and sample standard deviation (n - 1) of the RMS
 --   combined-CoG lean angle and of the maximum curvature (NULL below 2 trials for the sd).
--- Needs sqrt (SQLite's math functions, 3.35+; ResultStore registers one where they are
--- missing). Without sqrt, point_sums has everything but the final roots.
+-- The interval's ends are clamped to [0, 100] %. These are the only computation of the
+-- aggregates: ResultStore::point_summaries reads this view. Needs sqrt (SQLite's math
+-- functions, 3.35+; ResultStore registers one where they are missing). Without sqrt,
+-- point_sums has everything but the final roots.
 CREATE VIEW IF NOT EXISTS point_summary AS
 WITH z AS (SELECT 1.959963984540054 AS z),
 s AS (
@@ -204,14 +207,14 @@ s AS (
 )
 SELECT s.experiment_id, s.point, s.values_json, s.model, s.trials, s.skids,
        100.0 * s.p_skid AS skid_pct,
-       100.0 * ((s.p_skid + z.z * z.z / (2.0 * s.trials)) / (1.0 + z.z * z.z / s.trials)
-                - z.z / (1.0 + z.z * z.z / s.trials)
-                  * sqrt(s.p_skid * (1.0 - s.p_skid) / s.trials
-                         + z.z * z.z / (4.0 * s.trials * s.trials))) AS skid_ci_low,
-       100.0 * ((s.p_skid + z.z * z.z / (2.0 * s.trials)) / (1.0 + z.z * z.z / s.trials)
-                + z.z / (1.0 + z.z * z.z / s.trials)
-                  * sqrt(s.p_skid * (1.0 - s.p_skid) / s.trials
-                         + z.z * z.z / (4.0 * s.trials * s.trials))) AS skid_ci_high,
+       100.0 * MAX(0.0, (s.p_skid + z.z * z.z / (2.0 * s.trials)) / (1.0 + z.z * z.z / s.trials)
+                        - z.z / (1.0 + z.z * z.z / s.trials)
+                          * sqrt(s.p_skid * (1.0 - s.p_skid) / s.trials
+                                 + z.z * z.z / (4.0 * s.trials * s.trials))) AS skid_ci_low,
+       100.0 * MIN(1.0, (s.p_skid + z.z * z.z / (2.0 * s.trials)) / (1.0 + z.z * z.z / s.trials)
+                        + z.z / (1.0 + z.z * z.z / s.trials)
+                          * sqrt(s.p_skid * (1.0 - s.p_skid) / s.trials
+                                 + z.z * z.z / (4.0 * s.trials * s.trials))) AS skid_ci_high,
        s.steady AS steady_trials,
        s.rms_cog_lean_mean,
        CASE WHEN s.steady >= 2 THEN sqrt(s.rms_cog_lean_ss / (s.steady - 1)) END AS rms_cog_lean_sd,
@@ -228,4 +231,14 @@ SELECT e.id, e.name, e.status, e.status_message, e.trials_total, e.trials_done,
        e.created_at, e.updated_at, e.core_version
 FROM experiments e;
 
-PRAGMA user_version = 5;
+-- The schema's identity (as Chromium's sql::MetaTable): user_version is the version this
+-- file's DDL makes, compatible_version the oldest schema version whose builds can still read
+-- and write a database of this version. Version 6 only added this table and the clamping of
+-- the Wilson interval in point_summary, so a version-5 reader would read it as it is.
+CREATE TABLE IF NOT EXISTS schema_meta (
+  key   TEXT PRIMARY KEY,
+  value INTEGER NOT NULL
+) WITHOUT ROWID;
+INSERT INTO schema_meta (key, value) VALUES ('compatible_version', 5)
+  ON CONFLICT (key) DO UPDATE SET value = excluded.value;
+PRAGMA user_version = 6;

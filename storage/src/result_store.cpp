@@ -148,17 +148,6 @@ void count_done(Connection& db, const std::vector<std::pair<std::int64_t, std::i
 
 }  // namespace
 
-WilsonInterval wilson_interval_percent(std::int64_t successes, std::int64_t trials, double z) {
-  if (trials <= 0) return {kNaN, kNaN};
-  const double n = static_cast<double>(trials);
-  const double p = static_cast<double>(successes) / n;
-  const double z2 = z * z;
-  const double denominator = 1.0 + z2 / n;
-  const double centre = (p + z2 / (2.0 * n)) / denominator;
-  const double half = z / denominator * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n));
-  return {100.0 * std::max(0.0, centre - half), 100.0 * std::min(1.0, centre + half)};
-}
-
 // Runs `body`; a StorageUnavailable from it is thrown again with `what` in front, so that the
 // message says what was not stored.
 template <typename Body>
@@ -241,11 +230,8 @@ struct ResultStore::Impl {
     connection.execute_script("PRAGMA busy_timeout = 10000; PRAGMA foreign_keys = ON;");
     ensure_sqrt(connection);
     if (read_only) {
-      schema_version = user_version();
       // An older file is read as it is: migrating it would write.
-      if (schema_version < detail::kOldestMigratedSchemaVersion || schema_version > kResultSchemaVersion) {
-        check_version(schema_version);
-      }
+      schema_version = check_version(detail::read_schema_versions(connection));
       return;
     }
     // WAL: readers (the CLI) never block the coordinator's writes. synchronous = NORMAL is
@@ -269,8 +255,8 @@ struct ResultStore::Impl {
     // Two processes may open a new file at once: the immediate transaction serialises them
     // and the second sees the first one's schema.
     Transaction transaction(connection);
-    const std::int64_t version = user_version();
-    if (version == 0) {
+    const detail::SchemaVersions found = detail::read_schema_versions(connection);
+    if (found.version == 0) {
       auto tables = connection.cached("SELECT COUNT(*) FROM sqlite_schema");
       tables->step();
       if (tables->column_int64(0) != 0) {
@@ -279,9 +265,17 @@ struct ResultStore::Impl {
                                  "(it has tables but no schema version)");
       }
       connection.execute_script(detail::kResultsSchemaSql);
-      check_version(user_version());
+      if (user_version() != kResultSchemaVersion) {
+        throw std::logic_error("schemas/results.sql stamps user_version " +
+                               std::to_string(user_version()) + ", not kResultSchemaVersion " +
+                               std::to_string(kResultSchemaVersion));
+      }
     } else {
-      check_version(version);
+      schema_version = check_version(found);
+      if (schema_version < kResultSchemaVersion) {
+        throw std::logic_error("result database '" + path + "' of schema version " +
+                               std::to_string(schema_version) + " was not migrated");
+      }
     }
     transaction.commit();
   }
@@ -299,20 +293,11 @@ struct ResultStore::Impl {
     return row->column_int64(0);
   }
 
-  void check_version(std::int64_t version) {
-    if (version == kResultSchemaVersion) return;
-    if (version == 0) {
-      throw std::runtime_error("'" + connection.path() + "' is not a bikeofc result database");
-    }
-    if (version > kResultSchemaVersion) {
-      throw std::runtime_error("result database '" + connection.path() + "' has schema version " +
-                               std::to_string(version) + ", written by a newer bikeofc; this build reads versions " +
-                               std::to_string(detail::kOldestMigratedSchemaVersion) + " to " +
-                               std::to_string(kResultSchemaVersion) + ": use a newer bikeofc");
-    }
-    throw std::runtime_error("result database '" + connection.path() + "' has schema version " +
-                             std::to_string(version) + "; this build reads version " +
-                             std::to_string(kResultSchemaVersion));
+  // The version the file is read as. @throws std::runtime_error if this build cannot open it.
+  std::int64_t check_version(const detail::SchemaVersions& found) {
+    if (auto reason = detail::unreadable_reason(connection.path(), found))
+      throw std::runtime_error(*reason);
+    return found.version;
   }
 
   void require_writable(const char* what) {
@@ -656,60 +641,31 @@ std::vector<std::pair<std::int64_t, std::int64_t>> ResultStore::stored_trial_key
 }
 
 std::vector<PointSummary> ResultStore::point_summaries(std::int64_t experiment_id) {
+  // The aggregates are computed once, by the point_summary view that users query too.
   std::vector<PointSummary> summaries;
-  {
-    auto points = impl_->connection.cached(
-        "SELECT point, values_json FROM points WHERE experiment_id = ? ORDER BY point");
-    points->bind(1, experiment_id);
-    while (points->step()) {
-      PointSummary summary;
-      summary.point = points->column_int64(0);
-      summary.values = json::parse(points->column_text(1));
-      summaries.push_back(std::move(summary));
-    }
-  }
-  // One pass over the trials in key order; the same sums as the point_sums view, finished
-  // here so that no SQLite math function is needed.
-  struct Accumulator {
-    std::int64_t trials = 0, skids = 0;
-    Moments lean, curvature, steer_rate;
-  };
-  std::vector<Accumulator> sums(summaries.size());
-  auto trials = impl_->connection.cached(
-      "SELECT point, skid, rms_cog_lean, max_curvature, max_steer_rate FROM trials "
-      "WHERE experiment_id = ? ORDER BY point, trial");
-  trials->bind(1, experiment_id);
-  std::size_t slot = 0;
-  while (trials->step()) {
-    const std::int64_t point = trials->column_int64(0);
-    while (slot < summaries.size() && summaries[slot].point < point) ++slot;
-    if (slot == summaries.size() || summaries[slot].point != point) continue;  // FK prevents it
-    Accumulator& a = sums[slot];
-    ++a.trials;
-    if (trials->column_int64(1) != 0) {
-      ++a.skids;
-      continue;
-    }
-    a.lean.add(trials->column_double(2));
-    a.curvature.add(trials->column_double(3));
-    a.steer_rate.add(trials->column_double(4));
-  }
-  for (std::size_t i = 0; i < summaries.size(); ++i) {
-    PointSummary& s = summaries[i];
-    const Accumulator& a = sums[i];
-    s.trials = a.trials;
-    s.skids = a.skids;
-    s.steady_trials = a.trials - a.skids;
-    s.skid_pct =
-        a.trials > 0 ? 100.0 * static_cast<double>(a.skids) / static_cast<double>(a.trials) : kNaN;
-    const WilsonInterval interval = wilson_interval_percent(a.skids, a.trials);
-    s.skid_ci_low = interval.low;
-    s.skid_ci_high = interval.high;
-    s.rms_cog_lean_mean = a.lean.mean_or_nan();
-    s.rms_cog_lean_sd = a.lean.sd_or_nan();
-    s.max_curvature_mean = a.curvature.mean_or_nan();
-    s.max_curvature_sd = a.curvature.sd_or_nan();
-    s.max_steer_rate_mean = a.steer_rate.mean_or_nan();
+  auto select = impl_->connection.cached(
+      "SELECT point, values_json, trials, skids, skid_pct, skid_ci_low, skid_ci_high, "
+      "steady_trials, "
+      "rms_cog_lean_mean, rms_cog_lean_sd, max_curvature_mean, max_curvature_sd, "
+      "max_steer_rate_mean "
+      "FROM point_summary WHERE experiment_id = ? ORDER BY point");
+  select->bind(1, experiment_id);
+  while (select->step()) {
+    PointSummary s;
+    s.point = select->column_int64(0);
+    s.values = json::parse(select->column_text(1));
+    s.trials = select->column_int64(2);
+    s.skids = select->column_int64(3);
+    s.skid_pct = select->column_double(4);  // NULL (no trials) reads as NaN
+    s.skid_ci_low = select->column_double(5);
+    s.skid_ci_high = select->column_double(6);
+    s.steady_trials = select->column_int64(7);
+    s.rms_cog_lean_mean = select->column_double(8);
+    s.rms_cog_lean_sd = select->column_double(9);
+    s.max_curvature_mean = select->column_double(10);
+    s.max_curvature_sd = select->column_double(11);
+    s.max_steer_rate_mean = select->column_double(12);
+    summaries.push_back(std::move(s));
   }
   return summaries;
 }

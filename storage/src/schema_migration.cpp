@@ -1,5 +1,6 @@
 #include "schema_migration.hpp"
 
+#include <iterator>
 #include <stdexcept>
 #include <string>
 
@@ -69,29 +70,84 @@ void migrate_3_to_4(Connection& connection) {
 }
 
 // Version 5: points.point_json is gone (the experiment's spec gives every point; the copy
-// was most of a large sweep's database). Also run after migrate_3_to_4, whose schema script
+// was most of a large sweep's database). Also after migrate_3_to_4, whose schema script
 // keeps the version-3 points table as it is.
 void drop_point_json(Connection& connection) {
   auto column = connection.cached("SELECT COUNT(*) FROM pragma_table_info('points') WHERE name = 'point_json'");
   column->step();
   if (column->column_int64(0) != 0) connection.execute_script("ALTER TABLE points DROP COLUMN point_json");
-  connection.execute_script("PRAGMA user_version = 5");
+}
+
+// Version 6: schema_meta (made by the schema script), and point_summary clamps the Wilson
+// interval to [0, 100] % as the store's own computation did (the view is now the only one).
+void recreate_point_summary(Connection& connection) {
+  connection.execute_script("DROP VIEW point_summary");
+}
+
+using MigrationStep = void (*)(Connection&);
+// kMigrationSteps[v - kOldestMigratedSchemaVersion] takes a file from version v to v + 1.
+constexpr MigrationStep kMigrationSteps[] = {migrate_3_to_4, drop_point_json,
+                                             recreate_point_summary};
+static_assert(kOldestMigratedSchemaVersion +
+                      static_cast<std::int64_t>(std::size(kMigrationSteps)) ==
+                  kResultSchemaVersion,
+              "one migration step per schema version since the oldest migrated one");
+
+bool has_table(Connection& connection, const char* name) {
+  auto row =
+      connection.cached("SELECT COUNT(*) FROM sqlite_schema WHERE type = 'table' AND name = ?");
+  row->bind(1, std::string_view(name));
+  row->step();
+  return row->column_int64(0) != 0;
 }
 
 }  // namespace
+
+SchemaVersions read_schema_versions(Connection& connection) {
+  SchemaVersions found;
+  found.version = user_version(connection);
+  found.compatible_version = found.version;
+  if (has_table(connection, "schema_meta")) {
+    auto row = connection.cached("SELECT value FROM schema_meta WHERE key = 'compatible_version'");
+    if (row->step()) found.compatible_version = row->column_int64(0);
+  }
+  return found;
+}
+
+std::optional<std::string> unreadable_reason(const std::string& path, const SchemaVersions& found) {
+  const std::string current = std::to_string(kResultSchemaVersion);
+  if (found.version == 0) return "'" + path + "' is not a bikeofc result database";
+  if (found.version < kOldestMigratedSchemaVersion) {
+    return "result database '" + path + "' has schema version " + std::to_string(found.version) +
+           ", older than any this build reads (" + std::to_string(kOldestMigratedSchemaVersion) +
+           " to " + current + "): open it with the bikeofc that wrote it";
+  }
+  if (found.version > kResultSchemaVersion && found.compatible_version > kResultSchemaVersion) {
+    return "result database '" + path + "' has schema version " + std::to_string(found.version) +
+           ", written by a newer bikeofc and readable only by builds of schema version " +
+           std::to_string(found.compatible_version) + " or later; this build has schema version " +
+           current + " (it reads versions " + std::to_string(kOldestMigratedSchemaVersion) +
+           " to " + current + " and newer ones compatible with it): use a newer bikeofc";
+  }
+  return std::nullopt;
+}
 
 void migrate_to_current(Connection& connection) {
   const std::int64_t found = user_version(connection);
   if (found < kOldestMigratedSchemaVersion || found >= kResultSchemaVersion) return;
   RebuildPragmas pragmas(connection);
   Transaction transaction(connection);
-  std::int64_t version = user_version(connection);  // another process may have migrated it
-  if (version == 3) migrate_3_to_4(connection);
-  drop_point_json(connection);
-  version = user_version(connection);
-  if (version != kResultSchemaVersion) {
-    throw std::logic_error("result database '" + connection.path() + "': migration ended at version " +
-                           std::to_string(version));
+  const std::int64_t version = user_version(connection);  // another process may have migrated it
+  if (version < kOldestMigratedSchemaVersion || version >= kResultSchemaVersion) return;
+  for (std::int64_t step = version; step < kResultSchemaVersion; ++step) {
+    kMigrationSteps[step - kOldestMigratedSchemaVersion](connection);
+  }
+  connection.execute_script(
+      kResultsSchemaSql);  // what is new; stamps user_version and compatible_version
+  const std::int64_t reached = user_version(connection);
+  if (reached != kResultSchemaVersion) {
+    throw std::logic_error("result database '" + connection.path() +
+                           "': migration ended at version " + std::to_string(reached));
   }
   transaction.commit();
 }

@@ -148,18 +148,25 @@ TEST_F(ResultStoreTest, TrialOfAnUnknownPointFailsTheWholeBatch) {
   EXPECT_EQ(store.experiment(id)->trials_done, 0);
 }
 
-TEST_F(ResultStoreTest, WilsonIntervalOfThreeInTenMatchesHandComputedValue) {
-  // 40-digit decimal arithmetic: [10.77912674063010, 60.32218525388546] %.
-  const WilsonInterval interval = wilson_interval_percent(3, 10);
-  EXPECT_NEAR(interval.low, 10.77912674063010339, 1e-12);  // absolute, in %
-  EXPECT_NEAR(interval.high, 60.32218525388546479, 1e-12);
-  const WilsonInterval none = wilson_interval_percent(0, 10);
-  EXPECT_NEAR(none.low, 0.0, 1e-12);
-  EXPECT_NEAR(none.high, 27.75327998628892045, 1e-12);
-  const WilsonInterval all = wilson_interval_percent(10, 10);
-  EXPECT_NEAR(all.low, 72.24672001371107955, 1e-12);
-  EXPECT_NEAR(all.high, 100.0, 1e-12);
-  EXPECT_TRUE(std::isnan(wilson_interval_percent(0, 0).low));
+TEST_F(ResultStoreTest, WilsonIntervalsOfNoneAndAllMatchHandComputedValues) {
+  // 40-digit decimal arithmetic: 0 of 10 [0, 27.75327998628892] %, 10 of 10
+  // [72.24672001371108, 100] %; the ends are clamped to [0, 100] %.
+  ResultStore store(path_);
+  const auto id = store.create_experiment(speed_sweep(), "0.1.0");
+  std::vector<StoredTrial> batch;
+  for (int i = 0; i < 10; ++i) {
+    batch.push_back(trial(id, 0, i, /*skid=*/false));
+    batch.push_back(trial(id, 2, i, /*skid=*/true));
+  }
+  store.insert_trials(batch);
+  const auto summaries = store.point_summaries(id);
+  EXPECT_EQ(summaries[0].skid_ci_low, 0.0);
+  EXPECT_NEAR(summaries[0].skid_ci_high, 27.75327998628892045, 1e-12);  // absolute, in %
+  EXPECT_NEAR(summaries[2].skid_ci_low, 72.24672001371107955, 1e-12);
+  EXPECT_NEAR(summaries[2].skid_ci_high, 100.0, 1e-12);
+  EXPECT_LE(summaries[2].skid_ci_high, 100.0);
+  EXPECT_TRUE(std::isnan(summaries[1].skid_ci_low));  // no trials
+  EXPECT_TRUE(std::isnan(summaries[1].skid_ci_high));
 }
 
 TEST_F(ResultStoreTest, PointSummaryHasWilsonIntervalInStoreAndView) {

@@ -1,6 +1,8 @@
-// A database of schema version 3 (made here from the frozen DDL of that version,
-// results_v3.sql) is migrated to the current version when opened read-write, with every row
-// intact, and read as it is when opened read-only. A newer file is refused, saying so.
+// Databases of schema versions 3 and 5 (made here from the frozen DDL of those versions,
+// results_v3.sql and results_v5.sql) are migrated to the current version when opened
+// read-write, with every row intact, and read as they are when opened read-only. A newer file
+// is opened when its compatible version is not newer than this build's, and refused, saying
+// so, when it is.
 
 #include <gtest/gtest.h>
 #include <sqlite3.h>
@@ -133,12 +135,49 @@ TEST_F(SchemaMigrationTest, ReadOnlyOpenOfVersion3ReadsItWithoutMigrating) {
   EXPECT_EQ(query_text(path_, "PRAGMA user_version"), "3");
 }
 
-TEST_F(SchemaMigrationTest, NewerFileIsRefusedSayingANewerBikeofcWroteIt) {
-  { ResultStore store(path_); }
+// Stamps a current file as a newer version, readable by builds of `compatible` or later.
+void stamp_newer(const std::string& path, std::int64_t compatible) {
   sqlite3* db = nullptr;
-  ASSERT_EQ(sqlite3_open(path_.c_str(), &db), SQLITE_OK);
-  execute(db, "PRAGMA user_version = " + std::to_string(kResultSchemaVersion + 1));
+  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  execute(db, "PRAGMA user_version = " + std::to_string(kResultSchemaVersion + 1) +
+                  "; UPDATE schema_meta SET value = " + std::to_string(compatible) +
+                  " WHERE key = 'compatible_version'");
   sqlite3_close(db);
+}
+
+TEST_F(SchemaMigrationTest, NewFileRecordsItsVersionAndCompatibleVersion) {
+  { ResultStore store(path_); }
+  EXPECT_EQ(query_text(path_, "PRAGMA user_version"), std::to_string(kResultSchemaVersion));
+  EXPECT_EQ(query_text(path_, "SELECT value FROM schema_meta WHERE key = 'compatible_version'"),
+            "5");
+}
+
+TEST_F(SchemaMigrationTest, NewerCompatibleFileIsOpenedAsItIsInBothModes) {
+  std::int64_t id = 0;
+  {
+    ResultStore store(path_);
+    id = store.create_experiment(testing_support::speed_sweep(), "0.1.0");
+    store.insert_trials(std::vector{testing_support::make_trial(id, 0, 0)});
+  }
+  stamp_newer(path_, kResultSchemaVersion);
+  {
+    ResultStore writer(path_);
+    EXPECT_EQ(writer.trials(id).size(), 1u);
+    EXPECT_EQ(writer.insert_trials(std::vector{testing_support::make_trial(id, 0, 1)}), 1);
+    EXPECT_EQ(writer.experiment(id)->trials_done, 2);
+  }
+  ResultStore reader(path_, OpenMode::read_only);
+  EXPECT_EQ(reader.trials(id).size(), 2u);
+  EXPECT_EQ(reader.point_summaries(id).at(0).trials, 2);
+  // Never migrated back, nor its compatible version rewritten.
+  EXPECT_EQ(query_text(path_, "PRAGMA user_version"), std::to_string(kResultSchemaVersion + 1));
+  EXPECT_EQ(query_text(path_, "SELECT value FROM schema_meta WHERE key = 'compatible_version'"),
+            std::to_string(kResultSchemaVersion));
+}
+
+TEST_F(SchemaMigrationTest, NewerIncompatibleFileIsRefusedSayingANewerBikeofcWroteIt) {
+  { ResultStore store(path_); }
+  stamp_newer(path_, kResultSchemaVersion + 1);
   for (const OpenMode mode : {OpenMode::read_write, OpenMode::read_only}) {
     try {
       ResultStore store(path_, mode);
@@ -146,9 +185,89 @@ TEST_F(SchemaMigrationTest, NewerFileIsRefusedSayingANewerBikeofcWroteIt) {
     } catch (const std::runtime_error& error) {
       const std::string message = error.what();
       EXPECT_NE(message.find("newer bikeofc"), std::string::npos) << message;
+      EXPECT_NE(
+          message.find("schema version " + std::to_string(kResultSchemaVersion + 1) + " or later"),
+          std::string::npos)
+          << message;
       EXPECT_NE(message.find(path_), std::string::npos) << message;
     }
   }
+  EXPECT_EQ(query_text(path_, "PRAGMA user_version"), std::to_string(kResultSchemaVersion + 1));
+}
+
+TEST_F(SchemaMigrationTest, FileOlderThanAnyMigratedVersionIsRefused) {
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path_.c_str(), &db), SQLITE_OK);
+  execute(db, "CREATE TABLE experiments (id INTEGER PRIMARY KEY); PRAGMA user_version = 2;");
+  sqlite3_close(db);
+  try {
+    ResultStore store(path_);
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(
+        std::string(error.what()).find("has schema version 2, older than any this build reads"),
+        std::string::npos)
+        << error.what();
+  }
+  EXPECT_EQ(query_text(path_, "PRAGMA user_version"), "2");
+}
+
+// One experiment of version 5 with 10 trials at point 0, none of them skids (its Wilson
+// interval starts at 0 %), and 10 at point 1, all of them skids.
+void make_version_5_database(const std::string& path) {
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  execute(db, "PRAGMA journal_mode = WAL; PRAGMA foreign_keys = ON;");
+  const std::string ddl = read_fixture("results_v5.sql");
+  ASSERT_NE(ddl.find("PRAGMA user_version = 5;"), std::string::npos);
+  execute(db, ddl);
+  std::string sql =
+      "INSERT INTO experiments (id, name, status, spec_json, spec_hash, core_version, axes_json, "
+      "seed, kind, "
+      "trials_per_point, trials_total, trials_done, created_at, updated_at) VALUES "
+      "(1, 'five', 'done', '{}', 'abc', '0.2.0', '[\"speed_fraction\"]', 3, 'trials', 10, 20, 20, "
+      "'2026-01-01T00:00:00.000Z', '2026-01-01T00:01:00.000Z');"
+      "INSERT INTO points (experiment_id, point, values_json, model, speed_fraction) VALUES "
+      "(1, 0, '{\"speed_fraction\":0.9}', 'sdp', 0.9), (1, 1, '{\"speed_fraction\":1.1}', 'sdp', "
+      "1.1);";
+  for (int point = 0; point < 2; ++point) {
+    for (int trial = 0; trial < 10; ++trial) {
+      sql += "INSERT INTO trials VALUES (1, " + std::to_string(point) + ", " +
+             std::to_string(trial) + ", " + std::to_string(trial) + ", " + std::to_string(point) +
+             ", 0, " + (point == 1 ? "3.5" : "NULL") +
+             ", 0.01, 0.1, 1.5, 0.3, 0.2, 3000, 'w', 0.25, '0.2.0', 'GNU', 't');";
+    }
+  }
+  execute(db, sql);
+  sqlite3_close(db);
+}
+
+TEST_F(SchemaMigrationTest, Version5FileIsMigratedWithEveryRowIntact) {
+  make_version_5_database(path_);
+  const std::string trials_before =
+      query_text(path_, "SELECT group_concat(quote(skid_time)) FROM trials");
+  ResultStore store(path_);
+  EXPECT_EQ(query_text(path_, "PRAGMA user_version"), std::to_string(kResultSchemaVersion));
+  EXPECT_EQ(query_text(path_, "SELECT value FROM schema_meta WHERE key = 'compatible_version'"),
+            "5");
+  EXPECT_EQ(query_text(path_, "PRAGMA integrity_check"), "ok");
+  EXPECT_EQ(query_text(path_, "SELECT group_concat(quote(skid_time)) FROM trials"), trials_before);
+  EXPECT_EQ(store.experiment(1)->trials_done, 20);
+  const auto summaries = store.point_summaries(1);
+  ASSERT_EQ(summaries.size(), 2u);
+  // The recreated view clamps the interval's ends.
+  EXPECT_EQ(summaries[0].skid_ci_low, 0.0);
+  EXPECT_LE(summaries[1].skid_ci_high, 100.0);
+  EXPECT_EQ(query_text(path_, "SELECT skid_ci_low FROM point_summary WHERE point = 0"), "0.0");
+  EXPECT_EQ(summaries[1].skids, 10);
+}
+
+TEST_F(SchemaMigrationTest, ReadOnlyOpenOfVersion5ReadsItWithoutMigrating) {
+  make_version_5_database(path_);
+  ResultStore reader(path_, OpenMode::read_only);
+  EXPECT_EQ(reader.trials(1).size(), 20u);
+  EXPECT_EQ(reader.point_summaries(1).at(1).skids, 10);
+  EXPECT_EQ(query_text(path_, "PRAGMA user_version"), "5");
 }
 
 }  // namespace

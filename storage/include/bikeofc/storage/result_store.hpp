@@ -71,14 +71,15 @@ struct StoredTrial {
   std::string build_flags;
 };
 
-/// Aggregates of one sweep point over its stored trials, as [M] reports them.
+/// Aggregates of one sweep point over its stored trials, as [M] reports them: a row of the
+/// point_summary view (schemas/results.sql), where they are computed.
 struct PointSummary {
   std::int64_t point = 0;
   nlohmann::json values;  // swept values by axis name
   std::int64_t trials = 0;
   std::int64_t skids = 0;
   double skid_pct = 0.0;
-  double skid_ci_low = 0.0;  // Wilson 95% interval, in %
+  double skid_ci_low = 0.0;  // Wilson score 95% interval, in %; NaN when trials = 0
   double skid_ci_high = 0.0;
   // Over the trials without skid; NaN (null in JSON) when there are none.
   double rms_cog_lean_mean = 0.0, rms_cog_lean_sd = 0.0;
@@ -87,11 +88,12 @@ struct PointSummary {
   std::int64_t steady_trials = 0;  // addition: trials without skid (n of the means and sds)
 };
 
-/// Addition: the schema version (PRAGMA user_version) this build reads and writes.
-/// 2: points.delay_compensation; 3: PD rider, stability; 4: experiments.status_message and
-/// the status 'accepting'. A version-3 file is migrated when opened read-write, and read as
-/// it is (status_message "") when opened read-only.
-inline constexpr int kResultSchemaVersion = 5;
+/// The schema version (PRAGMA user_version) this build writes. 2: points.delay_compensation;
+/// 3: PD rider, stability; 4: experiments.status_message and the status 'accepting';
+/// 5: points.point_json dropped; 6: schema_meta.compatible_version. Older files (from 3) are
+/// migrated when opened read-write and read as they are when opened read-only; newer ones
+/// are opened when their compatible version is <= this one (storage/src/schema_migration.hpp).
+inline constexpr int kResultSchemaVersion = 6;
 
 /// create_experiment stores the points in transactions of at most this many rows, so that
 /// other connections' writes (the coordinator's trials) interleave with a large experiment's.
@@ -106,16 +108,6 @@ class ExperimentCreationStopped : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
-
-/// Addition: Wilson score interval of k successes in n trials, in % (z = 1.959963984540054
-/// for 95%): centre (p + z^2/2n) / (1 + z^2/n) +- z / (1 + z^2/n) sqrt(p(1-p)/n + z^2/4n^2).
-/// NaN for both ends when n = 0.
-struct WilsonInterval {
-  double low = 0.0;
-  double high = 0.0;
-};
-WilsonInterval wilson_interval_percent(std::int64_t successes, std::int64_t trials,
-                                       double z = 1.959963984540054);
 
 /// Addition: how a ResultStore opens its file.
 enum class OpenMode {
@@ -134,8 +126,9 @@ class ResultStore {
   explicit ResultStore(const std::string& path);
   /// Addition: as above with an open mode; read_only never creates or writes the file.
   /// @throws std::runtime_error if the file is missing (read_only; "result database 'FILE'
-  ///         does not exist"), cannot be opened, or is not a bikeofc database of schema
-  ///         version 3 (read as it is, or migrated when read_write) or kResultSchemaVersion.
+  ///         does not exist"), cannot be opened, or is not a bikeofc database of a schema
+  ///         version this build reads (an older one from version 3, read as it is or migrated
+  ///         when read_write; or a newer one compatible with kResultSchemaVersion).
   ResultStore(const std::string& path, OpenMode mode);
   ~ResultStore();
   ResultStore(const ResultStore&) = delete;
@@ -193,7 +186,7 @@ class ResultStore {
                                                                        std::int64_t point_begin,
                                                                        std::int64_t point_end);
   /// Every point of the experiment in index order, also those without stored trials
-  /// (trials = 0, NaN aggregates). The same numbers as the point_summary view.
+  /// (trials = 0, NaN aggregates): the rows of the point_summary view.
   std::vector<PointSummary> point_summaries(std::int64_t experiment_id);
   /// Raw rows, ordered by point then trial.
   std::vector<StoredTrial> trials(std::int64_t experiment_id);

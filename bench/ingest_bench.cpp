@@ -38,7 +38,7 @@ StoredTrial make_trial(std::int64_t experiment, std::int64_t point, std::int64_t
   t.trial = trial;
   t.seed = 0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(trial + 1);
   t.result.skid = trial % 7 == 0;
-  t.result.skid_time = t.result.skid ? 31.5 : -1.0;
+  if (t.result.skid) t.result.skid_time = 31.5;
   t.result.rms_cog_lean = 0.0123 + 1e-6 * static_cast<double>(trial % 1000);
   t.result.max_curvature = 0.21 + 1e-5 * static_cast<double>(trial % 997);
   t.result.max_steer_rate = 2.5;

@@ -8,10 +8,12 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <stdexcept>
 
 #include "bikeofc/storage/result_store.hpp"
 #include "commands.hpp"
+#include "record_output.hpp"
 #include "stability_results.hpp"
 #include "table_format.hpp"
 
@@ -120,16 +122,7 @@ void print_trials(const storage::ExperimentRow& experiment,
       row["point"] = t.point;
       row["trial"] = t.trial;
       row["seed"] = t.seed;
-      row["skid"] = t.result.skid;
-      row["fell"] = t.result.fell;
-      row["skid_time"] =
-          t.result.skid_time < 0 ? ordered_json(nullptr) : json_number(t.result.skid_time);
-      row["rms_cog_lean"] = json_number(t.result.rms_cog_lean);
-      row["max_curvature"] = json_number(t.result.max_curvature);
-      row["max_steer_rate"] = json_number(t.result.max_steer_rate);
-      row["rms_steer"] = json_number(t.result.rms_steer);
-      row["rms_upper_lean"] = json_number(t.result.rms_upper_lean);
-      row["intervals"] = t.result.intervals;
+      add_json_fields(row, std::optional(t.result));
       row["worker"] = t.worker;
       row["run_seconds"] = json_number(t.run_seconds);
       row["core_version"] = t.core_version;
@@ -138,31 +131,17 @@ void print_trials(const storage::ExperimentRow& experiment,
     return;
   }
   const bool csv = format == "csv";
-  auto number = [&](double v, const char* printf_format) {
-    return csv ? exact_number(v) : format_number(v, printf_format);
-  };
-  Table table({{"point"},
-               {"trial"},
-               {"seed"},
-               {"skid"},
-               {"fell"},
-               {"skid_time"},
-               {"rms_cog_lean"},
-               {"max_curvature"},
-               {"max_steer_rate"},
-               {"rms_steer"},
-               {"rms_upper_lean"},
-               {"intervals"},
-               {"worker", Align::left},
-               {"run_seconds"}});
+  std::vector<TableColumn> columns{{"point"}, {"trial"}, {"seed"}};
+  add_columns<core::TrialResult>(columns);
+  columns.insert(columns.end(), {{"worker", Align::left}, {"run_seconds"}});
+  Table table(std::move(columns));
   for (const auto& t : trials) {
-    table.add_row({std::to_string(t.point), std::to_string(t.trial), std::to_string(t.seed),
-                   t.result.skid ? "1" : "0", t.result.fell ? "1" : "0",
-                   t.result.skid_time < 0 ? (csv ? "" : "-") : number(t.result.skid_time, "%.2f"),
-                   number(t.result.rms_cog_lean, "%.5g"), number(t.result.max_curvature, "%.5g"),
-                   number(t.result.max_steer_rate, "%.5g"), number(t.result.rms_steer, "%.5g"),
-                   number(t.result.rms_upper_lean, "%.5g"), std::to_string(t.result.intervals),
-                   t.worker, number(t.run_seconds, "%.3f")});
+    std::vector<std::string> cells{std::to_string(t.point), std::to_string(t.trial),
+                                   std::to_string(t.seed)};
+    add_cells(cells, std::optional(t.result), csv);
+    cells.push_back(t.worker);
+    cells.push_back(csv ? exact_number(t.run_seconds) : format_number(t.run_seconds, "%.3f"));
+    table.add_row(std::move(cells));
   }
   if (csv) {
     table.print_csv(out);

@@ -19,7 +19,7 @@ namespace {
 double growth_rate(const storage::PointStabilityRow& row) {
   if (!row.stability) return NAN;
   const core::PointStability& a = *row.stability;
-  if (a.has_continuous) return a.spectral_abscissa;
+  if (a.continuous) return a.continuous->spectral_abscissa;
   return std::log(a.sampled.spectral_radius) / a.sampled.control_interval;
 }
 

@@ -2,9 +2,10 @@
 
 #include <cmath>
 #include <limits>
-
 #include <nlohmann/json.hpp>
+#include <optional>
 
+#include "record_output.hpp"
 #include "table_format.hpp"
 
 namespace bikeofc::cli {
@@ -12,10 +13,10 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+// The cells of the aligned table, a summary of the fields (CSV and JSON have them all).
 struct Cells {
-  double radius = kNaN, abscissa = kNaN, frequency = kNaN, residual = kNaN, interval = kNaN;
+  double radius = kNaN, abscissa = kNaN, frequency = kNaN;
   std::string stable = "", continuous_stable = "";
-  int dimension = 0;
 };
 
 Cells cells_of(const storage::PointStabilityRow& row) {
@@ -24,15 +25,22 @@ Cells cells_of(const storage::PointStabilityRow& row) {
   const core::PointStability& a = *row.stability;
   c.radius = a.sampled.spectral_radius;
   c.stable = a.sampled.stable ? "yes" : "no";
-  c.dimension = a.sampled.dimension;
-  c.interval = a.sampled.control_interval;
-  if (a.has_continuous) {
-    c.abscissa = a.spectral_abscissa;
-    c.frequency = a.rightmost_frequency;
-    c.continuous_stable = a.continuous_stable ? "yes" : "no";
-    c.residual = a.residual;
+  if (a.continuous) {
+    c.abscissa = a.continuous->spectral_abscissa;
+    c.frequency = a.continuous->rightmost_frequency;
+    c.continuous_stable = a.continuous->stable ? "yes" : "no";
   }
   return c;
+}
+
+std::optional<core::DiscreteStability> sampled_of(const storage::PointStabilityRow& row) {
+  if (!row.stability) return std::nullopt;
+  return row.stability->sampled;
+}
+
+std::optional<core::ContinuousStability> continuous_of(const storage::PointStabilityRow& row) {
+  if (!row.stability) return std::nullopt;
+  return row.stability->continuous;
 }
 
 }  // namespace
@@ -43,20 +51,12 @@ void print_stability_results(const storage::ExperimentRow& experiment,
   const std::vector<std::string>& axes = experiment.axes;
   if (format == "json") {
     for (const auto& row : rows) {
-      const Cells c = cells_of(row);
       nlohmann::ordered_json line;
       line["point"] = row.point;
       for (const auto& axis : axes) line[axis] = row.values.contains(axis) ? row.values[axis] : nullptr;
       line["analysed"] = row.stability.has_value();
-      line["spectral_radius"] = json_number(c.radius);
-      line["stable"] = row.stability ? nlohmann::ordered_json(c.stable == "yes") : nullptr;
-      line["dimension"] = c.dimension;
-      line["control_interval"] = json_number(c.interval);
-      line["spectral_abscissa"] = json_number(c.abscissa);
-      line["rightmost_frequency"] = json_number(c.frequency);
-      line["continuous_stable"] =
-          c.continuous_stable.empty() ? nullptr : nlohmann::ordered_json(c.continuous_stable == "yes");
-      line["residual"] = json_number(c.residual);
+      add_json_fields(line, sampled_of(row));
+      add_json_fields(line, continuous_of(row));
       out << line.dump() << '\n';
     }
     return;
@@ -64,14 +64,14 @@ void print_stability_results(const storage::ExperimentRow& experiment,
   std::vector<TableColumn> columns = {{"point"}};
   for (const auto& axis : axes) columns.push_back({axis});
   const bool csv = format == "csv";
-  const char* names_csv[] = {"spectral_radius", "stable", "dimension", "control_interval", "spectral_abscissa",
-                             "rightmost_frequency", "continuous_stable", "residual"};
-  const char* names_table[] = {"spectral radius", "stable", "rightmost root [1/s]", "freq. [rad/s]",
-                               "stable (continuous)"};
   if (csv) {
-    for (const char* name : names_csv) columns.push_back({name});
+    add_columns<core::DiscreteStability>(columns);
+    add_columns<core::ContinuousStability>(columns);
   } else {
-    for (const char* name : names_table) columns.push_back({name});
+    for (const char* name : {"spectral radius", "stable", "rightmost root [1/s]", "freq. [rad/s]",
+                             "stable (continuous)"}) {
+      columns.push_back({name});
+    }
   }
   Table table(columns);
   std::int64_t analysed = 0, stable = 0, continuous = 0, continuous_stable = 0;
@@ -87,9 +87,8 @@ void print_stability_results(const storage::ExperimentRow& experiment,
       cells.push_back(has ? (csv ? exact_value(row.values[axis]) : format_value(row.values[axis])) : (csv ? "" : "-"));
     }
     if (csv) {
-      cells.insert(cells.end(), {exact_number(c.radius), c.stable, row.stability ? std::to_string(c.dimension) : "",
-                                 exact_number(c.interval), exact_number(c.abscissa), exact_number(c.frequency),
-                                 c.continuous_stable, exact_number(c.residual)});
+      add_cells(cells, sampled_of(row), true);
+      add_cells(cells, continuous_of(row), true);
     } else {
       auto dash = [](const std::string& s) { return s.empty() ? std::string("-") : s; };
       cells.insert(cells.end(), {format_number(c.radius, "%.6f"), dash(c.stable), format_number(c.abscissa, "%.4f"),

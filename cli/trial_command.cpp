@@ -33,7 +33,7 @@ nlohmann::json to_json(std::int64_t trial, const core::TrialResult& r) {
   return {{"trial", trial},
           {"skid", r.skid},
           {"fell", r.fell},
-          {"skid_time", r.skid ? nlohmann::json(r.skid_time) : nlohmann::json(nullptr)},
+          {"skid_time", r.skid_time ? nlohmann::json(*r.skid_time) : nlohmann::json(nullptr)},
           {"rms_cog_lean", r.rms_cog_lean},
           {"max_curvature", r.max_curvature},
           {"max_steer_rate", r.max_steer_rate},
@@ -82,8 +82,8 @@ void run(const TrialCommandOptions& options) {
     char line[160];
     std::snprintf(line, sizeof line, "%6lld%6s%11s%14.6f%15.6f%16.6f\n", static_cast<long long>(i),
                   r.skid ? (r.fell ? "fall" : "yes") : "no",
-                  r.skid ? std::to_string(r.skid_time).substr(0, 7).c_str() : "-", r.rms_cog_lean,
-                  r.max_curvature, r.max_steer_rate);
+                  r.skid_time ? std::to_string(*r.skid_time).substr(0, 7).c_str() : "-",
+                  r.rms_cog_lean, r.max_curvature, r.max_steer_rate);
     std::cout << line;
   }
   std::cout << skids << " of " << options.trials << " trials skidded ("

@@ -546,19 +546,24 @@ class Coordinator {
       error = "result computed by core " + result.core_version + ", coordinator has " + core_version_;
     }
     const bool stability = experiment->spec.kind == spec::ExperimentKind::stability;
-    if (error.empty() && stability != !result.stability.empty()) {
-      error = stability ? "trial results for a stability job" : "stability results for a trial job";
+    const protocol::JobKind expected =
+        stability ? protocol::JobKind::stability : protocol::JobKind::trials;
+    if (error.empty() && protocol::kind_of(result.outcome) != expected) {
+      error =
+          stability ? "trial results for a stability job" : "a stability result for a trial job";
     }
     if (error.empty()) {
       const core::PointSpec& point = experiment->point_spec(job.point);
-      for (const auto& outcome : result.trials) {
-        if (auto why = implausible_trial(outcome, point)) {
-          error = "implausible result of trial " + std::to_string(outcome.trial) + ": " + *why;
-          break;
+      if (const auto* analysis = std::get_if<protocol::StabilityOutcome>(&result.outcome)) {
+        if (auto why = implausible_stability(*analysis, point))
+          error = "implausible stability result: " + *why;
+      } else {
+        for (const auto& outcome : std::get<std::vector<protocol::TrialOutcome>>(result.outcome)) {
+          if (auto why = implausible_trial(outcome, point)) {
+            error = "implausible result of trial " + std::to_string(outcome.trial) + ": " + *why;
+            break;
+          }
         }
-      }
-      for (const auto& outcome : result.stability) {
-        if (auto why = implausible_stability(outcome, point)) error = "implausible stability result: " + *why;
       }
       if (!error.empty()) {
         refusals_.refused("implausible values", error + " from " + result.worker_name);
@@ -577,19 +582,18 @@ class Coordinator {
       return;
     }
     const auto now = Clock::now();
-    if (stability) {
+    if (const auto* analysis = std::get_if<protocol::StabilityOutcome>(&result.outcome)) {
       std::vector<storage::StoredStability> rows;
-      for (const protocol::StabilityOutcome& outcome : result.stability) {
-        rows.push_back({job.experiment_id, job.point, outcome.stability, result.worker_name, outcome.run_seconds,
-                        result.core_version, result.build_flags});
-      }
+      rows.push_back({job.experiment_id, job.point, analysis->stability, result.worker_name,
+                      analysis->run_seconds, result.core_version, result.build_flags});
       buffer_.add_stability(job.experiment_id, std::move(rows), now);
       return;
     }
+    const auto& trials = std::get<std::vector<protocol::TrialOutcome>>(result.outcome);
     double seconds = 0.0;
     std::vector<storage::StoredTrial> rows;
-    rows.reserve(result.trials.size());
-    for (const protocol::TrialOutcome& outcome : result.trials) {
+    rows.reserve(trials.size());
+    for (const protocol::TrialOutcome& outcome : trials) {
       storage::StoredTrial row;
       row.experiment_id = job.experiment_id;
       row.point = job.point;

@@ -31,7 +31,7 @@ std::optional<std::string> implausible_trial(const protocol::TrialOutcome& outco
   }
   if (r.fell && !r.skid) return std::string("fell without skid: a fall counts as a skid");
   if (!r.skid) {
-    if (r.skid_time != -1.0) return field("skid_time", r.skid_time, "must be -1 without a skid");
+    if (r.skid_time) return field("skid_time", *r.skid_time, "must be absent without a skid");
     if (r.intervals != intervals) {
       return "intervals = " + std::to_string(r.intervals) + ": a trial without skid runs all " +
              std::to_string(intervals);
@@ -39,8 +39,11 @@ std::optional<std::string> implausible_trial(const protocol::TrialOutcome& outco
     if (r.max_curvature > point.trial.max_curvature) {
       return field("max_curvature", r.max_curvature, "above the skid threshold in a trial without skid");
     }
-  } else if (!std::isfinite(r.skid_time) || std::abs(r.skid_time - static_cast<double>(r.intervals) * h) > 0.5 * h) {
-    return field("skid_time", r.skid_time, "must be the end of the last interval (intervals x h)");
+  } else if (!r.skid_time) {
+    return std::string("skid_time absent: a skid has a time");
+  } else if (!std::isfinite(*r.skid_time) ||
+             std::abs(*r.skid_time - static_cast<double>(r.intervals) * h) > 0.5 * h) {
+    return field("skid_time", *r.skid_time, "must be the end of the last interval (intervals x h)");
   }
   if (!r.fell) {
     if (r.rms_steer > point.trial.max_steer_angle) {
@@ -66,13 +69,15 @@ std::optional<std::string> implausible_stability(const protocol::StabilityOutcom
   if (!(std::abs(s.sampled.control_interval - h) <= 1e-12 * h)) {
     return field("control_interval", s.sampled.control_interval, "must be the point's control interval 2 dt");
   }
-  if (s.has_continuous && !std::isfinite(s.spectral_abscissa)) {
-    return field("spectral_abscissa", s.spectral_abscissa, "must be finite");
+  if (const auto& c = s.continuous) {
+    if (!std::isfinite(c->spectral_abscissa))
+      return field("spectral_abscissa", c->spectral_abscissa, "must be finite");
+    if (!non_negative(c->rightmost_frequency)) {
+      return field("rightmost_frequency", c->rightmost_frequency, "must be finite and >= 0");
+    }
+    if (!(c->residual >= 0.0) && !std::isnan(c->residual))
+      return field("residual", c->residual, "must be >= 0");
   }
-  if (!non_negative(s.rightmost_frequency)) {
-    return field("rightmost_frequency", s.rightmost_frequency, "must be finite and >= 0");
-  }
-  if (!(s.residual >= 0.0) && !std::isnan(s.residual)) return field("residual", s.residual, "must be >= 0");
   if (!non_negative(outcome.run_seconds) || outcome.run_seconds > 86400.0) {
     return field("run_seconds", outcome.run_seconds, "must be in [0, 86400]");
   }

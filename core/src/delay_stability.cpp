@@ -398,11 +398,11 @@ PointStability point_stability(const PointSpec& spec) {
   out.sampled = discrete_stability(spec);
   if (spec.controller.kind == ControllerKind::pd_delay) {
     const CharacteristicRoots roots = pd_rider_continuous_stability(spec);
-    out.has_continuous = true;
-    out.spectral_abscissa = roots.spectral_abscissa;
-    out.rightmost_frequency = std::abs(roots.roots.front().imag());
-    out.continuous_stable = roots.stable;
-    out.residual = roots.residual;
+    out.continuous =
+        ContinuousStability{.spectral_abscissa = roots.spectral_abscissa,
+                            .rightmost_frequency = std::abs(roots.roots.front().imag()),
+                            .stable = roots.stable,
+                            .residual = roots.residual};
   }
   return out;
 }

@@ -2,6 +2,8 @@
 
 #include <array>
 #include <cmath>
+#include <optional>
+#include <variant>
 
 #include "bikeofc.h"  // generated from schemas/bikeofc.idl
 
@@ -137,6 +139,61 @@ struct Traits<JobAssignment> {
   }
 };
 
+// The result records member by member, from core's field lists: each wire struct has a
+// member of each core member's name (schemas/bikeofc.idl), and the counts are checked here,
+// so that a field missing on either side does not compile.
+static_assert(core::member_count<bikeofc_msg_TrialOutcome>() ==
+                  core::field_count<core::TrialResult> + 2,
+              "TrialOutcome: trial, the fields of core::TrialResult, run_seconds");
+static_assert(core::member_count<bikeofc_msg_SampledStability>() ==
+                  core::field_count<core::DiscreteStability>,
+              "SampledStability: the fields of core::DiscreteStability");
+static_assert(core::member_count<bikeofc_msg_ContinuousStability>() ==
+                  core::field_count<core::ContinuousStability>,
+              "ContinuousStability: the fields of core::ContinuousStability");
+
+// An absent value is a null pointer on the wire; a present one points into the message,
+// which outlives the write (dds_write only reads it).
+template <class Value>
+void to_wire_value(const Value& value, Value& wire) {
+  wire = value;
+}
+inline void to_wire_value(const std::optional<double>& value, double*& wire) {
+  wire = value ? const_cast<double*>(&*value) : nullptr;
+}
+template <class Value, class Wire>
+void from_wire_value(const Wire& wire, Value& value) {
+  value = wire;
+}
+inline void from_wire_value(double* const& wire, std::optional<double>& value) {
+  value = wire ? std::optional<double>(*wire) : std::nullopt;
+}
+
+#define BIKEOFC_TO_WIRE(member, name, unit, help) to_wire_value(record.member, wire.member);
+#define BIKEOFC_FROM_WIRE(member, name, unit, help) from_wire_value(wire.member, record.member);
+
+void to_wire(const core::TrialResult& record, bikeofc_msg_TrialOutcome& wire) {
+  BIKEOFC_TRIAL_RESULT_FIELDS(BIKEOFC_TO_WIRE)
+}
+void from_wire(const bikeofc_msg_TrialOutcome& wire, core::TrialResult& record) {
+  BIKEOFC_TRIAL_RESULT_FIELDS(BIKEOFC_FROM_WIRE)
+}
+void to_wire(const core::DiscreteStability& record, bikeofc_msg_SampledStability& wire) {
+  BIKEOFC_SAMPLED_STABILITY_FIELDS(BIKEOFC_TO_WIRE)
+}
+void from_wire(const bikeofc_msg_SampledStability& wire, core::DiscreteStability& record) {
+  BIKEOFC_SAMPLED_STABILITY_FIELDS(BIKEOFC_FROM_WIRE)
+}
+void to_wire(const core::ContinuousStability& record, bikeofc_msg_ContinuousStability& wire) {
+  BIKEOFC_CONTINUOUS_STABILITY_FIELDS(BIKEOFC_TO_WIRE)
+}
+void from_wire(const bikeofc_msg_ContinuousStability& wire, core::ContinuousStability& record) {
+  BIKEOFC_CONTINUOUS_STABILITY_FIELDS(BIKEOFC_FROM_WIRE)
+}
+
+#undef BIKEOFC_TO_WIRE
+#undef BIKEOFC_FROM_WIRE
+
 template <>
 struct Traits<JobResult> {
   using Wire = bikeofc_msg_JobResult;
@@ -146,7 +203,7 @@ struct Traits<JobResult> {
   struct Holder {
     Wire wire{};
     std::vector<bikeofc_msg_TrialOutcome> outcomes;
-    std::vector<bikeofc_msg_StabilityOutcome> stability;
+    bikeofc_msg_ContinuousStability continuous{};
   };
   static void to_wire(const JobResult& m, Holder& h) {
     Wire& w = h.wire;
@@ -165,43 +222,32 @@ struct Traits<JobResult> {
     w.error = wire_string(m.error);
     w.core_version = wire_string(m.core_version);
     w.build_flags = wire_string(m.build_flags);
-    h.outcomes.resize(m.trials.size());
-    for (std::size_t i = 0; i < m.trials.size(); ++i) {
-      const TrialOutcome& t = m.trials[i];
-      bikeofc_msg_TrialOutcome& o = h.outcomes[i];
-      o.trial = t.trial;
-      o.skid = t.result.skid;
-      o.fell = t.result.fell;
-      o.skid_time = t.result.skid_time;
-      o.rms_cog_lean = t.result.rms_cog_lean;
-      o.max_curvature = t.result.max_curvature;
-      o.max_steer_rate = t.result.max_steer_rate;
-      o.rms_steer = t.result.rms_steer;
-      o.rms_upper_lean = t.result.rms_upper_lean;
-      o.intervals = t.result.intervals;
-      o.run_seconds = t.run_seconds;
+    if (const auto* trials = std::get_if<std::vector<TrialOutcome>>(&m.outcome)) {
+      w.outcome._d = bikeofc_msg_JOB_TRIALS;
+      h.outcomes.resize(trials->size());
+      for (std::size_t i = 0; i < trials->size(); ++i) {
+        const TrialOutcome& t = (*trials)[i];
+        bikeofc_msg_TrialOutcome& o = h.outcomes[i];
+        o.trial = t.trial;
+        protocol::to_wire(t.result, o);
+        o.run_seconds = t.run_seconds;
+      }
+      auto& sequence = w.outcome._u.trials;
+      sequence._maximum = sequence._length = static_cast<std::uint32_t>(h.outcomes.size());
+      sequence._buffer = h.outcomes.data();
+      sequence._release = false;
+    } else {
+      const StabilityOutcome& a = std::get<StabilityOutcome>(m.outcome);
+      w.outcome._d = bikeofc_msg_JOB_STABILITY;
+      bikeofc_msg_StabilityOutcome& o = w.outcome._u.stability;
+      protocol::to_wire(a.stability.sampled, o.sampled);
+      o.continuous = nullptr;
+      if (a.stability.continuous) {
+        protocol::to_wire(*a.stability.continuous, h.continuous);
+        o.continuous = &h.continuous;
+      }
+      o.run_seconds = a.run_seconds;
     }
-    w.trials._maximum = w.trials._length = static_cast<std::uint32_t>(h.outcomes.size());
-    w.trials._buffer = h.outcomes.data();
-    w.trials._release = false;
-    h.stability.resize(m.stability.size());
-    for (std::size_t i = 0; i < m.stability.size(); ++i) {
-      const core::PointStability& a = m.stability[i].stability;
-      bikeofc_msg_StabilityOutcome& o = h.stability[i];
-      o.spectral_radius = a.sampled.spectral_radius;
-      o.stable = a.sampled.stable;
-      o.dimension = a.sampled.dimension;
-      o.control_interval = a.sampled.control_interval;
-      o.has_continuous = a.has_continuous;
-      o.spectral_abscissa = a.spectral_abscissa;
-      o.rightmost_frequency = a.rightmost_frequency;
-      o.continuous_stable = a.continuous_stable;
-      o.residual = a.residual;
-      o.run_seconds = m.stability[i].run_seconds;
-    }
-    w.stability._maximum = w.stability._length = static_cast<std::uint32_t>(h.stability.size());
-    w.stability._buffer = h.stability.data();
-    w.stability._release = false;
   }
   static std::optional<JobResult> from_wire(const Wire& w, std::string& why) {
     if (!version_ok(w.protocol_version, why)) return std::nullopt;
@@ -220,51 +266,54 @@ struct Traits<JobResult> {
     m.error = from_wire_string(w.error);
     m.core_version = from_wire_string(w.core_version);
     m.build_flags = from_wire_string(w.build_flags);
-    // An ok result holds `count` outcomes of its job's kind, and none of the other.
-    const std::uint32_t count = static_cast<std::uint32_t>(std::max(w.count, 0));
-    const bool trials_ok = w.trials._length == count && w.stability._length == 0;
-    const bool stability_ok = w.stability._length == count && w.trials._length == 0;
-    if (m.ok && !trials_ok && !stability_ok) {
-      why = "ok result with " + std::to_string(w.trials._length) + " trials and " +
-            std::to_string(w.stability._length) + " stability outcomes, count " + std::to_string(w.count);
-      return std::nullopt;
-    }
-    for (std::uint32_t i = 0; i < w.stability._length; ++i) {
-      const bikeofc_msg_StabilityOutcome& o = w.stability._buffer[i];
-      StabilityOutcome a;
-      a.stability.sampled.spectral_radius = o.spectral_radius;
-      a.stability.sampled.stable = o.stable;
-      a.stability.sampled.dimension = o.dimension;
-      a.stability.sampled.control_interval = o.control_interval;
-      a.stability.has_continuous = o.has_continuous;
-      a.stability.spectral_abscissa = o.spectral_abscissa;
-      a.stability.rightmost_frequency = o.rightmost_frequency;
-      a.stability.continuous_stable = o.continuous_stable;
-      a.stability.residual = o.residual;
-      a.run_seconds = o.run_seconds;
-      m.stability.push_back(a);
-    }
-    m.trials.reserve(w.trials._length);
-    for (std::uint32_t i = 0; i < w.trials._length; ++i) {
-      const bikeofc_msg_TrialOutcome& o = w.trials._buffer[i];
-      TrialOutcome t;
-      t.trial = o.trial;
-      t.result.skid = o.skid;
-      t.result.fell = o.fell;
-      t.result.skid_time = o.skid_time;
-      t.result.rms_cog_lean = o.rms_cog_lean;
-      t.result.max_curvature = o.max_curvature;
-      t.result.max_steer_rate = o.max_steer_rate;
-      t.result.rms_steer = o.rms_steer;
-      t.result.rms_upper_lean = o.rms_upper_lean;
-      t.result.intervals = o.intervals;
-      t.run_seconds = o.run_seconds;
-      if (t.trial != m.first_trial + i) {
-        why = "trial " + std::to_string(t.trial) + " out of order (expected " +
-              std::to_string(m.first_trial + i) + ")";
-        return std::nullopt;
+    switch (w.outcome._d) {
+      case bikeofc_msg_JOB_TRIALS: {
+        // An ok result holds `count` trials, in order from first_trial.
+        const auto& sequence = w.outcome._u.trials;
+        if (m.ok && sequence._length != static_cast<std::uint32_t>(std::max(w.count, 0))) {
+          why = "ok result with " + std::to_string(sequence._length) + " trials, count " +
+                std::to_string(w.count);
+          return std::nullopt;
+        }
+        std::vector<TrialOutcome> trials;
+        trials.reserve(sequence._length);
+        for (std::uint32_t i = 0; i < sequence._length; ++i) {
+          const bikeofc_msg_TrialOutcome& o = sequence._buffer[i];
+          TrialOutcome t;
+          t.trial = o.trial;
+          protocol::from_wire(o, t.result);
+          t.run_seconds = o.run_seconds;
+          if (t.trial != m.first_trial + i) {
+            why = "trial " + std::to_string(t.trial) + " out of order (expected " +
+                  std::to_string(m.first_trial + i) + ")";
+            return std::nullopt;
+          }
+          trials.push_back(t);
+        }
+        m.outcome = std::move(trials);
+        break;
       }
-      m.trials.push_back(t);
+      case bikeofc_msg_JOB_STABILITY: {
+        if (w.count != 1) {
+          why = "stability result with count " + std::to_string(w.count) +
+                ": a job analyses one point";
+          return std::nullopt;
+        }
+        const bikeofc_msg_StabilityOutcome& o = w.outcome._u.stability;
+        StabilityOutcome a;
+        protocol::from_wire(o.sampled, a.stability.sampled);
+        if (o.continuous != nullptr) {
+          core::ContinuousStability continuous;
+          protocol::from_wire(*o.continuous, continuous);
+          a.stability.continuous = continuous;
+        }
+        a.run_seconds = o.run_seconds;
+        m.outcome = a;
+        break;
+      }
+      default:
+        why = "unknown job outcome kind " + std::to_string(static_cast<int>(w.outcome._d));
+        return std::nullopt;
     }
     return m;
   }

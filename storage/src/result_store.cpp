@@ -14,6 +14,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "record_columns.hpp"
 #include "schema_migration.hpp"
 #include "sqlite_connection.hpp"
 
@@ -27,8 +28,6 @@ namespace {
 using detail::Connection;
 using detail::Transaction;
 using nlohmann::json;
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// ISO 8601 UTC with milliseconds, e.g. 2026-01-31T12:00:00.123Z.
 std::string utc_now() {
@@ -111,28 +110,36 @@ std::string points_insert_sql() {
   return "INSERT INTO points (" + columns + ") VALUES (" + placeholders + ")";
 }
 
-const char* const kTrialInsertSql =
-    "INSERT INTO trials (experiment_id, point, trial, seed, skid, fell, skid_time, rms_cog_lean, "
-    "max_curvature, max_steer_rate, rms_steer, rms_upper_lean, intervals, worker, run_seconds, "
-    "core_version, build_flags, stored_at) "
-    "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?) "
-    "ON CONFLICT (experiment_id, point, trial) DO NOTHING";
+// The columns beside a result record's: who computed it, and when it was stored.
+constexpr const char* kProvenanceColumns =
+    ", worker, run_seconds, core_version, build_flags, stored_at";
+constexpr int kProvenanceColumnCount = 5;
 
-// Streaming mean and sum of squared deviations (Welford).
-struct Moments {
-  std::int64_t n = 0;
-  double mean = 0.0;
-  double ss = 0.0;
-  void add(double x) {
-    if (std::isnan(x)) return;
-    ++n;
-    const double delta = x - mean;
-    mean += delta / static_cast<double>(n);
-    ss += delta * (x - mean);
-  }
-  double mean_or_nan() const { return n > 0 ? mean : kNaN; }
-  double sd_or_nan() const { return n > 1 ? std::sqrt(ss / static_cast<double>(n - 1)) : kNaN; }
-};
+std::string placeholders(std::size_t count) {
+  std::string text = "?";
+  for (std::size_t i = 1; i < count; ++i) text += ", ?";
+  return text;
+}
+
+const std::string& trial_insert_sql() {
+  static const std::string sql =
+      "INSERT INTO trials (experiment_id, point, trial, seed" +
+      detail::column_names<core::TrialResult>() + kProvenanceColumns + ") VALUES (" +
+      placeholders(4 + core::field_count<core::TrialResult> + kProvenanceColumnCount) +
+      ") ON CONFLICT (experiment_id, point, trial) DO NOTHING";
+  return sql;
+}
+
+const std::string& stability_insert_sql() {
+  static const std::string sql =
+      "INSERT INTO stability (experiment_id, point" +
+      detail::column_names<core::DiscreteStability>() +
+      detail::column_names<core::ContinuousStability>() + kProvenanceColumns + ") VALUES (" +
+      placeholders(2 + core::field_count<core::DiscreteStability> +
+                   core::field_count<core::ContinuousStability> + kProvenanceColumnCount) +
+      ") ON CONFLICT (experiment_id, point) DO NOTHING";
+  return sql;
+}
 
 // Adds newly stored rows (trials or stability analyses) to experiments.trials_done, in the
 // caller's transaction: cheaper than a per-row trigger.
@@ -397,31 +404,20 @@ std::int64_t ResultStore::insert_trials(std::span<const StoredTrial> trials) {
   std::vector<std::pair<std::int64_t, std::int64_t>> new_rows;  // (experiment, rows stored)
   return saying_what_failed("cannot store " + std::to_string(trials.size()) + " trials (nothing of the batch stored)", [&] {
     Transaction transaction(db);
-    auto insert = db.cached(kTrialInsertSql);
+    auto insert = db.cached(trial_insert_sql());
     for (const StoredTrial& trial : trials) {
-      const core::TrialResult& r = trial.result;
-      insert->bind(1, trial.experiment_id);
-      insert->bind(2, trial.point);
-      insert->bind(3, trial.trial);
-      insert->bind(4, static_cast<std::int64_t>(trial.seed));  // two's complement, read back exactly
-      insert->bind(5, std::int64_t{r.skid ? 1 : 0});
-      insert->bind(6, std::int64_t{r.fell ? 1 : 0});
-      if (r.skid_time == -1.0) {
-        insert->bind_null(7);  // no skid
-      } else {
-        insert->bind(7, r.skid_time);
-      }
-      insert->bind(8, r.rms_cog_lean);
-      insert->bind(9, r.max_curvature);
-      insert->bind(10, r.max_steer_rate);
-      insert->bind(11, r.rms_steer);
-      insert->bind(12, r.rms_upper_lean);
-      insert->bind(13, std::int64_t{r.intervals});
-      insert->bind(14, trial.worker);
-      insert->bind(15, trial.run_seconds);
-      insert->bind(16, trial.core_version);
-      insert->bind(17, trial.build_flags);
-      insert->bind(18, now);
+      int index = 1;
+      insert->bind(index++, trial.experiment_id);
+      insert->bind(index++, trial.point);
+      insert->bind(index++, trial.trial);
+      insert->bind(index++,
+                   static_cast<std::int64_t>(trial.seed));  // two's complement, read back exactly
+      detail::bind_fields(*insert, index, trial.result);
+      insert->bind(index++, trial.worker);
+      insert->bind(index++, trial.run_seconds);
+      insert->bind(index++, trial.core_version);
+      insert->bind(index++, trial.build_flags);
+      insert->bind(index++, now);
       try {
         insert->step();
       } catch (const StorageUnavailable&) {
@@ -458,32 +454,23 @@ std::int64_t ResultStore::insert_stability(std::span<const StoredStability> rows
   std::map<std::int64_t, std::int64_t> new_rows;  // experiment -> rows stored
   return saying_what_failed("cannot store " + std::to_string(rows.size()) + " stability analyses (nothing of the batch stored)", [&] {
     Transaction transaction(db);
-    auto insert = db.cached(
-        "INSERT INTO stability (experiment_id, point, spectral_radius, stable, dimension, control_interval, "
-        "spectral_abscissa, rightmost_frequency, continuous_stable, residual, worker, run_seconds, core_version, "
-        "build_flags, stored_at) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?) "
-        "ON CONFLICT (experiment_id, point) DO NOTHING");
+    auto insert = db.cached(stability_insert_sql());
     for (const StoredStability& row : rows) {
-      const core::PointStability& a = row.stability;
-      insert->bind(1, row.experiment_id);
-      insert->bind(2, row.point);
-      insert->bind(3, a.sampled.spectral_radius);
-      insert->bind(4, std::int64_t{a.sampled.stable ? 1 : 0});
-      insert->bind(5, std::int64_t{a.sampled.dimension});
-      insert->bind(6, a.sampled.control_interval);
-      if (a.has_continuous) {
-        insert->bind(7, a.spectral_abscissa);
-        insert->bind(8, a.rightmost_frequency);
-        insert->bind(9, std::int64_t{a.continuous_stable ? 1 : 0});
-        insert->bind(10, a.residual);
+      int index = 1;
+      insert->bind(index++, row.experiment_id);
+      insert->bind(index++, row.point);
+      detail::bind_fields(*insert, index, row.stability.sampled);
+      if (row.stability.continuous) {
+        detail::bind_fields(*insert, index, *row.stability.continuous);
       } else {
-        for (int column = 7; column <= 10; ++column) insert->bind_null(column);
+        detail::bind_absent_fields<core::ContinuousStability>(*insert,
+                                                              index);  // an OFC point: NULL
       }
-      insert->bind(11, row.worker);
-      insert->bind(12, row.run_seconds);
-      insert->bind(13, row.core_version);
-      insert->bind(14, row.build_flags);
-      insert->bind(15, now);
+      insert->bind(index++, row.worker);
+      insert->bind(index++, row.run_seconds);
+      insert->bind(index++, row.core_version);
+      insert->bind(index++, row.build_flags);
+      insert->bind(index++, now);
       try {
         insert->step();
       } catch (const StorageUnavailable&) {
@@ -506,11 +493,13 @@ std::int64_t ResultStore::insert_stability(std::span<const StoredStability> rows
 
 std::vector<PointStabilityRow> ResultStore::point_stabilities(std::int64_t experiment_id) {
   std::vector<PointStabilityRow> out;
-  auto select = impl_->connection.cached(
-      "SELECT p.point, p.values_json, s.point IS NOT NULL, s.spectral_radius, s.stable, s.dimension, "
-      "s.control_interval, s.spectral_abscissa IS NOT NULL, s.spectral_abscissa, s.rightmost_frequency, "
-      "s.continuous_stable, s.residual FROM points p LEFT JOIN stability s "
-      "ON s.experiment_id = p.experiment_id AND s.point = p.point WHERE p.experiment_id = ? ORDER BY p.point");
+  static const std::string sql = "SELECT p.point, p.values_json, s.point IS NOT NULL" +
+                                 detail::column_names<core::DiscreteStability>("s.") +
+                                 detail::column_names<core::ContinuousStability>("s.") +
+                                 " FROM points p LEFT JOIN stability s ON s.experiment_id = "
+                                 "p.experiment_id AND s.point = p.point "
+                                 "WHERE p.experiment_id = ? ORDER BY p.point";
+  auto select = impl_->connection.cached(sql);
   select->bind(1, experiment_id);
   while (select->step()) {
     PointStabilityRow row;
@@ -518,17 +507,9 @@ std::vector<PointStabilityRow> ResultStore::point_stabilities(std::int64_t exper
     row.values = json::parse(select->column_text(1));
     if (select->column_int64(2) != 0) {
       core::PointStability a;
-      a.sampled.spectral_radius = select->column_double(3);
-      a.sampled.stable = select->column_int64(4) != 0;
-      a.sampled.dimension = static_cast<int>(select->column_int64(5));
-      a.sampled.control_interval = select->column_double(6);
-      a.has_continuous = select->column_int64(7) != 0;
-      if (a.has_continuous) {
-        a.spectral_abscissa = select->column_double(8);
-        a.rightmost_frequency = select->column_double(9);
-        a.continuous_stable = select->column_int64(10) != 0;
-        a.residual = select->column_double(11);
-      }
+      int column = 3;
+      detail::read_fields(*select, column, a.sampled);
+      a.continuous = detail::read_optional_fields<core::ContinuousStability>(*select, column);
       row.stability = a;
     }
     out.push_back(std::move(row));
@@ -672,10 +653,11 @@ std::vector<PointSummary> ResultStore::point_summaries(std::int64_t experiment_i
 
 std::vector<StoredTrial> ResultStore::trials(std::int64_t experiment_id) {
   std::vector<StoredTrial> rows;
-  auto select = impl_->connection.cached(
-      "SELECT experiment_id, point, trial, seed, skid, fell, skid_time, rms_cog_lean, "
-      "max_curvature, max_steer_rate, rms_steer, rms_upper_lean, intervals, worker, run_seconds, "
-      "core_version, build_flags FROM trials WHERE experiment_id = ? ORDER BY point, trial");
+  static const std::string sql = "SELECT experiment_id, point, trial, seed" +
+                                 detail::column_names<core::TrialResult>() +
+                                 ", worker, run_seconds, core_version, build_flags FROM trials "
+                                 "WHERE experiment_id = ? ORDER BY point, trial";
+  auto select = impl_->connection.cached(sql);
   select->bind(1, experiment_id);
   while (select->step()) {
     StoredTrial t;
@@ -683,19 +665,12 @@ std::vector<StoredTrial> ResultStore::trials(std::int64_t experiment_id) {
     t.point = select->column_int64(1);
     t.trial = select->column_int64(2);
     t.seed = static_cast<std::uint64_t>(select->column_int64(3));
-    t.result.skid = select->column_int64(4) != 0;
-    t.result.fell = select->column_int64(5) != 0;
-    t.result.skid_time = select->is_null(6) ? -1.0 : select->column_double(6);
-    t.result.rms_cog_lean = select->column_double(7);
-    t.result.max_curvature = select->column_double(8);
-    t.result.max_steer_rate = select->column_double(9);
-    t.result.rms_steer = select->column_double(10);
-    t.result.rms_upper_lean = select->column_double(11);
-    t.result.intervals = static_cast<std::int32_t>(select->column_int64(12));
-    t.worker = select->column_text(13);
-    t.run_seconds = select->column_double(14);
-    t.core_version = select->column_text(15);
-    t.build_flags = select->column_text(16);
+    int column = 4;
+    detail::read_fields(*select, column, t.result);
+    t.worker = select->column_text(column++);
+    t.run_seconds = select->column_double(column++);
+    t.core_version = select->column_text(column++);
+    t.build_flags = select->column_text(column++);
     rows.push_back(std::move(t));
   }
   return rows;

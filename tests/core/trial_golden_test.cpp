@@ -43,10 +43,18 @@ PointSpec golden_point(int which) {
   return spec;
 }
 
+// A TrialResult as the table records it: skid_time -1 for none (the encoding of the day it
+// was recorded; the result now has no skid_time then).
+struct GoldenResult {
+  bool skid, fell;
+  double skid_time, rms_cog_lean, max_curvature, max_steer_rate, rms_steer, rms_upper_lean;
+  std::int32_t intervals;
+};
+
 struct GoldenTrial {
   int point;
   TrialKey key;
-  TrialResult expected;
+  GoldenResult expected;
 };
 
 // {point, key, {skid, fell, skid_time, rms_cog_lean, max_curvature, max_steer_rate,
@@ -71,9 +79,13 @@ const GoldenTrial golden_trials[] = {
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
 
-::testing::AssertionResult bit_identical(const TrialResult& actual, const TrialResult& expected) {
+::testing::AssertionResult bit_identical(const TrialResult& actual, const GoldenResult& expected) {
+  if (actual.skid_time.has_value() != actual.skid) {
+    return ::testing::AssertionFailure()
+           << "skid_time present: " << actual.skid_time.has_value() << ", skid " << actual.skid;
+  }
   const std::pair<const char*, std::pair<double, double>> fields[] = {
-      {"skid_time", {actual.skid_time, expected.skid_time}},
+      {"skid_time", {actual.skid_time.value_or(-1.0), expected.skid_time}},
       {"rms_cog_lean", {actual.rms_cog_lean, expected.rms_cog_lean}},
       {"max_curvature", {actual.max_curvature, expected.max_curvature}},
       {"max_steer_rate", {actual.max_steer_rate, expected.max_steer_rate}},

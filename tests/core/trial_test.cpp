@@ -22,7 +22,8 @@ PointSpec sdp_point(double speed_fraction = 1.0, double noise = 0.015) {
 
 bool bit_identical(const TrialResult& a, const TrialResult& b) {
   return a.skid == b.skid && a.fell == b.fell && a.intervals == b.intervals &&
-         std::memcmp(&a.skid_time, &b.skid_time, sizeof(double)) == 0 &&
+         a.skid_time.has_value() == b.skid_time.has_value() &&
+         (!a.skid_time || std::memcmp(&*a.skid_time, &*b.skid_time, sizeof(double)) == 0) &&
          std::memcmp(&a.rms_cog_lean, &b.rms_cog_lean, sizeof(double)) == 0 &&
          std::memcmp(&a.max_curvature, &b.max_curvature, sizeof(double)) == 0 &&
          std::memcmp(&a.max_steer_rate, &b.max_steer_rate, sizeof(double)) == 0 &&
@@ -141,7 +142,8 @@ TEST(Trial, SdpWithUnderestimatedSpeedMostlySkidsAsPublished) {
     const TrialResult r = run_trial(point, {1, 0, i});
     skids += r.skid;
     if (r.skid) {
-      EXPECT_GT(r.skid_time, 0.0);
+      ASSERT_TRUE(r.skid_time.has_value());
+      EXPECT_GT(*r.skid_time, 0.0);
       EXPECT_LT(r.intervals, 3000);
     }
   }

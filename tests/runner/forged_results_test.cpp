@@ -45,7 +45,8 @@ TEST(RunnerIntegrity, ForgedResultsAreNeverStored) {
 
   const auto rows = trial_rows(database, 1);
   ASSERT_EQ(rows.size(), 600u);
-  for (const TrialRow& row : rows) ASSERT_NE(row.rms_cog_lean, 0.001) << "a forged trial was stored";
+  for (const TrialRow& row : rows)
+    ASSERT_NE(row.result.rms_cog_lean, 0.001) << "a forged trial was stored";
   const std::string log = harness.read_log("coordinator.log");
   EXPECT_NE(log.find("refused (not from the worker it was assigned to"), std::string::npos);
   EXPECT_NE(log.find("refused (wrong nonce"), std::string::npos);

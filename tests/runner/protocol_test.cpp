@@ -48,25 +48,72 @@ TEST_F(ProtocolTest, JobResultArrivesBitForBit) {
   result.first_trial = 10;
   result.count = 2;
   result.ok = true;
+  auto& trials = result.outcome.emplace<std::vector<TrialOutcome>>();
   for (int i = 0; i < 2; ++i) {
     TrialOutcome outcome;
     outcome.trial = 10 + i;
-    outcome.result.skid_time = i == 0 ? -1.0 : std::nextafter(1.0, 2.0);
+    if (i == 1) outcome.result.skid_time = std::nextafter(1.0, 2.0);
     outcome.result.rms_cog_lean = std::numeric_limits<double>::denorm_min();
     outcome.result.max_curvature = std::numeric_limits<double>::quiet_NaN();
     outcome.result.intervals = 250;
-    result.trials.push_back(outcome);
+    trials.push_back(outcome);
   }
   writer.write(result);
   const auto received = take_within(reader, 1);
   ASSERT_EQ(received.size(), 1u);
   ASSERT_TRUE(received[0].message);
   const JobResult& got = *received[0].message;
-  ASSERT_EQ(got.trials.size(), 2u);
-  EXPECT_EQ(got.trials[1].result.skid_time, std::nextafter(1.0, 2.0));
-  EXPECT_EQ(got.trials[0].result.rms_cog_lean, std::numeric_limits<double>::denorm_min());
-  EXPECT_TRUE(std::isnan(got.trials[0].result.max_curvature));
-  EXPECT_EQ(got.trials[1].trial, 11);
+  const auto* got_trials = std::get_if<std::vector<TrialOutcome>>(&got.outcome);
+  ASSERT_TRUE(got_trials);
+  ASSERT_EQ(got_trials->size(), 2u);
+  EXPECT_FALSE((*got_trials)[0].result.skid_time.has_value());
+  EXPECT_EQ((*got_trials)[1].result.skid_time, std::nextafter(1.0, 2.0));
+  EXPECT_EQ((*got_trials)[0].result.rms_cog_lean, std::numeric_limits<double>::denorm_min());
+  EXPECT_TRUE(std::isnan((*got_trials)[0].result.max_curvature));
+  EXPECT_EQ((*got_trials)[1].trial, 11);
+}
+
+TEST_F(ProtocolTest, StabilityResultRoundTripsWithAndWithoutItsContinuousPart) {
+  Participant sender(deployment()), receiver(deployment());
+  Reader<JobResult> reader(receiver);
+  Writer<JobResult> writer(sender);
+  ASSERT_TRUE(
+      testing::wait_until([&] { return writer.matched_readers() > 0; }, std::chrono::seconds(5)));
+  for (const bool continuous : {true, false}) {
+    JobResult result;
+    result.worker_id = "w";
+    result.count = 1;
+    result.ok = true;
+    StabilityOutcome analysis;
+    analysis.stability.sampled = {std::nextafter(1.0, 0.0), true, 3, 4, 0.02, 84};
+    if (continuous) {
+      analysis.stability.continuous =
+          core::ContinuousStability{.spectral_abscissa = -1.0 / 7.0,
+                                    .rightmost_frequency = 6.5,
+                                    .stable = true,
+                                    .residual = std::numeric_limits<double>::denorm_min()};
+    }
+    analysis.run_seconds = 0.125;
+    result.outcome = analysis;
+    writer.write(result);
+    const auto received = take_within(reader, 1);
+    ASSERT_EQ(received.size(), 1u);
+    ASSERT_TRUE(received[0].message) << received[0].malformed;
+    const auto* got = std::get_if<StabilityOutcome>(&received[0].message->outcome);
+    ASSERT_TRUE(got);
+    EXPECT_EQ(got->stability.sampled.spectral_radius, std::nextafter(1.0, 0.0));
+    EXPECT_TRUE(got->stability.sampled.stable);
+    EXPECT_EQ(got->stability.sampled.dimension, 84);
+    EXPECT_EQ(got->stability.sampled.control_interval, 0.02);
+    EXPECT_EQ(got->run_seconds, 0.125);
+    ASSERT_EQ(got->stability.continuous.has_value(), continuous);
+    if (continuous) {
+      EXPECT_EQ(got->stability.continuous->spectral_abscissa, -1.0 / 7.0);
+      EXPECT_EQ(got->stability.continuous->rightmost_frequency, 6.5);
+      EXPECT_TRUE(got->stability.continuous->stable);
+      EXPECT_EQ(got->stability.continuous->residual, std::numeric_limits<double>::denorm_min());
+    }
+  }
 }
 
 TEST_F(ProtocolTest, InconsistentResultIsReportedAsMalformed) {

@@ -137,6 +137,11 @@ TEST(ResultChecks, ForgedOrCorruptedTrialsAreRefusedNamingTheField) {
   EXPECT_NE(refused([](auto& r) {
               r.skid = true;
               r.intervals = 20;
+            }).find("skid_time absent"),
+            std::string::npos);
+  EXPECT_NE(refused([](auto& r) {
+              r.skid = true;
+              r.intervals = 20;
               r.skid_time = 0.9;
             }).find("skid_time"),
             std::string::npos);
@@ -153,6 +158,13 @@ TEST(ResultChecks, StabilityOutcomesMustBeFiniteAndOfThePointsInterval) {
   outcome.stability.sampled.control_interval = 0.02;
   outcome.stability.sampled.spectral_radius = NAN;
   EXPECT_TRUE(implausible_stability(outcome, point()));
+  outcome.stability.sampled.spectral_radius = 0.9;
+  outcome.stability.continuous =
+      core::ContinuousStability{.spectral_abscissa = -0.5, .rightmost_frequency = 2.0};
+  EXPECT_FALSE(implausible_stability(outcome, point()));
+  outcome.stability.continuous->rightmost_frequency = -1.0;
+  EXPECT_NE(implausible_stability(outcome, point()).value_or("").find("rightmost_frequency"),
+            std::string::npos);
 }
 
 }  // namespace

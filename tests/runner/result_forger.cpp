@@ -37,6 +37,7 @@ JobResult forged_result(const JobAssignment& job, const std::string& worker_id, 
   result.first_trial = job.first_trial;
   result.count = job.count;
   result.ok = true;
+  auto& trials = result.outcome.emplace<std::vector<TrialOutcome>>();
   for (std::int64_t trial = job.first_trial; trial < job.first_trial + job.count; ++trial) {
     TrialOutcome outcome;
     outcome.trial = trial;
@@ -44,7 +45,7 @@ JobResult forged_result(const JobAssignment& job, const std::string& worker_id, 
     outcome.result.rms_cog_lean = lean;
     outcome.result.rms_steer = 0.01;
     outcome.result.max_curvature = 0.01;
-    result.trials.push_back(outcome);
+    trials.push_back(outcome);
   }
   return result;
 }

@@ -176,9 +176,7 @@ std::vector<TrialRow> trial_rows(const std::string& database, std::int64_t exper
   storage::ResultStore store(database);
   std::vector<TrialRow> rows;
   for (const storage::StoredTrial& t : store.trials(experiment_id)) {
-    rows.push_back(TrialRow{t.point, t.trial, t.seed, t.result.skid, t.result.fell, t.result.skid_time,
-                            t.result.rms_cog_lean, t.result.max_curvature, t.result.max_steer_rate, t.result.rms_steer,
-                            t.result.rms_upper_lean, t.result.intervals, t.core_version, t.build_flags});
+    rows.push_back(TrialRow{t.point, t.trial, t.seed, t.result, t.core_version, t.build_flags});
   }
   return rows;
 }

@@ -99,9 +99,7 @@ std::optional<storage::ExperimentRow> read_experiment(const std::string& databas
 struct TrialRow {
   std::int64_t point, trial;
   std::uint64_t seed;
-  bool skid, fell;
-  double skid_time, rms_cog_lean, max_curvature, max_steer_rate, rms_steer, rms_upper_lean;
-  std::int32_t intervals;
+  core::TrialResult result;
   std::string core_version, build_flags;
   bool operator==(const TrialRow&) const = default;
 };

@@ -61,11 +61,15 @@ TEST(StabilityRunner, WorkersComputeWhatTheCoreComputesAndResultsAndPlotShowIt) 
       EXPECT_EQ(stored.sampled.spectral_radius, expected.sampled.spectral_radius) << id << "/" << i;
       EXPECT_EQ(stored.sampled.stable, expected.sampled.stable);
       EXPECT_EQ(stored.sampled.dimension, expected.sampled.dimension);
-      EXPECT_EQ(stored.has_continuous, id == 1);
-      EXPECT_EQ(stored.spectral_abscissa, expected.spectral_abscissa);
-      EXPECT_EQ(stored.rightmost_frequency, expected.rightmost_frequency);
-      EXPECT_EQ(stored.continuous_stable, expected.continuous_stable);
-      if (id == 1) (stored.continuous_stable ? stable_rider : unstable_rider) += 1;
+      ASSERT_EQ(stored.continuous.has_value(), id == 1);
+      ASSERT_EQ(expected.continuous.has_value(), id == 1);
+      if (id == 1) {
+        EXPECT_EQ(stored.continuous->spectral_abscissa, expected.continuous->spectral_abscissa);
+        EXPECT_EQ(stored.continuous->rightmost_frequency, expected.continuous->rightmost_frequency);
+        EXPECT_EQ(stored.continuous->stable, expected.continuous->stable);
+        EXPECT_EQ(stored.continuous->residual, expected.continuous->residual);
+        (stored.continuous->stable ? stable_rider : unstable_rider) += 1;
+      }
     }
     if (id == 2) {
       // Naive OFC on the SDP: stable up to 0.08 s of motor delay, unstable from 0.10 s.

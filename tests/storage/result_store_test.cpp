@@ -35,7 +35,7 @@ class ResultStoreTest : public testing::Test {
     t.seed = 0x9E3779B97F4A7C15ULL ^ static_cast<std::uint64_t>(index);  // > 2^63: sign bit set
     t.result.skid = skid;
     t.result.fell = false;
-    t.result.skid_time = skid ? 12.34 : -1.0;
+    if (skid) t.result.skid_time = 12.34;
     t.result.rms_cog_lean = lean;
     t.result.max_curvature = curvature;
     t.result.max_steer_rate = 1.5 + 0.1 * static_cast<double>(index);
@@ -93,7 +93,8 @@ TEST_F(ResultStoreTest, TrialsRoundTripEveryField) {
     EXPECT_EQ(a.seed, b.seed);
     EXPECT_EQ(a.result.skid, b.result.skid);
     EXPECT_EQ(a.result.fell, b.result.fell);
-    EXPECT_EQ(bits(a.result.skid_time), bits(b.result.skid_time));
+    ASSERT_EQ(a.result.skid_time.has_value(), b.result.skid_time.has_value());
+    if (b.result.skid_time) EXPECT_EQ(bits(*a.result.skid_time), bits(*b.result.skid_time));
     EXPECT_EQ(bits(a.result.rms_cog_lean), bits(b.result.rms_cog_lean));
     EXPECT_EQ(bits(a.result.max_curvature), bits(b.result.max_curvature));
     EXPECT_EQ(bits(a.result.max_steer_rate), bits(b.result.max_steer_rate));
@@ -448,12 +449,11 @@ spec::ExperimentSpec stability_sweep() {
 StoredStability analysis(std::int64_t experiment, std::int64_t point, bool continuous) {
   core::PointStability stability;
   stability.sampled = {1.0 - 0.1 / 3.0, true, 0, 0, 0.01, 84};
-  stability.has_continuous = continuous;
   if (continuous) {
-    stability.spectral_abscissa = -1.0 / 7.0;
-    stability.rightmost_frequency = 6.5;
-    stability.continuous_stable = true;
-    stability.residual = 1e-17;
+    stability.continuous = core::ContinuousStability{.spectral_abscissa = -1.0 / 7.0,
+                                                     .rightmost_frequency = 6.5,
+                                                     .stable = true,
+                                                     .residual = 1e-17};
   }
   // Strings initialised rather than assigned: GCC 12 at -O3 warns falsely (-Wrestrict) about
   // assigning these short literals.
@@ -489,10 +489,17 @@ TEST_F(ResultStoreTest, StabilityRowsRoundTripAreStoredOnceAndCountAsDone) {
   EXPECT_EQ(bits(a.sampled.spectral_radius), bits(1.0 - 0.1 / 3.0));
   EXPECT_TRUE(a.sampled.stable);
   EXPECT_EQ(a.sampled.dimension, 84);
-  EXPECT_TRUE(a.has_continuous);
-  EXPECT_EQ(bits(a.spectral_abscissa), bits(-1.0 / 7.0));
-  EXPECT_EQ(a.rightmost_frequency, 6.5);
-  EXPECT_FALSE(read[2].stability->has_continuous);  // an OFC point: NULL continuous columns
+  ASSERT_TRUE(a.continuous.has_value());
+  EXPECT_EQ(bits(a.continuous->spectral_abscissa), bits(-1.0 / 7.0));
+  EXPECT_EQ(a.continuous->rightmost_frequency, 6.5);
+  EXPECT_TRUE(a.continuous->stable);
+  EXPECT_EQ(bits(a.continuous->residual), bits(1e-17));
+  EXPECT_FALSE(read[2].stability->continuous.has_value());  // an OFC point: NULL continuous columns
+  EXPECT_EQ(testing_support::query_text(
+                path_,
+                "SELECT quote(spectral_abscissa) || quote(continuous_stable) FROM "
+                "stability WHERE point = 2"),
+            "NULLNULL");
 }
 
 TEST_F(ResultStoreTest, StabilityOfAnUnknownPointFailsTheWholeBatch) {

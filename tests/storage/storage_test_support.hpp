@@ -49,7 +49,6 @@ inline StoredTrial make_trial(std::int64_t experiment, std::int64_t point, std::
   t.seed = 0x9E3779B97F4A7C15ULL ^ static_cast<std::uint64_t>(index);
   t.result.skid = false;
   t.result.fell = false;
-  t.result.skid_time = -1.0;
   t.result.rms_cog_lean = 0.02 + 1e-6 * static_cast<double>(index);
   t.result.max_curvature = 0.1;
   t.result.max_steer_rate = 1.5;

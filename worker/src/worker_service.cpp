@@ -242,7 +242,8 @@ class Worker {
         return;
       }
       const auto point = cache_.get(job.point_json);
-      result.trials.reserve(static_cast<std::size_t>(job.count));
+      auto& trials = result.outcome.emplace<std::vector<protocol::TrialOutcome>>();
+      trials.reserve(static_cast<std::size_t>(job.count));
       for (std::int64_t trial = job.first_trial; trial < job.first_trial + job.count; ++trial) {
         if (stop_.load() || slot.preempt.load()) {
           log("abandoned " + job_name(job) + (stop_.load() ? " (stopping)" : " (coordinator changed)"));
@@ -261,7 +262,7 @@ class Worker {
           std::this_thread::sleep_for(std::chrono::microseconds(options_.trial_sleep_us));
         }
         outcome.run_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        result.trials.push_back(outcome);
+        trials.push_back(outcome);
         ++trials_executed_;
         ++slot.trials_done;
       }
@@ -269,8 +270,7 @@ class Worker {
     } catch (const std::exception& error) {
       result.ok = false;
       result.error = error.what();
-      result.trials.clear();
-      result.stability.clear();
+      result.outcome = {};  // no trials
       ++jobs_failed_;
       log("job failed, " + job_name(job) + ": " + result.error);
     }
@@ -288,9 +288,8 @@ class Worker {
     protocol::StabilityOutcome outcome;
     outcome.stability = core::point_stability(spec::point_from_json(nlohmann::json::parse(job.point_json)));
     outcome.run_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    result.stability.push_back(outcome);
-    ++trials_executed_;
-    ++jobs_done_;
+    result.outcome = outcome;
+    ++jobs_done_;  // an analysis, not a trial: trials_executed_ stays
   }
 
   // A reliable keep-all write blocks (up to 1 s) while the coordinator's reader is full;

@@ -5,14 +5,15 @@
 // A trial outcome of a point must be consistent with how core::run_trial ends a trial
 // (core/src/trial.cpp, MODEL.md section 6 item 5):
 //   - every number finite, RMS and maxima >= 0, run_seconds in [0, 1 day];
-//   - fell implies skid; skid_time is -1 exactly when there was no skid, and otherwise
+//   - fell implies skid; skid_time is present exactly when there was a skid, and is then
 //     the end of the last interval, intervals x h;
 //   - intervals in [1, N] (N = round(duration / h)), and N when the trial did not skid;
 //   - a trial that did not fall stayed within the fall criterion at every recorded
 //     interval: rms_steer <= max_steer_angle, and without a skid max_curvature <=
 //     max_curvature; its lean RMS values are below 2 pi (a body that turned over is a fall).
-// A stability outcome: finite non-negative spectral radius, residual and frequency, a
-// finite abscissa, a positive dimension and the point's control interval.
+// A stability outcome: a finite non-negative spectral radius, a positive dimension and the
+// point's control interval; its continuous-time part, when present, a finite abscissa and a
+// finite non-negative frequency and residual (or a NaN residual).
 
 #include <optional>
 #include <string>

@@ -4,14 +4,15 @@
 // (b) continuous-time delay equations x'(t) = A0 x(t) + sum_i A_i x(t - tau_i), by the
 //     rightmost roots of their characteristic quasi-polynomial.
 
+#include <Eigen/Core>
 #include <array>
 #include <complex>
+#include <optional>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "bikeofc/core/lqg_design.hpp"
 #include "bikeofc/core/point_spec.hpp"
+#include "bikeofc/core/record_fields.hpp"
 
 namespace bikeofc::core {
 
@@ -118,15 +119,50 @@ CharacteristicRoots pd_rider_continuous_stability(const PointSpec& spec, int nod
 // ---------------------------------------------------------------------------------------
 // What a stability experiment ("kind": "stability") computes at each sweep point.
 
-struct PointStability {
-  DiscreteStability sampled;  // the discrete loop that run_trial simulates
-  // The PD rider only: its continuous-time loop with the delays as given.
-  bool has_continuous = false;
-  double spectral_abscissa = 0.0;  // real part of the rightmost root
-  double rightmost_frequency = 0.0;  // |imaginary part| of it [rad/s]
-  bool continuous_stable = false;
+/// The PD rider's continuous-time loop with the delays as given: its rightmost root.
+struct ContinuousStability {
+  double spectral_abscissa = 0.0;
+  double rightmost_frequency = 0.0;
+  bool stable = false;
   double residual = 0.0;
 };
+
+struct PointStability {
+  DiscreteStability sampled;  // the discrete loop that run_trial simulates
+  std::optional<ContinuousStability> continuous;  // the PD rider only
+};
+
+/// The reported fields of DiscreteStability (motor_intervals and sensory_intervals follow
+/// from the point and are not reported), and of ContinuousStability; as for
+/// BIKEOFC_TRIAL_RESULT_FIELDS, X applies to (member, name, unit, help) and the IDL
+/// SampledStability and ContinuousStability have a member of each name.
+#define BIKEOFC_SAMPLED_STABILITY_FIELDS(X)                           \
+  X(spectral_radius, "spectral_radius", "",                           \
+    "largest |eigenvalue| of the sampled closed loop with "           \
+    "its delay lines (delays in whole control intervals)")            \
+  X(stable, "stable", "", "spectral_radius < 1")                      \
+  X(dimension, "dimension", "", "size of the loop's augmented state") \
+  X(control_interval, "control_interval", "s", "the control interval h")
+#define BIKEOFC_CONTINUOUS_STABILITY_FIELDS(X)                                                     \
+  X(spectral_abscissa, "spectral_abscissa", "1/s",                                                 \
+    "real part of the rightmost characteristic root")                                              \
+  X(rightmost_frequency, "rightmost_frequency", "rad/s", "|imaginary part| of the rightmost root") \
+  X(stable, "continuous_stable", "", "spectral_abscissa < 0")                                      \
+  X(residual, "residual", "",                                                                      \
+    "relative residual of the characteristic matrix at the rightmost root")
+
+template <>
+struct RecordFields<DiscreteStability> {
+  using Record = DiscreteStability;
+  static constexpr std::tuple fields{BIKEOFC_SAMPLED_STABILITY_FIELDS(BIKEOFC_RECORD_FIELD)};
+};
+template <>
+struct RecordFields<ContinuousStability> {
+  using Record = ContinuousStability;
+  static constexpr std::tuple fields{BIKEOFC_CONTINUOUS_STABILITY_FIELDS(BIKEOFC_RECORD_FIELD)};
+};
+static_assert(field_count<ContinuousStability> == member_count<ContinuousStability>(),
+              "every member of ContinuousStability is listed");
 
 /// discrete_stability(spec), plus pd_rider_continuous_stability(spec) for a pd_delay point.
 /// @throws as those do.

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "bikeofc/core/delay_stability.hpp"
@@ -13,14 +14,15 @@ namespace bikeofc::protocol {
 
 /// Must equal PROTOCOL_VERSION of schemas/bikeofc.idl (checked at compile time). Bump both
 /// whenever a message changes meaning; receivers drop other versions.
-inline constexpr std::int32_t protocol_version = 3;
+inline constexpr std::int32_t protocol_version = 4;
 
 /// The most trials one job may hold: bounds a JobResult to about 9 MB.
 inline constexpr std::int32_t max_job_trials = 100'000;
 
 enum class WorkerState { ready, stopping };
 
-/// What a job computes: trials, or the linear stability of its point (count 1).
+/// What a job computes: trials of its point, or its point's linear stability analysis (one
+/// analysis, count 1, not a trial).
 enum class JobKind { trials, stability };
 
 /// What one busy slot is doing: its job and how many of the job's trials are finished.
@@ -70,6 +72,14 @@ struct StabilityOutcome {
   double run_seconds = 0.0;
 };
 
+/// What one job computed.
+using JobOutcome = std::variant<std::vector<TrialOutcome>, StabilityOutcome>;
+
+/// The kind of job that computes `outcome`.
+inline JobKind kind_of(const JobOutcome& outcome) {
+  return std::holds_alternative<StabilityOutcome>(outcome) ? JobKind::stability : JobKind::trials;
+}
+
 /// Worker -> coordinator, keyless: the outcome of one whole job.
 struct JobResult {
   std::string worker_id;
@@ -86,8 +96,8 @@ struct JobResult {
   std::string error;  // the worker's error text when !ok
   std::string core_version;
   std::string build_flags;
-  std::vector<TrialOutcome> trials;  // `count` entries, trials first_trial.. in order, when ok
-  std::vector<StabilityOutcome> stability;  // instead, for a stability job: `count` (1) entries
+  /// When ok, of the job's kind: `count` trials, first_trial.. in order, or the analysis.
+  JobOutcome outcome;
 };
 
 enum class RequestKind { submit, cancel, status, workers, resume };

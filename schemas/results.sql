@@ -196,14 +196,17 @@ FROM means m;
 CREATE VIEW IF NOT EXISTS point_summary AS
 WITH z AS (SELECT 1.959963984540054 AS z),
 s AS (
-  SELECT p.experiment_id, p.point, p.values_json, p.model,
-         COALESCE(ps.trials, 0) AS trials, COALESCE(ps.skids, 0) AS skids,
-         COALESCE(ps.steady, 0) AS steady,
+  -- Two arms rather than points LEFT JOIN point_sums, so that a query's experiment_id (and
+  -- point) reaches the trials index instead of summing every experiment's trials first.
+  SELECT ps.experiment_id, ps.point, p.values_json, p.model, ps.trials, ps.skids, ps.steady,
          CAST(ps.skids AS REAL) / ps.trials AS p_skid,
          ps.rms_cog_lean_mean, ps.rms_cog_lean_ss, ps.max_curvature_mean, ps.max_curvature_ss,
          ps.max_steer_rate_mean
-  FROM points p LEFT JOIN point_sums ps
-    ON ps.experiment_id = p.experiment_id AND ps.point = p.point
+  FROM point_sums ps JOIN points p ON p.experiment_id = ps.experiment_id AND p.point = ps.point
+  UNION ALL
+  SELECT p.experiment_id, p.point, p.values_json, p.model, 0, 0, 0, NULL, NULL, NULL, NULL, NULL, NULL
+  FROM points p
+  WHERE NOT EXISTS (SELECT 1 FROM trials t WHERE t.experiment_id = p.experiment_id AND t.point = p.point)
 )
 SELECT s.experiment_id, s.point, s.values_json, s.model, s.trials, s.skids,
        100.0 * s.p_skid AS skid_pct,
@@ -233,8 +236,8 @@ FROM experiments e;
 
 -- The schema's identity (as Chromium's sql::MetaTable): user_version is the version this
 -- file's DDL makes, compatible_version the oldest schema version whose builds can still read
--- and write a database of this version. Version 6 only added this table and the clamping of
--- the Wilson interval in point_summary, so a version-5 reader would read it as it is.
+-- and write a database of this version. Version 6 only added this table and rewrote
+-- point_summary (the same columns), so a version-5 reader would read it as it is.
 CREATE TABLE IF NOT EXISTS schema_meta (
   key   TEXT PRIMARY KEY,
   value INTEGER NOT NULL

@@ -79,7 +79,8 @@ void drop_point_json(Connection& connection) {
 }
 
 // Version 6: schema_meta (made by the schema script), and point_summary clamps the Wilson
-// interval to [0, 100] % as the store's own computation did (the view is now the only one).
+// interval to [0, 100] % as the store's own computation did (the view is now the only one)
+// and reaches the trials index for one experiment's points.
 void recreate_point_summary(Connection& connection) {
   connection.execute_script("DROP VIEW point_summary");
 }

@@ -34,7 +34,6 @@ struct ExperimentRow {
   std::int64_t trials_total = 0;
   std::int64_t trials_done = 0;     // rows actually stored (trials, or stability analyses)
   std::int64_t trials_failed = 0;  // trials of jobs that failed after all retries
-  // Additions:
   std::vector<std::string> axes;  // swept parameter names in expansion order
   std::int64_t trials_per_point = 0;
   std::uint64_t seed = 0;
@@ -85,7 +84,7 @@ struct PointSummary {
   double rms_cog_lean_mean = 0.0, rms_cog_lean_sd = 0.0;
   double max_curvature_mean = 0.0, max_curvature_sd = 0.0;
   double max_steer_rate_mean = 0.0;
-  std::int64_t steady_trials = 0;  // addition: trials without skid (n of the means and sds)
+  std::int64_t steady_trials = 0;  // trials without skid (n of the means and sds)
 };
 
 /// The schema version (PRAGMA user_version) this build writes. 2: points.delay_compensation;
@@ -109,7 +108,7 @@ class ExperimentCreationStopped : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Addition: how a ResultStore opens its file.
+/// How a ResultStore opens its file.
 enum class OpenMode {
   read_write,  // creates the file and the schema if needed
   read_only,   // the file must exist and hold a bikeofc database; nothing is ever written
@@ -124,7 +123,7 @@ class ResultStore {
 
   /// Opens or creates the database and applies the schema. @throws std::runtime_error.
   explicit ResultStore(const std::string& path);
-  /// Addition: as above with an open mode; read_only never creates or writes the file.
+  /// As above with an open mode; read_only never creates or writes the file.
   /// @throws std::runtime_error if the file is missing (read_only; "result database 'FILE'
   ///         does not exist"), cannot be opened, or is not a bikeofc database of a schema
   ///         version this build reads (an older one from version 3, read as it is or migrated

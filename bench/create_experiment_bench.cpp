@@ -42,7 +42,8 @@ int main(int argc, char** argv) {
   const std::int64_t points = argc > 1 ? std::stoll(argv[1]) : 1'000'000;
   const bool alone = argc > 2 && std::string(argv[2]) == "alone";
   std::random_device random;
-  const fs::path directory = fs::temp_directory_path() / ("bikeofc-create-bench-" + std::to_string(random()));
+  const fs::path directory =
+      fs::temp_directory_path() / ("bikeofc-create-bench-" + std::to_string(random()));
   fs::create_directories(directory);
   const std::string path = (directory / "bench.db").string();
 
@@ -57,9 +58,10 @@ int main(int argc, char** argv) {
   const double rss_after_parse = peak_rss_megabytes();
 
   bikeofc::storage::ResultStore store(path);
-  const auto other_id = store.create_experiment(
-      bikeofc::spec::parse_experiment(nlohmann::json{{"name", "running"}, {"model", "sdp"}, {"trials", 100000}}),
-      "bench");
+  const auto other_id =
+      store.create_experiment(bikeofc::spec::parse_experiment(nlohmann::json{
+                                  {"name", "running"}, {"model", "sdp"}, {"trials", 100000}}),
+                              "bench");
 
   // Another connection, as the coordinator's trial ingest: one row per transaction, timing
   // each (the busy timeout waits while the lock is held).
@@ -89,9 +91,10 @@ int main(int argc, char** argv) {
   const double rss_end = peak_rss_megabytes();
 
   std::printf("points: %lld\n", static_cast<long long>(points));
-  std::printf("parse_experiment: %.2f s, peak RSS %.0f MB (from %.0f MB)\n", seconds_between(parse_start, parse_end),
-              rss_after_parse, rss_before);
-  std::printf("create_experiment: %.2f s, peak RSS %.0f MB\n", seconds_between(create_start, create_end), rss_end);
+  std::printf("parse_experiment: %.2f s, peak RSS %.0f MB (from %.0f MB)\n",
+              seconds_between(parse_start, parse_end), rss_after_parse, rss_before);
+  std::printf("create_experiment: %.2f s, peak RSS %.0f MB\n",
+              seconds_between(create_start, create_end), rss_end);
   std::printf("database: %.0f MB\n", static_cast<double>(fs::file_size(path)) / 1e6);
   std::printf("other connection meanwhile: %lld single-row transactions, longest %.3f s\n",
               static_cast<long long>(rows), longest_wait);

@@ -61,7 +61,8 @@ void BM_PdRiderTrialRk4(benchmark::State& state) {
     benchmark::DoNotOptimize(result);
     skids += result.skid;
   }
-  state.counters["skid_fraction"] = static_cast<double>(skids) / static_cast<double>(state.iterations());
+  state.counters["skid_fraction"] =
+      static_cast<double>(skids) / static_cast<double>(state.iterations());
 }
 
 BENCHMARK(BM_PdRiderPointStability)->Unit(benchmark::kMillisecond);

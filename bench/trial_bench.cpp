@@ -28,13 +28,22 @@ void run_trials(benchmark::State& state, ModelKind kind, IntegratorKind integrat
   }
   state.SetItemsProcessed(state.iterations());
   // A skidded trial stops early and would flatter the timing: report how many there were.
-  state.counters["skid_fraction"] = static_cast<double>(skids) / static_cast<double>(state.iterations());
+  state.counters["skid_fraction"] =
+      static_cast<double>(skids) / static_cast<double>(state.iterations());
 }
 
-void BM_SdpTrialRk4(benchmark::State& state) { run_trials(state, ModelKind::sdp, IntegratorKind::rk4); }
-void BM_SdpTrialDormandPrince(benchmark::State& state) { run_trials(state, ModelKind::sdp, IntegratorKind::dopri5); }
-void BM_BdpTrialRk4(benchmark::State& state) { run_trials(state, ModelKind::bdp, IntegratorKind::rk4); }
-void BM_BdpTrialDormandPrince(benchmark::State& state) { run_trials(state, ModelKind::bdp, IntegratorKind::dopri5); }
+void BM_SdpTrialRk4(benchmark::State& state) {
+  run_trials(state, ModelKind::sdp, IntegratorKind::rk4);
+}
+void BM_SdpTrialDormandPrince(benchmark::State& state) {
+  run_trials(state, ModelKind::sdp, IntegratorKind::dopri5);
+}
+void BM_BdpTrialRk4(benchmark::State& state) {
+  run_trials(state, ModelKind::bdp, IntegratorKind::rk4);
+}
+void BM_BdpTrialDormandPrince(benchmark::State& state) {
+  run_trials(state, ModelKind::bdp, IntegratorKind::dopri5);
+}
 
 void BM_PreparePoint(benchmark::State& state) {
   PointSpec spec;

@@ -1,9 +1,8 @@
-// `bikeofc cancel ID [--deployment NAME] [--domain N]`: the deployment's coordinator stops assigning the experiment's jobs
-// and marks it cancelled (results of jobs still running are dropped). Exit 2 when there is
-// no such running experiment.
+// `bikeofc cancel ID [--deployment NAME] [--domain N]`: the deployment's coordinator stops
+// assigning the experiment's jobs and marks it cancelled (results of jobs still running are
+// dropped). Exit 2 when there is no such running experiment.
 
 #include <iostream>
-
 #include <nlohmann/json.hpp>
 
 #include "bikeofc/protocol/coordinator_client.hpp"
@@ -30,9 +29,11 @@ void register_cancel_command(CLI::App& app) {
         client.call(protocol::RequestKind::cancel, options->id, "",
                     std::chrono::milliseconds(static_cast<long long>(options->timeout * 1000)));
     if (reply.status == protocol::ReplyStatus::invalid) throw UsageError(reply.message);
-    if (reply.status != protocol::ReplyStatus::ok) throw std::runtime_error("coordinator: " + reply.message);
+    if (reply.status != protocol::ReplyStatus::ok)
+      throw std::runtime_error("coordinator: " + reply.message);
     const auto answer = nlohmann::json::parse(reply.text);
-    std::cout << "cancelled experiment " << options->id << " (" << answer.value("trials_done", 0) << " trials done)\n";
+    std::cout << "cancelled experiment " << options->id << " (" << answer.value("trials_done", 0)
+              << " trials done)\n";
   });
 }
 

@@ -2,10 +2,9 @@
 // The subcommands of `bikeofc`, one file each. Every register_* adds its subcommand to the
 // app and sets its callback; errors in a callback are reported as exceptions (below).
 
+#include <CLI/CLI.hpp>
 #include <stdexcept>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 namespace bikeofc::cli {
 
@@ -27,7 +26,8 @@ void register_plot_command(CLI::App& app);
 // Read-only queries of the result database (no DDS).
 void register_results_command(CLI::App& app);
 void register_experiments_command(CLI::App& app);
-// The runner (run and resume, submit, status, cancel, workers: the coordinator and workers over DDS).
+// The runner (run and resume, submit, status, cancel, workers: the coordinator and workers over
+// DDS).
 void register_run_command(CLI::App& app);
 void register_submit_command(CLI::App& app);
 void register_status_command(CLI::App& app);

@@ -29,7 +29,8 @@ void run_gnuplot(const std::string& script_file) {
   pid_t child = 0;
   int status = 0;
   const bool started = posix_spawnp(&child, "gnuplot", nullptr, nullptr, argv, environ) == 0;
-  if (!started || waitpid(child, &status, 0) != child || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+  if (!started || waitpid(child, &status, 0) != child || !WIFEXITED(status) ||
+      WEXITSTATUS(status) != 0) {
     throw std::runtime_error("gnuplot failed on " + script_file +
                              " (is gnuplot-nox installed? scripts/setup installs it)");
   }
@@ -47,7 +48,8 @@ std::string gnuplot_quote(const std::string& text) {
 std::string gnuplot_plain(const std::string& text) {
   std::string out;
   for (char c : text) {
-    if (c == '_' || c == '^' || c == '{' || c == '}' || c == '@' || c == '&' || c == '~') out += '\\';
+    if (c == '_' || c == '^' || c == '{' || c == '}' || c == '@' || c == '&' || c == '~')
+      out += '\\';
     out += c;
   }
   return out;

@@ -7,7 +7,6 @@
 #include "bikeofc/core/build_info.hpp"
 #include "bikeofc/protocol/messages.hpp"
 #include "command_suggestions.hpp"
-
 #include "commands.hpp"
 
 namespace bikeofc::cli {
@@ -21,9 +20,11 @@ int main(int argc, char** argv) {
   using namespace bikeofc::cli;
   CLI::App app{"bikeofc: Monte-Carlo experiments on models of human bicycle balance control"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string("bikeofc ") + bikeofc::core::core_semantic_version() + "\ncore " +
-                                        bikeofc::core::core_version() + "\nbuild flags " + bikeofc::core::build_flags() +
-                                        "\nDDS protocol " + std::to_string(bikeofc::protocol::protocol_version));
+  app.set_version_flag("--version", std::string("bikeofc ") +
+                                        bikeofc::core::core_semantic_version() + "\ncore " +
+                                        bikeofc::core::core_version() + "\nbuild flags " +
+                                        bikeofc::core::build_flags() + "\nDDS protocol " +
+                                        std::to_string(bikeofc::protocol::protocol_version));
   app.fallthrough(false);
   register_model_command(app);
   register_eigen_command(app);

@@ -1,13 +1,12 @@
 // `bikeofc model`: the internal model, its discretisation and the LQG gains at one point.
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <complex>
 #include <iomanip>
 #include <iostream>
-#include <vector>
-
-#include <Eigen/Eigenvalues>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "bikeofc/core/lqg_design.hpp"
 #include "commands.hpp"
@@ -18,7 +17,8 @@ namespace {
 
 std::vector<std::complex<double>> sorted_eigenvalues(const Eigen::MatrixXd& matrix) {
   const Eigen::EigenSolver<Eigen::MatrixXd> solver(matrix, false);
-  std::vector<std::complex<double>> values(solver.eigenvalues().begin(), solver.eigenvalues().end());
+  std::vector<std::complex<double>> values(solver.eigenvalues().begin(),
+                                           solver.eigenvalues().end());
   std::sort(values.begin(), values.end(), [](const auto& a, const auto& b) {
     return a.real() != b.real() ? a.real() > b.real() : a.imag() > b.imag();
   });
@@ -78,7 +78,8 @@ void run(const PointOptions& options, bool json) {
         {"open_loop_eigenvalues", pairs(open_loop_values)},
         {"closed_loop_eigenvalues", pairs(closed_loop_values)},
         {"estimator_eigenvalues", pairs(estimator_values)},
-        {"eigenvalue_note", "open loop: continuous A; closed loop and estimator: discrete, per control interval"},
+        {"eigenvalue_note",
+         "open loop: continuous A; closed loop and estimator: discrete, per control interval"},
         {"lqr_dare_residual", d.lqr_residual},
         {"kalman_dare_residual", d.kalman_residual},
     };
@@ -95,19 +96,23 @@ void run(const PointOptions& options, bool json) {
   print_matrix("A_h = expm(A h)", d.Ah);
   print_matrix("B_h", d.Bh);
   print_matrix("LQR gain M (u = -M xhat)", d.lqr_gain);
-  print_matrix(spec.controller.kalman_form == core::KalmanForm::predictor ? "Kalman gain L (predictor form)"
-                                                                          : "Kalman gain (current form)",
+  print_matrix(spec.controller.kalman_form == core::KalmanForm::predictor
+                   ? "Kalman gain L (predictor form)"
+                   : "Kalman gain (current form)",
                d.kalman_gain);
   print_eigenvalues("Open-loop eigenvalues of A [1/s]", open_loop_values);
   print_eigenvalues("Closed-loop eigenvalues of A_h - B_h M (per interval)", closed_loop_values);
   print_eigenvalues("Estimator eigenvalues of A_h - L C (per interval)", estimator_values);
-  std::cout << "DARE relative residuals: LQR " << d.lqr_residual << ", Kalman " << d.kalman_residual << "\n";
+  std::cout << "DARE relative residuals: LQR " << d.lqr_residual << ", Kalman " << d.kalman_residual
+            << "\n";
 }
 
 }  // namespace
 
 void register_model_command(CLI::App& app) {
-  auto* command = app.add_subcommand("model", "Print the internal model, its discretisation, the LQR and Kalman gains and eigenvalues");
+  auto* command = app.add_subcommand(
+      "model",
+      "Print the internal model, its discretisation, the LQR and Kalman gains and eigenvalues");
   auto options = std::make_shared<PointOptions>();
   auto json = std::make_shared<bool>(false);
   add_point_options(*command, *options);

@@ -9,7 +9,6 @@
 #include <fstream>
 #include <iostream>
 #include <map>
-
 #include <nlohmann/json.hpp>
 
 #include "bikeofc/storage/result_store.hpp"
@@ -47,7 +46,9 @@ std::string axis_label(const std::string& axis) {
 bool is_log_spaced(const nlohmann::json& spec, const std::string& axis,
                    const std::vector<storage::PointSummary>& points) {
   const nlohmann::json* sweep = spec.contains("sweep") ? &spec["sweep"] : nullptr;
-  if (sweep && sweep->contains(axis) && (*sweep)[axis].is_object() && (*sweep)[axis].contains("logspace")) return true;
+  if (sweep && sweep->contains(axis) && (*sweep)[axis].is_object() &&
+      (*sweep)[axis].contains("logspace"))
+    return true;
   // A list of values spanning more than a decade of positive numbers reads best on a log axis.
   double low = INFINITY, high = 0;
   for (const auto& p : points) {
@@ -70,19 +71,25 @@ std::string number_or_nan(double value) {
 void run(const PlotOptions& options) {
   storage::ResultStore store(options.db, storage::OpenMode::read_only);
   const auto experiment = store.experiment(options.id);
-  if (!experiment) throw std::runtime_error("no experiment " + std::to_string(options.id) + " in " + options.db);
+  if (!experiment)
+    throw std::runtime_error("no experiment " + std::to_string(options.id) + " in " + options.db);
   if (experiment->kind == "stability") {
-    const std::string out = options.out.empty() ? "experiment-" + std::to_string(options.id) + ".png" : options.out;
-    plot_stability_map(*experiment, store.point_stabilities(options.id), out,
-                       options.title.empty() ? experiment->name + " (linear stability)" : options.title);
+    const std::string out =
+        options.out.empty() ? "experiment-" + std::to_string(options.id) + ".png" : options.out;
+    plot_stability_map(
+        *experiment, store.point_stabilities(options.id), out,
+        options.title.empty() ? experiment->name + " (linear stability)" : options.title);
     std::cout << out << "\n";
     return;
   }
   const std::vector<storage::PointSummary> points = store.point_summaries(options.id);
-  if (points.empty()) throw std::runtime_error("experiment " + std::to_string(options.id) + " has no sweep points");
+  if (points.empty())
+    throw std::runtime_error("experiment " + std::to_string(options.id) + " has no sweep points");
   const nlohmann::json spec = nlohmann::json::parse(experiment->spec_json);
   const std::vector<std::string>& axes = experiment->axes;
-  if (axes.empty()) throw UsageError("experiment " + std::to_string(options.id) + " has no swept parameter to plot against");
+  if (axes.empty())
+    throw UsageError("experiment " + std::to_string(options.id) +
+                     " has no swept parameter to plot against");
   const std::string& x_axis = axes.front();
 
   // One series per combination of the other axes' values (a single series for one axis).
@@ -90,12 +97,14 @@ void run(const PlotOptions& options) {
   for (const auto& p : points) {
     std::string key;
     for (std::size_t i = 1; i < axes.size(); ++i) {
-      key += (key.empty() ? "" : ", ") + axes[i] + " = " + p.values.value(axes[i], nlohmann::json()).dump();
+      key += (key.empty() ? "" : ", ") + axes[i] + " = " +
+             p.values.value(axes[i], nlohmann::json()).dump();
     }
     series[key].push_back(&p);
   }
 
-  const std::string out = options.out.empty() ? "experiment-" + std::to_string(options.id) + ".png" : options.out;
+  const std::string out =
+      options.out.empty() ? "experiment-" + std::to_string(options.id) + ".png" : options.out;
   const std::string terminal = gnuplot_terminal(out, 900, 900);
   const std::string data_file = out + ".dat";
   {
@@ -104,31 +113,36 @@ void run(const PlotOptions& options) {
     for (const auto& [name, members] : series) {
       data << "# " << (name.empty() ? "all" : name) << "\n";
       for (const auto* p : members) {
-        data << number_or_nan(p->values[x_axis].get<double>()) << ' ' << number_or_nan(p->skid_pct) << ' '
-             << number_or_nan(p->skid_ci_low) << ' ' << number_or_nan(p->skid_ci_high) << ' '
-             << number_or_nan(p->rms_cog_lean_mean) << ' ' << number_or_nan(p->rms_cog_lean_sd) << ' '
-             << number_or_nan(p->max_curvature_mean) << ' ' << number_or_nan(p->max_curvature_sd) << "\n";
+        data << number_or_nan(p->values[x_axis].get<double>()) << ' ' << number_or_nan(p->skid_pct)
+             << ' ' << number_or_nan(p->skid_ci_low) << ' ' << number_or_nan(p->skid_ci_high) << ' '
+             << number_or_nan(p->rms_cog_lean_mean) << ' ' << number_or_nan(p->rms_cog_lean_sd)
+             << ' ' << number_or_nan(p->max_curvature_mean) << ' '
+             << number_or_nan(p->max_curvature_sd) << "\n";
       }
       data << "\n\n";  // gnuplot data blocks, selected with `index`
     }
   }
   const bool log_x = is_log_spaced(spec, x_axis, points);
   const std::string model = spec.value("model", std::string("sdp"));
-  const std::string damping = spec.contains("parameters") ? spec["parameters"].value("damping", std::string("literal")) : "literal";
-  const std::string title =
-      options.title.empty()
-          ? experiment->name + " (" + model + ", " + std::to_string(points.front().trials) + " trials per point, damping " + damping + ")"
-          : options.title;
+  const std::string damping = spec.contains("parameters")
+                                  ? spec["parameters"].value("damping", std::string("literal"))
+                                  : "literal";
+  const std::string title = options.title.empty()
+                                ? experiment->name + " (" + model + ", " +
+                                      std::to_string(points.front().trials) +
+                                      " trials per point, damping " + damping + ")"
+                                : options.title;
   const std::string script_file = out + ".gp";
   {
     std::ofstream gp(script_file);
     const std::string data = gnuplot_quote(data_file);
     gp << "set terminal " << terminal << "\nset output " << gnuplot_quote(out) << "\n"
-       << "set multiplot layout 2,1 title " << gnuplot_quote(gnuplot_plain(title)) << " font ',12'\n"
+       << "set multiplot layout 2,1 title " << gnuplot_quote(gnuplot_plain(title))
+       << " font ',12'\n"
        << "set grid\nset key below horizontal\nset lmargin 10\nset rmargin 10\n"
        << "set offsets graph 0.03, graph 0.03, 0, 0\n"
-       << (log_x ? "set logscale x\n" : "")
-       << "set xlabel " << gnuplot_quote(axis_label(x_axis)) << "\n"
+       << (log_x ? "set logscale x\n" : "") << "set xlabel " << gnuplot_quote(axis_label(x_axis))
+       << "\n"
        << "set title 'A: trials with skid (95% Wilson interval)'\n"
        << "set ylabel 'trials with skid [%]'\nset yrange [-2:102]\n";
     gp << "plot ";
@@ -147,8 +161,9 @@ void run(const PlotOptions& options) {
     for (const auto& [name, members] : series) {
       const std::string suffix = name.empty() ? "" : " (" + gnuplot_plain(name) + ")";
       gp << (index ? ", " : "") << data << " index " << index
-         << " using 1:5:6 with yerrorlines lw 2 pt 7 title " << gnuplot_quote("RMS CoG lean" + suffix) << ", "
-         << data << " index " << index << " using 1:7:8 axes x1y2 with yerrorlines lw 2 pt 5 title "
+         << " using 1:5:6 with yerrorlines lw 2 pt 7 title "
+         << gnuplot_quote("RMS CoG lean" + suffix) << ", " << data << " index " << index
+         << " using 1:7:8 axes x1y2 with yerrorlines lw 2 pt 5 title "
          << gnuplot_quote("max curvature" + suffix);
       ++index;
     }
@@ -165,11 +180,13 @@ void run(const PlotOptions& options) {
 }  // namespace
 
 void register_plot_command(CLI::App& app) {
-  auto* command = app.add_subcommand("plot", "Draw the paper-style figure of an experiment (PNG or SVG)");
+  auto* command =
+      app.add_subcommand("plot", "Draw the paper-style figure of an experiment (PNG or SVG)");
   auto options = std::make_shared<PlotOptions>();
   command->add_option("ID", options->id, "Experiment id")->required();
   command->add_option("--db", options->db, "Result database")->capture_default_str();
-  command->add_option("--out", options->out, "Output image (.png or .svg); default experiment-ID.png");
+  command->add_option("--out", options->out,
+                      "Output image (.png or .svg); default experiment-ID.png");
   command->add_option("--title", options->title, "Figure title");
   command->callback([options] { run(*options); });
 }

@@ -21,13 +21,15 @@ void run(const PlotTraceOptions& options) {
   if (!std::filesystem::exists(options.trace_file)) {
     throw UsageError("TRACE " + options.trace_file + ": no such file");
   }
-  const std::string out = options.out.empty()
-                              ? std::filesystem::path(options.trace_file).replace_extension(".png").string()
-                              : options.out;
+  const std::string out =
+      options.out.empty()
+          ? std::filesystem::path(options.trace_file).replace_extension(".png").string()
+          : options.out;
   const std::string terminal = gnuplot_terminal(out, 1000, 1100);
   const std::string script_file = out + ".gp";
   const std::string data = gnuplot_quote(options.trace_file);
-  const std::string title = options.title.empty() ? "Closed-loop trial: " + options.trace_file : options.title;
+  const std::string title =
+      options.title.empty() ? "Closed-loop trial: " + options.trace_file : options.title;
   {
     std::ofstream script(script_file);
     script << "set terminal " << terminal << "\n"
@@ -38,19 +40,23 @@ void run(const PlotTraceOptions& options) {
            << "set lmargin 12\nset rmargin 28\n"
            << "set multiplot layout 4,1 title " << gnuplot_quote(title) << " font ',12'\n"
            << "set ylabel 'lean angle [rad]'\n"
-           << "plot " << data << " using 't':'phi1' with lines lw 1.5 title 'lower body {/Symbol f}_1', "
+           << "plot " << data
+           << " using 't':'phi1' with lines lw 1.5 title 'lower body {/Symbol f}_1', "
            << "'' using 't':'phi2' with lines lw 1.5 title 'upper body {/Symbol f}_2', "
            << "'' using 't':'cog_lean' with lines lw 2 title 'combined CoG {/Symbol q}_c', "
            << "'' using 't':'phi1_hat' with lines dt 2 title 'estimate of {/Symbol f}_1'\n"
            << "set ylabel 'steering'\n"
-           << "plot " << data << " using 't':'delta' with lines lw 1.5 title 'angle {/Symbol d} [rad]', "
+           << "plot " << data
+           << " using 't':'delta' with lines lw 1.5 title 'angle {/Symbol d} [rad]', "
            << "'' using 't':'delta_rate' with lines lw 1 title 'rate d{/Symbol d}/dt [rad/s]', "
            << "'' using 't':'delta_hat' with lines dt 2 title 'estimate of {/Symbol d} [rad]'\n"
            << "set ylabel 'torque [N m]'\n"
-           << "plot " << data << " using 't':'steer_torque' with lines title 'steering T_{/Symbol d}', "
+           << "plot " << data
+           << " using 't':'steer_torque' with lines title 'steering T_{/Symbol d}', "
            << "'' using 't':'hip_torque' with lines title 'hip T_{/Symbol f}'\n"
            << "set ylabel 'curvature [1/m]'\nset xlabel 'time [s]'\n"
-           << "plot " << data << " using 't':'curvature' with lines lw 1.5 title 'path curvature {/Symbol k}', "
+           << "plot " << data
+           << " using 't':'curvature' with lines lw 1.5 title 'path curvature {/Symbol k}', "
            << options.max_curvature << " with lines dt 3 lc 'red' title 'skid threshold', "
            << -options.max_curvature << " with lines dt 3 lc 'red' notitle\n"
            << "unset multiplot\n";
@@ -63,12 +69,16 @@ void run(const PlotTraceOptions& options) {
 }  // namespace
 
 void register_plot_trace_command(CLI::App& app) {
-  auto* command = app.add_subcommand("plot-trace", "Plot the time series written by `bikeofc trial --trace`");
+  auto* command =
+      app.add_subcommand("plot-trace", "Plot the time series written by `bikeofc trial --trace`");
   auto options = std::make_shared<PlotTraceOptions>();
-  command->add_option("TRACE", options->trace_file, "CSV file from `bikeofc trial --trace`")->required();
-  command->add_option("--out", options->out, "Output image (.png or .svg); default: TRACE with .png");
+  command->add_option("TRACE", options->trace_file, "CSV file from `bikeofc trial --trace`")
+      ->required();
+  command->add_option("--out", options->out,
+                      "Output image (.png or .svg); default: TRACE with .png");
   command->add_option("--title", options->title, "Figure title");
-  command->add_option("--max-curvature", options->max_curvature, "Skid threshold to draw [1/m]")->capture_default_str();
+  command->add_option("--max-curvature", options->max_curvature, "Skid threshold to draw [1/m]")
+      ->capture_default_str();
   command->callback([options] { run(*options); });
 }
 

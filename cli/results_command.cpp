@@ -83,8 +83,9 @@ void print_summaries(const storage::ExperimentRow& experiment,
     table.print_csv(out);
     return;
   }
-  out << "experiment " << experiment.id << " \"" << experiment.name << "\": " << storage::to_string(experiment.status)
-      << ", " << experiment.trials_done << " of " << experiment.trials_total << " trials stored";
+  out << "experiment " << experiment.id << " \"" << experiment.name
+      << "\": " << storage::to_string(experiment.status) << ", " << experiment.trials_done << " of "
+      << experiment.trials_total << " trials stored";
   if (experiment.trials_failed > 0) out << ", " << experiment.trials_failed << " failed";
   out << "\n\n";
   std::vector<TableColumn> columns = {{"point"}};
@@ -172,9 +173,11 @@ void register_results_command(CLI::App& app) {
                                "`)");
     }
     if (experiment->kind == "stability") {
-      if (options->trials) throw UsageError("--trials: experiment " + std::to_string(options->id) +
-                                            " is a stability experiment; it has no trials");
-      print_stability_results(*experiment, store.point_stabilities(options->id), options->format, std::cout);
+      if (options->trials)
+        throw UsageError("--trials: experiment " + std::to_string(options->id) +
+                         " is a stability experiment; it has no trials");
+      print_stability_results(*experiment, store.point_stabilities(options->id), options->format,
+                              std::cout);
     } else if (options->trials) {
       print_trials(*experiment, store.trials(options->id), options->format, std::cout);
     } else {

@@ -25,12 +25,11 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <random>
 #include <set>
 #include <thread>
-
-#include <nlohmann/json.hpp>
 
 #include "bikeofc/core/build_info.hpp"
 #include "bikeofc/protocol/child_process.hpp"
@@ -75,8 +74,10 @@ struct Progress {
 };
 
 Progress read_progress(protocol::CoordinatorClient& client, const std::set<std::int64_t>& ids) {
-  const protocol::Reply reply = client.call(protocol::RequestKind::status, 0, "", std::chrono::seconds(20));
-  if (reply.status != protocol::ReplyStatus::ok) throw std::runtime_error("coordinator: " + reply.message);
+  const protocol::Reply reply =
+      client.call(protocol::RequestKind::status, 0, "", std::chrono::seconds(20));
+  if (reply.status != protocol::ReplyStatus::ok)
+    throw std::runtime_error("coordinator: " + reply.message);
   const auto answer = nlohmann::json::parse(reply.text);
   Progress progress;
   progress.workers = answer.value("workers", std::size_t{0});
@@ -102,27 +103,38 @@ class ProgressDisplay {
   void update(const Progress& progress) {
     const auto now = Clock::now();
     samples_.emplace_back(now, progress.done);
-    while (samples_.size() > 2 && now - samples_.front().first > std::chrono::seconds(10)) samples_.pop_front();
+    while (samples_.size() > 2 && now - samples_.front().first > std::chrono::seconds(10))
+      samples_.pop_front();
     if (quiet_) return;
-    const double span = std::chrono::duration<double>(samples_.back().first - samples_.front().first).count();
-    const double rate = span > 0.5 ? static_cast<double>(samples_.back().second - samples_.front().second) / span : 0;
-    const double fraction = progress.total > 0 ? static_cast<double>(progress.done) / static_cast<double>(progress.total) : 0;
-    const std::string eta = rate > 0 ? format_duration(static_cast<double>(progress.total - progress.done) / rate) : "?";
+    const double span =
+        std::chrono::duration<double>(samples_.back().first - samples_.front().first).count();
+    const double rate =
+        span > 0.5 ? static_cast<double>(samples_.back().second - samples_.front().second) / span
+                   : 0;
+    const double fraction = progress.total > 0 ? static_cast<double>(progress.done) /
+                                                     static_cast<double>(progress.total)
+                                               : 0;
+    const std::string eta =
+        rate > 0 ? format_duration(static_cast<double>(progress.total - progress.done) / rate)
+                 : "?";
     char text[256];
     if (terminal_) {
       constexpr int width = 30;
       const int filled = static_cast<int>(fraction * width);
       std::string bar(static_cast<std::size_t>(filled), '#');
       bar.append(static_cast<std::size_t>(width - filled), '.');
-      std::snprintf(text, sizeof text, "\r[%s] %lld/%lld trials %5.1f%%  %.0f/s  ETA %s  (%zu workers)   ", bar.c_str(),
-                    static_cast<long long>(progress.done), static_cast<long long>(progress.total), fraction * 100, rate,
-                    eta.c_str(), progress.workers);
+      std::snprintf(text, sizeof text,
+                    "\r[%s] %lld/%lld trials %5.1f%%  %.0f/s  ETA %s  (%zu workers)   ",
+                    bar.c_str(), static_cast<long long>(progress.done),
+                    static_cast<long long>(progress.total), fraction * 100, rate, eta.c_str(),
+                    progress.workers);
       std::cerr << text << std::flush;
       drawn_ = true;
     } else if (now - last_line_ >= std::chrono::seconds(5)) {
-      std::snprintf(text, sizeof text, "progress: %lld/%lld trials (%.1f%%), %.0f trials/s, ETA %s, %zu workers\n",
-                    static_cast<long long>(progress.done), static_cast<long long>(progress.total), fraction * 100, rate,
-                    eta.c_str(), progress.workers);
+      std::snprintf(text, sizeof text,
+                    "progress: %lld/%lld trials (%.1f%%), %.0f trials/s, ETA %s, %zu workers\n",
+                    static_cast<long long>(progress.done), static_cast<long long>(progress.total),
+                    fraction * 100, rate, eta.c_str(), progress.workers);
       std::cerr << text << std::flush;
       last_line_ = now;
     }
@@ -173,28 +185,36 @@ class EmbeddedServices {
   EmbeddedServices(const RunOptions& options, std::size_t experiments)
       : log_path_(options.log_path.empty() ? options.database_path + ".log" : options.log_path) {
     int domain = options.domain;
-    if (domain < 0) domain = std::uniform_int_distribution<int>(100, 230)(*std::make_unique<std::random_device>());
+    if (domain < 0)
+      domain =
+          std::uniform_int_distribution<int>(100, 230)(*std::make_unique<std::random_device>());
     // The services inherit the loopback configuration and get the private name: only they
     // and this process have it, whatever the domain.
-    const protocol::Deployment deployment = protocol::private_run_deployment(static_cast<dds_domainid_t>(domain));
+    const protocol::Deployment deployment =
+        protocol::private_run_deployment(static_cast<dds_domainid_t>(domain));
     setenv("CYCLONEDDS_URI", deployment.dds_uri.c_str(), 1);
     const std::vector<std::string> deployment_arguments{"--deployment", deployment.name, "--domain",
                                                         std::to_string(domain)};
     const std::string coordinator_path = protocol::service_binary_path("bikeofc-coordinator");
     const std::string worker_path = protocol::service_binary_path("bikeofc-worker");
     if (!options.quiet) {
-      std::cerr << "bikeofc run: " << experiments << " experiment(s), " << options.workers << " workers x "
-                << options.threads_per_worker << " threads, DDS domain " << domain << ", private deployment "
-                << deployment.name << " (" << deployment.dds_uri << "); service logs: " << log_path_ << "\n";
+      std::cerr << "bikeofc run: " << experiments << " experiment(s), " << options.workers
+                << " workers x " << options.threads_per_worker << " threads, DDS domain " << domain
+                << ", private deployment " << deployment.name << " (" << deployment.dds_uri
+                << "); service logs: " << log_path_ << "\n";
     }
     // The services get SIGTERM (a clean stop) should this process die without stopping them.
     // No other coordinator can have the fresh private identity: no need to listen for one.
-    std::vector<std::string> coordinator_argv{coordinator_path, "--db", options.database_path, "--presence-listen", "0"};
-    coordinator_argv.insert(coordinator_argv.end(), deployment_arguments.begin(), deployment_arguments.end());
+    std::vector<std::string> coordinator_argv{coordinator_path, "--db", options.database_path,
+                                              "--presence-listen", "0"};
+    coordinator_argv.insert(coordinator_argv.end(), deployment_arguments.begin(),
+                            deployment_arguments.end());
     coordinator_.emplace(coordinator_argv, log_path_, std::vector<std::string>{}, SIGTERM);
     for (int i = 0; i < options.workers; ++i) {
-      std::vector<std::string> worker_argv{worker_path, "--threads", std::to_string(options.threads_per_worker)};
-      worker_argv.insert(worker_argv.end(), deployment_arguments.begin(), deployment_arguments.end());
+      std::vector<std::string> worker_argv{worker_path, "--threads",
+                                           std::to_string(options.threads_per_worker)};
+      worker_argv.insert(worker_argv.end(), deployment_arguments.begin(),
+                         deployment_arguments.end());
       workers_.emplace_back(worker_argv, log_path_, std::vector<std::string>{}, SIGTERM);
     }
     client_.emplace(deployment);
@@ -224,12 +244,14 @@ class EmbeddedServices {
   /// Stops the services and throws `message` with the end of the services' log.
   [[noreturn]] void fail(const std::string& message) {
     stop();
-    throw std::runtime_error(message + "\nlast lines of " + log_path_ + ":\n" + log_tail(log_path_));
+    throw std::runtime_error(message + "\nlast lines of " + log_path_ + ":\n" +
+                             log_tail(log_path_));
   }
   /// Throws (through fail) if the services died.
   void check_alive() {
     if (!coordinator_->running()) fail("the coordinator exited during the run");
-    const bool any_worker = std::any_of(workers_.begin(), workers_.end(), [](auto& worker) { return worker.running(); });
+    const bool any_worker = std::any_of(workers_.begin(), workers_.end(),
+                                        [](auto& worker) { return worker.running(); });
     if (!any_worker) fail("every worker exited during the run");
   }
 
@@ -244,7 +266,8 @@ class EmbeddedServices {
 
 /// Follows the experiments until each is finished, then prints their tables. Exit 1 if one
 /// did not end done; 130 if interrupted.
-void follow(EmbeddedServices& services, const std::set<std::int64_t>& ids, const RunOptions& options) {
+void follow(EmbeddedServices& services, const std::set<std::int64_t>& ids,
+            const RunOptions& options) {
   ProgressDisplay display(options.quiet);
   Progress progress;
   for (;;) {
@@ -254,7 +277,8 @@ void follow(EmbeddedServices& services, const std::set<std::int64_t>& ids, const
     if (interrupted.load()) {
       display.finish();
       services.stop();
-      std::cerr << "interrupted; `bikeofc run` with the same spec and database continues where this stopped\n";
+      std::cerr << "interrupted; `bikeofc run` with the same spec and database continues where "
+                   "this stopped\n";
       exit_status() = 130;
       return;
     }
@@ -263,7 +287,8 @@ void follow(EmbeddedServices& services, const std::set<std::int64_t>& ids, const
   }
   display.finish();
   if (const int code = services.stop(); code != 0) {
-    std::cerr << "warning: the coordinator exited with status " << code << " (see " << services.log_path() << ")\n";
+    std::cerr << "warning: the coordinator exited with status " << code << " (see "
+              << services.log_path() << ")\n";
   }
   bool all_done = true;
   for (const std::int64_t id : ids) {
@@ -280,17 +305,19 @@ void follow(EmbeddedServices& services, const std::set<std::int64_t>& ids, const
 
 /// Asks the coordinator to continue stored experiment `id`. @throws on refusal.
 void request_resume(protocol::CoordinatorClient& client, std::int64_t id) {
-  const protocol::Reply reply = client.call(protocol::RequestKind::resume, id, "", std::chrono::seconds(30));
+  const protocol::Reply reply =
+      client.call(protocol::RequestKind::resume, id, "", std::chrono::seconds(30));
   if (reply.status == protocol::ReplyStatus::invalid) throw std::invalid_argument(reply.message);
-  if (reply.status != protocol::ReplyStatus::ok) throw std::runtime_error("coordinator: " + reply.message);
+  if (reply.status != protocol::ReplyStatus::ok)
+    throw std::runtime_error("coordinator: " + reply.message);
 }
 
 /// The stored experiments this run continues instead of submitting again: for each
 /// experiment of the file, the newest unfinished one in the database with the same spec
 /// hash and core version (ResultStore::unfinished_experiment_with_hash); none when the
 /// database does not exist yet. A file holding one experiment twice continues it once.
-std::vector<std::optional<storage::ExperimentRow>> unfinished_matches(const std::vector<spec::ExperimentSpec>& experiments,
-                                                                      const std::string& database_path) {
+std::vector<std::optional<storage::ExperimentRow>> unfinished_matches(
+    const std::vector<spec::ExperimentSpec>& experiments, const std::string& database_path) {
   std::vector<std::optional<storage::ExperimentRow>> matches(experiments.size());
   std::error_code error;
   if (!std::filesystem::exists(database_path, error)) return matches;
@@ -323,10 +350,11 @@ void run(const RunOptions& options) {
     }
     const storage::ExperimentRow& row = *resumed[i];
     std::cerr << "bikeofc run: continuing experiment " << row.id << " (" << row.name << ", "
-              << storage::to_string(row.status) << ", "
-              << row.trials_done << "/" << row.trials_total << " trials stored); --new runs a fresh copy\n";
+              << storage::to_string(row.status) << ", " << row.trials_done << "/"
+              << row.trials_total << " trials stored); --new runs a fresh copy\n";
     // Queued and running experiments resume when the coordinator starts; others on request.
-    if (row.status != storage::ExperimentStatus::queued && row.status != storage::ExperimentStatus::running) {
+    if (row.status != storage::ExperimentStatus::queued &&
+        row.status != storage::ExperimentStatus::running) {
       request_resume(services.client(), row.id);
     }
     ids.insert(row.id);
@@ -336,14 +364,15 @@ void run(const RunOptions& options) {
     const std::string submitted = to_submit.size() == experiments.size()
                                       ? text
                                       : nlohmann::json{{"experiments", to_submit}}.dump();
-    const protocol::Reply reply =
-        services.client().call(protocol::RequestKind::submit, 0, submitted, std::chrono::minutes(10));
+    const protocol::Reply reply = services.client().call(protocol::RequestKind::submit, 0,
+                                                         submitted, std::chrono::minutes(10));
     if (reply.status == protocol::ReplyStatus::invalid) {
       services.stop();
       throw std::invalid_argument("the coordinator refused the spec:\n" + reply.message);
     }
     if (reply.status != protocol::ReplyStatus::ok) services.fail("coordinator: " + reply.message);
-    const nlohmann::json answer = nlohmann::json::parse(reply.text);  // named: the loop must not outlive it
+    const nlohmann::json answer =
+        nlohmann::json::parse(reply.text);  // named: the loop must not outlive it
     for (const auto& id : answer.at("experiments")) ids.insert(id.get<std::int64_t>());
   }
   if (ids.empty()) services.fail("the coordinator accepted no experiment");
@@ -359,7 +388,8 @@ void resume(const RunOptions& options, std::int64_t id) {
     }
     storage::ResultStore store(options.database_path, storage::OpenMode::read_only);
     const auto row = store.experiment(id);
-    if (!row) throw UsageError("no experiment " + std::to_string(id) + " in " + options.database_path);
+    if (!row)
+      throw UsageError("no experiment " + std::to_string(id) + " in " + options.database_path);
     if (row->status == storage::ExperimentStatus::done) {
       throw UsageError("experiment " + std::to_string(id) + " is done already");
     }
@@ -379,16 +409,22 @@ void resume(const RunOptions& options, std::int64_t id) {
 
 void add_service_options(CLI::App* command, RunOptions& options) {
   command->add_option("--db", options.database_path, "Result database (default bikeofc.db)");
-  command->add_option("--workers", options.workers, "Local worker processes (default: hardware cores)")
+  command
+      ->add_option("--workers", options.workers, "Local worker processes (default: hardware cores)")
       ->check(CLI::Range(1, 256));
-  command->add_option("--threads-per-worker", options.threads_per_worker,
-                      "Threads (job slots) per worker (default 2: two per core with the default --workers)")
+  command
+      ->add_option(
+          "--threads-per-worker", options.threads_per_worker,
+          "Threads (job slots) per worker (default 2: two per core with the default --workers)")
       ->check(CLI::Range(1, 256));
-  command->add_option("--domain", options.domain,
-                      "DDS domain id (default: random in 100..230; the run's private identity keeps it apart "
-                      "from anything else on the domain)")
+  command
+      ->add_option(
+          "--domain", options.domain,
+          "DDS domain id (default: random in 100..230; the run's private identity keeps it apart "
+          "from anything else on the domain)")
       ->check(CLI::Range(0, 232));
-  command->add_option("--log", options.log_path, "Service log file (default: the database path + .log)");
+  command->add_option("--log", options.log_path,
+                      "Service log file (default: the database path + .log)");
   command->add_flag("--quiet", options.quiet, "No progress display");
 }
 
@@ -396,19 +432,25 @@ void add_service_options(CLI::App* command, RunOptions& options) {
 
 void register_run_command(CLI::App& app) {
   auto options = std::make_shared<RunOptions>();
-  CLI::App* command = app.add_subcommand("run", "Run experiments with a local coordinator and workers (embedded)");
-  command->add_option("SPEC", options->spec_path, "Experiment spec (JSON; one experiment or {\"experiments\": [...]})")
+  CLI::App* command =
+      app.add_subcommand("run", "Run experiments with a local coordinator and workers (embedded)");
+  command
+      ->add_option("SPEC", options->spec_path,
+                   "Experiment spec (JSON; one experiment or {\"experiments\": [...]})")
       ->required();
   add_service_options(command, *options);
   command->add_flag("--new", options->fresh,
-                    "Submit fresh copies even where the database holds an unfinished experiment of the same spec");
+                    "Submit fresh copies even where the database holds an unfinished experiment of "
+                    "the same spec");
   command->callback([options] { run(*options); });
 
   auto resume_options = std::make_shared<RunOptions>();
   auto id = std::make_shared<std::int64_t>(0);
-  CLI::App* resume_command =
-      app.add_subcommand("resume", "Continue a stored experiment (interrupted, or failed when the disk was full)");
-  resume_command->add_option("ID", *id, "Experiment id")->required()->check(CLI::Range(std::int64_t{1}, std::int64_t{1} << 53));
+  CLI::App* resume_command = app.add_subcommand(
+      "resume", "Continue a stored experiment (interrupted, or failed when the disk was full)");
+  resume_command->add_option("ID", *id, "Experiment id")
+      ->required()
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{1} << 53));
   add_service_options(resume_command, *resume_options);
   resume_command->callback([resume_options, id] { resume(*resume_options, *id); });
 }

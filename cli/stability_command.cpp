@@ -4,7 +4,6 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
-
 #include <nlohmann/json.hpp>
 
 #include "bikeofc/core/delay_stability.hpp"
@@ -38,8 +37,8 @@ void run_dde_test(const StabilityOptions& options) {
   }
   std::cout.precision(10);
   std::cout << "x'(t) = -x(t - tau), tau = " << options.dde_scalar_delay << " s\n"
-            << "rightmost roots " << s.real() << " +- " << std::abs(s.imag()) << " i (relative residual "
-            << roots.residual << ")\n"
+            << "rightmost roots " << s.real() << " +- " << std::abs(s.imag())
+            << " i (relative residual " << roots.residual << ")\n"
             << "stable: " << (roots.stable ? "yes" : "no") << "\n";
 }
 
@@ -69,28 +68,30 @@ void run_pd_rider(const core::PointSpec& spec, bool json) {
     return;
   }
   std::cout.precision(8);
-  std::cout << "model sdp, [W] PD rider " << (subject ? core::to_string(*subject) : "(custom)") << ", v = "
-            << spec.model.speed << " m/s, delays tau1..tau4 = " << tau.tau1 << ", " << tau.tau2 << ", " << tau.tau3
-            << ", " << tau.tau4 << " s\n"
-            << "sampled loop (h = " << sampled.control_interval << " s, delays rounded to intervals): "
-            << sampled.dimension << " states, spectral radius " << sampled.spectral_radius << ", stable: "
-            << (sampled.stable ? "yes" : "no") << "\n"
+  std::cout << "model sdp, [W] PD rider " << (subject ? core::to_string(*subject) : "(custom)")
+            << ", v = " << spec.model.speed << " m/s, delays tau1..tau4 = " << tau.tau1 << ", "
+            << tau.tau2 << ", " << tau.tau3 << ", " << tau.tau4 << " s\n"
+            << "sampled loop (h = " << sampled.control_interval
+            << " s, delays rounded to intervals): " << sampled.dimension
+            << " states, spectral radius " << sampled.spectral_radius
+            << ", stable: " << (sampled.stable ? "yes" : "no") << "\n"
             << "continuous loop: rightmost root " << root.real() << " +- " << std::abs(root.imag())
-            << " i (relative residual " << continuous.residual << "), stable: " << (continuous.stable ? "yes" : "no")
-            << "\n";
+            << " i (relative residual " << continuous.residual
+            << "), stable: " << (continuous.stable ? "yes" : "no") << "\n";
 }
 
 void run(const StabilityOptions& options) {
   if (options.dde_scalar_delay > 0) return run_dde_test(options);
   const core::PointSpec spec = resolve_point(options.point);
-  if (spec.controller.kind == core::ControllerKind::pd_delay) return run_pd_rider(spec, options.json);
+  if (spec.controller.kind == core::ControllerKind::pd_delay)
+    return run_pd_rider(spec, options.json);
   const core::DiscreteStability result = core::discrete_stability(spec);
   const double h = result.control_interval;
   // docs/DELAYS.md section 2: the balanced dense eigensolver loses the predictive loop's
   // radius beyond about 150 intervals of total delay (2e-4 off at 150, above 1 at ~190).
   const int total_intervals = result.motor_intervals + result.sensory_intervals;
-  const bool reliable =
-      spec.controller.delay_compensation != core::DelayCompensation::predictive || total_intervals <= 150;
+  const bool reliable = spec.controller.delay_compensation != core::DelayCompensation::predictive ||
+                        total_intervals <= 150;
   if (options.json) {
     nlohmann::json out{
         {"model", core::to_string(spec.model.kind)},
@@ -117,16 +118,17 @@ void run(const StabilityOptions& options) {
             << core::to_string(spec.controller.delay_compensation) << " OFC, h = " << h << " s\n"
             << "motor delay " << spec.controller.motor_delay << " s -> " << result.motor_intervals
             << " intervals (" << result.motor_intervals * h << " s); sensory delay "
-            << spec.controller.sensory_delay << " s -> " << result.sensory_intervals << " intervals ("
-            << result.sensory_intervals * h << " s)\n"
+            << spec.controller.sensory_delay << " s -> " << result.sensory_intervals
+            << " intervals (" << result.sensory_intervals * h << " s)\n"
             << "augmented discrete loop: " << result.dimension << " states, spectral radius "
             << result.spectral_radius << "\n"
             << "stable: " << (result.stable ? "yes" : "no") << "\n";
   if (!reliable) {
-    std::cout << "warning: total delay " << total_intervals
-              << " intervals > 150: the dense eigensolver is not accurate for predictive loops this long "
-                 "(docs/DELAYS.md section 2); with speed_fraction = 1 the exact radius is "
-                 "max(rho(A_h - B_h M), rho(A_h - L))\n";
+    std::cout
+        << "warning: total delay " << total_intervals
+        << " intervals > 150: the dense eigensolver is not accurate for predictive loops this long "
+           "(docs/DELAYS.md section 2); with speed_fraction = 1 the exact radius is "
+           "max(rho(A_h - B_h M), rho(A_h - L))\n";
   }
 }
 
@@ -134,11 +136,14 @@ void run(const StabilityOptions& options) {
 
 void register_stability_command(CLI::App& app) {
   auto* command = app.add_subcommand(
-      "stability", "Linear stability of the delayed closed loop at one point (spectral radius, no simulation)");
+      "stability",
+      "Linear stability of the delayed closed loop at one point (spectral radius, no simulation)");
   auto options = std::make_shared<StabilityOptions>();
   add_point_options(*command, options->point);
-  command->add_option("--dde-scalar", options->dde_scalar_delay,
-                      "Test mode: rightmost characteristic root of x'(t) = -x(t - TAU) (stable iff TAU < pi/2)")
+  command
+      ->add_option(
+          "--dde-scalar", options->dde_scalar_delay,
+          "Test mode: rightmost characteristic root of x'(t) = -x(t - TAU) (stable iff TAU < pi/2)")
       ->check(CLI::PositiveNumber);
   command->add_flag("--json", options->json, "One JSON object instead of text");
   command->callback([options] { run(*options); });

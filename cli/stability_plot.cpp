@@ -33,30 +33,41 @@ std::string number(double value) {
 double value_of(const core::PdRider& rider, const std::string& name) {
   const core::PdRiderGains& k = rider.gains;
   const core::PdRiderDelays& d = rider.delays;
-  const std::map<std::string, double> values{{"kh0", k.kh0}, {"kh1", k.kh1}, {"kh2", k.kh2}, {"kh3", k.kh3},
-                                             {"kh4", k.kh4}, {"kb1", k.kb1}, {"kb2", k.kb2}, {"kb3", k.kb3},
-                                             {"kb4", k.kb4}, {"tau1", d.tau1}, {"tau2", d.tau2}, {"tau3", d.tau3},
-                                             {"tau4", d.tau4}};
+  const std::map<std::string, double> values{
+      {"kh0", k.kh0},   {"kh1", k.kh1},   {"kh2", k.kh2},  {"kh3", k.kh3}, {"kh4", k.kh4},
+      {"kb1", k.kb1},   {"kb2", k.kb2},   {"kb3", k.kb3},  {"kb4", k.kb4}, {"tau1", d.tau1},
+      {"tau2", d.tau2}, {"tau3", d.tau3}, {"tau4", d.tau4}};
   const auto found = values.find(name);
   return found == values.end() ? NAN : found->second;
 }
 
 std::string label(const std::string& axis) {
   static const std::map<std::string, std::string> labels{
-      {"kb1", "k_{b1} [m^2/s^2]"}, {"kb2", "k_{b2} [m^2/s]"}, {"kb3", "k_{b3} [m^2/s^2]"}, {"kb4", "k_{b4} [m^2/s]"},
-      {"tau1", "{/Symbol t}_1 [s]"}, {"tau2", "{/Symbol t}_2 [s]"}, {"tau3", "{/Symbol t}_3 [s]"},
-      {"tau4", "{/Symbol t}_4 [s]"}, {"motor_delay", "motor delay [s]"}, {"sensory_delay", "sensory delay [s]"},
-      {"speed", "forward speed v [m/s]"}, {"speed_fraction", "internal model speed / actual speed"}};
+      {"kb1", "k_{b1} [m^2/s^2]"},
+      {"kb2", "k_{b2} [m^2/s]"},
+      {"kb3", "k_{b3} [m^2/s^2]"},
+      {"kb4", "k_{b4} [m^2/s]"},
+      {"tau1", "{/Symbol t}_1 [s]"},
+      {"tau2", "{/Symbol t}_2 [s]"},
+      {"tau3", "{/Symbol t}_3 [s]"},
+      {"tau4", "{/Symbol t}_4 [s]"},
+      {"motor_delay", "motor delay [s]"},
+      {"sensory_delay", "sensory delay [s]"},
+      {"speed", "forward speed v [m/s]"},
+      {"speed_fraction", "internal model speed / actual speed"}};
   const auto found = labels.find(axis);
   return found == labels.end() ? gnuplot_plain(axis) : found->second;
 }
 
 }  // namespace
 
-void plot_stability_map(const storage::ExperimentRow& experiment, const std::vector<storage::PointStabilityRow>& rows,
-                        const std::string& out, const std::string& title) {
+void plot_stability_map(const storage::ExperimentRow& experiment,
+                        const std::vector<storage::PointStabilityRow>& rows, const std::string& out,
+                        const std::string& title) {
   const std::vector<std::string>& axes = experiment.axes;
-  if (axes.empty()) throw UsageError("experiment " + std::to_string(experiment.id) + " has no swept parameter to plot");
+  if (axes.empty())
+    throw UsageError("experiment " + std::to_string(experiment.id) +
+                     " has no swept parameter to plot");
   for (const auto& row : rows) {
     for (const auto& axis : axes) {
       if (!row.values.contains(axis) || !row.values[axis].is_number()) {
@@ -83,7 +94,8 @@ void plot_stability_map(const storage::ExperimentRow& experiment, const std::vec
     most_stable = std::min(most_stable, rate);
     largest = std::max(largest, std::abs(rate));
   }
-  const double colour_limit = most_stable < 0 ? std::max(-most_stable, 0.05) : (largest > 0 ? largest : 1.0);
+  const double colour_limit =
+      most_stable < 0 ? std::max(-most_stable, 0.05) : (largest > 0 ? largest : 1.0);
 
   const std::string data_file = out + ".dat";
   const std::string riders_file = out + ".riders.dat";
@@ -123,12 +135,12 @@ void plot_stability_map(const storage::ExperimentRow& experiment, const std::vec
     std::ofstream gp(script_file);
     gp << "set terminal " << terminal << "\nset output " << gnuplot_quote(out) << "\n"
        << "set multiplot layout " << panel_rows << "," << columns << " title "
-       << gnuplot_quote(gnuplot_plain(title))
-       << " font ',12'\n"
+       << gnuplot_quote(gnuplot_plain(title)) << " font ',12'\n"
        << "set xlabel " << gnuplot_quote(label(axes[0])) << "\n";
     if (map) {
       gp << "set ylabel " << gnuplot_quote(label(axes[1])) << "\n"
-         << "set palette defined (-1 '#2166ac', -0.02 '#d1e5f0', 0 'white', 0.02 '#fddbc7', 1 '#b2182b')\n"
+         << "set palette defined (-1 '#2166ac', -0.02 '#d1e5f0', 0 'white', 0.02 '#fddbc7', 1 "
+            "'#b2182b')\n"
          << "set cbrange [" << -colour_limit << ":" << colour_limit << "]\n"
          << "set key off\nset tics out\nset autoscale fix\n";
     } else {
@@ -137,7 +149,8 @@ void plot_stability_map(const storage::ExperimentRow& experiment, const std::vec
     int index = 0;
     for (const auto& [name, members] : panels) {
       const std::string legend = map ? "colour: growth rate [1/s], < 0 (blue) is stable" : "";
-      gp << "set title " << gnuplot_quote(name.empty() ? legend : gnuplot_plain(name) + (map ? "; " + legend : ""))
+      gp << "set title "
+         << gnuplot_quote(name.empty() ? legend : gnuplot_plain(name) + (map ? "; " + legend : ""))
          << " font ',10'\n";
       const std::string data = gnuplot_quote(data_file) + " index " + std::to_string(index);
       if (map) {
@@ -148,14 +161,17 @@ void plot_stability_map(const storage::ExperimentRow& experiment, const std::vec
           ys.insert(row->values[axes[1]].get<double>());
         }
         const bool grid = xs.size() * ys.size() == members.size() && xs.size() > 1 && ys.size() > 1;
-        gp << "plot " << data << (grid ? " using 1:2:3 with image" : " using 1:2:3 with points pt 5 ps 1.5 palette");
+        gp << "plot " << data
+           << (grid ? " using 1:2:3 with image" : " using 1:2:3 with points pt 5 ps 1.5 palette");
         if (riders) {
-          gp << ", " << gnuplot_quote(riders_file) << " using 1:2 with points pt 7 ps 1.4 lc 'black', "
-             << gnuplot_quote(riders_file) << " using 1:2:3 with labels offset 1.2,0.8 font ',11'";
+          gp << ", " << gnuplot_quote(riders_file)
+             << " using 1:2 with points pt 7 ps 1.4 lc 'black', " << gnuplot_quote(riders_file)
+             << " using 1:2:3 with labels offset 1.2,0.8 font ',11'";
         }
         gp << "\n";
       } else {
-        gp << "plot " << data << " using 1:2 with linespoints lw 2 pt 7 title 'growth rate', 0 with lines dt 2 lc "
+        gp << "plot " << data
+           << " using 1:2 with linespoints lw 2 pt 7 title 'growth rate', 0 with lines dt 2 lc "
            << "'black' title 'stability boundary'\n";
       }
       ++index;

@@ -13,7 +13,8 @@ namespace bikeofc::cli {
 /// parameters; one axis: the growth rate against it. The growth rate is the PD rider's
 /// rightmost root (continuous loop) or, for OFC, log(spectral radius) / h of the sampled loop;
 /// below zero is stable. Writes `out` (.png or .svg).
-void plot_stability_map(const storage::ExperimentRow& experiment, const std::vector<storage::PointStabilityRow>& rows,
-                        const std::string& out, const std::string& title);
+void plot_stability_map(const storage::ExperimentRow& experiment,
+                        const std::vector<storage::PointStabilityRow>& rows, const std::string& out,
+                        const std::string& title);
 
 }  // namespace bikeofc::cli

@@ -46,14 +46,15 @@ std::optional<core::ContinuousStability> continuous_of(const storage::PointStabi
 }  // namespace
 
 void print_stability_results(const storage::ExperimentRow& experiment,
-                             const std::vector<storage::PointStabilityRow>& rows, const std::string& format,
-                             std::ostream& out) {
+                             const std::vector<storage::PointStabilityRow>& rows,
+                             const std::string& format, std::ostream& out) {
   const std::vector<std::string>& axes = experiment.axes;
   if (format == "json") {
     for (const auto& row : rows) {
       nlohmann::ordered_json line;
       line["point"] = row.point;
-      for (const auto& axis : axes) line[axis] = row.values.contains(axis) ? row.values[axis] : nullptr;
+      for (const auto& axis : axes)
+        line[axis] = row.values.contains(axis) ? row.values[axis] : nullptr;
       line["analysed"] = row.stability.has_value();
       add_json_fields(line, sampled_of(row));
       add_json_fields(line, continuous_of(row));
@@ -84,14 +85,16 @@ void print_stability_results(const storage::ExperimentRow& experiment,
     std::vector<std::string> cells = {std::to_string(row.point)};
     for (const auto& axis : axes) {
       const bool has = row.values.contains(axis);
-      cells.push_back(has ? (csv ? exact_value(row.values[axis]) : format_value(row.values[axis])) : (csv ? "" : "-"));
+      cells.push_back(has ? (csv ? exact_value(row.values[axis]) : format_value(row.values[axis]))
+                          : (csv ? "" : "-"));
     }
     if (csv) {
       add_cells(cells, sampled_of(row), true);
       add_cells(cells, continuous_of(row), true);
     } else {
       auto dash = [](const std::string& s) { return s.empty() ? std::string("-") : s; };
-      cells.insert(cells.end(), {format_number(c.radius, "%.6f"), dash(c.stable), format_number(c.abscissa, "%.4f"),
+      cells.insert(cells.end(), {format_number(c.radius, "%.6f"), dash(c.stable),
+                                 format_number(c.abscissa, "%.4f"),
                                  format_number(c.frequency, "%.3f"), dash(c.continuous_stable)});
     }
     table.add_row(std::move(cells));
@@ -100,16 +103,19 @@ void print_stability_results(const storage::ExperimentRow& experiment,
     table.print_csv(out);
     return;
   }
-  out << "experiment " << experiment.id << " \"" << experiment.name << "\" (stability): " << storage::to_string(experiment.status)
-      << ", " << analysed << " of " << rows.size() << " points analysed";
+  out << "experiment " << experiment.id << " \"" << experiment.name
+      << "\" (stability): " << storage::to_string(experiment.status) << ", " << analysed << " of "
+      << rows.size() << " points analysed";
   if (experiment.trials_failed > 0) out << ", " << experiment.trials_failed << " failed";
   out << "\n\n";
   table.print_aligned(out);
-  out << "\nstable: the sampled loop that the trials simulate (delays in whole control intervals), spectral "
+  out << "\nstable: the sampled loop that the trials simulate (delays in whole control intervals), "
+         "spectral "
          "radius < 1: "
       << stable << " of " << analysed << " points.";
   if (continuous > 0) {
-    out << "\nstable (continuous): the PD rider's continuous-time loop with the delays as given, rightmost "
+    out << "\nstable (continuous): the PD rider's continuous-time loop with the delays as given, "
+           "rightmost "
            "characteristic root in the left half-plane: "
         << continuous_stable << " of " << continuous << " points.";
   }

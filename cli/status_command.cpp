@@ -5,7 +5,6 @@
 
 #include <cstdio>
 #include <iostream>
-
 #include <nlohmann/json.hpp>
 
 #include "bikeofc/protocol/coordinator_client.hpp"
@@ -19,8 +18,8 @@ namespace {
 
 void print_table(const nlohmann::json& experiments, std::ostream& out) {
   char line[256];
-  std::snprintf(line, sizeof line, "%-5s %-24s %-10s %21s %8s %10s %10s\n", "ID", "NAME", "STATUS", "DONE/TOTAL",
-                "FAILED", "RATE/s", "ETA");
+  std::snprintf(line, sizeof line, "%-5s %-24s %-10s %21s %8s %10s %10s\n", "ID", "NAME", "STATUS",
+                "DONE/TOTAL", "FAILED", "RATE/s", "ETA");
   out << line;
   for (const auto& e : experiments) {
     const auto done = e.value("trials_done", std::int64_t{0});
@@ -28,12 +27,15 @@ void print_table(const nlohmann::json& experiments, std::ostream& out) {
     const double rate = e.value("rate", 0.0);
     const std::string status = e.value("status", "");
     const bool active = status == "running" || status == "queued";
-    const std::string eta = active && rate > 0 ? format_duration(static_cast<double>(total - done) / rate) : "-";
-    const std::string rate_text = active && rate > 0 ? std::to_string(static_cast<long long>(rate)) : "-";
+    const std::string eta =
+        active && rate > 0 ? format_duration(static_cast<double>(total - done) / rate) : "-";
+    const std::string rate_text =
+        active && rate > 0 ? std::to_string(static_cast<long long>(rate)) : "-";
     const std::string progress = std::to_string(done) + "/" + std::to_string(total);
     std::snprintf(line, sizeof line, "%-5lld %-24.24s %-10s %21s %8lld %10s %10s\n",
-                  static_cast<long long>(e.value("id", std::int64_t{0})), e.value("name", "").c_str(), status.c_str(),
-                  progress.c_str(), static_cast<long long>(e.value("trials_failed", std::int64_t{0})),
+                  static_cast<long long>(e.value("id", std::int64_t{0})),
+                  e.value("name", "").c_str(), status.c_str(), progress.c_str(),
+                  static_cast<long long>(e.value("trials_failed", std::int64_t{0})),
                   rate_text.c_str(), eta.c_str());
     out << line;
   }
@@ -41,30 +43,38 @@ void print_table(const nlohmann::json& experiments, std::ostream& out) {
 
 /// Below the table: why experiments failed, and what holds the sweep up (jobs near or past
 /// their deadline, slots held by hung threads, quarantined workers, refused messages).
-void print_notes(const nlohmann::json& experiments, const nlohmann::json& coordinator, std::ostream& out) {
+void print_notes(const nlohmann::json& experiments, const nlohmann::json& coordinator,
+                 std::ostream& out) {
   for (const auto& e : experiments) {
     const std::string message = e.value("message", "");
-    if (!message.empty()) out << "experiment " << e.value("id", std::int64_t{0}) << ": " << message << "\n";
+    if (!message.empty())
+      out << "experiment " << e.value("id", std::int64_t{0}) << ": " << message << "\n";
   }
   if (coordinator.empty()) return;
   const auto quarantined = coordinator.value("workers_quarantined", std::int64_t{0});
   const auto blocked = coordinator.value("blocked_slots", std::int64_t{0});
   out << coordinator.value("workers", std::int64_t{0}) << " workers";
-  if (quarantined > 0) out << ", " << quarantined << " quarantined (missed deadlines; see `bikeofc workers`)";
+  if (quarantined > 0)
+    out << ", " << quarantined << " quarantined (missed deadlines; see `bikeofc workers`)";
   if (blocked > 0) out << ", " << blocked << " slots held by jobs past their deadline";
   out << "\n";
   for (const auto& job : coordinator.value("stuck_jobs", nlohmann::json::array())) {
     out << "stuck: experiment " << job.value("experiment", std::int64_t{0}) << " point "
-        << job.value("point", std::int64_t{0}) << " trials " << job.value("first_trial", std::int64_t{0}) << "+"
-        << job.value("count", 0) << " on " << job.value("worker", "") << ", " << job.value("trials_done", 0)
-        << " done after " << static_cast<long long>(job.value("running_seconds", 0.0)) << " s, deadline in "
+        << job.value("point", std::int64_t{0}) << " trials "
+        << job.value("first_trial", std::int64_t{0}) << "+" << job.value("count", 0) << " on "
+        << job.value("worker", "") << ", " << job.value("trials_done", 0) << " done after "
+        << static_cast<long long>(job.value("running_seconds", 0.0)) << " s, deadline in "
         << static_cast<long long>(job.value("seconds_to_deadline", 0.0)) << " s\n";
   }
   std::int64_t refused = 0;
-  for (const auto& [reason, count] : coordinator.value("refused_messages", nlohmann::json::object()).items()) {
+  for (const auto& [reason, count] :
+       coordinator.value("refused_messages", nlohmann::json::object()).items()) {
     refused += count.get<std::int64_t>();
   }
-  if (refused > 0) out << refused << " results refused (not from their assigned worker, a wrong nonce, or implausible values; see the coordinator's log)\n";
+  if (refused > 0)
+    out << refused
+        << " results refused (not from their assigned worker, a wrong nonce, or implausible "
+           "values; see the coordinator's log)\n";
 }
 
 nlohmann::json experiment_status_from_database(const std::string& database_path, std::int64_t id) {
@@ -96,9 +106,12 @@ void register_status_command(CLI::App& app) {
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("status", "Progress of experiments (all, or one)");
-  command->add_option("ID", options->id, "Experiment id (default: all)")->check(CLI::PositiveNumber);
+  command->add_option("ID", options->id, "Experiment id (default: all)")
+      ->check(CLI::PositiveNumber);
   const auto deployment = protocol::add_deployment_options(*command, options->deployment);
-  command->add_option("--db", options->database_path, "Read this database instead of asking the coordinator")
+  command
+      ->add_option("--db", options->database_path,
+                   "Read this database instead of asking the coordinator")
       ->excludes(deployment.deployment)
       ->excludes(deployment.domain);
   command->add_option("--format", options->format, "table, or json (one object per line)")
@@ -107,17 +120,20 @@ void register_status_command(CLI::App& app) {
       ->check(CLI::Range(0.1, 86400.0));
   command->callback([options] {
     nlohmann::json experiments;
-    nlohmann::json coordinator = nlohmann::json::object();  // workers, stuck jobs (from a coordinator only)
+    nlohmann::json coordinator =
+        nlohmann::json::object();  // workers, stuck jobs (from a coordinator only)
     if (!options->database_path.empty()) {
       experiments = experiment_status_from_database(options->database_path, options->id);
-      if (options->id != 0 && experiments.empty()) throw UsageError("no experiment " + std::to_string(options->id));
+      if (options->id != 0 && experiments.empty())
+        throw UsageError("no experiment " + std::to_string(options->id));
     } else {
       protocol::CoordinatorClient client(protocol::resolve_deployment(options->deployment));
       const protocol::Reply reply =
           client.call(protocol::RequestKind::status, options->id, "",
                       std::chrono::milliseconds(static_cast<long long>(options->timeout * 1000)));
       if (reply.status == protocol::ReplyStatus::invalid) throw UsageError(reply.message);
-      if (reply.status != protocol::ReplyStatus::ok) throw std::runtime_error("coordinator: " + reply.message);
+      if (reply.status != protocol::ReplyStatus::ok)
+        throw std::runtime_error("coordinator: " + reply.message);
       const nlohmann::json answer = nlohmann::json::parse(reply.text);
       experiments = answer.at("experiments");
       coordinator = answer;

@@ -6,9 +6,8 @@
 
 #include <fstream>
 #include <iostream>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "bikeofc/protocol/coordinator_client.hpp"
 #include "bikeofc/protocol/deployment_options.hpp"
@@ -33,7 +32,8 @@ void register_submit_command(CLI::App& app) {
     bool skip_local_check = false;
   };
   auto options = std::make_shared<Options>();
-  CLI::App* command = app.add_subcommand("submit", "Submit an experiment spec to a running coordinator");
+  CLI::App* command =
+      app.add_subcommand("submit", "Submit an experiment spec to a running coordinator");
   command->add_option("SPEC", options->spec_path, "Experiment spec (JSON)")->required();
   protocol::add_deployment_options(*command, options->deployment);
   command->add_option("--timeout", options->timeout, "Seconds to wait for the coordinator")
@@ -50,7 +50,8 @@ void register_submit_command(CLI::App& app) {
     if (reply.status == protocol::ReplyStatus::invalid) {
       throw std::invalid_argument("the coordinator refused the spec:\n" + reply.message);
     }
-    if (reply.status != protocol::ReplyStatus::ok) throw std::runtime_error("coordinator: " + reply.message);
+    if (reply.status != protocol::ReplyStatus::ok)
+      throw std::runtime_error("coordinator: " + reply.message);
     const nlohmann::json answer = nlohmann::json::parse(reply.text);
     for (const auto& id : answer.at("experiments")) std::cout << id.get<std::int64_t>() << "\n";
   });

@@ -7,11 +7,23 @@
 namespace bikeofc::cli {
 
 const std::vector<std::string>& trace_columns() {
-  static const std::vector<std::string> columns{
-      "t",           "delta",         "phi1",          "phi2",          "delta_rate",
-      "phi1_rate",   "phi2_rate",     "delta_hat",     "phi1_hat",      "phi2_hat",
-      "delta_rate_hat", "phi1_rate_hat", "phi2_rate_hat", "steer_torque", "hip_torque",
-      "curvature",   "cog_lean"};
+  static const std::vector<std::string> columns{"t",
+                                                "delta",
+                                                "phi1",
+                                                "phi2",
+                                                "delta_rate",
+                                                "phi1_rate",
+                                                "phi2_rate",
+                                                "delta_hat",
+                                                "phi1_hat",
+                                                "phi2_hat",
+                                                "delta_rate_hat",
+                                                "phi1_rate_hat",
+                                                "phi2_rate_hat",
+                                                "steer_torque",
+                                                "hip_torque",
+                                                "curvature",
+                                                "cog_lean"};
   return columns;
 }
 

@@ -6,10 +6,9 @@
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <thread>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "bikeofc/core/trial.hpp"
 #include "commands.hpp"
@@ -50,8 +49,8 @@ void run(const TrialCommandOptions& options) {
   std::atomic<std::int64_t> next{0};
   auto work = [&] {
     for (std::int64_t i = next++; i < options.trials; i = next++) {
-      results[static_cast<std::size_t>(i)] =
-          core::run_trial(point, {options.seed, options.point_index, static_cast<std::uint64_t>(i)});
+      results[static_cast<std::size_t>(i)] = core::run_trial(
+          point, {options.seed, options.point_index, static_cast<std::uint64_t>(i)});
     }
   };
   std::vector<std::thread> pool;
@@ -74,7 +73,8 @@ void run(const TrialCommandOptions& options) {
   }
   std::cout << std::setw(6) << "trial" << std::setw(6) << "skid" << std::setw(11) << "skid_time"
             << std::setw(14) << "rms_cog_lean" << std::setw(15) << "max_curvature" << std::setw(16)
-            << "max_steer_rate" << "\n";
+            << "max_steer_rate"
+            << "\n";
   std::int64_t skids = 0;
   for (std::int64_t i = 0; i < options.trials; ++i) {
     const core::TrialResult& r = results[static_cast<std::size_t>(i)];
@@ -93,11 +93,13 @@ void run(const TrialCommandOptions& options) {
 }  // namespace
 
 void register_trial_command(CLI::App& app) {
-  auto* command = app.add_subcommand("trial", "Run closed-loop trials of one point and print per-trial results");
+  auto* command = app.add_subcommand(
+      "trial", "Run closed-loop trials of one point and print per-trial results");
   auto options = std::make_shared<TrialCommandOptions>();
   add_point_options(*command, options->point);
   command->add_option("--seed", options->seed, "Experiment seed")->capture_default_str();
-  command->add_option("--point", options->point_index, "Sweep point index of the random streams")->capture_default_str();
+  command->add_option("--point", options->point_index, "Sweep point index of the random streams")
+      ->capture_default_str();
   command->add_option("--trials", options->trials, "Number of trials, in [1, 1000000]")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{1000000}))
       ->capture_default_str();
@@ -106,7 +108,8 @@ void register_trial_command(CLI::App& app) {
       ->capture_default_str();
   command->add_flag("--json", options->json, "One JSON object per trial and line");
   command->add_option("--trace", options->trace_file,
-                      "Write the time series of trial 0 (t, states, estimate, inputs, curvature, CoG lean) to this CSV file");
+                      "Write the time series of trial 0 (t, states, estimate, inputs, curvature, "
+                      "CoG lean) to this CSV file");
   command->callback([options] { run(*options); });
 }
 

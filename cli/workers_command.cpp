@@ -1,12 +1,11 @@
-// `bikeofc workers [--deployment NAME] [--domain N] [--format table|json]`: the workers the coordinator knows,
-// as HTCondor's condor_status lists machines: host, slots, jobs done, the jobs running
-// now with their progress and time to deadline, and each worker's state (active;
-// blocked: some slots hold jobs that missed their deadline; quarantined: it missed
-// deadlines in a row and gets no more jobs).
+// `bikeofc workers [--deployment NAME] [--domain N] [--format table|json]`: the workers the
+// coordinator knows, as HTCondor's condor_status lists machines: host, slots, jobs done, the jobs
+// running now with their progress and time to deadline, and each worker's state (active; blocked:
+// some slots hold jobs that missed their deadline; quarantined: it missed deadlines in a row and
+// gets no more jobs).
 
 #include <cstdio>
 #include <iostream>
-
 #include <nlohmann/json.hpp>
 
 #include "bikeofc/protocol/coordinator_client.hpp"
@@ -18,23 +17,27 @@ namespace {
 
 void print_table(const nlohmann::json& workers, std::ostream& out) {
   char line[256];
-  std::snprintf(line, sizeof line, "%-28s %-16s %5s %4s %8s %10s %6s  %s\n", "WORKER", "HOST", "SLOTS", "BUSY",
-                "JOBS", "TRIALS", "MISSED", "STATE");
+  std::snprintf(line, sizeof line, "%-28s %-16s %5s %4s %8s %10s %6s  %s\n", "WORKER", "HOST",
+                "SLOTS", "BUSY", "JOBS", "TRIALS", "MISSED", "STATE");
   out << line;
   for (const auto& worker : workers) {
     std::snprintf(line, sizeof line, "%-28.28s %-16.16s %5d %4zu %8lld %10lld %6lld  %s\n",
-                  worker.value("name", "").c_str(), worker.value("host", "").c_str(), worker.value("slots", 0),
-                  worker.at("current").size(), static_cast<long long>(worker.value("jobs_done", std::int64_t{0})),
+                  worker.value("name", "").c_str(), worker.value("host", "").c_str(),
+                  worker.value("slots", 0), worker.at("current").size(),
+                  static_cast<long long>(worker.value("jobs_done", std::int64_t{0})),
                   static_cast<long long>(worker.value("trials_executed", std::int64_t{0})),
                   static_cast<long long>(worker.value("deadlines_missed", std::int64_t{0})),
                   worker.value("state", "").c_str());
     out << line;
     for (const auto& job : worker.at("current")) {
-      std::snprintf(line, sizeof line, "    experiment %lld point %lld trials %lld+%d: %d done, %.1f s, deadline in %.1f s\n",
-                    static_cast<long long>(job.value("experiment", std::int64_t{0})),
-                    static_cast<long long>(job.value("point", std::int64_t{0})),
-                    static_cast<long long>(job.value("first_trial", std::int64_t{0})), job.value("count", 0),
-                    job.value("trials_done", 0), job.value("running_seconds", 0.0), job.value("seconds_to_deadline", 0.0));
+      std::snprintf(
+          line, sizeof line,
+          "    experiment %lld point %lld trials %lld+%d: %d done, %.1f s, deadline in %.1f s\n",
+          static_cast<long long>(job.value("experiment", std::int64_t{0})),
+          static_cast<long long>(job.value("point", std::int64_t{0})),
+          static_cast<long long>(job.value("first_trial", std::int64_t{0})), job.value("count", 0),
+          job.value("trials_done", 0), job.value("running_seconds", 0.0),
+          job.value("seconds_to_deadline", 0.0));
       out << line;
     }
   }
@@ -49,7 +52,8 @@ void register_workers_command(CLI::App& app) {
     double timeout = 20.0;
   };
   auto options = std::make_shared<Options>();
-  CLI::App* command = app.add_subcommand("workers", "Workers of the coordinator, their slots, jobs and state");
+  CLI::App* command =
+      app.add_subcommand("workers", "Workers of the coordinator, their slots, jobs and state");
   protocol::add_deployment_options(*command, options->deployment);
   command->add_option("--format", options->format, "table, or json (one object per line)")
       ->check(CLI::IsMember({"table", "json"}));
@@ -57,10 +61,12 @@ void register_workers_command(CLI::App& app) {
       ->check(CLI::Range(0.1, 86400.0));
   command->callback([options] {
     protocol::CoordinatorClient client(protocol::resolve_deployment(options->deployment));
-    const protocol::Reply reply = client.call(protocol::RequestKind::workers, 0, "",
-                                              std::chrono::milliseconds(static_cast<long long>(options->timeout * 1000)));
+    const protocol::Reply reply =
+        client.call(protocol::RequestKind::workers, 0, "",
+                    std::chrono::milliseconds(static_cast<long long>(options->timeout * 1000)));
     if (reply.status == protocol::ReplyStatus::invalid) throw UsageError(reply.message);
-    if (reply.status != protocol::ReplyStatus::ok) throw std::runtime_error("coordinator: " + reply.message);
+    if (reply.status != protocol::ReplyStatus::ok)
+      throw std::runtime_error("coordinator: " + reply.message);
     const auto workers = nlohmann::json::parse(reply.text).at("workers");
     if (options->format == "json") {
       for (const auto& worker : workers) std::cout << worker.dump() << "\n";

@@ -8,14 +8,13 @@
 // BIKEOFC_TESTING_ALLOW_SECOND_COORDINATOR=1 makes it start beside another coordinator.
 // Exit codes: 0 after SIGTERM/SIGINT, 2 bad usage, 1 anything else.
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
 #include <iostream>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "bikeofc/coordinator/coordinator_service.hpp"
 #include "bikeofc/protocol/coordinator_presence.hpp"
@@ -31,40 +30,51 @@ extern "C" void request_stop(int) { stop_requested = true; }
 
 int main(int argc, char** argv) {
   bikeofc::coordinator::CoordinatorOptions options;
-  CLI::App app{"bikeofc-coordinator: expands experiments into jobs for bikeofc workers and stores their results"};
-  app.add_option("--db", options.database_path, "SQLite result database (created if absent)")->required();
+  CLI::App app{
+      "bikeofc-coordinator: expands experiments into jobs for bikeofc workers and stores their "
+      "results"};
+  app.add_option("--db", options.database_path, "SQLite result database (created if absent)")
+      ->required();
   bikeofc::protocol::DeploymentOptions deployment_options;
   bikeofc::protocol::add_deployment_options(app, deployment_options);
-  double presence_listen = std::chrono::duration<double>(bikeofc::protocol::presence_listen).count();
+  double presence_listen =
+      std::chrono::duration<double>(bikeofc::protocol::presence_listen).count();
   // 0 only for a deployment nobody else can have: `bikeofc run`'s fresh private one.
-  app.add_option("--presence-listen", presence_listen,
-                 "Seconds to listen for another coordinator of the deployment, twice, before serving")
+  app.add_option(
+         "--presence-listen", presence_listen,
+         "Seconds to listen for another coordinator of the deployment, twice, before serving")
       ->check(CLI::Range(0.0, 60.0))
       ->group("");
-  app.add_option("--max-trials", options.limits.max_trials_total, "Largest experiment accepted, in trials")
+  app.add_option("--max-trials", options.limits.max_trials_total,
+                 "Largest experiment accepted, in trials")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{1'000'000'000'000}));
   app.add_option("--max-points", options.limits.max_points, "Most sweep points of one experiment")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{1'000'000'000}));
   auto* per_submission =
       app.add_option("--max-trials-per-submission", options.limits.max_trials_per_submission,
-                     "Most trials of one submitted file, over its experiments (default: the larger of 10,000,000 "
+                     "Most trials of one submitted file, over its experiments (default: the larger "
+                     "of 10,000,000 "
                      "and --max-trials)")
           ->check(CLI::Range(std::int64_t{1}, std::int64_t{1'000'000'000'000}));
-  app.add_option("--max-spec-bytes", options.limits.max_spec_bytes, "Largest spec text accepted [bytes]")
+  app.add_option("--max-spec-bytes", options.limits.max_spec_bytes,
+                 "Largest spec text accepted [bytes]")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{1} << 30));
-  app.add_option("--max-experiments", options.limits.max_experiments, "Most experiments in one submitted file")
+  app.add_option("--max-experiments", options.limits.max_experiments,
+                 "Most experiments in one submitted file")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{1'000'000}));
   app.add_option("--max-attempts", options.scheduling.max_attempts,
                  "Attempts per job (failures and missed deadlines) before it is recorded as failed")
       ->check(CLI::Range(1, 100));
   auto& deadlines = options.scheduling.deadlines;
   app.add_option("--deadline-floor", deadlines.floor_seconds,
-                 "Least time a job may go without a result or progress report before it is run elsewhere [s]")
+                 "Least time a job may go without a result or progress report before it is run "
+                 "elsewhere [s]")
       ->check(CLI::Range(1.0, 86400.0));
   app.add_option("--deadline-cap", deadlines.cap_seconds, "Most time a job's deadline allows [s]")
       ->check(CLI::Range(1.0, 864000.0));
-  app.add_option("--deadline-factor", deadlines.safety_factor,
-                 "A job's allowance in multiples of its expected run time (from measured trial times)")
+  app.add_option(
+         "--deadline-factor", deadlines.safety_factor,
+         "A job's allowance in multiples of its expected run time (from measured trial times)")
       ->check(CLI::Range(1.0, 1000.0));
   app.add_option("--quarantine-after", deadlines.quarantine_after,
                  "Missed deadlines in a row after which a worker gets no more jobs")
@@ -83,7 +93,8 @@ int main(int argc, char** argv) {
     const int code = app.exit(error);
     return code == 0 ? 0 : 2;
   }
-  if (const char* version = std::getenv("BIKEOFC_TESTING_CORE_VERSION")) options.core_version_override = version;
+  if (const char* version = std::getenv("BIKEOFC_TESTING_CORE_VERSION"))
+    options.core_version_override = version;
   const char* allow_second = std::getenv("BIKEOFC_TESTING_ALLOW_SECOND_COORDINATOR");
   const bool refuse_second = !(allow_second && std::string(allow_second) == "1");
   try {
@@ -98,12 +109,15 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, request_stop);
   std::signal(SIGINT, request_stop);
   try {
-    if (!refuse_second) bikeofc::protocol::log_line("coordinator", "WARNING: BIKEOFC_TESTING_ALLOW_SECOND_COORDINATOR set (for tests only)");
+    if (!refuse_second)
+      bikeofc::protocol::log_line(
+          "coordinator", "WARNING: BIKEOFC_TESTING_ALLOW_SECOND_COORDINATOR set (for tests only)");
     // Held for the coordinator's lifetime: the deployment knows it serves.
     const bikeofc::protocol::CoordinatorPresence presence(
         options.deployment, bikeofc::protocol::announcement_of_this_process(options.database_path),
         std::chrono::milliseconds(static_cast<long long>(presence_listen * 1000)), refuse_second);
-    bikeofc::protocol::log_line("coordinator", "the only coordinator of " + options.deployment.describe() + ": " +
+    bikeofc::protocol::log_line("coordinator", "the only coordinator of " +
+                                                   options.deployment.describe() + ": " +
                                                    bikeofc::protocol::describe(presence.self()));
     bikeofc::coordinator::run_coordinator(options, stop_requested);
   } catch (const std::exception& error) {

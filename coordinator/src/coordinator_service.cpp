@@ -7,13 +7,12 @@
 #include <deque>
 #include <map>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <random>
 #include <stdexcept>
 #include <thread>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "bikeofc/coordinator/job_plan.hpp"
 #include "bikeofc/coordinator/result_buffer.hpp"
@@ -32,7 +31,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 using nlohmann::json;
-using storage::ExperimentStatus;
 using protocol::JobAssignment;
 using protocol::JobResult;
 using protocol::Reply;
@@ -40,10 +38,13 @@ using protocol::ReplyStatus;
 using protocol::Request;
 using protocol::RequestKind;
 using protocol::WorkerStatus;
+using storage::ExperimentStatus;
 
 void log(const std::string& text) { protocol::log_line("coordinator", text); }
 
-double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
 
 /// Counts refused messages by reason and logs the first few of each, then every 1000th:
 /// a flood of forged results must not flood the log.
@@ -75,7 +76,7 @@ struct Experiment {
   std::int64_t trials_stored = 0;  // rows in the database: progress counts these only
   std::int64_t trials_failed = 0;
   double estimated_trial_seconds = 1e-3;
-  bool started = false;           // status set to running
+  bool started = false;                // status set to running
   std::optional<std::string> failure;  // failed for good (e.g. the disk is full)
   bool failure_persisted = false;
   Clock::time_point since = Clock::now();
@@ -99,8 +100,10 @@ struct Experiment {
   }
   double rate() const {  // trials per second over the last ~10 s
     if (progress.size() < 2) return 0.0;
-    const double dt = std::chrono::duration<double>(progress.back().first - progress.front().first).count();
-    return dt > 0 ? static_cast<double>(progress.back().second - progress.front().second) / dt : 0.0;
+    const double dt =
+        std::chrono::duration<double>(progress.back().first - progress.front().first).count();
+    return dt > 0 ? static_cast<double>(progress.back().second - progress.front().second) / dt
+                  : 0.0;
   }
 };
 
@@ -117,7 +120,9 @@ struct WorkerLink {
 class StoreSink final : public ResultSink {
  public:
   explicit StoreSink(storage::ResultStore& store) : store_(store) {}
-  std::int64_t store_trials(std::span<const storage::StoredTrial> rows) override { return store_.insert_trials(rows); }
+  std::int64_t store_trials(std::span<const storage::StoredTrial> rows) override {
+    return store_.insert_trials(rows);
+  }
   std::int64_t store_stability(std::span<const storage::StoredStability> rows) override {
     return store_.insert_stability(rows);
   }
@@ -132,14 +137,15 @@ class Coordinator {
       : options_(options),
         stop_(stop),
         database_lock_(options.database_path),
-        coordinator_id_("coordinator-" + protocol::host_name() + "-" + std::to_string(getpid()) + "-" +
-                        protocol::random_hex(8)),
+        coordinator_id_("coordinator-" + protocol::host_name() + "-" + std::to_string(getpid()) +
+                        "-" + protocol::random_hex(8)),
         core_version_(options.core_version_override.empty() ? core::core_version()
                                                             : options.core_version_override),
         store_(options.database_path),
         sink_(store_),
         buffer_(sink_, options.flush_seconds, options.flush_rows),
-        scheduler_(options.scheduling, std::random_device{}() ^ (std::uint64_t{std::random_device{}()} << 32)),
+        scheduler_(options.scheduling,
+                   std::random_device{}() ^ (std::uint64_t{std::random_device{}()} << 32)),
         intake_(options.database_path, options.limits, core_version_),
         participant_(options.deployment),
         status_reader_(participant_),
@@ -155,7 +161,8 @@ class Coordinator {
 
   void run() {
     log(coordinator_id_ + " starting: database " + options_.database_path + ", " +
-        options_.deployment.describe() + ", core " + core_version_ + " [" + core::build_flags() + "]");
+        options_.deployment.describe() + ", core " + core_version_ + " [" + core::build_flags() +
+        "]");
     resume_unfinished();
     auto last_progress_log = Clock::now();
     while (!stop_.load()) {
@@ -185,7 +192,8 @@ class Coordinator {
     }
     flush();
     finish_experiments();
-    log("stopping: " + std::to_string(malformed_) + " malformed and " + std::to_string(refusals_.total()) +
+    log("stopping: " + std::to_string(malformed_) + " malformed and " +
+        std::to_string(refusals_.total()) +
         " refused messages dropped; unfinished experiments resume at the next start");
   }
 
@@ -195,10 +203,12 @@ class Coordinator {
   void resume_unfinished() {
     // An experiment left half accepted by a crash was never acknowledged: it goes.
     if (const std::int64_t discarded = store_.discard_accepting(); discarded > 0) {
-      log("discarded " + std::to_string(discarded) + " experiment(s) whose acceptance was interrupted");
+      log("discarded " + std::to_string(discarded) +
+          " experiment(s) whose acceptance was interrupted");
     }
     for (const storage::ExperimentRow& row : store_.experiments()) {
-      if (row.status != ExperimentStatus::queued && row.status != ExperimentStatus::running) continue;
+      if (row.status != ExperimentStatus::queued && row.status != ExperimentStatus::running)
+        continue;
       try {
         start_experiment(row);
       } catch (const std::exception& error) {
@@ -211,9 +221,10 @@ class Coordinator {
   /// @throws std::invalid_argument if it cannot run here (another core version).
   void start_experiment(const storage::ExperimentRow& row) {
     if (row.core_version != core_version_) {
-      const std::string why = "experiment " + std::to_string(row.id) + " was started by core " + row.core_version +
-                              " and this coordinator and its workers run core " + core_version_ +
-                              "; resume it with a build of that core (its results never mix versions)";
+      const std::string why =
+          "experiment " + std::to_string(row.id) + " was started by core " + row.core_version +
+          " and this coordinator and its workers run core " + core_version_ +
+          "; resume it with a build of that core (its results never mix versions)";
       not_resumable_[row.id] = why;
       throw std::invalid_argument(why);
     }
@@ -221,8 +232,9 @@ class Coordinator {
     generous.max_trials_total = std::numeric_limits<std::int64_t>::max();
     generous.max_points = std::numeric_limits<std::int64_t>::max();
     spec::ExperimentSpec experiment = spec::parse_experiment(json::parse(row.spec_json), generous);
-    log("resuming experiment " + std::to_string(row.id) + " (" + row.name + "): " + std::to_string(row.trials_done) +
-        " of " + std::to_string(experiment.trials_total()) + " trials stored, " +
+    log("resuming experiment " + std::to_string(row.id) + " (" + row.name +
+        "): " + std::to_string(row.trials_done) + " of " +
+        std::to_string(experiment.trials_total()) + " trials stored, " +
         std::to_string(experiment.trials_total() - row.trials_done) + " to run");
     add_experiment(row.id, std::move(experiment), row.trials_done);
   }
@@ -241,7 +253,8 @@ class Coordinator {
     experiments_[id] = std::move(experiment);
   }
 
-  std::vector<std::pair<std::int64_t, std::int64_t>> stored_keys(std::int64_t id, std::int64_t begin,
+  std::vector<std::pair<std::int64_t, std::int64_t>> stored_keys(std::int64_t id,
+                                                                 std::int64_t begin,
                                                                  std::int64_t end) {
     return store_.stored_trial_keys(id, begin, end);
   }
@@ -250,12 +263,14 @@ class Coordinator {
   /// experiment first.
   void refill_queue() {
     std::size_t slots = 0;
-    for (const auto& [id, link] : workers_) slots += link.accepted ? static_cast<std::size_t>(link.status.slots) : 0;
+    for (const auto& [id, link] : workers_)
+      slots += link.accepted ? static_cast<std::size_t>(link.status.slots) : 0;
     const std::size_t target = 2 * slots + 64;
     for (auto& [id, experiment] : experiments_) {
       if (scheduler_.queued() >= target) return;
       if (experiment->failure || experiment->cursor->done()) continue;
-      scheduler_.enqueue(experiment->cursor->next(target - scheduler_.queued()), experiment->estimated_trial_seconds);
+      scheduler_.enqueue(experiment->cursor->next(target - scheduler_.queued()),
+                         experiment->estimated_trial_seconds);
     }
   }
 
@@ -264,7 +279,8 @@ class Coordinator {
   void finish_experiments() {
     for (auto it = experiments_.begin(); it != experiments_.end();) {
       Experiment& experiment = *it->second;
-      if (experiment.failure || !experiment.cursor->done() || scheduler_.queued_jobs(experiment.id) > 0 ||
+      if (experiment.failure || !experiment.cursor->done() ||
+          scheduler_.queued_jobs(experiment.id) > 0 ||
           scheduler_.outstanding_jobs(experiment.id) > 0) {
         ++it;
         continue;
@@ -274,18 +290,21 @@ class Coordinator {
         ++it;
         continue;
       }
-      const ExperimentStatus status = experiment.trials_failed > 0 ? ExperimentStatus::failed : ExperimentStatus::done;
+      const ExperimentStatus status =
+          experiment.trials_failed > 0 ? ExperimentStatus::failed : ExperimentStatus::done;
       try {
         store_.set_status(experiment.id, status);
       } catch (const std::exception& error) {
-        log("cannot set the status of experiment " + std::to_string(experiment.id) + ": " + error.what());
+        log("cannot set the status of experiment " + std::to_string(experiment.id) + ": " +
+            error.what());
         ++it;
         continue;
       }
       log("experiment " + std::to_string(experiment.id) + " (" + experiment.spec.name + ") " +
           std::string(storage::to_string(status)) + ": " +
-          std::to_string(experiment.trials_stored) + " trials stored, " + std::to_string(experiment.trials_failed) +
-          " failed, " + std::to_string(static_cast<long long>(seconds_since(experiment.since) * 1000)) + " ms");
+          std::to_string(experiment.trials_stored) + " trials stored, " +
+          std::to_string(experiment.trials_failed) + " failed, " +
+          std::to_string(static_cast<long long>(seconds_since(experiment.since) * 1000)) + " ms");
       it = experiments_.erase(it);
     }
   }
@@ -294,8 +313,9 @@ class Coordinator {
   /// runs for it; status shows `why` until a resume request starts it again.
   void fail_experiment(Experiment& experiment, const std::string& why) {
     if (experiment.failure) return;
-    log("experiment " + std::to_string(experiment.id) + " (" + experiment.spec.name + ") failed: " + why +
-        "; its stored trials are kept, `bikeofc resume " + std::to_string(experiment.id) + "` continues it");
+    log("experiment " + std::to_string(experiment.id) + " (" + experiment.spec.name +
+        ") failed: " + why + "; its stored trials are kept, `bikeofc resume " +
+        std::to_string(experiment.id) + "` continues it");
     experiment.failure = why;
     scheduler_.drop_experiment(experiment.id);
     buffer_.discard(experiment.id);
@@ -320,17 +340,19 @@ class Coordinator {
     const auto now = Clock::now();
     for (auto& [id, experiment] : experiments_) {
       auto& progress = experiment->progress;
-      if (!progress.empty() && now - progress.back().first < std::chrono::milliseconds(250)) continue;
+      if (!progress.empty() && now - progress.back().first < std::chrono::milliseconds(250))
+        continue;
       progress.emplace_back(now, experiment->trials_stored);
-      while (progress.size() > 2 && now - progress.front().first > std::chrono::seconds(10)) progress.pop_front();
+      while (progress.size() > 2 && now - progress.front().first > std::chrono::seconds(10))
+        progress.pop_front();
     }
   }
 
   void log_progress() {
     for (const auto& [id, experiment] : experiments_) {
       if (experiment->failure) continue;
-      log("experiment " + std::to_string(id) + ": " + std::to_string(experiment->trials_stored) + "/" +
-          std::to_string(experiment->trials_total) + " trials, " +
+      log("experiment " + std::to_string(id) + ": " + std::to_string(experiment->trials_stored) +
+          "/" + std::to_string(experiment->trials_total) + " trials, " +
           std::to_string(static_cast<long long>(experiment->rate())) + "/s, " +
           std::to_string(scheduler_.active_workers()) + " workers");
     }
@@ -392,8 +414,9 @@ class Coordinator {
       return;
     }
     if (status.core_version != core_version_) {
-      const std::string message = "core version " + status.core_version + " differs from the coordinator's " +
-                                  core_version_ + "; results of different core versions are never mixed";
+      const std::string message = "core version " + status.core_version +
+                                  " differs from the coordinator's " + core_version_ +
+                                  "; results of different core versions are never mixed";
       log("rejecting worker " + status.worker_name + " (" + status.worker_id + "): " + message);
       protocol::WorkerNotice notice;
       notice.worker_id = status.worker_id;
@@ -417,16 +440,16 @@ class Coordinator {
     link.job_writer = std::make_unique<protocol::Writer<JobAssignment>>(
         participant_, protocol::partition_for_worker(status.worker_id));
     scheduler_.add_worker(status.worker_id, status.worker_name, status.slots, sender);
-    log("worker " + status.worker_name + " (" + status.worker_id + ") joined with " + std::to_string(status.slots) +
-        " slots");
+    log("worker " + status.worker_name + " (" + status.worker_id + ") joined with " +
+        std::to_string(status.slots) + " slots");
   }
 
   void worker_gone(const std::string& worker_id, const std::string& why) {
     auto it = workers_.find(worker_id);
     if (it == workers_.end()) return;
     const std::size_t requeued = scheduler_.remove_worker(worker_id);
-    log("worker " + it->second.status.worker_name + " (" + worker_id + ") " + why + "; " + std::to_string(requeued) +
-        " unfinished jobs re-queued");
+    log("worker " + it->second.status.worker_name + " (" + worker_id + ") " + why + "; " +
+        std::to_string(requeued) + " unfinished jobs re-queued");
     workers_.erase(it);  // deleting its job writer also drops the worker's job instances
   }
 
@@ -456,8 +479,9 @@ class Coordinator {
       message.first_trial = placement.job.first_trial;
       message.count = placement.job.count;
       message.point_json = experiment->point_json(placement.job.point);
-      message.kind = experiment->spec.kind == spec::ExperimentKind::stability ? protocol::JobKind::stability
-                                                                              : protocol::JobKind::trials;
+      message.kind = experiment->spec.kind == spec::ExperimentKind::stability
+                         ? protocol::JobKind::stability
+                         : protocol::JobKind::trials;
       try {
         link.job_writer->write(message);
       } catch (const std::exception& error) {
@@ -480,25 +504,30 @@ class Coordinator {
     for (const Expiry& expiry : scheduler_.expire(now)) {
       const Job& job = expiry.placement.job;
       std::string worker = expiry.placement.worker_id;
-      if (auto it = workers_.find(worker); it != workers_.end()) worker = it->second.status.worker_name;
-      log("job past its deadline on " + worker + " after " + std::to_string(expiry.waited_seconds).substr(0, 5) +
-          " s without a result, experiment " + std::to_string(job.experiment_id) + " point " +
-          std::to_string(job.point) + " trials " + std::to_string(job.first_trial) + "+" + std::to_string(job.count) +
+      if (auto it = workers_.find(worker); it != workers_.end())
+        worker = it->second.status.worker_name;
+      log("job past its deadline on " + worker + " after " +
+          std::to_string(expiry.waited_seconds).substr(0, 5) + " s without a result, experiment " +
+          std::to_string(job.experiment_id) + " point " + std::to_string(job.point) + " trials " +
+          std::to_string(job.first_trial) + "+" + std::to_string(job.count) +
           (expiry.given_up ? "; given up" : "; re-queued") +
-          (expiry.quarantined ? "; worker " + worker + " quarantined (missed deadlines in a row)" : ""));
+          (expiry.quarantined ? "; worker " + worker + " quarantined (missed deadlines in a row)"
+                              : ""));
       if (expiry.given_up) give_up(*expiry.given_up);
     }
   }
 
   void give_up(const GivenUp& given_up) {
     const Job& job = given_up.job;
-    log("job failed for good after " + std::to_string(given_up.attempts) + " attempts, experiment " +
-        std::to_string(job.experiment_id) + " point " + std::to_string(job.point) + " trials " +
-        std::to_string(job.first_trial) + "+" + std::to_string(job.count) + ": " + given_up.error);
+    log("job failed for good after " + std::to_string(given_up.attempts) +
+        " attempts, experiment " + std::to_string(job.experiment_id) + " point " +
+        std::to_string(job.point) + " trials " + std::to_string(job.first_trial) + "+" +
+        std::to_string(job.count) + ": " + given_up.error);
     Experiment* experiment = find_experiment(job.experiment_id);
     if (!experiment) return;
     try {
-      store_.record_failed_job(job.experiment_id, job.point, job.first_trial, job.count, given_up.error);
+      store_.record_failed_job(job.experiment_id, job.point, job.first_trial, job.count,
+                               given_up.error);
     } catch (const std::exception& store_error) {
       log(std::string("cannot record the failed job: ") + store_error.what());
     }
@@ -519,7 +548,8 @@ class Coordinator {
   }
 
   void handle_result(const JobResult& result, std::uint64_t sender) {
-    if (result.coordinator_id != coordinator_id_) return;  // for an earlier coordinator: stale, not suspect
+    if (result.coordinator_id != coordinator_id_)
+      return;  // for an earlier coordinator: stale, not suspect
     ResultClaim claim;
     claim.assignment_id = result.assignment_id;
     claim.nonce = result.nonce;
@@ -530,7 +560,8 @@ class Coordinator {
     const Verdict verdict = scheduler_.settle(claim, settled);
     if (verdict != Verdict::accepted) {
       if (verdict != Verdict::unknown) {
-        refusals_.refused(to_string(verdict), "a result for assignment " + std::to_string(result.assignment_id) +
+        refusals_.refused(to_string(verdict), "a result for assignment " +
+                                                  std::to_string(result.assignment_id) +
                                                   " claiming worker " + result.worker_name);
       } else {
         ++stale_;  // retired, cancelled, or re-placed after its worker was lost
@@ -543,7 +574,8 @@ class Coordinator {
 
     std::string error = result.ok ? "" : result.error;
     if (result.ok && result.core_version != core_version_) {
-      error = "result computed by core " + result.core_version + ", coordinator has " + core_version_;
+      error =
+          "result computed by core " + result.core_version + ", coordinator has " + core_version_;
     }
     const bool stability = experiment->spec.kind == spec::ExperimentKind::stability;
     const protocol::JobKind expected =
@@ -574,10 +606,11 @@ class Coordinator {
       if (auto given_up = scheduler_.job_failed(std::move(settled), result.worker_id, error)) {
         give_up(*given_up);
       } else {
-        log("job failed on " + result.worker_name + " (attempt " + std::to_string(attempt) + " of " +
-            std::to_string(options_.scheduling.max_attempts) + "), experiment " + std::to_string(job.experiment_id) +
-            " point " + std::to_string(job.point) + " trials " + std::to_string(job.first_trial) + "+" +
-            std::to_string(job.count) + ": " + error + "; retrying");
+        log("job failed on " + result.worker_name + " (attempt " + std::to_string(attempt) +
+            " of " + std::to_string(options_.scheduling.max_attempts) + "), experiment " +
+            std::to_string(job.experiment_id) + " point " + std::to_string(job.point) + " trials " +
+            std::to_string(job.first_trial) + "+" + std::to_string(job.count) + ": " + error +
+            "; retrying");
       }
       return;
     }
@@ -608,7 +641,8 @@ class Coordinator {
       rows.push_back(std::move(row));
     }
     if (!rows.empty()) {
-      scheduler_.record_trial_seconds(job.experiment_id, job.point, seconds / static_cast<double>(rows.size()));
+      scheduler_.record_trial_seconds(job.experiment_id, job.point,
+                                      seconds / static_cast<double>(rows.size()));
     }
     buffer_.add_trials(job.experiment_id, std::move(rows), now);
   }
@@ -619,8 +653,8 @@ class Coordinator {
       if (!experiment) continue;
       experiment->trials_stored += flushed.stored;
       if (flushed.failure) {
-        fail_experiment(*experiment, "storing " + std::to_string(flushed.attempted) + " results failed: " +
-                                         *flushed.failure);
+        fail_experiment(*experiment, "storing " + std::to_string(flushed.attempted) +
+                                         " results failed: " + *flushed.failure);
       }
     }
   }
@@ -637,7 +671,8 @@ class Coordinator {
       if (!received.message) continue;
       const Request& request = *received.message;
       // A client repeats a request it got no reply to: answer it again, do not redo it.
-      if (auto done = replies_by_request_.find(request.request_id); done != replies_by_request_.end()) {
+      if (auto done = replies_by_request_.find(request.request_id);
+          done != replies_by_request_.end()) {
         send_reply(done->second);
         continue;
       }
@@ -654,11 +689,20 @@ class Coordinator {
       reply.coordinator_id = coordinator_id_;
       try {
         switch (request.kind) {
-          case RequestKind::submit: break;
-          case RequestKind::cancel: reply.text = cancel(request.experiment_id); break;
-          case RequestKind::resume: reply.text = resume(request.experiment_id); break;
-          case RequestKind::status: reply.text = status(request.experiment_id); break;
-          case RequestKind::workers: reply.text = workers(); break;
+          case RequestKind::submit:
+            break;
+          case RequestKind::cancel:
+            reply.text = cancel(request.experiment_id);
+            break;
+          case RequestKind::resume:
+            reply.text = resume(request.experiment_id);
+            break;
+          case RequestKind::status:
+            reply.text = status(request.experiment_id);
+            break;
+          case RequestKind::workers:
+            reply.text = workers();
+            break;
         }
       } catch (const std::invalid_argument& error) {  // bad arguments
         reply.status = ReplyStatus::invalid;
@@ -683,9 +727,10 @@ class Coordinator {
       reply.coordinator_id = coordinator_id_;
       json ids = json::array();
       for (auto& [id, experiment] : finished.experiments) {
-        log("experiment " + std::to_string(id) + " (" + experiment.name + "): " +
-            std::to_string(experiment.point_count()) + " points x " + std::to_string(experiment.trials_per_point) +
-            " trials, jobs of up to " + std::to_string(job_size_for(experiment)) + " trials");
+        log("experiment " + std::to_string(id) + " (" + experiment.name +
+            "): " + std::to_string(experiment.point_count()) + " points x " +
+            std::to_string(experiment.trials_per_point) + " trials, jobs of up to " +
+            std::to_string(job_size_for(experiment)) + " trials");
         add_experiment(id, std::move(experiment), 0);
         ids.push_back(id);
       }
@@ -695,7 +740,8 @@ class Coordinator {
         if (!ids.empty()) reply.message += " (experiments " + ids.dump() + " were stored and run)";
       }
       reply.text = json{{"experiments", ids}}.dump();
-      log("request " + reply.request_id + ": " + (reply.status == ReplyStatus::ok ? reply.text : reply.message));
+      log("request " + reply.request_id + ": " +
+          (reply.status == ReplyStatus::ok ? reply.text : reply.message));
       remember_reply(reply);
       send_reply(reply);
     }
@@ -723,9 +769,10 @@ class Coordinator {
     if (!experiment || experiment->failure) {
       const auto row = store_.experiment(id);
       if (!row) throw std::invalid_argument("no experiment " + std::to_string(id));
-      throw std::invalid_argument("experiment " + std::to_string(id) + " is " +
-                                  std::string(storage::to_string(experiment ? ExperimentStatus::failed : row->status)) +
-                                  ", not running");
+      throw std::invalid_argument(
+          "experiment " + std::to_string(id) + " is " +
+          std::string(storage::to_string(experiment ? ExperimentStatus::failed : row->status)) +
+          ", not running");
     }
     flush();
     scheduler_.drop_experiment(id);
@@ -750,10 +797,14 @@ class Coordinator {
       throw std::invalid_argument("experiment " + std::to_string(id) + " was never accepted");
     }
     experiments_.erase(id);
-    store_.set_status(id, ExperimentStatus::queued);  // throws if the disk is still full: say so, change nothing
+    store_.set_status(
+        id, ExperimentStatus::queued);  // throws if the disk is still full: say so, change nothing
     auto stored = *store_.experiment(id);
     start_experiment(stored);
-    return json{{"resumed", id}, {"trials_stored", stored.trials_done}, {"trials_total", stored.trials_total}}.dump();
+    return json{{"resumed", id},
+                {"trials_stored", stored.trials_done},
+                {"trials_total", stored.trials_total}}
+        .dump();
   }
 
   std::string status(std::int64_t id) {
@@ -830,18 +881,19 @@ class Coordinator {
       }
       const auto link = workers_.find(worker.worker_id);
       const std::string host = worker.name.substr(0, worker.name.rfind(':'));
-      list.push_back({{"id", worker.worker_id},
-                      {"name", worker.name},
-                      {"host", host},
-                      {"slots", worker.slots},
-                      {"blocked_slots", worker.blocked_slots},
-                      {"jobs_done", worker.jobs_done},
-                      {"trials_executed", link != workers_.end() ? link->second.status.trials_executed : 0},
-                      {"deadlines_missed", worker.deadlines_missed},
-                      {"state", worker.blocked_slots > 0 && worker.state == WorkerState::active
-                                    ? "blocked"
-                                    : to_string(worker.state)},
-                      {"current", current}});
+      list.push_back(
+          {{"id", worker.worker_id},
+           {"name", worker.name},
+           {"host", host},
+           {"slots", worker.slots},
+           {"blocked_slots", worker.blocked_slots},
+           {"jobs_done", worker.jobs_done},
+           {"trials_executed", link != workers_.end() ? link->second.status.trials_executed : 0},
+           {"deadlines_missed", worker.deadlines_missed},
+           {"state", worker.blocked_slots > 0 && worker.state == WorkerState::active
+                         ? "blocked"
+                         : to_string(worker.state)},
+           {"current", current}});
     }
     return json{{"coordinator", coordinator_id_}, {"workers", list}}.dump();
   }

@@ -7,7 +7,8 @@
 
 namespace bikeofc::coordinator {
 
-ExperimentIntake::ExperimentIntake(std::string database_path, spec::SpecLimits limits, std::string core_version)
+ExperimentIntake::ExperimentIntake(std::string database_path, spec::SpecLimits limits,
+                                   std::string core_version)
     : database_path_(std::move(database_path)),
       limits_(limits),
       core_version_(std::move(core_version)),
@@ -62,7 +63,8 @@ void ExperimentIntake::run() {
   }
 }
 
-ExperimentIntake::Finished ExperimentIntake::accept(const std::string& request_id, const std::string& text) {
+ExperimentIntake::Finished ExperimentIntake::accept(const std::string& request_id,
+                                                    const std::string& text) {
   Finished finished;
   finished.request_id = request_id;
   std::vector<spec::ExperimentSpec> experiments;

@@ -27,17 +27,20 @@ std::int64_t job_size_for(const spec::ExperimentSpec& experiment) {
   std::int64_t size = experiment.job_size;
   if (size <= 0) {
     size = static_cast<std::int64_t>(target_job_seconds / estimated_trial_seconds(experiment));
-    const std::int64_t spread = (experiment.trials_total() + min_jobs_per_experiment - 1) / min_jobs_per_experiment;
+    const std::int64_t spread =
+        (experiment.trials_total() + min_jobs_per_experiment - 1) / min_jobs_per_experiment;
     size = std::min(size, std::max<std::int64_t>(spread, 1));
   }
-  size = std::clamp<std::int64_t>(size, 1, std::min<std::int64_t>(trials_per_point, protocol::max_job_trials));
+  size = std::clamp<std::int64_t>(
+      size, 1, std::min<std::int64_t>(trials_per_point, protocol::max_job_trials));
   // Even out: ceil(T / ceil(T / size)) gives the same number of jobs, of nearly equal size.
   const std::int64_t jobs = (trials_per_point + size - 1) / size;
   return (trials_per_point + jobs - 1) / jobs;
 }
 
-std::vector<Job> plan_point_jobs(std::int64_t experiment_id, std::int64_t point_begin, std::int64_t point_end,
-                                 std::int64_t trials_per_point, std::int64_t size,
+std::vector<Job> plan_point_jobs(std::int64_t experiment_id, std::int64_t point_begin,
+                                 std::int64_t point_end, std::int64_t trials_per_point,
+                                 std::int64_t size,
                                  const std::vector<std::pair<std::int64_t, std::int64_t>>& stored) {
   std::vector<Job> jobs;
   auto next_stored = stored.begin();
@@ -47,16 +50,21 @@ std::vector<Job> plan_point_jobs(std::int64_t experiment_id, std::int64_t point_
       const std::int64_t end = std::min(start + size, trials_per_point);
       std::int64_t run_start = start;
       for (std::int64_t trial = start; trial < end; ++trial) {
-        while (next_stored != stored.end() && *next_stored < std::make_pair(point, trial)) ++next_stored;
-        const bool is_stored = next_stored != stored.end() && *next_stored == std::make_pair(point, trial);
+        while (next_stored != stored.end() && *next_stored < std::make_pair(point, trial))
+          ++next_stored;
+        const bool is_stored =
+            next_stored != stored.end() && *next_stored == std::make_pair(point, trial);
         if (is_stored) {
           if (trial > run_start) {
-            jobs.push_back({experiment_id, point, run_start, static_cast<std::int32_t>(trial - run_start)});
+            jobs.push_back(
+                {experiment_id, point, run_start, static_cast<std::int32_t>(trial - run_start)});
           }
           run_start = trial + 1;
         }
       }
-      if (end > run_start) jobs.push_back({experiment_id, point, run_start, static_cast<std::int32_t>(end - run_start)});
+      if (end > run_start)
+        jobs.push_back(
+            {experiment_id, point, run_start, static_cast<std::int32_t>(end - run_start)});
     }
   }
   return jobs;
@@ -68,8 +76,8 @@ std::vector<Job> plan_jobs(const spec::ExperimentSpec& experiment, std::int64_t 
                          job_size_for(experiment), stored);
 }
 
-JobCursor::JobCursor(std::int64_t experiment_id, std::int64_t point_count, std::int64_t trials_per_point,
-                     std::int64_t job_size, StoredKeys stored_keys)
+JobCursor::JobCursor(std::int64_t experiment_id, std::int64_t point_count,
+                     std::int64_t trials_per_point, std::int64_t job_size, StoredKeys stored_keys)
     : experiment_id_(experiment_id),
       point_count_(point_count),
       trials_per_point_(trials_per_point),
@@ -83,8 +91,8 @@ std::vector<Job> JobCursor::next(std::size_t max) {
       if (next_point_ >= point_count_) break;
       // Enough points for about `max` jobs, at least one point.
       const std::int64_t jobs_per_point = (trials_per_point_ + job_size_ - 1) / job_size_;
-      const std::int64_t points =
-          std::clamp<std::int64_t>(static_cast<std::int64_t>(max) / std::max<std::int64_t>(jobs_per_point, 1), 1, 4096);
+      const std::int64_t points = std::clamp<std::int64_t>(
+          static_cast<std::int64_t>(max) / std::max<std::int64_t>(jobs_per_point, 1), 1, 4096);
       const std::int64_t end = std::min(point_count_, next_point_ + points);
       buffered_ = plan_point_jobs(experiment_id_, next_point_, end, trials_per_point_, job_size_,
                                   stored_keys_(next_point_, end));

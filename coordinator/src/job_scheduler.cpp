@@ -10,7 +10,8 @@ double seconds_between(SchedulerClock::time_point from, SchedulerClock::time_poi
 }
 
 SchedulerClock::time_point after(SchedulerClock::time_point start, double seconds) {
-  return start + std::chrono::duration_cast<SchedulerClock::duration>(std::chrono::duration<double>(seconds));
+  return start + std::chrono::duration_cast<SchedulerClock::duration>(
+                     std::chrono::duration<double>(seconds));
 }
 
 // Measured per-point trial times kept at most: points far behind the sweep's front are
@@ -21,19 +22,26 @@ constexpr std::size_t max_points_remembered = 4096;
 
 const char* to_string(Verdict verdict) {
   switch (verdict) {
-    case Verdict::accepted: return "accepted";
-    case Verdict::unknown: return "no such assignment outstanding";
-    case Verdict::wrong_worker: return "not from the worker it was assigned to";
-    case Verdict::wrong_nonce: return "wrong nonce";
-    case Verdict::mismatched_job: return "trials other than the assignment's";
+    case Verdict::accepted:
+      return "accepted";
+    case Verdict::unknown:
+      return "no such assignment outstanding";
+    case Verdict::wrong_worker:
+      return "not from the worker it was assigned to";
+    case Verdict::wrong_nonce:
+      return "wrong nonce";
+    case Verdict::mismatched_job:
+      return "trials other than the assignment's";
   }
   return "?";
 }
 
 const char* to_string(WorkerState state) {
   switch (state) {
-    case WorkerState::active: return "active";
-    case WorkerState::quarantined: return "quarantined";
+    case WorkerState::active:
+      return "active";
+    case WorkerState::quarantined:
+      return "quarantined";
   }
   return "?";
 }
@@ -43,8 +51,8 @@ JobScheduler::JobScheduler(const SchedulerOptions& options, std::uint64_t nonce_
 
 // ---- workers ----------------------------------------------------------------------------
 
-void JobScheduler::add_worker(const std::string& worker_id, const std::string& name, std::int32_t slots,
-                              std::uint64_t sender) {
+void JobScheduler::add_worker(const std::string& worker_id, const std::string& name,
+                              std::int32_t slots, std::uint64_t sender) {
   auto [it, is_new] = workers_.try_emplace(worker_id);
   WorkerRecord& worker = it->second;
   if (is_new) {
@@ -56,7 +64,9 @@ void JobScheduler::add_worker(const std::string& worker_id, const std::string& n
   }
 }
 
-bool JobScheduler::has_worker(const std::string& worker_id) const { return workers_.contains(worker_id); }
+bool JobScheduler::has_worker(const std::string& worker_id) const {
+  return workers_.contains(worker_id);
+}
 
 std::size_t JobScheduler::remove_worker(const std::string& worker_id) {
   auto worker = workers_.find(worker_id);
@@ -90,7 +100,8 @@ void JobScheduler::report_progress(const std::string& worker_id,
     outstanding.trials_done = std::min(entry.trials_done, outstanding.placement.job.count);
     const auto left = outstanding.placement.job.count - outstanding.trials_done;
     outstanding.deadline =
-        std::max(outstanding.deadline, after(now, allowance_seconds(outstanding.placement.job, std::max(left, 1))));
+        std::max(outstanding.deadline,
+                 after(now, allowance_seconds(outstanding.placement.job, std::max(left, 1))));
   }
   // A retired placement the worker no longer runs will never be answered: free its slot.
   for (std::size_t slot = 0; slot < record.slots.size(); ++slot) {
@@ -111,7 +122,8 @@ void JobScheduler::enqueue(const std::vector<Job>& jobs, double estimated_trial_
 }
 
 void JobScheduler::drop_experiment(std::int64_t experiment_id) {
-  std::erase_if(queue_, [&](const QueuedJob& queued) { return queued.job.experiment_id == experiment_id; });
+  std::erase_if(queue_,
+                [&](const QueuedJob& queued) { return queued.job.experiment_id == experiment_id; });
   for (auto it = outstanding_.begin(); it != outstanding_.end();) {
     if (it->second.placement.job.experiment_id != experiment_id) {
       ++it;
@@ -125,12 +137,14 @@ void JobScheduler::drop_experiment(std::int64_t experiment_id) {
   }
   estimated_seconds_.erase(experiment_id);
   measured_seconds_.erase(experiment_id);
-  std::erase_if(point_seconds_, [&](const auto& entry) { return entry.first.first == experiment_id; });
+  std::erase_if(point_seconds_,
+                [&](const auto& entry) { return entry.first.first == experiment_id; });
 }
 
 std::int64_t JobScheduler::queued_jobs(std::int64_t experiment_id) const {
-  return std::count_if(queue_.begin(), queue_.end(),
-                       [&](const QueuedJob& queued) { return queued.job.experiment_id == experiment_id; });
+  return std::count_if(queue_.begin(), queue_.end(), [&](const QueuedJob& queued) {
+    return queued.job.experiment_id == experiment_id;
+  });
 }
 
 std::int64_t JobScheduler::outstanding_jobs(std::int64_t experiment_id) const {
@@ -141,19 +155,21 @@ std::int64_t JobScheduler::outstanding_jobs(std::int64_t experiment_id) const {
 
 /// The first queued job that has not failed on `worker_id`, else the first that has
 /// failed on every active worker (then any worker will do).
-std::deque<JobScheduler::QueuedJob>::iterator JobScheduler::choose_job(const std::string& worker_id) {
+std::deque<JobScheduler::QueuedJob>::iterator JobScheduler::choose_job(
+    const std::string& worker_id) {
   for (auto it = queue_.begin(); it != queue_.end(); ++it) {
     if (!it->failed_on.contains(worker_id)) return it;
-    const bool failed_everywhere = std::all_of(workers_.begin(), workers_.end(), [&](const auto& entry) {
-      return entry.second.state != WorkerState::active || it->failed_on.contains(entry.first);
-    });
+    const bool failed_everywhere =
+        std::all_of(workers_.begin(), workers_.end(), [&](const auto& entry) {
+          return entry.second.state != WorkerState::active || it->failed_on.contains(entry.first);
+        });
     if (failed_everywhere) return it;
   }
   return queue_.end();
 }
 
-std::vector<Placement> JobScheduler::place(SchedulerClock::time_point now,
-                                           const std::function<bool(const std::string&)>& can_send) {
+std::vector<Placement> JobScheduler::place(
+    SchedulerClock::time_point now, const std::function<bool(const std::string&)>& can_send) {
   std::vector<Placement> placements;
   for (auto& [worker_id, worker] : workers_) {
     if (queue_.empty()) break;
@@ -214,7 +230,8 @@ Verdict JobScheduler::settle(const ResultClaim& claim, ScheduledJob& settled) {
   }
   const Placement& placement = placed->second.placement;
   auto worker = workers_.find(placement.worker_id);
-  if (claim.worker_id != placement.worker_id || worker == workers_.end() || worker->second.sender != claim.sender) {
+  if (claim.worker_id != placement.worker_id || worker == workers_.end() ||
+      worker->second.sender != claim.sender) {
     return Verdict::wrong_worker;
   }
   if (claim.nonce != placement.nonce) return Verdict::wrong_nonce;
@@ -243,7 +260,8 @@ std::optional<GivenUp> JobScheduler::job_failed(ScheduledJob settled, const std:
   return GivenUp{settled.job, settled.attempts, error};
 }
 
-void JobScheduler::record_trial_seconds(std::int64_t experiment_id, std::int64_t point, double seconds_per_trial) {
+void JobScheduler::record_trial_seconds(std::int64_t experiment_id, std::int64_t point,
+                                        double seconds_per_trial) {
   if (!(seconds_per_trial >= 0.0)) return;
   auto [measured, is_new] = measured_seconds_.try_emplace(experiment_id, seconds_per_trial);
   if (!is_new) measured->second = 0.8 * measured->second + 0.2 * seconds_per_trial;
@@ -254,13 +272,16 @@ void JobScheduler::record_trial_seconds(std::int64_t experiment_id, std::int64_t
 // ---- deadlines --------------------------------------------------------------------------
 
 double JobScheduler::seconds_per_trial(const Job& job) const {
-  if (auto point = point_seconds_.find({job.experiment_id, job.point}); point != point_seconds_.end()) {
+  if (auto point = point_seconds_.find({job.experiment_id, job.point});
+      point != point_seconds_.end()) {
     return point->second;
   }
-  if (auto measured = measured_seconds_.find(job.experiment_id); measured != measured_seconds_.end()) {
+  if (auto measured = measured_seconds_.find(job.experiment_id);
+      measured != measured_seconds_.end()) {
     return measured->second;
   }
-  if (auto estimated = estimated_seconds_.find(job.experiment_id); estimated != estimated_seconds_.end()) {
+  if (auto estimated = estimated_seconds_.find(job.experiment_id);
+      estimated != estimated_seconds_.end()) {
     return estimated->second;
   }
   return 1e-3;
@@ -290,7 +311,8 @@ std::vector<Expiry> JobScheduler::expire(SchedulerClock::time_point now) {
       record.retired.insert(outstanding.placement.assignment_id);
       ++record.deadlines_missed;
       ++record.missed_in_a_row;
-      if (record.state == WorkerState::active && record.missed_in_a_row >= options_.deadlines.quarantine_after) {
+      if (record.state == WorkerState::active &&
+          record.missed_in_a_row >= options_.deadlines.quarantine_after) {
         record.state = WorkerState::quarantined;
         expiry.quarantined = true;
       }
@@ -298,8 +320,9 @@ std::vector<Expiry> JobScheduler::expire(SchedulerClock::time_point now) {
     QueuedJob queued = std::move(outstanding.queued);
     ++queued.attempts;
     queued.failed_on.insert(outstanding.placement.worker_id);
-    queued.last_error = "no result or progress within its deadline on " +
-                        (worker != workers_.end() ? worker->second.name : outstanding.placement.worker_id);
+    queued.last_error =
+        "no result or progress within its deadline on " +
+        (worker != workers_.end() ? worker->second.name : outstanding.placement.worker_id);
     if (queued.attempts >= options_.max_attempts) {
       expiry.given_up = GivenUp{queued.job, queued.attempts, queued.last_error};
     } else {
@@ -330,8 +353,9 @@ std::vector<WorkerView> JobScheduler::workers(SchedulerClock::time_point now) co
     view.worker_id = worker_id;
     view.name = record.name;
     view.slots = static_cast<std::int32_t>(record.slots.size());
-    view.blocked_slots = static_cast<std::int32_t>(std::count_if(
-        record.slots.begin(), record.slots.end(), [&](const auto& slot) { return slot && record.retired.contains(*slot); }));
+    view.blocked_slots = static_cast<std::int32_t>(
+        std::count_if(record.slots.begin(), record.slots.end(),
+                      [&](const auto& slot) { return slot && record.retired.contains(*slot); }));
     view.jobs_done = record.jobs_done;
     view.deadlines_missed = record.deadlines_missed;
     view.state = record.state;
@@ -360,9 +384,9 @@ std::int64_t JobScheduler::blocked_slots() const {
 }
 
 std::size_t JobScheduler::active_workers() const {
-  return static_cast<std::size_t>(std::count_if(workers_.begin(), workers_.end(), [](const auto& entry) {
-    return entry.second.state == WorkerState::active;
-  }));
+  return static_cast<std::size_t>(
+      std::count_if(workers_.begin(), workers_.end(),
+                    [](const auto& entry) { return entry.second.state == WorkerState::active; }));
 }
 
 std::size_t JobScheduler::quarantined_workers() const { return workers_.size() - active_workers(); }
@@ -371,7 +395,8 @@ std::size_t JobScheduler::quarantined_workers() const { return workers_.size() -
 
 void JobScheduler::requeue_front(QueuedJob queued) { queue_.push_front(std::move(queued)); }
 
-void JobScheduler::release_slot(WorkerRecord& worker, std::int32_t slot, std::uint64_t assignment_id) {
+void JobScheduler::release_slot(WorkerRecord& worker, std::int32_t slot,
+                                std::uint64_t assignment_id) {
   worker.retired.erase(assignment_id);
   if (slot >= 0 && static_cast<std::size_t>(slot) < worker.slots.size() &&
       worker.slots[static_cast<std::size_t>(slot)] == assignment_id) {

@@ -13,21 +13,25 @@ void ResultBuffer::add_trials(std::int64_t experiment_id, std::vector<storage::S
   if (!oldest_) oldest_ = now;
   waiting_rows_ += rows.size();
   auto& trials = waiting_[experiment_id].trials;
-  trials.insert(trials.end(), std::make_move_iterator(rows.begin()), std::make_move_iterator(rows.end()));
+  trials.insert(trials.end(), std::make_move_iterator(rows.begin()),
+                std::make_move_iterator(rows.end()));
 }
 
-void ResultBuffer::add_stability(std::int64_t experiment_id, std::vector<storage::StoredStability> rows,
+void ResultBuffer::add_stability(std::int64_t experiment_id,
+                                 std::vector<storage::StoredStability> rows,
                                  Clock::time_point now) {
   if (rows.empty()) return;
   if (!oldest_) oldest_ = now;
   waiting_rows_ += rows.size();
   auto& stability = waiting_[experiment_id].stability;
-  stability.insert(stability.end(), std::make_move_iterator(rows.begin()), std::make_move_iterator(rows.end()));
+  stability.insert(stability.end(), std::make_move_iterator(rows.begin()),
+                   std::make_move_iterator(rows.end()));
 }
 
 bool ResultBuffer::due(Clock::time_point now) const {
   if (waiting_rows_ == 0) return false;
-  return waiting_rows_ >= flush_rows_ || std::chrono::duration<double>(now - *oldest_).count() >= flush_seconds_;
+  return waiting_rows_ >= flush_rows_ ||
+         std::chrono::duration<double>(now - *oldest_).count() >= flush_seconds_;
 }
 
 std::vector<FlushResult> ResultBuffer::flush() {

@@ -14,20 +14,26 @@ std::string field(const char* name, double value, const char* rule) {
 
 }  // namespace
 
-std::optional<std::string> implausible_trial(const protocol::TrialOutcome& outcome, const core::PointSpec& point) {
+std::optional<std::string> implausible_trial(const protocol::TrialOutcome& outcome,
+                                             const core::PointSpec& point) {
   const core::TrialResult& r = outcome.result;
   const double h = point.trial.control_interval();
   const auto intervals = static_cast<std::int64_t>(std::llround(point.trial.duration / h));
-  if (!non_negative(r.rms_cog_lean)) return field("rms_cog_lean", r.rms_cog_lean, "must be finite and >= 0");
+  if (!non_negative(r.rms_cog_lean))
+    return field("rms_cog_lean", r.rms_cog_lean, "must be finite and >= 0");
   if (!non_negative(r.rms_steer)) return field("rms_steer", r.rms_steer, "must be finite and >= 0");
-  if (!non_negative(r.rms_upper_lean)) return field("rms_upper_lean", r.rms_upper_lean, "must be finite and >= 0");
-  if (!non_negative(r.max_curvature)) return field("max_curvature", r.max_curvature, "must be finite and >= 0");
-  if (!non_negative(r.max_steer_rate)) return field("max_steer_rate", r.max_steer_rate, "must be finite and >= 0");
+  if (!non_negative(r.rms_upper_lean))
+    return field("rms_upper_lean", r.rms_upper_lean, "must be finite and >= 0");
+  if (!non_negative(r.max_curvature))
+    return field("max_curvature", r.max_curvature, "must be finite and >= 0");
+  if (!non_negative(r.max_steer_rate))
+    return field("max_steer_rate", r.max_steer_rate, "must be finite and >= 0");
   if (!non_negative(outcome.run_seconds) || outcome.run_seconds > 86400.0) {
     return field("run_seconds", outcome.run_seconds, "must be in [0, 86400]");
   }
   if (r.intervals < 1 || r.intervals > intervals) {
-    return "intervals = " + std::to_string(r.intervals) + ": must be in [1, " + std::to_string(intervals) + "]";
+    return "intervals = " + std::to_string(r.intervals) + ": must be in [1, " +
+           std::to_string(intervals) + "]";
   }
   if (r.fell && !r.skid) return std::string("fell without skid: a fall counts as a skid");
   if (!r.skid) {
@@ -37,7 +43,8 @@ std::optional<std::string> implausible_trial(const protocol::TrialOutcome& outco
              std::to_string(intervals);
     }
     if (r.max_curvature > point.trial.max_curvature) {
-      return field("max_curvature", r.max_curvature, "above the skid threshold in a trial without skid");
+      return field("max_curvature", r.max_curvature,
+                   "above the skid threshold in a trial without skid");
     }
   } else if (!r.skid_time) {
     return std::string("skid_time absent: a skid has a time");
@@ -50,7 +57,8 @@ std::optional<std::string> implausible_trial(const protocol::TrialOutcome& outco
       return field("rms_steer", r.rms_steer, "above max_steer_angle in a trial that did not fall");
     }
     constexpr double full_turn = 2.0 * std::numbers::pi;
-    if (r.rms_cog_lean >= full_turn) return field("rms_cog_lean", r.rms_cog_lean, "must be < 2 pi without a fall");
+    if (r.rms_cog_lean >= full_turn)
+      return field("rms_cog_lean", r.rms_cog_lean, "must be < 2 pi without a fall");
     if (r.rms_upper_lean >= full_turn) {
       return field("rms_upper_lean", r.rms_upper_lean, "must be < 2 pi without a fall");
     }
@@ -64,10 +72,12 @@ std::optional<std::string> implausible_stability(const protocol::StabilityOutcom
   if (!non_negative(s.sampled.spectral_radius)) {
     return field("spectral_radius", s.sampled.spectral_radius, "must be finite and >= 0");
   }
-  if (s.sampled.dimension < 1) return "dimension = " + std::to_string(s.sampled.dimension) + ": must be >= 1";
+  if (s.sampled.dimension < 1)
+    return "dimension = " + std::to_string(s.sampled.dimension) + ": must be >= 1";
   const double h = point.trial.control_interval();
   if (!(std::abs(s.sampled.control_interval - h) <= 1e-12 * h)) {
-    return field("control_interval", s.sampled.control_interval, "must be the point's control interval 2 dt");
+    return field("control_interval", s.sampled.control_interval,
+                 "must be the point's control interval 2 dt");
   }
   if (const auto& c = s.continuous) {
     if (!std::isfinite(c->spectral_abscissa))

@@ -1,8 +1,7 @@
 #include "bikeofc/core/bdp_model.hpp"
 
-#include <cmath>
-
 #include <Eigen/LU>
+#include <cmath>
 
 #include "bikeofc/core/sdp_model.hpp"
 

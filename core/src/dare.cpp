@@ -5,11 +5,12 @@
 // G. Hewer, "An iterative technique for the computation of the steady state gains for the
 // discrete optimal regulator", IEEE Trans. Automatic Control 16 (1971).
 
+#include "bikeofc/core/dare.hpp"
+
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
-
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -18,7 +19,6 @@
 #include <string>
 
 #include "bikeofc/core/check.hpp"
-#include "bikeofc/core/dare.hpp"
 
 namespace bikeofc::core {
 namespace {
@@ -60,15 +60,18 @@ void require_symmetric(const MatrixXd& M, const char* name) {
 void validate(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q, const MatrixXd& R) {
   // Dimensions are the caller's invariant (its matrices have fixed shapes); the values are
   // what may be wrong with a problem, and are reported as invalid_argument below.
-  BIKEOFC_CHECK(A.rows() != 0 && A.rows() == A.cols(), "solve_dare: A is " + shape(A) + ": must be square, n >= 1");
+  BIKEOFC_CHECK(A.rows() != 0 && A.rows() == A.cols(),
+                "solve_dare: A is " + shape(A) + ": must be square, n >= 1");
   const Eigen::Index n = A.rows();
-  BIKEOFC_CHECK(B.rows() == n && B.cols() != 0, "solve_dare: B is " + shape(B) + ": must be " + std::to_string(n) +
-                                                    "xm with m >= 1 (A is " + shape(A) + ")");
+  BIKEOFC_CHECK(B.rows() == n && B.cols() != 0, "solve_dare: B is " + shape(B) + ": must be " +
+                                                    std::to_string(n) + "xm with m >= 1 (A is " +
+                                                    shape(A) + ")");
   const Eigen::Index m = B.cols();
-  BIKEOFC_CHECK(Q.rows() == n && Q.cols() == n, "solve_dare: Q is " + shape(Q) + ": must be " + shape(A) + " like A");
-  BIKEOFC_CHECK(R.rows() == m && R.cols() == m, "solve_dare: R is " + shape(R) + ": must be " + std::to_string(m) +
-                                                    "x" + std::to_string(m) + " (B has m = " + std::to_string(m) +
-                                                    " columns)");
+  BIKEOFC_CHECK(Q.rows() == n && Q.cols() == n,
+                "solve_dare: Q is " + shape(Q) + ": must be " + shape(A) + " like A");
+  BIKEOFC_CHECK(R.rows() == m && R.cols() == m,
+                "solve_dare: R is " + shape(R) + ": must be " + std::to_string(m) + "x" +
+                    std::to_string(m) + " (B has m = " + std::to_string(m) + " columns)");
   require_finite(A, "A");
   require_finite(B, "B");
   require_finite(Q, "Q");

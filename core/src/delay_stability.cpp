@@ -1,18 +1,17 @@
 // Linear stability of delayed closed loops (MODEL.md section 5; docs/DELAYS-DERIVATION.md).
 
-#include "bikeofc/core/check.hpp"
 #include "bikeofc/core/delay_stability.hpp"
 
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
 
-#include <Eigen/Eigenvalues>
-#include <Eigen/LU>
-#include <Eigen/SVD>
-
+#include "bikeofc/core/check.hpp"
 #include "bikeofc/core/discretisation.hpp"
 #include "bikeofc/core/linearisation.hpp"
 
@@ -30,7 +29,7 @@ struct LoopStep {
   bool predictive;  // DelayCompensation::predictive
   int n_m, n_s, n_c;
 
-  Eigen::Index y_offset(int age) const { return 12 + 6 * (age - 1); }  // y_{k-age}
+  Eigen::Index y_offset(int age) const { return 12 + 6 * (age - 1); }            // y_{k-age}
   Eigen::Index u_offset(int age) const { return 12 + 6 * n_s + 2 * (age - 1); }  // u_{k-age}
   Eigen::Index dimension() const { return 12 + 6 * n_s + 2 * n_c; }
 
@@ -43,8 +42,11 @@ struct LoopStep {
     const StateVector y_now = x;  // C = I, no noise
     const StateVector y = n_s == 0 ? y_now : StateVector(s.segment<6>(y_offset(n_s)));
     const int total_delay = n_s + n_m;
-    const int horizon = !predictive || total_delay == 0 ? 0 : predictor ? total_delay - 1 : total_delay;
-    const Eigen::Vector2d model_input = predictive && total_delay > 0 ? command(horizon + 1) : command(1);
+    const int horizon = !predictive || total_delay == 0 ? 0
+                        : predictor                     ? total_delay - 1
+                                                        : total_delay;
+    const Eigen::Vector2d model_input =
+        predictive && total_delay > 0 ? command(horizon + 1) : command(1);
     if (predictor) {
       xhat = d.Ah * xhat + d.Bh * model_input + d.kalman_gain * (y - xhat);
     } else {
@@ -60,10 +62,12 @@ struct LoopStep {
     next.segment<6>(6) = xhat;
     if (n_s > 0) {
       next.segment<6>(y_offset(1)) = y_now;
-      for (int age = 2; age <= n_s; ++age) next.segment<6>(y_offset(age)) = s.segment<6>(y_offset(age - 1));
+      for (int age = 2; age <= n_s; ++age)
+        next.segment<6>(y_offset(age)) = s.segment<6>(y_offset(age - 1));
     }
     next.segment<2>(u_offset(1)) = u;
-    for (int age = 2; age <= n_c; ++age) next.segment<2>(u_offset(age)) = s.segment<2>(u_offset(age - 1));
+    for (int age = 2; age <= n_c; ++age)
+      next.segment<2>(u_offset(age)) = s.segment<2>(u_offset(age - 1));
     return next;
   }
 };
@@ -80,8 +84,9 @@ DelayedLoop delayed_closed_loop(const PointSpec& spec, const LqgDesign& design) 
   const int n_s = delay_intervals(controller.sensory_delay, h);
   const bool predictive = controller.delay_compensation == DelayCompensation::predictive;
   const int n_c = predictive ? n_s + n_m + 1 : std::max(n_m, 1);
-  const LoopStep step{discrete.Ah, discrete.Bh, design, controller.kalman_form == KalmanForm::predictor,
-                      predictive, n_m, n_s, n_c};
+  const LoopStep step{
+      discrete.Ah, discrete.Bh, design, controller.kalman_form == KalmanForm::predictor,
+      predictive,  n_m,         n_s,    n_c};
   // The map is linear, so its matrix is its action on the unit vectors.
   const Eigen::Index n = step.dimension();
   DelayedLoop loop{Eigen::MatrixXd(n, n), n_m, n_s, n_c};
@@ -137,7 +142,8 @@ Eigen::MatrixXd balanced(Eigen::MatrixXd a) {
 
 double spectral_radius(const Eigen::MatrixXd& matrix) {
   const Eigen::EigenSolver<Eigen::MatrixXd> solver(balanced(matrix), false);
-  if (solver.info() != Eigen::Success) throw std::runtime_error("eigenvalue iteration did not converge");
+  if (solver.info() != Eigen::Success)
+    throw std::runtime_error("eigenvalue iteration did not converge");
   return solver.eigenvalues().cwiseAbs().maxCoeff();
 }
 
@@ -155,7 +161,8 @@ PdRiderLinearModel pd_rider_linear_model(const PointSpec& spec) {
     out.B(i, 0) = sdp.A(lean[i], 0);
     out.B(i, 1) = sdp.B(lean[i], 1);
   }
-  const auto terms = pd_feedback_terms(spec.controller.rider, spec.controller.speed_fraction * spec.model.speed);
+  const auto terms =
+      pd_feedback_terms(spec.controller.rider, spec.controller.speed_fraction * spec.model.speed);
   for (std::size_t t = 0; t < terms.size(); ++t) {
     for (int j = 0; j < 4; ++j) out.gains[t].col(j) = terms[t].gain.col(lean[j]);
     out.delays[t] = terms[t].delay;
@@ -195,9 +202,11 @@ Eigen::MatrixXd pd_rider_discrete_loop(const PointSpec& spec) {
       loop.topLeftCorner(4, 4) += b * channel.c;  // X_{k+1} += b c X_k
       continue;
     }
-    loop.block(0, channel.offset + channel.age - 1, 4, 1) += b;  // the signal from age intervals ago
-    loop.block(channel.offset, 0, 1, 4) = channel.c;             // the line's newest entry: c X_k
-    for (int a = 2; a <= channel.age; ++a) loop(channel.offset + a - 1, channel.offset + a - 2) = 1.0;  // shift
+    loop.block(0, channel.offset + channel.age - 1, 4, 1) +=
+        b;                                            // the signal from age intervals ago
+    loop.block(channel.offset, 0, 1, 4) = channel.c;  // the line's newest entry: c X_k
+    for (int a = 2; a <= channel.age; ++a)
+      loop(channel.offset + a - 1, channel.offset + a - 2) = 1.0;  // shift
   }
   return loop;
 }
@@ -232,8 +241,12 @@ DiscreteStability discrete_stability(const PointSpec& spec) {
   const LqgDesign design = design_lqg(spec);
   const DelayedLoop loop = delayed_closed_loop(spec, design);
   const double radius = spectral_radius(loop.matrix);
-  return {radius, radius < 1.0, loop.motor_intervals, loop.sensory_intervals,
-          spec.trial.control_interval(), static_cast<int>(loop.matrix.rows())};
+  return {radius,
+          radius < 1.0,
+          loop.motor_intervals,
+          loop.sensory_intervals,
+          spec.trial.control_interval(),
+          static_cast<int>(loop.matrix.rows())};
 }
 
 // ---------------------------------------------------------------------------------------
@@ -250,7 +263,8 @@ void check_equation(const DelayEquation& equation, int nodes) {
   for (const DelayTerm& term : equation.terms) {
     BIKEOFC_CHECK(term.matrix.rows() == d && term.matrix.cols() == d,
                   "every delayed term's matrix must have the size of A0");
-    if (!term.matrix.allFinite()) throw std::invalid_argument("a delayed term's matrix has non-finite entries");
+    if (!term.matrix.allFinite())
+      throw std::invalid_argument("a delayed term's matrix has non-finite entries");
     if (!(std::isfinite(term.delay) && term.delay > 0)) {
       std::ostringstream message;
       message << "delay = " << term.delay << ": must be a finite positive number";
@@ -260,7 +274,8 @@ void check_equation(const DelayEquation& equation, int nodes) {
   BIKEOFC_CHECK(nodes >= 2, "nodes must be at least 2");
 }
 
-// Delta(s) = s I - A0 - sum_i A_i exp(-s tau_i) and its derivative I + sum_i tau_i A_i exp(-s tau_i).
+// Delta(s) = s I - A0 - sum_i A_i exp(-s tau_i) and its derivative I + sum_i tau_i A_i exp(-s
+// tau_i).
 void characteristic_matrix(const DelayEquation& equation, Complex s, ComplexMatrix& delta,
                            ComplexMatrix& derivative) {
   const Eigen::Index d = equation.A0.rows();
@@ -277,7 +292,8 @@ void characteristic_matrix(const DelayEquation& equation, Complex s, ComplexMatr
 // machine precision for a converged one.
 double relative_residual(const DelayEquation& equation, Complex s, const ComplexMatrix& delta) {
   double scale = std::abs(s) + equation.A0.norm();
-  for (const DelayTerm& term : equation.terms) scale += term.matrix.norm() * std::exp(-s.real() * term.delay);
+  for (const DelayTerm& term : equation.terms)
+    scale += term.matrix.norm() * std::exp(-s.real() * term.delay);
   const Eigen::JacobiSVD<ComplexMatrix> svd(delta);
   return svd.singularValues().minCoeff() / std::max(scale, 1e-300);
 }
@@ -314,8 +330,8 @@ CharacteristicRoots rightmost_roots(const DelayEquation& equation, int nodes, in
   if (tau_max == 0.0) {
     generator = equation.A0;  // an ODE: its eigenvalues are the roots
   } else {
-    // Chebyshev extremal nodes x_j = cos(pi j / N) on [-1, 1], mapped to theta = tau_max (x - 1) / 2,
-    // so theta_0 = 0 and theta_N = -tau_max; differentiation matrix as in Trefethen's cheb.m.
+    // Chebyshev extremal nodes x_j = cos(pi j / N) on [-1, 1], mapped to theta = tau_max (x - 1) /
+    // 2, so theta_0 = 0 and theta_N = -tau_max; differentiation matrix as in Trefethen's cheb.m.
     Eigen::VectorXd x(N + 1), c(N + 1), weight(N + 1);
     for (int j = 0; j <= N; ++j) {
       x(j) = std::cos(std::numbers::pi * j / N);
@@ -359,13 +375,16 @@ CharacteristicRoots rightmost_roots(const DelayEquation& equation, int nodes, in
   }
 
   const Eigen::EigenSolver<Eigen::MatrixXd> solver(generator, false);
-  if (solver.info() != Eigen::Success) throw std::runtime_error("eigenvalue iteration did not converge");
+  if (solver.info() != Eigen::Success)
+    throw std::runtime_error("eigenvalue iteration did not converge");
   std::vector<Complex> eigenvalues(solver.eigenvalues().begin(), solver.eigenvalues().end());
-  std::sort(eigenvalues.begin(), eigenvalues.end(),
-            [](Complex a, Complex b) { return a.real() != b.real() ? a.real() > b.real() : a.imag() > b.imag(); });
+  std::sort(eigenvalues.begin(), eigenvalues.end(), [](Complex a, Complex b) {
+    return a.real() != b.real() ? a.real() > b.real() : a.imag() > b.imag();
+  });
 
   CharacteristicRoots out;
-  const std::size_t candidates = std::min<std::size_t>(static_cast<std::size_t>(std::max(count, 1)), eigenvalues.size());
+  const std::size_t candidates =
+      std::min<std::size_t>(static_cast<std::size_t>(std::max(count, 1)), eigenvalues.size());
   for (std::size_t i = 0; i < candidates; ++i) {
     Complex s = eigenvalues[i];
     if (tau_max > 0.0 && !newton_refine(equation, s)) continue;
@@ -374,9 +393,11 @@ CharacteristicRoots rightmost_roots(const DelayEquation& equation, int nodes, in
     });
     if (!duplicate) out.roots.push_back(s);
   }
-  if (out.roots.empty()) out.roots.assign(eigenvalues.begin(), eigenvalues.begin() + static_cast<long>(candidates));
-  std::sort(out.roots.begin(), out.roots.end(),
-            [](Complex a, Complex b) { return a.real() != b.real() ? a.real() > b.real() : a.imag() > b.imag(); });
+  if (out.roots.empty())
+    out.roots.assign(eigenvalues.begin(), eigenvalues.begin() + static_cast<long>(candidates));
+  std::sort(out.roots.begin(), out.roots.end(), [](Complex a, Complex b) {
+    return a.real() != b.real() ? a.real() > b.real() : a.imag() > b.imag();
+  });
   out.spectral_abscissa = out.roots.front().real();
   out.stable = out.spectral_abscissa < 0.0;
   ComplexMatrix delta, derivative;

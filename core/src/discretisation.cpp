@@ -3,13 +3,14 @@
 // Reference: C. F. Van Loan, "Computing integrals involving the matrix exponential",
 // IEEE Trans. Automatic Control 23 (1978).
 
-#include "bikeofc/core/check.hpp"
 #include "bikeofc/core/discretisation.hpp"
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
 #include <unsupported/Eigen/MatrixFunctions>
+
+#include "bikeofc/core/check.hpp"
 
 namespace bikeofc::core {
 namespace {
@@ -22,11 +23,13 @@ std::string shape(const MatrixXd& M) {
 
 void validate(const MatrixXd& A, const MatrixXd& B, const MatrixXd& G, double h) {
   // Dimensions are the caller's invariant; h and the values are checked as arguments below.
-  BIKEOFC_CHECK(A.rows() != 0 && A.rows() == A.cols(), "discretise: A is " + shape(A) + ": must be square, n >= 1");
+  BIKEOFC_CHECK(A.rows() != 0 && A.rows() == A.cols(),
+                "discretise: A is " + shape(A) + ": must be square, n >= 1");
   const Eigen::Index n = A.rows();
-  BIKEOFC_CHECK(B.rows() == n,
-                "discretise: B is " + shape(B) + ": must have " + std::to_string(n) + " rows (A is " + shape(A) + ")");
-  BIKEOFC_CHECK(G.rows() == n && G.cols() == n, "discretise: G is " + shape(G) + ": must be " + shape(A) + " like A");
+  BIKEOFC_CHECK(B.rows() == n, "discretise: B is " + shape(B) + ": must have " + std::to_string(n) +
+                                   " rows (A is " + shape(A) + ")");
+  BIKEOFC_CHECK(G.rows() == n && G.cols() == n,
+                "discretise: G is " + shape(G) + ": must be " + shape(A) + " like A");
   if (!(h > 0.0) || !std::isfinite(h)) {
     throw std::invalid_argument("discretise: h = " + std::to_string(h) +
                                 ": must be finite and > 0");

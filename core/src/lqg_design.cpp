@@ -35,7 +35,8 @@ LqgDesign design_lqg(const PointSpec& spec) {
   const ControllerSpec& controller = spec.controller;
   LqgDesign d;
   // The internal model runs at the speed the controller believes in ([M] study 3).
-  const LinearStateSpace model = linearise(spec.model, controller.speed_fraction * spec.model.speed);
+  const LinearStateSpace model =
+      linearise(spec.model, controller.speed_fraction * spec.model.speed);
   d.A = model.A;
   d.B = model.B;
 

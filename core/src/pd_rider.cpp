@@ -13,11 +13,21 @@ struct SubjectRow {
 };
 
 constexpr SubjectRow kSubjects[] = {
-    {RiderSubject::A, {-96.3, -66.2, -8.23, -139.0, -19.6, 10.15, 1.24, 0.90, 0.92}, {163, 53, 200, 160}},
-    {RiderSubject::B, {-97.7, -71.5, -7.13, -135.0, -13.0, 10.53, 1.13, 0.83, 1.18}, {147, 47, 190, 150}},
-    {RiderSubject::C, {-99.5, -74.6, -10.3, -111.0, -17.7, 9.13, 1.62, 1.33, 1.01}, {140, 45, 190, 140}},
-    {RiderSubject::D, {-81.0, -84.0, -4.2, -85.0, -11.7, 10.06, 1.07, 0.79, 1.00}, {145, 40, 170, 120}},
-    {RiderSubject::E, {-80.0, -81.9, -9.0, -75.7, -16.9, 10.10, 1.605, 1.30, 1.18}, {135, 45, 130, 100}},
+    {RiderSubject::A,
+     {-96.3, -66.2, -8.23, -139.0, -19.6, 10.15, 1.24, 0.90, 0.92},
+     {163, 53, 200, 160}},
+    {RiderSubject::B,
+     {-97.7, -71.5, -7.13, -135.0, -13.0, 10.53, 1.13, 0.83, 1.18},
+     {147, 47, 190, 150}},
+    {RiderSubject::C,
+     {-99.5, -74.6, -10.3, -111.0, -17.7, 9.13, 1.62, 1.33, 1.01},
+     {140, 45, 190, 140}},
+    {RiderSubject::D,
+     {-81.0, -84.0, -4.2, -85.0, -11.7, 10.06, 1.07, 0.79, 1.00},
+     {145, 40, 170, 120}},
+    {RiderSubject::E,
+     {-80.0, -81.9, -9.0, -75.7, -16.9, 10.10, 1.605, 1.30, 1.18},
+     {135, 45, 130, 100}},
 };
 
 const SubjectRow& row(RiderSubject subject) {
@@ -47,13 +57,15 @@ Eigen::Matrix<double, 1, 6> signal(int angle_index, int minus_index = -1) {
 
 PdRider wang_yi_liu_subject(RiderSubject subject) {
   const SubjectRow& r = row(subject);
-  return {r.gains, {r.tau_ms[0] / 1000.0, r.tau_ms[1] / 1000.0, r.tau_ms[2] / 1000.0, r.tau_ms[3] / 1000.0}};
+  return {r.gains,
+          {r.tau_ms[0] / 1000.0, r.tau_ms[1] / 1000.0, r.tau_ms[2] / 1000.0, r.tau_ms[3] / 1000.0}};
 }
 
 std::optional<RiderSubject> matching_subject(const PdRider& rider) {
   for (const SubjectRow& r : kSubjects) {
     const PdRider candidate = wang_yi_liu_subject(r.subject);
-    if (same(candidate.gains, rider.gains) && same(candidate.delays, rider.delays)) return r.subject;
+    if (same(candidate.gains, rider.gains) && same(candidate.delays, rider.delays))
+      return r.subject;
   }
   return std::nullopt;
 }

@@ -9,8 +9,8 @@
 #include <stdexcept>
 
 #include "bikeofc/core/delay_line.hpp"
-#include "bikeofc/core/pd_rider.hpp"
 #include "bikeofc/core/integrators.hpp"
+#include "bikeofc/core/pd_rider.hpp"
 #include "bikeofc/core/plant.hpp"
 #include "bikeofc/core/random_stream.hpp"
 
@@ -112,13 +112,15 @@ TrialResult simulate(const PreparedPoint& point, const Plant& plant, Integrator 
   DelayLine<State, max_delay_intervals> sensed(sensory_delay, x);
   // Efference copies of the issued commands u_{k-1}, ..., u_{k-d_s-d_m-1}: the plant receives
   // u_{k-d_m}; the predictive estimator needs all of them. No command before t = 0.
-  DelayLine<Input, 2 * max_delay_intervals + 1> issued(sensory_delay + motor_delay + 1, Input::Zero());
+  DelayLine<Input, 2 * max_delay_intervals + 1> issued(sensory_delay + motor_delay + 1,
+                                                       Input::Zero());
   TrialOutcomeRecorder outcome(settings);
   trace.record(0.0, x, xhat, Input::Zero(), 0.0, 0.0);
   typename Plant::Cache cache = plant.cache(x);
 
   for (int k = 0; k < intervals; ++k) {
-    // Sensory input at t: y = C x + sqrt(h Xi) n2, C = I; the estimator gets the one from d_s earlier.
+    // Sensory input at t: y = C x + sqrt(h Xi) n2, C = I; the estimator gets the one from d_s
+    // earlier.
     State y_now;
     for (int i = 0; i < 6; ++i) y_now(i) = x(i) + noise.sensor * random.next_normal();
     const State y = sensed.step(y_now);
@@ -130,7 +132,9 @@ TrialResult simulate(const PreparedPoint& point, const Plant& plant, Integrator 
     // With no delay the predictor form would need u_k itself, not yet computed, and
     // predictive OFC is [M]'s loop unchanged.
     const int total_delay = sensory_delay + motor_delay;
-    const int horizon = !predictive || total_delay == 0 ? 0 : predictor ? total_delay - 1 : total_delay;
+    const int horizon = !predictive || total_delay == 0 ? 0
+                        : predictor                     ? total_delay - 1
+                                                        : total_delay;
     const Input& model_input = predictive && total_delay > 0 ? issued.ago(horizon + 1) : u_prev;
     if (predictor) {
       // As [M] prints the update: xhat <- Ah xhat + Bh u_prev + L (y - C xhat).
@@ -229,18 +233,20 @@ TrialResult dispatch(const PreparedPoint& point, const TrialKey& key, Trace& tra
     if (settings.integrator == IntegratorKind::rk4) {
       return simulate(point, plant, Rk4Integrator(settings.rk4_substeps), key, trace);
     }
-    return simulate(point, plant,
-                    DormandPrinceIntegrator(settings.relative_tolerance, settings.absolute_tolerance),
-                    key, trace);
+    return simulate(
+        point, plant,
+        DormandPrinceIntegrator(settings.relative_tolerance, settings.absolute_tolerance), key,
+        trace);
   };
   if (point.spec.controller.kind == ControllerKind::pd_delay) {
     const SdpImposedSteerPlant plant(model);  // validate() allows the SDP only
     if (settings.integrator == IntegratorKind::rk4) {
       return simulate_pd_rider(point, plant, Rk4Integrator(settings.rk4_substeps), key, trace);
     }
-    return simulate_pd_rider(point, plant,
-                             DormandPrinceIntegrator(settings.relative_tolerance, settings.absolute_tolerance),
-                             key, trace);
+    return simulate_pd_rider(
+        point, plant,
+        DormandPrinceIntegrator(settings.relative_tolerance, settings.absolute_tolerance), key,
+        trace);
   }
   if (model.kind == ModelKind::sdp) return with_plant(SdpPlant(model));
   return with_plant(BdpPlant(model));
@@ -263,7 +269,9 @@ TrialResult run_trial(const PreparedPoint& point, const TrialKey& key) {
 TrialResult run_trial_traced(const PreparedPoint& point, const TrialKey& key,
                              std::vector<TraceSample>& trace) {
   trace.clear();
-  trace.reserve(static_cast<std::size_t>(point.spec.trial.duration / point.spec.trial.control_interval()) + 2);
+  trace.reserve(
+      static_cast<std::size_t>(point.spec.trial.duration / point.spec.trial.control_interval()) +
+      2);
   VectorTrace recorder{trace};
   return dispatch(point, key, recorder);
 }

@@ -17,7 +17,8 @@ extern char** environ;
 namespace bikeofc::protocol {
 
 ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::string& log_path,
-                           const std::vector<std::string>& extra_environment, int parent_death_signal) {
+                           const std::vector<std::string>& extra_environment,
+                           int parent_death_signal) {
   if (argv.empty()) throw std::invalid_argument("ChildProcess: empty argv");
   std::vector<char*> arguments;
   for (const std::string& argument : argv) arguments.push_back(const_cast<char*>(argument.c_str()));
@@ -32,7 +33,8 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::stri
     }
     if (!overridden) environment.push_back(*entry);
   }
-  for (const std::string& extra : extra_environment) environment.push_back(const_cast<char*>(extra.c_str()));
+  for (const std::string& extra : extra_environment)
+    environment.push_back(const_cast<char*>(extra.c_str()));
   environment.push_back(nullptr);
 
   // fork + execve rather than posix_spawn, to set the parent-death signal in the child:
@@ -40,7 +42,8 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::stri
   const pid_t parent = getpid();
   const char* log = log_path.empty() ? nullptr : log_path.c_str();
   const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error("cannot start " + argv[0] + ": fork: " + std::strerror(errno));
+  if (pid < 0)
+    throw std::runtime_error("cannot start " + argv[0] + ": fork: " + std::strerror(errno));
   if (pid == 0) {  // the child: async-signal-safe calls only
     prctl(PR_SET_PDEATHSIG, parent_death_signal);
     if (getppid() != parent) _exit(127);  // the owner died before prctl took effect
@@ -63,7 +66,8 @@ ChildProcess::~ChildProcess() {
 }
 
 ChildProcess::ChildProcess(ChildProcess&& other) noexcept
-    : pid_(std::exchange(other.pid_, -1)), exit_code_(std::exchange(other.exit_code_, std::nullopt)) {}
+    : pid_(std::exchange(other.pid_, -1)),
+      exit_code_(std::exchange(other.exit_code_, std::nullopt)) {}
 
 ChildProcess& ChildProcess::operator=(ChildProcess&& other) noexcept {
   if (this != &other) {

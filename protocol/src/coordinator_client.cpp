@@ -55,8 +55,9 @@ void CoordinatorClient::refuse_several_coordinators() {
   if (live.size() <= 1) return;
   std::string names;
   for (const auto& coordinator : live) names += "\n  " + describe(coordinator);
-  throw std::runtime_error(std::to_string(live.size()) + " coordinators serve " + deployment_.describe() + ":" + names +
-                           "\nrefusing to act (which one would answer is random): stop all but one of them");
+  throw std::runtime_error(
+      std::to_string(live.size()) + " coordinators serve " + deployment_.describe() + ":" + names +
+      "\nrefusing to act (which one would answer is random): stop all but one of them");
 }
 
 Reply CoordinatorClient::call(RequestKind kind, std::int64_t experiment_id, const std::string& text,
@@ -64,12 +65,14 @@ Reply CoordinatorClient::call(RequestKind kind, std::int64_t experiment_id, cons
   const auto start = std::chrono::steady_clock::now();
   const auto deadline = start + timeout;
   const auto remaining = [&] {
-    return std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    return std::chrono::duration_cast<std::chrono::milliseconds>(deadline -
+                                                                 std::chrono::steady_clock::now());
   };
   if (!wait_for_coordinator(remaining())) {
-    throw std::runtime_error("no coordinator found in " + deployment_.describe() + " within " +
-                             std::to_string(timeout.count() / 1000.0).substr(0, 4) +
-                             " s (is bikeofc-coordinator running there, with the same deployment and CYCLONEDDS_URI?)");
+    throw std::runtime_error(
+        "no coordinator found in " + deployment_.describe() + " within " +
+        std::to_string(timeout.count() / 1000.0).substr(0, 4) +
+        " s (is bikeofc-coordinator running there, with the same deployment and CYCLONEDDS_URI?)");
   }
   Request request;
   request.request_id = process_name() + "-" + random_hex(16);
@@ -85,7 +88,8 @@ Reply CoordinatorClient::call(RequestKind kind, std::int64_t experiment_id, cons
     }
     waitset_.wait(DDS_MSECS(50));
     for (auto& received : reply_reader_.take()) {
-      if (received.message && received.message->request_id == request.request_id) return *received.message;
+      if (received.message && received.message->request_id == request.request_id)
+        return *received.message;
     }
   }
   throw std::runtime_error("no reply from the coordinator of " + deployment_.describe());

@@ -59,8 +59,8 @@ WaitSet::WaitSet(const Participant& participant)
     : entity_(check_dds(dds_create_waitset(participant.handle()), "dds_create_waitset")) {}
 
 void WaitSet::attach_reader(dds_entity_t reader) {
-  Entity condition(check_dds(dds_create_readcondition(reader, DDS_ANY_STATE),
-                             "dds_create_readcondition"));
+  Entity condition(
+      check_dds(dds_create_readcondition(reader, DDS_ANY_STATE), "dds_create_readcondition"));
   check_dds(dds_waitset_attach(entity_.handle(), condition.handle(), 0), "dds_waitset_attach");
   conditions_.push_back(std::move(condition));
 }

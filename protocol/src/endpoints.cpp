@@ -48,7 +48,8 @@ struct Traits<WorkerStatus> {
     w.core_version = wire_string(m.core_version);
     w.build_flags = wire_string(m.build_flags);
     w.slots = m.slots;
-    w.state = m.state == WorkerState::ready ? bikeofc_msg_WORKER_READY : bikeofc_msg_WORKER_STOPPING;
+    w.state =
+        m.state == WorkerState::ready ? bikeofc_msg_WORKER_READY : bikeofc_msg_WORKER_STOPPING;
     w.trials_executed = m.trials_executed;
     h.progress.resize(m.progress.size());
     for (std::size_t i = 0; i < m.progress.size(); ++i) {
@@ -69,10 +70,14 @@ struct Traits<WorkerStatus> {
     m.build_flags = from_wire_string(w.build_flags);
     m.slots = w.slots;
     m.trials_executed = w.trials_executed;
-    if (m.worker_id.empty()) why = "empty worker_id";
-    else if (w.slots < 0 || w.slots > 4096) why = "slots = " + std::to_string(w.slots) + ": must be in [0, 4096]";
-    else if (w.state != bikeofc_msg_WORKER_READY && w.state != bikeofc_msg_WORKER_STOPPING) why = "bad state";
-    else if (w.progress._length > static_cast<std::uint32_t>(w.slots)) why = "more progress entries than slots";
+    if (m.worker_id.empty())
+      why = "empty worker_id";
+    else if (w.slots < 0 || w.slots > 4096)
+      why = "slots = " + std::to_string(w.slots) + ": must be in [0, 4096]";
+    else if (w.state != bikeofc_msg_WORKER_READY && w.state != bikeofc_msg_WORKER_STOPPING)
+      why = "bad state";
+    else if (w.progress._length > static_cast<std::uint32_t>(w.slots))
+      why = "more progress entries than slots";
     if (!why.empty()) return std::nullopt;
     for (std::uint32_t i = 0; i < w.progress._length; ++i) {
       const bikeofc_msg_SlotProgress& p = w.progress._buffer[i];
@@ -128,11 +133,15 @@ struct Traits<JobAssignment> {
     m.point_json = from_wire_string(w.point_json);
     m.kind = w.kind == bikeofc_msg_JOB_STABILITY ? JobKind::stability : JobKind::trials;
     m.nonce = w.nonce;
-    if (w.kind != bikeofc_msg_JOB_TRIALS && w.kind != bikeofc_msg_JOB_STABILITY) why = "bad job kind";
-    else if (w.slot < 0) why = "slot = " + std::to_string(w.slot) + ": must be >= 0";
-    else if (w.point < 0 || w.first_trial < 0) why = "negative point or first_trial";
+    if (w.kind != bikeofc_msg_JOB_TRIALS && w.kind != bikeofc_msg_JOB_STABILITY)
+      why = "bad job kind";
+    else if (w.slot < 0)
+      why = "slot = " + std::to_string(w.slot) + ": must be >= 0";
+    else if (w.point < 0 || w.first_trial < 0)
+      why = "negative point or first_trial";
     else if (w.count <= 0 || w.count > max_job_trials) {
-      why = "count = " + std::to_string(w.count) + ": must be in [1, " + std::to_string(max_job_trials) + "]";
+      why = "count = " + std::to_string(w.count) + ": must be in [1, " +
+            std::to_string(max_job_trials) + "]";
     }
     if (!why.empty()) return std::nullopt;
     return m;
@@ -331,11 +340,21 @@ struct Traits<Request> {
     w.request_id = wire_string(m.request_id);
     w.client = wire_string(m.client);
     switch (m.kind) {
-      case RequestKind::submit: w.kind = bikeofc_msg_REQUEST_SUBMIT; break;
-      case RequestKind::cancel: w.kind = bikeofc_msg_REQUEST_CANCEL; break;
-      case RequestKind::status: w.kind = bikeofc_msg_REQUEST_STATUS; break;
-      case RequestKind::workers: w.kind = bikeofc_msg_REQUEST_WORKERS; break;
-      case RequestKind::resume: w.kind = bikeofc_msg_REQUEST_RESUME; break;
+      case RequestKind::submit:
+        w.kind = bikeofc_msg_REQUEST_SUBMIT;
+        break;
+      case RequestKind::cancel:
+        w.kind = bikeofc_msg_REQUEST_CANCEL;
+        break;
+      case RequestKind::status:
+        w.kind = bikeofc_msg_REQUEST_STATUS;
+        break;
+      case RequestKind::workers:
+        w.kind = bikeofc_msg_REQUEST_WORKERS;
+        break;
+      case RequestKind::resume:
+        w.kind = bikeofc_msg_REQUEST_RESUME;
+        break;
     }
     w.experiment_id = m.experiment_id;
     w.text = wire_string(m.text);
@@ -349,12 +368,24 @@ struct Traits<Request> {
     m.experiment_id = w.experiment_id;
     m.text = from_wire_string(w.text);
     switch (w.kind) {
-      case bikeofc_msg_REQUEST_SUBMIT: m.kind = RequestKind::submit; break;
-      case bikeofc_msg_REQUEST_CANCEL: m.kind = RequestKind::cancel; break;
-      case bikeofc_msg_REQUEST_STATUS: m.kind = RequestKind::status; break;
-      case bikeofc_msg_REQUEST_WORKERS: m.kind = RequestKind::workers; break;
-      case bikeofc_msg_REQUEST_RESUME: m.kind = RequestKind::resume; break;
-      default: why = "unknown request kind " + std::to_string(static_cast<int>(w.kind)); return std::nullopt;
+      case bikeofc_msg_REQUEST_SUBMIT:
+        m.kind = RequestKind::submit;
+        break;
+      case bikeofc_msg_REQUEST_CANCEL:
+        m.kind = RequestKind::cancel;
+        break;
+      case bikeofc_msg_REQUEST_STATUS:
+        m.kind = RequestKind::status;
+        break;
+      case bikeofc_msg_REQUEST_WORKERS:
+        m.kind = RequestKind::workers;
+        break;
+      case bikeofc_msg_REQUEST_RESUME:
+        m.kind = RequestKind::resume;
+        break;
+      default:
+        why = "unknown request kind " + std::to_string(static_cast<int>(w.kind));
+        return std::nullopt;
     }
     if (m.request_id.empty()) {
       why = "empty request_id";
@@ -392,10 +423,18 @@ struct Traits<Reply> {
     m.message = from_wire_string(w.message);
     m.text = from_wire_string(w.text);
     switch (w.status) {
-      case bikeofc_msg_REPLY_OK: m.status = ReplyStatus::ok; break;
-      case bikeofc_msg_REPLY_INVALID: m.status = ReplyStatus::invalid; break;
-      case bikeofc_msg_REPLY_ERROR: m.status = ReplyStatus::error; break;
-      default: why = "unknown reply status"; return std::nullopt;
+      case bikeofc_msg_REPLY_OK:
+        m.status = ReplyStatus::ok;
+        break;
+      case bikeofc_msg_REPLY_INVALID:
+        m.status = ReplyStatus::invalid;
+        break;
+      case bikeofc_msg_REPLY_ERROR:
+        m.status = ReplyStatus::error;
+        break;
+      default:
+        why = "unknown reply status";
+        return std::nullopt;
     }
     return m;
   }
@@ -435,7 +474,9 @@ template <>
 struct Traits<CoordinatorAnnouncement> {
   using Wire = bikeofc_msg_CoordinatorAnnouncement;
   static constexpr const char* topic = "bikeofc_coordinator";
-  static const dds_topic_descriptor_t* descriptor() { return &bikeofc_msg_CoordinatorAnnouncement_desc; }
+  static const dds_topic_descriptor_t* descriptor() {
+    return &bikeofc_msg_CoordinatorAnnouncement_desc;
+  }
   // Transient-local: a coordinator or client that starts later still hears of every live
   // coordinator; the instance ends with its writer (the participant's lease).
   static void qos(Qos& qos) { qos.reliable().transient_local().keep_last(1); }
@@ -472,7 +513,8 @@ dds_return_t write_message(dds_entity_t writer, const Message& message, bool unr
   if constexpr (requires { typename Traits<Message>::Holder; }) {
     typename Traits<Message>::Holder holder;
     Traits<Message>::to_wire(message, holder);
-    return unregister ? dds_unregister_instance(writer, &holder.wire) : dds_write(writer, &holder.wire);
+    return unregister ? dds_unregister_instance(writer, &holder.wire)
+                      : dds_write(writer, &holder.wire);
   } else {
     const auto wire = Traits<Message>::to_wire(message);
     return unregister ? dds_unregister_instance(writer, &wire) : dds_write(writer, &wire);
@@ -481,15 +523,17 @@ dds_return_t write_message(dds_entity_t writer, const Message& message, bool unr
 
 Entity create_topic(const Participant& participant, const dds_topic_descriptor_t* descriptor,
                     const char* name) {
-  return Entity(check_dds(dds_create_topic(participant.handle(), descriptor, name, nullptr, nullptr),
-                          "dds_create_topic"));
+  return Entity(
+      check_dds(dds_create_topic(participant.handle(), descriptor, name, nullptr, nullptr),
+                "dds_create_topic"));
 }
 
 // The parent of a writer or reader: a publisher or subscriber in the deployment's
 // partition, or in `partition` within it (DDS sets partitions on those, not on the
 // endpoints), kept alive in `holder`. Nothing is in DDS's default partition.
 dds_entity_t partition_parent(const Participant& participant, const std::string& partition,
-                              dds_entity_t (*create)(dds_entity_t, const dds_qos_t*, const dds_listener_t*),
+                              dds_entity_t (*create)(dds_entity_t, const dds_qos_t*,
+                                                     const dds_listener_t*),
                               const char* what, Entity& holder) {
   Qos qos;
   qos.partition(participant.deployment().partition(partition));
@@ -502,8 +546,8 @@ dds_entity_t partition_parent(const Participant& participant, const std::string&
 template <class Message>
 Writer<Message>::Writer(const Participant& participant, const std::string& partition)
     : topic_(create_topic(participant, Traits<Message>::descriptor(), Traits<Message>::topic)) {
-  const dds_entity_t parent =
-      partition_parent(participant, partition, dds_create_publisher, "dds_create_publisher", publisher_);
+  const dds_entity_t parent = partition_parent(participant, partition, dds_create_publisher,
+                                               "dds_create_publisher", publisher_);
   Qos qos;
   Traits<Message>::qos(qos);
   entity_ = Entity(check_dds(dds_create_writer(parent, topic_.handle(), qos.get(), nullptr),
@@ -532,8 +576,8 @@ std::int32_t Writer<Message>::matched_readers() const {
 template <class Message>
 Reader<Message>::Reader(const Participant& participant, const std::string& partition)
     : topic_(create_topic(participant, Traits<Message>::descriptor(), Traits<Message>::topic)) {
-  const dds_entity_t parent =
-      partition_parent(participant, partition, dds_create_subscriber, "dds_create_subscriber", subscriber_);
+  const dds_entity_t parent = partition_parent(participant, partition, dds_create_subscriber,
+                                               "dds_create_subscriber", subscriber_);
   Qos qos;
   Traits<Message>::qos(qos);
   entity_ = Entity(check_dds(dds_create_reader(parent, topic_.handle(), qos.get(), nullptr),
@@ -548,7 +592,8 @@ std::vector<Received<Message>> Reader<Message>::take() const {
   for (;;) {
     std::array<void*, batch> samples{};  // null: Cyclone lends its buffers
     std::array<dds_sample_info_t, batch> infos{};
-    const dds_return_t count = dds_take(entity_.handle(), samples.data(), infos.data(), batch, batch);
+    const dds_return_t count =
+        dds_take(entity_.handle(), samples.data(), infos.data(), batch, batch);
     if (count <= 0) break;
     for (dds_return_t i = 0; i < count; ++i) {
       Received<Message> r;
@@ -571,7 +616,8 @@ template <class Message>
 std::uint64_t Reader<Message>::sender_of(dds_instance_handle_t publication) const {
   if (publication == 0) return 0;
   if (auto known = senders_.find(publication); known != senders_.end()) return known->second;
-  dds_builtintopic_endpoint_t* endpoint = dds_get_matched_publication_data(entity_.handle(), publication);
+  dds_builtintopic_endpoint_t* endpoint =
+      dds_get_matched_publication_data(entity_.handle(), publication);
   if (endpoint == nullptr) return 0;  // the writer is already gone: unknown, never trusted
   const std::uint64_t participant = endpoint->participant_instance_handle;
   dds_builtintopic_free_endpoint(endpoint);

@@ -37,8 +37,9 @@ constexpr std::size_t kMaxCoreErrors = 50;
 // The top-level fields of an experiment: its own, then the registry's fields that are the
 // same for all its points (model, duration, dt, integrator, substeps, rtol, atol).
 const std::vector<std::string_view> kTopLevelFields = [] {
-  std::vector<std::string_view> fields = {"name",    "trials",      "seed",     "parameters", "sweep",
-                                          "combine", "description", "job_size", "kind"};
+  std::vector<std::string_view> fields = {"name",        "trials",   "seed",
+                                          "parameters",  "sweep",    "combine",
+                                          "description", "job_size", "kind"};
   for (const Parameter& parameter : core::parameters()) {
     if (!parameter.sweepable) fields.push_back(parameter.name);
   }
@@ -117,7 +118,8 @@ std::optional<std::int64_t> read_integer(const json& value, const std::string& p
     return std::nullopt;
   }
   if (out_of_range || *result < low || *result > high) {
-    const bool over_limit = !limit.empty() && (out_of_range ? value.get<double>() > 0 : *result > high);
+    const bool over_limit =
+        !limit.empty() && (out_of_range ? value.get<double>() > 0 : *result > high);
     errors.add(pointer, std::string(name) + " = " + show(value) + ": must be in " + range +
                             (over_limit ? " (more than the limit " + std::string(limit) + " = " +
                                               std::to_string(high) + ")"
@@ -164,10 +166,10 @@ std::optional<std::string> read_choice(const json& value, const std::string& poi
 /// `allow_layout`, for a description); a name must not be empty.
 bool check_text(const json& value, const std::string& pointer, std::string_view name,
                 std::size_t max_length, bool allow_layout, Errors& errors) {
-  const std::string rule =
-      std::string(allow_layout ? "a string" : "a non-empty string") + " of at most " +
-      std::to_string(max_length) + " characters, without control characters" +
-      (allow_layout ? " other than tab and newlines" : "");
+  const std::string rule = std::string(allow_layout ? "a string" : "a non-empty string") +
+                           " of at most " + std::to_string(max_length) +
+                           " characters, without control characters" +
+                           (allow_layout ? " other than tab and newlines" : "");
   const std::string field(name);
   if (!value.is_string()) {
     errors.add(pointer, field + " = " + show(value) + ": must be " + rule + " (got " +
@@ -200,7 +202,8 @@ bool check_parameter_value(const Parameter& parameter, const json& value,
     case ParameterType::choice:
       return read_choice(value, pointer, parameter.name, parameter.choices, errors).has_value();
     case ParameterType::integer:
-      return read_integer(value, pointer, parameter.name, static_cast<std::int64_t>(parameter.range.low),
+      return read_integer(value, pointer, parameter.name,
+                          static_cast<std::int64_t>(parameter.range.low),
                           static_cast<std::int64_t>(parameter.range.high), errors)
           .has_value();
     case ParameterType::number:
@@ -287,8 +290,9 @@ std::optional<Axis> parse_axis(const Parameter& parameter, const json& spec,
       ok = false;
     }
   }
-  const auto count = read_integer(arguments[2], pointer_child(generator_pointer, std::size_t{2}),
-                                  generator + " count n", 1, limits.max_points, errors, "max_points");
+  const auto count =
+      read_integer(arguments[2], pointer_child(generator_pointer, std::size_t{2}),
+                   generator + " count n", 1, limits.max_points, errors, "max_points");
   if (!ok || !count) return std::nullopt;
   axis.generator = generator == "linspace" ? AxisGenerator::linspace : AxisGenerator::logspace;
   axis.first = ends[0];
@@ -352,7 +356,8 @@ std::optional<ExperimentSpec> parse_one(const json& document, const std::string&
   std::set<std::string_view> bad_fields;
   for (const Parameter& parameter : core::parameters()) {
     if (parameter.sweepable) continue;
-    const json* value = parameter.name == "model" ? require("model") : optional_field(parameter.name);
+    const json* value =
+        parameter.name == "model" ? require("model") : optional_field(parameter.name);
     if (value == nullptr) continue;
     if (check_parameter_value(parameter, *value, at(parameter.name), errors)) {
       apply_parameter_value(parameter, *value, base);
@@ -369,12 +374,14 @@ std::optional<ExperimentSpec> parse_one(const json& document, const std::string&
                                      ": must be at least one control interval (2 dt = " +
                                      show(json(2.0 * dt)) + ")");
     } else if (intervals > static_cast<double>(limits.max_intervals_per_trial)) {
-      errors.add(at("dt"), "duration / (2 dt) = " + show(json(std::floor(intervals))) +
-                               " control intervals per trial: more than the limit "
-                               "max_intervals_per_trial = " +
-                               std::to_string(limits.max_intervals_per_trial) + "; dt must be >= " +
-                               show(json(duration / (2.0 * static_cast<double>(limits.max_intervals_per_trial)))) +
-                               " for duration = " + show(json(duration)));
+      errors.add(
+          at("dt"),
+          "duration / (2 dt) = " + show(json(std::floor(intervals))) +
+              " control intervals per trial: more than the limit "
+              "max_intervals_per_trial = " +
+              std::to_string(limits.max_intervals_per_trial) + "; dt must be >= " +
+              show(json(duration / (2.0 * static_cast<double>(limits.max_intervals_per_trial)))) +
+              " for duration = " + show(json(duration)));
     }
   }
   // "kind": "stability" analyses each point's linearised delayed loop instead of simulating
@@ -387,9 +394,12 @@ std::optional<ExperimentSpec> parse_one(const json& document, const std::string&
   std::optional<std::int64_t> trials;
   if (spec.kind == ExperimentKind::stability) {
     trials = 1;
-    if (const json* value = optional_field("trials"); value && !(value->is_number_integer() && *value == 1)) {
-      errors.add(at("trials"), "trials = " + show(*value) +
-                                   ": a stability experiment has one analysis per point (leave \"trials\" out, or 1)");
+    if (const json* value = optional_field("trials");
+        value && !(value->is_number_integer() && *value == 1)) {
+      errors.add(
+          at("trials"),
+          "trials = " + show(*value) +
+              ": a stability experiment has one analysis per point (leave \"trials\" out, or 1)");
     }
   } else if (const json* value = require("trials")) {
     trials = read_integer(*value, at("trials"), "trials", 1, kMaxTrialsPerPoint, errors);
@@ -506,8 +516,7 @@ std::optional<ExperimentSpec> parse_one(const json& document, const std::string&
         std::string lengths;
         for (const auto& axis : axes) {
           if (!lengths.empty()) lengths += ", ";
-          lengths +=
-              std::string(axis.parameter->name) + " has " + std::to_string(axis.size());
+          lengths += std::string(axis.parameter->name) + " has " + std::to_string(axis.size());
         }
         errors.add(at("sweep"), "combine = \"zip\" needs axes of the same length: " + lengths);
         sweep_ok = false;
@@ -565,7 +574,8 @@ std::optional<ExperimentSpec> parse_one(const json& document, const std::string&
        ++index) {
     const auto field_errors = core::validate(expansion->point_spec(index));
     bool new_error = false;
-    for (const auto& error : field_errors) new_error = field_errors_seen.insert({error.field, error.message}).second || new_error;
+    for (const auto& error : field_errors)
+      new_error = field_errors_seen.insert({error.field, error.message}).second || new_error;
     if (!new_error) continue;
     for (auto& error : map_field_errors(field_errors, document, expansion->point(index))) {
       error.pointer = prefix + error.pointer;
@@ -621,13 +631,16 @@ std::pair<std::string, std::string> field_rule_at(std::string_view pointer) {
           return {name, "an integer in " + parameter->range.describe()};
         case ParameterType::number: {
           const std::string range = parameter->range.describe();
-          return {name, (range.front() == '(' || range.front() == '[' ? "a number in " : "a number ") + range};
+          return {name,
+                  (range.front() == '(' || range.front() == '[' ? "a number in " : "a number ") +
+                      range};
         }
       }
     }
     for (const auto& field : kIntegerFields) {
       if (name == field.name) {
-        return {name, "an integer in [" + std::to_string(field.low) + ", " + std::to_string(field.high) + "]"};
+        return {name, "an integer in [" + std::to_string(field.low) + ", " +
+                          std::to_string(field.high) + "]"};
       }
     }
   }
@@ -702,7 +715,9 @@ std::vector<ExperimentSpec> parse_spec_text(const std::string& text, const SpecL
 std::int64_t ExperimentSpec::point_count() const { return expansion ? expansion->count : 0; }
 
 SweepPoint ExperimentSpec::point(std::int64_t index) const {
-  if (!expansion) throw std::out_of_range("sweep point " + std::to_string(index) + " of an experiment of no points");
+  if (!expansion)
+    throw std::out_of_range("sweep point " + std::to_string(index) +
+                            " of an experiment of no points");
   return expansion->point(index);
 }
 
@@ -772,9 +787,10 @@ namespace {
 /// that a delay spans at most core::max_delay_intervals control intervals h = 2 dt, broken by
 /// a small dt (the delay may be a default the user never set, e.g. a PD rider's tau3 of
 /// subject A). Reported at /dt, with the dt that this delay allows.
-std::optional<SpecError> delay_intervals_error(const std::string& field, const core::PointSpec& point,
-                                               bool delay_given) {
-  static const std::set<std::string> kDelays = {"motor_delay", "sensory_delay", "tau1", "tau2", "tau3", "tau4"};
+std::optional<SpecError> delay_intervals_error(const std::string& field,
+                                               const core::PointSpec& point, bool delay_given) {
+  static const std::set<std::string> kDelays = {"motor_delay", "sensory_delay", "tau1",
+                                                "tau2",        "tau3",          "tau4"};
   if (!kDelays.contains(field)) return std::nullopt;
   const double delay = registry_entry(field).get_number(point);
   const double dt = point.trial.dt;
@@ -787,26 +803,29 @@ std::optional<SpecError> delay_intervals_error(const std::string& field, const c
   const double exact = delay / (2.0 * (core::max_delay_intervals + 0.5));
   const double scale = std::pow(10.0, 3.0 - std::floor(std::log10(exact)));
   double digits = std::ceil(exact * scale);
-  while (core::delay_intervals(delay, 2.0 * (digits / scale)) > core::max_delay_intervals) digits += 1;
+  while (core::delay_intervals(delay, 2.0 * (digits / scale)) > core::max_delay_intervals)
+    digits += 1;
   const double lowest = digits / scale;
   const std::string intervals = std::to_string(core::delay_intervals(delay, 2.0 * dt));
   const std::string dt_range = registry_entry("dt").range.describe();
-  const std::string dt_rule = "dt must be in [" + show(json(lowest)) + ", " + dt_range.substr(dt_range.find(", ") + 2);
+  const std::string dt_rule =
+      "dt must be in [" + show(json(lowest)) + ", " + dt_range.substr(dt_range.find(", ") + 2);
   const std::string span = "a delay spans at most " + std::to_string(core::max_delay_intervals) +
                            " control intervals of h = 2 dt";
   if (delay_given) {
     // Reported at the delay, as its other errors (the caller's pointer), naming both ranges.
-    return SpecError{"", field + " = " + show(json(delay)) + ": " + span + ", and at dt = " + show(json(dt)) +
-                             " this one would span " + intervals + ": it must be in [0, " +
-                             show(json(core::max_delay_intervals * 2.0 * dt)) + "] s, or " + dt_rule +
-                             " for it"};
+    return SpecError{"", field + " = " + show(json(delay)) + ": " + span +
+                             ", and at dt = " + show(json(dt)) + " this one would span " +
+                             intervals + ": it must be in [0, " +
+                             show(json(core::max_delay_intervals * 2.0 * dt)) + "] s, or " +
+                             dt_rule + " for it"};
   }
-  return SpecError{"/dt", "dt = " + show(json(dt)) + ": must be in [" + show(json(lowest)) + ", " +
-                              dt_range.substr(dt_range.find(", ") + 2) + " for " + field +
-                              " = " + show(json(delay)) +
-                              " s (not set in the spec: the default" +
-                              std::string(field.starts_with("tau") ? " of the PD rider's subject" : "") +
-                              "): " + span + ", and this one would span " + intervals};
+  return SpecError{"/dt",
+                   "dt = " + show(json(dt)) + ": must be in [" + show(json(lowest)) + ", " +
+                       dt_range.substr(dt_range.find(", ") + 2) + " for " + field + " = " +
+                       show(json(delay)) + " s (not set in the spec: the default" +
+                       std::string(field.starts_with("tau") ? " of the PD rider's subject" : "") +
+                       "): " + span + ", and this one would span " + intervals};
 }
 
 }  // namespace
@@ -848,8 +867,8 @@ std::vector<SpecError> map_field_errors(const std::vector<core::FieldError>& err
   std::vector<SpecError> mapped;
   for (const auto& error : errors) {
     const std::string& field = error.field;  // the registry's name, as the spec's
-    auto intervals_error =
-        delay_intervals_error(field, point.point, in_parameters(field) || !axis_pointer(field).empty());
+    auto intervals_error = delay_intervals_error(
+        field, point.point, in_parameters(field) || !axis_pointer(field).empty());
     if (intervals_error && !intervals_error->pointer.empty()) {
       mapped.push_back(std::move(*intervals_error));
       continue;

@@ -17,7 +17,8 @@ using nlohmann::json;
 
 /// Drops nlohmann's "[json.exception.parse_error.101] " prefix: the rest says what and where.
 std::string without_exception_prefix(std::string message) {
-  if (auto end = message.find("] "); message.starts_with("[json.exception") && end != std::string::npos) {
+  if (auto end = message.find("] ");
+      message.starts_with("[json.exception") && end != std::string::npos) {
     message = message.substr(end + 2);
   }
   return message;
@@ -27,7 +28,8 @@ std::string without_exception_prefix(std::string message) {
 /// Python's or C's), which JSON does not have.
 bool looks_like_non_finite(std::string_view token) {
   // The lexer's token string may hold what came before the value ("\"speed\": N").
-  if (const auto separator = token.find_last_of(" \t\r\n:,[{"); separator != std::string_view::npos) {
+  if (const auto separator = token.find_last_of(" \t\r\n:,[{");
+      separator != std::string_view::npos) {
     token.remove_prefix(separator + 1);
   }
   if (token.starts_with('-') || token.starts_with('+')) token.remove_prefix(1);
@@ -44,8 +46,12 @@ class StrictDomReader {
 
   std::vector<SpecError> errors;
 
-  bool null() { return scalar([&] { return dom_.null(); }); }
-  bool boolean(bool value) { return scalar([&] { return dom_.boolean(value); }); }
+  bool null() {
+    return scalar([&] { return dom_.null(); });
+  }
+  bool boolean(bool value) {
+    return scalar([&] { return dom_.boolean(value); });
+  }
   bool number_integer(json::number_integer_t value) {
     return scalar([&] { return dom_.number_integer(value); });
   }
@@ -55,8 +61,12 @@ class StrictDomReader {
   bool number_float(json::number_float_t value, const json::string_t& raw) {
     return scalar([&] { return dom_.number_float(value, raw); });
   }
-  bool string(json::string_t& value) { return scalar([&] { return dom_.string(value); }); }
-  bool binary(json::binary_t& value) { return scalar([&] { return dom_.binary(value); }); }
+  bool string(json::string_t& value) {
+    return scalar([&] { return dom_.string(value); });
+  }
+  bool binary(json::binary_t& value) {
+    return scalar([&] { return dom_.binary(value); });
+  }
 
   bool start_object(std::size_t length) { return open(false) && dom_.start_object(length); }
   bool start_array(std::size_t length) { return open(true) && dom_.start_array(length); }
@@ -68,8 +78,9 @@ class StrictDomReader {
     frame.key = key;
     frame.has_key = true;
     if (!frame.keys.insert(key).second) {
-      errors.push_back({pointer(), "duplicate key \"" + key +
-                                       "\": each key may appear once in an object (give the field once)"});
+      errors.push_back(
+          {pointer(), "duplicate key \"" + key +
+                          "\": each key may appear once in an object (give the field once)"});
     }
     return dom_.key(key);
   }

@@ -1,6 +1,7 @@
 // The flat JSON form of a resolved sweep point (experiment_spec.hpp): what a job carries to
-// a worker and what storage keeps beside the parameter columns. Doubles are written by
-// nlohmann::json in the shortest form that parses back to the same bits.
+// a worker (storage keeps the parameter columns only; the spec gives the point again).
+// Doubles are written by nlohmann::json in the shortest form that parses back to the same
+// bits.
 
 #include <bit>
 #include <cstdint>
@@ -23,11 +24,13 @@ using nlohmann::json;
   X(lower_mass) X(lower_length) X(upper_mass) X(upper_length) X(steer_inertia)
 #define BIKEOFC_BDP_GEOMETRY_FIELDS(X) \
   X(rear_contact_to_cog) X(upper_mass) X(lower_length) X(upper_length)
-#define BIKEOFC_BENCHMARK_FIELDS(X)                                                            \
-  X(w)                                                                                         \
-  X(c)                                                                                         \
-  X(lambda) X(g) X(rR) X(mR) X(IRxx) X(IRyy) X(xB) X(zB) X(mB) X(IBxx) X(IByy) X(IBzz) X(IBxz) \
-      X(xH) X(zH) X(mH) X(IHxx) X(IHyy) X(IHzz) X(IHxz) X(rF) X(mF) X(IFxx) X(IFyy)
+// clang-format reflows this list differently on every pass, so it is left as written.
+// clang-format off
+#define BIKEOFC_BENCHMARK_FIELDS(X)                                                   \
+  X(w) X(c) X(lambda) X(g) X(rR) X(mR) X(IRxx) X(IRyy) X(xB) X(zB) X(mB) X(IBxx)      \
+  X(IByy) X(IBzz) X(IBxz) X(xH) X(zH) X(mH) X(IHxx) X(IHyy) X(IHzz) X(IHxz) X(rF)    \
+  X(mF) X(IFxx) X(IFyy)
+// clang-format on
 
 bool same_bits(double a, double b) {
   return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);

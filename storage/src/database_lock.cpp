@@ -70,22 +70,24 @@ DatabaseLockHolder read_holder(int descriptor) {
 }  // namespace
 
 DatabaseInUse::DatabaseInUse(const std::string& database_path, DatabaseLockHolder holder)
-    : std::runtime_error("database " + database_path + " is in use by the coordinator on host " + holder.host +
-                         ", pid " + holder.pid + " since " + holder.since),
+    : std::runtime_error("database " + database_path + " is in use by the coordinator on host " +
+                         holder.host + ", pid " + holder.pid + " since " + holder.since),
       holder_(std::move(holder)) {}
 
 std::string DatabaseLock::lock_path_for(const std::string& database_path) {
   return database_path + "-coordinator.lock";
 }
 
-DatabaseLock::DatabaseLock(const std::string& database_path) : lock_path_(lock_path_for(database_path)) {
+DatabaseLock::DatabaseLock(const std::string& database_path)
+    : lock_path_(lock_path_for(database_path)) {
   if (database_path.empty() || database_path == ":memory:") {
-    throw std::invalid_argument("database lock: needs a database file, not \"" + database_path + "\"");
+    throw std::invalid_argument("database lock: needs a database file, not \"" + database_path +
+                                "\"");
   }
   descriptor_ = open(lock_path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (descriptor_ < 0) {
-    throw std::runtime_error("cannot create the lock file '" + lock_path_ + "' of database " + database_path +
-                             ": " + std::strerror(errno));
+    throw std::runtime_error("cannot create the lock file '" + lock_path_ + "' of database " +
+                             database_path + ": " + std::strerror(errno));
   }
   if (flock(descriptor_, LOCK_EX | LOCK_NB) != 0) {
     const int error = errno;
@@ -100,8 +102,8 @@ DatabaseLock::DatabaseLock(const std::string& database_path) : lock_path_(lock_p
   }
   // The record is for the next taker's message only: failing to write it (a full disk)
   // does not stop this coordinator, which holds the lock all the same.
-  const std::string record =
-      "host " + host_name() + "\npid " + std::to_string(getpid()) + "\nsince " + utc_now_seconds() + "\n";
+  const std::string record = "host " + host_name() + "\npid " + std::to_string(getpid()) +
+                             "\nsince " + utc_now_seconds() + "\n";
   if (ftruncate(descriptor_, 0) == 0) {
     [[maybe_unused]] const ssize_t written = pwrite(descriptor_, record.data(), record.size(), 0);
   }

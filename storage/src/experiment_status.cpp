@@ -15,12 +15,18 @@ constexpr ExperimentStatus kEveryStatus[] = {
 
 std::string_view to_string(ExperimentStatus status) {
   switch (status) {
-    case ExperimentStatus::accepting: return "accepting";
-    case ExperimentStatus::queued: return "queued";
-    case ExperimentStatus::running: return "running";
-    case ExperimentStatus::done: return "done";
-    case ExperimentStatus::failed: return "failed";
-    case ExperimentStatus::cancelled: return "cancelled";
+    case ExperimentStatus::accepting:
+      return "accepting";
+    case ExperimentStatus::queued:
+      return "queued";
+    case ExperimentStatus::running:
+      return "running";
+    case ExperimentStatus::done:
+      return "done";
+    case ExperimentStatus::failed:
+      return "failed";
+    case ExperimentStatus::cancelled:
+      return "cancelled";
   }
   throw std::logic_error("ExperimentStatus out of range");
 }
@@ -39,10 +45,12 @@ bool is_finished(ExperimentStatus status) {
   switch (status) {
     case ExperimentStatus::accepting:
     case ExperimentStatus::queued:
-    case ExperimentStatus::running: return false;
+    case ExperimentStatus::running:
+      return false;
     case ExperimentStatus::done:
     case ExperimentStatus::failed:
-    case ExperimentStatus::cancelled: return true;
+    case ExperimentStatus::cancelled:
+      return true;
   }
   throw std::logic_error("ExperimentStatus out of range");
 }
@@ -51,10 +59,12 @@ bool is_resumable(ExperimentStatus status) {
   switch (status) {
     case ExperimentStatus::queued:
     case ExperimentStatus::running:
-    case ExperimentStatus::failed: return true;
+    case ExperimentStatus::failed:
+      return true;
     case ExperimentStatus::accepting:
     case ExperimentStatus::done:
-    case ExperimentStatus::cancelled: return false;
+    case ExperimentStatus::cancelled:
+      return false;
   }
   throw std::logic_error("ExperimentStatus out of range");
 }

@@ -70,10 +70,12 @@ void ensure_sqrt(Connection& connection) {
 // The columns of read_experiment. A version-3 file (opened read-only, so not migrated) has
 // no status_message.
 std::string experiment_columns(std::int64_t schema_version) {
-  return std::string("SELECT e.id, e.name, e.status, e.spec_json, e.spec_hash, e.core_version, e.created_at, "
-                     "e.updated_at, e.trials_total, e.trials_done, "
-                     "COALESCE((SELECT SUM(f.count) FROM failed_jobs f WHERE f.experiment_id = e.id), 0), "
-                     "e.axes_json, e.trials_per_point, e.seed, e.kind, ") +
+  return std::string(
+             "SELECT e.id, e.name, e.status, e.spec_json, e.spec_hash, e.core_version, "
+             "e.created_at, "
+             "e.updated_at, e.trials_total, e.trials_done, "
+             "COALESCE((SELECT SUM(f.count) FROM failed_jobs f WHERE f.experiment_id = e.id), 0), "
+             "e.axes_json, e.trials_per_point, e.seed, e.kind, ") +
          (schema_version >= 4 ? "e.status_message" : "''") + " FROM experiments e";
 }
 
@@ -103,7 +105,8 @@ std::string points_insert_sql() {
   std::string placeholders = "?, ?, ?, ?";
   for (const core::Parameter& parameter : core::parameters()) {
     if (!parameter.sweepable) continue;
-    columns += ", " + std::string(parameter.name);  // identifiers from the registry, never user text
+    columns +=
+        ", " + std::string(parameter.name);  // identifiers from the registry, never user text
     placeholders += ", ?";
   }
   return "INSERT INTO points (" + columns + ") VALUES (" + placeholders + ")";
@@ -142,7 +145,8 @@ const std::string& stability_insert_sql() {
 
 // Adds newly stored rows (trials or stability analyses) to experiments.trials_done, in the
 // caller's transaction: cheaper than a per-row trigger.
-void count_done(Connection& db, const std::vector<std::pair<std::int64_t, std::int64_t>>& added_by_experiment) {
+void count_done(Connection& db,
+                const std::vector<std::pair<std::int64_t, std::int64_t>>& added_by_experiment) {
   for (const auto& [experiment_id, added] : added_by_experiment) {
     if (added == 0) continue;
     auto count = db.cached("UPDATE experiments SET trials_done = trials_done + ? WHERE id = ?");
@@ -201,7 +205,8 @@ void delete_accepting_experiment(Connection& db, std::int64_t experiment_id) {
   }
   for (std::int64_t begin = 0; begin <= last_point; begin += kPointsPerTransaction) {
     Transaction transaction(db);
-    auto remove = db.cached("DELETE FROM points WHERE experiment_id = ? AND point >= ? AND point < ?");
+    auto remove =
+        db.cached("DELETE FROM points WHERE experiment_id = ? AND point >= ? AND point < ?");
     remove->bind(1, experiment_id);
     remove->bind(2, begin);
     remove->bind(3, begin + kPointsPerTransaction);
@@ -272,8 +277,9 @@ struct ResultStore::Impl {
                                std::to_string(schema_version) + " was not migrated");
       }
       // A parameter added to the registry since the file was made gets its column (NULL
-      // in the rows already stored).
-      detail::add_missing_point_parameter_columns(connection);
+      // in the rows already stored). A newer file's schema is its writer's: left alone.
+      if (schema_version == kResultSchemaVersion)
+        detail::add_missing_point_parameter_columns(connection);
     }
     transaction.commit();
   }
@@ -318,28 +324,30 @@ std::int64_t ResultStore::create_experiment(const spec::ExperimentSpec& experime
   impl_->require_writable("create_experiment");
   Connection& db = impl_->connection;
   const std::string now = utc_now();
-  const std::int64_t id = saying_what_failed("cannot store experiment \"" + experiment.name + "\"", [&] {
-    Transaction transaction(db);
-    auto insert = db.cached(
-        "INSERT INTO experiments (name, status, spec_json, spec_hash, core_version, axes_json, "
-        "seed, trials_per_point, trials_total, created_at, updated_at, kind) "
-        "VALUES (?, 'accepting', ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
-    insert->bind(1, experiment.name);
-    insert->bind(2, experiment.document.dump());
-    insert->bind(3, experiment.hash);
-    insert->bind(4, core_version);
-    insert->bind(5, json(experiment.axes).dump());
-    insert->bind(6, static_cast<std::int64_t>(experiment.seed));
-    insert->bind(7, experiment.trials_per_point);
-    insert->bind(8, experiment.trials_total());
-    insert->bind(9, now);
-    insert->bind(10, now);
-    insert->bind(11, experiment.kind == spec::ExperimentKind::stability ? "stability" : "trials");
-    insert->step();
-    const std::int64_t new_id = db.last_insert_id();
-    transaction.commit();
-    return new_id;
-  });
+  const std::int64_t id =
+      saying_what_failed("cannot store experiment \"" + experiment.name + "\"", [&] {
+        Transaction transaction(db);
+        auto insert = db.cached(
+            "INSERT INTO experiments (name, status, spec_json, spec_hash, core_version, axes_json, "
+            "seed, trials_per_point, trials_total, created_at, updated_at, kind) "
+            "VALUES (?, 'accepting', ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+        insert->bind(1, experiment.name);
+        insert->bind(2, experiment.document.dump());
+        insert->bind(3, experiment.hash);
+        insert->bind(4, core_version);
+        insert->bind(5, json(experiment.axes).dump());
+        insert->bind(6, static_cast<std::int64_t>(experiment.seed));
+        insert->bind(7, experiment.trials_per_point);
+        insert->bind(8, experiment.trials_total());
+        insert->bind(9, now);
+        insert->bind(10, now);
+        insert->bind(11,
+                     experiment.kind == spec::ExperimentKind::stability ? "stability" : "trials");
+        insert->step();
+        const std::int64_t new_id = db.last_insert_id();
+        transaction.commit();
+        return new_id;
+      });
   try {
     saying_what_failed("cannot store the points of experiment " + std::to_string(id), [&] {
       const std::int64_t total = experiment.point_count();
@@ -351,8 +359,9 @@ std::int64_t ResultStore::create_experiment(const spec::ExperimentSpec& experime
         }
         transaction.commit();
         if (progress && !progress(end, total)) {
-          throw ExperimentCreationStopped("creating experiment \"" + experiment.name + "\" was stopped after " +
-                                          std::to_string(end) + " of " + std::to_string(total) + " points");
+          throw ExperimentCreationStopped("creating experiment \"" + experiment.name +
+                                          "\" was stopped after " + std::to_string(end) + " of " +
+                                          std::to_string(total) + " points");
         }
       }
       // Acknowledged from here on. updated_at stays the creation time.
@@ -393,47 +402,51 @@ std::int64_t ResultStore::insert_trials(std::span<const StoredTrial> trials) {
   const std::string now = utc_now();
   std::int64_t stored = 0;
   std::vector<std::pair<std::int64_t, std::int64_t>> new_rows;  // (experiment, rows stored)
-  return saying_what_failed("cannot store " + std::to_string(trials.size()) + " trials (nothing of the batch stored)", [&] {
-    Transaction transaction(db);
-    auto insert = db.cached(trial_insert_sql());
-    for (const StoredTrial& trial : trials) {
-      int index = 1;
-      insert->bind(index++, trial.experiment_id);
-      insert->bind(index++, trial.point);
-      insert->bind(index++, trial.trial);
-      insert->bind(index++,
-                   static_cast<std::int64_t>(trial.seed));  // two's complement, read back exactly
-      detail::bind_fields(*insert, index, trial.result);
-      insert->bind(index++, trial.worker);
-      insert->bind(index++, trial.run_seconds);
-      insert->bind(index++, trial.core_version);
-      insert->bind(index++, trial.build_flags);
-      insert->bind(index++, now);
-      try {
-        insert->step();
-      } catch (const StorageUnavailable&) {
-        throw;  // saying_what_failed names the batch
-      } catch (const std::runtime_error& error) {
-        throw std::runtime_error(
-            "cannot store trial (experiment " + std::to_string(trial.experiment_id) + ", point " +
-            std::to_string(trial.point) + ", trial " + std::to_string(trial.trial) +
-            "): " + error.what() + " (unknown experiment or point?); nothing of the batch stored");
-      }
-      const std::int64_t added = db.changes();
-      stored += added;
-      if (added > 0) {
-        // Batches are usually of one experiment: count runs of the same id.
-        if (new_rows.empty() || new_rows.back().first != trial.experiment_id) {
-          new_rows.emplace_back(trial.experiment_id, 0);
+  return saying_what_failed(
+      "cannot store " + std::to_string(trials.size()) + " trials (nothing of the batch stored)",
+      [&] {
+        Transaction transaction(db);
+        auto insert = db.cached(trial_insert_sql());
+        for (const StoredTrial& trial : trials) {
+          int index = 1;
+          insert->bind(index++, trial.experiment_id);
+          insert->bind(index++, trial.point);
+          insert->bind(index++, trial.trial);
+          insert->bind(
+              index++,
+              static_cast<std::int64_t>(trial.seed));  // two's complement, read back exactly
+          detail::bind_fields(*insert, index, trial.result);
+          insert->bind(index++, trial.worker);
+          insert->bind(index++, trial.run_seconds);
+          insert->bind(index++, trial.core_version);
+          insert->bind(index++, trial.build_flags);
+          insert->bind(index++, now);
+          try {
+            insert->step();
+          } catch (const StorageUnavailable&) {
+            throw;  // saying_what_failed names the batch
+          } catch (const std::runtime_error& error) {
+            throw std::runtime_error(
+                "cannot store trial (experiment " + std::to_string(trial.experiment_id) +
+                ", point " + std::to_string(trial.point) + ", trial " +
+                std::to_string(trial.trial) + "): " + error.what() +
+                " (unknown experiment or point?); nothing of the batch stored");
+          }
+          const std::int64_t added = db.changes();
+          stored += added;
+          if (added > 0) {
+            // Batches are usually of one experiment: count runs of the same id.
+            if (new_rows.empty() || new_rows.back().first != trial.experiment_id) {
+              new_rows.emplace_back(trial.experiment_id, 0);
+            }
+            new_rows.back().second += added;
+          }
+          insert->reset();
         }
-        new_rows.back().second += added;
-      }
-      insert->reset();
-    }
-    count_done(db, new_rows);
-    transaction.commit();
-    return stored;
-  });
+        count_done(db, new_rows);
+        transaction.commit();
+        return stored;
+      });
 }
 
 std::int64_t ResultStore::insert_stability(std::span<const StoredStability> rows) {
@@ -443,43 +456,47 @@ std::int64_t ResultStore::insert_stability(std::span<const StoredStability> rows
   const std::string now = utc_now();
   std::int64_t stored = 0;
   std::map<std::int64_t, std::int64_t> new_rows;  // experiment -> rows stored
-  return saying_what_failed("cannot store " + std::to_string(rows.size()) + " stability analyses (nothing of the batch stored)", [&] {
-    Transaction transaction(db);
-    auto insert = db.cached(stability_insert_sql());
-    for (const StoredStability& row : rows) {
-      int index = 1;
-      insert->bind(index++, row.experiment_id);
-      insert->bind(index++, row.point);
-      detail::bind_fields(*insert, index, row.stability.sampled);
-      if (row.stability.continuous) {
-        detail::bind_fields(*insert, index, *row.stability.continuous);
-      } else {
-        detail::bind_absent_fields<core::ContinuousStability>(*insert,
-                                                              index);  // an OFC point: NULL
-      }
-      insert->bind(index++, row.worker);
-      insert->bind(index++, row.run_seconds);
-      insert->bind(index++, row.core_version);
-      insert->bind(index++, row.build_flags);
-      insert->bind(index++, now);
-      try {
-        insert->step();
-      } catch (const StorageUnavailable&) {
-        throw;  // saying_what_failed names the batch
-      } catch (const std::runtime_error& error) {
-        throw std::runtime_error("cannot store the stability of experiment " + std::to_string(row.experiment_id) +
-                                 " point " + std::to_string(row.point) + ": " + error.what() +
-                                 " (unknown experiment or point?); nothing of the batch stored");
-      }
-      const std::int64_t added = db.changes();
-      stored += added;
-      new_rows[row.experiment_id] += added;
-      insert->reset();
-    }
-    count_done(db, {new_rows.begin(), new_rows.end()});
-    transaction.commit();
-    return stored;
-  });
+  return saying_what_failed(
+      "cannot store " + std::to_string(rows.size()) +
+          " stability analyses (nothing of the batch stored)",
+      [&] {
+        Transaction transaction(db);
+        auto insert = db.cached(stability_insert_sql());
+        for (const StoredStability& row : rows) {
+          int index = 1;
+          insert->bind(index++, row.experiment_id);
+          insert->bind(index++, row.point);
+          detail::bind_fields(*insert, index, row.stability.sampled);
+          if (row.stability.continuous) {
+            detail::bind_fields(*insert, index, *row.stability.continuous);
+          } else {
+            detail::bind_absent_fields<core::ContinuousStability>(*insert,
+                                                                  index);  // an OFC point: NULL
+          }
+          insert->bind(index++, row.worker);
+          insert->bind(index++, row.run_seconds);
+          insert->bind(index++, row.core_version);
+          insert->bind(index++, row.build_flags);
+          insert->bind(index++, now);
+          try {
+            insert->step();
+          } catch (const StorageUnavailable&) {
+            throw;  // saying_what_failed names the batch
+          } catch (const std::runtime_error& error) {
+            throw std::runtime_error(
+                "cannot store the stability of experiment " + std::to_string(row.experiment_id) +
+                " point " + std::to_string(row.point) + ": " + error.what() +
+                " (unknown experiment or point?); nothing of the batch stored");
+          }
+          const std::int64_t added = db.changes();
+          stored += added;
+          new_rows[row.experiment_id] += added;
+          insert->reset();
+        }
+        count_done(db, {new_rows.begin(), new_rows.end()});
+        transaction.commit();
+        return stored;
+      });
 }
 
 std::vector<PointStabilityRow> ResultStore::point_stabilities(std::int64_t experiment_id) {
@@ -514,46 +531,50 @@ void ResultStore::record_failed_job(std::int64_t experiment_id, std::int64_t poi
   impl_->require_writable("record_failed_job");
   Connection& db = impl_->connection;
   const std::string now = utc_now();
-  saying_what_failed("cannot record a failed job of experiment " + std::to_string(experiment_id), [&] {
-    Transaction transaction(db);
-    {
-      auto insert = db.cached(
-          "INSERT INTO failed_jobs (experiment_id, point, first_trial, count, error, failed_at) "
-          "VALUES (?, ?, ?, ?, ?, ?) ON CONFLICT (experiment_id, point, first_trial) DO UPDATE "
-          "SET count = excluded.count, error = excluded.error, failed_at = excluded.failed_at");
-      insert->bind(1, experiment_id);
-      insert->bind(2, point);
-      insert->bind(3, first_trial);
-      insert->bind(4, count);
-      insert->bind(5, error);
-      insert->bind(6, now);
-      insert->step();
-    }
-    {
-      auto touch = db.cached("UPDATE experiments SET updated_at = ? WHERE id = ?");
-      touch->bind(1, now);
-      touch->bind(2, experiment_id);
-      touch->step();
-    }
-    transaction.commit();
-  });
+  saying_what_failed(
+      "cannot record a failed job of experiment " + std::to_string(experiment_id), [&] {
+        Transaction transaction(db);
+        {
+          auto insert = db.cached(
+              "INSERT INTO failed_jobs (experiment_id, point, first_trial, count, error, "
+              "failed_at) "
+              "VALUES (?, ?, ?, ?, ?, ?) ON CONFLICT (experiment_id, point, first_trial) DO UPDATE "
+              "SET count = excluded.count, error = excluded.error, failed_at = excluded.failed_at");
+          insert->bind(1, experiment_id);
+          insert->bind(2, point);
+          insert->bind(3, first_trial);
+          insert->bind(4, count);
+          insert->bind(5, error);
+          insert->bind(6, now);
+          insert->step();
+        }
+        {
+          auto touch = db.cached("UPDATE experiments SET updated_at = ? WHERE id = ?");
+          touch->bind(1, now);
+          touch->bind(2, experiment_id);
+          touch->step();
+        }
+        transaction.commit();
+      });
 }
 
 void ResultStore::set_status(std::int64_t experiment_id, ExperimentStatus status,
                              std::string_view message) {
   impl_->require_writable("set_status");
-  saying_what_failed("cannot set experiment " + std::to_string(experiment_id) + " " + std::string(to_string(status)),
-                     [&] {
-                       Transaction transaction(impl_->connection);
-                       auto update = impl_->connection.cached(
-                           "UPDATE experiments SET status = ?, status_message = ?, updated_at = ? WHERE id = ?");
-                       update->bind(1, to_string(status));
-                       update->bind(2, message);
-                       update->bind(3, utc_now());
-                       update->bind(4, experiment_id);
-                       update->step();
-                       transaction.commit();
-                     });
+  saying_what_failed(
+      "cannot set experiment " + std::to_string(experiment_id) + " " +
+          std::string(to_string(status)),
+      [&] {
+        Transaction transaction(impl_->connection);
+        auto update = impl_->connection.cached(
+            "UPDATE experiments SET status = ?, status_message = ?, updated_at = ? WHERE id = ?");
+        update->bind(1, to_string(status));
+        update->bind(2, message);
+        update->bind(3, utc_now());
+        update->bind(4, experiment_id);
+        update->step();
+        transaction.commit();
+      });
   if (impl_->connection.changes() == 0) {
     throw std::runtime_error("no experiment " + std::to_string(experiment_id));
   }
@@ -561,23 +582,26 @@ void ResultStore::set_status(std::int64_t experiment_id, ExperimentStatus status
 
 std::vector<ExperimentRow> ResultStore::experiments() {
   std::vector<ExperimentRow> rows;
-  auto select = impl_->connection.cached(experiment_columns(impl_->schema_version) + " ORDER BY e.id");
+  auto select =
+      impl_->connection.cached(experiment_columns(impl_->schema_version) + " ORDER BY e.id");
   while (select->step()) rows.push_back(read_experiment(select));
   return rows;
 }
 
 std::optional<ExperimentRow> ResultStore::experiment(std::int64_t id) {
-  auto select = impl_->connection.cached(experiment_columns(impl_->schema_version) + " WHERE e.id = ?");
+  auto select =
+      impl_->connection.cached(experiment_columns(impl_->schema_version) + " WHERE e.id = ?");
   select->bind(1, id);
   if (!select->step()) return std::nullopt;
   return read_experiment(select);
 }
 
-std::optional<ExperimentRow> ResultStore::unfinished_experiment_with_hash(std::string_view spec_hash,
-                                                                          std::string_view core_version) {
+std::optional<ExperimentRow> ResultStore::unfinished_experiment_with_hash(
+    std::string_view spec_hash, std::string_view core_version) {
   // Newest first; the statuses are checked here, with is_resumable, so that they are listed once.
-  auto select = impl_->connection.cached(experiment_columns(impl_->schema_version) +
-                                         " WHERE e.spec_hash = ? AND e.core_version = ? ORDER BY e.id DESC");
+  auto select =
+      impl_->connection.cached(experiment_columns(impl_->schema_version) +
+                               " WHERE e.spec_hash = ? AND e.core_version = ? ORDER BY e.id DESC");
   select->bind(1, spec_hash);
   select->bind(2, core_version);
   while (select->step()) {
@@ -598,13 +622,14 @@ std::vector<std::pair<std::int64_t, std::int64_t>> ResultStore::stored_trial_key
   return keys;
 }
 
-std::vector<std::pair<std::int64_t, std::int64_t>> ResultStore::stored_trial_keys(std::int64_t experiment_id,
-                                                                                  std::int64_t point_begin,
-                                                                                  std::int64_t point_end) {
+std::vector<std::pair<std::int64_t, std::int64_t>> ResultStore::stored_trial_keys(
+    std::int64_t experiment_id, std::int64_t point_begin, std::int64_t point_end) {
   std::vector<std::pair<std::int64_t, std::int64_t>> keys;
   auto select = impl_->connection.cached(
-      "SELECT point, trial FROM trials WHERE experiment_id = ?1 AND point >= ?2 AND point < ?3 UNION ALL "
-      "SELECT point, 0 FROM stability WHERE experiment_id = ?1 AND point >= ?2 AND point < ?3 ORDER BY 1, 2");
+      "SELECT point, trial FROM trials WHERE experiment_id = ?1 AND point >= ?2 AND point < ?3 "
+      "UNION ALL "
+      "SELECT point, 0 FROM stability WHERE experiment_id = ?1 AND point >= ?2 AND point < ?3 "
+      "ORDER BY 1, 2");
   select->bind(1, experiment_id);
   select->bind(2, point_begin);
   select->bind(3, point_end);

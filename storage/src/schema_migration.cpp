@@ -47,7 +47,7 @@ class RebuildPragmas {
 void migrate_3_to_4(Connection& connection) {
   connection.execute_script(
       "ALTER TABLE experiments RENAME TO experiments_v3;"
-      "DROP INDEX experiments_by_hash;"  // moved with the renamed table; the schema remakes it
+      "DROP INDEX experiments_by_hash;"   // moved with the renamed table; the schema remakes it
       "DROP VIEW experiment_progress;");  // gained a column
   connection.execute_script(results_schema_sql());  // every other object exists: IF NOT EXISTS
   connection.execute_script(
@@ -59,11 +59,13 @@ void migrate_3_to_4(Connection& connection) {
   // experiment (cheaper than PRAGMA foreign_key_check over millions of trials).
   {
     auto missing = connection.cached(
-        "SELECT COUNT(*) FROM experiments_v3 o WHERE NOT EXISTS (SELECT 1 FROM experiments e WHERE e.id = o.id)");
+        "SELECT COUNT(*) FROM experiments_v3 o WHERE NOT EXISTS (SELECT 1 FROM experiments e WHERE "
+        "e.id = o.id)");
     missing->step();
     if (missing->column_int64(0) != 0) {
-      throw std::runtime_error("result database '" + connection.path() + "': migration to schema version 4 lost " +
-                               std::to_string(missing->column_int64(0)) + " experiments; the file is unchanged");
+      throw std::runtime_error(
+          "result database '" + connection.path() + "': migration to schema version 4 lost " +
+          std::to_string(missing->column_int64(0)) + " experiments; the file is unchanged");
     }
   }
   connection.execute_script("DROP TABLE experiments_v3");
@@ -73,9 +75,11 @@ void migrate_3_to_4(Connection& connection) {
 // was most of a large sweep's database). Also after migrate_3_to_4, whose schema script
 // keeps the version-3 points table as it is.
 void drop_point_json(Connection& connection) {
-  auto column = connection.cached("SELECT COUNT(*) FROM pragma_table_info('points') WHERE name = 'point_json'");
+  auto column = connection.cached(
+      "SELECT COUNT(*) FROM pragma_table_info('points') WHERE name = 'point_json'");
   column->step();
-  if (column->column_int64(0) != 0) connection.execute_script("ALTER TABLE points DROP COLUMN point_json");
+  if (column->column_int64(0) != 0)
+    connection.execute_script("ALTER TABLE points DROP COLUMN point_json");
 }
 
 // Version 6: schema_meta (made by the schema script), and point_summary clamps the Wilson

@@ -12,9 +12,12 @@ namespace bikeofc::storage {
 
 std::string_view to_string(StorageProblem problem) {
   switch (problem) {
-    case StorageProblem::disk_full: return "disk_full";
-    case StorageProblem::io_error: return "io_error";
-    case StorageProblem::read_only: return "read_only";
+    case StorageProblem::disk_full:
+      return "disk_full";
+    case StorageProblem::io_error:
+      return "io_error";
+    case StorageProblem::read_only:
+      return "read_only";
   }
   throw std::logic_error("StorageProblem out of range");
 }
@@ -35,20 +38,21 @@ void throw_sqlite_error(sqlite3* db, const std::string& what) {
                                                               "' is full (SQLite: " + reason + ")");
     case SQLITE_IOERR:
     case SQLITE_CANTOPEN:
-      throw StorageUnavailable(StorageProblem::io_error,
-                               what + ": I/O error on '" + file + "' or its -wal/-shm files (SQLite: " + reason + ")");
+      throw StorageUnavailable(
+          StorageProblem::io_error,
+          what + ": I/O error on '" + file + "' or its -wal/-shm files (SQLite: " + reason + ")");
     case SQLITE_READONLY:
-      throw StorageUnavailable(StorageProblem::read_only,
-                               what + ": '" + file + "' cannot be written (SQLite: " + reason + ")");
-    default: throw std::runtime_error(what + ": " + reason);
+      throw StorageUnavailable(
+          StorageProblem::read_only,
+          what + ": '" + file + "' cannot be written (SQLite: " + reason + ")");
+    default:
+      throw std::runtime_error(what + ": " + reason);
   }
 }
 
 namespace {
 
-[[noreturn]] void fail(sqlite3* db, const std::string& what) {
-  throw_sqlite_error(db, what);
-}
+[[noreturn]] void fail(sqlite3* db, const std::string& what) { throw_sqlite_error(db, what); }
 
 }  // namespace
 
@@ -148,11 +152,13 @@ std::int64_t Connection::last_insert_id() const { return sqlite3_last_insert_row
 
 void Connection::require_file_in_place() {
   int moved = 0;
-  if (sqlite3_file_control(db_, "main", SQLITE_FCNTL_HAS_MOVED, &moved) == SQLITE_OK && moved != 0) {
-    throw StorageUnavailable(StorageProblem::read_only,
-                             "result database '" + path_ +
-                                 "' was deleted or replaced since it was opened: it cannot be written (rows stored "
-                                 "into it would be lost)");
+  if (sqlite3_file_control(db_, "main", SQLITE_FCNTL_HAS_MOVED, &moved) == SQLITE_OK &&
+      moved != 0) {
+    throw StorageUnavailable(
+        StorageProblem::read_only,
+        "result database '" + path_ +
+            "' was deleted or replaced since it was opened: it cannot be written (rows stored "
+            "into it would be lost)");
   }
 }
 

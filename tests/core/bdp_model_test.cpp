@@ -15,8 +15,8 @@ using test::matrices_near;
 using test::matrix_from_json;
 
 TEST(BenchmarkDoublePendulum, MatricesMatchReferenceValues) {
-  const nlohmann::json ref =
-      test::reference("bdp_parameters.json")["reference_values_at_v_4.3_literal_damping_hip_torque_on_phi2_only"];
+  const nlohmann::json ref = test::reference(
+      "bdp_parameters.json")["reference_values_at_v_4.3_literal_damping_hip_torque_on_phi2_only"];
   ModelSpec model;
   model.kind = ModelKind::bdp;
   model.hip_torque = HipTorqueForm::upper_body;
@@ -28,7 +28,8 @@ TEST(BenchmarkDoublePendulum, MatricesMatchReferenceValues) {
 }
 
 TEST(BenchmarkDoublePendulum, DoublePendulumTermsMatchReference) {
-  const nlohmann::json ref = test::reference("bdp_parameters.json")["double_pendulum_terms_order_delta_phi1_phi2"];
+  const nlohmann::json ref =
+      test::reference("bdp_parameters.json")["double_pendulum_terms_order_delta_phi1_phi2"];
   ModelSpec model;
   model.kind = ModelKind::bdp;
   model.joints.time_constant = 1e300;  // no joint springs: K is the benchmark plus gravity
@@ -36,8 +37,10 @@ TEST(BenchmarkDoublePendulum, DoublePendulumTermsMatchReference) {
   ModelSpec without = model;
   without.bdp.upper_mass = 0.0;
   const BdpMatrices bare = bdp_matrices(without, 0.0);
-  EXPECT_TRUE(matrices_near(with_upper.M - bare.M, matrix_from_json(ref["M_added"]), 1e-12, Compare::absolute));
-  EXPECT_TRUE(matrices_near(with_upper.K - bare.K, matrix_from_json(ref["K_added"]), 1e-10, Compare::absolute));
+  EXPECT_TRUE(matrices_near(with_upper.M - bare.M, matrix_from_json(ref["M_added"]), 1e-12,
+                            Compare::absolute));
+  EXPECT_TRUE(matrices_near(with_upper.K - bare.K, matrix_from_json(ref["K_added"]), 1e-10,
+                            Compare::absolute));
 }
 
 TEST(BenchmarkDoublePendulum, InternalHipTorqueActsEquallyAndOppositely) {
@@ -59,7 +62,8 @@ TEST(BenchmarkDoublePendulum, StateSpaceReproducesSecondOrderForm) {
   x << 0.1, -0.2, 0.3, 0.4, -0.5, 0.6;
   const Eigen::Vector2d z(0.7, -0.8);
   const Eigen::Matrix<double, 6, 1> rate = ss.A * x + ss.B * z;
-  const Eigen::Vector3d residual = m.M * rate.tail<3>() + m.C * x.tail<3>() + m.K * x.head<3>() - m.F * z;
+  const Eigen::Vector3d residual =
+      m.M * rate.tail<3>() + m.C * x.tail<3>() + m.K * x.head<3>() - m.F * z;
   EXPECT_LT(residual.norm(), 1e-12);
   EXPECT_TRUE(matrices_near(rate.head<3>(), x.tail<3>(), 0.0, Compare::absolute));
 }

@@ -1,11 +1,11 @@
 // Each convention of MODEL.md section 6 changes what it should, and nothing else.
 
-#include <cmath>
-
 #include <gtest/gtest.h>
 
-#include "bikeofc/core/lqg_design.hpp"
+#include <cmath>
+
 #include "bikeofc/core/linearisation.hpp"
+#include "bikeofc/core/lqg_design.hpp"
 #include "bikeofc/core/random_stream.hpp"
 #include "bikeofc/core/sdp_model.hpp"
 #include "bikeofc/core/trial.hpp"
@@ -30,7 +30,8 @@ TEST(Conventions, CriticalDampingGivesDampingRatioOneInTheSteeringEquation) {
   const LinearStateSpace a = linearise(literal, 4.3), b = linearise(critical, 4.3);
   EXPECT_NEAR(steering_damping_ratio(b), 1.0, 1e-12);
   // Literal: C = 2 zeta tau = 0.66, far below critical (5.25).
-  EXPECT_NEAR(steering_damping_ratio(a), 0.66 / (2.0 * std::sqrt(0.8665 * 0.8665 / (0.33 * 0.33))), 1e-12);
+  EXPECT_NEAR(steering_damping_ratio(a), 0.66 / (2.0 * std::sqrt(0.8665 * 0.8665 / (0.33 * 0.33))),
+              1e-12);
   // Nothing else: only the damping columns (the rates) of A change; B and stiffness do not.
   EXPECT_TRUE(matrices_near(a.A.leftCols<3>(), b.A.leftCols<3>(), 0.0, Compare::absolute));
   EXPECT_TRUE(matrices_near(a.B, b.B, 0.0, Compare::absolute));

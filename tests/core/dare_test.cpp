@@ -1,13 +1,13 @@
 // Tests of the DARE solver: the DAREX benchmark collection, a closed form, and input errors.
 
+#include "bikeofc/core/dare.hpp"
+
+#include <gtest/gtest.h>
+
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
-#include <unsupported/Eigen/MatrixFunctions>
-
-#include <gtest/gtest.h>
-
 #include <cctype>
 #include <cmath>
 #include <fstream>
@@ -17,10 +17,10 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <unsupported/Eigen/MatrixFunctions>
 #include <vector>
 
 #include "bikeofc/core/check.hpp"
-#include "bikeofc/core/dare.hpp"
 
 namespace bikeofc::core {
 namespace {
@@ -234,8 +234,8 @@ void expect_invalid_argument_naming(const MatrixXd& A, const MatrixXd& B, const 
 
 // Wrong dimensions are the caller's bug: an InternalError naming the matrix, never an
 // invalid_argument that a handler of bad input would report as a bad spec.
-void expect_internal_error_naming(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q, const MatrixXd& R,
-                                  const std::string& name) {
+void expect_internal_error_naming(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q,
+                                  const MatrixXd& R, const std::string& name) {
   try {
     solve_dare(A, B, Q, R);
     ADD_FAILURE() << "expected InternalError naming " << name;
@@ -243,7 +243,8 @@ void expect_internal_error_naming(const MatrixXd& A, const MatrixXd& B, const Ma
     ADD_FAILURE() << "a dimension error reads as bad input: " << error.what();
   } catch (const InternalError& error) {
     const std::string message = error.what();
-    EXPECT_NE(message.find(" " + name + " "), std::string::npos) << "message does not name " << name << ": " << message;
+    EXPECT_NE(message.find(" " + name + " "), std::string::npos)
+        << "message does not name " << name << ": " << message;
   }
 }
 

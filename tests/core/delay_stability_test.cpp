@@ -3,11 +3,11 @@
 
 #include "bikeofc/core/delay_stability.hpp"
 
-#include <cmath>
-#include <numbers>
+#include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
-#include <gtest/gtest.h>
+#include <cmath>
+#include <numbers>
 
 #include "bikeofc/core/delay_line.hpp"
 #include "bikeofc/core/discretisation.hpp"
@@ -58,7 +58,8 @@ TEST(Delays, OutOfRangeDelaysAreRefusedNamingTheField) {
   errors = validate(spec);
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_EQ(errors[0].field, "sensory_delay");
-  EXPECT_NE(errors[0].message.find("250 control intervals"), std::string::npos) << errors[0].message;
+  EXPECT_NE(errors[0].message.find("250 control intervals"), std::string::npos)
+      << errors[0].message;
   spec = PointSpec{};
   spec.controller.motor_delay = 2.0;
   spec.controller.sensory_delay = 2.0;
@@ -160,7 +161,8 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"bdp_current", ModelKind::bdp, 1.0, KalmanForm::current}),
     [](const auto& info) { return std::string(info.param.name); });
 
-DiscreteStability stability_at(PointSpec spec, DelayCompensation compensation, int motor, int sensory) {
+DiscreteStability stability_at(PointSpec spec, DelayCompensation compensation, int motor,
+                               int sensory) {
   const double h = spec.trial.control_interval();
   spec.controller.delay_compensation = compensation;
   spec.controller.motor_delay = motor * h;
@@ -175,12 +177,14 @@ TEST(DelayedLoop, PredictiveCompensationKeepsTheLqgSpectrumAndBeatsNaive) {
   for (ModelKind model : {ModelKind::sdp, ModelKind::bdp}) {
     const PointSpec spec = point_of({"", model, 1.0, KalmanForm::predictor});
     const LqgDesign d = design_lqg(spec);
-    const double lqg = std::max(radius_of(d.Ah - d.Bh * d.lqr_gain), radius_of(d.Ah - d.kalman_gain));
-    for (auto [motor, sensory] : {std::pair{1, 0}, std::pair{0, 1}, std::pair{5, 0}, std::pair{0, 5},
-                                  std::pair{3, 3}, std::pair{20, 10},
-                                  std::pair{100, 0}}) {  // 2 s: needs the balancing in spectral_radius
+    const double lqg =
+        std::max(radius_of(d.Ah - d.Bh * d.lqr_gain), radius_of(d.Ah - d.kalman_gain));
+    for (auto [motor, sensory] :
+         {std::pair{1, 0}, std::pair{0, 1}, std::pair{5, 0}, std::pair{0, 5}, std::pair{3, 3},
+          std::pair{20, 10}, std::pair{100, 0}}) {  // 2 s: needs the balancing in spectral_radius
       const DiscreteStability naive = stability_at(spec, DelayCompensation::naive, motor, sensory);
-      const DiscreteStability predictive = stability_at(spec, DelayCompensation::predictive, motor, sensory);
+      const DiscreteStability predictive =
+          stability_at(spec, DelayCompensation::predictive, motor, sensory);
       SCOPED_TRACE(std::string(to_string(model)) + " motor " + std::to_string(motor) + " sensory " +
                    std::to_string(sensory));
       EXPECT_EQ(naive.motor_intervals, motor);
@@ -205,7 +209,8 @@ TEST(DelayedLoop, NaiveLoopDependsOnlyOnTheTotalDelay) {
 // matrix's iterates: this ties the matrix to the trial loop's code, not only to its spec.
 TEST(DelayedLoop, MatrixIteratesReproduceTheNoiseFreeLinearTrial) {
   for (KalmanForm form : {KalmanForm::predictor, KalmanForm::current}) {
-    for (DelayCompensation compensation : {DelayCompensation::naive, DelayCompensation::predictive}) {
+    for (DelayCompensation compensation :
+         {DelayCompensation::naive, DelayCompensation::predictive}) {
       PointSpec spec = point_of({"", ModelKind::bdp, 1.0, form});
       spec.controller.delay_compensation = compensation;
       spec.controller.motor_delay = 3 * spec.trial.control_interval();
@@ -228,7 +233,8 @@ TEST(DelayedLoop, MatrixIteratesReproduceTheNoiseFreeLinearTrial) {
         worst = std::max(worst, (trace[k].state - s.head<6>()).cwiseAbs().maxCoeff());
         scale = std::max(scale, s.head<6>().cwiseAbs().maxCoeff());
       }
-      EXPECT_LT(worst, 1e-7 * scale) << to_string(form) << " " << to_string(compensation) << " scale " << scale;
+      EXPECT_LT(worst, 1e-7 * scale)
+          << to_string(form) << " " << to_string(compensation) << " scale " << scale;
       EXPECT_GT(scale, 0.005);
     }
   }
@@ -254,7 +260,8 @@ Settled long_quiet_trial(PointSpec spec, DelayCompensation compensation, int mot
   const TrialResult result = run_trial_traced(prepare_point(spec), {1, 0, 0}, trace);
   auto size = [&](std::size_t from, std::size_t to) {
     double out = 0.0;
-    for (std::size_t k = from; k < to; ++k) out = std::max(out, trace[k].state.cwiseAbs().maxCoeff());
+    for (std::size_t k = from; k < to; ++k)
+      out = std::max(out, trace[k].state.cwiseAbs().maxCoeff());
     return out;
   };
   if (result.skid) return {true, 0.0, 0.0};
@@ -265,8 +272,8 @@ TEST(DelayedLoop, LinearStabilityAgreesWithLongNoiseFreeSimulationsAcrossTheBoun
   for (ModelKind model : {ModelKind::sdp, ModelKind::bdp}) {
     // Predictive OFC with an exact internal model is stable at every delay; with the speed
     // underestimated by 5% it has a boundary too.
-    for (auto [compensation, speed_fraction] :
-         {std::pair{DelayCompensation::naive, 1.0}, std::pair{DelayCompensation::predictive, 0.95}}) {
+    for (auto [compensation, speed_fraction] : {std::pair{DelayCompensation::naive, 1.0},
+                                                std::pair{DelayCompensation::predictive, 0.95}}) {
       const PointSpec spec = point_of({"", model, speed_fraction, KalmanForm::predictor});
       // The first motor delay (in intervals) at which the linear loop is unstable.
       int boundary = -1;
@@ -278,8 +285,8 @@ TEST(DelayedLoop, LinearStabilityAgreesWithLongNoiseFreeSimulationsAcrossTheBoun
       const Settled unstable = long_quiet_trial(spec, compensation, boundary);
       const double r_stable = stability_at(spec, compensation, boundary - 1, 0).spectral_radius;
       const double r_unstable = stability_at(spec, compensation, boundary, 0).spectral_radius;
-      SCOPED_TRACE(std::string(to_string(model)) + " " + to_string(compensation) + " speed_fraction " +
-                   std::to_string(speed_fraction) + " boundary " +
+      SCOPED_TRACE(std::string(to_string(model)) + " " + to_string(compensation) +
+                   " speed_fraction " + std::to_string(speed_fraction) + " boundary " +
                    std::to_string(boundary) + " radii " + std::to_string(r_stable) + " " +
                    std::to_string(r_unstable));
       // Stable: decays over the 180 s between the windows (by r^9000 in the linear loop)
@@ -337,8 +344,10 @@ TEST(DelayEquation, SeveralDelaysAndMatricesAgreeWithTheCharacteristicEquation) 
   const CharacteristicRoots roots = rightmost_roots(equation, 40, 6);
   ASSERT_FALSE(roots.roots.empty());
   for (const std::complex<double>& s : roots.roots) {
-    Eigen::MatrixXcd delta = s * Eigen::MatrixXcd::Identity(2, 2) - equation.A0.cast<std::complex<double>>();
-    for (const DelayTerm& term : equation.terms) delta -= std::exp(-s * term.delay) * term.matrix.cast<std::complex<double>>();
+    Eigen::MatrixXcd delta =
+        s * Eigen::MatrixXcd::Identity(2, 2) - equation.A0.cast<std::complex<double>>();
+    for (const DelayTerm& term : equation.terms)
+      delta -= std::exp(-s * term.delay) * term.matrix.cast<std::complex<double>>();
     EXPECT_LT(std::abs(delta.determinant()), 1e-10 * (1.0 + std::norm(s))) << s;
   }
   // Without delays it is the ODE's eigenvalues.

@@ -1,12 +1,13 @@
 // Tests of the zero-order-hold discretisation: against independent quadrature, closed forms,
 // and input errors.
 
-#include <Eigen/Core>
-#include <Eigen/Eigenvalues>
-#include <Eigen/LU>
+#include "bikeofc/core/discretisation.hpp"
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -16,7 +17,6 @@
 #include <vector>
 
 #include "bikeofc/core/check.hpp"
-#include "bikeofc/core/discretisation.hpp"
 
 namespace bikeofc::core {
 namespace {

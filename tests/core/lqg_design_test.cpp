@@ -3,10 +3,10 @@
 
 #include "bikeofc/core/lqg_design.hpp"
 
-#include <cmath>
+#include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
-#include <gtest/gtest.h>
+#include <cmath>
 
 #include "bikeofc/core/dare.hpp"
 #include "bikeofc/core/linearisation.hpp"
@@ -38,11 +38,14 @@ TEST_P(LqgAcrossSpeeds, RiccatiResidualsAreSmallAndLoopsAreStable) {
   const LqgDesign d = design_lqg(point(kind, speed_fraction, noise));
   // Residuals recomputed here, independently of the solver's own report.
   EXPECT_LT(dare_relative_residual(d.Ah, d.Bh, d.Q, d.R, d.P), 1e-9);
-  EXPECT_LT(dare_relative_residual(d.Ah.transpose(), StateMatrix::Identity(), d.Sigma_h, d.Psi_h, d.S), 1e-9);
+  EXPECT_LT(
+      dare_relative_residual(d.Ah.transpose(), StateMatrix::Identity(), d.Sigma_h, d.Psi_h, d.S),
+      1e-9);
   EXPECT_LT(spectral_radius(d.Ah - d.Bh * d.lqr_gain), 1.0);
   EXPECT_LT(spectral_radius(d.Ah - d.kalman_gain), 1.0);  // A_h - L C with C = I
   // The LQR gain is the minimiser of the Riccati equation's quadratic form.
-  const GainMatrix gain = (d.R + d.Bh.transpose() * d.P * d.Bh).inverse() * d.Bh.transpose() * d.P * d.Ah;
+  const GainMatrix gain =
+      (d.R + d.Bh.transpose() * d.P * d.Bh).inverse() * d.Bh.transpose() * d.P * d.Ah;
   EXPECT_TRUE(matrices_near(d.lqr_gain, gain, 1e-10, Compare::relative));
   // The open-loop plant is unstable: the controller has work to do.
   EXPECT_GT(spectral_radius(d.Ah), 1.0);
@@ -52,8 +55,10 @@ INSTANTIATE_TEST_SUITE_P(SpeedFractions, LqgAcrossSpeeds,
                          ::testing::Combine(::testing::Values(ModelKind::sdp, ModelKind::bdp),
                                             ::testing::Values(0.9, 0.95, 1.0, 1.05, 1.1)),
                          [](const auto& info) {
-                           return std::string(to_string(std::get<0>(info.param))) + "_speed_fraction_" +
-                                  std::to_string(static_cast<int>(std::lround(100 * std::get<1>(info.param))));
+                           return std::string(to_string(std::get<0>(info.param))) +
+                                  "_speed_fraction_" +
+                                  std::to_string(
+                                      static_cast<int>(std::lround(100 * std::get<1>(info.param))));
                          });
 
 TEST(LqgDesign, KalmanGainDependsOnlyOnTheRatioOfLearnedCovariances) {
@@ -63,7 +68,8 @@ TEST(LqgDesign, KalmanGainDependsOnlyOnTheRatioOfLearnedCovariances) {
   motor.controller.motor_fraction = 0.25;
   const LqgDesign a = design_lqg(sensor), b = design_lqg(motor);
   EXPECT_TRUE(matrices_near(a.kalman_gain, b.kalman_gain, 1e-10, Compare::relative));
-  EXPECT_FALSE(matrices_near(a.kalman_gain, design_lqg(point(ModelKind::sdp, 1.0, 0.035)).kalman_gain, 1e-3,
+  EXPECT_FALSE(matrices_near(a.kalman_gain,
+                             design_lqg(point(ModelKind::sdp, 1.0, 0.035)).kalman_gain, 1e-3,
                              Compare::relative));
 }
 

@@ -3,10 +3,10 @@
 
 #include "bikeofc/core/pd_rider.hpp"
 
-#include <cmath>
+#include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
-#include <gtest/gtest.h>
+#include <cmath>
 
 #include "bikeofc/core/delay_stability.hpp"
 #include "bikeofc/core/trial.hpp"
@@ -31,9 +31,9 @@ TEST(PdRider, SubjectTablesAreWangYiLiusTablesOneAndTwo) {
     const nlohmann::json& gains = table.at("gains_mean_sd").at(name);
     const nlohmann::json& delays = table.at("delays_ms_mean_sd").at(name);
     const PdRiderGains& k = rider.gains;
-    const std::pair<const char*, double> expected_gains[] = {{"kh0", k.kh0}, {"kh1", k.kh1}, {"kh2", k.kh2},
-                                                             {"kh3", k.kh3}, {"kh4", k.kh4}, {"kb1", k.kb1},
-                                                             {"kb2", k.kb2}, {"kb3", k.kb3}, {"kb4", k.kb4}};
+    const std::pair<const char*, double> expected_gains[] = {
+        {"kh0", k.kh0}, {"kh1", k.kh1}, {"kh2", k.kh2}, {"kh3", k.kh3}, {"kh4", k.kh4},
+        {"kb1", k.kb1}, {"kb2", k.kb2}, {"kb3", k.kb3}, {"kb4", k.kb4}};
     for (const auto& [field, value] : expected_gains) {
       EXPECT_EQ(value, gains.at(field).at(0).get<double>()) << name << " " << field;
     }
@@ -41,7 +41,8 @@ TEST(PdRider, SubjectTablesAreWangYiLiusTablesOneAndTwo) {
     const std::pair<const char*, double> expected_delays[] = {
         {"tau1", d.tau1}, {"tau2", d.tau2}, {"tau3", d.tau3}, {"tau4", d.tau4}};
     for (const auto& [field, value] : expected_delays) {
-      EXPECT_DOUBLE_EQ(value, delays.at(field).at(0).get<double>() / 1000.0) << name << " " << field;
+      EXPECT_DOUBLE_EQ(value, delays.at(field).at(0).get<double>() / 1000.0)
+          << name << " " << field;
     }
     EXPECT_EQ(matching_subject(rider), subject);
     EXPECT_EQ(parse_rider_subject(name), subject);
@@ -71,12 +72,14 @@ TEST(PdRider, FeedbackPathsAreWangYiLiusLawsOnOurState) {
   auto phi_h_rate = [](const auto& x) { return x(5) - x(4); };
   const PdRiderGains& k = rider.gains;
   const double delta = (k.kb1 * phi_b(at[3]) + k.kb2 * phi_b_rate(at[4]) + k.kb3 * phi_h(at[3]) +
-                        k.kb4 * phi_h_rate(at[4])) / (v * v);
+                        k.kb4 * phi_h_rate(at[4])) /
+                       (v * v);
   const double hip = k.kh0 * phi_h(at[0]) + k.kh1 * phi_b(at[1]) + k.kh2 * phi_b_rate(at[2]) +
                      k.kh3 * phi_h(at[1]) + k.kh4 * phi_h_rate(at[2]);
   EXPECT_NEAR(u(0), delta, 1e-15);
   EXPECT_NEAR(u(1), hip, 1e-12);
-  const double delays[5] = {0.0, rider.delays.tau1, rider.delays.tau2, rider.delays.tau3, rider.delays.tau4};
+  const double delays[5] = {0.0, rider.delays.tau1, rider.delays.tau2, rider.delays.tau3,
+                            rider.delays.tau4};
   for (int i = 0; i < 5; ++i) EXPECT_EQ(terms[i].delay, delays[i]);
 }
 
@@ -130,7 +133,8 @@ TEST(PdRider, UndelayedContinuousLoopIsItsOdeEigenvalues) {
   const PdRiderLinearModel model = pd_rider_linear_model(spec);
   Eigen::Matrix4d closed = model.A;
   for (const auto& gain : model.gains) closed += model.B * gain;
-  const double abscissa = Eigen::EigenSolver<Eigen::Matrix4d>(closed).eigenvalues().real().maxCoeff();
+  const double abscissa =
+      Eigen::EigenSolver<Eigen::Matrix4d>(closed).eigenvalues().real().maxCoeff();
   EXPECT_NEAR(pd_rider_continuous_stability(spec).spectral_abscissa, abscissa, 1e-10);
 }
 
@@ -166,7 +170,8 @@ TEST(PdRider, LoopMatrixIteratesReproduceTheNoiseFreeTrial) {
   double worst = 0.0, scale = 0.0;
   for (std::size_t k = 1; k < trace.size(); ++k) {
     s = loop * s;
-    const Eigen::Vector4d lean_state(trace[k].state(1), trace[k].state(2), trace[k].state(4), trace[k].state(5));
+    const Eigen::Vector4d lean_state(trace[k].state(1), trace[k].state(2), trace[k].state(4),
+                                     trace[k].state(5));
     worst = std::max(worst, (lean_state - s.head<4>()).cwiseAbs().maxCoeff());
     scale = std::max(scale, s.head<4>().cwiseAbs().maxCoeff());
   }

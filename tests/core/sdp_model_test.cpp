@@ -3,6 +3,7 @@
 #include "bikeofc/core/sdp_model.hpp"
 
 #include <gtest/gtest.h>
+
 #include <unsupported/Eigen/AutoDiff>
 
 #include "bikeofc/core/integrators.hpp"
@@ -18,7 +19,9 @@ using test::matrices_near;
 // The pendulum with damping, inputs and base acceleration removed (speed 0), springs kept.
 struct UnforcedPendulum {
   SdpConstants constants;
-  State derivative(const State& x, const Input& z) const { return sdp_derivative<double>(constants, x, z); }
+  State derivative(const State& x, const Input& z) const {
+    return sdp_derivative<double>(constants, x, z);
+  }
 };
 
 TEST(SteeredDoublePendulum, UnforcedUndampedPendulumConservesEnergy) {
@@ -46,7 +49,9 @@ TEST(SteeredDoublePendulum, UnforcedUndampedPendulumConservesEnergy) {
   EXPECT_LT(sdp_energy(c, y), initial - 1e-3);
 }
 
-class SdpJacobian : public ::testing::TestWithParam<std::tuple<DampingConvention, HipTorqueForm, SlipAngleForm>> {};
+class SdpJacobian
+    : public ::testing::TestWithParam<std::tuple<DampingConvention, HipTorqueForm, SlipAngleForm>> {
+};
 
 TEST_P(SdpJacobian, EqualsCentralFiniteDifferences) {
   ModelSpec model;
@@ -65,7 +70,9 @@ TEST_P(SdpJacobian, EqualsCentralFiniteDifferences) {
       z_plus(j - 6) = step;
       z_minus(j - 6) = -step;
     }
-    numeric.col(j) = (sdp_derivative<double>(c, x_plus, z_plus) - sdp_derivative<double>(c, x_minus, z_minus)) / (2 * step);
+    numeric.col(j) =
+        (sdp_derivative<double>(c, x_plus, z_plus) - sdp_derivative<double>(c, x_minus, z_minus)) /
+        (2 * step);
   }
   EXPECT_TRUE(matrices_near(exact.A, numeric.leftCols<6>(), 1e-6, Compare::relative));
   EXPECT_TRUE(matrices_near(exact.B, numeric.rightCols<2>(), 1e-6, Compare::relative));
@@ -77,8 +84,8 @@ INSTANTIATE_TEST_SUITE_P(
                        ::testing::Values(HipTorqueForm::internal, HipTorqueForm::upper_body),
                        ::testing::Values(SlipAngleForm::linear, SlipAngleForm::exact)),
     [](const auto& info) {
-      return std::string(to_string(std::get<0>(info.param))) + "_" + to_string(std::get<1>(info.param)) + "_" +
-             to_string(std::get<2>(info.param));
+      return std::string(to_string(std::get<0>(info.param))) + "_" +
+             to_string(std::get<1>(info.param)) + "_" + to_string(std::get<2>(info.param));
     });
 
 TEST(SteeredDoublePendulum, JacobianIsTakenAwayFromUprightToo) {
@@ -93,7 +100,8 @@ TEST(SteeredDoublePendulum, JacobianIsTakenAwayFromUprightToo) {
     State plus = x0, minus = x0;
     plus(j) += step;
     minus(j) -= step;
-    const State numeric = (sdp_derivative<double>(c, plus, z0) - sdp_derivative<double>(c, minus, z0)) / (2 * step);
+    const State numeric =
+        (sdp_derivative<double>(c, plus, z0) - sdp_derivative<double>(c, minus, z0)) / (2 * step);
     using Dual = Eigen::AutoDiffScalar<Eigen::Matrix<double, 6, 1>>;
     Eigen::Matrix<Dual, 6, 1> xd;
     for (int i = 0; i < 6; ++i) xd(i) = Dual(x0(i), 6, i);
@@ -134,7 +142,8 @@ TEST(SteeredDoublePendulum, SlipAngleFormsAgreeForSmallSteerAndDifferForLarge) {
   EXPECT_GT(std::abs(sdp_curvature(cl, 0.8) - sdp_curvature(ce, 0.8)), 1e-3);
   // kappa = tan(delta) cos(beta) / W with beta = atan(w_r tan(delta) / W) exactly.
   const double delta = 0.8;
-  EXPECT_NEAR(sdp_curvature(ce, delta), std::tan(delta) * std::cos(std::atan(0.3 * std::tan(delta) / 1.02)) / 1.02, 1e-15);
+  EXPECT_NEAR(sdp_curvature(ce, delta),
+              std::tan(delta) * std::cos(std::atan(0.3 * std::tan(delta) / 1.02)) / 1.02, 1e-15);
 }
 
 }  // namespace

@@ -2,12 +2,12 @@
 // Helpers shared by the core tests: reference data and matrix comparison with an explicit
 // tolerance kind.
 
-#include <fstream>
-#include <string>
+#include <gtest/gtest.h>
 
 #include <Eigen/Core>
-#include <gtest/gtest.h>
+#include <fstream>
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace bikeofc::test {
 
@@ -33,12 +33,14 @@ inline ::testing::AssertionResult matrices_near(const Eigen::MatrixXd& actual,
   if (actual.rows() != expected.rows() || actual.cols() != expected.cols())
     return ::testing::AssertionFailure() << "shape " << actual.rows() << "x" << actual.cols()
                                          << " vs " << expected.rows() << "x" << expected.cols();
-  const double scale = kind == Compare::relative ? std::max(expected.cwiseAbs().maxCoeff(), 1e-300) : 1.0;
+  const double scale =
+      kind == Compare::relative ? std::max(expected.cwiseAbs().maxCoeff(), 1e-300) : 1.0;
   const double error = (actual - expected).cwiseAbs().maxCoeff() / scale;
   if (error <= tolerance) return ::testing::AssertionSuccess();
   return ::testing::AssertionFailure() << (kind == Compare::relative ? "relative" : "absolute")
                                        << " error " << error << " > " << tolerance << "\nactual\n"
-                                       << actual << "\nexpected\n" << expected;
+                                       << actual << "\nexpected\n"
+                                       << expected;
 }
 
 }  // namespace bikeofc::test

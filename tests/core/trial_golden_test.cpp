@@ -9,13 +9,13 @@
 // failure after a compiler or Eigen upgrade with no change to the trial means the values
 // must be re-recorded, not that the tolerance must be loosened.
 
+#include <gtest/gtest.h>
+
 #include <cstdio>
 #include <cstring>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "bikeofc/core/trial.hpp"
 
@@ -27,13 +27,18 @@ enum Case { sdp_dopri5 = 0, sdp_rk4 = 1, bdp_dopri5 = 2, sdp_skidding = 3, bdp_r
 PointSpec golden_point(int which) {
   PointSpec spec;
   switch (which) {
-    case sdp_dopri5: break;  // all defaults: SDP, c = 0.015, dopri5, 60 s
-    case sdp_rk4: spec.trial.integrator = IntegratorKind::rk4; break;
+    case sdp_dopri5:
+      break;  // all defaults: SDP, c = 0.015, dopri5, 60 s
+    case sdp_rk4:
+      spec.trial.integrator = IntegratorKind::rk4;
+      break;
     case bdp_dopri5:
       spec.model.kind = ModelKind::bdp;
       spec.controller.noise = NoiseAmplitudes::uniform(0.1944);
       break;
-    case sdp_skidding: spec.controller.speed_fraction = 0.9; break;  // [M] study 3: skids
+    case sdp_skidding:
+      spec.controller.speed_fraction = 0.9;
+      break;  // [M] study 3: skids
     case bdp_rk4:
       spec.model.kind = ModelKind::bdp;
       spec.controller.noise = NoiseAmplitudes::uniform(0.1944);
@@ -60,21 +65,66 @@ struct GoldenTrial {
 // {point, key, {skid, fell, skid_time, rms_cog_lean, max_curvature, max_steer_rate,
 //  rms_steer, rms_upper_lean, intervals}}
 const GoldenTrial golden_trials[] = {
-    {0, {11, 2, 0}, {false, false, -0x1p+0, 0x1.a7fead80df53ap-5, 0x1.bb957174c9794p-4, 0x1.58fd1cc3417aap-2, 0x1.6a6182abd567p-5, 0x1.5a7af05cd24aep-5, 3000}},
-    {0, {11, 2, 1}, {false, false, -0x1p+0, 0x1.6bb1e56151861p-5, 0x1.28450634192fep-3, 0x1.658802140dbf1p-2, 0x1.2418a951603efp-5, 0x1.3d373005592e6p-5, 3000}},
-    {0, {11, 2, 2}, {false, false, -0x1p+0, 0x1.a02fe9e614224p-5, 0x1.c48a86cf0ffdap-4, 0x1.795f90b4a9d43p-2, 0x1.4d6d83b8abc18p-5, 0x1.70b2017cd76f6p-5, 3000}},
-    {1, {11, 2, 0}, {false, false, -0x1p+0, 0x1.a7feaa0d590e4p-5, 0x1.bb9578d5f0df4p-4, 0x1.58fd128cb9796p-2, 0x1.6a6175266238cp-5, 0x1.5a7af846ad209p-5, 3000}},
-    {1, {11, 2, 1}, {false, false, -0x1p+0, 0x1.6bb1eeaa03466p-5, 0x1.2844ff56e1ac6p-3, 0x1.6587de75a371p-2, 0x1.2418a7180fc2fp-5, 0x1.3d373edbde4cep-5, 3000}},
-    {1, {11, 2, 2}, {false, false, -0x1p+0, 0x1.a02ff230f0ee5p-5, 0x1.c48a6e39e875bp-4, 0x1.795f8a30bfdc5p-2, 0x1.4d6d7f36ece26p-5, 0x1.70b210f6a8fa3p-5, 3000}},
-    {2, {11, 2, 0}, {false, false, -0x1p+0, 0x1.389cf998d94c1p-5, 0x1.bf670dad849b9p-3, 0x1.72e1f9ebb60f3p-1, 0x1.71db36e7e2c8dp-4, 0x1.ef817b3783e11p-5, 3000}},
-    {2, {11, 2, 1}, {false, false, -0x1p+0, 0x1.30292c73b042bp-5, 0x1.efc1dacd6c52dp-3, 0x1.73e61a0be9a1p-1, 0x1.5d040912f5517p-4, 0x1.c5c51829ad29dp-5, 3000}},
-    {2, {11, 2, 2}, {false, false, -0x1p+0, 0x1.16dbdc63ab8ffp-5, 0x1.06f357a57c57bp-2, 0x1.8fe3befa1101cp-1, 0x1.52b2950005af3p-4, 0x1.bb071e3028f37p-5, 3000}},
-    {3, {11, 2, 0}, {true, false, 0x1.e8a3d70a3d70ap+4, 0x1.e2a2e7d340644p-5, 0x1.99fb3d7f48c6bp-2, 0x1.10f1dd6d3ac9bp+1, 0x1.d04b6f7d8ce7fp-4, 0x1.4052d2763f7dp-5, 1527}},
-    {3, {11, 2, 1}, {true, false, 0x1.3b851eb851eb8p+4, 0x1.fe58236f7747fp-5, 0x1.9b31416f6090ep-2, 0x1.0bad92f23ed85p+1, 0x1.135d24914b7ffp-3, 0x1.154bf3b03511fp-5, 986}},
-    {3, {11, 2, 2}, {true, false, 0x1.c3d70a3d70a3ep+4, 0x1.08d245072410bp-4, 0x1.a6815891cc504p-2, 0x1.1289ba0ec0b75p+1, 0x1.055cc79bbaec2p-3, 0x1.5a89722f5148ep-5, 1412}},
-    {4, {11, 2, 0}, {false, false, -0x1p+0, 0x1.389d0e8a7c41ap-5, 0x1.bf671db60d772p-3, 0x1.72e0faf545c3cp-1, 0x1.71db4a8c24effp-4, 0x1.ef8178e38fe4cp-5, 3000}},
-    {4, {11, 2, 1}, {false, false, -0x1p+0, 0x1.3029396fa89b7p-5, 0x1.efc1e2f530affp-3, 0x1.73e5559eab59dp-1, 0x1.5d04149e9d57ep-4, 0x1.c5c50c39374bfp-5, 3000}},
-    {4, {11, 2, 2}, {false, false, -0x1p+0, 0x1.16dbeffbb0279p-5, 0x1.06f35dffe53d6p-2, 0x1.8fe3222c03f96p-1, 0x1.52b2a690ebbdep-4, 0x1.bb071a4cbccb9p-5, 3000}},
+    {0,
+     {11, 2, 0},
+     {false, false, -0x1p+0, 0x1.a7fead80df53ap-5, 0x1.bb957174c9794p-4, 0x1.58fd1cc3417aap-2,
+      0x1.6a6182abd567p-5, 0x1.5a7af05cd24aep-5, 3000}},
+    {0,
+     {11, 2, 1},
+     {false, false, -0x1p+0, 0x1.6bb1e56151861p-5, 0x1.28450634192fep-3, 0x1.658802140dbf1p-2,
+      0x1.2418a951603efp-5, 0x1.3d373005592e6p-5, 3000}},
+    {0,
+     {11, 2, 2},
+     {false, false, -0x1p+0, 0x1.a02fe9e614224p-5, 0x1.c48a86cf0ffdap-4, 0x1.795f90b4a9d43p-2,
+      0x1.4d6d83b8abc18p-5, 0x1.70b2017cd76f6p-5, 3000}},
+    {1,
+     {11, 2, 0},
+     {false, false, -0x1p+0, 0x1.a7feaa0d590e4p-5, 0x1.bb9578d5f0df4p-4, 0x1.58fd128cb9796p-2,
+      0x1.6a6175266238cp-5, 0x1.5a7af846ad209p-5, 3000}},
+    {1,
+     {11, 2, 1},
+     {false, false, -0x1p+0, 0x1.6bb1eeaa03466p-5, 0x1.2844ff56e1ac6p-3, 0x1.6587de75a371p-2,
+      0x1.2418a7180fc2fp-5, 0x1.3d373edbde4cep-5, 3000}},
+    {1,
+     {11, 2, 2},
+     {false, false, -0x1p+0, 0x1.a02ff230f0ee5p-5, 0x1.c48a6e39e875bp-4, 0x1.795f8a30bfdc5p-2,
+      0x1.4d6d7f36ece26p-5, 0x1.70b210f6a8fa3p-5, 3000}},
+    {2,
+     {11, 2, 0},
+     {false, false, -0x1p+0, 0x1.389cf998d94c1p-5, 0x1.bf670dad849b9p-3, 0x1.72e1f9ebb60f3p-1,
+      0x1.71db36e7e2c8dp-4, 0x1.ef817b3783e11p-5, 3000}},
+    {2,
+     {11, 2, 1},
+     {false, false, -0x1p+0, 0x1.30292c73b042bp-5, 0x1.efc1dacd6c52dp-3, 0x1.73e61a0be9a1p-1,
+      0x1.5d040912f5517p-4, 0x1.c5c51829ad29dp-5, 3000}},
+    {2,
+     {11, 2, 2},
+     {false, false, -0x1p+0, 0x1.16dbdc63ab8ffp-5, 0x1.06f357a57c57bp-2, 0x1.8fe3befa1101cp-1,
+      0x1.52b2950005af3p-4, 0x1.bb071e3028f37p-5, 3000}},
+    {3,
+     {11, 2, 0},
+     {true, false, 0x1.e8a3d70a3d70ap+4, 0x1.e2a2e7d340644p-5, 0x1.99fb3d7f48c6bp-2,
+      0x1.10f1dd6d3ac9bp+1, 0x1.d04b6f7d8ce7fp-4, 0x1.4052d2763f7dp-5, 1527}},
+    {3,
+     {11, 2, 1},
+     {true, false, 0x1.3b851eb851eb8p+4, 0x1.fe58236f7747fp-5, 0x1.9b31416f6090ep-2,
+      0x1.0bad92f23ed85p+1, 0x1.135d24914b7ffp-3, 0x1.154bf3b03511fp-5, 986}},
+    {3,
+     {11, 2, 2},
+     {true, false, 0x1.c3d70a3d70a3ep+4, 0x1.08d245072410bp-4, 0x1.a6815891cc504p-2,
+      0x1.1289ba0ec0b75p+1, 0x1.055cc79bbaec2p-3, 0x1.5a89722f5148ep-5, 1412}},
+    {4,
+     {11, 2, 0},
+     {false, false, -0x1p+0, 0x1.389d0e8a7c41ap-5, 0x1.bf671db60d772p-3, 0x1.72e0faf545c3cp-1,
+      0x1.71db4a8c24effp-4, 0x1.ef8178e38fe4cp-5, 3000}},
+    {4,
+     {11, 2, 1},
+     {false, false, -0x1p+0, 0x1.3029396fa89b7p-5, 0x1.efc1e2f530affp-3, 0x1.73e5559eab59dp-1,
+      0x1.5d04149e9d57ep-4, 0x1.c5c50c39374bfp-5, 3000}},
+    {4,
+     {11, 2, 2},
+     {false, false, -0x1p+0, 0x1.16dbeffbb0279p-5, 0x1.06f35dffe53d6p-2, 0x1.8fe3222c03f96p-1,
+      0x1.52b2a690ebbdep-4, 0x1.bb071a4cbccb9p-5, 3000}},
 };
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
@@ -94,9 +144,9 @@ bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) 
   };
   if (actual.skid != expected.skid || actual.fell != expected.fell ||
       actual.intervals != expected.intervals) {
-    return ::testing::AssertionFailure() << "skid/fell/intervals " << actual.skid << "/" << actual.fell
-                                         << "/" << actual.intervals << " vs " << expected.skid << "/"
-                                         << expected.fell << "/" << expected.intervals;
+    return ::testing::AssertionFailure()
+           << "skid/fell/intervals " << actual.skid << "/" << actual.fell << "/" << actual.intervals
+           << " vs " << expected.skid << "/" << expected.fell << "/" << expected.intervals;
   }
   for (const auto& [name, values] : fields) {
     if (!same_bits(values.first, values.second)) {
@@ -129,7 +179,8 @@ TEST_P(TrialGolden, TracedZeroDelayTrialIsAlsoBitIdentical) {
   std::vector<TraceSample> trace;
   const GoldenTrial& golden = golden_trials[9];
   ASSERT_EQ(golden.point, sdp_skidding);
-  EXPECT_TRUE(bit_identical(run_trial_traced(prepare_point(spec), golden.key, trace), golden.expected));
+  EXPECT_TRUE(
+      bit_identical(run_trial_traced(prepare_point(spec), golden.key, trace), golden.expected));
   EXPECT_TRUE(golden.expected.skid);
 }
 

@@ -3,10 +3,10 @@
 
 #include "bikeofc/core/trial.hpp"
 
+#include <gtest/gtest.h>
+
 #include <cstring>
 #include <thread>
-
-#include <gtest/gtest.h>
 
 #include "bikeofc/core/random_stream.hpp"
 
@@ -40,7 +40,8 @@ TEST(Trial, SameKeyGivesBitIdenticalResultsAcrossRunsAndThreads) {
   std::vector<std::thread> pool;
   for (int t = 0; t < 4; ++t) {
     pool.emplace_back([&, t] {
-      for (int i = 15 - t; i >= 0; i -= 4) threaded[i] = run_trial(again, {7, 3, static_cast<std::uint64_t>(i)});
+      for (int i = 15 - t; i >= 0; i -= 4)
+        threaded[i] = run_trial(again, {7, 3, static_cast<std::uint64_t>(i)});
     });
   }
   for (auto& thread : pool) thread.join();
@@ -130,8 +131,8 @@ TEST(Trial, SdpAtTrueSpeedNeverSkidsAtLowNoiseAsPublished) {
     EXPECT_EQ(r.intervals, 3000);
   }
   EXPECT_EQ(skids, 0);
-  EXPECT_LT(max_lean, 0.2637);     // [M]'s comfortable lean angle
-  EXPECT_LT(max_rate, 13.33 / 10); // an order of magnitude below the hand-speed bound
+  EXPECT_LT(max_lean, 0.2637);      // [M]'s comfortable lean angle
+  EXPECT_LT(max_rate, 13.33 / 10);  // an order of magnitude below the hand-speed bound
 }
 
 TEST(Trial, SdpWithUnderestimatedSpeedMostlySkidsAsPublished) {
@@ -167,7 +168,8 @@ TEST(Trial, InvalidSpecIsRefusedNamingTheField) {
     prepare_point(spec);
     FAIL() << "no exception";
   } catch (const std::invalid_argument& error) {
-    EXPECT_NE(std::string(error.what()).find("speed_fraction = -1: must be in (0, 10]"), std::string::npos)
+    EXPECT_NE(std::string(error.what()).find("speed_fraction = -1: must be in (0, 10]"),
+              std::string::npos)
         << error.what();
   }
   spec = PointSpec{};

@@ -42,7 +42,8 @@ void PrintTo(const BadSetting& bad, std::ostream* out) { *out << bad.name; }
 class LauncherBadSetting : public ::testing::TestWithParam<BadSetting> {};
 
 TEST_P(LauncherBadSetting, ExitsTwoNamingTheSetting) {
-  std::vector<std::string> settings{"BIKEOFC_DDS_INTERFACE=lo", "BIKEOFC_WORKER=/bin/true", "BIKEOFC_INSECURE=true"};
+  std::vector<std::string> settings{"BIKEOFC_DDS_INTERFACE=lo", "BIKEOFC_WORKER=/bin/true",
+                                    "BIKEOFC_INSECURE=true"};
   settings.insert(settings.end(), GetParam().settings.begin(), GetParam().settings.end());
   const CapturedCommand run = launch(settings, {shipped_env, "worker"});
   EXPECT_EQ(run.exit_code, 2) << run.output;
@@ -62,7 +63,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadSetting{"IncompleteSecurityBundle",
                    {"BIKEOFC_SECURITY_DIR=/nonexistent"},
                    "no identity_ca.pem"},
-        BadSetting{"NoSecurityUnlessSaidInsecure", {"BIKEOFC_INSECURE=false"}, "BIKEOFC_SECURITY_DIR is not set"},
+        BadSetting{"NoSecurityUnlessSaidInsecure",
+                   {"BIKEOFC_INSECURE=false"},
+                   "BIKEOFC_SECURITY_DIR is not set"},
         BadSetting{"BadInsecure", {"BIKEOFC_INSECURE=yes"}, "BIKEOFC_INSECURE = 'yes'"},
         BadSetting{"NoThreads", {"BIKEOFC_WORKER_THREADS=0"}, "BIKEOFC_WORKER_THREADS = '0'"},
         BadSetting{
@@ -149,7 +152,8 @@ TEST(DeploymentFiles, InstallHostLaysOutWhatTheSystemdUnitsStart) {
   const std::string installed_launcher =
       (root.path() / "usr/local/share/bikeofc/deploy/bin/bikeofc-launch").string();
   const CapturedCommand shown = capture_command(
-      {"/usr/bin/env", "-i", "PATH=/usr/bin:/bin", "BIKEOFC_DDS_INTERFACE=lo", "BIKEOFC_INSECURE=true", installed_launcher,
+      {"/usr/bin/env", "-i", "PATH=/usr/bin:/bin", "BIKEOFC_DDS_INTERFACE=lo",
+       "BIKEOFC_INSECURE=true", installed_launcher,
        (root.path() / "usr/local/share/bikeofc/deploy/bikeofc.env").string(), "show"});
   ASSERT_EQ(shown.exit_code, 0) << shown.output;
   EXPECT_NE(shown.output.find("CYCLONEDDS_URI=file://" + root.path().string() +

@@ -3,16 +3,15 @@
 // intact, and after more space `bikeofc resume` completes the sweep with rows
 // bit-identical to an undisturbed run. Needs root (mount); skipped otherwise.
 
+#include <gtest/gtest.h>
+#include <sqlite3.h>
 #include <sys/mount.h>
 #include <unistd.h>
 
 #include <ctime>
 #include <filesystem>
-#include <regex>
-
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <sqlite3.h>
+#include <regex>
 
 #include "runner_harness.hpp"
 
@@ -67,25 +66,35 @@ TEST(RunnerIntegrity, AFullDiskFailsTheRunWithinSecondsAndResumeCompletesIt) {
   SmallDisk disk(harness.file("small"), 2);
   if (!disk.mounted()) GTEST_SKIP() << "cannot mount a tmpfs here (needs root)";
   // 12,000 rows of about 300 bytes with their index: more than 2 MB.
-  nlohmann::json spec{{"name", "disk-full"}, {"model", "sdp"}, {"trials", 4000}, {"duration", 1}, {"dt", 0.01},
-                      {"seed", 5},           {"job_size", 100}, {"parameters", {{"noise", 0.015}}},
+  nlohmann::json spec{{"name", "disk-full"},
+                      {"model", "sdp"},
+                      {"trials", 4000},
+                      {"duration", 1},
+                      {"dt", 0.01},
+                      {"seed", 5},
+                      {"job_size", 100},
+                      {"parameters", {{"noise", 0.015}}},
                       {"sweep", {{"speed_fraction", {{"linspace", {0.95, 1.05, 3}}}}}}};
   const std::string spec_path = harness.write_file("spec.json", spec.dump());
   const std::string database = (harness.file("small") / "sweep.db").string();
   const std::string log = harness.file("services.log").string();
-  const CommandResult run = harness.run_cli({"run", spec_path, "--db", database, "--log", log, "--workers", "2",
-                                             "--domain", std::to_string(harness.domain()), "--quiet"},
-                                            {}, std::chrono::seconds(90));
+  const CommandResult run =
+      harness.run_cli({"run", spec_path, "--db", database, "--log", log, "--workers", "2",
+                       "--domain", std::to_string(harness.domain()), "--quiet"},
+                      {}, std::chrono::seconds(90));
   const auto exited = std::chrono::system_clock::now();
   EXPECT_EQ(run.exit_code, 1) << run.output;
   EXPECT_NE(run.output.find("full"), std::string::npos) << run.output;
   const std::string service_log = harness.read_log("services.log");
   // From the first failed write to the run's exit: the log's timestamps.
   std::smatch failed;
-  ASSERT_TRUE(std::regex_search(service_log, failed, std::regex("([0-9:T.-]+)Z coordinator: experiment 1 \\(disk-full\\) failed")))
+  ASSERT_TRUE(std::regex_search(
+      service_log, failed,
+      std::regex("([0-9:T.-]+)Z coordinator: experiment 1 \\(disk-full\\) failed")))
       << service_log;
   EXPECT_NE(service_log.find("full"), std::string::npos);
-  const double seconds_to_exit = std::chrono::duration<double>(exited - log_time(failed[1].str())).count();
+  const double seconds_to_exit =
+      std::chrono::duration<double>(exited - log_time(failed[1].str())).count();
   std::cout << "run exited " << seconds_to_exit << " s after the experiment failed\n";
   EXPECT_LT(seconds_to_exit, 10.0);
   EXPECT_EQ(integrity_check(database), "ok");
@@ -93,9 +102,10 @@ TEST(RunnerIntegrity, AFullDiskFailsTheRunWithinSecondsAndResumeCompletesIt) {
   EXPECT_LT(before.size(), 12000u);
 
   ASSERT_TRUE(disk.grow(64));
-  const CommandResult resumed = harness.run_cli({"resume", "1", "--db", database, "--log", log, "--workers", "2",
-                                                 "--domain", std::to_string(harness.domain()), "--quiet"},
-                                                {}, std::chrono::seconds(90));
+  const CommandResult resumed =
+      harness.run_cli({"resume", "1", "--db", database, "--log", log, "--workers", "2", "--domain",
+                       std::to_string(harness.domain()), "--quiet"},
+                      {}, std::chrono::seconds(90));
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output << harness.read_log("services.log");
   EXPECT_EQ(integrity_check(database), "ok");
   const auto rows = trial_rows(database, 1);
@@ -105,8 +115,9 @@ TEST(RunnerIntegrity, AFullDiskFailsTheRunWithinSecondsAndResumeCompletesIt) {
     ASSERT_EQ(after, row);
   }
   const std::string reference = harness.file("reference.db").string();
-  const CommandResult clean = harness.run_cli({"run", spec_path, "--db", reference, "--workers", "2", "--domain",
-                                               std::to_string(harness.other_domain()), "--quiet"});
+  const CommandResult clean =
+      harness.run_cli({"run", spec_path, "--db", reference, "--workers", "2", "--domain",
+                       std::to_string(harness.other_domain()), "--quiet"});
   ASSERT_EQ(clean.exit_code, 0) << clean.output;
   EXPECT_TRUE(rows == trial_rows(reference, 1));
 }

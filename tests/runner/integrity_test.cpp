@@ -3,18 +3,17 @@
 // forged results from a process on the domain. Each test has its own DDS domain and
 // temporary directory (runner_harness.hpp).
 
+#include <gtest/gtest.h>
 #include <sys/ptrace.h>
 #include <sys/wait.h>
 
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <regex>
 #include <thread>
-
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include "runner_harness.hpp"
 
@@ -30,7 +29,8 @@ using Clock = std::chrono::steady_clock;
 class FrozenSlotThreads {
  public:
   explicit FrozenSlotThreads(pid_t pid) {
-    for (const auto& task : std::filesystem::directory_iterator("/proc/" + std::to_string(pid) + "/task")) {
+    for (const auto& task :
+         std::filesystem::directory_iterator("/proc/" + std::to_string(pid) + "/task")) {
       std::ifstream comm(task.path() / "comm");
       std::string name;
       std::getline(comm, name);
@@ -62,7 +62,8 @@ TEST(RunnerIntegrity, FrozenSlotThreadsDelayASweepByLessThan30Seconds) {
   protocol::ChildProcess& victim = harness.start_worker(2, "worker-victim.log", slow);
   harness.start_worker(2, "worker-healthy.log", slow);
   const auto start = Clock::now();
-  ASSERT_EQ(harness.run_cli({"submit", spec, "--domain", std::to_string(harness.domain())}).exit_code, 0);
+  ASSERT_EQ(
+      harness.run_cli({"submit", spec, "--domain", std::to_string(harness.domain())}).exit_code, 0);
   ASSERT_TRUE(wait_until([&] { return stored_trials(database, 1) >= total / 8; }, seconds(60)));
   std::optional<FrozenSlotThreads> frozen;
   frozen.emplace(victim.pid());
@@ -74,7 +75,8 @@ TEST(RunnerIntegrity, FrozenSlotThreadsDelayASweepByLessThan30Seconds) {
   frozen.reset();
 
   // The undisturbed time of the same sweep on the healthy worker's two slots.
-  const double healthy_rate = static_cast<double>(total) / std::chrono::duration<double>(frozen_at - start).count() / 2;
+  const double healthy_rate =
+      static_cast<double>(total) / std::chrono::duration<double>(frozen_at - start).count() / 2;
   const double expected_rest = static_cast<double>(total - total / 8) / (2 * healthy_rate);
   const double took = std::chrono::duration<double>(finished - frozen_at).count();
   std::cout << "after the freeze: " << took << " s (about " << expected_rest << " s undisturbed)\n";
@@ -94,16 +96,19 @@ TEST(RunnerIntegrity, WorkersCommandShowsSlotsJobsAndState) {
   const std::string database = harness.file("sweep.db").string();
   harness.start_coordinator(database, "coordinator.log");
   harness.start_worker(3, "worker.log", {"BIKEOFC_TESTING_TRIAL_SLEEP_US=5000"});
-  ASSERT_EQ(harness.run_cli({"submit", spec, "--domain", std::to_string(harness.domain())}).exit_code, 0);
+  ASSERT_EQ(
+      harness.run_cli({"submit", spec, "--domain", std::to_string(harness.domain())}).exit_code, 0);
   ASSERT_TRUE(wait_until([&] { return stored_trials(database, 1) > 0; }, seconds(30)));
-  const CommandResult json = harness.run_cli({"workers", "--format", "json", "--domain", std::to_string(harness.domain())});
+  const CommandResult json = harness.run_cli(
+      {"workers", "--format", "json", "--domain", std::to_string(harness.domain())});
   ASSERT_EQ(json.exit_code, 0) << json.output;
   const auto worker = nlohmann::json::parse(json.output.substr(0, json.output.find('\n')));
   EXPECT_EQ(worker.at("slots"), 3);
   EXPECT_EQ(worker.at("state"), "active");
   EXPECT_FALSE(worker.at("host").get<std::string>().empty());
   EXPECT_GE(worker.at("current").size(), 1u);
-  const CommandResult table = harness.run_cli({"workers", "--domain", std::to_string(harness.domain())});
+  const CommandResult table =
+      harness.run_cli({"workers", "--domain", std::to_string(harness.domain())});
   ASSERT_EQ(table.exit_code, 0) << table.output;
   EXPECT_NE(table.output.find("SLOTS"), std::string::npos);
   EXPECT_NE(table.output.find("active"), std::string::npos);
@@ -117,28 +122,34 @@ TEST(RunnerIntegrity, AStormOfKillsLosesAndDuplicatesNothing) {
   const std::vector<std::string> slow{"BIKEOFC_TESTING_TRIAL_SLEEP_US=4000"};
   protocol::ChildProcess* coordinator = &harness.start_coordinator(database, "coordinator-0.log");
   std::vector<protocol::ChildProcess*> workers;
-  for (int i = 0; i < 3; ++i) workers.push_back(&harness.start_worker(1, "worker-" + std::to_string(i) + ".log", slow));
-  ASSERT_EQ(harness.run_cli({"submit", spec, "--domain", std::to_string(harness.domain())}).exit_code, 0);
+  for (int i = 0; i < 3; ++i)
+    workers.push_back(&harness.start_worker(1, "worker-" + std::to_string(i) + ".log", slow));
+  ASSERT_EQ(
+      harness.run_cli({"submit", spec, "--domain", std::to_string(harness.domain())}).exit_code, 0);
   std::mt19937 random(12345);
   int worker_kills = 0, coordinator_kills = 0;
   while (worker_kills < 20 || coordinator_kills < 5) {
     std::this_thread::sleep_for(milliseconds(250));
-    ASSERT_LT(stored_trials(database, 1), total) << "the storm must land during the sweep (" << worker_kills
-                                                 << " worker and " << coordinator_kills << " coordinator kills)";
+    ASSERT_LT(stored_trials(database, 1), total)
+        << "the storm must land during the sweep (" << worker_kills << " worker and "
+        << coordinator_kills << " coordinator kills)";
     if (worker_kills < 20) {
       const std::size_t victim = random() % workers.size();
       workers[victim]->kill_now();
-      workers[victim] = &harness.start_worker(1, "worker-r" + std::to_string(worker_kills) + ".log", slow);
+      workers[victim] =
+          &harness.start_worker(1, "worker-r" + std::to_string(worker_kills) + ".log", slow);
       ++worker_kills;
     }
     if (coordinator_kills < 5 && worker_kills % 4 == 0) {
       coordinator->kill_now();
-      coordinator = &harness.start_coordinator(database, "coordinator-" + std::to_string(++coordinator_kills) + ".log");
+      coordinator = &harness.start_coordinator(
+          database, "coordinator-" + std::to_string(++coordinator_kills) + ".log");
     }
   }
   ASSERT_TRUE(wait_until([&] { return has_status(database, 1, "done"); }, seconds(120)));
   const auto rows = trial_rows(database, 1);
-  EXPECT_EQ(rows.size(), static_cast<std::size_t>(total));  // the primary key: each trial at most once
+  EXPECT_EQ(rows.size(),
+            static_cast<std::size_t>(total));  // the primary key: each trial at most once
   EXPECT_EQ(read_experiment(database, 1)->trials_done, total);
   EXPECT_TRUE(rows == reference_rows(harness, spec, "reference.db"));
 }
@@ -149,8 +160,17 @@ TEST(RunnerIntegrity, AnInterruptedRunContinuesWhenRunAgainAndComputesNoTrialTwi
   const std::string spec = harness.write_file("spec.json", sweep_spec("interrupted", 400, 3, 20));
   const std::string database = harness.file("sweep.db").string();
   const std::vector<std::string> slow{"BIKEOFC_TESTING_TRIAL_SLEEP_US=3000"};
-  const std::vector<std::string> args{"run", spec, "--db", database, "--workers", "2", "--threads-per-worker", "1",
-                                      "--domain", std::to_string(harness.domain()), "--quiet"};
+  const std::vector<std::string> args{"run",
+                                      spec,
+                                      "--db",
+                                      database,
+                                      "--workers",
+                                      "2",
+                                      "--threads-per-worker",
+                                      "1",
+                                      "--domain",
+                                      std::to_string(harness.domain()),
+                                      "--quiet"};
   protocol::ChildProcess& first = harness.start_cli(args, "first.log", slow);
   ASSERT_TRUE(wait_until([&] { return stored_trials(database, 1) >= total / 3; }, seconds(60)));
   first.send_signal(SIGINT);
@@ -169,16 +189,19 @@ TEST(RunnerIntegrity, AnInterruptedRunContinuesWhenRunAgainAndComputesNoTrialTwi
   // No trial computed twice: both runs' workers together executed the sweep once, plus at
   // most the jobs in flight at the interrupt (2 slots x 20 trials).
   std::ifstream service_log(database + ".log");
-  const std::string log_text((std::istreambuf_iterator<char>(service_log)), std::istreambuf_iterator<char>());
+  const std::string log_text((std::istreambuf_iterator<char>(service_log)),
+                             std::istreambuf_iterator<char>());
   const std::int64_t executed_total = trials_executed_in_log(log_text);
   std::cout << "trials executed over both runs: " << executed_total << " of " << total << "\n";
   EXPECT_GE(executed_total, total);
   EXPECT_LE(executed_total, total + 2 * 20);
 
-  const CommandResult again = harness.run_cli({"run", spec, "--db", database, "--new", "--workers", "1", "--domain",
-                                               std::to_string(harness.domain()), "--quiet"});
+  const CommandResult again =
+      harness.run_cli({"run", spec, "--db", database, "--new", "--workers", "1", "--domain",
+                       std::to_string(harness.domain()), "--quiet"});
   EXPECT_EQ(again.exit_code, 0) << again.output;
-  EXPECT_EQ(storage::ResultStore(database, storage::OpenMode::read_only).experiments().size(), 2u) << "--new: a copy";
+  EXPECT_EQ(storage::ResultStore(database, storage::OpenMode::read_only).experiments().size(), 2u)
+      << "--new: a copy";
 }
 
 }  // namespace
@@ -191,20 +214,25 @@ TEST(RunnerIntegrity, BadOptionsAndMissingDatabasesAreRefusedNamingThem) {
   RunnerHarness harness;
   const std::string spec = harness.write_file("spec.json", sweep_spec("options", 2, 1, 1));
   const std::string domain = std::to_string(harness.domain());
-  const CommandResult timeout = harness.run_cli({"submit", spec, "--timeout", "1e308", "--domain", domain});
+  const CommandResult timeout =
+      harness.run_cli({"submit", spec, "--timeout", "1e308", "--domain", domain});
   EXPECT_EQ(timeout.exit_code, 2) << timeout.output;
   EXPECT_NE(timeout.output.find("--timeout"), std::string::npos) << timeout.output;
-  const CommandResult empty_db = harness.run_cli({"run", spec, "--db", "", "--domain", domain, "--quiet"});
+  const CommandResult empty_db =
+      harness.run_cli({"run", spec, "--db", "", "--domain", domain, "--quiet"});
   EXPECT_EQ(empty_db.exit_code, 2) << empty_db.output;
   EXPECT_NE(empty_db.output.find("--db"), std::string::npos) << empty_db.output;
   EXPECT_FALSE(std::filesystem::exists(harness.file(".log")));
   const std::string missing = harness.file("missing.db").string();
   for (const std::vector<std::string>& command : std::vector<std::vector<std::string>>{
-           {"status", "--db", missing}, {"results", "1", "--db", missing}, {"experiments", "--db", missing},
+           {"status", "--db", missing},
+           {"results", "1", "--db", missing},
+           {"experiments", "--db", missing},
            {"resume", "1", "--db", missing, "--domain", domain}}) {
     const CommandResult result = harness.run_cli(command);
     EXPECT_NE(result.exit_code, 0) << command[0] << ": " << result.output;
-    EXPECT_NE(result.output.find("missing.db"), std::string::npos) << command[0] << ": " << result.output;
+    EXPECT_NE(result.output.find("missing.db"), std::string::npos)
+        << command[0] << ": " << result.output;
     EXPECT_FALSE(std::filesystem::exists(missing)) << command[0] << " created the database";
   }
 }
@@ -219,11 +247,14 @@ TEST(RunnerIntegrity, ASecondCoordinatorOnTheSameDatabaseFileIsRefusedNamingTheF
   RunnerHarness harness;
   const std::string database = harness.file("shared.db").string();
   protocol::ChildProcess& first = harness.start_coordinator(database, "first.log");
-  ASSERT_TRUE(wait_until([&] { return harness.read_log("first.log").find("starting") != std::string::npos; },
-                         std::chrono::seconds(30)));
+  ASSERT_TRUE(wait_until(
+      [&] { return harness.read_log("first.log").find("starting") != std::string::npos; },
+      std::chrono::seconds(30)));
   // Another deployment (domain), the same file: only the database lock can stop it.
-  protocol::ChildProcess& second = harness.start_child(
-      {BIKEOFC_TEST_COORDINATOR, "--db", database, "--domain", std::to_string(harness.other_domain())}, "second.log");
+  protocol::ChildProcess& second =
+      harness.start_child({BIKEOFC_TEST_COORDINATOR, "--db", database, "--domain",
+                           std::to_string(harness.other_domain())},
+                          "second.log");
   const auto code = second.wait_for(std::chrono::seconds(30));
   ASSERT_TRUE(code.has_value()) << "the second coordinator kept running";
   EXPECT_EQ(*code, 1);

@@ -8,8 +8,13 @@ namespace bikeofc::coordinator {
 namespace {
 
 spec::ExperimentSpec experiment(int trials, int points, int job_size, double duration = 10) {
-  nlohmann::json document{{"name", "plan"},   {"model", "sdp"}, {"trials", trials}, {"duration", duration},
-                          {"dt", 0.01},       {"seed", 1},      {"parameters", {{"noise", 0.015}}},
+  nlohmann::json document{{"name", "plan"},
+                          {"model", "sdp"},
+                          {"trials", trials},
+                          {"duration", duration},
+                          {"dt", 0.01},
+                          {"seed", 1},
+                          {"parameters", {{"noise", 0.015}}},
                           {"sweep", {{"speed_fraction", {{"linspace", {0.9, 1.1, points}}}}}}};
   if (job_size > 0) document["job_size"] = job_size;
   return spec::parse_experiment(document);
@@ -59,12 +64,14 @@ TEST(JobPlan, ResumePlansExactlyTheMissingTrials) {
   EXPECT_EQ(jobs[1].count, 2);  // 5, 6
   EXPECT_EQ(jobs[2].first_trial, 8);
   EXPECT_EQ(jobs[2].count, 2);  // 8, 9
-  EXPECT_TRUE(plan_jobs(spec, 1, [] {
-                std::vector<std::pair<std::int64_t, std::int64_t>> all;
-                for (int p = 0; p < 2; ++p)
-                  for (int t = 0; t < 10; ++t) all.emplace_back(p, t);
-                return all;
-              }()).empty());
+  EXPECT_TRUE(plan_jobs(spec, 1,
+                        [] {
+                          std::vector<std::pair<std::int64_t, std::int64_t>> all;
+                          for (int p = 0; p < 2; ++p)
+                            for (int t = 0; t < 10; ++t) all.emplace_back(p, t);
+                          return all;
+                        }())
+                  .empty());
 }
 
 }  // namespace

@@ -112,7 +112,8 @@ TEST(JobScheduler, ProgressExtendsTheDeadline) {
   const auto start = SchedulerClock::now();
   const auto placed = scheduler.place(start, always);
   for (int second = 8; second <= 40; second += 8) {
-    scheduler.report_progress("alice", {{0, placed[0].assignment_id, second}}, start + std::chrono::seconds(second));
+    scheduler.report_progress("alice", {{0, placed[0].assignment_id, second}},
+                              start + std::chrono::seconds(second));
     EXPECT_TRUE(scheduler.expire(start + std::chrono::seconds(second + 1)).empty()) << second;
   }
   // Progress stops at 40 s: the job expires one allowance (the floor) later.
@@ -128,7 +129,8 @@ TEST(JobScheduler, RepeatedProgressWithTheSameCountDoesNotExtendTheDeadline) {
   const auto placed = scheduler.place(start, always);
   scheduler.report_progress("alice", {{0, placed[0].assignment_id, 3}}, start + 2s);
   for (int second = 4; second < 20; second += 2) {
-    scheduler.report_progress("alice", {{0, placed[0].assignment_id, 3}}, start + std::chrono::seconds(second));
+    scheduler.report_progress("alice", {{0, placed[0].assignment_id, 3}},
+                              start + std::chrono::seconds(second));
   }
   EXPECT_EQ(scheduler.expire(start + 13s).size(), 1u);
 }
@@ -177,7 +179,9 @@ TEST(JobScheduler, AJobThatFailsOnEveryAttemptIsGivenUpPreferringOtherWorkers) {
     ASSERT_EQ(placed.size(), 1u) << attempt;
     tried.push_back(placed[0].worker_id);
     ScheduledJob settled;
-    ASSERT_EQ(scheduler.settle(claim_for(placed[0], placed[0].worker_id == "alice" ? alice_sender : bob_sender), settled),
+    ASSERT_EQ(scheduler.settle(
+                  claim_for(placed[0], placed[0].worker_id == "alice" ? alice_sender : bob_sender),
+                  settled),
               Verdict::accepted);
     const auto given_up = scheduler.job_failed(std::move(settled), placed[0].worker_id, "boom");
     EXPECT_EQ(given_up.has_value(), attempt == 3) << attempt;
@@ -223,7 +227,8 @@ TEST(JobScheduler, AWorkerThatCannotBeSentToGetsNothing) {
   JobScheduler scheduler(options(), 11);
   scheduler.add_worker("alice", "a:1", 2, alice_sender);
   scheduler.enqueue(jobs_of(1, 2), 1e-3);
-  EXPECT_TRUE(scheduler.place(SchedulerClock::now(), [](const std::string&) { return false; }).empty());
+  EXPECT_TRUE(
+      scheduler.place(SchedulerClock::now(), [](const std::string&) { return false; }).empty());
   EXPECT_EQ(scheduler.queued(), 2u);
 }
 

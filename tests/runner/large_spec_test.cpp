@@ -2,10 +2,10 @@
 // second while it accepts it, and its memory stays under the stated bound (README:
 // "Limits"). A spec over the limits is refused with exit 2 naming the limit.
 
+#include <gtest/gtest.h>
+
 #include <chrono>
 #include <fstream>
-
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "bikeofc/protocol/coordinator_client.hpp"
@@ -30,8 +30,13 @@ constexpr double coordinator_memory_bound_megabytes = 256;
 
 TEST(RunnerIntegrity, AMillionPointSpecNeverStallsStatus) {
   RunnerHarness harness;
-  nlohmann::json spec{{"name", "million"}, {"model", "sdp"}, {"trials", 10}, {"duration", 5}, {"dt", 0.01},
-                      {"seed", 1},         {"parameters", {{"noise", 0.015}}},
+  nlohmann::json spec{{"name", "million"},
+                      {"model", "sdp"},
+                      {"trials", 10},
+                      {"duration", 5},
+                      {"dt", 0.01},
+                      {"seed", 1},
+                      {"parameters", {{"noise", 0.015}}},
                       {"sweep", {{"speed_fraction", {{"linspace", {0.9, 1.1, 1000000}}}}}}};
   const std::string spec_path = harness.write_file("spec.json", spec.dump());
   const std::string database = harness.file("million.db").string();
@@ -41,16 +46,17 @@ TEST(RunnerIntegrity, AMillionPointSpecNeverStallsStatus) {
   choice.domain = harness.domain();
   protocol::CoordinatorClient client(protocol::resolve_deployment(choice));
   ASSERT_TRUE(client.wait_for_coordinator(std::chrono::seconds(30)));
-  protocol::ChildProcess& submit =
-      harness.start_cli({"submit", spec_path, "--domain", std::to_string(harness.domain()), "--timeout", "300"},
-                        "submit.log");
+  protocol::ChildProcess& submit = harness.start_cli(
+      {"submit", spec_path, "--domain", std::to_string(harness.domain()), "--timeout", "300"},
+      "submit.log");
   double slowest = 0;
   int answers = 0;
   bool accepted = false;
   const auto deadline = Clock::now() + std::chrono::seconds(240);
   while (Clock::now() < deadline) {
     const auto asked = Clock::now();
-    const protocol::Reply reply = client.call(protocol::RequestKind::status, 0, "", std::chrono::seconds(10));
+    const protocol::Reply reply =
+        client.call(protocol::RequestKind::status, 0, "", std::chrono::seconds(10));
     slowest = std::max(slowest, std::chrono::duration<double>(Clock::now() - asked).count());
     ++answers;
     ASSERT_EQ(reply.status, protocol::ReplyStatus::ok);
@@ -64,7 +70,8 @@ TEST(RunnerIntegrity, AMillionPointSpecNeverStallsStatus) {
   ASSERT_TRUE(accepted) << harness.read_log("coordinator.log") << harness.read_log("submit.log");
   EXPECT_EQ(submit.wait_for(std::chrono::seconds(1)), 0) << harness.read_log("submit.log");
   const double memory = peak_rss_megabytes(coordinator.pid());
-  std::cout << answers << " status answers, slowest " << slowest << " s; coordinator peak RSS " << memory << " MB\n";
+  std::cout << answers << " status answers, slowest " << slowest << " s; coordinator peak RSS "
+            << memory << " MB\n";
   EXPECT_LT(slowest, 1.0);
   EXPECT_LT(memory, coordinator_memory_bound_megabytes);
   const auto row = read_experiment(database, 1);
@@ -74,12 +81,18 @@ TEST(RunnerIntegrity, AMillionPointSpecNeverStallsStatus) {
 
 TEST(RunnerIntegrity, ASpecOverTheLimitsExitsTwoNamingTheLimit) {
   RunnerHarness harness;
-  nlohmann::json spec{{"name", "too-big"}, {"model", "sdp"}, {"trials", 100}, {"duration", 5}, {"dt", 0.01},
-                      {"seed", 1},         {"parameters", {{"noise", 0.015}}},
+  nlohmann::json spec{{"name", "too-big"},
+                      {"model", "sdp"},
+                      {"trials", 100},
+                      {"duration", 5},
+                      {"dt", 0.01},
+                      {"seed", 1},
+                      {"parameters", {{"noise", 0.015}}},
                       {"sweep", {{"speed_fraction", {{"linspace", {0.9, 1.1, 1000000}}}}}}};
   const std::string spec_path = harness.write_file("spec.json", spec.dump());
-  const CommandResult run = harness.run_cli({"run", spec_path, "--db", harness.file("x.db").string(), "--domain",
-                                             std::to_string(harness.domain()), "--quiet"});
+  const CommandResult run =
+      harness.run_cli({"run", spec_path, "--db", harness.file("x.db").string(), "--domain",
+                       std::to_string(harness.domain()), "--quiet"});
   EXPECT_EQ(run.exit_code, 2) << run.output;
   EXPECT_NE(run.output.find("limit"), std::string::npos) << run.output;
   EXPECT_FALSE(std::filesystem::exists(harness.file("x.db")));

@@ -31,7 +31,8 @@ std::string spec(const std::string& name, int trials, double duration) {
 std::vector<std::string> experiment_names(const std::string& database) {
   storage::ResultStore store(database);
   std::vector<std::string> names;
-  for (const auto& row : store.experiments()) names.push_back(row.name + ":" + std::string(storage::to_string(row.status)));
+  for (const auto& row : store.experiments())
+    names.push_back(row.name + ":" + std::string(storage::to_string(row.status)));
   return names;
 }
 

@@ -1,11 +1,11 @@
 // The protocol library in one process: messages survive the wire bit for bit, malformed
 // ones are dropped and reported, jobs reach only the worker whose partition they are in.
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
 #include <thread>
-
-#include <gtest/gtest.h>
 
 #include "bikeofc/protocol/endpoints.hpp"
 #include "runner_harness.hpp"
@@ -14,8 +14,9 @@ namespace bikeofc::protocol {
 namespace {
 
 template <class Message>
-std::vector<Received<Message>> take_within(const Reader<Message>& reader, std::size_t count,
-                                           std::chrono::milliseconds timeout = std::chrono::seconds(5)) {
+std::vector<Received<Message>> take_within(
+    const Reader<Message>& reader, std::size_t count,
+    std::chrono::milliseconds timeout = std::chrono::seconds(5)) {
   std::vector<Received<Message>> all;
   testing::wait_until(
       [&] {
@@ -33,14 +34,17 @@ class ProtocolTest : public ::testing::Test {
   }
   testing::DomainLease domain_{::testing::UnitTest::GetInstance()->current_test_info()->name()};
   /// This test's deployment: its own domain, the loopback configuration (set in SetUp).
-  Deployment deployment() const { return resolve_deployment({.name = "protocol-test", .domain = domain_.id()}); }
+  Deployment deployment() const {
+    return resolve_deployment({.name = "protocol-test", .domain = domain_.id()});
+  }
 };
 
 TEST_F(ProtocolTest, JobResultArrivesBitForBit) {
   Participant sender(deployment()), receiver(deployment());
   Reader<JobResult> reader(receiver);
   Writer<JobResult> writer(sender);
-  ASSERT_TRUE(testing::wait_until([&] { return writer.matched_readers() > 0; }, std::chrono::seconds(5)));
+  ASSERT_TRUE(
+      testing::wait_until([&] { return writer.matched_readers() > 0; }, std::chrono::seconds(5)));
   JobResult result;
   result.worker_id = "w";
   result.coordinator_id = "c";
@@ -120,7 +124,8 @@ TEST_F(ProtocolTest, InconsistentResultIsReportedAsMalformed) {
   Participant sender(deployment()), receiver(deployment());
   Reader<JobResult> reader(receiver);
   Writer<JobResult> writer(sender);
-  ASSERT_TRUE(testing::wait_until([&] { return writer.matched_readers() > 0; }, std::chrono::seconds(5)));
+  ASSERT_TRUE(
+      testing::wait_until([&] { return writer.matched_readers() > 0; }, std::chrono::seconds(5)));
   JobResult result;
   result.ok = true;
   result.count = 3;  // but no trials
@@ -136,7 +141,8 @@ TEST_F(ProtocolTest, JobsReachOnlyTheWorkerOfTheirPartition) {
   Reader<JobAssignment> reader_a(worker_a, partition_for_worker("a"));
   Reader<JobAssignment> reader_b(worker_b, partition_for_worker("b"));
   Writer<JobAssignment> to_a(coordinator, partition_for_worker("a"));
-  ASSERT_TRUE(testing::wait_until([&] { return to_a.matched_readers() > 0; }, std::chrono::seconds(5)));
+  ASSERT_TRUE(
+      testing::wait_until([&] { return to_a.matched_readers() > 0; }, std::chrono::seconds(5)));
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
   EXPECT_EQ(to_a.matched_readers(), 1);
   JobAssignment job;
@@ -152,7 +158,8 @@ TEST_F(ProtocolTest, WorkerDeathEndsItsStatusInstanceWithinTheLease) {
   Reader<WorkerStatus> reader(coordinator);
   auto worker = std::make_unique<Participant>(deployment());
   Writer<WorkerStatus> writer(*worker);
-  ASSERT_TRUE(testing::wait_until([&] { return writer.matched_readers() > 0; }, std::chrono::seconds(5)));
+  ASSERT_TRUE(
+      testing::wait_until([&] { return writer.matched_readers() > 0; }, std::chrono::seconds(5)));
   WorkerStatus status;
   status.worker_id = "w1";
   status.slots = 1;

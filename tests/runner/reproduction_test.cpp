@@ -2,13 +2,13 @@
 // `bikeofc run`: the qualitative claims of Maris (2023) that already hold at that size.
 // docs/REPRODUCTION.md has the full-size numbers.
 
+#include <gtest/gtest.h>
+
+#include <cmath>
 #include <fstream>
 #include <map>
-#include <cmath>
-#include <sstream>
-
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "runner_harness.hpp"
 
@@ -17,7 +17,9 @@ namespace {
 
 using Summaries = std::vector<storage::PointSummary>;
 
-double value(const storage::PointSummary& point, const std::string& axis) { return point.values.at(axis).get<double>(); }
+double value(const storage::PointSummary& point, const std::string& axis) {
+  return point.values.at(axis).get<double>();
+}
 
 using Paper = std::map<std::string, Summaries>;
 
@@ -41,7 +43,8 @@ void skid_rate_rises_with_noise_on_both_models(const Paper& paper) {
     EXPECT_GE(points.back().skid_pct, 30.0) << name << ": skids at the highest noise";
     // Rising: the upper half of the noise range skids more than the lower half.
     double lower = 0, upper = 0;
-    for (std::size_t i = 0; i < points.size(); ++i) (i < points.size() / 2 ? lower : upper) += points[i].skids;
+    for (std::size_t i = 0; i < points.size(); ++i)
+      (i < points.size() / 2 ? lower : upper) += points[i].skids;
     EXPECT_GT(upper, lower) << name;
   }
 }
@@ -72,7 +75,8 @@ void bdp_tolerates_a_wider_speed_window_than_the_sdp(const Paper& paper) {
 
 void critical_damping_makes_the_sdp_hardly_ever_skid(const Paper& paper) {
   // MODEL.md section 6 item 1: the damping convention decides [M]'s study 3 conclusion.
-  for (const auto& point : experiment(paper, "maris2023-fig9-sdp-speed-critical")) EXPECT_EQ(point.skids, 0);
+  for (const auto& point : experiment(paper, "maris2023-fig9-sdp-speed-critical"))
+    EXPECT_EQ(point.skids, 0);
 }
 
 void lean_angles_stay_far_below_the_comfort_bound(const Paper& paper) {
@@ -92,9 +96,9 @@ TEST(PaperAtReducedSize, ReproducesThePublishedQualitativeClaims) {
   for (auto& study : spec["experiments"]) study["trials"] = 20;
   const std::string spec_file = harness.write_file("paper-20.json", spec.dump(2));
   const std::string database = harness.file("paper.db").string();
-  const CommandResult run = harness.run_cli(
-      {"run", spec_file, "--db", database, "--workers", "2", "--domain", std::to_string(harness.domain())}, {},
-      std::chrono::seconds(600));
+  const CommandResult run = harness.run_cli({"run", spec_file, "--db", database, "--workers", "2",
+                                             "--domain", std::to_string(harness.domain())},
+                                            {}, std::chrono::seconds(600));
   ASSERT_EQ(run.exit_code, 0) << run.output;
   Paper paper;
   storage::ResultStore store(database, storage::OpenMode::read_only);
@@ -133,14 +137,15 @@ TEST(ShippedExample, ResultsPrintThePerPointTableWithWilsonIntervals) {
   RunnerHarness harness;
   const std::string database = harness.file("quick.db").string();
   const CommandResult run =
-      harness.run_cli({"run", std::string(BIKEOFC_TEST_SCHEMAS) + "/examples/quick.json", "--db", database,
-                       "--workers", "2", "--domain", std::to_string(harness.domain())});
+      harness.run_cli({"run", std::string(BIKEOFC_TEST_SCHEMAS) + "/examples/quick.json", "--db",
+                       database, "--workers", "2", "--domain", std::to_string(harness.domain())});
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const CommandResult table = harness.run_cli({"results", "1", "--db", database});
   ASSERT_EQ(table.exit_code, 0) << table.output;
   EXPECT_NE(table.output.find("95% CI"), std::string::npos) << table.output;
   EXPECT_NE(table.output.find("speed_fraction"), std::string::npos) << table.output;
-  const CommandResult json = harness.run_cli({"results", "1", "--db", database, "--format", "json"});
+  const CommandResult json =
+      harness.run_cli({"results", "1", "--db", database, "--format", "json"});
   ASSERT_EQ(json.exit_code, 0) << json.output;
   std::istringstream lines(json.output);
   std::string line;

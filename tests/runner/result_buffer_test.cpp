@@ -2,12 +2,13 @@
 // the plausibility checks every result passes before it may be stored.
 
 #include "bikeofc/coordinator/result_buffer.hpp"
-#include "bikeofc/coordinator/result_checks.hpp"
+
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <stdexcept>
 
-#include <gtest/gtest.h>
+#include "bikeofc/coordinator/result_checks.hpp"
 
 namespace bikeofc::coordinator {
 namespace {
@@ -125,10 +126,13 @@ TEST(ResultChecks, ForgedOrCorruptedTrialsAreRefusedNamingTheField) {
     change(outcome.result);
     return implausible_trial(outcome, point()).value_or("");
   };
-  EXPECT_NE(refused([](auto& r) { r.rms_cog_lean = 42.0; }).find("rms_cog_lean"), std::string::npos);
+  EXPECT_NE(refused([](auto& r) { r.rms_cog_lean = 42.0; }).find("rms_cog_lean"),
+            std::string::npos);
   EXPECT_NE(refused([](auto& r) { r.rms_cog_lean = NAN; }).find("rms_cog_lean"), std::string::npos);
-  EXPECT_NE(refused([](auto& r) { r.max_curvature = INFINITY; }).find("max_curvature"), std::string::npos);
-  EXPECT_NE(refused([](auto& r) { r.max_curvature = 0.5; }).find("max_curvature"), std::string::npos);
+  EXPECT_NE(refused([](auto& r) { r.max_curvature = INFINITY; }).find("max_curvature"),
+            std::string::npos);
+  EXPECT_NE(refused([](auto& r) { r.max_curvature = 0.5; }).find("max_curvature"),
+            std::string::npos);
   EXPECT_NE(refused([](auto& r) { r.rms_steer = -1; }).find("rms_steer"), std::string::npos);
   EXPECT_NE(refused([](auto& r) { r.intervals = 51; }).find("intervals"), std::string::npos);
   EXPECT_NE(refused([](auto& r) { r.intervals = 10; }).find("intervals"), std::string::npos);

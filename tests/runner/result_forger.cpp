@@ -9,10 +9,9 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
-
-#include <nlohmann/json.hpp>
 
 #include "bikeofc/protocol/deployment.hpp"
 #include "bikeofc/protocol/endpoints.hpp"
@@ -21,7 +20,8 @@ using namespace bikeofc::protocol;
 
 namespace {
 
-JobResult forged_result(const JobAssignment& job, const std::string& worker_id, std::uint64_t nonce, double lean) {
+JobResult forged_result(const JobAssignment& job, const std::string& worker_id, std::uint64_t nonce,
+                        double lean) {
   const auto point = nlohmann::json::parse(job.point_json);
   const double duration = point.value("duration", 60.0);
   const double dt = point.value("dt", 0.01);
@@ -89,8 +89,8 @@ int main(int argc, char** argv) {
         my_status.write(me);
       }
       if (!snooped.contains(status.worker_id)) {
-        snooped[status.worker_id] =
-            std::make_unique<Reader<JobAssignment>>(participant, partition_for_worker(status.worker_id));
+        snooped[status.worker_id] = std::make_unique<Reader<JobAssignment>>(
+            participant, partition_for_worker(status.worker_id));
       }
     }
     for (auto& [worker_id, reader] : snooped) {

@@ -1,25 +1,25 @@
 #include "runner_harness.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <sqlite3.h>
 #include <sys/file.h>
 #include <unistd.h>
 
 #include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
 
-#include <gtest/gtest.h>
-
 namespace bikeofc::testing {
 
 DomainLease::DomainLease(const std::string& test_name) {
-  const std::size_t start = (std::hash<std::string>{}(test_name) ^ static_cast<std::size_t>(getpid()) * 2654435761u) % 230;
+  const std::size_t start =
+      (std::hash<std::string>{}(test_name) ^ static_cast<std::size_t>(getpid()) * 2654435761u) %
+      230;
   for (std::size_t offset = 0; offset < 230; ++offset) {
     const int id = static_cast<int>((start + offset) % 230) + 1;
     const std::string path = "/tmp/bikeofc-test-domain-" + std::to_string(id) + ".lock";
@@ -57,12 +57,14 @@ std::string current_test_name() {
 }
 }  // namespace
 
-RunnerHarness::RunnerHarness() : domain_(current_test_name()), other_domain_(current_test_name() + "#reference") {}
+RunnerHarness::RunnerHarness()
+    : domain_(current_test_name()), other_domain_(current_test_name() + "#reference") {}
 
 RunnerHarness::~RunnerHarness() {
   for (auto& child : children_) child.kill_now();  // by PID; reaps
   if (::testing::Test::HasFailure()) {
-    std::cerr << "---- DDS domains " << domain_.id() << " and " << other_domain_.id() << ", directory " << dir_.path() << "\n";
+    std::cerr << "---- DDS domains " << domain_.id() << " and " << other_domain_.id()
+              << ", directory " << dir_.path() << "\n";
     for (const std::string& log : logs_) {
       std::cerr << "---- " << log << ":\n" << read_log(log) << "\n";
     }
@@ -86,33 +88,38 @@ std::string RunnerHarness::log_path(const std::string& log_name) {
   return file(log_name).string();
 }
 
-protocol::ChildProcess& RunnerHarness::start_coordinator(const std::string& database, const std::string& log_name,
-                                                         const std::vector<std::string>& extra_env) {
-  return children_.emplace_back(
-      std::vector<std::string>{BIKEOFC_TEST_COORDINATOR, "--db", database, "--domain", std::to_string(domain())},
-      log_path(log_name), environment(extra_env));
-}
-
-protocol::ChildProcess& RunnerHarness::start_worker(int threads, const std::string& log_name,
-                                                    const std::vector<std::string>& extra_env) {
-  return children_.emplace_back(std::vector<std::string>{BIKEOFC_TEST_WORKER, "--threads", std::to_string(threads),
+protocol::ChildProcess& RunnerHarness::start_coordinator(
+    const std::string& database, const std::string& log_name,
+    const std::vector<std::string>& extra_env) {
+  return children_.emplace_back(std::vector<std::string>{BIKEOFC_TEST_COORDINATOR, "--db", database,
                                                          "--domain", std::to_string(domain())},
                                 log_path(log_name), environment(extra_env));
 }
 
-protocol::ChildProcess& RunnerHarness::start_cli(const std::vector<std::string>& args, const std::string& log_name,
+protocol::ChildProcess& RunnerHarness::start_worker(int threads, const std::string& log_name,
+                                                    const std::vector<std::string>& extra_env) {
+  return children_.emplace_back(
+      std::vector<std::string>{BIKEOFC_TEST_WORKER, "--threads", std::to_string(threads),
+                               "--domain", std::to_string(domain())},
+      log_path(log_name), environment(extra_env));
+}
+
+protocol::ChildProcess& RunnerHarness::start_cli(const std::vector<std::string>& args,
+                                                 const std::string& log_name,
                                                  const std::vector<std::string>& extra_env) {
   std::vector<std::string> argv{BIKEOFC_TEST_CLI};
   argv.insert(argv.end(), args.begin(), args.end());
   return children_.emplace_back(argv, log_path(log_name), environment(extra_env));
 }
 
-protocol::ChildProcess& RunnerHarness::start_child(const std::vector<std::string>& argv, const std::string& log_name,
+protocol::ChildProcess& RunnerHarness::start_child(const std::vector<std::string>& argv,
+                                                   const std::string& log_name,
                                                    const std::vector<std::string>& extra_env) {
   return children_.emplace_back(argv, log_path(log_name), environment(extra_env));
 }
 
-CommandResult RunnerHarness::run_cli(const std::vector<std::string>& args, const std::vector<std::string>& extra_env,
+CommandResult RunnerHarness::run_cli(const std::vector<std::string>& args,
+                                     const std::vector<std::string>& extra_env,
                                      std::chrono::seconds timeout) {
   static int counter = 0;
   const std::string log_name = "cli-" + std::to_string(++counter) + ".log";
@@ -142,7 +149,8 @@ bool wait_until(const std::function<bool()>& condition, std::chrono::millisecond
   return true;
 }
 
-std::optional<storage::ExperimentRow> read_experiment(const std::string& database, std::int64_t id) {
+std::optional<storage::ExperimentRow> read_experiment(const std::string& database,
+                                                      std::int64_t id) {
   if (!std::filesystem::exists(database)) return std::nullopt;
   try {
     storage::ResultStore store(database);
@@ -181,11 +189,13 @@ std::vector<TrialRow> trial_rows(const std::string& database, std::int64_t exper
   return rows;
 }
 
-std::vector<StoredRowIdentity> stored_row_identities(const std::string& database, std::int64_t experiment_id) {
+std::vector<StoredRowIdentity> stored_row_identities(const std::string& database,
+                                                     std::int64_t experiment_id) {
   Database db(database);
   sqlite3_stmt* statement = nullptr;
   sqlite3_prepare_v2(db.get(),
-                     "SELECT rowid, point, trial, stored_at FROM trials WHERE experiment_id = ? ORDER BY point, trial",
+                     "SELECT rowid, point, trial, stored_at FROM trials WHERE experiment_id = ? "
+                     "ORDER BY point, trial",
                      -1, &statement, nullptr);
   sqlite3_bind_int64(statement, 1, experiment_id);
   std::vector<StoredRowIdentity> rows;
@@ -198,7 +208,8 @@ std::vector<StoredRowIdentity> stored_row_identities(const std::string& database
   return rows;
 }
 
-std::string sweep_spec(const std::string& name, int trials, int points, int job_size, int seed, double noise) {
+std::string sweep_spec(const std::string& name, int trials, int points, int job_size, int seed,
+                       double noise) {
   nlohmann::json spec{{"name", name},
                       {"model", "sdp"},
                       {"trials", trials},
@@ -222,11 +233,12 @@ std::int64_t stored_trials(const std::string& database, std::int64_t id) {
   return row ? row->trials_done : 0;
 }
 
-std::vector<TrialRow> reference_rows(RunnerHarness& harness, const std::string& spec_path, const std::string& db_name,
-                                     int workers) {
+std::vector<TrialRow> reference_rows(RunnerHarness& harness, const std::string& spec_path,
+                                     const std::string& db_name, int workers) {
   const std::string database = harness.file(db_name).string();
-  const CommandResult run = harness.run_cli({"run", spec_path, "--db", database, "--workers", std::to_string(workers),
-                                             "--domain", std::to_string(harness.other_domain()), "--quiet"});
+  const CommandResult run =
+      harness.run_cli({"run", spec_path, "--db", database, "--workers", std::to_string(workers),
+                       "--domain", std::to_string(harness.other_domain()), "--quiet"});
   EXPECT_EQ(run.exit_code, 0) << run.output;
   return trial_rows(database, 1);
 }
@@ -234,7 +246,8 @@ std::vector<TrialRow> reference_rows(RunnerHarness& harness, const std::string& 
 std::int64_t trials_executed_in_log(const std::string& log_text) {
   static const std::regex pattern("stopping: executed ([0-9]+) trials");
   std::int64_t total = 0;
-  for (auto it = std::sregex_iterator(log_text.begin(), log_text.end(), pattern); it != std::sregex_iterator(); ++it) {
+  for (auto it = std::sregex_iterator(log_text.begin(), log_text.end(), pattern);
+       it != std::sregex_iterator(); ++it) {
     total += std::stoll((*it)[1].str());
   }
   return total;

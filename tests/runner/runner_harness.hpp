@@ -64,18 +64,22 @@ class RunnerHarness {
   /// Every child's environment: CYCLONEDDS_URI (the loopback config) plus `extra`.
   std::vector<std::string> environment(const std::vector<std::string>& extra = {}) const;
 
-  protocol::ChildProcess& start_coordinator(const std::string& database, const std::string& log_name,
+  protocol::ChildProcess& start_coordinator(const std::string& database,
+                                            const std::string& log_name,
                                             const std::vector<std::string>& extra_env = {});
   protocol::ChildProcess& start_worker(int threads, const std::string& log_name,
                                        const std::vector<std::string>& extra_env = {});
   /// Runs `bikeofc args...` to completion (killed after `timeout`).
-  CommandResult run_cli(const std::vector<std::string>& args, const std::vector<std::string>& extra_env = {},
+  CommandResult run_cli(const std::vector<std::string>& args,
+                        const std::vector<std::string>& extra_env = {},
                         std::chrono::seconds timeout = std::chrono::seconds(120));
   /// Starts `bikeofc args...` without waiting.
-  protocol::ChildProcess& start_cli(const std::vector<std::string>& args, const std::string& log_name,
+  protocol::ChildProcess& start_cli(const std::vector<std::string>& args,
+                                    const std::string& log_name,
                                     const std::vector<std::string>& extra_env = {});
   /// Starts any program (argv[0] a path) with the test's environment.
-  protocol::ChildProcess& start_child(const std::vector<std::string>& argv, const std::string& log_name,
+  protocol::ChildProcess& start_child(const std::vector<std::string>& argv,
+                                      const std::string& log_name,
                                       const std::vector<std::string>& extra_env = {});
   std::string read_log(const std::string& log_name) const;
 
@@ -111,7 +115,8 @@ struct StoredRowIdentity {
   std::string stored_at;
   bool operator==(const StoredRowIdentity&) const = default;
 };
-std::vector<StoredRowIdentity> stored_row_identities(const std::string& database, std::int64_t experiment_id);
+std::vector<StoredRowIdentity> stored_row_identities(const std::string& database,
+                                                     std::int64_t experiment_id);
 
 /// An SDP sweep over speed_fraction with `points` points of `trials` trials of 5 s.
 std::string sweep_spec(const std::string& name, int trials, int points, int job_size, int seed = 1,
@@ -121,8 +126,8 @@ bool has_status(const std::string& database, std::int64_t id, const std::string&
 std::int64_t stored_trials(const std::string& database, std::int64_t id);
 /// `bikeofc run` of `spec` on a database of its own (on other_domain()), as the undisturbed
 /// reference of a disturbed run: its rows.
-std::vector<TrialRow> reference_rows(RunnerHarness& harness, const std::string& spec_path, const std::string& db_name,
-                                     int workers = 2);
+std::vector<TrialRow> reference_rows(RunnerHarness& harness, const std::string& spec_path,
+                                     const std::string& db_name, int workers = 2);
 
 /// The sum of "executed N trials" over a log's worker "stopping" lines.
 std::int64_t trials_executed_in_log(const std::string& log_text);

@@ -4,13 +4,13 @@
 // the kill tests slow the workers down with BIKEOFC_TESTING_TRIAL_SLEEP_US so that the
 // kill lands in the middle of the sweep.
 
+#include <gtest/gtest.h>
+
 #include <csignal>
+#include <nlohmann/json.hpp>
 #include <regex>
 #include <set>
 #include <thread>
-
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include "bikeofc/protocol/process_identity.hpp"
 #include "runner_harness.hpp"
@@ -37,7 +37,8 @@ TEST(Runner, OneAndThreeWorkersGiveBitIdenticalTrials) {
   // Exact comparison of every result column (doubles compared with ==, bit for bit).
   EXPECT_TRUE(one == three);
   for (std::size_t i = 0; i < std::min(one.size(), three.size()); ++i) {
-    ASSERT_EQ(one[i], three[i]) << "first difference at point " << one[i].point << " trial " << one[i].trial;
+    ASSERT_EQ(one[i], three[i]) << "first difference at point " << one[i].point << " trial "
+                                << one[i].trial;
   }
 }
 
@@ -51,7 +52,8 @@ TEST(Runner, KilledWorkerLosesNoTrial) {
   protocol::ChildProcess& victim = harness.start_worker(1, "worker-victim.log", slow);
   harness.start_worker(1, "worker-2.log", slow);
   harness.start_worker(1, "worker-3.log", slow);
-  const CommandResult submit = harness.run_cli({"submit", spec, "--domain", std::to_string(harness.domain())});
+  const CommandResult submit =
+      harness.run_cli({"submit", spec, "--domain", std::to_string(harness.domain())});
   ASSERT_EQ(submit.exit_code, 0) << submit.output;
   const std::int64_t id = first_id(submit.output);
   ASSERT_EQ(id, 1);
@@ -61,9 +63,11 @@ TEST(Runner, KilledWorkerLosesNoTrial) {
   victim.send_signal(SIGKILL);
   victim.wait_for(seconds(5));
   ASSERT_LT(stored_trials(database, id), total) << "the kill landed after the sweep";
-  ASSERT_TRUE(wait_until([&] { return harness.read_log("coordinator.log").find("is gone") != std::string::npos; },
-                         seconds(10)));
-  const double detection = std::chrono::duration<double>(std::chrono::steady_clock::now() - killed_at).count();
+  ASSERT_TRUE(wait_until(
+      [&] { return harness.read_log("coordinator.log").find("is gone") != std::string::npos; },
+      seconds(10)));
+  const double detection =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - killed_at).count();
   std::cout << "killed worker noticed after " << detection << " s\n";
   RecordProperty("worker_death_detection_seconds", std::to_string(detection));
   EXPECT_LT(detection, 3.0);
@@ -72,7 +76,8 @@ TEST(Runner, KilledWorkerLosesNoTrial) {
   const auto rows = trial_rows(database, id);
   EXPECT_EQ(rows.size(), static_cast<std::size_t>(total));  // primary key: each (point, trial) once
   EXPECT_EQ(read_experiment(database, id)->trials_done, total);
-  EXPECT_NE(harness.read_log("coordinator.log").find("unfinished jobs re-queued"), std::string::npos);
+  EXPECT_NE(harness.read_log("coordinator.log").find("unfinished jobs re-queued"),
+            std::string::npos);
 
   const auto reference = reference_rows(harness, spec, "reference.db");
   EXPECT_TRUE(rows == reference);
@@ -83,20 +88,23 @@ TEST(Runner, KilledWorkerLosesNoTrial) {
     EXPECT_EQ(a[i].trials, b[i].trials);
     EXPECT_EQ(a[i].skids, b[i].skids);
     // Sums over the same values in the same order: equal to rounding (relative 1e-12).
-    EXPECT_NEAR(a[i].rms_cog_lean_mean, b[i].rms_cog_lean_mean, 1e-12 * std::abs(b[i].rms_cog_lean_mean));
+    EXPECT_NEAR(a[i].rms_cog_lean_mean, b[i].rms_cog_lean_mean,
+                1e-12 * std::abs(b[i].rms_cog_lean_mean));
   }
 }
 
 TEST(Runner, RestartedCoordinatorResumesWithoutRedoingTrials) {
   RunnerHarness harness;
   const int total = 4 * 500;
-  const std::string spec = harness.write_file("spec.json", sweep_spec("kill-coordinator", 500, 4, 25));
+  const std::string spec =
+      harness.write_file("spec.json", sweep_spec("kill-coordinator", 500, 4, 25));
   const std::string database = harness.file("sweep.db").string();
   protocol::ChildProcess& first = harness.start_coordinator(database, "coordinator-1.log");
   const std::vector<std::string> slow{"BIKEOFC_TESTING_TRIAL_SLEEP_US=3000"};
   protocol::ChildProcess& worker_1 = harness.start_worker(1, "worker-1.log", slow);
   protocol::ChildProcess& worker_2 = harness.start_worker(1, "worker-2.log", slow);
-  const CommandResult submit = harness.run_cli({"submit", spec, "--domain", std::to_string(harness.domain())});
+  const CommandResult submit =
+      harness.run_cli({"submit", spec, "--domain", std::to_string(harness.domain())});
   ASSERT_EQ(submit.exit_code, 0) << submit.output;
   const std::int64_t id = first_id(submit.output);
 
@@ -110,8 +118,9 @@ TEST(Runner, RestartedCoordinatorResumesWithoutRedoingTrials) {
   harness.start_coordinator(database, "coordinator-2.log");
   ASSERT_TRUE(wait_until([&] { return has_status(database, id, "done"); }, seconds(90)));
   const std::string log = harness.read_log("coordinator-2.log");
-  EXPECT_NE(log.find("resuming experiment " + std::to_string(id) + " (kill-coordinator): " +
-                     std::to_string(before.size()) + " of " + std::to_string(total) + " trials stored, " +
+  EXPECT_NE(log.find("resuming experiment " + std::to_string(id) +
+                     " (kill-coordinator): " + std::to_string(before.size()) + " of " +
+                     std::to_string(total) + " trials stored, " +
                      std::to_string(total - static_cast<int>(before.size())) + " to run"),
             std::string::npos)
       << log;
@@ -121,8 +130,9 @@ TEST(Runner, RestartedCoordinatorResumesWithoutRedoingTrials) {
   ASSERT_EQ(after.size(), static_cast<std::size_t>(total));
   std::size_t unchanged = 0;
   for (const auto& row : before) {
-    const auto it = std::find_if(after.begin(), after.end(),
-                                 [&](const auto& other) { return other.point == row.point && other.trial == row.trial; });
+    const auto it = std::find_if(after.begin(), after.end(), [&](const auto& other) {
+      return other.point == row.point && other.trial == row.trial;
+    });
     ASSERT_NE(it, after.end());
     if (*it == row) ++unchanged;
   }
@@ -135,8 +145,8 @@ TEST(Runner, RestartedCoordinatorResumesWithoutRedoingTrials) {
   // the restarted coordinator planned exactly the trials that were not stored.
   worker_1.stop();
   worker_2.stop();
-  const std::int64_t executed =
-      trials_executed_in_log(harness.read_log("worker-1.log")) + trials_executed_in_log(harness.read_log("worker-2.log"));
+  const std::int64_t executed = trials_executed_in_log(harness.read_log("worker-1.log")) +
+                                trials_executed_in_log(harness.read_log("worker-2.log"));
   std::cout << "trials executed by the workers: " << executed << " for " << total << " trials\n";
   EXPECT_GE(executed, total);
   EXPECT_LE(executed, total + 2 * 25 + 2 * 2 * 25);
@@ -159,7 +169,8 @@ TEST_P(RunnerBadSpec, SubmitAndRunExitTwoNamingTheFieldAndStoreNothing) {
   const std::string database = harness.file("coordinator.db").string();
   harness.start_coordinator(database, "coordinator.log");
 
-  const CommandResult submit = harness.run_cli({"submit", spec, "--domain", std::to_string(harness.domain())});
+  const CommandResult submit =
+      harness.run_cli({"submit", spec, "--domain", std::to_string(harness.domain())});
   EXPECT_EQ(submit.exit_code, 2) << submit.output;
   EXPECT_NE(submit.output.find(GetParam().field), std::string::npos) << submit.output;
 
@@ -183,18 +194,23 @@ TEST_P(RunnerBadSpec, SubmitAndRunExitTwoNamingTheFieldAndStoreNothing) {
 INSTANTIATE_TEST_SUITE_P(
     Specs, RunnerBadSpec,
     ::testing::Values(
-        BadSpec{"WrongType", R"({"name": "x", "model": "sdp", "trials": "many", "duration": 5, "dt": 0.01, "seed": 1})",
-                "/trials"},
-        BadSpec{"UnknownField", R"({"name": "x", "model": "sdp", "trails": 10, "duration": 5, "dt": 0.01, "seed": 1})",
-                "/trails"},
+        BadSpec{
+            "WrongType",
+            R"({"name": "x", "model": "sdp", "trials": "many", "duration": 5, "dt": 0.01, "seed": 1})",
+            "/trials"},
+        BadSpec{
+            "UnknownField",
+            R"({"name": "x", "model": "sdp", "trails": 10, "duration": 5, "dt": 0.01, "seed": 1})",
+            "/trails"},
         BadSpec{"OutOfRange",
                 R"({"name": "x", "model": "sdp", "trials": 10, "duration": 5, "dt": 0.01, "seed": 1,
                     "sweep": {"speed_fraction": [1.0, -1.0]}})",
                 "/sweep/speed_fraction/1"},
-        BadSpec{"TooManyTrials",
-                R"({"name": "x", "model": "sdp", "trials": 1000000, "duration": 5, "dt": 0.01, "seed": 1,
+        BadSpec{
+            "TooManyTrials",
+            R"({"name": "x", "model": "sdp", "trials": 1000000, "duration": 5, "dt": 0.01, "seed": 1,
                     "sweep": {"speed_fraction": {"linspace": [0.9, 1.1, 11]}}})",
-                "/trials"}),
+            "/trials"}),
     [](const auto& info) { return info.param.name; });
 
 TEST(Runner, TwoExperimentsSubmittedAtOnceDoNotMix) {
@@ -213,8 +229,9 @@ TEST(Runner, TwoExperimentsSubmittedAtOnceDoNotMix) {
   const std::int64_t id_a = first_id(harness.read_log("submit-a.log"));
   const std::int64_t id_b = first_id(harness.read_log("submit-b.log"));
   ASSERT_NE(id_a, id_b);
-  ASSERT_TRUE(wait_until([&] { return has_status(database, id_a, "done") && has_status(database, id_b, "done"); },
-                         seconds(60)));
+  ASSERT_TRUE(wait_until(
+      [&] { return has_status(database, id_a, "done") && has_status(database, id_b, "done"); },
+      seconds(60)));
   const auto rows_a = trial_rows(database, id_a);
   const auto rows_b = trial_rows(database, id_b);
   EXPECT_EQ(rows_a.size(), 180u);
@@ -229,13 +246,18 @@ TEST(Runner, WorkerWithAnotherCoreVersionGetsNoWork) {
   const std::string database = harness.file("sweep.db").string();
   harness.start_coordinator(database, "coordinator.log");
   harness.start_worker(1, "worker-other.log", {"BIKEOFC_TESTING_CORE_VERSION=0.0.0-other"});
-  const CommandResult submit = harness.run_cli({"submit", spec, "--domain", std::to_string(harness.domain())});
+  const CommandResult submit =
+      harness.run_cli({"submit", spec, "--domain", std::to_string(harness.domain())});
   ASSERT_EQ(submit.exit_code, 0) << submit.output;
   const std::int64_t id = first_id(submit.output);
   ASSERT_TRUE(wait_until(
-      [&] { return harness.read_log("worker-other.log").find("rejected by coordinator") != std::string::npos; },
+      [&] {
+        return harness.read_log("worker-other.log").find("rejected by coordinator") !=
+               std::string::npos;
+      },
       seconds(10)));
-  EXPECT_NE(harness.read_log("worker-other.log").find("core version 0.0.0-other differs"), std::string::npos);
+  EXPECT_NE(harness.read_log("worker-other.log").find("core version 0.0.0-other differs"),
+            std::string::npos);
   EXPECT_NE(harness.read_log("coordinator.log").find("rejecting worker"), std::string::npos);
   std::this_thread::sleep_for(seconds(1));
   EXPECT_EQ(stored_trials(database, id), 0);
@@ -261,7 +283,8 @@ TEST(Runner, StatusShowsProgressAndCancelStopsTheExperiment) {
   const std::int64_t id = first_id(submit.output);
   ASSERT_TRUE(wait_until([&] { return stored_trials(database, id) > 0; }, seconds(20)));
 
-  const CommandResult status = harness.run_cli({"status", std::to_string(id), "--domain", domain, "--format", "json"});
+  const CommandResult status =
+      harness.run_cli({"status", std::to_string(id), "--domain", domain, "--format", "json"});
   ASSERT_EQ(status.exit_code, 0) << status.output;
   const auto line = nlohmann::json::parse(status.output.substr(0, status.output.find('\n')));
   EXPECT_EQ(line.at("id"), id);
@@ -290,7 +313,8 @@ TEST(Runner, FailingJobIsRetriedThenRecordedAsFailed) {
   harness.start_coordinator(database, "coordinator.log");
   harness.start_worker(1, "worker-1.log", {"BIKEOFC_TESTING_FAIL_POINT=1"});
   harness.start_worker(1, "worker-2.log", {"BIKEOFC_TESTING_FAIL_POINT=1"});
-  const CommandResult submit = harness.run_cli({"submit", spec, "--domain", std::to_string(harness.domain())});
+  const CommandResult submit =
+      harness.run_cli({"submit", spec, "--domain", std::to_string(harness.domain())});
   ASSERT_EQ(submit.exit_code, 0) << submit.output;
   const std::int64_t id = first_id(submit.output);
   ASSERT_TRUE(wait_until([&] { return has_status(database, id, "failed"); }, seconds(30)));

@@ -8,16 +8,15 @@
 // intended change of results (and a core version bump), run the test with
 // BIKEOFC_RECORD_GOLDEN=<path> and commit the file it writes, saying why in the commit.
 
+#include <gtest/gtest.h>
 #include <sqlite3.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
-
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include "runner_harness.hpp"
 
@@ -48,7 +47,8 @@ nlohmann::json combined_spec() {
   for (const char* file : shipped_specs) {
     std::ifstream in(std::string(BIKEOFC_TEST_SCHEMAS) + "/examples/" + file);
     const nlohmann::json spec = nlohmann::json::parse(in);
-    const nlohmann::json listed = spec.contains("experiments") ? spec["experiments"] : nlohmann::json::array({spec});
+    const nlohmann::json listed =
+        spec.contains("experiments") ? spec["experiments"] : nlohmann::json::array({spec});
     for (nlohmann::json experiment : listed) {
       if (!names.insert(experiment.at("name").get<std::string>()).second) continue;
       if (experiment.value("kind", "trials") == "trials") experiment["trials"] = 2;
@@ -59,7 +59,8 @@ nlohmann::json combined_spec() {
 }
 
 // One line per row, columns tab-separated; doubles as %a (exact), NULL as NULL.
-std::vector<std::string> dump(const std::string& database, const std::string& table, const std::string& query) {
+std::vector<std::string> dump(const std::string& database, const std::string& table,
+                              const std::string& query) {
   sqlite3* db = nullptr;
   if (sqlite3_open_v2(database.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
     throw std::runtime_error("cannot open " + database);
@@ -76,16 +77,21 @@ std::vector<std::string> dump(const std::string& database, const std::string& ta
     for (int column = 0; column < sqlite3_column_count(statement); ++column) {
       char buffer[64];
       switch (sqlite3_column_type(statement, column)) {
-        case SQLITE_NULL: line += "\tNULL"; break;
+        case SQLITE_NULL:
+          line += "\tNULL";
+          break;
         case SQLITE_INTEGER:
-          std::snprintf(buffer, sizeof buffer, "\t%lld", static_cast<long long>(sqlite3_column_int64(statement, column)));
+          std::snprintf(buffer, sizeof buffer, "\t%lld",
+                        static_cast<long long>(sqlite3_column_int64(statement, column)));
           line += buffer;
           break;
         case SQLITE_FLOAT:
           std::snprintf(buffer, sizeof buffer, "\t%a", sqlite3_column_double(statement, column));
           line += buffer;
           break;
-        default: line += "\t" + std::string(reinterpret_cast<const char*>(sqlite3_column_text(statement, column)));
+        default:
+          line += "\t" + std::string(
+                             reinterpret_cast<const char*>(sqlite3_column_text(statement, column)));
       }
     }
     lines.push_back(std::move(line));
@@ -101,14 +107,18 @@ std::vector<std::string> stored_rows(const std::string& database) {
     for (auto& line : dump(database, table, query)) rows.push_back(std::move(line));
   };
   append("point",
-         "SELECT e.name, p.point, p.values_json FROM points p JOIN experiments e ON e.id = p.experiment_id "
+         "SELECT e.name, p.point, p.values_json FROM points p JOIN experiments e ON e.id = "
+         "p.experiment_id "
          "ORDER BY e.name, p.point");
   append("trial",
-         "SELECT e.name, t.point, t.trial, t.seed, t.skid, t.fell, t.skid_time, t.rms_cog_lean, t.max_curvature, "
+         "SELECT e.name, t.point, t.trial, t.seed, t.skid, t.fell, t.skid_time, t.rms_cog_lean, "
+         "t.max_curvature, "
          "t.max_steer_rate, t.rms_steer, t.rms_upper_lean, t.intervals "
-         "FROM trials t JOIN experiments e ON e.id = t.experiment_id ORDER BY e.name, t.point, t.trial");
+         "FROM trials t JOIN experiments e ON e.id = t.experiment_id ORDER BY e.name, t.point, "
+         "t.trial");
   append("stability",
-         "SELECT e.name, s.point, s.spectral_radius, s.stable, s.dimension, s.control_interval, s.spectral_abscissa, "
+         "SELECT e.name, s.point, s.spectral_radius, s.stable, s.dimension, s.control_interval, "
+         "s.spectral_abscissa, "
          "s.rightmost_frequency, s.continuous_stable, s.residual "
          "FROM stability s JOIN experiments e ON e.id = s.experiment_id ORDER BY e.name, s.point");
   return rows;
@@ -125,9 +135,10 @@ TEST(ShippedSpecsGolden, EveryStoredRowIsBitIdenticalToTheRecordedOne) {
   RunnerHarness harness;
   const std::string spec_file = harness.write_file("shipped.json", combined_spec().dump(2));
   const std::string database = harness.file("shipped.db").string();
-  const CommandResult run = harness.run_cli({"run", spec_file, "--db", database, "--workers", "2", "--quiet",
-                                             "--domain", std::to_string(harness.domain())},
-                                            {}, std::chrono::seconds(600));
+  const CommandResult run =
+      harness.run_cli({"run", spec_file, "--db", database, "--workers", "2", "--quiet", "--domain",
+                       std::to_string(harness.domain())},
+                      {}, std::chrono::seconds(600));
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const std::vector<std::string> rows = stored_rows(database);
 
@@ -136,13 +147,15 @@ TEST(ShippedSpecsGolden, EveryStoredRowIsBitIdenticalToTheRecordedOne) {
     for (const auto& row : rows) out << row << '\n';
     GTEST_SKIP() << "recorded " << rows.size() << " rows in " << record;
   }
-  const std::vector<std::string> golden = read_lines(std::string(BIKEOFC_TEST_GOLDEN_DIR) + "/shipped-specs.tsv");
+  const std::vector<std::string> golden =
+      read_lines(std::string(BIKEOFC_TEST_GOLDEN_DIR) + "/shipped-specs.tsv");
   ASSERT_GT(golden.size(), 10000u) << "the golden file is missing or truncated";
   EXPECT_EQ(rows.size(), golden.size());
   int differences = 0;
   for (std::size_t i = 0; i < std::min(rows.size(), golden.size()); ++i) {
     if (rows[i] == golden[i]) continue;
-    if (++differences <= 10) ADD_FAILURE() << "row " << i << "\n  stored:   " << rows[i] << "\n  recorded: " << golden[i];
+    if (++differences <= 10)
+      ADD_FAILURE() << "row " << i << "\n  stored:   " << rows[i] << "\n  recorded: " << golden[i];
   }
   EXPECT_EQ(differences, 0) << "rows differing from tests/golden/shipped-specs.tsv";
 }

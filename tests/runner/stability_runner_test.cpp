@@ -3,9 +3,9 @@
 // stability exactly as the in-process core does, stores it in SQLite, and `bikeofc results`
 // and `bikeofc plot` show it.
 
-#include <filesystem>
-
 #include <gtest/gtest.h>
+
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "bikeofc/core/delay_stability.hpp"
@@ -18,14 +18,15 @@ namespace {
 
 // Two experiments: a (kb1, kb2) map of [W]'s rider, and naive OFC against the motor delay.
 std::string stability_specs() {
-  const nlohmann::json rider{{"name", "rider-map"},
-                             {"kind", "stability"},
-                             {"model", "sdp"},
-                             {"dt", 0.005},
-                             {"parameters", {{"controller", "pd_delay"}, {"subject", "B"}, {"speed", 2.0}}},
-                             {"sweep", nlohmann::json::array({{{"kb1", {{"linspace", {5, 20, 4}}}}},
-                                                             {{"kb2", {{"linspace", {1, 9, 5}}}}}})},
-                             {"combine", "grid"}};
+  const nlohmann::json rider{
+      {"name", "rider-map"},
+      {"kind", "stability"},
+      {"model", "sdp"},
+      {"dt", 0.005},
+      {"parameters", {{"controller", "pd_delay"}, {"subject", "B"}, {"speed", 2.0}}},
+      {"sweep", nlohmann::json::array(
+                    {{{"kb1", {{"linspace", {5, 20, 4}}}}}, {{"kb2", {{"linspace", {1, 9, 5}}}}}})},
+      {"combine", "grid"}};
   const nlohmann::json ofc{{"name", "ofc-delay"},
                            {"kind", "stability"},
                            {"model", "sdp"},
@@ -37,8 +38,9 @@ TEST(StabilityRunner, WorkersComputeWhatTheCoreComputesAndResultsAndPlotShowIt) 
   RunnerHarness harness;
   const std::string spec_path = harness.write_file("maps.json", stability_specs());
   const std::string database = harness.file("maps.db").string();
-  const CommandResult run = harness.run_cli({"run", spec_path, "--db", database, "--workers", "2", "--domain",
-                                             std::to_string(harness.domain()), "--quiet"});
+  const CommandResult run =
+      harness.run_cli({"run", spec_path, "--db", database, "--workers", "2", "--domain",
+                       std::to_string(harness.domain()), "--quiet"});
   ASSERT_EQ(run.exit_code, 0) << run.output;
 
   const std::vector<spec::ExperimentSpec> specs = spec::parse_spec_text(stability_specs());
@@ -56,7 +58,8 @@ TEST(StabilityRunner, WorkersComputeWhatTheCoreComputesAndResultsAndPlotShowIt) 
     for (std::size_t i = 0; i < rows.size(); ++i) {
       ASSERT_TRUE(rows[i].stability) << "experiment " << id << " point " << i;
       const core::PointStability& stored = *rows[i].stability;
-      const core::PointStability expected = core::point_stability(spec.point(static_cast<std::int64_t>(i)).point);
+      const core::PointStability expected =
+          core::point_stability(spec.point(static_cast<std::int64_t>(i)).point);
       // Bit for bit: the same build computes the same doubles on any worker.
       EXPECT_EQ(stored.sampled.spectral_radius, expected.sampled.spectral_radius) << id << "/" << i;
       EXPECT_EQ(stored.sampled.stable, expected.sampled.stable);
@@ -83,14 +86,16 @@ TEST(StabilityRunner, WorkersComputeWhatTheCoreComputesAndResultsAndPlotShowIt) 
 
   const CommandResult csv = harness.run_cli({"results", "1", "--db", database, "--format", "csv"});
   ASSERT_EQ(csv.exit_code, 0) << csv.output;
-  EXPECT_NE(csv.output.find("point,kb1,kb2,spectral_radius,stable,"), std::string::npos) << csv.output;
+  EXPECT_NE(csv.output.find("point,kb1,kb2,spectral_radius,stable,"), std::string::npos)
+      << csv.output;
   const CommandResult trials = harness.run_cli({"results", "1", "--db", database, "--trials"});
   EXPECT_EQ(trials.exit_code, 2) << trials.output;
   const std::string image = harness.file("map.png").string();
   const CommandResult plot = harness.run_cli({"plot", "1", "--db", database, "--out", image});
   ASSERT_EQ(plot.exit_code, 0) << plot.output;
   EXPECT_GT(std::filesystem::file_size(image), 5000u);
-  const CommandResult line = harness.run_cli({"plot", "2", "--db", database, "--out", harness.file("ofc.svg").string()});
+  const CommandResult line =
+      harness.run_cli({"plot", "2", "--db", database, "--out", harness.file("ofc.svg").string()});
   ASSERT_EQ(line.exit_code, 0) << line.output;
 }
 

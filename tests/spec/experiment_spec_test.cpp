@@ -217,7 +217,8 @@ INSTANTIATE_TEST_SUITE_P(
             with(minimal(), {{"trials", 100000},
                              {"sweep", {{"speed_fraction", {{"linspace", {0.5, 1.5, 101}}}}}}}),
             "/sweep",
-            "101 points x 100000 trials = 10100000 trials: more than the limit max_trials_total = 10000000"},
+            "101 points x 100000 trials = 10100000 trials: more than the limit max_trials_total = "
+            "10000000"},
         ErrorCase{"MissingName", json{{"model", "sdp"}, {"trials", 1}}, "/name", "missing"},
         ErrorCase{"MissingModel", json{{"name", "x"}, {"trials", 1}}, "/model", "missing"},
         ErrorCase{"MissingTrials", json{{"name", "x"}, {"model", "sdp"}}, "/trials", "missing"},
@@ -229,9 +230,9 @@ INSTANTIATE_TEST_SUITE_P(
     [](const testing::TestParamInfo<ErrorCase>& info) { return info.param.label; });
 
 TEST(ExperimentSpec, DelaysAndTheirCompensationAreAcceptedAndApplied) {
-  const auto spec = parse_experiment(with(
-      minimal(), {{"parameters", {{"motor_delay", 0.1}, {"delay_compensation", "predictive"}}},
-                  {"sweep", {{"sensory_delay", {0, 0.05}}}}}));
+  const auto spec = parse_experiment(
+      with(minimal(), {{"parameters", {{"motor_delay", 0.1}, {"delay_compensation", "predictive"}}},
+                       {"sweep", {{"sensory_delay", {0, 0.05}}}}}));
   ASSERT_EQ(spec.point_count(), 2);
   EXPECT_EQ(spec.point(1).point.controller.motor_delay, 0.1);
   EXPECT_EQ(spec.point(1).point.controller.sensory_delay, 0.05);
@@ -241,13 +242,15 @@ TEST(ExperimentSpec, DelaysAndTheirCompensationAreAcceptedAndApplied) {
 
 TEST(ExperimentSpec, DelayOfMoreControlIntervalsThanTheLinesHoldIsRefusedAtItsField) {
   // 0.5 s at dt = 0.001 is 250 intervals of h = 0.002 s; the delay lines hold 100.
-  const auto errors = errors_of(with(minimal(), {{"dt", 0.001}, {"parameters", {{"sensory_delay", 0.5}}}}));
+  const auto errors =
+      errors_of(with(minimal(), {{"dt", 0.001}, {"parameters", {{"sensory_delay", 0.5}}}}));
   ASSERT_FALSE(errors.empty());
   EXPECT_EQ(errors[0].pointer, "/parameters/sensory_delay") << describe(errors);
 }
 
 TEST(ExperimentSpec, UnknownDelayCompensationListsTheChoices) {
-  const auto errors = errors_of(with(minimal(), {{"parameters", {{"delay_compensation", "smith"}}}}));
+  const auto errors =
+      errors_of(with(minimal(), {{"parameters", {{"delay_compensation", "smith"}}}}));
   ASSERT_EQ(errors.size(), 1u) << describe(errors);
   EXPECT_EQ(errors[0].pointer, "/parameters/delay_compensation");
   EXPECT_NE(errors[0].message.find("\"naive\""), std::string::npos) << errors[0].message;
@@ -302,7 +305,8 @@ TEST(ExperimentSpec, SingleLargePointReportsTheLimitAtTrials) {
   const auto errors = errors_of(with(minimal(), {{"trials", 51}}), limits);
   const SpecError* error = find_error(errors, "/trials");
   ASSERT_NE(error, nullptr) << describe(errors);
-  EXPECT_NE(error->message.find("1 points x 51 trials = 51 trials: more than the limit max_trials_total = 50"),
+  EXPECT_NE(error->message.find(
+                "1 points x 51 trials = 51 trials: more than the limit max_trials_total = 50"),
             std::string::npos);
 }
 
@@ -416,7 +420,8 @@ TEST(ExperimentSpec, SeparateNoiseParameterOverridesNoise) {
 TEST(ExperimentSpec, BaseNoisePartOverridesASweptNoise) {
   const auto spec = parse_experiment(with(
       minimal(), {{"parameters", {{"noise_steer", 0.0}}}, {"sweep", {{"noise", {0.01, 0.03}}}}}));
-  for (std::int64_t i = 0; i < spec.point_count(); ++i) EXPECT_EQ(spec.point(i).point.controller.noise.steer, 0.0);
+  for (std::int64_t i = 0; i < spec.point_count(); ++i)
+    EXPECT_EQ(spec.point(i).point.controller.noise.steer, 0.0);
   EXPECT_EQ(spec.point(1).point.controller.noise.hip, 0.03);
   EXPECT_EQ(spec.point(1).point.controller.noise.sensor, 0.03);
 }
@@ -498,18 +503,50 @@ TEST(SpecHash, DoesNotDependOnKeyOrderOrWhitespaceOfTheText) {
 // schema version 5 in their order (which applies "noise" before the noise_* and "subject"
 // before its values); a parameter added since comes after them.
 TEST(PointParameterNames, StartWithTheColumnsOfSchemaVersion5InTheirOrder) {
-  const std::vector<std::string> version5 = {
-      "speed",          "gravity",        "damping",         "damping_ratio",  "time_constant",
-      "hip_torque",     "slip_angle",     "noise",           "noise_steer",    "noise_hip",
-      "noise_sensor",   "motor_fraction", "sensor_fraction", "speed_fraction", "kalman",
-      "noise_model",    "motor_delay",    "sensory_delay",   "delay_compensation", "controller",
-      "subject",        "kh0",            "kh1",             "kh2",            "kh3",
-      "kh4",            "kb1",            "kb2",             "kb3",            "kb4",
-      "tau1",           "tau2",           "tau3",            "tau4",           "cost_steer",
-      "cost_upper_body", "effort_steer",  "effort_hip",      "max_curvature",  "max_steer_angle"};
+  const std::vector<std::string> version5 = {"speed",
+                                             "gravity",
+                                             "damping",
+                                             "damping_ratio",
+                                             "time_constant",
+                                             "hip_torque",
+                                             "slip_angle",
+                                             "noise",
+                                             "noise_steer",
+                                             "noise_hip",
+                                             "noise_sensor",
+                                             "motor_fraction",
+                                             "sensor_fraction",
+                                             "speed_fraction",
+                                             "kalman",
+                                             "noise_model",
+                                             "motor_delay",
+                                             "sensory_delay",
+                                             "delay_compensation",
+                                             "controller",
+                                             "subject",
+                                             "kh0",
+                                             "kh1",
+                                             "kh2",
+                                             "kh3",
+                                             "kh4",
+                                             "kb1",
+                                             "kb2",
+                                             "kb3",
+                                             "kb4",
+                                             "tau1",
+                                             "tau2",
+                                             "tau3",
+                                             "tau4",
+                                             "cost_steer",
+                                             "cost_upper_body",
+                                             "effort_steer",
+                                             "effort_hip",
+                                             "max_curvature",
+                                             "max_steer_angle"};
   const std::vector<std::string>& names = point_parameter_names();
   ASSERT_GE(names.size(), version5.size());
-  EXPECT_EQ(std::vector<std::string>(names.begin(), names.begin() + static_cast<std::ptrdiff_t>(version5.size())),
+  EXPECT_EQ(std::vector<std::string>(names.begin(),
+                                     names.begin() + static_cast<std::ptrdiff_t>(version5.size())),
             version5);
 }
 

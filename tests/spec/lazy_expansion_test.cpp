@@ -71,8 +71,9 @@ TEST(LazyExpansion, MillionPointSpecParsesWithoutMemoryProportionalToItsPoints) 
 TEST(LazyExpansion, PointIsTheFullExpansionsPointBitForBit) {
   const ExperimentSpec spec = parse_spec_text(kMillionPoints).at(0);
   ASSERT_EQ(spec.axes, (std::vector<std::string>{"noise", "speed_fraction"}));
-  for (const std::int64_t index : {std::int64_t{0}, std::int64_t{1}, std::int64_t{123'456}, std::int64_t{500'999},
-                                   std::int64_t{999'998}, std::int64_t{999'999}}) {
+  for (const std::int64_t index :
+       {std::int64_t{0}, std::int64_t{1}, std::int64_t{123'456}, std::int64_t{500'999},
+        std::int64_t{999'998}, std::int64_t{999'999}}) {
     const SweepPoint point = spec.point(index);
     const double noise = old_logspace(0.001, 0.05, 1000, index / 1000);
     const double speed_fraction = old_linspace(0.5, 1.5, 1000, index % 1000);
@@ -112,13 +113,16 @@ TEST(LazyExpansion, ValidationStillChecksEveryPointUpToTheLast) {
   } catch (const SpecInvalid& invalid) {
     ASSERT_EQ(invalid.errors().size(), 1u) << invalid.what();
     EXPECT_EQ(invalid.errors()[0].pointer, "/sweep/0/sensory_delay/1");
-    EXPECT_NE(invalid.errors()[0].message.find("would span 250"), std::string::npos) << invalid.what();
+    EXPECT_NE(invalid.errors()[0].message.find("would span 250"), std::string::npos)
+        << invalid.what();
   }
 }
 
 TEST(LazyExpansion, ListAxesAndZipKeepTheirOrder) {
-  const ExperimentSpec spec = parse_spec_text(R"({"name": "m", "model": "sdp", "trials": 1, "combine": "zip",
-      "sweep": {"speed_fraction": [1.1, 0.9, 1.0], "damping": ["critical", "literal", "critical"]}})").at(0);
+  const ExperimentSpec spec =
+      parse_spec_text(R"({"name": "m", "model": "sdp", "trials": 1, "combine": "zip",
+      "sweep": {"speed_fraction": [1.1, 0.9, 1.0], "damping": ["critical", "literal", "critical"]}})")
+          .at(0);
   ASSERT_EQ(spec.point_count(), 3);
   EXPECT_EQ(spec.point(0).values, json({{"damping", "critical"}, {"speed_fraction", 1.1}}));
   EXPECT_EQ(spec.point(1).values, json({{"damping", "literal"}, {"speed_fraction", 0.9}}));

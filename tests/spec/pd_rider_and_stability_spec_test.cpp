@@ -23,7 +23,9 @@ std::vector<SpecError> errors_of(const json& document) {
 }
 
 json rider_spec() {
-  return json{{"name", "rider"}, {"model", "sdp"}, {"trials", 2},
+  return json{{"name", "rider"},
+              {"model", "sdp"},
+              {"trials", 2},
               {"parameters", {{"controller", "pd_delay"}, {"subject", "C"}, {"speed", 2.0}}}};
 }
 
@@ -68,7 +70,8 @@ TEST(PdRiderSpec, BadRiderValuesNameTheirFieldAndRange) {
   const std::vector<SpecError> errors = errors_of(document);
   ASSERT_EQ(errors.size(), 2u);
   EXPECT_EQ(errors[0].pointer, "/parameters/subject");
-  EXPECT_NE(errors[0].message.find("\"A\", \"B\", \"C\", \"D\", \"E\" or \"custom\""), std::string::npos)
+  EXPECT_NE(errors[0].message.find("\"A\", \"B\", \"C\", \"D\", \"E\" or \"custom\""),
+            std::string::npos)
       << errors[0].message;
   EXPECT_EQ(errors[1].pointer, "/parameters/tau4");
   EXPECT_NE(errors[1].message.find("[0, 2]"), std::string::npos) << errors[1].message;
@@ -101,13 +104,15 @@ TEST(StabilitySpec, RefusesTrialsAndUnknownKinds) {
   std::vector<SpecError> errors = errors_of(document);
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_EQ(errors[0].pointer, "/trials");
-  EXPECT_NE(errors[0].message.find("one analysis per point"), std::string::npos) << errors[0].message;
+  EXPECT_NE(errors[0].message.find("one analysis per point"), std::string::npos)
+      << errors[0].message;
   document["trials"] = 1;
   document["kind"] = "simulation";
   errors = errors_of(document);
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_EQ(errors[0].pointer, "/kind");
-  EXPECT_NE(errors[0].message.find("\"trials\" or \"stability\""), std::string::npos) << errors[0].message;
+  EXPECT_NE(errors[0].message.find("\"trials\" or \"stability\""), std::string::npos)
+      << errors[0].message;
   // Without a kind, trials stay required.
   document.erase("kind");
   document.erase("trials");

@@ -43,31 +43,37 @@ TEST(PointJson, DefaultPointRoundTripsBitForBit) {
 // each set alone to a value other than its default, and all of them at once.
 TEST(PointJson, EveryRegistryParameterRoundTripsBitForBit) {
   core::PointSpec all;
-  all.controller.kind = core::ControllerKind::pd_delay;  // so that no rule between fields refuses the rider's values
+  all.controller.kind =
+      core::ControllerKind::pd_delay;  // so that no rule between fields refuses the rider's values
   for (const core::Parameter& parameter : core::parameters()) {
     if (parameter.shorthand) continue;
     core::PointSpec point = all;
     if (!parameter.is_numeric()) {
       for (auto choice : parameter.choices) {
-        if (choice != parameter.get_choice(point) && !(parameter.name == "model" && choice == "bdp")) {
+        if (choice != parameter.get_choice(point) &&
+            !(parameter.name == "model" && choice == "bdp")) {
           parameter.set_choice(point, choice);
           break;
         }
       }
     } else {
       const core::Range& range = parameter.range;
-      const double value = parameter.type == core::ParameterType::integer
-                               ? range.low + 1
-                               : range.low + (std::min(range.high, 2.0 * std::fabs(range.low) + 1.0) - range.low) / 3.0;
+      const double value =
+          parameter.type == core::ParameterType::integer
+              ? range.low + 1
+              : range.low +
+                    (std::min(range.high, 2.0 * std::fabs(range.low) + 1.0) - range.low) / 3.0;
       parameter.set_number(point, value);
     }
     ASSERT_TRUE(core::validate(point).empty()) << parameter.name;
     const core::PointSpec back = point_from_json(point_to_json(point));
     for (const core::Parameter& each : core::parameters()) {
       if (each.is_numeric()) {
-        EXPECT_EQ(bits(each.get_number(back)), bits(each.get_number(point))) << parameter.name << ": " << each.name;
+        EXPECT_EQ(bits(each.get_number(back)), bits(each.get_number(point)))
+            << parameter.name << ": " << each.name;
       } else {
-        EXPECT_EQ(each.get_choice(back), each.get_choice(point)) << parameter.name << ": " << each.name;
+        EXPECT_EQ(each.get_choice(back), each.get_choice(point))
+            << parameter.name << ": " << each.name;
       }
     }
     all = point;

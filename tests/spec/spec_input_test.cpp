@@ -31,17 +31,21 @@ std::string describe(const std::vector<SpecError>& errors) {
 
 const char* const kMinimal = R"("name": "m", "model": "sdp", "trials": 2)";
 
-std::string experiment(const std::string& extra) { return std::string("{") + kMinimal + ", " + extra + "}"; }
+std::string experiment(const std::string& extra) {
+  return std::string("{") + kMinimal + ", " + extra + "}";
+}
 
 TEST(SpecInput, DuplicateKeyIsRefusedNamingItsPointer) {
   const auto errors = errors_of_text(experiment(R"("parameters": {"noise": 0.01, "noise": 0.02})"));
   ASSERT_EQ(errors.size(), 1u) << describe(errors);
   EXPECT_EQ(errors[0].pointer, "/parameters/noise");
-  EXPECT_NE(errors[0].message.find("duplicate key \"noise\""), std::string::npos) << errors[0].message;
+  EXPECT_NE(errors[0].message.find("duplicate key \"noise\""), std::string::npos)
+      << errors[0].message;
 }
 
 TEST(SpecInput, DuplicateKeysAreAllReportedAtOnceAlsoInAFileOfExperiments) {
-  const std::string text = std::string(R"({"experiments": [{"name": "a", "name": "b", "model": "sdp", "trials": 1},
+  const std::string text =
+      std::string(R"({"experiments": [{"name": "a", "name": "b", "model": "sdp", "trials": 1},
       {"name": "c", "model": "sdp", "trials": 1, "sweep": {"noise": [0.01], "noise": [0.02]}}]})");
   const auto errors = errors_of_text(text);
   ASSERT_EQ(errors.size(), 2u) << describe(errors);
@@ -51,7 +55,8 @@ TEST(SpecInput, DuplicateKeysAreAllReportedAtOnceAlsoInAFileOfExperiments) {
 
 TEST(SpecInput, SameKeyInDifferentObjectsIsNoDuplicate) {
   EXPECT_TRUE(errors_of_text(R"({"experiments": [{"name": "a", "model": "sdp", "trials": 1},
-      {"name": "b", "model": "sdp", "trials": 1}]})").empty());
+      {"name": "b", "model": "sdp", "trials": 1}]})")
+                  .empty());
 }
 
 TEST(SpecInput, OverflowingNumberIsRefusedNamingTheFieldAndItsRange) {
@@ -65,7 +70,8 @@ TEST(SpecInput, OverflowingNumberIsRefusedNamingTheFieldAndItsRange) {
 }
 
 TEST(SpecInput, OverflowingNumberInAnAxisNamesTheAxisValue) {
-  const auto errors = errors_of_text(experiment(R"("sweep": {"noise": {"linspace": [0.01, -1e999, 3]}})"));
+  const auto errors =
+      errors_of_text(experiment(R"("sweep": {"noise": {"linspace": [0.01, -1e999, 3]}})"));
   ASSERT_EQ(errors.size(), 1u) << describe(errors);
   EXPECT_EQ(errors[0].pointer, "/sweep/noise/linspace/1");
   EXPECT_NE(errors[0].message.find("noise must be a number in (0, 10]"), std::string::npos)
@@ -78,7 +84,8 @@ TEST(SpecInput, OverflowingNumberIsAUserErrorSoTheCliExitsTwo) {
 
 TEST(SpecInput, NanAndInfinityAreRefusedNamingTheField) {
   for (const char* value : {"NaN", "Infinity", "-Infinity", "nan", "inf"}) {
-    const auto errors = errors_of_text(experiment(std::string(R"("parameters": {"speed": )") + value + "}"));
+    const auto errors =
+        errors_of_text(experiment(std::string(R"("parameters": {"speed": )") + value + "}"));
     ASSERT_EQ(errors.size(), 1u) << value << "\n" << describe(errors);
     EXPECT_EQ(errors[0].pointer, "/parameters/speed") << value;
     EXPECT_NE(errors[0].message.find("JSON has no NaN or Infinity"), std::string::npos)
@@ -97,16 +104,19 @@ TEST(SpecInput, NonFiniteValueInADocumentBuiltInCodeIsRefusedAtItsField) {
   } catch (const SpecInvalid& invalid) {
     ASSERT_EQ(invalid.errors().size(), 1u) << invalid.what();
     EXPECT_EQ(invalid.errors()[0].pointer, "/dt");
-    EXPECT_NE(invalid.errors()[0].message.find("must be in (0, 0.1]"), std::string::npos) << invalid.what();
+    EXPECT_NE(invalid.errors()[0].message.find("must be in (0, 0.1]"), std::string::npos)
+        << invalid.what();
   }
 }
 
 TEST(SpecInput, ComputedAxisValuesOutsideTheRangeAreRefusedNamingTheAxis) {
   // kh0's range is [-1e4, 1e4]: ends beyond it give values beyond it, refused at the end.
-  const auto errors = errors_of_text(experiment(R"("sweep": {"kh0": {"linspace": [-1e308, 1e308, 3]}})"));
+  const auto errors =
+      errors_of_text(experiment(R"("sweep": {"kh0": {"linspace": [-1e308, 1e308, 3]}})"));
   ASSERT_FALSE(errors.empty());
   EXPECT_EQ(errors[0].pointer, "/sweep/kh0/linspace/0");
-  EXPECT_NE(errors[0].message.find("must be in [-10000, 10000]"), std::string::npos) << errors[0].message;
+  EXPECT_NE(errors[0].message.find("must be in [-10000, 10000]"), std::string::npos)
+      << errors[0].message;
 }
 
 TEST(SpecInput, SmallDtWithTheOfcIsNotRefusedForThePdRidersDefaultDelays) {
@@ -115,8 +125,8 @@ TEST(SpecInput, SmallDtWithTheOfcIsNotRefusedForThePdRidersDefaultDelays) {
 }
 
 TEST(SpecInput, SmallDtWithThePdRiderIsRefusedAtDtWithTheAllowedRange) {
-  const auto errors =
-      errors_of_text(experiment(R"("duration": 1, "dt": 0.0009, "parameters": {"controller": "pd_delay"})"));
+  const auto errors = errors_of_text(
+      experiment(R"("duration": 1, "dt": 0.0009, "parameters": {"controller": "pd_delay"})"));
   ASSERT_EQ(errors.size(), 1u) << describe(errors);
   EXPECT_EQ(errors[0].pointer, "/dt");
   // tau3 = 0.2 s of subject A fits 100 intervals of 2 dt for dt > 0.2 / 201 = 0.000995...
@@ -125,37 +135,45 @@ TEST(SpecInput, SmallDtWithThePdRiderIsRefusedAtDtWithTheAllowedRange) {
       << errors[0].message;
   EXPECT_NE(errors[0].message.find("not set in the spec"), std::string::npos) << errors[0].message;
   // The bound it states is right: its dt is accepted, one unit below is not.
-  EXPECT_TRUE(errors_of_text(experiment(R"("duration": 1, "dt": 0.0009951, "parameters": {"controller": "pd_delay"})"))
-                  .empty());
-  EXPECT_FALSE(errors_of_text(experiment(R"("duration": 1, "dt": 0.000995, "parameters": {"controller": "pd_delay"})"))
-                   .empty());
+  EXPECT_TRUE(
+      errors_of_text(
+          experiment(R"("duration": 1, "dt": 0.0009951, "parameters": {"controller": "pd_delay"})"))
+          .empty());
+  EXPECT_FALSE(
+      errors_of_text(
+          experiment(R"("duration": 1, "dt": 0.000995, "parameters": {"controller": "pd_delay"})"))
+          .empty());
 }
 
 TEST(SpecInput, SmallDtForAGivenDelayIsRefusedAtTheDelayNamingBothRanges) {
-  const auto errors =
-      errors_of_text(experiment(R"("duration": 1, "dt": 0.001, "parameters": {"sensory_delay": 0.5})"));
+  const auto errors = errors_of_text(
+      experiment(R"("duration": 1, "dt": 0.001, "parameters": {"sensory_delay": 0.5})"));
   ASSERT_EQ(errors.size(), 1u) << describe(errors);
   EXPECT_EQ(errors[0].pointer, "/parameters/sensory_delay");
-  EXPECT_EQ(errors[0].message,
-            "sensory_delay = 0.5: a delay spans at most 100 control intervals of h = 2 dt, and at dt = 0.001 "
-            "this one would span 250: it must be in [0, 0.2] s, or dt must be in [0.002488, 0.1] for it");
+  EXPECT_EQ(
+      errors[0].message,
+      "sensory_delay = 0.5: a delay spans at most 100 control intervals of h = 2 dt, and at dt = "
+      "0.001 "
+      "this one would span 250: it must be in [0, 0.2] s, or dt must be in [0.002488, 0.1] for it");
 }
 
 TEST(SpecInput, NameLengthIsCountedInCharactersNotBytes) {
   std::string name;
   for (int i = 0; i < 200; ++i) name += "\xC3\xA9";  // 200 x U+00E9: 400 bytes
   EXPECT_TRUE(errors_of_text(json{{"name", name}, {"model", "sdp"}, {"trials", 1}}.dump()).empty());
-  const auto errors = errors_of_text(json{{"name", name + "e"}, {"model", "sdp"}, {"trials", 1}}.dump());
+  const auto errors =
+      errors_of_text(json{{"name", name + "e"}, {"model", "sdp"}, {"trials", 1}}.dump());
   ASSERT_EQ(errors.size(), 1u) << describe(errors);
   EXPECT_EQ(errors[0].pointer, "/name");
-  EXPECT_NE(errors[0].message.find("name has 201 characters: must be a non-empty string of at most 200 characters"),
+  EXPECT_NE(errors[0].message.find(
+                "name has 201 characters: must be a non-empty string of at most 200 characters"),
             std::string::npos)
       << errors[0].message;
 }
 
 TEST(SpecInput, ControlCharactersAndNulInANameAreRefused) {
   for (const std::string& bad : {std::string("a\0b", 3), std::string("a\nb"), std::string("a\x7f"),
-                                std::string("a\xC2\x85")}) {
+                                 std::string("a\xC2\x85")}) {
     const auto errors = errors_of_text(json{{"name", bad}, {"model", "sdp"}, {"trials", 1}}.dump());
     ASSERT_EQ(errors.size(), 1u) << describe(errors);
     EXPECT_EQ(errors[0].pointer, "/name");
@@ -173,7 +191,8 @@ TEST(SpecInput, DescriptionMayHaveLinesButNoOtherControlCharacters) {
 }
 
 TEST(SpecInput, InvalidUtf8InTextIsRefusedAtItsPointer) {
-  const auto errors = errors_of_text(std::string("{\"name\": \"a\xFF\", \"model\": \"sdp\", \"trials\": 1}"));
+  const auto errors =
+      errors_of_text(std::string("{\"name\": \"a\xFF\", \"model\": \"sdp\", \"trials\": 1}"));
   ASSERT_EQ(errors.size(), 1u) << describe(errors);
   EXPECT_EQ(errors[0].pointer, "/name");
   EXPECT_NE(errors[0].message.find("UTF-8"), std::string::npos) << errors[0].message;
@@ -188,7 +207,8 @@ TEST(SpecInput, InvalidUtf8InADocumentBuiltInCodeIsRefusedNotThrownAsAJsonError)
   } catch (const SpecInvalid& invalid) {
     ASSERT_EQ(invalid.errors().size(), 1u) << invalid.what();
     EXPECT_EQ(invalid.errors()[0].pointer, "/name");
-    EXPECT_NE(invalid.errors()[0].message.find("not well-formed UTF-8"), std::string::npos) << invalid.what();
+    EXPECT_NE(invalid.errors()[0].message.find("not well-formed UTF-8"), std::string::npos)
+        << invalid.what();
   }
 }
 

@@ -23,7 +23,8 @@ std::string experiments(int count, int trials) {
   std::string text = R"({"experiments": [)";
   for (int i = 0; i < count; ++i) {
     if (i > 0) text += ", ";
-    text += R"({"name": "e)" + std::to_string(i) + R"(", "model": "sdp", "trials": )" + std::to_string(trials) + "}";
+    text += R"({"name": "e)" + std::to_string(i) + R"(", "model": "sdp", "trials": )" +
+            std::to_string(trials) + "}";
   }
   return text + "]}";
 }
@@ -41,12 +42,14 @@ TEST(SpecLimits, DefaultsAreTheDocumentedOnes) {
 
 TEST(SpecLimits, TextOverMaxSpecBytesIsRefusedBeforeItIsParsed) {
   // Malformed beyond the limit: the size is what is reported, so the text was not parsed.
-  const std::string text = std::string(R"({"name": "m", "model": "sdp", "trials": 1, "description": ")") +
-                           std::string(4 * 1024 * 1024, 'x') + "\" this is not JSON";
+  const std::string text =
+      std::string(R"({"name": "m", "model": "sdp", "trials": 1, "description": ")") +
+      std::string(4 * 1024 * 1024, 'x') + "\" this is not JSON";
   const auto errors = errors_of_text(text);
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_EQ(errors[0].pointer, "");
-  EXPECT_NE(errors[0].message.find("more than the limit max_spec_bytes = 4194304"), std::string::npos)
+  EXPECT_NE(errors[0].message.find("more than the limit max_spec_bytes = 4194304"),
+            std::string::npos)
       << errors[0].message;
   EXPECT_THROW(parse_spec_text(text), std::invalid_argument);
 }
@@ -66,7 +69,8 @@ TEST(SpecLimits, MoreExperimentsThanMaxExperimentsAreRefused) {
   const auto errors = errors_of_text(experiments(3, 1), limits);
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_EQ(errors[0].pointer, "/experiments");
-  EXPECT_NE(errors[0].message.find("3 experiments: more than the limit max_experiments = 2"), std::string::npos)
+  EXPECT_NE(errors[0].message.find("3 experiments: more than the limit max_experiments = 2"),
+            std::string::npos)
       << errors[0].message;
 }
 
@@ -77,7 +81,8 @@ TEST(SpecLimits, TrialsSummedOverAFileAreBoundedByMaxTrialsPerSubmission) {
   const auto errors = errors_of_text(experiments(2, 60), limits);
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_EQ(errors[0].pointer, "/experiments");
-  EXPECT_NE(errors[0].message.find("120 trials in all: more than the limit max_trials_per_submission = 100"),
+  EXPECT_NE(errors[0].message.find(
+                "120 trials in all: more than the limit max_trials_per_submission = 100"),
             std::string::npos)
       << errors[0].message;
 }
@@ -88,13 +93,15 @@ TEST(SpecLimits, FiftyLargeExperimentsAreRefusedAsOneSubmission) {
   std::string text = R"({"experiments": [)";
   for (int i = 0; i < 50; ++i) {
     if (i > 0) text += ", ";
-    text += R"({"name": "big", "model": "sdp", "trials": 10000, "sweep": {"speed_fraction": {"linspace": [0.5, 1.5, 1000]}}})";
+    text +=
+        R"({"name": "big", "model": "sdp", "trials": 10000, "sweep": {"speed_fraction": {"linspace": [0.5, 1.5, 1000]}}})";
   }
   text += "]}";
   const auto errors = errors_of_text(text);
   ASSERT_EQ(errors.size(), 1u);
-  EXPECT_NE(errors[0].message.find("the file's 50 experiment(s) hold 500000000 trials in all: more than the limit "
-                                   "max_trials_per_submission = 10000000"),
+  EXPECT_NE(errors[0].message.find(
+                "the file's 50 experiment(s) hold 500000000 trials in all: more than the limit "
+                "max_trials_per_submission = 10000000"),
             std::string::npos)
       << errors[0].message;
 }
@@ -103,17 +110,21 @@ TEST(SpecLimits, TooManyPointsNamesMaxPoints) {
   SpecLimits limits;
   limits.max_points = 10;
   const auto errors = errors_of_text(R"({"name": "m", "model": "sdp", "trials": 1,
-      "sweep": {"speed_fraction": {"linspace": [0.5, 1.5, 11]}}})", limits);
+      "sweep": {"speed_fraction": {"linspace": [0.5, 1.5, 11]}}})",
+                                     limits);
   ASSERT_FALSE(errors.empty());
-  EXPECT_NE(errors[0].message.find("11: must be in [1, 10] (more than the limit max_points = 10)"), std::string::npos)
+  EXPECT_NE(errors[0].message.find("11: must be in [1, 10] (more than the limit max_points = 10)"),
+            std::string::npos)
       << errors[0].message;
 }
 
 TEST(SpecLimits, TooManyIntervalsNamesMaxIntervalsPerTrialAndTheDtItAllows) {
-  const auto errors = errors_of_text(R"({"name": "m", "model": "sdp", "trials": 1, "duration": 3000, "dt": 0.0001})");
+  const auto errors = errors_of_text(
+      R"({"name": "m", "model": "sdp", "trials": 1, "duration": 3000, "dt": 0.0001})");
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_EQ(errors[0].pointer, "/dt");
-  EXPECT_NE(errors[0].message.find("max_intervals_per_trial = 10000000; dt must be >= 0.00015"), std::string::npos)
+  EXPECT_NE(errors[0].message.find("max_intervals_per_trial = 10000000; dt must be >= 0.00015"),
+            std::string::npos)
       << errors[0].message;
 }
 

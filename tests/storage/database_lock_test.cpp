@@ -3,8 +3,8 @@
 
 #include "bikeofc/storage/database_lock.hpp"
 
-#include <gtest/gtest.h>
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -70,8 +70,8 @@ TEST_F(DatabaseLockTest, SecondProcessIsRefusedNamingTheHoldersHostAndPid) {
     FAIL() << "the second lock was granted";
   } catch (const DatabaseInUse& error) {
     const std::string message = error.what();
-    EXPECT_NE(message.find("database " + path_ + " is in use by the coordinator on host " + host_name() +
-                           ", pid " + std::to_string(holder) + " since 20"),
+    EXPECT_NE(message.find("database " + path_ + " is in use by the coordinator on host " +
+                           host_name() + ", pid " + std::to_string(holder) + " since 20"),
               std::string::npos)
         << message;
     EXPECT_EQ(error.holder().pid, std::to_string(holder));

@@ -27,8 +27,8 @@ class DiskFullTest : public testing::Test {
     mount_point_ = directory_.path() / "disk";
     std::filesystem::create_directories(mount_point_);
     if (mount("tmpfs", mount_point_.c_str(), "tmpfs", 0, "size=2m") != 0) {
-      GTEST_SKIP() << "cannot mount a 2 MB tmpfs at " << mount_point_ << " (" << std::strerror(errno)
-                   << "): this test needs root or CAP_SYS_ADMIN";
+      GTEST_SKIP() << "cannot mount a 2 MB tmpfs at " << mount_point_ << " ("
+                   << std::strerror(errno) << "): this test needs root or CAP_SYS_ADMIN";
     }
     mounted_ = true;
     path_ = (mount_point_ / "results.db").string();
@@ -37,7 +37,8 @@ class DiskFullTest : public testing::Test {
     if (mounted_) umount2(mount_point_.c_str(), MNT_DETACH);
   }
   void grow_disk(const char* size) {
-    ASSERT_EQ(mount("tmpfs", mount_point_.c_str(), "tmpfs", MS_REMOUNT, size), 0) << std::strerror(errno);
+    ASSERT_EQ(mount("tmpfs", mount_point_.c_str(), "tmpfs", MS_REMOUNT, size), 0)
+        << std::strerror(errno);
   }
 
   testing_support::TemporaryDirectory directory_;
@@ -46,8 +47,8 @@ class DiskFullTest : public testing::Test {
   std::string path_;
 };
 
-std::vector<StoredTrial> batch_of(std::int64_t experiment, std::int64_t first_key, std::int64_t count,
-                                  std::int64_t trials_per_point) {
+std::vector<StoredTrial> batch_of(std::int64_t experiment, std::int64_t first_key,
+                                  std::int64_t count, std::int64_t trials_per_point) {
   std::vector<StoredTrial> batch;
   for (std::int64_t key = first_key; key < first_key + count; ++key) {
     batch.push_back(make_trial(experiment, key / trials_per_point, key % trials_per_point));
@@ -59,7 +60,8 @@ TEST_F(DiskFullTest, FullDiskFailsTheWholeBatchKeepsEveryStoredRowAndStoresAgain
   constexpr std::int64_t kTrialsPerPoint = 10000;
   constexpr std::int64_t kBatch = 200;
   ResultStore store(path_);
-  const auto id = store.create_experiment(testing_support::speed_sweep(20, kTrialsPerPoint), "0.1.0");
+  const auto id =
+      store.create_experiment(testing_support::speed_sweep(20, kTrialsPerPoint), "0.1.0");
 
   std::int64_t acknowledged = 0;  // keys [0, acknowledged) were reported stored
   std::optional<StorageUnavailable> failure;
@@ -90,7 +92,8 @@ TEST_F(DiskFullTest, FullDiskFailsTheWholeBatchKeepsEveryStoredRowAndStoresAgain
   }
 
   // Still full: another batch fails the same way and leaves the file as it was.
-  EXPECT_THROW(store.insert_trials(batch_of(id, acknowledged, kBatch, kTrialsPerPoint)), StorageUnavailable);
+  EXPECT_THROW(store.insert_trials(batch_of(id, acknowledged, kBatch, kTrialsPerPoint)),
+               StorageUnavailable);
   EXPECT_EQ(query_text(path_, "SELECT COUNT(*) FROM trials"), std::to_string(acknowledged));
 
   // More space: the same store continues, well past what a checkpoint of the WAL needs.
@@ -113,7 +116,8 @@ TEST_F(DiskFullTest, StatusCanBeSetToFailedRightAfterTheDiskFilledUp) {
   // finds room.
   constexpr std::int64_t kTrialsPerPoint = 10000;
   ResultStore store(path_);
-  const auto id = store.create_experiment(testing_support::speed_sweep(20, kTrialsPerPoint), "0.1.0");
+  const auto id =
+      store.create_experiment(testing_support::speed_sweep(20, kTrialsPerPoint), "0.1.0");
   std::int64_t acknowledged = 0;
   std::string reason;
   for (;;) {
@@ -151,15 +155,19 @@ TEST_F(DiskFullTest, CheckpointOnAFullDiskLosesNoCommittedRow) {
     while (out.write(block.data(), static_cast<std::streamsize>(block.size()))) {
     }
   }
-  std::ofstream(ballast, std::ios::binary | std::ios::app).write("x", 1);  // tops up a partial block
-  const std::string refused = query_text(path_, "PRAGMA wal_checkpoint(TRUNCATE)", /*writable=*/true);
-  EXPECT_NE(refused.find("(error: "), std::string::npos) << "the checkpoint found room: " << refused;
+  std::ofstream(ballast, std::ios::binary | std::ios::app)
+      .write("x", 1);  // tops up a partial block
+  const std::string refused =
+      query_text(path_, "PRAGMA wal_checkpoint(TRUNCATE)", /*writable=*/true);
+  EXPECT_NE(refused.find("(error: "), std::string::npos)
+      << "the checkpoint found room: " << refused;
   EXPECT_EQ(query_text(path_, "PRAGMA integrity_check"), "ok");
   EXPECT_EQ(query_text(path_, "SELECT COUNT(*) FROM trials"), std::to_string(stored)) << refused;
   std::filesystem::remove(ballast);
   EXPECT_EQ(store.insert_trials(batch_of(id, stored, 500, 10000)), 500);
   stored += 500;
-  EXPECT_EQ(query_text(path_, "PRAGMA wal_checkpoint(TRUNCATE)", /*writable=*/true), "0");  // not busy
+  EXPECT_EQ(query_text(path_, "PRAGMA wal_checkpoint(TRUNCATE)", /*writable=*/true),
+            "0");  // not busy
   EXPECT_EQ(query_text(path_, "SELECT COUNT(*) FROM trials"), std::to_string(stored));
   EXPECT_EQ(query_text(path_, "PRAGMA integrity_check"), "ok");
 }
@@ -173,7 +181,8 @@ TEST_F(DiskFullTest, ExperimentThatDoesNotFitIsNeitherAcknowledgedNorLeftBehindO
     FAIL() << "50,000 points fitted on 2 MB";
   } catch (const StorageUnavailable& error) {
     EXPECT_EQ(error.problem(), StorageProblem::disk_full);
-    EXPECT_NE(std::string(error.what()).find("cannot store the points of experiment"), std::string::npos)
+    EXPECT_NE(std::string(error.what()).find("cannot store the points of experiment"),
+              std::string::npos)
         << error.what();
   }
   EXPECT_FALSE(store.unfinished_experiment_with_hash(big.hash, "0.1.0").has_value());
@@ -198,7 +207,8 @@ TEST(StorageUnavailableTest, DatabaseFileDeletedUnderARunningStoreIsReportedAsRe
     FAIL() << "stored into a deleted file";
   } catch (const StorageUnavailable& error) {
     EXPECT_EQ(error.problem(), StorageProblem::read_only) << error.what();
-    EXPECT_NE(std::string(error.what()).find("'" + path + "' was deleted or replaced since it was opened"),
+    EXPECT_NE(std::string(error.what())
+                  .find("'" + path + "' was deleted or replaced since it was opened"),
               std::string::npos)
         << error.what();
   }

@@ -3,7 +3,6 @@
 // stored keys read a range of points at a time.
 
 #include <gtest/gtest.h>
-
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -31,7 +30,8 @@ TEST_F(ExperimentLifecycleTest, StatusMessageIsStoredWithTheStatusAndReplacedByT
   EXPECT_EQ(store.experiment(id)->status_message, "the disk holding /x/results.db is full");
   store.set_status(id, ExperimentStatus::running);
   EXPECT_EQ(store.experiment(id)->status_message, "");
-  EXPECT_EQ(query_text(path_, "SELECT status || '|' || status_message FROM experiment_progress"), "running|");
+  EXPECT_EQ(query_text(path_, "SELECT status || '|' || status_message FROM experiment_progress"),
+            "running|");
 }
 
 TEST_F(ExperimentLifecycleTest, LargeExperimentIsStoredInBoundedTransactionsThenQueued) {
@@ -39,15 +39,17 @@ TEST_F(ExperimentLifecycleTest, LargeExperimentIsStoredInBoundedTransactionsThen
   const auto spec = speed_sweep(5000, 1);
   std::vector<std::int64_t> reported;
   std::vector<std::string> status_meanwhile;
-  const auto id = store.create_experiment(spec, "0.1.0", [&](std::int64_t stored, std::int64_t total) {
-    EXPECT_EQ(total, 5000);
-    reported.push_back(stored);
-    // Each transaction is committed when reported: another connection sees the points.
-    EXPECT_EQ(query_text(path_, "SELECT COUNT(*) FROM points"), std::to_string(stored));
-    status_meanwhile.push_back(query_text(path_, "SELECT status FROM experiments"));
-    return true;
-  });
-  EXPECT_EQ(reported, (std::vector<std::int64_t>{kPointsPerTransaction, 2 * kPointsPerTransaction, 5000}));
+  const auto id =
+      store.create_experiment(spec, "0.1.0", [&](std::int64_t stored, std::int64_t total) {
+        EXPECT_EQ(total, 5000);
+        reported.push_back(stored);
+        // Each transaction is committed when reported: another connection sees the points.
+        EXPECT_EQ(query_text(path_, "SELECT COUNT(*) FROM points"), std::to_string(stored));
+        status_meanwhile.push_back(query_text(path_, "SELECT status FROM experiments"));
+        return true;
+      });
+  EXPECT_EQ(reported,
+            (std::vector<std::int64_t>{kPointsPerTransaction, 2 * kPointsPerTransaction, 5000}));
   EXPECT_EQ(status_meanwhile, (std::vector<std::string>{"accepting", "accepting", "accepting"}));
   EXPECT_EQ(store.experiment(id)->status, ExperimentStatus::queued);
   EXPECT_EQ(store.point_summaries(id).size(), 5000u);
@@ -58,19 +60,22 @@ TEST_F(ExperimentLifecycleTest, AnotherConnectionStoresTrialsWhileALargeExperime
   const auto running = store.create_experiment(speed_sweep(3, 100), "0.1.0");
   ResultStore other(path_);
   std::int64_t stored_meanwhile = 0;
-  store.create_experiment(speed_sweep(3 * kPointsPerTransaction, 1), "0.1.0", [&](std::int64_t, std::int64_t) {
-    // Between two transactions of points the write lock is free (no busy wait needed).
-    stored_meanwhile += other.insert_trials(std::vector{make_trial(running, 0, stored_meanwhile)});
-    return true;
-  });
+  store.create_experiment(
+      speed_sweep(3 * kPointsPerTransaction, 1), "0.1.0", [&](std::int64_t, std::int64_t) {
+        // Between two transactions of points the write lock is free (no busy wait needed).
+        stored_meanwhile +=
+            other.insert_trials(std::vector{make_trial(running, 0, stored_meanwhile)});
+        return true;
+      });
   EXPECT_EQ(stored_meanwhile, 3);
 }
 
 TEST_F(ExperimentLifecycleTest, StoppedCreationRemovesWhatItStored) {
   ResultStore store(path_);
   const auto spec = speed_sweep(5000, 1);
-  EXPECT_THROW(store.create_experiment(spec, "0.1.0", [](std::int64_t, std::int64_t) { return false; }),
-               ExperimentCreationStopped);
+  EXPECT_THROW(
+      store.create_experiment(spec, "0.1.0", [](std::int64_t, std::int64_t) { return false; }),
+      ExperimentCreationStopped);
   EXPECT_TRUE(store.experiments().empty());
   EXPECT_EQ(query_text(path_, "SELECT COUNT(*) FROM points"), "0");
 }
@@ -97,7 +102,8 @@ TEST_F(ExperimentLifecycleTest, ExperimentLeftAcceptingIsDiscardedWithItsPointsA
   ASSERT_EQ(store.experiments().size(), 2u);
   const std::int64_t crashed = store.experiments().back().id;
   EXPECT_EQ(store.experiment(crashed)->status, ExperimentStatus::accepting);
-  EXPECT_EQ(query_text(path_, "SELECT COUNT(*) FROM points"), std::to_string(3 + kPointsPerTransaction));
+  EXPECT_EQ(query_text(path_, "SELECT COUNT(*) FROM points"),
+            std::to_string(3 + kPointsPerTransaction));
   EXPECT_FALSE(store.unfinished_experiment_with_hash(spec.hash, "0.1.0").has_value());
   EXPECT_EQ(store.discard_accepting(), 1);
   EXPECT_FALSE(store.experiment(crashed).has_value());
@@ -132,7 +138,8 @@ TEST_F(ExperimentLifecycleTest, StoredTrialKeysOfARangeHoldOnlyThosePoints) {
   const auto id = store.create_experiment(speed_sweep(5, 3), "0.1.0");
   std::vector<StoredTrial> batch;
   for (std::int64_t point = 0; point < 5; ++point) {
-    for (std::int64_t trial = 0; trial < 3; trial += 2) batch.push_back(make_trial(id, point, trial));
+    for (std::int64_t trial = 0; trial < 3; trial += 2)
+      batch.push_back(make_trial(id, point, trial));
   }
   ASSERT_EQ(store.insert_trials(batch), 10);
   using Keys = std::vector<std::pair<std::int64_t, std::int64_t>>;
@@ -151,8 +158,11 @@ TEST_F(ExperimentLifecycleTest, TrialsDoneCountsRowsStoredNotRowsReceived) {
   ResultStore store(path_);
   const auto id = store.create_experiment(speed_sweep(3, 10), "0.1.0");
   EXPECT_EQ(store.insert_trials(std::vector{make_trial(id, 0, 0), make_trial(id, 0, 1)}), 2);
-  EXPECT_EQ(store.insert_trials(std::vector{make_trial(id, 0, 1), make_trial(id, 0, 2), make_trial(id, 0, 2)}), 1);
-  EXPECT_THROW(store.insert_trials(std::vector{make_trial(id, 1, 0), make_trial(id, 9, 0)}), std::runtime_error);
+  EXPECT_EQ(store.insert_trials(
+                std::vector{make_trial(id, 0, 1), make_trial(id, 0, 2), make_trial(id, 0, 2)}),
+            1);
+  EXPECT_THROW(store.insert_trials(std::vector{make_trial(id, 1, 0), make_trial(id, 9, 0)}),
+               std::runtime_error);
   EXPECT_EQ(store.experiment(id)->trials_done, 3);
   EXPECT_EQ(query_text(path_, "SELECT COUNT(*) FROM trials"), "3");
 }

@@ -27,7 +27,9 @@ TEST(ExperimentStatus, UnknownTextIsRefusedNamingItAndTheAllowedValues) {
   } catch (const std::invalid_argument& error) {
     const std::string message = error.what();
     EXPECT_NE(message.find("\"paused\""), std::string::npos) << message;
-    EXPECT_NE(message.find("accepting, queued, running, done, failed, cancelled"), std::string::npos) << message;
+    EXPECT_NE(message.find("accepting, queued, running, done, failed, cancelled"),
+              std::string::npos)
+        << message;
   }
 }
 

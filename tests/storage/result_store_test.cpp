@@ -513,15 +513,21 @@ TEST_F(ResultStoreTest, StabilityOfAnUnknownPointFailsTheWholeBatch) {
 
 TEST_F(ResultStoreTest, RiderPointsStoreTheirSubjectAndGains) {
   ResultStore store(path_);
-  json document{{"name", "riders"}, {"model", "sdp"}, {"trials", 1},
+  json document{{"name", "riders"},
+                {"model", "sdp"},
+                {"trials", 1},
                 {"parameters", {{"controller", "pd_delay"}, {"kb2", 5.0}}},
                 {"sweep", {{"subject", {"D", "E"}}}}};
   const std::int64_t id = store.create_experiment(spec::parse_experiment(document), "0.1.0");
   sqlite3* db = nullptr;
   ASSERT_EQ(sqlite3_open_v2(path_.c_str(), &db, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK);
   sqlite3_stmt* statement = nullptr;
-  ASSERT_EQ(sqlite3_prepare_v2(db, "SELECT controller, subject, kb1, kb2, tau3 FROM points WHERE experiment_id = ? "
-                                   "ORDER BY point", -1, &statement, nullptr), SQLITE_OK);
+  ASSERT_EQ(sqlite3_prepare_v2(
+                db,
+                "SELECT controller, subject, kb1, kb2, tau3 FROM points WHERE experiment_id = ? "
+                "ORDER BY point",
+                -1, &statement, nullptr),
+            SQLITE_OK);
   sqlite3_bind_int64(statement, 1, id);
   std::vector<std::string> subjects;
   while (sqlite3_step(statement) == SQLITE_ROW) {

@@ -27,7 +27,8 @@ std::string read_fixture(const std::string& name) {
 
 void execute(sqlite3* db, const std::string& sql) {
   char* message = nullptr;
-  ASSERT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &message), SQLITE_OK) << (message ? message : "");
+  ASSERT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &message), SQLITE_OK)
+      << (message ? message : "");
 }
 
 // Two experiments of version 3, one done with two trials and a failed job, one running.
@@ -38,22 +39,31 @@ void make_version_3_database(const std::string& path) {
   const std::string ddl = read_fixture("results_v3.sql");
   ASSERT_NE(ddl.find("PRAGMA user_version = 3;"), std::string::npos);
   execute(db, ddl);
-  execute(db,
-          "INSERT INTO experiments (id, name, status, spec_json, spec_hash, core_version, axes_json, seed, kind, "
-          "trials_per_point, trials_total, trials_done, created_at, updated_at) VALUES "
-          "(1, 'old', 'done', '{\"name\":\"old\"}', 'abc123', '0.1.0', '[\"speed_fraction\"]', -7, 'trials', 2, 4, "
-          "2, '2026-01-01T00:00:00.000Z', '2026-01-01T00:01:00.000Z'),"
-          "(2, 'older', 'running', '{\"name\":\"older\"}', 'def456', '0.1.0', '[]', 5, 'stability', 1, 1, 0, "
-          "'2026-01-02T00:00:00.000Z', '2026-01-02T00:00:00.000Z');"
-          "INSERT INTO points (experiment_id, point, values_json, point_json, model, speed_fraction) VALUES "
-          "(1, 0, '{\"speed_fraction\":0.9}', '{}', 'sdp', 0.9), (1, 1, '{\"speed_fraction\":1.1}', '{}', 'sdp', 1.1),"
-          "(2, 0, '{}', '{}', 'bdp', NULL);"
-          "INSERT INTO trials (experiment_id, point, trial, seed, skid, fell, skid_time, rms_cog_lean, max_curvature, "
-          "max_steer_rate, rms_steer, rms_upper_lean, intervals, worker, run_seconds, core_version, build_flags, "
-          "stored_at) VALUES "
-          "(1, 0, 0, -1, 0, 0, NULL, 0.0123456789012345, 0.1, 1.5, 0.3, 0.2, 3000, 'w', 0.25, '0.1.0', 'GNU', 't'),"
-          "(1, 1, 1, 42, 1, 0, 12.5, NULL, 0.2, 1.6, 0.3, 0.2, 1250, 'w', 0.5, '0.1.0', 'GNU', 't');"
-          "INSERT INTO failed_jobs VALUES (1, 1, 0, 1, 'DARE has no solution', 't');");
+  execute(
+      db,
+      "INSERT INTO experiments (id, name, status, spec_json, spec_hash, core_version, axes_json, "
+      "seed, kind, "
+      "trials_per_point, trials_total, trials_done, created_at, updated_at) VALUES "
+      "(1, 'old', 'done', '{\"name\":\"old\"}', 'abc123', '0.1.0', '[\"speed_fraction\"]', -7, "
+      "'trials', 2, 4, "
+      "2, '2026-01-01T00:00:00.000Z', '2026-01-01T00:01:00.000Z'),"
+      "(2, 'older', 'running', '{\"name\":\"older\"}', 'def456', '0.1.0', '[]', 5, 'stability', 1, "
+      "1, 0, "
+      "'2026-01-02T00:00:00.000Z', '2026-01-02T00:00:00.000Z');"
+      "INSERT INTO points (experiment_id, point, values_json, point_json, model, speed_fraction) "
+      "VALUES "
+      "(1, 0, '{\"speed_fraction\":0.9}', '{}', 'sdp', 0.9), (1, 1, '{\"speed_fraction\":1.1}', "
+      "'{}', 'sdp', 1.1),"
+      "(2, 0, '{}', '{}', 'bdp', NULL);"
+      "INSERT INTO trials (experiment_id, point, trial, seed, skid, fell, skid_time, rms_cog_lean, "
+      "max_curvature, "
+      "max_steer_rate, rms_steer, rms_upper_lean, intervals, worker, run_seconds, core_version, "
+      "build_flags, "
+      "stored_at) VALUES "
+      "(1, 0, 0, -1, 0, 0, NULL, 0.0123456789012345, 0.1, 1.5, 0.3, 0.2, 3000, 'w', 0.25, '0.1.0', "
+      "'GNU', 't'),"
+      "(1, 1, 1, 42, 1, 0, 12.5, NULL, 0.2, 1.6, 0.3, 0.2, 1250, 'w', 0.5, '0.1.0', 'GNU', 't');"
+      "INSERT INTO failed_jobs VALUES (1, 1, 0, 1, 'DARE has no solution', 't');");
   sqlite3_close(db);
 }
 
@@ -70,10 +80,15 @@ TEST_F(SchemaMigrationTest, Version3FileIsMigratedWithEveryRowIntact) {
   EXPECT_EQ(query_text(path_, "PRAGMA integrity_check"), "ok");
   EXPECT_EQ(query_text(path_, "SELECT COUNT(*) FROM pragma_foreign_key_check"), "0");
   // Version 5: the copy of each resolved point is gone, the points themselves stay.
-  EXPECT_EQ(query_text(path_, "SELECT COUNT(*) FROM pragma_table_info('points') WHERE name = 'point_json'"), "0");
+  EXPECT_EQ(
+      query_text(path_,
+                 "SELECT COUNT(*) FROM pragma_table_info('points') WHERE name = 'point_json'"),
+      "0");
   EXPECT_EQ(query_text(path_, "SELECT COUNT(*) FROM points"), "3");
   // The rebuilt table's references are still to "experiments", not to the renamed old one.
-  EXPECT_EQ(query_text(path_, "SELECT COUNT(*) FROM sqlite_schema WHERE sql LIKE '%experiments_v3%'"), "0");
+  EXPECT_EQ(
+      query_text(path_, "SELECT COUNT(*) FROM sqlite_schema WHERE sql LIKE '%experiments_v3%'"),
+      "0");
 
   const auto rows = store.experiments();
   ASSERT_EQ(rows.size(), 2u);

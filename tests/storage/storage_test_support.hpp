@@ -34,11 +34,13 @@ class TemporaryDirectory {
   std::filesystem::path path_;
 };
 
-inline spec::ExperimentSpec speed_sweep(int points = 3, int trials = 10, const std::string& name = "speed") {
-  return spec::parse_experiment(nlohmann::json{{"name", name},
-                                               {"model", "sdp"},
-                                               {"trials", trials},
-                                               {"sweep", {{"speed_fraction", {{"linspace", {0.9, 1.1, points}}}}}}});
+inline spec::ExperimentSpec speed_sweep(int points = 3, int trials = 10,
+                                        const std::string& name = "speed") {
+  return spec::parse_experiment(
+      nlohmann::json{{"name", name},
+                     {"model", "sdp"},
+                     {"trials", trials},
+                     {"sweep", {{"speed_fraction", {{"linspace", {0.9, 1.1, points}}}}}}});
 }
 
 inline StoredTrial make_trial(std::int64_t experiment, std::int64_t point, std::int64_t index) {
@@ -64,11 +66,12 @@ inline StoredTrial make_trial(std::int64_t experiment, std::int64_t point, std::
 
 // One value of a query on its own connection, as a user of the sqlite3 shell would read it;
 // "(error: ...)" when it fails.
-inline std::string query_text(const std::string& path, const std::string& sql, bool writable = false) {
+inline std::string query_text(const std::string& path, const std::string& sql,
+                              bool writable = false) {
   sqlite3* db = nullptr;
   std::string out = "(cannot open)";
-  if (sqlite3_open_v2(path.c_str(), &db, writable ? SQLITE_OPEN_READWRITE : SQLITE_OPEN_READONLY, nullptr) ==
-      SQLITE_OK) {
+  if (sqlite3_open_v2(path.c_str(), &db, writable ? SQLITE_OPEN_READWRITE : SQLITE_OPEN_READONLY,
+                      nullptr) == SQLITE_OK) {
     sqlite3_stmt* statement = nullptr;
     if (sqlite3_prepare_v2(db, sql.c_str(), -1, &statement, nullptr) != SQLITE_OK) {
       out = std::string("(error: ") + sqlite3_errmsg(db) + ")";

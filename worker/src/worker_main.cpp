@@ -7,13 +7,12 @@
 //   BIKEOFC_TESTING_FAIL_POINT=P     every trial of sweep point P throws (retry tests)
 // Exit codes: 0 after SIGTERM/SIGINT, 2 bad usage, 1 anything else.
 
+#include <CLI/CLI.hpp>
 #include <csignal>
 #include <cstdlib>
 #include <iostream>
 #include <string>
 #include <thread>
-
-#include <CLI/CLI.hpp>
 
 #include "bikeofc/protocol/deployment_options.hpp"
 #include "bikeofc/protocol/service_log.hpp"
@@ -66,8 +65,10 @@ int main(int argc, char** argv) {
     std::cerr << "error: bad BIKEOFC_TESTING_* value: " << error.what() << "\n";
     return 2;
   }
-  if (!options.core_version_override.empty() || options.trial_sleep_us > 0 || options.fail_point >= 0) {
-    bikeofc::protocol::log_line("worker", "WARNING: BIKEOFC_TESTING_* settings active (for tests only)");
+  if (!options.core_version_override.empty() || options.trial_sleep_us > 0 ||
+      options.fail_point >= 0) {
+    bikeofc::protocol::log_line("worker",
+                                "WARNING: BIKEOFC_TESTING_* settings active (for tests only)");
   }
   std::signal(SIGTERM, request_stop);
   std::signal(SIGINT, request_stop);

@@ -7,13 +7,12 @@
 #include <condition_variable>
 #include <memory>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
 #include <stdexcept>
 #include <thread>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "bikeofc/core/build_info.hpp"
 #include "bikeofc/core/delay_stability.hpp"
@@ -56,7 +55,8 @@ class Worker {
   Worker(const WorkerOptions& options, const std::atomic<bool>& stop)
       : options_(options),
         stop_(stop),
-        worker_id_(protocol::host_name() + "-" + std::to_string(getpid()) + "-" + protocol::random_hex(8)),
+        worker_id_(protocol::host_name() + "-" + std::to_string(getpid()) + "-" +
+                   protocol::random_hex(8)),
         worker_name_(protocol::process_name()),
         core_version_(options.core_version_override.empty() ? core::core_version()
                                                             : options.core_version_override),
@@ -79,7 +79,8 @@ class Worker {
     for (std::size_t i = 0; i < slots_.size(); ++i) {
       threads.emplace_back([this, i] {
         // Named so that an operator (or a test) can tell the slot threads from DDS's own.
-        pthread_setname_np(pthread_self(), ("bikeofc-slot-" + std::to_string(i)).substr(0, 15).c_str());
+        pthread_setname_np(pthread_self(),
+                           ("bikeofc-slot-" + std::to_string(i)).substr(0, 15).c_str());
         run_slot(i);
       });
     }
@@ -172,7 +173,8 @@ class Worker {
       }
       Slot& slot = slots_[static_cast<std::size_t>(job.slot)];
       std::lock_guard lock(slot.mutex);
-      if (job.coordinator_id == slot.current_coordinator && job.assignment_id == slot.current_assignment) {
+      if (job.coordinator_id == slot.current_coordinator &&
+          job.assignment_id == slot.current_assignment) {
         continue;  // a duplicate of the job running or just run
       }
       if (!slot.current_coordinator.empty() && job.coordinator_id != slot.current_coordinator) {
@@ -246,7 +248,8 @@ class Worker {
       trials.reserve(static_cast<std::size_t>(job.count));
       for (std::int64_t trial = job.first_trial; trial < job.first_trial + job.count; ++trial) {
         if (stop_.load() || slot.preempt.load()) {
-          log("abandoned " + job_name(job) + (stop_.load() ? " (stopping)" : " (coordinator changed)"));
+          log("abandoned " + job_name(job) +
+              (stop_.load() ? " (stopping)" : " (coordinator changed)"));
           return;
         }
         if (job.point == options_.fail_point) {
@@ -256,12 +259,14 @@ class Worker {
         const auto start = std::chrono::steady_clock::now();
         protocol::TrialOutcome outcome;
         outcome.trial = trial;
-        outcome.result = core::run_trial(
-            *point, core::TrialKey{job.seed, static_cast<std::uint64_t>(job.point), static_cast<std::uint64_t>(trial)});
+        outcome.result =
+            core::run_trial(*point, core::TrialKey{job.seed, static_cast<std::uint64_t>(job.point),
+                                                   static_cast<std::uint64_t>(trial)});
         if (options_.trial_sleep_us > 0) {
           std::this_thread::sleep_for(std::chrono::microseconds(options_.trial_sleep_us));
         }
-        outcome.run_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        outcome.run_seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         trials.push_back(outcome);
         ++trials_executed_;
         ++slot.trials_done;
@@ -281,13 +286,15 @@ class Worker {
   // each point is analysed once). Throws like a trial job.
   void run_stability(const JobAssignment& job, JobResult& result) {
     if (job.point == options_.fail_point) {
-      throw std::runtime_error("testing failure (BIKEOFC_TESTING_FAIL_POINT=" + std::to_string(options_.fail_point) +
-                               ")");
+      throw std::runtime_error("testing failure (BIKEOFC_TESTING_FAIL_POINT=" +
+                               std::to_string(options_.fail_point) + ")");
     }
     const auto start = std::chrono::steady_clock::now();
     protocol::StabilityOutcome outcome;
-    outcome.stability = core::point_stability(spec::point_from_json(nlohmann::json::parse(job.point_json)));
-    outcome.run_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    outcome.stability =
+        core::point_stability(spec::point_from_json(nlohmann::json::parse(job.point_json)));
+    outcome.run_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     result.outcome = outcome;
     ++jobs_done_;  // an analysis, not a trial: trials_executed_ stays
   }

@@ -28,22 +28,21 @@
 #include <cstdint>
 #include <string>
 
-#include "bikeofc/protocol/deployment.hpp"
-
 #include "bikeofc/coordinator/job_scheduler.hpp"
+#include "bikeofc/protocol/deployment.hpp"
 #include "bikeofc/spec/experiment_spec.hpp"
 
 namespace bikeofc::coordinator {
 
 struct CoordinatorOptions {
   std::string database_path;
-  protocol::Deployment deployment;             // protocol::resolve_deployment
-  spec::SpecLimits limits;                     // what one submission may ask for
-  SchedulerOptions scheduling;                 // attempts per job, deadlines, quarantine
-  double flush_seconds = 0.05;                 // results are stored at least this often...
-  std::size_t flush_rows = 1000;               // ...and whenever this many are waiting
+  protocol::Deployment deployment;  // protocol::resolve_deployment
+  spec::SpecLimits limits;          // what one submission may ask for
+  SchedulerOptions scheduling;      // attempts per job, deadlines, quarantine
+  double flush_seconds = 0.05;      // results are stored at least this often...
+  std::size_t flush_rows = 1000;    // ...and whenever this many are waiting
   double progress_log_seconds = 5.0;
-  std::string core_version_override;           // testing only: pretend this core version
+  std::string core_version_override;  // testing only: pretend this core version
 };
 
 /// Runs until `stop` becomes true (polled at least every 50 ms), then stores what it has

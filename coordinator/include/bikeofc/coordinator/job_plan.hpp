@@ -39,8 +39,9 @@ std::vector<Job> plan_jobs(const spec::ExperimentSpec& experiment, std::int64_t 
 
 /// As plan_jobs, for the points [point_begin, point_end) only (`stored` holds keys of those
 /// points); plan_jobs is this over every point.
-std::vector<Job> plan_point_jobs(std::int64_t experiment_id, std::int64_t point_begin, std::int64_t point_end,
-                                 std::int64_t trials_per_point, std::int64_t job_size,
+std::vector<Job> plan_point_jobs(std::int64_t experiment_id, std::int64_t point_begin,
+                                 std::int64_t point_end, std::int64_t trials_per_point,
+                                 std::int64_t job_size,
                                  const std::vector<std::pair<std::int64_t, std::int64_t>>& stored);
 
 /// Plans an experiment's jobs a few points at a time, so that a sweep of a million points
@@ -49,9 +50,10 @@ std::vector<Job> plan_point_jobs(std::int64_t experiment_id, std::int64_t point_
 class JobCursor {
  public:
   /// Stored (point, trial) keys of the points [begin, end), sorted.
-  using StoredKeys = std::function<std::vector<std::pair<std::int64_t, std::int64_t>>(std::int64_t, std::int64_t)>;
-  JobCursor(std::int64_t experiment_id, std::int64_t point_count, std::int64_t trials_per_point, std::int64_t job_size,
-            StoredKeys stored_keys);
+  using StoredKeys =
+      std::function<std::vector<std::pair<std::int64_t, std::int64_t>>(std::int64_t, std::int64_t)>;
+  JobCursor(std::int64_t experiment_id, std::int64_t point_count, std::int64_t trials_per_point,
+            std::int64_t job_size, StoredKeys stored_keys);
   /// Up to `max` next jobs; fewer only when the experiment has no more.
   std::vector<Job> next(std::size_t max);
   bool done() const { return next_point_ >= point_count_ && buffered_.empty(); }

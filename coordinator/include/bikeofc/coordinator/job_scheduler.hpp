@@ -68,11 +68,11 @@ struct ResultClaim {
 };
 
 enum class Verdict {
-  accepted,          // from the assigned worker, for its current placement
-  unknown,           // no such placement outstanding: stale, retired, cancelled or invented
-  wrong_worker,      // another worker id, or another DDS participant, than the assigned one
-  wrong_nonce,       // the assigned worker id but not the placement's nonce
-  mismatched_job,    // the placement's credentials but another job's trials
+  accepted,        // from the assigned worker, for its current placement
+  unknown,         // no such placement outstanding: stale, retired, cancelled or invented
+  wrong_worker,    // another worker id, or another DDS participant, than the assigned one
+  wrong_nonce,     // the assigned worker id but not the placement's nonce
+  mismatched_job,  // the placement's credentials but another job's trials
 };
 const char* to_string(Verdict verdict);
 
@@ -95,15 +95,15 @@ struct GivenUp {
 /// counts as a failed attempt of the job: a job that hangs every worker is given up.
 struct Expiry {
   Placement placement;
-  double waited_seconds = 0.0;   // since the placement or its last progress
-  bool quarantined = false;      // this miss quarantined its worker
+  double waited_seconds = 0.0;  // since the placement or its last progress
+  bool quarantined = false;     // this miss quarantined its worker
   std::optional<GivenUp> given_up;
 };
 
 /// A placement as `status` and `workers` show it.
 struct PlacementView {
   Placement placement;
-  std::int32_t trials_done = 0;   // as last reported by the worker
+  std::int32_t trials_done = 0;  // as last reported by the worker
   double running_seconds = 0.0;
   double seconds_to_deadline = 0.0;  // negative: overdue
 };
@@ -136,7 +136,8 @@ class JobScheduler {
   /// how many jobs went back.
   std::size_t remove_worker(const std::string& worker_id);
   /// Progress reported by a worker: a placement whose trial count grew gets more time.
-  void report_progress(const std::string& worker_id, const std::vector<protocol::SlotProgress>& progress,
+  void report_progress(const std::string& worker_id,
+                       const std::vector<protocol::SlotProgress>& progress,
                        SchedulerClock::time_point now);
 
   // ---- jobs ----
@@ -163,9 +164,11 @@ class JobScheduler {
   Verdict settle(const ResultClaim& claim, ScheduledJob& settled);
   /// A settled job that failed on `worker_id`: queued again (to the front) while attempts
   /// remain, otherwise returned as given up.
-  std::optional<GivenUp> job_failed(ScheduledJob settled, const std::string& worker_id, const std::string& error);
+  std::optional<GivenUp> job_failed(ScheduledJob settled, const std::string& worker_id,
+                                    const std::string& error);
   /// Measured seconds per trial of a point (from accepted results), for later deadlines.
-  void record_trial_seconds(std::int64_t experiment_id, std::int64_t point, double seconds_per_trial);
+  void record_trial_seconds(std::int64_t experiment_id, std::int64_t point,
+                            double seconds_per_trial);
 
   /// Retires every placement past its deadline (see the top of this file).
   std::vector<Expiry> expire(SchedulerClock::time_point now);

@@ -31,8 +31,8 @@ class ResultSink {
 /// The outcome of flushing one experiment's rows.
 struct FlushResult {
   std::int64_t experiment_id = 0;
-  std::int64_t stored = 0;      // rows newly stored by this flush
-  std::int64_t attempted = 0;   // rows handed to the store
+  std::int64_t stored = 0;             // rows newly stored by this flush
+  std::int64_t attempted = 0;          // rows handed to the store
   std::optional<std::string> failure;  // why the store refused them (the rows are dropped)
 };
 
@@ -41,8 +41,10 @@ class ResultBuffer {
   using Clock = std::chrono::steady_clock;
   ResultBuffer(ResultSink& sink, double flush_seconds, std::size_t flush_rows);
 
-  void add_trials(std::int64_t experiment_id, std::vector<storage::StoredTrial> rows, Clock::time_point now);
-  void add_stability(std::int64_t experiment_id, std::vector<storage::StoredStability> rows, Clock::time_point now);
+  void add_trials(std::int64_t experiment_id, std::vector<storage::StoredTrial> rows,
+                  Clock::time_point now);
+  void add_stability(std::int64_t experiment_id, std::vector<storage::StoredStability> rows,
+                     Clock::time_point now);
   /// True when the oldest waiting row is flush_seconds old or flush_rows are waiting.
   bool due(Clock::time_point now) const;
   /// Writes every waiting row, experiment by experiment.

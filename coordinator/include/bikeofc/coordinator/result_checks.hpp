@@ -24,7 +24,8 @@
 namespace bikeofc::coordinator {
 
 /// Why `outcome` cannot be a trial of `point`; nullopt when it can.
-std::optional<std::string> implausible_trial(const protocol::TrialOutcome& outcome, const core::PointSpec& point);
+std::optional<std::string> implausible_trial(const protocol::TrialOutcome& outcome,
+                                             const core::PointSpec& point);
 
 /// Why `outcome` cannot be the stability analysis of `point`; nullopt when it can.
 std::optional<std::string> implausible_stability(const protocol::StabilityOutcome& outcome,

@@ -24,9 +24,7 @@ struct CombinedCog {
     return std::atan2(horizontal, vertical);
   }
   /// d theta_c / d phi1 at upright (0.821 for the SDP); the phi2 weight is 1 minus it.
-  double linear_weight_lower() const {
-    return (m1 * l1 + m2 * L1) / (m1 * l1 + m2 * (L1 + l2));
-  }
+  double linear_weight_lower() const { return (m1 * l1 + m2 * L1) / (m1 * l1 + m2 * (L1 + l2)); }
 };
 
 }  // namespace bikeofc::core

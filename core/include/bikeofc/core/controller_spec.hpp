@@ -33,10 +33,10 @@ struct NoiseAmplitudes {
 /// Q = blockdiag(Qa, Qa), Qa = diag(steer, [[a^2, a b], [a b, b^2 + upper_body]]) with
 /// a = cog_lower, b = cog_upper; R = diag(effort_steer, effort_hip).
 struct CostWeights {
-  double steer = 0.001;       // w_delta
-  double upper_body = 1.0;    // w_phi2
-  double cog_lower = 0.821;   // weight of phi1 in the combined CoG lean angle
-  double cog_upper = 0.179;   // weight of phi2
+  double steer = 0.001;      // w_delta
+  double upper_body = 1.0;   // w_phi2
+  double cog_lower = 0.821;  // weight of phi1 in the combined CoG lean angle
+  double cog_upper = 0.179;  // weight of phi2
   double effort_steer = 1.0;
   double effort_hip = 1.0;
 };

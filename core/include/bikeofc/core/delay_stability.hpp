@@ -128,7 +128,7 @@ struct ContinuousStability {
 };
 
 struct PointStability {
-  DiscreteStability sampled;  // the discrete loop that run_trial simulates
+  DiscreteStability sampled;                      // the discrete loop that run_trial simulates
   std::optional<ContinuousStability> continuous;  // the PD rider only
 };
 

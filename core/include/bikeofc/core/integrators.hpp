@@ -3,10 +3,9 @@
 // (MODEL.md section 4). Templates over the plant type: no virtual call per step, no
 // allocation, fixed-size vectors.
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
-
-#include <Eigen/Core>
 
 namespace bikeofc::core {
 
@@ -25,7 +24,8 @@ class Rk4Integrator {
 
   /// As above, with f(x0, z) already known (the trial loop computes it with cached values).
   template <typename Plant>
-  State advance(const Plant& plant, const State& x0, const State& rate0, const Input& z, double interval) {
+  State advance(const Plant& plant, const State& x0, const State& rate0, const Input& z,
+                double interval) {
     const double step = interval / substeps_;
     State x = x0;
     for (int i = 0; i < substeps_; ++i) {
@@ -58,7 +58,8 @@ class DormandPrinceIntegrator {
 
   /// As above, with f(x0, z) already known (the trial loop computes it with cached values).
   template <typename Plant>
-  State advance(const Plant& plant, const State& x0, const State& rate0, const Input& z, double interval) {
+  State advance(const Plant& plant, const State& x0, const State& rate0, const Input& z,
+                double interval) {
     // Butcher tableau of Dormand and Prince (1980).
     constexpr double a21 = 1.0 / 5.0;
     constexpr double a31 = 3.0 / 40.0, a32 = 9.0 / 40.0;

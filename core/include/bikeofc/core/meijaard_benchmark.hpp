@@ -3,10 +3,9 @@
 // with q = [phi, delta] (rear-frame roll, steer) in MP's order, from the 25 design
 // parameters by the formulas of [MP] Appendix A.
 
+#include <Eigen/Core>
 #include <complex>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace bikeofc::core {
 
@@ -14,10 +13,10 @@ namespace bikeofc::core {
 /// axis tilt from the vertical [rad].
 struct BenchmarkDesignParameters {
   double w, c, lambda, g;
-  double rR, mR, IRxx, IRyy;                // rear wheel
+  double rR, mR, IRxx, IRyy;                  // rear wheel
   double xB, zB, mB, IBxx, IByy, IBzz, IBxz;  // rear body and frame
   double xH, zH, mH, IHxx, IHyy, IHzz, IHxz;  // front handlebar and fork
-  double rF, mF, IFxx, IFyy;                // front wheel
+  double rF, mF, IFxx, IFyy;                  // front wheel
 
   /// [MP] Table 1: the published benchmark bicycle.
   static BenchmarkDesignParameters meijaard2007();
@@ -36,8 +35,10 @@ struct BenchmarkMatrices {
 /// [MP] Appendix A. @throws std::invalid_argument if a mass or the wheelbase is not positive.
 BenchmarkMatrices benchmark_matrices(const BenchmarkDesignParameters& p);
 
-/// The four eigenvalues of the uncontrolled benchmark at speed v (state [phi, delta, phi', delta']).
-std::vector<std::complex<double>> benchmark_eigenvalues(const BenchmarkMatrices& m, double g, double v);
+/// The four eigenvalues of the uncontrolled benchmark at speed v (state [phi, delta, phi',
+/// delta']).
+std::vector<std::complex<double>> benchmark_eigenvalues(const BenchmarkMatrices& m, double g,
+                                                        double v);
 
 /// Speeds at which the benchmark's self-stable range begins (weave: a complex pair crosses
 /// into the left half plane) and ends (capsize: a real eigenvalue crosses into the right).

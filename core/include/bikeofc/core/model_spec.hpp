@@ -23,13 +23,13 @@ struct JointSettings {
 
 /// Geometry and masses of the steered double pendulum (MODEL.md section 1).
 struct SdpGeometry {
-  double wheelbase = 1.02;            // W [m]
-  double rear_contact_to_cog = 0.3;   // w_r [m]
-  double lower_mass = 53.0;           // m1 [kg]: bicycle + 45% of the rider
-  double lower_length = 1.1;          // L1 [m]
-  double upper_mass = 47.0;           // m2 [kg]: 55% of the rider
-  double upper_length = 0.75;         // L2 [m]
-  double steer_inertia = 0.8665;      // I_steer [kg m^2]: bicycle 0.1465 + arms 0.72
+  double wheelbase = 1.02;           // W [m]
+  double rear_contact_to_cog = 0.3;  // w_r [m]
+  double lower_mass = 53.0;          // m1 [kg]: bicycle + 45% of the rider
+  double lower_length = 1.1;         // L1 [m]
+  double upper_mass = 47.0;          // m2 [kg]: 55% of the rider
+  double upper_length = 0.75;        // L2 [m]
+  double steer_inertia = 0.8665;     // I_steer [kg m^2]: bicycle 0.1465 + arms 0.72
 };
 
 /// The benchmark double pendulum: a Meijaard benchmark bicycle plus the upper body

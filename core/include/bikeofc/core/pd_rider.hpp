@@ -2,15 +2,15 @@
 // The delayed PD rider of Wang, Yi and Liu [W] (MODEL.md section 5): the steering angle and
 // the hip torque as delayed proportional-derivative feedback of the bicycle's roll
 // phi_b = phi1 and the upper body's roll relative to the bicycle phi_h = phi2 - phi1.
-//   delta(t) = (1/v^2) [kb1 phi_b(t-tau3) + kb2 phi_b'(t-tau4) + kb3 phi_h(t-tau3) + kb4 phi_h'(t-tau4)]
-//   u_h(t)   = kh0 phi_h(t) + kh1 phi_b(t-tau1) + kh2 phi_b'(t-tau2) + kh3 phi_h(t-tau1) + kh4 phi_h'(t-tau2)
+//   delta(t) = (1/v^2) [kb1 phi_b(t-tau3) + kb2 phi_b'(t-tau4) + kb3 phi_h(t-tau3) + kb4
+//   phi_h'(t-tau4)] u_h(t)   = kh0 phi_h(t) + kh1 phi_b(t-tau1) + kh2 phi_b'(t-tau2) + kh3
+//   phi_h(t-tau1) + kh4 phi_h'(t-tau2)
 // The steering angle is imposed on the plant; u_h is the hip torque T_phi.
 
+#include <Eigen/Core>
 #include <array>
 #include <optional>
 #include <string_view>
-
-#include <Eigen/Core>
 
 namespace bikeofc::core {
 
@@ -32,8 +32,8 @@ struct PdRider {
 
 /// The five riders of [W] Tables I and II.
 enum class RiderSubject { A, B, C, D, E };
-inline constexpr std::array<RiderSubject, 5> rider_subjects{RiderSubject::A, RiderSubject::B, RiderSubject::C,
-                                                           RiderSubject::D, RiderSubject::E};
+inline constexpr std::array<RiderSubject, 5> rider_subjects{
+    RiderSubject::A, RiderSubject::B, RiderSubject::C, RiderSubject::D, RiderSubject::E};
 
 /// A subject's mean identified gains and delays ([W] Tables I-II; tests compare them with
 /// tests/reference/wang_yi_liu_tables.json).

@@ -2,9 +2,8 @@
 // The simulated plants of a trial, as concrete types (no virtual dispatch in the trial loop):
 // each gives x' = f(x, z), the path curvature and the combined CoG lean angle.
 
-#include <cmath>
-
 #include <Eigen/Core>
+#include <cmath>
 
 #include "bikeofc/core/bdp_model.hpp"
 #include "bikeofc/core/combined_cog.hpp"
@@ -22,15 +21,21 @@ class SdpPlant {
  public:
   using Cache = SdpTrig<double>;
   explicit SdpPlant(const ModelSpec& model) : constants_(sdp_constants(model, model.speed)) {}
-  State derivative(const State& x, const Input& z) const { return sdp_derivative<double>(constants_, x, z); }
+  State derivative(const State& x, const Input& z) const {
+    return sdp_derivative<double>(constants_, x, z);
+  }
   Cache cache(const State& x) const { return sdp_trig<double>(constants_, x); }
   State derivative(const State& x, const Input& z, const Cache& cache) const {
     return sdp_derivative<double>(constants_, x, z, cache);
   }
   double curvature(const State& x) const { return sdp_curvature(constants_, x(0)); }
-  double curvature(const State&, const Cache& cache) const { return sdp_curvature(constants_, cache); }
+  double curvature(const State&, const Cache& cache) const {
+    return sdp_curvature(constants_, cache);
+  }
   double cog_lean(const State& x) const { return constants_.cog.lean(x(1), x(2)); }
-  double cog_lean(const State&, const Cache& c) const { return constants_.cog.lean(c.sin1, c.cos1, c.sin2, c.cos2); }
+  double cog_lean(const State&, const Cache& c) const {
+    return constants_.cog.lean(c.sin1, c.cos1, c.sin2, c.cos2);
+  }
   /// The cache of the same state with its steering angle set to `delta`: only the steering's
   /// two values change (the same calls as sdp_trig, so the same bits).
   void set_steering(Cache& c, double delta) const {

@@ -47,7 +47,8 @@ class NormalStream {
 
   /// Uniform in (-1, 1), 53 random bits.
   double next_symmetric_uniform() {
-    return static_cast<double>(static_cast<std::int64_t>(next_bits() >> 10) - (std::int64_t{1} << 53)) *
+    return static_cast<double>(static_cast<std::int64_t>(next_bits() >> 10) -
+                               (std::int64_t{1} << 53)) *
            0x1.0p-53;
   }
 

@@ -2,9 +2,8 @@
 // The nonlinear steered double pendulum (SDP) of [M] (MODEL.md section 1).
 // State x = [delta, phi1, phi2, delta', phi1', phi2'], input z = [T_delta, T_phi].
 
-#include <cmath>
-
 #include <Eigen/Core>
+#include <cmath>
 
 #include "bikeofc/core/combined_cog.hpp"
 #include "bikeofc/core/model_spec.hpp"
@@ -17,9 +16,9 @@ namespace bikeofc::core {
 struct SdpConstants {
   double gravity, speed, wheelbase, rear_contact_to_cog;
   CombinedCog cog;
-  double d1, d2, d3, d4, d5;      // [M]: d1 = m1 l1 + m2 L1, d2 = m2 l2, d3 = m1 l1^2 + m2 L1^2 + I1,
-                                  //      d4 = m2 L1 l2, d5 = m2 l2^2 + I2
-  double f1, f2;                  // d1 g, d2 g
+  double d1, d2, d3, d4, d5;  // [M]: d1 = m1 l1 + m2 L1, d2 = m2 l2, d3 = m1 l1^2 + m2 L1^2 + I1,
+                              //      d4 = m2 L1 l2, d5 = m2 l2^2 + I2
+  double f1, f2;              // d1 g, d2 g
   double steer_inertia, steer_stiffness, steer_damping;
   double hip_stiffness, hip_damping;
   HipTorqueForm hip_torque;
@@ -39,7 +38,8 @@ Scalar sdp_slip_angle(const SdpConstants& c, const Scalar& delta) {
   using std::tan;
   // Expressions are materialised as Scalar for automatic differentiation; atan2 with W > 0
   // is atan(w_r tan(delta) / W), and unlike atan it exists for Eigen's AutoDiffScalar.
-  if (c.slip_angle == SlipAngleForm::linear) return Scalar(c.rear_contact_to_cog * delta / c.wheelbase);
+  if (c.slip_angle == SlipAngleForm::linear)
+    return Scalar(c.rear_contact_to_cog * delta / c.wheelbase);
   const Scalar lateral = c.rear_contact_to_cog * tan(delta);
   return atan2(lateral, Scalar(c.wheelbase));
 }
@@ -101,7 +101,8 @@ Eigen::Matrix<Scalar, 6, 1> sdp_derivative(const SdpConstants& c,
   // Hip torque: internal (equal and opposite on both bodies) or on the upper body only.
   const Scalar hip_on_lower = c.hip_torque == HipTorqueForm::internal ? Scalar(-z(1)) : Scalar(0.0);
   const Scalar& hip_on_upper = z(1);
-  const Scalar hip_spring = c.hip_stiffness * (phi1 - phi2) + c.hip_damping * (phi1_rate - phi2_rate);
+  const Scalar hip_spring =
+      c.hip_stiffness * (phi1 - phi2) + c.hip_damping * (phi1_rate - phi2_rate);
 
   // [M] Eq 3 (with the minus sign the PDF lost restored), solved for phi1'' and phi2''.
   const Scalar rhs1 = hip_on_lower - c.d4 * sin12 * phi2_rate * phi2_rate + c.f1 * sin1 -
@@ -115,7 +116,8 @@ Eigen::Matrix<Scalar, 6, 1> sdp_derivative(const SdpConstants& c,
   derivative(0) = delta_rate;
   derivative(1) = phi1_rate;
   derivative(2) = phi2_rate;
-  derivative(3) = (z(0) - c.steer_damping * delta_rate - c.steer_stiffness * delta) / c.steer_inertia;
+  derivative(3) =
+      (z(0) - c.steer_damping * delta_rate - c.steer_stiffness * delta) / c.steer_inertia;
   derivative(4) = (c.d5 * rhs1 - m12 * rhs2) / determinant;
   derivative(5) = (c.d3 * rhs2 - m12 * rhs1) / determinant;
   return derivative;

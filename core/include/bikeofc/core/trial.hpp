@@ -29,7 +29,8 @@ TrialResult run_trial(const PreparedPoint& point, const TrialKey& key);
 struct TraceSample {
   double time;
   Eigen::Matrix<double, 6, 1> state;
-  Eigen::Matrix<double, 6, 1> estimate;  // the one the LQR gain is applied to (predicted, for predictive OFC)
+  Eigen::Matrix<double, 6, 1>
+      estimate;           // the one the LQR gain is applied to (predicted, for predictive OFC)
   Eigen::Vector2d input;  // z = u + motor noise, held over the interval that follows
   double curvature;
   double cog_lean;

@@ -6,9 +6,8 @@
 
 #include <sys/types.h>
 
-#include <csignal>
-
 #include <chrono>
+#include <csignal>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,7 +22,8 @@ class ChildProcess {
   /// An `argv[0]` that cannot be executed shows as exit code 127.
   /// @throws std::runtime_error if it cannot be started.
   ChildProcess(const std::vector<std::string>& argv, const std::string& log_path,
-               const std::vector<std::string>& extra_environment = {}, int parent_death_signal = SIGKILL);
+               const std::vector<std::string>& extra_environment = {},
+               int parent_death_signal = SIGKILL);
   ~ChildProcess();
   ChildProcess(ChildProcess&& other) noexcept;
   ChildProcess& operator=(ChildProcess&& other) noexcept;

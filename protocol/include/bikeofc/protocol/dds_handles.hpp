@@ -3,14 +3,14 @@
 // Deleting a participant deletes everything it owns; the owners below delete their own
 // entity only, and must not outlive their participant.
 
+#include <dds/dds.h>
+
 #include <cstdint>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <dds/dds.h>
 
 #include "bikeofc/protocol/deployment.hpp"
 

@@ -11,8 +11,9 @@
 // "noise" sets noise_steer, noise_hip and noise_sensor; "subject" ("A".."E": [W]'s mean gains
 // and delays) sets kh0..kh4, kb1..kb4 and tau1..tau4; either is overridden by what it sets.
 // Top-level spec fields: name, the registry's top-level fields, trials, seed, parameters,
-// sweep, combine ("grid"|"zip"), description, job_size (trials per job; default chosen by the coordinator), kind ("trials",
-// the default, or "stability": one linear stability analysis per point, no trials).
+// sweep, combine ("grid"|"zip"), description, job_size (trials per job; default chosen by the
+// coordinator), kind ("trials", the default, or "stability": one linear stability analysis per
+// point, no trials).
 //
 // Sweep axes are combined in the order of the "sweep" object's keys as nlohmann::json holds
 // them, i.e. sorted by name (nlohmann::json does not keep the order of the text, and the

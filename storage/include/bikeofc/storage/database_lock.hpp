@@ -14,7 +14,7 @@ namespace bikeofc::storage {
 
 /// Who holds (or last held) a database's lock.
 struct DatabaseLockHolder {
-  std::string host;   // "?" when the file did not say
+  std::string host;  // "?" when the file did not say
   std::string pid;
   std::string since;  // ISO 8601 UTC
 };

@@ -11,7 +11,7 @@ enum class ExperimentStatus {
   queued,     // stored and acknowledged; no job sent yet
   running,
   done,
-  failed,     // ExperimentRow::status_message says why (e.g. a full disk)
+  failed,  // ExperimentRow::status_message says why (e.g. a full disk)
   cancelled,
 };
 

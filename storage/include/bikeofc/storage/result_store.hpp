@@ -32,9 +32,9 @@ struct ExperimentRow {
   std::string created_at;  // ISO 8601 UTC
   std::string updated_at;
   std::int64_t trials_total = 0;
-  std::int64_t trials_done = 0;     // rows actually stored (trials, or stability analyses)
+  std::int64_t trials_done = 0;    // rows actually stored (trials, or stability analyses)
   std::int64_t trials_failed = 0;  // trials of jobs that failed after all retries
-  std::vector<std::string> axes;  // swept parameter names in expansion order
+  std::vector<std::string> axes;   // swept parameter names in expansion order
   std::int64_t trials_per_point = 0;
   std::uint64_t seed = 0;
   std::string kind = "trials";  // or "stability"
@@ -141,8 +141,7 @@ class ResultStore {
   /// the partial experiment is removed if the disk allows it (else left accepting).
   /// @throws StorageUnavailable, ExperimentCreationStopped (progress returned false).
   std::int64_t create_experiment(const spec::ExperimentSpec& experiment,
-                                 std::string_view core_version,
-                                 const PointProgress& progress = {});
+                                 std::string_view core_version, const PointProgress& progress = {});
   /// Deletes every experiment left with status accepting, with its points (in transactions
   /// of kPointsPerTransaction rows); returns how many. For a coordinator's start, before it
   /// accepts anything: an experiment that another connection is accepting right now would be

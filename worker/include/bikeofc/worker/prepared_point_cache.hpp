@@ -25,7 +25,8 @@ class PreparedPointCache {
  private:
   std::size_t capacity_;
   std::mutex mutex_;
-  std::list<std::pair<std::string, std::shared_ptr<const core::PreparedPoint>>> entries_;  // MRU first
+  std::list<std::pair<std::string, std::shared_ptr<const core::PreparedPoint>>>
+      entries_;  // MRU first
 };
 
 }  // namespace bikeofc::worker

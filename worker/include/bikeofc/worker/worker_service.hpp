@@ -18,7 +18,7 @@
 namespace bikeofc::worker {
 
 struct WorkerOptions {
-  int threads = 1;  // slots: jobs (and so trials) run at once
+  int threads = 1;                  // slots: jobs (and so trials) run at once
   protocol::Deployment deployment;  // protocol::resolve_deployment
   // Testing only (set from BIKEOFC_TESTING_* environment variables by worker_main):
   std::string core_version_override;  // announce this core version instead of the build's

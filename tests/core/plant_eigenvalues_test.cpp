@@ -46,7 +46,8 @@ TEST(PlantEigenvalues, TheBenchmarkBicycleHasMeijaardsWeaveAndCapsizeSpeeds) {
 
 TEST(PlantEigenvalues, TheBenchmarkBicycleHasMeijaardsEigenvaluesAtEachTabulatedSpeed) {
   const ModelSpec model = benchmark_bicycle();
-  for (const auto& [speed, expected] : meijaard2007()["eigenvalues_by_speed"].items()) {
+  const nlohmann::json reference = meijaard2007();  // outlives the loop over its items
+  for (const auto& [speed, expected] : reference["eigenvalues_by_speed"].items()) {
     const Spectrum spectrum = bicycle_spectrum(model, std::stod(speed));
     ASSERT_EQ(spectrum.size(), 4u);
     // Each published eigenvalue is found in the computed spectrum (orders differ).

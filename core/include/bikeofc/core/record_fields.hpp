@@ -18,6 +18,11 @@ struct RecordField {
   std::string_view unit;  // "" for flags, counts and ratios
   std::string_view help;
 };
+// Spelled out because clang 14 (the fuzz build's compiler) does not deduce an aggregate's
+// template arguments from its initialiser (C++20's P1816).
+template <class Record, class Value>
+RecordField(std::string_view, Value Record::*, std::string_view, std::string_view)
+    -> RecordField<Record, Value>;
 
 /// Specialised by each record: `static constexpr std::tuple fields{RecordField{...}, ...};`.
 template <class Record>

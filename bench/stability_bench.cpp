@@ -4,7 +4,8 @@
 
 #include <benchmark/benchmark.h>
 
-#include "bikeofc/core/delay_stability.hpp"
+#include "bikeofc/core/pd_rider_linearisation.hpp"
+#include "bikeofc/core/point_stability.hpp"
 #include "bikeofc/core/trial.hpp"
 
 namespace {
@@ -17,11 +18,12 @@ PointSpec rider_map_point() {
   PointSpec spec;
   spec.model.speed = 2.0;
   spec.trial.dt = 0.005;
-  spec.controller.kind = ControllerKind::pd_delay;
-  spec.controller.rider = wang_yi_liu_subject(RiderSubject::A);
-  spec.controller.rider.delays.tau3 = 0.3;
-  spec.controller.rider.delays.tau4 = 0.26;
-  spec.controller.rider.gains.kb2 = 4.5;
+  spec.controller.set_kind(ControllerKind::pd_delay);
+  PdRider& rider = spec.controller.pd_rider().rider;
+  rider = wang_yi_liu_subject(RiderSubject::A);
+  rider.delays.tau3 = 0.3;
+  rider.delays.tau4 = 0.26;
+  rider.gains.kb2 = 4.5;
   return spec;
 }
 
@@ -43,15 +45,15 @@ void BM_PdRiderContinuousLoopOnly(benchmark::State& state) {
 // Naive OFC at 0.08 s motor delay on the SDP: the LQG design plus the augmented loop.
 void BM_OfcPointStability(benchmark::State& state) {
   PointSpec spec;
-  spec.controller.motor_delay = 0.08;
+  spec.controller.ofc().motor_delay = 0.08;
   for (auto _ : state) benchmark::DoNotOptimize(point_stability(spec));
 }
 
 // One 60 s trial of rider D with kb2 = 4.5 (stable: the trial runs its full 6000 intervals).
 void BM_PdRiderTrialRk4(benchmark::State& state) {
   PointSpec spec = rider_map_point();
-  spec.controller.rider = wang_yi_liu_subject(RiderSubject::D);
-  spec.controller.rider.gains.kb2 = 4.5;
+  spec.controller.pd_rider().rider = wang_yi_liu_subject(RiderSubject::D);
+  spec.controller.pd_rider().rider.gains.kb2 = 4.5;
   spec.trial.integrator = IntegratorKind::rk4;
   const PreparedPoint point = prepare_point(spec);
   std::uint64_t trial = 0;

@@ -57,6 +57,10 @@ void print_eigenvalues(const char* title, const std::vector<std::complex<double>
 
 void run(const PointOptions& options, bool json) {
   const core::PointSpec spec = resolve_point(options);
+  if (spec.controller.kind() != core::ControllerKind::ofc)
+    throw UsageError("--controller " + std::string(core::to_string(spec.controller.kind())) +
+                     ": bikeofc model shows the OFC's internal model and LQG design, which "
+                     "only --controller ofc has");
   const core::LqgDesign d = core::design_lqg(spec);
   const Eigen::MatrixXd closed_loop = d.Ah - d.Bh * d.lqr_gain;
   const Eigen::MatrixXd estimator = d.Ah - d.kalman_gain;  // C = I
@@ -96,7 +100,7 @@ void run(const PointOptions& options, bool json) {
   print_matrix("A_h = expm(A h)", d.Ah);
   print_matrix("B_h", d.Bh);
   print_matrix("LQR gain M (u = -M xhat)", d.lqr_gain);
-  print_matrix(spec.controller.kalman_form == core::KalmanForm::predictor
+  print_matrix(spec.controller.ofc().kalman_form == core::KalmanForm::predictor
                    ? "Kalman gain L (predictor form)"
                    : "Kalman gain (current form)",
                d.kalman_gain);

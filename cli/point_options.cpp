@@ -27,7 +27,7 @@ std::string shortest(double value) {
 
 // "<help> A number in (0, 20] [m/s]; default 4.3."
 std::string help_text(const core::Parameter& parameter) {
-  const core::PointSpec defaults;
+  const core::PointSpec defaults = parameter.default_point();
   std::string text(parameter.help);
   switch (parameter.type) {
     case core::ParameterType::number:
@@ -80,8 +80,16 @@ void add_point_options(CLI::App& command, PointOptions& options) {
 core::PointSpec resolve_point(const PointOptions& options) {
   core::PointSpec spec;
   const auto& table = core::parameters();
+  // The controller first: it decides which of the other options the point has.
+  const core::Parameter* controller = core::find_parameter("controller");
+  const std::size_t controller_index = static_cast<std::size_t>(controller - table.data());
+  if (options.choices[controller_index])
+    controller->set_choice(spec, *options.choices[controller_index]);
   for (std::size_t i = 0; i < table.size(); ++i) {
     const core::Parameter& parameter = table[i];
+    const bool given = options.numbers[i] || options.integers[i] || options.choices[i];
+    if (given && !parameter.applies_to(spec))
+      throw UsageError(option_name(parameter.name) + ": " + parameter.not_applicable_message(spec));
     if (options.numbers[i]) {
       // A shorthand's own range ("noise" > 0) is checked here; what it sets, by validate().
       if (parameter.shorthand && !parameter.range.contains(*options.numbers[i])) {

@@ -6,7 +6,9 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "bikeofc/core/delay_stability.hpp"
+#include "bikeofc/core/characteristic_roots.hpp"
+#include "bikeofc/core/pd_rider_linearisation.hpp"
+#include "bikeofc/core/point_stability.hpp"
 #include "commands.hpp"
 #include "point_options.hpp"
 
@@ -48,8 +50,8 @@ void run_pd_rider(const core::PointSpec& spec, bool json) {
   const core::DiscreteStability sampled = core::discrete_stability(spec);
   const core::CharacteristicRoots continuous = core::pd_rider_continuous_stability(spec);
   const std::complex<double> root = continuous.roots.front();
-  const core::PdRiderDelays& tau = spec.controller.rider.delays;
-  const auto subject = core::matching_subject(spec.controller.rider);
+  const core::PdRiderDelays& tau = spec.controller.pd_rider().rider.delays;
+  const auto subject = core::matching_subject(spec.controller.pd_rider().rider);
   if (json) {
     nlohmann::json out{{"model", core::to_string(spec.model.kind)},
                        {"controller", "pd_delay"},
@@ -83,24 +85,25 @@ void run_pd_rider(const core::PointSpec& spec, bool json) {
 void run(const StabilityOptions& options) {
   if (options.dde_scalar_delay > 0) return run_dde_test(options);
   const core::PointSpec spec = resolve_point(options.point);
-  if (spec.controller.kind == core::ControllerKind::pd_delay)
+  if (spec.controller.kind() == core::ControllerKind::pd_delay)
     return run_pd_rider(spec, options.json);
   const core::DiscreteStability result = core::discrete_stability(spec);
   const double h = result.control_interval;
   // docs/DELAYS.md section 2: the balanced dense eigensolver loses the predictive loop's
   // radius beyond about 150 intervals of total delay (2e-4 off at 150, above 1 at ~190).
   const int total_intervals = result.motor_intervals + result.sensory_intervals;
-  const bool reliable = spec.controller.delay_compensation != core::DelayCompensation::predictive ||
-                        total_intervals <= 150;
+  const bool reliable =
+      spec.controller.ofc().delay_compensation != core::DelayCompensation::predictive ||
+      total_intervals <= 150;
   if (options.json) {
     nlohmann::json out{
         {"model", core::to_string(spec.model.kind)},
-        {"compensation", core::to_string(spec.controller.delay_compensation)},
-        {"kalman_form", core::to_string(spec.controller.kalman_form)},
+        {"compensation", core::to_string(spec.controller.ofc().delay_compensation)},
+        {"kalman_form", core::to_string(spec.controller.ofc().kalman_form)},
         {"speed_fraction", spec.controller.speed_fraction},
         {"control_interval", h},
-        {"motor_delay", spec.controller.motor_delay},
-        {"sensory_delay", spec.controller.sensory_delay},
+        {"motor_delay", spec.controller.ofc().motor_delay},
+        {"sensory_delay", spec.controller.ofc().sensory_delay},
         {"motor_delay_intervals", result.motor_intervals},
         {"sensory_delay_intervals", result.sensory_intervals},
         {"motor_delay_simulated", result.motor_intervals * h},
@@ -115,11 +118,12 @@ void run(const StabilityOptions& options) {
   }
   std::cout.precision(8);
   std::cout << "model " << core::to_string(spec.model.kind) << ", "
-            << core::to_string(spec.controller.delay_compensation) << " OFC, h = " << h << " s\n"
-            << "motor delay " << spec.controller.motor_delay << " s -> " << result.motor_intervals
-            << " intervals (" << result.motor_intervals * h << " s); sensory delay "
-            << spec.controller.sensory_delay << " s -> " << result.sensory_intervals
-            << " intervals (" << result.sensory_intervals * h << " s)\n"
+            << core::to_string(spec.controller.ofc().delay_compensation) << " OFC, h = " << h
+            << " s\n"
+            << "motor delay " << spec.controller.ofc().motor_delay << " s -> "
+            << result.motor_intervals << " intervals (" << result.motor_intervals * h
+            << " s); sensory delay " << spec.controller.ofc().sensory_delay << " s -> "
+            << result.sensory_intervals << " intervals (" << result.sensory_intervals * h << " s)\n"
             << "augmented discrete loop: " << result.dimension << " states, spectral radius "
             << result.spectral_radius << "\n"
             << "stable: " << (result.stable ? "yes" : "no") << "\n";

@@ -1,9 +1,9 @@
-#include "bikeofc/core/bdp_model.hpp"
+#include "bdp_model.hpp"
 
 #include <Eigen/LU>
 #include <cmath>
 
-#include "bikeofc/core/sdp_model.hpp"
+#include "sdp_model.hpp"
 
 namespace bikeofc::core {
 namespace {

@@ -5,7 +5,7 @@
 // G. Hewer, "An iterative technique for the computation of the steady state gains for the
 // discrete optimal regulator", IEEE Trans. Automatic Control 16 (1971).
 
-#include "bikeofc/core/dare.hpp"
+#include "dare.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>

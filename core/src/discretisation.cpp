@@ -3,7 +3,7 @@
 // Reference: C. F. Van Loan, "Computing integrals involving the matrix exponential",
 // IEEE Trans. Automatic Control 23 (1978).
 
-#include "bikeofc/core/discretisation.hpp"
+#include "discretisation.hpp"
 
 #include <cmath>
 #include <stdexcept>

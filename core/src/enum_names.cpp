@@ -2,7 +2,7 @@
 // CLI and the result database spell them. No switch has a default: -Wswitch names the place
 // a new enumerator must reach. A value that is no enumerator gives nullptr.
 
-#include "bikeofc/core/enum_names.hpp"
+#include "enum_names.hpp"
 
 namespace bikeofc::core {
 
@@ -92,6 +92,16 @@ const char* to_string(IntegratorKind kind) {
       return "dopri5";
     case IntegratorKind::rk4:
       return "rk4";
+  }
+  return nullptr;
+}
+
+const char* to_string(RandomNumbers random_numbers) {
+  switch (random_numbers) {
+    case RandomNumbers::independent:
+      return "independent";
+    case RandomNumbers::common:
+      return "common";
   }
   return nullptr;
 }

@@ -1,8 +1,8 @@
-#include "bikeofc/core/linearisation.hpp"
+#include "linearisation.hpp"
 
 #include <unsupported/Eigen/AutoDiff>
 
-#include "bikeofc/core/sdp_model.hpp"
+#include "sdp_model.hpp"
 
 namespace bikeofc::core {
 namespace {

@@ -5,9 +5,9 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 
-#include "bikeofc/core/dare.hpp"
-#include "bikeofc/core/discretisation.hpp"
-#include "bikeofc/core/linearisation.hpp"
+#include "dare.hpp"
+#include "discretisation.hpp"
+#include "linearisation.hpp"
 
 namespace bikeofc::core {
 namespace {
@@ -33,6 +33,7 @@ StateMatrix state_cost(const CostWeights& cost) {
 LqgDesign design_lqg(const PointSpec& spec) {
   const double h = spec.trial.control_interval();
   const ControllerSpec& controller = spec.controller;
+  const OfcController& ofc = controller.ofc();
   LqgDesign d;
   // The internal model runs at the speed the controller believes in ([M] study 3).
   const LinearStateSpace model =
@@ -49,14 +50,14 @@ LqgDesign design_lqg(const PointSpec& spec) {
   d.Bh = discrete.Bh;
 
   // Learned noise covariances per interval (MODEL.md section 3 and section 6 item 4).
-  d.Sigma_h = controller.motor_fraction * discrete.Wh;
+  d.Sigma_h = ofc.motor_fraction * discrete.Wh;
   const double sensor_variance = controller.noise_model == NoiseModel::paper
                                      ? h * controller.noise.sensor
                                      : controller.noise.sensor / h;
-  d.Psi_h = controller.sensor_fraction * sensor_variance * StateMatrix::Identity();
+  d.Psi_h = ofc.sensor_fraction * sensor_variance * StateMatrix::Identity();
 
-  d.Q = state_cost(controller.cost);
-  d.R = Eigen::Vector2d(controller.cost.effort_steer, controller.cost.effort_hip).asDiagonal();
+  d.Q = state_cost(ofc.cost);
+  d.R = Eigen::Vector2d(ofc.cost.effort_steer, ofc.cost.effort_hip).asDiagonal();
 
   const DareSolution lqr = solve_dare(d.Ah, d.Bh, d.Q, d.R);
   d.P = lqr.X;
@@ -72,8 +73,8 @@ LqgDesign design_lqg(const PointSpec& spec) {
   // Gains K = X Y^-1 with Y symmetric are computed as (Y^-1 X^T)^T = (Y \ S)^T.
   const StateMatrix innovation = d.S + d.Psi_h;
   const StateMatrix current_gain = innovation.llt().solve(d.S).transpose();  // S (S + Psi)^-1
-  d.kalman_gain = controller.kalman_form == KalmanForm::predictor ? StateMatrix(d.Ah * current_gain)
-                                                                  : current_gain;
+  d.kalman_gain =
+      ofc.kalman_form == KalmanForm::predictor ? StateMatrix(d.Ah * current_gain) : current_gain;
   return d;
 }
 

@@ -7,7 +7,7 @@
 #include <limits>
 
 #include "bikeofc/core/check.hpp"
-#include "bikeofc/core/enum_names.hpp"
+#include "enum_names.hpp"
 
 namespace bikeofc::core {
 namespace {
@@ -90,6 +90,16 @@ std::vector<Parameter> make_parameters() {
        .help = "Absolute tolerance of dopri5.",
        .sweepable = false,
        BIKEOFC_NUMBER(trial.absolute_tolerance)},
+      {.name = "random_numbers",
+       .type = ParameterType::choice,
+       .choices = enum_names<RandomNumbers>(),
+       .help = "Where each trial's noise comes from: \"independent\" (every point draws its own, "
+               "from the seed, the point and the trial) or \"common\" (trial k of every point "
+               "draws the same noise, from the seed and the trial alone; also across experiments "
+               "with the same seed, dt and duration), so that two points compare trial by trial "
+               "with paired statistics (bikeofc compare).",
+       .sweepable = false,
+       BIKEOFC_CHOICE(trial.random_numbers)},
       // Point parameters: the model (MODEL.md sections 1, 2 and 6).
       {.name = "speed",
        .type = ParameterType::number,
@@ -140,7 +150,6 @@ std::vector<Parameter> make_parameters() {
                "tan(delta) / W).",
        .sweepable = true,
        BIKEOFC_CHOICE(model.slip_angle)},
-      // The controller (MODEL.md sections 3 and 5).
       {.name = "noise",
        .type = ParameterType::number,
        .range = open_closed(0, 10),
@@ -184,13 +193,15 @@ std::vector<Parameter> make_parameters() {
        .range = open_closed(0, 1000),
        .help = "f of the learned motor noise covariance Sigma_h (MODEL.md section 3).",
        .sweepable = true,
-       BIKEOFC_NUMBER(controller.motor_fraction)},
+       .controller_only = ControllerKind::ofc,
+       BIKEOFC_NUMBER(controller.ofc().motor_fraction)},
       {.name = "sensor_fraction",
        .type = ParameterType::number,
        .range = open_closed(0, 1000),
        .help = "f of the learned sensor noise covariance Psi_h (MODEL.md section 3).",
        .sweepable = true,
-       BIKEOFC_NUMBER(controller.sensor_fraction)},
+       .controller_only = ControllerKind::ofc,
+       BIKEOFC_NUMBER(controller.ofc().sensor_fraction)},
       {.name = "speed_fraction",
        .type = ParameterType::number,
        .range = open_closed(0, 10),
@@ -203,7 +214,8 @@ std::vector<Parameter> make_parameters() {
        .choices = enum_names<KalmanForm>(),
        .help = "Kalman gain form (MODEL.md section 6 item 3).",
        .sweepable = true,
-       BIKEOFC_CHOICE(controller.kalman_form)},
+       .controller_only = ControllerKind::ofc,
+       BIKEOFC_CHOICE(controller.ofc().kalman_form)},
       {.name = "noise_model",
        .type = ParameterType::choice,
        .choices = enum_names<NoiseModel>(),
@@ -219,7 +231,8 @@ std::vector<Parameter> make_parameters() {
                "d_m earlier. Rounded to the nearest whole control interval h = 2 dt (halves away "
                "from zero); at most 100 intervals.",
        .sweepable = true,
-       BIKEOFC_NUMBER(controller.motor_delay)},
+       .controller_only = ControllerKind::ofc,
+       BIKEOFC_NUMBER(controller.ofc().motor_delay)},
       {.name = "sensory_delay",
        .type = ParameterType::number,
        .unit = "s",
@@ -228,7 +241,8 @@ std::vector<Parameter> make_parameters() {
                "input from d_s earlier. Rounded to the nearest whole control interval h = 2 dt "
                "(halves away from zero); at most 100 intervals.",
        .sweepable = true,
-       BIKEOFC_NUMBER(controller.sensory_delay)},
+       .controller_only = ControllerKind::ofc,
+       BIKEOFC_NUMBER(controller.ofc().sensory_delay)},
       {.name = "delay_compensation",
        .type = ParameterType::choice,
        .choices = enum_names<DelayCompensation>(),
@@ -237,15 +251,23 @@ std::vector<Parameter> make_parameters() {
            "delayed signals; \"predictive\" estimates the delayed state and predicts it forward "
            "over d_s + d_m with the commands still in flight (docs/DELAYS-DERIVATION.md).",
        .sweepable = true,
-       BIKEOFC_CHOICE(controller.delay_compensation)},
+       .controller_only = ControllerKind::ofc,
+       BIKEOFC_CHOICE(controller.ofc().delay_compensation)},
       {.name = "controller",
        .type = ParameterType::choice,
        .choices = enum_names<ControllerKind>(),
        .help = "What balances the bicycle (MODEL.md sections 3-5): \"ofc\", [M]'s stochastic "
                "optimal feedback control, or \"pd_delay\", [W]'s delayed PD rider (steering angle "
-               "imposed; model sdp only).",
+               "imposed; model sdp only). The parameters of the other controller do not apply "
+               "and are refused.",
        .sweepable = true,
-       BIKEOFC_CHOICE(controller.kind)},
+       .set_choice =
+           [](PointSpec& p, std::string_view s) {
+             p.controller.set_kind(checked_choice<ControllerKind>(s));
+           },
+       .get_choice = [](const PointSpec& p) -> std::string_view {
+         return to_string(p.controller.kind());
+       }},
       // [W]'s PD rider (MODEL.md section 5).
       {.name = "subject",
        .type = ParameterType::choice,
@@ -255,13 +277,14 @@ std::vector<Parameter> make_parameters() {
                "overrides it. \"custom\" changes nothing.",
        .sweepable = true,
        .shorthand = true,
+       .controller_only = ControllerKind::pd_delay,
        .set_choice =
            [](PointSpec& p, std::string_view s) {
              if (const auto subject = parse_enum<RiderSubject>(s))
-               p.controller.rider = wang_yi_liu_subject(*subject);
+               p.controller.pd_rider().rider = wang_yi_liu_subject(*subject);
            },
        .get_choice = [](const PointSpec& p) -> std::string_view {
-         const auto subject = matching_subject(p.controller.rider);
+         const auto subject = matching_subject(p.controller.pd_rider().rider);
          return subject ? to_string(*subject) : "custom";
        }},
       {.name = "kh0",
@@ -271,7 +294,8 @@ std::vector<Parameter> make_parameters() {
        .help = "pd_delay: [W]'s gain in the hip torque u_h [N m/rad, on phi_h(t)]; phi_b = phi1, "
                "phi_h = phi2 - phi1. Default: subject A's.",
        .sweepable = true,
-       BIKEOFC_NUMBER(controller.rider.gains.kh0)},
+       .controller_only = ControllerKind::pd_delay,
+       BIKEOFC_NUMBER(controller.pd_rider().rider.gains.kh0)},
       {.name = "kh1",
        .type = ParameterType::number,
        .unit = "N m/rad",
@@ -279,7 +303,8 @@ std::vector<Parameter> make_parameters() {
        .help = "pd_delay: [W]'s gain in the hip torque u_h [N m/rad, on phi_b(t - tau1)]; phi_b = "
                "phi1, phi_h = phi2 - phi1. Default: subject A's.",
        .sweepable = true,
-       BIKEOFC_NUMBER(controller.rider.gains.kh1)},
+       .controller_only = ControllerKind::pd_delay,
+       BIKEOFC_NUMBER(controller.pd_rider().rider.gains.kh1)},
       {.name = "kh2",
        .type = ParameterType::number,
        .unit = "N m s/rad",
@@ -287,7 +312,8 @@ std::vector<Parameter> make_parameters() {
        .help = "pd_delay: [W]'s gain in the hip torque u_h [N m s/rad, on phi_b'(t - tau2)]; phi_b "
                "= phi1, phi_h = phi2 - phi1. Default: subject A's.",
        .sweepable = true,
-       BIKEOFC_NUMBER(controller.rider.gains.kh2)},
+       .controller_only = ControllerKind::pd_delay,
+       BIKEOFC_NUMBER(controller.pd_rider().rider.gains.kh2)},
       {.name = "kh3",
        .type = ParameterType::number,
        .unit = "N m/rad",
@@ -295,7 +321,8 @@ std::vector<Parameter> make_parameters() {
        .help = "pd_delay: [W]'s gain in the hip torque u_h [N m/rad, on phi_h(t - tau1)]; phi_b = "
                "phi1, phi_h = phi2 - phi1. Default: subject A's.",
        .sweepable = true,
-       BIKEOFC_NUMBER(controller.rider.gains.kh3)},
+       .controller_only = ControllerKind::pd_delay,
+       BIKEOFC_NUMBER(controller.pd_rider().rider.gains.kh3)},
       {.name = "kh4",
        .type = ParameterType::number,
        .unit = "N m s/rad",
@@ -303,7 +330,8 @@ std::vector<Parameter> make_parameters() {
        .help = "pd_delay: [W]'s gain in the hip torque u_h [N m s/rad, on phi_h'(t - tau2)]; phi_b "
                "= phi1, phi_h = phi2 - phi1. Default: subject A's.",
        .sweepable = true,
-       BIKEOFC_NUMBER(controller.rider.gains.kh4)},
+       .controller_only = ControllerKind::pd_delay,
+       BIKEOFC_NUMBER(controller.pd_rider().rider.gains.kh4)},
       {.name = "kb1",
        .type = ParameterType::number,
        .unit = "m^2/s^2",
@@ -311,7 +339,8 @@ std::vector<Parameter> make_parameters() {
        .help = "pd_delay: [W]'s gain in the steering angle delta = (1/v^2) (...) [m^2/s^2, on "
                "phi_b(t - tau3)]; phi_b = phi1, phi_h = phi2 - phi1. Default: subject A's.",
        .sweepable = true,
-       BIKEOFC_NUMBER(controller.rider.gains.kb1)},
+       .controller_only = ControllerKind::pd_delay,
+       BIKEOFC_NUMBER(controller.pd_rider().rider.gains.kb1)},
       {.name = "kb2",
        .type = ParameterType::number,
        .unit = "m^2/s",
@@ -319,7 +348,8 @@ std::vector<Parameter> make_parameters() {
        .help = "pd_delay: [W]'s gain in the steering angle delta = (1/v^2) (...) [m^2/s, on "
                "phi_b'(t - tau4)]; phi_b = phi1, phi_h = phi2 - phi1. Default: subject A's.",
        .sweepable = true,
-       BIKEOFC_NUMBER(controller.rider.gains.kb2)},
+       .controller_only = ControllerKind::pd_delay,
+       BIKEOFC_NUMBER(controller.pd_rider().rider.gains.kb2)},
       {.name = "kb3",
        .type = ParameterType::number,
        .unit = "m^2/s^2",
@@ -327,7 +357,8 @@ std::vector<Parameter> make_parameters() {
        .help = "pd_delay: [W]'s gain in the steering angle delta = (1/v^2) (...) [m^2/s^2, on "
                "phi_h(t - tau3)]; phi_b = phi1, phi_h = phi2 - phi1. Default: subject A's.",
        .sweepable = true,
-       BIKEOFC_NUMBER(controller.rider.gains.kb3)},
+       .controller_only = ControllerKind::pd_delay,
+       BIKEOFC_NUMBER(controller.pd_rider().rider.gains.kb3)},
       {.name = "kb4",
        .type = ParameterType::number,
        .unit = "m^2/s",
@@ -335,7 +366,8 @@ std::vector<Parameter> make_parameters() {
        .help = "pd_delay: [W]'s gain in the steering angle delta = (1/v^2) (...) [m^2/s, on "
                "phi_h'(t - tau4)]; phi_b = phi1, phi_h = phi2 - phi1. Default: subject A's.",
        .sweepable = true,
-       BIKEOFC_NUMBER(controller.rider.gains.kb4)},
+       .controller_only = ControllerKind::pd_delay,
+       BIKEOFC_NUMBER(controller.pd_rider().rider.gains.kb4)},
       {.name = "tau1",
        .type = ParameterType::number,
        .unit = "s",
@@ -344,7 +376,8 @@ std::vector<Parameter> make_parameters() {
                "intervals in trials and in the sampled stability analysis, used as given in the "
                "continuous one; at most 100 intervals. Default: subject A's.",
        .sweepable = true,
-       BIKEOFC_NUMBER(controller.rider.delays.tau1)},
+       .controller_only = ControllerKind::pd_delay,
+       BIKEOFC_NUMBER(controller.pd_rider().rider.delays.tau1)},
       {.name = "tau2",
        .type = ParameterType::number,
        .unit = "s",
@@ -353,7 +386,8 @@ std::vector<Parameter> make_parameters() {
                "intervals in trials and in the sampled stability analysis, used as given in the "
                "continuous one; at most 100 intervals. Default: subject A's.",
        .sweepable = true,
-       BIKEOFC_NUMBER(controller.rider.delays.tau2)},
+       .controller_only = ControllerKind::pd_delay,
+       BIKEOFC_NUMBER(controller.pd_rider().rider.delays.tau2)},
       {.name = "tau3",
        .type = ParameterType::number,
        .unit = "s",
@@ -362,7 +396,8 @@ std::vector<Parameter> make_parameters() {
                "intervals in trials and in the sampled stability analysis, used as given in the "
                "continuous one; at most 100 intervals. Default: subject A's.",
        .sweepable = true,
-       BIKEOFC_NUMBER(controller.rider.delays.tau3)},
+       .controller_only = ControllerKind::pd_delay,
+       BIKEOFC_NUMBER(controller.pd_rider().rider.delays.tau3)},
       {.name = "tau4",
        .type = ParameterType::number,
        .unit = "s",
@@ -371,32 +406,37 @@ std::vector<Parameter> make_parameters() {
                "intervals in trials and in the sampled stability analysis, used as given in the "
                "continuous one; at most 100 intervals. Default: subject A's.",
        .sweepable = true,
-       BIKEOFC_NUMBER(controller.rider.delays.tau4)},
+       .controller_only = ControllerKind::pd_delay,
+       BIKEOFC_NUMBER(controller.pd_rider().rider.delays.tau4)},
       // The OFC cost (MODEL.md section 3).
       {.name = "cost_steer",
        .type = ParameterType::number,
        .range = closed(0, 1e6),
        .help = "Cost weight w_delta of the steering angle in Q.",
        .sweepable = true,
-       BIKEOFC_NUMBER(controller.cost.steer)},
+       .controller_only = ControllerKind::ofc,
+       BIKEOFC_NUMBER(controller.ofc().cost.steer)},
       {.name = "cost_upper_body",
        .type = ParameterType::number,
        .range = closed(0, 1e6),
        .help = "Cost weight w_phi2 of the upper-body lean angle in Q.",
        .sweepable = true,
-       BIKEOFC_NUMBER(controller.cost.upper_body)},
+       .controller_only = ControllerKind::ofc,
+       BIKEOFC_NUMBER(controller.ofc().cost.upper_body)},
       {.name = "effort_steer",
        .type = ParameterType::number,
        .range = open_closed(0, 1e6),
        .help = "Effort weight of the steering torque (R = diag(effort_steer, effort_hip)).",
        .sweepable = true,
-       BIKEOFC_NUMBER(controller.cost.effort_steer)},
+       .controller_only = ControllerKind::ofc,
+       BIKEOFC_NUMBER(controller.ofc().cost.effort_steer)},
       {.name = "effort_hip",
        .type = ParameterType::number,
        .range = open_closed(0, 1e6),
        .help = "Effort weight of the hip torque.",
        .sweepable = true,
-       BIKEOFC_NUMBER(controller.cost.effort_hip)},
+       .controller_only = ControllerKind::ofc,
+       BIKEOFC_NUMBER(controller.ofc().cost.effort_hip)},
       // The trial (MODEL.md sections 4 and 6 item 5).
       {.name = "max_curvature",
        .type = ParameterType::number,
@@ -458,6 +498,19 @@ std::string Range::describe() const {
   }
   text.append(low_open ? "(" : "[").append(shortest(low)).append(", ").append(shortest(high));
   return text.append(high_open ? ")" : "]");
+}
+
+PointSpec Parameter::default_point() const {
+  PointSpec point;
+  if (controller_only) point.controller.set_kind(*controller_only);
+  return point;
+}
+
+std::string Parameter::not_applicable_message(const PointSpec& point) const {
+  std::string text(name);
+  text.append(": applies to controller \"").append(to_string(*controller_only));
+  text.append("\" only, and this point's controller is \"");
+  return text.append(to_string(point.controller.kind())).append("\"");
 }
 
 const std::vector<Parameter>& parameters() {

@@ -1,4 +1,4 @@
-#include "bikeofc/core/plant.hpp"
+#include "plant.hpp"
 
 namespace bikeofc::core {
 

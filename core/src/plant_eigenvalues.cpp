@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "bikeofc/core/linearisation.hpp"
 #include "bikeofc/core/meijaard_benchmark.hpp"
+#include "linearisation.hpp"
 
 namespace bikeofc::core {
 namespace {

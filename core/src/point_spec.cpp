@@ -7,7 +7,6 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
-#include <string_view>
 #include <utility>
 
 #include "bikeofc/core/parameter_registry.hpp"
@@ -32,10 +31,10 @@ int delay_intervals(double delay, double control_interval) {
 
 std::vector<FieldError> validate(const PointSpec& spec) {
   std::vector<FieldError> errors;
-  // Each parameter's own range (parameter_registry.cpp). A shorthand is checked through the
-  // values it sets. The rider's values are checked on an OFC point too (subject A's defaults).
+  // Each parameter's own range (parameter_registry.cpp), for the parameters the point has. A
+  // shorthand is checked through the values it sets.
   for (const Parameter& parameter : parameters()) {
-    if (!parameter.is_numeric() || parameter.shorthand) continue;
+    if (!parameter.is_numeric() || parameter.shorthand || !parameter.applies_to(spec)) continue;
     const double value = parameter.get_number(spec);
     if (!parameter.range.contains(value)) {
       errors.push_back(
@@ -46,9 +45,8 @@ std::vector<FieldError> validate(const PointSpec& spec) {
   // The rules that tie parameters together, all here.
   const ModelSpec& model = spec.model;
   const ControllerSpec& controller = spec.controller;
-  const PdRider& rider = controller.rider;
   const TrialSettings& trial = spec.trial;
-  if (controller.kind == ControllerKind::pd_delay && model.kind != ModelKind::sdp) {
+  if (controller.kind() == ControllerKind::pd_delay && model.kind != ModelKind::sdp) {
     // The SDP's lean equations see the steering angle only (through alpha(delta)); the BDP's
     // also see its rate and acceleration, which an imposed delayed steering angle would turn
     // into a neutral delay equation with impulses at every sample.
@@ -58,18 +56,16 @@ std::vector<FieldError> validate(const PointSpec& spec) {
   }
   // MODEL.md section 5: no more intervals than the delay lines hold.
   if (std::isfinite(trial.dt) && trial.dt > 0 && trial.dt <= 0.1) {
-    const std::pair<const char*, double> delays[] = {{"motor_delay", controller.motor_delay},
-                                                     {"sensory_delay", controller.sensory_delay},
-                                                     {"tau1", rider.delays.tau1},
-                                                     {"tau2", rider.delays.tau2},
-                                                     {"tau3", rider.delays.tau3},
-                                                     {"tau4", rider.delays.tau4}};
+    std::vector<std::pair<const char*, double>> delays;
+    if (controller.kind() == ControllerKind::ofc) {
+      delays = {{"motor_delay", controller.ofc().motor_delay},
+                {"sensory_delay", controller.ofc().sensory_delay}};
+    } else {
+      const PdRiderDelays& tau = controller.pd_rider().rider.delays;
+      delays = {{"tau1", tau.tau1}, {"tau2", tau.tau2}, {"tau3", tau.tau3}, {"tau4", tau.tau4}};
+    }
     for (const auto& [field, delay] : delays) {
       if (!(std::isfinite(delay) && delay >= 0 && delay <= 2.0)) continue;
-      // The rider's delays fill delay lines only when the rider steers (pd_delay); an OFC
-      // point carries subject A's defaults, which must not refuse its dt.
-      if (std::string_view(field).starts_with("tau") && controller.kind != ControllerKind::pd_delay)
-        continue;
       const int intervals = delay_intervals(delay, trial.control_interval());
       if (intervals <= max_delay_intervals) continue;
       std::ostringstream message;

@@ -1,4 +1,4 @@
-#include "bikeofc/core/sdp_model.hpp"
+#include "sdp_model.hpp"
 
 namespace bikeofc::core {
 

@@ -8,11 +8,13 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "bikeofc/core/delay_line.hpp"
-#include "bikeofc/core/integrators.hpp"
+#include "bikeofc/core/check.hpp"
 #include "bikeofc/core/pd_rider.hpp"
-#include "bikeofc/core/plant.hpp"
-#include "bikeofc/core/random_stream.hpp"
+#include "delay_line.hpp"
+#include "integrators.hpp"
+#include "ofc_controller_step.hpp"
+#include "plant.hpp"
+#include "random_stream.hpp"
 
 namespace bikeofc::core {
 namespace {
@@ -85,38 +87,35 @@ class TrialOutcomeRecorder {
 };
 
 template <typename Plant, typename Integrator, typename Trace>
-TrialResult simulate(const PreparedPoint& point, const Plant& plant, Integrator integrator,
-                     const TrialKey& key, Trace& trace) {
+TrialResult simulate_ofc(const PreparedPoint& point, const LqgDesign& d, const Plant& plant,
+                         Integrator integrator, const TrialKey& key, Trace& trace) {
   const TrialSettings& settings = point.spec.trial;
-  const LqgDesign& d = point.design;
   const double h = settings.control_interval();
   const int intervals = static_cast<int>(std::llround(settings.duration / h));
   const NoiseScales noise = noise_scales(point.spec.controller, h);
-  const bool predictor = point.spec.controller.kalman_form == KalmanForm::predictor;
-  NormalStream random(key);
+  NormalStream random(noise_key(key, settings.random_numbers));
 
   // MODEL.md section 5: delays in whole control intervals. A zero delay passes values through
   // as plain copies, so the undelayed loop of section 4 is reproduced bit for bit
   // (tests/core/trial_golden_test.cpp).
-  const ControllerSpec& controller = point.spec.controller;
-  const int motor_delay = delay_intervals(controller.motor_delay, h);
-  const int sensory_delay = delay_intervals(controller.sensory_delay, h);
-  const bool predictive = controller.delay_compensation == DelayCompensation::predictive;
+  const OfcTiming timing = ofc_timing(point.spec.controller.ofc(), h);
 
   State x = State::Zero();
   x(1) = settings.initial_lean;
   State xhat = State::Zero();
-  Input u_prev = Input::Zero();
   // Measurements on their way to the estimator; before t = 0 the sensors report the
   // (noise-free) initial state.
-  DelayLine<State, max_delay_intervals> sensed(sensory_delay, x);
+  DelayLine<State, max_delay_intervals> sensed(timing.sensory, x);
   // Efference copies of the issued commands u_{k-1}, ..., u_{k-d_s-d_m-1}: the plant receives
-  // u_{k-d_m}; the predictive estimator needs all of them. No command before t = 0.
-  DelayLine<Input, 2 * max_delay_intervals + 1> issued(sensory_delay + motor_delay + 1,
+  // u_{k-d_m}; the estimator needs u_{k-1} ([M]'s u_prev) or, predictive, all of them. No
+  // command before t = 0.
+  DelayLine<Input, 2 * max_delay_intervals + 1> issued(timing.sensory + timing.motor + 1,
                                                        Input::Zero());
+  const auto command_ago = [&issued](int age) -> const Input& { return issued.ago(age); };
   TrialOutcomeRecorder outcome(settings);
   trace.record(0.0, x, xhat, Input::Zero(), 0.0, 0.0);
   typename Plant::Cache cache = plant.cache(x);
+  State estimate;
 
   for (int k = 0; k < intervals; ++k) {
     // Sensory input at t: y = C x + sqrt(h Xi) n2, C = I; the estimator gets the one from d_s
@@ -124,32 +123,8 @@ TrialResult simulate(const PreparedPoint& point, const Plant& plant, Integrator 
     State y_now;
     for (int i = 0; i < 6; ++i) y_now(i) = x(i) + noise.sensor * random.next_normal();
     const State y = sensed.step(y_now);
-    // The input the internal model applies in the update (docs/DELAYS-DERIVATION.md):
-    // naive OFC uses the controller's own previous command, [M]'s u_prev. Predictive OFC uses
-    // the command the plant actually received over the interval the update steps across:
-    // u_{k-d_s-d_m} in the predictor form (whose xhat is the one-step prediction of x at
-    // t - d_s + h) and u_{k-d_s-d_m-1} in the current form (xhat estimates x at t - d_s).
-    // With no delay the predictor form would need u_k itself, not yet computed, and
-    // predictive OFC is [M]'s loop unchanged.
-    const int total_delay = sensory_delay + motor_delay;
-    const int horizon = !predictive || total_delay == 0 ? 0
-                        : predictor                     ? total_delay - 1
-                                                        : total_delay;
-    const Input& model_input = predictive && total_delay > 0 ? issued.ago(horizon + 1) : u_prev;
-    if (predictor) {
-      // As [M] prints the update: xhat <- Ah xhat + Bh u_prev + L (y - C xhat).
-      xhat = d.Ah * xhat + d.Bh * model_input + d.kalman_gain * (y - xhat);
-    } else {
-      const State predicted = d.Ah * xhat + d.Bh * model_input;
-      xhat = predicted + d.kalman_gain * (y - predicted);
-    }
-    // Predictive OFC: carry the estimate forward to t + d_m, when the command issued now
-    // reaches the plant, with the commands already applied and those still in flight.
-    State estimate = xhat;
-    for (int age = horizon; age >= 1; --age) estimate = d.Ah * estimate + d.Bh * issued.ago(age);
-    const Input u = -d.lqr_gain * estimate;
-    u_prev = u;
-    const Input applied = motor_delay == 0 ? u : issued.ago(motor_delay);
+    const Input u = ofc_controller_step(d, timing, xhat, y, command_ago, estimate);
+    const Input applied = timing.motor == 0 ? u : issued.ago(timing.motor);
     issued.step(u);
     Input z;
     z(0) = applied(0) + noise.steer * random.next_normal();
@@ -174,17 +149,16 @@ TrialResult simulate(const PreparedPoint& point, const Plant& plant, Integrator 
 // noise-free initial state); the steering angle and hip torque they give, plus motor noise,
 // are held over the interval.
 template <typename Integrator, typename Trace>
-TrialResult simulate_pd_rider(const PreparedPoint& point, const SdpImposedSteerPlant& plant,
-                              Integrator integrator, const TrialKey& key, Trace& trace) {
+TrialResult simulate_pd_rider(const PreparedPoint& point, const PdFeedbackPaths& terms,
+                              const SdpImposedSteerPlant& plant, Integrator integrator,
+                              const TrialKey& key, Trace& trace) {
   const TrialSettings& settings = point.spec.trial;
   const ControllerSpec& controller = point.spec.controller;
   const double h = settings.control_interval();
   const int intervals = static_cast<int>(std::llround(settings.duration / h));
   const NoiseScales noise = noise_scales(controller, h);
-  NormalStream random(key);
+  NormalStream random(noise_key(key, settings.random_numbers));
 
-  const std::array<PdFeedbackTerm, 5> terms =
-      pd_feedback_terms(controller.rider, controller.speed_fraction * point.spec.model.speed);
   std::array<int, 5> ages{};  // age in the history line of each path's measurement: delay + 1
   int longest = 1;
   for (std::size_t i = 0; i < terms.size(); ++i) {
@@ -224,40 +198,65 @@ TrialResult simulate_pd_rider(const PreparedPoint& point, const SdpImposedSteerP
   return outcome.finish();
 }
 
+// The integrator is chosen once per trial; the loop itself is monomorphic.
+template <typename Simulate>
+TrialResult with_integrator(const TrialSettings& settings, const Simulate& simulate) {
+  if (settings.integrator == IntegratorKind::rk4)
+    return simulate(Rk4Integrator(settings.rk4_substeps));
+  return simulate(
+      DormandPrinceIntegrator(settings.relative_tolerance, settings.absolute_tolerance));
+}
+
 template <typename Trace>
 TrialResult dispatch(const PreparedPoint& point, const TrialKey& key, Trace& trace) {
   const TrialSettings& settings = point.spec.trial;
   const ModelSpec& model = point.spec.model;
-  // Plant and integrator are chosen once per trial; the loop itself is monomorphic.
-  auto with_plant = [&](const auto& plant) {
-    if (settings.integrator == IntegratorKind::rk4) {
-      return simulate(point, plant, Rk4Integrator(settings.rk4_substeps), key, trace);
-    }
-    return simulate(
-        point, plant,
-        DormandPrinceIntegrator(settings.relative_tolerance, settings.absolute_tolerance), key,
-        trace);
-  };
-  if (point.spec.controller.kind == ControllerKind::pd_delay) {
-    const SdpImposedSteerPlant plant(model);  // validate() allows the SDP only
-    if (settings.integrator == IntegratorKind::rk4) {
-      return simulate_pd_rider(point, plant, Rk4Integrator(settings.rk4_substeps), key, trace);
-    }
-    return simulate_pd_rider(
-        point, plant,
-        DormandPrinceIntegrator(settings.relative_tolerance, settings.absolute_tolerance), key,
-        trace);
+  // The controller's law chooses the loop, the model the plant (validate() allows the PD
+  // rider on the SDP only).
+  if (const auto* terms = std::get_if<PdFeedbackPaths>(&point.law)) {
+    const SdpImposedSteerPlant plant(model);
+    return with_integrator(settings, [&](auto integrator) {
+      return simulate_pd_rider(point, *terms, plant, integrator, key, trace);
+    });
   }
-  if (model.kind == ModelKind::sdp) return with_plant(SdpPlant(model));
-  return with_plant(BdpPlant(model));
+  const LqgDesign& design = std::get<LqgDesign>(point.law);
+  auto on_plant = [&](const auto& plant) {
+    return with_integrator(settings, [&](auto integrator) {
+      return simulate_ofc(point, design, plant, integrator, key, trace);
+    });
+  };
+  if (model.kind == ModelKind::sdp) return on_plant(SdpPlant(model));
+  return on_plant(BdpPlant(model));
 }
 
 }  // namespace
 
+TrialKey noise_key(const TrialKey& key, RandomNumbers random_numbers) {
+  switch (random_numbers) {
+    case RandomNumbers::independent:
+      return key;
+    case RandomNumbers::common:
+      // No sweep point has this index (point indices are signed 64-bit in the store), so a
+      // common stream never coincides with an independent experiment's.
+      return TrialKey{key.seed, ~std::uint64_t{0}, key.trial};
+  }
+  BIKEOFC_CHECK(false, "an unknown RandomNumbers value");
+  return key;
+}
+
+const LqgDesign& PreparedPoint::design() const {
+  BIKEOFC_CHECK(std::holds_alternative<LqgDesign>(law),
+                "the LQG design of a point whose controller is not ofc");
+  return std::get<LqgDesign>(law);
+}
+
 PreparedPoint prepare_point(const PointSpec& spec) {
   throw_if_invalid(spec);
-  // The PD rider has no internal model; its PreparedPoint carries no design.
-  if (spec.controller.kind == ControllerKind::pd_delay) return PreparedPoint{spec, LqgDesign{}};
+  if (spec.controller.kind() == ControllerKind::pd_delay) {
+    return PreparedPoint{spec,
+                         pd_feedback_terms(spec.controller.pd_rider().rider,
+                                           spec.controller.speed_fraction * spec.model.speed)};
+  }
   return PreparedPoint{spec, design_lqg(spec)};
 }
 

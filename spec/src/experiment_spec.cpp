@@ -221,6 +221,44 @@ void apply_parameter_value(const Parameter& parameter, const json& value, core::
   }
 }
 
+/// The controller's law decides which parameters a point has (core::Parameter::controller_only):
+/// a parameter of one controller, given in parameters or as an axis, is refused when some point
+/// of the experiment has the other controller. Checked once for the experiment, before any
+/// point is resolved.
+template <typename At>
+void check_controller_parameters(const core::PointSpec& base, const std::vector<Parameter>& table,
+                                 const std::vector<const json*>& base_values,
+                                 const std::vector<Axis>& axes, const At& at, Errors& errors) {
+  const Parameter& controller = registry_entry("controller");
+  // The controllers of the experiment's points, and where they come from.
+  std::set<std::string> controllers{std::string(controller.get_choice(base))};
+  std::string source = "the experiment's controller is";
+  if (const json* value = base_values[detail::parameter_index(&controller)]) {
+    controllers = {value->get<std::string>()};
+  }
+  for (const Axis& axis : axes) {
+    if (axis.parameter != &controller) continue;
+    controllers.clear();
+    for (std::int64_t i = 0; i < axis.size(); ++i)
+      controllers.insert(axis.value(i).get<std::string>());
+    source = "the sweep axis controller has";
+  }
+  auto check = [&](const Parameter& parameter, const std::string& pointer) {
+    if (!parameter.controller_only) return;
+    const std::string own = core::to_string(*parameter.controller_only);
+    for (const std::string& other : controllers) {
+      if (other == own) continue;
+      errors.add(pointer, std::string(parameter.name) + ": applies to controller \"" + own +
+                              "\" only, and " + source + " \"" + other + "\"");
+      return;
+    }
+  };
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    if (base_values[i] != nullptr) check(table[i], pointer_child(at("parameters"), table[i].name));
+  }
+  for (const Axis& axis : axes) check(*axis.parameter, axis.pointer);
+}
+
 std::optional<Axis> parse_axis(const Parameter& parameter, const json& spec,
                                const std::string& pointer, const SpecLimits& limits,
                                Errors& errors) {
@@ -544,6 +582,7 @@ std::optional<ExperimentSpec> parse_one(const json& document, const std::string&
                      std::to_string(limits.max_trials_total) + " per experiment");
     }
   }
+  if (sweep_ok) check_controller_parameters(base, table, base_values, axes, at, errors);
   if (errors.size() != errors_before) return std::nullopt;
 
   // The expansion (first axis slowest in a grid; all axes together in a zip), kept as the

@@ -61,12 +61,15 @@ json constants_json(const core::PointSpec& point) {
   if (!bicycle.empty()) bdp["bicycle"] = bicycle;
   if (!sdp.empty()) constants["sdp"] = sdp;
   if (!bdp.empty()) constants["bdp"] = bdp;
-  const auto& cost = point.controller.cost;
-  if (!same_bits(cost.cog_lower, defaults.controller.cost.cog_lower)) {
-    constants["cost_cog_lower"] = cost.cog_lower;
-  }
-  if (!same_bits(cost.cog_upper, defaults.controller.cost.cog_upper)) {
-    constants["cost_cog_upper"] = cost.cog_upper;
+  if (point.controller.kind() == core::ControllerKind::ofc) {
+    const core::CostWeights& cost = point.controller.ofc().cost;
+    const core::CostWeights default_cost;
+    if (!same_bits(cost.cog_lower, default_cost.cog_lower)) {
+      constants["cost_cog_lower"] = cost.cog_lower;
+    }
+    if (!same_bits(cost.cog_upper, default_cost.cog_upper)) {
+      constants["cost_cog_upper"] = cost.cog_upper;
+    }
   }
   return constants;
 }
@@ -149,9 +152,12 @@ void read_constants(const json& constants, core::PointSpec& point, Reader& reade
           return true;
         }
         if (key == "cost_cog_lower" || key == "cost_cog_upper") {
-          if (reader.is_number(value, pointer)) {
-            (key == "cost_cog_lower" ? point.controller.cost.cog_lower
-                                     : point.controller.cost.cog_upper) = value.get<double>();
+          if (point.controller.kind() != core::ControllerKind::ofc) {
+            reader.errors.push_back({pointer, key + ": a constant of the OFC's cost, and this "
+                                                    "point's controller is not \"ofc\""});
+          } else if (reader.is_number(value, pointer)) {
+            core::CostWeights& cost = point.controller.ofc().cost;
+            (key == "cost_cog_lower" ? cost.cog_lower : cost.cog_upper) = value.get<double>();
           }
           return true;
         }
@@ -163,10 +169,10 @@ void read_constants(const json& constants, core::PointSpec& point, Reader& reade
 
 nlohmann::json point_to_json(const core::PointSpec& point) {
   json out = json::object();
-  // Every registry entry but the shorthands (the three noise_* say "noise" exactly, and the
-  // thirteen rider values "subject").
+  // Every registry entry the point has but the shorthands (the three noise_* say "noise"
+  // exactly, and the thirteen rider values "subject").
   for (const Parameter& parameter : core::parameters()) {
-    if (parameter.shorthand) continue;
+    if (parameter.shorthand || !parameter.applies_to(point)) continue;
     json& value = out[std::string(parameter.name)];
     switch (parameter.type) {
       case ParameterType::number:

@@ -37,7 +37,7 @@ std::string with_thousands(std::int64_t value) {
 
 // The JSON Schema of one value of a parameter, with its help, range or choices and default.
 json value_schema(const Parameter& parameter) {
-  const bikeofc::core::PointSpec defaults;
+  const bikeofc::core::PointSpec defaults = parameter.default_point();
   json out;
   out["description"] = parameter.help;
   switch (parameter.type) {

@@ -170,7 +170,8 @@ auto saying_what_failed(const std::string& what, Body&& body) {
 }
 
 // Stores one sweep point (the parameter columns of points_insert_sql(), by the registry's
-// getters: a shorthand's is what the point has in common, NaN, so NULL, when nothing).
+// getters: a shorthand's is what the point has in common, NaN, so NULL, when nothing; a
+// parameter of the other controller's law is NULL).
 void insert_point(Connection& db, const std::string& points_insert, std::int64_t experiment_id,
                   const spec::SweepPoint& point) {
   auto insert = db.cached(points_insert);
@@ -181,6 +182,10 @@ void insert_point(Connection& db, const std::string& points_insert, std::int64_t
   int column = 5;
   for (const core::Parameter& parameter : core::parameters()) {
     if (!parameter.sweepable) continue;
+    if (!parameter.applies_to(point.point)) {
+      insert->bind_null(column++);
+      continue;
+    }
     if (!parameter.is_numeric()) {
       insert->bind(column++, std::string(parameter.get_choice(point.point)));
       continue;
@@ -667,14 +672,21 @@ std::vector<PointSummary> ResultStore::point_summaries(std::int64_t experiment_i
   return summaries;
 }
 
-std::vector<StoredTrial> ResultStore::trials(std::int64_t experiment_id) {
+std::vector<StoredTrial> ResultStore::trials(std::int64_t experiment_id,
+                                             std::optional<std::int64_t> point) {
   std::vector<StoredTrial> rows;
   static const std::string sql = "SELECT experiment_id, point, trial, seed" +
                                  detail::column_names<core::TrialResult>() +
                                  ", worker, run_seconds, core_version, build_flags FROM trials "
-                                 "WHERE experiment_id = ? ORDER BY point, trial";
+                                 "WHERE experiment_id = ?1 AND (?2 IS NULL OR point = ?2) "
+                                 "ORDER BY point, trial";
   auto select = impl_->connection.cached(sql);
   select->bind(1, experiment_id);
+  if (point) {
+    select->bind(2, *point);
+  } else {
+    select->bind_null(2);
+  }
   while (select->step()) {
     StoredTrial t;
     t.experiment_id = select->column_int64(0);

@@ -38,4 +38,23 @@ TEST(PointOptions, AValueOutOfRangeIsBadInputNamingTheOptionAndItsRange) {
       << noise.text;
 }
 
+// A parameter of the other controller's law is refused, not ignored: the PD rider has no
+// learned motor noise, and bikeofc model (the OFC's design) has nothing to show for it.
+TEST(PointOptions, AParameterOfTheOtherControllerIsBadInput) {
+  const Output fraction = bikeofc("stability --controller pd_delay --motor-fraction 2");
+  EXPECT_EQ(fraction.exit_code, 2) << fraction.text;
+  EXPECT_NE(fraction.text.find("--motor-fraction: motor_fraction: applies to controller \"ofc\" "
+                               "only, and this point's controller is \"pd_delay\""),
+            std::string::npos)
+      << fraction.text;
+  const Output gain = bikeofc("trial --kb2 4.5");
+  EXPECT_EQ(gain.exit_code, 2) << gain.text;
+  EXPECT_NE(gain.text.find("--kb2: kb2: applies to controller \"pd_delay\" only"),
+            std::string::npos)
+      << gain.text;
+  const Output model = bikeofc("model --controller pd_delay");
+  EXPECT_EQ(model.exit_code, 2) << model.text;
+  EXPECT_EQ(bikeofc("stability --controller pd_delay --kb2 4.5 --json").exit_code, 0);
+}
+
 }  // namespace

@@ -1,10 +1,10 @@
 // The BDP against the reference values of tests/reference/bdp_parameters.json.
 
-#include "bikeofc/core/bdp_model.hpp"
+#include "bdp_model.hpp"
 
 #include <gtest/gtest.h>
 
-#include "bikeofc/core/plant.hpp"
+#include "plant.hpp"
 #include "test_support.hpp"
 
 namespace bikeofc::core {

@@ -4,11 +4,11 @@
 
 #include <cmath>
 
-#include "bikeofc/core/linearisation.hpp"
 #include "bikeofc/core/lqg_design.hpp"
-#include "bikeofc/core/random_stream.hpp"
-#include "bikeofc/core/sdp_model.hpp"
 #include "bikeofc/core/trial.hpp"
+#include "linearisation.hpp"
+#include "random_stream.hpp"
+#include "sdp_model.hpp"
 #include "test_support.hpp"
 
 namespace bikeofc::core {
@@ -65,7 +65,7 @@ TEST(Conventions, InternalHipTorqueCannotMoveTheCombinedCogAtFirstOrder) {
 
 TEST(Conventions, CurrentKalmanFormIsThePredictorGainWithoutTheTransition) {
   PointSpec predictor, current;
-  current.controller.kalman_form = KalmanForm::current;
+  current.controller.ofc().kalman_form = KalmanForm::current;
   const LqgDesign a = design_lqg(predictor), b = design_lqg(current);
   EXPECT_TRUE(matrices_near(a.kalman_gain, a.Ah * b.kalman_gain, 1e-12, Compare::relative));
   EXPECT_TRUE(matrices_near(a.lqr_gain, b.lqr_gain, 0.0, Compare::absolute));
@@ -93,8 +93,8 @@ TEST(Conventions, WhiteNoiseModelChangesTheSimulatedNoise) {
   run_trial_traced(b, {1, 0, 0}, tb);
   // Same key, same normal variates: the held motor noise z - u of the first interval is
   // sqrt(h c) n in one and sqrt(c / h) n in the other, a ratio of 1 / h.
-  const Eigen::Vector2d noise_paper = ta[1].input + a.design.lqr_gain * ta[1].estimate;
-  const Eigen::Vector2d noise_white = tb[1].input + b.design.lqr_gain * tb[1].estimate;
+  const Eigen::Vector2d noise_paper = ta[1].input + a.design().lqr_gain * ta[1].estimate;
+  const Eigen::Vector2d noise_white = tb[1].input + b.design().lqr_gain * tb[1].estimate;
   const double h = paper.trial.control_interval();
   EXPECT_NEAR(noise_white(0) / noise_paper(0), 1.0 / h, 1e-9 / h);
   EXPECT_NEAR(noise_white(1) / noise_paper(1), 1.0 / h, 1e-9 / h);
@@ -118,7 +118,7 @@ TEST(Conventions, DefaultsAreThoseOfModelSpec) {
   const PointSpec spec;
   EXPECT_EQ(spec.model.joints.damping, DampingConvention::literal);
   EXPECT_EQ(spec.model.hip_torque, HipTorqueForm::internal);
-  EXPECT_EQ(spec.controller.kalman_form, KalmanForm::predictor);
+  EXPECT_EQ(spec.controller.ofc().kalman_form, KalmanForm::predictor);
   EXPECT_EQ(spec.controller.noise_model, NoiseModel::paper);
   EXPECT_EQ(spec.model.slip_angle, SlipAngleForm::linear);
   EXPECT_DOUBLE_EQ(spec.controller.noise.steer, 0.015);

@@ -1,6 +1,6 @@
 // Tests of the DARE solver: the DAREX benchmark collection, a closed form, and input errors.
 
-#include "bikeofc/core/dare.hpp"
+#include "dare.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,18 +1,20 @@
 // Sensorimotor delays (MODEL.md section 5): the delay lines, the delayed trial, the linear
 // stability of the delayed discrete loop, and the characteristic roots of delay equations.
 
-#include "bikeofc/core/delay_stability.hpp"
-
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <numbers>
 
-#include "bikeofc/core/delay_line.hpp"
-#include "bikeofc/core/discretisation.hpp"
-#include "bikeofc/core/linearisation.hpp"
+#include "bikeofc/core/characteristic_roots.hpp"
+#include "bikeofc/core/point_stability.hpp"
 #include "bikeofc/core/trial.hpp"
+#include "delay_line.hpp"
+#include "discretisation.hpp"
+#include "linearisation.hpp"
+#include "ofc_loop_matrix.hpp"
+#include "spectral_radius.hpp"
 
 namespace bikeofc::core {
 namespace {
@@ -42,27 +44,27 @@ TEST(Delays, AreRoundedToTheNearestControlInterval) {
 
 TEST(Delays, OutOfRangeDelaysAreRefusedNamingTheField) {
   PointSpec spec;
-  spec.controller.motor_delay = 2.5;
+  spec.controller.ofc().motor_delay = 2.5;
   std::vector<FieldError> errors = validate(spec);
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_EQ(errors[0].field, "motor_delay");
   EXPECT_EQ(errors[0].message, "motor_delay = 2.5: must be in [0, 2]");
   spec = PointSpec{};
-  spec.controller.sensory_delay = -0.1;
+  spec.controller.ofc().sensory_delay = -0.1;
   ASSERT_EQ(validate(spec).size(), 1u);
   EXPECT_EQ(validate(spec)[0].field, "sensory_delay");
   // More intervals than the delay lines hold: 0.5 s at dt = 0.001 is 250 intervals.
   spec = PointSpec{};
   spec.trial.dt = 0.001;
-  spec.controller.sensory_delay = 0.5;
+  spec.controller.ofc().sensory_delay = 0.5;
   errors = validate(spec);
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_EQ(errors[0].field, "sensory_delay");
   EXPECT_NE(errors[0].message.find("250 control intervals"), std::string::npos)
       << errors[0].message;
   spec = PointSpec{};
-  spec.controller.motor_delay = 2.0;
-  spec.controller.sensory_delay = 2.0;
+  spec.controller.ofc().motor_delay = 2.0;
+  spec.controller.ofc().sensory_delay = 2.0;
   EXPECT_TRUE(validate(spec).empty());
 }
 
@@ -70,10 +72,10 @@ TEST(DelayedTrial, IsDeterministicAndDelaysAndCompensationChangeIt) {
   PointSpec spec;
   spec.trial.duration = 10;
   const TrialResult undelayed = run_trial(prepare_point(spec), {1, 0, 0});
-  spec.controller.motor_delay = 0.06;
-  spec.controller.sensory_delay = 0.04;
+  spec.controller.ofc().motor_delay = 0.06;
+  spec.controller.ofc().sensory_delay = 0.04;
   const PreparedPoint naive = prepare_point(spec);
-  spec.controller.delay_compensation = DelayCompensation::predictive;
+  spec.controller.ofc().delay_compensation = DelayCompensation::predictive;
   const PreparedPoint predictive = prepare_point(spec);
   const TrialResult a = run_trial(naive, {1, 0, 0});
   EXPECT_EQ(a.rms_cog_lean, run_trial(naive, {1, 0, 0}).rms_cog_lean);
@@ -100,7 +102,7 @@ PointSpec point_of(const Case& c) {
   PointSpec spec;
   spec.model.kind = c.model;
   spec.controller.speed_fraction = c.speed_fraction;
-  spec.controller.kalman_form = c.kalman;
+  spec.controller.ofc().kalman_form = c.kalman;
   if (c.model == ModelKind::bdp) spec.controller.noise = NoiseAmplitudes::uniform(0.1944);
   return spec;
 }
@@ -124,7 +126,7 @@ TEST_P(UndelayedLoop, AugmentedMatrixHasTheSpectralRadiusOfTheHandDerivedLoop) {
   const LinearStateSpace plant = linearise(spec.model, spec.model.speed);
   const DiscretisedSystem p = discretise(plant.A, plant.B, Eigen::MatrixXd::Zero(6, 6), h);
   const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(6, 6);
-  const Eigen::MatrixXd F = spec.controller.kalman_form == KalmanForm::predictor
+  const Eigen::MatrixXd F = spec.controller.ofc().kalman_form == KalmanForm::predictor
                                 ? Eigen::MatrixXd(d.Ah - d.Bh * d.lqr_gain - d.kalman_gain)
                                 : Eigen::MatrixXd((I - d.kalman_gain) * (d.Ah - d.Bh * d.lqr_gain));
   const Eigen::MatrixXd G = d.kalman_gain;
@@ -133,7 +135,7 @@ TEST_P(UndelayedLoop, AugmentedMatrixHasTheSpectralRadiusOfTheHandDerivedLoop) {
 
   for (DelayCompensation compensation : {DelayCompensation::naive, DelayCompensation::predictive}) {
     PointSpec s = spec;
-    s.controller.delay_compensation = compensation;
+    s.controller.ofc().delay_compensation = compensation;
     const DelayedLoop loop = delayed_closed_loop(s, d);
     ASSERT_EQ(loop.matrix.rows(), 14);  // x, xhat, u_{k-1}
     EXPECT_NEAR(radius_of(loop.matrix), radius_of(expected), 1e-12) << to_string(compensation);
@@ -145,7 +147,8 @@ TEST_P(UndelayedLoop, AugmentedMatrixHasTheSpectralRadiusOfTheHandDerivedLoop) {
   }
   // With a correct internal model, [M]'s loop and the textbook LQG loop are both stable but
   // have different spectra; this is why the exact matrix above is the one tested.
-  if (GetParam().speed_fraction == 1.0 && spec.controller.kalman_form == KalmanForm::predictor) {
+  if (GetParam().speed_fraction == 1.0 &&
+      spec.controller.ofc().kalman_form == KalmanForm::predictor) {
     Eigen::MatrixXd textbook(12, 12);
     textbook << d.Ah, -d.Bh * d.lqr_gain, d.kalman_gain, d.Ah - d.Bh * d.lqr_gain - d.kalman_gain;
     EXPECT_LT(radius_of(textbook), 1.0);
@@ -164,9 +167,9 @@ INSTANTIATE_TEST_SUITE_P(
 DiscreteStability stability_at(PointSpec spec, DelayCompensation compensation, int motor,
                                int sensory) {
   const double h = spec.trial.control_interval();
-  spec.controller.delay_compensation = compensation;
-  spec.controller.motor_delay = motor * h;
-  spec.controller.sensory_delay = sensory * h;
+  spec.controller.ofc().delay_compensation = compensation;
+  spec.controller.ofc().motor_delay = motor * h;
+  spec.controller.ofc().sensory_delay = sensory * h;
   return discrete_stability(spec);
 }
 
@@ -212,9 +215,9 @@ TEST(DelayedLoop, MatrixIteratesReproduceTheNoiseFreeLinearTrial) {
     for (DelayCompensation compensation :
          {DelayCompensation::naive, DelayCompensation::predictive}) {
       PointSpec spec = point_of({"", ModelKind::bdp, 1.0, form});
-      spec.controller.delay_compensation = compensation;
-      spec.controller.motor_delay = 3 * spec.trial.control_interval();
-      spec.controller.sensory_delay = 2 * spec.trial.control_interval();
+      spec.controller.ofc().delay_compensation = compensation;
+      spec.controller.ofc().motor_delay = 3 * spec.trial.control_interval();
+      spec.controller.ofc().sensory_delay = 2 * spec.trial.control_interval();
       spec.controller.noise = NoiseAmplitudes::uniform(1e-20);
       spec.trial.duration = 2.0;
       spec.trial.integrator = IntegratorKind::rk4;
@@ -223,7 +226,7 @@ TEST(DelayedLoop, MatrixIteratesReproduceTheNoiseFreeLinearTrial) {
       const PreparedPoint point = prepare_point(spec);
       std::vector<TraceSample> trace;
       run_trial_traced(point, {1, 0, 0}, trace);
-      const DelayedLoop loop = delayed_closed_loop(spec, point.design);
+      const DelayedLoop loop = delayed_closed_loop(spec, point.design());
       Eigen::VectorXd s = Eigen::VectorXd::Zero(loop.matrix.rows());
       s(1) = 0.01;
       for (int age = 1; age <= loop.sensory_intervals; ++age) s(12 + 6 * (age - 1) + 1) = 0.01;
@@ -250,8 +253,8 @@ struct Settled {
 };
 Settled long_quiet_trial(PointSpec spec, DelayCompensation compensation, int motor) {
   spec.controller.noise = NoiseAmplitudes::uniform(1e-12);
-  spec.controller.delay_compensation = compensation;
-  spec.controller.motor_delay = motor * spec.trial.control_interval();
+  spec.controller.ofc().delay_compensation = compensation;
+  spec.controller.ofc().motor_delay = motor * spec.trial.control_interval();
   spec.trial.duration = 200;
   spec.trial.integrator = IntegratorKind::rk4;
   spec.trial.rk4_substeps = 4;

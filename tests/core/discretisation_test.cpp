@@ -1,7 +1,7 @@
 // Tests of the zero-order-hold discretisation: against independent quadrature, closed forms,
 // and input errors.
 
-#include "bikeofc/core/discretisation.hpp"
+#include "discretisation.hpp"
 
 #include <gtest/gtest.h>
 

@@ -8,8 +8,8 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
-#include "bikeofc/core/dare.hpp"
-#include "bikeofc/core/linearisation.hpp"
+#include "dare.hpp"
+#include "linearisation.hpp"
 #include "test_support.hpp"
 
 namespace bikeofc::core {
@@ -64,8 +64,8 @@ INSTANTIATE_TEST_SUITE_P(SpeedFractions, LqgAcrossSpeeds,
 TEST(LqgDesign, KalmanGainDependsOnlyOnTheRatioOfLearnedCovariances) {
   PointSpec sensor = point(ModelKind::sdp, 1.0, 0.035);
   PointSpec motor = sensor;
-  sensor.controller.sensor_fraction = 4.0;
-  motor.controller.motor_fraction = 0.25;
+  sensor.controller.ofc().sensor_fraction = 4.0;
+  motor.controller.ofc().motor_fraction = 0.25;
   const LqgDesign a = design_lqg(sensor), b = design_lqg(motor);
   EXPECT_TRUE(matrices_near(a.kalman_gain, b.kalman_gain, 1e-10, Compare::relative));
   EXPECT_FALSE(matrices_near(a.kalman_gain,

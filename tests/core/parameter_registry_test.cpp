@@ -11,7 +11,7 @@
 #include <stdexcept>
 
 #include "bikeofc/core/check.hpp"
-#include "bikeofc/core/enum_names.hpp"
+#include "enum_names.hpp"
 
 namespace bikeofc::core {
 namespace {
@@ -43,19 +43,44 @@ TEST(ParameterRegistry, EachEntryHasTheAccessorsOfItsType) {
 }
 
 TEST(ParameterRegistry, DefaultsArePointSpecsAndInsideTheirRanges) {
-  const PointSpec defaults;
-  EXPECT_TRUE(validate(defaults).empty());
   for (const Parameter& parameter : parameters()) {
+    const PointSpec defaults = parameter.default_point();
+    EXPECT_TRUE(validate(defaults).empty()) << parameter.name;
     if (!parameter.is_numeric()) continue;
     EXPECT_TRUE(parameter.range.contains(parameter.get_number(defaults))) << parameter.name;
   }
+}
+
+// A law's parameters exist only on points of its controller: the accessors of the other
+// law's are a broken invariant, not a silent default.
+TEST(ParameterRegistry, ALawsParametersBelongToItsControllerOnly) {
+  const Parameter* fraction = find_parameter("motor_fraction");
+  const Parameter* gain = find_parameter("kb2");
+  ASSERT_TRUE(fraction && gain);
+  EXPECT_EQ(fraction->controller_only, ControllerKind::ofc);
+  EXPECT_EQ(gain->controller_only, ControllerKind::pd_delay);
+  EXPECT_FALSE(find_parameter("speed_fraction")->controller_only.has_value());
+  PointSpec rider;
+  find_parameter("controller")->set_choice(rider, "pd_delay");
+  EXPECT_FALSE(fraction->applies_to(rider));
+  EXPECT_TRUE(gain->applies_to(rider));
+  EXPECT_THROW(fraction->get_number(rider), InternalError);
+  EXPECT_EQ(fraction->not_applicable_message(rider),
+            "motor_fraction: applies to controller \"ofc\" only, and this point's controller is "
+            "\"pd_delay\"");
+  // Switching the controller gives the other law its defaults.
+  gain->set_number(rider, 7.0);
+  find_parameter("controller")->set_choice(rider, "ofc");
+  EXPECT_EQ(fraction->get_number(rider), 1.0);
+  find_parameter("controller")->set_choice(rider, "pd_delay");
+  EXPECT_EQ(gain->get_number(rider), wang_yi_liu_subject(RiderSubject::A).gains.kb2);
 }
 
 TEST(ParameterRegistry, EveryChoiceSetsWhatItsGetterReadsBack) {
   for (const Parameter& parameter : parameters()) {
     if (parameter.is_numeric()) continue;
     for (std::string_view choice : parameter.choices) {
-      PointSpec point;
+      PointSpec point = parameter.default_point();
       if (choice == "custom") continue;  // subject: keeps the values, whatever they are
       parameter.set_choice(point, choice);
       EXPECT_EQ(parameter.get_choice(point), choice) << parameter.name;
@@ -66,7 +91,7 @@ TEST(ParameterRegistry, EveryChoiceSetsWhatItsGetterReadsBack) {
 TEST(ParameterRegistry, EveryNumberSetsWhatItsGetterReadsBack) {
   for (const Parameter& parameter : parameters()) {
     if (!parameter.is_numeric()) continue;
-    PointSpec point;
+    PointSpec point = parameter.default_point();
     const double value = parameter.range.low_open || parameter.type == ParameterType::integer
                              ? std::floor(parameter.range.high)
                              : parameter.range.low;
@@ -80,7 +105,7 @@ TEST(ParameterRegistry, ValidateReportsAValueOutsideItsRangeByTheParametersName)
   for (const Parameter& parameter : parameters()) {
     if (!parameter.is_numeric() || parameter.shorthand) continue;
     const auto errors_at = [&](double value) {
-      PointSpec point;
+      PointSpec point = parameter.default_point();
       parameter.set_number(point, value);
       std::set<std::string> fields;
       for (const FieldError& error : validate(point)) fields.insert(error.field);

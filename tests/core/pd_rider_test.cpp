@@ -8,7 +8,8 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
-#include "bikeofc/core/delay_stability.hpp"
+#include "bikeofc/core/pd_rider_linearisation.hpp"
+#include "bikeofc/core/point_stability.hpp"
 #include "bikeofc/core/trial.hpp"
 #include "test_support.hpp"
 
@@ -18,8 +19,8 @@ namespace {
 PointSpec rider_point(RiderSubject subject = RiderSubject::A) {
   PointSpec spec;
   spec.model.speed = 2.0;  // [W]'s riders rode at 1.7 to 2.3 m/s
-  spec.controller.kind = ControllerKind::pd_delay;
-  spec.controller.rider = wang_yi_liu_subject(subject);
+  spec.controller.set_kind(ControllerKind::pd_delay);
+  spec.controller.pd_rider().rider = wang_yi_liu_subject(subject);
   return spec;
 }
 
@@ -90,8 +91,8 @@ TEST(PdRider, NeedsTheSdpAndNamesTheFieldOfABadGainOrDelay) {
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_EQ(errors[0].field, "controller");
   spec = rider_point();
-  spec.controller.rider.delays.tau3 = 2.5;
-  spec.controller.rider.gains.kb2 = std::nan("");
+  spec.controller.pd_rider().rider.delays.tau3 = 2.5;
+  spec.controller.pd_rider().rider.gains.kb2 = std::nan("");
   errors = validate(spec);
   ASSERT_EQ(errors.size(), 2u);
   EXPECT_EQ(errors[0].field, "kb2");
@@ -105,8 +106,8 @@ TEST(PdRider, NeedsTheSdpAndNamesTheFieldOfABadGainOrDelay) {
 // that every h here holds them exactly.
 TEST(PdRider, SampledLoopTendsToTheContinuousLoopAsTheIntervalShrinks) {
   PointSpec spec = rider_point();
-  spec.controller.rider.gains.kb2 = 5.0;  // inside the stable region of our SDP
-  spec.controller.rider.delays = {0.16, 0.06, 0.2, 0.16};
+  spec.controller.pd_rider().rider.gains.kb2 = 5.0;  // inside the stable region of our SDP
+  spec.controller.pd_rider().rider.delays = {0.16, 0.06, 0.2, 0.16};
   const CharacteristicRoots continuous = pd_rider_continuous_stability(spec);
   EXPECT_LT(continuous.residual, 1e-12);
   ASSERT_TRUE(continuous.stable);
@@ -129,7 +130,7 @@ TEST(PdRider, SampledLoopTendsToTheContinuousLoopAsTheIntervalShrinks) {
 // loop's rightmost root is then the unstable root of the 4x4 lean dynamics alone.
 TEST(PdRider, UndelayedContinuousLoopIsItsOdeEigenvalues) {
   PointSpec spec = rider_point();
-  spec.controller.rider.delays = {0.0, 0.0, 0.0, 0.0};
+  spec.controller.pd_rider().rider.delays = {0.0, 0.0, 0.0, 0.0};
   const PdRiderLinearModel model = pd_rider_linear_model(spec);
   Eigen::Matrix4d closed = model.A;
   for (const auto& gain : model.gains) closed += model.B * gain;
@@ -142,7 +143,7 @@ TEST(PdRider, UndelayedContinuousLoopIsItsOdeEigenvalues) {
 // this ties the loop matrix to the trial code (timing of the delays, imposed steering).
 TEST(PdRider, LoopMatrixIteratesReproduceTheNoiseFreeTrial) {
   PointSpec spec = rider_point(RiderSubject::D);
-  spec.controller.rider.gains.kb2 = 5.0;
+  spec.controller.pd_rider().rider.gains.kb2 = 5.0;
   spec.controller.noise = NoiseAmplitudes::uniform(1e-20);
   spec.trial.duration = 3.0;
   spec.trial.integrator = IntegratorKind::rk4;
@@ -186,7 +187,7 @@ TEST(PdRider, LinearStabilityAgreesWithLongNoiseFreeTrialsAcrossTheBoundary) {
   spec.trial.dt = 0.005;
   auto radius = [&](double kb2) {
     PointSpec at = spec;
-    at.controller.rider.gains.kb2 = kb2;
+    at.controller.pd_rider().rider.gains.kb2 = kb2;
     return discrete_stability(at).spectral_radius;
   };
   // The published kb2 = 1.24 is unstable on our SDP; 5 is stable: bisect between them.
@@ -199,7 +200,7 @@ TEST(PdRider, LinearStabilityAgreesWithLongNoiseFreeTrialsAcrossTheBoundary) {
   }
   auto quiet_trial = [&](double kb2) {
     PointSpec at = spec;
-    at.controller.rider.gains.kb2 = kb2;
+    at.controller.pd_rider().rider.gains.kb2 = kb2;
     at.controller.noise = NoiseAmplitudes::uniform(1e-12);
     at.trial.duration = 200;
     at.trial.integrator = IntegratorKind::rk4;

@@ -1,13 +1,13 @@
 // The nonlinear SDP checked against analytic identities (MODEL.md section 1).
 
-#include "bikeofc/core/sdp_model.hpp"
+#include "sdp_model.hpp"
 
 #include <gtest/gtest.h>
 
 #include <unsupported/Eigen/AutoDiff>
 
-#include "bikeofc/core/integrators.hpp"
-#include "bikeofc/core/linearisation.hpp"
+#include "integrators.hpp"
+#include "linearisation.hpp"
 #include "test_support.hpp"
 
 namespace bikeofc::core {

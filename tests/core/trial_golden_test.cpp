@@ -163,7 +163,7 @@ class TrialGolden : public ::testing::TestWithParam<DelayCompensation> {};
 TEST_P(TrialGolden, ZeroDelayReproducesTheUndelayedTrialBitForBit) {
   for (int which = sdp_dopri5; which <= bdp_rk4; ++which) {
     PointSpec spec = golden_point(which);
-    spec.controller.delay_compensation = GetParam();
+    spec.controller.ofc().delay_compensation = GetParam();
     const PreparedPoint point = prepare_point(spec);
     for (const GoldenTrial& golden : golden_trials) {
       if (golden.point != which) continue;
@@ -175,7 +175,7 @@ TEST_P(TrialGolden, ZeroDelayReproducesTheUndelayedTrialBitForBit) {
 
 TEST_P(TrialGolden, TracedZeroDelayTrialIsAlsoBitIdentical) {
   PointSpec spec = golden_point(sdp_skidding);
-  spec.controller.delay_compensation = GetParam();
+  spec.controller.ofc().delay_compensation = GetParam();
   std::vector<TraceSample> trace;
   const GoldenTrial& golden = golden_trials[9];
   ASSERT_EQ(golden.point, sdp_skidding);

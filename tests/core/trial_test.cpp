@@ -8,7 +8,7 @@
 #include <cstring>
 #include <thread>
 
-#include "bikeofc/core/random_stream.hpp"
+#include "random_stream.hpp"
 
 namespace bikeofc::core {
 namespace {
@@ -105,8 +105,8 @@ TEST(Trial, DefaultRk4StepMatchesAFineRk4) {
 TEST(Trial, SensorFractionFEqualsMotorFractionOneOverF) {
   for (const double f : {0.1, 0.3162, 3.0, 10.0}) {
     PointSpec sensor = sdp_point(1.0, 0.035), motor = sensor;
-    sensor.controller.sensor_fraction = f;
-    motor.controller.motor_fraction = 1.0 / f;
+    sensor.controller.ofc().sensor_fraction = f;
+    motor.controller.ofc().motor_fraction = 1.0 / f;
     const PreparedPoint a = prepare_point(sensor), b = prepare_point(motor);
     for (std::uint64_t i = 0; i < 10; ++i) {
       const TrialResult ra = run_trial(a, {1, 0, i}), rb = run_trial(b, {1, 0, i});
@@ -173,7 +173,7 @@ TEST(Trial, InvalidSpecIsRefusedNamingTheField) {
         << error.what();
   }
   spec = PointSpec{};
-  spec.controller.motor_delay = 2.5;  // delays are allowed in [0, 2] s (MODEL.md section 5)
+  spec.controller.ofc().motor_delay = 2.5;  // delays are allowed in [0, 2] s (MODEL.md section 5)
   EXPECT_THROW(prepare_point(spec), std::invalid_argument);
 }
 

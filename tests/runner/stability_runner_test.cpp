@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "bikeofc/core/delay_stability.hpp"
+#include "bikeofc/core/point_stability.hpp"
 #include "bikeofc/spec/experiment_spec.hpp"
 #include "bikeofc/storage/result_store.hpp"
 #include "runner_harness.hpp"

@@ -234,9 +234,10 @@ TEST(ExperimentSpec, DelaysAndTheirCompensationAreAcceptedAndApplied) {
       with(minimal(), {{"parameters", {{"motor_delay", 0.1}, {"delay_compensation", "predictive"}}},
                        {"sweep", {{"sensory_delay", {0, 0.05}}}}}));
   ASSERT_EQ(spec.point_count(), 2);
-  EXPECT_EQ(spec.point(1).point.controller.motor_delay, 0.1);
-  EXPECT_EQ(spec.point(1).point.controller.sensory_delay, 0.05);
-  EXPECT_EQ(spec.point(1).point.controller.delay_compensation, core::DelayCompensation::predictive);
+  EXPECT_EQ(spec.point(1).point.controller.ofc().motor_delay, 0.1);
+  EXPECT_EQ(spec.point(1).point.controller.ofc().sensory_delay, 0.05);
+  EXPECT_EQ(spec.point(1).point.controller.ofc().delay_compensation,
+            core::DelayCompensation::predictive);
   EXPECT_EQ(spec.point(1).values, json({{"sensory_delay", 0.05}}));
 }
 
@@ -259,7 +260,7 @@ TEST(ExperimentSpec, UnknownDelayCompensationListsTheChoices) {
 TEST(ExperimentSpec, ZeroDelaysAreAcceptedAndStored) {
   const auto spec = parse_experiment(with(
       minimal(), {{"parameters", {{"motor_delay", 0}}}, {"sweep", {{"sensory_delay", {0.0}}}}}));
-  EXPECT_EQ(spec.point(0).point.controller.motor_delay, 0.0);
+  EXPECT_EQ(spec.point(0).point.controller.ofc().motor_delay, 0.0);
   EXPECT_EQ(spec.point(0).values, json({{"sensory_delay", 0.0}}));
 }
 

@@ -37,14 +37,14 @@ TEST(PdRiderSpec, SubjectSetsEveryGainAndDelayAndExplicitValuesOverrideIt) {
   const core::PdRider c = core::wang_yi_liu_subject(core::RiderSubject::C);
   for (std::int64_t index = 0; index < spec.point_count(); ++index) {
     const SweepPoint point = spec.point(index);
-    const core::PdRider& rider = point.point.controller.rider;
-    EXPECT_EQ(point.point.controller.kind, core::ControllerKind::pd_delay);
+    const core::PdRider& rider = point.point.controller.pd_rider().rider;
+    EXPECT_EQ(point.point.controller.kind(), core::ControllerKind::pd_delay);
     EXPECT_EQ(rider.gains.kb1, c.gains.kb1);
     EXPECT_EQ(rider.gains.kh3, c.gains.kh3);
     EXPECT_EQ(rider.delays.tau3, c.delays.tau3);
   }
-  EXPECT_EQ(spec.point(0).point.controller.rider.gains.kb2, 1.0);
-  EXPECT_EQ(spec.point(1).point.controller.rider.gains.kb2, 5.0);
+  EXPECT_EQ(spec.point(0).point.controller.pd_rider().rider.gains.kb2, 1.0);
+  EXPECT_EQ(spec.point(1).point.controller.pd_rider().rider.gains.kb2, 5.0);
 }
 
 TEST(PdRiderSpec, SubjectsCanBeASweepAxisAndTheRiderRoundTripsThroughPointJson) {
@@ -55,11 +55,12 @@ TEST(PdRiderSpec, SubjectsCanBeASweepAxisAndTheRiderRoundTripsThroughPointJson) 
   ASSERT_EQ(spec.point_count(), 5);
   for (std::size_t i = 0; i < 5; ++i) {
     const core::PointSpec point = spec.point(i).point;
-    EXPECT_EQ(core::matching_subject(point.controller.rider), core::rider_subjects[i]);
+    EXPECT_EQ(core::matching_subject(point.controller.pd_rider().rider), core::rider_subjects[i]);
     const core::PointSpec back = point_from_json(point_to_json(point));
-    EXPECT_EQ(core::matching_subject(back.controller.rider), core::rider_subjects[i]);
-    EXPECT_EQ(back.controller.kind, core::ControllerKind::pd_delay);
-    EXPECT_EQ(back.controller.rider.gains.kb4, point.controller.rider.gains.kb4);
+    EXPECT_EQ(core::matching_subject(back.controller.pd_rider().rider), core::rider_subjects[i]);
+    EXPECT_EQ(back.controller.kind(), core::ControllerKind::pd_delay);
+    EXPECT_EQ(back.controller.pd_rider().rider.gains.kb4,
+              point.controller.pd_rider().rider.gains.kb4);
   }
 }
 

@@ -30,7 +30,9 @@ void expect_same_bits(const core::PointSpec& a, const core::PointSpec& b) {
   EXPECT_EQ(bits(a.trial.duration), bits(b.trial.duration));
   EXPECT_EQ(bits(a.model.sdp.wheelbase), bits(b.model.sdp.wheelbase));
   EXPECT_EQ(bits(a.model.bdp.bicycle.lambda), bits(b.model.bdp.bicycle.lambda));
-  EXPECT_EQ(bits(a.controller.cost.cog_lower), bits(b.controller.cost.cog_lower));
+  ASSERT_EQ(a.controller.kind(), b.controller.kind());
+  if (a.controller.kind() == core::ControllerKind::ofc)
+    EXPECT_EQ(bits(a.controller.ofc().cost.cog_lower), bits(b.controller.ofc().cost.cog_lower));
 }
 
 TEST(PointJson, DefaultPointRoundTripsBitForBit) {
@@ -40,45 +42,75 @@ TEST(PointJson, DefaultPointRoundTripsBitForBit) {
 }
 
 // Every value of the registry (each point parameter and top-level field) survives the trip,
-// each set alone to a value other than its default, and all of them at once.
+// each set alone to a value other than its default, and all of them at once, for a point of
+// each controller (with the parameters its law has).
 TEST(PointJson, EveryRegistryParameterRoundTripsBitForBit) {
-  core::PointSpec all;
-  all.controller.kind =
-      core::ControllerKind::pd_delay;  // so that no rule between fields refuses the rider's values
-  for (const core::Parameter& parameter : core::parameters()) {
-    if (parameter.shorthand) continue;
-    core::PointSpec point = all;
-    if (!parameter.is_numeric()) {
-      for (auto choice : parameter.choices) {
-        if (choice != parameter.get_choice(point) &&
-            !(parameter.name == "model" && choice == "bdp")) {
-          parameter.set_choice(point, choice);
-          break;
+  for (const core::ControllerKind controller :
+       {core::ControllerKind::ofc, core::ControllerKind::pd_delay}) {
+    core::PointSpec all;
+    all.controller.set_kind(controller);
+    for (const core::Parameter& parameter : core::parameters()) {
+      if (parameter.shorthand || parameter.name == "controller" || !parameter.applies_to(all))
+        continue;
+      core::PointSpec point = all;
+      if (!parameter.is_numeric()) {
+        for (auto choice : parameter.choices) {
+          if (choice != parameter.get_choice(point) &&
+              !(parameter.name == "model" && choice == "bdp")) {
+            parameter.set_choice(point, choice);
+            break;
+          }
+        }
+      } else {
+        const core::Range& range = parameter.range;
+        const double value =
+            parameter.type == core::ParameterType::integer
+                ? range.low + 1
+                : range.low +
+                      (std::min(range.high, 2.0 * std::fabs(range.low) + 1.0) - range.low) / 3.0;
+        parameter.set_number(point, value);
+      }
+      ASSERT_TRUE(core::validate(point).empty()) << parameter.name;
+      const core::PointSpec back = point_from_json(point_to_json(point));
+      for (const core::Parameter& each : core::parameters()) {
+        ASSERT_EQ(each.applies_to(back), each.applies_to(point)) << each.name;
+        if (!each.applies_to(point)) continue;
+        if (each.is_numeric()) {
+          EXPECT_EQ(bits(each.get_number(back)), bits(each.get_number(point)))
+              << parameter.name << ": " << each.name;
+        } else {
+          EXPECT_EQ(each.get_choice(back), each.get_choice(point))
+              << parameter.name << ": " << each.name;
         }
       }
-    } else {
-      const core::Range& range = parameter.range;
-      const double value =
-          parameter.type == core::ParameterType::integer
-              ? range.low + 1
-              : range.low +
-                    (std::min(range.high, 2.0 * std::fabs(range.low) + 1.0) - range.low) / 3.0;
-      parameter.set_number(point, value);
+      all = point;
     }
-    ASSERT_TRUE(core::validate(point).empty()) << parameter.name;
-    const core::PointSpec back = point_from_json(point_to_json(point));
-    for (const core::Parameter& each : core::parameters()) {
-      if (each.is_numeric()) {
-        EXPECT_EQ(bits(each.get_number(back)), bits(each.get_number(point)))
-            << parameter.name << ": " << each.name;
-      } else {
-        EXPECT_EQ(each.get_choice(back), each.get_choice(point))
-            << parameter.name << ": " << each.name;
-      }
-    }
-    all = point;
+    expect_same_bits(point_from_json(point_to_json(all)), all);
   }
-  expect_same_bits(point_from_json(point_to_json(all)), all);
+}
+
+// A point carries exactly the parameters of its controller's law: the PD rider's point JSON
+// has no learned-noise fraction, and an OFC parameter in a PD rider's point is refused by name.
+TEST(PointJson, APointCarriesOnlyItsControllersParameters) {
+  core::PointSpec rider;
+  rider.controller.set_kind(core::ControllerKind::pd_delay);
+  const json encoded = point_to_json(rider);
+  EXPECT_TRUE(encoded.contains("kb2"));
+  EXPECT_FALSE(encoded.contains("motor_fraction"));
+  EXPECT_FALSE(encoded.contains("delay_compensation"));
+  EXPECT_FALSE(point_to_json(core::PointSpec{}).contains("kb2"));
+  json wrong = encoded;
+  wrong["motor_fraction"] = 2.0;
+  try {
+    point_from_json(wrong);
+    FAIL() << "an OFC parameter in a PD rider's point was accepted";
+  } catch (const SpecInvalid& invalid) {
+    ASSERT_EQ(invalid.errors().size(), 1u);
+    EXPECT_EQ(invalid.errors()[0].pointer, "/motor_fraction");
+    EXPECT_NE(invalid.errors()[0].message.find("applies to controller \"ofc\" only"),
+              std::string::npos)
+        << invalid.errors()[0].message;
+  }
 }
 
 TEST(PointJson, AwkwardDoublesRoundTripBitForBit) {
@@ -87,21 +119,21 @@ TEST(PointJson, AwkwardDoublesRoundTripBitForBit) {
   point.controller.noise.steer = 1.0 / 3.0;
   point.controller.noise.hip = std::nextafter(0.015, 1.0);
   point.controller.noise.sensor = 2.0 / 3.0;
-  point.controller.motor_fraction = 1e-300;
-  point.controller.sensor_fraction = 999.9999999999999;
+  point.controller.ofc().motor_fraction = 1e-300;
+  point.controller.ofc().sensor_fraction = 999.9999999999999;
   point.model.speed = 4.3 * (1.0 + 1e-16);
   point.model.gravity = std::nextafter(9.81, 0.0);
   point.model.joints.time_constant = 0.33 * 3.0 / 3.0;
   point.trial.dt = 0.01 / 3.0;
   point.trial.duration = 0.1 * 3.0;
   point.trial.max_curvature = 0.3969 + 1e-17;
-  point.controller.cost.steer = 0.0;
-  point.controller.cost.upper_body = -0.0;  // the sign of zero survives too
+  point.controller.ofc().cost.steer = 0.0;
+  point.controller.ofc().cost.upper_body = -0.0;  // the sign of zero survives too
   const core::PointSpec back = point_from_json(point_to_json(point));
   expect_same_bits(back, point);
   EXPECT_EQ(bits(back.controller.speed_fraction), bits(0.1 + 0.2));
   EXPECT_EQ(bits(back.controller.noise.steer), bits(1.0 / 3.0));
-  EXPECT_EQ(bits(back.controller.cost.upper_body), bits(-0.0));
+  EXPECT_EQ(bits(back.controller.ofc().cost.upper_body), bits(-0.0));
   // Through text, as it travels: the same.
   expect_same_bits(point_from_json(json::parse(point_to_json(point).dump())), point);
 }
@@ -112,7 +144,7 @@ TEST(PointJson, EnumsAndIntegersRoundTrip) {
   point.model.joints.damping = core::DampingConvention::critical;
   point.model.hip_torque = core::HipTorqueForm::upper_body;
   point.model.slip_angle = core::SlipAngleForm::exact;
-  point.controller.kalman_form = core::KalmanForm::current;
+  point.controller.ofc().kalman_form = core::KalmanForm::current;
   point.controller.noise_model = core::NoiseModel::white;
   point.trial.integrator = core::IntegratorKind::rk4;
   point.trial.rk4_substeps = 7;
@@ -121,7 +153,7 @@ TEST(PointJson, EnumsAndIntegersRoundTrip) {
   EXPECT_EQ(back.model.joints.damping, core::DampingConvention::critical);
   EXPECT_EQ(back.model.hip_torque, core::HipTorqueForm::upper_body);
   EXPECT_EQ(back.model.slip_angle, core::SlipAngleForm::exact);
-  EXPECT_EQ(back.controller.kalman_form, core::KalmanForm::current);
+  EXPECT_EQ(back.controller.ofc().kalman_form, core::KalmanForm::current);
   EXPECT_EQ(back.controller.noise_model, core::NoiseModel::white);
   EXPECT_EQ(back.trial.integrator, core::IntegratorKind::rk4);
   EXPECT_EQ(back.trial.rk4_substeps, 7);
@@ -132,7 +164,7 @@ TEST(PointJson, ConstantsNoSpecSetsRoundTripWhenChanged) {
   point.model.sdp.wheelbase = 1.0 / 7.0;
   point.model.bdp.bicycle.lambda = 0.1 + 0.2;
   point.model.bdp.upper_mass = 50.5;
-  point.controller.cost.cog_lower = 0.8;
+  point.controller.ofc().cost.cog_lower = 0.8;
   const json encoded = point_to_json(point);
   ASSERT_TRUE(encoded.contains("constants"));
   expect_same_bits(point_from_json(encoded), point);
@@ -178,13 +210,13 @@ TEST(PointJson, WrongTypeAndOutOfRangeAreRefused) {
 
 TEST(PointJson, DelaysTravelWithThePointAndAreRangeCheckedAsInASpec) {
   core::PointSpec delayed;
-  delayed.controller.motor_delay = 0.1;
-  delayed.controller.sensory_delay = 0.04;
-  delayed.controller.delay_compensation = core::DelayCompensation::predictive;
+  delayed.controller.ofc().motor_delay = 0.1;
+  delayed.controller.ofc().sensory_delay = 0.04;
+  delayed.controller.ofc().delay_compensation = core::DelayCompensation::predictive;
   const core::PointSpec decoded = point_from_json(point_to_json(delayed));
-  EXPECT_EQ(decoded.controller.motor_delay, 0.1);
-  EXPECT_EQ(decoded.controller.sensory_delay, 0.04);
-  EXPECT_EQ(decoded.controller.delay_compensation, core::DelayCompensation::predictive);
+  EXPECT_EQ(decoded.controller.ofc().motor_delay, 0.1);
+  EXPECT_EQ(decoded.controller.ofc().sensory_delay, 0.04);
+  EXPECT_EQ(decoded.controller.ofc().delay_compensation, core::DelayCompensation::predictive);
   json encoded = point_to_json(core::PointSpec{});
   encoded["motor_delay"] = 2.5;
   EXPECT_THROW(point_from_json(encoded), SpecInvalid);

@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include "bikeofc/core/parameter_registry.hpp"
 #include "bikeofc/spec/experiment_spec.hpp"
 
 namespace bikeofc::spec {
@@ -101,8 +102,13 @@ TEST(ExperimentSchema, EveryFieldHasADescription) {
   }
 }
 
+// A one-parameter experiment; a parameter of one controller's law comes with that controller.
 json with_parameter(const std::string& name, const json& value) {
-  return {{"name", "x"}, {"model", "sdp"}, {"trials", 1}, {"parameters", {{name, value}}}};
+  json parameters = {{name, value}};
+  const core::Parameter* parameter = core::find_parameter(name);
+  if (parameter != nullptr && parameter->controller_only && name != "controller")
+    parameters["controller"] = core::to_string(*parameter->controller_only);
+  return {{"name", "x"}, {"model", "sdp"}, {"trials", 1}, {"parameters", parameters}};
 }
 bool accepted(const json& document) {
   try {

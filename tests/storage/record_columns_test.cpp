@@ -13,7 +13,7 @@
 #include <string>
 #include <type_traits>
 
-#include "bikeofc/core/delay_stability.hpp"
+#include "bikeofc/core/point_stability.hpp"
 #include "bikeofc/core/trial_result.hpp"
 #include "bikeofc/storage/result_store.hpp"
 #include "storage_test_support.hpp"

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "bikeofc/core/build_info.hpp"
-#include "bikeofc/core/delay_stability.hpp"
+#include "bikeofc/core/point_stability.hpp"
 #include "bikeofc/core/trial.hpp"
 #include "bikeofc/protocol/endpoints.hpp"
 #include "bikeofc/protocol/process_identity.hpp"

@@ -2,6 +2,8 @@
 // The computational system of [M] (MODEL.md section 3): noise, what the controller has
 // learned about it, its internal model's speed, and its cost.
 
+#include <variant>
+
 #include "bikeofc/core/pd_rider.hpp"
 
 namespace bikeofc::core {
@@ -41,27 +43,48 @@ struct CostWeights {
   double effort_hip = 1.0;
 };
 
-struct ControllerSpec {
-  ControllerKind kind = ControllerKind::ofc;
-  NoiseAmplitudes noise;
+/// [M]'s stochastic optimal feedback control: what it learned about the noise, its cost, and
+/// how it treats the sensorimotor delays (MODEL.md sections 3-5).
+struct OfcController {
   double motor_fraction = 1.0;   // f of the learned motor covariance Sigma_h
   double sensor_fraction = 1.0;  // f of the learned sensor covariance Psi_h
-  double speed_fraction = 1.0;   // internal model speed / plant speed
   CostWeights cost;
   KalmanForm kalman_form = KalmanForm::predictor;
-  NoiseModel noise_model = NoiseModel::paper;
   // MODEL.md section 5. Rounded to the nearest whole number of control intervals h = 2 dt
   // (delay_intervals()); at most 2 s and at most max_delay_intervals intervals (validate()).
   double motor_delay = 0.0;    // [s] d_m: the plant receives the command issued d_m earlier
   double sensory_delay = 0.0;  // [s] d_s: the estimator receives the measurement from d_s earlier
   DelayCompensation delay_compensation = DelayCompensation::naive;
-  // ControllerKind::pd_delay only: [W]'s gains and delays (delays rounded to whole control
-  // intervals as above), subject A by default. The noise amplitudes act on it too: sensor
-  // noise on the fed-back signals, motor noise on the imposed steering angle [rad] and on the
-  // hip torque, each N(0, h c) per interval as for the OFC loop (noise_model applies).
-  // The motor_fraction, sensor_fraction, kalman, delay and cost fields do not apply;
-  // speed_fraction scales the speed the rider divides its steering gains by.
+};
+
+/// [W]'s delayed PD rider (MODEL.md section 5): its gains and delays (delays rounded to whole
+/// control intervals as the OFC's), subject A by default.
+struct PdRiderController {
   PdRider rider = wang_yi_liu_subject(RiderSubject::A);
+};
+
+struct ControllerSpec {
+  // What every controller has. The noise acts on the PD rider as on the OFC loop: sensor
+  // noise on the fed-back signals, motor noise on the imposed steering angle [rad] and on the
+  // hip torque, each N(0, h c) per interval (noise_model applies).
+  NoiseAmplitudes noise;
+  NoiseModel noise_model = NoiseModel::paper;
+  // Internal model speed / plant speed; for the PD rider, the speed it divides its steering
+  // gains by.
+  double speed_fraction = 1.0;
+  std::variant<OfcController, PdRiderController> law;
+
+  ControllerKind kind() const {
+    return std::holds_alternative<OfcController>(law) ? ControllerKind::ofc
+                                                      : ControllerKind::pd_delay;
+  }
+  /// Replaces the law by `kind`'s defaults unless it already is one of `kind`.
+  void set_kind(ControllerKind kind);
+  /// The law, which must be of that kind (BIKEOFC_CHECK: asking for the other is a bug).
+  OfcController& ofc();
+  const OfcController& ofc() const;
+  PdRiderController& pd_rider();
+  const PdRiderController& pd_rider() const;
 };
 
 /// Capacity of the trial's delay lines, per delay: 2 s at the default h = 0.02 s.

@@ -48,6 +48,11 @@ struct Parameter {
   // values it does not add to. Its getter gives what the point has in common (noise: the
   // common amplitude, NaN when they differ; subject: the matching subject, or "custom").
   bool shorthand = false;
+  // A parameter of one controller's law only (the OFC's learned noise, cost and delays; the
+  // PD rider's gains and delays): a point of the other controller has no such value, its
+  // accessors must not be called on it (they fail a BIKEOFC_CHECK), and a spec or option
+  // that gives it is refused. Unset: every point has it.
+  std::optional<ControllerKind> controller_only = std::nullopt;
   // Exactly one pair is set, by type (number and integer: the number pair).
   void (*set_number)(PointSpec&, double) = nullptr;
   double (*get_number)(const PointSpec&) = nullptr;
@@ -55,10 +60,22 @@ struct Parameter {
   std::string_view (*get_choice)(const PointSpec&) = nullptr;
 
   bool is_numeric() const { return type != ParameterType::choice; }
+  /// Whether `point` has this parameter (see controller_only).
+  bool applies_to(const PointSpec& point) const {
+    return !controller_only || *controller_only == point.controller.kind();
+  }
+  /// The default point that has this parameter (one of its controller, if controller_only):
+  /// its getter there gives the parameter's default.
+  PointSpec default_point() const;
+  /// For a refused value (of a controller_only parameter the point does not have): "motor_fraction:
+  /// applies to controller \"ofc\" only, and this point's controller is \"pd_delay\"".
+  std::string not_applicable_message(const PointSpec& point) const;
 };
 
 /// Every parameter, in the order in which a spec's values are applied to a point (shorthands
-/// before what they set) and of the points table's columns.
+/// before what they set, the controller before the PD rider's values) and of the points
+/// table's columns. A law's parameter is applied only to a point of its controller (the spec
+/// and the CLI refuse it otherwise), so the OFC's that come before the controller are safe.
 const std::vector<Parameter>& parameters();
 /// The parameter named `name` (sweepable or not), or nullptr.
 const Parameter* find_parameter(std::string_view name);

@@ -1,19 +1,28 @@
 #pragma once
 // One 60 s closed-loop trial of [M] Fig 4 (MODEL.md section 4).
 
+#include <array>
+#include <variant>
 #include <vector>
 
 #include "bikeofc/core/lqg_design.hpp"
+#include "bikeofc/core/pd_rider.hpp"
 #include "bikeofc/core/point_spec.hpp"
 #include "bikeofc/core/trial_result.hpp"
 
 namespace bikeofc::core {
 
-/// A sweep point made ready to simulate: the spec and its LQG design, computed once and
-/// shared read-only by every trial (and thread) of the point.
+/// The PD rider's laws as its five feedback paths (pd_feedback_terms).
+using PdFeedbackPaths = std::array<PdFeedbackTerm, 5>;
+
+/// A sweep point made ready to simulate: the spec and what its controller's law needs,
+/// computed once and shared read-only by every trial (and thread) of the point: the OFC's
+/// LQG design, or the PD rider's feedback paths at the speed it believes in.
 struct PreparedPoint {
   PointSpec spec;
-  LqgDesign design;
+  std::variant<LqgDesign, PdFeedbackPaths> law;
+  /// The OFC's design (BIKEOFC_CHECK: the point's controller is ofc).
+  const LqgDesign& design() const;
 };
 
 /// Validates the spec and designs its controller.

@@ -1,9 +1,19 @@
 #pragma once
 // How one closed-loop trial is run (MODEL.md section 4).
 
+#include <cstdint>
+
+#include "bikeofc/core/trial_result.hpp"
+
 namespace bikeofc::core {
 
 enum class IntegratorKind { dopri5, rk4 };
+
+/// Where a trial's noise comes from. `independent`: the key (seed, point, trial), so every
+/// point draws its own noise. `common`: (seed, trial) alone, so trial k of every point (and
+/// of every experiment with the same seed, dt and duration) is driven by the same noise, and
+/// two points compare trial by trial (common random numbers, a variance reduction).
+enum class RandomNumbers { independent, common };
 
 struct TrialSettings {
   double duration = 60.0;  // [s]
@@ -21,9 +31,15 @@ struct TrialSettings {
   // noise-free measurement of this initial state). For stability tests started off upright;
   // [M]'s trials start upright (0).
   double initial_lean = 0.0;
+  RandomNumbers random_numbers = RandomNumbers::independent;
   double control_interval() const { return 2.0 * dt; }
 };
 
 const char* to_string(IntegratorKind kind);
+const char* to_string(RandomNumbers random_numbers);
+
+/// The key a trial's noise is drawn from: `key` itself for independent random numbers, and
+/// for common ones the key with the point replaced by one that no sweep point has.
+TrialKey noise_key(const TrialKey& key, RandomNumbers random_numbers);
 
 }  // namespace bikeofc::core

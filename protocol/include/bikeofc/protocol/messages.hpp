@@ -7,7 +7,7 @@
 #include <variant>
 #include <vector>
 
-#include "bikeofc/core/delay_stability.hpp"
+#include "bikeofc/core/point_stability.hpp"
 #include "bikeofc/core/trial_result.hpp"
 
 namespace bikeofc::protocol {

@@ -13,7 +13,7 @@
 #include <string_view>
 #include <vector>
 
-#include "bikeofc/core/delay_stability.hpp"
+#include "bikeofc/core/point_stability.hpp"
 #include "bikeofc/core/trial_result.hpp"
 #include "bikeofc/spec/experiment_spec.hpp"
 #include "bikeofc/storage/experiment_status.hpp"
@@ -186,8 +186,9 @@ class ResultStore {
   /// Every point of the experiment in index order, also those without stored trials
   /// (trials = 0, NaN aggregates): the rows of the point_summary view.
   std::vector<PointSummary> point_summaries(std::int64_t experiment_id);
-  /// Raw rows, ordered by point then trial.
-  std::vector<StoredTrial> trials(std::int64_t experiment_id);
+  /// Raw rows, ordered by point then trial; of one point only when `point` is given.
+  std::vector<StoredTrial> trials(std::int64_t experiment_id,
+                                  std::optional<std::int64_t> point = std::nullopt);
 
  private:
   struct Impl;

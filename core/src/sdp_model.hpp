@@ -5,8 +5,8 @@
 #include <Eigen/Core>
 #include <cmath>
 
-#include "bikeofc/core/combined_cog.hpp"
 #include "bikeofc/core/model_spec.hpp"
+#include "combined_cog.hpp"
 
 namespace bikeofc::core {
 

@@ -1,7 +1,7 @@
 #pragma once
 // The internal model of [M]: the plant linearised at the upright fixed point x = 0, z = 0.
 
-#include "bikeofc/core/bdp_model.hpp"
+#include "bdp_model.hpp"
 #include "bikeofc/core/model_spec.hpp"
 
 namespace bikeofc::core {

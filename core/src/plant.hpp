@@ -5,9 +5,9 @@
 #include <Eigen/Core>
 #include <cmath>
 
-#include "bikeofc/core/bdp_model.hpp"
-#include "bikeofc/core/combined_cog.hpp"
-#include "bikeofc/core/sdp_model.hpp"
+#include "bdp_model.hpp"
+#include "combined_cog.hpp"
+#include "sdp_model.hpp"
 
 namespace bikeofc::core {
 

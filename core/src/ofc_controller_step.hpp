@@ -1,0 +1,63 @@
+#pragma once
+// One control interval of [M]'s OFC (MODEL.md sections 3-5): the estimator update, the
+// prediction over the delays (predictive OFC) and the LQR command. The one place that says
+// what the controller does: the trial (trial.cpp) runs it on noisy data, the loop matrix of
+// the stability analysis (ofc_loop_matrix.cpp) on the unit vectors of its augmented state,
+// so the analysed loop is the simulated one.
+
+#include "bikeofc/core/controller_spec.hpp"
+#include "bikeofc/core/lqg_design.hpp"
+
+namespace bikeofc::core {
+
+/// The OFC's timing in whole control intervals (docs/DELAYS-DERIVATION.md).
+struct OfcTiming {
+  int motor;        // n_m = delay_intervals(motor_delay, h)
+  int sensory;      // n_s
+  bool predictor;   // KalmanForm::predictor
+  bool predictive;  // DelayCompensation::predictive
+  // Intervals over which predictive OFC carries its estimate forward (0 for naive OFC):
+  // from t - d_s + h (predictor form) or t - d_s (current form) to t + d_m.
+  int horizon;
+  // The age of the command the estimator update applies, u_{k - age}. Naive OFC: 1, [M]'s
+  // u_prev. Predictive OFC: the command the plant actually received over the interval the
+  // update steps across, u_{k-n_s-n_m} (predictor form, whose xhat is the one-step prediction
+  // of x at t - d_s + h) or u_{k-n_s-n_m-1} (current form, xhat estimates x at t - d_s).
+  // With no delay the predictor form would need u_k itself, not yet computed, and predictive
+  // OFC is [M]'s loop unchanged.
+  int model_input_age;
+};
+
+inline OfcTiming ofc_timing(const OfcController& ofc, double control_interval) {
+  OfcTiming t{};
+  t.motor = delay_intervals(ofc.motor_delay, control_interval);
+  t.sensory = delay_intervals(ofc.sensory_delay, control_interval);
+  t.predictor = ofc.kalman_form == KalmanForm::predictor;
+  t.predictive = ofc.delay_compensation == DelayCompensation::predictive;
+  const int total = t.sensory + t.motor;
+  t.horizon = !t.predictive || total == 0 ? 0 : t.predictor ? total - 1 : total;
+  t.model_input_age = t.predictive && total > 0 ? t.horizon + 1 : 1;
+  return t;
+}
+
+/// One interval: updates `xhat` with the measurement `y` (the one from d_s earlier), sets
+/// `estimate` to the state the LQR gain is applied to (xhat carried forward to t + d_m by
+/// predictive OFC) and returns the command u = -K estimate. `command(age)` is u_{k-age}, the
+/// command issued `age` intervals ago (1 <= age <= horizon + 1).
+template <typename Vector, typename CommandAgo>
+Eigen::Vector2d ofc_controller_step(const LqgDesign& d, const OfcTiming& timing, Vector& xhat,
+                                    const Vector& y, const CommandAgo& command, Vector& estimate) {
+  const Eigen::Vector2d model_input = command(timing.model_input_age);
+  if (timing.predictor) {
+    // As [M] prints the update: xhat <- Ah xhat + Bh u_prev + L (y - C xhat), C = I.
+    xhat = d.Ah * xhat + d.Bh * model_input + d.kalman_gain * (y - xhat);
+  } else {
+    const Vector predicted = d.Ah * xhat + d.Bh * model_input;
+    xhat = predicted + d.kalman_gain * (y - predicted);
+  }
+  estimate = xhat;
+  for (int age = timing.horizon; age >= 1; --age) estimate = d.Ah * estimate + d.Bh * command(age);
+  return -d.lqr_gain * estimate;
+}
+
+}  // namespace bikeofc::core

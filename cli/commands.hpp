@@ -26,6 +26,7 @@ void register_plot_command(CLI::App& app);
 // Read-only queries of the result database (no DDS).
 void register_results_command(CLI::App& app);
 void register_experiments_command(CLI::App& app);
+void register_compare_command(CLI::App& app);
 // The runner (run and resume, submit, status, cancel, workers: the coordinator and workers over
 // DDS).
 void register_run_command(CLI::App& app);

@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   register_plot_command(app);
   register_results_command(app);
   register_experiments_command(app);
+  register_compare_command(app);
   register_run_command(app);
   register_submit_command(app);
   register_status_command(app);

@@ -1,0 +1,6 @@
+# Statistics of stored results: paired and unpaired comparisons of two sweep points. Pure C++,
+# no dependencies.
+file(GLOB BIKEOFC_ANALYSIS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(bikeofc_analysis STATIC ${BIKEOFC_ANALYSIS_SOURCES})
+add_library(bikeofc::analysis ALIAS bikeofc_analysis)
+target_include_directories(bikeofc_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

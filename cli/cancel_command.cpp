@@ -7,6 +7,7 @@
 
 #include "bikeofc/protocol/coordinator_client.hpp"
 #include "bikeofc/protocol/deployment_options.hpp"
+#include "bikeofc/storage/experiment_progress.hpp"
 #include "commands.hpp"
 
 namespace bikeofc::cli {
@@ -32,8 +33,9 @@ void register_cancel_command(CLI::App& app) {
     if (reply.status != protocol::ReplyStatus::ok)
       throw std::runtime_error("coordinator: " + reply.message);
     const auto answer = nlohmann::json::parse(reply.text);
-    std::cout << "cancelled experiment " << options->id << " (" << answer.value("trials_done", 0)
-              << " trials done)\n";
+    std::cout << "cancelled experiment " << options->id << " ("
+              << answer.value(storage::progress_key::results_done, 0) << " "
+              << answer.value(storage::progress_key::results, "results") << " done)\n";
   });
 }
 

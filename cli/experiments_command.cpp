@@ -5,6 +5,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "bikeofc/storage/experiment_progress.hpp"
 #include "bikeofc/storage/result_store.hpp"
 #include "commands.hpp"
 #include "table_format.hpp"
@@ -33,15 +34,7 @@ void register_experiments_command(CLI::App& app) {
     const auto experiments = store.experiments();
     if (options->format == "json") {
       for (const auto& e : experiments) {
-        nlohmann::ordered_json row;
-        row["id"] = e.id;
-        row["name"] = e.name;
-        row["status"] = storage::to_string(e.status);
-        row["trials_done"] = e.trials_done;
-        row["trials_total"] = e.trials_total;
-        row["trials_failed"] = e.trials_failed;
-        row["created_at"] = e.created_at;
-        row["updated_at"] = e.updated_at;
+        nlohmann::json row = storage::progress_json(e);
         row["core_version"] = e.core_version;
         row["spec_hash"] = e.spec_hash;
         row["axes"] = e.axes;
@@ -56,20 +49,21 @@ void register_experiments_command(CLI::App& app) {
     Table table({{"id"},
                  {"name", Align::left},
                  {"status", Align::left},
-                 {"trials"},
+                 {"done/total"},
+                 {"of", Align::left},
                  {"done %"},
                  {"failed"},
                  {"created", Align::left},
                  {"updated", Align::left},
                  {"core", Align::left}});
     for (const auto& e : experiments) {
-      const double percent = e.trials_total > 0 ? 100.0 * static_cast<double>(e.trials_done) /
-                                                      static_cast<double>(e.trials_total)
-                                                : 0.0;
+      const double percent = e.results_total > 0 ? 100.0 * static_cast<double>(e.results_done) /
+                                                       static_cast<double>(e.results_total)
+                                                 : 0.0;
       table.add_row({std::to_string(e.id), e.name, std::string(storage::to_string(e.status)),
-                     std::to_string(e.trials_done) + "/" + std::to_string(e.trials_total),
-                     format_number(percent, "%.1f"), std::to_string(e.trials_failed), e.created_at,
-                     e.updated_at, e.core_version});
+                     std::to_string(e.results_done) + "/" + std::to_string(e.results_total),
+                     spec::results_noun(e.computation), format_number(percent, "%.1f"),
+                     std::to_string(e.results_failed), e.created_at, e.updated_at, e.core_version});
     }
     table.print_aligned(std::cout);
   });

@@ -73,7 +73,7 @@ void run(const PlotOptions& options) {
   const auto experiment = store.experiment(options.id);
   if (!experiment)
     throw std::runtime_error("no experiment " + std::to_string(options.id) + " in " + options.db);
-  if (experiment->kind == "stability") {
+  if (std::holds_alternative<spec::StabilityComputation>(experiment->computation)) {
     const std::string out =
         options.out.empty() ? "experiment-" + std::to_string(options.id) + ".png" : options.out;
     plot_stability_map(

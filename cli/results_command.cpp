@@ -84,9 +84,9 @@ void print_summaries(const storage::ExperimentRow& experiment,
     return;
   }
   out << "experiment " << experiment.id << " \"" << experiment.name
-      << "\": " << storage::to_string(experiment.status) << ", " << experiment.trials_done << " of "
-      << experiment.trials_total << " trials stored";
-  if (experiment.trials_failed > 0) out << ", " << experiment.trials_failed << " failed";
+      << "\": " << storage::to_string(experiment.status) << ", " << experiment.results_done
+      << " of " << experiment.results_total << " trials stored";
+  if (experiment.results_failed > 0) out << ", " << experiment.results_failed << " failed";
   out << "\n\n";
   std::vector<TableColumn> columns = {{"point"}};
   for (const auto& axis : axes) columns.push_back({axis});
@@ -172,7 +172,7 @@ void register_results_command(CLI::App& app) {
                                options->db + "' (see `bikeofc experiments --db " + options->db +
                                "`)");
     }
-    if (experiment->kind == "stability") {
+    if (std::holds_alternative<spec::StabilityComputation>(experiment->computation)) {
       if (options->trials)
         throw UsageError("--trials: experiment " + std::to_string(options->id) +
                          " is a stability experiment; it has no trials");

@@ -36,6 +36,7 @@
 #include "bikeofc/protocol/coordinator_client.hpp"
 #include "bikeofc/protocol/deployment.hpp"
 #include "bikeofc/spec/experiment_spec.hpp"
+#include "bikeofc/storage/experiment_progress.hpp"
 #include "bikeofc/storage/result_store.hpp"
 #include "commands.hpp"
 #include "table_format.hpp"
@@ -64,9 +65,11 @@ struct RunOptions {
 };
 
 struct Progress {
+  // In results: trials, or points analysed; `results` says which ("results" for a mix).
   std::int64_t done = 0;
   std::int64_t total = 0;
   std::int64_t failed = 0;
+  std::string results;
   std::size_t finished = 0;  // experiments done, failed or cancelled
   std::size_t workers = 0;
   std::map<std::int64_t, std::string> status;
@@ -84,18 +87,23 @@ Progress read_progress(protocol::CoordinatorClient& client, const std::set<std::
   for (const auto& experiment : answer.at("experiments")) {
     const auto id = experiment.at("id").get<std::int64_t>();
     if (!ids.contains(id)) continue;
-    progress.done += experiment.value("trials_done", std::int64_t{0});
-    progress.total += experiment.value("trials_total", std::int64_t{0});
-    progress.failed += experiment.value("trials_failed", std::int64_t{0});
-    const std::string status = experiment.value("status", "");
+    namespace key = storage::progress_key;
+    progress.done += experiment.value(key::results_done, std::int64_t{0});
+    progress.total += experiment.value(key::results_total, std::int64_t{0});
+    progress.failed += experiment.value(key::results_failed, std::int64_t{0});
+    const std::string results = experiment.value(key::results, "");
+    progress.results =
+        progress.results.empty() || progress.results == results ? results : "results";
+    const std::string status = experiment.value(key::status, "");
     progress.status[id] = status;
-    progress.message[id] = experiment.value("message", "");
+    progress.message[id] = experiment.value(key::message, "");
     if (status == "done" || status == "failed" || status == "cancelled") ++progress.finished;
   }
   return progress;
 }
 
-/// Trials done, rate and ETA: a redrawn bar on a terminal, plain lines every 5 s otherwise.
+/// Results done (trials, or points analysed), rate and ETA: a redrawn bar on a terminal, plain
+/// lines every 5 s otherwise.
 class ProgressDisplay {
  public:
   explicit ProgressDisplay(bool quiet) : quiet_(quiet), terminal_(isatty(STDERR_FILENO) != 0) {}
@@ -124,17 +132,17 @@ class ProgressDisplay {
       std::string bar(static_cast<std::size_t>(filled), '#');
       bar.append(static_cast<std::size_t>(width - filled), '.');
       std::snprintf(text, sizeof text,
-                    "\r[%s] %lld/%lld trials %5.1f%%  %.0f/s  ETA %s  (%zu workers)   ",
-                    bar.c_str(), static_cast<long long>(progress.done),
-                    static_cast<long long>(progress.total), fraction * 100, rate, eta.c_str(),
-                    progress.workers);
+                    "\r[%s] %lld/%lld %s %5.1f%%  %.0f/s  ETA %s  (%zu workers)   ", bar.c_str(),
+                    static_cast<long long>(progress.done), static_cast<long long>(progress.total),
+                    progress.results.c_str(), fraction * 100, rate, eta.c_str(), progress.workers);
       std::cerr << text << std::flush;
       drawn_ = true;
     } else if (now - last_line_ >= std::chrono::seconds(5)) {
       std::snprintf(text, sizeof text,
-                    "progress: %lld/%lld trials (%.1f%%), %.0f trials/s, ETA %s, %zu workers\n",
+                    "progress: %lld/%lld %s (%.1f%%), %.0f %s/s, ETA %s, %zu workers\n",
                     static_cast<long long>(progress.done), static_cast<long long>(progress.total),
-                    fraction * 100, rate, eta.c_str(), progress.workers);
+                    progress.results.c_str(), fraction * 100, rate, progress.results.c_str(),
+                    eta.c_str(), progress.workers);
       std::cerr << text << std::flush;
       last_line_ = now;
     }
@@ -350,8 +358,9 @@ void run(const RunOptions& options) {
     }
     const storage::ExperimentRow& row = *resumed[i];
     std::cerr << "bikeofc run: continuing experiment " << row.id << " (" << row.name << ", "
-              << storage::to_string(row.status) << ", " << row.trials_done << "/"
-              << row.trials_total << " trials stored); --new runs a fresh copy\n";
+              << storage::to_string(row.status) << ", " << row.results_done << "/"
+              << row.results_total << " " << spec::results_noun(row.computation)
+              << " stored); --new runs a fresh copy\n";
     // Queued and running experiments resume when the coordinator starts; others on request.
     if (row.status != storage::ExperimentStatus::queued &&
         row.status != storage::ExperimentStatus::running) {

@@ -106,7 +106,7 @@ void print_stability_results(const storage::ExperimentRow& experiment,
   out << "experiment " << experiment.id << " \"" << experiment.name
       << "\" (stability): " << storage::to_string(experiment.status) << ", " << analysed << " of "
       << rows.size() << " points analysed";
-  if (experiment.trials_failed > 0) out << ", " << experiment.trials_failed << " failed";
+  if (experiment.results_failed > 0) out << ", " << experiment.results_failed << " failed";
   out << "\n\n";
   table.print_aligned(out);
   out << "\nstable: the sampled loop that the trials simulate (delays in whole control intervals), "

@@ -9,6 +9,7 @@
 
 #include "bikeofc/protocol/coordinator_client.hpp"
 #include "bikeofc/protocol/deployment_options.hpp"
+#include "bikeofc/storage/experiment_progress.hpp"
 #include "bikeofc/storage/result_store.hpp"
 #include "commands.hpp"
 #include "table_format.hpp"
@@ -17,25 +18,27 @@ namespace bikeofc::cli {
 namespace {
 
 void print_table(const nlohmann::json& experiments, std::ostream& out) {
+  namespace key = storage::progress_key;
   char line[256];
-  std::snprintf(line, sizeof line, "%-5s %-24s %-10s %21s %8s %10s %10s\n", "ID", "NAME", "STATUS",
-                "DONE/TOTAL", "FAILED", "RATE/s", "ETA");
+  std::snprintf(line, sizeof line, "%-5s %-24s %-10s %21s %-8s %8s %10s %10s\n", "ID", "NAME",
+                "STATUS", "DONE/TOTAL", "OF", "FAILED", "RATE/s", "ETA");
   out << line;
   for (const auto& e : experiments) {
-    const auto done = e.value("trials_done", std::int64_t{0});
-    const auto total = e.value("trials_total", std::int64_t{0});
-    const double rate = e.value("rate", 0.0);
-    const std::string status = e.value("status", "");
+    const auto done = e.value(key::results_done, std::int64_t{0});
+    const auto total = e.value(key::results_total, std::int64_t{0});
+    const double rate = e.value(key::rate, 0.0);
+    const std::string status = e.value(key::status, "");
     const bool active = status == "running" || status == "queued";
     const std::string eta =
         active && rate > 0 ? format_duration(static_cast<double>(total - done) / rate) : "-";
     const std::string rate_text =
         active && rate > 0 ? std::to_string(static_cast<long long>(rate)) : "-";
     const std::string progress = std::to_string(done) + "/" + std::to_string(total);
-    std::snprintf(line, sizeof line, "%-5lld %-24.24s %-10s %21s %8lld %10s %10s\n",
-                  static_cast<long long>(e.value("id", std::int64_t{0})),
-                  e.value("name", "").c_str(), status.c_str(), progress.c_str(),
-                  static_cast<long long>(e.value("trials_failed", std::int64_t{0})),
+    std::snprintf(line, sizeof line, "%-5lld %-24.24s %-10s %21s %-8s %8lld %10s %10s\n",
+                  static_cast<long long>(e.value(key::id, std::int64_t{0})),
+                  e.value(key::name, "").c_str(), status.c_str(), progress.c_str(),
+                  e.value(key::results, "").c_str(),
+                  static_cast<long long>(e.value(key::results_failed, std::int64_t{0})),
                   rate_text.c_str(), eta.c_str());
     out << line;
   }
@@ -46,9 +49,11 @@ void print_table(const nlohmann::json& experiments, std::ostream& out) {
 void print_notes(const nlohmann::json& experiments, const nlohmann::json& coordinator,
                  std::ostream& out) {
   for (const auto& e : experiments) {
-    const std::string message = e.value("message", "");
-    if (!message.empty())
-      out << "experiment " << e.value("id", std::int64_t{0}) << ": " << message << "\n";
+    const std::string message = e.value(storage::progress_key::message, "");
+    if (!message.empty()) {
+      out << "experiment " << e.value(storage::progress_key::id, std::int64_t{0}) << ": " << message
+          << "\n";
+    }
   }
   if (coordinator.empty()) return;
   const auto quarantined = coordinator.value("workers_quarantined", std::int64_t{0});
@@ -60,8 +65,7 @@ void print_notes(const nlohmann::json& experiments, const nlohmann::json& coordi
   out << "\n";
   for (const auto& job : coordinator.value("stuck_jobs", nlohmann::json::array())) {
     out << "stuck: experiment " << job.value("experiment", std::int64_t{0}) << " point "
-        << job.value("point", std::int64_t{0}) << " trials "
-        << job.value("first_trial", std::int64_t{0}) << "+" << job.value("count", 0) << " on "
+        << job.value("point", std::int64_t{0}) << " " << job.value("work", "") << " on "
         << job.value("worker", "") << ", " << job.value("trials_done", 0) << " done after "
         << static_cast<long long>(job.value("running_seconds", 0.0)) << " s, deadline in "
         << static_cast<long long>(job.value("seconds_to_deadline", 0.0)) << " s\n";
@@ -82,14 +86,7 @@ nlohmann::json experiment_status_from_database(const std::string& database_path,
   nlohmann::json list = nlohmann::json::array();
   for (const storage::ExperimentRow& row : store.experiments()) {
     if (id != 0 && row.id != id) continue;
-    list.push_back({{"id", row.id},
-                    {"name", row.name},
-                    {"status", storage::to_string(row.status)},
-                    {"trials_done", row.trials_done},
-                    {"trials_total", row.trials_total},
-                    {"trials_failed", row.trials_failed},
-                    {"created_at", row.created_at},
-                    {"updated_at", row.updated_at}});
+    list.push_back(storage::progress_json(row));
   }
   return list;
 }

@@ -30,14 +30,12 @@ void print_table(const nlohmann::json& workers, std::ostream& out) {
                   worker.value("state", "").c_str());
     out << line;
     for (const auto& job : worker.at("current")) {
-      std::snprintf(
-          line, sizeof line,
-          "    experiment %lld point %lld trials %lld+%d: %d done, %.1f s, deadline in %.1f s\n",
-          static_cast<long long>(job.value("experiment", std::int64_t{0})),
-          static_cast<long long>(job.value("point", std::int64_t{0})),
-          static_cast<long long>(job.value("first_trial", std::int64_t{0})), job.value("count", 0),
-          job.value("trials_done", 0), job.value("running_seconds", 0.0),
-          job.value("seconds_to_deadline", 0.0));
+      std::snprintf(line, sizeof line,
+                    "    experiment %lld point %lld %s: %d done, %.1f s, deadline in %.1f s\n",
+                    static_cast<long long>(job.value("experiment", std::int64_t{0})),
+                    static_cast<long long>(job.value("point", std::int64_t{0})),
+                    job.value("work", "").c_str(), job.value("trials_done", 0),
+                    job.value("running_seconds", 0.0), job.value("seconds_to_deadline", 0.0));
       out << line;
     }
   }

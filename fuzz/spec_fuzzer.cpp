@@ -35,7 +35,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     for (const auto& experiment : bikeofc::spec::parse_spec_text(text, limits)) {
       const std::int64_t count = experiment.point_count();
-      if (count < 1 || experiment.trials_total() < 1) std::abort();
+      if (count < 1 || experiment.results_total() < 1) std::abort();
       check_round_trip(experiment.point(0).point);
       check_round_trip(experiment.point(count - 1).point);
       if (experiment.point(count / 2).index != count / 2) std::abort();

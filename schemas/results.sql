@@ -1,15 +1,17 @@
 -- The bikeofc result database (SQLite 3.35+; storage/ embeds this file at build time).
 -- ResultStore applies it to a new database; its last statements stamp the schema version
--- (PRAGMA user_version = 6) and the compatible version (schema_meta). An older database
+-- (PRAGMA user_version = 7) and the compatible version (schema_meta). An older database
 -- (version 3 or later) is migrated forward in one transaction, and a newer one is opened if
 -- its compatible version is not newer than this build's (storage/src/schema_migration.hpp).
 -- Connections use WAL mode, a busy timeout and foreign keys (set per connection).
 
 -- One row per submitted experiment. spec_json is the spec as submitted; spec_hash the FNV-1a
 -- 64-bit hex hash of its canonical dump; axes_json the swept parameter names in expansion
--- order (first varies slowest in a grid). trials_done is kept equal to the number of stored
--- trials (see the trials table). kind 'stability': one analysis per point instead of trials
--- (trials_per_point = 1, trials_done counts the rows of the stability table).
+-- order (first varies slowest in a grid). What it computes at each point (spec/computation.hpp)
+-- is kind: 'trials' (trials_per_point of them) or 'stability' (one analysis, no trials:
+-- trials_per_point is NULL). results_total is what the experiment stores (points x trials, or
+-- its points), results_done is kept equal to the rows stored (of the trials table, or of the
+-- stability table). (Version 7 made them results rather than trials.)
 -- status: storage::ExperimentStatus; 'accepting' while its points are being stored (never
 -- acknowledged: such rows are discarded after a crash). status_message says why, mostly why
 -- it failed (e.g. a full disk); '' when there is nothing to say. (Version 4 added both.)
@@ -26,9 +28,12 @@ CREATE TABLE IF NOT EXISTS experiments (
   axes_json        TEXT    NOT NULL DEFAULT '[]',
   seed             INTEGER NOT NULL,
   kind             TEXT    NOT NULL DEFAULT 'trials' CHECK (kind IN ('trials', 'stability')),
-  trials_per_point INTEGER NOT NULL CHECK (trials_per_point >= 1),
-  trials_total     INTEGER NOT NULL CHECK (trials_total >= 0),
-  trials_done      INTEGER NOT NULL DEFAULT 0,
+  trials_per_point INTEGER CHECK (CASE kind
+                                    WHEN 'trials' THEN trials_per_point IS NOT NULL
+                                                       AND trials_per_point >= 1
+                                    ELSE trials_per_point IS NULL END),
+  results_total    INTEGER NOT NULL CHECK (results_total >= 0),
+  results_done     INTEGER NOT NULL DEFAULT 0,
   created_at       TEXT    NOT NULL,  -- ISO 8601 UTC, e.g. 2026-01-31T12:00:00.000Z
   updated_at       TEXT    NOT NULL
 );
@@ -107,20 +112,22 @@ CREATE TABLE IF NOT EXISTS stability (
   FOREIGN KEY (experiment_id, point) REFERENCES points (experiment_id, point) ON DELETE CASCADE
 );
 
+-- ResultStore adds each batch's newly stored rows (trials or analyses) to
+-- experiments.results_done in the batch's transaction (cheaper than a per-row trigger); a
+-- deletion by hand is counted here.
 CREATE TRIGGER IF NOT EXISTS stability_count_delete AFTER DELETE ON stability
 BEGIN
-  UPDATE experiments SET trials_done = trials_done - 1 WHERE id = OLD.experiment_id;
+  UPDATE experiments SET results_done = results_done - 1 WHERE id = OLD.experiment_id;
 END;
 
--- ResultStore adds each batch's newly stored rows to experiments.trials_done in the batch's
--- transaction (cheaper than a per-row trigger); a deletion by hand is counted here.
 CREATE TRIGGER IF NOT EXISTS trials_count_delete AFTER DELETE ON trials
 BEGIN
-  UPDATE experiments SET trials_done = trials_done - 1 WHERE id = OLD.experiment_id;
+  UPDATE experiments SET results_done = results_done - 1 WHERE id = OLD.experiment_id;
 END;
 
 -- Jobs that failed on workers after every retry: trials [first_trial, first_trial + count)
--- of a point, with the last worker's error. Recorded once per job.
+-- of a point, or (a stability experiment) the point's analysis as first_trial 0 and count 1,
+-- with the last worker's error. Recorded once per job; count is the job's results.
 CREATE TABLE IF NOT EXISTS failed_jobs (
   experiment_id INTEGER NOT NULL,
   point         INTEGER NOT NULL,
@@ -200,22 +207,24 @@ SELECT s.experiment_id, s.point, s.values_json, s.model, s.trials, s.skids,
        s.max_steer_rate_mean
 FROM s CROSS JOIN z;
 
--- Progress per experiment.
+-- Progress per experiment, in results of its kind (trials, or points analysed).
 CREATE VIEW IF NOT EXISTS experiment_progress AS
-SELECT e.id, e.name, e.status, e.status_message, e.trials_total, e.trials_done,
+SELECT e.id, e.name, e.status, e.status_message, e.kind, e.results_total, e.results_done,
        COALESCE((SELECT SUM(f.count) FROM failed_jobs f WHERE f.experiment_id = e.id), 0)
-         AS trials_failed,
+         AS results_failed,
        e.created_at, e.updated_at, e.core_version
 FROM experiments e;
 
 -- The schema's identity (as Chromium's sql::MetaTable): user_version is the version this
 -- file's DDL makes, compatible_version the oldest schema version whose builds can still read
 -- and write a database of this version. Version 6 only added this table and rewrote
--- point_summary (the same columns), so a version-5 reader would read it as it is.
+-- point_summary (the same columns), so a version-5 reader would read it as it is; version 7
+-- renamed the experiments' counts (trials_total, trials_done) to results_total and
+-- results_done, which no older build reads.
 CREATE TABLE IF NOT EXISTS schema_meta (
   key   TEXT PRIMARY KEY,
   value INTEGER NOT NULL
 ) WITHOUT ROWID;
-INSERT INTO schema_meta (key, value) VALUES ('compatible_version', 5)
+INSERT INTO schema_meta (key, value) VALUES ('compatible_version', 7)
   ON CONFLICT (key) DO UPDATE SET value = excluded.value;
-PRAGMA user_version = 6;
+PRAGMA user_version = 7;

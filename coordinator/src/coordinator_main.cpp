@@ -45,16 +45,16 @@ int main(int argc, char** argv) {
          "Seconds to listen for another coordinator of the deployment, twice, before serving")
       ->check(CLI::Range(0.0, 60.0))
       ->group("");
-  app.add_option("--max-trials", options.limits.max_trials_total,
-                 "Largest experiment accepted, in trials")
+  app.add_option("--max-trials", options.limits.max_results_per_experiment,
+                 "Largest experiment accepted, in results (trials, or points of a stability "
+                 "experiment)")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{1'000'000'000'000}));
   app.add_option("--max-points", options.limits.max_points, "Most sweep points of one experiment")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{1'000'000'000}));
   auto* per_submission =
-      app.add_option("--max-trials-per-submission", options.limits.max_trials_per_submission,
-                     "Most trials of one submitted file, over its experiments (default: the larger "
-                     "of 10,000,000 "
-                     "and --max-trials)")
+      app.add_option("--max-trials-per-submission", options.limits.max_results_per_submission,
+                     "Most results (trials, or points analysed) of one submitted file, over its "
+                     "experiments (default: the larger of 10,000,000 and --max-trials)")
           ->check(CLI::Range(std::int64_t{1}, std::int64_t{1'000'000'000'000}));
   app.add_option("--max-spec-bytes", options.limits.max_spec_bytes,
                  "Largest spec text accepted [bytes]")
@@ -83,8 +83,8 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
     if (per_submission->count() == 0) {
       // A file may hold at least one experiment as large as --max-trials allows.
-      options.limits.max_trials_per_submission =
-          std::max(options.limits.max_trials_per_submission, options.limits.max_trials_total);
+      options.limits.max_results_per_submission = std::max(
+          options.limits.max_results_per_submission, options.limits.max_results_per_experiment);
     }
     if (options.scheduling.deadlines.cap_seconds < options.scheduling.deadlines.floor_seconds) {
       throw CLI::ValidationError("--deadline-cap", "must be at least --deadline-floor");

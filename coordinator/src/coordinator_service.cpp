@@ -22,6 +22,7 @@
 #include "bikeofc/protocol/process_identity.hpp"
 #include "bikeofc/protocol/service_log.hpp"
 #include "bikeofc/storage/database_lock.hpp"
+#include "bikeofc/storage/experiment_progress.hpp"
 #include "bikeofc/storage/result_store.hpp"
 #include "bikeofc/storage/storage_unavailable.hpp"
 #include "experiment_intake.hpp"
@@ -72,15 +73,16 @@ struct Experiment {
   std::int64_t id = 0;
   spec::ExperimentSpec spec;
   std::unique_ptr<JobCursor> cursor;
-  std::int64_t trials_total = 0;
-  std::int64_t trials_stored = 0;  // rows in the database: progress counts these only
-  std::int64_t trials_failed = 0;
-  double estimated_trial_seconds = 1e-3;
+  // In results of the experiment's kind (trials, or points analysed).
+  std::int64_t results_total = 0;
+  std::int64_t results_stored = 0;  // rows in the database: progress counts these only
+  std::int64_t results_failed = 0;
+  double estimated_result_seconds = 1e-3;
   bool started = false;                // status set to running
   std::optional<std::string> failure;  // failed for good (e.g. the disk is full)
   bool failure_persisted = false;
   Clock::time_point since = Clock::now();
-  std::deque<std::pair<Clock::time_point, std::int64_t>> progress;  // (time, trials_stored)
+  std::deque<std::pair<Clock::time_point, std::int64_t>> progress;  // (time, results_stored)
   // The JSON of the last point shipped: consecutive jobs are mostly of the same point.
   std::int64_t cached_point = -1;
   std::string cached_point_json;
@@ -98,7 +100,7 @@ struct Experiment {
     point_spec(point);
     return cached_point_json;
   }
-  double rate() const {  // trials per second over the last ~10 s
+  double rate() const {  // results per second over the last ~10 s
     if (progress.size() < 2) return 0.0;
     const double dt =
         std::chrono::duration<double>(progress.back().first - progress.front().first).count();
@@ -217,7 +219,7 @@ class Coordinator {
     }
   }
 
-  /// Starts (or restarts) a stored experiment from its spec and its stored trials.
+  /// Starts (or restarts) a stored experiment from its spec and its stored results.
   /// @throws std::invalid_argument if it cannot run here (another core version).
   void start_experiment(const storage::ExperimentRow& row) {
     if (row.core_version != core_version_) {
@@ -229,34 +231,34 @@ class Coordinator {
       throw std::invalid_argument(why);
     }
     spec::SpecLimits generous;  // a stored spec was accepted once; do not refuse it now
-    generous.max_trials_total = std::numeric_limits<std::int64_t>::max();
+    generous.max_results_per_experiment = std::numeric_limits<std::int64_t>::max();
     generous.max_points = std::numeric_limits<std::int64_t>::max();
     spec::ExperimentSpec experiment = spec::parse_experiment(json::parse(row.spec_json), generous);
-    log("resuming experiment " + std::to_string(row.id) + " (" + row.name +
-        "): " + std::to_string(row.trials_done) + " of " +
-        std::to_string(experiment.trials_total()) + " trials stored, " +
-        std::to_string(experiment.trials_total() - row.trials_done) + " to run");
-    add_experiment(row.id, std::move(experiment), row.trials_done);
+    log("resuming experiment " + std::to_string(row.id) + " (" + row.name + "): " +
+        std::to_string(row.results_done) + " of " + std::to_string(experiment.results_total()) +
+        " " + spec::results_noun(experiment.computation) + " stored, " +
+        std::to_string(experiment.results_total() - row.results_done) + " to run");
+    add_experiment(row.id, std::move(experiment), row.results_done);
   }
 
-  void add_experiment(std::int64_t id, spec::ExperimentSpec spec, std::int64_t trials_stored) {
+  void add_experiment(std::int64_t id, spec::ExperimentSpec spec, std::int64_t results_stored) {
     auto experiment = std::make_unique<Experiment>();
     experiment->id = id;
-    experiment->trials_total = spec.trials_total();
-    experiment->trials_stored = trials_stored;
-    experiment->estimated_trial_seconds = estimated_trial_seconds(spec);
+    experiment->results_total = spec.results_total();
+    experiment->results_stored = results_stored;
+    // A trial's estimate serves an analysis too (of the same loop; only deadlines use it).
+    experiment->estimated_result_seconds = estimated_trial_seconds(spec);
     experiment->cursor = std::make_unique<JobCursor>(
-        id, spec.point_count(), spec.trials_per_point, job_size_for(spec),
-        [this, id](std::int64_t begin, std::int64_t end) { return stored_keys(id, begin, end); });
+        id, spec,
+        JobCursor::Stored{[this, id](std::int64_t begin, std::int64_t end) {
+                            return store_.stored_trial_keys(id, begin, end);
+                          },
+                          [this, id](std::int64_t begin, std::int64_t end) {
+                            return store_.analysed_points(id, begin, end);
+                          }});
     experiment->spec = std::move(spec);
     not_resumable_.erase(id);
     experiments_[id] = std::move(experiment);
-  }
-
-  std::vector<std::pair<std::int64_t, std::int64_t>> stored_keys(std::int64_t id,
-                                                                 std::int64_t begin,
-                                                                 std::int64_t end) {
-    return store_.stored_trial_keys(id, begin, end);
   }
 
   /// Keeps enough jobs queued for every slot and a margin, planning them lazily, oldest
@@ -270,7 +272,7 @@ class Coordinator {
       if (scheduler_.queued() >= target) return;
       if (experiment->failure || experiment->cursor->done()) continue;
       scheduler_.enqueue(experiment->cursor->next(target - scheduler_.queued()),
-                         experiment->estimated_trial_seconds);
+                         experiment->estimated_result_seconds);
     }
   }
 
@@ -291,7 +293,7 @@ class Coordinator {
         continue;
       }
       const ExperimentStatus status =
-          experiment.trials_failed > 0 ? ExperimentStatus::failed : ExperimentStatus::done;
+          experiment.results_failed > 0 ? ExperimentStatus::failed : ExperimentStatus::done;
       try {
         store_.set_status(experiment.id, status);
       } catch (const std::exception& error) {
@@ -302,8 +304,9 @@ class Coordinator {
       }
       log("experiment " + std::to_string(experiment.id) + " (" + experiment.spec.name + ") " +
           std::string(storage::to_string(status)) + ": " +
-          std::to_string(experiment.trials_stored) + " trials stored, " +
-          std::to_string(experiment.trials_failed) + " failed, " +
+          std::to_string(experiment.results_stored) + " " +
+          spec::results_noun(experiment.spec.computation) + " stored, " +
+          std::to_string(experiment.results_failed) + " failed, " +
           std::to_string(static_cast<long long>(seconds_since(experiment.since) * 1000)) + " ms");
       it = experiments_.erase(it);
     }
@@ -314,7 +317,7 @@ class Coordinator {
   void fail_experiment(Experiment& experiment, const std::string& why) {
     if (experiment.failure) return;
     log("experiment " + std::to_string(experiment.id) + " (" + experiment.spec.name +
-        ") failed: " + why + "; its stored trials are kept, `bikeofc resume " +
+        ") failed: " + why + "; its stored results are kept, `bikeofc resume " +
         std::to_string(experiment.id) + "` continues it");
     experiment.failure = why;
     scheduler_.drop_experiment(experiment.id);
@@ -342,7 +345,7 @@ class Coordinator {
       auto& progress = experiment->progress;
       if (!progress.empty() && now - progress.back().first < std::chrono::milliseconds(250))
         continue;
-      progress.emplace_back(now, experiment->trials_stored);
+      progress.emplace_back(now, experiment->results_stored);
       while (progress.size() > 2 && now - progress.front().first > std::chrono::seconds(10))
         progress.pop_front();
     }
@@ -351,8 +354,9 @@ class Coordinator {
   void log_progress() {
     for (const auto& [id, experiment] : experiments_) {
       if (experiment->failure) continue;
-      log("experiment " + std::to_string(id) + ": " + std::to_string(experiment->trials_stored) +
-          "/" + std::to_string(experiment->trials_total) + " trials, " +
+      log("experiment " + std::to_string(id) + ": " + std::to_string(experiment->results_stored) +
+          "/" + std::to_string(experiment->results_total) + " " +
+          spec::results_noun(experiment->spec.computation) + ", " +
           std::to_string(static_cast<long long>(experiment->rate())) + "/s, " +
           std::to_string(scheduler_.active_workers()) + " workers");
     }
@@ -476,12 +480,8 @@ class Coordinator {
       message.experiment_id = placement.job.experiment_id;
       message.point = placement.job.point;
       message.seed = experiment->spec.seed;
-      message.first_trial = placement.job.first_trial;
-      message.count = placement.job.count;
+      message.work = placement.job.work;
       message.point_json = experiment->point_json(placement.job.point);
-      message.kind = experiment->spec.kind == spec::ExperimentKind::stability
-                         ? protocol::JobKind::stability
-                         : protocol::JobKind::trials;
       try {
         link.job_writer->write(message);
       } catch (const std::exception& error) {
@@ -508,9 +508,8 @@ class Coordinator {
         worker = it->second.status.worker_name;
       log("job past its deadline on " + worker + " after " +
           std::to_string(expiry.waited_seconds).substr(0, 5) + " s without a result, experiment " +
-          std::to_string(job.experiment_id) + " point " + std::to_string(job.point) + " trials " +
-          std::to_string(job.first_trial) + "+" + std::to_string(job.count) +
-          (expiry.given_up ? "; given up" : "; re-queued") +
+          std::to_string(job.experiment_id) + " point " + std::to_string(job.point) + " " +
+          protocol::to_string(job.work) + (expiry.given_up ? "; given up" : "; re-queued") +
           (expiry.quarantined ? "; worker " + worker + " quarantined (missed deadlines in a row)"
                               : ""));
       if (expiry.given_up) give_up(*expiry.given_up);
@@ -521,17 +520,18 @@ class Coordinator {
     const Job& job = given_up.job;
     log("job failed for good after " + std::to_string(given_up.attempts) +
         " attempts, experiment " + std::to_string(job.experiment_id) + " point " +
-        std::to_string(job.point) + " trials " + std::to_string(job.first_trial) + "+" +
-        std::to_string(job.count) + ": " + given_up.error);
+        std::to_string(job.point) + " " + protocol::to_string(job.work) + ": " + given_up.error);
     Experiment* experiment = find_experiment(job.experiment_id);
     if (!experiment) return;
     try {
-      store_.record_failed_job(job.experiment_id, job.point, job.first_trial, job.count,
-                               given_up.error);
+      // The store keeps a failed analysis as first_trial 0, count 1 (schemas/results.sql).
+      const auto* trials = std::get_if<protocol::TrialRange>(&job.work);
+      store_.record_failed_job(job.experiment_id, job.point, trials ? trials->first_trial : 0,
+                               protocol::result_count(job.work), given_up.error);
     } catch (const std::exception& store_error) {
       log(std::string("cannot record the failed job: ") + store_error.what());
     }
-    experiment->trials_failed += job.count;
+    experiment->results_failed += protocol::result_count(job.work);
   }
 
   // ---- results ----------------------------------------------------------------------
@@ -555,7 +555,7 @@ class Coordinator {
     claim.nonce = result.nonce;
     claim.worker_id = result.worker_id;
     claim.sender = sender;
-    claim.job = {result.experiment_id, result.point, result.first_trial, result.count};
+    claim.job = {result.experiment_id, result.point, result.work};
     ScheduledJob settled;
     const Verdict verdict = scheduler_.settle(claim, settled);
     if (verdict != Verdict::accepted) {
@@ -577,12 +577,11 @@ class Coordinator {
       error =
           "result computed by core " + result.core_version + ", coordinator has " + core_version_;
     }
-    const bool stability = experiment->spec.kind == spec::ExperimentKind::stability;
-    const protocol::JobKind expected =
-        stability ? protocol::JobKind::stability : protocol::JobKind::trials;
+    // settle() matched the result's work to the job's, so this is the job's kind.
+    const protocol::JobKind expected = protocol::kind_of(job.work);
     if (error.empty() && protocol::kind_of(result.outcome) != expected) {
-      error =
-          stability ? "trial results for a stability job" : "a stability result for a trial job";
+      error = expected == protocol::JobKind::stability ? "trial results for a stability job"
+                                                       : "a stability result for a trial job";
     }
     if (error.empty()) {
       const core::PointSpec& point = experiment->point_spec(job.point);
@@ -608,9 +607,8 @@ class Coordinator {
       } else {
         log("job failed on " + result.worker_name + " (attempt " + std::to_string(attempt) +
             " of " + std::to_string(options_.scheduling.max_attempts) + "), experiment " +
-            std::to_string(job.experiment_id) + " point " + std::to_string(job.point) + " trials " +
-            std::to_string(job.first_trial) + "+" + std::to_string(job.count) + ": " + error +
-            "; retrying");
+            std::to_string(job.experiment_id) + " point " + std::to_string(job.point) + " " +
+            protocol::to_string(job.work) + ": " + error + "; retrying");
       }
       return;
     }
@@ -619,6 +617,7 @@ class Coordinator {
       std::vector<storage::StoredStability> rows;
       rows.push_back({job.experiment_id, job.point, analysis->stability, result.worker_name,
                       analysis->run_seconds, result.core_version, result.build_flags});
+      scheduler_.record_result_seconds(job.experiment_id, job.point, analysis->run_seconds);
       buffer_.add_stability(job.experiment_id, std::move(rows), now);
       return;
     }
@@ -641,8 +640,8 @@ class Coordinator {
       rows.push_back(std::move(row));
     }
     if (!rows.empty()) {
-      scheduler_.record_trial_seconds(job.experiment_id, job.point,
-                                      seconds / static_cast<double>(rows.size()));
+      scheduler_.record_result_seconds(job.experiment_id, job.point,
+                                       seconds / static_cast<double>(rows.size()));
     }
     buffer_.add_trials(job.experiment_id, std::move(rows), now);
   }
@@ -651,7 +650,7 @@ class Coordinator {
     for (const FlushResult& flushed : buffer_.flush()) {
       Experiment* experiment = find_experiment(flushed.experiment_id);
       if (!experiment) continue;
-      experiment->trials_stored += flushed.stored;
+      experiment->results_stored += flushed.stored;
       if (flushed.failure) {
         fail_experiment(*experiment, "storing " + std::to_string(flushed.attempted) +
                                          " results failed: " + *flushed.failure);
@@ -728,9 +727,11 @@ class Coordinator {
       json ids = json::array();
       for (auto& [id, experiment] : finished.experiments) {
         log("experiment " + std::to_string(id) + " (" + experiment.name +
-            "): " + std::to_string(experiment.point_count()) + " points x " +
-            std::to_string(experiment.trials_per_point) + " trials, jobs of up to " +
-            std::to_string(job_size_for(experiment)) + " trials");
+            "): " + std::to_string(experiment.point_count()) + " points, " +
+            (std::holds_alternative<spec::TrialsComputation>(experiment.computation)
+                 ? std::to_string(experiment.results_total()) + " trials in jobs of up to " +
+                       std::to_string(job_size_for(experiment))
+                 : std::string("one analysis each")));
         add_experiment(id, std::move(experiment), 0);
         ids.push_back(id);
       }
@@ -778,10 +779,14 @@ class Coordinator {
     scheduler_.drop_experiment(id);
     buffer_.discard(id);
     store_.set_status(id, ExperimentStatus::cancelled);
-    const std::int64_t done = experiment->trials_stored;
+    const std::int64_t done = experiment->results_stored;
+    const std::string results = spec::results_noun(experiment->spec.computation);
     // Outstanding jobs finish on their workers; their results are refused on arrival.
     experiments_.erase(id);
-    return json{{"cancelled", id}, {"trials_done", done}}.dump();
+    return json{{"cancelled", id},
+                {storage::progress_key::results, results},
+                {storage::progress_key::results_done, done}}
+        .dump();
   }
 
   std::string resume(std::int64_t id) {
@@ -802,8 +807,9 @@ class Coordinator {
     auto stored = *store_.experiment(id);
     start_experiment(stored);
     return json{{"resumed", id},
-                {"trials_stored", stored.trials_done},
-                {"trials_total", stored.trials_total}}
+                {storage::progress_key::results, spec::results_noun(stored.computation)},
+                {storage::progress_key::results_done, stored.results_done},
+                {storage::progress_key::results_total, stored.results_total}}
         .dump();
   }
 
@@ -811,27 +817,21 @@ class Coordinator {
     json list = json::array();
     for (const storage::ExperimentRow& row : store_.experiments()) {
       if (id != 0 && row.id != id) continue;
-      json entry{{"id", row.id},
-                 {"name", row.name},
-                 {"status", storage::to_string(row.status)},
-                 {"trials_done", row.trials_done},
-                 {"trials_total", row.trials_total},
-                 {"trials_failed", row.trials_failed},
-                 {"rate", 0.0},
-                 {"created_at", row.created_at},
-                 {"updated_at", row.updated_at}};
+      namespace key = storage::progress_key;
+      json entry = storage::progress_json(row);
+      entry[key::rate] = 0.0;
       if (const Experiment* live = find_experiment(row.id)) {
-        entry["trials_done"] = live->trials_stored;
-        entry["trials_failed"] = live->trials_failed;
-        entry["rate"] = live->rate();
+        entry[key::results_done] = live->results_stored;
+        entry[key::results_failed] = live->results_failed;
+        entry[key::rate] = live->rate();
+        entry.erase(key::message);
         if (live->failure) {
-          entry["status"] = storage::to_string(ExperimentStatus::failed);
-          entry["message"] = *live->failure;
+          entry[key::status] = storage::to_string(ExperimentStatus::failed);
+          entry[key::message] = *live->failure;
         }
-      } else if (!row.status_message.empty()) {
-        entry["message"] = row.status_message;
-      } else if (auto why = not_resumable_.find(row.id); why != not_resumable_.end()) {
-        entry["message"] = why->second;
+      } else if (row.status_message.empty()) {
+        if (auto why = not_resumable_.find(row.id); why != not_resumable_.end())
+          entry[key::message] = why->second;
       }
       list.push_back(std::move(entry));
     }
@@ -845,6 +845,22 @@ class Coordinator {
         .dump();
   }
 
+  /// A placement for status and workers: its job ("work" as protocol::to_string says it,
+  /// and for trials "first_trial" and "count") and how far it got.
+  static json placement_json(const Job& job, const PlacementView& placed) {
+    json entry{{"experiment", job.experiment_id},
+               {"point", job.point},
+               {"work", protocol::to_string(job.work)},
+               {"trials_done", placed.trials_done},
+               {"running_seconds", placed.running_seconds},
+               {"seconds_to_deadline", placed.seconds_to_deadline}};
+    if (const auto* trials = std::get_if<protocol::TrialRange>(&job.work)) {
+      entry["first_trial"] = trials->first_trial;
+      entry["count"] = trials->count;
+    }
+    return entry;
+  }
+
   /// Placements with less than a third of their allowance left, or overdue.
   json stuck_jobs() const {
     json stuck = json::array();
@@ -852,14 +868,9 @@ class Coordinator {
       for (const PlacementView& current : worker.current) {
         if (current.seconds_to_deadline > options_.scheduling.deadlines.floor_seconds / 3) continue;
         const Job& job = current.placement.job;
-        stuck.push_back({{"experiment", job.experiment_id},
-                         {"point", job.point},
-                         {"first_trial", job.first_trial},
-                         {"count", job.count},
-                         {"worker", worker.name},
-                         {"trials_done", current.trials_done},
-                         {"running_seconds", current.running_seconds},
-                         {"seconds_to_deadline", current.seconds_to_deadline}});
+        json entry = placement_json(job, current);
+        entry["worker"] = worker.name;
+        stuck.push_back(std::move(entry));
       }
     }
     return stuck;
@@ -871,13 +882,7 @@ class Coordinator {
       json current = json::array();
       for (const PlacementView& placed : worker.current) {
         const Job& job = placed.placement.job;
-        current.push_back({{"experiment", job.experiment_id},
-                           {"point", job.point},
-                           {"first_trial", job.first_trial},
-                           {"count", job.count},
-                           {"trials_done", placed.trials_done},
-                           {"running_seconds", placed.running_seconds},
-                           {"seconds_to_deadline", placed.seconds_to_deadline}});
+        current.push_back(placement_json(job, placed));
       }
       const auto link = workers_.find(worker.worker_id);
       const std::string host = worker.name.substr(0, worker.name.rfind(':'));

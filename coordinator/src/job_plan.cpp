@@ -23,12 +23,14 @@ double estimated_trial_seconds(const spec::ExperimentSpec& experiment) {
 }
 
 std::int64_t job_size_for(const spec::ExperimentSpec& experiment) {
-  const std::int64_t trials_per_point = std::max<std::int64_t>(experiment.trials_per_point, 1);
+  const auto* trials = std::get_if<spec::TrialsComputation>(&experiment.computation);
+  if (trials == nullptr) return 1;  // an analysis per job
+  const std::int64_t trials_per_point = std::max<std::int64_t>(trials->trials_per_point, 1);
   std::int64_t size = experiment.job_size;
   if (size <= 0) {
     size = static_cast<std::int64_t>(target_job_seconds / estimated_trial_seconds(experiment));
     const std::int64_t spread =
-        (experiment.trials_total() + min_jobs_per_experiment - 1) / min_jobs_per_experiment;
+        (experiment.results_total() + min_jobs_per_experiment - 1) / min_jobs_per_experiment;
     size = std::min(size, std::max<std::int64_t>(spread, 1));
   }
   size = std::clamp<std::int64_t>(
@@ -40,8 +42,7 @@ std::int64_t job_size_for(const spec::ExperimentSpec& experiment) {
 
 std::vector<Job> plan_point_jobs(std::int64_t experiment_id, std::int64_t point_begin,
                                  std::int64_t point_end, std::int64_t trials_per_point,
-                                 std::int64_t size,
-                                 const std::vector<std::pair<std::int64_t, std::int64_t>>& stored) {
+                                 std::int64_t size, const TrialKeys& stored) {
   std::vector<Job> jobs;
   auto next_stored = stored.begin();
   for (std::int64_t point = point_begin; point < point_end; ++point) {
@@ -57,32 +58,53 @@ std::vector<Job> plan_point_jobs(std::int64_t experiment_id, std::int64_t point_
         if (is_stored) {
           if (trial > run_start) {
             jobs.push_back(
-                {experiment_id, point, run_start, static_cast<std::int32_t>(trial - run_start)});
+                {experiment_id, point,
+                 protocol::TrialRange{run_start, static_cast<std::int32_t>(trial - run_start)}});
           }
           run_start = trial + 1;
         }
       }
       if (end > run_start)
         jobs.push_back(
-            {experiment_id, point, run_start, static_cast<std::int32_t>(end - run_start)});
+            {experiment_id, point,
+             protocol::TrialRange{run_start, static_cast<std::int32_t>(end - run_start)}});
     }
   }
   return jobs;
 }
 
-std::vector<Job> plan_jobs(const spec::ExperimentSpec& experiment, std::int64_t experiment_id,
-                           const std::vector<std::pair<std::int64_t, std::int64_t>>& stored) {
-  return plan_point_jobs(experiment_id, 0, experiment.point_count(), experiment.trials_per_point,
-                         job_size_for(experiment), stored);
+std::vector<Job> plan_point_analyses(std::int64_t experiment_id, std::int64_t point_begin,
+                                     std::int64_t point_end, const AnalysedPoints& analysed) {
+  std::vector<Job> jobs;
+  auto next_analysed = analysed.begin();
+  for (std::int64_t point = point_begin; point < point_end; ++point) {
+    while (next_analysed != analysed.end() && *next_analysed < point) ++next_analysed;
+    if (next_analysed != analysed.end() && *next_analysed == point) continue;
+    jobs.push_back({experiment_id, point, protocol::PointAnalysis{}});
+  }
+  return jobs;
 }
 
-JobCursor::JobCursor(std::int64_t experiment_id, std::int64_t point_count,
-                     std::int64_t trials_per_point, std::int64_t job_size, StoredKeys stored_keys)
+std::vector<Job> plan_jobs(const spec::ExperimentSpec& experiment, std::int64_t experiment_id,
+                           const TrialKeys& stored_trials, const AnalysedPoints& analysed) {
+  JobCursor cursor(experiment_id, experiment,
+                   {[&](std::int64_t, std::int64_t) { return stored_trials; },
+                    [&](std::int64_t, std::int64_t) { return analysed; }});
+  std::vector<Job> jobs;
+  while (!cursor.done()) {
+    auto more = cursor.next(4096);
+    jobs.insert(jobs.end(), more.begin(), more.end());
+  }
+  return jobs;
+}
+
+JobCursor::JobCursor(std::int64_t experiment_id, const spec::ExperimentSpec& experiment,
+                     Stored stored)
     : experiment_id_(experiment_id),
-      point_count_(point_count),
-      trials_per_point_(trials_per_point),
-      job_size_(std::max<std::int64_t>(job_size, 1)),
-      stored_keys_(std::move(stored_keys)) {}
+      point_count_(experiment.point_count()),
+      computation_(experiment.computation),
+      job_size_(job_size_for(experiment)),
+      stored_(std::move(stored)) {}
 
 std::vector<Job> JobCursor::next(std::size_t max) {
   std::vector<Job> jobs;
@@ -90,12 +112,18 @@ std::vector<Job> JobCursor::next(std::size_t max) {
     if (buffered_.empty()) {
       if (next_point_ >= point_count_) break;
       // Enough points for about `max` jobs, at least one point.
-      const std::int64_t jobs_per_point = (trials_per_point_ + job_size_ - 1) / job_size_;
+      const std::int64_t results_per_point = spec::results_per_point(computation_);
+      const std::int64_t jobs_per_point = (results_per_point + job_size_ - 1) / job_size_;
       const std::int64_t points = std::clamp<std::int64_t>(
           static_cast<std::int64_t>(max) / std::max<std::int64_t>(jobs_per_point, 1), 1, 4096);
       const std::int64_t end = std::min(point_count_, next_point_ + points);
-      buffered_ = plan_point_jobs(experiment_id_, next_point_, end, trials_per_point_, job_size_,
-                                  stored_keys_(next_point_, end));
+      if (const auto* trials = std::get_if<spec::TrialsComputation>(&computation_)) {
+        buffered_ = plan_point_jobs(experiment_id_, next_point_, end, trials->trials_per_point,
+                                    job_size_, stored_.trial_keys(next_point_, end));
+      } else {
+        buffered_ = plan_point_analyses(experiment_id_, next_point_, end,
+                                        stored_.analysed_points(next_point_, end));
+      }
       std::reverse(buffered_.begin(), buffered_.end());
       next_point_ = end;
       continue;

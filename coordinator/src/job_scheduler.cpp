@@ -14,7 +14,7 @@ SchedulerClock::time_point after(SchedulerClock::time_point start, double second
                      std::chrono::duration<double>(seconds));
 }
 
-// Measured per-point trial times kept at most: points far behind the sweep's front are
+// Measured per-point result times kept at most: points far behind the sweep's front are
 // not asked about again, so forgetting the lowest indices first loses nothing useful.
 constexpr std::size_t max_points_remembered = 4096;
 
@@ -31,7 +31,7 @@ const char* to_string(Verdict verdict) {
     case Verdict::wrong_nonce:
       return "wrong nonce";
     case Verdict::mismatched_job:
-      return "trials other than the assignment's";
+      return "work other than the assignment's";
   }
   return "?";
 }
@@ -97,8 +97,10 @@ void JobScheduler::report_progress(const std::string& worker_id,
     if (placed == outstanding_.end() || placed->second.placement.worker_id != worker_id) continue;
     Outstanding& outstanding = placed->second;
     if (entry.trials_done <= outstanding.trials_done) continue;
-    outstanding.trials_done = std::min(entry.trials_done, outstanding.placement.job.count);
-    const auto left = outstanding.placement.job.count - outstanding.trials_done;
+    // A trial job's progress (an analysis reports none until its result).
+    const std::int32_t results = protocol::result_count(outstanding.placement.job.work);
+    outstanding.trials_done = std::min(entry.trials_done, results);
+    const auto left = results - outstanding.trials_done;
     outstanding.deadline =
         std::max(outstanding.deadline,
                  after(now, allowance_seconds(outstanding.placement.job, std::max(left, 1))));
@@ -114,9 +116,9 @@ void JobScheduler::report_progress(const std::string& worker_id,
 
 // ---- jobs -------------------------------------------------------------------------------
 
-void JobScheduler::enqueue(const std::vector<Job>& jobs, double estimated_trial_seconds) {
+void JobScheduler::enqueue(const std::vector<Job>& jobs, double estimated_result_seconds) {
   for (const Job& job : jobs) {
-    estimated_seconds_.try_emplace(job.experiment_id, estimated_trial_seconds);
+    estimated_seconds_.try_emplace(job.experiment_id, estimated_result_seconds);
     queue_.push_back(QueuedJob{job, 0, {}, {}});
   }
 }
@@ -193,7 +195,8 @@ std::vector<Placement> JobScheduler::place(
       placement.nonce = nonces_();
       placement.job = outstanding.queued.job;
       outstanding.placed = now;
-      outstanding.deadline = after(now, allowance_seconds(placement.job, placement.job.count));
+      outstanding.deadline =
+          after(now, allowance_seconds(placement.job, protocol::result_count(placement.job.work)));
       worker.slots[slot] = placement.assignment_id;
       placements.push_back(placement);
       outstanding_.emplace(placement.assignment_id, std::move(outstanding));
@@ -237,7 +240,7 @@ Verdict JobScheduler::settle(const ResultClaim& claim, ScheduledJob& settled) {
   if (claim.nonce != placement.nonce) return Verdict::wrong_nonce;
   const Job& expected = placement.job;
   if (claim.job.experiment_id != expected.experiment_id || claim.job.point != expected.point ||
-      claim.job.first_trial != expected.first_trial || claim.job.count != expected.count) {
+      claim.job.work != expected.work) {
     return Verdict::mismatched_job;
   }
   release_slot(worker->second, placement.slot, placement.assignment_id);
@@ -260,18 +263,18 @@ std::optional<GivenUp> JobScheduler::job_failed(ScheduledJob settled, const std:
   return GivenUp{settled.job, settled.attempts, error};
 }
 
-void JobScheduler::record_trial_seconds(std::int64_t experiment_id, std::int64_t point,
-                                        double seconds_per_trial) {
-  if (!(seconds_per_trial >= 0.0)) return;
-  auto [measured, is_new] = measured_seconds_.try_emplace(experiment_id, seconds_per_trial);
-  if (!is_new) measured->second = 0.8 * measured->second + 0.2 * seconds_per_trial;
-  point_seconds_[{experiment_id, point}] = seconds_per_trial;
+void JobScheduler::record_result_seconds(std::int64_t experiment_id, std::int64_t point,
+                                         double seconds_per_result) {
+  if (!(seconds_per_result >= 0.0)) return;
+  auto [measured, is_new] = measured_seconds_.try_emplace(experiment_id, seconds_per_result);
+  if (!is_new) measured->second = 0.8 * measured->second + 0.2 * seconds_per_result;
+  point_seconds_[{experiment_id, point}] = seconds_per_result;
   if (point_seconds_.size() > max_points_remembered) point_seconds_.erase(point_seconds_.begin());
 }
 
 // ---- deadlines --------------------------------------------------------------------------
 
-double JobScheduler::seconds_per_trial(const Job& job) const {
+double JobScheduler::seconds_per_result(const Job& job) const {
   if (auto point = point_seconds_.find({job.experiment_id, job.point});
       point != point_seconds_.end()) {
     return point->second;
@@ -287,9 +290,9 @@ double JobScheduler::seconds_per_trial(const Job& job) const {
   return 1e-3;
 }
 
-double JobScheduler::allowance_seconds(const Job& job, std::int32_t trials_left) const {
+double JobScheduler::allowance_seconds(const Job& job, std::int32_t results_left) const {
   const DeadlinePolicy& policy = options_.deadlines;
-  const double expected = seconds_per_trial(job) * static_cast<double>(trials_left);
+  const double expected = seconds_per_result(job) * static_cast<double>(results_left);
   return std::clamp(policy.safety_factor * expected, policy.floor_seconds, policy.cap_seconds);
 }
 

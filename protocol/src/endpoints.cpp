@@ -93,6 +93,40 @@ struct Traits<WorkerStatus> {
   }
 };
 
+// A job's work: only a trial job carries a member (its range); a stability job is the
+// discriminator alone.
+void to_wire(const JobWork& work, bikeofc_msg_JobWork& wire) {
+  if (const auto* trials = std::get_if<TrialRange>(&work)) {
+    wire._d = bikeofc_msg_JOB_TRIALS;
+    wire._u.trials.first_trial = trials->first_trial;
+    wire._u.trials.count = trials->count;
+  } else {
+    wire._d = bikeofc_msg_JOB_STABILITY;
+  }
+}
+
+std::optional<JobWork> from_wire(const bikeofc_msg_JobWork& wire, std::string& why) {
+  switch (wire._d) {
+    case bikeofc_msg_JOB_TRIALS: {
+      const bikeofc_msg_TrialRange& trials = wire._u.trials;
+      if (trials.first_trial < 0) {
+        why = "first_trial = " + std::to_string(trials.first_trial) + ": must be >= 0";
+        return std::nullopt;
+      }
+      if (trials.count <= 0 || trials.count > max_job_trials) {
+        why = "count = " + std::to_string(trials.count) + ": must be in [1, " +
+              std::to_string(max_job_trials) + "]";
+        return std::nullopt;
+      }
+      return TrialRange{trials.first_trial, trials.count};
+    }
+    case bikeofc_msg_JOB_STABILITY:
+      return PointAnalysis{};
+  }
+  why = "unknown job kind " + std::to_string(static_cast<int>(wire._d));
+  return std::nullopt;
+}
+
 template <>
 struct Traits<JobAssignment> {
   using Wire = bikeofc_msg_JobAssignment;
@@ -111,10 +145,8 @@ struct Traits<JobAssignment> {
     w.experiment_id = m.experiment_id;
     w.point = m.point;
     w.seed = m.seed;
-    w.first_trial = m.first_trial;
-    w.count = m.count;
+    protocol::to_wire(m.work, w.work);
     w.point_json = wire_string(m.point_json);
-    w.kind = m.kind == JobKind::stability ? bikeofc_msg_JOB_STABILITY : bikeofc_msg_JOB_TRIALS;
     w.nonce = m.nonce;
     return w;
   }
@@ -128,22 +160,19 @@ struct Traits<JobAssignment> {
     m.experiment_id = w.experiment_id;
     m.point = w.point;
     m.seed = w.seed;
-    m.first_trial = w.first_trial;
-    m.count = w.count;
     m.point_json = from_wire_string(w.point_json);
-    m.kind = w.kind == bikeofc_msg_JOB_STABILITY ? JobKind::stability : JobKind::trials;
     m.nonce = w.nonce;
-    if (w.kind != bikeofc_msg_JOB_TRIALS && w.kind != bikeofc_msg_JOB_STABILITY)
-      why = "bad job kind";
-    else if (w.slot < 0)
+    if (w.slot < 0) {
       why = "slot = " + std::to_string(w.slot) + ": must be >= 0";
-    else if (w.point < 0 || w.first_trial < 0)
-      why = "negative point or first_trial";
-    else if (w.count <= 0 || w.count > max_job_trials) {
-      why = "count = " + std::to_string(w.count) + ": must be in [1, " +
-            std::to_string(max_job_trials) + "]";
+      return std::nullopt;
     }
-    if (!why.empty()) return std::nullopt;
+    if (w.point < 0) {
+      why = "point = " + std::to_string(w.point) + ": must be >= 0";
+      return std::nullopt;
+    }
+    auto work = protocol::from_wire(w.work, why);
+    if (!work) return std::nullopt;
+    m.work = *work;
     return m;
   }
 };
@@ -225,8 +254,7 @@ struct Traits<JobResult> {
     w.slot = m.slot;
     w.experiment_id = m.experiment_id;
     w.point = m.point;
-    w.first_trial = m.first_trial;
-    w.count = m.count;
+    protocol::to_wire(m.work, w.work);
     w.ok = m.ok;
     w.error = wire_string(m.error);
     w.core_version = wire_string(m.core_version);
@@ -269,19 +297,22 @@ struct Traits<JobResult> {
     m.slot = w.slot;
     m.experiment_id = w.experiment_id;
     m.point = w.point;
-    m.first_trial = w.first_trial;
-    m.count = w.count;
+    auto work = protocol::from_wire(w.work, why);
+    if (!work) return std::nullopt;
+    m.work = *work;
     m.ok = w.ok;
     m.error = from_wire_string(w.error);
     m.core_version = from_wire_string(w.core_version);
     m.build_flags = from_wire_string(w.build_flags);
     switch (w.outcome._d) {
       case bikeofc_msg_JOB_TRIALS: {
-        // An ok result holds `count` trials, in order from first_trial.
+        // An ok result holds its work's trials, in order from first_trial.
         const auto& sequence = w.outcome._u.trials;
-        if (m.ok && sequence._length != static_cast<std::uint32_t>(std::max(w.count, 0))) {
-          why = "ok result with " + std::to_string(sequence._length) + " trials, count " +
-                std::to_string(w.count);
+        const auto* range = std::get_if<TrialRange>(&m.work);
+        if (m.ok &&
+            (range == nullptr || sequence._length != static_cast<std::uint32_t>(range->count))) {
+          why = "ok result with " + std::to_string(sequence._length) + " trials for " +
+                (range ? "count " + std::to_string(range->count) : std::string("an analysis"));
           return std::nullopt;
         }
         std::vector<TrialOutcome> trials;
@@ -292,9 +323,9 @@ struct Traits<JobResult> {
           t.trial = o.trial;
           protocol::from_wire(o, t.result);
           t.run_seconds = o.run_seconds;
-          if (t.trial != m.first_trial + i) {
+          if (t.trial != range->first_trial + i) {
             why = "trial " + std::to_string(t.trial) + " out of order (expected " +
-                  std::to_string(m.first_trial + i) + ")";
+                  std::to_string(range->first_trial + i) + ")";
             return std::nullopt;
           }
           trials.push_back(t);
@@ -303,9 +334,8 @@ struct Traits<JobResult> {
         break;
       }
       case bikeofc_msg_JOB_STABILITY: {
-        if (w.count != 1) {
-          why = "stability result with count " + std::to_string(w.count) +
-                ": a job analyses one point";
+        if (kind_of(m.work) != JobKind::stability) {
+          why = "stability outcome of a trial job";
           return std::nullopt;
         }
         const bikeofc_msg_StabilityOutcome& o = w.outcome._u.stability;

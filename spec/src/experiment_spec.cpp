@@ -385,15 +385,18 @@ std::optional<ExperimentSpec> parse_one(const json& document, const std::string&
     }
   }
   // "kind": "stability" analyses each point's linearised delayed loop instead of simulating
-  // it (MODEL.md section 5): one result per point, so "trials" is 1 and may be left out.
+  // it (MODEL.md section 5): one analysis per point and no trials, so "trials" is left out
+  // (a 1 is accepted, as the schema allows, and means nothing more).
+  bool stability = false;
   if (const json* kind = optional_field("kind")) {
-    if (auto choice = read_choice(*kind, at("kind"), "kind", {"trials", "stability"}, errors)) {
-      spec.kind = *choice == "stability" ? ExperimentKind::stability : ExperimentKind::trials;
+    if (auto choice = read_choice(
+            *kind, at("kind"), "kind",
+            {kind_name(TrialsComputation{}), kind_name(StabilityComputation{})}, errors)) {
+      stability = *choice == kind_name(StabilityComputation{});
     }
   }
-  std::optional<std::int64_t> trials;
-  if (spec.kind == ExperimentKind::stability) {
-    trials = 1;
+  std::optional<std::int64_t> trials;  // per point; absent for a stability experiment
+  if (stability) {
     if (const json* value = optional_field("trials");
         value && !(value->is_number_integer() && *value == 1)) {
       errors.add(
@@ -534,14 +537,16 @@ std::optional<ExperimentSpec> parse_one(const json& document, const std::string&
                                 std::to_string(limits.max_points));
     sweep_ok = false;
   }
-  if (sweep_ok && trials) {
-    const std::int64_t total = saturating_product(point_count, *trials);
-    if (total > limits.max_trials_total) {
-      errors.add(axes.empty() ? at("trials") : at("sweep"),
-                 std::to_string(point_count) + " points x " + std::to_string(*trials) +
-                     " trials = " + std::to_string(total) +
-                     " trials: more than the limit max_trials_total = " +
-                     std::to_string(limits.max_trials_total) + " per experiment");
+  if (sweep_ok && (stability || trials)) {
+    const std::int64_t total = saturating_product(point_count, trials.value_or(1));
+    if (total > limits.max_results_per_experiment) {
+      const std::string what =
+          trials ? std::to_string(point_count) + " points x " + std::to_string(*trials) +
+                       " trials = " + std::to_string(total) + " trials"
+                 : std::to_string(point_count) + " points = " + std::to_string(total) + " analyses";
+      errors.add(axes.empty() ? at(trials ? "trials" : "kind") : at("sweep"),
+                 what + ": more than the limit max_results_per_experiment = " +
+                     std::to_string(limits.max_results_per_experiment) + " per experiment");
     }
   }
   if (errors.size() != errors_before) return std::nullopt;
@@ -559,7 +564,11 @@ std::optional<ExperimentSpec> parse_one(const json& document, const std::string&
   expansion->count = point_count;
   spec.document = document;
   spec.hash = spec_hash(document);
-  spec.trials_per_point = *trials;
+  if (stability) {
+    spec.computation = StabilityComputation{};
+  } else {
+    spec.computation = TrialsComputation{*trials};
+  }
   for (const auto& axis : expansion->axes) spec.axes.emplace_back(axis.parameter->name);
   spec.expansion = expansion;
 
@@ -696,16 +705,16 @@ std::vector<ExperimentSpec> parse_spec_text(const std::string& text, const SpecL
   if (errors.size() == 0) {
     std::int64_t total = 0;
     for (const auto& spec : specs) {
-      total = total > std::numeric_limits<std::int64_t>::max() - spec.trials_total()
+      total = total > std::numeric_limits<std::int64_t>::max() - spec.results_total()
                   ? std::numeric_limits<std::int64_t>::max()
-                  : total + spec.trials_total();
+                  : total + spec.results_total();
     }
-    if (total > limits.max_trials_per_submission) {
+    if (total > limits.max_results_per_submission) {
       errors.add(specs.size() > 1 ? "/experiments" : "",
                  "the file's " + std::to_string(specs.size()) + " experiment(s) hold " +
                      std::to_string(total) +
-                     " trials in all: more than the limit max_trials_per_submission = " +
-                     std::to_string(limits.max_trials_per_submission));
+                     " results in all: more than the limit max_results_per_submission = " +
+                     std::to_string(limits.max_results_per_submission));
     }
   }
   if (errors.size() > 0) throw SpecInvalid(std::move(errors.list()));

@@ -251,11 +251,14 @@ json experiment_schema() {
       .append(" experiments per file (max_experiments), at most ")
       .append(with_thousands(limits.max_points))
       .append(" points (max_points) and ")
-      .append(with_thousands(limits.max_trials_total))
-      .append(" points x trials (max_trials_total) per experiment, and ")
-      .append(with_thousands(limits.max_trials_per_submission))
+      .append(with_thousands(limits.max_results_per_experiment))
       .append(
-          " trials per file (max_trials_per_submission). Keys appear once per object; numbers are "
+          " results (points x trials, or points analysed: max_results_per_experiment) per "
+          "experiment, and ")
+      .append(with_thousands(limits.max_results_per_submission))
+      .append(
+          " results per file (max_results_per_submission). Keys appear once per object; numbers "
+          "are "
           "finite; a name may "
           "be in \"parameters\" or be a sweep axis, not both.");
   schema["description"] = description;

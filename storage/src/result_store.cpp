@@ -11,7 +11,6 @@
 #include <ctime>
 #include <filesystem>
 #include <limits>
-#include <map>
 #include <stdexcept>
 
 #include "bikeofc/core/parameter_registry.hpp"
@@ -67,16 +66,21 @@ void ensure_sqrt(Connection& connection) {
   }
 }
 
-// The columns of read_experiment. A version-3 file (opened read-only, so not migrated) has
-// no status_message.
+// The columns of read_experiment. Files of older versions are read as they are (opened
+// read-only, so not migrated): a version-3 file has no status_message, and before version 7
+// the counts were named for trials and a stability experiment had trials_per_point 1.
 std::string experiment_columns(std::int64_t schema_version) {
+  const bool results = schema_version >= 7;
   return std::string(
              "SELECT e.id, e.name, e.status, e.spec_json, e.spec_hash, e.core_version, "
-             "e.created_at, "
-             "e.updated_at, e.trials_total, e.trials_done, "
-             "COALESCE((SELECT SUM(f.count) FROM failed_jobs f WHERE f.experiment_id = e.id), 0), "
-             "e.axes_json, e.trials_per_point, e.seed, e.kind, ") +
-         (schema_version >= 4 ? "e.status_message" : "''") + " FROM experiments e";
+             "e.created_at, e.updated_at, ") +
+         (results ? "e.results_total, e.results_done, " : "e.trials_total, e.trials_done, ") +
+         "COALESCE((SELECT SUM(f.count) FROM failed_jobs f WHERE f.experiment_id = e.id), 0), "
+         "e.axes_json, " +
+         (results ? "e.trials_per_point, "
+                  : "CASE e.kind WHEN 'stability' THEN NULL ELSE e.trials_per_point END, ") +
+         "e.seed, e.kind, " + (schema_version >= 4 ? "e.status_message" : "''") +
+         " FROM experiments e";
 }
 
 ExperimentRow read_experiment(detail::StatementUse& row) {
@@ -89,13 +93,22 @@ ExperimentRow read_experiment(detail::StatementUse& row) {
   out.core_version = row->column_text(5);
   out.created_at = row->column_text(6);
   out.updated_at = row->column_text(7);
-  out.trials_total = row->column_int64(8);
-  out.trials_done = row->column_int64(9);
-  out.trials_failed = row->column_int64(10);
+  out.results_total = row->column_int64(8);
+  out.results_done = row->column_int64(9);
+  out.results_failed = row->column_int64(10);
   out.axes = json::parse(row->column_text(11)).get<std::vector<std::string>>();
-  out.trials_per_point = row->column_int64(12);
+  const std::optional<std::int64_t> trials_per_point =
+      row->is_null(12) ? std::nullopt : std::optional<std::int64_t>(row->column_int64(12));
   out.seed = static_cast<std::uint64_t>(row->column_int64(13));
-  out.kind = row->column_text(14);
+  const std::string kind = row->column_text(14);
+  auto computation = spec::computation_of_kind(kind, trials_per_point);
+  if (!computation) {
+    throw std::runtime_error("experiment " + std::to_string(out.id) + " has kind '" + kind +
+                             "' and trials_per_point " +
+                             (trials_per_point ? std::to_string(*trials_per_point) : "NULL") +
+                             ", which the schema does not allow");
+  }
+  out.computation = *computation;
   out.status_message = row->column_text(15);
   return out;
 }
@@ -143,13 +156,13 @@ const std::string& stability_insert_sql() {
   return sql;
 }
 
-// Adds newly stored rows (trials or stability analyses) to experiments.trials_done, in the
+// Adds newly stored rows (trials or stability analyses) to experiments.results_done, in the
 // caller's transaction: cheaper than a per-row trigger.
 void count_done(Connection& db,
                 const std::vector<std::pair<std::int64_t, std::int64_t>>& added_by_experiment) {
   for (const auto& [experiment_id, added] : added_by_experiment) {
     if (added == 0) continue;
-    auto count = db.cached("UPDATE experiments SET trials_done = trials_done + ? WHERE id = ?");
+    auto count = db.cached("UPDATE experiments SET results_done = results_done + ? WHERE id = ?");
     count->bind(1, added);
     count->bind(2, experiment_id);
     count->step();
@@ -329,7 +342,7 @@ std::int64_t ResultStore::create_experiment(const spec::ExperimentSpec& experime
         Transaction transaction(db);
         auto insert = db.cached(
             "INSERT INTO experiments (name, status, spec_json, spec_hash, core_version, axes_json, "
-            "seed, trials_per_point, trials_total, created_at, updated_at, kind) "
+            "seed, trials_per_point, results_total, created_at, updated_at, kind) "
             "VALUES (?, 'accepting', ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
         insert->bind(1, experiment.name);
         insert->bind(2, experiment.document.dump());
@@ -337,12 +350,15 @@ std::int64_t ResultStore::create_experiment(const spec::ExperimentSpec& experime
         insert->bind(4, core_version);
         insert->bind(5, json(experiment.axes).dump());
         insert->bind(6, static_cast<std::int64_t>(experiment.seed));
-        insert->bind(7, experiment.trials_per_point);
-        insert->bind(8, experiment.trials_total());
+        if (auto trials = spec::trials_per_point(experiment.computation)) {
+          insert->bind(7, *trials);
+        } else {
+          insert->bind_null(7);  // a stability experiment has no trials
+        }
+        insert->bind(8, experiment.results_total());
         insert->bind(9, now);
         insert->bind(10, now);
-        insert->bind(11,
-                     experiment.kind == spec::ExperimentKind::stability ? "stability" : "trials");
+        insert->bind(11, std::string_view(spec::kind_name(experiment.computation)));
         insert->step();
         const std::int64_t new_id = db.last_insert_id();
         transaction.commit();
@@ -395,107 +411,90 @@ std::int64_t ResultStore::discard_accepting() {
   return static_cast<std::int64_t>(ids.size());
 }
 
-std::int64_t ResultStore::insert_trials(std::span<const StoredTrial> trials) {
-  impl_->require_writable("insert_trials");
-  if (trials.empty()) return 0;
-  Connection& db = impl_->connection;
+// Stores a batch of result rows (StoredTrial or StoredStability) in one transaction with
+// `sql`: `bind_record` binds a row's key and record columns from index 1 on, then come the
+// provenance columns (kProvenanceColumns); a row already stored is ignored (the statement's
+// ON CONFLICT). The rows newly stored are added to their experiments' results_done.
+// `batch` names the batch ("3 trials") and `name_row` a row, for the errors.
+template <class Row, class BindRecord, class NameRow>
+std::int64_t insert_results(Connection& db, std::span<const Row> rows, const std::string& sql,
+                            const std::string& batch, BindRecord bind_record, NameRow name_row) {
+  if (rows.empty()) return 0;
   const std::string now = utc_now();
   std::int64_t stored = 0;
   std::vector<std::pair<std::int64_t, std::int64_t>> new_rows;  // (experiment, rows stored)
-  return saying_what_failed(
-      "cannot store " + std::to_string(trials.size()) + " trials (nothing of the batch stored)",
-      [&] {
-        Transaction transaction(db);
-        auto insert = db.cached(trial_insert_sql());
-        for (const StoredTrial& trial : trials) {
-          int index = 1;
-          insert->bind(index++, trial.experiment_id);
-          insert->bind(index++, trial.point);
-          insert->bind(index++, trial.trial);
-          insert->bind(
-              index++,
-              static_cast<std::int64_t>(trial.seed));  // two's complement, read back exactly
-          detail::bind_fields(*insert, index, trial.result);
-          insert->bind(index++, trial.worker);
-          insert->bind(index++, trial.run_seconds);
-          insert->bind(index++, trial.core_version);
-          insert->bind(index++, trial.build_flags);
-          insert->bind(index++, now);
-          try {
-            insert->step();
-          } catch (const StorageUnavailable&) {
-            throw;  // saying_what_failed names the batch
-          } catch (const std::runtime_error& error) {
-            throw std::runtime_error(
-                "cannot store trial (experiment " + std::to_string(trial.experiment_id) +
-                ", point " + std::to_string(trial.point) + ", trial " +
-                std::to_string(trial.trial) + "): " + error.what() +
-                " (unknown experiment or point?); nothing of the batch stored");
-          }
-          const std::int64_t added = db.changes();
-          stored += added;
-          if (added > 0) {
-            // Batches are usually of one experiment: count runs of the same id.
-            if (new_rows.empty() || new_rows.back().first != trial.experiment_id) {
-              new_rows.emplace_back(trial.experiment_id, 0);
-            }
-            new_rows.back().second += added;
-          }
-          insert->reset();
+  return saying_what_failed("cannot store " + batch + " (nothing of the batch stored)", [&] {
+    Transaction transaction(db);
+    auto insert = db.cached(sql);
+    for (const Row& row : rows) {
+      int index = 1;
+      bind_record(*insert, index, row);
+      insert->bind(index++, row.worker);
+      insert->bind(index++, row.run_seconds);
+      insert->bind(index++, row.core_version);
+      insert->bind(index++, row.build_flags);
+      insert->bind(index++, now);
+      try {
+        insert->step();
+      } catch (const StorageUnavailable&) {
+        throw;  // saying_what_failed names the batch
+      } catch (const std::runtime_error& error) {
+        throw std::runtime_error("cannot store " + name_row(row) + ": " + error.what() +
+                                 " (unknown experiment or point?); nothing of the batch stored");
+      }
+      const std::int64_t added = db.changes();
+      stored += added;
+      if (added > 0) {
+        // Batches are usually of one experiment: count runs of the same id.
+        if (new_rows.empty() || new_rows.back().first != row.experiment_id) {
+          new_rows.emplace_back(row.experiment_id, 0);
         }
-        count_done(db, new_rows);
-        transaction.commit();
-        return stored;
+        new_rows.back().second += added;
+      }
+      insert->reset();
+    }
+    count_done(db, new_rows);
+    transaction.commit();
+    return stored;
+  });
+}
+
+std::int64_t ResultStore::insert_trials(std::span<const StoredTrial> trials) {
+  impl_->require_writable("insert_trials");
+  return insert_results(
+      impl_->connection, trials, trial_insert_sql(), std::to_string(trials.size()) + " trials",
+      [](detail::Statement& insert, int& index, const StoredTrial& trial) {
+        insert.bind(index++, trial.experiment_id);
+        insert.bind(index++, trial.point);
+        insert.bind(index++, trial.trial);
+        // Two's complement, read back exactly.
+        insert.bind(index++, static_cast<std::int64_t>(trial.seed));
+        detail::bind_fields(insert, index, trial.result);
+      },
+      [](const StoredTrial& trial) {
+        return "trial (experiment " + std::to_string(trial.experiment_id) + ", point " +
+               std::to_string(trial.point) + ", trial " + std::to_string(trial.trial) + ")";
       });
 }
 
 std::int64_t ResultStore::insert_stability(std::span<const StoredStability> rows) {
   impl_->require_writable("insert_stability");
-  if (rows.empty()) return 0;
-  Connection& db = impl_->connection;
-  const std::string now = utc_now();
-  std::int64_t stored = 0;
-  std::map<std::int64_t, std::int64_t> new_rows;  // experiment -> rows stored
-  return saying_what_failed(
-      "cannot store " + std::to_string(rows.size()) +
-          " stability analyses (nothing of the batch stored)",
-      [&] {
-        Transaction transaction(db);
-        auto insert = db.cached(stability_insert_sql());
-        for (const StoredStability& row : rows) {
-          int index = 1;
-          insert->bind(index++, row.experiment_id);
-          insert->bind(index++, row.point);
-          detail::bind_fields(*insert, index, row.stability.sampled);
-          if (row.stability.continuous) {
-            detail::bind_fields(*insert, index, *row.stability.continuous);
-          } else {
-            detail::bind_absent_fields<core::ContinuousStability>(*insert,
-                                                                  index);  // an OFC point: NULL
-          }
-          insert->bind(index++, row.worker);
-          insert->bind(index++, row.run_seconds);
-          insert->bind(index++, row.core_version);
-          insert->bind(index++, row.build_flags);
-          insert->bind(index++, now);
-          try {
-            insert->step();
-          } catch (const StorageUnavailable&) {
-            throw;  // saying_what_failed names the batch
-          } catch (const std::runtime_error& error) {
-            throw std::runtime_error(
-                "cannot store the stability of experiment " + std::to_string(row.experiment_id) +
-                " point " + std::to_string(row.point) + ": " + error.what() +
-                " (unknown experiment or point?); nothing of the batch stored");
-          }
-          const std::int64_t added = db.changes();
-          stored += added;
-          new_rows[row.experiment_id] += added;
-          insert->reset();
+  return insert_results(
+      impl_->connection, rows, stability_insert_sql(),
+      std::to_string(rows.size()) + " stability analyses",
+      [](detail::Statement& insert, int& index, const StoredStability& row) {
+        insert.bind(index++, row.experiment_id);
+        insert.bind(index++, row.point);
+        detail::bind_fields(insert, index, row.stability.sampled);
+        if (row.stability.continuous) {
+          detail::bind_fields(insert, index, *row.stability.continuous);
+        } else {
+          detail::bind_absent_fields<core::ContinuousStability>(insert, index);  // an OFC point
         }
-        count_done(db, {new_rows.begin(), new_rows.end()});
-        transaction.commit();
-        return stored;
+      },
+      [](const StoredStability& row) {
+        return "the stability of experiment " + std::to_string(row.experiment_id) + " point " +
+               std::to_string(row.point);
       });
 }
 
@@ -615,8 +614,7 @@ std::vector<std::pair<std::int64_t, std::int64_t>> ResultStore::stored_trial_key
     std::int64_t experiment_id) {
   std::vector<std::pair<std::int64_t, std::int64_t>> keys;
   auto select = impl_->connection.cached(
-      "SELECT point, trial FROM trials WHERE experiment_id = ?1 UNION ALL "
-      "SELECT point, 0 FROM stability WHERE experiment_id = ?1 ORDER BY 1, 2");
+      "SELECT point, trial FROM trials WHERE experiment_id = ? ORDER BY point, trial");
   select->bind(1, experiment_id);
   while (select->step()) keys.emplace_back(select->column_int64(0), select->column_int64(1));
   return keys;
@@ -626,15 +624,27 @@ std::vector<std::pair<std::int64_t, std::int64_t>> ResultStore::stored_trial_key
     std::int64_t experiment_id, std::int64_t point_begin, std::int64_t point_end) {
   std::vector<std::pair<std::int64_t, std::int64_t>> keys;
   auto select = impl_->connection.cached(
-      "SELECT point, trial FROM trials WHERE experiment_id = ?1 AND point >= ?2 AND point < ?3 "
-      "UNION ALL "
-      "SELECT point, 0 FROM stability WHERE experiment_id = ?1 AND point >= ?2 AND point < ?3 "
-      "ORDER BY 1, 2");
+      "SELECT point, trial FROM trials WHERE experiment_id = ? AND point >= ? AND point < ? "
+      "ORDER BY point, trial");
   select->bind(1, experiment_id);
   select->bind(2, point_begin);
   select->bind(3, point_end);
   while (select->step()) keys.emplace_back(select->column_int64(0), select->column_int64(1));
   return keys;
+}
+
+std::vector<std::int64_t> ResultStore::analysed_points(std::int64_t experiment_id,
+                                                       std::int64_t point_begin,
+                                                       std::int64_t point_end) {
+  std::vector<std::int64_t> points;
+  auto select = impl_->connection.cached(
+      "SELECT point FROM stability WHERE experiment_id = ? AND point >= ? AND point < ? "
+      "ORDER BY point");
+  select->bind(1, experiment_id);
+  select->bind(2, point_begin);
+  select->bind(3, point_end);
+  while (select->step()) points.push_back(select->column_int64(0));
+  return points;
 }
 
 std::vector<PointSummary> ResultStore::point_summaries(std::int64_t experiment_id) {

@@ -40,39 +40,62 @@ class RebuildPragmas {
   Connection& connection_;
 };
 
-// Version 4: experiments.status may be 'accepting', and experiments.status_message. SQLite
-// cannot change a CHECK constraint in place, so the table is rebuilt (the procedure of
-// https://sqlite.org/lang_altertable.html#otheralter): the old one renamed, the new one made
-// by the schema file itself (so the DDL exists once), the rows copied, the old one dropped.
-void migrate_3_to_4(Connection& connection) {
+bool has_column(Connection& connection, const char* table, const char* column) {
+  auto row = connection.cached("SELECT COUNT(*) FROM pragma_table_info(?) WHERE name = ?");
+  row->bind(1, std::string_view(table));
+  row->bind(2, std::string_view(column));
+  row->step();
+  return row->column_int64(0) != 0;
+}
+
+// Rebuilds the experiments table in this build's layout, from that of any version since 3.
+// SQLite cannot change a CHECK constraint or rename a column's meaning in place, so the table
+// is rebuilt (the procedure of https://sqlite.org/lang_altertable.html#otheralter): the old
+// one renamed, the objects naming its columns dropped, the new ones made by the schema file
+// itself (so the DDL exists once), the rows copied, the old one dropped.
+//   Version 4: experiments.status may be 'accepting', and experiments.status_message.
+//   Version 7: trials_total and trials_done are results_total and results_done (trials, or
+//   points analysed), and a stability experiment's trials_per_point is NULL (it was 1).
+// The step to 4 rebuilds the table as it is now, so the step to 7 then has nothing to do.
+void rebuild_experiments(Connection& connection) {
+  if (has_column(connection, "experiments", "results_total")) return;
+  const std::string status_message =
+      has_column(connection, "experiments", "status_message") ? "status_message" : "''";
   connection.execute_script(
-      "ALTER TABLE experiments RENAME TO experiments_v3;"
-      "DROP INDEX experiments_by_hash;"   // moved with the renamed table; the schema remakes it
-      "DROP VIEW experiment_progress;");  // gained a column
+      "ALTER TABLE experiments RENAME TO experiments_old;"
+      "DROP INDEX experiments_by_hash;"  // moved with the renamed table; the schema remakes it
+      "DROP VIEW experiment_progress;"
+      // Their bodies count trials_done; legacy_alter_table left them naming `experiments`.
+      "DROP TRIGGER trials_count_delete;"
+      "DROP TRIGGER stability_count_delete;");
   connection.execute_script(results_schema_sql());  // every other object exists: IF NOT EXISTS
   connection.execute_script(
-      "INSERT INTO experiments (id, name, status, spec_json, spec_hash, core_version, axes_json, "
-      "seed, kind, trials_per_point, trials_total, trials_done, created_at, updated_at) "
-      "SELECT id, name, status, spec_json, spec_hash, core_version, axes_json, seed, kind, "
-      "trials_per_point, trials_total, trials_done, created_at, updated_at FROM experiments_v3");
+      "INSERT INTO experiments (id, name, status, status_message, spec_json, spec_hash, "
+      "core_version, axes_json, seed, kind, trials_per_point, results_total, results_done, "
+      "created_at, updated_at) "
+      "SELECT id, name, status, " +
+      status_message +
+      ", spec_json, spec_hash, core_version, axes_json, seed, kind, "
+      "CASE kind WHEN 'stability' THEN NULL ELSE trials_per_point END, trials_total, "
+      "trials_done, created_at, updated_at FROM experiments_old");
   // Every row copied with its id, so that points, trials and failed jobs still have their
   // experiment (cheaper than PRAGMA foreign_key_check over millions of trials).
   {
     auto missing = connection.cached(
-        "SELECT COUNT(*) FROM experiments_v3 o WHERE NOT EXISTS (SELECT 1 FROM experiments e WHERE "
-        "e.id = o.id)");
+        "SELECT COUNT(*) FROM experiments_old o WHERE NOT EXISTS (SELECT 1 FROM experiments e "
+        "WHERE e.id = o.id)");
     missing->step();
     if (missing->column_int64(0) != 0) {
       throw std::runtime_error(
-          "result database '" + connection.path() + "': migration to schema version 4 lost " +
+          "result database '" + connection.path() + "': rebuilding the experiments table lost " +
           std::to_string(missing->column_int64(0)) + " experiments; the file is unchanged");
     }
   }
-  connection.execute_script("DROP TABLE experiments_v3");
+  connection.execute_script("DROP TABLE experiments_old");
 }
 
 // Version 5: points.point_json is gone (the experiment's spec gives every point; the copy
-// was most of a large sweep's database). Also after migrate_3_to_4, whose schema script
+// was most of a large sweep's database). Also after rebuild_experiments, whose schema script
 // keeps the version-3 points table as it is.
 void drop_point_json(Connection& connection) {
   auto column = connection.cached(
@@ -91,8 +114,8 @@ void recreate_point_summary(Connection& connection) {
 
 using MigrationStep = void (*)(Connection&);
 // kMigrationSteps[v - kOldestMigratedSchemaVersion] takes a file from version v to v + 1.
-constexpr MigrationStep kMigrationSteps[] = {migrate_3_to_4, drop_point_json,
-                                             recreate_point_summary};
+constexpr MigrationStep kMigrationSteps[] = {rebuild_experiments, drop_point_json,
+                                             recreate_point_summary, rebuild_experiments};
 static_assert(kOldestMigratedSchemaVersion +
                       static_cast<std::int64_t>(std::size(kMigrationSteps)) ==
                   kResultSchemaVersion,

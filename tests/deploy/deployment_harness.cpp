@@ -191,7 +191,7 @@ bool experiment_has_status(const std::string& database, std::int64_t id,
 
 std::int64_t stored_trial_count(const std::string& database, std::int64_t id) {
   const auto row = read_experiment(database, id);
-  return row ? row->trials_done : 0;
+  return row ? row->results_done : 0;
 }
 
 std::string worker_name(const protocol::ChildProcess& worker) {

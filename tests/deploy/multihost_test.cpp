@@ -159,8 +159,8 @@ TEST_P(MultiHostCutOff, WorkerHostLostMidSweepLosesNoTrial) {
   // Each (point, trial) once (the primary key), and every one of them there.
   const auto rows = trial_rows(h.database(), id);
   ASSERT_EQ(rows.size(), static_cast<std::size_t>(total));
-  EXPECT_EQ(read_experiment(h.database(), id)->trials_done, total);
-  EXPECT_EQ(read_experiment(h.database(), id)->trials_failed, 0);
+  EXPECT_EQ(read_experiment(h.database(), id)->results_done, total);
+  EXPECT_EQ(read_experiment(h.database(), id)->results_failed, 0);
   const auto reference = h.loopback_reference_rows(spec, "loopback.db");
   EXPECT_TRUE(rows == reference);
 

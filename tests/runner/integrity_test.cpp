@@ -83,7 +83,7 @@ TEST(RunnerIntegrity, FrozenSlotThreadsDelayASweepByLessThan30Seconds) {
   EXPECT_LT(took - expected_rest, 30.0);
   const auto rows = trial_rows(database, 1);
   EXPECT_EQ(rows.size(), static_cast<std::size_t>(total));
-  EXPECT_EQ(read_experiment(database, 1)->trials_done, total);
+  EXPECT_EQ(read_experiment(database, 1)->results_done, total);
   const std::string log = harness.read_log("coordinator.log");
   EXPECT_NE(log.find("past its deadline"), std::string::npos);
   EXPECT_NE(log.find("quarantined"), std::string::npos);
@@ -150,7 +150,7 @@ TEST(RunnerIntegrity, AStormOfKillsLosesAndDuplicatesNothing) {
   const auto rows = trial_rows(database, 1);
   EXPECT_EQ(rows.size(),
             static_cast<std::size_t>(total));  // the primary key: each trial at most once
-  EXPECT_EQ(read_experiment(database, 1)->trials_done, total);
+  EXPECT_EQ(read_experiment(database, 1)->results_done, total);
   EXPECT_TRUE(rows == reference_rows(harness, spec, "reference.db"));
 }
 

@@ -20,9 +20,13 @@ spec::ExperimentSpec experiment(int trials, int points, int job_size, double dur
   return spec::parse_experiment(document);
 }
 
+const protocol::TrialRange& range(const Job& job) {
+  return std::get<protocol::TrialRange>(job.work);
+}
+
 std::int64_t covered(const std::vector<Job>& jobs) {
   std::int64_t trials = 0;
-  for (const Job& job : jobs) trials += job.count;
+  for (const Job& job : jobs) trials += range(job).count;
   return trials;
 }
 
@@ -34,8 +38,8 @@ TEST(JobPlan, SpecJobSizeIsEvenedOutWithinAPoint) {
   EXPECT_EQ(covered(jobs), 300);
   for (const Job& job : jobs) {
     EXPECT_EQ(job.experiment_id, 7);
-    EXPECT_EQ(job.count, 25);
-    EXPECT_EQ(job.first_trial % 25, 0);
+    EXPECT_EQ(range(job).count, 25);
+    EXPECT_EQ(range(job).first_trial % 25, 0);
   }
 }
 
@@ -58,12 +62,12 @@ TEST(JobPlan, ResumePlansExactlyTheMissingTrials) {
   const auto jobs = plan_jobs(spec, 1, stored);
   ASSERT_EQ(jobs.size(), 3u);
   EXPECT_EQ(jobs[0].point, 1);
-  EXPECT_EQ(jobs[0].first_trial, 2);
-  EXPECT_EQ(jobs[0].count, 3);  // 2, 3, 4
-  EXPECT_EQ(jobs[1].first_trial, 5);
-  EXPECT_EQ(jobs[1].count, 2);  // 5, 6
-  EXPECT_EQ(jobs[2].first_trial, 8);
-  EXPECT_EQ(jobs[2].count, 2);  // 8, 9
+  EXPECT_EQ(range(jobs[0]).first_trial, 2);
+  EXPECT_EQ(range(jobs[0]).count, 3);  // 2, 3, 4
+  EXPECT_EQ(range(jobs[1]).first_trial, 5);
+  EXPECT_EQ(range(jobs[1]).count, 2);  // 5, 6
+  EXPECT_EQ(range(jobs[2]).first_trial, 8);
+  EXPECT_EQ(range(jobs[2]).count, 2);  // 8, 9
   EXPECT_TRUE(plan_jobs(spec, 1,
                         [] {
                           std::vector<std::pair<std::int64_t, std::int64_t>> all;
@@ -72,6 +76,40 @@ TEST(JobPlan, ResumePlansExactlyTheMissingTrials) {
                           return all;
                         }())
                   .empty());
+}
+
+spec::ExperimentSpec stability_map(int points) {
+  return spec::parse_experiment(
+      {{"name", "map"},
+       {"model", "sdp"},
+       {"kind", "stability"},
+       {"sweep", {{"speed_fraction", {{"linspace", {0.9, 1.1, points}}}}}}});
+}
+
+// A stability experiment's jobs are its points' analyses: no trial range, one per point.
+TEST(JobPlan, AStabilityExperimentHasOneAnalysisJobPerPoint) {
+  const auto spec = stability_map(5);
+  EXPECT_EQ(job_size_for(spec), 1);
+  const auto jobs = plan_jobs(spec, 3);
+  ASSERT_EQ(jobs.size(), 5u);
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    EXPECT_EQ(jobs[i].experiment_id, 3);
+    EXPECT_EQ(jobs[i].point, static_cast<std::int64_t>(i));
+    EXPECT_TRUE(std::holds_alternative<protocol::PointAnalysis>(jobs[i].work));
+    EXPECT_EQ(protocol::result_count(jobs[i].work), 1);
+  }
+}
+
+TEST(JobPlan, ResumePlansTheAnalysesOfThePointsNotAnalysed) {
+  const auto spec = stability_map(6);
+  const auto jobs = plan_jobs(spec, 1, {}, {0, 2, 3});
+  ASSERT_EQ(jobs.size(), 3u);
+  EXPECT_EQ(jobs[0].point, 1);
+  EXPECT_EQ(jobs[1].point, 4);
+  EXPECT_EQ(jobs[2].point, 5);
+  // Stored trial keys do not count for a stability experiment.
+  EXPECT_EQ(plan_jobs(spec, 1, {{0, 0}, {1, 0}}).size(), 6u);
+  EXPECT_TRUE(plan_jobs(spec, 1, {}, {0, 1, 2, 3, 4, 5}).empty());
 }
 
 }  // namespace

@@ -17,7 +17,7 @@ const auto always = [](const std::string&) { return true; };
 
 std::vector<Job> jobs_of(std::int64_t experiment, int count, std::int32_t trials = 10) {
   std::vector<Job> jobs;
-  for (int i = 0; i < count; ++i) jobs.push_back({experiment, i, 0, trials});
+  for (int i = 0; i < count; ++i) jobs.push_back({experiment, i, protocol::TrialRange{0, trials}});
   return jobs;
 }
 
@@ -68,7 +68,7 @@ TEST(JobScheduler, AcceptsAResultOnlyFromTheAssignedParticipantWithItsNonce) {
   forged.nonce ^= 1;
   EXPECT_EQ(scheduler.settle(forged, settled), Verdict::wrong_nonce);
   forged = claim_for(to_alice, alice_sender);
-  forged.job.first_trial += 1;
+  forged.job.work = protocol::TrialRange{1, 10};
   EXPECT_EQ(scheduler.settle(forged, settled), Verdict::mismatched_job);
   forged = claim_for(to_alice, alice_sender);
   forged.assignment_id += 1000;
@@ -138,7 +138,7 @@ TEST(JobScheduler, RepeatedProgressWithTheSameCountDoesNotExtendTheDeadline) {
 TEST(JobScheduler, MeasuredTrialTimesSetTheAllowanceAboveTheFloor) {
   JobScheduler scheduler(options(10.0), 6);
   scheduler.add_worker("alice", "a:1", 1, alice_sender);
-  scheduler.record_trial_seconds(1, 0, 1.0);   // this point takes 1 s per trial
+  scheduler.record_result_seconds(1, 0, 1.0);  // this point takes 1 s per trial
   scheduler.enqueue(jobs_of(1, 1, 10), 1e-3);  // 10 trials: 4 x 10 s = 40 s allowed
   const auto start = SchedulerClock::now();
   scheduler.place(start, always);

@@ -76,7 +76,7 @@ TEST(RunnerIntegrity, AMillionPointSpecNeverStallsStatus) {
   EXPECT_LT(memory, coordinator_memory_bound_megabytes);
   const auto row = read_experiment(database, 1);
   ASSERT_TRUE(row);
-  EXPECT_EQ(row->trials_total, 10'000'000);
+  EXPECT_EQ(row->results_total, 10'000'000);
 }
 
 TEST(RunnerIntegrity, ASpecOverTheLimitsExitsTwoNamingTheLimit) {

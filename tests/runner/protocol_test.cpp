@@ -49,8 +49,7 @@ TEST_F(ProtocolTest, JobResultArrivesBitForBit) {
   result.worker_id = "w";
   result.coordinator_id = "c";
   result.assignment_id = 42;
-  result.first_trial = 10;
-  result.count = 2;
+  result.work = TrialRange{10, 2};
   result.ok = true;
   auto& trials = result.outcome.emplace<std::vector<TrialOutcome>>();
   for (int i = 0; i < 2; ++i) {
@@ -75,6 +74,7 @@ TEST_F(ProtocolTest, JobResultArrivesBitForBit) {
   EXPECT_EQ((*got_trials)[0].result.rms_cog_lean, std::numeric_limits<double>::denorm_min());
   EXPECT_TRUE(std::isnan((*got_trials)[0].result.max_curvature));
   EXPECT_EQ((*got_trials)[1].trial, 11);
+  EXPECT_EQ(got.work, JobWork(TrialRange{10, 2}));
 }
 
 TEST_F(ProtocolTest, StabilityResultRoundTripsWithAndWithoutItsContinuousPart) {
@@ -86,7 +86,7 @@ TEST_F(ProtocolTest, StabilityResultRoundTripsWithAndWithoutItsContinuousPart) {
   for (const bool continuous : {true, false}) {
     JobResult result;
     result.worker_id = "w";
-    result.count = 1;
+    result.work = PointAnalysis{};
     result.ok = true;
     StabilityOutcome analysis;
     analysis.stability.sampled = {std::nextafter(1.0, 0.0), true, 3, 4, 0.02, 84};
@@ -105,6 +105,7 @@ TEST_F(ProtocolTest, StabilityResultRoundTripsWithAndWithoutItsContinuousPart) {
     ASSERT_TRUE(received[0].message) << received[0].malformed;
     const auto* got = std::get_if<StabilityOutcome>(&received[0].message->outcome);
     ASSERT_TRUE(got);
+    EXPECT_EQ(received[0].message->work, JobWork{PointAnalysis{}});
     EXPECT_EQ(got->stability.sampled.spectral_radius, std::nextafter(1.0, 0.0));
     EXPECT_TRUE(got->stability.sampled.stable);
     EXPECT_EQ(got->stability.sampled.dimension, 84);
@@ -128,12 +129,70 @@ TEST_F(ProtocolTest, InconsistentResultIsReportedAsMalformed) {
       testing::wait_until([&] { return writer.matched_readers() > 0; }, std::chrono::seconds(5)));
   JobResult result;
   result.ok = true;
-  result.count = 3;  // but no trials
+  result.work = TrialRange{0, 3};  // but no trials
   writer.write(result);
-  const auto received = take_within(reader, 1);
+  auto received = take_within(reader, 1);
   ASSERT_EQ(received.size(), 1u);
   EXPECT_FALSE(received[0].message);
   EXPECT_NE(received[0].malformed.find("count 3"), std::string::npos) << received[0].malformed;
+  // An analysis's outcome for a trial job, and trials for an analysis, are refused.
+  result.outcome = StabilityOutcome{};
+  writer.write(result);
+  received = take_within(reader, 1);
+  ASSERT_EQ(received.size(), 1u);
+  EXPECT_FALSE(received[0].message);
+  EXPECT_NE(received[0].malformed.find("stability outcome of a trial job"), std::string::npos)
+      << received[0].malformed;
+  result.work = PointAnalysis{};
+  result.outcome = std::vector<TrialOutcome>(1);
+  writer.write(result);
+  received = take_within(reader, 1);
+  ASSERT_EQ(received.size(), 1u);
+  EXPECT_FALSE(received[0].message);
+  EXPECT_NE(received[0].malformed.find("trials for an analysis"), std::string::npos)
+      << received[0].malformed;
+}
+
+// A stability job carries the analysis of its point and no trial range: under protocol 4 it
+// travelled as "trials 0+1".
+TEST_F(ProtocolTest, StabilityJobRoundTripsWithoutATrialRange) {
+  Participant coordinator(deployment()), worker(deployment());
+  Reader<JobAssignment> reader(worker, partition_for_worker("a"));
+  Writer<JobAssignment> writer(coordinator, partition_for_worker("a"));
+  ASSERT_TRUE(
+      testing::wait_until([&] { return writer.matched_readers() > 0; }, std::chrono::seconds(5)));
+  for (const JobWork& work : {JobWork{PointAnalysis{}}, JobWork{TrialRange{40, 7}}}) {
+    JobAssignment job;
+    job.worker_id = "a";
+    job.slot = 1;
+    job.assignment_id = 9;
+    job.experiment_id = 3;
+    job.point = 12;
+    job.seed = 5;
+    job.work = work;
+    job.point_json = "{}";
+    writer.write(job);
+    const auto received = take_within(reader, 1);
+    ASSERT_EQ(received.size(), 1u);
+    ASSERT_TRUE(received[0].message) << received[0].malformed;
+    const JobAssignment& got = *received[0].message;
+    EXPECT_EQ(got.work, work);
+    EXPECT_EQ(kind_of(got.work), kind_of(work));
+    EXPECT_EQ(got.point, 12);
+    EXPECT_EQ(got.experiment_id, 3);
+  }
+  EXPECT_EQ(result_count(JobWork{PointAnalysis{}}), 1);
+  EXPECT_EQ(to_string(JobWork{PointAnalysis{}}), "analysis");
+  EXPECT_EQ(to_string(JobWork{TrialRange{40, 7}}), "trials 40+7");
+  // A trial range must hold trials.
+  JobAssignment empty;
+  empty.worker_id = "a";
+  empty.work = TrialRange{0, 0};
+  writer.write(empty);
+  const auto refused = take_within(reader, 1);
+  ASSERT_EQ(refused.size(), 1u);
+  EXPECT_FALSE(refused[0].message);
+  EXPECT_NE(refused[0].malformed.find("count = 0"), std::string::npos) << refused[0].malformed;
 }
 
 TEST_F(ProtocolTest, JobsReachOnlyTheWorkerOfTheirPartition) {
@@ -147,7 +206,7 @@ TEST_F(ProtocolTest, JobsReachOnlyTheWorkerOfTheirPartition) {
   EXPECT_EQ(to_a.matched_readers(), 1);
   JobAssignment job;
   job.worker_id = "a";
-  job.count = 1;
+  job.work = TrialRange{0, 1};
   to_a.write(job);
   EXPECT_EQ(take_within(reader_a, 1).size(), 1u);
   EXPECT_TRUE(take_within(reader_b, 1, std::chrono::milliseconds(300)).empty());

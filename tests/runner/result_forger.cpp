@@ -34,11 +34,11 @@ JobResult forged_result(const JobAssignment& job, const std::string& worker_id, 
   result.slot = job.slot;
   result.experiment_id = job.experiment_id;
   result.point = job.point;
-  result.first_trial = job.first_trial;
-  result.count = job.count;
+  result.work = job.work;
   result.ok = true;
   auto& trials = result.outcome.emplace<std::vector<TrialOutcome>>();
-  for (std::int64_t trial = job.first_trial; trial < job.first_trial + job.count; ++trial) {
+  const auto& range = std::get<bikeofc::protocol::TrialRange>(job.work);  // trial jobs only
+  for (std::int64_t trial = range.first_trial; trial < range.first_trial + range.count; ++trial) {
     TrialOutcome outcome;
     outcome.trial = trial;
     outcome.result.intervals = static_cast<std::int32_t>(duration / (2 * dt) + 0.5);

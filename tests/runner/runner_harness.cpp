@@ -230,7 +230,7 @@ bool has_status(const std::string& database, std::int64_t id, const std::string&
 
 std::int64_t stored_trials(const std::string& database, std::int64_t id) {
   const auto row = read_experiment(database, id);
-  return row ? row->trials_done : 0;
+  return row ? row->results_done : 0;
 }
 
 std::vector<TrialRow> reference_rows(RunnerHarness& harness, const std::string& spec_path,

@@ -75,7 +75,7 @@ TEST(Runner, KilledWorkerLosesNoTrial) {
   ASSERT_TRUE(wait_until([&] { return has_status(database, id, "done"); }, seconds(90)));
   const auto rows = trial_rows(database, id);
   EXPECT_EQ(rows.size(), static_cast<std::size_t>(total));  // primary key: each (point, trial) once
-  EXPECT_EQ(read_experiment(database, id)->trials_done, total);
+  EXPECT_EQ(read_experiment(database, id)->results_done, total);
   EXPECT_NE(harness.read_log("coordinator.log").find("unfinished jobs re-queued"),
             std::string::npos);
 
@@ -289,8 +289,8 @@ TEST(Runner, StatusShowsProgressAndCancelStopsTheExperiment) {
   const auto line = nlohmann::json::parse(status.output.substr(0, status.output.find('\n')));
   EXPECT_EQ(line.at("id"), id);
   EXPECT_EQ(line.at("status"), "running");
-  EXPECT_EQ(line.at("trials_total"), 1000);
-  EXPECT_GT(line.at("trials_done").get<std::int64_t>(), 0);
+  EXPECT_EQ(line.at("results_total"), 1000);
+  EXPECT_GT(line.at("results_done").get<std::int64_t>(), 0);
   const CommandResult offline = harness.run_cli({"status", "--db", database});
   EXPECT_EQ(offline.exit_code, 0) << offline.output;
   EXPECT_NE(offline.output.find("cancel-me"), std::string::npos) << offline.output;
@@ -319,8 +319,8 @@ TEST(Runner, FailingJobIsRetriedThenRecordedAsFailed) {
   const std::int64_t id = first_id(submit.output);
   ASSERT_TRUE(wait_until([&] { return has_status(database, id, "failed"); }, seconds(30)));
   const auto row = read_experiment(database, id);
-  EXPECT_EQ(row->trials_done, 40);    // points 0 and 2
-  EXPECT_EQ(row->trials_failed, 20);  // point 1, after 3 attempts
+  EXPECT_EQ(row->results_done, 40);    // points 0 and 2
+  EXPECT_EQ(row->results_failed, 20);  // point 1, after 3 attempts
   const std::string log = harness.read_log("coordinator.log");
   EXPECT_NE(log.find("attempt 2 of 3"), std::string::npos) << log;
   EXPECT_NE(log.find("failed for good after 3 attempts"), std::string::npos) << log;

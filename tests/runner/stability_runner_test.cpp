@@ -50,11 +50,12 @@ TEST(StabilityRunner, WorkersComputeWhatTheCoreComputesAndResultsAndPlotShowIt) 
     const auto experiment = store.experiment(id);
     ASSERT_TRUE(experiment);
     EXPECT_EQ(experiment->status, storage::ExperimentStatus::done);
-    EXPECT_EQ(experiment->kind, "stability");
+    EXPECT_EQ(experiment->computation, spec::Computation{spec::StabilityComputation{}});
     const auto rows = store.point_stabilities(id);
     const spec::ExperimentSpec& spec = specs[static_cast<std::size_t>(id - 1)];
     ASSERT_EQ(static_cast<std::int64_t>(rows.size()), spec.point_count());
-    EXPECT_EQ(experiment->trials_done, static_cast<std::int64_t>(rows.size()));
+    EXPECT_EQ(experiment->results_done, static_cast<std::int64_t>(rows.size()));
+    EXPECT_EQ(experiment->results_total, spec.point_count());  // analyses, not trials
     for (std::size_t i = 0; i < rows.size(); ++i) {
       ASSERT_TRUE(rows[i].stability) << "experiment " << id << " point " << i;
       const core::PointStability& stored = *rows[i].stability;
@@ -88,6 +89,20 @@ TEST(StabilityRunner, WorkersComputeWhatTheCoreComputesAndResultsAndPlotShowIt) 
   ASSERT_EQ(csv.exit_code, 0) << csv.output;
   EXPECT_NE(csv.output.find("point,kb1,kb2,spectral_radius,stable,"), std::string::npos)
       << csv.output;
+  // Progress counts analyses, and says so.
+  const CommandResult status =
+      harness.run_cli({"status", "1", "--db", database, "--format", "json"});
+  ASSERT_EQ(status.exit_code, 0) << status.output;
+  const nlohmann::json progress = nlohmann::json::parse(status.output);
+  EXPECT_EQ(progress.at("kind"), "stability");
+  EXPECT_EQ(progress.at("results"), "analyses");
+  EXPECT_EQ(progress.at("results_done"), specs[0].point_count());
+  EXPECT_EQ(progress.at("results_total"), specs[0].point_count());
+  EXPECT_FALSE(progress.contains("trials_done"));
+  const CommandResult listed = harness.run_cli({"experiments", "--db", database});
+  ASSERT_EQ(listed.exit_code, 0) << listed.output;
+  EXPECT_NE(listed.output.find("analyses"), std::string::npos) << listed.output;
+  EXPECT_EQ(listed.output.find("trials"), std::string::npos) << listed.output;
   const CommandResult trials = harness.run_cli({"results", "1", "--db", database, "--trials"});
   EXPECT_EQ(trials.exit_code, 2) << trials.output;
   const std::string image = harness.file("map.png").string();

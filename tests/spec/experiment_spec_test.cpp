@@ -45,11 +45,11 @@ std::string describe(const std::vector<SpecError>& errors) {
 TEST(ExperimentSpec, IssueExampleExpandsIntoThirteenSpeedFractions) {
   const ExperimentSpec spec = parse_experiment(speed_window());
   EXPECT_EQ(spec.name, "speed-window");
-  EXPECT_EQ(spec.trials_per_point, 100);
+  EXPECT_EQ(spec.computation, Computation{TrialsComputation{100}});
   EXPECT_EQ(spec.seed, 1u);
   ASSERT_EQ(spec.axes, std::vector<std::string>{"speed_fraction"});
   ASSERT_EQ(spec.point_count(), 13);
-  EXPECT_EQ(spec.trials_total(), 1300);
+  EXPECT_EQ(spec.results_total(), 1300);
   EXPECT_EQ(spec.point(0).point.controller.speed_fraction, 0.9);  // exact
   EXPECT_EQ(spec.point(spec.point_count() - 1).point.controller.speed_fraction, 1.1);
   EXPECT_EQ(spec.point(6).values,
@@ -217,7 +217,8 @@ INSTANTIATE_TEST_SUITE_P(
             with(minimal(), {{"trials", 100000},
                              {"sweep", {{"speed_fraction", {{"linspace", {0.5, 1.5, 101}}}}}}}),
             "/sweep",
-            "101 points x 100000 trials = 10100000 trials: more than the limit max_trials_total = "
+            "101 points x 100000 trials = 10100000 trials: more than the limit "
+            "max_results_per_experiment = "
             "10000000"},
         ErrorCase{"MissingName", json{{"model", "sdp"}, {"trials", 1}}, "/name", "missing"},
         ErrorCase{"MissingModel", json{{"name", "x"}, {"trials", 1}}, "/model", "missing"},
@@ -301,13 +302,14 @@ TEST(ExperimentSpec, WhatListsEveryErrorOnItsOwnLine) {
 
 TEST(ExperimentSpec, SingleLargePointReportsTheLimitAtTrials) {
   SpecLimits limits;
-  limits.max_trials_total = 50;
+  limits.max_results_per_experiment = 50;
   const auto errors = errors_of(with(minimal(), {{"trials", 51}}), limits);
   const SpecError* error = find_error(errors, "/trials");
   ASSERT_NE(error, nullptr) << describe(errors);
-  EXPECT_NE(error->message.find(
-                "1 points x 51 trials = 51 trials: more than the limit max_trials_total = 50"),
-            std::string::npos);
+  EXPECT_NE(
+      error->message.find(
+          "1 points x 51 trials = 51 trials: more than the limit max_results_per_experiment = 50"),
+      std::string::npos);
 }
 
 TEST(ExperimentSpec, TooManyPointsIsRefusedBeforeExpansion) {

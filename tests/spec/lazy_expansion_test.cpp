@@ -62,7 +62,7 @@ TEST(LazyExpansion, MillionPointSpecParsesWithoutMemoryProportionalToItsPoints) 
   const std::int64_t growth = resident_bytes() - before;
   ASSERT_EQ(specs.size(), 1u);
   EXPECT_EQ(specs[0].point_count(), 1'000'000);
-  EXPECT_EQ(specs[0].trials_total(), 10'000'000);
+  EXPECT_EQ(specs[0].results_total(), 10'000'000);
   // The materialised points took about 1 KB each (1 GB); the axes take a few bytes.
   if (kAddressSanitizer) GTEST_SKIP() << "RSS under AddressSanitizer includes its quarantine";
   EXPECT_LT(growth, 50 * 1024 * 1024) << growth << " bytes";

@@ -89,12 +89,18 @@ TEST(StabilitySpec, HasOneAnalysisPerPointAndNeedsNoTrials) {
   document["kind"] = "stability";
   document["sweep"] = {{"kb1", {{"linspace", {5, 15, 3}}}}, {"kb2", {1.0, 3.0}}};
   const ExperimentSpec spec = parse_experiment(document);
-  EXPECT_EQ(spec.kind, ExperimentKind::stability);
-  EXPECT_EQ(spec.trials_per_point, 1);
-  EXPECT_EQ(spec.trials_total(), 6);
-  document["trials"] = 1;
-  EXPECT_EQ(parse_experiment(document).trials_total(), 6);
-  EXPECT_EQ(parse_experiment(rider_spec()).kind, ExperimentKind::trials);
+  // No trial count: six analyses, not six points of one trial each.
+  EXPECT_EQ(spec.computation, Computation{StabilityComputation{}});
+  EXPECT_EQ(trials_per_point(spec.computation), std::nullopt);
+  EXPECT_EQ(spec.results_total(), 6);
+  EXPECT_STREQ(results_noun(spec.computation), "analyses");
+  document["trials"] = 1;  // accepted, and means nothing more
+  EXPECT_EQ(parse_experiment(document).computation, Computation{StabilityComputation{}});
+  EXPECT_EQ(parse_experiment(document).results_total(), 6);
+  const ExperimentSpec trials = parse_experiment(rider_spec());
+  ASSERT_TRUE(std::holds_alternative<TrialsComputation>(trials.computation));
+  EXPECT_EQ(trials_per_point(trials.computation), rider_spec().at("trials").get<std::int64_t>());
+  EXPECT_STREQ(results_noun(trials.computation), "trials");
 }
 
 TEST(StabilitySpec, RefusesTrialsAndUnknownKinds) {

@@ -54,14 +54,14 @@ TEST(ShippedExamples, EveryExampleSpecIsAcceptedByTheParser) {
 TEST(ShippedExamples, HaveTheDocumentedShapes) {
   const auto window = parse_spec_text(read_text(kSchemas / "examples/speed-window.json")).at(0);
   EXPECT_EQ(window.point_count(), 13);
-  EXPECT_EQ(window.trials_per_point, 100);
+  EXPECT_EQ(window.computation, Computation{TrialsComputation{100}});
   const auto quick = parse_spec_text(read_text(kSchemas / "examples/quick.json")).at(0);
   EXPECT_EQ(quick.point_count(), 3);
-  EXPECT_EQ(quick.trials_per_point, 8);
+  EXPECT_EQ(quick.computation, Computation{TrialsComputation{8}});
   EXPECT_EQ(quick.point(0).point.trial.duration, 10.0);
   const auto noise = parse_spec_text(read_text(kSchemas / "examples/noise-sweep.json")).at(0);
   EXPECT_EQ(noise.point_count(), 11);
-  EXPECT_EQ(noise.trials_per_point, 20);
+  EXPECT_EQ(noise.computation, Computation{TrialsComputation{20}});
   EXPECT_EQ(noise.point(0).point.controller.noise.sensor, 0.001);
   EXPECT_EQ(noise.point(noise.point_count() - 1).point.controller.noise.sensor, 0.05);
 }

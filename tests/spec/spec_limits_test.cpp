@@ -35,8 +35,8 @@ TEST(SpecLimits, DefaultsAreTheDocumentedOnes) {
   EXPECT_EQ(limits.max_nesting_depth, 32);
   EXPECT_EQ(limits.max_experiments, 1000);
   EXPECT_EQ(limits.max_points, 1'000'000);
-  EXPECT_EQ(limits.max_trials_total, 10'000'000);
-  EXPECT_EQ(limits.max_trials_per_submission, 10'000'000);
+  EXPECT_EQ(limits.max_results_per_experiment, 10'000'000);
+  EXPECT_EQ(limits.max_results_per_submission, 10'000'000);
   EXPECT_EQ(limits.max_intervals_per_trial, 10'000'000);
 }
 
@@ -74,22 +74,48 @@ TEST(SpecLimits, MoreExperimentsThanMaxExperimentsAreRefused) {
       << errors[0].message;
 }
 
-TEST(SpecLimits, TrialsSummedOverAFileAreBoundedByMaxTrialsPerSubmission) {
+TEST(SpecLimits, TrialsSummedOverAFileAreBoundedByMaxResultsPerSubmission) {
   SpecLimits limits;
-  limits.max_trials_per_submission = 100;
+  limits.max_results_per_submission = 100;
   EXPECT_TRUE(errors_of_text(experiments(1, 60), limits).empty());
   const auto errors = errors_of_text(experiments(2, 60), limits);
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_EQ(errors[0].pointer, "/experiments");
   EXPECT_NE(errors[0].message.find(
-                "120 trials in all: more than the limit max_trials_per_submission = 100"),
+                "120 results in all: more than the limit max_results_per_submission = 100"),
             std::string::npos)
       << errors[0].message;
 }
 
+// A stability experiment's results are its analyses, one per point: 40 points are 40
+// results, not 40 points x some trial count.
+TEST(SpecLimits, AStabilityExperimentCountsItsAnalysesAgainstTheLimits) {
+  const std::string stability =
+      R"({"name": "map", "model": "sdp", "kind": "stability",
+          "sweep": {"speed_fraction": {"linspace": [0.5, 1.5, 40]}}})";
+  SpecLimits limits;
+  limits.max_results_per_experiment = 40;
+  EXPECT_TRUE(errors_of_text(stability, limits).empty());
+  limits.max_results_per_experiment = 39;
+  const auto errors = errors_of_text(stability, limits);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].pointer, "/sweep");
+  EXPECT_NE(errors[0].message.find(
+                "40 points = 40 analyses: more than the limit max_results_per_experiment = 39"),
+            std::string::npos)
+      << errors[0].message;
+  SpecLimits per_file;
+  per_file.max_results_per_submission = 79;
+  const auto file_errors =
+      errors_of_text(R"({"experiments": [)" + stability + ", " + stability + "]}", per_file);
+  ASSERT_EQ(file_errors.size(), 1u);
+  EXPECT_NE(file_errors[0].message.find("80 results in all"), std::string::npos)
+      << file_errors[0].message;
+}
+
 TEST(SpecLimits, FiftyLargeExperimentsAreRefusedAsOneSubmission) {
   // Like the issue's 9.3 KB file of 50 experiments of 1e7 trials each: each is within
-  // max_trials_total, together they are 50 times max_trials_per_submission.
+  // max_results_per_experiment, together they are 50 times max_results_per_submission.
   std::string text = R"({"experiments": [)";
   for (int i = 0; i < 50; ++i) {
     if (i > 0) text += ", ";
@@ -100,8 +126,8 @@ TEST(SpecLimits, FiftyLargeExperimentsAreRefusedAsOneSubmission) {
   const auto errors = errors_of_text(text);
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_NE(errors[0].message.find(
-                "the file's 50 experiment(s) hold 500000000 trials in all: more than the limit "
-                "max_trials_per_submission = 10000000"),
+                "the file's 50 experiment(s) hold 500000000 results in all: more than the limit "
+                "max_results_per_submission = 10000000"),
             std::string::npos)
       << errors[0].message;
 }

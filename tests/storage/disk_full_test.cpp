@@ -83,7 +83,7 @@ TEST_F(DiskFullTest, FullDiskFailsTheWholeBatchKeepsEveryStoredRowAndStoresAgain
   // Every acknowledged row, nothing of the failed batch, and a sound file.
   EXPECT_EQ(query_text(path_, "PRAGMA integrity_check"), "ok");
   EXPECT_EQ(query_text(path_, "SELECT COUNT(*) FROM trials"), std::to_string(acknowledged));
-  EXPECT_EQ(store.experiment(id)->trials_done, acknowledged);
+  EXPECT_EQ(store.experiment(id)->results_done, acknowledged);
   const auto keys = store.stored_trial_keys(id);
   ASSERT_EQ(static_cast<std::int64_t>(keys.size()), acknowledged);
   for (std::int64_t key = 0; key < acknowledged; ++key) {
@@ -106,7 +106,7 @@ TEST_F(DiskFullTest, FullDiskFailsTheWholeBatchKeepsEveryStoredRowAndStoresAgain
   store.set_status(id, ExperimentStatus::done);
   EXPECT_EQ(query_text(path_, "PRAGMA integrity_check"), "ok");
   EXPECT_EQ(query_text(path_, "SELECT COUNT(*) FROM trials"), std::to_string(acknowledged));
-  EXPECT_EQ(store.experiment(id)->trials_done, acknowledged);
+  EXPECT_EQ(store.experiment(id)->results_done, acknowledged);
   EXPECT_EQ(store.experiment(id)->status, ExperimentStatus::done);
 }
 

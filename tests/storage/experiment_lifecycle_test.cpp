@@ -163,7 +163,7 @@ TEST_F(ExperimentLifecycleTest, TrialsDoneCountsRowsStoredNotRowsReceived) {
             1);
   EXPECT_THROW(store.insert_trials(std::vector{make_trial(id, 1, 0), make_trial(id, 9, 0)}),
                std::runtime_error);
-  EXPECT_EQ(store.experiment(id)->trials_done, 3);
+  EXPECT_EQ(store.experiment(id)->results_done, 3);
   EXPECT_EQ(query_text(path_, "SELECT COUNT(*) FROM trials"), "3");
 }
 

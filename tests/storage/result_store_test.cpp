@@ -129,14 +129,14 @@ TEST_F(ResultStoreTest, DuplicateTrialIsStoredOnceAndNotCounted) {
   const auto stored = store.trials(id);
   ASSERT_EQ(stored.size(), 3u);
   EXPECT_EQ(stored[1].worker, "worker-a");
-  EXPECT_EQ(store.experiment(id)->trials_done, 3);
+  EXPECT_EQ(store.experiment(id)->results_done, 3);
 }
 
 TEST_F(ResultStoreTest, DuplicateWithinOneBatchIsStoredOnce) {
   ResultStore store(path_);
   const auto id = store.create_experiment(speed_sweep(), "0.1.0");
   EXPECT_EQ(store.insert_trials(std::vector{trial(id, 1, 4), trial(id, 1, 4)}), 1);
-  EXPECT_EQ(store.experiment(id)->trials_done, 1);
+  EXPECT_EQ(store.experiment(id)->results_done, 1);
 }
 
 TEST_F(ResultStoreTest, TrialOfAnUnknownPointFailsTheWholeBatch) {
@@ -146,7 +146,7 @@ TEST_F(ResultStoreTest, TrialOfAnUnknownPointFailsTheWholeBatch) {
                std::runtime_error);
   EXPECT_THROW(store.insert_trials(std::vector{trial(id + 1, 0, 0)}), std::runtime_error);
   EXPECT_TRUE(store.trials(id).empty());
-  EXPECT_EQ(store.experiment(id)->trials_done, 0);
+  EXPECT_EQ(store.experiment(id)->results_done, 0);
 }
 
 TEST_F(ResultStoreTest, WilsonIntervalsOfNoneAndAllMatchHandComputedValues) {
@@ -298,9 +298,9 @@ TEST_F(ResultStoreTest, ExperimentRowDescribesTheSpec) {
   EXPECT_EQ(row->spec_hash, spec.hash);
   EXPECT_EQ(json::parse(row->spec_json), spec.document);
   EXPECT_EQ(row->core_version, "0.1.0");
-  EXPECT_EQ(row->trials_total, 30);
-  EXPECT_EQ(row->trials_per_point, 10);
-  EXPECT_EQ(row->trials_done, 0);
+  EXPECT_EQ(row->results_total, 30);
+  EXPECT_EQ(row->computation, spec::Computation{spec::TrialsComputation{10}});
+  EXPECT_EQ(row->results_done, 0);
   EXPECT_EQ(row->axes, std::vector<std::string>{"speed_fraction"});
   EXPECT_EQ(row->created_at.size(), std::string("2026-01-31T12:00:00.000Z").size());
   EXPECT_EQ(row->created_at.back(), 'Z');
@@ -322,7 +322,7 @@ TEST_F(ResultStoreTest, FailedJobsCountTheirTrialsOnce) {
   store.record_failed_job(id, 1, 0, 5, "DARE has no stabilising solution");
   store.record_failed_job(id, 1, 0, 5, "DARE has no stabilising solution");  // reported again
   store.record_failed_job(id, 2, 5, 5, "worker crashed");
-  EXPECT_EQ(store.experiment(id)->trials_failed, 10);
+  EXPECT_EQ(store.experiment(id)->results_failed, 10);
 }
 
 TEST_F(ResultStoreTest, TwoExperimentsDoNotMix) {
@@ -338,8 +338,8 @@ TEST_F(ResultStoreTest, TwoExperimentsDoNotMix) {
   EXPECT_EQ(store.point_summaries(b).size(), 2u);
   EXPECT_EQ(store.point_summaries(a)[0].skids, 2);
   EXPECT_EQ(store.point_summaries(b)[0].skids, 0);
-  EXPECT_EQ(store.experiment(a)->trials_done, 2);
-  EXPECT_EQ(store.experiment(b)->trials_done, 2);
+  EXPECT_EQ(store.experiment(a)->results_done, 2);
+  EXPECT_EQ(store.experiment(b)->results_done, 2);
   const auto rows = store.experiments();
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_EQ(rows[0].name, "a");
@@ -357,7 +357,7 @@ TEST_F(ResultStoreTest, ReopeningTheFileKeepsEverything) {
   ResultStore reopened(path_);
   ASSERT_TRUE(reopened.experiment(id).has_value());
   EXPECT_EQ(reopened.experiment(id)->status, ExperimentStatus::done);
-  EXPECT_EQ(reopened.experiment(id)->trials_done, 2);
+  EXPECT_EQ(reopened.experiment(id)->results_done, 2);
   EXPECT_EQ(reopened.trials(id).size(), 2u);
   EXPECT_EQ(reopened.insert_trials(std::vector{trial(id, 0, 0)}), 0);  // still known
 }
@@ -427,7 +427,7 @@ TEST_F(ResultStoreTest, TwoStoresOnOneFileSeeEachOthersTrials) {
   const auto id = writer.create_experiment(speed_sweep(), "0.1.0");
   writer.insert_trials(std::vector{trial(id, 0, 0)});
   EXPECT_EQ(other.insert_trials(std::vector{trial(id, 0, 0), trial(id, 0, 1)}), 1);
-  EXPECT_EQ(writer.experiment(id)->trials_done, 2);
+  EXPECT_EQ(writer.experiment(id)->results_done, 2);
 }
 
 }  // namespace
@@ -466,19 +466,59 @@ StoredStability analysis(std::int64_t experiment, std::int64_t point, bool conti
                          .build_flags = "flags"};
 }
 
+// A stability experiment's row has no trials: its kind, no trials_per_point, and its totals
+// count analyses (under schema version 6 it was "1 trial per point", trials_done).
+TEST_F(ResultStoreTest, AStabilityExperimentsRowHasNoTrialsAndCountsAnalyses) {
+  ResultStore store(path_);
+  const std::int64_t id = store.create_experiment(stability_sweep(), "0.1.0");
+  EXPECT_EQ(testing_support::query_text(
+                path_,
+                "SELECT kind || ' ' || quote(trials_per_point) || ' ' || results_total || "
+                "' ' || results_done FROM experiments WHERE id = " +
+                    std::to_string(id)),
+            "stability NULL 3 0");
+  EXPECT_EQ(store.experiment(id)->computation, spec::Computation{spec::StabilityComputation{}});
+  EXPECT_EQ(store.insert_stability(std::vector<StoredStability>{analysis(id, 1, false)}), 1);
+  EXPECT_EQ(testing_support::query_text(
+                path_, "SELECT results_done FROM experiments WHERE id = " + std::to_string(id)),
+            "1");
+  // A deletion by hand is counted down by the trigger.
+  EXPECT_EQ(testing_support::query_text(
+                path_, "DELETE FROM stability WHERE experiment_id = " + std::to_string(id), true),
+            "(no row)");
+  EXPECT_EQ(store.experiment(id)->results_done, 0);
+  // The schema refuses a stability row with a trial count, and a trials row without one.
+  EXPECT_NE(
+      testing_support::query_text(
+          path_, "UPDATE experiments SET trials_per_point = 1 WHERE id = " + std::to_string(id),
+          true)
+          .find("CHECK constraint failed"),
+      std::string::npos);
+  const std::int64_t trials = store.create_experiment(speed_sweep(2, 5, "trials"), "0.1.0");
+  EXPECT_NE(
+      testing_support::query_text(
+          path_,
+          "UPDATE experiments SET trials_per_point = NULL WHERE id = " + std::to_string(trials),
+          true)
+          .find("CHECK constraint failed"),
+      std::string::npos);
+}
+
 TEST_F(ResultStoreTest, StabilityRowsRoundTripAreStoredOnceAndCountAsDone) {
   ResultStore store(path_);
   const std::int64_t id = store.create_experiment(stability_sweep(), "0.1.0");
   const auto experiment = store.experiment(id);
   ASSERT_TRUE(experiment);
-  EXPECT_EQ(experiment->kind, "stability");
-  EXPECT_EQ(experiment->trials_total, 3);
+  EXPECT_TRUE(std::holds_alternative<spec::StabilityComputation>(experiment->computation));
+  EXPECT_EQ(experiment->results_total, 3);
   const std::vector<StoredStability> rows = {analysis(id, 0, true), analysis(id, 2, false)};
   EXPECT_EQ(store.insert_stability(rows), 2);
   EXPECT_EQ(store.insert_stability(rows), 0);  // already stored: ignored, not counted again
-  EXPECT_EQ(store.experiment(id)->trials_done, 2);
-  using Keys = std::vector<std::pair<std::int64_t, std::int64_t>>;
-  EXPECT_EQ(store.stored_trial_keys(id), (Keys{{0, 0}, {2, 0}}));
+  EXPECT_EQ(store.experiment(id)->results_done, 2);
+  // Analysed points, not "trial 0" of each point.
+  EXPECT_TRUE(store.stored_trial_keys(id).empty());
+  EXPECT_EQ(store.analysed_points(id, 0, 3), (std::vector<std::int64_t>{0, 2}));
+  EXPECT_EQ(store.analysed_points(id, 1, 2), (std::vector<std::int64_t>{}));
 
   const std::vector<PointStabilityRow> read = store.point_stabilities(id);
   ASSERT_EQ(read.size(), 3u);
@@ -507,7 +547,7 @@ TEST_F(ResultStoreTest, StabilityOfAnUnknownPointFailsTheWholeBatch) {
   const std::int64_t id = store.create_experiment(stability_sweep(), "0.1.0");
   const std::vector<StoredStability> rows = {analysis(id, 0, true), analysis(id, 7, true)};
   EXPECT_THROW(store.insert_stability(rows), std::runtime_error);
-  EXPECT_EQ(store.experiment(id)->trials_done, 0);
+  EXPECT_EQ(store.experiment(id)->results_done, 0);
   EXPECT_FALSE(store.point_stabilities(id)[0].stability.has_value());
 }
 

@@ -1,7 +1,7 @@
-// Databases of schema versions 3 and 5 (made here from the frozen DDL of those versions,
-// results_v3.sql and results_v5.sql) are migrated to the current version when opened
-// read-write, with every row intact, and read as they are when opened read-only. A newer file
-// is opened when its compatible version is not newer than this build's, and refused, saying
+// Databases of schema versions 3, 5 and 6 (made here from the frozen DDL of those versions,
+// results_v3.sql, results_v5.sql and results_v6.sql) are migrated to the current version when
+// opened read-write, with every row intact, and read as they are when opened read-only. A newer
+// file is opened when its compatible version is not newer than this build's, and refused, saying
 // so, when it is.
 
 #include <gtest/gtest.h>
@@ -87,7 +87,7 @@ TEST_F(SchemaMigrationTest, Version3FileIsMigratedWithEveryRowIntact) {
   EXPECT_EQ(query_text(path_, "SELECT COUNT(*) FROM points"), "3");
   // The rebuilt table's references are still to "experiments", not to the renamed old one.
   EXPECT_EQ(
-      query_text(path_, "SELECT COUNT(*) FROM sqlite_schema WHERE sql LIKE '%experiments_v3%'"),
+      query_text(path_, "SELECT COUNT(*) FROM sqlite_schema WHERE sql LIKE '%experiments_old%'"),
       "0");
 
   const auto rows = store.experiments();
@@ -101,14 +101,17 @@ TEST_F(SchemaMigrationTest, Version3FileIsMigratedWithEveryRowIntact) {
   EXPECT_EQ(old.spec_hash, "abc123");
   EXPECT_EQ(old.axes, std::vector<std::string>{"speed_fraction"});
   EXPECT_EQ(old.seed, static_cast<std::uint64_t>(-7));
-  EXPECT_EQ(old.trials_per_point, 2);
-  EXPECT_EQ(old.trials_total, 4);
-  EXPECT_EQ(old.trials_done, 2);
-  EXPECT_EQ(old.trials_failed, 1);
+  EXPECT_EQ(old.computation, spec::Computation{spec::TrialsComputation{2}});
+  EXPECT_EQ(old.results_total, 4);
+  EXPECT_EQ(old.results_done, 2);
+  EXPECT_EQ(old.results_failed, 1);
   EXPECT_EQ(old.created_at, "2026-01-01T00:00:00.000Z");
   EXPECT_EQ(old.updated_at, "2026-01-01T00:01:00.000Z");
   EXPECT_EQ(rows[1].status, ExperimentStatus::running);
-  EXPECT_EQ(rows[1].kind, "stability");
+  // Its "1 trial per point" became no trials at all.
+  EXPECT_EQ(rows[1].computation, spec::Computation{spec::StabilityComputation{}});
+  EXPECT_EQ(query_text(path_, "SELECT quote(trials_per_point) FROM experiments WHERE id = 2"),
+            "NULL");
 
   const auto trials = store.trials(1);
   ASSERT_EQ(trials.size(), 2u);
@@ -164,7 +167,7 @@ TEST_F(SchemaMigrationTest, NewFileRecordsItsVersionAndCompatibleVersion) {
   { ResultStore store(path_); }
   EXPECT_EQ(query_text(path_, "PRAGMA user_version"), std::to_string(kResultSchemaVersion));
   EXPECT_EQ(query_text(path_, "SELECT value FROM schema_meta WHERE key = 'compatible_version'"),
-            "5");
+            "7");
 }
 
 TEST_F(SchemaMigrationTest, NewerCompatibleFileIsOpenedAsItIsInBothModes) {
@@ -179,7 +182,7 @@ TEST_F(SchemaMigrationTest, NewerCompatibleFileIsOpenedAsItIsInBothModes) {
     ResultStore writer(path_);
     EXPECT_EQ(writer.trials(id).size(), 1u);
     EXPECT_EQ(writer.insert_trials(std::vector{testing_support::make_trial(id, 0, 1)}), 1);
-    EXPECT_EQ(writer.experiment(id)->trials_done, 2);
+    EXPECT_EQ(writer.experiment(id)->results_done, 2);
   }
   ResultStore reader(path_, OpenMode::read_only);
   EXPECT_EQ(reader.trials(id).size(), 2u);
@@ -264,10 +267,10 @@ TEST_F(SchemaMigrationTest, Version5FileIsMigratedWithEveryRowIntact) {
   ResultStore store(path_);
   EXPECT_EQ(query_text(path_, "PRAGMA user_version"), std::to_string(kResultSchemaVersion));
   EXPECT_EQ(query_text(path_, "SELECT value FROM schema_meta WHERE key = 'compatible_version'"),
-            "5");
+            "7");
   EXPECT_EQ(query_text(path_, "PRAGMA integrity_check"), "ok");
   EXPECT_EQ(query_text(path_, "SELECT group_concat(quote(skid_time)) FROM trials"), trials_before);
-  EXPECT_EQ(store.experiment(1)->trials_done, 20);
+  EXPECT_EQ(store.experiment(1)->results_done, 20);
   const auto summaries = store.point_summaries(1);
   ASSERT_EQ(summaries.size(), 2u);
   // The recreated view clamps the interval's ends.
@@ -283,6 +286,105 @@ TEST_F(SchemaMigrationTest, ReadOnlyOpenOfVersion5ReadsItWithoutMigrating) {
   EXPECT_EQ(reader.trials(1).size(), 20u);
   EXPECT_EQ(reader.point_summaries(1).at(1).skids, 10);
   EXPECT_EQ(query_text(path_, "PRAGMA user_version"), "5");
+}
+
+// Version 6: a trials experiment (2 points x 2 trials, 3 stored) and a stability experiment
+// of 2 points, one analysed, stored as "1 trial per point" with trials_done 1.
+void make_version_6_database(const std::string& path) {
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  execute(db, "PRAGMA journal_mode = WAL; PRAGMA foreign_keys = ON;");
+  const std::string ddl = read_fixture("results_v6.sql");
+  ASSERT_NE(ddl.find("PRAGMA user_version = 6;"), std::string::npos);
+  execute(db, ddl);
+  std::string sql =
+      "INSERT INTO experiments (id, name, status, status_message, spec_json, spec_hash, "
+      "core_version, axes_json, seed, kind, trials_per_point, trials_total, trials_done, "
+      "created_at, updated_at) VALUES "
+      "(1, 'trials', 'running', '', '{}', 'abc', '0.3.0', '[\"speed_fraction\"]', 3, 'trials', "
+      "2, 4, 3, '2026-01-01T00:00:00.000Z', '2026-01-01T00:01:00.000Z'),"
+      "(2, 'map', 'failed', 'disk full', '{}', 'def', '0.3.0', '[\"kb2\"]', 1, 'stability', 1, "
+      "2, 1, '2026-01-02T00:00:00.000Z', '2026-01-02T00:01:00.000Z');"
+      "INSERT INTO points (experiment_id, point, values_json, model, speed_fraction) VALUES "
+      "(1, 0, '{\"speed_fraction\":0.9}', 'sdp', 0.9), (1, 1, '{\"speed_fraction\":1.1}', "
+      "'sdp', 1.1);"
+      "INSERT INTO points (experiment_id, point, values_json, model, kb2) VALUES "
+      "(2, 0, '{\"kb2\":1.0}', 'sdp', 1.0), (2, 1, '{\"kb2\":3.0}', 'sdp', 3.0);"
+      "INSERT INTO stability (experiment_id, point, spectral_radius, stable, dimension, "
+      "control_interval, worker, run_seconds, core_version, build_flags, stored_at) VALUES "
+      "(2, 1, 0.75, 1, 84, 0.01, 'w', 0.002, '0.3.0', 'GNU', 't');"
+      "INSERT INTO failed_jobs VALUES (1, 1, 1, 1, 'boom', 't');";
+  for (const auto& [point, trial] : {std::pair{0, 0}, std::pair{0, 1}, std::pair{1, 0}}) {
+    sql += "INSERT INTO trials VALUES (1, " + std::to_string(point) + ", " + std::to_string(trial) +
+           ", 7, 0, 0, NULL, 0.01, 0.1, 1.5, 0.3, 0.2, 3000, 'w', 0.25, '0.3.0', 'GNU', 't');";
+  }
+  execute(db, sql);
+  sqlite3_close(db);
+}
+
+TEST_F(SchemaMigrationTest, Version6FileIsMigratedToCountResultsNotTrials) {
+  make_version_6_database(path_);
+  const std::string trials_before =
+      query_text(path_, "SELECT group_concat(point || ':' || trial) FROM trials");
+  ResultStore store(path_);
+  EXPECT_EQ(query_text(path_, "PRAGMA user_version"), "7");
+  EXPECT_EQ(query_text(path_, "SELECT value FROM schema_meta WHERE key = 'compatible_version'"),
+            "7");
+  EXPECT_EQ(query_text(path_, "PRAGMA integrity_check"), "ok");
+  EXPECT_EQ(query_text(path_, "PRAGMA foreign_key_check"), "(no row)");
+  EXPECT_EQ(query_text(path_,
+                       "SELECT COUNT(*) FROM pragma_table_info('experiments') WHERE name "
+                       "IN ('trials_total', 'trials_done')"),
+            "0");
+  EXPECT_EQ(query_text(path_,
+                       "SELECT COUNT(*) FROM sqlite_schema WHERE sql LIKE '%trials_done%' "
+                       "OR sql LIKE '%experiments_old%'"),
+            "0");
+  EXPECT_EQ(query_text(path_, "SELECT group_concat(point || ':' || trial) FROM trials"),
+            trials_before);
+
+  const auto trials = store.experiment(1);
+  ASSERT_TRUE(trials);
+  EXPECT_EQ(trials->computation, spec::Computation{spec::TrialsComputation{2}});
+  EXPECT_EQ(trials->results_total, 4);
+  EXPECT_EQ(trials->results_done, 3);
+  EXPECT_EQ(trials->results_failed, 1);
+  const auto map = store.experiment(2);
+  ASSERT_TRUE(map);
+  EXPECT_EQ(map->computation, spec::Computation{spec::StabilityComputation{}});
+  EXPECT_EQ(map->status, ExperimentStatus::failed);
+  EXPECT_EQ(map->status_message, "disk full");
+  EXPECT_EQ(map->results_total, 2);
+  EXPECT_EQ(map->results_done, 1);
+  EXPECT_EQ(query_text(path_, "SELECT quote(trials_per_point) FROM experiments WHERE id = 2"),
+            "NULL");
+  EXPECT_EQ(store.analysed_points(2, 0, 2), std::vector<std::int64_t>{1});
+  EXPECT_EQ(query_text(path_,
+                       "SELECT results_total || '/' || results_done || '/' || "
+                       "results_failed FROM experiment_progress WHERE id = 1"),
+            "4/3/1");
+
+  // The remade triggers count results down; storing counts them up.
+  EXPECT_EQ(query_text(path_, "DELETE FROM stability WHERE experiment_id = 2", true), "(no row)");
+  EXPECT_EQ(store.experiment(2)->results_done, 0);
+  EXPECT_EQ(query_text(path_, "DELETE FROM trials WHERE experiment_id = 1 AND point = 1", true),
+            "(no row)");
+  EXPECT_EQ(store.experiment(1)->results_done, 2);
+  EXPECT_EQ(store.insert_trials(std::vector{testing_support::make_trial(1, 1, 1)}), 1);
+  EXPECT_EQ(store.experiment(1)->results_done, 3);
+}
+
+TEST_F(SchemaMigrationTest, ReadOnlyOpenOfVersion6ReadsItsCountsAsResults) {
+  make_version_6_database(path_);
+  ResultStore reader(path_, OpenMode::read_only);
+  const auto map = reader.experiment(2);
+  ASSERT_TRUE(map);
+  EXPECT_EQ(map->computation, spec::Computation{spec::StabilityComputation{}});
+  EXPECT_EQ(map->results_total, 2);
+  EXPECT_EQ(map->results_done, 1);
+  EXPECT_EQ(reader.experiment(1)->results_done, 3);
+  EXPECT_EQ(reader.analysed_points(2, 0, 2), std::vector<std::int64_t>{1});
+  EXPECT_EQ(query_text(path_, "PRAGMA user_version"), "6");
 }
 
 }  // namespace

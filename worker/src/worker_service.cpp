@@ -33,7 +33,7 @@ void log(const std::string& text) { protocol::log_line("worker", text); }
 
 std::string job_name(const JobAssignment& job) {
   return "experiment " + std::to_string(job.experiment_id) + " point " + std::to_string(job.point) +
-         " trials " + std::to_string(job.first_trial) + "+" + std::to_string(job.count);
+         " " + protocol::to_string(job.work);
 }
 
 /// One slot: the job waiting for it and the thread that runs its jobs.
@@ -232,21 +232,22 @@ class Worker {
     result.slot = job.slot;
     result.experiment_id = job.experiment_id;
     result.point = job.point;
-    result.first_trial = job.first_trial;
-    result.count = job.count;
+    result.work = job.work;
     result.core_version = core_version_;
     result.build_flags = core::build_flags();
     result.ok = true;
     try {
-      if (job.kind == protocol::JobKind::stability) {
+      const auto* range = std::get_if<protocol::TrialRange>(&job.work);
+      if (range == nullptr) {
         run_stability(job, result);
         send(result);
         return;
       }
       const auto point = cache_.get(job.point_json);
       auto& trials = result.outcome.emplace<std::vector<protocol::TrialOutcome>>();
-      trials.reserve(static_cast<std::size_t>(job.count));
-      for (std::int64_t trial = job.first_trial; trial < job.first_trial + job.count; ++trial) {
+      trials.reserve(static_cast<std::size_t>(range->count));
+      for (std::int64_t trial = range->first_trial; trial < range->first_trial + range->count;
+           ++trial) {
         if (stop_.load() || slot.preempt.load()) {
           log("abandoned " + job_name(job) +
               (stop_.load() ? " (stopping)" : " (coordinator changed)"));

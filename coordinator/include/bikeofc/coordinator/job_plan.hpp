@@ -1,14 +1,15 @@
 #pragma once
 // How an experiment is cut into jobs: a job is a run of consecutive trials of one sweep
-// point, executed by one worker and returned as one message. Big enough that messaging
-// costs stay small (target: about 0.3 s of work), small enough that the work spreads over
-// the workers and a lost worker costs little.
+// point, or one point's stability analysis, executed by one worker and returned as one
+// message. A trial job is big enough that messaging costs stay small (target: about 0.3 s of
+// work), small enough that the work spreads over the workers and a lost worker costs little.
 
 #include <cstdint>
 #include <functional>
 #include <utility>
 #include <vector>
 
+#include "bikeofc/protocol/messages.hpp"
 #include "bikeofc/spec/experiment_spec.hpp"
 
 namespace bikeofc::coordinator {
@@ -16,44 +17,57 @@ namespace bikeofc::coordinator {
 struct Job {
   std::int64_t experiment_id = 0;
   std::int64_t point = 0;
-  std::int64_t first_trial = 0;
-  std::int32_t count = 0;
+  protocol::JobWork work;  // trials of the point, or its analysis
 };
 
-/// Trials per job: the spec's job_size when set; otherwise about 0.3 s of estimated work
-/// (see estimated_trial_seconds), at most 1/64 of the experiment's trials (so that even a
-/// small sweep spreads over many workers), then evened out so that a point's jobs have
-/// nearly equal sizes. Depends only on the spec, so a restarted coordinator cuts the same
-/// jobs. Always in [1, min(trials_per_point, protocol::max_job_trials)].
+/// (point, trial) keys of stored trials, sorted (as ResultStore::stored_trial_keys gives them).
+using TrialKeys = std::vector<std::pair<std::int64_t, std::int64_t>>;
+/// Points whose analysis is stored, sorted (as ResultStore::analysed_points gives them).
+using AnalysedPoints = std::vector<std::int64_t>;
+
+/// Trials per job of a trials experiment: the spec's job_size when set; otherwise about 0.3 s
+/// of estimated work (see estimated_trial_seconds), at most 1/64 of the experiment's trials
+/// (so that even a small sweep spreads over many workers), then evened out so that a point's
+/// jobs have nearly equal sizes. Depends only on the spec, so a restarted coordinator cuts the
+/// same jobs. Always in [1, min(trials_per_point, protocol::max_job_trials)]. 1 for a
+/// stability experiment: each job is one point's analysis.
 std::int64_t job_size_for(const spec::ExperimentSpec& experiment);
 
 /// Rough cost of one trial on one core [s]: control intervals x a per-interval cost of the
 /// model (measured on the development machine; only used for job sizing).
 double estimated_trial_seconds(const spec::ExperimentSpec& experiment);
 
-/// The jobs covering every trial of `experiment` that is not in `stored` ((point, trial)
-/// pairs, sorted, as ResultStore::stored_trial_keys returns them), in point order. Jobs
-/// never cross a point and never exceed job_size_for(experiment) trials.
+/// The jobs covering every result of `experiment` that is not stored, in point order: of a
+/// trials experiment every trial not in `stored_trials` (jobs never cross a point and never
+/// exceed job_size_for(experiment) trials), of a stability experiment one job per point not
+/// in `analysed`.
 std::vector<Job> plan_jobs(const spec::ExperimentSpec& experiment, std::int64_t experiment_id,
-                           const std::vector<std::pair<std::int64_t, std::int64_t>>& stored = {});
+                           const TrialKeys& stored_trials = {},
+                           const AnalysedPoints& analysed = {});
 
-/// As plan_jobs, for the points [point_begin, point_end) only (`stored` holds keys of those
-/// points); plan_jobs is this over every point.
+/// As plan_jobs for the trials of the points [point_begin, point_end) only (`stored` holds
+/// keys of those points).
 std::vector<Job> plan_point_jobs(std::int64_t experiment_id, std::int64_t point_begin,
                                  std::int64_t point_end, std::int64_t trials_per_point,
-                                 std::int64_t job_size,
-                                 const std::vector<std::pair<std::int64_t, std::int64_t>>& stored);
+                                 std::int64_t job_size, const TrialKeys& stored);
+
+/// As plan_jobs for the analyses of the points [point_begin, point_end) only (`analysed`
+/// holds points of that range).
+std::vector<Job> plan_point_analyses(std::int64_t experiment_id, std::int64_t point_begin,
+                                     std::int64_t point_end, const AnalysedPoints& analysed);
 
 /// Plans an experiment's jobs a few points at a time, so that a sweep of a million points
 /// never has all its jobs in memory, and a resumed one never loads every stored key: the
 /// same jobs as plan_jobs, in the same order.
 class JobCursor {
  public:
-  /// Stored (point, trial) keys of the points [begin, end), sorted.
-  using StoredKeys =
-      std::function<std::vector<std::pair<std::int64_t, std::int64_t>>(std::int64_t, std::int64_t)>;
-  JobCursor(std::int64_t experiment_id, std::int64_t point_count, std::int64_t trials_per_point,
-            std::int64_t job_size, StoredKeys stored_keys);
+  /// What is stored of the points [begin, end): only the one of the experiment's kind is
+  /// asked.
+  struct Stored {
+    std::function<TrialKeys(std::int64_t, std::int64_t)> trial_keys;
+    std::function<AnalysedPoints(std::int64_t, std::int64_t)> analysed_points;
+  };
+  JobCursor(std::int64_t experiment_id, const spec::ExperimentSpec& experiment, Stored stored);
   /// Up to `max` next jobs; fewer only when the experiment has no more.
   std::vector<Job> next(std::size_t max);
   bool done() const { return next_point_ >= point_count_ && buffered_.empty(); }
@@ -61,9 +75,9 @@ class JobCursor {
  private:
   std::int64_t experiment_id_;
   std::int64_t point_count_;
-  std::int64_t trials_per_point_;
+  spec::Computation computation_;
   std::int64_t job_size_;
-  StoredKeys stored_keys_;
+  Stored stored_;
   std::int64_t next_point_ = 0;
   std::vector<Job> buffered_;  // planned, not yet handed out (in reverse order)
 };

@@ -8,8 +8,9 @@
 //   id, the same DDS participant (the sender the service read off the sample) and the
 //   placement's nonce. Anything else is refused, counted, and changes nothing.
 // - Deadlines: a placement must finish, or show progress, within an allowance of
-//   clamp(safety_factor x expected seconds of its remaining trials, floor, cap), the
-//   expectation coming from the trial times measured at the job's point (else its
+//   clamp(safety_factor x expected seconds of its remaining results, floor, cap) (a trial
+//   job's trials, or an analysis), the expectation coming from the seconds per result
+//   measured at the job's point (else its
 //   experiment, else the planner's estimate). Progress reports extend it. A placement past
 //   its deadline is retired: its job goes back to the front of the queue, its slot stays
 //   blocked until the worker answers for it or leaves (a hung thread cannot run more), and
@@ -38,7 +39,7 @@ namespace bikeofc::coordinator {
 using SchedulerClock = std::chrono::steady_clock;
 
 struct DeadlinePolicy {
-  double safety_factor = 4.0;   // allowance = factor x expected seconds of the remaining trials,
+  double safety_factor = 4.0;   // allowance = factor x expected seconds of the remaining results,
   double floor_seconds = 10.0;  // at least this (progress is reported about every second),
   double cap_seconds = 900.0;   // at most this
   int quarantine_after = 2;     // missed deadlines in a row before a worker gets no more jobs
@@ -64,7 +65,7 @@ struct ResultClaim {
   std::uint64_t nonce = 0;
   std::string worker_id;
   std::uint64_t sender = 0;  // the DDS participant that wrote the result
-  Job job;                   // experiment, point, first trial and count it says it holds
+  Job job;                   // experiment, point and work (trials or analysis) it says it holds
 };
 
 enum class Verdict {
@@ -72,7 +73,7 @@ enum class Verdict {
   unknown,         // no such placement outstanding: stale, retired, cancelled or invented
   wrong_worker,    // another worker id, or another DDS participant, than the assigned one
   wrong_nonce,     // the assigned worker id but not the placement's nonce
-  mismatched_job,  // the placement's credentials but another job's trials
+  mismatched_job,  // the placement's credentials but another job's work
 };
 const char* to_string(Verdict verdict);
 
@@ -84,7 +85,7 @@ struct ScheduledJob {
   std::string last_error;
 };
 
-/// A job that failed on every attempt: the caller records its trials as failed.
+/// A job that failed on every attempt: the caller records its work as failed.
 struct GivenUp {
   Job job;
   int attempts = 0;
@@ -142,8 +143,9 @@ class JobScheduler {
 
   // ---- jobs ----
   /// Queues jobs at the back (first come, first placed), with the planner's estimate of
-  /// one trial's seconds for their experiment, used until trial times are measured.
-  void enqueue(const std::vector<Job>& jobs, double estimated_trial_seconds);
+  /// one result's seconds (a trial's, or an analysis's) for their experiment, used until
+  /// result times are measured.
+  void enqueue(const std::vector<Job>& jobs, double estimated_result_seconds);
   /// Drops the experiment's queued jobs and forgets its placements (their results will be
   /// refused as unknown; the slots free up when those results arrive).
   void drop_experiment(std::int64_t experiment_id);
@@ -166,9 +168,10 @@ class JobScheduler {
   /// remain, otherwise returned as given up.
   std::optional<GivenUp> job_failed(ScheduledJob settled, const std::string& worker_id,
                                     const std::string& error);
-  /// Measured seconds per trial of a point (from accepted results), for later deadlines.
-  void record_trial_seconds(std::int64_t experiment_id, std::int64_t point,
-                            double seconds_per_trial);
+  /// Measured seconds per result (trial, or analysis) of a point, from accepted results, for
+  /// later deadlines.
+  void record_result_seconds(std::int64_t experiment_id, std::int64_t point,
+                             double seconds_per_result);
 
   /// Retires every placement past its deadline (see the top of this file).
   std::vector<Expiry> expire(SchedulerClock::time_point now);
@@ -199,8 +202,8 @@ class JobScheduler {
     WorkerState state = WorkerState::active;
   };
 
-  double seconds_per_trial(const Job& job) const;
-  double allowance_seconds(const Job& job, std::int32_t trials_left) const;
+  double seconds_per_result(const Job& job) const;
+  double allowance_seconds(const Job& job, std::int32_t results_left) const;
   std::deque<QueuedJob>::iterator choose_job(const std::string& worker_id);
   void requeue_front(QueuedJob queued);
   void release_slot(WorkerRecord& worker, std::int32_t slot, std::uint64_t assignment_id);

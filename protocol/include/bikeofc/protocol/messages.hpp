@@ -14,18 +14,52 @@ namespace bikeofc::protocol {
 
 /// Must equal PROTOCOL_VERSION of schemas/bikeofc.idl (checked at compile time). Bump both
 /// whenever a message changes meaning; receivers drop other versions.
-inline constexpr std::int32_t protocol_version = 4;
+inline constexpr std::int32_t protocol_version = 5;
 
 /// The most trials one job may hold: bounds a JobResult to about 9 MB.
 inline constexpr std::int32_t max_job_trials = 100'000;
 
 enum class WorkerState { ready, stopping };
 
-/// What a job computes: trials of its point, or its point's linear stability analysis (one
-/// analysis, count 1, not a trial).
+/// What a job computes: trials of its point, or its point's linear stability analysis.
 enum class JobKind { trials, stability };
 
-/// What one busy slot is doing: its job and how many of the job's trials are finished.
+/// Trials [first_trial, first_trial + count) of the job's point.
+struct TrialRange {
+  std::int64_t first_trial = 0;
+  std::int32_t count = 0;
+  bool operator==(const TrialRange&) const = default;
+};
+
+/// The linear stability analysis of the job's point: one analysis, no trials.
+struct PointAnalysis {
+  bool operator==(const PointAnalysis&) const = default;
+};
+
+/// A job's work, of its kind.
+using JobWork = std::variant<TrialRange, PointAnalysis>;
+
+inline JobKind kind_of(const JobWork& work) {
+  return std::holds_alternative<PointAnalysis>(work) ? JobKind::stability : JobKind::trials;
+}
+
+/// The results a job stores: its trials, or its one analysis (what deadlines and progress
+/// count).
+inline std::int32_t result_count(const JobWork& work) {
+  const auto* trials = std::get_if<TrialRange>(&work);
+  return trials ? trials->count : 1;
+}
+
+/// For logs: "trials 10+5" (trials 10 to 14), or "analysis".
+inline std::string to_string(const JobWork& work) {
+  const auto* trials = std::get_if<TrialRange>(&work);
+  return trials
+             ? "trials " + std::to_string(trials->first_trial) + "+" + std::to_string(trials->count)
+             : "analysis";
+}
+
+/// What one busy slot is doing: its job and how many of the job's trials are finished (0 for
+/// an analysis until its result).
 struct SlotProgress {
   std::int32_t slot = 0;
   std::uint64_t assignment_id = 0;
@@ -54,10 +88,8 @@ struct JobAssignment {
   std::int64_t experiment_id = 0;
   std::int64_t point = 0;
   std::uint64_t seed = 0;
-  std::int64_t first_trial = 0;
-  std::int32_t count = 0;
+  JobWork work;
   std::string point_json;
-  JobKind kind = JobKind::trials;
   std::uint64_t nonce = 0;  // random per assignment; only the assigned worker learns it
 };
 
@@ -90,13 +122,12 @@ struct JobResult {
   std::int32_t slot = 0;
   std::int64_t experiment_id = 0;
   std::int64_t point = 0;
-  std::int64_t first_trial = 0;
-  std::int32_t count = 0;
+  JobWork work;  // copied from the assignment
   bool ok = false;
   std::string error;  // the worker's error text when !ok
   std::string core_version;
   std::string build_flags;
-  /// When ok, of the job's kind: `count` trials, first_trial.. in order, or the analysis.
+  /// When ok, of the work's kind: its trials, first_trial.. in order, or the analysis.
   JobOutcome outcome;
 };
 

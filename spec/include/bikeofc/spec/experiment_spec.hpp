@@ -13,7 +13,8 @@
 // Top-level spec fields: name, the registry's top-level fields, trials, seed, parameters,
 // sweep, combine ("grid"|"zip"), description, job_size (trials per job; default chosen by the
 // coordinator), kind ("trials", the default, or "stability": one linear stability analysis per
-// point, no trials).
+// point, no trials; "trials" may then be left out or be 1, and the experiment has no trial
+// count: spec/computation.hpp).
 //
 // Sweep axes are combined in the order of the "sweep" object's keys as nlohmann::json holds
 // them, i.e. sorted by name (nlohmann::json does not keep the order of the text, and the
@@ -34,6 +35,7 @@
 #include <vector>
 
 #include "bikeofc/core/point_spec.hpp"
+#include "bikeofc/spec/computation.hpp"
 
 namespace bikeofc::spec {
 
@@ -59,33 +61,36 @@ class SpecInvalid : public std::invalid_argument {
 /// names the limit as "<name> = <value>" (so the CLI exits 2 naming it). All are plain
 /// members, so that a coordinator can expose each as an option.
 ///
-///   limit                      default     bounds
-///   max_spec_bytes             4 MiB       bytes of one submitted text (parse_spec_text and
-///                                          parse_json_text refuse it before parsing). The
-///                                          shipped specs are at most 17 KB; a DOM of nlohmann
-///                                          JSON takes up to ~16 bytes per byte of text, so a
-///                                          4 MiB text costs at most ~64 MB while it is read,
-///                                          and lists of some 400,000 explicit values still fit
-///                                          (a linspace or logspace gives any count).
-///   max_nesting_depth          32          levels of nested arrays and objects (a spec needs 7:
-///                                          experiments/sweep/axis/linspace). nlohmann::json's
-///                                          copy, comparison and dump recurse, so depth must be
-///                                          bounded for them not to exhaust the stack.
-///   max_experiments            1000        experiments in one file ({"experiments": [...]}).
-///   max_points                 1,000,000   sweep points of one experiment (and values of an axis).
-///   max_trials_total           10,000,000  points x trials of one experiment (about 4.4 GB of
-///                                          database per 10 million trial rows).
-///   max_trials_per_submission  10,000,000  the sum of max_trials_total's product over all
-///                                          experiments of one file: a file of many experiments
-///                                          may not ask for more than one large experiment.
-///   max_intervals_per_trial    10,000,000  control intervals of one trial, duration / (2 dt).
+///   limit                       default     bounds
+///   max_spec_bytes              4 MiB       bytes of one submitted text (parse_spec_text and
+///                                           parse_json_text refuse it before parsing). The
+///                                           shipped specs are at most 17 KB; a DOM of nlohmann
+///                                           JSON takes up to ~16 bytes per byte of text, so a
+///                                           4 MiB text costs at most ~64 MB while it is read,
+///                                           and lists of some 400,000 explicit values still
+///                                           fit (a linspace or logspace gives any count).
+///   max_nesting_depth           32          levels of nested arrays and objects (a spec needs
+///                                           7: experiments/sweep/axis/linspace).
+///                                           nlohmann::json's copy, comparison and dump
+///                                           recurse, so depth must be bounded for them not to
+///                                           exhaust the stack.
+///   max_experiments             1000        experiments in one file ({"experiments": [...]}).
+///   max_points                  1,000,000   sweep points of one experiment (and values of an
+///                                           axis).
+///   max_results_per_experiment  10,000,000  results of one experiment (results_total():
+///                                           points x trials, or points analysed; about 4.4 GB
+///                                           of database per 10 million trial rows).
+///   max_results_per_submission  10,000,000  the sum of results_total() over all experiments
+///                                           of one file: a file of many experiments may not
+///                                           ask for more than one large experiment.
+///   max_intervals_per_trial     10,000,000  control intervals of one trial, duration / (2 dt).
 struct SpecLimits {
   std::int64_t max_spec_bytes = 4 * 1024 * 1024;
   std::int64_t max_nesting_depth = 32;
   std::int64_t max_experiments = 1000;
   std::int64_t max_points = 1'000'000;
-  std::int64_t max_trials_total = 10'000'000;  // points x trials per experiment
-  std::int64_t max_trials_per_submission = 10'000'000;
+  std::int64_t max_results_per_experiment = 10'000'000;  // results_total() of one experiment
+  std::int64_t max_results_per_submission = 10'000'000;
   std::int64_t max_intervals_per_trial = 10'000'000;  // duration / (2 dt)
 };
 
@@ -95,20 +100,15 @@ struct SweepPoint {
   core::PointSpec point;   // base parameters with this point's values applied
 };
 
-/// What an experiment computes at each point: closed-loop trials, or the linear stability
-/// of its delayed closed loop (core::point_stability; "kind": "stability", one per point).
-enum class ExperimentKind { trials, stability };
-
 /// How ExperimentSpec::point computes its points (spec/src/sweep_expansion.hpp).
 struct SweepExpansion;
 
 struct ExperimentSpec {
   std::string name;
-  ExperimentKind kind = ExperimentKind::trials;
-  nlohmann::json document;  // the spec as submitted (one experiment)
-  std::string hash;         // hex hash of the canonical dump of `document`
+  Computation computation = TrialsComputation{};  // "kind" and "trials"
+  nlohmann::json document;                        // the spec as submitted (one experiment)
+  std::string hash;                               // hex hash of the canonical dump of `document`
   std::uint64_t seed = 0;
-  std::int64_t trials_per_point = 0;
   std::int64_t job_size = 0;      // 0: let the coordinator choose
   std::vector<std::string> axes;  // swept parameter names, in expansion order (see top)
   // The axes and the base point, shared (immutable) by the copies of this spec: the points
@@ -120,7 +120,8 @@ struct ExperimentSpec {
   /// The sweep point of index `index` in [0, point_count()), computed from the axes (the
   /// same values bit for bit whenever it is asked). @throws std::out_of_range otherwise.
   SweepPoint point(std::int64_t index) const;
-  std::int64_t trials_total() const { return trials_per_point * point_count(); }
+  /// The results the experiment stores: points x trials, or one analysis per point.
+  std::int64_t results_total() const { return results_per_point(computation) * point_count(); }
 };
 
 /// Validates and expands one experiment. @throws SpecInvalid listing every error.

@@ -31,13 +31,13 @@ struct ExperimentRow {
   std::string core_version;
   std::string created_at;  // ISO 8601 UTC
   std::string updated_at;
-  std::int64_t trials_total = 0;
-  std::int64_t trials_done = 0;    // rows actually stored (trials, or stability analyses)
-  std::int64_t trials_failed = 0;  // trials of jobs that failed after all retries
-  std::vector<std::string> axes;   // swept parameter names in expansion order
-  std::int64_t trials_per_point = 0;
+  spec::Computation computation;  // its kind, and trials per point for a trials experiment
+  // In results of its kind (spec::results_noun: trials, or points analysed).
+  std::int64_t results_total = 0;   // spec::ExperimentSpec::results_total()
+  std::int64_t results_done = 0;    // rows actually stored (trials, or stability analyses)
+  std::int64_t results_failed = 0;  // results of jobs that failed after all retries
+  std::vector<std::string> axes;    // swept parameter names in expansion order
   std::uint64_t seed = 0;
-  std::string kind = "trials";  // or "stability"
 };
 
 /// One point's stored stability analysis (a "kind": "stability" experiment).
@@ -89,10 +89,12 @@ struct PointSummary {
 
 /// The schema version (PRAGMA user_version) this build writes. 2: points.delay_compensation;
 /// 3: PD rider, stability; 4: experiments.status_message and the status 'accepting';
-/// 5: points.point_json dropped; 6: schema_meta.compatible_version. Older files (from 3) are
+/// 5: points.point_json dropped; 6: schema_meta.compatible_version; 7: experiments count
+/// results of their kind (results_total, results_done; no trials_per_point for a stability
+/// experiment), readable by no older build. Older files (from 3) are
 /// migrated when opened read-write and read as they are when opened read-only; newer ones
 /// are opened when their compatible version is <= this one (storage/src/schema_migration.hpp).
-inline constexpr int kResultSchemaVersion = 6;
+inline constexpr int kResultSchemaVersion = 7;
 
 /// create_experiment stores the points in transactions of at most this many rows, so that
 /// other connections' writes (the coordinator's trials) interleave with a large experiment's.
@@ -149,17 +151,18 @@ class ResultStore {
   std::int64_t discard_accepting();
   /// Stores a batch in one transaction; a trial already stored (same experiment, point,
   /// trial) is ignored. Returns the number of rows newly stored.
-  /// Adds the newly stored rows to experiments.trials_done in the same transaction, so that
+  /// Adds the newly stored rows to experiments.results_done in the same transaction, so that
   /// progress counts rows stored, never rows received.
   /// @throws std::runtime_error (and stores nothing of the batch) if a trial names an
   ///         experiment or point that does not exist.
   std::int64_t insert_trials(std::span<const StoredTrial> trials);
   /// As insert_trials, for stability analyses: a point already analysed is ignored; each new
-  /// row counts as one done "trial" of its experiment. Returns the rows newly stored.
+  /// row counts as one result done (a point analysed). Returns the rows newly stored.
   std::int64_t insert_stability(std::span<const StoredStability> rows);
   /// Every point of a stability experiment in index order, with its analysis if stored.
   std::vector<PointStabilityRow> point_stabilities(std::int64_t experiment_id);
-  /// Records that trials [first_trial, first_trial + count) of a point failed for good.
+  /// Records that trials [first_trial, first_trial + count) of a point failed for good (a
+  /// stability job: first_trial 0, count 1, the point's analysis).
   void record_failed_job(std::int64_t experiment_id, std::int64_t point, std::int64_t first_trial,
                          std::int64_t count, std::string_view error);
   /// Sets the status and its message (replacing the previous message, "" clears it).
@@ -175,14 +178,18 @@ class ResultStore {
   /// acknowledged), done or cancelled.
   std::optional<ExperimentRow> unfinished_experiment_with_hash(std::string_view spec_hash,
                                                                std::string_view core_version);
-  /// (point, trial) of every stored trial of an experiment, sorted; for resuming. A stored
-  /// stability analysis counts as trial 0 of its point.
+  /// (point, trial) of every stored trial of an experiment, sorted; for resuming a trials
+  /// experiment.
   std::vector<std::pair<std::int64_t, std::int64_t>> stored_trial_keys(std::int64_t experiment_id);
   /// As above for the points in [point_begin, point_end) only, so that resuming a large
   /// experiment can go through its keys a range at a time.
   std::vector<std::pair<std::int64_t, std::int64_t>> stored_trial_keys(std::int64_t experiment_id,
                                                                        std::int64_t point_begin,
                                                                        std::int64_t point_end);
+  /// The points in [point_begin, point_end) of a stability experiment whose analysis is
+  /// stored, sorted; for resuming it.
+  std::vector<std::int64_t> analysed_points(std::int64_t experiment_id, std::int64_t point_begin,
+                                            std::int64_t point_end);
   /// Every point of the experiment in index order, also those without stored trials
   /// (trials = 0, NaN aggregates): the rows of the point_summary view.
   std::vector<PointSummary> point_summaries(std::int64_t experiment_id);

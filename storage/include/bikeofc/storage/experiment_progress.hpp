@@ -1,0 +1,34 @@
+#pragma once
+// An experiment's progress as JSON: one object of the coordinator's status reply and of
+// `bikeofc status --db`, read by `bikeofc status` and `bikeofc run`. Its keys are spelled
+// here once. Progress is in results of the experiment's kind: trials, or points analysed
+// (spec::results_noun, under "results").
+
+#include <nlohmann/json.hpp>
+
+#include "bikeofc/storage/result_store.hpp"
+
+namespace bikeofc::storage::progress_key {
+
+inline constexpr const char* id = "id";
+inline constexpr const char* name = "name";
+inline constexpr const char* status = "status";
+inline constexpr const char* kind = "kind";        // spec::kind_name: "trials", "stability"
+inline constexpr const char* results = "results";  // spec::results_noun: "trials", "analyses"
+inline constexpr const char* results_done = "results_done";
+inline constexpr const char* results_total = "results_total";
+inline constexpr const char* results_failed = "results_failed";
+inline constexpr const char* rate = "rate";        // results per second (coordinator only)
+inline constexpr const char* message = "message";  // why it has its status, when there is a why
+inline constexpr const char* created_at = "created_at";
+inline constexpr const char* updated_at = "updated_at";
+
+}  // namespace bikeofc::storage::progress_key
+
+namespace bikeofc::storage {
+
+/// The progress of a stored experiment: every key above but rate, and message only when the
+/// row has a status_message.
+nlohmann::json progress_json(const ExperimentRow& row);
+
+}  // namespace bikeofc::storage

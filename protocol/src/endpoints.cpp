@@ -306,12 +306,15 @@ struct Traits<JobResult> {
     m.build_flags = from_wire_string(w.build_flags);
     switch (w.outcome._d) {
       case bikeofc_msg_JOB_TRIALS: {
-        // An ok result holds its work's trials, in order from first_trial.
+        // An ok result holds its work's trials, in order from first_trial; an analysis has
+        // none (a failed one is sent as no trials, of either kind).
         const auto& sequence = w.outcome._u.trials;
         const auto* range = std::get_if<TrialRange>(&m.work);
-        if (m.ok &&
-            (range == nullptr || sequence._length != static_cast<std::uint32_t>(range->count))) {
-          why = "ok result with " + std::to_string(sequence._length) + " trials for " +
+        if ((range == nullptr && sequence._length > 0) ||
+            (m.ok &&
+             (range == nullptr || sequence._length != static_cast<std::uint32_t>(range->count)))) {
+          why = std::string(m.ok ? "ok" : "failed") + " result with " +
+                std::to_string(sequence._length) + " trials for " +
                 (range ? "count " + std::to_string(range->count) : std::string("an analysis"));
           return std::nullopt;
         }

@@ -151,6 +151,14 @@ TEST_F(ProtocolTest, InconsistentResultIsReportedAsMalformed) {
   EXPECT_FALSE(received[0].message);
   EXPECT_NE(received[0].malformed.find("trials for an analysis"), std::string::npos)
       << received[0].malformed;
+  result.ok = false;  // nor has a failed analysis trials
+  writer.write(result);
+  received = take_within(reader, 1);
+  ASSERT_EQ(received.size(), 1u);
+  EXPECT_FALSE(received[0].message);
+  EXPECT_NE(received[0].malformed.find("failed result with 1 trials for an analysis"),
+            std::string::npos)
+      << received[0].malformed;
 }
 
 // A stability job carries the analysis of its point and no trial range: under protocol 4 it

@@ -28,7 +28,7 @@ compare_both() {
       wi = i[6] - i[5]; wc = c[6] - c[5];
       ratio = wc > 0 ? wi / wc : 0;
       printf "%-34s %-14s %8.4g %8.4g  %9.4g %9.4g %6.2f %8.0f\n", label, i[1], i[4], c[4], wi, wc,
-             ratio, ratio > 0 ? trials * ratio * ratio : 0 }'
+             ratio, (ratio > 0 ? trials * ratio * ratio : 0) }'
 }
 
 printf "%-34s %-14s %8s %8s  %9s %9s %6s %8s\n" comparison quantity "diff ind" "diff crn" \

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <stdexcept>
+#include <variant>
 
 #include "bikeofc/analysis/comparison.hpp"
 #include "bikeofc/analysis/distributions.hpp"
@@ -63,7 +64,7 @@ Side read_side(storage::ResultStore& store, const std::string& text, const std::
   side.experiment = *experiment;
   const spec::ExperimentSpec spec =
       spec::parse_experiment(nlohmann::json::parse(experiment->spec_json));
-  if (spec.kind != spec::ExperimentKind::trials)
+  if (!std::holds_alternative<spec::TrialsComputation>(spec.computation))
     throw UsageError(text + ": experiment " + std::to_string(experiment_id) +
                      " is a stability experiment; compare compares trials");
   if (point < 0 || point >= spec.point_count())

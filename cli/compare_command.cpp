@@ -174,11 +174,6 @@ Comparison compare(const Side& a, const Side& b, double confidence) {
   return out;
 }
 
-std::string interval_text(const analysis::Interval& interval, double scale, const char* format) {
-  return "[" + format_number(interval.low * scale, format) + ", " +
-         format_number(interval.high * scale, format) + "]";
-}
-
 void print(const Side& a, const Side& b, const Comparison& c, const CompareOptions& options,
            std::ostream& out) {
   const double pa = double(c.skids_a) / double(c.trials_a),

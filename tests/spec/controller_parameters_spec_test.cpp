@@ -7,20 +7,14 @@
 #include <nlohmann/json.hpp>
 
 #include "bikeofc/spec/experiment_spec.hpp"
+#include "spec_errors.hpp"
 
 namespace bikeofc::spec {
 namespace {
 
 using nlohmann::json;
 
-std::vector<SpecError> errors_of(const json& document) {
-  try {
-    parse_experiment(document);
-  } catch (const SpecInvalid& invalid) {
-    return invalid.errors();
-  }
-  return {};
-}
+using spec_test::errors_of;
 
 json experiment(json parameters, json sweep = json::object()) {
   return json{{"name", "controllers"},

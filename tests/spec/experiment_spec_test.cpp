@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "spec_errors.hpp"
+
 namespace bikeofc::spec {
 namespace {
 
@@ -21,14 +23,7 @@ json speed_window() {
 
 json minimal() { return json{{"name", "m"}, {"model", "sdp"}, {"trials", 10}}; }
 
-std::vector<SpecError> errors_of(const json& document, const SpecLimits& limits = {}) {
-  try {
-    parse_experiment(document, limits);
-  } catch (const SpecInvalid& invalid) {
-    return invalid.errors();
-  }
-  return {};
-}
+using spec_test::errors_of;
 
 const SpecError* find_error(const std::vector<SpecError>& errors, const std::string& pointer) {
   auto it = std::find_if(errors.begin(), errors.end(),

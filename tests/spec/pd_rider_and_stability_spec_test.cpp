@@ -7,20 +7,14 @@
 
 #include "bikeofc/core/pd_rider.hpp"
 #include "bikeofc/spec/experiment_spec.hpp"
+#include "spec_errors.hpp"
 
 namespace bikeofc::spec {
 namespace {
 
 using nlohmann::json;
 
-std::vector<SpecError> errors_of(const json& document) {
-  try {
-    parse_experiment(document);
-  } catch (const SpecInvalid& invalid) {
-    return invalid.errors();
-  }
-  return {};
-}
+using spec_test::errors_of;
 
 json rider_spec() {
   return json{{"name", "rider"},

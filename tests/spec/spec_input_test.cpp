@@ -7,6 +7,7 @@
 #include <string>
 
 #include "bikeofc/spec/experiment_spec.hpp"
+#include "spec_errors.hpp"
 
 namespace bikeofc::spec {
 namespace {
@@ -14,14 +15,7 @@ namespace {
 using nlohmann::json;
 
 /// The errors of parse_spec_text(text), or none.
-std::vector<SpecError> errors_of_text(const std::string& text, const SpecLimits& limits = {}) {
-  try {
-    parse_spec_text(text, limits);
-  } catch (const SpecInvalid& invalid) {
-    return invalid.errors();
-  }
-  return {};
-}
+using spec_test::errors_of_text;
 
 std::string describe(const std::vector<SpecError>& errors) {
   std::string text;

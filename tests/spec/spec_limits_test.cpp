@@ -6,18 +6,12 @@
 #include <string>
 
 #include "bikeofc/spec/experiment_spec.hpp"
+#include "spec_errors.hpp"
 
 namespace bikeofc::spec {
 namespace {
 
-std::vector<SpecError> errors_of_text(const std::string& text, const SpecLimits& limits = {}) {
-  try {
-    parse_spec_text(text, limits);
-  } catch (const SpecInvalid& invalid) {
-    return invalid.errors();
-  }
-  return {};
-}
+using spec_test::errors_of_text;
 
 std::string experiments(int count, int trials) {
   std::string text = R"({"experiments": [)";

@@ -506,11 +506,16 @@ PointSpec Parameter::default_point() const {
   return point;
 }
 
-std::string Parameter::not_applicable_message(const PointSpec& point) const {
+std::string Parameter::not_applicable_message(std::string_view other_controller,
+                                              std::string_view whose) const {
   std::string text(name);
   text.append(": applies to controller \"").append(to_string(*controller_only));
-  text.append("\" only, and this point's controller is \"");
-  return text.append(to_string(point.controller.kind())).append("\"");
+  text.append("\" only, and ").append(whose).append(" \"");
+  return text.append(other_controller).append("\"");
+}
+
+std::string Parameter::not_applicable_message(const PointSpec& point) const {
+  return not_applicable_message(to_string(point.controller.kind()), "this point's controller is");
 }
 
 const std::vector<Parameter>& parameters() {

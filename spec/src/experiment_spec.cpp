@@ -248,8 +248,7 @@ void check_controller_parameters(const core::PointSpec& base, const std::vector<
     const std::string own = core::to_string(*parameter.controller_only);
     for (const std::string& other : controllers) {
       if (other == own) continue;
-      errors.add(pointer, std::string(parameter.name) + ": applies to controller \"" + own +
-                              "\" only, and " + source + " \"" + other + "\"");
+      errors.add(pointer, parameter.not_applicable_message(other, source));
       return;
     }
   };

@@ -70,6 +70,9 @@ struct Parameter {
   /// For a refused value (of a controller_only parameter the point does not have): "motor_fraction:
   /// applies to controller \"ofc\" only, and this point's controller is \"pd_delay\"".
   std::string not_applicable_message(const PointSpec& point) const;
+  /// The same for `other_controller` named by `whose` ("the experiment's controller is").
+  std::string not_applicable_message(std::string_view other_controller,
+                                     std::string_view whose) const;
 };
 
 /// Every parameter, in the order in which a spec's values are applied to a point (shorthands

@@ -12,21 +12,8 @@
 
 namespace bikeofc::core {
 
-std::optional<FieldError> stability_unavailable(const PointSpec& spec) {
-  if (spec.model.kind != ModelKind::bikebot) return std::nullopt;
-  // The steering law feeds delayed roll rates into delta, and [W] (2) feeds delta' into the
-  // roll equations: the characteristic equation has a delayed s^2 term (issue 14 item 3).
-  return FieldError{"model",
-                    "model = bikebot: no stability analysis yet (the PD rider's loop on the "
-                    "bikebot is a delay equation of neutral type, [W] (8)-(10), and the root "
-                    "finder handles retarded ones only); run trials instead"};
-}
-
 DiscreteStability discrete_stability(const PointSpec& spec) {
   throw_if_invalid(spec);
-  if (const auto refusal = stability_unavailable(spec)) {
-    throw std::invalid_argument(refusal->message);
-  }
   if (spec.controller.kind() == ControllerKind::pd_delay) {
     const Eigen::MatrixXd loop = pd_rider_discrete_loop(spec);
     const double radius = spectral_radius(loop);

@@ -588,11 +588,6 @@ std::optional<ExperimentSpec> parse_one(const json& document, const std::string&
     }
   }
   if (sweep_ok) check_controller_parameters(base, table, base_values, axes, at, errors);
-  if (stability) {
-    if (const auto refusal = core::stability_unavailable(base)) {
-      errors.add(at(refusal->field), refusal->message);
-    }
-  }
   if (errors.size() != errors_before) return std::nullopt;
 
   // The expansion (first axis slowest in a grid; all axes together in a zip), kept as the

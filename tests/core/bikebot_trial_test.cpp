@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cstdint>
 
-#include "bikeofc/core/point_stability.hpp"
 #include "bikeofc/core/trial.hpp"
 
 namespace bikeofc::core {
@@ -79,18 +78,6 @@ TEST(BikebotTrial, OfcIsRefusedNamingTheModel) {
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_EQ(errors[0].field, "model");
   EXPECT_NE(errors[0].message.find("needs controller \"pd_delay\""), std::string::npos);
-}
-
-TEST(BikebotTrial, StabilityIsRefusedSayingWhy) {
-  const PointSpec spec = bikebot_point();
-  const auto refusal = stability_unavailable(spec);
-  ASSERT_TRUE(refusal.has_value());
-  EXPECT_EQ(refusal->field, "model");
-  EXPECT_NE(refusal->message.find("neutral type"), std::string::npos);
-  EXPECT_THROW(point_stability(spec), std::invalid_argument);
-  PointSpec sdp = spec;
-  sdp.model.kind = ModelKind::sdp;
-  EXPECT_FALSE(stability_unavailable(sdp).has_value());
 }
 
 }  // namespace

@@ -139,15 +139,13 @@ TEST(BikebotSpec, TrialsOfTheRiderOnTheBikebotTakeItsGeometryAndRoundTrip) {
   EXPECT_EQ(back.model.bikebot.upper_cog, 0.45);
 }
 
-TEST(BikebotSpec, StabilityAndTheOfcAreRefusedSayingWhy) {
+TEST(BikebotSpec, StabilityIsAcceptedAndTheOfcRefusedSayingWhy) {
   json document = rider_spec();
   document["model"] = "bikebot";
   document.erase("trials");
   document["kind"] = "stability";
   std::vector<SpecError> errors = errors_of(document);
-  ASSERT_EQ(errors.size(), 1u);
-  EXPECT_EQ(errors[0].pointer, "/model");
-  EXPECT_NE(errors[0].message.find("neutral type"), std::string::npos) << errors[0].message;
+  EXPECT_TRUE(errors.empty()) << errors.front().message;
   document = rider_spec();
   document["model"] = "bikebot";
   document["parameters"] = {{"speed", 2.0}};  // the default controller, ofc

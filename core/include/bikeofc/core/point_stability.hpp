@@ -22,7 +22,9 @@ struct DiscreteStability {
   int dimension = 0;              // size of the augmented state
 };
 
-/// The PD rider's continuous-time loop with the delays as given: its rightmost root.
+/// The PD rider's continuous-time loop with the delays as given: its rightmost root. On the
+/// bikebot the loop is of neutral type and `stable` also needs its difference operator stable
+/// (CharacteristicRoots::stable); c_D itself is not stored.
 struct ContinuousStability {
   double spectral_abscissa = 0.0;
   double rightmost_frequency = 0.0;
@@ -50,7 +52,9 @@ struct PointStability {
   X(spectral_abscissa, "spectral_abscissa", "1/s",                                                 \
     "real part of the rightmost characteristic root")                                              \
   X(rightmost_frequency, "rightmost_frequency", "rad/s", "|imaginary part| of the rightmost root") \
-  X(stable, "continuous_stable", "", "spectral_abscissa < 0")                                      \
+  X(stable, "continuous_stable", "",                                                               \
+    "spectral_abscissa < 0 (on the bikebot, a neutral loop, also its difference operator's "       \
+    "roots in the left half-plane)")                                                               \
   X(residual, "residual", "",                                                                      \
     "relative residual of the characteristic matrix at the rightmost root")
 
@@ -67,15 +71,9 @@ struct RecordFields<ContinuousStability> {
 static_assert(field_count<ContinuousStability> == member_count<ContinuousStability>(),
               "every member of ContinuousStability is listed");
 
-/// Why `spec` has no stability analysis, if it has none: on the bikebot the PD rider's loop
-/// is a delay equation of neutral type (MODEL.md section 7), which the root finder and the
-/// sampled loop do not handle yet.
-std::optional<FieldError> stability_unavailable(const PointSpec& spec);
-
 /// Designs the controller of `spec` and analyses its delayed closed loop (for a pd_delay
 /// point: the sampled PD loop, pd_rider_discrete_loop).
-/// @throws std::invalid_argument if validate(spec) fails or stability_unavailable(spec) says
-/// why not; std::runtime_error if a DARE fails.
+/// @throws std::invalid_argument if validate(spec) fails; std::runtime_error if a DARE fails.
 DiscreteStability discrete_stability(const PointSpec& spec);
 
 /// discrete_stability(spec), plus pd_rider_continuous_stability(spec) for a pd_delay point.

@@ -52,6 +52,15 @@ void run_pd_rider(const core::PointSpec& spec, bool json) {
   const std::complex<double> root = continuous.roots.front();
   const core::PdRiderDelays& tau = spec.controller.pd_rider().rider.delays;
   const auto subject = core::matching_subject(spec.controller.pd_rider().rider);
+  // The bikebot's loop is of neutral type: its difference operator's check (MODEL.md
+  // sections 5 and 7).
+  const core::DifferenceOperatorStability& difference = continuous.difference;
+  const bool neutral = difference.check != core::DifferenceOperatorCheck::none;
+  const char* check =
+      difference.check == core::DifferenceOperatorCheck::companion ? "companion" : "norm_bound";
+  const auto nullable = [](double value) {
+    return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+  };
   if (json) {
     nlohmann::json out{{"model", core::to_string(spec.model.kind)},
                        {"controller", "pd_delay"},
@@ -66,13 +75,20 @@ void run_pd_rider(const core::PointSpec& spec, bool json) {
                        {"spectral_abscissa", continuous.spectral_abscissa},
                        {"continuous_stable", continuous.stable},
                        {"residual", continuous.residual}};
+    if (neutral) {
+      out["difference_operator"] = {{"check", check},
+                                    {"radius", difference.radius},
+                                    {"abscissa", nullable(difference.abscissa)},
+                                    {"stable", difference.stable}};
+    }
     std::cout << out.dump() << "\n";
     return;
   }
   std::cout.precision(8);
-  std::cout << "model sdp, [W] PD rider " << (subject ? core::to_string(*subject) : "(custom)")
-            << ", v = " << spec.model.speed << " m/s, delays tau1..tau4 = " << tau.tau1 << ", "
-            << tau.tau2 << ", " << tau.tau3 << ", " << tau.tau4 << " s\n"
+  std::cout << "model " << core::to_string(spec.model.kind) << ", [W] PD rider "
+            << (subject ? core::to_string(*subject) : "(custom)") << ", v = " << spec.model.speed
+            << " m/s, delays tau1..tau4 = " << tau.tau1 << ", " << tau.tau2 << ", " << tau.tau3
+            << ", " << tau.tau4 << " s\n"
             << "sampled loop (h = " << sampled.control_interval
             << " s, delays rounded to intervals): " << sampled.dimension
             << " states, spectral radius " << sampled.spectral_radius
@@ -80,6 +96,17 @@ void run_pd_rider(const core::PointSpec& spec, bool json) {
             << "continuous loop: rightmost root " << root.real() << " +- " << std::abs(root.imag())
             << " i (relative residual " << continuous.residual
             << "), stable: " << (continuous.stable ? "yes" : "no") << "\n";
+  if (!neutral) return;
+  std::cout << "  rightmost roots:";
+  for (const std::complex<double>& s : continuous.roots) {
+    if (s.imag() > 0.0) std::cout << " " << s.real() << " +- " << s.imag() << "i,";
+    if (s.imag() == 0.0) std::cout << " " << s.real() << ",";  // (a pair's other half skipped)
+  }
+  std::cout << "\n  neutral: difference operator " << check << " radius " << difference.radius;
+  if (difference.check == core::DifferenceOperatorCheck::companion)
+    std::cout << ", c_D = " << difference.abscissa << " 1/s (base delay " << difference.base_delay
+              << " s)";
+  std::cout << ", stable: " << (difference.stable ? "yes" : "no") << "\n";
 }
 
 void run(const StabilityOptions& options) {

@@ -16,6 +16,7 @@
 #include "axis_label.hpp"
 #include "bikeofc/storage/result_store.hpp"
 #include "commands.hpp"
+#include "conventions.hpp"
 #include "difference_plot.hpp"
 #include "gnuplot.hpp"
 #include "stability_plot.hpp"
@@ -121,25 +122,21 @@ void run(const PlotOptions& options) {
   }
   const bool log_x = is_log_spaced(spec, x_axis, points);
   const std::string model = spec.value("model", std::string("sdp"));
-  const std::string damping = spec.contains("parameters")
-                                  ? spec["parameters"].value("damping", std::string("literal"))
-                                  : "literal";
   const std::string title = options.title.empty()
                                 ? experiment->name + " (" + model + ", " +
-                                      std::to_string(points.front().trials) +
-                                      " trials per point, damping " + damping + ")"
+                                      std::to_string(points.front().trials) + " trials per point)"
                                 : options.title;
   const std::string script_file = out + ".gp";
   {
     std::ofstream gp(script_file);
     const std::string data = gnuplot_quote(data_file);
     gp << "set terminal " << terminal << "\nset output " << gnuplot_quote(out) << "\n"
-       << "set multiplot layout 2,1 title " << gnuplot_quote(gnuplot_plain(title))
+       << "set multiplot layout 2,1 title " << gnuplot_lines({title, conventions_line(*experiment)})
        << " font ',12'\n"
        << "set grid\nset key below horizontal\nset lmargin 10\nset rmargin 10\n"
        << "set offsets graph 0.03, graph 0.03, 0, 0\n"
-       << (log_x ? "set logscale x\n" : "") << "set xlabel " << gnuplot_quote(axis_label(x_axis))
-       << "\n"
+       << (log_x ? "set logscale x\nset format x '%g'\n" : "") << "set xlabel "
+       << gnuplot_quote(axis_label(x_axis)) << "\n"
        << "set title 'A: trials with skid (95% Wilson interval)'\n"
        << "set ylabel 'trials with skid [%]'\nset yrange [-2:102]\n";
     gp << "plot ";
@@ -185,10 +182,12 @@ void register_plot_command(CLI::App& app) {
   command->add_option("--out", options->out,
                       "Output image (.png or .svg); default experiment-ID.png");
   command->add_option("--title", options->title, "Figure title");
-  command->add_option("--reference", options->reference,
-                      "AXIS=VALUE: draw each point's difference to the point with AXIS = VALUE "
-                      "and the same other values (skid probability, RMS lean, maximum "
-                      "curvature, with intervals; paired under common random numbers)");
+  command->add_option(
+      "--reference", options->reference,
+      "AXIS=VALUE (a number to 6 significant digits): draw each point's difference to "
+      "the point with AXIS = VALUE "
+      "and the same other values (skid probability, RMS lean, maximum "
+      "curvature, with intervals; paired under common random numbers)");
   command
       ->add_option("--confidence", options->confidence,
                    "Confidence level of the --reference intervals")

@@ -130,7 +130,15 @@ TEST(CommonRandomNumbers, PairTrialsAcrossPointsAndCompareSaysHow) {
     svg << in.rdbuf();
     EXPECT_NE(svg.str().find(pairing), std::string::npos) << id;
     EXPECT_NE(svg.str().find("skid probability, point - reference"), std::string::npos);
+    EXPECT_NE(svg.str().find("conventions: damping literal"), std::string::npos);
   }
+  // Every results header names the conventions the experiment ran under.
+  const CommandResult results = harness.run_cli({"results", "1", "--db", database});
+  EXPECT_NE(results.output.find("conventions: damping literal, hip_torque internal, slip_angle "
+                                "linear, kalman predictor, noise_model paper, "
+                                "delay_compensation naive"),
+            std::string::npos)
+      << results.output;
   const CommandResult no_axis =
       harness.run_cli({"plot", "1", "--db", database, "--reference", "noise=0.1"});
   EXPECT_EQ(no_axis.exit_code, 2) << no_axis.output;
@@ -140,7 +148,7 @@ TEST(CommonRandomNumbers, PairTrialsAcrossPointsAndCompareSaysHow) {
   const CommandResult no_value =
       harness.run_cli({"plot", "1", "--db", database, "--reference", "speed_fraction=0.5"});
   EXPECT_EQ(no_value.exit_code, 2) << no_value.output;
-  EXPECT_NE(no_value.output.find("no point has speed_fraction = 0.5 (its values: 1.0, 0.9)"),
+  EXPECT_NE(no_value.output.find("no point has speed_fraction = 0.5 (its values: 1, 0.9)"),
             std::string::npos)
       << no_value.output;
 }

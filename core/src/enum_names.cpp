@@ -122,6 +122,12 @@ const char* to_string(RiderSubject subject) {
       return "D";
     case RiderSubject::E:
       return "E";
+    case RiderSubject::mean:
+      return "mean";
+    case RiderSubject::mean_minus_sd:
+      return "mean-sd";
+    case RiderSubject::mean_plus_sd:
+      return "mean+sd";
   }
   return nullptr;
 }

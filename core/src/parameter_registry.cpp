@@ -49,7 +49,7 @@ std::vector<Parameter> make_parameters() {
        .choices = enum_names<ModelKind>(),
        .help = "The plant: \"sdp\" the steered double pendulum (MODEL.md section 1), \"bdp\" the "
                "benchmark double pendulum (section 2), \"bikebot\" [W]'s rider-bikebot "
-               "(section 7; controller pd_delay, trials only).",
+               "(section 7; controller pd_delay, in trials and in linear stability).",
        .sweepable = false,
        BIKEOFC_CHOICE(model.kind)},
       {.name = "duration",
@@ -311,7 +311,10 @@ std::vector<Parameter> make_parameters() {
        .choices = subject_choices(),
        .help = "pd_delay: [W]'s rider A..E, whose mean identified gains and delays ([W] Tables "
                "I-II) set kh0..kh4, kb1..kb4 and tau1..tau4; any of those given explicitly "
-               "overrides it. \"custom\" changes nothing.",
+               "overrides it. [W] Fig 11's sets: \"mean\" (the five riders' mean gains and "
+               "delays), \"mean-sd\" and \"mean+sd\" (the gains one pooled standard deviation "
+               "below and above, delays at the mean; MODEL.md section 5). \"custom\" changes "
+               "nothing.",
        .sweepable = true,
        .shorthand = true,
        .controller_only = ControllerKind::pd_delay,

@@ -141,7 +141,8 @@ TEST(ParameterRegistry, RangesDescribeThemselvesAsIntervals) {
 TEST(EnumNames, AreListedInDeclarationOrderAndParsedBackExactly) {
   EXPECT_EQ(enum_names<ModelKind>(), (std::vector<std::string_view>{"sdp", "bdp", "bikebot"}));
   EXPECT_EQ(enum_names<ControllerKind>(), (std::vector<std::string_view>{"ofc", "pd_delay"}));
-  EXPECT_EQ(enum_names<RiderSubject>(), (std::vector<std::string_view>{"A", "B", "C", "D", "E"}));
+  EXPECT_EQ(enum_names<RiderSubject>(),
+            (std::vector<std::string_view>{"A", "B", "C", "D", "E", "mean", "mean-sd", "mean+sd"}));
   EXPECT_EQ(parse_enum<ModelKind>("bdp"), ModelKind::bdp);
   EXPECT_EQ(parse_enum<DelayCompensation>("predictive"), DelayCompensation::predictive);
   // No number stands for a name, and the spelling is exact.

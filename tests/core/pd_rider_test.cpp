@@ -7,6 +7,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <vector>
 
 #include "bikeofc/core/pd_rider_linearisation.hpp"
 #include "bikeofc/core/point_stability.hpp"
@@ -51,6 +52,52 @@ TEST(PdRider, SubjectTablesAreWangYiLiusTablesOneAndTwo) {
   PdRider custom = wang_yi_liu_subject(RiderSubject::B);
   custom.gains.kb2 += 0.01;
   EXPECT_FALSE(matching_subject(custom).has_value());
+}
+
+// [W] Fig 11's three parameter sets, formed again here from the reference tables: the mean
+// of the five riders' gains and delays, and the gains moved by one pooled standard deviation
+// (each rider's variance plus the spread of the riders' means, equal weights).
+TEST(PdRider, FigureElevenSetsAreTheRidersMeanAndOnePooledSdEitherSide) {
+  const nlohmann::json table = test::reference("wang_yi_liu_tables.json");
+  const PdRider mean = wang_yi_liu_subject(RiderSubject::mean);
+  const PdRider below = wang_yi_liu_subject(RiderSubject::mean_minus_sd);
+  const PdRider above = wang_yi_liu_subject(RiderSubject::mean_plus_sd);
+  const PdRiderGains sd = wang_yi_liu_pooled_gain_sd();
+  const std::pair<const char*, double PdRiderGains::*> gains[] = {
+      {"kh0", &PdRiderGains::kh0}, {"kh1", &PdRiderGains::kh1}, {"kh2", &PdRiderGains::kh2},
+      {"kh3", &PdRiderGains::kh3}, {"kh4", &PdRiderGains::kh4}, {"kb1", &PdRiderGains::kb1},
+      {"kb2", &PdRiderGains::kb2}, {"kb3", &PdRiderGains::kb3}, {"kb4", &PdRiderGains::kb4}};
+  for (const auto& [field, member] : gains) {
+    std::vector<double> means, sds;
+    for (const auto& [subject, row] : table.at("gains_mean_sd").items()) {
+      means.push_back(row.at(field).at(0).get<double>());
+      sds.push_back(row.at(field).at(1).get<double>());
+    }
+    ASSERT_EQ(means.size(), 5u);
+    double m = 0.0;
+    for (double x : means) m += x / 5.0;
+    double variance = 0.0;
+    for (std::size_t i = 0; i < 5; ++i)
+      variance += (sds[i] * sds[i] + (means[i] - m) * (means[i] - m)) / 5.0;
+    EXPECT_NEAR(mean.gains.*member, m, 1e-12 * std::abs(m)) << field;
+    EXPECT_NEAR(sd.*member, std::sqrt(variance), 1e-12 * std::sqrt(variance)) << field;
+    EXPECT_NEAR(below.gains.*member, m - std::sqrt(variance), 1e-12 * std::abs(m)) << field;
+    EXPECT_NEAR(above.gains.*member, m + std::sqrt(variance), 1e-12 * std::abs(m)) << field;
+  }
+  // kb2, by hand: the means 1.24, 1.13, 1.62, 1.07, 1.605 average 1.333.
+  EXPECT_DOUBLE_EQ(mean.gains.kb2, 1.333);
+  // Delays at the mean of Table II (146, 46, 176, 134 ms) in all three sets.
+  for (const PdRider* set : {&mean, &below, &above}) {
+    EXPECT_EQ(set->delays.tau1, 0.146);
+    EXPECT_EQ(set->delays.tau2, 0.046);
+    EXPECT_EQ(set->delays.tau3, 0.176);
+    EXPECT_EQ(set->delays.tau4, 0.134);
+  }
+  for (const RiderSubject set :
+       {RiderSubject::mean, RiderSubject::mean_minus_sd, RiderSubject::mean_plus_sd}) {
+    EXPECT_EQ(matching_subject(wang_yi_liu_subject(set)), set);
+    EXPECT_EQ(parse_rider_subject(to_string(set)), set);
+  }
 }
 
 // The feedback paths are [W]'s two laws, written out by hand on phi_b = phi1, phi_h = phi2 - phi1.

@@ -65,8 +65,10 @@ TEST(PdRiderSpec, BadRiderValuesNameTheirFieldAndRange) {
   const std::vector<SpecError> errors = errors_of(document);
   ASSERT_EQ(errors.size(), 2u);
   EXPECT_EQ(errors[0].pointer, "/parameters/subject");
-  EXPECT_NE(errors[0].message.find("\"A\", \"B\", \"C\", \"D\", \"E\" or \"custom\""),
-            std::string::npos)
+  EXPECT_NE(
+      errors[0].message.find(
+          "\"A\", \"B\", \"C\", \"D\", \"E\", \"mean\", \"mean-sd\", \"mean+sd\" or \"custom\""),
+      std::string::npos)
       << errors[0].message;
   EXPECT_EQ(errors[1].pointer, "/parameters/tau4");
   EXPECT_NE(errors[1].message.find("[0, 2]"), std::string::npos) << errors[1].message;

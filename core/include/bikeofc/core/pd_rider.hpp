@@ -30,14 +30,20 @@ struct PdRider {
   PdRiderDelays delays;
 };
 
-/// The five riders of [W] Tables I and II.
-enum class RiderSubject { A, B, C, D, E };
+/// The five riders of [W] Tables I and II, and the three parameter sets of [W] Fig 11 derived
+/// from them (MODEL.md section 5): the mean over the five riders, and the gains one standard
+/// deviation below and above it (delays at the mean).
+enum class RiderSubject { A, B, C, D, E, mean, mean_minus_sd, mean_plus_sd };
 inline constexpr std::array<RiderSubject, 5> rider_subjects{
     RiderSubject::A, RiderSubject::B, RiderSubject::C, RiderSubject::D, RiderSubject::E};
 
 /// A subject's mean identified gains and delays ([W] Tables I-II; tests compare them with
-/// tests/reference/wang_yi_liu_tables.json).
+/// tests/reference/wang_yi_liu_tables.json), or one of the derived sets.
 PdRider wang_yi_liu_subject(RiderSubject subject);
+/// The standard deviation of each gain over all of [W]'s identifications, pooled over the
+/// five riders with equal weight: sqrt(mean of the riders' variances + variance of their
+/// means). It is the one-sd step of the sets mean_minus_sd and mean_plus_sd.
+PdRiderGains wang_yi_liu_pooled_gain_sd();
 const char* to_string(RiderSubject subject);
 std::optional<RiderSubject> parse_rider_subject(std::string_view name);
 /// The subject whose mean gains and delays `rider` equals exactly, if any.

@@ -33,6 +33,13 @@ class DelayLine {
     return values_[static_cast<std::size_t>(index)];
   }
 
+  /// Applies f to every value the line holds, history before t = 0 included (the batched
+  /// trial restarts one lane's history when it starts a new trial in it).
+  template <typename F>
+  void for_each_value(const F& f) {
+    for (T& value : values_) f(value);
+  }
+
   /// Pushes `newest` and returns the value from `delay` steps ago.
   T step(const T& newest) {
     if (delay_ == 0) return newest;

@@ -42,10 +42,68 @@ class Rk4Integrator {
   int substeps_;
 };
 
-/// Adaptive Dormand-Prince 5(4) (the method of MATLAB's ode45) with the error norm and
-/// step-size control of Hairer, Norsett and Wanner (Solving ODEs I, II.4). The step size is
-/// carried from one interval to the next; each interval starts afresh because the input
-/// jumps at its start (so the FSAL stage is reused only within an interval).
+/// The Butcher tableau of Dormand and Prince (1980), and the differences between the 5th-
+/// and 4th-order weights (the local error estimate).
+namespace dopri5 {
+constexpr double a21 = 1.0 / 5.0;
+constexpr double a31 = 3.0 / 40.0, a32 = 9.0 / 40.0;
+constexpr double a41 = 44.0 / 45.0, a42 = -56.0 / 15.0, a43 = 32.0 / 9.0;
+constexpr double a51 = 19372.0 / 6561.0, a52 = -25360.0 / 2187.0, a53 = 64448.0 / 6561.0,
+                 a54 = -212.0 / 729.0;
+constexpr double a61 = 9017.0 / 3168.0, a62 = -355.0 / 33.0, a63 = 46732.0 / 5247.0,
+                 a64 = 49.0 / 176.0, a65 = -5103.0 / 18656.0;
+constexpr double b1 = 35.0 / 384.0, b3 = 500.0 / 1113.0, b4 = 125.0 / 192.0, b5 = -2187.0 / 6784.0,
+                 b6 = 11.0 / 84.0;
+constexpr double e1 = 71.0 / 57600.0, e3 = -71.0 / 16695.0, e4 = 71.0 / 1920.0,
+                 e5 = -17253.0 / 339200.0, e6 = 22.0 / 525.0, e7 = -1.0 / 40.0;
+}  // namespace dopri5
+
+/// One trial's step-size control of Dormand-Prince over the intervals (the error norm and
+/// step-size rule of Hairer, Norsett and Wanner, Solving ODEs I, II.4): the step size is
+/// carried from one interval to the next. Shared by the scalar integrator and each lane of
+/// the batched one (batched_integrators.hpp), so both take the same steps.
+class DormandPrinceStepControl {
+ public:
+  enum class Verdict { accepted, rejected, failed };
+
+  void begin_interval(double interval) {
+    if (step_ <= 0.0) step_ = interval;
+    t_ = 0.0;
+  }
+  bool interval_done(double interval) const { return !(interval - t_ > 1e-12 * interval); }
+  /// The size of the next step: the carried one, or what remains of the interval.
+  double next_step(double interval) {
+    last_ = step_ >= interval - t_;
+    h_ = last_ ? interval - t_ : step_;
+    return h_;
+  }
+  /// Judges the step of next_step() by its error norm; `failed`: the trial's state is lost
+  /// (not finite, or the step size collapsed).
+  Verdict judge(double norm, double interval) {
+    if (!std::isfinite(norm)) return Verdict::failed;
+    // Step-size factor, with the safety factor and bounds of Hairer et al.
+    const double factor = norm == 0.0 ? 5.0 : std::clamp(0.9 * std::pow(norm, -0.2), 0.2, 5.0);
+    if (norm <= 1.0) {
+      t_ += h_;
+      // A step cut short to land on the interval end says nothing about the next step.
+      if (!last_ || h_ == step_) step_ = h_ * factor;
+      return Verdict::accepted;
+    }
+    step_ = h_ * std::min(1.0, factor);
+    if (step_ < 1e-14 * interval) return Verdict::failed;
+    return Verdict::rejected;
+  }
+
+ private:
+  double step_ = 0.0;
+  double t_ = 0.0;
+  double h_ = 0.0;
+  bool last_ = false;
+};
+
+/// Adaptive Dormand-Prince 5(4) (the method of MATLAB's ode45) with the step-size control
+/// above. Each interval starts afresh because the input jumps at its start (so the FSAL
+/// stage is reused only within an interval).
 class DormandPrinceIntegrator {
  public:
   DormandPrinceIntegrator(double relative_tolerance, double absolute_tolerance)
@@ -60,27 +118,12 @@ class DormandPrinceIntegrator {
   template <typename Plant>
   State advance(const Plant& plant, const State& x0, const State& rate0, const Input& z,
                 double interval) {
-    // Butcher tableau of Dormand and Prince (1980).
-    constexpr double a21 = 1.0 / 5.0;
-    constexpr double a31 = 3.0 / 40.0, a32 = 9.0 / 40.0;
-    constexpr double a41 = 44.0 / 45.0, a42 = -56.0 / 15.0, a43 = 32.0 / 9.0;
-    constexpr double a51 = 19372.0 / 6561.0, a52 = -25360.0 / 2187.0, a53 = 64448.0 / 6561.0,
-                     a54 = -212.0 / 729.0;
-    constexpr double a61 = 9017.0 / 3168.0, a62 = -355.0 / 33.0, a63 = 46732.0 / 5247.0,
-                     a64 = 49.0 / 176.0, a65 = -5103.0 / 18656.0;
-    constexpr double b1 = 35.0 / 384.0, b3 = 500.0 / 1113.0, b4 = 125.0 / 192.0,
-                     b5 = -2187.0 / 6784.0, b6 = 11.0 / 84.0;
-    // Differences between the 5th- and 4th-order weights: the local error estimate.
-    constexpr double e1 = 71.0 / 57600.0, e3 = -71.0 / 16695.0, e4 = 71.0 / 1920.0,
-                     e5 = -17253.0 / 339200.0, e6 = 22.0 / 525.0, e7 = -1.0 / 40.0;
-
-    if (step_ <= 0.0) step_ = interval;
+    using namespace dopri5;
+    control_.begin_interval(interval);
     State x = x0;
     State k1 = rate0;
-    double t = 0.0;
-    while (interval - t > 1e-12 * interval) {
-      const bool last = step_ >= interval - t;
-      const double h = last ? interval - t : step_;
+    while (!control_.interval_done(interval)) {
+      const double h = control_.next_step(interval);
       const State k2 = plant.derivative(x + h * (a21 * k1), z);
       const State k3 = plant.derivative(x + h * (a31 * k1 + a32 * k2), z);
       const State k4 = plant.derivative(x + h * (a41 * k1 + a42 * k2 + a43 * k3), z);
@@ -93,20 +136,17 @@ class DormandPrinceIntegrator {
       const State scale =
           (atol_ + rtol_ * x.cwiseAbs().cwiseMax(x_new.cwiseAbs()).array()).matrix();
       const double norm = std::sqrt(error.cwiseQuotient(scale).squaredNorm() / 6.0);
-      if (!std::isfinite(norm)) return State::Constant(std::nan(""));
-      // Step-size factor, with the safety factor and bounds of Hairer et al.
-      const double factor = norm == 0.0 ? 5.0 : std::clamp(0.9 * std::pow(norm, -0.2), 0.2, 5.0);
-      if (norm <= 1.0) {
-        t += h;
-        x = x_new;
-        k1 = k7;
-        ++accepted_steps_;
-        // A step cut short to land on the interval end says nothing about the next step.
-        if (!last || h == step_) step_ = h * factor;
-      } else {
-        ++rejected_steps_;
-        step_ = h * std::min(1.0, factor);
-        if (step_ < 1e-14 * interval) return State::Constant(std::nan(""));
+      switch (control_.judge(norm, interval)) {
+        case DormandPrinceStepControl::Verdict::accepted:
+          x = x_new;
+          k1 = k7;
+          ++accepted_steps_;
+          break;
+        case DormandPrinceStepControl::Verdict::rejected:
+          ++rejected_steps_;
+          break;
+        case DormandPrinceStepControl::Verdict::failed:
+          return State::Constant(std::nan(""));
       }
     }
     return x;
@@ -118,7 +158,7 @@ class DormandPrinceIntegrator {
  private:
   double rtol_;
   double atol_;
-  double step_ = 0.0;
+  DormandPrinceStepControl control_;
   long accepted_steps_ = 0;
   long rejected_steps_ = 0;
 };

@@ -43,6 +43,7 @@ class SdpPlant {
     c.cos_slip = std::cos(sdp_slip_angle(constants_, delta));
     c.tan_delta = std::tan(delta);
   }
+  const SdpConstants& constants() const { return constants_; }
 
  private:
   SdpConstants constants_;
@@ -127,6 +128,8 @@ class BdpPlant {
   double curvature(const State& x, const Cache&) const { return curvature(x); }
   double cog_lean(const State& x) const { return cog_.lean(x(1), x(2)); }
   double cog_lean(const State& x, const Cache&) const { return cog_lean(x); }
+  const Eigen::Matrix<double, 6, 6>& A() const { return A_; }
+  const Eigen::Matrix<double, 6, 2>& B() const { return B_; }
 
  private:
   Eigen::Matrix<double, 6, 6> A_;

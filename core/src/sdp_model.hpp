@@ -75,19 +75,19 @@ inline double sdp_curvature(const SdpConstants& c, const SdpTrig<double>& trig) 
 
 /// x' = Omega(x, z): the Lagrangian equations of a double compound pendulum on a base with
 /// the steering-induced lateral acceleration alpha(delta) = v^2 cos(beta) tan(delta) / W.
-/// Templated on the scalar so that the Jacobian can be taken by automatic differentiation.
-/// `trig` must be sdp_trig(c, x).
-template <typename Scalar>
-Eigen::Matrix<Scalar, 6, 1> sdp_derivative(const SdpConstants& c,
-                                           const Eigen::Matrix<Scalar, 6, 1>& x,
-                                           const Eigen::Matrix<Scalar, 2, 1>& z,
-                                           const SdpTrig<Scalar>& trig) {
-  const Scalar& delta = x(0);
-  const Scalar& phi1 = x(1);
-  const Scalar& phi2 = x(2);
-  const Scalar& delta_rate = x(3);
-  const Scalar& phi1_rate = x(4);
-  const Scalar& phi2_rate = x(5);
+/// On any state and input indexed by [] (Eigen vectors, or arrays of SIMD lanes in the
+/// batched trial) and any Scalar (double, an AutoDiffScalar for the Jacobian, a batch of
+/// doubles): the same operations in the same order whatever the types, so a lane of a batch
+/// computes the double's bits. `trig` must be sdp_trig(c, x).
+template <typename Scalar, typename StateVector, typename InputVector>
+void sdp_rates(const SdpConstants& c, const StateVector& x, const InputVector& z,
+               const SdpTrig<Scalar>& trig, StateVector& derivative) {
+  const Scalar& delta = x[0];
+  const Scalar& phi1 = x[1];
+  const Scalar& phi2 = x[2];
+  const Scalar& delta_rate = x[3];
+  const Scalar& phi1_rate = x[4];
+  const Scalar& phi2_rate = x[5];
 
   const Scalar& sin1 = trig.sin1;
   const Scalar& cos1 = trig.cos1;
@@ -99,8 +99,8 @@ Eigen::Matrix<Scalar, 6, 1> sdp_derivative(const SdpConstants& c,
   const Scalar alpha = c.speed * c.speed * trig.cos_slip * trig.tan_delta / c.wheelbase;
 
   // Hip torque: internal (equal and opposite on both bodies) or on the upper body only.
-  const Scalar hip_on_lower = c.hip_torque == HipTorqueForm::internal ? Scalar(-z(1)) : Scalar(0.0);
-  const Scalar& hip_on_upper = z(1);
+  const Scalar hip_on_lower = c.hip_torque == HipTorqueForm::internal ? Scalar(-z[1]) : Scalar(0.0);
+  const Scalar& hip_on_upper = z[1];
   const Scalar hip_spring =
       c.hip_stiffness * (phi1 - phi2) + c.hip_damping * (phi1_rate - phi2_rate);
 
@@ -112,14 +112,22 @@ Eigen::Matrix<Scalar, 6, 1> sdp_derivative(const SdpConstants& c,
   const Scalar m12 = c.d4 * cos12;
   const Scalar determinant = c.d3 * c.d5 - m12 * m12;
 
+  derivative[0] = delta_rate;
+  derivative[1] = phi1_rate;
+  derivative[2] = phi2_rate;
+  derivative[3] =
+      (z[0] - c.steer_damping * delta_rate - c.steer_stiffness * delta) / c.steer_inertia;
+  derivative[4] = (c.d5 * rhs1 - m12 * rhs2) / determinant;
+  derivative[5] = (c.d3 * rhs2 - m12 * rhs1) / determinant;
+}
+
+template <typename Scalar>
+Eigen::Matrix<Scalar, 6, 1> sdp_derivative(const SdpConstants& c,
+                                           const Eigen::Matrix<Scalar, 6, 1>& x,
+                                           const Eigen::Matrix<Scalar, 2, 1>& z,
+                                           const SdpTrig<Scalar>& trig) {
   Eigen::Matrix<Scalar, 6, 1> derivative;
-  derivative(0) = delta_rate;
-  derivative(1) = phi1_rate;
-  derivative(2) = phi2_rate;
-  derivative(3) =
-      (z(0) - c.steer_damping * delta_rate - c.steer_stiffness * delta) / c.steer_inertia;
-  derivative(4) = (c.d5 * rhs1 - m12 * rhs2) / determinant;
-  derivative(5) = (c.d3 * rhs2 - m12 * rhs1) / determinant;
+  sdp_rates<Scalar>(c, x, z, trig, derivative);
   return derivative;
 }
 

@@ -12,25 +12,14 @@
 #include "bikeofc/core/pd_rider.hpp"
 #include "delay_line.hpp"
 #include "integrators.hpp"
+#include "noise_scales.hpp"
 #include "ofc_controller_step.hpp"
 #include "plant.hpp"
 #include "random_stream.hpp"
+#include "trial_outcome_recorder.hpp"
 
 namespace bikeofc::core {
 namespace {
-
-// Per-interval noise standard deviations, MODEL.md section 6 item 4.
-struct NoiseScales {
-  double steer, hip, sensor;
-};
-
-NoiseScales noise_scales(const ControllerSpec& controller, double h) {
-  const NoiseAmplitudes& c = controller.noise;
-  if (controller.noise_model == NoiseModel::paper) {
-    return {std::sqrt(h * c.steer), std::sqrt(h * c.hip), std::sqrt(h * c.sensor)};
-  }
-  return {std::sqrt(c.steer / h), std::sqrt(c.hip / h), std::sqrt(c.sensor / h)};
-}
 
 struct NoTrace {
   void record(double, const State&, const State&, const Input&, double, double) {}
@@ -42,48 +31,6 @@ struct VectorTrace {
               double lean) {
     samples.push_back({t, x, xhat, z, kappa, lean});
   }
-};
-
-// The per-trial results of MODEL.md section 4, accumulated over the samples after each
-// interval (section 6 item 6), and the end of a trial by skid or fall (item 5).
-class TrialOutcomeRecorder {
- public:
-  explicit TrialOutcomeRecorder(const TrialSettings& settings) : settings_(settings) {}
-
-  /// Records the state after interval k (time t); true when the trial ends there.
-  bool end_of_interval(int k, double t, const State& x, double kappa, double lean) {
-    result_.intervals = k + 1;
-    const bool finite = x.allFinite() && std::isfinite(kappa) && std::isfinite(lean);
-    const bool fell = !finite || std::abs(x(1)) > std::numbers::pi / 2 ||
-                      std::abs(x(0)) > settings_.max_steer_angle;
-    if (finite) {
-      sum_lean2_ += lean * lean;
-      sum_steer2_ += x(0) * x(0);
-      sum_upper2_ += x(2) * x(2);
-      result_.max_curvature = std::max(result_.max_curvature, std::abs(kappa));
-      result_.max_steer_rate = std::max(result_.max_steer_rate, std::abs(x(3)));
-    }
-    if (fell || std::abs(kappa) > settings_.max_curvature) {
-      result_.skid = true;
-      result_.fell = fell;
-      result_.skid_time = t;
-      return true;
-    }
-    return false;
-  }
-
-  TrialResult finish() {
-    const double samples = std::max(1, result_.intervals);
-    result_.rms_cog_lean = std::sqrt(sum_lean2_ / samples);
-    result_.rms_steer = std::sqrt(sum_steer2_ / samples);
-    result_.rms_upper_lean = std::sqrt(sum_upper2_ / samples);
-    return result_;
-  }
-
- private:
-  const TrialSettings& settings_;
-  TrialResult result_;
-  double sum_lean2_ = 0.0, sum_steer2_ = 0.0, sum_upper2_ = 0.0;
 };
 
 template <typename Plant, typename Integrator, typename Trace>

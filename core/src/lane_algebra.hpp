@@ -1,0 +1,101 @@
+#pragma once
+// States, inputs and the fixed-size matrix-vector products of the batched trial, one SIMD lane
+// per trial. The products reproduce what Eigen computes for the scalar trial's fixed-size
+// products in the portable build (SSE2, no FMA: a lazy coefficient-based product whose packet
+// path sums each row from the first column on, one multiply and one add per column), so that
+// each lane has the scalar trial's bits (tests/core/batched_trial_test.cpp checks it on random
+// inputs). eigen_order_known() says whether this build is that one.
+
+#include <Eigen/Core>
+#include <array>
+
+#include "lanes.hpp"
+
+namespace bikeofc::core {
+
+template <typename V>
+using LaneState = std::array<V, 6>;
+template <typename V>
+using LaneInput = std::array<V, 2>;
+
+/// Whether Eigen's fixed-size products and norms in this build sum in the order that
+/// lane_product() and lane_squared_norm() reproduce: 2-double packets, no fused multiply-add.
+constexpr bool eigen_order_known() {
+#ifdef __FMA__
+  return false;
+#else
+  return Eigen::internal::packet_traits<double>::Vectorizable &&
+         Eigen::internal::packet_traits<double>::size == 2;
+#endif
+}
+
+/// m v, each lane as Eigen's m * v of the lane's vector (m of fixed size).
+template <typename Derived, typename V, std::size_t N>
+std::array<V, static_cast<std::size_t>(Derived::RowsAtCompileTime)> lane_product(
+    const Eigen::MatrixBase<Derived>& m, const std::array<V, N>& v) {
+  static_assert(Derived::ColsAtCompileTime == static_cast<int>(N));
+  constexpr int rows = Derived::RowsAtCompileTime;
+  std::array<V, static_cast<std::size_t>(rows)> out;
+  for (int i = 0; i < rows; ++i) {
+    V sum = m(i, 0) * v[0];
+    for (int k = 1; k < static_cast<int>(N); ++k)
+      sum = m(i, k) * v[static_cast<std::size_t>(k)] + sum;
+    out[static_cast<std::size_t>(i)] = sum;
+  }
+  return out;
+}
+
+/// The squared norm of a 6-vector as Eigen's squaredNorm(): two packets of lanes summed as a
+/// tree, then the packet's two halves.
+template <typename V>
+V lane_squared_norm(const LaneState<V>& v) {
+  const auto sq = [&v](int i) {
+    return v[static_cast<std::size_t>(i)] * v[static_cast<std::size_t>(i)];
+  };
+  return (sq(0) + (sq(2) + sq(4))) + (sq(1) + (sq(3) + sq(5)));
+}
+
+inline double lane_abs(double v) { return std::abs(v); }
+inline double lane_max(double a, double b) { return std::max(a, b); }
+inline double lane_sqrt(double v) { return std::sqrt(v); }
+template <typename A>
+xsimd::batch<double, A> lane_abs(const xsimd::batch<double, A>& v) {
+  return xsimd::abs(v);
+}
+template <typename A>
+xsimd::batch<double, A> lane_max(const xsimd::batch<double, A>& a,
+                                 const xsimd::batch<double, A>& b) {
+  return xsimd::max(a, b);
+}
+template <typename A>
+xsimd::batch<double, A> lane_sqrt(const xsimd::batch<double, A>& v) {
+  return xsimd::sqrt(v);
+}
+
+/// The vectors of each lane.
+template <typename V, std::size_t N>
+std::array<Eigen::Matrix<double, static_cast<int>(N), 1>, lane_width<V>> split_lanes(
+    const std::array<V, N>& v) {
+  std::array<Eigen::Matrix<double, static_cast<int>(N), 1>, lane_width<V>> out;
+  for (std::size_t i = 0; i < N; ++i) {
+    const auto values = Lanes<V>::to_array(v[i]);
+    for (std::size_t lane = 0; lane < values.size(); ++lane)
+      out[lane](static_cast<int>(i)) = values[lane];
+  }
+  return out;
+}
+
+/// Sets lane `lane` of v to `value`.
+inline void set_lane(double& v, int, double value) { v = value; }
+template <typename A>
+void set_lane(xsimd::batch<double, A>& v, int lane, double value) {
+  auto a = Lanes<xsimd::batch<double, A>>::to_array(v);
+  a[static_cast<std::size_t>(lane)] = value;
+  v = Lanes<xsimd::batch<double, A>>::from_array(a);
+}
+template <typename V, std::size_t N, typename Vector>
+void set_lane(std::array<V, N>& v, int lane, const Vector& value) {
+  for (std::size_t i = 0; i < N; ++i) set_lane(v[i], lane, value(static_cast<int>(i)));
+}
+
+}  // namespace bikeofc::core

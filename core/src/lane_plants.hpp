@@ -1,0 +1,96 @@
+#pragma once
+// The plants of plant.hpp on a batch of trials, one per SIMD lane: x' = f(x, z) in lanes
+// (the trigonometric calls per lane, by the scalar functions), and each lane's state handed to
+// the scalar plant for its curvature and lean angle.
+
+#include "lane_algebra.hpp"
+#include "plant.hpp"
+
+namespace bikeofc::core {
+
+/// SdpPlant in lanes.
+template <typename V>
+class SdpLanes {
+ public:
+  using Scalar = SdpPlant;
+  using Cache = SdpTrig<V>;
+  explicit SdpLanes(const SdpPlant& plant) : plant_(plant) {}
+
+  const SdpPlant& scalar() const { return plant_; }
+
+  Cache cache(const LaneState<V>& x) const {
+    const auto states = split_lanes(x);
+    std::array<SdpTrig<double>, lane_width<V>> trig;
+    for (std::size_t i = 0; i < trig.size(); ++i) trig[i] = plant_.cache(states[i]);
+    Cache c;
+    c.sin1 = gather(trig, &SdpTrig<double>::sin1);
+    c.cos1 = gather(trig, &SdpTrig<double>::cos1);
+    c.sin2 = gather(trig, &SdpTrig<double>::sin2);
+    c.cos2 = gather(trig, &SdpTrig<double>::cos2);
+    c.cos_slip = gather(trig, &SdpTrig<double>::cos_slip);
+    c.tan_delta = gather(trig, &SdpTrig<double>::tan_delta);
+    return c;
+  }
+  LaneState<V> derivative(const LaneState<V>& x, const LaneInput<V>& z, const Cache& c) const {
+    LaneState<V> rate;
+    sdp_rates<V>(plant_.constants(), x, z, c, rate);
+    return rate;
+  }
+  LaneState<V> derivative(const LaneState<V>& x, const LaneInput<V>& z) const {
+    return derivative(x, z, cache(x));
+  }
+
+  /// Lane `lane` of the cache, as the scalar plant's.
+  static SdpTrig<double> lane_cache(const Cache& c, int lane) {
+    const auto at = [lane](const V& v) {
+      return Lanes<V>::to_array(v)[static_cast<std::size_t>(lane)];
+    };
+    return {at(c.sin1), at(c.cos1), at(c.sin2), at(c.cos2), at(c.cos_slip), at(c.tan_delta)};
+  }
+  static void set_lane_cache(Cache& c, int lane, const SdpTrig<double>& value) {
+    set_lane(c.sin1, lane, value.sin1);
+    set_lane(c.cos1, lane, value.cos1);
+    set_lane(c.sin2, lane, value.sin2);
+    set_lane(c.cos2, lane, value.cos2);
+    set_lane(c.cos_slip, lane, value.cos_slip);
+    set_lane(c.tan_delta, lane, value.tan_delta);
+  }
+
+ private:
+  static V gather(const std::array<SdpTrig<double>, lane_width<V>>& trig,
+                  double SdpTrig<double>::*member) {
+    typename Lanes<V>::Array values;
+    for (std::size_t i = 0; i < values.size(); ++i) values[i] = trig[i].*member;
+    return Lanes<V>::from_array(values);
+  }
+
+  const SdpPlant& plant_;
+};
+
+/// BdpPlant in lanes: x' = A x + B z.
+template <typename V>
+class BdpLanes {
+ public:
+  using Scalar = BdpPlant;
+  struct Cache {};
+  explicit BdpLanes(const BdpPlant& plant) : plant_(plant) {}
+
+  const BdpPlant& scalar() const { return plant_; }
+
+  Cache cache(const LaneState<V>&) const { return {}; }
+  LaneState<V> derivative(const LaneState<V>& x, const LaneInput<V>& z, const Cache& = {}) const {
+    const LaneState<V> free = lane_product(plant_.A(), x);
+    const LaneState<V> forced = lane_product(plant_.B(), z);
+    LaneState<V> rate;
+    for (int i = 0; i < 6; ++i) rate[i] = free[i] + forced[i];
+    return rate;
+  }
+
+  static BdpPlant::Cache lane_cache(const Cache&, int) { return {}; }
+  static void set_lane_cache(Cache&, int, const BdpPlant::Cache&) {}
+
+ private:
+  const BdpPlant& plant_;
+};
+
+}  // namespace bikeofc::core

@@ -1,0 +1,213 @@
+// The batched trial (issue 13): every field of every trial bit for bit equal to the scalar
+// trial's, whatever the lane width, the batch size and the trials that share a batch.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <bit>
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "bikeofc/core/batched_trials.hpp"
+#include "integrators.hpp"
+#include "lane_algebra.hpp"
+
+namespace bikeofc::core {
+namespace {
+
+std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
+
+// Equal bit for bit: NaN equals the same NaN, -0 differs from +0.
+::testing::AssertionResult same_bits(const TrialResult& a, const TrialResult& b) {
+  const bool same =
+      a.skid == b.skid && a.fell == b.fell && a.skid_time.has_value() == b.skid_time.has_value() &&
+      (!a.skid_time || bits(*a.skid_time) == bits(*b.skid_time)) &&
+      bits(a.rms_cog_lean) == bits(b.rms_cog_lean) &&
+      bits(a.max_curvature) == bits(b.max_curvature) &&
+      bits(a.max_steer_rate) == bits(b.max_steer_rate) && bits(a.rms_steer) == bits(b.rms_steer) &&
+      bits(a.rms_upper_lean) == bits(b.rms_upper_lean) && a.intervals == b.intervals;
+  if (same) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure()
+         << "batched " << a.rms_cog_lean << " " << a.max_curvature << " " << a.intervals
+         << " vs scalar " << b.rms_cog_lean << " " << b.max_curvature << " " << b.intervals;
+}
+
+struct Case {
+  std::string name;
+  PointSpec spec;
+};
+
+std::vector<Case> cases() {
+  std::vector<Case> out;
+  const auto add = [&out](std::string name, auto edit) {
+    PointSpec spec;
+    spec.trial.duration = 6.0;  // 300 intervals: every path, at a tenth of the cost
+    edit(spec);
+    out.push_back({std::move(name), spec});
+  };
+  add("sdp_dopri5", [](PointSpec&) {});
+  add("sdp_rk4", [](PointSpec& s) { s.trial.integrator = IntegratorKind::rk4; });
+  add("sdp_rk4_substeps", [](PointSpec& s) {
+    s.trial.integrator = IntegratorKind::rk4;
+    s.trial.rk4_substeps = 3;
+  });
+  add("sdp_exact_slip_external_hip", [](PointSpec& s) {
+    s.model.slip_angle = SlipAngleForm::exact;
+    s.model.hip_torque = HipTorqueForm::upper_body;
+  });
+  // [M] study 3's underestimated speed: most trials skid, at different times.
+  add("sdp_skidding_dopri5", [](PointSpec& s) {
+    s.controller.speed_fraction = 0.9;
+    s.trial.duration = 60.0;
+  });
+  add("sdp_skidding_rk4", [](PointSpec& s) {
+    s.controller.speed_fraction = 0.9;
+    s.trial.duration = 60.0;
+    s.trial.integrator = IntegratorKind::rk4;
+  });
+  // Noise so large that trials skid in their first intervals, and some fall.
+  add("sdp_early_skids", [](PointSpec& s) { s.controller.noise = NoiseAmplitudes::uniform(2.0); });
+  add("sdp_delayed_naive", [](PointSpec& s) {
+    s.controller.ofc().motor_delay = 0.04;
+    s.controller.ofc().sensory_delay = 0.06;
+  });
+  add("sdp_delayed_predictive_current", [](PointSpec& s) {
+    s.controller.ofc().motor_delay = 0.04;
+    s.controller.ofc().sensory_delay = 0.06;
+    s.controller.ofc().delay_compensation = DelayCompensation::predictive;
+    s.controller.ofc().kalman_form = KalmanForm::current;
+  });
+  add("sdp_common_random_numbers",
+      [](PointSpec& s) { s.trial.random_numbers = RandomNumbers::common; });
+  add("bdp_dopri5", [](PointSpec& s) {
+    s.model.kind = ModelKind::bdp;
+    s.controller.noise = NoiseAmplitudes::uniform(0.1944);
+  });
+  add("bdp_rk4", [](PointSpec& s) {
+    s.model.kind = ModelKind::bdp;
+    s.controller.noise = NoiseAmplitudes::uniform(0.1944);
+    s.trial.integrator = IntegratorKind::rk4;
+  });
+  add("bdp_delayed_predictive", [](PointSpec& s) {
+    s.model.kind = ModelKind::bdp;
+    s.controller.noise = NoiseAmplitudes::uniform(0.1944);
+    s.controller.ofc().motor_delay = 0.02;
+    s.controller.ofc().sensory_delay = 0.04;
+    s.controller.ofc().delay_compensation = DelayCompensation::predictive;
+  });
+  return out;
+}
+
+class BatchedTrial : public ::testing::TestWithParam<Case> {};
+
+TEST_P(BatchedTrial, EveryFieldEqualsTheScalarTrialBitForBitAtEveryWidth) {
+  const PreparedPoint point = prepare_point(GetParam().spec);
+  ASSERT_TRUE(batched_trials_cover(point));
+  // 11 trials: not a multiple of any lane width, so the last batch has idle lanes.
+  std::vector<TrialKey> keys;
+  for (std::uint64_t trial = 0; trial < 11; ++trial) keys.push_back({7, 3, trial});
+  std::vector<TrialResult> scalar;
+  for (const TrialKey& key : keys) scalar.push_back(run_trial(point, key));
+
+  for (const int width : batched_lane_widths()) {
+    std::vector<TrialResult> batched(keys.size());
+    run_trials_in_lanes(point, keys, batched, width);
+    for (std::size_t i = 0; i < keys.size(); ++i)
+      EXPECT_TRUE(same_bits(batched[i], scalar[i])) << "width " << width << ", trial " << i;
+  }
+  std::vector<TrialResult> batched(keys.size());
+  run_trials(point, keys, batched);
+  for (std::size_t i = 0; i < keys.size(); ++i)
+    EXPECT_TRUE(same_bits(batched[i], scalar[i])) << "run_trials, trial " << i;
+}
+
+INSTANTIATE_TEST_SUITE_P(Points, BatchedTrial, ::testing::ValuesIn(cases()),
+                         [](const auto& info) { return info.param.name; });
+
+TEST(BatchedTrial, TheCasesIncludeSkidsAtDifferentIntervalsAndFullTrials) {
+  // Lanes are refilled as their trials end: the cases above must exercise it.
+  for (const Case& c : cases()) {
+    if (c.name != "sdp_skidding_dopri5" && c.name != "sdp_early_skids") continue;
+    const PreparedPoint point = prepare_point(c.spec);
+    std::vector<TrialKey> keys;
+    for (std::uint64_t trial = 0; trial < 11; ++trial) keys.push_back({7, 3, trial});
+    std::vector<TrialResult> results(keys.size());
+    run_trials(point, keys, results);
+    int skids = 0;
+    std::vector<int> lengths;
+    for (const TrialResult& r : results) {
+      skids += r.skid;
+      lengths.push_back(r.intervals);
+    }
+    EXPECT_GT(skids, 0) << c.name;
+    std::sort(lengths.begin(), lengths.end());
+    EXPECT_NE(lengths.front(), lengths.back()) << c.name;
+  }
+}
+
+TEST(BatchedTrial, ATrialsResultDoesNotDependOnItsBatchMates) {
+  PointSpec spec;
+  spec.trial.duration = 6.0;
+  spec.controller.speed_fraction = 0.9;
+  const PreparedPoint point = prepare_point(spec);
+  const std::vector<TrialKey> alone{{1, 0, 5}};
+  const std::vector<TrialKey> mixed{{1, 0, 9}, {1, 0, 5}, {1, 0, 2}, {1, 0, 1}, {1, 0, 0}};
+  std::vector<TrialResult> a(1), b(mixed.size());
+  run_trials(point, alone, a);
+  run_trials(point, mixed, b);
+  EXPECT_TRUE(same_bits(b[1], a[0]));
+}
+
+TEST(BatchedTrial, PdRiderIsRunOneByOne) {
+  PointSpec spec;
+  spec.trial.duration = 2.0;
+  spec.controller.set_kind(ControllerKind::pd_delay);
+  const PreparedPoint point = prepare_point(spec);
+  EXPECT_FALSE(batched_trials_cover(point));
+  const std::vector<TrialKey> keys{{1, 0, 0}, {1, 0, 1}, {1, 0, 2}};
+  std::vector<TrialResult> results(keys.size());
+  run_trials(point, keys, results);
+  for (std::size_t i = 0; i < keys.size(); ++i)
+    EXPECT_TRUE(same_bits(results[i], run_trial(point, keys[i])));
+}
+
+// The lanes' products and norm against Eigen's on the scalar path, on random inputs.
+TEST(LaneAlgebra, ProductsAndNormEqualEigensBitForBit) {
+  ASSERT_TRUE(eigen_order_known());
+  std::mt19937_64 generator(13);
+  std::normal_distribution<double> normal;
+  for (int round = 0; round < 2000; ++round) {
+    Eigen::Matrix<double, 6, 6> a;
+    Eigen::Matrix<double, 6, 2> b;
+    Eigen::Matrix<double, 2, 6> k;
+    State x;
+    Input u;
+    for (double& v : a.reshaped()) v = normal(generator);
+    for (double& v : b.reshaped()) v = normal(generator);
+    for (double& v : k.reshaped()) v = normal(generator);
+    for (double& v : x.reshaped()) v = normal(generator);
+    for (double& v : u.reshaped()) v = normal(generator);
+    LaneState<NativeBatch> xl;
+    LaneInput<NativeBatch> ul;
+    for (int i = 0; i < 6; ++i) xl[i] = NativeBatch(x(i));
+    for (int i = 0; i < 2; ++i) ul[i] = NativeBatch(u(i));
+
+    const State expected = a * x + b * u;
+    const auto ax = lane_product(a, xl);
+    const auto bu = lane_product(b, ul);
+    const Input command = -k * x;
+    const auto minus_k = Eigen::Matrix<double, 2, 6>(-k);
+    const auto kx = lane_product(minus_k, xl);
+    for (int i = 0; i < 6; ++i) {
+      const double sum = (ax[i] + bu[i]).get(0);
+      ASSERT_EQ(bits(sum), bits(expected(i))) << "row " << i;
+    }
+    for (int i = 0; i < 2; ++i) ASSERT_EQ(bits(kx[i].get(0)), bits(command(i)));
+    ASSERT_EQ(bits(lane_squared_norm(xl).get(0)), bits(x.squaredNorm()));
+  }
+}
+
+}  // namespace
+}  // namespace bikeofc::core

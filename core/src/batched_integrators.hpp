@@ -11,9 +11,6 @@
 
 namespace bikeofc::core {
 
-template <typename V>
-using ActiveLanes = std::array<bool, lane_width<V>>;
-
 /// Rk4Integrator in lanes: every lane takes the same steps.
 template <typename V>
 class Rk4Lanes {
@@ -24,20 +21,20 @@ class Rk4Lanes {
 
   template <typename Plant>
   LaneState<V> advance(const Plant& plant, const LaneState<V>& x0, const LaneState<V>& rate0,
-                       const LaneInput<V>& z, double interval, const ActiveLanes<V>&) {
+                       const LaneInput<V>& z, double interval, const ActiveLanes<V>& active) {
     const double step = interval / substeps_;
     const double half = 0.5 * step;
     const double sixth = step / 6.0;
     LaneState<V> x = x0;
     LaneState<V> arg;
     for (int s = 0; s < substeps_; ++s) {
-      const LaneState<V> k1 = s == 0 ? rate0 : plant.derivative(x, z);
+      const LaneState<V> k1 = s == 0 ? rate0 : plant.derivative(x, z, active);
       for (int i = 0; i < 6; ++i) arg[i] = x[i] + half * k1[i];
-      const LaneState<V> k2 = plant.derivative(arg, z);
+      const LaneState<V> k2 = plant.derivative(arg, z, active);
       for (int i = 0; i < 6; ++i) arg[i] = x[i] + half * k2[i];
-      const LaneState<V> k3 = plant.derivative(arg, z);
+      const LaneState<V> k3 = plant.derivative(arg, z, active);
       for (int i = 0; i < 6; ++i) arg[i] = x[i] + step * k3[i];
-      const LaneState<V> k4 = plant.derivative(arg, z);
+      const LaneState<V> k4 = plant.derivative(arg, z, active);
       for (int i = 0; i < 6; ++i) x[i] = x[i] + sixth * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
     }
     return x;
@@ -81,20 +78,20 @@ class DormandPrinceLanes {
       const V h = Lanes<V>::from_array(steps);
       // The stage sums in the order of the scalar integrator's Eigen expressions.
       for (int i = 0; i < 6; ++i) arg[i] = x[i] + h * (a21 * k1[i]);
-      const LaneState<V> k2 = plant.derivative(arg, z);
+      const LaneState<V> k2 = plant.derivative(arg, z, running);
       for (int i = 0; i < 6; ++i) arg[i] = x[i] + h * (a31 * k1[i] + a32 * k2[i]);
-      const LaneState<V> k3 = plant.derivative(arg, z);
+      const LaneState<V> k3 = plant.derivative(arg, z, running);
       for (int i = 0; i < 6; ++i) arg[i] = x[i] + h * (a41 * k1[i] + a42 * k2[i] + a43 * k3[i]);
-      const LaneState<V> k4 = plant.derivative(arg, z);
+      const LaneState<V> k4 = plant.derivative(arg, z, running);
       for (int i = 0; i < 6; ++i)
         arg[i] = x[i] + h * (a51 * k1[i] + a52 * k2[i] + a53 * k3[i] + a54 * k4[i]);
-      const LaneState<V> k5 = plant.derivative(arg, z);
+      const LaneState<V> k5 = plant.derivative(arg, z, running);
       for (int i = 0; i < 6; ++i)
         arg[i] = x[i] + h * (a61 * k1[i] + a62 * k2[i] + a63 * k3[i] + a64 * k4[i] + a65 * k5[i]);
-      const LaneState<V> k6 = plant.derivative(arg, z);
+      const LaneState<V> k6 = plant.derivative(arg, z, running);
       for (int i = 0; i < 6; ++i)
         x_new[i] = x[i] + h * (b1 * k1[i] + b3 * k3[i] + b4 * k4[i] + b5 * k5[i] + b6 * k6[i]);
-      const LaneState<V> k7 = plant.derivative(x_new, z);
+      const LaneState<V> k7 = plant.derivative(x_new, z, running);
       LaneState<V> ratio;
       for (int i = 0; i < 6; ++i) {
         error[i] =

@@ -131,7 +131,7 @@ void simulate_ofc_lanes(const PreparedPoint& point, const LqgDesign& d, const La
     z[0] = applied[0] + noise.steer * Lanes<V>::from_array(normals[6]);
     z[1] = applied[1] + noise.hip * Lanes<V>::from_array(normals[7]);
     x = integrator.advance(plant, x, plant.derivative(x, z, cache), z, h, active);
-    cache = plant.cache(x);
+    cache = plant.cache(x, active);
 
     const auto states = split_lanes(x);
     for (int lane = 0; lane < width; ++lane) {

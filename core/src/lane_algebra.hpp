@@ -17,6 +17,9 @@ template <typename V>
 using LaneState = std::array<V, 6>;
 template <typename V>
 using LaneInput = std::array<V, 2>;
+/// Which lanes' values are wanted (a lane that waits or runs no trial is not).
+template <typename V>
+using ActiveLanes = std::array<bool, lane_width<V>>;
 
 /// Whether Eigen's fixed-size products and norms in this build sum in the order that
 /// lane_product() and lane_squared_norm() reproduce: 2-double packets, no fused multiply-add.

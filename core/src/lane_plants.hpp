@@ -18,10 +18,12 @@ class SdpLanes {
 
   const SdpPlant& scalar() const { return plant_; }
 
-  Cache cache(const LaneState<V>& x) const {
+  /// The trigonometric values of the wanted lanes (the others' are those of the zero state).
+  Cache cache(const LaneState<V>& x, const ActiveLanes<V>& wanted) const {
     const auto states = split_lanes(x);
     std::array<SdpTrig<double>, lane_width<V>> trig;
-    for (std::size_t i = 0; i < trig.size(); ++i) trig[i] = plant_.cache(states[i]);
+    for (std::size_t i = 0; i < trig.size(); ++i)
+      trig[i] = plant_.cache(wanted[i] ? states[i] : State::Zero());
     Cache c;
     c.sin1 = gather(trig, &SdpTrig<double>::sin1);
     c.cos1 = gather(trig, &SdpTrig<double>::cos1);
@@ -36,8 +38,10 @@ class SdpLanes {
     sdp_rates<V>(plant_.constants(), x, z, c, rate);
     return rate;
   }
-  LaneState<V> derivative(const LaneState<V>& x, const LaneInput<V>& z) const {
-    return derivative(x, z, cache(x));
+  /// f(x, z) in the wanted lanes (the others' values are to be discarded).
+  LaneState<V> derivative(const LaneState<V>& x, const LaneInput<V>& z,
+                          const ActiveLanes<V>& wanted) const {
+    return derivative(x, z, cache(x, wanted));
   }
 
   /// Lane `lane` of the cache, as the scalar plant's.
@@ -77,8 +81,12 @@ class BdpLanes {
 
   const BdpPlant& scalar() const { return plant_; }
 
-  Cache cache(const LaneState<V>&) const { return {}; }
-  LaneState<V> derivative(const LaneState<V>& x, const LaneInput<V>& z, const Cache& = {}) const {
+  Cache cache(const LaneState<V>&, const ActiveLanes<V>&) const { return {}; }
+  LaneState<V> derivative(const LaneState<V>& x, const LaneInput<V>& z,
+                          const ActiveLanes<V>&) const {
+    return derivative(x, z, Cache{});
+  }
+  LaneState<V> derivative(const LaneState<V>& x, const LaneInput<V>& z, const Cache&) const {
     const LaneState<V> free = lane_product(plant_.A(), x);
     const LaneState<V> forced = lane_product(plant_.B(), z);
     LaneState<V> rate;

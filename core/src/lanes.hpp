@@ -42,14 +42,6 @@ inline constexpr int lane_width = Lanes<V>::width;
 /// The batch of doubles of this build's instruction set (2 lanes with SSE2).
 using NativeBatch = xsimd::batch<double>;
 
-/// Applies the scalar function f to each lane of v.
-template <typename V, typename F>
-V per_lane(const V& v, const F& f) {
-  auto a = Lanes<V>::to_array(v);
-  for (double& x : a) x = f(x);
-  return Lanes<V>::from_array(a);
-}
-
 /// a in the lanes where `take` is true, b in the others.
 template <typename V>
 V select_lanes(const std::array<bool, Lanes<V>::width>& take, const V& a, const V& b) {

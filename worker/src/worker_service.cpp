@@ -3,6 +3,7 @@
 #include <pthread.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <memory>
@@ -14,6 +15,7 @@
 #include <thread>
 #include <vector>
 
+#include "bikeofc/core/batched_trials.hpp"
 #include "bikeofc/core/build_info.hpp"
 #include "bikeofc/core/point_stability.hpp"
 #include "bikeofc/core/trial.hpp"
@@ -30,6 +32,10 @@ using protocol::JobAssignment;
 using protocol::JobResult;
 
 void log(const std::string& text) { protocol::log_line("worker", text); }
+
+// Trials per call of core::run_trials: a multiple of every lane width, and a batch of at most
+// some tens of milliseconds, so that an abandoned job stops promptly.
+constexpr std::int64_t trials_per_batch = 32;
 
 std::string job_name(const JobAssignment& job) {
   return "experiment " + std::to_string(job.experiment_id) + " point " + std::to_string(job.point) +
@@ -246,8 +252,15 @@ class Worker {
       const auto point = cache_.get(job.point_json);
       auto& trials = result.outcome.emplace<std::vector<protocol::TrialOutcome>>();
       trials.reserve(static_cast<std::size_t>(range->count));
-      for (std::int64_t trial = range->first_trial; trial < range->first_trial + range->count;
-           ++trial) {
+      // The trials run in batches side by side in SIMD lanes (core::run_trials, the same
+      // results bit for bit); between batches the job can be abandoned. A slowed-down worker
+      // (trial_sleep_us, for tests) runs one trial per batch, so that it stops as promptly as
+      // before.
+      const std::int64_t batch = options_.trial_sleep_us > 0 ? 1 : trials_per_batch;
+      std::vector<core::TrialKey> keys;
+      std::vector<core::TrialResult> results;
+      for (std::int64_t first = range->first_trial; first < range->first_trial + range->count;
+           first += batch) {
         if (stop_.load() || slot.preempt.load()) {
           log("abandoned " + job_name(job) +
               (stop_.load() ? " (stopping)" : " (coordinator changed)"));
@@ -257,20 +270,31 @@ class Worker {
           throw std::runtime_error("testing failure (BIKEOFC_TESTING_FAIL_POINT=" +
                                    std::to_string(options_.fail_point) + ")");
         }
-        const auto start = std::chrono::steady_clock::now();
-        protocol::TrialOutcome outcome;
-        outcome.trial = trial;
-        outcome.result =
-            core::run_trial(*point, core::TrialKey{job.seed, static_cast<std::uint64_t>(job.point),
-                                                   static_cast<std::uint64_t>(trial)});
-        if (options_.trial_sleep_us > 0) {
-          std::this_thread::sleep_for(std::chrono::microseconds(options_.trial_sleep_us));
+        const std::int64_t count = std::min(batch, range->first_trial + range->count - first);
+        keys.clear();
+        for (std::int64_t trial = first; trial < first + count; ++trial) {
+          keys.push_back(core::TrialKey{job.seed, static_cast<std::uint64_t>(job.point),
+                                        static_cast<std::uint64_t>(trial)});
         }
-        outcome.run_seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        trials.push_back(outcome);
-        ++trials_executed_;
-        ++slot.trials_done;
+        results.resize(keys.size());
+        const auto start = std::chrono::steady_clock::now();
+        core::run_trials(*point, keys, results);
+        if (options_.trial_sleep_us > 0) {
+          std::this_thread::sleep_for(std::chrono::microseconds(options_.trial_sleep_us * count));
+        }
+        // Each trial of a batch is charged an equal share of the batch's time.
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() /
+            static_cast<double>(count);
+        for (std::int64_t i = 0; i < count; ++i) {
+          protocol::TrialOutcome outcome;
+          outcome.trial = first + i;
+          outcome.result = results[static_cast<std::size_t>(i)];
+          outcome.run_seconds = seconds;
+          trials.push_back(outcome);
+        }
+        trials_executed_ += count;
+        slot.trials_done += static_cast<std::int32_t>(count);
       }
       ++jobs_done_;
     } catch (const std::exception& error) {

@@ -23,9 +23,21 @@
 namespace bikeofc::core {
 namespace {
 
+/// The matrices of the OFC's step (LqgDesign), broadcast to the lanes.
+template <typename V>
+struct LaneLqg {
+  explicit LaneLqg(const LqgDesign& d)
+      : Ah(d.Ah), Bh(d.Bh), kalman_gain(d.kalman_gain), minus_lqr_gain(-d.lqr_gain) {}
+  LaneMatrix<V, 6, 6> Ah;
+  LaneMatrix<V, 6, 2> Bh;
+  LaneMatrix<V, 6, 6> kalman_gain;
+  // -K: the negation is exact, so (-K) e is Eigen's -K * e bit for bit.
+  LaneMatrix<V, 2, 6> minus_lqr_gain;
+};
+
 /// ofc_controller_step in lanes, the same products and sums in the same order.
 template <typename V, typename CommandAgo>
-LaneInput<V> ofc_controller_step_lanes(const LqgDesign& d, const OfcTiming& timing,
+LaneInput<V> ofc_controller_step_lanes(const LaneLqg<V>& d, const OfcTiming& timing,
                                        LaneState<V>& xhat, const LaneState<V>& y,
                                        const CommandAgo& command, LaneState<V>& estimate) {
   const LaneInput<V>& model_input = command(timing.model_input_age);
@@ -49,9 +61,7 @@ LaneInput<V> ofc_controller_step_lanes(const LqgDesign& d, const OfcTiming& timi
     const LaneState<V> applied = lane_product(d.Bh, command(age));
     for (int i = 0; i < 6; ++i) estimate[i] = carried[i] + applied[i];
   }
-  // -K e: the negation is exact, as in Eigen's (-K) * e.
-  const Eigen::Matrix<double, 2, 6> minus_gain = -d.lqr_gain;
-  return lane_product(minus_gain, estimate);
+  return lane_product(d.minus_lqr_gain, estimate);
 }
 
 /// One trial in a lane: which one, how far it has come, its noise and its record.
@@ -72,6 +82,7 @@ void simulate_ofc_lanes(const PreparedPoint& point, const LqgDesign& d, const La
   const int intervals = static_cast<int>(std::llround(settings.duration / h));
   const NoiseScales noise = noise_scales(point.spec.controller, h);
   const OfcTiming timing = ofc_timing(point.spec.controller.ofc(), h);
+  const LaneLqg<V> design(d);
 
   // The state of every lane; the scalar trial's initial values are set lane by lane as each
   // trial starts (start()).
@@ -124,7 +135,8 @@ void simulate_ofc_lanes(const PreparedPoint& point, const LqgDesign& d, const La
     LaneState<V> y_now;
     for (int i = 0; i < 6; ++i) y_now[i] = x[i] + noise.sensor * Lanes<V>::from_array(normals[i]);
     const LaneState<V> y = sensed.step(y_now);
-    const LaneInput<V> u = ofc_controller_step_lanes(d, timing, xhat, y, command_ago, estimate);
+    const LaneInput<V> u =
+        ofc_controller_step_lanes(design, timing, xhat, y, command_ago, estimate);
     const LaneInput<V> applied = timing.motor == 0 ? u : issued.ago(timing.motor);
     issued.step(u);
     LaneInput<V> z;

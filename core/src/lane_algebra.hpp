@@ -32,17 +32,27 @@ constexpr bool eigen_order_known() {
 #endif
 }
 
-/// m v, each lane as Eigen's m * v of the lane's vector (m of fixed size).
-template <typename Derived, typename V, std::size_t N>
-std::array<V, static_cast<std::size_t>(Derived::RowsAtCompileTime)> lane_product(
-    const Eigen::MatrixBase<Derived>& m, const std::array<V, N>& v) {
-  static_assert(Derived::ColsAtCompileTime == static_cast<int>(N));
-  constexpr int rows = Derived::RowsAtCompileTime;
-  std::array<V, static_cast<std::size_t>(rows)> out;
-  for (int i = 0; i < rows; ++i) {
+/// A fixed-size matrix with each entry broadcast to every lane, once, for lane_product.
+template <typename V, int Rows, int Cols>
+struct LaneMatrix {
+  explicit LaneMatrix(const Eigen::Matrix<double, Rows, Cols>& m) {
+    for (int i = 0; i < Rows; ++i)
+      for (int k = 0; k < Cols; ++k) entries[static_cast<std::size_t>(i * Cols + k)] = V(m(i, k));
+  }
+  const V& operator()(int i, int k) const {
+    return entries[static_cast<std::size_t>(i * Cols + k)];
+  }
+  std::array<V, static_cast<std::size_t>(Rows* Cols)> entries;
+};
+
+/// m v, each lane as Eigen's m * v of the lane's vector.
+template <typename V, int Rows, int Cols>
+std::array<V, Rows> lane_product(const LaneMatrix<V, Rows, Cols>& m,
+                                 const std::array<V, static_cast<std::size_t>(Cols)>& v) {
+  std::array<V, Rows> out;
+  for (int i = 0; i < Rows; ++i) {
     V sum = m(i, 0) * v[0];
-    for (int k = 1; k < static_cast<int>(N); ++k)
-      sum = m(i, k) * v[static_cast<std::size_t>(k)] + sum;
+    for (int k = 1; k < Cols; ++k) sum = m(i, k) * v[static_cast<std::size_t>(k)] + sum;
     out[static_cast<std::size_t>(i)] = sum;
   }
   return out;

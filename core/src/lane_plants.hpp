@@ -77,7 +77,7 @@ class BdpLanes {
  public:
   using Scalar = BdpPlant;
   struct Cache {};
-  explicit BdpLanes(const BdpPlant& plant) : plant_(plant) {}
+  explicit BdpLanes(const BdpPlant& plant) : plant_(plant), A_(plant.A()), B_(plant.B()) {}
 
   const BdpPlant& scalar() const { return plant_; }
 
@@ -87,8 +87,8 @@ class BdpLanes {
     return derivative(x, z, Cache{});
   }
   LaneState<V> derivative(const LaneState<V>& x, const LaneInput<V>& z, const Cache&) const {
-    const LaneState<V> free = lane_product(plant_.A(), x);
-    const LaneState<V> forced = lane_product(plant_.B(), z);
+    const LaneState<V> free = lane_product(A_, x);
+    const LaneState<V> forced = lane_product(B_, z);
     LaneState<V> rate;
     for (int i = 0; i < 6; ++i) rate[i] = free[i] + forced[i];
     return rate;
@@ -99,6 +99,8 @@ class BdpLanes {
 
  private:
   const BdpPlant& plant_;
+  LaneMatrix<V, 6, 6> A_;
+  LaneMatrix<V, 6, 2> B_;
 };
 
 }  // namespace bikeofc::core

@@ -195,11 +195,10 @@ TEST(LaneAlgebra, ProductsAndNormEqualEigensBitForBit) {
     for (int i = 0; i < 2; ++i) ul[i] = NativeBatch(u(i));
 
     const State expected = a * x + b * u;
-    const auto ax = lane_product(a, xl);
-    const auto bu = lane_product(b, ul);
+    const auto ax = lane_product(LaneMatrix<NativeBatch, 6, 6>(a), xl);
+    const auto bu = lane_product(LaneMatrix<NativeBatch, 6, 2>(b), ul);
     const Input command = -k * x;
-    const auto minus_k = Eigen::Matrix<double, 2, 6>(-k);
-    const auto kx = lane_product(minus_k, xl);
+    const auto kx = lane_product(LaneMatrix<NativeBatch, 2, 6>(-k), xl);
     for (int i = 0; i < 6; ++i) {
       const double sum = (ax[i] + bu[i]).get(0);
       ASSERT_EQ(bits(sum), bits(expected(i))) << "row " << i;

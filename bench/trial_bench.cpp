@@ -1,8 +1,14 @@
-// Time of one 60 s closed-loop trial on one core: the hot path of every experiment.
+// Time of one 60 s closed-loop trial on one core: the hot path of every experiment, run one
+// by one (run_trial) and side by side in SIMD lanes (run_trials_in_lanes, issue 13), in the
+// same run. Compare items_per_second (trials per second); the batched ones' time is per
+// batch of trials_per_batch trials.
 // Run: build/bench/trial_bench  (Google Benchmark; report in the issue's closing note).
 
 #include <benchmark/benchmark.h>
 
+#include <vector>
+
+#include "bikeofc/core/batched_trials.hpp"
 #include "bikeofc/core/trial.hpp"
 
 namespace {
@@ -32,6 +38,44 @@ void run_trials(benchmark::State& state, ModelKind kind, IntegratorKind integrat
       static_cast<double>(skids) / static_cast<double>(state.iterations());
 }
 
+constexpr int trials_per_batch = 32;
+
+// state.range(0): the lane width.
+void run_batched_trials(benchmark::State& state, ModelKind kind, IntegratorKind integrator) {
+  const PreparedPoint point = prepared(kind, integrator);
+  const int width = static_cast<int>(state.range(0));
+  std::vector<TrialKey> keys(trials_per_batch);
+  std::vector<TrialResult> results(trials_per_batch);
+  std::uint64_t trial = 0;
+  std::int64_t skids = 0;
+  for (auto _ : state) {
+    for (TrialKey& key : keys) key = {1, 0, trial++};
+    run_trials_in_lanes(point, keys, results, width);
+    benchmark::DoNotOptimize(results.data());
+    for (const TrialResult& result : results) skids += result.skid;
+  }
+  const auto trials = static_cast<std::int64_t>(trial);
+  state.SetItemsProcessed(trials);
+  state.counters["skid_fraction"] = static_cast<double>(skids) / static_cast<double>(trials);
+}
+
+void lane_widths(benchmark::internal::Benchmark* b) {
+  for (const int width : batched_lane_widths()) b->Arg(width);
+}
+
+void BM_SdpTrialRk4Batched(benchmark::State& state) {
+  run_batched_trials(state, ModelKind::sdp, IntegratorKind::rk4);
+}
+void BM_SdpTrialDormandPrinceBatched(benchmark::State& state) {
+  run_batched_trials(state, ModelKind::sdp, IntegratorKind::dopri5);
+}
+void BM_BdpTrialRk4Batched(benchmark::State& state) {
+  run_batched_trials(state, ModelKind::bdp, IntegratorKind::rk4);
+}
+void BM_BdpTrialDormandPrinceBatched(benchmark::State& state) {
+  run_batched_trials(state, ModelKind::bdp, IntegratorKind::dopri5);
+}
+
 void BM_SdpTrialRk4(benchmark::State& state) {
   run_trials(state, ModelKind::sdp, IntegratorKind::rk4);
 }
@@ -54,6 +98,10 @@ BENCHMARK(BM_SdpTrialRk4)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SdpTrialDormandPrince)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BdpTrialRk4)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BdpTrialDormandPrince)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SdpTrialRk4Batched)->Apply(lane_widths)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SdpTrialDormandPrinceBatched)->Apply(lane_widths)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BdpTrialRk4Batched)->Apply(lane_widths)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BdpTrialDormandPrinceBatched)->Apply(lane_widths)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PreparePoint)->Unit(benchmark::kMillisecond);
 
 }  // namespace

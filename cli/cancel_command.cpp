@@ -1,6 +1,7 @@
 // `bikeofc cancel ID [--deployment NAME] [--domain N]`: the deployment's coordinator stops
 // assigning the experiment's jobs and marks it cancelled (results of jobs still running are
-// dropped). Exit 2 when there is no such running experiment.
+// dropped). Exit 2 when there is no such running experiment. --format json: one object,
+// {"id", "status": "cancelled", "results", "results_done"}.
 
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -17,6 +18,7 @@ void register_cancel_command(CLI::App& app) {
     std::int64_t id = 0;
     protocol::DeploymentOptions deployment;
     double timeout = 20.0;
+    std::string format = "table";
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("cancel", "Cancel a running experiment");
@@ -24,6 +26,8 @@ void register_cancel_command(CLI::App& app) {
   protocol::add_deployment_options(*command, options->deployment);
   command->add_option("--timeout", options->timeout, "Seconds to wait for the coordinator")
       ->check(CLI::Range(0.1, 86400.0));
+  command->add_option("--format", options->format, "table (a sentence), or json")
+      ->check(CLI::IsMember({"table", "json"}));
   command->callback([options] {
     protocol::CoordinatorClient client(protocol::resolve_deployment(options->deployment));
     const protocol::Reply reply =
@@ -33,6 +37,16 @@ void register_cancel_command(CLI::App& app) {
     if (reply.status != protocol::ReplyStatus::ok)
       throw std::runtime_error("coordinator: " + reply.message);
     const auto answer = nlohmann::json::parse(reply.text);
+    namespace key = storage::progress_key;
+    if (options->format == "json") {
+      std::cout << nlohmann::json{{key::id, options->id},
+                                  {key::status, "cancelled"},
+                                  {key::results, answer.value(key::results, "results")},
+                                  {key::results_done, answer.value(key::results_done, 0)}}
+                       .dump()
+                << "\n";
+      return;
+    }
     std::cout << "cancelled experiment " << options->id << " ("
               << answer.value(storage::progress_key::results_done, 0) << " "
               << answer.value(storage::progress_key::results, "results") << " done)\n";

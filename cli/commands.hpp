@@ -6,16 +6,16 @@
 #include <stdexcept>
 #include <string>
 
+#include "exit_codes.hpp"
+
 namespace bikeofc::cli {
 
-/// Bad usage that CLI11 cannot catch (e.g. an option combination): exit code 2.
+/// Bad usage or bad input that CLI11 cannot catch (an option combination, an experiment id
+/// that does not exist): ExitCode::usage.
 class UsageError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
-
-/// Exit status that a subcommand asks main to return (set by the callback; default 0).
-int& exit_status();
 
 void register_model_command(CLI::App& app);
 void register_eigen_command(CLI::App& app);

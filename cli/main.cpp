@@ -1,5 +1,5 @@
 // bikeofc: the command line of the bicycle balance-control experiment service.
-// Exit codes: 0 success, 2 bad usage or bad spec, 1 anything else.
+// Exit codes: exit_codes.hpp (the table that --help and the man page print).
 
 #include <iostream>
 #include <string>
@@ -9,17 +9,11 @@
 #include "command_suggestions.hpp"
 #include "commands.hpp"
 
-namespace bikeofc::cli {
-int& exit_status() {
-  static int status = 0;
-  return status;
-}
-}  // namespace bikeofc::cli
-
 int main(int argc, char** argv) {
   using namespace bikeofc::cli;
   CLI::App app{"bikeofc: Monte-Carlo experiments on models of human bicycle balance control"};
   app.require_subcommand(1);
+  app.footer(exit_code_table());
   app.set_version_flag("--version", std::string("bikeofc ") +
                                         bikeofc::core::core_semantic_version() + "\ncore " +
                                         bikeofc::core::core_version() + "\nbuild flags " +
@@ -43,7 +37,7 @@ int main(int argc, char** argv) {
   register_workers_command(app);
   if (const std::string unknown = unknown_subcommand_message(app, argc, argv); !unknown.empty()) {
     std::cerr << unknown << "\n";
-    return 2;
+    return static_cast<int>(ExitCode::usage);
   }
   try {
     app.parse(argc, argv);
@@ -55,16 +49,16 @@ int main(int argc, char** argv) {
     return app.exit(version);
   } catch (const CLI::ParseError& error) {
     app.exit(error);  // prints the message naming the option and the allowed range
-    return 2;
+    return static_cast<int>(ExitCode::usage);
   } catch (const UsageError& error) {
     std::cerr << "error: " << error.what() << "\n";
-    return 2;
-  } catch (const std::invalid_argument& error) {
+    return static_cast<int>(ExitCode::usage);
+  } catch (const std::invalid_argument& error) {  // a bad spec (spec::SpecInvalid) or value
     std::cerr << "error: " << error.what() << "\n";
-    return 2;
+    return static_cast<int>(ExitCode::usage);
   } catch (const std::exception& error) {
     std::cerr << "error: " << error.what() << "\n";
-    return 1;
+    return static_cast<int>(ExitCode::failure);
   }
-  return exit_status();
+  return static_cast<int>(exit_status());
 }

@@ -55,7 +55,7 @@ void run(const PlotOptions& options) {
   storage::ResultStore store(options.db, storage::OpenMode::read_only);
   const auto experiment = store.experiment(options.id);
   if (!experiment)
-    throw std::runtime_error("no experiment " + std::to_string(options.id) + " in " + options.db);
+    throw UsageError("no experiment " + std::to_string(options.id) + " in " + options.db);
   if (!options.reference.empty()) {
     if (std::holds_alternative<spec::StabilityComputation>(experiment->computation))
       throw UsageError("--reference: experiment " + std::to_string(options.id) +

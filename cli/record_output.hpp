@@ -1,8 +1,9 @@
 #pragma once
 // JSON values, CSV cells and table cells of result records, driven by their field lists
-// (core/record_fields.hpp): one key or column per field, named as the field. Flags are JSON
-// booleans and CSV 0/1 (as in the database); absent values and NaN are JSON null and an
-// empty CSV cell ("-" in a table).
+// (core/record_fields.hpp): one key or column per field, named as the field. Flags are
+// spelled one way in every output: JSON true/false, and the same words in CSV cells and
+// tables (bool_text; pandas and R read them as booleans; the database stores 0/1); absent
+// values and NaN are JSON null and an empty CSV cell ("-" in a table).
 
 #include <cstdint>
 #include <nlohmann/json.hpp>
@@ -15,6 +16,9 @@
 
 namespace bikeofc::cli {
 
+/// A flag as every text output of bikeofc spells it: "true" or "false".
+inline const char* bool_text(bool value) { return value ? "true" : "false"; }
+
 inline nlohmann::ordered_json json_value(bool value) { return value; }
 inline nlohmann::ordered_json json_value(std::int32_t value) { return value; }
 inline nlohmann::ordered_json json_value(double value) { return json_number(value); }
@@ -22,14 +26,14 @@ inline nlohmann::ordered_json json_value(const std::optional<double>& value) {
   return value ? json_number(*value) : nlohmann::ordered_json(nullptr);
 }
 
-inline std::string csv_cell(bool value) { return value ? "1" : "0"; }
+inline std::string csv_cell(bool value) { return bool_text(value); }
 inline std::string csv_cell(std::int32_t value) { return std::to_string(value); }
 inline std::string csv_cell(double value) { return exact_number(value); }
 inline std::string csv_cell(const std::optional<double>& value) {
   return value ? exact_number(*value) : "";
 }
 
-inline std::string table_cell(bool value) { return value ? "1" : "0"; }
+inline std::string table_cell(bool value) { return bool_text(value); }
 inline std::string table_cell(std::int32_t value) { return std::to_string(value); }
 inline std::string table_cell(double value) { return format_number(value, "%.5g"); }
 inline std::string table_cell(const std::optional<double>& value) {

@@ -1,11 +1,13 @@
 // `bikeofc results ID [--db FILE] [--format table|csv|json] [--trials]`: the per-point
 // aggregates of one experiment as [M] reports them (% skid with its Wilson 95% interval;
 // over the trials without skid, mean and sd of the RMS combined-CoG lean angle and of the
-// maximum curvature), or with --trials the raw trial rows. Reads the database only (no DDS),
+// maximum curvature), or with --trials the raw trial rows with their point's swept values;
+// below the table, why jobs failed (failed_jobs). Reads the database only (no DDS),
 // opened read-only so that a mistyped --db never creates a file.
 
 #include <cmath>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -14,6 +16,7 @@
 #include "bikeofc/storage/result_store.hpp"
 #include "commands.hpp"
 #include "conventions.hpp"
+#include "failed_jobs_report.hpp"
 #include "record_output.hpp"
 #include "stability_results.hpp"
 #include "table_format.hpp"
@@ -114,14 +117,28 @@ void print_summaries(const storage::ExperimentRow& experiment,
          "mean ± sd over the trials without skid.\n";
 }
 
+/// The trial rows, each with its point's swept values (one column or key per axis, as in
+/// the per-point output), so that a trial file stands on its own.
 void print_trials(const storage::ExperimentRow& experiment,
-                  const std::vector<storage::StoredTrial>& trials, const std::string& format,
+                  const std::vector<storage::StoredTrial>& trials,
+                  const std::vector<storage::PointSummary>& points, const std::string& format,
                   std::ostream& out) {
-  (void)experiment;
+  const std::vector<std::string>& axes = experiment.axes;
+  std::map<std::int64_t, const nlohmann::json*> values;
+  for (const auto& p : points) values[p.point] = &p.values;
+  auto value_of = [&](std::int64_t point, const std::string& axis) -> const nlohmann::json* {
+    const auto found = values.find(point);
+    if (found == values.end() || !found->second->contains(axis)) return nullptr;
+    return &(*found->second)[axis];
+  };
   if (format == "json") {
     for (const auto& t : trials) {
       ordered_json row;
       row["point"] = t.point;
+      for (const auto& axis : axes) {
+        const nlohmann::json* value = value_of(t.point, axis);
+        row[axis] = value ? ordered_json(*value) : ordered_json(nullptr);
+      }
       row["trial"] = t.trial;
       row["seed"] = t.seed;
       add_json_fields(row, std::optional(t.result));
@@ -133,13 +150,21 @@ void print_trials(const storage::ExperimentRow& experiment,
     return;
   }
   const bool csv = format == "csv";
-  std::vector<TableColumn> columns{{"point"}, {"trial"}, {"seed"}};
+  std::vector<TableColumn> columns{{"point"}};
+  for (const auto& axis : axes) columns.push_back({axis});
+  columns.insert(columns.end(), {{"trial"}, {"seed"}});
   add_columns<core::TrialResult>(columns);
   columns.insert(columns.end(), {{"worker", Align::left}, {"run_seconds"}});
   Table table(std::move(columns));
   for (const auto& t : trials) {
-    std::vector<std::string> cells{std::to_string(t.point), std::to_string(t.trial),
-                                   std::to_string(t.seed)};
+    std::vector<std::string> cells{std::to_string(t.point)};
+    for (const auto& axis : axes) {
+      const nlohmann::json* value = value_of(t.point, axis);
+      cells.push_back(value ? (csv ? exact_value(*value) : format_value(*value))
+                            : (csv ? "" : "-"));
+    }
+    cells.push_back(std::to_string(t.trial));
+    cells.push_back(std::to_string(t.seed));
     add_cells(cells, std::optional(t.result), csv);
     cells.push_back(t.worker);
     cells.push_back(csv ? exact_number(t.run_seconds) : format_number(t.run_seconds, "%.3f"));
@@ -169,9 +194,8 @@ void register_results_command(CLI::App& app) {
     storage::ResultStore store(options->db, storage::OpenMode::read_only);
     const auto experiment = store.experiment(options->id);
     if (!experiment) {
-      throw std::runtime_error("no experiment " + std::to_string(options->id) + " in '" +
-                               options->db + "' (see `bikeofc experiments --db " + options->db +
-                               "`)");
+      throw UsageError("no experiment " + std::to_string(options->id) + " in '" + options->db +
+                       "' (see `bikeofc experiments --db " + options->db + "`)");
     }
     if (std::holds_alternative<spec::StabilityComputation>(experiment->computation)) {
       if (options->trials)
@@ -180,9 +204,16 @@ void register_results_command(CLI::App& app) {
       print_stability_results(*experiment, store.point_stabilities(options->id), options->format,
                               std::cout);
     } else if (options->trials) {
-      print_trials(*experiment, store.trials(options->id), options->format, std::cout);
+      print_trials(*experiment, store.trials(options->id), store.point_summaries(options->id),
+                   options->format, std::cout);
     } else {
       print_summaries(*experiment, store.point_summaries(options->id), options->format, std::cout);
+    }
+    // Why results are missing, under the table (CSV and JSON stay one record per line).
+    if (options->format == "table" && experiment->results_failed > 0) {
+      std::cout << "\n";
+      print_failed_jobs(options->id, spec::results_noun(experiment->computation),
+                        store.failed_jobs(options->id), std::cout);
     }
   });
 }

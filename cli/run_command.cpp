@@ -1,6 +1,6 @@
-// `bikeofc run SPEC.json [--db FILE] [--workers N] [--threads-per-worker T] [--domain N] [--new]`:
-// the embedded default. Validates the spec (exit 2 before anything starts), starts a
-// coordinator and N local workers of a fresh private deployment (a random name: its DDS
+// `bikeofc run SPEC.json [--db FILE] [--workers N] [--threads-per-worker T] [--domain N] [--new]
+// [--format table|json]`: the embedded default. Validates the spec (exit 2 before anything starts),
+// starts a coordinator and N local workers of a fresh private deployment (a random name: its DDS
 // discovery tag and partitions, protocol/deployment.hpp) on loopback DDS only
 // (deploy/cyclonedds-loopback.xml, whatever CYCLONEDDS_URI says; a random domain in
 // 100..230 unless given), so that no other run or process meets them; submits every
@@ -39,6 +39,8 @@
 #include "bikeofc/storage/experiment_progress.hpp"
 #include "bikeofc/storage/result_store.hpp"
 #include "commands.hpp"
+#include "failed_jobs_report.hpp"
+#include "progress_rate.hpp"
 #include "table_format.hpp"
 
 namespace bikeofc::cli {
@@ -62,6 +64,7 @@ struct RunOptions {
   int domain = -1;
   bool quiet = false;
   bool fresh = false;  // --new
+  std::string format = "table";
 };
 
 struct Progress {
@@ -110,21 +113,14 @@ class ProgressDisplay {
 
   void update(const Progress& progress) {
     const auto now = Clock::now();
-    samples_.emplace_back(now, progress.done);
-    while (samples_.size() > 2 && now - samples_.front().first > std::chrono::seconds(10))
-      samples_.pop_front();
+    rate_.add(now, progress.done);
     if (quiet_) return;
-    const double span =
-        std::chrono::duration<double>(samples_.back().first - samples_.front().first).count();
-    const double rate =
-        span > 0.5 ? static_cast<double>(samples_.back().second - samples_.front().second) / span
-                   : 0;
+    const double rate = rate_.per_second().value_or(0.0);
     const double fraction = progress.total > 0 ? static_cast<double>(progress.done) /
                                                      static_cast<double>(progress.total)
                                                : 0;
-    const std::string eta =
-        rate > 0 ? format_duration(static_cast<double>(progress.total - progress.done) / rate)
-                 : "?";
+    const auto seconds_left = rate_.seconds_left(progress.total);
+    const std::string eta = seconds_left ? format_duration(*seconds_left) : "?";
     char text[256];
     if (terminal_) {
       constexpr int width = 30;
@@ -157,7 +153,7 @@ class ProgressDisplay {
   bool terminal_;
   bool drawn_ = false;
   Clock::time_point last_line_ = Clock::now();
-  std::deque<std::pair<Clock::time_point, std::int64_t>> samples_;
+  ProgressRate rate_;
 };
 
 std::string log_tail(const std::string& path) {
@@ -272,8 +268,19 @@ class EmbeddedServices {
   int coordinator_code_ = 0;
 };
 
-/// Follows the experiments until each is finished, then prints their tables. Exit 1 if one
-/// did not end done; 130 if interrupted.
+/// The summary of one finished experiment for --format json: its progress object
+/// (storage::progress_key) read from the database, with failed_jobs when there are any.
+void print_summary_json(std::int64_t id, const std::string& database_path) {
+  storage::ResultStore store(database_path, storage::OpenMode::read_only);
+  const auto row = store.experiment(id);
+  if (!row) throw std::runtime_error("experiment " + std::to_string(id) + " is not stored");
+  nlohmann::json summary = storage::progress_json(*row);
+  if (row->results_failed > 0) summary["failed_jobs"] = failed_jobs_json(store.failed_jobs(id));
+  std::cout << summary.dump() << "\n";
+}
+
+/// Follows the experiments until each is finished, then prints their tables (or summaries). Exit 1
+/// if one did not end done; 130 if interrupted.
 void follow(EmbeddedServices& services, const std::set<std::int64_t>& ids,
             const RunOptions& options) {
   ProgressDisplay display(options.quiet);
@@ -287,7 +294,7 @@ void follow(EmbeddedServices& services, const std::set<std::int64_t>& ids,
       services.stop();
       std::cerr << "interrupted; `bikeofc run` with the same spec and database continues where "
                    "this stopped\n";
-      exit_status() = 130;
+      exit_status() = ExitCode::interrupted;
       return;
     }
     services.check_alive();
@@ -300,15 +307,19 @@ void follow(EmbeddedServices& services, const std::set<std::int64_t>& ids,
   }
   bool all_done = true;
   for (const std::int64_t id : ids) {
-    if (id != *ids.begin()) std::cout << "\n";
-    print_results(id, options.database_path);
+    if (options.format == "json") {
+      print_summary_json(id, options.database_path);
+    } else {
+      if (id != *ids.begin()) std::cout << "\n";
+      print_results(id, options.database_path);
+    }
     if (progress.status[id] != "done") {
       all_done = false;
       std::cerr << "bikeofc run: experiment " << id << " is " << progress.status[id]
                 << (progress.message[id].empty() ? "" : ": " + progress.message[id]) << "\n";
     }
   }
-  if (!all_done) exit_status() = 1;
+  if (!all_done) exit_status() = ExitCode::failure;
 }
 
 /// Asks the coordinator to continue stored experiment `id`. @throws on refusal.
@@ -435,6 +446,11 @@ void add_service_options(CLI::App* command, RunOptions& options) {
   command->add_option("--log", options.log_path,
                       "Service log file (default: the database path + .log)");
   command->add_flag("--quiet", options.quiet, "No progress display");
+  command
+      ->add_option("--format", options.format,
+                   "table (each experiment's per-point table), or json (one summary object per "
+                   "experiment; `bikeofc results ID --format json` for its points)")
+      ->check(CLI::IsMember({"table", "json"}));
 }
 
 }  // namespace

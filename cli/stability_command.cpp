@@ -11,6 +11,7 @@
 #include "bikeofc/core/point_stability.hpp"
 #include "commands.hpp"
 #include "point_options.hpp"
+#include "record_output.hpp"
 
 namespace bikeofc::cli {
 namespace {
@@ -41,7 +42,7 @@ void run_dde_test(const StabilityOptions& options) {
   std::cout << "x'(t) = -x(t - tau), tau = " << options.dde_scalar_delay << " s\n"
             << "rightmost roots " << s.real() << " +- " << std::abs(s.imag())
             << " i (relative residual " << roots.residual << ")\n"
-            << "stable: " << (roots.stable ? "yes" : "no") << "\n";
+            << "stable: " << bool_text(roots.stable) << "\n";
 }
 
 // [W]'s rider: the sampled loop that `bikeofc trial` simulates, and the continuous-time loop
@@ -92,10 +93,10 @@ void run_pd_rider(const core::PointSpec& spec, bool json) {
             << "sampled loop (h = " << sampled.control_interval
             << " s, delays rounded to intervals): " << sampled.dimension
             << " states, spectral radius " << sampled.spectral_radius
-            << ", stable: " << (sampled.stable ? "yes" : "no") << "\n"
+            << ", stable: " << bool_text(sampled.stable) << "\n"
             << "continuous loop: rightmost root " << root.real() << " +- " << std::abs(root.imag())
             << " i (relative residual " << continuous.residual
-            << "), stable: " << (continuous.stable ? "yes" : "no") << "\n";
+            << "), stable: " << bool_text(continuous.stable) << "\n";
   if (!neutral) return;
   std::cout << "  rightmost roots:";
   for (const std::complex<double>& s : continuous.roots) {
@@ -106,7 +107,7 @@ void run_pd_rider(const core::PointSpec& spec, bool json) {
   if (difference.check == core::DifferenceOperatorCheck::companion)
     std::cout << ", c_D = " << difference.abscissa << " 1/s (base delay " << difference.base_delay
               << " s)";
-  std::cout << ", stable: " << (difference.stable ? "yes" : "no") << "\n";
+  std::cout << ", stable: " << bool_text(difference.stable) << "\n";
 }
 
 void run(const StabilityOptions& options) {
@@ -153,7 +154,7 @@ void run(const StabilityOptions& options) {
             << result.sensory_intervals << " intervals (" << result.sensory_intervals * h << " s)\n"
             << "augmented discrete loop: " << result.dimension << " states, spectral radius "
             << result.spectral_radius << "\n"
-            << "stable: " << (result.stable ? "yes" : "no") << "\n";
+            << "stable: " << bool_text(result.stable) << "\n";
   if (!reliable) {
     std::cout
         << "warning: total delay " << total_intervals

@@ -25,11 +25,11 @@ Cells cells_of(const storage::PointStabilityRow& row) {
   if (!row.stability) return c;
   const core::PointStability& a = *row.stability;
   c.radius = a.sampled.spectral_radius;
-  c.stable = a.sampled.stable ? "yes" : "no";
+  c.stable = bool_text(a.sampled.stable);
   if (a.continuous) {
     c.abscissa = a.continuous->spectral_abscissa;
     c.frequency = a.continuous->rightmost_frequency;
-    c.continuous_stable = a.continuous->stable ? "yes" : "no";
+    c.continuous_stable = bool_text(a.continuous->stable);
   }
   return c;
 }
@@ -70,8 +70,8 @@ void print_stability_results(const storage::ExperimentRow& experiment,
     add_columns<core::DiscreteStability>(columns);
     add_columns<core::ContinuousStability>(columns);
   } else {
-    for (const char* name : {"spectral radius", "stable", "rightmost root [1/s]", "freq. [rad/s]",
-                             "stable (continuous)"}) {
+    for (const char* name : {"spectral radius", "stable", "spectral_abscissa [1/s]",
+                             "freq. [rad/s]", "stable (continuous)"}) {
       columns.push_back({name});
     }
   }
@@ -80,9 +80,9 @@ void print_stability_results(const storage::ExperimentRow& experiment,
   for (const auto& row : rows) {
     const Cells c = cells_of(row);
     analysed += row.stability ? 1 : 0;
-    stable += c.stable == "yes" ? 1 : 0;
+    stable += c.stable == bool_text(true) ? 1 : 0;
     continuous += c.continuous_stable.empty() ? 0 : 1;
-    continuous_stable += c.continuous_stable == "yes" ? 1 : 0;
+    continuous_stable += c.continuous_stable == bool_text(true) ? 1 : 0;
     std::vector<std::string> cells = {std::to_string(row.point)};
     for (const auto& axis : axes) {
       const bool has = row.values.contains(axis);

@@ -1,59 +1,89 @@
 // `bikeofc status [ID] [--deployment NAME] [--domain N | --db FILE] [--format table|json]`:
-// progress per experiment. By default it asks the deployment's coordinator
-// (protocol/deployment.hpp: how the deployment is found), which also knows the current
-// rate and results not yet stored; with --db it reads the database, without DDS.
+// progress per experiment, with its ETA at the measured rate and, with --db, why jobs failed
+// (failed_jobs). JSON: one object per experiment, the keys of storage::progress_key and
+// eta_seconds, workers (null with --db) and failed_jobs (when there are any). By default it asks
+// the deployment's coordinator (protocol/deployment.hpp: how the deployment is found), which also
+// knows the current rate and results not yet stored; with --db it reads the database, without DDS.
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "bikeofc/protocol/coordinator_client.hpp"
 #include "bikeofc/protocol/deployment_options.hpp"
 #include "bikeofc/storage/experiment_progress.hpp"
 #include "bikeofc/storage/result_store.hpp"
 #include "commands.hpp"
+#include "failed_jobs_report.hpp"
 #include "table_format.hpp"
 
 namespace bikeofc::cli {
 namespace {
 
+constexpr std::size_t kNameWidth = 32;
+
+using FailedJobsById = std::map<std::int64_t, std::vector<storage::FailedJob>>;
+
+/// Seconds until an active experiment is done at its measured rate (the coordinator's, over
+/// the last ~10 s of that experiment's results); none when it is not running or has no rate.
+std::optional<double> eta_seconds(const nlohmann::json& experiment) {
+  namespace key = storage::progress_key;
+  const double rate = experiment.value(key::rate, 0.0);
+  if (experiment.value(key::status, "") != "running" || rate <= 0) return std::nullopt;
+  const auto left = experiment.value(key::results_total, std::int64_t{0}) -
+                    experiment.value(key::results_done, std::int64_t{0});
+  return static_cast<double>(std::max<std::int64_t>(left, 0)) / rate;
+}
+
 void print_table(const nlohmann::json& experiments, std::ostream& out) {
   namespace key = storage::progress_key;
-  char line[256];
-  std::snprintf(line, sizeof line, "%-5s %-24s %-10s %21s %-8s %8s %10s %10s\n", "ID", "NAME",
-                "STATUS", "DONE/TOTAL", "OF", "FAILED", "RATE/s", "ETA");
+  char line[512];
+  std::snprintf(line, sizeof line, "%-5s %-*s %-10s %21s %-8s %8s %10s %10s\n", "ID",
+                static_cast<int>(kNameWidth), "NAME", "STATUS", "DONE/TOTAL", "OF", "FAILED",
+                "RATE/s", "ETA");
   out << line;
   for (const auto& e : experiments) {
     const auto done = e.value(key::results_done, std::int64_t{0});
     const auto total = e.value(key::results_total, std::int64_t{0});
     const double rate = e.value(key::rate, 0.0);
     const std::string status = e.value(key::status, "");
-    const bool active = status == "running" || status == "queued";
-    const std::string eta =
-        active && rate > 0 ? format_duration(static_cast<double>(total - done) / rate) : "-";
+    const auto eta = eta_seconds(e);
+    const std::string eta_text = eta ? format_duration(*eta) : "-";
     const std::string rate_text =
-        active && rate > 0 ? std::to_string(static_cast<long long>(rate)) : "-";
+        status == "running" && rate > 0 ? std::to_string(static_cast<long long>(rate)) : "-";
     const std::string progress = std::to_string(done) + "/" + std::to_string(total);
-    std::snprintf(line, sizeof line, "%-5lld %-24.24s %-10s %21s %-8s %8lld %10s %10s\n",
+    // Full names, wrapped: two experiments that differ only past the column must not look
+    // the same (maris2023-fig9-sdp-speed-*).
+    const std::vector<std::string> name = wrap_text(e.value(key::name, ""), kNameWidth);
+    std::snprintf(line, sizeof line, "%-5lld %-*s %-10s %21s %-8s %8lld %10s %10s\n",
                   static_cast<long long>(e.value(key::id, std::int64_t{0})),
-                  e.value(key::name, "").c_str(), status.c_str(), progress.c_str(),
-                  e.value(key::results, "").c_str(),
+                  static_cast<int>(kNameWidth), name.front().c_str(), status.c_str(),
+                  progress.c_str(), e.value(key::results, "").c_str(),
                   static_cast<long long>(e.value(key::results_failed, std::int64_t{0})),
-                  rate_text.c_str(), eta.c_str());
+                  rate_text.c_str(), eta_text.c_str());
     out << line;
+    for (std::size_t i = 1; i < name.size(); ++i) out << "      " << name[i] << "\n";
   }
 }
 
 /// Below the table: why experiments failed, and what holds the sweep up (jobs near or past
 /// their deadline, slots held by hung threads, quarantined workers, refused messages).
-void print_notes(const nlohmann::json& experiments, const nlohmann::json& coordinator,
-                 std::ostream& out) {
+void print_notes(const nlohmann::json& experiments, const FailedJobsById& failed_jobs,
+                 const nlohmann::json& coordinator, std::ostream& out) {
   for (const auto& e : experiments) {
     const std::string message = e.value(storage::progress_key::message, "");
     if (!message.empty()) {
       out << "experiment " << e.value(storage::progress_key::id, std::int64_t{0}) << ": " << message
           << "\n";
     }
+  }
+  for (const auto& e : experiments) {
+    const auto id = e.value(storage::progress_key::id, std::int64_t{0});
+    if (const auto jobs = failed_jobs.find(id); jobs != failed_jobs.end())
+      print_failed_jobs(id, e.value(storage::progress_key::results, ""), jobs->second, out);
   }
   if (coordinator.empty()) return;
   const auto quarantined = coordinator.value("workers_quarantined", std::int64_t{0});
@@ -81,12 +111,15 @@ void print_notes(const nlohmann::json& experiments, const nlohmann::json& coordi
            "values; see the coordinator's log)\n";
 }
 
-nlohmann::json experiment_status_from_database(const std::string& database_path, std::int64_t id) {
+/// The experiments' progress from the database, and the failed jobs of those that have any.
+nlohmann::json experiment_status_from_database(const std::string& database_path, std::int64_t id,
+                                               FailedJobsById& failed_jobs) {
   storage::ResultStore store(database_path, storage::OpenMode::read_only);
   nlohmann::json list = nlohmann::json::array();
   for (const storage::ExperimentRow& row : store.experiments()) {
     if (id != 0 && row.id != id) continue;
     list.push_back(storage::progress_json(row));
+    if (row.results_failed > 0) failed_jobs[row.id] = store.failed_jobs(row.id);
   }
   return list;
 }
@@ -119,8 +152,10 @@ void register_status_command(CLI::App& app) {
     nlohmann::json experiments;
     nlohmann::json coordinator =
         nlohmann::json::object();  // workers, stuck jobs (from a coordinator only)
+    FailedJobsById failed_jobs;    // why results are missing (from the database only)
     if (!options->database_path.empty()) {
-      experiments = experiment_status_from_database(options->database_path, options->id);
+      experiments =
+          experiment_status_from_database(options->database_path, options->id, failed_jobs);
       if (options->id != 0 && experiments.empty())
         throw UsageError("no experiment " + std::to_string(options->id));
     } else {
@@ -137,10 +172,19 @@ void register_status_command(CLI::App& app) {
       coordinator.erase("experiments");
     }
     if (options->format == "json") {
-      for (const auto& experiment : experiments) std::cout << experiment.dump() << "\n";
+      for (auto experiment : experiments) {
+        const auto eta = eta_seconds(experiment);
+        experiment["eta_seconds"] = eta ? nlohmann::json(*eta) : nlohmann::json(nullptr);
+        experiment["workers"] =
+            coordinator.contains("workers") ? coordinator["workers"] : nlohmann::json(nullptr);
+        const auto id = experiment.value(storage::progress_key::id, std::int64_t{0});
+        if (const auto jobs = failed_jobs.find(id); jobs != failed_jobs.end())
+          experiment["failed_jobs"] = failed_jobs_json(jobs->second);
+        std::cout << experiment.dump() << "\n";
+      }
     } else {
       print_table(experiments, std::cout);
-      print_notes(experiments, coordinator, std::cout);
+      print_notes(experiments, failed_jobs, coordinator, std::cout);
     }
   });
 }

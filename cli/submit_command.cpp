@@ -1,6 +1,7 @@
 // `bikeofc submit SPEC.json [--deployment NAME] [--domain N]`: validates the spec, sends it
 // to the deployment's coordinator (protocol/deployment.hpp: how the deployment is found),
-// waits for its acknowledgement and prints the experiment ids (one per line). A bad spec
+// waits for its acknowledgement and prints the experiment ids (one per line; with
+// --format json one object, {"experiments": [ids]}). A bad spec
 // exits 2 before anything is sent; a spec the coordinator refuses (it validates again)
 // exits 2 with its message.
 
@@ -30,6 +31,7 @@ void register_submit_command(CLI::App& app) {
     protocol::DeploymentOptions deployment;
     double timeout = 20.0;
     bool skip_local_check = false;
+    std::string format = "table";
   };
   auto options = std::make_shared<Options>();
   CLI::App* command =
@@ -38,6 +40,8 @@ void register_submit_command(CLI::App& app) {
   protocol::add_deployment_options(*command, options->deployment);
   command->add_option("--timeout", options->timeout, "Seconds to wait for the coordinator")
       ->check(CLI::Range(0.1, 86400.0));
+  command->add_option("--format", options->format, "table (one id per line), or json")
+      ->check(CLI::IsMember({"table", "json"}));
   // Testing only: lets the tests check that the coordinator validates what it receives.
   command->add_flag("--testing-skip-local-check", options->skip_local_check)->group("");
   command->callback([options] {
@@ -53,6 +57,10 @@ void register_submit_command(CLI::App& app) {
     if (reply.status != protocol::ReplyStatus::ok)
       throw std::runtime_error("coordinator: " + reply.message);
     const nlohmann::json answer = nlohmann::json::parse(reply.text);
+    if (options->format == "json") {
+      std::cout << nlohmann::json{{"experiments", answer.at("experiments")}}.dump() << "\n";
+      return;
+    }
     for (const auto& id : answer.at("experiments")) std::cout << id.get<std::int64_t>() << "\n";
   });
 }

@@ -112,6 +112,20 @@ std::string csv_field(std::string_view text) {
   return quoted;
 }
 
+std::vector<std::string> wrap_text(const std::string& text, std::size_t width) {
+  std::vector<std::string> lines;
+  std::size_t begin = 0;
+  while (text.size() - begin > width) {
+    std::size_t end = begin + width;
+    const std::size_t broken = text.find_last_of("-_ ", end - 1);
+    if (broken != std::string::npos && broken >= begin + width / 2) end = broken + 1;
+    lines.push_back(text.substr(begin, end - begin));
+    begin = end;
+  }
+  lines.push_back(text.substr(begin));
+  return lines;
+}
+
 std::string format_duration(double seconds) {
   char text[32];
   if (seconds < 90)

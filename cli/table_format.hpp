@@ -41,6 +41,9 @@ std::string exact_number(double value);
 std::string format_value(const nlohmann::json& value);
 /// A swept value for CSV: numbers exactly, strings as they are.
 std::string exact_value(const nlohmann::json& value);
+/// `text` in lines of at most `width` characters, broken after a '-', '_' or ' ' where one
+/// falls in the line, else at the width; never empty (one "" line for "").
+std::vector<std::string> wrap_text(const std::string& text, std::size_t width);
 /// A duration for progress lines and ETAs: "42 s", "3.5 min", "1.2 h".
 std::string format_duration(double seconds);
 /// A double for JSON output: the number, or null for NaN and infinities.

@@ -649,6 +649,19 @@ std::optional<ExperimentRow> ResultStore::unfinished_experiment_with_hash(
   return std::nullopt;
 }
 
+std::vector<FailedJob> ResultStore::failed_jobs(std::int64_t experiment_id) {
+  std::vector<FailedJob> jobs;
+  auto select = impl_->connection.cached(
+      "SELECT point, first_trial, count, error, failed_at FROM failed_jobs "
+      "WHERE experiment_id = ? ORDER BY point, first_trial");
+  select->bind(1, experiment_id);
+  while (select->step()) {
+    jobs.push_back({select->column_int64(0), select->column_int64(1), select->column_int64(2),
+                    select->column_text(3), select->column_text(4)});
+  }
+  return jobs;
+}
+
 std::vector<std::pair<std::int64_t, std::int64_t>> ResultStore::stored_trial_keys(
     std::int64_t experiment_id) {
   std::vector<std::pair<std::int64_t, std::int64_t>> keys;

@@ -1,8 +1,12 @@
-# The command line's own commands that need no runner (no DDS, no database): run as the
-# user runs them, the real binary in a child process.
+# The command line's own commands: run as the user runs them, the real binary in a child
+# process (the read-only ones on a database the tests make with the store), and the few
+# pieces of the command line with logic of their own (the ETA's rate, name wrapping).
 add_executable(cli_tests command_line_test.cpp conventions_test.cpp eigen_command_test.cpp
-                         point_options_test.cpp)
-target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+                         point_options_test.cpp stored_results_test.cpp progress_rate_test.cpp
+                         ${PROJECT_SOURCE_DIR}/cli/progress_rate.cpp
+                         ${PROJECT_SOURCE_DIR}/cli/table_format.cpp)
+target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/cli)
+target_link_libraries(cli_tests PRIVATE bikeofc_storage nlohmann_json::nlohmann_json GTest::gtest_main)
 add_dependencies(cli_tests bikeofc)
 target_compile_definitions(cli_tests PRIVATE BIKEOFC_TEST_CLI="$<TARGET_FILE:bikeofc>"
                                              BIKEOFC_TEST_DATA_DIR="${BIKEOFC_TEST_DATA_DIR}")

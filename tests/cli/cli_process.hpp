@@ -13,7 +13,7 @@ struct Output {
   std::string text;  // stdout and stderr
 };
 
-inline Output bikeofc(const std::string& arguments) {
+inline Output run_bikeofc(const std::string& arguments) {
   const std::string command = std::string(BIKEOFC_TEST_CLI) + " " + arguments + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) throw std::runtime_error("popen failed");

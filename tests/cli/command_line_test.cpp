@@ -10,7 +10,7 @@
 namespace {
 
 TEST(CommandLine, VersionNamesTheCoreVersionTheBuildFlagsAndTheProtocol) {
-  const Output run = bikeofc("--version");
+  const Output run = run_bikeofc("--version");
   EXPECT_EQ(run.exit_code, 0) << run.text;
   EXPECT_TRUE(
       std::regex_search(run.text, std::regex("core [0-9]+\\.[0-9]+\\.[0-9]+\\+[0-9a-f]{16}\n")))
@@ -21,13 +21,13 @@ TEST(CommandLine, VersionNamesTheCoreVersionTheBuildFlagsAndTheProtocol) {
 }
 
 TEST(CommandLine, AMistypedSubcommandGetsTheClosestNamesAndExitCode2) {
-  const Output rn = bikeofc("rn spec.json");
+  const Output rn = run_bikeofc("rn spec.json");
   EXPECT_EQ(rn.exit_code, 2);
   EXPECT_NE(rn.text.find("'rn' is not a command. Did you mean 'run'?"), std::string::npos)
       << rn.text;
-  const Output stat = bikeofc("stat");
+  const Output stat = run_bikeofc("stat");
   EXPECT_NE(stat.text.find("Did you mean 'status'?"), std::string::npos) << stat.text;
-  const Output nothing_close = bikeofc("frobnicate");
+  const Output nothing_close = run_bikeofc("frobnicate");
   EXPECT_EQ(nothing_close.exit_code, 2);
   EXPECT_EQ(nothing_close.text.find("Did you mean"), std::string::npos) << nothing_close.text;
 }

@@ -11,7 +11,7 @@
 namespace {
 
 TEST(Conventions, JsonListsEveryConventionWithItsChoicesExplained) {
-  const Output out = bikeofc("conventions --format json");
+  const Output out = run_bikeofc("conventions --format json");
   ASSERT_EQ(out.exit_code, 0) << out.text;
   const nlohmann::json all = nlohmann::json::parse(out.text);
   std::set<std::string> names;
@@ -36,7 +36,7 @@ TEST(Conventions, JsonListsEveryConventionWithItsChoicesExplained) {
 }
 
 TEST(Conventions, TableNamesEachWithItsDefault) {
-  const Output out = bikeofc("conventions");
+  const Output out = run_bikeofc("conventions");
   ASSERT_EQ(out.exit_code, 0) << out.text;
   EXPECT_NE(out.text.find("damping: literal | critical (default literal)"), std::string::npos)
       << out.text;

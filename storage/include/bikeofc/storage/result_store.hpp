@@ -70,6 +70,15 @@ struct StoredTrial {
   std::string build_flags;
 };
 
+/// A job that failed for good: a row of the failed_jobs table (why a result is missing).
+struct FailedJob {
+  std::int64_t point = 0;
+  std::int64_t first_trial = 0;  // trials [first_trial, first_trial + count); 0 and 1 for an
+  std::int64_t count = 0;        // analysis of a stability point
+  std::string error;
+  std::string failed_at;
+};
+
 /// Aggregates of one sweep point over its stored trials, as [M] reports them: a row of the
 /// point_summary view (schemas/results.sql), where they are computed.
 struct PointSummary {
@@ -166,6 +175,8 @@ class ResultStore {
   /// stability job: first_trial 0, count 1, the point's analysis).
   void record_failed_job(std::int64_t experiment_id, std::int64_t point, std::int64_t first_trial,
                          std::int64_t count, std::string_view error);
+  /// The failed jobs of an experiment, by point and first trial.
+  std::vector<FailedJob> failed_jobs(std::int64_t experiment_id);
   /// Sets the status and its message (replacing the previous message, "" clears it).
   /// @throws std::runtime_error for an unknown experiment.
   void set_status(std::int64_t experiment_id, ExperimentStatus status,

@@ -2,8 +2,39 @@
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+include(GNUInstallDirs)
 file(GLOB BIKEOFC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(bikeofc ${BIKEOFC_CLI_SOURCES})
 target_link_libraries(bikeofc PRIVATE bikeofc::core bikeofc_spec bikeofc_storage bikeofc::analysis bikeofc_protocol CLI11::CLI11
                                       nlohmann_json::nlohmann_json Threads::Threads)
 install(TARGETS bikeofc RUNTIME DESTINATION bin)
+
+# The man page (help2man, from `bikeofc --help` and `--version`) and the shell completions
+# (`bikeofc completion bash|zsh`): generated from the binary at build time, so that they list
+# what it does.
+find_program(BIKEOFC_HELP2MAN help2man REQUIRED)  # scripts/setup installs it
+set(BIKEOFC_MAN_PAGE ${CMAKE_CURRENT_BINARY_DIR}/bikeofc.1)
+set(BIKEOFC_BASH_COMPLETION ${CMAKE_CURRENT_BINARY_DIR}/bikeofc.bash)
+set(BIKEOFC_ZSH_COMPLETION ${CMAKE_CURRENT_BINARY_DIR}/_bikeofc)
+add_custom_command(
+  OUTPUT ${BIKEOFC_MAN_PAGE}
+  COMMAND ${BIKEOFC_HELP2MAN} --no-info --no-discard-stderr
+          --name "Monte-Carlo experiments on models of human bicycle balance control"
+          --include ${CMAKE_CURRENT_SOURCE_DIR}/bikeofc.h2m --output ${BIKEOFC_MAN_PAGE}
+          $<TARGET_FILE:bikeofc>
+  DEPENDS bikeofc ${CMAKE_CURRENT_SOURCE_DIR}/bikeofc.h2m
+  COMMENT "Generating the bikeofc man page"
+  VERBATIM)
+add_custom_command(
+  OUTPUT ${BIKEOFC_BASH_COMPLETION} ${BIKEOFC_ZSH_COMPLETION}
+  COMMAND sh -c "\"$1\" completion bash > \"$2\" && \"$1\" completion zsh > \"$3\"" sh
+          $<TARGET_FILE:bikeofc> ${BIKEOFC_BASH_COMPLETION} ${BIKEOFC_ZSH_COMPLETION}
+  DEPENDS bikeofc
+  COMMENT "Generating the bikeofc shell completions"
+  VERBATIM)
+add_custom_target(bikeofc_man_and_completion ALL
+                  DEPENDS ${BIKEOFC_MAN_PAGE} ${BIKEOFC_BASH_COMPLETION} ${BIKEOFC_ZSH_COMPLETION})
+install(FILES ${BIKEOFC_MAN_PAGE} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES ${BIKEOFC_BASH_COMPLETION} DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+        RENAME bikeofc)
+install(FILES ${BIKEOFC_ZSH_COMPLETION} DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/site-functions)

@@ -8,6 +8,7 @@
 #include "bikeofc/protocol/messages.hpp"
 #include "command_suggestions.hpp"
 #include "commands.hpp"
+#include "shell_completion.hpp"
 
 int main(int argc, char** argv) {
   using namespace bikeofc::cli;
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
   register_status_command(app);
   register_cancel_command(app);
   register_workers_command(app);
+  register_completion_command(app);  // last: it lists those above
   if (const std::string unknown = unknown_subcommand_message(app, argc, argv); !unknown.empty()) {
     std::cerr << unknown << "\n";
     return static_cast<int>(ExitCode::usage);

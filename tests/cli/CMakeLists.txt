@@ -3,11 +3,20 @@
 # pieces of the command line with logic of their own (the ETA's rate, name wrapping).
 add_executable(cli_tests command_line_test.cpp conventions_test.cpp eigen_command_test.cpp
                          point_options_test.cpp stored_results_test.cpp progress_rate_test.cpp
+                         man_page_and_completion_test.cpp
                          ${PROJECT_SOURCE_DIR}/cli/progress_rate.cpp
                          ${PROJECT_SOURCE_DIR}/cli/table_format.cpp)
 target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/cli)
 target_link_libraries(cli_tests PRIVATE bikeofc_storage nlohmann_json::nlohmann_json GTest::gtest_main)
-add_dependencies(cli_tests bikeofc)
+add_dependencies(cli_tests bikeofc bikeofc_man_and_completion)
 target_compile_definitions(cli_tests PRIVATE BIKEOFC_TEST_CLI="$<TARGET_FILE:bikeofc>"
-                                             BIKEOFC_TEST_DATA_DIR="${BIKEOFC_TEST_DATA_DIR}")
+                                             BIKEOFC_TEST_DATA_DIR="${BIKEOFC_TEST_DATA_DIR}"
+                                             BIKEOFC_TEST_MAN_PAGE="${PROJECT_BINARY_DIR}/cli/bikeofc.1"
+                                             BIKEOFC_TEST_BASH_COMPLETION="${PROJECT_BINARY_DIR}/cli/bikeofc.bash"
+                                             BIKEOFC_TEST_ZSH_COMPLETION="${PROJECT_BINARY_DIR}/cli/_bikeofc")
+# `cmake --install` puts the man page and the completions where man, bash and zsh look.
+add_test(NAME CliInstallPutsTheManPageAndCompletionsInShare
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install-check
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_install.cmake)
+set_tests_properties(CliInstallPutsTheManPageAndCompletionsInShare PROPERTIES LABELS cli TIMEOUT 120)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli TIMEOUT 60)

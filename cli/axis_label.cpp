@@ -1,7 +1,8 @@
-// Axis labels of the sweepable parameters (axis_label.hpp).
+// Axis labels and scales of the sweepable parameters (axis_label.hpp).
 
 #include "axis_label.hpp"
 
+#include <algorithm>
 #include <map>
 
 #include "gnuplot.hpp"
@@ -30,6 +31,17 @@ std::string axis_label(const std::string& axis) {
       {"tau4", "{/Symbol t}_4 [s]"}};
   const auto found = labels.find(axis);
   return found == labels.end() ? gnuplot_plain(axis) : found->second;
+}
+
+bool is_log_spaced(const nlohmann::json& spec, const std::string& axis,
+                   const std::vector<double>& values) {
+  const nlohmann::json* sweep = spec.contains("sweep") ? &spec["sweep"] : nullptr;
+  if (sweep && sweep->contains(axis) && (*sweep)[axis].is_object() &&
+      (*sweep)[axis].contains("logspace"))
+    return true;
+  if (values.empty()) return false;
+  const auto [low, high] = std::minmax_element(values.begin(), values.end());
+  return *low > 0 && *high / *low > 20.0;
 }
 
 }  // namespace bikeofc::cli

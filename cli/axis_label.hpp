@@ -1,11 +1,19 @@
 #pragma once
-// The label of a swept parameter on a figure's axis: its readable name and unit in gnuplot's
-// enhanced text, or the name as written for a parameter without one.
+// How a swept parameter is drawn on a figure's axis: its label (readable name and unit in
+// gnuplot's enhanced text, or the name as written for a parameter without one) and whether
+// the axis is logarithmic.
 
+#include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 namespace bikeofc::cli {
 
 std::string axis_label(const std::string& axis);
+
+/// Whether `axis` reads best on a log scale: the spec sweeps it with "logspace", or its
+/// values are positive and span more than a decade (largest / smallest > 20).
+bool is_log_spaced(const nlohmann::json& spec, const std::string& axis,
+                   const std::vector<double>& values);
 
 }  // namespace bikeofc::cli

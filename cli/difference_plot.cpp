@@ -3,7 +3,6 @@
 #include "difference_plot.hpp"
 
 #include <cmath>
-#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -174,23 +173,21 @@ void plot_differences(storage::ResultStore& store, const storage::ExperimentRow&
                                 ? experiment.name + ": difference to " + reference.axis + " = " +
                                       value_text(reference.value)
                                 : request.title;
-  // Positive values spanning more than a decade read best on a log axis (as in plot_command).
-  double x_low = INFINITY, x_high = -INFINITY;
+  std::vector<double> xs;
   for (const auto& [name, rows] : series) {
-    for (const Row& row : rows) {
-      x_low = std::min(x_low, row.x);
-      x_high = std::max(x_high, row.x);
-    }
+    for (const Row& row : rows) xs.push_back(row.x);
   }
-  const bool log_x = x_low > 0 && x_high / x_low > 20.0;
+  const bool log_x = is_log_spaced(json::parse(experiment.spec_json), x_axis, xs);
   const std::string script_file = request.out + ".gp";
   {
     std::ofstream gp(script_file);
     const std::string data = gnuplot_quote(data_file);
-    gp << "set terminal " << gnuplot_terminal(request.out, 900, 1200) << "\nset output "
-       << gnuplot_quote(request.out) << "\n"
+    gp << "set terminal " << gnuplot_terminal(request.out, 900, 1200, request.figure)
+       << "\nset output " << gnuplot_quote(request.out) << "\n"
        << "set multiplot layout 3,1 title "
-       << gnuplot_lines({title, pairing, conventions_line(experiment)}) << " font ',12'\n"
+       << gnuplot_lines({title, pairing, conventions_line(experiment)},
+                        title_width(900, request.figure, 1.2))
+       << gnuplot_font(request.figure, 1.2) << "\n"
        << "set grid\nset key below horizontal\nset lmargin 12\nset rmargin 4\n"
        << "set offsets graph 0.03, graph 0.03, graph 0.05, graph 0.05\n"
        << "set xlabel " << gnuplot_quote(axis_label(x_axis)) << "\n"
@@ -211,11 +208,11 @@ void plot_differences(storage::ResultStore& store, const storage::ExperimentRow&
     for (const auto& panel : panels) {
       gp << "set title " << gnuplot_quote(panel.title) << "\nset ylabel "
          << gnuplot_quote(panel.ylabel) << "\nplot ";
-      int index = 0;
+      std::size_t index = 0;
       for (const auto& [name, rows] : series) {
         gp << (index ? ", " : "") << data << " index " << index << " using 1:" << panel.column
-           << ":" << panel.column + 1 << ":" << panel.column + 2
-           << " with yerrorlines lw 2 pt 7 title "
+           << ":" << panel.column + 1 << ":" << panel.column + 2 << " with yerrorlines lw 2 "
+           << series_style(index) << " title "
            << gnuplot_quote(name.empty() ? "difference" : gnuplot_plain(name));
         ++index;
       }
@@ -223,9 +220,7 @@ void plot_differences(storage::ResultStore& store, const storage::ExperimentRow&
     }
     gp << "unset multiplot\n";
   }
-  run_gnuplot(script_file);
-  std::filesystem::remove(script_file);
-  std::filesystem::remove(data_file);
+  run_gnuplot(script_file, {data_file}, request.figure);
   std::cout << request.out << "\n";
 }
 

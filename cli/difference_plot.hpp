@@ -7,14 +7,16 @@
 #include <string>
 
 #include "bikeofc/storage/result_store.hpp"
+#include "gnuplot.hpp"
 
 namespace bikeofc::cli {
 
 struct DifferencePlotRequest {
   std::string reference;  // "AXIS=VALUE", as given on the command line
-  std::string out;        // .png or .svg
+  std::string out;        // .png, .pdf or .svg
   std::string title;      // empty: derived from the experiment
   double confidence = 0.95;
+  FigureOptions figure;
 };
 
 /// Draws the figure; a UsageError names a reference that does not fit the experiment.

@@ -3,7 +3,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -24,6 +23,7 @@ struct EigenOptions {
   std::string speeds = "linspace:0:10:101";
   std::string format = "table";
   std::string plot;
+  FigureOptions figure;  // of --plot
 };
 
 // An enum option: its choices spelled as core::to_string spells them (as specs and results
@@ -123,7 +123,7 @@ void write_plot(const EigenOptions& options, const std::vector<double>& speeds,
                 const std::vector<core::Spectrum>& spectra,
                 const std::vector<core::StabilityChange>& changes) {
   const std::string out = options.plot;
-  const std::string terminal = gnuplot_terminal(out, 1000, 750);
+  const std::string terminal = gnuplot_terminal(out, 1000, 750, options.figure);
   const std::string data_file = out + ".dat", script_file = out + ".gp";
   const std::size_t modes = spectra.front().size();
   {
@@ -160,9 +160,7 @@ void write_plot(const EigenOptions& options, const std::vector<double>& speeds,
     }
     script << "\n";
   }
-  run_gnuplot(script_file);
-  std::filesystem::remove(script_file);
-  std::filesystem::remove(data_file);
+  run_gnuplot(script_file, {data_file}, options.figure);
   std::cerr << "plot: " << out << "\n";
 }
 
@@ -268,7 +266,8 @@ void register_eigen_command(CLI::App& app) {
       ->check(CLI::IsMember({"table", "csv", "json"}))
       ->capture_default_str();
   command->add_option("--plot", options->plot,
-                      "Also draw the eigenvalues against speed into this .png or .svg file");
+                      "Also draw the eigenvalues against speed into this .png, .pdf or .svg file");
+  add_figure_options(*command, options->figure);
   command->callback([options] { run(*options); });
 }
 

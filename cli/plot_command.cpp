@@ -1,4 +1,5 @@
-// `bikeofc plot ID [--db FILE] [--out FILE.png|.svg]`: the paper-style figure of one
+// `bikeofc plot ID [--db FILE] [--out FILE.png|.pdf|.svg] [--size WxH] [--font-size N]
+// [--keep-script]`: the paper-style figure of one
 // experiment ([M] Figs 6 to 9). Panel A: % of trials with skid against the swept parameter,
 // with its Wilson 95% interval. Panel B: over the trials without skid, the mean RMS
 // combined-CoG lean angle and the mean maximum curvature with their standard deviations,
@@ -7,7 +8,6 @@
 // (difference_plot.hpp).
 
 #include <cmath>
-#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -20,6 +20,7 @@
 #include "difference_plot.hpp"
 #include "gnuplot.hpp"
 #include "stability_plot.hpp"
+#include "table_format.hpp"
 
 namespace bikeofc::cli {
 namespace {
@@ -31,25 +32,8 @@ struct PlotOptions {
   std::string title;
   std::string reference;  // AXIS=VALUE: draw the differences to it (difference_plot.hpp)
   double confidence = 0.95;
+  FigureOptions figure;
 };
-
-bool is_log_spaced(const nlohmann::json& spec, const std::string& axis,
-                   const std::vector<storage::PointSummary>& points) {
-  const nlohmann::json* sweep = spec.contains("sweep") ? &spec["sweep"] : nullptr;
-  if (sweep && sweep->contains(axis) && (*sweep)[axis].is_object() &&
-      (*sweep)[axis].contains("logspace"))
-    return true;
-  // A list of values spanning more than a decade of positive numbers reads best on a log axis.
-  double low = INFINITY, high = 0;
-  for (const auto& p : points) {
-    if (!p.values.contains(axis) || !p.values[axis].is_number()) return false;
-    const double v = p.values[axis].get<double>();
-    if (v <= 0) return false;
-    low = std::min(low, v);
-    high = std::max(high, v);
-  }
-  return high / low > 20.0;
-}
 
 void run(const PlotOptions& options) {
   storage::ResultStore store(options.db, storage::OpenMode::read_only);
@@ -67,7 +51,7 @@ void run(const PlotOptions& options) {
         store, *experiment,
         {options.reference,
          options.out.empty() ? "experiment-" + std::to_string(options.id) + ".png" : options.out,
-         options.title, options.confidence});
+         options.title, options.confidence, options.figure});
     return;
   }
   if (std::holds_alternative<spec::StabilityComputation>(experiment->computation)) {
@@ -75,7 +59,8 @@ void run(const PlotOptions& options) {
         options.out.empty() ? "experiment-" + std::to_string(options.id) + ".png" : options.out;
     plot_stability_map(
         *experiment, store.point_stabilities(options.id), out,
-        options.title.empty() ? experiment->name + " (linear stability)" : options.title);
+        options.title.empty() ? experiment->name + " (linear stability)" : options.title,
+        options.figure);
     std::cout << out << "\n";
     return;
   }
@@ -95,14 +80,19 @@ void run(const PlotOptions& options) {
     std::string key;
     for (std::size_t i = 1; i < axes.size(); ++i) {
       key += (key.empty() ? "" : ", ") + axes[i] + " = " +
-             p.values.value(axes[i], nlohmann::json()).dump();
+             format_value(p.values.value(axes[i], nlohmann::json()));
     }
     series[key].push_back(&p);
   }
 
   const std::string out =
       options.out.empty() ? "experiment-" + std::to_string(options.id) + ".png" : options.out;
-  const std::string terminal = gnuplot_terminal(out, 900, 900);
+  // Panel A's legend lists the series, three to a row; the figure grows with its rows so
+  // that a long legend never squeezes the panels. Panel B's legend names the measures and
+  // their y axes once, in the series' colours of panel A.
+  const std::size_t legend_rows = series.size() <= 1 ? 0 : (series.size() + 2) / 3;
+  const int height = 900 + static_cast<int>(legend_rows > 2 ? 24 * (legend_rows - 2) : 0);
+  const std::string terminal = gnuplot_terminal(out, 900, height, options.figure);
   const std::string data_file = out + ".dat";
   {
     std::ofstream data(data_file);
@@ -120,7 +110,12 @@ void run(const PlotOptions& options) {
       data << "\n\n";  // gnuplot data blocks, selected with `index`
     }
   }
-  const bool log_x = is_log_spaced(spec, x_axis, points);
+  std::vector<double> xs;
+  for (const auto& p : points) {
+    if (p.values.contains(x_axis) && p.values[x_axis].is_number())
+      xs.push_back(p.values[x_axis].get<double>());
+  }
+  const bool log_x = is_log_spaced(spec, x_axis, xs);
   const std::string model = spec.value("model", std::string("sdp"));
   const std::string title = options.title.empty()
                                 ? experiment->name + " (" + model + ", " +
@@ -131,43 +126,46 @@ void run(const PlotOptions& options) {
     std::ofstream gp(script_file);
     const std::string data = gnuplot_quote(data_file);
     gp << "set terminal " << terminal << "\nset output " << gnuplot_quote(out) << "\n"
-       << "set multiplot layout 2,1 title " << gnuplot_lines({title, conventions_line(*experiment)})
-       << " font ',12'\n"
-       << "set grid\nset key below horizontal\nset lmargin 10\nset rmargin 10\n"
+       << "set multiplot layout 2,1 title "
+       << gnuplot_lines({title, conventions_line(*experiment)},
+                        title_width(900, options.figure, 1.2))
+       << gnuplot_font(options.figure, 1.2) << "\n"
+       << "set grid\nset key below horizontal maxcols 3\nset lmargin 10\nset rmargin 10\n"
        << "set offsets graph 0.03, graph 0.03, 0, 0\n"
        << (log_x ? "set logscale x\nset format x '%g'\n" : "") << "set xlabel "
        << gnuplot_quote(axis_label(x_axis)) << "\n"
        << "set title 'A: trials with skid (95% Wilson interval)'\n"
        << "set ylabel 'trials with skid [%]'\nset yrange [-2:102]\n";
     gp << "plot ";
-    int index = 0;
+    std::size_t index = 0;
     for (const auto& [name, members] : series) {
       const std::string label = name.empty() ? "% skid" : gnuplot_plain(name);
       gp << (index ? ", " : "") << data << " index " << index
-         << " using 1:2:3:4 with yerrorlines lw 2 pt 7 title " << gnuplot_quote(label);
+         << " using 1:2:3:4 with yerrorlines lw 2 " << series_style(index) << " title "
+         << gnuplot_quote(label);
       ++index;
     }
     gp << "\nset title 'B: trials without skid (mean ± sd)'\nset autoscale y\nset yrange [0:*]\n"
-       << "set ylabel 'RMS combined-CoG lean angle [rad]'\nset y2label 'max curvature [1/m]'\n"
-       << "set y2range [0:*]\nset ytics nomirror\nset y2tics\n";
+       << "set ylabel 'RMS combined-CoG lean angle [rad] (solid)'\n"
+       << "set y2label 'max curvature [1/m] (dashed)'\n"
+       << "set y2range [0:*]\nset ytics nomirror\nset y2tics\nset key maxcols 2\n";
     gp << "plot ";
-    index = 0;
-    for (const auto& [name, members] : series) {
-      const std::string suffix = name.empty() ? "" : " (" + gnuplot_plain(name) + ")";
+    for (index = 0; index < series.size(); ++index) {
       gp << (index ? ", " : "") << data << " index " << index
-         << " using 1:5:6 with yerrorlines lw 2 pt 7 title "
-         << gnuplot_quote("RMS CoG lean" + suffix) << ", " << data << " index " << index
-         << " using 1:7:8 axes x1y2 with yerrorlines lw 2 pt 5 title "
-         << gnuplot_quote("max curvature" + suffix);
-      ++index;
+         << " using 1:5:6 with yerrorlines lw 2 " << series_style(index) << " notitle, " << data
+         << " index " << index << " using 1:7:8 axes x1y2 with yerrorlines lw 2 dt 2 "
+         << series_style(index) << " notitle";
     }
-    gp << ", 0.2637 with lines dt 2 lw 1.5 lc 'dark-red' title 'comfortable lean 0.2637 rad', "
-       << "0.3969 axes x1y2 with lines dt 3 lw 1.5 lc 'black' title 'skid curvature 0.3969 1/m'\n"
+    // The legend says which measure a line is and which y axis it is read on.
+    gp << ", NaN with lines lw 2 lc 'black' title 'RMS CoG lean, left axis (solid)', "
+       << "NaN with lines lw 2 dt 2 lc 'black' title 'max curvature, right axis (dashed)', "
+       << "0.2637 with lines dt 3 lw 1.5 lc 'dark-red' title 'comfortable lean 0.2637 rad (left "
+          "axis)', "
+       << "0.3969 axes x1y2 with lines dt 4 lw 1.5 lc 'dark-grey' title 'skid curvature 0.3969 "
+          "1/m (right axis)'\n"
        << "unset multiplot\n";
   }
-  run_gnuplot(script_file);
-  std::filesystem::remove(script_file);
-  std::filesystem::remove(data_file);
+  run_gnuplot(script_file, {data_file}, options.figure);
   std::cout << out << "\n";
 }
 
@@ -175,12 +173,12 @@ void run(const PlotOptions& options) {
 
 void register_plot_command(CLI::App& app) {
   auto* command =
-      app.add_subcommand("plot", "Draw the paper-style figure of an experiment (PNG or SVG)");
+      app.add_subcommand("plot", "Draw the paper-style figure of an experiment (PNG, PDF or SVG)");
   auto options = std::make_shared<PlotOptions>();
   command->add_option("ID", options->id, "Experiment id")->required();
   command->add_option("--db", options->db, "Result database")->capture_default_str();
   command->add_option("--out", options->out,
-                      "Output image (.png or .svg); default experiment-ID.png");
+                      "Output figure (.png, .pdf or .svg); default experiment-ID.png");
   command->add_option("--title", options->title, "Figure title");
   command->add_option(
       "--reference", options->reference,
@@ -193,6 +191,7 @@ void register_plot_command(CLI::App& app) {
                    "Confidence level of the --reference intervals")
       ->check(CLI::Range(0.5, 0.9999))
       ->capture_default_str();
+  add_figure_options(*command, options->figure);
   command->callback([options] { run(*options); });
 }
 

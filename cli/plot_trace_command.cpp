@@ -1,4 +1,5 @@
-// `bikeofc plot-trace FILE.csv --out FILE.png`: the time series of one trial, four panels.
+// `bikeofc plot-trace FILE.csv --out FILE.png|.pdf|.svg [--size WxH] [--font-size N]
+// [--keep-script]`: the time series of one trial, four panels.
 
 #include <filesystem>
 #include <fstream>
@@ -15,6 +16,7 @@ struct PlotTraceOptions {
   std::string out;
   std::string title;
   double max_curvature = 0.3969;
+  FigureOptions figure;
 };
 
 void run(const PlotTraceOptions& options) {
@@ -25,7 +27,7 @@ void run(const PlotTraceOptions& options) {
       options.out.empty()
           ? std::filesystem::path(options.trace_file).replace_extension(".png").string()
           : options.out;
-  const std::string terminal = gnuplot_terminal(out, 1000, 1100);
+  const std::string terminal = gnuplot_terminal(out, 1000, 1100, options.figure);
   const std::string script_file = out + ".gp";
   const std::string data = gnuplot_quote(options.trace_file);
   const std::string title =
@@ -38,7 +40,8 @@ void run(const PlotTraceOptions& options) {
            << "set key outside right top\n"
            << "set grid\n"
            << "set lmargin 12\nset rmargin 28\n"
-           << "set multiplot layout 4,1 title " << gnuplot_quote(title) << " font ',12'\n"
+           << "set multiplot layout 4,1 title " << gnuplot_quote(title)
+           << gnuplot_font(options.figure, 1.2) << "\n"
            << "set ylabel 'lean angle [rad]'\n"
            << "plot " << data
            << " using 't':'phi1' with lines lw 1.5 title 'lower body {/Symbol f}_1', "
@@ -61,8 +64,7 @@ void run(const PlotTraceOptions& options) {
            << -options.max_curvature << " with lines dt 3 lc 'red' notitle\n"
            << "unset multiplot\n";
   }
-  run_gnuplot(script_file);
-  std::filesystem::remove(script_file);
+  run_gnuplot(script_file, {}, options.figure);  // the data is the user's trace file
   std::cout << out << "\n";
 }
 
@@ -75,10 +77,11 @@ void register_plot_trace_command(CLI::App& app) {
   command->add_option("TRACE", options->trace_file, "CSV file from `bikeofc trial --trace`")
       ->required();
   command->add_option("--out", options->out,
-                      "Output image (.png or .svg); default: TRACE with .png");
+                      "Output figure (.png, .pdf or .svg); default: TRACE with .png");
   command->add_option("--title", options->title, "Figure title");
   command->add_option("--max-curvature", options->max_curvature, "Skid threshold to draw [1/m]")
       ->capture_default_str();
+  add_figure_options(*command, options->figure);
   command->callback([options] { run(*options); });
 }
 

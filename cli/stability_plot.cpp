@@ -3,9 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <set>
 
 #include "axis_label.hpp"
@@ -17,8 +18,8 @@
 namespace bikeofc::cli {
 namespace {
 
-// The growth rate [1/s] of a point's loop (see the header), NaN if not analysed.
-double growth_rate(const storage::PointStabilityRow& row) {
+// The spectral abscissa [1/s] of a point's loop (see the header), NaN if not analysed.
+double spectral_abscissa(const storage::PointStabilityRow& row) {
   if (!row.stability) return NAN;
   const core::PointStability& a = *row.stability;
   if (a.continuous) return a.continuous->spectral_abscissa;
@@ -36,11 +37,31 @@ double value_of(const core::PdRider& rider, const std::string& name) {
   return found == values.end() ? NAN : found->second;
 }
 
+// The parameters an experiment holds fixed, as "name value" pairs for the subtitle: the
+// model, the spec's "parameters" and its time step (the swept axes are on the figure).
+std::string fixed_parameters(const storage::ExperimentRow& experiment) {
+  const nlohmann::json spec = nlohmann::json::parse(experiment.spec_json);
+  std::string text = "fixed: model " + spec.value("model", std::string("sdp"));
+  const nlohmann::json parameters = spec.value("parameters", nlohmann::json::object());
+  for (const auto& [name, value] : parameters.items()) {
+    if (std::find(experiment.axes.begin(), experiment.axes.end(), name) != experiment.axes.end())
+      continue;
+    text += ", " + name + " " + (value.is_string() ? value.get<std::string>() : value.dump());
+  }
+  if (spec.contains("dt")) text += ", dt " + spec["dt"].dump() + " s";
+  return text;
+}
+
+struct RiderMark {
+  double x, y;
+  std::string name;
+};
+
 }  // namespace
 
 void plot_stability_map(const storage::ExperimentRow& experiment,
                         const std::vector<storage::PointStabilityRow>& rows, const std::string& out,
-                        const std::string& title) {
+                        const std::string& title, const FigureOptions& figure) {
   const std::vector<std::string>& axes = experiment.axes;
   if (axes.empty())
     throw UsageError("experiment " + std::to_string(experiment.id) +
@@ -63,13 +84,15 @@ void plot_stability_map(const storage::ExperimentRow& experiment,
     panels[key].push_back(&row);
   }
   // The colour scale spans the stable side's rates, so that the stable region shows with its
-  // depth (its rates are often a tenth of the unstable ones); larger growth rates saturate.
-  double most_stable = 0.0, largest = 0.0;
+  // depth (its rates are often a tenth of the unstable ones); larger rates saturate, and the
+  // subtitle says so with the data's own range.
+  double most_stable = 0.0, largest = 0.0, highest = -INFINITY;
   for (const auto& row : rows) {
-    const double rate = growth_rate(row);
+    const double rate = spectral_abscissa(row);
     if (!std::isfinite(rate)) continue;
     most_stable = std::min(most_stable, rate);
     largest = std::max(largest, std::abs(rate));
+    highest = std::max(highest, rate);
   }
   const double colour_limit =
       most_stable < 0 ? std::max(-most_stable, 0.05) : (largest > 0 ? largest : 1.0);
@@ -87,49 +110,60 @@ void plot_stability_map(const storage::ExperimentRow& experiment,
         previous_x = x;
         data << gnuplot_number(x) << ' ';
         if (map) data << gnuplot_number(row->values[axes[1]].get<double>()) << ' ';
-        data << gnuplot_number(growth_rate(*row)) << "\n";
+        data << gnuplot_number(spectral_abscissa(*row)) << "\n";
       }
       data << "\n\n";
     }
   }
-  // [W]'s riders, where both plotted axes are rider parameters.
-  bool riders = false;
+  // [W]'s riders, where both plotted axes are rider parameters: a marker shape each, named
+  // in the legend (their published gains lie close together: text labels would overlap).
+  std::vector<RiderMark> riders;
   if (map) {
-    std::ofstream data(riders_file);
     for (core::RiderSubject subject : core::rider_subjects) {
       const core::PdRider rider = core::wang_yi_liu_subject(subject);
       const double x = value_of(rider, axes[0]), y = value_of(rider, axes[1]);
-      if (!std::isfinite(x) || !std::isfinite(y)) continue;
-      data << gnuplot_number(x) << ' ' << gnuplot_number(y) << ' ' << core::to_string(subject)
-           << "\n";
-      riders = true;
+      if (std::isfinite(x) && std::isfinite(y)) riders.push_back({x, y, core::to_string(subject)});
     }
+    std::ofstream data(riders_file);
+    for (const RiderMark& rider : riders)
+      data << gnuplot_number(rider.x) << ' ' << gnuplot_number(rider.y) << ' ' << rider.name
+           << "\n";
   }
   const int columns = static_cast<int>(std::min<std::size_t>(panels.size(), 3));
   const int panel_rows = static_cast<int>((panels.size() + columns - 1) / columns);
-  const std::string terminal = gnuplot_terminal(out, 560 * columns + 80, 520 * panel_rows + 60);
+  const int width = 560 * columns + 80;
+  const std::string terminal = gnuplot_terminal(out, width, 520 * panel_rows + 110, figure);
+  char range[160];
+  std::snprintf(range, sizeof range,
+                "colour: spectral abscissa [1/s] from %.3g (blue) to %.3g (red), 0 white; "
+                "the data's largest is %.3g",
+                -colour_limit, colour_limit, highest);
+  std::vector<std::string> subtitles{title, fixed_parameters(experiment),
+                                     conventions_line(experiment)};
+  if (map)
+    subtitles.push_back(std::string(range) + (highest > colour_limit ? ", beyond saturates" : ""));
   const std::string script_file = out + ".gp";
   {
     std::ofstream gp(script_file);
     gp << "set terminal " << terminal << "\nset output " << gnuplot_quote(out) << "\n"
        << "set multiplot layout " << panel_rows << "," << columns << " title "
-       << gnuplot_lines({title, conventions_line(experiment)}) << " font ',12'\n"
+       << gnuplot_lines(subtitles, title_width(width, figure, 1.2)) << gnuplot_font(figure, 1.2)
+       << "\n"
        << "set xlabel " << gnuplot_quote(axis_label(axes[0])) << "\n";
     if (map) {
       gp << "set ylabel " << gnuplot_quote(axis_label(axes[1])) << "\n"
          << "set palette defined (-1 '#2166ac', -0.02 '#d1e5f0', 0 'white', 0.02 '#fddbc7', 1 "
             "'#b2182b')\n"
          << "set cbrange [" << -colour_limit << ":" << colour_limit << "]\n"
-         << "set key off\nset tics out\nset autoscale fix\n";
+         << "set cblabel 'spectral abscissa [1/s] (< 0: stable)'\n"
+         << "set key below horizontal\nset tics out\nset autoscale fix\n"
+         << "set rmargin 16\n";  // room for the colour box's label
     } else {
-      gp << "set ylabel 'growth rate [1/s] (< 0: stable)'\nset grid\nset key below\n";
+      gp << "set ylabel 'spectral abscissa [1/s] (< 0: stable)'\nset grid\nset key below\n";
     }
     int index = 0;
     for (const auto& [name, members] : panels) {
-      const std::string legend = map ? "colour: growth rate [1/s], < 0 (blue) is stable" : "";
-      gp << "set title "
-         << gnuplot_quote(name.empty() ? legend : gnuplot_plain(name) + (map ? "; " + legend : ""))
-         << " font ',10'\n";
+      gp << "set title " << gnuplot_quote(gnuplot_plain(name)) << gnuplot_font(figure, 1.0) << "\n";
       const std::string data = gnuplot_quote(data_file) + " index " + std::to_string(index);
       if (map) {
         // A full grid draws as an image; anything else as coloured squares.
@@ -140,26 +174,29 @@ void plot_stability_map(const storage::ExperimentRow& experiment,
         }
         const bool grid = xs.size() * ys.size() == members.size() && xs.size() > 1 && ys.size() > 1;
         gp << "plot " << data
-           << (grid ? " using 1:2:3 with image" : " using 1:2:3 with points pt 5 ps 1.5 palette");
-        if (riders) {
-          gp << ", " << gnuplot_quote(riders_file)
-             << " using 1:2 with points pt 7 ps 1.4 lc 'black', " << gnuplot_quote(riders_file)
-             << " using 1:2:3 with labels offset 1.2,0.8 font ',11'";
+           << (grid ? " using 1:2:3 with image notitle"
+                    : " using 1:2:3 with points pt 5 ps 1.5 palette notitle");
+        // Filled and open shapes that stay visible on both ends of the palette.
+        static constexpr int rider_markers[] = {7, 5, 9, 11, 13, 6, 4, 8, 10, 12};
+        for (std::size_t k = 0; k < riders.size(); ++k) {
+          gp << ", " << gnuplot_quote(riders_file) << " every ::" << k << "::" << k
+             << " using 1:2 with points pt " << rider_markers[k % std::size(rider_markers)]
+             << " ps 1.6 lc 'black' title " << gnuplot_quote("rider " + riders[k].name);
         }
         gp << "\n";
       } else {
         gp << "plot " << data
-           << " using 1:2 with linespoints lw 2 pt 7 title 'growth rate', 0 with lines dt 2 lc "
+           << " using 1:2 with linespoints lw 2 pt 7 title 'spectral abscissa', 0 with lines dt 2 "
+              "lc "
            << "'black' title 'stability boundary'\n";
       }
       ++index;
     }
     gp << "unset multiplot\n";
   }
-  run_gnuplot(script_file);
-  std::filesystem::remove(script_file);
-  std::filesystem::remove(data_file);
-  std::filesystem::remove(riders_file);
+  std::vector<std::string> data_files{data_file};
+  if (!riders.empty()) data_files.push_back(riders_file);
+  run_gnuplot(script_file, data_files, figure);
 }
 
 }  // namespace bikeofc::cli

@@ -1,13 +1,15 @@
 # The command line's own commands: run as the user runs them, the real binary in a child
 # process (the read-only ones on a database the tests make with the store), and the few
-# pieces of the command line with logic of their own (the ETA's rate, name wrapping).
+# pieces of the command line with logic of their own (the ETA's rate, name wrapping, series
+# styles).
+find_package(CLI11 REQUIRED)
 add_executable(cli_tests command_line_test.cpp conventions_test.cpp eigen_command_test.cpp
                          point_options_test.cpp stored_results_test.cpp progress_rate_test.cpp
-                         man_page_and_completion_test.cpp
+                         man_page_and_completion_test.cpp figure_test.cpp
                          ${PROJECT_SOURCE_DIR}/cli/progress_rate.cpp
-                         ${PROJECT_SOURCE_DIR}/cli/table_format.cpp)
+                         ${PROJECT_SOURCE_DIR}/cli/table_format.cpp ${PROJECT_SOURCE_DIR}/cli/gnuplot.cpp)
 target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/cli)
-target_link_libraries(cli_tests PRIVATE bikeofc_storage nlohmann_json::nlohmann_json GTest::gtest_main)
+target_link_libraries(cli_tests PRIVATE bikeofc_storage CLI11::CLI11 nlohmann_json::nlohmann_json GTest::gtest_main)
 add_dependencies(cli_tests bikeofc bikeofc_man_and_completion)
 target_compile_definitions(cli_tests PRIVATE BIKEOFC_TEST_CLI="$<TARGET_FILE:bikeofc>"
                                              BIKEOFC_TEST_DATA_DIR="${BIKEOFC_TEST_DATA_DIR}"

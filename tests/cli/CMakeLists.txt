@@ -22,3 +22,8 @@ add_test(NAME CliInstallPutsTheManPageAndCompletionsInShare
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_install.cmake)
 set_tests_properties(CliInstallPutsTheManPageAndCompletionsInShare PROPERTIES LABELS cli TIMEOUT 120)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli TIMEOUT 60)
+# docs/DATABASE.md's Python example on a database made by `bikeofc run` (DDS: the runner).
+add_test(NAME DatabasePythonExampleReadsARun
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/database_example_test.sh $<TARGET_FILE:bikeofc>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(DatabasePythonExampleReadsARun PROPERTIES LABELS "cli;runner" TIMEOUT 300)

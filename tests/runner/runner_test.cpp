@@ -278,9 +278,11 @@ TEST(Runner, StatusShowsProgressAndCancelStopsTheExperiment) {
   const std::string domain = std::to_string(harness.domain());
   harness.start_coordinator(database, "coordinator.log");
   harness.start_worker(1, "worker.log", {"BIKEOFC_TESTING_TRIAL_SLEEP_US=5000"});
-  const CommandResult submit = harness.run_cli({"submit", spec, "--domain", domain});
+  const CommandResult submit =
+      harness.run_cli({"submit", spec, "--domain", domain, "--format", "json"});
   ASSERT_EQ(submit.exit_code, 0) << submit.output;
-  const std::int64_t id = first_id(submit.output);
+  const std::int64_t id =
+      nlohmann::json::parse(submit.output).at("experiments").at(0).get<std::int64_t>();
   ASSERT_TRUE(wait_until([&] { return stored_trials(database, id) > 0; }, seconds(20)));
 
   const CommandResult status =
@@ -291,12 +293,19 @@ TEST(Runner, StatusShowsProgressAndCancelStopsTheExperiment) {
   EXPECT_EQ(line.at("status"), "running");
   EXPECT_EQ(line.at("results_total"), 1000);
   EXPECT_GT(line.at("results_done").get<std::int64_t>(), 0);
+  EXPECT_EQ(line.at("workers"), 1);
+  ASSERT_TRUE(line.contains("eta_seconds")) << status.output;  // null until a rate is measured
   const CommandResult offline = harness.run_cli({"status", "--db", database});
   EXPECT_EQ(offline.exit_code, 0) << offline.output;
   EXPECT_NE(offline.output.find("cancel-me"), std::string::npos) << offline.output;
 
-  const CommandResult cancel = harness.run_cli({"cancel", std::to_string(id), "--domain", domain});
+  const CommandResult cancel =
+      harness.run_cli({"cancel", std::to_string(id), "--domain", domain, "--format", "json"});
   ASSERT_EQ(cancel.exit_code, 0) << cancel.output;
+  const auto cancelled = nlohmann::json::parse(cancel.output);
+  EXPECT_EQ(cancelled.at("id"), id);
+  EXPECT_EQ(cancelled.at("status"), "cancelled");
+  EXPECT_EQ(cancelled.at("results"), "trials");
   EXPECT_TRUE(has_status(database, id, "cancelled"));
   const std::int64_t at_cancel = stored_trials(database, id);
   std::this_thread::sleep_for(milliseconds(500));
@@ -325,6 +334,14 @@ TEST(Runner, FailingJobIsRetriedThenRecordedAsFailed) {
   EXPECT_NE(log.find("attempt 2 of 3"), std::string::npos) << log;
   EXPECT_NE(log.find("failed for good after 3 attempts"), std::string::npos) << log;
   EXPECT_NE(log.find("testing failure"), std::string::npos) << log;
+  // The command line says why, from the failed_jobs table.
+  for (const char* command : {"results", "status"}) {
+    const CommandResult why = harness.run_cli({command, std::to_string(id), "--db", database});
+    EXPECT_EQ(why.exit_code, 0) << why.output;
+    EXPECT_NE(why.output.find("20 trials at 1 point (point 1): "), std::string::npos)
+        << command << ": " << why.output;
+    EXPECT_NE(why.output.find("testing failure"), std::string::npos) << why.output;
+  }
 }
 
 }  // namespace

@@ -15,7 +15,9 @@ TEST(PointOptions, HelpShowsEachChoiceByName) {
   EXPECT_NE(help.text.find("--delay-compensation TEXT:{naive,predictive,predictive_printed}"),
             std::string::npos)
       << help.text;
-  EXPECT_NE(help.text.find("--subject TEXT:{A,B,C,D,E,custom}"), std::string::npos) << help.text;
+  EXPECT_NE(help.text.find("--subject TEXT:{A,B,C,D,E,mean,mean-sd,mean+sd,custom}"),
+            std::string::npos)
+      << help.text;
   EXPECT_EQ(help.text.find("->"), std::string::npos)
       << "a choice is shown with a number: " << help.text;
 }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <map>
 
+#include "bikeofc/core/parameter_registry.hpp"
 #include "gnuplot.hpp"
 
 namespace bikeofc::cli {
@@ -30,7 +31,11 @@ std::string axis_label(const std::string& axis) {
       {"tau3", "{/Symbol t}_3 [s]"},
       {"tau4", "{/Symbol t}_4 [s]"}};
   const auto found = labels.find(axis);
-  return found == labels.end() ? gnuplot_plain(axis) : found->second;
+  if (found != labels.end()) return found->second;
+  // Any other parameter: its name as written, with the registry's unit.
+  const core::Parameter* parameter = core::find_parameter(axis);
+  const std::string unit = parameter ? std::string(parameter->unit) : std::string();
+  return gnuplot_plain(axis) + (unit.empty() ? "" : " [" + gnuplot_plain(unit) + "]");
 }
 
 bool is_log_spaced(const nlohmann::json& spec, const std::string& axis,

@@ -1,6 +1,7 @@
 #pragma once
 // How a swept parameter is drawn on a figure's axis: its label (readable name and unit in
-// gnuplot's enhanced text, or the name as written for a parameter without one) and whether
+// gnuplot's enhanced text; a parameter without its own label shows its name as written and
+// the registry's unit) and whether
 // the axis is logarithmic.
 
 #include <nlohmann/json.hpp>

@@ -7,7 +7,8 @@ add_executable(cli_tests command_line_test.cpp conventions_test.cpp eigen_comman
                          point_options_test.cpp stored_results_test.cpp progress_rate_test.cpp
                          man_page_and_completion_test.cpp figure_test.cpp
                          ${PROJECT_SOURCE_DIR}/cli/progress_rate.cpp
-                         ${PROJECT_SOURCE_DIR}/cli/table_format.cpp ${PROJECT_SOURCE_DIR}/cli/gnuplot.cpp)
+                         ${PROJECT_SOURCE_DIR}/cli/table_format.cpp ${PROJECT_SOURCE_DIR}/cli/gnuplot.cpp
+                         ${PROJECT_SOURCE_DIR}/cli/axis_label.cpp)
 target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/cli)
 target_link_libraries(cli_tests PRIVATE bikeofc_storage CLI11::CLI11 nlohmann_json::nlohmann_json GTest::gtest_main)
 add_dependencies(cli_tests bikeofc bikeofc_man_and_completion)

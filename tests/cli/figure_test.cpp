@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 
+#include "axis_label.hpp"
 #include "cli_process.hpp"
 #include "gnuplot.hpp"
 #include "stored_experiment.hpp"
@@ -101,6 +102,16 @@ TEST(Figure, AStabilityMapStatesItsColourRangeAndFixedParameters) {
             std::string::npos);
   EXPECT_NE(svg.find("the data's largest is 2.9"), std::string::npos);
   EXPECT_NE(svg.find("beyond saturates"), std::string::npos);
+}
+
+// A parameter without a label of its own is drawn with its registry unit; one with a label
+// keeps it, and a parameter without a unit gets no brackets.
+TEST(AxisLabel, AParameterWithoutItsOwnLabelShowsItsRegistryUnit) {
+  EXPECT_EQ(bikeofc::cli::axis_label("bikebot_trail"), "bikebot\\_trail [m]");
+  EXPECT_EQ(bikeofc::cli::axis_label("bikebot_upper_inertia"),
+            "bikebot\\_upper\\_inertia [kg m\\^2]");
+  EXPECT_EQ(bikeofc::cli::axis_label("kb2"), "k_{b2} [m^2/s]");
+  EXPECT_EQ(bikeofc::cli::axis_label("no_such_axis"), "no\\_such\\_axis");
 }
 
 }  // namespace

@@ -75,10 +75,20 @@ void run(const PlotOptions& options) {
   const std::string& x_axis = axes.front();
 
   // One series per combination of the other axes' values (a single series for one axis).
+  // Zipped axes move together, so they make one series along the first, and the x label
+  // names the others.
+  const bool zipped = spec.value("combine", std::string("grid")) == "zip";
+  std::string x_label = axis_label(x_axis);
+  if (zipped && axes.size() > 1) {
+    x_label += " (with";
+    for (std::size_t i = 1; i < axes.size(); ++i)
+      x_label += (i > 1 ? ", " : " ") + gnuplot_plain(axes[i]);
+    x_label += ", zipped)";
+  }
   std::map<std::string, std::vector<const storage::PointSummary*>> series;
   for (const auto& p : points) {
     std::string key;
-    for (std::size_t i = 1; i < axes.size(); ++i) {
+    for (std::size_t i = 1; i < axes.size() && !zipped; ++i) {
       key += (key.empty() ? "" : ", ") + axes[i] + " = " +
              format_value(p.values.value(axes[i], nlohmann::json()));
     }
@@ -133,7 +143,7 @@ void run(const PlotOptions& options) {
        << "set grid\nset key below horizontal maxcols 3\nset lmargin 10\nset rmargin 10\n"
        << "set offsets graph 0.03, graph 0.03, 0, 0\n"
        << (log_x ? "set logscale x\nset format x '%g'\n" : "") << "set xlabel "
-       << gnuplot_quote(axis_label(x_axis)) << "\n"
+       << gnuplot_quote(x_label) << "\n"
        << "set title 'A: trials with skid (95% Wilson interval)'\n"
        << "set ylabel 'trials with skid [%]'\nset yrange [-2:102]\n";
     gp << "plot ";

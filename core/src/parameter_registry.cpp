@@ -40,6 +40,14 @@ std::vector<std::string_view> subject_choices() {
   .set_choice = [](PointSpec& p,                                                              \
                    std::string_view s) { p.member = checked_choice<decltype(p.member)>(s); }, \
   .get_choice = [](const PointSpec& p) -> std::string_view { return to_string(p.member); }
+// A BDP geometry number: the same help prefix and accessors for every one.
+#define BIKEOFC_BDP(parameter_name, parameter_unit, parameter_range, text, member)            \
+  {                                                                                           \
+    .name = parameter_name, .type = ParameterType::number, .unit = parameter_unit,            \
+    .range = parameter_range,                                                                 \
+    .help = "BDP: " text " Default: tests/reference/bdp_parameters.json.", .sweepable = true, \
+    BIKEOFC_NUMBER(model.bdp.member)                                                          \
+  }
 
 std::vector<Parameter> make_parameters() {
   return {
@@ -594,12 +602,79 @@ std::vector<Parameter> make_parameters() {
        .help = "Bikebot: roll inertia J_h [kg m^2] of the upper body about its CoG.",
        .sweepable = true,
        BIKEOFC_NUMBER(model.bikebot.upper_inertia)},
+      // The BDP's bicycle ([MP]'s 25 design parameters but g; defaults
+      // tests/reference/bdp_parameters.json)
+      // and upper body (MODEL.md section 2).
+      BIKEOFC_BDP("bdp_wheelbase", "m", open_closed(0, 10), "wheelbase w [m], [MP] Table 1.",
+                  bicycle.w),
+      BIKEOFC_BDP("bdp_trail", "m", closed(-1, 1), "trail c [m].", bicycle.c),
+      BIKEOFC_BDP("bdp_steer_tilt", "rad", closed(-1.5, 1.5),
+                  "steer axis tilt lambda from the vertical [rad].", bicycle.lambda),
+      BIKEOFC_BDP("bdp_rear_wheel_radius", "m", open_closed(0, 10), "rear wheel radius r_R [m].",
+                  bicycle.rR),
+      BIKEOFC_BDP("bdp_rear_wheel_mass", "kg", open_closed(0, 1000), "rear wheel mass m_R [kg].",
+                  bicycle.mR),
+      BIKEOFC_BDP("bdp_rear_wheel_ixx", "kg m^2", closed(0, 1000),
+                  "rear wheel inertia I_Rxx [kg m^2] about a diameter.", bicycle.IRxx),
+      BIKEOFC_BDP("bdp_rear_wheel_iyy", "kg m^2", closed(0, 1000),
+                  "rear wheel spin inertia I_Ryy [kg m^2].", bicycle.IRyy),
+      BIKEOFC_BDP(
+          "bdp_rear_frame_x", "m", closed(-10, 10),
+          "rear frame (with the rider's lower body) CoG x_B [m], forward of the rear contact.",
+          bicycle.xB),
+      BIKEOFC_BDP("bdp_rear_frame_z", "m", closed(-10, 10),
+                  "rear frame CoG z_B [m] (z points down: negative above the ground).", bicycle.zB),
+      BIKEOFC_BDP("bdp_rear_frame_mass", "kg", open_closed(0, 1000),
+                  "rear frame mass m_B [kg] (bicycle frame and the rider's lower body).",
+                  bicycle.mB),
+      BIKEOFC_BDP("bdp_rear_frame_ixx", "kg m^2", closed(0, 1000),
+                  "rear frame inertia I_Bxx [kg m^2] about its CoG.", bicycle.IBxx),
+      BIKEOFC_BDP("bdp_rear_frame_iyy", "kg m^2", closed(0, 1000),
+                  "rear frame inertia I_Byy [kg m^2].", bicycle.IByy),
+      BIKEOFC_BDP("bdp_rear_frame_izz", "kg m^2", closed(0, 1000),
+                  "rear frame inertia I_Bzz [kg m^2].", bicycle.IBzz),
+      BIKEOFC_BDP("bdp_rear_frame_ixz", "kg m^2", closed(-1000, 1000),
+                  "rear frame product of inertia I_Bxz [kg m^2].", bicycle.IBxz),
+      BIKEOFC_BDP("bdp_front_frame_x", "m", closed(-10, 10),
+                  "front frame (handlebar, fork and the rider's arms) CoG x_H [m].", bicycle.xH),
+      BIKEOFC_BDP("bdp_front_frame_z", "m", closed(-10, 10),
+                  "front frame CoG z_H [m] (negative above the ground).", bicycle.zH),
+      BIKEOFC_BDP("bdp_front_frame_mass", "kg", open_closed(0, 1000), "front frame mass m_H [kg].",
+                  bicycle.mH),
+      BIKEOFC_BDP("bdp_front_frame_ixx", "kg m^2", closed(0, 1000),
+                  "front frame inertia I_Hxx [kg m^2] about its CoG.", bicycle.IHxx),
+      BIKEOFC_BDP("bdp_front_frame_iyy", "kg m^2", closed(0, 1000),
+                  "front frame inertia I_Hyy [kg m^2].", bicycle.IHyy),
+      BIKEOFC_BDP("bdp_front_frame_izz", "kg m^2", closed(0, 1000),
+                  "front frame inertia I_Hzz [kg m^2].", bicycle.IHzz),
+      BIKEOFC_BDP("bdp_front_frame_ixz", "kg m^2", closed(-1000, 1000),
+                  "front frame product of inertia I_Hxz [kg m^2].", bicycle.IHxz),
+      BIKEOFC_BDP("bdp_front_wheel_radius", "m", open_closed(0, 10), "front wheel radius r_F [m].",
+                  bicycle.rF),
+      BIKEOFC_BDP("bdp_front_wheel_mass", "kg", open_closed(0, 1000), "front wheel mass m_F [kg].",
+                  bicycle.mF),
+      BIKEOFC_BDP("bdp_front_wheel_ixx", "kg m^2", closed(0, 1000),
+                  "front wheel inertia I_Fxx [kg m^2] about a diameter.", bicycle.IFxx),
+      BIKEOFC_BDP("bdp_front_wheel_iyy", "kg m^2", closed(0, 1000),
+                  "front wheel spin inertia I_Fyy [kg m^2].", bicycle.IFyy),
+      BIKEOFC_BDP("bdp_upper_mass", "kg", open_closed(0, 1000),
+                  "mass m2 [kg] of the rider's upper body.", upper_mass),
+      BIKEOFC_BDP("bdp_hip_height", "m", open_closed(0, 10),
+                  "height L1 [m] of the hip joint above the ground.", lower_length),
+      BIKEOFC_BDP("bdp_upper_length", "m", open_closed(0, 10),
+                  "length L2 [m] of the upper body (CoG at L2/2, I2 = m2 L2^2 / 12).",
+                  upper_length),
+      BIKEOFC_BDP("bdp_rear_contact_to_cog", "m", closed(0, 10),
+                  "distance w_r [m] from the rear contact to the combined CoG along the wheelbase, "
+                  "for the slip angle in the curvature.",
+                  rear_contact_to_cog),
   };
 }
 
 #undef BIKEOFC_NUMBER
 #undef BIKEOFC_INTEGER
 #undef BIKEOFC_CHOICE
+#undef BIKEOFC_BDP
 
 // Integral bounds as integers (1000000, not 1e+06); others the shortest exact decimal.
 std::string shortest(double value) {

@@ -93,6 +93,42 @@ TEST(Figure, TwelveSeriesGetTwelveDistinctStyles) {
   EXPECT_EQ(first_144.size(), 144u);
 }
 
+// Zipped axes move together: one series along the first axis, the others named in the x
+// label, never one series per value of the second axis.
+TEST(Figure, ZippedAxesDrawOneSeriesAlongTheFirst) {
+  const StoredExperiment stored;
+  bikeofc::storage::ResultStore store(stored.database());
+  const auto spec = bikeofc::spec::parse_experiment(nlohmann::json{
+      {"name", "effort-zip"},
+      {"model", "sdp"},
+      {"trials", 1},
+      {"combine", "zip"},
+      {"sweep", nlohmann::json::array({nlohmann::json{{"effort_steer", {0.1, 1.0, 10.0}}},
+                                       nlohmann::json{{"effort_hip", {0.1, 1.0, 10.0}}}})}});
+  const std::int64_t id = store.create_experiment(spec, "0.1.0");
+  std::vector<bikeofc::storage::StoredTrial> trials;
+  for (std::int64_t point = 0; point < 3; ++point) {
+    bikeofc::storage::StoredTrial t;
+    t.experiment_id = id;
+    t.point = point;
+    t.seed = static_cast<std::uint64_t>(point + 1);
+    t.result.rms_cog_lean = 0.02;
+    t.result.max_curvature = 0.1;
+    t.result.intervals = 1000;
+    t.worker = "worker-a";
+    t.core_version = "0.1.0";
+    trials.push_back(t);
+  }
+  store.insert_trials(trials);
+  plot(stored, id, "zip.png", "--keep-script");
+  const std::string script = file_text(stored.file("zip.png.gp"));
+  EXPECT_NE(script.find("(with effort\\_hip, zipped)"), std::string::npos) << script;
+  EXPECT_EQ(script.find("effort\\_hip = "), std::string::npos) << script;
+  const std::string data = file_text(stored.file("zip.png.dat"));
+  EXPECT_EQ(data.rfind("# ", 0), 0u) << data;
+  EXPECT_EQ(data.find("\n# "), std::string::npos) << "one data block, not one per effort_hip value";
+}
+
 TEST(Figure, AStabilityMapStatesItsColourRangeAndFixedParameters) {
   const StoredExperiment stored;
   const std::string svg = plot(stored, stored.stability_id(), "map.svg");

@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "bikeofc/core/parameter_registry.hpp"
+
 namespace bikeofc::core {
 namespace {
 
@@ -279,6 +281,65 @@ TEST_F(BdpBenchmarkBlock, StiffnessCouplingMatchesReference) {
   EXPECT_NEAR(stiffness()(1, 0), reference("K", 0, 1), kTolerance);
   EXPECT_NEAR(stiffness()(0, 1), 500.4358416957147, kTolerance);
   EXPECT_NEAR(stiffness()(0, 1), reference("K", 1, 0), kTolerance);
+}
+
+// The registry's BDP geometry parameters (bdp_*), each checked against the reference file by
+// [MP]'s symbol: its default is the reference value, and setting it changes that field of the
+// point's BDP and nothing else. A bdp_ parameter missing from this table fails the last check.
+TEST(BdpRegistryParameters, EachSetsItsOwnFieldAndDefaultsToTheReference) {
+  const std::pair<const char*, const char*> registry_to_symbol[] = {
+      {"bdp_wheelbase", "w"},          {"bdp_trail", "c"},
+      {"bdp_steer_tilt", "lam"},       {"bdp_rear_wheel_radius", "rR"},
+      {"bdp_rear_wheel_mass", "mR"},   {"bdp_rear_wheel_ixx", "IRxx"},
+      {"bdp_rear_wheel_iyy", "IRyy"},  {"bdp_rear_frame_x", "xB"},
+      {"bdp_rear_frame_z", "zB"},      {"bdp_rear_frame_mass", "mB"},
+      {"bdp_rear_frame_ixx", "IBxx"},  {"bdp_rear_frame_iyy", "IByy"},
+      {"bdp_rear_frame_izz", "IBzz"},  {"bdp_rear_frame_ixz", "IBxz"},
+      {"bdp_front_frame_x", "xH"},     {"bdp_front_frame_z", "zH"},
+      {"bdp_front_frame_mass", "mH"},  {"bdp_front_frame_ixx", "IHxx"},
+      {"bdp_front_frame_iyy", "IHyy"}, {"bdp_front_frame_izz", "IHzz"},
+      {"bdp_front_frame_ixz", "IHxz"}, {"bdp_front_wheel_radius", "rF"},
+      {"bdp_front_wheel_mass", "mF"},  {"bdp_front_wheel_ixx", "IFxx"},
+      {"bdp_front_wheel_iyy", "IFyy"},
+  };
+  const json& reference = bdp_reference()["benchmark_design_parameters"];
+  const std::vector<NamedField> fields = named_fields("lam");
+  std::size_t checked = 0;
+  for (const auto& [name, symbol] : registry_to_symbol) {
+    SCOPED_TRACE(name);
+    const Parameter* parameter = find_parameter(name);
+    ASSERT_NE(parameter, nullptr);
+    const auto field = std::find_if(fields.begin(), fields.end(), [&](const NamedField& f) {
+      return std::string(f.json_name) == symbol;
+    });
+    ASSERT_NE(field, fields.end());
+    const PointSpec defaults = parameter->default_point();
+    EXPECT_EQ(parameter->get_number(defaults), reference.at(symbol).get<double>());
+
+    PointSpec changed = defaults;
+    const double value = 1.5 * reference.at(symbol).get<double>() + 0.125;
+    parameter->set_number(changed, value);
+    for (const NamedField& other : fields) {
+      EXPECT_EQ(changed.model.bdp.bicycle.*other.member,
+                other.member == field->member ? value : defaults.model.bdp.bicycle.*other.member)
+          << other.json_name;
+    }
+    ++checked;
+  }
+  const json& upper_body = bdp_reference()["upper_body"];
+  const std::pair<const char*, const char*> upper_body_parameters[] = {
+      {"bdp_upper_mass", "m2"}, {"bdp_hip_height", "L1"}, {"bdp_upper_length", "L2"}};
+  for (const auto& [name, key] : upper_body_parameters) {
+    SCOPED_TRACE(name);
+    const Parameter* parameter = find_parameter(name);
+    ASSERT_NE(parameter, nullptr);
+    EXPECT_EQ(parameter->get_number(parameter->default_point()), upper_body.at(key).get<double>());
+    ++checked;
+  }
+  std::size_t registered = 0;
+  for (const Parameter& parameter : parameters())
+    registered += parameter.name.rfind("bdp_", 0) == 0 ? 1 : 0;
+  EXPECT_EQ(registered, checked + 1) << "bdp_rear_contact_to_cog is the one other bdp_ parameter";
 }
 
 }  // namespace

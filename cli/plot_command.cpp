@@ -5,7 +5,7 @@
 // combined-CoG lean angle and the mean maximum curvature with their standard deviations,
 // and [M]'s realism bounds. A stability experiment gets a stability map (stability_plot.hpp).
 // `--reference AXIS=VALUE` draws the differences to a reference point instead
-// (difference_plot.hpp).
+// (difference_plot.hpp); `--boundary-of ID` draws other stability maps' boundaries over one.
 
 #include <cmath>
 #include <fstream>
@@ -31,6 +31,7 @@ struct PlotOptions {
   std::string out;
   std::string title;
   std::string reference;  // AXIS=VALUE: draw the differences to it (difference_plot.hpp)
+  std::vector<std::int64_t> boundaries_of;  // stability maps whose boundaries to draw over it
   double confidence = 0.95;
   FigureOptions figure;
 };
@@ -57,10 +58,24 @@ void run(const PlotOptions& options) {
   if (std::holds_alternative<spec::StabilityComputation>(experiment->computation)) {
     const std::string out =
         options.out.empty() ? "experiment-" + std::to_string(options.id) + ".png" : options.out;
+    std::vector<BoundaryOverlay> overlays;
+    for (const std::int64_t id : options.boundaries_of) {
+      const auto other = store.experiment(id);
+      if (!other || !std::holds_alternative<spec::StabilityComputation>(other->computation))
+        throw UsageError("--boundary-of " + std::to_string(id) + ": " +
+                         (other ? "experiment " + std::to_string(id) + " is not" : "there is no") +
+                         " stability experiment" + (other ? "" : " of that id") + " in " +
+                         options.db);
+      if (other->axes != experiment->axes)
+        throw UsageError("--boundary-of " + std::to_string(id) +
+                         ": its axes differ from experiment " + std::to_string(options.id) +
+                         "'s; a boundary is drawn over the map of the same axes");
+      overlays.push_back({other->name, store.point_stabilities(id)});
+    }
     plot_stability_map(
         *experiment, store.point_stabilities(options.id), out,
         options.title.empty() ? experiment->name + " (linear stability)" : options.title,
-        options.figure);
+        options.figure, overlays);
     std::cout << out << "\n";
     return;
   }
@@ -196,6 +211,11 @@ void register_plot_command(CLI::App& app) {
       "the point with AXIS = VALUE "
       "and the same other values (skid probability, RMS lean, maximum "
       "curvature, with intervals; paired under common random numbers)");
+  command->add_option(
+      "--boundary-of", options->boundaries_of,
+      "A stability map only: also draw the stable-region boundary (spectral abscissa 0) of "
+      "experiment ID, a stability map over the same two axes (repeatable; [W] Fig 11 draws the "
+      "mean and one-sd sets so)");
   command
       ->add_option("--confidence", options->confidence,
                    "Confidence level of the --reference intervals")

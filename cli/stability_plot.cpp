@@ -52,6 +52,21 @@ std::string fixed_parameters(const storage::ExperimentRow& experiment) {
   return text;
 }
 
+// A map's rates as gnuplot grid data (one block per value of the first axis, in the row
+// order of the store, which sweeps the second axis fastest), for contouring.
+void write_rate_grid(const std::vector<storage::PointStabilityRow>& rows,
+                     const std::vector<std::string>& axes, const std::string& file) {
+  std::ofstream data(file);
+  double previous_x = NAN;
+  for (const auto& row : rows) {
+    const double x = row.values[axes[0]].get<double>();
+    if (std::isfinite(previous_x) && x != previous_x) data << "\n";
+    previous_x = x;
+    data << gnuplot_number(x) << ' ' << gnuplot_number(row.values[axes[1]].get<double>()) << ' '
+         << gnuplot_number(spectral_abscissa(row)) << "\n";
+  }
+}
+
 struct RiderMark {
   double x, y;
   std::string name;
@@ -61,7 +76,8 @@ struct RiderMark {
 
 void plot_stability_map(const storage::ExperimentRow& experiment,
                         const std::vector<storage::PointStabilityRow>& rows, const std::string& out,
-                        const std::string& title, const FigureOptions& figure) {
+                        const std::string& title, const FigureOptions& figure,
+                        const std::vector<BoundaryOverlay>& overlays) {
   const std::vector<std::string>& axes = experiment.axes;
   if (axes.empty())
     throw UsageError("experiment " + std::to_string(experiment.id) +
@@ -83,6 +99,9 @@ void plot_stability_map(const storage::ExperimentRow& experiment,
     }
     panels[key].push_back(&row);
   }
+  if (!overlays.empty() && (!map || panels.size() != 1))
+    throw UsageError("--boundary-of: experiment " + std::to_string(experiment.id) +
+                     " must be a single map over two axes to draw other boundaries over it");
   // The colour scale spans the stable side's rates, so that the stable region shows with its
   // depth (its rates are often a tenth of the unstable ones); larger rates saturate, and the
   // subtitle says so with the data's own range.
@@ -129,6 +148,21 @@ void plot_stability_map(const storage::ExperimentRow& experiment,
       data << gnuplot_number(rider.x) << ' ' << gnuplot_number(rider.y) << ' ' << rider.name
            << "\n";
   }
+  // Boundaries: each map's grid of rates, contoured by gnuplot at 0 into a table of lines.
+  std::vector<std::string> boundary_names, boundary_grids, boundary_lines;
+  if (!overlays.empty()) {
+    std::vector<const std::vector<storage::PointStabilityRow>*> maps{&rows};
+    boundary_names.push_back(experiment.name);
+    for (const BoundaryOverlay& overlay : overlays) {
+      maps.push_back(&overlay.rows);
+      boundary_names.push_back(overlay.name);
+    }
+    for (std::size_t k = 0; k < maps.size(); ++k) {
+      boundary_grids.push_back(out + ".boundary" + std::to_string(k) + ".dat");
+      boundary_lines.push_back(out + ".boundary" + std::to_string(k) + ".lines");
+      write_rate_grid(*maps[k], axes, boundary_grids.back());
+    }
+  }
   const int columns = static_cast<int>(std::min<std::size_t>(panels.size(), 3));
   const int panel_rows = static_cast<int>((panels.size() + columns - 1) / columns);
   const int width = 560 * columns + 80;
@@ -145,6 +179,12 @@ void plot_stability_map(const storage::ExperimentRow& experiment,
   const std::string script_file = out + ".gp";
   {
     std::ofstream gp(script_file);
+    for (std::size_t k = 0; k < boundary_grids.size(); ++k) {
+      gp << "set contour base\nunset surface\nset cntrparam levels discrete 0\n"
+         << "set table " << gnuplot_quote(boundary_lines[k]) << "\nsplot "
+         << gnuplot_quote(boundary_grids[k]) << " using 1:2:3 with lines notitle\n"
+         << "unset table\nunset contour\nset surface\n";
+    }
     gp << "set terminal " << terminal << "\nset output " << gnuplot_quote(out) << "\n"
        << "set multiplot layout " << panel_rows << "," << columns << " title "
        << gnuplot_lines(subtitles, title_width(width, figure, 1.2)) << gnuplot_font(figure, 1.2)
@@ -176,6 +216,16 @@ void plot_stability_map(const storage::ExperimentRow& experiment,
         gp << "plot " << data
            << (grid ? " using 1:2:3 with image notitle"
                     : " using 1:2:3 with points pt 5 ps 1.5 palette notitle");
+        // [W] Fig 11's styles: the map's own boundary solid, the others dotted and dashed.
+        static constexpr const char* boundary_styles[] = {
+            "lw 2.5 lc rgb '#d62728' dt 1", "lw 2.5 lc rgb '#2ca02c' dt 3",
+            "lw 2.5 lc rgb '#1f77b4' dt 2", "lw 2.5 lc rgb '#9467bd' dt 4",
+            "lw 2.5 lc rgb '#8c564b' dt 5"};
+        for (std::size_t k = 0; k < boundary_lines.size(); ++k) {
+          gp << ", " << gnuplot_quote(boundary_lines[k]) << " using 1:2 with lines "
+             << boundary_styles[k % std::size(boundary_styles)] << " title "
+             << gnuplot_quote(gnuplot_plain("boundary: " + boundary_names[k]));
+        }
         // Filled and open shapes that stay visible on both ends of the palette.
         static constexpr int rider_markers[] = {7, 5, 9, 11, 13, 6, 4, 8, 10, 12};
         for (std::size_t k = 0; k < riders.size(); ++k) {
@@ -196,6 +246,8 @@ void plot_stability_map(const storage::ExperimentRow& experiment,
   }
   std::vector<std::string> data_files{data_file};
   if (!riders.empty()) data_files.push_back(riders_file);
+  data_files.insert(data_files.end(), boundary_grids.begin(), boundary_grids.end());
+  data_files.insert(data_files.end(), boundary_lines.begin(), boundary_lines.end());
   run_gnuplot(script_file, data_files, figure);
 }
 

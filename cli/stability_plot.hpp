@@ -17,8 +17,18 @@ namespace bikeofc::cli {
 /// quantity for the loop the trials simulate); below zero is stable. The subtitle names the
 /// fixed parameters and the colour range (rates beyond it saturate). Writes `out` (.png,
 /// .pdf or .svg).
+/// Another stability map over the same two axes whose stable-region boundary is drawn over
+/// the figure, named by its experiment.
+struct BoundaryOverlay {
+  std::string name;
+  std::vector<storage::PointStabilityRow> rows;
+};
+
+/// With overlays (a single-panel map only), the map's own boundary is drawn too, solid, and
+/// each overlay's in its own dash and colour, named in the legend.
 void plot_stability_map(const storage::ExperimentRow& experiment,
                         const std::vector<storage::PointStabilityRow>& rows, const std::string& out,
-                        const std::string& title, const FigureOptions& figure);
+                        const std::string& title, const FigureOptions& figure,
+                        const std::vector<BoundaryOverlay>& overlays = {});
 
 }  // namespace bikeofc::cli

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -142,6 +143,34 @@ TEST(Figure, AStabilityMapStatesItsColourRangeAndFixedParameters) {
 
 // A parameter without a label of its own is drawn with its registry unit; one with a label
 // keeps it, and a parameter without a unit gets no brackets.
+// [W] Fig 11 draws several parameter sets' boundaries in one map: --boundary-of contours each
+// map's rate at 0. The stored map's rate is -0.4 + 0.3 * point over kb1 (slowest) and kb2, so
+// along kb1 = 0 it crosses 0 between kb2 = 5 (-0.1) and 10 (+0.2), at 5 + 5 / 3.
+TEST(Figure, BoundaryOfDrawsEachMapsZeroContourNamedInTheLegend) {
+  const StoredExperiment stored;
+  const std::string id = std::to_string(stored.stability_id());
+  plot(stored, stored.stability_id(), "sets.svg", "--keep-script --boundary-of " + id);
+  const std::string script = file_text(stored.file("sets.svg.gp"));
+  EXPECT_NE(script.find("set cntrparam levels discrete 0"), std::string::npos) << script;
+  EXPECT_NE(script.find("boundary: kb-plane"), std::string::npos) << script;
+  std::istringstream lines(file_text(stored.file("sets.svg.boundary1.lines")));
+  bool crossing_found = false;
+  for (std::string line; std::getline(lines, line);) {
+    double kb1 = NAN, kb2 = NAN;
+    if (line.empty() || line[0] == '#' || !(std::istringstream(line) >> kb1 >> kb2)) continue;
+    if (kb1 == 0.0 && std::abs(kb2 - (5.0 + 5.0 / 3.0)) < 1e-4) crossing_found = true;
+  }
+  EXPECT_TRUE(crossing_found);
+
+  const Output trials = run_bikeofc("plot " + id + " --db " + stored.database() + " --out " +
+                                    stored.file("bad.png").string() + " --boundary-of " +
+                                    std::to_string(stored.id()));
+  EXPECT_EQ(trials.exit_code, 2) << trials.text;
+  EXPECT_NE(trials.text.find("--boundary-of " + std::to_string(stored.id()) + ": experiment"),
+            std::string::npos)
+      << trials.text;
+}
+
 TEST(AxisLabel, AParameterWithoutItsOwnLabelShowsItsRegistryUnit) {
   EXPECT_EQ(bikeofc::cli::axis_label("bikebot_trail"), "bikebot\\_trail [m]");
   EXPECT_EQ(bikeofc::cli::axis_label("bikebot_upper_inertia"),

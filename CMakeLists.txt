@@ -33,6 +33,7 @@ foreach(part spec storage analysis protocol worker coordinator)
   add_subdirectory(${part})
 endforeach()
 add_subdirectory(cli)
+include(cmake/Packaging.cmake)
 
 if(BIKEOFC_BUILD_TESTS)
   enable_testing()

@@ -17,7 +17,10 @@ add_custom_command(
 add_library(bikeofc_core STATIC ${BIKEOFC_CORE_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp
             ${BIKEOFC_CORE_HASH_FILE})
 add_library(bikeofc::core ALIAS bikeofc_core)
-target_include_directories(bikeofc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(bikeofc_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                              $<INSTALL_INTERFACE:include>)
 target_link_libraries(bikeofc_core PUBLIC Eigen3::Eigen)
-target_include_directories(bikeofc_core SYSTEM PUBLIC ${XSIMD_INCLUDE_DIR})
-set_target_properties(bikeofc_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# xsimd is found in the system's include path by an installed core's users (Debian's
+# /usr/include), so only the build names its directory.
+target_include_directories(bikeofc_core SYSTEM PUBLIC $<BUILD_INTERFACE:${XSIMD_INCLUDE_DIR}>)
+set_target_properties(bikeofc_core PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME core)

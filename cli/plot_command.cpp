@@ -164,10 +164,12 @@ void run(const PlotOptions& options) {
     gp << "plot ";
     std::size_t index = 0;
     for (const auto& [name, members] : series) {
-      const std::string label = name.empty() ? "% skid" : gnuplot_plain(name);
+      // A single series needs no legend: the y label names it (and a key there would sit
+      // on the x label).
       gp << (index ? ", " : "") << data << " index " << index
-         << " using 1:2:3:4 with yerrorlines lw 2 " << series_style(index) << " title "
-         << gnuplot_quote(label);
+         << " using 1:2:3:4 with yerrorlines lw 2 " << series_style(index)
+         << (name.empty() ? std::string(" notitle")
+                          : " title " + gnuplot_quote(gnuplot_plain(name)));
       ++index;
     }
     gp << "\nset title 'B: trials without skid (mean ± sd)'\nset autoscale y\nset yrange [0:*]\n"

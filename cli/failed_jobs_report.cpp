@@ -6,18 +6,6 @@
 
 namespace bikeofc::cli {
 
-nlohmann::json failed_jobs_json(const std::vector<storage::FailedJob>& jobs) {
-  nlohmann::json list = nlohmann::json::array();
-  for (const auto& job : jobs) {
-    list.push_back({{"point", job.point},
-                    {"first_trial", job.first_trial},
-                    {"count", job.count},
-                    {"error", job.error},
-                    {"failed_at", job.failed_at}});
-  }
-  return list;
-}
-
 void print_failed_jobs(std::int64_t experiment_id, const std::string& results_noun,
                        const std::vector<storage::FailedJob>& jobs, std::ostream& out) {
   if (jobs.empty()) return;

@@ -7,12 +7,12 @@
 #include <string>
 #include <vector>
 
+#include "bikeofc/storage/experiment_progress.hpp"
 #include "bikeofc/storage/result_store.hpp"
 
 namespace bikeofc::cli {
 
-/// One object per failed job: point, first_trial, count, error, failed_at.
-nlohmann::json failed_jobs_json(const std::vector<storage::FailedJob>& jobs);
+using storage::failed_jobs_json;  // the JSON of both, spelled in storage
 
 /// One line per distinct error: "  N <results> of M points failed (points 3, 7): <error>",
 /// under a line that names the experiment; nothing when there are no failed jobs.

@@ -275,7 +275,8 @@ void print_summary_json(std::int64_t id, const std::string& database_path) {
   const auto row = store.experiment(id);
   if (!row) throw std::runtime_error("experiment " + std::to_string(id) + " is not stored");
   nlohmann::json summary = storage::progress_json(*row);
-  if (row->results_failed > 0) summary["failed_jobs"] = failed_jobs_json(store.failed_jobs(id));
+  if (row->results_failed > 0)
+    summary[storage::progress_key::failed_jobs] = failed_jobs_json(store.failed_jobs(id));
   std::cout << summary.dump() << "\n";
 }
 

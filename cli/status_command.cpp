@@ -1,9 +1,10 @@
 // `bikeofc status [ID] [--deployment NAME] [--domain N | --db FILE] [--format table|json]`:
-// progress per experiment, with its ETA at the measured rate and, with --db, why jobs failed
-// (failed_jobs). JSON: one object per experiment, the keys of storage::progress_key and
-// eta_seconds, workers (null with --db) and failed_jobs (when there are any). By default it asks
-// the deployment's coordinator (protocol/deployment.hpp: how the deployment is found), which also
-// knows the current rate and results not yet stored; with --db it reads the database, without DDS.
+// progress per experiment, with its ETA at the measured rate and why jobs failed (failed_jobs,
+// from the coordinator or the database alike). JSON: one object per experiment, the keys of
+// storage::progress_key and eta_seconds, workers (null with --db) and failed_jobs (when there are
+// any). By default it asks the deployment's coordinator (protocol/deployment.hpp: how the
+// deployment is found), which also knows the current rate and results not yet stored; with --db it
+// reads the database, without DDS.
 
 #include <algorithm>
 #include <cstdio>
@@ -152,7 +153,7 @@ void register_status_command(CLI::App& app) {
     nlohmann::json experiments;
     nlohmann::json coordinator =
         nlohmann::json::object();  // workers, stuck jobs (from a coordinator only)
-    FailedJobsById failed_jobs;    // why results are missing (from the database only)
+    FailedJobsById failed_jobs;    // why results are missing
     if (!options->database_path.empty()) {
       experiments =
           experiment_status_from_database(options->database_path, options->id, failed_jobs);
@@ -168,6 +169,12 @@ void register_status_command(CLI::App& app) {
         throw std::runtime_error("coordinator: " + reply.message);
       const nlohmann::json answer = nlohmann::json::parse(reply.text);
       experiments = answer.at("experiments");
+      for (auto& experiment : experiments) {
+        if (!experiment.contains(storage::progress_key::failed_jobs)) continue;
+        failed_jobs[experiment.at(storage::progress_key::id).get<std::int64_t>()] =
+            storage::failed_jobs_from_json(experiment[storage::progress_key::failed_jobs]);
+        experiment.erase(storage::progress_key::failed_jobs);
+      }
       coordinator = answer;
       coordinator.erase("experiments");
     }
@@ -179,7 +186,7 @@ void register_status_command(CLI::App& app) {
             coordinator.contains("workers") ? coordinator["workers"] : nlohmann::json(nullptr);
         const auto id = experiment.value(storage::progress_key::id, std::int64_t{0});
         if (const auto jobs = failed_jobs.find(id); jobs != failed_jobs.end())
-          experiment["failed_jobs"] = failed_jobs_json(jobs->second);
+          experiment[storage::progress_key::failed_jobs] = failed_jobs_json(jobs->second);
         std::cout << experiment.dump() << "\n";
       }
     } else {

@@ -833,6 +833,8 @@ class Coordinator {
         if (auto why = not_resumable_.find(row.id); why != not_resumable_.end())
           entry[key::message] = why->second;
       }
+      if (entry[key::results_failed].get<std::int64_t>() > 0)
+        entry[key::failed_jobs] = storage::failed_jobs_json(store_.failed_jobs(row.id));
       list.push_back(std::move(entry));
     }
     if (id != 0 && list.empty()) throw std::invalid_argument("no experiment " + std::to_string(id));

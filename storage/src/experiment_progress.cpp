@@ -17,4 +17,27 @@ nlohmann::json progress_json(const ExperimentRow& row) {
   return entry;
 }
 
+nlohmann::json failed_jobs_json(const std::vector<FailedJob>& jobs) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& job : jobs) {
+    list.push_back({{"point", job.point},
+                    {"first_trial", job.first_trial},
+                    {"count", job.count},
+                    {"error", job.error},
+                    {"failed_at", job.failed_at}});
+  }
+  return list;
+}
+
+std::vector<FailedJob> failed_jobs_from_json(const nlohmann::json& list) {
+  std::vector<FailedJob> jobs;
+  for (const auto& item : list) {
+    jobs.push_back({item.at("point").get<std::int64_t>(),
+                    item.at("first_trial").get<std::int64_t>(),
+                    item.at("count").get<std::int64_t>(), item.at("error").get<std::string>(),
+                    item.at("failed_at").get<std::string>()});
+  }
+  return jobs;
+}
+
 }  // namespace bikeofc::storage

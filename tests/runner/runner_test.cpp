@@ -334,6 +334,21 @@ TEST(Runner, FailingJobIsRetriedThenRecordedAsFailed) {
   EXPECT_NE(log.find("attempt 2 of 3"), std::string::npos) << log;
   EXPECT_NE(log.find("failed for good after 3 attempts"), std::string::npos) << log;
   EXPECT_NE(log.find("testing failure"), std::string::npos) << log;
+  // The running coordinator says why, in its status reply (text and JSON).
+  const std::string domain = std::to_string(harness.domain());
+  const CommandResult live = harness.run_cli({"status", std::to_string(id), "--domain", domain});
+  EXPECT_EQ(live.exit_code, 0) << live.output;
+  EXPECT_NE(live.output.find("20 trials at 1 point (point 1): "), std::string::npos) << live.output;
+  EXPECT_NE(live.output.find("testing failure"), std::string::npos) << live.output;
+  const CommandResult live_json =
+      harness.run_cli({"status", std::to_string(id), "--domain", domain, "--format", "json"});
+  ASSERT_EQ(live_json.exit_code, 0) << live_json.output;
+  const auto failed = nlohmann::json::parse(live_json.output).at("failed_jobs");
+  ASSERT_FALSE(failed.empty()) << live_json.output;
+  for (const auto& job : failed) {
+    EXPECT_EQ(job.at("point"), 1);
+    EXPECT_NE(job.at("error").get<std::string>().find("testing failure"), std::string::npos);
+  }
   // The command line says why, from the failed_jobs table.
   for (const char* command : {"results", "status"}) {
     const CommandResult why = harness.run_cli({command, std::to_string(id), "--db", database});

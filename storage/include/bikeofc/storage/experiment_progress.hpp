@@ -22,6 +22,8 @@ inline constexpr const char* rate = "rate";        // results per second (coordi
 inline constexpr const char* message = "message";  // why it has its status, when there is a why
 inline constexpr const char* created_at = "created_at";
 inline constexpr const char* updated_at = "updated_at";
+// Why results are missing, when some are: failed_jobs_json (coordinator and --db alike).
+inline constexpr const char* failed_jobs = "failed_jobs";
 
 }  // namespace bikeofc::storage::progress_key
 
@@ -30,5 +32,11 @@ namespace bikeofc::storage {
 /// The progress of a stored experiment: every key above but rate, and message only when the
 /// row has a status_message.
 nlohmann::json progress_json(const ExperimentRow& row);
+
+/// The failed_jobs rows of an experiment as JSON, one object per failed job: point,
+/// first_trial, count, error, failed_at; and back (@throws nlohmann::json::exception on
+/// another shape).
+nlohmann::json failed_jobs_json(const std::vector<FailedJob>& jobs);
+std::vector<FailedJob> failed_jobs_from_json(const nlohmann::json& list);
 
 }  // namespace bikeofc::storage

@@ -21,6 +21,7 @@ void register_model_command(CLI::App& app);
 void register_eigen_command(CLI::App& app);
 void register_trial_command(CLI::App& app);
 void register_stability_command(CLI::App& app);
+void register_boundary_command(CLI::App& app);
 void register_plot_trace_command(CLI::App& app);
 void register_plot_command(CLI::App& app);
 void register_conventions_command(CLI::App& app);

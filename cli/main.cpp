@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   register_eigen_command(app);
   register_trial_command(app);
   register_stability_command(app);
+  register_boundary_command(app);
   register_plot_trace_command(app);
   register_plot_command(app);
   register_conventions_command(app);

@@ -14,16 +14,14 @@
 #include "commands.hpp"
 #include "conventions.hpp"
 #include "gnuplot.hpp"
+#include "stability_rate.hpp"
 
 namespace bikeofc::cli {
 namespace {
 
-// The spectral abscissa [1/s] of a point's loop (see the header), NaN if not analysed.
+// The spectral abscissa [1/s] of a point's loop (stability_rate.hpp), NaN if not analysed.
 double spectral_abscissa(const storage::PointStabilityRow& row) {
-  if (!row.stability) return NAN;
-  const core::PointStability& a = *row.stability;
-  if (a.continuous) return a.continuous->spectral_abscissa;
-  return std::log(a.sampled.spectral_radius) / a.sampled.control_interval;
+  return row.stability ? stability_rate(*row.stability) : NAN;
 }
 
 double value_of(const core::PdRider& rider, const std::string& name) {

@@ -1,0 +1,252 @@
+#include "bikeofc/analysis/boundary_tracing.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace bikeofc::analysis {
+namespace {
+
+// The finest lattice's size per axis is bounded so that its bookkeeping (one int per point)
+// stays below 20 MB.
+constexpr int kMaxLatticePoints = 2049;
+
+using Cell = std::pair<int, int>;  // lattice coordinates of a cell's lower-left corner
+
+class Tracer {
+ public:
+  Tracer(const std::function<double(double, double)>& rate, PlaneRange x, PlaneRange y, int n)
+      : rate_(rate), x_(x), y_(y), n_(n), index_(static_cast<std::size_t>(n) * n, -1) {}
+
+  int n() const { return n_; }
+  std::vector<PlaneSample>& samples() { return samples_; }
+
+  bool sampled(int i, int j) const { return index_[flat(i, j)] >= 0; }
+  const PlaneSample& sample(int i, int j) const { return samples_[index_[flat(i, j)]]; }
+
+  // Evaluates the points not yet sampled, in lattice order (i slowest), whatever order the
+  // caller found them in.
+  void evaluate(std::set<Cell> points) {
+    for (const auto& [i, j] : points) {
+      if (sampled(i, j)) continue;
+      PlaneSample s;
+      s.x = coordinate(x_, i);
+      s.y = coordinate(y_, j);
+      s.rate = rate_(s.x, s.y);
+      s.stable = s.rate < 0.0;  // NaN: not stable
+      index_[flat(i, j)] = static_cast<int>(samples_.size());
+      samples_.push_back(s);
+    }
+  }
+
+  bool mixed(const Cell& cell, int size) const {
+    const auto [i, j] = cell;
+    const bool first = sample(i, j).stable;
+    return sample(i + size, j).stable != first || sample(i + size, j + size).stable != first ||
+           sample(i, j + size).stable != first;
+  }
+
+ private:
+  std::size_t flat(int i, int j) const { return static_cast<std::size_t>(i) * n_ + j; }
+  double coordinate(PlaneRange range, int i) const {
+    if (i == n_ - 1) return range.high;  // exactly, as a grid's last point
+    return range.low + (range.high - range.low) * i / (n_ - 1);
+  }
+
+  const std::function<double(double, double)>& rate_;
+  PlaneRange x_, y_;
+  int n_;
+  std::vector<int> index_;
+  std::vector<PlaneSample> samples_;
+};
+
+void add_corners(const Cell& cell, int size, std::set<Cell>& points) {
+  const auto [i, j] = cell;
+  points.insert({i, j});
+  points.insert({i + size, j});
+  points.insert({i, j + size});
+  points.insert({i + size, j + size});
+}
+
+// Where the boundary crosses the edge from lattice point a to b (their stability differs):
+// linear in the rates where both are finite, else the midpoint.
+std::array<double, 2> crossing(const PlaneSample& a, const PlaneSample& b) {
+  double t = 0.5;
+  if (std::isfinite(a.rate) && std::isfinite(b.rate) && a.rate != b.rate)
+    t = std::clamp(a.rate / (a.rate - b.rate), 0.0, 1.0);
+  return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
+}
+
+// Marching squares on the finest mixed cells, chained into polylines by shared edges.
+std::vector<std::vector<std::array<double, 2>>> polylines(const Tracer& tracer,
+                                                          const std::set<Cell>& cells) {
+  const long n = tracer.n();
+  // Edge keys: 2 * (i * n + j) + 0 for (i, j)-(i+1, j), + 1 for (i, j)-(i, j+1).
+  std::map<long, std::array<double, 2>> points;
+  std::map<long, std::vector<long>> neighbours;
+  auto edge_point = [&](long key) {
+    if (auto found = points.find(key); found != points.end()) return;
+    const long base = key / 2;
+    const int i = static_cast<int>(base / n), j = static_cast<int>(base % n);
+    points[key] = key % 2 == 0 ? crossing(tracer.sample(i, j), tracer.sample(i + 1, j))
+                               : crossing(tracer.sample(i, j), tracer.sample(i, j + 1));
+  };
+  auto connect = [&](long a, long b) {
+    edge_point(a);
+    edge_point(b);
+    neighbours[a].push_back(b);
+    neighbours[b].push_back(a);
+  };
+  for (const auto& [i, j] : cells) {
+    const bool c0 = tracer.sample(i, j).stable, c1 = tracer.sample(i + 1, j).stable;
+    const bool c2 = tracer.sample(i + 1, j + 1).stable, c3 = tracer.sample(i, j + 1).stable;
+    const long e0 = 2 * (i * n + j), e1 = 2 * ((i + 1) * n + j) + 1;
+    const long e2 = 2 * (i * n + j + 1), e3 = 2 * (i * n + j) + 1;
+    std::vector<long> crossed;
+    if (c0 != c1) crossed.push_back(e0);
+    if (c1 != c2) crossed.push_back(e1);
+    if (c2 != c3) crossed.push_back(e2);
+    if (c3 != c0) crossed.push_back(e3);
+    if (crossed.size() == 2) {
+      connect(crossed[0], crossed[1]);
+    } else if (crossed.size() == 4) {
+      // A saddle: the mean of the corners decides whether the diagonal of c0 and c2 is
+      // connected through the centre (then c1 and c3 are cut off) or not.
+      const double centre = (tracer.sample(i, j).rate + tracer.sample(i + 1, j).rate +
+                             tracer.sample(i + 1, j + 1).rate + tracer.sample(i, j + 1).rate) /
+                            4.0;
+      if ((centre < 0.0) == c0) {
+        connect(e0, e1);
+        connect(e2, e3);
+      } else {
+        connect(e3, e0);
+        connect(e1, e2);
+      }
+    }
+  }
+  // Chains: from the ends of open ones (one neighbour) first, then the closed ones.
+  std::vector<std::vector<std::array<double, 2>>> lines;
+  std::set<long> used;
+  auto walk = [&](long start) {
+    std::vector<std::array<double, 2>> line{points[start]};
+    used.insert(start);
+    long previous = -1, current = start;
+    for (;;) {
+      long next = -1;
+      for (long candidate : neighbours[current]) {
+        if (candidate != previous && (!used.count(candidate) || candidate == start)) {
+          next = candidate;
+          break;
+        }
+      }
+      if (next < 0) break;
+      line.push_back(points[next]);
+      if (next == start) break;  // closed
+      used.insert(next);
+      previous = current;
+      current = next;
+    }
+    lines.push_back(std::move(line));
+  };
+  for (const auto& [key, adjacent] : neighbours)
+    if (adjacent.size() == 1 && !used.count(key)) walk(key);
+  for (const auto& [key, adjacent] : neighbours)
+    if (!used.count(key)) walk(key);
+  return lines;
+}
+
+}  // namespace
+
+TracedBoundary trace_boundary(const std::function<double(double x, double y)>& rate, PlaneRange x,
+                              PlaneRange y, const BoundaryTracingSettings& settings) {
+  if (settings.coarse_points < 2 || settings.levels < 0 || settings.levels > 16)
+    throw std::invalid_argument(
+        "boundary tracing: coarse_points must be >= 2 and levels in [0, 16]");
+  if (!(x.high > x.low) || !(y.high > y.low))
+    throw std::invalid_argument("boundary tracing: each range needs high > low");
+  const long lattice = static_cast<long>(settings.coarse_points - 1) * (1L << settings.levels) + 1;
+  if (lattice > kMaxLatticePoints)
+    throw std::invalid_argument(
+        "boundary tracing: (coarse_points - 1) * 2^levels + 1 = " + std::to_string(lattice) +
+        " lattice points per axis; at most " + std::to_string(kMaxLatticePoints));
+  const int n = static_cast<int>(lattice);
+  Tracer tracer(rate, x, y, n);
+
+  // Level 0: the coarse grid.
+  int size = 1 << settings.levels;
+  std::set<Cell> active;
+  for (int i = 0; i + size < n; i += size)
+    for (int j = 0; j + size < n; j += size) active.insert({i, j});
+  {
+    std::set<Cell> corners;
+    for (const Cell& cell : active) add_corners(cell, size, corners);
+    tracer.evaluate(corners);
+  }
+  // Each level: the mixed cells and the cells beside them, split in four.
+  std::vector<std::set<Cell>> refined_at_level;  // cell origins, per level, of that level's size
+  for (int level = 0; level < settings.levels; ++level) {
+    std::set<Cell> refine;
+    for (const Cell& cell : active) {
+      if (!tracer.mixed(cell, size)) continue;
+      // The cell and the four that share an edge with it: a boundary that dips into a
+      // neighbour through the shared edge and leaves by it again shows only there.
+      for (const auto& [di, dj] : {std::pair{0, 0}, {-1, 0}, {1, 0}, {0, -1}, {0, 1}}) {
+        const int i = cell.first + di * size, j = cell.second + dj * size;
+        if (i >= 0 && j >= 0 && i + size < n && j + size < n) refine.insert({i, j});
+      }
+    }
+    const int half = size / 2;
+    std::set<Cell> children, points;
+    for (const auto& [i, j] : refine) {
+      for (const Cell& child :
+           {Cell{i, j}, Cell{i + half, j}, Cell{i, j + half}, Cell{i + half, j + half}}) {
+        children.insert(child);
+        add_corners(child, half, points);
+      }
+    }
+    tracer.evaluate(points);
+    refined_at_level.push_back(std::move(refine));
+    active = std::move(children);
+    size = half;
+  }
+  std::set<Cell> finest_mixed;
+  for (const Cell& cell : active)
+    if (tracer.mixed(cell, size)) finest_mixed.insert(cell);
+
+  TracedBoundary traced;
+  traced.polylines = polylines(tracer, finest_mixed);
+  traced.lattice_points = n;
+  // The lattice's stability by the trace: every coarse cell filled with its corner's sign,
+  // then level by level every refined cell's children with theirs (a cell is refined when
+  // its corners disagree, so an unrefined cell's corners agree), then every sample's own.
+  traced.lattice_stable.assign(static_cast<std::size_t>(n) * n, false);
+  auto fill = [&](const Cell& cell, int cell_size) {
+    const bool stable = tracer.sample(cell.first, cell.second).stable;
+    for (int i = cell.first; i <= cell.first + cell_size; ++i)
+      for (int j = cell.second; j <= cell.second + cell_size; ++j)
+        traced.lattice_stable[static_cast<std::size_t>(i) * n + j] = stable;
+  };
+  int cell_size = 1 << settings.levels;
+  for (int i = 0; i + cell_size < n; i += cell_size)
+    for (int j = 0; j + cell_size < n; j += cell_size) fill({i, j}, cell_size);
+  for (const std::set<Cell>& refined : refined_at_level) {
+    const int half = cell_size / 2;
+    for (const auto& [i, j] : refined)
+      for (const Cell& child :
+           {Cell{i, j}, Cell{i + half, j}, Cell{i, j + half}, Cell{i + half, j + half}})
+        fill(child, half);
+    cell_size = half;
+  }
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      if (tracer.sampled(i, j))
+        traced.lattice_stable[static_cast<std::size_t>(i) * n + j] = tracer.sample(i, j).stable;
+  traced.samples = std::move(tracer.samples());
+  return traced;
+}
+
+}  // namespace bikeofc::analysis

@@ -1,0 +1,206 @@
+// `bikeofc boundary --x NAME=LOW:HIGH --y NAME=LOW:HIGH [point options] [--coarse N]
+// [--levels L] [--check-grid] [--format table|json] [--out FIG]`: the stable region's
+// boundary in a plane of two parameters, traced (analysis/boundary_tracing.hpp) on the
+// spectral abscissa a stability map colours (stability_rate.hpp), at the resolution of a
+// (N - 1) 2^L + 1 grid per axis with a fraction of its evaluations. --check-grid evaluates
+// that whole grid too and counts the points the trace classifies otherwise.
+
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "axis_label.hpp"
+#include "bikeofc/analysis/boundary_tracing.hpp"
+#include "bikeofc/core/parameter_registry.hpp"
+#include "bikeofc/core/point_stability.hpp"
+#include "commands.hpp"
+#include "gnuplot.hpp"
+#include "point_options.hpp"
+#include "stability_rate.hpp"
+
+namespace bikeofc::cli {
+namespace {
+
+struct PlaneAxisOption {
+  std::string text;  // NAME=LOW:HIGH
+  const core::Parameter* parameter = nullptr;
+  analysis::PlaneRange range;
+};
+
+struct BoundaryOptions {
+  PointOptions point;
+  PlaneAxisOption x, y;
+  analysis::BoundaryTracingSettings settings;
+  bool check_grid = false;
+  std::string format = "table";
+  std::string out;
+  FigureOptions figure;
+};
+
+// NAME=LOW:HIGH, a numeric sweepable registry parameter with both ends in its range.
+void parse_axis(const std::string& option, PlaneAxisOption& axis) {
+  const auto equals = axis.text.find('='), colon = axis.text.find(':');
+  if (equals == std::string::npos || colon == std::string::npos || colon < equals)
+    throw UsageError(option + " " + axis.text + ": expected NAME=LOW:HIGH, e.g. kb1=0:30");
+  const std::string name = axis.text.substr(0, equals);
+  axis.parameter = core::find_parameter(name);
+  if (!axis.parameter || axis.parameter->type != core::ParameterType::number ||
+      !axis.parameter->sweepable)
+    throw UsageError(option + ": " + name + " is not a numeric sweepable parameter");
+  try {
+    axis.range.low = std::stod(axis.text.substr(equals + 1, colon - equals - 1));
+    axis.range.high = std::stod(axis.text.substr(colon + 1));
+  } catch (const std::exception&) {
+    throw UsageError(option + " " + axis.text + ": LOW and HIGH must be numbers");
+  }
+  for (double end : {axis.range.low, axis.range.high}) {
+    if (!axis.parameter->range.contains(end))
+      throw UsageError(option + ": " + name + " = " + std::to_string(end) + " is outside " +
+                       axis.parameter->range.describe());
+  }
+  if (!(axis.range.high > axis.range.low))
+    throw UsageError(option + " " + axis.text + ": HIGH must be above LOW");
+}
+
+void draw(const BoundaryOptions& options, const analysis::TracedBoundary& traced,
+          const std::string& title) {
+  const std::string samples_file = options.out + ".samples.dat";
+  const std::string lines_file = options.out + ".lines.dat";
+  {
+    std::ofstream samples(samples_file);
+    for (const auto& s : traced.samples)
+      samples << gnuplot_number(s.x) << ' ' << gnuplot_number(s.y) << ' ' << (s.stable ? 1 : 0)
+              << "\n";
+    std::ofstream lines(lines_file);
+    for (const auto& line : traced.polylines) {
+      for (const auto& [x, y] : line)
+        lines << gnuplot_number(x) << ' ' << gnuplot_number(y) << "\n";
+      lines << "\n";
+    }
+  }
+  const std::string script_file = options.out + ".gp";
+  {
+    std::ofstream gp(script_file);
+    gp << "set terminal " << gnuplot_terminal(options.out, 800, 700, options.figure) << "\n"
+       << "set output " << gnuplot_quote(options.out) << "\n"
+       << "set title " << gnuplot_quote(gnuplot_plain(title)) << gnuplot_font(options.figure, 1.1)
+       << "\nset xlabel " << gnuplot_quote(axis_label(std::string(options.x.parameter->name)))
+       << "\nset ylabel " << gnuplot_quote(axis_label(std::string(options.y.parameter->name)))
+       << "\nset xrange [" << options.x.range.low << ":" << options.x.range.high << "]\n"
+       << "set yrange [" << options.y.range.low << ":" << options.y.range.high << "]\n"
+       << "set key below horizontal\nset tics out\n"
+       << "plot " << gnuplot_quote(samples_file)
+       << " using 1:($3 == 1 ? $2 : NaN) with points pt 7 ps 0.35 lc rgb '#2166ac' title "
+          "'evaluated: stable', "
+       << gnuplot_quote(samples_file)
+       << " using 1:($3 == 0 ? $2 : NaN) with points pt 7 ps 0.35 lc rgb '#d6604d' title "
+          "'evaluated: unstable', "
+       << gnuplot_quote(lines_file) << " using 1:2 with lines lw 2 lc 'black' title 'boundary'\n";
+  }
+  run_gnuplot(script_file, {samples_file, lines_file}, options.figure);
+}
+
+void run(const BoundaryOptions& options) {
+  BoundaryOptions parsed = options;
+  parse_axis("--x", parsed.x);
+  parse_axis("--y", parsed.y);
+  if (parsed.x.parameter == parsed.y.parameter) throw UsageError("--x and --y name one parameter");
+  const core::PointSpec base = resolve_point(options.point);
+  // Each evaluation is a stability point as a map's: the same number for the same point.
+  const auto rate = [&](double x, double y) {
+    core::PointSpec point = base;
+    parsed.x.parameter->set_number(point, x);
+    parsed.y.parameter->set_number(point, y);
+    return stability_rate(core::point_stability(point));
+  };
+  analysis::TracedBoundary traced;
+  try {
+    traced = analysis::trace_boundary(rate, parsed.x.range, parsed.y.range, parsed.settings);
+  } catch (const std::invalid_argument& error) {
+    throw UsageError(std::string("--coarse, --levels: ") + error.what());
+  }
+  const long n = traced.lattice_points;
+  std::optional<long> disagreeing;
+  if (parsed.check_grid) {
+    // The grid the trace stands for, every point evaluated, by the tracer's own coordinates.
+    long wrong = 0;
+    for (long i = 0; i < n; ++i) {
+      for (long j = 0; j < n; ++j) {
+        const auto coordinate = [&](const analysis::PlaneRange& r, long k) {
+          return k == n - 1 ? r.high : r.low + (r.high - r.low) * k / (n - 1);
+        };
+        const double value = rate(coordinate(parsed.x.range, i), coordinate(parsed.y.range, j));
+        wrong += (value < 0.0) != traced.lattice_stable[i * n + j];
+      }
+    }
+    disagreeing = wrong;
+  }
+  const std::string plane =
+      std::string(parsed.x.parameter->name) + " x " + std::string(parsed.y.parameter->name);
+  if (parsed.format == "json") {
+    nlohmann::json out{{"x", parsed.x.parameter->name},
+                       {"y", parsed.y.parameter->name},
+                       {"lattice_points", n},
+                       {"grid_evaluations", n * n},
+                       {"evaluations", traced.samples.size()},
+                       {"polylines", traced.polylines}};
+    if (disagreeing) out["grid_points_classified_otherwise"] = *disagreeing;
+    std::cout << out.dump() << "\n";
+  } else {
+    std::size_t vertices = 0;
+    for (const auto& line : traced.polylines) vertices += line.size();
+    std::cout << "boundary in " << plane << ": " << traced.polylines.size() << " polyline(s), "
+              << vertices << " vertices\n"
+              << "evaluations: " << traced.samples.size() << " for the resolution of a " << n
+              << " x " << n << " grid (" << n * n << " points, "
+              << static_cast<double>(n * n) / static_cast<double>(traced.samples.size())
+              << " times as many)\n";
+    if (disagreeing)
+      std::cout << "grid check: " << *disagreeing << " of " << n * n
+                << " grid points classified otherwise by the trace\n";
+  }
+  if (!parsed.out.empty()) {
+    draw(parsed, traced,
+         "stable-region boundary, " + plane + ": " + std::to_string(traced.samples.size()) +
+             " evaluations for a " + std::to_string(n) + " x " + std::to_string(n) + " grid");
+    std::cout << parsed.out << "\n";
+  }
+}
+
+}  // namespace
+
+void register_boundary_command(CLI::App& app) {
+  auto* command = app.add_subcommand(
+      "boundary",
+      "Trace the stable region's boundary in a plane of two parameters (no grid, no simulation)");
+  auto options = std::make_shared<BoundaryOptions>();
+  command->add_option("--x", options->x.text, "NAME=LOW:HIGH: the first parameter and its range")
+      ->required();
+  command->add_option("--y", options->y.text, "NAME=LOW:HIGH: the second parameter and its range")
+      ->required();
+  command
+      ->add_option("--coarse", options->settings.coarse_points,
+                   "Points per axis of the coarse grid; a region smaller than its spacing can be "
+                   "missed")
+      ->check(CLI::Range(2, 1025))
+      ->capture_default_str();
+  command
+      ->add_option("--levels", options->settings.levels,
+                   "Halvings of the coarse spacing near the boundary: the resolution of a "
+                   "(coarse - 1) 2^levels + 1 grid")
+      ->check(CLI::Range(0, 10))
+      ->capture_default_str();
+  command->add_flag("--check-grid", options->check_grid,
+                    "Also evaluate that whole grid and count the points the trace classifies "
+                    "otherwise");
+  command->add_option("--format", options->format, "table, or json (with the polylines)")
+      ->check(CLI::IsMember({"table", "json"}));
+  command->add_option("--out", options->out,
+                      "Draw the evaluations and the boundary (.png, .pdf or .svg)");
+  add_figure_options(*command, options->figure);
+  add_point_options(*command, options->point);
+  command->callback([options] { run(*options); });
+}
+
+}  // namespace bikeofc::cli

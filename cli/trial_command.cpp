@@ -13,6 +13,7 @@
 #include "bikeofc/core/trial.hpp"
 #include "commands.hpp"
 #include "point_options.hpp"
+#include "record_output.hpp"
 #include "trace_csv.hpp"
 
 namespace bikeofc::cli {
@@ -71,17 +72,17 @@ void run(const TrialCommandOptions& options) {
     }
     return;
   }
-  std::cout << std::setw(6) << "trial" << std::setw(6) << "skid" << std::setw(11) << "skid_time"
-            << std::setw(14) << "rms_cog_lean" << std::setw(15) << "max_curvature" << std::setw(16)
-            << "max_steer_rate"
+  std::cout << std::setw(6) << "trial" << std::setw(6) << "skid" << std::setw(6) << "fell"
+            << std::setw(11) << "skid_time" << std::setw(14) << "rms_cog_lean" << std::setw(15)
+            << "max_curvature" << std::setw(16) << "max_steer_rate"
             << "\n";
   std::int64_t skids = 0;
   for (std::int64_t i = 0; i < options.trials; ++i) {
     const core::TrialResult& r = results[static_cast<std::size_t>(i)];
     skids += r.skid ? 1 : 0;
     char line[160];
-    std::snprintf(line, sizeof line, "%6lld%6s%11s%14.6f%15.6f%16.6f\n", static_cast<long long>(i),
-                  r.skid ? (r.fell ? "fall" : "yes") : "no",
+    std::snprintf(line, sizeof line, "%6lld%6s%6s%11s%14.6f%15.6f%16.6f\n",
+                  static_cast<long long>(i), bool_text(r.skid), bool_text(r.fell),
                   r.skid_time ? std::to_string(*r.skid_time).substr(0, 7).c_str() : "-",
                   r.rms_cog_lean, r.max_curvature, r.max_steer_rate);
     std::cout << line;

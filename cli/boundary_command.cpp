@@ -120,18 +120,16 @@ void run(const BoundaryOptions& options) {
   } catch (const std::invalid_argument& error) {
     throw UsageError(std::string("--coarse, --levels: ") + error.what());
   }
-  const long n = traced.lattice_points;
+  const int n = traced.lattice_points;
   std::optional<long> disagreeing;
   if (parsed.check_grid) {
     // The grid the trace stands for, every point evaluated, by the tracer's own coordinates.
     long wrong = 0;
-    for (long i = 0; i < n; ++i) {
-      for (long j = 0; j < n; ++j) {
-        const auto coordinate = [&](const analysis::PlaneRange& r, long k) {
-          return k == n - 1 ? r.high : r.low + (r.high - r.low) * k / (n - 1);
-        };
-        const double value = rate(coordinate(parsed.x.range, i), coordinate(parsed.y.range, j));
-        wrong += (value < 0.0) != traced.lattice_stable[i * n + j];
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < n; ++j) {
+        const double value = rate(analysis::lattice_coordinate(parsed.x.range, i, n),
+                                  analysis::lattice_coordinate(parsed.y.range, j, n));
+        wrong += (value < 0.0) != traced.lattice_stable[static_cast<std::size_t>(i) * n + j];
       }
     }
     disagreeing = wrong;

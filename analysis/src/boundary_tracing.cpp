@@ -52,10 +52,7 @@ class Tracer {
 
  private:
   std::size_t flat(int i, int j) const { return static_cast<std::size_t>(i) * n_ + j; }
-  double coordinate(PlaneRange range, int i) const {
-    if (i == n_ - 1) return range.high;  // exactly, as a grid's last point
-    return range.low + (range.high - range.low) * i / (n_ - 1);
-  }
+  double coordinate(PlaneRange range, int i) const { return lattice_coordinate(range, i, n_); }
 
   const std::function<double(double, double)>& rate_;
   PlaneRange x_, y_;
@@ -160,6 +157,11 @@ std::vector<std::vector<std::array<double, 2>>> polylines(const Tracer& tracer,
 }
 
 }  // namespace
+
+double lattice_coordinate(PlaneRange range, int k, int points) {
+  if (k == points - 1) return range.high;  // exactly, as a grid's last point
+  return range.low + (range.high - range.low) * k / (points - 1);
+}
 
 TracedBoundary trace_boundary(const std::function<double(double x, double y)>& rate, PlaneRange x,
                               PlaneRange y, const BoundaryTracingSettings& settings) {

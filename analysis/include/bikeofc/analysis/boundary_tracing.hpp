@@ -48,6 +48,10 @@ struct TracedBoundary {
   std::vector<bool> lattice_stable;  // lattice_points^2, i (x) slowest
 };
 
+/// The coordinate of lattice index k of `points` along `range`, as a grid's linspace: the
+/// last one exactly range.high.
+double lattice_coordinate(PlaneRange range, int k, int points);
+
 /// f is called once per distinct lattice point, in a fixed order (coarse grid, then each
 /// level's new points in lattice order), so the trace depends only on f, the ranges and the
 /// settings. @throws std::invalid_argument on settings out of range or an empty range.

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string_view>
 #include <utility>
 
 namespace bikeofc::analysis {
@@ -26,21 +27,28 @@ std::vector<double> log_spaced(double low, double high, int count) {
 }  // namespace
 
 std::optional<std::string> ThresholdPrior::error() const {
-  if (threshold_points < 2 || threshold_points > 2000) {
-    return "threshold_points = " + std::to_string(threshold_points) + ": must be in [2, 2000]";
-  }
-  if (slope_points < 1 || slope_points > 200) {
-    return "slope_points = " + std::to_string(slope_points) + ": must be in [1, 200]";
-  }
-  if (lapse_points < 1 || lapse_points > 20) {
-    return "lapse_points = " + std::to_string(lapse_points) + ": must be in [1, 20]";
-  }
+  const auto count_error = [](std::string_view name, int value, int low,
+                              int high) -> std::optional<std::string> {
+    if (value >= low && value <= high) return std::nullopt;
+    std::string message(name);
+    message.append(" = ").append(std::to_string(value)).append(": must be in [");
+    message.append(std::to_string(low)).append(", ").append(std::to_string(high)).append("]");
+    return message;
+  };
+  if (auto problem = count_error("threshold_points", threshold_points, kMinThresholdPoints,
+                                 kMaxThresholdPoints))
+    return problem;
+  if (auto problem = count_error("slope_points", slope_points, kMinSlopePoints, kMaxSlopePoints))
+    return problem;
+  if (auto problem = count_error("lapse_points", lapse_points, kMinLapsePoints, kMaxLapsePoints))
+    return problem;
   if (!(slope_min > 0.0) || !(slope_max >= slope_min) || !std::isfinite(slope_max)) {
     return "slope_min, slope_max = " + std::to_string(slope_min) + ", " +
            std::to_string(slope_max) + ": must satisfy 0 < slope_min <= slope_max";
   }
-  if (!(lapse_max >= 0.0 && lapse_max <= 0.2)) {
-    return "lapse_max = " + std::to_string(lapse_max) + ": must be in [0, 0.2]";
+  if (!(lapse_max >= 0.0 && lapse_max <= kMaxLapse)) {
+    return "lapse_max = " + std::to_string(lapse_max) + ": must be in [0, " +
+           std::to_string(kMaxLapse) + "]";
   }
   if (lapse_points > 1 && lapse_max == 0.0) return "lapse_points > 1 needs lapse_max > 0";
   return std::nullopt;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "bikeofc/core/check.hpp"
 #include "bikeofc/protocol/messages.hpp"
 
 namespace bikeofc::coordinator {
@@ -104,7 +105,11 @@ JobCursor::JobCursor(std::int64_t experiment_id, const spec::ExperimentSpec& exp
       point_count_(experiment.point_count()),
       computation_(experiment.computation),
       job_size_(job_size_for(experiment)),
-      stored_(std::move(stored)) {}
+      stored_(std::move(stored)) {
+  // Its trials are placed round by round, not planned per point (ExperimentIntake refuses it).
+  BIKEOFC_CHECK(!std::holds_alternative<spec::ThresholdComputation>(computation_),
+                "a threshold experiment has no JobCursor");
+}
 
 std::vector<Job> JobCursor::next(std::size_t max) {
   std::vector<Job> jobs;
@@ -112,7 +117,7 @@ std::vector<Job> JobCursor::next(std::size_t max) {
     if (buffered_.empty()) {
       if (next_point_ >= point_count_) break;
       // Enough points for about `max` jobs, at least one point.
-      const std::int64_t results_per_point = spec::results_per_point(computation_);
+      const std::int64_t results_per_point = spec::trials_per_point(computation_).value_or(1);
       const std::int64_t jobs_per_point = (results_per_point + job_size_ - 1) / job_size_;
       const std::int64_t points = std::clamp<std::int64_t>(
           static_cast<std::int64_t>(max) / std::max<std::int64_t>(jobs_per_point, 1), 1, 4096);

@@ -1,5 +1,11 @@
 #include "bikeofc/spec/computation.hpp"
 
+#include <limits>
+#include <nlohmann/json.hpp>
+
+#include "bikeofc/spec/experiment_spec.hpp"
+#include "threshold_spec.hpp"
+
 namespace bikeofc::spec {
 namespace {
 
@@ -11,23 +17,45 @@ struct Overloaded : Visitors... {
 template <class... Visitors>
 Overloaded(Visitors...) -> Overloaded<Visitors...>;
 
+std::int64_t saturating_product(std::int64_t a, std::int64_t b) {
+  if (a != 0 && b > std::numeric_limits<std::int64_t>::max() / a) {
+    return std::numeric_limits<std::int64_t>::max();
+  }
+  return a * b;
+}
+
 }  // namespace
 
 const char* kind_name(const Computation& computation) {
   return std::visit(Overloaded{[](const TrialsComputation&) { return "trials"; },
-                               [](const StabilityComputation&) { return "stability"; }},
+                               [](const StabilityComputation&) { return "stability"; },
+                               [](const ThresholdComputation&) { return "threshold"; }},
                     computation);
 }
 
+const std::vector<std::string_view>& kind_names() {
+  static const std::vector<std::string_view> names = {kind_name(TrialsComputation{}),
+                                                      kind_name(StabilityComputation{}),
+                                                      kind_name(ThresholdComputation{})};
+  return names;
+}
+
 std::optional<Computation> computation_of_kind(std::string_view kind,
-                                               std::optional<std::int64_t> trials_per_point) {
+                                               std::optional<std::int64_t> trials_per_point,
+                                               std::string_view spec_json) {
   if (kind == kind_name(TrialsComputation{})) {
     if (!trials_per_point) return std::nullopt;
     return TrialsComputation{*trials_per_point};
   }
-  if (kind == kind_name(StabilityComputation{})) {
-    if (trials_per_point) return std::nullopt;
-    return StabilityComputation{};
+  if (trials_per_point) return std::nullopt;
+  if (kind == kind_name(StabilityComputation{})) return StabilityComputation{};
+  if (kind == kind_name(ThresholdComputation{})) {
+    const auto document = nlohmann::json::parse(spec_json, nullptr, false);
+    if (!document.is_object() || !document.contains("threshold")) return std::nullopt;
+    std::vector<SpecError> errors;
+    auto threshold = detail::parse_threshold(document.at("threshold"), "/threshold", errors);
+    if (!threshold) return std::nullopt;
+    return *threshold;
   }
   return std::nullopt;
 }
@@ -38,16 +66,24 @@ std::optional<std::int64_t> trials_per_point(const Computation& computation) {
   return std::nullopt;
 }
 
-std::int64_t results_per_point(const Computation& computation) {
-  return std::visit(
-      Overloaded{[](const TrialsComputation& trials) { return trials.trials_per_point; },
-                 [](const StabilityComputation&) { return std::int64_t{1}; }},
-      computation);
+std::int64_t results_total(const Computation& computation, std::int64_t points) {
+  return std::visit(Overloaded{[&](const TrialsComputation& trials) {
+                                 return saturating_product(points, trials.trials_per_point);
+                               },
+                               [&](const StabilityComputation&) { return points; },
+                               [&](const ThresholdComputation& threshold) {
+                                 const std::int64_t thresholds =
+                                     saturating_product(points / threshold.levels,
+                                                        threshold.thresholds_per_grid_point());
+                                 return saturating_product(thresholds, threshold.trial_budget);
+                               }},
+                    computation);
 }
 
 const char* results_noun(const Computation& computation) {
   return std::visit(Overloaded{[](const TrialsComputation&) { return "trials"; },
-                               [](const StabilityComputation&) { return "analyses"; }},
+                               [](const StabilityComputation&) { return "analyses"; },
+                               [](const ThresholdComputation&) { return "trials"; }},
                     computation);
 }
 

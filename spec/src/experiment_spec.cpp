@@ -16,6 +16,7 @@
 #include "parameters.hpp"
 #include "sweep_expansion.hpp"
 #include "text_rules.hpp"
+#include "threshold_spec.hpp"
 
 namespace bikeofc::spec {
 namespace {
@@ -38,9 +39,9 @@ constexpr std::size_t kMaxCoreErrors = 50;
 // The top-level fields of an experiment: its own, then the registry's fields that are the
 // same for all its points (model, duration, dt, integrator, substeps, rtol, atol).
 const std::vector<std::string_view> kTopLevelFields = [] {
-  std::vector<std::string_view> fields = {"name",        "trials",   "seed",
-                                          "parameters",  "sweep",    "combine",
-                                          "description", "job_size", "kind"};
+  std::vector<std::string_view> fields = {"name",  "trials",   "seed",        "parameters",
+                                          "sweep", "combine",  "description", "job_size",
+                                          "kind",  "threshold"};
   for (const Parameter& parameter : core::parameters()) {
     if (!parameter.sweepable) fields.push_back(parameter.name);
   }
@@ -426,11 +427,11 @@ std::optional<ExperimentSpec> parse_one(const json& document, const std::string&
   // it (MODEL.md section 5): one analysis per point and no trials, so "trials" is left out
   // (a 1 is accepted, as the schema allows, and means nothing more).
   bool stability = false;
+  bool threshold_kind = false;
   if (const json* kind = optional_field("kind")) {
-    if (auto choice = read_choice(
-            *kind, at("kind"), "kind",
-            {kind_name(TrialsComputation{}), kind_name(StabilityComputation{})}, errors)) {
+    if (auto choice = read_choice(*kind, at("kind"), "kind", kind_names(), errors)) {
       stability = *choice == kind_name(StabilityComputation{});
+      threshold_kind = *choice == kind_name(ThresholdComputation{});
     }
   }
   std::optional<std::int64_t> trials;  // per point; absent for a stability experiment
@@ -442,8 +443,28 @@ std::optional<ExperimentSpec> parse_one(const json& document, const std::string&
           "trials = " + show(*value) +
               ": a stability experiment has one analysis per point (leave \"trials\" out, or 1)");
     }
+  } else if (threshold_kind) {
+    if (const json* value = optional_field("trials")) {
+      errors.add(at("trials"), "trials = " + show(*value) +
+                                   ": a threshold experiment places its own trials (leave "
+                                   "\"trials\" out; threshold.trial_budget bounds them)");
+    }
   } else if (const json* value = require("trials")) {
     trials = read_integer(*value, at("trials"), "trials", 1, kMaxTrialsPerPoint, errors);
+  }
+  // "kind": "threshold" estimates thresholds adaptively (docs/ADAPTIVE.md); its "threshold"
+  // object names the stimulus, which becomes the sweep's last axis.
+  std::optional<ThresholdComputation> threshold;
+  if (threshold_kind) {
+    if (const json* value = require("threshold")) {
+      threshold = detail::parse_threshold(*value, at("threshold"), errors.list());
+    }
+  } else if (optional_field("threshold") != nullptr && optional_field("kind") != nullptr) {
+    errors.add(at("threshold"), "threshold: only a \"kind\": \"threshold\" experiment has one");
+  } else if (optional_field("threshold") != nullptr) {
+    errors.add(at("threshold"),
+               "threshold: only a \"kind\": \"threshold\" experiment has one (add \"kind\": "
+               "\"threshold\")");
   }
   spec.seed = 1;
   if (const json* value = optional_field("seed")) {
@@ -546,6 +567,45 @@ std::optional<ExperimentSpec> parse_one(const json& document, const std::string&
     }
   }
 
+  // A threshold's stimulus is the last axis, its levels evenly spaced on the range's scale.
+  if (threshold && sweep_ok) {
+    const Parameter* stimulus = detail::find_point_parameter(threshold->stimulus);
+    const std::string stimulus_pointer = pointer_child(at("threshold"), "stimulus");
+    bool stimulus_ok = true;
+    if (parameters != nullptr && parameters->is_object() &&
+        parameters->contains(threshold->stimulus)) {
+      errors.add(stimulus_pointer, "stimulus " + threshold->stimulus +
+                                       " is also set in /parameters; the threshold varies it");
+      stimulus_ok = false;
+    }
+    for (const Axis& axis : axes) {
+      if (axis.parameter == stimulus) {
+        errors.add(stimulus_pointer, "stimulus " + threshold->stimulus +
+                                         " is also a sweep axis; the threshold varies it");
+        stimulus_ok = false;
+      }
+    }
+    if (combine == "zip") {
+      errors.add(at("combine"),
+                 "combine = \"zip\": a threshold experiment's other axes form a "
+                 "grid, one threshold per grid point");
+      stimulus_ok = false;
+    }
+    if (stimulus_ok) {
+      Axis axis;
+      axis.parameter = stimulus;
+      axis.pointer = pointer_child(at("threshold"), "range");
+      axis.generator = threshold->axis.scale == analysis::AxisScale::log ? AxisGenerator::logspace
+                                                                         : AxisGenerator::linspace;
+      axis.first = threshold->axis.low;
+      axis.last = threshold->axis.high;
+      axis.count = threshold->levels;
+      axes.push_back(std::move(axis));
+    } else {
+      sweep_ok = false;
+    }
+  }
+
   // Size of the sweep.
   std::int64_t point_count = 1;
   if (sweep_ok && !axes.empty()) {
@@ -575,7 +635,17 @@ std::optional<ExperimentSpec> parse_one(const json& document, const std::string&
                                 std::to_string(limits.max_points));
     sweep_ok = false;
   }
-  if (sweep_ok && (stability || trials)) {
+  if (sweep_ok && threshold) {
+    const std::int64_t total = results_total(*threshold, point_count);
+    if (total > limits.max_results_per_experiment) {
+      errors.add(
+          pointer_child(at("threshold"), "trial_budget"),
+          std::to_string(point_count / threshold->levels * threshold->thresholds_per_grid_point()) +
+              " thresholds x " + std::to_string(threshold->trial_budget) + " trials = " +
+              std::to_string(total) + " trials: more than the limit max_results_per_experiment = " +
+              std::to_string(limits.max_results_per_experiment) + " per experiment");
+    }
+  } else if (sweep_ok && (stability || trials)) {
     const std::int64_t total = saturating_product(point_count, trials.value_or(1));
     if (total > limits.max_results_per_experiment) {
       const std::string what =
@@ -605,6 +675,8 @@ std::optional<ExperimentSpec> parse_one(const json& document, const std::string&
   spec.hash = spec_hash(document);
   if (stability) {
     spec.computation = StabilityComputation{};
+  } else if (threshold) {
+    spec.computation = *threshold;
   } else {
     spec.computation = TrialsComputation{*trials};
   }

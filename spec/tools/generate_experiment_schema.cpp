@@ -177,16 +177,21 @@ json experiment_schema() {
                            {"type", "string"},
                            {"enum", json::array({"grid", "zip"})},
                            {"default", "grid"}};
+  json kinds = json::array();
+  for (const std::string_view kind : bikeofc::spec::kind_names()) kinds.push_back(kind);
   properties["kind"] = {
       {"description",
-       "What is computed at each sweep point: \"trials\" (closed-loop trials, the default) or "
+       "What is computed at each sweep point: \"trials\" (closed-loop trials, the default), "
        "\"stability\" (the "
        "linear stability of the point's delayed closed loop, one analysis per point, no trials: "
        "MODEL.md section 5; "
-       "`bikeofc results` and `bikeofc plot` show it as a table and a stability map)."},
+       "`bikeofc results` and `bikeofc plot` show it as a table and a stability map) or "
+       "\"threshold\" (trials placed adaptively along the stimulus of the \"threshold\" "
+       "object, one threshold per point of the other axes: docs/ADAPTIVE.md)."},
       {"type", "string"},
-      {"enum", json::array({"trials", "stability"})},
+      {"enum", kinds},
       {"default", "trials"}};
+  properties["threshold"] = reference("", "threshold");
 
   json experiment;
   experiment["type"] = "object";
@@ -197,13 +202,20 @@ json experiment_schema() {
   experiment["additionalProperties"] = false;
   experiment["required"] = json::array({"name", "model"});
   experiment["properties"] = properties;
-  // "trials" is required unless the experiment is a stability one (then it is 1 or absent).
+  // "trials" is required unless the experiment is a stability one (then it is 1 or absent)
+  // or a threshold one (then it is absent and "threshold" is required; no other kind has one).
   json condition;
-  condition["if"]["properties"]["kind"]["const"] = "stability";
+  condition["if"]["properties"]["kind"]["enum"] = json::array({"stability", "threshold"});
   condition["if"]["required"] = json::array({"kind"});
   condition["then"]["properties"]["trials"]["const"] = 1;
   condition["else"]["required"] = json::array({"trials"});
-  experiment["allOf"] = json::array({condition});
+  json threshold_condition;
+  threshold_condition["if"]["properties"]["kind"]["const"] = "threshold";
+  threshold_condition["if"]["required"] = json::array({"kind"});
+  threshold_condition["then"]["required"] = json::array({"threshold"});
+  threshold_condition["then"]["not"]["required"] = json::array({"trials"});
+  threshold_condition["else"]["not"]["required"] = json::array({"threshold"});
+  experiment["allOf"] = json::array({condition, threshold_condition});
 
   json sweep;
   sweep["description"] =
@@ -288,6 +300,7 @@ json experiment_schema() {
                               {"type", "integer"},
                               {"minimum", 1},
                               {"maximum", limits.max_points}};
+  schema["$defs"]["threshold"] = json::parse(bikeofc::spec::threshold_schema().dump());
   schema["$defs"]["values"] = values;
   schema["$defs"]["axes"] = axes;
   return schema;

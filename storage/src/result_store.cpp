@@ -135,7 +135,7 @@ ExperimentRow read_experiment(detail::StatementUse& row) {
       row->is_null(12) ? std::nullopt : std::optional<std::int64_t>(row->column_int64(12));
   out.seed = static_cast<std::uint64_t>(row->column_int64(13));
   const std::string kind = row->column_text(14);
-  auto computation = spec::computation_of_kind(kind, trials_per_point);
+  auto computation = spec::computation_of_kind(kind, trials_per_point, out.spec_json);
   if (!computation) {
     throw std::runtime_error("experiment " + std::to_string(out.id) + " has kind '" + kind +
                              "' and trials_per_point " +

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "bikeofc/core/check.hpp"
+
 namespace bikeofc::coordinator {
 namespace {
 
@@ -110,6 +112,17 @@ TEST(JobPlan, ResumePlansTheAnalysesOfThePointsNotAnalysed) {
   // Stored trial keys do not count for a stability experiment.
   EXPECT_EQ(plan_jobs(spec, 1, {{0, 0}, {1, 0}}).size(), 6u);
   EXPECT_TRUE(plan_jobs(spec, 1, {}, {0, 1, 2, 3, 4, 5}).empty());
+}
+
+// Its trials are placed round by round; cutting it into per-point jobs would run it as a grid.
+TEST(JobPlan, AThresholdExperimentHasNoPerPointJobs) {
+  const auto spec = spec::parse_experiment(
+      {{"name", "threshold"},
+       {"kind", "threshold"},
+       {"model", "sdp"},
+       {"threshold",
+        {{"stimulus", "noise"}, {"range", {0.002, 0.1}}, {"target", 0.05}, {"trial_budget", 50}}}});
+  EXPECT_THROW(JobCursor(1, spec, {}), core::InternalError);
 }
 
 }  // namespace

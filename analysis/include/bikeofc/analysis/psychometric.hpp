@@ -41,6 +41,7 @@ struct PsychometricShape {
   PsychometricLink link = PsychometricLink::logistic;
   SkidDirection direction = SkidDirection::rising;
   double target = 0.5;  // in (0, 1)
+  bool operator==(const PsychometricShape&) const = default;
 };
 
 /// One curve of the model, on u.
@@ -67,6 +68,7 @@ struct StimulusAxis {
   double from_unit(double u) const;
   /// Why the axis is invalid, or nothing.
   std::optional<std::string> error() const;
+  bool operator==(const StimulusAxis&) const = default;
 };
 
 }  // namespace bikeofc::analysis

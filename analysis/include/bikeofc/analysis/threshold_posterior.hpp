@@ -22,6 +22,12 @@
 
 namespace bikeofc::analysis {
 
+/// The bounds ThresholdPrior::error enforces (the spec's schema shows them too).
+inline constexpr int kMinThresholdPoints = 2, kMaxThresholdPoints = 2000;
+inline constexpr int kMinSlopePoints = 1, kMaxSlopePoints = 200;
+inline constexpr int kMinLapsePoints = 1, kMaxLapsePoints = 20;
+inline constexpr double kMaxLapse = 0.2;
+
 struct ThresholdPrior {
   int threshold_points = 201;
   double slope_min = 2.0;
@@ -32,6 +38,7 @@ struct ThresholdPrior {
 
   /// Why the prior is invalid (naming the field and what is allowed), or nothing.
   std::optional<std::string> error() const;
+  bool operator==(const ThresholdPrior&) const = default;
 };
 
 /// The model's grid and its skid probability at every candidate level, computed once and

@@ -2,12 +2,18 @@
 // What an experiment computes at each sweep point: closed-loop trials, or the linear stability
 // analysis of the point's delayed closed loop (core::point_stability; "kind": "stability").
 // An analysis is not a trial: a stability experiment has no trial count, and its progress
-// counts points analysed.
+// counts points analysed. A threshold experiment ("kind": "threshold", docs/ADAPTIVE.md) runs
+// trials too, but places them itself, round by round, at levels of its stimulus axis.
 
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <variant>
+#include <vector>
+
+#include "bikeofc/analysis/psychometric.hpp"
+#include "bikeofc/analysis/threshold_posterior.hpp"
 
 namespace bikeofc::spec {
 
@@ -22,19 +28,48 @@ struct StabilityComputation {
   bool operator==(const StabilityComputation&) const = default;
 };
 
-using Computation = std::variant<TrialsComputation, StabilityComputation>;
+/// Adaptive threshold estimation (the spec's "threshold" object, docs/ADAPTIVE.md): the
+/// stimulus axis is the last, fastest axis of the sweep, `levels` points from the range's low
+/// end to its high end, and every point of the other axes (a grid point) has one threshold, or
+/// two for a window: a falling edge on [low, window_inside] and a rising one on
+/// [window_inside, high].
+struct ThresholdComputation {
+  std::string stimulus;  // a numeric point parameter
+  analysis::StimulusAxis axis;
+  std::int64_t levels = 41;
+  analysis::PsychometricShape shape;  // its direction is that of a one-sided threshold
+  std::optional<double> window_inside;
+  std::optional<double> interval_width;  // stop when upper - lower <= this (stimulus units)
+  std::int64_t trial_budget = 10'000;    // per threshold
+  std::int64_t round_size = 32;          // trials per threshold per round
+  double credibility = 0.95;
+  analysis::ThresholdPrior prior;
+  bool operator==(const ThresholdComputation&) const = default;
 
-/// The kind as specs ("kind") and the store (experiments.kind) spell it: "trials", "stability".
+  /// Thresholds per grid point: 1, or 2 for a window.
+  std::int64_t thresholds_per_grid_point() const { return window_inside ? 2 : 1; }
+};
+
+using Computation = std::variant<TrialsComputation, StabilityComputation, ThresholdComputation>;
+
+/// The kind as specs ("kind") and the store (experiments.kind) spell it: "trials",
+/// "stability", "threshold".
 const char* kind_name(const Computation& computation);
-/// The computation of kind `kind` (kind_name's inverse); a trials computation takes
-/// trials_per_point, a stability one none. std::nullopt for an unknown kind, or a trial count
-/// given (or missing) where the kind has none (needs one).
+/// The kind names, in the variant's order.
+const std::vector<std::string_view>& kind_names();
+/// The computation of kind `kind` (kind_name's inverse) as the store keeps it: a trials
+/// computation takes trials_per_point, the others none; a threshold computation is read from
+/// the "threshold" object of `spec_json`, the experiment's document. std::nullopt for an
+/// unknown kind, a trial count given (or missing) where the kind has none (needs one), or a
+/// threshold object that does not parse.
 std::optional<Computation> computation_of_kind(std::string_view kind,
-                                               std::optional<std::int64_t> trials_per_point);
-/// The trial count of a trials computation; std::nullopt for a stability one.
+                                               std::optional<std::int64_t> trials_per_point,
+                                               std::string_view spec_json);
+/// The trial count of a trials computation; std::nullopt for the other kinds.
 std::optional<std::int64_t> trials_per_point(const Computation& computation);
-/// Results stored per point: its trials, or its one analysis.
-std::int64_t results_per_point(const Computation& computation);
+/// The most results an experiment of `points` sweep points stores: points x trials, one
+/// analysis per point, or each threshold's trial budget.
+std::int64_t results_total(const Computation& computation, std::int64_t points);
 /// What the results are called in progress output: "trials" or "analyses".
 const char* results_noun(const Computation& computation);
 

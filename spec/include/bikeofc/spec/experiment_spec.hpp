@@ -14,7 +14,8 @@
 // sweep, combine ("grid"|"zip"), description, job_size (trials per job; default chosen by the
 // coordinator), kind ("trials", the default, or "stability": one linear stability analysis per
 // point, no trials; "trials" may then be left out or be 1, and the experiment has no trial
-// count: spec/computation.hpp).
+// count: spec/computation.hpp; or "threshold": adaptive trials, "trials" left out, and the
+// "threshold" object, spec/src/threshold_spec.hpp).
 //
 // Sweep axes are combined in the order of the "sweep" object's keys as nlohmann::json holds
 // them, i.e. sorted by name (nlohmann::json does not keep the order of the text, and the
@@ -120,8 +121,9 @@ struct ExperimentSpec {
   /// The sweep point of index `index` in [0, point_count()), computed from the axes (the
   /// same values bit for bit whenever it is asked). @throws std::out_of_range otherwise.
   SweepPoint point(std::int64_t index) const;
-  /// The results the experiment stores: points x trials, or one analysis per point.
-  std::int64_t results_total() const { return results_per_point(computation) * point_count(); }
+  /// The results the experiment stores (at most, for a threshold experiment): points x trials,
+  /// one analysis per point, or each threshold's trial budget.
+  std::int64_t results_total() const { return spec::results_total(computation, point_count()); }
 };
 
 /// Validates and expands one experiment. @throws SpecInvalid listing every error.
@@ -153,6 +155,8 @@ core::PointSpec point_from_json(const nlohmann::json& json);
 const std::vector<std::string>& point_parameter_names();
 /// The top-level fields of an experiment object listed at the top of this file.
 const std::vector<std::string>& top_level_fields();
+/// The JSON Schema of the "threshold" object of a threshold experiment (docs/ADAPTIVE.md).
+nlohmann::json threshold_schema();
 
 /// n values from a to b, a + i (b - a) / (n - 1); the last is b exactly; n = 1 gives {a}.
 std::vector<double> linspace(double a, double b, std::int64_t n);

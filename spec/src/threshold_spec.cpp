@@ -1,0 +1,446 @@
+// The threshold object of a threshold experiment (threshold_spec.hpp).
+
+#include "threshold_spec.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "bikeofc/core/check.hpp"
+#include "parameters.hpp"
+
+namespace bikeofc::spec::detail {
+namespace {
+
+using nlohmann::json;
+
+struct IntegerRange {
+  std::int64_t low, high;
+};
+constexpr IntegerRange kLevels{5, 1001};
+constexpr IntegerRange kTrialBudget{1, 100'000};
+constexpr IntegerRange kRoundSize{1, 10'000};
+constexpr std::int64_t kDefaultTrialBudget = 10'000;
+constexpr double kMaxSlope = 1e6;
+
+// A bound as a person writes it: 0, 1, 0.098 (nlohmann's dump writes 0.0 and 1.0).
+std::string bound(double value) {
+  std::ostringstream text;
+  text << std::setprecision(12) << value;
+  return text.str();
+}
+
+std::string closed_range(std::int64_t low, std::int64_t high) {
+  std::string range("[");
+  range.append(std::to_string(low)).append(", ").append(std::to_string(high)).append("]");
+  return range;
+}
+
+const std::vector<std::string_view> kFields = {
+    "stimulus",       "range",        "scale",      "levels",      "target", "direction", "window",
+    "interval_width", "trial_budget", "round_size", "credibility", "link",   "prior"};
+const std::vector<std::string_view> kPriorFields = {"threshold_points", "slope", "slope_points",
+                                                    "lapse_max", "lapse_points"};
+
+class Reader {
+ public:
+  Reader(const std::string& pointer, std::vector<SpecError>& errors)
+      : pointer_(pointer), errors_(errors) {}
+
+  void add(const std::string& pointer, std::string message) {
+    errors_.push_back({pointer, std::move(message)});
+  }
+  std::string at(std::string_view key) const { return pointer_child(pointer_, key); }
+
+  /// A number in the open (open = true) or closed interval between low and high.
+  std::optional<double> number(const json& value, const std::string& pointer, std::string_view name,
+                               double low, double high, bool open) {
+    std::string range(open ? "(" : "[");
+    range.append(bound(low)).append(", ").append(bound(high)).append(open ? ")" : "]");
+    if (!value.is_number()) {
+      add(pointer, std::string(name) + " = " + show(value) + ": must be a number in " + range +
+                       " (got " + type_name(value) + ")");
+      return std::nullopt;
+    }
+    const double v = value.get<double>();
+    const bool inside = open ? (v > low && v < high) : (v >= low && v <= high);
+    if (!inside) {
+      add(pointer, std::string(name) + " = " + show(value) + ": must be in " + range);
+      return std::nullopt;
+    }
+    return v;
+  }
+
+  std::optional<std::int64_t> integer(const json& value, const std::string& pointer,
+                                      std::string_view name, std::int64_t low, std::int64_t high) {
+    const std::string range = closed_range(low, high);
+    const bool integral = value.is_number_integer() ||
+                          (value.is_number_float() && std::isfinite(value.get<double>()) &&
+                           value.get<double>() == std::floor(value.get<double>()));
+    if (!integral || value.get<double>() < static_cast<double>(low) ||
+        value.get<double>() > static_cast<double>(high)) {
+      add(pointer, std::string(name) + " = " + show(value) + ": must be an integer in " + range);
+      return std::nullopt;
+    }
+    return static_cast<std::int64_t>(value.get<double>());
+  }
+
+  std::optional<std::string> choice(const json& value, const std::string& pointer,
+                                    std::string_view name,
+                                    const std::vector<std::string_view>& choices) {
+    if (!value.is_string() ||
+        std::find(choices.begin(), choices.end(), value.get<std::string>()) == choices.end()) {
+      add(pointer,
+          std::string(name) + " = " + show(value) + ": must be one of " + quoted_list(choices));
+      return std::nullopt;
+    }
+    return value.get<std::string>();
+  }
+
+  void unknown_keys(const json& object, const std::string& pointer, std::string_view what,
+                    const std::vector<std::string_view>& allowed) {
+    for (const auto& [key, value] : object.items()) {
+      if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+      std::string message = "unknown " + std::string(what) + " \"" + key + "\"";
+      if (auto hint = closest_name(key, allowed)) {
+        message += "; did you mean \"" + *hint + "\"?";
+      } else {
+        message += "; allowed: " + quoted_list(allowed);
+      }
+      add(pointer_child(pointer, key), message);
+    }
+  }
+
+ private:
+  const std::string& pointer_;
+  std::vector<SpecError>& errors_;
+};
+
+std::optional<analysis::ThresholdPrior> parse_prior(const json& value, const std::string& pointer,
+                                                    Reader& read) {
+  analysis::ThresholdPrior prior;
+  if (!value.is_object()) {
+    read.add(pointer,
+             "prior = " + show(value) + ": must be an object of " + quoted_list(kPriorFields));
+    return std::nullopt;
+  }
+  read.unknown_keys(value, pointer, "field of the prior", kPriorFields);
+  bool ok = true;
+  auto integer = [&](std::string_view key, int& field, std::int64_t low, std::int64_t high) {
+    if (!value.contains(key)) return;
+    const auto v =
+        read.integer(value.at(std::string(key)), pointer_child(pointer, key), key, low, high);
+    if (v) field = static_cast<int>(*v);
+    ok = ok && v.has_value();
+  };
+  integer("threshold_points", prior.threshold_points, analysis::kMinThresholdPoints,
+          analysis::kMaxThresholdPoints);
+  integer("slope_points", prior.slope_points, analysis::kMinSlopePoints, analysis::kMaxSlopePoints);
+  integer("lapse_points", prior.lapse_points, analysis::kMinLapsePoints, analysis::kMaxLapsePoints);
+  if (value.contains("slope")) {
+    const json& slope = value.at("slope");
+    const std::string slope_pointer = pointer_child(pointer, "slope");
+    if (!slope.is_array() || slope.size() != 2) {
+      read.add(slope_pointer, "slope = " + show(slope) +
+                                  ": must be [min, max], the prior's slopes per axis range");
+      ok = false;
+    } else {
+      const auto low = read.number(slope[0], pointer_child(slope_pointer, std::size_t{0}),
+                                   "slope min", 0.0, kMaxSlope, true);
+      const auto high = read.number(slope[1], pointer_child(slope_pointer, std::size_t{1}),
+                                    "slope max", 0.0, kMaxSlope, true);
+      if (low && high && *low > *high) {
+        read.add(slope_pointer, "slope = " + show(slope) + ": must have min <= max");
+        ok = false;
+      } else if (low && high) {
+        prior.slope_min = *low;
+        prior.slope_max = *high;
+      } else {
+        ok = false;
+      }
+    }
+  }
+  if (value.contains("lapse_max")) {
+    const auto v = read.number(value.at("lapse_max"), pointer_child(pointer, "lapse_max"),
+                               "lapse_max", 0.0, 0.2, false);
+    if (v) prior.lapse_max = *v;
+    ok = ok && v.has_value();
+  }
+  if (!ok) return std::nullopt;
+  if (const auto problem = prior.error()) {
+    read.add(pointer, *problem);
+    return std::nullopt;
+  }
+  return prior;
+}
+
+}  // namespace
+
+const std::vector<std::string_view>& threshold_fields() { return kFields; }
+const std::vector<std::string_view>& threshold_prior_fields() { return kPriorFields; }
+
+}  // namespace bikeofc::spec::detail
+
+namespace bikeofc::spec {
+
+nlohmann::json threshold_schema() {
+  using nlohmann::json;
+  const ThresholdComputation defaults;
+  const analysis::ThresholdPrior prior;
+  auto integer = [](std::string description, std::int64_t low, std::int64_t high,
+                    std::int64_t fallback) {
+    return json{{"description", std::move(description)},
+                {"type", "integer"},
+                {"minimum", low},
+                {"maximum", high},
+                {"default", fallback}};
+  };
+  auto open_unit = [](std::string description) {
+    return json{{"description", std::move(description)},
+                {"type", "number"},
+                {"exclusiveMinimum", 0},
+                {"exclusiveMaximum", 1}};
+  };
+  json properties;
+  properties["stimulus"] = {
+      {"description",
+       "The numeric point parameter whose threshold is sought; not also in parameters or sweep."},
+      {"type", "string"}};
+  properties["range"] = {{"description", "[low, high]: the stimulus's range, low < high."},
+                         {"type", "array"},
+                         {"items", {{"type", "number"}}},
+                         {"minItems", 2},
+                         {"maxItems", 2}};
+  properties["scale"] = {{"description", "Levels evenly spaced in x (linear) or in ln x (log)."},
+                         {"type", "string"},
+                         {"enum", {"linear", "log"}},
+                         {"default", "linear"}};
+  properties["levels"] = integer("Candidate stimulus levels on the range, ends included.",
+                                 detail::kLevels.low, detail::kLevels.high, defaults.levels);
+  properties["target"] = open_unit("The skid probability at the threshold.");
+  properties["direction"] = {
+      {"description", "Whether skids rise or fall with the stimulus (one-sided threshold)."},
+      {"type", "string"},
+      {"enum", {"rising", "falling"}},
+      {"default", "rising"}};
+  properties["window"] = {
+      {"description",
+       "Two-sided: a falling edge on [low, inside] and a rising edge on [inside, high]."},
+      {"type", "object"},
+      {"additionalProperties", false},
+      {"required", {"inside"}},
+      {"properties", {{"inside", {{"type", "number"}}}}}};
+  properties["interval_width"] = {
+      {"description", "Stop a threshold when its interval is this narrow (stimulus units)."},
+      {"type", "number"},
+      {"exclusiveMinimum", 0}};
+  properties["trial_budget"] =
+      integer("Stop a threshold after this many trials.", detail::kTrialBudget.low,
+              detail::kTrialBudget.high, detail::kDefaultTrialBudget);
+  properties["round_size"] = integer("Trials per threshold per round.", detail::kRoundSize.low,
+                                     detail::kRoundSize.high, defaults.round_size);
+  properties["credibility"] = open_unit("Of the equal-tailed credible interval.");
+  properties["credibility"]["default"] = defaults.credibility;
+  properties["link"] = {{"description", "The sigmoid F: logistic, or weibull (Gumbel CDF)."},
+                        {"type", "string"},
+                        {"enum", {"logistic", "weibull"}},
+                        {"default", "logistic"}};
+  json prior_properties;
+  prior_properties["threshold_points"] =
+      integer("Threshold cells tiling the range.", analysis::kMinThresholdPoints,
+              analysis::kMaxThresholdPoints, prior.threshold_points);
+  prior_properties["slope"] = {
+      {"description", "[min, max] of the log-uniform slope prior, per axis range."},
+      {"type", "array"},
+      {"items", {{"type", "number"}, {"exclusiveMinimum", 0}, {"maximum", detail::kMaxSlope}}},
+      {"minItems", 2},
+      {"maxItems", 2},
+      {"default", {prior.slope_min, prior.slope_max}}};
+  prior_properties["slope_points"] = integer("Slope values.", analysis::kMinSlopePoints,
+                                             analysis::kMaxSlopePoints, prior.slope_points);
+  prior_properties["lapse_max"] = {{"description", "The largest lapse rate of the prior."},
+                                   {"type", "number"},
+                                   {"minimum", 0},
+                                   {"maximum", analysis::kMaxLapse},
+                                   {"default", prior.lapse_max}};
+  prior_properties["lapse_points"] =
+      integer("Lapse values on [0, lapse_max].", analysis::kMinLapsePoints,
+              analysis::kMaxLapsePoints, prior.lapse_points);
+  properties["prior"] = {{"description", "The grid prior over (threshold, slope, lapse)."},
+                         {"type", "object"},
+                         {"additionalProperties", false},
+                         {"properties", prior_properties}};
+  // Every field the parser reads has its schema, and no other.
+  for (const std::string_view field : detail::kFields) {
+    BIKEOFC_CHECK(properties.contains(field), "no schema for threshold." + std::string(field));
+  }
+  BIKEOFC_CHECK(properties.size() == detail::kFields.size() &&
+                    prior_properties.size() == detail::kPriorFields.size(),
+                "the threshold schema lists a field the parser does not read");
+  return {{"description",
+           "A threshold experiment's stimulus, target and stopping rule (docs/ADAPTIVE.md). "
+           "Give interval_width, trial_budget or both."},
+          {"type", "object"},
+          {"additionalProperties", false},
+          {"required", {"stimulus", "range", "target"}},
+          {"properties", properties}};
+}
+
+}  // namespace bikeofc::spec
+
+namespace bikeofc::spec::detail {
+
+std::optional<ThresholdComputation> parse_threshold(const json& value, const std::string& pointer,
+                                                    std::vector<SpecError>& errors) {
+  const std::size_t errors_before = errors.size();
+  Reader read(pointer, errors);
+  if (!value.is_object()) {
+    read.add(pointer, "threshold = " + show(value) +
+                          ": must be an object with \"stimulus\", "
+                          "\"range\" and \"target\"");
+    return std::nullopt;
+  }
+  read.unknown_keys(value, pointer, "field of the threshold", kFields);
+  auto field = [&](std::string_view key) -> const json* {
+    const auto it = value.find(key);
+    return it == value.end() ? nullptr : &*it;
+  };
+  auto require = [&](std::string_view key) -> const json* {
+    const json* found = field(key);
+    if (found == nullptr)
+      read.add(read.at(key), "required field \"" + std::string(key) + "\" is missing");
+    return found;
+  };
+
+  ThresholdComputation threshold;
+  const Parameter* stimulus = nullptr;
+  if (const json* name = require("stimulus")) {
+    std::vector<std::string_view> numeric;
+    for (const std::string_view candidate : point_parameter_names_view()) {
+      if (find_point_parameter(candidate)->type == ParameterType::number) {
+        numeric.push_back(candidate);
+      }
+    }
+    if (auto chosen = read.choice(*name, read.at("stimulus"), "stimulus", numeric)) {
+      stimulus = find_point_parameter(*chosen);
+      threshold.stimulus = *chosen;
+    }
+  }
+  if (const json* scale = field("scale")) {
+    if (auto chosen = read.choice(*scale, read.at("scale"), "scale", {"linear", "log"})) {
+      threshold.axis.scale =
+          *chosen == "log" ? analysis::AxisScale::log : analysis::AxisScale::linear;
+    }
+  }
+  bool range_ok = false;
+  if (const json* range = require("range")) {
+    if (!range->is_array() || range->size() != 2) {
+      read.add(read.at("range"),
+               "range = " + show(*range) + ": must be [low, high], the stimulus's two ends");
+    } else if (stimulus != nullptr) {
+      range_ok = true;
+      for (std::size_t i = 0; i < 2; ++i) {
+        const std::string end_pointer = pointer_child(read.at("range"), i);
+        const json& end = (*range)[i];
+        if (!end.is_number() || !stimulus->range.contains(end.get<double>())) {
+          read.add(end_pointer, threshold.stimulus + " = " + show(end) + ": must be a number in " +
+                                    stimulus->range.describe());
+          range_ok = false;
+        }
+      }
+      if (range_ok) {
+        threshold.axis.low = (*range)[0].get<double>();
+        threshold.axis.high = (*range)[1].get<double>();
+        if (const auto problem = threshold.axis.error()) {
+          read.add(read.at("range"), "range = " + show(*range) + ": " + *problem);
+          range_ok = false;
+        }
+      }
+    }
+  }
+  if (const json* levels = field("levels")) {
+    if (auto v = read.integer(*levels, read.at("levels"), "levels", kLevels.low, kLevels.high))
+      threshold.levels = *v;
+  }
+  if (const json* target = require("target")) {
+    if (auto v = read.number(*target, read.at("target"), "target", 0.0, 1.0, true)) {
+      threshold.shape.target = *v;
+    }
+  }
+  if (const json* link = field("link")) {
+    if (auto chosen = read.choice(*link, read.at("link"), "link", {"logistic", "weibull"})) {
+      threshold.shape.link = *analysis::parse_psychometric_link(*chosen);
+    }
+  }
+  const json* window = field("window");
+  if (const json* direction = field("direction")) {
+    if (window != nullptr) {
+      read.add(read.at("direction"),
+               "direction: a window has both (falling below window.inside, rising above); give "
+               "\"direction\" or \"window\", not both");
+    } else if (auto chosen = read.choice(*direction, read.at("direction"), "direction",
+                                         {"rising", "falling"})) {
+      threshold.shape.direction =
+          *chosen == "falling" ? analysis::SkidDirection::falling : analysis::SkidDirection::rising;
+    }
+  }
+  if (window != nullptr) {
+    const std::string window_pointer = read.at("window");
+    if (!window->is_object() || window->size() != 1 || !window->contains("inside")) {
+      read.add(window_pointer, "window = " + show(*window) +
+                                   ": must be {\"inside\": x}, a stimulus inside the window");
+    } else if (range_ok) {
+      const std::string inside_pointer = pointer_child(window_pointer, "inside");
+      if (auto inside = read.number(window->at("inside"), inside_pointer, "window.inside",
+                                    threshold.axis.low, threshold.axis.high, true)) {
+        // Each edge needs levels of its own on its side of `inside`.
+        const double u = threshold.axis.to_unit(*inside);
+        const double step = 1.0 / static_cast<double>(threshold.levels - 1);
+        if (u < 2.0 * step || u > 1.0 - 2.0 * step) {
+          read.add(inside_pointer, "window.inside = " + show(window->at("inside")) +
+                                       ": must leave at least 3 of the " +
+                                       std::to_string(threshold.levels) +
+                                       " levels on each side (more levels, or a point nearer "
+                                       "the middle of the range)");
+        } else {
+          threshold.window_inside = *inside;
+        }
+      }
+    }
+  }
+  const json* width = field("interval_width");
+  const json* budget = field("trial_budget");
+  if (width == nullptr && budget == nullptr) {
+    read.add(pointer, "give \"interval_width\", \"trial_budget\" or both: when to stop");
+  }
+  if (width != nullptr && range_ok) {
+    threshold.interval_width = read.number(*width, read.at("interval_width"), "interval_width", 0.0,
+                                           threshold.axis.high - threshold.axis.low, true);
+  }
+  threshold.trial_budget = kDefaultTrialBudget;
+  if (budget != nullptr) {
+    if (auto v = read.integer(*budget, read.at("trial_budget"), "trial_budget", kTrialBudget.low,
+                              kTrialBudget.high)) {
+      threshold.trial_budget = *v;
+    }
+  }
+  if (const json* round = field("round_size")) {
+    if (auto v = read.integer(*round, read.at("round_size"), "round_size", kRoundSize.low,
+                              kRoundSize.high)) {
+      threshold.round_size = *v;
+    }
+  }
+  if (const json* credibility = field("credibility")) {
+    if (auto v = read.number(*credibility, read.at("credibility"), "credibility", 0.0, 1.0, true)) {
+      threshold.credibility = *v;
+    }
+  }
+  if (const json* prior = field("prior")) {
+    if (auto v = parse_prior(*prior, read.at("prior"), read)) threshold.prior = *v;
+  }
+  if (errors.size() != errors_before) return std::nullopt;
+  return threshold;
+}
+
+}  // namespace bikeofc::spec::detail

@@ -1,9 +1,11 @@
-// Axis labels of the sweepable parameters (axis_label.hpp).
+// Axis labels and scales of the sweepable parameters (axis_label.hpp).
 
 #include "axis_label.hpp"
 
+#include <algorithm>
 #include <map>
 
+#include "bikeofc/core/parameter_registry.hpp"
 #include "gnuplot.hpp"
 
 namespace bikeofc::cli {
@@ -29,7 +31,22 @@ std::string axis_label(const std::string& axis) {
       {"tau3", "{/Symbol t}_3 [s]"},
       {"tau4", "{/Symbol t}_4 [s]"}};
   const auto found = labels.find(axis);
-  return found == labels.end() ? gnuplot_plain(axis) : found->second;
+  if (found != labels.end()) return found->second;
+  // Any other parameter: its name as written, with the registry's unit.
+  const core::Parameter* parameter = core::find_parameter(axis);
+  const std::string unit = parameter ? std::string(parameter->unit) : std::string();
+  return gnuplot_plain(axis) + (unit.empty() ? "" : " [" + gnuplot_plain(unit) + "]");
+}
+
+bool is_log_spaced(const nlohmann::json& spec, const std::string& axis,
+                   const std::vector<double>& values) {
+  const nlohmann::json* sweep = spec.contains("sweep") ? &spec["sweep"] : nullptr;
+  if (sweep && sweep->contains(axis) && (*sweep)[axis].is_object() &&
+      (*sweep)[axis].contains("logspace"))
+    return true;
+  if (values.empty()) return false;
+  const auto [low, high] = std::minmax_element(values.begin(), values.end());
+  return *low > 0 && *high / *low > 20.0;
 }
 
 }  // namespace bikeofc::cli

@@ -1,6 +1,6 @@
 -- The bikeofc result database (SQLite 3.35+; storage/ embeds this file at build time).
 -- ResultStore applies it to a new database; its last statements stamp the schema version
--- (PRAGMA user_version = 8) and the compatible version (schema_meta). An older database
+-- (PRAGMA user_version = 9) and the compatible version (schema_meta). An older database
 -- (version 3 or later) is migrated forward in one transaction, and a newer one is opened if
 -- its compatible version is not newer than this build's (storage/src/schema_migration.hpp).
 -- Connections use WAL mode, a busy timeout and foreign keys (set per connection).
@@ -8,8 +8,9 @@
 -- One row per submitted experiment. spec_json is the spec as submitted; spec_hash the FNV-1a
 -- 64-bit hex hash of its canonical dump; axes_json the swept parameter names in expansion
 -- order (first varies slowest in a grid). What it computes at each point (spec/computation.hpp)
--- is kind: 'trials' (trials_per_point of them) or 'stability' (one analysis, no trials:
--- trials_per_point is NULL). results_total is what the experiment stores (points x trials, or
+-- is kind: 'trials' (trials_per_point of them), 'stability' (one analysis, no trials:
+-- trials_per_point is NULL) or 'threshold' (trials placed round by round, docs/ADAPTIVE.md;
+-- trials_per_point NULL; version 9). results_total is what the experiment stores (points x trials, or
 -- its points), results_done is kept equal to the rows stored (of the trials table, or of the
 -- stability table). (Version 7 made them results rather than trials.)
 -- status: storage::ExperimentStatus; 'accepting' while its points are being stored (never
@@ -27,7 +28,8 @@ CREATE TABLE IF NOT EXISTS experiments (
   core_version     TEXT    NOT NULL,
   axes_json        TEXT    NOT NULL DEFAULT '[]',
   seed             INTEGER NOT NULL,
-  kind             TEXT    NOT NULL DEFAULT 'trials' CHECK (kind IN ('trials', 'stability')),
+  kind             TEXT    NOT NULL DEFAULT 'trials' CHECK (kind IN ('trials', 'stability',
+                                                                 'threshold')),
   trials_per_point INTEGER CHECK (CASE kind
                                     WHEN 'trials' THEN trials_per_point IS NOT NULL
                                                        AND trials_per_point >= 1
@@ -137,6 +139,34 @@ CREATE TABLE IF NOT EXISTS failed_jobs (
   failed_at     TEXT    NOT NULL,
   PRIMARY KEY (experiment_id, point, first_trial),
   FOREIGN KEY (experiment_id, point) REFERENCES points (experiment_id, point) ON DELETE CASCADE
+) WITHOUT ROWID;
+
+-- One row per threshold of a "kind": "threshold" experiment (docs/ADAPTIVE.md; version 9):
+-- grid_point indexes the points of the axes other than the stimulus (the sweep point of its
+-- stimulus level l is grid_point x levels + l), values_json their values by axis name; edge
+-- 'single' (one-sided) or 'lower' / 'upper' (a window's falling and rising edge). estimate is
+-- the posterior median and interval_low / interval_high the equal-tailed credible interval,
+-- in stimulus units; the fitted curve has curve_threshold (stimulus units), curve_slope (per
+-- unit of the edge's range) and curve_lapse. Rewritten as each round is stored; status
+-- 'running' until its interval is narrow enough ('converged') or its trial budget is spent
+-- ('budget_spent').
+CREATE TABLE IF NOT EXISTS thresholds (
+  experiment_id   INTEGER NOT NULL REFERENCES experiments (id) ON DELETE CASCADE,
+  grid_point      INTEGER NOT NULL CHECK (grid_point >= 0),
+  edge            TEXT    NOT NULL CHECK (edge IN ('single', 'lower', 'upper')),
+  values_json     TEXT    NOT NULL,
+  status          TEXT    NOT NULL CHECK (status IN ('running', 'converged', 'budget_spent')),
+  estimate        REAL    NOT NULL,
+  interval_low    REAL    NOT NULL,
+  interval_high   REAL    NOT NULL,
+  credibility     REAL    NOT NULL,
+  trials          INTEGER NOT NULL CHECK (trials >= 0),
+  skids           INTEGER NOT NULL CHECK (skids >= 0),
+  rounds          INTEGER NOT NULL CHECK (rounds >= 0),
+  curve_threshold REAL    NOT NULL,
+  curve_slope     REAL    NOT NULL,
+  curve_lapse     REAL    NOT NULL,
+  PRIMARY KEY (experiment_id, grid_point, edge)
 ) WITHOUT ROWID;
 
 -- Per-point sums over the stored trials, the part of the aggregates that needs no sqrt:
@@ -413,11 +443,12 @@ FROM experiments e;
 -- renamed the experiments' counts (trials_total, trials_done) to results_total and
 -- results_done, which no older build reads. Version 8 lets points.model be 'bikebot' and
 -- adds the adjacent_comparison view; a version-7 build reads and writes it as it is (it
--- writes no bikebot point and does not read the view).
+-- writes no bikebot point and does not read the view). Version 9 adds the kind 'threshold'
+-- and the thresholds table; an older build cannot read a threshold experiment's row.
 CREATE TABLE IF NOT EXISTS schema_meta (
   key   TEXT PRIMARY KEY,
   value INTEGER NOT NULL
 ) WITHOUT ROWID;
-INSERT INTO schema_meta (key, value) VALUES ('compatible_version', 7)
+INSERT INTO schema_meta (key, value) VALUES ('compatible_version', 9)
   ON CONFLICT (key) DO UPDATE SET value = excluded.value;
-PRAGMA user_version = 8;
+PRAGMA user_version = 9;

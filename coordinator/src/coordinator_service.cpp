@@ -17,6 +17,7 @@
 #include "bikeofc/coordinator/job_plan.hpp"
 #include "bikeofc/coordinator/result_buffer.hpp"
 #include "bikeofc/coordinator/result_checks.hpp"
+#include "bikeofc/coordinator/threshold_rounds.hpp"
 #include "bikeofc/core/build_info.hpp"
 #include "bikeofc/protocol/endpoints.hpp"
 #include "bikeofc/protocol/process_identity.hpp"
@@ -72,13 +73,17 @@ class RefusalLog {
 struct Experiment {
   std::int64_t id = 0;
   spec::ExperimentSpec spec;
-  std::unique_ptr<JobCursor> cursor;
+  std::unique_ptr<JobCursor> cursor;        // of a trials or stability experiment
+  std::unique_ptr<ThresholdRounds> rounds;  // of a threshold experiment
   // In results of the experiment's kind (trials, or points analysed).
   std::int64_t results_total = 0;
   std::int64_t results_stored = 0;  // rows in the database: progress counts these only
   std::int64_t results_failed = 0;
   double estimated_result_seconds = 1e-3;
-  bool started = false;                // status set to running
+  bool started = false;  // status set to running
+  /// No more jobs to plan: every job of a sweep planned, or every threshold stopped (or, as a
+  /// job of a threshold failed for good, none of its rounds can be completed).
+  bool planned() const { return cursor ? cursor->done() : rounds->done() || results_failed > 0; }
   std::optional<std::string> failure;  // failed for good (e.g. the disk is full)
   bool failure_persisted = false;
   Clock::time_point since = Clock::now();
@@ -248,14 +253,19 @@ class Coordinator {
     experiment->results_stored = results_stored;
     // A trial's estimate serves an analysis too (of the same loop; only deadlines use it).
     experiment->estimated_result_seconds = estimated_trial_seconds(spec);
-    experiment->cursor = std::make_unique<JobCursor>(
-        id, spec,
-        JobCursor::Stored{[this, id](std::int64_t begin, std::int64_t end) {
-                            return store_.stored_trial_keys(id, begin, end);
-                          },
-                          [this, id](std::int64_t begin, std::int64_t end) {
-                            return store_.analysed_points(id, begin, end);
-                          }});
+    if (std::holds_alternative<spec::ThresholdComputation>(spec.computation)) {
+      // Its round state is rebuilt from the stored trials at its first refill_queue.
+      experiment->rounds = std::make_unique<ThresholdRounds>(id, spec);
+    } else {
+      experiment->cursor = std::make_unique<JobCursor>(
+          id, spec,
+          JobCursor::Stored{[this, id](std::int64_t begin, std::int64_t end) {
+                              return store_.stored_trial_keys(id, begin, end);
+                            },
+                            [this, id](std::int64_t begin, std::int64_t end) {
+                              return store_.analysed_points(id, begin, end);
+                            }});
+    }
     experiment->spec = std::move(spec);
     not_resumable_.erase(id);
     experiments_[id] = std::move(experiment);
@@ -270,10 +280,33 @@ class Coordinator {
     const std::size_t target = 2 * slots + 64;
     for (auto& [id, experiment] : experiments_) {
       if (scheduler_.queued() >= target) return;
-      if (experiment->failure || experiment->cursor->done()) continue;
+      if (experiment->failure || experiment->planned()) continue;
+      if (experiment->rounds) {
+        plan_rounds(*experiment);
+        continue;
+      }
       scheduler_.enqueue(experiment->cursor->next(target - scheduler_.queued()),
                          experiment->estimated_result_seconds);
     }
+  }
+
+  /// A threshold experiment's next rounds, once every job of its current ones is stored: the
+  /// rounds are planned from the database alone (ThresholdRounds), so a restarted coordinator
+  /// continues as this one would have, re-publishing the trials of an incomplete round.
+  void plan_rounds(Experiment& experiment) {
+    if (scheduler_.queued_jobs(experiment.id) > 0 || scheduler_.outstanding_jobs(experiment.id) > 0)
+      return;
+    if (buffer_.waiting(experiment.id) > 0) flush();
+    if (experiment.failure || buffer_.waiting(experiment.id) > 0) return;
+    std::vector<Job> jobs = experiment.rounds->advance(store_.trial_outcomes(experiment.id));
+    const std::vector<storage::StoredThreshold> rows = experiment.rounds->rows();
+    try {
+      store_.store_thresholds(rows);
+    } catch (const std::exception& error) {
+      fail_experiment(experiment, std::string("storing its thresholds failed: ") + error.what());
+      return;
+    }
+    scheduler_.enqueue(jobs, experiment.estimated_result_seconds);
   }
 
   /// An experiment with nothing left to plan, queued, outstanding or waiting to be stored
@@ -281,7 +314,7 @@ class Coordinator {
   void finish_experiments() {
     for (auto it = experiments_.begin(); it != experiments_.end();) {
       Experiment& experiment = *it->second;
-      if (experiment.failure || !experiment.cursor->done() ||
+      if (experiment.failure || !experiment.planned() ||
           scheduler_.queued_jobs(experiment.id) > 0 ||
           scheduler_.outstanding_jobs(experiment.id) > 0) {
         ++it;
@@ -731,6 +764,8 @@ class Coordinator {
             (std::holds_alternative<spec::TrialsComputation>(experiment.computation)
                  ? std::to_string(experiment.results_total()) + " trials in jobs of up to " +
                        std::to_string(job_size_for(experiment))
+             : std::holds_alternative<spec::ThresholdComputation>(experiment.computation)
+                 ? "up to " + std::to_string(experiment.results_total()) + " trials in rounds"
                  : std::string("one analysis each")));
         add_experiment(id, std::move(experiment), 0);
         ids.push_back(id);

@@ -1,7 +1,6 @@
 #include "experiment_intake.hpp"
 
 #include <exception>
-#include <variant>
 
 #include "bikeofc/protocol/service_log.hpp"
 #include "bikeofc/storage/result_store.hpp"
@@ -79,17 +78,6 @@ ExperimentIntake::Finished ExperimentIntake::accept(const std::string& request_i
   } catch (const std::exception& error) {
     finished.error = error.what();
     return finished;
-  }
-  // A threshold experiment is specified and validated (docs/ADAPTIVE.md), but this coordinator
-  // does not plan its rounds yet: refused as a bad spec, never run as something else.
-  for (const spec::ExperimentSpec& experiment : experiments) {
-    if (std::holds_alternative<spec::ThresholdComputation>(experiment.computation)) {
-      finished.invalid = true;
-      finished.error = "/kind: experiment \"" + experiment.name +
-                       "\": kind = \"threshold\": this coordinator does not run threshold "
-                       "experiments yet (their rounds are not planned: docs/ADAPTIVE.md)";
-      return finished;
-    }
   }
   try {
     storage::ResultStore store(database_path_);

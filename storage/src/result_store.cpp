@@ -761,4 +761,82 @@ std::vector<StoredTrial> ResultStore::trials(std::int64_t experiment_id,
   return rows;
 }
 
+std::vector<TrialOutcomeKey> ResultStore::trial_outcomes(std::int64_t experiment_id) {
+  std::vector<TrialOutcomeKey> outcomes;
+  auto select = impl_->connection.cached(
+      "SELECT point, trial, skid FROM trials WHERE experiment_id = ? ORDER BY point, trial");
+  select->bind(1, experiment_id);
+  while (select->step()) {
+    outcomes.push_back(
+        {select->column_int64(0), select->column_int64(1), select->column_int64(2) != 0});
+  }
+  return outcomes;
+}
+
+void ResultStore::store_thresholds(std::span<const StoredThreshold> rows) {
+  impl_->require_writable("store_thresholds");
+  if (rows.empty()) return;
+  Connection& db = impl_->connection;
+  saying_what_failed(
+      "cannot store the thresholds of experiment " + std::to_string(rows.front().experiment_id),
+      [&] {
+        Transaction transaction(db);
+        auto insert = db.cached(
+            "INSERT OR REPLACE INTO thresholds (experiment_id, grid_point, edge, values_json, "
+            "status, estimate, interval_low, interval_high, credibility, trials, skids, rounds, "
+            "curve_threshold, curve_slope, curve_lapse) "
+            "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+        for (const StoredThreshold& row : rows) {
+          insert->reset();
+          insert->bind(1, row.experiment_id);
+          insert->bind(2, row.grid_point);
+          insert->bind(3, std::string_view(row.edge));
+          insert->bind(4, std::string_view(row.values.dump()));
+          insert->bind(5, std::string_view(row.status));
+          insert->bind(6, row.estimate);
+          insert->bind(7, row.interval_low);
+          insert->bind(8, row.interval_high);
+          insert->bind(9, row.credibility);
+          insert->bind(10, row.trials);
+          insert->bind(11, row.skids);
+          insert->bind(12, row.rounds);
+          insert->bind(13, row.curve_threshold);
+          insert->bind(14, row.curve_slope);
+          insert->bind(15, row.curve_lapse);
+          insert->step();
+        }
+        transaction.commit();
+      });
+}
+
+std::vector<StoredThreshold> ResultStore::thresholds(std::int64_t experiment_id) {
+  std::vector<StoredThreshold> rows;
+  auto select = impl_->connection.cached(
+      "SELECT grid_point, edge, values_json, status, estimate, interval_low, interval_high, "
+      "credibility, trials, skids, rounds, curve_threshold, curve_slope, curve_lapse "
+      "FROM thresholds WHERE experiment_id = ? "
+      "ORDER BY grid_point, CASE edge WHEN 'upper' THEN 1 ELSE 0 END");
+  select->bind(1, experiment_id);
+  while (select->step()) {
+    StoredThreshold row;
+    row.experiment_id = experiment_id;
+    row.grid_point = select->column_int64(0);
+    row.edge = select->column_text(1);
+    row.values = nlohmann::json::parse(select->column_text(2));
+    row.status = select->column_text(3);
+    row.estimate = select->column_double(4);
+    row.interval_low = select->column_double(5);
+    row.interval_high = select->column_double(6);
+    row.credibility = select->column_double(7);
+    row.trials = select->column_int64(8);
+    row.skids = select->column_int64(9);
+    row.rounds = select->column_int64(10);
+    row.curve_threshold = select->column_double(11);
+    row.curve_slope = select->column_double(12);
+    row.curve_lapse = select->column_double(13);
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
 }  // namespace bikeofc::storage

@@ -146,11 +146,47 @@ void rebuild_points(Connection& connection) {
   connection.execute_script("DROP TABLE points_old");
 }
 
+// Version 9: experiments.kind may be 'threshold' (and the thresholds table, which the schema
+// script run after the steps makes). The experiments table is rebuilt as rebuild_points
+// rebuilds its table, its rows copied as they are (the columns have not changed since 7).
+// Nothing to do after rebuild_experiments, which builds this version's table.
+void allow_threshold_kind(Connection& connection) {
+  {
+    auto sql = connection.cached(
+        "SELECT COUNT(*) FROM sqlite_schema WHERE type = 'table' AND name = 'experiments' "
+        "AND sql LIKE '%''threshold''%'");
+    sql->step();
+    if (sql->column_int64(0) != 0) return;
+  }
+  connection.execute_script(
+      "ALTER TABLE experiments RENAME TO experiments_old;"
+      "DROP INDEX experiments_by_hash;");  // moved with the renamed table; the schema remakes it
+  connection.execute_script(results_schema_sql());
+  connection.execute_script(
+      "INSERT INTO experiments (id, name, status, status_message, spec_json, spec_hash, "
+      "core_version, axes_json, seed, kind, trials_per_point, results_total, results_done, "
+      "created_at, updated_at) "
+      "SELECT id, name, status, status_message, spec_json, spec_hash, core_version, axes_json, "
+      "seed, kind, trials_per_point, results_total, results_done, created_at, updated_at "
+      "FROM experiments_old");
+  {
+    auto counts = connection.cached(
+        "SELECT (SELECT COUNT(*) FROM experiments_old) - (SELECT COUNT(*) FROM experiments)");
+    counts->step();
+    if (counts->column_int64(0) != 0) {
+      throw std::runtime_error(
+          "result database '" + connection.path() + "': rebuilding the experiments table lost " +
+          std::to_string(counts->column_int64(0)) + " experiments; the file is unchanged");
+    }
+  }
+  connection.execute_script("DROP TABLE experiments_old");
+}
+
 using MigrationStep = void (*)(Connection&);
 // kMigrationSteps[v - kOldestMigratedSchemaVersion] takes a file from version v to v + 1.
-constexpr MigrationStep kMigrationSteps[] = {rebuild_experiments, drop_point_json,
+constexpr MigrationStep kMigrationSteps[] = {rebuild_experiments,    drop_point_json,
                                              recreate_point_summary, rebuild_experiments,
-                                             rebuild_points};
+                                             rebuild_points,         allow_threshold_kind};
 static_assert(kOldestMigratedSchemaVersion +
                       static_cast<std::int64_t>(std::size(kMigrationSteps)) ==
                   kResultSchemaVersion,

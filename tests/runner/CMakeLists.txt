@@ -37,13 +37,14 @@ function(bikeofc_runner_tests name)
 endfunction()
 
 # The coordinator's parts without DDS or processes (also run under the sanitizers).
-add_executable(coordinator_tests job_plan_test.cpp job_scheduler_test.cpp result_buffer_test.cpp)
+add_executable(coordinator_tests job_plan_test.cpp job_scheduler_test.cpp result_buffer_test.cpp
+               threshold_rounds_test.cpp)
 target_link_libraries(coordinator_tests PRIVATE bikeofc_coordinator GTest::gtest_main)
 gtest_discover_tests(coordinator_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS coordinator TIMEOUT 60)
 
 bikeofc_runner_tests(runner_tests LABELS runner TIMEOUT 300
   SOURCES protocol_test.cpp runner_test.cpp reproduction_test.cpp stability_runner_test.cpp
-          shipped_specs_golden_test.cpp compare_test.cpp)
+          shipped_specs_golden_test.cpp compare_test.cpp threshold_runner_test.cpp)
 
 # The runner's integrity under faults and adversaries (issue 10): hung threads, kill storms,
 # forged results, a full disk, a million-point spec. Longer than the others.

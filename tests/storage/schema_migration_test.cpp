@@ -1,5 +1,5 @@
-// Databases of schema versions 3, 5, 6 and 7 (made here from the frozen DDL of those
-// versions, results_v3.sql, results_v5.sql, results_v6.sql and results_v7.sql) are migrated to the
+// Databases of schema versions 3, 5, 6, 7 and 8 (made here from the frozen DDL of those
+// versions, results_v3.sql, results_v5.sql, ..., results_v8.sql) are migrated to the
 // current version when opened read-write, with every row intact, and read as they are when opened
 // read-only. A newer file is opened when its compatible version is not newer than this build's, and
 // refused, saying so, when it is.
@@ -167,7 +167,7 @@ TEST_F(SchemaMigrationTest, NewFileRecordsItsVersionAndCompatibleVersion) {
   { ResultStore store(path_); }
   EXPECT_EQ(query_text(path_, "PRAGMA user_version"), std::to_string(kResultSchemaVersion));
   EXPECT_EQ(query_text(path_, "SELECT value FROM schema_meta WHERE key = 'compatible_version'"),
-            "7");
+            "9");
 }
 
 TEST_F(SchemaMigrationTest, NewerCompatibleFileIsOpenedAsItIsInBothModes) {
@@ -267,7 +267,7 @@ TEST_F(SchemaMigrationTest, Version5FileIsMigratedWithEveryRowIntact) {
   ResultStore store(path_);
   EXPECT_EQ(query_text(path_, "PRAGMA user_version"), std::to_string(kResultSchemaVersion));
   EXPECT_EQ(query_text(path_, "SELECT value FROM schema_meta WHERE key = 'compatible_version'"),
-            "7");
+            "9");
   EXPECT_EQ(query_text(path_, "PRAGMA integrity_check"), "ok");
   EXPECT_EQ(query_text(path_, "SELECT group_concat(quote(skid_time)) FROM trials"), trials_before);
   EXPECT_EQ(store.experiment(1)->results_done, 20);
@@ -329,7 +329,7 @@ TEST_F(SchemaMigrationTest, Version6FileIsMigratedToCountResultsNotTrials) {
   ResultStore store(path_);
   EXPECT_EQ(query_text(path_, "PRAGMA user_version"), std::to_string(kResultSchemaVersion));
   EXPECT_EQ(query_text(path_, "SELECT value FROM schema_meta WHERE key = 'compatible_version'"),
-            "7");
+            "9");
   EXPECT_EQ(query_text(path_, "PRAGMA integrity_check"), "ok");
   EXPECT_EQ(query_text(path_, "PRAGMA foreign_key_check"), "(no row)");
   EXPECT_EQ(query_text(path_,
@@ -423,7 +423,7 @@ TEST_F(SchemaMigrationTest, Version7FileIsMigratedToAcceptBikebotPointsWithEvery
             "(error: no such table: adjacent_comparison)");
   ResultStore store(path_);
   EXPECT_EQ(query_text(path_, "SELECT value FROM schema_meta WHERE key = 'compatible_version'"),
-            "7");
+            "9");
   // Version 8's view: the two points differ in their one axis, speed.
   EXPECT_EQ(query_text(path_, "SELECT COUNT(*) FROM adjacent_comparison"), "1");
   EXPECT_EQ(query_text(path_, "PRAGMA user_version"), std::to_string(kResultSchemaVersion));
@@ -450,6 +450,72 @@ TEST_F(SchemaMigrationTest, Version7FileIsMigratedToAcceptBikebotPointsWithEvery
   sqlite3_close(db);
   EXPECT_EQ(query_text(path_, "SELECT COUNT(*) FROM points"), "0");
   EXPECT_EQ(query_text(path_, "SELECT COUNT(*) FROM trials"), "0");
+}
+
+// Version 8: a trials experiment of one point with a trial, in the experiments table whose
+// kind may not be 'threshold'.
+void make_version_8_database(const std::string& path) {
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  execute(db, "PRAGMA journal_mode = WAL; PRAGMA foreign_keys = ON;");
+  const std::string ddl = read_fixture("results_v8.sql");
+  ASSERT_NE(ddl.find("PRAGMA user_version = 8;"), std::string::npos);
+  execute(db, ddl);
+  execute(db,
+          "INSERT INTO experiments (id, name, status, status_message, spec_json, spec_hash, "
+          "core_version, axes_json, seed, kind, trials_per_point, results_total, results_done, "
+          "created_at, updated_at) VALUES "
+          "(1, 'eight', 'done', 'why', '{}', 'abc', '0.5.0', '[\"speed\"]', 3, 'trials', 1, 1, 1, "
+          "'2026-01-01T00:00:00.000Z', '2026-01-01T00:01:00.000Z');"
+          "INSERT INTO points (experiment_id, point, values_json, model) VALUES "
+          "(1, 0, '{\"speed\":2}', 'sdp');"
+          "INSERT INTO trials VALUES (1, 0, 0, 7, 1, 0, 1.5, 0.01, 0.1, 1.5, 0.3, 0.2, 150, 'w', "
+          "0.25, '0.5.0', 'GNU', 't');");
+  sqlite3_close(db);
+}
+
+TEST_F(SchemaMigrationTest, Version8FileIsMigratedToAcceptThresholdExperimentsWithEveryRowIntact) {
+  make_version_8_database(path_);
+  const std::string before =
+      query_text(path_,
+                 "SELECT group_concat(id || name || status || status_message || seed || kind || "
+                 "trials_per_point || results_total || results_done || created_at || updated_at) "
+                 "FROM experiments");
+  EXPECT_EQ(query_text(path_, "SELECT COUNT(*) FROM thresholds"),
+            "(error: no such table: thresholds)");
+  ResultStore store(path_);
+  EXPECT_EQ(query_text(path_, "PRAGMA user_version"), std::to_string(kResultSchemaVersion));
+  EXPECT_EQ(query_text(path_, "SELECT value FROM schema_meta WHERE key = 'compatible_version'"),
+            "9");
+  EXPECT_EQ(query_text(path_, "PRAGMA integrity_check"), "ok");
+  EXPECT_EQ(query_text(path_, "PRAGMA foreign_key_check"), "(no row)");
+  EXPECT_EQ(
+      query_text(path_, "SELECT COUNT(*) FROM sqlite_schema WHERE sql LIKE '%experiments_old%'"),
+      "0");
+  EXPECT_EQ(query_text(path_,
+                       "SELECT group_concat(id || name || status || status_message || seed || "
+                       "kind || trials_per_point || results_total || results_done || created_at "
+                       "|| updated_at) FROM experiments"),
+            before);
+  EXPECT_EQ(query_text(path_,
+                       "SELECT COUNT(*) FROM sqlite_schema WHERE name = "
+                       "'experiments_by_hash'"),
+            "1");
+  EXPECT_EQ(store.experiment(1)->results_done, 1);
+  EXPECT_EQ(store.point_summaries(1).at(0).skids, 1);
+  // The kind 'threshold' is accepted now, and deleting an experiment still cascades.
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path_.c_str(), &db), SQLITE_OK);
+  execute(db,
+          "PRAGMA foreign_keys = ON; INSERT INTO experiments (id, name, spec_json, spec_hash, "
+          "core_version, seed, kind, results_total, created_at, updated_at) VALUES "
+          "(2, 't', '{}', 'h', '0.5.0', 1, 'threshold', 10, 't', 't');"
+          "INSERT INTO thresholds VALUES (2, 0, 'single', '{}', 'running', 0.5, 0.1, 0.9, 0.95, "
+          "0, 0, 0, 0.5, 10, 0.01);"
+          "DELETE FROM experiments WHERE id = 1; DELETE FROM experiments WHERE id = 2;");
+  sqlite3_close(db);
+  EXPECT_EQ(query_text(path_, "SELECT COUNT(*) FROM trials"), "0");
+  EXPECT_EQ(query_text(path_, "SELECT COUNT(*) FROM thresholds"), "0");
 }
 
 }  // namespace

@@ -79,6 +79,36 @@ struct FailedJob {
   std::string failed_at;
 };
 
+/// A stored trial's key and outcome: what a threshold experiment's rounds are planned from.
+struct TrialOutcomeKey {
+  std::int64_t point = 0;
+  std::int64_t trial = 0;
+  bool skid = false;
+  bool operator==(const TrialOutcomeKey&) const = default;
+};
+
+/// One threshold of a "kind": "threshold" experiment: a row of the thresholds table
+/// (schemas/results.sql, docs/ADAPTIVE.md). Stimulus units except curve_slope (per unit of
+/// the edge's range).
+struct StoredThreshold {
+  std::int64_t experiment_id = 0;
+  std::int64_t grid_point = 0;
+  std::string edge;       // "single", "lower" or "upper"
+  nlohmann::json values;  // the grid point's values by axis name (the stimulus not among them)
+  std::string status;     // "running", "converged" or "budget_spent"
+  double estimate = 0.0;
+  double interval_low = 0.0;
+  double interval_high = 0.0;
+  double credibility = 0.0;
+  std::int64_t trials = 0;
+  std::int64_t skids = 0;
+  std::int64_t rounds = 0;
+  double curve_threshold = 0.0;
+  double curve_slope = 0.0;
+  double curve_lapse = 0.0;
+  bool operator==(const StoredThreshold&) const = default;
+};
+
 /// Aggregates of one sweep point over its stored trials, as [M] reports them: a row of the
 /// point_summary view (schemas/results.sql), where they are computed.
 struct PointSummary {
@@ -100,11 +130,11 @@ struct PointSummary {
 /// 3: PD rider, stability; 4: experiments.status_message and the status 'accepting';
 /// 5: points.point_json dropped; 6: schema_meta.compatible_version; 7: experiments count
 /// results of their kind (results_total, results_done; no trials_per_point for a stability
-/// experiment), readable by no older build; 8: points.model may be 'bikebot'. Older files
-/// (from 3) are
+/// experiment), readable by no older build; 8: points.model may be 'bikebot'; 9: the kind
+/// 'threshold' and the thresholds table, readable by no older build. Older files (from 3) are
 /// migrated when opened read-write and read as they are when opened read-only; newer ones
 /// are opened when their compatible version is <= this one (storage/src/schema_migration.hpp).
-inline constexpr int kResultSchemaVersion = 8;
+inline constexpr int kResultSchemaVersion = 9;
 
 /// create_experiment stores the points in transactions of at most this many rows, so that
 /// other connections' writes (the coordinator's trials) interleave with a large experiment's.
@@ -205,6 +235,13 @@ class ResultStore {
   /// Every point of the experiment in index order, also those without stored trials
   /// (trials = 0, NaN aggregates): the rows of the point_summary view.
   std::vector<PointSummary> point_summaries(std::int64_t experiment_id);
+  /// (point, trial, skid) of every stored trial of an experiment, sorted by point and trial.
+  std::vector<TrialOutcomeKey> trial_outcomes(std::int64_t experiment_id);
+  /// Writes the rows (each replacing the row of its experiment, grid point and edge) in one
+  /// transaction.
+  void store_thresholds(std::span<const StoredThreshold> rows);
+  /// The thresholds of an experiment, by grid point then edge (lower before upper).
+  std::vector<StoredThreshold> thresholds(std::int64_t experiment_id);
   /// Raw rows, ordered by point then trial; of one point only when `point` is given.
   std::vector<StoredTrial> trials(std::int64_t experiment_id,
                                   std::optional<std::int64_t> point = std::nullopt);

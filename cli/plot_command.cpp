@@ -3,7 +3,8 @@
 // experiment ([M] Figs 6 to 9). Panel A: % of trials with skid against the swept parameter,
 // with its Wilson 95% interval. Panel B: over the trials without skid, the mean RMS
 // combined-CoG lean angle and the mean maximum curvature with their standard deviations,
-// and [M]'s realism bounds. A stability experiment gets a stability map (stability_plot.hpp).
+// and [M]'s realism bounds. A stability experiment gets a stability map (stability_plot.hpp), a
+// threshold experiment its fitted curves (threshold_plot.hpp).
 // `--reference AXIS=VALUE` draws the differences to a reference point instead
 // (difference_plot.hpp).
 
@@ -21,6 +22,7 @@
 #include "gnuplot.hpp"
 #include "stability_plot.hpp"
 #include "table_format.hpp"
+#include "threshold_plot.hpp"
 
 namespace bikeofc::cli {
 namespace {
@@ -61,6 +63,14 @@ void run(const PlotOptions& options) {
         *experiment, store.point_stabilities(options.id), out,
         options.title.empty() ? experiment->name + " (linear stability)" : options.title,
         options.figure);
+    std::cout << out << "\n";
+    return;
+  }
+  if (std::holds_alternative<spec::ThresholdComputation>(experiment->computation)) {
+    const std::string out =
+        options.out.empty() ? "experiment-" + std::to_string(options.id) + ".png" : options.out;
+    plot_thresholds(*experiment, store.thresholds(options.id), store.point_summaries(options.id),
+                    out, options.title.empty() ? experiment->name : options.title, options.figure);
     std::cout << out << "\n";
     return;
   }

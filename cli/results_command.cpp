@@ -2,7 +2,8 @@
 // aggregates of one experiment as [M] reports them (% skid with its Wilson 95% interval;
 // over the trials without skid, mean and sd of the RMS combined-CoG lean angle and of the
 // maximum curvature), or with --trials the raw trial rows with their point's swept values;
-// below the table, why jobs failed (failed_jobs). Reads the database only (no DDS),
+// below the table, why jobs failed (failed_jobs); of a threshold experiment its thresholds
+// (threshold_results.hpp). Reads the database only (no DDS),
 // opened read-only so that a mistyped --db never creates a file.
 
 #include <cmath>
@@ -20,6 +21,7 @@
 #include "record_output.hpp"
 #include "stability_results.hpp"
 #include "table_format.hpp"
+#include "threshold_results.hpp"
 
 namespace bikeofc::cli {
 namespace {
@@ -202,6 +204,10 @@ void register_results_command(CLI::App& app) {
         throw UsageError("--trials: experiment " + std::to_string(options->id) +
                          " is a stability experiment; it has no trials");
       print_stability_results(*experiment, store.point_stabilities(options->id), options->format,
+                              std::cout);
+    } else if (std::holds_alternative<spec::ThresholdComputation>(experiment->computation) &&
+               !options->trials) {
+      print_threshold_results(*experiment, store.thresholds(options->id), options->format,
                               std::cout);
     } else if (options->trials) {
       print_trials(*experiment, store.trials(options->id), store.point_summaries(options->id),

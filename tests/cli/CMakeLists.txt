@@ -5,7 +5,7 @@
 find_package(CLI11 REQUIRED)
 add_executable(cli_tests command_line_test.cpp conventions_test.cpp eigen_command_test.cpp
                          point_options_test.cpp stored_results_test.cpp progress_rate_test.cpp
-                         man_page_and_completion_test.cpp figure_test.cpp
+                         man_page_and_completion_test.cpp figure_test.cpp threshold_output_test.cpp
                          ${PROJECT_SOURCE_DIR}/cli/progress_rate.cpp
                          ${PROJECT_SOURCE_DIR}/cli/table_format.cpp ${PROJECT_SOURCE_DIR}/cli/gnuplot.cpp
                          ${PROJECT_SOURCE_DIR}/cli/axis_label.cpp)

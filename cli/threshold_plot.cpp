@@ -1,0 +1,133 @@
+#include "threshold_plot.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+
+#include "axis_label.hpp"
+#include "bikeofc/spec/threshold_edges.hpp"
+#include "conventions.hpp"
+#include "table_format.hpp"
+
+namespace bikeofc::cli {
+namespace {
+
+constexpr int curve_samples = 200;
+
+/// "speed_fraction = 1.05, ..." for a panel's title; "" without other axes.
+std::string grid_point_label(const nlohmann::json& values) {
+  std::string label;
+  for (const auto& [axis, value] : values.items())
+    label += (label.empty() ? "" : ", ") + axis + " = " + format_value(value);
+  return label;
+}
+
+}  // namespace
+
+void plot_thresholds(const storage::ExperimentRow& experiment,
+                     const std::vector<storage::StoredThreshold>& thresholds,
+                     const std::vector<storage::PointSummary>& points, const std::string& out,
+                     const std::string& title, const FigureOptions& figure) {
+  const auto& computation = std::get<spec::ThresholdComputation>(experiment.computation);
+  const std::vector<spec::ThresholdEdge> edges = spec::threshold_edges(computation);
+  std::map<std::int64_t, std::vector<const storage::StoredThreshold*>> panels;
+  for (const auto& row : thresholds) panels[row.grid_point].push_back(&row);
+  if (panels.empty())
+    throw std::runtime_error("experiment " + std::to_string(experiment.id) +
+                             " has no thresholds stored yet");
+  const std::size_t columns = panels.size() == 1 ? 1 : 2;
+  const std::size_t rows = (panels.size() + columns - 1) / columns;
+  const int width = columns == 1 ? 900 : 1400;
+  const int height = 120 + 520 * static_cast<int>(rows);
+  const std::string terminal = gnuplot_terminal(out, width, height, figure);
+
+  // Per panel three data blocks: the levels' skid fractions, the fitted curves (one run per
+  // edge), the thresholds with their intervals.
+  const std::string data_file = out + ".dat";
+  {
+    std::ofstream data(data_file);
+    for (const auto& [grid_point, members] : panels) {
+      data << "# grid point " << grid_point << ": trials by level\n";
+      for (std::int64_t level = 0; level < computation.levels; ++level) {
+        const std::size_t index = static_cast<std::size_t>(grid_point * computation.levels + level);
+        if (index >= points.size() || points[index].trials == 0) continue;
+        const storage::PointSummary& p = points[index];
+        data << gnuplot_number(spec::threshold_level(computation, level)) << ' '
+             << gnuplot_number(p.skid_pct / 100.0) << ' ' << gnuplot_number(p.skid_ci_low / 100.0)
+             << ' ' << gnuplot_number(p.skid_ci_high / 100.0) << ' ' << p.trials << "\n";
+      }
+      data << "\n\n# fitted curves\n";
+      for (const auto* row : members) {
+        const auto edge = std::find_if(edges.begin(), edges.end(),
+                                       [&](const auto& e) { return e.name == row->edge; });
+        if (edge == edges.end()) continue;
+        analysis::PsychometricCurve curve{edge->shape, edge->axis.to_unit(row->curve_threshold),
+                                          row->curve_slope, row->curve_lapse, row->curve_lapse};
+        for (int i = 0; i <= curve_samples; ++i) {
+          const double u = static_cast<double>(i) / curve_samples;
+          data << gnuplot_number(edge->axis.from_unit(u)) << ' '
+               << gnuplot_number(curve.skid_probability(u)) << "\n";
+        }
+        data << "\n";  // a break in the line between two edges
+      }
+      data << "\n# thresholds\n";
+      for (const auto* row : members) {
+        data << gnuplot_number(row->estimate) << ' ' << gnuplot_number(computation.shape.target)
+             << ' ' << gnuplot_number(row->interval_low) << ' '
+             << gnuplot_number(row->interval_high) << "\n";
+      }
+      data << "\n\n";
+    }
+  }
+
+  const std::string script_file = out + ".gp";
+  {
+    std::ofstream gp(script_file);
+    const std::string data = gnuplot_quote(data_file);
+    const std::string interval = format_number(100.0 * computation.credibility, "%.4g");
+    gp << "set terminal " << terminal << "\nset output " << gnuplot_quote(out) << "\n"
+       << "set multiplot layout " << rows << "," << columns << " title "
+       << gnuplot_lines({title, conventions_line(experiment)}, title_width(width, figure, 1.2))
+       << gnuplot_font(figure, 1.2) << "\n"
+       << "set grid\nset key outside top center horizontal maxcols 2\nset yrange [-0.03:1.03]\n"
+       << "set xrange [" << gnuplot_number(computation.axis.low) << ":"
+       << gnuplot_number(computation.axis.high) << "]\n"
+       << (computation.axis.scale == analysis::AxisScale::log
+               ? "set logscale x\nset format x '%g'\n"
+               : "")
+       << "set xlabel " << gnuplot_quote(axis_label(computation.stimulus)) << "\n"
+       << "set ylabel 'P(skid)'\n";
+    std::size_t block = 0;
+    for (const auto& [grid_point, members] : panels) {
+      const std::string where = grid_point_label(members.front()->values);
+      std::string summary;
+      for (const auto* row : members) {
+        summary += (summary.empty() ? "" : "; ") + (row->edge == "single" ? "" : row->edge + " ") +
+                   format_number(row->estimate, "%.4g") + " [" +
+                   format_number(row->interval_low, "%.4g") + ", " +
+                   format_number(row->interval_high, "%.4g") + "], " + std::to_string(row->trials) +
+                   " trials";
+      }
+      gp << "set title "
+         << gnuplot_lines({where.empty() ? summary : where, where.empty() ? "" : summary},
+                          title_width(width / static_cast<int>(columns), figure, 1.0))
+         << "\n"
+         << "plot " << data << " index " << block
+         << " using 1:2:3:4 with yerrorbars pt 7 ps 1.2 lc rgb '#1f77b4' title 'trials with skid "
+            "per level (Wilson 95%)', "
+         << data << " index " << block + 1
+         << " using 1:2 with lines lw 2 lc rgb '#d62728' title 'fitted curve', " << data
+         << " index " << block + 2
+         << " using 1:2:3:4 with xerrorbars pt 9 ps 2 lw 2 lc rgb 'black' title "
+         << gnuplot_quote("threshold, " + interval + "% credible interval") << ", "
+         << gnuplot_number(computation.shape.target)
+         << " with lines dt 2 lc rgb 'grey40' title 'target'\n";
+      block += 3;
+    }
+    gp << "unset multiplot\n";
+  }
+  run_gnuplot(script_file, {data_file}, figure);
+}
+
+}  // namespace bikeofc::cli

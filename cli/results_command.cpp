@@ -18,6 +18,7 @@
 #include "conventions.hpp"
 #include "failed_jobs_report.hpp"
 #include "record_output.hpp"
+#include "result_rows.hpp"
 #include "stability_results.hpp"
 #include "table_format.hpp"
 
@@ -43,23 +44,7 @@ void print_summaries(const storage::ExperimentRow& experiment,
                      std::ostream& out) {
   const std::vector<std::string>& axes = experiment.axes;
   if (format == "json") {
-    for (const auto& s : summaries) {
-      ordered_json row;
-      row["point"] = s.point;
-      for (const auto& axis : axes) row[axis] = s.values.contains(axis) ? s.values[axis] : nullptr;
-      row["trials"] = s.trials;
-      row["skids"] = s.skids;
-      row["skid_pct"] = json_number(s.skid_pct);
-      row["skid_ci_low"] = json_number(s.skid_ci_low);
-      row["skid_ci_high"] = json_number(s.skid_ci_high);
-      row["steady_trials"] = s.steady_trials;
-      row["rms_cog_lean_mean"] = json_number(s.rms_cog_lean_mean);
-      row["rms_cog_lean_sd"] = json_number(s.rms_cog_lean_sd);
-      row["max_curvature_mean"] = json_number(s.max_curvature_mean);
-      row["max_curvature_sd"] = json_number(s.max_curvature_sd);
-      row["max_steer_rate_mean"] = json_number(s.max_steer_rate_mean);
-      out << row.dump() << '\n';
-    }
+    for (const auto& s : summaries) out << point_summary_json(axes, s).dump() << '\n';
     return;
   }
   if (format == "csv") {

@@ -7,6 +7,7 @@
 
 #include "conventions.hpp"
 #include "record_output.hpp"
+#include "result_rows.hpp"
 #include "table_format.hpp"
 
 namespace bikeofc::cli {
@@ -51,16 +52,7 @@ void print_stability_results(const storage::ExperimentRow& experiment,
                              const std::string& format, std::ostream& out) {
   const std::vector<std::string>& axes = experiment.axes;
   if (format == "json") {
-    for (const auto& row : rows) {
-      nlohmann::ordered_json line;
-      line["point"] = row.point;
-      for (const auto& axis : axes)
-        line[axis] = row.values.contains(axis) ? row.values[axis] : nullptr;
-      line["analysed"] = row.stability.has_value();
-      add_json_fields(line, sampled_of(row));
-      add_json_fields(line, continuous_of(row));
-      out << line.dump() << '\n';
-    }
+    for (const auto& row : rows) out << point_stability_json(axes, row).dump() << '\n';
     return;
   }
   std::vector<TableColumn> columns = {{"point"}};

@@ -4,7 +4,7 @@
 // storage::progress_key and eta_seconds, workers (null with --db) and failed_jobs (when there are
 // any). By default it asks the deployment's coordinator (protocol/deployment.hpp: how the
 // deployment is found), which also knows the current rate and results not yet stored; with --db it
-// reads the database, without DDS.
+// reads the database, without DDS (status_report.hpp, shared with the dashboard).
 
 #include <algorithm>
 #include <cstdio>
@@ -16,28 +16,15 @@
 #include "bikeofc/protocol/coordinator_client.hpp"
 #include "bikeofc/protocol/deployment_options.hpp"
 #include "bikeofc/storage/experiment_progress.hpp"
-#include "bikeofc/storage/result_store.hpp"
 #include "commands.hpp"
 #include "failed_jobs_report.hpp"
+#include "status_report.hpp"
 #include "table_format.hpp"
 
 namespace bikeofc::cli {
 namespace {
 
 constexpr std::size_t kNameWidth = 32;
-
-using FailedJobsById = std::map<std::int64_t, std::vector<storage::FailedJob>>;
-
-/// Seconds until an active experiment is done at its measured rate (the coordinator's, over
-/// the last ~10 s of that experiment's results); none when it is not running or has no rate.
-std::optional<double> eta_seconds(const nlohmann::json& experiment) {
-  namespace key = storage::progress_key;
-  const double rate = experiment.value(key::rate, 0.0);
-  if (experiment.value(key::status, "") != "running" || rate <= 0) return std::nullopt;
-  const auto left = experiment.value(key::results_total, std::int64_t{0}) -
-                    experiment.value(key::results_done, std::int64_t{0});
-  return static_cast<double>(std::max<std::int64_t>(left, 0)) / rate;
-}
 
 void print_table(const nlohmann::json& experiments, std::ostream& out) {
   namespace key = storage::progress_key;
@@ -112,19 +99,6 @@ void print_notes(const nlohmann::json& experiments, const FailedJobsById& failed
            "values; see the coordinator's log)\n";
 }
 
-/// The experiments' progress from the database, and the failed jobs of those that have any.
-nlohmann::json experiment_status_from_database(const std::string& database_path, std::int64_t id,
-                                               FailedJobsById& failed_jobs) {
-  storage::ResultStore store(database_path, storage::OpenMode::read_only);
-  nlohmann::json list = nlohmann::json::array();
-  for (const storage::ExperimentRow& row : store.experiments()) {
-    if (id != 0 && row.id != id) continue;
-    list.push_back(storage::progress_json(row));
-    if (row.results_failed > 0) failed_jobs[row.id] = store.failed_jobs(row.id);
-  }
-  return list;
-}
-
 }  // namespace
 
 void register_status_command(CLI::App& app) {
@@ -150,48 +124,22 @@ void register_status_command(CLI::App& app) {
   command->add_option("--timeout", options->timeout, "Seconds to wait for the coordinator")
       ->check(CLI::Range(0.1, 86400.0));
   command->callback([options] {
-    nlohmann::json experiments;
-    nlohmann::json coordinator =
-        nlohmann::json::object();  // workers, stuck jobs (from a coordinator only)
-    FailedJobsById failed_jobs;    // why results are missing
+    StatusReport report;
     if (!options->database_path.empty()) {
-      experiments =
-          experiment_status_from_database(options->database_path, options->id, failed_jobs);
-      if (options->id != 0 && experiments.empty())
+      report = status_from_database(options->database_path, options->id);
+      if (options->id != 0 && report.experiments.empty())
         throw UsageError("no experiment " + std::to_string(options->id));
     } else {
       protocol::CoordinatorClient client(protocol::resolve_deployment(options->deployment));
-      const protocol::Reply reply =
-          client.call(protocol::RequestKind::status, options->id, "",
-                      std::chrono::milliseconds(static_cast<long long>(options->timeout * 1000)));
-      if (reply.status == protocol::ReplyStatus::invalid) throw UsageError(reply.message);
-      if (reply.status != protocol::ReplyStatus::ok)
-        throw std::runtime_error("coordinator: " + reply.message);
-      const nlohmann::json answer = nlohmann::json::parse(reply.text);
-      experiments = answer.at("experiments");
-      for (auto& experiment : experiments) {
-        if (!experiment.contains(storage::progress_key::failed_jobs)) continue;
-        failed_jobs[experiment.at(storage::progress_key::id).get<std::int64_t>()] =
-            storage::failed_jobs_from_json(experiment[storage::progress_key::failed_jobs]);
-        experiment.erase(storage::progress_key::failed_jobs);
-      }
-      coordinator = answer;
-      coordinator.erase("experiments");
+      report = status_from_coordinator(
+          client, options->id,
+          std::chrono::milliseconds(static_cast<long long>(options->timeout * 1000)));
     }
     if (options->format == "json") {
-      for (auto experiment : experiments) {
-        const auto eta = eta_seconds(experiment);
-        experiment["eta_seconds"] = eta ? nlohmann::json(*eta) : nlohmann::json(nullptr);
-        experiment["workers"] =
-            coordinator.contains("workers") ? coordinator["workers"] : nlohmann::json(nullptr);
-        const auto id = experiment.value(storage::progress_key::id, std::int64_t{0});
-        if (const auto jobs = failed_jobs.find(id); jobs != failed_jobs.end())
-          experiment[storage::progress_key::failed_jobs] = failed_jobs_json(jobs->second);
-        std::cout << experiment.dump() << "\n";
-      }
+      for (const auto& experiment : status_json(report)) std::cout << experiment.dump() << "\n";
     } else {
-      print_table(experiments, std::cout);
-      print_notes(experiments, failed_jobs, coordinator, std::cout);
+      print_table(report.experiments, std::cout);
+      print_notes(report.experiments, report.failed_jobs, report.coordinator, std::cout);
     }
   });
 }

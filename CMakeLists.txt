@@ -29,7 +29,7 @@ if(BIKEOFC_FUZZ)
   return()
 endif()
 # The runner's parts.
-foreach(part spec storage analysis protocol worker coordinator)
+foreach(part spec storage analysis protocol worker coordinator dashboard)
   add_subdirectory(${part})
 endforeach()
 add_subdirectory(cli)

@@ -36,6 +36,7 @@ void register_submit_command(CLI::App& app);
 void register_status_command(CLI::App& app);
 void register_cancel_command(CLI::App& app);
 void register_workers_command(CLI::App& app);
+void register_dashboard_command(CLI::App& app);
 /// The text of a spec file. @throws UsageError if it cannot be read (submit_command.cpp).
 std::string read_spec_file(const std::string& path);
 

@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
   register_status_command(app);
   register_cancel_command(app);
   register_workers_command(app);
+  register_dashboard_command(app);
   register_completion_command(app);  // last: it lists those above
   if (const std::string unknown = unknown_subcommand_message(app, argc, argv); !unknown.empty()) {
     std::cerr << unknown << "\n";

@@ -1,0 +1,127 @@
+#include "dashboard_sources.hpp"
+
+#include <stdexcept>
+#include <utility>
+#include <variant>
+
+#include "bikeofc/storage/experiment_progress.hpp"
+#include "bikeofc/storage/result_store.hpp"
+#include "commands.hpp"
+#include "failed_jobs_report.hpp"
+#include "result_rows.hpp"
+#include "status_report.hpp"
+
+namespace bikeofc::cli {
+namespace {
+
+using nlohmann::json;
+
+/// Every failed job of the report, each with its experiment's id.
+json failed_jobs_of(const StatusReport& report) {
+  json list = json::array();
+  for (const auto& [id, jobs] : report.failed_jobs) {
+    for (json job : failed_jobs_json(jobs)) {
+      job["experiment"] = id;
+      list.push_back(std::move(job));
+    }
+  }
+  return list;
+}
+
+/// The failed jobs of the database's experiments that have any (read-only).
+FailedJobsById failed_jobs_in(const std::string& database_path) {
+  return status_from_database(database_path, 0).failed_jobs;
+}
+
+/// The experiment (its progress keys and axes) and its per-point rows.
+std::optional<json> points_in(const std::string& database_path, std::int64_t id) {
+  storage::ResultStore store(database_path, storage::OpenMode::read_only);
+  const auto experiment = store.experiment(id);
+  if (!experiment) return std::nullopt;
+  json about = storage::progress_json(*experiment);
+  about["axes"] = experiment->axes;
+  // ordered_json: the rows as `results` builds them; json for the answer.
+  nlohmann::ordered_json points = nlohmann::ordered_json::array();
+  if (std::holds_alternative<spec::StabilityComputation>(experiment->computation)) {
+    for (const auto& row : store.point_stabilities(id))
+      points.push_back(point_stability_json(experiment->axes, row));
+  } else {
+    for (const auto& summary : store.point_summaries(id))
+      points.push_back(point_summary_json(experiment->axes, summary));
+  }
+  return json{{"experiment", std::move(about)}, {"points", json::parse(points.dump())}};
+}
+
+}  // namespace
+
+DatabaseDashboardSource::DatabaseDashboardSource(std::string database_path)
+    : database_path_(std::move(database_path)) {
+  // Fails now, naming the file, rather than at the first request.
+  storage::ResultStore check(database_path_, storage::OpenMode::read_only);
+}
+
+json DatabaseDashboardSource::experiments() {
+  return status_json(status_from_database(database_path_, 0));
+}
+
+json DatabaseDashboardSource::workers() { return nullptr; }
+
+json DatabaseDashboardSource::failures() {
+  return json{{"failed_jobs", failed_jobs_of(status_from_database(database_path_, 0))},
+              {"stuck_jobs", nullptr}};
+}
+
+std::optional<json> DatabaseDashboardSource::points(std::int64_t id) {
+  return points_in(database_path_, id);
+}
+
+std::optional<std::string> DatabaseDashboardSource::read_only_reason() const {
+  return "read-only: this dashboard reads the database " + database_path_ +
+         "; run it with --deployment (or the coordinator with --http) to cancel";
+}
+
+json DatabaseDashboardSource::cancel(std::int64_t) {
+  throw std::invalid_argument(*read_only_reason());
+}
+
+CoordinatorDashboardSource::CoordinatorDashboardSource(const protocol::Deployment& deployment,
+                                                       std::optional<std::string> database_path,
+                                                       std::chrono::milliseconds timeout)
+    : client_(deployment), database_path_(std::move(database_path)), timeout_(timeout) {}
+
+json CoordinatorDashboardSource::experiments() {
+  StatusReport report = status_from_coordinator(client_, 0, timeout_);
+  if (database_path_) report.failed_jobs = failed_jobs_in(*database_path_);
+  return status_json(report);
+}
+
+json CoordinatorDashboardSource::workers() {
+  return coordinator_answer(client_, protocol::RequestKind::workers, 0, timeout_).at("workers");
+}
+
+json CoordinatorDashboardSource::failures() {
+  StatusReport report = status_from_coordinator(client_, 0, timeout_);
+  if (database_path_) report.failed_jobs = failed_jobs_in(*database_path_);
+  return json{{"failed_jobs", failed_jobs_of(report)},
+              {"stuck_jobs", report.coordinator.value("stuck_jobs", json::array())}};
+}
+
+std::optional<json> CoordinatorDashboardSource::points(std::int64_t id) {
+  if (!database_path_)
+    throw std::runtime_error("no database: give the dashboard --db FILE for the per-point tables");
+  return points_in(*database_path_, id);
+}
+
+std::optional<std::string> CoordinatorDashboardSource::read_only_reason() const {
+  return std::nullopt;
+}
+
+json CoordinatorDashboardSource::cancel(std::int64_t id) {
+  try {
+    return coordinator_answer(client_, protocol::RequestKind::cancel, id, timeout_);
+  } catch (const UsageError& refused) {  // not running, unknown: the request's fault
+    throw std::invalid_argument(refused.what());
+  }
+}
+
+}  // namespace bikeofc::cli

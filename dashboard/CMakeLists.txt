@@ -1,0 +1,20 @@
+# The live web dashboard: an HTTP server (cpp-httplib, Debian's compiled library, found with
+# pkg-config: bookworm ships no CMake config for it) with JSON endpoints over a
+# DashboardSource and one static page embedded in the binary. The sources (the database,
+# the coordinator) are the command line's (cli/dashboard_sources.hpp).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+
+# The page, as a C++ string: edits of the HTML rebuild it.
+set(BIKEOFC_DASHBOARD_PAGE ${CMAKE_CURRENT_SOURCE_DIR}/src/dashboard_page.html)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${BIKEOFC_DASHBOARD_PAGE})
+file(READ ${BIKEOFC_DASHBOARD_PAGE} BIKEOFC_DASHBOARD_PAGE_TEXT)
+configure_file(src/dashboard_page.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/dashboard_page.cpp @ONLY)
+
+add_library(bikeofc_dashboard STATIC src/dashboard_server.cpp ${CMAKE_CURRENT_BINARY_DIR}/dashboard_page.cpp)
+target_include_directories(bikeofc_dashboard PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                             PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(bikeofc_dashboard PUBLIC nlohmann_json::nlohmann_json
+                                        PRIVATE PkgConfig::CPP_HTTPLIB Threads::Threads)

@@ -1,0 +1,40 @@
+#pragma once
+// The dashboard's HTTP server: the page at / and the JSON endpoints over a DashboardSource
+// (docs/DASHBOARD.md lists them):
+//   GET  /api/experiments                 {"experiments": [...], "read_only": reason or null}
+//   GET  /api/workers                     {"workers": [...] or null}
+//   GET  /api/failures                    {"failed_jobs": [...], "stuck_jobs": [...] or null}
+//   GET  /api/experiments/ID/points       {"experiment": {...}, "points": [...]}
+//   POST /api/experiments/ID/cancel       the coordinator's reply; 403 when read-only
+// Errors are {"error": "..."}: 404 unknown experiment, 400 refused request, 503 the source
+// failed (no coordinator answers, the database cannot be read).
+
+#include <memory>
+#include <string>
+
+#include "bikeofc/dashboard/dashboard_source.hpp"
+
+namespace bikeofc::dashboard {
+
+class DashboardServer {
+ public:
+  /// Binds `bind_address`:`port` (port 0: a free port, see port()).
+  /// @throws std::runtime_error if it cannot bind.
+  DashboardServer(DashboardSource& source, const std::string& bind_address, int port);
+  ~DashboardServer();
+  DashboardServer(const DashboardServer&) = delete;
+  DashboardServer& operator=(const DashboardServer&) = delete;
+
+  int port() const;
+  /// http://ADDRESS:PORT/ (a wildcard address shown as the loopback one).
+  std::string url() const;
+  /// Serves requests until stop() (from another thread or a signal's watcher).
+  void serve();
+  void stop();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace bikeofc::dashboard

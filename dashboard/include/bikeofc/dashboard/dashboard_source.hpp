@@ -1,0 +1,36 @@
+#pragma once
+// What the dashboard shows, from wherever it comes: a result database read-only, or a live
+// coordinator and its database (cli/dashboard_sources.hpp). The server calls one method at a
+// time (it holds a lock), so a source needs no locking of its own.
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+namespace bikeofc::dashboard {
+
+class DashboardSource {
+ public:
+  virtual ~DashboardSource() = default;
+
+  /// The experiments as `bikeofc status --format json` prints them: one object each, with
+  /// progress, rate, eta_seconds and workers (null where the source does not know them).
+  virtual nlohmann::json experiments() = 0;
+  /// The workers as `bikeofc workers --format json` gives them (host, slots, current jobs,
+  /// state), or null when the source does not know them (a database alone).
+  virtual nlohmann::json workers() = 0;
+  /// {"failed_jobs": [...], "stuck_jobs": [...] or null}: jobs that failed for good, with
+  /// their experiment and error, and jobs near or past their deadline (coordinator only).
+  virtual nlohmann::json failures() = 0;
+  /// {"experiment": {id, name, kind, results, axes}, "points": [...]}: the per-point rows as
+  /// `bikeofc results ID --format json` prints them; nullopt for an unknown experiment.
+  virtual std::optional<nlohmann::json> points(std::int64_t experiment_id) = 0;
+  /// Why cancel is refused (a database alone is read-only); nullopt when it is allowed.
+  virtual std::optional<std::string> read_only_reason() const = 0;
+  /// Cancels a running experiment: the coordinator's reply.
+  /// @throws std::invalid_argument for an experiment that is unknown or not running.
+  virtual nlohmann::json cancel(std::int64_t experiment_id) = 0;
+};
+
+}  // namespace bikeofc::dashboard

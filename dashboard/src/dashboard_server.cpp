@@ -1,0 +1,134 @@
+#include "bikeofc/dashboard/dashboard_server.hpp"
+
+#include <httplib.h>
+
+#include <mutex>
+#include <stdexcept>
+
+#include "dashboard_page.hpp"
+
+namespace bikeofc::dashboard {
+namespace {
+
+using nlohmann::json;
+
+void send_json(httplib::Response& response, int status, const json& body) {
+  response.status = status;
+  // Polled every 2 s: never a cached answer.
+  response.set_header("Cache-Control", "no-store");
+  response.set_content(body.dump(), "application/json");
+}
+
+void send_error(httplib::Response& response, int status, const std::string& message) {
+  send_json(response, status, json{{"error", message}});
+}
+
+}  // namespace
+
+struct DashboardServer::Impl {
+  DashboardSource& source;
+  std::mutex source_mutex;  // one source call at a time (DashboardSource)
+  httplib::Server server;
+  std::string bind_address;
+  int port = 0;
+
+  explicit Impl(DashboardSource& s) : source(s) {}
+
+  /// Runs `answer` on the source under the lock and sends its JSON; maps the source's
+  /// exceptions to statuses (std::invalid_argument: a request the source refuses).
+  template <class Answer>
+  void respond(httplib::Response& response, Answer&& answer) {
+    try {
+      std::lock_guard lock(source_mutex);
+      answer();
+    } catch (const std::invalid_argument& error) {
+      send_error(response, 400, error.what());
+    } catch (const std::exception& error) {
+      send_error(response, 503, error.what());
+    }
+  }
+
+  void add_routes() {
+    server.Get("/", [](const httplib::Request&, httplib::Response& response) {
+      response.set_header("Cache-Control", "no-store");
+      response.set_content(std::string(dashboard_page()), "text/html; charset=utf-8");
+    });
+    server.Get("/api/experiments", [this](const httplib::Request&, httplib::Response& response) {
+      respond(response, [&] {
+        const auto reason = source.read_only_reason();
+        send_json(response, 200,
+                  json{{"experiments", source.experiments()},
+                       {"read_only", reason ? json(*reason) : json(nullptr)}});
+      });
+    });
+    server.Get("/api/workers", [this](const httplib::Request&, httplib::Response& response) {
+      respond(response, [&] { send_json(response, 200, json{{"workers", source.workers()}}); });
+    });
+    server.Get("/api/failures", [this](const httplib::Request&, httplib::Response& response) {
+      respond(response, [&] { send_json(response, 200, source.failures()); });
+    });
+    server.Get(R"(/api/experiments/(\d+)/points)",
+               [this](const httplib::Request& request, httplib::Response& response) {
+                 respond(response, [&] {
+                   const std::int64_t id = std::stoll(request.matches[1]);
+                   if (auto points = source.points(id)) {
+                     send_json(response, 200, *points);
+                   } else {
+                     send_error(response, 404, "no experiment " + std::to_string(id));
+                   }
+                 });
+               });
+    server.Post(R"(/api/experiments/(\d+)/cancel)",
+                [this](const httplib::Request& request, httplib::Response& response) {
+                  respond(response, [&] {
+                    if (const auto reason = source.read_only_reason()) {
+                      send_error(response, 403, *reason);
+                      return;
+                    }
+                    send_json(response, 200, source.cancel(std::stoll(request.matches[1])));
+                  });
+                });
+  }
+};
+
+DashboardServer::DashboardServer(DashboardSource& source, const std::string& bind_address, int port)
+    : impl_(std::make_unique<Impl>(source)) {
+  impl_->bind_address = bind_address;
+  // httplib's default also sets SO_REUSEPORT, with which a second dashboard on a port in use
+  // binds too and takes half the requests; SO_REUSEADDR alone only allows a quick restart.
+  impl_->server.set_socket_options([](socket_t socket) {
+    int yes = 1;
+    setsockopt(socket, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  });
+  impl_->add_routes();
+  if (port == 0) {
+    impl_->port = impl_->server.bind_to_any_port(bind_address);
+  } else if (impl_->server.bind_to_port(bind_address, port)) {
+    impl_->port = port;
+  } else {
+    impl_->port = -1;
+  }
+  if (impl_->port <= 0) {
+    throw std::runtime_error("dashboard: cannot listen on " + bind_address + ":" +
+                             std::to_string(port) + " (in use, or not an address of this host)");
+  }
+}
+
+DashboardServer::~DashboardServer() { stop(); }
+
+int DashboardServer::port() const { return impl_->port; }
+
+std::string DashboardServer::url() const {
+  const std::string& address = impl_->bind_address;
+  const std::string host = address == "0.0.0.0"                     ? "127.0.0.1"
+                           : address == "::"                        ? "[::1]"
+                           : address.find(':') != std::string::npos ? "[" + address + "]"
+                                                                    : address;
+  return "http://" + host + ":" + std::to_string(impl_->port) + "/";
+}
+
+void DashboardServer::serve() { impl_->server.listen_after_bind(); }
+
+void DashboardServer::stop() { impl_->server.stop(); }
+
+}  // namespace bikeofc::dashboard

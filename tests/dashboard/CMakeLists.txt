@@ -1,0 +1,25 @@
+# The dashboard (dashboard/, cli/dashboard_*): its server over a source written for the test,
+# its endpoints served by the real `bikeofc dashboard` on a database made by the store (real
+# HTTP requests on a free port), and the page in headless Chromium while `bikeofc run` runs a
+# sweep (runner harness: own DDS domain, temp dir, children killed on any exit). The browser
+# test skips, saying so, when chromium is not installed (scripts/setup installs it).
+find_package(PkgConfig REQUIRED)
+find_package(SQLite3 REQUIRED)
+pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+find_program(BIKEOFC_CHROMIUM NAMES chromium chromium-browser)
+if(NOT BIKEOFC_CHROMIUM)
+  set(BIKEOFC_CHROMIUM "")
+endif()
+add_executable(dashboard_tests dashboard_server_test.cpp dashboard_endpoints_test.cpp
+                               dashboard_browser_test.cpp ${PROJECT_SOURCE_DIR}/tests/runner/runner_harness.cpp)
+target_include_directories(dashboard_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/runner ${PROJECT_SOURCE_DIR}/tests/cli)
+target_link_libraries(dashboard_tests PRIVATE bikeofc_dashboard bikeofc_protocol bikeofc_storage bikeofc_spec
+                      SQLite::SQLite3 PkgConfig::CPP_HTTPLIB nlohmann_json::nlohmann_json GTest::gtest_main)
+add_dependencies(dashboard_tests bikeofc bikeofc-coordinator bikeofc-worker)
+target_compile_definitions(dashboard_tests PRIVATE
+  BIKEOFC_TEST_CLI="$<TARGET_FILE:bikeofc>"
+  BIKEOFC_TEST_COORDINATOR="$<TARGET_FILE:bikeofc-coordinator>"
+  BIKEOFC_TEST_WORKER="$<TARGET_FILE:bikeofc-worker>"
+  BIKEOFC_TEST_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/cyclonedds-loopback.xml"
+  BIKEOFC_TEST_CHROMIUM="${BIKEOFC_CHROMIUM}")
+gtest_discover_tests(dashboard_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS dashboard TIMEOUT 120)

@@ -1,0 +1,129 @@
+// `bikeofc dashboard --db FILE`: its JSON endpoints, by real HTTP requests to the real
+// binary, give what `bikeofc status --format json` and `bikeofc results --format json` print
+// for the same database (stored_experiment.hpp: a trials sweep with a failed job and a
+// stability map), and it refuses to cancel (a database alone is read-only).
+
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cli_process.hpp"
+#include "dashboard_process.hpp"
+#include "stored_experiment.hpp"
+
+// After Eigen (through stored_experiment.hpp): httplib.h brings <resolv.h>, whose `_res`
+// macro breaks Eigen's parameters of that name.
+#include <httplib.h>
+
+namespace {
+
+using nlohmann::json;
+
+/// `bikeofc ARGS`' output, one JSON object a line, as an array.
+json json_lines(const std::string& arguments) {
+  const Output output = run_bikeofc(arguments);
+  EXPECT_EQ(output.exit_code, 0) << output.text;
+  json lines = json::array();
+  std::istringstream in(output.text);
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty()) lines.push_back(json::parse(line));
+  return lines;
+}
+
+class DashboardEndpoints : public ::testing::Test {
+ protected:
+  DashboardEndpoints()
+      : dashboard_({"--db", stored_.database()}, stored_.file("dashboard.log").string()),
+        client_("127.0.0.1", dashboard_.port) {}
+
+  json get(const std::string& path, int expected_status = 200) {
+    const auto response = client_.Get(path);
+    EXPECT_TRUE(response) << path;
+    if (!response) return nullptr;
+    EXPECT_EQ(response->status, expected_status) << path << ": " << response->body;
+    return json::parse(response->body);
+  }
+
+  StoredExperiment stored_;
+  DashboardProcess dashboard_;
+  httplib::Client client_;
+};
+
+TEST_F(DashboardEndpoints, ExperimentsAreWhatStatusPrints) {
+  const json answer = get("/api/experiments");
+  EXPECT_EQ(answer["experiments"],
+            json_lines("status --db " + stored_.database() + " --format json"));
+  ASSERT_EQ(answer["experiments"].size(), 2u);
+  EXPECT_EQ(answer["experiments"][0]["name"], StoredExperiment::kName);
+  EXPECT_EQ(answer["experiments"][0]["results_done"], 6);
+  EXPECT_TRUE(answer["experiments"][0]["eta_seconds"].is_null());
+  EXPECT_NE(answer["read_only"].get<std::string>().find("read-only"), std::string::npos);
+}
+
+TEST_F(DashboardEndpoints, PointsAreWhatResultsPrints) {
+  for (const std::int64_t id : {stored_.id(), stored_.stability_id()}) {
+    const json answer = get("/api/experiments/" + std::to_string(id) + "/points");
+    EXPECT_EQ(answer["points"], json_lines("results " + std::to_string(id) + " --db " +
+                                           stored_.database() + " --format json"))
+        << id;
+    EXPECT_EQ(answer["experiment"]["id"], id);
+  }
+  const json trials = get("/api/experiments/" + std::to_string(stored_.id()) + "/points");
+  EXPECT_EQ(trials["experiment"]["axes"], json::array({"speed_fraction", "noise"}));
+  EXPECT_EQ(trials["points"][2]["skid_pct"], 100.0);                   // point 2: both trials skid
+  EXPECT_LT(trials["points"][2]["skid_ci_low"].get<double>(), 100.0);  // Wilson, not Wald
+  const json map = get("/api/experiments/" + std::to_string(stored_.stability_id()) + "/points");
+  EXPECT_EQ(map["experiment"]["kind"], "stability");
+  EXPECT_DOUBLE_EQ(map["points"][0]["spectral_abscissa"].get<double>(), -0.4);
+}
+
+TEST_F(DashboardEndpoints, FailedJobsCarryTheirReason) {
+  const json failures = get("/api/failures");
+  ASSERT_EQ(failures["failed_jobs"].size(), 1u);
+  EXPECT_EQ(failures["failed_jobs"][0]["experiment"], stored_.id());
+  EXPECT_EQ(failures["failed_jobs"][0]["point"], 3);
+  EXPECT_EQ(failures["failed_jobs"][0]["error"], StoredExperiment::kFailure);
+  EXPECT_TRUE(failures["stuck_jobs"].is_null());
+  EXPECT_TRUE(get("/api/workers")["workers"].is_null());
+}
+
+TEST_F(DashboardEndpoints, CancelIsRefusedAsReadOnly) {
+  const auto response = client_.Post("/api/experiments/1/cancel");
+  ASSERT_TRUE(response);
+  EXPECT_EQ(response->status, 403);
+  EXPECT_NE(json::parse(response->body)["error"].get<std::string>().find(stored_.database()),
+            std::string::npos);
+}
+
+TEST_F(DashboardEndpoints, AnUnknownExperimentIs404) {
+  EXPECT_EQ(get("/api/experiments/99/points", 404)["error"], "no experiment 99");
+}
+
+TEST_F(DashboardEndpoints, ThePageFetchesNothingButTheDashboard) {
+  const auto page = client_.Get("/");
+  ASSERT_TRUE(page);
+  EXPECT_EQ(page->status, 200);
+  // The only absolute URL is SVG's namespace name, which is never fetched.
+  std::string body = page->body;
+  for (std::size_t at; (at = body.find("http://www.w3.org/2000/svg")) != std::string::npos;)
+    body.erase(at, 26);
+  EXPECT_EQ(body.find("http:"), std::string::npos);
+  EXPECT_EQ(body.find("https:"), std::string::npos);
+  EXPECT_EQ(body.find("//cdn"), std::string::npos);
+  EXPECT_EQ(body.find("<script src"), std::string::npos);
+}
+
+TEST_F(DashboardEndpoints, StopsOnSigterm) {
+  dashboard_.process.send_signal(SIGTERM);
+  EXPECT_EQ(dashboard_.process.wait_for(std::chrono::seconds(5)), 0);
+}
+
+TEST(DashboardCommand, AMissingDatabaseIsNamed) {
+  const Output output = run_bikeofc("dashboard --db /nonexistent/x.db --port 0");
+  EXPECT_EQ(output.exit_code, 1) << output.text;
+  EXPECT_NE(output.text.find("/nonexistent/x.db"), std::string::npos) << output.text;
+}
+
+}  // namespace

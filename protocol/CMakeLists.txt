@@ -21,6 +21,7 @@ file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/bikeofc/protocol/depl
 #define BIKEOFC_INSTALL_BIN_DIR \"${CMAKE_INSTALL_FULL_BINDIR}\"
 #define BIKEOFC_BUILD_WORKER_PATH \"$<$<TARGET_EXISTS:bikeofc-worker>:$<TARGET_FILE:bikeofc-worker>>\"
 #define BIKEOFC_BUILD_COORDINATOR_PATH \"$<$<TARGET_EXISTS:bikeofc-coordinator>:$<TARGET_FILE:bikeofc-coordinator>>\"
+#define BIKEOFC_BUILD_CLI_PATH \"$<$<TARGET_EXISTS:bikeofc>:$<TARGET_FILE:bikeofc>>\"
 ")
 
 file(GLOB BIKEOFC_PROTOCOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)

@@ -1,9 +1,12 @@
-// bikeofc-coordinator --db FILE [--deployment NAME] [--domain N]: the coordinator service
+// bikeofc-coordinator --db FILE [--deployment NAME] [--domain N] [--http PORT [--http-bind ADDR]]:
+// the coordinator service
 // (coordinator_service.hpp) of one deployment (protocol/deployment.hpp says how it is
 // found). Before serving it makes sure it is the deployment's only coordinator
 // (protocol/coordinator_presence.hpp): with another one live it exits 1, naming it.
 // Stops cleanly on SIGTERM/SIGINT; unfinished experiments are resumed by the next start
-// on the same database.
+// on the same database. With --http it also serves the dashboard (docs/DASHBOARD.md) on
+// PORT of ADDR (loopback by default): `bikeofc dashboard` of this deployment and database,
+// run as a child that dies with it and asks this coordinator over DDS like any client.
 // Testing only: BIKEOFC_TESTING_CORE_VERSION=V makes it claim core version V;
 // BIKEOFC_TESTING_ALLOW_SECOND_COORDINATOR=1 makes it start beside another coordinator.
 // Exit codes: 0 after SIGTERM/SIGINT, 2 bad usage, 1 anything else.
@@ -14,9 +17,11 @@
 #include <csignal>
 #include <cstdlib>
 #include <iostream>
+#include <optional>
 #include <string>
 
 #include "bikeofc/coordinator/coordinator_service.hpp"
+#include "bikeofc/protocol/child_process.hpp"
 #include "bikeofc/protocol/coordinator_presence.hpp"
 #include "bikeofc/protocol/deployment_options.hpp"
 #include "bikeofc/protocol/service_log.hpp"
@@ -79,6 +84,14 @@ int main(int argc, char** argv) {
   app.add_option("--quarantine-after", deadlines.quarantine_after,
                  "Missed deadlines in a row after which a worker gets no more jobs")
       ->check(CLI::Range(1, 1000));
+  int http_port = -1;  // none
+  std::string http_bind = "127.0.0.1";
+  app.add_option("--http", http_port,
+                 "Serve the dashboard on this TCP port (0: a free one; the log names the URL)")
+      ->check(CLI::Range(0, 65535));
+  app.add_option("--http-bind", http_bind,
+                 "Address the dashboard listens on (it has no authentication: keep it local)")
+      ->capture_default_str();
   try {
     app.parse(argc, argv);
     if (per_submission->count() == 0) {
@@ -119,6 +132,19 @@ int main(int argc, char** argv) {
     bikeofc::protocol::log_line("coordinator", "the only coordinator of " +
                                                    options.deployment.describe() + ": " +
                                                    bikeofc::protocol::describe(presence.self()));
+    std::optional<bikeofc::protocol::ChildProcess> dashboard;
+    if (http_port >= 0) {
+      const auto& deployment = options.deployment;
+      std::vector<std::string> environment;
+      if (!deployment.dds_uri.empty())
+        environment.push_back("CYCLONEDDS_URI=" + deployment.dds_uri);
+      dashboard.emplace(
+          std::vector<std::string>{bikeofc::protocol::service_binary_path("bikeofc"), "dashboard",
+                                   "--db", options.database_path, "--deployment", deployment.name,
+                                   "--domain", std::to_string(deployment.domain), "--port",
+                                   std::to_string(http_port), "--bind", http_bind},
+          "", environment, SIGTERM);
+    }
     bikeofc::coordinator::run_coordinator(options, stop_requested);
   } catch (const std::exception& error) {
     bikeofc::protocol::log_line("coordinator", std::string("fatal: ") + error.what());

@@ -239,15 +239,21 @@ std::string launcher_path() { return deploy_file(fs::path("bin") / "bikeofc-laun
 std::string service_binary_path(std::string_view name) {
   std::vector<fs::path> candidates;
   const bool worker = name == "bikeofc-worker";
-  if (const auto path = environment(worker ? "BIKEOFC_WORKER" : "BIKEOFC_COORDINATOR"))
+  const bool cli = name == "bikeofc";
+  if (const auto path = environment(cli      ? "BIKEOFC_CLI"
+                                    : worker ? "BIKEOFC_WORKER"
+                                             : "BIKEOFC_COORDINATOR"))
     candidates.emplace_back(*path);
   if (const fs::path dir = executable_dir(); !dir.empty()) candidates.push_back(dir / name);
-  candidates.emplace_back(worker ? BIKEOFC_BUILD_WORKER_PATH : BIKEOFC_BUILD_COORDINATOR_PATH);
+  candidates.emplace_back(cli      ? BIKEOFC_BUILD_CLI_PATH
+                          : worker ? BIKEOFC_BUILD_WORKER_PATH
+                                   : BIKEOFC_BUILD_COORDINATOR_PATH);
   candidates.push_back(fs::path(BIKEOFC_INSTALL_BIN_DIR) / name);
   const std::string found = first_existing(candidates);
   if (found.empty()) {
-    throw std::runtime_error("cannot find " + std::string(name) +
-                             " (set $BIKEOFC_WORKER / $BIKEOFC_COORDINATOR to its path)");
+    throw std::runtime_error(
+        "cannot find " + std::string(name) +
+        " (set $BIKEOFC_WORKER / $BIKEOFC_COORDINATOR / $BIKEOFC_CLI to its path)");
   }
   return found;
 }

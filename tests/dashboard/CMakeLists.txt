@@ -11,7 +11,7 @@ if(NOT BIKEOFC_CHROMIUM)
   set(BIKEOFC_CHROMIUM "")
 endif()
 add_executable(dashboard_tests dashboard_server_test.cpp dashboard_endpoints_test.cpp
-                               dashboard_browser_test.cpp ${PROJECT_SOURCE_DIR}/tests/runner/runner_harness.cpp)
+                               dashboard_browser_test.cpp dashboard_coordinator_test.cpp ${PROJECT_SOURCE_DIR}/tests/runner/runner_harness.cpp)
 target_include_directories(dashboard_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/runner ${PROJECT_SOURCE_DIR}/tests/cli)
 target_link_libraries(dashboard_tests PRIVATE bikeofc_dashboard bikeofc_protocol bikeofc_storage bikeofc_spec
                       SQLite::SQLite3 PkgConfig::CPP_HTTPLIB nlohmann_json::nlohmann_json GTest::gtest_main)

@@ -89,8 +89,9 @@ std::string loopback_config_path();
 /// deploy/bin/bikeofc-launch, searched like loopback_config_path. Empty when none exists.
 std::string launcher_path();
 
-/// Path of a service binary, `name` being "bikeofc-worker" or "bikeofc-coordinator":
-/// $BIKEOFC_WORKER / $BIKEOFC_COORDINATOR, then beside the running executable, then the
+/// Path of a service binary, `name` being "bikeofc-worker", "bikeofc-coordinator" or
+/// "bikeofc" (whose dashboard the coordinator runs for --http): $BIKEOFC_WORKER /
+/// $BIKEOFC_COORDINATOR / $BIKEOFC_CLI, then beside the running executable, then the
 /// build tree, then the install prefix's bin. @throws std::runtime_error if none exists.
 std::string service_binary_path(std::string_view name);
 

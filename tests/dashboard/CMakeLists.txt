@@ -2,7 +2,8 @@
 # its endpoints served by the real `bikeofc dashboard` on a database made by the store (real
 # HTTP requests on a free port), and the page in headless Chromium while `bikeofc run` runs a
 # sweep (runner harness: own DDS domain, temp dir, children killed on any exit). The browser
-# test skips, saying so, when chromium is not installed (scripts/setup installs it).
+# test skips, saying so, when chromium is not installed (scripts/setup installs it). And
+# `bikeofc-coordinator --http 0` with a worker: workers, live rate, cancel.
 find_package(PkgConfig REQUIRED)
 find_package(SQLite3 REQUIRED)
 pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)

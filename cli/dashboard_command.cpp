@@ -2,7 +2,7 @@
 // the live web dashboard (dashboard/, docs/DASHBOARD.md) on http://ADDR:PORT/. With --db
 // alone it reads that database, read-only (progress, failures, figures; no rate, workers or
 // cancel, as `status --db`); otherwise it asks the deployment's coordinator, as `status` does,
-// and reads --db, when given, for the failed jobs and the per-point figures. Port 0 picks a
+// and reads --db, when given, for the per-point figures. Port 0 picks a
 // free port; the URL is printed on the first line. Loopback only unless --bind says otherwise:
 // the dashboard has no authentication. Stops on SIGINT or SIGTERM (exit 0).
 
@@ -69,7 +69,7 @@ void register_dashboard_command(CLI::App& app) {
       "dashboard", "Live web dashboard of experiments, workers, failures and figures");
   command->add_option("--db", options->database_path,
                       "Result database: alone, read it (read-only, no coordinator); with "
-                      "--deployment or --domain, the coordinator's, for failures and figures");
+                      "--deployment or --domain, the coordinator's, for the figures");
   const auto deployment = protocol::add_deployment_options(*command, options->deployment);
   command->add_option("--port", options->port, "TCP port (0: a free one; the URL is printed)")
       ->check(CLI::Range(0, 65535))

@@ -28,11 +28,6 @@ json failed_jobs_of(const StatusReport& report) {
   return list;
 }
 
-/// The failed jobs of the database's experiments that have any (read-only).
-FailedJobsById failed_jobs_in(const std::string& database_path) {
-  return status_from_database(database_path, 0).failed_jobs;
-}
-
 /// The experiment (its progress keys and axes) and its per-point rows.
 std::optional<json> points_in(const std::string& database_path, std::int64_t id) {
   storage::ResultStore store(database_path, storage::OpenMode::read_only);
@@ -90,9 +85,7 @@ CoordinatorDashboardSource::CoordinatorDashboardSource(const protocol::Deploymen
     : client_(deployment), database_path_(std::move(database_path)), timeout_(timeout) {}
 
 json CoordinatorDashboardSource::experiments() {
-  StatusReport report = status_from_coordinator(client_, 0, timeout_);
-  if (database_path_) report.failed_jobs = failed_jobs_in(*database_path_);
-  return status_json(report);
+  return status_json(status_from_coordinator(client_, 0, timeout_));
 }
 
 json CoordinatorDashboardSource::workers() {
@@ -100,8 +93,7 @@ json CoordinatorDashboardSource::workers() {
 }
 
 json CoordinatorDashboardSource::failures() {
-  StatusReport report = status_from_coordinator(client_, 0, timeout_);
-  if (database_path_) report.failed_jobs = failed_jobs_in(*database_path_);
+  const StatusReport report = status_from_coordinator(client_, 0, timeout_);
   return json{{"failed_jobs", failed_jobs_of(report)},
               {"stuck_jobs", report.coordinator.value("stuck_jobs", json::array())}};
 }

@@ -29,8 +29,8 @@ class DatabaseDashboardSource : public dashboard::DashboardSource {
   std::string database_path_;
 };
 
-/// The deployment's coordinator (progress with its live rate, workers, stuck jobs, cancel),
-/// and when given its database (failed jobs, the per-point tables).
+/// The deployment's coordinator (progress with its live rate, workers, failed and stuck jobs,
+/// cancel), and when given its database (the per-point tables).
 class CoordinatorDashboardSource : public dashboard::DashboardSource {
  public:
   /// @throws protocol::DdsError if the domain cannot be joined.

@@ -31,8 +31,8 @@ struct StatusReport {
 StatusReport status_from_database(const std::string& database_path, std::int64_t id);
 
 /// The status reply of the deployment's coordinator (which knows the current rate and the
-/// results not yet stored), its experiments' failed_jobs moved into failed_jobs. @throws UsageError for an unknown experiment, std::runtime_error
-/// if no coordinator answers within `timeout`.
+/// results not yet stored), its experiments' failed_jobs moved into failed_jobs. @throws UsageError
+/// for an unknown experiment, std::runtime_error if no coordinator answers within `timeout`.
 StatusReport status_from_coordinator(protocol::CoordinatorClient& client, std::int64_t id,
                                      std::chrono::milliseconds timeout);
 

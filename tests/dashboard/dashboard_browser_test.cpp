@@ -14,6 +14,7 @@
 
 #include "dashboard_process.hpp"
 #include "runner_harness.hpp"
+#include "stored_experiment.hpp"
 
 namespace {
 
@@ -66,11 +67,16 @@ std::map<std::int64_t, Marker> skid_markers(const std::string& dom) {
   return markers;
 }
 
-TEST(DashboardBrowser, ShowsARunningSweepAndItsFigureMatchesResults) {
+bool have_chromium() {
   const std::string chromium = BIKEOFC_TEST_CHROMIUM;
-  if (chromium.empty() || access(chromium.c_str(), X_OK) != 0)
-    GTEST_SKIP() << "chromium is not installed (scripts/setup installs it): the dashboard's "
-                    "browser test cannot run";
+  return !chromium.empty() && access(chromium.c_str(), X_OK) == 0;
+}
+constexpr const char* kNoChromium =
+    "chromium is not installed (scripts/setup installs it): the dashboard's browser test "
+    "cannot run";
+
+TEST(DashboardBrowser, ShowsARunningSweepAndItsFigureMatchesResults) {
+  if (!have_chromium()) GTEST_SKIP() << kNoChromium;
   RunnerHarness harness;
   const std::string database = harness.file("run.db").string();
   auto& run =
@@ -115,6 +121,26 @@ TEST(DashboardBrowser, ShowsARunningSweepAndItsFigureMatchesResults) {
   }
   EXPECT_EQ(points, static_cast<std::size_t>(kPoints));
   EXPECT_EQ(markers.size(), points);
+}
+
+TEST(DashboardBrowser, TheStabilityMapHasACellPerPointWithItsRightmostRoot) {
+  if (!have_chromium()) GTEST_SKIP() << kNoChromium;
+  RunnerHarness harness;
+  const StoredExperiment stored;  // experiment 2: a 4 x 3 map of the PD rider
+  DashboardProcess dashboard({"--db", stored.database()}, harness.file("dashboard.log").string());
+  const std::string dom = dump_dom(
+      harness, dashboard.url + "#experiment=" + std::to_string(stored.stability_id()), "dom.html");
+  std::map<std::int64_t, double> cells;
+  const std::regex cell(
+      R"re(class="cell"[^>]*data-point="(\d+)" data-spectral-abscissa="([^"]+)")re");
+  for (auto it = std::sregex_iterator(dom.begin(), dom.end(), cell); it != std::sregex_iterator();
+       ++it) {
+    cells[std::stoll((*it)[1])] = std::stod((*it)[2]);
+  }
+  ASSERT_EQ(cells.size(), 12u) << dom;
+  for (const auto& [point, abscissa] : cells)  // stored as -0.4 + 0.3 point
+    EXPECT_NEAR(abscissa, -0.4 + 0.3 * static_cast<double>(point), 1e-12) << point;
+  EXPECT_NE(dom.find("spectral_abscissa (stable: &lt; 0)"), std::string::npos);
 }
 
 }  // namespace

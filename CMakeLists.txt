@@ -30,7 +30,7 @@ if(BIKEOFC_FUZZ)
   return()
 endif()
 # The runner's parts.
-foreach(part analysis spec storage protocol worker coordinator)
+foreach(part analysis spec storage protocol worker coordinator dashboard)
   add_subdirectory(${part})
 endforeach()
 add_subdirectory(cli)

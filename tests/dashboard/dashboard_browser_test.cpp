@@ -100,7 +100,8 @@ TEST(DashboardBrowser, ShowsARunningSweepAndItsFigureMatchesResults) {
   EXPECT_GT(second_done, first_done) << "the progress did not grow";
   EXPECT_NE(second.find("data-panel=\"skid\""), std::string::npos) << "no figure while it runs";
 
-  ASSERT_EQ(run.wait_for(std::chrono::seconds(60)), 0) << harness.read_log("run.log");
+  // Generous: under a loaded machine the 32,000 trials take minutes, not the usual 20 s.
+  ASSERT_EQ(run.wait_for(std::chrono::seconds(300)), 0) << harness.read_log("run.log");
   const std::string done = dump_dom(harness, url, "dom-3.html");
   EXPECT_EQ(progress_shown(done), kTrials);
   const auto markers = skid_markers(done);

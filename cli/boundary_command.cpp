@@ -1,23 +1,21 @@
 // `bikeofc boundary --x NAME=LOW:HIGH --y NAME=LOW:HIGH [point options] [--coarse N]
 // [--levels L] [--check-grid] [--format table|json] [--out FIG]`: the stable region's
 // boundary in a plane of two parameters, traced (analysis/boundary_tracing.hpp) on the
-// spectral abscissa a stability map colours (stability_rate.hpp), at the resolution of a
+// spectral abscissa a stability map colours (core/stability_rate.hpp), at the resolution of a
 // (N - 1) 2^L + 1 grid per axis with a fraction of its evaluations. --check-grid evaluates
 // that whole grid too and counts the points the trace classifies otherwise.
 
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "axis_label.hpp"
 #include "bikeofc/analysis/boundary_tracing.hpp"
 #include "bikeofc/core/parameter_registry.hpp"
 #include "bikeofc/core/point_stability.hpp"
+#include "bikeofc/core/stability_rate.hpp"
+#include "boundary_plot.hpp"
 #include "commands.hpp"
-#include "gnuplot.hpp"
 #include "point_options.hpp"
-#include "stability_rate.hpp"
 
 namespace bikeofc::cli {
 namespace {
@@ -63,44 +61,6 @@ void parse_axis(const std::string& option, PlaneAxisOption& axis) {
     throw UsageError(option + " " + axis.text + ": HIGH must be above LOW");
 }
 
-void draw(const BoundaryOptions& options, const analysis::TracedBoundary& traced,
-          const std::string& title) {
-  const std::string samples_file = options.out + ".samples.dat";
-  const std::string lines_file = options.out + ".lines.dat";
-  {
-    std::ofstream samples(samples_file);
-    for (const auto& s : traced.samples)
-      samples << gnuplot_number(s.x) << ' ' << gnuplot_number(s.y) << ' ' << (s.stable ? 1 : 0)
-              << "\n";
-    std::ofstream lines(lines_file);
-    for (const auto& line : traced.polylines) {
-      for (const auto& [x, y] : line)
-        lines << gnuplot_number(x) << ' ' << gnuplot_number(y) << "\n";
-      lines << "\n";
-    }
-  }
-  const std::string script_file = options.out + ".gp";
-  {
-    std::ofstream gp(script_file);
-    gp << "set terminal " << gnuplot_terminal(options.out, 800, 700, options.figure) << "\n"
-       << "set output " << gnuplot_quote(options.out) << "\n"
-       << "set title " << gnuplot_quote(gnuplot_plain(title)) << gnuplot_font(options.figure, 1.1)
-       << "\nset xlabel " << gnuplot_quote(axis_label(std::string(options.x.parameter->name)))
-       << "\nset ylabel " << gnuplot_quote(axis_label(std::string(options.y.parameter->name)))
-       << "\nset xrange [" << options.x.range.low << ":" << options.x.range.high << "]\n"
-       << "set yrange [" << options.y.range.low << ":" << options.y.range.high << "]\n"
-       << "set key below horizontal\nset tics out\n"
-       << "plot " << gnuplot_quote(samples_file)
-       << " using 1:($3 == 1 ? $2 : NaN) with points pt 7 ps 0.35 lc rgb '#2166ac' title "
-          "'evaluated: stable', "
-       << gnuplot_quote(samples_file)
-       << " using 1:($3 == 0 ? $2 : NaN) with points pt 7 ps 0.35 lc rgb '#d6604d' title "
-          "'evaluated: unstable', "
-       << gnuplot_quote(lines_file) << " using 1:2 with lines lw 2 lc 'black' title 'boundary'\n";
-  }
-  run_gnuplot(script_file, {samples_file, lines_file}, options.figure);
-}
-
 void run(const BoundaryOptions& options) {
   BoundaryOptions parsed = options;
   parse_axis("--x", parsed.x);
@@ -112,7 +72,7 @@ void run(const BoundaryOptions& options) {
     core::PointSpec point = base;
     parsed.x.parameter->set_number(point, x);
     parsed.y.parameter->set_number(point, y);
-    return stability_rate(core::point_stability(point));
+    return core::stability_rate(core::point_stability(point));
   };
   analysis::TracedBoundary traced;
   try {
@@ -159,9 +119,13 @@ void run(const BoundaryOptions& options) {
                 << " grid points classified otherwise by the trace\n";
   }
   if (!parsed.out.empty()) {
-    draw(parsed, traced,
-         "stable-region boundary, " + plane + ": " + std::to_string(traced.samples.size()) +
-             " evaluations for a " + std::to_string(n) + " x " + std::to_string(n) + " grid");
+    plot_boundaries({std::string(parsed.x.parameter->name), std::string(parsed.y.parameter->name),
+                     parsed.x.range, parsed.y.range},
+                    {{"", traced.samples, traced.polylines}}, parsed.out,
+                    "stable-region boundary, " + plane + ": " +
+                        std::to_string(traced.samples.size()) + " evaluations for a " +
+                        std::to_string(n) + " x " + std::to_string(n) + " grid",
+                    parsed.figure);
     std::cout << parsed.out << "\n";
   }
 }

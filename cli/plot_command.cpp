@@ -16,6 +16,7 @@
 
 #include "axis_label.hpp"
 #include "bikeofc/storage/result_store.hpp"
+#include "boundary_results.hpp"
 #include "commands.hpp"
 #include "conventions.hpp"
 #include "difference_plot.hpp"
@@ -78,6 +79,23 @@ void run(const PlotOptions& options) {
         *experiment, store.point_stabilities(options.id), out,
         options.title.empty() ? experiment->name + " (linear stability)" : options.title,
         options.figure, overlays);
+    std::cout << out << "\n";
+    return;
+  }
+  if (std::holds_alternative<spec::BoundaryComputation>(experiment->computation)) {
+    const std::string out =
+        options.out.empty() ? "experiment-" + std::to_string(options.id) + ".png" : options.out;
+    const auto rows = store.boundaries(options.id);
+    std::int64_t evaluations = 0;
+    for (const auto& row : rows) evaluations += row.evaluations;
+    const std::int64_t n = rows.empty() ? 0 : rows.front().lattice_points;
+    plot_boundaries(boundary_plane(*experiment),
+                    plane_boundaries(*experiment, rows, store.stored_analyses(options.id)), out,
+                    options.title.empty()
+                        ? experiment->name + ": " + std::to_string(evaluations) + " analyses, " +
+                              std::to_string(n) + " x " + std::to_string(n) + " lattice"
+                        : options.title,
+                    options.figure);
     std::cout << out << "\n";
     return;
   }

@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include "bikeofc/storage/result_store.hpp"
+#include "boundary_results.hpp"
 #include "commands.hpp"
 #include "conventions.hpp"
 #include "failed_jobs_report.hpp"
@@ -190,6 +191,12 @@ void register_results_command(CLI::App& app) {
                          " is a stability experiment; it has no trials");
       print_stability_results(*experiment, store.point_stabilities(options->id), options->format,
                               std::cout);
+    } else if (std::holds_alternative<spec::BoundaryComputation>(experiment->computation)) {
+      if (options->trials)
+        throw UsageError("--trials: experiment " + std::to_string(options->id) +
+                         " is a boundary experiment; it has no trials");
+      print_boundary_results(*experiment, store.boundaries(options->id), options->format,
+                             std::cout);
     } else if (std::holds_alternative<spec::ThresholdComputation>(experiment->computation) &&
                !options->trials) {
       print_threshold_results(*experiment, store.thresholds(options->id), options->format,

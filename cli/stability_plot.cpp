@@ -11,17 +11,17 @@
 
 #include "axis_label.hpp"
 #include "bikeofc/core/pd_rider.hpp"
+#include "bikeofc/core/stability_rate.hpp"
 #include "commands.hpp"
 #include "conventions.hpp"
 #include "gnuplot.hpp"
-#include "stability_rate.hpp"
 
 namespace bikeofc::cli {
 namespace {
 
-// The spectral abscissa [1/s] of a point's loop (stability_rate.hpp), NaN if not analysed.
+// The spectral abscissa [1/s] of a point's loop (core/stability_rate.hpp), NaN if not analysed.
 double spectral_abscissa(const storage::PointStabilityRow& row) {
-  return row.stability ? stability_rate(*row.stability) : NAN;
+  return row.stability ? core::stability_rate(*row.stability) : NAN;
 }
 
 double value_of(const core::PdRider& rider, const std::string& name) {

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bikeofc/spec/threshold_edges.hpp"
 #include "table_format.hpp"
 
 namespace bikeofc::cli {
@@ -28,6 +29,10 @@ void print_threshold_results(const storage::ExperimentRow& experiment,
   const auto value_of = [](const storage::StoredThreshold& row, const std::string& axis) {
     return row.values.contains(axis) ? row.values[axis] : nlohmann::json();
   };
+  const auto range_side = [&threshold](const storage::StoredThreshold& row) {
+    return std::string(
+        spec::threshold_range_side(threshold, row.edge, row.interval_low, row.interval_high));
+  };
   if (format == "json") {
     for (const auto& row : rows) {
       ordered_json line;
@@ -36,6 +41,7 @@ void print_threshold_results(const storage::ExperimentRow& experiment,
       line["stimulus"] = threshold.stimulus;
       line["edge"] = row.edge;
       line["status"] = row.status;
+      line["range"] = range_side(row);
       line["estimate"] = json_number(row.estimate);
       line["interval_low"] = json_number(row.interval_low);
       line["interval_high"] = json_number(row.interval_high);
@@ -54,8 +60,8 @@ void print_threshold_results(const storage::ExperimentRow& experiment,
     std::vector<TableColumn> columns{{"grid_point"}};
     for (const auto& axis : axes) columns.push_back({axis});
     for (const char* name :
-         {"edge", "status", "estimate", "interval_low", "interval_high", "credibility", "trials",
-          "skids", "rounds", "curve_threshold", "curve_slope", "curve_lapse"}) {
+         {"edge", "status", "range", "estimate", "interval_low", "interval_high", "credibility",
+          "trials", "skids", "rounds", "curve_threshold", "curve_slope", "curve_lapse"}) {
       columns.push_back({name});
     }
     Table table(columns);
@@ -67,6 +73,7 @@ void print_threshold_results(const storage::ExperimentRow& experiment,
       }
       cells.push_back(row.edge);
       cells.push_back(row.status);
+      cells.push_back(range_side(row));
       for (double v : {row.estimate, row.interval_low, row.interval_high, row.credibility})
         cells.push_back(exact_number(v));
       for (std::int64_t n : {row.trials, row.skids, row.rounds}) cells.push_back(std::to_string(n));
@@ -100,7 +107,11 @@ void print_threshold_results(const storage::ExperimentRow& experiment,
       cells.push_back(value.is_null() ? "-" : format_value(value));
     }
     cells.push_back(row.edge);
-    cells.push_back(format_number(row.estimate, "%.5g"));
+    // Pinned at an end of the range: the threshold may lie beyond it.
+    const std::string side = range_side(row);
+    cells.push_back(side == "below"   ? "below " + format_number(row.interval_high, "%.5g")
+                    : side == "above" ? "above " + format_number(row.interval_low, "%.5g")
+                                      : format_number(row.estimate, "%.5g"));
     cells.push_back("[" + format_number(row.interval_low, "%.5g") + ", " +
                     format_number(row.interval_high, "%.5g") + "]");
     for (std::int64_t n : {row.trials, row.skids, row.rounds}) cells.push_back(std::to_string(n));
@@ -109,7 +120,8 @@ void print_threshold_results(const storage::ExperimentRow& experiment,
   }
   table.print_aligned(out);
   out << "\nestimate: the posterior median; interval: equal-tailed credible interval "
-         "(docs/ADAPTIVE.md); `--trials` lists the trials.\n";
+         "(docs/ADAPTIVE.md); \"below x\" / \"above x\": the interval reaches the range's end, "
+         "so the threshold may lie beyond it (widen the range); `--trials` lists the trials.\n";
 }
 
 }  // namespace bikeofc::cli

@@ -1,6 +1,6 @@
 -- The bikeofc result database (SQLite 3.35+; storage/ embeds this file at build time).
 -- ResultStore applies it to a new database; its last statements stamp the schema version
--- (PRAGMA user_version = 9) and the compatible version (schema_meta). An older database
+-- (PRAGMA user_version = 10) and the compatible version (schema_meta). An older database
 -- (version 3 or later) is migrated forward in one transaction, and a newer one is opened if
 -- its compatible version is not newer than this build's (storage/src/schema_migration.hpp).
 -- Connections use WAL mode, a busy timeout and foreign keys (set per connection).
@@ -10,7 +10,8 @@
 -- order (first varies slowest in a grid). What it computes at each point (spec/computation.hpp)
 -- is kind: 'trials' (trials_per_point of them), 'stability' (one analysis, no trials:
 -- trials_per_point is NULL) or 'threshold' (trials placed round by round, docs/ADAPTIVE.md;
--- trials_per_point NULL; version 9). results_total is what the experiment stores (points x trials, or
+-- trials_per_point NULL; version 9) or 'boundary' (points analysed as a stability experiment's,
+-- only those a boundary trace asks for; version 10). results_total is what the experiment stores (points x trials, or
 -- its points), results_done is kept equal to the rows stored (of the trials table, or of the
 -- stability table). (Version 7 made them results rather than trials.)
 -- status: storage::ExperimentStatus; 'accepting' while its points are being stored (never
@@ -29,7 +30,7 @@ CREATE TABLE IF NOT EXISTS experiments (
   axes_json        TEXT    NOT NULL DEFAULT '[]',
   seed             INTEGER NOT NULL,
   kind             TEXT    NOT NULL DEFAULT 'trials' CHECK (kind IN ('trials', 'stability',
-                                                                 'threshold')),
+                                                                 'threshold', 'boundary')),
   trials_per_point INTEGER CHECK (CASE kind
                                     WHEN 'trials' THEN trials_per_point IS NOT NULL
                                                        AND trials_per_point >= 1
@@ -167,6 +168,27 @@ CREATE TABLE IF NOT EXISTS thresholds (
   curve_slope     REAL    NOT NULL,
   curve_lapse     REAL    NOT NULL,
   PRIMARY KEY (experiment_id, grid_point, edge)
+) WITHOUT ROWID;
+
+-- One row per traced boundary of a "kind": "boundary" experiment (docs/ADAPTIVE.md; version
+-- 10): grid_point indexes the points of the axes other than the plane (the sweep point of
+-- lattice point (i, j) is grid_point x lattice_points^2 + i x lattice_points + j), values_json
+-- their values by axis name. level is the trace's level being analysed (0 the coarse grid;
+-- levels + 1 once done), evaluations the points analysed, stable_fraction the share of the
+-- finest lattice the trace classifies stable (of what is traced so far), polylines_json the
+-- boundary as [[[x, y], ...], ...] (closed ones repeat their first point; empty until done).
+-- Rewritten as each level is stored; status 'tracing' until the last level is ('done').
+CREATE TABLE IF NOT EXISTS boundaries (
+  experiment_id   INTEGER NOT NULL REFERENCES experiments (id) ON DELETE CASCADE,
+  grid_point      INTEGER NOT NULL CHECK (grid_point >= 0),
+  values_json     TEXT    NOT NULL,
+  status          TEXT    NOT NULL CHECK (status IN ('tracing', 'done')),
+  level           INTEGER NOT NULL CHECK (level >= 0),
+  evaluations     INTEGER NOT NULL CHECK (evaluations >= 0),
+  lattice_points  INTEGER NOT NULL CHECK (lattice_points >= 2),
+  stable_fraction REAL    NOT NULL CHECK (stable_fraction BETWEEN 0 AND 1),
+  polylines_json  TEXT    NOT NULL,
+  PRIMARY KEY (experiment_id, grid_point)
 ) WITHOUT ROWID;
 
 -- Per-point sums over the stored trials, the part of the aggregates that needs no sqrt:
@@ -444,11 +466,13 @@ FROM experiments e;
 -- results_done, which no older build reads. Version 8 lets points.model be 'bikebot' and
 -- adds the adjacent_comparison view; a version-7 build reads and writes it as it is (it
 -- writes no bikebot point and does not read the view). Version 9 adds the kind 'threshold'
--- and the thresholds table; an older build cannot read a threshold experiment's row.
+-- and the thresholds table; an older build cannot read a threshold experiment's row. Version
+-- 10 adds the kind 'boundary' and the boundaries table; a version-9 build cannot read a
+-- boundary experiment's row.
 CREATE TABLE IF NOT EXISTS schema_meta (
   key   TEXT PRIMARY KEY,
   value INTEGER NOT NULL
 ) WITHOUT ROWID;
-INSERT INTO schema_meta (key, value) VALUES ('compatible_version', 9)
+INSERT INTO schema_meta (key, value) VALUES ('compatible_version', 10)
   ON CONFLICT (key) DO UPDATE SET value = excluded.value;
-PRAGMA user_version = 9;
+PRAGMA user_version = 10;

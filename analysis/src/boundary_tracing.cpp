@@ -11,16 +11,13 @@
 namespace bikeofc::analysis {
 namespace {
 
-// The finest lattice's size per axis is bounded so that its bookkeeping (one int per point)
-// stays below 20 MB.
-constexpr int kMaxLatticePoints = 2049;
-
 using Cell = std::pair<int, int>;  // lattice coordinates of a cell's lower-left corner
 
 class Tracer {
  public:
-  Tracer(const std::function<double(double, double)>& rate, PlaneRange x, PlaneRange y, int n)
-      : rate_(rate), x_(x), y_(y), n_(n), index_(static_cast<std::size_t>(n) * n, -1) {}
+  Tracer(const std::function<std::optional<double>(LatticePoint)>& known, PlaneRange x,
+         PlaneRange y, int n)
+      : known_(known), x_(x), y_(y), n_(n), index_(static_cast<std::size_t>(n) * n, -1) {}
 
   int n() const { return n_; }
   std::vector<PlaneSample>& samples() { return samples_; }
@@ -28,19 +25,26 @@ class Tracer {
   bool sampled(int i, int j) const { return index_[flat(i, j)] >= 0; }
   const PlaneSample& sample(int i, int j) const { return samples_[index_[flat(i, j)]]; }
 
-  // Evaluates the points not yet sampled, in lattice order (i slowest), whatever order the
-  // caller found them in.
-  void evaluate(std::set<Cell> points) {
+  // Takes the known rates of the points not yet sampled, in lattice order (i slowest),
+  // whatever order the caller found them in; returns the points whose rate is not known.
+  std::vector<LatticePoint> evaluate(const std::set<Cell>& points) {
+    std::vector<LatticePoint> missing;
     for (const auto& [i, j] : points) {
       if (sampled(i, j)) continue;
+      const std::optional<double> rate = known_({i, j});
+      if (!rate) {
+        missing.push_back({i, j});
+        continue;
+      }
       PlaneSample s;
       s.x = coordinate(x_, i);
       s.y = coordinate(y_, j);
-      s.rate = rate_(s.x, s.y);
+      s.rate = *rate;
       s.stable = s.rate < 0.0;  // NaN: not stable
       index_[flat(i, j)] = static_cast<int>(samples_.size());
       samples_.push_back(s);
     }
+    return missing;
   }
 
   bool mixed(const Cell& cell, int size) const {
@@ -54,7 +58,7 @@ class Tracer {
   std::size_t flat(int i, int j) const { return static_cast<std::size_t>(i) * n_ + j; }
   double coordinate(PlaneRange range, int i) const { return lattice_coordinate(range, i, n_); }
 
-  const std::function<double(double, double)>& rate_;
+  const std::function<std::optional<double>(LatticePoint)>& known_;
   PlaneRange x_, y_;
   int n_;
   std::vector<int> index_;
@@ -159,24 +163,40 @@ std::vector<std::vector<std::array<double, 2>>> polylines(const Tracer& tracer,
 }  // namespace
 
 double lattice_coordinate(PlaneRange range, int k, int points) {
+  // As spec::linspace_value computes a sweep's values, bit for bit: a boundary experiment's
+  // lattice points are its sweep points.
   if (k == points - 1) return range.high;  // exactly, as a grid's last point
-  return range.low + (range.high - range.low) * k / (points - 1);
+  const double step = (range.high - range.low) / static_cast<double>(points - 1);
+  return range.low + static_cast<double>(k) * step;
 }
 
-TracedBoundary trace_boundary(const std::function<double(double x, double y)>& rate, PlaneRange x,
-                              PlaneRange y, const BoundaryTracingSettings& settings) {
+int boundary_lattice_points(const BoundaryTracingSettings& settings) {
   if (settings.coarse_points < 2 || settings.levels < 0 || settings.levels > 16)
     throw std::invalid_argument(
         "boundary tracing: coarse_points must be >= 2 and levels in [0, 16]");
-  if (!(x.high > x.low) || !(y.high > y.low))
-    throw std::invalid_argument("boundary tracing: each range needs high > low");
   const long lattice = static_cast<long>(settings.coarse_points - 1) * (1L << settings.levels) + 1;
-  if (lattice > kMaxLatticePoints)
+  if (lattice > kMaxBoundaryLatticePoints)
     throw std::invalid_argument(
         "boundary tracing: (coarse_points - 1) * 2^levels + 1 = " + std::to_string(lattice) +
-        " lattice points per axis; at most " + std::to_string(kMaxLatticePoints));
-  const int n = static_cast<int>(lattice);
-  Tracer tracer(rate, x, y, n);
+        " lattice points per axis; at most " + std::to_string(kMaxBoundaryLatticePoints));
+  return static_cast<int>(lattice);
+}
+
+BoundaryTraceProgress replay_boundary_trace(
+    const std::function<std::optional<double>(LatticePoint)>& known, PlaneRange x, PlaneRange y,
+    const BoundaryTracingSettings& settings) {
+  const int n = boundary_lattice_points(settings);
+  if (!(x.high > x.low) || !(y.high > y.low))
+    throw std::invalid_argument("boundary tracing: each range needs high > low");
+  Tracer tracer(known, x, y, n);
+  BoundaryTraceProgress progress;
+  progress.traced.lattice_points = n;
+  const auto stop = [&](int level, std::vector<LatticePoint> missing) {
+    progress.level = level;
+    progress.missing = std::move(missing);
+    progress.traced.samples = std::move(tracer.samples());
+    return std::move(progress);
+  };
 
   // Level 0: the coarse grid.
   int size = 1 << settings.levels;
@@ -186,7 +206,7 @@ TracedBoundary trace_boundary(const std::function<double(double x, double y)>& r
   {
     std::set<Cell> corners;
     for (const Cell& cell : active) add_corners(cell, size, corners);
-    tracer.evaluate(corners);
+    if (auto missing = tracer.evaluate(corners); !missing.empty()) return stop(0, missing);
   }
   // Each level: the mixed cells and the cells beside them, split in four.
   std::vector<std::set<Cell>> refined_at_level;  // cell origins, per level, of that level's size
@@ -210,7 +230,7 @@ TracedBoundary trace_boundary(const std::function<double(double x, double y)>& r
         add_corners(child, half, points);
       }
     }
-    tracer.evaluate(points);
+    if (auto missing = tracer.evaluate(points); !missing.empty()) return stop(level + 1, missing);
     refined_at_level.push_back(std::move(refine));
     active = std::move(children);
     size = half;
@@ -219,9 +239,9 @@ TracedBoundary trace_boundary(const std::function<double(double x, double y)>& r
   for (const Cell& cell : active)
     if (tracer.mixed(cell, size)) finest_mixed.insert(cell);
 
-  TracedBoundary traced;
+  TracedBoundary& traced = progress.traced;
+  progress.level = settings.levels + 1;
   traced.polylines = polylines(tracer, finest_mixed);
-  traced.lattice_points = n;
   // The lattice's stability by the trace: every coarse cell filled with its corner's sign,
   // then level by level every refined cell's children with theirs (a cell is refined when
   // its corners disagree, so an unrefined cell's corners agree), then every sample's own.
@@ -248,7 +268,24 @@ TracedBoundary trace_boundary(const std::function<double(double x, double y)>& r
       if (tracer.sampled(i, j))
         traced.lattice_stable[static_cast<std::size_t>(i) * n + j] = tracer.sample(i, j).stable;
   traced.samples = std::move(tracer.samples());
-  return traced;
+  return progress;
+}
+
+TracedBoundary trace_boundary(const std::function<double(double x, double y)>& rate, PlaneRange x,
+                              PlaneRange y, const BoundaryTracingSettings& settings) {
+  // Level by level: replay on the rates so far, evaluate what the level wants, again.
+  std::map<LatticePoint, double> rates;
+  const auto known = [&rates](LatticePoint p) -> std::optional<double> {
+    if (const auto found = rates.find(p); found != rates.end()) return found->second;
+    return std::nullopt;
+  };
+  for (;;) {
+    BoundaryTraceProgress progress = replay_boundary_trace(known, x, y, settings);
+    if (progress.complete()) return std::move(progress.traced);
+    const int n = progress.traced.lattice_points;
+    for (const LatticePoint& p : progress.missing)
+      rates[p] = rate(lattice_coordinate(x, p.i, n), lattice_coordinate(y, p.j, n));
+  }
 }
 
 }  // namespace bikeofc::analysis

@@ -76,11 +76,22 @@ def main():
         "LEFT JOIN trials t ON t.experiment_id = p.experiment_id AND t.point = p.point "
         "WHERE p.experiment_id = ? GROUP BY p.point ORDER BY p.point",
         (args.experiment,)).fetchall()
-    at = {name: float(value) for name, value in (item.split("=") for item in args.at)}
+    def axis_value(text):  # a number, or an option's name (e.g. delay_compensation=naive)
+        try:
+            return float(text)
+        except ValueError:
+            return text
+
+    def same(value, wanted):
+        if isinstance(wanted, str):
+            return value == wanted
+        return isinstance(value, (int, float)) and abs(value - wanted) < 1e-9
+
+    at = {name: axis_value(value) for name, value in (item.split("=") for item in args.at)}
     counts = []
     for values_json, n, s in rows:
         values = json.loads(values_json)
-        if n > 0 and all(abs(values.get(k, math.nan) - v) < 1e-9 for k, v in at.items()):
+        if n > 0 and all(same(values.get(k), v) for k, v in at.items()):
             counts.append((values[args.axis], s, n))
     if args.inside is None:
         edges = [("single", args.low, args.high, args.falling)]

@@ -14,10 +14,10 @@
 #include <thread>
 #include <vector>
 
+#include "bikeofc/coordinator/adaptive_rounds.hpp"
 #include "bikeofc/coordinator/job_plan.hpp"
 #include "bikeofc/coordinator/result_buffer.hpp"
 #include "bikeofc/coordinator/result_checks.hpp"
-#include "bikeofc/coordinator/threshold_rounds.hpp"
 #include "bikeofc/core/build_info.hpp"
 #include "bikeofc/protocol/endpoints.hpp"
 #include "bikeofc/protocol/process_identity.hpp"
@@ -73,16 +73,17 @@ class RefusalLog {
 struct Experiment {
   std::int64_t id = 0;
   spec::ExperimentSpec spec;
-  std::unique_ptr<JobCursor> cursor;        // of a trials or stability experiment
-  std::unique_ptr<ThresholdRounds> rounds;  // of a threshold experiment
+  std::unique_ptr<JobCursor> cursor;       // of a trials or stability experiment
+  std::unique_ptr<AdaptiveRounds> rounds;  // of a threshold or boundary experiment
   // In results of the experiment's kind (trials, or points analysed).
   std::int64_t results_total = 0;
   std::int64_t results_stored = 0;  // rows in the database: progress counts these only
   std::int64_t results_failed = 0;
   double estimated_result_seconds = 1e-3;
   bool started = false;  // status set to running
-  /// No more jobs to plan: every job of a sweep planned, or every threshold stopped (or, as a
-  /// job of a threshold failed for good, none of its rounds can be completed).
+  /// No more jobs to plan: every job of a sweep planned, or every threshold stopped and every
+  /// boundary traced (or, as a job of its rounds failed for good, none of them can be
+  /// completed).
   bool planned() const { return cursor ? cursor->done() : rounds->done() || results_failed > 0; }
   std::optional<std::string> failure;  // failed for good (e.g. the disk is full)
   bool failure_persisted = false;
@@ -253,10 +254,10 @@ class Coordinator {
     experiment->results_stored = results_stored;
     // A trial's estimate serves an analysis too (of the same loop; only deadlines use it).
     experiment->estimated_result_seconds = estimated_trial_seconds(spec);
-    if (std::holds_alternative<spec::ThresholdComputation>(spec.computation)) {
-      // Its round state is rebuilt from the stored trials at its first refill_queue.
-      experiment->rounds = std::make_unique<ThresholdRounds>(id, spec);
-    } else {
+    // An adaptive experiment's round state is rebuilt from the stored results at its first
+    // refill_queue.
+    experiment->rounds = make_adaptive_rounds(id, spec);
+    if (!experiment->rounds) {
       experiment->cursor = std::make_unique<JobCursor>(
           id, spec,
           JobCursor::Stored{[this, id](std::int64_t begin, std::int64_t end) {
@@ -290,20 +291,19 @@ class Coordinator {
     }
   }
 
-  /// A threshold experiment's next rounds, once every job of its current ones is stored: the
-  /// rounds are planned from the database alone (ThresholdRounds), so a restarted coordinator
-  /// continues as this one would have, re-publishing the trials of an incomplete round.
+  /// An adaptive experiment's next rounds, once every job of its current ones is stored: the
+  /// rounds are planned from the database alone (AdaptiveRounds), so a restarted coordinator
+  /// continues as this one would have, re-publishing the jobs of an incomplete round.
   void plan_rounds(Experiment& experiment) {
     if (scheduler_.queued_jobs(experiment.id) > 0 || scheduler_.outstanding_jobs(experiment.id) > 0)
       return;
     if (buffer_.waiting(experiment.id) > 0) flush();
     if (experiment.failure || buffer_.waiting(experiment.id) > 0) return;
-    std::vector<Job> jobs = experiment.rounds->advance(store_.trial_outcomes(experiment.id));
-    const std::vector<storage::StoredThreshold> rows = experiment.rounds->rows();
+    std::vector<Job> jobs;
     try {
-      store_.store_thresholds(rows);
+      jobs = experiment.rounds->advance(store_);
     } catch (const std::exception& error) {
-      fail_experiment(experiment, std::string("storing its thresholds failed: ") + error.what());
+      fail_experiment(experiment, std::string("planning its next round failed: ") + error.what());
       return;
     }
     scheduler_.enqueue(jobs, experiment.estimated_result_seconds);
@@ -766,6 +766,8 @@ class Coordinator {
                        std::to_string(job_size_for(experiment))
              : std::holds_alternative<spec::ThresholdComputation>(experiment.computation)
                  ? "up to " + std::to_string(experiment.results_total()) + " trials in rounds"
+             : std::holds_alternative<spec::BoundaryComputation>(experiment.computation)
+                 ? "the analyses a boundary trace asks for, level by level"
                  : std::string("one analysis each")));
         add_experiment(id, std::move(experiment), 0);
         ids.push_back(id);

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bikeofc/spec/experiment_spec.hpp"
+#include "boundary_spec.hpp"
 #include "threshold_spec.hpp"
 
 namespace bikeofc::spec {
@@ -29,14 +30,15 @@ std::int64_t saturating_product(std::int64_t a, std::int64_t b) {
 const char* kind_name(const Computation& computation) {
   return std::visit(Overloaded{[](const TrialsComputation&) { return "trials"; },
                                [](const StabilityComputation&) { return "stability"; },
-                               [](const ThresholdComputation&) { return "threshold"; }},
+                               [](const ThresholdComputation&) { return "threshold"; },
+                               [](const BoundaryComputation&) { return "boundary"; }},
                     computation);
 }
 
 const std::vector<std::string_view>& kind_names() {
-  static const std::vector<std::string_view> names = {kind_name(TrialsComputation{}),
-                                                      kind_name(StabilityComputation{}),
-                                                      kind_name(ThresholdComputation{})};
+  static const std::vector<std::string_view> names = {
+      kind_name(TrialsComputation{}), kind_name(StabilityComputation{}),
+      kind_name(ThresholdComputation{}), kind_name(BoundaryComputation{})};
   return names;
 }
 
@@ -57,6 +59,14 @@ std::optional<Computation> computation_of_kind(std::string_view kind,
     if (!threshold) return std::nullopt;
     return *threshold;
   }
+  if (kind == kind_name(BoundaryComputation{})) {
+    const auto document = nlohmann::json::parse(spec_json, nullptr, false);
+    if (!document.is_object() || !document.contains("boundary")) return std::nullopt;
+    std::vector<SpecError> errors;
+    auto boundary = detail::parse_boundary(document.at("boundary"), "/boundary", errors);
+    if (!boundary) return std::nullopt;
+    return *boundary;
+  }
   return std::nullopt;
 }
 
@@ -76,15 +86,22 @@ std::int64_t results_total(const Computation& computation, std::int64_t points) 
                                      saturating_product(points / threshold.levels,
                                                         threshold.thresholds_per_grid_point());
                                  return saturating_product(thresholds, threshold.trial_budget);
-                               }},
+                               },
+                               [&](const BoundaryComputation&) { return points; }},
                     computation);
 }
 
 const char* results_noun(const Computation& computation) {
   return std::visit(Overloaded{[](const TrialsComputation&) { return "trials"; },
                                [](const StabilityComputation&) { return "analyses"; },
-                               [](const ThresholdComputation&) { return "trials"; }},
+                               [](const ThresholdComputation&) { return "trials"; },
+                               [](const BoundaryComputation&) { return "analyses"; }},
                     computation);
+}
+
+bool analyses_points(const Computation& computation) {
+  return std::holds_alternative<StabilityComputation>(computation) ||
+         std::holds_alternative<BoundaryComputation>(computation);
 }
 
 }  // namespace bikeofc::spec

@@ -13,6 +13,7 @@
 
 #include "bikeofc/core/check.hpp"
 #include "bikeofc/core/point_stability.hpp"
+#include "boundary_spec.hpp"
 #include "parameters.hpp"
 #include "sweep_expansion.hpp"
 #include "text_rules.hpp"
@@ -39,9 +40,9 @@ constexpr std::size_t kMaxCoreErrors = 50;
 // The top-level fields of an experiment: its own, then the registry's fields that are the
 // same for all its points (model, duration, dt, integrator, substeps, rtol, atol).
 const std::vector<std::string_view> kTopLevelFields = [] {
-  std::vector<std::string_view> fields = {"name",  "trials",   "seed",        "parameters",
-                                          "sweep", "combine",  "description", "job_size",
-                                          "kind",  "threshold"};
+  std::vector<std::string_view> fields = {"name",  "trials",    "seed",        "parameters",
+                                          "sweep", "combine",   "description", "job_size",
+                                          "kind",  "threshold", "boundary"};
   for (const Parameter& parameter : core::parameters()) {
     if (!parameter.sweepable) fields.push_back(parameter.name);
   }
@@ -428,10 +429,12 @@ std::optional<ExperimentSpec> parse_one(const json& document, const std::string&
   // (a 1 is accepted, as the schema allows, and means nothing more).
   bool stability = false;
   bool threshold_kind = false;
+  bool boundary_kind = false;
   if (const json* kind = optional_field("kind")) {
     if (auto choice = read_choice(*kind, at("kind"), "kind", kind_names(), errors)) {
       stability = *choice == kind_name(StabilityComputation{});
       threshold_kind = *choice == kind_name(ThresholdComputation{});
+      boundary_kind = *choice == kind_name(BoundaryComputation{});
     }
   }
   std::optional<std::int64_t> trials;  // per point; absent for a stability experiment
@@ -449,6 +452,12 @@ std::optional<ExperimentSpec> parse_one(const json& document, const std::string&
                                    ": a threshold experiment places its own trials (leave "
                                    "\"trials\" out; threshold.trial_budget bounds them)");
     }
+  } else if (boundary_kind) {
+    if (const json* value = optional_field("trials")) {
+      errors.add(at("trials"), "trials = " + show(*value) +
+                                   ": a boundary experiment analyses points, it runs no trials "
+                                   "(leave \"trials\" out)");
+    }
   } else if (const json* value = require("trials")) {
     trials = read_integer(*value, at("trials"), "trials", 1, kMaxTrialsPerPoint, errors);
   }
@@ -465,6 +474,18 @@ std::optional<ExperimentSpec> parse_one(const json& document, const std::string&
     errors.add(at("threshold"),
                "threshold: only a \"kind\": \"threshold\" experiment has one (add \"kind\": "
                "\"threshold\")");
+  }
+  // "kind": "boundary" traces a stable region's boundary (docs/ADAPTIVE.md); its "boundary"
+  // object names the plane's two parameters, which become the sweep's last two axes.
+  std::optional<BoundaryComputation> boundary;
+  if (boundary_kind) {
+    if (const json* value = require("boundary")) {
+      boundary = detail::parse_boundary(*value, at("boundary"), errors.list());
+    }
+  } else if (optional_field("boundary") != nullptr) {
+    errors.add(at("boundary"),
+               "boundary: only a \"kind\": \"boundary\" experiment has one (add \"kind\": "
+               "\"boundary\")");
   }
   spec.seed = 1;
   if (const json* value = optional_field("seed")) {
@@ -606,6 +627,45 @@ std::optional<ExperimentSpec> parse_one(const json& document, const std::string&
     }
   }
 
+  // A boundary's plane is the last two axes, x then y, each the trace's finest lattice.
+  if (boundary && sweep_ok) {
+    bool plane_ok = true;
+    const int lattice = analysis::boundary_lattice_points(boundary->settings);
+    for (const auto& [name, range, key] : {std::tuple{boundary->x, boundary->x_range, "x"},
+                                           std::tuple{boundary->y, boundary->y_range, "y"}}) {
+      const std::string parameter_pointer =
+          pointer_child(pointer_child(at("boundary"), key), "parameter");
+      if (parameters != nullptr && parameters->is_object() && parameters->contains(name)) {
+        errors.add(parameter_pointer,
+                   name + " is also set in /parameters; the boundary's plane varies it");
+        plane_ok = false;
+      }
+      const Parameter* parameter = detail::find_point_parameter(name);
+      for (const Axis& axis : axes) {
+        if (axis.parameter == parameter) {
+          errors.add(parameter_pointer,
+                     name + " is also a sweep axis; the boundary's plane varies it");
+          plane_ok = false;
+        }
+      }
+      Axis axis;
+      axis.parameter = parameter;
+      axis.pointer = pointer_child(pointer_child(at("boundary"), key), "range");
+      axis.generator = AxisGenerator::linspace;
+      axis.first = range.low;
+      axis.last = range.high;
+      axis.count = lattice;
+      axes.push_back(std::move(axis));
+    }
+    if (combine == "zip") {
+      errors.add(at("combine"),
+                 "combine = \"zip\": a boundary experiment's other axes form a grid, one "
+                 "boundary per grid point");
+      plane_ok = false;
+    }
+    sweep_ok = plane_ok;
+  }
+
   // Size of the sweep.
   std::int64_t point_count = 1;
   if (sweep_ok && !axes.empty()) {
@@ -645,7 +705,7 @@ std::optional<ExperimentSpec> parse_one(const json& document, const std::string&
               std::to_string(total) + " trials: more than the limit max_results_per_experiment = " +
               std::to_string(limits.max_results_per_experiment) + " per experiment");
     }
-  } else if (sweep_ok && (stability || trials)) {
+  } else if (sweep_ok && (stability || trials || boundary)) {
     const std::int64_t total = saturating_product(point_count, trials.value_or(1));
     if (total > limits.max_results_per_experiment) {
       const std::string what =
@@ -675,6 +735,8 @@ std::optional<ExperimentSpec> parse_one(const json& document, const std::string&
   spec.hash = spec_hash(document);
   if (stability) {
     spec.computation = StabilityComputation{};
+  } else if (boundary) {
+    spec.computation = *boundary;
   } else if (threshold) {
     spec.computation = *threshold;
   } else {

@@ -1,5 +1,7 @@
 #include "bikeofc/spec/threshold_edges.hpp"
 
+#include <stdexcept>
+
 #include "bikeofc/spec/experiment_spec.hpp"
 
 namespace bikeofc::spec {
@@ -15,6 +17,21 @@ std::vector<ThresholdEdge> threshold_edges(const ThresholdComputation& computati
   // Each edge's trial numbers after the other's whole budget: they never share a key.
   return {{"lower", {axis.low, inside, axis.scale}, falling, 0},
           {"upper", {inside, axis.high, axis.scale}, rising, computation.trial_budget}};
+}
+
+const char* threshold_range_side(const ThresholdComputation& computation,
+                                 const std::string& edge_name, double interval_low,
+                                 double interval_high) {
+  for (const ThresholdEdge& edge : threshold_edges(computation)) {
+    if (edge.name != edge_name) continue;
+    const double cell = 1.0 / static_cast<double>(computation.prior.threshold_points);
+    const bool low_end = edge.axis.to_unit(interval_low) < cell;
+    const bool high_end = edge.axis.to_unit(interval_high) > 1.0 - cell;
+    if (low_end && !high_end) return "below";
+    if (high_end && !low_end) return "above";
+    return "inside";
+  }
+  throw std::invalid_argument("threshold_range_side: no edge \"" + edge_name + "\"");
 }
 
 double threshold_level(const ThresholdComputation& computation, std::int64_t index) {

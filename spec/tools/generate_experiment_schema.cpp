@@ -187,11 +187,15 @@ json experiment_schema() {
        "MODEL.md section 5; "
        "`bikeofc results` and `bikeofc plot` show it as a table and a stability map) or "
        "\"threshold\" (trials placed adaptively along the stimulus of the \"threshold\" "
-       "object, one threshold per point of the other axes: docs/ADAPTIVE.md)."},
+       "object, one threshold per point of the other axes: docs/ADAPTIVE.md) or \"boundary\" "
+       "(the stable region's boundary in the plane of the \"boundary\" object, traced with "
+       "stability analyses of only the points near it, one boundary per point of the other "
+       "axes: docs/ADAPTIVE.md)."},
       {"type", "string"},
       {"enum", kinds},
       {"default", "trials"}};
   properties["threshold"] = reference("", "threshold");
+  properties["boundary"] = reference("", "boundary");
 
   json experiment;
   experiment["type"] = "object";
@@ -205,7 +209,8 @@ json experiment_schema() {
   // "trials" is required unless the experiment is a stability one (then it is 1 or absent)
   // or a threshold one (then it is absent and "threshold" is required; no other kind has one).
   json condition;
-  condition["if"]["properties"]["kind"]["enum"] = json::array({"stability", "threshold"});
+  condition["if"]["properties"]["kind"]["enum"] =
+      json::array({"stability", "threshold", "boundary"});
   condition["if"]["required"] = json::array({"kind"});
   condition["then"]["properties"]["trials"]["const"] = 1;
   condition["else"]["required"] = json::array({"trials"});
@@ -215,7 +220,13 @@ json experiment_schema() {
   threshold_condition["then"]["required"] = json::array({"threshold"});
   threshold_condition["then"]["not"]["required"] = json::array({"trials"});
   threshold_condition["else"]["not"]["required"] = json::array({"threshold"});
-  experiment["allOf"] = json::array({condition, threshold_condition});
+  json boundary_condition;
+  boundary_condition["if"]["properties"]["kind"]["const"] = "boundary";
+  boundary_condition["if"]["required"] = json::array({"kind"});
+  boundary_condition["then"]["required"] = json::array({"boundary"});
+  boundary_condition["then"]["not"]["required"] = json::array({"trials"});
+  boundary_condition["else"]["not"]["required"] = json::array({"boundary"});
+  experiment["allOf"] = json::array({condition, threshold_condition, boundary_condition});
 
   json sweep;
   sweep["description"] =
@@ -301,6 +312,7 @@ json experiment_schema() {
                               {"minimum", 1},
                               {"maximum", limits.max_points}};
   schema["$defs"]["threshold"] = json::parse(bikeofc::spec::threshold_schema().dump());
+  schema["$defs"]["boundary"] = json::parse(bikeofc::spec::boundary_schema().dump());
   schema["$defs"]["values"] = values;
   schema["$defs"]["axes"] = axes;
   return schema;

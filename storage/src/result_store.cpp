@@ -563,6 +563,25 @@ std::vector<PointStabilityRow> ResultStore::point_stabilities(std::int64_t exper
   return out;
 }
 
+std::vector<std::pair<std::int64_t, core::PointStability>> ResultStore::stored_analyses(
+    std::int64_t experiment_id) {
+  std::vector<std::pair<std::int64_t, core::PointStability>> out;
+  static const std::string sql = "SELECT s.point" +
+                                 detail::column_names<core::DiscreteStability>("s.") +
+                                 detail::column_names<core::ContinuousStability>("s.") +
+                                 " FROM stability s WHERE s.experiment_id = ? ORDER BY s.point";
+  auto select = impl_->connection.cached(sql);
+  select->bind(1, experiment_id);
+  while (select->step()) {
+    core::PointStability a;
+    int column = 1;
+    detail::read_fields(*select, column, a.sampled);
+    a.continuous = detail::read_optional_fields<core::ContinuousStability>(*select, column);
+    out.emplace_back(select->column_int64(0), a);
+  }
+  return out;
+}
+
 void ResultStore::record_failed_job(std::int64_t experiment_id, std::int64_t point,
                                     std::int64_t first_trial, std::int64_t count,
                                     std::string_view error) {
@@ -834,6 +853,60 @@ std::vector<StoredThreshold> ResultStore::thresholds(std::int64_t experiment_id)
     row.curve_threshold = select->column_double(11);
     row.curve_slope = select->column_double(12);
     row.curve_lapse = select->column_double(13);
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+void ResultStore::store_boundaries(std::span<const StoredBoundary> rows) {
+  impl_->require_writable("store_boundaries");
+  if (rows.empty()) return;
+  Connection& db = impl_->connection;
+  saying_what_failed(
+      "cannot store the boundaries of experiment " + std::to_string(rows.front().experiment_id),
+      [&] {
+        Transaction transaction(db);
+        auto insert = db.cached(
+            "INSERT OR REPLACE INTO boundaries (experiment_id, grid_point, values_json, status, "
+            "level, evaluations, lattice_points, stable_fraction, polylines_json) "
+            "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)");
+        for (const StoredBoundary& row : rows) {
+          insert->reset();
+          insert->bind(1, row.experiment_id);
+          insert->bind(2, row.grid_point);
+          insert->bind(3, std::string_view(row.values.dump()));
+          insert->bind(4, std::string_view(row.status));
+          insert->bind(5, row.level);
+          insert->bind(6, row.evaluations);
+          insert->bind(7, row.lattice_points);
+          insert->bind(8, row.stable_fraction);
+          // 17 significant digits (nlohmann's dump), so the polylines read back bit for bit.
+          insert->bind(9, std::string_view(nlohmann::json(row.polylines).dump()));
+          insert->step();
+        }
+        transaction.commit();
+      });
+}
+
+std::vector<StoredBoundary> ResultStore::boundaries(std::int64_t experiment_id) {
+  std::vector<StoredBoundary> rows;
+  auto select = impl_->connection.cached(
+      "SELECT grid_point, values_json, status, level, evaluations, lattice_points, "
+      "stable_fraction, polylines_json FROM boundaries WHERE experiment_id = ? "
+      "ORDER BY grid_point");
+  select->bind(1, experiment_id);
+  while (select->step()) {
+    StoredBoundary row;
+    row.experiment_id = experiment_id;
+    row.grid_point = select->column_int64(0);
+    row.values = nlohmann::json::parse(select->column_text(1));
+    row.status = select->column_text(2);
+    row.level = select->column_int64(3);
+    row.evaluations = select->column_int64(4);
+    row.lattice_points = select->column_int64(5);
+    row.stable_fraction = select->column_double(6);
+    row.polylines = nlohmann::json::parse(select->column_text(7))
+                        .get<std::vector<std::vector<std::array<double, 2>>>>();
     rows.push_back(std::move(row));
   }
   return rows;

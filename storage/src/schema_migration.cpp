@@ -146,15 +146,16 @@ void rebuild_points(Connection& connection) {
   connection.execute_script("DROP TABLE points_old");
 }
 
-// Version 9: experiments.kind may be 'threshold' (and the thresholds table, which the schema
-// script run after the steps makes). The experiments table is rebuilt as rebuild_points
-// rebuilds its table, its rows copied as they are (the columns have not changed since 7).
-// Nothing to do after rebuild_experiments, which builds this version's table.
-void allow_threshold_kind(Connection& connection) {
+// Versions 9 and 10: experiments.kind may be 'threshold' (9), 'boundary' (10) (and their
+// tables, which the schema script run after the steps makes). The experiments table is
+// rebuilt as rebuild_points rebuilds its table, its rows copied as they are (the columns have
+// not changed since 7). The rebuilt table is this build's, which allows every kind, so after
+// one rebuild the next version's step finds nothing to do.
+void allow_every_kind(Connection& connection) {
   {
     auto sql = connection.cached(
         "SELECT COUNT(*) FROM sqlite_schema WHERE type = 'table' AND name = 'experiments' "
-        "AND sql LIKE '%''threshold''%'");
+        "AND sql LIKE '%''boundary''%'");
     sql->step();
     if (sql->column_int64(0) != 0) return;
   }
@@ -184,9 +185,9 @@ void allow_threshold_kind(Connection& connection) {
 
 using MigrationStep = void (*)(Connection&);
 // kMigrationSteps[v - kOldestMigratedSchemaVersion] takes a file from version v to v + 1.
-constexpr MigrationStep kMigrationSteps[] = {rebuild_experiments,    drop_point_json,
-                                             recreate_point_summary, rebuild_experiments,
-                                             rebuild_points,         allow_threshold_kind};
+constexpr MigrationStep kMigrationSteps[] = {
+    rebuild_experiments, drop_point_json,  recreate_point_summary, rebuild_experiments,
+    rebuild_points,      allow_every_kind, allow_every_kind};
 static_assert(kOldestMigratedSchemaVersion +
                       static_cast<std::int64_t>(std::size(kMigrationSteps)) ==
                   kResultSchemaVersion,

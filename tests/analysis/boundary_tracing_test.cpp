@@ -7,7 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <vector>
@@ -29,7 +32,8 @@ TEST(BoundaryTracing, ClassifiesEveryGridPointAsTheFullGridWithATenthOfItsEvalua
   int wrong = 0;
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) {
-      const bool truth = ellipse_rate(i / (n - 1.0), j / (n - 1.0)) < 0;
+      const bool truth =
+          ellipse_rate(lattice_coordinate({0, 1}, i, n), lattice_coordinate({0, 1}, j, n)) < 0;
       wrong += traced.lattice_stable[static_cast<std::size_t>(i) * n + j] != truth;
     }
   }
@@ -81,6 +85,43 @@ TEST(BoundaryTracing, EvaluatesTheSamePointsInTheSameOrderEveryTime) {
   EXPECT_EQ(first, second);
   std::set<std::pair<double, double>> distinct(first.begin(), first.end());
   EXPECT_EQ(distinct.size(), first.size()) << "each point evaluated once";
+}
+
+TEST(BoundaryTracing, ReplayingLevelByLevelFromKnownRatesTracesWhatTheEvaluatorTraces) {
+  // As the coordinator runs it: each level's missing points evaluated in reverse order (as
+  // workers might return them), the trace replayed from the known rates after each level.
+  const BoundaryTracingSettings settings{.coarse_points = 11, .levels = 3};
+  const TracedBoundary direct = trace_boundary(ellipse_rate, {0, 1}, {0, 1}, settings);
+  std::map<LatticePoint, double> rates;
+  const auto known = [&rates](LatticePoint p) -> std::optional<double> {
+    if (const auto found = rates.find(p); found != rates.end()) return found->second;
+    return std::nullopt;
+  };
+  const int n = boundary_lattice_points(settings);
+  int rounds = 0;
+  BoundaryTraceProgress progress = replay_boundary_trace(known, {0, 1}, {0, 1}, settings);
+  while (!progress.complete()) {
+    EXPECT_EQ(progress.level, rounds);
+    EXPECT_TRUE(std::is_sorted(progress.missing.begin(), progress.missing.end()));
+    for (auto p = progress.missing.rbegin(); p != progress.missing.rend(); ++p) {
+      rates[*p] =
+          ellipse_rate(lattice_coordinate({0, 1}, p->i, n), lattice_coordinate({0, 1}, p->j, n));
+    }
+    ++rounds;
+    progress = replay_boundary_trace(known, {0, 1}, {0, 1}, settings);
+  }
+  EXPECT_EQ(rounds, settings.levels + 1) << "the coarse grid and one round per level";
+  EXPECT_EQ(progress.traced.polylines, direct.polylines);
+  EXPECT_EQ(progress.traced.lattice_stable, direct.lattice_stable);
+  ASSERT_EQ(progress.traced.samples.size(), direct.samples.size());
+  for (std::size_t k = 0; k < direct.samples.size(); ++k) {
+    EXPECT_EQ(progress.traced.samples[k].x, direct.samples[k].x);
+    EXPECT_EQ(progress.traced.samples[k].y, direct.samples[k].y);
+  }
+  // A rate known beyond what a level wants changes nothing: the trace asks only for its own.
+  rates[{1, 1}] = -1.0;
+  EXPECT_EQ(replay_boundary_trace(known, {0, 1}, {0, 1}, settings).traced.polylines,
+            direct.polylines);
 }
 
 TEST(BoundaryTracing, MissesARegionInsideOneCoarseCellAsDocumented) {

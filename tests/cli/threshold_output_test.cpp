@@ -116,9 +116,9 @@ TEST(ThresholdOutput, ResultsListEveryThresholdWithItsIntervalTrialsAndStatus) {
   for (std::string* text : {&header, &first})
     if (!text->empty() && text->back() == '\r') text->pop_back();
   EXPECT_EQ(header,
-            "grid_point,noise,edge,status,estimate,interval_low,interval_high,credibility,trials,"
-            "skids,rounds,curve_threshold,curve_slope,curve_lapse");
-  EXPECT_EQ(first.substr(0, 30), "0,0.01,lower,converged,0.9125,");
+            "grid_point,noise,edge,status,range,estimate,interval_low,interval_high,credibility,"
+            "trials,skids,rounds,curve_threshold,curve_slope,curve_lapse");
+  EXPECT_EQ(first.substr(0, 37), "0,0.01,lower,converged,inside,0.9125,");
 
   const Output json =
       run_bikeofc(stored.command("results " + std::to_string(stored.id()) + " --format json"));
@@ -131,6 +131,7 @@ TEST(ThresholdOutput, ResultsListEveryThresholdWithItsIntervalTrialsAndStatus) {
     EXPECT_EQ(object.at("stimulus"), "speed_fraction");
     EXPECT_TRUE(object.contains("noise"));
     EXPECT_LT(object.at("interval_low").get<double>(), object.at("estimate").get<double>());
+    EXPECT_EQ(object.at("range"), "inside");
     ++count;
   }
   EXPECT_EQ(count, 4);

@@ -114,7 +114,8 @@ TEST(StabilitySpec, RefusesTrialsAndUnknownKinds) {
   errors = errors_of(document);
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_EQ(errors[0].pointer, "/kind");
-  EXPECT_NE(errors[0].message.find("\"trials\", \"stability\" or \"threshold\""), std::string::npos)
+  EXPECT_NE(errors[0].message.find("\"trials\", \"stability\", \"threshold\" or \"boundary\""),
+            std::string::npos)
       << errors[0].message;
   // Without a kind, trials stay required.
   document.erase("kind");

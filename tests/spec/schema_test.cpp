@@ -74,11 +74,12 @@ TEST(ExperimentSchema, IsDraft202012AndListsTheParsersTopLevelFields) {
   const std::set<std::string> parser(top_level_fields().begin(), top_level_fields().end());
   EXPECT_EQ(keys(experiment.at("properties")), parser);
   // "trials" is required too, unless the experiment is a stability one (then it is 1 or absent)
-  // or a threshold one (then it is absent, and "threshold" is required).
+  // or a threshold or boundary one (then it is absent, and "threshold" or "boundary" is
+  // required).
   EXPECT_EQ(experiment.at("required"), json({"name", "model"}));
   const json& condition = experiment.at("allOf").at(0);
   EXPECT_EQ(condition.at("if").at("properties").at("kind").at("enum"),
-            json({"stability", "threshold"}));
+            json({"stability", "threshold", "boundary"}));
   EXPECT_EQ(condition.at("then").at("properties").at("trials").at("const"), 1);
   EXPECT_EQ(condition.at("else").at("required"), json({"trials"}));
   const json& threshold = experiment.at("allOf").at(1);
@@ -86,6 +87,11 @@ TEST(ExperimentSchema, IsDraft202012AndListsTheParsersTopLevelFields) {
   EXPECT_EQ(threshold.at("then").at("required"), json({"threshold"}));
   EXPECT_EQ(threshold.at("then").at("not").at("required"), json({"trials"}));
   EXPECT_EQ(threshold.at("else").at("not").at("required"), json({"threshold"}));
+  const json& boundary = experiment.at("allOf").at(2);
+  EXPECT_EQ(boundary.at("if").at("properties").at("kind").at("const"), "boundary");
+  EXPECT_EQ(boundary.at("then").at("required"), json({"boundary"}));
+  EXPECT_EQ(boundary.at("then").at("not").at("required"), json({"trials"}));
+  EXPECT_EQ(boundary.at("else").at("not").at("required"), json({"boundary"}));
   EXPECT_FALSE(experiment.at("additionalProperties").get<bool>());
 }
 

@@ -5,9 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "bikeofc/spec/experiment_spec.hpp"
+#include "bikeofc/spec/threshold_edges.hpp"
 #include "spec_errors.hpp"
 
 namespace bikeofc::spec {
@@ -191,6 +193,34 @@ TEST(ThresholdSpec, BudgetCountsAgainstTheResultLimit) {
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_EQ(errors[0].pointer, "/threshold/trial_budget");
   EXPECT_NE(errors[0].message.find("max_results_per_experiment"), std::string::npos);
+}
+
+TEST(ThresholdSpec, AnIntervalPinnedAtAnEndOfTheRangeIsFlaggedAsPossiblyBeyondIt) {
+  // The log range [0.002, 0.1] with the default 201 prior cells: a cell is ln(50) / 201 wide
+  // in ln x. Values of the SDP's noise threshold at speed fractions 1.05 and 0.95
+  // (docs/ADAPTIVE.md): every level skids, or none does.
+  const auto spec = parse_experiment(noise_threshold());
+  const auto& threshold = std::get<ThresholdComputation>(spec.computation);
+  EXPECT_STREQ(threshold_range_side(threshold, "single", 0.00200, 0.00204), "below");
+  EXPECT_STREQ(threshold_range_side(threshold, "single", 0.0981, 0.0999), "above");
+  EXPECT_STREQ(threshold_range_side(threshold, "single", 0.02071, 0.02630), "inside");
+  EXPECT_STREQ(threshold_range_side(threshold, "single", 0.002, 0.1), "inside")
+      << "reaching both ends says nothing about a side";
+  // One cell from the end is the line: just inside it, just outside.
+  const double cell = std::log(50.0) / 201.0;
+  EXPECT_STREQ(threshold_range_side(threshold, "single", 0.002 * std::exp(0.99 * cell), 0.05),
+               "below");
+  EXPECT_STREQ(threshold_range_side(threshold, "single", 0.002 * std::exp(1.01 * cell), 0.05),
+               "inside");
+  // A window's edges each on their own side: the lower edge's range ends at `inside`.
+  json window = noise_threshold();
+  window["threshold"].erase("scale");
+  window["threshold"]["range"] = {0.9, 1.1};
+  window["threshold"]["window"] = {{"inside", 1.0}};
+  const auto& edges = std::get<ThresholdComputation>(parse_experiment(window).computation);
+  EXPECT_STREQ(threshold_range_side(edges, "lower", 0.95, 0.9999), "above");
+  EXPECT_STREQ(threshold_range_side(edges, "upper", 1.0001, 1.05), "below");
+  EXPECT_THROW(threshold_range_side(edges, "single", 0.95, 0.99), std::invalid_argument);
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
-// Databases of schema versions 3, 5, 6, 7 and 8 (made here from the frozen DDL of those
-// versions, results_v3.sql, results_v5.sql, ..., results_v8.sql) are migrated to the
+// Databases of schema versions 3, 5, 6, 7, 8 and 9 (made here from the frozen DDL of those
+// versions, results_v3.sql, results_v5.sql, ..., results_v9.sql) are migrated to the
 // current version when opened read-write, with every row intact, and read as they are when opened
 // read-only. A newer file is opened when its compatible version is not newer than this build's, and
 // refused, saying so, when it is.
@@ -167,7 +167,7 @@ TEST_F(SchemaMigrationTest, NewFileRecordsItsVersionAndCompatibleVersion) {
   { ResultStore store(path_); }
   EXPECT_EQ(query_text(path_, "PRAGMA user_version"), std::to_string(kResultSchemaVersion));
   EXPECT_EQ(query_text(path_, "SELECT value FROM schema_meta WHERE key = 'compatible_version'"),
-            "9");
+            std::to_string(kResultSchemaVersion));
 }
 
 TEST_F(SchemaMigrationTest, NewerCompatibleFileIsOpenedAsItIsInBothModes) {
@@ -267,7 +267,7 @@ TEST_F(SchemaMigrationTest, Version5FileIsMigratedWithEveryRowIntact) {
   ResultStore store(path_);
   EXPECT_EQ(query_text(path_, "PRAGMA user_version"), std::to_string(kResultSchemaVersion));
   EXPECT_EQ(query_text(path_, "SELECT value FROM schema_meta WHERE key = 'compatible_version'"),
-            "9");
+            std::to_string(kResultSchemaVersion));
   EXPECT_EQ(query_text(path_, "PRAGMA integrity_check"), "ok");
   EXPECT_EQ(query_text(path_, "SELECT group_concat(quote(skid_time)) FROM trials"), trials_before);
   EXPECT_EQ(store.experiment(1)->results_done, 20);
@@ -329,7 +329,7 @@ TEST_F(SchemaMigrationTest, Version6FileIsMigratedToCountResultsNotTrials) {
   ResultStore store(path_);
   EXPECT_EQ(query_text(path_, "PRAGMA user_version"), std::to_string(kResultSchemaVersion));
   EXPECT_EQ(query_text(path_, "SELECT value FROM schema_meta WHERE key = 'compatible_version'"),
-            "9");
+            std::to_string(kResultSchemaVersion));
   EXPECT_EQ(query_text(path_, "PRAGMA integrity_check"), "ok");
   EXPECT_EQ(query_text(path_, "PRAGMA foreign_key_check"), "(no row)");
   EXPECT_EQ(query_text(path_,
@@ -423,7 +423,7 @@ TEST_F(SchemaMigrationTest, Version7FileIsMigratedToAcceptBikebotPointsWithEvery
             "(error: no such table: adjacent_comparison)");
   ResultStore store(path_);
   EXPECT_EQ(query_text(path_, "SELECT value FROM schema_meta WHERE key = 'compatible_version'"),
-            "9");
+            std::to_string(kResultSchemaVersion));
   // Version 8's view: the two points differ in their one axis, speed.
   EXPECT_EQ(query_text(path_, "SELECT COUNT(*) FROM adjacent_comparison"), "1");
   EXPECT_EQ(query_text(path_, "PRAGMA user_version"), std::to_string(kResultSchemaVersion));
@@ -486,7 +486,7 @@ TEST_F(SchemaMigrationTest, Version8FileIsMigratedToAcceptThresholdExperimentsWi
   ResultStore store(path_);
   EXPECT_EQ(query_text(path_, "PRAGMA user_version"), std::to_string(kResultSchemaVersion));
   EXPECT_EQ(query_text(path_, "SELECT value FROM schema_meta WHERE key = 'compatible_version'"),
-            "9");
+            std::to_string(kResultSchemaVersion));
   EXPECT_EQ(query_text(path_, "PRAGMA integrity_check"), "ok");
   EXPECT_EQ(query_text(path_, "PRAGMA foreign_key_check"), "(no row)");
   EXPECT_EQ(
@@ -516,6 +516,47 @@ TEST_F(SchemaMigrationTest, Version8FileIsMigratedToAcceptThresholdExperimentsWi
   sqlite3_close(db);
   EXPECT_EQ(query_text(path_, "SELECT COUNT(*) FROM trials"), "0");
   EXPECT_EQ(query_text(path_, "SELECT COUNT(*) FROM thresholds"), "0");
+}
+
+TEST_F(SchemaMigrationTest, Version9FileIsMigratedToAcceptBoundaryExperimentsWithEveryRowIntact) {
+  {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(path_.c_str(), &db), SQLITE_OK);
+    execute(db, "PRAGMA journal_mode = WAL; PRAGMA foreign_keys = ON;");
+    const std::string ddl = read_fixture("results_v9.sql");
+    ASSERT_NE(ddl.find("PRAGMA user_version = 9;"), std::string::npos);
+    execute(db, ddl);
+    execute(db,
+            "INSERT INTO experiments (id, name, status, status_message, spec_json, spec_hash, "
+            "core_version, axes_json, seed, kind, trials_per_point, results_total, results_done, "
+            "created_at, updated_at) VALUES "
+            "(1, 'nine', 'done', '', '{}', 'abc', '0.5.0', '[]', 3, 'stability', NULL, 10, 0, "
+            "'2026-01-01T00:00:00.000Z', '2026-01-01T00:01:00.000Z');"
+            "INSERT INTO thresholds VALUES (1, 0, 'single', '{}', 'converged', 0.5, 0.1, 0.9, "
+            "0.95, 10, 5, 2, 0.5, 10, 0.01);");
+    sqlite3_close(db);
+  }
+  EXPECT_EQ(query_text(path_, "SELECT COUNT(*) FROM boundaries"),
+            "(error: no such table: boundaries)");
+  ResultStore store(path_);
+  EXPECT_EQ(query_text(path_, "PRAGMA user_version"), std::to_string(kResultSchemaVersion));
+  EXPECT_EQ(query_text(path_, "PRAGMA integrity_check"), "ok");
+  EXPECT_EQ(query_text(path_, "PRAGMA foreign_key_check"), "(no row)");
+  EXPECT_EQ(store.experiment(1)->name, "nine");
+  ASSERT_EQ(store.thresholds(1).size(), 1u);
+  EXPECT_EQ(store.thresholds(1).front().skids, 5);
+  // The kind 'boundary' is accepted now, and deleting an experiment cascades to its
+  // boundaries.
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path_.c_str(), &db), SQLITE_OK);
+  execute(db,
+          "PRAGMA foreign_keys = ON; INSERT INTO experiments (id, name, spec_json, spec_hash, "
+          "core_version, seed, kind, results_total, created_at, updated_at) VALUES "
+          "(2, 'b', '{}', 'h', '0.5.0', 1, 'boundary', 10, 't', 't');"
+          "INSERT INTO boundaries VALUES (2, 0, '{}', 'done', 4, 100, 33, 0.25, '[]');"
+          "DELETE FROM experiments WHERE id = 2;");
+  sqlite3_close(db);
+  EXPECT_EQ(query_text(path_, "SELECT COUNT(*) FROM boundaries"), "0");
 }
 
 }  // namespace

@@ -3,7 +3,7 @@
 //
 // Testing only (never set these in production; the worker logs a warning when they are):
 //   BIKEOFC_TESTING_CORE_VERSION=V   announce core version V (tests the version check)
-//   BIKEOFC_TESTING_TRIAL_SLEEP_US=N sleep N us after each trial (slow sweeps for kill tests)
+//   BIKEOFC_TESTING_TRIAL_SLEEP_US=N sleep N us after each trial or analysis (kill tests)
 //   BIKEOFC_TESTING_FAIL_POINT=P     every trial of sweep point P throws (retry tests)
 // Exit codes: 0 after SIGTERM/SIGINT, 2 bad usage, 1 anything else.
 

@@ -318,6 +318,8 @@ class Worker {
     protocol::StabilityOutcome outcome;
     outcome.stability =
         core::point_stability(spec::point_from_json(nlohmann::json::parse(job.point_json)));
+    if (options_.trial_sleep_us > 0)  // slowed down for tests, as a trial is
+      std::this_thread::sleep_for(std::chrono::microseconds(options_.trial_sleep_us));
     outcome.run_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     result.outcome = outcome;

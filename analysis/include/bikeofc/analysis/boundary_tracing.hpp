@@ -15,8 +15,10 @@
 // edge and leaves by the same edge.
 
 #include <array>
+#include <compare>
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <vector>
 
 namespace bikeofc::analysis {
@@ -48,13 +50,47 @@ struct TracedBoundary {
   std::vector<bool> lattice_stable;  // lattice_points^2, i (x) slowest
 };
 
+/// A point of the finest lattice: i along x, j along y.
+struct LatticePoint {
+  int i = 0, j = 0;
+  auto operator<=>(const LatticePoint&) const = default;
+};
+
+/// The finest lattice's points per axis, (coarse_points - 1) 2^levels + 1.
+/// @throws std::invalid_argument on settings out of range (coarse_points >= 2, levels in
+/// [0, 16], at most kMaxBoundaryLatticePoints per axis).
+int boundary_lattice_points(const BoundaryTracingSettings& settings);
+inline constexpr int kMaxBoundaryLatticePoints = 2049;
+
 /// The coordinate of lattice index k of `points` along `range`, as a grid's linspace: the
 /// last one exactly range.high.
 double lattice_coordinate(PlaneRange range, int k, int points);
 
-/// f is called once per distinct lattice point, in a fixed order (coarse grid, then each
-/// level's new points in lattice order), so the trace depends only on f, the ranges and the
-/// settings. @throws std::invalid_argument on settings out of range or an empty range.
+/// How far a trace has got on the rates known so far.
+struct BoundaryTraceProgress {
+  /// The level whose points are wanted: 0 the coarse grid, 1..levels the refinements.
+  int level = 0;
+  /// The points of that level whose rates are not known yet, in lattice order; empty when
+  /// the trace is complete.
+  std::vector<LatticePoint> missing;
+  /// When complete, the trace; before, what the known points give (no polylines).
+  TracedBoundary traced;
+  bool complete() const { return missing.empty(); }
+};
+
+/// The trace as far as `known` (the rate of a lattice point, or nullopt when not evaluated)
+/// takes it: the coarse grid, then each level's points, stopping at the first level with a
+/// point not known. Which points a level wants depends only on the rates of the levels before
+/// it, so an evaluator that runs each level's missing points (in any order, on any number of
+/// workers) and calls this again traces exactly what trace_boundary traces.
+/// @throws std::invalid_argument as boundary_lattice_points, or on an empty range.
+BoundaryTraceProgress replay_boundary_trace(
+    const std::function<std::optional<double>(LatticePoint)>& known, PlaneRange x, PlaneRange y,
+    const BoundaryTracingSettings& settings);
+
+/// The trace with f evaluated here: f is called once per distinct lattice point, in a fixed
+/// order (coarse grid, then each level's new points in lattice order), so the trace depends
+/// only on f, the ranges and the settings. @throws as replay_boundary_trace.
 TracedBoundary trace_boundary(const std::function<double(double x, double y)>& rate, PlaneRange x,
                               PlaneRange y, const BoundaryTracingSettings& settings);
 

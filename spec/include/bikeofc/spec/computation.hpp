@@ -3,7 +3,9 @@
 // analysis of the point's delayed closed loop (core::point_stability; "kind": "stability").
 // An analysis is not a trial: a stability experiment has no trial count, and its progress
 // counts points analysed. A threshold experiment ("kind": "threshold", docs/ADAPTIVE.md) runs
-// trials too, but places them itself, round by round, at levels of its stimulus axis.
+// trials too, but places them itself, round by round, at levels of its stimulus axis. A
+// boundary experiment ("kind": "boundary") analyses points as a stability one does, but only
+// those its trace of the stable region's boundary asks for, level by level.
 
 #include <cstdint>
 #include <optional>
@@ -12,6 +14,7 @@
 #include <variant>
 #include <vector>
 
+#include "bikeofc/analysis/boundary_tracing.hpp"
 #include "bikeofc/analysis/psychometric.hpp"
 #include "bikeofc/analysis/threshold_posterior.hpp"
 
@@ -50,10 +53,34 @@ struct ThresholdComputation {
   std::int64_t thresholds_per_grid_point() const { return window_inside ? 2 : 1; }
 };
 
-using Computation = std::variant<TrialsComputation, StabilityComputation, ThresholdComputation>;
+/// Boundary tracing in a plane (the spec's "boundary" object, docs/ADAPTIVE.md): its two
+/// parameters are the sweep's last two axes, x then y (fastest), each the finest lattice of
+/// the trace (analysis::boundary_lattice_points), so every lattice point is a sweep point and
+/// its analysis an ordinary stability row; every point of the other axes (a grid point) has
+/// its own boundary. Only the points the trace asks for are analysed.
+struct BoundaryComputation {
+  std::string x, y;  // numeric point parameters
+  analysis::PlaneRange x_range, y_range;
+  analysis::BoundaryTracingSettings settings;
+  bool operator==(const BoundaryComputation& other) const {
+    return x == other.x && y == other.y && x_range.low == other.x_range.low &&
+           x_range.high == other.x_range.high && y_range.low == other.y_range.low &&
+           y_range.high == other.y_range.high &&
+           settings.coarse_points == other.settings.coarse_points &&
+           settings.levels == other.settings.levels;
+  }
+  /// Sweep points per grid point: the lattice's points, squared.
+  std::int64_t plane_points() const {
+    const std::int64_t n = analysis::boundary_lattice_points(settings);
+    return n * n;
+  }
+};
+
+using Computation = std::variant<TrialsComputation, StabilityComputation, ThresholdComputation,
+                                 BoundaryComputation>;
 
 /// The kind as specs ("kind") and the store (experiments.kind) spell it: "trials",
-/// "stability", "threshold".
+/// "stability", "threshold", "boundary".
 const char* kind_name(const Computation& computation);
 /// The kind names, in the variant's order.
 const std::vector<std::string_view>& kind_names();
@@ -61,16 +88,19 @@ const std::vector<std::string_view>& kind_names();
 /// computation takes trials_per_point, the others none; a threshold computation is read from
 /// the "threshold" object of `spec_json`, the experiment's document. std::nullopt for an
 /// unknown kind, a trial count given (or missing) where the kind has none (needs one), or a
-/// threshold object that does not parse.
+/// threshold (boundary) object that does not parse.
 std::optional<Computation> computation_of_kind(std::string_view kind,
                                                std::optional<std::int64_t> trials_per_point,
                                                std::string_view spec_json);
 /// The trial count of a trials computation; std::nullopt for the other kinds.
 std::optional<std::int64_t> trials_per_point(const Computation& computation);
 /// The most results an experiment of `points` sweep points stores: points x trials, one
-/// analysis per point, or each threshold's trial budget.
+/// analysis per point (for a boundary, at most every lattice point), or each threshold's
+/// trial budget.
 std::int64_t results_total(const Computation& computation, std::int64_t points);
 /// What the results are called in progress output: "trials" or "analyses".
 const char* results_noun(const Computation& computation);
+/// Whether each result is a point's stability analysis (a stability or boundary experiment).
+bool analyses_points(const Computation& computation);
 
 }  // namespace bikeofc::spec

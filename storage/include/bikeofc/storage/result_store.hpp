@@ -3,6 +3,7 @@
 // the per-point aggregate views. WAL mode, a busy timeout, prepared statements only.
 // One ResultStore per thread; several processes may open the same file.
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -11,6 +12,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "bikeofc/core/point_stability.hpp"
@@ -109,6 +111,21 @@ struct StoredThreshold {
   bool operator==(const StoredThreshold&) const = default;
 };
 
+/// One traced boundary of a "kind": "boundary" experiment: a row of the boundaries table
+/// (schemas/results.sql, docs/ADAPTIVE.md). Coordinates in the plane parameters' units.
+struct StoredBoundary {
+  std::int64_t experiment_id = 0;
+  std::int64_t grid_point = 0;
+  nlohmann::json values;  // the grid point's values by axis name (the plane's not among them)
+  std::string status;     // "tracing" or "done"
+  std::int64_t level = 0;
+  std::int64_t evaluations = 0;
+  std::int64_t lattice_points = 0;
+  double stable_fraction = 0.0;
+  std::vector<std::vector<std::array<double, 2>>> polylines;
+  bool operator==(const StoredBoundary&) const = default;
+};
+
 /// Aggregates of one sweep point over its stored trials, as [M] reports them: a row of the
 /// point_summary view (schemas/results.sql), where they are computed.
 struct PointSummary {
@@ -131,10 +148,11 @@ struct PointSummary {
 /// 5: points.point_json dropped; 6: schema_meta.compatible_version; 7: experiments count
 /// results of their kind (results_total, results_done; no trials_per_point for a stability
 /// experiment), readable by no older build; 8: points.model may be 'bikebot'; 9: the kind
-/// 'threshold' and the thresholds table, readable by no older build. Older files (from 3) are
+/// 'threshold' and the thresholds table, readable by no older build; 10: the kind 'boundary'
+/// and the boundaries table, readable by no older build. Older files (from 3) are
 /// migrated when opened read-write and read as they are when opened read-only; newer ones
 /// are opened when their compatible version is <= this one (storage/src/schema_migration.hpp).
-inline constexpr int kResultSchemaVersion = 9;
+inline constexpr int kResultSchemaVersion = 10;
 
 /// create_experiment stores the points in transactions of at most this many rows, so that
 /// other connections' writes (the coordinator's trials) interleave with a large experiment's.
@@ -201,6 +219,10 @@ class ResultStore {
   std::int64_t insert_stability(std::span<const StoredStability> rows);
   /// Every point of a stability experiment in index order, with its analysis if stored.
   std::vector<PointStabilityRow> point_stabilities(std::int64_t experiment_id);
+  /// The stored analyses of a stability or boundary experiment, by point (no values: what a
+  /// boundary's trace is replayed from).
+  std::vector<std::pair<std::int64_t, core::PointStability>> stored_analyses(
+      std::int64_t experiment_id);
   /// Records that trials [first_trial, first_trial + count) of a point failed for good (a
   /// stability job: first_trial 0, count 1, the point's analysis).
   void record_failed_job(std::int64_t experiment_id, std::int64_t point, std::int64_t first_trial,
@@ -242,6 +264,10 @@ class ResultStore {
   void store_thresholds(std::span<const StoredThreshold> rows);
   /// The thresholds of an experiment, by grid point then edge (lower before upper).
   std::vector<StoredThreshold> thresholds(std::int64_t experiment_id);
+  /// Replaces the rows of these boundaries (one transaction).
+  void store_boundaries(std::span<const StoredBoundary> rows);
+  /// The boundaries of an experiment, by grid point.
+  std::vector<StoredBoundary> boundaries(std::int64_t experiment_id);
   /// Raw rows, ordered by point then trial; of one point only when `point` is given.
   std::vector<StoredTrial> trials(std::int64_t experiment_id,
                                   std::optional<std::int64_t> point = std::nullopt);

@@ -22,7 +22,7 @@ struct WorkerOptions {
   protocol::Deployment deployment;  // protocol::resolve_deployment
   // Testing only (set from BIKEOFC_TESTING_* environment variables by worker_main):
   std::string core_version_override;  // announce this core version instead of the build's
-  std::int64_t trial_sleep_us = 0;    // sleep this long after each trial (slow sweeps)
+  std::int64_t trial_sleep_us = 0;    // after each trial or analysis (slow sweeps)
   std::int64_t fail_point = -1;       // trials of this point throw (retry tests)
 };
 

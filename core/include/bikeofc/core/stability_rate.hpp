@@ -6,8 +6,8 @@
 
 #include "bikeofc/core/point_stability.hpp"
 
-namespace bikeofc::cli {
+namespace bikeofc::core {
 
-double stability_rate(const core::PointStability& stability);
+double stability_rate(const PointStability& stability);
 
-}  // namespace bikeofc::cli
+}  // namespace bikeofc::core

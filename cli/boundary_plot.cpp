@@ -1,0 +1,65 @@
+#include "boundary_plot.hpp"
+
+#include <fstream>
+
+#include "axis_label.hpp"
+
+namespace bikeofc::cli {
+
+void plot_boundaries(const PlaneAxes& axes, const std::vector<PlaneBoundary>& boundaries,
+                     const std::string& out, const std::string& title,
+                     const FigureOptions& figure) {
+  const bool one = boundaries.size() == 1;
+  std::vector<std::string> files;
+  const std::string samples_file = out + ".samples.dat";
+  if (one) {
+    std::ofstream samples(samples_file);
+    for (const auto& s : boundaries.front().samples)
+      samples << gnuplot_number(s.x) << ' ' << gnuplot_number(s.y) << ' ' << (s.stable ? 1 : 0)
+              << "\n";
+    files.push_back(samples_file);
+  }
+  for (std::size_t k = 0; k < boundaries.size(); ++k) {
+    const std::string lines_file = out + ".lines" + std::to_string(k) + ".dat";
+    std::ofstream lines(lines_file);
+    for (const auto& line : boundaries[k].polylines) {
+      for (const auto& [x, y] : line)
+        lines << gnuplot_number(x) << ' ' << gnuplot_number(y) << "\n";
+      lines << "\n";
+    }
+    // gnuplot refuses a file without points; one far outside the plot stands for none.
+    if (boundaries[k].polylines.empty()) lines << "NaN NaN\n";
+    files.push_back(lines_file);
+  }
+  const std::string script_file = out + ".gp";
+  {
+    std::ofstream gp(script_file);
+    gp << "set terminal " << gnuplot_terminal(out, 800, 700, figure) << "\n"
+       << "set output " << gnuplot_quote(out) << "\n"
+       << "set title " << gnuplot_quote(gnuplot_plain(title)) << gnuplot_font(figure, 1.1)
+       << "\nset xlabel " << gnuplot_quote(axis_label(axes.x))
+       << "\nset ylabel " << gnuplot_quote(axis_label(axes.y)) << "\nset xrange ["
+       << axes.x_range.low << ":" << axes.x_range.high << "]\n"
+       << "set yrange [" << axes.y_range.low << ":" << axes.y_range.high << "]\n"
+       << "set key below horizontal\nset tics out\nplot ";
+    if (one) {
+      gp << gnuplot_quote(samples_file)
+         << " using 1:($3 == 1 ? $2 : NaN) with points pt 7 ps 0.35 lc rgb '#2166ac' title "
+            "'evaluated: stable', "
+         << gnuplot_quote(samples_file)
+         << " using 1:($3 == 0 ? $2 : NaN) with points pt 7 ps 0.35 lc rgb '#d6604d' title "
+            "'evaluated: unstable', ";
+    }
+    for (std::size_t k = 0; k < boundaries.size(); ++k) {
+      const std::string& name = boundaries[k].name;
+      gp << (k > 0 ? ", " : "") << gnuplot_quote(files[one ? k + 1 : k])
+         << " using 1:2 with lines lw 2 "
+         << (one ? std::string("lc 'black'") : "lc " + std::to_string(k + 1)) << " title "
+         << gnuplot_quote(gnuplot_plain(name.empty() ? "boundary" : name));
+    }
+    gp << "\n";
+  }
+  run_gnuplot(script_file, files, figure);
+}
+
+}  // namespace bikeofc::cli

@@ -1,0 +1,29 @@
+#pragma once
+// A boundary experiment's traced boundaries (`bikeofc results` and `bikeofc plot`): per grid
+// point its status, level, evaluations against the lattice it stands for, the share of the
+// plane it classifies stable, and its polylines (JSON).
+
+#include <ostream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "bikeofc/storage/result_store.hpp"
+#include "boundary_plot.hpp"
+
+namespace bikeofc::cli {
+
+void print_boundary_results(const storage::ExperimentRow& experiment,
+                            const std::vector<storage::StoredBoundary>& rows,
+                            const std::string& format, std::ostream& out);
+
+/// The boundaries to draw: each grid point's polylines, named by its values, with the points
+/// analysed for it (from `analyses`, ResultStore::stored_analyses).
+std::vector<PlaneBoundary> plane_boundaries(
+    const storage::ExperimentRow& experiment, const std::vector<storage::StoredBoundary>& rows,
+    const std::vector<std::pair<std::int64_t, core::PointStability>>& analyses);
+
+/// The boundary experiment's plane: its two parameters and their ranges.
+PlaneAxes boundary_plane(const storage::ExperimentRow& experiment);
+
+}  // namespace bikeofc::cli

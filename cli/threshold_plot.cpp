@@ -1,19 +1,15 @@
 #include "threshold_plot.hpp"
 
-#include <algorithm>
-#include <cmath>
 #include <fstream>
 #include <map>
 
 #include "axis_label.hpp"
-#include "bikeofc/spec/threshold_edges.hpp"
 #include "conventions.hpp"
 #include "table_format.hpp"
+#include "threshold_figure.hpp"
 
 namespace bikeofc::cli {
 namespace {
-
-constexpr int curve_samples = 200;
 
 /// "speed_fraction = 1.05, ..." for a panel's title; "" without other axes.
 std::string grid_point_label(const nlohmann::json& values) {
@@ -30,7 +26,6 @@ void plot_thresholds(const storage::ExperimentRow& experiment,
                      const std::vector<storage::PointSummary>& points, const std::string& out,
                      const std::string& title, const FigureOptions& figure) {
   const auto& computation = std::get<spec::ThresholdComputation>(experiment.computation);
-  const std::vector<spec::ThresholdEdge> edges = spec::threshold_edges(computation);
   std::map<std::int64_t, std::vector<const storage::StoredThreshold*>> panels;
   for (const auto& row : thresholds) panels[row.grid_point].push_back(&row);
   if (panels.empty())
@@ -49,26 +44,19 @@ void plot_thresholds(const storage::ExperimentRow& experiment,
     std::ofstream data(data_file);
     for (const auto& [grid_point, members] : panels) {
       data << "# grid point " << grid_point << ": trials by level\n";
-      for (std::int64_t level = 0; level < computation.levels; ++level) {
-        const std::size_t index = static_cast<std::size_t>(grid_point * computation.levels + level);
-        if (index >= points.size() || points[index].trials == 0) continue;
-        const storage::PointSummary& p = points[index];
-        data << gnuplot_number(spec::threshold_level(computation, level)) << ' '
-             << gnuplot_number(p.skid_pct / 100.0) << ' ' << gnuplot_number(p.skid_ci_low / 100.0)
-             << ' ' << gnuplot_number(p.skid_ci_high / 100.0) << ' ' << p.trials << "\n";
+      for (const ThresholdLevel& level : threshold_levels(computation, grid_point, points)) {
+        const storage::PointSummary& p = level.summary;
+        data << gnuplot_number(level.stimulus) << ' ' << gnuplot_number(p.skid_pct / 100.0) << ' '
+             << gnuplot_number(p.skid_ci_low / 100.0) << ' '
+             << gnuplot_number(p.skid_ci_high / 100.0) << ' ' << p.trials << "\n";
       }
       data << "\n\n# fitted curves\n";
       for (const auto* row : members) {
-        const auto edge = std::find_if(edges.begin(), edges.end(),
-                                       [&](const auto& e) { return e.name == row->edge; });
-        if (edge == edges.end()) continue;
-        analysis::PsychometricCurve curve{edge->shape, edge->axis.to_unit(row->curve_threshold),
-                                          row->curve_slope, row->curve_lapse, row->curve_lapse};
-        for (int i = 0; i <= curve_samples; ++i) {
-          const double u = static_cast<double>(i) / curve_samples;
-          data << gnuplot_number(edge->axis.from_unit(u)) << ' '
-               << gnuplot_number(curve.skid_probability(u)) << "\n";
-        }
+        const std::vector<CurveSample> curve = fitted_curve(computation, *row);
+        if (curve.empty()) continue;
+        for (const CurveSample& sample : curve)
+          data << gnuplot_number(sample.stimulus) << ' ' << gnuplot_number(sample.skid_probability)
+               << "\n";
         data << "\n";  // a break in the line between two edges
       }
       data << "\n# thresholds\n";

@@ -18,36 +18,41 @@ std::vector<std::string> grid_axes(const storage::ExperimentRow& experiment,
   return axes;
 }
 
+nlohmann::json value_of(const storage::StoredThreshold& row, const std::string& axis) {
+  return row.values.contains(axis) ? row.values[axis] : nlohmann::json();
+}
+
 }  // namespace
+
+ordered_json threshold_row_json(const storage::ExperimentRow& experiment,
+                                const storage::StoredThreshold& row) {
+  const auto& threshold = std::get<spec::ThresholdComputation>(experiment.computation);
+  ordered_json line;
+  line["grid_point"] = row.grid_point;
+  for (const auto& axis : grid_axes(experiment, threshold)) line[axis] = value_of(row, axis);
+  line["stimulus"] = threshold.stimulus;
+  line["edge"] = row.edge;
+  line["status"] = row.status;
+  line["estimate"] = json_number(row.estimate);
+  line["interval_low"] = json_number(row.interval_low);
+  line["interval_high"] = json_number(row.interval_high);
+  line["credibility"] = json_number(row.credibility);
+  line["trials"] = row.trials;
+  line["skids"] = row.skids;
+  line["rounds"] = row.rounds;
+  line["curve_threshold"] = json_number(row.curve_threshold);
+  line["curve_slope"] = json_number(row.curve_slope);
+  line["curve_lapse"] = json_number(row.curve_lapse);
+  return line;
+}
 
 void print_threshold_results(const storage::ExperimentRow& experiment,
                              const std::vector<storage::StoredThreshold>& rows,
                              const std::string& format, std::ostream& out) {
   const auto& threshold = std::get<spec::ThresholdComputation>(experiment.computation);
   const std::vector<std::string> axes = grid_axes(experiment, threshold);
-  const auto value_of = [](const storage::StoredThreshold& row, const std::string& axis) {
-    return row.values.contains(axis) ? row.values[axis] : nlohmann::json();
-  };
   if (format == "json") {
-    for (const auto& row : rows) {
-      ordered_json line;
-      line["grid_point"] = row.grid_point;
-      for (const auto& axis : axes) line[axis] = value_of(row, axis);
-      line["stimulus"] = threshold.stimulus;
-      line["edge"] = row.edge;
-      line["status"] = row.status;
-      line["estimate"] = json_number(row.estimate);
-      line["interval_low"] = json_number(row.interval_low);
-      line["interval_high"] = json_number(row.interval_high);
-      line["credibility"] = json_number(row.credibility);
-      line["trials"] = row.trials;
-      line["skids"] = row.skids;
-      line["rounds"] = row.rounds;
-      line["curve_threshold"] = json_number(row.curve_threshold);
-      line["curve_slope"] = json_number(row.curve_slope);
-      line["curve_lapse"] = json_number(row.curve_lapse);
-      out << line.dump() << '\n';
-    }
+    for (const auto& row : rows) out << threshold_row_json(experiment, row).dump() << '\n';
     return;
   }
   if (format == "csv") {
@@ -101,8 +106,11 @@ void print_threshold_results(const storage::ExperimentRow& experiment,
     }
     cells.push_back(row.edge);
     cells.push_back(format_number(row.estimate, "%.5g"));
-    cells.push_back("[" + format_number(row.interval_low, "%.5g") + ", " +
-                    format_number(row.interval_high, "%.5g") + "]");
+    // Appended, not "[" + ...: GCC 12 warns falsely (-Wrestrict) on that form here.
+    std::string interval_cell = "[";
+    interval_cell += format_number(row.interval_low, "%.5g") + ", ";
+    interval_cell += format_number(row.interval_high, "%.5g") + "]";
+    cells.push_back(std::move(interval_cell));
     for (std::int64_t n : {row.trials, row.skids, row.rounds}) cells.push_back(std::to_string(n));
     cells.push_back(row.status);
     table.add_row(std::move(cells));

@@ -6,92 +6,12 @@
 
 #include <filesystem>
 #include <fstream>
-#include <random>
 #include <sstream>
 
-#include "bikeofc/storage/result_store.hpp"
 #include "cli_process.hpp"
+#include "stored_thresholds.hpp"
 
 namespace {
-
-// A speed window at two noise levels: four thresholds, a few trials at three levels of the
-// first grid point.
-class StoredThresholds {
- public:
-  StoredThresholds() {
-    directory_ = std::filesystem::temp_directory_path() /
-                 ("bikeofc-cli-threshold-" + std::to_string(std::random_device{}()));
-    std::filesystem::create_directories(directory_);
-    database_ = (directory_ / "results.db").string();
-    bikeofc::storage::ResultStore store(database_);
-    const auto spec = bikeofc::spec::parse_experiment({{"name", "speed-window"},
-                                                       {"kind", "threshold"},
-                                                       {"model", "sdp"},
-                                                       {"sweep", {{"noise", {0.01, 0.02}}}},
-                                                       {"threshold",
-                                                        {{"stimulus", "speed_fraction"},
-                                                         {"range", {0.9, 1.1}},
-                                                         {"levels", 11},
-                                                         {"target", 0.5},
-                                                         {"window", {{"inside", 1.0}}},
-                                                         {"trial_budget", 40}}}});
-    id_ = store.create_experiment(spec, "0.1.0");
-    std::vector<bikeofc::storage::StoredTrial> trials;
-    for (const auto& [point, skids] : std::vector<std::pair<int, int>>{{0, 4}, {1, 2}, {3, 0}}) {
-      for (int trial = 0; trial < 4; ++trial) {
-        bikeofc::storage::StoredTrial t;
-        t.experiment_id = id_;
-        t.point = point;
-        t.trial = trial;
-        t.result.skid = trial < skids;
-        if (t.result.skid) t.result.skid_time = 3.0;
-        t.worker = "w";
-        t.core_version = "0.1.0";
-        trials.push_back(t);
-      }
-    }
-    store.insert_trials(trials);
-    std::vector<bikeofc::storage::StoredThreshold> rows;
-    for (int grid_point = 0; grid_point < 2; ++grid_point) {
-      for (const char* edge : {"lower", "upper"}) {
-        bikeofc::storage::StoredThreshold row;
-        row.experiment_id = id_;
-        row.grid_point = grid_point;
-        row.edge = edge;
-        row.values = {{"noise", grid_point == 0 ? 0.01 : 0.02}};
-        const bool lower = row.edge == "lower";
-        row.status = lower ? "converged" : "budget_spent";
-        row.estimate = lower ? 0.9125 : 1.0375;
-        row.interval_low = row.estimate - 0.004;
-        row.interval_high = row.estimate + 0.005;
-        row.credibility = 0.95;
-        row.trials = lower ? 24 : 40;
-        row.skids = 11;
-        row.rounds = lower ? 3 : 5;
-        row.curve_threshold = row.estimate;
-        row.curve_slope = 40.0;
-        row.curve_lapse = 0.01;
-        rows.push_back(row);
-      }
-    }
-    store.store_thresholds(rows);
-    store.set_status(id_, bikeofc::storage::ExperimentStatus::done);
-  }
-  ~StoredThresholds() {
-    std::error_code ignored;
-    std::filesystem::remove_all(directory_, ignored);
-  }
-  std::string command(const std::string& arguments) const {
-    return arguments + " --db " + database_;
-  }
-  std::filesystem::path file(const std::string& name) const { return directory_ / name; }
-  std::int64_t id() const { return id_; }
-
- private:
-  std::filesystem::path directory_;
-  std::string database_;
-  std::int64_t id_ = 0;
-};
 
 TEST(ThresholdOutput, ResultsListEveryThresholdWithItsIntervalTrialsAndStatus) {
   const StoredThresholds stored;

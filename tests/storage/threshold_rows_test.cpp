@@ -6,23 +6,12 @@
 
 #include "bikeofc/storage/result_store.hpp"
 #include "storage_test_support.hpp"
+#include "stored_thresholds.hpp"
 
 namespace bikeofc::storage {
 namespace {
 
-spec::ExperimentSpec window_spec() {
-  return spec::parse_experiment({{"name", "window"},
-                                 {"kind", "threshold"},
-                                 {"model", "sdp"},
-                                 {"sweep", {{"noise", {0.01, 0.02}}}},
-                                 {"threshold",
-                                  {{"stimulus", "speed_fraction"},
-                                   {"range", {0.9, 1.1}},
-                                   {"levels", 11},
-                                   {"target", 0.5},
-                                   {"window", {{"inside", 1.0}}},
-                                   {"trial_budget", 30}}}});
-}
+spec::ExperimentSpec window_spec() { return speed_window_spec(30); }
 
 StoredThreshold threshold_row(std::int64_t experiment, std::int64_t grid_point,
                               const std::string& edge, double estimate) {

@@ -1,15 +1,19 @@
 #include "dashboard_sources.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <utility>
 #include <variant>
 
+#include "bikeofc/spec/threshold_edges.hpp"
 #include "bikeofc/storage/experiment_progress.hpp"
 #include "bikeofc/storage/result_store.hpp"
 #include "commands.hpp"
 #include "failed_jobs_report.hpp"
 #include "result_rows.hpp"
 #include "status_report.hpp"
+#include "threshold_figure.hpp"
+#include "threshold_results.hpp"
 
 namespace bikeofc::cli {
 namespace {
@@ -47,6 +51,70 @@ std::optional<json> points_in(const std::string& database_path, std::int64_t id)
   return json{{"experiment", std::move(about)}, {"points", json::parse(points.dump())}};
 }
 
+/// What the figure needs of the spec: the stimulus axis, the target and each edge's part of
+/// the range (where an estimate pinned at an end of it lies).
+json threshold_axis_json(const spec::ThresholdComputation& computation) {
+  json edges = json::array();
+  for (const spec::ThresholdEdge& edge : spec::threshold_edges(computation)) {
+    edges.push_back({{"edge", edge.name},
+                     {"low", edge.axis.low},
+                     {"high", edge.axis.high},
+                     {"direction", analysis::to_string(edge.shape.direction)}});
+  }
+  return json{
+      {"stimulus", computation.stimulus},   {"low", computation.axis.low},
+      {"high", computation.axis.high},      {"scale", analysis::to_string(computation.axis.scale)},
+      {"levels", computation.levels},       {"link", analysis::to_string(computation.shape.link)},
+      {"target", computation.shape.target}, {"credibility", computation.credibility},
+      {"edges", std::move(edges)}};
+}
+
+/// The thresholds as `results` prints them, the trials binned by level (grid_point, level and
+/// the per-point row of `results`) and the fitted curves as `plot` draws them (grid_point,
+/// edge, samples: [stimulus, P(skid)] pairs), threshold_figure.hpp.
+std::optional<json> thresholds_in(const std::string& database_path, std::int64_t id) {
+  storage::ResultStore store(database_path, storage::OpenMode::read_only);
+  const auto experiment = store.experiment(id);
+  if (!experiment) return std::nullopt;
+  const auto* computation = std::get_if<spec::ThresholdComputation>(&experiment->computation);
+  if (!computation)
+    throw std::invalid_argument("experiment " + std::to_string(id) + " is a " +
+                                spec::kind_name(experiment->computation) +
+                                " experiment: it has no thresholds");
+  json about = storage::progress_json(*experiment);
+  about["axes"] = experiment->axes;
+  about["threshold"] = threshold_axis_json(*computation);
+  const std::vector<storage::StoredThreshold> rows = store.thresholds(id);
+  nlohmann::ordered_json thresholds = nlohmann::ordered_json::array();
+  json curves = json::array();
+  for (const auto& row : rows) {
+    thresholds.push_back(threshold_row_json(*experiment, row));
+    json samples = json::array();
+    for (const CurveSample& sample : fitted_curve(*computation, row))
+      samples.push_back({sample.stimulus, sample.skid_probability});
+    curves.push_back(
+        {{"grid_point", row.grid_point}, {"edge", row.edge}, {"samples", std::move(samples)}});
+  }
+  // Every grid point's levels, also those of grid points without a threshold yet.
+  const std::vector<storage::PointSummary> points = store.point_summaries(id);
+  const std::int64_t grid_points =
+      static_cast<std::int64_t>(points.size()) / std::max<std::int64_t>(computation->levels, 1);
+  nlohmann::ordered_json levels = nlohmann::ordered_json::array();
+  for (std::int64_t grid_point = 0; grid_point < grid_points; ++grid_point) {
+    for (const ThresholdLevel& level : threshold_levels(*computation, grid_point, points)) {
+      nlohmann::ordered_json line;
+      line["grid_point"] = grid_point;
+      line["level"] = level.level;  // its stimulus value is the row's value of the stimulus axis
+      line.update(point_summary_json(experiment->axes, level.summary));
+      levels.push_back(std::move(line));
+    }
+  }
+  return json{{"experiment", std::move(about)},
+              {"thresholds", json::parse(thresholds.dump())},
+              {"levels", json::parse(levels.dump())},
+              {"curves", std::move(curves)}};
+}
+
 }  // namespace
 
 DatabaseDashboardSource::DatabaseDashboardSource(std::string database_path)
@@ -68,6 +136,10 @@ json DatabaseDashboardSource::failures() {
 
 std::optional<json> DatabaseDashboardSource::points(std::int64_t id) {
   return points_in(database_path_, id);
+}
+
+std::optional<json> DatabaseDashboardSource::thresholds(std::int64_t id) {
+  return thresholds_in(database_path_, id);
 }
 
 std::optional<std::string> DatabaseDashboardSource::read_only_reason() const {
@@ -102,6 +174,12 @@ std::optional<json> CoordinatorDashboardSource::points(std::int64_t id) {
   if (!database_path_)
     throw std::runtime_error("no database: give the dashboard --db FILE for the per-point tables");
   return points_in(*database_path_, id);
+}
+
+std::optional<json> CoordinatorDashboardSource::thresholds(std::int64_t id) {
+  if (!database_path_)
+    throw std::runtime_error("no database: give the dashboard --db FILE for the thresholds");
+  return thresholds_in(*database_path_, id);
 }
 
 std::optional<std::string> CoordinatorDashboardSource::read_only_reason() const {

@@ -1,8 +1,8 @@
 #pragma once
 // Where `bikeofc dashboard` (and `bikeofc-coordinator --http`, which runs it) gets what it
 // shows: the numbers of `bikeofc status --format json` (status_report.hpp) and of `bikeofc
-// results --format json` (result_rows.hpp), from a result database alone (read-only) or from
-// the deployment's coordinator, with its database for the per-point tables.
+// results --format json` (result_rows.hpp, threshold_results.hpp), from a result database alone
+// (read-only) or from the deployment's coordinator, with its database for the per-point tables.
 
 #include <chrono>
 #include <memory>
@@ -22,6 +22,7 @@ class DatabaseDashboardSource : public dashboard::DashboardSource {
   nlohmann::json workers() override;
   nlohmann::json failures() override;
   std::optional<nlohmann::json> points(std::int64_t experiment_id) override;
+  std::optional<nlohmann::json> thresholds(std::int64_t experiment_id) override;
   std::optional<std::string> read_only_reason() const override;
   nlohmann::json cancel(std::int64_t experiment_id) override;
 
@@ -41,6 +42,7 @@ class CoordinatorDashboardSource : public dashboard::DashboardSource {
   nlohmann::json workers() override;
   nlohmann::json failures() override;
   std::optional<nlohmann::json> points(std::int64_t experiment_id) override;
+  std::optional<nlohmann::json> thresholds(std::int64_t experiment_id) override;
   std::optional<std::string> read_only_reason() const override;
   nlohmann::json cancel(std::int64_t experiment_id) override;
 

@@ -67,17 +67,24 @@ struct DashboardServer::Impl {
     server.Get("/api/failures", [this](const httplib::Request&, httplib::Response& response) {
       respond(response, [&] { send_json(response, 200, source.failures()); });
     });
-    server.Get(R"(/api/experiments/(\d+)/points)",
-               [this](const httplib::Request& request, httplib::Response& response) {
-                 respond(response, [&] {
-                   const std::int64_t id = std::stoll(request.matches[1]);
-                   if (auto points = source.points(id)) {
-                     send_json(response, 200, *points);
-                   } else {
-                     send_error(response, 404, "no experiment " + std::to_string(id));
-                   }
+    // One experiment's view: a 404 for an unknown id.
+    const auto experiment_view = [this](const char* pattern, auto view) {
+      server.Get(pattern,
+                 [this, view](const httplib::Request& request, httplib::Response& response) {
+                   respond(response, [&] {
+                     const std::int64_t id = std::stoll(request.matches[1]);
+                     if (auto answer = view(source, id)) {
+                       send_json(response, 200, *answer);
+                     } else {
+                       send_error(response, 404, "no experiment " + std::to_string(id));
+                     }
+                   });
                  });
-               });
+    };
+    experiment_view(R"(/api/experiments/(\d+)/points)",
+                    [](DashboardSource& s, std::int64_t id) { return s.points(id); });
+    experiment_view(R"(/api/experiments/(\d+)/thresholds)",
+                    [](DashboardSource& s, std::int64_t id) { return s.thresholds(id); });
     server.Post(R"(/api/experiments/(\d+)/cancel)",
                 [this](const httplib::Request& request, httplib::Response& response) {
                   respond(response, [&] {

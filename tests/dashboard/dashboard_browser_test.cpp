@@ -1,8 +1,11 @@
 // The dashboard's page in headless Chromium (Debian's package) while `bikeofc run` runs a
 // sweep: the page loads, the running experiment's progress grows between two loads, and once
 // the sweep is done the figure's markers carry the numbers `bikeofc results --format json`
-// prints. The run has its own DDS domain and directory (RunnerHarness); every child process
-// is killed when the test ends, however it ends. Skips, saying why, without chromium.
+// prints. The same for a threshold experiment's rounds: its panels appear while it runs, and
+// at the end each threshold's marker carries the numbers of `results --format json` and each
+// level's marker the counts of its stored trials. The runs have their own DDS domain and
+// directory (RunnerHarness); every child process is killed when the test ends, however it
+// ends. Skips, saying why, without chromium.
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -142,6 +145,150 @@ TEST(DashboardBrowser, TheStabilityMapHasACellPerPointWithItsRightmostRoot) {
   for (const auto& [point, abscissa] : cells)  // stored as -0.4 + 0.3 point
     EXPECT_NEAR(abscissa, -0.4 + 0.3 * static_cast<double>(point), 1e-12) << point;
   EXPECT_NE(dom.find("spectral_abscissa (stable: &lt; 0)"), std::string::npos);
+}
+
+// Both edges of the SDP's speed window at one noise level, in rounds of 40 trials of 120 s
+// per edge up to 1600 each (an interval width it cannot reach first): 40 rounds, a run of
+// some 10 s on one worker, long enough for a page load between rounds.
+constexpr const char* kThresholdSpec = R"({"name": "dashboard-threshold-e2e", "kind": "threshold",
+  "model": "sdp", "duration": 120, "dt": 0.005, "seed": 5,
+  "parameters": {"noise": 0.01, "damping": "literal"},
+  "threshold": {"stimulus": "speed_fraction", "range": [0.9, 1.1], "levels": 21, "target": 0.5,
+                "window": {"inside": 1.0}, "interval_width": 0.0001, "trial_budget": 1600,
+                "round_size": 40}})";
+
+struct ThresholdMarker {
+  std::string status;
+  double estimate, low, high;
+  std::int64_t trials, rounds;
+};
+
+/// The threshold markers by (grid point, edge).
+std::map<std::pair<std::int64_t, std::string>, ThresholdMarker> threshold_markers(
+    const std::string& dom) {
+  std::map<std::pair<std::int64_t, std::string>, ThresholdMarker> markers;
+  const std::regex marker(
+      R"re(class="threshold"[^>]* data-grid-point="(\d+)" data-edge="(\w+)" data-estimate="([^"]+)" )re"
+      R"re(data-interval-low="([^"]+)" data-interval-high="([^"]+)" data-status="(\w+)" )re"
+      R"re(data-trials="(\d+)" data-rounds="(\d+)")re");
+  for (auto it = std::sregex_iterator(dom.begin(), dom.end(), marker); it != std::sregex_iterator();
+       ++it) {
+    markers[{std::stoll((*it)[1]), (*it)[2]}] = {(*it)[6],
+                                                 std::stod((*it)[3]),
+                                                 std::stod((*it)[4]),
+                                                 std::stod((*it)[5]),
+                                                 std::stoll((*it)[7]),
+                                                 std::stoll((*it)[8])};
+  }
+  return markers;
+}
+
+struct LevelMarker {
+  double stimulus;
+  std::int64_t trials, skids;
+};
+
+/// The level markers by point.
+std::map<std::int64_t, LevelMarker> level_markers(const std::string& dom) {
+  std::map<std::int64_t, LevelMarker> markers;
+  const std::regex marker(
+      R"re(class="level"[^>]* data-point="(\d+)" data-stimulus="([^"]+)" data-trials="(\d+)" )re"
+      R"re(data-skids="(\d+)")re");
+  for (auto it = std::sregex_iterator(dom.begin(), dom.end(), marker); it != std::sregex_iterator();
+       ++it) {
+    markers[std::stoll((*it)[1])] = {std::stod((*it)[2]), std::stoll((*it)[3]),
+                                     std::stoll((*it)[4])};
+  }
+  return markers;
+}
+
+/// `bikeofc ARGS`' JSON lines.
+std::vector<json> json_lines(RunnerHarness& harness, const std::vector<std::string>& args) {
+  const auto result = harness.run_cli(args);
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  std::vector<json> lines;
+  std::istringstream in(result.output);
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty()) lines.push_back(json::parse(line));
+  return lines;
+}
+
+TEST(DashboardBrowser, AThresholdRunsFigureMatchesResultsAndItsTrials) {
+  if (!have_chromium()) GTEST_SKIP() << kNoChromium;
+  RunnerHarness harness;
+  const std::string database = harness.file("run.db").string();
+  auto& run =
+      harness.start_cli({"run", harness.write_file("spec.json", kThresholdSpec), "--db", database,
+                         "--domain", std::to_string(harness.domain()), "--workers", "1", "--quiet"},
+                        "run.log");
+  ASSERT_TRUE(bikeofc::testing::wait_until(
+      [&] { return bikeofc::testing::stored_trials(database, 1) > 0; }, std::chrono::seconds(30)))
+      << harness.read_log("run.log");
+  // The first round's thresholds stored: the run is under way.
+  ASSERT_TRUE(bikeofc::testing::wait_until(
+      [&] {
+        return !json_lines(harness, {"results", "1", "--db", database, "--format", "json"}).empty();
+      },
+      std::chrono::seconds(60)))
+      << harness.read_log("run.log");
+  DashboardProcess dashboard({"--db", database}, harness.file("dashboard.log").string());
+  const std::string url = dashboard.url + "#experiment=1";
+  // While it runs: the grid point's panel, its thresholds still running.
+  const std::string running = dump_dom(harness, url, "dom-running.html");
+  EXPECT_NE(running.find("dashboard-threshold-e2e"), std::string::npos);
+  const auto while_running = threshold_markers(running);
+  ASSERT_EQ(while_running.size(), 2u) << running;
+  for (const auto& [key, marker] : while_running)
+    ASSERT_EQ(marker.status, "running") << key.second << ": the run ended before the first load";
+
+  ASSERT_EQ(run.wait_for(std::chrono::seconds(300)), 0) << harness.read_log("run.log");
+  const std::string done = dump_dom(harness, url, "dom-done.html");
+  const auto thresholds = threshold_markers(done);
+  const std::vector<json> rows =
+      json_lines(harness, {"results", "1", "--db", database, "--format", "json"});
+  ASSERT_EQ(rows.size(), 2u);  // the window's two edges
+  for (const json& row : rows) {
+    const auto marker =
+        thresholds.find({row["grid_point"].get<std::int64_t>(), row["edge"].get<std::string>()});
+    ASSERT_NE(marker, thresholds.end()) << "no marker for " << row.dump();
+    // JavaScript prints a double in its shortest round-trip form: exactly equal.
+    EXPECT_EQ(marker->second.estimate, row["estimate"].get<double>()) << row.dump();
+    EXPECT_EQ(marker->second.low, row["interval_low"].get<double>()) << row.dump();
+    EXPECT_EQ(marker->second.high, row["interval_high"].get<double>()) << row.dump();
+    EXPECT_EQ(marker->second.status, row["status"].get<std::string>()) << row.dump();
+    EXPECT_EQ(marker->second.trials, row["trials"].get<std::int64_t>()) << row.dump();
+    // The figure followed the rounds that landed after the first load.
+    EXPECT_GT(marker->second.rounds, while_running.at(marker->first).rounds) << row.dump();
+  }
+  EXPECT_EQ(thresholds.size(), rows.size());
+  // One fitted curve per threshold, of the plot's 201 samples.
+  const std::regex curve(R"re(<polyline class="curve" data-edge="(\w+)" data-samples="(\d+)")re");
+  std::vector<std::string> curves;
+  for (auto it = std::sregex_iterator(done.begin(), done.end(), curve);
+       it != std::sregex_iterator(); ++it) {
+    curves.push_back((*it)[1]);
+    EXPECT_EQ((*it)[2], "201") << (*it)[1];
+  }
+  EXPECT_EQ(curves, (std::vector<std::string>{"lower", "upper"}));
+
+  // Each level's marker: the counts and stimulus value of its stored trials.
+  std::map<std::int64_t, LevelMarker> counted;
+  for (const json& trial :
+       json_lines(harness, {"results", "1", "--db", database, "--trials", "--format", "json"})) {
+    auto& level = counted[trial["point"].get<std::int64_t>()];
+    level.stimulus = trial["speed_fraction"].get<double>();
+    ++level.trials;
+    if (trial["skid"].get<bool>()) ++level.skids;
+  }
+  const auto levels = level_markers(done);
+  ASSERT_EQ(levels.size(), counted.size());
+  for (const auto& [point, expected] : counted) {
+    const auto marker = levels.find(point);
+    ASSERT_NE(marker, levels.end()) << "no marker for point " << point;
+    EXPECT_EQ(marker->second.stimulus, expected.stimulus) << point;
+    EXPECT_EQ(marker->second.trials, expected.trials) << point;
+    EXPECT_EQ(marker->second.skids, expected.skids) << point;
+  }
 }
 
 }  // namespace

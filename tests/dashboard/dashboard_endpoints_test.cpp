@@ -1,10 +1,13 @@
 // `bikeofc dashboard --db FILE`: its JSON endpoints, by real HTTP requests to the real
 // binary, give what `bikeofc status --format json` and `bikeofc results --format json` print
 // for the same database (stored_experiment.hpp: a trials sweep with a failed job and a
-// stability map), and it refuses to cancel (a database alone is read-only).
+// stability map; stored_thresholds.hpp: a threshold experiment, whose fitted curves are
+// checked against the model's formula), and it refuses to cancel (a database alone is
+// read-only).
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <csignal>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -12,6 +15,7 @@
 #include "cli_process.hpp"
 #include "dashboard_process.hpp"
 #include "stored_experiment.hpp"
+#include "stored_thresholds.hpp"
 
 // After Eigen (through stored_experiment.hpp): httplib.h brings <resolv.h>, whose `_res`
 // macro breaks Eigen's parameters of that name.
@@ -79,6 +83,13 @@ TEST_F(DashboardEndpoints, PointsAreWhatResultsPrints) {
   EXPECT_DOUBLE_EQ(map["points"][0]["spectral_abscissa"].get<double>(), -0.4);
 }
 
+TEST_F(DashboardEndpoints, ThresholdsOfAnotherKindAreRefused) {
+  EXPECT_EQ(get("/api/experiments/" + std::to_string(stored_.id()) + "/thresholds", 400)["error"],
+            "experiment " + std::to_string(stored_.id()) +
+                " is a trials experiment: it has no thresholds");
+  EXPECT_EQ(get("/api/experiments/99/thresholds", 404)["error"], "no experiment 99");
+}
+
 TEST_F(DashboardEndpoints, FailedJobsCarryTheirReason) {
   const json failures = get("/api/failures");
   ASSERT_EQ(failures["failed_jobs"].size(), 1u);
@@ -118,6 +129,91 @@ TEST_F(DashboardEndpoints, ThePageFetchesNothingButTheDashboard) {
 TEST_F(DashboardEndpoints, StopsOnSigterm) {
   dashboard_.process.send_signal(SIGTERM);
   EXPECT_EQ(dashboard_.process.wait_for(std::chrono::seconds(5)), 0);
+}
+
+class DashboardThresholds : public ::testing::Test {
+ protected:
+  DashboardThresholds()
+      : dashboard_({"--db", stored_.database()}, stored_.file("dashboard.log").string()),
+        client_("127.0.0.1", dashboard_.port),
+        answer_(get("/api/experiments/" + std::to_string(stored_.id()) + "/thresholds")) {}
+
+  json get(const std::string& path) {
+    const auto response = client_.Get(path);
+    EXPECT_TRUE(response) << path;
+    if (!response) return nullptr;
+    EXPECT_EQ(response->status, 200) << path << ": " << response->body;
+    return json::parse(response->body);
+  }
+
+  StoredThresholds stored_;
+  DashboardProcess dashboard_;
+  httplib::Client client_;
+  json answer_;
+};
+
+TEST_F(DashboardThresholds, ThresholdsAreWhatResultsPrints) {
+  EXPECT_EQ(
+      answer_["thresholds"],
+      json_lines(stored_.command("results " + std::to_string(stored_.id()) + " --format json")));
+  ASSERT_EQ(answer_["thresholds"].size(), 4u);
+  EXPECT_EQ(answer_["thresholds"][0]["edge"], "lower");
+  EXPECT_EQ(answer_["thresholds"][0]["estimate"], 0.9125);
+  const json& experiment = answer_["experiment"];
+  EXPECT_EQ(experiment["kind"], "threshold");
+  EXPECT_EQ(experiment["axes"], json::array({"noise", "speed_fraction"}));
+  const json& threshold = experiment["threshold"];
+  EXPECT_EQ(threshold["stimulus"], "speed_fraction");
+  EXPECT_EQ(threshold["scale"], "linear");
+  EXPECT_EQ(threshold["target"], 0.5);
+  // A window's edges split the range at its inside point.
+  EXPECT_EQ(threshold["edges"],
+            json::parse(R"([{"edge": "lower", "low": 0.9, "high": 1.0, "direction": "falling"},
+                            {"edge": "upper", "low": 1.0, "high": 1.1, "direction": "rising"}])"));
+}
+
+TEST_F(DashboardThresholds, LevelsAreTheStoredTrialsOfEachGridPointBinned) {
+  const json& levels = answer_["levels"];
+  ASSERT_EQ(levels.size(), 3u) << levels;  // only grid point 0's levels 0, 1 and 3 have trials
+  const json points = get("/api/experiments/" + std::to_string(stored_.id()) + "/points")["points"];
+  const double speed[] = {0.9, 0.92, 0.96};
+  const int level[] = {0, 1, 3}, skids[] = {4, 2, 0};
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(levels[i]["grid_point"], 0);
+    EXPECT_EQ(levels[i]["level"], level[i]);
+    EXPECT_NEAR(levels[i]["speed_fraction"].get<double>(), speed[i], 1e-12);
+    EXPECT_EQ(levels[i]["trials"], 4);
+    EXPECT_EQ(levels[i]["skids"], skids[i]);
+    EXPECT_EQ(levels[i]["skid_pct"], 25.0 * skids[i]);
+    // Otherwise the per-point row of `results`, the same numbers.
+    json row = levels[i];
+    row.erase("grid_point");
+    row.erase("level");
+    EXPECT_EQ(row, points[level[i]]);
+  }
+}
+
+TEST_F(DashboardThresholds, CurvesAreTheFittedModelOverEachEdgesRange) {
+  const json& curves = answer_["curves"];
+  ASSERT_EQ(curves.size(), 4u);
+  for (const json& curve : curves) {
+    const bool lower = curve["edge"] == "lower";
+    const json& samples = curve["samples"];
+    ASSERT_EQ(samples.size(), 201u);
+    const double low = lower ? 0.9 : 1.0, high = lower ? 1.0 : 1.1;
+    EXPECT_NEAR(samples.front()[0].get<double>(), low, 1e-15);
+    EXPECT_NEAR(samples.back()[0].get<double>(), high, 1e-15);
+    // The model (docs/ADAPTIVE.md), written out: logistic, target 0.5 (so F^-1 = 0), lapse
+    // 0.01 at both ends, slope 40 per edge range, the stored threshold at 0.9125 / 1.0375;
+    // a lower edge falls.
+    const double threshold = ((lower ? 0.9125 : 1.0375) - low) / (high - low);
+    const double sign = lower ? -1.0 : 1.0;
+    for (const json& sample : samples) {
+      const double u = (sample[0].get<double>() - low) / (high - low);
+      const double expected = 0.01 + 0.98 / (1.0 + std::exp(-sign * 40.0 * (u - threshold)));
+      EXPECT_NEAR(sample[1].get<double>(), expected, 1e-12) << curve["edge"] << " u = " << u;
+    }
+  }
 }
 
 TEST(DashboardCommand, AMissingDatabaseIsNamed) {

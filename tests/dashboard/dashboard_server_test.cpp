@@ -25,6 +25,12 @@ class ScriptedSource : public bikeofc::dashboard::DashboardSource {
     if (id != 1) return std::nullopt;
     return json{{"experiment", {{"id", 1}}}, {"points", json::array()}};
   }
+  // Experiment 1 is a trials experiment, 2 a threshold experiment.
+  std::optional<json> thresholds(std::int64_t id) override {
+    if (id == 1) throw std::invalid_argument("experiment 1 is a trials experiment");
+    if (id != 2) return std::nullopt;
+    return json{{"experiment", {{"id", 2}}}, {"thresholds", json::array({{{"edge", "single"}}})}};
+  }
   std::optional<std::string> read_only_reason() const override {
     if (read_only) return "read-only: a database";
     return std::nullopt;
@@ -83,6 +89,21 @@ TEST_F(DashboardServerTest, AnUnknownExperimentIs404) {
   ASSERT_TRUE(known);
   EXPECT_EQ(known->status, 200);
   const auto unknown = client_->Get("/api/experiments/7/points");
+  ASSERT_TRUE(unknown);
+  EXPECT_EQ(unknown->status, 404);
+  EXPECT_EQ(json::parse(unknown->body)["error"], "no experiment 7");
+}
+
+TEST_F(DashboardServerTest, ThresholdsAreServedOrRefusedAsTheSourceSays) {
+  const auto thresholds = client_->Get("/api/experiments/2/thresholds");
+  ASSERT_TRUE(thresholds);
+  EXPECT_EQ(thresholds->status, 200);
+  EXPECT_EQ(json::parse(thresholds->body)["thresholds"][0]["edge"], "single");
+  const auto other_kind = client_->Get("/api/experiments/1/thresholds");
+  ASSERT_TRUE(other_kind);
+  EXPECT_EQ(other_kind->status, 400);
+  EXPECT_EQ(json::parse(other_kind->body)["error"], "experiment 1 is a trials experiment");
+  const auto unknown = client_->Get("/api/experiments/7/thresholds");
   ASSERT_TRUE(unknown);
   EXPECT_EQ(unknown->status, 404);
   EXPECT_EQ(json::parse(unknown->body)["error"], "no experiment 7");

@@ -5,8 +5,10 @@
 //   GET  /api/workers                     {"workers": [...] or null}
 //   GET  /api/failures                    {"failed_jobs": [...], "stuck_jobs": [...] or null}
 //   GET  /api/experiments/ID/points       {"experiment": {...}, "points": [...]}
+//   GET  /api/experiments/ID/thresholds   {"experiment": {...}, "thresholds": [...], ...}
 //   POST /api/experiments/ID/cancel       the coordinator's reply; 403 when read-only
-// Errors are {"error": "..."}: 404 unknown experiment, 400 refused request, 503 the source
+// Errors are {"error": "..."}: 404 unknown experiment, 400 refused request (cancel of an
+// experiment that is not running, thresholds of one that has none), 503 the source
 // failed (no coordinator answers, the database cannot be read).
 
 #include <memory>

@@ -26,6 +26,12 @@ class DashboardSource {
   /// {"experiment": {id, name, kind, results, axes}, "points": [...]}: the per-point rows as
   /// `bikeofc results ID --format json` prints them; nullopt for an unknown experiment.
   virtual std::optional<nlohmann::json> points(std::int64_t experiment_id) = 0;
+  /// {"experiment": {..., "threshold": its stimulus axis, target and edges}, "thresholds":
+  /// [...], "levels": [...], "curves": [...]} of a threshold experiment: the thresholds as
+  /// `bikeofc results ID --format json` prints them, the trials binned by level and the
+  /// fitted curves as `bikeofc plot` draws them; nullopt for an unknown experiment.
+  /// @throws std::invalid_argument for an experiment of another kind.
+  virtual std::optional<nlohmann::json> thresholds(std::int64_t experiment_id) = 0;
   /// Why cancel is refused (a database alone is read-only); nullopt when it is allowed.
   virtual std::optional<std::string> read_only_reason() const = 0;
   /// Cancels a running experiment: the coordinator's reply.

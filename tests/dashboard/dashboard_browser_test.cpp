@@ -5,7 +5,9 @@
 // at the end each threshold's marker carries the numbers of `results --format json` and each
 // level's marker the counts of its stored trials. The runs have their own DDS domain and
 // directory (RunnerHarness); every child process is killed when the test ends, however it
-// ends. Skips, saying why, without chromium.
+// ends. And over a source written for the test, how the page shows what the store does not
+// give yet: a threshold row's "range" (an estimate pinned at an end of its range) and an
+// experiment of a kind the page has no view of. Skips, saying why, without chromium.
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -14,7 +16,9 @@
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
+#include <thread>
 
+#include "bikeofc/dashboard/dashboard_server.hpp"
 #include "dashboard_process.hpp"
 #include "runner_harness.hpp"
 #include "stored_experiment.hpp"
@@ -289,6 +293,80 @@ TEST(DashboardBrowser, AThresholdRunsFigureMatchesResultsAndItsTrials) {
     EXPECT_EQ(marker->second.trials, expected.trials) << point;
     EXPECT_EQ(marker->second.skids, expected.skids) << point;
   }
+}
+
+// Experiment 1 a threshold experiment whose lower edge is pinned below its range and whose
+// upper edge has no "range" (as the store writes rows today); experiment 2 of a kind the
+// page does not know.
+class ScriptedThresholdSource : public bikeofc::dashboard::DashboardSource {
+ public:
+  json experiments() override {
+    return json::array({experiment(1, "threshold"), experiment(2, "boundary")});
+  }
+  json workers() override { return nullptr; }
+  json failures() override { return {{"failed_jobs", json::array()}, {"stuck_jobs", nullptr}}; }
+  std::optional<json> points(std::int64_t) override { return std::nullopt; }
+  std::optional<json> thresholds(std::int64_t id) override {
+    if (id != 1) return std::nullopt;
+    json about = experiment(1, "threshold");
+    about["axes"] = json::array({"speed_fraction"});
+    about["threshold"] = json::parse(R"({"stimulus": "speed_fraction", "low": 0.9, "high": 1.1,
+        "scale": "linear", "levels": 11, "link": "logistic", "target": 0.5, "credibility": 0.95,
+        "edges": [{"edge": "lower", "low": 0.9, "high": 1.0, "direction": "falling"},
+                  {"edge": "upper", "low": 1.0, "high": 1.1, "direction": "rising"}]})");
+    const json rows = json::parse(R"([
+        {"grid_point": 0, "stimulus": "speed_fraction", "edge": "lower", "status": "converged",
+         "estimate": 0.90021, "interval_low": 0.9, "interval_high": 0.90047, "credibility": 0.95,
+         "trials": 48, "skids": 0, "rounds": 3, "range": "below"},
+        {"grid_point": 0, "stimulus": "speed_fraction", "edge": "upper", "status": "running",
+         "estimate": 1.0375, "interval_low": 1.03, "interval_high": 1.045, "credibility": 0.95,
+         "trials": 48, "skids": 20, "rounds": 3}])");
+    return json{{"experiment", about},
+                {"thresholds", rows},
+                {"levels", json::array()},
+                {"curves", json::array()}};
+  }
+  std::optional<std::string> read_only_reason() const override { return "read-only: a test"; }
+  json cancel(std::int64_t) override { throw std::invalid_argument("read-only"); }
+
+ private:
+  static json experiment(std::int64_t id, const std::string& kind) {
+    return {{"id", id},
+            {"name", "scripted-" + kind},
+            {"status", "running"},
+            {"kind", kind},
+            {"results", "trials"},
+            {"results_done", 96},
+            {"results_total", 200},
+            {"results_failed", 0},
+            {"rate", nullptr},
+            {"eta_seconds", nullptr},
+            {"workers", nullptr},
+            {"message", ""}};
+  }
+};
+
+TEST(DashboardBrowser, APinnedThresholdReadsBelowItsRangeAndAnUnknownKindSaysSo) {
+  if (!have_chromium()) GTEST_SKIP() << kNoChromium;
+  RunnerHarness harness;
+  ScriptedThresholdSource source;
+  bikeofc::dashboard::DashboardServer server(source, "127.0.0.1", 0);
+  std::thread serving([&server] { server.serve(); });
+  const std::string pinned = dump_dom(harness, server.url() + "#experiment=1", "dom-1.html");
+  const std::string unknown = dump_dom(harness, server.url() + "#experiment=2", "dom-2.html");
+  server.stop();
+  serving.join();
+  // The table and the panel say where the estimate lies, not its number; its marker is open.
+  EXPECT_NE(pinned.find("<td>below 0.9</td>"), std::string::npos) << pinned;
+  EXPECT_NE(pinned.find("lower edge: below 0.9 [0.9, 0.90047]"), std::string::npos) << pinned;
+  EXPECT_EQ(pinned.find("0.90021</td>"), std::string::npos);
+  EXPECT_NE(pinned.find(R"(fill="#fff" stroke="#000" stroke-width="1.5" data-grid-point="0" )"
+                        R"(data-edge="lower")"),
+            std::string::npos);
+  // A row without "range" shows its estimate.
+  EXPECT_NE(pinned.find("<td>1.0375</td>"), std::string::npos);
+  EXPECT_NE(unknown.find("this page has no view of \"boundary\" experiments"), std::string::npos)
+      << unknown;
 }
 
 }  // namespace

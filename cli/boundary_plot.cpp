@@ -37,9 +37,9 @@ void plot_boundaries(const PlaneAxes& axes, const std::vector<PlaneBoundary>& bo
     gp << "set terminal " << gnuplot_terminal(out, 800, 700, figure) << "\n"
        << "set output " << gnuplot_quote(out) << "\n"
        << "set title " << gnuplot_quote(gnuplot_plain(title)) << gnuplot_font(figure, 1.1)
-       << "\nset xlabel " << gnuplot_quote(axis_label(axes.x))
-       << "\nset ylabel " << gnuplot_quote(axis_label(axes.y)) << "\nset xrange ["
-       << axes.x_range.low << ":" << axes.x_range.high << "]\n"
+       << "\nset xlabel " << gnuplot_quote(axis_label(axes.x)) << "\nset ylabel "
+       << gnuplot_quote(axis_label(axes.y)) << "\nset xrange [" << axes.x_range.low << ":"
+       << axes.x_range.high << "]\n"
        << "set yrange [" << axes.y_range.low << ":" << axes.y_range.high << "]\n"
        << "set key below horizontal\nset tics out\nplot ";
     if (one) {

@@ -14,8 +14,8 @@
 namespace bikeofc::cli {
 
 struct PlaneBoundary {
-  std::string name;                               // the legend's entry; "" for "boundary"
-  std::vector<analysis::PlaneSample> samples;     // drawn when it is the only boundary
+  std::string name;                            // the legend's entry; "" for "boundary"
+  std::vector<analysis::PlaneSample> samples;  // drawn when it is the only boundary
   std::vector<std::vector<std::array<double, 2>>> polylines;
 };
 
@@ -25,7 +25,6 @@ struct PlaneAxes {
 };
 
 void plot_boundaries(const PlaneAxes& axes, const std::vector<PlaneBoundary>& boundaries,
-                     const std::string& out, const std::string& title,
-                     const FigureOptions& figure);
+                     const std::string& out, const std::string& title, const FigureOptions& figure);
 
 }  // namespace bikeofc::cli

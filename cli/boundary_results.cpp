@@ -71,8 +71,9 @@ void print_boundary_results(const storage::ExperimentRow& experiment,
     std::vector<std::string> cells{std::to_string(row.grid_point)};
     for (const auto& axis : axes) {
       const nlohmann::json value = value_of(row, axis);
-      cells.push_back(value.is_null() ? "" : format == "csv" ? exact_value(value)
-                                                               : format_value(value));
+      cells.push_back(value.is_null()   ? ""
+                      : format == "csv" ? exact_value(value)
+                                        : format_value(value));
     }
     cells.push_back(row.status);
     cells.push_back(std::to_string(row.level));
@@ -94,8 +95,8 @@ void print_boundary_results(const storage::ExperimentRow& experiment,
   out << "experiment " << experiment.id << " \"" << experiment.name
       << "\": " << storage::to_string(experiment.status) << ", " << evaluations
       << " points analysed for " << rows.size() << " boundar" << (rows.size() == 1 ? "y" : "ies")
-      << " in " << boundary.x << " x " << boundary.y << ", each standing for a " << n << " x "
-      << n << " grid\n\n";
+      << " in " << boundary.x << " x " << boundary.y << ", each standing for a " << n << " x " << n
+      << " grid\n\n";
   table.print_aligned(out);
   out << "\nlevel: the trace's level being analysed (0 the coarse grid; levels + 1 once done); "
          "stable_fraction: the share of that grid traced stable; `--format json` gives the "
@@ -119,7 +120,8 @@ std::vector<PlaneBoundary> plane_boundaries(
     const std::int64_t first = row.grid_point * n * n;
     for (const auto& [point, stability] : analyses) {
       if (point < first || point >= first + n * n) continue;
-      const int i = static_cast<int>((point - first) / n), j = static_cast<int>((point - first) % n);
+      const int i = static_cast<int>((point - first) / n),
+                j = static_cast<int>((point - first) % n);
       analysis::PlaneSample sample;
       sample.x = analysis::lattice_coordinate(boundary.x_range, i, static_cast<int>(n));
       sample.y = analysis::lattice_coordinate(boundary.y_range, j, static_cast<int>(n));

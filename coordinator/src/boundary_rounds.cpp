@@ -59,12 +59,12 @@ std::vector<Job> BoundaryRounds::advance(
       row.stable_fraction = static_cast<double>(std::count(lattice.begin(), lattice.end(), true)) /
                             static_cast<double>(lattice.size());
     } else {
-      row.stable_fraction =
-          samples.empty() ? 0.0
-                          : static_cast<double>(std::count_if(
-                                samples.begin(), samples.end(),
-                                [](const analysis::PlaneSample& s) { return s.stable; })) /
-                                static_cast<double>(samples.size());
+      row.stable_fraction = samples.empty()
+                                ? 0.0
+                                : static_cast<double>(std::count_if(
+                                      samples.begin(), samples.end(),
+                                      [](const analysis::PlaneSample& s) { return s.stable; })) /
+                                      static_cast<double>(samples.size());
     }
   }
   return jobs;

@@ -27,8 +27,8 @@ struct PlaneAxis {
 std::optional<PlaneAxis> parse_plane_axis(const json& value, const std::string& pointer,
                                           Reader& read) {
   if (!value.is_object()) {
-    read.add(pointer, "axis = " + show(value) +
-                          ": must be {\"parameter\": NAME, \"range\": [low, high]}");
+    read.add(pointer,
+             "axis = " + show(value) + ": must be {\"parameter\": NAME, \"range\": [low, high]}");
     return std::nullopt;
   }
   read.unknown_keys(value, pointer, "field of the axis", kAxisFields);
@@ -54,7 +54,8 @@ std::optional<PlaneAxis> parse_plane_axis(const json& value, const std::string& 
   }
   const json& range = value.at("range");
   if (!range.is_array() || range.size() != 2) {
-    read.add(range_pointer, "range = " + show(range) + ": must be [low, high], the axis's two ends");
+    read.add(range_pointer,
+             "range = " + show(range) + ": must be [low, high], the axis's two ends");
     return std::nullopt;
   }
   if (parameter == nullptr) return std::nullopt;
@@ -123,9 +124,9 @@ std::optional<BoundaryComputation> parse_boundary(const json& value, const std::
     settings_ok = settings_ok && v.has_value();
   }
   if (settings_ok) {
-    const long lattice = static_cast<long>(boundary.settings.coarse_points - 1) *
-                             (1L << boundary.settings.levels) +
-                         1;
+    const long lattice =
+        static_cast<long>(boundary.settings.coarse_points - 1) * (1L << boundary.settings.levels) +
+        1;
     if (lattice > analysis::kMaxBoundaryLatticePoints) {
       read.add(read.at("levels"),
                "(coarse_points - 1) * 2^levels + 1 = " + std::to_string(lattice) +

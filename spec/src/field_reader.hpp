@@ -33,8 +33,8 @@ class Reader {
   std::string at(std::string_view key) const { return pointer_child(pointer_, key); }
 
   /// A number in the open (open = true) or closed interval between low and high.
-  std::optional<double> number(const nlohmann::json& value, const std::string& pointer, std::string_view name,
-                               double low, double high, bool open) {
+  std::optional<double> number(const nlohmann::json& value, const std::string& pointer,
+                               std::string_view name, double low, double high, bool open) {
     std::string range(open ? "(" : "[");
     range.append(bound(low)).append(", ").append(bound(high)).append(open ? ")" : "]");
     if (!value.is_number()) {
@@ -95,6 +95,5 @@ class Reader {
   const std::string& pointer_;
   std::vector<SpecError>& errors_;
 };
-
 
 }  // namespace bikeofc::spec::detail

@@ -1,8 +1,13 @@
 // The dashboard's page in headless Chromium (Debian's package) while `bikeofc run` runs a
 // sweep: the page loads, the running experiment's progress grows between two loads, and once
 // the sweep is done the figure's markers carry the numbers `bikeofc results --format json`
-// prints. The run has its own DDS domain and directory (RunnerHarness); every child process
-// is killed when the test ends, however it ends. Skips, saying why, without chromium.
+// prints. The same for a threshold experiment's rounds: its panels appear while it runs, and
+// at the end each threshold's marker carries the numbers of `results --format json` and each
+// level's marker the counts of its stored trials. The runs have their own DDS domain and
+// directory (RunnerHarness); every child process is killed when the test ends, however it
+// ends. And over a source written for the test, how the page shows what the store does not
+// give yet: a threshold row's "range" (an estimate pinned at an end of its range) and an
+// experiment of a kind the page has no view of. Skips, saying why, without chromium.
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -11,7 +16,9 @@
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
+#include <thread>
 
+#include "bikeofc/dashboard/dashboard_server.hpp"
 #include "dashboard_process.hpp"
 #include "runner_harness.hpp"
 #include "stored_experiment.hpp"
@@ -142,6 +149,224 @@ TEST(DashboardBrowser, TheStabilityMapHasACellPerPointWithItsRightmostRoot) {
   for (const auto& [point, abscissa] : cells)  // stored as -0.4 + 0.3 point
     EXPECT_NEAR(abscissa, -0.4 + 0.3 * static_cast<double>(point), 1e-12) << point;
   EXPECT_NE(dom.find("spectral_abscissa (stable: &lt; 0)"), std::string::npos);
+}
+
+// Both edges of the SDP's speed window at one noise level, in rounds of 40 trials of 120 s
+// per edge up to 1600 each (an interval width it cannot reach first): 40 rounds, a run of
+// some 10 s on one worker, long enough for a page load between rounds.
+constexpr const char* kThresholdSpec = R"({"name": "dashboard-threshold-e2e", "kind": "threshold",
+  "model": "sdp", "duration": 120, "dt": 0.005, "seed": 5,
+  "parameters": {"noise": 0.01, "damping": "literal"},
+  "threshold": {"stimulus": "speed_fraction", "range": [0.9, 1.1], "levels": 21, "target": 0.5,
+                "window": {"inside": 1.0}, "interval_width": 0.0001, "trial_budget": 1600,
+                "round_size": 40}})";
+
+struct ThresholdMarker {
+  std::string status;
+  double estimate, low, high;
+  std::int64_t trials, rounds;
+};
+
+/// The threshold markers by (grid point, edge).
+std::map<std::pair<std::int64_t, std::string>, ThresholdMarker> threshold_markers(
+    const std::string& dom) {
+  std::map<std::pair<std::int64_t, std::string>, ThresholdMarker> markers;
+  const std::regex marker(
+      R"re(class="threshold"[^>]* data-grid-point="(\d+)" data-edge="(\w+)" data-estimate="([^"]+)" )re"
+      R"re(data-interval-low="([^"]+)" data-interval-high="([^"]+)" data-status="(\w+)" )re"
+      R"re(data-trials="(\d+)" data-rounds="(\d+)")re");
+  for (auto it = std::sregex_iterator(dom.begin(), dom.end(), marker); it != std::sregex_iterator();
+       ++it) {
+    markers[{std::stoll((*it)[1]), (*it)[2]}] = {(*it)[6],
+                                                 std::stod((*it)[3]),
+                                                 std::stod((*it)[4]),
+                                                 std::stod((*it)[5]),
+                                                 std::stoll((*it)[7]),
+                                                 std::stoll((*it)[8])};
+  }
+  return markers;
+}
+
+struct LevelMarker {
+  double stimulus;
+  std::int64_t trials, skids;
+};
+
+/// The level markers by point.
+std::map<std::int64_t, LevelMarker> level_markers(const std::string& dom) {
+  std::map<std::int64_t, LevelMarker> markers;
+  const std::regex marker(
+      R"re(class="level"[^>]* data-point="(\d+)" data-stimulus="([^"]+)" data-trials="(\d+)" )re"
+      R"re(data-skids="(\d+)")re");
+  for (auto it = std::sregex_iterator(dom.begin(), dom.end(), marker); it != std::sregex_iterator();
+       ++it) {
+    markers[std::stoll((*it)[1])] = {std::stod((*it)[2]), std::stoll((*it)[3]),
+                                     std::stoll((*it)[4])};
+  }
+  return markers;
+}
+
+/// `bikeofc ARGS`' JSON lines.
+std::vector<json> json_lines(RunnerHarness& harness, const std::vector<std::string>& args) {
+  const auto result = harness.run_cli(args);
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  std::vector<json> lines;
+  std::istringstream in(result.output);
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty()) lines.push_back(json::parse(line));
+  return lines;
+}
+
+TEST(DashboardBrowser, AThresholdRunsFigureMatchesResultsAndItsTrials) {
+  if (!have_chromium()) GTEST_SKIP() << kNoChromium;
+  RunnerHarness harness;
+  const std::string database = harness.file("run.db").string();
+  auto& run =
+      harness.start_cli({"run", harness.write_file("spec.json", kThresholdSpec), "--db", database,
+                         "--domain", std::to_string(harness.domain()), "--workers", "1", "--quiet"},
+                        "run.log");
+  ASSERT_TRUE(bikeofc::testing::wait_until(
+      [&] { return bikeofc::testing::stored_trials(database, 1) > 0; }, std::chrono::seconds(30)))
+      << harness.read_log("run.log");
+  // The first round's thresholds stored: the run is under way.
+  ASSERT_TRUE(bikeofc::testing::wait_until(
+      [&] {
+        return !json_lines(harness, {"results", "1", "--db", database, "--format", "json"}).empty();
+      },
+      std::chrono::seconds(60)))
+      << harness.read_log("run.log");
+  DashboardProcess dashboard({"--db", database}, harness.file("dashboard.log").string());
+  const std::string url = dashboard.url + "#experiment=1";
+  // While it runs: the grid point's panel, its thresholds still running.
+  const std::string running = dump_dom(harness, url, "dom-running.html");
+  EXPECT_NE(running.find("dashboard-threshold-e2e"), std::string::npos);
+  const auto while_running = threshold_markers(running);
+  ASSERT_EQ(while_running.size(), 2u) << running;
+  for (const auto& [key, marker] : while_running)
+    ASSERT_EQ(marker.status, "running") << key.second << ": the run ended before the first load";
+
+  ASSERT_EQ(run.wait_for(std::chrono::seconds(300)), 0) << harness.read_log("run.log");
+  const std::string done = dump_dom(harness, url, "dom-done.html");
+  const auto thresholds = threshold_markers(done);
+  const std::vector<json> rows =
+      json_lines(harness, {"results", "1", "--db", database, "--format", "json"});
+  ASSERT_EQ(rows.size(), 2u);  // the window's two edges
+  for (const json& row : rows) {
+    const auto marker =
+        thresholds.find({row["grid_point"].get<std::int64_t>(), row["edge"].get<std::string>()});
+    ASSERT_NE(marker, thresholds.end()) << "no marker for " << row.dump();
+    // JavaScript prints a double in its shortest round-trip form: exactly equal.
+    EXPECT_EQ(marker->second.estimate, row["estimate"].get<double>()) << row.dump();
+    EXPECT_EQ(marker->second.low, row["interval_low"].get<double>()) << row.dump();
+    EXPECT_EQ(marker->second.high, row["interval_high"].get<double>()) << row.dump();
+    EXPECT_EQ(marker->second.status, row["status"].get<std::string>()) << row.dump();
+    EXPECT_EQ(marker->second.trials, row["trials"].get<std::int64_t>()) << row.dump();
+    // The figure followed the rounds that landed after the first load.
+    EXPECT_GT(marker->second.rounds, while_running.at(marker->first).rounds) << row.dump();
+  }
+  EXPECT_EQ(thresholds.size(), rows.size());
+  // One fitted curve per threshold, of the plot's 201 samples.
+  const std::regex curve(R"re(<polyline class="curve" data-edge="(\w+)" data-samples="(\d+)")re");
+  std::vector<std::string> curves;
+  for (auto it = std::sregex_iterator(done.begin(), done.end(), curve);
+       it != std::sregex_iterator(); ++it) {
+    curves.push_back((*it)[1]);
+    EXPECT_EQ((*it)[2], "201") << (*it)[1];
+  }
+  EXPECT_EQ(curves, (std::vector<std::string>{"lower", "upper"}));
+
+  // Each level's marker: the counts and stimulus value of its stored trials.
+  std::map<std::int64_t, LevelMarker> counted;
+  for (const json& trial :
+       json_lines(harness, {"results", "1", "--db", database, "--trials", "--format", "json"})) {
+    auto& level = counted[trial["point"].get<std::int64_t>()];
+    level.stimulus = trial["speed_fraction"].get<double>();
+    ++level.trials;
+    if (trial["skid"].get<bool>()) ++level.skids;
+  }
+  const auto levels = level_markers(done);
+  ASSERT_EQ(levels.size(), counted.size());
+  for (const auto& [point, expected] : counted) {
+    const auto marker = levels.find(point);
+    ASSERT_NE(marker, levels.end()) << "no marker for point " << point;
+    EXPECT_EQ(marker->second.stimulus, expected.stimulus) << point;
+    EXPECT_EQ(marker->second.trials, expected.trials) << point;
+    EXPECT_EQ(marker->second.skids, expected.skids) << point;
+  }
+}
+
+// Experiment 1 a threshold experiment whose lower edge is pinned below its range and whose
+// upper edge has no "range" (as the store writes rows today); experiment 2 of a kind the
+// page does not know.
+class ScriptedThresholdSource : public bikeofc::dashboard::DashboardSource {
+ public:
+  json experiments() override {
+    return json::array({experiment(1, "threshold"), experiment(2, "boundary")});
+  }
+  json workers() override { return nullptr; }
+  json failures() override { return {{"failed_jobs", json::array()}, {"stuck_jobs", nullptr}}; }
+  std::optional<json> points(std::int64_t) override { return std::nullopt; }
+  std::optional<json> thresholds(std::int64_t id) override {
+    if (id != 1) return std::nullopt;
+    json about = experiment(1, "threshold");
+    about["axes"] = json::array({"speed_fraction"});
+    about["threshold"] = json::parse(R"({"stimulus": "speed_fraction", "low": 0.9, "high": 1.1,
+        "scale": "linear", "levels": 11, "link": "logistic", "target": 0.5, "credibility": 0.95,
+        "edges": [{"edge": "lower", "low": 0.9, "high": 1.0, "direction": "falling"},
+                  {"edge": "upper", "low": 1.0, "high": 1.1, "direction": "rising"}]})");
+    const json rows = json::parse(R"([
+        {"grid_point": 0, "stimulus": "speed_fraction", "edge": "lower", "status": "converged",
+         "estimate": 0.90021, "interval_low": 0.9, "interval_high": 0.90047, "credibility": 0.95,
+         "trials": 48, "skids": 0, "rounds": 3, "range": "below"},
+        {"grid_point": 0, "stimulus": "speed_fraction", "edge": "upper", "status": "running",
+         "estimate": 1.0375, "interval_low": 1.03, "interval_high": 1.045, "credibility": 0.95,
+         "trials": 48, "skids": 20, "rounds": 3}])");
+    return json{{"experiment", about},
+                {"thresholds", rows},
+                {"levels", json::array()},
+                {"curves", json::array()}};
+  }
+  std::optional<std::string> read_only_reason() const override { return "read-only: a test"; }
+  json cancel(std::int64_t) override { throw std::invalid_argument("read-only"); }
+
+ private:
+  static json experiment(std::int64_t id, const std::string& kind) {
+    return {{"id", id},
+            {"name", "scripted-" + kind},
+            {"status", "running"},
+            {"kind", kind},
+            {"results", "trials"},
+            {"results_done", 96},
+            {"results_total", 200},
+            {"results_failed", 0},
+            {"rate", nullptr},
+            {"eta_seconds", nullptr},
+            {"workers", nullptr},
+            {"message", ""}};
+  }
+};
+
+TEST(DashboardBrowser, APinnedThresholdReadsBelowItsRangeAndAnUnknownKindSaysSo) {
+  if (!have_chromium()) GTEST_SKIP() << kNoChromium;
+  RunnerHarness harness;
+  ScriptedThresholdSource source;
+  bikeofc::dashboard::DashboardServer server(source, "127.0.0.1", 0);
+  std::thread serving([&server] { server.serve(); });
+  const std::string pinned = dump_dom(harness, server.url() + "#experiment=1", "dom-1.html");
+  const std::string unknown = dump_dom(harness, server.url() + "#experiment=2", "dom-2.html");
+  server.stop();
+  serving.join();
+  // The table and the panel say where the estimate lies, not its number; its marker is open.
+  EXPECT_NE(pinned.find("<td>below 0.9</td>"), std::string::npos) << pinned;
+  EXPECT_NE(pinned.find("lower edge: below 0.9 [0.9, 0.90047]"), std::string::npos) << pinned;
+  EXPECT_EQ(pinned.find("0.90021</td>"), std::string::npos);
+  EXPECT_NE(pinned.find(R"(fill="#fff" stroke="#000" stroke-width="1.5" data-grid-point="0" )"
+                        R"(data-edge="lower")"),
+            std::string::npos);
+  // A row without "range" shows its estimate.
+  EXPECT_NE(pinned.find("<td>1.0375</td>"), std::string::npos);
+  EXPECT_NE(unknown.find("this page has no view of \"boundary\" experiments"), std::string::npos)
+      << unknown;
 }
 
 }  // namespace

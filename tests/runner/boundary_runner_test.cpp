@@ -53,8 +53,7 @@ std::vector<analysis::TracedBoundary> traced_in_process() {
   const auto& boundary = std::get<spec::BoundaryComputation>(experiment.computation);
   const std::int64_t n = analysis::boundary_lattice_points(boundary.settings);
   std::vector<analysis::TracedBoundary> traced;
-  for (std::int64_t grid_point = 0; grid_point < experiment.point_count() / (n * n);
-       ++grid_point) {
+  for (std::int64_t grid_point = 0; grid_point < experiment.point_count() / (n * n); ++grid_point) {
     const auto rate = [&](double x, double y) {
       // The sweep point of the lattice point at (x, y): found by its coordinates.
       for (std::int64_t i = 0; i < n; ++i) {
@@ -103,8 +102,7 @@ TEST(BoundaryRunner, OneAndThreeWorkersTraceWhatOneProcessTraces) {
   const auto one = boundaries(harness.file("one.db").string());
   expect_as_traced_in_process(one);
   EXPECT_EQ(one, boundaries(harness.file("three.db").string()));
-  EXPECT_EQ(analysed(harness.file("one.db").string()),
-            analysed(harness.file("three.db").string()));
+  EXPECT_EQ(analysed(harness.file("one.db").string()), analysed(harness.file("three.db").string()));
 }
 
 TEST(BoundaryRunner, KilledAndRestartedCoordinatorContinuesIdentically) {

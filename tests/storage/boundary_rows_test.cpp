@@ -11,17 +11,16 @@ namespace bikeofc::storage {
 namespace {
 
 spec::ExperimentSpec plane_spec() {
-  return spec::parse_experiment(
-      {{"name", "plane"},
-       {"kind", "boundary"},
-       {"model", "sdp"},
-       {"parameters", {{"controller", "pd_delay"}, {"subject", "A"}}},
-       {"sweep", {{"tau3", {0.2, 0.3}}}},
-       {"boundary",
-        {{"x", {{"parameter", "kb1"}, {"range", {0, 30}}}},
-         {"y", {{"parameter", "kb2"}, {"range", {0, 10}}}},
-         {"coarse_points", 3},
-         {"levels", 1}}}});
+  return spec::parse_experiment({{"name", "plane"},
+                                 {"kind", "boundary"},
+                                 {"model", "sdp"},
+                                 {"parameters", {{"controller", "pd_delay"}, {"subject", "A"}}},
+                                 {"sweep", {{"tau3", {0.2, 0.3}}}},
+                                 {"boundary",
+                                  {{"x", {{"parameter", "kb1"}, {"range", {0, 30}}}},
+                                   {"y", {{"parameter", "kb2"}, {"range", {0, 10}}}},
+                                   {"coarse_points", 3},
+                                   {"levels", 1}}}});
 }
 
 TEST(BoundaryRows, ABoundaryExperimentIsStoredWithEveryLatticePoint) {
@@ -48,7 +47,8 @@ TEST(BoundaryRows, StoredAnalysesComeBackByPointBitForBit) {
     rows[k].stability.sampled.spectral_radius = 1.0 + 1.0 / 3.0 * k;
     rows[k].stability.sampled.control_interval = 0.01;
     rows[k].stability.sampled.dimension = 8;
-    if (k == 1) rows[k].stability.continuous = core::ContinuousStability{-0.1 / 3.0, 2.5, true, 1e-13};
+    if (k == 1)
+      rows[k].stability.continuous = core::ContinuousStability{-0.1 / 3.0, 2.5, true, 1e-13};
     rows[k].core_version = "0.1.0";
   }
   ASSERT_EQ(store.insert_stability(rows), 2);

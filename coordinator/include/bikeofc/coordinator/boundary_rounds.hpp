@@ -28,7 +28,8 @@ class BoundaryRounds {
   /// ResultStore::stored_analyses gives them) and returns the jobs of each one's current
   /// level's points not in `stored`. For a caller with none of the experiment's jobs queued,
   /// running or waiting to be stored, so that a level is published only once.
-  std::vector<Job> advance(const std::vector<std::pair<std::int64_t, core::PointStability>>& stored);
+  std::vector<Job> advance(
+      const std::vector<std::pair<std::int64_t, core::PointStability>>& stored);
   /// Every boundary traced to its last level.
   bool done() const;
   /// The boundaries as the store keeps them, from the analyses of the last advance.

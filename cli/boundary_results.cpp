@@ -31,6 +31,24 @@ std::size_t vertices(const storage::StoredBoundary& row) {
 
 }  // namespace
 
+ordered_json boundary_row_json(const storage::ExperimentRow& experiment,
+                               const storage::StoredBoundary& row) {
+  const auto& boundary = boundary_of(experiment);
+  ordered_json line;
+  line["grid_point"] = row.grid_point;
+  for (const auto& axis : grid_axes(experiment))
+    line[axis] = row.values.contains(axis) ? row.values[axis] : nlohmann::json();
+  line["x"] = boundary.x;
+  line["y"] = boundary.y;
+  line["status"] = row.status;
+  line["level"] = row.level;
+  line["evaluations"] = row.evaluations;
+  line["lattice_points"] = row.lattice_points;
+  line["stable_fraction"] = json_number(row.stable_fraction);
+  line["polylines"] = row.polylines;
+  return line;
+}
+
 PlaneAxes boundary_plane(const storage::ExperimentRow& experiment) {
   const auto& boundary = boundary_of(experiment);
   return {boundary.x, boundary.y, boundary.x_range, boundary.y_range};
@@ -45,20 +63,7 @@ void print_boundary_results(const storage::ExperimentRow& experiment,
     return row.values.contains(axis) ? row.values[axis] : nlohmann::json();
   };
   if (format == "json") {
-    for (const auto& row : rows) {
-      ordered_json line;
-      line["grid_point"] = row.grid_point;
-      for (const auto& axis : axes) line[axis] = value_of(row, axis);
-      line["x"] = boundary.x;
-      line["y"] = boundary.y;
-      line["status"] = row.status;
-      line["level"] = row.level;
-      line["evaluations"] = row.evaluations;
-      line["lattice_points"] = row.lattice_points;
-      line["stable_fraction"] = json_number(row.stable_fraction);
-      line["polylines"] = row.polylines;
-      out << line.dump() << '\n';
-    }
+    for (const auto& row : rows) out << boundary_row_json(experiment, row).dump() << '\n';
     return;
   }
   std::vector<TableColumn> columns{{"grid_point"}};

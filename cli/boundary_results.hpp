@@ -3,6 +3,7 @@
 // point its status, level, evaluations against the lattice it stands for, the share of the
 // plane it classifies stable, and its polylines (JSON).
 
+#include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>
 #include <utility>
@@ -12,6 +13,10 @@
 #include "boundary_plot.hpp"
 
 namespace bikeofc::cli {
+
+/// One boundary as `results --format json` prints it (the dashboard serves the same rows).
+nlohmann::ordered_json boundary_row_json(const storage::ExperimentRow& experiment,
+                                         const storage::StoredBoundary& row);
 
 void print_boundary_results(const storage::ExperimentRow& experiment,
                             const std::vector<storage::StoredBoundary>& rows,

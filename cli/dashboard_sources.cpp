@@ -8,6 +8,7 @@
 #include "bikeofc/spec/threshold_edges.hpp"
 #include "bikeofc/storage/experiment_progress.hpp"
 #include "bikeofc/storage/result_store.hpp"
+#include "boundary_results.hpp"
 #include "commands.hpp"
 #include "failed_jobs_report.hpp"
 #include "result_rows.hpp"
@@ -115,6 +116,38 @@ std::optional<json> thresholds_in(const std::string& database_path, std::int64_t
               {"curves", std::move(curves)}};
 }
 
+/// The boundaries as `results` prints them and the analysed points as `plot` draws them.
+std::optional<json> boundaries_in(const std::string& database_path, std::int64_t id) {
+  storage::ResultStore store(database_path, storage::OpenMode::read_only);
+  const auto experiment = store.experiment(id);
+  if (!experiment) return std::nullopt;
+  if (!std::holds_alternative<spec::BoundaryComputation>(experiment->computation))
+    throw std::invalid_argument("experiment " + std::to_string(id) + " is a " +
+                                spec::kind_name(experiment->computation) +
+                                " experiment: it has no boundaries");
+  json about = storage::progress_json(*experiment);
+  about["axes"] = experiment->axes;
+  const PlaneAxes plane = boundary_plane(*experiment);
+  about["boundary"] = {{"x", plane.x},
+                       {"y", plane.y},
+                       {"x_range", {plane.x_range.low, plane.x_range.high}},
+                       {"y_range", {plane.y_range.low, plane.y_range.high}}};
+  const std::vector<storage::StoredBoundary> rows = store.boundaries(id);
+  nlohmann::ordered_json boundaries = nlohmann::ordered_json::array();
+  for (const auto& row : rows) boundaries.push_back(boundary_row_json(*experiment, row));
+  json samples = json::array();
+  const auto drawn = plane_boundaries(*experiment, rows, store.stored_analyses(id));
+  for (std::size_t k = 0; k < drawn.size(); ++k)
+    for (const auto& sample : drawn[k].samples)
+      samples.push_back({{"grid_point", rows[k].grid_point},
+                         {"x", sample.x},
+                         {"y", sample.y},
+                         {"stable", sample.stable}});
+  return json{{"experiment", std::move(about)},
+              {"boundaries", json::parse(boundaries.dump())},
+              {"samples", std::move(samples)}};
+}
+
 }  // namespace
 
 DatabaseDashboardSource::DatabaseDashboardSource(std::string database_path)
@@ -176,10 +209,20 @@ std::optional<json> CoordinatorDashboardSource::points(std::int64_t id) {
   return points_in(*database_path_, id);
 }
 
+std::optional<json> DatabaseDashboardSource::boundaries(std::int64_t id) {
+  return boundaries_in(database_path_, id);
+}
+
 std::optional<json> CoordinatorDashboardSource::thresholds(std::int64_t id) {
   if (!database_path_)
     throw std::runtime_error("no database: give the dashboard --db FILE for the thresholds");
   return thresholds_in(*database_path_, id);
+}
+
+std::optional<json> CoordinatorDashboardSource::boundaries(std::int64_t id) {
+  if (!database_path_)
+    throw std::runtime_error("no database: give the dashboard --db FILE for the boundaries");
+  return boundaries_in(*database_path_, id);
 }
 
 std::optional<std::string> CoordinatorDashboardSource::read_only_reason() const {

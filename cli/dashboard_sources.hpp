@@ -23,6 +23,7 @@ class DatabaseDashboardSource : public dashboard::DashboardSource {
   nlohmann::json failures() override;
   std::optional<nlohmann::json> points(std::int64_t experiment_id) override;
   std::optional<nlohmann::json> thresholds(std::int64_t experiment_id) override;
+  std::optional<nlohmann::json> boundaries(std::int64_t experiment_id) override;
   std::optional<std::string> read_only_reason() const override;
   nlohmann::json cancel(std::int64_t experiment_id) override;
 
@@ -43,6 +44,7 @@ class CoordinatorDashboardSource : public dashboard::DashboardSource {
   nlohmann::json failures() override;
   std::optional<nlohmann::json> points(std::int64_t experiment_id) override;
   std::optional<nlohmann::json> thresholds(std::int64_t experiment_id) override;
+  std::optional<nlohmann::json> boundaries(std::int64_t experiment_id) override;
   std::optional<std::string> read_only_reason() const override;
   nlohmann::json cancel(std::int64_t experiment_id) override;
 

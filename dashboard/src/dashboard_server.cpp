@@ -85,6 +85,8 @@ struct DashboardServer::Impl {
                     [](DashboardSource& s, std::int64_t id) { return s.points(id); });
     experiment_view(R"(/api/experiments/(\d+)/thresholds)",
                     [](DashboardSource& s, std::int64_t id) { return s.thresholds(id); });
+    experiment_view(R"(/api/experiments/(\d+)/boundaries)",
+                    [](DashboardSource& s, std::int64_t id) { return s.boundaries(id); });
     server.Post(R"(/api/experiments/(\d+)/cancel)",
                 [this](const httplib::Request& request, httplib::Response& response) {
                   respond(response, [&] {

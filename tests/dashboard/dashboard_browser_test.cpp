@@ -18,7 +18,9 @@
 #include <sstream>
 #include <thread>
 
+#include "bikeofc/core/stability_rate.hpp"
 #include "bikeofc/dashboard/dashboard_server.hpp"
+#include "bikeofc/storage/result_store.hpp"
 #include "dashboard_process.hpp"
 #include "runner_harness.hpp"
 #include "stored_experiment.hpp"
@@ -295,17 +297,74 @@ TEST(DashboardBrowser, AThresholdRunsFigureMatchesResultsAndItsTrials) {
   }
 }
 
+// [W]'s rider A on the SDP in the (kb1, kb2) plane: one boundary, a 9-point coarse grid refined
+// twice (a 33 x 33 lattice), a run of a few seconds on one worker.
+constexpr const char* kBoundarySpec = R"({"name": "dashboard-boundary-e2e", "kind": "boundary",
+  "model": "sdp", "dt": 0.005,
+  "parameters": {"controller": "pd_delay", "subject": "A", "speed": 2.0},
+  "boundary": {"x": {"parameter": "kb1", "range": [0, 30]},
+               "y": {"parameter": "kb2", "range": [0, 10]}, "coarse_points": 9, "levels": 2}})";
+
+TEST(DashboardBrowser, ABoundarysPolylinesAndAnalysedPointsAreTheStoredOnes) {
+  if (!have_chromium()) GTEST_SKIP() << kNoChromium;
+  RunnerHarness harness;
+  const std::string database = harness.file("run.db").string();
+  const auto run =
+      harness.run_cli({"run", harness.write_file("spec.json", kBoundarySpec), "--db", database,
+                       "--domain", std::to_string(harness.domain()), "--workers", "1", "--quiet"});
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  DashboardProcess dashboard({"--db", database}, harness.file("dashboard.log").string());
+  const std::string dom = dump_dom(harness, dashboard.url + "#experiment=1", "dom.html");
+  const std::vector<json> rows =
+      json_lines(harness, {"results", "1", "--db", database, "--format", "json"});
+  ASSERT_EQ(rows.size(), 1u);
+  const json& row = rows.front();
+  ASSERT_EQ(row["status"], "done");
+  // Every stored polyline, with its vertices, and no other.
+  std::vector<std::size_t> drawn;
+  const std::regex polyline(
+      R"re(<polyline class="boundary"[^>]*data-grid-point="0" data-line="(\d+)" data-vertices="(\d+)")re");
+  for (auto it = std::sregex_iterator(dom.begin(), dom.end(), polyline);
+       it != std::sregex_iterator(); ++it) {
+    EXPECT_EQ(std::stoul((*it)[1]), drawn.size());
+    drawn.push_back(std::stoul((*it)[2]));
+  }
+  std::vector<std::size_t> stored;
+  for (const json& line : row["polylines"]) stored.push_back(line.size());
+  ASSERT_FALSE(stored.empty()) << "rider A's SDP map has a stable band";
+  EXPECT_EQ(drawn, stored) << dom;
+  // One marker per analysed point, stable as its stored rate says.
+  std::int64_t stable = 0;
+  {
+    bikeofc::storage::ResultStore store(database, bikeofc::storage::OpenMode::read_only);
+    for (const auto& [point, analysis] : store.stored_analyses(1))
+      stable += bikeofc::core::stability_rate(analysis) < 0.0 ? 1 : 0;
+  }
+  const std::regex sample(R"re(<circle class="sample"[^>]*data-stable="(true|false)")re");
+  std::int64_t samples = 0, stable_samples = 0;
+  for (auto it = std::sregex_iterator(dom.begin(), dom.end(), sample); it != std::sregex_iterator();
+       ++it) {
+    ++samples;
+    stable_samples += (*it)[1] == "true" ? 1 : 0;
+  }
+  EXPECT_EQ(samples, row["evaluations"].get<std::int64_t>());
+  EXPECT_EQ(stable_samples, stable);
+  EXPECT_GT(stable, 0);
+  EXPECT_NE(dom.find("<td>33 x 33</td>"), std::string::npos) << dom;
+}
+
 // Experiment 1 a threshold experiment whose lower edge is pinned below its range and whose
 // upper edge has no "range" (as the store writes rows today); experiment 2 of a kind the
 // page does not know.
 class ScriptedThresholdSource : public bikeofc::dashboard::DashboardSource {
  public:
   json experiments() override {
-    return json::array({experiment(1, "threshold"), experiment(2, "boundary")});
+    return json::array({experiment(1, "threshold"), experiment(2, "oracle")});
   }
   json workers() override { return nullptr; }
   json failures() override { return {{"failed_jobs", json::array()}, {"stuck_jobs", nullptr}}; }
   std::optional<json> points(std::int64_t) override { return std::nullopt; }
+  std::optional<json> boundaries(std::int64_t) override { return std::nullopt; }
   std::optional<json> thresholds(std::int64_t id) override {
     if (id != 1) return std::nullopt;
     json about = experiment(1, "threshold");
@@ -357,15 +416,15 @@ TEST(DashboardBrowser, APinnedThresholdReadsBelowItsRangeAndAnUnknownKindSaysSo)
   server.stop();
   serving.join();
   // The table and the panel say where the estimate lies, not its number; its marker is open.
-  EXPECT_NE(pinned.find("<td>below 0.9</td>"), std::string::npos) << pinned;
-  EXPECT_NE(pinned.find("lower edge: below 0.9 [0.9, 0.90047]"), std::string::npos) << pinned;
+  EXPECT_NE(pinned.find("<td>below 0.90047</td>"), std::string::npos) << pinned;
+  EXPECT_NE(pinned.find("lower edge: below 0.90047 [0.9, 0.90047]"), std::string::npos) << pinned;
   EXPECT_EQ(pinned.find("0.90021</td>"), std::string::npos);
   EXPECT_NE(pinned.find(R"(fill="#fff" stroke="#000" stroke-width="1.5" data-grid-point="0" )"
                         R"(data-edge="lower")"),
             std::string::npos);
   // A row without "range" shows its estimate.
   EXPECT_NE(pinned.find("<td>1.0375</td>"), std::string::npos);
-  EXPECT_NE(unknown.find("this page has no view of \"boundary\" experiments"), std::string::npos)
+  EXPECT_NE(unknown.find("this page has no view of \"oracle\" experiments"), std::string::npos)
       << unknown;
 }
 

@@ -12,8 +12,10 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "bikeofc/core/stability_rate.hpp"
 #include "cli_process.hpp"
 #include "dashboard_process.hpp"
+#include "runner_harness.hpp"
 #include "stored_experiment.hpp"
 #include "stored_thresholds.hpp"
 
@@ -214,6 +216,62 @@ TEST_F(DashboardThresholds, CurvesAreTheFittedModelOverEachEdgesRange) {
       EXPECT_NEAR(sample[1].get<double>(), expected, 1e-12) << curve["edge"] << " u = " << u;
     }
   }
+}
+
+// A boundary experiment run by `bikeofc run` (the SDP's rider A, two steering delays, a
+// 17 x 17 lattice each): its endpoint gives the rows of `results --format json` and the
+// analysed points as `plot` draws them; other kinds' experiments are refused.
+TEST(DashboardBoundaries, BoundariesAreWhatResultsPrintsWithEveryAnalysedPoint) {
+  bikeofc::testing::RunnerHarness harness;
+  const std::string database = harness.file("boundary.db").string();
+  const std::string spec = harness.write_file("spec.json", R"({"name": "plane", "kind": "boundary",
+      "model": "sdp", "dt": 0.005,
+      "parameters": {"controller": "pd_delay", "subject": "A", "speed": 2.0},
+      "sweep": {"tau3": [0.2, 0.3]},
+      "boundary": {"x": {"parameter": "kb1", "range": [0, 30]},
+                   "y": {"parameter": "kb2", "range": [0, 10]}, "coarse_points": 9,
+                   "levels": 1}})");
+  const auto run = harness.run_cli({"run", spec, "--db", database, "--domain",
+                                    std::to_string(harness.domain()), "--workers", "1", "--quiet"});
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  DashboardProcess dashboard({"--db", database}, harness.file("dashboard.log").string());
+  httplib::Client client("127.0.0.1", dashboard.port);
+  const auto response = client.Get("/api/experiments/1/boundaries");
+  ASSERT_TRUE(response);
+  ASSERT_EQ(response->status, 200) << response->body;
+  const json answer = json::parse(response->body);
+  const auto results = harness.run_cli({"results", "1", "--db", database, "--format", "json"});
+  json rows = json::array();
+  std::istringstream in(results.output);
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty()) rows.push_back(json::parse(line));
+  EXPECT_EQ(answer["boundaries"], rows);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(answer["experiment"]["kind"], "boundary");
+  EXPECT_EQ(answer["experiment"]["boundary"],
+            json::parse(R"({"x": "kb1", "y": "kb2", "x_range": [0, 30], "y_range": [0, 10]})"));
+  // Every analysed point once, at its sweep point's coordinates, per grid point.
+  bikeofc::storage::ResultStore store(database, bikeofc::storage::OpenMode::read_only);
+  const auto analyses = store.stored_analyses(1);
+  const auto points = store.point_stabilities(1);
+  ASSERT_EQ(answer["samples"].size(), analyses.size());
+  std::size_t k = 0;
+  for (const auto& [point, analysis] : analyses) {
+    const json& sample = answer["samples"][k++];
+    EXPECT_EQ(sample["grid_point"], point / (17 * 17));
+    EXPECT_EQ(sample["x"], points[static_cast<std::size_t>(point)].values["kb1"]);
+    EXPECT_EQ(sample["y"], points[static_cast<std::size_t>(point)].values["kb2"]);
+    EXPECT_EQ(sample["stable"], bikeofc::core::stability_rate(analysis) < 0.0);
+  }
+  const auto other = client.Get("/api/experiments/99/boundaries");
+  ASSERT_TRUE(other);
+  EXPECT_EQ(other->status, 404);
+}
+
+TEST_F(DashboardEndpoints, BoundariesOfAnotherKindAreRefused) {
+  EXPECT_EQ(get("/api/experiments/" + std::to_string(stored_.id()) + "/boundaries", 400)["error"],
+            "experiment " + std::to_string(stored_.id()) +
+                " is a trials experiment: it has no boundaries");
 }
 
 TEST(DashboardCommand, AMissingDatabaseIsNamed) {

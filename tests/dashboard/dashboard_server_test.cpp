@@ -25,6 +25,7 @@ class ScriptedSource : public bikeofc::dashboard::DashboardSource {
     if (id != 1) return std::nullopt;
     return json{{"experiment", {{"id", 1}}}, {"points", json::array()}};
   }
+  std::optional<json> boundaries(std::int64_t) override { return std::nullopt; }
   // Experiment 1 is a trials experiment, 2 a threshold experiment.
   std::optional<json> thresholds(std::int64_t id) override {
     if (id == 1) throw std::invalid_argument("experiment 1 is a trials experiment");

@@ -6,6 +6,7 @@
 //   GET  /api/failures                    {"failed_jobs": [...], "stuck_jobs": [...] or null}
 //   GET  /api/experiments/ID/points       {"experiment": {...}, "points": [...]}
 //   GET  /api/experiments/ID/thresholds   {"experiment": {...}, "thresholds": [...], ...}
+//   GET  /api/experiments/ID/boundaries   {"experiment": {...}, "boundaries": [...], ...}
 //   POST /api/experiments/ID/cancel       the coordinator's reply; 403 when read-only
 // Errors are {"error": "..."}: 404 unknown experiment, 400 refused request (cancel of an
 // experiment that is not running, thresholds of one that has none), 503 the source

@@ -32,6 +32,12 @@ class DashboardSource {
   /// fitted curves as `bikeofc plot` draws them; nullopt for an unknown experiment.
   /// @throws std::invalid_argument for an experiment of another kind.
   virtual std::optional<nlohmann::json> thresholds(std::int64_t experiment_id) = 0;
+  /// {"experiment": {..., "boundary": its plane (x, y and their ranges)}, "boundaries": [...],
+  /// "samples": [...]} of a boundary experiment: the boundaries as `bikeofc results ID
+  /// --format json` prints them and the analysed points as `bikeofc plot` draws them
+  /// (grid_point, x, y, stable); nullopt for an unknown experiment.
+  /// @throws std::invalid_argument for an experiment of another kind.
+  virtual std::optional<nlohmann::json> boundaries(std::int64_t experiment_id) = 0;
   /// Why cancel is refused (a database alone is read-only); nullopt when it is allowed.
   virtual std::optional<std::string> read_only_reason() const = 0;
   /// Cancels a running experiment: the coordinator's reply.

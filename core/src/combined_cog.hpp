@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "lane_math.hpp"
+
 namespace bikeofc::core {
 
 struct CombinedCog {
@@ -15,7 +17,9 @@ struct CombinedCog {
 
   /// theta_c = atan2(m1 l1 sin phi1 + m2 (L1 sin phi1 + l2 sin phi2), same with cos).
   double lean(double phi1, double phi2) const {
-    return lean(std::sin(phi1), std::cos(phi1), std::sin(phi2), std::cos(phi2));
+    const LaneSinCos<double> lower = lane_sincos(phi1);
+    const LaneSinCos<double> upper = lane_sincos(phi2);
+    return lean(lower.sin, lower.cos, upper.sin, upper.cos);
   }
   /// The same from the sines and cosines of phi1 and phi2.
   double lean(double sin1, double cos1, double sin2, double cos2) const {

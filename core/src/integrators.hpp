@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "lane_math.hpp"
+
 namespace bikeofc::core {
 
 using State = Eigen::Matrix<double, 6, 1>;
@@ -81,8 +83,11 @@ class DormandPrinceStepControl {
   /// (not finite, or the step size collapsed).
   Verdict judge(double norm, double interval) {
     if (!std::isfinite(norm)) return Verdict::failed;
-    // Step-size factor, with the safety factor and bounds of Hairer et al.
-    const double factor = norm == 0.0 ? 5.0 : std::clamp(0.9 * std::pow(norm, -0.2), 0.2, 5.0);
+    // Step-size factor 0.9 norm^(-1/5), with the safety factor and bounds of Hairer et al.;
+    // the power by the product's own exp and log (lane_math.hpp), not the C library's pow.
+    // Beyond |log norm| = 50 the factor is clamped anyway.
+    const double exponent = std::clamp(-0.2 * lane_log(norm), -10.0, 10.0);
+    const double factor = norm == 0.0 ? 5.0 : std::clamp(0.9 * lane_exp(exponent), 0.2, 5.0);
     if (norm <= 1.0) {
       t_ += h_;
       // A step cut short to land on the interval end says nothing about the next step.

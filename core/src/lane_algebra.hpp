@@ -68,23 +68,6 @@ V lane_squared_norm(const LaneState<V>& v) {
   return (sq(0) + (sq(2) + sq(4))) + (sq(1) + (sq(3) + sq(5)));
 }
 
-inline double lane_abs(double v) { return std::abs(v); }
-inline double lane_max(double a, double b) { return std::max(a, b); }
-inline double lane_sqrt(double v) { return std::sqrt(v); }
-template <typename A>
-xsimd::batch<double, A> lane_abs(const xsimd::batch<double, A>& v) {
-  return xsimd::abs(v);
-}
-template <typename A>
-xsimd::batch<double, A> lane_max(const xsimd::batch<double, A>& a,
-                                 const xsimd::batch<double, A>& b) {
-  return xsimd::max(a, b);
-}
-template <typename A>
-xsimd::batch<double, A> lane_sqrt(const xsimd::batch<double, A>& v) {
-  return xsimd::sqrt(v);
-}
-
 /// The vectors of each lane.
 template <typename V, std::size_t N>
 std::array<Eigen::Matrix<double, static_cast<int>(N), 1>, lane_width<V>> split_lanes(

@@ -1,7 +1,8 @@
 #pragma once
 // The plants of plant.hpp on a batch of trials, one per SIMD lane: x' = f(x, z) in lanes
-// (the trigonometric calls per lane, by the scalar functions), and each lane's state handed to
-// the scalar plant for its curvature and lean angle.
+// (the trigonometric values by the product's own functions, lane_math.hpp, which the scalar
+// plant calls too), and each lane's state handed to the scalar plant for its curvature and
+// lean angle.
 
 #include "lane_algebra.hpp"
 #include "plant.hpp"
@@ -18,20 +19,12 @@ class SdpLanes {
 
   const SdpPlant& scalar() const { return plant_; }
 
-  /// The trigonometric values of the wanted lanes (the others' are those of the zero state).
+  /// The trigonometric values of the wanted lanes (the others' are those of the zero state,
+  /// so that an idle lane's leftovers never reach the library fallback of lane_math.hpp).
   Cache cache(const LaneState<V>& x, const ActiveLanes<V>& wanted) const {
-    const auto states = split_lanes(x);
-    std::array<SdpTrig<double>, lane_width<V>> trig;
-    for (std::size_t i = 0; i < trig.size(); ++i)
-      trig[i] = plant_.cache(wanted[i] ? states[i] : State::Zero());
-    Cache c;
-    c.sin1 = gather(trig, &SdpTrig<double>::sin1);
-    c.cos1 = gather(trig, &SdpTrig<double>::cos1);
-    c.sin2 = gather(trig, &SdpTrig<double>::sin2);
-    c.cos2 = gather(trig, &SdpTrig<double>::cos2);
-    c.cos_slip = gather(trig, &SdpTrig<double>::cos_slip);
-    c.tan_delta = gather(trig, &SdpTrig<double>::tan_delta);
-    return c;
+    const auto take = Lanes<V>::mask(wanted);
+    const auto angle = [&](int i) { return lane_select(take, x[i], V(0.0)); };
+    return sdp_trig_of_angles<V>(plant_.constants(), angle(0), angle(1), angle(2));
   }
   LaneState<V> derivative(const LaneState<V>& x, const LaneInput<V>& z, const Cache& c) const {
     LaneState<V> rate;
@@ -61,13 +54,6 @@ class SdpLanes {
   }
 
  private:
-  static V gather(const std::array<SdpTrig<double>, lane_width<V>>& trig,
-                  double SdpTrig<double>::*member) {
-    typename Lanes<V>::Array values;
-    for (std::size_t i = 0; i < values.size(); ++i) values[i] = trig[i].*member;
-    return Lanes<V>::from_array(values);
-  }
-
   const SdpPlant& plant_;
 };
 

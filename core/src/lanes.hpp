@@ -3,10 +3,13 @@
 // batch of doubles (the width of the build's instruction set). Per lane, +, -, *, / and sqrt
 // of a batch are the IEEE operations on a double, so a lane computes what the scalar code
 // computes as long as the order of the operations is the same and no multiply-add is
-// contracted (-ffp-contract=off, cmake/CompilerFlags.cmake). Everything else (sin, cos, pow,
-// the noise, the step-size control) is done per lane by the scalar code itself.
+// contracted (-ffp-contract=off, cmake/CompilerFlags.cmake). sin, cos and tan are the
+// product's own on both lane types (lane_math.hpp); the noise and the step-size control are
+// done per lane by the scalar code itself.
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <xsimd/xsimd.hpp>
 
@@ -19,7 +22,9 @@ template <>
 struct Lanes<double> {
   static constexpr int width = 1;
   using Array = std::array<double, 1>;
+  using Mask = bool;
   static Array to_array(double v) { return {v}; }
+  static Mask mask(const std::array<bool, 1>& take) { return take[0]; }
   static double from_array(const Array& a) { return a[0]; }
 };
 
@@ -28,6 +33,10 @@ struct Lanes<xsimd::batch<double, Arch>> {
   using V = xsimd::batch<double, Arch>;
   static constexpr int width = static_cast<int>(V::size);
   using Array = std::array<double, V::size>;
+  using Mask = xsimd::batch_bool<double, Arch>;
+  static Mask mask(const std::array<bool, V::size>& take) {
+    return Mask::load_unaligned(take.data());
+  }
   static Array to_array(const V& v) {
     Array a;
     v.store_unaligned(a.data());
@@ -42,14 +51,53 @@ inline constexpr int lane_width = Lanes<V>::width;
 /// The batch of doubles of this build's instruction set (2 lanes with SSE2).
 using NativeBatch = xsimd::batch<double>;
 
+// Elementwise operations that read the same on both lane types. Each is the IEEE operation
+// per lane (abs, max, sqrt are exact or correctly rounded), so lanes agree with doubles.
+inline double lane_abs(double v) { return std::abs(v); }
+inline double lane_max(double a, double b) { return std::max(a, b); }
+inline double lane_sqrt(double v) { return std::sqrt(v); }
+template <typename A>
+xsimd::batch<double, A> lane_abs(const xsimd::batch<double, A>& v) {
+  return xsimd::abs(v);
+}
+template <typename A>
+xsimd::batch<double, A> lane_max(const xsimd::batch<double, A>& a,
+                                 const xsimd::batch<double, A>& b) {
+  return xsimd::max(a, b);
+}
+template <typename A>
+xsimd::batch<double, A> lane_sqrt(const xsimd::batch<double, A>& v) {
+  return xsimd::sqrt(v);
+}
+
+/// a where `take`, else b (take: a bool, or a batch of them from a comparison of batches).
+inline double lane_select(bool take, double a, double b) { return take ? a : b; }
+template <typename A>
+xsimd::batch<double, A> lane_select(const xsimd::batch_bool<double, A>& take,
+                                    const xsimd::batch<double, A>& a,
+                                    const xsimd::batch<double, A>& b) {
+  return xsimd::select(take, a, b);
+}
+/// Whether any lane of a comparison is true.
+inline bool lane_any(bool v) { return v; }
+template <typename A>
+bool lane_any(const xsimd::batch_bool<double, A>& v) {
+  return xsimd::any(v);
+}
+
+/// Whether T is a lane type (double or a batch of doubles), as opposed to, say, Eigen's
+/// AutoDiffScalar, which the model's templates also take.
+template <typename T>
+inline constexpr bool is_lane_type = false;
+template <>
+inline constexpr bool is_lane_type<double> = true;
+template <typename A>
+inline constexpr bool is_lane_type<xsimd::batch<double, A>> = true;
+
 /// a in the lanes where `take` is true, b in the others.
 template <typename V>
 V select_lanes(const std::array<bool, Lanes<V>::width>& take, const V& a, const V& b) {
-  auto out = Lanes<V>::to_array(b);
-  const auto from = Lanes<V>::to_array(a);
-  for (std::size_t i = 0; i < out.size(); ++i)
-    if (take[i]) out[i] = from[i];
-  return Lanes<V>::from_array(out);
+  return lane_select(Lanes<V>::mask(take), a, b);
 }
 
 }  // namespace bikeofc::core

@@ -40,8 +40,8 @@ class SdpPlant {
   /// The cache of the same state with its steering angle set to `delta`: only the steering's
   /// two values change (the same calls as sdp_trig, so the same bits).
   void set_steering(Cache& c, double delta) const {
-    c.cos_slip = std::cos(sdp_slip_angle(constants_, delta));
-    c.tan_delta = std::tan(delta);
+    c.tan_delta = lane_tan(delta);
+    c.cos_slip = lane_cos(sdp_slip_angle(constants_, delta, c.tan_delta));
   }
   const SdpConstants& constants() const { return constants_; }
 

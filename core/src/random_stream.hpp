@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include "bikeofc/core/trial_result.hpp"
+#include "lane_math.hpp"
 
 namespace bikeofc::core {
 
@@ -21,7 +22,8 @@ constexpr std::uint64_t splitmix64(std::uint64_t& state) {
 }
 
 /// xoshiro256++ (Blackman and Vigna 2019) seeded from the trial key, with standard normal
-/// variates by Marsaglia's polar method (uses only +, *, /, log and sqrt).
+/// variates by Marsaglia's polar method (uses only +, *, /, sqrt and the product's own log,
+/// lane_math.hpp, so that no run-time choice of the C library's changes a variate).
 class NormalStream {
  public:
   explicit NormalStream(const TrialKey& key) {
@@ -64,7 +66,7 @@ class NormalStream {
       v = next_symmetric_uniform();
       s = u * u + v * v;
     } while (s >= 1.0 || s == 0.0);
-    const double factor = std::sqrt(-2.0 * std::log(s) / s);
+    const double factor = std::sqrt(-2.0 * lane_log(s) / s);
     spare_ = v * factor;
     has_spare_ = true;
     return u * factor;

@@ -7,6 +7,7 @@
 
 #include "bikeofc/core/model_spec.hpp"
 #include "combined_cog.hpp"
+#include "lane_math.hpp"
 
 namespace bikeofc::core {
 
@@ -31,22 +32,48 @@ SdpConstants sdp_constants(const ModelSpec& model, double speed);
 /// Joint damping coefficient by MODEL.md section 6 item 1.
 double joint_damping(const JointSettings& joints, double inertia);
 
-/// beta(delta): the slip angle at the combined CoG ([M]'s linear form, or the exact one).
+/// tan x: the product's own (lane_math.hpp) on lane types, std::tan (by ADL) on others such
+/// as the AutoDiffScalar of the linearisation.
 template <typename Scalar>
-Scalar sdp_slip_angle(const SdpConstants& c, const Scalar& delta) {
-  using std::atan2;
-  using std::tan;
-  // Expressions are materialised as Scalar for automatic differentiation; atan2 with W > 0
-  // is atan(w_r tan(delta) / W), and unlike atan it exists for Eigen's AutoDiffScalar.
+Scalar sdp_tan(const Scalar& x) {
+  if constexpr (is_lane_type<Scalar>) {
+    return lane_tan(x);
+  } else {
+    using std::tan;
+    return tan(x);
+  }
+}
+
+/// beta(delta) from delta and tan(delta) ([M]'s linear form, or the exact one).
+template <typename Scalar>
+Scalar sdp_slip_angle(const SdpConstants& c, const Scalar& delta, const Scalar& tan_delta) {
   if (c.slip_angle == SlipAngleForm::linear)
     return Scalar(c.rear_contact_to_cog * delta / c.wheelbase);
-  const Scalar lateral = c.rear_contact_to_cog * tan(delta);
-  return atan2(lateral, Scalar(c.wheelbase));
+  const Scalar lateral = c.rear_contact_to_cog * tan_delta;
+  if constexpr (is_lane_type<Scalar>) {
+    // atan(w_r tan(delta) / W) per lane by the C library: the exact form is no shipped
+    // spec's default, and atan2 is not yet the product's own.
+    auto values = Lanes<Scalar>::to_array(lateral);
+    for (double& v : values) v = std::atan2(v, c.wheelbase);
+    return Lanes<Scalar>::from_array(values);
+  } else {
+    using std::atan2;
+    // Expressions are materialised as Scalar for automatic differentiation; atan2 with W > 0
+    // is atan(w_r tan(delta) / W), and unlike atan it exists for Eigen's AutoDiffScalar.
+    return atan2(lateral, Scalar(c.wheelbase));
+  }
+}
+
+/// beta(delta): the slip angle at the combined CoG.
+template <typename Scalar>
+Scalar sdp_slip_angle(const SdpConstants& c, const Scalar& delta) {
+  return sdp_slip_angle(c, delta, sdp_tan(delta));
 }
 
 /// kappa(delta) = tan(delta) cos(beta(delta)) / W: path curvature [1/m].
 inline double sdp_curvature(const SdpConstants& c, double delta) {
-  return std::tan(delta) * std::cos(sdp_slip_angle(c, delta)) / c.wheelbase;
+  const double tan_delta = lane_tan(delta);
+  return tan_delta * lane_cos(sdp_slip_angle(c, delta, tan_delta)) / c.wheelbase;
 }
 
 /// The trigonometric values of one state that the equations of motion, the curvature and the
@@ -60,12 +87,28 @@ struct SdpTrig {
   Scalar tan_delta;
 };
 
+/// The trigonometric values of the angles delta, phi1, phi2: the product's own functions on
+/// lane types (double and batches of doubles, lane_math.hpp, so that the scalar and the
+/// batched trial get the same bits), std's (by ADL) on others.
+template <typename Scalar>
+SdpTrig<Scalar> sdp_trig_of_angles(const SdpConstants& c, const Scalar& delta, const Scalar& phi1,
+                                   const Scalar& phi2) {
+  const Scalar tan_delta = sdp_tan(delta);
+  const Scalar slip = sdp_slip_angle(c, delta, tan_delta);
+  if constexpr (is_lane_type<Scalar>) {
+    const LaneSinCos<Scalar> lower = lane_sincos(phi1);
+    const LaneSinCos<Scalar> upper = lane_sincos(phi2);
+    return {lower.sin, lower.cos, upper.sin, upper.cos, lane_cos(slip), tan_delta};
+  } else {
+    using std::cos;
+    using std::sin;
+    return {sin(phi1), cos(phi1), sin(phi2), cos(phi2), cos(slip), tan_delta};
+  }
+}
+
 template <typename Scalar>
 SdpTrig<Scalar> sdp_trig(const SdpConstants& c, const Eigen::Matrix<Scalar, 6, 1>& x) {
-  using std::cos;
-  using std::sin;
-  using std::tan;
-  return {sin(x(1)), cos(x(1)), sin(x(2)), cos(x(2)), cos(sdp_slip_angle(c, x(0))), tan(x(0))};
+  return sdp_trig_of_angles<Scalar>(c, x(0), x(1), x(2));
 }
 
 /// kappa from the state's trigonometric values (the same as sdp_curvature(c, delta)).

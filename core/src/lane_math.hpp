@@ -1,0 +1,296 @@
+#pragma once
+// The product's own sin, cos, tan (on both lane types of lanes.hpp) and log, exp (on doubles),
+// so that a trial's bits depend on this code alone and not on which variant the C library
+// picks at run time (glibc has FMA and non-FMA versions of each, chosen by the CPU, that
+// may differ in the last bit), nor on the lane width: written once over the lane type V,
+// with only +, -, *, /, comparisons and selects, no fused multiply-add (-ffp-contract=off),
+// in the same order at every width, so lane i of a batch is the double's result bit for bit.
+//
+// The algorithms and coefficients are those of FreeBSD's msun (Sun's fdlibm): Cody-Waite
+// argument reduction by pi/2 in three parts and a tail, the minimax kernels __kernel_sin and __kernel_cos
+// on [-pi/4, pi/4], __kernel_tan's polynomial on [-0.67, 0.67] (beyond, tan as sin / cos),
+// and e_log.c, e_exp.c. Largest errors measured
+// on 1.2 million arguments with |x| <= 1e5 (tests/core/lane_math_test.cpp): 0.77 ulp for sin
+// and cos, 2.05 ulp for tan; log and exp below 0.9 ulp.
+//
+// Range: the reduction is exact enough for |x| <= lane_trig_reduction_limit; beyond it (and
+// for infinities) a lane falls back to the C library's function. A trial's angles are far
+// smaller (a bicycle that leans by pi/2 has fallen).
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+
+#include "lanes.hpp"
+
+namespace bikeofc::core {
+
+/// |x| up to which lane_sin, lane_cos and lane_tan reduce the argument themselves.
+inline constexpr double lane_trig_reduction_limit = 1e5;
+
+template <typename V>
+struct LaneSinCos {
+  V sin, cos;
+};
+
+namespace lane_math_detail {
+
+// pi/2 in parts (msun's e_rem_pio2.c): pio2_1, pio2_2, pio2_3 with 33 significant bits, so
+// that k * pio2_i is exact for |k| < 2^20 (|x| < 1.6e6), and pio2_3t = pi/2 - pio2_1 -
+// pio2_2 - pio2_3 to double precision.
+inline constexpr double two_over_pi = 0x1.45f306dc9c883p-1;
+inline constexpr double pio2_1 = 0x1.921fb544p+0;
+inline constexpr double pio2_2 = 0x1.0b4611a6p-34;
+inline constexpr double pio2_3 = 0x1.3198a2ep-69;
+inline constexpr double pio2_3t = 0x1.b839a252049c1p-104;
+// Adding and subtracting 1.5 * 2^52 rounds a double of magnitude below 2^51 to the nearest
+// integer (ties to even), with two IEEE additions.
+inline constexpr double round_to_integer = 0x1.8p52;
+// Below this |x|, x * 2/pi rounds to k = 0: the reduction would leave x as it is (r = x,
+// tail = +0, quadrant 0), so lanes that all lie here skip it, with the same bits.
+inline constexpr double no_reduction_needed = 0.78;
+// Below this |r|, sin r = r and cos r = 1 to the last bit (and sin keeps the sign of zero).
+inline constexpr double tiny = 0x1p-27;
+
+// sin(r + tail) on [-pi/4, pi/4], |tail| < ulp(r): msun's __kernel_sin (error below 1 ulp).
+template <typename V>
+V kernel_sin(const V& r, const V& tail) {
+  constexpr double S1 = -1.66666666666666324348e-01, S2 = 8.33333333332248946124e-03,
+                   S3 = -1.98412698298579493134e-04, S4 = 2.75573137070700676789e-06,
+                   S5 = -2.50507602534068634195e-08, S6 = 1.58969099521155010221e-10;
+  const V z = r * r;
+  const V w = z * z;
+  const V poly = (S2 + z * (S3 + z * S4)) + z * w * (S5 + z * S6);
+  const V v = z * r;
+  return lane_select(lane_abs(r) < tiny, r, r - ((z * (0.5 * tail - v * poly) - tail) - v * S1));
+}
+
+// cos(r + tail) on [-pi/4, pi/4]: msun's __kernel_cos (error below 1 ulp), 1 - r^2/2 split
+// so that its rounding error is added back.
+template <typename V>
+V kernel_cos(const V& r, const V& tail) {
+  constexpr double C1 = 4.16666666666666019037e-02, C2 = -1.38888888888741095749e-03,
+                   C3 = 2.48015872894767294178e-05, C4 = -2.75573143513906633035e-07,
+                   C5 = 2.08757232129817482790e-09, C6 = -1.13596475577881948265e-11;
+  const V z = r * r;
+  const V w = z * z;
+  const V poly = z * (C1 + z * (C2 + z * C3)) + w * w * (C4 + z * (C5 + z * C6));
+  const V half_z = 0.5 * z;
+  const V one_minus = 1.0 - half_z;
+  return one_minus + (((1.0 - one_minus) - half_z) + (z * poly - r * tail));
+}
+
+// Below this |x|, tan x by its own polynomial: msun's __kernel_tan for |x| < 0.6744 (error
+// below 1 ulp), without a division.
+inline constexpr double tan_polynomial_limit = 0.67;
+
+template <typename V>
+V kernel_tan(const V& x) {
+  constexpr double T0 = 3.33333333333334091986e-01, T1 = 1.33333333333201242699e-01,
+                   T2 = 5.39682539762260521377e-02, T3 = 2.18694882948595424599e-02,
+                   T4 = 8.86323982359930005737e-03, T5 = 3.59207910759131235356e-03,
+                   T6 = 1.45620945432529025516e-03, T7 = 5.88041240820264096874e-04,
+                   T8 = 2.46463134818469906812e-04, T9 = 7.81794442939557092300e-05,
+                   T10 = 7.14072491382608190305e-05, T11 = -1.85586374855275456654e-05,
+                   T12 = 2.59073051863633712884e-05;
+  const V z = x * x;
+  const V w = z * z;
+  // The odd and even terms as two polynomials in x^4, to shorten the chain of operations.
+  const V odd = T1 + w * (T3 + w * (T5 + w * (T7 + w * (T9 + w * T11))));
+  const V even = z * (T2 + w * (T4 + w * (T6 + w * (T8 + w * (T10 + w * T12)))));
+  const V s = z * x;
+  const V r = z * (s * (odd + even)) + T0 * s;
+  return lane_select(lane_abs(x) < tiny, x, x + r);
+}
+
+// x = k pi/2 + r + tail, |r| <= pi/4 (about), tail below an ulp of r: k mod 4 as a double.
+template <typename V>
+struct Reduced {
+  V r, tail;
+  V quadrant;
+};
+
+// head - k part, rounded, with its rounding error added to `error` (Fast2Sum: exact when
+// |head| >= |k part|, and where it is not, head and k part nearly cancel and the difference
+// is exact).
+template <typename V>
+V subtract_part(const V& head, const V& k, double part, V& error) {
+  const V w = k * part;
+  const V difference = head - w;
+  error = error + ((head - difference) - w);
+  return difference;
+}
+
+template <typename V>
+Reduced<V> reduce(const V& x) {
+  const V k = (x * two_over_pi + round_to_integer) - round_to_integer;
+  // x - k pi/2 = head + error - k pio2_3t after the three exact products; all steps in every
+  // lane (the later ones keep the bits that cancellation near a multiple of pi/2 would lose).
+  V error(0.0);
+  V head = x - k * pio2_1;  // exact
+  head = subtract_part(head, k, pio2_2, error);
+  head = subtract_part(head, k, pio2_3, error);
+  const V tail = k * pio2_3t - error;
+  const V r = head - tail;
+  // k mod 4 = k - 4 floor(k / 4), floor(k / 4) being k / 4 - 0.375 rounded to the nearest
+  // integer (k / 4 is a whole number plus 0, 0.25, 0.5 or 0.75): all exact, and without a
+  // floor, which SSE2 lacks.
+  const V quarters = ((k * 0.25 - 0.375) + round_to_integer) - round_to_integer;
+  const V quadrant = k - 4.0 * quarters;
+  return {r, (head - r) - tail, quadrant};
+}
+
+// The lanes beyond the reduction's range (or infinite) computed by `fallback` one by one.
+template <typename V, typename Fallback>
+V outside_range_by_library(const V& x, V result, Fallback fallback) {
+  if (!lane_any(lane_abs(x) > lane_trig_reduction_limit)) return result;
+  auto values = Lanes<V>::to_array(result);
+  const auto arguments = Lanes<V>::to_array(x);
+  for (std::size_t i = 0; i < values.size(); ++i)
+    if (std::abs(arguments[i]) > lane_trig_reduction_limit) values[i] = fallback(arguments[i]);
+  return Lanes<V>::from_array(values);
+}
+
+}  // namespace lane_math_detail
+
+namespace lane_math_detail {
+
+inline bool all_within(double x, double limit) { return std::abs(x) <= limit; }
+template <typename A>
+bool all_within(const xsimd::batch<double, A>& x, double limit) {
+  return xsimd::all(xsimd::abs(x) <= xsimd::batch<double, A>(limit));
+}
+
+template <typename V>
+LaneSinCos<V> reduced_sincos(const V& x) {
+  const Reduced<V> reduced = reduce(x);
+  const V s = kernel_sin(reduced.r, reduced.tail);
+  const V c = kernel_cos(reduced.r, reduced.tail);
+  const V& q = reduced.quadrant;
+  // sin(r + k pi/2) = sin r, cos r, -sin r, -cos r for k mod 4 = 0, 1, 2, 3; cos likewise
+  // shifted by one quadrant.
+  const auto odd = (q == 1.0) | (q == 3.0);
+  const V sin_r_or_cos_r = lane_select(odd, c, s);
+  const V cos_r_or_sin_r = lane_select(odd, s, c);
+  V sine = lane_select(q >= 2.0, -sin_r_or_cos_r, sin_r_or_cos_r);
+  V cosine = lane_select((q == 1.0) | (q == 2.0), -cos_r_or_sin_r, cos_r_or_sin_r);
+  sine = outside_range_by_library(x, sine, [](double v) { return std::sin(v); });
+  cosine = outside_range_by_library(x, cosine, [](double v) { return std::cos(v); });
+  return {sine, cosine};
+}
+
+}  // namespace lane_math_detail
+
+/// sin x and cos x together (one reduction).
+template <typename V>
+LaneSinCos<V> lane_sincos(const V& x) {
+  using namespace lane_math_detail;
+  if (all_within(x, no_reduction_needed)) return {kernel_sin(x, V(0.0)), kernel_cos(x, V(0.0))};
+  return reduced_sincos(x);
+}
+
+template <typename V>
+V lane_sin(const V& x) {
+  using namespace lane_math_detail;
+  if (all_within(x, no_reduction_needed)) return kernel_sin(x, V(0.0));
+  return reduced_sincos(x).sin;
+}
+
+template <typename V>
+V lane_cos(const V& x) {
+  using namespace lane_math_detail;
+  if (all_within(x, no_reduction_needed)) return kernel_cos(x, V(0.0));
+  return reduced_sincos(x).cos;
+}
+
+/// tan x: by its polynomial for |x| <= tan_polynomial_limit, else as sin r / cos r, or
+/// -cos r / sin r in the odd quadrants (the choice per lane, by the lane's own x).
+template <typename V>
+V lane_tan(const V& x) {
+  using namespace lane_math_detail;
+  const V polynomial = kernel_tan(x);
+  if (all_within(x, tan_polynomial_limit)) return polynomial;
+  const Reduced<V> reduced = reduce(x);
+  const V s = kernel_sin(reduced.r, reduced.tail);
+  const V c = kernel_cos(reduced.r, reduced.tail);
+  const auto odd = (reduced.quadrant == 1.0) | (reduced.quadrant == 3.0);
+  V tangent = lane_select(odd, -c, s) / lane_select(odd, s, c);
+  tangent = lane_select(lane_abs(x) <= tan_polynomial_limit, polynomial, tangent);
+  return outside_range_by_library(x, tangent, [](double v) { return std::tan(v); });
+}
+
+/// The natural logarithm: msun's e_log.c (error below 1 ulp). log(0) = -inf, log of a
+/// negative number or NaN is NaN, log(inf) = inf.
+inline double lane_log(double x) {
+  constexpr double ln2_hi = 0x1.62e42feep-1, ln2_lo = 0x1.a39ef35793c76p-33;
+  constexpr double Lg1 = 6.666666666666735130e-01, Lg2 = 3.999999999940941908e-01,
+                   Lg3 = 2.857142874366239149e-01, Lg4 = 2.222219843214978396e-01,
+                   Lg5 = 1.818357216161805012e-01, Lg6 = 1.531383769920937332e-01,
+                   Lg7 = 1.479819860511658591e-01;
+  if (!(x > 0.0)) return x == 0.0 ? -HUGE_VAL : std::nan("");
+  if (x == HUGE_VAL) return x;
+  int k = 0;
+  if (x < 0x1p-1022) {  // subnormal: scale into the normal range
+    x *= 0x1p54;
+    k -= 54;
+  }
+  auto bits = std::bit_cast<std::uint64_t>(x);
+  auto high = static_cast<std::int32_t>(bits >> 32);
+  k += (high >> 20) - 1023;
+  high &= 0x000fffff;
+  // Normalise x to [sqrt(2)/2, sqrt(2)): 1 + f with k the power of two taken out.
+  const std::int32_t i = (high + 0x95f64) & 0x100000;
+  bits = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(high | (i ^ 0x3ff00000))) << 32) |
+         (bits & 0xffffffffULL);
+  k += i >> 20;
+  const double f = std::bit_cast<double>(bits) - 1.0;
+  const double dk = k;
+  if ((0x000fffff & (2 + high)) < 3) {  // -2^-20 <= f < 2^-20
+    if (f == 0.0) return k == 0 ? 0.0 : dk * ln2_hi + dk * ln2_lo;
+    const double R = f * f * (0.5 - 0.33333333333333333 * f);
+    return dk * ln2_hi - ((R - dk * ln2_lo) - f);
+  }
+  const double s = f / (2.0 + f);
+  const double z = s * s;
+  const double w = z * z;
+  const double t1 = w * (Lg2 + w * (Lg4 + w * Lg6));
+  const double t2 = z * (Lg1 + w * (Lg3 + w * (Lg5 + w * Lg7)));
+  const double R = t2 + t1;
+  // e_log.c's two forms (and, with dk = 0, its k = 0 forms: the same values), both computed
+  // and one chosen by a mask: the choice depends on x's leading bits, which for the polar
+  // method's random s a branch would mispredict half the time.
+  const double hfsq = 0.5 * f * f;
+  const double with_square = dk * ln2_hi - ((hfsq - (s * (hfsq + R) + dk * ln2_lo)) - f);
+  const double without = dk * ln2_hi - ((s * (f - R) - dk * ln2_lo) - f);
+  const std::uint64_t take_square =
+      ((high - 0x6147a) | (0x6b851 - high)) > 0 ? ~std::uint64_t{0} : std::uint64_t{0};
+  return std::bit_cast<double>((std::bit_cast<std::uint64_t>(with_square) & take_square) |
+                               (std::bit_cast<std::uint64_t>(without) & ~take_square));
+}
+
+/// e^x for |x| <= 700: msun's e_exp.c (error below 1 ulp); outside that range the result
+/// is that of the C library.
+inline double lane_exp(double x) {
+  constexpr double ln2_hi = 0x1.62e42feep-1, ln2_lo = 0x1.a39ef35793c76p-33,
+                   inverse_ln2 = 0x1.71547652b82fep+0;
+  constexpr double P1 = 1.66666666666666019037e-01, P2 = -2.77777777770155933842e-03,
+                   P3 = 6.61375632143793436117e-05, P4 = -1.65339022054652515390e-06,
+                   P5 = 4.13813679705723846039e-08;
+  if (!(std::abs(x) <= 700.0)) return std::exp(x);
+  // x = k ln2 + r, |r| <= ln2 / 2; k ln2_hi is exact (ln2_hi has 32 significant bits).
+  const double k = (x * inverse_ln2 + lane_math_detail::round_to_integer) -
+                   lane_math_detail::round_to_integer;
+  const double hi = x - k * ln2_hi;
+  const double lo = k * ln2_lo;
+  const double r = hi - lo;
+  const double t = r * r;
+  const double c = r - t * (P1 + t * (P2 + t * (P3 + t * (P4 + t * P5))));
+  const double y = 1.0 - ((lo - (r * c) / (2.0 - c)) - hi);
+  // y 2^k in two exact steps, so that neither factor overflows nor is subnormal.
+  const int n = static_cast<int>(k);
+  const int half = n / 2;
+  const auto power = [](int e) { return std::bit_cast<double>(std::uint64_t(1023 + e) << 52); };
+  return y * power(half) * power(n - half);
+}
+
+}  // namespace bikeofc::core

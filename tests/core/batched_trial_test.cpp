@@ -13,6 +13,7 @@
 #include "bikeofc/core/batched_trials.hpp"
 #include "integrators.hpp"
 #include "lane_algebra.hpp"
+#include "lane_plants.hpp"
 
 namespace bikeofc::core {
 namespace {
@@ -205,6 +206,46 @@ TEST(LaneAlgebra, ProductsAndNormEqualEigensBitForBit) {
     }
     for (int i = 0; i < 2; ++i) ASSERT_EQ(bits(kx[i].get(0)), bits(command(i)));
     ASSERT_EQ(bits(lane_squared_norm(xl).get(0)), bits(x.squaredNorm()));
+  }
+}
+
+// The SDP's trigonometric values in lanes against the scalar plant's, lane by lane, on states
+// whose angles need no reduction, need one (up to 3 rad), or mix both in one batch; a lane
+// that is not wanted gets the zero state's values.
+TEST(SdpLanes, CacheEqualsTheScalarPlantsInEveryWantedLane) {
+  for (const SlipAngleForm slip : {SlipAngleForm::linear, SlipAngleForm::exact}) {
+    ModelSpec model;
+    model.slip_angle = slip;
+    const SdpPlant plant(model);
+    const SdpLanes<NativeBatch> lanes(plant);
+    std::mt19937_64 generator(17);
+    for (const double spread : {0.05, 0.7, 3.0}) {
+      std::uniform_real_distribution<double> angle(-spread, spread);
+      for (int round = 0; round < 2000; ++round) {
+        LaneState<NativeBatch> x;
+        std::array<State, lane_width<NativeBatch>> states;
+        for (State& state : states)
+          for (double& v : state.reshaped()) v = angle(generator);
+        for (int i = 0; i < 6; ++i) {
+          typename Lanes<NativeBatch>::Array values;
+          for (std::size_t lane = 0; lane < values.size(); ++lane) values[lane] = states[lane](i);
+          x[static_cast<std::size_t>(i)] = Lanes<NativeBatch>::from_array(values);
+        }
+        ActiveLanes<NativeBatch> wanted{};
+        for (auto&& w : wanted) w = generator() % 4 != 0;
+        const auto cache = lanes.cache(x, wanted);
+        for (int lane = 0; lane < lane_width<NativeBatch>; ++lane) {
+          const auto expected =
+              plant.cache(wanted[static_cast<std::size_t>(lane)] ? states[lane] : State::Zero());
+          const auto actual = SdpLanes<NativeBatch>::lane_cache(cache, lane);
+          for (const auto member :
+               {&SdpTrig<double>::sin1, &SdpTrig<double>::cos1, &SdpTrig<double>::sin2,
+                &SdpTrig<double>::cos2, &SdpTrig<double>::cos_slip, &SdpTrig<double>::tan_delta})
+            ASSERT_EQ(bits(actual.*member), bits(expected.*member))
+                << "lane " << lane << ", spread " << spread;
+        }
+      }
+    }
   }
 }
 

@@ -7,11 +7,11 @@
 // in the same order at every width, so lane i of a batch is the double's result bit for bit.
 //
 // The algorithms and coefficients are those of FreeBSD's msun (Sun's fdlibm): Cody-Waite
-// argument reduction by pi/2 in three parts and a tail, the minimax kernels __kernel_sin and __kernel_cos
-// on [-pi/4, pi/4], __kernel_tan's polynomial on [-0.67, 0.67] (beyond, tan as sin / cos),
-// and e_log.c, e_exp.c. Largest errors measured
-// on 1.2 million arguments with |x| <= 1e5 (tests/core/lane_math_test.cpp): 0.77 ulp for sin
-// and cos, 2.05 ulp for tan; log and exp below 0.9 ulp.
+// argument reduction by pi/2 in three parts and a tail, the minimax kernels __kernel_sin and
+// __kernel_cos on [-pi/4, pi/4], __kernel_tan's polynomial on [-0.67, 0.67] (beyond, tan as sin /
+// cos), and e_log.c, e_exp.c. Largest errors measured on 1.2 million arguments with |x| <= 1e5
+// (tests/core/lane_math_test.cpp): 0.77 ulp for sin and cos, 2.05 ulp for tan; log and exp below
+// 0.9 ulp.
 //
 // Range: the reduction is exact enough for |x| <= lane_trig_reduction_limit; beyond it (and
 // for infinities) a lane falls back to the C library's function. A trial's angles are far
@@ -278,8 +278,8 @@ inline double lane_exp(double x) {
                    P5 = 4.13813679705723846039e-08;
   if (!(std::abs(x) <= 700.0)) return std::exp(x);
   // x = k ln2 + r, |r| <= ln2 / 2; k ln2_hi is exact (ln2_hi has 32 significant bits).
-  const double k = (x * inverse_ln2 + lane_math_detail::round_to_integer) -
-                   lane_math_detail::round_to_integer;
+  const double k =
+      (x * inverse_ln2 + lane_math_detail::round_to_integer) - lane_math_detail::round_to_integer;
   const double hi = x - k * ln2_hi;
   const double lo = k * ln2_lo;
   const double r = hi - lo;

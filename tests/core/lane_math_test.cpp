@@ -185,9 +185,9 @@ TEST(LaneMath, EveryLaneOfABatchIsTheDoublesResultBitForBit) {
   EXPECT_EQ(lanes_differing_from_doubles<NativeBatch>(
                 values, [](const auto& x) { return lane_sincos(x).cos; }),
             0);
-  EXPECT_EQ(lanes_differing_from_doubles<NativeBatch>(values,
-                                                      [](const auto& x) { return lane_tan(x); }),
-            0);
+  EXPECT_EQ(
+      lanes_differing_from_doubles<NativeBatch>(values, [](const auto& x) { return lane_tan(x); }),
+      0);
 }
 
 }  // namespace

@@ -130,7 +130,8 @@ void simulate_ofc_lanes(const PreparedPoint& point, const LqgDesign& d, const La
     std::array<typename Lanes<V>::Array, 8> normals{};
     for (int lane = 0; lane < width; ++lane) {
       if (!active[lane]) continue;
-      for (auto& n : normals) n[lane] = lanes[lane]->random.next_normal();
+      const std::array<double, 8> drawn = lanes[lane]->random.template next_normals<8>();
+      for (std::size_t i = 0; i < drawn.size(); ++i) normals[i][lane] = drawn[i];
     }
     LaneState<V> y_now;
     for (int i = 0; i < 6; ++i) y_now[i] = x[i] + noise.sensor * Lanes<V>::from_array(normals[i]);

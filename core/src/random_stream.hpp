@@ -4,7 +4,9 @@
 // normal transform are written out here rather than taken from <random>, whose
 // distributions are implementation-defined and may differ between standard libraries.
 
+#include <array>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 
 #include "bikeofc/core/trial_result.hpp"
@@ -54,6 +56,28 @@ class NormalStream {
            0x1.0p-53;
   }
 
+  /// The next N (even) standard normal variates, the same values as N calls of next_normal():
+  /// the pairs' uniforms are drawn first, in the same order, then their factors, which no
+  /// longer wait for one another (a trial interval's eight variates: four independent
+  /// logarithms instead of a chain of them).
+  template <std::size_t N>
+  std::array<double, N> next_normals() {
+    static_assert(N % 2 == 0, "normals come in pairs");
+    std::array<double, N> out;
+    if (has_spare_) {
+      for (double& n : out) n = next_normal();
+      return out;
+    }
+    std::array<double, N> s_values;
+    for (std::size_t i = 0; i < N; i += 2) draw_pair(out[i], out[i + 1], s_values[i]);
+    for (std::size_t i = 0; i < N; i += 2) {
+      const double factor = polar_factor(s_values[i]);
+      out[i] *= factor;
+      out[i + 1] *= factor;
+    }
+    return out;
+  }
+
   /// A standard normal variate.
   double next_normal() {
     if (has_spare_) {
@@ -61,18 +85,24 @@ class NormalStream {
       return spare_;
     }
     double u, v, s;
-    do {
-      u = next_symmetric_uniform();
-      v = next_symmetric_uniform();
-      s = u * u + v * v;
-    } while (s >= 1.0 || s == 0.0);
-    const double factor = std::sqrt(-2.0 * lane_log(s) / s);
+    draw_pair(u, v, s);
+    const double factor = polar_factor(s);
     spare_ = v * factor;
     has_spare_ = true;
     return u * factor;
   }
 
  private:
+  // A point (u, v) uniform in the unit disc less its centre, s = u^2 + v^2.
+  void draw_pair(double& u, double& v, double& s) {
+    do {
+      u = next_symmetric_uniform();
+      v = next_symmetric_uniform();
+      s = u * u + v * v;
+    } while (s >= 1.0 || s == 0.0);
+  }
+  static double polar_factor(double s) { return std::sqrt(-2.0 * lane_log(s) / s); }
+
   static constexpr std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
   std::uint64_t state_[4];
   double spare_ = 0.0;

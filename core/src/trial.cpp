@@ -67,15 +67,18 @@ TrialResult simulate_ofc(const PreparedPoint& point, const LqgDesign& d, const P
   for (int k = 0; k < intervals; ++k) {
     // Sensory input at t: y = C x + sqrt(h Xi) n2, C = I; the estimator gets the one from d_s
     // earlier.
+    // The interval's eight variates at once (the same values as one by one): six sensors,
+    // then the steering and the hip.
+    const std::array<double, 8> normals = random.next_normals<8>();
     State y_now;
-    for (int i = 0; i < 6; ++i) y_now(i) = x(i) + noise.sensor * random.next_normal();
+    for (int i = 0; i < 6; ++i) y_now(i) = x(i) + noise.sensor * normals[i];
     const State y = sensed.step(y_now);
     const Input u = ofc_controller_step(d, timing, xhat, y, command_ago, estimate);
     const Input applied = timing.motor == 0 ? u : issued.ago(timing.motor);
     issued.step(u);
     Input z;
-    z(0) = applied(0) + noise.steer * random.next_normal();
-    z(1) = applied(1) + noise.hip * random.next_normal();
+    z(0) = applied(0) + noise.steer * normals[6];
+    z(1) = applied(1) + noise.hip * normals[7];
     x = integrator.advance(plant, x, plant.derivative(x, z, cache), z, h);
     // The end state's cache serves its outputs here and the first stage of the next interval.
     cache = plant.cache(x);

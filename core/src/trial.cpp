@@ -125,14 +125,15 @@ TrialResult simulate_pd_rider(const PreparedPoint& point, const PdFeedbackPaths&
   typename Plant::Cache cache = plant.cache(x);
 
   for (int k = 0; k < intervals; ++k) {
+    const std::array<double, 8> normals = random.next_normals<8>();  // as in the OFC loop
     State y_now;
-    for (int i = 0; i < 6; ++i) y_now(i) = x(i) + noise.sensor * random.next_normal();
+    for (int i = 0; i < 6; ++i) y_now(i) = x(i) + noise.sensor * normals[i];
     sensed.step(y_now);
     Input u = Input::Zero();
     for (std::size_t i = 0; i < terms.size(); ++i) u += terms[i].gain * sensed.ago(ages[i]);
     Input z;
-    z(0) = u(0) + noise.steer * random.next_normal();
-    z(1) = u(1) + noise.hip * random.next_normal();
+    z(0) = u(0) + noise.steer * normals[6];
+    z(1) = u(1) + noise.hip * normals[7];
     // x(3) becomes the steering's rate of change over the interval, for the record.
     plant.impose_steering(x, cache, z(0), h);
     x = integrator.advance(plant, x, plant.derivative(x, z, cache), z, h);

@@ -6,7 +6,7 @@ so that a grid and an adaptive experiment are compared interval against interval
 standard library only.
 
     grid_edges.py DB EXPERIMENT_ID AXIS LOW HIGH [--inside X] [--target P] [--falling] [--log]
-                  [--at NAME=VALUE ...]
+                  [--at NAME=VALUE ...] [--slope-points N] [--slope MIN MAX]
 
 One-sided (rising unless --falling) on [LOW, HIGH]; with --inside, a window: the falling lower
 edge on [LOW, X] and the rising upper edge on [X, HIGH]. --log: u is measured on a log axis. --at: only the points with these
@@ -19,10 +19,11 @@ import math
 import sqlite3
 
 
-def posterior(counts, to_unit, falling, target):
+def posterior(counts, to_unit, falling, target, slopes=64, slope_min=2.0, slope_max=300.0):
     """counts: [(x, skids, trials)]. Returns (median, lower, upper) as u in [0, 1]."""
-    cells, slopes, lapses = 201, 16, 3
-    slope_values = [2.0 * (300.0 / 2.0) ** (i / (slopes - 1)) for i in range(slopes)]
+    cells, lapses = 201, 3
+    slope_values = [slope_min * (slope_max / slope_min) ** (i / max(slopes - 1, 1))
+                    for i in range(slopes)]
     lapse_values = [0.02 * i / (lapses - 1) for i in range(lapses)]
     offset = math.log(target / (1.0 - target))
     sign = -1.0 if falling else 1.0
@@ -70,6 +71,10 @@ def main():
     parser.add_argument("--falling", action="store_true")
     parser.add_argument("--log", action="store_true")
     parser.add_argument("--at", action="append", default=[])
+    parser.add_argument("--slope-points", type=int, default=64,
+                        help="the prior's slope_points (default 64, as the spec's default)")
+    parser.add_argument("--slope", type=float, nargs=2, default=[2.0, 300.0],
+                        metavar=("MIN", "MAX"), help="the prior's slope range (default 2 300)")
     args = parser.parse_args()
     rows = sqlite3.connect(args.db).execute(
         "SELECT p.values_json, COUNT(t.trial), COALESCE(SUM(t.skid), 0) FROM points p "
@@ -105,8 +110,8 @@ def main():
             to_unit = lambda x: (x - a) / (b - a)
             from_unit = lambda u: a + u * (b - a)
         side = [(x, s, n) for x, s, n in counts if a * (1 - 1e-12) <= x <= b * (1 + 1e-12)]
-        median, lower, upper = (from_unit(u) for u in posterior(side, to_unit, falling,
-                                                                args.target))
+        median, lower, upper = (from_unit(u) for u in posterior(
+            side, to_unit, falling, args.target, args.slope_points, *args.slope))
         print(f"{name}: {median:.5g} [{lower:.5g}, {upper:.5g}] width {upper - lower:.5g}, "
               f"{sum(n for _, _, n in side)} trials at {len(side)} levels")
 

@@ -32,7 +32,7 @@ struct ThresholdPrior {
   int threshold_points = 201;
   double slope_min = 2.0;
   double slope_max = 300.0;
-  int slope_points = 16;
+  int slope_points = 64;
   double lapse_max = 0.02;
   int lapse_points = 3;
 

@@ -217,7 +217,8 @@ TEST(ThresholdSpec, AnIntervalPinnedAtAnEndOfTheRangeIsFlaggedAsPossiblyBeyondIt
   window["threshold"].erase("scale");
   window["threshold"]["range"] = {0.9, 1.1};
   window["threshold"]["window"] = {{"inside", 1.0}};
-  const auto& edges = std::get<ThresholdComputation>(parse_experiment(window).computation);
+  const ExperimentSpec window_spec = parse_experiment(window);
+  const auto& edges = std::get<ThresholdComputation>(window_spec.computation);
   EXPECT_STREQ(threshold_range_side(edges, "lower", 0.95, 0.9999), "above");
   EXPECT_STREQ(threshold_range_side(edges, "upper", 1.0001, 1.05), "below");
   EXPECT_THROW(threshold_range_side(edges, "single", 0.95, 0.99), std::invalid_argument);

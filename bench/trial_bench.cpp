@@ -40,10 +40,11 @@ void run_trials(benchmark::State& state, ModelKind kind, IntegratorKind integrat
 
 constexpr int trials_per_batch = 32;
 
-// state.range(0): the lane width.
+// state.range(0): the lane width (its instruction set is the label: doubles, sse2, avx2, avx512).
 void run_batched_trials(benchmark::State& state, ModelKind kind, IntegratorKind integrator) {
   const PreparedPoint point = prepared(kind, integrator);
   const int width = static_cast<int>(state.range(0));
+  state.SetLabel(lane_isa_name(width));
   std::vector<TrialKey> keys(trials_per_batch);
   std::vector<TrialResult> results(trials_per_batch);
   std::uint64_t trial = 0;

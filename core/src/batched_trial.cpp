@@ -1,193 +1,79 @@
-// The OFC trial of trial.cpp (simulate_ofc) on a batch of trials of one point, one per SIMD
-// lane (issue 13). Per lane, every step is the scalar trial's: the noise, the outcome and the
-// outputs by the scalar code itself, the estimator, the LQR command, the right-hand side and
-// the integrators by lane operations in the scalar code's order (lane_algebra.hpp). A lane
-// whose trial ends takes the next trial of the batch, so trials that skid early cost no more
-// than their intervals.
+// The batched trial's portable kernels (doubles, and the build's own batch: SSE2 in the
+// portable build) and the choice among them and the instruction-set kernels of isa/*.cpp
+// (lane_isas.hpp), made once per process.
 
-#include <algorithm>
-#include <array>
-#include <cmath>
-#include <optional>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
 
-#include "batched_integrators.hpp"
+#include "batched_trial_kernel.hpp"
 #include "bikeofc/core/batched_trials.hpp"
 #include "bikeofc/core/check.hpp"
-#include "delay_line.hpp"
-#include "lane_plants.hpp"
-#include "noise_scales.hpp"
-#include "ofc_controller_step.hpp"
-#include "random_stream.hpp"
-#include "trial_outcome_recorder.hpp"
+#include "lane_isas.hpp"
 
 namespace bikeofc::core {
 namespace {
 
-/// The matrices of the OFC's step (LqgDesign), broadcast to the lanes.
-template <typename V>
-struct LaneLqg {
-  explicit LaneLqg(const LqgDesign& d)
-      : Ah(d.Ah), Bh(d.Bh), kalman_gain(d.kalman_gain), minus_lqr_gain(-d.lqr_gain) {}
-  LaneMatrix<V, 6, 6> Ah;
-  LaneMatrix<V, 6, 2> Bh;
-  LaneMatrix<V, 6, 6> kalman_gain;
-  // -K: the negation is exact, so (-K) e is Eigen's -K * e bit for bit.
-  LaneMatrix<V, 2, 6> minus_lqr_gain;
-};
-
-/// ofc_controller_step in lanes, the same products and sums in the same order.
-template <typename V, typename CommandAgo>
-LaneInput<V> ofc_controller_step_lanes(const LaneLqg<V>& d, const OfcTiming& timing,
-                                       LaneState<V>& xhat, const LaneState<V>& y,
-                                       const CommandAgo& command, LaneState<V>& estimate) {
-  const LaneInput<V>& model_input = command(timing.model_input_age);
-  const LaneState<V> free = lane_product(d.Ah, xhat);
-  const LaneState<V> forced = lane_product(d.Bh, model_input);
-  LaneState<V> innovation;
-  if (timing.predictor) {
-    for (int i = 0; i < 6; ++i) innovation[i] = y[i] - xhat[i];
-    const LaneState<V> correction = lane_product(d.kalman_gain, innovation);
-    for (int i = 0; i < 6; ++i) xhat[i] = free[i] + forced[i] + correction[i];
-  } else {
-    LaneState<V> predicted;
-    for (int i = 0; i < 6; ++i) predicted[i] = free[i] + forced[i];
-    for (int i = 0; i < 6; ++i) innovation[i] = y[i] - predicted[i];
-    const LaneState<V> correction = lane_product(d.kalman_gain, innovation);
-    for (int i = 0; i < 6; ++i) xhat[i] = predicted[i] + correction[i];
-  }
-  estimate = xhat;
-  for (int age = timing.horizon; age >= 1; --age) {
-    const LaneState<V> carried = lane_product(d.Ah, estimate);
-    const LaneState<V> applied = lane_product(d.Bh, command(age));
-    for (int i = 0; i < 6; ++i) estimate[i] = carried[i] + applied[i];
-  }
-  return lane_product(d.minus_lqr_gain, estimate);
-}
-
-/// One trial in a lane: which one, how far it has come, its noise and its record.
-struct LaneTrial {
-  std::size_t index;  // into the batch's keys and results
-  int interval;       // the next interval to simulate
-  NormalStream random;
-  TrialOutcomeRecorder outcome;
-};
-
-template <typename V, typename LanePlant, typename Integrator>
-void simulate_ofc_lanes(const PreparedPoint& point, const LqgDesign& d, const LanePlant& plant,
-                        Integrator integrator, std::span<const TrialKey> keys,
+void run_trials_doubles(const PreparedPoint& point, std::span<const TrialKey> keys,
                         std::span<TrialResult> results) {
-  constexpr int width = lane_width<V>;
-  const TrialSettings& settings = point.spec.trial;
-  const double h = settings.control_interval();
-  const int intervals = static_cast<int>(std::llround(settings.duration / h));
-  const NoiseScales noise = noise_scales(point.spec.controller, h);
-  const OfcTiming timing = ofc_timing(point.spec.controller.ofc(), h);
-  const LaneLqg<V> design(d);
+  lane_kernel::run_in_lanes<double>(point, keys, results);
+}
+void run_trials_native(const PreparedPoint& point, std::span<const TrialKey> keys,
+                       std::span<TrialResult> results) {
+  lane_kernel::run_in_lanes<NativeBatch>(point, keys, results);
+}
+bool always() { return true; }
 
-  // The state of every lane; the scalar trial's initial values are set lane by lane as each
-  // trial starts (start()).
-  LaneState<V> x{}, xhat{}, estimate{};
-  DelayLine<LaneState<V>, max_delay_intervals> sensed(timing.sensory, LaneState<V>{});
-  DelayLine<LaneInput<V>, 2 * max_delay_intervals + 1> issued(timing.sensory + timing.motor + 1,
-                                                              LaneInput<V>{});
-  const auto command_ago = [&issued](int age) -> const LaneInput<V>& { return issued.ago(age); };
-  typename LanePlant::Cache cache{};
-  std::array<std::optional<LaneTrial>, width> lanes;
-  std::size_t next = 0;
-
-  // Starts the next trial of the batch in `lane` (or leaves it idle when none is left).
-  const auto start = [&](int lane) {
-    auto& slot = lanes[static_cast<std::size_t>(lane)];
-    slot.reset();
-    if (next == keys.size() || intervals <= 0) return;
-    slot.emplace(LaneTrial{next, 0, NormalStream(noise_key(keys[next], settings.random_numbers)),
-                           TrialOutcomeRecorder(settings)});
-    ++next;
-    State x0 = State::Zero();
-    x0(1) = settings.initial_lean;
-    set_lane(x, lane, x0);
-    set_lane(xhat, lane, State::Zero());
-    sensed.for_each_value([&](LaneState<V>& value) { set_lane(value, lane, x0); });
-    issued.for_each_value([&](LaneInput<V>& value) { set_lane(value, lane, Input::Zero()); });
-    LanePlant::set_lane_cache(cache, lane, plant.scalar().cache(x0));
-    integrator.start_lane(lane);
-  };
-  for (int lane = 0; lane < width; ++lane) start(lane);
-  // With no interval to simulate a trial's result is the recorder's at the start.
-  if (intervals <= 0) {
-    for (std::size_t i = 0; i < keys.size(); ++i)
-      results[i] = TrialOutcomeRecorder(settings).finish();
-    return;
-  }
-
-  ActiveLanes<V> active{};
-  for (;;) {
-    for (int lane = 0; lane < width; ++lane) active[lane] = lanes[lane].has_value();
-    if (std::find(active.begin(), active.end(), true) == active.end()) break;
-
-    // Each lane's noise of this interval, in the scalar trial's order: six sensors, then the
-    // steering and the hip. An idle lane's is zero.
-    std::array<typename Lanes<V>::Array, 8> normals{};
-    for (int lane = 0; lane < width; ++lane) {
-      if (!active[lane]) continue;
-      const std::array<double, 8> drawn = lanes[lane]->random.template next_normals<8>();
-      for (std::size_t i = 0; i < drawn.size(); ++i) normals[i][lane] = drawn[i];
-    }
-    LaneState<V> y_now;
-    for (int i = 0; i < 6; ++i) y_now[i] = x[i] + noise.sensor * Lanes<V>::from_array(normals[i]);
-    const LaneState<V> y = sensed.step(y_now);
-    const LaneInput<V> u =
-        ofc_controller_step_lanes(design, timing, xhat, y, command_ago, estimate);
-    const LaneInput<V> applied = timing.motor == 0 ? u : issued.ago(timing.motor);
-    issued.step(u);
-    LaneInput<V> z;
-    z[0] = applied[0] + noise.steer * Lanes<V>::from_array(normals[6]);
-    z[1] = applied[1] + noise.hip * Lanes<V>::from_array(normals[7]);
-    x = integrator.advance(plant, x, plant.derivative(x, z, cache), z, h, active);
-    cache = plant.cache(x, active);
-
-    const auto states = split_lanes(x);
-    for (int lane = 0; lane < width; ++lane) {
-      if (!active[lane]) continue;
-      LaneTrial& trial = *lanes[lane];
-      const State& state = states[lane];
-      const auto lane_cache = LanePlant::lane_cache(cache, lane);
-      const double t = (trial.interval + 1) * h;
-      const double kappa = plant.scalar().curvature(state, lane_cache);
-      const double lean = plant.scalar().cog_lean(state, lane_cache);
-      const bool ended = trial.outcome.end_of_interval(trial.interval, t, state, kappa, lean);
-      if (ended || ++trial.interval == intervals) {
-        results[trial.index] = trial.outcome.finish();
-        start(lane);
-      }
-    }
-  }
+// Every kernel of this build, narrowest first; the native batch is SSE2 in the portable build.
+// The AVX kernels exist in the portable x86-64 build only: a build for the machine it runs on
+// (BIKEOFC_NATIVE) is not batched at all, since its Eigen contracts multiply-adds.
+const std::vector<LaneIsa>& compiled_isas() {
+  static const std::vector<LaneIsa> isas = [] {
+    std::vector<LaneIsa> out{{"doubles", 1, run_trials_doubles, this_unit_layout, always}};
+    if (lane_width < NativeBatch >> 1)
+      out.push_back({NativeBatch::arch_type::name(), lane_width<NativeBatch>, run_trials_native,
+                     this_unit_layout, always});
+#if BIKEOFC_LANE_DISPATCH
+    out.push_back({"avx2", 4, run_trials_avx2, layout_avx2,
+                   [] { return __builtin_cpu_supports("avx2") != 0; }});
+    out.push_back({"avx512", 8, run_trials_avx512, layout_avx512, [] {
+                     return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq");
+                   }});
+#endif
+    return out;
+  }();
+  return isas;
 }
 
-template <typename V>
-void run_in_lanes(const PreparedPoint& point, std::span<const TrialKey> keys,
-                  std::span<TrialResult> results) {
-  const TrialSettings& settings = point.spec.trial;
-  const ModelSpec& model = point.spec.model;
-  const LqgDesign& design = point.design();
-  const auto on_plant = [&](const auto& lane_plant) {
-    if (settings.integrator == IntegratorKind::rk4) {
-      simulate_ofc_lanes<V>(point, design, lane_plant, Rk4Lanes<V>(settings.rk4_substeps), keys,
-                            results);
-    } else {
-      simulate_ofc_lanes<V>(
-          point, design, lane_plant,
-          DormandPrinceLanes<V>(settings.relative_tolerance, settings.absolute_tolerance), keys,
-          results);
+// The kernels this CPU runs, narrowest first. A unit whose layout differs from this one's is
+// a build fault that would corrupt results: refused, loudly.
+const std::vector<LaneIsa>& runnable_isas() {
+  static const std::vector<LaneIsa> isas = [] {
+    std::vector<LaneIsa> out;
+    for (const LaneIsa& isa : compiled_isas()) {
+      if (!isa.cpu_has()) continue;
+      BIKEOFC_CHECK(isa.layout() == this_unit_layout(),
+                    "the batched trial's unit for " + std::string(isa.name) +
+                        " sees other type layouts than the portable code");
+      out.push_back(isa);
     }
-  };
-  if (model.kind == ModelKind::sdp) {
-    const SdpPlant plant(model);
-    on_plant(SdpLanes<V>(plant));
-  } else {
-    const BdpPlant plant(model);
-    on_plant(BdpLanes<V>(plant));
-  }
+    return out;
+  }();
+  return isas;
+}
+
+const LaneIsa& isa_of_width(int width) {
+  for (const LaneIsa& isa : runnable_isas())
+    if (isa.width == width) return isa;
+  BIKEOFC_CHECK(false, "a lane width this build or CPU does not offer: " + std::to_string(width));
+  std::abort();
+}
+
+std::string runnable_names() {
+  std::string names;
+  for (const LaneIsa& isa : runnable_isas())
+    names += (names.empty() ? "" : ", ") + std::string(isa.name);
+  return names;
 }
 
 }  // namespace
@@ -198,20 +84,31 @@ bool batched_trials_cover(const PreparedPoint& point) {
 }
 
 std::vector<int> batched_lane_widths() {
-  if (lane_width<NativeBatch> == 1) return {1};
-  return {1, lane_width<NativeBatch>};
+  std::vector<int> widths;
+  for (const LaneIsa& isa : runnable_isas()) widths.push_back(isa.width);
+  return widths;
+}
+
+std::string lane_isa_name(int width) { return isa_of_width(width).name; }
+
+int trial_lane_width() {
+  static const int width = [] {
+    const char* asked = std::getenv(trial_isa_variable);
+    if (asked == nullptr || *asked == '\0') return runnable_isas().back().width;
+    for (const LaneIsa& isa : runnable_isas())
+      if (isa.name == std::string(asked)) return isa.width;
+    throw std::invalid_argument(std::string(trial_isa_variable) + "=" + asked +
+                                ": this build and CPU run the trials in one of " +
+                                runnable_names());
+  }();
+  return width;
 }
 
 void run_trials_in_lanes(const PreparedPoint& point, std::span<const TrialKey> keys,
                          std::span<TrialResult> results, int width) {
   BIKEOFC_CHECK(results.size() == keys.size(), "one result per trial key");
   BIKEOFC_CHECK(batched_trials_cover(point), "run_trials_in_lanes on a point it does not cover");
-  if (width == lane_width<NativeBatch>) {
-    run_in_lanes<NativeBatch>(point, keys, results);
-  } else {
-    BIKEOFC_CHECK(width == 1, "a lane width this build does not offer");
-    run_in_lanes<double>(point, keys, results);
-  }
+  isa_of_width(width).run(point, keys, results);
 }
 
 void run_trials(const PreparedPoint& point, std::span<const TrialKey> keys,
@@ -221,7 +118,7 @@ void run_trials(const PreparedPoint& point, std::span<const TrialKey> keys,
     for (std::size_t i = 0; i < keys.size(); ++i) results[i] = run_trial(point, keys[i]);
     return;
   }
-  run_in_lanes<NativeBatch>(point, keys, results);
+  isa_of_width(trial_lane_width()).run(point, keys, results);
 }
 
 }  // namespace bikeofc::core

@@ -14,3 +14,13 @@ add_test(NAME CoreSourceHash.FollowsEveryEditOfTheSources
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/core-source-hash-test
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/core_source_hash_test.cmake)
 set_tests_properties(CoreSourceHash.FollowsEveryEditOfTheSources PROPERTIES LABELS core TIMEOUT 60)
+
+# The AVX kernels share no out-of-line code with the portable path (issue 13 item 3).
+if(TARGET bikeofc_core_lane_isas)
+  add_test(NAME CoreLaneIsas.ObjectsShareNoCodeWithThePortablePath
+           COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM}
+                   "-DOBJECTS=$<JOIN:$<TARGET_OBJECTS:bikeofc_core_lane_isas>,|>"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_lane_isa_objects.cmake)
+  set_tests_properties(CoreLaneIsas.ObjectsShareNoCodeWithThePortablePath
+                       PROPERTIES LABELS core TIMEOUT 60)
+endif()

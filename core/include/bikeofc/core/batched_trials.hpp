@@ -3,6 +3,7 @@
 // bit for bit, as run_trial on each key alone.
 
 #include <span>
+#include <string>
 #include <vector>
 
 #include "bikeofc/core/trial.hpp"
@@ -14,11 +15,27 @@ namespace bikeofc::core {
 /// FMA). Otherwise, and for the PD rider and the bikebot, it runs them one by one.
 bool batched_trials_cover(const PreparedPoint& point);
 
-/// The lane widths run_trials_in_lanes offers: 1 and this build's SIMD width (2 with SSE2).
+/// The lane widths run_trials_in_lanes offers on this build and CPU, narrowest first: 1
+/// (doubles), 2 (SSE2) and, in the portable x86-64 build on a CPU that has them, 4 (AVX2) and
+/// 8 (AVX-512). Each gives the same bits; they differ in speed alone.
 std::vector<int> batched_lane_widths();
 
+/// The instruction set of a width of batched_lane_widths(): "doubles", "sse2", "avx2",
+/// "avx512".
+std::string lane_isa_name(int width);
+
+/// The environment variable that picks run_trials' instruction set by its lane_isa_name (for
+/// benchmarks and for comparing paths); unset, the widest the CPU runs.
+inline constexpr const char* trial_isa_variable = "BIKEOFC_TRIAL_ISA";
+
+/// The lane width run_trials uses in this process, chosen once, at the first call: so that a
+/// worker never mixes paths. Recorded with every result in build_flags().
+/// @throws std::invalid_argument if trial_isa_variable names no instruction set this build
+/// and CPU run (the message lists those that it does).
+int trial_lane_width();
+
 /// results[i] = run_trial(point, keys[i]) bit for bit, for every i; the trials run in lanes
-/// of this build's widest width where batched_trials_cover(point). Allocates nothing.
+/// of trial_lane_width() where batched_trials_cover(point). Allocates nothing.
 /// @pre results.size() == keys.size()
 void run_trials(const PreparedPoint& point, std::span<const TrialKey> keys,
                 std::span<TrialResult> results);

@@ -13,7 +13,10 @@ const char* core_source_hash();
 /// What identifies the computing core in every stored result: "<semantic>+<source hash>",
 /// e.g. "0.1.0+3f2a9c0d1e4b5a67". Results of two cores are never mixed in one experiment.
 const char* core_version();
-/// Compiler, build type and the flags that affect floating-point results.
+/// Compiler, build type and the flags that affect floating-point results, and the
+/// instruction set the trials run in (trial_lane_width(), batched_trials.hpp), e.g.
+/// "GNU-12.2.0 Release -O3 -DNDEBUG -ffp-contract=off, trials in avx512 lanes".
+/// @throws std::invalid_argument as trial_lane_width().
 const char* build_flags();
 
 }  // namespace bikeofc::core

@@ -1,0 +1,25 @@
+// The batched trial in AVX2's four lanes (lane_isas.hpp). This unit alone is compiled with
+// -mavx2 (never -mfma: a fused multiply-add would change the bits), and is called only on a
+// CPU that has AVX2. Eigen is kept to the portable build's layout and to scalar code here:
+// its packets would be twice as wide and, where the kernel used them, sum in another order.
+#define EIGEN_DONT_VECTORIZE
+#define EIGEN_MAX_ALIGN_BYTES 16
+#define EIGEN_MAX_STATIC_ALIGN_BYTES 16
+
+#include "../batched_trial_kernel.hpp"
+#include "../lane_isas.hpp"
+
+#if !defined(__AVX2__) || defined(__FMA__)
+#error "isa/batched_trial_avx2.cpp is compiled with -mavx2 and without -mfma (core/CMakeLists.txt)"
+#endif
+
+namespace bikeofc::core {
+
+void run_trials_avx2(const PreparedPoint& point, std::span<const TrialKey> keys,
+                     std::span<TrialResult> results) {
+  lane_kernel::run_in_lanes<xsimd::batch<double, xsimd::avx2>>(point, keys, results);
+}
+
+LaneAbiLayout layout_avx2() { return this_unit_layout(); }
+
+}  // namespace bikeofc::core

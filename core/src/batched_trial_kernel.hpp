@@ -132,37 +132,50 @@ void simulate_ofc_lanes(const PreparedPoint& point, const LqgDesign& d, const La
     for (int lane = 0; lane < width; ++lane) active[lane] = lanes[lane].has_value();
     if (std::find(active.begin(), active.end(), true) == active.end()) break;
 
-    // Each lane's noise of this interval, in the scalar trial's order: six sensors, then the
-    // steering and the hip. An idle lane's is zero.
-    std::array<typename Lanes<V>::Array, 8> normals{};
+    // Each lane's noise of this interval, in the scalar trial's order (six sensors, then the
+    // steering and the hip): each lane's uniform points drawn by its own stream, the four
+    // polar factors of all lanes at once. An idle lane's noise is zero.
+    using Values = typename Lanes<V>::Array;
+    std::array<Values, 4> pair_u{}, pair_v{}, pair_s{};
+    for (Values& lane_s : pair_s) lane_s.fill(0.5);
     for (int lane = 0; lane < width; ++lane) {
       if (!active[lane]) continue;
-      const std::array<double, 8> drawn = lanes[lane]->random.template next_normals<8>();
-      for (std::size_t i = 0; i < drawn.size(); ++i) normals[i][lane] = drawn[i];
+      const auto pairs = lanes[lane]->random.template next_pairs<4>();
+      for (std::size_t j = 0; j < 4; ++j) {
+        pair_u[j][lane] = pairs.u[j];
+        pair_v[j][lane] = pairs.v[j];
+        pair_s[j][lane] = pairs.s[j];
+      }
+    }
+    std::array<V, 8> normals;
+    for (std::size_t j = 0; j < 4; ++j) {
+      const V factor = NormalStream::polar_factor(Lanes<V>::from_array(pair_s[j]));
+      normals[2 * j] = Lanes<V>::from_array(pair_u[j]) * factor;
+      normals[2 * j + 1] = Lanes<V>::from_array(pair_v[j]) * factor;
     }
     LaneState<V> y_now;
-    for (int i = 0; i < 6; ++i) y_now[i] = x[i] + noise.sensor * Lanes<V>::from_array(normals[i]);
+    for (int i = 0; i < 6; ++i) y_now[i] = x[i] + noise.sensor * normals[i];
     const LaneState<V> y = sensed.step(y_now);
     const LaneInput<V> u =
         ofc_controller_step_lanes(design, timing, xhat, y, command_ago, estimate);
     const LaneInput<V> applied = timing.motor == 0 ? u : issued.ago(timing.motor);
     issued.step(u);
     LaneInput<V> z;
-    z[0] = applied[0] + noise.steer * Lanes<V>::from_array(normals[6]);
-    z[1] = applied[1] + noise.hip * Lanes<V>::from_array(normals[7]);
+    z[0] = applied[0] + noise.steer * normals[6];
+    z[1] = applied[1] + noise.hip * normals[7];
     x = integrator.advance(plant, x, plant.derivative(x, z, cache), z, h, active);
     cache = plant.cache(x, active);
 
     const auto states = split_lanes(x);
+    const auto kappas = Lanes<V>::to_array(plant.curvature(x, cache, active));
+    const auto leans = Lanes<V>::to_array(plant.cog_lean(x, cache, active));
     for (int lane = 0; lane < width; ++lane) {
       if (!active[lane]) continue;
       LaneTrial& trial = *lanes[lane];
       const State& state = states[lane];
-      const auto lane_cache = LanePlant::lane_cache(cache, lane);
       const double t = (trial.interval + 1) * h;
-      const double kappa = plant.scalar().curvature(state, lane_cache);
-      const double lean = plant.scalar().cog_lean(state, lane_cache);
-      const bool ended = trial.outcome.end_of_interval(trial.interval, t, state, kappa, lean);
+      const bool ended =
+          trial.outcome.end_of_interval(trial.interval, t, state, kappas[lane], leans[lane]);
       if (ended || ++trial.interval == intervals) {
         results[trial.index] = trial.outcome.finish();
         start(lane);

@@ -89,17 +89,4 @@ BdpLowerBody bdp_lower_body(const BdpGeometry& geometry) {
   return {mass, -z};
 }
 
-double bdp_curvature(const ModelSpec& model, double delta, double phi1) {
-  const double wheelbase = model.bdp.bicycle.w;
-  const double w_r = model.bdp.rear_contact_to_cog;
-  // The product's own trigonometric functions (lane_math.hpp), as in the SDP: this is on
-  // every interval of a BDP trial.
-  const double tan_delta = lane_tan(delta);
-  const double beta = model.slip_angle == SlipAngleForm::linear
-                          ? w_r * delta / wheelbase
-                          : std::atan(w_r * tan_delta / wheelbase);
-  return tan_delta * lane_cos(beta) / wheelbase * lane_cos(model.bdp.bicycle.lambda) /
-         lane_cos(phi1);
-}
-
 }  // namespace bikeofc::core

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include "bikeofc/core/model_spec.hpp"
+#include "lane_math.hpp"
 
 namespace bikeofc::core {
 
@@ -36,7 +37,18 @@ BdpLowerBody bdp_lower_body(const BdpGeometry& geometry);
 
 /// BDP curvature (MODEL.md section 2): tan(delta) cos(beta) / W * cos(lambda_tilt) / cos(phi1),
 /// where [M]'s cos(pi/2 - lambda) with lambda = 72 deg from the horizontal is the cosine of
-/// the benchmark's steer-axis tilt from the vertical.
-double bdp_curvature(const ModelSpec& model, double delta, double phi1);
+/// the benchmark's steer-axis tilt from the vertical. On both lane types (lanes.hpp): the
+/// product's own functions (lane_math.hpp), once per interval of a BDP trial.
+template <typename V>
+V bdp_curvature(const ModelSpec& model, const V& delta, const V& phi1) {
+  const double wheelbase = model.bdp.bicycle.w;
+  const double w_r = model.bdp.rear_contact_to_cog;
+  const V tan_delta = lane_tan(delta);
+  const V beta = model.slip_angle == SlipAngleForm::linear
+                     ? V(w_r * delta / wheelbase)
+                     : lane_atan(V(w_r * tan_delta / wheelbase));
+  return tan_delta * lane_cos(beta) / wheelbase * lane_cos(model.bdp.bicycle.lambda) /
+         lane_cos(phi1);
+}
 
 }  // namespace bikeofc::core

@@ -3,6 +3,7 @@
 // quantity that [M] balances and reports (MODEL.md section 1).
 
 #include <cmath>
+#include <type_traits>
 
 #include "lane_math.hpp"
 
@@ -15,17 +16,21 @@ struct CombinedCog {
   double m2;  // upper body mass [kg]
   double l2;  // its CoG distance above the hip [m]
 
-  /// theta_c = atan2(m1 l1 sin phi1 + m2 (L1 sin phi1 + l2 sin phi2), same with cos).
-  double lean(double phi1, double phi2) const {
-    const LaneSinCos<double> lower = lane_sincos(phi1);
-    const LaneSinCos<double> upper = lane_sincos(phi2);
+  /// theta_c = atan2(m1 l1 sin phi1 + m2 (L1 sin phi1 + l2 sin phi2), same with cos), on
+  /// both lane types (lanes.hpp), by the product's own functions (lane_math.hpp).
+  template <typename V>
+  V lean(const V& phi1, const std::type_identity_t<V>& phi2) const {
+    const LaneSinCos<V> lower = lane_sincos(phi1);
+    const LaneSinCos<V> upper = lane_sincos(phi2);
     return lean(lower.sin, lower.cos, upper.sin, upper.cos);
   }
   /// The same from the sines and cosines of phi1 and phi2.
-  double lean(double sin1, double cos1, double sin2, double cos2) const {
-    const double horizontal = m1 * l1 * sin1 + m2 * (L1 * sin1 + l2 * sin2);
-    const double vertical = m1 * l1 * cos1 + m2 * (L1 * cos1 + l2 * cos2);
-    return std::atan2(horizontal, vertical);
+  template <typename V>
+  V lean(const V& sin1, const std::type_identity_t<V>& cos1, const std::type_identity_t<V>& sin2,
+         const std::type_identity_t<V>& cos2) const {
+    const V horizontal = m1 * l1 * sin1 + m2 * (L1 * sin1 + l2 * sin2);
+    const V vertical = m1 * l1 * cos1 + m2 * (L1 * cos1 + l2 * cos2);
+    return lane_atan2(horizontal, vertical);
   }
   /// d theta_c / d phi1 at upright (0.821 for the SDP); the phi2 weight is 1 minus it.
   double linear_weight_lower() const { return (m1 * l1 + m2 * L1) / (m1 * l1 + m2 * (L1 + l2)); }

@@ -20,6 +20,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <utility>
 
 #include "lanes.hpp"
 
@@ -219,53 +220,197 @@ V lane_tan(const V& x) {
   return outside_range_by_library(x, tangent, [](double v) { return std::tan(v); });
 }
 
-/// The natural logarithm: msun's e_log.c (error below 1 ulp). log(0) = -inf, log of a
-/// negative number or NaN is NaN, log(inf) = inf.
-inline double lane_log(double x) {
+namespace lane_math_detail {
+
+// The bits of a lane type's doubles, and back.
+inline std::uint64_t bits_of(double v) { return std::bit_cast<std::uint64_t>(v); }
+inline double double_of(std::uint64_t b) { return std::bit_cast<double>(b); }
+template <typename A>
+xsimd::batch<std::uint64_t, A> bits_of(const xsimd::batch<double, A>& v) {
+  return xsimd::bitwise_cast<xsimd::batch<std::uint64_t, A>>(v);
+}
+template <typename A>
+xsimd::batch<double, A> double_of(const xsimd::batch<std::uint64_t, A>& b) {
+  return xsimd::bitwise_cast<xsimd::batch<double, A>>(b);
+}
+template <typename V>
+using BitsOf = decltype(bits_of(std::declval<V>()));
+
+// A non-negative integer below 2^52 as the double of the same value, exactly: its bits under
+// the exponent of 2^52, less 2^52 (no integer conversion, which AVX2 lacks for 64 bits).
+template <typename V>
+V small_integer_value(const BitsOf<V>& n) {
+  return double_of(n | BitsOf<V>(std::uint64_t{0x4330000000000000})) - 0x1p52;
+}
+
+// log x for x positive, normal and finite, with `extra_exponent` (an integer) added to the
+// power of two taken out: msun's e_log.c (error below 1 ulp), its branches as selects. Its
+// 32-bit word arithmetic is done on the 64-bit bits, its integer tests on exact doubles.
+template <typename V>
+V log_of_normal(const V& x, double extra_exponent) {
+  using Bits = BitsOf<V>;
   constexpr double ln2_hi = 0x1.62e42feep-1, ln2_lo = 0x1.a39ef35793c76p-33;
   constexpr double Lg1 = 6.666666666666735130e-01, Lg2 = 3.999999999940941908e-01,
                    Lg3 = 2.857142874366239149e-01, Lg4 = 2.222219843214978396e-01,
                    Lg5 = 1.818357216161805012e-01, Lg6 = 1.531383769920937332e-01,
                    Lg7 = 1.479819860511658591e-01;
+  const Bits bits = bits_of(x);
+  const Bits biased_exponent = bits >> 52;
+  const Bits high = (bits >> 32) & Bits(std::uint64_t{0x000fffff});
+  // Normalise x to [sqrt(2)/2, sqrt(2)): 1 + f, with k (one more when the mantissa is above
+  // sqrt(2)'s) the power of two taken out.
+  const Bits above = (high + Bits(std::uint64_t{0x95f64})) & Bits(std::uint64_t{0x100000});
+  const Bits normalised = ((high | (above ^ Bits(std::uint64_t{0x3ff00000}))) << 32) |
+                          (bits & Bits(std::uint64_t{0xffffffff}));
+  const V f = double_of(normalised) - 1.0;
+  const V dk =
+      ((small_integer_value<V>(biased_exponent) - 1023.0) + small_integer_value<V>(above >> 20)) +
+      extra_exponent;
+  const V mantissa_high = small_integer_value<V>(high);
+
+  // -2^-20 <= f < 2^-20 (e_log.c's (0x000fffff & (2 + high)) < 3).
+  const auto near_one = (mantissa_high >= 0xffffe) | (mantissa_high == 0.0);
+  const V at_one = dk * ln2_hi + dk * ln2_lo;  // f == 0 (for k == 0: +0)
+  const V near_one_R = f * f * (0.5 - 0.33333333333333333 * f);
+  const V near_one_log = dk * ln2_hi - ((near_one_R - dk * ln2_lo) - f);
+
+  const V s = f / (2.0 + f);
+  const V z = s * s;
+  const V w = z * z;
+  const V t1 = w * (Lg2 + w * (Lg4 + w * Lg6));
+  const V t2 = z * (Lg1 + w * (Lg3 + w * (Lg5 + w * Lg7)));
+  const V R = t2 + t1;
+  // e_log.c's two forms (with dk = 0 its k = 0 forms: the same values), both computed and one
+  // chosen by a mask: the choice depends on x's leading bits, which for the polar method's
+  // random s a branch would mispredict half the time. e_log.c's test
+  // ((high - 0x6147a) | (0x6b851 - high)) > 0 is 0x6147a <= high <= 0x6b851.
+  const V hfsq = 0.5 * f * f;
+  const V with_square = dk * ln2_hi - ((hfsq - (s * (hfsq + R) + dk * ln2_lo)) - f);
+  const V without = dk * ln2_hi - ((s * (f - R) - dk * ln2_lo) - f);
+  const auto take_square = (mantissa_high >= 0x6147a) & (mantissa_high <= 0x6b851);
+  const V general = lane_select(take_square, with_square, without);
+  return lane_select(near_one, lane_select(f == 0.0, at_one, near_one_log), general);
+}
+
+}  // namespace lane_math_detail
+
+/// The natural logarithm: msun's e_log.c (error below 1 ulp). log(0) = -inf, log of a
+/// negative number or NaN is NaN, log(inf) = inf.
+inline double lane_log(double x) {
   if (!(x > 0.0)) return x == 0.0 ? -HUGE_VAL : std::nan("");
   if (x == HUGE_VAL) return x;
-  int k = 0;
-  if (x < 0x1p-1022) {  // subnormal: scale into the normal range
-    x *= 0x1p54;
-    k -= 54;
-  }
-  auto bits = std::bit_cast<std::uint64_t>(x);
-  auto high = static_cast<std::int32_t>(bits >> 32);
-  k += (high >> 20) - 1023;
-  high &= 0x000fffff;
-  // Normalise x to [sqrt(2)/2, sqrt(2)): 1 + f with k the power of two taken out.
-  const std::int32_t i = (high + 0x95f64) & 0x100000;
-  bits = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(high | (i ^ 0x3ff00000))) << 32) |
-         (bits & 0xffffffffULL);
-  k += i >> 20;
-  const double f = std::bit_cast<double>(bits) - 1.0;
-  const double dk = k;
-  if ((0x000fffff & (2 + high)) < 3) {  // -2^-20 <= f < 2^-20
-    if (f == 0.0) return k == 0 ? 0.0 : dk * ln2_hi + dk * ln2_lo;
-    const double R = f * f * (0.5 - 0.33333333333333333 * f);
-    return dk * ln2_hi - ((R - dk * ln2_lo) - f);
-  }
-  const double s = f / (2.0 + f);
-  const double z = s * s;
-  const double w = z * z;
-  const double t1 = w * (Lg2 + w * (Lg4 + w * Lg6));
-  const double t2 = z * (Lg1 + w * (Lg3 + w * (Lg5 + w * Lg7)));
-  const double R = t2 + t1;
-  // e_log.c's two forms (and, with dk = 0, its k = 0 forms: the same values), both computed
-  // and one chosen by a mask: the choice depends on x's leading bits, which for the polar
-  // method's random s a branch would mispredict half the time.
-  const double hfsq = 0.5 * f * f;
-  const double with_square = dk * ln2_hi - ((hfsq - (s * (hfsq + R) + dk * ln2_lo)) - f);
-  const double without = dk * ln2_hi - ((s * (f - R) - dk * ln2_lo) - f);
-  const std::uint64_t take_square =
-      ((high - 0x6147a) | (0x6b851 - high)) > 0 ? ~std::uint64_t{0} : std::uint64_t{0};
-  return std::bit_cast<double>((std::bit_cast<std::uint64_t>(with_square) & take_square) |
-                               (std::bit_cast<std::uint64_t>(without) & ~take_square));
+  if (x < 0x1p-1022) return lane_math_detail::log_of_normal(x * 0x1p54, -54.0);  // subnormal
+  return lane_math_detail::log_of_normal(x, 0.0);
+}
+
+/// log x in lanes for x positive, normal and finite in every lane (as the polar method's s in
+/// (0, 1) is): each lane lane_log of its own x, bit for bit.
+template <typename V>
+V lane_log_of_normal(const V& x) {
+  return lane_math_detail::log_of_normal(x, 0.0);
+}
+
+namespace lane_math_detail {
+
+// atan x for |x| < 2^66, not NaN: fdlibm's s_atan.c (error below 1 ulp), its reduction to
+// four intervals around atan(0.5), atan(1), atan(1.5) and atan(inf) chosen per lane by
+// selects; x / 1 and -1 / |x| keep the divisions alike in every lane.
+template <typename V>
+V atan_finite(const V& x) {
+  constexpr double AT0 = 3.33333333333329318027e-01, AT1 = -1.99999999998764832476e-01,
+                   AT2 = 1.42857142725034663711e-01, AT3 = -1.11111104054623557880e-01,
+                   AT4 = 9.09088713343650656196e-02, AT5 = -7.69187620504482999495e-02,
+                   AT6 = 6.66107313738753120669e-02, AT7 = -5.83357013379057348645e-02,
+                   AT8 = 4.97687799461593236017e-02, AT9 = -3.65315727442169155270e-02,
+                   AT10 = 1.62858201153657823623e-02;
+  constexpr double hi0 = 4.63647609000806093515e-01, hi1 = 7.85398163397448278999e-01,
+                   hi2 = 9.82793723247329054082e-01, hi3 = 1.57079632679489655800e+00;
+  constexpr double lo0 = 2.26987774529616870924e-17, lo1 = 3.06161699786838301793e-17,
+                   lo2 = 1.39033110312309984516e-17, lo3 = 6.12323399573676603587e-17;
+  const V a = lane_abs(x);
+  const auto small = a < 0.4375;   // no reduction (s_atan.c's id = -1)
+  const auto first = a < 0.6875;   // id 0: (2|x| - 1) / (2 + |x|)
+  const auto second = a < 1.1875;  // id 1: (|x| - 1) / (|x| + 1)
+  const auto third = a < 2.4375;   // id 2: (|x| - 1.5) / (1 + 1.5 |x|); beyond, id 3: -1 / |x|
+  const V numerator =
+      lane_select(small, x,
+                  lane_select(first, 2.0 * a - 1.0,
+                              lane_select(second, a - 1.0, lane_select(third, a - 1.5, V(-1.0)))));
+  const V denominator =
+      lane_select(small, V(1.0),
+                  lane_select(first, 2.0 + a,
+                              lane_select(second, a + 1.0, lane_select(third, 1.0 + 1.5 * a, a))));
+  const V r = numerator / denominator;
+  const V z = r * r;
+  const V w = z * z;
+  const V s1 = z * (AT0 + w * (AT2 + w * (AT4 + w * (AT6 + w * (AT8 + w * AT10)))));
+  const V s2 = w * (AT1 + w * (AT3 + w * (AT5 + w * (AT7 + w * AT9))));
+  const V unreduced = r - r * (s1 + s2);
+  const V hi =
+      lane_select(first, V(hi0), lane_select(second, V(hi1), lane_select(third, V(hi2), V(hi3))));
+  const V lo =
+      lane_select(first, V(lo0), lane_select(second, V(lo1), lane_select(third, V(lo2), V(lo3))));
+  const V reduced = hi - ((r * (s1 + s2) - lo) - r);
+  const V result = lane_select(small, unreduced, lane_select(x < 0.0, -reduced, reduced));
+  return lane_select(a < 0x1p-29, x, result);  // atan x = x to the last bit (and -0 stays)
+}
+
+}  // namespace lane_math_detail
+
+/// atan x: fdlibm's s_atan.c (error below 1 ulp); +-pi/2 for |x| >= 2^66, NaN for NaN.
+template <typename V>
+V lane_atan(const V& x) {
+  using namespace lane_math_detail;
+  constexpr double pi_over_2 = 1.57079632679489655800e+00, lo3 = 6.12323399573676603587e-17;
+  const V a = lane_abs(x);
+  const V finite = atan_finite(lane_select(a < 0x1p66, x, V(0.0)));
+  const V huge = lane_select(x < 0.0, V(-pi_over_2 - lo3), V(pi_over_2 + lo3));
+  return lane_select(x != x, x + x, lane_select(a < 0x1p66, finite, huge));
+}
+
+/// atan2(y, x), the angle of the point (x, y) in [-pi, pi]: fdlibm's e_atan2.c (error below
+/// 1 ulp) with its special cases per lane by selects (signed zeros, infinities, NaN as the C
+/// library's). fdlibm's shortcut atan2(y, 1) = atan y is not taken: the general path gives
+/// atan(|y / 1|) with y's sign, the same value but for |y| > 2^60, where both round to
+/// +-pi/2.
+template <typename V>
+V lane_atan2(const V& y, const V& x) {
+  using namespace lane_math_detail;
+  constexpr double pi = 3.1415926535897931160e+00, pi_lo = 1.2246467991473531772e-16,
+                   pi_over_2 = 1.5707963267948965580e+00, pi_over_4 = 7.8539816339744827900e-01;
+  const V ay = lane_abs(y);
+  const V ax = lane_abs(x);
+  // The sign bits (of zeros too), as exact doubles compared in the doubles' mask type.
+  const auto x_negative = small_integer_value<V>(bits_of(x) >> 63) == 1.0;
+  const auto y_negative = small_integer_value<V>(bits_of(y) >> 63) == 1.0;
+  const auto signed_y = [&](const V& angle) { return lane_select(y_negative, -angle, angle); };
+
+  // The general case: z = atan |y / x|, by the exponents' difference k (e_atan2.c's
+  // (iy - ix) >> 20 on the high words, here on their exact values as doubles).
+  const V high_y = small_integer_value<V>((bits_of(ay) >> 32));
+  const V high_x = small_integer_value<V>((bits_of(ax) >> 32));
+  const V word_difference = high_y - high_x;
+  const auto y_dominates = word_difference >= 61.0 * 0x1p20;  // k > 60
+  const auto x_dominates = word_difference < -60.0 * 0x1p20;  // k < -60
+  const auto ordinary = (ay < HUGE_VAL) & (ax < HUGE_VAL) & (ax > 0.0) & (ay > 0.0);
+  const V z = lane_select(y_dominates, V(pi_over_2 + 0.5 * pi_lo),
+                          lane_select(x_dominates & x_negative, V(0.0),
+                                      lane_atan(lane_select(ordinary, ay / ax, V(1.0)))));
+  // Quadrants: x >= 0: +-z; x < 0: +-(pi - (z - pi_lo)); where y dominates, +-z either way.
+  const V left = pi - (z - pi_lo);
+  V angle = signed_y(lane_select(x_negative & !y_dominates, left, z));
+
+  // y = 0 (and x not NaN): +-0 for x >= +0, +-pi for x <= -0.
+  angle = lane_select(ay == 0.0, lane_select(x_negative, signed_y(V(pi)), y), angle);
+  // x = 0, y not 0: +-pi/2.
+  angle = lane_select((ax == 0.0) & (ay != 0.0), signed_y(V(pi_over_2)), angle);
+  // x infinite: +-pi/4, +-3 pi/4 for y infinite, else +-0, +-pi; y infinite, x finite: +-pi/2.
+  const V both_infinite = lane_select(x_negative, V(3.0 * pi_over_4), V(pi_over_4));
+  const V x_infinite = lane_select(x_negative, V(pi), V(0.0));
+  angle = lane_select((ax == HUGE_VAL) & (ay != 0.0),
+                      signed_y(lane_select(ay == HUGE_VAL, both_infinite, x_infinite)), angle);
+  angle = lane_select((ay == HUGE_VAL) & (ax < HUGE_VAL), signed_y(V(pi_over_2)), angle);
+  return lane_select((x != x) | (y != y), x + y, angle);
 }
 
 /// e^x for |x| <= 700: msun's e_exp.c (error below 1 ulp); outside that range the result

@@ -37,6 +37,15 @@ class SdpLanes {
     return derivative(x, z, cache(x, wanted));
   }
 
+  /// The path curvature and the combined CoG lean of every lane, as the scalar plant's of
+  /// the lane's state (`c` the lanes' cache of x).
+  V curvature(const LaneState<V>&, const Cache& c, const ActiveLanes<V>&) const {
+    return sdp_curvature(plant_.constants(), c);
+  }
+  V cog_lean(const LaneState<V>&, const Cache& c, const ActiveLanes<V>&) const {
+    return plant_.constants().cog.lean(c.sin1, c.cos1, c.sin2, c.cos2);
+  }
+
   /// Lane `lane` of the cache, as the scalar plant's.
   static SdpTrig<double> lane_cache(const Cache& c, int lane) {
     const auto at = [lane](const V& v) {
@@ -78,6 +87,18 @@ class BdpLanes {
     LaneState<V> rate;
     for (int i = 0; i < 6; ++i) rate[i] = free[i] + forced[i];
     return rate;
+  }
+
+  /// The path curvature and the combined CoG lean of the wanted lanes, as the scalar plant's
+  /// of the lane's state (the others' are those of the zero state).
+  V curvature(const LaneState<V>& x, const Cache&, const ActiveLanes<V>& wanted) const {
+    const auto take = Lanes<V>::mask(wanted);
+    return bdp_curvature(plant_.model(), lane_select(take, x[0], V(0.0)),
+                         lane_select(take, x[1], V(0.0)));
+  }
+  V cog_lean(const LaneState<V>& x, const Cache&, const ActiveLanes<V>& wanted) const {
+    const auto take = Lanes<V>::mask(wanted);
+    return plant_.cog().lean(lane_select(take, x[1], V(0.0)), lane_select(take, x[2], V(0.0)));
   }
 
   static BdpPlant::Cache lane_cache(const Cache&, int) { return {}; }

@@ -130,6 +130,8 @@ class BdpPlant {
   double cog_lean(const State& x, const Cache&) const { return cog_lean(x); }
   const Eigen::Matrix<double, 6, 6>& A() const { return A_; }
   const Eigen::Matrix<double, 6, 2>& B() const { return B_; }
+  const ModelSpec& model() const { return model_; }
+  const CombinedCog& cog() const { return cog_; }
 
  private:
   Eigen::Matrix<double, 6, 6> A_;

@@ -5,6 +5,7 @@
 // distributions are implementation-defined and may differ between standard libraries.
 
 #include <array>
+#include <cassert>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -56,6 +57,31 @@ class NormalStream {
            0x1.0p-53;
   }
 
+  /// The uniform points (u, v) of N pairs of normal variates, and their s = u^2 + v^2: the
+  /// variates are u f(s) and v f(s), f = polar_factor. For the batched trial, which takes
+  /// the factors of all its lanes at once.
+  template <std::size_t N>
+  struct PolarPairs {
+    std::array<double, N> u, v, s;
+  };
+
+  /// The next N pairs' points, as next_normals<2 N> draws them.
+  /// @pre no spare variate is pending (next_normal() was called an even number of times).
+  template <std::size_t N>
+  PolarPairs<N> next_pairs() {
+    assert(!has_spare_);
+    PolarPairs<N> pairs;
+    for (std::size_t i = 0; i < N; ++i) draw_pair(pairs.u[i], pairs.v[i], pairs.s[i]);
+    return pairs;
+  }
+
+  /// The polar method's factor sqrt(-2 log s / s), for s in (0, 1), in lanes (lane_math.hpp):
+  /// each lane the double's value bit for bit.
+  template <typename V>
+  static V polar_factor(const V& s) {
+    return lane_sqrt(-2.0 * lane_log_of_normal(s) / s);
+  }
+
   /// The next N (even) standard normal variates, the same values as N calls of next_normal():
   /// the pairs' uniforms are drawn first, in the same order, then their factors, which no
   /// longer wait for one another (a trial interval's eight variates: four independent
@@ -68,12 +94,11 @@ class NormalStream {
       for (double& n : out) n = next_normal();
       return out;
     }
-    std::array<double, N> s_values;
-    for (std::size_t i = 0; i < N; i += 2) draw_pair(out[i], out[i + 1], s_values[i]);
-    for (std::size_t i = 0; i < N; i += 2) {
-      const double factor = polar_factor(s_values[i]);
-      out[i] *= factor;
-      out[i + 1] *= factor;
+    const PolarPairs<N / 2> pairs = next_pairs<N / 2>();
+    for (std::size_t i = 0; i < N / 2; ++i) {
+      const double factor = polar_factor(pairs.s[i]);
+      out[2 * i] = pairs.u[i] * factor;
+      out[2 * i + 1] = pairs.v[i] * factor;
     }
     return out;
   }
@@ -101,7 +126,6 @@ class NormalStream {
       s = u * u + v * v;
     } while (s >= 1.0 || s == 0.0);
   }
-  static double polar_factor(double s) { return std::sqrt(-2.0 * lane_log(s) / s); }
 
   static constexpr std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
   std::uint64_t state_[4];

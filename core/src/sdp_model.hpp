@@ -51,11 +51,7 @@ Scalar sdp_slip_angle(const SdpConstants& c, const Scalar& delta, const Scalar& 
     return Scalar(c.rear_contact_to_cog * delta / c.wheelbase);
   const Scalar lateral = c.rear_contact_to_cog * tan_delta;
   if constexpr (is_lane_type<Scalar>) {
-    // atan(w_r tan(delta) / W) per lane by the C library: the exact form is no shipped
-    // spec's default, and atan2 is not yet the product's own.
-    auto values = Lanes<Scalar>::to_array(lateral);
-    for (double& v : values) v = std::atan2(v, c.wheelbase);
-    return Lanes<Scalar>::from_array(values);
+    return lane_atan2(lateral, Scalar(c.wheelbase));
   } else {
     using std::atan2;
     // Expressions are materialised as Scalar for automatic differentiation; atan2 with W > 0
@@ -112,7 +108,8 @@ SdpTrig<Scalar> sdp_trig(const SdpConstants& c, const Eigen::Matrix<Scalar, 6, 1
 }
 
 /// kappa from the state's trigonometric values (the same as sdp_curvature(c, delta)).
-inline double sdp_curvature(const SdpConstants& c, const SdpTrig<double>& trig) {
+template <typename V>
+V sdp_curvature(const SdpConstants& c, const SdpTrig<V>& trig) {
   return trig.tan_delta * trig.cos_slip / c.wheelbase;
 }
 

@@ -1,6 +1,6 @@
-// The product's own sin, cos, tan, log and exp (core/src/lane_math.hpp): accuracy against the
-// C library's long double functions (64-bit significands, 11 bits more than a double), the
-// special values, and the claim the batched trial rests on: lane i of a batch computes the
+// The product's own sin, cos, tan, atan, atan2, log and exp (core/src/lane_math.hpp): accuracy
+// against the C library's long double functions (64-bit significands, 11 bits more than a double),
+// the special values, and the claim the batched trial rests on: lane i of a batch computes the
 // double's result bit for bit.
 
 #include "lane_math.hpp"
@@ -152,6 +152,48 @@ TEST(LaneMath, SpecialValues) {
   EXPECT_EQ(lane_exp(inf), inf);
 }
 
+TEST(LaneMath, AtanIsWithinOneUlpAndAtan2WithinTwo) {
+  double worst_atan = 0.0;
+  for (const Range& range :
+       {Range{"small", -0.5, 0.5}, Range{"moderate", -3.0, 3.0}, Range{"large", -1e20, 1e20}}) {
+    for (double x : uniform(range.low, range.high, samples_per_range / 2, 59))
+      worst_atan = std::max(worst_atan, ulp_error(lane_atan(x), atanl(x)));
+  }
+  std::printf("atan: max error %.3f ulp\n", worst_atan);
+  EXPECT_LE(worst_atan, 1.0);
+  // atan2 over every quadrant, for the CoG lean's arguments (x near 1, |y| below it) and
+  // for points of any direction and magnitude ratio.
+  double worst_atan2 = 0.0;
+  const auto ys = uniform(-2.0, 2.0, samples_per_range, 61);
+  const auto xs = uniform(-2.0, 2.0, samples_per_range, 67);
+  const auto scales = uniform(-70.0, 70.0, samples_per_range, 71);
+  for (std::size_t i = 0; i < ys.size(); ++i) {
+    const double y = ys[i], x = xs[i];
+    worst_atan2 = std::max(worst_atan2, ulp_error(lane_atan2(y, x), atan2l(y, x)));
+    const double far = std::ldexp(y, static_cast<int>(scales[i]));
+    worst_atan2 = std::max(worst_atan2, ulp_error(lane_atan2(far, x), atan2l(far, x)));
+  }
+  // fdlibm's e_atan2.c rounds y / x before its atan: within 2 ulp (as Java's StrictMath,
+  // which is fdlibm, specifies), 1.45 measured here.
+  std::printf("atan2: max error %.3f ulp\n", worst_atan2);
+  EXPECT_LE(worst_atan2, 2.0);
+}
+
+TEST(LaneMath, Atan2SpecialValuesAreTheCLibrarys) {
+  const double inf = HUGE_VAL;
+  const double values[] = {0.0, -0.0, 1.0, -1.0, 1e-310, -1e-310, 1e308, -1e308, inf, -inf};
+  for (const double y : values)
+    for (const double x : values)
+      EXPECT_TRUE(same_bits(lane_atan2(y, x), std::atan2(y, x)))
+          << "atan2(" << y << ", " << x << ")";
+  EXPECT_TRUE(std::isnan(lane_atan2(std::nan(""), 1.0)));
+  EXPECT_TRUE(std::isnan(lane_atan2(1.0, std::nan(""))));
+  EXPECT_TRUE(std::isnan(lane_atan(std::nan(""))));
+  EXPECT_TRUE(same_bits(lane_atan(-0.0), -0.0));
+  EXPECT_EQ(lane_atan(inf), std::atan(inf));
+  EXPECT_EQ(lane_atan(-inf), std::atan(-inf));
+}
+
 // Arguments of every kind the lanes may meet: small, reduced in every quadrant, beyond the
 // limit (the per-lane fallback), and not finite.
 std::vector<double> mixed_arguments() {
@@ -188,6 +230,52 @@ TEST(LaneMath, EveryLaneOfABatchIsTheDoublesResultBitForBit) {
   EXPECT_EQ(
       lanes_differing_from_doubles<NativeBatch>(values, [](const auto& x) { return lane_tan(x); }),
       0);
+  EXPECT_EQ(
+      lanes_differing_from_doubles<NativeBatch>(values, [](const auto& x) { return lane_atan(x); }),
+      0);
+  // atan2 of each argument against its neighbour in the shuffled list (every sign, zero,
+  // infinity and NaN pairing with the others).
+  std::vector<double> others(values.size());
+  std::rotate_copy(values.begin(), values.begin() + 1, values.end(), others.begin());
+  int differing = 0;
+  for (std::size_t i = 0; i + NativeBatch::size <= values.size(); i += NativeBatch::size) {
+    const auto lanes = Lanes<NativeBatch>::to_array(lane_atan2(
+        NativeBatch::load_unaligned(&values[i]), NativeBatch::load_unaligned(&others[i])));
+    for (std::size_t lane = 0; lane < NativeBatch::size; ++lane)
+      differing += !same_bits(lanes[lane], lane_atan2(values[i + lane], others[i + lane]));
+  }
+  EXPECT_EQ(differing, 0);
+}
+
+// Positive normal arguments of the logarithm in lanes: the polar method's s in (0, 1), those
+// next to 1 and to the powers of two (e_log.c's near-one form, both ends of its mantissa
+// test), and the extremes of the normal range.
+std::vector<double> normal_log_arguments() {
+  std::vector<double> values = uniform(0.0, 1.0, 20'000, 41);
+  for (double x : uniform(1.0 - 1e-6, 1.0 + 1e-6, 4'000, 43)) values.push_back(x);
+  for (double x : uniform(1.38, 1.43, 4'000, 47)) values.push_back(x);  // 0x6147a, 0x6b851
+  for (int e = -1022; e <= 1023; e += 7) {
+    const double p = std::ldexp(1.0, e);
+    for (double x : {p, std::nextafter(p, 0.0), std::nextafter(p, HUGE_VAL)}) values.push_back(x);
+  }
+  values.push_back(0x1p-1022);
+  values.push_back(std::numeric_limits<double>::max());
+  values.erase(std::remove_if(values.begin(), values.end(),
+                              [](double x) { return !(x >= 0x1p-1022) || !std::isfinite(x); }),
+               values.end());
+  while (values.size() % 8 != 0) values.push_back(0.5);
+  std::shuffle(values.begin(), values.end(), std::mt19937_64(53));
+  return values;
+}
+
+TEST(LaneMath, TheLogarithmInLanesIsTheDoublesLogarithmBitForBit) {
+  const std::vector<double> values = normal_log_arguments();
+  int differing = 0;
+  for (double x : values) differing += !same_bits(lane_log_of_normal(x), lane_log(x));
+  EXPECT_EQ(differing, 0);
+  EXPECT_EQ(lanes_differing_from_doubles<NativeBatch>(
+                values, [](const auto& x) { return lane_log_of_normal(x); }),
+            0);
 }
 
 }  // namespace

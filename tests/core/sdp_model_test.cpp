@@ -117,8 +117,8 @@ TEST(SteeredDoublePendulum, JacobianIsTakenAwayFromUprightToo) {
 TEST(SteeredDoublePendulum, CombinedCogLeanLinearisesToPublishedWeights) {
   const SdpConstants c = sdp_constants(ModelSpec{}, 4.3);
   const double step = 1e-7;
-  const double weight1 = (c.cog.lean(step, 0) - c.cog.lean(-step, 0)) / (2 * step);
-  const double weight2 = (c.cog.lean(0, step) - c.cog.lean(0, -step)) / (2 * step);
+  const double weight1 = (c.cog.lean(step, 0.0) - c.cog.lean(-step, 0.0)) / (2 * step);
+  const double weight2 = (c.cog.lean(0.0, step) - c.cog.lean(0.0, -step)) / (2 * step);
   EXPECT_NEAR(weight1, 0.821, 5e-4);
   EXPECT_NEAR(weight2, 0.179, 5e-4);
   EXPECT_NEAR(weight1 + weight2, 1.0, 1e-9);

@@ -1,7 +1,8 @@
 // Golden values of the undelayed closed-loop trial (MODEL.md section 4), recorded with %a
 // (hex-float, exact) from the build before delays were added (commit 532d5b2), re-recorded
 // when the trial's sin, cos, tan, log and pow became the product's own (lane_math.hpp; the
-// values moved in the last 11 or so bits, relative changes below 1e-10, no outcome changed). Any
+// values moved in the last 11 or so bits, relative changes below 1e-10, no outcome changed), and
+// when its atan2 did (the CoG lean: 3 of the 15 rms_cog_lean values moved by 1 or 2 ulp). Any
 // change to trial.cpp that alters the undelayed loop by one bit fails here; in particular, zero
 // motor and sensory delay must reproduce these trials exactly, for both delay-compensation
 // variants. The values also pin the numbers behind the [M] reproduction.
@@ -69,7 +70,7 @@ struct GoldenTrial {
 const GoldenTrial golden_trials[] = {
     {0,
      {11, 2, 0},
-     {false, false, -0x1p+0, 0x1.a7fead80df53bp-5, 0x1.bb957174c9782p-4, 0x1.58fd1cc3417c5p-2,
+     {false, false, -0x1p+0, 0x1.a7fead80df53cp-5, 0x1.bb957174c9782p-4, 0x1.58fd1cc3417c5p-2,
       0x1.6a6182abd566bp-5, 0x1.5a7af05cd24bp-5, 3000}},
     {0,
      {11, 2, 1},
@@ -81,7 +82,7 @@ const GoldenTrial golden_trials[] = {
       0x1.4d6d83b8abc1cp-5, 0x1.70b2017cd7715p-5, 3000}},
     {1,
      {11, 2, 0},
-     {false, false, -0x1p+0, 0x1.a7feaa0d590ddp-5, 0x1.bb9578d5f0e12p-4, 0x1.58fd128cb9773p-2,
+     {false, false, -0x1p+0, 0x1.a7feaa0d590dbp-5, 0x1.bb9578d5f0e12p-4, 0x1.58fd128cb9773p-2,
       0x1.6a6175266238dp-5, 0x1.5a7af846ad1fbp-5, 3000}},
     {1,
      {11, 2, 1},
@@ -109,7 +110,7 @@ const GoldenTrial golden_trials[] = {
       0x1.10f1dd6d3ac8dp+1, 0x1.d04b6f7d8ce71p-4, 0x1.4052d2763f7c3p-5, 1527}},
     {3,
      {11, 2, 1},
-     {true, false, 0x1.3b851eb851eb8p+4, 0x1.fe58236f7746p-5, 0x1.9b31416f608fbp-2,
+     {true, false, 0x1.3b851eb851eb8p+4, 0x1.fe58236f77461p-5, 0x1.9b31416f608fbp-2,
       0x1.0bad92f23ed78p+1, 0x1.135d24914b7efp-3, 0x1.154bf3b035114p-5, 986}},
     {3,
      {11, 2, 2},

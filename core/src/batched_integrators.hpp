@@ -99,12 +99,14 @@ class DormandPrinceLanes {
         const V scale = atol_ + rtol_ * lane_max(lane_abs(x[i]), lane_abs(x_new[i]));
         ratio[i] = error[i] / scale;
       }
-      const auto norms = Lanes<V>::to_array(lane_sqrt(lane_squared_norm(ratio) / 6.0));
+      const V norm = lane_sqrt(lane_squared_norm(ratio) / 6.0);
+      const auto norms = Lanes<V>::to_array(norm);
+      const auto factors = Lanes<V>::to_array(DormandPrinceStepControl::step_factor(norm));
 
       std::array<bool, width> accepted{};
       for (std::size_t i = 0; i < width; ++i) {
         if (!running[i]) continue;
-        switch (control_[i].judge(norms[i], interval)) {
+        switch (control_[i].judge(norms[i], factors[i], interval)) {
           case DormandPrinceStepControl::Verdict::accepted:
             accepted[i] = true;
             running[i] = !control_[i].interval_done(interval);

@@ -79,15 +79,28 @@ class DormandPrinceStepControl {
     h_ = last_ ? interval - t_ : step_;
     return h_;
   }
+  /// The step-size factor 0.9 norm^(-1/5) of an error norm, with the safety factor and bounds
+  /// of Hairer et al., on both lane types (the batched integrator takes all its lanes' at
+  /// once): the power by the product's own exp and log (lane_math.hpp), not the C library's
+  /// pow. Beyond |log norm| = 50 the factor is clamped anyway, so a norm below the normal
+  /// range (or zero) has the largest. Meaningless for a norm that is not finite.
+  template <typename V>
+  static V step_factor(const V& norm) {
+    const auto clamp = [](const V& v, double low, double high) {
+      return lane_select(v < low, V(low), lane_select(V(high) < v, V(high), v));
+    };
+    const auto normal = (norm >= 0x1p-1022) & (norm <= 0x1.fffffffffffffp+1023);
+    const V logarithm = lane_log_of_normal(lane_select(normal, norm, V(1.0)));
+    const V exponent = lane_select(normal, clamp(-0.2 * logarithm, -10.0, 10.0), V(10.0));
+    return lane_select(norm == 0.0, V(5.0), clamp(0.9 * lane_exp(exponent), 0.2, 5.0));
+  }
+
   /// Judges the step of next_step() by its error norm; `failed`: the trial's state is lost
   /// (not finite, or the step size collapsed).
-  Verdict judge(double norm, double interval) {
+  Verdict judge(double norm, double interval) { return judge(norm, step_factor(norm), interval); }
+  /// The same with the norm's step_factor() already known.
+  Verdict judge(double norm, double factor, double interval) {
     if (!std::isfinite(norm)) return Verdict::failed;
-    // Step-size factor 0.9 norm^(-1/5), with the safety factor and bounds of Hairer et al.;
-    // the power by the product's own exp and log (lane_math.hpp), not the C library's pow.
-    // Beyond |log norm| = 50 the factor is clamped anyway.
-    const double exponent = std::clamp(-0.2 * lane_log(norm), -10.0, 10.0);
-    const double factor = norm == 0.0 ? 5.0 : std::clamp(0.9 * lane_exp(exponent), 0.2, 5.0);
     if (norm <= 1.0) {
       t_ += h_;
       // A step cut short to land on the interval end says nothing about the next step.

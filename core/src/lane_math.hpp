@@ -413,29 +413,43 @@ V lane_atan2(const V& y, const V& x) {
   return lane_select((x != x) | (y != y), x + y, angle);
 }
 
-/// e^x for |x| <= 700: msun's e_exp.c (error below 1 ulp); outside that range the result
-/// is that of the C library.
-inline double lane_exp(double x) {
+/// e^x for |x| <= 700: msun's e_exp.c (error below 1 ulp), on both lane types; outside that
+/// range a lane's result is that of the C library.
+template <typename V>
+V lane_exp(const V& x) {
+  using namespace lane_math_detail;
   constexpr double ln2_hi = 0x1.62e42feep-1, ln2_lo = 0x1.a39ef35793c76p-33,
                    inverse_ln2 = 0x1.71547652b82fep+0;
   constexpr double P1 = 1.66666666666666019037e-01, P2 = -2.77777777770155933842e-03,
                    P3 = 6.61375632143793436117e-05, P4 = -1.65339022054652515390e-06,
                    P5 = 4.13813679705723846039e-08;
-  if (!(std::abs(x) <= 700.0)) return std::exp(x);
+  constexpr double limit = 700.0;
+  const auto within = lane_abs(x) <= limit;
+  const V in_range = lane_select(within, x, V(0.0));
   // x = k ln2 + r, |r| <= ln2 / 2; k ln2_hi is exact (ln2_hi has 32 significant bits).
-  const double k =
-      (x * inverse_ln2 + lane_math_detail::round_to_integer) - lane_math_detail::round_to_integer;
-  const double hi = x - k * ln2_hi;
-  const double lo = k * ln2_lo;
-  const double r = hi - lo;
-  const double t = r * r;
-  const double c = r - t * (P1 + t * (P2 + t * (P3 + t * (P4 + t * P5))));
-  const double y = 1.0 - ((lo - (r * c) / (2.0 - c)) - hi);
-  // y 2^k in two exact steps, so that neither factor overflows nor is subnormal.
-  const int n = static_cast<int>(k);
-  const int half = n / 2;
-  const auto power = [](int e) { return std::bit_cast<double>(std::uint64_t(1023 + e) << 52); };
-  return y * power(half) * power(n - half);
+  const V k = (in_range * inverse_ln2 + round_to_integer) - round_to_integer;
+  const V hi = in_range - k * ln2_hi;
+  const V lo = k * ln2_lo;
+  const V r = hi - lo;
+  const V t = r * r;
+  const V c = r - t * (P1 + t * (P2 + t * (P3 + t * (P4 + t * P5))));
+  const V y = 1.0 - ((lo - (r * c) / (2.0 - c)) - hi);
+  // y 2^k in two exact steps, so that neither factor overflows nor is subnormal: y 2^k is a
+  // normal double for |x| <= 700, so any such split gives its exact value. 2^e from e's
+  // value: the integer e + 1023 is the mantissa of 2^52 + e + 1023, shifted to the exponent.
+  const V half = (k * 0.5 + round_to_integer) - round_to_integer;
+  const auto power = [](const V& e) {
+    return double_of((bits_of((e + 1023.0) + 0x1p52) - bits_of(V(0x1p52))) << 52);
+  };
+  const V result = y * power(half) * power(k - half);
+  if (lane_any(!within)) {
+    auto values = Lanes<V>::to_array(result);
+    const auto arguments = Lanes<V>::to_array(x);
+    for (std::size_t i = 0; i < values.size(); ++i)
+      if (!(std::abs(arguments[i]) <= limit)) values[i] = std::exp(arguments[i]);
+    return Lanes<V>::from_array(values);
+  }
+  return result;
 }
 
 }  // namespace bikeofc::core

@@ -278,5 +278,17 @@ TEST(LaneMath, TheLogarithmInLanesIsTheDoublesLogarithmBitForBit) {
             0);
 }
 
+TEST(LaneMath, TheExponentialInLanesIsTheDoublesBitForBit) {
+  std::vector<double> values = uniform(-20.0, 20.0, 20'000, 73);
+  for (double x : uniform(-720.0, 720.0, 20'000, 79)) values.push_back(x);  // some beyond 700
+  for (double x : {0.0, -0.0, 700.0, -700.0, HUGE_VAL, -HUGE_VAL, std::nan("")})
+    values.push_back(x);
+  while (values.size() % 8 != 0) values.push_back(1.0);
+  std::shuffle(values.begin(), values.end(), std::mt19937_64(83));
+  EXPECT_EQ(
+      lanes_differing_from_doubles<NativeBatch>(values, [](const auto& x) { return lane_exp(x); }),
+      0);
+}
+
 }  // namespace
 }  // namespace bikeofc::core

@@ -71,11 +71,11 @@ LaneInput<V> ofc_controller_step_lanes(const LaneLqg<V>& d, const OfcTiming& tim
   return lane_product(d.minus_lqr_gain, estimate);
 }
 
-/// One trial in a lane: which one, how far it has come, its noise and its record.
+/// One trial in a lane: which one, how far it has come and its record (its noise is its
+/// lane's of the kernel's LaneNormalStreams).
 struct LaneTrial {
   std::size_t index;  // into the batch's keys and results
   int interval;       // the next interval to simulate
-  NormalStream random;
   TrialOutcomeRecorder outcome;
 };
 
@@ -100,6 +100,7 @@ void simulate_ofc_lanes(const PreparedPoint& point, const LqgDesign& d, const La
   const auto command_ago = [&issued](int age) -> const LaneInput<V>& { return issued.ago(age); };
   typename LanePlant::Cache cache{};
   std::array<std::optional<LaneTrial>, width> lanes;
+  LaneNormalStreams<V> streams;
   std::size_t next = 0;
 
   // Starts the next trial of the batch in `lane` (or leaves it idle when none is left).
@@ -107,8 +108,8 @@ void simulate_ofc_lanes(const PreparedPoint& point, const LqgDesign& d, const La
     auto& slot = lanes[static_cast<std::size_t>(lane)];
     slot.reset();
     if (next == keys.size() || intervals <= 0) return;
-    slot.emplace(LaneTrial{next, 0, NormalStream(noise_key(keys[next], settings.random_numbers)),
-                           TrialOutcomeRecorder(settings)});
+    slot.emplace(LaneTrial{next, 0, TrialOutcomeRecorder(settings)});
+    streams.start_lane(lane, NormalStream(noise_key(keys[next], settings.random_numbers)));
     ++next;
     State x0 = State::Zero();
     x0(1) = settings.initial_lean;
@@ -133,26 +134,8 @@ void simulate_ofc_lanes(const PreparedPoint& point, const LqgDesign& d, const La
     if (std::find(active.begin(), active.end(), true) == active.end()) break;
 
     // Each lane's noise of this interval, in the scalar trial's order (six sensors, then the
-    // steering and the hip): each lane's uniform points drawn by its own stream, the four
-    // polar factors of all lanes at once. An idle lane's noise is zero.
-    using Values = typename Lanes<V>::Array;
-    std::array<Values, 4> pair_u{}, pair_v{}, pair_s{};
-    for (Values& lane_s : pair_s) lane_s.fill(0.5);
-    for (int lane = 0; lane < width; ++lane) {
-      if (!active[lane]) continue;
-      const auto pairs = lanes[lane]->random.template next_pairs<4>();
-      for (std::size_t j = 0; j < 4; ++j) {
-        pair_u[j][lane] = pairs.u[j];
-        pair_v[j][lane] = pairs.v[j];
-        pair_s[j][lane] = pairs.s[j];
-      }
-    }
-    std::array<V, 8> normals;
-    for (std::size_t j = 0; j < 4; ++j) {
-      const V factor = NormalStream::polar_factor(Lanes<V>::from_array(pair_s[j]));
-      normals[2 * j] = Lanes<V>::from_array(pair_u[j]) * factor;
-      normals[2 * j + 1] = Lanes<V>::from_array(pair_v[j]) * factor;
-    }
+    // steering and the hip), all lanes' streams stepped at once. An idle lane's is zero.
+    const std::array<V, 8> normals = streams.template next_normals<4>(active);
     LaneState<V> y_now;
     for (int i = 0; i < 6; ++i) y_now[i] = x[i] + noise.sensor * normals[i];
     const LaneState<V> y = sensed.step(y_now);

@@ -24,6 +24,35 @@ constexpr std::uint64_t splitmix64(std::uint64_t& state) {
   return z ^ (z >> 31);
 }
 
+/// One step of xoshiro256++ (Blackman and Vigna 2019) on a word type: a 64-bit word, or an
+/// xsimd batch of them (one generator per lane, LaneNormalStreams).
+template <typename W>
+W xoshiro_next(std::array<W, 4>& s) {
+  const auto rotl = [](const W& x, int k) { return (x << k) | (x >> (64 - k)); };
+  const W result = rotl(s[0] + s[3], 23) + s[0];
+  const W t = s[1] << 17;
+  s[2] ^= s[0];
+  s[3] ^= s[1];
+  s[1] ^= s[2];
+  s[0] ^= s[3];
+  s[2] ^= t;
+  s[3] = rotl(s[3], 45);
+  return result;
+}
+
+/// Uniform in (-1, 1) from 53 random bits, (n - 2^53) 2^-53 for n the top 54 bits of `bits`
+/// (the lowest of them the sign's): n - 2^53 is computed exactly from two 27-bit halves, as
+/// doubles (there is no 64-bit integer conversion below AVX-512), on both lane types.
+template <typename V>
+V symmetric_uniform(const lane_math_detail::BitsOf<V>& bits) {
+  using lane_math_detail::small_integer_value;
+  using Bits = lane_math_detail::BitsOf<V>;
+  const Bits n = bits >> 10;
+  const V high = small_integer_value<V>(n >> 27);
+  const V low = small_integer_value<V>(n & Bits(std::uint64_t{0x7ffffff}));
+  return ((high * 0x1p27 - 0x1p53) + low) * 0x1p-53;
+}
+
 /// xoshiro256++ (Blackman and Vigna 2019) seeded from the trial key, with standard normal
 /// variates by Marsaglia's polar method (uses only +, *, /, sqrt and the product's own log,
 /// lane_math.hpp, so that no run-time choice of the C library's changes a variate).
@@ -38,24 +67,13 @@ class NormalStream {
     for (auto& word : state_) word = splitmix64(mix);
   }
 
-  std::uint64_t next_bits() {
-    const std::uint64_t result = rotl(state_[0] + state_[3], 23) + state_[0];
-    const std::uint64_t t = state_[1] << 17;
-    state_[2] ^= state_[0];
-    state_[3] ^= state_[1];
-    state_[1] ^= state_[2];
-    state_[0] ^= state_[3];
-    state_[2] ^= t;
-    state_[3] = rotl(state_[3], 45);
-    return result;
-  }
+  std::uint64_t next_bits() { return xoshiro_next(state_); }
 
   /// Uniform in (-1, 1), 53 random bits.
-  double next_symmetric_uniform() {
-    return static_cast<double>(static_cast<std::int64_t>(next_bits() >> 10) -
-                               (std::int64_t{1} << 53)) *
-           0x1.0p-53;
-  }
+  double next_symmetric_uniform() { return symmetric_uniform<double>(next_bits()); }
+
+  /// The generator's state (for LaneNormalStreams, which continues it in a lane).
+  const std::array<std::uint64_t, 4>& state() const { return state_; }
 
   /// The uniform points (u, v) of N pairs of normal variates, and their s = u^2 + v^2: the
   /// variates are u f(s) and v f(s), f = polar_factor. For the batched trial, which takes
@@ -127,10 +145,98 @@ class NormalStream {
     } while (s >= 1.0 || s == 0.0);
   }
 
-  static constexpr std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
-  std::uint64_t state_[4];
+  std::array<std::uint64_t, 4> state_;
   double spare_ = 0.0;
   bool has_spare_ = false;
+};
+
+/// NormalStream in lanes: one stream per lane, all stepped at once. A lane's variates are
+/// those of its NormalStream alone, bit for bit (its uniforms, its rejections, its factors),
+/// whichever lanes share the batch: each lane draws until it has its own pairs, a lane that
+/// has them (or is not wanted) keeps its state.
+template <typename V>
+class LaneNormalStreams {
+ public:
+  using Bits = lane_math_detail::BitsOf<V>;
+  static constexpr int width = lane_width<V>;
+
+  /// Lane `lane` continues `stream` (which has no spare variate pending: next_normal() was
+  /// never called on it, or an even number of times).
+  void start_lane(int lane, const NormalStream& stream) {
+    for (std::size_t word = 0; word < 4; ++word) {
+      std::array<std::uint64_t, width> values = words(state_[word]);
+      values[static_cast<std::size_t>(lane)] = stream.state()[word];
+      state_[word] = from_words(values);
+    }
+  }
+
+  /// The next 2 N standard normal variates of each wanted lane, as its NormalStream's
+  /// next_normals<2 N>(); zero in the other lanes.
+  template <std::size_t N>
+  std::array<V, 2 * N> next_normals(const std::array<bool, width>& wanted) {
+    std::array<V, N> u, v, s;
+    u.fill(V(0.0));
+    v.fill(V(0.0));
+    s.fill(V(0.5));  // a valid s for the lanes that draw none
+    V filled(0.0);
+    const V goal = lane_select(Lanes<V>::mask(wanted), V(static_cast<double>(N)), V(0.0));
+    auto drawing = filled < goal;
+    while (lane_any(drawing)) {
+      std::array<Bits, 4> next = state_;
+      const V cu = symmetric_uniform<V>(xoshiro_next(next));
+      const V cv = symmetric_uniform<V>(xoshiro_next(next));
+      for (std::size_t word = 0; word < 4; ++word)
+        state_[word] = select_words(drawing, next[word], state_[word]);
+      const V cs = cu * cu + cv * cv;
+      const auto accepted = drawing & (cs < 1.0) & (cs != 0.0);  // draw_pair's test
+      for (std::size_t j = 0; j < N; ++j) {
+        const auto into = accepted & (filled == static_cast<double>(j));
+        u[j] = lane_select(into, cu, u[j]);
+        v[j] = lane_select(into, cv, v[j]);
+        s[j] = lane_select(into, cs, s[j]);
+      }
+      filled = lane_select(accepted, filled + 1.0, filled);
+      drawing = filled < goal;
+    }
+    std::array<V, 2 * N> out;
+    for (std::size_t j = 0; j < N; ++j) {
+      const V factor = NormalStream::polar_factor(s[j]);
+      out[2 * j] = u[j] * factor;
+      out[2 * j + 1] = v[j] * factor;
+    }
+    return out;
+  }
+
+ private:
+  // The words of each lane, and back; a select of words by a mask of the doubles' lanes (a
+  // blend of bits, whatever they would mean as doubles).
+  static std::array<std::uint64_t, width> words(const Bits& b) {
+    if constexpr (width == 1) {
+      return {b};
+    } else {
+      std::array<std::uint64_t, width> out;
+      b.store_unaligned(out.data());
+      return out;
+    }
+  }
+  static Bits from_words(const std::array<std::uint64_t, width>& w) {
+    if constexpr (width == 1) {
+      return w[0];
+    } else {
+      return Bits::load_unaligned(w.data());
+    }
+  }
+  template <typename Mask>
+  static Bits select_words(const Mask& take, const Bits& a, const Bits& b) {
+    if constexpr (width == 1) {
+      return take ? a : b;
+    } else {
+      using namespace lane_math_detail;
+      return bits_of(lane_select(take, double_of(a), double_of(b)));
+    }
+  }
+
+  std::array<Bits, 4> state_{};
 };
 
 }  // namespace bikeofc::core

@@ -71,12 +71,11 @@ LaneInput<V> ofc_controller_step_lanes(const LaneLqg<V>& d, const OfcTiming& tim
   return lane_product(d.minus_lqr_gain, estimate);
 }
 
-/// One trial in a lane: which one, how far it has come and its record (its noise is its
-/// lane's of the kernel's LaneNormalStreams).
+/// One trial in a lane: which one and how far it has come (its noise and its record are its
+/// lane's of the kernel's LaneNormalStreams and LaneOutcomeRecorder).
 struct LaneTrial {
   std::size_t index;  // into the batch's keys and results
   int interval;       // the next interval to simulate
-  TrialOutcomeRecorder outcome;
 };
 
 template <typename V, typename LanePlant, typename Integrator>
@@ -101,6 +100,7 @@ void simulate_ofc_lanes(const PreparedPoint& point, const LqgDesign& d, const La
   typename LanePlant::Cache cache{};
   std::array<std::optional<LaneTrial>, width> lanes;
   LaneNormalStreams<V> streams;
+  LaneOutcomeRecorder<V> recorder(settings);
   std::size_t next = 0;
 
   // Starts the next trial of the batch in `lane` (or leaves it idle when none is left).
@@ -108,7 +108,8 @@ void simulate_ofc_lanes(const PreparedPoint& point, const LqgDesign& d, const La
     auto& slot = lanes[static_cast<std::size_t>(lane)];
     slot.reset();
     if (next == keys.size() || intervals <= 0) return;
-    slot.emplace(LaneTrial{next, 0, TrialOutcomeRecorder(settings)});
+    slot.emplace(LaneTrial{next, 0});
+    recorder.start_lane(lane);
     streams.start_lane(lane, NormalStream(noise_key(keys[next], settings.random_numbers)));
     ++next;
     State x0 = State::Zero();
@@ -149,19 +150,21 @@ void simulate_ofc_lanes(const PreparedPoint& point, const LqgDesign& d, const La
     x = integrator.advance(plant, x, plant.derivative(x, z, cache), z, h, active);
     cache = plant.cache(x, active);
 
-    const auto states = split_lanes(x);
-    const auto kappas = Lanes<V>::to_array(plant.curvature(x, cache, active));
-    const auto leans = Lanes<V>::to_array(plant.cog_lean(x, cache, active));
+    const auto ending =
+        recorder.end_of_interval(x, plant.curvature(x, cache, active),
+                                 plant.cog_lean(x, cache, active), Lanes<V>::mask(active));
+    const auto ended = Lanes<V>::to_array(lane_select(ending.ended, V(1.0), V(0.0)));
+    const auto fell = Lanes<V>::to_array(lane_select(ending.fell, V(1.0), V(0.0)));
     for (int lane = 0; lane < width; ++lane) {
       if (!active[lane]) continue;
       LaneTrial& trial = *lanes[lane];
-      const State& state = states[lane];
-      const double t = (trial.interval + 1) * h;
-      const bool ended =
-          trial.outcome.end_of_interval(trial.interval, t, state, kappas[lane], leans[lane]);
-      if (ended || ++trial.interval == intervals) {
-        results[trial.index] = trial.outcome.finish();
+      const int recorded = trial.interval + 1;
+      if (ended[lane] == 1.0 || recorded == intervals) {
+        results[trial.index] =
+            recorder.result(lane, recorded, ended[lane] == 1.0, fell[lane] == 1.0, recorded * h);
         start(lane);
+      } else {
+        trial.interval = recorded;
       }
     }
   }

@@ -1,57 +1,114 @@
 #pragma once
-// What a trial reports, recorded interval by interval: shared by the scalar trial (trial.cpp)
-// and each lane of the batched one (batched_trial.cpp).
+// What a trial reports, recorded interval by interval: written once over the lane type
+// (lanes.hpp), for the batched trial's lanes (batched_trial_kernel.hpp, one trial per lane)
+// and, on doubles, for the scalar trial (trial.cpp).
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "bikeofc/core/trial_result.hpp"
 #include "bikeofc/core/trial_settings.hpp"
 #include "integrators.hpp"
+#include "lane_algebra.hpp"
 
 namespace bikeofc::core {
 
 // The per-trial results of MODEL.md section 4, accumulated over the samples after each
-// interval (section 6 item 6), and the end of a trial by skid or fall (item 5).
-class TrialOutcomeRecorder {
+// interval (section 6 item 6), and the end of a trial by skid or fall (item 5), one trial per
+// lane: each lane's sums and maxima are its own trial's, in the scalar order.
+template <typename V>
+class LaneOutcomeRecorder {
  public:
-  explicit TrialOutcomeRecorder(const TrialSettings& settings) : settings_(settings) {}
+  using Mask = typename Lanes<V>::Mask;
+  struct Ending {
+    Mask ended;  // skidded or fell at this interval
+    Mask fell;
+  };
 
-  /// Records the state after interval k (time t); true when the trial ends there.
-  bool end_of_interval(int k, double t, const State& x, double kappa, double lean) {
-    result_.intervals = k + 1;
-    const bool finite = x.allFinite() && std::isfinite(kappa) && std::isfinite(lean);
-    const bool fell = !finite || std::abs(x(1)) > std::numbers::pi / 2 ||
-                      std::abs(x(0)) > settings_.max_steer_angle;
-    if (finite) {
-      sum_lean2_ += lean * lean;
-      sum_steer2_ += x(0) * x(0);
-      sum_upper2_ += x(2) * x(2);
-      result_.max_curvature = std::max(result_.max_curvature, std::abs(kappa));
-      result_.max_steer_rate = std::max(result_.max_steer_rate, std::abs(x(3)));
-    }
-    if (fell || std::abs(kappa) > settings_.max_curvature) {
-      result_.skid = true;
-      result_.fell = fell;
-      result_.skid_time = t;
-      return true;
-    }
-    return false;
+  explicit LaneOutcomeRecorder(const TrialSettings& settings) : settings_(settings) {}
+
+  /// A new trial in `lane`: nothing recorded yet.
+  void start_lane(int lane) {
+    for (V* value : {&sum_lean2_, &sum_steer2_, &sum_upper2_, &max_curvature_, &max_steer_rate_})
+      set_lane(*value, lane, 0.0);
   }
 
-  TrialResult finish() {
-    const double samples = std::max(1, result_.intervals);
-    result_.rms_cog_lean = std::sqrt(sum_lean2_ / samples);
-    result_.rms_steer = std::sqrt(sum_steer2_ / samples);
-    result_.rms_upper_lean = std::sqrt(sum_upper2_ / samples);
-    return result_;
+  /// Records, in the `recording` lanes, the states x after an interval with their path
+  /// curvatures and CoG leans; which of those lanes' trials end there.
+  Ending end_of_interval(const LaneState<V>& x, const V& kappa, const V& lean,
+                         const Mask& recording) {
+    const auto finite_value = [](const V& v) {
+      return lane_abs(v) <= std::numeric_limits<double>::max();  // false for inf and NaN
+    };
+    Mask finite = finite_value(kappa) & finite_value(lean);
+    for (const V& value : x) finite = finite & finite_value(value);
+    const Mask fell = !finite | (lane_abs(x[1]) > std::numbers::pi / 2) |
+                      (lane_abs(x[0]) > settings_.max_steer_angle);
+    const Mask update = recording & finite;
+    // std::max(a, b) is a < b ? b : a.
+    const auto maximum = [](const V& a, const V& b) { return lane_select(a < b, b, a); };
+    sum_lean2_ = lane_select(update, sum_lean2_ + lean * lean, sum_lean2_);
+    sum_steer2_ = lane_select(update, sum_steer2_ + x[0] * x[0], sum_steer2_);
+    sum_upper2_ = lane_select(update, sum_upper2_ + x[2] * x[2], sum_upper2_);
+    max_curvature_ = lane_select(update, maximum(max_curvature_, lane_abs(kappa)), max_curvature_);
+    max_steer_rate_ =
+        lane_select(update, maximum(max_steer_rate_, lane_abs(x[3])), max_steer_rate_);
+    const Mask ended = recording & (fell | (lane_abs(kappa) > settings_.max_curvature));
+    return {ended, recording & fell};
+  }
+
+  /// Lane `lane`'s result after `intervals` recorded intervals; `skid` and `fell` as its last
+  /// end_of_interval said, at time `t`.
+  TrialResult result(int lane, int intervals, bool skid, bool fell, double t) const {
+    const auto at = [lane](const V& v) {
+      return Lanes<V>::to_array(v)[static_cast<std::size_t>(lane)];
+    };
+    TrialResult r;
+    r.intervals = intervals;
+    r.skid = skid;
+    r.fell = fell;
+    if (skid) r.skid_time = t;
+    const double samples = std::max(1, intervals);
+    r.rms_cog_lean = std::sqrt(at(sum_lean2_) / samples);
+    r.rms_steer = std::sqrt(at(sum_steer2_) / samples);
+    r.rms_upper_lean = std::sqrt(at(sum_upper2_) / samples);
+    r.max_curvature = at(max_curvature_);
+    r.max_steer_rate = at(max_steer_rate_);
+    return r;
   }
 
  private:
   const TrialSettings& settings_;
-  TrialResult result_;
-  double sum_lean2_ = 0.0, sum_steer2_ = 0.0, sum_upper2_ = 0.0;
+  V sum_lean2_{0.0}, sum_steer2_{0.0}, sum_upper2_{0.0}, max_curvature_{0.0}, max_steer_rate_{0.0};
+};
+
+/// The recorder of one trial (the scalar trial's): LaneOutcomeRecorder on doubles.
+class TrialOutcomeRecorder {
+ public:
+  explicit TrialOutcomeRecorder(const TrialSettings& settings) : lane_(settings) {}
+
+  /// Records the state after interval k (time t); true when the trial ends there.
+  bool end_of_interval(int k, double t, const State& x, double kappa, double lean) {
+    intervals_ = k + 1;
+    LaneState<double> state;
+    for (int i = 0; i < 6; ++i) state[static_cast<std::size_t>(i)] = x(i);
+    const auto ending = lane_.end_of_interval(state, kappa, lean, true);
+    if (!ending.ended) return false;
+    skid_ = true;
+    fell_ = ending.fell;
+    skid_time_ = t;
+    return true;
+  }
+
+  TrialResult finish() const { return lane_.result(0, intervals_, skid_, fell_, skid_time_); }
+
+ private:
+  LaneOutcomeRecorder<double> lane_;
+  int intervals_ = 0;
+  bool skid_ = false, fell_ = false;
+  double skid_time_ = 0.0;
 };
 
 }  // namespace bikeofc::core

@@ -44,7 +44,7 @@ class LaneOutcomeRecorder {
     };
     Mask finite = finite_value(kappa) & finite_value(lean);
     for (const V& value : x) finite = finite & finite_value(value);
-    const Mask fell = !finite | (lane_abs(x[1]) > std::numbers::pi / 2) |
+    const Mask fell = (!finite) | (lane_abs(x[1]) > std::numbers::pi / 2) |
                       (lane_abs(x[0]) > settings_.max_steer_angle);
     const Mask update = recording & finite;
     // std::max(a, b) is a < b ? b : a.
@@ -56,7 +56,7 @@ class LaneOutcomeRecorder {
     max_steer_rate_ =
         lane_select(update, maximum(max_steer_rate_, lane_abs(x[3])), max_steer_rate_);
     const Mask ended = recording & (fell | (lane_abs(kappa) > settings_.max_curvature));
-    return {ended, recording & fell};
+    return {ended, Mask(recording & fell)};
   }
 
   /// Lane `lane`'s result after `intervals` recorded intervals; `skid` and `fell` as its last
@@ -81,7 +81,9 @@ class LaneOutcomeRecorder {
 
  private:
   const TrialSettings& settings_;
-  V sum_lean2_{0.0}, sum_steer2_{0.0}, sum_upper2_{0.0}, max_curvature_{0.0}, max_steer_rate_{0.0};
+  // Parentheses: a braced batch{0.0} would read one value per lane from the list.
+  V sum_lean2_ = V(0.0), sum_steer2_ = V(0.0), sum_upper2_ = V(0.0), max_curvature_ = V(0.0),
+    max_steer_rate_ = V(0.0);
 };
 
 /// The recorder of one trial (the scalar trial's): LaneOutcomeRecorder on doubles.

@@ -79,8 +79,10 @@ std::string runnable_names() {
 }  // namespace
 
 bool batched_trials_cover(const PreparedPoint& point) {
-  return eigen_order_known() && std::holds_alternative<LqgDesign>(point.law) &&
-         (point.spec.model.kind == ModelKind::sdp || point.spec.model.kind == ModelKind::bdp);
+  const ModelKind model = point.spec.model.kind;
+  if (!eigen_order_known()) return false;
+  if (std::holds_alternative<PdFeedbackPaths>(point.law)) return model == ModelKind::sdp;
+  return model == ModelKind::sdp || model == ModelKind::bdp;
 }
 
 std::vector<int> batched_lane_widths() {

@@ -71,32 +71,110 @@ LaneInput<V> ofc_controller_step_lanes(const LaneLqg<V>& d, const OfcTiming& tim
   return lane_product(d.minus_lqr_gain, estimate);
 }
 
-/// One trial in a lane: which one and how far it has come (its noise and its record are its
-/// lane's of the kernel's LaneNormalStreams and LaneOutcomeRecorder).
+/// [M]'s OFC in lanes (simulate_ofc of trial.cpp): the estimator, the delays and the LQR
+/// command of every lane.
+template <typename V>
+class LaneOfcLaw {
+ public:
+  LaneOfcLaw(const PreparedPoint& point, double h)
+      : timing_(ofc_timing(point.spec.controller.ofc(), h)),
+        design_(point.design()),
+        sensed_(timing_.sensory, LaneState<V>{}),
+        issued_(timing_.sensory + timing_.motor + 1, LaneInput<V>{}) {}
+
+  void start_lane(int lane, const State& x0) {
+    set_lane(xhat_, lane, State::Zero());
+    sensed_.for_each_value([&](LaneState<V>& value) { set_lane(value, lane, x0); });
+    issued_.for_each_value([&](LaneInput<V>& value) { set_lane(value, lane, Input::Zero()); });
+  }
+
+  /// The command the plant receives over this interval, from this interval's measurement.
+  LaneInput<V> command(const LaneState<V>& y_now) {
+    const LaneState<V> y = sensed_.step(y_now);
+    const auto command_ago = [this](int age) -> const LaneInput<V>& { return issued_.ago(age); };
+    const LaneInput<V> u =
+        ofc_controller_step_lanes(design_, timing_, xhat_, y, command_ago, estimate_);
+    const LaneInput<V> applied = timing_.motor == 0 ? u : issued_.ago(timing_.motor);
+    issued_.step(u);
+    return applied;
+  }
+
+ private:
+  OfcTiming timing_;
+  LaneLqg<V> design_;
+  LaneState<V> xhat_{}, estimate_{};
+  DelayLine<LaneState<V>, max_delay_intervals> sensed_;
+  DelayLine<LaneInput<V>, 2 * max_delay_intervals + 1> issued_;
+};
+
+/// [W]'s delayed PD rider in lanes (simulate_pd_rider of trial.cpp): each path's gain on the
+/// measurement of its own delay, summed in the scalar order (u = 0, then u += G_i y_i).
+template <typename V>
+class LanePdLaw {
+ public:
+  LanePdLaw(const PdFeedbackPaths& terms, double h)
+      : gains_{LaneMatrix<V, 2, 6>(terms[0].gain), LaneMatrix<V, 2, 6>(terms[1].gain),
+               LaneMatrix<V, 2, 6>(terms[2].gain), LaneMatrix<V, 2, 6>(terms[3].gain),
+               LaneMatrix<V, 2, 6>(terms[4].gain)},
+        sensed_(longest_age(terms, h), LaneState<V>{}) {
+    for (std::size_t i = 0; i < terms.size(); ++i)
+      ages_[i] = delay_intervals(terms[i].delay, h) + 1;
+  }
+
+  void start_lane(int lane, const State& x0) {
+    sensed_.for_each_value([&](LaneState<V>& value) { set_lane(value, lane, x0); });
+  }
+
+  LaneInput<V> command(const LaneState<V>& y_now) {
+    sensed_.step(y_now);
+    LaneInput<V> u{V(0.0), V(0.0)};
+    for (std::size_t i = 0; i < gains_.size(); ++i) {
+      const LaneInput<V> term = lane_product(gains_[i], sensed_.ago(ages_[i]));
+      for (int j = 0; j < 2; ++j) u[j] = u[j] + term[j];
+    }
+    return u;
+  }
+
+ private:
+  static int longest_age(const PdFeedbackPaths& terms, double h) {
+    int longest = 1;
+    for (const PdFeedbackTerm& term : terms)
+      longest = std::max(longest, delay_intervals(term.delay, h) + 1);
+    return longest;
+  }
+  std::array<LaneMatrix<V, 2, 6>, 5> gains_;
+  std::array<int, 5> ages_{};
+  DelayLine<LaneState<V>, max_delay_intervals + 1> sensed_;
+};
+
+/// One trial in a lane: which one and how far it has come (its noise, its record and its
+/// controller's state are its lane's of the kernel's).
 struct LaneTrial {
   std::size_t index;  // into the batch's keys and results
   int interval;       // the next interval to simulate
 };
 
-template <typename V, typename LanePlant, typename Integrator>
-void simulate_ofc_lanes(const PreparedPoint& point, const LqgDesign& d, const LanePlant& plant,
-                        Integrator integrator, std::span<const TrialKey> keys,
-                        std::span<TrialResult> results) {
+/// The closed loop of trial.cpp in lanes, with the controller's law `Law` (LaneOfcLaw or
+/// LanePdLaw) on a lane plant.
+template <typename V, typename Law, typename LanePlant, typename Integrator>
+void simulate_lanes(const PreparedPoint& point, Law law, const LanePlant& plant,
+                    Integrator integrator, std::span<const TrialKey> keys,
+                    std::span<TrialResult> results) {
   constexpr int width = lane_width<V>;
   const TrialSettings& settings = point.spec.trial;
   const double h = settings.control_interval();
   const int intervals = static_cast<int>(std::llround(settings.duration / h));
   const NoiseScales noise = noise_scales(point.spec.controller, h);
-  const OfcTiming timing = ofc_timing(point.spec.controller.ofc(), h);
-  const LaneLqg<V> design(d);
+  // With no interval to simulate a trial's result is the recorder's at the start.
+  if (intervals <= 0) {
+    for (std::size_t i = 0; i < keys.size(); ++i)
+      results[i] = TrialOutcomeRecorder(settings).finish();
+    return;
+  }
 
   // The state of every lane; the scalar trial's initial values are set lane by lane as each
   // trial starts (start()).
-  LaneState<V> x{}, xhat{}, estimate{};
-  DelayLine<LaneState<V>, max_delay_intervals> sensed(timing.sensory, LaneState<V>{});
-  DelayLine<LaneInput<V>, 2 * max_delay_intervals + 1> issued(timing.sensory + timing.motor + 1,
-                                                              LaneInput<V>{});
-  const auto command_ago = [&issued](int age) -> const LaneInput<V>& { return issued.ago(age); };
+  LaneState<V> x{};
   typename LanePlant::Cache cache{};
   std::array<std::optional<LaneTrial>, width> lanes;
   LaneNormalStreams<V> streams;
@@ -107,7 +185,7 @@ void simulate_ofc_lanes(const PreparedPoint& point, const LqgDesign& d, const La
   const auto start = [&](int lane) {
     auto& slot = lanes[static_cast<std::size_t>(lane)];
     slot.reset();
-    if (next == keys.size() || intervals <= 0) return;
+    if (next == keys.size()) return;
     slot.emplace(LaneTrial{next, 0});
     recorder.start_lane(lane);
     streams.start_lane(lane, NormalStream(noise_key(keys[next], settings.random_numbers)));
@@ -115,19 +193,11 @@ void simulate_ofc_lanes(const PreparedPoint& point, const LqgDesign& d, const La
     State x0 = State::Zero();
     x0(1) = settings.initial_lean;
     set_lane(x, lane, x0);
-    set_lane(xhat, lane, State::Zero());
-    sensed.for_each_value([&](LaneState<V>& value) { set_lane(value, lane, x0); });
-    issued.for_each_value([&](LaneInput<V>& value) { set_lane(value, lane, Input::Zero()); });
+    law.start_lane(lane, x0);
     LanePlant::set_lane_cache(cache, lane, plant.scalar().cache(x0));
     integrator.start_lane(lane);
   };
   for (int lane = 0; lane < width; ++lane) start(lane);
-  // With no interval to simulate a trial's result is the recorder's at the start.
-  if (intervals <= 0) {
-    for (std::size_t i = 0; i < keys.size(); ++i)
-      results[i] = TrialOutcomeRecorder(settings).finish();
-    return;
-  }
 
   ActiveLanes<V> active{};
   for (;;) {
@@ -139,14 +209,13 @@ void simulate_ofc_lanes(const PreparedPoint& point, const LqgDesign& d, const La
     const std::array<V, 8> normals = streams.template next_normals<4>(active);
     LaneState<V> y_now;
     for (int i = 0; i < 6; ++i) y_now[i] = x[i] + noise.sensor * normals[i];
-    const LaneState<V> y = sensed.step(y_now);
-    const LaneInput<V> u =
-        ofc_controller_step_lanes(design, timing, xhat, y, command_ago, estimate);
-    const LaneInput<V> applied = timing.motor == 0 ? u : issued.ago(timing.motor);
-    issued.step(u);
+    const LaneInput<V> applied = law.command(y_now);
     LaneInput<V> z;
     z[0] = applied[0] + noise.steer * normals[6];
     z[1] = applied[1] + noise.hip * normals[7];
+    // The rider's plants take the steering angle as imposed, for the interval.
+    if constexpr (requires { plant.impose_steering(x, cache, z[0], h, active); })
+      plant.impose_steering(x, cache, z[0], h, active);
     x = integrator.advance(plant, x, plant.derivative(x, z, cache), z, h, active);
     cache = plant.cache(x, active);
 
@@ -175,24 +244,26 @@ template <typename V>
                                    std::span<TrialResult> results) {
   const TrialSettings& settings = point.spec.trial;
   const ModelSpec& model = point.spec.model;
-  const LqgDesign& design = point.design();
-  const auto on_plant = [&](const auto& lane_plant) {
+  const double h = settings.control_interval();
+  const auto simulate = [&](const auto& law, const auto& lane_plant) {
     if (settings.integrator == IntegratorKind::rk4) {
-      simulate_ofc_lanes<V>(point, design, lane_plant, Rk4Lanes<V>(settings.rk4_substeps), keys,
-                            results);
+      simulate_lanes<V>(point, law, lane_plant, Rk4Lanes<V>(settings.rk4_substeps), keys, results);
     } else {
-      simulate_ofc_lanes<V>(
-          point, design, lane_plant,
+      simulate_lanes<V>(
+          point, law, lane_plant,
           DormandPrinceLanes<V>(settings.relative_tolerance, settings.absolute_tolerance), keys,
           results);
     }
   };
-  if (model.kind == ModelKind::sdp) {
+  if (const auto* terms = std::get_if<PdFeedbackPaths>(&point.law)) {
+    const SdpPlant plant(model);  // batched_trials_cover: the rider on the SDP only
+    simulate(LanePdLaw<V>(*terms, h), SdpImposedSteerLanes<V>(plant));
+  } else if (model.kind == ModelKind::sdp) {
     const SdpPlant plant(model);
-    on_plant(SdpLanes<V>(plant));
+    simulate(LaneOfcLaw<V>(point, h), SdpLanes<V>(plant));
   } else {
     const BdpPlant plant(model);
-    on_plant(BdpLanes<V>(plant));
+    simulate(LaneOfcLaw<V>(point, h), BdpLanes<V>(plant));
   }
 }
 

@@ -66,6 +66,36 @@ class SdpLanes {
   const SdpPlant& plant_;
 };
 
+/// SdpImposedSteerPlant in lanes ([W]'s rider on the SDP): the SDP's equations with the
+/// steering angle set per interval and held (delta' = delta'' = 0).
+template <typename V>
+class SdpImposedSteerLanes : public SdpLanes<V> {
+ public:
+  using Cache = typename SdpLanes<V>::Cache;
+  explicit SdpImposedSteerLanes(const SdpPlant& plant) : SdpLanes<V>(plant) {}
+
+  LaneState<V> derivative(const LaneState<V>& x, const LaneInput<V>& z, const Cache& c) const {
+    LaneState<V> rate = SdpLanes<V>::derivative(x, z, c);
+    rate[0] = V(0.0);
+    rate[3] = V(0.0);
+    return rate;
+  }
+  LaneState<V> derivative(const LaneState<V>& x, const LaneInput<V>& z,
+                          const ActiveLanes<V>& wanted) const {
+    return derivative(x, z, this->cache(x, wanted));
+  }
+  /// SdpImposedSteerPlant::impose_steering in every lane (the wanted lanes' trigonometry; the
+  /// others' that of a zero angle).
+  void impose_steering(LaneState<V>& x, Cache& c, const V& delta, double interval,
+                       const ActiveLanes<V>& wanted) const {
+    x[3] = (delta - x[0]) / interval;
+    x[0] = delta;
+    const V angle = lane_select(Lanes<V>::mask(wanted), delta, V(0.0));
+    c.tan_delta = lane_tan(angle);
+    c.cos_slip = lane_cos(sdp_slip_angle(this->scalar().constants(), angle, c.tan_delta));
+  }
+};
+
 /// BdpPlant in lanes: x' = A x + B z.
 template <typename V>
 class BdpLanes {

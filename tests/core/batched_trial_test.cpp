@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "bikeofc/core/batched_trials.hpp"
+#include "bikeofc/core/pd_rider.hpp"
 #include "integrators.hpp"
 #include "lane_algebra.hpp"
 #include "lane_plants.hpp"
@@ -91,6 +92,23 @@ std::vector<Case> cases() {
     s.controller.noise = NoiseAmplitudes::uniform(0.1944);
     s.trial.integrator = IntegratorKind::rk4;
   });
+  // [W]'s delayed PD rider on the SDP, the steering imposed (MODEL.md section 5).
+  const auto rider = [](PointSpec& s, RiderSubject subject) {
+    s.model.speed = 2.0;
+    s.controller.set_kind(ControllerKind::pd_delay);
+    s.controller.pd_rider().rider = wang_yi_liu_subject(subject);
+  };
+  add("pd_rider_dopri5", [&](PointSpec& s) { rider(s, RiderSubject::A); });
+  add("pd_rider_rk4", [&](PointSpec& s) {
+    rider(s, RiderSubject::C);
+    s.trial.integrator = IntegratorKind::rk4;
+  });
+  add("pd_rider_exact_slip_skidding", [&](PointSpec& s) {
+    rider(s, RiderSubject::E);
+    s.model.slip_angle = SlipAngleForm::exact;
+    s.controller.noise = NoiseAmplitudes::uniform(0.05);
+    s.trial.duration = 30.0;
+  });
   add("bdp_delayed_predictive", [](PointSpec& s) {
     s.model.kind = ModelKind::bdp;
     s.controller.noise = NoiseAmplitudes::uniform(0.1944);
@@ -130,7 +148,9 @@ INSTANTIATE_TEST_SUITE_P(Points, BatchedTrial, ::testing::ValuesIn(cases()),
 TEST(BatchedTrial, TheCasesIncludeSkidsAtDifferentIntervalsAndFullTrials) {
   // Lanes are refilled as their trials end: the cases above must exercise it.
   for (const Case& c : cases()) {
-    if (c.name != "sdp_skidding_dopri5" && c.name != "sdp_early_skids") continue;
+    if (c.name != "sdp_skidding_dopri5" && c.name != "sdp_early_skids" &&
+        c.name != "pd_rider_exact_slip_skidding")
+      continue;
     const PreparedPoint point = prepare_point(c.spec);
     std::vector<TrialKey> keys;
     for (std::uint64_t trial = 0; trial < 11; ++trial) keys.push_back({7, 3, trial});
@@ -161,8 +181,11 @@ TEST(BatchedTrial, ATrialsResultDoesNotDependOnItsBatchMates) {
   EXPECT_TRUE(same_bits(b[1], a[0]));
 }
 
-TEST(BatchedTrial, PdRiderIsRunOneByOne) {
+TEST(BatchedTrial, TheRiderOnTheBikebotIsRunOneByOne) {
+  // The bikebot's equations use the C library's trigonometry, which has no lane form here.
   PointSpec spec;
+  spec.model.kind = ModelKind::bikebot;
+  spec.model.speed = 2.0;
   spec.trial.duration = 2.0;
   spec.controller.set_kind(ControllerKind::pd_delay);
   const PreparedPoint point = prepare_point(spec);

@@ -9,22 +9,42 @@
 #include <vector>
 
 #include "bikeofc/core/batched_trials.hpp"
+#include "bikeofc/core/pd_rider.hpp"
 #include "bikeofc/core/trial.hpp"
 
 namespace {
 
 using namespace bikeofc::core;
 
-PreparedPoint prepared(ModelKind kind, IntegratorKind integrator) {
+// The closed loops the batched trial runs: [M]'s OFC on the SDP and the BDP at their noise
+// of [M]'s Fig 4, and [W]'s PD rider on the SDP at 2 m/s: subject A with kb2 = 4.5 m^2/s, as
+// delays/pd-rider-trials.json (its trials skid within the 60 s too, later than with the
+// published kb2; scalar and batched runs time the same trials).
+enum class Loop { sdp, bdp, pd_rider };
+
+PreparedPoint prepared(Loop loop, IntegratorKind integrator) {
   PointSpec spec;
-  spec.model.kind = kind;
   spec.trial.integrator = integrator;
-  spec.controller.noise = NoiseAmplitudes::uniform(kind == ModelKind::sdp ? 0.015 : 0.1944);
+  switch (loop) {
+    case Loop::sdp:
+      spec.controller.noise = NoiseAmplitudes::uniform(0.015);
+      break;
+    case Loop::bdp:
+      spec.model.kind = ModelKind::bdp;
+      spec.controller.noise = NoiseAmplitudes::uniform(0.1944);
+      break;
+    case Loop::pd_rider:
+      spec.model.speed = 2.0;
+      spec.controller.set_kind(ControllerKind::pd_delay);
+      spec.controller.pd_rider().rider = wang_yi_liu_subject(RiderSubject::A);
+      spec.controller.pd_rider().rider.gains.kb2 = 4.5;
+      break;
+  }
   return prepare_point(spec);
 }
 
-void run_trials(benchmark::State& state, ModelKind kind, IntegratorKind integrator) {
-  const PreparedPoint point = prepared(kind, integrator);
+void run_trials(benchmark::State& state, Loop loop, IntegratorKind integrator) {
+  const PreparedPoint point = prepared(loop, integrator);
   std::uint64_t trial = 0;
   std::int64_t skids = 0;
   for (auto _ : state) {
@@ -41,8 +61,8 @@ void run_trials(benchmark::State& state, ModelKind kind, IntegratorKind integrat
 constexpr int trials_per_batch = 32;
 
 // state.range(0): the lane width (its instruction set is the label: doubles, sse2, avx2, avx512).
-void run_batched_trials(benchmark::State& state, ModelKind kind, IntegratorKind integrator) {
-  const PreparedPoint point = prepared(kind, integrator);
+void run_batched_trials(benchmark::State& state, Loop loop, IntegratorKind integrator) {
+  const PreparedPoint point = prepared(loop, integrator);
   const int width = static_cast<int>(state.range(0));
   state.SetLabel(lane_isa_name(width));
   std::vector<TrialKey> keys(trials_per_batch);
@@ -65,29 +85,39 @@ void lane_widths(benchmark::internal::Benchmark* b) {
 }
 
 void BM_SdpTrialRk4Batched(benchmark::State& state) {
-  run_batched_trials(state, ModelKind::sdp, IntegratorKind::rk4);
+  run_batched_trials(state, Loop::sdp, IntegratorKind::rk4);
 }
 void BM_SdpTrialDormandPrinceBatched(benchmark::State& state) {
-  run_batched_trials(state, ModelKind::sdp, IntegratorKind::dopri5);
+  run_batched_trials(state, Loop::sdp, IntegratorKind::dopri5);
 }
 void BM_BdpTrialRk4Batched(benchmark::State& state) {
-  run_batched_trials(state, ModelKind::bdp, IntegratorKind::rk4);
+  run_batched_trials(state, Loop::bdp, IntegratorKind::rk4);
 }
 void BM_BdpTrialDormandPrinceBatched(benchmark::State& state) {
-  run_batched_trials(state, ModelKind::bdp, IntegratorKind::dopri5);
+  run_batched_trials(state, Loop::bdp, IntegratorKind::dopri5);
 }
 
-void BM_SdpTrialRk4(benchmark::State& state) {
-  run_trials(state, ModelKind::sdp, IntegratorKind::rk4);
+void BM_PdRiderTrialRk4Batched(benchmark::State& state) {
+  run_batched_trials(state, Loop::pd_rider, IntegratorKind::rk4);
 }
+void BM_PdRiderTrialDormandPrinceBatched(benchmark::State& state) {
+  run_batched_trials(state, Loop::pd_rider, IntegratorKind::dopri5);
+}
+
+void BM_SdpTrialRk4(benchmark::State& state) { run_trials(state, Loop::sdp, IntegratorKind::rk4); }
 void BM_SdpTrialDormandPrince(benchmark::State& state) {
-  run_trials(state, ModelKind::sdp, IntegratorKind::dopri5);
+  run_trials(state, Loop::sdp, IntegratorKind::dopri5);
 }
-void BM_BdpTrialRk4(benchmark::State& state) {
-  run_trials(state, ModelKind::bdp, IntegratorKind::rk4);
-}
+void BM_BdpTrialRk4(benchmark::State& state) { run_trials(state, Loop::bdp, IntegratorKind::rk4); }
 void BM_BdpTrialDormandPrince(benchmark::State& state) {
-  run_trials(state, ModelKind::bdp, IntegratorKind::dopri5);
+  run_trials(state, Loop::bdp, IntegratorKind::dopri5);
+}
+
+void BM_PdRiderTrialRk4(benchmark::State& state) {
+  run_trials(state, Loop::pd_rider, IntegratorKind::rk4);
+}
+void BM_PdRiderTrialDormandPrince(benchmark::State& state) {
+  run_trials(state, Loop::pd_rider, IntegratorKind::dopri5);
 }
 
 void BM_PreparePoint(benchmark::State& state) {
@@ -103,6 +133,10 @@ BENCHMARK(BM_SdpTrialRk4Batched)->Apply(lane_widths)->Unit(benchmark::kMilliseco
 BENCHMARK(BM_SdpTrialDormandPrinceBatched)->Apply(lane_widths)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BdpTrialRk4Batched)->Apply(lane_widths)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BdpTrialDormandPrinceBatched)->Apply(lane_widths)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PdRiderTrialRk4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PdRiderTrialDormandPrince)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PdRiderTrialRk4Batched)->Apply(lane_widths)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PdRiderTrialDormandPrinceBatched)->Apply(lane_widths)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PreparePoint)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -1,12 +1,12 @@
 #pragma once
-// The OFC trial of trial.cpp (simulate_ofc) on a batch of trials of one point, one per SIMD
-// lane (issue 13), written once over the lane type V and compiled once per instruction set
-// (batched_trial.cpp for doubles and the portable SSE2 batch, isa/*.cpp for AVX2 and AVX-512,
-// lane_isas.hpp). Per lane, every step is the scalar trial's: the noise, the outcome and the
-// outputs by the scalar code itself, the estimator, the LQR command, the right-hand side and
-// the integrators by lane operations in the scalar code's order (lane_algebra.hpp). A lane
-// whose trial ends takes the next trial of the batch, so trials that skid early cost no more
-// than their intervals.
+// The trials of trial.cpp (simulate_ofc, simulate_pd_rider) on a batch of trials of one point,
+// one per SIMD lane (issue 13), written once over the lane type V and compiled once per
+// instruction set (batched_trial.cpp for doubles and the portable SSE2 batch, isa/*.cpp for
+// AVX2 and AVX-512, lane_isas.hpp). Per lane, every step is the scalar trial's: the noise
+// (LaneNormalStreams), the controller, the right-hand side, the integrators and the record
+// (LaneOutcomeRecorder) by lane operations in the scalar code's order (lane_algebra.hpp). A
+// lane whose trial ends takes the next trial of the batch, so trials that skid early cost no
+// more than their intervals.
 //
 // run_in_lanes is flattened: every inline function it calls is compiled into it, so that an
 // instruction-set translation unit emits no out-of-line copy of a function the portable code

@@ -3,9 +3,8 @@
 // batch of doubles (the width of the build's instruction set). Per lane, +, -, *, / and sqrt
 // of a batch are the IEEE operations on a double, so a lane computes what the scalar code
 // computes as long as the order of the operations is the same and no multiply-add is
-// contracted (-ffp-contract=off, cmake/CompilerFlags.cmake). sin, cos and tan are the
-// product's own on both lane types (lane_math.hpp); the noise and the step-size control are
-// done per lane by the scalar code itself.
+// contracted (-ffp-contract=off, cmake/CompilerFlags.cmake). The math functions are the
+// product's own on both lane types (lane_math.hpp).
 
 #include <algorithm>
 #include <array>

@@ -8,10 +8,11 @@
 // lane whose trial ends takes the next trial of the batch, so trials that skid early cost no
 // more than their intervals.
 //
-// run_in_lanes is flattened: every inline function it calls is compiled into it, so that an
-// instruction-set translation unit emits no out-of-line copy of a function the portable code
-// shares, which the linker could pick for the portable path (checked on the objects by
-// tests/core/check_lane_isa_objects.cmake).
+// run_in_lanes and each loop it runs (simulate_lanes, one function per law, plant and
+// integrator, so that each is optimised alone) are flattened: every inline function they call
+// is compiled into them, so that an instruction-set translation unit emits no out-of-line copy
+// of a function the portable code shares, which the linker could pick for the portable path
+// (checked on the objects by tests/core/check_lane_isa_objects.cmake).
 
 #include <algorithm>
 #include <array>
@@ -157,9 +158,10 @@ struct LaneTrial {
 /// The closed loop of trial.cpp in lanes, with the controller's law `Law` (LaneOfcLaw or
 /// LanePdLaw) on a lane plant.
 template <typename V, typename Law, typename LanePlant, typename Integrator>
-void simulate_lanes(const PreparedPoint& point, Law law, const LanePlant& plant,
-                    Integrator integrator, std::span<const TrialKey> keys,
-                    std::span<TrialResult> results) {
+[[gnu::noinline, gnu::flatten]] void simulate_lanes(const PreparedPoint& point, Law law,
+                                                    const LanePlant& plant, Integrator integrator,
+                                                    std::span<const TrialKey> keys,
+                                                    std::span<TrialResult> results) {
   constexpr int width = lane_width<V>;
   const TrialSettings& settings = point.spec.trial;
   const double h = settings.control_interval();

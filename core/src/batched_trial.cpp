@@ -81,7 +81,8 @@ std::string runnable_names() {
 bool batched_trials_cover(const PreparedPoint& point) {
   const ModelKind model = point.spec.model.kind;
   if (!eigen_order_known()) return false;
-  if (std::holds_alternative<PdFeedbackPaths>(point.law)) return model == ModelKind::sdp;
+  if (std::holds_alternative<PdFeedbackPaths>(point.law))
+    return model == ModelKind::sdp || model == ModelKind::bikebot;
   return model == ModelKind::sdp || model == ModelKind::bdp;
 }
 

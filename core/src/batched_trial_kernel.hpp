@@ -258,8 +258,13 @@ template <typename V>
     }
   };
   if (const auto* terms = std::get_if<PdFeedbackPaths>(&point.law)) {
-    const SdpPlant plant(model);  // batched_trials_cover: the rider on the SDP only
-    simulate(LanePdLaw<V>(*terms, h), SdpImposedSteerLanes<V>(plant));
+    if (model.kind == ModelKind::bikebot) {
+      const BikebotImposedSteerPlant plant(model);
+      simulate(LanePdLaw<V>(*terms, h), BikebotImposedSteerLanes<V>(plant));
+    } else {
+      const SdpPlant plant(model);
+      simulate(LanePdLaw<V>(*terms, h), SdpImposedSteerLanes<V>(plant));
+    }
   } else if (model.kind == ModelKind::sdp) {
     const SdpPlant plant(model);
     simulate(LaneOfcLaw<V>(point, h), SdpLanes<V>(plant));

@@ -6,9 +6,11 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <type_traits>
 
 #include "bikeofc/core/model_spec.hpp"
 #include "combined_cog.hpp"
+#include "lane_math.hpp"
 
 namespace bikeofc::core {
 
@@ -30,8 +32,24 @@ struct BikebotConstants {
 BikebotConstants bikebot_constants(const ModelSpec& model);
 
 /// [W]'s yaw rate (1) and the path curvature of the rear contact psi' / v.
-inline double bikebot_curvature(const BikebotConstants& c, double delta, double phi_b) {
-  return c.curvature_gain * std::tan(delta) / std::cos(phi_b);
+/// On both lane types (lanes.hpp), by the product's own functions (lane_math.hpp).
+template <typename V>
+V bikebot_curvature(const BikebotConstants& c, const V& delta,
+                    const std::type_identity_t<V>& phi_b) {
+  return c.curvature_gain * lane_tan(delta) / lane_cos(phi_b);
+}
+
+/// sin and cos by the product's own functions on lane types, by std's (through ADL) on others
+/// such as the AutoDiffScalar of the Jacobian.
+template <typename Scalar>
+LaneSinCos<Scalar> bikebot_sincos(const Scalar& angle) {
+  if constexpr (is_lane_type<Scalar>) {
+    return lane_sincos(angle);
+  } else {
+    using std::cos;
+    using std::sin;
+    return {sin(angle), cos(angle)};
+  }
 }
 
 /// The combined CoG of the bikebot and the upper body (lean from the absolute roll angles
@@ -48,24 +66,26 @@ inline CombinedCog bikebot_combined_cog(const BikebotConstants& c) {
 ///   M(q) q'' + c(q, q') + psi'' b(q) + v psi' d(q) - psi'^2 e(q) + [T_trail u_s, 0]
 ///       - g [m_b h_b s_b + m_h (h_s s_b + h_h s_bh), m_h h_h s_bh] = Q,
 /// psi' = yaw_gain u_s / c_b, psi'' = yaw_gain (u_s' + u_s tan(phi_b) phi_b') / c_b.
-/// Templated on the scalar for automatic differentiation.
-template <typename Scalar>
-Eigen::Matrix<Scalar, 4, 1> bikebot_derivative(const BikebotConstants& c,
-                                               const Eigen::Matrix<Scalar, 4, 1>& x,
-                                               const Eigen::Matrix<Scalar, 3, 1>& w) {
-  using std::cos;
-  using std::sin;
-  const Scalar& phi_b = x(0);
-  const Scalar& phi_h = x(1);
-  const Scalar& rate_b = x(2);
-  const Scalar& rate_h = x(3);
-  const Scalar& steer = w(0);       // u_s = tan(delta)
-  const Scalar& steer_rate = w(1);  // u_s'
-  const Scalar& hip = w(2);
+/// On any state and input indexed by [] (Eigen vectors, or arrays of SIMD lanes in the
+/// batched trial) and any Scalar (double, an AutoDiffScalar for the Jacobian, a batch of
+/// doubles): the same operations in the same order whatever the types.
+template <typename Scalar, typename StateVector, typename InputVector, typename Rates>
+void bikebot_rates(const BikebotConstants& c, const StateVector& x, const InputVector& w,
+                   Rates& derivative) {
+  const Scalar& phi_b = x[0];
+  const Scalar& phi_h = x[1];
+  const Scalar& rate_b = x[2];
+  const Scalar& rate_h = x[3];
+  const Scalar& steer = w[0];       // u_s = tan(delta)
+  const Scalar& steer_rate = w[1];  // u_s'
+  const Scalar& hip = w[2];
 
-  const Scalar sb = sin(phi_b), cb = cos(phi_b);
-  const Scalar sbh = sin(phi_b + phi_h), cbh = cos(phi_b + phi_h);
-  const Scalar sh = sin(phi_h), ch = cos(phi_h);
+  const LaneSinCos<Scalar> lower = bikebot_sincos<Scalar>(phi_b);
+  const LaneSinCos<Scalar> absolute = bikebot_sincos<Scalar>(Scalar(phi_b + phi_h));
+  const LaneSinCos<Scalar> relative = bikebot_sincos<Scalar>(phi_h);
+  const Scalar &sb = lower.sin, &cb = lower.cos;
+  const Scalar &sbh = absolute.sin, &cbh = absolute.cos;
+  const Scalar &sh = relative.sin, &ch = relative.cos;
 
   // (1) and (2) with v' = 0.
   const Scalar yaw_rate = c.yaw_gain * steer / cb;
@@ -101,11 +121,19 @@ Eigen::Matrix<Scalar, 4, 1> bikebot_derivative(const BikebotConstants& c,
   const Scalar rhs2 = hip - velocity2 - yaw2 - gravity2;
   const Scalar determinant = m11 * m22 - m12 * m12;
 
+  derivative[0] = rate_b;
+  derivative[1] = rate_h;
+  derivative[2] = (m22 * rhs1 - m12 * rhs2) / determinant;
+  derivative[3] = (m11 * rhs2 - m12 * rhs1) / determinant;
+}
+
+/// bikebot_rates on Eigen vectors (templated on the scalar for automatic differentiation).
+template <typename Scalar>
+Eigen::Matrix<Scalar, 4, 1> bikebot_derivative(const BikebotConstants& c,
+                                               const Eigen::Matrix<Scalar, 4, 1>& x,
+                                               const Eigen::Matrix<Scalar, 3, 1>& w) {
   Eigen::Matrix<Scalar, 4, 1> derivative;
-  derivative(0) = rate_b;
-  derivative(1) = rate_h;
-  derivative(2) = (m22 * rhs1 - m12 * rhs2) / determinant;
-  derivative(3) = (m11 * rhs2 - m12 * rhs1) / determinant;
+  bikebot_rates<Scalar>(c, x, w, derivative);
   return derivative;
 }
 

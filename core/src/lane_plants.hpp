@@ -96,6 +96,54 @@ class SdpImposedSteerLanes : public SdpLanes<V> {
   }
 };
 
+/// BikebotImposedSteerPlant in lanes ([W]'s rider on their bikebot): the steering a ramp per
+/// interval, x(3) its rate.
+template <typename V>
+class BikebotImposedSteerLanes {
+ public:
+  using Scalar = BikebotImposedSteerPlant;
+  struct Cache {};  // the trigonometric values are the model's own
+  explicit BikebotImposedSteerLanes(const BikebotImposedSteerPlant& plant) : plant_(plant) {}
+
+  const BikebotImposedSteerPlant& scalar() const { return plant_; }
+
+  Cache cache(const LaneState<V>&, const ActiveLanes<V>&) const { return {}; }
+  LaneState<V> derivative(const LaneState<V>& x, const LaneInput<V>& z, const Cache&) const {
+    LaneState<V> rate;
+    bikebot_imposed_steer_rates<V>(plant_.constants(), x, z, rate);
+    return rate;
+  }
+  /// f(x, z) in the wanted lanes (the others' angles zero, so that an idle lane's leftovers
+  /// never reach the library fallback of lane_math.hpp; their values are discarded).
+  LaneState<V> derivative(const LaneState<V>& x, const LaneInput<V>& z,
+                          const ActiveLanes<V>& wanted) const {
+    const auto take = Lanes<V>::mask(wanted);
+    LaneState<V> angles = x;
+    for (int i = 0; i < 3; ++i) angles[i] = lane_select(take, x[i], V(0.0));
+    return derivative(angles, z, Cache{});
+  }
+  /// BikebotImposedSteerPlant::impose_steering in every lane.
+  void impose_steering(LaneState<V>& x, Cache&, const V& delta, double interval,
+                       const ActiveLanes<V>&) const {
+    x[3] = (delta - x[0]) / interval;
+  }
+  V curvature(const LaneState<V>& x, const Cache&, const ActiveLanes<V>& wanted) const {
+    const auto take = Lanes<V>::mask(wanted);
+    return bikebot_curvature(plant_.constants(), lane_select(take, x[0], V(0.0)),
+                             lane_select(take, x[1], V(0.0)));
+  }
+  V cog_lean(const LaneState<V>& x, const Cache&, const ActiveLanes<V>& wanted) const {
+    const auto take = Lanes<V>::mask(wanted);
+    return plant_.cog().lean(lane_select(take, x[1], V(0.0)), lane_select(take, x[2], V(0.0)));
+  }
+
+  static BikebotImposedSteerPlant::Cache lane_cache(const Cache&, int) { return {}; }
+  static void set_lane_cache(Cache&, int, const BikebotImposedSteerPlant::Cache&) {}
+
+ private:
+  const BikebotImposedSteerPlant& plant_;
+};
+
 /// BdpPlant in lanes: x' = A x + B z.
 template <typename V>
 class BdpLanes {

@@ -3,6 +3,7 @@
 // each gives x' = f(x, z), the path curvature and the combined CoG lean angle.
 
 #include <Eigen/Core>
+#include <array>
 #include <cmath>
 
 #include "bdp_model.hpp"
@@ -80,6 +81,25 @@ class SdpImposedSteerPlant {
   SdpPlant plant_;
 };
 
+/// BikebotImposedSteerPlant's x' = f(x, z) on any state and input indexed by [] and any lane
+/// type (lanes.hpp): the same operations in the same order, so a lane of a batch computes the
+/// double's bits.
+template <typename V, typename StateVector, typename InputVector>
+void bikebot_imposed_steer_rates(const BikebotConstants& c, const StateVector& x,
+                                 const InputVector& z, StateVector& out) {
+  const V cos_delta = lane_cos(V(x[0]));
+  const std::array<V, 4> q{x[1], V(x[2] - x[1]), x[4], V(x[5] - x[4])};
+  const std::array<V, 3> w{lane_tan(V(x[0])), V(x[3] / (cos_delta * cos_delta)), z[1]};
+  std::array<V, 4> rate;
+  bikebot_rates<V>(c, q, w, rate);
+  out[0] = x[3];
+  out[1] = x[4];
+  out[2] = x[5];
+  out[3] = V(0.0);
+  out[4] = rate[2];
+  out[5] = rate[2] + rate[3];
+}
+
 /// [W]'s rider-bikebot (MODEL.md section 7) with the steering angle imposed, in the trial's
 /// state x = [delta, phi_b, phi_b + phi_h, delta', phi_b', phi_b' + phi_h'] (x(2) the upper
 /// body's absolute roll, as phi2 of the SDP; the rider's phi_h = x(2) - x(1)). The plant sees
@@ -93,12 +113,8 @@ class BikebotImposedSteerPlant {
   explicit BikebotImposedSteerPlant(const ModelSpec& model)
       : constants_(bikebot_constants(model)), cog_(bikebot_combined_cog(constants_)) {}
   State derivative(const State& x, const Input& z) const {
-    const double cos_delta = std::cos(x(0));
-    const BikebotState q{x(1), x(2) - x(1), x(4), x(5) - x(4)};
-    const BikebotInput w{std::tan(x(0)), x(3) / (cos_delta * cos_delta), z(1)};
-    const BikebotState rate = bikebot_derivative<double>(constants_, q, w);
     State out;
-    out << x(3), x(4), x(5), 0.0, rate(2), rate(2) + rate(3);
+    bikebot_imposed_steer_rates<double>(constants_, x, z, out);
     return out;
   }
   State derivative(const State& x, const Input& z, const Cache&) const { return derivative(x, z); }
@@ -111,6 +127,8 @@ class BikebotImposedSteerPlant {
     return bikebot_curvature(constants_, x(0), x(1));
   }
   double cog_lean(const State& x, const Cache&) const { return cog_.lean(x(1), x(2)); }
+  const BikebotConstants& constants() const { return constants_; }
+  const CombinedCog& cog() const { return cog_; }
 
  private:
   BikebotConstants constants_;

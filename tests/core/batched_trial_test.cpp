@@ -109,6 +109,17 @@ std::vector<Case> cases() {
     s.controller.noise = NoiseAmplitudes::uniform(0.05);
     s.trial.duration = 30.0;
   });
+  // The same rider on [W]'s bikebot (MODEL.md section 7), the steering a ramp per interval.
+  add("pd_rider_bikebot_dopri5", [&](PointSpec& s) {
+    rider(s, RiderSubject::B);
+    s.model.kind = ModelKind::bikebot;
+  });
+  add("pd_rider_bikebot_rk4", [&](PointSpec& s) {
+    rider(s, RiderSubject::D);
+    s.model.kind = ModelKind::bikebot;
+    s.trial.integrator = IntegratorKind::rk4;
+    s.trial.duration = 30.0;
+  });
   add("bdp_delayed_predictive", [](PointSpec& s) {
     s.model.kind = ModelKind::bdp;
     s.controller.noise = NoiseAmplitudes::uniform(0.1944);
@@ -179,22 +190,6 @@ TEST(BatchedTrial, ATrialsResultDoesNotDependOnItsBatchMates) {
   run_trials(point, alone, a);
   run_trials(point, mixed, b);
   EXPECT_TRUE(same_bits(b[1], a[0]));
-}
-
-TEST(BatchedTrial, TheRiderOnTheBikebotIsRunOneByOne) {
-  // The bikebot's equations use the C library's trigonometry, which has no lane form here.
-  PointSpec spec;
-  spec.model.kind = ModelKind::bikebot;
-  spec.model.speed = 2.0;
-  spec.trial.duration = 2.0;
-  spec.controller.set_kind(ControllerKind::pd_delay);
-  const PreparedPoint point = prepare_point(spec);
-  EXPECT_FALSE(batched_trials_cover(point));
-  const std::vector<TrialKey> keys{{1, 0, 0}, {1, 0, 1}, {1, 0, 2}};
-  std::vector<TrialResult> results(keys.size());
-  run_trials(point, keys, results);
-  for (std::size_t i = 0; i < keys.size(); ++i)
-    EXPECT_TRUE(same_bits(results[i], run_trial(point, keys[i])));
 }
 
 // The lanes' products and norm against Eigen's on the scalar path, on random inputs.

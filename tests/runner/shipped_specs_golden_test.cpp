@@ -1,7 +1,8 @@
 // Every shipped example spec through `bikeofc run`, compared bit for bit with the rows the
 // build before the issue-11 refactor stored (tests/golden/shipped-specs.tsv): trial rows
-// and stability rows of both models, OFC and the PD rider, and the swept values of every
-// point. Trial experiments run at 2 trials per point; the 10,000-point map is left out
+// and stability rows of the SDP and the BDP, OFC and the PD rider (on the SDP and, since
+// the batched trial took the bikebot too, bikebot/riders.json's trials), and the swept values
+// of every point. Trial experiments run at 2 trials per point; the 10,000-point map is left out
 // (its points run the same code as pd-rider-maps.json's 6,724).
 //
 // A refactor that changes no behaviour leaves this file unchanged. To re-record after an
@@ -38,6 +39,7 @@ const char* const shipped_specs[] = {
     "delays/diagnosis.json",
     "delays/pd-rider-trials.json",
     "delays/pd-rider-maps.json",
+    "bikebot/riders.json",
 };
 
 // The experiments of every shipped spec in one document, each once (specs share some).

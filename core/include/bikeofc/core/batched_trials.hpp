@@ -11,9 +11,8 @@
 namespace bikeofc::core {
 
 /// Whether run_trials batches this point's trials: the OFC (any delays and compensation) on
-/// the SDP or the BDP and [W]'s PD rider on the SDP, in a build whose Eigen products the lanes
-/// reproduce (portable SSE2, no FMA). Otherwise (the rider on the bikebot, whose model calls
-/// the C library's trigonometry) it runs them one by one.
+/// the SDP or the BDP and [W]'s PD rider on the SDP or the bikebot, in a build whose Eigen
+/// products the lanes reproduce (portable SSE2, no FMA). Otherwise it runs them one by one.
 bool batched_trials_cover(const PreparedPoint& point);
 
 /// The lane widths run_trials_in_lanes offers on this build and CPU, narrowest first: 1

@@ -17,10 +17,10 @@ namespace {
 using namespace bikeofc::core;
 
 // The closed loops the batched trial runs: [M]'s OFC on the SDP and the BDP at their noise
-// of [M]'s Fig 4, and [W]'s PD rider on the SDP at 2 m/s: subject A with kb2 = 4.5 m^2/s, as
-// delays/pd-rider-trials.json (its trials skid within the 60 s too, later than with the
-// published kb2; scalar and batched runs time the same trials).
-enum class Loop { sdp, bdp, pd_rider };
+// of [M]'s Fig 4, and [W]'s PD rider on the SDP (and on their bikebot) at 2 m/s: subject A with kb2
+// = 4.5 m^2/s, as delays/pd-rider-trials.json (its trials skid within the 60 s too, later than with
+// the published kb2; scalar and batched runs time the same trials).
+enum class Loop { sdp, bdp, pd_rider, pd_rider_bikebot };
 
 PreparedPoint prepared(Loop loop, IntegratorKind integrator) {
   PointSpec spec;
@@ -34,6 +34,8 @@ PreparedPoint prepared(Loop loop, IntegratorKind integrator) {
       spec.controller.noise = NoiseAmplitudes::uniform(0.1944);
       break;
     case Loop::pd_rider:
+    case Loop::pd_rider_bikebot:
+      if (loop == Loop::pd_rider_bikebot) spec.model.kind = ModelKind::bikebot;
       spec.model.speed = 2.0;
       spec.controller.set_kind(ControllerKind::pd_delay);
       spec.controller.pd_rider().rider = wang_yi_liu_subject(RiderSubject::A);
@@ -104,6 +106,10 @@ void BM_PdRiderTrialDormandPrinceBatched(benchmark::State& state) {
   run_batched_trials(state, Loop::pd_rider, IntegratorKind::dopri5);
 }
 
+void BM_BikebotRiderTrialDormandPrinceBatched(benchmark::State& state) {
+  run_batched_trials(state, Loop::pd_rider_bikebot, IntegratorKind::dopri5);
+}
+
 void BM_SdpTrialRk4(benchmark::State& state) { run_trials(state, Loop::sdp, IntegratorKind::rk4); }
 void BM_SdpTrialDormandPrince(benchmark::State& state) {
   run_trials(state, Loop::sdp, IntegratorKind::dopri5);
@@ -118,6 +124,10 @@ void BM_PdRiderTrialRk4(benchmark::State& state) {
 }
 void BM_PdRiderTrialDormandPrince(benchmark::State& state) {
   run_trials(state, Loop::pd_rider, IntegratorKind::dopri5);
+}
+
+void BM_BikebotRiderTrialDormandPrince(benchmark::State& state) {
+  run_trials(state, Loop::pd_rider_bikebot, IntegratorKind::dopri5);
 }
 
 void BM_PreparePoint(benchmark::State& state) {
@@ -137,6 +147,10 @@ BENCHMARK(BM_PdRiderTrialRk4)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PdRiderTrialDormandPrince)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PdRiderTrialRk4Batched)->Apply(lane_widths)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PdRiderTrialDormandPrinceBatched)->Apply(lane_widths)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BikebotRiderTrialDormandPrince)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BikebotRiderTrialDormandPrinceBatched)
+    ->Apply(lane_widths)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PreparePoint)->Unit(benchmark::kMillisecond);
 
 }  // namespace

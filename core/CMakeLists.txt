@@ -35,7 +35,18 @@ set_source_files_properties(src/batched_trial.cpp PROPERTIES COMPILE_OPTIONS
 # instruction set (never -mfma) and called only on a CPU that has it: in the portable x86-64
 # build, whose baseline is SSE2. An object library, so that a test can read their symbols
 # (tests/core/check_lane_isa_objects.cmake).
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND NOT BIKEOFC_NATIVE)
+# Not in a sanitizer build (scripts/sanitize, scripts/fuzz): instrumented, the AVX units'
+# flattened kernels each took over a quarter of an hour to compile; their code is the same
+# template as the SSE2 kernel, which those builds check.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _bikeofc_core_build_type)
+set(_bikeofc_core_flags "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_bikeofc_core_build_type}}")
+if(BIKEOFC_SANITIZE OR BIKEOFC_FUZZ OR _bikeofc_core_flags MATCHES "-fsanitize")
+  set(BIKEOFC_LANE_DISPATCH_BUILD OFF)
+else()
+  set(BIKEOFC_LANE_DISPATCH_BUILD ON)
+endif()
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND NOT BIKEOFC_NATIVE
+   AND BIKEOFC_LANE_DISPATCH_BUILD)
   add_library(bikeofc_core_lane_isas OBJECT src/isa/batched_trial_avx2.cpp
                                             src/isa/batched_trial_avx512.cpp)
   target_link_libraries(bikeofc_core_lane_isas PRIVATE Eigen3::Eigen)

@@ -12,7 +12,9 @@
 // integrator, so that each is optimised alone) are flattened: every inline function they call
 // is compiled into them, so that an instruction-set translation unit emits no out-of-line copy
 // of a function the portable code shares, which the linker could pick for the portable path
-// (checked on the objects by tests/core/check_lane_isa_objects.cmake).
+// (checked on the objects by tests/core/check_lane_isa_objects.cmake). A sanitizer build has
+// no instruction-set units (core/CMakeLists.txt) and does not flatten: instrumented, one
+// flattened kernel took over a quarter of an hour to compile.
 
 #include <algorithm>
 #include <array>
@@ -28,6 +30,17 @@
 #include "ofc_controller_step.hpp"
 #include "random_stream.hpp"
 #include "trial_outcome_recorder.hpp"
+
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define BIKEOFC_LANE_FLATTEN
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define BIKEOFC_LANE_FLATTEN
+#endif
+#endif
+#ifndef BIKEOFC_LANE_FLATTEN
+#define BIKEOFC_LANE_FLATTEN [[gnu::flatten]]
+#endif
 
 namespace bikeofc::core::lane_kernel {
 
@@ -158,10 +171,11 @@ struct LaneTrial {
 /// The closed loop of trial.cpp in lanes, with the controller's law `Law` (LaneOfcLaw or
 /// LanePdLaw) on a lane plant.
 template <typename V, typename Law, typename LanePlant, typename Integrator>
-[[gnu::noinline, gnu::flatten]] void simulate_lanes(const PreparedPoint& point, Law law,
-                                                    const LanePlant& plant, Integrator integrator,
-                                                    std::span<const TrialKey> keys,
-                                                    std::span<TrialResult> results) {
+[[gnu::noinline]] BIKEOFC_LANE_FLATTEN void simulate_lanes(const PreparedPoint& point, Law law,
+                                                           const LanePlant& plant,
+                                                           Integrator integrator,
+                                                           std::span<const TrialKey> keys,
+                                                           std::span<TrialResult> results) {
   constexpr int width = lane_width<V>;
   const TrialSettings& settings = point.spec.trial;
   const double h = settings.control_interval();
@@ -242,8 +256,8 @@ template <typename V, typename Law, typename LanePlant, typename Integrator>
 }
 
 template <typename V>
-[[gnu::flatten]] void run_in_lanes(const PreparedPoint& point, std::span<const TrialKey> keys,
-                                   std::span<TrialResult> results) {
+BIKEOFC_LANE_FLATTEN void run_in_lanes(const PreparedPoint& point, std::span<const TrialKey> keys,
+                                       std::span<TrialResult> results) {
   const TrialSettings& settings = point.spec.trial;
   const ModelSpec& model = point.spec.model;
   const double h = settings.control_interval();

@@ -68,19 +68,6 @@ V lane_squared_norm(const LaneState<V>& v) {
   return (sq(0) + (sq(2) + sq(4))) + (sq(1) + (sq(3) + sq(5)));
 }
 
-/// The vectors of each lane.
-template <typename V, std::size_t N>
-std::array<Eigen::Matrix<double, static_cast<int>(N), 1>, lane_width<V>> split_lanes(
-    const std::array<V, N>& v) {
-  std::array<Eigen::Matrix<double, static_cast<int>(N), 1>, lane_width<V>> out;
-  for (std::size_t i = 0; i < N; ++i) {
-    const auto values = Lanes<V>::to_array(v[i]);
-    for (std::size_t lane = 0; lane < values.size(); ++lane)
-      out[lane](static_cast<int>(i)) = values[lane];
-  }
-  return out;
-}
-
 /// Sets lane `lane` of v to `value`.
 inline void set_lane(double& v, int, double value) { v = value; }
 template <typename A>

@@ -137,7 +137,6 @@ class BikebotImposedSteerLanes {
     return plant_.cog().lean(lane_select(take, x[1], V(0.0)), lane_select(take, x[2], V(0.0)));
   }
 
-  static BikebotImposedSteerPlant::Cache lane_cache(const Cache&, int) { return {}; }
   static void set_lane_cache(Cache&, int, const BikebotImposedSteerPlant::Cache&) {}
 
  private:
@@ -179,7 +178,6 @@ class BdpLanes {
     return plant_.cog().lean(lane_select(take, x[1], V(0.0)), lane_select(take, x[2], V(0.0)));
   }
 
-  static BdpPlant::Cache lane_cache(const Cache&, int) { return {}; }
   static void set_lane_cache(Cache&, int, const BdpPlant::Cache&) {}
 
  private:

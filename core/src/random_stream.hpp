@@ -75,24 +75,6 @@ class NormalStream {
   /// The generator's state (for LaneNormalStreams, which continues it in a lane).
   const std::array<std::uint64_t, 4>& state() const { return state_; }
 
-  /// The uniform points (u, v) of N pairs of normal variates, and their s = u^2 + v^2: the
-  /// variates are u f(s) and v f(s), f = polar_factor. For the batched trial, which takes
-  /// the factors of all its lanes at once.
-  template <std::size_t N>
-  struct PolarPairs {
-    std::array<double, N> u, v, s;
-  };
-
-  /// The next N pairs' points, as next_normals<2 N> draws them.
-  /// @pre no spare variate is pending (next_normal() was called an even number of times).
-  template <std::size_t N>
-  PolarPairs<N> next_pairs() {
-    assert(!has_spare_);
-    PolarPairs<N> pairs;
-    for (std::size_t i = 0; i < N; ++i) draw_pair(pairs.u[i], pairs.v[i], pairs.s[i]);
-    return pairs;
-  }
-
   /// The polar method's factor sqrt(-2 log s / s), for s in (0, 1), in lanes (lane_math.hpp):
   /// each lane the double's value bit for bit.
   template <typename V>
@@ -136,6 +118,22 @@ class NormalStream {
   }
 
  private:
+  // The uniform points (u, v) of N pairs of normal variates, and their s = u^2 + v^2: the
+  // variates are u f(s) and v f(s), f = polar_factor.
+  template <std::size_t N>
+  struct PolarPairs {
+    std::array<double, N> u, v, s;
+  };
+
+  // The next N pairs' points. Precondition: no spare variate is pending.
+  template <std::size_t N>
+  PolarPairs<N> next_pairs() {
+    assert(!has_spare_);
+    PolarPairs<N> pairs;
+    for (std::size_t i = 0; i < N; ++i) draw_pair(pairs.u[i], pairs.v[i], pairs.s[i]);
+    return pairs;
+  }
+
   // A point (u, v) uniform in the unit disc less its centre, s = u^2 + v^2.
   void draw_pair(double& u, double& v, double& s) {
     do {

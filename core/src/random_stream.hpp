@@ -4,6 +4,7 @@
 // normal transform are written out here rather than taken from <random>, whose
 // distributions are implementation-defined and may differ between standard libraries.
 
+#include <algorithm>
 #include <array>
 #include <cassert>
 #include <cmath>
@@ -41,13 +42,22 @@ W xoshiro_next(std::array<W, 4>& s) {
 }
 
 /// Uniform in (-1, 1) from 53 random bits, (n - 2^53) 2^-53 for n the top 54 bits of `bits`
-/// (the lowest of them the sign's): n - 2^53 is computed exactly from two 27-bit halves, as
-/// doubles (there is no 64-bit integer conversion below AVX-512), on both lane types.
+/// (the lowest of them the sign's). n - 2^53 is an integer of at most 53 bits, so its double
+/// is exact: converted from 64 bits where the instruction set has the conversion (AVX-512DQ),
+/// else computed from two 27-bit halves as doubles; the same value either way.
 template <typename V>
 V symmetric_uniform(const lane_math_detail::BitsOf<V>& bits) {
   using lane_math_detail::small_integer_value;
   using Bits = lane_math_detail::BitsOf<V>;
   const Bits n = bits >> 10;
+#ifdef __AVX512DQ__
+  // (xsimd's avx512dq architecture would also require AVX-512CD, which the unit does not
+  // assume, hence the intrinsic.)
+  if constexpr (lane_width<V> == 8) {
+    const __m512i centred = _mm512_sub_epi64(n, _mm512_set1_epi64(std::int64_t{1} << 53));
+    return V(_mm512_cvtepi64_pd(centred)) * 0x1p-53;
+  }
+#endif
   const V high = small_integer_value<V>(n >> 27);
   const V low = small_integer_value<V>(n & Bits(std::uint64_t{0x7ffffff}));
   return ((high * 0x1p27 - 0x1p53) + low) * 0x1p-53;
@@ -170,37 +180,55 @@ class LaneNormalStreams {
 
   /// The next 2 N standard normal variates of each wanted lane, as its NormalStream's
   /// next_normals<2 N>(); zero in the other lanes.
+  ///
+  /// Each lane needs N accepted points, so the first N rounds draw in every wanted lane
+  /// without asking which lanes still need one; only the rounds after them, for the lanes
+  /// whose points were rejected, keep the other lanes' generators where they are. A lane's
+  /// accepted points are shifted into a register of N slots (the newest first), so that no
+  /// round looks up which slot a lane fills; s = u^2 + v^2 is recomputed from the kept
+  /// points, the same expression as draw_pair's.
   template <std::size_t N>
   std::array<V, 2 * N> next_normals(const std::array<bool, width>& wanted) {
-    std::array<V, N> u, v, s;
+    const auto want = Lanes<V>::mask(wanted);
+    const bool every_lane = std::find(wanted.begin(), wanted.end(), false) == wanted.end();
+    std::array<V, N> u, v;  // slot 0 the newest point
     u.fill(V(0.0));
     v.fill(V(0.0));
-    s.fill(V(0.5));  // a valid s for the lanes that draw none
     V filled(0.0);
-    const V goal = lane_select(Lanes<V>::mask(wanted), V(static_cast<double>(N)), V(0.0));
-    auto drawing = filled < goal;
-    while (lane_any(drawing)) {
+    // One round: every lane in `drawing` draws a point; the accepted ones are shifted in.
+    // `slots_in_use` bounds the slots a round can reach (after t rounds, at most t are full).
+    const auto round = [&](const auto& drawing, bool every_lane_draws, std::size_t slots_in_use) {
       std::array<Bits, 4> next = state_;
       const V cu = symmetric_uniform<V>(xoshiro_next(next));
       const V cv = symmetric_uniform<V>(xoshiro_next(next));
-      for (std::size_t word = 0; word < 4; ++word)
-        state_[word] = select_words(drawing, next[word], state_[word]);
+      if (every_lane_draws) {
+        state_ = next;
+      } else {
+        for (std::size_t word = 0; word < 4; ++word)
+          state_[word] = select_words(drawing, next[word], state_[word]);
+      }
       const V cs = cu * cu + cv * cv;
       const auto accepted = drawing & (cs < 1.0) & (cs != 0.0);  // draw_pair's test
-      for (std::size_t j = 0; j < N; ++j) {
-        const auto into = accepted & (filled == static_cast<double>(j));
-        u[j] = lane_select(into, cu, u[j]);
-        v[j] = lane_select(into, cv, v[j]);
-        s[j] = lane_select(into, cs, s[j]);
+      for (std::size_t j = std::min(slots_in_use, N - 1); j > 0; --j) {
+        u[j] = lane_select(accepted, u[j - 1], u[j]);
+        v[j] = lane_select(accepted, v[j - 1], v[j]);
       }
+      u[0] = lane_select(accepted, cu, u[0]);
+      v[0] = lane_select(accepted, cv, v[0]);
       filled = lane_select(accepted, filled + 1.0, filled);
-      drawing = filled < goal;
-    }
+    };
+    for (std::size_t t = 0; t < N; ++t) round(want, every_lane, t);
+    const V goal = lane_select(want, V(static_cast<double>(N)), V(0.0));
+    for (auto drawing = filled < goal; lane_any(drawing); drawing = filled < goal)
+      round(drawing, false, N);
     std::array<V, 2 * N> out;
     for (std::size_t j = 0; j < N; ++j) {
-      const V factor = NormalStream::polar_factor(s[j]);
-      out[2 * j] = u[j] * factor;
-      out[2 * j + 1] = v[j] * factor;
+      const V& pu = u[N - 1 - j];
+      const V& pv = v[N - 1 - j];
+      // A lane that draws none has u = v = 0; its s is any valid one.
+      const V factor = NormalStream::polar_factor(lane_select(want, pu * pu + pv * pv, V(0.5)));
+      out[2 * j] = pu * factor;
+      out[2 * j + 1] = pv * factor;
     }
     return out;
   }

@@ -101,7 +101,12 @@ class DormandPrinceLanes {
       }
       const V norm = lane_sqrt(lane_squared_norm(ratio) / 6.0);
       const auto norms = Lanes<V>::to_array(norm);
-      const auto factors = Lanes<V>::to_array(DormandPrinceStepControl::step_factor(norm));
+      bool factor_used = false;
+      for (std::size_t i = 0; i < width; ++i)
+        factor_used = factor_used || (running[i] && control_[i].uses_factor(norms[i]));
+      const auto factors = factor_used
+                               ? Lanes<V>::to_array(DormandPrinceStepControl::step_factor(norm))
+                               : typename Lanes<V>::Array{};
 
       std::array<bool, width> accepted{};
       for (std::size_t i = 0; i < width; ++i) {

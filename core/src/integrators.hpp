@@ -97,8 +97,16 @@ class DormandPrinceStepControl {
 
   /// Judges the step of next_step() by its error norm; `failed`: the trial's state is lost
   /// (not finite, or the step size collapsed).
-  Verdict judge(double norm, double interval) { return judge(norm, step_factor(norm), interval); }
-  /// The same with the norm's step_factor() already known.
+  Verdict judge(double norm, double interval) {
+    return judge(norm, uses_factor(norm) ? step_factor(norm) : 0.0, interval);
+  }
+  /// Whether judge() uses the norm's step factor: not for a step that fails, nor for an
+  /// accepted one cut short to land on the interval end (with a step size above the
+  /// interval, most steps of a smooth trial).
+  bool uses_factor(double norm) const {
+    return std::isfinite(norm) && (norm > 1.0 || !last_ || h_ == step_);
+  }
+  /// The same with the norm's step_factor() already known (any value where !uses_factor).
   Verdict judge(double norm, double factor, double interval) {
     if (!std::isfinite(norm)) return Verdict::failed;
     if (norm <= 1.0) {

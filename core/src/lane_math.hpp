@@ -312,23 +312,40 @@ V lane_log_of_normal(const V& x) {
 
 namespace lane_math_detail {
 
-// atan x for |x| < 2^66, not NaN: fdlibm's s_atan.c (error below 1 ulp), its reduction to
-// four intervals around atan(0.5), atan(1), atan(1.5) and atan(inf) chosen per lane by
-// selects; x / 1 and -1 / |x| keep the divisions alike in every lane.
+// s_atan.c's series: atan r = r - r atan_series(r) on |r| <= 7/16 (s1 + s2 of s_atan.c).
 template <typename V>
-V atan_finite(const V& x) {
+V atan_series(const V& r) {
   constexpr double AT0 = 3.33333333333329318027e-01, AT1 = -1.99999999998764832476e-01,
                    AT2 = 1.42857142725034663711e-01, AT3 = -1.11111104054623557880e-01,
                    AT4 = 9.09088713343650656196e-02, AT5 = -7.69187620504482999495e-02,
                    AT6 = 6.66107313738753120669e-02, AT7 = -5.83357013379057348645e-02,
                    AT8 = 4.97687799461593236017e-02, AT9 = -3.65315727442169155270e-02,
                    AT10 = 1.62858201153657823623e-02;
+  const V z = r * r;
+  const V w = z * z;
+  const V s1 = z * (AT0 + w * (AT2 + w * (AT4 + w * (AT6 + w * (AT8 + w * AT10)))));
+  const V s2 = w * (AT1 + w * (AT3 + w * (AT5 + w * (AT7 + w * AT9))));
+  return s1 + s2;
+}
+
+// atan x for |x| < 0.4375 (no reduction): x / 1 is x, so s_atan.c's division is left out.
+template <typename V>
+V atan_unreduced(const V& x) {
+  return lane_select(lane_abs(x) < 0x1p-29, x, x - x * atan_series(x));
+}
+
+// atan x for |x| < 2^66, not NaN: fdlibm's s_atan.c (error below 1 ulp), its reduction to
+// four intervals around atan(0.5), atan(1), atan(1.5) and atan(inf) chosen per lane by
+// selects; x / 1 and -1 / |x| keep the divisions alike in every lane.
+template <typename V>
+V atan_finite(const V& x) {
   constexpr double hi0 = 4.63647609000806093515e-01, hi1 = 7.85398163397448278999e-01,
                    hi2 = 9.82793723247329054082e-01, hi3 = 1.57079632679489655800e+00;
   constexpr double lo0 = 2.26987774529616870924e-17, lo1 = 3.06161699786838301793e-17,
                    lo2 = 1.39033110312309984516e-17, lo3 = 6.12323399573676603587e-17;
   const V a = lane_abs(x);
-  const auto small = a < 0.4375;   // no reduction (s_atan.c's id = -1)
+  const auto small = a < 0.4375;  // no reduction (s_atan.c's id = -1)
+  if (lane_all(small)) return atan_unreduced(x);
   const auto first = a < 0.6875;   // id 0: (2|x| - 1) / (2 + |x|)
   const auto second = a < 1.1875;  // id 1: (|x| - 1) / (|x| + 1)
   const auto third = a < 2.4375;   // id 2: (|x| - 1.5) / (1 + 1.5 |x|); beyond, id 3: -1 / |x|
@@ -341,16 +358,13 @@ V atan_finite(const V& x) {
                   lane_select(first, 2.0 + a,
                               lane_select(second, a + 1.0, lane_select(third, 1.0 + 1.5 * a, a))));
   const V r = numerator / denominator;
-  const V z = r * r;
-  const V w = z * z;
-  const V s1 = z * (AT0 + w * (AT2 + w * (AT4 + w * (AT6 + w * (AT8 + w * AT10)))));
-  const V s2 = w * (AT1 + w * (AT3 + w * (AT5 + w * (AT7 + w * AT9))));
-  const V unreduced = r - r * (s1 + s2);
+  const V s = atan_series(r);
+  const V unreduced = r - r * s;
   const V hi =
       lane_select(first, V(hi0), lane_select(second, V(hi1), lane_select(third, V(hi2), V(hi3))));
   const V lo =
       lane_select(first, V(lo0), lane_select(second, V(lo1), lane_select(third, V(lo2), V(lo3))));
-  const V reduced = hi - ((r * (s1 + s2) - lo) - r);
+  const V reduced = hi - ((r * s - lo) - r);
   const V result = lane_select(small, unreduced, lane_select(x < 0.0, -reduced, reduced));
   return lane_select(a < 0x1p-29, x, result);  // atan x = x to the last bit (and -0 stays)
 }
@@ -363,6 +377,7 @@ V lane_atan(const V& x) {
   using namespace lane_math_detail;
   constexpr double pi_over_2 = 1.57079632679489655800e+00, lo3 = 6.12323399573676603587e-17;
   const V a = lane_abs(x);
+  if (lane_all(a < 0x1p66)) return atan_finite(x);  // (NaN is not below)
   const V finite = atan_finite(lane_select(a < 0x1p66, x, V(0.0)));
   const V huge = lane_select(x < 0.0, V(-pi_over_2 - lo3), V(pi_over_2 + lo3));
   return lane_select(x != x, x + x, lane_select(a < 0x1p66, finite, huge));
@@ -393,6 +408,12 @@ V lane_atan2(const V& y, const V& x) {
   const auto y_dominates = word_difference >= 61.0 * 0x1p20;  // k > 60
   const auto x_dominates = word_difference < -60.0 * 0x1p20;  // k < -60
   const auto ordinary = (ay < HUGE_VAL) & (ax < HUGE_VAL) & (ax > 0.0) & (ay > 0.0);
+  // Where every lane is finite and not zero, and no lane's quotient is past the ends of the
+  // general case, the special cases below select nothing: left out.
+  if (lane_all(ordinary & !y_dominates & !(x_dominates & x_negative))) {
+    const V z = lane_atan(ay / ax);
+    return signed_y(lane_select(x_negative, pi - (z - pi_lo), z));
+  }
   const V z = lane_select(y_dominates, V(pi_over_2 + 0.5 * pi_lo),
                           lane_select(x_dominates & x_negative, V(0.0),
                                       lane_atan(lane_select(ordinary, ay / ax, V(1.0)))));

@@ -83,6 +83,12 @@ template <typename A>
 bool lane_any(const xsimd::batch_bool<double, A>& v) {
   return xsimd::any(v);
 }
+/// Whether every lane of a comparison is true.
+inline bool lane_all(bool v) { return v; }
+template <typename A>
+bool lane_all(const xsimd::batch_bool<double, A>& v) {
+  return xsimd::all(v);
+}
 
 /// Whether T is a lane type (double or a batch of doubles), as opposed to, say, Eigen's
 /// AutoDiffScalar, which the model's templates also take.

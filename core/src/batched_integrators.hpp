@@ -54,44 +54,40 @@ class DormandPrinceLanes {
       : rtol_(relative_tolerance), atol_(absolute_tolerance) {}
 
   /// A new trial in `lane`: its step size starts afresh, as a new scalar integrator's.
-  void start_lane(int lane) { control_[static_cast<std::size_t>(lane)] = {}; }
+  void start_lane(int lane) { control_.start_lane(lane); }
 
   template <typename Plant>
   LaneState<V> advance(const Plant& plant, const LaneState<V>& x0, const LaneState<V>& rate0,
                        const LaneInput<V>& z, double interval, const ActiveLanes<V>& active) {
     using namespace dopri5;
-    constexpr std::size_t width = lane_width<V>;
-    std::array<bool, width> running{};
-    std::array<bool, width> failed{};
-    for (std::size_t i = 0; i < width; ++i) {
-      if (!active[i]) continue;
-      control_[i].begin_interval(interval);
-      running[i] = !control_[i].interval_done(interval);
-    }
+    using Mask = typename DormandPrinceStepControl<V>::Mask;
+    const Mask wanted = Lanes<V>::mask(active);
+    control_.begin_interval(wanted, interval);
+    Mask running = wanted & !control_.interval_done(interval);
+    Mask failed = running & !running;
     LaneState<V> x = x0;
     LaneState<V> k1 = rate0;
     LaneState<V> arg, x_new, error;
-    while (std::find(running.begin(), running.end(), true) != running.end()) {
-      typename Lanes<V>::Array steps{};
-      for (std::size_t i = 0; i < width; ++i)
-        if (running[i]) steps[i] = control_[i].next_step(interval);
-      const V h = Lanes<V>::from_array(steps);
+    while (lane_any(running)) {
+      // A lane that waits steps by zero.
+      const V h = lane_select(running, control_.next_step(interval), V(0.0));
+      const ActiveLanes<V> stepping = lanes_of(running);
       // The stage sums in the order of the scalar integrator's Eigen expressions.
       for (int i = 0; i < 6; ++i) arg[i] = x[i] + h * (a21 * k1[i]);
-      const LaneState<V> k2 = plant.derivative(arg, z, running);
+      const LaneState<V> k2 = plant.derivative(arg, z, stepping);
       for (int i = 0; i < 6; ++i) arg[i] = x[i] + h * (a31 * k1[i] + a32 * k2[i]);
-      const LaneState<V> k3 = plant.derivative(arg, z, running);
+      const LaneState<V> k3 = plant.derivative(arg, z, stepping);
       for (int i = 0; i < 6; ++i) arg[i] = x[i] + h * (a41 * k1[i] + a42 * k2[i] + a43 * k3[i]);
-      const LaneState<V> k4 = plant.derivative(arg, z, running);
+      const LaneState<V> k4 = plant.derivative(arg, z, stepping);
       for (int i = 0; i < 6; ++i)
         arg[i] = x[i] + h * (a51 * k1[i] + a52 * k2[i] + a53 * k3[i] + a54 * k4[i]);
-      const LaneState<V> k5 = plant.derivative(arg, z, running);
+      const LaneState<V> k5 = plant.derivative(arg, z, stepping);
       for (int i = 0; i < 6; ++i)
         arg[i] = x[i] + h * (a61 * k1[i] + a62 * k2[i] + a63 * k3[i] + a64 * k4[i] + a65 * k5[i]);
-      const LaneState<V> k6 = plant.derivative(arg, z, running);
+      const LaneState<V> k6 = plant.derivative(arg, z, stepping);
       for (int i = 0; i < 6; ++i)
         x_new[i] = x[i] + h * (b1 * k1[i] + b3 * k3[i] + b4 * k4[i] + b5 * k5[i] + b6 * k6[i]);
-      const LaneState<V> k7 = plant.derivative(x_new, z, running);
+      const LaneState<V> k7 = plant.derivative(x_new, z, stepping);
       LaneState<V> ratio;
       for (int i = 0; i < 6; ++i) {
         error[i] =
@@ -100,47 +96,35 @@ class DormandPrinceLanes {
         ratio[i] = error[i] / scale;
       }
       const V norm = lane_sqrt(lane_squared_norm(ratio) / 6.0);
-      const auto norms = Lanes<V>::to_array(norm);
-      bool factor_used = false;
-      for (std::size_t i = 0; i < width; ++i)
-        factor_used = factor_used || (running[i] && control_[i].uses_factor(norms[i]));
-      const auto factors = factor_used
-                               ? Lanes<V>::to_array(DormandPrinceStepControl::step_factor(norm))
-                               : typename Lanes<V>::Array{};
-
-      std::array<bool, width> accepted{};
-      for (std::size_t i = 0; i < width; ++i) {
-        if (!running[i]) continue;
-        switch (control_[i].judge(norms[i], factors[i], interval)) {
-          case DormandPrinceStepControl::Verdict::accepted:
-            accepted[i] = true;
-            running[i] = !control_[i].interval_done(interval);
-            break;
-          case DormandPrinceStepControl::Verdict::rejected:
-            break;
-          case DormandPrinceStepControl::Verdict::failed:
-            failed[i] = true;
-            running[i] = false;
-            break;
-        }
-      }
+      const auto judged = control_.judge(norm, interval, running);
       for (int i = 0; i < 6; ++i) {
-        x[i] = select_lanes<V>(accepted, x_new[i], x[i]);
-        k1[i] = select_lanes<V>(accepted, k7[i], k1[i]);
+        x[i] = lane_select(judged.accepted, x_new[i], x[i]);
+        k1[i] = lane_select(judged.accepted, k7[i], k1[i]);
       }
+      failed = failed | judged.failed;
+      running = running & !judged.failed & !(judged.accepted & control_.interval_done(interval));
     }
-    if (std::find(failed.begin(), failed.end(), true) != failed.end()) {
-      typename Lanes<V>::Array nan{};
-      nan.fill(std::nan(""));
-      for (int i = 0; i < 6; ++i) x[i] = select_lanes<V>(failed, Lanes<V>::from_array(nan), x[i]);
-    }
+    if (lane_any(failed))
+      for (int i = 0; i < 6; ++i) x[i] = lane_select(failed, V(std::nan("")), x[i]);
     return x;
   }
 
  private:
+  // The lanes of a mask, as the plants take them.
+  static ActiveLanes<V> lanes_of(const typename DormandPrinceStepControl<V>::Mask& m) {
+    if constexpr (lane_width<V> == 1) {
+      return {m};
+    } else {
+      const auto values = Lanes<V>::to_array(lane_select(m, V(1.0), V(0.0)));
+      ActiveLanes<V> out;
+      for (std::size_t i = 0; i < out.size(); ++i) out[i] = values[i] == 1.0;
+      return out;
+    }
+  }
+
   double rtol_;
   double atol_;
-  std::array<DormandPrinceStepControl, lane_width<V>> control_{};
+  DormandPrinceStepControl<V> control_;
 };
 
 }  // namespace bikeofc::core

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "lane_algebra.hpp"
 #include "lane_math.hpp"
 
 namespace bikeofc::core {
@@ -60,31 +61,42 @@ constexpr double e1 = 71.0 / 57600.0, e3 = -71.0 / 16695.0, e4 = 71.0 / 1920.0,
                  e5 = -17253.0 / 339200.0, e6 = 22.0 / 525.0, e7 = -1.0 / 40.0;
 }  // namespace dopri5
 
-/// One trial's step-size control of Dormand-Prince over the intervals (the error norm and
-/// step-size rule of Hairer, Norsett and Wanner, Solving ODEs I, II.4): the step size is
-/// carried from one interval to the next. Shared by the scalar integrator and each lane of
-/// the batched one (batched_integrators.hpp), so both take the same steps.
+/// The step-size control of Dormand-Prince over the intervals (the error norm and step-size
+/// rule of Hairer, Norsett and Wanner, Solving ODEs I, II.4): the step size is carried from one
+/// interval to the next. Written once over the lane type V (lanes.hpp): the scalar integrator
+/// controls its one trial with V = double, the batched one (batched_integrators.hpp) every
+/// lane's trial at once, each lane by the same operations, so both take the same steps. A
+/// lane's state changes only in the lanes a call is told to act on.
+template <typename V>
 class DormandPrinceStepControl {
  public:
-  enum class Verdict { accepted, rejected, failed };
+  using Mask = decltype(V(0.0) < V(0.0));  // bool on doubles
+  /// A judged step: accepted (its state taken), or failed (the trial's state is lost: not
+  /// finite, or the step size collapsed); neither: rejected, to be retried smaller.
+  struct Judgement {
+    Mask accepted, failed;
+  };
 
-  void begin_interval(double interval) {
-    if (step_ <= 0.0) step_ = interval;
-    t_ = 0.0;
+  /// A new trial in `lane`: its step size starts afresh.
+  void start_lane(int lane) { set_lane(step_, lane, 0.0); }
+
+  /// Starts an interval in the lanes `take`.
+  void begin_interval(const Mask& take, double interval) {
+    step_ = lane_select(Mask(take & (step_ <= 0.0)), V(interval), step_);
+    t_ = lane_select(take, V(0.0), t_);
   }
-  bool interval_done(double interval) const { return !(interval - t_ > 1e-12 * interval); }
-  /// The size of the next step: the carried one, or what remains of the interval.
-  double next_step(double interval) {
-    last_ = step_ >= interval - t_;
-    h_ = last_ ? interval - t_ : step_;
+  Mask interval_done(double interval) const { return !((V(interval) - t_) > 1e-12 * interval); }
+  /// The size of each lane's next step: its carried one, or what remains of the interval.
+  V next_step(double interval) {
+    const V remaining = V(interval) - t_;
+    last_ = step_ >= remaining;
+    h_ = lane_select(last_, remaining, step_);
     return h_;
   }
   /// The step-size factor 0.9 norm^(-1/5) of an error norm, with the safety factor and bounds
-  /// of Hairer et al., on both lane types (the batched integrator takes all its lanes' at
-  /// once): the power by the product's own exp and log (lane_math.hpp), not the C library's
-  /// pow. Beyond |log norm| = 50 the factor is clamped anyway, so a norm below the normal
-  /// range (or zero) has the largest. Meaningless for a norm that is not finite.
-  template <typename V>
+  /// of Hairer et al.: the power by the product's own exp and log (lane_math.hpp), not the C
+  /// library's pow. Beyond |log norm| = 50 the factor is clamped anyway, so a norm below the
+  /// normal range (or zero) has the largest. Meaningless for a norm that is not finite.
   static V step_factor(const V& norm) {
     const auto clamp = [](const V& v, double low, double high) {
       return lane_select(v < low, V(low), lane_select(V(high) < v, V(high), v));
@@ -95,36 +107,29 @@ class DormandPrinceStepControl {
     return lane_select(norm == 0.0, V(5.0), clamp(0.9 * lane_exp(exponent), 0.2, 5.0));
   }
 
-  /// Judges the step of next_step() by its error norm; `failed`: the trial's state is lost
-  /// (not finite, or the step size collapsed).
-  Verdict judge(double norm, double interval) {
-    return judge(norm, uses_factor(norm) ? step_factor(norm) : 0.0, interval);
-  }
-  /// Whether judge() uses the norm's step factor: not for a step that fails, nor for an
-  /// accepted one cut short to land on the interval end (with a step size above the
-  /// interval, most steps of a smooth trial).
-  bool uses_factor(double norm) const {
-    return std::isfinite(norm) && (norm > 1.0 || !last_ || h_ == step_);
-  }
-  /// The same with the norm's step_factor() already known (any value where !uses_factor).
-  Verdict judge(double norm, double factor, double interval) {
-    if (!std::isfinite(norm)) return Verdict::failed;
-    if (norm <= 1.0) {
-      t_ += h_;
-      // A step cut short to land on the interval end says nothing about the next step.
-      if (!last_ || h_ == step_) step_ = h_ * factor;
-      return Verdict::accepted;
-    }
-    step_ = h_ * std::min(1.0, factor);
-    if (step_ < 1e-14 * interval) return Verdict::failed;
-    return Verdict::rejected;
+  /// Judges, in the lanes `running`, the step of next_step() by its error norm. The step
+  /// factor is computed only if a lane uses it: not a failed step, nor an accepted one cut
+  /// short to land on the interval end (with a step size above the interval, most steps of
+  /// a smooth trial).
+  Judgement judge(const V& norm, double interval, const Mask& running) {
+    const Mask finite = lane_abs(norm) <= 0x1.fffffffffffffp+1023;
+    const Mask accepted = running & finite & (norm <= 1.0);
+    const Mask rejected = running & finite & !(norm <= 1.0);
+    // An accepted step cut short to land on the interval end says nothing about the next.
+    const Mask carried = accepted & ((!last_) | (h_ == step_));
+    const V factor = lane_any(Mask(carried | rejected)) ? step_factor(norm) : V(0.0);
+    t_ = lane_select(accepted, t_ + h_, t_);
+    step_ = lane_select(carried, h_ * factor, step_);
+    step_ = lane_select(rejected, h_ * lane_select(factor < 1.0, factor, V(1.0)), step_);
+    const Mask collapsed = rejected & (step_ < 1e-14 * interval);
+    return {accepted, Mask((running & !finite) | collapsed)};
   }
 
  private:
-  double step_ = 0.0;
-  double t_ = 0.0;
-  double h_ = 0.0;
-  bool last_ = false;
+  V step_ = V(0.0);
+  V t_ = V(0.0);
+  V h_ = V(0.0);
+  Mask last_{};
 };
 
 /// Adaptive Dormand-Prince 5(4) (the method of MATLAB's ode45) with the step-size control
@@ -145,7 +150,7 @@ class DormandPrinceIntegrator {
   State advance(const Plant& plant, const State& x0, const State& rate0, const Input& z,
                 double interval) {
     using namespace dopri5;
-    control_.begin_interval(interval);
+    control_.begin_interval(true, interval);
     State x = x0;
     State k1 = rate0;
     while (!control_.interval_done(interval)) {
@@ -162,17 +167,14 @@ class DormandPrinceIntegrator {
       const State scale =
           (atol_ + rtol_ * x.cwiseAbs().cwiseMax(x_new.cwiseAbs()).array()).matrix();
       const double norm = std::sqrt(error.cwiseQuotient(scale).squaredNorm() / 6.0);
-      switch (control_.judge(norm, interval)) {
-        case DormandPrinceStepControl::Verdict::accepted:
-          x = x_new;
-          k1 = k7;
-          ++accepted_steps_;
-          break;
-        case DormandPrinceStepControl::Verdict::rejected:
-          ++rejected_steps_;
-          break;
-        case DormandPrinceStepControl::Verdict::failed:
-          return State::Constant(std::nan(""));
+      const auto judged = control_.judge(norm, interval, true);
+      if (judged.failed) return State::Constant(std::nan(""));
+      if (judged.accepted) {
+        x = x_new;
+        k1 = k7;
+        ++accepted_steps_;
+      } else {
+        ++rejected_steps_;
       }
     }
     return x;
@@ -184,7 +186,7 @@ class DormandPrinceIntegrator {
  private:
   double rtol_;
   double atol_;
-  DormandPrinceStepControl control_;
+  DormandPrinceStepControl<double> control_;
   long accepted_steps_ = 0;
   long rejected_steps_ = 0;
 };

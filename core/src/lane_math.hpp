@@ -270,9 +270,6 @@ V log_of_normal(const V& x, double extra_exponent) {
 
   // -2^-20 <= f < 2^-20 (e_log.c's (0x000fffff & (2 + high)) < 3).
   const auto near_one = (mantissa_high >= 0xffffe) | (mantissa_high == 0.0);
-  const V at_one = dk * ln2_hi + dk * ln2_lo;  // f == 0 (for k == 0: +0)
-  const V near_one_R = f * f * (0.5 - 0.33333333333333333 * f);
-  const V near_one_log = dk * ln2_hi - ((near_one_R - dk * ln2_lo) - f);
 
   const V s = f / (2.0 + f);
   const V z = s * s;
@@ -289,6 +286,10 @@ V log_of_normal(const V& x, double extra_exponent) {
   const V without = dk * ln2_hi - ((s * (f - R) - dk * ln2_lo) - f);
   const auto take_square = (mantissa_high >= 0x6147a) & (mantissa_high <= 0x6b851);
   const V general = lane_select(take_square, with_square, without);
+  if (!lane_any(near_one)) return general;     // (three random x in a million are near one)
+  const V at_one = dk * ln2_hi + dk * ln2_lo;  // f == 0 (for k == 0: +0)
+  const V near_one_R = f * f * (0.5 - 0.33333333333333333 * f);
+  const V near_one_log = dk * ln2_hi - ((near_one_R - dk * ln2_lo) - f);
   return lane_select(near_one, lane_select(f == 0.0, at_one, near_one_log), general);
 }
 

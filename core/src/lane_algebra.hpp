@@ -45,16 +45,21 @@ struct LaneMatrix {
   std::array<V, static_cast<std::size_t>(Rows* Cols)> entries;
 };
 
+/// Row i of m v, each lane as that row of Eigen's m * v of the lane's vector.
+template <typename V, int Rows, int Cols>
+V lane_product_row(const LaneMatrix<V, Rows, Cols>& m,
+                   const std::array<V, static_cast<std::size_t>(Cols)>& v, int i) {
+  V sum = m(i, 0) * v[0];
+  for (int k = 1; k < Cols; ++k) sum = m(i, k) * v[static_cast<std::size_t>(k)] + sum;
+  return sum;
+}
+
 /// m v, each lane as Eigen's m * v of the lane's vector.
 template <typename V, int Rows, int Cols>
 std::array<V, Rows> lane_product(const LaneMatrix<V, Rows, Cols>& m,
                                  const std::array<V, static_cast<std::size_t>(Cols)>& v) {
   std::array<V, Rows> out;
-  for (int i = 0; i < Rows; ++i) {
-    V sum = m(i, 0) * v[0];
-    for (int k = 1; k < Cols; ++k) sum = m(i, k) * v[static_cast<std::size_t>(k)] + sum;
-    out[static_cast<std::size_t>(i)] = sum;
-  }
+  for (int i = 0; i < Rows; ++i) out[static_cast<std::size_t>(i)] = lane_product_row(m, v, i);
   return out;
 }
 

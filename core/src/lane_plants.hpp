@@ -149,7 +149,8 @@ class BdpLanes {
  public:
   using Scalar = BdpPlant;
   struct Cache {};
-  explicit BdpLanes(const BdpPlant& plant) : plant_(plant), A_(plant.A()), B_(plant.B()) {}
+  explicit BdpLanes(const BdpPlant& plant)
+      : plant_(plant), A_(plant.A()), B_(plant.B()), kinematic_rows_(has_kinematic_rows(plant)) {}
 
   const BdpPlant& scalar() const { return plant_; }
 
@@ -159,6 +160,12 @@ class BdpLanes {
     return derivative(x, z, Cache{});
   }
   LaneState<V> derivative(const LaneState<V>& x, const LaneInput<V>& z, const Cache&) const {
+    if (kinematic_rows_ && rates_are_velocities(x, z)) {
+      LaneState<V> rate;
+      for (int i = 0; i < 3; ++i) rate[i] = x[i + 3];
+      for (int i = 3; i < 6; ++i) rate[i] = lane_product_row(A_, x, i) + lane_product_row(B_, z, i);
+      return rate;
+    }
     const LaneState<V> free = lane_product(A_, x);
     const LaneState<V> forced = lane_product(B_, z);
     LaneState<V> rate;
@@ -181,9 +188,31 @@ class BdpLanes {
   static void set_lane_cache(Cache&, int, const BdpPlant::Cache&) {}
 
  private:
+  // The first three rows of x' = A x + B z say q' = v: in A, a 1 on v's column and zeros, in
+  // B zeros (the linearised bicycle's kinematics).
+  static bool has_kinematic_rows(const BdpPlant& plant) {
+    for (int i = 0; i < 3; ++i) {
+      for (int k = 0; k < 6; ++k)
+        if (plant.A()(i, k) != (k == i + 3 ? 1.0 : 0.0)) return false;
+      if (plant.B()(i, 0) != 0.0 || plant.B()(i, 1) != 0.0) return false;
+    }
+    return true;
+  }
+  // Whether, in every lane, the full sums of those rows are the velocities to the last bit:
+  // with every x and z finite each zero coefficient contributes a zero, and a zero added to
+  // the nonzero velocity leaves it as it is. (A velocity of exactly zero could come out as
+  // -0 or +0 depending on the zeros' signs, a non-finite entry as NaN: the full sums then.)
+  // A sum of all entries is finite only if each is.
+  static bool rates_are_velocities(const LaneState<V>& x, const LaneInput<V>& z) {
+    V sum = z[0] + z[1];
+    for (int i = 0; i < 6; ++i) sum = sum + x[i];
+    return lane_all((lane_abs(sum) <= 0x1.fffffffffffffp+1023) & (x[3] != 0.0) & (x[4] != 0.0) &
+                    (x[5] != 0.0));
+  }
   const BdpPlant& plant_;
   LaneMatrix<V, 6, 6> A_;
   LaneMatrix<V, 6, 2> B_;
+  bool kinematic_rows_;
 };
 
 }  // namespace bikeofc::core

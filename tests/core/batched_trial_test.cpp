@@ -267,5 +267,57 @@ TEST(SdpLanes, CacheEqualsTheScalarPlantsInEveryWantedLane) {
   }
 }
 
+// The BDP's rates in lanes against the scalar plant's (Eigen's A x + B z), lane by lane: on
+// ordinary states, whose first three rates are taken as the velocities, and on states with a
+// velocity of exactly +0 or -0, an infinity or a NaN in some lane, where they are not.
+TEST(BdpLanes, RatesEqualTheScalarPlantsInEveryLane) {
+  ModelSpec model;
+  model.kind = ModelKind::bdp;
+  const BdpPlant plant(model);
+  const BdpLanes<NativeBatch> lanes(plant);
+  constexpr int width = lane_width<NativeBatch>;
+  std::mt19937_64 generator(23);
+  std::uniform_real_distribution<double> value(-2.0, 2.0);
+  const std::array<double, 5> odd_values = {0.0, -0.0, HUGE_VAL, -HUGE_VAL, std::nan("")};
+  for (int round = 0; round < 4000; ++round) {
+    std::array<State, width> states;
+    std::array<Input, width> inputs;
+    for (int lane = 0; lane < width; ++lane) {
+      for (double& v : states[lane].reshaped()) v = value(generator);
+      for (double& v : inputs[lane].reshaped()) v = value(generator);
+      // Half the rounds put an odd value into one entry of one lane.
+      if (round % 2 == 1 && lane == round % width) {
+        const double odd = odd_values[generator() % odd_values.size()];
+        const auto entry = static_cast<int>(generator() % 8);
+        if (entry < 6) {
+          states[lane](entry) = odd;
+        } else {
+          inputs[lane](entry - 6) = odd;
+        }
+      }
+    }
+    LaneState<NativeBatch> x;
+    LaneInput<NativeBatch> z;
+    for (int i = 0; i < 6; ++i) {
+      typename Lanes<NativeBatch>::Array values;
+      for (int lane = 0; lane < width; ++lane) values[lane] = states[lane](i);
+      x[static_cast<std::size_t>(i)] = Lanes<NativeBatch>::from_array(values);
+    }
+    for (int i = 0; i < 2; ++i) {
+      typename Lanes<NativeBatch>::Array values;
+      for (int lane = 0; lane < width; ++lane) values[lane] = inputs[lane](i);
+      z[static_cast<std::size_t>(i)] = Lanes<NativeBatch>::from_array(values);
+    }
+    const LaneState<NativeBatch> rate = lanes.derivative(x, z, BdpLanes<NativeBatch>::Cache{});
+    for (int lane = 0; lane < width; ++lane) {
+      const State expected = plant.derivative(states[lane], inputs[lane], BdpPlant::Cache{});
+      for (int i = 0; i < 6; ++i)
+        ASSERT_EQ(bits(Lanes<NativeBatch>::to_array(rate[static_cast<std::size_t>(i)])[lane]),
+                  bits(expected(i)))
+            << "round " << round << ", lane " << lane << ", rate " << i;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace bikeofc::core

@@ -20,12 +20,12 @@ struct ThresholdRounds::Threshold {
   std::vector<std::int64_t> levels;  // the spec's level index of each candidate level
   std::int64_t first_trial = 0;      // trial numbers of this threshold start here
   analysis::ThresholdPosterior posterior;
-  analysis::ThresholdEstimate estimate;
+  analysis::ThresholdEstimate estimate{};
   std::int64_t trials = 0;  // in the rounds stored
   std::int64_t skids = 0;
   std::int64_t rounds = 0;
   std::string status = "running";
-  std::vector<std::size_t> round;  // the current round's candidate levels, ascending
+  std::vector<std::size_t> round{};  // the current round's candidate levels, ascending
 };
 
 namespace {
@@ -76,13 +76,13 @@ ThresholdRounds::ThresholdRounds(std::int64_t experiment_id, const spec::Experim
     nlohmann::json values = experiment.point(grid_point * levels_).values;
     values.erase(computation_.stimulus);
     for (const Edge& edge : edges) {
-      Threshold threshold{grid_point,
-                          edge.edge.name,
-                          values,
-                          edge.edge.axis,
-                          edge.levels,
-                          edge.edge.first_trial,
-                          analysis::ThresholdPosterior(edge.grid)};
+      Threshold threshold{.grid_point = grid_point,
+                          .edge = edge.edge.name,
+                          .values = values,
+                          .axis = edge.edge.axis,
+                          .levels = edge.levels,
+                          .first_trial = edge.edge.first_trial,
+                          .posterior = analysis::ThresholdPosterior(edge.grid)};
       threshold.estimate = threshold.posterior.estimate(computation_.credibility);
       threshold.round = analysis::place_round(
           threshold.posterior,

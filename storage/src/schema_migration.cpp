@@ -128,7 +128,11 @@ void rebuild_points(Connection& connection) {
         "JOIN pragma_table_info('points') n ON n.name = o.name ORDER BY o.cid");
     while (names->step()) {
       if (!columns.empty()) columns += ", ";
-      columns += "\"" + names->column_text(0) + "\"";  // identifiers of our own schema
+      // Identifiers of our own schema, quoted (appended piece by piece: GCC 12 misreads a
+      // concatenation of temporaries here as an overlapping copy, -Wrestrict).
+      columns += '"';
+      columns += names->column_text(0);
+      columns += '"';
     }
   }
   connection.execute_script("INSERT INTO points (" + columns + ") SELECT " + columns +

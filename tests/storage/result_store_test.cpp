@@ -94,7 +94,9 @@ TEST_F(ResultStoreTest, TrialsRoundTripEveryField) {
     EXPECT_EQ(a.result.skid, b.result.skid);
     EXPECT_EQ(a.result.fell, b.result.fell);
     ASSERT_EQ(a.result.skid_time.has_value(), b.result.skid_time.has_value());
-    if (b.result.skid_time) EXPECT_EQ(bits(*a.result.skid_time), bits(*b.result.skid_time));
+    if (b.result.skid_time) {
+      EXPECT_EQ(bits(*a.result.skid_time), bits(*b.result.skid_time));
+    }
     EXPECT_EQ(bits(a.result.rms_cog_lean), bits(b.result.rms_cog_lean));
     EXPECT_EQ(bits(a.result.max_curvature), bits(b.result.max_curvature));
     EXPECT_EQ(bits(a.result.max_steer_rate), bits(b.result.max_steer_rate));

@@ -25,8 +25,10 @@ TEST(Conventions, JsonListsEveryConventionWithItsChoicesExplained) {
     bool default_is_a_choice = false;
     for (const nlohmann::json& choice : c["choices"]) {
       default_is_a_choice = default_is_a_choice || choice == c["default"];
-      EXPECT_NE(text.find("\"" + choice.get<std::string>() + "\""), std::string::npos)
-          << name << " does not explain " << choice;
+      std::string quoted = "\"";  // (built by appending: GCC 12 misreads "x" + s, -Wrestrict)
+      quoted += choice.get<std::string>();
+      quoted += '"';
+      EXPECT_NE(text.find(quoted), std::string::npos) << name << " does not explain " << choice;
     }
     EXPECT_TRUE(default_is_a_choice) << name;
     EXPECT_NE(c["convention"].get<std::string>().find(".md"), std::string::npos) << name;

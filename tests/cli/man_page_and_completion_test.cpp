@@ -49,8 +49,11 @@ TEST(ManPageAndCompletion, TheManPageMentionsEverySubcommandAndTheExitCodes) {
   ASSERT_NE(page.find(".TH BIKEOFC \"1\""), std::string::npos) << page.substr(0, 400);
   for (std::string name : listed_subcommands()) {
     // roff spells a hyphen \-.
-    if (const auto dash = name.find('-'); dash != std::string::npos) name.insert(dash, "\\");
-    EXPECT_NE(page.find("\n" + name + "\n"), std::string::npos) << name;
+    if (const auto dash = name.find('-'); dash != std::string::npos) name.insert(dash, 1, '\\');
+    std::string line = "\n";  // (built by appending: GCC 12 misreads "x" + s, -Wrestrict)
+    line += name;
+    line += '\n';
+    EXPECT_NE(page.find(line), std::string::npos) << name;
   }
   EXPECT_NE(page.find("bad usage or bad input"), std::string::npos);
 }

@@ -92,8 +92,8 @@ std::vector<std::string> dump(const std::string& database, const std::string& ta
           line += buffer;
           break;
         default:
-          line += "\t" + std::string(
-                             reinterpret_cast<const char*>(sqlite3_column_text(statement, column)));
+          line += '\t';
+          line += reinterpret_cast<const char*>(sqlite3_column_text(statement, column));
       }
     }
     lines.push_back(std::move(line));

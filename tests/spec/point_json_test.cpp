@@ -31,8 +31,9 @@ void expect_same_bits(const core::PointSpec& a, const core::PointSpec& b) {
   EXPECT_EQ(bits(a.model.sdp.wheelbase), bits(b.model.sdp.wheelbase));
   EXPECT_EQ(bits(a.model.bdp.bicycle.lambda), bits(b.model.bdp.bicycle.lambda));
   ASSERT_EQ(a.controller.kind(), b.controller.kind());
-  if (a.controller.kind() == core::ControllerKind::ofc)
+  if (a.controller.kind() == core::ControllerKind::ofc) {
     EXPECT_EQ(bits(a.controller.ofc().cost.cog_lower), bits(b.controller.ofc().cost.cog_lower));
+  }
 }
 
 TEST(PointJson, DefaultPointRoundTripsBitForBit) {

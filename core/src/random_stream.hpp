@@ -51,8 +51,8 @@ V symmetric_uniform(const lane_math_detail::BitsOf<V>& bits) {
   using Bits = lane_math_detail::BitsOf<V>;
   const Bits n = bits >> 10;
 #ifdef __AVX512DQ__
-  // (xsimd's avx512dq architecture would also require AVX-512CD, which the unit does not
-  // assume, hence the intrinsic.)
+  // The intrinsic, because xsimd's batches of doubles on its avx512dq architecture do not
+  // compile in Debian's xsimd (its avx512cd architecture declares no register of doubles).
   if constexpr (lane_width<V> == 8) {
     const __m512i centred = _mm512_sub_epi64(n, _mm512_set1_epi64(std::int64_t{1} << 53));
     return V(_mm512_cvtepi64_pd(centred)) * 0x1p-53;

@@ -3,8 +3,8 @@
 // the steps, in the same operations and order, that the scalar integrator takes for its trial
 // alone, so a trial's result does not depend on its batch-mates.
 
-#include <algorithm>
 #include <array>
+#include <cmath>
 
 #include "integrators.hpp"
 #include "lane_algebra.hpp"
@@ -64,14 +64,14 @@ class DormandPrinceLanes {
     const Mask wanted = Lanes<V>::mask(active);
     control_.begin_interval(wanted, interval);
     Mask running = wanted & !control_.interval_done(interval);
-    Mask failed = running & !running;
+    Mask failed = Lanes<V>::mask({});  // no lane
     LaneState<V> x = x0;
     LaneState<V> k1 = rate0;
     LaneState<V> arg, x_new, error;
     while (lane_any(running)) {
       // A lane that waits steps by zero.
       const V h = lane_select(running, control_.next_step(interval), V(0.0));
-      const ActiveLanes<V> stepping = lanes_of(running);
+      const ActiveLanes<V> stepping = Lanes<V>::bools(running);
       // The stage sums in the order of the scalar integrator's Eigen expressions.
       for (int i = 0; i < 6; ++i) arg[i] = x[i] + h * (a21 * k1[i]);
       const LaneState<V> k2 = plant.derivative(arg, z, stepping);
@@ -110,18 +110,6 @@ class DormandPrinceLanes {
   }
 
  private:
-  // The lanes of a mask, as the plants take them.
-  static ActiveLanes<V> lanes_of(const typename DormandPrinceStepControl<V>::Mask& m) {
-    if constexpr (lane_width<V> == 1) {
-      return {m};
-    } else {
-      const auto values = Lanes<V>::to_array(lane_select(m, V(1.0), V(0.0)));
-      ActiveLanes<V> out;
-      for (std::size_t i = 0; i < out.size(); ++i) out[i] = values[i] == 1.0;
-      return out;
-    }
-  }
-
   double rtol_;
   double atol_;
   DormandPrinceStepControl<V> control_;

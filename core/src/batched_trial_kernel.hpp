@@ -238,15 +238,15 @@ template <typename V, typename Law, typename LanePlant, typename Integrator>
     const auto ending =
         recorder.end_of_interval(x, plant.curvature(x, cache, active),
                                  plant.cog_lean(x, cache, active), Lanes<V>::mask(active));
-    const auto ended = Lanes<V>::to_array(lane_select(ending.ended, V(1.0), V(0.0)));
-    const auto fell = Lanes<V>::to_array(lane_select(ending.fell, V(1.0), V(0.0)));
+    const auto ended = Lanes<V>::bools(ending.ended);
+    const auto fell = Lanes<V>::bools(ending.fell);
     for (int lane = 0; lane < width; ++lane) {
       if (!active[lane]) continue;
       LaneTrial& trial = *lanes[lane];
       const int recorded = trial.interval + 1;
-      if (ended[lane] == 1.0 || recorded == intervals) {
+      if (ended[lane] || recorded == intervals) {
         results[trial.index] =
-            recorder.result(lane, recorded, ended[lane] == 1.0, fell[lane] == 1.0, recorded * h);
+            recorder.result(lane, recorded, ended[lane], fell[lane], recorded * h);
         start(lane);
       } else {
         trial.interval = recorded;

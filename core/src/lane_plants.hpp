@@ -9,6 +9,16 @@
 
 namespace bikeofc::core {
 
+/// The angles x[0..2] (delta, phi1, phi2) of the wanted lanes, zero in the others: so that an
+/// idle lane's leftovers never reach the library fallback of lane_math.hpp (its values are
+/// discarded).
+template <typename V>
+std::array<V, 3> wanted_angles(const LaneState<V>& x, const ActiveLanes<V>& wanted) {
+  const auto take = Lanes<V>::mask(wanted);
+  return {lane_select(take, x[0], V(0.0)), lane_select(take, x[1], V(0.0)),
+          lane_select(take, x[2], V(0.0))};
+}
+
 /// SdpPlant in lanes.
 template <typename V>
 class SdpLanes {
@@ -22,9 +32,8 @@ class SdpLanes {
   /// The trigonometric values of the wanted lanes (the others' are those of the zero state,
   /// so that an idle lane's leftovers never reach the library fallback of lane_math.hpp).
   Cache cache(const LaneState<V>& x, const ActiveLanes<V>& wanted) const {
-    const auto take = Lanes<V>::mask(wanted);
-    const auto angle = [&](int i) { return lane_select(take, x[i], V(0.0)); };
-    return sdp_trig_of_angles<V>(plant_.constants(), angle(0), angle(1), angle(2));
+    const auto angle = wanted_angles(x, wanted);
+    return sdp_trig_of_angles<V>(plant_.constants(), angle[0], angle[1], angle[2]);
   }
   LaneState<V> derivative(const LaneState<V>& x, const LaneInput<V>& z, const Cache& c) const {
     LaneState<V> rate;
@@ -117,10 +126,10 @@ class BikebotImposedSteerLanes {
   /// never reach the library fallback of lane_math.hpp; their values are discarded).
   LaneState<V> derivative(const LaneState<V>& x, const LaneInput<V>& z,
                           const ActiveLanes<V>& wanted) const {
-    const auto take = Lanes<V>::mask(wanted);
-    LaneState<V> angles = x;
-    for (int i = 0; i < 3; ++i) angles[i] = lane_select(take, x[i], V(0.0));
-    return derivative(angles, z, Cache{});
+    const auto angle = wanted_angles(x, wanted);
+    LaneState<V> masked = x;
+    for (std::size_t i = 0; i < 3; ++i) masked[i] = angle[i];
+    return derivative(masked, z, Cache{});
   }
   /// BikebotImposedSteerPlant::impose_steering in every lane.
   void impose_steering(LaneState<V>& x, Cache&, const V& delta, double interval,
@@ -128,13 +137,12 @@ class BikebotImposedSteerLanes {
     x[3] = (delta - x[0]) / interval;
   }
   V curvature(const LaneState<V>& x, const Cache&, const ActiveLanes<V>& wanted) const {
-    const auto take = Lanes<V>::mask(wanted);
-    return bikebot_curvature(plant_.constants(), lane_select(take, x[0], V(0.0)),
-                             lane_select(take, x[1], V(0.0)));
+    const auto angle = wanted_angles(x, wanted);
+    return bikebot_curvature(plant_.constants(), angle[0], angle[1]);
   }
   V cog_lean(const LaneState<V>& x, const Cache&, const ActiveLanes<V>& wanted) const {
-    const auto take = Lanes<V>::mask(wanted);
-    return plant_.cog().lean(lane_select(take, x[1], V(0.0)), lane_select(take, x[2], V(0.0)));
+    const auto angle = wanted_angles(x, wanted);
+    return plant_.cog().lean(angle[1], angle[2]);
   }
 
   static void set_lane_cache(Cache&, int, const BikebotImposedSteerPlant::Cache&) {}
@@ -176,13 +184,12 @@ class BdpLanes {
   /// The path curvature and the combined CoG lean of the wanted lanes, as the scalar plant's
   /// of the lane's state (the others' are those of the zero state).
   V curvature(const LaneState<V>& x, const Cache&, const ActiveLanes<V>& wanted) const {
-    const auto take = Lanes<V>::mask(wanted);
-    return bdp_curvature(plant_.model(), lane_select(take, x[0], V(0.0)),
-                         lane_select(take, x[1], V(0.0)));
+    const auto angle = wanted_angles(x, wanted);
+    return bdp_curvature(plant_.model(), angle[0], angle[1]);
   }
   V cog_lean(const LaneState<V>& x, const Cache&, const ActiveLanes<V>& wanted) const {
-    const auto take = Lanes<V>::mask(wanted);
-    return plant_.cog().lean(lane_select(take, x[1], V(0.0)), lane_select(take, x[2], V(0.0)));
+    const auto angle = wanted_angles(x, wanted);
+    return plant_.cog().lean(angle[1], angle[2]);
   }
 
   static void set_lane_cache(Cache&, int, const BdpPlant::Cache&) {}

@@ -24,6 +24,7 @@ struct Lanes<double> {
   using Mask = bool;
   static Array to_array(double v) { return {v}; }
   static Mask mask(const std::array<bool, 1>& take) { return take[0]; }
+  static std::array<bool, 1> bools(Mask m) { return {m}; }
   static double from_array(const Array& a) { return a[0]; }
 };
 
@@ -35,6 +36,12 @@ struct Lanes<xsimd::batch<double, Arch>> {
   using Mask = xsimd::batch_bool<double, Arch>;
   static Mask mask(const std::array<bool, V::size>& take) {
     return Mask::load_unaligned(take.data());
+  }
+  /// The inverse of mask().
+  static std::array<bool, V::size> bools(const Mask& m) {
+    std::array<bool, V::size> out;
+    m.store_unaligned(out.data());
+    return out;
   }
   static Array to_array(const V& v) {
     Array a;
@@ -98,11 +105,5 @@ template <>
 inline constexpr bool is_lane_type<double> = true;
 template <typename A>
 inline constexpr bool is_lane_type<xsimd::batch<double, A>> = true;
-
-/// a in the lanes where `take` is true, b in the others.
-template <typename V>
-V select_lanes(const std::array<bool, Lanes<V>::width>& take, const V& a, const V& b) {
-  return lane_select(Lanes<V>::mask(take), a, b);
-}
 
 }  // namespace bikeofc::core

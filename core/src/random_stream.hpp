@@ -190,7 +190,7 @@ class LaneNormalStreams {
   template <std::size_t N>
   std::array<V, 2 * N> next_normals(const std::array<bool, width>& wanted) {
     const auto want = Lanes<V>::mask(wanted);
-    const bool every_lane = std::find(wanted.begin(), wanted.end(), false) == wanted.end();
+    const bool every_lane = lane_all(want);
     std::array<V, N> u, v;  // slot 0 the newest point
     u.fill(V(0.0));
     v.fill(V(0.0));

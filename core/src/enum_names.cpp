@@ -86,6 +86,8 @@ const char* to_string(DelayCompensation compensation) {
       return "predictive";
     case DelayCompensation::predictive_printed:
       return "predictive_printed";
+    case DelayCompensation::predictive_from_measurement:
+      return "predictive_from_measurement";
   }
   return nullptr;
 }

@@ -10,22 +10,32 @@
 
 namespace bikeofc::core {
 
-/// The OFC's timing in whole control intervals (docs/DELAYS-DERIVATION.md).
+/// The OFC's timing in whole control intervals (docs/DELAYS-DERIVATION.md). Every reading
+/// runs xhat_k = A_h xhat_{k-1} + B_h u_{k-a} + L (y_{k-n_s} - xhat_{k-1}) (predictor form)
+/// and then predicts over H intervals with the stored commands; the readings differ in a and
+/// H only (T = n_s + n_m; DELAYS-DERIVATION section 4c's table):
+///   naive                        a = 1,     H = 0
+///   predictive                   a = T,     H = T - 1   (current form: a = T + 1, H = T)
+///   predictive_printed           a = 1,     H = T - 1   (current form: a = 1,     H = T)
+///   predictive_from_measurement  a = T + 1, H = T       (both forms)
+/// At T = 0 every reading is a = 1, H = 0: [M]'s undelayed loop.
 struct OfcTiming {
   int motor;        // n_m = delay_intervals(motor_delay, h)
   int sensory;      // n_s
   bool predictor;   // KalmanForm::predictor
-  bool predictive;  // DelayCompensation::predictive or predictive_printed
-  // Intervals over which predictive OFC carries its estimate forward (0 for naive OFC):
-  // from t - d_s + h (predictor form) or t - d_s (current form) to t + d_m.
+  bool predictive;  // any DelayCompensation but naive
+  // H: the intervals over which predictive OFC carries its estimate forward to t + d_m (0 for
+  // naive OFC), from t - d_s + h (predictive in the predictor form: xhat is the one-step
+  // prediction of x at t - d_s + h) or from t - d_s (the current form; and
+  // predictive_from_measurement, which reads xhat as the estimate of x at t - d_s).
   int horizon;
-  // The age of the command the estimator update applies, u_{k - age}. Naive OFC: 1, [M]'s
+  // a: the age of the command the estimator update applies, u_{k-a}. Naive OFC: 1, [M]'s
   // u_prev. Predictive OFC: the command the plant actually received over the interval the
-  // update steps across, u_{k-n_s-n_m} (predictor form, whose xhat is the one-step prediction
-  // of x at t - d_s + h) or u_{k-n_s-n_m-1} (current form, xhat estimates x at t - d_s).
-  // With no delay the predictor form would need u_k itself, not yet computed, and predictive
-  // OFC is [M]'s loop unchanged. Printed-update predictive OFC: always 1, [M]'s u_prev, though
-  // the update steps across the interval at t - d_s (DELAYS-DERIVATION section 4a).
+  // update steps across, H + 1 (u_{k-T} in the predictor form, u_{k-T-1} in the current form
+  // and for predictive_from_measurement). With no delay the predictor form of predictive
+  // would need u_k itself, not yet computed, and predictive OFC is [M]'s loop unchanged.
+  // Printed-update predictive OFC: always 1, [M]'s u_prev, though the update steps across the
+  // interval at t - d_s (DELAYS-DERIVATION section 4a).
   int model_input_age;
 };
 
@@ -36,8 +46,12 @@ inline OfcTiming ofc_timing(const OfcController& ofc, double control_interval) {
   t.predictor = ofc.kalman_form == KalmanForm::predictor;
   t.predictive = ofc.delay_compensation != DelayCompensation::naive;
   const bool printed_update = ofc.delay_compensation == DelayCompensation::predictive_printed;
+  const bool from_measurement =
+      ofc.delay_compensation == DelayCompensation::predictive_from_measurement;
   const int total = t.sensory + t.motor;
-  t.horizon = !t.predictive || total == 0 ? 0 : t.predictor ? total - 1 : total;
+  t.horizon = !t.predictive || total == 0        ? 0
+              : t.predictor && !from_measurement ? total - 1
+                                                 : total;
   t.model_input_age = t.predictive && total > 0 && !printed_update ? t.horizon + 1 : 1;
   return t;
 }
@@ -45,7 +59,7 @@ inline OfcTiming ofc_timing(const OfcController& ofc, double control_interval) {
 /// One interval: updates `xhat` with the measurement `y` (the one from d_s earlier), sets
 /// `estimate` to the state the LQR gain is applied to (xhat carried forward to t + d_m by
 /// predictive OFC) and returns the command u = -K estimate. `command(age)` is u_{k-age}, the
-/// command issued `age` intervals ago (1 <= age <= horizon + 1).
+/// command issued `age` intervals ago (1 <= age <= T + 1).
 template <typename Vector, typename CommandAgo>
 Eigen::Vector2d ofc_controller_step(const LqgDesign& d, const OfcTiming& timing, Vector& xhat,
                                     const Vector& y, const CommandAgo& command, Vector& estimate) {

@@ -286,14 +286,22 @@ std::vector<Parameter> make_parameters() {
            "delayed signals; \"predictive\" estimates the delayed state and predicts it forward "
            "over d_s + d_m with the commands still in flight (docs/DELAYS-DERIVATION.md); "
            "\"predictive_printed\" predicts alike but keeps [M]'s printed estimator update, "
-           "fed the controller's own previous command (DELAYS-DERIVATION section 4a).",
+           "fed the controller's own previous command (DELAYS-DERIVATION section 4a); "
+           "\"predictive_from_measurement\" keeps [M]'s update under the plant timing of "
+           "[M]'s Fig 4: fed the command the plant received over the interval ending at the "
+           "measurement, its estimate (of the state at t - d_s) predicted over d_s + d_m "
+           "(section 4b).",
        .convention =
-           "[M] has no delays; how its estimator is extended to them: \"naive\" (the loop "
-           "fed the delayed signals), \"predictive\" (the product's reading: the update fed "
-           "the command the plant received, linearly stable at every delay with an exact "
-           "internal model) or \"predictive_printed\" ([M]'s update as printed: unstable "
-           "from 0.14 s). It decides every delay edge. MODEL.md section 5, "
-           "DELAYS-DERIVATION.md sections 4 and 4a, DELAYS.md section 2a.",
+           "[M] has no delays; how its estimator is extended to them. All three predictive "
+           "readings run xhat = A_h xhat + B_h u_{k-a} + L (y_{k-n_s} - xhat) and predict over "
+           "H intervals (T = total delay in intervals): \"predictive\" (a = T, H = T - 1: the "
+           "timing of [M]'s Eqs 8-9, the textbook one-step predictor; linearly stable at "
+           "every delay with an exact internal model), \"predictive_printed\" (a = 1, "
+           "H = T - 1: u_prev read as the controller's last command; unstable from 0.14 s) or "
+           "\"predictive_from_measurement\" (a = T + 1, H = T: the plant timing of [M]'s "
+           "Fig 4 with [M]'s innovation; unstable from 0.20 s (SDP) and 0.22 s (BDP)); "
+           "\"naive\" is the loop fed the delayed signals. It decides every delay edge. "
+           "MODEL.md section 5, DELAYS-DERIVATION.md sections 4-4c, DELAYS.md section 2a.",
        .sweepable = true,
        .controller_only = ControllerKind::ofc,
        BIKEOFC_CHOICE(controller.ofc().delay_compensation)},

@@ -42,8 +42,8 @@ TEST(Conventions, TableNamesEachWithItsDefault) {
   ASSERT_EQ(out.exit_code, 0) << out.text;
   EXPECT_NE(out.text.find("damping: literal | critical (default literal)"), std::string::npos)
       << out.text;
-  EXPECT_NE(out.text.find("delay_compensation: naive | predictive | predictive_printed (default "
-                          "naive, controller ofc only)"),
+  EXPECT_NE(out.text.find("delay_compensation: naive | predictive | predictive_printed | "
+                          "predictive_from_measurement (default naive, controller ofc only)"),
             std::string::npos)
       << out.text;
 }

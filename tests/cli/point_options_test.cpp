@@ -12,8 +12,10 @@ TEST(PointOptions, HelpShowsEachChoiceByName) {
   const Output help = run_bikeofc("model --help");
   EXPECT_EQ(help.exit_code, 0) << help.text;
   EXPECT_NE(help.text.find("--model TEXT:{sdp,bdp,bikebot}"), std::string::npos) << help.text;
-  EXPECT_NE(help.text.find("--delay-compensation TEXT:{naive,predictive,predictive_printed}"),
-            std::string::npos)
+  EXPECT_NE(
+      help.text.find("--delay-compensation "
+                     "TEXT:{naive,predictive,predictive_printed,predictive_from_measurement}"),
+      std::string::npos)
       << help.text;
   EXPECT_NE(help.text.find("--subject TEXT:{A,B,C,D,E,mean,mean-sd,mean+sd,custom}"),
             std::string::npos)

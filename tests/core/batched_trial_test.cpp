@@ -127,6 +127,18 @@ std::vector<Case> cases() {
     s.controller.ofc().sensory_delay = 0.04;
     s.controller.ofc().delay_compensation = DelayCompensation::predictive;
   });
+  // The third reading (a = T + 1, H = T): its update reaches u_{k-T-1}, the oldest command
+  // the issued line holds; a sensory delay alone, then a motor delay alone.
+  add("sdp_delayed_from_measurement_sensory", [](PointSpec& s) {
+    s.controller.ofc().sensory_delay = 0.1;
+    s.controller.ofc().delay_compensation = DelayCompensation::predictive_from_measurement;
+  });
+  add("bdp_delayed_from_measurement_motor", [](PointSpec& s) {
+    s.model.kind = ModelKind::bdp;
+    s.controller.noise = NoiseAmplitudes::uniform(0.1944);
+    s.controller.ofc().motor_delay = 0.06;
+    s.controller.ofc().delay_compensation = DelayCompensation::predictive_from_measurement;
+  });
   return out;
 }
 

@@ -92,7 +92,8 @@ TEST(DelayedTrial, IsDeterministicAndDelaysAndCompensationChangeIt) {
 // (a) Discrete loop.
 
 constexpr DelayCompensation every_compensation[] = {
-    DelayCompensation::naive, DelayCompensation::predictive, DelayCompensation::predictive_printed};
+    DelayCompensation::naive, DelayCompensation::predictive, DelayCompensation::predictive_printed,
+    DelayCompensation::predictive_from_measurement};
 
 struct Case {
   const char* name;
@@ -241,6 +242,51 @@ TEST(DelayedLoop, PrintedUpdateMatchesPredictiveAtOneIntervalAndDiffersBeyond) {
   }
 }
 
+// The third reading, [M]'s printed update at the measurement's instant (a = T + 1, H = T;
+// DELAYS-DERIVATION section 4b). Its linear edges are those of an independent derivation
+// (issue 29): stable at 0.18 s, unstable from 0.20 s (SDP) and 0.22 s (BDP), whether the
+// delay is motor, sensory or split. In the current form it is the product's predictive OFC.
+TEST(DelayedLoop, FromMeasurementReadingLosesStabilityAtTheIndependentlyDerivedEdges) {
+  const double h = PointSpec{}.trial.control_interval();
+  for (auto [model, last_stable] :
+       {std::pair{ModelKind::sdp, 0.18}, std::pair{ModelKind::bdp, 0.20}}) {
+    const PointSpec spec = point_of({"", model, 1.0, KalmanForm::predictor});
+    const int stable_total = static_cast<int>(std::lround(last_stable / h));
+    for (int total : {stable_total, stable_total + 1}) {
+      const DiscreteStability motor =
+          stability_at(spec, DelayCompensation::predictive_from_measurement, total, 0);
+      SCOPED_TRACE(std::string(to_string(model)) + " total " + std::to_string(total) + " radius " +
+                   std::to_string(motor.spectral_radius));
+      EXPECT_EQ(motor.stable, total == stable_total);
+      const DiscreteStability sensory =
+          stability_at(spec, DelayCompensation::predictive_from_measurement, 0, total);
+      const DiscreteStability split = stability_at(
+          spec, DelayCompensation::predictive_from_measurement, total / 2, total - total / 2);
+      EXPECT_NEAR(sensory.spectral_radius, motor.spectral_radius, 1e-9);
+      EXPECT_NEAR(split.spectral_radius, motor.spectral_radius, 1e-9);
+    }
+    // Every total below the edge is stable too.
+    for (int total = 1; total < stable_total; ++total) {
+      EXPECT_TRUE(
+          stability_at(spec, DelayCompensation::predictive_from_measurement, total, 0).stable)
+          << to_string(model) << " total " << total;
+    }
+    // The current form's update already steps from the measurement's instant: the same loop
+    // as predictive OFC, matrix for matrix.
+    const PointSpec current = point_of({"", model, 1.0, KalmanForm::current});
+    const LqgDesign d = design_lqg(current);
+    auto loop_at = [&](DelayCompensation compensation) {
+      PointSpec s = current;
+      s.controller.ofc().delay_compensation = compensation;
+      s.controller.ofc().motor_delay = 3 * h;
+      s.controller.ofc().sensory_delay = 2 * h;
+      return delayed_closed_loop(s, d).matrix;
+    };
+    EXPECT_EQ(loop_at(DelayCompensation::predictive_from_measurement),
+              loop_at(DelayCompensation::predictive));
+  }
+}
+
 // The BDP plant is linear, so a practically noise-free trial must follow the augmented
 // matrix's iterates: this ties the matrix to the trial loop's code, not only to its spec.
 TEST(DelayedLoop, MatrixIteratesReproduceTheNoiseFreeLinearTrial) {
@@ -283,16 +329,18 @@ struct Settled {
   double early_size;  // max |x| over 10 s to 20 s (0 when it skidded first)
   double final_size;  // max |x| over the last 10 s
 };
-Settled long_quiet_trial(PointSpec spec, DelayCompensation compensation, int motor) {
+Settled long_quiet_trial(PointSpec spec, DelayCompensation compensation, int motor,
+                         double initial_lean = 0.01) {
   spec.controller.noise = NoiseAmplitudes::uniform(1e-12);
   spec.controller.ofc().delay_compensation = compensation;
   spec.controller.ofc().motor_delay = motor * spec.trial.control_interval();
   spec.trial.duration = 200;
   spec.trial.integrator = IntegratorKind::rk4;
   spec.trial.rk4_substeps = 4;
-  spec.trial.initial_lean = 0.01;
+  spec.trial.initial_lean = initial_lean;
   std::vector<TraceSample> trace;
   const TrialResult result = run_trial_traced(prepare_point(spec), {1, 0, 0}, trace);
+
   auto size = [&](std::size_t from, std::size_t to) {
     double out = 0.0;
     for (std::size_t k = from; k < to; ++k)
@@ -307,10 +355,20 @@ TEST(DelayedLoop, LinearStabilityAgreesWithLongNoiseFreeSimulationsAcrossTheBoun
   for (ModelKind model : {ModelKind::sdp, ModelKind::bdp}) {
     // Predictive OFC with an exact internal model is stable at every delay; with the speed
     // underestimated by 5% it has a boundary too.
-    // Printed-update predictive OFC loses stability with delay even with an exact model.
-    for (auto [compensation, speed_fraction] :
-         {std::pair{DelayCompensation::naive, 1.0}, std::pair{DelayCompensation::predictive, 0.95},
-          std::pair{DelayCompensation::predictive_printed, 1.0}}) {
+    // Printed-update predictive OFC loses stability with delay even with an exact model, and
+    // so does the from-measurement reading. Started at 0.01 rad, the SDP's from-measurement
+    // loop one interval inside its edge (radius 0.9968) swings beyond the skid curvature
+    // (0.44 against 0.397 1/m, at 2.8 s) before it decays: a nonlinear transient, not the
+    // linear question, so that reading starts at 0.003 rad (peak 0.08 1/m).
+    struct Reading {
+      DelayCompensation compensation;
+      double speed_fraction, initial_lean;
+    };
+    for (auto [compensation, speed_fraction, initial_lean] :
+         {Reading{DelayCompensation::naive, 1.0, 0.01},
+          Reading{DelayCompensation::predictive, 0.95, 0.01},
+          Reading{DelayCompensation::predictive_printed, 1.0, 0.01},
+          Reading{DelayCompensation::predictive_from_measurement, 1.0, 0.003}}) {
       const PointSpec spec = point_of({"", model, speed_fraction, KalmanForm::predictor});
       // The first motor delay (in intervals) at which the linear loop is unstable.
       int boundary = -1;
@@ -318,8 +376,8 @@ TEST(DelayedLoop, LinearStabilityAgreesWithLongNoiseFreeSimulationsAcrossTheBoun
         if (!stability_at(spec, compensation, motor, 0).stable) boundary = motor;
       }
       ASSERT_GT(boundary, 1) << to_string(model) << " " << to_string(compensation);
-      const Settled stable = long_quiet_trial(spec, compensation, boundary - 1);
-      const Settled unstable = long_quiet_trial(spec, compensation, boundary);
+      const Settled stable = long_quiet_trial(spec, compensation, boundary - 1, initial_lean);
+      const Settled unstable = long_quiet_trial(spec, compensation, boundary, initial_lean);
       const double r_stable = stability_at(spec, compensation, boundary - 1, 0).spectral_radius;
       const double r_unstable = stability_at(spec, compensation, boundary, 0).spectral_radius;
       SCOPED_TRACE(std::string(to_string(model)) + " " + to_string(compensation) +

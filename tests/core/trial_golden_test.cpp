@@ -189,7 +189,8 @@ TEST_P(TrialGolden, TracedZeroDelayTrialIsAlsoBitIdentical) {
 
 INSTANTIATE_TEST_SUITE_P(EveryCompensation, TrialGolden,
                          ::testing::Values(DelayCompensation::naive, DelayCompensation::predictive,
-                                           DelayCompensation::predictive_printed),
+                                           DelayCompensation::predictive_printed,
+                                           DelayCompensation::predictive_from_measurement),
                          [](const auto& info) { return std::string(to_string(info.param)); });
 
 }  // namespace

@@ -24,8 +24,12 @@ enum class NoiseModel { paper, white };
 /// the LQR gain (docs/DELAYS-DERIVATION.md). `predictive_printed`: the same prediction, but the
 /// estimator keeps [M]'s printed update, fed the controller's own command of one interval
 /// before rather than the one the plant received over the interval the update steps across
-/// (DELAYS-DERIVATION section 4a). All three are identical when both delays are zero.
-enum class DelayCompensation { naive, predictive, predictive_printed };
+/// (DELAYS-DERIVATION section 4a). `predictive_from_measurement`: [M]'s printed update read
+/// under the plant timing of [M]'s Fig 4, the estimate being that of the state at the
+/// measurement's instant t - d_s: the update is fed the command the plant received over the
+/// interval ending there and the prediction spans all d_s + d_m (DELAYS-DERIVATION section 4b).
+/// All four are identical when both delays are zero.
+enum class DelayCompensation { naive, predictive, predictive_printed, predictive_from_measurement };
 
 /// Noise amplitudes: Phi = diag(steer, hip) for the motor noise, Xi = sensor * I6.
 struct NoiseAmplitudes {

@@ -13,6 +13,7 @@
 
 #include "bikeofc/core/check.hpp"
 #include "bikeofc/core/point_stability.hpp"
+#include "bikeofc/spec/planning_cost.hpp"
 #include "boundary_spec.hpp"
 #include "parameters.hpp"
 #include "sweep_expansion.hpp"
@@ -360,7 +361,8 @@ std::int64_t saturating_product(std::int64_t a, std::int64_t b) {
 }
 
 std::optional<ExperimentSpec> parse_one(const json& document, const std::string& prefix,
-                                        const SpecLimits& limits, Errors& errors) {
+                                        const SpecLimits& limits, Errors& errors,
+                                        bool check_points = true) {
   const std::size_t errors_before = errors.size();
   if (!document.is_object()) {
     errors.add(prefix,
@@ -717,6 +719,30 @@ std::optional<ExperimentSpec> parse_one(const json& document, const std::string&
                      std::to_string(limits.max_results_per_experiment) + " per experiment");
     }
   }
+  if (sweep_ok && (threshold || boundary)) {
+    // What planning its rounds would cost the coordinator (planning_cost.hpp), refused
+    // before anything is stored rather than found out by the coordinator running out.
+    const Computation computation = threshold ? Computation(*threshold) : Computation(*boundary);
+    const PlanningCost cost = planning_cost(computation, point_count);
+    const std::string where = threshold ? pointer_child(at("threshold"), "prior")
+                                        : pointer_child(at("boundary"), "levels");
+    const std::string what =
+        threshold ? "its thresholds x levels x prior grid points" : "its points";
+    if (cost.bytes > limits.max_planning_bytes) {
+      errors.add(where, "planning " + what + " needs about " + std::to_string(cost.bytes >> 20) +
+                            " MiB of the coordinator's memory: more than the limit "
+                            "max_planning_bytes = " +
+                            std::to_string(limits.max_planning_bytes) +
+                            " (fewer thresholds, levels or prior points)");
+    }
+    if (cost.evaluations > limits.max_planning_evaluations) {
+      errors.add(where, "planning a round of " + what + " takes about " +
+                            std::to_string(cost.evaluations) +
+                            " grid evaluations: more than the limit max_planning_evaluations = " +
+                            std::to_string(limits.max_planning_evaluations) +
+                            " (fewer thresholds, levels, prior points or trials per round)");
+    }
+  }
   if (sweep_ok) check_controller_parameters(base, table, base_values, axes, at, errors);
   if (errors.size() != errors_before) return std::nullopt;
 
@@ -752,8 +778,8 @@ std::optional<ExperimentSpec> parse_one(const json& document, const std::string&
   // again: a sweep whose half breaks one rule costs one validation per point, no more.
   std::set<std::pair<std::string, std::string>> core_errors_seen;
   std::set<std::pair<std::string, std::string>> field_errors_seen;
-  for (std::int64_t index = 0; index < point_count && core_errors_seen.size() < kMaxCoreErrors;
-       ++index) {
+  for (std::int64_t index = 0;
+       check_points && index < point_count && core_errors_seen.size() < kMaxCoreErrors; ++index) {
     const auto field_errors = core::validate(expansion->point_spec(index));
     bool new_error = false;
     for (const auto& error : field_errors)
@@ -846,6 +872,26 @@ ExperimentSpec parse_experiment(const nlohmann::json& document, const SpecLimits
   return std::move(*spec);
 }
 
+namespace {
+
+/// The results of a file's experiments in all, from their shapes (fields, axes, counts) with
+/// no point validated; nothing if one of them is invalid in its shape (the full parse then
+/// reports it).
+std::optional<std::int64_t> shape_total(const json& list, const SpecLimits& limits) {
+  std::int64_t total = 0;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    Errors scratch;
+    const auto spec = parse_one(list[i], pointer_child("/experiments", i), limits, scratch, false);
+    if (!spec) return std::nullopt;
+    total = total > std::numeric_limits<std::int64_t>::max() - spec->results_total()
+                ? std::numeric_limits<std::int64_t>::max()
+                : total + spec->results_total();
+  }
+  return total;
+}
+
+}  // namespace
+
 std::vector<ExperimentSpec> parse_spec_text(const std::string& text, const SpecLimits& limits) {
   const json document = parse_json_text(text, limits);
   Errors errors;
@@ -865,6 +911,15 @@ std::vector<ExperimentSpec> parse_spec_text(const std::string& text, const SpecL
       errors.add("/experiments", "the file has " + std::to_string(list.size()) +
                                      " experiments: more than the limit max_experiments = " +
                                      std::to_string(limits.max_experiments));
+    } else if (auto total = shape_total(list, limits);
+               total && *total > limits.max_results_per_submission) {
+      // Refused on the experiments' shapes alone, before any of their points is validated:
+      // a file of many at-limit experiments costs no validation of millions of points.
+      errors.add("/experiments", "the file's " + std::to_string(list.size()) +
+                                     " experiment(s) hold " + std::to_string(*total) +
+                                     " results in all: more than the limit "
+                                     "max_results_per_submission = " +
+                                     std::to_string(limits.max_results_per_submission));
     } else {
       for (std::size_t i = 0; i < list.size(); ++i) {
         if (auto spec = parse_one(list[i], pointer_child("/experiments", i), limits, errors)) {

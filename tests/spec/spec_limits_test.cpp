@@ -126,6 +126,29 @@ TEST(SpecLimits, FiftyLargeExperimentsAreRefusedAsOneSubmission) {
       << errors[0].message;
 }
 
+// The file's total is checked on the experiments' shapes before any point is validated
+// (issue 28: the 9.3 KB file of 50 at-limit experiments cost 29.7 s of CPU): a file over the
+// total is refused for that alone, even where some of its points would break a core rule,
+// which only the validation of every point finds.
+TEST(SpecLimits, AFileOverItsTotalIsRefusedBeforeItsPointsAreValidated) {
+  // Delays of up to 2 s at dt = 0.001: the points of the larger delays hold more control
+  // intervals than the delay lines do (core::validate), a rule of each point.
+  const std::string bad_points =
+      R"({"name": "delays", "model": "sdp", "trials": 60, "dt": 0.001,
+          "sweep": {"motor_delay": {"linspace": [0, 2, 5]}}})";
+  ASSERT_FALSE(errors_of_text(bad_points).empty()) << "the points break a core rule";
+  SpecLimits limits;
+  limits.max_results_per_submission = 400;
+  const auto errors =
+      errors_of_text(R"({"experiments": [)" + bad_points + ", " + bad_points + "]}", limits);
+  ASSERT_EQ(errors.size(), 1u) << errors[0].message;
+  EXPECT_EQ(errors[0].pointer, "/experiments");
+  EXPECT_NE(errors[0].message.find(
+                "600 results in all: more than the limit max_results_per_submission = 400"),
+            std::string::npos)
+      << errors[0].message;
+}
+
 TEST(SpecLimits, TooManyPointsNamesMaxPoints) {
   SpecLimits limits;
   limits.max_points = 10;

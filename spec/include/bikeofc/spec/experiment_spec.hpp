@@ -85,6 +85,12 @@ class SpecInvalid : public std::invalid_argument {
 ///                                           of one file: a file of many experiments may not
 ///                                           ask for more than one large experiment.
 ///   max_intervals_per_trial     10,000,000  control intervals of one trial, duration / (2 dt).
+///   max_planning_bytes          1 GiB       the coordinator's memory for planning one
+///                                           threshold or boundary experiment's rounds, as
+///                                           spec/planning_cost.hpp estimates it from the spec
+///                                           (the shipped service has MemoryMax=2G).
+///   max_planning_evaluations    2e10        grid evaluations of one round's planning
+///                                           (planning_cost.hpp; about 10 s of one core).
 struct SpecLimits {
   std::int64_t max_spec_bytes = 4 * 1024 * 1024;
   std::int64_t max_nesting_depth = 32;
@@ -93,6 +99,8 @@ struct SpecLimits {
   std::int64_t max_results_per_experiment = 10'000'000;  // results_total() of one experiment
   std::int64_t max_results_per_submission = 10'000'000;
   std::int64_t max_intervals_per_trial = 10'000'000;  // duration / (2 dt)
+  std::int64_t max_planning_bytes = std::int64_t{1} << 30;
+  std::int64_t max_planning_evaluations = 20'000'000'000;
 };
 
 struct SweepPoint {

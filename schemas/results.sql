@@ -142,6 +142,12 @@ CREATE TABLE IF NOT EXISTS failed_jobs (
   FOREIGN KEY (experiment_id, point) REFERENCES points (experiment_id, point) ON DELETE CASCADE
 ) WITHOUT ROWID;
 
+-- resume_attempts (experiment_id, attempts, last_at): how many coordinator starts in a row
+-- have resumed an adaptive experiment without getting through the resumption (its first
+-- round planned, or its first results stored), for the crash-loop breaker
+-- (coordinator_service.cpp). Created when first needed (ResultStore::count_resume_attempt),
+-- so that files of this schema version made before it need no migration.
+
 -- One row per threshold of a "kind": "threshold" experiment (docs/ADAPTIVE.md; version 9):
 -- grid_point indexes the points of the axes other than the stimulus (the sweep point of its
 -- stimulus level l is grid_point x levels + l), values_json their values by axis name; edge

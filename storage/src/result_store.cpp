@@ -279,7 +279,9 @@ struct ResultStore::Impl {
   Impl(const std::string& path, OpenMode mode)
       : connection(checked_path(path, mode), mode == OpenMode::read_only),
         read_only(mode == OpenMode::read_only) {
-    connection.execute_script("PRAGMA busy_timeout = 10000; PRAGMA foreign_keys = ON;");
+    // No busy_timeout: it would replace the connection's own bounded wait for another
+    // process's lock (sqlite_connection.cpp, database_waits.hpp).
+    connection.execute_script("PRAGMA foreign_keys = ON;");
     ensure_math_functions(connection);
     if (read_only) {
       // An older file is read as it is: migrating it would write.
@@ -615,6 +617,44 @@ void ResultStore::record_failed_job(std::int64_t experiment_id, std::int64_t poi
       });
 }
 
+std::int64_t ResultStore::count_resume_attempt(std::int64_t experiment_id) {
+  impl_->require_writable("count_resume_attempt");
+  std::int64_t attempts = 0;
+  saying_what_failed("cannot count a resumption of experiment " + std::to_string(experiment_id),
+                     [&] {
+                       Transaction transaction(impl_->connection);
+                       // A file made before the table was added to results.sql gets it now.
+                       impl_->connection.execute_script(
+                           "CREATE TABLE IF NOT EXISTS resume_attempts ("
+                           "experiment_id INTEGER PRIMARY KEY REFERENCES experiments (id) "
+                           "ON DELETE CASCADE, attempts INTEGER NOT NULL CHECK (attempts >= 1), "
+                           "last_at TEXT NOT NULL)");
+                       auto upsert = impl_->connection.cached(
+                           "INSERT INTO resume_attempts (experiment_id, attempts, last_at) "
+                           "VALUES (?, 1, ?) ON CONFLICT (experiment_id) DO UPDATE SET "
+                           "attempts = attempts + 1, last_at = excluded.last_at "
+                           "RETURNING attempts");
+                       upsert->bind(1, experiment_id);
+                       upsert->bind(2, utc_now());
+                       if (upsert->step()) attempts = upsert->column_int64(0);
+                       while (upsert->step()) {
+                       }
+                       transaction.commit();
+                     });
+  return attempts;
+}
+
+void ResultStore::clear_resume_attempts(std::int64_t experiment_id) {
+  impl_->require_writable("clear_resume_attempts");
+  saying_what_failed(
+      "cannot clear the resumptions of experiment " + std::to_string(experiment_id), [&] {
+        auto remove =
+            impl_->connection.cached("DELETE FROM resume_attempts WHERE experiment_id = ?");
+        remove->bind(1, experiment_id);
+        remove->step();
+      });
+}
+
 void ResultStore::set_status(std::int64_t experiment_id, ExperimentStatus status,
                              std::string_view message) {
   impl_->require_writable("set_status");
@@ -789,6 +829,26 @@ std::vector<TrialOutcomeKey> ResultStore::trial_outcomes(std::int64_t experiment
     outcomes.push_back(
         {select->column_int64(0), select->column_int64(1), select->column_int64(2) != 0});
   }
+  return outcomes;
+}
+
+std::vector<TrialOutcomeKey> ResultStore::trial_outcomes_after(std::int64_t experiment_id,
+                                                               std::int64_t* after) {
+  std::vector<TrialOutcomeKey> outcomes;
+  // "+experiment_id" keeps SQLite off the primary key's index: the rowid range is the
+  // trials stored since, of every experiment, fewer than this experiment's all.
+  auto select = impl_->connection.cached(
+      "SELECT rowid, point, trial, skid FROM trials WHERE rowid > ? AND +experiment_id = ?");
+  select->bind(1, *after);
+  select->bind(2, experiment_id);
+  while (select->step()) {
+    *after = std::max(*after, select->column_int64(0));
+    outcomes.push_back(
+        {select->column_int64(1), select->column_int64(2), select->column_int64(3) != 0});
+  }
+  std::sort(outcomes.begin(), outcomes.end(), [](const auto& a, const auto& b) {
+    return std::make_pair(a.point, a.trial) < std::make_pair(b.point, b.trial);
+  });
   return outcomes;
 }
 

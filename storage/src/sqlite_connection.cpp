@@ -2,10 +2,16 @@
 
 #include <sqlite3.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <mutex>
 #include <stdexcept>
+#include <thread>
 
+#include "bikeofc/storage/database_waits.hpp"
 #include "bikeofc/storage/storage_unavailable.hpp"
 
 namespace bikeofc::storage {
@@ -22,9 +28,114 @@ std::string_view to_string(StorageProblem problem) {
   throw std::logic_error("StorageProblem out of range");
 }
 
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// The waits of the process, for database_waits().
+struct WaitRegistry {
+  std::mutex mutex;
+  std::map<const detail::BusyWait*, Clock::time_point> current;
+  std::int64_t waits = 0;
+  double waited_seconds = 0.0;
+  std::function<void(const std::string&)> observer;
+};
+WaitRegistry& registry() {
+  static WaitRegistry instance;
+  return instance;
+}
+
+void tell(const std::string& text) {
+  std::function<void(const std::string&)> observer;
+  {
+    std::lock_guard lock(registry().mutex);
+    observer = registry().observer;
+  }
+  if (observer) observer(text);
+}
+
+long long whole_seconds(Clock::duration duration) {
+  return std::chrono::duration_cast<std::chrono::seconds>(duration).count();
+}
+
+}  // namespace
+
+DatabaseWaits database_waits() {
+  WaitRegistry& r = registry();
+  std::lock_guard lock(r.mutex);
+  DatabaseWaits waits;
+  waits.waits = r.waits;
+  waits.waited_seconds = r.waited_seconds;
+  const auto now = Clock::now();
+  for (const auto& [wait, since] : r.current) {
+    waits.waiting = true;
+    waits.waiting_seconds =
+        std::max(waits.waiting_seconds, std::chrono::duration<double>(now - since).count());
+  }
+  return waits;
+}
+
+void set_database_wait_observer(std::function<void(const std::string&)> observer) {
+  std::lock_guard lock(registry().mutex);
+  registry().observer = std::move(observer);
+}
+
 }  // namespace bikeofc::storage
 
 namespace bikeofc::storage::detail {
+
+void BusyWait::end() {
+  if (!waiting) return;
+  waiting = false;
+  const auto waited = Clock::now() - since;
+  {
+    WaitRegistry& r = registry();
+    std::lock_guard lock(r.mutex);
+    r.current.erase(this);
+    r.waited_seconds += std::chrono::duration<double>(waited).count();
+  }
+  if (waited >= std::chrono::seconds(1)) {
+    tell("the database '" + path + "' is free again after " +
+         std::to_string(whole_seconds(waited)) + " s of waiting");
+  }
+}
+
+namespace {
+
+/// SQLite's busy handler: true (retry) after a back-off of 1 ms doubling to 250 ms, until the
+/// wait reaches max_database_wait.
+int wait_while_busy(void* context, int count) {
+  auto& busy = *static_cast<BusyWait*>(context);
+  const auto now = Clock::now();
+  if (!busy.waiting) {
+    busy.waiting = true;
+    busy.since = now;
+    busy.next_report = now + std::chrono::seconds(1);
+    WaitRegistry& r = registry();
+    std::lock_guard lock(r.mutex);
+    r.current[&busy] = now;
+    ++r.waits;
+  }
+  const auto waited = now - busy.since;
+  if (waited >= max_database_wait) {
+    tell("waiting for the database '" + busy.path + "': still locked by another process after " +
+         std::to_string(whole_seconds(waited)) + " s; giving up");
+    busy.end();
+    return 0;
+  }
+  if (now >= busy.next_report) {
+    tell("waiting for the database '" + busy.path + "': locked by another process for " +
+         std::to_string(whole_seconds(waited)) +
+         " s (a sqlite3 shell left open, a long "
+         "CREATE INDEX?); waiting up to " +
+         std::to_string(max_database_wait.count()) + " s");
+    busy.next_report = now + std::chrono::seconds(5);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(std::min(1 << std::min(count, 8), 250)));
+  return 1;
+}
+
+}  // namespace
 
 void throw_sqlite_error(sqlite3* db, const std::string& what) {
   if (db == nullptr) throw std::runtime_error(what + ": out of memory");
@@ -56,7 +167,8 @@ namespace {
 
 }  // namespace
 
-Statement::Statement(sqlite3* db, std::string_view sql) : db_(db), sql_(sql) {
+Statement::Statement(sqlite3* db, std::string_view sql, BusyWait* busy)
+    : db_(db), sql_(sql), busy_(busy) {
   if (sqlite3_prepare_v3(db, sql.data(), static_cast<int>(sql.size()), SQLITE_PREPARE_PERSISTENT,
                          &statement_, nullptr) != SQLITE_OK) {
     fail(db, "SQLite cannot prepare \"" + sql_ + "\"");
@@ -85,6 +197,7 @@ void Statement::bind_null(int index) {
 
 bool Statement::step() {
   const int rc = sqlite3_step(statement_);
+  if (busy_ != nullptr) busy_->end();
   if (rc == SQLITE_ROW) return true;
   if (rc == SQLITE_DONE) return false;
   fail(db_, "SQLite error");
@@ -123,17 +236,24 @@ Connection::Connection(const std::string& path, bool read_only) : path_(path) {
     throw std::runtime_error("cannot open result database '" + path + "': " + reason);
   }
   sqlite3_extended_result_codes(db_, 1);
+  // Another process's write lock is waited out (database_waits.hpp), not failed at once.
+  busy_ = std::make_unique<BusyWait>();
+  busy_->path = path;
+  sqlite3_busy_handler(db_, wait_while_busy, busy_.get());
 }
 
 Connection::~Connection() {
   statements_.clear();  // finalize before close
   sqlite3_close(db_);
+  if (busy_) busy_->end();
 }
 
 void Connection::execute_script(std::string_view sql) {
   char* message = nullptr;
   const std::string text(sql);
-  if (sqlite3_exec(db_, text.c_str(), nullptr, nullptr, &message) != SQLITE_OK) {
+  const int rc = sqlite3_exec(db_, text.c_str(), nullptr, nullptr, &message);
+  busy_->end();
+  if (rc != SQLITE_OK) {
     sqlite3_free(message);  // the same text as sqlite3_errmsg
     fail(db_, "result database '" + path_ + "'");
   }
@@ -142,7 +262,7 @@ void Connection::execute_script(std::string_view sql) {
 StatementUse Connection::cached(const std::string& sql) {
   auto it = statements_.find(sql);
   if (it == statements_.end()) {
-    it = statements_.emplace(sql, std::make_unique<Statement>(db_, sql)).first;
+    it = statements_.emplace(sql, std::make_unique<Statement>(db_, sql, busy_.get())).first;
   }
   return StatementUse(*it->second);
 }

@@ -2,6 +2,7 @@
 // Thin RAII wrappers over the SQLite C API: a connection, prepared statements (bound by
 // index, never by splicing values into SQL) and an immediate transaction.
 
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -17,9 +18,20 @@ namespace bikeofc::storage::detail {
 /// read-only file (naming the file), std::runtime_error otherwise; `what` comes first.
 [[noreturn]] void throw_sqlite_error(sqlite3* db, const std::string& what);
 
+/// A connection's wait for another process's lock (its busy handler's state,
+/// bikeofc/storage/database_waits.hpp).
+struct BusyWait {
+  std::string path;
+  bool waiting = false;
+  std::chrono::steady_clock::time_point since;
+  std::chrono::steady_clock::time_point next_report;
+  /// The wait, if any, is over (the statement returned).
+  void end();
+};
+
 class Statement {
  public:
-  Statement(sqlite3* db, std::string_view sql);
+  Statement(sqlite3* db, std::string_view sql, BusyWait* busy = nullptr);
   ~Statement();
   Statement(const Statement&) = delete;
   Statement& operator=(const Statement&) = delete;
@@ -43,6 +55,7 @@ class Statement {
   sqlite3* db_;
   sqlite3_stmt* statement_ = nullptr;
   std::string sql_;
+  BusyWait* busy_;
 };
 
 /// Resets a cached statement when it goes out of scope (also on exceptions).
@@ -82,6 +95,7 @@ class Connection {
  private:
   sqlite3* db_ = nullptr;
   std::string path_;
+  std::unique_ptr<BusyWait> busy_;  // the busy handler's state (its address is registered)
   std::unordered_map<std::string, std::unique_ptr<Statement>> statements_;
 };
 

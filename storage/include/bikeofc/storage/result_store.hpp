@@ -231,6 +231,11 @@ class ResultStore {
   std::vector<FailedJob> failed_jobs(std::int64_t experiment_id);
   /// Sets the status and its message (replacing the previous message, "" clears it).
   /// @throws std::runtime_error for an unknown experiment.
+  /// Counts one more coordinator start resuming the experiment (resume_attempts in
+  /// schemas/results.sql) and returns the count, this one included.
+  std::int64_t count_resume_attempt(std::int64_t experiment_id);
+  /// The experiment's resumption got through: the count starts again from zero.
+  void clear_resume_attempts(std::int64_t experiment_id);
   void set_status(std::int64_t experiment_id, ExperimentStatus status,
                   std::string_view message = "");
 
@@ -259,6 +264,11 @@ class ResultStore {
   std::vector<PointSummary> point_summaries(std::int64_t experiment_id);
   /// (point, trial, skid) of every stored trial of an experiment, sorted by point and trial.
   std::vector<TrialOutcomeKey> trial_outcomes(std::int64_t experiment_id);
+  /// The same of the trials stored after row `*after` (a trials rowid; 0: all of them),
+  /// sorted likewise; `*after` becomes the last row read. Rows are stored with growing
+  /// rowids, so a planner reads each round's trials once (ThresholdRounds).
+  std::vector<TrialOutcomeKey> trial_outcomes_after(std::int64_t experiment_id,
+                                                    std::int64_t* after);
   /// Writes the rows (each replacing the row of its experiment, grid point and edge) in one
   /// transaction.
   void store_thresholds(std::span<const StoredThreshold> rows);

@@ -48,8 +48,22 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// Set by SIGINT (a terminal's Ctrl-C) and SIGTERM. Checked before every blocking call and by
+// every wait (the client's, a child's), so that an interrupt stops the run within a fraction of
+// a second: the services are in process groups of their own (protocol::ChildProcess) and
+// keep running until this process stops them.
 std::atomic<bool> interrupted{false};
 extern "C" void on_interrupt(int) { interrupted = true; }
+
+void catch_interrupts() {
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+}
+
+/// @throws protocol::Interrupted once SIGINT or SIGTERM arrived.
+void check_interrupt() {
+  if (interrupted.load()) throw protocol::Interrupted();
+}
 
 struct RunOptions {
   std::string spec_path;
@@ -176,7 +190,10 @@ void print_results(std::int64_t id, const std::string& database_path) {
   if (error) throw std::runtime_error("cannot find this executable to print the results");
   std::cout << std::flush;
   protocol::ChildProcess results({self, "results", std::to_string(id), "--db", database_path}, "");
-  const std::optional<int> code = results.wait_for(std::chrono::minutes(10));
+  const auto deadline = Clock::now() + std::chrono::minutes(10);
+  std::optional<int> code;
+  while (!(code = results.wait_for(std::chrono::milliseconds(50))) && Clock::now() < deadline)
+    check_interrupt();  // the destructor stops the child
   if (code != 0) {
     throw std::runtime_error("bikeofc results " + std::to_string(id) + " failed with status " +
                              (code ? std::to_string(*code) : std::string("(timed out)")));
@@ -221,11 +238,17 @@ class EmbeddedServices {
                          deployment_arguments.end());
       workers_.emplace_back(worker_argv, log_path_, std::vector<std::string>{}, SIGTERM);
     }
-    client_.emplace(deployment);
-    const auto start_deadline = Clock::now() + std::chrono::seconds(30);
-    while (!client_->wait_for_coordinator(std::chrono::milliseconds(100))) {
-      if (!coordinator_->running()) fail("the coordinator exited at start");
-      if (Clock::now() > start_deadline) fail("the coordinator did not come up within 30 s");
+    try {
+      client_.emplace(deployment);
+      client_->set_interrupt(&interrupted);
+      const auto start_deadline = Clock::now() + std::chrono::seconds(30);
+      while (!client_->wait_for_coordinator(std::chrono::milliseconds(100))) {
+        if (!coordinator_->running()) fail("the coordinator exited at start");
+        if (Clock::now() > start_deadline) fail("the coordinator did not come up within 30 s");
+      }
+    } catch (const protocol::Interrupted&) {
+      stop();  // cleanly, as the destructor would (it does not run for a throwing constructor)
+      throw;
     }
   }
   ~EmbeddedServices() { stop(); }
@@ -234,15 +257,30 @@ class EmbeddedServices {
   const std::string& log_path() const { return log_path_; }
 
   /// Stops the services: SIGTERM to all at once (each leaves the domain cleanly; the
-  /// coordinator stores what it has), then SIGKILL whatever still runs after a grace period.
-  /// Returns the coordinator's exit code.
+  /// coordinator stores what it has), then SIGKILL whatever still runs after a grace period:
+  /// 20 s, or 1 s once interrupted, so that Ctrl-C ends the run within 2 s even while the
+  /// coordinator is busy accepting a large spec (it finishes that before it stops). Killing
+  /// loses nothing stored: an experiment left accepting is discarded by the next start, and
+  /// the next run submits it again. Returns the coordinator's exit code.
   int stop() {
     if (stopped_) return coordinator_code_;
     stopped_ = true;
+    const bool hurry = interrupted.load();
+    const auto deadline =
+        Clock::now() + (hurry ? std::chrono::milliseconds(1000) : std::chrono::seconds(20));
     for (auto& worker : workers_) worker.send_signal(SIGTERM);
     coordinator_->send_signal(SIGTERM);
-    for (auto& worker : workers_) worker.stop(std::chrono::seconds(10));
-    coordinator_code_ = coordinator_->stop(std::chrono::seconds(20));
+    const auto left = [&] {
+      return std::max(
+          std::chrono::milliseconds(0),
+          std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()));
+    };
+    for (auto& worker : workers_) worker.stop(left());
+    coordinator_code_ = coordinator_->stop(left());
+    if (hurry && coordinator_code_ == 128 + SIGKILL) {
+      std::cerr << "\nthe coordinator did not stop within 1 s of the interrupt and was killed; "
+                   "nothing stored is lost\n";
+    }
     return coordinator_code_;
   }
   /// Stops the services and throws `message` with the end of the services' log.
@@ -287,17 +325,15 @@ void follow(EmbeddedServices& services, const std::set<std::int64_t>& ids,
   ProgressDisplay display(options.quiet);
   Progress progress;
   for (;;) {
-    progress = read_progress(services.client(), ids);
+    try {
+      check_interrupt();
+      progress = read_progress(services.client(), ids);
+    } catch (const protocol::Interrupted&) {
+      display.finish();
+      throw;
+    }
     display.update(progress);
     if (progress.finished == ids.size()) break;
-    if (interrupted.load()) {
-      display.finish();
-      services.stop();
-      std::cerr << "interrupted; `bikeofc run` with the same spec and database continues where "
-                   "this stopped\n";
-      exit_status() = ExitCode::interrupted;
-      return;
-    }
     services.check_alive();
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
@@ -350,6 +386,21 @@ std::vector<std::optional<storage::ExperimentRow>> unfinished_matches(
   return matches;
 }
 
+/// Runs `body` with SIGINT and SIGTERM caught; an interrupt anywhere in it ends the command
+/// with exit code 130 (EmbeddedServices' destructor stops the services cleanly on the way).
+template <class Body>
+void interruptible(Body&& body) {
+  catch_interrupts();
+  try {
+    check_interrupt();
+    body();
+  } catch (const protocol::Interrupted&) {
+    std::cerr << "\ninterrupted; `bikeofc run` with the same spec and database continues where "
+                 "this stopped\n";
+    exit_status() = ExitCode::interrupted;
+  }
+}
+
 void run(const RunOptions& options) {
   // Validate first: a bad spec exits 2 with nothing started and no database created.
   if (options.database_path.empty()) throw UsageError("--db: must name a file");
@@ -358,8 +409,7 @@ void run(const RunOptions& options) {
   std::vector<std::optional<storage::ExperimentRow>> resumed(experiments.size());
   if (!options.fresh) resumed = unfinished_matches(experiments, options.database_path);
 
-  std::signal(SIGINT, on_interrupt);
-  std::signal(SIGTERM, on_interrupt);
+  check_interrupt();
   EmbeddedServices services(options, experiments.size());
   std::set<std::int64_t> ids;
   nlohmann::json to_submit = nlohmann::json::array();
@@ -415,8 +465,7 @@ void resume(const RunOptions& options, std::int64_t id) {
       throw UsageError("experiment " + std::to_string(id) + " is done already");
     }
   }
-  std::signal(SIGINT, on_interrupt);
-  std::signal(SIGTERM, on_interrupt);
+  check_interrupt();
   EmbeddedServices services(options, 1);
   // A queued or running experiment resumed when the coordinator started: asking again is
   // refused as running, which is what we want.
@@ -468,7 +517,7 @@ void register_run_command(CLI::App& app) {
   command->add_flag("--new", options->fresh,
                     "Submit fresh copies even where the database holds an unfinished experiment of "
                     "the same spec");
-  command->callback([options] { run(*options); });
+  command->callback([options] { interruptible([&] { run(*options); }); });
 
   auto resume_options = std::make_shared<RunOptions>();
   auto id = std::make_shared<std::int64_t>(0);
@@ -478,7 +527,8 @@ void register_run_command(CLI::App& app) {
       ->required()
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{1} << 53));
   add_service_options(resume_command, *resume_options);
-  resume_command->callback([resume_options, id] { resume(*resume_options, *id); });
+  resume_command->callback(
+      [resume_options, id] { interruptible([&] { resume(*resume_options, *id); }); });
 }
 
 }  // namespace bikeofc::cli

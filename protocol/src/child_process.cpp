@@ -1,6 +1,7 @@
 #include "bikeofc/protocol/child_process.hpp"
 
 #include <fcntl.h>
+#include <pthread.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -41,10 +42,34 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::stri
   // a child must not outlive an owner that was killed without running its destructors.
   const pid_t parent = getpid();
   const char* log = log_path.empty() ? nullptr : log_path.c_str();
+  // The child runs in a process group of its own, so that what a terminal sends to its
+  // foreground group (Ctrl-C's SIGINT, Ctrl-\'s SIGQUIT) reaches only the owner, which then
+  // stops its children in order (`bikeofc run`: the services must outlive its last status
+  // request). Those signals stay blocked from fork until the child has left the group; the
+  // child discards any that arrived meanwhile (they were meant for the old group).
+  sigset_t terminal_signals;
+  sigset_t previous_mask;
+  sigemptyset(&terminal_signals);
+  sigaddset(&terminal_signals, SIGINT);
+  sigaddset(&terminal_signals, SIGQUIT);
+  pthread_sigmask(SIG_BLOCK, &terminal_signals, &previous_mask);
   const pid_t pid = fork();
-  if (pid < 0)
-    throw std::runtime_error("cannot start " + argv[0] + ": fork: " + std::strerror(errno));
+  if (pid < 0) {
+    const int error = errno;
+    pthread_sigmask(SIG_SETMASK, &previous_mask, nullptr);
+    throw std::runtime_error("cannot start " + argv[0] + ": fork: " + std::strerror(error));
+  }
   if (pid == 0) {  // the child: async-signal-safe calls only
+    setpgid(0, 0);
+    struct sigaction discard {};
+    discard.sa_handler = SIG_IGN;
+    struct sigaction standard {};
+    standard.sa_handler = SIG_DFL;
+    for (const int signal_number : {SIGINT, SIGQUIT}) {
+      sigaction(signal_number, &discard, nullptr);  // drops a pending one
+      sigaction(signal_number, &standard, nullptr);
+    }
+    pthread_sigmask(SIG_SETMASK, &previous_mask, nullptr);
     prctl(PR_SET_PDEATHSIG, parent_death_signal);
     if (getppid() != parent) _exit(127);  // the owner died before prctl took effect
     const int in = ::open("/dev/null", O_RDONLY);
@@ -58,6 +83,8 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::stri
     execve(arguments[0], arguments.data(), environment.data());
     _exit(127);
   }
+  setpgid(pid, pid);  // as the child does: whichever runs first, the group exists before exec
+  pthread_sigmask(SIG_SETMASK, &previous_mask, nullptr);
   pid_ = pid;
 }
 

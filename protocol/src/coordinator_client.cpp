@@ -17,12 +17,18 @@ CoordinatorClient::CoordinatorClient(const Deployment& deployment)
   waitset_.attach_reader(reply_reader_.handle());
 }
 
+void CoordinatorClient::pause(std::chrono::milliseconds duration) const {
+  if (interrupt_ && interrupt_->load()) throw Interrupted();
+  std::this_thread::sleep_for(duration);
+  if (interrupt_ && interrupt_->load()) throw Interrupted();
+}
+
 bool CoordinatorClient::wait_for_coordinator(std::chrono::milliseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   while (request_writer_.matched_readers() == 0 || reply_reader_.matched_writers() == 0 ||
          coordinators_.live().empty()) {
     if (std::chrono::steady_clock::now() >= deadline) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    pause(std::chrono::milliseconds(5));
   }
   refuse_several_coordinators();
   return true;
@@ -32,7 +38,7 @@ void CoordinatorClient::refuse_several_coordinators() {
   // The first time, give the other coordinators, discovered along with the first one, time
   // to be heard: first samples can take 200 ms after discovery (docs/DDS.md).
   if (!heard_all_once_) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    for (int i = 0; i < 6; ++i) pause(std::chrono::milliseconds(50));
     heard_all_once_ = true;
   }
   // Each coordinator has one request reader: more of them matched than announcements
@@ -41,7 +47,7 @@ void CoordinatorClient::refuse_several_coordinators() {
   auto live = coordinators_.live();
   while (static_cast<std::size_t>(request_writer_.matched_readers()) > live.size() &&
          std::chrono::steady_clock::now() < announced) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    pause(std::chrono::milliseconds(10));
     live = coordinators_.live();
   }
   // Two for longer than a lease: a coordinator killed a moment ago and its successor
@@ -49,7 +55,7 @@ void CoordinatorClient::refuse_several_coordinators() {
   // hosts); two live ones stay.
   const auto lease_over = std::chrono::steady_clock::now() + std::chrono::milliseconds(2500);
   while (live.size() > 1 && std::chrono::steady_clock::now() < lease_over) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    pause(std::chrono::milliseconds(50));
     live = coordinators_.live();
   }
   if (live.size() <= 1) return;
@@ -86,6 +92,7 @@ Reply CoordinatorClient::call(RequestKind kind, std::int64_t experiment_id, cons
       request_writer_.write(request);
       next_send = std::chrono::steady_clock::now() + std::chrono::seconds(1);
     }
+    if (interrupt_ && interrupt_->load()) throw Interrupted();
     waitset_.wait(DDS_MSECS(50));
     for (auto& received : reply_reader_.take()) {
       if (received.message && received.message->request_id == request.request_id)

@@ -2,7 +2,8 @@
 // A local child process owned by its parent: `bikeofc run` starts the coordinator and the
 // workers with it, the runner tests start every real binary with it. The destructor kills
 // (SIGKILL, by PID) and reaps a child still running, so no process outlives its owner's
-// scope, on success, on failure and on exceptions alike.
+// scope, on success, on failure and on exceptions alike. A child runs in a process group of
+// its own: a terminal's Ctrl-C reaches its owner only, which stops it.
 
 #include <sys/types.h>
 

@@ -4,7 +4,10 @@
 // cancel, as `status --db`); otherwise it asks the deployment's coordinator, as `status` does,
 // and reads --db, when given, for the per-point figures. Port 0 picks a
 // free port; the URL is printed on the first line. Loopback only unless --bind says otherwise:
-// the dashboard has no authentication. Stops on SIGINT or SIGTERM (exit 0).
+// the dashboard has no authentication. It answers only requests whose Host is an IP address,
+// localhost, this host's name or a name given with --allow-host (DNS rebinding), refuses
+// cross-site POSTs, large bodies, slow requests and connections over its limit
+// (dashboard_server.hpp). Stops on SIGINT or SIGTERM (exit 0).
 
 #include <atomic>
 #include <chrono>
@@ -30,6 +33,7 @@ struct DashboardOptions {
   int port = 8470;
   std::string bind_address = "127.0.0.1";
   double timeout = 5.0;
+  std::vector<std::string> allowed_hosts;  // --allow-host
 };
 
 void serve_dashboard(const DashboardOptions& options, bool ask_coordinator) {
@@ -47,7 +51,9 @@ void serve_dashboard(const DashboardOptions& options, bool ask_coordinator) {
     describe = "database " + options.database_path + ", read-only";
     source = std::make_unique<DatabaseDashboardSource>(options.database_path);
   }
-  dashboard::DashboardServer server(*source, options.bind_address, options.port);
+  dashboard::DashboardLimits limits;
+  limits.allowed_hosts = options.allowed_hosts;
+  dashboard::DashboardServer server(*source, options.bind_address, options.port, limits);
   std::cout << "dashboard: " << server.url() << " (" << describe << "); Ctrl-C stops it"
             << std::endl;
   std::signal(SIGINT, request_dashboard_stop);
@@ -79,6 +85,9 @@ void register_dashboard_command(CLI::App& app) {
                    "Address to listen on (the dashboard has no authentication: keep it local "
                    "or behind a proxy that has)")
       ->capture_default_str();
+  command->add_option("--allow-host", options->allowed_hosts,
+                      "A host name the browser may use for the dashboard (as the Host header) "
+                      "besides IP addresses, localhost and this host's name; repeatable");
   command->add_option("--timeout", options->timeout, "Seconds to wait for the coordinator")
       ->check(CLI::Range(0.1, 3600.0))
       ->capture_default_str();

@@ -5,7 +5,9 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "connection_guard.hpp"
 #include "dashboard_page.hpp"
+#include "request_checks.hpp"
 
 namespace bikeofc::dashboard {
 namespace {
@@ -23,6 +25,21 @@ void send_error(httplib::Response& response, int status, const std::string& mess
   send_json(response, status, json{{"error", message}});
 }
 
+/// `handler` with the connection guard told when its request is in (the logger tells it when
+/// the response is out).
+httplib::Server::Handler guarded(httplib::Server::Handler handler) {
+  return
+      [handler = std::move(handler)](const httplib::Request& request, httplib::Response& response) {
+        ConnectionGuard::request_read();
+        handler(request, response);
+      };
+}
+
+std::optional<std::string> header(const httplib::Request& request, const char* name) {
+  if (!request.has_header(name)) return std::nullopt;
+  return request.get_header_value(name);
+}
+
 }  // namespace
 
 struct DashboardServer::Impl {
@@ -31,8 +48,28 @@ struct DashboardServer::Impl {
   httplib::Server server;
   std::string bind_address;
   int port = 0;
+  DashboardLimits limits;
+  std::vector<std::string> host_names;
 
-  explicit Impl(DashboardSource& s) : source(s) {}
+  Impl(DashboardSource& s, DashboardLimits l)
+      : source(s), limits(std::move(l)), host_names(allowed_host_names(limits.allowed_hosts)) {}
+
+  /// Refuses, from the headers alone and before any body is read, what request_checks.hpp
+  /// says; the connection is then closed.
+  httplib::Server::HandlerResponse check(const httplib::Request& request,
+                                         httplib::Response& response) {
+    const RequestHeaders headers{request.method,
+                                 header(request, "Host"),
+                                 header(request, "Origin"),
+                                 header(request, "Sec-Fetch-Site"),
+                                 header(request, "Content-Length"),
+                                 request.has_header("Transfer-Encoding")};
+    const auto refusal = refuse_request(headers, host_names, limits.max_body_bytes);
+    if (!refusal) return httplib::Server::HandlerResponse::Unhandled;
+    send_error(response, refusal->status, refusal->message);
+    response.set_header("Connection", "close");  // and so closed once written (the logger)
+    return httplib::Server::HandlerResponse::Handled;
+  }
 
   /// Runs `answer` on the source under the lock and sends its JSON; maps the source's
   /// exceptions to statuses (std::invalid_argument: a request the source refuses).
@@ -49,28 +86,31 @@ struct DashboardServer::Impl {
   }
 
   void add_routes() {
-    server.Get("/", [](const httplib::Request&, httplib::Response& response) {
-      response.set_header("Cache-Control", "no-store");
-      response.set_content(std::string(dashboard_page()), "text/html; charset=utf-8");
-    });
-    server.Get("/api/experiments", [this](const httplib::Request&, httplib::Response& response) {
-      respond(response, [&] {
-        const auto reason = source.read_only_reason();
-        send_json(response, 200,
-                  json{{"experiments", source.experiments()},
-                       {"read_only", reason ? json(*reason) : json(nullptr)}});
-      });
-    });
-    server.Get("/api/workers", [this](const httplib::Request&, httplib::Response& response) {
-      respond(response, [&] { send_json(response, 200, json{{"workers", source.workers()}}); });
-    });
-    server.Get("/api/failures", [this](const httplib::Request&, httplib::Response& response) {
-      respond(response, [&] { send_json(response, 200, source.failures()); });
-    });
+    server.Get("/", guarded([](const httplib::Request&, httplib::Response& response) {
+                 response.set_header("Cache-Control", "no-store");
+                 response.set_content(std::string(dashboard_page()), "text/html; charset=utf-8");
+               }));
+    server.Get("/api/experiments",
+               guarded([this](const httplib::Request&, httplib::Response& response) {
+                 respond(response, [&] {
+                   const auto reason = source.read_only_reason();
+                   send_json(response, 200,
+                             json{{"experiments", source.experiments()},
+                                  {"read_only", reason ? json(*reason) : json(nullptr)}});
+                 });
+               }));
+    server.Get(
+        "/api/workers", guarded([this](const httplib::Request&, httplib::Response& response) {
+          respond(response, [&] { send_json(response, 200, json{{"workers", source.workers()}}); });
+        }));
+    server.Get("/api/failures",
+               guarded([this](const httplib::Request&, httplib::Response& response) {
+                 respond(response, [&] { send_json(response, 200, source.failures()); });
+               }));
     // One experiment's view: a 404 for an unknown id.
     const auto experiment_view = [this](const char* pattern, auto view) {
-      server.Get(pattern,
-                 [this, view](const httplib::Request& request, httplib::Response& response) {
+      server.Get(pattern, guarded([this, view](const httplib::Request& request,
+                                               httplib::Response& response) {
                    respond(response, [&] {
                      const std::int64_t id = std::stoll(request.matches[1]);
                      if (auto answer = view(source, id)) {
@@ -79,7 +119,7 @@ struct DashboardServer::Impl {
                        send_error(response, 404, "no experiment " + std::to_string(id));
                      }
                    });
-                 });
+                 }));
     };
     experiment_view(R"(/api/experiments/(\d+)/points)",
                     [](DashboardSource& s, std::int64_t id) { return s.points(id); });
@@ -88,7 +128,7 @@ struct DashboardServer::Impl {
     experiment_view(R"(/api/experiments/(\d+)/boundaries)",
                     [](DashboardSource& s, std::int64_t id) { return s.boundaries(id); });
     server.Post(R"(/api/experiments/(\d+)/cancel)",
-                [this](const httplib::Request& request, httplib::Response& response) {
+                guarded([this](const httplib::Request& request, httplib::Response& response) {
                   respond(response, [&] {
                     if (const auto reason = source.read_only_reason()) {
                       send_error(response, 403, *reason);
@@ -96,13 +136,38 @@ struct DashboardServer::Impl {
                     }
                     send_json(response, 200, source.cancel(std::stoll(request.matches[1])));
                   });
-                });
+                }));
   }
 };
 
-DashboardServer::DashboardServer(DashboardSource& source, const std::string& bind_address, int port)
-    : impl_(std::make_unique<Impl>(source)) {
+DashboardServer::DashboardServer(DashboardSource& source, const std::string& bind_address, int port,
+                                 DashboardLimits limits)
+    : impl_(std::make_unique<Impl>(source, std::move(limits))) {
   impl_->bind_address = bind_address;
+  Impl& impl = *impl_;
+  impl.server.set_pre_routing_handler(
+      [&impl](const httplib::Request& request, httplib::Response& response) {
+        return impl.check(request, response);
+      });
+  // httplib calls its logger once a response is written: the next request's clock starts, or,
+  // for a response that says so (a refusal), the connection ends.
+  impl.server.set_logger([](const httplib::Request&, const httplib::Response& response) {
+    if (response.get_header_value("Connection") == "close") {
+      ConnectionGuard::end_connection();
+    } else {
+      ConnectionGuard::response_sent();
+    }
+  });
+  impl.server.set_payload_max_length(impl.limits.max_body_bytes);
+  impl.server.set_read_timeout(impl.limits.read_timeout);
+  impl.server.set_write_timeout(impl.limits.read_timeout);
+  impl.server.set_keep_alive_timeout(std::max<time_t>(
+      1, std::chrono::duration_cast<std::chrono::seconds>(impl.limits.read_timeout).count()));
+  // Called by listen_after_bind, once the port is known; httplib owns and deletes it.
+  impl.server.new_task_queue = [&impl] {
+    return new ConnectionGuard(impl.port, impl.limits.max_connections,
+                               impl.limits.request_deadline);
+  };
   // httplib's default also sets SO_REUSEPORT, with which a second dashboard on a port in use
   // binds too and takes half the requests; SO_REUSEADDR alone only allows a quick restart.
   impl_->server.set_socket_options([](socket_t socket) {

@@ -11,7 +11,7 @@ find_program(BIKEOFC_CHROMIUM NAMES chromium chromium-browser)
 if(NOT BIKEOFC_CHROMIUM)
   set(BIKEOFC_CHROMIUM "")
 endif()
-add_executable(dashboard_tests dashboard_server_test.cpp dashboard_endpoints_test.cpp
+add_executable(dashboard_tests dashboard_server_test.cpp dashboard_endpoints_test.cpp dashboard_security_test.cpp
                                dashboard_browser_test.cpp dashboard_coordinator_test.cpp ${PROJECT_SOURCE_DIR}/tests/runner/runner_harness.cpp)
 target_include_directories(dashboard_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/runner ${PROJECT_SOURCE_DIR}/tests/cli)
 target_link_libraries(dashboard_tests PRIVATE bikeofc_dashboard bikeofc_protocol bikeofc_storage bikeofc_spec

@@ -11,19 +11,36 @@
 // Errors are {"error": "..."}: 404 unknown experiment, 400 refused request (cancel of an
 // experiment that is not running, thresholds of one that has none), 503 the source
 // failed (no coordinator answers, the database cannot be read).
+// What it refuses (docs/DASHBOARD.md, "Security"): a Host that is not an IP address, localhost,
+// this host's name or an allowed name (DNS rebinding); a POST whose Origin is another site's
+// (CSRF); bodies over the size limit; requests not in within the request deadline; connections
+// over the limit (DashboardLimits).
 
+#include <chrono>
+#include <cstddef>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "bikeofc/dashboard/dashboard_source.hpp"
 
 namespace bikeofc::dashboard {
 
+struct DashboardLimits {
+  /// Names Host may carry besides IP addresses, localhost and this host's name.
+  std::vector<std::string> allowed_hosts;
+  std::size_t max_body_bytes = 64 * 1024;             // the endpoints take no body at all
+  std::size_t max_connections = 48;                   // open at once; more are closed at once
+  std::chrono::milliseconds read_timeout{5000};       // each read of a request
+  std::chrono::milliseconds request_deadline{10000};  // a whole request, head and body
+};
+
 class DashboardServer {
  public:
   /// Binds `bind_address`:`port` (port 0: a free port, see port()).
   /// @throws std::runtime_error if it cannot bind.
-  DashboardServer(DashboardSource& source, const std::string& bind_address, int port);
+  DashboardServer(DashboardSource& source, const std::string& bind_address, int port,
+                  DashboardLimits limits = {});
   ~DashboardServer();
   DashboardServer(const DashboardServer&) = delete;
   DashboardServer& operator=(const DashboardServer&) = delete;

@@ -62,8 +62,10 @@ CREATE TABLE IF NOT EXISTS points (
 
 -- One row per trial, stored once: a result that arrives twice is ignored (INSERT OR IGNORE
 -- on the primary key). skid and fell are 0/1; skid_time is NULL when there was no skid; a
--- non-finite result value is stored as NULL. seed is the trial's 64-bit seed as a signed
--- integer (two's complement).
+-- non-finite result value is stored as NULL. seed is the experiment's seed (the same in every
+-- row of an experiment), its 64-bit value as a signed integer (two's complement); a trial's
+-- random numbers are keyed by (seed, point, trial), or (seed, trial) with common random
+-- numbers (core::TrialKey), so a trial has no seed of its own.
 CREATE TABLE IF NOT EXISTS trials (
   experiment_id  INTEGER NOT NULL,
   point          INTEGER NOT NULL,

@@ -5,6 +5,13 @@
 
 Standard library only (sqlite3, json); with pandas installed it also builds DataFrames.
 The database is opened read-only, as `bikeofc results` opens it. Columns: docs/DATABASE.md.
+
+The bikeofc Python package (docs/PYTHON.md) gives the same tables in one call each, computed
+by the command line's own code: bikeofc.open(path).experiment(id).points() and .trials().
+Computing aggregates yourself, keep `results`' convention: skid % over all trials, the means
+and sds of rms_cog_lean, max_curvature and max_steer_rate over the trials WITHOUT skid (a
+skidded trial's RMS lean covers only the seconds before its skid and is no comparable
+measure).
 """
 import json
 import sqlite3
@@ -71,7 +78,9 @@ def main():
     points_frame = pd.DataFrame(points)
     trials_frame = pd.DataFrame(trials)
     print(points_frame[["point", *axes, "skid_pct", "rms_cog_lean_mean"]].to_string(index=False))
-    print(trials_frame.groupby(axes)["rms_cog_lean"].describe())
+    # Over the trials without skid, as point_summary's rms_cog_lean_mean (and `results`).
+    steady = trials_frame[~trials_frame["skid"]]
+    print(steady.groupby(axes)["rms_cog_lean"].describe())
 
 
 if __name__ == "__main__":

@@ -4,8 +4,23 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 include(GNUInstallDirs)
 file(GLOB BIKEOFC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# What the Python module (python/) computes with the command's own code: the rows of
+# `results` and `compare` and the point options. A library of its own, position independent
+# because the module is a shared object.
+set(BIKEOFC_CLI_RESULTS_SOURCES
+    result_rows.cpp stability_results.cpp threshold_results.cpp boundary_results.cpp
+    boundary_plot.cpp axis_label.cpp gnuplot.cpp point_comparison.cpp point_options.cpp
+    conventions.cpp table_format.cpp trace_csv.cpp)
+list(TRANSFORM BIKEOFC_CLI_RESULTS_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+list(REMOVE_ITEM BIKEOFC_CLI_SOURCES ${BIKEOFC_CLI_RESULTS_SOURCES})
+add_library(bikeofc_cli_results STATIC ${BIKEOFC_CLI_RESULTS_SOURCES})
+target_include_directories(bikeofc_cli_results PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bikeofc_cli_results PUBLIC bikeofc::core bikeofc_spec bikeofc_storage bikeofc::analysis
+                                                 CLI11::CLI11 nlohmann_json::nlohmann_json)
+set_target_properties(bikeofc_cli_results bikeofc_analysis
+                      PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_executable(bikeofc ${BIKEOFC_CLI_SOURCES})
-target_link_libraries(bikeofc PRIVATE bikeofc::core bikeofc_spec bikeofc_storage bikeofc::analysis bikeofc_protocol bikeofc_dashboard CLI11::CLI11
+target_link_libraries(bikeofc PRIVATE bikeofc_cli_results bikeofc::core bikeofc_spec bikeofc_storage bikeofc::analysis bikeofc_protocol bikeofc_dashboard CLI11::CLI11
                                       nlohmann_json::nlohmann_json Threads::Threads)
 install(TARGETS bikeofc RUNTIME DESTINATION bin)
 

@@ -34,6 +34,7 @@ foreach(part analysis spec storage protocol worker coordinator dashboard)
   add_subdirectory(${part})
 endforeach()
 add_subdirectory(cli)
+add_subdirectory(python)
 include(cmake/Packaging.cmake)
 
 if(BIKEOFC_BUILD_TESTS)

@@ -2,6 +2,6 @@
 set(BIKEOFC_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/reference")
 find_package(nlohmann_json 3 REQUIRED)
 
-foreach(part core cli spec storage analysis runner dashboard deploy docs install)
+foreach(part core cli spec storage analysis runner dashboard deploy docs install python)
   add_subdirectory(${part})
 endforeach()

@@ -15,7 +15,7 @@ option(BIKEOFC_SANITIZE "Build with address and undefined-behaviour sanitizers" 
 option(BIKEOFC_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(BIKEOFC_BUILD_BENCH "Build the Google Benchmark programs" ON)
 
-option(BIKEOFC_FUZZ "Build only the libFuzzer targets of fuzz/ and what they need (core, spec); needs clang" OFF)
+option(BIKEOFC_FUZZ "Build only the libFuzzer targets of fuzz/ and what they need (core, spec, protocol); needs clang" OFF)
 
 include(cmake/CompilerFlags.cmake)
 include(cmake/BuildInfo.cmake)
@@ -26,6 +26,7 @@ add_subdirectory(core)
 if(BIKEOFC_FUZZ)
   add_subdirectory(analysis)
   add_subdirectory(spec)
+  add_subdirectory(protocol)
   add_subdirectory(fuzz)
   return()
 endif()

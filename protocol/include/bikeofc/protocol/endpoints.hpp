@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -76,6 +77,9 @@ class Reader {
   /// version, out-of-range fields) comes back with `malformed` set and no message.
   std::vector<Received<Message>> take() const;
   std::int32_t matched_writers() const;
+  /// The DDS participants (as Received::sender identifies them) that have a writer matched
+  /// with this reader now: who is still there, whatever the instance states say.
+  std::set<std::uint64_t> matched_participants() const;
   dds_entity_t handle() const { return entity_.handle(); }
 
  private:

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "bikeofc/core/build_info.hpp"
+#include "bikeofc/protocol/finite_options.hpp"
 #include "bikeofc/protocol/messages.hpp"
 #include "command_suggestions.hpp"
 #include "commands.hpp"
@@ -39,6 +40,7 @@ int main(int argc, char** argv) {
   register_workers_command(app);
   register_dashboard_command(app);
   register_completion_command(app);  // last: it lists those above
+  bikeofc::protocol::refuse_non_finite_numbers(app);
   if (const std::string unknown = unknown_subcommand_message(app, argc, argv); !unknown.empty()) {
     std::cerr << unknown << "\n";
     return static_cast<int>(ExitCode::usage);

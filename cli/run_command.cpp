@@ -359,6 +359,18 @@ void follow(EmbeddedServices& services, const std::set<std::int64_t>& ids,
   if (!all_done) exit_status() = ExitCode::failure;
 }
 
+/// @throws UsageError for a --db that names no file or lies in a directory that does not exist
+/// (the coordinator would only fail to open it, without saying why).
+void check_database_path(const std::string& path) {
+  if (path.empty()) throw UsageError("--db: must name a file");
+  const std::filesystem::path directory = std::filesystem::path(path).parent_path();
+  std::error_code error;
+  if (directory.empty() || std::filesystem::is_directory(directory, error)) return;
+  throw UsageError(
+      "--db " + path + ": the directory " + directory.string() +
+      (std::filesystem::exists(directory, error) ? " is not a directory" : " does not exist"));
+}
+
 /// Asks the coordinator to continue stored experiment `id`. @throws on refusal.
 void request_resume(protocol::CoordinatorClient& client, std::int64_t id) {
   const protocol::Reply reply =
@@ -403,7 +415,7 @@ void interruptible(Body&& body) {
 
 void run(const RunOptions& options) {
   // Validate first: a bad spec exits 2 with nothing started and no database created.
-  if (options.database_path.empty()) throw UsageError("--db: must name a file");
+  check_database_path(options.database_path);
   const std::string text = read_spec_file(options.spec_path);
   const std::vector<spec::ExperimentSpec> experiments = spec::parse_spec_text(text);
   std::vector<std::optional<storage::ExperimentRow>> resumed(experiments.size());
@@ -451,7 +463,7 @@ void run(const RunOptions& options) {
 }
 
 void resume(const RunOptions& options, std::int64_t id) {
-  if (options.database_path.empty()) throw UsageError("--db: must name a file");
+  check_database_path(options.database_path);
   {
     std::error_code error;
     if (!std::filesystem::exists(options.database_path, error)) {

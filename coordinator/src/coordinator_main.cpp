@@ -24,6 +24,7 @@
 #include "bikeofc/protocol/child_process.hpp"
 #include "bikeofc/protocol/coordinator_presence.hpp"
 #include "bikeofc/protocol/deployment_options.hpp"
+#include "bikeofc/protocol/finite_options.hpp"
 #include "bikeofc/protocol/service_log.hpp"
 
 namespace {
@@ -92,6 +93,7 @@ int main(int argc, char** argv) {
   app.add_option("--http-bind", http_bind,
                  "Address the dashboard listens on (it has no authentication: keep it local)")
       ->capture_default_str();
+  bikeofc::protocol::refuse_non_finite_numbers(app);
   try {
     app.parse(argc, argv);
     if (per_submission->count() == 0) {

@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "bikeofc/protocol/deployment_options.hpp"
+#include "bikeofc/protocol/finite_options.hpp"
 #include "bikeofc/protocol/service_log.hpp"
 #include "bikeofc/worker/worker_service.hpp"
 
@@ -38,6 +39,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1024));
   bikeofc::protocol::DeploymentOptions deployment_options;
   bikeofc::protocol::add_deployment_options(app, deployment_options);
+  bikeofc::protocol::refuse_non_finite_numbers(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

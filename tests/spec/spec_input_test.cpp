@@ -176,6 +176,21 @@ TEST(SpecInput, ControlCharactersAndNulInANameAreRefused) {
   }
 }
 
+TEST(SpecInput, ANulInAKeyIsEscapedInTheMessageWhichGoesOnPastIt) {
+  // what() is read up to its first NUL (a terminal, a DDS string): the NUL must not be in it.
+  const std::string text = experiment(R"("parameters": {"no\u0000ise": 0.01, "no\u0000ise": 1})");
+  try {
+    parse_spec_text(text);
+    FAIL() << "accepted";
+  } catch (const SpecInvalid& error) {
+    const std::string what = error.what();  // up to the first NUL, as everyone reads it
+    EXPECT_NE(what.find("duplicate key \"no\\u0000ise\": each key may appear once"),
+              std::string::npos)
+        << what;
+    EXPECT_NE(what.find("/parameters/no\\u0000ise"), std::string::npos) << what;
+  }
+}
+
 TEST(SpecInput, DescriptionMayHaveLinesButNoOtherControlCharacters) {
   EXPECT_TRUE(errors_of_text(experiment(R"("description": "line one\nline\ttwo")")).empty());
   const auto errors = errors_of_text(experiment(R"("description": "bell\u0007")"));

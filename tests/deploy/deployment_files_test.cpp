@@ -162,5 +162,32 @@ TEST(DeploymentFiles, InstallHostLaysOutWhatTheSystemdUnitsStart) {
       << shown.output;
 }
 
+TEST(DeploymentFiles, InstallHostWithRootAloneShowsItsUsage) {
+  TempDir root;
+  const CapturedCommand run = capture_command(
+      {BIKEOFC_TEST_DEPLOY_DIR "/install-host", "--root", (root.path() / "r").string()});
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("deploy/install-host BUILD_DIR [--root DIR]"), std::string::npos)
+      << run.output;
+  EXPECT_EQ(run.output.find("unbound variable"), std::string::npos) << run.output;
+  EXPECT_FALSE(fs::exists(root.path() / "r"));
+}
+
+TEST(DeploymentFiles, InstallHostChecksTheSecurityBundleBeforeInstallingAnything) {
+  TempDir dir;
+  const fs::path bundle = dir.path() / "bundle";
+  fs::create_directories(bundle);
+  std::ofstream(bundle / "identity_ca.pem") << "not all of a bundle\n";
+  const fs::path root = dir.path() / "root";
+  const CapturedCommand run = capture_command(
+      {BIKEOFC_TEST_DEPLOY_DIR "/install-host", BIKEOFC_TEST_BUILD_DIR, "--deployment", "lab-a",
+       "--security", bundle.string(), "--root", root.string()});
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find(bundle.string() + " has no identity.pem"), std::string::npos)
+      << run.output;
+  EXPECT_FALSE(fs::exists(root / "usr/local/bin")) << "installed before checking the bundle";
+  EXPECT_FALSE(fs::exists(root / "etc")) << "installed before checking the bundle";
+}
+
 }  // namespace
 }  // namespace bikeofc::testing

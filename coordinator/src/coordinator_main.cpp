@@ -121,6 +121,9 @@ int main(int argc, char** argv) {
     std::cerr << "error: " << error.what() << "\n";
     return 1;
   }
+  if (const std::string warning = bikeofc::protocol::default_network_warning(options.deployment);
+      !warning.empty())
+    bikeofc::protocol::log_line("coordinator", warning);
   std::signal(SIGTERM, request_stop);
   std::signal(SIGINT, request_stop);
   try {

@@ -55,7 +55,8 @@ bikeofc_runner_tests(runner_integrity_tests LABELS runner integrity TIMEOUT 400 
 # Deployments (issue 10): how a process finds its deployment, private runs, one coordinator
 # per deployment, and what an outsider on the domain sees.
 bikeofc_runner_tests(deployment_tests LABELS runner TIMEOUT 120 HELPERS OUTSIDER=dds_outsider
-  SOURCES deployment_resolution_test.cpp private_run_test.cpp coordinator_presence_test.cpp)
+  SOURCES deployment_resolution_test.cpp private_run_test.cpp coordinator_presence_test.cpp
+          service_warning_test.cpp)
 
 # Ctrl-C as a terminal sends it (issue 28): SIGINT to the run's whole process group.
 bikeofc_runner_tests(interrupt_tests LABELS runner signals TIMEOUT 180

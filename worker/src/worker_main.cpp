@@ -72,6 +72,9 @@ int main(int argc, char** argv) {
     bikeofc::protocol::log_line("worker",
                                 "WARNING: BIKEOFC_TESTING_* settings active (for tests only)");
   }
+  if (const std::string warning = bikeofc::protocol::default_network_warning(options.deployment);
+      !warning.empty())
+    bikeofc::protocol::log_line("worker", warning);
   std::signal(SIGTERM, request_stop);
   std::signal(SIGINT, request_stop);
   try {

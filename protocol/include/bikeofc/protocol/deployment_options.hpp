@@ -46,4 +46,17 @@ inline Deployment resolve_deployment(const DeploymentOptions& options) {
   return resolve_deployment(choice);
 }
 
+/// The warning a service logs at start when it runs on Cyclone DDS's defaults (no
+/// CYCLONEDDS_URI, no environment file): every network interface, multicast discovery and no
+/// DDS Security, so that anyone on the network can steer it; nothing when it is configured.
+inline std::string default_network_warning(const Deployment& deployment) {
+  if (!deployment.dds_uri.empty()) return {};
+  return "WARNING: no DDS configuration (CYCLONEDDS_URI is unset): Cyclone DDS's defaults serve "
+         "every network interface with multicast discovery and no DDS Security, so anyone on "
+         "the network can submit, cancel, read every result and take jobs (deploy/README.md, "
+         "\"What an outsider can do\"). On one machine set "
+         "CYCLONEDDS_URI=file://<source>/deploy/cyclonedds-loopback.xml; across hosts install "
+         "with deploy/install-host --security";
+}
+
 }  // namespace bikeofc::protocol

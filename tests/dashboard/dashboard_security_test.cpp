@@ -167,7 +167,7 @@ TEST_F(DashboardSecurityTest, ARebindingHostIsRefusedAndLocalNamesAreNot) {
   EXPECT_TRUE(no_host.starts_with("HTTP/1.1 400")) << no_host;
   EXPECT_EQ(source_.cancels.load(), 0);
   for (const std::string& host : {"127.0.0.1:" + port, "localhost:" + port, "[::1]:" + port,
-                                 std::string("LOCALHOST"), "dashboard.lab:" + port}) {
+                                  std::string("LOCALHOST"), "dashboard.lab:" + port}) {
     const std::string answer =
         request("GET /api/experiments HTTP/1.1\r\nHost: " + host + "\r\nConnection: close\r\n\r\n");
     EXPECT_TRUE(answer.starts_with("HTTP/1.1 200")) << host << ": " << answer;

@@ -1,11 +1,14 @@
 // Coordinator ingest rate into SQLite: trial rows per second stored by
 // ResultStore::insert_trials, one transaction per batch, into a file database in /tmp (WAL,
 // synchronous = NORMAL, as the coordinator runs it). Target (issue 3): >= 50,000 rows/s.
+// The third argument is the rows per INSERT statement (BIKEOFC_INSERT_ROWS): 1 is the
+// one-row path of old, 64 the default (issue 31), so that one run gives their ratio.
 //
-//   build-storage/bench/ingest_bench --benchmark_counters_tabular=true
+//   build/bench/ingest_bench --benchmark_counters_tabular=true
 
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <random>
 #include <string>
@@ -55,6 +58,7 @@ StoredTrial make_trial(std::int64_t experiment, std::int64_t point, std::int64_t
 void BM_InsertTrials(benchmark::State& state) {
   const auto batch_size = static_cast<std::int64_t>(state.range(0));
   const bool interleaved = state.range(1) != 0;
+  ::setenv("BIKEOFC_INSERT_ROWS", std::to_string(state.range(2)).c_str(), 1);
   const fs::path path = fresh_database();
   std::int64_t rows = 0;
   {
@@ -91,10 +95,11 @@ void BM_InsertTrials(benchmark::State& state) {
   std::error_code ignored;
   fs::remove_all(path.parent_path(), ignored);
 }
-// Args: rows per batch (one transaction each), interleaved points (1) or job order (0).
+// Args: rows per batch (one transaction each), interleaved points (1) or job order (0), rows
+// per INSERT statement.
 BENCHMARK(BM_InsertTrials)
-    ->ArgNames({"batch", "interleaved"})
-    ->ArgsProduct({{100, 1000, 10000}, {0, 1}})
+    ->ArgNames({"batch", "interleaved", "insert_rows"})
+    ->ArgsProduct({{100, 1000, 10000}, {0, 1}, {1, 64}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

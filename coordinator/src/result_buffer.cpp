@@ -1,6 +1,7 @@
 #include "bikeofc/coordinator/result_buffer.hpp"
 
 #include <exception>
+#include <utility>
 
 namespace bikeofc::coordinator {
 
@@ -12,7 +13,9 @@ void ResultBuffer::add_trials(std::int64_t experiment_id, std::vector<storage::S
   if (rows.empty()) return;
   if (!oldest_) oldest_ = now;
   waiting_rows_ += rows.size();
-  auto& trials = waiting_[experiment_id].trials;
+  auto [entry, added] = waiting_.try_emplace(experiment_id);
+  auto& trials = entry->second.trials;
+  if (added) trials = std::exchange(spare_trials_, {});
   trials.insert(trials.end(), std::make_move_iterator(rows.begin()),
                 std::make_move_iterator(rows.end()));
 }
@@ -47,6 +50,11 @@ std::vector<FlushResult> ResultBuffer::flush() {
       result.failure = error.what();
     }
     results.push_back(std::move(result));
+    // Emptied, not freed: the next flush's rows fill the same memory. Growing a fresh
+    // vector to a flush's worth of rows every 50 ms cost a sixth of the coordinator's CPU
+    // (page faults and moves; bench/fleet_bench, issue 31).
+    rows.trials.clear();
+    if (rows.trials.capacity() > spare_trials_.capacity()) spare_trials_ = std::move(rows.trials);
   }
   waiting_.clear();
   waiting_rows_ = 0;

@@ -8,9 +8,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <limits>
+#include <map>
+#include <mutex>
+#include <optional>
 #include <stdexcept>
 
 #include "bikeofc/core/parameter_registry.hpp"
@@ -170,24 +174,76 @@ std::string placeholders(std::size_t count) {
   return text;
 }
 
-const std::string& trial_insert_sql() {
-  static const std::string sql =
-      "INSERT INTO trials (experiment_id, point, trial, seed" +
-      detail::column_names<core::TrialResult>() + kProvenanceColumns + ") VALUES (" +
-      placeholders(4 + core::field_count<core::TrialResult> + kProvenanceColumnCount) +
-      ") ON CONFLICT (experiment_id, point, trial) DO NOTHING";
-  return sql;
+// Rows per INSERT statement on the storing path: one statement of many VALUES rows costs
+// less per row than a statement per row (fewer steps, binds and resets, one B-tree
+// cursor; bench/fleet_bench, README "What bounds a coordinator"). The environment variable
+// BIKEOFC_INSERT_ROWS (1 to 512) chooses another count, 1 being the one-row path of old,
+// for benchmarks that compare the two in one run; the stored rows are the same either way.
+std::size_t rows_per_insert() {
+  constexpr std::size_t fallback = 64;
+  const char* text = std::getenv("BIKEOFC_INSERT_ROWS");
+  if (!text || !*text) return fallback;
+  char* end = nullptr;
+  const long value = std::strtol(text, &end, 10);
+  return *end == '\0' && value >= 1 && value <= 512 ? static_cast<std::size_t>(value) : fallback;
 }
 
-const std::string& stability_insert_sql() {
-  static const std::string sql =
+// "INSERT INTO table (columns) VALUES (?, ...), ... `tail`" with `rows` rows of `columns`.
+std::string multi_row_insert(const std::string& head, std::size_t columns, std::size_t rows,
+                             const char* tail) {
+  const std::string row = "(" + placeholders(columns) + ")";
+  std::string sql = head + " VALUES " + row;
+  for (std::size_t i = 1; i < rows; ++i) sql += ", " + row;
+  return sql + tail;
+}
+
+constexpr std::size_t kTrialColumns =
+    4 + core::field_count<core::TrialResult> + kProvenanceColumnCount;
+constexpr std::size_t kStabilityColumns = 2 + core::field_count<core::DiscreteStability> +
+                                          core::field_count<core::ContinuousStability> +
+                                          kProvenanceColumnCount;
+
+std::string trial_insert_sql(std::size_t rows) {
+  return multi_row_insert("INSERT INTO trials (experiment_id, point, trial, seed" +
+                              detail::column_names<core::TrialResult>() + kProvenanceColumns + ")",
+                          kTrialColumns, rows,
+                          " ON CONFLICT (experiment_id, point, trial) DO NOTHING");
+}
+
+std::string stability_insert_sql(std::size_t rows) {
+  return multi_row_insert(
       "INSERT INTO stability (experiment_id, point" +
-      detail::column_names<core::DiscreteStability>() +
-      detail::column_names<core::ContinuousStability>() + kProvenanceColumns + ") VALUES (" +
-      placeholders(2 + core::field_count<core::DiscreteStability> +
-                   core::field_count<core::ContinuousStability> + kProvenanceColumnCount) +
-      ") ON CONFLICT (experiment_id, point) DO NOTHING";
-  return sql;
+          detail::column_names<core::DiscreteStability>() +
+          detail::column_names<core::ContinuousStability>() + kProvenanceColumns + ")",
+      kStabilityColumns, rows, " ON CONFLICT (experiment_id, point) DO NOTHING");
+}
+
+/// The INSERT statements of one result table: for one row, and for rows_per_insert() rows.
+struct InsertSql {
+  std::string one_row;
+  std::string many_rows;
+  std::size_t rows = 1;  // of many_rows
+};
+
+// The statements for `rows` rows per INSERT, made once per count (any thread's stores).
+template <class MakeSql>
+const InsertSql& inserts(std::map<std::size_t, InsertSql>& made, MakeSql make_sql) {
+  static std::mutex mutex;
+  const std::size_t rows = rows_per_insert();
+  std::lock_guard lock(mutex);
+  auto it = made.find(rows);
+  if (it == made.end()) it = made.emplace(rows, InsertSql{make_sql(1), make_sql(rows), rows}).first;
+  return it->second;  // std::map: stays where it is as others are added
+}
+
+const InsertSql& trial_inserts() {
+  static std::map<std::size_t, InsertSql> made;
+  return inserts(made, trial_insert_sql);
+}
+
+const InsertSql& stability_inserts() {
+  static std::map<std::size_t, InsertSql> made;
+  return inserts(made, stability_insert_sql);
 }
 
 // Adds newly stored rows (trials or stability analyses) to experiments.results_done, in the
@@ -451,46 +507,92 @@ std::int64_t ResultStore::discard_accepting() {
 }
 
 // Stores a batch of result rows (StoredTrial or StoredStability) in one transaction with
-// `sql`: `bind_record` binds a row's key and record columns from index 1 on, then come the
-// provenance columns (kProvenanceColumns); a row already stored is ignored (the statement's
-// ON CONFLICT). The rows newly stored are added to their experiments' results_done.
-// `batch` names the batch ("3 trials") and `name_row` a row, for the errors.
+// `sql`: `bind_record` binds a row's key and record columns from `index` on, then come the
+// provenance columns (kProvenanceColumns); a row already stored is ignored (the statements'
+// ON CONFLICT). Runs of sql.rows rows of one experiment go in one statement, the rest one
+// by one, in the batch's order (so rowids are as row-by-row inserts give them). The rows
+// newly stored are added to their experiments' results_done. `batch` names the batch ("3
+// trials") and `name_row` a row, for the errors.
 template <class Row, class BindRecord, class NameRow>
-std::int64_t insert_results(Connection& db, std::span<const Row> rows, const std::string& sql,
+std::int64_t insert_results(Connection& db, std::span<const Row> rows, const InsertSql& sql,
                             const std::string& batch, BindRecord bind_record, NameRow name_row) {
   if (rows.empty()) return 0;
   const std::string now = utc_now();
   std::int64_t stored = 0;
   std::vector<std::pair<std::int64_t, std::int64_t>> new_rows;  // (experiment, rows stored)
+  // The strings outlive each step (the rows and `now` are the caller's), so SQLite need
+  // not copy them; the one-row path of old (sql.rows 1, kept for benchmarks) copies them.
+  const bool copy_text = sql.rows == 1;
+  const auto bind_text = [&](detail::Statement& insert, int index, const std::string& text) {
+    if (copy_text) {
+      insert.bind(index, text);
+    } else {
+      insert.bind_unowned(index, text);
+    }
+  };
+  const auto bind_row = [&](detail::Statement& insert, int& index, const Row& row) {
+    bind_record(insert, index, row);
+    bind_text(insert, index++, row.worker);
+    insert.bind(index++, row.run_seconds);
+    bind_text(insert, index++, row.core_version);
+    bind_text(insert, index++, row.build_flags);
+    bind_text(insert, index++, now);
+  };
+  const auto count = [&](std::int64_t experiment_id, std::int64_t added) {
+    stored += added;
+    if (added == 0) return;
+    // Batches are usually of one experiment: count runs of the same id.
+    if (new_rows.empty() || new_rows.back().first != experiment_id) {
+      new_rows.emplace_back(experiment_id, 0);
+    }
+    new_rows.back().second += added;
+  };
   return saying_what_failed("cannot store " + batch + " (nothing of the batch stored)", [&] {
     Transaction transaction(db);
-    auto insert = db.cached(sql);
-    for (const Row& row : rows) {
+    auto one = db.cached(sql.one_row);
+    const auto insert_one = [&](const Row& row) {
       int index = 1;
-      bind_record(*insert, index, row);
-      insert->bind(index++, row.worker);
-      insert->bind(index++, row.run_seconds);
-      insert->bind(index++, row.core_version);
-      insert->bind(index++, row.build_flags);
-      insert->bind(index++, now);
+      bind_row(*one, index, row);
       try {
-        insert->step();
+        one->step();
       } catch (const StorageUnavailable&) {
         throw;  // saying_what_failed names the batch
       } catch (const std::runtime_error& error) {
         throw std::runtime_error("cannot store " + name_row(row) + ": " + error.what() +
                                  " (unknown experiment or point?); nothing of the batch stored");
       }
-      const std::int64_t added = db.changes();
-      stored += added;
-      if (added > 0) {
-        // Batches are usually of one experiment: count runs of the same id.
-        if (new_rows.empty() || new_rows.back().first != row.experiment_id) {
-          new_rows.emplace_back(row.experiment_id, 0);
-        }
-        new_rows.back().second += added;
+      count(row.experiment_id, db.changes());
+      one->reset();
+    };
+    auto many = db.cached(sql.many_rows);  // the same statement as `one` when sql.rows is 1
+    std::size_t next = 0;
+    while (next < rows.size()) {
+      // A run of sql.rows rows of one experiment, if there is one here.
+      std::size_t end = next + 1;
+      while (end < rows.size() && end - next < sql.rows &&
+             rows[end].experiment_id == rows[next].experiment_id) {
+        ++end;
       }
-      insert->reset();
+      if (sql.rows > 1 && end - next == sql.rows) {
+        int index = 1;
+        for (std::size_t i = next; i < end; ++i) bind_row(*many, index, rows[i]);
+        bool failed = false;
+        try {
+          many->step();
+        } catch (const StorageUnavailable&) {
+          throw;
+        } catch (const std::runtime_error&) {
+          failed = true;  // the statement changed nothing: find the row one by one
+        }
+        many->reset();
+        if (!failed) {
+          count(rows[next].experiment_id, db.changes());
+          next = end;
+          continue;
+        }
+      }
+      for (std::size_t i = next; i < end; ++i) insert_one(rows[i]);
+      next = end;
     }
     count_done(db, new_rows);
     transaction.commit();
@@ -501,7 +603,7 @@ std::int64_t insert_results(Connection& db, std::span<const Row> rows, const std
 std::int64_t ResultStore::insert_trials(std::span<const StoredTrial> trials) {
   impl_->require_writable("insert_trials");
   return insert_results(
-      impl_->connection, trials, trial_insert_sql(), std::to_string(trials.size()) + " trials",
+      impl_->connection, trials, trial_inserts(), std::to_string(trials.size()) + " trials",
       [](detail::Statement& insert, int& index, const StoredTrial& trial) {
         insert.bind(index++, trial.experiment_id);
         insert.bind(index++, trial.point);
@@ -519,7 +621,7 @@ std::int64_t ResultStore::insert_trials(std::span<const StoredTrial> trials) {
 std::int64_t ResultStore::insert_stability(std::span<const StoredStability> rows) {
   impl_->require_writable("insert_stability");
   return insert_results(
-      impl_->connection, rows, stability_insert_sql(),
+      impl_->connection, rows, stability_inserts(),
       std::to_string(rows.size()) + " stability analyses",
       [](detail::Statement& insert, int& index, const StoredStability& row) {
         insert.bind(index++, row.experiment_id);

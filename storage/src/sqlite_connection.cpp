@@ -79,6 +79,12 @@ void Statement::bind(int index, std::string_view value) {
     fail(db_, "SQLite bind");
   }
 }
+void Statement::bind_unowned(int index, std::string_view value) {
+  if (sqlite3_bind_text(statement_, index, value.data(), static_cast<int>(value.size()),
+                        SQLITE_STATIC) != SQLITE_OK) {
+    fail(db_, "SQLite bind");
+  }
+}
 void Statement::bind_null(int index) {
   if (sqlite3_bind_null(statement_, index) != SQLITE_OK) fail(db_, "SQLite bind");
 }

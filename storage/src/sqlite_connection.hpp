@@ -28,6 +28,9 @@ class Statement {
   void bind(int index, double value);  // NaN is stored as NULL
   void bind(int index, std::int64_t value);
   void bind(int index, std::string_view value);
+  /// Binds text that SQLite does not copy: `value` must stay unchanged until the statement's
+  /// step is done (the storing path binds rows' strings this way, saving a copy per row).
+  void bind_unowned(int index, std::string_view value);
   void bind_null(int index);
   /// Executes one step: true when a row is available. @throws std::runtime_error.
   bool step();

@@ -64,6 +64,7 @@ class ResultBuffer {
   double flush_seconds_;
   std::size_t flush_rows_;
   std::map<std::int64_t, Waiting> waiting_;
+  std::vector<storage::StoredTrial> spare_trials_;  // empty, with the last flush's capacity
   std::size_t waiting_rows_ = 0;
   std::optional<Clock::time_point> oldest_;
 };

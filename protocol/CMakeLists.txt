@@ -41,6 +41,9 @@ install(FILES ${BIKEOFC_DEPLOY_XML} ${PROJECT_SOURCE_DIR}/deploy/bikeofc.env ${P
         DESTINATION ${CMAKE_INSTALL_DATADIR}/bikeofc/deploy)
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/deploy/make-security DESTINATION ${CMAKE_INSTALL_DATADIR}/bikeofc/deploy)
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/deploy/bin/bikeofc-launch DESTINATION ${CMAKE_INSTALL_DATADIR}/bikeofc/deploy/bin)
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/deploy/slurm/bikeofc-slurm ${PROJECT_SOURCE_DIR}/deploy/slurm/bikeofc-sweep.sbatch
+                 ${PROJECT_SOURCE_DIR}/deploy/slurm/bikeofc-workers.sbatch
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/bikeofc/deploy/slurm)
 install(FILES ${PROJECT_SOURCE_DIR}/deploy/systemd/bikeofc-coordinator@.service
               ${PROJECT_SOURCE_DIR}/deploy/systemd/bikeofc-worker@.service
         DESTINATION ${CMAKE_INSTALL_DATADIR}/bikeofc/deploy/systemd)

@@ -167,13 +167,18 @@ class SlurmTest : public ::testing::Test {
 // 0, no step left), and stores exactly the trials `bikeofc run` stores.
 TEST_F(SlurmTest, SweepOnAnAllocationStoresTheTrialsOfBikeofcRun) {
   const std::string spec = write_spec("spec.json", sweep_spec("slurm-sweep", 48, 4, 8, 11));
-  const std::int64_t job = sbatch({"--wait", "-N", "1", "-c", "2", "-o", "slurm-%j.out",
+  // Waited for here rather than with sbatch --wait, which polls ever more slowly.
+  const std::int64_t job = sbatch({"-N", "1", "-c", "2", "-o", "slurm-%j.out",
                                    script("bikeofc-sweep.sbatch"), "spec.json", "sweep.db"},
                                   "sbatch-sweep");
   ASSERT_GT(job, 0);
+  ASSERT_TRUE(wait_until_gone(job, 120s));
+  const CommandResult finished =
+      as_user({"scontrol", "show", "job", "-o", std::to_string(job)}, "scontrol-sweep");
+  EXPECT_NE(finished.output.find("JobState=COMPLETED"), std::string::npos) << finished.output;
+  EXPECT_NE(finished.output.find("ExitCode=0:0"), std::string::npos) << finished.output;
   const std::string out = read_text(submit_ / ("slurm-" + std::to_string(job) + ".out"));
   EXPECT_NE(out.find("experiment 1: done"), std::string::npos) << out;
-  EXPECT_TRUE(wait_until_gone(job, 30s));
 
   const std::vector<TrialRow> rows = trial_rows(database(), 1);
   ASSERT_EQ(rows.size(), 4u * 48u);

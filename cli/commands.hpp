@@ -37,6 +37,9 @@ void register_status_command(CLI::App& app);
 void register_cancel_command(CLI::App& app);
 void register_workers_command(CLI::App& app);
 void register_dashboard_command(CLI::App& app);
+/// `bikeofc resume ID --deployment NAME`: the resume request to a service coordinator
+/// (resume_on_deployment.cpp).
+void resume_on_deployment(const std::string& deployment, std::int64_t id, double timeout_seconds);
 /// The text of a spec file. @throws UsageError if it cannot be read (submit_command.cpp).
 std::string read_spec_file(const std::string& path);
 

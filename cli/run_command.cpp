@@ -478,7 +478,16 @@ void register_run_command(CLI::App& app) {
       ->required()
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{1} << 53));
   add_service_options(resume_command, *resume_options);
-  resume_command->callback([resume_options, id] { resume(*resume_options, *id); });
+  auto deployment = std::make_shared<std::string>();
+  resume_command->add_option("--deployment", *deployment,
+                             "Ask this deployment's coordinator (a service) to resume it, instead "
+                             "of running an embedded one on --db");
+  resume_command->callback([resume_options, id, deployment, resume_command] {
+    if (deployment->empty()) return resume(*resume_options, *id);
+    if (resume_command->get_option("--db")->count() > 0)
+      throw UsageError("--deployment and --db: give one (the service owns its database)");
+    resume_on_deployment(*deployment, *id, 30.0);
+  });
 }
 
 }  // namespace bikeofc::cli

@@ -81,6 +81,16 @@ void print_notes(const nlohmann::json& experiments, const FailedJobsById& failed
     out << ", " << quarantined << " quarantined (missed deadlines; see `bikeofc workers`)";
   if (blocked > 0) out << ", " << blocked << " slots held by jobs past their deadline";
   out << "\n";
+  for (const auto& worker : coordinator.value("workers_refused", nlohmann::json::array())) {
+    out << "refused worker " << worker.value("name", "") << ": " << worker.value("reason", "")
+        << "\n";
+  }
+  const auto database = coordinator.value("database", nlohmann::json::object());
+  if (database.value("waiting", false)) {
+    out << "waiting for the database for "
+        << static_cast<long long>(database.value("waiting_seconds", 0.0))
+        << " s (locked by another process)\n";
+  }
   for (const auto& job : coordinator.value("stuck_jobs", nlohmann::json::array())) {
     out << "stuck: experiment " << job.value("experiment", std::int64_t{0}) << " point "
         << job.value("point", std::int64_t{0}) << " " << job.value("work", "") << " on "

@@ -2,7 +2,7 @@
 // coordinator knows, as HTCondor's condor_status lists machines: host, slots, jobs done, the jobs
 // running now with their progress and time to deadline, and each worker's state (active; blocked:
 // some slots hold jobs that missed their deadline; quarantined: it missed deadlines in a row and
-// gets no more jobs).
+// gets no more jobs; refused: of another core version, the reason on the line below).
 
 #include <cstdio>
 #include <iostream>
@@ -29,6 +29,7 @@ void print_table(const nlohmann::json& workers, std::ostream& out) {
                   static_cast<long long>(worker.value("deadlines_missed", std::int64_t{0})),
                   worker.value("state", "").c_str());
     out << line;
+    if (worker.contains("reason")) out << "    " << worker.value("reason", "") << "\n";
     for (const auto& job : worker.at("current")) {
       std::snprintf(line, sizeof line,
                     "    experiment %lld point %lld %s: %d done, %.1f s, deadline in %.1f s\n",

@@ -11,7 +11,9 @@ class AdaptiveThresholds final : public AdaptiveRounds {
   AdaptiveThresholds(std::int64_t id, const spec::ExperimentSpec& experiment)
       : id_(id), rounds_(id, experiment) {}
   std::vector<Job> advance(storage::ResultStore& store) override {
-    std::vector<Job> jobs = rounds_.advance(store.trial_outcomes(id_));
+    // Only the trials stored since the last round: a round's planning reads its own trials,
+    // not the experiment's all.
+    std::vector<Job> jobs = rounds_.advance(store.trial_outcomes_after(id_, &last_row_));
     store.store_thresholds(rounds_.rows());
     return jobs;
   }
@@ -20,6 +22,7 @@ class AdaptiveThresholds final : public AdaptiveRounds {
  private:
   std::int64_t id_;
   ThresholdRounds rounds_;
+  std::int64_t last_row_ = 0;  // the last trials row read
 };
 
 class AdaptiveBoundaries final : public AdaptiveRounds {
@@ -39,6 +42,11 @@ class AdaptiveBoundaries final : public AdaptiveRounds {
 };
 
 }  // namespace
+
+bool is_adaptive(const spec::ExperimentSpec& experiment) {
+  return std::holds_alternative<spec::ThresholdComputation>(experiment.computation) ||
+         std::holds_alternative<spec::BoundaryComputation>(experiment.computation);
+}
 
 std::unique_ptr<AdaptiveRounds> make_adaptive_rounds(std::int64_t experiment_id,
                                                      const spec::ExperimentSpec& experiment) {

@@ -8,7 +8,9 @@
 // PORT of ADDR (loopback by default): `bikeofc dashboard` of this deployment and database,
 // run as a child that dies with it and asks this coordinator over DDS like any client.
 // Testing only: BIKEOFC_TESTING_CORE_VERSION=V makes it claim core version V;
-// BIKEOFC_TESTING_ALLOW_SECOND_COORDINATOR=1 makes it start beside another coordinator.
+// BIKEOFC_TESTING_ALLOW_SECOND_COORDINATOR=1 makes it start beside another coordinator;
+// BIKEOFC_TESTING_FAIL_JOB_WRITERS=N makes its first N job writer creations fail;
+// BIKEOFC_TESTING_CRASH_PLANNING=1 makes it SIGKILL itself when it starts planning a round.
 // Exit codes: 0 after SIGTERM/SIGINT, 2 bad usage, 1 anything else.
 
 #include <CLI/CLI.hpp>
@@ -67,6 +69,17 @@ int main(int argc, char** argv) {
   app.add_option("--max-experiments", options.limits.max_experiments,
                  "Most experiments in one submitted file")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{1'000'000}));
+  app.add_option("--max-planning-bytes", options.limits.max_planning_bytes,
+                 "Most memory planning one threshold or boundary experiment's rounds may need, "
+                 "as estimated from its spec [bytes]")
+      ->check(CLI::Range(std::int64_t{1} << 20, std::int64_t{1} << 40));
+  app.add_option("--max-planning-evaluations", options.limits.max_planning_evaluations,
+                 "Most grid evaluations planning one round of an adaptive experiment may take")
+      ->check(CLI::Range(std::int64_t{1'000'000}, std::int64_t{1'000'000'000'000'000}));
+  app.add_option("--max-resume-crashes", options.max_resume_crashes,
+                 "Starts in a row whose resumption of an experiment ended the coordinator, "
+                 "after which that experiment is marked failed instead of resumed")
+      ->check(CLI::Range(1, 1000));
   app.add_option("--max-attempts", options.scheduling.max_attempts,
                  "Attempts per job (failures and missed deadlines) before it is recorded as failed")
       ->check(CLI::Range(1, 100));
@@ -84,6 +97,13 @@ int main(int argc, char** argv) {
   app.add_option("--quarantine-after", deadlines.quarantine_after,
                  "Missed deadlines in a row after which a worker gets no more jobs")
       ->check(CLI::Range(1, 1000));
+  app.add_option("--max-workers-per-participant", options.workers.max_ids_per_participant,
+                 "Most worker ids one DDS participant may announce (a bikeofc-worker has one); "
+                 "more are refused")
+      ->check(CLI::Range(1, 1024));
+  app.add_option("--max-slots-per-worker", options.workers.max_slots_per_worker,
+                 "Most slots of one worker given jobs (a worker announcing more gets this many)")
+      ->check(CLI::Range(1, 4096));
   int http_port = -1;  // none
   std::string http_bind = "127.0.0.1";
   app.add_option("--http", http_port,
@@ -108,6 +128,10 @@ int main(int argc, char** argv) {
   }
   if (const char* version = std::getenv("BIKEOFC_TESTING_CORE_VERSION"))
     options.core_version_override = version;
+  if (const char* failures = std::getenv("BIKEOFC_TESTING_FAIL_JOB_WRITERS"))
+    options.testing_job_writer_failures = std::atoi(failures);
+  if (const char* crash = std::getenv("BIKEOFC_TESTING_CRASH_PLANNING"))
+    options.testing_crash_planning = std::string(crash) == "1";
   const char* allow_second = std::getenv("BIKEOFC_TESTING_ALLOW_SECOND_COORDINATOR");
   const bool refuse_second = !(allow_second && std::string(allow_second) == "1");
   try {

@@ -18,15 +18,18 @@
 #include "bikeofc/coordinator/job_plan.hpp"
 #include "bikeofc/coordinator/result_buffer.hpp"
 #include "bikeofc/coordinator/result_checks.hpp"
+#include "bikeofc/coordinator/worker_roster.hpp"
 #include "bikeofc/core/build_info.hpp"
 #include "bikeofc/protocol/endpoints.hpp"
 #include "bikeofc/protocol/process_identity.hpp"
 #include "bikeofc/protocol/service_log.hpp"
 #include "bikeofc/storage/database_lock.hpp"
+#include "bikeofc/storage/database_waits.hpp"
 #include "bikeofc/storage/experiment_progress.hpp"
 #include "bikeofc/storage/result_store.hpp"
 #include "bikeofc/storage/storage_unavailable.hpp"
 #include "experiment_intake.hpp"
+#include "round_planner.hpp"
 
 namespace bikeofc::coordinator {
 namespace {
@@ -73,8 +76,14 @@ class RefusalLog {
 struct Experiment {
   std::int64_t id = 0;
   spec::ExperimentSpec spec;
-  std::unique_ptr<JobCursor> cursor;       // of a trials or stability experiment
-  std::unique_ptr<AdaptiveRounds> rounds;  // of a threshold or boundary experiment
+  std::unique_ptr<JobCursor> cursor;  // of a trials or stability experiment
+  // Of a threshold or boundary experiment: built by the RoundPlanner at the first planning,
+  // and away at the planner's while `planning`.
+  std::unique_ptr<AdaptiveRounds> rounds;
+  bool planning = false;
+  // Resumed, and not yet through it (its first round planned or its first results stored):
+  // counted in the store's resume_attempts until then (the crash-loop breaker).
+  bool resuming = false;
   // In results of the experiment's kind (trials, or points analysed).
   std::int64_t results_total = 0;
   std::int64_t results_stored = 0;  // rows in the database: progress counts these only
@@ -84,7 +93,10 @@ struct Experiment {
   /// No more jobs to plan: every job of a sweep planned, or every threshold stopped and every
   /// boundary traced (or, as a job of its rounds failed for good, none of them can be
   /// completed).
-  bool planned() const { return cursor ? cursor->done() : rounds->done() || results_failed > 0; }
+  bool planned() const {
+    if (cursor) return cursor->done();
+    return results_failed > 0 || (!planning && rounds && rounds->done());
+  }
   std::optional<std::string> failure;  // failed for good (e.g. the disk is full)
   bool failure_persisted = false;
   Clock::time_point since = Clock::now();
@@ -121,6 +133,7 @@ struct WorkerLink {
   std::uint64_t sender = 0;  // its DDS participant
   bool accepted = false;
   bool matched = false;  // its job reader matched our writer in its partition
+  std::string refusal;   // why it is not accepted (another core version), for status and workers
   std::unique_ptr<protocol::Writer<JobAssignment>> job_writer;
 };
 
@@ -155,17 +168,22 @@ class Coordinator {
         scheduler_(options.scheduling,
                    std::random_device{}() ^ (std::uint64_t{std::random_device{}()} << 32)),
         intake_(options.database_path, options.limits, core_version_),
+        planner_(options.database_path, options.testing_crash_planning),
         participant_(options.deployment),
         status_reader_(participant_),
         result_reader_(participant_),
         request_reader_(participant_),
         reply_writer_(participant_),
         notice_writer_(participant_),
-        waitset_(participant_) {
+        waitset_(participant_),
+        roster_(options.workers),
+        testing_job_writer_failures_(options.testing_job_writer_failures) {
     waitset_.attach_reader(status_reader_.handle());
     waitset_.attach_reader(result_reader_.handle());
     waitset_.attach_reader(request_reader_.handle());
+    storage::set_database_wait_observer([](const std::string& text) { log(text); });
   }
+  ~Coordinator() { storage::set_database_wait_observer({}); }
 
   void run() {
     log(coordinator_id_ + " starting: database " + options_.database_path + ", " +
@@ -181,6 +199,7 @@ class Coordinator {
         take_results();
         take_requests();
         take_accepted();
+        take_planned();
         expire_deadlines(now);
         refill_queue();
         assign_jobs(now);
@@ -200,6 +219,7 @@ class Coordinator {
     }
     flush();
     finish_experiments();
+    for (auto& [id, experiment] : experiments_) resumed(*experiment);  // a clean stop is no crash
     log("stopping: " + std::to_string(malformed_) + " malformed and " +
         std::to_string(refusals_.total()) +
         " refused messages dropped; unfinished experiments resume at the next start");
@@ -209,19 +229,79 @@ class Coordinator {
   // ---- experiments ------------------------------------------------------------------
 
   void resume_unfinished() {
-    // An experiment left half accepted by a crash was never acknowledged: it goes.
-    if (const std::int64_t discarded = store_.discard_accepting(); discarded > 0) {
-      log("discarded " + std::to_string(discarded) +
-          " experiment(s) whose acceptance was interrupted");
+    // An experiment left half accepted by a crash was never acknowledged: it goes. On a full
+    // disk it cannot (a delete writes too): it stays, never resumed, until a later start,
+    // and the coordinator serves on, saying why nothing can be stored.
+    try {
+      if (const std::int64_t discarded = store_.discard_accepting(); discarded > 0) {
+        log("discarded " + std::to_string(discarded) +
+            " experiment(s) whose acceptance was interrupted");
+      }
+    } catch (const storage::StorageUnavailable& error) {
+      log(std::string("starting without space to write: ") + error.what() +
+          "; experiments left accepting are discarded at a later start, results cannot be "
+          "stored until there is room (`bikeofc resume` continues what fails meanwhile)");
     }
     for (const storage::ExperimentRow& row : store_.experiments()) {
       if (row.status != ExperimentStatus::queued && row.status != ExperimentStatus::running)
         continue;
+      if (row.core_version == core_version_ && breaks_crash_loop(row)) continue;
       try {
         start_experiment(row);
+      } catch (const spec::SpecInvalid& error) {
+        const std::string why = std::string("not resumed: ") + error.what();
+        log("experiment " + std::to_string(row.id) + " " + why);
+        try {
+          store_.set_status(row.id, ExperimentStatus::failed, why);
+        } catch (const std::exception&) {  // the disk is full, say: status says why
+          not_resumable_[row.id] = why;
+        }
       } catch (const std::exception& error) {
         log("cannot resume experiment " + std::to_string(row.id) + ": " + error.what());
       }
+    }
+  }
+
+  /// The crash-loop breaker: an adaptive experiment whose resumption has ended the coordinator
+  /// (out of memory, say) max_resume_crashes starts in a row is marked failed, saying so,
+  /// instead of being resumed again, so that the deployment's other experiments run.
+  /// `bikeofc resume` tries it once more. True if it was marked failed.
+  bool breaks_crash_loop(const storage::ExperimentRow& row) {
+    // A sweep's jobs are planned a few points at a time (JobCursor): nothing to break.
+    if (!std::holds_alternative<spec::ThresholdComputation>(row.computation) &&
+        !std::holds_alternative<spec::BoundaryComputation>(row.computation))
+      return false;
+    std::int64_t attempts = 0;
+    try {
+      attempts = store_.count_resume_attempt(row.id);
+    } catch (const std::exception& error) {
+      log(std::string("cannot count the resumption (resuming anyway): ") + error.what());
+      return false;
+    }
+    const std::int64_t crashes = attempts - 1;  // the starts before this one that resumed it
+    if (crashes < options_.max_resume_crashes) return false;
+    const std::string why = "resuming it ended the coordinator " + std::to_string(crashes) +
+                            " times in a row (out of memory, or killed, before its first round "
+                            "was planned or its first results stored); not resumed again: "
+                            "`bikeofc resume " +
+                            std::to_string(row.id) + "` tries once more";
+    log("experiment " + std::to_string(row.id) + " (" + row.name + ") failed: " + why);
+    try {
+      store_.set_status(row.id, ExperimentStatus::failed, why);
+    } catch (const std::exception&) {
+      not_resumable_[row.id] = why;
+    }
+    return true;
+  }
+
+  /// Its resumption got through: the breaker's count starts again.
+  void resumed(Experiment& experiment) {
+    if (!experiment.resuming) return;
+    try {
+      store_.clear_resume_attempts(experiment.id);
+      experiment.resuming = false;
+    } catch (const std::exception&) {
+      // Left for the next chance (a full disk refuses this too).
     }
   }
 
@@ -236,15 +316,22 @@ class Coordinator {
       not_resumable_[row.id] = why;
       throw std::invalid_argument(why);
     }
-    spec::SpecLimits generous;  // a stored spec was accepted once; do not refuse it now
+    // A stored spec was accepted once; do not refuse it now for its size. What planning it
+    // costs is checked again: a spec an older build accepted must not take this coordinator
+    // down at every start.
+    spec::SpecLimits generous;
     generous.max_results_per_experiment = std::numeric_limits<std::int64_t>::max();
     generous.max_points = std::numeric_limits<std::int64_t>::max();
+    generous.max_planning_bytes = options_.limits.max_planning_bytes;
+    generous.max_planning_evaluations = options_.limits.max_planning_evaluations;
     spec::ExperimentSpec experiment = spec::parse_experiment(json::parse(row.spec_json), generous);
     log("resuming experiment " + std::to_string(row.id) + " (" + row.name + "): " +
         std::to_string(row.results_done) + " of " + std::to_string(experiment.results_total()) +
         " " + spec::results_noun(experiment.computation) + " stored, " +
         std::to_string(experiment.results_total() - row.results_done) + " to run");
+    const bool adaptive = is_adaptive(experiment);
     add_experiment(row.id, std::move(experiment), row.results_done);
+    experiments_[row.id]->resuming = adaptive;
   }
 
   void add_experiment(std::int64_t id, spec::ExperimentSpec spec, std::int64_t results_stored) {
@@ -254,10 +341,9 @@ class Coordinator {
     experiment->results_stored = results_stored;
     // A trial's estimate serves an analysis too (of the same loop; only deadlines use it).
     experiment->estimated_result_seconds = estimated_trial_seconds(spec);
-    // An adaptive experiment's round state is rebuilt from the stored results at its first
-    // refill_queue.
-    experiment->rounds = make_adaptive_rounds(id, spec);
-    if (!experiment->rounds) {
+    // An adaptive experiment's rounds are built, and rebuilt from the stored results, by the
+    // RoundPlanner at its first refill_queue.
+    if (!is_adaptive(spec)) {
       experiment->cursor = std::make_unique<JobCursor>(
           id, spec,
           JobCursor::Stored{[this, id](std::int64_t begin, std::int64_t end) {
@@ -282,7 +368,7 @@ class Coordinator {
     for (auto& [id, experiment] : experiments_) {
       if (scheduler_.queued() >= target) return;
       if (experiment->failure || experiment->planned()) continue;
-      if (experiment->rounds) {
+      if (!experiment->cursor) {
         plan_rounds(*experiment);
         continue;
       }
@@ -293,20 +379,32 @@ class Coordinator {
 
   /// An adaptive experiment's next rounds, once every job of its current ones is stored: the
   /// rounds are planned from the database alone (AdaptiveRounds), so a restarted coordinator
-  /// continues as this one would have, re-publishing the jobs of an incomplete round.
+  /// continues as this one would have, re-publishing the jobs of an incomplete round. The
+  /// planning runs on the RoundPlanner's thread; take_planned() collects it.
   void plan_rounds(Experiment& experiment) {
+    if (experiment.planning) return;
     if (scheduler_.queued_jobs(experiment.id) > 0 || scheduler_.outstanding_jobs(experiment.id) > 0)
       return;
     if (buffer_.waiting(experiment.id) > 0) flush();
     if (experiment.failure || buffer_.waiting(experiment.id) > 0) return;
-    std::vector<Job> jobs;
-    try {
-      jobs = experiment.rounds->advance(store_);
-    } catch (const std::exception& error) {
-      fail_experiment(experiment, std::string("planning its next round failed: ") + error.what());
-      return;
+    experiment.planning = true;
+    planner_.plan(experiment.id, experiment.spec, std::move(experiment.rounds));
+  }
+
+  void take_planned() {
+    for (RoundPlanner::Planned& planned : planner_.take_finished()) {
+      Experiment* experiment = find_experiment(planned.experiment_id);
+      if (!experiment) continue;  // cancelled meanwhile
+      experiment->planning = false;
+      experiment->rounds = std::move(planned.rounds);
+      if (planned.error) {
+        fail_experiment(*experiment, "planning its next round failed: " + *planned.error);
+        continue;
+      }
+      resumed(*experiment);
+      if (!experiment->failure)
+        scheduler_.enqueue(planned.jobs, experiment->estimated_result_seconds);
     }
-    scheduler_.enqueue(jobs, experiment.estimated_result_seconds);
   }
 
   /// An experiment with nothing left to plan, queued, outstanding or waiting to be stored
@@ -402,59 +500,75 @@ class Coordinator {
 
   // ---- workers ----------------------------------------------------------------------
 
+  /// Every status is judged by its sender first (WorkerRoster): nothing another
+  /// participant writes in a worker's name, a "stopping" or a disposed instance included,
+  /// changes that worker.
   void take_worker_statuses(Clock::time_point now) {
+    bool instance_ended = false;
     for (auto& received : status_reader_.take()) {
       if (!received.malformed.empty()) {
         ++malformed_;
         log("dropped a malformed worker status: " + received.malformed);
         continue;
       }
-      if (received.message) {
-        const WorkerStatus& status = *received.message;
-        instances_[received.instance] = status.worker_id;
-        if (status.state == protocol::WorkerState::stopping) {
+      if (!received.alive) instance_ended = true;
+      if (!received.message) continue;
+      const WorkerStatus& status = *received.message;
+      const bool stopping = status.state == protocol::WorkerState::stopping;
+      const StatusDecision decision =
+          roster_.on_status(status.worker_id, received.sender, stopping);
+      switch (decision) {
+        case StatusDecision::join:
+          worker_joined(status, received.sender);
+          break;
+        case StatusDecision::update:
+          worker_updated(status, now);
+          break;
+        case StatusDecision::leave:
           worker_gone(status.worker_id, "is stopping");
-          continue;
-        }
-        worker_seen(status, received.sender, now);
+          break;
+        case StatusDecision::foreign:
+        case StatusDecision::too_many_ids:
+          refusals_.refused(to_string(decision), "worker id " + status.worker_id + " (" +
+                                                     status.worker_name + ", " +
+                                                     (stopping ? "stopping" : "ready") + ")");
+          break;
+        case StatusDecision::unknown_sender:
+          break;  // its writer is already gone: never trusted with work
       }
-      if (!received.alive) {
-        if (auto it = instances_.find(received.instance); it != instances_.end()) {
-          worker_gone(it->second, "is gone (left, or its lease expired)");
-          instances_.erase(it);
-        }
+    }
+    // A worker is gone when its participant has no status writer left (it left, or its
+    // lease expired); checked when an instance ended and every second besides.
+    if (instance_ended || now - last_liveness_check_ >= std::chrono::seconds(1)) {
+      last_liveness_check_ = now;
+      for (const std::string& worker_id : roster_.departed(status_reader_.matched_participants())) {
+        worker_gone(worker_id, "is gone (left, or its lease expired)");
       }
     }
   }
 
-  void worker_seen(const WorkerStatus& status, std::uint64_t sender, Clock::time_point now) {
-    auto [it, is_new] = workers_.try_emplace(status.worker_id);
+  void worker_updated(const WorkerStatus& status, Clock::time_point now) {
+    auto it = workers_.find(status.worker_id);
+    if (it == workers_.end()) return;
     WorkerLink& link = it->second;
-    if (!is_new) {
-      if (sender != link.sender) {
-        refusals_.refused("worker status from another participant",
-                          "worker id " + status.worker_id + " claimed by a second DDS participant");
-        return;
-      }
-      link.status = status;
-      if (link.accepted) {
-        scheduler_.add_worker(status.worker_id, status.worker_name, status.slots, sender);
-        scheduler_.report_progress(status.worker_id, status.progress, now);
-      }
-      return;
+    link.status = status;
+    if (link.accepted) {
+      scheduler_.add_worker(status.worker_id, status.worker_name,
+                            roster_.usable_slots(status.slots), link.sender);
+      scheduler_.report_progress(status.worker_id, status.progress, now);
     }
+  }
+
+  void worker_joined(const WorkerStatus& status, std::uint64_t sender) {
+    WorkerLink& link = workers_[status.worker_id];
     link.status = status;
     link.sender = sender;
-    if (sender == 0) {
-      // Unknown sender (its writer already gone): never trusted with work.
-      workers_.erase(it);
-      return;
-    }
     if (status.core_version != core_version_) {
       const std::string message = "core version " + status.core_version +
                                   " differs from the coordinator's " + core_version_ +
                                   "; results of different core versions are never mixed";
       log("rejecting worker " + status.worker_name + " (" + status.worker_id + "): " + message);
+      link.refusal = message;
       protocol::WorkerNotice notice;
       notice.worker_id = status.worker_id;
       notice.coordinator_id = coordinator_id_;
@@ -473,15 +587,33 @@ class Coordinator {
       log("note: worker " + status.worker_name + " was built with [" + status.build_flags +
           "], the coordinator with [" + core::build_flags() + "]");
     }
+    try {
+      if (testing_job_writer_failures_ > 0) {
+        --testing_job_writer_failures_;
+        throw protocol::DdsError("dds_create_writer: failed (BIKEOFC_TESTING_FAIL_JOB_WRITERS)");
+      }
+      link.job_writer = std::make_unique<protocol::Writer<JobAssignment>>(
+          participant_, protocol::partition_for_worker(status.worker_id));
+    } catch (const std::exception& error) {
+      // Refused whole, not half admitted: it is admitted when it next announces itself
+      // (workers re-announce at least every few seconds).
+      log("refusing worker " + status.worker_name + " (" + status.worker_id +
+          ") for now: cannot create its job writer: " + error.what());
+      refusals_.refused("no job writer for a worker", "worker id " + status.worker_id);
+      workers_.erase(status.worker_id);
+      roster_.remove(status.worker_id);
+      return;
+    }
     link.accepted = true;
-    link.job_writer = std::make_unique<protocol::Writer<JobAssignment>>(
-        participant_, protocol::partition_for_worker(status.worker_id));
-    scheduler_.add_worker(status.worker_id, status.worker_name, status.slots, sender);
+    const std::int32_t slots = roster_.usable_slots(status.slots);
+    scheduler_.add_worker(status.worker_id, status.worker_name, slots, sender);
     log("worker " + status.worker_name + " (" + status.worker_id + ") joined with " +
-        std::to_string(status.slots) + " slots");
+        std::to_string(slots) + " slots" +
+        (slots < status.slots ? " (of " + std::to_string(status.slots) + " announced)" : ""));
   }
 
   void worker_gone(const std::string& worker_id, const std::string& why) {
+    roster_.remove(worker_id);
     auto it = workers_.find(worker_id);
     if (it == workers_.end()) return;
     const std::size_t requeued = scheduler_.remove_worker(worker_id);
@@ -684,6 +816,7 @@ class Coordinator {
       Experiment* experiment = find_experiment(flushed.experiment_id);
       if (!experiment) continue;
       experiment->results_stored += flushed.stored;
+      if (flushed.stored > 0) resumed(*experiment);
       if (flushed.failure) {
         fail_experiment(*experiment, "storing " + std::to_string(flushed.attempted) +
                                          " results failed: " + *flushed.failure);
@@ -875,9 +1008,16 @@ class Coordinator {
       list.push_back(std::move(entry));
     }
     if (id != 0 && list.empty()) throw std::invalid_argument("no experiment " + std::to_string(id));
+    const storage::DatabaseWaits waits = storage::database_waits();
     return json{{"workers", scheduler_.active_workers()},
                 {"workers_quarantined", scheduler_.quarantined_workers()},
+                {"database",
+                 {{"waiting", waits.waiting},
+                  {"waiting_seconds", waits.waiting_seconds},
+                  {"waits", waits.waits},
+                  {"waited_seconds", waits.waited_seconds}}},
                 {"blocked_slots", scheduler_.blocked_slots()},
+                {"workers_refused", refused_workers()},
                 {"stuck_jobs", stuck_jobs()},
                 {"refused_messages", refusals_.summary()},
                 {"experiments", list}}
@@ -915,6 +1055,27 @@ class Coordinator {
     return stuck;
   }
 
+  /// The workers refused (another core version) with the reason, as workers() lists them.
+  json refused_workers() const {
+    json list = json::array();
+    for (const auto& [id, link] : workers_) {
+      if (link.accepted) continue;
+      const std::string& name = link.status.worker_name;
+      list.push_back({{"id", id},
+                      {"name", name},
+                      {"host", name.substr(0, name.rfind(':'))},
+                      {"slots", link.status.slots},
+                      {"blocked_slots", 0},
+                      {"jobs_done", 0},
+                      {"trials_executed", link.status.trials_executed},
+                      {"deadlines_missed", 0},
+                      {"state", "refused"},
+                      {"reason", link.refusal},
+                      {"current", json::array()}});
+    }
+    return list;
+  }
+
   std::string workers() const {
     json list = json::array();
     for (const WorkerView& worker : scheduler_.workers(Clock::now())) {
@@ -939,6 +1100,7 @@ class Coordinator {
                          : to_string(worker.state)},
            {"current", current}});
     }
+    for (const json& refused : refused_workers()) list.push_back(refused);
     return json{{"coordinator", coordinator_id_}, {"workers", list}}.dump();
   }
 
@@ -952,6 +1114,7 @@ class Coordinator {
   ResultBuffer buffer_;
   JobScheduler scheduler_;
   ExperimentIntake intake_;
+  RoundPlanner planner_;
   protocol::Participant participant_;
   protocol::Reader<WorkerStatus> status_reader_;
   protocol::Reader<JobResult> result_reader_;
@@ -963,7 +1126,9 @@ class Coordinator {
   std::map<std::int64_t, std::unique_ptr<Experiment>> experiments_;
   std::map<std::int64_t, std::string> not_resumable_;  // experiment id -> why
   std::map<std::string, WorkerLink> workers_;
-  std::map<dds_instance_handle_t, std::string> instances_;  // WorkerStatus instance -> worker id
+  WorkerRoster roster_;  // who owns each worker id (judges every WorkerStatus)
+  Clock::time_point last_liveness_check_ = Clock::now();
+  int testing_job_writer_failures_ = 0;
   std::map<std::string, Reply> replies_by_request_;
   std::deque<std::string> reply_order_;
   RefusalLog refusals_;

@@ -30,15 +30,15 @@ struct ThresholdRounds::Threshold {
 
 namespace {
 
-bool is_stored(const std::vector<storage::TrialOutcomeKey>& stored, std::int64_t point,
-               std::int64_t trial, bool* skid) {
+// The index of (point, trial) in `stored` (sorted by point and trial), or -1.
+std::ptrdiff_t find_stored(const std::vector<storage::TrialOutcomeKey>& stored, std::int64_t point,
+                           std::int64_t trial) {
   const auto it = std::lower_bound(stored.begin(), stored.end(), std::make_pair(point, trial),
                                    [](const storage::TrialOutcomeKey& key, const auto& wanted) {
                                      return std::make_pair(key.point, key.trial) < wanted;
                                    });
-  if (it == stored.end() || it->point != point || it->trial != trial) return false;
-  if (skid != nullptr) *skid = it->skid;
-  return true;
+  if (it == stored.end() || it->point != point || it->trial != trial) return -1;
+  return it - stored.begin();
 }
 
 }  // namespace
@@ -97,24 +97,44 @@ ThresholdRounds::~ThresholdRounds() = default;
 
 std::vector<Job> ThresholdRounds::advance(const std::vector<storage::TrialOutcomeKey>& stored) {
   std::vector<Job> jobs;
+  // Trials of incomplete rounds found in `stored` wait in unconsumed_ for the rest of their
+  // round, so that a caller may pass only the trials stored since its last call.
+  std::vector<char> keep(stored.size(), 0);
   for (Threshold& threshold : thresholds_) {
     while (threshold.status == "running") {
       // The round's trials and whether each is stored.
       std::map<std::size_t, std::pair<std::int64_t, std::int64_t>> counts;  // level: skids, n
-      std::vector<std::int64_t> missing;  // trial numbers, ascending
+      std::vector<std::int64_t> missing;                                // trial numbers, ascending
+      std::vector<std::ptrdiff_t> found_here;                           // in `stored`
+      std::vector<std::pair<std::int64_t, std::int64_t>> found_before;  // in unconsumed_
       for (std::size_t i = 0; i < threshold.round.size(); ++i) {
         const std::size_t candidate = threshold.round[i];
         const std::int64_t point = threshold.grid_point * levels_ + threshold.levels[candidate];
         const std::int64_t trial =
             threshold.first_trial + threshold.trials + static_cast<std::int64_t>(i);
         bool skid = false;
-        if (!is_stored(stored, point, trial, &skid)) {
+        if (const std::ptrdiff_t at = find_stored(stored, point, trial); at >= 0) {
+          skid = stored[static_cast<std::size_t>(at)].skid;
+          found_here.push_back(at);
+        } else if (auto before = unconsumed_.find({point, trial}); before != unconsumed_.end()) {
+          skid = before->second;
+          found_before.push_back(before->first);
+        } else {
           missing.push_back(static_cast<std::int64_t>(i));
           continue;
         }
         auto& [skids, trials] = counts[candidate];
         skids += skid ? 1 : 0;
         ++trials;
+      }
+      if (!missing.empty()) {
+        for (const std::ptrdiff_t at : found_here) keep[static_cast<std::size_t>(at)] = 1;
+      } else {
+        for (const auto& key : found_before) unconsumed_.erase(key);
+        for (const std::ptrdiff_t at : found_here) {
+          const storage::TrialOutcomeKey& key = stored[static_cast<std::size_t>(at)];
+          unconsumed_.erase({key.point, key.trial});  // passed before too
+        }
       }
       if (!missing.empty()) {
         // Runs of consecutive trials at one level are one job.
@@ -157,6 +177,9 @@ std::vector<Job> ThresholdRounds::advance(const std::vector<storage::TrialOutcom
         std::sort(threshold.round.begin(), threshold.round.end());
       }
     }
+  }
+  for (std::size_t i = 0; i < stored.size(); ++i) {
+    if (keep[i]) unconsumed_[{stored[i].point, stored[i].trial}] = stored[i].skid;
   }
   return jobs;
 }

@@ -36,3 +36,8 @@ gtest_discover_tests(deploy_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS deploy 
 find_package(CycloneDDS REQUIRED)
 add_executable(dds_outsider dds_outsider.cpp)
 target_link_libraries(dds_outsider PRIVATE bikeofc_idl CycloneDDS::ddsc nlohmann_json::nlohmann_json)
+
+# A hostile participant, one attack per control-plane message kind
+# (hostile_participant_test.cpp in tests/runner).
+add_executable(dds_hostile dds_hostile.cpp)
+target_link_libraries(dds_hostile PRIVATE bikeofc_protocol bikeofc_idl nlohmann_json::nlohmann_json)

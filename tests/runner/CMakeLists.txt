@@ -38,7 +38,7 @@ endfunction()
 
 # The coordinator's parts without DDS or processes (also run under the sanitizers).
 add_executable(coordinator_tests job_plan_test.cpp job_scheduler_test.cpp result_buffer_test.cpp
-               threshold_rounds_test.cpp)
+               threshold_rounds_test.cpp worker_roster_test.cpp wire_decoding_test.cpp)
 target_link_libraries(coordinator_tests PRIVATE bikeofc_coordinator GTest::gtest_main)
 gtest_discover_tests(coordinator_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS coordinator TIMEOUT 60)
 
@@ -50,9 +50,13 @@ bikeofc_runner_tests(runner_tests LABELS runner TIMEOUT 300
 # The runner's integrity under faults and adversaries (issue 10): hung threads, kill storms,
 # forged results, a full disk, a million-point spec. Longer than the others.
 bikeofc_runner_tests(runner_integrity_tests LABELS runner integrity TIMEOUT 400 HELPERS FORGER=result_forger
-  SOURCES integrity_test.cpp forged_results_test.cpp disk_full_test.cpp large_spec_test.cpp)
+  SOURCES integrity_test.cpp forged_results_test.cpp disk_full_test.cpp large_spec_test.cpp
+          crash_loop_test.cpp adaptive_admission_test.cpp database_busy_test.cpp)
 
 # Deployments (issue 10): how a process finds its deployment, private runs, one coordinator
-# per deployment, and what an outsider on the domain sees.
-bikeofc_runner_tests(deployment_tests LABELS runner TIMEOUT 120 HELPERS OUTSIDER=dds_outsider
-  SOURCES deployment_resolution_test.cpp private_run_test.cpp coordinator_presence_test.cpp)
+# per deployment, what an outsider on the domain sees, and what a hostile participant's
+# forged control messages cannot change (hostile_participant_test.cpp).
+bikeofc_runner_tests(deployment_tests LABELS runner TIMEOUT 120
+  HELPERS OUTSIDER=dds_outsider HOSTILE=dds_hostile
+  SOURCES deployment_resolution_test.cpp private_run_test.cpp coordinator_presence_test.cpp
+          hostile_participant_test.cpp)

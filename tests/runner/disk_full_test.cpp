@@ -8,11 +8,14 @@
 #include <sys/mount.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <regex>
 
+#include "bikeofc/core/build_info.hpp"
+#include "bikeofc/spec/experiment_spec.hpp"
 #include "runner_harness.hpp"
 
 namespace bikeofc::testing {
@@ -120,6 +123,56 @@ TEST(RunnerIntegrity, AFullDiskFailsTheRunWithinSecondsAndResumeCompletesIt) {
                        std::to_string(harness.other_domain()), "--quiet"});
   ASSERT_EQ(clean.exit_code, 0) << clean.output;
   EXPECT_TRUE(rows == trial_rows(reference, 1));
+}
+
+// The coordinator starts on a full disk, also with an experiment left accepting (which it
+// would discard, a write), says so, and serves: status answers, nothing stored is lost.
+TEST(RunnerIntegrity, ACoordinatorStartsOnAFullDiskAndSaysSo) {
+  RunnerHarness harness;
+  SmallDisk disk(harness.file("small"), 2);
+  if (!disk.mounted()) GTEST_SKIP() << "cannot mount a tmpfs here (needs root)";
+  const std::string database = (harness.file("small") / "full.db").string();
+  {
+    storage::ResultStore store(database);
+    const auto spec = spec::parse_spec_text(sweep_spec("queued", 10, 2, 5));
+    store.create_experiment(spec.at(0), core::core_version());
+    store.create_experiment(spec.at(0), core::core_version());
+  }
+  // A reader kept open, as the CLI's or the dashboard's would be: the WAL and its index stay
+  // as the disk filled around them.
+  sqlite3* reader = nullptr;
+  ASSERT_EQ(sqlite3_open(database.c_str(), &reader), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(reader, "UPDATE experiments SET status = 'accepting' WHERE id = 2",
+                         nullptr, nullptr, nullptr),
+            SQLITE_OK);
+  {  // Fill the disk to the last block.
+    std::FILE* filler = std::fopen((harness.file("small") / "filler").c_str(), "wb");
+    ASSERT_NE(filler, nullptr);
+    const std::string block(4096, 'x');
+    while (std::fwrite(block.data(), 1, block.size(), filler) == block.size() &&
+           std::fflush(filler) == 0) {
+    }
+    std::fclose(filler);
+  }
+  auto& coordinator = harness.start_coordinator(database, "coordinator.log");
+  ASSERT_TRUE(wait_until(
+      [&] {
+        return harness.read_log("coordinator.log").find("starting without space to write") !=
+                   std::string::npos ||
+               !coordinator.running();
+      },
+      std::chrono::seconds(30)))
+      << harness.read_log("coordinator.log");
+  ASSERT_TRUE(coordinator.running()) << harness.read_log("coordinator.log");
+  EXPECT_NE(harness.read_log("coordinator.log").find("is full"), std::string::npos)
+      << harness.read_log("coordinator.log");
+  const CommandResult status =
+      harness.run_cli({"status", "--domain", std::to_string(harness.domain()), "--format", "json"});
+  EXPECT_EQ(status.exit_code, 0) << status.output;
+  EXPECT_NE(status.output.find("\"queued\""), std::string::npos) << status.output;
+  coordinator.stop();
+  sqlite3_close(reader);
+  EXPECT_EQ(integrity_check(database), "ok");
 }
 
 }  // namespace

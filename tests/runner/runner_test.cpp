@@ -261,6 +261,18 @@ TEST(Runner, WorkerWithAnotherCoreVersionGetsNoWork) {
   EXPECT_NE(harness.read_log("coordinator.log").find("rejecting worker"), std::string::npos);
   std::this_thread::sleep_for(seconds(1));
   EXPECT_EQ(stored_trials(database, id), 0);
+  // Visible, with the reason, in status and workers (issue 28).
+  const std::string domain = std::to_string(harness.domain());
+  const CommandResult status = harness.run_cli({"status", "--domain", domain});
+  EXPECT_EQ(status.exit_code, 0) << status.output;
+  EXPECT_NE(status.output.find("refused worker "), std::string::npos) << status.output;
+  EXPECT_NE(status.output.find("core version 0.0.0-other differs"), std::string::npos)
+      << status.output;
+  const CommandResult workers = harness.run_cli({"workers", "--domain", domain});
+  EXPECT_EQ(workers.exit_code, 0) << workers.output;
+  EXPECT_NE(workers.output.find("refused"), std::string::npos) << workers.output;
+  EXPECT_NE(workers.output.find("core version 0.0.0-other differs"), std::string::npos)
+      << workers.output;
 
   protocol::ChildProcess& good = harness.start_worker(1, "worker-good.log");
   ASSERT_TRUE(wait_until([&] { return has_status(database, id, "done"); }, seconds(30)));

@@ -155,6 +155,41 @@ TEST(ThresholdRounds, ARestartedPlannerContinuesIdenticallyToTheEnd) {
   EXPECT_EQ(static_cast<std::int64_t>(stored.size()), 2 * 60);
 }
 
+// Fed only the trials stored since its last call (the coordinator's incremental reading,
+// ResultStore::trial_outcomes_after), in pieces that split rounds, a planner publishes what
+// one fed every stored trial publishes, round for round, to the same end.
+TEST(ThresholdRounds, FedOnlyTheNewTrialsItPlansAsFedThemAll) {
+  const auto spec = noise_spec();
+  ThresholdRounds all(1, spec), incremental(1, spec);
+  std::vector<TrialOutcomeKey> stored;
+  std::vector<Job> jobs = all.advance(stored);
+  ASSERT_EQ(incremental.advance({}).size(), jobs.size());
+  int published = 0;
+  while (!jobs.empty()) {
+    ASSERT_LT(++published, 100);
+    auto outcomes = run(jobs, 21);
+    // The round stored in two pieces, every other trial first: each threshold's round is
+    // left incomplete by the first.
+    std::vector<TrialOutcomeKey> first, second;
+    for (std::size_t i = 0; i < outcomes.size(); ++i)
+      (i % 2 == 0 ? first : second).push_back(outcomes[i]);
+    merge(first, {});
+    merge(second, {});
+    const std::vector<Job> rest = incremental.advance(first);
+    EXPECT_EQ(trial_count(rest), static_cast<std::int64_t>(second.size()));
+    const std::vector<Job> next = incremental.advance(second);
+    merge(stored, outcomes);
+    jobs = all.advance(stored);
+    ASSERT_EQ(next.size(), jobs.size());
+    for (std::size_t i = 0; i < jobs.size(); ++i) {
+      EXPECT_EQ(next[i].point, jobs[i].point);
+      EXPECT_EQ(next[i].work, jobs[i].work);
+    }
+    EXPECT_EQ(incremental.rows(), all.rows());
+  }
+  EXPECT_TRUE(incremental.done());
+}
+
 TEST(ThresholdRounds, AWindowsEdgesUseTheirOwnSidesAndTrialNumbers) {
   const auto spec = threshold_spec({{"stimulus", "speed_fraction"},
                                     {"range", {0.9, 1.1}},

@@ -92,6 +92,7 @@ class Worker {
     }
     announce(protocol::WorkerState::ready);
     auto last_announce = std::chrono::steady_clock::now();
+    auto last_heartbeat = last_announce;
     std::vector<protocol::SlotProgress> announced_progress;
     while (!stop_.load()) {
       try {
@@ -100,13 +101,16 @@ class Worker {
         take_notices();
         // Progress feeds the coordinator's job deadlines: republish it about every second
         // while it changes. A slot that stopped progressing shows the same numbers again,
-        // which is how a hung slot is told from a slow one.
+        // which is how a hung slot is told from a slow one. Unchanged, the status is
+        // republished as a heartbeat, so that a coordinator that lost or refused this
+        // worker's record (it could not create a job writer, say) admits it again.
         const auto now = std::chrono::steady_clock::now();
         if (now - last_announce >= progress_interval) {
           auto progress = slot_progress();
-          if (progress != announced_progress) {
+          if (progress != announced_progress || now - last_heartbeat >= heartbeat_interval) {
             announce(protocol::WorkerState::ready, progress);
             announced_progress = std::move(progress);
+            last_heartbeat = now;
           }
           last_announce = now;
         }
@@ -138,6 +142,7 @@ class Worker {
 
  private:
   static constexpr auto progress_interval = std::chrono::milliseconds(1000);
+  static constexpr auto heartbeat_interval = std::chrono::milliseconds(3000);
 
   std::vector<protocol::SlotProgress> slot_progress() const {
     std::vector<protocol::SlotProgress> progress;

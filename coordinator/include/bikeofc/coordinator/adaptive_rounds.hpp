@@ -24,6 +24,9 @@ class AdaptiveRounds {
   virtual bool done() const = 0;
 };
 
+/// A threshold or boundary experiment: its jobs are placed round by round.
+bool is_adaptive(const spec::ExperimentSpec& experiment);
+
 /// The rounds of `experiment`; null for a grid experiment (trials or stability), whose jobs
 /// JobCursor plans.
 std::unique_ptr<AdaptiveRounds> make_adaptive_rounds(std::int64_t experiment_id,

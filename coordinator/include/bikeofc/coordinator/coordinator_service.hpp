@@ -22,13 +22,19 @@
 // anything else is counted and logged, never stored.
 // Restart: experiments left queued or running are resumed at start, from their stored
 // spec, skipping the trials already stored (an experiment of another core version is not
-// resumed: its results would mix versions; the log and status say so).
+// resumed: its results would mix versions; the log and status say so; nor is one over the
+// planning limits, or one whose resumption ended the coordinator max_resume_crashes times
+// in a row: it is marked failed, saying why).
+// Planning: an adaptive experiment's rounds are planned on a thread of their own
+// (src/round_planner.hpp), reading only the trials stored since its last round.
+// Workers: every WorkerStatus is judged by its DDS participant first (worker_roster.hpp).
 
 #include <atomic>
 #include <cstdint>
 #include <string>
 
 #include "bikeofc/coordinator/job_scheduler.hpp"
+#include "bikeofc/coordinator/worker_roster.hpp"
 #include "bikeofc/protocol/deployment.hpp"
 #include "bikeofc/spec/experiment_spec.hpp"
 
@@ -39,10 +45,16 @@ struct CoordinatorOptions {
   protocol::Deployment deployment;  // protocol::resolve_deployment
   spec::SpecLimits limits;          // what one submission may ask for
   SchedulerOptions scheduling;      // attempts per job, deadlines, quarantine
+  WorkerLimits workers;             // worker ids per DDS participant, slots per worker
   double flush_seconds = 0.05;      // results are stored at least this often...
   std::size_t flush_rows = 1000;    // ...and whenever this many are waiting
   double progress_log_seconds = 5.0;
-  std::string core_version_override;  // testing only: pretend this core version
+  // Starts in a row whose resumption of an experiment ended the coordinator before it got
+  // through, after which the experiment is marked failed instead (the crash-loop breaker).
+  int max_resume_crashes = 3;
+  std::string core_version_override;    // testing only: pretend this core version
+  int testing_job_writer_failures = 0;  // testing only: fail this many job writer creations
+  bool testing_crash_planning = false;  // testing only: die (SIGKILL) when planning a round
 };
 
 /// Runs until `stop` becomes true (polled at least every 50 ms), then stores what it has

@@ -14,6 +14,7 @@
 // with the noise of (experiment seed, point, trial) as in a grid experiment.
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -32,11 +33,13 @@ class ThresholdRounds {
   ~ThresholdRounds();
 
   /// Brings every threshold up to the stored trials `stored` (sorted by point and trial, as
-  /// ResultStore::trial_outcomes gives them): while a threshold's current round is stored
-  /// completely, its counts enter the posterior and it stops or gets its next round. Returns
-  /// the jobs of the current rounds' trials not in `stored` (after a restart, those of an
-  /// incomplete round). For a caller with none of the experiment's jobs queued, running or
-  /// waiting to be stored, so that a round is published only once.
+  /// ResultStore::trial_outcomes gives them), together with those of incomplete rounds passed
+  /// before: `stored` may be every stored trial, or only those stored since the last call
+  /// (ResultStore::trial_outcomes_after), so that a round reads only its own trials. While a
+  /// threshold's current round is stored completely, its counts enter the posterior and it
+  /// stops or gets its next round. Returns the jobs of the current rounds' trials not stored
+  /// (after a restart, those of an incomplete round). For a caller with none of the experiment's
+  /// jobs queued, running or waiting to be stored, so that a round is published only once.
   std::vector<Job> advance(const std::vector<storage::TrialOutcomeKey>& stored);
   /// Every threshold converged or spent its budget.
   bool done() const;
@@ -49,6 +52,8 @@ class ThresholdRounds {
   std::int64_t levels_;
   spec::ThresholdComputation computation_;
   std::vector<Threshold> thresholds_;
+  // (point, trial) -> skid of stored trials of rounds not yet complete.
+  std::map<std::pair<std::int64_t, std::int64_t>, bool> unconsumed_;
 };
 
 }  // namespace bikeofc::coordinator

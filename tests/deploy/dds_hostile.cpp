@@ -6,8 +6,8 @@
 //          instance disposed and unregistered, and the worker sent a "rejected" notice in
 //          the real coordinator's name, every 50 ms;
 //   flood  it announces K invented worker ids of L slots each from its one participant
-//          (the real core version, sniffed from a worker's status), and claims every real
-//          worker's id with L slots.
+//          (the real core version, sniffed from a worker's status), reads their jobs and
+//          answers none, and claims every real worker's id with L slots.
 // Prints "attacking N worker(s)" as its first forgeries go out, and one JSON line at the end:
 // the mode and how many forged samples it wrote. Used by
 // tests/runner/hostile_participant_test.cpp; result forgery is result_forger's
@@ -19,6 +19,7 @@
 #include <chrono>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
@@ -55,6 +56,8 @@ int main(int argc, char** argv) {
   Reader<JobResult> results(participant);       // to learn the real coordinator's id
   std::map<std::string, WorkerStatus> workers;  // real workers, by id
   Writer<WorkerNotice> forged_notice(participant);
+  std::vector<std::unique_ptr<Reader<JobAssignment>>> job_readers;  // of the invented ids
+  std::int64_t withheld = 0;
   std::set<std::string> invented;
   std::string coordinator_id;
   std::int64_t forged = 0, flooded = 0;
@@ -78,6 +81,9 @@ int main(int argc, char** argv) {
         fake.slots = slots;
         fake.progress.clear();
         invented.insert(fake.worker_id);
+        // It reads its jobs and answers none: each one admitted withholds what it is given.
+        job_readers.push_back(std::make_unique<Reader<JobAssignment>>(
+            participant, partition_for_worker(fake.worker_id)));
         forged_status.write(fake);
         ++flooded;
       }
@@ -114,11 +120,15 @@ int main(int argc, char** argv) {
         ++forged;
       }
     }
+    for (const auto& reader : job_readers) {
+      for (auto& received : reader->take()) withheld += received.message ? 1 : 0;
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   std::cout << nlohmann::json{{"mode", mode},
                               {"forged", forged},
                               {"invented_ids", flooded},
+                              {"jobs_withheld", withheld},
                               {"workers_seen", workers.size()}}
                    .dump()
             << std::endl;

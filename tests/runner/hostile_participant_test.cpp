@@ -106,7 +106,8 @@ TEST(HostileParticipant, AForgedStoppingDisposalOrRejectionLeavesTheWorkerWorkin
 TEST(HostileParticipant, AFloodOfInventedWorkerIdsLeavesEveryHonestWorkerWorking) {
   RunnerHarness harness;
   const std::string database = harness.file("sweep.db").string();
-  // Short deadlines: the one invented id the cap lets in withholds its jobs until then.
+  // Short deadlines: the one invented id the cap lets in withholds its jobs until then (before
+  // the cap, each of the 300 did in turn).
   harness.start_child({BIKEOFC_TEST_COORDINATOR, "--db", database, "--domain",
                        std::to_string(harness.domain()), "--deadline-floor", "2"},
                       "coordinator.log");
@@ -130,6 +131,8 @@ TEST(HostileParticipant, AFloodOfInventedWorkerIdsLeavesEveryHonestWorkerWorking
   EXPECT_GE(count_of(log, "refused (worker ids over the participant's cap"), 10) << log;
   EXPECT_EQ(lines_with(log, "worker hostile:", ") joined with"), 1) << "one id per participant";
   EXPECT_NE(log.find("(of 4096 announced)"), std::string::npos) << log;
+  EXPECT_NE(log.find("worker hostile:0 quarantined"), std::string::npos)
+      << "the one admitted id withheld its jobs until their deadlines";
   EXPECT_NE(log.find("refused (worker status from another participant"), std::string::npos)
       << "the honest ids the hostile claimed";
 }

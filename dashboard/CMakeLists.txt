@@ -13,7 +13,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${BIKEOFC_DASHBOA
 file(READ ${BIKEOFC_DASHBOARD_PAGE} BIKEOFC_DASHBOARD_PAGE_TEXT)
 configure_file(src/dashboard_page.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/dashboard_page.cpp @ONLY)
 
-add_library(bikeofc_dashboard STATIC src/dashboard_server.cpp src/connection_guard.cpp src/request_checks.cpp ${CMAKE_CURRENT_BINARY_DIR}/dashboard_page.cpp)
+add_library(bikeofc_dashboard STATIC src/dashboard_server.cpp src/connection_guard.cpp src/request_checks.cpp src/tcp_bytes.cpp ${CMAKE_CURRENT_BINARY_DIR}/dashboard_page.cpp)
 target_include_directories(bikeofc_dashboard PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                              PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(bikeofc_dashboard PUBLIC nlohmann_json::nlohmann_json

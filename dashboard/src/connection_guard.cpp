@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <string>
 
+#include "tcp_bytes.hpp"
+
 namespace bikeofc::dashboard {
 
 using Clock = std::chrono::steady_clock;
@@ -18,7 +20,8 @@ struct ConnectionGuard::Connection {
   int socket = -1;  // a duplicate: shutting it down ends httplib's reads of the original
   std::atomic<bool> reading{true};
   std::atomic<Clock::rep> since{Clock::now().time_since_epoch().count()};
-  bool shut = false;  // under the guard's mutex
+  std::atomic<std::uint64_t> bytes_before{0};  // received before the current request
+  bool shut = false;                           // under the guard's mutex
 
   ~Connection() {
     if (socket >= 0) ::close(socket);
@@ -33,6 +36,7 @@ namespace {
 
 thread_local std::atomic<bool>* current_reading = nullptr;
 thread_local std::atomic<Clock::rep>* current_since = nullptr;
+thread_local std::atomic<std::uint64_t>* current_bytes_before = nullptr;
 thread_local int current_socket = -1;
 
 /// The inode of the socket behind descriptor `fd`, or 0 for anything else.
@@ -63,10 +67,12 @@ bool accepted_on(int fd, int port) {
 }  // namespace
 
 ConnectionGuard::ConnectionGuard(int port, std::size_t max_connections,
-                                 std::chrono::milliseconds request_deadline)
+                                 std::chrono::milliseconds request_deadline,
+                                 std::uint64_t max_request_bytes)
     : port_(port),
       max_connections_(max_connections),
       request_deadline_(request_deadline),
+      max_request_bytes_(max_request_bytes),
       // Beyond the limit, so that a connection to be refused never waits for a thread.
       pool_(max_connections + 8),
       watchdog_([this] { watch(); }) {}
@@ -102,11 +108,13 @@ void ConnectionGuard::enqueue(std::function<void()> serve_connection) {
     if (connection) {
       current_reading = &connection->reading;
       current_since = &connection->since;
+      current_bytes_before = &connection->bytes_before;
       current_socket = connection->socket;
     }
     serve();
     current_reading = nullptr;
     current_since = nullptr;
+    current_bytes_before = nullptr;
     current_socket = -1;
     if (connection) {
       std::lock_guard lock(mutex_);
@@ -122,6 +130,7 @@ void ConnectionGuard::request_read() {
 void ConnectionGuard::response_sent() {
   if (!current_reading) return;
   current_since->store(Clock::now().time_since_epoch().count());
+  current_bytes_before->store(tcp_bytes_received(current_socket));
   current_reading->store(true);
 }
 
@@ -132,12 +141,15 @@ void ConnectionGuard::end_connection() {
 void ConnectionGuard::watch() {
   std::unique_lock lock(mutex_);
   while (!stopped_) {
-    stopping_.wait_for(lock, std::chrono::milliseconds(100));
+    stopping_.wait_for(lock, std::chrono::milliseconds(10));
     const Clock::rep now = Clock::now().time_since_epoch().count();
     const Clock::rep deadline =
         std::chrono::duration_cast<Clock::duration>(request_deadline_).count();
     for (auto& [inode, connection] : open_) {
-      if (connection->reading.load() && now - connection->since.load() > deadline)
+      if (!connection->reading.load() || connection->shut) continue;
+      if (now - connection->since.load() > deadline ||
+          tcp_bytes_received(connection->socket) - connection->bytes_before.load() >
+              max_request_bytes_)
         connection->shut_down();
     }
   }

@@ -7,7 +7,9 @@
 // than the connection limit, and
 //   - closes a connection at once when max_connections are open already;
 //   - shuts down a connection whose request (its head and body, from the connection's start
-//     or the previous response) is not in after request_deadline, which ends its read.
+//     or the previous response) is not in after request_deadline, or has brought more than
+//     max_request_bytes (the kernel's count of bytes received, TCP_INFO, checked every 10 ms:
+//     httplib 0.11 reads a header line of any length into memory), which ends its read.
 // httplib hands over a connection as a closure; its socket is found as the one socket on the
 // server's port that is connected and not yet known (ConnectionGuard::enqueue runs on the
 // accepting thread, right after the accept). The route handlers call request_read() when a
@@ -20,6 +22,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstddef>
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -30,8 +33,8 @@ namespace bikeofc::dashboard {
 class ConnectionGuard : public httplib::TaskQueue {
  public:
   /// Guards the connections of the server listening on `port`.
-  ConnectionGuard(int port, std::size_t max_connections,
-                  std::chrono::milliseconds request_deadline);
+  ConnectionGuard(int port, std::size_t max_connections, std::chrono::milliseconds request_deadline,
+                  std::uint64_t max_request_bytes);
   ~ConnectionGuard() override;
 
   void enqueue(std::function<void()> connection) override;
@@ -53,6 +56,7 @@ class ConnectionGuard : public httplib::TaskQueue {
   const int port_;
   const std::size_t max_connections_;
   const std::chrono::milliseconds request_deadline_;
+  const std::uint64_t max_request_bytes_;
   httplib::ThreadPool pool_;
   mutable std::mutex mutex_;
   std::condition_variable stopping_;

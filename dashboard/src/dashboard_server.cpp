@@ -165,8 +165,8 @@ DashboardServer::DashboardServer(DashboardSource& source, const std::string& bin
       1, std::chrono::duration_cast<std::chrono::seconds>(impl.limits.read_timeout).count()));
   // Called by listen_after_bind, once the port is known; httplib owns and deletes it.
   impl.server.new_task_queue = [&impl] {
-    return new ConnectionGuard(impl.port, impl.limits.max_connections,
-                               impl.limits.request_deadline);
+    return new ConnectionGuard(impl.port, impl.limits.max_connections, impl.limits.request_deadline,
+                               impl.limits.max_head_bytes + impl.limits.max_body_bytes);
   };
   // httplib's default also sets SO_REUSEPORT, with which a second dashboard on a port in use
   // binds too and takes half the requests; SO_REUSEADDR alone only allows a quick restart.

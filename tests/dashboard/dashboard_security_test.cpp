@@ -1,6 +1,7 @@
 // What the dashboard refuses (issue 28, docs/DASHBOARD.md "Security"): a cross-site POST
 // (CSRF: a text/plain form needs no preflight), a Host of another name (DNS rebinding), a body
-// over the size limit (refused from its Content-Length, unread), and clients that hold
+// over the size limit (refused from its Content-Length, unread), a header line of hundreds of
+// megabytes (cut off at the request's byte limit), and clients that hold
 // connections open (30 sending their headers a byte at a time leave it answering; they are
 // dropped at the request deadline; connections over the limit are closed at once). Real
 // sockets on loopback, over a source written for the test.
@@ -11,10 +12,12 @@
 #include <netinet/in.h>
 #include <poll.h>
 #include <sys/socket.h>
+#include <sys/time.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <chrono>
+#include <fstream>
 #include <thread>
 
 #include "bikeofc/dashboard/dashboard_server.hpp"
@@ -55,6 +58,11 @@ class RawConnection {
   RawConnection(const RawConnection&) = delete;
   RawConnection& operator=(const RawConnection&) = delete;
   bool connected() const { return connected_; }
+  /// A send that cannot go on for `timeout` (the server reads no more) fails.
+  void set_send_timeout(milliseconds timeout) {
+    timeval value{0, static_cast<suseconds_t>(timeout.count() * 1000)};
+    setsockopt(fd_, SOL_SOCKET, SO_SNDTIMEO, &value, sizeof value);
+  }
   bool send(const std::string& text) {
     return ::send(fd_, text.data(), text.size(), MSG_NOSIGNAL) == static_cast<ssize_t>(text.size());
   }
@@ -189,6 +197,36 @@ TEST_F(DashboardSecurityTest, ALargeBodyIsRefusedFromItsLengthWithoutBeingRead) 
               "\r\nTransfer-Encoding: chunked\r\nConnection: close\r\n\r\n100000\r\n");
   EXPECT_TRUE(chunked.starts_with("HTTP/1.1 411")) << chunked;
   EXPECT_EQ(source_.cancels.load(), 0);
+}
+
+/// The peak resident memory of this process [MB] (VmHWM).
+double peak_rss_megabytes() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);) {
+    if (line.starts_with("VmHWM:")) return std::stod(line.substr(6)) / 1024.0;
+  }
+  return -1;
+}
+
+TEST_F(DashboardSecurityTest, AHeaderOfHundredsOfMegabytesIsCutOffNotStored) {
+  start();
+  const double peak_before = peak_rss_megabytes();
+  RawConnection connection(server_->port());
+  // Once cut off, the server reads no more; the client learns of the reset only at its next
+  // retransmission, which can be a minute later: a send that stalls for 0.5 s counts as cut.
+  connection.set_send_timeout(milliseconds(500));
+  ASSERT_TRUE(connection.send("GET /api/experiments HTTP/1.1\r\nHost: " + host_ + "\r\nX-Big: "));
+  // httplib 0.11 reads a header line of any length into memory: 200 MB took 400 MB.
+  const std::string megabyte(1 << 20, 'a');
+  int sent = 0;
+  while (sent < 200 && connection.send(megabyte)) ++sent;
+  std::cout << "sent " << sent << " MB of one header line before the server cut it off\n";
+  EXPECT_LT(sent, 200);
+  EXPECT_LT(peak_rss_megabytes(), peak_before + 50) << "MB; before: " << peak_before;
+  httplib::Client client("127.0.0.1", server_->port());
+  const auto answer = client.Get("/api/experiments");
+  ASSERT_TRUE(answer);
+  EXPECT_EQ(answer->status, 200);
 }
 
 TEST_F(DashboardSecurityTest, ThirtySlowClientsDoNotBlockTheDashboardAndAreDroppedAtTheDeadline) {

@@ -30,6 +30,7 @@ struct DashboardLimits {
   /// Names Host may carry besides IP addresses, localhost and this host's name.
   std::vector<std::string> allowed_hosts;
   std::size_t max_body_bytes = 64 * 1024;             // the endpoints take no body at all
+  std::size_t max_head_bytes = 64 * 1024;             // a request's line and headers
   std::size_t max_connections = 48;                   // open at once; more are closed at once
   std::chrono::milliseconds read_timeout{5000};       // each read of a request
   std::chrono::milliseconds request_deadline{10000};  // a whole request, head and body

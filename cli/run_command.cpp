@@ -402,6 +402,7 @@ void run(const RunOptions& options) {
 
 void resume(const RunOptions& options, std::int64_t id) {
   if (options.database_path.empty()) throw UsageError("--db: must name a file");
+  storage::ExperimentStatus status;
   {
     std::error_code error;
     if (!std::filesystem::exists(options.database_path, error)) {
@@ -414,16 +415,22 @@ void resume(const RunOptions& options, std::int64_t id) {
     if (row->status == storage::ExperimentStatus::done) {
       throw UsageError("experiment " + std::to_string(id) + " is done already");
     }
+    status = row->status;
   }
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
   EmbeddedServices services(options, 1);
-  // A queued or running experiment resumed when the coordinator started: asking again is
-  // refused as running, which is what we want.
-  try {
-    request_resume(services.client(), id);
-  } catch (const std::invalid_argument& error) {
-    if (std::string(error.what()).find("running already") == std::string::npos) throw;
+  // A queued or running experiment (one whose coordinator was stopped) resumes when the
+  // coordinator starts, as in `run`; asking again could find it done already (a short
+  // remainder) and fail. Others on request; asking one that resumed anyway is refused as
+  // running, which is what we want.
+  if (status != storage::ExperimentStatus::queued &&
+      status != storage::ExperimentStatus::running) {
+    try {
+      request_resume(services.client(), id);
+    } catch (const std::invalid_argument& error) {
+      if (std::string(error.what()).find("running already") == std::string::npos) throw;
+    }
   }
   follow(services, {id}, options);
 }

@@ -101,7 +101,8 @@ class SlurmTest : public ::testing::Test {
   /// A Slurm command as the ordinary user, in the submit directory, with a clean
   /// environment: what a user's shell would have.
   CommandResult as_user(const std::vector<std::string>& command, const std::string& log_name,
-                        std::chrono::seconds timeout = 120s) {
+                        std::chrono::seconds timeout = 120s,
+                        const std::vector<std::string>& extra_env = {}) {
     std::vector<std::string> argv{"/usr/sbin/runuser",
                                   "-u",
                                   kUser,
@@ -115,15 +116,17 @@ class SlurmTest : public ::testing::Test {
                                   "SLURM_CONF=" + (lab_ / "slurm.conf").string(),
                                   "BIKEOFC_BIN_DIR=" + (submit_ / "bin").string(),
                                   "BIKEOFC_DOMAIN=" + std::to_string(harness_.domain())};
+    argv.insert(argv.end(), extra_env.begin(), extra_env.end());
     argv.insert(argv.end(), command.begin(), command.end());
     return run(argv, log_name, timeout);
   }
 
   /// sbatch as the user: the job id (0 if it was refused).
-  std::int64_t sbatch(const std::vector<std::string>& arguments, const std::string& log_name) {
+  std::int64_t sbatch(const std::vector<std::string>& arguments, const std::string& log_name,
+                      const std::vector<std::string>& extra_env = {}) {
     std::vector<std::string> command{"sbatch", "--parsable"};
     command.insert(command.end(), arguments.begin(), arguments.end());
-    const CommandResult submitted = as_user(command, log_name);
+    const CommandResult submitted = as_user(command, log_name, 120s, extra_env);
     EXPECT_EQ(submitted.exit_code, 0) << submitted.output;
     std::smatch id;
     return std::regex_search(submitted.output, id, std::regex("^([0-9]+)"))
@@ -257,6 +260,39 @@ TEST_F(SlurmTest, StoppedSweepContinuesWithAddedWorkersAndResume) {
   const std::vector<TrialRow> rows = trial_rows(database(), 1);
   ASSERT_EQ(rows.size(), static_cast<std::size_t>(total));
   EXPECT_TRUE(rows == reference);
+}
+
+// --time expiry itself: slurmctld ends the job at its one-minute limit (SIGTERM, then
+// SIGKILL after KillWait), the state is stored, and `bikeofc resume` finishes the sweep
+// with the trials of an undisturbed run. The job's workers are slowed down (0.4 s per
+// trial, the workers' testing knob) so that the minute ends mid-sweep; the resume runs at
+// full speed.
+TEST_F(SlurmTest, TimeLimitStopsTheSweepAndResumeFinishesIt) {
+  const std::string spec = write_spec("spec.json", sweep_spec("slurm-time", 100, 4, 5, 31));
+  const std::int64_t total = 400;
+  const std::int64_t job = sbatch({"--time=1", "-N", "1", "-c", "1", "-o", "slurm-%j.out",
+                                   script("bikeofc-sweep.sbatch"), "spec.json", "sweep.db"},
+                                  "sbatch-timed", {"BIKEOFC_TESTING_TRIAL_SLEEP_US=400000"});
+  ASSERT_GT(job, 0);
+  ASSERT_TRUE(wait_until_gone(job, 180s));
+  const CommandResult ended =
+      as_user({"scontrol", "show", "job", "-o", std::to_string(job)}, "scontrol-timed");
+  EXPECT_NE(ended.output.find("JobState=TIMEOUT"), std::string::npos) << ended.output;
+  const std::string out = read_text(submit_ / ("slurm-" + std::to_string(job) + ".out"));
+  EXPECT_NE(out.find("stopped"), std::string::npos) << out;
+  const auto stopped = read_experiment(database(), 1);
+  ASSERT_TRUE(stopped);
+  EXPECT_GT(stopped->results_done, 0);
+  ASSERT_LT(stopped->results_done, total) << "the sweep finished inside its minute";
+
+  const CommandResult resumed =
+      harness_.run_cli({"resume", "1", "--db", database(), "--workers", "2", "--domain",
+                        std::to_string(harness_.other_domain()), "--quiet"},
+                       {}, 120s);
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  const std::vector<TrialRow> rows = trial_rows(database(), 1);
+  ASSERT_EQ(rows.size(), static_cast<std::size_t>(total));
+  EXPECT_TRUE(rows == reference_rows(harness_, spec, "reference.db"));
 }
 
 }  // namespace

@@ -12,7 +12,8 @@
 #
 #   bench/scaling_bench.sh BUILD_DIR [SECONDS] [REPEATS]
 #
-# SECONDS (default 15) is each run's measuring window (after an 8 s warm-up); REPEATS
+# SECONDS (default 15) is each run's measuring window (after an 8 s warm-up; below some
+# 10 s the stored rate shows the flushes' steps rather than the rate); REPEATS
 # (default 2) the runs per row of series 1. Prints a Markdown table per series and
 # appends every run's JSON report to BUILD_DIR/scaling_bench.jsonl. On a small machine the
 # bench's own processes share the cores with the coordinator: their CPU is the "bench"
@@ -45,11 +46,15 @@ row() {
   python3 -c '
 import json, sys
 r = json.loads(sys.argv[1])
-print("| %s | %d | %d | %.0f | %.0f | %.0f | %.0f | %.2f | %.2f | %.0f | %.1f | %.1f%% | %.2f |" % (
-    sys.argv[2], r["slots"], r["job_size"], r["offered_trials_per_second"],
-    r["returned_trials_per_second"], r["stored_trials_per_second"], r["jobs_per_second"],
-    r["coordinator_cores"], r["coordinator_us_per_stored_row"], r["coordinator_peak_rss_mib"],
-    r["assignment_latency_ms_p50"], 100 * r["slots_busy_fraction"], r["bench_cores"]))
+def f(key, form, scale=1):  # "-" where the run measured nothing (null in the report)
+    return "-" if r.get(key) is None else form % (scale * r[key])
+print("| %s | %d | %d | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+    sys.argv[2], r["slots"], r["job_size"], f("offered_trials_per_second", "%.0f"),
+    f("returned_trials_per_second", "%.0f"), f("stored_trials_per_second", "%.0f"),
+    f("jobs_per_second", "%.0f"), f("coordinator_cores", "%.2f"),
+    f("coordinator_us_per_stored_row", "%.2f"), f("coordinator_peak_rss_mib", "%.0f"),
+    f("assignment_latency_ms_p50", "%.1f"), f("slots_busy_fraction", "%.1f%%", 100),
+    f("bench_cores", "%.2f")))
 ' "$1" "$2"
 }
 

@@ -424,8 +424,7 @@ void resume(const RunOptions& options, std::int64_t id) {
   // coordinator starts, as in `run`; asking again could find it done already (a short
   // remainder) and fail. Others on request; asking one that resumed anyway is refused as
   // running, which is what we want.
-  if (status != storage::ExperimentStatus::queued &&
-      status != storage::ExperimentStatus::running) {
+  if (status != storage::ExperimentStatus::queued && status != storage::ExperimentStatus::running) {
     try {
       request_resume(services.client(), id);
     } catch (const std::invalid_argument& error) {

@@ -180,17 +180,16 @@ int run_bench(const Options& options) {
   const std::int64_t points =
       std::max<std::int64_t>(options.points, (wanted + most_per_point - 1) / most_per_point);
   const std::int64_t trials_per_point = (wanted + points - 1) / points;
-  const nlohmann::json spec{
-      {"name", "fleet-bench"},
-      {"model", "sdp"},
-      {"trials", trials_per_point},
-      {"duration", 60},
-      {"dt", 0.01},
-      {"seed", 1},
-      {"job_size", options.job_size},
-      {"parameters", {{"noise", 0.015}, {"damping", "literal"}}},
-      {"sweep", {{"speed_fraction", {{"linspace", {0.9, 1.1, points}}}}}},
-      {"combine", "grid"}};
+  const nlohmann::json spec{{"name", "fleet-bench"},
+                            {"model", "sdp"},
+                            {"trials", trials_per_point},
+                            {"duration", 60},
+                            {"dt", 0.01},
+                            {"seed", 1},
+                            {"job_size", options.job_size},
+                            {"parameters", {{"noise", 0.015}, {"damping", "literal"}}},
+                            {"sweep", {{"speed_fraction", {{"linspace", {0.9, 1.1, points}}}}}},
+                            {"combine", "grid"}};
   std::int64_t experiment = 0;
   {
     protocol::CoordinatorClient client(deployment);

@@ -149,6 +149,14 @@ int run_bench(const Options& options) {
   const protocol::Deployment deployment = protocol::private_run_deployment(domain);
   fs::path dir = fs::temp_directory_path() / ("bikeofc-fleet-bench-" + protocol::random_hex(8));
   fs::create_directories(dir);
+  // Removed on every way out, errors included (declared before the children: they go first).
+  struct RemoveOnExit {
+    fs::path dir;
+    ~RemoveOnExit() {
+      std::error_code ignored;
+      fs::remove_all(dir, ignored);
+    }
+  } remove_on_exit{dir};
   const std::string database = (dir / "fleet.db").string();
   const std::vector<std::string> environment{"CYCLONEDDS_URI=" + deployment.dds_uri};
 
@@ -331,8 +339,6 @@ int run_bench(const Options& options) {
   std::cout << report.dump() << "\n";
   if (!options.json_path.empty())
     std::ofstream(options.json_path, std::ios::app) << report.dump() << "\n";
-  std::error_code ignored;
-  fs::remove_all(dir, ignored);
   return 0;
 }
 

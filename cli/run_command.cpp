@@ -464,6 +464,7 @@ void run(const RunOptions& options) {
 
 void resume(const RunOptions& options, std::int64_t id) {
   check_database_path(options.database_path);
+  storage::ExperimentStatus status;
   {
     std::error_code error;
     if (!std::filesystem::exists(options.database_path, error)) {
@@ -476,15 +477,20 @@ void resume(const RunOptions& options, std::int64_t id) {
     if (row->status == storage::ExperimentStatus::done) {
       throw UsageError("experiment " + std::to_string(id) + " is done already");
     }
+    status = row->status;
   }
   check_interrupt();
   EmbeddedServices services(options, 1);
-  // A queued or running experiment resumed when the coordinator started: asking again is
-  // refused as running, which is what we want.
-  try {
-    request_resume(services.client(), id);
-  } catch (const std::invalid_argument& error) {
-    if (std::string(error.what()).find("running already") == std::string::npos) throw;
+  // A queued or running experiment (one whose coordinator was stopped) resumes when the
+  // coordinator starts, as in `run`; asking again could find it done already (a short
+  // remainder) and fail. Others on request; asking one that resumed anyway is refused as
+  // running, which is what we want.
+  if (status != storage::ExperimentStatus::queued && status != storage::ExperimentStatus::running) {
+    try {
+      request_resume(services.client(), id);
+    } catch (const std::invalid_argument& error) {
+      if (std::string(error.what()).find("running already") == std::string::npos) throw;
+    }
   }
   follow(services, {id}, options);
 }

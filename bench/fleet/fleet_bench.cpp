@@ -149,6 +149,14 @@ int run_bench(const Options& options) {
   const protocol::Deployment deployment = protocol::private_run_deployment(domain);
   fs::path dir = fs::temp_directory_path() / ("bikeofc-fleet-bench-" + protocol::random_hex(8));
   fs::create_directories(dir);
+  // Removed on every way out, errors included (declared before the children: they go first).
+  struct RemoveOnExit {
+    fs::path dir;
+    ~RemoveOnExit() {
+      std::error_code ignored;
+      fs::remove_all(dir, ignored);
+    }
+  } remove_on_exit{dir};
   const std::string database = (dir / "fleet.db").string();
   const std::vector<std::string> environment{"CYCLONEDDS_URI=" + deployment.dds_uri};
 
@@ -180,17 +188,16 @@ int run_bench(const Options& options) {
   const std::int64_t points =
       std::max<std::int64_t>(options.points, (wanted + most_per_point - 1) / most_per_point);
   const std::int64_t trials_per_point = (wanted + points - 1) / points;
-  const nlohmann::json spec{
-      {"name", "fleet-bench"},
-      {"model", "sdp"},
-      {"trials", trials_per_point},
-      {"duration", 60},
-      {"dt", 0.01},
-      {"seed", 1},
-      {"job_size", options.job_size},
-      {"parameters", {{"noise", 0.015}, {"damping", "literal"}}},
-      {"sweep", {{"speed_fraction", {{"linspace", {0.9, 1.1, points}}}}}},
-      {"combine", "grid"}};
+  const nlohmann::json spec{{"name", "fleet-bench"},
+                            {"model", "sdp"},
+                            {"trials", trials_per_point},
+                            {"duration", 60},
+                            {"dt", 0.01},
+                            {"seed", 1},
+                            {"job_size", options.job_size},
+                            {"parameters", {{"noise", 0.015}, {"damping", "literal"}}},
+                            {"sweep", {{"speed_fraction", {{"linspace", {0.9, 1.1, points}}}}}},
+                            {"combine", "grid"}};
   std::int64_t experiment = 0;
   {
     protocol::CoordinatorClient client(deployment);
@@ -332,8 +339,6 @@ int run_bench(const Options& options) {
   std::cout << report.dump() << "\n";
   if (!options.json_path.empty())
     std::ofstream(options.json_path, std::ios::app) << report.dump() << "\n";
-  std::error_code ignored;
-  fs::remove_all(dir, ignored);
   return 0;
 }
 

@@ -48,11 +48,19 @@ set(CPACK_PACKAGE_CONTACT "bikeofc developers <dev@bikeofc.invalid>")
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "passwd")
+# The Python package (python/) is built for Debian's python3 of this build (its ABI) and
+# imports numpy and pandas.
+string(REPLACE "." ";" _bikeofc_python_version "${BIKEOFC_PYTHON_VERSION}")
+list(GET _bikeofc_python_version 0 _bikeofc_python_major)
+list(GET _bikeofc_python_version 1 _bikeofc_python_minor)
+math(EXPR _bikeofc_python_next "${_bikeofc_python_minor} + 1")
+set(CPACK_DEBIAN_PACKAGE_DEPENDS
+    "passwd, python3 (>= ${BIKEOFC_PYTHON_VERSION}), python3 (<< ${_bikeofc_python_major}.${_bikeofc_python_next}), python3-numpy, python3-pandas")
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "gnuplot-nox, sqlite3")
 # What a project that links bikeofc::core (find_package(bikeofc)) needs besides.
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "cmake, g++, libeigen3-dev, libxsimd-dev")
 set(CPACK_DEBIAN_PACKAGE_CONTROL_EXTRA ${PROJECT_SOURCE_DIR}/deploy/debian/postinst
+                                       ${PROJECT_SOURCE_DIR}/deploy/debian/prerm
                                        ${PROJECT_SOURCE_DIR}/deploy/debian/postrm)
 set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION ON)
 set(CPACK_STRIP_FILES ON)

@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
 # The installation (issue 16 item 4), as a user meets it:
-#   1. `cmake --install` into a fresh prefix lays out every part (docs/INSTALL.md);
+#   1. `cmake --install` into a fresh prefix lays out every part (docs/INSTALL.md), and its
+#      Python package imports from there (PYTHONPATH) and runs a trial equal to the installed
+#      `bikeofc trial`'s;
 #   2. a project of its own finds the core there with find_package(bikeofc), builds, and runs
 #      a trial bit for bit equal to the installed `bikeofc trial`'s;
 #   3. `cpack -G DEB` makes the Debian package; installed with dpkg in a chroot (an overlay
 #      over this machine's root, so the machine itself is untouched), `bikeofc run` runs the
 #      quick spec, the systemd units' own command lines start a coordinator and a worker that
-#      run a submitted spec as the service user, and `dpkg --purge` leaves nothing behind.
+#      run a submitted spec as the service user, `import bikeofc` reads a database with
+#      Debian's python3, and `dpkg --purge` leaves nothing behind (no bytecode either).
 # Part 3 needs root (mount namespaces, overlayfs, chroot); without it the test reports
 # SKIPPED (exit 77) after parts 1 and 2.
 #
@@ -37,6 +40,26 @@ for unit in coordinator worker; do
     fail "the $unit unit does not start this prefix's launcher"
 done
 "$prefix/bin/bikeofc" --version | grep -q "core" || fail "the installed bikeofc --version names no core"
+
+step "1b. the Python package in the prefix"
+reference_trial_json=$("$prefix/bin/bikeofc" trial --json | head -n 1)
+python_dir=$prefix/lib/python3/dist-packages
+ls "$python_dir"/bikeofc/_bikeofc.*.so >/dev/null 2>&1 || fail "cmake --install did not install the Python module"
+[ -e "$python_dir/bikeofc/__init__.pyi" ] || fail "cmake --install did not install the type stub"
+[ ! -e "$python_dir/bikeofc/_build_paths.py" ] || fail "the build tree's paths were installed"
+# Its sweeps run this prefix's bikeofc; its trial is the installed bikeofc trial's, bit for bit.
+(cd "$work" && env -u BIKEOFC_EXECUTABLE PYTHONPATH="$python_dir" /usr/bin/python3 -B - "$prefix" "$reference_trial_json" <<'PYTHON') ||
+import json, os, sys
+import bikeofc
+prefix, reference = sys.argv[1], json.loads(sys.argv[2])
+assert bikeofc.__file__.startswith(prefix), bikeofc.__file__
+assert bikeofc.executable() == os.path.join(prefix, "bin", "bikeofc"), bikeofc.executable()
+row = bikeofc.trial().iloc[0]
+for name in ("rms_cog_lean", "max_curvature", "skid"):
+    assert row[name] == reference[name], (name, row[name], reference[name])
+print("python: import bikeofc from the prefix, trial equal to the installed bikeofc's")
+PYTHON
+  fail "the installed Python package does not work"
 
 step "2. find_package(bikeofc) from a project of its own"
 cmake -S "$source/docs/examples/cmake-consumer" -B "$work/consumer" -DCMAKE_PREFIX_PATH="$prefix" \
@@ -101,6 +124,16 @@ echo "-- bikeofc run on the shipped quick spec"
 in_root /usr/bin/bikeofc run /usr/share/bikeofc/examples/quick.json --db /tmp/quick.db \
   >"$work/run.log" 2>&1 || { cat "$work/run.log"; fail "bikeofc run of the quick spec failed"; }
 grep -q 'done, 24 of 24 trials stored' "$work/run.log" || { cat "$work/run.log"; fail "the quick spec did not finish"; }
+
+echo "-- import bikeofc with Debian's python3, reading the run's database"
+# (bytecode written, as a root user's import writes it: the purge below must remove it)
+in_root /usr/bin/python3 -c "
+import bikeofc
+points = bikeofc.open('/tmp/quick.db').experiment(1).points()
+assert points.trials.tolist() == [8, 8, 8], points
+print('python: import bikeofc from the package, 3 points of 8 trials')
+" >"$work/python.log" 2>&1 || { cat "$work/python.log"; fail "import bikeofc from the package failed"; }
+cat "$work/python.log"
 
 echo "-- the services, started by their units' command lines as the service user"
 mkdir -p "$root/etc/bikeofc"

@@ -88,6 +88,10 @@ std::string keyword_message(std::string message) {
   for (std::size_t i = 2; i < colon && i < message.size(); ++i) {
     if (message[i] == '-') message[i] = '_';
   }
+  if (colon == std::string::npos) return message.substr(2);
+  // "speed_fraction: speed_fraction = 0: ..." says the name once.
+  const std::string name = message.substr(2, colon - 2);
+  if (message.compare(colon, name.size() + 2, ": " + name) == 0) return message.substr(colon + 2);
   return message.substr(2);
 }
 

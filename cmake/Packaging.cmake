@@ -50,12 +50,16 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # The Python package (python/) is built for Debian's python3 of this build (its ABI) and
 # imports numpy and pandas.
-string(REPLACE "." ";" _bikeofc_python_version "${BIKEOFC_PYTHON_VERSION}")
-list(GET _bikeofc_python_version 0 _bikeofc_python_major)
-list(GET _bikeofc_python_version 1 _bikeofc_python_minor)
-math(EXPR _bikeofc_python_next "${_bikeofc_python_minor} + 1")
-set(CPACK_DEBIAN_PACKAGE_DEPENDS
-    "passwd, python3 (>= ${BIKEOFC_PYTHON_VERSION}), python3 (<< ${_bikeofc_python_major}.${_bikeofc_python_next}), python3-numpy, python3-pandas")
+if(BIKEOFC_PYTHON_VERSION)
+  string(REPLACE "." ";" _bikeofc_python_version "${BIKEOFC_PYTHON_VERSION}")
+  list(GET _bikeofc_python_version 0 _bikeofc_python_major)
+  list(GET _bikeofc_python_version 1 _bikeofc_python_minor)
+  math(EXPR _bikeofc_python_next "${_bikeofc_python_minor} + 1")
+  set(CPACK_DEBIAN_PACKAGE_DEPENDS
+      "passwd, python3 (>= ${BIKEOFC_PYTHON_VERSION}), python3 (<< ${_bikeofc_python_major}.${_bikeofc_python_next}), python3-numpy, python3-pandas")
+else()  # no Python package in this build
+  set(CPACK_DEBIAN_PACKAGE_DEPENDS "passwd")
+endif()
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "gnuplot-nox, sqlite3")
 # What a project that links bikeofc::core (find_package(bikeofc)) needs besides.
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "cmake, g++, libeigen3-dev, libxsimd-dev")

@@ -4,6 +4,15 @@
 # into build/python/bikeofc (PYTHONPATH=build/python imports it); installed into
 # BIKEOFC_PYTHON_INSTALL_DIR.
 #
+# Not in a sanitizer build (scripts/sanitize): an instrumented module cannot be loaded by the
+# uninstrumented interpreter (ASan's runtime must come first), so it could not be tested.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _bikeofc_python_build_type)
+if(BIKEOFC_SANITIZE OR "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_bikeofc_python_build_type}}" MATCHES "-fsanitize")
+  message(STATUS "The Python package is not built with sanitizers")
+  set(BIKEOFC_PYTHON_VERSION "" CACHE INTERNAL "")
+  return()
+endif()
+
 # Debian's interpreter, where Debian's numpy and pandas live: a python3 earlier on the PATH
 # (pyenv, a virtualenv) would build a module that Debian's interpreter cannot import.
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)

@@ -41,7 +41,10 @@ for unit in coordinator worker; do
 done
 "$prefix/bin/bikeofc" --version | grep -q "core" || fail "the installed bikeofc --version names no core"
 
+python_built=0
+if ls "$build"/python/bikeofc/_bikeofc.*.so >/dev/null 2>&1; then python_built=1; fi  # not in a sanitizer build
 step "1b. the Python package in the prefix"
+if [ "$python_built" -eq 1 ]; then
 reference_trial_json=$("$prefix/bin/bikeofc" trial --json | head -n 1)
 python_dir=$prefix/lib/python3/dist-packages
 ls "$python_dir"/bikeofc/_bikeofc.*.so >/dev/null 2>&1 || fail "cmake --install did not install the Python module"
@@ -60,6 +63,9 @@ for name in ("rms_cog_lean", "max_curvature", "skid"):
 print("python: import bikeofc from the prefix, trial equal to the installed bikeofc's")
 PYTHON
   fail "the installed Python package does not work"
+else
+  echo "(this build has no Python package)"
+fi
 
 step "2. find_package(bikeofc) from a project of its own"
 cmake -S "$source/docs/examples/cmake-consumer" -B "$work/consumer" -DCMAKE_PREFIX_PATH="$prefix" \
@@ -99,9 +105,9 @@ done
 
 # The chroot: this machine's root as the lower layer of an overlay whose upper layer (every
 # change the package makes) is a tmpfs of this test, in a mount namespace of its own.
-unshare --mount --propagation private bash -s "$work" "$deb" "$domain" <<'CHROOT'
+unshare --mount --propagation private bash -s "$work" "$deb" "$domain" "$python_built" <<'CHROOT'
 set -euo pipefail
-work=$1 deb=$2 domain=$3
+work=$1 deb=$2 domain=$3 python_built=$4
 fail() { echo "FAIL: $*" >&2; exit 1; }
 layers=$work/layers
 mkdir -p "$layers"
@@ -125,6 +131,7 @@ in_root /usr/bin/bikeofc run /usr/share/bikeofc/examples/quick.json --db /tmp/qu
   >"$work/run.log" 2>&1 || { cat "$work/run.log"; fail "bikeofc run of the quick spec failed"; }
 grep -q 'done, 24 of 24 trials stored' "$work/run.log" || { cat "$work/run.log"; fail "the quick spec did not finish"; }
 
+if [ "$python_built" -eq 1 ]; then
 echo "-- import bikeofc with Debian's python3, reading the run's database"
 # (bytecode written, as a root user's import writes it: the purge below must remove it)
 in_root /usr/bin/python3 -c "
@@ -134,6 +141,7 @@ assert points.trials.tolist() == [8, 8, 8], points
 print('python: import bikeofc from the package, 3 points of 8 trials')
 " >"$work/python.log" 2>&1 || { cat "$work/python.log"; fail "import bikeofc from the package failed"; }
 cat "$work/python.log"
+fi
 
 echo "-- the services, started by their units' command lines as the service user"
 mkdir -p "$root/etc/bikeofc"

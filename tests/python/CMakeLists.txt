@@ -1,6 +1,9 @@
 # The Python package's suite (pytest, from Debian: python3-pytest) on the build's package and
 # program, with Debian's interpreter (python/CMakeLists.txt). Label: python. pytest exits 5
 # when it collects no test: a failure here, as every nonzero exit is.
+if(NOT TARGET bikeofc_python)  # a sanitizer build (python/CMakeLists.txt)
+  return()
+endif()
 add_test(NAME Python.PackageMatchesTheCommandLine
          COMMAND ${BIKEOFC_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(Python.PackageMatchesTheCommandLine PROPERTIES

@@ -32,9 +32,36 @@ add_custom_command(
   DEPENDS bikeofc
   COMMENT "Generating the bikeofc shell completions"
   VERBATIM)
+# A page per subcommand (bikeofc-run.1, ...: cli/man_pages.cmake) and one per service.
+set(BIKEOFC_COMMAND_PAGES ${CMAKE_CURRENT_BINARY_DIR}/man)
+add_custom_command(
+  OUTPUT ${BIKEOFC_COMMAND_PAGES}/stamp
+  COMMAND ${CMAKE_COMMAND} -DBIKEOFC=$<TARGET_FILE:bikeofc> -DHELP2MAN=${BIKEOFC_HELP2MAN}
+          -DINCLUDE=${CMAKE_CURRENT_SOURCE_DIR}/bikeofc-command.h2m -DVERSION=${PROJECT_VERSION}
+          -DOUT=${BIKEOFC_COMMAND_PAGES} -P ${CMAKE_CURRENT_SOURCE_DIR}/man_pages.cmake
+  DEPENDS bikeofc ${CMAKE_CURRENT_SOURCE_DIR}/bikeofc-command.h2m ${CMAKE_CURRENT_SOURCE_DIR}/man_pages.cmake
+  COMMENT "Generating the man pages of the bikeofc commands"
+  VERBATIM)
+set(BIKEOFC_SERVICE_PAGES)
+foreach(service coordinator worker)
+  set(page ${CMAKE_CURRENT_BINARY_DIR}/bikeofc-${service}.1)
+  add_custom_command(
+    OUTPUT ${page}
+    COMMAND ${BIKEOFC_HELP2MAN} --no-info --no-discard-stderr
+            --name "the ${service} service of a bikeofc deployment"
+            --include ${CMAKE_CURRENT_SOURCE_DIR}/bikeofc-services.h2m --output ${page}
+            $<TARGET_FILE:bikeofc-${service}>
+    DEPENDS bikeofc-${service} ${CMAKE_CURRENT_SOURCE_DIR}/bikeofc-services.h2m
+    COMMENT "Generating the bikeofc-${service} man page"
+    VERBATIM)
+  list(APPEND BIKEOFC_SERVICE_PAGES ${page})
+endforeach()
 add_custom_target(bikeofc_man_and_completion ALL
-                  DEPENDS ${BIKEOFC_MAN_PAGE} ${BIKEOFC_BASH_COMPLETION} ${BIKEOFC_ZSH_COMPLETION})
-install(FILES ${BIKEOFC_MAN_PAGE} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+                  DEPENDS ${BIKEOFC_MAN_PAGE} ${BIKEOFC_BASH_COMPLETION} ${BIKEOFC_ZSH_COMPLETION}
+                          ${BIKEOFC_COMMAND_PAGES}/stamp ${BIKEOFC_SERVICE_PAGES})
+install(FILES ${BIKEOFC_MAN_PAGE} ${BIKEOFC_SERVICE_PAGES} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(DIRECTORY ${BIKEOFC_COMMAND_PAGES}/ DESTINATION ${CMAKE_INSTALL_MANDIR}/man1
+        FILES_MATCHING PATTERN "*.1")
 install(FILES ${BIKEOFC_BASH_COMPLETION} DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
         RENAME bikeofc)
 install(FILES ${BIKEOFC_ZSH_COMPLETION} DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/site-functions)

@@ -15,6 +15,7 @@
 #include "bikeofc/core/stability_rate.hpp"
 #include "boundary_plot.hpp"
 #include "commands.hpp"
+#include "json_output.hpp"
 #include "point_options.hpp"
 
 namespace bikeofc::cli {
@@ -96,7 +97,7 @@ void run(const BoundaryOptions& options) {
   }
   const std::string plane =
       std::string(parsed.x.parameter->name) + " x " + std::string(parsed.y.parameter->name);
-  if (parsed.format == "json") {
+  if (is_json_format(parsed.format)) {
     nlohmann::json out{{"x", parsed.x.parameter->name},
                        {"y", parsed.y.parameter->name},
                        {"lattice_points", n},
@@ -119,13 +120,16 @@ void run(const BoundaryOptions& options) {
                 << " grid points classified otherwise by the trace\n";
   }
   if (!parsed.out.empty()) {
-    plot_boundaries({std::string(parsed.x.parameter->name), std::string(parsed.y.parameter->name),
-                     parsed.x.range, parsed.y.range},
-                    {{"", traced.samples, traced.polylines}}, parsed.out,
-                    "stable-region boundary, " + plane + ": " +
-                        std::to_string(traced.samples.size()) + " evaluations for a " +
-                        std::to_string(n) + " x " + std::to_string(n) + " grid",
-                    parsed.figure);
+    plot_boundaries(
+        {std::string(parsed.x.parameter->name), std::string(parsed.y.parameter->name),
+         parsed.x.range, parsed.y.range},
+        {{"", traced.samples, traced.polylines}}, parsed.out, "stable-region boundary, " + plane,
+        figure_caption({"stable-region boundary (spectral abscissa 0) in the plane " + plane,
+                        std::to_string(traced.samples.size()) +
+                            " stability analyses for the resolution of a " + std::to_string(n) +
+                            " x " + std::to_string(n) + " grid"},
+                       "", parsed.figure),
+        parsed.figure);
     std::cout << parsed.out << "\n";
   }
 }
@@ -156,8 +160,7 @@ void register_boundary_command(CLI::App& app) {
   command->add_flag("--check-grid", options->check_grid,
                     "Also evaluate that whole grid and count the points the trace classifies "
                     "otherwise");
-  command->add_option("--format", options->format, "table, or json (with the polylines)")
-      ->check(CLI::IsMember({"table", "json"}));
+  add_format_option(*command, options->format, {"table"}, "one object, with the polylines");
   command->add_option("--out", options->out,
                       "Draw the evaluations and the boundary (.png, .pdf or .svg)");
   add_figure_options(*command, options->figure);

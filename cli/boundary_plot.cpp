@@ -7,7 +7,7 @@
 namespace bikeofc::cli {
 
 void plot_boundaries(const PlaneAxes& axes, const std::vector<PlaneBoundary>& boundaries,
-                     const std::string& out, const std::string& title,
+                     const std::string& out, const std::string& title, const std::string& caption,
                      const FigureOptions& figure) {
   const bool one = boundaries.size() == 1;
   std::vector<std::string> files;
@@ -34,9 +34,15 @@ void plot_boundaries(const PlaneAxes& axes, const std::vector<PlaneBoundary>& bo
   const std::string script_file = out + ".gp";
   {
     std::ofstream gp(script_file);
-    gp << "set terminal " << gnuplot_terminal(out, 800, 700, figure) << "\n"
-       << "set output " << gnuplot_quote(out) << "\n"
-       << "set title " << gnuplot_quote(gnuplot_plain(title)) << gnuplot_font(figure, 1.1)
+    const FigureFrame frame =
+        with_caption_room(figure_frame(out, 8.0, 7.0, figure), out, caption, figure);
+    write_caption_file(out, caption);
+    const double bottom = caption_margin(frame, caption, figure);
+    gp << gnuplot_preamble(frame, out) << caption_lines(frame, caption, figure) << "set size 1,"
+       << 1.0 - bottom << "\nset origin 0," << bottom << "\n"
+       << (title.empty() ? std::string("unset title")
+                         : "set title " + gnuplot_lines({title}, title_width(frame, 1.1)) +
+                               gnuplot_font(frame, 1.1))
        << "\nset xlabel " << gnuplot_quote(axis_label(axes.x)) << "\nset ylabel "
        << gnuplot_quote(axis_label(axes.y)) << "\nset xrange [" << axes.x_range.low << ":"
        << axes.x_range.high << "]\n"
@@ -44,10 +50,10 @@ void plot_boundaries(const PlaneAxes& axes, const std::vector<PlaneBoundary>& bo
        << "set key below horizontal\nset tics out\nplot ";
     if (one) {
       gp << gnuplot_quote(samples_file)
-         << " using 1:($3 == 1 ? $2 : NaN) with points pt 7 ps 0.35 lc rgb '#2166ac' title "
+         << " using 1:($3 == 1 ? $2 : NaN) with points pt 7 ps 0.4*S lc rgb '#2166ac' title "
             "'evaluated: stable', "
          << gnuplot_quote(samples_file)
-         << " using 1:($3 == 0 ? $2 : NaN) with points pt 7 ps 0.35 lc rgb '#d6604d' title "
+         << " using 1:($3 == 0 ? $2 : NaN) with points pt 7 ps 0.4*S lc rgb '#d6604d' title "
             "'evaluated: unstable', ";
     }
     for (std::size_t k = 0; k < boundaries.size(); ++k) {

@@ -24,7 +24,10 @@ struct PlaneAxes {
   analysis::PlaneRange x_range, y_range;
 };
 
+/// Draws the boundaries into `out` under a short `title` ("" for none); `caption` (gnuplot.hpp's
+/// figure_caption) is written beside it and, with --caption, drawn under it.
 void plot_boundaries(const PlaneAxes& axes, const std::vector<PlaneBoundary>& boundaries,
-                     const std::string& out, const std::string& title, const FigureOptions& figure);
+                     const std::string& out, const std::string& title, const std::string& caption,
+                     const FigureOptions& figure);
 
 }  // namespace bikeofc::cli

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bikeofc/core/stability_rate.hpp"
+#include "json_output.hpp"
 #include "table_format.hpp"
 
 namespace bikeofc::cli {
@@ -62,8 +63,10 @@ void print_boundary_results(const storage::ExperimentRow& experiment,
   const auto value_of = [](const storage::StoredBoundary& row, const std::string& axis) {
     return row.values.contains(axis) ? row.values[axis] : nlohmann::json();
   };
-  if (format == "json") {
-    for (const auto& row : rows) out << boundary_row_json(experiment, row).dump() << '\n';
+  if (is_json_format(format)) {
+    std::vector<ordered_json> lines;
+    for (const auto& row : rows) lines.push_back(boundary_row_json(experiment, row));
+    print_json_rows(lines, format, out);
     return;
   }
   std::vector<TableColumn> columns{{"grid_point"}};

@@ -10,6 +10,7 @@
 #include "bikeofc/protocol/deployment_options.hpp"
 #include "bikeofc/storage/experiment_progress.hpp"
 #include "commands.hpp"
+#include "json_output.hpp"
 
 namespace bikeofc::cli {
 
@@ -26,8 +27,7 @@ void register_cancel_command(CLI::App& app) {
   protocol::add_deployment_options(*command, options->deployment);
   command->add_option("--timeout", options->timeout, "Seconds to wait for the coordinator")
       ->check(CLI::Range(0.1, 86400.0));
-  command->add_option("--format", options->format, "table (a sentence), or json")
-      ->check(CLI::IsMember({"table", "json"}));
+  add_format_option(*command, options->format, {"table"}, "one object");
   command->callback([options] {
     protocol::CoordinatorClient client(protocol::resolve_deployment(options->deployment));
     const protocol::Reply reply =
@@ -38,7 +38,7 @@ void register_cancel_command(CLI::App& app) {
       throw std::runtime_error("coordinator: " + reply.message);
     const auto answer = nlohmann::json::parse(reply.text);
     namespace key = storage::progress_key;
-    if (options->format == "json") {
+    if (is_json_format(options->format)) {
       std::cout << nlohmann::json{{key::id, options->id},
                                   {key::status, "cancelled"},
                                   {key::results, answer.value(key::results, "results")},

@@ -32,6 +32,7 @@ void register_compare_command(CLI::App& app);
 // The runner (run and resume, submit, status, cancel, workers: the coordinator and workers over
 // DDS).
 void register_run_command(CLI::App& app);
+void register_check_command(CLI::App& app);
 void register_submit_command(CLI::App& app);
 void register_status_command(CLI::App& app);
 void register_cancel_command(CLI::App& app);

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "json_output.hpp"
 #include "point_comparison.hpp"
 #include "table_format.hpp"
 
@@ -28,7 +29,7 @@ void print(const ComparedPoint& a, const ComparedPoint& b, const PointComparison
                pb = double(c.skids_b) / double(c.trials_b);
   const std::string skid_method = c.skid_method();
   const std::string mean_method = c.mean_method();
-  if (options.format == "json") {
+  if (is_json_format(options.format)) {
     ordered_json row;
     row["a"] = {
         {"experiment", a.experiment.id}, {"point", a.point.index}, {"values", a.point.values}};
@@ -124,8 +125,7 @@ void register_compare_command(CLI::App& app) {
   command->add_option("b", options->second, "Second point, EXPERIMENT:POINT")->required();
   command->add_option("--db", options->db, "Result database (opened read-only)")
       ->capture_default_str();
-  command->add_option("--format", options->format, "table, csv, or json (one object)")
-      ->check(CLI::IsMember({"table", "csv", "json"}))
+  add_format_option(*command, options->format, {"table", "csv"}, "one object")
       ->capture_default_str();
   command->add_option("--confidence", options->confidence, "Confidence level of the intervals")
       ->check(CLI::Range(0.5, 0.9999))

@@ -12,6 +12,7 @@
 
 #include "bikeofc/core/parameter_registry.hpp"
 #include "commands.hpp"
+#include "json_output.hpp"
 
 namespace bikeofc::cli {
 namespace {
@@ -36,7 +37,7 @@ std::string wrapped(const std::string& text, std::size_t width, const std::strin
 }
 
 void print_conventions(const std::string& format, std::ostream& out) {
-  if (format == "json") {
+  if (is_json_format(format)) {
     nlohmann::ordered_json all = nlohmann::ordered_json::array();
     for (const core::Parameter* p : core::conventions()) {
       nlohmann::ordered_json row;
@@ -48,7 +49,11 @@ void print_conventions(const std::string& format, std::ostream& out) {
       row["convention"] = p->convention;
       all.push_back(row);
     }
-    out << all.dump(2) << "\n";
+    if (format == output_format::jsonl) {
+      for (const auto& row : all) out << row.dump() << "\n";
+    } else {
+      out << all.dump(2) << "\n";
+    }
     return;
   }
   out << "Modelling conventions the papers leave open (MODEL.md section 6). Each is a "
@@ -95,8 +100,7 @@ void register_conventions_command(CLI::App& app) {
       "conventions",
       "The modelling conventions the papers leave open: their choices, the reading each "
       "encodes and the results it decides");
-  command->add_option("--format", *format, "table or json")
-      ->check(CLI::IsMember({"table", "json"}))
+  add_format_option(*command, *format, {"table"}, "an array, one object per convention")
       ->capture_default_str();
   command->callback([format] { print_conventions(*format, std::cout); });
 }

@@ -2,9 +2,11 @@
 
 #include "difference_plot.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <map>
 #include <nlohmann/json.hpp>
 
@@ -13,6 +15,7 @@
 #include "conventions.hpp"
 #include "gnuplot.hpp"
 #include "point_comparison.hpp"
+#include "table_format.hpp"
 
 namespace bikeofc::cli {
 namespace {
@@ -135,6 +138,8 @@ void plot_differences(storage::ResultStore& store, const storage::ExperimentRow&
                      " has no point with stored trials to compare with its reference");
 
   const std::string data_file = request.out + ".dat";
+  // Whether a measure has any difference to draw (none where every trial skids).
+  bool lean_defined = false, curvature_defined = false;
   {
     std::ofstream data(data_file);
     // Columns: x, skid difference [percentage points] and its interval, then the difference
@@ -148,12 +153,14 @@ void plot_differences(storage::ResultStore& store, const storage::ExperimentRow&
              << gnuplot_number(100 * c.skid_interval.high);
         for (const char* measure : {"rms_cog_lean", "max_curvature"}) {
           double d = NAN, low = NAN, high = NAN;
+          const bool lean = std::string(measure) == "rms_cog_lean";
           for (const MeasureComparison& m : c.measures) {
             if (m.name != measure) continue;
             d = m.difference.difference;
             low = m.difference.interval.low;
             high = m.difference.interval.high;
           }
+          (lean ? lean_defined : curvature_defined) |= std::isfinite(d);
           data << ' ' << gnuplot_number(d) << ' ' << gnuplot_number(low) << ' '
                << gnuplot_number(high);
         }
@@ -169,10 +176,16 @@ void plot_differences(storage::ResultStore& store, const storage::ExperimentRow&
       : any_paired ? "some paired, some independent (" + unpaired_because + ")"
                    : "independent samples (" + unpaired_because + "): unpaired intervals";
   const std::string level = std::to_string(static_cast<int>(std::lround(100 * request.confidence)));
-  const std::string title = request.title.empty()
-                                ? experiment.name + ": difference to " + reference.axis + " = " +
-                                      value_text(reference.value)
-                                : request.title;
+  const std::string title = request.title.value_or(
+      experiment.name + ": difference to " + reference.axis + " = " + value_text(reference.value));
+  const std::string caption =
+      figure_caption({experiment.name + ": each point minus the point with " + reference.axis +
+                          " = " + value_text(reference.value) + " and the same other values",
+                      pairing},
+                     conventions_line(experiment), request.figure);
+  const FigureFrame frame = with_caption_room(figure_frame(request.out, 9.0, 12.0, request.figure),
+                                              request.out, caption, request.figure);
+  write_caption_file(request.out, caption);
   std::vector<double> xs;
   for (const auto& [name, rows] : series) {
     for (const Row& row : rows) xs.push_back(row.x);
@@ -182,30 +195,58 @@ void plot_differences(storage::ResultStore& store, const storage::ExperimentRow&
   {
     std::ofstream gp(script_file);
     const std::string data = gnuplot_quote(data_file);
-    gp << "set terminal " << gnuplot_terminal(request.out, 900, 1200, request.figure)
-       << "\nset output " << gnuplot_quote(request.out) << "\n"
-       << "set multiplot layout 3,1 title "
-       << gnuplot_lines({title, pairing, conventions_line(experiment)},
-                        title_width(900, request.figure, 1.2))
-       << gnuplot_font(request.figure, 1.2) << "\n"
-       << "set grid\nset key below horizontal\nset lmargin 12\nset rmargin 4\n"
+    const double bottom = caption_margin(frame, caption, request.figure);
+    // Three panels one above the other, each keeping room under its plot for its tick labels
+    // and x label, the first also for its legend (placed there at screen coordinates, so that
+    // it covers neither data nor labels).
+    const std::vector<std::string> title_rows =
+        title.empty() ? std::vector<std::string>{} : wrap_text(title, title_width(frame, 1.2));
+    const double line = 1.3 * frame.font / 72.0 / frame.size.height;
+    const double top = 1.0 - (static_cast<double>(title_rows.size()) * 1.2 + 0.5) * line;
+    const double panel_height = (top - bottom) / 3.0;
+    const std::size_t per_row = frame.size.width < 5.0 ? 2 : 3;
+    const std::size_t legend_rows = series.size() == 1 && series.begin()->first.empty()
+                                        ? 0
+                                        : (series.size() + per_row - 1) / per_row;
+    gp << gnuplot_preamble(frame, request.out) << "set multiplot"
+       << (title.empty() ? std::string()
+                         : " title " + gnuplot_lines({title}, title_width(frame, 1.2)) +
+                               gnuplot_font(frame, 1.2))
+       << "\n"
+       << "set grid\nset lmargin 10\nset rmargin 3\n"
        << "set offsets graph 0.03, graph 0.03, graph 0.05, graph 0.05\n"
        << "set xlabel " << gnuplot_quote(axis_label(x_axis)) << "\n"
        << "set xzeroaxis lt -1 lw 1\n"
-       << (log_x ? "set logscale x\nset format x '%g'\n" : "")
+       << (log_x ? "set logscale x\n" + log_tics("x", *std::min_element(xs.begin(), xs.end()),
+                                                 *std::max_element(xs.begin(), xs.end()))
+                 : std::string())
        // One unnamed series needs no legend.
        << (series.size() == 1 && series.begin()->first.empty() ? "unset key\n" : "");
     const struct {
       int column;
       std::string title, ylabel;
-    } panels[] = {
-        {2, "A: skid probability, point - reference (" + level + "% Newcombe interval)",
-         "difference [percentage points]"},
-        {5, "B: mean RMS combined-CoG lean over trials without skid (" + level + "% t interval)",
-         "difference [rad]"},
-        {8, "C: mean maximum curvature over trials without skid (" + level + "% t interval)",
-         "difference [1/m]"}};
-    for (const auto& panel : panels) {
+    } panels[] = {{2, "A: skid probability, point - reference (" + level + "% Newcombe)",
+                   "difference [percentage points]"},
+                  {5, "B: mean RMS CoG lean, trials without skid (" + level + "% t interval)",
+                   "difference [rad]"},
+                  {8, "C: mean max curvature, trials without skid (" + level + "% t interval)",
+                   "difference [1/m]"}};
+    for (std::size_t p = 0; p < std::size(panels); ++p) {
+      const auto& panel = panels[p];
+      const double origin = bottom + static_cast<double>(2 - p) * panel_height;
+      gp << "set size 1," << panel_height << "\nset origin 0," << origin << "\n"
+         << "set bmargin " << 3.4 + 1.15 * static_cast<double>(p == 0 ? legend_rows : 0) << "\n";
+      if (p == 0 && legend_rows > 0)
+        gp << "set key at screen 0.5, screen " << origin + 0.25 * line
+           << " center bottom horizontal maxcols " << per_row << "\n";
+      // The caption under the figure, drawn once: with the last panel.
+      if (p + 1 == std::size(panels)) gp << caption_lines(frame, caption, request.figure);
+      const bool defined =
+          panel.column == 2 || (panel.column == 5 ? lean_defined : curvature_defined);
+      // A panel with nothing to draw says so (gnuplot refuses to autoscale no points).
+      gp << (defined ? "set autoscale y\nunset label 1\n"
+                     : "set yrange [-1:1]\nset label 1 'no trials without skid to compare' at "
+                       "graph 0.5, graph 0.5 center\n");
       gp << "set title " << gnuplot_quote(panel.title) << "\nset ylabel "
          << gnuplot_quote(panel.ylabel) << "\nplot ";
       std::size_t index = 0;

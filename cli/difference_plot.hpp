@@ -4,6 +4,7 @@
 // and the same values on every other axis, with their confidence intervals
 // (point_comparison.hpp), against the experiment's first axis.
 
+#include <optional>
 #include <string>
 
 #include "bikeofc/storage/result_store.hpp"
@@ -12,9 +13,9 @@
 namespace bikeofc::cli {
 
 struct DifferencePlotRequest {
-  std::string reference;  // "AXIS=VALUE", as given on the command line
-  std::string out;        // .png, .pdf or .svg
-  std::string title;      // empty: derived from the experiment
+  std::string reference;             // "AXIS=VALUE", as given on the command line
+  std::string out;                   // .png, .pdf or .svg
+  std::optional<std::string> title;  // unset: derived from the experiment; "" for none
   double confidence = 0.95;
   FigureOptions figure;
 };

@@ -12,6 +12,7 @@
 #include "bikeofc/core/plant_eigenvalues.hpp"
 #include "commands.hpp"
 #include "gnuplot.hpp"
+#include "json_output.hpp"
 
 namespace bikeofc::cli {
 namespace {
@@ -123,7 +124,12 @@ void write_plot(const EigenOptions& options, const std::vector<double>& speeds,
                 const std::vector<core::Spectrum>& spectra,
                 const std::vector<core::StabilityChange>& changes) {
   const std::string out = options.plot;
-  const std::string terminal = gnuplot_terminal(out, 1000, 750, options.figure);
+  FigureFrame frame = figure_frame(out, 10.0, 7.5, options.figure);
+  const std::string caption = figure_caption(
+      {"eigenvalues of the uncontrolled plant against forward speed", describe(options)}, "",
+      options.figure);
+  write_caption_file(out, caption);
+  frame = with_caption_room(frame, out, caption, options.figure);
   const std::string data_file = out + ".dat", script_file = out + ".gp";
   const std::size_t modes = spectra.front().size();
   {
@@ -138,24 +144,30 @@ void write_plot(const EigenOptions& options, const std::vector<double>& speeds,
   }
   {
     std::ofstream script(script_file);
-    script << "set terminal " << terminal << "\nset output " << gnuplot_quote(out) << "\n"
-           << "set title "
-           << gnuplot_quote(gnuplot_plain("Eigenvalues against speed: " + describe(options)))
+    const double bottom = caption_margin(frame, caption, options.figure);
+    script << gnuplot_preamble(frame, out) << caption_lines(frame, caption, options.figure)
+           << "set size 1," << 1.0 - bottom << "\nset origin 0," << bottom << "\n"
+           << "set title 'Eigenvalues against speed'" << gnuplot_font(frame, 1.1)
            << "\nset xlabel 'forward speed v [m/s]'\nset ylabel 'eigenvalue [1/s]'\nset grid\n"
            << "set key outside right top\nset xzeroaxis lt -1\n";
+    // Each change's name at its own height (a stair down), so that names of nearby changes
+    // never cover each other.
+    double label_height = 0.96;
     for (const auto& change : changes) {
       script << "set arrow from " << change.speed << ", graph 0 to " << change.speed
              << ", graph 1 nohead dt 3 lc 'gray40'\n"
              << "set label "
              << gnuplot_quote(change_name(change) + " " + format_speed(change.speed)) << " at "
-             << change.speed << ", graph 0.96 left offset 0.5,0 font ',9'\n";
+             << change.speed << ", graph " << label_height << " left offset 0.5,0"
+             << gnuplot_font(frame, 0.9) << "\n";
+      label_height = label_height > 0.7 ? label_height - 0.07 : 0.96;
     }
     script << "plot ";
     for (std::size_t k = 0; k < modes; ++k) {
       script << (k ? ", " : "") << gnuplot_quote(data_file) << " using 1:" << 2 + 2 * k
-             << " with points pt 7 ps 0.4 lc 'black' " << (k ? "notitle" : "title 'real part'")
+             << " with points pt 7 ps 0.5*S lc 'black' " << (k ? "notitle" : "title 'real part'")
              << ", " << gnuplot_quote(data_file) << " using 1:" << 3 + 2 * k
-             << " with points pt 6 ps 0.4 lc 'gray50' "
+             << " with points pt 6 ps 0.5*S lc 'gray50' "
              << (k ? "notitle" : "title '|imaginary part|'");
     }
     script << "\n";
@@ -179,7 +191,7 @@ void run(EigenOptions options) {
   for (double speed : speeds) spectra.push_back(spectrum(speed));
   const auto changes = core::stability_changes(spectrum, speeds);
 
-  if (options.format == "json") {
+  if (is_json_format(options.format)) {
     nlohmann::json out{{"plant", describe(options)},
                        {"speeds", nlohmann::json::array()},
                        {"changes", nlohmann::json::array()}};
@@ -262,8 +274,7 @@ void register_eigen_command(CLI::App& app) {
   add_choice(*command, "--hip-torque", model.hip_torque,
              {core::HipTorqueForm::internal, core::HipTorqueForm::upper_body},
              "Hip torque form (MODEL.md section 1)");
-  command->add_option("--format", options->format, "Output")
-      ->check(CLI::IsMember({"table", "csv", "json"}))
+  add_format_option(*command, options->format, {"table", "csv"}, "one object")
       ->capture_default_str();
   command->add_option("--plot", options->plot,
                       "Also draw the eigenvalues against speed into this .png, .pdf or .svg file");

@@ -8,6 +8,7 @@
 #include "bikeofc/storage/experiment_progress.hpp"
 #include "bikeofc/storage/result_store.hpp"
 #include "commands.hpp"
+#include "json_output.hpp"
 #include "table_format.hpp"
 
 namespace bikeofc::cli {
@@ -26,20 +27,21 @@ void register_experiments_command(CLI::App& app) {
       app.add_subcommand("experiments", "List the experiments in a result database (no DDS)");
   command->add_option("--db", options->db, "Result database (opened read-only)")
       ->capture_default_str();
-  command->add_option("--format", options->format, "table, or json (one object per line)")
-      ->check(CLI::IsMember({"table", "json"}))
+  add_format_option(*command, options->format, {"table"}, "an array, one object per experiment")
       ->capture_default_str();
   command->callback([options] {
     storage::ResultStore store(options->db, storage::OpenMode::read_only);
     const auto experiments = store.experiments();
-    if (options->format == "json") {
+    if (is_json_format(options->format)) {
+      nlohmann::json rows = nlohmann::json::array();
       for (const auto& e : experiments) {
         nlohmann::json row = storage::progress_json(e);
         row["core_version"] = e.core_version;
         row["spec_hash"] = e.spec_hash;
         row["axes"] = e.axes;
-        std::cout << row.dump() << '\n';
+        rows.push_back(std::move(row));
       }
+      print_json_rows(rows, options->format, std::cout);
       return;
     }
     if (experiments.empty()) {

@@ -10,6 +10,7 @@
 
 #include "bikeofc/core/lqg_design.hpp"
 #include "commands.hpp"
+#include "json_output.hpp"
 #include "point_options.hpp"
 
 namespace bikeofc::cli {
@@ -118,10 +119,10 @@ void register_model_command(CLI::App& app) {
       "model",
       "Print the internal model, its discretisation, the LQR and Kalman gains and eigenvalues");
   auto options = std::make_shared<PointOptions>();
-  auto json = std::make_shared<bool>(false);
+  auto format = std::make_shared<std::string>("text");
   add_point_options(*command, *options);
-  command->add_flag("--json", *json, "One JSON object instead of text");
-  command->callback([options, json] { run(*options, *json); });
+  add_format_option(*command, *format, {"text"}, "one object");
+  command->callback([options, format] { run(*options, is_json_format(*format)); });
 }
 
 }  // namespace bikeofc::cli

@@ -8,11 +8,13 @@
 // `--reference AXIS=VALUE` draws the differences to a reference point instead
 // (difference_plot.hpp); `--boundary-of ID` draws other stability maps' boundaries over one.
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "axis_label.hpp"
 #include "bikeofc/storage/result_store.hpp"
@@ -32,8 +34,8 @@ struct PlotOptions {
   std::int64_t id = 0;
   std::string db = "bikeofc.db";
   std::string out;
-  std::string title;
-  std::string reference;  // AXIS=VALUE: draw the differences to it (difference_plot.hpp)
+  std::optional<std::string> title;  // --title; "" for none; unset: the experiment's name
+  std::string reference;             // AXIS=VALUE: draw the differences to it (difference_plot.hpp)
   std::vector<std::int64_t> boundaries_of;  // stability maps whose boundaries to draw over it
   double confidence = 0.95;
   FigureOptions figure;
@@ -75,10 +77,8 @@ void run(const PlotOptions& options) {
                          "'s; a boundary is drawn over the map of the same axes");
       overlays.push_back({other->name, store.point_stabilities(id)});
     }
-    plot_stability_map(
-        *experiment, store.point_stabilities(options.id), out,
-        options.title.empty() ? experiment->name + " (linear stability)" : options.title,
-        options.figure, overlays);
+    plot_stability_map(*experiment, store.point_stabilities(options.id), out,
+                       options.title.value_or(experiment->name), options.figure, overlays);
     std::cout << out << "\n";
     return;
   }
@@ -91,10 +91,11 @@ void run(const PlotOptions& options) {
     const std::int64_t n = rows.empty() ? 0 : rows.front().lattice_points;
     plot_boundaries(boundary_plane(*experiment),
                     plane_boundaries(*experiment, rows, store.stored_analyses(options.id)), out,
-                    options.title.empty()
-                        ? experiment->name + ": " + std::to_string(evaluations) + " analyses, " +
-                              std::to_string(n) + " x " + std::to_string(n) + " lattice"
-                        : options.title,
+                    options.title.value_or(experiment->name),
+                    figure_caption({experiment->name,
+                                    std::to_string(evaluations) + " stability analyses on a " +
+                                        std::to_string(n) + " x " + std::to_string(n) + " lattice"},
+                                   conventions_line(*experiment), options.figure),
                     options.figure);
     std::cout << out << "\n";
     return;
@@ -103,7 +104,7 @@ void run(const PlotOptions& options) {
     const std::string out =
         options.out.empty() ? "experiment-" + std::to_string(options.id) + ".png" : options.out;
     plot_thresholds(*experiment, store.thresholds(options.id), store.point_summaries(options.id),
-                    out, options.title.empty() ? experiment->name : options.title, options.figure);
+                    out, options.title.value_or(experiment->name), options.figure);
     std::cout << out << "\n";
     return;
   }
@@ -140,16 +141,21 @@ void run(const PlotOptions& options) {
 
   const std::string out =
       options.out.empty() ? "experiment-" + std::to_string(options.id) + ".png" : options.out;
-  // Panel A's legend lists the series, three to a row; the figure grows with its rows so
-  // that a long legend never squeezes the panels. Panel B's legend names the measures and
-  // their y axes once, in the series' colours of panel A.
-  const std::size_t legend_rows = series.size() <= 1 ? 0 : (series.size() + 2) / 3;
-  const int height = 900 + static_cast<int>(legend_rows > 2 ? 24 * (legend_rows - 2) : 0);
-  const std::string terminal = gnuplot_terminal(out, 900, height, options.figure);
+  // Panel A's legend lists the series, three to a row (two at column width); the figure grows
+  // with its rows so that a long legend never squeezes the panels. Panel B's legend names
+  // the measures and their y axes once, in the series' colours of panel A.
+  const FigureFrame probe = figure_frame(out, 9.0, 9.0, options.figure);
+  const std::size_t per_row = probe.size.width < 5.0 ? 2 : 3;
+  const std::size_t legend_rows = series.size() <= 1 ? 0 : (series.size() + per_row - 1) / per_row;
+  const double height = 9.0 + (legend_rows > 2 ? 0.3 * static_cast<double>(legend_rows - 2) : 0.0);
+  FigureFrame frame = figure_frame(out, 9.0, height, options.figure);
   const std::string data_file = out + ".dat";
+  // The tops of panel B's axes: the data's mean + sd, with the realism bounds inside.
+  double lean_high = 0.0, curvature_high = 0.0;
   {
     std::ofstream data(data_file);
     // Columns: x, skid %, CI low, CI high, lean mean, lean sd, curvature mean, curvature sd.
+    // An sd of fewer than two steady trials is undefined (NaN): the point is drawn, no bar.
     for (const auto& [name, members] : series) {
       data << "# " << (name.empty() ? "all" : name) << "\n";
       for (const auto* p : members) {
@@ -159,10 +165,18 @@ void run(const PlotOptions& options) {
              << ' ' << gnuplot_number(p->rms_cog_lean_sd) << ' '
              << gnuplot_number(p->max_curvature_mean) << ' ' << gnuplot_number(p->max_curvature_sd)
              << "\n";
+        const auto reach = [](double mean, double sd) {
+          return std::isfinite(mean) ? mean + (std::isfinite(sd) ? sd : 0.0) : 0.0;
+        };
+        lean_high = std::max(lean_high, reach(p->rms_cog_lean_mean, p->rms_cog_lean_sd));
+        curvature_high =
+            std::max(curvature_high, reach(p->max_curvature_mean, p->max_curvature_sd));
       }
       data << "\n\n";  // gnuplot data blocks, selected with `index`
     }
   }
+  constexpr double kComfortableLean = 0.2637;  // [rad], [M]'s realism bound
+  constexpr double kSkidCurvature = 0.3969;    // [1/m]
   std::vector<double> xs;
   for (const auto& p : points) {
     if (p.values.contains(x_axis) && p.values[x_axis].is_number())
@@ -170,25 +184,66 @@ void run(const PlotOptions& options) {
   }
   const bool log_x = is_log_spaced(spec, x_axis, xs);
   const std::string model = spec.value("model", std::string("sdp"));
-  const std::string title = options.title.empty()
-                                ? experiment->name + " (" + model + ", " +
-                                      std::to_string(points.front().trials) + " trials per point)"
-                                : options.title;
+  const std::string title = options.title.value_or(experiment->name);
+  const std::string caption = figure_caption(
+      {experiment->name, "model " + model,
+       std::to_string(points.front().trials) + " trials per point",
+       "A: trials with skid [%] with their Wilson 95% interval",
+       "B: over the trials without skid, mean ± sd of the RMS combined-CoG lean angle [rad] "
+       "(solid, left axis) and of the maximum path curvature [1/m] (dashed, right axis)",
+       "realism bounds: comfortable lean 0.2637 rad, skid curvature 0.3969 1/m"},
+      conventions_line(*experiment), options.figure);
+  write_caption_file(out, caption);
+  frame = with_caption_room(frame, out, caption, options.figure);
   const std::string script_file = out + ".gp";
   {
     std::ofstream gp(script_file);
     const std::string data = gnuplot_quote(data_file);
-    gp << "set terminal " << terminal << "\nset output " << gnuplot_quote(out) << "\n"
-       << "set multiplot layout 2,1 title "
-       << gnuplot_lines({title, conventions_line(*experiment)},
-                        title_width(900, options.figure, 1.2))
-       << gnuplot_font(options.figure, 1.2) << "\n"
-       << "set grid\nset key below horizontal maxcols 3\nset lmargin 10\nset rmargin 10\n"
-       << "set offsets graph 0.03, graph 0.03, 0, 0\n"
-       << (log_x ? "set logscale x\nset format x '%g'\n" : "") << "set xlabel "
-       << gnuplot_quote(x_label) << "\n"
+    const double bottom = caption_margin(frame, caption, options.figure);
+    // One line of text as a share of the figure's height; each panel keeps room under its
+    // plot for the tick labels, the x label and its legend, which is placed there (at screen
+    // coordinates) so that it covers neither the data nor the x label.
+    const double line = 1.3 * frame.font / 72.0 / frame.size.height;
+    const auto legend_room = [&](std::size_t rows) {
+      return std::to_string(3.4 + 1.15 * static_cast<double>(rows));
+    };
+    gp << gnuplot_preamble(frame, out)
+       // Two panels, one above the other, each with its legend under its x label.
+       << "set multiplot"
+       << (title.empty() ? std::string()
+                         : " title " + gnuplot_lines({title}, title_width(frame, 1.2)) +
+                               gnuplot_font(frame, 1.2))
+       << "\n"
+       << "set grid\nset lmargin 10\nset rmargin 10\n"
+       << "set offsets graph 0.03, graph 0.03, 0, 0\n";
+    if (log_x && !xs.empty()) {
+      gp << "set logscale x\n"
+         << log_tics("x", *std::min_element(xs.begin(), xs.end()),
+                     *std::max_element(xs.begin(), xs.end()));
+    }
+    const double top =
+        title.empty() ? 0.99 : 1.0 - 2.0 * 1.2 * frame.font / 72.0 / frame.size.height;
+    const double half = (top - bottom) / 2.0;
+    // Tick steps that leave room between the tick labels of a short panel.
+    const double plot_inches = half * frame.size.height - 6.0 * 1.3 * frame.font / 72.0;
+    const int most_tics = std::max(2, static_cast<int>(plot_inches * 72.0 / (2.0 * frame.font)));
+    const auto tic_step = [&](double top_value) {
+      const double raw = top_value / most_tics;
+      const double decade = std::pow(10.0, std::floor(std::log10(raw)));
+      for (const double step : {1.0, 2.0, 2.5, 5.0, 10.0})
+        if (step * decade >= raw) return step * decade;
+      return 10 * decade;
+    };
+    const double lean_top = axis_top(lean_high, {kComfortableLean});
+    const double curvature_top = axis_top(curvature_high, {kSkidCurvature});
+    gp << "set xlabel " << gnuplot_quote(x_label) << "\n"
+       << "set size 1," << half << "\nset origin 0," << bottom + half << "\n"
+       << "set bmargin " << legend_room(legend_rows) << "\n"
+       << "set key at screen 0.5, screen " << bottom + half + 0.25 * line
+       << " center bottom horizontal maxcols " << per_row << "\n"
        << "set title 'A: trials with skid (95% Wilson interval)'\n"
-       << "set ylabel 'trials with skid [%]'\nset yrange [-2:102]\n";
+       << "set ylabel 'trials with skid [%]'\nset yrange [-2:102]\nset ytics 0, " << tic_step(100.0)
+       << "\n";
     gp << "plot ";
     std::size_t index = 0;
     for (const auto& [name, members] : series) {
@@ -200,24 +255,38 @@ void run(const PlotOptions& options) {
                           : " title " + gnuplot_quote(gnuplot_plain(name)));
       ++index;
     }
-    gp << "\nset title 'B: trials without skid (mean ± sd)'\nset autoscale y\nset yrange [0:*]\n"
-       << "set ylabel 'RMS combined-CoG lean angle [rad] (solid)'\n"
-       << "set y2label 'max curvature [1/m] (dashed)'\n"
-       << "set y2range [0:*]\nset ytics nomirror\nset y2tics\nset key maxcols 2\n";
+    gp << "\n"
+       << caption_lines(frame, caption, options.figure)  // once, with the last panel
+       << "set title 'B: trials without skid (mean ± sd)'\n"
+       << "set size 1," << half << "\nset origin 0," << bottom << "\n"
+       << "set yrange [0:" << lean_top << "]\nset ytics 0, " << tic_step(lean_top) << "\n"
+       << "set ylabel 'RMS CoG lean [rad]'\n"
+       << "set y2label 'max curvature [1/m]'\n"
+       << "set y2range [0:" << curvature_top << "]\n"
+       << "set ytics nomirror\nset y2tics 0, " << tic_step(curvature_top) << "\n"
+       << "set bmargin " << legend_room(per_row == 2 ? 4 : 2) << "\n"
+       << "set key at screen 0.5, screen " << bottom + 0.25 * line
+       << " center bottom horizontal maxcols " << (per_row == 2 ? 1 : 2) << "\n";
     gp << "plot ";
+    // Lines and markers through every mean; bars only where the sd is defined (a row with an
+    // undefined sd is skipped by `yerrorbars`, so no bar is drawn for it).
     for (index = 0; index < series.size(); ++index) {
+      // The bars first, the markers over them (a bar's own point is drawn as none: pt 0).
       gp << (index ? ", " : "") << data << " index " << index
-         << " using 1:5:6 with yerrorlines lw 2 " << series_style(index) << " notitle, " << data
-         << " index " << index << " using 1:7:8 axes x1y2 with yerrorlines lw 2 dt 2 "
+         << " using 1:5:6 with yerrorbars lw 2 " << series_colour(index) << " pt 0 notitle, "
+         << data << " index " << index << " using 1:7:8 axes x1y2 with yerrorbars lw 2 "
+         << series_colour(index) << " pt 0 notitle, " << data << " index " << index
+         << " using 1:5 with linespoints lw 2 " << series_style(index) << " notitle, " << data
+         << " index " << index << " using 1:7 axes x1y2 with linespoints lw 2 dt 2 "
          << series_style(index) << " notitle";
     }
     // The legend says which measure a line is and which y axis it is read on.
-    gp << ", NaN with lines lw 2 lc 'black' title 'RMS CoG lean, left axis (solid)', "
-       << "NaN with lines lw 2 dt 2 lc 'black' title 'max curvature, right axis (dashed)', "
-       << "0.2637 with lines dt 3 lw 1.5 lc 'dark-red' title 'comfortable lean 0.2637 rad (left "
-          "axis)', "
-       << "0.3969 axes x1y2 with lines dt 4 lw 1.5 lc 'dark-grey' title 'skid curvature 0.3969 "
-          "1/m (right axis)'\n"
+    gp << ", NaN with lines lw 2 lc 'black' title 'RMS CoG lean, left axis', "
+       << "NaN with lines lw 2 dt 2 lc 'black' title 'max curvature, right axis', "
+       << kComfortableLean
+       << " with lines dt 3 lw 1.5 lc 'dark-red' title 'comfortable lean 0.2637 rad', "
+       << kSkidCurvature
+       << " axes x1y2 with lines dt 4 lw 1.5 lc 'dark-grey' title 'skid curvature 0.3969 1/m'\n"
        << "unset multiplot\n";
   }
   run_gnuplot(script_file, {data_file}, options.figure);
@@ -234,7 +303,8 @@ void register_plot_command(CLI::App& app) {
   command->add_option("--db", options->db, "Result database")->capture_default_str();
   command->add_option("--out", options->out,
                       "Output figure (.png, .pdf or .svg); default experiment-ID.png");
-  command->add_option("--title", options->title, "Figure title");
+  command->add_option("--title", options->title,
+                      "Figure title (default: the experiment's name; '' for none)");
   command->add_option(
       "--reference", options->reference,
       "AXIS=VALUE (a number to 6 significant digits): draw each point's difference to "

@@ -19,6 +19,7 @@
 #include "commands.hpp"
 #include "conventions.hpp"
 #include "failed_jobs_report.hpp"
+#include "json_output.hpp"
 #include "record_output.hpp"
 #include "result_rows.hpp"
 #include "stability_results.hpp"
@@ -46,8 +47,10 @@ void print_summaries(const storage::ExperimentRow& experiment,
                      const std::vector<storage::PointSummary>& summaries, const std::string& format,
                      std::ostream& out) {
   const std::vector<std::string>& axes = experiment.axes;
-  if (format == "json") {
-    for (const auto& s : summaries) out << point_summary_json(axes, s).dump() << '\n';
+  if (is_json_format(format)) {
+    std::vector<ordered_json> rows;
+    for (const auto& s : summaries) rows.push_back(point_summary_json(axes, s));
+    print_json_rows(rows, format, out);
     return;
   }
   if (format == "csv") {
@@ -119,7 +122,8 @@ void print_trials(const storage::ExperimentRow& experiment,
     if (found == values.end() || !found->second->contains(axis)) return nullptr;
     return &(*found->second)[axis];
   };
-  if (format == "json") {
+  if (is_json_format(format)) {
+    std::vector<ordered_json> rows;
     for (const auto& t : trials) {
       ordered_json row;
       row["point"] = t.point;
@@ -133,8 +137,9 @@ void print_trials(const storage::ExperimentRow& experiment,
       row["worker"] = t.worker;
       row["run_seconds"] = json_number(t.run_seconds);
       row["core_version"] = t.core_version;
-      out << row.dump() << '\n';
+      rows.push_back(std::move(row));
     }
+    print_json_rows(rows, format, out);
     return;
   }
   const bool csv = format == "csv";
@@ -174,8 +179,8 @@ void register_results_command(CLI::App& app) {
   command->add_option("id", options->id, "Experiment id (see `bikeofc experiments`)")->required();
   command->add_option("--db", options->db, "Result database (opened read-only)")
       ->capture_default_str();
-  command->add_option("--format", options->format, "table, csv, or json (one object per line)")
-      ->check(CLI::IsMember({"table", "csv", "json"}))
+  add_format_option(*command, options->format, {"table", "csv"},
+                    "an array, one object per point (per trial with --trials)")
       ->capture_default_str();
   command->add_flag("--trials", options->trials, "One row per trial instead of per point");
   command->callback([options] {

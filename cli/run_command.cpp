@@ -40,6 +40,7 @@
 #include "bikeofc/storage/result_store.hpp"
 #include "commands.hpp"
 #include "failed_jobs_report.hpp"
+#include "json_output.hpp"
 #include "progress_rate.hpp"
 #include "table_format.hpp"
 
@@ -270,14 +271,14 @@ class EmbeddedServices {
 
 /// The summary of one finished experiment for --format json: its progress object
 /// (storage::progress_key) read from the database, with failed_jobs when there are any.
-void print_summary_json(std::int64_t id, const std::string& database_path) {
+nlohmann::json summary_json(std::int64_t id, const std::string& database_path) {
   storage::ResultStore store(database_path, storage::OpenMode::read_only);
   const auto row = store.experiment(id);
   if (!row) throw std::runtime_error("experiment " + std::to_string(id) + " is not stored");
   nlohmann::json summary = storage::progress_json(*row);
   if (row->results_failed > 0)
     summary[storage::progress_key::failed_jobs] = failed_jobs_json(store.failed_jobs(id));
-  std::cout << summary.dump() << "\n";
+  return summary;
 }
 
 /// Follows the experiments until each is finished, then prints their tables (or summaries). Exit 1
@@ -307,9 +308,10 @@ void follow(EmbeddedServices& services, const std::set<std::int64_t>& ids,
               << services.log_path() << ")\n";
   }
   bool all_done = true;
+  nlohmann::json summaries = nlohmann::json::array();
   for (const std::int64_t id : ids) {
-    if (options.format == "json") {
-      print_summary_json(id, options.database_path);
+    if (is_json_format(options.format)) {
+      summaries.push_back(summary_json(id, options.database_path));
     } else {
       if (id != *ids.begin()) std::cout << "\n";
       print_results(id, options.database_path);
@@ -320,6 +322,7 @@ void follow(EmbeddedServices& services, const std::set<std::int64_t>& ids,
                 << (progress.message[id].empty() ? "" : ": " + progress.message[id]) << "\n";
     }
   }
+  if (is_json_format(options.format)) print_json_rows(summaries, options.format, std::cout);
   if (!all_done) exit_status() = ExitCode::failure;
 }
 
@@ -447,11 +450,9 @@ void add_service_options(CLI::App* command, RunOptions& options) {
   command->add_option("--log", options.log_path,
                       "Service log file (default: the database path + .log)");
   command->add_flag("--quiet", options.quiet, "No progress display");
-  command
-      ->add_option("--format", options.format,
-                   "table (each experiment's per-point table), or json (one summary object per "
-                   "experiment; `bikeofc results ID --format json` for its points)")
-      ->check(CLI::IsMember({"table", "json"}));
+  add_format_option(*command, options.format, {"table"},
+                    "an array, one summary object per experiment; `bikeofc results ID --format "
+                    "json` for its points");
 }
 
 }  // namespace

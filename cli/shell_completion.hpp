@@ -8,10 +8,13 @@
 
 namespace bikeofc::cli {
 
-/// A bash script: `complete -F _bikeofc bikeofc`, subcommands first, then each one's options;
-/// files for anything else.
+/// A bash script: `complete -F _bikeofc bikeofc`, subcommands first, then each one's options,
+/// the values of an option that allows a fixed set (CLI::IsMember: the registry's enums,
+/// --format), experiment ids where a command takes one (from `bikeofc experiments` of the
+/// --db database); files for anything else.
 std::string bash_completion(const CLI::App& app);
-/// A zsh script (#compdef bikeofc): subcommands with their descriptions, options with theirs.
+/// A zsh script (#compdef bikeofc): subcommands with their descriptions, options with theirs
+/// and their fixed sets of values.
 std::string zsh_completion(const CLI::App& app);
 
 void register_completion_command(CLI::App& app);

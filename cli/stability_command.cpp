@@ -10,6 +10,7 @@
 #include "bikeofc/core/pd_rider_linearisation.hpp"
 #include "bikeofc/core/point_stability.hpp"
 #include "commands.hpp"
+#include "json_output.hpp"
 #include "point_options.hpp"
 #include "record_output.hpp"
 
@@ -18,7 +19,7 @@ namespace {
 
 struct StabilityOptions {
   PointOptions point;
-  bool json = false;
+  std::string format = "text";
   double dde_scalar_delay = -1.0;  // > 0: analyse x'(t) = -x(t - tau) instead of the point
 };
 
@@ -28,7 +29,7 @@ void run_dde_test(const StabilityOptions& options) {
   equation.terms.push_back({Eigen::MatrixXd::Constant(1, 1, -1.0), options.dde_scalar_delay});
   const core::CharacteristicRoots roots = core::rightmost_roots(equation);
   const std::complex<double> s = roots.roots.front();
-  if (options.json) {
+  if (is_json_format(options.format)) {
     nlohmann::json out{{"equation", "x'(t) = -x(t - tau)"},
                        {"tau", options.dde_scalar_delay},
                        {"rightmost_root", {s.real(), std::abs(s.imag())}},
@@ -114,7 +115,7 @@ void run(const StabilityOptions& options) {
   if (options.dde_scalar_delay > 0) return run_dde_test(options);
   const core::PointSpec spec = resolve_point(options.point);
   if (spec.controller.kind() == core::ControllerKind::pd_delay)
-    return run_pd_rider(spec, options.json);
+    return run_pd_rider(spec, is_json_format(options.format));
   const core::DiscreteStability result = core::discrete_stability(spec);
   const double h = result.control_interval;
   // docs/DELAYS.md section 2: the balanced dense eigensolver loses the predictive loop's
@@ -123,7 +124,7 @@ void run(const StabilityOptions& options) {
   const bool reliable =
       spec.controller.ofc().delay_compensation == core::DelayCompensation::naive ||
       total_intervals <= 150;
-  if (options.json) {
+  if (is_json_format(options.format)) {
     nlohmann::json out{
         {"model", core::to_string(spec.model.kind)},
         {"compensation", core::to_string(spec.controller.ofc().delay_compensation)},
@@ -177,7 +178,7 @@ void register_stability_command(CLI::App& app) {
           "--dde-scalar", options->dde_scalar_delay,
           "Test mode: rightmost characteristic root of x'(t) = -x(t - TAU) (stable iff TAU < pi/2)")
       ->check(CLI::PositiveNumber);
-  command->add_flag("--json", options->json, "One JSON object instead of text");
+  add_format_option(*command, options->format, {"text"}, "one object");
   command->callback([options] { run(*options); });
 }
 

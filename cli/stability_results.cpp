@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "conventions.hpp"
+#include "json_output.hpp"
 #include "record_output.hpp"
 #include "result_rows.hpp"
 #include "table_format.hpp"
@@ -51,8 +52,10 @@ void print_stability_results(const storage::ExperimentRow& experiment,
                              const std::vector<storage::PointStabilityRow>& rows,
                              const std::string& format, std::ostream& out) {
   const std::vector<std::string>& axes = experiment.axes;
-  if (format == "json") {
-    for (const auto& row : rows) out << point_stability_json(axes, row).dump() << '\n';
+  if (is_json_format(format)) {
+    std::vector<nlohmann::ordered_json> lines;
+    for (const auto& row : rows) lines.push_back(point_stability_json(axes, row));
+    print_json_rows(lines, format, out);
     return;
   }
   std::vector<TableColumn> columns = {{"point"}};

@@ -18,6 +18,7 @@
 #include "bikeofc/storage/experiment_progress.hpp"
 #include "commands.hpp"
 #include "failed_jobs_report.hpp"
+#include "json_output.hpp"
 #include "status_report.hpp"
 #include "table_format.hpp"
 
@@ -119,8 +120,7 @@ void register_status_command(CLI::App& app) {
                    "Read this database instead of asking the coordinator")
       ->excludes(deployment.deployment)
       ->excludes(deployment.domain);
-  command->add_option("--format", options->format, "table, or json (one object per line)")
-      ->check(CLI::IsMember({"table", "json"}));
+  add_format_option(*command, options->format, {"table"}, "an array, one object per experiment");
   command->add_option("--timeout", options->timeout, "Seconds to wait for the coordinator")
       ->check(CLI::Range(0.1, 86400.0));
   command->callback([options] {
@@ -135,8 +135,8 @@ void register_status_command(CLI::App& app) {
           client, options->id,
           std::chrono::milliseconds(static_cast<long long>(options->timeout * 1000)));
     }
-    if (options->format == "json") {
-      for (const auto& experiment : status_json(report)) std::cout << experiment.dump() << "\n";
+    if (is_json_format(options->format)) {
+      print_json_rows(status_json(report), options->format, std::cout);
     } else {
       print_table(report.experiments, std::cout);
       print_notes(report.experiments, report.failed_jobs, report.coordinator, std::cout);

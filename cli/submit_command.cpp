@@ -14,6 +14,7 @@
 #include "bikeofc/protocol/deployment_options.hpp"
 #include "bikeofc/spec/experiment_spec.hpp"
 #include "commands.hpp"
+#include "json_output.hpp"
 
 namespace bikeofc::cli {
 
@@ -40,8 +41,7 @@ void register_submit_command(CLI::App& app) {
   protocol::add_deployment_options(*command, options->deployment);
   command->add_option("--timeout", options->timeout, "Seconds to wait for the coordinator")
       ->check(CLI::Range(0.1, 86400.0));
-  command->add_option("--format", options->format, "table (one id per line), or json")
-      ->check(CLI::IsMember({"table", "json"}));
+  add_format_option(*command, options->format, {"table"}, "one object, {\"experiments\": [ids]}");
   // Testing only: lets the tests check that the coordinator validates what it receives.
   command->add_flag("--testing-skip-local-check", options->skip_local_check)->group("");
   command->callback([options] {
@@ -57,7 +57,7 @@ void register_submit_command(CLI::App& app) {
     if (reply.status != protocol::ReplyStatus::ok)
       throw std::runtime_error("coordinator: " + reply.message);
     const nlohmann::json answer = nlohmann::json::parse(reply.text);
-    if (options->format == "json") {
+    if (is_json_format(options->format)) {
       std::cout << nlohmann::json{{"experiments", answer.at("experiments")}}.dump() << "\n";
       return;
     }

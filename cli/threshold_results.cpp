@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bikeofc/spec/threshold_edges.hpp"
+#include "json_output.hpp"
 #include "table_format.hpp"
 
 namespace bikeofc::cli {
@@ -59,8 +60,10 @@ void print_threshold_results(const storage::ExperimentRow& experiment,
                              const std::string& format, std::ostream& out) {
   const auto& threshold = std::get<spec::ThresholdComputation>(experiment.computation);
   const std::vector<std::string> axes = grid_axes(experiment, threshold);
-  if (format == "json") {
-    for (const auto& row : rows) out << threshold_row_json(experiment, row).dump() << '\n';
+  if (is_json_format(format)) {
+    std::vector<nlohmann::ordered_json> lines;
+    for (const auto& row : rows) lines.push_back(threshold_row_json(experiment, row));
+    print_json_rows(lines, format, out);
     return;
   }
   if (format == "csv") {

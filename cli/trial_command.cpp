@@ -12,6 +12,7 @@
 
 #include "bikeofc/core/trial.hpp"
 #include "commands.hpp"
+#include "json_output.hpp"
 #include "point_options.hpp"
 #include "record_output.hpp"
 #include "trace_csv.hpp"
@@ -25,7 +26,7 @@ struct TrialCommandOptions {
   std::uint64_t point_index = 0;
   std::int64_t trials = 1;
   int threads = 1;
-  bool json = false;
+  std::string format = "table";
   std::string trace_file;
 };
 
@@ -66,10 +67,11 @@ void run(const TrialCommandOptions& options) {
     write_trace_csv(options.trace_file, trace);
   }
 
-  if (options.json) {
-    for (std::int64_t i = 0; i < options.trials; ++i) {
-      std::cout << to_json(i, results[static_cast<std::size_t>(i)]).dump() << "\n";
-    }
+  if (is_json_format(options.format)) {
+    nlohmann::json rows = nlohmann::json::array();
+    for (std::int64_t i = 0; i < options.trials; ++i)
+      rows.push_back(to_json(i, results[static_cast<std::size_t>(i)]));
+    print_json_rows(rows, options.format, std::cout);
     return;
   }
   std::cout << std::setw(6) << "trial" << std::setw(6) << "skid" << std::setw(6) << "fell"
@@ -107,7 +109,7 @@ void register_trial_command(CLI::App& app) {
   command->add_option("--threads", options->threads, "Threads, in [1, 256]")
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
-  command->add_flag("--json", options->json, "One JSON object per trial and line");
+  add_format_option(*command, options->format, {"table"}, "an array, one object per trial");
   command->add_option("--trace", options->trace_file,
                       "Write the time series of trial 0 (t, states, estimate, inputs, curvature, "
                       "CoG lean) to this CSV file");

@@ -11,6 +11,7 @@
 #include "bikeofc/protocol/coordinator_client.hpp"
 #include "bikeofc/protocol/deployment_options.hpp"
 #include "commands.hpp"
+#include "json_output.hpp"
 
 namespace bikeofc::cli {
 namespace {
@@ -53,8 +54,7 @@ void register_workers_command(CLI::App& app) {
   CLI::App* command =
       app.add_subcommand("workers", "Workers of the coordinator, their slots, jobs and state");
   protocol::add_deployment_options(*command, options->deployment);
-  command->add_option("--format", options->format, "table, or json (one object per line)")
-      ->check(CLI::IsMember({"table", "json"}));
+  add_format_option(*command, options->format, {"table"}, "an array, one object per worker");
   command->add_option("--timeout", options->timeout, "Seconds to wait for the coordinator")
       ->check(CLI::Range(0.1, 86400.0));
   command->callback([options] {
@@ -66,8 +66,8 @@ void register_workers_command(CLI::App& app) {
     if (reply.status != protocol::ReplyStatus::ok)
       throw std::runtime_error("coordinator: " + reply.message);
     const auto workers = nlohmann::json::parse(reply.text).at("workers");
-    if (options->format == "json") {
-      for (const auto& worker : workers) std::cout << worker.dump() << "\n";
+    if (is_json_format(options->format)) {
+      print_json_rows(workers, options->format, std::cout);
     } else {
       print_table(workers, std::cout);
     }

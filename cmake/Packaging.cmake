@@ -24,6 +24,18 @@ install(FILES ${PROJECT_SOURCE_DIR}/schemas/experiment.schema.json
         DESTINATION ${CMAKE_INSTALL_DATADIR}/bikeofc/schema)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/schemas/examples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/bikeofc/examples)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/examples/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples)
+# The documents that --help, the man pages and error messages cite ("docs/MODEL.md section
+# 6"), under share/doc/bikeofc/ with the same names (docs/X.md as docs/X.md, so a citation
+# reads the same installed), the figures they show, and the licence, citation and changelog
+# (Debian's copyright file by its name).
+file(GLOB BIKEOFC_CITED_DOCS ${PROJECT_SOURCE_DIR}/docs/*.md)
+install(FILES ${BIKEOFC_CITED_DOCS} DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/figures/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs/figures
+        FILES_MATCHING PATTERN "*.png")
+install(FILES ${PROJECT_SOURCE_DIR}/deploy/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR}/deploy)
+install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/LICENSE ${PROJECT_SOURCE_DIR}/CHANGELOG.md
+              ${PROJECT_SOURCE_DIR}/CITATION.cff ${PROJECT_SOURCE_DIR}/deploy/debian/copyright
+        DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 # The systemd units where systemd finds a package's units, naming the launcher of the prefix
 # they are installed to (deploy/systemd/ names /usr/local, where deploy/install-host puts

@@ -25,6 +25,7 @@
 #include "bikeofc/protocol/coordinator_presence.hpp"
 #include "bikeofc/protocol/deployment_options.hpp"
 #include "bikeofc/protocol/service_log.hpp"
+#include "bikeofc/protocol/version_text.hpp"
 
 namespace {
 
@@ -38,6 +39,7 @@ int main(int argc, char** argv) {
   CLI::App app{
       "bikeofc-coordinator: expands experiments into jobs for bikeofc workers and stores their "
       "results"};
+  app.set_version_flag("--version", bikeofc::protocol::version_text("bikeofc-coordinator"));
   app.add_option("--db", options.database_path, "SQLite result database (created if absent)")
       ->required();
   bikeofc::protocol::DeploymentOptions deployment_options;

@@ -88,6 +88,18 @@ void report_unknown(const std::string& pointer, std::string_view key, std::strin
   errors.add(pointer, message);
 }
 
+/// "$schema": the JSON Schema an editor validates the file against
+/// (schemas/experiment.schema.json). Accepted where a document starts (an experiment, a file of
+/// experiments) and ignored: not part of the stored spec or its hash.
+constexpr std::string_view kSchemaKey = "$schema";
+
+void check_schema_reference(const json& value, const std::string& pointer, Errors& errors) {
+  if (!value.is_string())
+    errors.add(pointer, "$schema = " + show(value) +
+                            ": must be a string, the URI or path of the JSON Schema (it is "
+                            "ignored, e.g. \"schemas/experiment.schema.json\")");
+}
+
 /// An integer in [low, high]; a float with an integral value counts (as in JSON Schema).
 /// `limit`: the SpecLimits member that sets `high`, named when the value is over it.
 std::optional<std::int64_t> read_integer(const json& value, const std::string& pointer,
@@ -369,7 +381,10 @@ std::optional<ExperimentSpec> parse_one(const json& document, const std::string&
   }
   auto at = [&](std::string_view key) { return pointer_child(prefix, key); };
   for (const auto& [key, value] : document.items()) {
-    if (std::find(kTopLevelFields.begin(), kTopLevelFields.end(), key) == kTopLevelFields.end()) {
+    if (key == kSchemaKey) {
+      check_schema_reference(value, at(key), errors);
+    } else if (std::find(kTopLevelFields.begin(), kTopLevelFields.end(), key) ==
+               kTopLevelFields.end()) {
       report_unknown(at(key), key, "field", kTopLevelFields, errors);
     }
   }
@@ -732,7 +747,8 @@ std::optional<ExperimentSpec> parse_one(const json& document, const std::string&
   expansion->zip = combine == "zip";
   expansion->count = point_count;
   spec.document = document;
-  spec.hash = spec_hash(document);
+  spec.document.erase(std::string(kSchemaKey));  // an editor's hint: the same experiment without
+  spec.hash = spec_hash(spec.document);
   if (stability) {
     spec.computation = StabilityComputation{};
   } else if (boundary) {
@@ -852,7 +868,9 @@ std::vector<ExperimentSpec> parse_spec_text(const std::string& text, const SpecL
   std::vector<ExperimentSpec> specs;
   if (document.is_object() && document.contains("experiments")) {
     for (const auto& [key, value] : document.items()) {
-      if (key != "experiments") {
+      if (key == kSchemaKey) {
+        check_schema_reference(value, pointer_child("", key), errors);
+      } else if (key != "experiments") {
         report_unknown(pointer_child("", key), key, "field of a file of experiments",
                        {"experiments"}, errors);
       }

@@ -64,6 +64,15 @@ json value_schema(const Parameter& parameter) {
   return out;
 }
 
+// "$schema": the schema an editor validates the file against; the parser ignores it.
+json schema_reference() {
+  return {{"type", "string"},
+          {"description",
+           "The JSON Schema this file follows, for editors (e.g. "
+           "\"schemas/experiment.schema.json\"); ignored by bikeofc, and not part of the stored "
+           "spec or its hash."}};
+}
+
 // {"$ref": "#/$defs/<where>/<name>"}, or "#/$defs/<name>" for an empty `where`.
 json reference(const std::string& where, std::string_view name) {
   json out;
@@ -196,6 +205,7 @@ json experiment_schema() {
       {"default", "trials"}};
   properties["threshold"] = reference("", "threshold");
   properties["boundary"] = reference("", "boundary");
+  properties["$schema"] = schema_reference();
 
   json experiment;
   experiment["type"] = "object";
@@ -296,6 +306,7 @@ json experiment_schema() {
   several["additionalProperties"] = false;
   several["required"] = json::array({"experiments"});
   several["properties"]["experiments"] = experiments_list;
+  several["properties"]["$schema"] = schema_reference();
   schema["oneOf"] = json::array({reference("", "experiment"), several});
   json parameters_schema;
   parameters_schema["description"] =

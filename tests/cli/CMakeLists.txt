@@ -6,14 +6,17 @@ find_package(CLI11 REQUIRED)
 add_executable(cli_tests command_line_test.cpp conventions_test.cpp eigen_command_test.cpp
                          point_options_test.cpp stored_results_test.cpp progress_rate_test.cpp
                          man_page_and_completion_test.cpp figure_test.cpp boundary_command_test.cpp
-                         threshold_output_test.cpp
+                         threshold_output_test.cpp one_json_test.cpp
+                         figure_layout_test.cpp check_command_test.cpp
                          ${PROJECT_SOURCE_DIR}/cli/progress_rate.cpp
                          ${PROJECT_SOURCE_DIR}/cli/table_format.cpp ${PROJECT_SOURCE_DIR}/cli/gnuplot.cpp
                          ${PROJECT_SOURCE_DIR}/cli/axis_label.cpp)
 target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/cli)
 target_link_libraries(cli_tests PRIVATE bikeofc_storage CLI11::CLI11 nlohmann_json::nlohmann_json GTest::gtest_main)
-add_dependencies(cli_tests bikeofc bikeofc_man_and_completion)
+add_dependencies(cli_tests bikeofc bikeofc-coordinator bikeofc-worker bikeofc_man_and_completion)
 target_compile_definitions(cli_tests PRIVATE BIKEOFC_TEST_CLI="$<TARGET_FILE:bikeofc>"
+                                             BIKEOFC_TEST_COORDINATOR="$<TARGET_FILE:bikeofc-coordinator>"
+                                             BIKEOFC_TEST_WORKER="$<TARGET_FILE:bikeofc-worker>"
                                              BIKEOFC_TEST_DATA_DIR="${BIKEOFC_TEST_DATA_DIR}"
                                              BIKEOFC_TEST_MAN_PAGE="${PROJECT_BINARY_DIR}/cli/bikeofc.1"
                                              BIKEOFC_TEST_BASH_COMPLETION="${PROJECT_BINARY_DIR}/cli/bikeofc.bash"

@@ -17,7 +17,7 @@ echo "$printed"
 grep -qF "experiment 1 'example': 2 points, 8 trials" <<<"$printed"
 for point in 0 1; do
   skid=$("$bikeofc" results 1 --db "$directory/results.db" --format json |
-    python3 -c "import json, sys; rows = [json.loads(l) for l in sys.stdin]; print(f\"{rows[$point]['skid_pct']:.1f}\")")
+    python3 -c "import json, sys; rows = json.load(sys.stdin); print(f\"{rows[$point]['skid_pct']:.1f}\")")
   grep -qF "point $point (speed_fraction = " <<<"$printed"
   grep -E "point $point \(" <<<"$printed" | grep -qF ": $skid% skid"
 done

@@ -1,6 +1,8 @@
-// Figures: PNG, PDF or SVG by the --out extension, --size, --font-size, --keep-script;
-// legends that name the y axis of each measure; distinct series styles past eight series;
-// stability maps that state their colour range and fixed parameters.
+// Figures: PNG, PDF or SVG by the --out extension, printed sizes (--size in inches, cm,
+// pixels or the column and page presets), --font-size, --keep-script, the caption beside the
+// figure or under it; legends that name the y axis of each measure; distinct series styles
+// past eight series; no bar for an undefined sd; reference lines inside their axis; labelled
+// log decades; stability maps that state their colour range and fixed parameters.
 
 #include <gtest/gtest.h>
 
@@ -57,7 +59,69 @@ TEST(Figure, SizeSetsThePixelsAndBadSizesAreRefused) {
   EXPECT_EQ(big_endian(png, 20), 700u);   // IHDR height
   const Output bad = run_bikeofc("plot 1 --db " + stored.database() + " --size 12x");
   EXPECT_EQ(bad.exit_code, 2) << bad.text;
-  EXPECT_NE(bad.text.find("expected WxH"), std::string::npos) << bad.text;
+  EXPECT_NE(bad.text.find("expected column (3.5 in wide), page (7.2 in), WxHin, WxHcm, or WxH"),
+            std::string::npos)
+      << bad.text;
+}
+
+// Printed sizes: a PNG at 150 pixels per inch, a PDF's page in points (72 per inch); the
+// presets set the width and keep the figure's shape.
+TEST(Figure, SizesAreInchesCentimetresOrTheColumnAndPagePresets) {
+  const StoredExperiment stored;
+  const std::string inches = plot(stored, stored.id(), "in.png", "--size 4x3in");
+  EXPECT_EQ(big_endian(inches, 16), 600u);
+  EXPECT_EQ(big_endian(inches, 20), 450u);
+  const std::string cm = plot(stored, stored.id(), "cm.png", "--size 10.16x7.62cm");
+  EXPECT_EQ(big_endian(cm, 16), 600u);
+  EXPECT_EQ(big_endian(cm, 20), 450u);
+  EXPECT_EQ(big_endian(plot(stored, stored.id(), "column.png", "--size column"), 16), 525u);
+  EXPECT_EQ(big_endian(plot(stored, stored.id(), "page.png"), 16), 1080u);  // the default
+  const std::string pdf = plot(stored, stored.id(), "column.pdf", "--size column --keep-script");
+  EXPECT_NE(pdf.find("/MediaBox [ 0 0 252"), std::string::npos) << "3.5 in = 252 pt";
+  // The text at column width is 7 pt as printed, and lines and markers follow it.
+  const std::string script = file_text(stored.file("column.pdf.gp"));
+  EXPECT_NE(script.find("font 'DejaVu Sans,7'"), std::string::npos) << script;
+  EXPECT_NE(script.find("linewidth 0.7"), std::string::npos) << script;
+}
+
+// The caption (fixed parameters, conventions) is no title block: it is written beside the
+// figure, drawn under it only with --caption, and without the conventions with
+// --no-conventions; --title '' leaves the figure without a title.
+TEST(Figure, TheCaptionIsASidecarOrALineUnderTheFigure) {
+  const StoredExperiment stored;
+  const std::string plain = plot(stored, stored.id(), "plain.svg", "--title ''");
+  EXPECT_EQ(plain.find("conventions:"), std::string::npos);
+  EXPECT_EQ(plain.find(StoredExperiment::kName), std::string::npos) << "no title";
+  const std::string caption = file_text(stored.file("plain.svg.txt"));
+  EXPECT_NE(caption.find("conventions: "), std::string::npos) << caption;
+  EXPECT_NE(caption.find("2 trials per point"), std::string::npos) << caption;
+  const std::string drawn = plot(stored, stored.id(), "drawn.svg", "--caption");
+  EXPECT_NE(drawn.find("conventions: "), std::string::npos);
+  plot(stored, stored.id(), "bare.svg", "--caption --no-conventions");
+  EXPECT_EQ(file_text(stored.file("bare.svg.txt")).find("conventions:"), std::string::npos);
+}
+
+// A point whose steady trials are fewer than two has no sd: its mean is drawn, no bar.
+TEST(Figure, AnUndefinedSdDrawsNoBar) {
+  const StoredExperiment stored;
+  plot(stored, stored.id(), "sd.png", "--keep-script");
+  const std::string script = file_text(stored.file("sd.png.gp"));
+  EXPECT_NE(script.find("using 1:5 with linespoints"), std::string::npos) << script;
+  EXPECT_NE(script.find("using 1:5:6 with yerrorbars"), std::string::npos) << script;
+  EXPECT_EQ(script.find("yerrorlines lw 2 dt 2"), std::string::npos) << script;
+}
+
+TEST(Figure, ReferenceLinesAndLogAxes) {
+  EXPECT_EQ(bikeofc::cli::axis_top(0.12, {0.3969}), 0.5);  // 0.3969 / 0.9 = 0.441
+  EXPECT_EQ(bikeofc::cli::axis_top(0.45, {0.3969}), 0.5);
+  EXPECT_EQ(bikeofc::cli::axis_top(0.0, {0.2637}), 0.5);
+  EXPECT_EQ(bikeofc::cli::axis_top(0.9, {0.2637}), 1.0);
+  // Two decades: 1, 2 and 5 times each labelled, not only the two decades.
+  EXPECT_EQ(bikeofc::cli::log_tics("x", 0.01, 0.3),
+            "set xtics ('0.01' 0.01, '0.02' 0.02, '0.05' 0.05, '0.1' 0.1, '0.2' 0.2)\n"
+            "set mxtics 10\n");
+  EXPECT_EQ(bikeofc::cli::log_tics("x", 1e-3, 10),
+            "set xtics ('0.001' 0.001, '0.01' 0.01, '0.1' 0.1, '1' 1, '10' 10)\nset mxtics 10\n");
 }
 
 TEST(Figure, KeepScriptLeavesTheScriptAndDataThatRedrawTheFigure) {
@@ -130,15 +194,22 @@ TEST(Figure, ZippedAxesDrawOneSeriesAlongTheFirst) {
   EXPECT_EQ(data.find("\n# "), std::string::npos) << "one data block, not one per effort_hip value";
 }
 
-TEST(Figure, AStabilityMapStatesItsColourRangeAndFixedParameters) {
+// The map's colours span its data on both sides of 0 (white): nothing saturates.
+TEST(Figure, AStabilityMapStatesItsColourRangeAndFixedParametersWithUnits) {
   const StoredExperiment stored;
-  const std::string svg = plot(stored, stored.stability_id(), "map.svg");
-  EXPECT_NE(svg.find("fixed: model sdp, controller pd_delay, speed 2.0, subject A, dt 0.005 s"),
-            std::string::npos);
-  EXPECT_NE(svg.find("colour: spectral abscissa [1/s] from -0.4 (blue) to 0.4 (red)"),
-            std::string::npos);
-  EXPECT_NE(svg.find("the data's largest is 2.9"), std::string::npos);
-  EXPECT_NE(svg.find("beyond saturates"), std::string::npos);
+  plot(stored, stored.stability_id(), "map.svg", "--keep-script");
+  const std::string caption = file_text(stored.file("map.svg.txt"));
+  EXPECT_NE(caption.find("fixed: model sdp, controller pd_delay, speed 2.0 m/s, subject A, dt "
+                         "0.005 s"),
+            std::string::npos)
+      << caption;
+  EXPECT_NE(caption.find("from the data's most stable -0.4 1/s (blue) to its least stable 2.9 1/s "
+                         "(red)"),
+            std::string::npos)
+      << caption;
+  const std::string script = file_text(stored.file("map.svg.gp"));
+  EXPECT_NE(script.find("set cbrange [-0.4:2.9]"), std::string::npos) << script;
+  EXPECT_NE(script.find(" 0 'white', "), std::string::npos) << script;
 }
 
 // A parameter without a label of its own is drawn with its registry unit; one with a label

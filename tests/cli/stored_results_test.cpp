@@ -39,7 +39,7 @@ TEST(StoredResults, StatusAndResultsSayWhyJobsFailed) {
             std::string::npos)
       << results.text;
   const Output json = run_bikeofc(with_db("status " + id + " --format json", stored));
-  const auto line = nlohmann::json::parse(json.text);
+  const auto line = nlohmann::json::parse(json.text).at(0);
   ASSERT_TRUE(line.contains("failed_jobs")) << json.text;
   EXPECT_EQ(line["failed_jobs"][0]["error"], StoredExperiment::kFailure);
   EXPECT_EQ(line["failed_jobs"][0]["point"], 3);
@@ -51,7 +51,7 @@ TEST(StoredResults, StatusJsonHasAnEtaAndAWorkerCount) {
   const Output json =
       run_bikeofc(with_db("status " + std::to_string(stored.id()) + " --format json", stored));
   ASSERT_EQ(json.exit_code, 0) << json.text;
-  const auto line = nlohmann::json::parse(json.text);
+  const auto line = nlohmann::json::parse(json.text).at(0);
   // From the database there is no measured rate and no worker: both null, never missing.
   ASSERT_TRUE(line.contains("eta_seconds")) << json.text;
   EXPECT_TRUE(line["eta_seconds"].is_null());
@@ -89,7 +89,7 @@ TEST(StoredResults, EveryTrialOutputHasTheSweepAxes) {
   EXPECT_NE(csv.text.find("\n1,0.9,0.02,0,"), std::string::npos) << csv.text;
   const Output json = run_bikeofc(with_db("results " + id + " --trials --format json", stored));
   ASSERT_EQ(json.exit_code, 0) << json.text;
-  const auto first = nlohmann::json::parse(json.text.substr(0, json.text.find('\n')));
+  const auto first = nlohmann::json::parse(json.text).at(0);
   EXPECT_EQ(first.at("speed_fraction"), 0.9);
   EXPECT_EQ(first.at("noise"), 0.01);
   const Output table = run_bikeofc(with_db("results " + id + " --trials", stored));
@@ -104,7 +104,7 @@ TEST(StoredResults, BooleansAreSpelledTrueOrFalseInEveryOutput) {
   EXPECT_NE(csv.text.find(",false,"), std::string::npos) << csv.text;  // the others do not
   EXPECT_EQ(csv.text.find(",yes,"), std::string::npos) << csv.text;
   const Output json = run_bikeofc(with_db("results " + id + " --trials --format json", stored));
-  const auto first = nlohmann::json::parse(json.text.substr(0, json.text.find('\n')));
+  const auto first = nlohmann::json::parse(json.text).at(0);
   EXPECT_EQ(first.at("skid"), false);
   const Output stability = run_bikeofc("stability --model sdp");
   EXPECT_NE(stability.text.find("stable: true"), std::string::npos) << stability.text;

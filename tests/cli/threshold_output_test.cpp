@@ -43,11 +43,8 @@ TEST(ThresholdOutput, ResultsListEveryThresholdWithItsIntervalTrialsAndStatus) {
   const Output json =
       run_bikeofc(stored.command("results " + std::to_string(stored.id()) + " --format json"));
   ASSERT_EQ(json.exit_code, 0) << json.text;
-  std::istringstream objects(json.text);
-  std::string line;
   int count = 0;
-  while (std::getline(objects, line)) {
-    const auto object = nlohmann::json::parse(line);
+  for (const auto& object : nlohmann::json::parse(json.text)) {  // one array
     EXPECT_EQ(object.at("stimulus"), "speed_fraction");
     EXPECT_TRUE(object.contains("noise"));
     EXPECT_LT(object.at("interval_low").get<double>(), object.at("estimate").get<double>());

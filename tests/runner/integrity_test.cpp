@@ -102,7 +102,9 @@ TEST(RunnerIntegrity, WorkersCommandShowsSlotsJobsAndState) {
   const CommandResult json = harness.run_cli(
       {"workers", "--format", "json", "--domain", std::to_string(harness.domain())});
   ASSERT_EQ(json.exit_code, 0) << json.output;
-  const auto worker = nlohmann::json::parse(json.output.substr(0, json.output.find('\n')));
+  const auto document = nlohmann::json::parse(json.output);  // one array, one worker
+  ASSERT_EQ(document.size(), 1u) << json.output;
+  const auto& worker = document.at(0);
   EXPECT_EQ(worker.at("slots"), 3);
   EXPECT_EQ(worker.at("state"), "active");
   EXPECT_FALSE(worker.at("host").get<std::string>().empty());

@@ -147,12 +147,11 @@ TEST(ShippedExample, ResultsPrintThePerPointTableWithWilsonIntervals) {
   const CommandResult json =
       harness.run_cli({"results", "1", "--db", database, "--format", "json"});
   ASSERT_EQ(json.exit_code, 0) << json.output;
-  std::istringstream lines(json.output);
-  std::string line;
+  // One document: an array of the points (`--format jsonl` gives one object per line).
+  const nlohmann::json document = nlohmann::json::parse(json.output);
+  ASSERT_TRUE(document.is_array()) << json.output;
   int points = 0;
-  while (std::getline(lines, line)) {
-    if (line.empty() || line.front() != '{') continue;
-    const nlohmann::json point = nlohmann::json::parse(line);
+  for (const nlohmann::json& point : document) {
     ++points;
     const int trials = point.at("trials").get<int>();
     const int skids = point.at("skids").get<int>();

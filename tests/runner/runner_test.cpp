@@ -288,7 +288,9 @@ TEST(Runner, StatusShowsProgressAndCancelStopsTheExperiment) {
   const CommandResult status =
       harness.run_cli({"status", std::to_string(id), "--domain", domain, "--format", "json"});
   ASSERT_EQ(status.exit_code, 0) << status.output;
-  const auto line = nlohmann::json::parse(status.output.substr(0, status.output.find('\n')));
+  const auto document = nlohmann::json::parse(status.output);  // one array, one experiment
+  ASSERT_EQ(document.size(), 1u) << status.output;
+  const auto& line = document.at(0);
   EXPECT_EQ(line.at("id"), id);
   EXPECT_EQ(line.at("status"), "running");
   EXPECT_EQ(line.at("results_total"), 1000);
@@ -343,7 +345,7 @@ TEST(Runner, FailingJobIsRetriedThenRecordedAsFailed) {
   const CommandResult live_json =
       harness.run_cli({"status", std::to_string(id), "--domain", domain, "--format", "json"});
   ASSERT_EQ(live_json.exit_code, 0) << live_json.output;
-  const auto failed = nlohmann::json::parse(live_json.output).at("failed_jobs");
+  const auto failed = nlohmann::json::parse(live_json.output).at(0).at("failed_jobs");
   ASSERT_FALSE(failed.empty()) << live_json.output;
   for (const auto& job : failed) {
     EXPECT_EQ(job.at("point"), 1);

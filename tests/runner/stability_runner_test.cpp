@@ -93,7 +93,7 @@ TEST(StabilityRunner, WorkersComputeWhatTheCoreComputesAndResultsAndPlotShowIt) 
   const CommandResult status =
       harness.run_cli({"status", "1", "--db", database, "--format", "json"});
   ASSERT_EQ(status.exit_code, 0) << status.output;
-  const nlohmann::json progress = nlohmann::json::parse(status.output);
+  const nlohmann::json progress = nlohmann::json::parse(status.output).at(0);
   EXPECT_EQ(progress.at("kind"), "stability");
   EXPECT_EQ(progress.at("results"), "analyses");
   EXPECT_EQ(progress.at("results_done"), specs[0].point_count());

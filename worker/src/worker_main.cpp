@@ -16,6 +16,7 @@
 
 #include "bikeofc/protocol/deployment_options.hpp"
 #include "bikeofc/protocol/service_log.hpp"
+#include "bikeofc/protocol/version_text.hpp"
 #include "bikeofc/worker/worker_service.hpp"
 
 namespace {
@@ -34,6 +35,7 @@ int main(int argc, char** argv) {
   bikeofc::worker::WorkerOptions options;
   options.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   CLI::App app{"bikeofc-worker: runs the trial jobs of a bikeofc coordinator"};
+  app.set_version_flag("--version", bikeofc::protocol::version_text("bikeofc-worker"));
   app.add_option("--threads", options.threads, "Jobs (trials) run at once; default: hardware cores")
       ->check(CLI::Range(1, 1024));
   bikeofc::protocol::DeploymentOptions deployment_options;

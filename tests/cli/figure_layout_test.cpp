@@ -101,16 +101,17 @@ std::vector<Frame> plot_frames(const std::string& svg) {
   static const std::regex border(
       R"re(d='M([0-9.]+),([0-9.]+) L([0-9.]+),([0-9.]+) L([0-9.]+),([0-9.]+) L([0-9.]+),([0-9.]+) L([0-9.]+),([0-9.]+) Z)re");
   std::vector<Frame> frames;
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), border);
-       it != std::sregex_iterator(); ++it) {
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), border); it != std::sregex_iterator();
+       ++it) {
     const std::smatch& m = *it;
     std::vector<double> xs, ys;
     for (int k = 1; k <= 10; k += 2) {
       xs.push_back(std::stod(m[k]));
       ys.push_back(std::stod(m[k + 1]));
     }
-    frames.push_back({*std::min_element(xs.begin(), xs.end()), *std::min_element(ys.begin(), ys.end()),
-                      *std::max_element(xs.begin(), xs.end()), *std::max_element(ys.begin(), ys.end())});
+    frames.push_back(
+        {*std::min_element(xs.begin(), xs.end()), *std::min_element(ys.begin(), ys.end()),
+         *std::max_element(xs.begin(), xs.end()), *std::max_element(ys.begin(), ys.end())});
   }
   return frames;
 }
@@ -205,17 +206,15 @@ TEST(FigureLayout, TrialFiguresLeaveEveryTextClearAndTheirBoundsInside) {
   const std::string db = " --db " + stored.database();
   check_figure(stored.file(""), "trials", "plot " + std::to_string(stored.id()) + db + " --out", 2);
   check_figure(stored.file(""), "difference",
-               "plot " + std::to_string(stored.id()) + db +
-                   " --reference speed_fraction=0.9 --out",
+               "plot " + std::to_string(stored.id()) + db + " --reference speed_fraction=0.9 --out",
                0);
 }
 
 TEST(FigureLayout, StabilityMapsLeaveEveryTextClear) {
   const StoredExperiment stored;
-  check_figure(stored.file(""), "map",
-               "plot " + std::to_string(stored.stability_id()) + " --db " + stored.database() +
-                   " --out",
-               0);
+  check_figure(
+      stored.file(""), "map",
+      "plot " + std::to_string(stored.stability_id()) + " --db " + stored.database() + " --out", 0);
 }
 
 TEST(FigureLayout, ThresholdFiguresLeaveEveryTextClearAndTheirTargetInside) {

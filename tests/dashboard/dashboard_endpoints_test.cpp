@@ -1,9 +1,8 @@
 // `bikeofc dashboard --db FILE`: its JSON endpoints, by real HTTP requests to the real
-// binary, give what `bikeofc status --format json` and `bikeofc results --format json` print
-// for the same database (stored_experiment.hpp: a trials sweep with a failed job and a
-// stability map; stored_thresholds.hpp: a threshold experiment, whose fitted curves are
-// checked against the model's formula), and it refuses to cancel (a database alone is
-// read-only).
+// binary, give what `bikeofc status --format jsonl` and `bikeofc results --format jsonl` print (one
+// object a line) for the same database (stored_experiment.hpp: a trials sweep with a failed job and
+// a stability map; stored_thresholds.hpp: a threshold experiment, whose fitted curves are checked
+// against the model's formula), and it refuses to cancel (a database alone is read-only).
 
 #include <gtest/gtest.h>
 
@@ -60,7 +59,7 @@ class DashboardEndpoints : public ::testing::Test {
 TEST_F(DashboardEndpoints, ExperimentsAreWhatStatusPrints) {
   const json answer = get("/api/experiments");
   EXPECT_EQ(answer["experiments"],
-            json_lines("status --db " + stored_.database() + " --format json"));
+            json_lines("status --db " + stored_.database() + " --format jsonl"));
   ASSERT_EQ(answer["experiments"].size(), 2u);
   EXPECT_EQ(answer["experiments"][0]["name"], StoredExperiment::kName);
   EXPECT_EQ(answer["experiments"][0]["results_done"], 6);
@@ -72,7 +71,7 @@ TEST_F(DashboardEndpoints, PointsAreWhatResultsPrints) {
   for (const std::int64_t id : {stored_.id(), stored_.stability_id()}) {
     const json answer = get("/api/experiments/" + std::to_string(id) + "/points");
     EXPECT_EQ(answer["points"], json_lines("results " + std::to_string(id) + " --db " +
-                                           stored_.database() + " --format json"))
+                                           stored_.database() + " --format jsonl"))
         << id;
     EXPECT_EQ(answer["experiment"]["id"], id);
   }
@@ -157,7 +156,7 @@ class DashboardThresholds : public ::testing::Test {
 TEST_F(DashboardThresholds, ThresholdsAreWhatResultsPrints) {
   EXPECT_EQ(
       answer_["thresholds"],
-      json_lines(stored_.command("results " + std::to_string(stored_.id()) + " --format json")));
+      json_lines(stored_.command("results " + std::to_string(stored_.id()) + " --format jsonl")));
   ASSERT_EQ(answer_["thresholds"].size(), 4u);
   EXPECT_EQ(answer_["thresholds"][0]["edge"], "lower");
   EXPECT_EQ(answer_["thresholds"][0]["estimate"], 0.9125);
@@ -240,7 +239,7 @@ TEST(DashboardBoundaries, BoundariesAreWhatResultsPrintsWithEveryAnalysedPoint) 
   ASSERT_TRUE(response);
   ASSERT_EQ(response->status, 200) << response->body;
   const json answer = json::parse(response->body);
-  const auto results = harness.run_cli({"results", "1", "--db", database, "--format", "json"});
+  const auto results = harness.run_cli({"results", "1", "--db", database, "--format", "jsonl"});
   json rows = json::array();
   std::istringstream in(results.output);
   for (std::string line; std::getline(in, line);)

@@ -128,9 +128,13 @@ TEST(CommonRandomNumbers, PairTrialsAcrossPointsAndCompareSaysHow) {
     std::ifstream in(image);
     std::stringstream svg;
     svg << in.rdbuf();
-    EXPECT_NE(svg.str().find(pairing), std::string::npos) << id;
     EXPECT_NE(svg.str().find("skid probability, point - reference"), std::string::npos);
-    EXPECT_NE(svg.str().find("conventions: damping literal"), std::string::npos);
+    // The pairing and the conventions are the caption, beside the figure (FILE.txt).
+    std::ifstream caption_file(image + ".txt");
+    std::stringstream caption;
+    caption << caption_file.rdbuf();
+    EXPECT_NE(caption.str().find(pairing), std::string::npos) << id << ": " << caption.str();
+    EXPECT_NE(caption.str().find("conventions: damping literal"), std::string::npos);
   }
   // Every results header names the conventions the experiment ran under.
   const CommandResult results = harness.run_cli({"results", "1", "--db", database});

@@ -85,7 +85,8 @@ double seconds_per_result(const spec::ExperimentSpec& spec, std::int64_t& sample
       const int width = core::trial_lane_width();
       std::vector<core::TrialKey> keys;
       for (int t = 0; t < width; ++t)
-        keys.push_back({spec.seed, static_cast<std::uint64_t>(index), static_cast<std::uint64_t>(t)});
+        keys.push_back(
+            {spec.seed, static_cast<std::uint64_t>(index), static_cast<std::uint64_t>(t)});
       std::vector<core::TrialResult> results(keys.size());
       core::run_trials(prepared, keys, results);
       samples += width;
@@ -137,9 +138,10 @@ ordered_json check_experiment(const spec::ExperimentSpec& spec, const spec::Spec
   checked.push_back(
       limit("max_results_per_experiment", spec.results_total(), limits.max_results_per_experiment));
   const core::TrialSettings& trial = spec.point(0).point.trial;
-  checked.push_back(limit("max_intervals_per_trial",
-                          static_cast<std::int64_t>(std::ceil(trial.duration / trial.control_interval())),
-                          limits.max_intervals_per_trial));
+  checked.push_back(
+      limit("max_intervals_per_trial",
+            static_cast<std::int64_t>(std::ceil(trial.duration / trial.control_interval())),
+            limits.max_intervals_per_trial));
   row["limits"] = checked;
   if (options.estimate) {
     std::int64_t samples = 0;
@@ -157,8 +159,9 @@ ordered_json check_experiment(const spec::ExperimentSpec& spec, const spec::Spec
 
 void print_table(const ordered_json& rows, std::ostream& out) {
   for (const auto& row : rows) {
-    out << "experiment \"" << row["name"].get<std::string>() << "\": " << row["kind"].get<std::string>()
-        << ", " << with_thousands(row["points"].get<std::int64_t>()) << " points";
+    out << "experiment \"" << row["name"].get<std::string>()
+        << "\": " << row["kind"].get<std::string>() << ", "
+        << with_thousands(row["points"].get<std::int64_t>()) << " points";
     if (!row["trials_per_point"].is_null())
       out << " x " << row["trials_per_point"].get<std::int64_t>() << " trials";
     out << " = " << (row["results_total_is_a_budget"].get<bool>() ? "at most " : "")
@@ -166,7 +169,8 @@ void print_table(const ordered_json& rows, std::ostream& out) {
         << row["results"].get<std::string>() << " (seed " << row["seed"].get<std::uint64_t>()
         << ")\n";
     for (const auto& axis : row["axes"]) {
-      out << "  axis " << axis["name"].get<std::string>() << ": " << axis["values"].get<std::size_t>()
+      out << "  axis " << axis["name"].get<std::string>() << ": "
+          << axis["values"].get<std::size_t>()
           << (axis["values"].get<std::size_t>() == 1 ? " value" : " values");
       if (!axis["low"].is_null())
         out << " from " << format_number(axis["low"].get<double>(), "%.6g") << " to "
@@ -188,9 +192,9 @@ void print_table(const ordered_json& rows, std::ostream& out) {
       const auto& e = row["estimate"];
       const double seconds = e["seconds"].get<double>();
       out << "  estimated run time: " << (e["at_most"].get<bool>() ? "at most " : "about ")
-          << (seconds < 1 ? std::string("under 1 s") : format_duration(seconds)) << " on " << e["workers"].get<int>()
-          << (e["workers"].get<int>() == 1 ? " worker" : " workers") << " ("
-          << format_duration(e["core_seconds"].get<double>()) << " of one core; "
+          << (seconds < 1 ? std::string("under 1 s") : format_duration(seconds)) << " on "
+          << e["workers"].get<int>() << (e["workers"].get<int>() == 1 ? " worker" : " workers")
+          << " (" << format_duration(e["core_seconds"].get<double>()) << " of one core; "
           << format_number(1000.0 * e["seconds_per_result"].get<double>(), "%.3g") << " ms per "
           << (row["results"] == "trials" ? "trial" : "analysis") << ", timed here on "
           << e["samples"].get<std::int64_t>()
@@ -209,8 +213,9 @@ void register_check_command(CLI::App& app) {
       "check",
       "Check a spec without running it: its points, trials, axes, kind, limits and an estimated "
       "run time");
-  command->add_option("SPEC", options->spec_path,
-                      "Experiment spec (JSON; one experiment or {\"experiments\": [...]})")
+  command
+      ->add_option("SPEC", options->spec_path,
+                   "Experiment spec (JSON; one experiment or {\"experiments\": [...]})")
       ->required();
   command
       ->add_option("--workers", options->workers,

@@ -703,7 +703,7 @@ Decoded decode_as(std::span<const std::uint8_t> bytes) {
   if (bytes.size() > (1u << 24)) return decoded;
   // Normalization rewrites in place and reads aligned words: an aligned copy.
   std::vector<std::uint64_t> data((bytes.size() + 7) / 8);
-  std::memcpy(data.data(), bytes.data(), bytes.size());
+  if (!bytes.empty()) std::memcpy(data.data(), bytes.data(), bytes.size());  // null when empty
   const auto size = static_cast<std::uint32_t>(bytes.size());
   const std::uint32_t xcdr = dds_stream_minimum_xcdr_version(descriptor->m_ops);
   std::uint32_t offset = 0;

@@ -700,10 +700,11 @@ Decoded decode_as(std::span<const std::uint8_t> bytes) {
   using Wire = typename Traits<Message>::Wire;
   const dds_topic_descriptor_t* descriptor = Traits<Message>::descriptor();
   Decoded decoded;
-  if (bytes.size() > (1u << 24)) return decoded;
+  // Nothing to decode in no bytes (and Cyclone's normalizer must not see a null buffer).
+  if (bytes.empty() || bytes.size() > (1u << 24)) return decoded;
   // Normalization rewrites in place and reads aligned words: an aligned copy.
   std::vector<std::uint64_t> data((bytes.size() + 7) / 8);
-  if (!bytes.empty()) std::memcpy(data.data(), bytes.data(), bytes.size());  // null when empty
+  std::memcpy(data.data(), bytes.data(), bytes.size());
   const auto size = static_cast<std::uint32_t>(bytes.size());
   const std::uint32_t xcdr = dds_stream_minimum_xcdr_version(descriptor->m_ops);
   std::uint32_t offset = 0;

@@ -38,18 +38,17 @@ std::vector<std::string> float_options(const std::string& help) {
   return names;
 }
 
-/// The subcommands that `bikeofc --help` lists.
+/// The subcommands that `bikeofc --help` lists: the entries of its groups, which follow the
+/// options and end where the exit statuses begin.
 std::vector<std::string> subcommands(const std::string& help) {
   std::vector<std::string> names;
-  const auto start = help.find("Subcommands:");
-  if (start == std::string::npos) return names;
-  std::istringstream lines(help.substr(start));
-  std::string line;
-  std::getline(lines, line);
-  static const std::regex entry(R"(^  ([a-z][a-z-]*)\s)");
-  while (std::getline(lines, line)) {
+  const auto options = help.find("Options:");
+  const auto groups = help.find("\n\n", options == std::string::npos ? 0 : options);
+  if (options == std::string::npos || groups == std::string::npos) return names;
+  std::istringstream lines(help.substr(groups, help.find("Exit status") - groups));
+  static const std::regex entry(R"(^  ([a-z][a-z-]*)\s{2,})");
+  for (std::string line; std::getline(lines, line);) {
     std::smatch match;
-    if (line.empty() || line[0] != ' ') break;
     if (std::regex_search(line, match, entry)) names.push_back(match[1]);
   }
   return names;

@@ -71,7 +71,8 @@ TEST(ExperimentSchema, IsDraft202012AndListsTheParsersTopLevelFields) {
   const json s = schema();
   EXPECT_EQ(s.at("$schema"), "https://json-schema.org/draft/2020-12/schema");
   const json& experiment = s.at("$defs").at("experiment");
-  const std::set<std::string> parser(top_level_fields().begin(), top_level_fields().end());
+  std::set<std::string> parser(top_level_fields().begin(), top_level_fields().end());
+  parser.insert("$schema");  // the editor's hint: accepted where a document starts, then ignored
   EXPECT_EQ(keys(experiment.at("properties")), parser);
   // "trials" is required too, unless the experiment is a stability one (then it is 1 or absent)
   // or a threshold or boundary one (then it is absent, and "threshold" or "boundary" is

@@ -1,11 +1,12 @@
 // [W]'s balance metric (core/src/balance_metric.hpp) against a hand computation of [W] (11)
 // on a recorded bikebot trial, and (12) as the mean of |F| over the trace.
 
+#include "balance_metric.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "balance_metric.hpp"
 #include "bikeofc/core/pd_rider.hpp"
 #include "bikeofc/core/trial.hpp"
 
@@ -28,15 +29,14 @@ PointSpec rider_on_the_bikebot() {
 // l = 1.02, l_t = 0.08, epsilon = pi/10, m_b = 36.51, h_b = 0.55, l_b = 0.3, h_s = 1.0,
 // l_s = 0.3, m_h = 45.29, h_h = 0.312, v = 2, g = 9.81.
 double hand_f(double phi_b, double phi_h, double rate_b, double delta, double delta_rate) {
-  const double l = 1.02, lt = 0.08, ce = std::cos(3.141592653589793 / 10), mb = 36.51,
-               hb = 0.55, lb = 0.3, hs = 1.0, ls = 0.3, mh = 45.29, hh = 0.312, v = 2.0,
-               g = 9.81;
+  const double l = 1.02, lt = 0.08, ce = std::cos(3.141592653589793 / 10), mb = 36.51, hb = 0.55,
+               lb = 0.3, hs = 1.0, ls = 0.3, mh = 45.29, hh = 0.312, v = 2.0, g = 9.81;
   const double us = std::tan(delta), us_dot = delta_rate / std::pow(std::cos(delta), 2);
   const double psi_dot = v * ce * us / (l * std::cos(phi_b));  // (1)
   const double psi_ddot = v * ce / l *
                           (us_dot / std::cos(phi_b) +
                            us * std::sin(phi_b) * rate_b / std::pow(std::cos(phi_b), 2));  // (2)
-  const double u_delta = -(mb * lb + mh * ls) * g * lt * ce * ce / l * us;  // (3)
+  const double u_delta = -(mb * lb + mh * ls) * g * lt * ce * ce / l * us;                 // (3)
   const double a = phi_b, b = phi_b + phi_h;
   return -(mb * hb * hb * std::sin(a) * std::cos(a) +
            mh * (hh * hh * std::sin(b) * std::cos(b) + hs * hh * std::cos(2 * a + phi_h))) *

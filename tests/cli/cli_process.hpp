@@ -13,8 +13,9 @@ struct Output {
   std::string text;  // stdout and stderr
 };
 
-inline Output run_bikeofc(const std::string& arguments) {
-  const std::string command = std::string(BIKEOFC_TEST_CLI) + " " + arguments + " 2>&1";
+/// A shell command line's exit code and output.
+inline Output run_shell(const std::string& command_line) {
+  const std::string command = command_line + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) throw std::runtime_error("popen failed");
   std::string text;
@@ -23,4 +24,13 @@ inline Output run_bikeofc(const std::string& arguments) {
     text.append(buffer.data(), n);
   const int status = pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text};
+}
+
+inline Output run_bikeofc(const std::string& arguments) {
+  return run_shell(std::string(BIKEOFC_TEST_CLI) + " " + arguments);
+}
+
+/// Any of the programs, with no input (a service must not wait for a terminal).
+inline Output run_program(const std::string& program, const std::string& arguments) {
+  return run_shell(program + " " + arguments + " </dev/null");
 }

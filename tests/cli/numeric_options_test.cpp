@@ -14,18 +14,6 @@
 
 namespace {
 
-Output run_program(const std::string& program, const std::string& arguments) {
-  const std::string command = program + " " + arguments + " 2>&1 </dev/null";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) throw std::runtime_error("popen failed");
-  std::string text;
-  std::array<char, 4096> buffer;
-  for (std::size_t n; (n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0;)
-    text.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text};
-}
-
 /// The options of a --help text whose value is a floating-point number.
 std::vector<std::string> float_options(const std::string& help) {
   static const std::regex option(R"(^\s+(?:-\w,\s*)?(--[\w-]+)(?:,[^ ]+)?\s+FLOAT)");

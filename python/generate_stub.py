@@ -5,7 +5,7 @@ int, or a Literal of its choices), with the functions' docstrings, so that edito
 and type checkers check them. tests/python/test_stub.py checks that the committed stub is
 this output.
 
-    PYTHONPATH=build/python python3 python/generate_stub.py > python/bikeofc/__init__.pyi
+    PYTHONPATH=build/python /usr/bin/python3 python/generate_stub.py > python/bikeofc/__init__.pyi
 """
 import inspect
 import os

@@ -156,7 +156,7 @@ def trial(
     noise_model: Literal['paper', 'white'] = ...,
     motor_delay: float = ...,
     sensory_delay: float = ...,
-    delay_compensation: Literal['naive', 'predictive', 'predictive_printed'] = ...,
+    delay_compensation: Literal['naive', 'predictive', 'predictive_printed', 'predictive_from_measurement'] = ...,
     controller: Literal['ofc', 'pd_delay'] = ...,
     subject: Literal['A', 'B', 'C', 'D', 'E', 'mean', 'mean-sd', 'mean+sd', 'custom'] = ...,
     kh0: float = ...,
@@ -259,7 +259,7 @@ def trial(
         noise_model: Noise scaling (MODEL.md section 6 item 4): "paper" as [M] writes it, "white" the discrete equivalent of continuous white noise. one of paper, white; default 'paper'.
         motor_delay: Motor delay d_m [s] (MODEL.md section 5): the plant receives the command issued d_m earlier. Rounded to the nearest whole control interval h = 2 dt (halves away from zero); at most 100 intervals. a number in [0, 2] [s]; default 0.0.
         sensory_delay: Sensory delay d_s [s] (MODEL.md section 5): the estimator receives the sensory input from d_s earlier. Rounded to the nearest whole control interval h = 2 dt (halves away from zero); at most 100 intervals. a number in [0, 2] [s]; default 0.0.
-        delay_compensation: How the controller treats delays (MODEL.md section 5): "naive" feeds [M]'s loop the delayed signals; "predictive" estimates the delayed state and predicts it forward over d_s + d_m with the commands still in flight (docs/DELAYS-DERIVATION.md); "predictive_printed" predicts alike but keeps [M]'s printed estimator update, fed the controller's own previous command (DELAYS-DERIVATION section 4a). one of naive, predictive, predictive_printed; default 'naive'.
+        delay_compensation: How the controller treats delays (MODEL.md section 5): "naive" feeds [M]'s loop the delayed signals; "predictive" estimates the delayed state and predicts it forward over d_s + d_m with the commands still in flight (docs/DELAYS-DERIVATION.md); "predictive_printed" predicts alike but keeps [M]'s printed estimator update, fed the controller's own previous command (DELAYS-DERIVATION section 4a); "predictive_from_measurement" keeps [M]'s update under the plant timing of [M]'s Fig 4: fed the command the plant received over the interval ending at the measurement, its estimate (of the state at t - d_s) predicted over d_s + d_m (section 4b). one of naive, predictive, predictive_printed, predictive_from_measurement; default 'naive'.
         controller: What balances the bicycle (MODEL.md sections 3-5): "ofc", [M]'s stochastic optimal feedback control (models sdp and bdp), or "pd_delay", [W]'s delayed PD rider (steering angle imposed; models sdp and bikebot). The parameters of the other controller do not apply and are refused. one of ofc, pd_delay; default 'ofc'.
         subject: pd_delay: [W]'s rider A..E, whose mean identified gains and delays ([W] Tables I-II) set kh0..kh4, kb1..kb4 and tau1..tau4; any of those given explicitly overrides it. [W] Fig 11's sets: "mean" (the five riders' mean gains and delays), "mean-sd" and "mean+sd" (the gains one pooled standard deviation below and above, delays at the mean; MODEL.md section 5). "custom" changes nothing. one of A, B, C, D, E, mean, mean-sd, mean+sd, custom; default 'A'.
         kh0: pd_delay: [W]'s gain in the hip torque u_h [N m/rad, on phi_h(t)]; phi_b = phi1, phi_h = phi2 - phi1. Default: subject A's. a number in [-10000, 10000] [N m/rad]; default -96.3.
@@ -360,7 +360,7 @@ def trial(
     noise_model: Literal['paper', 'white'] = ...,
     motor_delay: float = ...,
     sensory_delay: float = ...,
-    delay_compensation: Literal['naive', 'predictive', 'predictive_printed'] = ...,
+    delay_compensation: Literal['naive', 'predictive', 'predictive_printed', 'predictive_from_measurement'] = ...,
     controller: Literal['ofc', 'pd_delay'] = ...,
     subject: Literal['A', 'B', 'C', 'D', 'E', 'mean', 'mean-sd', 'mean+sd', 'custom'] = ...,
     kh0: float = ...,
@@ -463,7 +463,7 @@ def trial(
         noise_model: Noise scaling (MODEL.md section 6 item 4): "paper" as [M] writes it, "white" the discrete equivalent of continuous white noise. one of paper, white; default 'paper'.
         motor_delay: Motor delay d_m [s] (MODEL.md section 5): the plant receives the command issued d_m earlier. Rounded to the nearest whole control interval h = 2 dt (halves away from zero); at most 100 intervals. a number in [0, 2] [s]; default 0.0.
         sensory_delay: Sensory delay d_s [s] (MODEL.md section 5): the estimator receives the sensory input from d_s earlier. Rounded to the nearest whole control interval h = 2 dt (halves away from zero); at most 100 intervals. a number in [0, 2] [s]; default 0.0.
-        delay_compensation: How the controller treats delays (MODEL.md section 5): "naive" feeds [M]'s loop the delayed signals; "predictive" estimates the delayed state and predicts it forward over d_s + d_m with the commands still in flight (docs/DELAYS-DERIVATION.md); "predictive_printed" predicts alike but keeps [M]'s printed estimator update, fed the controller's own previous command (DELAYS-DERIVATION section 4a). one of naive, predictive, predictive_printed; default 'naive'.
+        delay_compensation: How the controller treats delays (MODEL.md section 5): "naive" feeds [M]'s loop the delayed signals; "predictive" estimates the delayed state and predicts it forward over d_s + d_m with the commands still in flight (docs/DELAYS-DERIVATION.md); "predictive_printed" predicts alike but keeps [M]'s printed estimator update, fed the controller's own previous command (DELAYS-DERIVATION section 4a); "predictive_from_measurement" keeps [M]'s update under the plant timing of [M]'s Fig 4: fed the command the plant received over the interval ending at the measurement, its estimate (of the state at t - d_s) predicted over d_s + d_m (section 4b). one of naive, predictive, predictive_printed, predictive_from_measurement; default 'naive'.
         controller: What balances the bicycle (MODEL.md sections 3-5): "ofc", [M]'s stochastic optimal feedback control (models sdp and bdp), or "pd_delay", [W]'s delayed PD rider (steering angle imposed; models sdp and bikebot). The parameters of the other controller do not apply and are refused. one of ofc, pd_delay; default 'ofc'.
         subject: pd_delay: [W]'s rider A..E, whose mean identified gains and delays ([W] Tables I-II) set kh0..kh4, kb1..kb4 and tau1..tau4; any of those given explicitly overrides it. [W] Fig 11's sets: "mean" (the five riders' mean gains and delays), "mean-sd" and "mean+sd" (the gains one pooled standard deviation below and above, delays at the mean; MODEL.md section 5). "custom" changes nothing. one of A, B, C, D, E, mean, mean-sd, mean+sd, custom; default 'A'.
         kh0: pd_delay: [W]'s gain in the hip torque u_h [N m/rad, on phi_h(t)]; phi_b = phi1, phi_h = phi2 - phi1. Default: subject A's. a number in [-10000, 10000] [N m/rad]; default -96.3.
@@ -557,7 +557,7 @@ def stability(
     noise_model: Literal['paper', 'white'] = ...,
     motor_delay: float = ...,
     sensory_delay: float = ...,
-    delay_compensation: Literal['naive', 'predictive', 'predictive_printed'] = ...,
+    delay_compensation: Literal['naive', 'predictive', 'predictive_printed', 'predictive_from_measurement'] = ...,
     controller: Literal['ofc', 'pd_delay'] = ...,
     subject: Literal['A', 'B', 'C', 'D', 'E', 'mean', 'mean-sd', 'mean+sd', 'custom'] = ...,
     kh0: float = ...,
@@ -656,7 +656,7 @@ def stability(
         noise_model: Noise scaling (MODEL.md section 6 item 4): "paper" as [M] writes it, "white" the discrete equivalent of continuous white noise. one of paper, white; default 'paper'.
         motor_delay: Motor delay d_m [s] (MODEL.md section 5): the plant receives the command issued d_m earlier. Rounded to the nearest whole control interval h = 2 dt (halves away from zero); at most 100 intervals. a number in [0, 2] [s]; default 0.0.
         sensory_delay: Sensory delay d_s [s] (MODEL.md section 5): the estimator receives the sensory input from d_s earlier. Rounded to the nearest whole control interval h = 2 dt (halves away from zero); at most 100 intervals. a number in [0, 2] [s]; default 0.0.
-        delay_compensation: How the controller treats delays (MODEL.md section 5): "naive" feeds [M]'s loop the delayed signals; "predictive" estimates the delayed state and predicts it forward over d_s + d_m with the commands still in flight (docs/DELAYS-DERIVATION.md); "predictive_printed" predicts alike but keeps [M]'s printed estimator update, fed the controller's own previous command (DELAYS-DERIVATION section 4a). one of naive, predictive, predictive_printed; default 'naive'.
+        delay_compensation: How the controller treats delays (MODEL.md section 5): "naive" feeds [M]'s loop the delayed signals; "predictive" estimates the delayed state and predicts it forward over d_s + d_m with the commands still in flight (docs/DELAYS-DERIVATION.md); "predictive_printed" predicts alike but keeps [M]'s printed estimator update, fed the controller's own previous command (DELAYS-DERIVATION section 4a); "predictive_from_measurement" keeps [M]'s update under the plant timing of [M]'s Fig 4: fed the command the plant received over the interval ending at the measurement, its estimate (of the state at t - d_s) predicted over d_s + d_m (section 4b). one of naive, predictive, predictive_printed, predictive_from_measurement; default 'naive'.
         controller: What balances the bicycle (MODEL.md sections 3-5): "ofc", [M]'s stochastic optimal feedback control (models sdp and bdp), or "pd_delay", [W]'s delayed PD rider (steering angle imposed; models sdp and bikebot). The parameters of the other controller do not apply and are refused. one of ofc, pd_delay; default 'ofc'.
         subject: pd_delay: [W]'s rider A..E, whose mean identified gains and delays ([W] Tables I-II) set kh0..kh4, kb1..kb4 and tau1..tau4; any of those given explicitly overrides it. [W] Fig 11's sets: "mean" (the five riders' mean gains and delays), "mean-sd" and "mean+sd" (the gains one pooled standard deviation below and above, delays at the mean; MODEL.md section 5). "custom" changes nothing. one of A, B, C, D, E, mean, mean-sd, mean+sd, custom; default 'A'.
         kh0: pd_delay: [W]'s gain in the hip torque u_h [N m/rad, on phi_h(t)]; phi_b = phi1, phi_h = phi2 - phi1. Default: subject A's. a number in [-10000, 10000] [N m/rad]; default -96.3.
@@ -750,7 +750,7 @@ def model(
     noise_model: Literal['paper', 'white'] = ...,
     motor_delay: float = ...,
     sensory_delay: float = ...,
-    delay_compensation: Literal['naive', 'predictive', 'predictive_printed'] = ...,
+    delay_compensation: Literal['naive', 'predictive', 'predictive_printed', 'predictive_from_measurement'] = ...,
     controller: Literal['ofc', 'pd_delay'] = ...,
     subject: Literal['A', 'B', 'C', 'D', 'E', 'mean', 'mean-sd', 'mean+sd', 'custom'] = ...,
     kh0: float = ...,
@@ -848,7 +848,7 @@ def model(
         noise_model: Noise scaling (MODEL.md section 6 item 4): "paper" as [M] writes it, "white" the discrete equivalent of continuous white noise. one of paper, white; default 'paper'.
         motor_delay: Motor delay d_m [s] (MODEL.md section 5): the plant receives the command issued d_m earlier. Rounded to the nearest whole control interval h = 2 dt (halves away from zero); at most 100 intervals. a number in [0, 2] [s]; default 0.0.
         sensory_delay: Sensory delay d_s [s] (MODEL.md section 5): the estimator receives the sensory input from d_s earlier. Rounded to the nearest whole control interval h = 2 dt (halves away from zero); at most 100 intervals. a number in [0, 2] [s]; default 0.0.
-        delay_compensation: How the controller treats delays (MODEL.md section 5): "naive" feeds [M]'s loop the delayed signals; "predictive" estimates the delayed state and predicts it forward over d_s + d_m with the commands still in flight (docs/DELAYS-DERIVATION.md); "predictive_printed" predicts alike but keeps [M]'s printed estimator update, fed the controller's own previous command (DELAYS-DERIVATION section 4a). one of naive, predictive, predictive_printed; default 'naive'.
+        delay_compensation: How the controller treats delays (MODEL.md section 5): "naive" feeds [M]'s loop the delayed signals; "predictive" estimates the delayed state and predicts it forward over d_s + d_m with the commands still in flight (docs/DELAYS-DERIVATION.md); "predictive_printed" predicts alike but keeps [M]'s printed estimator update, fed the controller's own previous command (DELAYS-DERIVATION section 4a); "predictive_from_measurement" keeps [M]'s update under the plant timing of [M]'s Fig 4: fed the command the plant received over the interval ending at the measurement, its estimate (of the state at t - d_s) predicted over d_s + d_m (section 4b). one of naive, predictive, predictive_printed, predictive_from_measurement; default 'naive'.
         controller: What balances the bicycle (MODEL.md sections 3-5): "ofc", [M]'s stochastic optimal feedback control (models sdp and bdp), or "pd_delay", [W]'s delayed PD rider (steering angle imposed; models sdp and bikebot). The parameters of the other controller do not apply and are refused. one of ofc, pd_delay; default 'ofc'.
         subject: pd_delay: [W]'s rider A..E, whose mean identified gains and delays ([W] Tables I-II) set kh0..kh4, kb1..kb4 and tau1..tau4; any of those given explicitly overrides it. [W] Fig 11's sets: "mean" (the five riders' mean gains and delays), "mean-sd" and "mean+sd" (the gains one pooled standard deviation below and above, delays at the mean; MODEL.md section 5). "custom" changes nothing. one of A, B, C, D, E, mean, mean-sd, mean+sd, custom; default 'A'.
         kh0: pd_delay: [W]'s gain in the hip torque u_h [N m/rad, on phi_h(t)]; phi_b = phi1, phi_h = phi2 - phi1. Default: subject A's. a number in [-10000, 10000] [N m/rad]; default -96.3.
@@ -953,7 +953,7 @@ def eigen(
     noise_model: Literal['paper', 'white'] = ...,
     motor_delay: float = ...,
     sensory_delay: float = ...,
-    delay_compensation: Literal['naive', 'predictive', 'predictive_printed'] = ...,
+    delay_compensation: Literal['naive', 'predictive', 'predictive_printed', 'predictive_from_measurement'] = ...,
     controller: Literal['ofc', 'pd_delay'] = ...,
     subject: Literal['A', 'B', 'C', 'D', 'E', 'mean', 'mean-sd', 'mean+sd', 'custom'] = ...,
     kh0: float = ...,
@@ -1052,7 +1052,7 @@ def eigen(
         noise_model: Noise scaling (MODEL.md section 6 item 4): "paper" as [M] writes it, "white" the discrete equivalent of continuous white noise. one of paper, white; default 'paper'.
         motor_delay: Motor delay d_m [s] (MODEL.md section 5): the plant receives the command issued d_m earlier. Rounded to the nearest whole control interval h = 2 dt (halves away from zero); at most 100 intervals. a number in [0, 2] [s]; default 0.0.
         sensory_delay: Sensory delay d_s [s] (MODEL.md section 5): the estimator receives the sensory input from d_s earlier. Rounded to the nearest whole control interval h = 2 dt (halves away from zero); at most 100 intervals. a number in [0, 2] [s]; default 0.0.
-        delay_compensation: How the controller treats delays (MODEL.md section 5): "naive" feeds [M]'s loop the delayed signals; "predictive" estimates the delayed state and predicts it forward over d_s + d_m with the commands still in flight (docs/DELAYS-DERIVATION.md); "predictive_printed" predicts alike but keeps [M]'s printed estimator update, fed the controller's own previous command (DELAYS-DERIVATION section 4a). one of naive, predictive, predictive_printed; default 'naive'.
+        delay_compensation: How the controller treats delays (MODEL.md section 5): "naive" feeds [M]'s loop the delayed signals; "predictive" estimates the delayed state and predicts it forward over d_s + d_m with the commands still in flight (docs/DELAYS-DERIVATION.md); "predictive_printed" predicts alike but keeps [M]'s printed estimator update, fed the controller's own previous command (DELAYS-DERIVATION section 4a); "predictive_from_measurement" keeps [M]'s update under the plant timing of [M]'s Fig 4: fed the command the plant received over the interval ending at the measurement, its estimate (of the state at t - d_s) predicted over d_s + d_m (section 4b). one of naive, predictive, predictive_printed, predictive_from_measurement; default 'naive'.
         controller: What balances the bicycle (MODEL.md sections 3-5): "ofc", [M]'s stochastic optimal feedback control (models sdp and bdp), or "pd_delay", [W]'s delayed PD rider (steering angle imposed; models sdp and bikebot). The parameters of the other controller do not apply and are refused. one of ofc, pd_delay; default 'ofc'.
         subject: pd_delay: [W]'s rider A..E, whose mean identified gains and delays ([W] Tables I-II) set kh0..kh4, kb1..kb4 and tau1..tau4; any of those given explicitly overrides it. [W] Fig 11's sets: "mean" (the five riders' mean gains and delays), "mean-sd" and "mean+sd" (the gains one pooled standard deviation below and above, delays at the mean; MODEL.md section 5). "custom" changes nothing. one of A, B, C, D, E, mean, mean-sd, mean+sd, custom; default 'A'.
         kh0: pd_delay: [W]'s gain in the hip torque u_h [N m/rad, on phi_h(t)]; phi_b = phi1, phi_h = phi2 - phi1. Default: subject A's. a number in [-10000, 10000] [N m/rad]; default -96.3.

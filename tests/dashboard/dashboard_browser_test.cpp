@@ -1,8 +1,8 @@
 // The dashboard's page in headless Chromium (Debian's package) while `bikeofc run` runs a
 // sweep: the page loads, the running experiment's progress grows between two loads, and once
-// the sweep is done the figure's markers carry the numbers `bikeofc results --format json`
+// the sweep is done the figure's markers carry the numbers `bikeofc results --format jsonl`
 // prints. The same for a threshold experiment's rounds: its panels appear while it runs, and
-// at the end each threshold's marker carries the numbers of `results --format json` and each
+// at the end each threshold's marker carries the numbers of `results --format jsonl` and each
 // level's marker the counts of its stored trials. The runs have their own DDS domain and
 // directory (RunnerHarness); every child process is killed when the test ends, however it
 // ends. And over a source written for the test, how the page shows what the store does not
@@ -114,7 +114,7 @@ TEST(DashboardBrowser, ShowsARunningSweepAndItsFigureMatchesResults) {
   const std::string done = dump_dom(harness, url, "dom-3.html");
   EXPECT_EQ(progress_shown(done), kTrials);
   const auto markers = skid_markers(done);
-  const auto results = harness.run_cli({"results", "1", "--db", database, "--format", "json"});
+  const auto results = harness.run_cli({"results", "1", "--db", database, "--format", "jsonl"});
   ASSERT_EQ(results.exit_code, 0) << results.output;
   std::istringstream lines(results.output);
   std::size_t points = 0;
@@ -233,7 +233,8 @@ TEST(DashboardBrowser, AThresholdRunsFigureMatchesResultsAndItsTrials) {
   // The first round's thresholds stored: the run is under way.
   ASSERT_TRUE(bikeofc::testing::wait_until(
       [&] {
-        return !json_lines(harness, {"results", "1", "--db", database, "--format", "json"}).empty();
+        return !json_lines(harness, {"results", "1", "--db", database, "--format", "jsonl"})
+                    .empty();
       },
       std::chrono::seconds(60)))
       << harness.read_log("run.log");
@@ -251,7 +252,7 @@ TEST(DashboardBrowser, AThresholdRunsFigureMatchesResultsAndItsTrials) {
   const std::string done = dump_dom(harness, url, "dom-done.html");
   const auto thresholds = threshold_markers(done);
   const std::vector<json> rows =
-      json_lines(harness, {"results", "1", "--db", database, "--format", "json"});
+      json_lines(harness, {"results", "1", "--db", database, "--format", "jsonl"});
   ASSERT_EQ(rows.size(), 2u);  // the window's two edges
   for (const json& row : rows) {
     const auto marker =
@@ -280,7 +281,7 @@ TEST(DashboardBrowser, AThresholdRunsFigureMatchesResultsAndItsTrials) {
   // Each level's marker: the counts and stimulus value of its stored trials.
   std::map<std::int64_t, LevelMarker> counted;
   for (const json& trial :
-       json_lines(harness, {"results", "1", "--db", database, "--trials", "--format", "json"})) {
+       json_lines(harness, {"results", "1", "--db", database, "--trials", "--format", "jsonl"})) {
     auto& level = counted[trial["point"].get<std::int64_t>()];
     level.stimulus = trial["speed_fraction"].get<double>();
     ++level.trials;
@@ -316,7 +317,7 @@ TEST(DashboardBrowser, ABoundarysPolylinesAndAnalysedPointsAreTheStoredOnes) {
   DashboardProcess dashboard({"--db", database}, harness.file("dashboard.log").string());
   const std::string dom = dump_dom(harness, dashboard.url + "#experiment=1", "dom.html");
   const std::vector<json> rows =
-      json_lines(harness, {"results", "1", "--db", database, "--format", "json"});
+      json_lines(harness, {"results", "1", "--db", database, "--format", "jsonl"});
   ASSERT_EQ(rows.size(), 1u);
   const json& row = rows.front();
   ASSERT_EQ(row["status"], "done");

@@ -45,7 +45,7 @@ python_built=0
 if ls "$build"/python/bikeofc/_bikeofc.*.so >/dev/null 2>&1; then python_built=1; fi  # not in a sanitizer build
 step "1b. the Python package in the prefix"
 if [ "$python_built" -eq 1 ]; then
-reference_trial_json=$("$prefix/bin/bikeofc" trial --json | head -n 1)
+reference_trial_json=$("$prefix/bin/bikeofc" trial --format jsonl | head -n 1)
 python_dir=$prefix/lib/python3/dist-packages
 ls "$python_dir"/bikeofc/_bikeofc.*.so >/dev/null 2>&1 || fail "cmake --install did not install the Python module"
 [ -e "$python_dir/bikeofc/__init__.pyi" ] || fail "cmake --install did not install the type stub"

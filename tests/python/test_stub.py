@@ -17,7 +17,7 @@ def test_the_committed_stub_is_generated_from_the_registry():
     with open(os.path.join(SOURCE, "python", "bikeofc", "__init__.pyi")) as committed:
         assert committed.read() == generated, (
             "python/bikeofc/__init__.pyi is stale: regenerate it with "
-            "PYTHONPATH=build/python python3 python/generate_stub.py > python/bikeofc/__init__.pyi"
+            "PYTHONPATH=build/python /usr/bin/python3 python/generate_stub.py > python/bikeofc/__init__.pyi"
         )
     for p in bikeofc.parameters():
         assert f"    {p['name']}: " in generated

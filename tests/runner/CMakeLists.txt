@@ -33,7 +33,15 @@ function(bikeofc_runner_tests name)
     BIKEOFC_TEST_SCHEMAS="${PROJECT_SOURCE_DIR}/schemas"
     BIKEOFC_TEST_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"
     ${helper_definitions})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${arg_LABELS}" TIMEOUT ${arg_TIMEOUT})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_LIST ${name}_TESTS
+                       PROPERTIES TIMEOUT ${arg_TIMEOUT})
+  # The labels are set by a ctest script of ours, run after the discovered tests are added: a
+  # list of labels does not pass through PROPERTIES (its expansions split "runner;integrity"
+  # into the label runner and a property named integrity).
+  set(label_script ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
+  file(WRITE ${label_script}
+       "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${arg_LABELS}\")\nendif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${label_script})
 endfunction()
 
 # The coordinator's parts without DDS or processes (also run under the sanitizers).

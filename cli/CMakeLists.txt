@@ -5,12 +5,12 @@ find_package(Threads REQUIRED)
 include(GNUInstallDirs)
 file(GLOB BIKEOFC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 # What the Python module (python/) computes with the command's own code: the rows of
-# `results` and `compare` and the point options. A library of its own, position independent
+# `results` and `compare`, the point options and a point's trials. A library of its own, position independent
 # because the module is a shared object.
 set(BIKEOFC_CLI_RESULTS_SOURCES
     result_rows.cpp stability_results.cpp threshold_results.cpp boundary_results.cpp
     boundary_plot.cpp axis_label.cpp gnuplot.cpp point_comparison.cpp point_options.cpp
-    conventions.cpp table_format.cpp trace_csv.cpp json_output.cpp)
+    conventions.cpp table_format.cpp trace_csv.cpp json_output.cpp point_trials.cpp)
 list(TRANSFORM BIKEOFC_CLI_RESULTS_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 list(REMOVE_ITEM BIKEOFC_CLI_SOURCES ${BIKEOFC_CLI_RESULTS_SOURCES})
 add_library(bikeofc_cli_results STATIC ${BIKEOFC_CLI_RESULTS_SOURCES})

@@ -1,19 +1,18 @@
-// `bikeofc trial`: closed-loop trials of one point, run in process on a few threads.
+// `bikeofc trial`: closed-loop trials of one point, run in process on a few threads, through
+// the batched kernel a worker runs (point_trials.hpp).
 
-#include <algorithm>
-#include <atomic>
 #include <cstdint>
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <thread>
 #include <vector>
 
 #include "bikeofc/core/trial.hpp"
 #include "commands.hpp"
 #include "json_output.hpp"
 #include "point_options.hpp"
+#include "point_trials.hpp"
 #include "record_output.hpp"
 #include "trace_csv.hpp"
 
@@ -45,21 +44,8 @@ nlohmann::json to_json(std::int64_t trial, const core::TrialResult& r) {
 
 void run(const TrialCommandOptions& options) {
   const core::PreparedPoint point = core::prepare_point(resolve_point(options.point));
-  std::vector<core::TrialResult> results(static_cast<std::size_t>(options.trials));
-  // Trials are independent and keyed by their index, so the split over threads cannot
-  // change any result.
-  std::atomic<std::int64_t> next{0};
-  auto work = [&] {
-    for (std::int64_t i = next++; i < options.trials; i = next++) {
-      results[static_cast<std::size_t>(i)] = core::run_trial(
-          point, {options.seed, options.point_index, static_cast<std::uint64_t>(i)});
-    }
-  };
-  std::vector<std::thread> pool;
-  const int threads = static_cast<int>(std::min<std::int64_t>(options.threads, options.trials));
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (auto& thread : pool) thread.join();
+  const std::vector<core::TrialResult> results =
+      run_point_trials(point, options.seed, options.point_index, options.trials, options.threads);
   if (!options.trace_file.empty()) {
     // The traced run gives the same result as the untraced one (a tested invariant).
     std::vector<core::TraceSample> trace;

@@ -1,6 +1,6 @@
 // Single points through the C++ core, for bikeofc.trial, .stability, .model and .eigen:
 // the point from keyword arguments by the CLI's own resolution (cli/point_options.hpp, the
-// parameter registry's ranges and errors), its trials by core::run_trials (the batched
+// parameter registry's ranges and errors), its trials by cli::run_point_trials (the batched
 // kernel, bit for bit the trials a worker stores), the registry itself for the package's
 // docstrings and stub.
 
@@ -8,13 +8,11 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <complex>
 #include <cstdint>
 #include <span>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "bikeofc/core/batched_trials.hpp"
@@ -27,6 +25,7 @@
 #include "commands.hpp"
 #include "module_parts.hpp"
 #include "point_options.hpp"
+#include "point_trials.hpp"
 #include "record_output.hpp"
 #include "trace_csv.hpp"
 
@@ -182,39 +181,15 @@ py::dict trial_columns(std::span<const std::int64_t> indices,
   return columns;
 }
 
-// Trials per call of run_trials: a multiple of every lane width (as the worker batches them).
-constexpr std::int64_t kBatch = 64;
-
 py::dict run_trials(const py::dict& keywords, std::int64_t trials, std::uint64_t seed,
                     std::uint64_t point_index, int threads) {
   require_range("trials", trials, 1, 1000000);
   require_range("threads", threads, 1, 256);
   const core::PointSpec spec = resolve(keywords);
-  std::vector<core::TrialResult> results(static_cast<std::size_t>(trials));
+  std::vector<core::TrialResult> results;
   {
     py::gil_scoped_release release;
-    const core::PreparedPoint point = core::prepare_point(spec);
-    std::vector<core::TrialKey> keys(static_cast<std::size_t>(trials));
-    for (std::int64_t i = 0; i < trials; ++i)
-      keys[static_cast<std::size_t>(i)] = {seed, point_index, static_cast<std::uint64_t>(i)};
-    // Batches are independent and each trial keyed by its index, so the split over threads
-    // changes no result.
-    std::atomic<std::int64_t> next{0};
-    auto work = [&] {
-      for (std::int64_t first = next.fetch_add(kBatch); first < trials;
-           first = next.fetch_add(kBatch)) {
-        const std::size_t begin = static_cast<std::size_t>(first);
-        const std::size_t count = static_cast<std::size_t>(std::min(kBatch, trials - first));
-        core::run_trials(point, std::span(keys).subspan(begin, count),
-                         std::span(results).subspan(begin, count));
-      }
-    };
-    std::vector<std::thread> pool;
-    const int used =
-        static_cast<int>(std::min<std::int64_t>(threads, (trials + kBatch - 1) / kBatch));
-    for (int t = 1; t < used; ++t) pool.emplace_back(work);
-    work();
-    for (auto& thread : pool) thread.join();
+    results = cli::run_point_trials(core::prepare_point(spec), seed, point_index, trials, threads);
   }
   std::vector<std::int64_t> indices(static_cast<std::size_t>(trials));
   for (std::int64_t i = 0; i < trials; ++i) indices[static_cast<std::size_t>(i)] = i;

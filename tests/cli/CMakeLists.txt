@@ -33,3 +33,8 @@ add_test(NAME DatabasePythonExampleReadsARun
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/database_example_test.sh $<TARGET_FILE:bikeofc>
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(DatabasePythonExampleReadsARun PROPERTIES LABELS "cli;runner" TIMEOUT 300)
+# A point's trials in process (`bikeofc trial`, Python's bikeofc.trial): the batched kernel
+# on threads, bit for bit the scalar trial.
+add_executable(point_trials_tests point_trials_test.cpp)
+target_link_libraries(point_trials_tests PRIVATE bikeofc_cli_results GTest::gtest_main)
+gtest_discover_tests(point_trials_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli TIMEOUT 120)

@@ -2,6 +2,8 @@
 // each trial bit for bit core::run_trial's (the scalar reference), whatever the thread count
 // and the batch that a trial falls in (129 trials: two whole batches of 64 and a lone one).
 
+#include "point_trials.hpp"
+
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -11,7 +13,6 @@
 
 #include "bikeofc/core/record_fields.hpp"
 #include "bikeofc/core/trial.hpp"
-#include "point_trials.hpp"
 
 namespace bikeofc::cli {
 namespace {

@@ -22,3 +22,11 @@ set_tests_properties(
   FAIL_REGULAR_EXPRESSION "cited.cpp:[34]:")
 set_tests_properties(ModelCitations.ResolveInDocsModel ModelCitations.DanglingCitationsAreReported
                      PROPERTIES LABELS docs)
+
+# docs/ARCHITECTURE.md's facts that the code decides (registry size, schema versions, kinds).
+add_executable(architecture_facts_tests architecture_facts_test.cpp)
+target_link_libraries(architecture_facts_tests PRIVATE bikeofc::core bikeofc_spec bikeofc_storage
+                                                       GTest::gtest_main)
+target_compile_definitions(architecture_facts_tests PRIVATE
+                           BIKEOFC_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(architecture_facts_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS docs TIMEOUT 60)

@@ -51,7 +51,7 @@ bikeofc_runner_tests(runner_tests LABELS runner TIMEOUT 300
 # forged results, a full disk, a million-point spec. Longer than the others.
 bikeofc_runner_tests(runner_integrity_tests LABELS runner integrity TIMEOUT 400 HELPERS FORGER=result_forger
   SOURCES integrity_test.cpp forged_results_test.cpp disk_full_test.cpp large_spec_test.cpp
-          crash_loop_test.cpp adaptive_admission_test.cpp database_busy_test.cpp)
+          crash_loop_test.cpp adaptive_admission_test.cpp database_busy_test.cpp memory_cgroup.cpp)
 
 # Deployments (issue 10): how a process finds its deployment, private runs, one coordinator
 # per deployment, what an outsider on the domain sees, and what a hostile participant's

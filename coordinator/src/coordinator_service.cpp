@@ -358,22 +358,36 @@ class Coordinator {
     experiments_[id] = std::move(experiment);
   }
 
-  /// Keeps enough jobs queued for every slot and a margin, planning them lazily, oldest
-  /// experiment first.
+  /// Keeps enough jobs queued for every slot and a margin, planning them lazily: first each
+  /// experiment with jobs to plan up to an equal share of that (so that the scheduler's fair
+  /// share has every experiment's jobs to choose from, however large the oldest), then the
+  /// rest oldest experiment first.
   void refill_queue() {
     std::size_t slots = 0;
     for (const auto& [id, link] : workers_)
       slots += link.accepted ? static_cast<std::size_t>(link.status.slots) : 0;
     const std::size_t target = 2 * slots + 64;
-    for (auto& [id, experiment] : experiments_) {
-      if (scheduler_.queued() >= target) return;
-      if (experiment->failure || experiment->planned()) continue;
-      if (!experiment->cursor) {
-        plan_rounds(*experiment);
-        continue;
+    std::size_t planning = 0;
+    for (const auto& [id, experiment] : experiments_)
+      planning += experiment->failure || experiment->planned() ? 0 : 1;
+    if (planning == 0) return;
+    const std::size_t share = (target + planning - 1) / planning;
+    for (const bool shared : {true, false}) {
+      for (auto& [id, experiment] : experiments_) {
+        // The shares may pass the target (by the jobs the oldest queued before): each
+        // experiment gets its share all the same.
+        if (!shared && scheduler_.queued() >= target) return;
+        if (experiment->failure || experiment->planned()) continue;
+        if (!experiment->cursor) {
+          plan_rounds(*experiment);
+          continue;
+        }
+        const std::size_t queued = static_cast<std::size_t>(scheduler_.queued_jobs(id));
+        const std::size_t room =
+            shared ? (queued < share ? share - queued : 0) : target - scheduler_.queued();
+        if (room > 0)
+          scheduler_.enqueue(experiment->cursor->next(room), experiment->estimated_result_seconds);
       }
-      scheduler_.enqueue(experiment->cursor->next(target - scheduler_.queued()),
-                         experiment->estimated_result_seconds);
     }
   }
 

@@ -1,6 +1,7 @@
 #include "bikeofc/coordinator/job_scheduler.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace bikeofc::coordinator {
 namespace {
@@ -155,24 +156,50 @@ std::int64_t JobScheduler::outstanding_jobs(std::int64_t experiment_id) const {
   });
 }
 
-/// The first queued job that has not failed on `worker_id`, else the first that has
-/// failed on every active worker (then any worker will do).
+/// A job `worker_id` may run: one that has not failed on it, or one that has failed on
+/// every active worker (then any worker will do).
+bool JobScheduler::may_run(const QueuedJob& queued, const std::string& worker_id) const {
+  if (!queued.failed_on.contains(worker_id)) return true;
+  return std::all_of(workers_.begin(), workers_.end(), [&](const auto& entry) {
+    return entry.second.state != WorkerState::active || queued.failed_on.contains(entry.first);
+  });
+}
+
+/// The fair share (job_scheduler.hpp): of the experiments with a job `worker_id` may run,
+/// the one with the fewest jobs running now (ties: the oldest, the lowest id), and of its
+/// jobs the first in the queue. `running` counts each experiment's placements;
+/// `queued_experiments` is how many experiments have queued jobs, so that the scan stops
+/// once it has seen a job of each.
 std::deque<JobScheduler::QueuedJob>::iterator JobScheduler::choose_job(
-    const std::string& worker_id) {
-  for (auto it = queue_.begin(); it != queue_.end(); ++it) {
-    if (!it->failed_on.contains(worker_id)) return it;
-    const bool failed_everywhere =
-        std::all_of(workers_.begin(), workers_.end(), [&](const auto& entry) {
-          return entry.second.state != WorkerState::active || it->failed_on.contains(entry.first);
-        });
-    if (failed_everywhere) return it;
+    const std::string& worker_id, const std::map<std::int64_t, std::int64_t>& running,
+    std::size_t queued_experiments) {
+  std::map<std::int64_t, std::deque<QueuedJob>::iterator> first_of;  // by experiment
+  for (auto it = queue_.begin(); it != queue_.end() && first_of.size() < queued_experiments; ++it) {
+    if (!first_of.contains(it->job.experiment_id) && may_run(*it, worker_id))
+      first_of.emplace(it->job.experiment_id, it);
   }
-  return queue_.end();
+  auto chosen = queue_.end();
+  std::int64_t fewest = std::numeric_limits<std::int64_t>::max();
+  for (const auto& [experiment_id, first] : first_of) {  // oldest first: ties keep it
+    const auto count = running.find(experiment_id);
+    const std::int64_t now_running = count == running.end() ? 0 : count->second;
+    if (now_running < fewest) {
+      fewest = now_running;
+      chosen = first;
+    }
+  }
+  return chosen;
 }
 
 std::vector<Placement> JobScheduler::place(
     SchedulerClock::time_point now, const std::function<bool(const std::string&)>& can_send) {
   std::vector<Placement> placements;
+  if (queue_.empty()) return placements;
+  std::map<std::int64_t, std::int64_t> running;  // placements by experiment
+  for (const auto& [id, outstanding] : outstanding_)
+    ++running[outstanding.placement.job.experiment_id];
+  std::map<std::int64_t, std::int64_t> queued;  // queued jobs by experiment
+  for (const QueuedJob& job : queue_) ++queued[job.job.experiment_id];
   for (auto& [worker_id, worker] : workers_) {
     if (queue_.empty()) break;
     if (worker.state != WorkerState::active) continue;
@@ -183,8 +210,11 @@ std::vector<Placement> JobScheduler::place(
         if (!can_send(worker_id)) break;
         asked = true;
       }
-      auto chosen = choose_job(worker_id);
+      auto chosen = choose_job(worker_id, running, queued.size());
       if (chosen == queue_.end()) break;
+      const std::int64_t experiment_id = chosen->job.experiment_id;
+      ++running[experiment_id];
+      if (--queued[experiment_id] == 0) queued.erase(experiment_id);
       Outstanding outstanding;
       outstanding.queued = std::move(*chosen);
       queue_.erase(chosen);

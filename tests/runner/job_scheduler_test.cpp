@@ -232,5 +232,38 @@ TEST(JobScheduler, AWorkerThatCannotBeSentToGetsNothing) {
   EXPECT_EQ(scheduler.queued(), 2u);
 }
 
+// Fair share (job_scheduler.hpp): a huge experiment queued first does not hold back a small
+// one queued after it; the slots are shared between them, oldest first on a tie, and each
+// experiment's jobs go in their own order.
+TEST(JobScheduler, AHugeExperimentQueuedFirstSharesTheSlotsWithALaterOne) {
+  JobScheduler scheduler(options(), 9);
+  scheduler.add_worker("alice", "a:1", 4, alice_sender);
+  scheduler.enqueue(jobs_of(1, 100), 1e-3);
+  scheduler.enqueue(jobs_of(2, 3), 1e-3);
+  const auto now = SchedulerClock::now();
+  const auto placed = scheduler.place(now, always);
+  ASSERT_EQ(placed.size(), 4u);
+  std::vector<std::pair<std::int64_t, std::int64_t>> order;  // (experiment, point)
+  for (const Placement& placement : placed)
+    order.emplace_back(placement.job.experiment_id, placement.job.point);
+  const std::vector<std::pair<std::int64_t, std::int64_t>> shared{{1, 0}, {2, 0}, {1, 1}, {2, 1}};
+  EXPECT_EQ(order, shared);
+  EXPECT_EQ(scheduler.queued_jobs(2), 1);
+
+  // One job of each done: 1 running each, the tie to the oldest, then the other.
+  ScheduledJob settled;
+  ASSERT_EQ(scheduler.settle(claim_for(placed[0], alice_sender), settled), Verdict::accepted);
+  ASSERT_EQ(scheduler.settle(claim_for(placed[1], alice_sender), settled), Verdict::accepted);
+  auto next = scheduler.place(now, always);
+  ASSERT_EQ(next.size(), 2u);
+  EXPECT_EQ(std::make_pair(next[0].job.experiment_id, next[0].job.point), std::make_pair(1L, 2L));
+  EXPECT_EQ(std::make_pair(next[1].job.experiment_id, next[1].job.point), std::make_pair(2L, 2L));
+  // Experiment 2 has nothing queued any more: its freed slot goes to experiment 1.
+  ASSERT_EQ(scheduler.settle(claim_for(next[1], alice_sender), settled), Verdict::accepted);
+  next = scheduler.place(now, always);
+  ASSERT_EQ(next.size(), 1u);
+  EXPECT_EQ(std::make_pair(next[0].job.experiment_id, next[0].job.point), std::make_pair(1L, 3L));
+}
+
 }  // namespace
 }  // namespace bikeofc::coordinator

@@ -89,7 +89,8 @@ MemoryCgroup::MemoryCgroup(std::int64_t limit_bytes) {
   const std::optional<Hierarchy> hierarchy = memory_hierarchy(why_not_);
   if (!hierarchy) return;
   version2_ = hierarchy->version2;
-  std::filesystem::path parent = hierarchy->mount / std::filesystem::path(hierarchy->own).relative_path();
+  std::filesystem::path parent =
+      hierarchy->mount / std::filesystem::path(hierarchy->own).relative_path();
   if (version2_ && hierarchy->own != "/") {
     // v2 enables controllers only for the children of a cgroup without processes of its
     // own: the new cgroup goes beside this process's, not under it.
@@ -114,7 +115,8 @@ MemoryCgroup::MemoryCgroup(std::int64_t limit_bytes) {
     return;
   }
   const std::string bytes = std::to_string(limit_bytes);
-  std::string failed = write_control(path / (version2_ ? "memory.max" : "memory.limit_in_bytes"), bytes);
+  std::string failed =
+      write_control(path / (version2_ ? "memory.max" : "memory.limit_in_bytes"), bytes);
   if (failed.empty()) {
     // Swap off, as the units' MemoryMax= with MemorySwapMax= left alone on a host without
     // swap: optional files (absent without swap accounting).
@@ -149,9 +151,7 @@ MemoryCgroup::~MemoryCgroup() {
   rmdir(path_.c_str());
 }
 
-std::string MemoryCgroup::read(const std::string& file) const {
-  return read_text(path_ / file);
-}
+std::string MemoryCgroup::read(const std::string& file) const { return read_text(path_ / file); }
 
 std::vector<std::string> MemoryCgroup::wrap(const std::vector<std::string>& argv) const {
   std::vector<std::string> wrapped{"/bin/sh", "-c", "echo $$ > \"$0\" && exec \"$@\"",

@@ -19,6 +19,10 @@
 // - A job that fails on a worker is retried up to max_attempts in all, preferring workers
 //   it has not failed on; then it is given up (the caller records it as failed).
 // - A worker that leaves (lease expired, clean stop) gives its jobs back to the queue.
+// - Fair share between experiments: a free slot gets a job of the experiment with the fewest
+//   jobs running now (ties: the oldest), first come first placed within an experiment, so
+//   that a huge sweep submitted first does not hold back a small experiment submitted after
+//   it; each runs on about an equal share of the slots while both have jobs queued.
 
 #include <chrono>
 #include <cstdint>
@@ -142,7 +146,8 @@ class JobScheduler {
                        SchedulerClock::time_point now);
 
   // ---- jobs ----
-  /// Queues jobs at the back (first come, first placed), with the planner's estimate of
+  /// Queues jobs at the back (first come, first placed within their experiment; between
+  /// experiments the fair share above), with the planner's estimate of
   /// one result's seconds (a trial's, or an analysis's) for their experiment, used until
   /// result times are measured.
   void enqueue(const std::vector<Job>& jobs, double estimated_result_seconds);
@@ -204,7 +209,10 @@ class JobScheduler {
 
   double seconds_per_result(const Job& job) const;
   double allowance_seconds(const Job& job, std::int32_t results_left) const;
-  std::deque<QueuedJob>::iterator choose_job(const std::string& worker_id);
+  bool may_run(const QueuedJob& queued, const std::string& worker_id) const;
+  std::deque<QueuedJob>::iterator choose_job(const std::string& worker_id,
+                                             const std::map<std::int64_t, std::int64_t>& running,
+                                             std::size_t queued_experiments);
   void requeue_front(QueuedJob queued);
   void release_slot(WorkerRecord& worker, std::int32_t slot, std::uint64_t assignment_id);
 

@@ -182,8 +182,12 @@ class Coordinator {
     waitset_.attach_reader(result_reader_.handle());
     waitset_.attach_reader(request_reader_.handle());
     storage::set_database_wait_observer([](const std::string& text) { log(text); });
+    storage::set_database_wait_hook([this] { serve_while_waiting(); });
   }
-  ~Coordinator() { storage::set_database_wait_observer({}); }
+  ~Coordinator() {
+    storage::set_database_wait_hook({});
+    storage::set_database_wait_observer({});
+  }
 
   void run() {
     log(coordinator_id_ + " starting: database " + options_.database_path + ", " +
@@ -840,8 +844,46 @@ class Coordinator {
 
   // ---- requests ---------------------------------------------------------------------
 
-  void take_requests() {
+  /// While the main loop waits for another process's database lock (the wait hook,
+  /// database_waits.hpp, between the back-off's tries, on this thread): status and workers
+  /// are answered, status from a read-only connection of its own (WAL readers do not wait
+  /// for a writer; the waiting connection must not be used); every other request waits for
+  /// the loop, in order (take_requests).
+  void serve_while_waiting() {
     for (auto& received : request_reader_.take()) {
+      const Request* request = received.message ? &*received.message : nullptr;
+      if (request == nullptr || replies_by_request_.contains(request->request_id) ||
+          (request->kind != RequestKind::status && request->kind != RequestKind::workers)) {
+        deferred_requests_.push_back(std::move(received));
+        continue;
+      }
+      Reply reply;
+      reply.request_id = request->request_id;
+      reply.coordinator_id = coordinator_id_;
+      try {
+        if (!waiting_store_) {
+          waiting_store_ = std::make_unique<storage::ResultStore>(options_.database_path,
+                                                                  storage::OpenMode::read_only);
+        }
+        reply.text = request->kind == RequestKind::status
+                         ? status(request->experiment_id, *waiting_store_)
+                         : workers();
+      } catch (const std::invalid_argument& error) {
+        reply.status = ReplyStatus::invalid;
+        reply.message = error.what();
+      } catch (const std::exception& error) {
+        reply.status = ReplyStatus::error;
+        reply.message = error.what();
+      }
+      send_reply(reply);
+    }
+  }
+
+  void take_requests() {
+    // Those the wait hook left for the loop first, in the order they came.
+    std::vector<protocol::Received<Request>> requests = std::exchange(deferred_requests_, {});
+    for (auto& received : request_reader_.take()) requests.push_back(std::move(received));
+    for (auto& received : requests) {
       if (!received.malformed.empty()) {
         ++malformed_;
         log("dropped a malformed request: " + received.malformed);
@@ -877,7 +919,7 @@ class Coordinator {
             reply.text = resume(request.experiment_id);
             break;
           case RequestKind::status:
-            reply.text = status(request.experiment_id);
+            reply.text = status(request.experiment_id, store_);
             break;
           case RequestKind::workers:
             reply.text = workers();
@@ -997,9 +1039,10 @@ class Coordinator {
         .dump();
   }
 
-  std::string status(std::int64_t id) {
+  /// `store`: the coordinator's own, or while that waits for a lock the wait hook's.
+  std::string status(std::int64_t id, storage::ResultStore& store) {
     json list = json::array();
-    for (const storage::ExperimentRow& row : store_.experiments()) {
+    for (const storage::ExperimentRow& row : store.experiments()) {
       if (id != 0 && row.id != id) continue;
       namespace key = storage::progress_key;
       json entry = storage::progress_json(row);
@@ -1018,7 +1061,7 @@ class Coordinator {
           entry[key::message] = why->second;
       }
       if (entry[key::results_failed].get<std::int64_t>() > 0)
-        entry[key::failed_jobs] = storage::failed_jobs_json(store_.failed_jobs(row.id));
+        entry[key::failed_jobs] = storage::failed_jobs_json(store.failed_jobs(row.id));
       list.push_back(std::move(entry));
     }
     if (id != 0 && list.empty()) throw std::invalid_argument("no experiment " + std::to_string(id));
@@ -1143,6 +1186,8 @@ class Coordinator {
   WorkerRoster roster_;  // who owns each worker id (judges every WorkerStatus)
   Clock::time_point last_liveness_check_ = Clock::now();
   int testing_job_writer_failures_ = 0;
+  std::unique_ptr<storage::ResultStore> waiting_store_;         // serve_while_waiting's, read-only
+  std::vector<protocol::Received<Request>> deferred_requests_;  // left by serve_while_waiting
   std::map<std::string, Reply> replies_by_request_;
   std::deque<std::string> reply_order_;
   RefusalLog refusals_;

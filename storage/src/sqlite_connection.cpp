@@ -54,6 +54,21 @@ void tell(const std::string& text) {
   if (observer) observer(text);
 }
 
+// This thread's wait hook (set_database_wait_hook), and whether it is running now.
+thread_local std::function<void()> wait_hook;
+thread_local bool in_wait_hook = false;
+
+void run_wait_hook() {
+  if (!wait_hook || in_wait_hook) return;
+  in_wait_hook = true;
+  try {
+    wait_hook();
+  } catch (...) {
+    // Never through SQLite's C frames; the hook reports its own failures.
+  }
+  in_wait_hook = false;
+}
+
 long long whole_seconds(Clock::duration duration) {
   return std::chrono::duration_cast<std::chrono::seconds>(duration).count();
 }
@@ -74,6 +89,8 @@ DatabaseWaits database_waits() {
   }
   return waits;
 }
+
+void set_database_wait_hook(std::function<void()> hook) { wait_hook = std::move(hook); }
 
 void set_database_wait_observer(std::function<void(const std::string&)> observer) {
   std::lock_guard lock(registry().mutex);
@@ -132,6 +149,7 @@ int wait_while_busy(void* context, int count) {
     busy.next_report = now + std::chrono::seconds(5);
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(std::min(1 << std::min(count, 8), 250)));
+  run_wait_hook();
   return 1;
 }
 

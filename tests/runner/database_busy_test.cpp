@@ -1,14 +1,19 @@
 // A transient fault is waited out, not fatal (issue 28): another process holding a write
 // transaction on the result database for 15 s (a `sqlite3` shell left open in BEGIN
 // IMMEDIATE, here a real second SQLite connection) delays a running sweep, which then
-// completes; nothing fails, and the coordinator's log says what it waited for.
+// completes; nothing fails, and the coordinator's log says what it waited for. Meanwhile the
+// coordinator's main loop, waiting for the lock, answers status within a second, saying that
+// it waits for the database (the statement's back-off serves requests between its tries).
 
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
 #include <chrono>
+#include <nlohmann/json.hpp>
 #include <thread>
 
+#include "bikeofc/protocol/coordinator_client.hpp"
+#include "bikeofc/protocol/deployment.hpp"
 #include "runner_harness.hpp"
 
 namespace bikeofc::testing {
@@ -45,7 +50,46 @@ TEST(RunnerIntegrity, AForeignWriteLockOfFifteenSecondsDelaysAnExperimentAndDoes
     return row;
   };
   const std::string before = experiment_row();
-  std::this_thread::sleep_for(seconds(15));
+  setenv("CYCLONEDDS_URI", (std::string("file://") + BIKEOFC_TEST_DDS_CONFIG).c_str(), 1);
+  protocol::DeploymentChoice choice;
+  choice.domain = harness.domain();
+  protocol::CoordinatorClient client(protocol::resolve_deployment(choice));
+  ASSERT_TRUE(client.wait_for_coordinator(seconds(30)));
+  // Status through the 15 s: asked every 250 ms, each answer timed.
+  double slowest = 0;
+  int answers = 0, answers_waiting = 0, unanswered = 0;
+  std::string cli_status;
+  while (std::chrono::steady_clock::now() - locked < seconds(15)) {
+    const auto asked = std::chrono::steady_clock::now();
+    protocol::Reply reply;
+    try {
+      reply = client.call(protocol::RequestKind::status, 0, "", seconds(5));
+    } catch (const std::exception&) {  // no reply within 5 s
+      ++unanswered;
+      slowest = std::max(slowest, 5.0);
+      continue;
+    }
+    slowest = std::max(
+        slowest, std::chrono::duration<double>(std::chrono::steady_clock::now() - asked).count());
+    ASSERT_EQ(reply.status, protocol::ReplyStatus::ok) << reply.message;
+    ++answers;
+    const auto database = nlohmann::json::parse(reply.text).at("database");
+    if (database.at("waiting").get<bool>()) {
+      ++answers_waiting;
+      if (cli_status.empty() && database.at("waiting_seconds").get<double>() > 2) {
+        cli_status =
+            harness.run_cli({"status", "--domain", std::to_string(harness.domain())}).output;
+      }
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(250));
+  }
+  std::cout << answers << " status answers during the lock (" << answers_waiting
+            << " saying the coordinator waits for the database), " << unanswered
+            << " requests unanswered within 5 s, slowest " << slowest << " s\n";
+  EXPECT_EQ(unanswered, 0);
+  EXPECT_LT(slowest, 1.0);
+  EXPECT_GE(answers_waiting, answers / 2) << "the wait begins at the first flush under the lock";
+  EXPECT_NE(cli_status.find("waiting for the database for "), std::string::npos) << cli_status;
   EXPECT_EQ(experiment_row(), before) << "nothing was written under the lock";
   EXPECT_EQ(before.find("failed"), std::string::npos) << before;
   ASSERT_EQ(sqlite3_exec(other, "COMMIT", nullptr, nullptr, nullptr), SQLITE_OK);

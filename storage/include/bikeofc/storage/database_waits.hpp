@@ -6,7 +6,8 @@
 // held longer fails the statement (and so, for the coordinator, the experiment, which
 // `bikeofc resume` continues). What is being waited for is visible meanwhile: the waits of
 // the process (database_waits()) for status, and an observer (the coordinator's log) told
-// when a wait passes a second and every 5 s after.
+// when a wait passes a second and every 5 s after. A thread's wait hook runs between the
+// tries, so that the thread's other work (the coordinator's requests) is not held up.
 
 #include <chrono>
 #include <cstdint>
@@ -26,6 +27,14 @@ struct DatabaseWaits {
 };
 
 DatabaseWaits database_waits();
+
+/// Called on this thread between the back-off's tries (at most 250 ms apart) while one of its
+/// statements waits for another process's lock, so that a service's loop goes on answering
+/// meanwhile (the coordinator's status: "waiting for the database"). Never nested: a statement
+/// that waits inside the hook just sleeps. The hook must not use the waiting connection
+/// (SQLite's busy handler is not re-entrant), only connections of its own; what it throws is
+/// dropped. For the calling thread only; empty: none.
+void set_database_wait_hook(std::function<void()> hook);
 
 /// Called (from the waiting thread) with a sentence such as "waiting for the database
 /// 'x.db': locked by another process for 5 s" and, at the end of a long wait, how it ended.

@@ -260,6 +260,14 @@ Connection::Connection(const std::string& path, bool read_only) : path_(path) {
     throw std::runtime_error("cannot open result database '" + path + "': " + reason);
   }
   sqlite3_extended_result_codes(db_, 1);
+  if (!read_only) {
+    // Persistent WAL: the last connection to close leaves the -wal and -shm files in place
+    // instead of deleting them, so that the next start (or reader) on a disk that filled
+    // meanwhile finds them: creating the -shm needs space, and without it opening failed
+    // with a disk I/O error (tests/storage/disk_full_matrix_test.cpp, start-up).
+    int persist = 1;
+    sqlite3_file_control(db_, "main", SQLITE_FCNTL_PERSIST_WAL, &persist);
+  }
   // Another process's write lock is waited out (database_waits.hpp), not failed at once.
   busy_ = std::make_unique<BusyWait>();
   busy_->path = path;

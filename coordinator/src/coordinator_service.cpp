@@ -446,8 +446,11 @@ class Coordinator {
       try {
         store_.set_status(experiment.id, status);
       } catch (const std::exception& error) {
-        log("cannot set the status of experiment " + std::to_string(experiment.id) + ": " +
-            error.what());
+        // Every result is stored, but not that it is finished (a full disk, say): failed,
+        // saying why (persist_failures stores that once it can), and a resume finishes it.
+        fail_experiment(experiment, "storing its status " +
+                                        std::string(storage::to_string(status)) +
+                                        " failed: " + error.what());
         ++it;
         continue;
       }
@@ -705,14 +708,19 @@ class Coordinator {
         " attempts, experiment " + std::to_string(job.experiment_id) + " point " +
         std::to_string(job.point) + " " + protocol::to_string(job.work) + ": " + given_up.error);
     Experiment* experiment = find_experiment(job.experiment_id);
-    if (!experiment) return;
+    if (!experiment || experiment->failure) return;
     try {
       // The store keeps a failed analysis as first_trial 0, count 1 (schemas/results.sql).
       const auto* trials = std::get_if<protocol::TrialRange>(&job.work);
       store_.record_failed_job(job.experiment_id, job.point, trials ? trials->first_trial : 0,
                                protocol::result_count(job.work), given_up.error);
     } catch (const std::exception& store_error) {
-      log(std::string("cannot record the failed job: ") + store_error.what());
+      // Unrecorded, the job would be missing without a reason (and the experiment would run
+      // on with every later record failing too, a full disk saying nothing): it fails,
+      // saying why, and `bikeofc resume` runs the job again.
+      fail_experiment(*experiment,
+                      std::string("recording a failed job failed: ") + store_error.what());
+      return;
     }
     experiment->results_failed += protocol::result_count(job.work);
   }

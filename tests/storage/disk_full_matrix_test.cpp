@@ -165,7 +165,8 @@ std::vector<WritePath> write_paths() {
        }},
       {"threshold_rows",
        [](ResultStore& store, const Stored& ids) {
-         store.store_thresholds(std::vector{threshold(ids.window, 0, 0.97), threshold(ids.window, 1, 0.93)});
+         store.store_thresholds(
+             std::vector{threshold(ids.window, 0, 0.97), threshold(ids.window, 1, 0.93)});
        },
        [](ResultStore& store, const Stored& ids) {
          const auto rows = store.thresholds(ids.window);

@@ -1,5 +1,6 @@
 #include "experiment_intake.hpp"
 
+#include <algorithm>
 #include <exception>
 
 #include "bikeofc/protocol/service_log.hpp"
@@ -33,7 +34,8 @@ void ExperimentIntake::submit(const std::string& request_id, std::string text) {
 
 bool ExperimentIntake::pending(const std::string& request_id) const {
   std::lock_guard lock(mutex_);
-  if (working_on_ == request_id) return true;
+  if (std::find(working_on_.begin(), working_on_.end(), request_id) != working_on_.end())
+    return true;
   for (const auto& [id, text] : queued_) {
     if (id == request_id) return true;
   }
@@ -54,17 +56,35 @@ void ExperimentIntake::run() {
       if (stopping_) return;
       next = std::move(queued_.front());
       queued_.pop_front();
-      working_on_ = next.first;
+      working_on_.push_back(next.first);
     }
-    Finished finished = accept(next.first, next.second);
+    Finished finished = accept(next.first, next.second, /*between=*/true);
     std::lock_guard lock(mutex_);
-    working_on_.reset();
+    std::erase(working_on_, next.first);
+    finished_.push_back(std::move(finished));
+  }
+}
+
+void ExperimentIntake::accept_queued() {
+  for (;;) {
+    std::pair<std::string, std::string> next;
+    {
+      std::lock_guard lock(mutex_);
+      if (stopping_ || queued_.empty()) return;
+      next = std::move(queued_.front());
+      queued_.pop_front();
+      working_on_.push_back(next.first);
+    }
+    // Not fair in turn: one level deep, so that the large one goes on after these.
+    Finished finished = accept(next.first, next.second, /*between=*/false);
+    std::lock_guard lock(mutex_);
+    std::erase(working_on_, next.first);
     finished_.push_back(std::move(finished));
   }
 }
 
 ExperimentIntake::Finished ExperimentIntake::accept(const std::string& request_id,
-                                                    const std::string& text) {
+                                                    const std::string& text, bool between) {
   Finished finished;
   finished.request_id = request_id;
   std::vector<spec::ExperimentSpec> experiments;
@@ -81,8 +101,13 @@ ExperimentIntake::Finished ExperimentIntake::accept(const std::string& request_i
   }
   try {
     storage::ResultStore store(database_path_);
+    const storage::PointProgress accept_others = [this](std::int64_t, std::int64_t) {
+      accept_queued();
+      return true;
+    };
     for (spec::ExperimentSpec& experiment : experiments) {
-      const std::int64_t id = store.create_experiment(experiment, core_version_);
+      const std::int64_t id = store.create_experiment(
+          experiment, core_version_, between ? accept_others : storage::PointProgress{});
       finished.experiments.push_back({id, std::move(experiment)});
     }
   } catch (const std::exception& error) {

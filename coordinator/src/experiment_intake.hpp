@@ -3,6 +3,10 @@
 // validating a spec and storing a large sweep's points take seconds, during which the
 // coordinator must go on answering status requests and storing results. One thread, its
 // own database connection; the main loop hands it texts and collects what it made.
+// Fair to small submissions: between two transactions of a large experiment's points
+// (kPointsPerTransaction), the submissions queued meanwhile are accepted whole, each with a
+// connection of its own, so that a small spec submitted behind a million-point sweep waits
+// for one transaction of it (and its own parsing), not for all of it (25 s).
 
 #include <condition_variable>
 #include <cstdint>
@@ -43,7 +47,10 @@ class ExperimentIntake {
 
  private:
   void run();
-  Finished accept(const std::string& request_id, const std::string& text);
+  /// `between`: called between transactions of the points (false: nothing).
+  Finished accept(const std::string& request_id, const std::string& text, bool between);
+  /// Accepts every queued submission now (called between a large one's transactions).
+  void accept_queued();
 
   const std::string database_path_;
   const spec::SpecLimits limits_;
@@ -51,7 +58,7 @@ class ExperimentIntake {
   mutable std::mutex mutex_;
   std::condition_variable wake_;
   std::deque<std::pair<std::string, std::string>> queued_;  // (request id, text)
-  std::optional<std::string> working_on_;
+  std::vector<std::string> working_on_;  // the request ids being accepted (at most two)
   std::vector<Finished> finished_;
   bool stopping_ = false;
   std::thread thread_;

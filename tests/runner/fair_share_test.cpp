@@ -3,10 +3,13 @@
 // small one's jobs are queued beside the huge one's (refill_queue's equal shares) and get
 // about half the slots (JobScheduler's fair share), so it is done while most of the huge
 // sweep is still to run; before, it waited until every job of the huge sweep was queued.
+// And at the intake: a small submission sent while a huge sweep's points are being stored is
+// accepted between two of its transactions, within seconds, not after all of them.
 
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <nlohmann/json.hpp>
 
 #include "runner_harness.hpp"
 
@@ -54,6 +57,45 @@ TEST(FairShare, ASmallExperimentSubmittedAfterAHugeSweepIsDoneWhileTheSweepStill
   EXPECT_TRUE(has_status(database, 1, "cancelled"));
   const auto rows = trial_rows(database, 1);
   EXPECT_GE(static_cast<std::int64_t>(rows.size()), huge_stored);
+}
+
+TEST(FairShare, ASmallSubmissionBehindAHugeOneIsAcceptedWithinSeconds) {
+  RunnerHarness harness;
+  const std::string database = harness.file("intake.db").string();
+  harness.start_coordinator(database, "coordinator.log");
+  const std::string domain = std::to_string(harness.domain());
+  // 200,000 points: some 5 s of storing points here.
+  nlohmann::json huge{{"name", "huge"},
+                      {"model", "sdp"},
+                      {"trials", 1},
+                      {"duration", 1},
+                      {"sweep", {{"speed_fraction", {{"linspace", {0.9, 1.1, 200000}}}}}}};
+  auto& huge_submit = harness.start_cli({"submit", harness.write_file("huge.json", huge.dump()),
+                                         "--domain", domain, "--timeout", "300"},
+                                        "huge-submit.log");
+  ASSERT_TRUE(wait_until(
+      [&] {
+        const auto row = read_experiment(database, 1);
+        return row && row->status == storage::ExperimentStatus::accepting;
+      },
+      seconds(60)))
+      << harness.read_log("coordinator.log");
+  const auto submitted = Clock::now();
+  const CommandResult small =
+      harness.run_cli({"submit", harness.write_file("small.json", sweep_spec("small", 10, 2, 5)),
+                       "--domain", domain});
+  const double small_seconds = std::chrono::duration<double>(Clock::now() - submitted).count();
+  ASSERT_EQ(small.exit_code, 0) << small.output;
+  const auto huge_row = read_experiment(database, 1);
+  ASSERT_TRUE(huge_row);
+  std::cout << "the small submission was accepted in " << small_seconds << " s, the huge one still "
+            << storage::to_string(huge_row->status) << "\n";
+  EXPECT_EQ(huge_row->status, storage::ExperimentStatus::accepting) << "not behind all of it";
+  EXPECT_LT(small_seconds, 3.0);
+  EXPECT_TRUE(has_status(database, 2, "queued"));
+  EXPECT_EQ(huge_submit.wait_for(seconds(120)), 0) << harness.read_log("huge-submit.log");
+  EXPECT_TRUE(has_status(database, 1, "queued"));
+  EXPECT_EQ(read_experiment(database, 1)->results_total, 200000);
 }
 
 }  // namespace

@@ -78,7 +78,7 @@ std::size_t JobScheduler::remove_worker(const std::string& worker_id) {
     auto placed = outstanding_.find(*slot);
     if (placed == outstanding_.end()) continue;  // retired: its job is back in the queue already
     requeue_front(std::move(placed->second.queued));
-    outstanding_.erase(placed);
+    end_placement(placed);
     ++requeued;
   }
   workers_.erase(worker);
@@ -121,12 +121,14 @@ void JobScheduler::enqueue(const std::vector<Job>& jobs, double estimated_result
   for (const Job& job : jobs) {
     estimated_seconds_.try_emplace(job.experiment_id, estimated_result_seconds);
     queue_.push_back(QueuedJob{job, 0, {}, {}});
+    ++queued_count_[job.experiment_id];
   }
 }
 
 void JobScheduler::drop_experiment(std::int64_t experiment_id) {
   std::erase_if(queue_,
                 [&](const QueuedJob& queued) { return queued.job.experiment_id == experiment_id; });
+  queued_count_.erase(experiment_id);
   for (auto it = outstanding_.begin(); it != outstanding_.end();) {
     if (it->second.placement.job.experiment_id != experiment_id) {
       ++it;
@@ -136,7 +138,7 @@ void JobScheduler::drop_experiment(std::int64_t experiment_id) {
     if (auto worker = workers_.find(it->second.placement.worker_id); worker != workers_.end()) {
       worker->second.retired.insert(it->first);
     }
-    it = outstanding_.erase(it);
+    it = end_placement(it);
   }
   estimated_seconds_.erase(experiment_id);
   measured_seconds_.erase(experiment_id);
@@ -145,15 +147,13 @@ void JobScheduler::drop_experiment(std::int64_t experiment_id) {
 }
 
 std::int64_t JobScheduler::queued_jobs(std::int64_t experiment_id) const {
-  return std::count_if(queue_.begin(), queue_.end(), [&](const QueuedJob& queued) {
-    return queued.job.experiment_id == experiment_id;
-  });
+  const auto count = queued_count_.find(experiment_id);
+  return count == queued_count_.end() ? 0 : count->second;
 }
 
 std::int64_t JobScheduler::outstanding_jobs(std::int64_t experiment_id) const {
-  return std::count_if(outstanding_.begin(), outstanding_.end(), [&](const auto& entry) {
-    return entry.second.placement.job.experiment_id == experiment_id;
-  });
+  const auto count = running_count_.find(experiment_id);
+  return count == running_count_.end() ? 0 : count->second;
 }
 
 /// A job `worker_id` may run: one that has not failed on it, or one that has failed on
@@ -167,12 +167,11 @@ bool JobScheduler::may_run(const QueuedJob& queued, const std::string& worker_id
 
 /// The fair share (job_scheduler.hpp): of the experiments with a job `worker_id` may run,
 /// the one with the fewest jobs running now (ties: the oldest, the lowest id), and of its
-/// jobs the first in the queue. `running` counts each experiment's placements;
-/// `queued_experiments` is how many experiments have queued jobs, so that the scan stops
-/// once it has seen a job of each.
+/// jobs the first in the queue. The scan stops once it has seen a job of every experiment
+/// with queued jobs (with one experiment: at its first job, first come, first served).
 std::deque<JobScheduler::QueuedJob>::iterator JobScheduler::choose_job(
-    const std::string& worker_id, const std::map<std::int64_t, std::int64_t>& running,
-    std::size_t queued_experiments) {
+    const std::string& worker_id) {
+  const std::size_t queued_experiments = queued_count_.size();
   std::map<std::int64_t, std::deque<QueuedJob>::iterator> first_of;  // by experiment
   for (auto it = queue_.begin(); it != queue_.end() && first_of.size() < queued_experiments; ++it) {
     if (!first_of.contains(it->job.experiment_id) && may_run(*it, worker_id))
@@ -181,8 +180,7 @@ std::deque<JobScheduler::QueuedJob>::iterator JobScheduler::choose_job(
   auto chosen = queue_.end();
   std::int64_t fewest = std::numeric_limits<std::int64_t>::max();
   for (const auto& [experiment_id, first] : first_of) {  // oldest first: ties keep it
-    const auto count = running.find(experiment_id);
-    const std::int64_t now_running = count == running.end() ? 0 : count->second;
+    const std::int64_t now_running = outstanding_jobs(experiment_id);
     if (now_running < fewest) {
       fewest = now_running;
       chosen = first;
@@ -195,11 +193,6 @@ std::vector<Placement> JobScheduler::place(
     SchedulerClock::time_point now, const std::function<bool(const std::string&)>& can_send) {
   std::vector<Placement> placements;
   if (queue_.empty()) return placements;
-  std::map<std::int64_t, std::int64_t> running;  // placements by experiment
-  for (const auto& [id, outstanding] : outstanding_)
-    ++running[outstanding.placement.job.experiment_id];
-  std::map<std::int64_t, std::int64_t> queued;  // queued jobs by experiment
-  for (const QueuedJob& job : queue_) ++queued[job.job.experiment_id];
   for (auto& [worker_id, worker] : workers_) {
     if (queue_.empty()) break;
     if (worker.state != WorkerState::active) continue;
@@ -210,11 +203,11 @@ std::vector<Placement> JobScheduler::place(
         if (!can_send(worker_id)) break;
         asked = true;
       }
-      auto chosen = choose_job(worker_id, running, queued.size());
+      auto chosen = choose_job(worker_id);
       if (chosen == queue_.end()) break;
       const std::int64_t experiment_id = chosen->job.experiment_id;
-      ++running[experiment_id];
-      if (--queued[experiment_id] == 0) queued.erase(experiment_id);
+      ++running_count_[experiment_id];
+      if (--queued_count_[experiment_id] == 0) queued_count_.erase(experiment_id);
       Outstanding outstanding;
       outstanding.queued = std::move(*chosen);
       queue_.erase(chosen);
@@ -239,7 +232,7 @@ void JobScheduler::unplace(const Placement& placement) {
   auto placed = outstanding_.find(placement.assignment_id);
   if (placed == outstanding_.end()) return;
   requeue_front(std::move(placed->second.queued));
-  outstanding_.erase(placed);
+  end_placement(placed);
   if (auto worker = workers_.find(placement.worker_id); worker != workers_.end()) {
     release_slot(worker->second, placement.slot, placement.assignment_id);
   }
@@ -277,7 +270,7 @@ Verdict JobScheduler::settle(const ResultClaim& claim, ScheduledJob& settled) {
   ++worker->second.jobs_done;
   worker->second.missed_in_a_row = 0;
   settled = std::move(placed->second.queued);
-  outstanding_.erase(placed);
+  end_placement(placed);
   return Verdict::accepted;
 }
 
@@ -333,8 +326,8 @@ std::vector<Expiry> JobScheduler::expire(SchedulerClock::time_point now) {
       ++it;
       continue;
     }
-    Outstanding outstanding = std::move(it->second);
-    it = outstanding_.erase(it);
+    Outstanding outstanding = it->second;  // a copy: end_placement reads its experiment
+    it = end_placement(it);
     Expiry expiry;
     expiry.placement = outstanding.placement;
     expiry.waited_seconds = seconds_between(outstanding.placed, now);
@@ -372,7 +365,7 @@ std::vector<Expiry> JobScheduler::expire(SchedulerClock::time_point now) {
     }
     worker->second.retired.insert(it->first);
     requeue_front(std::move(it->second.queued));
-    it = outstanding_.erase(it);
+    it = end_placement(it);
   }
   return expired;
 }
@@ -426,7 +419,19 @@ std::size_t JobScheduler::quarantined_workers() const { return workers_.size() -
 
 // ---- helpers ----------------------------------------------------------------------------
 
-void JobScheduler::requeue_front(QueuedJob queued) { queue_.push_front(std::move(queued)); }
+void JobScheduler::requeue_front(QueuedJob queued) {
+  ++queued_count_[queued.job.experiment_id];
+  queue_.push_front(std::move(queued));
+}
+
+std::map<std::uint64_t, JobScheduler::Outstanding>::iterator JobScheduler::end_placement(
+    std::map<std::uint64_t, Outstanding>::iterator placed) {
+  const std::int64_t experiment_id = placed->second.placement.job.experiment_id;
+  if (auto count = running_count_.find(experiment_id);
+      count != running_count_.end() && --count->second == 0)
+    running_count_.erase(count);
+  return outstanding_.erase(placed);
+}
 
 void JobScheduler::release_slot(WorkerRecord& worker, std::int32_t slot,
                                 std::uint64_t assignment_id) {

@@ -210,10 +210,11 @@ class JobScheduler {
   double seconds_per_result(const Job& job) const;
   double allowance_seconds(const Job& job, std::int32_t results_left) const;
   bool may_run(const QueuedJob& queued, const std::string& worker_id) const;
-  std::deque<QueuedJob>::iterator choose_job(const std::string& worker_id,
-                                             const std::map<std::int64_t, std::int64_t>& running,
-                                             std::size_t queued_experiments);
+  std::deque<QueuedJob>::iterator choose_job(const std::string& worker_id);
   void requeue_front(QueuedJob queued);
+  /// Erases a placement from outstanding_, counting it off its experiment.
+  std::map<std::uint64_t, Outstanding>::iterator end_placement(
+      std::map<std::uint64_t, Outstanding>::iterator placed);
   void release_slot(WorkerRecord& worker, std::int32_t slot, std::uint64_t assignment_id);
 
   SchedulerOptions options_;
@@ -221,6 +222,10 @@ class JobScheduler {
   std::uint64_t last_assignment_id_ = 0;
   std::deque<QueuedJob> queue_;
   std::map<std::uint64_t, Outstanding> outstanding_;
+  // By experiment, kept with queue_ and outstanding_ (no zero entries): the fair share's
+  // counts, and queued_jobs() and outstanding_jobs() without a scan.
+  std::map<std::int64_t, std::int64_t> queued_count_;
+  std::map<std::int64_t, std::int64_t> running_count_;
   std::map<std::string, WorkerRecord> workers_;
   std::map<std::int64_t, double> estimated_seconds_;  // by experiment: the planner's guess
   std::map<std::int64_t, double> measured_seconds_;   // by experiment: running mean

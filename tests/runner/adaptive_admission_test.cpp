@@ -83,16 +83,6 @@ std::string oom_class_spec() {
       "oom", {{"threshold_points", 2000}, {"slope_points", 200}, {"lapse_points", 20}}, 1, 41, 32);
 }
 
-/// A coordinator inside `cgroup` from its first instruction, with `extra` options.
-protocol::ChildProcess& start_coordinator_in(RunnerHarness& harness, const MemoryCgroup& cgroup,
-                                             const std::string& database,
-                                             const std::vector<std::string>& extra = {}) {
-  std::vector<std::string> argv{BIKEOFC_TEST_COORDINATOR, "--db", database, "--domain",
-                                std::to_string(harness.domain())};
-  argv.insert(argv.end(), extra.begin(), extra.end());
-  return harness.start_child(cgroup.wrap(argv), "coordinator.log");
-}
-
 std::string megabytes(std::optional<std::int64_t> bytes) {
   return bytes ? std::to_string(*bytes >> 20) + " MiB" : std::string("(not reported)");
 }
@@ -102,7 +92,7 @@ TEST(AdaptiveAdmission, APriorGridThatWouldExhaustTheCoordinatorIsRefusedAtSubmi
   MemoryCgroup cgroup(unit_memory_max);
   if (!cgroup.available()) GTEST_SKIP() << cgroup.unavailable_reason();
   const std::string database = harness.file("oom.db").string();
-  auto& coordinator = start_coordinator_in(harness, cgroup, database);
+  auto& coordinator = start_coordinator_in(harness, cgroup, database, "coordinator.log");
   const std::string spec = oom_class_spec();
   EXPECT_LT(spec.size(), 500u) << "the review's class: a spec of a few hundred bytes";
   EXPECT_GT(cost_of(spec).bytes, unit_memory_max);
@@ -126,7 +116,7 @@ TEST(AdaptiveAdmission, WithoutThePlanningLimitTheSameSpecIsKilledInsideTwoGigab
   if (!cgroup.available()) GTEST_SKIP() << cgroup.unavailable_reason();
   const std::string database = harness.file("oom.db").string();
   auto& coordinator =
-      start_coordinator_in(harness, cgroup, database,
+      start_coordinator_in(harness, cgroup, database, "coordinator.log",
                            {"--max-planning-bytes", std::to_string(1LL << 40),
                             "--max-planning-evaluations", std::to_string(1LL << 48)});
   const CommandResult submitted =
@@ -160,7 +150,7 @@ TEST(AdaptiveAdmission, ASpecJustUnderThePlanningBytesLimitIsPlannedInsideTwoGig
   MemoryCgroup cgroup(unit_memory_max);
   if (!cgroup.available()) GTEST_SKIP() << cgroup.unavailable_reason();
   const std::string database = harness.file("under.db").string();
-  auto& coordinator = start_coordinator_in(harness, cgroup, database);
+  auto& coordinator = start_coordinator_in(harness, cgroup, database, "coordinator.log");
   const CommandResult submitted = harness.run_cli({"submit", harness.write_file("spec.json", spec),
                                                    "--domain", std::to_string(harness.domain())});
   ASSERT_EQ(submitted.exit_code, 0) << submitted.output;
@@ -200,7 +190,7 @@ TEST(AdaptiveAdmission, ARoundJustUnderThePlanningEvaluationsLimitIsPlannedInsid
   MemoryCgroup cgroup(unit_memory_max);
   if (!cgroup.available()) GTEST_SKIP() << cgroup.unavailable_reason();
   const std::string database = harness.file("evaluations.db").string();
-  auto& coordinator = start_coordinator_in(harness, cgroup, database);
+  auto& coordinator = start_coordinator_in(harness, cgroup, database, "coordinator.log");
   const CommandResult submitted = harness.run_cli({"submit", harness.write_file("spec.json", spec),
                                                    "--domain", std::to_string(harness.domain())});
   ASSERT_EQ(submitted.exit_code, 0) << submitted.output;

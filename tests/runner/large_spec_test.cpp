@@ -1,6 +1,8 @@
 // A legal spec of a million points: the coordinator keeps answering status within a
 // second while it accepts it, and its memory stays under the stated bound (README:
-// "Limits"). A spec over the limits is refused with exit 2 naming the limit.
+// "Limits"), inside a real memory cgroup of the units' MemoryMax=2G where one can be made
+// (memory_cgroup.hpp; without root it runs outside one). A spec over the limits is refused
+// with exit 2 naming the limit.
 
 #include <gtest/gtest.h>
 
@@ -10,6 +12,7 @@
 
 #include "bikeofc/protocol/coordinator_client.hpp"
 #include "bikeofc/protocol/deployment.hpp"
+#include "memory_cgroup.hpp"
 #include "runner_harness.hpp"
 
 namespace bikeofc::testing {
@@ -40,7 +43,11 @@ TEST(RunnerIntegrity, AMillionPointSpecNeverStallsStatus) {
                       {"sweep", {{"speed_fraction", {{"linspace", {0.9, 1.1, 1000000}}}}}}};
   const std::string spec_path = harness.write_file("spec.json", spec.dump());
   const std::string database = harness.file("million.db").string();
-  protocol::ChildProcess& coordinator = harness.start_coordinator(database, "coordinator.log");
+  MemoryCgroup cgroup(std::int64_t{2} << 30);
+  protocol::ChildProcess& coordinator =
+      cgroup.available() ? start_coordinator_in(harness, cgroup, database, "coordinator.log")
+                         : harness.start_coordinator(database, "coordinator.log");
+  if (!cgroup.available()) std::cout << "outside a cgroup: " << cgroup.unavailable_reason() << "\n";
   setenv("CYCLONEDDS_URI", (std::string("file://") + BIKEOFC_TEST_DDS_CONFIG).c_str(), 1);
   protocol::DeploymentChoice choice;
   choice.domain = harness.domain();
@@ -74,6 +81,13 @@ TEST(RunnerIntegrity, AMillionPointSpecNeverStallsStatus) {
             << memory << " MB\n";
   EXPECT_LT(slowest, 1.0);
   EXPECT_LT(memory, coordinator_memory_bound_megabytes);
+  if (cgroup.available()) {
+    EXPECT_EQ(cgroup.oom_kills(), 0);
+    EXPECT_TRUE(coordinator.running());
+    if (const auto peak = cgroup.peak_bytes())
+      std::cout << "cgroup peak (the page cache of the database included) " << (*peak >> 20)
+                << " MiB of 2048\n";
+  }
   const auto row = read_experiment(database, 1);
   ASSERT_TRUE(row);
   EXPECT_EQ(row->results_total, 10'000'000);

@@ -170,4 +170,14 @@ std::optional<std::int64_t> MemoryCgroup::peak_bytes() const {
   return std::stoll(text);
 }
 
+protocol::ChildProcess& start_coordinator_in(RunnerHarness& harness, const MemoryCgroup& cgroup,
+                                             const std::string& database,
+                                             const std::string& log_name,
+                                             const std::vector<std::string>& extra) {
+  std::vector<std::string> argv{BIKEOFC_TEST_COORDINATOR, "--db", database, "--domain",
+                                std::to_string(harness.domain())};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  return harness.start_child(cgroup.wrap(argv), log_name);
+}
+
 }  // namespace bikeofc::testing

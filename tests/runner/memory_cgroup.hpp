@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "runner_harness.hpp"
+
 namespace bikeofc::testing {
 
 class MemoryCgroup {
@@ -44,5 +46,12 @@ class MemoryCgroup {
   std::filesystem::path path_;
   std::string why_not_;
 };
+
+/// The test's coordinator (on the harness's domain, with `extra` options) inside `cgroup`
+/// from its first instruction.
+protocol::ChildProcess& start_coordinator_in(RunnerHarness& harness, const MemoryCgroup& cgroup,
+                                             const std::string& database,
+                                             const std::string& log_name,
+                                             const std::vector<std::string>& extra = {});
 
 }  // namespace bikeofc::testing

@@ -182,8 +182,12 @@ class Coordinator {
     waitset_.attach_reader(result_reader_.handle());
     waitset_.attach_reader(request_reader_.handle());
     storage::set_database_wait_observer([](const std::string& text) { log(text); });
+    storage::set_database_wait_hook([this] { serve_while_waiting(); });
   }
-  ~Coordinator() { storage::set_database_wait_observer({}); }
+  ~Coordinator() {
+    storage::set_database_wait_hook({});
+    storage::set_database_wait_observer({});
+  }
 
   void run() {
     log(coordinator_id_ + " starting: database " + options_.database_path + ", " +
@@ -358,22 +362,36 @@ class Coordinator {
     experiments_[id] = std::move(experiment);
   }
 
-  /// Keeps enough jobs queued for every slot and a margin, planning them lazily, oldest
-  /// experiment first.
+  /// Keeps enough jobs queued for every slot and a margin, planning them lazily: first each
+  /// experiment with jobs to plan up to an equal share of that (so that the scheduler's fair
+  /// share has every experiment's jobs to choose from, however large the oldest), then the
+  /// rest oldest experiment first.
   void refill_queue() {
     std::size_t slots = 0;
     for (const auto& [id, link] : workers_)
       slots += link.accepted ? static_cast<std::size_t>(link.status.slots) : 0;
     const std::size_t target = 2 * slots + 64;
-    for (auto& [id, experiment] : experiments_) {
-      if (scheduler_.queued() >= target) return;
-      if (experiment->failure || experiment->planned()) continue;
-      if (!experiment->cursor) {
-        plan_rounds(*experiment);
-        continue;
+    std::size_t planning = 0;
+    for (const auto& [id, experiment] : experiments_)
+      planning += experiment->failure || experiment->planned() ? 0 : 1;
+    if (planning == 0) return;
+    const std::size_t share = (target + planning - 1) / planning;
+    for (const bool shared : {true, false}) {
+      for (auto& [id, experiment] : experiments_) {
+        // The shares may pass the target (by the jobs the oldest queued before): each
+        // experiment gets its share all the same.
+        if (!shared && scheduler_.queued() >= target) return;
+        if (experiment->failure || experiment->planned()) continue;
+        if (!experiment->cursor) {
+          plan_rounds(*experiment);
+          continue;
+        }
+        const std::size_t queued = static_cast<std::size_t>(scheduler_.queued_jobs(id));
+        const std::size_t room =
+            shared ? (queued < share ? share - queued : 0) : target - scheduler_.queued();
+        if (room > 0)
+          scheduler_.enqueue(experiment->cursor->next(room), experiment->estimated_result_seconds);
       }
-      scheduler_.enqueue(experiment->cursor->next(target - scheduler_.queued()),
-                         experiment->estimated_result_seconds);
     }
   }
 
@@ -428,8 +446,11 @@ class Coordinator {
       try {
         store_.set_status(experiment.id, status);
       } catch (const std::exception& error) {
-        log("cannot set the status of experiment " + std::to_string(experiment.id) + ": " +
-            error.what());
+        // Every result is stored, but not that it is finished (a full disk, say): failed,
+        // saying why (persist_failures stores that once it can), and a resume finishes it.
+        fail_experiment(experiment, "storing its status " +
+                                        std::string(storage::to_string(status)) +
+                                        " failed: " + error.what());
         ++it;
         continue;
       }
@@ -687,14 +708,19 @@ class Coordinator {
         " attempts, experiment " + std::to_string(job.experiment_id) + " point " +
         std::to_string(job.point) + " " + protocol::to_string(job.work) + ": " + given_up.error);
     Experiment* experiment = find_experiment(job.experiment_id);
-    if (!experiment) return;
+    if (!experiment || experiment->failure) return;
     try {
       // The store keeps a failed analysis as first_trial 0, count 1 (schemas/results.sql).
       const auto* trials = std::get_if<protocol::TrialRange>(&job.work);
       store_.record_failed_job(job.experiment_id, job.point, trials ? trials->first_trial : 0,
                                protocol::result_count(job.work), given_up.error);
     } catch (const std::exception& store_error) {
-      log(std::string("cannot record the failed job: ") + store_error.what());
+      // Unrecorded, the job would be missing without a reason (and the experiment would run
+      // on with every later record failing too, a full disk saying nothing): it fails,
+      // saying why, and `bikeofc resume` runs the job again.
+      fail_experiment(*experiment,
+                      std::string("recording a failed job failed: ") + store_error.what());
+      return;
     }
     experiment->results_failed += protocol::result_count(job.work);
   }
@@ -826,8 +852,46 @@ class Coordinator {
 
   // ---- requests ---------------------------------------------------------------------
 
-  void take_requests() {
+  /// While the main loop waits for another process's database lock (the wait hook,
+  /// database_waits.hpp, between the back-off's tries, on this thread): status and workers
+  /// are answered, status from a read-only connection of its own (WAL readers do not wait
+  /// for a writer; the waiting connection must not be used); every other request waits for
+  /// the loop, in order (take_requests).
+  void serve_while_waiting() {
     for (auto& received : request_reader_.take()) {
+      const Request* request = received.message ? &*received.message : nullptr;
+      if (request == nullptr || replies_by_request_.contains(request->request_id) ||
+          (request->kind != RequestKind::status && request->kind != RequestKind::workers)) {
+        deferred_requests_.push_back(std::move(received));
+        continue;
+      }
+      Reply reply;
+      reply.request_id = request->request_id;
+      reply.coordinator_id = coordinator_id_;
+      try {
+        if (!waiting_store_) {
+          waiting_store_ = std::make_unique<storage::ResultStore>(options_.database_path,
+                                                                  storage::OpenMode::read_only);
+        }
+        reply.text = request->kind == RequestKind::status
+                         ? status(request->experiment_id, *waiting_store_)
+                         : workers();
+      } catch (const std::invalid_argument& error) {
+        reply.status = ReplyStatus::invalid;
+        reply.message = error.what();
+      } catch (const std::exception& error) {
+        reply.status = ReplyStatus::error;
+        reply.message = error.what();
+      }
+      send_reply(reply);
+    }
+  }
+
+  void take_requests() {
+    // Those the wait hook left for the loop first, in the order they came.
+    std::vector<protocol::Received<Request>> requests = std::exchange(deferred_requests_, {});
+    for (auto& received : request_reader_.take()) requests.push_back(std::move(received));
+    for (auto& received : requests) {
       if (!received.malformed.empty()) {
         ++malformed_;
         log("dropped a malformed request: " + received.malformed);
@@ -863,7 +927,7 @@ class Coordinator {
             reply.text = resume(request.experiment_id);
             break;
           case RequestKind::status:
-            reply.text = status(request.experiment_id);
+            reply.text = status(request.experiment_id, store_);
             break;
           case RequestKind::workers:
             reply.text = workers();
@@ -983,9 +1047,10 @@ class Coordinator {
         .dump();
   }
 
-  std::string status(std::int64_t id) {
+  /// `store`: the coordinator's own, or while that waits for a lock the wait hook's.
+  std::string status(std::int64_t id, storage::ResultStore& store) {
     json list = json::array();
-    for (const storage::ExperimentRow& row : store_.experiments()) {
+    for (const storage::ExperimentRow& row : store.experiments()) {
       if (id != 0 && row.id != id) continue;
       namespace key = storage::progress_key;
       json entry = storage::progress_json(row);
@@ -1004,7 +1069,7 @@ class Coordinator {
           entry[key::message] = why->second;
       }
       if (entry[key::results_failed].get<std::int64_t>() > 0)
-        entry[key::failed_jobs] = storage::failed_jobs_json(store_.failed_jobs(row.id));
+        entry[key::failed_jobs] = storage::failed_jobs_json(store.failed_jobs(row.id));
       list.push_back(std::move(entry));
     }
     if (id != 0 && list.empty()) throw std::invalid_argument("no experiment " + std::to_string(id));
@@ -1129,6 +1194,8 @@ class Coordinator {
   WorkerRoster roster_;  // who owns each worker id (judges every WorkerStatus)
   Clock::time_point last_liveness_check_ = Clock::now();
   int testing_job_writer_failures_ = 0;
+  std::unique_ptr<storage::ResultStore> waiting_store_;         // serve_while_waiting's, read-only
+  std::vector<protocol::Received<Request>> deferred_requests_;  // left by serve_while_waiting
   std::map<std::string, Reply> replies_by_request_;
   std::deque<std::string> reply_order_;
   RefusalLog refusals_;

@@ -48,12 +48,13 @@ TEST(ArchitectureFacts, TheRegistrySizeIsTheRegistrys) {
 }
 
 TEST(ArchitectureFacts, TheSchemaVersionsAreTheStores) {
-  EXPECT_EQ(stated(R"(`kResultSchemaVersion`\s+=\s+(\d+))"), bikeofc::storage::kResultSchemaVersion);
+  EXPECT_EQ(stated(R"(`kResultSchemaVersion`\s+=\s+(\d+))"),
+            bikeofc::storage::kResultSchemaVersion);
   // The compatible version is stamped by the schema script.
   const std::string schema = read_text(BIKEOFC_TEST_SOURCE_DIR "/schemas/results.sql");
   std::smatch match;
-  ASSERT_TRUE(std::regex_search(schema, match,
-                                std::regex(R"(VALUES \('compatible_version', (\d+)\))")));
+  ASSERT_TRUE(
+      std::regex_search(schema, match, std::regex(R"(VALUES \('compatible_version', (\d+)\))")));
   EXPECT_EQ(stated(R"(`schema_meta.compatible_version`\s+\((\d+))"), std::stoll(match[1]));
 }
 

@@ -2,12 +2,16 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <chrono>
+#include <cstdio>
 #include <cstring>
 #include <ctime>
+#include <fstream>
 #include <sstream>
 #include <thread>
 
@@ -107,6 +111,38 @@ DatabaseLock::DatabaseLock(const std::string& database_path)
   if (ftruncate(descriptor_, 0) == 0) {
     [[maybe_unused]] const ssize_t written = pwrite(descriptor_, record.data(), record.size(), 0);
   }
+}
+
+std::optional<bool> DatabaseLock::held(const std::string& database_path) {
+  const std::string lock_path = lock_path_for(database_path);
+  struct stat file {};
+  if (stat(lock_path.c_str(), &file) != 0) return false;
+  std::ifstream locks("/proc/locks");
+  if (!locks) return std::nullopt;
+  // "1: FLOCK  ADVISORY  WRITE 2735 08:02:1837105 0 EOF": pid, device major:minor in hex,
+  // inode in decimal; "2: -> FLOCK ..." is a process waiting for that lock, not holding it.
+  // On an overlay file system the kernel names the lower file's device: the inode and the
+  // holder's pid (from the lock file's record) then identify it.
+  char device[32];
+  std::snprintf(device, sizeof device, "%02x:%02x", major(file.st_dev), minor(file.st_dev));
+  const std::string inode = std::to_string(file.st_ino);
+  std::string recorded_pid;
+  if (std::ifstream record(lock_path); record) {
+    std::ostringstream text;
+    text << record.rdbuf();
+    recorded_pid = parse_holder(text.str()).pid;
+  }
+  for (std::string line; std::getline(locks, line);) {
+    std::istringstream fields(line);
+    std::string number, type, mode, access, pid, where;
+    fields >> number >> type;
+    if (type != "FLOCK") continue;
+    fields >> mode >> access >> pid >> where;
+    const auto colon = where.rfind(':');
+    if (colon == std::string::npos || where.substr(colon + 1) != inode) continue;
+    if (where.substr(0, colon) == device || pid == recorded_pid) return true;
+  }
+  return false;
 }
 
 DatabaseLock::~DatabaseLock() {

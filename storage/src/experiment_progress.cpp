@@ -11,9 +11,24 @@ nlohmann::json progress_json(const ExperimentRow& row) {
                        {progress_key::results_done, row.results_done},
                        {progress_key::results_total, row.results_total},
                        {progress_key::results_failed, row.results_failed},
+                       {progress_key::results_retried, row.results_retried},
                        {progress_key::created_at, row.created_at},
                        {progress_key::updated_at, row.updated_at}};
   if (!row.status_message.empty()) entry[progress_key::message] = row.status_message;
+  if (row.adaptive) {
+    const AdaptiveProgress& a = *row.adaptive;
+    entry[progress_key::adaptive] =
+        std::holds_alternative<spec::ThresholdComputation>(row.computation)
+            ? nlohmann::json{{"rounds", a.rounds},
+                             {"rounds_limit", a.rounds_limit},
+                             {"thresholds", a.targets},
+                             {"converged", a.settled},
+                             {"budget_spent", a.budget_spent}}
+            : nlohmann::json{{"level", a.rounds},
+                             {"levels", a.rounds_limit},
+                             {"boundaries", a.targets},
+                             {"traced", a.settled}};
+  }
   return entry;
 }
 

@@ -7,8 +7,9 @@ namespace bikeofc::storage {
 namespace {
 
 constexpr ExperimentStatus kEveryStatus[] = {
-    ExperimentStatus::accepting, ExperimentStatus::queued, ExperimentStatus::running,
-    ExperimentStatus::done,      ExperimentStatus::failed, ExperimentStatus::cancelled,
+    ExperimentStatus::accepting,   ExperimentStatus::queued, ExperimentStatus::running,
+    ExperimentStatus::done,        ExperimentStatus::failed, ExperimentStatus::cancelled,
+    ExperimentStatus::interrupted,
 };
 
 }  // namespace
@@ -27,6 +28,8 @@ std::string_view to_string(ExperimentStatus status) {
       return "failed";
     case ExperimentStatus::cancelled:
       return "cancelled";
+    case ExperimentStatus::interrupted:
+      return "interrupted";
   }
   throw std::logic_error("ExperimentStatus out of range");
 }
@@ -46,6 +49,7 @@ bool is_finished(ExperimentStatus status) {
     case ExperimentStatus::accepting:
     case ExperimentStatus::queued:
     case ExperimentStatus::running:
+    case ExperimentStatus::interrupted:
       return false;
     case ExperimentStatus::done:
     case ExperimentStatus::failed:
@@ -59,6 +63,7 @@ bool is_resumable(ExperimentStatus status) {
   switch (status) {
     case ExperimentStatus::queued:
     case ExperimentStatus::running:
+    case ExperimentStatus::interrupted:
     case ExperimentStatus::failed:
       return true;
     case ExperimentStatus::accepting:
@@ -67,6 +72,14 @@ bool is_resumable(ExperimentStatus status) {
       return false;
   }
   throw std::logic_error("ExperimentStatus out of range");
+}
+
+ExperimentStatus reported_status(ExperimentStatus stored, std::int64_t results_done,
+                                 bool coordinator_open) {
+  if (coordinator_open) return stored;
+  const bool started = stored == ExperimentStatus::running ||
+                       (stored == ExperimentStatus::queued && results_done > 0);
+  return started ? ExperimentStatus::interrupted : stored;
 }
 
 }  // namespace bikeofc::storage

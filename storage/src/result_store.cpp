@@ -18,6 +18,7 @@
 #include <stdexcept>
 
 #include "bikeofc/core/parameter_registry.hpp"
+#include "bikeofc/storage/database_lock.hpp"
 #include "record_columns.hpp"
 #include "results_schema.hpp"
 #include "schema_migration.hpp"
@@ -107,18 +108,33 @@ void ensure_math_functions(Connection& connection) {
 // The columns of read_experiment. Files of older versions are read as they are (opened
 // read-only, so not migrated): a version-3 file has no status_message, and before version 7
 // the counts were named for trials and a stability experiment had trials_per_point 1.
+// A failed job's results stored since (a resumed run computed them): its trials in the job's
+// range, or its point's analysis (a failed analysis is first_trial 0, count 1). Of failed_jobs
+// f, whose experiment's kind is `kind`.
+std::string failed_job_stored_sql(const std::string& kind) {
+  return "CASE WHEN " + kind +
+         " IN ('stability', 'boundary') THEN (SELECT COUNT(*) FROM stability s WHERE "
+         "s.experiment_id = f.experiment_id AND s.point = f.point) ELSE (SELECT COUNT(*) FROM "
+         "trials t WHERE t.experiment_id = f.experiment_id AND t.point = f.point AND t.trial >= "
+         "f.first_trial AND t.trial < f.first_trial + f.count) END";
+}
+
 std::string experiment_columns(std::int64_t schema_version) {
   const bool results = schema_version >= 7;
+  const std::string stored = failed_job_stored_sql("e.kind");
   return std::string(
              "SELECT e.id, e.name, e.status, e.spec_json, e.spec_hash, e.core_version, "
              "e.created_at, e.updated_at, ") +
          (results ? "e.results_total, e.results_done, " : "e.trials_total, e.trials_done, ") +
-         "COALESCE((SELECT SUM(f.count) FROM failed_jobs f WHERE f.experiment_id = e.id), 0), "
+         // Failed results still missing, and those a resumed run stored since.
+         "COALESCE((SELECT SUM(f.count - (" + stored +
+         ")) FROM failed_jobs f WHERE f.experiment_id = e.id), 0), "
          "e.axes_json, " +
          (results ? "e.trials_per_point, "
                   : "CASE e.kind WHEN 'stability' THEN NULL ELSE e.trials_per_point END, ") +
          "e.seed, e.kind, " + (schema_version >= 4 ? "e.status_message" : "''") +
-         " FROM experiments e";
+         ", COALESCE((SELECT SUM(" + stored +
+         ") FROM failed_jobs f WHERE f.experiment_id = e.id), 0) FROM experiments e";
 }
 
 ExperimentRow read_experiment(detail::StatementUse& row) {
@@ -148,7 +164,43 @@ ExperimentRow read_experiment(detail::StatementUse& row) {
   }
   out.computation = *computation;
   out.status_message = row->column_text(15);
+  out.results_retried = row->column_int64(16);
   return out;
+}
+
+// A threshold or boundary experiment's progress from its thresholds or boundaries rows (none
+// before its first round is planned; the tables came with schema versions 9 and 10).
+void read_adaptive_progress(Connection& connection, std::int64_t schema_version,
+                            ExperimentRow& row) {
+  const auto* threshold = std::get_if<spec::ThresholdComputation>(&row.computation);
+  const auto* boundary = std::get_if<spec::BoundaryComputation>(&row.computation);
+  if (!threshold && !boundary) return;
+  AdaptiveProgress progress;
+  if (threshold) {
+    progress.rounds_limit =
+        (threshold->trial_budget + threshold->round_size - 1) / threshold->round_size;
+    progress.targets = row.results_total / std::max<std::int64_t>(threshold->trial_budget, 1);
+  } else {
+    progress.rounds_limit = boundary->settings.levels;
+    progress.targets = row.results_total / std::max<std::int64_t>(boundary->plane_points(), 1);
+  }
+  if (schema_version >= (threshold ? 9 : 10)) {
+    auto select = connection.cached(
+        threshold ? "SELECT COALESCE(MAX(rounds), 0), COALESCE(SUM(status = 'converged'), 0), "
+                    "COALESCE(SUM(status = 'budget_spent'), 0) FROM thresholds "
+                    "WHERE experiment_id = ?"
+                  : "SELECT COALESCE(MAX(level), 0), COALESCE(SUM(status = 'done'), 0), 0 "
+                    "FROM boundaries WHERE experiment_id = ?");
+    select->bind(1, row.id);
+    if (select->step()) {
+      progress.rounds = select->column_int64(0);
+      progress.settled = select->column_int64(1);
+      progress.budget_spent = select->column_int64(2);
+    }
+    while (select->step()) {
+    }
+  }
+  row.adaptive = progress;
 }
 
 std::string points_insert_sql() {
@@ -760,6 +812,9 @@ void ResultStore::clear_resume_attempts(std::int64_t experiment_id) {
 void ResultStore::set_status(std::int64_t experiment_id, ExperimentStatus status,
                              std::string_view message) {
   impl_->require_writable("set_status");
+  if (status == ExperimentStatus::interrupted) {
+    throw std::logic_error("set_status: \"interrupted\" is never stored (reported_status)");
+  }
   saying_what_failed(
       "cannot set experiment " + std::to_string(experiment_id) + " " +
           std::string(to_string(status)),
@@ -783,7 +838,10 @@ std::vector<ExperimentRow> ResultStore::experiments() {
   std::vector<ExperimentRow> rows;
   auto select =
       impl_->connection.cached(experiment_columns(impl_->schema_version) + " ORDER BY e.id");
-  while (select->step()) rows.push_back(read_experiment(select));
+  while (select->step()) {
+    rows.push_back(read_experiment(select));
+    read_adaptive_progress(impl_->connection, impl_->schema_version, rows.back());
+  }
   return rows;
 }
 
@@ -792,7 +850,44 @@ std::optional<ExperimentRow> ResultStore::experiment(std::int64_t id) {
       impl_->connection.cached(experiment_columns(impl_->schema_version) + " WHERE e.id = ?");
   select->bind(1, id);
   if (!select->step()) return std::nullopt;
-  return read_experiment(select);
+  ExperimentRow row = read_experiment(select);
+  read_adaptive_progress(impl_->connection, impl_->schema_version, row);
+  return row;
+}
+
+std::vector<ExperimentRow> ResultStore::reported_experiments() {
+  std::vector<ExperimentRow> rows = experiments();
+  const bool open = coordinator_open();
+  for (ExperimentRow& row : rows) row.status = reported_status(row.status, row.results_done, open);
+  return rows;
+}
+
+std::optional<ExperimentRow> ResultStore::reported_experiment(std::int64_t id) {
+  std::optional<ExperimentRow> row = experiment(id);
+  if (row) row->status = reported_status(row->status, row->results_done, coordinator_open());
+  return row;
+}
+
+bool ResultStore::coordinator_open() {
+  const std::string& path = impl_->connection.path();
+  if (path.empty() || path == ":memory:") return true;  // nothing to ask: as stored
+  return DatabaseLock::held(path).value_or(true);       // unknown: as stored
+}
+
+std::optional<ExperimentRow> ResultStore::latest_experiment_with_hash(
+    std::string_view spec_hash, std::string_view core_version) {
+  auto select = impl_->connection.cached(
+      experiment_columns(impl_->schema_version) +
+      " WHERE e.spec_hash = ? AND e.core_version = ? AND e.status != 'accepting' "
+      "ORDER BY e.id DESC LIMIT 1");
+  select->bind(1, spec_hash);
+  select->bind(2, core_version);
+  if (!select->step()) return std::nullopt;
+  ExperimentRow row = read_experiment(select);
+  while (select->step()) {
+  }
+  read_adaptive_progress(impl_->connection, impl_->schema_version, row);
+  return row;
 }
 
 std::optional<ExperimentRow> ResultStore::unfinished_experiment_with_hash(
@@ -805,16 +900,21 @@ std::optional<ExperimentRow> ResultStore::unfinished_experiment_with_hash(
   select->bind(2, core_version);
   while (select->step()) {
     ExperimentRow row = read_experiment(select);
-    if (is_resumable(row.status)) return row;
+    if (!is_resumable(row.status)) continue;
+    read_adaptive_progress(impl_->connection, impl_->schema_version, row);
+    return row;
   }
   return std::nullopt;
 }
 
 std::vector<FailedJob> ResultStore::failed_jobs(std::int64_t experiment_id) {
   std::vector<FailedJob> jobs;
-  auto select = impl_->connection.cached(
-      "SELECT point, first_trial, count, error, failed_at FROM failed_jobs "
-      "WHERE experiment_id = ? ORDER BY point, first_trial");
+  // A job whose results a resumed run has stored since is history, not a failure: left out.
+  static const std::string sql =
+      "SELECT f.point, f.first_trial, f.count, f.error, f.failed_at FROM failed_jobs f "
+      "JOIN experiments e ON e.id = f.experiment_id WHERE f.experiment_id = ? AND f.count > " +
+      failed_job_stored_sql("e.kind") + " ORDER BY f.point, f.first_trial";
+  auto select = impl_->connection.cached(sql);
   select->bind(1, experiment_id);
   while (select->step()) {
     jobs.push_back({select->column_int64(0), select->column_int64(1), select->column_int64(2),

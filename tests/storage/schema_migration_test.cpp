@@ -439,7 +439,9 @@ TEST_F(SchemaMigrationTest, Version7FileIsMigratedToAcceptBikebotPointsWithEvery
   EXPECT_EQ(query_text(path_, "SELECT COUNT(*) FROM points WHERE bikebot_trail IS NULL"), "2");
   EXPECT_EQ(query_text(path_, "SELECT COUNT(*) FROM trials"), "2");
   EXPECT_EQ(store.experiment(1)->results_done, 2);
-  EXPECT_EQ(store.experiment(1)->results_failed, 1);
+  // The failed job's trial (point 1, trial 0) is stored too: retried, no longer a failure.
+  EXPECT_EQ(store.experiment(1)->results_failed, 0);
+  EXPECT_EQ(store.experiment(1)->results_retried, 1);
   EXPECT_EQ(store.point_summaries(1).size(), 2u);
   // A bikebot point is accepted now, and the foreign keys still cascade from experiments.
   sqlite3* db = nullptr;

@@ -7,6 +7,7 @@
 // dies, however it dies; the file stays (deleting it would race with the next taker) and
 // holds the last holder's host, pid and start time, for the message of the next one.
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -48,6 +49,14 @@ class DatabaseLock {
   DatabaseLock& operator=(const DatabaseLock&) = delete;
 
   const std::string& lock_path() const { return lock_path_; }
+
+  /// Whether a coordinator holds the lock of this database now, without touching the lock
+  /// (a probe that took it, even shared and for a moment, could make a coordinator starting
+  /// then refuse to run): from the kernel's list of flock(2) locks, /proc/locks, matched
+  /// by the lock file's device and inode. False when there is no lock file; nothing when the
+  /// list cannot be read. Local locks only, which is where a coordinator of this database
+  /// runs (SQLite's WAL mode needs every connection on one host).
+  static std::optional<bool> held(const std::string& database_path);
 
  private:
   std::string lock_path_;

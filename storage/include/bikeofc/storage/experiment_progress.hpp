@@ -17,11 +17,17 @@ inline constexpr const char* kind = "kind";        // spec::kind_name: "trials",
 inline constexpr const char* results = "results";  // spec::results_noun: "trials", "analyses"
 inline constexpr const char* results_done = "results_done";
 inline constexpr const char* results_total = "results_total";
-inline constexpr const char* results_failed = "results_failed";
+inline constexpr const char* results_failed = "results_failed";  // failed and still missing
+// Results of failed jobs that a resumed run stored since (history; not failures).
+inline constexpr const char* results_retried = "results_retried";
 inline constexpr const char* rate = "rate";        // results per second (coordinator only)
 inline constexpr const char* message = "message";  // why it has its status, when there is a why
 inline constexpr const char* created_at = "created_at";
 inline constexpr const char* updated_at = "updated_at";
+// A threshold or boundary experiment's progress in its own terms (AdaptiveProgress): for a
+// threshold {"rounds", "rounds_limit", "thresholds", "converged", "budget_spent"}, for a
+// boundary {"level", "levels", "boundaries", "traced"}; absent for a sweep.
+inline constexpr const char* adaptive = "adaptive";
 // Why results are missing, when some are: failed_jobs_json (coordinator and --db alike).
 inline constexpr const char* failed_jobs = "failed_jobs";
 
@@ -29,8 +35,8 @@ inline constexpr const char* failed_jobs = "failed_jobs";
 
 namespace bikeofc::storage {
 
-/// The progress of a stored experiment: every key above but rate, and message only when the
-/// row has a status_message.
+/// The progress of a stored experiment: every key above but rate and failed_jobs, message only
+/// when the row has a status_message, adaptive only for a threshold or boundary experiment.
 nlohmann::json progress_json(const ExperimentRow& row);
 
 /// The failed_jobs rows of an experiment as JSON, one object per failed job: point,

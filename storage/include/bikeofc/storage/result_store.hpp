@@ -23,6 +23,21 @@
 
 namespace bikeofc::storage {
 
+/// How far a threshold or boundary experiment got, in its own terms: its results total is a
+/// budget (a threshold's) or every lattice point (a boundary's), not what it will store.
+struct AdaptiveProgress {
+  // Threshold: the most rounds planned for one threshold; boundary: the finest level reached
+  // (0: the coarse grid).
+  std::int64_t rounds = 0;
+  // Threshold: the rounds its trial budget allows, ceil(trial_budget / round_size); boundary:
+  // its levels (settings.levels).
+  std::int64_t rounds_limit = 0;
+  std::int64_t targets = 0;       // thresholds (grid points x 1, or 2 for a window), or boundaries
+  std::int64_t settled = 0;       // thresholds converged, or boundaries traced
+  std::int64_t budget_spent = 0;  // thresholds stopped by their budget (a boundary: 0)
+  bool operator==(const AdaptiveProgress&) const = default;
+};
+
 struct ExperimentRow {
   std::int64_t id = 0;
   std::string name;
@@ -35,11 +50,15 @@ struct ExperimentRow {
   std::string updated_at;
   spec::Computation computation;  // its kind, and trials per point for a trials experiment
   // In results of its kind (spec::results_noun: trials, or points analysed).
-  std::int64_t results_total = 0;   // spec::ExperimentSpec::results_total()
-  std::int64_t results_done = 0;    // rows actually stored (trials, or stability analyses)
-  std::int64_t results_failed = 0;  // results of jobs that failed after all retries
-  std::vector<std::string> axes;    // swept parameter names in expansion order
+  std::int64_t results_total = 0;  // spec::ExperimentSpec::results_total()
+  std::int64_t results_done = 0;   // rows actually stored (trials, or stability analyses)
+  // Results of jobs that failed after all their attempts and are still missing; those that
+  // a resumed run stored since are results_retried (failed_jobs keeps their history).
+  std::int64_t results_failed = 0;
+  std::int64_t results_retried = 0;
+  std::vector<std::string> axes;  // swept parameter names in expansion order
   std::uint64_t seed = 0;
+  std::optional<AdaptiveProgress> adaptive;  // of a threshold or boundary experiment
 };
 
 /// One point's stored stability analysis (a "kind": "stability" experiment).
@@ -227,7 +246,8 @@ class ResultStore {
   /// stability job: first_trial 0, count 1, the point's analysis).
   void record_failed_job(std::int64_t experiment_id, std::int64_t point, std::int64_t first_trial,
                          std::int64_t count, std::string_view error);
-  /// The failed jobs of an experiment, by point and first trial.
+  /// The failed jobs of an experiment whose results are still missing, by point and first
+  /// trial (a job whose results a resumed run stored since stays in the table, as history).
   std::vector<FailedJob> failed_jobs(std::int64_t experiment_id);
   /// Sets the status and its message (replacing the previous message, "" clears it).
   /// @throws std::runtime_error for an unknown experiment.
@@ -239,8 +259,20 @@ class ResultStore {
   void set_status(std::int64_t experiment_id, ExperimentStatus status,
                   std::string_view message = "");
 
+  /// The experiments with their stored status.
   std::vector<ExperimentRow> experiments();
   std::optional<ExperimentRow> experiment(std::int64_t id);
+  /// As above with the status a reader shows (reported_status): interrupted for one stored
+  /// running (or queued with results) while no coordinator has this database open.
+  std::vector<ExperimentRow> reported_experiments();
+  std::optional<ExperimentRow> reported_experiment(std::int64_t id);
+  /// Whether a coordinator holds this database's DatabaseLock (true when that cannot be told).
+  bool coordinator_open();
+  /// "The same spec": the newest experiment (highest id) with this spec hash (spec::spec_hash,
+  /// which leaves "$schema" out) and core version, whatever its status but accepting. What a
+  /// spec submitted again is (already done, to continue, or new) is decided from it.
+  std::optional<ExperimentRow> latest_experiment_with_hash(std::string_view spec_hash,
+                                                           std::string_view core_version);
   /// For `bikeofc run SPEC` to resume rather than redo: the newest experiment (highest id)
   /// with this spec hash and core version whose status is queued, running or failed
   /// (is_resumable: e.g. failed for lack of disk space). Never one that is accepting (never

@@ -62,12 +62,12 @@ TEST(ExperimentStates, AFailedJobWhoseTrialsAResumedRunStoredIsRetriedNotFailed)
 TEST(ExperimentStates, AFailedAnalysisStoredLaterIsRetriedNotFailed) {
   TemporaryDirectory directory;
   ResultStore store((directory.path() / "s.db").string());
-  const auto map = spec::parse_experiment(
-      {{"name", "map"},
-       {"kind", "stability"},
-       {"model", "sdp"},
-       {"parameters", {{"controller", "pd_delay"}, {"subject", "A"}}},
-       {"sweep", {{"kb1", {0, 10}}}}});
+  const auto map =
+      spec::parse_experiment({{"name", "map"},
+                              {"kind", "stability"},
+                              {"model", "sdp"},
+                              {"parameters", {{"controller", "pd_delay"}, {"subject", "A"}}},
+                              {"sweep", {{"kb1", {0, 10}}}}});
   const std::int64_t id = store.create_experiment(map, "0.1.0");
   store.record_failed_job(id, 1, 0, 1, "worker crashed");
   EXPECT_EQ(store.experiment(id)->results_failed, 1);
@@ -163,17 +163,17 @@ TEST(ExperimentStates, AThresholdExperimentReportsRoundsAndConvergence) {
 TEST(ExperimentStates, ABoundaryExperimentReportsItsLevelAndTracedBoundaries) {
   TemporaryDirectory directory;
   ResultStore store((directory.path() / "b.db").string());
-  const auto plane = spec::parse_experiment(
-      {{"name", "plane"},
-       {"kind", "boundary"},
-       {"model", "sdp"},
-       {"parameters", {{"controller", "pd_delay"}, {"subject", "A"}}},
-       {"sweep", {{"tau3", {0.2, 0.3}}}},
-       {"boundary",
-        {{"x", {{"parameter", "kb1"}, {"range", {0, 30}}}},
-         {"y", {{"parameter", "kb2"}, {"range", {0, 10}}}},
-         {"coarse_points", 3},
-         {"levels", 2}}}});
+  const auto plane =
+      spec::parse_experiment({{"name", "plane"},
+                              {"kind", "boundary"},
+                              {"model", "sdp"},
+                              {"parameters", {{"controller", "pd_delay"}, {"subject", "A"}}},
+                              {"sweep", {{"tau3", {0.2, 0.3}}}},
+                              {"boundary",
+                               {{"x", {{"parameter", "kb1"}, {"range", {0, 30}}}},
+                                {"y", {{"parameter", "kb2"}, {"range", {0, 10}}}},
+                                {"coarse_points", 3},
+                                {"levels", 2}}}});
   const std::int64_t id = store.create_experiment(plane, "0.1.0");
   EXPECT_EQ(store.experiment(id)->adaptive,
             (AdaptiveProgress{.rounds = 0, .rounds_limit = 2, .targets = 2}));
@@ -192,11 +192,11 @@ TEST(ExperimentStates, ABoundaryExperimentReportsItsLevelAndTracedBoundaries) {
   tracing.level = 1;
   store.store_boundaries(std::vector{traced, tracing});
   const auto row = store.experiment(id);
-  EXPECT_EQ(row->adaptive, (AdaptiveProgress{.rounds = 2, .rounds_limit = 2, .targets = 2,
-                                             .settled = 1}));
+  EXPECT_EQ(row->adaptive,
+            (AdaptiveProgress{.rounds = 2, .rounds_limit = 2, .targets = 2, .settled = 1}));
   const nlohmann::json adaptive = progress_json(*row)[progress_key::adaptive];
-  EXPECT_EQ(adaptive, (nlohmann::json{{"level", 2}, {"levels", 2}, {"boundaries", 2},
-                                      {"traced", 1}}));
+  EXPECT_EQ(adaptive,
+            (nlohmann::json{{"level", 2}, {"levels", 2}, {"boundaries", 2}, {"traced", 1}}));
 }
 
 TEST(ExperimentStates, ASweepHasNoAdaptiveProgress) {

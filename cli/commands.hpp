@@ -41,6 +41,10 @@ void register_dashboard_command(CLI::App& app);
 /// `bikeofc resume ID --deployment NAME`: the resume request to a service coordinator
 /// (resume_on_deployment.cpp).
 void resume_on_deployment(const std::string& deployment, std::int64_t id, double timeout_seconds);
+/// The per-point table of one stored experiment, as `bikeofc results ID --db FILE` prints it
+/// (this executable, run as a child writing to our stdout; run_command.cpp). @throws
+/// std::runtime_error if it fails.
+void print_stored_results(std::int64_t id, const std::string& database_path);
 /// The text of a spec file. @throws UsageError if it cannot be read (submit_command.cpp).
 std::string read_spec_file(const std::string& path);
 

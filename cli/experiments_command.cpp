@@ -1,5 +1,7 @@
-// `bikeofc experiments [--db FILE] [--format table|json]`: every experiment in the result
-// database with its progress. Reads the database only (no DDS), opened read-only.
+// `bikeofc experiments [--db FILE] [--format table|json|jsonl]`: every experiment in the result
+// database with its progress (a sweep's share done; an adaptive experiment's rounds and what
+// converged) and its status as a reader sees it (interrupted when it was left running and no
+// coordinator has the database open). Reads the database only (no DDS), opened read-only.
 
 #include <iostream>
 #include <memory>
@@ -9,6 +11,7 @@
 #include "bikeofc/storage/result_store.hpp"
 #include "commands.hpp"
 #include "json_output.hpp"
+#include "status_report.hpp"
 #include "table_format.hpp"
 
 namespace bikeofc::cli {
@@ -31,7 +34,7 @@ void register_experiments_command(CLI::App& app) {
       ->capture_default_str();
   command->callback([options] {
     storage::ResultStore store(options->db, storage::OpenMode::read_only);
-    const auto experiments = store.experiments();
+    const auto experiments = store.reported_experiments();
     if (is_json_format(options->format)) {
       nlohmann::json rows = nlohmann::json::array();
       for (const auto& e : experiments) {
@@ -53,18 +56,18 @@ void register_experiments_command(CLI::App& app) {
                  {"status", Align::left},
                  {"done/total"},
                  {"of", Align::left},
-                 {"done %"},
+                 {"progress", Align::left},
                  {"failed"},
                  {"created", Align::left},
                  {"updated", Align::left},
                  {"core", Align::left}});
     for (const auto& e : experiments) {
-      const double percent = e.results_total > 0 ? 100.0 * static_cast<double>(e.results_done) /
-                                                       static_cast<double>(e.results_total)
-                                                 : 0.0;
-      table.add_row({std::to_string(e.id), e.name, std::string(storage::to_string(e.status)),
-                     std::to_string(e.results_done) + "/" + std::to_string(e.results_total),
-                     spec::results_noun(e.computation), format_number(percent, "%.1f"),
+      // An adaptive experiment's total is a budget: its progress says how far it got.
+      const std::string done =
+          e.adaptive ? std::to_string(e.results_done)
+                     : std::to_string(e.results_done) + "/" + std::to_string(e.results_total);
+      table.add_row({std::to_string(e.id), e.name, std::string(storage::to_string(e.status)), done,
+                     spec::results_noun(e.computation), progress_text(storage::progress_json(e)),
                      std::to_string(e.results_failed), e.created_at, e.updated_at, e.core_version});
     }
     table.print_aligned(std::cout);

@@ -14,6 +14,18 @@ namespace bikeofc::cli {
 
 using storage::failed_jobs_json;  // the JSON of both, spelled in storage
 
+/// ", 8 failed" (results of failed jobs still missing) and ", 8 retried" (those a resumed run
+/// stored since), each when there are any: the end of a results header's stored count. Inline:
+/// the results library (bikeofc_cli_results, also the Python module's) prints it too.
+inline std::string failed_and_retried(const storage::ExperimentRow& experiment) {
+  std::string text;
+  if (experiment.results_failed > 0)
+    text += ", " + std::to_string(experiment.results_failed) + " failed";
+  if (experiment.results_retried > 0)
+    text += ", " + std::to_string(experiment.results_retried) + " retried";
+  return text;
+}
+
 /// One line per distinct error: "  N <results> of M points failed (points 3, 7): <error>",
 /// under a line that names the experiment; nothing when there are no failed jobs.
 void print_failed_jobs(std::int64_t experiment_id, const std::string& results_noun,

@@ -81,7 +81,7 @@ void print_summaries(const storage::ExperimentRow& experiment,
   out << "experiment " << experiment.id << " \"" << experiment.name
       << "\": " << storage::to_string(experiment.status) << ", " << experiment.results_done
       << " of " << experiment.results_total << " trials stored";
-  if (experiment.results_failed > 0) out << ", " << experiment.results_failed << " failed";
+  out << failed_and_retried(experiment);
   out << "\n" << conventions_line(experiment) << " (bikeofc conventions)\n\n";
   std::vector<TableColumn> columns = {{"point"}};
   for (const auto& axis : axes) columns.push_back({axis});
@@ -185,7 +185,7 @@ void register_results_command(CLI::App& app) {
   command->add_flag("--trials", options->trials, "One row per trial instead of per point");
   command->callback([options] {
     storage::ResultStore store(options->db, storage::OpenMode::read_only);
-    const auto experiment = store.experiment(options->id);
+    const auto experiment = store.reported_experiment(options->id);
     if (!experiment) {
       throw UsageError("no experiment " + std::to_string(options->id) + " in '" + options->db +
                        "' (see `bikeofc experiments --db " + options->db + "`)");

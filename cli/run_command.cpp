@@ -6,9 +6,10 @@
 // 100..230 unless given), so that no other run or process meets them; submits every
 // experiment of the file, shows progress (a bar on a terminal, a line every 5 s
 // otherwise), stops the services cleanly and prints each experiment's per-point table.
-// Resume, never redo: an experiment of the file whose spec hash matches an unfinished one
-// in FILE (interrupted, or failed for lack of space) continues that one (it says so);
-// --new submits fresh copies instead.
+// Resume, never redo: an experiment of the file whose spec hash (and core version) matches
+// one in FILE is not run again: done, it says "already done: experiment N" and prints that
+// one's results; unfinished (interrupted, or failed, e.g. for lack of space), it continues
+// that one (it says so); --new submits fresh copies instead.
 // `bikeofc resume ID --db FILE` continues one stored experiment the same way.
 // The services' logs go to FILE.log. Exit 1 if an experiment failed or was cancelled,
 // 130 when interrupted (SIGINT; the experiments resume at the next run).
@@ -183,24 +184,6 @@ std::string log_tail(const std::string& path) {
   return text;
 }
 
-/// The per-point table of one experiment: the same code path as `bikeofc results ID`
-/// (this executable, run as a child that writes to our stdout).
-void print_results(std::int64_t id, const std::string& database_path) {
-  std::error_code error;
-  const std::string self = std::filesystem::read_symlink("/proc/self/exe", error).string();
-  if (error) throw std::runtime_error("cannot find this executable to print the results");
-  std::cout << std::flush;
-  protocol::ChildProcess results({self, "results", std::to_string(id), "--db", database_path}, "");
-  const auto deadline = Clock::now() + std::chrono::minutes(10);
-  std::optional<int> code;
-  while (!(code = results.wait_for(std::chrono::milliseconds(50))) && Clock::now() < deadline)
-    check_interrupt();  // the destructor stops the child
-  if (code != 0) {
-    throw std::runtime_error("bikeofc results " + std::to_string(id) + " failed with status " +
-                             (code ? std::to_string(*code) : std::string("(timed out)")));
-  }
-}
-
 /// A coordinator and local workers on loopback DDS, stopped cleanly on destruction.
 class EmbeddedServices {
  public:
@@ -311,12 +294,41 @@ class EmbeddedServices {
 /// (storage::progress_key) read from the database, with failed_jobs when there are any.
 nlohmann::json summary_json(std::int64_t id, const std::string& database_path) {
   storage::ResultStore store(database_path, storage::OpenMode::read_only);
-  const auto row = store.experiment(id);
+  const auto row = store.reported_experiment(id);
   if (!row) throw std::runtime_error("experiment " + std::to_string(id) + " is not stored");
   nlohmann::json summary = storage::progress_json(*row);
   if (row->results_failed > 0)
     summary[storage::progress_key::failed_jobs] = failed_jobs_json(store.failed_jobs(id));
   return summary;
+}
+
+/// Prints the finished experiments' tables (or summaries); exit 1 if one did not end done
+/// (`progress` from the coordinator: its status and why; none, as stored, for those that were
+/// done before the run).
+void print_finished(const std::set<std::int64_t>& ids, const Progress& progress,
+                    const RunOptions& options) {
+  bool all_done = true;
+  nlohmann::json summaries = nlohmann::json::array();
+  for (const std::int64_t id : ids) {
+    if (is_json_format(options.format)) {
+      summaries.push_back(summary_json(id, options.database_path));
+    } else {
+      if (id != *ids.begin()) std::cout << "\n";
+      print_stored_results(id, options.database_path);
+    }
+    const auto status = progress.status.find(id);
+    if (status != progress.status.end() && status->second != "done") {
+      all_done = false;
+      const auto message = progress.message.find(id);
+      std::cerr << "bikeofc run: experiment " << id << " is " << status->second
+                << (message == progress.message.end() || message->second.empty()
+                        ? ""
+                        : ": " + message->second)
+                << "\n";
+    }
+  }
+  if (is_json_format(options.format)) print_json_rows(summaries, options.format, std::cout);
+  if (!all_done) exit_status() = ExitCode::failure;
 }
 
 /// Follows the experiments until each is finished, then prints their tables (or summaries). Exit 1
@@ -343,23 +355,7 @@ void follow(EmbeddedServices& services, const std::set<std::int64_t>& ids,
     std::cerr << "warning: the coordinator exited with status " << code << " (see "
               << services.log_path() << ")\n";
   }
-  bool all_done = true;
-  nlohmann::json summaries = nlohmann::json::array();
-  for (const std::int64_t id : ids) {
-    if (is_json_format(options.format)) {
-      summaries.push_back(summary_json(id, options.database_path));
-    } else {
-      if (id != *ids.begin()) std::cout << "\n";
-      print_results(id, options.database_path);
-    }
-    if (progress.status[id] != "done") {
-      all_done = false;
-      std::cerr << "bikeofc run: experiment " << id << " is " << progress.status[id]
-                << (progress.message[id].empty() ? "" : ": " + progress.message[id]) << "\n";
-    }
-  }
-  if (is_json_format(options.format)) print_json_rows(summaries, options.format, std::cout);
-  if (!all_done) exit_status() = ExitCode::failure;
+  print_finished(ids, progress, options);
 }
 
 /// @throws UsageError for a --db that names no file or lies in a directory that does not exist
@@ -383,20 +379,21 @@ void request_resume(protocol::CoordinatorClient& client, std::int64_t id) {
     throw std::runtime_error("coordinator: " + reply.message);
 }
 
-/// The stored experiments this run continues instead of submitting again: for each
-/// experiment of the file, the newest unfinished one in the database with the same spec
-/// hash and core version (ResultStore::unfinished_experiment_with_hash); none when the
-/// database does not exist yet. A file holding one experiment twice continues it once.
-std::vector<std::optional<storage::ExperimentRow>> unfinished_matches(
+/// What each experiment of the file is in the database (ResultStore::same_spec, by spec hash
+/// and core version): done already (its results are printed, nothing runs for it), unfinished
+/// (this run continues it) or new; all new when the database does not exist yet. A file
+/// holding one experiment twice continues it once.
+std::vector<storage::ResultStore::SameSpec> same_spec_matches(
     const std::vector<spec::ExperimentSpec>& experiments, const std::string& database_path) {
-  std::vector<std::optional<storage::ExperimentRow>> matches(experiments.size());
+  std::vector<storage::ResultStore::SameSpec> matches(experiments.size());
   std::error_code error;
   if (!std::filesystem::exists(database_path, error)) return matches;
   storage::ResultStore store(database_path, storage::OpenMode::read_only);
   std::set<std::int64_t> taken;
   for (std::size_t i = 0; i < experiments.size(); ++i) {
-    auto row = store.unfinished_experiment_with_hash(experiments[i].hash, core::core_version());
-    if (row && taken.insert(row->id).second) matches[i] = std::move(row);
+    auto same = store.same_spec(experiments[i].hash, core::core_version());
+    const auto& row = same.done ? same.done : same.unfinished;
+    if (row && taken.insert(row->id).second) matches[i] = std::move(same);
   }
   return matches;
 }
@@ -421,19 +418,36 @@ void run(const RunOptions& options) {
   check_database_path(options.database_path);
   const std::string text = read_spec_file(options.spec_path);
   const std::vector<spec::ExperimentSpec> experiments = spec::parse_spec_text(text);
-  std::vector<std::optional<storage::ExperimentRow>> resumed(experiments.size());
-  if (!options.fresh) resumed = unfinished_matches(experiments, options.database_path);
+  std::vector<storage::ResultStore::SameSpec> stored(experiments.size());
+  if (!options.fresh) stored = same_spec_matches(experiments, options.database_path);
+
+  // Resume, never redo: an experiment of the same spec that is done already is the answer.
+  std::set<std::int64_t> done_ids;
+  for (const auto& same : stored) {
+    if (!same.done) continue;
+    const storage::ExperimentRow& row = *same.done;
+    std::cerr << "bikeofc run: already done: experiment " << row.id << " (" << row.name << ", "
+              << row.results_done << "/" << row.results_total << " "
+              << spec::results_noun(row.computation) << " stored, " << row.updated_at
+              << "); --new runs a fresh copy\n";
+    done_ids.insert(row.id);
+  }
+  if (done_ids.size() == experiments.size()) {
+    print_finished(done_ids, {}, options);
+    return;
+  }
 
   check_interrupt();
-  EmbeddedServices services(options, experiments.size());
-  std::set<std::int64_t> ids;
+  EmbeddedServices services(options, experiments.size() - done_ids.size());
+  std::set<std::int64_t> ids = done_ids;
   nlohmann::json to_submit = nlohmann::json::array();
   for (std::size_t i = 0; i < experiments.size(); ++i) {
-    if (!resumed[i]) {
+    if (stored[i].done) continue;
+    if (!stored[i].unfinished) {
       to_submit.push_back(experiments[i].document);
       continue;
     }
-    const storage::ExperimentRow& row = *resumed[i];
+    const storage::ExperimentRow& row = *stored[i].unfinished;
     std::cerr << "bikeofc run: continuing experiment " << row.id << " (" << row.name << ", "
               << storage::to_string(row.status) << ", " << row.results_done << "/"
               << row.results_total << " " << spec::results_noun(row.computation)
@@ -450,8 +464,10 @@ void run(const RunOptions& options) {
     const std::string submitted = to_submit.size() == experiments.size()
                                       ? text
                                       : nlohmann::json{{"experiments", to_submit}}.dump();
-    const protocol::Reply reply = services.client().call(protocol::RequestKind::submit, 0,
-                                                         submitted, std::chrono::minutes(10));
+    // With --new the coordinator stores copies even of what it holds (this run looked first).
+    const protocol::Reply reply = services.client().call(
+        protocol::RequestKind::submit, options.fresh ? protocol::kSubmitFreshCopies : 0, submitted,
+        std::chrono::minutes(10));
     if (reply.status == protocol::ReplyStatus::invalid) {
       services.stop();
       throw std::invalid_argument("the coordinator refused the spec:\n" + reply.message);
@@ -524,6 +540,22 @@ void add_service_options(CLI::App* command, RunOptions& options) {
 
 }  // namespace
 
+void print_stored_results(std::int64_t id, const std::string& database_path) {
+  std::error_code error;
+  const std::string self = std::filesystem::read_symlink("/proc/self/exe", error).string();
+  if (error) throw std::runtime_error("cannot find this executable to print the results");
+  std::cout << std::flush;
+  protocol::ChildProcess results({self, "results", std::to_string(id), "--db", database_path}, "");
+  const auto deadline = Clock::now() + std::chrono::minutes(10);
+  std::optional<int> code;
+  while (!(code = results.wait_for(std::chrono::milliseconds(50))) && Clock::now() < deadline)
+    check_interrupt();  // the destructor stops the child
+  if (code != 0) {
+    throw std::runtime_error("bikeofc results " + std::to_string(id) + " failed with status " +
+                             (code ? std::to_string(*code) : std::string("(timed out)")));
+  }
+}
+
 void register_run_command(CLI::App& app) {
   auto options = std::make_shared<RunOptions>();
   CLI::App* command =
@@ -534,8 +566,10 @@ void register_run_command(CLI::App& app) {
       ->required();
   add_service_options(command, *options);
   command->add_flag("--new", options->fresh,
-                    "Submit fresh copies even where the database holds an unfinished experiment of "
-                    "the same spec");
+                    "Run fresh copies even where the database holds an experiment of the same spec "
+                    "(same spec hash and core version), which is otherwise the answer: done, "
+                    "\"already done: experiment N\" and its results; unfinished (interrupted, "
+                    "failed), continued");
   command->callback([options] { interruptible([&] { run(*options); }); });
 
   auto resume_options = std::make_shared<RunOptions>();

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "conventions.hpp"
+#include "failed_jobs_report.hpp"
 #include "json_output.hpp"
 #include "record_output.hpp"
 #include "result_rows.hpp"
@@ -102,7 +103,7 @@ void print_stability_results(const storage::ExperimentRow& experiment,
   out << "experiment " << experiment.id << " \"" << experiment.name
       << "\" (stability): " << storage::to_string(experiment.status) << ", " << analysed << " of "
       << rows.size() << " points analysed";
-  if (experiment.results_failed > 0) out << ", " << experiment.results_failed << " failed";
+  out << failed_and_retried(experiment);
   out << "\n" << conventions_line(experiment) << " (bikeofc conventions)\n\n";
   table.print_aligned(out);
   out << "\nstable: the sampled loop that the trials simulate (delays in whole control intervals), "

@@ -30,9 +30,9 @@ constexpr std::size_t kNameWidth = 32;
 void print_table(const nlohmann::json& experiments, std::ostream& out) {
   namespace key = storage::progress_key;
   char line[512];
-  std::snprintf(line, sizeof line, "%-5s %-*s %-10s %21s %-8s %8s %10s %10s\n", "ID",
-                static_cast<int>(kNameWidth), "NAME", "STATUS", "DONE/TOTAL", "OF", "FAILED",
-                "RATE/s", "ETA");
+  std::snprintf(line, sizeof line, "%-5s %-*s %-11s %21s %-8s %-25s %8s %10s %10s\n", "ID",
+                static_cast<int>(kNameWidth), "NAME", "STATUS", "DONE/TOTAL", "OF", "PROGRESS",
+                "FAILED", "RATE/s", "ETA");
   out << line;
   for (const auto& e : experiments) {
     const auto done = e.value(key::results_done, std::int64_t{0});
@@ -43,14 +43,17 @@ void print_table(const nlohmann::json& experiments, std::ostream& out) {
     const std::string eta_text = eta ? format_duration(*eta) : "-";
     const std::string rate_text =
         status == "running" && rate > 0 ? std::to_string(static_cast<long long>(rate)) : "-";
-    const std::string progress = std::to_string(done) + "/" + std::to_string(total);
+    // An adaptive experiment's total is a budget: its progress says how far it got.
+    const std::string progress = e.contains(key::adaptive)
+                                     ? std::to_string(done)
+                                     : std::to_string(done) + "/" + std::to_string(total);
     // Full names, wrapped: two experiments that differ only past the column must not look
     // the same (maris2023-fig9-sdp-speed-*).
     const std::vector<std::string> name = wrap_text(e.value(key::name, ""), kNameWidth);
-    std::snprintf(line, sizeof line, "%-5lld %-*s %-10s %21s %-8s %8lld %10s %10s\n",
+    std::snprintf(line, sizeof line, "%-5lld %-*s %-11s %21s %-8s %-25s %8lld %10s %10s\n",
                   static_cast<long long>(e.value(key::id, std::int64_t{0})),
                   static_cast<int>(kNameWidth), name.front().c_str(), status.c_str(),
-                  progress.c_str(), e.value(key::results, "").c_str(),
+                  progress.c_str(), e.value(key::results, "").c_str(), progress_text(e).c_str(),
                   static_cast<long long>(e.value(key::results_failed, std::int64_t{0})),
                   rate_text.c_str(), eta_text.c_str());
     out << line;

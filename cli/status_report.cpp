@@ -1,6 +1,7 @@
 #include "status_report.hpp"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "bikeofc/storage/experiment_progress.hpp"
 #include "commands.hpp"
@@ -11,7 +12,7 @@ namespace bikeofc::cli {
 StatusReport status_from_database(const std::string& database_path, std::int64_t id) {
   storage::ResultStore store(database_path, storage::OpenMode::read_only);
   StatusReport report;
-  for (const storage::ExperimentRow& row : store.experiments()) {
+  for (const storage::ExperimentRow& row : store.reported_experiments()) {
     if (id != 0 && row.id != id) continue;
     report.experiments.push_back(storage::progress_json(row));
     if (row.results_failed > 0) report.failed_jobs[row.id] = store.failed_jobs(row.id);
@@ -47,9 +48,35 @@ std::optional<double> eta_seconds(const nlohmann::json& experiment) {
   namespace key = storage::progress_key;
   const double rate = experiment.value(key::rate, 0.0);
   if (experiment.value(key::status, "") != "running" || rate <= 0) return std::nullopt;
+  // An adaptive experiment stops when it converges: its results total is a budget.
+  if (experiment.contains(key::adaptive)) return std::nullopt;
   const auto left = experiment.value(key::results_total, std::int64_t{0}) -
                     experiment.value(key::results_done, std::int64_t{0});
   return static_cast<double>(std::max<std::int64_t>(left, 0)) / rate;
+}
+
+std::string progress_text(const nlohmann::json& experiment) {
+  namespace key = storage::progress_key;
+  if (const auto adaptive = experiment.find(key::adaptive); adaptive != experiment.end()) {
+    const auto count = [&](const char* name) {
+      return std::to_string(adaptive->value(name, std::int64_t{0}));
+    };
+    if (adaptive->contains("thresholds")) {
+      std::string text = "round " + count("rounds") + ": " + count("converged") + "/" +
+                         count("thresholds") + " converged";
+      if (adaptive->value("budget_spent", std::int64_t{0}) > 0)
+        text += ", " + count("budget_spent") + " budget spent";
+      return text;
+    }
+    return "level " + count("level") + "/" + count("levels") + ": " + count("traced") + "/" +
+           count("boundaries") + " traced";
+  }
+  const auto done = experiment.value(key::results_done, std::int64_t{0});
+  const auto total = experiment.value(key::results_total, std::int64_t{0});
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f%%",
+                total > 0 ? 100.0 * static_cast<double>(done) / static_cast<double>(total) : 0.0);
+  return text;
 }
 
 nlohmann::json status_json(const StatusReport& report) {

@@ -42,8 +42,15 @@ nlohmann::json coordinator_answer(protocol::CoordinatorClient& client, protocol:
                                   std::int64_t id, std::chrono::milliseconds timeout);
 
 /// Seconds until an active experiment is done at its measured rate (the coordinator's, over
-/// the last ~10 s of that experiment's results); none when it is not running or has no rate.
+/// the last ~10 s of that experiment's results); none when it is not running, has no rate, or
+/// is adaptive (it stops when it converges).
 std::optional<double> eta_seconds(const nlohmann::json& experiment);
+
+/// How far an experiment got, for the tables of `status` and `experiments`: a sweep's share of
+/// its results done ("45.0%"); a threshold experiment's rounds and thresholds converged
+/// ("round 5: 1/2 converged"), a boundary experiment's level and boundaries traced
+/// ("level 3/3: 2/2 traced"), whose results totals are a budget, not what they will store.
+std::string progress_text(const nlohmann::json& experiment);
 
 /// The experiments as `status --format json` prints them, one object each: the progress keys
 /// plus eta_seconds, workers (null from the database) and failed_jobs (when there are any).

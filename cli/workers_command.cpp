@@ -1,5 +1,7 @@
 // `bikeofc workers [--deployment NAME] [--domain N] [--format table|json]`: the workers the
-// coordinator knows, as HTCondor's condor_status lists machines: host, slots, jobs done, the jobs
+// coordinator knows, as HTCondor's condor_status lists machines: host, slots, jobs done, the
+// trials and analyses the coordinator accepted from it (counted as each result arrives; the
+// worker's own count, trials_executed in JSON, comes with its status every few seconds), the jobs
 // running now with their progress and time to deadline, and each worker's state (active; blocked:
 // some slots hold jobs that missed their deadline; quarantined: it missed deadlines in a row and
 // gets no more jobs; refused: of another core version, the reason on the line below).
@@ -18,15 +20,16 @@ namespace {
 
 void print_table(const nlohmann::json& workers, std::ostream& out) {
   char line[256];
-  std::snprintf(line, sizeof line, "%-28s %-16s %5s %4s %8s %10s %6s  %s\n", "WORKER", "HOST",
-                "SLOTS", "BUSY", "JOBS", "TRIALS", "MISSED", "STATE");
+  std::snprintf(line, sizeof line, "%-28s %-16s %5s %4s %8s %10s %8s %6s  %s\n", "WORKER", "HOST",
+                "SLOTS", "BUSY", "JOBS", "TRIALS", "ANALYSES", "MISSED", "STATE");
   out << line;
   for (const auto& worker : workers) {
-    std::snprintf(line, sizeof line, "%-28.28s %-16.16s %5d %4zu %8lld %10lld %6lld  %s\n",
+    std::snprintf(line, sizeof line, "%-28.28s %-16.16s %5d %4zu %8lld %10lld %8lld %6lld  %s\n",
                   worker.value("name", "").c_str(), worker.value("host", "").c_str(),
                   worker.value("slots", 0), worker.at("current").size(),
                   static_cast<long long>(worker.value("jobs_done", std::int64_t{0})),
-                  static_cast<long long>(worker.value("trials_executed", std::int64_t{0})),
+                  static_cast<long long>(worker.value("trials", std::int64_t{0})),
+                  static_cast<long long>(worker.value("analyses", std::int64_t{0})),
                   static_cast<long long>(worker.value("deadlines_missed", std::int64_t{0})),
                   worker.value("state", "").c_str());
     out << line;

@@ -783,6 +783,7 @@ class Coordinator {
       rows.push_back({job.experiment_id, job.point, analysis->stability, result.worker_name,
                       analysis->run_seconds, result.core_version, result.build_flags});
       scheduler_.record_result_seconds(job.experiment_id, job.point, analysis->run_seconds);
+      scheduler_.count_results(result.worker_id, 0, 1);
       buffer_.add_stability(job.experiment_id, std::move(rows), now);
       return;
     }
@@ -808,6 +809,7 @@ class Coordinator {
       scheduler_.record_result_seconds(job.experiment_id, job.point,
                                        seconds / static_cast<double>(rows.size()));
     }
+    scheduler_.count_results(result.worker_id, static_cast<std::int64_t>(rows.size()), 0);
     buffer_.add_trials(job.experiment_id, std::move(rows), now);
   }
 
@@ -845,7 +847,8 @@ class Coordinator {
         if (!intake_.pending(request.request_id)) {
           log("request " + request.request_id + " from " + request.client + ": submit (" +
               std::to_string(request.text.size()) + " bytes)");
-          intake_.submit(request.request_id, request.text);
+          intake_.submit(request.request_id, request.text,
+                         request.experiment_id == protocol::kSubmitFreshCopies);
         }
         continue;  // answered when the intake has accepted it
       }
@@ -890,7 +893,37 @@ class Coordinator {
       Reply reply;
       reply.request_id = finished.request_id;
       reply.coordinator_id = coordinator_id_;
+      // Every experiment of the file in its order: stored now, or stored before (the same
+      // spec: already done, or continued; ExperimentIntake::Existing).
+      std::map<std::size_t, std::int64_t> by_index;
+      json already_done = json::array();
+      json continued = json::array();
+      for (const ExperimentIntake::Existing& existing : finished.existing) {
+        by_index[existing.index] = existing.id;
+        if (existing.done) {
+          log("experiment " + std::to_string(existing.id) +
+              ": submitted again, already done (its results answer the submission)");
+          already_done.push_back(existing.id);
+          continue;
+        }
+        continued.push_back(existing.id);
+        if (Experiment* live = find_experiment(existing.id); live && !live->failure) {
+          log("experiment " + std::to_string(existing.id) + ": submitted again, running already");
+          continue;
+        }
+        try {
+          log("experiment " + std::to_string(existing.id) +
+              ": submitted again, continuing it: " + resume(existing.id));
+        } catch (const std::exception& error) {
+          reply.status = ReplyStatus::error;
+          reply.message = "experiment " + std::to_string(existing.id) +
+                          " of this spec cannot be continued: " + error.what();
+        }
+      }
+      for (std::size_t i = 0; i < finished.experiments.size(); ++i)
+        by_index[finished.indexes[i]] = finished.experiments[i].id;
       json ids = json::array();
+      for (const auto& [index, id] : by_index) ids.push_back(id);
       for (auto& [id, experiment] : finished.experiments) {
         log("experiment " + std::to_string(id) + " (" + experiment.name +
             "): " + std::to_string(experiment.point_count()) + " points, " +
@@ -903,14 +936,18 @@ class Coordinator {
                  ? "the analyses a boundary trace asks for, level by level"
                  : std::string("one analysis each")));
         add_experiment(id, std::move(experiment), 0);
-        ids.push_back(id);
       }
       if (!finished.error.empty()) {
         reply.status = finished.invalid ? ReplyStatus::invalid : ReplyStatus::error;
         reply.message = finished.error;
         if (!ids.empty()) reply.message += " (experiments " + ids.dump() + " were stored and run)";
       }
-      reply.text = json{{"experiments", ids}}.dump();
+      // The database, for the client to print an already done experiment's results from.
+      reply.text = json{{"experiments", ids},
+                        {"already_done", already_done},
+                        {"continued", continued},
+                        {"database", options_.database_path}}
+                       .dump();
       log("request " + reply.request_id + ": " +
           (reply.status == ReplyStatus::ok ? reply.text : reply.message));
       remember_reply(reply);
@@ -999,9 +1036,15 @@ class Coordinator {
           entry[key::status] = storage::to_string(ExperimentStatus::failed);
           entry[key::message] = *live->failure;
         }
-      } else if (row.status_message.empty()) {
-        if (auto why = not_resumable_.find(row.id); why != not_resumable_.end())
-          entry[key::message] = why->second;
+      } else {
+        // Stored running, but this coordinator does not run it (another core version's):
+        // interrupted, as a reader of the database without a coordinator sees it.
+        entry[key::status] = storage::to_string(
+            storage::reported_status(row.status, row.results_done, /*coordinator_open=*/false));
+        if (row.status_message.empty()) {
+          if (auto why = not_resumable_.find(row.id); why != not_resumable_.end())
+            entry[key::message] = why->second;
+        }
       }
       if (entry[key::results_failed].get<std::int64_t>() > 0)
         entry[key::failed_jobs] = storage::failed_jobs_json(store_.failed_jobs(row.id));
@@ -1067,6 +1110,8 @@ class Coordinator {
                       {"slots", link.status.slots},
                       {"blocked_slots", 0},
                       {"jobs_done", 0},
+                      {"trials", 0},
+                      {"analyses", 0},
                       {"trials_executed", link.status.trials_executed},
                       {"deadlines_missed", 0},
                       {"state", "refused"},
@@ -1093,6 +1138,8 @@ class Coordinator {
            {"slots", worker.slots},
            {"blocked_slots", worker.blocked_slots},
            {"jobs_done", worker.jobs_done},
+           {"trials", worker.trials},
+           {"analyses", worker.analyses},
            {"trials_executed", link != workers_.end() ? link->second.status.trials_executed : 0},
            {"deadlines_missed", worker.deadlines_missed},
            {"state", worker.blocked_slots > 0 && worker.state == WorkerState::active

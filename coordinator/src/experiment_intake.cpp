@@ -23,9 +23,10 @@ ExperimentIntake::~ExperimentIntake() {
   thread_.join();
 }
 
-void ExperimentIntake::submit(const std::string& request_id, std::string text) {
+void ExperimentIntake::submit(const std::string& request_id, std::string text, bool fresh) {
   {
     std::lock_guard lock(mutex_);
+    if (fresh) fresh_.insert(request_id);
     queued_.emplace_back(request_id, std::move(text));
   }
   wake_.notify_all();
@@ -56,7 +57,12 @@ void ExperimentIntake::run() {
       queued_.pop_front();
       working_on_ = next.first;
     }
-    Finished finished = accept(next.first, next.second);
+    bool fresh = false;
+    {
+      std::lock_guard lock(mutex_);
+      fresh = fresh_.erase(next.first) > 0;
+    }
+    Finished finished = accept(next.first, next.second, fresh);
     std::lock_guard lock(mutex_);
     working_on_.reset();
     finished_.push_back(std::move(finished));
@@ -64,7 +70,7 @@ void ExperimentIntake::run() {
 }
 
 ExperimentIntake::Finished ExperimentIntake::accept(const std::string& request_id,
-                                                    const std::string& text) {
+                                                    const std::string& text, bool fresh) {
   Finished finished;
   finished.request_id = request_id;
   std::vector<spec::ExperimentSpec> experiments;
@@ -81,9 +87,20 @@ ExperimentIntake::Finished ExperimentIntake::accept(const std::string& request_i
   }
   try {
     storage::ResultStore store(database_path_);
-    for (spec::ExperimentSpec& experiment : experiments) {
+    for (std::size_t i = 0; i < experiments.size(); ++i) {
+      spec::ExperimentSpec& experiment = experiments[i];
+      if (!fresh) {
+        // Resume, never redo: a spec stored before is answered with its experiment.
+        const storage::ResultStore::SameSpec same = store.same_spec(experiment.hash, core_version_);
+        if (same.done || same.unfinished) {
+          finished.existing.push_back(
+              {(same.done ? same.done : same.unfinished)->id, same.done.has_value(), i});
+          continue;
+        }
+      }
       const std::int64_t id = store.create_experiment(experiment, core_version_);
       finished.experiments.push_back({id, std::move(experiment)});
+      finished.indexes.push_back(i);
     }
   } catch (const std::exception& error) {
     // The experiments created so far stay (they are complete and queued); say what failed.

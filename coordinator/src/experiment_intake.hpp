@@ -9,6 +9,7 @@
 #include <deque>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <string>
 #include <thread>
 #include <vector>
@@ -23,11 +24,20 @@ class ExperimentIntake {
     std::int64_t id = 0;
     spec::ExperimentSpec spec;
   };
+  /// An experiment of the spec stored before ("resume, never redo"; ResultStore::same_spec),
+  /// which the submission is answered with instead of a duplicate.
+  struct Existing {
+    std::int64_t id = 0;
+    bool done = false;      // done: its results are the answer; else it is to be continued
+    std::size_t index = 0;  // in the file
+  };
   struct Finished {
     std::string request_id;
-    std::vector<Accepted> experiments;  // in the order of the file
-    bool invalid = false;               // a bad spec (the client exits 2)
-    std::string error;                  // set when nothing was accepted
+    std::vector<Accepted> experiments;  // stored now, in the order of the file
+    std::vector<std::size_t> indexes;   // of experiments, in the file
+    std::vector<Existing> existing;
+    bool invalid = false;  // a bad spec (the client exits 2)
+    std::string error;     // set when nothing was accepted
   };
 
   ExperimentIntake(std::string database_path, spec::SpecLimits limits, std::string core_version);
@@ -35,15 +45,16 @@ class ExperimentIntake {
   ExperimentIntake(const ExperimentIntake&) = delete;
   ExperimentIntake& operator=(const ExperimentIntake&) = delete;
 
-  /// Queues a submission; its Finished comes out of take_finished() later.
-  void submit(const std::string& request_id, std::string text);
+  /// Queues a submission; its Finished comes out of take_finished() later. `fresh`: store
+  /// every experiment anew, also one whose spec is stored already (`--new`).
+  void submit(const std::string& request_id, std::string text, bool fresh = false);
   /// True while a submission of this request id is queued or being accepted.
   bool pending(const std::string& request_id) const;
   std::vector<Finished> take_finished();
 
  private:
   void run();
-  Finished accept(const std::string& request_id, const std::string& text);
+  Finished accept(const std::string& request_id, const std::string& text, bool fresh);
 
   const std::string database_path_;
   const spec::SpecLimits limits_;
@@ -53,6 +64,7 @@ class ExperimentIntake {
   std::deque<std::pair<std::string, std::string>> queued_;  // (request id, text)
   std::optional<std::string> working_on_;
   std::vector<Finished> finished_;
+  std::set<std::string> fresh_;  // request ids submitted with `fresh`
   bool stopping_ = false;
   std::thread thread_;
 };

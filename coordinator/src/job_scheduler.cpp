@@ -347,6 +347,14 @@ std::vector<Expiry> JobScheduler::expire(SchedulerClock::time_point now) {
   return expired;
 }
 
+void JobScheduler::count_results(const std::string& worker_id, std::int64_t trials,
+                                 std::int64_t analyses) {
+  auto worker = workers_.find(worker_id);
+  if (worker == workers_.end()) return;
+  worker->second.trials += trials;
+  worker->second.analyses += analyses;
+}
+
 // ---- views ------------------------------------------------------------------------------
 
 std::vector<WorkerView> JobScheduler::workers(SchedulerClock::time_point now) const {
@@ -360,6 +368,8 @@ std::vector<WorkerView> JobScheduler::workers(SchedulerClock::time_point now) co
         std::count_if(record.slots.begin(), record.slots.end(),
                       [&](const auto& slot) { return slot && record.retired.contains(*slot); }));
     view.jobs_done = record.jobs_done;
+    view.trials = record.trials;
+    view.analyses = record.analyses;
     view.deadlines_missed = record.deadlines_missed;
     view.state = record.state;
     for (const auto& slot : record.slots) {

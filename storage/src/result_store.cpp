@@ -890,6 +890,18 @@ std::optional<ExperimentRow> ResultStore::latest_experiment_with_hash(
   return row;
 }
 
+ResultStore::SameSpec ResultStore::same_spec(std::string_view spec_hash,
+                                             std::string_view core_version) {
+  SameSpec same;
+  if (auto latest = latest_experiment_with_hash(spec_hash, core_version);
+      latest && latest->status == ExperimentStatus::done) {
+    same.done = std::move(latest);
+    return same;
+  }
+  same.unfinished = unfinished_experiment_with_hash(spec_hash, core_version);
+  return same;
+}
+
 std::optional<ExperimentRow> ResultStore::unfinished_experiment_with_hash(
     std::string_view spec_hash, std::string_view core_version) {
   // Newest first; the statuses are checked here, with is_resumable, so that they are listed once.

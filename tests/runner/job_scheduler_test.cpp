@@ -232,5 +232,23 @@ TEST(JobScheduler, AWorkerThatCannotBeSentToGetsNothing) {
   EXPECT_EQ(scheduler.queued(), 2u);
 }
 
+TEST(JobScheduler, AWorkersResultsAreCountedAsTheyArriveForWorkers) {
+  JobScheduler scheduler(options(), 1);
+  scheduler.add_worker("alice", "a:1", 1, alice_sender);
+  scheduler.add_worker("bob", "b:1", 1, bob_sender);
+  EXPECT_EQ(scheduler.workers(SchedulerClock::now())[0].trials, 0);
+  scheduler.count_results("alice", 10, 0);
+  scheduler.count_results("alice", 6, 0);
+  scheduler.count_results("bob", 0, 1);
+  scheduler.count_results("carol", 5, 0);  // gone meanwhile: nothing to count
+  const auto views = scheduler.workers(SchedulerClock::now());
+  ASSERT_EQ(views.size(), 2u);
+  EXPECT_EQ(views[0].worker_id, "alice");
+  EXPECT_EQ(views[0].trials, 16);
+  EXPECT_EQ(views[0].analyses, 0);
+  EXPECT_EQ(views[1].trials, 0);
+  EXPECT_EQ(views[1].analyses, 1);
+}
+
 }  // namespace
 }  // namespace bikeofc::coordinator

@@ -118,6 +118,9 @@ struct WorkerView {
   std::int32_t slots = 0;
   std::int32_t blocked_slots = 0;  // held by retired placements (hung threads)
   std::int64_t jobs_done = 0;
+  // Results of its jobs that passed the checks, counted as they arrive (count_results).
+  std::int64_t trials = 0;
+  std::int64_t analyses = 0;
   std::int64_t deadlines_missed = 0;
   WorkerState state = WorkerState::active;
   std::vector<PlacementView> current;
@@ -168,6 +171,9 @@ class JobScheduler {
   /// remain, otherwise returned as given up.
   std::optional<GivenUp> job_failed(ScheduledJob settled, const std::string& worker_id,
                                     const std::string& error);
+  /// Counts the results of a settled job that passed the checks and go to the store, for
+  /// `workers`: its trials, or its analysis.
+  void count_results(const std::string& worker_id, std::int64_t trials, std::int64_t analyses);
   /// Measured seconds per result (trial, or analysis) of a point, from accepted results, for
   /// later deadlines.
   void record_result_seconds(std::int64_t experiment_id, std::int64_t point,
@@ -197,6 +203,8 @@ class JobScheduler {
     std::vector<std::optional<std::uint64_t>> slots;  // the placement running in each slot
     std::set<std::uint64_t> retired;                  // retired placements still holding a slot
     std::int64_t jobs_done = 0;
+    std::int64_t trials = 0;
+    std::int64_t analyses = 0;
     std::int64_t deadlines_missed = 0;
     int missed_in_a_row = 0;
     WorkerState state = WorkerState::active;

@@ -138,9 +138,12 @@ struct Request {
   std::string request_id;
   std::string client;
   RequestKind kind = RequestKind::status;
+  // The experiment of cancel and resume. Of a submit: 0, or kSubmitFreshCopies to store
+  // every experiment of the spec anew, even one already done (`--new`).
   std::int64_t experiment_id = 0;
   std::string text;
 };
+inline constexpr std::int64_t kSubmitFreshCopies = 1;
 
 enum class ReplyStatus { ok, invalid, error };
 

@@ -273,6 +273,15 @@ class ResultStore {
   /// spec submitted again is (already done, to continue, or new) is decided from it.
   std::optional<ExperimentRow> latest_experiment_with_hash(std::string_view spec_hash,
                                                            std::string_view core_version);
+  /// What a spec stored again comes to ("resume, never redo": `bikeofc run SPEC` and a
+  /// coordinator's submissions): `done` when the newest experiment of the spec is done (its
+  /// results are the answer); else `unfinished`, the newest resumable one (continued); neither:
+  /// a new experiment (none, or the newest was cancelled).
+  struct SameSpec {
+    std::optional<ExperimentRow> done;
+    std::optional<ExperimentRow> unfinished;
+  };
+  SameSpec same_spec(std::string_view spec_hash, std::string_view core_version);
   /// For `bikeofc run SPEC` to resume rather than redo: the newest experiment (highest id)
   /// with this spec hash and core version whose status is queued, running or failed
   /// (is_resumable: e.g. failed for lack of disk space). Never one that is accepting (never

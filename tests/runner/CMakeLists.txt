@@ -45,7 +45,7 @@ gtest_discover_tests(coordinator_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS co
 bikeofc_runner_tests(runner_tests LABELS runner TIMEOUT 300
   SOURCES protocol_test.cpp runner_test.cpp reproduction_test.cpp stability_runner_test.cpp
           shipped_specs_golden_test.cpp compare_test.cpp threshold_runner_test.cpp
-          boundary_runner_test.cpp lane_isa_runner_test.cpp)
+          boundary_runner_test.cpp lane_isa_runner_test.cpp experiment_states_runner_test.cpp)
 
 # The runner's integrity under faults and adversaries (issue 10): hung threads, kill storms,
 # forged results, a full disk, a million-point spec. Longer than the others.

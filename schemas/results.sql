@@ -15,7 +15,8 @@
 -- its points), results_done is kept equal to the rows stored (of the trials table, or of the
 -- stability table). (Version 7 made them results rather than trials.)
 -- status: storage::ExperimentStatus; 'accepting' while its points are being stored (never
--- acknowledged: such rows are discarded after a crash). status_message says why, mostly why
+-- acknowledged: such rows are discarded after a crash). Readers show 'running' (or 'queued'
+-- with results) as interrupted while no coordinator has the file open; that is never stored. status_message says why, mostly why
 -- it failed (e.g. a full disk); '' when there is nothing to say. (Version 4 added both.)
 CREATE TABLE IF NOT EXISTS experiments (
   id               INTEGER PRIMARY KEY,
@@ -132,7 +133,9 @@ END;
 
 -- Jobs that failed on workers after every retry: trials [first_trial, first_trial + count)
 -- of a point, or (a stability experiment) the point's analysis as first_trial 0 and count 1,
--- with the last worker's error. Recorded once per job; count is the job's results.
+-- with the last worker's error. Recorded once per job; count is the job's results. A job
+-- whose results a resumed run stored since stays, as history: ResultStore counts it as
+-- retried, not failed.
 CREATE TABLE IF NOT EXISTS failed_jobs (
   experiment_id INTEGER NOT NULL,
   point         INTEGER NOT NULL,

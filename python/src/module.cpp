@@ -103,7 +103,7 @@ class Database {
     {
       py::gil_scoped_release release;
       std::lock_guard lock(mutex_);
-      rows = store_->experiments();
+      rows = store_->reported_experiments();  // interrupted as `experiments` shows it
     }
     py::list list;
     for (const auto& row : rows) list.append(experiment_json(row));

@@ -34,9 +34,10 @@ TEST(ExperimentStatesRunner, RunningAFinishedSpecAgainPrintsItsResultsInsteadOfA
   const std::string spec_text = sweep_spec("again", 4, 2, 2);
   const std::string spec = harness.write_file("spec.json", spec_text);
   const std::string database = harness.file("again.db").string();
-  const std::vector<std::string> run{"run",  spec,      "--db",
-                                     database, "--workers", "1",
-                                     "--domain", std::to_string(harness.domain()), "--quiet"};
+  const std::vector<std::string> run{
+      "run",       spec, "--db",     database,
+      "--workers", "1",  "--domain", std::to_string(harness.domain()),
+      "--quiet"};
   const CommandResult first = harness.run_cli(run);
   ASSERT_EQ(first.exit_code, 0) << first.output;
   const CommandResult again = harness.run_cli(run);
@@ -78,7 +79,8 @@ TEST(ExperimentStatesRunner, SubmittingAFinishedSpecAgainAnswersWithItsExperimen
   ASSERT_EQ(submitted.output, "1\n");
   ASSERT_TRUE(wait_until([&] { return has_status(database, 1, "done"); }, seconds(60)));
   // `workers` counts the trials as their results arrive, not when a worker next reports.
-  const CommandResult workers = harness.run_cli({"workers", "--domain", domain, "--format", "json"});
+  const CommandResult workers =
+      harness.run_cli({"workers", "--domain", domain, "--format", "json"});
   ASSERT_EQ(workers.exit_code, 0) << workers.output;
   const auto listed = nlohmann::json::parse(workers.output);
   ASSERT_EQ(listed.size(), 1u) << workers.output;
@@ -94,7 +96,8 @@ TEST(ExperimentStatesRunner, SubmittingAFinishedSpecAgainAnswersWithItsExperimen
   EXPECT_NE(again.output.find("experiment 1 \"again\": done, 8 of 8 trials stored"),
             std::string::npos)
       << again.output;
-  const CommandResult json = harness.run_cli({"submit", spec, "--domain", domain, "--format", "json"});
+  const CommandResult json =
+      harness.run_cli({"submit", spec, "--domain", domain, "--format", "json"});
   ASSERT_EQ(json.exit_code, 0) << json.output;
   const auto answer = nlohmann::json::parse(json.output);
   EXPECT_EQ(answer["experiments"], nlohmann::json::array({1}));
@@ -111,10 +114,10 @@ TEST(ExperimentStatesRunner, ACtrlCOfRunAndAKilledCoordinatorLeaveItInterruptedN
   const std::string spec = harness.write_file("spec.json", sweep_spec("stopped", 100, 4, 4));
   const std::string database = harness.file("stopped.db").string();
   const std::vector<std::string> slow{"BIKEOFC_TESTING_TRIAL_SLEEP_US=10000"};
-  protocol::ChildProcess& run = harness.start_cli(
-      {"run", spec, "--db", database, "--workers", "1", "--threads-per-worker", "1", "--domain",
-       std::to_string(harness.domain()), "--quiet"},
-      "run.log", slow);
+  protocol::ChildProcess& run =
+      harness.start_cli({"run", spec, "--db", database, "--workers", "1", "--threads-per-worker",
+                         "1", "--domain", std::to_string(harness.domain()), "--quiet"},
+                        "run.log", slow);
   ASSERT_TRUE(wait_until([&] { return stored_trials(database, 1) >= 8; }, seconds(60)))
       << harness.read_log("run.log");
   run.send_signal(SIGINT);
@@ -123,8 +126,7 @@ TEST(ExperimentStatesRunner, ACtrlCOfRunAndAKilledCoordinatorLeaveItInterruptedN
   EXPECT_EQ(first_json(harness, {"experiments", "--db", database})["status"], "interrupted");
   EXPECT_EQ(first_json(harness, {"status", "--db", database})["status"], "interrupted");
   const CommandResult results = harness.run_cli({"results", "1", "--db", database});
-  EXPECT_NE(results.output.find("\"stopped\": interrupted, "), std::string::npos)
-      << results.output;
+  EXPECT_NE(results.output.find("\"stopped\": interrupted, "), std::string::npos) << results.output;
 
   // A service coordinator resumes it (running while it does), then is killed.
   protocol::ChildProcess& coordinator = harness.start_coordinator(database, "coordinator.log");
@@ -143,9 +145,10 @@ TEST(ExperimentStatesRunner, AResumedExperimentThatSucceededHasNoFailuresLeft) {
   RunnerHarness harness;
   const std::string spec = harness.write_file("spec.json", sweep_spec("flaky", 4, 2, 2));
   const std::string database = harness.file("flaky.db").string();
-  const std::vector<std::string> run{"run",  spec,      "--db",
-                                     database, "--workers", "1",
-                                     "--domain", std::to_string(harness.domain()), "--quiet"};
+  const std::vector<std::string> run{
+      "run",       spec, "--db",     database,
+      "--workers", "1",  "--domain", std::to_string(harness.domain()),
+      "--quiet"};
   // Every trial of point 1 fails on this run's workers: 4 trials failed, after their attempts.
   const CommandResult failing = harness.run_cli(run, {"BIKEOFC_TESTING_FAIL_POINT=1"});
   ASSERT_EQ(failing.exit_code, 1) << failing.output;

@@ -43,6 +43,7 @@
 #include "failed_jobs_report.hpp"
 #include "json_output.hpp"
 #include "progress_rate.hpp"
+#include "status_report.hpp"
 #include "table_format.hpp"
 
 namespace bikeofc::cli {
@@ -93,6 +94,9 @@ struct Progress {
   std::size_t workers = 0;
   std::map<std::int64_t, std::string> status;
   std::map<std::int64_t, std::string> message;  // why an experiment failed, when known
+  // Of the threshold and boundary experiments not finished: their rounds and what converged
+  // (progress_text); their results totals are budgets, so no share or ETA is shown.
+  std::string adaptive;
 };
 
 Progress read_progress(protocol::CoordinatorClient& client, const std::set<std::int64_t>& ids) {
@@ -116,7 +120,10 @@ Progress read_progress(protocol::CoordinatorClient& client, const std::set<std::
     const std::string status = experiment.value(key::status, "");
     progress.status[id] = status;
     progress.message[id] = experiment.value(key::message, "");
-    if (status == "done" || status == "failed" || status == "cancelled") ++progress.finished;
+    const bool finished = status == "done" || status == "failed" || status == "cancelled";
+    if (finished) ++progress.finished;
+    if (!finished && experiment.contains(key::adaptive))
+      progress.adaptive += (progress.adaptive.empty() ? "" : "; ") + progress_text(experiment);
   }
   return progress;
 }
@@ -138,6 +145,17 @@ class ProgressDisplay {
     const auto seconds_left = rate_.seconds_left(progress.total);
     const std::string eta = seconds_left ? format_duration(*seconds_left) : "?";
     char text[256];
+    if (!progress.adaptive.empty()) {  // rounds, not a share of a budget
+      if (!terminal_ && now - last_line_ < std::chrono::seconds(5)) return;
+      std::snprintf(text, sizeof text, "%s%lld %s, %s, %.0f/s (%zu workers)%s",
+                    terminal_ ? "\r" : "progress: ", static_cast<long long>(progress.done),
+                    progress.results.c_str(), progress.adaptive.c_str(), rate, progress.workers,
+                    terminal_ ? "   " : "\n");
+      std::cerr << text << std::flush;
+      drawn_ = terminal_;
+      last_line_ = now;
+      return;
+    }
     if (terminal_) {
       constexpr int width = 30;
       const int filled = static_cast<int>(fraction * width);

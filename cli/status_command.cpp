@@ -30,7 +30,7 @@ constexpr std::size_t kNameWidth = 32;
 void print_table(const nlohmann::json& experiments, std::ostream& out) {
   namespace key = storage::progress_key;
   char line[512];
-  std::snprintf(line, sizeof line, "%-5s %-*s %-11s %21s %-8s %-25s %8s %10s %10s\n", "ID",
+  std::snprintf(line, sizeof line, "%-5s %-*s %-11s %21s %-8s %-38s %8s %10s %10s\n", "ID",
                 static_cast<int>(kNameWidth), "NAME", "STATUS", "DONE/TOTAL", "OF", "PROGRESS",
                 "FAILED", "RATE/s", "ETA");
   out << line;
@@ -50,7 +50,7 @@ void print_table(const nlohmann::json& experiments, std::ostream& out) {
     // Full names, wrapped: two experiments that differ only past the column must not look
     // the same (maris2023-fig9-sdp-speed-*).
     const std::vector<std::string> name = wrap_text(e.value(key::name, ""), kNameWidth);
-    std::snprintf(line, sizeof line, "%-5lld %-*s %-11s %21s %-8s %-25s %8lld %10s %10s\n",
+    std::snprintf(line, sizeof line, "%-5lld %-*s %-11s %21s %-8s %-38s %8lld %10s %10s\n",
                   static_cast<long long>(e.value(key::id, std::int64_t{0})),
                   static_cast<int>(kNameWidth), name.front().c_str(), status.c_str(),
                   progress.c_str(), e.value(key::results, "").c_str(), progress_text(e).c_str(),

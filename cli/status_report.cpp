@@ -68,7 +68,7 @@ std::string progress_text(const nlohmann::json& experiment) {
         text += ", " + count("budget_spent") + " budget spent";
       return text;
     }
-    return "level " + count("level") + "/" + count("levels") + ": " + count("traced") + "/" +
+    return "level " + count("levels_done") + "/" + count("levels") + ": " + count("traced") + "/" +
            count("boundaries") + " traced";
   }
   const auto done = experiment.value(key::results_done, std::int64_t{0});

@@ -48,8 +48,9 @@ std::optional<double> eta_seconds(const nlohmann::json& experiment);
 
 /// How far an experiment got, for the tables of `status` and `experiments`: a sweep's share of
 /// its results done ("45.0%"); a threshold experiment's rounds and thresholds converged
-/// ("round 5: 1/2 converged"), a boundary experiment's level and boundaries traced
-/// ("level 3/3: 2/2 traced"), whose results totals are a budget, not what they will store.
+/// ("round 5: 1/2 converged"), a boundary experiment's levels done (with the coarse grid)
+/// and boundaries traced ("level 3/3: 2/2 traced"), whose results totals are a budget, not what
+/// they will store.
 std::string progress_text(const nlohmann::json& experiment);
 
 /// The experiments as `status --format json` prints them, one object each: the progress keys

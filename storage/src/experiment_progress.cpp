@@ -24,7 +24,7 @@ nlohmann::json progress_json(const ExperimentRow& row) {
                              {"thresholds", a.targets},
                              {"converged", a.settled},
                              {"budget_spent", a.budget_spent}}
-            : nlohmann::json{{"level", a.rounds},
+            : nlohmann::json{{"levels_done", a.rounds},
                              {"levels", a.rounds_limit},
                              {"boundaries", a.targets},
                              {"traced", a.settled}};

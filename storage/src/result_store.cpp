@@ -181,7 +181,7 @@ void read_adaptive_progress(Connection& connection, std::int64_t schema_version,
         (threshold->trial_budget + threshold->round_size - 1) / threshold->round_size;
     progress.targets = row.results_total / std::max<std::int64_t>(threshold->trial_budget, 1);
   } else {
-    progress.rounds_limit = boundary->settings.levels;
+    progress.rounds_limit = boundary->settings.levels + 1;
     progress.targets = row.results_total / std::max<std::int64_t>(boundary->plane_points(), 1);
   }
   if (schema_version >= (threshold ? 9 : 10)) {

@@ -176,13 +176,13 @@ TEST(ExperimentStates, ABoundaryExperimentReportsItsLevelAndTracedBoundaries) {
                                 {"levels", 2}}}});
   const std::int64_t id = store.create_experiment(plane, "0.1.0");
   EXPECT_EQ(store.experiment(id)->adaptive,
-            (AdaptiveProgress{.rounds = 0, .rounds_limit = 2, .targets = 2}));
+            (AdaptiveProgress{.rounds = 0, .rounds_limit = 3, .targets = 2}));
   StoredBoundary traced;
   traced.experiment_id = id;
   traced.grid_point = 0;
   traced.values = {{"tau3", 0.2}};
   traced.status = "done";
-  traced.level = 2;
+  traced.level = 3;  // past its last level (2): complete
   traced.evaluations = 12;
   traced.lattice_points = 9;
   StoredBoundary tracing = traced;
@@ -193,10 +193,10 @@ TEST(ExperimentStates, ABoundaryExperimentReportsItsLevelAndTracedBoundaries) {
   store.store_boundaries(std::vector{traced, tracing});
   const auto row = store.experiment(id);
   EXPECT_EQ(row->adaptive,
-            (AdaptiveProgress{.rounds = 2, .rounds_limit = 2, .targets = 2, .settled = 1}));
+            (AdaptiveProgress{.rounds = 3, .rounds_limit = 3, .targets = 2, .settled = 1}));
   const nlohmann::json adaptive = progress_json(*row)[progress_key::adaptive];
   EXPECT_EQ(adaptive,
-            (nlohmann::json{{"level", 2}, {"levels", 2}, {"boundaries", 2}, {"traced", 1}}));
+            (nlohmann::json{{"levels_done", 3}, {"levels", 3}, {"boundaries", 2}, {"traced", 1}}));
 }
 
 TEST(ExperimentStates, ASweepHasNoAdaptiveProgress) {

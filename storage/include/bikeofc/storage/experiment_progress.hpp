@@ -26,7 +26,7 @@ inline constexpr const char* created_at = "created_at";
 inline constexpr const char* updated_at = "updated_at";
 // A threshold or boundary experiment's progress in its own terms (AdaptiveProgress): for a
 // threshold {"rounds", "rounds_limit", "thresholds", "converged", "budget_spent"}, for a
-// boundary {"level", "levels", "boundaries", "traced"}; absent for a sweep.
+// boundary {"levels_done", "levels", "boundaries", "traced"}; absent for a sweep.
 inline constexpr const char* adaptive = "adaptive";
 // Why results are missing, when some are: failed_jobs_json (coordinator and --db alike).
 inline constexpr const char* failed_jobs = "failed_jobs";

@@ -26,11 +26,12 @@ namespace bikeofc::storage {
 /// How far a threshold or boundary experiment got, in its own terms: its results total is a
 /// budget (a threshold's) or every lattice point (a boundary's), not what it will store.
 struct AdaptiveProgress {
-  // Threshold: the most rounds planned for one threshold; boundary: the finest level reached
-  // (0: the coarse grid).
+  // Threshold: the most rounds planned for one threshold; boundary: the most levels done of
+  // one boundary (the coarse grid, then each refinement; the boundaries table's level, the
+  // level it wants next).
   std::int64_t rounds = 0;
   // Threshold: the rounds its trial budget allows, ceil(trial_budget / round_size); boundary:
-  // its levels (settings.levels).
+  // its levels in all, settings.levels + 1 (with the coarse grid).
   std::int64_t rounds_limit = 0;
   std::int64_t targets = 0;       // thresholds (grid points x 1, or 2 for a window), or boundaries
   std::int64_t settled = 0;       // thresholds converged, or boundaries traced

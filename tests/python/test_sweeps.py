@@ -102,8 +102,9 @@ def test_ctrl_c_stops_a_run_cleanly(tmp_path):
     assert child.wait(timeout=60) == 42  # KeyboardInterrupt raised by bikeofc.run
     assert time.monotonic() - interrupted < 10  # stopped, not waited out
     (row,) = bikeofc.open(path).experiments().to_dict("records")
-    # Left resumable (not done, not failed): the same call continues it.
-    assert row["status"] == "running" and 0 < row["results_done"] < 60000
+    # Left resumable (not done, not failed), and with nothing running it, interrupted: the
+    # same call continues it.
+    assert row["status"] == "interrupted" and 0 < row["results_done"] < 60000
 
 
 @contextlib.contextmanager

@@ -24,9 +24,10 @@ ExperimentIntake::~ExperimentIntake() {
   thread_.join();
 }
 
-void ExperimentIntake::submit(const std::string& request_id, std::string text) {
+void ExperimentIntake::submit(const std::string& request_id, std::string text, bool fresh) {
   {
     std::lock_guard lock(mutex_);
+    if (fresh) fresh_.insert(request_id);
     queued_.emplace_back(request_id, std::move(text));
   }
   wake_.notify_all();
@@ -58,7 +59,8 @@ void ExperimentIntake::run() {
       queued_.pop_front();
       working_on_.push_back(next.first);
     }
-    Finished finished = accept(next.first, next.second, /*between=*/true);
+    const bool fresh = take_fresh(next.first);
+    Finished finished = accept(next.first, next.second, fresh, /*between=*/true);
     std::lock_guard lock(mutex_);
     std::erase(working_on_, next.first);
     finished_.push_back(std::move(finished));
@@ -76,15 +78,22 @@ void ExperimentIntake::accept_queued() {
       working_on_.push_back(next.first);
     }
     // Not fair in turn: one level deep, so that the large one goes on after these.
-    Finished finished = accept(next.first, next.second, /*between=*/false);
+    const bool fresh = take_fresh(next.first);
+    Finished finished = accept(next.first, next.second, fresh, /*between=*/false);
     std::lock_guard lock(mutex_);
     std::erase(working_on_, next.first);
     finished_.push_back(std::move(finished));
   }
 }
 
+bool ExperimentIntake::take_fresh(const std::string& request_id) {
+  std::lock_guard lock(mutex_);
+  return fresh_.erase(request_id) > 0;
+}
+
 ExperimentIntake::Finished ExperimentIntake::accept(const std::string& request_id,
-                                                    const std::string& text, bool between) {
+                                                    const std::string& text, bool fresh,
+                                                    bool between) {
   Finished finished;
   finished.request_id = request_id;
   std::vector<spec::ExperimentSpec> experiments;
@@ -105,10 +114,21 @@ ExperimentIntake::Finished ExperimentIntake::accept(const std::string& request_i
       accept_queued();
       return true;
     };
-    for (spec::ExperimentSpec& experiment : experiments) {
+    for (std::size_t i = 0; i < experiments.size(); ++i) {
+      spec::ExperimentSpec& experiment = experiments[i];
+      if (!fresh) {
+        // Resume, never redo: a spec stored before is answered with its experiment.
+        const storage::ResultStore::SameSpec same = store.same_spec(experiment.hash, core_version_);
+        if (same.done || same.unfinished) {
+          finished.existing.push_back(
+              {(same.done ? same.done : same.unfinished)->id, same.done.has_value(), i});
+          continue;
+        }
+      }
       const std::int64_t id = store.create_experiment(
           experiment, core_version_, between ? accept_others : storage::PointProgress{});
       finished.experiments.push_back({id, std::move(experiment)});
+      finished.indexes.push_back(i);
     }
   } catch (const std::exception& error) {
     // The experiments created so far stay (they are complete and queued); say what failed.

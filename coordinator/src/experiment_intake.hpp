@@ -60,8 +60,7 @@ class ExperimentIntake {
   void run();
   /// `fresh`: a copy even of a spec stored before; `between`: accepts the queued submissions
   /// between transactions of the points (false: nothing).
-  Finished accept(const std::string& request_id, const std::string& text, bool fresh,
-                  bool between);
+  Finished accept(const std::string& request_id, const std::string& text, bool fresh, bool between);
   /// Accepts every queued submission now (called between a large one's transactions).
   void accept_queued();
   /// Whether the request `request_id` was submitted with `fresh` (and forgets it).

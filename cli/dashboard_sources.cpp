@@ -1,15 +1,22 @@
 #include "dashboard_sources.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <utility>
 #include <variant>
 
+#include "bikeofc/protocol/child_process.hpp"
 #include "bikeofc/spec/threshold_edges.hpp"
 #include "bikeofc/storage/experiment_progress.hpp"
 #include "bikeofc/storage/result_store.hpp"
 #include "boundary_results.hpp"
 #include "commands.hpp"
+#include "conventions.hpp"
 #include "failed_jobs_report.hpp"
 #include "result_rows.hpp"
 #include "status_report.hpp"
@@ -148,6 +155,53 @@ std::optional<json> boundaries_in(const std::string& database_path, std::int64_t
               {"samples", std::move(samples)}};
 }
 
+/// The experiment's page header: its progress, the spec it was stored with and its
+/// conventions line (as results headers and figures name them).
+std::optional<json> about_in(const std::string& database_path, std::int64_t id) {
+  storage::ResultStore store(database_path, storage::OpenMode::read_only);
+  const auto experiment = store.experiment(id);
+  if (!experiment) return std::nullopt;
+  json about = storage::progress_json(*experiment);
+  about["axes"] = experiment->axes;
+  about["core_version"] = experiment->core_version;
+  about["seed"] = experiment->seed;
+  return json{{"experiment", std::move(about)},
+              {"spec", json::parse(experiment->spec_json)},
+              {"conventions", conventions_line(*experiment)}};
+}
+
+/// `bikeofc results ID --db FILE --format csv`, run as this executable's child (the one code
+/// path of the command line, as `bikeofc run` prints its results): its output.
+std::optional<std::string> results_csv_in(const std::string& database_path, std::int64_t id) {
+  {
+    storage::ResultStore store(database_path, storage::OpenMode::read_only);
+    if (!store.experiment(id)) return std::nullopt;
+  }
+  std::error_code error;
+  const std::string self = std::filesystem::read_symlink("/proc/self/exe", error).string();
+  if (error) throw std::runtime_error("cannot find this executable to print the results");
+  std::string name =
+      (std::filesystem::temp_directory_path() / "bikeofc-dashboard-csv-XXXXXX").string();
+  const int fd = mkstemp(name.data());
+  if (fd < 0) throw std::runtime_error("cannot create a temporary file for the CSV in " + name);
+  close(fd);
+  struct Removed {
+    std::string path;
+    ~Removed() { std::filesystem::remove(path); }
+  } removed{name};
+  protocol::ChildProcess results(
+      {self, "results", std::to_string(id), "--db", database_path, "--format", "csv"}, name);
+  const auto code = results.wait_for(std::chrono::seconds(60));  // the destructor stops it
+  std::ifstream in(name);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (code != 0)
+    throw std::runtime_error("bikeofc results " + std::to_string(id) + " --format csv failed (" +
+                             (code ? "status " + std::to_string(*code) : "timed out") +
+                             "): " + text.str());
+  return text.str();
+}
+
 }  // namespace
 
 DatabaseDashboardSource::DatabaseDashboardSource(std::string database_path)
@@ -173,6 +227,14 @@ std::optional<json> DatabaseDashboardSource::points(std::int64_t id) {
 
 std::optional<json> DatabaseDashboardSource::thresholds(std::int64_t id) {
   return thresholds_in(database_path_, id);
+}
+
+std::optional<json> DatabaseDashboardSource::about(std::int64_t id) {
+  return about_in(database_path_, id);
+}
+
+std::optional<std::string> DatabaseDashboardSource::results_csv(std::int64_t id) {
+  return results_csv_in(database_path_, id);
 }
 
 std::optional<std::string> DatabaseDashboardSource::read_only_reason() const {
@@ -223,6 +285,20 @@ std::optional<json> CoordinatorDashboardSource::boundaries(std::int64_t id) {
   if (!database_path_)
     throw std::runtime_error("no database: give the dashboard --db FILE for the boundaries");
   return boundaries_in(*database_path_, id);
+}
+
+const std::string& CoordinatorDashboardSource::database(const char* what) const {
+  if (!database_path_)
+    throw std::runtime_error(std::string("no database: give the dashboard --db FILE for ") + what);
+  return *database_path_;
+}
+
+std::optional<json> CoordinatorDashboardSource::about(std::int64_t id) {
+  return about_in(database("the experiment's spec"), id);
+}
+
+std::optional<std::string> CoordinatorDashboardSource::results_csv(std::int64_t id) {
+  return results_csv_in(database("the results"), id);
 }
 
 std::optional<std::string> CoordinatorDashboardSource::read_only_reason() const {

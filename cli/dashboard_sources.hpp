@@ -24,6 +24,8 @@ class DatabaseDashboardSource : public dashboard::DashboardSource {
   std::optional<nlohmann::json> points(std::int64_t experiment_id) override;
   std::optional<nlohmann::json> thresholds(std::int64_t experiment_id) override;
   std::optional<nlohmann::json> boundaries(std::int64_t experiment_id) override;
+  std::optional<nlohmann::json> about(std::int64_t experiment_id) override;
+  std::optional<std::string> results_csv(std::int64_t experiment_id) override;
   std::optional<std::string> read_only_reason() const override;
   nlohmann::json cancel(std::int64_t experiment_id) override;
 
@@ -45,6 +47,8 @@ class CoordinatorDashboardSource : public dashboard::DashboardSource {
   std::optional<nlohmann::json> points(std::int64_t experiment_id) override;
   std::optional<nlohmann::json> thresholds(std::int64_t experiment_id) override;
   std::optional<nlohmann::json> boundaries(std::int64_t experiment_id) override;
+  std::optional<nlohmann::json> about(std::int64_t experiment_id) override;
+  std::optional<std::string> results_csv(std::int64_t experiment_id) override;
   std::optional<std::string> read_only_reason() const override;
   nlohmann::json cancel(std::int64_t experiment_id) override;
 
@@ -52,6 +56,8 @@ class CoordinatorDashboardSource : public dashboard::DashboardSource {
   protocol::CoordinatorClient client_;
   std::optional<std::string> database_path_;
   std::chrono::milliseconds timeout_;
+  /// The database, or a runtime_error saying it is needed `for` what and how to give it.
+  const std::string& database(const char* what) const;
 };
 
 }  // namespace bikeofc::cli

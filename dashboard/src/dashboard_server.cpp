@@ -121,6 +121,24 @@ struct DashboardServer::Impl {
                    });
                  }));
     };
+    experiment_view(R"(/api/experiments/(\d+))",
+                    [](DashboardSource& s, std::int64_t id) { return s.about(id); });
+    // The CSV of `bikeofc results ID --format csv`, saved under a name that says what it is.
+    server.Get(R"(/api/experiments/(\d+)/results\.csv)",
+               guarded([this](const httplib::Request& request, httplib::Response& response) {
+                 respond(response, [&] {
+                   const std::int64_t id = std::stoll(request.matches[1]);
+                   const auto csv = source.results_csv(id);
+                   if (!csv) {
+                     send_error(response, 404, "no experiment " + std::to_string(id));
+                     return;
+                   }
+                   response.set_header("Cache-Control", "no-store");
+                   response.set_header("Content-Disposition", "attachment; filename=\"experiment-" +
+                                                                  std::to_string(id) + ".csv\"");
+                   response.set_content(*csv, "text/csv; charset=utf-8");
+                 });
+               }));
     experiment_view(R"(/api/experiments/(\d+)/points)",
                     [](DashboardSource& s, std::int64_t id) { return s.points(id); });
     experiment_view(R"(/api/experiments/(\d+)/thresholds)",

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <csignal>
 #include <nlohmann/json.hpp>
@@ -125,6 +126,40 @@ TEST_F(DashboardEndpoints, ThePageFetchesNothingButTheDashboard) {
   EXPECT_EQ(body.find("https:"), std::string::npos);
   EXPECT_EQ(body.find("//cdn"), std::string::npos);
   EXPECT_EQ(body.find("<script src"), std::string::npos);
+}
+
+// An experiment's page: its spec as stored, the conventions line `results` prints in its
+// header, and the CSV of `results --format csv` byte for byte, as a download.
+TEST_F(DashboardEndpoints, AnExperimentsSpecConventionsAndCsvAreWhatResultsHas) {
+  bikeofc::storage::ResultStore store(stored_.database(), bikeofc::storage::OpenMode::read_only);
+  for (const std::int64_t id : {stored_.id(), stored_.stability_id()}) {
+    const std::string path = "/api/experiments/" + std::to_string(id);
+    const json about = get(path);
+    EXPECT_EQ(about["experiment"]["id"], id);
+    EXPECT_EQ(about["spec"], json::parse(store.experiment(id)->spec_json));
+    const Output table =
+        run_bikeofc("results " + std::to_string(id) + " --db " + stored_.database());
+    const std::string conventions = about["conventions"];
+    EXPECT_EQ(conventions.rfind("conventions: ", 0), 0u) << conventions;
+    EXPECT_NE(table.text.find(conventions + " (bikeofc conventions)"), std::string::npos)
+        << conventions << "\n"
+        << table.text;
+    const auto csv = client_.Get(path + "/results.csv");
+    ASSERT_TRUE(csv);
+    EXPECT_EQ(csv->status, 200) << csv->body;
+    EXPECT_EQ(csv->get_header_value("Content-Type"), "text/csv; charset=utf-8");
+    EXPECT_EQ(csv->get_header_value("Content-Disposition"),
+              "attachment; filename=\"experiment-" + std::to_string(id) + ".csv\"");
+    const Output printed = run_bikeofc("results " + std::to_string(id) + " --db " +
+                                       stored_.database() + " --format csv");
+    ASSERT_EQ(printed.exit_code, 0) << printed.text;
+    EXPECT_EQ(csv->body, printed.text) << id;
+    EXPECT_GT(std::count(csv->body.begin(), csv->body.end(), '\n'), 2) << csv->body;
+  }
+  EXPECT_EQ(get("/api/experiments/99", 404)["error"], "no experiment 99");
+  const auto missing = client_.Get("/api/experiments/99/results.csv");
+  ASSERT_TRUE(missing);
+  EXPECT_EQ(missing->status, 404);
 }
 
 TEST_F(DashboardEndpoints, StopsOnSigterm) {

@@ -4,6 +4,8 @@
 //   GET  /api/experiments                 {"experiments": [...], "read_only": reason or null}
 //   GET  /api/workers                     {"workers": [...] or null}
 //   GET  /api/failures                    {"failed_jobs": [...], "stuck_jobs": [...] or null}
+//   GET  /api/experiments/ID              {"experiment": {...}, "spec": {...}, "conventions":
+//   "..."} GET  /api/experiments/ID/results.csv  `bikeofc results ID --format csv`, as a download
 //   GET  /api/experiments/ID/points       {"experiment": {...}, "points": [...]}
 //   GET  /api/experiments/ID/thresholds   {"experiment": {...}, "thresholds": [...], ...}
 //   GET  /api/experiments/ID/boundaries   {"experiment": {...}, "boundaries": [...], ...}

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 namespace bikeofc::dashboard {
@@ -38,6 +39,18 @@ class DashboardSource {
   /// (grid_point, x, y, stable); nullopt for an unknown experiment.
   /// @throws std::invalid_argument for an experiment of another kind.
   virtual std::optional<nlohmann::json> boundaries(std::int64_t experiment_id) = 0;
+  /// {"experiment": {progress keys, "axes", "core_version", "seed"}, "spec": the stored spec,
+  /// "conventions": the line every results header and figure names them in}: what the
+  /// experiment's page shows above its figures; nullopt for an unknown experiment. The
+  /// default (a source that keeps no specs) throws std::runtime_error (503).
+  virtual std::optional<nlohmann::json> about(std::int64_t /*experiment_id*/) {
+    throw std::runtime_error("this dashboard's source keeps no experiment specs");
+  }
+  /// The experiment's results as `bikeofc results ID --format csv` prints them, byte for byte;
+  /// nullopt for an unknown experiment. The default throws std::runtime_error (503).
+  virtual std::optional<std::string> results_csv(std::int64_t /*experiment_id*/) {
+    throw std::runtime_error("this dashboard's source has no results to download");
+  }
   /// Why cancel is refused (a database alone is read-only); nullopt when it is allowed.
   virtual std::optional<std::string> read_only_reason() const = 0;
   /// Cancels a running experiment: the coordinator's reply.

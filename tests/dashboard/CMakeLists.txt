@@ -12,7 +12,8 @@ if(NOT BIKEOFC_CHROMIUM)
   set(BIKEOFC_CHROMIUM "")
 endif()
 add_executable(dashboard_tests dashboard_server_test.cpp dashboard_endpoints_test.cpp dashboard_security_test.cpp
-                               dashboard_browser_test.cpp dashboard_coordinator_test.cpp ${PROJECT_SOURCE_DIR}/tests/runner/runner_harness.cpp)
+                               dashboard_browser_test.cpp dashboard_coordinator_test.cpp dashboard_page_test.cpp
+                               ${PROJECT_SOURCE_DIR}/tests/runner/runner_harness.cpp)
 target_include_directories(dashboard_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/runner ${PROJECT_SOURCE_DIR}/tests/cli)
 target_link_libraries(dashboard_tests PRIVATE bikeofc_dashboard bikeofc_protocol bikeofc_storage bikeofc_spec
                       SQLite::SQLite3 PkgConfig::CPP_HTTPLIB nlohmann_json::nlohmann_json GTest::gtest_main)
@@ -22,5 +23,6 @@ target_compile_definitions(dashboard_tests PRIVATE
   BIKEOFC_TEST_COORDINATOR="$<TARGET_FILE:bikeofc-coordinator>"
   BIKEOFC_TEST_WORKER="$<TARGET_FILE:bikeofc-worker>"
   BIKEOFC_TEST_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/cyclonedds-loopback.xml"
-  BIKEOFC_TEST_CHROMIUM="${BIKEOFC_CHROMIUM}")
+  BIKEOFC_TEST_CHROMIUM="${BIKEOFC_CHROMIUM}"
+  BIKEOFC_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(dashboard_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS dashboard TIMEOUT 120)

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <regex>
@@ -268,6 +269,21 @@ TEST(DashboardBrowser, AThresholdRunsFigureMatchesResultsAndItsTrials) {
     EXPECT_GT(marker->second.rounds, while_running.at(marker->first).rounds) << row.dump();
   }
   EXPECT_EQ(thresholds.size(), rows.size());
+  // Its progress is the rounds and their outcome, never a share of the trial budget.
+  std::int64_t rounds = 0, converged = 0, spent = 0;
+  for (const json& row : rows) {
+    rounds = std::max(rounds, row["rounds"].get<std::int64_t>());
+    converged += row["status"] == "converged" ? 1 : 0;
+    spent += row["status"] == "budget_spent" ? 1 : 0;
+  }
+  std::string state = "round " + std::to_string(rounds) + " · " + std::to_string(converged) +
+                      "/2 thresholds converged";
+  if (spent > 0) state += " · " + std::to_string(spent) + " budget spent";
+  EXPECT_NE(done.find(state), std::string::npos) << state << "\n" << done;
+  std::smatch work;
+  ASSERT_TRUE(
+      std::regex_search(done, work, std::regex(R"re(<td class="text work-done">([^<]*)</td>)re")));
+  EXPECT_EQ(work[1].str().find('%'), std::string::npos) << work[1];
   // One fitted curve per threshold, of the plot's 201 samples.
   const std::regex curve(R"re(<polyline class="curve" data-edge="(\w+)" data-samples="(\d+)")re");
   std::vector<std::string> curves;
@@ -352,6 +368,8 @@ TEST(DashboardBrowser, ABoundarysPolylinesAndAnalysedPointsAreTheStoredOnes) {
   EXPECT_EQ(stable_samples, stable);
   EXPECT_GT(stable, 0);
   EXPECT_NE(dom.find("<td>33 x 33</td>"), std::string::npos) << dom;
+  // Its progress: the levels traced, not a share of the lattice's budget.
+  EXPECT_NE(dom.find("level 2 of 2 · 1/1 boundaries traced"), std::string::npos) << dom;
 }
 
 // Experiment 1 a threshold experiment whose lower edge is pinned below its range and whose

@@ -10,7 +10,7 @@ file(GLOB BIKEOFC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cp
 set(BIKEOFC_CLI_RESULTS_SOURCES
     result_rows.cpp stability_results.cpp threshold_results.cpp boundary_results.cpp
     boundary_plot.cpp axis_label.cpp gnuplot.cpp point_comparison.cpp point_options.cpp
-    conventions.cpp table_format.cpp trace_csv.cpp)
+    conventions.cpp table_format.cpp trace_csv.cpp json_output.cpp)
 list(TRANSFORM BIKEOFC_CLI_RESULTS_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 list(REMOVE_ITEM BIKEOFC_CLI_SOURCES ${BIKEOFC_CLI_RESULTS_SOURCES})
 add_library(bikeofc_cli_results STATIC ${BIKEOFC_CLI_RESULTS_SOURCES})

@@ -29,7 +29,8 @@ std::string axis_label(const std::string& axis) {
       {"tau1", "{/Symbol t}_1 [s]"},
       {"tau2", "{/Symbol t}_2 [s]"},
       {"tau3", "{/Symbol t}_3 [s]"},
-      {"tau4", "{/Symbol t}_4 [s]"}};
+      {"tau4", "{/Symbol t}_4 [s]"},
+      {"steering_actuation_delay", "added steering actuation delay {/Symbol t}_s [s]"}};
   const auto found = labels.find(axis);
   if (found != labels.end()) return found->second;
   // Any other parameter: its name as written, with the registry's unit.

@@ -3,7 +3,10 @@
 // experiment ([M] Figs 6 to 9). Panel A: % of trials with skid against the swept parameter,
 // with its Wilson 95% interval. Panel B: over the trials without skid, the mean RMS
 // combined-CoG lean angle and the mean maximum curvature with their standard deviations,
-// and [M]'s realism bounds. A stability experiment gets a stability map (stability_plot.hpp), a
+// and [M]'s realism bounds; where the model has [W]'s balance metric (the bikebot), panel B is
+// BM's mean and sd over every trial instead (their riders skid in every trial, so no trial
+// is without skid), with [W] Fig 10(a)'s values when the x axis is the added steering
+// actuation delay. A stability experiment gets a stability map (stability_plot.hpp), a
 // threshold experiment its fitted curves (threshold_plot.hpp).
 // `--reference AXIS=VALUE` draws the differences to a reference point instead
 // (difference_plot.hpp); `--boundary-of ID` draws other stability maps' boundaries over one.
@@ -150,11 +153,18 @@ void run(const PlotOptions& options) {
   const double height = 9.0 + (legend_rows > 2 ? 0.3 * static_cast<double>(legend_rows - 2) : 0.0);
   FigureFrame frame = figure_frame(out, 9.0, height, options.figure);
   const std::string data_file = out + ".dat";
+  // Panel B: [W]'s balance metric where the model has one, else [M]'s measures.
+  const bool balance = std::any_of(points.begin(), points.end(),
+                                   [](const auto& p) { return p.balance_metric_trials > 0; });
+  // [W] Fig 10(a) (Section IV-C): BM about 20 N m for most riders at tau_s = 0, about 30-60
+  // N m at 230 ms; drawn where the x axis is that delay.
+  const bool wang_reference = balance && x_axis == "steering_actuation_delay";
   // The tops of panel B's axes: the data's mean + sd, with the realism bounds inside.
-  double lean_high = 0.0, curvature_high = 0.0;
+  double lean_high = 0.0, curvature_high = 0.0, balance_high = wang_reference ? 60.0 : 0.0;
   {
     std::ofstream data(data_file);
-    // Columns: x, skid %, CI low, CI high, lean mean, lean sd, curvature mean, curvature sd.
+    // Columns: x, skid %, CI low, CI high, lean mean, lean sd, curvature mean, curvature sd,
+    // BM mean, BM sd.
     // An sd of fewer than two steady trials is undefined (NaN): the point is drawn, no bar.
     for (const auto& [name, members] : series) {
       data << "# " << (name.empty() ? "all" : name) << "\n";
@@ -164,16 +174,20 @@ void run(const PlotOptions& options) {
              << gnuplot_number(p->skid_ci_high) << ' ' << gnuplot_number(p->rms_cog_lean_mean)
              << ' ' << gnuplot_number(p->rms_cog_lean_sd) << ' '
              << gnuplot_number(p->max_curvature_mean) << ' ' << gnuplot_number(p->max_curvature_sd)
-             << "\n";
+             << ' ' << gnuplot_number(p->balance_metric_mean) << ' '
+             << gnuplot_number(p->balance_metric_sd) << "\n";
         const auto reach = [](double mean, double sd) {
           return std::isfinite(mean) ? mean + (std::isfinite(sd) ? sd : 0.0) : 0.0;
         };
         lean_high = std::max(lean_high, reach(p->rms_cog_lean_mean, p->rms_cog_lean_sd));
         curvature_high =
             std::max(curvature_high, reach(p->max_curvature_mean, p->max_curvature_sd));
+        balance_high = std::max(balance_high, reach(p->balance_metric_mean, p->balance_metric_sd));
       }
       data << "\n\n";  // gnuplot data blocks, selected with `index`
     }
+    // The last block: [W]'s values as x, centre, low, high.
+    if (wang_reference) data << "# [W] Fig 10(a)\n0 20 20 20\n0.23 45 30 60\n\n\n";
   }
   constexpr double kComfortableLean = 0.2637;  // [rad], [M]'s realism bound
   constexpr double kSkidCurvature = 0.3969;    // [1/m]
@@ -189,9 +203,15 @@ void run(const PlotOptions& options) {
       {experiment->name, "model " + model,
        std::to_string(points.front().trials) + " trials per point",
        "A: trials with skid [%] with their Wilson 95% interval",
-       "B: over the trials without skid, mean ± sd of the RMS combined-CoG lean angle [rad] "
-       "(solid, left axis) and of the maximum path curvature [1/m] (dashed, right axis)",
-       "realism bounds: comfortable lean 0.2637 rad, skid curvature 0.3969 1/m"},
+       balance ? "B: [W]'s balance metric BM (Eqs 11-12) [N m], mean ± sd over every trial, each "
+                 "up to its end (skidded trials included up to the skid)"
+               : "B: over the trials without skid, mean ± sd of the RMS combined-CoG lean angle "
+                 "[rad] (solid, left axis) and of the maximum path curvature [1/m] (dashed, "
+                 "right axis)",
+       balance ? (wang_reference ? "black: [W] Fig 10(a), about 20 N m for most riders at no "
+                                   "added delay and 30-60 N m at 230 ms (riders that balance)"
+                                 : "")
+               : "realism bounds: comfortable lean 0.2637 rad, skid curvature 0.3969 1/m"},
       conventions_line(*experiment), options.figure);
   write_caption_file(out, caption);
   frame = with_caption_room(frame, out, caption, options.figure);
@@ -255,39 +275,62 @@ void run(const PlotOptions& options) {
                           : " title " + gnuplot_quote(gnuplot_plain(name)));
       ++index;
     }
-    gp << "\n"
-       << caption_lines(frame, caption, options.figure)  // once, with the last panel
-       << "set title 'B: trials without skid (mean ± sd)'\n"
-       << "set size 1," << half << "\nset origin 0," << bottom << "\n"
-       << "set yrange [0:" << lean_top << "]\nset ytics 0, " << tic_step(lean_top) << "\n"
-       << "set ylabel 'RMS CoG lean [rad]'\n"
-       << "set y2label 'max curvature [1/m]'\n"
-       << "set y2range [0:" << curvature_top << "]\n"
-       << "set ytics nomirror\nset y2tics 0, " << tic_step(curvature_top) << "\n"
-       << "set bmargin " << legend_room(per_row == 2 ? 4 : 2) << "\n"
-       << "set key at screen 0.5, screen " << bottom + 0.25 * line
-       << " center bottom horizontal maxcols " << (per_row == 2 ? 1 : 2) << "\n";
-    gp << "plot ";
-    // Lines and markers through every mean; bars only where the sd is defined (a row with an
-    // undefined sd is skipped by `yerrorbars`, so no bar is drawn for it).
-    for (index = 0; index < series.size(); ++index) {
-      // The bars first, the markers over them (a bar's own point is drawn as none: pt 0).
-      gp << (index ? ", " : "") << data << " index " << index
-         << " using 1:5:6 with yerrorbars lw 2 " << series_colour(index) << " pt 0 notitle, "
-         << data << " index " << index << " using 1:7:8 axes x1y2 with yerrorbars lw 2 "
-         << series_colour(index) << " pt 0 notitle, " << data << " index " << index
-         << " using 1:5 with linespoints lw 2 " << series_style(index) << " notitle, " << data
-         << " index " << index << " using 1:7 axes x1y2 with linespoints lw 2 dt 2 "
-         << series_style(index) << " notitle";
+    gp << "\n" << caption_lines(frame, caption, options.figure);  // once, with the last panel
+    if (balance) {
+      const double balance_top = axis_top(balance_high, {});
+      gp << "set title \"B: [W]'s balance metric BM over every trial to its end (mean ± sd)\"\n"
+         << "set size 1," << half << "\nset origin 0," << bottom << "\n"
+         << "set yrange [0:" << balance_top << "]\nset ytics 0, " << tic_step(balance_top) << "\n"
+         << "set ylabel 'BM [N m]'\n"
+         << "set bmargin " << legend_room(2) << "\n"
+         << "set key at screen 0.5, screen " << bottom + 0.25 * line
+         << " center bottom horizontal maxcols 1 samplen 2\n";
+      gp << "plot ";
+      for (index = 0; index < series.size(); ++index) {
+        gp << (index ? ", " : "") << data << " index " << index
+           << " using 1:9:10 with yerrorbars lw 2 " << series_colour(index) << " pt 0 notitle, "
+           << data << " index " << index << " using 1:9 with linespoints lw 2 "
+           << series_style(index) << " notitle";
+      }
+      if (wang_reference) {
+        gp << ", " << data << " index " << series.size()
+           << " using 1:2:3:4 with yerrorbars lw 3 pt 9 ps 2 lc 'black' title "
+              "\"[W] Fig 10(a): 20 N m at 0 ms, 30-60 N m at 230 ms\"";
+      }
+      gp << "\nunset multiplot\n";
+    } else {
+      gp << "set title 'B: trials without skid (mean ± sd)'\n"
+         << "set size 1," << half << "\nset origin 0," << bottom << "\n"
+         << "set yrange [0:" << lean_top << "]\nset ytics 0, " << tic_step(lean_top) << "\n"
+         << "set ylabel 'RMS CoG lean [rad]'\n"
+         << "set y2label 'max curvature [1/m]'\n"
+         << "set y2range [0:" << curvature_top << "]\n"
+         << "set ytics nomirror\nset y2tics 0, " << tic_step(curvature_top) << "\n"
+         << "set bmargin " << legend_room(per_row == 2 ? 4 : 2) << "\n"
+         << "set key at screen 0.5, screen " << bottom + 0.25 * line
+         << " center bottom horizontal maxcols " << (per_row == 2 ? 1 : 2) << "\n";
+      gp << "plot ";
+      // Lines and markers through every mean; bars only where the sd is defined (a row with an
+      // undefined sd is skipped by `yerrorbars`, so no bar is drawn for it).
+      for (index = 0; index < series.size(); ++index) {
+        // The bars first, the markers over them (a bar's own point is drawn as none: pt 0).
+        gp << (index ? ", " : "") << data << " index " << index
+           << " using 1:5:6 with yerrorbars lw 2 " << series_colour(index) << " pt 0 notitle, "
+           << data << " index " << index << " using 1:7:8 axes x1y2 with yerrorbars lw 2 "
+           << series_colour(index) << " pt 0 notitle, " << data << " index " << index
+           << " using 1:5 with linespoints lw 2 " << series_style(index) << " notitle, " << data
+           << " index " << index << " using 1:7 axes x1y2 with linespoints lw 2 dt 2 "
+           << series_style(index) << " notitle";
+      }
+      // The legend says which measure a line is and which y axis it is read on.
+      gp << ", NaN with lines lw 2 lc 'black' title 'RMS CoG lean, left axis', "
+         << "NaN with lines lw 2 dt 2 lc 'black' title 'max curvature, right axis', "
+         << kComfortableLean
+         << " with lines dt 3 lw 1.5 lc 'dark-red' title 'comfortable lean 0.2637 rad', "
+         << kSkidCurvature
+         << " axes x1y2 with lines dt 4 lw 1.5 lc 'dark-grey' title 'skid curvature 0.3969 1/m'\n"
+         << "unset multiplot\n";
     }
-    // The legend says which measure a line is and which y axis it is read on.
-    gp << ", NaN with lines lw 2 lc 'black' title 'RMS CoG lean, left axis', "
-       << "NaN with lines lw 2 dt 2 lc 'black' title 'max curvature, right axis', "
-       << kComfortableLean
-       << " with lines dt 3 lw 1.5 lc 'dark-red' title 'comfortable lean 0.2637 rad', "
-       << kSkidCurvature
-       << " axes x1y2 with lines dt 4 lw 1.5 lc 'dark-grey' title 'skid curvature 0.3969 1/m'\n"
-       << "unset multiplot\n";
   }
   run_gnuplot(script_file, {data_file}, options.figure);
   std::cout << out << "\n";

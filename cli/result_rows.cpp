@@ -33,6 +33,11 @@ ordered_json point_summary_json(const std::vector<std::string>& axes,
   row["max_curvature_mean"] = json_number(s.max_curvature_mean);
   row["max_curvature_sd"] = json_number(s.max_curvature_sd);
   row["max_steer_rate_mean"] = json_number(s.max_steer_rate_mean);
+  row["balance_metric_trials"] = s.balance_metric_trials;
+  row["balance_metric_mean"] = json_number(s.balance_metric_mean);
+  row["balance_metric_sd"] = json_number(s.balance_metric_sd);
+  row["balance_metric_ci_low"] = json_number(s.balance_metric_ci_low);
+  row["balance_metric_ci_high"] = json_number(s.balance_metric_ci_high);
   return row;
 }
 

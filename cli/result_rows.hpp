@@ -13,7 +13,9 @@ namespace bikeofc::cli {
 
 /// point, the swept values by axis (null where absent), trials, skids, skid_pct and its
 /// Wilson 95% interval (skid_ci_low, skid_ci_high), steady_trials, and over the trials
-/// without skid rms_cog_lean_mean/_sd, max_curvature_mean/_sd, max_steer_rate_mean (null
+/// without skid rms_cog_lean_mean/_sd, max_curvature_mean/_sd, max_steer_rate_mean, and over
+/// every trial with [W]'s balance metric (the bikebot's, skids included) balance_metric_trials,
+/// balance_metric_mean/_sd and its Student t 95% interval balance_metric_ci_low/_high (null
 /// for NaN).
 nlohmann::ordered_json point_summary_json(const std::vector<std::string>& axes,
                                           const storage::PointSummary& summary);

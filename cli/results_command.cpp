@@ -6,6 +6,7 @@
 // (threshold_results.hpp). Reads the database only (no DDS),
 // opened read-only so that a mistyped --db never creates a file.
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <map>
@@ -56,9 +57,11 @@ void print_summaries(const storage::ExperimentRow& experiment,
   if (format == "csv") {
     std::vector<TableColumn> columns = {{"point"}};
     for (const auto& axis : axes) columns.push_back({axis});
-    for (const char* name : {"trials", "skids", "skid_pct", "skid_ci_low", "skid_ci_high",
-                             "steady_trials", "rms_cog_lean_mean", "rms_cog_lean_sd",
-                             "max_curvature_mean", "max_curvature_sd", "max_steer_rate_mean"}) {
+    for (const char* name :
+         {"trials", "skids", "skid_pct", "skid_ci_low", "skid_ci_high", "steady_trials",
+          "rms_cog_lean_mean", "rms_cog_lean_sd", "max_curvature_mean", "max_curvature_sd",
+          "max_steer_rate_mean", "balance_metric_trials", "balance_metric_mean",
+          "balance_metric_sd", "balance_metric_ci_low", "balance_metric_ci_high"}) {
       columns.push_back({name});
     }
     Table table(columns);
@@ -73,6 +76,11 @@ void print_summaries(const storage::ExperimentRow& experiment,
                        s.max_curvature_sd, s.max_steer_rate_mean}) {
         cells.push_back(exact_number(v));
       }
+      cells.push_back(std::to_string(s.balance_metric_trials));
+      for (double v : {s.balance_metric_mean, s.balance_metric_sd, s.balance_metric_ci_low,
+                       s.balance_metric_ci_high}) {
+        cells.push_back(exact_number(v));
+      }
       table.add_row(std::move(cells));
     }
     table.print_csv(out);
@@ -83,12 +91,16 @@ void print_summaries(const storage::ExperimentRow& experiment,
       << " of " << experiment.results_total << " trials stored";
   if (experiment.results_failed > 0) out << ", " << experiment.results_failed << " failed";
   out << "\n" << conventions_line(experiment) << " (bikeofc conventions)\n\n";
+  // [W]'s balance metric where the model has one (the bikebot): its column only then.
+  const bool balance = std::any_of(summaries.begin(), summaries.end(),
+                                   [](const auto& s) { return s.balance_metric_trials > 0; });
   std::vector<TableColumn> columns = {{"point"}};
   for (const auto& axis : axes) columns.push_back({axis});
   for (const char* name :
        {"trials", "skid %", "95% CI", "rms_cog_lean [rad]", "max_curvature [1/m]"}) {
     columns.push_back({name});
   }
+  if (balance) columns.push_back({"BM [N m]"});
   Table table(columns);
   for (const auto& s : summaries) {
     std::vector<std::string> cells = {std::to_string(s.point)};
@@ -101,11 +113,16 @@ void print_summaries(const storage::ExperimentRow& experiment,
                                                     format_number(s.skid_ci_high, "%.1f") + "]");
     cells.push_back(plus_minus(s.rms_cog_lean_mean, s.rms_cog_lean_sd));
     cells.push_back(plus_minus(s.max_curvature_mean, s.max_curvature_sd));
+    if (balance) cells.push_back(plus_minus(s.balance_metric_mean, s.balance_metric_sd));
     table.add_row(std::move(cells));
   }
   table.print_aligned(out);
   out << "\nskid %: of all trials, with its Wilson 95% interval; rms_cog_lean and max_curvature: "
          "mean ± sd over the trials without skid.\n";
+  if (balance) {
+    out << "BM: [W]'s balance metric (Eqs 11-12), mean ± sd over every trial, each up to its end "
+           "(a skid included); --format csv adds its 95% t interval.\n";
+  }
 }
 
 /// The trial rows, each with its point's swept values (one column or key per axis, as in

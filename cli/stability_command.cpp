@@ -13,6 +13,7 @@
 #include "json_output.hpp"
 #include "point_options.hpp"
 #include "record_output.hpp"
+#include "table_format.hpp"
 
 namespace bikeofc::cli {
 namespace {
@@ -52,7 +53,9 @@ void run_pd_rider(const core::PointSpec& spec, bool json) {
   const core::DiscreteStability sampled = core::discrete_stability(spec);
   const core::CharacteristicRoots continuous = core::pd_rider_continuous_stability(spec);
   const std::complex<double> root = continuous.roots.front();
-  const core::PdRiderDelays& tau = spec.controller.pd_rider().rider.delays;
+  // The delays the loop runs: tau3 and tau4 with the steering actuation delay added.
+  const core::PdRiderDelays tau = spec.controller.pd_rider().delayed_rider().delays;
+  const double actuation = spec.controller.pd_rider().steering_actuation_delay;
   const auto subject = core::matching_subject(spec.controller.pd_rider().rider);
   // The bikebot's loop is of neutral type: its difference operator's check (MODEL.md
   // sections 5 and 7).
@@ -90,7 +93,11 @@ void run_pd_rider(const core::PointSpec& spec, bool json) {
   std::cout << "model " << core::to_string(spec.model.kind) << ", [W] PD rider "
             << (subject ? core::to_string(*subject) : "(custom)") << ", v = " << spec.model.speed
             << " m/s, delays tau1..tau4 = " << tau.tau1 << ", " << tau.tau2 << ", " << tau.tau3
-            << ", " << tau.tau4 << " s\n"
+            << ", " << tau.tau4 << " s"
+            << (actuation > 0.0 ? " (tau3, tau4 with the steering actuation delay " +
+                                      format_number(actuation, "%g") + " s)"
+                                : std::string())
+            << "\n"
             << "sampled loop (h = " << sampled.control_interval
             << " s, delays rounded to intervals): " << sampled.dimension
             << " states, spectral radius " << sampled.spectral_radius

@@ -40,6 +40,8 @@ nlohmann::json to_json(std::int64_t trial, const core::TrialResult& r) {
           {"max_steer_rate", r.max_steer_rate},
           {"rms_steer", r.rms_steer},
           {"rms_upper_lean", r.rms_upper_lean},
+          {"balance_metric",
+           r.balance_metric ? nlohmann::json(*r.balance_metric) : nlohmann::json(nullptr)},
           {"intervals", r.intervals}};
 }
 

@@ -1,6 +1,6 @@
 -- The bikeofc result database (SQLite 3.35+; storage/ embeds this file at build time).
 -- ResultStore applies it to a new database; its last statements stamp the schema version
--- (PRAGMA user_version = 10) and the compatible version (schema_meta). An older database
+-- (PRAGMA user_version = 11) and the compatible version (schema_meta). An older database
 -- (version 3 or later) is migrated forward in one transaction, and a newer one is opened if
 -- its compatible version is not newer than this build's (storage/src/schema_migration.hpp).
 -- Connections use WAL mode, a busy timeout and foreign keys (set per connection).
@@ -61,7 +61,8 @@ CREATE TABLE IF NOT EXISTS points (
 ) WITHOUT ROWID;
 
 -- One row per trial, stored once: a result that arrives twice is ignored (INSERT OR IGNORE
--- on the primary key). skid and fell are 0/1; skid_time is NULL when there was no skid; a
+-- on the primary key). skid and fell are 0/1; skid_time is NULL when there was no skid;
+-- balance_metric ([W]'s BM, version 11) is NULL except on the bikebot; a
 -- non-finite result value is stored as NULL. seed is the experiment's seed (the same in every
 -- row of an experiment), its 64-bit value as a signed integer (two's complement); a trial's
 -- random numbers are keyed by (seed, point, trial), or (seed, trial) with common random
@@ -79,6 +80,7 @@ CREATE TABLE IF NOT EXISTS trials (
   max_steer_rate REAL,              -- [rad/s]
   rms_steer      REAL,              -- [rad]
   rms_upper_lean REAL,              -- [rad]
+  balance_metric REAL,              -- [N m] [W]'s BM (the bikebot's trials; version 11)
   intervals      INTEGER NOT NULL,  -- control intervals simulated
   worker         TEXT    NOT NULL,
   run_seconds    REAL    NOT NULL,
@@ -201,7 +203,9 @@ CREATE TABLE IF NOT EXISTS boundaries (
 
 -- Per-point sums over the stored trials, the part of the aggregates that needs no sqrt:
 -- steady = the trials without skid; *_mean over them; *_ss the sum of squared deviations
--- from that mean (two passes, so no cancellation).
+-- from that mean (two passes, so no cancellation). [W]'s balance metric is summed over every
+-- trial that has one (balance_metric_trials: the bikebot's, each up to its end, a skid
+-- included, version 11): the model riders skid in every trial (docs/DELAYS.md 7.6a).
 CREATE VIEW IF NOT EXISTS point_sums AS
 WITH means AS (
   SELECT experiment_id, point,
@@ -210,17 +214,25 @@ WITH means AS (
          SUM(skid = 0)                                      AS steady,
          AVG(CASE WHEN skid = 0 THEN rms_cog_lean END)      AS rms_cog_lean_mean,
          AVG(CASE WHEN skid = 0 THEN max_curvature END)     AS max_curvature_mean,
-         AVG(CASE WHEN skid = 0 THEN max_steer_rate END)    AS max_steer_rate_mean
+         AVG(CASE WHEN skid = 0 THEN max_steer_rate END)    AS max_steer_rate_mean,
+         COUNT(balance_metric)                              AS balance_metric_trials,
+         AVG(balance_metric)                                AS balance_metric_mean
   FROM trials GROUP BY experiment_id, point
 )
 SELECT m.experiment_id, m.point, m.trials, m.skids, m.steady,
        m.rms_cog_lean_mean, m.max_curvature_mean, m.max_steer_rate_mean,
+       m.balance_metric_trials, m.balance_metric_mean,
        (SELECT TOTAL((t.rms_cog_lean - m.rms_cog_lean_mean) * (t.rms_cog_lean - m.rms_cog_lean_mean))
           FROM trials t WHERE t.experiment_id = m.experiment_id AND t.point = m.point
                           AND t.skid = 0) AS rms_cog_lean_ss,
        (SELECT TOTAL((t.max_curvature - m.max_curvature_mean) * (t.max_curvature - m.max_curvature_mean))
           FROM trials t WHERE t.experiment_id = m.experiment_id AND t.point = m.point
-                          AND t.skid = 0) AS max_curvature_ss
+                          AND t.skid = 0) AS max_curvature_ss,
+       -- Only where there is one (the bikebot's points): no third pass over other points.
+       CASE WHEN m.balance_metric_trials > 0 THEN
+         (SELECT TOTAL((t.balance_metric - m.balance_metric_mean) * (t.balance_metric - m.balance_metric_mean))
+            FROM trials t WHERE t.experiment_id = m.experiment_id AND t.point = m.point
+                            AND t.balance_metric IS NOT NULL) END AS balance_metric_ss
 FROM means m;
 
 -- The per-point aggregates as [M] reports them, for every point of every experiment (points
@@ -229,7 +241,9 @@ FROM means m;
 --     centre = (p + z^2 / (2n)) / (1 + z^2 / n),
 --     half   = z / (1 + z^2 / n) * sqrt(p (1 - p) / n + z^2 / (4 n^2)),   in %;
 --   over the trials without skid: mean and sample standard deviation (n - 1) of the RMS
---   combined-CoG lean angle and of the maximum curvature (NULL below 2 trials for the sd).
+--   combined-CoG lean angle and of the maximum curvature (NULL below 2 trials for the sd);
+--   over every trial with a balance metric (the bikebot's, skids included), its count, mean
+--   and sd (version 11; ResultStore::point_summaries adds its Student t 95% interval).
 -- The interval's ends are clamped to [0, 100] %. These are the only computation of the
 -- aggregates: ResultStore::point_summaries reads this view. Needs sqrt (SQLite's math
 -- functions, 3.35+; ResultStore registers one where they are missing). Without sqrt,
@@ -242,10 +256,12 @@ s AS (
   SELECT ps.experiment_id, ps.point, p.values_json, p.model, ps.trials, ps.skids, ps.steady,
          CAST(ps.skids AS REAL) / ps.trials AS p_skid,
          ps.rms_cog_lean_mean, ps.rms_cog_lean_ss, ps.max_curvature_mean, ps.max_curvature_ss,
-         ps.max_steer_rate_mean
+         ps.max_steer_rate_mean, ps.balance_metric_trials, ps.balance_metric_mean,
+         ps.balance_metric_ss
   FROM point_sums ps JOIN points p ON p.experiment_id = ps.experiment_id AND p.point = ps.point
   UNION ALL
-  SELECT p.experiment_id, p.point, p.values_json, p.model, 0, 0, 0, NULL, NULL, NULL, NULL, NULL, NULL
+  SELECT p.experiment_id, p.point, p.values_json, p.model, 0, 0, 0, NULL, NULL, NULL, NULL, NULL, NULL,
+         0, NULL, NULL
   FROM points p
   WHERE NOT EXISTS (SELECT 1 FROM trials t WHERE t.experiment_id = p.experiment_id AND t.point = p.point)
 )
@@ -264,7 +280,11 @@ SELECT s.experiment_id, s.point, s.values_json, s.model, s.trials, s.skids,
        CASE WHEN s.steady >= 2 THEN sqrt(s.rms_cog_lean_ss / (s.steady - 1)) END AS rms_cog_lean_sd,
        s.max_curvature_mean,
        CASE WHEN s.steady >= 2 THEN sqrt(s.max_curvature_ss / (s.steady - 1)) END AS max_curvature_sd,
-       s.max_steer_rate_mean
+       s.max_steer_rate_mean,
+       s.balance_metric_trials,
+       s.balance_metric_mean,
+       CASE WHEN s.balance_metric_trials >= 2
+            THEN sqrt(s.balance_metric_ss / (s.balance_metric_trials - 1)) END AS balance_metric_sd
 FROM s CROSS JOIN z;
 
 -- Adjacent points along each swept axis, compared as `bikeofc compare POINT_A POINT_B` does
@@ -476,11 +496,14 @@ FROM experiments e;
 -- writes no bikebot point and does not read the view). Version 9 adds the kind 'threshold'
 -- and the thresholds table; an older build cannot read a threshold experiment's row. Version
 -- 10 adds the kind 'boundary' and the boundaries table; a version-9 build cannot read a
--- boundary experiment's row.
+-- boundary experiment's row. Version 11 adds trials.balance_metric and its aggregates to
+-- point_sums and point_summary; a version-10 build could read it, but the bikebot trials it
+-- stored would lack their balance metric, and a point's BM would then average a subset of its
+-- trials without a word, so no older build writes it.
 CREATE TABLE IF NOT EXISTS schema_meta (
   key   TEXT PRIMARY KEY,
   value INTEGER NOT NULL
 ) WITHOUT ROWID;
-INSERT INTO schema_meta (key, value) VALUES ('compatible_version', 10)
+INSERT INTO schema_meta (key, value) VALUES ('compatible_version', 11)
   ON CONFLICT (key) DO UPDATE SET value = excluded.value;
-PRAGMA user_version = 10;
+PRAGMA user_version = 11;

@@ -35,6 +35,14 @@ std::optional<std::string> implausible_trial(const protocol::TrialOutcome& outco
     return "intervals = " + std::to_string(r.intervals) + ": must be in [1, " +
            std::to_string(intervals) + "]";
   }
+  // [W]'s balance metric is the bikebot's (its (11)): there, a mean of |F|; elsewhere none.
+  const bool bikebot = point.model.kind == core::ModelKind::bikebot;
+  if (r.balance_metric.has_value() != bikebot) {
+    return std::string(bikebot ? "balance_metric absent: a bikebot trial has one"
+                               : "balance_metric present: only a bikebot trial has one");
+  }
+  if (r.balance_metric && !non_negative(*r.balance_metric))
+    return field("balance_metric", *r.balance_metric, "must be finite and >= 0");
   if (r.fell && !r.skid) return std::string("fell without skid: a fall counts as a skid");
   if (!r.skid) {
     if (r.skid_time) return field("skid_time", *r.skid_time, "must be absent without a skid");

@@ -184,7 +184,7 @@ template <typename V, typename Law, typename LanePlant, typename Integrator>
   // With no interval to simulate a trial's result is the recorder's at the start.
   if (intervals <= 0) {
     for (std::size_t i = 0; i < keys.size(); ++i)
-      results[i] = TrialOutcomeRecorder(settings).finish();
+      results[i] = TrialOutcomeRecorder(settings, has_balance_torque<LanePlant>).finish();
     return;
   }
 
@@ -194,7 +194,7 @@ template <typename V, typename Law, typename LanePlant, typename Integrator>
   typename LanePlant::Cache cache{};
   std::array<std::optional<LaneTrial>, width> lanes;
   LaneNormalStreams<V> streams;
-  LaneOutcomeRecorder<V> recorder(settings);
+  LaneOutcomeRecorder<V> recorder(settings, has_balance_torque<LanePlant>);
   std::size_t next = 0;
 
   // Starts the next trial of the batch in `lane` (or leaves it idle when none is left).
@@ -235,9 +235,11 @@ template <typename V, typename Law, typename LanePlant, typename Integrator>
     x = integrator.advance(plant, x, plant.derivative(x, z, cache), z, h, active);
     cache = plant.cache(x, active);
 
-    const auto ending =
-        recorder.end_of_interval(x, plant.curvature(x, cache, active),
-                                 plant.cog_lean(x, cache, active), Lanes<V>::mask(active));
+    V balance_torque(0.0);
+    if constexpr (has_balance_torque<LanePlant>) balance_torque = plant.balance_torque(x, active);
+    const auto ending = recorder.end_of_interval(x, plant.curvature(x, cache, active),
+                                                 plant.cog_lean(x, cache, active),
+                                                 Lanes<V>::mask(active), balance_torque);
     const auto ended = Lanes<V>::bools(ending.ended);
     const auto fell = Lanes<V>::bools(ending.fell);
     for (int lane = 0; lane < width; ++lane) {

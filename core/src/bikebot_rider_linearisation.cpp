@@ -32,7 +32,7 @@ BikebotRiderLinearModel bikebot_rider_linear_model(const PointSpec& spec) {
   BikebotRiderLinearModel out;
   out.A = T_inverse * jacobian.A * T;
   out.B = T_inverse * jacobian.B;
-  const auto terms = pd_feedback_terms(spec.controller.pd_rider().rider,
+  const auto terms = pd_feedback_terms(spec.controller.pd_rider().delayed_rider(),
                                        spec.controller.speed_fraction * spec.model.speed);
   constexpr std::array<int, 4> lean{1, 2, 4, 5};
   for (std::size_t t = 0; t < terms.size(); ++t) {

@@ -144,6 +144,13 @@ class BikebotImposedSteerLanes {
     const auto angle = wanted_angles(x, wanted);
     return plant_.cog().lean(angle[1], angle[2]);
   }
+  /// BikebotImposedSteerPlant::balance_torque in the wanted lanes (the others' angles zero).
+  V balance_torque(const LaneState<V>& x, const ActiveLanes<V>& wanted) const {
+    const auto angle = wanted_angles(x, wanted);
+    LaneState<V> masked = x;
+    for (std::size_t i = 0; i < 3; ++i) masked[i] = angle[i];
+    return balance_torque_of_state<V>(plant_.constants(), masked);
+  }
 
   static void set_lane_cache(Cache&, int, const BikebotImposedSteerPlant::Cache&) {}
 

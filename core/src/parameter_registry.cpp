@@ -676,6 +676,18 @@ std::vector<Parameter> make_parameters() {
                   "distance w_r [m] from the rear contact to the combined CoG along the wheelbase, "
                   "for the slip angle in the curvature.",
                   rear_contact_to_cog),
+      // Added last, so that the points table of an older file keeps its column order.
+      {.name = "steering_actuation_delay",
+       .type = ParameterType::number,
+       .unit = "s",
+       .range = closed(0, 2),
+       .help = "pd_delay: [W]'s added steering actuation delay tau_s [s] (the steering follows "
+               "the rider's command tau_s late; [W] Section IV, Fig 10): added to tau3 and tau4 "
+               "in trials and in both stability analyses, the rider's own tau3, tau4 and "
+               "subject unchanged. Default 0.",
+       .sweepable = true,
+       .controller_only = ControllerKind::pd_delay,
+       BIKEOFC_NUMBER(controller.pd_rider().steering_actuation_delay)},
   };
 }
 

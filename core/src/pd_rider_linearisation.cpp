@@ -27,7 +27,7 @@ PdRiderLinearModel pd_rider_linear_model(const PointSpec& spec) {
     out.B(i, 0) = sdp.A(lean[i], 0);
     out.B(i, 1) = sdp.B(lean[i], 1);
   }
-  const auto terms = pd_feedback_terms(spec.controller.pd_rider().rider,
+  const auto terms = pd_feedback_terms(spec.controller.pd_rider().delayed_rider(),
                                        spec.controller.speed_fraction * spec.model.speed);
   for (std::size_t t = 0; t < terms.size(); ++t) {
     for (int j = 0; j < 4; ++j) out.gains[t].col(j) = terms[t].gain.col(lean[j]);

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 
+#include "balance_metric.hpp"
 #include "bdp_model.hpp"
 #include "bikebot_model.hpp"
 #include "combined_cog.hpp"
@@ -127,6 +128,11 @@ class BikebotImposedSteerPlant {
     return bikebot_curvature(constants_, x(0), x(1));
   }
   double cog_lean(const State& x, const Cache&) const { return cog_.lean(x(1), x(2)); }
+  /// [W]'s net balancing torque F of (11) at x (balance_metric.hpp): only this plant has one,
+  /// so only its trials have a BM.
+  double balance_torque(const State& x) const {
+    return balance_torque_of_state<double>(constants_, x);
+  }
   const BikebotConstants& constants() const { return constants_; }
   const CombinedCog& cog() const { return cog_; }
 

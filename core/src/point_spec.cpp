@@ -71,7 +71,8 @@ std::vector<FieldError> validate(const PointSpec& spec) {
       delays = {{"motor_delay", controller.ofc().motor_delay},
                 {"sensory_delay", controller.ofc().sensory_delay}};
     } else {
-      const PdRiderDelays& tau = controller.pd_rider().rider.delays;
+      // The steering paths with the actuation delay added, as the loop runs them.
+      const PdRiderDelays tau = controller.pd_rider().delayed_rider().delays;
       delays = {{"tau1", tau.tau1}, {"tau2", tau.tau2}, {"tau3", tau.tau3}, {"tau4", tau.tau4}};
     }
     for (const auto& [field, delay] : delays) {

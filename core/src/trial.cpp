@@ -120,7 +120,7 @@ TrialResult simulate_pd_rider(const PreparedPoint& point, const PdFeedbackPaths&
   State x = State::Zero();
   x(1) = settings.initial_lean;
   DelayLine<State, max_delay_intervals + 1> sensed(longest, x);
-  TrialOutcomeRecorder outcome(settings);
+  TrialOutcomeRecorder outcome(settings, has_balance_torque<Plant>);
   trace.record(0.0, x, x, Input::Zero(), 0.0, 0.0);
   typename Plant::Cache cache = plant.cache(x);
 
@@ -143,7 +143,9 @@ TrialResult simulate_pd_rider(const PreparedPoint& point, const PdFeedbackPaths&
     const double kappa = plant.curvature(x, cache);
     const double lean = plant.cog_lean(x, cache);
     trace.record(t, x, sensed.ago(1), z, kappa, lean);
-    if (outcome.end_of_interval(k, t, x, kappa, lean)) break;
+    double balance_torque = 0.0;
+    if constexpr (has_balance_torque<Plant>) balance_torque = plant.balance_torque(x);
+    if (outcome.end_of_interval(k, t, x, kappa, lean, balance_torque)) break;
   }
   return outcome.finish();
 }
@@ -207,7 +209,7 @@ PreparedPoint prepare_point(const PointSpec& spec) {
   throw_if_invalid(spec);
   if (spec.controller.kind() == ControllerKind::pd_delay) {
     return PreparedPoint{spec,
-                         pd_feedback_terms(spec.controller.pd_rider().rider,
+                         pd_feedback_terms(spec.controller.pd_rider().delayed_rider(),
                                            spec.controller.speed_fraction * spec.model.speed)};
   }
   return PreparedPoint{spec, design_lqg(spec)};

@@ -27,18 +27,23 @@ class LaneOutcomeRecorder {
     Mask fell;
   };
 
-  explicit LaneOutcomeRecorder(const TrialSettings& settings) : settings_(settings) {}
+  /// `balance_metric`: the plant has [W]'s balancing torque (the bikebot), so the trials
+  /// report BM and end_of_interval is given the torque.
+  explicit LaneOutcomeRecorder(const TrialSettings& settings, bool balance_metric = false)
+      : settings_(settings), balance_metric_(balance_metric) {}
 
   /// A new trial in `lane`: nothing recorded yet.
   void start_lane(int lane) {
-    for (V* value : {&sum_lean2_, &sum_steer2_, &sum_upper2_, &max_curvature_, &max_steer_rate_})
+    for (V* value : {&sum_lean2_, &sum_steer2_, &sum_upper2_, &max_curvature_, &max_steer_rate_,
+                     &sum_balance_})
       set_lane(*value, lane, 0.0);
   }
 
   /// Records, in the `recording` lanes, the states x after an interval with their path
-  /// curvatures and CoG leans; which of those lanes' trials end there.
+  /// curvatures and CoG leans (and [W]'s balancing torque F, when the recorder keeps BM);
+  /// which of those lanes' trials end there.
   Ending end_of_interval(const LaneState<V>& x, const V& kappa, const V& lean,
-                         const Mask& recording) {
+                         const Mask& recording, const V& balance_torque = V(0.0)) {
     const auto finite_value = [](const V& v) {
       return lane_abs(v) <= std::numeric_limits<double>::max();  // false for inf and NaN
     };
@@ -55,6 +60,9 @@ class LaneOutcomeRecorder {
     max_curvature_ = lane_select(update, maximum(max_curvature_, lane_abs(kappa)), max_curvature_);
     max_steer_rate_ =
         lane_select(update, maximum(max_steer_rate_, lane_abs(x[3])), max_steer_rate_);
+    // BM (12): sum |F| from 0 in interval order, as balance_metric() over the trace.
+    if (balance_metric_)
+      sum_balance_ = lane_select(update, sum_balance_ + lane_abs(balance_torque), sum_balance_);
     const Mask ended = recording & (fell | (lane_abs(kappa) > settings_.max_curvature));
     return {ended, Mask(recording & fell)};
   }
@@ -76,27 +84,38 @@ class LaneOutcomeRecorder {
     r.rms_upper_lean = std::sqrt(at(sum_upper2_) / samples);
     r.max_curvature = at(max_curvature_);
     r.max_steer_rate = at(max_steer_rate_);
+    if (balance_metric_) r.balance_metric = at(sum_balance_) / samples;
     return r;
   }
 
  private:
   const TrialSettings& settings_;
+  bool balance_metric_;
   // Parentheses: a braced batch{0.0} would read one value per lane from the list.
   V sum_lean2_ = V(0.0), sum_steer2_ = V(0.0), sum_upper2_ = V(0.0), max_curvature_ = V(0.0),
-    max_steer_rate_ = V(0.0);
+    max_steer_rate_ = V(0.0), sum_balance_ = V(0.0);
+};
+
+/// Whether the trials on Plant (a scalar or a lane plant) report [W]'s BM: the plant has the
+/// balancing torque F of (11) (BikebotImposedSteerPlant and its lanes).
+template <typename Plant>
+inline constexpr bool has_balance_torque = requires {
+  &Plant::balance_torque;
 };
 
 /// The recorder of one trial (the scalar trial's): LaneOutcomeRecorder on doubles.
 class TrialOutcomeRecorder {
  public:
-  explicit TrialOutcomeRecorder(const TrialSettings& settings) : lane_(settings) {}
+  explicit TrialOutcomeRecorder(const TrialSettings& settings, bool balance_metric = false)
+      : lane_(settings, balance_metric) {}
 
   /// Records the state after interval k (time t); true when the trial ends there.
-  bool end_of_interval(int k, double t, const State& x, double kappa, double lean) {
+  bool end_of_interval(int k, double t, const State& x, double kappa, double lean,
+                       double balance_torque = 0.0) {
     intervals_ = k + 1;
     LaneState<double> state;
     for (int i = 0; i < 6; ++i) state[static_cast<std::size_t>(i)] = x(i);
-    const auto ending = lane_.end_of_interval(state, kappa, lean, true);
+    const auto ending = lane_.end_of_interval(state, kappa, lean, true, balance_torque);
     if (!ending.ended) return false;
     skid_ = true;
     fell_ = ending.fell;

@@ -156,7 +156,7 @@ def trial(
     noise_model: Literal['paper', 'white'] = ...,
     motor_delay: float = ...,
     sensory_delay: float = ...,
-    delay_compensation: Literal['naive', 'predictive', 'predictive_printed'] = ...,
+    delay_compensation: Literal['naive', 'predictive', 'predictive_printed', 'predictive_from_measurement'] = ...,
     controller: Literal['ofc', 'pd_delay'] = ...,
     subject: Literal['A', 'B', 'C', 'D', 'E', 'mean', 'mean-sd', 'mean+sd', 'custom'] = ...,
     kh0: float = ...,
@@ -220,13 +220,15 @@ def trial(
     bdp_hip_height: float = ...,
     bdp_upper_length: float = ...,
     bdp_rear_contact_to_cog: float = ...,
+    steering_actuation_delay: float = ...,
 ) -> pd.DataFrame:
     """Runs `trials` closed-loop trials of one point, as `bikeofc trial --json` does: trial k
         has the random stream of (seed, point, k), the one a sweep's point `point` of an
         experiment of seed `seed` gives its trial k, so the results equal the stored rows bit for
         bit. Returns a DataFrame, one row per trial: trial and every result field (skid, fell,
         skid_time, rms_cog_lean, max_curvature, max_steer_rate, rms_steer, rms_upper_lean,
-        intervals). With trace=True, returns (trials, trace): trace is trial `trace_trial`'s time
+        balance_metric, intervals; balance_metric, [W]'s BM, is NaN off the bikebot). With
+        trace=True, returns (trials, trace): trace is trial `trace_trial`'s time
         series, one row per control interval (the columns of `bikeofc trial --trace`).
 
         trials in [1, 1000000]; threads in [1, 256] (changes no result).
@@ -259,7 +261,7 @@ def trial(
         noise_model: Noise scaling (MODEL.md section 6 item 4): "paper" as [M] writes it, "white" the discrete equivalent of continuous white noise. one of paper, white; default 'paper'.
         motor_delay: Motor delay d_m [s] (MODEL.md section 5): the plant receives the command issued d_m earlier. Rounded to the nearest whole control interval h = 2 dt (halves away from zero); at most 100 intervals. a number in [0, 2] [s]; default 0.0.
         sensory_delay: Sensory delay d_s [s] (MODEL.md section 5): the estimator receives the sensory input from d_s earlier. Rounded to the nearest whole control interval h = 2 dt (halves away from zero); at most 100 intervals. a number in [0, 2] [s]; default 0.0.
-        delay_compensation: How the controller treats delays (MODEL.md section 5): "naive" feeds [M]'s loop the delayed signals; "predictive" estimates the delayed state and predicts it forward over d_s + d_m with the commands still in flight (docs/DELAYS-DERIVATION.md); "predictive_printed" predicts alike but keeps [M]'s printed estimator update, fed the controller's own previous command (DELAYS-DERIVATION section 4a). one of naive, predictive, predictive_printed; default 'naive'.
+        delay_compensation: How the controller treats delays (MODEL.md section 5): "naive" feeds [M]'s loop the delayed signals; "predictive" estimates the delayed state and predicts it forward over d_s + d_m with the commands still in flight (docs/DELAYS-DERIVATION.md); "predictive_printed" predicts alike but keeps [M]'s printed estimator update, fed the controller's own previous command (DELAYS-DERIVATION section 4a); "predictive_from_measurement" keeps [M]'s update under the plant timing of [M]'s Fig 4: fed the command the plant received over the interval ending at the measurement, its estimate (of the state at t - d_s) predicted over d_s + d_m (section 4b). one of naive, predictive, predictive_printed, predictive_from_measurement; default 'naive'.
         controller: What balances the bicycle (MODEL.md sections 3-5): "ofc", [M]'s stochastic optimal feedback control (models sdp and bdp), or "pd_delay", [W]'s delayed PD rider (steering angle imposed; models sdp and bikebot). The parameters of the other controller do not apply and are refused. one of ofc, pd_delay; default 'ofc'.
         subject: pd_delay: [W]'s rider A..E, whose mean identified gains and delays ([W] Tables I-II) set kh0..kh4, kb1..kb4 and tau1..tau4; any of those given explicitly overrides it. [W] Fig 11's sets: "mean" (the five riders' mean gains and delays), "mean-sd" and "mean+sd" (the gains one pooled standard deviation below and above, delays at the mean; MODEL.md section 5). "custom" changes nothing. one of A, B, C, D, E, mean, mean-sd, mean+sd, custom; default 'A'.
         kh0: pd_delay: [W]'s gain in the hip torque u_h [N m/rad, on phi_h(t)]; phi_b = phi1, phi_h = phi2 - phi1. Default: subject A's. a number in [-10000, 10000] [N m/rad]; default -96.3.
@@ -323,6 +325,7 @@ def trial(
         bdp_hip_height: BDP: height L1 [m] of the hip joint above the ground. Default: tests/reference/bdp_parameters.json. a number in (0, 10] [m]; default 1.1.
         bdp_upper_length: BDP: length L2 [m] of the upper body (CoG at L2/2, I2 = m2 L2^2 / 12). Default: tests/reference/bdp_parameters.json. a number in (0, 10] [m]; default 0.75.
         bdp_rear_contact_to_cog: BDP: distance w_r [m] from the rear contact to the combined CoG along the wheelbase, for the slip angle in the curvature. Default: tests/reference/bdp_parameters.json. a number in [0, 10] [m]; default 0.3.
+        steering_actuation_delay: pd_delay: [W]'s added steering actuation delay tau_s [s] (the steering follows the rider's command tau_s late; [W] Section IV, Fig 10): added to tau3 and tau4 in trials and in both stability analyses, the rider's own tau3, tau4 and subject unchanged. Default 0. a number in [0, 2] [s]; default 0.0.
     """
 
 @overload
@@ -360,7 +363,7 @@ def trial(
     noise_model: Literal['paper', 'white'] = ...,
     motor_delay: float = ...,
     sensory_delay: float = ...,
-    delay_compensation: Literal['naive', 'predictive', 'predictive_printed'] = ...,
+    delay_compensation: Literal['naive', 'predictive', 'predictive_printed', 'predictive_from_measurement'] = ...,
     controller: Literal['ofc', 'pd_delay'] = ...,
     subject: Literal['A', 'B', 'C', 'D', 'E', 'mean', 'mean-sd', 'mean+sd', 'custom'] = ...,
     kh0: float = ...,
@@ -424,13 +427,15 @@ def trial(
     bdp_hip_height: float = ...,
     bdp_upper_length: float = ...,
     bdp_rear_contact_to_cog: float = ...,
+    steering_actuation_delay: float = ...,
 ) -> tuple[pd.DataFrame, pd.DataFrame]:
     """Runs `trials` closed-loop trials of one point, as `bikeofc trial --json` does: trial k
         has the random stream of (seed, point, k), the one a sweep's point `point` of an
         experiment of seed `seed` gives its trial k, so the results equal the stored rows bit for
         bit. Returns a DataFrame, one row per trial: trial and every result field (skid, fell,
         skid_time, rms_cog_lean, max_curvature, max_steer_rate, rms_steer, rms_upper_lean,
-        intervals). With trace=True, returns (trials, trace): trace is trial `trace_trial`'s time
+        balance_metric, intervals; balance_metric, [W]'s BM, is NaN off the bikebot). With
+        trace=True, returns (trials, trace): trace is trial `trace_trial`'s time
         series, one row per control interval (the columns of `bikeofc trial --trace`).
 
         trials in [1, 1000000]; threads in [1, 256] (changes no result).
@@ -463,7 +468,7 @@ def trial(
         noise_model: Noise scaling (MODEL.md section 6 item 4): "paper" as [M] writes it, "white" the discrete equivalent of continuous white noise. one of paper, white; default 'paper'.
         motor_delay: Motor delay d_m [s] (MODEL.md section 5): the plant receives the command issued d_m earlier. Rounded to the nearest whole control interval h = 2 dt (halves away from zero); at most 100 intervals. a number in [0, 2] [s]; default 0.0.
         sensory_delay: Sensory delay d_s [s] (MODEL.md section 5): the estimator receives the sensory input from d_s earlier. Rounded to the nearest whole control interval h = 2 dt (halves away from zero); at most 100 intervals. a number in [0, 2] [s]; default 0.0.
-        delay_compensation: How the controller treats delays (MODEL.md section 5): "naive" feeds [M]'s loop the delayed signals; "predictive" estimates the delayed state and predicts it forward over d_s + d_m with the commands still in flight (docs/DELAYS-DERIVATION.md); "predictive_printed" predicts alike but keeps [M]'s printed estimator update, fed the controller's own previous command (DELAYS-DERIVATION section 4a). one of naive, predictive, predictive_printed; default 'naive'.
+        delay_compensation: How the controller treats delays (MODEL.md section 5): "naive" feeds [M]'s loop the delayed signals; "predictive" estimates the delayed state and predicts it forward over d_s + d_m with the commands still in flight (docs/DELAYS-DERIVATION.md); "predictive_printed" predicts alike but keeps [M]'s printed estimator update, fed the controller's own previous command (DELAYS-DERIVATION section 4a); "predictive_from_measurement" keeps [M]'s update under the plant timing of [M]'s Fig 4: fed the command the plant received over the interval ending at the measurement, its estimate (of the state at t - d_s) predicted over d_s + d_m (section 4b). one of naive, predictive, predictive_printed, predictive_from_measurement; default 'naive'.
         controller: What balances the bicycle (MODEL.md sections 3-5): "ofc", [M]'s stochastic optimal feedback control (models sdp and bdp), or "pd_delay", [W]'s delayed PD rider (steering angle imposed; models sdp and bikebot). The parameters of the other controller do not apply and are refused. one of ofc, pd_delay; default 'ofc'.
         subject: pd_delay: [W]'s rider A..E, whose mean identified gains and delays ([W] Tables I-II) set kh0..kh4, kb1..kb4 and tau1..tau4; any of those given explicitly overrides it. [W] Fig 11's sets: "mean" (the five riders' mean gains and delays), "mean-sd" and "mean+sd" (the gains one pooled standard deviation below and above, delays at the mean; MODEL.md section 5). "custom" changes nothing. one of A, B, C, D, E, mean, mean-sd, mean+sd, custom; default 'A'.
         kh0: pd_delay: [W]'s gain in the hip torque u_h [N m/rad, on phi_h(t)]; phi_b = phi1, phi_h = phi2 - phi1. Default: subject A's. a number in [-10000, 10000] [N m/rad]; default -96.3.
@@ -527,6 +532,7 @@ def trial(
         bdp_hip_height: BDP: height L1 [m] of the hip joint above the ground. Default: tests/reference/bdp_parameters.json. a number in (0, 10] [m]; default 1.1.
         bdp_upper_length: BDP: length L2 [m] of the upper body (CoG at L2/2, I2 = m2 L2^2 / 12). Default: tests/reference/bdp_parameters.json. a number in (0, 10] [m]; default 0.75.
         bdp_rear_contact_to_cog: BDP: distance w_r [m] from the rear contact to the combined CoG along the wheelbase, for the slip angle in the curvature. Default: tests/reference/bdp_parameters.json. a number in [0, 10] [m]; default 0.3.
+        steering_actuation_delay: pd_delay: [W]'s added steering actuation delay tau_s [s] (the steering follows the rider's command tau_s late; [W] Section IV, Fig 10): added to tau3 and tau4 in trials and in both stability analyses, the rider's own tau3, tau4 and subject unchanged. Default 0. a number in [0, 2] [s]; default 0.0.
     """
 
 def stability(
@@ -557,7 +563,7 @@ def stability(
     noise_model: Literal['paper', 'white'] = ...,
     motor_delay: float = ...,
     sensory_delay: float = ...,
-    delay_compensation: Literal['naive', 'predictive', 'predictive_printed'] = ...,
+    delay_compensation: Literal['naive', 'predictive', 'predictive_printed', 'predictive_from_measurement'] = ...,
     controller: Literal['ofc', 'pd_delay'] = ...,
     subject: Literal['A', 'B', 'C', 'D', 'E', 'mean', 'mean-sd', 'mean+sd', 'custom'] = ...,
     kh0: float = ...,
@@ -621,6 +627,7 @@ def stability(
     bdp_hip_height: float = ...,
     bdp_upper_length: float = ...,
     bdp_rear_contact_to_cog: float = ...,
+    steering_actuation_delay: float = ...,
 ) -> dict[str, Any]:
     """The linear stability of the point's sampled closed loop (and, for the PD rider, of its
         continuous loop), without simulation: the fields a "kind": "stability" experiment stores
@@ -656,7 +663,7 @@ def stability(
         noise_model: Noise scaling (MODEL.md section 6 item 4): "paper" as [M] writes it, "white" the discrete equivalent of continuous white noise. one of paper, white; default 'paper'.
         motor_delay: Motor delay d_m [s] (MODEL.md section 5): the plant receives the command issued d_m earlier. Rounded to the nearest whole control interval h = 2 dt (halves away from zero); at most 100 intervals. a number in [0, 2] [s]; default 0.0.
         sensory_delay: Sensory delay d_s [s] (MODEL.md section 5): the estimator receives the sensory input from d_s earlier. Rounded to the nearest whole control interval h = 2 dt (halves away from zero); at most 100 intervals. a number in [0, 2] [s]; default 0.0.
-        delay_compensation: How the controller treats delays (MODEL.md section 5): "naive" feeds [M]'s loop the delayed signals; "predictive" estimates the delayed state and predicts it forward over d_s + d_m with the commands still in flight (docs/DELAYS-DERIVATION.md); "predictive_printed" predicts alike but keeps [M]'s printed estimator update, fed the controller's own previous command (DELAYS-DERIVATION section 4a). one of naive, predictive, predictive_printed; default 'naive'.
+        delay_compensation: How the controller treats delays (MODEL.md section 5): "naive" feeds [M]'s loop the delayed signals; "predictive" estimates the delayed state and predicts it forward over d_s + d_m with the commands still in flight (docs/DELAYS-DERIVATION.md); "predictive_printed" predicts alike but keeps [M]'s printed estimator update, fed the controller's own previous command (DELAYS-DERIVATION section 4a); "predictive_from_measurement" keeps [M]'s update under the plant timing of [M]'s Fig 4: fed the command the plant received over the interval ending at the measurement, its estimate (of the state at t - d_s) predicted over d_s + d_m (section 4b). one of naive, predictive, predictive_printed, predictive_from_measurement; default 'naive'.
         controller: What balances the bicycle (MODEL.md sections 3-5): "ofc", [M]'s stochastic optimal feedback control (models sdp and bdp), or "pd_delay", [W]'s delayed PD rider (steering angle imposed; models sdp and bikebot). The parameters of the other controller do not apply and are refused. one of ofc, pd_delay; default 'ofc'.
         subject: pd_delay: [W]'s rider A..E, whose mean identified gains and delays ([W] Tables I-II) set kh0..kh4, kb1..kb4 and tau1..tau4; any of those given explicitly overrides it. [W] Fig 11's sets: "mean" (the five riders' mean gains and delays), "mean-sd" and "mean+sd" (the gains one pooled standard deviation below and above, delays at the mean; MODEL.md section 5). "custom" changes nothing. one of A, B, C, D, E, mean, mean-sd, mean+sd, custom; default 'A'.
         kh0: pd_delay: [W]'s gain in the hip torque u_h [N m/rad, on phi_h(t)]; phi_b = phi1, phi_h = phi2 - phi1. Default: subject A's. a number in [-10000, 10000] [N m/rad]; default -96.3.
@@ -720,6 +727,7 @@ def stability(
         bdp_hip_height: BDP: height L1 [m] of the hip joint above the ground. Default: tests/reference/bdp_parameters.json. a number in (0, 10] [m]; default 1.1.
         bdp_upper_length: BDP: length L2 [m] of the upper body (CoG at L2/2, I2 = m2 L2^2 / 12). Default: tests/reference/bdp_parameters.json. a number in (0, 10] [m]; default 0.75.
         bdp_rear_contact_to_cog: BDP: distance w_r [m] from the rear contact to the combined CoG along the wheelbase, for the slip angle in the curvature. Default: tests/reference/bdp_parameters.json. a number in [0, 10] [m]; default 0.3.
+        steering_actuation_delay: pd_delay: [W]'s added steering actuation delay tau_s [s] (the steering follows the rider's command tau_s late; [W] Section IV, Fig 10): added to tau3 and tau4 in trials and in both stability analyses, the rider's own tau3, tau4 and subject unchanged. Default 0. a number in [0, 2] [s]; default 0.0.
     """
 
 def model(
@@ -750,7 +758,7 @@ def model(
     noise_model: Literal['paper', 'white'] = ...,
     motor_delay: float = ...,
     sensory_delay: float = ...,
-    delay_compensation: Literal['naive', 'predictive', 'predictive_printed'] = ...,
+    delay_compensation: Literal['naive', 'predictive', 'predictive_printed', 'predictive_from_measurement'] = ...,
     controller: Literal['ofc', 'pd_delay'] = ...,
     subject: Literal['A', 'B', 'C', 'D', 'E', 'mean', 'mean-sd', 'mean+sd', 'custom'] = ...,
     kh0: float = ...,
@@ -814,6 +822,7 @@ def model(
     bdp_hip_height: float = ...,
     bdp_upper_length: float = ...,
     bdp_rear_contact_to_cog: float = ...,
+    steering_actuation_delay: float = ...,
 ) -> dict[str, Any]:
     """The OFC's internal model and LQG design at the point, as `bikeofc model --json`: a dict
         of numpy arrays A, B (continuous internal model), Ah, Bh (one control interval), Sigma_h,
@@ -848,7 +857,7 @@ def model(
         noise_model: Noise scaling (MODEL.md section 6 item 4): "paper" as [M] writes it, "white" the discrete equivalent of continuous white noise. one of paper, white; default 'paper'.
         motor_delay: Motor delay d_m [s] (MODEL.md section 5): the plant receives the command issued d_m earlier. Rounded to the nearest whole control interval h = 2 dt (halves away from zero); at most 100 intervals. a number in [0, 2] [s]; default 0.0.
         sensory_delay: Sensory delay d_s [s] (MODEL.md section 5): the estimator receives the sensory input from d_s earlier. Rounded to the nearest whole control interval h = 2 dt (halves away from zero); at most 100 intervals. a number in [0, 2] [s]; default 0.0.
-        delay_compensation: How the controller treats delays (MODEL.md section 5): "naive" feeds [M]'s loop the delayed signals; "predictive" estimates the delayed state and predicts it forward over d_s + d_m with the commands still in flight (docs/DELAYS-DERIVATION.md); "predictive_printed" predicts alike but keeps [M]'s printed estimator update, fed the controller's own previous command (DELAYS-DERIVATION section 4a). one of naive, predictive, predictive_printed; default 'naive'.
+        delay_compensation: How the controller treats delays (MODEL.md section 5): "naive" feeds [M]'s loop the delayed signals; "predictive" estimates the delayed state and predicts it forward over d_s + d_m with the commands still in flight (docs/DELAYS-DERIVATION.md); "predictive_printed" predicts alike but keeps [M]'s printed estimator update, fed the controller's own previous command (DELAYS-DERIVATION section 4a); "predictive_from_measurement" keeps [M]'s update under the plant timing of [M]'s Fig 4: fed the command the plant received over the interval ending at the measurement, its estimate (of the state at t - d_s) predicted over d_s + d_m (section 4b). one of naive, predictive, predictive_printed, predictive_from_measurement; default 'naive'.
         controller: What balances the bicycle (MODEL.md sections 3-5): "ofc", [M]'s stochastic optimal feedback control (models sdp and bdp), or "pd_delay", [W]'s delayed PD rider (steering angle imposed; models sdp and bikebot). The parameters of the other controller do not apply and are refused. one of ofc, pd_delay; default 'ofc'.
         subject: pd_delay: [W]'s rider A..E, whose mean identified gains and delays ([W] Tables I-II) set kh0..kh4, kb1..kb4 and tau1..tau4; any of those given explicitly overrides it. [W] Fig 11's sets: "mean" (the five riders' mean gains and delays), "mean-sd" and "mean+sd" (the gains one pooled standard deviation below and above, delays at the mean; MODEL.md section 5). "custom" changes nothing. one of A, B, C, D, E, mean, mean-sd, mean+sd, custom; default 'A'.
         kh0: pd_delay: [W]'s gain in the hip torque u_h [N m/rad, on phi_h(t)]; phi_b = phi1, phi_h = phi2 - phi1. Default: subject A's. a number in [-10000, 10000] [N m/rad]; default -96.3.
@@ -912,6 +921,7 @@ def model(
         bdp_hip_height: BDP: height L1 [m] of the hip joint above the ground. Default: tests/reference/bdp_parameters.json. a number in (0, 10] [m]; default 1.1.
         bdp_upper_length: BDP: length L2 [m] of the upper body (CoG at L2/2, I2 = m2 L2^2 / 12). Default: tests/reference/bdp_parameters.json. a number in (0, 10] [m]; default 0.75.
         bdp_rear_contact_to_cog: BDP: distance w_r [m] from the rear contact to the combined CoG along the wheelbase, for the slip angle in the curvature. Default: tests/reference/bdp_parameters.json. a number in [0, 10] [m]; default 0.3.
+        steering_actuation_delay: pd_delay: [W]'s added steering actuation delay tau_s [s] (the steering follows the rider's command tau_s late; [W] Section IV, Fig 10): added to tau3 and tau4 in trials and in both stability analyses, the rider's own tau3, tau4 and subject unchanged. Default 0. a number in [0, 2] [s]; default 0.0.
     """
 
 class Eigenvalues:
@@ -953,7 +963,7 @@ def eigen(
     noise_model: Literal['paper', 'white'] = ...,
     motor_delay: float = ...,
     sensory_delay: float = ...,
-    delay_compensation: Literal['naive', 'predictive', 'predictive_printed'] = ...,
+    delay_compensation: Literal['naive', 'predictive', 'predictive_printed', 'predictive_from_measurement'] = ...,
     controller: Literal['ofc', 'pd_delay'] = ...,
     subject: Literal['A', 'B', 'C', 'D', 'E', 'mean', 'mean-sd', 'mean+sd', 'custom'] = ...,
     kh0: float = ...,
@@ -1017,6 +1027,7 @@ def eigen(
     bdp_hip_height: float = ...,
     bdp_upper_length: float = ...,
     bdp_rear_contact_to_cog: float = ...,
+    steering_actuation_delay: float = ...,
 ) -> Eigenvalues:
     """The uncontrolled plant's eigenvalues at each speed (ascending, in [0, 20] m/s; default
         0 to 10 m/s in 101 steps), as `bikeofc eigen`, with the speeds at which its stability
@@ -1052,7 +1063,7 @@ def eigen(
         noise_model: Noise scaling (MODEL.md section 6 item 4): "paper" as [M] writes it, "white" the discrete equivalent of continuous white noise. one of paper, white; default 'paper'.
         motor_delay: Motor delay d_m [s] (MODEL.md section 5): the plant receives the command issued d_m earlier. Rounded to the nearest whole control interval h = 2 dt (halves away from zero); at most 100 intervals. a number in [0, 2] [s]; default 0.0.
         sensory_delay: Sensory delay d_s [s] (MODEL.md section 5): the estimator receives the sensory input from d_s earlier. Rounded to the nearest whole control interval h = 2 dt (halves away from zero); at most 100 intervals. a number in [0, 2] [s]; default 0.0.
-        delay_compensation: How the controller treats delays (MODEL.md section 5): "naive" feeds [M]'s loop the delayed signals; "predictive" estimates the delayed state and predicts it forward over d_s + d_m with the commands still in flight (docs/DELAYS-DERIVATION.md); "predictive_printed" predicts alike but keeps [M]'s printed estimator update, fed the controller's own previous command (DELAYS-DERIVATION section 4a). one of naive, predictive, predictive_printed; default 'naive'.
+        delay_compensation: How the controller treats delays (MODEL.md section 5): "naive" feeds [M]'s loop the delayed signals; "predictive" estimates the delayed state and predicts it forward over d_s + d_m with the commands still in flight (docs/DELAYS-DERIVATION.md); "predictive_printed" predicts alike but keeps [M]'s printed estimator update, fed the controller's own previous command (DELAYS-DERIVATION section 4a); "predictive_from_measurement" keeps [M]'s update under the plant timing of [M]'s Fig 4: fed the command the plant received over the interval ending at the measurement, its estimate (of the state at t - d_s) predicted over d_s + d_m (section 4b). one of naive, predictive, predictive_printed, predictive_from_measurement; default 'naive'.
         controller: What balances the bicycle (MODEL.md sections 3-5): "ofc", [M]'s stochastic optimal feedback control (models sdp and bdp), or "pd_delay", [W]'s delayed PD rider (steering angle imposed; models sdp and bikebot). The parameters of the other controller do not apply and are refused. one of ofc, pd_delay; default 'ofc'.
         subject: pd_delay: [W]'s rider A..E, whose mean identified gains and delays ([W] Tables I-II) set kh0..kh4, kb1..kb4 and tau1..tau4; any of those given explicitly overrides it. [W] Fig 11's sets: "mean" (the five riders' mean gains and delays), "mean-sd" and "mean+sd" (the gains one pooled standard deviation below and above, delays at the mean; MODEL.md section 5). "custom" changes nothing. one of A, B, C, D, E, mean, mean-sd, mean+sd, custom; default 'A'.
         kh0: pd_delay: [W]'s gain in the hip torque u_h [N m/rad, on phi_h(t)]; phi_b = phi1, phi_h = phi2 - phi1. Default: subject A's. a number in [-10000, 10000] [N m/rad]; default -96.3.
@@ -1116,6 +1127,7 @@ def eigen(
         bdp_hip_height: BDP: height L1 [m] of the hip joint above the ground. Default: tests/reference/bdp_parameters.json. a number in (0, 10] [m]; default 1.1.
         bdp_upper_length: BDP: length L2 [m] of the upper body (CoG at L2/2, I2 = m2 L2^2 / 12). Default: tests/reference/bdp_parameters.json. a number in (0, 10] [m]; default 0.75.
         bdp_rear_contact_to_cog: BDP: distance w_r [m] from the rear contact to the combined CoG along the wheelbase, for the slip angle in the curvature. Default: tests/reference/bdp_parameters.json. a number in [0, 10] [m]; default 0.3.
+        steering_actuation_delay: pd_delay: [W]'s added steering actuation delay tau_s [s] (the steering follows the rider's command tau_s late; [W] Section IV, Fig 10): added to tau3 and tau4 in trials and in both stability analyses, the rider's own tau3, tau4 and subject unchanged. Default 0. a number in [0, 2] [s]; default 0.0.
     """
 
 def executable() -> str:

@@ -24,7 +24,8 @@ def trial(*, trials=1, seed=1, point=0, threads=1, trace=False, trace_trial=0, *
     experiment of seed `seed` gives its trial k, so the results equal the stored rows bit for
     bit. Returns a DataFrame, one row per trial: trial and every result field (skid, fell,
     skid_time, rms_cog_lean, max_curvature, max_steer_rate, rms_steer, rms_upper_lean,
-    intervals). With trace=True, returns (trials, trace): trace is trial `trace_trial`'s time
+    balance_metric, intervals; balance_metric, [W]'s BM, is NaN off the bikebot). With
+    trace=True, returns (trials, trace): trace is trial `trace_trial`'s time
     series, one row per control interval (the columns of `bikeofc trial --trace`).
 
     trials in [1, 1000000]; threads in [1, 256] (changes no result)."""
@@ -32,6 +33,7 @@ def trial(*, trials=1, seed=1, point=0, threads=1, trace=False, trace_trial=0, *
         _bikeofc.run_trials(parameters, int(trials), int(seed), int(point), int(threads))
     )
     results["skid_time"] = results["skid_time"].astype(float)  # NaN without skid
+    results["balance_metric"] = results["balance_metric"].astype(float)  # NaN off the bikebot
     if not trace:
         return results
     series = _bikeofc.trace(parameters, int(seed), int(point), int(trace_trial))

@@ -17,6 +17,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "bikeofc/analysis/distributions.hpp"
 #include "bikeofc/core/parameter_registry.hpp"
 #include "record_columns.hpp"
 #include "results_schema.hpp"
@@ -202,6 +203,20 @@ constexpr std::size_t kTrialColumns =
 constexpr std::size_t kStabilityColumns = 2 + core::field_count<core::DiscreteStability> +
                                           core::field_count<core::ContinuousStability> +
                                           kProvenanceColumnCount;
+
+// The schema version that added trials.balance_metric and its aggregates.
+constexpr std::int64_t kBalanceMetricSchemaVersion = 11;
+
+// The TrialResult columns as a file of `schema_version` has them: an older file read as it
+// is (read-only) has no balance_metric, which reads as NULL (absent).
+std::string stored_trial_columns(std::int64_t schema_version) {
+  std::string names = detail::column_names<core::TrialResult>();
+  if (schema_version < kBalanceMetricSchemaVersion) {
+    const std::string column = ", balance_metric";
+    names.replace(names.find(column), column.size(), ", NULL");
+  }
+  return names;
+}
 
 std::string trial_insert_sql(std::size_t rows) {
   return multi_row_insert("INSERT INTO trials (experiment_id, point, trial, seed" +
@@ -861,13 +876,17 @@ std::vector<std::int64_t> ResultStore::analysed_points(std::int64_t experiment_i
 }
 
 std::vector<PointSummary> ResultStore::point_summaries(std::int64_t experiment_id) {
-  // The aggregates are computed once, by the point_summary view that users query too.
+  // The aggregates are computed once, by the point_summary view that users query too; only
+  // the balance metric's t interval, which needs Student's quantile, is computed here.
   std::vector<PointSummary> summaries;
   auto select = impl_->connection.cached(
-      "SELECT point, values_json, trials, skids, skid_pct, skid_ci_low, skid_ci_high, "
-      "steady_trials, "
-      "rms_cog_lean_mean, rms_cog_lean_sd, max_curvature_mean, max_curvature_sd, "
-      "max_steer_rate_mean "
+      std::string("SELECT point, values_json, trials, skids, skid_pct, skid_ci_low, skid_ci_high, "
+                  "steady_trials, "
+                  "rms_cog_lean_mean, rms_cog_lean_sd, max_curvature_mean, max_curvature_sd, "
+                  "max_steer_rate_mean, ") +
+      (impl_->schema_version >= kBalanceMetricSchemaVersion
+           ? "balance_metric_trials, balance_metric_mean, balance_metric_sd "
+           : "0, NULL, NULL ") +
       "FROM point_summary WHERE experiment_id = ? ORDER BY point");
   select->bind(1, experiment_id);
   while (select->step()) {
@@ -885,6 +904,17 @@ std::vector<PointSummary> ResultStore::point_summaries(std::int64_t experiment_i
     s.max_curvature_mean = select->column_double(10);
     s.max_curvature_sd = select->column_double(11);
     s.max_steer_rate_mean = select->column_double(12);
+    s.balance_metric_trials = select->column_int64(13);
+    s.balance_metric_mean = select->column_double(14);
+    s.balance_metric_sd = select->column_double(15);
+    s.balance_metric_ci_low = s.balance_metric_ci_high = std::numeric_limits<double>::quiet_NaN();
+    if (s.balance_metric_trials >= 2) {
+      const double n = static_cast<double>(s.balance_metric_trials);
+      const double half =
+          analysis::student_t_quantile(0.975, n - 1.0) * s.balance_metric_sd / std::sqrt(n);
+      s.balance_metric_ci_low = s.balance_metric_mean - half;
+      s.balance_metric_ci_high = s.balance_metric_mean + half;
+    }
     summaries.push_back(std::move(s));
   }
   return summaries;
@@ -893,11 +923,11 @@ std::vector<PointSummary> ResultStore::point_summaries(std::int64_t experiment_i
 std::vector<StoredTrial> ResultStore::trials(std::int64_t experiment_id,
                                              std::optional<std::int64_t> point) {
   std::vector<StoredTrial> rows;
-  static const std::string sql = "SELECT experiment_id, point, trial, seed" +
-                                 detail::column_names<core::TrialResult>() +
-                                 ", worker, run_seconds, core_version, build_flags FROM trials "
-                                 "WHERE experiment_id = ?1 AND (?2 IS NULL OR point = ?2) "
-                                 "ORDER BY point, trial";
+  const std::string sql = "SELECT experiment_id, point, trial, seed" +
+                          stored_trial_columns(impl_->schema_version) +
+                          ", worker, run_seconds, core_version, build_flags FROM trials "
+                          "WHERE experiment_id = ?1 AND (?2 IS NULL OR point = ?2) "
+                          "ORDER BY point, trial";
   auto select = impl_->connection.cached(sql);
   select->bind(1, experiment_id);
   if (point) {

@@ -187,11 +187,20 @@ void allow_every_kind(Connection& connection) {
   connection.execute_script("DROP TABLE experiments_old");
 }
 
+// Version 11: trials.balance_metric ([W]'s BM; NULL in the rows stored before, which is
+// what a trial without one stores), and point_sums and point_summary aggregate it: both views
+// dropped here, the schema script run after the steps makes them anew.
+void add_balance_metric(Connection& connection) {
+  if (!has_column(connection, "trials", "balance_metric"))
+    connection.execute_script("ALTER TABLE trials ADD COLUMN balance_metric REAL");
+  connection.execute_script("DROP VIEW IF EXISTS point_summary; DROP VIEW IF EXISTS point_sums;");
+}
+
 using MigrationStep = void (*)(Connection&);
 // kMigrationSteps[v - kOldestMigratedSchemaVersion] takes a file from version v to v + 1.
 constexpr MigrationStep kMigrationSteps[] = {
     rebuild_experiments, drop_point_json,  recreate_point_summary, rebuild_experiments,
-    rebuild_points,      allow_every_kind, allow_every_kind};
+    rebuild_points,      allow_every_kind, allow_every_kind,       add_balance_metric};
 static_assert(kOldestMigratedSchemaVersion +
                       static_cast<std::int64_t>(std::size(kMigrationSteps)) ==
                   kResultSchemaVersion,

@@ -8,6 +8,8 @@
 #include <cmath>
 
 #include "bikeofc/core/pd_rider.hpp"
+#include "bikeofc/core/pd_rider_linearisation.hpp"
+#include "bikeofc/core/point_stability.hpp"
 #include "bikeofc/core/trial.hpp"
 
 namespace bikeofc::core {
@@ -78,6 +80,63 @@ TEST(BalanceMetric, IsZeroUprightAndStraightAndOddInTheLean) {
               -(36.51 * 0.55 + 45.29 * (1.0 + 0.312)) * 9.81 * std::sin(phi), 1e-9);
   EXPECT_NEAR(bikebot_balance_torque(c, -phi, 0, 0, 0, 0),
               -bikebot_balance_torque(c, phi, 0, 0, 0, 0), 1e-12);
+}
+
+TEST(BalanceMetric, TheTrialsBalanceMetricIsEquationTwelveOverItsTraceBitForBit) {
+  // The loop sums |F| at each interval's end as balance_metric() does over the trace, with
+  // the same function of the state and in the same order, so the two agree to the last bit:
+  // trials that run to the end and trials that skid (tau3, tau4 + 0.1 s), both integrators.
+  for (const IntegratorKind integrator : {IntegratorKind::rk4, IntegratorKind::dopri5}) {
+    PointSpec spec = rider_on_the_bikebot();
+    spec.trial.integrator = integrator;
+    spec.trial.duration = 20.0;
+    spec.controller.pd_rider().steering_actuation_delay = 0.1;
+    const PreparedPoint point = prepare_point(spec);
+    const BikebotConstants c = bikebot_constants(spec.model);
+    int skids = 0;
+    for (std::uint64_t trial = 0; trial < 4; ++trial) {
+      std::vector<TraceSample> trace;
+      const TrialResult traced = run_trial_traced(point, {2023, 0, trial}, trace);
+      const TrialResult result = run_trial(point, {2023, 0, trial});
+      ASSERT_TRUE(result.balance_metric.has_value());
+      EXPECT_EQ(*result.balance_metric, balance_metric(c, trace)) << "trial " << trial;
+      EXPECT_EQ(*traced.balance_metric, *result.balance_metric);
+      EXPECT_EQ(trace.size() - 1, static_cast<std::size_t>(result.intervals));
+      skids += result.skid;
+    }
+    EXPECT_GT(skids, 0);  // the sum up to a skid is covered
+  }
+}
+
+TEST(BalanceMetric, TheSdpAndBdpTrialsHaveNone) {
+  PointSpec sdp;
+  sdp.trial.duration = 2.0;
+  PointSpec bdp = sdp;
+  bdp.model.kind = ModelKind::bdp;
+  PointSpec rider = sdp;
+  rider.model.speed = 2.0;
+  rider.controller.set_kind(ControllerKind::pd_delay);
+  for (const PointSpec& spec : {sdp, bdp, rider})
+    EXPECT_FALSE(run_trial(prepare_point(spec), {1, 0, 0}).balance_metric.has_value());
+}
+
+TEST(SteeringActuationDelay, IsTau3AndTau4LongerBitForBit) {
+  // [W]'s tau_s delays the steering: the trials and both stability analyses of tau_s are those
+  // of the rider with tau3 + tau_s and tau4 + tau_s.
+  PointSpec added = rider_on_the_bikebot();
+  added.trial.duration = 10.0;
+  added.controller.pd_rider().steering_actuation_delay = 0.13;
+  PointSpec longer = added;
+  longer.controller.pd_rider().steering_actuation_delay = 0.0;
+  longer.controller.pd_rider().rider.delays.tau3 += 0.13;
+  longer.controller.pd_rider().rider.delays.tau4 += 0.13;
+  const TrialResult a = run_trial(prepare_point(added), {5, 1, 2});
+  const TrialResult b = run_trial(prepare_point(longer), {5, 1, 2});
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, run_trial(prepare_point(rider_on_the_bikebot()), {5, 1, 2}));
+  EXPECT_EQ(discrete_stability(added).spectral_radius, discrete_stability(longer).spectral_radius);
+  EXPECT_EQ(pd_rider_continuous_stability(added).roots.front(),
+            pd_rider_continuous_stability(longer).roots.front());
 }
 
 }  // namespace

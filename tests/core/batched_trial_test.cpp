@@ -29,11 +29,16 @@ std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
       bits(a.rms_cog_lean) == bits(b.rms_cog_lean) &&
       bits(a.max_curvature) == bits(b.max_curvature) &&
       bits(a.max_steer_rate) == bits(b.max_steer_rate) && bits(a.rms_steer) == bits(b.rms_steer) &&
-      bits(a.rms_upper_lean) == bits(b.rms_upper_lean) && a.intervals == b.intervals;
+      bits(a.rms_upper_lean) == bits(b.rms_upper_lean) &&
+      a.balance_metric.has_value() == b.balance_metric.has_value() &&
+      (!a.balance_metric || bits(*a.balance_metric) == bits(*b.balance_metric)) &&
+      a.intervals == b.intervals;
   if (same) return ::testing::AssertionSuccess();
   return ::testing::AssertionFailure()
          << "batched " << a.rms_cog_lean << " " << a.max_curvature << " " << a.intervals
-         << " vs scalar " << b.rms_cog_lean << " " << b.max_curvature << " " << b.intervals;
+         << " vs scalar " << b.rms_cog_lean << " " << b.max_curvature << " " << b.intervals
+         << " (balance metric " << a.balance_metric.value_or(-1.0) << " vs "
+         << b.balance_metric.value_or(-1.0) << ")";
 }
 
 struct Case {
@@ -120,6 +125,16 @@ std::vector<Case> cases() {
     s.trial.integrator = IntegratorKind::rk4;
     s.trial.duration = 30.0;
   });
+  // [W]'s riders fall on the bikebot (docs/DELAYS.md 7.1): trials that skid at different
+  // intervals, with the balance metric summed up to each one's end.
+  add("pd_rider_bikebot_skidding", [&](PointSpec& s) {
+    rider(s, RiderSubject::A);
+    s.model.kind = ModelKind::bikebot;
+    s.trial.dt = 0.005;
+    s.trial.duration = 30.0;
+    s.controller.pd_rider().rider.delays.tau3 += 0.1;
+    s.controller.pd_rider().rider.delays.tau4 += 0.1;
+  });
   add("bdp_delayed_predictive", [](PointSpec& s) {
     s.model.kind = ModelKind::bdp;
     s.controller.noise = NoiseAmplitudes::uniform(0.1944);
@@ -172,7 +187,7 @@ TEST(BatchedTrial, TheCasesIncludeSkidsAtDifferentIntervalsAndFullTrials) {
   // Lanes are refilled as their trials end: the cases above must exercise it.
   for (const Case& c : cases()) {
     if (c.name != "sdp_skidding_dopri5" && c.name != "sdp_early_skids" &&
-        c.name != "pd_rider_exact_slip_skidding")
+        c.name != "pd_rider_exact_slip_skidding" && c.name != "pd_rider_bikebot_skidding")
       continue;
     const PreparedPoint point = prepare_point(c.spec);
     std::vector<TrialKey> keys;
@@ -188,6 +203,24 @@ TEST(BatchedTrial, TheCasesIncludeSkidsAtDifferentIntervalsAndFullTrials) {
     EXPECT_GT(skids, 0) << c.name;
     std::sort(lengths.begin(), lengths.end());
     EXPECT_NE(lengths.front(), lengths.back()) << c.name;
+  }
+}
+
+TEST(BatchedTrial, OnlyTheBikebotsTrialsHaveABalanceMetric) {
+  // [W]'s BM is (11)'s, the bikebot's: present in its trials (and positive, a mean of |F|),
+  // absent (not 0) on the SDP and the BDP, in both loops.
+  for (const Case& c : cases()) {
+    const PreparedPoint point = prepare_point(c.spec);
+    const std::vector<TrialKey> keys{{7, 3, 0}, {7, 3, 1}};
+    std::vector<TrialResult> batched(keys.size());
+    run_trials(point, keys, batched);
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      const TrialResult scalar = run_trial(point, keys[i]);
+      const bool bikebot = c.spec.model.kind == ModelKind::bikebot;
+      EXPECT_EQ(scalar.balance_metric.has_value(), bikebot) << c.name;
+      EXPECT_EQ(batched[i].balance_metric.has_value(), bikebot) << c.name;
+      if (bikebot) EXPECT_GT(*scalar.balance_metric, 0.0) << c.name;
+    }
   }
 }
 

@@ -19,6 +19,7 @@ RESULT_FIELDS = [
     "max_steer_rate",
     "rms_steer",
     "rms_upper_lean",
+    "balance_metric",
     "intervals",
 ]
 
@@ -52,6 +53,19 @@ def test_trials_equal_the_trial_commands_bit_for_bit():
     expected = cli_records(*arguments)
     assert frame.trial.tolist() == [row["trial"] for row in expected]
     assert_bitwise_equal(frame, expected)
+
+
+def test_bikebot_trials_have_the_balance_metric_of_the_trial_command():
+    # [W]'s BM: present on the bikebot (bit for bit the command's), NaN on the SDP and BDP.
+    options = dict(model="bikebot", controller="pd_delay", subject="C", speed=2.0, dt=0.005,
+                   duration=10, steering_actuation_delay=0.08)
+    frame = bikeofc.trial(trials=4, seed=3, **options)
+    arguments = ["trial", "--trials", 4, "--seed", 3, "--json"]
+    for name, value in options.items():
+        arguments += ["--" + name.replace("_", "-"), value]
+    assert_bitwise_equal(frame, cli_records(*arguments))
+    assert (frame.balance_metric > 0).all()
+    assert bikeofc.trial(trials=2, duration=1).balance_metric.isna().all()
 
 
 def test_trials_equal_the_stored_rows_bit_for_bit(results_db):

@@ -151,6 +151,24 @@ TEST(ResultChecks, ForgedOrCorruptedTrialsAreRefusedNamingTheField) {
             std::string::npos);
 }
 
+TEST(ResultChecks, TheBalanceMetricIsPresentExactlyOnTheBikebot) {
+  core::PointSpec bikebot = point();
+  bikebot.model.kind = core::ModelKind::bikebot;
+  bikebot.controller.set_kind(core::ControllerKind::pd_delay);
+  protocol::TrialOutcome outcome = steady_trial();
+  EXPECT_NE(implausible_trial(outcome, bikebot).value_or("").find("balance_metric absent"),
+            std::string::npos);
+  outcome.result.balance_metric = 21.5;
+  EXPECT_FALSE(implausible_trial(outcome, bikebot));
+  EXPECT_NE(implausible_trial(outcome, point()).value_or("").find("balance_metric present"),
+            std::string::npos);
+  for (const double forged : {-1.0, double(NAN), double(INFINITY)}) {
+    outcome.result.balance_metric = forged;
+    EXPECT_NE(implausible_trial(outcome, bikebot).value_or("").find("balance_metric"),
+              std::string::npos);
+  }
+}
+
 TEST(ResultChecks, StabilityOutcomesMustBeFiniteAndOfThePointsInterval) {
   protocol::StabilityOutcome outcome;
   outcome.stability.sampled.spectral_radius = 0.9;

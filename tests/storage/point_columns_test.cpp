@@ -9,6 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include "bikeofc/core/controller_spec.hpp"
+#include "bikeofc/core/parameter_registry.hpp"
 #include "bikeofc/storage/result_store.hpp"
 #include "storage_test_support.hpp"
 
@@ -119,8 +121,20 @@ TEST(PointColumns, ADatabaseWithoutAParametersColumnGainsItWhenOpened) {
   execute(path, "ALTER TABLE points DROP COLUMN " + newest);
   ASSERT_NE(point_columns(path).back().first, newest);
   {
+    // Points of the controller the parameter applies to (the PD rider's steering_actuation_delay
+    // is NULL at an OFC point).
+    const core::Parameter* parameter = core::find_parameter(newest);
+    ASSERT_NE(parameter, nullptr);
+    nlohmann::json after{{"name", "after"},
+                         {"model", "sdp"},
+                         {"trials", 1},
+                         {"sweep", {{"speed_fraction", {0.9, 1.1}}}}};
+    if (parameter->controller_only) {
+      after["parameters"] = {{"controller", core::to_string(*parameter->controller_only)},
+                             {"speed", 2.0}};
+    }
     ResultStore store(path);
-    store.create_experiment(testing_support::speed_sweep(2, 1, "after"), "0.1.0");
+    store.create_experiment(spec::parse_experiment(after), "0.1.0");
   }
   EXPECT_EQ(point_columns(path).back().first, newest);
   // The earlier experiment's points have NULL there; the later one's their value.

@@ -218,6 +218,40 @@ TEST_F(ResultStoreTest, MeanAndSdAreOverNonSkidTrialsOnly) {
   EXPECT_NEAR(view_value("max_curvature_sd", id, 2), 0.1, 1e-15);
 }
 
+TEST_F(ResultStoreTest, BalanceMetricIsAggregatedOverEveryTrialThatHasOneSkidsIncluded) {
+  // [W]'s BM 10, 20, 40 N m (two of the trials skid: their BM up to the skid counts) and one
+  // trial without one: n = 3, mean 70/3, sd 15.275252316519467, and the t interval
+  // mean -+ t(0.975, 2) sd / sqrt(3), t(0.975, 2) = 4.302652729749464 (computed in Python).
+  ResultStore store(path_);
+  const auto id = store.create_experiment(speed_sweep(), "0.1.0");
+  std::vector<StoredTrial> batch{trial(id, 2, 0, false), trial(id, 2, 1, true),
+                                 trial(id, 2, 2, true), trial(id, 2, 3, false)};
+  batch[0].result.balance_metric = 10.0;
+  batch[1].result.balance_metric = 20.0;
+  batch[2].result.balance_metric = 40.0;
+  store.insert_trials(batch);
+  const auto summaries = store.point_summaries(id);
+  const PointSummary& s = summaries.at(2);
+  EXPECT_EQ(s.balance_metric_trials, 3);
+  EXPECT_NEAR(s.balance_metric_mean, 70.0 / 3.0, 1e-12);
+  EXPECT_NEAR(s.balance_metric_sd, 15.275252316519467, 1e-12);
+  EXPECT_NEAR(s.balance_metric_ci_low, -14.612497002634282, 1e-9);
+  EXPECT_NEAR(s.balance_metric_ci_high, 61.27916366930094, 1e-9);
+  EXPECT_NEAR(view_value("balance_metric_sd", id, 2), s.balance_metric_sd, 1e-15);
+  // A point whose trials have none (the SDP's, the BDP's) has none: no trials, NaN, not 0.
+  EXPECT_EQ(summaries.at(0).balance_metric_trials, 0);
+  EXPECT_TRUE(std::isnan(summaries.at(0).balance_metric_mean));
+  EXPECT_TRUE(std::isnan(summaries.at(0).balance_metric_ci_low));
+  // Stored and read back as it was: present where given, absent (NULL) elsewhere.
+  const auto rows = store.trials(id, 2);
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows[2].result.balance_metric, std::optional<double>(40.0));
+  EXPECT_FALSE(rows[3].result.balance_metric.has_value());
+  EXPECT_EQ(testing_support::query_text(path_,
+                                        "SELECT COUNT(*) FROM trials WHERE balance_metric IS NULL"),
+            "1");
+}
+
 TEST_F(ResultStoreTest, SdIsUndefinedForASingleNonSkidTrial) {
   ResultStore store(path_);
   const auto id = store.create_experiment(speed_sweep(), "0.1.0");

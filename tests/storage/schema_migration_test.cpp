@@ -1,5 +1,5 @@
-// Databases of schema versions 3, 5, 6, 7, 8 and 9 (made here from the frozen DDL of those
-// versions, results_v3.sql, results_v5.sql, ..., results_v9.sql) are migrated to the
+// Databases of schema versions 3, 5, 6, 7, 8, 9 and 10 (made here from the frozen DDL of those
+// versions, results_v3.sql, results_v5.sql, ..., results_v10.sql) are migrated to the
 // current version when opened read-write, with every row intact, and read as they are when opened
 // read-only. A newer file is opened when its compatible version is not newer than this build's, and
 // refused, saying so, when it is.
@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -557,6 +558,78 @@ TEST_F(SchemaMigrationTest, Version9FileIsMigratedToAcceptBoundaryExperimentsWit
           "DELETE FROM experiments WHERE id = 2;");
   sqlite3_close(db);
   EXPECT_EQ(query_text(path_, "SELECT COUNT(*) FROM boundaries"), "0");
+}
+
+// One experiment of version 10 with two trials at point 0 (one skids).
+void make_version_10_database(const std::string& path) {
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  execute(db, "PRAGMA journal_mode = WAL; PRAGMA foreign_keys = ON;");
+  const std::string ddl = read_fixture("results_v10.sql");
+  ASSERT_NE(ddl.find("PRAGMA user_version = 10;"), std::string::npos);
+  execute(db, ddl);
+  execute(db,
+          "INSERT INTO experiments (id, name, status, status_message, spec_json, spec_hash, "
+          "core_version, axes_json, seed, kind, trials_per_point, results_total, results_done, "
+          "created_at, updated_at) VALUES "
+          "(1, 'ten', 'done', '', '{}', 'abc', '0.5.0', '[]', 3, 'trials', 2, 2, 2, "
+          "'2026-01-01T00:00:00.000Z', '2026-01-01T00:01:00.000Z');"
+          "INSERT INTO points (experiment_id, point, values_json, model) VALUES "
+          "(1, 0, '{}', 'bikebot');"
+          "INSERT INTO trials (experiment_id, point, trial, seed, skid, fell, skid_time, "
+          "rms_cog_lean, max_curvature, max_steer_rate, rms_steer, rms_upper_lean, intervals, "
+          "worker, run_seconds, core_version, build_flags, stored_at) VALUES "
+          "(1, 0, 0, 7, 0, 0, NULL, 0.01, 0.1, 1.5, 0.3, 0.2, 3000, 'w', 0.25, '0.5.0', 'GNU', "
+          "'t'),"
+          "(1, 0, 1, 7, 1, 0, 2.5, 0.02, 0.5, 1.6, 0.3, 0.2, 250, 'w', 0.5, '0.5.0', 'GNU', 't');");
+  sqlite3_close(db);
+}
+
+TEST_F(SchemaMigrationTest, Version10FileIsMigratedToStoreTheBalanceMetricWithEveryRowIntact) {
+  make_version_10_database(path_);
+  const std::string before = query_text(
+      path_,
+      "SELECT group_concat(trial || skid || COALESCE(skid_time, '-') || rms_cog_lean || intervals) "
+      "FROM trials");
+  ResultStore store(path_);
+  EXPECT_EQ(query_text(path_, "PRAGMA user_version"), std::to_string(kResultSchemaVersion));
+  EXPECT_EQ(query_text(path_, "PRAGMA integrity_check"), "ok");
+  EXPECT_EQ(query_text(path_, "PRAGMA foreign_key_check"), "(no row)");
+  EXPECT_EQ(query_text(path_,
+                       "SELECT group_concat(trial || skid || COALESCE(skid_time, '-') || "
+                       "rms_cog_lean || intervals) FROM trials"),
+            before);
+  // The rows stored before have no balance metric (NULL: absent, not 0), and the views
+  // aggregate it.
+  EXPECT_EQ(query_text(path_, "SELECT COUNT(*) FROM trials WHERE balance_metric IS NULL"), "2");
+  const auto trials = store.trials(1);
+  ASSERT_EQ(trials.size(), 2u);
+  EXPECT_FALSE(trials[1].result.balance_metric.has_value());
+  const PointSummary s = store.point_summaries(1).at(0);
+  EXPECT_EQ(s.skids, 1);
+  EXPECT_EQ(s.balance_metric_trials, 0);
+  EXPECT_TRUE(std::isnan(s.balance_metric_mean));
+  // New trials store theirs, and the point's aggregate is over them.
+  StoredTrial t = trials[1];
+  t.trial = 2;
+  t.result.balance_metric = 42.0;
+  store.insert_trials(std::vector{t});
+  EXPECT_EQ(store.point_summaries(1).at(0).balance_metric_trials, 1);
+  EXPECT_EQ(store.point_summaries(1).at(0).balance_metric_mean, 42.0);
+}
+
+TEST_F(SchemaMigrationTest, ReadOnlyOpenOfVersion10ReadsItsTrialsWithoutABalanceMetric) {
+  make_version_10_database(path_);
+  ResultStore store(path_, OpenMode::read_only);
+  EXPECT_EQ(query_text(path_, "PRAGMA user_version"), "10");  // not migrated
+  const auto trials = store.trials(1);
+  ASSERT_EQ(trials.size(), 2u);
+  EXPECT_EQ(trials[1].result.intervals, 250);
+  EXPECT_FALSE(trials[1].result.balance_metric.has_value());
+  const PointSummary s = store.point_summaries(1).at(0);
+  EXPECT_EQ(s.trials, 2);
+  EXPECT_EQ(s.balance_metric_trials, 0);
+  EXPECT_TRUE(std::isnan(s.balance_metric_mean));
 }
 
 }  // namespace

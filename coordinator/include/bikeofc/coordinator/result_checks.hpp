@@ -10,7 +10,8 @@
 //   - intervals in [1, N] (N = round(duration / h)), and N when the trial did not skid;
 //   - a trial that did not fall stayed within the fall criterion at every recorded
 //     interval: rms_steer <= max_steer_angle, and without a skid max_curvature <=
-//     max_curvature; its lean RMS values are below 2 pi (a body that turned over is a fall).
+//     max_curvature; its lean RMS values are below 2 pi (a body that turned over is a fall);
+//   - balance_metric present exactly on a bikebot point, and then finite and >= 0.
 // A stability outcome: a finite non-negative spectral radius, a positive dimension and the
 // point's control interval; its continuous-time part, when present, a finite abscissa and a
 // finite non-negative frequency and residual (or a NaN residual).

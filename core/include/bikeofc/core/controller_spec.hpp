@@ -68,6 +68,18 @@ struct OfcController {
 /// control intervals as the OFC's), subject A by default.
 struct PdRiderController {
   PdRider rider = wang_yi_liu_subject(RiderSubject::A);
+  // [W]'s added steering actuation delay tau_s [s]: the steering motor follows the handlebar
+  // tau_s late, so both steering paths' delays are tau3 + tau_s and tau4 + tau_s (MODEL.md
+  // section 5). The rider's own tau3, tau4 (and its subject) are unchanged.
+  double steering_actuation_delay = 0.0;
+
+  /// The rider as the loop sees it: tau3 and tau4 with the actuation delay added.
+  PdRider delayed_rider() const {
+    PdRider delayed = rider;
+    delayed.delays.tau3 += steering_actuation_delay;
+    delayed.delays.tau4 += steering_actuation_delay;
+    return delayed;
+  }
 };
 
 struct ControllerSpec {

@@ -25,6 +25,7 @@ struct TrialResult {
   double max_steer_rate = 0.0;
   double rms_steer = 0.0;
   double rms_upper_lean = 0.0;
+  std::optional<double> balance_metric;  // [W]'s BM: the bikebot's trials only
   std::int32_t intervals = 0;
   bool operator==(const TrialResult&) const = default;  // NaN differs from itself, as for double
 };
@@ -43,6 +44,9 @@ struct TrialResult {
   X(max_steer_rate, "max_steer_rate", "rad/s", "largest |d delta / dt|")                         \
   X(rms_steer, "rms_steer", "rad", "RMS of the steering angle delta")                            \
   X(rms_upper_lean, "rms_upper_lean", "rad", "RMS of the upper-body lean angle phi2")            \
+  X(balance_metric, "balance_metric", "N m",                                                     \
+    "[W]'s balance metric BM (Eqs 11-12): mean |F| over the interval ends up to the trial's "    \
+    "end (a skid included); absent except on the bikebot")                                       \
   X(intervals, "intervals", "", "control intervals simulated (N when the trial ran to the end)")
 
 template <>

@@ -141,6 +141,12 @@ struct PointSummary {
   double max_curvature_mean = 0.0, max_curvature_sd = 0.0;
   double max_steer_rate_mean = 0.0;
   std::int64_t steady_trials = 0;  // trials without skid (n of the means and sds)
+  // [W]'s balance metric over every trial that has one (the bikebot's, each up to its end,
+  // skids included): their count, mean, sd and the Student t 95% interval of the mean; NaN
+  // (null in JSON) where there are too few (none for the mean, below 2 for the rest).
+  std::int64_t balance_metric_trials = 0;
+  double balance_metric_mean = 0.0, balance_metric_sd = 0.0;
+  double balance_metric_ci_low = 0.0, balance_metric_ci_high = 0.0;
 };
 
 /// The schema version (PRAGMA user_version) this build writes. 2: points.delay_compensation;
@@ -149,10 +155,11 @@ struct PointSummary {
 /// results of their kind (results_total, results_done; no trials_per_point for a stability
 /// experiment), readable by no older build; 8: points.model may be 'bikebot'; 9: the kind
 /// 'threshold' and the thresholds table, readable by no older build; 10: the kind 'boundary'
-/// and the boundaries table, readable by no older build. Older files (from 3) are
-/// migrated when opened read-write and read as they are when opened read-only; newer ones
-/// are opened when their compatible version is <= this one (storage/src/schema_migration.hpp).
-inline constexpr int kResultSchemaVersion = 10;
+/// and the boundaries table, readable by no older build; 11: trials.balance_metric and its
+/// aggregates, written by no older build (its bikebot trials would lack it). Older files (from 3)
+/// are migrated when opened read-write and read as they are when opened read-only; newer ones are
+/// opened when their compatible version is <= this one (storage/src/schema_migration.hpp).
+inline constexpr int kResultSchemaVersion = 11;
 
 /// create_experiment stores the points in transactions of at most this many rows, so that
 /// other connections' writes (the coordinator's trials) interleave with a large experiment's.

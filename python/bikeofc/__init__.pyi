@@ -220,13 +220,15 @@ def trial(
     bdp_hip_height: float = ...,
     bdp_upper_length: float = ...,
     bdp_rear_contact_to_cog: float = ...,
+    steering_actuation_delay: float = ...,
 ) -> pd.DataFrame:
     """Runs `trials` closed-loop trials of one point, as `bikeofc trial --json` does: trial k
         has the random stream of (seed, point, k), the one a sweep's point `point` of an
         experiment of seed `seed` gives its trial k, so the results equal the stored rows bit for
         bit. Returns a DataFrame, one row per trial: trial and every result field (skid, fell,
         skid_time, rms_cog_lean, max_curvature, max_steer_rate, rms_steer, rms_upper_lean,
-        intervals). With trace=True, returns (trials, trace): trace is trial `trace_trial`'s time
+        balance_metric, intervals; balance_metric, [W]'s BM, is NaN off the bikebot). With
+        trace=True, returns (trials, trace): trace is trial `trace_trial`'s time
         series, one row per control interval (the columns of `bikeofc trial --trace`).
 
         trials in [1, 1000000]; threads in [1, 256] (changes no result).
@@ -323,6 +325,7 @@ def trial(
         bdp_hip_height: BDP: height L1 [m] of the hip joint above the ground. Default: tests/reference/bdp_parameters.json. a number in (0, 10] [m]; default 1.1.
         bdp_upper_length: BDP: length L2 [m] of the upper body (CoG at L2/2, I2 = m2 L2^2 / 12). Default: tests/reference/bdp_parameters.json. a number in (0, 10] [m]; default 0.75.
         bdp_rear_contact_to_cog: BDP: distance w_r [m] from the rear contact to the combined CoG along the wheelbase, for the slip angle in the curvature. Default: tests/reference/bdp_parameters.json. a number in [0, 10] [m]; default 0.3.
+        steering_actuation_delay: pd_delay: [W]'s added steering actuation delay tau_s [s] (the steering follows the rider's command tau_s late; [W] Section IV, Fig 10): added to tau3 and tau4 in trials and in both stability analyses, the rider's own tau3, tau4 and subject unchanged. Default 0. a number in [0, 2] [s]; default 0.0.
     """
 
 @overload
@@ -424,13 +427,15 @@ def trial(
     bdp_hip_height: float = ...,
     bdp_upper_length: float = ...,
     bdp_rear_contact_to_cog: float = ...,
+    steering_actuation_delay: float = ...,
 ) -> tuple[pd.DataFrame, pd.DataFrame]:
     """Runs `trials` closed-loop trials of one point, as `bikeofc trial --json` does: trial k
         has the random stream of (seed, point, k), the one a sweep's point `point` of an
         experiment of seed `seed` gives its trial k, so the results equal the stored rows bit for
         bit. Returns a DataFrame, one row per trial: trial and every result field (skid, fell,
         skid_time, rms_cog_lean, max_curvature, max_steer_rate, rms_steer, rms_upper_lean,
-        intervals). With trace=True, returns (trials, trace): trace is trial `trace_trial`'s time
+        balance_metric, intervals; balance_metric, [W]'s BM, is NaN off the bikebot). With
+        trace=True, returns (trials, trace): trace is trial `trace_trial`'s time
         series, one row per control interval (the columns of `bikeofc trial --trace`).
 
         trials in [1, 1000000]; threads in [1, 256] (changes no result).
@@ -527,6 +532,7 @@ def trial(
         bdp_hip_height: BDP: height L1 [m] of the hip joint above the ground. Default: tests/reference/bdp_parameters.json. a number in (0, 10] [m]; default 1.1.
         bdp_upper_length: BDP: length L2 [m] of the upper body (CoG at L2/2, I2 = m2 L2^2 / 12). Default: tests/reference/bdp_parameters.json. a number in (0, 10] [m]; default 0.75.
         bdp_rear_contact_to_cog: BDP: distance w_r [m] from the rear contact to the combined CoG along the wheelbase, for the slip angle in the curvature. Default: tests/reference/bdp_parameters.json. a number in [0, 10] [m]; default 0.3.
+        steering_actuation_delay: pd_delay: [W]'s added steering actuation delay tau_s [s] (the steering follows the rider's command tau_s late; [W] Section IV, Fig 10): added to tau3 and tau4 in trials and in both stability analyses, the rider's own tau3, tau4 and subject unchanged. Default 0. a number in [0, 2] [s]; default 0.0.
     """
 
 def stability(
@@ -621,6 +627,7 @@ def stability(
     bdp_hip_height: float = ...,
     bdp_upper_length: float = ...,
     bdp_rear_contact_to_cog: float = ...,
+    steering_actuation_delay: float = ...,
 ) -> dict[str, Any]:
     """The linear stability of the point's sampled closed loop (and, for the PD rider, of its
         continuous loop), without simulation: the fields a "kind": "stability" experiment stores
@@ -720,6 +727,7 @@ def stability(
         bdp_hip_height: BDP: height L1 [m] of the hip joint above the ground. Default: tests/reference/bdp_parameters.json. a number in (0, 10] [m]; default 1.1.
         bdp_upper_length: BDP: length L2 [m] of the upper body (CoG at L2/2, I2 = m2 L2^2 / 12). Default: tests/reference/bdp_parameters.json. a number in (0, 10] [m]; default 0.75.
         bdp_rear_contact_to_cog: BDP: distance w_r [m] from the rear contact to the combined CoG along the wheelbase, for the slip angle in the curvature. Default: tests/reference/bdp_parameters.json. a number in [0, 10] [m]; default 0.3.
+        steering_actuation_delay: pd_delay: [W]'s added steering actuation delay tau_s [s] (the steering follows the rider's command tau_s late; [W] Section IV, Fig 10): added to tau3 and tau4 in trials and in both stability analyses, the rider's own tau3, tau4 and subject unchanged. Default 0. a number in [0, 2] [s]; default 0.0.
     """
 
 def model(
@@ -814,6 +822,7 @@ def model(
     bdp_hip_height: float = ...,
     bdp_upper_length: float = ...,
     bdp_rear_contact_to_cog: float = ...,
+    steering_actuation_delay: float = ...,
 ) -> dict[str, Any]:
     """The OFC's internal model and LQG design at the point, as `bikeofc model --json`: a dict
         of numpy arrays A, B (continuous internal model), Ah, Bh (one control interval), Sigma_h,
@@ -912,6 +921,7 @@ def model(
         bdp_hip_height: BDP: height L1 [m] of the hip joint above the ground. Default: tests/reference/bdp_parameters.json. a number in (0, 10] [m]; default 1.1.
         bdp_upper_length: BDP: length L2 [m] of the upper body (CoG at L2/2, I2 = m2 L2^2 / 12). Default: tests/reference/bdp_parameters.json. a number in (0, 10] [m]; default 0.75.
         bdp_rear_contact_to_cog: BDP: distance w_r [m] from the rear contact to the combined CoG along the wheelbase, for the slip angle in the curvature. Default: tests/reference/bdp_parameters.json. a number in [0, 10] [m]; default 0.3.
+        steering_actuation_delay: pd_delay: [W]'s added steering actuation delay tau_s [s] (the steering follows the rider's command tau_s late; [W] Section IV, Fig 10): added to tau3 and tau4 in trials and in both stability analyses, the rider's own tau3, tau4 and subject unchanged. Default 0. a number in [0, 2] [s]; default 0.0.
     """
 
 class Eigenvalues:
@@ -1017,6 +1027,7 @@ def eigen(
     bdp_hip_height: float = ...,
     bdp_upper_length: float = ...,
     bdp_rear_contact_to_cog: float = ...,
+    steering_actuation_delay: float = ...,
 ) -> Eigenvalues:
     """The uncontrolled plant's eigenvalues at each speed (ascending, in [0, 20] m/s; default
         0 to 10 m/s in 101 steps), as `bikeofc eigen`, with the speeds at which its stability
@@ -1116,6 +1127,7 @@ def eigen(
         bdp_hip_height: BDP: height L1 [m] of the hip joint above the ground. Default: tests/reference/bdp_parameters.json. a number in (0, 10] [m]; default 1.1.
         bdp_upper_length: BDP: length L2 [m] of the upper body (CoG at L2/2, I2 = m2 L2^2 / 12). Default: tests/reference/bdp_parameters.json. a number in (0, 10] [m]; default 0.75.
         bdp_rear_contact_to_cog: BDP: distance w_r [m] from the rear contact to the combined CoG along the wheelbase, for the slip angle in the curvature. Default: tests/reference/bdp_parameters.json. a number in [0, 10] [m]; default 0.3.
+        steering_actuation_delay: pd_delay: [W]'s added steering actuation delay tau_s [s] (the steering follows the rider's command tau_s late; [W] Section IV, Fig 10): added to tau3 and tau4 in trials and in both stability analyses, the rider's own tau3, tau4 and subject unchanged. Default 0. a number in [0, 2] [s]; default 0.0.
     """
 
 def executable() -> str:

@@ -219,7 +219,9 @@ TEST(BatchedTrial, OnlyTheBikebotsTrialsHaveABalanceMetric) {
       const bool bikebot = c.spec.model.kind == ModelKind::bikebot;
       EXPECT_EQ(scalar.balance_metric.has_value(), bikebot) << c.name;
       EXPECT_EQ(batched[i].balance_metric.has_value(), bikebot) << c.name;
-      if (bikebot) EXPECT_GT(*scalar.balance_metric, 0.0) << c.name;
+      if (bikebot) {
+        EXPECT_GT(*scalar.balance_metric, 0.0) << c.name;
+      }
     }
   }
 }

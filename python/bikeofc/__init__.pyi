@@ -1146,8 +1146,8 @@ def run(
 ) -> list[dict[str, Any]]:
     """Runs the experiments of `spec` (a path, or a dict: one experiment, or {"experiments":
     [...]}) with a local coordinator and workers, as `bikeofc run SPEC --db DB` does: into the
-    result database `db`, continuing an unfinished experiment of the same spec unless
-    new=True. Progress goes to sys.stderr unless progress=False. Ctrl-C stops the run
+    result database `db`, continuing an unfinished experiment of the same spec, and returning
+    a done one's summary without running it ("already done"), unless new=True. Progress goes to sys.stderr unless progress=False. Ctrl-C stops the run
     cleanly (the same call continues it later) and raises KeyboardInterrupt.
 
     Returns the summary of each experiment (dicts with id, name, status, results_done, ...:

@@ -17,6 +17,7 @@
 
 #include "bikeofc/core/batched_trials.hpp"
 #include "bikeofc/core/point_stability.hpp"
+#include "bikeofc/core/trial_summary.hpp"
 #include "bikeofc/spec/experiment_spec.hpp"
 #include "commands.hpp"
 #include "json_output.hpp"
@@ -123,6 +124,10 @@ ordered_json check_experiment(const spec::ExperimentSpec& spec, const spec::Spec
   const bool budget = std::holds_alternative<spec::ThresholdComputation>(spec.computation) ||
                       std::holds_alternative<spec::BoundaryComputation>(spec.computation);
   row["results_total_is_a_budget"] = budget;
+  // What a trials experiment stores: rows, or summary blocks (null for the other kinds).
+  const auto* trial_kind = std::get_if<spec::TrialsComputation>(&spec.computation);
+  row["store"] =
+      trial_kind ? ordered_json(spec::store_name(trial_kind->store)) : ordered_json(nullptr);
   row["seed"] = spec.seed;
   row["spec_hash"] = spec.hash;  // how `run` finds the experiment again to resume it
   ordered_json axes = ordered_json::array();
@@ -168,6 +173,9 @@ void print_table(const ordered_json& rows, std::ostream& out) {
         << with_thousands(row["results_total"].get<std::int64_t>()) << " "
         << row["results"].get<std::string>() << " (seed " << row["seed"].get<std::uint64_t>()
         << ")\n";
+    if (row["store"] == spec::store_name(spec::TrialStore::summary))
+      out << "  stored as summary blocks of " << core::kSummaryBlockTrials
+          << " trials per point (\"store\": \"summary\"): no per-trial rows\n";
     for (const auto& axis : row["axes"]) {
       out << "  axis " << axis["name"].get<std::string>() << ": "
           << axis["values"].get<std::size_t>()

@@ -114,7 +114,7 @@ void plot_differences(storage::ResultStore& store, const storage::ExperimentRow&
   for (const ComparedPoint& p : points) {
     const auto ref = references.find(key_without(p.point.values, reference.axis));
     if (ref == references.end() || ref->second == &p) continue;
-    if (p.trials.size() < 2 || ref->second->trials.size() < 2) continue;  // nothing stored yet
+    if (p.stored() < 2 || ref->second->stored() < 2) continue;  // nothing stored yet
     std::string name;
     for (const std::string& axis : experiment.axes) {
       if (axis == x_axis) continue;

@@ -15,6 +15,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "bikeofc/core/trial_summary.hpp"
 #include "bikeofc/storage/result_store.hpp"
 #include "boundary_results.hpp"
 #include "commands.hpp"
@@ -90,6 +91,10 @@ void print_summaries(const storage::ExperimentRow& experiment,
       << "\": " << storage::to_string(experiment.status) << ", " << experiment.results_done
       << " of " << experiment.results_total << " trials stored";
   out << failed_and_retried(experiment);
+  if (spec::stores_summaries(experiment.computation)) {
+    out << "\nstored as summary blocks of " << core::kSummaryBlockTrials
+        << " trials (\"store\": \"summary\"): the aggregates are merged from them";
+  }
   out << "\n" << conventions_line(experiment) << " (bikeofc conventions)\n\n";
   // [W]'s balance metric where the model has one (the bikebot): its column only then.
   const bool balance = std::any_of(summaries.begin(), summaries.end(),
@@ -223,6 +228,13 @@ void register_results_command(CLI::App& app) {
                !options->trials) {
       print_threshold_results(*experiment, store.thresholds(options->id), options->format,
                               std::cout);
+    } else if (options->trials && spec::stores_summaries(experiment->computation)) {
+      throw UsageError("--trials: experiment " + std::to_string(options->id) +
+                       " stores summaries (\"store\": \"summary\": per point, blocks of " +
+                       std::to_string(core::kSummaryBlockTrials) +
+                       " trials as sufficient statistics); it has no per-trial rows. `bikeofc "
+                       "results " +
+                       std::to_string(options->id) + "` gives its points");
     } else if (options->trials) {
       print_trials(*experiment, store.trials(options->id), store.point_summaries(options->id),
                    options->format, std::cout);

@@ -1,6 +1,6 @@
 -- The bikeofc result database (SQLite 3.35+; storage/ embeds this file at build time).
 -- ResultStore applies it to a new database; its last statements stamp the schema version
--- (PRAGMA user_version = 11) and the compatible version (schema_meta). An older database
+-- (PRAGMA user_version = 12) and the compatible version (schema_meta). An older database
 -- (version 3 or later) is migrated forward in one transaction, and a newer one is opened if
 -- its compatible version is not newer than this build's (storage/src/schema_migration.hpp).
 -- Connections use WAL mode, a busy timeout and foreign keys (set per connection).
@@ -93,6 +93,46 @@ CREATE TABLE IF NOT EXISTS trials (
 );
 -- A rowid table (rows are appended; only the key index takes the scattered inserts): about
 -- twice the ingest rate of WITHOUT ROWID for these ~200-byte rows.
+
+-- "store": "summary" experiments (version 12): per point, each block of 64 trials
+-- [first_trial, first_trial + trials) as sufficient statistics instead of its trial rows
+-- (core/include/bikeofc/core/trial_summary.hpp): exact counts and outcome bitmaps (bit k of
+-- skid_bits: trial first_trial + k skidded; fell_bits likewise, a subset; each the 64-bit word
+-- as SQLite's signed integer), and per measure its count, mean, centred sum of squares m2,
+-- min and max over its set: skid_time over the skidded trials, balance_metric over every
+-- trial that has one (the bikebot's), the others over the trials without skid. Blocks are
+-- aligned to trial indices, so a point's rows are the same whatever its jobs were.
+CREATE TABLE IF NOT EXISTS trial_blocks (
+  experiment_id  INTEGER NOT NULL,
+  point          INTEGER NOT NULL,
+  first_trial    INTEGER NOT NULL CHECK (first_trial >= 0),
+  trials         INTEGER NOT NULL CHECK (trials >= 1),
+  skids          INTEGER NOT NULL CHECK (skids BETWEEN 0 AND trials),
+  falls          INTEGER NOT NULL CHECK (falls BETWEEN 0 AND skids),
+  skid_bits      INTEGER NOT NULL,
+  fell_bits      INTEGER NOT NULL,
+  skid_time_count INTEGER NOT NULL, skid_time_mean REAL NOT NULL, skid_time_m2 REAL NOT NULL,
+  skid_time_min REAL NOT NULL, skid_time_max REAL NOT NULL,
+  rms_cog_lean_count INTEGER NOT NULL, rms_cog_lean_mean REAL NOT NULL, rms_cog_lean_m2 REAL NOT NULL,
+  rms_cog_lean_min REAL NOT NULL, rms_cog_lean_max REAL NOT NULL,
+  max_curvature_count INTEGER NOT NULL, max_curvature_mean REAL NOT NULL, max_curvature_m2 REAL NOT NULL,
+  max_curvature_min REAL NOT NULL, max_curvature_max REAL NOT NULL,
+  max_steer_rate_count INTEGER NOT NULL, max_steer_rate_mean REAL NOT NULL, max_steer_rate_m2 REAL NOT NULL,
+  max_steer_rate_min REAL NOT NULL, max_steer_rate_max REAL NOT NULL,
+  rms_steer_count INTEGER NOT NULL, rms_steer_mean REAL NOT NULL, rms_steer_m2 REAL NOT NULL,
+  rms_steer_min REAL NOT NULL, rms_steer_max REAL NOT NULL,
+  rms_upper_lean_count INTEGER NOT NULL, rms_upper_lean_mean REAL NOT NULL, rms_upper_lean_m2 REAL NOT NULL,
+  rms_upper_lean_min REAL NOT NULL, rms_upper_lean_max REAL NOT NULL,
+  balance_metric_count INTEGER NOT NULL, balance_metric_mean REAL NOT NULL, balance_metric_m2 REAL NOT NULL,
+  balance_metric_min REAL NOT NULL, balance_metric_max REAL NOT NULL,
+  worker         TEXT    NOT NULL,
+  run_seconds    REAL    NOT NULL,
+  core_version   TEXT    NOT NULL,
+  build_flags    TEXT    NOT NULL,
+  stored_at      TEXT    NOT NULL,
+  PRIMARY KEY (experiment_id, point, first_trial),
+  FOREIGN KEY (experiment_id, point) REFERENCES points (experiment_id, point) ON DELETE CASCADE
+) WITHOUT ROWID;
 
 -- One row per point of a "kind": "stability" experiment: core::point_stability, the linear
 -- stability of the point's delayed closed loop (MODEL.md section 5), stored once.
@@ -209,7 +249,7 @@ CREATE TABLE IF NOT EXISTS boundaries (
 -- from that mean (two passes, so no cancellation). [W]'s balance metric is summed over every
 -- trial that has one (balance_metric_trials: the bikebot's, each up to its end, a skid
 -- included, version 11): the model riders skid in every trial (docs/DELAYS.md 7.6a).
-CREATE VIEW IF NOT EXISTS point_sums AS
+CREATE VIEW IF NOT EXISTS trial_point_sums AS
 WITH means AS (
   SELECT experiment_id, point,
          COUNT(*)                                           AS trials,
@@ -237,6 +277,47 @@ SELECT m.experiment_id, m.point, m.trials, m.skids, m.steady,
             FROM trials t WHERE t.experiment_id = m.experiment_id AND t.point = m.point
                             AND t.balance_metric IS NOT NULL) END AS balance_metric_ss
 FROM means m;
+
+-- The same sums over the summary blocks of a "store": "summary" experiment (version 12), by
+-- Chan et al.'s rule for merging parts: n = sum n_b, mean = sum n_b mean_b / n,
+-- ss = sum m2_b + sum n_b (mean_b - mean)^2 (no cancellation: each term is >= 0).
+CREATE VIEW IF NOT EXISTS block_point_sums AS
+WITH means AS (
+  SELECT experiment_id, point,
+         SUM(trials)                                                AS trials,
+         SUM(skids)                                                 AS skids,
+         SUM(trials - skids)                                        AS steady,
+         SUM(rms_cog_lean_count * rms_cog_lean_mean) / SUM(rms_cog_lean_count)
+                                                                    AS rms_cog_lean_mean,
+         SUM(max_curvature_count * max_curvature_mean) / SUM(max_curvature_count)
+                                                                    AS max_curvature_mean,
+         SUM(max_steer_rate_count * max_steer_rate_mean) / SUM(max_steer_rate_count)
+                                                                    AS max_steer_rate_mean,
+         SUM(balance_metric_count)                                  AS balance_metric_trials,
+         SUM(balance_metric_count * balance_metric_mean) / SUM(balance_metric_count)
+                                                                    AS balance_metric_mean
+  FROM trial_blocks GROUP BY experiment_id, point
+)
+SELECT m.experiment_id, m.point, m.trials, m.skids, m.steady,
+       m.rms_cog_lean_mean, m.max_curvature_mean, m.max_steer_rate_mean,
+       m.balance_metric_trials, m.balance_metric_mean,
+       (SELECT TOTAL(b.rms_cog_lean_m2 + b.rms_cog_lean_count * (b.rms_cog_lean_mean - m.rms_cog_lean_mean) * (b.rms_cog_lean_mean - m.rms_cog_lean_mean))
+          FROM trial_blocks b WHERE b.experiment_id = m.experiment_id AND b.point = m.point
+                                AND b.rms_cog_lean_count > 0) AS rms_cog_lean_ss,
+       (SELECT TOTAL(b.max_curvature_m2 + b.max_curvature_count * (b.max_curvature_mean - m.max_curvature_mean) * (b.max_curvature_mean - m.max_curvature_mean))
+          FROM trial_blocks b WHERE b.experiment_id = m.experiment_id AND b.point = m.point
+                                AND b.max_curvature_count > 0) AS max_curvature_ss,
+       CASE WHEN m.balance_metric_trials > 0 THEN
+       (SELECT TOTAL(b.balance_metric_m2 + b.balance_metric_count * (b.balance_metric_mean - m.balance_metric_mean) * (b.balance_metric_mean - m.balance_metric_mean))
+          FROM trial_blocks b WHERE b.experiment_id = m.experiment_id AND b.point = m.point
+                                AND b.balance_metric_count > 0) END AS balance_metric_ss
+FROM means m;
+
+-- Either form's sums: an experiment has rows in one of trials and trial_blocks only.
+CREATE VIEW IF NOT EXISTS point_sums AS
+SELECT * FROM trial_point_sums
+UNION ALL
+SELECT * FROM block_point_sums;
 
 -- The per-point aggregates as [M] reports them, for every point of every experiment (points
 -- without stored trials have trials = 0 and NULL aggregates):
@@ -267,6 +348,8 @@ s AS (
          0, NULL, NULL
   FROM points p
   WHERE NOT EXISTS (SELECT 1 FROM trials t WHERE t.experiment_id = p.experiment_id AND t.point = p.point)
+    AND NOT EXISTS (SELECT 1 FROM trial_blocks b
+                    WHERE b.experiment_id = p.experiment_id AND b.point = p.point)
 )
 SELECT s.experiment_id, s.point, s.values_json, s.model, s.trials, s.skids,
        100.0 * s.p_skid AS skid_pct,
@@ -502,11 +585,14 @@ FROM experiments e;
 -- boundary experiment's row. Version 11 adds trials.balance_metric and its aggregates to
 -- point_sums and point_summary; a version-10 build could read it, but the bikebot trials it
 -- stored would lack their balance metric, and a point's BM would then average a subset of its
--- trials without a word, so no older build writes it.
+-- trials without a word, so no older build writes it. Version 12 adds the trial_blocks table
+-- of "store": "summary" experiments and point_sums over either form; a version-11 build would
+-- count such an experiment's points as empty and, resuming it, store trial rows beside its
+-- blocks, so no older build reads it.
 CREATE TABLE IF NOT EXISTS schema_meta (
   key   TEXT PRIMARY KEY,
   value INTEGER NOT NULL
 ) WITHOUT ROWID;
-INSERT INTO schema_meta (key, value) VALUES ('compatible_version', 11)
+INSERT INTO schema_meta (key, value) VALUES ('compatible_version', 12)
   ON CONFLICT (key) DO UPDATE SET value = excluded.value;
-PRAGMA user_version = 11;
+PRAGMA user_version = 12;

@@ -102,17 +102,23 @@ MeanDifference welch_mean_difference(std::span<const double> a, std::span<const 
   if (a.size() < 2 || b.size() < 2)
     throw std::invalid_argument("welch_mean_difference needs two samples of size >= 2");
   const Moments ma = moments(a), mb = moments(b);
-  const double na = static_cast<double>(a.size()), nb = static_cast<double>(b.size());
-  const double va = ma.variance / na, vb = mb.variance / nb;
+  return welch_mean_difference(
+      SampleMoments{static_cast<std::int64_t>(a.size()), ma.mean, ma.variance},
+      SampleMoments{static_cast<std::int64_t>(b.size()), mb.mean, mb.variance}, confidence);
+}
+
+MeanDifference welch_mean_difference(const SampleMoments& a, const SampleMoments& b,
+                                     double confidence) {
+  if (a.count < 2 || b.count < 2)
+    throw std::invalid_argument("welch_mean_difference needs two samples of size >= 2");
+  const double na = static_cast<double>(a.count), nb = static_cast<double>(b.count);
+  const double va = a.variance / na, vb = b.variance / nb;
   const double se2 = va + vb;
   const double df =
       se2 == 0.0 ? na + nb - 2.0 : se2 * se2 / (va * va / (na - 1.0) + vb * vb / (nb - 1.0));
   const double half = student_t_quantile(0.5 + confidence / 2.0, df) * std::sqrt(se2);
-  const double difference = ma.mean - mb.mean;
-  return {difference,
-          {difference - half, difference + half},
-          df,
-          static_cast<std::int64_t>(std::min(a.size(), b.size()))};
+  const double difference = a.mean - b.mean;
+  return {difference, {difference - half, difference + half}, df, std::min(a.count, b.count)};
 }
 
 }  // namespace bikeofc::analysis

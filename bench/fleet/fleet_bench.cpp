@@ -53,6 +53,7 @@ struct Options {
   int workers_per_process = 4;
   double rate = 4400.0;
   int job_size = 1024;
+  std::string store = "trials";  // the experiment's "store": trials or summary
   int points = 64;
   double warmup = 8.0;
   double seconds = 15.0;
@@ -183,7 +184,9 @@ int run_bench(const Options& options) {
   // Enough trials that the sweep outlasts the window at any rate one coordinator stores.
   const double offered = options.slots * options.rate;
   const double horizon = options.warmup + options.seconds + 10.0;
-  const auto wanted = static_cast<std::int64_t>(std::ceil(std::min(offered, 2.0e6) * horizon));
+  // Rows stop well below 2e6 a second; summaries keep up with what is offered.
+  const double storable = options.store == "summary" ? offered : std::min(offered, 2.0e6);
+  const auto wanted = static_cast<std::int64_t>(std::ceil(storable * horizon));
   constexpr std::int64_t most_per_point = 100'000;  // the spec's limit
   const std::int64_t points =
       std::max<std::int64_t>(options.points, (wanted + most_per_point - 1) / most_per_point);
@@ -195,6 +198,7 @@ int run_bench(const Options& options) {
                             {"dt", 0.01},
                             {"seed", 1},
                             {"job_size", options.job_size},
+                            {"store", options.store},
                             {"parameters", {{"noise", 0.015}, {"damping", "literal"}}},
                             {"sweep", {{"speed_fraction", {{"linspace", {0.9, 1.1, points}}}}}},
                             {"combine", "grid"}};
@@ -301,6 +305,7 @@ int run_bench(const Options& options) {
       {"simulated_workers", options.processes * options.workers_per_process},
       {"rate_per_slot", options.rate},
       {"job_size", options.job_size},
+      {"store", options.store},
       {"coordinator_args", options.coordinator_args},
       {"coordinator_env", options.coordinator_env},
       {"window_seconds", window},
@@ -320,14 +325,15 @@ int run_bench(const Options& options) {
       {"malformed", slots.malformed},
       {"experiment_finished_early", finished}};
   std::printf(
-      "slots %d (%d processes x %d workers), %.0f trials/s each, job size %d, window %.1f s%s\n"
+      "slots %d (%d processes x %d workers), %.0f trials/s each, job size %d, store %s, window "
+      "%.1f s%s\n"
       "  offered   %12.0f trials/s\n  returned  %12.0f trials/s  (%.0f jobs/s)\n"
       "  stored    %12.0f trials/s\n"
       "  coordinator %.2f cores, %.2f us per stored row, RSS %.0f MiB (peak %.0f)\n"
       "  assignment latency p50 %.2f ms, p99 %.2f ms; slots busy %.1f%%\n"
       "  the bench itself: %.2f cores of %u\n",
       options.slots, options.processes, options.workers_per_process, options.rate, options.job_size,
-      window,
+      options.store.c_str(), window,
       options.coordinator_env.empty() ? "" : (", " + options.coordinator_env.front()).c_str(),
       offered, static_cast<double>(slots.trials) / window, jobs_per_second, stored_per_second,
       coordinator_cores, per_row_us, memory ? memory->resident_mib : NAN,
@@ -357,6 +363,9 @@ int main(int argc, char** argv) {
   app.add_option("--rate", options.rate, "Trials/s of one slot (a core's rate)")
       ->check(CLI::Range(1.0, 1e7));
   app.add_option("--job-size", options.job_size, "Trials per job")->check(CLI::Range(1, 100000));
+  app.add_option("--store", options.store,
+                 "The experiment's \"store\": per-trial rows or summary blocks")
+      ->check(CLI::IsMember({"trials", "summary"}));
   app.add_option("--points", options.points, "Sweep points")->check(CLI::Range(1, 100000));
   app.add_option("--warmup", options.warmup, "Seconds before the window")
       ->check(CLI::Range(2.0, 600.0));

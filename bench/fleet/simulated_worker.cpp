@@ -10,6 +10,7 @@
 
 #include "bikeofc/core/batched_trials.hpp"
 #include "bikeofc/core/build_info.hpp"
+#include "bikeofc/core/trial_summary.hpp"
 #include "bikeofc/protocol/endpoints.hpp"
 #include "bikeofc/protocol/process_identity.hpp"
 #include "bikeofc/worker/prepared_point_cache.hpp"
@@ -198,11 +199,24 @@ class SimulatedWorker {
     result.core_version = core::core_version();
     result.build_flags = core::build_flags();
     result.ok = true;
-    auto& trials = result.outcome.emplace<std::vector<protocol::TrialOutcome>>();
-    trials.reserve(static_cast<std::size_t>(range.count));
-    for (std::int64_t trial = range.first_trial; trial < range.first_trial + range.count; ++trial) {
-      trials.push_back({trial, rows[static_cast<std::size_t>(trial) % rows.size()],
-                        1.0 / options_.trials_per_second});
+    if (range.summarize) {
+      // As a real worker does for "store": "summary": the job's trials as their blocks.
+      std::vector<core::TrialResult> results;
+      results.reserve(static_cast<std::size_t>(range.count));
+      for (std::int64_t trial = range.first_trial; trial < range.first_trial + range.count;
+           ++trial) {
+        results.push_back(rows[static_cast<std::size_t>(trial) % rows.size()]);
+      }
+      const std::vector<double> seconds(results.size(), 1.0 / options_.trials_per_second);
+      result.outcome = core::summarize_trials(range.first_trial, results, seconds);
+    } else {
+      auto& trials = result.outcome.emplace<std::vector<protocol::TrialOutcome>>();
+      trials.reserve(static_cast<std::size_t>(range.count));
+      for (std::int64_t trial = range.first_trial; trial < range.first_trial + range.count;
+           ++trial) {
+        trials.push_back({trial, rows[static_cast<std::size_t>(trial) % rows.size()],
+                          1.0 / options_.trials_per_second});
+      }
     }
     for (;;) {
       try {

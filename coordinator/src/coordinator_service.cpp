@@ -147,6 +147,9 @@ class StoreSink final : public ResultSink {
   std::int64_t store_stability(std::span<const storage::StoredStability> rows) override {
     return store_.insert_stability(rows);
   }
+  std::int64_t store_blocks(std::span<const storage::StoredTrialBlock> rows) override {
+    return store_.insert_trial_blocks(rows);
+  }
 
  private:
   storage::ResultStore& store_;
@@ -779,6 +782,15 @@ class Coordinator {
       if (const auto* analysis = std::get_if<protocol::StabilityOutcome>(&result.outcome)) {
         if (auto why = implausible_stability(*analysis, point))
           error = "implausible stability result: " + *why;
+      } else if (const auto* blocks =
+                     std::get_if<std::vector<core::TrialBlockSummary>>(&result.outcome)) {
+        for (const core::TrialBlockSummary& block : *blocks) {
+          if (auto why = implausible_block(block, point)) {
+            error = "implausible summary of trials " + std::to_string(block.first_trial) + "+" +
+                    std::to_string(block.trials) + ": " + *why;
+            break;
+          }
+        }
       } else {
         for (const auto& outcome : std::get<std::vector<protocol::TrialOutcome>>(result.outcome)) {
           if (auto why = implausible_trial(outcome, point)) {
@@ -813,6 +825,10 @@ class Coordinator {
       buffer_.add_stability(job.experiment_id, std::move(rows), now);
       return;
     }
+    if (const auto* blocks = std::get_if<std::vector<core::TrialBlockSummary>>(&result.outcome)) {
+      store_blocks(job, *blocks, result, now);
+      return;
+    }
     const auto& trials = std::get<std::vector<protocol::TrialOutcome>>(result.outcome);
     double seconds = 0.0;
     std::vector<storage::StoredTrial> rows;
@@ -837,6 +853,26 @@ class Coordinator {
     }
     scheduler_.count_results(result.worker_id, static_cast<std::int64_t>(rows.size()), 0);
     buffer_.add_trials(job.experiment_id, std::move(rows), now);
+  }
+
+  void store_blocks(const Job& job, const std::vector<core::TrialBlockSummary>& blocks,
+                    const JobResult& result, Clock::time_point now) {
+    std::int64_t trials = 0;
+    double seconds = 0.0;
+    std::vector<storage::StoredTrialBlock> rows;
+    rows.reserve(blocks.size());
+    for (const core::TrialBlockSummary& block : blocks) {
+      rows.push_back({job.experiment_id, job.point, block, result.worker_name, result.core_version,
+                      result.build_flags});
+      trials += block.trials;
+      seconds += block.run_seconds;
+    }
+    if (trials > 0) {
+      scheduler_.record_result_seconds(job.experiment_id, job.point,
+                                       seconds / static_cast<double>(trials));
+    }
+    scheduler_.count_results(result.worker_id, trials, 0);
+    buffer_.add_blocks(job.experiment_id, std::move(rows), now);
   }
 
   void flush() {

@@ -38,12 +38,18 @@ std::int64_t job_size_for(const spec::ExperimentSpec& experiment) {
       size, 1, std::min<std::int64_t>(trials_per_point, protocol::max_job_trials));
   // Even out: ceil(T / ceil(T / size)) gives the same number of jobs, of nearly equal size.
   const std::int64_t jobs = (trials_per_point + size - 1) / size;
-  return (trials_per_point + jobs - 1) / jobs;
+  size = (trials_per_point + jobs - 1) / jobs;
+  // A summary job returns whole blocks (core/trial_summary.hpp): its trials start at a block.
+  if (trials->store == spec::TrialStore::summary) {
+    const std::int64_t blocks = (size + core::kSummaryBlockTrials - 1) / core::kSummaryBlockTrials;
+    size = std::min(trials_per_point, blocks * core::kSummaryBlockTrials);
+  }
+  return size;
 }
 
 std::vector<Job> plan_point_jobs(std::int64_t experiment_id, std::int64_t point_begin,
                                  std::int64_t point_end, std::int64_t trials_per_point,
-                                 std::int64_t size, const TrialKeys& stored) {
+                                 std::int64_t size, const TrialKeys& stored, bool summarize) {
   std::vector<Job> jobs;
   auto next_stored = stored.begin();
   for (std::int64_t point = point_begin; point < point_end; ++point) {
@@ -60,15 +66,16 @@ std::vector<Job> plan_point_jobs(std::int64_t experiment_id, std::int64_t point_
           if (trial > run_start) {
             jobs.push_back(
                 {experiment_id, point,
-                 protocol::TrialRange{run_start, static_cast<std::int32_t>(trial - run_start)}});
+                 protocol::TrialRange{run_start, static_cast<std::int32_t>(trial - run_start),
+                                      summarize}});
           }
           run_start = trial + 1;
         }
       }
       if (end > run_start)
-        jobs.push_back(
-            {experiment_id, point,
-             protocol::TrialRange{run_start, static_cast<std::int32_t>(end - run_start)}});
+        jobs.push_back({experiment_id, point,
+                        protocol::TrialRange{run_start, static_cast<std::int32_t>(end - run_start),
+                                             summarize}});
     }
   }
   return jobs;
@@ -124,7 +131,8 @@ std::vector<Job> JobCursor::next(std::size_t max) {
       const std::int64_t end = std::min(point_count_, next_point_ + points);
       if (const auto* trials = std::get_if<spec::TrialsComputation>(&computation_)) {
         buffered_ = plan_point_jobs(experiment_id_, next_point_, end, trials->trials_per_point,
-                                    job_size_, stored_.trial_keys(next_point_, end));
+                                    job_size_, stored_.trial_keys(next_point_, end),
+                                    trials->store == spec::TrialStore::summary);
       } else {
         buffered_ = plan_point_analyses(experiment_id_, next_point_, end,
                                         stored_.analysed_points(next_point_, end));

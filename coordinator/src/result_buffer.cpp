@@ -31,6 +31,16 @@ void ResultBuffer::add_stability(std::int64_t experiment_id,
                    std::make_move_iterator(rows.end()));
 }
 
+void ResultBuffer::add_blocks(std::int64_t experiment_id,
+                              std::vector<storage::StoredTrialBlock> rows, Clock::time_point now) {
+  if (rows.empty()) return;
+  if (!oldest_) oldest_ = now;
+  waiting_rows_ += rows.size();
+  auto& blocks = waiting_[experiment_id].blocks;
+  blocks.insert(blocks.end(), std::make_move_iterator(rows.begin()),
+                std::make_move_iterator(rows.end()));
+}
+
 bool ResultBuffer::due(Clock::time_point now) const {
   if (waiting_rows_ == 0) return false;
   return waiting_rows_ >= flush_rows_ ||
@@ -42,10 +52,11 @@ std::vector<FlushResult> ResultBuffer::flush() {
   for (auto& [experiment_id, rows] : waiting_) {
     FlushResult result;
     result.experiment_id = experiment_id;
-    result.attempted = static_cast<std::int64_t>(rows.trials.size() + rows.stability.size());
+    result.attempted = static_cast<std::int64_t>(rows.size());
     try {
       if (!rows.trials.empty()) result.stored += sink_.store_trials(rows.trials);
       if (!rows.stability.empty()) result.stored += sink_.store_stability(rows.stability);
+      if (!rows.blocks.empty()) result.stored += sink_.store_blocks(rows.blocks);
     } catch (const std::exception& error) {
       result.failure = error.what();
     }
@@ -64,13 +75,13 @@ std::vector<FlushResult> ResultBuffer::flush() {
 
 std::size_t ResultBuffer::waiting(std::int64_t experiment_id) const {
   auto it = waiting_.find(experiment_id);
-  return it == waiting_.end() ? 0 : it->second.trials.size() + it->second.stability.size();
+  return it == waiting_.end() ? 0 : it->second.size();
 }
 
 void ResultBuffer::discard(std::int64_t experiment_id) {
   auto it = waiting_.find(experiment_id);
   if (it == waiting_.end()) return;
-  waiting_rows_ -= it->second.trials.size() + it->second.stability.size();
+  waiting_rows_ -= it->second.size();
   waiting_.erase(it);
   if (waiting_rows_ == 0) oldest_.reset();
 }

@@ -1,6 +1,9 @@
 #include "bikeofc/coordinator/result_checks.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <limits>
 #include <numbers>
 
 namespace bikeofc::coordinator {
@@ -71,6 +74,79 @@ std::optional<std::string> implausible_trial(const protocol::TrialOutcome& outco
       return field("rms_upper_lean", r.rms_upper_lean, "must be < 2 pi without a fall");
     }
   }
+  return std::nullopt;
+}
+
+namespace {
+
+// A measure's moments as core::MeasureMoments::add leaves them over `expected` values, each
+// in [low, high].
+std::optional<std::string> implausible_moments(const char* name, const core::MeasureMoments& m,
+                                               std::int64_t expected, double low, double high) {
+  const std::string what = std::string(name) + " ";
+  if (m.count != expected) {
+    return what + "count = " + std::to_string(m.count) + ": must be " + std::to_string(expected);
+  }
+  if (m.count == 0) {
+    if (m.mean != 0.0 || m.m2 != 0.0 || m.min != 0.0 || m.max != 0.0)
+      return what + "moments of no trials must be 0";
+    return std::nullopt;
+  }
+  if (!std::isfinite(m.mean) || !std::isfinite(m.m2) || !std::isfinite(m.min) ||
+      !std::isfinite(m.max)) {
+    return what + "moments must be finite";
+  }
+  if (!(m.min >= low && m.max <= high)) {
+    return what + "range [" + std::to_string(m.min) + ", " + std::to_string(m.max) +
+           "]: must lie in [" + std::to_string(low) + ", " + std::to_string(high) + "]";
+  }
+  // Welford's mean is a rounded convex combination: a few ulps beyond an extreme at most.
+  const double slack = 1e-12 * std::max(std::abs(m.min), std::abs(m.max));
+  if (!(m.min <= m.max && m.mean >= m.min - slack && m.mean <= m.max + slack))
+    return what + "mean = " + std::to_string(m.mean) + ": must lie in [min, max]";
+  const double spread = m.max - m.min;
+  if (!(m.m2 >= 0.0 &&
+        m.m2 <= static_cast<double>(m.count) * spread * spread * (1.0 + 1e-9) + 1e-300)) {
+    return what + "m2 = " + std::to_string(m.m2) + ": must be in [0, count (max - min)^2]";
+  }
+  if (m.count == 1 && (m.m2 != 0.0 || m.mean != m.min || m.min != m.max))
+    return what + "moments of one trial: m2 = 0 and mean = min = max";
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<std::string> implausible_block(const core::TrialBlockSummary& block,
+                                             const core::PointSpec& point) {
+  const double h = point.trial.control_interval();
+  const double intervals = std::round(point.trial.duration / h);
+  const std::int64_t steady = block.trials - block.skids;
+  const bool bikebot = point.model.kind == core::ModelKind::bikebot;
+  constexpr double full_turn = 2.0 * std::numbers::pi;
+  constexpr double any = std::numeric_limits<double>::max();
+  const struct {
+    const char* name;
+    const core::MeasureMoments& moments;
+    std::int64_t count;
+    double low, high;
+  } measures[] = {
+      {"skid_time", block.skid_time, block.skids, 0.5 * h, (intervals + 0.5) * h},
+      {"rms_cog_lean", block.rms_cog_lean, steady, 0.0, std::nextafter(full_turn, 0.0)},
+      {"max_curvature", block.max_curvature, steady, 0.0, point.trial.max_curvature},
+      {"max_steer_rate", block.max_steer_rate, steady, 0.0, any},
+      {"rms_steer", block.rms_steer, steady, 0.0, point.trial.max_steer_angle},
+      {"rms_upper_lean", block.rms_upper_lean, steady, 0.0, std::nextafter(full_turn, 0.0)},
+      {"balance_metric", block.balance_metric, bikebot ? block.trials : 0, 0.0, any},
+  };
+  static_assert(std::size(measures) == 7, "every measure of BIKEOFC_SUMMARY_MEASURES");
+  for (const auto& measure : measures) {
+    if (auto why = implausible_moments(measure.name, measure.moments, measure.count, measure.low,
+                                       measure.high)) {
+      return why;
+    }
+  }
+  if (!non_negative(block.run_seconds) || block.run_seconds > 86400.0 * block.trials)
+    return field("run_seconds", block.run_seconds, "must be in [0, 86400] a trial");
   return std::nullopt;
 }
 

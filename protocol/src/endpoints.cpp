@@ -1,6 +1,8 @@
 #include "bikeofc/protocol/endpoints.hpp"
 
+#include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -104,6 +106,7 @@ void to_wire(const JobWork& work, bikeofc_msg_JobWork& wire) {
     wire._d = bikeofc_msg_JOB_TRIALS;
     wire._u.trials.first_trial = trials->first_trial;
     wire._u.trials.count = trials->count;
+    wire._u.trials.summarize = trials->summarize;
   } else {
     wire._d = bikeofc_msg_JOB_STABILITY;
   }
@@ -122,7 +125,13 @@ std::optional<JobWork> from_wire(const bikeofc_msg_JobWork& wire, std::string& w
               std::to_string(max_job_trials) + "]";
         return std::nullopt;
       }
-      return TrialRange{trials.first_trial, trials.count};
+      if (trials.summarize && core::block_start(trials.first_trial) != trials.first_trial) {
+        why = "first_trial = " + std::to_string(trials.first_trial) +
+              ": a summarized range starts at a multiple of " +
+              std::to_string(core::kSummaryBlockTrials);
+        return std::nullopt;
+      }
+      return TrialRange{trials.first_trial, trials.count, trials.summarize};
     }
     case bikeofc_msg_JOB_STABILITY:
       return PointAnalysis{};
@@ -187,6 +196,12 @@ struct Traits<JobAssignment> {
 static_assert(core::member_count<bikeofc_msg_TrialOutcome>() ==
                   core::field_count<core::TrialResult> + 2,
               "TrialOutcome: trial, the fields of core::TrialResult, run_seconds");
+static_assert(core::member_count<bikeofc_msg_MeasureMoments>() ==
+                  core::member_count<core::MeasureMoments>(),
+              "MeasureMoments: the members of core::MeasureMoments");
+static_assert(core::member_count<bikeofc_msg_TrialBlockSummary>() ==
+                  core::member_count<core::TrialBlockSummary>(),
+              "TrialBlockSummary: the members of core::TrialBlockSummary");
 static_assert(core::member_count<bikeofc_msg_SampledStability>() ==
                   core::field_count<core::DiscreteStability>,
               "SampledStability: the fields of core::DiscreteStability");
@@ -236,6 +251,75 @@ void from_wire(const bikeofc_msg_ContinuousStability& wire, core::ContinuousStab
 #undef BIKEOFC_TO_WIRE
 #undef BIKEOFC_FROM_WIRE
 
+void to_wire(const core::MeasureMoments& m, bikeofc_msg_MeasureMoments& wire) {
+  wire = {m.count, m.mean, m.m2, m.min, m.max};
+}
+core::MeasureMoments from_wire(const bikeofc_msg_MeasureMoments& wire) {
+  return {wire.count, wire.mean, wire.m2, wire.min, wire.max};
+}
+
+#define BIKEOFC_MEASURE_TO_WIRE(member, set) to_wire(block.member, wire.member);
+#define BIKEOFC_MEASURE_FROM_WIRE(member, set) block.member = from_wire(wire.member);
+
+void to_wire(const core::TrialBlockSummary& block, bikeofc_msg_TrialBlockSummary& wire) {
+  wire.first_trial = block.first_trial;
+  wire.trials = block.trials;
+  wire.skids = block.skids;
+  wire.falls = block.falls;
+  wire.skid_bits = block.skid_bits;
+  wire.fell_bits = block.fell_bits;
+  BIKEOFC_SUMMARY_MEASURES(BIKEOFC_MEASURE_TO_WIRE)
+  wire.run_seconds = block.run_seconds;
+}
+core::TrialBlockSummary from_wire(const bikeofc_msg_TrialBlockSummary& wire) {
+  core::TrialBlockSummary block;
+  block.first_trial = wire.first_trial;
+  block.trials = wire.trials;
+  block.skids = wire.skids;
+  block.falls = wire.falls;
+  block.skid_bits = wire.skid_bits;
+  block.fell_bits = wire.fell_bits;
+  BIKEOFC_SUMMARY_MEASURES(BIKEOFC_MEASURE_FROM_WIRE)
+  block.run_seconds = wire.run_seconds;
+  return block;
+}
+
+#undef BIKEOFC_MEASURE_TO_WIRE
+#undef BIKEOFC_MEASURE_FROM_WIRE
+
+// Why `blocks` are not the summary of the trials `range` names: they must tile it in order,
+// each within one block of core::kSummaryBlockTrials trials and starting at its start (or at
+// the range's), with bitmaps and counts that agree. The values' plausibility is the
+// coordinator's (coordinator/result_checks.hpp), which knows the point.
+std::optional<std::string> misshapen_blocks(const std::vector<core::TrialBlockSummary>& blocks,
+                                            const TrialRange& range) {
+  std::int64_t next = range.first_trial;
+  const std::int64_t end = range.first_trial + range.count;
+  for (const core::TrialBlockSummary& block : blocks) {
+    const std::int64_t block_end =
+        std::min(core::block_start(next) + core::kSummaryBlockTrials, end);
+    if (block.first_trial != next || block.trials != block_end - next) {
+      return "block at trial " + std::to_string(block.first_trial) + " of " +
+             std::to_string(block.trials) + " trials: expected " + std::to_string(next) + " of " +
+             std::to_string(block_end - next);
+    }
+    const std::uint64_t within =
+        block.trials == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << block.trials) - 1;
+    if ((block.skid_bits & ~within) != 0 || (block.fell_bits & ~block.skid_bits) != 0 ||
+        std::popcount(block.skid_bits) != block.skids ||
+        std::popcount(block.fell_bits) != block.falls) {
+      return "block at trial " + std::to_string(block.first_trial) +
+             ": skids, falls and their bitmaps disagree (falls must be skids, bits within its " +
+             std::to_string(block.trials) + " trials)";
+    }
+    next = block_end;
+  }
+  if (next != end) {
+    return "blocks end at trial " + std::to_string(next) + ", the range at " + std::to_string(end);
+  }
+  return std::nullopt;
+}
+
 template <>
 struct Traits<JobResult> {
   using Wire = bikeofc_msg_JobResult;
@@ -245,6 +329,7 @@ struct Traits<JobResult> {
   struct Holder {
     Wire wire{};
     std::vector<bikeofc_msg_TrialOutcome> outcomes;
+    std::vector<bikeofc_msg_TrialBlockSummary> blocks;
     bikeofc_msg_ContinuousStability continuous{};
   };
   static void to_wire(const JobResult& m, Holder& h) {
@@ -276,6 +361,14 @@ struct Traits<JobResult> {
       auto& sequence = w.outcome._u.trials;
       sequence._maximum = sequence._length = static_cast<std::uint32_t>(h.outcomes.size());
       sequence._buffer = h.outcomes.data();
+      sequence._release = false;
+    } else if (const auto* blocks = std::get_if<std::vector<core::TrialBlockSummary>>(&m.outcome)) {
+      w.outcome._d = bikeofc_msg_JOB_TRIAL_SUMMARY;
+      h.blocks.resize(blocks->size());
+      for (std::size_t i = 0; i < blocks->size(); ++i) protocol::to_wire((*blocks)[i], h.blocks[i]);
+      auto& sequence = w.outcome._u.blocks;
+      sequence._maximum = sequence._length = static_cast<std::uint32_t>(h.blocks.size());
+      sequence._buffer = h.blocks.data();
       sequence._release = false;
     } else {
       const StabilityOutcome& a = std::get<StabilityOutcome>(m.outcome);
@@ -314,6 +407,10 @@ struct Traits<JobResult> {
         // none (a failed one is sent as no trials, of either kind).
         const auto& sequence = w.outcome._u.trials;
         const auto* range = std::get_if<TrialRange>(&m.work);
+        if (m.ok && range != nullptr && range->summarize) {
+          why = "ok result with trials for a summarized range (it returns summary blocks)";
+          return std::nullopt;
+        }
         if ((range == nullptr && sequence._length > 0) ||
             (m.ok &&
              (range == nullptr || sequence._length != static_cast<std::uint32_t>(range->count)))) {
@@ -338,6 +435,30 @@ struct Traits<JobResult> {
           trials.push_back(t);
         }
         m.outcome = std::move(trials);
+        break;
+      }
+      case bikeofc_msg_JOB_TRIAL_SUMMARY: {
+        const auto* range = std::get_if<TrialRange>(&m.work);
+        if (!m.ok || range == nullptr || !range->summarize) {
+          why = "summary blocks for a job that is not a summarized trial range (or failed)";
+          return std::nullopt;
+        }
+        const auto& sequence = w.outcome._u.blocks;
+        // At most one block per trial: a bound before anything is allocated.
+        if (sequence._length > static_cast<std::uint32_t>(range->count)) {
+          why = std::to_string(sequence._length) + " blocks for " + std::to_string(range->count) +
+                " trials";
+          return std::nullopt;
+        }
+        std::vector<core::TrialBlockSummary> blocks;
+        blocks.reserve(sequence._length);
+        for (std::uint32_t i = 0; i < sequence._length; ++i)
+          blocks.push_back(protocol::from_wire(sequence._buffer[i]));
+        if (auto problem = misshapen_blocks(blocks, *range)) {
+          why = *problem;
+          return std::nullopt;
+        }
+        m.outcome = std::move(blocks);
         break;
       }
       case bikeofc_msg_JOB_STABILITY: {

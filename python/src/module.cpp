@@ -131,6 +131,11 @@ class Database {
   py::dict trials(std::int64_t id, std::optional<std::int64_t> point) {
     const storage::ExperimentRow experiment = find(id);
     require_trials(experiment, "trials");
+    if (spec::stores_summaries(experiment.computation)) {
+      throw cli::UsageError("trials: " + describe(experiment) +
+                            " stores summaries (\"store\": \"summary\"); it has no per-trial "
+                            "rows: points() gives its aggregates");
+    }
     std::vector<storage::StoredTrial> trials;
     std::vector<storage::PointSummary> summaries;
     {

@@ -35,6 +35,21 @@ const char* kind_name(const Computation& computation) {
                     computation);
 }
 
+const char* store_name(TrialStore store) {
+  return store == TrialStore::summary ? "summary" : "trials";
+}
+
+const std::vector<std::string_view>& store_names() {
+  static const std::vector<std::string_view> names = {store_name(TrialStore::trials),
+                                                      store_name(TrialStore::summary)};
+  return names;
+}
+
+bool stores_summaries(const Computation& computation) {
+  const auto* trials = std::get_if<TrialsComputation>(&computation);
+  return trials != nullptr && trials->store == TrialStore::summary;
+}
+
 const std::vector<std::string_view>& kind_names() {
   static const std::vector<std::string_view> names = {
       kind_name(TrialsComputation{}), kind_name(StabilityComputation{}),
@@ -47,7 +62,17 @@ std::optional<Computation> computation_of_kind(std::string_view kind,
                                                std::string_view spec_json) {
   if (kind == kind_name(TrialsComputation{})) {
     if (!trials_per_point) return std::nullopt;
-    return TrialsComputation{*trials_per_point};
+    TrialsComputation trials{*trials_per_point};
+    // "store" is the document's (ExperimentSpec::parse checked it); absent: "trials".
+    const auto document = nlohmann::json::parse(spec_json, nullptr, false);
+    if (document.is_object() && document.contains("store")) {
+      if (document.at("store") == store_name(TrialStore::summary)) {
+        trials.store = TrialStore::summary;
+      } else if (document.at("store") != store_name(TrialStore::trials)) {
+        return std::nullopt;
+      }
+    }
+    return trials;
   }
   if (trials_per_point) return std::nullopt;
   if (kind == kind_name(StabilityComputation{})) return StabilityComputation{};

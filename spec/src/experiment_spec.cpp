@@ -44,7 +44,7 @@ constexpr std::size_t kMaxCoreErrors = 50;
 const std::vector<std::string_view> kTopLevelFields = [] {
   std::vector<std::string_view> fields = {"name",  "trials",    "seed",        "parameters",
                                           "sweep", "combine",   "description", "job_size",
-                                          "kind",  "threshold", "boundary"};
+                                          "kind",  "threshold", "boundary",    "store"};
   for (const Parameter& parameter : core::parameters()) {
     if (!parameter.sweepable) fields.push_back(parameter.name);
   }
@@ -523,6 +523,20 @@ std::optional<ExperimentSpec> parse_one(const json& document, const std::string&
                "boundary: only a \"kind\": \"boundary\" experiment has one (add \"kind\": "
                "\"boundary\")");
   }
+  // "store": "summary" keeps per point each block of 64 trials as sufficient statistics
+  // (core/trial_summary.hpp) instead of a row per trial: for trials experiments only (a
+  // threshold's rounds are planned from its trials' rows, the others store analyses).
+  TrialStore store = TrialStore::trials;
+  if (const json* value = optional_field("store")) {
+    if (auto choice = read_choice(*value, at("store"), "store", store_names(), errors)) {
+      store = *choice == store_name(TrialStore::summary) ? TrialStore::summary : TrialStore::trials;
+      if (store == TrialStore::summary && (stability || threshold_kind || boundary_kind)) {
+        errors.add(at("store"),
+                   "store = \"summary\": only a trials experiment (\"kind\": "
+                   "\"trials\") stores summaries; allowed here: \"trials\"");
+      }
+    }
+  }
   spec.seed = 1;
   if (const json* value = optional_field("seed")) {
     if (auto v = read_integer(*value, at("seed"), "seed", 0,
@@ -801,7 +815,7 @@ std::optional<ExperimentSpec> parse_one(const json& document, const std::string&
   } else if (threshold) {
     spec.computation = *threshold;
   } else {
-    spec.computation = TrialsComputation{*trials};
+    spec.computation = TrialsComputation{*trials, store};
   }
   for (const auto& axis : expansion->axes) spec.axes.emplace_back(axis.parameter->name);
   spec.expansion = expansion;

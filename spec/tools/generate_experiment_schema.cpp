@@ -203,6 +203,18 @@ json experiment_schema() {
       {"type", "string"},
       {"enum", kinds},
       {"default", "trials"}};
+  json stores = json::array();
+  for (const std::string_view store : bikeofc::spec::store_names()) stores.push_back(store);
+  properties["store"] = {
+      {"description",
+       "What a trials experiment stores: \"trials\" a row per trial (the default), "
+       "\"summary\" per point each block of 64 trials as sufficient statistics (counts, "
+       "outcome bitmaps, each measure's count, mean, sum of squares, min and max: "
+       "core/trial_summary.hpp), for sweeps too large for a row per trial. Only \"trials\" "
+       "for the other kinds."},
+      {"type", "string"},
+      {"enum", stores},
+      {"default", "trials"}};
   properties["threshold"] = reference("", "threshold");
   properties["boundary"] = reference("", "boundary");
   properties["$schema"] = schema_reference();

@@ -708,6 +708,153 @@ std::int64_t ResultStore::insert_stability(std::span<const StoredStability> rows
       });
 }
 
+namespace {
+
+// The schema version that added trial_blocks ("store": "summary").
+constexpr std::int64_t kTrialBlocksSchemaVersion = 12;
+
+// trial_blocks' columns from its first trial on, in table order: the counts and bitmaps, then
+// each measure's five (BIKEOFC_SUMMARY_MEASURES' order); run_seconds is a provenance column.
+std::string block_columns() {
+  std::string names = "first_trial, trials, skids, falls, skid_bits, fell_bits";
+#define BIKEOFC_MEASURE_COLUMNS(member, set)                            \
+  for (const char* part : {"_count", "_mean", "_m2", "_min", "_max"}) { \
+    names += std::string(", ") + #member + part;                        \
+  }
+  BIKEOFC_SUMMARY_MEASURES(BIKEOFC_MEASURE_COLUMNS)
+#undef BIKEOFC_MEASURE_COLUMNS
+  return names;
+}
+
+constexpr int kMeasureCount = 0
+#define BIKEOFC_COUNT_MEASURE(member, set) +1
+    BIKEOFC_SUMMARY_MEASURES(BIKEOFC_COUNT_MEASURE)
+#undef BIKEOFC_COUNT_MEASURE
+    ;
+
+void bind_block(detail::Statement& insert, int& index, const core::TrialBlockSummary& block) {
+  insert.bind(index++, block.first_trial);
+  insert.bind(index++, std::int64_t{block.trials});
+  insert.bind(index++, std::int64_t{block.skids});
+  insert.bind(index++, std::int64_t{block.falls});
+  // Two's complement, read back exactly.
+  insert.bind(index++, static_cast<std::int64_t>(block.skid_bits));
+  insert.bind(index++, static_cast<std::int64_t>(block.fell_bits));
+#define BIKEOFC_BIND_MEASURE(member, set)   \
+  insert.bind(index++, block.member.count); \
+  insert.bind(index++, block.member.mean);  \
+  insert.bind(index++, block.member.m2);    \
+  insert.bind(index++, block.member.min);   \
+  insert.bind(index++, block.member.max);
+  BIKEOFC_SUMMARY_MEASURES(BIKEOFC_BIND_MEASURE)
+#undef BIKEOFC_BIND_MEASURE
+}
+
+core::TrialBlockSummary read_block(const detail::Statement& select, int& column) {
+  core::TrialBlockSummary block;
+  block.first_trial = select.column_int64(column++);
+  block.trials = static_cast<std::int32_t>(select.column_int64(column++));
+  block.skids = static_cast<std::int32_t>(select.column_int64(column++));
+  block.falls = static_cast<std::int32_t>(select.column_int64(column++));
+  block.skid_bits = static_cast<std::uint64_t>(select.column_int64(column++));
+  block.fell_bits = static_cast<std::uint64_t>(select.column_int64(column++));
+#define BIKEOFC_READ_MEASURE(member, set)             \
+  block.member.count = select.column_int64(column++); \
+  block.member.mean = select.column_double(column++); \
+  block.member.m2 = select.column_double(column++);   \
+  block.member.min = select.column_double(column++);  \
+  block.member.max = select.column_double(column++);
+  BIKEOFC_SUMMARY_MEASURES(BIKEOFC_READ_MEASURE)
+#undef BIKEOFC_READ_MEASURE
+  return block;
+}
+
+}  // namespace
+
+std::int64_t ResultStore::insert_trial_blocks(std::span<const StoredTrialBlock> rows) {
+  impl_->require_writable("insert_trial_blocks");
+  if (rows.empty()) return 0;
+  // A statement per block: blocks are 64 times fewer than trial rows, and each row's
+  // change tells whether its trials are new (a block stored before is ignored).
+  static const std::string sql = "INSERT INTO trial_blocks (experiment_id, point, " +
+                                 block_columns() + kProvenanceColumns + ") VALUES (" +
+                                 placeholders(2 + 6 + 5 * kMeasureCount + kProvenanceColumnCount) +
+                                 ") ON CONFLICT (experiment_id, point, first_trial) DO NOTHING";
+  Connection& db = impl_->connection;
+  const std::string now = utc_now();
+  return saying_what_failed(
+      "cannot store " + std::to_string(rows.size()) +
+          " summary blocks (nothing of the batch "
+          "stored)",
+      [&] {
+        Transaction transaction(db);
+        auto insert = db.cached(sql);
+        std::int64_t stored = 0;
+        std::vector<std::pair<std::int64_t, std::int64_t>> new_trials;  // (experiment, trials)
+        for (const StoredTrialBlock& row : rows) {
+          int index = 1;
+          insert->bind(index++, row.experiment_id);
+          insert->bind(index++, row.point);
+          bind_block(*insert, index, row.block);
+          insert->bind(index++, row.worker);
+          insert->bind(index++, row.block.run_seconds);
+          insert->bind(index++, row.core_version);
+          insert->bind(index++, row.build_flags);
+          insert->bind(index++, now);
+          try {
+            insert->step();
+          } catch (const StorageUnavailable&) {
+            throw;
+          } catch (const std::runtime_error& error) {
+            throw std::runtime_error(
+                "cannot store the summary of trials " + std::to_string(row.block.first_trial) +
+                "+" + std::to_string(row.block.trials) + " (experiment " +
+                std::to_string(row.experiment_id) + ", point " + std::to_string(row.point) + "): " +
+                error.what() + " (unknown experiment or point?); nothing of the batch stored");
+          }
+          if (db.changes() > 0) {
+            stored += row.block.trials;
+            if (new_trials.empty() || new_trials.back().first != row.experiment_id)
+              new_trials.emplace_back(row.experiment_id, 0);
+            new_trials.back().second += row.block.trials;
+          }
+          insert->reset();
+        }
+        count_done(db, new_trials);
+        transaction.commit();
+        return stored;
+      });
+}
+
+std::vector<StoredTrialBlock> ResultStore::trial_blocks(std::int64_t experiment_id,
+                                                        std::optional<std::int64_t> point) {
+  std::vector<StoredTrialBlock> rows;
+  if (impl_->schema_version < kTrialBlocksSchemaVersion) return rows;
+  auto select = impl_->connection.cached(
+      "SELECT experiment_id, point, " + block_columns() +
+      ", worker, run_seconds, core_version, build_flags FROM trial_blocks "
+      "WHERE experiment_id = ?1 AND (?2 IS NULL OR point = ?2) ORDER BY point, first_trial");
+  select->bind(1, experiment_id);
+  if (point) {
+    select->bind(2, *point);
+  } else {
+    select->bind_null(2);
+  }
+  while (select->step()) {
+    StoredTrialBlock row;
+    row.experiment_id = select->column_int64(0);
+    row.point = select->column_int64(1);
+    int column = 2;
+    row.block = read_block(*select, column);
+    row.worker = select->column_text(column++);
+    row.block.run_seconds = select->column_double(column++);
+    row.core_version = select->column_text(column++);
+    row.build_flags = select->column_text(column++);
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
 std::vector<PointStabilityRow> ResultStore::point_stabilities(std::int64_t experiment_id) {
   std::vector<PointStabilityRow> out;
   static const std::string sql = "SELECT p.point, p.values_json, s.point IS NOT NULL" +
@@ -952,12 +1099,7 @@ std::vector<FailedJob> ResultStore::failed_jobs(std::int64_t experiment_id) {
 
 std::vector<std::pair<std::int64_t, std::int64_t>> ResultStore::stored_trial_keys(
     std::int64_t experiment_id) {
-  std::vector<std::pair<std::int64_t, std::int64_t>> keys;
-  auto select = impl_->connection.cached(
-      "SELECT point, trial FROM trials WHERE experiment_id = ? ORDER BY point, trial");
-  select->bind(1, experiment_id);
-  while (select->step()) keys.emplace_back(select->column_int64(0), select->column_int64(1));
-  return keys;
+  return stored_trial_keys(experiment_id, 0, std::numeric_limits<std::int64_t>::max());
 }
 
 std::vector<std::pair<std::int64_t, std::int64_t>> ResultStore::stored_trial_keys(
@@ -970,6 +1112,21 @@ std::vector<std::pair<std::int64_t, std::int64_t>> ResultStore::stored_trial_key
   select->bind(2, point_begin);
   select->bind(3, point_end);
   while (select->step()) keys.emplace_back(select->column_int64(0), select->column_int64(1));
+  if (!keys.empty() || impl_->schema_version < kTrialBlocksSchemaVersion) return keys;
+  // A summary experiment (it has rows in one table only): its blocks' trials.
+  auto blocks = impl_->connection.cached(
+      "SELECT point, first_trial, trials FROM trial_blocks WHERE experiment_id = ? AND point >= ? "
+      "AND point < ? ORDER BY point, first_trial");
+  blocks->bind(1, experiment_id);
+  blocks->bind(2, point_begin);
+  blocks->bind(3, point_end);
+  while (blocks->step()) {
+    const std::int64_t point = blocks->column_int64(0);
+    const std::int64_t first = blocks->column_int64(1);
+    const std::int64_t count = blocks->column_int64(2);
+    for (std::int64_t trial = first; trial < first + count; ++trial)
+      keys.emplace_back(point, trial);
+  }
   return keys;
 }
 

@@ -101,8 +101,13 @@ void drop_point_json(Connection& connection) {
   auto column = connection.cached(
       "SELECT COUNT(*) FROM pragma_table_info('points') WHERE name = 'point_json'");
   column->step();
-  if (column->column_int64(0) != 0)
-    connection.execute_script("ALTER TABLE points DROP COLUMN point_json");
+  if (column->column_int64(0) == 0) return;
+  // DROP COLUMN re-checks every view: the schema script of the step to 4 made version 12's
+  // row sums, which name trials.balance_metric before the step to 11 adds it. Dropped here,
+  // a later run of the script makes them again.
+  connection.execute_script(
+      "DROP VIEW IF EXISTS trial_point_sums; DROP VIEW IF EXISTS block_point_sums;"
+      "ALTER TABLE points DROP COLUMN point_json");
 }
 
 // Version 6: schema_meta (made by the schema script), and point_summary clamps the Wilson
@@ -196,11 +201,19 @@ void add_balance_metric(Connection& connection) {
   connection.execute_script("DROP VIEW IF EXISTS point_summary; DROP VIEW IF EXISTS point_sums;");
 }
 
+// Version 12: the trial_blocks table of "store": "summary" experiments, which the schema
+// script adds; point_sums becomes the union of trial_point_sums and block_point_sums, and
+// point_summary looks for blocks too: both views dropped here, made anew by the script.
+void add_trial_blocks(Connection& connection) {
+  connection.execute_script("DROP VIEW IF EXISTS point_summary; DROP VIEW IF EXISTS point_sums;");
+}
+
 using MigrationStep = void (*)(Connection&);
 // kMigrationSteps[v - kOldestMigratedSchemaVersion] takes a file from version v to v + 1.
 constexpr MigrationStep kMigrationSteps[] = {
-    rebuild_experiments, drop_point_json,  recreate_point_summary, rebuild_experiments,
-    rebuild_points,      allow_every_kind, allow_every_kind,       add_balance_metric};
+    rebuild_experiments, drop_point_json,    recreate_point_summary,
+    rebuild_experiments, rebuild_points,     allow_every_kind,
+    allow_every_kind,    add_balance_metric, add_trial_blocks};
 static_assert(kOldestMigratedSchemaVersion +
                       static_cast<std::int64_t>(std::size(kMigrationSteps)) ==
                   kResultSchemaVersion,

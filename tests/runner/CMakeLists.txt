@@ -62,6 +62,11 @@ bikeofc_runner_tests(runner_integrity_tests LABELS runner integrity TIMEOUT 400 
   SOURCES integrity_test.cpp forged_results_test.cpp disk_full_test.cpp large_spec_test.cpp
           crash_loop_test.cpp adaptive_admission_test.cpp database_busy_test.cpp memory_cgroup.cpp)
 
+# "store": "summary" end to end (issue 31): the same results as trial rows on the shipped
+# specs, and a kill storm.
+bikeofc_runner_tests(summary_store_tests LABELS runner summary TIMEOUT 400
+  SOURCES summary_store_test.cpp)
+
 # Deployments (issue 10): how a process finds its deployment, private runs, one coordinator
 # per deployment, what an outsider on the domain sees, and what a hostile participant's
 # forged control messages cannot change (hostile_participant_test.cpp), and the warning of

@@ -45,6 +45,33 @@ TEST(JobPlan, SpecJobSizeIsEvenedOutWithinAPoint) {
   }
 }
 
+TEST(JobPlan, SummaryJobsAreWholeBlocksAlignedToMultiplesOf64) {
+  auto document = nlohmann::json{
+      {"name", "plan"}, {"model", "sdp"},
+      {"trials", 300},  {"store", "summary"},
+      {"job_size", 30}, {"sweep", {{"speed_fraction", {{"linspace", {0.9, 1.1, 2}}}}}}};
+  const auto spec = spec::parse_experiment(document);
+  EXPECT_EQ(job_size_for(spec), 64);  // 30 evened out to 30, then a whole block
+  const auto jobs = plan_jobs(spec, 1);
+  EXPECT_EQ(covered(jobs), 600);
+  for (const Job& job : jobs) {
+    EXPECT_TRUE(range(job).summarize);
+    EXPECT_EQ(range(job).first_trial % 64, 0);
+    EXPECT_TRUE(range(job).count == 64 || range(job).first_trial + range(job).count == 300);
+  }
+  // Resumed with the blocks of trials 0..127 of point 1 stored: only whole blocks are missing.
+  std::vector<std::pair<std::int64_t, std::int64_t>> stored;
+  for (int t = 0; t < 128; ++t) stored.emplace_back(1, t);
+  const auto rest = plan_jobs(spec, 1, stored);
+  EXPECT_EQ(covered(rest), 600 - 128);
+  for (const Job& job : rest) EXPECT_EQ(range(job).first_trial % 64, 0);
+  // Fewer trials than a block: one job of them all.
+  document["trials"] = 24;
+  EXPECT_EQ(job_size_for(spec::parse_experiment(document)), 24);
+  // A rows experiment's ranges never ask for summaries.
+  for (const Job& job : plan_jobs(experiment(100, 2, 30), 1)) EXPECT_FALSE(range(job).summarize);
+}
+
 TEST(JobPlan, DefaultSizeTargetsAFractionOfASecondAndSpreadsSmallSweeps) {
   const auto big = experiment(1000, 13, 0, 60);  // 3 ms per trial: ~100 trials per job
   EXPECT_GE(job_size_for(big), 50);

@@ -121,6 +121,72 @@ TEST_F(ProtocolTest, StabilityResultRoundTripsWithAndWithoutItsContinuousPart) {
   }
 }
 
+// A summarized trial job's blocks arrive bit for bit; blocks that do not tile the range, or
+// whose bitmaps disagree with their counts, are malformed.
+TEST_F(ProtocolTest, SummaryBlocksArriveBitForBitAndMisshapenOnesAreMalformed) {
+  Participant sender(deployment()), receiver(deployment());
+  Reader<JobResult> reader(receiver);
+  Writer<JobResult> writer(sender);
+  ASSERT_TRUE(
+      testing::wait_until([&] { return writer.matched_readers() > 0; }, std::chrono::seconds(5)));
+  std::vector<core::TrialResult> trials(100);
+  for (std::size_t i = 0; i < trials.size(); ++i) {
+    trials[i].skid = i % 7 == 3;
+    trials[i].fell = i == 66;
+    trials[i].skid = trials[i].skid || trials[i].fell;
+    if (trials[i].skid) trials[i].skid_time = 0.02 * static_cast<double>(i + 1);
+    trials[i].rms_cog_lean = 0.01 + 1e-3 * std::sin(static_cast<double>(i));
+    trials[i].max_curvature = std::nextafter(0.1, 1.0);
+    trials[i].intervals = 3000;
+  }
+  const std::vector<double> seconds(trials.size(), 1.0 / 3.0);
+  JobResult result;
+  result.worker_id = "w";
+  result.coordinator_id = "c";
+  result.work = TrialRange{128, 100, true};
+  result.ok = true;
+  result.outcome = core::summarize_trials(128, trials, seconds);
+  writer.write(result);
+  auto received = take_within(reader, 1);
+  ASSERT_EQ(received.size(), 1u);
+  ASSERT_TRUE(received[0].message) << received[0].malformed;
+  EXPECT_EQ(received[0].message->work, JobWork(TrialRange{128, 100, true}));
+  const auto* blocks =
+      std::get_if<std::vector<core::TrialBlockSummary>>(&received[0].message->outcome);
+  ASSERT_TRUE(blocks);
+  EXPECT_EQ(*blocks, std::get<std::vector<core::TrialBlockSummary>>(result.outcome));
+  ASSERT_EQ(blocks->size(), 2u);  // 128..191, 192..227
+  // A block's count that disagrees with its bitmap.
+  auto forged = std::get<std::vector<core::TrialBlockSummary>>(result.outcome);
+  ++forged[1].skids;
+  result.outcome = forged;
+  writer.write(result);
+  received = take_within(reader, 1);
+  ASSERT_EQ(received.size(), 1u);
+  EXPECT_FALSE(received[0].message);
+  EXPECT_NE(received[0].malformed.find("disagree"), std::string::npos) << received[0].malformed;
+  // Blocks that leave trials out.
+  forged = core::summarize_trials(128, trials, seconds);
+  forged.pop_back();
+  result.outcome = forged;
+  writer.write(result);
+  received = take_within(reader, 1);
+  ASSERT_EQ(received.size(), 1u);
+  EXPECT_FALSE(received[0].message);
+  EXPECT_NE(received[0].malformed.find("blocks end at trial 192"), std::string::npos)
+      << received[0].malformed;
+  // Trials one by one for a summarized range, and blocks for a plain one.
+  result.outcome = std::vector<TrialOutcome>(100);
+  writer.write(result);
+  result.work = TrialRange{128, 100};
+  result.outcome = core::summarize_trials(128, trials, seconds);
+  writer.write(result);
+  received = take_within(reader, 2);
+  ASSERT_EQ(received.size(), 2u);
+  EXPECT_FALSE(received[0].message);
+  EXPECT_FALSE(received[1].message);
+}
+
 TEST_F(ProtocolTest, InconsistentResultIsReportedAsMalformed) {
   Participant sender(deployment()), receiver(deployment());
   Reader<JobResult> reader(receiver);

@@ -25,6 +25,12 @@ class ScriptedSink final : public ResultSink {
   std::int64_t store_stability(std::span<const storage::StoredStability> rows) override {
     return static_cast<std::int64_t>(rows.size());
   }
+  std::int64_t store_blocks(std::span<const storage::StoredTrialBlock> rows) override {
+    if (fail) throw std::runtime_error("the disk holding test.db is full");
+    std::int64_t trials = 0;
+    for (const auto& row : rows) trials += row.block.trials;
+    return trials;
+  }
   bool fail = false;
   std::vector<storage::StoredTrial> stored;
 };
@@ -167,6 +173,73 @@ TEST(ResultChecks, TheBalanceMetricIsPresentExactlyOnTheBikebot) {
     EXPECT_NE(implausible_trial(outcome, bikebot).value_or("").find("balance_metric"),
               std::string::npos);
   }
+}
+
+TEST(ResultBuffer, BlocksAreFlushedAsRowsAndCountedAsTheirTrials) {
+  ScriptedSink sink;
+  ResultBuffer buffer(sink, 0.05, 3);
+  const auto now = ResultBuffer::Clock::now();
+  std::vector<storage::StoredTrialBlock> blocks(2);
+  blocks[0].block.trials = 64;
+  blocks[1].block.trials = 22;
+  buffer.add_blocks(4, blocks, now);
+  EXPECT_EQ(buffer.waiting(4), 2u);  // rows, not trials: what a flush costs
+  EXPECT_FALSE(buffer.due(now));
+  buffer.add_blocks(4, {blocks[0]}, now);
+  EXPECT_TRUE(buffer.due(now));
+  const auto flushed = buffer.flush();
+  ASSERT_EQ(flushed.size(), 1u);
+  EXPECT_EQ(flushed[0].stored, 150);  // results: trials
+  EXPECT_EQ(flushed[0].attempted, 3);
+  sink.fail = true;
+  buffer.add_blocks(4, blocks, now);
+  const auto failed = buffer.flush();
+  ASSERT_EQ(failed.size(), 1u);
+  EXPECT_TRUE(failed[0].failure);
+  EXPECT_EQ(buffer.waiting(), 0u);
+}
+
+// A block summarising real-looking trials of point(): some steady, some skidded, one fall.
+core::TrialBlockSummary real_block() {
+  std::vector<core::TrialResult> trials;
+  for (int i = 0; i < 10; ++i) {
+    core::TrialResult r = steady_trial().result;
+    r.rms_cog_lean = 0.01 + 0.001 * i;
+    if (i % 4 == 1) {
+      r.skid = true;
+      r.intervals = 20;
+      r.skid_time = 0.4;
+      r.max_curvature = 0.5;
+      r.fell = i == 5;
+    }
+    trials.push_back(r);
+  }
+  return core::summarize_trials(0, trials, std::vector<double>(trials.size(), 0.001)).at(0);
+}
+
+TEST(ResultChecks, ASummaryOfRealTrialsPassesAndForgedOnesAreRefusedNamingTheMeasure) {
+  EXPECT_FALSE(implausible_block(real_block(), point()))
+      << *implausible_block(real_block(), point());
+  auto refused = [](auto change) {
+    core::TrialBlockSummary block = real_block();
+    change(block);
+    return implausible_block(block, point()).value_or("");
+  };
+  // Counts that do not match the measure's set, a mean outside its range, NaN, a negative or
+  // impossible spread, a steady maximum above the skid threshold, a skid time past the end.
+  EXPECT_NE(refused([](auto& b) { ++b.rms_cog_lean.count; }).find("rms_cog_lean count"),
+            std::string::npos);
+  EXPECT_NE(refused([](auto& b) { b.max_curvature.mean = 1.0; }).find("max_curvature"),
+            std::string::npos);
+  EXPECT_NE(refused([](auto& b) { b.rms_steer.m2 = NAN; }).find("rms_steer"), std::string::npos);
+  EXPECT_NE(refused([](auto& b) { b.rms_cog_lean.m2 = -1e-9; }).find("m2"), std::string::npos);
+  EXPECT_NE(refused([](auto& b) { b.rms_cog_lean.m2 = 1.0; }).find("m2"), std::string::npos);
+  EXPECT_NE(refused([](auto& b) { b.max_curvature.max = 0.5; }).find("max_curvature"),
+            std::string::npos);
+  EXPECT_NE(refused([](auto& b) { b.skid_time.max = 5.0; }).find("skid_time"), std::string::npos);
+  EXPECT_NE(refused([](auto& b) { b.balance_metric.add(3.0); }).find("balance_metric"),
+            std::string::npos);
+  EXPECT_NE(refused([](auto& b) { b.run_seconds = -1.0; }).find("run_seconds"), std::string::npos);
 }
 
 TEST(ResultChecks, StabilityOutcomesMustBeFiniteAndOfThePointsInterval) {

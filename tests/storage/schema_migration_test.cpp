@@ -634,5 +634,66 @@ TEST_F(SchemaMigrationTest, ReadOnlyOpenOfVersion10ReadsItsTrialsWithoutABalance
   EXPECT_TRUE(std::isnan(s.balance_metric_mean));
 }
 
+// One experiment of version 11 with two trials at point 0 (one skids).
+void make_version_11_database(const std::string& path) {
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  execute(db, "PRAGMA journal_mode = WAL; PRAGMA foreign_keys = ON;");
+  const std::string ddl = read_fixture("results_v11.sql");
+  ASSERT_NE(ddl.find("PRAGMA user_version = 11;"), std::string::npos);
+  execute(db, ddl);
+  execute(db,
+          "INSERT INTO experiments (id, name, status, status_message, spec_json, spec_hash, "
+          "core_version, axes_json, seed, kind, trials_per_point, results_total, results_done, "
+          "created_at, updated_at) VALUES "
+          "(1, 'eleven', 'done', '', '{}', 'abc', '0.5.0', '[]', 3, 'trials', 2, 2, 2, "
+          "'2026-01-01T00:00:00.000Z', '2026-01-01T00:01:00.000Z');"
+          "INSERT INTO points (experiment_id, point, values_json, model) VALUES "
+          "(1, 0, '{}', 'sdp'), (1, 1, '{}', 'sdp');"
+          "INSERT INTO trials (experiment_id, point, trial, seed, skid, fell, skid_time, "
+          "rms_cog_lean, max_curvature, max_steer_rate, rms_steer, rms_upper_lean, "
+          "balance_metric, intervals, worker, run_seconds, core_version, build_flags, stored_at) "
+          "VALUES "
+          "(1, 0, 0, 7, 0, 0, NULL, 0.01, 0.1, 1.5, 0.3, 0.2, NULL, 3000, 'w', 0.25, '0.5.0', "
+          "'GNU', 't'),"
+          "(1, 0, 1, 7, 1, 0, 2.5, 0.02, 0.5, 1.6, 0.3, 0.2, NULL, 250, 'w', 0.5, '0.5.0', 'GNU', "
+          "'t');");
+  sqlite3_close(db);
+}
+
+TEST_F(SchemaMigrationTest, Version11FileIsMigratedToStoreSummaryBlocksWithEveryRowIntact) {
+  make_version_11_database(path_);
+  const std::string before = query_text(
+      path_, "SELECT group_concat(trial || skid || rms_cog_lean || intervals) FROM trials");
+  ResultStore store(path_);
+  EXPECT_EQ(query_text(path_, "PRAGMA user_version"), std::to_string(kResultSchemaVersion));
+  EXPECT_EQ(query_text(path_, "SELECT value FROM schema_meta WHERE key = 'compatible_version'"),
+            "12");
+  EXPECT_EQ(query_text(path_, "PRAGMA integrity_check"), "ok");
+  EXPECT_EQ(
+      query_text(path_,
+                 "SELECT group_concat(trial || skid || rms_cog_lean || intervals) FROM trials"),
+      before);
+  // The old point's aggregates are as before; a point that gets a block aggregates it.
+  EXPECT_EQ(store.point_summaries(1).at(0).trials, 2);
+  EXPECT_EQ(store.point_summaries(1).at(0).skids, 1);
+  core::TrialBlockSummary block;
+  block.trials = 2;
+  block.skids = 1;
+  block.skid_bits = 2;
+  block.skid_time.add(2.0);
+  block.rms_cog_lean.add(0.04);
+  block.run_seconds = 0.5;
+  EXPECT_EQ(
+      store.insert_trial_blocks(std::vector{StoredTrialBlock{1, 1, block, "w", "0.5.0", "GNU"}}),
+      2);
+  const PointSummary s = store.point_summaries(1).at(1);
+  EXPECT_EQ(s.trials, 2);
+  EXPECT_EQ(s.skids, 1);
+  EXPECT_EQ(s.steady_trials, 1);
+  EXPECT_EQ(s.rms_cog_lean_mean, 0.04);
+  EXPECT_EQ(store.stored_trial_keys(1, 1, 2).size(), 2u);
+}
+
 }  // namespace
 }  // namespace bikeofc::storage

@@ -19,6 +19,7 @@
 #include "bikeofc/core/build_info.hpp"
 #include "bikeofc/core/point_stability.hpp"
 #include "bikeofc/core/trial.hpp"
+#include "bikeofc/core/trial_summary.hpp"
 #include "bikeofc/protocol/endpoints.hpp"
 #include "bikeofc/protocol/process_identity.hpp"
 #include "bikeofc/protocol/service_log.hpp"
@@ -301,6 +302,7 @@ class Worker {
         trials_executed_ += count;
         slot.trials_done += static_cast<std::int32_t>(count);
       }
+      if (range->summarize) result.outcome = summary_blocks(range->first_trial, trials);
       ++jobs_done_;
     } catch (const std::exception& error) {
       result.ok = false;
@@ -310,6 +312,21 @@ class Worker {
       log("job failed, " + job_name(job) + ": " + result.error);
     }
     send(result);
+  }
+
+  // A "store": "summary" job's trials as its blocks (core/trial_summary.hpp): what is sent
+  // instead of the trials.
+  static std::vector<core::TrialBlockSummary> summary_blocks(
+      std::int64_t first_trial, const std::vector<protocol::TrialOutcome>& trials) {
+    std::vector<core::TrialResult> results;
+    std::vector<double> run_seconds;
+    results.reserve(trials.size());
+    run_seconds.reserve(trials.size());
+    for (const protocol::TrialOutcome& trial : trials) {
+      results.push_back(trial.result);
+      run_seconds.push_back(trial.run_seconds);
+    }
+    return core::summarize_trials(first_trial, results, run_seconds);
   }
 
   // A stability job: the linear analysis of its one point (no trials, no controller cache:

@@ -58,4 +58,15 @@ MeanDifference paired_mean_difference(std::span<const double> a, std::span<const
 MeanDifference welch_mean_difference(std::span<const double> a, std::span<const double> b,
                                      double confidence);
 
+/// A sample as its size, mean and variance (with n - 1): what Welch's interval needs, from
+/// the values or from merged sufficient statistics (a "store": "summary" experiment's).
+struct SampleMoments {
+  std::int64_t count = 0;
+  double mean = 0.0;
+  double variance = 0.0;
+};
+/// As above from the two samples' moments. Counts >= 2.
+MeanDifference welch_mean_difference(const SampleMoments& a, const SampleMoments& b,
+                                     double confidence);
+
 }  // namespace bikeofc::analysis

@@ -29,7 +29,8 @@ using AnalysedPoints = std::vector<std::int64_t>;
 /// of estimated work (see estimated_trial_seconds), at most 1/64 of the experiment's trials
 /// (so that even a small sweep spreads over many workers), then evened out so that a point's
 /// jobs have nearly equal sizes. Depends only on the spec, so a restarted coordinator cuts the
-/// same jobs. Always in [1, min(trials_per_point, protocol::max_job_trials)]. 1 for a
+/// same jobs. Always in [1, min(trials_per_point, protocol::max_job_trials)]; a multiple of
+/// core::kSummaryBlockTrials (or trials_per_point) for "store": "summary". 1 for a
 /// stability experiment: each job is one point's analysis.
 std::int64_t job_size_for(const spec::ExperimentSpec& experiment);
 
@@ -46,10 +47,12 @@ std::vector<Job> plan_jobs(const spec::ExperimentSpec& experiment, std::int64_t 
                            const AnalysedPoints& analysed = {});
 
 /// As plan_jobs for the trials of the points [point_begin, point_end) only (`stored` holds
-/// keys of those points).
+/// keys of those points); `summarize`: the jobs return summary blocks (the job size is then
+/// a multiple of core::kSummaryBlockTrials, and what is stored whole blocks).
 std::vector<Job> plan_point_jobs(std::int64_t experiment_id, std::int64_t point_begin,
                                  std::int64_t point_end, std::int64_t trials_per_point,
-                                 std::int64_t job_size, const TrialKeys& stored);
+                                 std::int64_t job_size, const TrialKeys& stored,
+                                 bool summarize = false);
 
 /// As plan_jobs for the analyses of the points [point_begin, point_end) only (`analysed`
 /// holds points of that range).

@@ -26,12 +26,14 @@ class ResultSink {
   /// Returns the rows newly stored (a row already stored is not counted). @throws on failure.
   virtual std::int64_t store_trials(std::span<const storage::StoredTrial> rows) = 0;
   virtual std::int64_t store_stability(std::span<const storage::StoredStability> rows) = 0;
+  /// Summary blocks; returns the trials of the blocks newly stored (their results).
+  virtual std::int64_t store_blocks(std::span<const storage::StoredTrialBlock> rows) = 0;
 };
 
 /// The outcome of flushing one experiment's rows.
 struct FlushResult {
   std::int64_t experiment_id = 0;
-  std::int64_t stored = 0;             // rows newly stored by this flush
+  std::int64_t stored = 0;             // results newly stored (a block's: its trials)
   std::int64_t attempted = 0;          // rows handed to the store
   std::optional<std::string> failure;  // why the store refused them (the rows are dropped)
 };
@@ -45,6 +47,8 @@ class ResultBuffer {
                   Clock::time_point now);
   void add_stability(std::int64_t experiment_id, std::vector<storage::StoredStability> rows,
                      Clock::time_point now);
+  void add_blocks(std::int64_t experiment_id, std::vector<storage::StoredTrialBlock> rows,
+                  Clock::time_point now);
   /// True when the oldest waiting row is flush_seconds old or flush_rows are waiting.
   bool due(Clock::time_point now) const;
   /// Writes every waiting row, experiment by experiment.
@@ -59,6 +63,8 @@ class ResultBuffer {
   struct Waiting {
     std::vector<storage::StoredTrial> trials;
     std::vector<storage::StoredStability> stability;
+    std::vector<storage::StoredTrialBlock> blocks;
+    std::size_t size() const { return trials.size() + stability.size() + blocks.size(); }
   };
   ResultSink& sink_;
   double flush_seconds_;

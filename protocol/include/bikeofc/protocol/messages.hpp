@@ -9,12 +9,13 @@
 
 #include "bikeofc/core/point_stability.hpp"
 #include "bikeofc/core/trial_result.hpp"
+#include "bikeofc/core/trial_summary.hpp"
 
 namespace bikeofc::protocol {
 
 /// Must equal PROTOCOL_VERSION of schemas/bikeofc.idl (checked at compile time). Bump both
 /// whenever a message changes meaning; receivers drop other versions.
-inline constexpr std::int32_t protocol_version = 6;
+inline constexpr std::int32_t protocol_version = 7;
 
 /// The most trials one job may hold: bounds a JobResult to about 9 MB.
 inline constexpr std::int32_t max_job_trials = 100'000;
@@ -24,10 +25,12 @@ enum class WorkerState { ready, stopping };
 /// What a job computes: trials of its point, or its point's linear stability analysis.
 enum class JobKind { trials, stability };
 
-/// Trials [first_trial, first_trial + count) of the job's point.
+/// Trials [first_trial, first_trial + count) of the job's point; with `summarize` returned as
+/// summary blocks (a "store": "summary" experiment: first_trial is then a block start).
 struct TrialRange {
   std::int64_t first_trial = 0;
   std::int32_t count = 0;
+  bool summarize = false;
   bool operator==(const TrialRange&) const = default;
 };
 
@@ -104,8 +107,11 @@ struct StabilityOutcome {
   double run_seconds = 0.0;
 };
 
-/// What one job computed.
-using JobOutcome = std::variant<std::vector<TrialOutcome>, StabilityOutcome>;
+/// What one job computed: its trials one by one, its analysis, or its trials as summary
+/// blocks (core::summarize_trials of them: block starts at multiples of
+/// core::kSummaryBlockTrials).
+using JobOutcome =
+    std::variant<std::vector<TrialOutcome>, StabilityOutcome, std::vector<core::TrialBlockSummary>>;
 
 /// The kind of job that computes `outcome`.
 inline JobKind kind_of(const JobOutcome& outcome) {
@@ -127,7 +133,8 @@ struct JobResult {
   std::string error;  // the worker's error text when !ok
   std::string core_version;
   std::string build_flags;
-  /// When ok, of the work's kind: its trials, first_trial.. in order, or the analysis.
+  /// When ok, of the work's kind: its trials, first_trial.. in order (as summary blocks when
+  /// the range says summarize), or the analysis.
   JobOutcome outcome;
 };
 

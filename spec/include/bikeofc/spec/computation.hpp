@@ -20,9 +20,18 @@
 
 namespace bikeofc::spec {
 
+/// What a trials experiment stores ("store"): a row per trial, or per point each block of
+/// core::kSummaryBlockTrials trials as sufficient statistics (core/trial_summary.hpp), for
+/// sweeps whose per-trial rows nobody reads (issue 31).
+enum class TrialStore { trials, summary };
+/// As specs spell it: "trials", "summary".
+const char* store_name(TrialStore store);
+const std::vector<std::string_view>& store_names();
+
 /// trials_per_point closed-loop trials of each point (trial noise = f(seed, point, trial)).
 struct TrialsComputation {
   std::int64_t trials_per_point = 0;
+  TrialStore store = TrialStore::trials;
   bool operator==(const TrialsComputation&) const = default;
 };
 
@@ -100,6 +109,8 @@ std::optional<std::int64_t> trials_per_point(const Computation& computation);
 std::int64_t results_total(const Computation& computation, std::int64_t points);
 /// What the results are called in progress output: "trials" or "analyses".
 const char* results_noun(const Computation& computation);
+/// Whether the experiment stores summary blocks rather than trial rows.
+bool stores_summaries(const Computation& computation);
 /// Whether each result is a point's stability analysis (a stability or boundary experiment).
 bool analyses_points(const Computation& computation);
 

@@ -17,6 +17,7 @@
 
 #include "bikeofc/core/point_stability.hpp"
 #include "bikeofc/core/trial_result.hpp"
+#include "bikeofc/core/trial_summary.hpp"
 #include "bikeofc/spec/experiment_spec.hpp"
 #include "bikeofc/storage/experiment_status.hpp"
 #include "bikeofc/storage/storage_unavailable.hpp"
@@ -88,6 +89,17 @@ struct StoredTrial {
   core::TrialResult result;
   std::string worker;
   double run_seconds = 0.0;
+  std::string core_version;
+  std::string build_flags;
+};
+
+/// A summary block of a "store": "summary" experiment (core/trial_summary.hpp): a row of the
+/// trial_blocks table.
+struct StoredTrialBlock {
+  std::int64_t experiment_id = 0;
+  std::int64_t point = 0;
+  core::TrialBlockSummary block;
+  std::string worker;
   std::string core_version;
   std::string build_flags;
 };
@@ -176,10 +188,11 @@ struct PointSummary {
 /// experiment), readable by no older build; 8: points.model may be 'bikebot'; 9: the kind
 /// 'threshold' and the thresholds table, readable by no older build; 10: the kind 'boundary'
 /// and the boundaries table, readable by no older build; 11: trials.balance_metric and its
-/// aggregates, written by no older build (its bikebot trials would lack it). Older files (from 3)
-/// are migrated when opened read-write and read as they are when opened read-only; newer ones are
-/// opened when their compatible version is <= this one (storage/src/schema_migration.hpp).
-inline constexpr int kResultSchemaVersion = 11;
+/// aggregates, written by no older build (its bikebot trials would lack it); 12: the
+/// trial_blocks table of "store": "summary" experiments, read by no older build. Older files (from
+/// 3) are migrated when opened read-write and read as they are when opened read-only; newer ones
+/// are opened when their compatible version is <= this one (storage/src/schema_migration.hpp).
+inline constexpr int kResultSchemaVersion = 12;
 
 /// create_experiment stores the points in transactions of at most this many rows, so that
 /// other connections' writes (the coordinator's trials) interleave with a large experiment's.
@@ -241,6 +254,14 @@ class ResultStore {
   /// @throws std::runtime_error (and stores nothing of the batch) if a trial names an
   ///         experiment or point that does not exist.
   std::int64_t insert_trials(std::span<const StoredTrial> trials);
+  /// As insert_trials, for the summary blocks of a "store": "summary" experiment: a block
+  /// already stored (same experiment, point, first trial) is ignored. Returns the trials of
+  /// the blocks newly stored, which are also added to results_done.
+  std::int64_t insert_trial_blocks(std::span<const StoredTrialBlock> rows);
+  /// The stored blocks of an experiment, by point then first trial; of one point only when
+  /// `point` is given.
+  std::vector<StoredTrialBlock> trial_blocks(std::int64_t experiment_id,
+                                             std::optional<std::int64_t> point = std::nullopt);
   /// As insert_trials, for stability analyses: a point already analysed is ignored; each new
   /// row counts as one result done (a point analysed). Returns the rows newly stored.
   std::int64_t insert_stability(std::span<const StoredStability> rows);
@@ -296,8 +317,8 @@ class ResultStore {
   /// acknowledged), done or cancelled.
   std::optional<ExperimentRow> unfinished_experiment_with_hash(std::string_view spec_hash,
                                                                std::string_view core_version);
-  /// (point, trial) of every stored trial of an experiment, sorted; for resuming a trials
-  /// experiment.
+  /// (point, trial) of every stored trial of an experiment, sorted (of a summary experiment,
+  /// the trials of its stored blocks); for resuming a trials experiment.
   std::vector<std::pair<std::int64_t, std::int64_t>> stored_trial_keys(std::int64_t experiment_id);
   /// As above for the points in [point_begin, point_end) only, so that resuming a large
   /// experiment can go through its keys a range at a time.

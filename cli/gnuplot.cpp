@@ -237,6 +237,16 @@ double axis_top(double data_high, const std::vector<double>& references) {
   return 10 * decade;
 }
 
+double tic_step(double span, int most_steps) {
+  const double raw = span / std::max(most_steps, 1);
+  if (!(raw > 0) || !std::isfinite(raw)) return 1.0;
+  const double decade = std::pow(10.0, std::floor(std::log10(raw)));
+  for (const double step : {1.0, 2.0, 2.5, 5.0}) {
+    if (step * decade >= raw * (1 - 1e-12)) return step * decade;
+  }
+  return 10 * decade;
+}
+
 std::string log_tics(const std::string& axis, double low, double high) {
   if (!(low > 0) || !(high > low)) return {};
   const bool dense = std::log10(high / low) < 3.0;

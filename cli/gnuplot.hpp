@@ -100,6 +100,10 @@ double caption_margin(const FigureFrame& frame, const std::string& caption,
 /// inside it (at most 90% of the way up): a round number (1, 2, 2.5 or 5 times a power of 10).
 double axis_top(double data_high, const std::vector<double>& references);
 
+/// The step between tick labels that divides `span` into at most `most_steps` steps: a round
+/// number (1, 2, 2.5 or 5 times a power of 10).
+double tic_step(double span, int most_steps);
+
 /// `set {axis}tics (...)` for a log axis over [low, high]: every decade labelled, and 2 and 5
 /// times each when the range spans fewer than three decades, so that a log axis never shows
 /// only two labels; minor tics between.

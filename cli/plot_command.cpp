@@ -247,13 +247,6 @@ void run(const PlotOptions& options) {
     // Tick steps that leave room between the tick labels of a short panel.
     const double plot_inches = half * frame.size.height - 6.0 * 1.3 * frame.font / 72.0;
     const int most_tics = std::max(2, static_cast<int>(plot_inches * 72.0 / (2.0 * frame.font)));
-    const auto tic_step = [&](double top_value) {
-      const double raw = top_value / most_tics;
-      const double decade = std::pow(10.0, std::floor(std::log10(raw)));
-      for (const double step : {1.0, 2.0, 2.5, 5.0, 10.0})
-        if (step * decade >= raw) return step * decade;
-      return 10 * decade;
-    };
     const double lean_top = axis_top(lean_high, {kComfortableLean});
     const double curvature_top = axis_top(curvature_high, {kSkidCurvature});
     gp << "set xlabel " << gnuplot_quote(x_label) << "\n"
@@ -262,8 +255,8 @@ void run(const PlotOptions& options) {
        << "set key at screen 0.5, screen " << bottom + half + 0.25 * line
        << " center bottom horizontal maxcols " << per_row << "\n"
        << "set title 'A: trials with skid (95% Wilson interval)'\n"
-       << "set ylabel 'trials with skid [%]'\nset yrange [-2:102]\nset ytics 0, " << tic_step(100.0)
-       << "\n";
+       << "set ylabel 'trials with skid [%]'\nset yrange [-2:102]\nset ytics 0, "
+       << tic_step(100.0, most_tics) << "\n";
     gp << "plot ";
     std::size_t index = 0;
     for (const auto& [name, members] : series) {
@@ -280,7 +273,8 @@ void run(const PlotOptions& options) {
       const double balance_top = axis_top(balance_high, {});
       gp << "set title \"B: [W]'s balance metric BM over every trial to its end (mean ± sd)\"\n"
          << "set size 1," << half << "\nset origin 0," << bottom << "\n"
-         << "set yrange [0:" << balance_top << "]\nset ytics 0, " << tic_step(balance_top) << "\n"
+         << "set yrange [0:" << balance_top << "]\nset ytics 0, "
+         << tic_step(balance_top, most_tics) << "\n"
          << "set ylabel 'BM [N m]'\n"
          << "set bmargin " << legend_room(2) << "\n"
          << "set key at screen 0.5, screen " << bottom + 0.25 * line
@@ -301,11 +295,12 @@ void run(const PlotOptions& options) {
     } else {
       gp << "set title 'B: trials without skid (mean ± sd)'\n"
          << "set size 1," << half << "\nset origin 0," << bottom << "\n"
-         << "set yrange [0:" << lean_top << "]\nset ytics 0, " << tic_step(lean_top) << "\n"
+         << "set yrange [0:" << lean_top << "]\nset ytics 0, " << tic_step(lean_top, most_tics)
+         << "\n"
          << "set ylabel 'RMS CoG lean [rad]'\n"
          << "set y2label 'max curvature [1/m]'\n"
          << "set y2range [0:" << curvature_top << "]\n"
-         << "set ytics nomirror\nset y2tics 0, " << tic_step(curvature_top) << "\n"
+         << "set ytics nomirror\nset y2tics 0, " << tic_step(curvature_top, most_tics) << "\n"
          << "set bmargin " << legend_room(per_row == 2 ? 4 : 2) << "\n"
          << "set key at screen 0.5, screen " << bottom + 0.25 * line
          << " center bottom horizontal maxcols " << (per_row == 2 ? 1 : 2) << "\n";

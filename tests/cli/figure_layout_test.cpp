@@ -233,10 +233,10 @@ TEST(FigureLayout, BoundaryAndEigenvalueFiguresLeaveEveryTextClear) {
                "eigen --model bdp --bicycle meijaard2007 --no-upper-body --plot", 0);
 }
 
-// Not passing yet: plot-trace's four panels crowd their tick labels at column width, and the
-// drawn caption meets the last panel's tick labels. Its skid threshold lies inside the
-// curvature axis (its range is the data's and the threshold's, from gnuplot's stats).
-TEST(FigureLayout, DISABLED_TraceFiguresLeaveEveryTextClear) {
+// plot-trace's four panels, each with its legend beside it and as many tick labels as its
+// height holds, and the caption under the last; its skid threshold lies inside the curvature
+// axis (its range is the data's and the threshold's).
+TEST(FigureLayout, TraceFiguresLeaveEveryTextClear) {
   const StoredExperiment stored;  // for its directory
   const std::string trace = stored.file("trace.csv").string();
   const Output traced = run_bikeofc("trial --model sdp --duration 5 --trace '" + trace + "'");

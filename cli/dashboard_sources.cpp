@@ -17,10 +17,13 @@
 #include "boundary_results.hpp"
 #include "commands.hpp"
 #include "conventions.hpp"
+#include "experiment_captions.hpp"
 #include "failed_jobs_report.hpp"
 #include "result_rows.hpp"
+#include "stability_plot.hpp"
 #include "status_report.hpp"
 #include "threshold_figure.hpp"
+#include "threshold_plot.hpp"
 #include "threshold_results.hpp"
 
 namespace bikeofc::cli {
@@ -49,14 +52,20 @@ std::optional<json> points_in(const std::string& database_path, std::int64_t id)
   about["axes"] = experiment->axes;
   // ordered_json: the rows as `results` builds them; json for the answer.
   nlohmann::ordered_json points = nlohmann::ordered_json::array();
+  std::string caption;
   if (std::holds_alternative<spec::StabilityComputation>(experiment->computation)) {
-    for (const auto& row : store.point_stabilities(id))
-      points.push_back(point_stability_json(experiment->axes, row));
+    const auto rows = store.point_stabilities(id);
+    for (const auto& row : rows) points.push_back(point_stability_json(experiment->axes, row));
+    caption = stability_caption(*experiment, rows, {});
   } else {
-    for (const auto& summary : store.point_summaries(id))
+    const auto summaries = store.point_summaries(id);
+    for (const auto& summary : summaries)
       points.push_back(point_summary_json(experiment->axes, summary));
+    caption = trials_caption(*experiment, summaries, {});
   }
-  return json{{"experiment", std::move(about)}, {"points", json::parse(points.dump())}};
+  return json{{"experiment", std::move(about)},
+              {"points", json::parse(points.dump())},
+              {"caption", caption}};
 }
 
 /// What the figure needs of the spec: the stimulus axis, the target and each edge's part of
@@ -120,7 +129,8 @@ std::optional<json> thresholds_in(const std::string& database_path, std::int64_t
   return json{{"experiment", std::move(about)},
               {"thresholds", json::parse(thresholds.dump())},
               {"levels", json::parse(levels.dump())},
-              {"curves", std::move(curves)}};
+              {"curves", std::move(curves)},
+              {"caption", threshold_caption(*experiment, {})}};
 }
 
 /// The boundaries as `results` prints them and the analysed points as `plot` draws them.
@@ -152,7 +162,8 @@ std::optional<json> boundaries_in(const std::string& database_path, std::int64_t
                          {"stable", sample.stable}});
   return json{{"experiment", std::move(about)},
               {"boundaries", json::parse(boundaries.dump())},
-              {"samples", std::move(samples)}};
+              {"samples", std::move(samples)},
+              {"caption", boundary_caption(*experiment, rows, {})}};
 }
 
 /// The experiment's page header: its progress, the spec it was stored with and its

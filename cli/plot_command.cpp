@@ -23,8 +23,8 @@
 #include "bikeofc/storage/result_store.hpp"
 #include "boundary_results.hpp"
 #include "commands.hpp"
-#include "conventions.hpp"
 #include "difference_plot.hpp"
+#include "experiment_captions.hpp"
 #include "gnuplot.hpp"
 #include "stability_plot.hpp"
 #include "table_format.hpp"
@@ -89,17 +89,10 @@ void run(const PlotOptions& options) {
     const std::string out =
         options.out.empty() ? "experiment-" + std::to_string(options.id) + ".png" : options.out;
     const auto rows = store.boundaries(options.id);
-    std::int64_t evaluations = 0;
-    for (const auto& row : rows) evaluations += row.evaluations;
-    const std::int64_t n = rows.empty() ? 0 : rows.front().lattice_points;
     plot_boundaries(boundary_plane(*experiment),
                     plane_boundaries(*experiment, rows, store.stored_analyses(options.id)), out,
                     options.title.value_or(experiment->name),
-                    figure_caption({experiment->name,
-                                    std::to_string(evaluations) + " stability analyses on a " +
-                                        std::to_string(n) + " x " + std::to_string(n) + " lattice"},
-                                   conventions_line(*experiment), options.figure),
-                    options.figure);
+                    boundary_caption(*experiment, rows, options.figure), options.figure);
     std::cout << out << "\n";
     return;
   }
@@ -197,22 +190,8 @@ void run(const PlotOptions& options) {
       xs.push_back(p.values[x_axis].get<double>());
   }
   const bool log_x = is_log_spaced(spec, x_axis, xs);
-  const std::string model = spec.value("model", std::string("sdp"));
   const std::string title = options.title.value_or(experiment->name);
-  const std::string caption = figure_caption(
-      {experiment->name, "model " + model,
-       std::to_string(points.front().trials) + " trials per point",
-       "A: trials with skid [%] with their Wilson 95% interval",
-       balance ? "B: [W]'s balance metric BM (Eqs 11-12) [N m], mean ± sd over every trial, each "
-                 "up to its end (skidded trials included up to the skid)"
-               : "B: over the trials without skid, mean ± sd of the RMS combined-CoG lean angle "
-                 "[rad] (solid, left axis) and of the maximum path curvature [1/m] (dashed, "
-                 "right axis)",
-       balance ? (wang_reference ? "black: [W] Fig 10(a), about 20 N m for most riders at no "
-                                   "added delay and 30-60 N m at 230 ms (riders that balance)"
-                                 : "")
-               : "realism bounds: comfortable lean 0.2637 rad, skid curvature 0.3969 1/m"},
-      conventions_line(*experiment), options.figure);
+  const std::string caption = trials_caption(*experiment, points, options.figure);
   write_caption_file(out, caption);
   frame = with_caption_room(frame, out, caption, options.figure);
   const std::string script_file = out + ".gp";

@@ -123,7 +123,47 @@ std::vector<RiderLabel> place_rider_labels(const std::vector<std::array<double, 
   return labels;
 }
 
+/// The most stable and the least stable rate of the analysed points (infinite when none is).
+std::pair<double, double> rate_extremes(const std::vector<storage::PointStabilityRow>& rows) {
+  double lowest = INFINITY, highest = -INFINITY;
+  for (const auto& row : rows) {
+    const double rate = spectral_abscissa(row);
+    if (!std::isfinite(rate)) continue;
+    lowest = std::min(lowest, rate);
+    highest = std::max(highest, rate);
+  }
+  return {lowest, highest};
+}
+
+/// [W]'s riders where both plotted axes are rider parameters (none otherwise).
+std::vector<RiderMark> rider_marks(const std::vector<std::string>& axes) {
+  std::vector<RiderMark> riders;
+  if (axes.size() < 2) return riders;
+  for (core::RiderSubject subject : core::rider_subjects) {
+    const core::PdRider rider = core::wang_yi_liu_subject(subject);
+    const double x = value_of(rider, axes[0]), y = value_of(rider, axes[1]);
+    if (std::isfinite(x) && std::isfinite(y)) riders.push_back({x, y, core::to_string(subject)});
+  }
+  return riders;
+}
+
 }  // namespace
+
+std::string stability_caption(const storage::ExperimentRow& experiment,
+                              const std::vector<storage::PointStabilityRow>& rows,
+                              const FigureOptions& figure) {
+  const auto [lowest, highest] = rate_extremes(rows);
+  const bool map = experiment.axes.size() >= 2;
+  char range[200];
+  std::snprintf(range, sizeof range,
+                "colour: spectral abscissa [1/s], white at 0 (the stability boundary), from the "
+                "data's most stable %.3g 1/s (blue) to its least stable %.3g 1/s (red)",
+                std::isfinite(lowest) ? lowest : NAN, std::isfinite(highest) ? highest : NAN);
+  return figure_caption(
+      {experiment.name, fixed_parameters(experiment), map ? std::string(range) : "",
+       rider_marks(experiment.axes).empty() ? "" : "rings: [W]'s riders by name"},
+      conventions_line(experiment), figure);
+}
 
 void plot_stability_map(const storage::ExperimentRow& experiment,
                         const std::vector<storage::PointStabilityRow>& rows, const std::string& out,
@@ -156,13 +196,7 @@ void plot_stability_map(const storage::ExperimentRow& experiment,
   // A diverging scale centred on 0 (white) that spans the data on both sides: the most stable
   // rate is the deepest blue, the most unstable the deepest red, so that neither side
   // saturates (a map whose rates are mostly unstable still shows their gradation).
-  double lowest = INFINITY, highest = -INFINITY;
-  for (const auto& row : rows) {
-    const double rate = spectral_abscissa(row);
-    if (!std::isfinite(rate)) continue;
-    lowest = std::min(lowest, rate);
-    highest = std::max(highest, rate);
-  }
+  const auto [lowest, highest] = rate_extremes(rows);
   const double span = std::isfinite(lowest) ? std::max(highest, 0.0) - std::min(lowest, 0.0) : 1.0;
   // A side the data does not reach keeps a sliver of the scale, so that 0 stays white.
   const double floor_side = std::max(span, 1e-9) * 0.02;
@@ -189,13 +223,8 @@ void plot_stability_map(const storage::ExperimentRow& experiment,
   }
   // [W]'s riders, where both plotted axes are rider parameters: a ring each, its name placed
   // beside it clear of the others (their published gains lie close together).
-  std::vector<RiderMark> riders;
+  const std::vector<RiderMark> riders = rider_marks(axes);
   if (map) {
-    for (core::RiderSubject subject : core::rider_subjects) {
-      const core::PdRider rider = core::wang_yi_liu_subject(subject);
-      const double x = value_of(rider, axes[0]), y = value_of(rider, axes[1]);
-      if (std::isfinite(x) && std::isfinite(y)) riders.push_back({x, y, core::to_string(subject)});
-    }
     std::ofstream data(riders_file);
     for (const RiderMark& rider : riders)
       data << gnuplot_number(rider.x) << ' ' << gnuplot_number(rider.y) << ' ' << rider.name
@@ -220,15 +249,7 @@ void plot_stability_map(const storage::ExperimentRow& experiment,
   const int panel_rows = static_cast<int>((panels.size() + columns - 1) / columns);
   const double width_in = 5.6 * columns + 0.8, height_in = 5.2 * panel_rows + 1.1;
   FigureFrame frame = figure_frame(out, width_in, height_in, figure);
-  char range[200];
-  std::snprintf(range, sizeof range,
-                "colour: spectral abscissa [1/s], white at 0 (the stability boundary), from the "
-                "data's most stable %.3g 1/s (blue) to its least stable %.3g 1/s (red)",
-                std::isfinite(lowest) ? lowest : NAN, std::isfinite(highest) ? highest : NAN);
-  const std::string caption =
-      figure_caption({experiment.name, fixed_parameters(experiment), map ? std::string(range) : "",
-                      riders.empty() ? "" : "rings: [W]'s riders by name"},
-                     conventions_line(experiment), figure);
+  const std::string caption = stability_caption(experiment, rows, figure);
   write_caption_file(out, caption);
   frame = with_caption_room(frame, out, caption, figure);
   const std::string script_file = out + ".gp";

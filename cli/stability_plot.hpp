@@ -24,6 +24,13 @@ struct BoundaryOverlay {
   std::vector<storage::PointStabilityRow> rows;
 };
 
+/// The caption the map is written with (FILE.txt beside it; the dashboard's too): the fixed
+/// parameters with their units, the colour range of the data, the riders' rings and the
+/// conventions line.
+std::string stability_caption(const storage::ExperimentRow& experiment,
+                              const std::vector<storage::PointStabilityRow>& rows,
+                              const FigureOptions& figure);
+
 /// With overlays (a single-panel map only), the map's own boundary is drawn too, solid, and
 /// each overlay's in its own dash and colour, named in the legend.
 void plot_stability_map(const storage::ExperimentRow& experiment,

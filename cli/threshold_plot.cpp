@@ -21,6 +21,17 @@ std::string grid_point_label(const nlohmann::json& values) {
 
 }  // namespace
 
+std::string threshold_caption(const storage::ExperimentRow& experiment,
+                              const FigureOptions& figure) {
+  const auto& computation = std::get<spec::ThresholdComputation>(experiment.computation);
+  return figure_caption(
+      {experiment.name,
+       "per level, the share of trials with skid and its Wilson 95% interval; the fitted "
+       "psychometric curve; the threshold with its " +
+           format_number(100.0 * computation.credibility, "%.4g") + "% credible interval"},
+      conventions_line(experiment), figure);
+}
+
 void plot_thresholds(const storage::ExperimentRow& experiment,
                      const std::vector<storage::StoredThreshold>& thresholds,
                      const std::vector<storage::PointSummary>& points, const std::string& out,
@@ -38,12 +49,7 @@ void plot_thresholds(const storage::ExperimentRow& experiment,
   const double width = columns == 1 ? 9.0 : 14.0;
   const double height = 1.2 + 5.2 * static_cast<double>(rows);
   FigureFrame frame = figure_frame(out, width, height, figure);
-  const std::string caption = figure_caption(
-      {experiment.name,
-       "per level, the share of trials with skid and its Wilson 95% interval; the fitted "
-       "psychometric curve; the threshold with its " +
-           format_number(100.0 * computation.credibility, "%.4g") + "% credible interval"},
-      conventions_line(experiment), figure);
+  const std::string caption = threshold_caption(experiment, figure);
   write_caption_file(out, caption);
   frame = with_caption_room(frame, out, caption, figure);
 

@@ -12,6 +12,11 @@
 
 namespace bikeofc::cli {
 
+/// The caption the figure is written with (FILE.txt beside it; the dashboard's too).
+/// @pre `experiment` is a threshold experiment.
+std::string threshold_caption(const storage::ExperimentRow& experiment,
+                              const FigureOptions& figure);
+
 /// One panel per grid point (two columns). Writes `out` (.png, .pdf or .svg).
 void plot_thresholds(const storage::ExperimentRow& experiment,
                      const std::vector<storage::StoredThreshold>& thresholds,

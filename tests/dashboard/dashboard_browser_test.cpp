@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <regex>
@@ -370,6 +371,17 @@ TEST(DashboardBrowser, ABoundarysPolylinesAndAnalysedPointsAreTheStoredOnes) {
   EXPECT_NE(dom.find("<td>33 x 33</td>"), std::string::npos) << dom;
   // Its progress: the levels traced, not a share of the lattice's budget.
   EXPECT_NE(dom.find("level 2 of 2 · 1/1 boundaries traced"), std::string::npos) << dom;
+  // Its caption under the figure: the one `bikeofc plot` writes beside the boundary figure.
+  const std::string figure = harness.file("boundary.svg").string();
+  const auto plotted = harness.run_cli({"plot", "1", "--db", database, "--out", figure});
+  ASSERT_EQ(plotted.exit_code, 0) << plotted.output;
+  std::ifstream sidecar(figure + ".txt");
+  std::string caption;
+  std::getline(sidecar, caption);
+  EXPECT_NE(caption.find("stability analyses on a 33 x 33 lattice"), std::string::npos) << caption;
+  EXPECT_NE(dom.find("<p id=\"figure-caption\" class=\"facts\">" + caption + "</p>"),
+            std::string::npos)
+      << caption << " in " << dom;
 }
 
 // Experiment 1 a threshold experiment whose lower edge is pinned below its range and whose

@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <cmath>
 #include <csignal>
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -36,6 +38,17 @@ json json_lines(const std::string& arguments) {
   for (std::string line; std::getline(in, line);)
     if (!line.empty()) lines.push_back(json::parse(line));
   return lines;
+}
+
+/// The caption `bikeofc plot` writes beside its figure (FILE.txt), for `arguments` (the
+/// experiment and its database): the text the dashboard's views carry, plus the newline.
+std::string plot_caption(const std::string& arguments, const std::filesystem::path& svg) {
+  const Output plotted = run_bikeofc("plot " + arguments + " --out '" + svg.string() + "'");
+  EXPECT_EQ(plotted.exit_code, 0) << plotted.text;
+  std::ifstream in(svg.string() + ".txt");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 class DashboardEndpoints : public ::testing::Test {
@@ -83,6 +96,21 @@ TEST_F(DashboardEndpoints, PointsAreWhatResultsPrints) {
   const json map = get("/api/experiments/" + std::to_string(stored_.stability_id()) + "/points");
   EXPECT_EQ(map["experiment"]["kind"], "stability");
   EXPECT_DOUBLE_EQ(map["points"][0]["spectral_abscissa"].get<double>(), -0.4);
+}
+
+// Each view carries the caption `bikeofc plot ID` writes beside its figure: the figure's
+// facts, the fixed parameters with their units and the conventions line, from the same code.
+TEST_F(DashboardEndpoints, EachViewCarriesTheCaptionPlotWritesBesideItsFigure) {
+  for (const std::int64_t id : {stored_.id(), stored_.stability_id()}) {
+    const json answer = get("/api/experiments/" + std::to_string(id) + "/points");
+    const std::string caption = plot_caption(std::to_string(id) + " --db " + stored_.database(),
+                                             stored_.file("plot-" + std::to_string(id) + ".svg"));
+    EXPECT_EQ(answer["caption"].get<std::string>() + "\n", caption) << id;
+    EXPECT_NE(caption.find("conventions: "), std::string::npos) << caption;
+  }
+  const json map = get("/api/experiments/" + std::to_string(stored_.stability_id()) + "/points");
+  EXPECT_NE(map["caption"].get<std::string>().find("fixed: model "), std::string::npos)
+      << map["caption"];
 }
 
 TEST_F(DashboardEndpoints, ThresholdsOfAnotherKindAreRefused) {
@@ -208,6 +236,13 @@ TEST_F(DashboardThresholds, ThresholdsAreWhatResultsPrints) {
                             {"edge": "upper", "low": 1.0, "high": 1.1, "direction": "rising"}])"));
 }
 
+TEST_F(DashboardThresholds, TheViewCarriesTheCaptionPlotWritesBesideItsFigure) {
+  const std::string caption =
+      plot_caption(stored_.command(std::to_string(stored_.id())), stored_.file("thresholds.svg"));
+  EXPECT_EQ(answer_["caption"].get<std::string>() + "\n", caption);
+  EXPECT_NE(caption.find("credible interval"), std::string::npos) << caption;
+}
+
 TEST_F(DashboardThresholds, LevelsAreTheStoredTrialsOfEachGridPointBinned) {
   const json& levels = answer_["levels"];
   ASSERT_EQ(levels.size(), 3u) << levels;  // only grid point 0's levels 0, 1 and 3 have trials
@@ -284,6 +319,9 @@ TEST(DashboardBoundaries, BoundariesAreWhatResultsPrintsWithEveryAnalysedPoint) 
   EXPECT_EQ(answer["experiment"]["kind"], "boundary");
   EXPECT_EQ(answer["experiment"]["boundary"],
             json::parse(R"({"x": "kb1", "y": "kb2", "x_range": [0, 30], "y_range": [0, 10]})"));
+  // And the caption `plot` writes beside the boundary figure.
+  EXPECT_EQ(answer["caption"].get<std::string>() + "\n",
+            plot_caption("1 --db " + database, harness.file("boundary.svg")));
   // Every analysed point once, at its sweep point's coordinates, per grid point.
   bikeofc::storage::ResultStore store(database, bikeofc::storage::OpenMode::read_only);
   const auto analyses = store.stored_analyses(1);

@@ -2,7 +2,8 @@
 // (page_probe.hpp) over databases made by the store: an experiment's page (figures as wide
 // as the page, every series named in full in its legend and toggled by a click, every marker
 // with its values on hover, nothing clipped, its spec, fixed parameters and conventions, the
-// CSV of `bikeofc results --format csv` and a PNG of the figure as drawn); the list of the 67
+// CSV of `bikeofc results --format csv`, a PNG of the figure as drawn and its caption as
+// `bikeofc plot` writes it beside its figure); the list of the 67
 // experiments of bdp-sensitivity.json (compact, filtered, sorted, each opening its page near
 // the top); adaptive experiments' progress as rounds and convergence, never a share of a
 // budget. Skips, saying why, without chromium.
@@ -162,6 +163,9 @@ return {
   conventions: document.getElementById("conventions").textContent,
   spec: JSON.parse(document.getElementById("spec").textContent),
   csvLink, csv: await (await fetch(csvLink)).text(),
+  caption: document.getElementById("figure-caption").textContent,
+  captionButton: document.getElementById("download-caption").textContent,
+  captionFile: await captionFile().text(),
   shown, hiddenPng};
 )js";
 
@@ -281,6 +285,23 @@ TEST(DashboardPage, AnExperimentsPageNamesEverySeriesTogglesThemAndClipsNothing)
   // The CSV the link downloads: byte for byte what `results --format csv` prints.
   EXPECT_EQ(page["csvLink"], "/api/experiments/" + id + "/results.csv");
   EXPECT_EQ(page["csv"], results_output(harness, {id, "--format", "csv"}, database.path));
+  // The PNG's caption, shown under the figure and downloaded beside it as
+  // experiment-ID.png.txt: byte for byte the caption file `bikeofc plot` writes beside its
+  // figure, with the fixed parameters and the conventions line.
+  const std::string figure = harness.file("experiment.png").string();
+  const auto plotted = harness.run_cli({"plot", id, "--db", database.path, "--out", figure});
+  ASSERT_EQ(plotted.exit_code, 0) << plotted.output;
+  std::ifstream sidecar(figure + ".txt");
+  std::ostringstream caption;
+  caption << sidecar.rdbuf();
+  EXPECT_EQ(page["captionFile"], caption.str());
+  EXPECT_EQ(page["caption"].get<std::string>() + "\n", caption.str());
+  EXPECT_NE(page["captionButton"].get<std::string>().find("experiment-" + id + ".png.txt"),
+            std::string::npos)
+      << page["captionButton"];
+  for (const std::string& fact :
+       {std::string("model sdp"), std::string("20 trials per point"), line})
+    EXPECT_NE(caption.str().find(fact), std::string::npos) << caption.str() << " lacks " << fact;
 }
 
 /// The experiments of a shipped spec file, stored as submitted (queued, no results).

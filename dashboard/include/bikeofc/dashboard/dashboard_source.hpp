@@ -24,19 +24,22 @@ class DashboardSource {
   /// {"failed_jobs": [...], "stuck_jobs": [...] or null}: jobs that failed for good, with
   /// their experiment and error, and jobs near or past their deadline (coordinator only).
   virtual nlohmann::json failures() = 0;
-  /// {"experiment": {id, name, kind, results, axes}, "points": [...]}: the per-point rows as
-  /// `bikeofc results ID --format json` prints them; nullopt for an unknown experiment.
+  /// {"experiment": {id, name, kind, results, axes}, "points": [...], "caption": "..."}: the
+  /// per-point rows as `bikeofc results ID --format json` prints them and the caption `bikeofc
+  /// plot ID` writes beside its figure (a source may leave it out); nullopt for an unknown
+  /// experiment.
   virtual std::optional<nlohmann::json> points(std::int64_t experiment_id) = 0;
   /// {"experiment": {..., "threshold": its stimulus axis, target and edges}, "thresholds":
-  /// [...], "levels": [...], "curves": [...]} of a threshold experiment: the thresholds as
-  /// `bikeofc results ID --format json` prints them, the trials binned by level and the
-  /// fitted curves as `bikeofc plot` draws them; nullopt for an unknown experiment.
+  /// [...], "levels": [...], "curves": [...], "caption": "..."} of a threshold experiment: the
+  /// thresholds as `bikeofc results ID --format json` prints them, the trials binned by level,
+  /// the fitted curves as `bikeofc plot` draws them and its caption; nullopt for an unknown
+  /// experiment.
   /// @throws std::invalid_argument for an experiment of another kind.
   virtual std::optional<nlohmann::json> thresholds(std::int64_t experiment_id) = 0;
-  /// {"experiment": {..., "boundary": its plane (x, y and their ranges)}, "boundaries": [...],
-  /// "samples": [...]} of a boundary experiment: the boundaries as `bikeofc results ID
-  /// --format json` prints them and the analysed points as `bikeofc plot` draws them
-  /// (grid_point, x, y, stable); nullopt for an unknown experiment.
+  /// {"experiment": {..., "boundary": its plane (x, y and their ranges)}, "boundaries":
+  /// [...], "samples": [...], "caption": "..."} of a boundary experiment: the boundaries as
+  /// `bikeofc results ID --format json` prints them, the analysed points as `bikeofc plot`
+  /// draws them (grid_point, x, y, stable) and its caption; nullopt for an unknown experiment.
   /// @throws std::invalid_argument for an experiment of another kind.
   virtual std::optional<nlohmann::json> boundaries(std::int64_t experiment_id) = 0;
   /// {"experiment": {progress keys, "axes", "core_version", "seed"}, "spec": the stored spec,

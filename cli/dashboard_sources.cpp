@@ -10,6 +10,7 @@
 #include <utility>
 #include <variant>
 
+#include "bikeofc/core/parameter_registry.hpp"
 #include "bikeofc/protocol/child_process.hpp"
 #include "bikeofc/spec/threshold_edges.hpp"
 #include "bikeofc/storage/experiment_progress.hpp"
@@ -145,10 +146,17 @@ std::optional<json> boundaries_in(const std::string& database_path, std::int64_t
   json about = storage::progress_json(*experiment);
   about["axes"] = experiment->axes;
   const PlaneAxes plane = boundary_plane(*experiment);
+  // Each axis's unit as the parameter registry gives it (as the stability maps' labels do).
+  const auto unit = [](const std::string& name) {
+    const core::Parameter* parameter = core::find_parameter(name);
+    return parameter ? std::string(parameter->unit) : std::string();
+  };
   about["boundary"] = {{"x", plane.x},
                        {"y", plane.y},
                        {"x_range", {plane.x_range.low, plane.x_range.high}},
-                       {"y_range", {plane.y_range.low, plane.y_range.high}}};
+                       {"y_range", {plane.y_range.low, plane.y_range.high}},
+                       {"x_unit", unit(plane.x)},
+                       {"y_unit", unit(plane.y)}};
   const std::vector<storage::StoredBoundary> rows = store.boundaries(id);
   nlohmann::ordered_json boundaries = nlohmann::ordered_json::array();
   for (const auto& row : rows) boundaries.push_back(boundary_row_json(*experiment, row));

@@ -20,6 +20,7 @@
 #include <sstream>
 #include <thread>
 
+#include "bikeofc/core/parameter_registry.hpp"
 #include "bikeofc/core/stability_rate.hpp"
 #include "bikeofc/dashboard/dashboard_server.hpp"
 #include "bikeofc/storage/result_store.hpp"
@@ -371,6 +372,17 @@ TEST(DashboardBrowser, ABoundarysPolylinesAndAnalysedPointsAreTheStoredOnes) {
   EXPECT_NE(dom.find("<td>33 x 33</td>"), std::string::npos) << dom;
   // Its progress: the levels traced, not a share of the lattice's budget.
   EXPECT_NE(dom.find("level 2 of 2 · 1/1 boundaries traced"), std::string::npos) << dom;
+  // The plane's axes with the parameters' units, as the registry (and the stability maps'
+  // labels) give them: kb1 [m^2/s^2], kb2 [m^2/s].
+  for (const auto& [axis, name] : {std::pair<const char*, const char*>{"x-label", "kb1"},
+                                   std::pair<const char*, const char*>{"y-label", "kb2"}}) {
+    const std::string label =
+        std::string(name) + " [" + std::string(bikeofc::core::find_parameter(name)->unit) + "]";
+    const std::regex text(std::string("<text class=\"") + axis + "\"[^>]*>([^<]*)</text>");
+    std::smatch found;
+    ASSERT_TRUE(std::regex_search(dom, found, text)) << axis << " in " << dom;
+    EXPECT_EQ(found[1].str(), label);
+  }
   // Its caption under the figure: the one `bikeofc plot` writes beside the boundary figure.
   const std::string figure = harness.file("boundary.svg").string();
   const auto plotted = harness.run_cli({"plot", "1", "--db", database, "--out", figure});

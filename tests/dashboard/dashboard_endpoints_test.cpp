@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "bikeofc/core/parameter_registry.hpp"
 #include "bikeofc/core/stability_rate.hpp"
 #include "cli_process.hpp"
 #include "dashboard_process.hpp"
@@ -317,8 +318,18 @@ TEST(DashboardBoundaries, BoundariesAreWhatResultsPrintsWithEveryAnalysedPoint) 
   EXPECT_EQ(answer["boundaries"], rows);
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_EQ(answer["experiment"]["kind"], "boundary");
-  EXPECT_EQ(answer["experiment"]["boundary"],
-            json::parse(R"({"x": "kb1", "y": "kb2", "x_range": [0, 30], "y_range": [0, 10]})"));
+  // The plane's axes with their units as the parameter registry has them (the stability maps'
+  // axis labels give the same: m^2/s^2 and m^2/s).
+  const std::string kb1_unit(bikeofc::core::find_parameter("kb1")->unit);
+  const std::string kb2_unit(bikeofc::core::find_parameter("kb2")->unit);
+  EXPECT_EQ(kb1_unit, "m^2/s^2");
+  EXPECT_EQ(kb2_unit, "m^2/s");
+  EXPECT_EQ(answer["experiment"]["boundary"], json({{"x", "kb1"},
+                                                    {"y", "kb2"},
+                                                    {"x_range", {0, 30}},
+                                                    {"y_range", {0, 10}},
+                                                    {"x_unit", kb1_unit},
+                                                    {"y_unit", kb2_unit}}));
   // And the caption `plot` writes beside the boundary figure.
   EXPECT_EQ(answer["caption"].get<std::string>() + "\n",
             plot_caption("1 --db " + database, harness.file("boundary.svg")));

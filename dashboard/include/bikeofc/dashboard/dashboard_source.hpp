@@ -36,7 +36,7 @@ class DashboardSource {
   /// experiment.
   /// @throws std::invalid_argument for an experiment of another kind.
   virtual std::optional<nlohmann::json> thresholds(std::int64_t experiment_id) = 0;
-  /// {"experiment": {..., "boundary": its plane (x, y and their ranges)}, "boundaries":
+  /// {"experiment": {..., "boundary": its plane (x, y, their ranges and units)}, "boundaries":
   /// [...], "samples": [...], "caption": "..."} of a boundary experiment: the boundaries as
   /// `bikeofc results ID --format json` prints them, the analysed points as `bikeofc plot`
   /// draws them (grid_point, x, y, stable) and its caption; nullopt for an unknown experiment.

@@ -3,9 +3,26 @@
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
+#include "bikeofc/core/parameter_registry.hpp"
 #include "conventions.hpp"
 
 namespace bikeofc::cli {
+
+std::string fixed_parameters(const storage::ExperimentRow& experiment) {
+  const nlohmann::json spec = nlohmann::json::parse(experiment.spec_json);
+  std::string text = "fixed: model " + spec.value("model", std::string("sdp"));
+  const nlohmann::json parameters = spec.value("parameters", nlohmann::json::object());
+  for (const auto& [name, value] : parameters.items()) {
+    if (std::find(experiment.axes.begin(), experiment.axes.end(), name) != experiment.axes.end())
+      continue;
+    const core::Parameter* parameter = core::find_parameter(name);
+    const std::string unit = parameter ? std::string(parameter->unit) : std::string();
+    text += ", " + name + " " + (value.is_string() ? value.get<std::string>() : value.dump()) +
+            (unit.empty() || value.is_string() ? "" : " " + unit);
+  }
+  if (spec.contains("dt")) text += ", dt " + spec["dt"].dump() + " s";
+  return text;
+}
 
 std::string trials_caption(const storage::ExperimentRow& experiment,
                            const std::vector<storage::PointSummary>& points,
@@ -40,10 +57,10 @@ std::string boundary_caption(const storage::ExperimentRow& experiment,
   std::int64_t evaluations = 0;
   for (const auto& row : rows) evaluations += row.evaluations;
   const std::int64_t n = rows.empty() ? 0 : rows.front().lattice_points;
-  return figure_caption(
-      {experiment.name, std::to_string(evaluations) + " stability analyses on a " +
-                            std::to_string(n) + " x " + std::to_string(n) + " lattice"},
-      conventions_line(experiment), figure);
+  return figure_caption({experiment.name, fixed_parameters(experiment),
+                         std::to_string(evaluations) + " stability analyses on a " +
+                             std::to_string(n) + " x " + std::to_string(n) + " lattice"},
+                        conventions_line(experiment), figure);
 }
 
 }  // namespace bikeofc::cli

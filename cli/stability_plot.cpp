@@ -16,6 +16,7 @@
 #include "bikeofc/core/stability_rate.hpp"
 #include "commands.hpp"
 #include "conventions.hpp"
+#include "experiment_captions.hpp"
 #include "gnuplot.hpp"
 
 namespace bikeofc::cli {
@@ -35,24 +36,6 @@ double value_of(const core::PdRider& rider, const std::string& name) {
       {"tau2", d.tau2}, {"tau3", d.tau3}, {"tau4", d.tau4}};
   const auto found = values.find(name);
   return found == values.end() ? NAN : found->second;
-}
-
-// The parameters an experiment holds fixed, as "name value" pairs for the subtitle: the
-// model, the spec's "parameters" and its time step (the swept axes are on the figure).
-std::string fixed_parameters(const storage::ExperimentRow& experiment) {
-  const nlohmann::json spec = nlohmann::json::parse(experiment.spec_json);
-  std::string text = "fixed: model " + spec.value("model", std::string("sdp"));
-  const nlohmann::json parameters = spec.value("parameters", nlohmann::json::object());
-  for (const auto& [name, value] : parameters.items()) {
-    if (std::find(experiment.axes.begin(), experiment.axes.end(), name) != experiment.axes.end())
-      continue;
-    const core::Parameter* parameter = core::find_parameter(name);
-    const std::string unit = parameter ? std::string(parameter->unit) : std::string();
-    text += ", " + name + " " + (value.is_string() ? value.get<std::string>() : value.dump()) +
-            (unit.empty() || value.is_string() ? "" : " " + unit);
-  }
-  if (spec.contains("dt")) text += ", dt " + spec["dt"].dump() + " s";
-  return text;
 }
 
 // A map's rates as gnuplot grid data (one block per value of the first axis, in the row

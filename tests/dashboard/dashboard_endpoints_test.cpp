@@ -330,9 +330,13 @@ TEST(DashboardBoundaries, BoundariesAreWhatResultsPrintsWithEveryAnalysedPoint) 
                                                     {"y_range", {0, 10}},
                                                     {"x_unit", kb1_unit},
                                                     {"y_unit", kb2_unit}}));
-  // And the caption `plot` writes beside the boundary figure.
+  // And the caption `plot` writes beside the boundary figure, with the fixed parameters.
   EXPECT_EQ(answer["caption"].get<std::string>() + "\n",
             plot_caption("1 --db " + database, harness.file("boundary.svg")));
+  EXPECT_NE(answer["caption"].get<std::string>().find(
+                "fixed: model sdp, controller pd_delay, speed 2.0 m/s, subject A, dt 0.005 s"),
+            std::string::npos)
+      << answer["caption"];
   // Every analysed point once, at its sweep point's coordinates, per grid point.
   bikeofc::storage::ResultStore store(database, bikeofc::storage::OpenMode::read_only);
   const auto analyses = store.stored_analyses(1);

@@ -23,8 +23,8 @@
 #include "bikeofc/storage/result_store.hpp"
 #include "boundary_results.hpp"
 #include "commands.hpp"
-#include "conventions.hpp"
 #include "difference_plot.hpp"
+#include "experiment_captions.hpp"
 #include "gnuplot.hpp"
 #include "stability_plot.hpp"
 #include "table_format.hpp"
@@ -89,17 +89,10 @@ void run(const PlotOptions& options) {
     const std::string out =
         options.out.empty() ? "experiment-" + std::to_string(options.id) + ".png" : options.out;
     const auto rows = store.boundaries(options.id);
-    std::int64_t evaluations = 0;
-    for (const auto& row : rows) evaluations += row.evaluations;
-    const std::int64_t n = rows.empty() ? 0 : rows.front().lattice_points;
     plot_boundaries(boundary_plane(*experiment),
                     plane_boundaries(*experiment, rows, store.stored_analyses(options.id)), out,
                     options.title.value_or(experiment->name),
-                    figure_caption({experiment->name,
-                                    std::to_string(evaluations) + " stability analyses on a " +
-                                        std::to_string(n) + " x " + std::to_string(n) + " lattice"},
-                                   conventions_line(*experiment), options.figure),
-                    options.figure);
+                    boundary_caption(*experiment, rows, options.figure), options.figure);
     std::cout << out << "\n";
     return;
   }
@@ -197,22 +190,8 @@ void run(const PlotOptions& options) {
       xs.push_back(p.values[x_axis].get<double>());
   }
   const bool log_x = is_log_spaced(spec, x_axis, xs);
-  const std::string model = spec.value("model", std::string("sdp"));
   const std::string title = options.title.value_or(experiment->name);
-  const std::string caption = figure_caption(
-      {experiment->name, "model " + model,
-       std::to_string(points.front().trials) + " trials per point",
-       "A: trials with skid [%] with their Wilson 95% interval",
-       balance ? "B: [W]'s balance metric BM (Eqs 11-12) [N m], mean ± sd over every trial, each "
-                 "up to its end (skidded trials included up to the skid)"
-               : "B: over the trials without skid, mean ± sd of the RMS combined-CoG lean angle "
-                 "[rad] (solid, left axis) and of the maximum path curvature [1/m] (dashed, "
-                 "right axis)",
-       balance ? (wang_reference ? "black: [W] Fig 10(a), about 20 N m for most riders at no "
-                                   "added delay and 30-60 N m at 230 ms (riders that balance)"
-                                 : "")
-               : "realism bounds: comfortable lean 0.2637 rad, skid curvature 0.3969 1/m"},
-      conventions_line(*experiment), options.figure);
+  const std::string caption = trials_caption(*experiment, points, options.figure);
   write_caption_file(out, caption);
   frame = with_caption_room(frame, out, caption, options.figure);
   const std::string script_file = out + ".gp";
@@ -247,13 +226,6 @@ void run(const PlotOptions& options) {
     // Tick steps that leave room between the tick labels of a short panel.
     const double plot_inches = half * frame.size.height - 6.0 * 1.3 * frame.font / 72.0;
     const int most_tics = std::max(2, static_cast<int>(plot_inches * 72.0 / (2.0 * frame.font)));
-    const auto tic_step = [&](double top_value) {
-      const double raw = top_value / most_tics;
-      const double decade = std::pow(10.0, std::floor(std::log10(raw)));
-      for (const double step : {1.0, 2.0, 2.5, 5.0, 10.0})
-        if (step * decade >= raw) return step * decade;
-      return 10 * decade;
-    };
     const double lean_top = axis_top(lean_high, {kComfortableLean});
     const double curvature_top = axis_top(curvature_high, {kSkidCurvature});
     gp << "set xlabel " << gnuplot_quote(x_label) << "\n"
@@ -262,8 +234,8 @@ void run(const PlotOptions& options) {
        << "set key at screen 0.5, screen " << bottom + half + 0.25 * line
        << " center bottom horizontal maxcols " << per_row << "\n"
        << "set title 'A: trials with skid (95% Wilson interval)'\n"
-       << "set ylabel 'trials with skid [%]'\nset yrange [-2:102]\nset ytics 0, " << tic_step(100.0)
-       << "\n";
+       << "set ylabel 'trials with skid [%]'\nset yrange [-2:102]\nset ytics 0, "
+       << tic_step(100.0, most_tics) << "\n";
     gp << "plot ";
     std::size_t index = 0;
     for (const auto& [name, members] : series) {
@@ -280,7 +252,8 @@ void run(const PlotOptions& options) {
       const double balance_top = axis_top(balance_high, {});
       gp << "set title \"B: [W]'s balance metric BM over every trial to its end (mean ± sd)\"\n"
          << "set size 1," << half << "\nset origin 0," << bottom << "\n"
-         << "set yrange [0:" << balance_top << "]\nset ytics 0, " << tic_step(balance_top) << "\n"
+         << "set yrange [0:" << balance_top << "]\nset ytics 0, "
+         << tic_step(balance_top, most_tics) << "\n"
          << "set ylabel 'BM [N m]'\n"
          << "set bmargin " << legend_room(2) << "\n"
          << "set key at screen 0.5, screen " << bottom + 0.25 * line
@@ -301,11 +274,12 @@ void run(const PlotOptions& options) {
     } else {
       gp << "set title 'B: trials without skid (mean ± sd)'\n"
          << "set size 1," << half << "\nset origin 0," << bottom << "\n"
-         << "set yrange [0:" << lean_top << "]\nset ytics 0, " << tic_step(lean_top) << "\n"
+         << "set yrange [0:" << lean_top << "]\nset ytics 0, " << tic_step(lean_top, most_tics)
+         << "\n"
          << "set ylabel 'RMS CoG lean [rad]'\n"
          << "set y2label 'max curvature [1/m]'\n"
          << "set y2range [0:" << curvature_top << "]\n"
-         << "set ytics nomirror\nset y2tics 0, " << tic_step(curvature_top) << "\n"
+         << "set ytics nomirror\nset y2tics 0, " << tic_step(curvature_top, most_tics) << "\n"
          << "set bmargin " << legend_room(per_row == 2 ? 4 : 2) << "\n"
          << "set key at screen 0.5, screen " << bottom + 0.25 * line
          << " center bottom horizontal maxcols " << (per_row == 2 ? 1 : 2) << "\n";

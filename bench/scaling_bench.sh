@@ -8,7 +8,8 @@
 #      against the multi-row default, alternating, at 256 slots (1.1 M trials/s offered:
 #      more than either stores), job size 1024;
 #   2. job size: 256 slots at job sizes 64 .. 4096 (messages against rows);
-#   3. the fleet: 64 .. 1024 slots at job size 1024.
+#   3. the fleet: 64 .. 1024 slots at job size 1024, trial rows against summary blocks
+#      ("store": "summary").
 #
 #   bench/scaling_bench.sh BUILD_DIR [SECONDS] [REPEATS]
 #
@@ -79,7 +80,8 @@ for job_size in 64 256 1024 4096; do
   row "$(run --slots 256 --processes 4 --workers-per-process 4 --job-size "$job_size")" "64 rows per INSERT"
 done
 
-header "3. The fleet (jobs of 1024, 4,400 trials/s per slot)"
+header "3. The fleet (jobs of 1024, 4,400 trials/s per slot): trial rows and summary blocks"
 for slots in 64 256 1024; do
   row "$(run --slots "$slots" --processes 4 --workers-per-process 4 --job-size 1024)" "64 rows per INSERT"
+  row "$(run --slots "$slots" --processes 4 --workers-per-process 4 --job-size 1024 --store summary)" "summary blocks"
 done

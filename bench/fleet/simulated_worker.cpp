@@ -5,7 +5,10 @@
 #include <algorithm>
 #include <iostream>
 #include <map>
+#include <mutex>
+#include <numeric>
 #include <optional>
+#include <tuple>
 #include <utility>
 
 #include "bikeofc/core/batched_trials.hpp"
@@ -166,11 +169,44 @@ class SimulatedWorker {
     }
   }
 
-  // The point's replayed trials: its first replayed_trials trials, computed once.
+  // The job's trials as their blocks, as a real worker returns them for "store": "summary".
+  // The replayed rows repeat every replayed_trials trials, so a job's blocks repeat with the
+  // job's start modulo lcm(replayed_trials, block): summarised once per such start and
+  // count (the bench's own CPU stays small beside the coordinator's), then moved to the
+  // job's trials.
+  std::vector<core::TrialBlockSummary> summary_blocks(const protocol::JobAssignment& job,
+                                                      const protocol::TrialRange& range,
+                                                      const std::vector<core::TrialResult>& rows) {
+    const std::int64_t period =
+        std::lcm(static_cast<std::int64_t>(rows.size()), core::kSummaryBlockTrials);
+    const std::int64_t phase = range.first_trial % period;
+    const auto key = std::make_tuple(job.experiment_id, job.point, phase, range.count);
+    auto it = summaries_.find(key);
+    if (it == summaries_.end()) {
+      std::vector<core::TrialResult> results;
+      results.reserve(static_cast<std::size_t>(range.count));
+      for (std::int64_t trial = phase; trial < phase + range.count; ++trial)
+        results.push_back(rows[static_cast<std::size_t>(trial) % rows.size()]);
+      const std::vector<double> seconds(results.size(), 1.0 / options_.trials_per_second);
+      it = summaries_.emplace(key, core::summarize_trials(phase, results, seconds)).first;
+    }
+    std::vector<core::TrialBlockSummary> blocks = it->second;
+    for (auto& block : blocks) block.first_trial += range.first_trial - phase;
+    return blocks;
+  }
+
+  // The point's replayed trials: its first replayed_trials trials, computed once per process
+  // (its simulated workers share them, so a point costs its real trials once, not once per
+  // worker that meets it).
   const std::vector<core::TrialResult>& replayed(const protocol::JobAssignment& job) {
+    static std::mutex mutex;
+    static std::map<std::pair<std::int64_t, std::int64_t>, std::vector<core::TrialResult>> shared;
     const auto key = std::make_pair(job.experiment_id, job.point);
-    auto it = replayed_.find(key);
-    if (it != replayed_.end()) return it->second;
+    {
+      std::lock_guard lock(mutex);
+      auto it = shared.find(key);
+      if (it != shared.end()) return it->second;  // std::map: its elements never move
+    }
     const auto point = points_.get(job.point_json);
     std::vector<core::TrialKey> keys;
     for (int trial = 0; trial < options_.replayed_trials; ++trial) {
@@ -179,7 +215,8 @@ class SimulatedWorker {
     }
     std::vector<core::TrialResult> results(keys.size());
     core::run_trials(*point, keys, results);
-    return replayed_.emplace(key, std::move(results)).first->second;
+    std::lock_guard lock(mutex);
+    return shared.emplace(key, std::move(results)).first->second;  // or another thread's
   }
 
   void finish(SimulatedSlot& slot, Clock::time_point now) {
@@ -200,15 +237,7 @@ class SimulatedWorker {
     result.build_flags = core::build_flags();
     result.ok = true;
     if (range.summarize) {
-      // As a real worker does for "store": "summary": the job's trials as their blocks.
-      std::vector<core::TrialResult> results;
-      results.reserve(static_cast<std::size_t>(range.count));
-      for (std::int64_t trial = range.first_trial; trial < range.first_trial + range.count;
-           ++trial) {
-        results.push_back(rows[static_cast<std::size_t>(trial) % rows.size()]);
-      }
-      const std::vector<double> seconds(results.size(), 1.0 / options_.trials_per_second);
-      result.outcome = core::summarize_trials(range.first_trial, results, seconds);
+      result.outcome = summary_blocks(job, range, rows);
     } else {
       auto& trials = result.outcome.emplace<std::vector<protocol::TrialOutcome>>();
       trials.reserve(static_cast<std::size_t>(range.count));
@@ -250,7 +279,9 @@ class SimulatedWorker {
   std::vector<SimulatedSlot> slots_;
   std::map<std::int32_t, std::uint64_t> last_assignment_;
   worker::PreparedPointCache points_{64};
-  std::map<std::pair<std::int64_t, std::int64_t>, std::vector<core::TrialResult>> replayed_;
+  std::map<std::tuple<std::int64_t, std::int64_t, std::int64_t, std::int32_t>,
+           std::vector<core::TrialBlockSummary>>
+      summaries_;
   std::int64_t trials_executed_ = 0;
   SlotStats stats_;
 };

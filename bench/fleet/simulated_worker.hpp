@@ -3,9 +3,10 @@
 // protocol (protocol/endpoints.hpp) as bikeofc-worker does: it announces itself with its
 // slots and the real core version, takes the assignments written to its partition, reports
 // its busy slots' progress every second, and returns each job's result with one row per
-// trial, of the real size. Only the computing is simulated: a slot is busy for as long as
-// a core takes at `trials_per_second`, and the rows are real trials of the job's point
-// computed once (the first `replayed_trials` of each point) and replayed by trial index.
+// trial (or, for "store": "summary", its summary blocks), of the real size. Only the computing is
+// simulated: a slot is busy for as long as a core takes at `trials_per_second`, and the rows are
+// real trials of the job's point computed once (the first `replayed_trials` of each point) and
+// replayed by trial index.
 
 #include <atomic>
 #include <chrono>

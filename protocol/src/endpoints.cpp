@@ -135,6 +135,8 @@ std::optional<JobWork> from_wire(const bikeofc_msg_JobWork& wire, std::string& w
     }
     case bikeofc_msg_JOB_STABILITY:
       return PointAnalysis{};
+    case bikeofc_msg_JOB_TRIAL_SUMMARY:
+      break;  // an outcome's kind, not a work's: a summarized range is JOB_TRIALS
   }
   why = "unknown job kind " + std::to_string(static_cast<int>(wire._d));
   return std::nullopt;

@@ -85,7 +85,7 @@ def assert_frame_matches(frame, expected):
 def results_spec():
     """One run of several kinds: quick.json as shipped; paired/crn-variance.json,
     delays/pd-rider-maps.json (the 200 ms plane), adaptive/sdp-noise-threshold.json and
-    bikebot/kb-plane-boundary.json shrunk to seconds of work."""
+    bikebot/kb-plane-boundary.json shrunk to seconds of work; quick.json as summary blocks."""
     quick = shipped("quick.json")
     paired = shipped("paired/crn-variance.json")["experiments"]
     for experiment in paired:
@@ -99,7 +99,9 @@ def results_spec():
     threshold["threshold"].update(trial_budget=48, levels=9)
     boundary = shipped("bikebot/kb-plane-boundary.json")
     boundary["boundary"].update(coarse_points=5, levels=1)
-    return {"experiments": [quick, *paired, stability, threshold, boundary]}
+    # quick.json's trials again, stored as summary blocks ("store": "summary").
+    summary = dict(quick, name="quick-summary", store="summary")
+    return {"experiments": [quick, *paired, stability, threshold, boundary, summary]}
 
 
 @pytest.fixture(scope="session")

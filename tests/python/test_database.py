@@ -44,6 +44,26 @@ def test_trials_are_the_results_commands_trials(results_db, name):
     assert trials.skid.dtype == bool
 
 
+def test_a_summary_experiments_points_are_its_trials_aggregates(results_db):
+    path, ids = results_db
+    database = bikeofc.open(path)
+    summary = database.experiment(ids["quick-summary"])
+    points = summary.points()
+    assert_frame_matches(
+        points, cli_records("results", ids["quick-summary"], "--db", path, "--format", "json")
+    )
+    # The same trials stored as rows (quick): counts exact, means and sds within 1e-12.
+    rows = database.experiment(ids["quick"]).points()
+    for column in points.columns:
+        for a, b in zip(points[column], rows[column]):
+            if isinstance(b, float) and b == b:
+                assert a == pytest.approx(b, rel=1e-12), column
+            else:
+                assert same_value(a, b), column
+    with pytest.raises(bikeofc.BadInput, match="stores summaries"):
+        summary.trials()
+
+
 def test_trials_of_one_point(results_db):
     path, ids = results_db
     experiment = bikeofc.open(path).experiment(ids["quick"])

@@ -121,33 +121,8 @@ TEST(RunnerIntegrity, AStormOfKillsLosesAndDuplicatesNothing) {
   const int total = 4 * 1500;
   const std::string spec = harness.write_file("spec.json", sweep_spec("storm", 1500, 4, 20));
   const std::string database = harness.file("sweep.db").string();
-  const std::vector<std::string> slow{"BIKEOFC_TESTING_TRIAL_SLEEP_US=4000"};
-  protocol::ChildProcess* coordinator = &harness.start_coordinator(database, "coordinator-0.log");
-  std::vector<protocol::ChildProcess*> workers;
-  for (int i = 0; i < 3; ++i)
-    workers.push_back(&harness.start_worker(1, "worker-" + std::to_string(i) + ".log", slow));
-  ASSERT_EQ(
-      harness.run_cli({"submit", spec, "--domain", std::to_string(harness.domain())}).exit_code, 0);
-  std::mt19937 random(12345);
-  int worker_kills = 0, coordinator_kills = 0;
-  while (worker_kills < 20 || coordinator_kills < 5) {
-    std::this_thread::sleep_for(milliseconds(250));
-    ASSERT_LT(stored_trials(database, 1), total)
-        << "the storm must land during the sweep (" << worker_kills << " worker and "
-        << coordinator_kills << " coordinator kills)";
-    if (worker_kills < 20) {
-      const std::size_t victim = random() % workers.size();
-      workers[victim]->kill_now();
-      workers[victim] =
-          &harness.start_worker(1, "worker-r" + std::to_string(worker_kills) + ".log", slow);
-      ++worker_kills;
-    }
-    if (coordinator_kills < 5 && worker_kills % 4 == 0) {
-      coordinator->kill_now();
-      coordinator = &harness.start_coordinator(
-          database, "coordinator-" + std::to_string(++coordinator_kills) + ".log");
-    }
-  }
+  storm_of_kills(harness, spec, database, total, {"BIKEOFC_TESTING_TRIAL_SLEEP_US=4000"}, 12345);
+  if (HasFatalFailure()) return;
   ASSERT_TRUE(wait_until([&] { return has_status(database, 1, "done"); }, seconds(120)));
   const auto rows = trial_rows(database, 1);
   EXPECT_EQ(rows.size(),

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <random>
 #include <regex>
 #include <sstream>
 #include <stdexcept>
@@ -241,6 +242,36 @@ std::vector<TrialRow> reference_rows(RunnerHarness& harness, const std::string& 
                        "--domain", std::to_string(harness.other_domain()), "--quiet"});
   EXPECT_EQ(run.exit_code, 0) << run.output;
   return trial_rows(database, 1);
+}
+
+void storm_of_kills(RunnerHarness& harness, const std::string& spec, const std::string& database,
+                    std::int64_t total, const std::vector<std::string>& worker_env, unsigned seed) {
+  protocol::ChildProcess* coordinator = &harness.start_coordinator(database, "coordinator-0.log");
+  std::vector<protocol::ChildProcess*> workers;
+  for (int i = 0; i < 3; ++i)
+    workers.push_back(&harness.start_worker(1, "worker-" + std::to_string(i) + ".log", worker_env));
+  ASSERT_EQ(
+      harness.run_cli({"submit", spec, "--domain", std::to_string(harness.domain())}).exit_code, 0);
+  std::mt19937 random(seed);
+  int worker_kills = 0, coordinator_kills = 0;
+  while (worker_kills < 20 || coordinator_kills < 5) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(250));
+    ASSERT_LT(stored_trials(database, 1), total)
+        << "the storm must land during the sweep (" << worker_kills << " worker and "
+        << coordinator_kills << " coordinator kills)";
+    if (worker_kills < 20) {
+      const std::size_t victim = random() % workers.size();
+      workers[victim]->kill_now();
+      workers[victim] =
+          &harness.start_worker(1, "worker-r" + std::to_string(worker_kills) + ".log", worker_env);
+      ++worker_kills;
+    }
+    if (coordinator_kills < 5 && worker_kills % 4 == 0) {
+      coordinator->kill_now();
+      coordinator = &harness.start_coordinator(
+          database, "coordinator-" + std::to_string(++coordinator_kills) + ".log");
+    }
+  }
 }
 
 std::int64_t trials_executed_in_log(const std::string& log_text) {

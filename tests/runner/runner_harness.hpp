@@ -129,6 +129,14 @@ std::int64_t stored_trials(const std::string& database, std::int64_t id);
 std::vector<TrialRow> reference_rows(RunnerHarness& harness, const std::string& spec_path,
                                      const std::string& db_name, int workers = 2);
 
+/// A storm of SIGKILLs on a sweep (experiment 1 of `database`, `total` results): starts a
+/// coordinator and three one-thread workers (with `worker_env`), submits `spec`, then every
+/// 250 ms kills one worker (chosen by a generator seeded with `seed`) and starts another, 20
+/// times, and on every fourth the coordinator too, 5 times. Fails the test (fatally) if the
+/// sweep is done before the storm is; returns when the storm is over, the sweep going on.
+void storm_of_kills(RunnerHarness& harness, const std::string& spec, const std::string& database,
+                    std::int64_t total, const std::vector<std::string>& worker_env, unsigned seed);
+
 /// The sum of "executed N trials" over a log's worker "stopping" lines.
 std::int64_t trials_executed_in_log(const std::string& log_text);
 

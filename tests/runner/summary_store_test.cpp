@@ -9,8 +9,6 @@
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <random>
-#include <thread>
 
 #include "bikeofc/core/trial_summary.hpp"
 #include "runner_harness.hpp"
@@ -18,7 +16,6 @@
 namespace bikeofc::testing {
 namespace {
 
-using std::chrono::milliseconds;
 using std::chrono::seconds;
 
 // Shipped specs whose trials experiments cover the models, controllers, delays, the PD rider,
@@ -170,33 +167,9 @@ TEST(SummaryStore, AStormOfKillsLosesNoBlockAndStoresNoneTwice) {
   document["store"] = "summary";
   const std::string spec = harness.write_file("spec.json", document.dump(2));
   const std::string database = harness.file("sweep.db").string();
-  const std::vector<std::string> slow{"BIKEOFC_TESTING_TRIAL_SLEEP_US=4000"};
-  protocol::ChildProcess* coordinator = &harness.start_coordinator(database, "coordinator-0.log");
-  std::vector<protocol::ChildProcess*> workers;
-  for (int i = 0; i < 3; ++i)
-    workers.push_back(&harness.start_worker(1, "worker-" + std::to_string(i) + ".log", slow));
-  ASSERT_EQ(
-      harness.run_cli({"submit", spec, "--domain", std::to_string(harness.domain())}).exit_code, 0);
-  std::mt19937 random(2718);
-  int worker_kills = 0, coordinator_kills = 0;
-  while (worker_kills < 20 || coordinator_kills < 5) {
-    std::this_thread::sleep_for(milliseconds(250));
-    ASSERT_LT(stored_trials(database, 1), points * trials)
-        << "the storm must land during the sweep (" << worker_kills << " worker and "
-        << coordinator_kills << " coordinator kills)";
-    if (worker_kills < 20) {
-      const std::size_t victim = random() % workers.size();
-      workers[victim]->kill_now();
-      workers[victim] =
-          &harness.start_worker(1, "worker-r" + std::to_string(worker_kills) + ".log", slow);
-      ++worker_kills;
-    }
-    if (coordinator_kills < 5 && worker_kills % 4 == 0) {
-      coordinator->kill_now();
-      coordinator = &harness.start_coordinator(
-          database, "coordinator-" + std::to_string(++coordinator_kills) + ".log");
-    }
-  }
+  storm_of_kills(harness, spec, database, points * trials, {"BIKEOFC_TESTING_TRIAL_SLEEP_US=4000"},
+                 2718);
+  if (HasFatalFailure()) return;
   ASSERT_TRUE(wait_until([&] { return has_status(database, 1, "done"); }, seconds(150)));
   const auto blocks = stored_blocks(database);
   // The primary key holds each block at most once; every one is there.

@@ -64,6 +64,36 @@ TEST(ExperimentSpec, IssueExampleExpandsIntoThirteenSpeedFractions) {
   EXPECT_EQ(spec.document, speed_window());
 }
 
+// "store": "trials" (the default) or "summary" (issue 31); summary blocks for trials
+// experiments only, any other value refused naming the field and what is allowed; a spec
+// without "store" keeps its hash.
+TEST(ExperimentSpec, StoreIsTrialsOrSummaryAndSummaryOnlyForTrialsExperiments) {
+  EXPECT_FALSE(stores_summaries(parse_experiment(minimal()).computation));
+  json summary = minimal();
+  summary["store"] = "summary";
+  const ExperimentSpec parsed = parse_experiment(summary);
+  EXPECT_TRUE(stores_summaries(parsed.computation));
+  EXPECT_EQ(std::get<TrialsComputation>(parsed.computation).trials_per_point, 10);
+  EXPECT_NE(parsed.hash, parse_experiment(minimal()).hash);
+  json rows = minimal();
+  rows["store"] = "trials";
+  EXPECT_FALSE(stores_summaries(parse_experiment(rows).computation));
+  // The computation read back from a stored spec says the same.
+  EXPECT_EQ(computation_of_kind("trials", 10, summary.dump()), parsed.computation);
+  json bad = minimal();
+  bad["store"] = "rows";
+  auto errors = errors_of(bad);
+  const SpecError* error = find_error(errors, "/store");
+  ASSERT_TRUE(error);
+  EXPECT_NE(error->message.find("must be one of"), std::string::npos) << error->message;
+  EXPECT_NE(error->message.find("summary"), std::string::npos) << error->message;
+  json stability{{"name", "s"}, {"model", "sdp"}, {"kind", "stability"}, {"store", "summary"}};
+  errors = errors_of(stability);
+  error = find_error(errors, "/store");
+  ASSERT_TRUE(error);
+  EXPECT_NE(error->message.find("only a trials experiment"), std::string::npos) << error->message;
+}
+
 TEST(ExperimentSpec, DefaultsAreASinglePointWithModelMdSettings) {
   const ExperimentSpec spec = parse_experiment(minimal());
   ASSERT_EQ(spec.point_count(), 1);

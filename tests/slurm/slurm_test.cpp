@@ -42,6 +42,18 @@ class SlurmTest : public ::testing::Test {
   void SetUp() override {
     const passwd* user = ::getpwnam(kUser);
     if (!user) GTEST_SKIP() << "no user " << kUser << " to submit as";
+    // The user's jobs run the shipped sbatch scripts and the build's programs where they
+    // are: in a checkout the user cannot read (under a 0700 directory, as `mktemp -d` makes
+    // one) every sbatch fails with "Unable to open file"; say why instead.
+    const CommandResult readable =
+        run({"/usr/sbin/runuser", "-u", kUser, "--", "/usr/bin/test", "-r",
+             script("bikeofc-sweep.sbatch"), "-a", "-x", BIKEOFC_TEST_CLI},
+            "readable-by-user");
+    ASSERT_EQ(readable.exit_code, 0)
+        << "user " << kUser << " cannot read " << script("bikeofc-sweep.sbatch") << " or run "
+        << BIKEOFC_TEST_CLI
+        << ": the source and build trees must be readable by other users (every directory "
+           "above them o+rx) for Slurm jobs to run them";
     // The temporary directory is the test's own (0700): the user's jobs must traverse it.
     fs::permissions(harness_.file(""), fs::perms::owner_all | fs::perms::group_read |
                                            fs::perms::group_exec | fs::perms::others_read |

@@ -42,18 +42,6 @@ class SlurmTest : public ::testing::Test {
   void SetUp() override {
     const passwd* user = ::getpwnam(kUser);
     if (!user) GTEST_SKIP() << "no user " << kUser << " to submit as";
-    // The user's jobs run the shipped sbatch scripts and the build's programs where they
-    // are: in a checkout the user cannot read (under a 0700 directory, as `mktemp -d` makes
-    // one) every sbatch fails with "Unable to open file"; say why instead.
-    const CommandResult readable =
-        run({"/usr/sbin/runuser", "-u", kUser, "--", "/usr/bin/test", "-r",
-             script("bikeofc-sweep.sbatch"), "-a", "-x", BIKEOFC_TEST_CLI},
-            "readable-by-user");
-    ASSERT_EQ(readable.exit_code, 0)
-        << "user " << kUser << " cannot read " << script("bikeofc-sweep.sbatch") << " or run "
-        << BIKEOFC_TEST_CLI
-        << ": the source and build trees must be readable by other users (every directory "
-           "above them o+rx) for Slurm jobs to run them";
     // The temporary directory is the test's own (0700): the user's jobs must traverse it.
     fs::permissions(harness_.file(""), fs::perms::owner_all | fs::perms::group_read |
                                            fs::perms::group_exec | fs::perms::others_read |
@@ -67,10 +55,14 @@ class SlurmTest : public ::testing::Test {
     ASSERT_EQ(started.exit_code, 0) << started.output;
     lab_started_ = true;
 
+    // The user's jobs run copies, laid out as an installation has them: the checkout may sit
+    // where the user cannot read it (under a 0700 directory, as `mktemp -d` makes one).
+    deploy_ = harness_.file("deploy");
+    fs::copy(BIKEOFC_TEST_DEPLOY_DIR, deploy_, fs::copy_options::recursive);
     submit_ = harness_.file("submit");
     fs::create_directories(submit_ / "bin");
     for (const char* program : {BIKEOFC_TEST_CLI, BIKEOFC_TEST_COORDINATOR, BIKEOFC_TEST_WORKER}) {
-      fs::create_symlink(program, submit_ / "bin" / fs::path(program).filename());
+      fs::copy_file(program, submit_ / "bin" / fs::path(program).filename());
     }
     ASSERT_EQ(::chown(submit_.c_str(), user->pw_uid, user->pw_gid), 0);
   }
@@ -127,6 +119,7 @@ class SlurmTest : public ::testing::Test {
                                   "HOME=" + submit_.string(),
                                   "SLURM_CONF=" + (lab_ / "slurm.conf").string(),
                                   "BIKEOFC_BIN_DIR=" + (submit_ / "bin").string(),
+                                  "BIKEOFC_DEPLOY_DIR=" + deploy_.string(),
                                   "BIKEOFC_DOMAIN=" + std::to_string(harness_.domain())};
     argv.insert(argv.end(), extra_env.begin(), extra_env.end());
     argv.insert(argv.end(), command.begin(), command.end());
@@ -166,14 +159,12 @@ class SlurmTest : public ::testing::Test {
     return path.string();
   }
 
-  std::string script(const std::string& name) const {
-    return std::string(BIKEOFC_TEST_DEPLOY_DIR) + "/slurm/" + name;
-  }
+  std::string script(const std::string& name) const { return (deploy_ / "slurm" / name).string(); }
   std::string database() const { return (submit_ / "sweep.db").string(); }
 
   static constexpr const char* kLab = BIKEOFC_TEST_SLURM_LAB;
   RunnerHarness harness_;
-  fs::path lab_, submit_;
+  fs::path lab_, submit_, deploy_;
   bool lab_started_ = false;
   int queries_ = 0;
 };

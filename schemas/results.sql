@@ -1,6 +1,6 @@
 -- The bikeofc result database (SQLite 3.35+; storage/ embeds this file at build time).
 -- ResultStore applies it to a new database; its last statements stamp the schema version
--- (PRAGMA user_version = 12) and the compatible version (schema_meta). An older database
+-- (PRAGMA user_version = 13) and the compatible version (schema_meta). An older database
 -- (version 3 or later) is migrated forward in one transaction, and a newer one is opened if
 -- its compatible version is not newer than this build's (storage/src/schema_migration.hpp).
 -- Connections use WAL mode, a busy timeout and foreign keys (set per connection).
@@ -61,14 +61,31 @@ CREATE TABLE IF NOT EXISTS points (
   PRIMARY KEY (experiment_id, point)
 ) WITHOUT ROWID;
 
--- One row per trial, stored once: a result that arrives twice is ignored (INSERT OR IGNORE
--- on the primary key). skid and fell are 0/1; skid_time is NULL when there was no skid;
--- balance_metric ([W]'s BM, version 11) is NULL except on the bikebot; a
+-- Who computed a batch of trial rows, with what build, and when they were stored (version
+-- 13): one row per worker and stored batch (a transaction of the coordinator's), which
+-- its rows in trial_rows name, so that a row carries 8 bytes of provenance instead of some
+-- 150 of text (storing is the coordinator's cost per row at fleet scale: README, "What bounds
+-- a coordinator"). worker is the worker's id (host/pid), core_version and build_flags those
+-- of the core that ran the trials (core/build_info.hpp), stored_at the batch's UTC time.
+CREATE TABLE IF NOT EXISTS provenance (
+  id            INTEGER PRIMARY KEY,
+  worker        TEXT NOT NULL,
+  core_version  TEXT NOT NULL,
+  build_flags   TEXT NOT NULL,
+  stored_at     TEXT NOT NULL
+);
+
+-- One row per trial, stored once: a result that arrives twice is ignored (INSERT ... ON
+-- CONFLICT DO NOTHING on the primary key). skid and fell are 0/1; skid_time is NULL when
+-- there was no skid; balance_metric ([W]'s BM, version 11) is NULL except on the bikebot; a
 -- non-finite result value is stored as NULL. seed is the experiment's seed (the same in every
 -- row of an experiment), its 64-bit value as a signed integer (two's complement); a trial's
 -- random numbers are keyed by (seed, point, trial), or (seed, trial) with common random
--- numbers (core::TrialKey), so a trial has no seed of its own.
-CREATE TABLE IF NOT EXISTS trials (
+-- numbers (core::TrialKey), so a trial has no seed of its own. run_seconds is the trial's own
+-- CPU time on its worker; the rest of its provenance is its batch's row of provenance.
+-- Read trials through the `trials` view below, which has the columns of version 12's table;
+-- trial_rows is the table itself (rowid order is storing order).
+CREATE TABLE IF NOT EXISTS trial_rows (
   experiment_id  INTEGER NOT NULL,
   point          INTEGER NOT NULL,
   trial          INTEGER NOT NULL CHECK (trial >= 0),
@@ -83,16 +100,22 @@ CREATE TABLE IF NOT EXISTS trials (
   rms_upper_lean REAL,              -- [rad]
   balance_metric REAL,              -- [N m] [W]'s BM (the bikebot's trials; version 11)
   intervals      INTEGER NOT NULL,  -- control intervals simulated
-  worker         TEXT    NOT NULL,
   run_seconds    REAL    NOT NULL,
-  core_version   TEXT    NOT NULL,
-  build_flags    TEXT    NOT NULL,
-  stored_at      TEXT    NOT NULL,
+  provenance_id  INTEGER NOT NULL REFERENCES provenance (id),
   PRIMARY KEY (experiment_id, point, trial),
   FOREIGN KEY (experiment_id, point) REFERENCES points (experiment_id, point) ON DELETE CASCADE
 );
 -- A rowid table (rows are appended; only the key index takes the scattered inserts): about
--- twice the ingest rate of WITHOUT ROWID for these ~200-byte rows.
+-- twice the ingest rate of WITHOUT ROWID for these rows.
+
+-- The trials with their provenance, in version 12's columns (that version's table of this
+-- name): what queries read. It has no rowid and takes no writes: rows are deleted by hand
+-- from trial_rows (and counted: trial_rows_count_delete).
+CREATE VIEW IF NOT EXISTS trials AS
+SELECT r.experiment_id, r.point, r.trial, r.seed, r.skid, r.fell, r.skid_time, r.rms_cog_lean,
+       r.max_curvature, r.max_steer_rate, r.rms_steer, r.rms_upper_lean, r.balance_metric,
+       r.intervals, p.worker, r.run_seconds, p.core_version, p.build_flags, p.stored_at
+FROM trial_rows r JOIN provenance p ON p.id = r.provenance_id;
 
 -- "store": "summary" experiments (version 12): per point, each block of 64 trials
 -- [first_trial, first_trial + trials) as sufficient statistics instead of its trial rows
@@ -168,7 +191,7 @@ BEGIN
   UPDATE experiments SET results_done = results_done - 1 WHERE id = OLD.experiment_id;
 END;
 
-CREATE TRIGGER IF NOT EXISTS trials_count_delete AFTER DELETE ON trials
+CREATE TRIGGER IF NOT EXISTS trial_rows_count_delete AFTER DELETE ON trial_rows
 BEGIN
   UPDATE experiments SET results_done = results_done - 1 WHERE id = OLD.experiment_id;
 END;
@@ -260,21 +283,21 @@ WITH means AS (
          AVG(CASE WHEN skid = 0 THEN max_steer_rate END)    AS max_steer_rate_mean,
          COUNT(balance_metric)                              AS balance_metric_trials,
          AVG(balance_metric)                                AS balance_metric_mean
-  FROM trials GROUP BY experiment_id, point
+  FROM trial_rows GROUP BY experiment_id, point
 )
 SELECT m.experiment_id, m.point, m.trials, m.skids, m.steady,
        m.rms_cog_lean_mean, m.max_curvature_mean, m.max_steer_rate_mean,
        m.balance_metric_trials, m.balance_metric_mean,
        (SELECT TOTAL((t.rms_cog_lean - m.rms_cog_lean_mean) * (t.rms_cog_lean - m.rms_cog_lean_mean))
-          FROM trials t WHERE t.experiment_id = m.experiment_id AND t.point = m.point
+          FROM trial_rows t WHERE t.experiment_id = m.experiment_id AND t.point = m.point
                           AND t.skid = 0) AS rms_cog_lean_ss,
        (SELECT TOTAL((t.max_curvature - m.max_curvature_mean) * (t.max_curvature - m.max_curvature_mean))
-          FROM trials t WHERE t.experiment_id = m.experiment_id AND t.point = m.point
+          FROM trial_rows t WHERE t.experiment_id = m.experiment_id AND t.point = m.point
                           AND t.skid = 0) AS max_curvature_ss,
        -- Only where there is one (the bikebot's points): no third pass over other points.
        CASE WHEN m.balance_metric_trials > 0 THEN
          (SELECT TOTAL((t.balance_metric - m.balance_metric_mean) * (t.balance_metric - m.balance_metric_mean))
-            FROM trials t WHERE t.experiment_id = m.experiment_id AND t.point = m.point
+            FROM trial_rows t WHERE t.experiment_id = m.experiment_id AND t.point = m.point
                             AND t.balance_metric IS NOT NULL) END AS balance_metric_ss
 FROM means m;
 
@@ -347,7 +370,7 @@ s AS (
   SELECT p.experiment_id, p.point, p.values_json, p.model, 0, 0, 0, NULL, NULL, NULL, NULL, NULL, NULL,
          0, NULL, NULL
   FROM points p
-  WHERE NOT EXISTS (SELECT 1 FROM trials t WHERE t.experiment_id = p.experiment_id AND t.point = p.point)
+  WHERE NOT EXISTS (SELECT 1 FROM trial_rows t WHERE t.experiment_id = p.experiment_id AND t.point = p.point)
     AND NOT EXISTS (SELECT 1 FROM trial_blocks b
                     WHERE b.experiment_id = p.experiment_id AND b.point = p.point)
 )
@@ -419,8 +442,8 @@ matched AS MATERIALIZED (
          ta.rms_cog_lean - tb.rms_cog_lean AS lean_d,
          ta.max_curvature - tb.max_curvature AS curvature_d
   FROM neighbours n
-  JOIN trials ta ON ta.experiment_id = n.experiment_id AND ta.point = n.point_a
-  JOIN trials tb ON tb.experiment_id = n.experiment_id AND tb.point = n.point_b
+  JOIN trial_rows ta ON ta.experiment_id = n.experiment_id AND ta.point = n.point_a
+  JOIN trial_rows tb ON tb.experiment_id = n.experiment_id AND tb.point = n.point_b
                 AND tb.trial = ta.trial
   WHERE n.paired
 ),
@@ -588,11 +611,14 @@ FROM experiments e;
 -- trials without a word, so no older build writes it. Version 12 adds the trial_blocks table
 -- of "store": "summary" experiments and point_sums over either form; a version-11 build would
 -- count such an experiment's points as empty and, resuming it, store trial rows beside its
--- blocks, so no older build reads it.
+-- blocks, so no older build reads it. Version 13 moves the trials' provenance (worker, core
+-- version, build flags, stored_at) into the provenance table and the rows into trial_rows,
+-- `trials` becoming a view of the same columns; a version-12 build would insert into the
+-- view, so no older build writes it.
 CREATE TABLE IF NOT EXISTS schema_meta (
   key   TEXT PRIMARY KEY,
   value INTEGER NOT NULL
 ) WITHOUT ROWID;
-INSERT INTO schema_meta (key, value) VALUES ('compatible_version', 12)
+INSERT INTO schema_meta (key, value) VALUES ('compatible_version', 13)
   ON CONFLICT (key) DO UPDATE SET value = excluded.value;
-PRAGMA user_version = 12;
+PRAGMA user_version = 13;

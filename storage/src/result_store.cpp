@@ -216,10 +216,13 @@ std::string points_insert_sql() {
   return "INSERT INTO points (" + columns + ") VALUES (" + placeholders + ")";
 }
 
-// The columns beside a result record's: who computed it, and when it was stored.
+// The columns beside a result record's: who computed it, and when it was stored (a trial
+// row has its run_seconds and a provenance_id instead: kTrialProvenanceColumns).
 constexpr const char* kProvenanceColumns =
     ", worker, run_seconds, core_version, build_flags, stored_at";
 constexpr int kProvenanceColumnCount = 5;
+constexpr const char* kTrialProvenanceColumns = ", run_seconds, provenance_id";
+constexpr int kTrialProvenanceColumnCount = 2;
 
 std::string placeholders(std::size_t count) {
   std::string text = "?";
@@ -251,13 +254,22 @@ std::string multi_row_insert(const std::string& head, std::size_t columns, std::
 }
 
 constexpr std::size_t kTrialColumns =
-    4 + core::field_count<core::TrialResult> + kProvenanceColumnCount;
+    4 + core::field_count<core::TrialResult> + kTrialProvenanceColumnCount;
 constexpr std::size_t kStabilityColumns = 2 + core::field_count<core::DiscreteStability> +
                                           core::field_count<core::ContinuousStability> +
                                           kProvenanceColumnCount;
 
 // The schema version that added trials.balance_metric and its aggregates.
 constexpr std::int64_t kBalanceMetricSchemaVersion = 11;
+
+// The schema version that moved the trials into trial_rows, `trials` becoming their view.
+constexpr std::int64_t kTrialRowsSchemaVersion = 13;
+
+// The table of trial rows in a file of `schema_version` (with its rowids, without provenance
+// columns): trial_rows, or the trials table of a file read as it is.
+std::string trial_table(std::int64_t schema_version) {
+  return schema_version >= kTrialRowsSchemaVersion ? "trial_rows" : "trials";
+}
 
 // The TrialResult columns as a file of `schema_version` has them: an older file read as it
 // is (read-only) has no balance_metric, which reads as NULL (absent).
@@ -271,10 +283,10 @@ std::string stored_trial_columns(std::int64_t schema_version) {
 }
 
 std::string trial_insert_sql(std::size_t rows) {
-  return multi_row_insert("INSERT INTO trials (experiment_id, point, trial, seed" +
-                              detail::column_names<core::TrialResult>() + kProvenanceColumns + ")",
-                          kTrialColumns, rows,
-                          " ON CONFLICT (experiment_id, point, trial) DO NOTHING");
+  return multi_row_insert(
+      "INSERT INTO trial_rows (experiment_id, point, trial, seed" +
+          detail::column_names<core::TrialResult>() + kTrialProvenanceColumns + ")",
+      kTrialColumns, rows, " ON CONFLICT (experiment_id, point, trial) DO NOTHING");
 }
 
 std::string stability_insert_sql(std::size_t rows) {
@@ -575,37 +587,97 @@ std::int64_t ResultStore::discard_accepting() {
   return static_cast<std::int64_t>(ids.size());
 }
 
+// Binds a result row's provenance columns (kProvenanceColumns) from `index` on, the text
+// unowned or copied (`copy_text`) into SQLite; `now` is the batch's stored_at.
+struct ProvenanceColumns {
+  const std::string& now;
+  bool copy_text;
+  void bind_text(detail::Statement& insert, int index, const std::string& text) const {
+    if (copy_text) {
+      insert.bind(index, text);
+    } else {
+      insert.bind_unowned(index, text);
+    }
+  }
+  template <class Row>
+  void operator()(detail::Statement& insert, int& index, const Row& row) const {
+    bind_text(insert, index++, row.worker);
+    insert.bind(index++, row.run_seconds);
+    bind_text(insert, index++, row.core_version);
+    bind_text(insert, index++, row.build_flags);
+    bind_text(insert, index++, now);
+  }
+};
+
+// A trial row's provenance (kTrialProvenanceColumns): its run_seconds and the id of its
+// batch's provenance row for its worker, core version and build flags, inserted into the
+// provenance table the first time the batch needs it (in the batch's transaction, so that a
+// batch rolled back leaves none). A batch comes from a few workers: the last one asked for is
+// checked first, then the few others.
+class TrialProvenanceIds {
+ public:
+  TrialProvenanceIds(Connection& db, const std::string& now) : db_(db), now_(now) {}
+  void operator()(detail::Statement& insert, int& index, const StoredTrial& row) {
+    insert.bind(index++, row.run_seconds);
+    insert.bind(index++, id_of(row));
+  }
+
+ private:
+  struct Known {
+    const StoredTrial* row;  // the first row of its provenance (the batch outlives this)
+    std::int64_t id;
+  };
+  static bool same(const StoredTrial& a, const StoredTrial& b) {
+    return a.worker == b.worker && a.core_version == b.core_version &&
+           a.build_flags == b.build_flags;
+  }
+  std::int64_t id_of(const StoredTrial& row) {
+    if (last_ < known_.size() && same(*known_[last_].row, row)) return known_[last_].id;
+    for (last_ = 0; last_ < known_.size(); ++last_) {
+      if (same(*known_[last_].row, row)) return known_[last_].id;
+    }
+    auto insert = db_.cached(
+        "INSERT INTO provenance (worker, core_version, build_flags, stored_at) "
+        "VALUES (?, ?, ?, ?)");
+    insert->bind(1, row.worker);
+    insert->bind(2, row.core_version);
+    insert->bind(3, row.build_flags);
+    insert->bind(4, now_);
+    insert->step();
+    insert->reset();
+    known_.push_back({&row, db_.last_insert_id()});
+    return known_[last_].id;
+  }
+
+  Connection& db_;
+  const std::string& now_;
+  std::vector<Known> known_;
+  std::size_t last_ = 0;
+};
+
 // Stores a batch of result rows (StoredTrial or StoredStability) in one transaction with
-// `sql`: `bind_record` binds a row's key and record columns from `index` on, then come the
-// provenance columns (kProvenanceColumns); a row already stored is ignored (the statements'
-// ON CONFLICT). Runs of sql.rows rows of one experiment go in one statement, the rest one
-// by one, in the batch's order (so rowids are as row-by-row inserts give them). The rows
-// newly stored are added to their experiments' results_done. `batch` names the batch ("3
-// trials") and `name_row` a row, for the errors.
-template <class Row, class BindRecord, class NameRow>
+// `sql`: `bind_record` binds a row's key and record columns from `index` on, then
+// `bind_provenance` its provenance columns (ProvenanceColumns, or TrialProvenanceIds made by
+// `make_provenance` from the connection and the batch's stored_at); a row already stored is
+// ignored (the statements' ON CONFLICT). Runs of sql.rows rows of one experiment go in one
+// statement, the rest one by one, in the batch's order (so rowids are as row-by-row inserts
+// give them). The rows newly stored are added to their experiments' results_done. `batch`
+// names the batch ("3 trials") and `name_row` a row, for the errors.
+template <class Row, class BindRecord, class MakeProvenance, class NameRow>
 std::int64_t insert_results(Connection& db, std::span<const Row> rows, const InsertSql& sql,
-                            const std::string& batch, BindRecord bind_record, NameRow name_row) {
+                            const std::string& batch, BindRecord bind_record,
+                            MakeProvenance make_provenance, NameRow name_row) {
   if (rows.empty()) return 0;
   const std::string now = utc_now();
   std::int64_t stored = 0;
   std::vector<std::pair<std::int64_t, std::int64_t>> new_rows;  // (experiment, rows stored)
   // The strings outlive each step (the rows and `now` are the caller's), so SQLite need
   // not copy them; the one-row path of old (sql.rows 1, kept for benchmarks) copies them.
-  const bool copy_text = sql.rows == 1;
-  const auto bind_text = [&](detail::Statement& insert, int index, const std::string& text) {
-    if (copy_text) {
-      insert.bind(index, text);
-    } else {
-      insert.bind_unowned(index, text);
-    }
-  };
+  // A trial's provenance row is inserted as its row is bound, in the batch's transaction.
+  auto bind_provenance = make_provenance(db, ProvenanceColumns{now, sql.rows == 1});
   const auto bind_row = [&](detail::Statement& insert, int& index, const Row& row) {
     bind_record(insert, index, row);
-    bind_text(insert, index++, row.worker);
-    insert.bind(index++, row.run_seconds);
-    bind_text(insert, index++, row.core_version);
-    bind_text(insert, index++, row.build_flags);
-    bind_text(insert, index++, now);
+    bind_provenance(insert, index, row);
   };
   const auto count = [&](std::int64_t experiment_id, std::int64_t added) {
     stored += added;
@@ -681,6 +753,9 @@ std::int64_t ResultStore::insert_trials(std::span<const StoredTrial> trials) {
         insert.bind(index++, static_cast<std::int64_t>(trial.seed));
         detail::bind_fields(insert, index, trial.result);
       },
+      [](Connection& db, const ProvenanceColumns& columns) {
+        return TrialProvenanceIds(db, columns.now);
+      },
       [](const StoredTrial& trial) {
         return "trial (experiment " + std::to_string(trial.experiment_id) + ", point " +
                std::to_string(trial.point) + ", trial " + std::to_string(trial.trial) + ")";
@@ -702,6 +777,7 @@ std::int64_t ResultStore::insert_stability(std::span<const StoredStability> rows
           detail::bind_absent_fields<core::ContinuousStability>(insert, index);  // an OFC point
         }
       },
+      [](Connection&, const ProvenanceColumns& columns) { return columns; },
       [](const StoredStability& row) {
         return "the stability of experiment " + std::to_string(row.experiment_id) + " point " +
                std::to_string(row.point);
@@ -1106,8 +1182,8 @@ std::vector<std::pair<std::int64_t, std::int64_t>> ResultStore::stored_trial_key
     std::int64_t experiment_id, std::int64_t point_begin, std::int64_t point_end) {
   std::vector<std::pair<std::int64_t, std::int64_t>> keys;
   auto select = impl_->connection.cached(
-      "SELECT point, trial FROM trials WHERE experiment_id = ? AND point >= ? AND point < ? "
-      "ORDER BY point, trial");
+      "SELECT point, trial FROM " + trial_table(impl_->schema_version) +
+      " WHERE experiment_id = ? AND point >= ? AND point < ? ORDER BY point, trial");
   select->bind(1, experiment_id);
   select->bind(2, point_begin);
   select->bind(3, point_end);
@@ -1223,8 +1299,9 @@ std::vector<StoredTrial> ResultStore::trials(std::int64_t experiment_id,
 
 std::vector<TrialOutcomeKey> ResultStore::trial_outcomes(std::int64_t experiment_id) {
   std::vector<TrialOutcomeKey> outcomes;
-  auto select = impl_->connection.cached(
-      "SELECT point, trial, skid FROM trials WHERE experiment_id = ? ORDER BY point, trial");
+  auto select = impl_->connection.cached("SELECT point, trial, skid FROM " +
+                                         trial_table(impl_->schema_version) +
+                                         " WHERE experiment_id = ? ORDER BY point, trial");
   select->bind(1, experiment_id);
   while (select->step()) {
     outcomes.push_back(
@@ -1238,8 +1315,9 @@ std::vector<TrialOutcomeKey> ResultStore::trial_outcomes_after(std::int64_t expe
   std::vector<TrialOutcomeKey> outcomes;
   // "+experiment_id" keeps SQLite off the primary key's index: the rowid range is the
   // trials stored since, of every experiment, fewer than this experiment's all.
-  auto select = impl_->connection.cached(
-      "SELECT rowid, point, trial, skid FROM trials WHERE rowid > ? AND +experiment_id = ?");
+  auto select = impl_->connection.cached("SELECT rowid, point, trial, skid FROM " +
+                                         trial_table(impl_->schema_version) +
+                                         " WHERE rowid > ? AND +experiment_id = ?");
   select->bind(1, *after);
   select->bind(2, experiment_id);
   while (select->step()) {

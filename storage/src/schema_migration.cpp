@@ -40,6 +40,14 @@ class RebuildPragmas {
   Connection& connection_;
 };
 
+bool has_table(Connection& connection, const char* name) {
+  auto row =
+      connection.cached("SELECT COUNT(*) FROM sqlite_schema WHERE type = 'table' AND name = ?");
+  row->bind(1, std::string_view(name));
+  row->step();
+  return row->column_int64(0) != 0;
+}
+
 bool has_column(Connection& connection, const char* table, const char* column) {
   auto row = connection.cached("SELECT COUNT(*) FROM pragma_table_info(?) WHERE name = ?");
   row->bind(1, std::string_view(table));
@@ -208,24 +216,58 @@ void add_trial_blocks(Connection& connection) {
   connection.execute_script("DROP VIEW IF EXISTS point_summary; DROP VIEW IF EXISTS point_sums;");
 }
 
+// Version 13: the trials' provenance (worker, core version, build flags, stored_at) moves from
+// every row into the provenance table, one row per distinct tuple, and the rows into
+// trial_rows with their rowids (storing order) and a provenance_id; the trials table goes and
+// the schema script run after the steps makes the `trials` view of the same columns. The
+// views over the trials are dropped first and made anew by the script, over trial_rows.
+void move_trial_provenance(Connection& connection) {
+  if (!has_table(connection, "trials")) return;
+  connection.execute_script(
+      "DROP VIEW IF EXISTS point_summary; DROP VIEW IF EXISTS point_sums;"
+      "DROP VIEW IF EXISTS trial_point_sums; DROP VIEW IF EXISTS adjacent_comparison;"
+      "DROP TRIGGER IF EXISTS trials_count_delete;"
+      "ALTER TABLE trials RENAME TO trials_old;");
+  connection.execute_script(results_schema_sql());  // provenance, trial_rows, the views
+  connection.execute_script(
+      "INSERT INTO provenance (worker, core_version, build_flags, stored_at) "
+      "SELECT DISTINCT worker, core_version, build_flags, stored_at FROM trials_old;"
+      "CREATE TEMP TABLE provenance_of (worker, core_version, build_flags, stored_at, id,"
+      "  PRIMARY KEY (worker, core_version, build_flags, stored_at)) WITHOUT ROWID;"
+      "INSERT INTO temp.provenance_of SELECT worker, core_version, build_flags, stored_at, id "
+      "FROM provenance;"
+      "INSERT INTO trial_rows (rowid, experiment_id, point, trial, seed, skid, fell, skid_time, "
+      "rms_cog_lean, max_curvature, max_steer_rate, rms_steer, rms_upper_lean, balance_metric, "
+      "intervals, run_seconds, provenance_id) "
+      "SELECT t.rowid, t.experiment_id, t.point, t.trial, t.seed, t.skid, t.fell, t.skid_time, "
+      "t.rms_cog_lean, t.max_curvature, t.max_steer_rate, t.rms_steer, t.rms_upper_lean, "
+      "t.balance_metric, t.intervals, t.run_seconds, o.id FROM trials_old t "
+      "JOIN temp.provenance_of o ON o.worker = t.worker AND o.core_version = t.core_version "
+      "AND o.build_flags = t.build_flags AND o.stored_at = t.stored_at ORDER BY t.rowid;"
+      "DROP TABLE temp.provenance_of;");
+  {
+    auto counts = connection.cached(
+        "SELECT (SELECT COUNT(*) FROM trials_old) - (SELECT COUNT(*) FROM trial_rows)");
+    counts->step();
+    if (counts->column_int64(0) != 0) {
+      throw std::runtime_error(
+          "result database '" + connection.path() + "': moving the trials to trial_rows lost " +
+          std::to_string(counts->column_int64(0)) + " trials; the file is unchanged");
+    }
+  }
+  connection.execute_script("DROP TABLE trials_old");
+}
+
 using MigrationStep = void (*)(Connection&);
 // kMigrationSteps[v - kOldestMigratedSchemaVersion] takes a file from version v to v + 1.
 constexpr MigrationStep kMigrationSteps[] = {
-    rebuild_experiments, drop_point_json,    recreate_point_summary,
-    rebuild_experiments, rebuild_points,     allow_every_kind,
-    allow_every_kind,    add_balance_metric, add_trial_blocks};
+    rebuild_experiments, drop_point_json,      recreate_point_summary, rebuild_experiments,
+    rebuild_points,      allow_every_kind,     allow_every_kind,       add_balance_metric,
+    add_trial_blocks,    move_trial_provenance};
 static_assert(kOldestMigratedSchemaVersion +
                       static_cast<std::int64_t>(std::size(kMigrationSteps)) ==
                   kResultSchemaVersion,
               "one migration step per schema version since the oldest migrated one");
-
-bool has_table(Connection& connection, const char* name) {
-  auto row =
-      connection.cached("SELECT COUNT(*) FROM sqlite_schema WHERE type = 'table' AND name = ?");
-  row->bind(1, std::string_view(name));
-  row->step();
-  return row->column_int64(0) != 0;
-}
 
 }  // namespace
 

@@ -82,10 +82,13 @@ TEST(RunnerIntegrity, AFullDiskFailsTheRunWithinSecondsAndResumeCompletesIt) {
   RunnerHarness harness;
   SmallDisk disk(harness.file("small"), 2);
   if (!disk.mounted()) GTEST_SKIP() << "cannot mount a tmpfs here (needs root)";
-  // 12,000 rows of about 300 bytes with their index: more than 2 MB.
+  // 24,000 rows of about 150 bytes with their index (schema 13: the provenance text is
+  // shared, not in each row): more than 2 MB.
+  constexpr std::size_t kTrialsPerPoint = 8000;
+  constexpr std::size_t kRows = 3 * kTrialsPerPoint;
   nlohmann::json spec{{"name", "disk-full"},
                       {"model", "sdp"},
-                      {"trials", 4000},
+                      {"trials", kTrialsPerPoint},
                       {"duration", 1},
                       {"dt", 0.01},
                       {"seed", 5},
@@ -116,7 +119,7 @@ TEST(RunnerIntegrity, AFullDiskFailsTheRunWithinSecondsAndResumeCompletesIt) {
   EXPECT_LT(seconds_to_exit, 10.0);
   EXPECT_EQ(integrity_check(database), "ok");
   const auto before = trial_rows(database, 1);
-  EXPECT_LT(before.size(), 12000u);
+  EXPECT_LT(before.size(), kRows);
 
   ASSERT_TRUE(disk.grow(64));
   const CommandResult resumed =
@@ -126,9 +129,10 @@ TEST(RunnerIntegrity, AFullDiskFailsTheRunWithinSecondsAndResumeCompletesIt) {
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output << harness.read_log("services.log");
   EXPECT_EQ(integrity_check(database), "ok");
   const auto rows = trial_rows(database, 1);
-  ASSERT_EQ(rows.size(), 12000u);
+  ASSERT_EQ(rows.size(), kRows);
   for (const TrialRow& row : before) {  // what was stored before the disk filled stays as it was
-    const auto& after = rows[static_cast<std::size_t>(row.point * 4000 + row.trial)];
+    const auto& after = rows[static_cast<std::size_t>(row.point) * kTrialsPerPoint +
+                             static_cast<std::size_t>(row.trial)];
     ASSERT_EQ(after, row);
   }
   const std::string reference = harness.file("reference.db").string();

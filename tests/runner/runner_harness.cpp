@@ -195,8 +195,9 @@ std::vector<StoredRowIdentity> stored_row_identities(const std::string& database
   Database db(database);
   sqlite3_stmt* statement = nullptr;
   sqlite3_prepare_v2(db.get(),
-                     "SELECT rowid, point, trial, stored_at FROM trials WHERE experiment_id = ? "
-                     "ORDER BY point, trial",
+                     "SELECT r.rowid, r.point, r.trial, p.stored_at FROM trial_rows r "
+                     "JOIN provenance p ON p.id = r.provenance_id WHERE r.experiment_id = ? "
+                     "ORDER BY r.point, r.trial",
                      -1, &statement, nullptr);
   sqlite3_bind_int64(statement, 1, experiment_id);
   std::vector<StoredRowIdentity> rows;

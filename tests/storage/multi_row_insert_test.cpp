@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -60,12 +61,14 @@ Stored store_with(int rows_per_insert, const std::string& path) {
   out.second_count = store.insert_trials(half);
   out.dump = query_text(
       path,
-      "SELECT group_concat(line, char(10)) FROM (SELECT rowid || '|' || experiment_id || '|' || "
+      "SELECT group_concat(line, char(10)) FROM (SELECT trial_rows.rowid || '|' || experiment_id "
+      "|| '|' || "
       "point || '|' || trial || '|' || seed || '|' || skid || '|' || fell || '|' || "
       "ifnull(skid_time, 'null') || '|' || quote(rms_cog_lean) || '|' || quote(max_curvature) || "
       "'|' || quote(max_steer_rate) || '|' || quote(rms_steer) || '|' || quote(rms_upper_lean) || "
       "'|' || intervals || '|' || worker || '|' || quote(run_seconds) || '|' || core_version || "
-      "'|' || build_flags AS line FROM trials ORDER BY rowid)");
+      "'|' || build_flags || '|' || provenance_id AS line FROM trial_rows JOIN provenance ON "
+      "provenance.id = provenance_id ORDER BY trial_rows.rowid)");
   const std::string done = query_text(path, "SELECT group_concat(results_done) FROM experiments");
   out.dump += "\n" + done;
   return out;
@@ -82,6 +85,7 @@ TEST(MultiRowInsert, StoresWhatTheOneRowPathStoresRowidsCountsAndAll) {
   EXPECT_EQ(many.again, one.again);
   EXPECT_EQ(many.second_count, one.second_count);
   EXPECT_EQ(many.dump, one.dump);
+  EXPECT_EQ(std::count(many.dump.begin(), many.dump.end(), '\n'), 350);  // a line per row
   EXPECT_NE(many.dump.find("\n200,150"), std::string::npos)
       << "results_done: " << many.dump.substr(many.dump.rfind('\n'));
 }

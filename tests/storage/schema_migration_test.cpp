@@ -368,7 +368,8 @@ TEST_F(SchemaMigrationTest, Version6FileIsMigratedToCountResultsNotTrials) {
   // The remade triggers count results down; storing counts them up.
   EXPECT_EQ(query_text(path_, "DELETE FROM stability WHERE experiment_id = 2", true), "(no row)");
   EXPECT_EQ(store.experiment(2)->results_done, 0);
-  EXPECT_EQ(query_text(path_, "DELETE FROM trials WHERE experiment_id = 1 AND point = 1", true),
+  // The trials are a view since version 13: rows are deleted from trial_rows.
+  EXPECT_EQ(query_text(path_, "DELETE FROM trial_rows WHERE experiment_id = 1 AND point = 1", true),
             "(no row)");
   EXPECT_EQ(store.experiment(1)->results_done, 2);
   EXPECT_EQ(store.insert_trials(std::vector{testing_support::make_trial(1, 1, 1)}), 1);
@@ -668,7 +669,7 @@ TEST_F(SchemaMigrationTest, Version11FileIsMigratedToStoreSummaryBlocksWithEvery
   ResultStore store(path_);
   EXPECT_EQ(query_text(path_, "PRAGMA user_version"), std::to_string(kResultSchemaVersion));
   EXPECT_EQ(query_text(path_, "SELECT value FROM schema_meta WHERE key = 'compatible_version'"),
-            "12");
+            "13");
   EXPECT_EQ(query_text(path_, "PRAGMA integrity_check"), "ok");
   EXPECT_EQ(
       query_text(path_,
@@ -693,6 +694,95 @@ TEST_F(SchemaMigrationTest, Version11FileIsMigratedToStoreSummaryBlocksWithEvery
   EXPECT_EQ(s.steady_trials, 1);
   EXPECT_EQ(s.rms_cog_lean_mean, 0.04);
   EXPECT_EQ(store.stored_trial_keys(1, 1, 2).size(), 2u);
+}
+
+// One experiment of version 12 with three trials at point 0 stored in two batches by two
+// workers (the provenance of each row its own).
+void make_version_12_database(const std::string& path) {
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  execute(db, "PRAGMA journal_mode = WAL; PRAGMA foreign_keys = ON;");
+  const std::string ddl = read_fixture("results_v12.sql");
+  ASSERT_NE(ddl.find("PRAGMA user_version = 12;"), std::string::npos);
+  execute(db, ddl);
+  execute(db,
+          "INSERT INTO experiments (id, name, status, status_message, spec_json, spec_hash, "
+          "core_version, axes_json, seed, kind, trials_per_point, results_total, results_done, "
+          "created_at, updated_at) VALUES "
+          "(1, 'twelve', 'running', '', '{}', 'abc', '0.5.0', '[]', 3, 'trials', 4, 8, 3, "
+          "'2026-01-01T00:00:00.000Z', '2026-01-01T00:01:00.000Z');"
+          "INSERT INTO points (experiment_id, point, values_json, model) VALUES "
+          "(1, 0, '{}', 'sdp'), (1, 1, '{}', 'sdp');"
+          "INSERT INTO trials (rowid, experiment_id, point, trial, seed, skid, fell, skid_time, "
+          "rms_cog_lean, max_curvature, max_steer_rate, rms_steer, rms_upper_lean, "
+          "balance_metric, intervals, worker, run_seconds, core_version, build_flags, stored_at) "
+          "VALUES "
+          "(5, 1, 0, 2, 7, 0, 0, NULL, 0.01, 0.1, 1.5, 0.3, 0.2, NULL, 3000, 'w1', 0.25, "
+          "'0.5.0', 'GNU', '2026-01-01T00:00:10.000Z'),"
+          "(6, 1, 0, 0, 7, 1, 1, 2.5, 0.02, 0.5, 1.6, 0.3, 0.2, 4.5, 250, 'w2', 0.5, '0.5.0', "
+          "'GNU', '2026-01-01T00:00:10.000Z'),"
+          "(9, 1, 0, 1, 7, 0, 0, NULL, 0.03, 0.2, 1.7, 0.3, 0.2, NULL, 3000, 'w1', 0.75, "
+          "'0.5.0', 'GNU', '2026-01-01T00:00:20.000Z');");
+  sqlite3_close(db);
+}
+
+TEST_F(SchemaMigrationTest, Version12FileIsMigratedToSharedProvenanceWithEveryRowIntact) {
+  make_version_12_database(path_);
+  const std::string every_column =
+      "SELECT group_concat(line, ';') FROM (SELECT experiment_id || ',' || point || ',' || "
+      "trial || ',' || seed || ',' || skid || ',' || fell || ',' || quote(skid_time) || ',' || "
+      "quote(rms_cog_lean) || ',' || quote(max_curvature) || ',' || quote(max_steer_rate) || "
+      "',' || quote(rms_steer) || ',' || quote(rms_upper_lean) || ',' || "
+      "quote(balance_metric) || ',' || intervals || ',' || worker || ',' || run_seconds || ',' "
+      "|| core_version || ',' || build_flags || ',' || stored_at AS line FROM trials "
+      "ORDER BY point, trial)";
+  const std::string before = query_text(path_, every_column);
+  const std::string summary_before =
+      query_text(path_,
+                 "SELECT trials || skid_pct || rms_cog_lean_mean FROM point_summary "
+                 "WHERE experiment_id = 1 AND point = 0");
+  ResultStore store(path_);
+  EXPECT_EQ(query_text(path_, "PRAGMA user_version"), std::to_string(kResultSchemaVersion));
+  EXPECT_EQ(query_text(path_, "SELECT value FROM schema_meta WHERE key = 'compatible_version'"),
+            "13");
+  EXPECT_EQ(query_text(path_, "PRAGMA integrity_check"), "ok");
+  EXPECT_EQ(query_text(path_, "SELECT COUNT(*) FROM pragma_foreign_key_check"), "0");
+  // Every column of every trial reads as before, through the view; the rows keep their
+  // rowids (storing order); one provenance row per worker and batch.
+  EXPECT_EQ(query_text(path_, every_column), before);
+  EXPECT_EQ(
+      query_text(path_,
+                 "SELECT group_concat(rowid) FROM (SELECT rowid FROM trial_rows ORDER BY rowid)"),
+      "5,6,9");
+  EXPECT_EQ(query_text(path_, "SELECT COUNT(*) FROM provenance"), "3");
+  EXPECT_EQ(query_text(path_, "SELECT type FROM sqlite_schema WHERE name = 'trials'"), "view");
+  EXPECT_EQ(query_text(path_,
+                       "SELECT trials || skid_pct || rms_cog_lean_mean FROM "
+                       "point_summary WHERE experiment_id = 1 AND point = 0"),
+            summary_before);
+  // The store goes on from there: a new trial is stored and counted, a deletion by hand too.
+  StoredTrial t = store.trials(1).at(0);
+  t.trial = 3;
+  t.worker = "w3";
+  EXPECT_EQ(store.insert_trials(std::vector{t}), 1);
+  EXPECT_EQ(store.experiment(1)->results_done, 4);
+  EXPECT_EQ(store.trials(1).back().worker, "w3");
+  EXPECT_EQ(store.stored_trial_keys(1).size(), 4u);
+  EXPECT_EQ(query_text(path_, "DELETE FROM trial_rows WHERE experiment_id = 1 AND trial = 0", true),
+            "(no row)");
+  EXPECT_EQ(store.experiment(1)->results_done, 3);
+}
+
+TEST_F(SchemaMigrationTest, ReadOnlyOpenOfVersion12ReadsItsTrialsAsTheyAre) {
+  make_version_12_database(path_);
+  ResultStore store(path_, OpenMode::read_only);
+  EXPECT_EQ(query_text(path_, "PRAGMA user_version"), "12");  // not migrated
+  const auto trials = store.trials(1);
+  ASSERT_EQ(trials.size(), 3u);
+  EXPECT_EQ(trials[0].worker, "w2");
+  EXPECT_EQ(trials[1].run_seconds, 0.75);
+  EXPECT_EQ(store.stored_trial_keys(1).size(), 3u);
+  EXPECT_EQ(store.trial_outcomes(1).at(0).skid, true);
 }
 
 }  // namespace

@@ -189,10 +189,12 @@ struct PointSummary {
 /// 'threshold' and the thresholds table, readable by no older build; 10: the kind 'boundary'
 /// and the boundaries table, readable by no older build; 11: trials.balance_metric and its
 /// aggregates, written by no older build (its bikebot trials would lack it); 12: the
-/// trial_blocks table of "store": "summary" experiments, read by no older build. Older files (from
+/// trial_blocks table of "store": "summary" experiments, read by no older build; 13: the trials'
+/// provenance in the provenance table, the rows in trial_rows and `trials` a view of version
+/// 12's columns, written by no older build. Older files (from
 /// 3) are migrated when opened read-write and read as they are when opened read-only; newer ones
 /// are opened when their compatible version is <= this one (storage/src/schema_migration.hpp).
-inline constexpr int kResultSchemaVersion = 12;
+inline constexpr int kResultSchemaVersion = 13;
 
 /// create_experiment stores the points in transactions of at most this many rows, so that
 /// other connections' writes (the coordinator's trials) interleave with a large experiment's.

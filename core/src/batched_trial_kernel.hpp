@@ -21,6 +21,7 @@
 #include <cmath>
 #include <optional>
 #include <span>
+#include <vector>
 
 #include "batched_integrators.hpp"
 #include "bikeofc/core/trial.hpp"
@@ -98,6 +99,7 @@ class LaneOfcLaw {
 
   void start_lane(int lane, const State& x0) {
     set_lane(xhat_, lane, State::Zero());
+    set_lane(estimate_, lane, State::Zero());
     sensed_.for_each_value([&](LaneState<V>& value) { set_lane(value, lane, x0); });
     issued_.for_each_value([&](LaneInput<V>& value) { set_lane(value, lane, Input::Zero()); });
   }
@@ -112,6 +114,10 @@ class LaneOfcLaw {
     issued_.step(u);
     return applied;
   }
+
+  /// The estimate the LQR gain was last applied to (predicted, for predictive OFC); zero
+  /// before the first interval.
+  const LaneState<V>& estimate() const { return estimate_; }
 
  private:
   OfcTiming timing_;
@@ -149,6 +155,9 @@ class LanePdLaw {
     return u;
   }
 
+  /// The rider's newest measurement (the initial state before the first interval).
+  const LaneState<V>& estimate() const { return sensed_.ago(1); }
+
  private:
   static int longest_age(const PdFeedbackPaths& terms, double h) {
     int longest = 1;
@@ -161,6 +170,28 @@ class LanePdLaw {
   DelayLine<LaneState<V>, max_delay_intervals + 1> sensed_;
 };
 
+/// What the loop records of a trial's intervals: nothing (every batched and untraced run; the
+/// calls compile to nothing), or, at width 1, run_trial_traced's samples (TraceSample).
+struct NoTrace {
+  static constexpr bool on = false;
+};
+struct VectorTrace {
+  static constexpr bool on = true;
+  std::vector<TraceSample>& samples;
+  void record(double t, const LaneState<double>& x, const LaneState<double>& estimate,
+              const LaneInput<double>& z, double kappa, double lean) const {
+    TraceSample& s = samples.emplace_back();
+    s.time = t;
+    for (int i = 0; i < 6; ++i) {
+      s.state(i) = x[static_cast<std::size_t>(i)];
+      s.estimate(i) = estimate[static_cast<std::size_t>(i)];
+    }
+    s.input = Input(z[0], z[1]);
+    s.curvature = kappa;
+    s.cog_lean = lean;
+  }
+};
+
 /// One trial in a lane: which one and how far it has come (its noise, its record and its
 /// controller's state are its lane's of the kernel's).
 struct LaneTrial {
@@ -169,20 +200,25 @@ struct LaneTrial {
 };
 
 /// The closed loop of trial.cpp in lanes, with the controller's law `Law` (LaneOfcLaw or
-/// LanePdLaw) on a lane plant.
-template <typename V, typename Law, typename LanePlant, typename Integrator>
-[[gnu::noinline]] BIKEOFC_LANE_FLATTEN void simulate_lanes(const PreparedPoint& point, Law law,
-                                                           const LanePlant& plant,
-                                                           Integrator integrator,
-                                                           std::span<const TrialKey> keys,
-                                                           std::span<TrialResult> results) {
+/// LanePdLaw) on a lane plant, each interval recorded by `trace` (NoTrace, or at width 1 a
+/// VectorTrace).
+template <typename V, typename Law, typename LanePlant, typename Integrator, typename Trace>
+[[gnu::noinline]] BIKEOFC_LANE_FLATTEN void simulate_lanes(
+    const PreparedPoint& point, Law law, const LanePlant& plant, Integrator integrator,
+    std::span<const TrialKey> keys, std::span<TrialResult> results, const Trace& trace) {
   constexpr int width = lane_width<V>;
+  static_assert(!Trace::on || width == 1, "a trace records one trial: width 1");
   const TrialSettings& settings = point.spec.trial;
   const double h = settings.control_interval();
   const int intervals = static_cast<int>(std::llround(settings.duration / h));
   const NoiseScales noise = noise_scales(point.spec.controller, h);
   // With no interval to simulate a trial's result is the recorder's at the start.
   if (intervals <= 0) {
+    if constexpr (Trace::on) {
+      LaneState<V> x0{};
+      x0[1] = settings.initial_lean;
+      trace.record(0.0, x0, x0, {}, 0.0, 0.0);
+    }
     for (std::size_t i = 0; i < keys.size(); ++i)
       results[i] = TrialOutcomeRecorder(settings, has_balance_torque<LanePlant>).finish();
     return;
@@ -212,6 +248,7 @@ template <typename V, typename Law, typename LanePlant, typename Integrator>
     law.start_lane(lane, x0);
     LanePlant::set_lane_cache(cache, lane, plant.scalar().cache(x0));
     integrator.start_lane(lane);
+    if constexpr (Trace::on) trace.record(0.0, x, law.estimate(), {}, 0.0, 0.0);
   };
   for (int lane = 0; lane < width; ++lane) start(lane);
 
@@ -237,9 +274,12 @@ template <typename V, typename Law, typename LanePlant, typename Integrator>
 
     V balance_torque(0.0);
     if constexpr (has_balance_torque<LanePlant>) balance_torque = plant.balance_torque(x, active);
-    const auto ending = recorder.end_of_interval(x, plant.curvature(x, cache, active),
-                                                 plant.cog_lean(x, cache, active),
-                                                 Lanes<V>::mask(active), balance_torque);
+    const V kappa = plant.curvature(x, cache, active);
+    const V lean = plant.cog_lean(x, cache, active);
+    if constexpr (Trace::on)
+      trace.record((lanes[0]->interval + 1) * h, x, law.estimate(), z, kappa, lean);
+    const auto ending =
+        recorder.end_of_interval(x, kappa, lean, Lanes<V>::mask(active), balance_torque);
     const auto ended = Lanes<V>::bools(ending.ended);
     const auto fell = Lanes<V>::bools(ending.fell);
     for (int lane = 0; lane < width; ++lane) {
@@ -257,20 +297,21 @@ template <typename V, typename Law, typename LanePlant, typename Integrator>
   }
 }
 
-template <typename V>
+template <typename V, typename Trace = NoTrace>
 BIKEOFC_LANE_FLATTEN void run_in_lanes(const PreparedPoint& point, std::span<const TrialKey> keys,
-                                       std::span<TrialResult> results) {
+                                       std::span<TrialResult> results, const Trace& trace = {}) {
   const TrialSettings& settings = point.spec.trial;
   const ModelSpec& model = point.spec.model;
   const double h = settings.control_interval();
   const auto simulate = [&](const auto& law, const auto& lane_plant) {
     if (settings.integrator == IntegratorKind::rk4) {
-      simulate_lanes<V>(point, law, lane_plant, Rk4Lanes<V>(settings.rk4_substeps), keys, results);
+      simulate_lanes<V>(point, law, lane_plant, Rk4Lanes<V>(settings.rk4_substeps), keys, results,
+                        trace);
     } else {
       simulate_lanes<V>(
           point, law, lane_plant,
           DormandPrinceLanes<V>(settings.relative_tolerance, settings.absolute_tolerance), keys,
-          results);
+          results, trace);
     }
   };
   if (const auto* terms = std::get_if<PdFeedbackPaths>(&point.law)) {

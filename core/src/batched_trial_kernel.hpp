@@ -23,9 +23,9 @@
 #include <span>
 #include <vector>
 
-#include "batched_integrators.hpp"
 #include "bikeofc/core/trial.hpp"
 #include "delay_line.hpp"
+#include "integrators.hpp"
 #include "lane_plants.hpp"
 #include "noise_scales.hpp"
 #include "ofc_controller_step.hpp"
@@ -220,7 +220,8 @@ template <typename V, typename Law, typename LanePlant, typename Integrator, typ
       trace.record(0.0, x0, x0, {}, 0.0, 0.0);
     }
     for (std::size_t i = 0; i < keys.size(); ++i)
-      results[i] = TrialOutcomeRecorder(settings, has_balance_torque<LanePlant>).finish();
+      results[i] = LaneOutcomeRecorder<double>(settings, has_balance_torque<LanePlant>)
+                       .result(0, 0, false, false, 0.0);
     return;
   }
 

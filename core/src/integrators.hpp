@@ -1,49 +1,18 @@
 #pragma once
 // Integration of the plant over one control interval with the input held constant
-// (MODEL.md section 4). Templates over the plant type: no virtual call per step, no
-// allocation, fixed-size vectors.
+// (MODEL.md section 4), on a batch of trials, one per lane of the lane type V (lanes.hpp; V =
+// double is one trial): each lane takes the steps, in the same operations and order, that it
+// takes for its trial alone, so a trial's result does not depend on its batch-mates. Templates
+// over the plant type: no virtual call per step, no allocation, fixed-size vectors.
 
-#include <Eigen/Core>
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "lane_algebra.hpp"
 #include "lane_math.hpp"
 
 namespace bikeofc::core {
-
-using State = Eigen::Matrix<double, 6, 1>;
-using Input = Eigen::Vector2d;
-
-/// Classical fourth-order Runge-Kutta with a fixed number of equal steps per interval.
-class Rk4Integrator {
- public:
-  explicit Rk4Integrator(int substeps) : substeps_(substeps) {}
-
-  template <typename Plant>
-  State advance(const Plant& plant, const State& x0, const Input& z, double interval) {
-    return advance(plant, x0, plant.derivative(x0, z), z, interval);
-  }
-
-  /// As above, with f(x0, z) already known (the trial loop computes it with cached values).
-  template <typename Plant>
-  State advance(const Plant& plant, const State& x0, const State& rate0, const Input& z,
-                double interval) {
-    const double step = interval / substeps_;
-    State x = x0;
-    for (int i = 0; i < substeps_; ++i) {
-      const State k1 = i == 0 ? rate0 : plant.derivative(x, z);
-      const State k2 = plant.derivative(x + (0.5 * step) * k1, z);
-      const State k3 = plant.derivative(x + (0.5 * step) * k2, z);
-      const State k4 = plant.derivative(x + step * k3, z);
-      x += (step / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
-    }
-    return x;
-  }
-
- private:
-  int substeps_;
-};
 
 /// The Butcher tableau of Dormand and Prince (1980), and the differences between the 5th-
 /// and 4th-order weights (the local error estimate).
@@ -63,10 +32,8 @@ constexpr double e1 = 71.0 / 57600.0, e3 = -71.0 / 16695.0, e4 = 71.0 / 1920.0,
 
 /// The step-size control of Dormand-Prince over the intervals (the error norm and step-size
 /// rule of Hairer, Norsett and Wanner, Solving ODEs I, II.4): the step size is carried from one
-/// interval to the next. Written once over the lane type V (lanes.hpp): the scalar integrator
-/// controls its one trial with V = double, the batched one (batched_integrators.hpp) every
-/// lane's trial at once, each lane by the same operations, so both take the same steps. A
-/// lane's state changes only in the lanes a call is told to act on.
+/// interval to the next, each lane's by the same operations. A lane's state changes only in the
+/// lanes a call is told to act on.
 template <typename V>
 class DormandPrinceStepControl {
  public:
@@ -132,63 +99,111 @@ class DormandPrinceStepControl {
   Mask last_{};
 };
 
-/// Adaptive Dormand-Prince 5(4) (the method of MATLAB's ode45) with the step-size control
-/// above. Each interval starts afresh because the input jumps at its start (so the FSAL
-/// stage is reused only within an interval).
-class DormandPrinceIntegrator {
+/// Classical fourth-order Runge-Kutta with a fixed number of equal steps per interval; every
+/// lane takes the same steps.
+template <typename V>
+class Rk4Lanes {
  public:
-  DormandPrinceIntegrator(double relative_tolerance, double absolute_tolerance)
-      : rtol_(relative_tolerance), atol_(absolute_tolerance) {}
+  explicit Rk4Lanes(int substeps) : substeps_(substeps) {}
+
+  void start_lane(int) {}
 
   template <typename Plant>
-  State advance(const Plant& plant, const State& x0, const Input& z, double interval) {
-    return advance(plant, x0, plant.derivative(x0, z), z, interval);
-  }
-
-  /// As above, with f(x0, z) already known (the trial loop computes it with cached values).
-  template <typename Plant>
-  State advance(const Plant& plant, const State& x0, const State& rate0, const Input& z,
-                double interval) {
-    using namespace dopri5;
-    control_.begin_interval(true, interval);
-    State x = x0;
-    State k1 = rate0;
-    while (!control_.interval_done(interval)) {
-      const double h = control_.next_step(interval);
-      const State k2 = plant.derivative(x + h * (a21 * k1), z);
-      const State k3 = plant.derivative(x + h * (a31 * k1 + a32 * k2), z);
-      const State k4 = plant.derivative(x + h * (a41 * k1 + a42 * k2 + a43 * k3), z);
-      const State k5 = plant.derivative(x + h * (a51 * k1 + a52 * k2 + a53 * k3 + a54 * k4), z);
-      const State k6 =
-          plant.derivative(x + h * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5), z);
-      const State x_new = x + h * (b1 * k1 + b3 * k3 + b4 * k4 + b5 * k5 + b6 * k6);
-      const State k7 = plant.derivative(x_new, z);
-      const State error = h * (e1 * k1 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6 + e7 * k7);
-      const State scale =
-          (atol_ + rtol_ * x.cwiseAbs().cwiseMax(x_new.cwiseAbs()).array()).matrix();
-      const double norm = std::sqrt(error.cwiseQuotient(scale).squaredNorm() / 6.0);
-      const auto judged = control_.judge(norm, interval, true);
-      if (judged.failed) return State::Constant(std::nan(""));
-      if (judged.accepted) {
-        x = x_new;
-        k1 = k7;
-        ++accepted_steps_;
-      } else {
-        ++rejected_steps_;
-      }
+  LaneState<V> advance(const Plant& plant, const LaneState<V>& x0, const LaneState<V>& rate0,
+                       const LaneInput<V>& z, double interval, const ActiveLanes<V>& active) {
+    const double step = interval / substeps_;
+    const double half = 0.5 * step;
+    const double sixth = step / 6.0;
+    LaneState<V> x = x0;
+    LaneState<V> arg;
+    for (int s = 0; s < substeps_; ++s) {
+      const LaneState<V> k1 = s == 0 ? rate0 : plant.derivative(x, z, active);
+      for (int i = 0; i < 6; ++i) arg[i] = x[i] + half * k1[i];
+      const LaneState<V> k2 = plant.derivative(arg, z, active);
+      for (int i = 0; i < 6; ++i) arg[i] = x[i] + half * k2[i];
+      const LaneState<V> k3 = plant.derivative(arg, z, active);
+      for (int i = 0; i < 6; ++i) arg[i] = x[i] + step * k3[i];
+      const LaneState<V> k4 = plant.derivative(arg, z, active);
+      for (int i = 0; i < 6; ++i) x[i] = x[i] + sixth * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
     }
     return x;
   }
 
-  long accepted_steps() const { return accepted_steps_; }
-  long rejected_steps() const { return rejected_steps_; }
+ private:
+  int substeps_;
+};
+
+/// Adaptive Dormand-Prince 5(4) (the method of MATLAB's ode45) with the step-size control
+/// above. Each interval starts afresh because the input jumps at its start (so the FSAL stage
+/// is reused only within an interval). Each lane has its own step sizes, accepts or rejects its
+/// own steps and fails alone (its state NaN); a lane whose interval is done (or that runs no trial)
+/// waits, its stages computed with a zero step and discarded, until the last lane is done.
+template <typename V>
+class DormandPrinceLanes {
+ public:
+  DormandPrinceLanes(double relative_tolerance, double absolute_tolerance)
+      : rtol_(relative_tolerance), atol_(absolute_tolerance) {}
+
+  /// A new trial in `lane`: its step size starts afresh, as a new scalar integrator's.
+  void start_lane(int lane) { control_.start_lane(lane); }
+
+  template <typename Plant>
+  LaneState<V> advance(const Plant& plant, const LaneState<V>& x0, const LaneState<V>& rate0,
+                       const LaneInput<V>& z, double interval, const ActiveLanes<V>& active) {
+    using namespace dopri5;
+    using Mask = typename DormandPrinceStepControl<V>::Mask;
+    const Mask wanted = Lanes<V>::mask(active);
+    control_.begin_interval(wanted, interval);
+    Mask running = wanted & !control_.interval_done(interval);
+    Mask failed = Lanes<V>::mask({});  // no lane
+    LaneState<V> x = x0;
+    LaneState<V> k1 = rate0;
+    LaneState<V> arg, x_new, error;
+    while (lane_any(running)) {
+      // A lane that waits steps by zero.
+      const V h = lane_select(running, control_.next_step(interval), V(0.0));
+      const ActiveLanes<V> stepping = Lanes<V>::bools(running);
+      // The stage sums in the order of the scalar integrator's Eigen expressions.
+      for (int i = 0; i < 6; ++i) arg[i] = x[i] + h * (a21 * k1[i]);
+      const LaneState<V> k2 = plant.derivative(arg, z, stepping);
+      for (int i = 0; i < 6; ++i) arg[i] = x[i] + h * (a31 * k1[i] + a32 * k2[i]);
+      const LaneState<V> k3 = plant.derivative(arg, z, stepping);
+      for (int i = 0; i < 6; ++i) arg[i] = x[i] + h * (a41 * k1[i] + a42 * k2[i] + a43 * k3[i]);
+      const LaneState<V> k4 = plant.derivative(arg, z, stepping);
+      for (int i = 0; i < 6; ++i)
+        arg[i] = x[i] + h * (a51 * k1[i] + a52 * k2[i] + a53 * k3[i] + a54 * k4[i]);
+      const LaneState<V> k5 = plant.derivative(arg, z, stepping);
+      for (int i = 0; i < 6; ++i)
+        arg[i] = x[i] + h * (a61 * k1[i] + a62 * k2[i] + a63 * k3[i] + a64 * k4[i] + a65 * k5[i]);
+      const LaneState<V> k6 = plant.derivative(arg, z, stepping);
+      for (int i = 0; i < 6; ++i)
+        x_new[i] = x[i] + h * (b1 * k1[i] + b3 * k3[i] + b4 * k4[i] + b5 * k5[i] + b6 * k6[i]);
+      const LaneState<V> k7 = plant.derivative(x_new, z, stepping);
+      LaneState<V> ratio;
+      for (int i = 0; i < 6; ++i) {
+        error[i] =
+            h * (e1 * k1[i] + e3 * k3[i] + e4 * k4[i] + e5 * k5[i] + e6 * k6[i] + e7 * k7[i]);
+        const V scale = atol_ + rtol_ * lane_max(lane_abs(x[i]), lane_abs(x_new[i]));
+        ratio[i] = error[i] / scale;
+      }
+      const V norm = lane_sqrt(lane_squared_norm(ratio) / 6.0);
+      const auto judged = control_.judge(norm, interval, running);
+      for (int i = 0; i < 6; ++i) {
+        x[i] = lane_select(judged.accepted, x_new[i], x[i]);
+        k1[i] = lane_select(judged.accepted, k7[i], k1[i]);
+      }
+      failed = failed | judged.failed;
+      running = running & !judged.failed & !(judged.accepted & control_.interval_done(interval));
+    }
+    if (lane_any(failed))
+      for (int i = 0; i < 6; ++i) x[i] = lane_select(failed, V(std::nan("")), x[i]);
+    return x;
+  }
 
  private:
   double rtol_;
   double atol_;
-  DormandPrinceStepControl<double> control_;
-  long accepted_steps_ = 0;
-  long rejected_steps_ = 0;
+  DormandPrinceStepControl<V> control_;
 };
 
 }  // namespace bikeofc::core

@@ -1,7 +1,6 @@
 #pragma once
-// What a trial reports, recorded interval by interval: written once over the lane type
-// (lanes.hpp), for the batched trial's lanes (batched_trial_kernel.hpp, one trial per lane)
-// and, on doubles, for the scalar trial (trial.cpp).
+// What a trial reports, recorded interval by interval, one trial per lane of the lane type
+// (lanes.hpp; batched_trial_kernel.hpp).
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +9,6 @@
 
 #include "bikeofc/core/trial_result.hpp"
 #include "bikeofc/core/trial_settings.hpp"
-#include "integrators.hpp"
 #include "lane_algebra.hpp"
 
 namespace bikeofc::core {
@@ -96,40 +94,11 @@ class LaneOutcomeRecorder {
     max_steer_rate_ = V(0.0), sum_balance_ = V(0.0);
 };
 
-/// Whether the trials on Plant (a scalar or a lane plant) report [W]'s BM: the plant has the
-/// balancing torque F of (11) (BikebotImposedSteerPlant and its lanes).
+/// Whether the trials on Plant (a lane plant) report [W]'s BM: the plant has the
+/// balancing torque F of (11) (BikebotImposedSteerLanes).
 template <typename Plant>
 inline constexpr bool has_balance_torque = requires {
   &Plant::balance_torque;
-};
-
-/// The recorder of one trial (the scalar trial's): LaneOutcomeRecorder on doubles.
-class TrialOutcomeRecorder {
- public:
-  explicit TrialOutcomeRecorder(const TrialSettings& settings, bool balance_metric = false)
-      : lane_(settings, balance_metric) {}
-
-  /// Records the state after interval k (time t); true when the trial ends there.
-  bool end_of_interval(int k, double t, const State& x, double kappa, double lean,
-                       double balance_torque = 0.0) {
-    intervals_ = k + 1;
-    LaneState<double> state;
-    for (int i = 0; i < 6; ++i) state[static_cast<std::size_t>(i)] = x(i);
-    const auto ending = lane_.end_of_interval(state, kappa, lean, true, balance_torque);
-    if (!ending.ended) return false;
-    skid_ = true;
-    fell_ = ending.fell;
-    skid_time_ = t;
-    return true;
-  }
-
-  TrialResult finish() const { return lane_.result(0, intervals_, skid_, fell_, skid_time_); }
-
- private:
-  LaneOutcomeRecorder<double> lane_;
-  int intervals_ = 0;
-  bool skid_ = false, fell_ = false;
-  double skid_time_ = 0.0;
 };
 
 }  // namespace bikeofc::core

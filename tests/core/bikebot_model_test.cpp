@@ -8,9 +8,9 @@
 #include <Eigen/LU>
 #include <cmath>
 
-#include "integrators.hpp"
-#include "plant.hpp"
+#include "lane_plants.hpp"
 #include "test_support.hpp"
+#include "width_one.hpp"
 
 namespace bikeofc::core {
 namespace {
@@ -33,17 +33,18 @@ TEST(Bikebot, UnsteeredUnforcedPlantConservesEnergy) {
   // whose energy bikebot_energy writes from the bodies' velocities, not from M(q).
   const ModelSpec model = bikebot_model(2.0);
   const BikebotConstants c = bikebot_constants(model);
-  const BikebotImposedSteerPlant plant(model);
+  const BikebotImposedSteerPlant bikebot(model);
+  const BikebotImposedSteerLanes<double> plant(bikebot);
   State x;
   x << 0.0, 0.1, 0.1 - 0.3, 0.0, 0.3, 0.3 - 1.0;  // phi_b = 0.1, phi_h = -0.3 (relative)
   const auto energy = [&c](const State& s) {
     return bikebot_energy(c, BikebotState{s(1), s(2) - s(1), s(4), s(5) - s(4)});
   };
   const double initial = energy(x);
-  DormandPrinceIntegrator integrator(1e-12, 1e-14);
+  DormandPrinceLanes<double> integrator(1e-12, 1e-14);
   double worst = 0.0;
   for (int k = 0; k < 50; ++k) {  // 0.5 s in 10 ms intervals, before it falls over
-    x = integrator.advance(plant, x, Input::Zero(), 0.01);
+    x = test::advance(integrator, plant, x, Input::Zero(), 0.01);
     worst = std::max(worst, std::abs(energy(x) - initial) / std::abs(initial));
   }
   ASSERT_LT(std::abs(x(1)), 1.5);
@@ -51,7 +52,7 @@ TEST(Bikebot, UnsteeredUnforcedPlantConservesEnergy) {
   // And the check has teeth: steering at a constant rate turns the frame and does work.
   State y;
   y << 0.0, 0.1, 0.1 - 0.3, 0.2, 0.3, 0.3 - 1.0;
-  for (int k = 0; k < 50; ++k) y = integrator.advance(plant, y, Input::Zero(), 0.01);
+  for (int k = 0; k < 50; ++k) y = test::advance(integrator, plant, y, Input::Zero(), 0.01);
   const double steered = bikebot_energy(c, BikebotState{y(1), y(2) - y(1), y(4), y(5) - y(4)});
   EXPECT_GT(std::abs(steered - initial), 1e-4 * std::abs(initial));
 }
@@ -198,7 +199,9 @@ TEST(BikebotPlant, ImposedSteeringRampsToTheCommandOverTheInterval) {
   plant.impose_steering(x, cache, 0.09, 0.01);
   EXPECT_DOUBLE_EQ(x(3), 4.0);
   EXPECT_EQ(x(0), 0.05);  // the angle moves with the integration, not at once
-  const State end = Rk4Integrator(4).advance(plant, x, Input::Zero(), 0.01);
+  Rk4Lanes<double> rk4(4);
+  const State end =
+      test::advance(rk4, BikebotImposedSteerLanes<double>(plant), x, Input::Zero(), 0.01);
   EXPECT_NEAR(end(0), 0.09, 1e-15);
   EXPECT_EQ(end(3), x(3));
 }

@@ -6,21 +6,27 @@
 
 #include <unsupported/Eigen/AutoDiff>
 
-#include "integrators.hpp"
 #include "linearisation.hpp"
 #include "test_support.hpp"
+#include "width_one.hpp"
 
 namespace bikeofc::core {
 namespace {
 
 using test::Compare;
 using test::matrices_near;
+using State = test::Vector6;
+using Input = Eigen::Vector2d;
 
 // The pendulum with damping, inputs and base acceleration removed (speed 0), springs kept.
 struct UnforcedPendulum {
   SdpConstants constants;
-  State derivative(const State& x, const Input& z) const {
-    return sdp_derivative<double>(constants, x, z);
+  LaneState<double> derivative(const LaneState<double>& x, const LaneInput<double>& z,
+                               const ActiveLanes<double>&) const {
+    LaneState<double> rate;
+    sdp_rates<double>(constants, x, z, sdp_trig_of_angles<double>(constants, x[0], x[1], x[2]),
+                      rate);
+    return rate;
   }
 };
 
@@ -33,10 +39,10 @@ TEST(SteeredDoublePendulum, UnforcedUndampedPendulumConservesEnergy) {
   State x;
   x << 0.3, 0.4, -0.5, 1.0, -0.8, 1.5;  // a large, energetic swing
   const double initial = sdp_energy(c, x);
-  DormandPrinceIntegrator integrator(1e-12, 1e-14);
+  DormandPrinceLanes<double> integrator(1e-12, 1e-14);
   double worst = 0.0;
   for (int k = 0; k < 500; ++k) {  // 10 s in 20 ms intervals
-    x = integrator.advance(plant, x, Input::Zero(), 0.02);
+    x = test::advance(integrator, plant, x, Input::Zero(), 0.02);
     worst = std::max(worst, std::abs(sdp_energy(c, x) - initial) / std::abs(initial));
   }
   EXPECT_LT(worst, 1e-8);
@@ -45,7 +51,7 @@ TEST(SteeredDoublePendulum, UnforcedUndampedPendulumConservesEnergy) {
   UnforcedPendulum damped{c};
   State y;
   y << 0.3, 0.4, -0.5, 1.0, -0.8, 1.5;
-  for (int k = 0; k < 50; ++k) y = integrator.advance(damped, y, Input::Zero(), 0.02);
+  for (int k = 0; k < 50; ++k) y = test::advance(integrator, damped, y, Input::Zero(), 0.02);
   EXPECT_LT(sdp_energy(c, y), initial - 1e-3);
 }
 

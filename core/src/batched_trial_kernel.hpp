@@ -241,7 +241,7 @@ template <typename V, typename Law, typename LanePlant, typename Integrator, typ
     if (next == keys.size()) return;
     slot.emplace(LaneTrial{next, 0});
     recorder.start_lane(lane);
-    streams.start_lane(lane, NormalStream(noise_key(keys[next], settings.random_numbers)));
+    streams.start_lane(lane, noise_key(keys[next], settings.random_numbers));
     ++next;
     State x0 = State::Zero();
     x0(1) = settings.initial_lean;

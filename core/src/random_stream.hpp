@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cassert>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -63,130 +62,57 @@ V symmetric_uniform(const lane_math_detail::BitsOf<V>& bits) {
   return ((high * 0x1p27 - 0x1p53) + low) * 0x1p-53;
 }
 
-/// xoshiro256++ (Blackman and Vigna 2019) seeded from the trial key, with standard normal
-/// variates by Marsaglia's polar method (uses only +, *, /, sqrt and the product's own log,
-/// lane_math.hpp, so that no run-time choice of the C library's changes a variate).
-class NormalStream {
- public:
-  explicit NormalStream(const TrialKey& key) {
-    // Chain the three key parts through the mixer so that neighbouring keys give
-    // unrelated states.
-    std::uint64_t mix = key.seed;
-    mix = splitmix64(mix) ^ key.point;
-    mix = splitmix64(mix) ^ key.trial;
-    for (auto& word : state_) word = splitmix64(mix);
-  }
+/// The xoshiro256++ state (Blackman and Vigna 2019) of the trial of `key`: the three key parts
+/// chained through the mixer, so that neighbouring keys give unrelated states.
+inline std::array<std::uint64_t, 4> generator_state(const TrialKey& key) {
+  std::uint64_t mix = key.seed;
+  mix = splitmix64(mix) ^ key.point;
+  mix = splitmix64(mix) ^ key.trial;
+  std::array<std::uint64_t, 4> state;
+  for (auto& word : state) word = splitmix64(mix);
+  return state;
+}
 
-  std::uint64_t next_bits() { return xoshiro_next(state_); }
+/// The polar method's factor sqrt(-2 log s / s), for s in (0, 1), by the product's own log
+/// (lane_math.hpp).
+template <typename V>
+V polar_factor(const V& s) {
+  return lane_sqrt(-2.0 * lane_log_of_normal(s) / s);
+}
 
-  /// Uniform in (-1, 1), 53 random bits.
-  double next_symmetric_uniform() { return symmetric_uniform<double>(next_bits()); }
-
-  /// The generator's state (for LaneNormalStreams, which continues it in a lane).
-  const std::array<std::uint64_t, 4>& state() const { return state_; }
-
-  /// The polar method's factor sqrt(-2 log s / s), for s in (0, 1), in lanes (lane_math.hpp):
-  /// each lane the double's value bit for bit.
-  template <typename V>
-  static V polar_factor(const V& s) {
-    return lane_sqrt(-2.0 * lane_log_of_normal(s) / s);
-  }
-
-  /// The next N (even) standard normal variates, the same values as N calls of next_normal():
-  /// the pairs' uniforms are drawn first, in the same order, then their factors, which no
-  /// longer wait for one another (a trial interval's eight variates: four independent
-  /// logarithms instead of a chain of them).
-  template <std::size_t N>
-  std::array<double, N> next_normals() {
-    static_assert(N % 2 == 0, "normals come in pairs");
-    std::array<double, N> out;
-    if (has_spare_) {
-      for (double& n : out) n = next_normal();
-      return out;
-    }
-    const PolarPairs<N / 2> pairs = next_pairs<N / 2>();
-    for (std::size_t i = 0; i < N / 2; ++i) {
-      const double factor = polar_factor(pairs.s[i]);
-      out[2 * i] = pairs.u[i] * factor;
-      out[2 * i + 1] = pairs.v[i] * factor;
-    }
-    return out;
-  }
-
-  /// A standard normal variate.
-  double next_normal() {
-    if (has_spare_) {
-      has_spare_ = false;
-      return spare_;
-    }
-    double u, v, s;
-    draw_pair(u, v, s);
-    const double factor = polar_factor(s);
-    spare_ = v * factor;
-    has_spare_ = true;
-    return u * factor;
-  }
-
- private:
-  // The uniform points (u, v) of N pairs of normal variates, and their s = u^2 + v^2: the
-  // variates are u f(s) and v f(s), f = polar_factor.
-  template <std::size_t N>
-  struct PolarPairs {
-    std::array<double, N> u, v, s;
-  };
-
-  // The next N pairs' points. Precondition: no spare variate is pending.
-  template <std::size_t N>
-  PolarPairs<N> next_pairs() {
-    assert(!has_spare_);
-    PolarPairs<N> pairs;
-    for (std::size_t i = 0; i < N; ++i) draw_pair(pairs.u[i], pairs.v[i], pairs.s[i]);
-    return pairs;
-  }
-
-  // A point (u, v) uniform in the unit disc less its centre, s = u^2 + v^2.
-  void draw_pair(double& u, double& v, double& s) {
-    do {
-      u = next_symmetric_uniform();
-      v = next_symmetric_uniform();
-      s = u * u + v * v;
-    } while (s >= 1.0 || s == 0.0);
-  }
-
-  std::array<std::uint64_t, 4> state_;
-  double spare_ = 0.0;
-  bool has_spare_ = false;
-};
-
-/// NormalStream in lanes: one stream per lane, all stepped at once. A lane's variates are
-/// those of its NormalStream alone, bit for bit (its uniforms, its rejections, its factors),
-/// whichever lanes share the batch: each lane draws until it has its own pairs, a lane that
-/// has them (or is not wanted) keeps its state.
+/// Each trial's standard normal variates, one trial per lane of the lane type V (lanes.hpp; V =
+/// double is one trial): xoshiro256++ seeded from the trial's key (generator_state) and
+/// Marsaglia's polar method, which uses only +, *, /, sqrt and the product's own log
+/// (lane_math.hpp), so that no run-time choice of the C library's changes a variate. All lanes'
+/// generators are stepped at once; a lane's variates are those of its trial alone, bit for bit
+/// (its uniforms, its rejections, its factors), whichever lanes share the batch: each lane draws
+/// until it has its own pairs, a lane that has them (or is not wanted) keeps its state.
 template <typename V>
 class LaneNormalStreams {
  public:
   using Bits = lane_math_detail::BitsOf<V>;
   static constexpr int width = lane_width<V>;
 
-  /// Lane `lane` continues `stream` (which has no spare variate pending: next_normal() was
-  /// never called on it, or an even number of times).
-  void start_lane(int lane, const NormalStream& stream) {
+  /// Lane `lane` starts the noise of the trial of `key`.
+  void start_lane(int lane, const TrialKey& key) {
+    const std::array<std::uint64_t, 4> state = generator_state(key);
     for (std::size_t word = 0; word < 4; ++word) {
       std::array<std::uint64_t, width> values = words(state_[word]);
-      values[static_cast<std::size_t>(lane)] = stream.state()[word];
+      values[static_cast<std::size_t>(lane)] = state[word];
       state_[word] = from_words(values);
     }
   }
 
-  /// The next 2 N standard normal variates of each wanted lane, as its NormalStream's
-  /// next_normals<2 N>(); zero in the other lanes.
+  /// The next 2 N standard normal variates of each wanted lane (the N pairs' uniform points
+  /// drawn first, in order, then their factors, which do not wait for one another); zero in the
+  /// other lanes.
   ///
   /// Each lane needs N accepted points, so the first N rounds draw in every wanted lane
   /// without asking which lanes still need one; only the rounds after them, for the lanes
   /// whose points were rejected, keep the other lanes' generators where they are. A lane's
   /// accepted points are shifted into a register of N slots (the newest first), so that no
   /// round looks up which slot a lane fills; s = u^2 + v^2 is recomputed from the kept
-  /// points, the same expression as draw_pair's.
+  /// points, the same expression as the round's.
   template <std::size_t N>
   std::array<V, 2 * N> next_normals(const std::array<bool, width>& wanted) {
     const auto want = Lanes<V>::mask(wanted);
@@ -208,7 +134,8 @@ class LaneNormalStreams {
           state_[word] = select_words(drawing, next[word], state_[word]);
       }
       const V cs = cu * cu + cv * cv;
-      const auto accepted = drawing & (cs < 1.0) & (cs != 0.0);  // draw_pair's test
+      const auto accepted =
+          drawing & (cs < 1.0) & (cs != 0.0);  // a point in the unit disc less its centre
       for (std::size_t j = std::min(slots_in_use, N - 1); j > 0; --j) {
         u[j] = lane_select(accepted, u[j - 1], u[j]);
         v[j] = lane_select(accepted, v[j - 1], v[j]);
@@ -226,7 +153,7 @@ class LaneNormalStreams {
       const V& pu = u[N - 1 - j];
       const V& pv = v[N - 1 - j];
       // A lane that draws none has u = v = 0; its s is any valid one.
-      const V factor = NormalStream::polar_factor(lane_select(want, pu * pu + pv * pv, V(0.5)));
+      const V factor = polar_factor(lane_select(want, pu * pu + pv * pv, V(0.5)));
       out[2 * j] = pu * factor;
       out[2 * j + 1] = pv * factor;
     }

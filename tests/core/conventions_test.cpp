@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "bikeofc/core/lqg_design.hpp"
@@ -100,10 +101,11 @@ TEST(Conventions, WhiteNoiseModelChangesTheSimulatedNoise) {
   EXPECT_NEAR(noise_white(1) / noise_paper(1), 1.0 / h, 1e-9 / h);
   // And the paper's scale itself: the stream's 7th and 8th variates (after the six of the
   // sensor) times sqrt(h c).
-  NormalStream stream({1, 0, 0});
-  for (int i = 0; i < 6; ++i) stream.next_normal();
-  EXPECT_NEAR(noise_paper(0), std::sqrt(h * 0.015) * stream.next_normal(), 1e-12);
-  EXPECT_NEAR(noise_paper(1), std::sqrt(h * 0.015) * stream.next_normal(), 1e-12);
+  LaneNormalStreams<double> stream;
+  stream.start_lane(0, {1, 0, 0});
+  const std::array<double, 8> normals = stream.next_normals<4>({true});
+  EXPECT_NEAR(noise_paper(0), std::sqrt(h * 0.015) * normals[6], 1e-12);
+  EXPECT_NEAR(noise_paper(1), std::sqrt(h * 0.015) * normals[7], 1e-12);
 }
 
 TEST(Conventions, ExactSlipAngleLeavesTheLinearModelUnchanged) {

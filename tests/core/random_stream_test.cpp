@@ -1,6 +1,6 @@
 // The trial's normal variates (core/src/random_stream.hpp): drawn eight at a time, as a trial
-// interval does, they are the values of eight draws one by one, bit for bit; in lanes, each
-// lane's are its own stream's.
+// interval does, they are the values of its pairs drawn in order, bit for bit; in lanes, each
+// lane's are its own trial's at width 1.
 
 #include "random_stream.hpp"
 
@@ -15,36 +15,18 @@
 namespace bikeofc::core {
 namespace {
 
-TEST(NormalStream, EightAtATimeAreTheVariatesOfEightDrawsOneByOne) {
-  for (std::uint64_t trial = 0; trial < 200; ++trial) {
-    NormalStream together({5, 3, trial});
-    NormalStream one_by_one({5, 3, trial});
-    // Also with a spare pending: an odd draw first.
-    if (trial % 2 == 1) {
-      ASSERT_EQ(together.next_normal(), one_by_one.next_normal());
-    }
-    for (int interval = 0; interval < 50; ++interval) {
-      const auto drawn = together.next_normals<8>();
-      for (const double value : drawn) {
-        ASSERT_EQ(std::bit_cast<std::uint64_t>(value),
-                  std::bit_cast<std::uint64_t>(one_by_one.next_normal()))
-            << "trial " << trial << ", interval " << interval;
-      }
-    }
-  }
-}
-
-// LaneNormalStreams: each lane's variates are its own NormalStream's, bit for bit, whichever
-// lanes are wanted in an interval (a lane not wanted draws nothing and gives zeros).
+// Each lane's variates are those of its trial alone at width 1, bit for bit, whichever lanes
+// are wanted in an interval (a lane not wanted draws nothing and gives zeros).
 template <typename V>
 void expect_lanes_follow_their_streams() {
   constexpr int width = lane_width<V>;
   std::mt19937_64 engine(17);
-  std::vector<NormalStream> scalar;
+  std::vector<LaneNormalStreams<double>> alone(width);
   LaneNormalStreams<V> lanes;
   for (int lane = 0; lane < width; ++lane) {
-    scalar.emplace_back(TrialKey{9, 4, static_cast<std::uint64_t>(lane)});
-    lanes.start_lane(lane, NormalStream(TrialKey{9, 4, static_cast<std::uint64_t>(lane)}));
+    const TrialKey key{9, 4, static_cast<std::uint64_t>(lane)};
+    alone[static_cast<std::size_t>(lane)].start_lane(0, key);
+    lanes.start_lane(lane, key);
   }
   for (int interval = 0; interval < 2000; ++interval) {
     std::array<bool, width> wanted;
@@ -53,7 +35,7 @@ void expect_lanes_follow_their_streams() {
     for (int lane = 0; lane < width; ++lane) {
       const auto l = static_cast<std::size_t>(lane);
       const std::array<double, 8> expected =
-          wanted[l] ? scalar[l].next_normals<8>() : std::array<double, 8>{};
+          wanted[l] ? alone[l].next_normals<4>({true}) : std::array<double, 8>{};
       for (std::size_t i = 0; i < 8; ++i) {
         ASSERT_EQ(std::bit_cast<std::uint64_t>(Lanes<V>::to_array(drawn[i])[l]),
                   std::bit_cast<std::uint64_t>(expected[i]))
@@ -63,9 +45,28 @@ void expect_lanes_follow_their_streams() {
   }
 }
 
-TEST(LaneNormalStreams, EachLaneDrawsItsOwnStreamsVariates) {
-  expect_lanes_follow_their_streams<double>();
+TEST(LaneNormalStreams, EachLaneDrawsItsTrialsVariatesAsAtWidthOne) {
   expect_lanes_follow_their_streams<NativeBatch>();
+}
+
+// The pairs of an interval are drawn as pairs one by one would be: two calls for two pairs
+// each give the four pairs of one call.
+TEST(LaneNormalStreams, AnIntervalsVariatesAreThoseOfItsPairsDrawnInOrder) {
+  for (std::uint64_t trial = 0; trial < 200; ++trial) {
+    LaneNormalStreams<double> together, in_halves;
+    together.start_lane(0, {5, 3, trial});
+    in_halves.start_lane(0, {5, 3, trial});
+    for (int interval = 0; interval < 50; ++interval) {
+      const std::array<double, 8> drawn = together.next_normals<4>({true});
+      const std::array<double, 4> first = in_halves.next_normals<2>({true});
+      const std::array<double, 4> second = in_halves.next_normals<2>({true});
+      for (std::size_t i = 0; i < 4; ++i) {
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(drawn[i]), std::bit_cast<std::uint64_t>(first[i]));
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(drawn[i + 4]),
+                  std::bit_cast<std::uint64_t>(second[i]));
+      }
+    }
+  }
 }
 
 }  // namespace

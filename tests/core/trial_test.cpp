@@ -199,22 +199,28 @@ TEST(Trial, InvalidSpecIsRefusedNamingTheField) {
   EXPECT_THROW(prepare_point(spec), std::invalid_argument);
 }
 
-TEST(NormalStream, GivesStandardNormalsThatDependOnTheWholeKey) {
-  NormalStream stream({1, 2, 3});
+TEST(LaneNormalStreams, GivesStandardNormalsThatDependOnTheWholeKey) {
+  const auto first_normals = [](const TrialKey& key) {
+    LaneNormalStreams<double> stream;
+    stream.start_lane(0, key);
+    return stream.next_normals<4>({true});
+  };
+  LaneNormalStreams<double> stream;
+  stream.start_lane(0, {1, 2, 3});
   double sum = 0, sum2 = 0;
   const int n = 200000;
-  for (int i = 0; i < n; ++i) {
-    const double x = stream.next_normal();
-    sum += x;
-    sum2 += x * x;
+  for (int i = 0; i < n; i += 8) {
+    for (const double x : stream.next_normals<4>({true})) {
+      sum += x;
+      sum2 += x * x;
+    }
   }
   EXPECT_NEAR(sum / n, 0.0, 0.01);
   EXPECT_NEAR(sum2 / n, 1.0, 0.01);
-  NormalStream a({1, 2, 3}), b({1, 2, 3}), c({1, 3, 2}), d({2, 2, 3});
-  const double first = a.next_normal();
-  EXPECT_EQ(first, b.next_normal());
-  EXPECT_NE(first, c.next_normal());
-  EXPECT_NE(first, d.next_normal());
+  const double first = first_normals({1, 2, 3})[0];
+  EXPECT_EQ(first, first_normals({1, 2, 3})[0]);
+  EXPECT_NE(first, first_normals({1, 3, 2})[0]);
+  EXPECT_NE(first, first_normals({2, 2, 3})[0]);
 }
 
 }  // namespace

@@ -45,47 +45,6 @@
 
 namespace bikeofc::core::lane_kernel {
 
-/// The matrices of the OFC's step (LqgDesign), broadcast to the lanes.
-template <typename V>
-struct LaneLqg {
-  explicit LaneLqg(const LqgDesign& d)
-      : Ah(d.Ah), Bh(d.Bh), kalman_gain(d.kalman_gain), minus_lqr_gain(-d.lqr_gain) {}
-  LaneMatrix<V, 6, 6> Ah;
-  LaneMatrix<V, 6, 2> Bh;
-  LaneMatrix<V, 6, 6> kalman_gain;
-  // -K: the negation is exact, so (-K) e is Eigen's -K * e bit for bit.
-  LaneMatrix<V, 2, 6> minus_lqr_gain;
-};
-
-/// ofc_controller_step in lanes, the same products and sums in the same order.
-template <typename V, typename CommandAgo>
-LaneInput<V> ofc_controller_step_lanes(const LaneLqg<V>& d, const OfcTiming& timing,
-                                       LaneState<V>& xhat, const LaneState<V>& y,
-                                       const CommandAgo& command, LaneState<V>& estimate) {
-  const LaneInput<V>& model_input = command(timing.model_input_age);
-  const LaneState<V> free = lane_product(d.Ah, xhat);
-  const LaneState<V> forced = lane_product(d.Bh, model_input);
-  LaneState<V> innovation;
-  if (timing.predictor) {
-    for (int i = 0; i < 6; ++i) innovation[i] = y[i] - xhat[i];
-    const LaneState<V> correction = lane_product(d.kalman_gain, innovation);
-    for (int i = 0; i < 6; ++i) xhat[i] = free[i] + forced[i] + correction[i];
-  } else {
-    LaneState<V> predicted;
-    for (int i = 0; i < 6; ++i) predicted[i] = free[i] + forced[i];
-    for (int i = 0; i < 6; ++i) innovation[i] = y[i] - predicted[i];
-    const LaneState<V> correction = lane_product(d.kalman_gain, innovation);
-    for (int i = 0; i < 6; ++i) xhat[i] = predicted[i] + correction[i];
-  }
-  estimate = xhat;
-  for (int age = timing.horizon; age >= 1; --age) {
-    const LaneState<V> carried = lane_product(d.Ah, estimate);
-    const LaneState<V> applied = lane_product(d.Bh, command(age));
-    for (int i = 0; i < 6; ++i) estimate[i] = carried[i] + applied[i];
-  }
-  return lane_product(d.minus_lqr_gain, estimate);
-}
-
 /// [M]'s OFC in lanes (simulate_ofc of trial.cpp): the estimator, the delays and the LQR
 /// command of every lane.
 template <typename V>
@@ -108,8 +67,7 @@ class LaneOfcLaw {
   LaneInput<V> command(const LaneState<V>& y_now) {
     const LaneState<V> y = sensed_.step(y_now);
     const auto command_ago = [this](int age) -> const LaneInput<V>& { return issued_.ago(age); };
-    const LaneInput<V> u =
-        ofc_controller_step_lanes(design_, timing_, xhat_, y, command_ago, estimate_);
+    const LaneInput<V> u = ofc_controller_step(design_, timing_, xhat_, y, command_ago, estimate_);
     const LaneInput<V> applied = timing_.motor == 0 ? u : issued_.ago(timing_.motor);
     issued_.step(u);
     return applied;

@@ -1,12 +1,13 @@
 #pragma once
 // One control interval of [M]'s OFC (MODEL.md sections 3-5): the estimator update, the
 // prediction over the delays (predictive OFC) and the LQR command. The one place that says
-// what the controller does: the trial (trial.cpp) runs it on noisy data, the loop matrix of
-// the stability analysis (ofc_loop_matrix.cpp) on the unit vectors of its augmented state,
-// so the analysed loop is the simulated one.
+// what the controller does: the trial (batched_trial_kernel.hpp) runs it on noisy data, one
+// trial per lane, the loop matrix of the stability analysis (ofc_loop_matrix.cpp) at width 1
+// on the unit vectors of its augmented state, so the analysed loop is the simulated one.
 
 #include "bikeofc/core/controller_spec.hpp"
 #include "bikeofc/core/lqg_design.hpp"
+#include "lane_algebra.hpp"
 
 namespace bikeofc::core {
 
@@ -56,24 +57,49 @@ inline OfcTiming ofc_timing(const OfcController& ofc, double control_interval) {
   return t;
 }
 
-/// One interval: updates `xhat` with the measurement `y` (the one from d_s earlier), sets
-/// `estimate` to the state the LQR gain is applied to (xhat carried forward to t + d_m by
-/// predictive OFC) and returns the command u = -K estimate. `command(age)` is u_{k-age}, the
-/// command issued `age` intervals ago (1 <= age <= T + 1).
-template <typename Vector, typename CommandAgo>
-Eigen::Vector2d ofc_controller_step(const LqgDesign& d, const OfcTiming& timing, Vector& xhat,
-                                    const Vector& y, const CommandAgo& command, Vector& estimate) {
-  const Eigen::Vector2d model_input = command(timing.model_input_age);
+/// The matrices of the OFC's step (LqgDesign), broadcast to the lanes.
+template <typename V>
+struct LaneLqg {
+  explicit LaneLqg(const LqgDesign& d)
+      : Ah(d.Ah), Bh(d.Bh), kalman_gain(d.kalman_gain), minus_lqr_gain(-d.lqr_gain) {}
+  LaneMatrix<V, 6, 6> Ah;
+  LaneMatrix<V, 6, 2> Bh;
+  LaneMatrix<V, 6, 6> kalman_gain;
+  // -K: the negation is exact, so (-K) e is Eigen's -K * e bit for bit.
+  LaneMatrix<V, 2, 6> minus_lqr_gain;
+};
+
+/// One interval, one trial per lane: updates `xhat` with the measurement `y` (the one from d_s
+/// earlier), sets `estimate` to the state the LQR gain is applied to (xhat carried forward to
+/// t + d_m by predictive OFC) and returns the command u = -K estimate. `command(age)` is
+/// u_{k-age}, the command issued `age` intervals ago (1 <= age <= T + 1). [M]'s printed update
+/// (predictor form): xhat <- Ah xhat + Bh u_prev + L (y - C xhat), C = I.
+template <typename V, typename CommandAgo>
+LaneInput<V> ofc_controller_step(const LaneLqg<V>& d, const OfcTiming& timing, LaneState<V>& xhat,
+                                 const LaneState<V>& y, const CommandAgo& command,
+                                 LaneState<V>& estimate) {
+  const LaneInput<V>& model_input = command(timing.model_input_age);
+  const LaneState<V> free = lane_product(d.Ah, xhat);
+  const LaneState<V> forced = lane_product(d.Bh, model_input);
+  LaneState<V> innovation;
   if (timing.predictor) {
-    // As [M] prints the update: xhat <- Ah xhat + Bh u_prev + L (y - C xhat), C = I.
-    xhat = d.Ah * xhat + d.Bh * model_input + d.kalman_gain * (y - xhat);
+    for (int i = 0; i < 6; ++i) innovation[i] = y[i] - xhat[i];
+    const LaneState<V> correction = lane_product(d.kalman_gain, innovation);
+    for (int i = 0; i < 6; ++i) xhat[i] = free[i] + forced[i] + correction[i];
   } else {
-    const Vector predicted = d.Ah * xhat + d.Bh * model_input;
-    xhat = predicted + d.kalman_gain * (y - predicted);
+    LaneState<V> predicted;
+    for (int i = 0; i < 6; ++i) predicted[i] = free[i] + forced[i];
+    for (int i = 0; i < 6; ++i) innovation[i] = y[i] - predicted[i];
+    const LaneState<V> correction = lane_product(d.kalman_gain, innovation);
+    for (int i = 0; i < 6; ++i) xhat[i] = predicted[i] + correction[i];
   }
   estimate = xhat;
-  for (int age = timing.horizon; age >= 1; --age) estimate = d.Ah * estimate + d.Bh * command(age);
-  return -d.lqr_gain * estimate;
+  for (int age = timing.horizon; age >= 1; --age) {
+    const LaneState<V> carried = lane_product(d.Ah, estimate);
+    const LaneState<V> applied = lane_product(d.Bh, command(age));
+    for (int i = 0; i < 6; ++i) estimate[i] = carried[i] + applied[i];
+  }
+  return lane_product(d.minus_lqr_gain, estimate);
 }
 
 }  // namespace bikeofc::core

@@ -205,7 +205,7 @@ template <typename V, typename Law, typename LanePlant, typename Integrator, typ
     x0(1) = settings.initial_lean;
     set_lane(x, lane, x0);
     law.start_lane(lane, x0);
-    LanePlant::set_lane_cache(cache, lane, plant.scalar().cache(x0));
+    plant.start_lane(cache, lane, x0);
     integrator.start_lane(lane);
     if constexpr (Trace::on) trace.record(0.0, x, law.estimate(), {}, 0.0, 0.0);
   };

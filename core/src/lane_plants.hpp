@@ -1,8 +1,10 @@
 #pragma once
-// The plants of plant.hpp on a batch of trials, one per SIMD lane: x' = f(x, z) in lanes
-// (the trigonometric values by the product's own functions, lane_math.hpp, which the scalar
-// plant calls too), and each lane's state handed to the scalar plant for its curvature and
-// lean angle.
+// The simulated plants of a trial, one trial per lane of the lane type V (lanes.hpp; V = double
+// is one trial), as concrete types (no virtual dispatch in the trial loop): each gives
+// x' = f(x, z) (the trigonometric values by the product's own functions, lane_math.hpp), the
+// path curvature and the combined CoG lean angle, from the constants of plant.hpp. Each also
+// has a Cache: what f, the curvature and the lean angle of one state have in common (the SDP's
+// trigonometric values), so that the trial loop computes it once per state.
 
 #include "lane_algebra.hpp"
 #include "plant.hpp"
@@ -19,15 +21,14 @@ std::array<V, 3> wanted_angles(const LaneState<V>& x, const ActiveLanes<V>& want
           lane_select(take, x[2], V(0.0))};
 }
 
-/// SdpPlant in lanes.
+/// The SDP (MODEL.md section 1).
 template <typename V>
 class SdpLanes {
  public:
-  using Scalar = SdpPlant;
   using Cache = SdpTrig<V>;
   explicit SdpLanes(const SdpPlant& plant) : plant_(plant) {}
 
-  const SdpPlant& scalar() const { return plant_; }
+  const SdpConstants& constants() const { return plant_.constants(); }
 
   /// The trigonometric values of the wanted lanes (the others' are those of the zero state,
   /// so that an idle lane's leftovers never reach the library fallback of lane_math.hpp).
@@ -46,8 +47,7 @@ class SdpLanes {
     return derivative(x, z, cache(x, wanted));
   }
 
-  /// The path curvature and the combined CoG lean of every lane, as the scalar plant's of
-  /// the lane's state (`c` the lanes' cache of x).
+  /// The path curvature and the combined CoG lean of every lane (`c` the lanes' cache of x).
   V curvature(const LaneState<V>&, const Cache& c, const ActiveLanes<V>&) const {
     return sdp_curvature(plant_.constants(), c);
   }
@@ -55,14 +55,16 @@ class SdpLanes {
     return plant_.constants().cog.lean(c.sin1, c.cos1, c.sin2, c.cos2);
   }
 
-  /// Lane `lane` of the cache, as the scalar plant's.
+  /// Lane `lane` of the cache.
   static SdpTrig<double> lane_cache(const Cache& c, int lane) {
     const auto at = [lane](const V& v) {
       return Lanes<V>::to_array(v)[static_cast<std::size_t>(lane)];
     };
     return {at(c.sin1), at(c.cos1), at(c.sin2), at(c.cos2), at(c.cos_slip), at(c.tan_delta)};
   }
-  static void set_lane_cache(Cache& c, int lane, const SdpTrig<double>& value) {
+  /// Sets lane `lane` of the cache to that of the state x0 (a trial's start).
+  void start_lane(Cache& c, int lane, const State& x0) const {
+    const SdpTrig<double> value = sdp_trig<double>(plant_.constants(), x0);
     set_lane(c.sin1, lane, value.sin1);
     set_lane(c.cos1, lane, value.cos1);
     set_lane(c.sin2, lane, value.sin2);
@@ -75,8 +77,11 @@ class SdpLanes {
   const SdpPlant& plant_;
 };
 
-/// SdpImposedSteerPlant in lanes ([W]'s rider on the SDP): the SDP's equations with the
-/// steering angle set per interval and held (delta' = delta'' = 0).
+/// The SDP with its steering angle imposed ([W]'s rider, MODEL.md section 5): x[0] holds the
+/// steering angle set by the controller for the interval, which the plant leaves unchanged
+/// (delta' = delta'' = 0 over the interval); the lean equations see it through alpha(delta),
+/// their only dependence on the steering. x[3] is not used by the dynamics; it keeps the
+/// imposed steering's mean rate of change since the last interval for the record.
 template <typename V>
 class SdpImposedSteerLanes : public SdpLanes<V> {
  public:
@@ -93,28 +98,26 @@ class SdpImposedSteerLanes : public SdpLanes<V> {
                           const ActiveLanes<V>& wanted) const {
     return derivative(x, z, this->cache(x, wanted));
   }
-  /// SdpImposedSteerPlant::impose_steering in every lane (the wanted lanes' trigonometry; the
-  /// others' that of a zero angle).
+  /// Imposes the steering angle `delta` for the next `interval` on x and its cache (two
+  /// trigonometric calls, not six: the same as sdp_trig's, so the same bits), a step, in every
+  /// lane (the wanted lanes' trigonometry; the others' that of a zero angle).
   void impose_steering(LaneState<V>& x, Cache& c, const V& delta, double interval,
                        const ActiveLanes<V>& wanted) const {
     x[3] = (delta - x[0]) / interval;
     x[0] = delta;
     const V angle = lane_select(Lanes<V>::mask(wanted), delta, V(0.0));
     c.tan_delta = lane_tan(angle);
-    c.cos_slip = lane_cos(sdp_slip_angle(this->scalar().constants(), angle, c.tan_delta));
+    c.cos_slip = lane_cos(sdp_slip_angle(this->constants(), angle, c.tan_delta));
   }
 };
 
-/// BikebotImposedSteerPlant in lanes ([W]'s rider on their bikebot): the steering a ramp per
-/// interval, x(3) its rate.
+/// [W]'s rider on their bikebot (BikebotImposedSteerPlant): the steering a ramp per interval,
+/// x[3] its rate.
 template <typename V>
 class BikebotImposedSteerLanes {
  public:
-  using Scalar = BikebotImposedSteerPlant;
   struct Cache {};  // the trigonometric values are the model's own
   explicit BikebotImposedSteerLanes(const BikebotImposedSteerPlant& plant) : plant_(plant) {}
-
-  const BikebotImposedSteerPlant& scalar() const { return plant_; }
 
   Cache cache(const LaneState<V>&, const ActiveLanes<V>&) const { return {}; }
   LaneState<V> derivative(const LaneState<V>& x, const LaneInput<V>& z, const Cache&) const {
@@ -131,7 +134,8 @@ class BikebotImposedSteerLanes {
     for (std::size_t i = 0; i < 3; ++i) masked[i] = angle[i];
     return derivative(masked, z, Cache{});
   }
-  /// BikebotImposedSteerPlant::impose_steering in every lane.
+  /// Sets the steering rate that takes delta from x[0] to `delta` over `interval`, in every
+  /// lane.
   void impose_steering(LaneState<V>& x, Cache&, const V& delta, double interval,
                        const ActiveLanes<V>&) const {
     x[3] = (delta - x[0]) / interval;
@@ -144,7 +148,8 @@ class BikebotImposedSteerLanes {
     const auto angle = wanted_angles(x, wanted);
     return plant_.cog().lean(angle[1], angle[2]);
   }
-  /// BikebotImposedSteerPlant::balance_torque in the wanted lanes (the others' angles zero).
+  /// [W]'s net balancing torque F of (11) (balance_metric.hpp) in the wanted lanes (the
+  /// others' angles zero): only this plant has one, so only its trials have a BM.
   V balance_torque(const LaneState<V>& x, const ActiveLanes<V>& wanted) const {
     const auto angle = wanted_angles(x, wanted);
     LaneState<V> masked = x;
@@ -152,22 +157,19 @@ class BikebotImposedSteerLanes {
     return balance_torque_of_state<V>(plant_.constants(), masked);
   }
 
-  static void set_lane_cache(Cache&, int, const BikebotImposedSteerPlant::Cache&) {}
+  void start_lane(Cache&, int, const State&) const {}
 
  private:
   const BikebotImposedSteerPlant& plant_;
 };
 
-/// BdpPlant in lanes: x' = A x + B z.
+/// The BDP (MODEL.md section 2): x' = A x + B z, each row summed as Eigen's A x + B z.
 template <typename V>
 class BdpLanes {
  public:
-  using Scalar = BdpPlant;
-  struct Cache {};
+  struct Cache {};  // the linear plant shares nothing between f and the outputs
   explicit BdpLanes(const BdpPlant& plant)
       : plant_(plant), A_(plant.A()), B_(plant.B()), kinematic_rows_(has_kinematic_rows(plant)) {}
-
-  const BdpPlant& scalar() const { return plant_; }
 
   Cache cache(const LaneState<V>&, const ActiveLanes<V>&) const { return {}; }
   LaneState<V> derivative(const LaneState<V>& x, const LaneInput<V>& z,
@@ -188,8 +190,8 @@ class BdpLanes {
     return rate;
   }
 
-  /// The path curvature and the combined CoG lean of the wanted lanes, as the scalar plant's
-  /// of the lane's state (the others' are those of the zero state).
+  /// The path curvature and the combined CoG lean of the wanted lanes (the others' are those
+  /// of the zero state).
   V curvature(const LaneState<V>& x, const Cache&, const ActiveLanes<V>& wanted) const {
     const auto angle = wanted_angles(x, wanted);
     return bdp_curvature(plant_.model(), angle[0], angle[1]);
@@ -199,7 +201,7 @@ class BdpLanes {
     return plant_.cog().lean(angle[1], angle[2]);
   }
 
-  static void set_lane_cache(Cache&, int, const BdpPlant::Cache&) {}
+  void start_lane(Cache&, int, const State&) const {}
 
  private:
   // The first three rows of x' = A x + B z say q' = v: in A, a 1 on v's column and zeros, in

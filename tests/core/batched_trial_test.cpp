@@ -274,10 +274,10 @@ TEST(LaneAlgebra, ProductsAndNormEqualEigensBitForBit) {
   }
 }
 
-// The SDP's trigonometric values in lanes against the scalar plant's, lane by lane, on states
-// whose angles need no reduction, need one (up to 3 rad), or mix both in one batch; a lane
-// that is not wanted gets the zero state's values.
-TEST(SdpLanes, CacheEqualsTheScalarPlantsInEveryWantedLane) {
+// The SDP's trigonometric values in lanes against the model's (sdp_trig on doubles), lane by
+// lane, on states whose angles need no reduction, need one (up to 3 rad), or mix both in one
+// batch; a lane that is not wanted gets the zero state's values.
+TEST(SdpLanes, CacheEqualsTheModelsInEveryWantedLane) {
   for (const SlipAngleForm slip : {SlipAngleForm::linear, SlipAngleForm::exact}) {
     ModelSpec model;
     model.slip_angle = slip;
@@ -300,8 +300,9 @@ TEST(SdpLanes, CacheEqualsTheScalarPlantsInEveryWantedLane) {
         for (auto&& w : wanted) w = generator() % 4 != 0;
         const auto cache = lanes.cache(x, wanted);
         for (int lane = 0; lane < lane_width<NativeBatch>; ++lane) {
-          const auto expected =
-              plant.cache(wanted[static_cast<std::size_t>(lane)] ? states[lane] : State::Zero());
+          const auto expected = sdp_trig<double>(
+              plant.constants(),
+              wanted[static_cast<std::size_t>(lane)] ? states[lane] : State::Zero());
           const auto actual = SdpLanes<NativeBatch>::lane_cache(cache, lane);
           for (const auto member :
                {&SdpTrig<double>::sin1, &SdpTrig<double>::cos1, &SdpTrig<double>::sin2,
@@ -314,10 +315,10 @@ TEST(SdpLanes, CacheEqualsTheScalarPlantsInEveryWantedLane) {
   }
 }
 
-// The BDP's rates in lanes against the scalar plant's (Eigen's A x + B z), lane by lane: on
-// ordinary states, whose first three rates are taken as the velocities, and on states with a
-// velocity of exactly +0 or -0, an infinity or a NaN in some lane, where they are not.
-TEST(BdpLanes, RatesEqualTheScalarPlantsInEveryLane) {
+// The BDP's rates in lanes against Eigen's A x + B z, lane by lane: on ordinary states, whose
+// first three rates are taken as the velocities, and on states with a velocity of exactly +0
+// or -0, an infinity or a NaN in some lane, where they are not.
+TEST(BdpLanes, RatesEqualEigensAxPlusBzInEveryLane) {
   ModelSpec model;
   model.kind = ModelKind::bdp;
   const BdpPlant plant(model);
@@ -357,7 +358,7 @@ TEST(BdpLanes, RatesEqualTheScalarPlantsInEveryLane) {
     }
     const LaneState<NativeBatch> rate = lanes.derivative(x, z, BdpLanes<NativeBatch>::Cache{});
     for (int lane = 0; lane < width; ++lane) {
-      const State expected = plant.derivative(states[lane], inputs[lane], BdpPlant::Cache{});
+      const State expected = plant.A() * states[lane] + plant.B() * inputs[lane];
       for (int i = 0; i < 6; ++i)
         ASSERT_EQ(bits(Lanes<NativeBatch>::to_array(rate[static_cast<std::size_t>(i)])[lane]),
                   bits(expected(i)))

@@ -173,11 +173,12 @@ TEST(Bikebot, LinearisationAtUprightIsTheHandLinearisation) {
 
 TEST(BikebotPlant, IsTheModelInTheTrialsState) {
   const ModelSpec model = bikebot_model();
-  const BikebotImposedSteerPlant plant(model);
+  const BikebotImposedSteerPlant bikebot(model);
+  const BikebotImposedSteerLanes<double> plant(bikebot);
   State x;
   x << 0.12, 0.2, 0.05, -0.4, 0.7, -0.2;  // delta, phi_b, phi_b + phi_h, delta', ...
   const Input z(99.0, 8.0);               // z(0) is not read: the steering is in the state
-  const State rate = plant.derivative(x, z);
+  const State rate = test::rate(plant, x, z);
   const double cos_delta = std::cos(x(0));
   const BikebotState q{x(1), x(2) - x(1), x(4), x(5) - x(4)};
   const BikebotState expected = bikebot_derivative<double>(
@@ -192,16 +193,18 @@ TEST(BikebotPlant, IsTheModelInTheTrialsState) {
 }
 
 TEST(BikebotPlant, ImposedSteeringRampsToTheCommandOverTheInterval) {
-  const BikebotImposedSteerPlant plant(bikebot_model());
+  const BikebotImposedSteerPlant bikebot(bikebot_model());
+  const BikebotImposedSteerLanes<double> plant(bikebot);
   State x;
   x << 0.05, 0.02, 0.01, 0.0, 0.1, 0.0;
-  BikebotImposedSteerPlant::Cache cache = plant.cache(x);
-  plant.impose_steering(x, cache, 0.09, 0.01);
+  LaneState<double> lanes = test::lanes_of(x);
+  BikebotImposedSteerLanes<double>::Cache cache;
+  plant.impose_steering(lanes, cache, 0.09, 0.01, test::one_lane);
+  x = test::vector_of(lanes);
   EXPECT_DOUBLE_EQ(x(3), 4.0);
   EXPECT_EQ(x(0), 0.05);  // the angle moves with the integration, not at once
   Rk4Lanes<double> rk4(4);
-  const State end =
-      test::advance(rk4, BikebotImposedSteerLanes<double>(plant), x, Input::Zero(), 0.01);
+  const State end = test::advance(rk4, plant, x, Input::Zero(), 0.01);
   EXPECT_NEAR(end(0), 0.09, 1e-15);
   EXPECT_EQ(end(3), x(3));
 }

@@ -12,7 +12,8 @@
 #include "bikeofc/core/pd_rider_linearisation.hpp"
 #include "bikeofc/core/point_stability.hpp"
 #include "bikeofc/core/trial.hpp"
-#include "plant.hpp"
+#include "lane_plants.hpp"
+#include "width_one.hpp"
 
 namespace bikeofc::core {
 namespace {
@@ -58,7 +59,8 @@ TEST(BikebotStability, TheNeutralEquationIsTheNonlinearPlantAndRiderToFirstOrder
     const DelayEquation equation = bikebot_rider_delay_equation(spec);
     ASSERT_EQ(equation.neutral.size(), 1u);  // [W]'s D_2, at tau4 only
     EXPECT_EQ(equation.neutral[0].delay, spec.controller.pd_rider().rider.delays.tau4);
-    const BikebotImposedSteerPlant plant(spec.model);
+    const BikebotImposedSteerPlant bikebot(spec.model);
+    const BikebotImposedSteerLanes<double> plant(bikebot);
     const auto terms = pd_feedback_terms(spec.controller.pd_rider().rider, spec.model.speed);
     const History history;
     for (const double t : {0.0, 0.37, 1.1}) {
@@ -68,7 +70,7 @@ TEST(BikebotStability, TheNeutralEquationIsTheNonlinearPlantAndRiderToFirstOrder
         u_rate += term.gain * trial_state(history.rate(t - term.delay), 0.0, 0.0);
       }
       const State rate =
-          plant.derivative(trial_state(history.at(t), u(0), u_rate(0)), Input(0.0, u(1)));
+          test::rate(plant, trial_state(history.at(t), u(0), u_rate(0)), Input(0.0, u(1)));
       const Eigen::Vector4d nonlinear(rate(1), rate(2), rate(4), rate(5));
       Eigen::Vector4d linear = equation.A0 * history.at(t);
       for (const DelayTerm& term : equation.terms)
@@ -86,7 +88,8 @@ TEST(BikebotStability, TheNeutralEquationIsTheNonlinearPlantAndRiderToFirstOrder
 TEST(BikebotStability, TheLinearModelIsTheJacobianOfTheTrialsPlant) {
   const PointSpec spec = bikebot_point();
   const BikebotRiderLinearModel model = bikebot_rider_linear_model(spec);
-  const BikebotImposedSteerPlant plant(spec.model);
+  const BikebotImposedSteerPlant bikebot(spec.model);
+  const BikebotImposedSteerLanes<double> plant(bikebot);
   const double step = 1e-6;
   constexpr std::array<int, 4> lean{1, 2, 4, 5};
   // Columns: the lean state's four, then delta (x(0)), delta' (x(3)) and u_h (z(1)).
@@ -104,7 +107,7 @@ TEST(BikebotStability, TheLinearModelIsTheJacobianOfTheTrialsPlant) {
       z_minus(1) = -step;
     }
     const State difference =
-        (plant.derivative(plus, z_plus) - plant.derivative(minus, z_minus)) / (2 * step);
+        (test::rate(plant, plus, z_plus) - test::rate(plant, minus, z_minus)) / (2 * step);
     for (int row = 0; row < 4; ++row) {
       const double expected = column < 4 ? model.A(row, column) : model.B(row, column - 4);
       EXPECT_NEAR(difference(lean[row]), expected, 1e-6 * (1.0 + std::abs(expected)))

@@ -1,5 +1,6 @@
-// The batched trial (issue 13): every field of every trial bit for bit equal to the scalar
-// trial's, whatever the lane width, the batch size and the trials that share a batch.
+// The one trial loop (issues 13 and 30): every field of every trial bit for bit equal to the
+// trial alone at width 1 (run_trial), whatever the lane width, the batch size and the trials
+// that share a batch; and the traced trial equal to the untraced one.
 
 #include <gtest/gtest.h>
 
@@ -35,10 +36,9 @@ std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
       a.intervals == b.intervals;
   if (same) return ::testing::AssertionSuccess();
   return ::testing::AssertionFailure()
-         << "batched " << a.rms_cog_lean << " " << a.max_curvature << " " << a.intervals
-         << " vs scalar " << b.rms_cog_lean << " " << b.max_curvature << " " << b.intervals
-         << " (balance metric " << a.balance_metric.value_or(-1.0) << " vs "
-         << b.balance_metric.value_or(-1.0) << ")";
+         << a.rms_cog_lean << " " << a.max_curvature << " " << a.intervals << " vs "
+         << b.rms_cog_lean << " " << b.max_curvature << " " << b.intervals << " (balance metric "
+         << a.balance_metric.value_or(-1.0) << " vs " << b.balance_metric.value_or(-1.0) << ")";
 }
 
 struct Case {
@@ -159,25 +159,39 @@ std::vector<Case> cases() {
 
 class BatchedTrial : public ::testing::TestWithParam<Case> {};
 
-TEST_P(BatchedTrial, EveryFieldEqualsTheScalarTrialBitForBitAtEveryWidth) {
+TEST_P(BatchedTrial, EveryFieldAtEveryWidthEqualsWidthOneBitForBit) {
   const PreparedPoint point = prepare_point(GetParam().spec);
   ASSERT_TRUE(batched_trials_cover(point));
   // 11 trials: not a multiple of any lane width, so the last batch has idle lanes.
   std::vector<TrialKey> keys;
   for (std::uint64_t trial = 0; trial < 11; ++trial) keys.push_back({7, 3, trial});
-  std::vector<TrialResult> scalar;
-  for (const TrialKey& key : keys) scalar.push_back(run_trial(point, key));
+  std::vector<TrialResult> alone;
+  for (const TrialKey& key : keys) alone.push_back(run_trial(point, key));
 
   for (const int width : batched_lane_widths()) {
     std::vector<TrialResult> batched(keys.size());
     run_trials_in_lanes(point, keys, batched, width);
     for (std::size_t i = 0; i < keys.size(); ++i)
-      EXPECT_TRUE(same_bits(batched[i], scalar[i])) << "width " << width << ", trial " << i;
+      EXPECT_TRUE(same_bits(batched[i], alone[i])) << "width " << width << ", trial " << i;
   }
   std::vector<TrialResult> batched(keys.size());
   run_trials(point, keys, batched);
   for (std::size_t i = 0; i < keys.size(); ++i)
-    EXPECT_TRUE(same_bits(batched[i], scalar[i])) << "run_trials, trial " << i;
+    EXPECT_TRUE(same_bits(batched[i], alone[i])) << "run_trials, trial " << i;
+}
+
+TEST_P(BatchedTrial, TheTracedTrialIsTheUntracedOneBitForBit) {
+  const PreparedPoint point = prepare_point(GetParam().spec);
+  std::vector<TraceSample> trace;
+  for (std::uint64_t trial = 0; trial < 3; ++trial) {
+    const TrialResult traced = run_trial_traced(point, {7, 3, trial}, trace);
+    EXPECT_TRUE(same_bits(traced, run_trial(point, {7, 3, trial}))) << "trial " << trial;
+    // One sample at the start and one after each interval the trial ran.
+    ASSERT_EQ(trace.size(), static_cast<std::size_t>(traced.intervals) + 1) << "trial " << trial;
+    EXPECT_EQ(trace.front().time, 0.0);
+    EXPECT_EQ(bits(trace.back().time),
+              bits(traced.intervals * GetParam().spec.trial.control_interval()));
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Points, BatchedTrial, ::testing::ValuesIn(cases()),
@@ -215,12 +229,12 @@ TEST(BatchedTrial, OnlyTheBikebotsTrialsHaveABalanceMetric) {
     std::vector<TrialResult> batched(keys.size());
     run_trials(point, keys, batched);
     for (std::size_t i = 0; i < keys.size(); ++i) {
-      const TrialResult scalar = run_trial(point, keys[i]);
+      const TrialResult alone = run_trial(point, keys[i]);
       const bool bikebot = c.spec.model.kind == ModelKind::bikebot;
-      EXPECT_EQ(scalar.balance_metric.has_value(), bikebot) << c.name;
+      EXPECT_EQ(alone.balance_metric.has_value(), bikebot) << c.name;
       EXPECT_EQ(batched[i].balance_metric.has_value(), bikebot) << c.name;
       if (bikebot) {
-        EXPECT_GT(*scalar.balance_metric, 0.0) << c.name;
+        EXPECT_GT(*alone.balance_metric, 0.0) << c.name;
       }
     }
   }
@@ -239,7 +253,7 @@ TEST(BatchedTrial, ATrialsResultDoesNotDependOnItsBatchMates) {
   EXPECT_TRUE(same_bits(b[1], a[0]));
 }
 
-// The lanes' products and norm against Eigen's on the scalar path, on random inputs.
+// The lanes' products and norm against Eigen's, on random inputs.
 TEST(LaneAlgebra, ProductsAndNormEqualEigensBitForBit) {
   ASSERT_TRUE(eigen_order_known());
   std::mt19937_64 generator(13);

@@ -16,7 +16,7 @@ namespace bikeofc::core {
 /// included), with psi' and psi'' from (1)-(2) and u_delta from (3), the product's
 /// bikebot_rates' own definitions. `steer` and `steer_rate` are delta and delta' [rad, rad/s].
 /// Written once over the lane type (lanes.hpp) with the product's own trigonometry
-/// (lane_math.hpp), so that the batched trial's lanes compute the scalar trial's bits.
+/// (lane_math.hpp).
 template <typename V>
 V lane_balance_torque(const BikebotConstants& c, const V& phi_b, const V& phi_h, const V& rate_b,
                       const V& steer, const V& steer_rate) {
@@ -58,7 +58,7 @@ inline double bikebot_balance_torque(const BikebotConstants& c, double phi_b, do
 /// state [delta, phi_b, phi_b + phi_h, delta', phi_b', ...]): the mean of |F| over the samples
 /// at the ends of the intervals, k = 1..N, as the product's other trial measures (MODEL.md
 /// section 6 item 6), delta' being the steering's rate over the interval that ends there. The
-/// trial loops accumulate the same sum in the same order (trial_outcome_recorder.hpp), so a
+/// trial loop accumulates the same sum in the same order (trial_outcome_recorder.hpp), so a
 /// trial's TrialResult::balance_metric is this over its trace bit for bit (except that a
 /// last state that is not finite is counted but not summed there, as by the RMS measures).
 inline double balance_metric(const BikebotConstants& c, std::span<const TraceSample> trace) {

@@ -26,7 +26,8 @@ bool always() { return true; }
 
 // Every kernel of this build, narrowest first; the native batch is SSE2 in the portable build.
 // The AVX kernels exist in the portable x86-64 build only: a build for the machine it runs on
-// (BIKEOFC_NATIVE) is not batched at all, since its Eigen contracts multiply-adds.
+// (BIKEOFC_NATIVE) is not batched at all: its Eigen, which computes each point's design, sums
+// in another order (eigen_order_known()).
 const std::vector<LaneIsa>& compiled_isas() {
   static const std::vector<LaneIsa> isas = [] {
     std::vector<LaneIsa> out{{"doubles", 1, run_trials_doubles, this_unit_layout, always}};

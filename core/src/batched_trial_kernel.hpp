@@ -1,12 +1,11 @@
 #pragma once
-// The trials of trial.cpp (simulate_ofc, simulate_pd_rider) on a batch of trials of one point,
-// one per SIMD lane (issue 13), written once over the lane type V and compiled once per
-// instruction set (batched_trial.cpp for doubles and the portable SSE2 batch, isa/*.cpp for
-// AVX2 and AVX-512, lane_isas.hpp). Per lane, every step is the scalar trial's: the noise
-// (LaneNormalStreams), the controller, the right-hand side, the integrators and the record
-// (LaneOutcomeRecorder) by lane operations in the scalar code's order (lane_algebra.hpp). A
-// lane whose trial ends takes the next trial of the batch, so trials that skid early cost no
-// more than their intervals.
+// The closed-loop trial of [M] Fig 4 (MODEL.md section 4), the product's one trial loop: a
+// batch of trials of one point, one per lane of the lane type V (issues 13 and 30), written
+// once and compiled once per instruction set (batched_trial.cpp for doubles and the portable
+// SSE2 batch, isa/*.cpp for AVX2 and AVX-512, lane_isas.hpp). At width 1 (V = double) it is
+// run_trial (trial.cpp). Every width gives each trial the same bits (docs/ARCHITECTURE.md,
+// "Bit identity"). A lane whose trial ends takes the next trial of the batch, so trials that
+// skid early cost no more than their intervals.
 //
 // run_in_lanes and each loop it runs (simulate_lanes, one function per law, plant and
 // integrator, so that each is optimised alone) are flattened: every inline function they call
@@ -45,8 +44,7 @@
 
 namespace bikeofc::core::lane_kernel {
 
-/// [M]'s OFC in lanes (simulate_ofc of trial.cpp): the estimator, the delays and the LQR
-/// command of every lane.
+/// [M]'s OFC in lanes: the estimator, the delays and the LQR command of every lane.
 template <typename V>
 class LaneOfcLaw {
  public:
@@ -85,8 +83,8 @@ class LaneOfcLaw {
   DelayLine<LaneInput<V>, 2 * max_delay_intervals + 1> issued_;
 };
 
-/// [W]'s delayed PD rider in lanes (simulate_pd_rider of trial.cpp): each path's gain on the
-/// measurement of its own delay, summed in the scalar order (u = 0, then u += G_i y_i).
+/// [W]'s delayed PD rider in lanes (MODEL.md sections 5 and 7): each path's gain on the
+/// measurement of its own delay, summed in path order (u = 0, then u += G_i y_i).
 template <typename V>
 class LanePdLaw {
  public:
@@ -157,7 +155,7 @@ struct LaneTrial {
   int interval;       // the next interval to simulate
 };
 
-/// The closed loop of trial.cpp in lanes, with the controller's law `Law` (LaneOfcLaw or
+/// The closed loop in lanes, with the controller's law `Law` (LaneOfcLaw or
 /// LanePdLaw) on a lane plant, each interval recorded by `trace` (NoTrace, or at width 1 a
 /// VectorTrace).
 template <typename V, typename Law, typename LanePlant, typename Integrator, typename Trace>
@@ -183,8 +181,8 @@ template <typename V, typename Law, typename LanePlant, typename Integrator, typ
     return;
   }
 
-  // The state of every lane; the scalar trial's initial values are set lane by lane as each
-  // trial starts (start()).
+  // The state of every lane; a trial's initial values are set in its lane as it starts
+  // (start()).
   LaneState<V> x{};
   typename LanePlant::Cache cache{};
   std::array<std::optional<LaneTrial>, width> lanes;
@@ -216,8 +214,8 @@ template <typename V, typename Law, typename LanePlant, typename Integrator, typ
     for (int lane = 0; lane < width; ++lane) active[lane] = lanes[lane].has_value();
     if (std::find(active.begin(), active.end(), true) == active.end()) break;
 
-    // Each lane's noise of this interval, in the scalar trial's order (six sensors, then the
-    // steering and the hip), all lanes' streams stepped at once. An idle lane's is zero.
+    // Each lane's noise of this interval (six sensors, then the steering and the hip), all
+    // lanes' streams stepped at once. An idle lane's is zero.
     const std::array<V, 8> normals = streams.template next_normals<4>(active);
     LaneState<V> y_now;
     for (int i = 0; i < 6; ++i) y_now[i] = x[i] + noise.sensor * normals[i];

@@ -68,7 +68,7 @@ inline CombinedCog bikebot_combined_cog(const BikebotConstants& c) {
 /// psi' = yaw_gain u_s / c_b, psi'' = yaw_gain (u_s' + u_s tan(phi_b) phi_b') / c_b.
 /// On any state and input indexed by [] (Eigen vectors, or arrays of SIMD lanes in the
 /// batched trial) and any Scalar (double, an AutoDiffScalar for the Jacobian, a batch of
-/// doubles): the same operations in the same order whatever the types.
+/// doubles), written once.
 template <typename Scalar, typename StateVector, typename InputVector, typename Rates>
 void bikebot_rates(const BikebotConstants& c, const StateVector& x, const InputVector& w,
                    Rates& derivative) {

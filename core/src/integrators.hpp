@@ -1,9 +1,9 @@
 #pragma once
 // Integration of the plant over one control interval with the input held constant
 // (MODEL.md section 4), on a batch of trials, one per lane of the lane type V (lanes.hpp; V =
-// double is one trial): each lane takes the steps, in the same operations and order, that it
-// takes for its trial alone, so a trial's result does not depend on its batch-mates. Templates
-// over the plant type: no virtual call per step, no allocation, fixed-size vectors.
+// double is one trial): each lane takes the steps it takes for its trial alone
+// (docs/ARCHITECTURE.md, "Bit identity"). Templates over the plant type: no virtual call per step,
+// no allocation, fixed-size vectors.
 
 #include <algorithm>
 #include <array>
@@ -32,8 +32,7 @@ constexpr double e1 = 71.0 / 57600.0, e3 = -71.0 / 16695.0, e4 = 71.0 / 1920.0,
 
 /// The step-size control of Dormand-Prince over the intervals (the error norm and step-size
 /// rule of Hairer, Norsett and Wanner, Solving ODEs I, II.4): the step size is carried from one
-/// interval to the next, each lane's by the same operations. A lane's state changes only in the
-/// lanes a call is told to act on.
+/// interval to the next. A lane's state changes only in the lanes a call is told to act on.
 template <typename V>
 class DormandPrinceStepControl {
  public:
@@ -163,7 +162,7 @@ class DormandPrinceLanes {
       // A lane that waits steps by zero.
       const V h = lane_select(running, control_.next_step(interval), V(0.0));
       const ActiveLanes<V> stepping = Lanes<V>::bools(running);
-      // The stage sums in the order of the scalar integrator's Eigen expressions.
+      // The stage sums in the order the golden trials were recorded in (Eigen's expressions).
       for (int i = 0; i < 6; ++i) arg[i] = x[i] + h * (a21 * k1[i]);
       const LaneState<V> k2 = plant.derivative(arg, z, stepping);
       for (int i = 0; i < 6; ++i) arg[i] = x[i] + h * (a31 * k1[i] + a32 * k2[i]);

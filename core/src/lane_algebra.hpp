@@ -1,10 +1,10 @@
 #pragma once
-// States, inputs and the fixed-size matrix-vector products of the batched trial, one SIMD lane
-// per trial. The products reproduce what Eigen computes for the scalar trial's fixed-size
-// products in the portable build (SSE2, no FMA: a lazy coefficient-based product whose packet
-// path sums each row from the first column on, one multiply and one add per column), so that
-// each lane has the scalar trial's bits (tests/core/batched_trial_test.cpp checks it on random
-// inputs). eigen_order_known() says whether this build is that one.
+// States, inputs and the fixed-size matrix-vector products of the trial, one lane per trial.
+// The products sum in the order of Eigen's fixed-size products in the portable build (SSE2, no
+// FMA: a lazy coefficient-based product whose packet path sums each row from the first column
+// on, one multiply and one add per column), the order the golden trials were recorded in
+// (docs/ARCHITECTURE.md, "Bit identity", rule 2; LaneAlgebra.ProductsAndNormEqualEigensBitForBit
+// checks it on random inputs). eigen_order_known() says whether this build is that one.
 
 #include <Eigen/Core>
 #include <array>

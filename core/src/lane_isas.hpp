@@ -2,8 +2,8 @@
 // The instruction sets the batched trial is compiled for (batched_trial_kernel.hpp), each in
 // its own translation unit: doubles and SSE2 (the portable baseline) in batched_trial.cpp,
 // AVX2 and AVX-512 in isa/*.cpp, which are compiled with those instruction sets and called
-// only on a CPU that has them. Every one gives the same bits (no fused multiply-add, the same
-// operations in the same order per lane), so the choice changes the speed alone.
+// only on a CPU that has them. Every one gives the same bits (docs/ARCHITECTURE.md, "Bit
+// identity"), so the choice changes the speed alone.
 
 #include <cstddef>
 #include <span>

@@ -2,9 +2,8 @@
 // The product's own sin, cos, tan (on both lane types of lanes.hpp) and log, exp (on doubles),
 // so that a trial's bits depend on this code alone and not on which variant the C library
 // picks at run time (glibc has FMA and non-FMA versions of each, chosen by the CPU, that
-// may differ in the last bit), nor on the lane width: written once over the lane type V,
-// with only +, -, *, /, comparisons and selects, no fused multiply-add (-ffp-contract=off),
-// in the same order at every width, so lane i of a batch is the double's result bit for bit.
+// may differ in the last bit), nor on the lane width: written once over the lane type V, with
+// only +, -, *, /, comparisons and selects (docs/ARCHITECTURE.md, "Bit identity").
 //
 // The algorithms and coefficients are those of FreeBSD's msun (Sun's fdlibm): Cody-Waite
 // argument reduction by pi/2 in three parts and a tail, the minimax kernels __kernel_sin and

@@ -1,10 +1,7 @@
 #pragma once
-// The lane types of the batched trial (batched_trial.cpp): `double` (one lane) or an xsimd
-// batch of doubles (the width of the build's instruction set). Per lane, +, -, *, / and sqrt
-// of a batch are the IEEE operations on a double, so a lane computes what the scalar code
-// computes as long as the order of the operations is the same and no multiply-add is
-// contracted (-ffp-contract=off, cmake/CompilerFlags.cmake). The math functions are the
-// product's own on both lane types (lane_math.hpp).
+// The lane types of the trial (batched_trial_kernel.hpp): `double` (one lane: one trial) or an
+// xsimd batch of doubles (the width of the build's instruction set), which give the same bits
+// per lane by the rules of docs/ARCHITECTURE.md, "Bit identity".
 
 #include <algorithm>
 #include <array>

@@ -1,6 +1,5 @@
 #pragma once
-// The noise of a trial per control interval (MODEL.md section 6 item 4), shared by the scalar
-// trial (trial.cpp) and the batched one (batched_trial.cpp).
+// The noise of a trial per control interval (MODEL.md section 6 item 4).
 
 #include <cmath>
 

@@ -27,9 +27,8 @@ class SdpPlant {
   SdpConstants constants_;
 };
 
-/// The bikebot's x' = f(x, z) with the steering imposed, on any state and input indexed by [] and
-/// any lane type (lanes.hpp): the same operations in the same order, so a lane of a batch computes
-/// the double's bits.
+/// The bikebot's x' = f(x, z) with the steering imposed, on any state and input indexed by []
+/// and any lane type (lanes.hpp).
 template <typename V, typename StateVector, typename InputVector>
 void bikebot_imposed_steer_rates(const BikebotConstants& c, const StateVector& x,
                                  const InputVector& z, StateVector& out) {

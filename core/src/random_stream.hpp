@@ -84,9 +84,8 @@ V polar_factor(const V& s) {
 /// double is one trial): xoshiro256++ seeded from the trial's key (generator_state) and
 /// Marsaglia's polar method, which uses only +, *, /, sqrt and the product's own log
 /// (lane_math.hpp), so that no run-time choice of the C library's changes a variate. All lanes'
-/// generators are stepped at once; a lane's variates are those of its trial alone, bit for bit
-/// (its uniforms, its rejections, its factors), whichever lanes share the batch: each lane draws
-/// until it has its own pairs, a lane that has them (or is not wanted) keeps its state.
+/// generators are stepped at once; each lane draws until it has its own pairs, a lane that has
+/// them (or is not wanted) keeps its state (docs/ARCHITECTURE.md, "Bit identity", rule 4).
 template <typename V>
 class LaneNormalStreams {
  public:

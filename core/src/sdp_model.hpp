@@ -84,8 +84,8 @@ struct SdpTrig {
 };
 
 /// The trigonometric values of the angles delta, phi1, phi2: the product's own functions on
-/// lane types (double and batches of doubles, lane_math.hpp, so that the scalar and the
-/// batched trial get the same bits), std's (by ADL) on others.
+/// lane types (double and batches of doubles, lane_math.hpp; docs/ARCHITECTURE.md, "Bit identity",
+/// rule 3), std's (by ADL) on others.
 template <typename Scalar>
 SdpTrig<Scalar> sdp_trig_of_angles(const SdpConstants& c, const Scalar& delta, const Scalar& phi1,
                                    const Scalar& phi2) {
@@ -117,8 +117,7 @@ V sdp_curvature(const SdpConstants& c, const SdpTrig<V>& trig) {
 /// the steering-induced lateral acceleration alpha(delta) = v^2 cos(beta) tan(delta) / W.
 /// On any state and input indexed by [] (Eigen vectors, or arrays of SIMD lanes in the
 /// batched trial) and any Scalar (double, an AutoDiffScalar for the Jacobian, a batch of
-/// doubles): the same operations in the same order whatever the types, so a lane of a batch
-/// computes the double's bits. `trig` must be sdp_trig(c, x).
+/// doubles), written once. `trig` must be sdp_trig(c, x).
 template <typename Scalar, typename StateVector, typename InputVector>
 void sdp_rates(const SdpConstants& c, const StateVector& x, const InputVector& z,
                const SdpTrig<Scalar>& trig, StateVector& derivative) {

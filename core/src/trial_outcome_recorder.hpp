@@ -15,7 +15,7 @@ namespace bikeofc::core {
 
 // The per-trial results of MODEL.md section 4, accumulated over the samples after each
 // interval (section 6 item 6), and the end of a trial by skid or fall (item 5), one trial per
-// lane: each lane's sums and maxima are its own trial's, in the scalar order.
+// lane: each lane's sums and maxima are its own trial's.
 template <typename V>
 class LaneOutcomeRecorder {
  public:

@@ -1,5 +1,5 @@
 // The batched trial in AVX2's four lanes (lane_isas.hpp). This unit alone is compiled with
-// -mavx2 (never -mfma: a fused multiply-add would change the bits), and is called only on a
+// -mavx2 (never -mfma: docs/ARCHITECTURE.md, "Bit identity", rule 1), and is called only on a
 // CPU that has AVX2. Eigen is kept to the portable build's layout and to scalar code here:
 // its packets would be twice as wide and, where the kernel used them, sum in another order.
 #define EIGEN_DONT_VECTORIZE

@@ -1,5 +1,6 @@
 // The batched trial in AVX-512's eight lanes (lane_isas.hpp). This unit alone is compiled with
-// -mavx512f -mavx512dq (never -mfma: a fused multiply-add would change the bits), and is called
+// -mavx512f -mavx512dq (never -mfma: docs/ARCHITECTURE.md, "Bit identity",
+// rule 1), and is called
 // only on a CPU that has AVX-512F and DQ. Eigen is kept to the portable build's layout and to
 // scalar code here: its packets would be four times as wide and, where the kernel used them, sum in
 // another order.

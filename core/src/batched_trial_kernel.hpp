@@ -1,12 +1,11 @@
 #pragma once
-// The trials of trial.cpp (simulate_ofc, simulate_pd_rider) on a batch of trials of one point,
-// one per SIMD lane (issue 13), written once over the lane type V and compiled once per
-// instruction set (batched_trial.cpp for doubles and the portable SSE2 batch, isa/*.cpp for
-// AVX2 and AVX-512, lane_isas.hpp). Per lane, every step is the scalar trial's: the noise
-// (LaneNormalStreams), the controller, the right-hand side, the integrators and the record
-// (LaneOutcomeRecorder) by lane operations in the scalar code's order (lane_algebra.hpp). A
-// lane whose trial ends takes the next trial of the batch, so trials that skid early cost no
-// more than their intervals.
+// The closed-loop trial of [M] Fig 4 (MODEL.md section 4), the product's one trial loop: a
+// batch of trials of one point, one per lane of the lane type V (issues 13 and 30), written
+// once and compiled once per instruction set (batched_trial.cpp for doubles and the portable
+// SSE2 batch, isa/*.cpp for AVX2 and AVX-512, lane_isas.hpp). At width 1 (V = double) it is
+// run_trial (trial.cpp). Every width gives each trial the same bits (docs/ARCHITECTURE.md,
+// "Bit identity"). A lane whose trial ends takes the next trial of the batch, so trials that
+// skid early cost no more than their intervals.
 //
 // run_in_lanes and each loop it runs (simulate_lanes, one function per law, plant and
 // integrator, so that each is optimised alone) are flattened: every inline function they call
@@ -21,10 +20,11 @@
 #include <cmath>
 #include <optional>
 #include <span>
+#include <vector>
 
-#include "batched_integrators.hpp"
 #include "bikeofc/core/trial.hpp"
 #include "delay_line.hpp"
+#include "integrators.hpp"
 #include "lane_plants.hpp"
 #include "noise_scales.hpp"
 #include "ofc_controller_step.hpp"
@@ -44,49 +44,7 @@
 
 namespace bikeofc::core::lane_kernel {
 
-/// The matrices of the OFC's step (LqgDesign), broadcast to the lanes.
-template <typename V>
-struct LaneLqg {
-  explicit LaneLqg(const LqgDesign& d)
-      : Ah(d.Ah), Bh(d.Bh), kalman_gain(d.kalman_gain), minus_lqr_gain(-d.lqr_gain) {}
-  LaneMatrix<V, 6, 6> Ah;
-  LaneMatrix<V, 6, 2> Bh;
-  LaneMatrix<V, 6, 6> kalman_gain;
-  // -K: the negation is exact, so (-K) e is Eigen's -K * e bit for bit.
-  LaneMatrix<V, 2, 6> minus_lqr_gain;
-};
-
-/// ofc_controller_step in lanes, the same products and sums in the same order.
-template <typename V, typename CommandAgo>
-LaneInput<V> ofc_controller_step_lanes(const LaneLqg<V>& d, const OfcTiming& timing,
-                                       LaneState<V>& xhat, const LaneState<V>& y,
-                                       const CommandAgo& command, LaneState<V>& estimate) {
-  const LaneInput<V>& model_input = command(timing.model_input_age);
-  const LaneState<V> free = lane_product(d.Ah, xhat);
-  const LaneState<V> forced = lane_product(d.Bh, model_input);
-  LaneState<V> innovation;
-  if (timing.predictor) {
-    for (int i = 0; i < 6; ++i) innovation[i] = y[i] - xhat[i];
-    const LaneState<V> correction = lane_product(d.kalman_gain, innovation);
-    for (int i = 0; i < 6; ++i) xhat[i] = free[i] + forced[i] + correction[i];
-  } else {
-    LaneState<V> predicted;
-    for (int i = 0; i < 6; ++i) predicted[i] = free[i] + forced[i];
-    for (int i = 0; i < 6; ++i) innovation[i] = y[i] - predicted[i];
-    const LaneState<V> correction = lane_product(d.kalman_gain, innovation);
-    for (int i = 0; i < 6; ++i) xhat[i] = predicted[i] + correction[i];
-  }
-  estimate = xhat;
-  for (int age = timing.horizon; age >= 1; --age) {
-    const LaneState<V> carried = lane_product(d.Ah, estimate);
-    const LaneState<V> applied = lane_product(d.Bh, command(age));
-    for (int i = 0; i < 6; ++i) estimate[i] = carried[i] + applied[i];
-  }
-  return lane_product(d.minus_lqr_gain, estimate);
-}
-
-/// [M]'s OFC in lanes (simulate_ofc of trial.cpp): the estimator, the delays and the LQR
-/// command of every lane.
+/// [M]'s OFC in lanes: the estimator, the delays and the LQR command of every lane.
 template <typename V>
 class LaneOfcLaw {
  public:
@@ -98,6 +56,7 @@ class LaneOfcLaw {
 
   void start_lane(int lane, const State& x0) {
     set_lane(xhat_, lane, State::Zero());
+    set_lane(estimate_, lane, State::Zero());
     sensed_.for_each_value([&](LaneState<V>& value) { set_lane(value, lane, x0); });
     issued_.for_each_value([&](LaneInput<V>& value) { set_lane(value, lane, Input::Zero()); });
   }
@@ -106,12 +65,15 @@ class LaneOfcLaw {
   LaneInput<V> command(const LaneState<V>& y_now) {
     const LaneState<V> y = sensed_.step(y_now);
     const auto command_ago = [this](int age) -> const LaneInput<V>& { return issued_.ago(age); };
-    const LaneInput<V> u =
-        ofc_controller_step_lanes(design_, timing_, xhat_, y, command_ago, estimate_);
+    const LaneInput<V> u = ofc_controller_step(design_, timing_, xhat_, y, command_ago, estimate_);
     const LaneInput<V> applied = timing_.motor == 0 ? u : issued_.ago(timing_.motor);
     issued_.step(u);
     return applied;
   }
+
+  /// The estimate the LQR gain was last applied to (predicted, for predictive OFC); zero
+  /// before the first interval.
+  const LaneState<V>& estimate() const { return estimate_; }
 
  private:
   OfcTiming timing_;
@@ -121,8 +83,8 @@ class LaneOfcLaw {
   DelayLine<LaneInput<V>, 2 * max_delay_intervals + 1> issued_;
 };
 
-/// [W]'s delayed PD rider in lanes (simulate_pd_rider of trial.cpp): each path's gain on the
-/// measurement of its own delay, summed in the scalar order (u = 0, then u += G_i y_i).
+/// [W]'s delayed PD rider in lanes (MODEL.md sections 5 and 7): each path's gain on the
+/// measurement of its own delay, summed in path order (u = 0, then u += G_i y_i).
 template <typename V>
 class LanePdLaw {
  public:
@@ -149,6 +111,9 @@ class LanePdLaw {
     return u;
   }
 
+  /// The rider's newest measurement (the initial state before the first interval).
+  const LaneState<V>& estimate() const { return sensed_.ago(1); }
+
  private:
   static int longest_age(const PdFeedbackPaths& terms, double h) {
     int longest = 1;
@@ -161,6 +126,28 @@ class LanePdLaw {
   DelayLine<LaneState<V>, max_delay_intervals + 1> sensed_;
 };
 
+/// What the loop records of a trial's intervals: nothing (every batched and untraced run; the
+/// calls compile to nothing), or, at width 1, run_trial_traced's samples (TraceSample).
+struct NoTrace {
+  static constexpr bool on = false;
+};
+struct VectorTrace {
+  static constexpr bool on = true;
+  std::vector<TraceSample>& samples;
+  void record(double t, const LaneState<double>& x, const LaneState<double>& estimate,
+              const LaneInput<double>& z, double kappa, double lean) const {
+    TraceSample& s = samples.emplace_back();
+    s.time = t;
+    for (int i = 0; i < 6; ++i) {
+      s.state(i) = x[static_cast<std::size_t>(i)];
+      s.estimate(i) = estimate[static_cast<std::size_t>(i)];
+    }
+    s.input = Input(z[0], z[1]);
+    s.curvature = kappa;
+    s.cog_lean = lean;
+  }
+};
+
 /// One trial in a lane: which one and how far it has come (its noise, its record and its
 /// controller's state are its lane's of the kernel's).
 struct LaneTrial {
@@ -168,28 +155,34 @@ struct LaneTrial {
   int interval;       // the next interval to simulate
 };
 
-/// The closed loop of trial.cpp in lanes, with the controller's law `Law` (LaneOfcLaw or
-/// LanePdLaw) on a lane plant.
-template <typename V, typename Law, typename LanePlant, typename Integrator>
-[[gnu::noinline]] BIKEOFC_LANE_FLATTEN void simulate_lanes(const PreparedPoint& point, Law law,
-                                                           const LanePlant& plant,
-                                                           Integrator integrator,
-                                                           std::span<const TrialKey> keys,
-                                                           std::span<TrialResult> results) {
+/// The closed loop in lanes, with the controller's law `Law` (LaneOfcLaw or
+/// LanePdLaw) on a lane plant, each interval recorded by `trace` (NoTrace, or at width 1 a
+/// VectorTrace).
+template <typename V, typename Law, typename LanePlant, typename Integrator, typename Trace>
+[[gnu::noinline]] BIKEOFC_LANE_FLATTEN void simulate_lanes(
+    const PreparedPoint& point, Law law, const LanePlant& plant, Integrator integrator,
+    std::span<const TrialKey> keys, std::span<TrialResult> results, const Trace& trace) {
   constexpr int width = lane_width<V>;
+  static_assert(!Trace::on || width == 1, "a trace records one trial: width 1");
   const TrialSettings& settings = point.spec.trial;
   const double h = settings.control_interval();
   const int intervals = static_cast<int>(std::llround(settings.duration / h));
   const NoiseScales noise = noise_scales(point.spec.controller, h);
   // With no interval to simulate a trial's result is the recorder's at the start.
   if (intervals <= 0) {
+    if constexpr (Trace::on) {
+      LaneState<V> x0{};
+      x0[1] = settings.initial_lean;
+      trace.record(0.0, x0, x0, {}, 0.0, 0.0);
+    }
     for (std::size_t i = 0; i < keys.size(); ++i)
-      results[i] = TrialOutcomeRecorder(settings, has_balance_torque<LanePlant>).finish();
+      results[i] = LaneOutcomeRecorder<double>(settings, has_balance_torque<LanePlant>)
+                       .result(0, 0, false, false, 0.0);
     return;
   }
 
-  // The state of every lane; the scalar trial's initial values are set lane by lane as each
-  // trial starts (start()).
+  // The state of every lane; a trial's initial values are set in its lane as it starts
+  // (start()).
   LaneState<V> x{};
   typename LanePlant::Cache cache{};
   std::array<std::optional<LaneTrial>, width> lanes;
@@ -204,14 +197,15 @@ template <typename V, typename Law, typename LanePlant, typename Integrator>
     if (next == keys.size()) return;
     slot.emplace(LaneTrial{next, 0});
     recorder.start_lane(lane);
-    streams.start_lane(lane, NormalStream(noise_key(keys[next], settings.random_numbers)));
+    streams.start_lane(lane, noise_key(keys[next], settings.random_numbers));
     ++next;
     State x0 = State::Zero();
     x0(1) = settings.initial_lean;
     set_lane(x, lane, x0);
     law.start_lane(lane, x0);
-    LanePlant::set_lane_cache(cache, lane, plant.scalar().cache(x0));
+    plant.start_lane(cache, lane, x0);
     integrator.start_lane(lane);
+    if constexpr (Trace::on) trace.record(0.0, x, law.estimate(), {}, 0.0, 0.0);
   };
   for (int lane = 0; lane < width; ++lane) start(lane);
 
@@ -220,8 +214,8 @@ template <typename V, typename Law, typename LanePlant, typename Integrator>
     for (int lane = 0; lane < width; ++lane) active[lane] = lanes[lane].has_value();
     if (std::find(active.begin(), active.end(), true) == active.end()) break;
 
-    // Each lane's noise of this interval, in the scalar trial's order (six sensors, then the
-    // steering and the hip), all lanes' streams stepped at once. An idle lane's is zero.
+    // Each lane's noise of this interval (six sensors, then the steering and the hip), all
+    // lanes' streams stepped at once. An idle lane's is zero.
     const std::array<V, 8> normals = streams.template next_normals<4>(active);
     LaneState<V> y_now;
     for (int i = 0; i < 6; ++i) y_now[i] = x[i] + noise.sensor * normals[i];
@@ -237,9 +231,12 @@ template <typename V, typename Law, typename LanePlant, typename Integrator>
 
     V balance_torque(0.0);
     if constexpr (has_balance_torque<LanePlant>) balance_torque = plant.balance_torque(x, active);
-    const auto ending = recorder.end_of_interval(x, plant.curvature(x, cache, active),
-                                                 plant.cog_lean(x, cache, active),
-                                                 Lanes<V>::mask(active), balance_torque);
+    const V kappa = plant.curvature(x, cache, active);
+    const V lean = plant.cog_lean(x, cache, active);
+    if constexpr (Trace::on)
+      trace.record((lanes[0]->interval + 1) * h, x, law.estimate(), z, kappa, lean);
+    const auto ending =
+        recorder.end_of_interval(x, kappa, lean, Lanes<V>::mask(active), balance_torque);
     const auto ended = Lanes<V>::bools(ending.ended);
     const auto fell = Lanes<V>::bools(ending.fell);
     for (int lane = 0; lane < width; ++lane) {
@@ -257,20 +254,21 @@ template <typename V, typename Law, typename LanePlant, typename Integrator>
   }
 }
 
-template <typename V>
+template <typename V, typename Trace = NoTrace>
 BIKEOFC_LANE_FLATTEN void run_in_lanes(const PreparedPoint& point, std::span<const TrialKey> keys,
-                                       std::span<TrialResult> results) {
+                                       std::span<TrialResult> results, const Trace& trace = {}) {
   const TrialSettings& settings = point.spec.trial;
   const ModelSpec& model = point.spec.model;
   const double h = settings.control_interval();
   const auto simulate = [&](const auto& law, const auto& lane_plant) {
     if (settings.integrator == IntegratorKind::rk4) {
-      simulate_lanes<V>(point, law, lane_plant, Rk4Lanes<V>(settings.rk4_substeps), keys, results);
+      simulate_lanes<V>(point, law, lane_plant, Rk4Lanes<V>(settings.rk4_substeps), keys, results,
+                        trace);
     } else {
       simulate_lanes<V>(
           point, law, lane_plant,
           DormandPrinceLanes<V>(settings.relative_tolerance, settings.absolute_tolerance), keys,
-          results);
+          results, trace);
     }
   };
   if (const auto* terms = std::get_if<PdFeedbackPaths>(&point.law)) {

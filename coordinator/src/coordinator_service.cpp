@@ -831,10 +831,12 @@ class Coordinator {
     }
     const auto& trials = std::get<std::vector<protocol::TrialOutcome>>(result.outcome);
     double seconds = 0.0;
-    std::vector<storage::StoredTrial> rows;
-    rows.reserve(trials.size());
-    for (const protocol::TrialOutcome& outcome : trials) {
-      storage::StoredTrial row;
+    // Rows of earlier flushes written over: every field is set here.
+    const std::span<storage::StoredTrial> rows =
+        buffer_.add_trial_slots(job.experiment_id, trials.size(), now);
+    for (std::size_t i = 0; i < trials.size(); ++i) {
+      const protocol::TrialOutcome& outcome = trials[i];
+      storage::StoredTrial& row = rows[i];
       row.experiment_id = job.experiment_id;
       row.point = job.point;
       row.trial = outcome.trial;
@@ -845,14 +847,12 @@ class Coordinator {
       row.core_version = result.core_version;
       row.build_flags = result.build_flags;
       seconds += outcome.run_seconds;
-      rows.push_back(std::move(row));
     }
     if (!rows.empty()) {
       scheduler_.record_result_seconds(job.experiment_id, job.point,
                                        seconds / static_cast<double>(rows.size()));
     }
     scheduler_.count_results(result.worker_id, static_cast<std::int64_t>(rows.size()), 0);
-    buffer_.add_trials(job.experiment_id, std::move(rows), now);
   }
 
   void store_blocks(const Job& job, const std::vector<core::TrialBlockSummary>& blocks,

@@ -1,5 +1,6 @@
 #include "bikeofc/coordinator/result_buffer.hpp"
 
+#include <algorithm>
 #include <exception>
 #include <utility>
 
@@ -10,14 +11,23 @@ ResultBuffer::ResultBuffer(ResultSink& sink, double flush_seconds, std::size_t f
 
 void ResultBuffer::add_trials(std::int64_t experiment_id, std::vector<storage::StoredTrial> rows,
                               Clock::time_point now) {
-  if (rows.empty()) return;
+  const std::span<storage::StoredTrial> slots = add_trial_slots(experiment_id, rows.size(), now);
+  std::move(rows.begin(), rows.end(), slots.begin());
+}
+
+std::span<storage::StoredTrial> ResultBuffer::add_trial_slots(std::int64_t experiment_id,
+                                                              std::size_t count,
+                                                              Clock::time_point now) {
+  if (count == 0) return {};
   if (!oldest_) oldest_ = now;
-  waiting_rows_ += rows.size();
+  waiting_rows_ += count;
   auto [entry, added] = waiting_.try_emplace(experiment_id);
-  auto& trials = entry->second.trials;
-  if (added) trials = std::exchange(spare_trials_, {});
-  trials.insert(trials.end(), std::make_move_iterator(rows.begin()),
-                std::make_move_iterator(rows.end()));
+  Waiting& waiting = entry->second;
+  if (added) waiting.trials = std::exchange(spare_trials_, {});
+  const std::size_t first = waiting.used_trials;
+  waiting.used_trials += count;
+  if (waiting.trials.size() < waiting.used_trials) waiting.trials.resize(waiting.used_trials);
+  return std::span(waiting.trials).subspan(first, count);
 }
 
 void ResultBuffer::add_stability(std::int64_t experiment_id,
@@ -54,18 +64,20 @@ std::vector<FlushResult> ResultBuffer::flush() {
     result.experiment_id = experiment_id;
     result.attempted = static_cast<std::int64_t>(rows.size());
     try {
-      if (!rows.trials.empty()) result.stored += sink_.store_trials(rows.trials);
+      if (rows.used_trials > 0) {
+        result.stored += sink_.store_trials(std::span(rows.trials).first(rows.used_trials));
+      }
       if (!rows.stability.empty()) result.stored += sink_.store_stability(rows.stability);
       if (!rows.blocks.empty()) result.stored += sink_.store_blocks(rows.blocks);
     } catch (const std::exception& error) {
       result.failure = error.what();
     }
     results.push_back(std::move(result));
-    // Emptied, not freed: the next flush's rows fill the same memory. Growing a fresh
-    // vector to a flush's worth of rows every 50 ms cost a sixth of the coordinator's CPU
-    // (page faults and moves; bench/fleet_bench, issue 31).
-    rows.trials.clear();
-    if (rows.trials.capacity() > spare_trials_.capacity()) spare_trials_ = std::move(rows.trials);
+    // Kept, not freed: the next flush's rows are written over these, strings and all.
+    // Growing a fresh vector to a flush's worth of rows every 50 ms cost a sixth of the
+    // coordinator's CPU (page faults and moves; bench/fleet_bench, issue 31).
+    rows.used_trials = 0;
+    if (rows.trials.size() > spare_trials_.size()) spare_trials_ = std::move(rows.trials);
   }
   waiting_.clear();
   waiting_rows_ = 0;

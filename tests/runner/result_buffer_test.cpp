@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <span>
 #include <stdexcept>
+#include <string>
 
 #include "bikeofc/coordinator/result_checks.hpp"
 
@@ -42,6 +44,43 @@ std::vector<storage::StoredTrial> rows(std::int64_t experiment, int count) {
     result[static_cast<std::size_t>(i)].trial = i;
   }
   return result;
+}
+
+// The rows of a flush are written over by the next ones (their strings keep their memory),
+// and a flush stores exactly the rows filled in since the last one, of each experiment.
+TEST(ResultBuffer, SlotsOfEarlierFlushesAreReusedAndOnlyTheFilledOnesStored) {
+  ScriptedSink sink;
+  ResultBuffer buffer(sink, 0.05, 1000);
+  const auto now = ResultBuffer::Clock::now();
+  const std::string worker(40, 'w');  // longer than any short-string buffer
+  const auto fill = [&](std::span<storage::StoredTrial> slots, std::int64_t experiment,
+                        std::int64_t first) {
+    for (std::size_t i = 0; i < slots.size(); ++i) {
+      slots[i].experiment_id = experiment;
+      slots[i].trial = first + static_cast<std::int64_t>(i);
+      slots[i].worker = worker;
+    }
+  };
+  fill(buffer.add_trial_slots(1, 8, now), 1, 0);
+  fill(buffer.add_trial_slots(1, 4, now), 1, 8);
+  ASSERT_EQ(buffer.waiting(1), 12u);
+  ASSERT_EQ(buffer.flush().at(0).stored, 12);
+  ASSERT_EQ(sink.stored.size(), 12u);
+  for (std::size_t i = 0; i < 12; ++i) EXPECT_EQ(sink.stored[i].trial, static_cast<int>(i));
+  // The next experiment's rows are the same objects: the worker string is not made anew.
+  const std::span<storage::StoredTrial> again = buffer.add_trial_slots(2, 5, now);
+  EXPECT_EQ(again[0].worker, worker);  // not yet written over: the old row
+  const char* memory = again[0].worker.data();
+  fill(again, 2, 100);
+  EXPECT_EQ(again[0].worker.data(), memory);
+  sink.stored.clear();
+  const auto flushed = buffer.flush();
+  ASSERT_EQ(flushed.size(), 1u);
+  EXPECT_EQ(flushed[0].experiment_id, 2);
+  EXPECT_EQ(flushed[0].attempted, 5);
+  ASSERT_EQ(sink.stored.size(), 5u);
+  EXPECT_EQ(sink.stored[4].trial, 104);
+  EXPECT_EQ(sink.stored[4].experiment_id, 2);
 }
 
 TEST(ResultBuffer, FlushesWhenOldEnoughOrFullEnough) {

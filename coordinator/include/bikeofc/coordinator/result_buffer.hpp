@@ -45,6 +45,12 @@ class ResultBuffer {
 
   void add_trials(std::int64_t experiment_id, std::vector<storage::StoredTrial> rows,
                   Clock::time_point now);
+  /// `count` waiting trial rows of an experiment for the caller to fill in, every field:
+  /// rows of earlier flushes, reused, so that their strings keep their memory (a row's three
+  /// provenance strings cost three allocations and frees when made anew, some 8% of a stored
+  /// row's CPU: bench/fleet_bench, issue 31). Valid until the next call on the buffer.
+  std::span<storage::StoredTrial> add_trial_slots(std::int64_t experiment_id, std::size_t count,
+                                                  Clock::time_point now);
   void add_stability(std::int64_t experiment_id, std::vector<storage::StoredStability> rows,
                      Clock::time_point now);
   void add_blocks(std::int64_t experiment_id, std::vector<storage::StoredTrialBlock> rows,
@@ -61,16 +67,17 @@ class ResultBuffer {
 
  private:
   struct Waiting {
-    std::vector<storage::StoredTrial> trials;
+    std::vector<storage::StoredTrial> trials;  // the first used_trials wait; the rest are spare
+    std::size_t used_trials = 0;
     std::vector<storage::StoredStability> stability;
     std::vector<storage::StoredTrialBlock> blocks;
-    std::size_t size() const { return trials.size() + stability.size() + blocks.size(); }
+    std::size_t size() const { return used_trials + stability.size() + blocks.size(); }
   };
   ResultSink& sink_;
   double flush_seconds_;
   std::size_t flush_rows_;
   std::map<std::int64_t, Waiting> waiting_;
-  std::vector<storage::StoredTrial> spare_trials_;  // empty, with the last flush's capacity
+  std::vector<storage::StoredTrial> spare_trials_;  // the last flush's rows, to be reused
   std::size_t waiting_rows_ = 0;
   std::optional<Clock::time_point> oldest_;
 };

@@ -209,13 +209,7 @@ PointComparison compare_points(const ComparedPoint& a, const ComparedPoint& b, d
       continue;
     }
     auto moments = [&](const ComparedPoint& side, const std::vector<double>& values) {
-      if (!side.summary) {
-        const double mean = mean_of(values);
-        double squares = 0.0;
-        for (double v : values) squares += (v - mean) * (v - mean);
-        const auto n = static_cast<std::int64_t>(values.size());
-        return analysis::SampleMoments{n, mean, n > 1 ? squares / static_cast<double>(n - 1) : 0.0};
-      }
+      if (!side.summary) return analysis::sample_moments(values);
       const double sd = (*side.summary).*fields[f].sd;
       return analysis::SampleMoments{side.summary->steady_trials, (*side.summary).*fields[f].mean,
                                      sd * sd};

@@ -12,25 +12,22 @@
 namespace bikeofc::analysis {
 namespace {
 
-struct Moments {
-  double mean;
-  double variance;  // with n - 1
-};
-
-Moments moments(std::span<const double> values) {
-  double sum = 0.0;
-  for (double v : values) sum += v;
-  const double mean = sum / static_cast<double>(values.size());
-  double squares = 0.0;
-  for (double v : values) squares += (v - mean) * (v - mean);
-  return {mean, squares / static_cast<double>(values.size() - 1)};
-}
-
 Interval clamped(Interval interval, double low, double high) {
   return {std::max(interval.low, low), std::min(interval.high, high)};
 }
 
 }  // namespace
+
+SampleMoments sample_moments(std::span<const double> values) {
+  const auto n = static_cast<std::int64_t>(values.size());
+  if (n == 0) return {};
+  double sum = 0.0;
+  for (double v : values) sum += v;
+  const double mean = sum / static_cast<double>(n);
+  double squares = 0.0;
+  for (double v : values) squares += (v - mean) * (v - mean);
+  return {n, mean, n > 1 ? squares / static_cast<double>(n - 1) : 0.0};
+}
 
 Interval wilson_interval(std::int64_t events, std::int64_t n, double z) {
   if (n <= 0 || events < 0 || events > n)
@@ -90,7 +87,7 @@ MeanDifference paired_mean_difference(std::span<const double> a, std::span<const
     throw std::invalid_argument("paired_mean_difference needs two samples of the same size >= 2");
   std::vector<double> differences(a.size());
   for (std::size_t i = 0; i < a.size(); ++i) differences[i] = a[i] - b[i];
-  const Moments m = moments(differences);
+  const SampleMoments m = sample_moments(differences);
   const double df = static_cast<double>(a.size() - 1);
   const double half = student_t_quantile(0.5 + confidence / 2.0, df) *
                       std::sqrt(m.variance / static_cast<double>(a.size()));
@@ -101,10 +98,7 @@ MeanDifference welch_mean_difference(std::span<const double> a, std::span<const 
                                      double confidence) {
   if (a.size() < 2 || b.size() < 2)
     throw std::invalid_argument("welch_mean_difference needs two samples of size >= 2");
-  const Moments ma = moments(a), mb = moments(b);
-  return welch_mean_difference(
-      SampleMoments{static_cast<std::int64_t>(a.size()), ma.mean, ma.variance},
-      SampleMoments{static_cast<std::int64_t>(b.size()), mb.mean, mb.variance}, confidence);
+  return welch_mean_difference(sample_moments(a), sample_moments(b), confidence);
 }
 
 MeanDifference welch_mean_difference(const SampleMoments& a, const SampleMoments& b,

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <span>
 #include <vector>
 
 namespace bikeofc::analysis {
@@ -41,6 +42,20 @@ Interval paired_reference(std::int64_t a, std::int64_t b, std::int64_t c, std::i
   const double dl1 = p1 - w1.low, du1 = w1.high - p1, dl2 = p2 - w2.low, du2 = w2.high - p2;
   return {p1 - p2 - std::sqrt(dl1 * dl1 - 2 * phi * dl1 * du2 + du2 * du2),
           p1 - p2 + std::sqrt(du1 * du1 - 2 * phi * du1 * dl2 + dl2 * dl2)};
+}
+
+// The moments that Welch's interval takes, by hand: 1..4 have mean 5/2 and variance
+// (9 + 1 + 1 + 9) / 4 / 3 = 5/3; one value has no spread, none has no count.
+TEST(Comparison, SampleMomentsAreTheMeanAndTheUnbiasedVariance) {
+  const std::vector<double> values{1.0, 2.0, 3.0, 4.0};
+  const SampleMoments m = sample_moments(values);
+  EXPECT_EQ(m.count, 4);
+  EXPECT_DOUBLE_EQ(m.mean, 2.5);
+  EXPECT_DOUBLE_EQ(m.variance, 5.0 / 3.0);
+  const std::vector<double> one{7.0};
+  EXPECT_EQ(sample_moments(one).variance, 0.0);
+  EXPECT_EQ(sample_moments(one).mean, 7.0);
+  EXPECT_EQ(sample_moments(std::span<const double>{}).count, 0);
 }
 
 TEST(Comparison, WilsonIntervalIsTheScoreEquationsRoots) {

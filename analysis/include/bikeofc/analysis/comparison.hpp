@@ -65,6 +65,8 @@ struct SampleMoments {
   double mean = 0.0;
   double variance = 0.0;
 };
+/// The moments of `values` (the variance 0 below two values).
+SampleMoments sample_moments(std::span<const double> values);
 /// As above from the two samples' moments. Counts >= 2.
 MeanDifference welch_mean_difference(const SampleMoments& a, const SampleMoments& b,
                                      double confidence);

@@ -224,6 +224,11 @@ constexpr int kProvenanceColumnCount = 5;
 constexpr const char* kTrialProvenanceColumns = ", run_seconds, provenance_id";
 constexpr int kTrialProvenanceColumnCount = 2;
 
+// The names in a comma-separated column list.
+std::size_t column_count(const std::string& columns) {
+  return static_cast<std::size_t>(std::count(columns.begin(), columns.end(), ',')) + 1;
+}
+
 std::string placeholders(std::size_t count) {
   std::string text = "?";
   for (std::size_t i = 1; i < count; ++i) text += ", ?";
@@ -802,12 +807,6 @@ std::string block_columns() {
   return names;
 }
 
-constexpr int kMeasureCount = 0
-#define BIKEOFC_COUNT_MEASURE(member, set) +1
-    BIKEOFC_SUMMARY_MEASURES(BIKEOFC_COUNT_MEASURE)
-#undef BIKEOFC_COUNT_MEASURE
-    ;
-
 void bind_block(detail::Statement& insert, int& index, const core::TrialBlockSummary& block) {
   insert.bind(index++, block.first_trial);
   insert.bind(index++, std::int64_t{block.trials});
@@ -852,9 +851,10 @@ std::int64_t ResultStore::insert_trial_blocks(std::span<const StoredTrialBlock> 
   if (rows.empty()) return 0;
   // A statement per block: blocks are 64 times fewer than trial rows, and each row's
   // change tells whether its trials are new (a block stored before is ignored).
-  static const std::string sql = "INSERT INTO trial_blocks (experiment_id, point, " +
-                                 block_columns() + kProvenanceColumns + ") VALUES (" +
-                                 placeholders(2 + 6 + 5 * kMeasureCount + kProvenanceColumnCount) +
+  static const std::string columns =
+      "experiment_id, point, " + block_columns() + kProvenanceColumns;
+  static const std::string sql = "INSERT INTO trial_blocks (" + columns + ") VALUES (" +
+                                 placeholders(column_count(columns)) +
                                  ") ON CONFLICT (experiment_id, point, first_trial) DO NOTHING";
   Connection& db = impl_->connection;
   const std::string now = utc_now();

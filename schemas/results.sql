@@ -101,12 +101,21 @@ CREATE TABLE IF NOT EXISTS trial_rows (
   balance_metric REAL,              -- [N m] [W]'s BM (the bikebot's trials; version 11)
   intervals      INTEGER NOT NULL,  -- control intervals simulated
   run_seconds    REAL    NOT NULL,
-  provenance_id  INTEGER NOT NULL REFERENCES provenance (id),
-  PRIMARY KEY (experiment_id, point, trial),
-  FOREIGN KEY (experiment_id, point) REFERENCES points (experiment_id, point) ON DELETE CASCADE
+  provenance_id  INTEGER NOT NULL,  -- provenance (id)
+  PRIMARY KEY (experiment_id, point, trial)
 );
 -- A rowid table (rows are appended; only the key index takes the scattered inserts): about
--- twice the ingest rate of WITHOUT ROWID for these rows.
+-- twice the ingest rate of WITHOUT ROWID for these rows. No foreign keys: SQLite's check of
+-- each row's point and provenance took 15% of a stored row's coordinator CPU. ResultStore
+-- checks each point a batch names once, in the batch's transaction, and makes the provenance
+-- rows it names in the same transaction (storage/src/known_trial_points.hpp,
+-- result_provenance.hpp); this trigger deletes a point's trials with it, as ON DELETE CASCADE
+-- would (a deleted experiment's points go by their own cascade, and their trials with them).
+-- Provenance rows are never deleted: one deleted by hand hides its trials from the view.
+CREATE TRIGGER IF NOT EXISTS points_delete_trials AFTER DELETE ON points
+BEGIN
+  DELETE FROM trial_rows WHERE experiment_id = OLD.experiment_id AND point = OLD.point;
+END;
 
 -- The trials with their provenance, in version 12's columns (that version's table of this
 -- name): what queries read. It has no rowid and takes no writes: rows are deleted by hand

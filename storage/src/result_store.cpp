@@ -20,6 +20,7 @@
 #include "bikeofc/analysis/distributions.hpp"
 #include "bikeofc/core/parameter_registry.hpp"
 #include "bikeofc/storage/database_lock.hpp"
+#include "known_trial_points.hpp"
 #include "record_columns.hpp"
 #include "result_provenance.hpp"
 #include "results_schema.hpp"
@@ -683,9 +684,16 @@ std::int64_t insert_results(Connection& db, std::span<const Row> rows, const Ins
 
 std::int64_t ResultStore::insert_trials(std::span<const StoredTrial> trials) {
   impl_->require_writable("insert_trials");
+  const auto name_trial = [](const StoredTrial& trial) {
+    return "trial (experiment " + std::to_string(trial.experiment_id) + ", point " +
+           std::to_string(trial.point) + ", trial " + std::to_string(trial.trial) + ")";
+  };
+  // Rows are bound inside the batch's transaction: so is the check of their points.
+  detail::KnownTrialPoints points(impl_->connection);
   return insert_results(
       impl_->connection, trials, trial_inserts(), std::to_string(trials.size()) + " trials",
-      [](detail::Statement& insert, int& index, const StoredTrial& trial) {
+      [&](detail::Statement& insert, int& index, const StoredTrial& trial) {
+        points.require(trial, name_trial);
         insert.bind(index++, trial.experiment_id);
         insert.bind(index++, trial.point);
         insert.bind(index++, trial.trial);
@@ -696,10 +704,7 @@ std::int64_t ResultStore::insert_trials(std::span<const StoredTrial> trials) {
       [](Connection& db, const ProvenanceColumns& columns) {
         return TrialProvenanceIds(db, columns.now);
       },
-      [](const StoredTrial& trial) {
-        return "trial (experiment " + std::to_string(trial.experiment_id) + ", point " +
-               std::to_string(trial.point) + ", trial " + std::to_string(trial.trial) + ")";
-      });
+      name_trial);
 }
 
 std::int64_t ResultStore::insert_stability(std::span<const StoredStability> rows) {

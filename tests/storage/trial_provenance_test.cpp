@@ -77,7 +77,53 @@ TEST(TrialProvenance, IsOneRowPerWorkerAndBatchAndReadsBackPerTrial) {
             "run_seconds,core_version,build_flags,stored_at");
   EXPECT_EQ(query_text(path, "SELECT COUNT(*) FROM trials WHERE worker = 'host-b/2'"),
             std::to_string(50 + 10));
-  EXPECT_EQ(query_text(path, "SELECT COUNT(*) FROM pragma_foreign_key_check('trial_rows')"), "0");
+  EXPECT_EQ(query_text(path,
+                       "SELECT COUNT(*) FROM trial_rows r WHERE NOT EXISTS (SELECT 1 FROM "
+                       "provenance p WHERE p.id = r.provenance_id)"),
+            "0");
+}
+
+// trial_rows has no foreign keys (their per-row checks were 15% of a stored row's CPU): the
+// store refuses a batch with a trial of an unknown point, naming it, and stores nothing of it;
+// deleting a point deletes its trials and counts them, as the cascade did.
+TEST(TrialProvenance, PointsAreCheckedPerBatchAndTheirDeletionDeletesTheirTrials) {
+  TemporaryDirectory dir;
+  const std::string path = (dir.path() / "points.db").string();
+  ResultStore store(path);
+  const std::int64_t first = store.create_experiment(speed_sweep(3, 100, "a"), "0.1.0");
+  const std::int64_t second = store.create_experiment(speed_sweep(3, 100, "b"), "0.1.0");
+  std::vector<StoredTrial> batch;
+  for (int trial = 0; trial < 30; ++trial) batch.push_back(make_trial(first, trial % 3, trial));
+  std::vector<StoredTrial> bad = batch;
+  bad.push_back(make_trial(second + 1, 0, 0));  // no such experiment
+  try {
+    store.insert_trials(bad);
+    FAIL() << "stored a trial of an unknown experiment";
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(std::string(error.what()).find("experiment 3, point 0, trial 0"), std::string::npos)
+        << error.what();
+  }
+  bad.back() = make_trial(first, 3, 0);  // no such point
+  EXPECT_THROW(store.insert_trials(bad), std::runtime_error);
+  EXPECT_EQ(query_text(path, "SELECT COUNT(*) FROM trial_rows"), "0");
+  EXPECT_EQ(query_text(path, "SELECT COUNT(*) FROM provenance"), "0");
+
+  ASSERT_EQ(store.insert_trials(batch), 30);
+  for (int trial = 0; trial < 5; ++trial)
+    batch[static_cast<std::size_t>(trial)].experiment_id = second;
+  ASSERT_EQ(store.insert_trials(std::vector(batch.begin(), batch.begin() + 5)), 5);
+  EXPECT_EQ(query_text(path, "DELETE FROM points WHERE experiment_id = 1 AND point = 1", true),
+            "(no row)");
+  EXPECT_EQ(query_text(path, "SELECT COUNT(*) FROM trials WHERE experiment_id = 1"), "20");
+  EXPECT_EQ(store.experiment(first)->results_done, 20);
+  // (With foreign keys on, as the store's connections have them, an experiment's deletion
+  // deletes its points, and so their trials.)
+  EXPECT_EQ(query_text(path, "DELETE FROM points WHERE experiment_id = 1", true), "(no row)");
+  EXPECT_EQ(query_text(path,
+                       "SELECT group_concat(experiment_id) FROM (SELECT DISTINCT "
+                       "experiment_id FROM trial_rows)"),
+            "2");
+  EXPECT_EQ(store.experiment(second)->results_done, 5);
 }
 
 }  // namespace

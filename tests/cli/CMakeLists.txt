@@ -9,11 +9,11 @@ add_executable(cli_tests command_line_test.cpp conventions_test.cpp eigen_comman
                          threshold_output_test.cpp numeric_options_test.cpp one_json_test.cpp
                          figure_layout_test.cpp check_command_test.cpp
                          experiment_states_output_test.cpp
-                         ${PROJECT_SOURCE_DIR}/cli/progress_rate.cpp
-                         ${PROJECT_SOURCE_DIR}/cli/table_format.cpp ${PROJECT_SOURCE_DIR}/cli/gnuplot.cpp
-                         ${PROJECT_SOURCE_DIR}/cli/axis_label.cpp)
+                         ${PROJECT_SOURCE_DIR}/cli/progress_rate.cpp)
+# The tables, figures and axis labels from the command's own library (compiled once, there).
 target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/cli)
-target_link_libraries(cli_tests PRIVATE bikeofc_storage CLI11::CLI11 nlohmann_json::nlohmann_json GTest::gtest_main)
+target_link_libraries(cli_tests PRIVATE bikeofc_cli_results bikeofc_storage CLI11::CLI11 nlohmann_json::nlohmann_json
+                                        GTest::gtest_main)
 add_dependencies(cli_tests bikeofc bikeofc_man_and_completion bikeofc-coordinator bikeofc-worker)
 target_compile_definitions(cli_tests PRIVATE BIKEOFC_TEST_CLI="$<TARGET_FILE:bikeofc>"
                                              BIKEOFC_TEST_COORDINATOR="$<TARGET_FILE:bikeofc-coordinator>"

@@ -25,4 +25,4 @@ target_compile_definitions(dashboard_tests PRIVATE
   BIKEOFC_TEST_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/cyclonedds-loopback.xml"
   BIKEOFC_TEST_CHROMIUM="${BIKEOFC_CHROMIUM}"
   BIKEOFC_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(dashboard_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS dashboard TIMEOUT 120)
+gtest_discover_tests(dashboard_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS dashboard TIMEOUT 120 COST 120)

@@ -28,7 +28,7 @@ target_compile_definitions(deploy_tests PRIVATE
   BIKEOFC_TEST_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/cyclonedds-loopback.xml"
   BIKEOFC_TEST_SCHEMAS="${PROJECT_SOURCE_DIR}/schemas")
 # A test that cannot make its network lab reports SKIPPED, and ctest counts it so.
-gtest_discover_tests(deploy_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS deploy TIMEOUT 120
+gtest_discover_tests(deploy_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS deploy TIMEOUT 120 COST 120
                      SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 
 # An outsider: built only from schemas/bikeofc.idl's generated types and the Cyclone C API

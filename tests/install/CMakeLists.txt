@@ -5,4 +5,4 @@
 add_test(NAME Install.InstallsFindsPackagesRunsAndPurgesCleanly
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(Install.InstallsFindsPackagesRunsAndPurgesCleanly PROPERTIES
-                     LABELS install SKIP_RETURN_CODE 77 TIMEOUT 600)
+                     LABELS install SKIP_RETURN_CODE 77 TIMEOUT 600 COST 600)

@@ -7,5 +7,5 @@ endif()
 add_test(NAME Python.PackageMatchesTheCommandLine
          COMMAND ${BIKEOFC_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(Python.PackageMatchesTheCommandLine PROPERTIES
-  LABELS python TIMEOUT 900
+  LABELS python TIMEOUT 900 COST 900
   ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;BIKEOFC_EXECUTABLE=$<TARGET_FILE:bikeofc>;BIKEOFC_SOURCE_DIR=${PROJECT_SOURCE_DIR};CYCLONEDDS_URI=file://${PROJECT_SOURCE_DIR}/deploy/cyclonedds-loopback.xml;BIKEOFC_FIGURE_DIR=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1")

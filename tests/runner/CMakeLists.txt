@@ -34,7 +34,7 @@ function(bikeofc_runner_tests name)
     BIKEOFC_TEST_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"
     ${helper_definitions})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_LIST ${name}_TESTS
-                       PROPERTIES TIMEOUT ${arg_TIMEOUT})
+                       PROPERTIES TIMEOUT ${arg_TIMEOUT} COST ${arg_TIMEOUT})
   # The labels are set by a ctest script of ours, run after the discovered tests are added: a
   # list of labels does not pass through PROPERTIES (its expansions split "runner;integrity"
   # into the label runner and a property named integrity).

@@ -18,5 +18,5 @@ target_compile_definitions(slurm_tests PRIVATE
   BIKEOFC_TEST_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/cyclonedds-loopback.xml"
   BIKEOFC_TEST_SCHEMAS="${PROJECT_SOURCE_DIR}/schemas")
 # A test that cannot start its cluster reports SKIPPED, and ctest counts it so.
-gtest_discover_tests(slurm_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slurm TIMEOUT 240
+gtest_discover_tests(slurm_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slurm TIMEOUT 240 COST 240
                      SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")

@@ -730,14 +730,29 @@ class Coordinator {
 
   // ---- results ----------------------------------------------------------------------
 
+  // A few results at a time, their rows stored once eight flushes' worth wait: a thousand
+  // slots' results arrive together (a million trial rows at jobs of 1024), and taking them
+  // all before storing any kept them all in memory at once (700 MiB), out of the caches
+  // (bench/fleet_bench, README "What bounds a coordinator"). Fewer are stored after the
+  // turn's assignments, as before (a flush before them delays every slot's next job). At
+  // most 256 results a turn of the loop, so that results arriving as fast as they are
+  // stored do not hold up the assignments (the rest are taken in the next turn, which does
+  // not wait).
   void take_results() {
-    for (auto& received : result_reader_.take()) {
-      if (!received.malformed.empty()) {
-        ++malformed_;
-        log("dropped a malformed job result: " + received.malformed);
-        continue;
+    constexpr std::size_t results_per_take = 16;
+    constexpr int takes_per_turn = 16;
+    for (int take = 0; take < takes_per_turn; ++take) {
+      const auto taken = result_reader_.take(results_per_take);
+      for (const auto& received : taken) {
+        if (!received.malformed.empty()) {
+          ++malformed_;
+          log("dropped a malformed job result: " + received.malformed);
+          continue;
+        }
+        if (received.message) handle_result(*received.message, received.sender);
       }
-      if (received.message) handle_result(*received.message, received.sender);
+      if (buffer_.waiting() >= 8 * options_.flush_rows) flush();
+      if (taken.size() < results_per_take) break;
     }
   }
 

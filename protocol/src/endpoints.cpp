@@ -745,15 +745,16 @@ Reader<Message>::Reader(const Participant& participant, const std::string& parti
 }
 
 template <class Message>
-std::vector<Received<Message>> Reader<Message>::take() const {
+std::vector<Received<Message>> Reader<Message>::take(std::size_t max_samples) const {
   using Wire = typename Traits<Message>::Wire;
   constexpr std::size_t batch = 64;
   std::vector<Received<Message>> received;
-  for (;;) {
+  while (received.size() < max_samples) {
     std::array<void*, batch> samples{};  // null: Cyclone lends its buffers
     std::array<dds_sample_info_t, batch> infos{};
+    const std::size_t want = std::min(batch, max_samples - received.size());
     const dds_return_t count =
-        dds_take(entity_.handle(), samples.data(), infos.data(), batch, batch);
+        dds_take(entity_.handle(), samples.data(), infos.data(), want, static_cast<uint32_t>(want));
     if (count <= 0) break;
     for (dds_return_t i = 0; i < count; ++i) {
       Received<Message> r;
@@ -767,7 +768,7 @@ std::vector<Received<Message>> Reader<Message>::take() const {
       received.push_back(std::move(r));
     }
     dds_return_loan(entity_.handle(), samples.data(), count);
-    if (static_cast<std::size_t>(count) < batch) break;
+    if (static_cast<std::size_t>(count) < want) break;
   }
   return received;
 }

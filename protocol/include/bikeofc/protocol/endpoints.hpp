@@ -20,6 +20,7 @@
 // worker dies its WorkerStatus instance becomes not-alive-no-writers at the coordinator.
 
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <optional>
 #include <set>
@@ -73,9 +74,11 @@ template <class Message>
 class Reader {
  public:
   explicit Reader(const Participant& participant, const std::string& partition = "");
-  /// Takes every available sample. A sample that fails validation (wrong protocol
-  /// version, out-of-range fields) comes back with `malformed` set and no message.
-  std::vector<Received<Message>> take() const;
+  /// Takes every available sample, or at most `max_samples`. A sample that fails validation
+  /// (wrong protocol version, out-of-range fields) comes back with `malformed` set and no
+  /// message.
+  std::vector<Received<Message>> take(
+      std::size_t max_samples = std::numeric_limits<std::size_t>::max()) const;
   std::int32_t matched_writers() const;
   /// The DDS participants (as Received::sender identifies them) that have a writer matched
   /// with this reader now: who is still there, whatever the instance states say.

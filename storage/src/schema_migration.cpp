@@ -48,6 +48,19 @@ bool has_table(Connection& connection, const char* name) {
   return row->column_int64(0) != 0;
 }
 
+// Throws, naming what a rebuild lost, unless `missing_sql` counts no row of the old table
+// missing from the new one. The migration's transaction then leaves the file as it was.
+void require_every_row_copied(Connection& connection, const std::string& missing_sql,
+                              const std::string& rebuilding, const std::string& rows) {
+  auto missing = connection.cached(missing_sql);
+  missing->step();
+  if (missing->column_int64(0) != 0) {
+    throw std::runtime_error("result database '" + connection.path() + "': " + rebuilding +
+                             " lost " + std::to_string(missing->column_int64(0)) + " " + rows +
+                             "; the file is unchanged");
+  }
+}
+
 bool has_column(Connection& connection, const char* table, const char* column) {
   auto row = connection.cached("SELECT COUNT(*) FROM pragma_table_info(?) WHERE name = ?");
   row->bind(1, std::string_view(table));
@@ -88,17 +101,10 @@ void rebuild_experiments(Connection& connection) {
       "trials_done, created_at, updated_at FROM experiments_old");
   // Every row copied with its id, so that points, trials and failed jobs still have their
   // experiment (cheaper than PRAGMA foreign_key_check over millions of trials).
-  {
-    auto missing = connection.cached(
-        "SELECT COUNT(*) FROM experiments_old o WHERE NOT EXISTS (SELECT 1 FROM experiments e "
-        "WHERE e.id = o.id)");
-    missing->step();
-    if (missing->column_int64(0) != 0) {
-      throw std::runtime_error(
-          "result database '" + connection.path() + "': rebuilding the experiments table lost " +
-          std::to_string(missing->column_int64(0)) + " experiments; the file is unchanged");
-    }
-  }
+  require_every_row_copied(connection,
+                           "SELECT COUNT(*) FROM experiments_old o WHERE NOT EXISTS (SELECT 1 "
+                           "FROM experiments e WHERE e.id = o.id)",
+                           "rebuilding the experiments table", "experiments");
   connection.execute_script("DROP TABLE experiments_old");
 }
 
@@ -150,16 +156,9 @@ void rebuild_points(Connection& connection) {
   }
   connection.execute_script("INSERT INTO points (" + columns + ") SELECT " + columns +
                             " FROM points_old");
-  {
-    auto counts = connection.cached(
-        "SELECT (SELECT COUNT(*) FROM points_old) - (SELECT COUNT(*) FROM points)");
-    counts->step();
-    if (counts->column_int64(0) != 0) {
-      throw std::runtime_error(
-          "result database '" + connection.path() + "': rebuilding the points table lost " +
-          std::to_string(counts->column_int64(0)) + " points; the file is unchanged");
-    }
-  }
+  require_every_row_copied(
+      connection, "SELECT (SELECT COUNT(*) FROM points_old) - (SELECT COUNT(*) FROM points)",
+      "rebuilding the points table", "points");
   connection.execute_script("DROP TABLE points_old");
 }
 
@@ -187,16 +186,10 @@ void allow_every_kind(Connection& connection) {
       "SELECT id, name, status, status_message, spec_json, spec_hash, core_version, axes_json, "
       "seed, kind, trials_per_point, results_total, results_done, created_at, updated_at "
       "FROM experiments_old");
-  {
-    auto counts = connection.cached(
-        "SELECT (SELECT COUNT(*) FROM experiments_old) - (SELECT COUNT(*) FROM experiments)");
-    counts->step();
-    if (counts->column_int64(0) != 0) {
-      throw std::runtime_error(
-          "result database '" + connection.path() + "': rebuilding the experiments table lost " +
-          std::to_string(counts->column_int64(0)) + " experiments; the file is unchanged");
-    }
-  }
+  require_every_row_copied(
+      connection,
+      "SELECT (SELECT COUNT(*) FROM experiments_old) - (SELECT COUNT(*) FROM experiments)",
+      "rebuilding the experiments table", "experiments");
   connection.execute_script("DROP TABLE experiments_old");
 }
 
@@ -245,16 +238,9 @@ void move_trial_provenance(Connection& connection) {
       "JOIN temp.provenance_of o ON o.worker = t.worker AND o.core_version = t.core_version "
       "AND o.build_flags = t.build_flags AND o.stored_at = t.stored_at ORDER BY t.rowid;"
       "DROP TABLE temp.provenance_of;");
-  {
-    auto counts = connection.cached(
-        "SELECT (SELECT COUNT(*) FROM trials_old) - (SELECT COUNT(*) FROM trial_rows)");
-    counts->step();
-    if (counts->column_int64(0) != 0) {
-      throw std::runtime_error(
-          "result database '" + connection.path() + "': moving the trials to trial_rows lost " +
-          std::to_string(counts->column_int64(0)) + " trials; the file is unchanged");
-    }
-  }
+  require_every_row_copied(
+      connection, "SELECT (SELECT COUNT(*) FROM trials_old) - (SELECT COUNT(*) FROM trial_rows)",
+      "moving the trials to trial_rows", "trials");
   connection.execute_script("DROP TABLE trials_old");
 }
 

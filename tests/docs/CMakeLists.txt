@@ -23,10 +23,70 @@ set_tests_properties(
 set_tests_properties(ModelCitations.ResolveInDocsModel ModelCitations.DanglingCitationsAreReported
                      PROPERTIES LABELS docs)
 
-# docs/ARCHITECTURE.md's facts that the code decides (registry size, schema versions, kinds).
-add_executable(architecture_facts_tests architecture_facts_test.cpp)
+# docs/ARCHITECTURE.md's facts that the code decides (registry size, schema versions, kinds,
+# models, targets, tables, subcommands, ...), and every path the docs name.
+add_executable(architecture_facts_tests architecture_facts_test.cpp build_targets_test.cpp
+                                        doc_paths_test.cpp doc_text.cpp)
 target_link_libraries(architecture_facts_tests PRIVATE bikeofc::core bikeofc_spec bikeofc_storage
                                                        GTest::gtest_main)
 target_compile_definitions(architecture_facts_tests PRIVATE
-                           BIKEOFC_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+                           BIKEOFC_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           BIKEOFC_BUILD_TARGETS_FILE="${CMAKE_CURRENT_BINARY_DIR}/build_targets.txt")
 gtest_discover_tests(architecture_facts_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS docs TIMEOUT 60)
+
+# The build's own list of targets, which ArchitectureFacts compares with ARCHITECTURE.md's
+# target list: each configured directory's BUILDSYSTEM_TARGETS, so that targets named in a loop
+# (bench's *_bench) or by a function (protocol's bikeofc_idl, python's pybind11 module) count,
+# and each target's link libraries with aliases resolved (bikeofc::core is bikeofc_core). It is
+# read when the top-level directory has been processed, since bench/ comes after tests/. Lines
+# of name|type|source directory|link libraries|interface link libraries, lists ';'-separated.
+# Targets of what this configuration leaves out (fuzz/ outside -DBIKEOFC_FUZZ=ON, python/ in a
+# sanitizer build) are the test's to read from their CMakeLists.txt.
+function(bikeofc_resolved_links target property out)
+  get_target_property(items ${target} ${property})
+  set(resolved "")
+  if(items)
+    foreach(item IN LISTS items)
+      # A static library's PRIVATE links reach its users as $<LINK_ONLY:...>: not PUBLIC.
+      if(item MATCHES "^\\$<LINK_ONLY:")
+        continue()
+      endif()
+      if(TARGET ${item})
+        get_target_property(aliased ${item} ALIASED_TARGET)
+        if(aliased)
+          set(item ${aliased})
+        endif()
+      endif()
+      list(APPEND resolved ${item})
+    endforeach()
+  endif()
+  set(${out} "${resolved}" PARENT_SCOPE)
+endfunction()
+function(bikeofc_write_build_targets file)
+  set(text "")
+  set(directories ${PROJECT_SOURCE_DIR})
+  while(directories)
+    list(POP_FRONT directories directory)
+    get_property(subdirectories DIRECTORY ${directory} PROPERTY SUBDIRECTORIES)
+    list(APPEND directories ${subdirectories})
+    get_property(targets DIRECTORY ${directory} PROPERTY BUILDSYSTEM_TARGETS)
+    file(RELATIVE_PATH relative ${PROJECT_SOURCE_DIR} ${directory})
+    foreach(target IN LISTS targets)
+      get_target_property(type ${target} TYPE)
+      set(links "")
+      if(NOT type STREQUAL "UTILITY" AND NOT type STREQUAL "INTERFACE_LIBRARY")
+        bikeofc_resolved_links(${target} LINK_LIBRARIES links)
+      endif()
+      set(interface_links "")
+      if(NOT type STREQUAL "UTILITY")
+        bikeofc_resolved_links(${target} INTERFACE_LINK_LIBRARIES interface_links)
+      endif()
+      string(APPEND text "${target}|${type}|${relative}|${links}|${interface_links}\n")
+    endforeach()
+  endwhile()
+  file(WRITE ${file} "${text}")
+endfunction()
+# (A deferred call's arguments are evaluated when it runs, in the top-level directory: EVAL
+# binds the file name now.)
+cmake_language(EVAL CODE "cmake_language(DEFER DIRECTORY [[${PROJECT_SOURCE_DIR}]] CALL
+                          bikeofc_write_build_targets [[${CMAKE_CURRENT_BINARY_DIR}/build_targets.txt]])")

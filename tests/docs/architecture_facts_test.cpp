@@ -1,32 +1,33 @@
 // docs/ARCHITECTURE.md's facts that the code decides, read from the code (issue 30 found 6
 // of 10 stale: 48 registry entries where there were 90, schema 8 where it was 10, a kind
 // "refused by the coordinator" that ran): the parameter registry's size and its sweepable
-// share, the schema version and the compatible version, and every experiment kind.
+// share, the schema version, the compatible version and the migration steps, every
+// experiment kind, model, controller and integrator, the protocol version, the summary block,
+// the tables and views of the schema, the subcommands, the public headers of core and spec,
+// and the test directories. The target list is build_targets_test.cpp's, the paths
+// doc_paths_test.cpp's.
 
 #include <gtest/gtest.h>
 
 #include <cctype>
-#include <fstream>
 #include <regex>
-#include <sstream>
 #include <string>
 
 #include "bikeofc/core/parameter_registry.hpp"
+#include "bikeofc/core/trial_summary.hpp"
 #include "bikeofc/spec/computation.hpp"
 #include "bikeofc/storage/result_store.hpp"
+#include "doc_text.hpp"
 
 namespace {
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read " + path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using bikeofc::docs::matches_in;
+using bikeofc::docs::names_in_backticks;
+using bikeofc::docs::section;
+using bikeofc::docs::source_text;
 
 const std::string& architecture() {
-  static const std::string text = read_text(BIKEOFC_TEST_SOURCE_DIR "/docs/ARCHITECTURE.md");
+  static const std::string text = source_text("docs/ARCHITECTURE.md");
   return text;
 }
 
@@ -51,7 +52,7 @@ TEST(ArchitectureFacts, TheSchemaVersionsAreTheStores) {
   EXPECT_EQ(stated(R"(`kResultSchemaVersion`\s+=\s+(\d+))"),
             bikeofc::storage::kResultSchemaVersion);
   // The compatible version is stamped by the schema script.
-  const std::string schema = read_text(BIKEOFC_TEST_SOURCE_DIR "/schemas/results.sql");
+  const std::string schema = source_text("schemas/results.sql");
   std::smatch match;
   ASSERT_TRUE(
       std::regex_search(schema, match, std::regex(R"(VALUES \('compatible_version', (\d+)\))")));
@@ -66,6 +67,106 @@ TEST(ArchitectureFacts, EveryKindIsDescribedAndNoneIsSaidToBeRefused) {
         << "ARCHITECTURE.md does not describe the kind " << kind;
   }
   EXPECT_EQ(architecture().find("refused by the coordinator"), std::string::npos);
+}
+
+TEST(ArchitectureFacts, EveryMigrationStepIsDescribed) {
+  const auto oldest = std::stoll(matches_in(source_text("storage/src/schema_migration.hpp"),
+                                            R"(kOldestMigratedSchemaVersion = (\d+);)")
+                                     .at(0));
+  const long long current = bikeofc::storage::kResultSchemaVersion;
+  EXPECT_EQ(stated(R"(a\s+file\s+of\s+version\s+(\d+)\s+to)"), oldest);
+  EXPECT_EQ(stated(R"(a\s+file\s+of\s+version\s+\d+\s+to\s+(\d+)\s+is\s+migrated)"), current - 1);
+  for (auto version = oldest; version < current; ++version) {
+    const auto step = std::to_string(version) + "\u2192" + std::to_string(version + 1);
+    EXPECT_NE(architecture().find(step), std::string::npos)
+        << "ARCHITECTURE.md does not describe the migration step " << step;
+  }
+}
+
+// As specs spell them: the registry's choices of "model", "controller" and "integrator" are
+// the enums' names.
+TEST(ArchitectureFacts, EveryModelControllerAndIntegratorIsNamed) {
+  for (const char* parameter : {"model", "controller", "integrator"}) {
+    const auto* found = bikeofc::core::find_parameter(parameter);
+    ASSERT_NE(found, nullptr) << parameter;
+    ASSERT_FALSE(found->choices.empty()) << parameter;
+    for (const auto choice : found->choices) {
+      EXPECT_TRUE(names_in_backticks(architecture(), std::string(choice)))
+          << "ARCHITECTURE.md does not name the " << parameter << " `" << choice << "`";
+    }
+  }
+}
+
+TEST(ArchitectureFacts, TheProtocolVersionIsTheIdls) {
+  const auto idl =
+      matches_in(source_text("schemas/bikeofc.idl"), R"(const long PROTOCOL_VERSION = (\d+);)");
+  ASSERT_EQ(idl.size(), 1U);
+  EXPECT_EQ(stated(R"(`PROTOCOL_VERSION`\s+(\d+))"), std::stoll(idl[0]));
+}
+
+TEST(ArchitectureFacts, TheSummaryBlockIsTheCores) {
+  EXPECT_EQ(stated(R"(`core::kSummaryBlockTrials`\s+\((\d+)\))"),
+            bikeofc::core::kSummaryBlockTrials);
+}
+
+// In the paragraph that lists them, "Tables (`schemas/results.sql`): ...".
+TEST(ArchitectureFacts, EveryTableAndViewIsDescribed) {
+  const auto storage = section(architecture(), "## Storage");
+  const auto begin = storage.find("Tables (`schemas/results.sql`)");
+  ASSERT_NE(begin, std::string::npos);
+  const auto tables = storage.substr(begin, storage.find("\n\n", begin) - begin);
+  const auto names =
+      matches_in(source_text("schemas/results.sql"),
+                 R"(CREATE\s+(?:TEMP\s+)?(?:TABLE|VIEW)\s+(?:IF\s+NOT\s+EXISTS\s+)?(\w+))");
+  ASSERT_GE(names.size(), 8U);
+  for (const auto& name : names) {
+    EXPECT_TRUE(names_in_backticks(tables, name))
+        << "ARCHITECTURE.md's list of tables and views leaves out " << name;
+  }
+}
+
+TEST(ArchitectureFacts, EverySubcommandIsDescribed) {
+  const auto command_line = section(architecture(), "## Command line");
+  std::size_t subcommands = 0;
+  for (const auto& file : bikeofc::docs::source_tree().files) {
+    if (!file.starts_with("cli/") || !file.ends_with(".cpp")) continue;
+    for (const auto& name : matches_in(source_text(file), R"re(add_subcommand\(\s*"([\w-]+)")re")) {
+      ++subcommands;
+      EXPECT_TRUE(names_in_backticks(command_line, name))
+          << "ARCHITECTURE.md's Command line does not describe `bikeofc " << name << "` (" << file
+          << ")";
+    }
+  }
+  EXPECT_GE(subcommands, 10U);
+}
+
+// The headers the core and spec rows of Parts enumerate, by their names without .hpp.
+TEST(ArchitectureFacts, EveryPublicHeaderOfCoreAndSpecIsNamed) {
+  const auto parts = section(architecture(), "## Parts");
+  for (const std::string part : {"core", "spec"}) {
+    const auto row = parts.substr(parts.find("| `" + part + "/` |"));
+    const auto row_text = row.substr(0, row.find('\n'));
+    const auto directory = part + "/include/bikeofc/" + part + "/";
+    for (const auto& file : bikeofc::docs::source_tree().files) {
+      if (!file.starts_with(directory) || !file.ends_with(".hpp")) continue;
+      const auto name = file.substr(directory.size(), file.size() - directory.size() - 4);
+      EXPECT_TRUE(names_in_backticks(row_text, name) || names_in_backticks(row_text, name + ".hpp"))
+          << "ARCHITECTURE.md's row of " << part << "/ does not name its public header " << file;
+    }
+  }
+}
+
+TEST(ArchitectureFacts, EveryTestDirectoryIsInTheTable) {
+  const auto tests = section(architecture(), "## Tests");
+  const auto parts = matches_in(source_text("tests/CMakeLists.txt"), R"(foreach\(part ([\w ]+)\))");
+  ASSERT_EQ(parts.size(), 1U);
+  std::size_t directories = 0;
+  for (const auto& part : matches_in(parts[0], R"((\w+))")) {
+    ++directories;
+    EXPECT_TRUE(names_in_backticks(tests, "tests/" + part))
+        << "ARCHITECTURE.md's Tests does not describe tests/" << part;
+  }
+  EXPECT_GE(directories, 5U);
 }
 
 }  // namespace

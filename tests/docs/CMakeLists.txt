@@ -26,7 +26,7 @@ set_tests_properties(ModelCitations.ResolveInDocsModel ModelCitations.DanglingCi
 # docs/ARCHITECTURE.md's facts that the code decides (registry size, schema versions, kinds,
 # models, targets, tables, subcommands, ...), and every path the docs name.
 add_executable(architecture_facts_tests architecture_facts_test.cpp build_targets_test.cpp
-                                        doc_paths_test.cpp doc_text.cpp)
+                                        doc_names_test.cpp doc_paths_test.cpp doc_text.cpp)
 target_link_libraries(architecture_facts_tests PRIVATE bikeofc::core bikeofc_spec bikeofc_storage
                                                        GTest::gtest_main)
 target_compile_definitions(architecture_facts_tests PRIVATE

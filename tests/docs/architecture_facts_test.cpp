@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cctype>
+#include <cmath>
 #include <regex>
 #include <string>
 
@@ -67,6 +68,64 @@ TEST(ArchitectureFacts, EveryKindIsDescribedAndNoneIsSaidToBeRefused) {
         << "ARCHITECTURE.md does not describe the kind " << kind;
   }
   EXPECT_EQ(architecture().find("refused by the coordinator"), std::string::npos);
+}
+
+/// The number that `pattern`'s first group matches in `text` (digit group commas and
+/// apostrophes dropped, as in 100,000 and 100'000), or NaN when it does not match.
+double number_in(const std::string& text, const std::string& pattern) {
+  std::smatch match;
+  if (!std::regex_search(text, match, std::regex(pattern))) return std::nan("");
+  std::string digits = match[1];
+  std::erase_if(digits, [](char c) { return c == ',' || c == '\''; });
+  return std::stod(digits);
+}
+
+// The numbers the Runner section states that are constants and defaults of the code, read
+// where the code spells them: a change of either side fails here, and so does a rewording
+// that the patterns no longer find.
+TEST(ArchitectureFacts, TheRunnersNumbersAreTheCodes) {
+  struct Fact {
+    const char* file;
+    const char* code;     // its first group is the code's value
+    const char* doc;      // its first group is ARCHITECTURE.md's
+    double doc_unit = 1;  // the code's value of one of the doc's units (1000: ms for s)
+  };
+  const Fact facts[] = {
+      {"coordinator/src/job_plan.cpp", R"(target_job_seconds = ([\d.]+);)",
+       R"(about\s+([\d.]+)\s+s\s+of\s+estimated)"},
+      {"coordinator/src/job_plan.cpp", R"(min_jobs_per_experiment = (\d+);)",
+       R"(at\s+most\s+1/(\d+)\s+of\s+the\s+experiment's)"},
+      {"protocol/include/bikeofc/protocol/messages.hpp", R"(max_job_trials = ([\d']+);)",
+       R"(min\(trials\s+per\s+point,\s+([\d,]+)\))"},
+      {"coordinator/include/bikeofc/coordinator/job_scheduler.hpp",
+       R"(double safety_factor = ([\d.]+);)", R"(clamp\(([\d.]+)\s+×)"},
+      {"coordinator/include/bikeofc/coordinator/job_scheduler.hpp",
+       R"(double floor_seconds = ([\d.]+);)", R"(remaining\s+results,\s+([\d.]+)\s+s,)"},
+      {"coordinator/include/bikeofc/coordinator/job_scheduler.hpp",
+       R"(double cap_seconds = ([\d.]+);)", R"(results,\s+[\d.]+\s+s,\s+([\d.]+)\s+s\))"},
+      {"coordinator/include/bikeofc/coordinator/job_scheduler.hpp",
+       R"(int quarantine_after = (\d+);)", R"(misses\s+(\d+)\s+deadlines\s+in\s+a\s+row)"},
+      {"coordinator/include/bikeofc/coordinator/job_scheduler.hpp", R"(int max_attempts = (\d+);)",
+       R"(retried\s+up\s+to\s+(\d+)\s+attempts)"},
+      {"coordinator/include/bikeofc/coordinator/coordinator_service.hpp",
+       R"(double flush_seconds = ([\d.]+);)", R"(at\s+least\s+every\s+([\d.]+)\s+s\s+or)"},
+      {"coordinator/include/bikeofc/coordinator/coordinator_service.hpp",
+       R"(std::size_t flush_rows = (\d+);)", R"(or\s+every\s+([\d,]+)\s+rows)"},
+      {"storage/include/bikeofc/storage/result_store.hpp", R"(kPointsPerTransaction = (\d+);)",
+       R"(transactions\s+of\s+([\d,]+)\s+points)"},
+      {"worker/include/bikeofc/worker/prepared_point_cache.hpp", R"(capacity = (\d+)\))",
+       R"(the\s+last\s+(\d+)\s+points\s+prepared)"},
+      {"worker/src/worker_service.cpp",
+       R"(heartbeat_interval = std::chrono::milliseconds\((\d+)\))",
+       R"(re-announce\s+every\s+(\d+)\s+s)", 1000},
+  };
+  for (const auto& fact : facts) {
+    const double code = number_in(source_text(fact.file), fact.code);
+    const double doc = number_in(architecture(), fact.doc);
+    EXPECT_FALSE(std::isnan(code)) << fact.file << " no longer spells " << fact.code;
+    EXPECT_FALSE(std::isnan(doc)) << "ARCHITECTURE.md no longer says " << fact.doc;
+    EXPECT_EQ(doc * fact.doc_unit, code) << fact.file << ": " << fact.code;
+  }
 }
 
 TEST(ArchitectureFacts, EveryMigrationStepIsDescribed) {

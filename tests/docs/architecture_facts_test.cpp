@@ -12,6 +12,7 @@
 #include <cctype>
 #include <cmath>
 #include <regex>
+#include <set>
 #include <string>
 
 #include "bikeofc/core/parameter_registry.hpp"
@@ -197,6 +198,19 @@ TEST(ArchitectureFacts, EverySubcommandIsDescribed) {
     }
   }
   EXPECT_GE(subcommands, 10U);
+}
+
+TEST(ArchitectureFacts, TheExitCodesAreTheTables) {
+  std::set<long long> code;
+  for (const auto& value : matches_in(source_text("cli/exit_codes.hpp"), R"(\n\s+\w+ = (\d+),)")) {
+    code.insert(std::stoll(value));
+  }
+  const auto listed = matches_in(architecture(), R"(and\s+the\s+man\s+page:\s+([^;]+);)");
+  ASSERT_EQ(listed.size(), 1U) << "ARCHITECTURE.md no longer lists the exit codes";
+  std::set<long long> doc;
+  for (const auto& value : matches_in(listed[0], R"((\d+))")) doc.insert(std::stoll(value));
+  EXPECT_GE(code.size(), 3U);
+  EXPECT_EQ(doc, code);
 }
 
 // The headers the core and spec rows of Parts enumerate, by their names without .hpp.

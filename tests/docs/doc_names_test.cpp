@@ -7,7 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cctype>
+#include <regex>
+#include <set>
 #include <string>
 #include <unordered_set>
 
@@ -82,6 +85,53 @@ TEST(ArchitectureFacts, EveryNameOfTheCodeItGivesIsTheCodes) {
   }
   EXPECT_GE(checked, 100U);
   EXPECT_EQ(unknown, "") << "names in ARCHITECTURE.md that no source has";
+}
+
+}  // namespace
+
+namespace {
+
+/// The tests of tests/, as `Suite.Name`: gtest's TEST, TEST_F and TEST_P, and ctest's
+/// add_test(NAME ...). (A parameterised test's instances carry a prefix and a suffix around
+/// these; `Suite.*` names the suite.)
+std::set<std::string> test_names() {
+  std::set<std::string> names;
+  const std::regex gtest(R"(TEST(?:_F|_P)?\(\s*(\w+),\s*(\w+)\))");
+  const std::regex ctest(R"(add_test\(\s*NAME\s+(\w+)\.(\w+))");
+  for (const auto& file : bikeofc::docs::source_tree().files) {
+    if (!file.starts_with("tests/") || file == "tests/docs/doc_names_test.cpp") continue;
+    const bool is_cmake = file.ends_with("CMakeLists.txt");
+    if (!is_cmake && !file.ends_with(".cpp")) continue;
+    const auto text = bikeofc::docs::source_text(file);
+    const auto& pattern = is_cmake ? ctest : gtest;
+    for (auto m = std::sregex_iterator(text.begin(), text.end(), pattern);
+         m != std::sregex_iterator(); ++m) {
+      names.insert((*m)[1].str() + "." + (*m)[2].str());
+    }
+  }
+  return names;
+}
+
+TEST(ArchitectureFacts, EveryTestItCitesExists) {
+  const auto architecture = bikeofc::docs::source_text("docs/ARCHITECTURE.md");
+  const auto tests = test_names();
+  ASSERT_GE(tests.size(), 100U);
+  const std::regex cited(R"(`([A-Z]\w*)\.(\w+|\*)`)");
+  std::size_t checked = 0;
+  for (auto m = std::sregex_iterator(architecture.begin(), architecture.end(), cited);
+       m != std::sregex_iterator(); ++m) {
+    ++checked;
+    const std::string suite = (*m)[1];
+    const std::string name = (*m)[2];
+    const bool found =
+        name == "*"
+            ? std::any_of(tests.begin(), tests.end(),
+                          [&](const std::string& test) { return test.starts_with(suite + "."); })
+            : tests.contains(suite + "." + name);
+    EXPECT_TRUE(found) << "ARCHITECTURE.md cites the test " << suite << "." << name
+                       << ", which tests/ does not have";
+  }
+  EXPECT_GE(checked, 5U);
 }
 
 }  // namespace

@@ -81,10 +81,11 @@ double number_in(const std::string& text, const std::string& pattern) {
   return std::stod(digits);
 }
 
-// The numbers the Runner section states that are constants and defaults of the code, read
+// The numbers ARCHITECTURE.md states that are constants and defaults of the code (most of them
+// the Runner section's), read
 // where the code spells them: a change of either side fails here, and so does a rewording
 // that the patterns no longer find.
-TEST(ArchitectureFacts, TheRunnersNumbersAreTheCodes) {
+TEST(ArchitectureFacts, ItsNumbersAreTheCodes) {
   struct Fact {
     const char* file;
     const char* code;     // its first group is the code's value
@@ -116,6 +117,8 @@ TEST(ArchitectureFacts, TheRunnersNumbersAreTheCodes) {
        R"(transactions\s+of\s+([\d,]+)\s+points)"},
       {"worker/include/bikeofc/worker/prepared_point_cache.hpp", R"(capacity = (\d+)\))",
        R"(the\s+last\s+(\d+)\s+points\s+prepared)"},
+      {"cmake/CoreSourceHash.cmake", R"(SUBSTRING "\$\{hash\}" 0 (\d+))",
+       R"(the\s+first\s+(\d+)\s+hex\s+digits)"},
       {"worker/src/worker_service.cpp",
        R"(heartbeat_interval = std::chrono::milliseconds\((\d+)\))",
        R"(re-announce\s+every\s+(\d+)\s+s)", 1000},

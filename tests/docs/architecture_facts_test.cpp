@@ -11,6 +11,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <map>
 #include <regex>
 #include <set>
 #include <string>
@@ -243,6 +244,36 @@ TEST(ArchitectureFacts, EveryTestDirectoryIsInTheTable) {
         << "ARCHITECTURE.md's Tests does not describe tests/" << part;
   }
   EXPECT_GE(directories, 5U);
+}
+
+// The labels column of the Tests table against the LABELS of each directory's CMakeLists.txt
+// (the words after LABELS, up to the next keyword: `LABELS runner integrity TIMEOUT 400`,
+// `LABELS "cli;runner"`), directory by directory, both ways.
+TEST(ArchitectureFacts, EveryTestLabelIsInTheTable) {
+  const auto tests = section(architecture(), "## Tests");
+  std::map<std::string, std::set<std::string>> listed;
+  std::string directory;
+  for (const auto& row : matches_in(tests, R"(\n(\|[^\n]*\|))")) {
+    const auto cells = matches_in(row, R"(\|([^|]*))");
+    if (cells.size() < 3) continue;
+    const auto named = matches_in(cells[0], R"(`(tests/\w+)`)");
+    if (!named.empty()) directory = named[0];
+    if (directory.empty()) continue;
+    for (const auto& label : matches_in(cells[cells.size() - 2], R"(([a-z]+))")) {
+      listed[directory].insert(label);
+    }
+  }
+  ASSERT_GE(listed.size(), 5U) << "no Tests table with labels in ARCHITECTURE.md";
+  for (const auto& [listed_directory, labels] : listed) {
+    std::set<std::string> used;
+    std::string cmake = source_text(listed_directory + "/CMakeLists.txt");
+    // Comments say "LABELS" too.
+    cmake = std::regex_replace(cmake, std::regex(R"(#[^\n]*)"), "");
+    for (const auto& words : matches_in(cmake, R"(LABELS\s+"?([a-z;]+(?:\s+[a-z]+)*))")) {
+      for (const auto& label : matches_in(words, R"(([a-z]+))")) used.insert(label);
+    }
+    EXPECT_EQ(labels, used) << "the labels of " << listed_directory;
+  }
 }
 
 }  // namespace

@@ -39,7 +39,8 @@ gtest_discover_tests(architecture_facts_tests DISCOVERY_TIMEOUT 60 PROPERTIES LA
 # (bench's *_bench) or by a function (protocol's bikeofc_idl, python's pybind11 module) count,
 # and each target's link libraries with aliases resolved (bikeofc::core is bikeofc_core). It is
 # read when the top-level directory has been processed, since bench/ comes after tests/. Lines
-# of name|type|source directory|link libraries|interface link libraries, lists ';'-separated.
+# of name|type|source directory|link libraries|interface link libraries, lists ';'-separated,
+# and @directory for each directory configured.
 # Targets of what this configuration leaves out (fuzz/ outside -DBIKEOFC_FUZZ=ON, python/ in a
 # sanitizer build) are the test's to read from their CMakeLists.txt.
 function(bikeofc_resolved_links target property out)
@@ -71,6 +72,7 @@ function(bikeofc_write_build_targets file)
     list(APPEND directories ${subdirectories})
     get_property(targets DIRECTORY ${directory} PROPERTY BUILDSYSTEM_TARGETS)
     file(RELATIVE_PATH relative ${PROJECT_SOURCE_DIR} ${directory})
+    string(APPEND text "@${relative}\n")
     foreach(target IN LISTS targets)
       get_target_property(type ${target} TYPE)
       set(links "")

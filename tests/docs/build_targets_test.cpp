@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <iostream>
 #include <map>
 #include <regex>
 #include <set>
@@ -48,10 +49,23 @@ std::string trimmed(const std::string& text) {
   return text.substr(begin, text.find_last_not_of(" \t") - begin + 1);
 }
 
-std::map<std::string, Target> build_targets() {
+struct Build {
   std::map<std::string, Target> targets;
+  std::set<std::string> directories;  // configured, relative to the source tree ("" the root)
+  // Directories with a CMakeLists.txt that this configuration left out and that name targets
+  // by a variable (bench/'s *_bench with -DBIKEOFC_BUILD_BENCH=OFF): their names are unknown.
+  std::set<std::string> unread_directories;
+};
+
+Build read_build() {
+  Build build;
+  auto& targets = build.targets;
   std::istringstream lines(bikeofc::docs::read_text(BIKEOFC_BUILD_TARGETS_FILE));
   for (std::string line; std::getline(lines, line);) {
+    if (line.starts_with("@")) {
+      build.directories.insert(line.substr(1));
+      continue;
+    }
     const auto fields = split(line, '|');
     if (fields.size() != 5) throw std::runtime_error("build_targets.txt: " + line);
     Target target{fields[1], fields[2], true, {}, {}};
@@ -66,30 +80,34 @@ std::map<std::string, Target> build_targets() {
   // The literal names of the tree's CMakeLists.txt, for what this configuration leaves out.
   static const std::regex call(
       R"((add_library|add_executable|pybind11_add_module)\(\s*([\w.+-]+)\s+(\w*))");
+  static const std::regex named_by_a_variable(R"((add_library|add_executable)\(\s*\$)");
   for (const auto& file : source_tree().files) {
     if (!(file == "CMakeLists.txt" || file.ends_with("/CMakeLists.txt")) ||
         file.starts_with("docs/")) {
       continue;
     }
     const auto text = source_text(file);
+    const auto slash = file.rfind('/');
+    const auto directory = slash == std::string::npos ? std::string() : file.substr(0, slash);
     for (auto m = std::sregex_iterator(text.begin(), text.end(), call); m != std::sregex_iterator();
          ++m) {
       if ((*m)[3] == "ALIAS" || targets.contains((*m)[2])) continue;
-      const auto slash = file.rfind('/');
-      targets[(*m)[2]] = Target{(*m)[1] == "add_executable" ? "EXECUTABLE" : "LIBRARY",
-                                slash == std::string::npos ? "" : file.substr(0, slash),
-                                false,
-                                {},
-                                {}};
+      targets[(*m)[2]] =
+          Target{(*m)[1] == "add_executable" ? "EXECUTABLE" : "LIBRARY", directory, false, {}, {}};
+    }
+    if (!build.directories.contains(directory) && std::regex_search(text, named_by_a_variable)) {
+      build.unread_directories.insert(directory);
     }
   }
-  return targets;
+  return build;
 }
 
-const std::map<std::string, Target>& targets() {
-  static const auto all = build_targets();
-  return all;
+const Build& build() {
+  static const Build read = read_build();
+  return read;
 }
+
+const std::map<std::string, Target>& targets() { return build().targets; }
 
 /// A library or executable of the product: not a custom target, not in tests/, bench/ or the
 /// docs' examples.
@@ -177,9 +195,16 @@ TEST(ArchitectureFacts, EveryTargetTheListNamesExists) {
   ASSERT_FALSE(listed.empty()) << "no target list in ARCHITECTURE.md";
   for (const auto& entry : listed) {
     for (const auto& name : entry.names) {
-      EXPECT_TRUE(std::any_of(targets().begin(), targets().end(),
-                              [&](const auto& target) { return matches(name, target.first); }))
-          << "ARCHITECTURE.md lists the target " << name << ", which the build does not have";
+      const bool found = std::any_of(targets().begin(), targets().end(), [&](const auto& target) {
+        return matches(name, target.first);
+      });
+      if (!found && !build().unread_directories.empty()) {
+        std::cout << "cannot check " << name << ": this configuration leaves out "
+                  << *build().unread_directories.begin() << "/\n";
+        continue;
+      }
+      EXPECT_TRUE(found) << "ARCHITECTURE.md lists the target " << name
+                         << ", which the build does not have";
     }
   }
 }

@@ -24,7 +24,8 @@ set_tests_properties(ModelCitations.ResolveInDocsModel ModelCitations.DanglingCi
                      PROPERTIES LABELS docs)
 
 # docs/ARCHITECTURE.md's facts that the code decides (registry size, schema versions, kinds,
-# models, targets, tables, subcommands, ...), and every path the docs name.
+# models, targets and their links, tables, subcommands, defaults, ...), the names of the code
+# and the tests it gives, and every path that README.md and docs/*.md name.
 add_executable(architecture_facts_tests architecture_facts_test.cpp build_targets_test.cpp
                                         doc_names_test.cpp doc_paths_test.cpp doc_text.cpp)
 target_link_libraries(architecture_facts_tests PRIVATE bikeofc::core bikeofc_spec bikeofc_storage

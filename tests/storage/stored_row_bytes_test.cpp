@@ -1,0 +1,128 @@
+// The rows of the thresholds, boundaries and failed_jobs tables, every stored value as SQLite
+// quotes it (exact, with its type), are the rows the store wrote before those rows were bound
+// from field lists (the expected texts were read from files written by commit f0f97f2):
+// the field lists change how the store spells its SQL, never what it stores.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "bikeofc/storage/result_store.hpp"
+#include "storage_test_support.hpp"
+#include "stored_thresholds.hpp"
+
+namespace bikeofc::storage {
+namespace {
+
+using testing_support::query_text;
+
+spec::ExperimentSpec plane_spec() {
+  return spec::parse_experiment({{"name", "plane"},
+                                 {"kind", "boundary"},
+                                 {"model", "sdp"},
+                                 {"parameters", {{"controller", "pd_delay"}, {"subject", "A"}}},
+                                 {"sweep", {{"tau3", {0.2, 0.3}}}},
+                                 {"boundary",
+                                  {{"x", {{"parameter", "kb1"}, {"range", {0, 30}}}},
+                                   {"y", {{"parameter", "kb2"}, {"range", {0, 10}}}},
+                                   {"coarse_points", 3},
+                                   {"levels", 1}}}});
+}
+
+// Every column of `table`'s rows (but `leave_out`) as "quote(a),quote(b),...", one line a
+// row, in the primary key's order.
+std::string quoted_rows(const std::string& path, const std::string& table,
+                        const std::string& order_by, const std::string& leave_out = "") {
+  const std::string columns = query_text(
+      path,
+      "SELECT group_concat('quote(' || name || ')', \" || ',' || \") FROM (SELECT name FROM "
+      "pragma_table_info('" +
+          table + "') WHERE name != '" + leave_out + "' ORDER BY cid)");
+  return query_text(path, "SELECT group_concat(row, char(10)) FROM (SELECT " + columns +
+                              " AS row FROM " + table + " ORDER BY " + order_by + ")");
+}
+
+TEST(StoredRowBytes, ThresholdRowsAreTheRowsOfBefore) {
+  testing_support::TemporaryDirectory directory;
+  const std::string path = (directory.path() / "t.db").string();
+  {
+    ResultStore store(path);
+    const std::int64_t id = store.create_experiment(speed_window_spec(30), "0.1.0");
+    std::vector<StoredThreshold> rows(2);
+    for (int k = 0; k < 2; ++k) {
+      StoredThreshold& row = rows[k];
+      row.experiment_id = id;
+      row.grid_point = k;
+      row.edge = k == 0 ? "lower" : "single";
+      row.values = {{"noise", 0.1 + 0.2 * k}, {"mode", "a\"b"}};
+      row.status = k == 0 ? "running" : "budget_spent";
+      row.estimate = 1.0 / 3.0 + k;
+      row.interval_low = -1e-300;
+      row.interval_high = 2.0 / 3.0;
+      row.credibility = 0.95;
+      row.trials = 16 + k;
+      row.skids = 5;
+      row.rounds = 2;
+      row.curve_threshold = 1.0 / 3.0 + 1e-17;
+      row.curve_slope = 12.5;
+      row.curve_lapse = std::nextafter(0.004, 1.0);
+    }
+    store.store_thresholds(rows);
+  }
+  EXPECT_EQ(quoted_rows(path, "thresholds", "grid_point, edge"),
+            R"(1,0,'lower','{"mode":"a\"b","noise":0.1}','running',3.33333333333333314829e-01,)"
+            R"(-1.0e-300,6.66666666666666629659e-01,0.95,16,5,2,3.33333333333333314829e-01,12.5,)"
+            R"(4.00000000000000095062e-03)"
+            "\n"
+            R"(1,1,'single','{"mode":"a\"b","noise":0.30000000000000004}','budget_spent',)"
+            R"(1.33333333333333325931e+00,-1.0e-300,6.66666666666666629659e-01,0.95,17,5,2,)"
+            R"(3.33333333333333314829e-01,12.5,4.00000000000000095062e-03)");
+}
+
+TEST(StoredRowBytes, BoundaryRowsAreTheRowsOfBefore) {
+  testing_support::TemporaryDirectory directory;
+  const std::string path = (directory.path() / "b.db").string();
+  {
+    ResultStore store(path);
+    const std::int64_t id = store.create_experiment(plane_spec(), "0.1.0");
+    std::vector<StoredBoundary> rows(2);
+    for (int k = 0; k < 2; ++k) {
+      rows[k].experiment_id = id;
+      rows[k].grid_point = k;
+      rows[k].values = {{"tau3", k == 0 ? 0.2 : 0.1 + 0.2}};
+      rows[k].status = k == 0 ? "tracing" : "done";
+      rows[k].level = 1 + k;
+      rows[k].evaluations = 9;
+      rows[k].lattice_points = 5;
+      rows[k].stable_fraction = 1.0 / 3.0;
+    }
+    rows[1].polylines = {{{0.1 + 0.2, 1.0 / 3.0}, {7.5, 2.5}, {0.1 + 0.2, 1.0 / 3.0}},
+                         {{0.0, 1e-300}, {30.0, 10.0}}};
+    store.store_boundaries(rows);
+  }
+  EXPECT_EQ(quoted_rows(path, "boundaries", "grid_point"),
+            R"(1,0,'{"tau3":0.2}','tracing',1,9,5,3.33333333333333314829e-01,'[]')"
+            "\n"
+            R"(1,1,'{"tau3":0.30000000000000004}','done',2,9,5,3.33333333333333314829e-01,)"
+            R"('[[[0.30000000000000004,0.3333333333333333],[7.5,2.5],)"
+            R"([0.30000000000000004,0.3333333333333333]],[[0.0,1e-300],[30.0,10.0]]]')");
+}
+
+TEST(StoredRowBytes, FailedJobRowsAreTheRowsOfBefore) {
+  testing_support::TemporaryDirectory directory;
+  const std::string path = (directory.path() / "f.db").string();
+  {
+    ResultStore store(path);
+    const std::int64_t id = store.create_experiment(testing_support::speed_sweep(), "0.1.0");
+    store.record_failed_job(id, 1, 0, 10, "worker lost: 'w-1'");
+    store.record_failed_job(id, 2, 5, 3, "");
+    store.record_failed_job(id, 1, 0, 4, "again");  // replaces the first
+  }
+  EXPECT_EQ(quoted_rows(path, "failed_jobs", "point, first_trial", "failed_at"),
+            "1,1,0,4,'again'\n1,2,5,3,''");
+}
+
+}  // namespace
+}  // namespace bikeofc::storage

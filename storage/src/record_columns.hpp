@@ -1,9 +1,13 @@
 #pragma once
-// The SQL columns of a result record, from its field list (core/record_fields.hpp): one
+// The SQL columns of a stored record, from its field list (core/record_fields.hpp): one
 // column per field, named as the field, bound and read in the list's order. Flags and counts
-// are INTEGER (flags 0/1); numbers REAL, NaN and an absent optional stored as NULL.
+// are INTEGER (flags 0/1); numbers REAL, NaN and an absent optional stored as NULL; text TEXT;
+// any other value (a JSON document, a threshold's polylines) TEXT, its JSON as nlohmann dumps
+// it (17 significant digits, so that numbers read back bit for bit).
 
 #include <cstdint>
+#include <initializer_list>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -14,14 +18,21 @@
 
 namespace bikeofc::storage::detail {
 
+/// A field stored as its JSON text: a value of no column type of its own (never a number: one
+/// of a type without bind_value and read_value below does not compile).
+template <class Value>
+inline constexpr bool is_json_column =
+    !std::is_arithmetic_v<Value> && !std::is_same_v<Value, std::optional<double>> &&
+    !std::is_same_v<Value, std::string>;
+
 /// The declared type of a field's column in schemas/results.sql.
 template <class Value>
 constexpr std::string_view sql_type() {
   if constexpr (std::is_same_v<Value, double> || std::is_same_v<Value, std::optional<double>>) {
     return "REAL";
+  } else if constexpr (std::is_same_v<Value, std::string> || is_json_column<Value>) {
+    return "TEXT";
   } else {
-    static_assert(std::is_same_v<Value, bool> || std::is_same_v<Value, std::int32_t>,
-                  "a field type without a column type");
     return "INTEGER";
   }
 }
@@ -39,14 +50,49 @@ std::string column_names(std::string_view table = "") {
   return names;
 }
 
+/// "name1, name2, ...": the record's columns alone; each name after `table` when given.
+template <class Record>
+std::string column_list(std::string_view table = "") {
+  return column_names<Record>(table).substr(2);
+}
+
+/// "name = excluded.name, ..." for each field not named in `key` (an upsert's SET clause).
+template <class Record>
+std::string excluded_assignments(std::initializer_list<std::string_view> key) {
+  std::string assignments;
+  core::for_each_field<Record>([&](const auto& field) {
+    for (std::string_view name : key) {
+      if (name == field.name) return;
+    }
+    if (!assignments.empty()) assignments += ", ";
+    assignments += std::string(field.name) + " = excluded." + std::string(field.name);
+  });
+  return assignments;
+}
+
 inline void bind_value(Statement& statement, int index, bool value) {
   statement.bind(index, std::int64_t{value ? 1 : 0});
 }
 inline void bind_value(Statement& statement, int index, std::int32_t value) {
   statement.bind(index, std::int64_t{value});
 }
+inline void bind_value(Statement& statement, int index, std::int64_t value) {
+  statement.bind(index, value);
+}
 inline void bind_value(Statement& statement, int index, double value) {
   statement.bind(index, value);
+}
+inline void bind_value(Statement& statement, int index, const std::string& value) {
+  statement.bind(index, std::string_view(value));
+}
+template <class Value>
+requires is_json_column<Value>
+void bind_value(Statement& statement, int index, const Value& value) {
+  if constexpr (std::is_same_v<Value, nlohmann::json>) {
+    statement.bind(index, std::string_view(value.dump()));
+  } else {
+    statement.bind(index, std::string_view(nlohmann::json(value).dump()));
+  }
 }
 inline void bind_value(Statement& statement, int index, const std::optional<double>& value) {
   if (value) {
@@ -75,8 +121,19 @@ inline void read_value(const Statement& statement, int column, bool& value) {
 inline void read_value(const Statement& statement, int column, std::int32_t& value) {
   value = static_cast<std::int32_t>(statement.column_int64(column));
 }
+inline void read_value(const Statement& statement, int column, std::int64_t& value) {
+  value = statement.column_int64(column);
+}
 inline void read_value(const Statement& statement, int column, double& value) {
   value = statement.column_double(column);
+}
+inline void read_value(const Statement& statement, int column, std::string& value) {
+  value = statement.column_text(column);
+}
+template <class Value>
+requires is_json_column<Value>
+void read_value(const Statement& statement, int column, Value& value) {
+  value = nlohmann::json::parse(statement.column_text(column)).template get<Value>();
 }
 inline void read_value(const Statement& statement, int column, std::optional<double>& value) {
   value = statement.is_null(column) ? std::nullopt

@@ -1,8 +1,8 @@
 #pragma once
 // How a stored result row names who computed it: a stability row's provenance columns (text in
 // the row), and a trial row's provenance_id, its batch's row of the provenance table for its
-// worker and build (schemas/results.sql, version 13). For result_store.cpp's INSERTs; not
-// part of the store's interface.
+// worker and build (schemas/results.sql, version 13). For the result tables' INSERTs
+// (result_row_inserts.hpp); not part of the store's interface.
 
 #include <cstdint>
 #include <string>
@@ -12,6 +12,14 @@
 #include "sqlite_connection.hpp"
 
 namespace bikeofc::storage::detail {
+
+// The columns beside a result record's: who computed it, and when it was stored (a trial
+// row has its run_seconds and a provenance_id instead: kTrialProvenanceColumns).
+inline constexpr const char* kProvenanceColumns =
+    ", worker, run_seconds, core_version, build_flags, stored_at";
+inline constexpr int kProvenanceColumnCount = 5;
+inline constexpr const char* kTrialProvenanceColumns = ", run_seconds, provenance_id";
+inline constexpr int kTrialProvenanceColumnCount = 2;
 
 // Binds a result row's provenance columns (kProvenanceColumns) from `index` on, the text
 // unowned or copied (`copy_text`) into SQLite; `now` is the batch's stored_at.

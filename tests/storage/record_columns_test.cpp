@@ -1,8 +1,9 @@
 // The trials and stability tables of schemas/results.sql have one column per field of the
 // result records' field lists (core/record_fields.hpp), of the type the field's C++ type
-// maps to, besides their key and provenance columns; and the rows those lists write are the
-// rows written before the lists existed (skid_time NULL without a skid, the PD rider's
-// continuous-time columns NULL for an OFC point).
+// maps to, besides their key and provenance columns (the thresholds, boundaries and
+// failed_jobs tables: one per field of their rows' lists, storage/src/*_table.hpp); and the rows
+// those lists write are the rows written before the lists existed (skid_time NULL without a skid,
+// the PD rider's continuous-time columns NULL for an OFC point).
 
 #include "record_columns.hpp"
 
@@ -16,7 +17,10 @@
 #include "bikeofc/core/point_stability.hpp"
 #include "bikeofc/core/trial_result.hpp"
 #include "bikeofc/storage/result_store.hpp"
+#include "boundary_table.hpp"
+#include "failed_job_table.hpp"
 #include "storage_test_support.hpp"
+#include "threshold_table.hpp"
 
 namespace bikeofc::storage {
 namespace {
@@ -83,6 +87,26 @@ TEST_F(RecordColumnsTest, StabilityTableHasAColumnPerSampledAndContinuousField) 
               {"experiment_id", "point", "worker", "run_seconds", "core_version", "build_flags",
                "stored_at"},
               "stability");
+}
+
+// The adaptive experiments' tables and failed_jobs are their rows' field lists and no more
+// (failed_jobs besides its experiment_id): the INSERTs and SELECTs name no other column.
+TEST_F(RecordColumnsTest, ThresholdsTableIsStoredThresholdsFieldList) {
+  auto thresholds = columns("thresholds");
+  expect_field_columns<StoredThreshold>(thresholds, "thresholds");
+  expect_only(thresholds, {}, "thresholds");
+}
+
+TEST_F(RecordColumnsTest, BoundariesTableIsStoredBoundarysFieldList) {
+  auto boundaries = columns("boundaries");
+  expect_field_columns<StoredBoundary>(boundaries, "boundaries");
+  expect_only(boundaries, {}, "boundaries");
+}
+
+TEST_F(RecordColumnsTest, FailedJobsTableIsFailedJobsFieldListAfterItsExperiment) {
+  auto failed_jobs = columns("failed_jobs");
+  expect_field_columns<FailedJob>(failed_jobs, "failed_jobs");
+  expect_only(failed_jobs, {"experiment_id"}, "failed_jobs");
 }
 
 TEST_F(RecordColumnsTest, TrialRowsAreTheRowsOfBefore) {

@@ -1,0 +1,50 @@
+// The failed_jobs table (failed_job_table.hpp).
+
+#include "failed_job_table.hpp"
+
+#include "record_columns.hpp"
+#include "store_support.hpp"
+
+namespace bikeofc::storage::detail {
+
+std::string failed_job_stored_sql(const std::string& kind) {
+  return "CASE WHEN " + kind +
+         " IN ('stability', 'boundary') THEN (SELECT COUNT(*) FROM stability s WHERE "
+         "s.experiment_id = f.experiment_id AND s.point = f.point) ELSE (SELECT COUNT(*) FROM "
+         "trials t WHERE t.experiment_id = f.experiment_id AND t.point = f.point AND t.trial >= "
+         "f.first_trial AND t.trial < f.first_trial + f.count) END";
+}
+
+void FailedJobTable::insert(std::int64_t experiment_id, const FailedJob& job) {
+  static const std::string sql =
+      "INSERT INTO failed_jobs (experiment_id" + column_names<FailedJob>() + ") VALUES (" +
+      placeholders(1 + core::field_count<FailedJob>) +
+      ") ON CONFLICT (experiment_id, point, first_trial) DO UPDATE SET " +
+      excluded_assignments<FailedJob>({"point", "first_trial"});
+  auto insert = db_.cached(sql);
+  int index = 1;
+  insert->bind(index++, experiment_id);
+  bind_fields(*insert, index, job);
+  insert->step();
+}
+
+std::vector<FailedJob> FailedJobTable::missing(std::int64_t experiment_id) {
+  std::vector<FailedJob> jobs;
+  // A job whose results a resumed run has stored since is history, not a failure: left out.
+  static const std::string sql =
+      "SELECT " + column_list<FailedJob>("f.") +
+      " FROM failed_jobs f JOIN experiments e ON e.id = f.experiment_id WHERE f.experiment_id = "
+      "? AND f.count > " +
+      failed_job_stored_sql("e.kind") + " ORDER BY f.point, f.first_trial";
+  auto select = db_.cached(sql);
+  select->bind(1, experiment_id);
+  while (select->step()) {
+    FailedJob job;
+    int column = 0;
+    read_fields(*select, column, job);
+    jobs.push_back(std::move(job));
+  }
+  return jobs;
+}
+
+}  // namespace bikeofc::storage::detail

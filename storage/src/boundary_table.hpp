@@ -18,21 +18,17 @@ template <>
 struct RecordFields<storage::StoredBoundary> {
   using Record = storage::StoredBoundary;
   static constexpr std::tuple fields{
-      BIKEOFC_RECORD_FIELD(experiment_id, "experiment_id", "", "its experiment")
-          BIKEOFC_RECORD_FIELD(grid_point, "grid_point", "",
-                               "the point of the axes but the plane's")
-              BIKEOFC_RECORD_FIELD(values, "values_json", "",
-                                   "the grid point's values by axis name")
-                  BIKEOFC_RECORD_FIELD(status, "status", "", "'tracing' or 'done'")
-                      BIKEOFC_RECORD_FIELD(level, "level", "",
-                                           "the level being analysed (0: the coarse grid)")
-                          BIKEOFC_RECORD_FIELD(evaluations, "evaluations", "", "points analysed")
-                              BIKEOFC_RECORD_FIELD(lattice_points, "lattice_points", "",
-                                                   "the finest lattice's side")
-                                  BIKEOFC_RECORD_FIELD(stable_fraction, "stable_fraction", "",
-                                                       "share classified stable")
+      RecordField{"experiment_id", &Record::experiment_id, "", "its experiment"},
+      RecordField{"grid_point", &Record::grid_point, "", "the point of the axes but the plane's"},
+      RecordField{"values_json", &Record::values, "", "the grid point's values by axis name"},
+      RecordField{"status", &Record::status, "", "'tracing' or 'done'"},
+      RecordField{"level", &Record::level, "", "the level being analysed (0: the coarse grid)"},
+      RecordField{"evaluations", &Record::evaluations, "", "points analysed"},
+      RecordField{"lattice_points", &Record::lattice_points, "", "the finest lattice's side"},
+      RecordField{"stable_fraction", &Record::stable_fraction, "", "share classified stable"},
       // Dumped with 17 significant digits, so that the polylines read back bit for bit.
-      BIKEOFC_RECORD_FIELD(polylines, "polylines_json", "plane units", "[[[x, y], ...], ...]")};
+      RecordField{"polylines_json", &Record::polylines, "plane units", "[[[x, y], ...], ...]"},
+  };
 };
 static_assert(field_count<storage::StoredBoundary> == member_count<storage::StoredBoundary>(),
               "every member of StoredBoundary is listed");

@@ -17,12 +17,12 @@ template <>
 struct RecordFields<storage::FailedJob> {
   using Record = storage::FailedJob;
   static constexpr std::tuple fields{
-      BIKEOFC_RECORD_FIELD(point, "point", "", "the sweep point of the job")
-          BIKEOFC_RECORD_FIELD(first_trial, "first_trial", "", "its first trial (0: an analysis)")
-              BIKEOFC_RECORD_FIELD(count, "count", "", "its results (trials, or 1: an analysis)")
-                  BIKEOFC_RECORD_FIELD(error, "error", "", "the last worker's error")
-                      BIKEOFC_RECORD_FIELD(failed_at, "failed_at", "",
-                                           "when it failed for good (ISO 8601 UTC)")};
+      RecordField{"point", &Record::point, "", "the sweep point of the job"},
+      RecordField{"first_trial", &Record::first_trial, "", "its first trial (0: an analysis)"},
+      RecordField{"count", &Record::count, "", "its results (trials, or 1: an analysis)"},
+      RecordField{"error", &Record::error, "", "the last worker's error"},
+      RecordField{"failed_at", &Record::failed_at, "", "when it failed for good (ISO 8601 UTC)"},
+  };
 };
 static_assert(field_count<storage::FailedJob> == member_count<storage::FailedJob>(),
               "every member of FailedJob is listed");

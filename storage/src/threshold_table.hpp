@@ -18,36 +18,22 @@ template <>
 struct RecordFields<storage::StoredThreshold> {
   using Record = storage::StoredThreshold;
   static constexpr std::tuple fields{
-      BIKEOFC_RECORD_FIELD(
-          experiment_id, "experiment_id", "",
-          "its experiment") BIKEOFC_RECORD_FIELD(grid_point, "grid_point", "",
-                                                 "the point of the axes but the stimulus")
-          BIKEOFC_RECORD_FIELD(edge, "edge", "", "'single', 'lower' or 'upper'")
-              BIKEOFC_RECORD_FIELD(values, "values_json", "",
-                                   "the grid point's values by axis name")
-                  BIKEOFC_RECORD_FIELD(status, "status", "",
-                                       "'running', 'converged' or 'budget_spent'")
-                      BIKEOFC_RECORD_FIELD(
-                          estimate, "estimate", "stimulus",
-                          "the posterior median") BIKEOFC_RECORD_FIELD(interval_low, "interval_low",
-                                                                       "stimulus",
-                                                                       "credible interval, low end")
-                          BIKEOFC_RECORD_FIELD(
-                              interval_high, "interval_high", "stimulus",
-                              "and its high end") BIKEOFC_RECORD_FIELD(credibility, "credibility",
-                                                                       "",
-                                                                       "the interval's credibility")
-                              BIKEOFC_RECORD_FIELD(trials, "trials", "", "trials run for it")
-                                  BIKEOFC_RECORD_FIELD(skids, "skids", "", "of which skidded")
-                                      BIKEOFC_RECORD_FIELD(rounds, "rounds", "", "rounds planned")
-                                          BIKEOFC_RECORD_FIELD(curve_threshold, "curve_threshold",
-                                                               "stimulus", "the fitted curve's")
-                                              BIKEOFC_RECORD_FIELD(curve_slope, "curve_slope",
-                                                                   "per range",
-                                                                   "the fitted curve's slope")
-                                                  BIKEOFC_RECORD_FIELD(
-                                                      curve_lapse, "curve_lapse", "",
-                                                      "the fitted curve's lapse rate")};
+      RecordField{"experiment_id", &Record::experiment_id, "", "its experiment"},
+      RecordField{"grid_point", &Record::grid_point, "", "the point of the axes but the stimulus"},
+      RecordField{"edge", &Record::edge, "", "'single', 'lower' or 'upper'"},
+      RecordField{"values_json", &Record::values, "", "the grid point's values by axis name"},
+      RecordField{"status", &Record::status, "", "'running', 'converged' or 'budget_spent'"},
+      RecordField{"estimate", &Record::estimate, "stimulus", "the posterior median"},
+      RecordField{"interval_low", &Record::interval_low, "stimulus", "credible interval, low end"},
+      RecordField{"interval_high", &Record::interval_high, "stimulus", "and its high end"},
+      RecordField{"credibility", &Record::credibility, "", "the interval's credibility"},
+      RecordField{"trials", &Record::trials, "", "trials run for it"},
+      RecordField{"skids", &Record::skids, "", "of which skidded"},
+      RecordField{"rounds", &Record::rounds, "", "rounds planned"},
+      RecordField{"curve_threshold", &Record::curve_threshold, "stimulus", "the fitted curve's"},
+      RecordField{"curve_slope", &Record::curve_slope, "per range", "the fitted curve's slope"},
+      RecordField{"curve_lapse", &Record::curve_lapse, "", "the fitted curve's lapse rate"},
+  };
 };
 static_assert(field_count<storage::StoredThreshold> == member_count<storage::StoredThreshold>(),
               "every member of StoredThreshold is listed");

@@ -91,19 +91,19 @@ TEST_F(RecordColumnsTest, StabilityTableHasAColumnPerSampledAndContinuousField) 
 
 // The adaptive experiments' tables and failed_jobs are their rows' field lists and no more
 // (failed_jobs besides its experiment_id): the INSERTs and SELECTs name no other column.
-TEST_F(RecordColumnsTest, ThresholdsTableIsStoredThresholdsFieldList) {
+TEST_F(RecordColumnsTest, ThresholdsTableIsStoredThresholdFieldList) {
   auto thresholds = columns("thresholds");
   expect_field_columns<StoredThreshold>(thresholds, "thresholds");
   expect_only(thresholds, {}, "thresholds");
 }
 
-TEST_F(RecordColumnsTest, BoundariesTableIsStoredBoundarysFieldList) {
+TEST_F(RecordColumnsTest, BoundariesTableIsStoredBoundaryFieldList) {
   auto boundaries = columns("boundaries");
   expect_field_columns<StoredBoundary>(boundaries, "boundaries");
   expect_only(boundaries, {}, "boundaries");
 }
 
-TEST_F(RecordColumnsTest, FailedJobsTableIsFailedJobsFieldListAfterItsExperiment) {
+TEST_F(RecordColumnsTest, FailedJobsTableIsFailedJobFieldListAfterItsExperiment) {
   auto failed_jobs = columns("failed_jobs");
   expect_field_columns<FailedJob>(failed_jobs, "failed_jobs");
   expect_only(failed_jobs, {"experiment_id"}, "failed_jobs");

@@ -1,10 +1,10 @@
 #include "bikeofc/spec/computation.hpp"
 
-#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "bikeofc/spec/experiment_spec.hpp"
 #include "boundary_spec.hpp"
+#include "saturating.hpp"
 #include "threshold_spec.hpp"
 
 namespace bikeofc::spec {
@@ -18,12 +18,7 @@ struct Overloaded : Visitors... {
 template <class... Visitors>
 Overloaded(Visitors...) -> Overloaded<Visitors...>;
 
-std::int64_t saturating_product(std::int64_t a, std::int64_t b) {
-  if (a != 0 && b > std::numeric_limits<std::int64_t>::max() / a) {
-    return std::numeric_limits<std::int64_t>::max();
-  }
-  return a * b;
-}
+using detail::saturating_product;
 
 }  // namespace
 

@@ -70,8 +70,7 @@ class Reader {
                                     const std::vector<std::string_view>& choices) {
     if (!value.is_string() ||
         std::find(choices.begin(), choices.end(), value.get<std::string>()) == choices.end()) {
-      add(pointer,
-          std::string(name) + " = " + show(value) + ": must be one of " + quoted_list(choices));
+      add(pointer, not_one_of_message(value, name, choices));
       return std::nullopt;
     }
     return value.get<std::string>();
@@ -81,13 +80,7 @@ class Reader {
                     const std::vector<std::string_view>& allowed) {
     for (const auto& [key, value] : object.items()) {
       if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
-      std::string message = "unknown " + std::string(what) + " \"" + key + "\"";
-      if (auto hint = closest_name(key, allowed)) {
-        message += "; did you mean \"" + *hint + "\"?";
-      } else {
-        message += "; allowed: " + quoted_list(allowed);
-      }
-      add(pointer_child(pointer, key), message);
+      add(pointer_child(pointer, key), unknown_name_message(key, what, allowed));
     }
   }
 

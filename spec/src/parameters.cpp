@@ -69,6 +69,22 @@ std::string quoted_list(const std::vector<std::string_view>& names) {
   return out;
 }
 
+std::string unknown_name_message(std::string_view key, std::string_view what,
+                                 const std::vector<std::string_view>& allowed) {
+  std::string message = "unknown " + std::string(what) + " \"" + std::string(key) + "\"";
+  if (auto hint = closest_name(key, allowed)) {
+    message += "; did you mean \"" + *hint + "\"?";
+  } else {
+    message += "; allowed: " + quoted_list(allowed);
+  }
+  return message;
+}
+
+std::string not_one_of_message(const nlohmann::json& value, std::string_view name,
+                               const std::vector<std::string_view>& choices) {
+  return std::string(name) + " = " + show(value) + ": must be one of " + quoted_list(choices);
+}
+
 std::string show(const nlohmann::json& value) {
   // Ill-formed UTF-8 (possible in a document built in code) is shown replaced, not thrown.
   std::string text = value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);

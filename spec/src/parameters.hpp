@@ -31,6 +31,14 @@ std::optional<std::string> closest_name(std::string_view name,
 /// "\"a\", \"b\" or \"c\"".
 std::string quoted_list(const std::vector<std::string_view>& names);
 
+/// The message for a key that is not one of `allowed`: "unknown <what> \"<key>\"", with the
+/// closest allowed name as a hint, or else the allowed names.
+std::string unknown_name_message(std::string_view key, std::string_view what,
+                                 const std::vector<std::string_view>& allowed);
+/// The message for a value that is not one of `choices`: "<name> = <value>: must be one of ...".
+std::string not_one_of_message(const nlohmann::json& value, std::string_view name,
+                               const std::vector<std::string_view>& choices);
+
 /// A JSON value as the user wrote it, for messages: 0.1, "ten", [1,2].
 std::string show(const nlohmann::json& value);
 /// The JSON type's name for messages: "a string", "a boolean", ...

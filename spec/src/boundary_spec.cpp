@@ -35,7 +35,7 @@ std::optional<PlaneAxis> parse_plane_axis(const json& value, const std::string& 
   PlaneAxis axis;
   const Parameter* parameter = nullptr;
   if (!value.contains("parameter")) {
-    read.add(pointer_child(pointer, "parameter"), "required field \"parameter\" is missing");
+    read.add(pointer_child(pointer, "parameter"), missing_field_message("parameter"));
   } else {
     std::vector<std::string_view> numeric;
     for (const std::string_view candidate : point_parameter_names_view())
@@ -49,7 +49,7 @@ std::optional<PlaneAxis> parse_plane_axis(const json& value, const std::string& 
   }
   const std::string range_pointer = pointer_child(pointer, "range");
   if (!value.contains("range")) {
-    read.add(range_pointer, "required field \"range\" is missing");
+    read.add(range_pointer, missing_field_message("range"));
     return std::nullopt;
   }
   const json& range = value.at("range");
@@ -96,7 +96,7 @@ std::optional<BoundaryComputation> parse_boundary(const json& value, const std::
   std::optional<PlaneAxis> x, y;
   for (const auto& [key, axis] : {std::pair{"x", &x}, std::pair{"y", &y}}) {
     if (!value.contains(key)) {
-      read.add(read.at(key), std::string("required field \"") + key + "\" is missing");
+      read.add(read.at(key), missing_field_message(key));
     } else {
       *axis = parse_plane_axis(value.at(key), read.at(key), read);
     }

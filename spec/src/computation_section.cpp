@@ -87,7 +87,8 @@ std::optional<BoundaryComputation> read_boundary(const ExperimentObject& object,
 TrialStore read_store(const ExperimentObject& object, const ComputationSection& section) {
   const json* value = object.optional("store");
   if (value == nullptr) return TrialStore::trials;
-  const auto choice = read_choice(*value, object.at("store"), "store", store_names(), object.errors);
+  const auto choice =
+      read_choice(*value, object.at("store"), "store", store_names(), object.errors);
   if (!choice) return TrialStore::trials;
   const TrialStore store =
       *choice == store_name(TrialStore::summary) ? TrialStore::summary : TrialStore::trials;

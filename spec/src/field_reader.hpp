@@ -32,6 +32,19 @@ class Reader {
   }
   std::string at(std::string_view key) const { return pointer_child(pointer_, key); }
 
+  /// The field `key` of `object`, or nullptr.
+  static const nlohmann::json* field(const nlohmann::json& object, std::string_view key) {
+    const auto it = object.find(key);
+    return it == object.end() ? nullptr : &*it;
+  }
+  /// The field `key` of `object` (the object at this reader's pointer), or nullptr: an error,
+  /// as it is required.
+  const nlohmann::json* require(const nlohmann::json& object, std::string_view key) {
+    const nlohmann::json* found = field(object, key);
+    if (found == nullptr) add(at(key), missing_field_message(key));
+    return found;
+  }
+
   /// A number in the open (open = true) or closed interval between low and high.
   std::optional<double> number(const nlohmann::json& value, const std::string& pointer,
                                std::string_view name, double low, double high, bool open) {

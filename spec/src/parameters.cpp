@@ -80,6 +80,10 @@ std::string unknown_name_message(std::string_view key, std::string_view what,
   return message;
 }
 
+std::string missing_field_message(std::string_view key) {
+  return "required field \"" + std::string(key) + "\" is missing";
+}
+
 std::string not_one_of_message(const nlohmann::json& value, std::string_view name,
                                const std::vector<std::string_view>& choices) {
   return std::string(name) + " = " + show(value) + ": must be one of " + quoted_list(choices);

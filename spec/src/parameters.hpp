@@ -35,6 +35,8 @@ std::string quoted_list(const std::vector<std::string_view>& names);
 /// closest allowed name as a hint, or else the allowed names.
 std::string unknown_name_message(std::string_view key, std::string_view what,
                                  const std::vector<std::string_view>& allowed);
+/// The message for a required field `key` that is missing.
+std::string missing_field_message(std::string_view key);
 /// The message for a value that is not one of `choices`: "<name> = <value>: must be one of ...".
 std::string not_one_of_message(const nlohmann::json& value, std::string_view name,
                                const std::vector<std::string_view>& choices);

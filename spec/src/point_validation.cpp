@@ -19,7 +19,6 @@ using nlohmann::json;
 /// The different core errors after which the points are checked no further.
 constexpr std::size_t kMaxCoreErrors = 50;
 
-
 /// A delay's error from core::validate when the delay itself is in range: then it is the rule
 /// that a delay spans at most core::max_delay_intervals control intervals h = 2 dt, broken by
 /// a small dt (the delay may be a default the user never set, e.g. a PD rider's tau3 of
@@ -65,7 +64,6 @@ std::optional<SpecError> delay_intervals_error(const std::string& field,
                        "): " + span + ", and this one would span " + intervals};
 }
 
-
 /// The pointer of the axis of `name` in `document` (object or array form), with the value's
 /// list index at `point` or its generator; empty if `name` is not swept.
 std::string axis_pointer(const json& document, const SweepPoint& point, const std::string& name) {
@@ -106,8 +104,8 @@ std::vector<SpecError> map_field_errors(const std::vector<core::FieldError>& err
   std::vector<SpecError> mapped;
   for (const auto& error : errors) {
     const std::string& field = error.field;  // the registry's name, as the spec's
-    auto intervals_error = delay_intervals_error(
-        field, point.point, in_parameters(field) || !axis_of(field).empty());
+    auto intervals_error =
+        delay_intervals_error(field, point.point, in_parameters(field) || !axis_of(field).empty());
     if (intervals_error && !intervals_error->pointer.empty()) {
       mapped.push_back(std::move(*intervals_error));
       continue;

@@ -19,8 +19,8 @@ void check_results_total(const ExperimentObject& object, const ComputationSectio
       object.errors.add(
           pointer_child(object.at("threshold"), "trial_budget"),
           std::to_string(point_count / threshold->levels * threshold->thresholds_per_grid_point()) +
-              " thresholds x " + std::to_string(threshold->trial_budget) + " trials = " +
-              std::to_string(total) + " trials: " + limit);
+              " thresholds x " + std::to_string(threshold->trial_budget) +
+              " trials = " + std::to_string(total) + " trials: " + limit);
     }
     return;
   }
@@ -43,7 +43,8 @@ void check_planning_cost(const ExperimentObject& object, const ComputationSectio
                          std::int64_t point_count, const SpecLimits& limits) {
   const auto& threshold = computation.threshold;
   if (!threshold && !computation.boundary) return;
-  const Computation adaptive = threshold ? Computation(*threshold) : Computation(*computation.boundary);
+  const Computation adaptive =
+      threshold ? Computation(*threshold) : Computation(*computation.boundary);
   const PlanningCost cost = planning_cost(adaptive, point_count);
   const std::string where = threshold ? pointer_child(object.at("threshold"), "prior")
                                       : pointer_child(object.at("boundary"), "levels");

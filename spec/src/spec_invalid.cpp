@@ -41,5 +41,4 @@ std::string joined_errors(const std::vector<SpecError>& errors) {
 SpecInvalid::SpecInvalid(std::vector<SpecError> errors)
     : std::invalid_argument(joined_errors(errors)), errors_(std::move(errors)) {}
 
-
 }  // namespace bikeofc::spec

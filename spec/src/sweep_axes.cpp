@@ -110,7 +110,8 @@ std::optional<Axis> parse_axis(const Parameter& parameter, const json& spec,
       report_unknown(pointer_child(pointer, spec.begin().key()), spec.begin().key(),
                      "axis generator", {"linspace", "logspace"}, errors);
     } else {
-      errors.add(pointer, "axis " + std::string(parameter.name) + " = " + show(spec) + ": " + shape);
+      errors.add(pointer,
+                 "axis " + std::string(parameter.name) + " = " + show(spec) + ": " + shape);
     }
     return std::nullopt;
   }
@@ -171,8 +172,7 @@ std::optional<std::vector<Axis>> read_sweep(const ExperimentObject& object,
   for (const auto& [pointer, key, value] : entries) {
     const Parameter* parameter = find_point_parameter(key);
     if (parameter == nullptr) {
-      report_unknown(pointer, key, "sweep parameter", point_parameter_names_view(),
-                     object.errors);
+      report_unknown(pointer, key, "sweep parameter", point_parameter_names_view(), object.errors);
       ok = false;
       continue;
     }

@@ -98,24 +98,56 @@ const std::vector<std::string_view>& threshold_prior_fields() { return kPriorFie
 
 namespace bikeofc::spec {
 
-nlohmann::json threshold_schema() {
-  using nlohmann::json;
-  const ThresholdComputation defaults;
+namespace {
+
+using nlohmann::json;
+
+json integer(std::string description, std::int64_t low, std::int64_t high, std::int64_t fallback) {
+  return json{{"description", std::move(description)},
+              {"type", "integer"},
+              {"minimum", low},
+              {"maximum", high},
+              {"default", fallback}};
+}
+
+json open_unit(std::string description) {
+  return json{{"description", std::move(description)},
+              {"type", "number"},
+              {"exclusiveMinimum", 0},
+              {"exclusiveMaximum", 1}};
+}
+
+/// The properties of the threshold's "prior" object.
+json prior_schema_properties() {
   const analysis::ThresholdPrior prior;
-  auto integer = [](std::string description, std::int64_t low, std::int64_t high,
-                    std::int64_t fallback) {
-    return json{{"description", std::move(description)},
-                {"type", "integer"},
-                {"minimum", low},
-                {"maximum", high},
-                {"default", fallback}};
-  };
-  auto open_unit = [](std::string description) {
-    return json{{"description", std::move(description)},
-                {"type", "number"},
-                {"exclusiveMinimum", 0},
-                {"exclusiveMaximum", 1}};
-  };
+  json properties;
+  properties["threshold_points"] =
+      integer("Threshold cells tiling the range.", analysis::kMinThresholdPoints,
+              analysis::kMaxThresholdPoints, prior.threshold_points);
+  properties["slope"] = {
+      {"description", "[min, max] of the log-uniform slope prior, per axis range."},
+      {"type", "array"},
+      {"items", {{"type", "number"}, {"exclusiveMinimum", 0}, {"maximum", detail::kMaxSlope}}},
+      {"minItems", 2},
+      {"maxItems", 2},
+      {"default", {prior.slope_min, prior.slope_max}}};
+  properties["slope_points"] = integer("Slope values.", analysis::kMinSlopePoints,
+                                       analysis::kMaxSlopePoints, prior.slope_points);
+  properties["lapse_max"] = {{"description", "The largest lapse rate of the prior."},
+                             {"type", "number"},
+                             {"minimum", 0},
+                             {"maximum", analysis::kMaxLapse},
+                             {"default", prior.lapse_max}};
+  properties["lapse_points"] = integer("Lapse values on [0, lapse_max].", analysis::kMinLapsePoints,
+                                       analysis::kMaxLapsePoints, prior.lapse_points);
+  return properties;
+}
+
+}  // namespace
+
+nlohmann::json threshold_schema() {
+  const ThresholdComputation defaults;
+  const json prior_properties = prior_schema_properties();
   json properties;
   properties["stimulus"] = {
       {"description",
@@ -160,27 +192,6 @@ nlohmann::json threshold_schema() {
                         {"type", "string"},
                         {"enum", {"logistic", "weibull"}},
                         {"default", "logistic"}};
-  json prior_properties;
-  prior_properties["threshold_points"] =
-      integer("Threshold cells tiling the range.", analysis::kMinThresholdPoints,
-              analysis::kMaxThresholdPoints, prior.threshold_points);
-  prior_properties["slope"] = {
-      {"description", "[min, max] of the log-uniform slope prior, per axis range."},
-      {"type", "array"},
-      {"items", {{"type", "number"}, {"exclusiveMinimum", 0}, {"maximum", detail::kMaxSlope}}},
-      {"minItems", 2},
-      {"maxItems", 2},
-      {"default", {prior.slope_min, prior.slope_max}}};
-  prior_properties["slope_points"] = integer("Slope values.", analysis::kMinSlopePoints,
-                                             analysis::kMaxSlopePoints, prior.slope_points);
-  prior_properties["lapse_max"] = {{"description", "The largest lapse rate of the prior."},
-                                   {"type", "number"},
-                                   {"minimum", 0},
-                                   {"maximum", analysis::kMaxLapse},
-                                   {"default", prior.lapse_max}};
-  prior_properties["lapse_points"] =
-      integer("Lapse values on [0, lapse_max].", analysis::kMinLapsePoints,
-              analysis::kMaxLapsePoints, prior.lapse_points);
   properties["prior"] = {{"description", "The grid prior over (threshold, slope, lapse)."},
                          {"type", "object"},
                          {"additionalProperties", false},
@@ -205,31 +216,12 @@ nlohmann::json threshold_schema() {
 
 namespace bikeofc::spec::detail {
 
-std::optional<ThresholdComputation> parse_threshold(const json& value, const std::string& pointer,
-                                                    std::vector<SpecError>& errors) {
-  const std::size_t errors_before = errors.size();
-  Reader read(pointer, errors);
-  if (!value.is_object()) {
-    read.add(pointer, "threshold = " + show(value) +
-                          ": must be an object with \"stimulus\", "
-                          "\"range\" and \"target\"");
-    return std::nullopt;
-  }
-  read.unknown_keys(value, pointer, "field of the threshold", kFields);
-  auto field = [&](std::string_view key) -> const json* {
-    const auto it = value.find(key);
-    return it == value.end() ? nullptr : &*it;
-  };
-  auto require = [&](std::string_view key) -> const json* {
-    const json* found = field(key);
-    if (found == nullptr)
-      read.add(read.at(key), "required field \"" + std::string(key) + "\" is missing");
-    return found;
-  };
+namespace {
 
-  ThresholdComputation threshold;
+/// "stimulus", "scale" and "range": the axis of candidate levels. Whether the range is valid.
+bool read_stimulus_axis(const json& value, Reader& read, ThresholdComputation& threshold) {
   const Parameter* stimulus = nullptr;
-  if (const json* name = require("stimulus")) {
+  if (const json* name = read.require(value, "stimulus")) {
     std::vector<std::string_view> numeric;
     for (const std::string_view candidate : point_parameter_names_view()) {
       if (find_point_parameter(candidate)->type == ParameterType::number) {
@@ -241,55 +233,58 @@ std::optional<ThresholdComputation> parse_threshold(const json& value, const std
       threshold.stimulus = *chosen;
     }
   }
-  if (const json* scale = field("scale")) {
+  if (const json* scale = Reader::field(value, "scale")) {
     if (auto chosen = read.choice(*scale, read.at("scale"), "scale", {"linear", "log"})) {
       threshold.axis.scale =
           *chosen == "log" ? analysis::AxisScale::log : analysis::AxisScale::linear;
     }
   }
-  bool range_ok = false;
-  if (const json* range = require("range")) {
-    if (!range->is_array() || range->size() != 2) {
-      read.add(read.at("range"),
-               "range = " + show(*range) + ": must be [low, high], the stimulus's two ends");
-    } else if (stimulus != nullptr) {
-      range_ok = true;
-      for (std::size_t i = 0; i < 2; ++i) {
-        const std::string end_pointer = pointer_child(read.at("range"), i);
-        const json& end = (*range)[i];
-        if (!end.is_number() || !stimulus->range.contains(end.get<double>())) {
-          read.add(end_pointer, threshold.stimulus + " = " + show(end) + ": must be a number in " +
-                                    stimulus->range.describe());
-          range_ok = false;
-        }
-      }
-      if (range_ok) {
-        threshold.axis.low = (*range)[0].get<double>();
-        threshold.axis.high = (*range)[1].get<double>();
-        if (const auto problem = threshold.axis.error()) {
-          read.add(read.at("range"), "range = " + show(*range) + ": " + *problem);
-          range_ok = false;
-        }
-      }
+  const json* range = read.require(value, "range");
+  if (range == nullptr) return false;
+  if (!range->is_array() || range->size() != 2) {
+    read.add(read.at("range"),
+             "range = " + show(*range) + ": must be [low, high], the stimulus's two ends");
+    return false;
+  }
+  if (stimulus == nullptr) return false;
+  bool range_ok = true;
+  for (std::size_t i = 0; i < 2; ++i) {
+    const std::string end_pointer = pointer_child(read.at("range"), i);
+    const json& end = (*range)[i];
+    if (!end.is_number() || !stimulus->range.contains(end.get<double>())) {
+      read.add(end_pointer, threshold.stimulus + " = " + show(end) + ": must be a number in " +
+                                stimulus->range.describe());
+      range_ok = false;
     }
   }
-  if (const json* levels = field("levels")) {
+  if (!range_ok) return false;
+  threshold.axis.low = (*range)[0].get<double>();
+  threshold.axis.high = (*range)[1].get<double>();
+  if (const auto problem = threshold.axis.error()) {
+    read.add(read.at("range"), "range = " + show(*range) + ": " + *problem);
+    return false;
+  }
+  return true;
+}
+
+/// "levels", "target", "link" and "direction": the levels and the psychometric function.
+void read_levels_and_shape(const json& value, Reader& read, ThresholdComputation& threshold) {
+  if (const json* levels = Reader::field(value, "levels")) {
     if (auto v = read.integer(*levels, read.at("levels"), "levels", kLevels.low, kLevels.high))
       threshold.levels = *v;
   }
-  if (const json* target = require("target")) {
+  if (const json* target = read.require(value, "target")) {
     if (auto v = read.number(*target, read.at("target"), "target", 0.0, 1.0, true)) {
       threshold.shape.target = *v;
     }
   }
-  if (const json* link = field("link")) {
+  if (const json* link = Reader::field(value, "link")) {
     if (auto chosen = read.choice(*link, read.at("link"), "link", {"logistic", "weibull"})) {
       threshold.shape.link = *analysis::parse_psychometric_link(*chosen);
     }
   }
-  const json* window = field("window");
-  if (const json* direction = field("direction")) {
-    if (window != nullptr) {
+  if (const json* direction = Reader::field(value, "direction")) {
+    if (Reader::field(value, "window") != nullptr) {
       read.add(read.at("direction"),
                "direction: a window has both (falling below window.inside, rising above); give "
                "\"direction\" or \"window\", not both");
@@ -299,32 +294,43 @@ std::optional<ThresholdComputation> parse_threshold(const json& value, const std
           *chosen == "falling" ? analysis::SkidDirection::falling : analysis::SkidDirection::rising;
     }
   }
-  if (window != nullptr) {
-    const std::string window_pointer = read.at("window");
-    if (!window->is_object() || window->size() != 1 || !window->contains("inside")) {
-      read.add(window_pointer, "window = " + show(*window) +
-                                   ": must be {\"inside\": x}, a stimulus inside the window");
-    } else if (range_ok) {
-      const std::string inside_pointer = pointer_child(window_pointer, "inside");
-      if (auto inside = read.number(window->at("inside"), inside_pointer, "window.inside",
-                                    threshold.axis.low, threshold.axis.high, true)) {
-        // Each edge needs levels of its own on its side of `inside`.
-        const double u = threshold.axis.to_unit(*inside);
-        const double step = 1.0 / static_cast<double>(threshold.levels - 1);
-        if (u < 2.0 * step || u > 1.0 - 2.0 * step) {
-          read.add(inside_pointer, "window.inside = " + show(window->at("inside")) +
-                                       ": must leave at least 3 of the " +
-                                       std::to_string(threshold.levels) +
-                                       " levels on each side (more levels, or a point nearer "
-                                       "the middle of the range)");
-        } else {
-          threshold.window_inside = *inside;
-        }
-      }
-    }
+}
+
+/// "window": two edges, falling below and rising above `inside`, a point of a valid range.
+void read_window(const json& value, Reader& read, bool range_ok, ThresholdComputation& threshold) {
+  const json* window = Reader::field(value, "window");
+  if (window == nullptr) return;
+  const std::string window_pointer = read.at("window");
+  if (!window->is_object() || window->size() != 1 || !window->contains("inside")) {
+    read.add(window_pointer, "window = " + show(*window) +
+                                 ": must be {\"inside\": x}, a stimulus inside the window");
+    return;
   }
-  const json* width = field("interval_width");
-  const json* budget = field("trial_budget");
+  if (!range_ok) return;
+  const std::string inside_pointer = pointer_child(window_pointer, "inside");
+  const auto inside = read.number(window->at("inside"), inside_pointer, "window.inside",
+                                  threshold.axis.low, threshold.axis.high, true);
+  if (!inside) return;
+  // Each edge needs levels of its own on its side of `inside`.
+  const double u = threshold.axis.to_unit(*inside);
+  const double step = 1.0 / static_cast<double>(threshold.levels - 1);
+  if (u < 2.0 * step || u > 1.0 - 2.0 * step) {
+    read.add(inside_pointer, "window.inside = " + show(window->at("inside")) +
+                                 ": must leave at least 3 of the " +
+                                 std::to_string(threshold.levels) +
+                                 " levels on each side (more levels, or a point nearer "
+                                 "the middle of the range)");
+  } else {
+    threshold.window_inside = *inside;
+  }
+}
+
+/// "interval_width", "trial_budget", "round_size" and "credibility": when to stop, and how
+/// many trials a round places.
+void read_stopping(const json& value, const std::string& pointer, Reader& read, bool range_ok,
+                   ThresholdComputation& threshold) {
+  const json* width = Reader::field(value, "interval_width");
+  const json* budget = Reader::field(value, "trial_budget");
   if (width == nullptr && budget == nullptr) {
     read.add(pointer, "give \"interval_width\", \"trial_budget\" or both: when to stop");
   }
@@ -339,18 +345,38 @@ std::optional<ThresholdComputation> parse_threshold(const json& value, const std
       threshold.trial_budget = *v;
     }
   }
-  if (const json* round = field("round_size")) {
+  if (const json* round = Reader::field(value, "round_size")) {
     if (auto v = read.integer(*round, read.at("round_size"), "round_size", kRoundSize.low,
                               kRoundSize.high)) {
       threshold.round_size = *v;
     }
   }
-  if (const json* credibility = field("credibility")) {
+  if (const json* credibility = Reader::field(value, "credibility")) {
     if (auto v = read.number(*credibility, read.at("credibility"), "credibility", 0.0, 1.0, true)) {
       threshold.credibility = *v;
     }
   }
-  if (const json* prior = field("prior")) {
+}
+
+}  // namespace
+
+std::optional<ThresholdComputation> parse_threshold(const json& value, const std::string& pointer,
+                                                    std::vector<SpecError>& errors) {
+  const std::size_t errors_before = errors.size();
+  Reader read(pointer, errors);
+  if (!value.is_object()) {
+    read.add(pointer, "threshold = " + show(value) +
+                          ": must be an object with \"stimulus\", "
+                          "\"range\" and \"target\"");
+    return std::nullopt;
+  }
+  read.unknown_keys(value, pointer, "field of the threshold", kFields);
+  ThresholdComputation threshold;
+  const bool range_ok = read_stimulus_axis(value, read, threshold);
+  read_levels_and_shape(value, read, threshold);
+  read_window(value, read, range_ok, threshold);
+  read_stopping(value, pointer, read, range_ok, threshold);
+  if (const json* prior = Reader::field(value, "prior")) {
     if (auto v = parse_prior(*prior, read.at("prior"), read)) threshold.prior = *v;
   }
   if (errors.size() != errors_before) return std::nullopt;

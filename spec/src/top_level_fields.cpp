@@ -47,7 +47,7 @@ bool sets_parameter(const json& document, std::string_view name) {
 
 const json* ExperimentObject::require(std::string_view key) const {
   if (!document.contains(key)) {
-    errors.add(at(key), "required field \"" + std::string(key) + "\" is missing");
+    errors.add(at(key), missing_field_message(key));
     return nullptr;
   }
   return &document.at(std::string(key));

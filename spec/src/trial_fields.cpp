@@ -18,9 +18,10 @@ void check_intervals_per_trial(const ExperimentObject& object, const SpecLimits&
   const double dt = base.trial.dt;
   const double intervals = duration / (2.0 * dt);
   if (intervals < 1.0) {
-    object.errors.add(object.at("duration"), "duration = " + show(json(duration)) +
-                                                 ": must be at least one control interval (2 dt = " +
-                                                 show(json(2.0 * dt)) + ")");
+    object.errors.add(
+        object.at("duration"),
+        "duration = " + show(json(duration)) +
+            ": must be at least one control interval (2 dt = " + show(json(2.0 * dt)) + ")");
   } else if (intervals > static_cast<double>(limits.max_intervals_per_trial)) {
     object.errors.add(
         object.at("dt"),

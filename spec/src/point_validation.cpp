@@ -5,7 +5,8 @@
 #include <set>
 #include <utility>
 
-#include "bikeofc/core/point_stability.hpp"
+#include "bikeofc/core/controller_spec.hpp"
+#include "bikeofc/core/point_spec.hpp"
 #include "experiment_sections.hpp"
 
 namespace bikeofc::spec {

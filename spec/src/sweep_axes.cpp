@@ -1,6 +1,7 @@
 // The sweep of an experiment (experiment_sections.hpp): its axes, each a list of values or a
 // linspace or logspace, and the number of points they combine to.
 
+#include <algorithm>
 #include <array>
 #include <set>
 #include <utility>
@@ -12,6 +13,10 @@ namespace bikeofc::spec::detail {
 namespace {
 
 using nlohmann::json;
+
+/// The generators an axis may name, as to_string(AxisGenerator) spells them.
+const std::vector<std::string_view> kGenerators = {to_string(AxisGenerator::linspace),
+                                                   to_string(AxisGenerator::logspace)};
 
 /// An axis given as a list of values.
 std::optional<Axis> parse_axis_list(Axis axis, const json& spec, const SpecLimits& limits,
@@ -40,11 +45,11 @@ std::optional<Axis> parse_axis_list(Axis axis, const json& spec, const SpecLimit
 
 /// An axis given as {"linspace": [a, b, n]} or {"logspace": [a, b, n]}: `generator` and its
 /// `arguments`.
-std::optional<Axis> parse_axis_generator(Axis axis, const std::string& generator,
-                                         const json& arguments, const SpecLimits& limits,
-                                         Errors& errors) {
+std::optional<Axis> parse_axis_generator(Axis axis, AxisGenerator kind, const json& arguments,
+                                         const SpecLimits& limits, Errors& errors) {
   const Parameter& parameter = *axis.parameter;
   const std::string name(parameter.name);
+  const std::string generator(to_string(kind));
   const std::string generator_pointer = pointer_child(axis.pointer, generator);
   if (!parameter.is_numeric()) {
     errors.add(generator_pointer, "axis " + name + ": " + generator +
@@ -67,7 +72,7 @@ std::optional<Axis> parse_axis_generator(Axis axis, const std::string& generator
       continue;
     }
     ends[i] = arguments[i].get<double>();
-    if (generator == "logspace" && !(ends[i] > 0.0)) {
+    if (kind == AxisGenerator::logspace && !(ends[i] > 0.0)) {
       errors.add(end_pointer, name + " = " + show(arguments[i]) +
                                   ": a logspace runs geometrically between its values, which "
                                   "must be > 0");
@@ -78,7 +83,7 @@ std::optional<Axis> parse_axis_generator(Axis axis, const std::string& generator
       read_integer(arguments[2], pointer_child(generator_pointer, std::size_t{2}),
                    generator + " count n", 1, limits.max_points, errors, "max_points");
   if (!ok || !count) return std::nullopt;
-  axis.generator = generator == "linspace" ? AxisGenerator::linspace : AxisGenerator::logspace;
+  axis.generator = kind;
   axis.first = ends[0];
   axis.last = ends[1];
   axis.count = *count;
@@ -104,19 +109,23 @@ std::optional<Axis> parse_axis(const Parameter& parameter, const json& spec,
   if (spec.is_array()) return parse_axis_list(std::move(axis), spec, limits, errors);
   const std::string shape =
       "must be a list of values, {\"linspace\": [a, b, n]} or {\"logspace\": [a, b, n]}";
-  if (!spec.is_object() || spec.size() != 1 ||
-      (!spec.contains("linspace") && !spec.contains("logspace"))) {
+  const auto generator = spec.is_object() && spec.size() == 1
+                             ? std::find(kGenerators.begin(), kGenerators.end(), spec.begin().key())
+                             : kGenerators.end();
+  if (generator == kGenerators.end()) {
     if (spec.is_object() && spec.size() == 1) {
       report_unknown(pointer_child(pointer, spec.begin().key()), spec.begin().key(),
-                     "axis generator", {"linspace", "logspace"}, errors);
+                     "axis generator", kGenerators, errors);
     } else {
       errors.add(pointer,
                  "axis " + std::string(parameter.name) + " = " + show(spec) + ": " + shape);
     }
     return std::nullopt;
   }
-  return parse_axis_generator(std::move(axis), spec.begin().key(), spec.begin().value(), limits,
-                              errors);
+  const AxisGenerator kind = *generator == to_string(AxisGenerator::linspace)
+                                 ? AxisGenerator::linspace
+                                 : AxisGenerator::logspace;
+  return parse_axis_generator(std::move(axis), kind, spec.begin().value(), limits, errors);
 }
 
 /// An axis as "sweep" gives it: its pointer, its parameter's name and its value.

@@ -32,6 +32,19 @@ class Reader {
   }
   std::string at(std::string_view key) const { return pointer_child(pointer_, key); }
 
+  /// The field `key` of `object`, or nullptr.
+  static const nlohmann::json* field(const nlohmann::json& object, std::string_view key) {
+    const auto it = object.find(key);
+    return it == object.end() ? nullptr : &*it;
+  }
+  /// The field `key` of `object` (the object at this reader's pointer), or nullptr: an error,
+  /// as it is required.
+  const nlohmann::json* require(const nlohmann::json& object, std::string_view key) {
+    const nlohmann::json* found = field(object, key);
+    if (found == nullptr) add(at(key), missing_field_message(key));
+    return found;
+  }
+
   /// A number in the open (open = true) or closed interval between low and high.
   std::optional<double> number(const nlohmann::json& value, const std::string& pointer,
                                std::string_view name, double low, double high, bool open) {
@@ -70,8 +83,7 @@ class Reader {
                                     const std::vector<std::string_view>& choices) {
     if (!value.is_string() ||
         std::find(choices.begin(), choices.end(), value.get<std::string>()) == choices.end()) {
-      add(pointer,
-          std::string(name) + " = " + show(value) + ": must be one of " + quoted_list(choices));
+      add(pointer, not_one_of_message(value, name, choices));
       return std::nullopt;
     }
     return value.get<std::string>();
@@ -81,13 +93,7 @@ class Reader {
                     const std::vector<std::string_view>& allowed) {
     for (const auto& [key, value] : object.items()) {
       if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
-      std::string message = "unknown " + std::string(what) + " \"" + key + "\"";
-      if (auto hint = closest_name(key, allowed)) {
-        message += "; did you mean \"" + *hint + "\"?";
-      } else {
-        message += "; allowed: " + quoted_list(allowed);
-      }
-      add(pointer_child(pointer, key), message);
+      add(pointer_child(pointer, key), unknown_name_message(key, what, allowed));
     }
   }
 

@@ -4,11 +4,9 @@
 
 #include <algorithm>
 #include <chrono>
-#include <deque>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <optional>
 #include <random>
 #include <stdexcept>
 #include <thread>
@@ -18,18 +16,21 @@
 #include "bikeofc/coordinator/job_plan.hpp"
 #include "bikeofc/coordinator/result_buffer.hpp"
 #include "bikeofc/coordinator/result_checks.hpp"
-#include "bikeofc/coordinator/worker_roster.hpp"
 #include "bikeofc/core/build_info.hpp"
 #include "bikeofc/protocol/endpoints.hpp"
 #include "bikeofc/protocol/process_identity.hpp"
-#include "bikeofc/protocol/service_log.hpp"
 #include "bikeofc/storage/database_lock.hpp"
 #include "bikeofc/storage/database_waits.hpp"
 #include "bikeofc/storage/experiment_progress.hpp"
 #include "bikeofc/storage/result_store.hpp"
 #include "bikeofc/storage/storage_unavailable.hpp"
-#include "experiment_intake.hpp"
+#include "coordinator_log.hpp"
+#include "refusal_log.hpp"
+#include "request_handler.hpp"
 #include "round_planner.hpp"
+#include "running_experiment.hpp"
+#include "well_formed_samples.hpp"
+#include "worker_registry.hpp"
 
 namespace bikeofc::coordinator {
 namespace {
@@ -38,104 +39,13 @@ using Clock = std::chrono::steady_clock;
 using nlohmann::json;
 using protocol::JobAssignment;
 using protocol::JobResult;
-using protocol::Reply;
-using protocol::ReplyStatus;
 using protocol::Request;
-using protocol::RequestKind;
 using protocol::WorkerStatus;
 using storage::ExperimentStatus;
-
-void log(const std::string& text) { protocol::log_line("coordinator", text); }
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
-
-/// Counts refused messages by reason and logs the first few of each, then every 1000th:
-/// a flood of forged results must not flood the log.
-class RefusalLog {
- public:
-  void refused(const std::string& reason, const std::string& detail) {
-    const std::int64_t count = ++counts_[reason];
-    if (count <= 10 || count % 1000 == 0) {
-      log("refused (" + reason + ", " + std::to_string(count) + " so far): " + detail);
-    }
-  }
-  json summary() const { return json(counts_); }
-  std::int64_t total() const {
-    std::int64_t total = 0;
-    for (const auto& [reason, count] : counts_) total += count;
-    return total;
-  }
-
- private:
-  std::map<std::string, std::int64_t> counts_;
-};
-
-/// One experiment the coordinator is running (or has just failed, for status to show).
-struct Experiment {
-  std::int64_t id = 0;
-  spec::ExperimentSpec spec;
-  std::unique_ptr<JobCursor> cursor;  // of a trials or stability experiment
-  // Of a threshold or boundary experiment: built by the RoundPlanner at the first planning,
-  // and away at the planner's while `planning`.
-  std::unique_ptr<AdaptiveRounds> rounds;
-  bool planning = false;
-  // Resumed, and not yet through it (its first round planned or its first results stored):
-  // counted in the store's resume_attempts until then (the crash-loop breaker).
-  bool resuming = false;
-  // In results of the experiment's kind (trials, or points analysed).
-  std::int64_t results_total = 0;
-  std::int64_t results_stored = 0;  // rows in the database: progress counts these only
-  std::int64_t results_failed = 0;
-  double estimated_result_seconds = 1e-3;
-  bool started = false;  // status set to running
-  /// No more jobs to plan: every job of a sweep planned, or every threshold stopped and every
-  /// boundary traced (or, as a job of its rounds failed for good, none of them can be
-  /// completed).
-  bool planned() const {
-    if (cursor) return cursor->done();
-    return results_failed > 0 || (!planning && rounds && rounds->done());
-  }
-  std::optional<std::string> failure;  // failed for good (e.g. the disk is full)
-  bool failure_persisted = false;
-  Clock::time_point since = Clock::now();
-  std::deque<std::pair<Clock::time_point, std::int64_t>> progress;  // (time, results_stored)
-  // The JSON of the last point shipped: consecutive jobs are mostly of the same point.
-  std::int64_t cached_point = -1;
-  std::string cached_point_json;
-  core::PointSpec cached_point_spec;
-
-  const core::PointSpec& point_spec(std::int64_t point) {
-    if (point != cached_point) {
-      cached_point_spec = spec.point(point).point;
-      cached_point_json = spec::point_to_json(cached_point_spec).dump();
-      cached_point = point;
-    }
-    return cached_point_spec;
-  }
-  const std::string& point_json(std::int64_t point) {
-    point_spec(point);
-    return cached_point_json;
-  }
-  double rate() const {  // results per second over the last ~10 s
-    if (progress.size() < 2) return 0.0;
-    const double dt =
-        std::chrono::duration<double>(progress.back().first - progress.front().first).count();
-    return dt > 0 ? static_cast<double>(progress.back().second - progress.front().second) / dt
-                  : 0.0;
-  }
-};
-
-/// The DDS side of a worker: its partition's job writer, and what we learned of it.
-struct WorkerLink {
-  WorkerStatus status;
-  std::uint64_t sender = 0;  // its DDS participant
-  bool accepted = false;
-  bool matched = false;  // its job reader matched our writer in its partition
-  std::string refusal;   // why it is not accepted (another core version), for status and workers
-  std::unique_ptr<protocol::Writer<JobAssignment>> job_writer;
-};
 
 /// The store as the result buffer sees it.
 class StoreSink final : public ResultSink {
@@ -155,7 +65,7 @@ class StoreSink final : public ResultSink {
   storage::ResultStore& store_;
 };
 
-class Coordinator {
+class Coordinator final : private ExperimentControl {
  public:
   explicit Coordinator(const CoordinatorOptions& options, const std::atomic<bool>& stop)
       : options_(options),
@@ -170,17 +80,16 @@ class Coordinator {
         buffer_(sink_, options.flush_seconds, options.flush_rows),
         scheduler_(options.scheduling,
                    std::random_device{}() ^ (std::uint64_t{std::random_device{}()} << 32)),
-        intake_(options.database_path, options.limits, core_version_),
         planner_(options.database_path, options.testing_crash_planning),
         participant_(options.deployment),
         status_reader_(participant_),
         result_reader_(participant_),
         request_reader_(participant_),
-        reply_writer_(participant_),
-        notice_writer_(participant_),
-        waitset_(participant_),
-        roster_(options.workers),
-        testing_job_writer_failures_(options.testing_job_writer_failures) {
+        workers_(participant_, scheduler_, refusals_, options.workers, coordinator_id_,
+                 core_version_, options.testing_job_writer_failures),
+        requests_(participant_, options_, coordinator_id_, core_version_, store_, scheduler_,
+                  workers_, refusals_, *this),
+        waitset_(participant_) {
     waitset_.attach_reader(status_reader_.handle());
     waitset_.attach_reader(result_reader_.handle());
     waitset_.attach_reader(request_reader_.handle());
@@ -205,7 +114,7 @@ class Coordinator {
         take_worker_statuses(now);
         take_results();
         take_requests();
-        take_accepted();
+        requests_.take_accepted();
         take_planned();
         expire_deadlines(now);
         refill_queue();
@@ -370,9 +279,7 @@ class Coordinator {
   /// share has every experiment's jobs to choose from, however large the oldest), then the
   /// rest oldest experiment first.
   void refill_queue() {
-    std::size_t slots = 0;
-    for (const auto& [id, link] : workers_)
-      slots += link.accepted ? static_cast<std::size_t>(link.status.slots) : 0;
+    const std::size_t slots = workers_.accepted_slots();
     const std::size_t target = 2 * slots + 64;
     std::size_t planning = 0;
     for (const auto& [id, experiment] : experiments_)
@@ -522,128 +429,31 @@ class Coordinator {
     return it == experiments_.end() ? nullptr : it->second.get();
   }
 
+  // ExperimentControl, for the request handler.
+  const Experiment* running(std::int64_t id) const override {
+    auto it = experiments_.find(id);
+    return it == experiments_.end() ? nullptr : it->second.get();
+  }
+  const std::string* why_not_resumable(std::int64_t id) const override {
+    auto it = not_resumable_.find(id);
+    return it == not_resumable_.end() ? nullptr : &it->second;
+  }
+  void add_accepted(std::int64_t id, spec::ExperimentSpec spec) override {
+    add_experiment(id, std::move(spec), 0);
+  }
+
   // ---- workers ----------------------------------------------------------------------
 
-  /// Every status is judged by its sender first (WorkerRoster): nothing another
-  /// participant writes in a worker's name, a "stopping" or a disposed instance included,
-  /// changes that worker.
+  /// Every status goes to the registry, which judges it by its sender first; a worker is
+  /// gone when its participant has no status writer left (it left, or its lease expired).
   void take_worker_statuses(Clock::time_point now) {
     bool instance_ended = false;
-    for (auto& received : status_reader_.take()) {
-      if (!received.malformed.empty()) {
-        ++malformed_;
-        log("dropped a malformed worker status: " + received.malformed);
-        continue;
-      }
+    take_well_formed(status_reader_, "worker status", malformed_, [&](const auto& received) {
       if (!received.alive) instance_ended = true;
-      if (!received.message) continue;
-      const WorkerStatus& status = *received.message;
-      const bool stopping = status.state == protocol::WorkerState::stopping;
-      const StatusDecision decision =
-          roster_.on_status(status.worker_id, received.sender, stopping);
-      switch (decision) {
-        case StatusDecision::join:
-          worker_joined(status, received.sender);
-          break;
-        case StatusDecision::update:
-          worker_updated(status, now);
-          break;
-        case StatusDecision::leave:
-          worker_gone(status.worker_id, "is stopping");
-          break;
-        case StatusDecision::foreign:
-        case StatusDecision::too_many_ids:
-          refusals_.refused(to_string(decision), "worker id " + status.worker_id + " (" +
-                                                     status.worker_name + ", " +
-                                                     (stopping ? "stopping" : "ready") + ")");
-          break;
-        case StatusDecision::unknown_sender:
-          break;  // its writer is already gone: never trusted with work
-      }
-    }
-    // A worker is gone when its participant has no status writer left (it left, or its
-    // lease expired); checked when an instance ended and every second besides.
-    if (instance_ended || now - last_liveness_check_ >= std::chrono::seconds(1)) {
-      last_liveness_check_ = now;
-      for (const std::string& worker_id : roster_.departed(status_reader_.matched_participants())) {
-        worker_gone(worker_id, "is gone (left, or its lease expired)");
-      }
-    }
-  }
-
-  void worker_updated(const WorkerStatus& status, Clock::time_point now) {
-    auto it = workers_.find(status.worker_id);
-    if (it == workers_.end()) return;
-    WorkerLink& link = it->second;
-    link.status = status;
-    if (link.accepted) {
-      scheduler_.add_worker(status.worker_id, status.worker_name,
-                            roster_.usable_slots(status.slots), link.sender);
-      scheduler_.report_progress(status.worker_id, status.progress, now);
-    }
-  }
-
-  void worker_joined(const WorkerStatus& status, std::uint64_t sender) {
-    WorkerLink& link = workers_[status.worker_id];
-    link.status = status;
-    link.sender = sender;
-    if (status.core_version != core_version_) {
-      const std::string message = "core version " + status.core_version +
-                                  " differs from the coordinator's " + core_version_ +
-                                  "; results of different core versions are never mixed";
-      log("rejecting worker " + status.worker_name + " (" + status.worker_id + "): " + message);
-      link.refusal = message;
-      protocol::WorkerNotice notice;
-      notice.worker_id = status.worker_id;
-      notice.coordinator_id = coordinator_id_;
-      notice.kind = protocol::NoticeKind::rejected;
-      notice.message = message;
-      try {
-        notice_writer_.write(notice);
-      } catch (const std::exception& error) {
-        log(std::string("cannot send the rejection: ") + error.what());
-      }
-      return;
-    }
-    if (status.build_flags != core::build_flags()) {
-      // Accepted (the core version matches), but say so: bit-identical results across
-      // workers hold only between identical builds. Every trial row records its flags.
-      log("note: worker " + status.worker_name + " was built with [" + status.build_flags +
-          "], the coordinator with [" + core::build_flags() + "]");
-    }
-    try {
-      if (testing_job_writer_failures_ > 0) {
-        --testing_job_writer_failures_;
-        throw protocol::DdsError("dds_create_writer: failed (BIKEOFC_TESTING_FAIL_JOB_WRITERS)");
-      }
-      link.job_writer = std::make_unique<protocol::Writer<JobAssignment>>(
-          participant_, protocol::partition_for_worker(status.worker_id));
-    } catch (const std::exception& error) {
-      // Refused whole, not half admitted: it is admitted when it next announces itself
-      // (workers re-announce at least every few seconds).
-      log("refusing worker " + status.worker_name + " (" + status.worker_id +
-          ") for now: cannot create its job writer: " + error.what());
-      refusals_.refused("no job writer for a worker", "worker id " + status.worker_id);
-      workers_.erase(status.worker_id);
-      roster_.remove(status.worker_id);
-      return;
-    }
-    link.accepted = true;
-    const std::int32_t slots = roster_.usable_slots(status.slots);
-    scheduler_.add_worker(status.worker_id, status.worker_name, slots, sender);
-    log("worker " + status.worker_name + " (" + status.worker_id + ") joined with " +
-        std::to_string(slots) + " slots" +
-        (slots < status.slots ? " (of " + std::to_string(status.slots) + " announced)" : ""));
-  }
-
-  void worker_gone(const std::string& worker_id, const std::string& why) {
-    roster_.remove(worker_id);
-    auto it = workers_.find(worker_id);
-    if (it == workers_.end()) return;
-    const std::size_t requeued = scheduler_.remove_worker(worker_id);
-    log("worker " + it->second.status.worker_name + " (" + worker_id + ") " + why + "; " +
-        std::to_string(requeued) + " unfinished jobs re-queued");
-    workers_.erase(it);  // deleting its job writer also drops the worker's job instances
+      if (received.message) workers_.on_status(*received.message, received.sender, now);
+    });
+    if (workers_.liveness_check_due(instance_ended, now))
+      workers_.remove_departed(status_reader_.matched_participants());
   }
 
   // ---- assignment and deadlines -------------------------------------------------------
@@ -651,15 +461,11 @@ class Coordinator {
   void assign_jobs(Clock::time_point now) {
     if (scheduler_.queued() == 0) return;
     const auto can_send = [this](const std::string& worker_id) {
-      auto it = workers_.find(worker_id);
-      if (it == workers_.end() || !it->second.accepted) return false;
-      WorkerLink& link = it->second;
-      if (!link.matched) link.matched = link.job_writer->matched_readers() > 0;
-      return link.matched;
+      return workers_.can_send(worker_id);
     };
     for (const Placement& placement : scheduler_.place(now, can_send)) {
       Experiment* experiment = find_experiment(placement.job.experiment_id);
-      WorkerLink& link = workers_.at(placement.worker_id);
+      const WorkerLink& link = workers_.at(placement.worker_id);
       JobAssignment message;
       message.worker_id = placement.worker_id;
       message.slot = placement.slot;
@@ -692,9 +498,7 @@ class Coordinator {
   void expire_deadlines(Clock::time_point now) {
     for (const Expiry& expiry : scheduler_.expire(now)) {
       const Job& job = expiry.placement.job;
-      std::string worker = expiry.placement.worker_id;
-      if (auto it = workers_.find(worker); it != workers_.end())
-        worker = it->second.status.worker_name;
+      const std::string worker = workers_.name_of(expiry.placement.worker_id);
       log("job past its deadline on " + worker + " after " +
           std::to_string(expiry.waited_seconds).substr(0, 5) + " s without a result, experiment " +
           std::to_string(job.experiment_id) + " point " + std::to_string(job.point) + " " +
@@ -742,17 +546,14 @@ class Coordinator {
     constexpr std::size_t results_per_take = 16;
     constexpr int takes_per_turn = 16;
     for (int take = 0; take < takes_per_turn; ++take) {
-      const auto taken = result_reader_.take(results_per_take);
-      for (const auto& received : taken) {
-        if (!received.malformed.empty()) {
-          ++malformed_;
-          log("dropped a malformed job result: " + received.malformed);
-          continue;
-        }
-        if (received.message) handle_result(*received.message, received.sender);
-      }
+      const std::size_t taken = take_well_formed(
+          result_reader_, "job result", malformed_,
+          [this](const auto& received) {
+            if (received.message) handle_result(*received.message, received.sender);
+          },
+          results_per_take);
       if (buffer_.waiting() >= 8 * options_.flush_rows) flush();
-      if (taken.size() < results_per_take) break;
+      if (taken < results_per_take) break;
     }
   }
 
@@ -907,36 +708,12 @@ class Coordinator {
 
   /// While the main loop waits for another process's database lock (the wait hook,
   /// database_waits.hpp, between the back-off's tries, on this thread): status and workers
-  /// are answered, status from a read-only connection of its own (WAL readers do not wait
-  /// for a writer; the waiting connection must not be used); every other request waits for
-  /// the loop, in order (take_requests).
+  /// are answered (RequestHandler::answer_while_waiting); every other request waits for the
+  /// loop, in order (take_requests).
   void serve_while_waiting() {
     for (auto& received : request_reader_.take()) {
-      const Request* request = received.message ? &*received.message : nullptr;
-      if (request == nullptr || replies_by_request_.contains(request->request_id) ||
-          (request->kind != RequestKind::status && request->kind != RequestKind::workers)) {
+      if (!received.message || !requests_.answer_while_waiting(*received.message))
         deferred_requests_.push_back(std::move(received));
-        continue;
-      }
-      Reply reply;
-      reply.request_id = request->request_id;
-      reply.coordinator_id = coordinator_id_;
-      try {
-        if (!waiting_store_) {
-          waiting_store_ = std::make_unique<storage::ResultStore>(options_.database_path,
-                                                                  storage::OpenMode::read_only);
-        }
-        reply.text = request->kind == RequestKind::status
-                         ? status(request->experiment_id, *waiting_store_)
-                         : workers();
-      } catch (const std::invalid_argument& error) {
-        reply.status = ReplyStatus::invalid;
-        reply.message = error.what();
-      } catch (const std::exception& error) {
-        reply.status = ReplyStatus::error;
-        reply.message = error.what();
-      }
-      send_reply(reply);
     }
   }
 
@@ -944,150 +721,12 @@ class Coordinator {
     // Those the wait hook left for the loop first, in the order they came.
     std::vector<protocol::Received<Request>> requests = std::exchange(deferred_requests_, {});
     for (auto& received : request_reader_.take()) requests.push_back(std::move(received));
-    for (auto& received : requests) {
-      if (!received.malformed.empty()) {
-        ++malformed_;
-        log("dropped a malformed request: " + received.malformed);
-        continue;
-      }
-      if (!received.message) continue;
-      const Request& request = *received.message;
-      // A client repeats a request it got no reply to: answer it again, do not redo it.
-      if (auto done = replies_by_request_.find(request.request_id);
-          done != replies_by_request_.end()) {
-        send_reply(done->second);
-        continue;
-      }
-      if (request.kind == RequestKind::submit) {
-        if (!intake_.pending(request.request_id)) {
-          log("request " + request.request_id + " from " + request.client + ": submit (" +
-              std::to_string(request.text.size()) + " bytes)");
-          intake_.submit(request.request_id, request.text,
-                         request.experiment_id == protocol::kSubmitFreshCopies);
-        }
-        continue;  // answered when the intake has accepted it
-      }
-      Reply reply;
-      reply.request_id = request.request_id;
-      reply.coordinator_id = coordinator_id_;
-      try {
-        switch (request.kind) {
-          case RequestKind::submit:
-            break;
-          case RequestKind::cancel:
-            reply.text = cancel(request.experiment_id);
-            break;
-          case RequestKind::resume:
-            reply.text = resume(request.experiment_id);
-            break;
-          case RequestKind::status:
-            reply.text = status(request.experiment_id, store_);
-            break;
-          case RequestKind::workers:
-            reply.text = workers();
-            break;
-        }
-      } catch (const std::invalid_argument& error) {  // bad arguments
-        reply.status = ReplyStatus::invalid;
-        reply.message = error.what();
-      } catch (const std::exception& error) {
-        reply.status = ReplyStatus::error;
-        reply.message = error.what();
-      }
-      if (request.kind == RequestKind::cancel || request.kind == RequestKind::resume) {
-        log("request " + request.request_id + " from " + request.client + ": " +
-            (reply.status == ReplyStatus::ok ? reply.text : reply.message));
-        remember_reply(reply);
-      }
-      send_reply(reply);
-    }
+    for_each_well_formed(requests, "request", malformed_, [this](const auto& received) {
+      if (received.message) requests_.handle(*received.message);
+    });
   }
 
-  void take_accepted() {
-    for (ExperimentIntake::Finished& finished : intake_.take_finished()) {
-      Reply reply;
-      reply.request_id = finished.request_id;
-      reply.coordinator_id = coordinator_id_;
-      // Every experiment of the file in its order: stored now, or stored before (the same
-      // spec: already done, or continued; ExperimentIntake::Existing).
-      std::map<std::size_t, std::int64_t> by_index;
-      json already_done = json::array();
-      json continued = json::array();
-      for (const ExperimentIntake::Existing& existing : finished.existing) {
-        by_index[existing.index] = existing.id;
-        if (existing.done) {
-          log("experiment " + std::to_string(existing.id) +
-              ": submitted again, already done (its results answer the submission)");
-          already_done.push_back(existing.id);
-          continue;
-        }
-        continued.push_back(existing.id);
-        if (Experiment* live = find_experiment(existing.id); live && !live->failure) {
-          log("experiment " + std::to_string(existing.id) + ": submitted again, running already");
-          continue;
-        }
-        try {
-          log("experiment " + std::to_string(existing.id) +
-              ": submitted again, continuing it: " + resume(existing.id));
-        } catch (const std::exception& error) {
-          reply.status = ReplyStatus::error;
-          reply.message = "experiment " + std::to_string(existing.id) +
-                          " of this spec cannot be continued: " + error.what();
-        }
-      }
-      for (std::size_t i = 0; i < finished.experiments.size(); ++i)
-        by_index[finished.indexes[i]] = finished.experiments[i].id;
-      json ids = json::array();
-      for (const auto& [index, id] : by_index) ids.push_back(id);
-      for (auto& [id, experiment] : finished.experiments) {
-        log("experiment " + std::to_string(id) + " (" + experiment.name +
-            "): " + std::to_string(experiment.point_count()) + " points, " +
-            (std::holds_alternative<spec::TrialsComputation>(experiment.computation)
-                 ? std::to_string(experiment.results_total()) + " trials in jobs of up to " +
-                       std::to_string(job_size_for(experiment))
-             : std::holds_alternative<spec::ThresholdComputation>(experiment.computation)
-                 ? "up to " + std::to_string(experiment.results_total()) + " trials in rounds"
-             : std::holds_alternative<spec::BoundaryComputation>(experiment.computation)
-                 ? "the analyses a boundary trace asks for, level by level"
-                 : std::string("one analysis each")));
-        add_experiment(id, std::move(experiment), 0);
-      }
-      if (!finished.error.empty()) {
-        reply.status = finished.invalid ? ReplyStatus::invalid : ReplyStatus::error;
-        reply.message = finished.error;
-        if (!ids.empty()) reply.message += " (experiments " + ids.dump() + " were stored and run)";
-      }
-      // The database, for the client to print an already done experiment's results from.
-      reply.text = json{{"experiments", ids},
-                        {"already_done", already_done},
-                        {"continued", continued},
-                        {"database", options_.database_path}}
-                       .dump();
-      log("request " + reply.request_id + ": " +
-          (reply.status == ReplyStatus::ok ? reply.text : reply.message));
-      remember_reply(reply);
-      send_reply(reply);
-    }
-  }
-
-  void remember_reply(const Reply& reply) {
-    replies_by_request_[reply.request_id] = reply;
-    reply_order_.push_back(reply.request_id);
-    if (reply_order_.size() > 1024) {
-      replies_by_request_.erase(reply_order_.front());
-      reply_order_.pop_front();
-    }
-  }
-
-  void send_reply(const Reply& reply) {
-    try {
-      reply_writer_.write(reply);
-    } catch (const std::exception& error) {
-      log(std::string("cannot send a reply: ") + error.what());
-    }
-  }
-
-  std::string cancel(std::int64_t id) {
+  std::string cancel(std::int64_t id) override {
     Experiment* experiment = find_experiment(id);
     if (!experiment || experiment->failure) {
       const auto row = store_.experiment(id);
@@ -1111,7 +750,7 @@ class Coordinator {
         .dump();
   }
 
-  std::string resume(std::int64_t id) {
+  std::string resume(std::int64_t id) override {
     if (Experiment* live = find_experiment(id); live && !live->failure) {
       throw std::invalid_argument("experiment " + std::to_string(id) + " is running already");
     }
@@ -1135,138 +774,6 @@ class Coordinator {
         .dump();
   }
 
-  /// `store`: the coordinator's own, or while that waits for a lock the wait hook's.
-  std::string status(std::int64_t id, storage::ResultStore& store) {
-    json list = json::array();
-    for (const storage::ExperimentRow& row : store.experiments()) {
-      if (id != 0 && row.id != id) continue;
-      namespace key = storage::progress_key;
-      json entry = storage::progress_json(row);
-      entry[key::rate] = 0.0;
-      if (const Experiment* live = find_experiment(row.id)) {
-        entry[key::results_done] = live->results_stored;
-        entry[key::results_failed] = live->results_failed;
-        entry[key::rate] = live->rate();
-        entry.erase(key::message);
-        if (live->failure) {
-          entry[key::status] = storage::to_string(ExperimentStatus::failed);
-          entry[key::message] = *live->failure;
-        }
-      } else {
-        // Stored running, but this coordinator does not run it (another core version's):
-        // interrupted, as a reader of the database without a coordinator sees it.
-        entry[key::status] = storage::to_string(
-            storage::reported_status(row.status, row.results_done, /*coordinator_open=*/false));
-        if (row.status_message.empty()) {
-          if (auto why = not_resumable_.find(row.id); why != not_resumable_.end())
-            entry[key::message] = why->second;
-        }
-      }
-      if (entry[key::results_failed].get<std::int64_t>() > 0)
-        entry[key::failed_jobs] = storage::failed_jobs_json(store.failed_jobs(row.id));
-      list.push_back(std::move(entry));
-    }
-    if (id != 0 && list.empty()) throw std::invalid_argument("no experiment " + std::to_string(id));
-    const storage::DatabaseWaits waits = storage::database_waits();
-    return json{{"workers", scheduler_.active_workers()},
-                {"workers_quarantined", scheduler_.quarantined_workers()},
-                {"database",
-                 {{"waiting", waits.waiting},
-                  {"waiting_seconds", waits.waiting_seconds},
-                  {"waits", waits.waits},
-                  {"waited_seconds", waits.waited_seconds}}},
-                {"blocked_slots", scheduler_.blocked_slots()},
-                {"workers_refused", refused_workers()},
-                {"stuck_jobs", stuck_jobs()},
-                {"refused_messages", refusals_.summary()},
-                {"experiments", list}}
-        .dump();
-  }
-
-  /// A placement for status and workers: its job ("work" as protocol::to_string says it,
-  /// and for trials "first_trial" and "count") and how far it got.
-  static json placement_json(const Job& job, const PlacementView& placed) {
-    json entry{{"experiment", job.experiment_id},
-               {"point", job.point},
-               {"work", protocol::to_string(job.work)},
-               {"trials_done", placed.trials_done},
-               {"running_seconds", placed.running_seconds},
-               {"seconds_to_deadline", placed.seconds_to_deadline}};
-    if (const auto* trials = std::get_if<protocol::TrialRange>(&job.work)) {
-      entry["first_trial"] = trials->first_trial;
-      entry["count"] = trials->count;
-    }
-    return entry;
-  }
-
-  /// Placements with less than a third of their allowance left, or overdue.
-  json stuck_jobs() const {
-    json stuck = json::array();
-    for (const WorkerView& worker : scheduler_.workers(Clock::now())) {
-      for (const PlacementView& current : worker.current) {
-        if (current.seconds_to_deadline > options_.scheduling.deadlines.floor_seconds / 3) continue;
-        const Job& job = current.placement.job;
-        json entry = placement_json(job, current);
-        entry["worker"] = worker.name;
-        stuck.push_back(std::move(entry));
-      }
-    }
-    return stuck;
-  }
-
-  /// The workers refused (another core version) with the reason, as workers() lists them.
-  json refused_workers() const {
-    json list = json::array();
-    for (const auto& [id, link] : workers_) {
-      if (link.accepted) continue;
-      const std::string& name = link.status.worker_name;
-      list.push_back({{"id", id},
-                      {"name", name},
-                      {"host", name.substr(0, name.rfind(':'))},
-                      {"slots", link.status.slots},
-                      {"blocked_slots", 0},
-                      {"jobs_done", 0},
-                      {"trials", 0},
-                      {"analyses", 0},
-                      {"trials_executed", link.status.trials_executed},
-                      {"deadlines_missed", 0},
-                      {"state", "refused"},
-                      {"reason", link.refusal},
-                      {"current", json::array()}});
-    }
-    return list;
-  }
-
-  std::string workers() const {
-    json list = json::array();
-    for (const WorkerView& worker : scheduler_.workers(Clock::now())) {
-      json current = json::array();
-      for (const PlacementView& placed : worker.current) {
-        const Job& job = placed.placement.job;
-        current.push_back(placement_json(job, placed));
-      }
-      const auto link = workers_.find(worker.worker_id);
-      const std::string host = worker.name.substr(0, worker.name.rfind(':'));
-      list.push_back(
-          {{"id", worker.worker_id},
-           {"name", worker.name},
-           {"host", host},
-           {"slots", worker.slots},
-           {"blocked_slots", worker.blocked_slots},
-           {"jobs_done", worker.jobs_done},
-           {"trials", worker.trials},
-           {"analyses", worker.analyses},
-           {"trials_executed", link != workers_.end() ? link->second.status.trials_executed : 0},
-           {"deadlines_missed", worker.deadlines_missed},
-           {"state", worker.blocked_slots > 0 && worker.state == WorkerState::active
-                         ? "blocked"
-                         : to_string(worker.state)},
-           {"current", current}});
-    }
-    for (const json& refused : refused_workers()) list.push_back(refused);
-    return json{{"coordinator", coordinator_id_}, {"workers", list}}.dump();
-  }
-
   const CoordinatorOptions options_;
   const std::atomic<bool>& stop_;
   storage::DatabaseLock database_lock_;  // first: a second coordinator on this file stops here
@@ -1276,27 +783,19 @@ class Coordinator {
   StoreSink sink_;
   ResultBuffer buffer_;
   JobScheduler scheduler_;
-  ExperimentIntake intake_;
+  RefusalLog refusals_;
   RoundPlanner planner_;
   protocol::Participant participant_;
   protocol::Reader<WorkerStatus> status_reader_;
   protocol::Reader<JobResult> result_reader_;
   protocol::Reader<Request> request_reader_;
-  protocol::Writer<Reply> reply_writer_;
-  protocol::Writer<protocol::WorkerNotice> notice_writer_;
+  WorkerRegistry workers_;
+  RequestHandler requests_;
   protocol::WaitSet waitset_;
 
   std::map<std::int64_t, std::unique_ptr<Experiment>> experiments_;
-  std::map<std::int64_t, std::string> not_resumable_;  // experiment id -> why
-  std::map<std::string, WorkerLink> workers_;
-  WorkerRoster roster_;  // who owns each worker id (judges every WorkerStatus)
-  Clock::time_point last_liveness_check_ = Clock::now();
-  int testing_job_writer_failures_ = 0;
-  std::unique_ptr<storage::ResultStore> waiting_store_;         // serve_while_waiting's, read-only
+  std::map<std::int64_t, std::string> not_resumable_;           // experiment id -> why
   std::vector<protocol::Received<Request>> deferred_requests_;  // left by serve_while_waiting
-  std::map<std::string, Reply> replies_by_request_;
-  std::deque<std::string> reply_order_;
-  RefusalLog refusals_;
   std::int64_t malformed_ = 0;
   std::int64_t stale_ = 0;
 };

@@ -3,7 +3,13 @@
 // gives each job to exactly one worker slot at a time, stores the results, and answers
 // submit / cancel / resume / status / workers requests.
 //
-// It is a thin DDS layer around plain parts that are tested without DDS:
+// It is a DDS loop (src/coordinator_service.cpp: a handler per reader, over
+// src/well_formed_samples.hpp, which drops malformed samples) composing
+//   - WorkerRegistry (src/worker_registry.hpp): the workers known, their job writers, who
+//     is lost, and what `workers` answers;
+//   - RequestHandler (src/request_handler.hpp): submit, cancel, resume, status and workers
+//     requests and their replies;
+// and plain parts that are tested without DDS:
 //   - ExperimentIntake (src/experiment_intake.hpp): parses and stores submissions on a
 //     thread of its own, so that a million-point sweep never stalls the loop;
 //   - JobCursor (job_plan.hpp): plans each experiment's jobs a few points at a time;

@@ -5,7 +5,7 @@ add_library(bikeofc_coordinator STATIC src/coordinator_service.cpp src/experimen
             src/job_scheduler.cpp src/result_buffer.cpp src/result_checks.cpp
             src/threshold_rounds.cpp src/boundary_rounds.cpp src/adaptive_rounds.cpp
             src/worker_roster.cpp src/round_planner.cpp src/worker_registry.cpp
-            src/request_handler.cpp)
+            src/request_handler.cpp src/running_experiments.cpp)
 target_include_directories(bikeofc_coordinator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(bikeofc_coordinator PUBLIC bikeofc_protocol bikeofc_spec bikeofc_storage bikeofc::core)
 

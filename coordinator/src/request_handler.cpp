@@ -23,7 +23,7 @@ RequestHandler::RequestHandler(const protocol::Participant& participant,
                                const CoordinatorOptions& options, std::string coordinator_id,
                                const std::string& core_version, storage::ResultStore& store,
                                const JobScheduler& scheduler, const WorkerRegistry& workers,
-                               const RefusalLog& refusals, ExperimentControl& experiments)
+                               const RefusalLog& refusals, RunningExperiments& experiments)
     : options_(options),
       coordinator_id_(std::move(coordinator_id)),
       store_(store),

@@ -2,8 +2,7 @@
 // The coordinator's requests and their replies: submit (through the ExperimentIntake, answered
 // once it accepted the spec), cancel, resume, status and workers. A repeated request is
 // answered again from the replies remembered (the last 1024 cancels, resumes and submits),
-// never redone. What a request does to the experiments it asks of ExperimentControl (the
-// service, which runs them).
+// never redone. What a request does to an experiment, RunningExperiments does.
 
 #include <cstdint>
 #include <deque>
@@ -18,28 +17,10 @@
 #include "bikeofc/storage/result_store.hpp"
 #include "experiment_intake.hpp"
 #include "refusal_log.hpp"
-#include "running_experiment.hpp"
+#include "running_experiments.hpp"
 #include "worker_registry.hpp"
 
 namespace bikeofc::coordinator {
-
-/// What the request handler asks of the experiments the coordinator runs.
-class ExperimentControl {
- public:
-  /// The experiment if this coordinator runs it (or has just failed it), else null.
-  virtual const Experiment* running(std::int64_t id) const = 0;
-  /// Why a stored experiment is not run here, if it was refused without storing that.
-  virtual const std::string* why_not_resumable(std::int64_t id) const = 0;
-  /// Runs an experiment the intake has just stored.
-  virtual void add_accepted(std::int64_t id, spec::ExperimentSpec spec) = 0;
-  /// Each returns its reply's text. @throws std::invalid_argument for a request that does
-  /// not apply (no such experiment, not running), std::exception if the store fails.
-  virtual std::string cancel(std::int64_t id) = 0;
-  virtual std::string resume(std::int64_t id) = 0;
-
- protected:
-  ~ExperimentControl() = default;
-};
 
 class RequestHandler {
  public:
@@ -47,7 +28,7 @@ class RequestHandler {
                  std::string coordinator_id, const std::string& core_version,
                  storage::ResultStore& store, const JobScheduler& scheduler,
                  const WorkerRegistry& workers, const RefusalLog& refusals,
-                 ExperimentControl& experiments);
+                 RunningExperiments& experiments);
 
   /// One request from the loop, answered now (a submission: once the intake accepted it).
   void handle(const protocol::Request& request);
@@ -73,7 +54,7 @@ class RequestHandler {
   const JobScheduler& scheduler_;
   const WorkerRegistry& workers_;
   const RefusalLog& refusals_;
-  ExperimentControl& experiments_;
+  RunningExperiments& experiments_;
   ExperimentIntake intake_;
   protocol::Writer<protocol::Reply> reply_writer_;
   std::unique_ptr<storage::ResultStore> waiting_store_;  // answer_while_waiting's, read-only

@@ -9,6 +9,8 @@
 //     is lost, and what `workers` answers;
 //   - RequestHandler (src/request_handler.hpp): submit, cancel, resume, status and workers
 //     requests and their replies;
+//   - RunningExperiments (src/running_experiments.hpp): each experiment from its start or
+//     resumption to its end, its jobs planned, its results stored, its failure kept;
 // and plain parts that are tested without DDS:
 //   - ExperimentIntake (src/experiment_intake.hpp): parses and stores submissions on a
 //     thread of its own, so that a million-point sweep never stalls the loop;

@@ -250,7 +250,25 @@ class Coordinator {
     const Job job = settled.job;  // a copy: settled moves on when the job failed
     Experiment* experiment = experiments_.find(job.experiment_id);
     if (!experiment || experiment->failure) return;
+    if (const std::string error = result_error(result, job, *experiment); !error.empty()) {
+      const int attempt = settled.attempts + 1;
+      if (auto given_up = scheduler_.job_failed(std::move(settled), result.worker_id, error)) {
+        experiments_.give_up(*given_up);
+      } else {
+        log("job failed on " + result.worker_name + " (attempt " + std::to_string(attempt) +
+            " of " + std::to_string(options_.scheduling.max_attempts) + "), experiment " +
+            std::to_string(job.experiment_id) + " point " + std::to_string(job.point) + " " +
+            protocol::to_string(job.work) + ": " + error + "; retrying");
+      }
+      return;
+    }
+    store_result(result, job, *experiment);
+  }
 
+  /// Why the result of `job`, settled, is not to be stored: the worker's error, another
+  /// core version, another kind of job, or numbers no trial of its point can have (refused
+  /// as implausible); empty if it is to be stored.
+  std::string result_error(const JobResult& result, const Job& job, Experiment& experiment) {
     std::string error = result.ok ? "" : result.error;
     if (result.ok && result.core_version != core_version_) {
       error =
@@ -263,7 +281,7 @@ class Coordinator {
                                                        : "a stability result for a trial job";
     }
     if (error.empty()) {
-      const core::PointSpec& point = experiment->point_spec(job.point);
+      const core::PointSpec& point = experiment.point_spec(job.point);
       if (const auto* analysis = std::get_if<protocol::StabilityOutcome>(&result.outcome)) {
         if (auto why = implausible_stability(*analysis, point))
           error = "implausible stability result: " + *why;
@@ -288,18 +306,11 @@ class Coordinator {
         refusals_.refused("implausible values", error + " from " + result.worker_name);
       }
     }
-    if (!error.empty()) {
-      const int attempt = settled.attempts + 1;
-      if (auto given_up = scheduler_.job_failed(std::move(settled), result.worker_id, error)) {
-        experiments_.give_up(*given_up);
-      } else {
-        log("job failed on " + result.worker_name + " (attempt " + std::to_string(attempt) +
-            " of " + std::to_string(options_.scheduling.max_attempts) + "), experiment " +
-            std::to_string(job.experiment_id) + " point " + std::to_string(job.point) + " " +
-            protocol::to_string(job.work) + ": " + error + "; retrying");
-      }
-      return;
-    }
+    return error;
+  }
+
+  /// Hands the rows of an accepted result to the buffer and its times to the scheduler.
+  void store_result(const JobResult& result, const Job& job, const Experiment& experiment) {
     const auto now = Clock::now();
     if (const auto* analysis = std::get_if<protocol::StabilityOutcome>(&result.outcome)) {
       std::vector<storage::StoredStability> rows;
@@ -325,7 +336,7 @@ class Coordinator {
       row.experiment_id = job.experiment_id;
       row.point = job.point;
       row.trial = outcome.trial;
-      row.seed = experiment->spec.seed;
+      row.seed = experiment.spec.seed;
       row.result = outcome.result;
       row.worker = result.worker_name;
       row.run_seconds = outcome.run_seconds;

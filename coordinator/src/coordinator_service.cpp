@@ -28,6 +28,7 @@
 #include "refusal_log.hpp"
 #include "request_handler.hpp"
 #include "running_experiments.hpp"
+#include "seconds_since.hpp"
 #include "well_formed_samples.hpp"
 #include "worker_registry.hpp"
 
@@ -41,10 +42,6 @@ using protocol::JobResult;
 using protocol::Request;
 using protocol::WorkerStatus;
 using storage::ExperimentStatus;
-
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 /// The store as the result buffer sees it.
 class StoreSink final : public ResultSink {

@@ -6,20 +6,13 @@
 #include "bikeofc/storage/experiment_progress.hpp"
 #include "bikeofc/storage/storage_unavailable.hpp"
 #include "coordinator_log.hpp"
+#include "seconds_since.hpp"
 
 namespace bikeofc::coordinator {
 
 using Clock = std::chrono::steady_clock;
 using nlohmann::json;
 using storage::ExperimentStatus;
-
-namespace {
-
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-}  // namespace
 
 RunningExperiments::RunningExperiments(const CoordinatorOptions& options, std::string core_version,
                                        storage::ResultStore& store, ResultBuffer& buffer,

@@ -19,6 +19,7 @@
 #include <string>
 
 #include "bikeofc/core/check.hpp"
+#include "matrix_shape.hpp"
 
 namespace bikeofc::core {
 namespace {
@@ -34,10 +35,6 @@ constexpr int kMaxNewtonSteps = 8;
 constexpr double kDoublingTolerance = 1e-15;
 
 MatrixXd symmetric_part(const MatrixXd& M) { return 0.5 * (M + M.transpose()); }
-
-std::string shape(const MatrixXd& M) {
-  return std::to_string(M.rows()) + "x" + std::to_string(M.cols());
-}
 
 void require_finite(const MatrixXd& M, const char* name) {
   if (!M.allFinite()) {
@@ -61,16 +58,16 @@ void validate(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q, const Mat
   // Dimensions are the caller's invariant (its matrices have fixed shapes); the values are
   // what may be wrong with a problem, and are reported as invalid_argument below.
   BIKEOFC_CHECK(A.rows() != 0 && A.rows() == A.cols(),
-                "solve_dare: A is " + shape(A) + ": must be square, n >= 1");
+                "solve_dare: A is " + matrix_shape(A) + ": must be square, n >= 1");
   const Eigen::Index n = A.rows();
-  BIKEOFC_CHECK(B.rows() == n && B.cols() != 0, "solve_dare: B is " + shape(B) + ": must be " +
-                                                    std::to_string(n) + "xm with m >= 1 (A is " +
-                                                    shape(A) + ")");
+  BIKEOFC_CHECK(B.rows() == n && B.cols() != 0,
+                "solve_dare: B is " + matrix_shape(B) + ": must be " + std::to_string(n) +
+                    "xm with m >= 1 (A is " + matrix_shape(A) + ")");
   const Eigen::Index m = B.cols();
   BIKEOFC_CHECK(Q.rows() == n && Q.cols() == n,
-                "solve_dare: Q is " + shape(Q) + ": must be " + shape(A) + " like A");
+                "solve_dare: Q is " + matrix_shape(Q) + ": must be " + matrix_shape(A) + " like A");
   BIKEOFC_CHECK(R.rows() == m && R.cols() == m,
-                "solve_dare: R is " + shape(R) + ": must be " + std::to_string(m) + "x" +
+                "solve_dare: R is " + matrix_shape(R) + ": must be " + std::to_string(m) + "x" +
                     std::to_string(m) + " (B has m = " + std::to_string(m) + " columns)");
   require_finite(A, "A");
   require_finite(B, "B");

@@ -11,25 +11,22 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "bikeofc/core/check.hpp"
+#include "matrix_shape.hpp"
 
 namespace bikeofc::core {
 namespace {
 
 using Eigen::MatrixXd;
 
-std::string shape(const MatrixXd& M) {
-  return std::to_string(M.rows()) + "x" + std::to_string(M.cols());
-}
-
 void validate(const MatrixXd& A, const MatrixXd& B, const MatrixXd& G, double h) {
   // Dimensions are the caller's invariant; h and the values are checked as arguments below.
   BIKEOFC_CHECK(A.rows() != 0 && A.rows() == A.cols(),
-                "discretise: A is " + shape(A) + ": must be square, n >= 1");
+                "discretise: A is " + matrix_shape(A) + ": must be square, n >= 1");
   const Eigen::Index n = A.rows();
-  BIKEOFC_CHECK(B.rows() == n, "discretise: B is " + shape(B) + ": must have " + std::to_string(n) +
-                                   " rows (A is " + shape(A) + ")");
+  BIKEOFC_CHECK(B.rows() == n, "discretise: B is " + matrix_shape(B) + ": must have " +
+                                   std::to_string(n) + " rows (A is " + matrix_shape(A) + ")");
   BIKEOFC_CHECK(G.rows() == n && G.cols() == n,
-                "discretise: G is " + shape(G) + ": must be " + shape(A) + " like A");
+                "discretise: G is " + matrix_shape(G) + ": must be " + matrix_shape(A) + " like A");
   if (!(h > 0.0) || !std::isfinite(h)) {
     throw std::invalid_argument("discretise: h = " + std::to_string(h) +
                                 ": must be finite and > 0");

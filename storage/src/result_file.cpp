@@ -12,12 +12,6 @@
 namespace bikeofc::storage::detail {
 namespace {
 
-std::int64_t user_version(Connection& connection) {
-  auto row = connection.cached("PRAGMA user_version");
-  row->step();
-  return row->column_int64(0);
-}
-
 // The version the file is read as. @throws std::runtime_error if this build cannot open it.
 std::int64_t check_version(Connection& connection, const SchemaVersions& found) {
   if (auto reason = unreadable_reason(connection.path(), found)) throw std::runtime_error(*reason);

@@ -9,13 +9,13 @@
 
 namespace bikeofc::storage::detail {
 
-namespace {
-
 std::int64_t user_version(Connection& connection) {
   auto row = connection.cached("PRAGMA user_version");
   row->step();
   return row->column_int64(0);
 }
+
+namespace {
 
 // Foreign keys off and the legacy ALTER TABLE RENAME while the experiments table is rebuilt:
 // with them, renaming the old table does not rewrite the references of points, trials'

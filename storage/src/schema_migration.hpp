@@ -24,6 +24,9 @@ struct SchemaVersions {
   std::int64_t compatible_version = 0;  // = version for files older than schema_meta (6)
 };
 
+/// The file's PRAGMA user_version: the schema version its tables are at.
+std::int64_t user_version(Connection& connection);
+
 SchemaVersions read_schema_versions(Connection& connection);
 
 /// Why this build cannot open a file of `found` (nullopt: it can, read-only as it is if

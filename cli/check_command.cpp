@@ -99,10 +99,16 @@ double seconds_per_result(const spec::ExperimentSpec& spec, std::int64_t& sample
 
 /// 1234567 as "1,234,567".
 std::string with_thousands(std::int64_t value) {
-  std::string digits = std::to_string(value);
-  for (int i = static_cast<int>(digits.size()) - 3; i > (value < 0 ? 1 : 0); i -= 3)
-    digits.insert(static_cast<std::size_t>(i), ",");
-  return digits;
+  // Appended digit by digit: GCC 12 reports a false -Wrestrict on std::string::insert here
+  // once it inlines it (its bug 105651), an error in CI's warnings-as-errors build.
+  const std::string digits = std::to_string(value);
+  const std::size_t sign = value < 0 ? 1 : 0;
+  std::string grouped;
+  for (std::size_t i = 0; i < digits.size(); ++i) {
+    if (i > sign && (digits.size() - i) % 3 == 0) grouped.push_back(',');
+    grouped.push_back(digits[i]);
+  }
+  return grouped;
 }
 
 /// One limit of SpecLimits and the spec's value of it.
@@ -162,7 +168,7 @@ ordered_json check_experiment(const spec::ExperimentSpec& spec, const spec::Spec
   return row;
 }
 
-void print_table(const ordered_json& rows, std::ostream& out) {
+void print_check_table(const ordered_json& rows, std::ostream& out) {
   for (const auto& row : rows) {
     out << "experiment \"" << row["name"].get<std::string>()
         << "\": " << row["kind"].get<std::string>() << ", "
@@ -244,7 +250,7 @@ void register_check_command(CLI::App& app) {
                       std::cout);
       return;
     }
-    print_table(rows, std::cout);
+    print_check_table(rows, std::cout);
   });
 }
 

@@ -27,7 +27,7 @@ namespace {
 
 constexpr std::size_t kNameWidth = 32;
 
-void print_table(const nlohmann::json& experiments, std::ostream& out) {
+void print_status_table(const nlohmann::json& experiments, std::ostream& out) {
   namespace key = storage::progress_key;
   char line[512];
   std::snprintf(line, sizeof line, "%-5s %-*s %-11s %21s %-8s %-38s %8s %10s %10s\n", "ID",
@@ -151,7 +151,7 @@ void register_status_command(CLI::App& app) {
     if (is_json_format(options->format)) {
       print_json_rows(status_json(report), options->format, std::cout);
     } else {
-      print_table(report.experiments, std::cout);
+      print_status_table(report.experiments, std::cout);
       print_notes(report.experiments, report.failed_jobs, report.coordinator, std::cout);
     }
   });

@@ -18,7 +18,7 @@
 namespace bikeofc::cli {
 namespace {
 
-void print_table(const nlohmann::json& workers, std::ostream& out) {
+void print_workers_table(const nlohmann::json& workers, std::ostream& out) {
   char line[256];
   std::snprintf(line, sizeof line, "%-28s %-16s %5s %4s %8s %10s %8s %6s  %s\n", "WORKER", "HOST",
                 "SLOTS", "BUSY", "JOBS", "TRIALS", "ANALYSES", "MISSED", "STATE");
@@ -73,7 +73,7 @@ void register_workers_command(CLI::App& app) {
     if (is_json_format(options->format)) {
       print_json_rows(workers, options->format, std::cout);
     } else {
-      print_table(workers, std::cout);
+      print_workers_table(workers, std::cout);
     }
   });
 }

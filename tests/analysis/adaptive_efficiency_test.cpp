@@ -13,11 +13,10 @@
 
 #include "bikeofc/analysis/psi_placement.hpp"
 #include "bikeofc/analysis/threshold_posterior.hpp"
+#include "uniform_draw.hpp"
 
 namespace bikeofc::analysis {
 namespace {
-
-double uniform(std::mt19937_64& random) { return static_cast<double>(random() >> 11) * 0x1p-53; }
 
 TEST(AdaptiveEfficiency, PsiReachesTheGridsIntervalWithFarFewerTrials) {
   constexpr int kRepeats = 20;

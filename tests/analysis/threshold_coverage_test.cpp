@@ -16,13 +16,10 @@
 
 #include "bikeofc/analysis/psi_placement.hpp"
 #include "bikeofc/analysis/threshold_posterior.hpp"
+#include "uniform_draw.hpp"
 
 namespace bikeofc::analysis {
 namespace {
-
-// A uniform in [0, 1) from the top 53 bits: unlike std::uniform_real_distribution, the same
-// on every standard library.
-double uniform(std::mt19937_64& random) { return static_cast<double>(random() >> 11) * 0x1p-53; }
 
 struct CoverageCase {
   SkidDirection direction;

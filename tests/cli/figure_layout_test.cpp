@@ -17,17 +17,11 @@
 #include <vector>
 
 #include "cli_process.hpp"
+#include "file_text.hpp"
 #include "stored_experiment.hpp"
 #include "stored_thresholds.hpp"
 
 namespace {
-
-std::string file_text(const std::filesystem::path& path) {
-  std::ifstream file(path, std::ios::binary);
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
 
 struct TextBox {
   std::string text;

@@ -15,17 +15,11 @@
 
 #include "axis_label.hpp"
 #include "cli_process.hpp"
+#include "file_text.hpp"
 #include "gnuplot.hpp"
 #include "stored_experiment.hpp"
 
 namespace {
-
-std::string file_text(const std::filesystem::path& path) {
-  std::ifstream file(path, std::ios::binary);
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
 
 std::string plot(const StoredExperiment& stored, std::int64_t id, const std::string& out,
                  const std::string& options = "") {

@@ -11,16 +11,10 @@
 #include <vector>
 
 #include "cli_process.hpp"
+#include "file_text.hpp"
 #include "stored_experiment.hpp"
 
 namespace {
-
-std::string file_text(const std::string& path) {
-  std::ifstream file(path);
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
 
 // The subcommands of `bikeofc --help`, listed in groups (a heading ending in ':', then the
 // commands indented), the first word of each line; not the options, nor the exit codes.

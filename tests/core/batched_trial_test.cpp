@@ -16,11 +16,12 @@
 #include "integrators.hpp"
 #include "lane_algebra.hpp"
 #include "lane_plants.hpp"
+#include "test_support.hpp"
 
 namespace bikeofc::core {
 namespace {
 
-std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
+using test::bits;
 
 // Equal bit for bit: NaN equals the same NaN, -0 differs from +0.
 ::testing::AssertionResult same_bits(const TrialResult& a, const TrialResult& b) {

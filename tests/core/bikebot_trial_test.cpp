@@ -8,11 +8,14 @@
 #include <cstdint>
 
 #include "bikeofc/core/trial.hpp"
+#include "test_support.hpp"
 
 namespace bikeofc::core {
 namespace {
 
-PointSpec bikebot_point(RiderSubject subject = RiderSubject::A) {
+using test::bits;
+
+PointSpec bikebot_trial_point(RiderSubject subject = RiderSubject::A) {
   PointSpec spec;
   spec.model.kind = ModelKind::bikebot;
   spec.model.speed = 2.0;  // [W]'s riding speed, 1.7-2.3 m/s
@@ -23,13 +26,11 @@ PointSpec bikebot_point(RiderSubject subject = RiderSubject::A) {
   return spec;
 }
 
-std::uint64_t bits(double value) { return std::bit_cast<std::uint64_t>(value); }
-
 TEST(BikebotTrial, PdRiderTrialRunsAndIsDeterministic) {
-  const PreparedPoint point = prepare_point(bikebot_point());
+  const PreparedPoint point = prepare_point(bikebot_trial_point());
   std::vector<TraceSample> trace;
   const TrialResult first = run_trial_traced(point, {11, 2, 5}, trace);
-  const TrialResult again = run_trial(prepare_point(bikebot_point()), {11, 2, 5});
+  const TrialResult again = run_trial(prepare_point(bikebot_trial_point()), {11, 2, 5});
   EXPECT_GT(first.intervals, 10);
   EXPECT_TRUE(std::isfinite(first.rms_cog_lean));
   EXPECT_GT(first.rms_steer, 0.0);
@@ -52,14 +53,14 @@ TEST(BikebotTrial, PdRiderTrialRunsAndIsDeterministic) {
 }
 
 TEST(BikebotTrial, GeometryIsUsed) {
-  PointSpec heavier = bikebot_point();
+  PointSpec heavier = bikebot_trial_point();
   heavier.model.bikebot.upper_mass = 60.0;
   EXPECT_NE(bits(run_trial(prepare_point(heavier), {1, 0, 0}).rms_cog_lean),
-            bits(run_trial(prepare_point(bikebot_point()), {1, 0, 0}).rms_cog_lean));
+            bits(run_trial(prepare_point(bikebot_trial_point()), {1, 0, 0}).rms_cog_lean));
 }
 
 TEST(BikebotTrial, ParameterOutsideItsRangeIsRefusedNamingFieldAndRange) {
-  PointSpec spec = bikebot_point();
+  PointSpec spec = bikebot_trial_point();
   spec.model.bikebot.trail = 2.0;
   spec.model.bikebot.upper_mass = 0.0;
   const std::vector<FieldError> errors = validate(spec);
@@ -72,7 +73,7 @@ TEST(BikebotTrial, ParameterOutsideItsRangeIsRefusedNamingFieldAndRange) {
 }
 
 TEST(BikebotTrial, OfcIsRefusedNamingTheModel) {
-  PointSpec spec = bikebot_point();
+  PointSpec spec = bikebot_trial_point();
   spec.controller.set_kind(ControllerKind::ofc);
   const std::vector<FieldError> errors = validate(spec);
   ASSERT_EQ(errors.size(), 1u);

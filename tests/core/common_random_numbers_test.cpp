@@ -9,11 +9,12 @@
 #include <vector>
 
 #include "bikeofc/core/trial.hpp"
+#include "test_support.hpp"
 
 namespace bikeofc::core {
 namespace {
 
-std::uint64_t bits(double value) { return std::bit_cast<std::uint64_t>(value); }
+using test::bits;
 
 PointSpec point_with(RandomNumbers random_numbers) {
   PointSpec spec;

@@ -21,9 +21,12 @@
 #include <vector>
 
 #include "bikeofc/core/check.hpp"
+#include "test_support.hpp"
 
 namespace bikeofc::core {
 namespace {
+
+using test::matrix_from_json;
 
 using Eigen::MatrixXd;
 
@@ -43,19 +46,6 @@ void PrintTo(const DarexCase& c, std::ostream* out) { *out << c.label; }
 bool is_positive_definite(const MatrixXd& R) {
   const Eigen::VectorXd pivots = R.ldlt().vectorD();
   return pivots.minCoeff() > 1e-12 * pivots.cwiseAbs().maxCoeff();
-}
-
-MatrixXd matrix_from_json(const nlohmann::json& rows) {
-  const auto n_rows = static_cast<Eigen::Index>(rows.size());
-  const auto n_cols = n_rows == 0 ? Eigen::Index{0} : static_cast<Eigen::Index>(rows[0].size());
-  MatrixXd M(n_rows, n_cols);
-  for (Eigen::Index i = 0; i < n_rows; ++i) {
-    for (Eigen::Index j = 0; j < n_cols; ++j) {
-      const auto row = static_cast<std::size_t>(i), col = static_cast<std::size_t>(j);
-      M(i, j) = rows.at(row).at(col).get<double>();
-    }
-  }
-  return M;
 }
 
 std::string darex_path() { return std::string(BIKEOFC_TEST_DATA_DIR) + "/darex.json"; }

@@ -95,14 +95,14 @@ constexpr DelayCompensation every_compensation[] = {
     DelayCompensation::naive, DelayCompensation::predictive, DelayCompensation::predictive_printed,
     DelayCompensation::predictive_from_measurement};
 
-struct Case {
+struct DelayCase {
   const char* name;
   ModelKind model;
   double speed_fraction;
   KalmanForm kalman;
 };
 
-PointSpec point_of(const Case& c) {
+PointSpec point_of(const DelayCase& c) {
   PointSpec spec;
   spec.model.kind = c.model;
   spec.controller.speed_fraction = c.speed_fraction;
@@ -115,7 +115,7 @@ double radius_of(const Eigen::MatrixXd& matrix) {
   return Eigen::EigenSolver<Eigen::MatrixXd>(matrix, false).eigenvalues().cwiseAbs().maxCoeff();
 }
 
-class UndelayedLoop : public ::testing::TestWithParam<Case> {};
+class UndelayedLoop : public ::testing::TestWithParam<DelayCase> {};
 
 // The implemented undelayed loop, with xhat_k the estimator state after interval k and
 // u_k = -M xhat_k: xhat_k = F xhat_{k-1} + G x_k, where (predictor form, [M]'s u_prev)
@@ -161,11 +161,12 @@ TEST_P(UndelayedLoop, AugmentedMatrixHasTheSpectralRadiusOfTheHandDerivedLoop) {
 
 INSTANTIATE_TEST_SUITE_P(
     ModelsAndForms, UndelayedLoop,
-    ::testing::Values(Case{"sdp", ModelKind::sdp, 1.0, KalmanForm::predictor},
-                      Case{"sdp_current", ModelKind::sdp, 1.0, KalmanForm::current},
-                      Case{"sdp_speed_fraction_0_9", ModelKind::sdp, 0.9, KalmanForm::predictor},
-                      Case{"bdp", ModelKind::bdp, 1.0, KalmanForm::predictor},
-                      Case{"bdp_current", ModelKind::bdp, 1.0, KalmanForm::current}),
+    ::testing::Values(DelayCase{"sdp", ModelKind::sdp, 1.0, KalmanForm::predictor},
+                      DelayCase{"sdp_current", ModelKind::sdp, 1.0, KalmanForm::current},
+                      DelayCase{"sdp_speed_fraction_0_9", ModelKind::sdp, 0.9,
+                                KalmanForm::predictor},
+                      DelayCase{"bdp", ModelKind::bdp, 1.0, KalmanForm::predictor},
+                      DelayCase{"bdp_current", ModelKind::bdp, 1.0, KalmanForm::current}),
     [](const auto& info) { return std::string(info.param.name); });
 
 DiscreteStability stability_at(PointSpec spec, DelayCompensation compensation, int motor,
@@ -324,13 +325,13 @@ TEST(DelayedLoop, MatrixIteratesReproduceTheNoiseFreeLinearTrial) {
 // A long, practically noise-free trial started at phi1 = 0.01 rad: does it return upright?
 // Uniform noise scales Sigma_h and Psi_h alike, so the design (and the linear analysis) is
 // the same as at the study noise.
-struct Settled {
+struct SettledDelayedTrial {
   bool skid;
   double early_size;  // max |x| over 10 s to 20 s (0 when it skidded first)
   double final_size;  // max |x| over the last 10 s
 };
-Settled long_quiet_trial(PointSpec spec, DelayCompensation compensation, int motor,
-                         double initial_lean = 0.01) {
+SettledDelayedTrial long_quiet_delayed_trial(PointSpec spec, DelayCompensation compensation,
+                                             int motor, double initial_lean = 0.01) {
   spec.controller.noise = NoiseAmplitudes::uniform(1e-12);
   spec.controller.ofc().delay_compensation = compensation;
   spec.controller.ofc().motor_delay = motor * spec.trial.control_interval();
@@ -376,8 +377,10 @@ TEST(DelayedLoop, LinearStabilityAgreesWithLongNoiseFreeSimulationsAcrossTheBoun
         if (!stability_at(spec, compensation, motor, 0).stable) boundary = motor;
       }
       ASSERT_GT(boundary, 1) << to_string(model) << " " << to_string(compensation);
-      const Settled stable = long_quiet_trial(spec, compensation, boundary - 1, initial_lean);
-      const Settled unstable = long_quiet_trial(spec, compensation, boundary, initial_lean);
+      const SettledDelayedTrial stable =
+          long_quiet_delayed_trial(spec, compensation, boundary - 1, initial_lean);
+      const SettledDelayedTrial unstable =
+          long_quiet_delayed_trial(spec, compensation, boundary, initial_lean);
       const double r_stable = stability_at(spec, compensation, boundary - 1, 0).spectral_radius;
       const double r_unstable = stability_at(spec, compensation, boundary, 0).spectral_radius;
       SCOPED_TRACE(std::string(to_string(model)) + " " + to_string(compensation) +

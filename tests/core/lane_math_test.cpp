@@ -16,10 +16,12 @@
 #include <random>
 #include <vector>
 
+#include "test_support.hpp"
+
 namespace bikeofc::core {
 namespace {
 
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+using test::same_bits;
 
 // |value - exact| in units in the last place of the double nearest to `exact`.
 double ulp_error(double value, long double exact) {
@@ -31,14 +33,14 @@ double ulp_error(double value, long double exact) {
   return static_cast<double>(std::abs(static_cast<long double>(value) - exact) / ulp);
 }
 
-struct Range {
+struct ArgumentRange {
   const char* name;
   double low, high;
 };
 
 // The trial's angles (a fall ends a trial long before pi/2), a few turns, and the whole range
 // the reduction handles itself.
-const Range trig_ranges[] = {
+const ArgumentRange trig_ranges[] = {
     {"trial angles", -std::numbers::pi / 2, std::numbers::pi / 2},
     {"a few turns", -20.0, 20.0},
     {"reduction limit", -lane_trig_reduction_limit, lane_trig_reduction_limit},
@@ -70,7 +72,7 @@ const Function trig_functions[] = {
 
 TEST(LaneMath, TrigonometricFunctionsAreWithinTheirUlpBoundsOverTheTrialRanges) {
   for (const Function& f : trig_functions) {
-    for (const Range& range : trig_ranges) {
+    for (const ArgumentRange& range : trig_ranges) {
       double worst = 0.0, worst_at = 0.0;
       for (const double x : uniform(range.low, range.high, samples_per_range, 7)) {
         const double error = ulp_error(f.own(x), f.exact(x));
@@ -84,10 +86,10 @@ TEST(LaneMath, TrigonometricFunctionsAreWithinTheirUlpBoundsOverTheTrialRanges) 
 }
 
 TEST(LaneMath, LogIsWithinOneUlpOverThePolarMethodsRangeAndBeyond) {
-  const Range ranges[] = {{"(0, 1), the polar method's s", 0.0, 1.0},
-                          {"(0, 2^-1000)", 0.0, 0x1p-1000},
-                          {"(1, 1e300)", 1.0, 1e300}};
-  for (const Range& range : ranges) {
+  const ArgumentRange ranges[] = {{"(0, 1), the polar method's s", 0.0, 1.0},
+                                  {"(0, 2^-1000)", 0.0, 0x1p-1000},
+                                  {"(1, 1e300)", 1.0, 1e300}};
+  for (const ArgumentRange& range : ranges) {
     double worst = 0.0;
     for (double x : uniform(range.low, range.high, samples_per_range, 11)) {
       if (x == 0.0) continue;
@@ -154,8 +156,9 @@ TEST(LaneMath, SpecialValues) {
 
 TEST(LaneMath, AtanIsWithinOneUlpAndAtan2WithinTwo) {
   double worst_atan = 0.0;
-  for (const Range& range :
-       {Range{"small", -0.5, 0.5}, Range{"moderate", -3.0, 3.0}, Range{"large", -1e20, 1e20}}) {
+  for (const ArgumentRange& range :
+       {ArgumentRange{"small", -0.5, 0.5}, ArgumentRange{"moderate", -3.0, 3.0},
+        ArgumentRange{"large", -1e20, 1e20}}) {
     for (double x : uniform(range.low, range.high, samples_per_range / 2, 59))
       worst_atan = std::max(worst_atan, ulp_error(lane_atan(x), atanl(x)));
   }

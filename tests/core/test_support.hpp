@@ -1,10 +1,12 @@
 #pragma once
-// Helpers shared by the core tests: reference data and matrix comparison with an explicit
-// tolerance kind.
+// Helpers shared by the core tests: reference data, matrix comparison with an explicit
+// tolerance kind, and doubles compared bit for bit.
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
+#include <bit>
+#include <cstdint>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -17,12 +19,20 @@ inline nlohmann::json reference(const std::string& file) {
   return nlohmann::json::parse(in);
 }
 
+/// A matrix from its rows, as the reference files spell it ([] is 0x0).
 inline Eigen::MatrixXd matrix_from_json(const nlohmann::json& rows) {
-  Eigen::MatrixXd out(rows.size(), rows.at(0).size());
+  const std::size_t n_cols = rows.empty() ? 0 : rows.at(0).size();
+  Eigen::MatrixXd out(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(n_cols));
   for (std::size_t i = 0; i < rows.size(); ++i)
-    for (std::size_t j = 0; j < rows[i].size(); ++j) out(i, j) = rows[i][j].get<double>();
+    for (std::size_t j = 0; j < n_cols; ++j)
+      out(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
+          rows.at(i).at(j).get<double>();
   return out;
 }
+
+/// A double's bits, for comparisons bit for bit (NaN equals the same NaN, -0 differs from +0).
+inline std::uint64_t bits(double value) { return std::bit_cast<std::uint64_t>(value); }
+inline bool same_bits(double a, double b) { return bits(a) == bits(b); }
 
 enum class Compare { absolute, relative };
 

@@ -21,9 +21,12 @@
 #include <vector>
 
 #include "bikeofc/core/trial.hpp"
+#include "test_support.hpp"
 
 namespace bikeofc::core {
 namespace {
+
+using test::same_bits;
 
 enum Case { sdp_dopri5 = 0, sdp_rk4 = 1, bdp_dopri5 = 2, sdp_skidding = 3, bdp_rk4 = 4 };
 
@@ -129,8 +132,6 @@ const GoldenTrial golden_trials[] = {
      {false, false, -0x1p+0, 0x1.16dbeffbb027ap-5, 0x1.06f35dffe53d9p-2, 0x1.8fe3222c03f99p-1,
       0x1.52b2a690ebbdep-4, 0x1.bb071a4cbccbbp-5, 3000}},
 };
-
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
 
 ::testing::AssertionResult bit_identical(const TrialResult& actual, const GoldenResult& expected) {
   if (actual.skid_time.has_value() != actual.skid) {

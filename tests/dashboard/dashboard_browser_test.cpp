@@ -24,6 +24,7 @@
 #include "bikeofc/core/stability_rate.hpp"
 #include "bikeofc/dashboard/dashboard_server.hpp"
 #include "bikeofc/storage/result_store.hpp"
+#include "chromium.hpp"
 #include "dashboard_process.hpp"
 #include "runner_harness.hpp"
 #include "stored_experiment.hpp"
@@ -79,16 +80,12 @@ std::map<std::int64_t, Marker> skid_markers(const std::string& dom) {
   return markers;
 }
 
-bool have_chromium() {
-  const std::string chromium = BIKEOFC_TEST_CHROMIUM;
-  return !chromium.empty() && access(chromium.c_str(), X_OK) == 0;
-}
-constexpr const char* kNoChromium =
+constexpr const char* kNoChromiumForTheBrowserTest =
     "chromium is not installed (scripts/setup installs it): the dashboard's browser test "
     "cannot run";
 
 TEST(DashboardBrowser, ShowsARunningSweepAndItsFigureMatchesResults) {
-  if (!have_chromium()) GTEST_SKIP() << kNoChromium;
+  if (!have_chromium()) GTEST_SKIP() << kNoChromiumForTheBrowserTest;
   RunnerHarness harness;
   const std::string database = harness.file("run.db").string();
   auto& run =
@@ -137,7 +134,7 @@ TEST(DashboardBrowser, ShowsARunningSweepAndItsFigureMatchesResults) {
 }
 
 TEST(DashboardBrowser, TheStabilityMapHasACellPerPointWithItsRightmostRoot) {
-  if (!have_chromium()) GTEST_SKIP() << kNoChromium;
+  if (!have_chromium()) GTEST_SKIP() << kNoChromiumForTheBrowserTest;
   RunnerHarness harness;
   const StoredExperiment stored;  // experiment 2: a 4 x 3 map of the PD rider
   DashboardProcess dashboard({"--db", stored.database()}, harness.file("dashboard.log").string());
@@ -223,7 +220,7 @@ std::vector<json> json_lines(RunnerHarness& harness, const std::vector<std::stri
 }
 
 TEST(DashboardBrowser, AThresholdRunsFigureMatchesResultsAndItsTrials) {
-  if (!have_chromium()) GTEST_SKIP() << kNoChromium;
+  if (!have_chromium()) GTEST_SKIP() << kNoChromiumForTheBrowserTest;
   RunnerHarness harness;
   const std::string database = harness.file("run.db").string();
   auto& run =
@@ -325,7 +322,7 @@ constexpr const char* kBoundarySpec = R"({"name": "dashboard-boundary-e2e", "kin
                "y": {"parameter": "kb2", "range": [0, 10]}, "coarse_points": 9, "levels": 2}})";
 
 TEST(DashboardBrowser, ABoundarysPolylinesAndAnalysedPointsAreTheStoredOnes) {
-  if (!have_chromium()) GTEST_SKIP() << kNoChromium;
+  if (!have_chromium()) GTEST_SKIP() << kNoChromiumForTheBrowserTest;
   RunnerHarness harness;
   const std::string database = harness.file("run.db").string();
   const auto run =
@@ -449,7 +446,7 @@ class ScriptedThresholdSource : public bikeofc::dashboard::DashboardSource {
 };
 
 TEST(DashboardBrowser, APinnedThresholdReadsBelowItsRangeAndAnUnknownKindSaysSo) {
-  if (!have_chromium()) GTEST_SKIP() << kNoChromium;
+  if (!have_chromium()) GTEST_SKIP() << kNoChromiumForTheBrowserTest;
   RunnerHarness harness;
   ScriptedThresholdSource source;
   bikeofc::dashboard::DashboardServer server(source, "127.0.0.1", 0);

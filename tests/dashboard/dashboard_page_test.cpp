@@ -22,6 +22,7 @@
 #include "bikeofc/dashboard/dashboard_server.hpp"
 #include "bikeofc/spec/experiment_spec.hpp"
 #include "bikeofc/storage/result_store.hpp"
+#include "chromium.hpp"
 #include "dashboard_process.hpp"
 #include "page_probe.hpp"
 #include "runner_harness.hpp"
@@ -31,11 +32,7 @@ namespace {
 using bikeofc::testing::RunnerHarness;
 using nlohmann::json;
 
-bool have_chromium() {
-  const std::string chromium = BIKEOFC_TEST_CHROMIUM;
-  return !chromium.empty() && access(chromium.c_str(), X_OK) == 0;
-}
-constexpr const char* kNoChromium =
+constexpr const char* kNoChromiumForThePageTests =
     "chromium is not installed (scripts/setup installs it): the dashboard's page tests cannot "
     "run";
 
@@ -197,7 +194,7 @@ std::uint32_t big_endian(const std::string& bytes, std::size_t at) {
 }
 
 TEST(DashboardPage, AnExperimentsPageNamesEverySeriesTogglesThemAndClipsNothing) {
-  if (!have_chromium()) GTEST_SKIP() << kNoChromium;
+  if (!have_chromium()) GTEST_SKIP() << kNoChromiumForThePageTests;
   RunnerHarness harness;
   const SixSeriesDatabase database(harness);
   DashboardProcess dashboard({"--db", database.path}, harness.file("dashboard.log").string());
@@ -358,7 +355,7 @@ return {first, filtered, filteredShown, byName, queued, done, opened, hash: loca
 )js";
 
 TEST(DashboardPage, TheListOf67ExperimentsIsCompactFilteredSortedAndOpensEach) {
-  if (!have_chromium()) GTEST_SKIP() << kNoChromium;
+  if (!have_chromium()) GTEST_SKIP() << kNoChromiumForThePageTests;
   RunnerHarness harness;
   const std::string database = harness.file("study.db").string();
   const std::vector<std::string> names = store_spec_file(
@@ -457,7 +454,7 @@ class AdaptiveProgressSource : public bikeofc::dashboard::DashboardSource {
 };
 
 TEST(DashboardPage, AdaptiveProgressIsRoundsAndConvergenceNotAShareOfTheBudget) {
-  if (!have_chromium()) GTEST_SKIP() << kNoChromium;
+  if (!have_chromium()) GTEST_SKIP() << kNoChromiumForThePageTests;
   RunnerHarness harness;
   AdaptiveProgressSource source;
   bikeofc::dashboard::DashboardServer server(source, "127.0.0.1", 0);

@@ -16,11 +16,6 @@ namespace bikeofc::testing {
 
 namespace {
 
-std::string current_test_name() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  return std::string(info->test_suite_name()) + "." + info->name();
-}
-
 // Network namespace names must be short and plain: the lab's label is the test's number.
 std::string lab_label() {
   static int count = 0;

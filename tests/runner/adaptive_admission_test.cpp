@@ -26,14 +26,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using std::chrono::seconds;
 
-double peak_rss_megabytes(pid_t pid) {
-  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
-  for (std::string line; std::getline(status, line);) {
-    if (line.starts_with("VmHWM:")) return std::stod(line.substr(6)) / 1024.0;
-  }
-  return -1;
-}
-
 std::string threshold_spec(const std::string& name, nlohmann::json prior, int grid_points,
                            int levels, int round_size, int trial_budget = 64) {
   nlohmann::json spec{{"name", name},

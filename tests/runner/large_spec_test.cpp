@@ -20,15 +20,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-/// The peak resident memory of a process [MB] (VmHWM).
-double peak_rss_megabytes(pid_t pid) {
-  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
-  for (std::string line; std::getline(status, line);) {
-    if (line.starts_with("VmHWM:")) return std::stod(line.substr(6)) / 1024.0;
-  }
-  return -1;
-}
-
 constexpr double coordinator_memory_bound_megabytes = 256;
 
 TEST(RunnerIntegrity, AMillionPointSpecNeverStallsStatus) {

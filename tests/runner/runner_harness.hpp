@@ -3,6 +3,8 @@
 // domain id no concurrent test run uses (a lock file per id), a temporary directory, and
 // the child processes (protocol::ChildProcess kills and reaps by PID on destruction).
 
+#include <sys/types.h>
+
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
@@ -15,6 +17,11 @@
 #include "bikeofc/storage/result_store.hpp"
 
 namespace bikeofc::testing {
+
+/// "Suite.Name" of the running GoogleTest test.
+std::string current_test_name();
+/// The peak resident memory of a process [MB] (VmHWM of /proc/PID/status); -1 if unreadable.
+double peak_rss_megabytes(pid_t pid);
 
 /// A DDS domain id in 1..230 held for the lifetime of this object: the search starts at a
 /// hash of the test name and the PID, and takes the first id whose lock file

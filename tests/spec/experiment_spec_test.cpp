@@ -13,6 +13,8 @@
 namespace bikeofc::spec {
 namespace {
 
+using spec_test::describe;
+
 using nlohmann::json;
 
 json speed_window() {
@@ -29,12 +31,6 @@ const SpecError* find_error(const std::vector<SpecError>& errors, const std::str
   auto it = std::find_if(errors.begin(), errors.end(),
                          [&](const SpecError& e) { return e.pointer == pointer; });
   return it == errors.end() ? nullptr : &*it;
-}
-
-std::string describe(const std::vector<SpecError>& errors) {
-  std::string text;
-  for (const auto& e : errors) text += "  " + e.pointer + ": " + e.message + "\n";
-  return text;
 }
 
 TEST(ExperimentSpec, IssueExampleExpandsIntoThirteenSpeedFractions) {

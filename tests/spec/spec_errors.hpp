@@ -31,4 +31,11 @@ inline std::vector<SpecError> errors_of_text(const std::string& text,
   return {};
 }
 
+/// The errors one a line, for a failing test's message.
+inline std::string describe(const std::vector<SpecError>& errors) {
+  std::string text;
+  for (const auto& e : errors) text += "  " + e.pointer + ": " + e.message + "\n";
+  return text;
+}
+
 }  // namespace bikeofc::spec::spec_test

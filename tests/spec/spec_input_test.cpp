@@ -12,25 +12,22 @@
 namespace bikeofc::spec {
 namespace {
 
+using spec_test::describe;
+
 using nlohmann::json;
 
 /// The errors of parse_spec_text(text), or none.
 using spec_test::errors_of_text;
 
-std::string describe(const std::vector<SpecError>& errors) {
-  std::string text;
-  for (const auto& e : errors) text += "  " + e.pointer + ": " + e.message + "\n";
-  return text;
-}
-
 const char* const kMinimal = R"("name": "m", "model": "sdp", "trials": 2)";
 
-std::string experiment(const std::string& extra) {
+std::string experiment_text(const std::string& extra) {
   return std::string("{") + kMinimal + ", " + extra + "}";
 }
 
 TEST(SpecInput, DuplicateKeyIsRefusedNamingItsPointer) {
-  const auto errors = errors_of_text(experiment(R"("parameters": {"noise": 0.01, "noise": 0.02})"));
+  const auto errors =
+      errors_of_text(experiment_text(R"("parameters": {"noise": 0.01, "noise": 0.02})"));
   ASSERT_EQ(errors.size(), 1u) << describe(errors);
   EXPECT_EQ(errors[0].pointer, "/parameters/noise");
   EXPECT_NE(errors[0].message.find("duplicate key \"noise\""), std::string::npos)
@@ -54,7 +51,7 @@ TEST(SpecInput, SameKeyInDifferentObjectsIsNoDuplicate) {
 }
 
 TEST(SpecInput, OverflowingNumberIsRefusedNamingTheFieldAndItsRange) {
-  const auto errors = errors_of_text(experiment(R"("duration": 1e400)"));
+  const auto errors = errors_of_text(experiment_text(R"("duration": 1e400)"));
   ASSERT_EQ(errors.size(), 1u) << describe(errors);
   EXPECT_EQ(errors[0].pointer, "/duration");
   EXPECT_NE(errors[0].message.find("duration = 1e400: not a finite number"), std::string::npos)
@@ -65,7 +62,7 @@ TEST(SpecInput, OverflowingNumberIsRefusedNamingTheFieldAndItsRange) {
 
 TEST(SpecInput, OverflowingNumberInAnAxisNamesTheAxisValue) {
   const auto errors =
-      errors_of_text(experiment(R"("sweep": {"noise": {"linspace": [0.01, -1e999, 3]}})"));
+      errors_of_text(experiment_text(R"("sweep": {"noise": {"linspace": [0.01, -1e999, 3]}})"));
   ASSERT_EQ(errors.size(), 1u) << describe(errors);
   EXPECT_EQ(errors[0].pointer, "/sweep/noise/linspace/1");
   EXPECT_NE(errors[0].message.find("noise must be a number in (0, 10]"), std::string::npos)
@@ -73,13 +70,13 @@ TEST(SpecInput, OverflowingNumberInAnAxisNamesTheAxisValue) {
 }
 
 TEST(SpecInput, OverflowingNumberIsAUserErrorSoTheCliExitsTwo) {
-  EXPECT_THROW(parse_spec_text(experiment(R"("duration": 1e400)")), std::invalid_argument);
+  EXPECT_THROW(parse_spec_text(experiment_text(R"("duration": 1e400)")), std::invalid_argument);
 }
 
 TEST(SpecInput, NanAndInfinityAreRefusedNamingTheField) {
   for (const char* value : {"NaN", "Infinity", "-Infinity", "nan", "inf"}) {
     const auto errors =
-        errors_of_text(experiment(std::string(R"("parameters": {"speed": )") + value + "}"));
+        errors_of_text(experiment_text(std::string(R"("parameters": {"speed": )") + value + "}"));
     ASSERT_EQ(errors.size(), 1u) << value << "\n" << describe(errors);
     EXPECT_EQ(errors[0].pointer, "/parameters/speed") << value;
     EXPECT_NE(errors[0].message.find("JSON has no NaN or Infinity"), std::string::npos)
@@ -90,7 +87,7 @@ TEST(SpecInput, NanAndInfinityAreRefusedNamingTheField) {
 }
 
 TEST(SpecInput, NonFiniteValueInADocumentBuiltInCodeIsRefusedAtItsField) {
-  json document = json::parse(experiment(R"("dt": 0.01)"));
+  json document = json::parse(experiment_text(R"("dt": 0.01)"));
   document["dt"] = std::numeric_limits<double>::infinity();
   try {
     parse_experiment(document);
@@ -106,7 +103,7 @@ TEST(SpecInput, NonFiniteValueInADocumentBuiltInCodeIsRefusedAtItsField) {
 TEST(SpecInput, ComputedAxisValuesOutsideTheRangeAreRefusedNamingTheAxis) {
   // kh0's range is [-1e4, 1e4]: ends beyond it give values beyond it, refused at the end.
   const auto errors =
-      errors_of_text(experiment(R"("sweep": {"kh0": {"linspace": [-1e308, 1e308, 3]}})"));
+      errors_of_text(experiment_text(R"("sweep": {"kh0": {"linspace": [-1e308, 1e308, 3]}})"));
   ASSERT_FALSE(errors.empty());
   EXPECT_EQ(errors[0].pointer, "/sweep/kh0/linspace/0");
   EXPECT_NE(errors[0].message.find("must be in [-10000, 10000]"), std::string::npos)
@@ -115,12 +112,12 @@ TEST(SpecInput, ComputedAxisValuesOutsideTheRangeAreRefusedNamingTheAxis) {
 
 TEST(SpecInput, SmallDtWithTheOfcIsNotRefusedForThePdRidersDefaultDelays) {
   // dt = 0.0005: subject A's tau3 = 0.2 s would be 200 intervals, but an OFC point has no rider.
-  EXPECT_TRUE(errors_of_text(experiment(R"("duration": 1, "dt": 0.0005)")).empty());
+  EXPECT_TRUE(errors_of_text(experiment_text(R"("duration": 1, "dt": 0.0005)")).empty());
 }
 
 TEST(SpecInput, SmallDtWithThePdRiderIsRefusedAtDtWithTheAllowedRange) {
   const auto errors = errors_of_text(
-      experiment(R"("duration": 1, "dt": 0.0009, "parameters": {"controller": "pd_delay"})"));
+      experiment_text(R"("duration": 1, "dt": 0.0009, "parameters": {"controller": "pd_delay"})"));
   ASSERT_EQ(errors.size(), 1u) << describe(errors);
   EXPECT_EQ(errors[0].pointer, "/dt");
   // tau3 = 0.2 s of subject A fits 100 intervals of 2 dt for dt > 0.2 / 201 = 0.000995...
@@ -131,17 +128,19 @@ TEST(SpecInput, SmallDtWithThePdRiderIsRefusedAtDtWithTheAllowedRange) {
   // The bound it states is right: its dt is accepted, one unit below is not.
   EXPECT_TRUE(
       errors_of_text(
-          experiment(R"("duration": 1, "dt": 0.0009951, "parameters": {"controller": "pd_delay"})"))
+          experiment_text(
+              R"("duration": 1, "dt": 0.0009951, "parameters": {"controller": "pd_delay"})"))
           .empty());
   EXPECT_FALSE(
       errors_of_text(
-          experiment(R"("duration": 1, "dt": 0.000995, "parameters": {"controller": "pd_delay"})"))
+          experiment_text(
+              R"("duration": 1, "dt": 0.000995, "parameters": {"controller": "pd_delay"})"))
           .empty());
 }
 
 TEST(SpecInput, SmallDtForAGivenDelayIsRefusedAtTheDelayNamingBothRanges) {
   const auto errors = errors_of_text(
-      experiment(R"("duration": 1, "dt": 0.001, "parameters": {"sensory_delay": 0.5})"));
+      experiment_text(R"("duration": 1, "dt": 0.001, "parameters": {"sensory_delay": 0.5})"));
   ASSERT_EQ(errors.size(), 1u) << describe(errors);
   EXPECT_EQ(errors[0].pointer, "/parameters/sensory_delay");
   EXPECT_EQ(
@@ -178,7 +177,8 @@ TEST(SpecInput, ControlCharactersAndNulInANameAreRefused) {
 
 TEST(SpecInput, ANulInAKeyIsEscapedInTheMessageWhichGoesOnPastIt) {
   // what() is read up to its first NUL (a terminal, a DDS string): the NUL must not be in it.
-  const std::string text = experiment(R"("parameters": {"no\u0000ise": 0.01, "no\u0000ise": 1})");
+  const std::string text =
+      experiment_text(R"("parameters": {"no\u0000ise": 0.01, "no\u0000ise": 1})");
   try {
     parse_spec_text(text);
     FAIL() << "accepted";
@@ -192,8 +192,8 @@ TEST(SpecInput, ANulInAKeyIsEscapedInTheMessageWhichGoesOnPastIt) {
 }
 
 TEST(SpecInput, DescriptionMayHaveLinesButNoOtherControlCharacters) {
-  EXPECT_TRUE(errors_of_text(experiment(R"("description": "line one\nline\ttwo")")).empty());
-  const auto errors = errors_of_text(experiment(R"("description": "bell\u0007")"));
+  EXPECT_TRUE(errors_of_text(experiment_text(R"("description": "line one\nline\ttwo")")).empty());
+  const auto errors = errors_of_text(experiment_text(R"("description": "bell\u0007")"));
   ASSERT_EQ(errors.size(), 1u) << describe(errors);
   EXPECT_EQ(errors[0].pointer, "/description");
   EXPECT_NE(errors[0].message.find("U+0007"), std::string::npos) << errors[0].message;
@@ -208,7 +208,7 @@ TEST(SpecInput, InvalidUtf8InTextIsRefusedAtItsPointer) {
 }
 
 TEST(SpecInput, InvalidUtf8InADocumentBuiltInCodeIsRefusedNotThrownAsAJsonError) {
-  json document = json::parse(experiment(R"("dt": 0.01)"));
+  json document = json::parse(experiment_text(R"("dt": 0.01)"));
   document["name"] = std::string("a\xC0\xAF");  // an overlong "/"
   try {
     parse_experiment(document);

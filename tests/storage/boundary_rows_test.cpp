@@ -10,27 +10,14 @@
 namespace bikeofc::storage {
 namespace {
 
-spec::ExperimentSpec plane_spec() {
-  return spec::parse_experiment({{"name", "plane"},
-                                 {"kind", "boundary"},
-                                 {"model", "sdp"},
-                                 {"parameters", {{"controller", "pd_delay"}, {"subject", "A"}}},
-                                 {"sweep", {{"tau3", {0.2, 0.3}}}},
-                                 {"boundary",
-                                  {{"x", {{"parameter", "kb1"}, {"range", {0, 30}}}},
-                                   {"y", {{"parameter", "kb2"}, {"range", {0, 10}}}},
-                                   {"coarse_points", 3},
-                                   {"levels", 1}}}});
-}
-
 TEST(BoundaryRows, ABoundaryExperimentIsStoredWithEveryLatticePoint) {
   testing_support::TemporaryDirectory directory;
   ResultStore store((directory.path() / "b.db").string());
-  const std::int64_t id = store.create_experiment(plane_spec(), "0.1.0");
+  const std::int64_t id = store.create_experiment(testing_support::boundary_plane_spec(), "0.1.0");
   const auto row = store.experiment(id);
   ASSERT_TRUE(row);
   EXPECT_TRUE(std::holds_alternative<spec::BoundaryComputation>(row->computation));
-  EXPECT_EQ(row->computation, plane_spec().computation);
+  EXPECT_EQ(row->computation, testing_support::boundary_plane_spec().computation);
   EXPECT_EQ(row->results_total, 2 * 5 * 5);
   EXPECT_EQ(store.point_stabilities(id).size(), 2u * 5u * 5u);
   EXPECT_TRUE(store.stored_analyses(id).empty());
@@ -39,7 +26,7 @@ TEST(BoundaryRows, ABoundaryExperimentIsStoredWithEveryLatticePoint) {
 TEST(BoundaryRows, StoredAnalysesComeBackByPointBitForBit) {
   testing_support::TemporaryDirectory directory;
   ResultStore store((directory.path() / "b.db").string());
-  const std::int64_t id = store.create_experiment(plane_spec(), "0.1.0");
+  const std::int64_t id = store.create_experiment(testing_support::boundary_plane_spec(), "0.1.0");
   std::vector<StoredStability> rows(2);
   for (int k = 0; k < 2; ++k) {
     rows[k].experiment_id = id;
@@ -65,7 +52,7 @@ TEST(BoundaryRows, StoredAnalysesComeBackByPointBitForBit) {
 TEST(BoundaryRows, BoundariesAreReplacedAndReadBackWhole) {
   testing_support::TemporaryDirectory directory;
   ResultStore store((directory.path() / "b.db").string());
-  const std::int64_t id = store.create_experiment(plane_spec(), "0.1.0");
+  const std::int64_t id = store.create_experiment(testing_support::boundary_plane_spec(), "0.1.0");
   std::vector<StoredBoundary> rows(2);
   for (int k = 0; k < 2; ++k) {
     rows[k].experiment_id = id;

@@ -64,19 +64,6 @@ std::string every_row(const std::string& path) {
   return text;
 }
 
-spec::ExperimentSpec plane_spec() {
-  return spec::parse_experiment({{"name", "plane"},
-                                 {"kind", "boundary"},
-                                 {"model", "sdp"},
-                                 {"parameters", {{"controller", "pd_delay"}, {"subject", "A"}}},
-                                 {"sweep", {{"tau3", {0.2, 0.3}}}},
-                                 {"boundary",
-                                  {{"x", {{"parameter", "kb1"}, {"range", {0, 30}}}},
-                                   {"y", {{"parameter", "kb2"}, {"range", {0, 10}}}},
-                                   {"coarse_points", 3},
-                                   {"levels", 1}}}});
-}
-
 StoredStability analysis(std::int64_t experiment, std::int64_t point) {
   StoredStability row;
   row.experiment_id = experiment;
@@ -233,7 +220,7 @@ class FullDiskDatabase : public ::testing::Test {
     ResultStore store(path_);
     ids_.sweep = store.create_experiment(testing_support::speed_sweep(3, 10), "0.1.0");
     ids_.window = store.create_experiment(speed_window_spec(30), "0.1.0");
-    ids_.plane = store.create_experiment(plane_spec(), "0.1.0");
+    ids_.plane = store.create_experiment(testing_support::boundary_plane_spec(), "0.1.0");
     std::vector<StoredTrial> trials;
     for (int trial = 0; trial < 10; ++trial) trials.push_back(make_trial(ids_.sweep, 0, trial));
     store.insert_trials(trials);

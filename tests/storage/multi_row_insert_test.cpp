@@ -41,18 +41,18 @@ std::vector<StoredTrial> mixed_batch(std::int64_t first, std::int64_t second) {
   return rows;
 }
 
-struct Stored {
+struct StoredTrialRow {
   std::int64_t first_count = 0, second_count = 0, again = 0;
   std::string dump;  // every column of every row, rowid first, in rowid order
 };
 
-Stored store_with(int rows_per_insert, const std::string& path) {
+StoredTrialRow store_with(int rows_per_insert, const std::string& path) {
   InsertRows setting(rows_per_insert);
   ResultStore store(path);
   const std::int64_t first = store.create_experiment(speed_sweep(3, 100, "a"), "0.1.0");
   const std::int64_t second = store.create_experiment(speed_sweep(3, 100, "b"), "0.1.0");
   const std::vector<StoredTrial> batch = mixed_batch(first, second);
-  Stored out;
+  StoredTrialRow out;
   out.first_count = store.insert_trials(batch);
   // The same rows again, and half of them with new ones: only the new are stored.
   out.again = store.insert_trials(batch);
@@ -76,8 +76,8 @@ Stored store_with(int rows_per_insert, const std::string& path) {
 
 TEST(MultiRowInsert, StoresWhatTheOneRowPathStoresRowidsCountsAndAll) {
   TemporaryDirectory dir;
-  const Stored one = store_with(1, (dir.path() / "one.db").string());
-  const Stored many = store_with(64, (dir.path() / "many.db").string());
+  const StoredTrialRow one = store_with(1, (dir.path() / "one.db").string());
+  const StoredTrialRow many = store_with(64, (dir.path() / "many.db").string());
   EXPECT_EQ(one.first_count, 270);
   EXPECT_EQ(one.again, 0);
   EXPECT_EQ(one.second_count, 80);

@@ -90,4 +90,19 @@ inline std::string query_text(const std::string& path, const std::string& sql,
   return out;
 }
 
+/// A boundary experiment on the kb1-kb2 plane of the PD rider (3 coarse points, 1 level) at two
+/// delays.
+inline spec::ExperimentSpec boundary_plane_spec() {
+  return spec::parse_experiment({{"name", "plane"},
+                                 {"kind", "boundary"},
+                                 {"model", "sdp"},
+                                 {"parameters", {{"controller", "pd_delay"}, {"subject", "A"}}},
+                                 {"sweep", {{"tau3", {0.2, 0.3}}}},
+                                 {"boundary",
+                                  {{"x", {{"parameter", "kb1"}, {"range", {0, 30}}}},
+                                   {"y", {{"parameter", "kb2"}, {"range", {0, 10}}}},
+                                   {"coarse_points", 3},
+                                   {"levels", 1}}}});
+}
+
 }  // namespace bikeofc::storage::testing_support

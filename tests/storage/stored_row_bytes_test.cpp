@@ -18,19 +18,6 @@ namespace {
 
 using testing_support::query_text;
 
-spec::ExperimentSpec plane_spec() {
-  return spec::parse_experiment({{"name", "plane"},
-                                 {"kind", "boundary"},
-                                 {"model", "sdp"},
-                                 {"parameters", {{"controller", "pd_delay"}, {"subject", "A"}}},
-                                 {"sweep", {{"tau3", {0.2, 0.3}}}},
-                                 {"boundary",
-                                  {{"x", {{"parameter", "kb1"}, {"range", {0, 30}}}},
-                                   {"y", {{"parameter", "kb2"}, {"range", {0, 10}}}},
-                                   {"coarse_points", 3},
-                                   {"levels", 1}}}});
-}
-
 // Every column of `table`'s rows (but `leave_out`) as "quote(a),quote(b),...", one line a
 // row, in the primary key's order.
 std::string quoted_rows(const std::string& path, const std::string& table,
@@ -86,7 +73,8 @@ TEST(StoredRowBytes, BoundaryRowsAreTheRowsOfBefore) {
   const std::string path = (directory.path() / "b.db").string();
   {
     ResultStore store(path);
-    const std::int64_t id = store.create_experiment(plane_spec(), "0.1.0");
+    const std::int64_t id =
+        store.create_experiment(testing_support::boundary_plane_spec(), "0.1.0");
     std::vector<StoredBoundary> rows(2);
     for (int k = 0; k < 2; ++k) {
       rows[k].experiment_id = id;

@@ -14,6 +14,9 @@ file(READ ${BIKEOFC_DASHBOARD_PAGE} BIKEOFC_DASHBOARD_PAGE_TEXT)
 configure_file(src/dashboard_page.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/dashboard_page.cpp @ONLY)
 
 add_library(bikeofc_dashboard STATIC src/dashboard_server.cpp src/connection_guard.cpp src/request_checks.cpp src/tcp_bytes.cpp ${CMAKE_CURRENT_BINARY_DIR}/dashboard_page.cpp)
+# tcp_bytes.cpp reads the kernel's tcp_info (linux/tcp.h, for tcpi_bytes_received), whose
+# definitions clash with glibc's netinet/tcp.h that cpp-httplib includes: compiled on its own.
+set_source_files_properties(src/tcp_bytes.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_include_directories(bikeofc_dashboard PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                              PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(bikeofc_dashboard PUBLIC nlohmann_json::nlohmann_json

@@ -2,7 +2,10 @@
 # xsimd's own CMake target asks for xtl, which the header-only use here does not need.
 find_path(XSIMD_INCLUDE_DIR xsimd/xsimd.hpp REQUIRED)
 configure_file(src/build_info.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp @ONLY)
-file(GLOB BIKEOFC_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+# The models and analyses in src/, the one trial loop over SIMD lanes in src/lanes/ (its
+# per-instruction-set units in src/lanes/isa/ are the object library below).
+file(GLOB BIKEOFC_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/src/lanes/*.cpp)
 file(GLOB_RECURSE BIKEOFC_CORE_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*
      ${CMAKE_CURRENT_SOURCE_DIR}/include/*)
 # The hash of core's sources, part of the core version (cmake/CoreSourceHash.cmake).
@@ -24,14 +27,14 @@ target_link_libraries(bikeofc_core PUBLIC Eigen3::Eigen)
 # /usr/include), so only the build names its directory.
 target_include_directories(bikeofc_core SYSTEM PUBLIC $<BUILD_INTERFACE:${XSIMD_INCLUDE_DIR}>)
 set_target_properties(bikeofc_core PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME core)
-# GCC 12 reports, in the flattened batched-trial kernel (src/batched_trial_kernel.hpp), the
-# payload of its std::optional lanes and the deliberately undefined registers of the AVX-512
-# intrinsics as maybe used uninitialized: false positives of the inlined code.
+# GCC 12 reports, in the flattened batched-trial kernel (src/lanes/batched_trial_kernel.hpp),
+# the payload of its std::optional lanes and the deliberately undefined registers of the
+# AVX-512 intrinsics as maybe used uninitialized: false positives of the inlined code.
 set(BIKEOFC_LANE_KERNEL_OPTIONS $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
-set_source_files_properties(src/batched_trial.cpp PROPERTIES COMPILE_OPTIONS
-                                                             "${BIKEOFC_LANE_KERNEL_OPTIONS}")
+set_source_files_properties(src/lanes/batched_trial.cpp PROPERTIES COMPILE_OPTIONS
+                                                                   "${BIKEOFC_LANE_KERNEL_OPTIONS}")
 
-# The batched trial's AVX2 and AVX-512 kernels (src/lane_isas.hpp), each compiled with its
+# The batched trial's AVX2 and AVX-512 kernels (src/lanes/lane_isas.hpp), each compiled with its
 # instruction set (never -mfma) and called only on a CPU that has it: in the portable x86-64
 # build, whose baseline is SSE2. An object library, so that a test can read their symbols
 # (tests/core/check_lane_isa_objects.cmake).
@@ -47,16 +50,17 @@ else()
 endif()
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND NOT BIKEOFC_NATIVE
    AND BIKEOFC_LANE_DISPATCH_BUILD)
-  add_library(bikeofc_core_lane_isas OBJECT src/isa/batched_trial_avx2.cpp
-                                            src/isa/batched_trial_avx512.cpp)
+  add_library(bikeofc_core_lane_isas OBJECT src/lanes/isa/batched_trial_avx2.cpp
+                                            src/lanes/isa/batched_trial_avx512.cpp)
   target_link_libraries(bikeofc_core_lane_isas PRIVATE Eigen3::Eigen)
   target_include_directories(bikeofc_core_lane_isas PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
   target_include_directories(bikeofc_core_lane_isas SYSTEM PRIVATE ${XSIMD_INCLUDE_DIR})
   set_target_properties(bikeofc_core_lane_isas PROPERTIES POSITION_INDEPENDENT_CODE ON)
-  set_source_files_properties(src/isa/batched_trial_avx2.cpp PROPERTIES COMPILE_OPTIONS
-                                                                       "-mavx2;${BIKEOFC_LANE_KERNEL_OPTIONS}")
   set_source_files_properties(
-    src/isa/batched_trial_avx512.cpp PROPERTIES COMPILE_OPTIONS
+    src/lanes/isa/batched_trial_avx2.cpp PROPERTIES COMPILE_OPTIONS
+                                              "-mavx2;${BIKEOFC_LANE_KERNEL_OPTIONS}")
+  set_source_files_properties(
+    src/lanes/isa/batched_trial_avx512.cpp PROPERTIES COMPILE_OPTIONS
                                                 "-mavx512f;-mavx512dq;${BIKEOFC_LANE_KERNEL_OPTIONS}")
   target_sources(bikeofc_core PRIVATE $<TARGET_OBJECTS:bikeofc_core_lane_isas>)
   target_compile_definitions(bikeofc_core PRIVATE BIKEOFC_LANE_DISPATCH=1)

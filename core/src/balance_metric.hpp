@@ -8,7 +8,7 @@
 
 #include "bikebot_model.hpp"
 #include "bikeofc/core/trial.hpp"
-#include "lane_math.hpp"
+#include "lanes/lane_math.hpp"
 
 namespace bikeofc::core {
 

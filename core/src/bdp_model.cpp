@@ -3,7 +3,7 @@
 #include <Eigen/LU>
 #include <cmath>
 
-#include "lane_math.hpp"
+#include "lanes/lane_math.hpp"
 #include "sdp_model.hpp"
 
 namespace bikeofc::core {

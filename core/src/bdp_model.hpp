@@ -6,7 +6,7 @@
 #include <Eigen/Core>
 
 #include "bikeofc/core/model_spec.hpp"
-#include "lane_math.hpp"
+#include "lanes/lane_math.hpp"
 
 namespace bikeofc::core {
 

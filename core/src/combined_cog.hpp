@@ -5,7 +5,7 @@
 #include <cmath>
 #include <type_traits>
 
-#include "lane_math.hpp"
+#include "lanes/lane_math.hpp"
 
 namespace bikeofc::core {
 

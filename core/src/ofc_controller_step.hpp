@@ -7,7 +7,7 @@
 
 #include "bikeofc/core/controller_spec.hpp"
 #include "bikeofc/core/lqg_design.hpp"
-#include "lane_algebra.hpp"
+#include "lanes/lane_algebra.hpp"
 
 namespace bikeofc::core {
 

@@ -7,7 +7,7 @@
 
 #include "bikeofc/core/model_spec.hpp"
 #include "combined_cog.hpp"
-#include "lane_math.hpp"
+#include "lanes/lane_math.hpp"
 
 namespace bikeofc::core {
 

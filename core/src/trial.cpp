@@ -5,9 +5,9 @@
 
 #include <span>
 
-#include "batched_trial_kernel.hpp"
 #include "bikeofc/core/check.hpp"
 #include "bikeofc/core/pd_rider.hpp"
+#include "lanes/batched_trial_kernel.hpp"
 
 namespace bikeofc::core {
 

@@ -13,9 +13,9 @@
 
 #include "bikeofc/core/batched_trials.hpp"
 #include "bikeofc/core/pd_rider.hpp"
-#include "integrators.hpp"
-#include "lane_algebra.hpp"
-#include "lane_plants.hpp"
+#include "lanes/integrators.hpp"
+#include "lanes/lane_algebra.hpp"
+#include "lanes/lane_plants.hpp"
 #include "test_support.hpp"
 
 namespace bikeofc::core {

@@ -8,7 +8,7 @@
 #include <Eigen/LU>
 #include <cmath>
 
-#include "lane_plants.hpp"
+#include "lanes/lane_plants.hpp"
 #include "test_support.hpp"
 #include "width_one.hpp"
 

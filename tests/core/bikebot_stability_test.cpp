@@ -12,7 +12,7 @@
 #include "bikeofc/core/pd_rider_linearisation.hpp"
 #include "bikeofc/core/point_stability.hpp"
 #include "bikeofc/core/trial.hpp"
-#include "lane_plants.hpp"
+#include "lanes/lane_plants.hpp"
 #include "width_one.hpp"
 
 namespace bikeofc::core {

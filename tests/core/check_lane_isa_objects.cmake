@@ -1,5 +1,5 @@
 # cmake -DNM=... -DOBJECTS="a.o|b.o" -P: the batched trial's instruction-set objects
-# (core/src/isa/*.cpp) define no linker-mergeable code but their own kernel's. An inline
+# (core/src/lanes/isa/*.cpp) define no linker-mergeable code but their own kernel's. An inline
 # function that one of them emitted out of line (a weak symbol) would be merged with the
 # portable code's copy of it, and the linker may keep either: the portable path could then
 # run AVX instructions, and a CPU without them would stop. Every weak function defined

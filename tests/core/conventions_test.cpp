@@ -7,8 +7,8 @@
 
 #include "bikeofc/core/lqg_design.hpp"
 #include "bikeofc/core/trial.hpp"
+#include "lanes/random_stream.hpp"
 #include "linearisation.hpp"
-#include "random_stream.hpp"
 #include "sdp_model.hpp"
 #include "test_support.hpp"
 

@@ -1,6 +1,6 @@
 # cmake -DPROJECT_SOURCE_DIR=... -DWORK_DIR=... -P: the core source hash of a copy of core/
-# is stable when nothing changes, and changes when one byte of one source or header does,
-# or when a file is added.
+# is stable when nothing changes, and changes when one byte of one source or header does
+# (in src/, in its folder src/lanes/, in include/), or when a file is added.
 set(copy "${WORK_DIR}/core")
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(COPY "${PROJECT_SOURCE_DIR}/core" DESTINATION "${WORK_DIR}")
@@ -33,11 +33,20 @@ if(after_source_edit STREQUAL original)
   message(FATAL_ERROR "one more byte in ${source} left the hash at ${original}")
 endif()
 
+# A header of a folder in src/: the lane kernel's, src/lanes/.
+file(GLOB lane_headers "${copy}/src/lanes/*.hpp")
+list(GET lane_headers 0 lane_header)
+file(APPEND "${lane_header}" "\n")
+hash_of(after_lane_edit)
+if(after_lane_edit STREQUAL after_source_edit)
+  message(FATAL_ERROR "an edit of ${lane_header} left the hash unchanged")
+endif()
+
 file(GLOB_RECURSE headers "${copy}/include/*.hpp")
 list(GET headers 0 header)
 file(APPEND "${header}" "\n")
 hash_of(after_header_edit)
-if(after_header_edit STREQUAL after_source_edit)
+if(after_header_edit STREQUAL after_lane_edit)
   message(FATAL_ERROR "an edit of ${header} left the hash unchanged")
 endif()
 

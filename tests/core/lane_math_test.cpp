@@ -1,9 +1,9 @@
-// The product's own sin, cos, tan, atan, atan2, log and exp (core/src/lane_math.hpp): accuracy
-// against the C library's long double functions (64-bit significands, 11 bits more than a double),
-// the special values, and the claim the batched trial rests on: lane i of a batch computes the
-// double's result bit for bit.
+// The product's own sin, cos, tan, atan, atan2, log and exp (core/src/lanes/lane_math.hpp):
+// accuracy against the C library's long double functions (64-bit significands, 11 bits more than a
+// double), the special values, and the claim the batched trial rests on: lane i of a batch computes
+// the double's result bit for bit.
 
-#include "lane_math.hpp"
+#include "lanes/lane_math.hpp"
 
 #include <gtest/gtest.h>
 

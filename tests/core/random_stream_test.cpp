@@ -1,8 +1,8 @@
-// The trial's normal variates (core/src/random_stream.hpp): drawn eight at a time, as a trial
+// The trial's normal variates (core/src/lanes/random_stream.hpp): drawn eight at a time, as a trial
 // interval does, they are the values of its pairs drawn in order, bit for bit; in lanes, each
 // lane's are its own trial's at width 1.
 
-#include "random_stream.hpp"
+#include "lanes/random_stream.hpp"
 
 #include <gtest/gtest.h>
 

@@ -8,7 +8,7 @@
 #include <cstring>
 #include <thread>
 
-#include "random_stream.hpp"
+#include "lanes/random_stream.hpp"
 
 namespace bikeofc::core {
 namespace {

@@ -4,8 +4,8 @@
 
 #include <Eigen/Core>
 
-#include "integrators.hpp"
-#include "lane_algebra.hpp"
+#include "lanes/integrators.hpp"
+#include "lanes/lane_algebra.hpp"
 
 namespace bikeofc::test {
 

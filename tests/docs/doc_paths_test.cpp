@@ -2,8 +2,8 @@
 // moves or goes cannot leave the docs pointing at it. A path is named
 //   - by a link, [text](path), relative to the doc's directory;
 //   - in backticks or in the text, starting at a directory of the repository's root
-//     (`core/src/lane_plants.hpp`, docs/ADAPTIVE.md), as a file, a directory, a glob
-//     (`core/src/isa/*.cpp`), a unit without its extension (`core/src/ofc_loop_matrix`: .cpp
+//     (`core/src/lanes/lane_plants.hpp`, docs/ADAPTIVE.md), as a file, a directory, a glob
+//     (`core/src/lanes/isa/*.cpp`), a unit without its extension (`core/src/ofc_loop_matrix`: .cpp
 //     or .hpp) or a public header as it is included (`spec/computation.hpp`:
 //     spec/include/bikeofc/spec/computation.hpp);
 //   - in backticks as a file name alone (`lane_plants.hpp`), which some file must have.
@@ -163,14 +163,14 @@ TEST(ArchitectureFacts, EveryPathTheDocsNameExists) {
 
 // The check itself: paths that are not there are found, in each form.
 TEST(ArchitectureFacts, APathThatIsNotThereIsFound) {
-  EXPECT_TRUE(names_a_path("core/src/lane_plants.hpp"));
+  EXPECT_TRUE(names_a_path("core/src/lanes/lane_plants.hpp"));
   EXPECT_TRUE(names_a_path("core/src/ofc_loop_matrix"));
   EXPECT_TRUE(names_a_path("spec/computation.hpp"));
-  EXPECT_TRUE(names_a_path("core/src/isa/*.cpp"));
+  EXPECT_TRUE(names_a_path("core/src/lanes/isa/*.cpp"));
   EXPECT_TRUE(names_a_path("tests/docs/"));
   EXPECT_FALSE(names_a_path("core/src/scalar_trial.cpp"));
   EXPECT_FALSE(names_a_path("cli/stability_rate"));
-  EXPECT_FALSE(names_a_path("core/src/isa/*.hpp"));
+  EXPECT_FALSE(names_a_path("core/src/lanes/isa/*.hpp"));
   EXPECT_TRUE(starts_at_the_root("cli/main.cpp"));
   EXPECT_FALSE(starts_at_the_root("share/man/man1"));
   EXPECT_FALSE(starts_at_the_root("build/bench/trial_bench"));

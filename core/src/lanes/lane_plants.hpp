@@ -6,8 +6,8 @@
 // has a Cache: what f, the curvature and the lean angle of one state have in common (the SDP's
 // trigonometric values), so that the trial loop computes it once per state.
 
+#include "../plant.hpp"
 #include "lane_algebra.hpp"
-#include "plant.hpp"
 
 namespace bikeofc::core {
 

@@ -22,12 +22,12 @@
 #include <span>
 #include <vector>
 
+#include "../ofc_controller_step.hpp"
 #include "bikeofc/core/trial.hpp"
 #include "delay_line.hpp"
 #include "integrators.hpp"
 #include "lane_plants.hpp"
 #include "noise_scales.hpp"
-#include "ofc_controller_step.hpp"
 #include "random_stream.hpp"
 #include "trial_outcome_recorder.hpp"
 

@@ -2,8 +2,9 @@
 // The receive path of every topic's samples without a network, for the DDS message fuzzer
 // (fuzz/dds_message_fuzzer.cpp): bytes as they arrive off the wire (CDR, little-endian)
 // go through Cyclone DDS's own normalization and deserialization, as a reader's would, then
-// through the endpoint's validation on take (endpoints.cpp, from_wire). Any bytes must end
-// in a message or a reason, never in a crash or undefined behaviour.
+// through the endpoint's validation on take (the from_wire conversions of
+// protocol/src/*_from_wire.cpp). Any bytes must end in a message or a reason, never in a crash or
+// undefined behaviour.
 
 #include <cstdint>
 #include <span>

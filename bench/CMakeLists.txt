@@ -5,5 +5,5 @@ foreach(source ${BIKEOFC_BENCH_SOURCES})
   target_link_libraries(${name} PRIVATE bikeofc::core bikeofc_storage benchmark::benchmark)
 endforeach()
 add_subdirectory(fleet)
-# `bikeofc trial`'s own path (cli/point_trials.hpp) against the worker's.
+# `bikeofc trial`'s own path (cli/report/point_trials.hpp) against the worker's.
 target_link_libraries(trial_command_bench PRIVATE bikeofc_cli_results)

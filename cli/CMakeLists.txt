@@ -1,25 +1,27 @@
-# The product's command line: one file per subcommand, registered in main.cpp.
+# The product's command line, in two folders of one purpose each:
+# - report/: bikeofc_cli_results, what computes and formats results (the rows of `results`
+#   and `compare`, the stability, threshold and boundary tables, the figures and their
+#   captions, the point options and a point's trials). The commands, the dashboard's sources
+#   and the Python module (python/) share it; position independent because the module is a
+#   shared object.
+# - commands/: the `bikeofc` executable, one file per subcommand registered in main.cpp, and
+#   the plumbing only it uses (exit codes, completion, the dashboard's sources, the man pages).
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 include(GNUInstallDirs)
-file(GLOB BIKEOFC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-# What the Python module (python/) computes with the command's own code: the rows of
-# `results` and `compare`, the point options and a point's trials. A library of its own, position independent
-# because the module is a shared object.
-set(BIKEOFC_CLI_RESULTS_SOURCES
-    result_rows.cpp stability_results.cpp threshold_results.cpp boundary_results.cpp
-    boundary_plot.cpp axis_label.cpp gnuplot.cpp point_comparison.cpp point_options.cpp
-    conventions.cpp table_format.cpp trace_csv.cpp json_output.cpp point_trials.cpp)
-list(TRANSFORM BIKEOFC_CLI_RESULTS_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
-list(REMOVE_ITEM BIKEOFC_CLI_SOURCES ${BIKEOFC_CLI_RESULTS_SOURCES})
+set(BIKEOFC_CLI_REPORT_DIR ${CMAKE_CURRENT_SOURCE_DIR}/report)
+set(BIKEOFC_CLI_COMMANDS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/commands)
+file(GLOB BIKEOFC_CLI_RESULTS_SOURCES CONFIGURE_DEPENDS ${BIKEOFC_CLI_REPORT_DIR}/*.cpp)
 add_library(bikeofc_cli_results STATIC ${BIKEOFC_CLI_RESULTS_SOURCES})
-target_include_directories(bikeofc_cli_results PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(bikeofc_cli_results PUBLIC ${BIKEOFC_CLI_REPORT_DIR})
 target_link_libraries(bikeofc_cli_results PUBLIC bikeofc::core bikeofc_spec bikeofc_storage bikeofc::analysis
                                                  CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(bikeofc_cli_results bikeofc_analysis
                       PROPERTIES POSITION_INDEPENDENT_CODE ON)
+file(GLOB BIKEOFC_CLI_SOURCES CONFIGURE_DEPENDS ${BIKEOFC_CLI_COMMANDS_DIR}/*.cpp)
 add_executable(bikeofc ${BIKEOFC_CLI_SOURCES})
+target_include_directories(bikeofc PRIVATE ${BIKEOFC_CLI_COMMANDS_DIR})
 target_link_libraries(bikeofc PRIVATE bikeofc_cli_results bikeofc::core bikeofc_spec bikeofc_storage bikeofc::analysis bikeofc_protocol bikeofc_dashboard CLI11::CLI11
                                       nlohmann_json::nlohmann_json Threads::Threads)
 install(TARGETS bikeofc RUNTIME DESTINATION bin)
@@ -35,9 +37,9 @@ add_custom_command(
   OUTPUT ${BIKEOFC_MAN_PAGE}
   COMMAND ${BIKEOFC_HELP2MAN} --no-info --no-discard-stderr
           --name "Monte-Carlo experiments on models of human bicycle balance control"
-          --include ${CMAKE_CURRENT_SOURCE_DIR}/bikeofc.h2m --output ${BIKEOFC_MAN_PAGE}
+          --include ${BIKEOFC_CLI_COMMANDS_DIR}/bikeofc.h2m --output ${BIKEOFC_MAN_PAGE}
           $<TARGET_FILE:bikeofc>
-  DEPENDS bikeofc ${CMAKE_CURRENT_SOURCE_DIR}/bikeofc.h2m
+  DEPENDS bikeofc ${BIKEOFC_CLI_COMMANDS_DIR}/bikeofc.h2m
   COMMENT "Generating the bikeofc man page"
   VERBATIM)
 add_custom_command(
@@ -47,14 +49,14 @@ add_custom_command(
   DEPENDS bikeofc
   COMMENT "Generating the bikeofc shell completions"
   VERBATIM)
-# A page per subcommand (bikeofc-run.1, ...: cli/man_pages.cmake) and one per service.
+# A page per subcommand (bikeofc-run.1, ...: cli/commands/man_pages.cmake) and one per service.
 set(BIKEOFC_COMMAND_PAGES ${CMAKE_CURRENT_BINARY_DIR}/man)
 add_custom_command(
   OUTPUT ${BIKEOFC_COMMAND_PAGES}/stamp
   COMMAND ${CMAKE_COMMAND} -DBIKEOFC=$<TARGET_FILE:bikeofc> -DHELP2MAN=${BIKEOFC_HELP2MAN}
-          -DINCLUDE=${CMAKE_CURRENT_SOURCE_DIR}/bikeofc-command.h2m -DVERSION=${PROJECT_VERSION}
-          -DOUT=${BIKEOFC_COMMAND_PAGES} -P ${CMAKE_CURRENT_SOURCE_DIR}/man_pages.cmake
-  DEPENDS bikeofc ${CMAKE_CURRENT_SOURCE_DIR}/bikeofc-command.h2m ${CMAKE_CURRENT_SOURCE_DIR}/man_pages.cmake
+          -DINCLUDE=${BIKEOFC_CLI_COMMANDS_DIR}/bikeofc-command.h2m -DVERSION=${PROJECT_VERSION}
+          -DOUT=${BIKEOFC_COMMAND_PAGES} -P ${BIKEOFC_CLI_COMMANDS_DIR}/man_pages.cmake
+  DEPENDS bikeofc ${BIKEOFC_CLI_COMMANDS_DIR}/bikeofc-command.h2m ${BIKEOFC_CLI_COMMANDS_DIR}/man_pages.cmake
   COMMENT "Generating the man pages of the bikeofc commands"
   VERBATIM)
 set(BIKEOFC_SERVICE_PAGES)
@@ -64,9 +66,9 @@ foreach(service coordinator worker)
     OUTPUT ${page}
     COMMAND ${BIKEOFC_HELP2MAN} --no-info --no-discard-stderr
             --name "the ${service} service of a bikeofc deployment"
-            --include ${CMAKE_CURRENT_SOURCE_DIR}/bikeofc-services.h2m --output ${page}
+            --include ${BIKEOFC_CLI_COMMANDS_DIR}/bikeofc-services.h2m --output ${page}
             $<TARGET_FILE:bikeofc-${service}>
-    DEPENDS bikeofc-${service} ${CMAKE_CURRENT_SOURCE_DIR}/bikeofc-services.h2m
+    DEPENDS bikeofc-${service} ${BIKEOFC_CLI_COMMANDS_DIR}/bikeofc-services.h2m
     COMMENT "Generating the bikeofc-${service} man page"
     VERBATIM)
   list(APPEND BIKEOFC_SERVICE_PAGES ${page})

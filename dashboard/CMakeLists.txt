@@ -1,7 +1,7 @@
 # The live web dashboard: an HTTP server (cpp-httplib, Debian's compiled library, found with
 # pkg-config: bookworm ships no CMake config for it) with JSON endpoints over a
 # DashboardSource and one static page embedded in the binary. The sources (the database,
-# the coordinator) are the command line's (cli/dashboard_sources.hpp).
+# the coordinator) are the command line's (cli/commands/dashboard_sources.hpp).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(nlohmann_json 3 REQUIRED)

@@ -1,7 +1,7 @@
 # The Python package `bikeofc` (docs/PYTHON.md): the pure-Python half (bikeofc/*.py, the
 # stub) and the native module bikeofc._bikeofc, which links the core and the command line's
-# result rows (cli/, bikeofc_cli_results) so that Python computes nothing of its own. Built
-# into build/python/bikeofc (PYTHONPATH=build/python imports it); installed into
+# result rows (cli/report/, bikeofc_cli_results) so that Python computes nothing of its own.
+# Built into build/python/bikeofc (PYTHONPATH=build/python imports it); installed into
 # BIKEOFC_PYTHON_INSTALL_DIR.
 #
 # Not in a sanitizer build (scripts/sanitize): an instrumented module cannot be loaded by the

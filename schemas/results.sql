@@ -406,7 +406,7 @@ SELECT s.experiment_id, s.point, s.values_json, s.model, s.trials, s.skids,
 FROM s CROSS JOIN z;
 
 -- Adjacent points along each swept axis, compared as `bikeofc compare POINT_A POINT_B` does
--- at 95% (cli/point_comparison.hpp; docs/PAIRED.md). Two points of a trials experiment are
+-- at 95% (cli/report/point_comparison.hpp; docs/PAIRED.md). Two points of a trials experiment are
 -- adjacent along an axis when point_b is the next point after point_a (in expansion order)
 -- that has the same values on every other axis: in a grid, the axis's next value. In a zip,
 -- whose axes move together, every next point is adjacent, listed once per axis. With

@@ -1,7 +1,7 @@
 // bikeofc._bikeofc: the native half of the Python package (python/bikeofc/). This unit
 // holds the module, its two exceptions, the JSON-to-Python conversion and the read-only
 // result database; point_functions.cpp the single points. Every row is the JSON value that
-// `bikeofc results`, `experiments` and `compare` print (cli/result_rows.hpp and its
+// `bikeofc results`, `experiments` and `compare` print (cli/report/result_rows.hpp and its
 // siblings, the library bikeofc_cli_results), converted value for value, so that a
 // DataFrame holds the numbers the command line prints.
 
@@ -22,12 +22,12 @@
 #include "bikeofc/storage/experiment_progress.hpp"
 #include "bikeofc/storage/result_store.hpp"
 #include "boundary_results.hpp"
-#include "commands.hpp"
 #include "module_parts.hpp"
 #include "point_comparison.hpp"
 #include "record_output.hpp"
 #include "result_rows.hpp"
 #include "threshold_results.hpp"
+#include "usage_error.hpp"
 
 namespace py = pybind11;
 
@@ -394,9 +394,9 @@ void bind_database(py::module_& module) {
 
 namespace {
 
-// The product's two kinds of error (cli/exit_codes.hpp): bad input (exit code 2), raised as
-// bikeofc.BadInput, a ValueError; any other failure (exit code 1) as bikeofc.Failure, a
-// RuntimeError. Both are bikeofc.Error.
+// The product's two kinds of error (cli/commands/exit_codes.hpp): bad input (exit code 2),
+// raised as bikeofc.BadInput, a ValueError; any other failure (exit code 1) as
+// bikeofc.Failure, a RuntimeError. Both are bikeofc.Error.
 PyObject* bad_input_type = nullptr;
 PyObject* failure_type = nullptr;
 

@@ -1,8 +1,8 @@
 // Single points through the C++ core, for bikeofc.trial, .stability, .model and .eigen:
-// the point from keyword arguments by the CLI's own resolution (cli/point_options.hpp, the
-// parameter registry's ranges and errors), its trials by cli::run_point_trials (the batched
-// kernel, bit for bit the trials a worker stores), the registry itself for the package's
-// docstrings and stub.
+// the point from keyword arguments by the CLI's own resolution
+// (cli/report/point_options.hpp, the parameter registry's ranges and errors), its trials by
+// cli::run_point_trials (the batched kernel, bit for bit the trials a worker stores), the
+// registry itself for the package's docstrings and stub.
 
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
@@ -22,12 +22,12 @@
 #include "bikeofc/core/plant_eigenvalues.hpp"
 #include "bikeofc/core/point_stability.hpp"
 #include "bikeofc/core/trial.hpp"
-#include "commands.hpp"
 #include "module_parts.hpp"
 #include "point_options.hpp"
 #include "point_trials.hpp"
 #include "record_output.hpp"
 #include "trace_csv.hpp"
+#include "usage_error.hpp"
 
 namespace py = pybind11;
 

@@ -9,9 +9,9 @@ add_executable(cli_tests command_line_test.cpp conventions_test.cpp eigen_comman
                          threshold_output_test.cpp numeric_options_test.cpp one_json_test.cpp
                          figure_layout_test.cpp check_command_test.cpp
                          experiment_states_output_test.cpp
-                         ${PROJECT_SOURCE_DIR}/cli/progress_rate.cpp)
+                         ${PROJECT_SOURCE_DIR}/cli/commands/progress_rate.cpp)
 # The tables, figures and axis labels from the command's own library (compiled once, there).
-target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/cli)
+target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/cli/commands)
 target_link_libraries(cli_tests PRIVATE bikeofc_cli_results bikeofc_storage CLI11::CLI11 nlohmann_json::nlohmann_json
                                         GTest::gtest_main)
 add_dependencies(cli_tests bikeofc bikeofc_man_and_completion bikeofc-coordinator bikeofc-worker)

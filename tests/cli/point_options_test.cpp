@@ -1,5 +1,5 @@
 // The options of `model`, `trial` and `stability`, one per parameter of core's registry
-// (cli/point_options.cpp): choices by name only and shown by name, a value out of range
+// (cli/report/point_options.cpp): choices by name only and shown by name, a value out of range
 // refused naming the option and its range with exit code 2 (bad input).
 
 #include <gtest/gtest.h>

@@ -206,7 +206,8 @@ TEST(ArchitectureFacts, EverySubcommandIsDescribed) {
 
 TEST(ArchitectureFacts, TheExitCodesAreTheTables) {
   std::set<long long> code;
-  for (const auto& value : matches_in(source_text("cli/exit_codes.hpp"), R"(\n\s+\w+ = (\d+),)")) {
+  for (const auto& value :
+       matches_in(source_text("cli/commands/exit_codes.hpp"), R"(\n\s+\w+ = (\d+),)")) {
     code.insert(std::stoll(value));
   }
   const auto listed = matches_in(architecture(), R"(and\s+the\s+man\s+page:\s+([^;]+);)");

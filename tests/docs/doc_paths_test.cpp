@@ -171,7 +171,7 @@ TEST(ArchitectureFacts, APathThatIsNotThereIsFound) {
   EXPECT_FALSE(names_a_path("core/src/scalar_trial.cpp"));
   EXPECT_FALSE(names_a_path("cli/stability_rate"));
   EXPECT_FALSE(names_a_path("core/src/isa/*.hpp"));
-  EXPECT_TRUE(starts_at_the_root("cli/main.cpp"));
+  EXPECT_TRUE(starts_at_the_root("cli/commands/main.cpp"));
   EXPECT_FALSE(starts_at_the_root("share/man/man1"));
   EXPECT_FALSE(starts_at_the_root("build/bench/trial_bench"));
   EXPECT_TRUE(is_a_file_name("lane_plants.hpp"));

@@ -1,6 +1,6 @@
 // The adjacent_comparison view (schemas/results.sql), read with the sqlite3 C API as a user
 // would, on a real file whose trials the test wrote: which points it pairs along each axis,
-// and its statistics against the analysis library's (cli/point_comparison.hpp computes
+// and its statistics against the analysis library's (cli/report/point_comparison.hpp computes
 // `bikeofc compare` with them), paired under common random numbers and unpaired otherwise.
 
 #include <gtest/gtest.h>

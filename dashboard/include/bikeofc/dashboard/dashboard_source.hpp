@@ -1,7 +1,7 @@
 #pragma once
 // What the dashboard shows, from wherever it comes: a result database read-only, or a live
-// coordinator and its database (cli/dashboard_sources.hpp). The server calls one method at a
-// time (it holds a lock), so a source needs no locking of its own.
+// coordinator and its database (cli/commands/dashboard_sources.hpp). The server calls one
+// method at a time (it holds a lock), so a source needs no locking of its own.
 
 #include <cstdint>
 #include <nlohmann/json.hpp>

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "bikeofc/core/parameter_registry.hpp"
-#include "commands.hpp"
+#include "usage_error.hpp"
 
 namespace bikeofc::cli {
 namespace {

@@ -1,10 +1,6 @@
 // `bikeofc conventions [--format table|json]`: every modelling convention the papers leave
-// open, what its choices mean and which results they decide (core::Parameter::convention);
-// and the line that names an experiment's conventions (conventions.hpp).
+// open, what its choices mean and which results they decide (core::Parameter::convention).
 
-#include "conventions.hpp"
-
-#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -17,8 +13,8 @@
 namespace bikeofc::cli {
 namespace {
 
-std::string value_of(const core::Parameter& parameter, const core::PointSpec& point) {
-  return std::string(parameter.get_choice(point));
+std::string default_choice(const core::Parameter& parameter) {
+  return std::string(parameter.get_choice(parameter.default_point()));
 }
 
 // `text` wrapped to `width` columns, each line after `indent`.
@@ -43,7 +39,7 @@ void print_conventions(const std::string& format, std::ostream& out) {
       nlohmann::ordered_json row;
       row["name"] = p->name;
       row["choices"] = p->choices;
-      row["default"] = value_of(*p, p->default_point());
+      row["default"] = default_choice(*p);
       if (p->controller_only) row["controller_only"] = core::to_string(*p->controller_only);
       row["help"] = p->help;
       row["convention"] = p->convention;
@@ -64,7 +60,7 @@ void print_conventions(const std::string& format, std::ostream& out) {
     for (std::string_view choice : p->choices)
       choices += (choices.empty() ? "" : " | ") + std::string(choice);
     out << "\n"
-        << p->name << ": " << choices << " (default " << value_of(*p, p->default_point())
+        << p->name << ": " << choices << " (default " << default_choice(*p)
         << (p->controller_only
                 ? std::string(", controller ") + core::to_string(*p->controller_only) + " only"
                 : std::string())
@@ -75,24 +71,6 @@ void print_conventions(const std::string& format, std::ostream& out) {
 }
 
 }  // namespace
-
-std::string conventions_line(const spec::ExperimentSpec& experiment) {
-  if (experiment.point_count() == 0) return "conventions: (no points)";
-  const core::PointSpec first = experiment.point(0).point;
-  std::string line;
-  for (const core::Parameter* p : core::conventions()) {
-    const bool swept =
-        std::find(experiment.axes.begin(), experiment.axes.end(), p->name) != experiment.axes.end();
-    if (!swept && !p->applies_to(first)) continue;
-    line += (line.empty() ? "" : ", ") + std::string(p->name) + " " +
-            (swept ? std::string("swept") : value_of(*p, first));
-  }
-  return "conventions: " + line;
-}
-
-std::string conventions_line(const storage::ExperimentRow& experiment) {
-  return conventions_line(spec::parse_experiment(nlohmann::json::parse(experiment.spec_json)));
-}
 
 void register_conventions_command(CLI::App& app) {
   auto format = std::make_shared<std::string>("table");

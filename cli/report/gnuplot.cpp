@@ -12,8 +12,8 @@
 #include <iterator>
 #include <stdexcept>
 
-#include "commands.hpp"
 #include "table_format.hpp"
+#include "usage_error.hpp"
 
 namespace bikeofc::cli {
 

@@ -15,8 +15,7 @@ namespace bikeofc::cli {
 using storage::failed_jobs_json;  // the JSON of both, spelled in storage
 
 /// ", 8 failed" (results of failed jobs still missing) and ", 8 retried" (those a resumed run
-/// stored since), each when there are any: the end of a results header's stored count. Inline:
-/// the results library (bikeofc_cli_results, also the Python module's) prints it too.
+/// stored since), each when there are any: the end of a results header's stored count.
 inline std::string failed_and_retried(const storage::ExperimentRow& experiment) {
   std::string text;
   if (experiment.results_failed > 0)

@@ -11,11 +11,11 @@
 #include <nlohmann/json.hpp>
 
 #include "axis_label.hpp"
-#include "commands.hpp"
 #include "conventions.hpp"
 #include "gnuplot.hpp"
 #include "point_comparison.hpp"
 #include "table_format.hpp"
+#include "usage_error.hpp"
 
 namespace bikeofc::cli {
 namespace {

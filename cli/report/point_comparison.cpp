@@ -9,7 +9,7 @@
 #include <variant>
 
 #include "bikeofc/analysis/distributions.hpp"
-#include "commands.hpp"
+#include "usage_error.hpp"
 
 namespace bikeofc::cli {
 

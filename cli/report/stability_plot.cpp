@@ -14,10 +14,10 @@
 #include "bikeofc/core/parameter_registry.hpp"
 #include "bikeofc/core/pd_rider.hpp"
 #include "bikeofc/core/stability_rate.hpp"
-#include "commands.hpp"
 #include "conventions.hpp"
 #include "experiment_captions.hpp"
 #include "gnuplot.hpp"
+#include "usage_error.hpp"
 
 namespace bikeofc::cli {
 namespace {

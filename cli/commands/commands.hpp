@@ -1,21 +1,15 @@
 #pragma once
 // The subcommands of `bikeofc`, one file each. Every register_* adds its subcommand to the
-// app and sets its callback; errors in a callback are reported as exceptions (below).
+// app and sets its callback; errors in a callback are reported as exceptions (bad usage as
+// UsageError, usage_error.hpp).
 
 #include <CLI/CLI.hpp>
-#include <stdexcept>
 #include <string>
 
 #include "exit_codes.hpp"
+#include "usage_error.hpp"
 
 namespace bikeofc::cli {
-
-/// Bad usage or bad input that CLI11 cannot catch (an option combination, an experiment id
-/// that does not exist): ExitCode::usage.
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 void register_model_command(CLI::App& app);
 void register_eigen_command(CLI::App& app);

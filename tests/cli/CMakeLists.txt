@@ -10,7 +10,8 @@ add_executable(cli_tests command_line_test.cpp conventions_test.cpp eigen_comman
                          figure_layout_test.cpp check_command_test.cpp
                          experiment_states_output_test.cpp
                          ${PROJECT_SOURCE_DIR}/cli/commands/progress_rate.cpp)
-# The tables, figures and axis labels from the command's own library (compiled once, there).
+# The tables, figures and axis labels from the command's own library (bikeofc_cli_results,
+# compiled once, there); run's rate (progress_rate.cpp) from the executable's cli/commands/.
 target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/cli/commands)
 target_link_libraries(cli_tests PRIVATE bikeofc_cli_results bikeofc_storage CLI11::CLI11 nlohmann_json::nlohmann_json
                                         GTest::gtest_main)

@@ -28,9 +28,9 @@ template <class Value>
 class FromWire {
  public:
   template <class From>
-    requires std::constructible_from<Value, From &&> &&
-             (!std::same_as<std::remove_cvref_t<From>, Refusal>)
-  FromWire(From&& value) : outcome_(std::in_place_index<0>, std::forward<From>(value)) {}
+  requires std::constructible_from<Value, From&&> &&
+      (!std::same_as<std::remove_cvref_t<From>, Refusal>)FromWire(From&& value)
+      : outcome_(std::in_place_index<0>, std::forward<From>(value)) {}
   FromWire(Refusal refusal) : outcome_(std::in_place_index<1>, std::move(refusal)) {}
 
   bool accepted() const { return outcome_.index() == 0; }

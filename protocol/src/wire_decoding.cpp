@@ -34,7 +34,8 @@ Decoded decode_as(std::span<const std::uint8_t> bytes) {
   dds_stream_read(&stream, reinterpret_cast<char*>(sample.data()), descriptor->m_ops);
   dds_istream_fini(&stream);
   decoded.deserialized = true;
-  const auto message = WireFormat<Message>::from_wire(*reinterpret_cast<const Wire*>(sample.data()));
+  const auto message =
+      WireFormat<Message>::from_wire(*reinterpret_cast<const Wire*>(sample.data()));
   decoded.valid = message.accepted();
   if (!decoded.valid) decoded.why = message.refusal().why;
   if (!decoded.valid && decoded.why.empty()) std::abort();  // a refusal without its reason

@@ -55,27 +55,34 @@ core::MeasureMoments moments_from_wire(const bikeofc_msg_MeasureMoments& wire) {
 #define BIKEOFC_TO_WIRE(member, name, unit, help) to_wire_value(record.member, wire.member);
 #define BIKEOFC_FROM_WIRE(member, name, unit, help) from_wire_value(wire.member, record.member);
 
-void to_wire(const core::TrialResult& record, bikeofc_msg_TrialOutcome& wire){
-    BIKEOFC_TRIAL_RESULT_FIELDS(BIKEOFC_TO_WIRE)} core::TrialResult
-    from_wire(const bikeofc_msg_TrialOutcome& wire) {
+// Not formatted: clang-format 14 runs a field-list macro without a semicolon into the next
+// function's signature.
+// clang-format off
+void to_wire(const core::TrialResult& record, bikeofc_msg_TrialOutcome& wire) {
+  BIKEOFC_TRIAL_RESULT_FIELDS(BIKEOFC_TO_WIRE)
+}
+core::TrialResult from_wire(const bikeofc_msg_TrialOutcome& wire) {
   core::TrialResult record;
   BIKEOFC_TRIAL_RESULT_FIELDS(BIKEOFC_FROM_WIRE)
   return record;
 }
-void to_wire(const core::DiscreteStability& record, bikeofc_msg_SampledStability& wire){
-    BIKEOFC_SAMPLED_STABILITY_FIELDS(BIKEOFC_TO_WIRE)} core::DiscreteStability
-    from_wire(const bikeofc_msg_SampledStability& wire) {
+void to_wire(const core::DiscreteStability& record, bikeofc_msg_SampledStability& wire) {
+  BIKEOFC_SAMPLED_STABILITY_FIELDS(BIKEOFC_TO_WIRE)
+}
+core::DiscreteStability from_wire(const bikeofc_msg_SampledStability& wire) {
   core::DiscreteStability record;
   BIKEOFC_SAMPLED_STABILITY_FIELDS(BIKEOFC_FROM_WIRE)
   return record;
 }
-void to_wire(const core::ContinuousStability& record, bikeofc_msg_ContinuousStability& wire){
-    BIKEOFC_CONTINUOUS_STABILITY_FIELDS(BIKEOFC_TO_WIRE)} core::ContinuousStability
-    from_wire(const bikeofc_msg_ContinuousStability& wire) {
+void to_wire(const core::ContinuousStability& record, bikeofc_msg_ContinuousStability& wire) {
+  BIKEOFC_CONTINUOUS_STABILITY_FIELDS(BIKEOFC_TO_WIRE)
+}
+core::ContinuousStability from_wire(const bikeofc_msg_ContinuousStability& wire) {
   core::ContinuousStability record;
   BIKEOFC_CONTINUOUS_STABILITY_FIELDS(BIKEOFC_FROM_WIRE)
   return record;
 }
+// clang-format on
 
 #undef BIKEOFC_TO_WIRE
 #undef BIKEOFC_FROM_WIRE

@@ -30,6 +30,7 @@ option(BIKEOFC_FUZZ "Build only the libFuzzer targets of fuzz/ and what they nee
 
 include(cmake/CompilerFlags.cmake)
 include(cmake/BuildInfo.cmake)
+include(kinds/kinds.cmake)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 

@@ -7,6 +7,8 @@ target_include_directories(bikeofc_spec PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inclu
                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(bikeofc_spec PUBLIC bikeofc::core bikeofc::analysis nlohmann_json::nlohmann_json)
 set_target_properties(bikeofc_spec PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Each kind's computation and spec section (kinds/<kind>/spec/, docs/KINDS.md).
+bikeofc_kind_layer(bikeofc_spec spec PUBLIC)
 
 # schemas/experiment.schema.json is generated from core's parameter registry: the target
 # `experiment_schema` rewrites it, and the test ExperimentSchemaIsGenerated (tests/spec) fails

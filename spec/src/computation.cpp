@@ -23,11 +23,8 @@ using detail::saturating_product;
 }  // namespace
 
 const char* kind_name(const Computation& computation) {
-  return std::visit(Overloaded{[](const TrialsComputation&) { return "trials"; },
-                               [](const StabilityComputation&) { return "stability"; },
-                               [](const ThresholdComputation&) { return "threshold"; },
-                               [](const BoundaryComputation&) { return "boundary"; }},
-                    computation);
+  // kName views a string literal, so its data() ends in a NUL.
+  return std::visit([](const auto& kind) { return kind.kName.data(); }, computation);
 }
 
 const char* store_name(TrialStore store) {
@@ -46,9 +43,11 @@ bool stores_summaries(const Computation& computation) {
 }
 
 const std::vector<std::string_view>& kind_names() {
-  static const std::vector<std::string_view> names = {
-      kind_name(TrialsComputation{}), kind_name(StabilityComputation{}),
-      kind_name(ThresholdComputation{}), kind_name(BoundaryComputation{})};
+  static const std::vector<std::string_view> names = [] {
+    std::vector<std::string_view> list;
+    for_each_kind([&]<class Kind>(std::type_identity<Kind>) { list.push_back(Kind::kName); });
+    return list;
+  }();
   return names;
 }
 

@@ -1,0 +1,39 @@
+#pragma once
+// The threshold kind's computation ("kind": "threshold", docs/ADAPTIVE.md): trials too, but
+// placed by the experiment itself, round by round, at levels of its stimulus axis.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "bikeofc/analysis/psychometric.hpp"
+#include "bikeofc/analysis/threshold_posterior.hpp"
+
+namespace bikeofc::spec {
+
+/// Adaptive threshold estimation (the spec's "threshold" object, docs/ADAPTIVE.md): the
+/// stimulus axis is the last, fastest axis of the sweep, `levels` points from the range's low
+/// end to its high end, and every point of the other axes (a grid point) has one threshold, or
+/// two for a window: a falling edge on [low, window_inside] and a rising one on
+/// [window_inside, high].
+struct ThresholdComputation {
+  /// As specs ("kind") and the store (experiments.kind) spell the kind.
+  static constexpr std::string_view kName = "threshold";
+  std::string stimulus;  // a numeric point parameter
+  analysis::StimulusAxis axis;
+  std::int64_t levels = 41;
+  analysis::PsychometricShape shape;  // its direction is that of a one-sided threshold
+  std::optional<double> window_inside;
+  std::optional<double> interval_width;  // stop when upper - lower <= this (stimulus units)
+  std::int64_t trial_budget = 10'000;    // per threshold
+  std::int64_t round_size = 32;          // trials per threshold per round
+  double credibility = 0.95;
+  analysis::ThresholdPrior prior;
+  bool operator==(const ThresholdComputation&) const = default;
+
+  /// Thresholds per grid point: 1, or 2 for a window.
+  std::int64_t thresholds_per_grid_point() const { return window_inside ? 2 : 1; }
+};
+
+}  // namespace bikeofc::spec

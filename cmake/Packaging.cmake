@@ -7,7 +7,7 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 # The core library and headers, and the CMake package config naming them bikeofc::core.
-install(TARGETS bikeofc_core EXPORT bikeofcTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS bikeofc_core bikeofc_core_values EXPORT bikeofcTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/core/include/bikeofc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 set(BIKEOFC_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/bikeofc)
 install(EXPORT bikeofcTargets NAMESPACE bikeofc:: DESTINATION ${BIKEOFC_CMAKE_DIR})

@@ -17,12 +17,29 @@ add_custom_command(
   DEPENDS ${BIKEOFC_CORE_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt
           ${PROJECT_SOURCE_DIR}/cmake/CoreSourceHash.cmake
   COMMENT "Hashing core's sources for the core version")
+# Core's values: the parameter registry, the point and controller specs and their checks, the
+# trial summaries' statistics and the benchmark bicycle's parameters. Spec
+# and protocol need these and nothing of the simulation, so the fuzz build (scripts/fuzz) and
+# what links only spec or protocol compile no model, analysis or trial loop.
+set(BIKEOFC_CORE_VALUE_SOURCES check.cpp controller_spec.cpp enum_names.cpp meijaard_benchmark.cpp
+                               parameter_registry.cpp pd_rider.cpp point_spec.cpp trial_summary.cpp)
+list(TRANSFORM BIKEOFC_CORE_VALUE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/src/)
+list(REMOVE_ITEM BIKEOFC_CORE_SOURCES ${BIKEOFC_CORE_VALUE_SOURCES})
+add_library(bikeofc_core_values STATIC ${BIKEOFC_CORE_VALUE_SOURCES})
+add_library(bikeofc::core_values ALIAS bikeofc_core_values)
+target_include_directories(bikeofc_core_values
+                           PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                  $<INSTALL_INTERFACE:include>)
+target_link_libraries(bikeofc_core_values PUBLIC Eigen3::Eigen)
+set_target_properties(bikeofc_core_values PROPERTIES POSITION_INDEPENDENT_CODE ON
+                                                     EXPORT_NAME core_values)
+
+# The models, analyses and the trial loop, over core's values, and the core version and build
+# flags (which name the trial loop's lanes).
 add_library(bikeofc_core STATIC ${BIKEOFC_CORE_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp
             ${BIKEOFC_CORE_HASH_FILE})
 add_library(bikeofc::core ALIAS bikeofc_core)
-target_include_directories(bikeofc_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-                                              $<INSTALL_INTERFACE:include>)
-target_link_libraries(bikeofc_core PUBLIC Eigen3::Eigen)
+target_link_libraries(bikeofc_core PUBLIC bikeofc_core_values)
 # xsimd is found in the system's include path by an installed core's users (Debian's
 # /usr/include), so only the build names its directory.
 target_include_directories(bikeofc_core SYSTEM PUBLIC $<BUILD_INTERFACE:${XSIMD_INCLUDE_DIR}>)

@@ -30,7 +30,7 @@ add_library(bikeofc::protocol ALIAS bikeofc_protocol)
 target_include_directories(bikeofc_protocol PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(bikeofc_protocol PRIVATE bikeofc_idl
-                      PUBLIC CycloneDDS::ddsc bikeofc::core nlohmann_json::nlohmann_json)
+                      PUBLIC CycloneDDS::ddsc bikeofc::core_values nlohmann_json::nlohmann_json)
 set_target_properties(bikeofc_protocol PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The deployment files, laid out as deploy/install-host lays them out (the systemd units

@@ -5,7 +5,7 @@ add_library(bikeofc_spec STATIC ${BIKEOFC_SPEC_SOURCES})
 add_library(bikeofc::spec ALIAS bikeofc_spec)
 target_include_directories(bikeofc_spec PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(bikeofc_spec PUBLIC bikeofc::core bikeofc::analysis nlohmann_json::nlohmann_json)
+target_link_libraries(bikeofc_spec PUBLIC bikeofc::core_values bikeofc::analysis nlohmann_json::nlohmann_json)
 set_target_properties(bikeofc_spec PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # schemas/experiment.schema.json is generated from core's parameter registry: the target

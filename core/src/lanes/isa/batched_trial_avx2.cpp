@@ -10,7 +10,8 @@
 #include "../lane_isas.hpp"
 
 #if !defined(__AVX2__) || defined(__FMA__)
-#error "isa/batched_trial_avx2.cpp is compiled with -mavx2 and without -mfma (core/CMakeLists.txt)"
+#error \
+    "lanes/isa/batched_trial_avx2.cpp is compiled with -mavx2 and without -mfma (core/CMakeLists.txt)"
 #endif
 
 namespace bikeofc::core {

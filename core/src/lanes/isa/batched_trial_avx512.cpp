@@ -13,7 +13,7 @@
 
 #if !defined(__AVX512F__) || !defined(__AVX512DQ__) || defined(__FMA__)
 #error \
-    "isa/batched_trial_avx512.cpp is compiled with -mavx512f -mavx512dq and without -mfma (core/CMakeLists.txt)"
+    "lanes/isa/batched_trial_avx512.cpp is compiled with -mavx512f -mavx512dq and without -mfma (core/CMakeLists.txt)"
 #endif
 
 namespace bikeofc::core {

@@ -2,11 +2,14 @@
 // The coordinator's log records: protocol::log_line under the component "coordinator".
 
 #include <string>
+#include <string_view>
 
 #include "bikeofc/protocol/service_log.hpp"
 
 namespace bikeofc::coordinator {
 
-inline void log(const std::string& text) { protocol::log_line("coordinator", text); }
+inline constexpr std::string_view kLogComponent = "coordinator";
+
+inline void log(const std::string& text) { protocol::log_line(kLogComponent, text); }
 
 }  // namespace bikeofc::coordinator

@@ -19,6 +19,7 @@
 #include "bikeofc/core/build_info.hpp"
 #include "bikeofc/protocol/endpoints.hpp"
 #include "bikeofc/protocol/process_identity.hpp"
+#include "bikeofc/protocol/well_formed_samples.hpp"
 #include "bikeofc/storage/database_lock.hpp"
 #include "bikeofc/storage/database_waits.hpp"
 #include "bikeofc/storage/experiment_progress.hpp"
@@ -29,7 +30,6 @@
 #include "request_handler.hpp"
 #include "running_experiments.hpp"
 #include "seconds_since.hpp"
-#include "well_formed_samples.hpp"
 #include "worker_registry.hpp"
 
 namespace bikeofc::coordinator {
@@ -132,9 +132,9 @@ class Coordinator {
     experiments_.flush();
     experiments_.finish();
     experiments_.stopped_cleanly();  // a clean stop is no crash
-    log("stopping: " + std::to_string(malformed_) + " malformed and " +
-        std::to_string(refusals_.total()) +
-        " refused messages dropped; unfinished experiments resume at the next start");
+    log("stopping: " + std::to_string(malformed_.count()) + " malformed and " +
+        std::to_string(refusals_.total()) + " refused messages dropped, " + std::to_string(stale_) +
+        " stale results ignored; unfinished experiments resume at the next start");
   }
 
  private:
@@ -144,10 +144,12 @@ class Coordinator {
   /// gone when its participant has no status writer left (it left, or its lease expired).
   void take_worker_statuses(Clock::time_point now) {
     bool instance_ended = false;
-    take_well_formed(status_reader_, "worker status", malformed_, [&](const auto& received) {
-      if (!received.alive) instance_ended = true;
-      if (received.message) workers_.on_status(*received.message, received.sender, now);
-    });
+    protocol::take_well_formed(status_reader_, "worker status", malformed_,
+                               [&](const auto& received) {
+                                 if (!received.alive) instance_ended = true;
+                                 if (received.message)
+                                   workers_.on_status(*received.message, received.sender, now);
+                               });
     if (workers_.liveness_check_due(instance_ended, now))
       workers_.remove_departed(status_reader_.matched_participants());
   }
@@ -212,7 +214,7 @@ class Coordinator {
     constexpr std::size_t results_per_take = 16;
     constexpr int takes_per_turn = 16;
     for (int take = 0; take < takes_per_turn; ++take) {
-      const std::size_t taken = take_well_formed(
+      const std::size_t taken = protocol::take_well_formed(
           result_reader_, "job result", malformed_,
           [this](const auto& received) {
             if (received.message) handle_result(*received.message, received.sender);
@@ -385,7 +387,7 @@ class Coordinator {
     // Those the wait hook left for the loop first, in the order they came.
     std::vector<protocol::Received<Request>> requests = std::exchange(deferred_requests_, {});
     for (auto& received : request_reader_.take()) requests.push_back(std::move(received));
-    for_each_well_formed(requests, "request", malformed_, [this](const auto& received) {
+    protocol::for_each_well_formed(requests, "request", malformed_, [this](const auto& received) {
       if (received.message) requests_.handle(*received.message);
     });
   }
@@ -410,7 +412,7 @@ class Coordinator {
   protocol::WaitSet waitset_;
 
   std::vector<protocol::Received<Request>> deferred_requests_;  // left by serve_while_waiting
-  std::int64_t malformed_ = 0;
+  protocol::DroppedSamples malformed_{kLogComponent};
   std::int64_t stale_ = 0;
 };
 

@@ -23,6 +23,7 @@
 #include "bikeofc/protocol/endpoints.hpp"
 #include "bikeofc/protocol/process_identity.hpp"
 #include "bikeofc/protocol/service_log.hpp"
+#include "bikeofc/protocol/well_formed_samples.hpp"
 #include "bikeofc/spec/experiment_spec.hpp"
 #include "bikeofc/worker/prepared_point_cache.hpp"
 
@@ -32,7 +33,9 @@ namespace {
 using protocol::JobAssignment;
 using protocol::JobResult;
 
-void log(const std::string& text) { protocol::log_line("worker", text); }
+constexpr std::string_view kLogComponent = "worker";  // its log records' and drops' name
+
+void log(const std::string& text) { protocol::log_line(kLogComponent, text); }
 
 // Trials per call of core::run_trials: a multiple of every lane width, and a batch of at most
 // some tens of milliseconds, so that an abandoned job stops promptly.
@@ -134,7 +137,7 @@ class Worker {
     summary.trials_executed = trials_executed_.load();
     summary.jobs_done = jobs_done_.load();
     summary.jobs_failed = jobs_failed_.load();
-    summary.malformed_messages = malformed_;
+    summary.malformed_messages = malformed_.count();
     log("stopping: executed " + std::to_string(summary.trials_executed) + " trials in " +
         std::to_string(summary.jobs_done) + " jobs (" + std::to_string(summary.jobs_failed) +
         " failed), " + std::to_string(summary.malformed_messages) + " malformed messages");
@@ -169,48 +172,38 @@ class Worker {
   }
 
   void take_jobs() {
-    for (auto& received : job_reader_.take()) {
-      if (!received.malformed.empty()) {
-        ++malformed_;
-        log("dropped a malformed job assignment: " + received.malformed);
-        continue;
-      }
-      if (!received.message) continue;  // instance state change: the coordinator went away
+    protocol::take_well_formed(job_reader_, "job assignment", malformed_, [&](auto& received) {
+      if (!received.message) return;  // instance state change: the coordinator went away
       JobAssignment& job = *received.message;
       if (job.worker_id != worker_id_ || job.slot < 0 ||
           static_cast<std::size_t>(job.slot) >= slots_.size()) {
-        ++malformed_;
-        log("dropped a job for worker " + job.worker_id + " slot " + std::to_string(job.slot));
-        continue;
+        malformed_.drop("dropped a job for worker " + job.worker_id + " slot " +
+                        std::to_string(job.slot));
+        return;
       }
       Slot& slot = slots_[static_cast<std::size_t>(job.slot)];
       std::lock_guard lock(slot.mutex);
       if (job.coordinator_id == slot.current_coordinator &&
           job.assignment_id == slot.current_assignment) {
-        continue;  // a duplicate of the job running or just run
+        return;  // a duplicate of the job running or just run
       }
       if (!slot.current_coordinator.empty() && job.coordinator_id != slot.current_coordinator) {
         slot.preempt = true;
       }
       slot.pending = std::move(job);
       slot.wake.notify_all();
-    }
+    });
   }
 
   void take_notices() {
-    for (auto& received : notice_reader_.take()) {
-      if (!received.malformed.empty()) {
-        ++malformed_;
-        log("dropped a malformed notice: " + received.malformed);
-        continue;
-      }
-      if (!received.message || received.message->worker_id != worker_id_) continue;
+    protocol::take_well_formed(notice_reader_, "notice", malformed_, [&](const auto& received) {
+      if (!received.message || received.message->worker_id != worker_id_) return;
       const auto& notice = *received.message;
       if (rejected_by_.insert(notice.coordinator_id).second) {
         log("rejected by coordinator " + notice.coordinator_id + ": " + notice.message +
             "; this worker gets no work from it");
       }
-    }
+    });
   }
 
   void run_slot(std::size_t index) {
@@ -379,7 +372,7 @@ class Worker {
   std::atomic<std::int64_t> trials_executed_{0};
   std::atomic<std::int64_t> jobs_done_{0};
   std::atomic<std::int64_t> jobs_failed_{0};
-  std::int64_t malformed_ = 0;
+  protocol::DroppedSamples malformed_{kLogComponent};
   std::set<std::string> rejected_by_;
 };
 

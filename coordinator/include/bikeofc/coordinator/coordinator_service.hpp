@@ -4,7 +4,7 @@
 // submit / cancel / resume / status / workers requests.
 //
 // It is a DDS loop (src/coordinator_service.cpp: a handler per reader, over
-// src/well_formed_samples.hpp, which drops malformed samples) composing
+// protocol/well_formed_samples.hpp, which drops malformed samples) composing
 //   - WorkerRegistry (src/worker_registry.hpp): the workers known, their job writers, who
 //     is lost, and what `workers` answers;
 //   - RequestHandler (src/request_handler.hpp): submit, cancel, resume, status and workers

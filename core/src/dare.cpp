@@ -106,8 +106,9 @@ double relative_norm(const MatrixXd& residual, const MatrixXd& X) {
 }
 
 // Eigenvalues from the diagonal of the complex Schur form, the factorisation solve_stein
-// uses anyway.
-double spectral_radius(const MatrixXd& M) {
+// uses anyway. (Not core::spectral_radius, which balances first and can throw; the names
+// differ so that a unity batch holding both files compiles.)
+double schur_spectral_radius(const MatrixXd& M) {
   const Eigen::ComplexSchur<MatrixXd> schur(M, /*computeU=*/false);
   if (schur.info() != Eigen::Success) return std::numeric_limits<double>::infinity();
   return schur.matrixT().diagonal().cwiseAbs().maxCoeff();
@@ -209,7 +210,7 @@ DareSolution solve_dare(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q,
   const double rounding_level = std::numeric_limits<double>::epsilon();
   for (int step = 0; step < kMaxNewtonSteps && residual_norm > rounding_level; ++step) {
     const MatrixXd Ac = A - B * feedback_gain(A, B, Rs, X);
-    if (!(spectral_radius(Ac) < 1.0)) break;  // Newton needs a stabilising iterate
+    if (!(schur_spectral_radius(Ac) < 1.0)) break;  // Newton needs a stabilising iterate
     const MatrixXd candidate = symmetric_part(X + solve_stein(Ac, symmetric_part(residual)));
     if (!candidate.allFinite()) break;
     const MatrixXd candidate_residual = riccati_residual(A, B, Qs, Rs, candidate);
@@ -225,7 +226,7 @@ DareSolution solve_dare(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q,
   if (!X.allFinite()) {
     throw std::runtime_error("solve_dare: the solution is not finite");
   }
-  const double closed_loop_radius = spectral_radius(A - B * feedback_gain(A, B, Rs, X));
+  const double closed_loop_radius = schur_spectral_radius(A - B * feedback_gain(A, B, Rs, X));
   if (!(closed_loop_radius < 1.0)) {
     throw std::runtime_error(
         "solve_dare: no stabilising solution found (spectral radius of A - B K = " +

@@ -18,7 +18,7 @@ target_include_directories(dashboard_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/r
 # Not batched: cpp-httplib includes <resolv.h>, whose macro _res renames Eigen's parameters of
 # that name in every later file of a batch that includes Eigen after it.
 set_target_properties(dashboard_tests PROPERTIES UNITY_BUILD OFF)
-target_link_libraries(dashboard_tests PRIVATE bikeofc_dashboard bikeofc_protocol bikeofc_storage bikeofc_spec
+target_link_libraries(dashboard_tests PRIVATE bikeofc_dashboard bikeofc_protocol bikeofc_storage bikeofc_spec bikeofc::core
                       SQLite::SQLite3 PkgConfig::CPP_HTTPLIB nlohmann_json::nlohmann_json GTest::gtest_main)
 add_dependencies(dashboard_tests bikeofc bikeofc-coordinator bikeofc-worker)
 target_compile_definitions(dashboard_tests PRIVATE

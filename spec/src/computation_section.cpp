@@ -1,84 +1,21 @@
 // The computation of an experiment (experiment_sections.hpp): "kind", and the fields that
-// belong to a kind: "trials" of a trials experiment, the "threshold" object of a threshold
-// experiment, the "boundary" object of a boundary experiment, and "store".
+// depend on it: "trials", each kind's own section object, and "store". What each kind says
+// about them is its SpecKind's (kinds/<kind>/spec/).
 
-#include "boundary_spec.hpp"
 #include "experiment_sections.hpp"
-#include "threshold_spec.hpp"
 
 namespace bikeofc::spec::detail {
 namespace {
 
 using nlohmann::json;
 
-/// "trials": required of a trials experiment (also when "kind" is invalid); the other kinds
-/// have no trial count.
-std::optional<std::int64_t> read_trials(const ExperimentObject& object,
-                                        const ComputationSection& section) {
-  if (section.is(StabilityComputation{})) {
-    // A stability experiment analyses each point's linearised delayed loop instead of
-    // simulating it (MODEL.md section 5): one analysis per point and no trials, so "trials"
-    // is left out (a 1 is accepted, as the schema allows, and means nothing more).
-    if (const json* value = object.optional("trials");
-        value && !(value->is_number_integer() && *value == 1)) {
-      object.errors.add(
-          object.at("trials"),
-          "trials = " + show(*value) +
-              ": a stability experiment has one analysis per point (leave \"trials\" out, or 1)");
-    }
-  } else if (section.is(ThresholdComputation{})) {
-    if (const json* value = object.optional("trials")) {
-      object.errors.add(object.at("trials"),
-                        "trials = " + show(*value) +
-                            ": a threshold experiment places its own trials (leave "
-                            "\"trials\" out; threshold.trial_budget bounds them)");
-    }
-  } else if (section.is(BoundaryComputation{})) {
-    if (const json* value = object.optional("trials")) {
-      object.errors.add(object.at("trials"),
-                        "trials = " + show(*value) +
-                            ": a boundary experiment analyses points, it runs no trials "
-                            "(leave \"trials\" out)");
-    }
-  } else if (const json* value = object.require("trials")) {
-    return read_integer_field(kTrialsField, *value, object.at("trials"), object.errors);
-  }
-  return std::nullopt;
-}
-
-/// "threshold": a threshold experiment estimates thresholds adaptively (docs/ADAPTIVE.md);
-/// its object names the stimulus, which becomes the sweep's last axis.
-std::optional<ThresholdComputation> read_threshold(const ExperimentObject& object,
-                                                   const ComputationSection& section) {
-  if (section.is(ThresholdComputation{})) {
-    if (const json* value = object.require("threshold")) {
-      return parse_threshold(*value, object.at("threshold"), object.errors.list());
-    }
-  } else if (object.optional("threshold") != nullptr && object.optional("kind") != nullptr) {
-    object.errors.add(object.at("threshold"),
-                      "threshold: only a \"kind\": \"threshold\" experiment has one");
-  } else if (object.optional("threshold") != nullptr) {
-    object.errors.add(object.at("threshold"),
-                      "threshold: only a \"kind\": \"threshold\" experiment has one (add "
-                      "\"kind\": \"threshold\")");
-  }
-  return std::nullopt;
-}
-
-/// "boundary": a boundary experiment traces a stable region's boundary (docs/ADAPTIVE.md); its
-/// object names the plane's two parameters, which become the sweep's last two axes.
-std::optional<BoundaryComputation> read_boundary(const ExperimentObject& object,
-                                                 const ComputationSection& section) {
-  if (section.is(BoundaryComputation{})) {
-    if (const json* value = object.require("boundary")) {
-      return parse_boundary(*value, object.at("boundary"), object.errors.list());
-    }
-  } else if (object.optional("boundary") != nullptr) {
-    object.errors.add(object.at("boundary"),
-                      "boundary: only a \"kind\": \"boundary\" experiment has one (add \"kind\": "
-                      "\"boundary\")");
-  }
-  return std::nullopt;
+/// Whether an experiment of kind `kind` may store summaries.
+bool stores_summaries(std::string_view kind) {
+  bool summaries = false;
+  visit_kind_named(kind, [&]<class Kind>(std::type_identity<Kind>) {
+    summaries = SpecKind<Kind>::kStoresSummaries;
+  });
+  return summaries;
 }
 
 /// "store": "summary" keeps per point each block of 64 trials as sufficient statistics
@@ -92,7 +29,7 @@ TrialStore read_store(const ExperimentObject& object, const ComputationSection& 
   if (!choice) return TrialStore::trials;
   const TrialStore store =
       *choice == store_name(TrialStore::summary) ? TrialStore::summary : TrialStore::trials;
-  if (store == TrialStore::summary && !section.is(TrialsComputation{})) {
+  if (store == TrialStore::summary && !stores_summaries(section.kind)) {
     object.errors.add(object.at("store"),
                       "store = \"summary\": only a trials experiment (\"kind\": "
                       "\"trials\") stores summaries; allowed here: \"trials\"");
@@ -103,10 +40,11 @@ TrialStore read_store(const ExperimentObject& object, const ComputationSection& 
 }  // namespace
 
 Computation ComputationSection::computation() const {
-  if (is(StabilityComputation{})) return StabilityComputation{};
-  if (boundary) return *boundary;
-  if (threshold) return *threshold;
-  return TrialsComputation{*trials, store};
+  std::optional<Computation> computation;
+  visit_kind_named(kind, [&]<class Kind>(std::type_identity<Kind>) {
+    computation = SpecKind<Kind>::computation(*this);
+  });
+  return *computation;
 }
 
 ComputationSection read_computation(const ExperimentObject& object) {
@@ -116,11 +54,20 @@ ComputationSection read_computation(const ExperimentObject& object) {
       section.kind = *choice;
     }
   }
-  section.trials = read_trials(object, section);
-  section.threshold = read_threshold(object, section);
-  section.boundary = read_boundary(object, section);
+  visit_kind_named(section.kind, [&]<class Kind>(std::type_identity<Kind>) {
+    section.trials = SpecKind<Kind>::read_trials(object);
+  });
+  // Each kind reads its own object, or refuses it in an experiment of another kind.
+  for_each_kind(
+      [&]<class Kind>(std::type_identity<Kind>) { SpecKind<Kind>::read_section(object, section); });
   section.store = read_store(object, section);
   return section;
+}
+
+std::optional<json> stored_object(std::string_view spec_json, std::string_view key) {
+  const auto document = json::parse(spec_json, nullptr, false);
+  if (!document.is_object() || !document.contains(key)) return std::nullopt;
+  return document.at(std::string(key));
 }
 
 }  // namespace bikeofc::spec::detail

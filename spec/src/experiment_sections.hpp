@@ -4,13 +4,13 @@
 //
 //   top-level keys and "name"                 top_level_fields.cpp
 //   the registry's trial fields (model, dt)   trial_fields.cpp
-//   "kind", "trials", "threshold",            computation_section.cpp
-//   "boundary", "store"
+//   "kind", "trials", each kind's own         computation_section.cpp
+//   object ("threshold", "boundary"), "store"
 //   "seed", "job_size", "description",        top_level_fields.cpp
 //   "combine"
 //   "parameters"                              point_parameters.cpp
 //   "sweep" and the sweep's size              sweep_axes.cpp
-//   a threshold's or boundary's own axes      adaptive_axes.cpp
+//   the axes a kind adds (threshold, boundary) kind_axes.cpp
 //   results and planning limits               result_limits.cpp
 //   the controller's parameters               point_parameters.cpp
 //   every point by core's rules               point_validation.cpp
@@ -27,6 +27,7 @@
 #include "bikeofc/core/point_spec.hpp"
 #include "bikeofc/spec/computation.hpp"
 #include "bikeofc/spec/experiment_spec.hpp"
+#include "bikeofc/spec/planning_cost.hpp"
 #include "field_checks.hpp"
 #include "parameters.hpp"
 #include "sweep_expansion.hpp"
@@ -86,20 +87,34 @@ std::string read_name(const ExperimentObject& object);
 void read_trial_fields(const ExperimentObject& object, const SpecLimits& limits,
                        core::PointSpec& base);
 
-/// "kind" and its sections: the trial count of a trials experiment, the "threshold" or
-/// "boundary" object, "store".
+/// "kind" and the fields that depend on it: "trials", each kind's own section object
+/// (SpecKind<K>::kFields: "threshold", "boundary"), "store". Each kind reads its part
+/// (kinds/<kind>/spec/, bikeofc/spec/spec_kind.hpp).
 struct ComputationSection {
   std::string kind = kind_name(TrialsComputation{});  // also when "kind" is invalid
   std::optional<std::int64_t> trials;                 // per point; a trials experiment only
-  std::optional<ThresholdComputation> threshold;      // when it is read and valid
-  std::optional<BoundaryComputation> boundary;
+  /// The kind's own section object (a threshold's, a boundary's), when it is read and valid.
+  std::optional<Computation> object;
   TrialStore store = TrialStore::trials;
 
+  bool is(std::string_view name) const { return kind == name; }
   bool is(const Computation& computation) const { return kind == kind_name(computation); }
   /// The computation, for a section that was read without error.
   Computation computation() const;
 };
 ComputationSection read_computation(const ExperimentObject& object);
+
+/// Calls visit(std::type_identity<K>{}) for the kind K named `kind`; nothing for a name that
+/// is not a kind's.
+template <class Visitor>
+void visit_kind_named(std::string_view kind, Visitor&& visit) {
+  for_each_kind([&]<class Kind>(std::type_identity<Kind> type) {
+    if (Kind::kName == kind) visit(type);
+  });
+}
+
+/// The object `key` of the stored experiment `spec_json`; std::nullopt if it has none.
+std::optional<nlohmann::json> stored_object(std::string_view spec_json, std::string_view key);
 
 /// "seed", "job_size", "description" and "combine": how the experiment runs.
 struct RunFields {
@@ -116,10 +131,13 @@ std::vector<const nlohmann::json*> read_base_parameters(const ExperimentObject& 
 std::optional<std::vector<Axis>> read_sweep(const ExperimentObject& object,
                                             const SpecLimits& limits);
 
-/// Appends a threshold's stimulus axis or a boundary's two plane axes to `axes`; false (with
-/// the errors) if they clash with the other axes or parameters.
-bool add_adaptive_axes(const ExperimentObject& object, const ComputationSection& computation,
-                       bool zip, std::vector<Axis>& axes);
+/// Appends the axes that the kind adds (SpecKind<K>::add_axes: a threshold's stimulus axis, a
+/// boundary's two plane axes) to `axes`; false (with the errors) if they clash with the other
+/// axes or parameters.
+bool add_kind_axes(const ExperimentObject& object, const ComputationSection& computation, bool zip,
+                   std::vector<Axis>& axes);
+/// Whether `parameter` is one of `axes`.
+bool is_axis(const Parameter* parameter, const std::vector<Axis>& axes);
 
 /// The number of points of the sweep; std::nullopt (with the error) if the axes cannot be
 /// zipped or the points are more than the limit.
@@ -127,8 +145,20 @@ std::optional<std::int64_t> sweep_point_count(const ExperimentObject& object,
                                               const std::vector<Axis>& axes, bool zip,
                                               const SpecLimits& limits);
 
-/// The experiment's results, and the planning of a threshold's or boundary's rounds, within
-/// the limits.
+/// The results an experiment stores (SpecKind<K>::results_count): `total`, said as `what`
+/// ("... trials", "... analyses") at `pointer` when it is over max_results_per_experiment.
+struct ResultsCount {
+  std::int64_t total = 0;
+  std::string what;
+  std::string pointer;
+};
+/// Where an adaptive kind's planning cost is refused, and what it plans ("its points").
+struct PlanningLimitsAt {
+  std::string pointer;
+  std::string what;
+};
+
+/// The experiment's results, and the planning of an adaptive kind's rounds, within the limits.
 void check_result_limits(const ExperimentObject& object, const ComputationSection& computation,
                          const std::vector<Axis>& axes, std::int64_t point_count,
                          const SpecLimits& limits);

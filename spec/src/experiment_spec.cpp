@@ -61,7 +61,7 @@ std::optional<ExperimentSpec> parse_one(const json& document, const std::string&
   const detail::RunFields run = detail::read_run_fields(object);
   const std::vector<const json*> base_values = detail::read_base_parameters(object);
   std::optional<std::vector<Axis>> axes = detail::read_sweep(object, limits);
-  if (axes && !detail::add_adaptive_axes(object, computation, run.zip, *axes)) axes.reset();
+  if (axes && !detail::add_kind_axes(object, computation, run.zip, *axes)) axes.reset();
   const auto point_count =
       axes ? detail::sweep_point_count(object, *axes, run.zip, limits) : std::nullopt;
   if (point_count) {

@@ -15,6 +15,13 @@ inline std::int64_t saturating_product(std::int64_t a, std::int64_t b) {
   return a * b;
 }
 
+/// a * b, 0 unless both are positive, saturated at the int64 maximum: a term of a planning
+/// cost (planning_cost.hpp), whose factors may be invalid yet.
+inline std::int64_t positive_product(std::int64_t a, std::int64_t b) {
+  if (a <= 0 || b <= 0) return 0;
+  return saturating_product(a, b);
+}
+
 /// a + b for a, b >= 0, saturated at the int64 maximum.
 inline std::int64_t saturating_sum(std::int64_t a, std::int64_t b) {
   return a > std::numeric_limits<std::int64_t>::max() - b ? std::numeric_limits<std::int64_t>::max()

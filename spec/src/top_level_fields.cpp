@@ -14,12 +14,17 @@ using nlohmann::json;
 constexpr std::size_t kMaxNameLength = 200;  // characters (code points), not bytes
 constexpr std::size_t kMaxDescriptionLength = 10'000;
 
-// The top-level fields of an experiment: its own, then the registry's fields that are the
+// The top-level fields of an experiment: its own, each kind's own objects after "kind"
+// (SpecKind<K>::kFields: "threshold", "boundary"), then the registry's fields that are the
 // same for all its points (model, duration, dt, integrator, substeps, rtol, atol).
 const std::vector<std::string_view> kTopLevelFields = [] {
-  std::vector<std::string_view> fields = {"name",  "trials",    "seed",        "parameters",
-                                          "sweep", "combine",   "description", "job_size",
-                                          "kind",  "threshold", "boundary",    "store"};
+  std::vector<std::string_view> fields = {"name",        "trials",   "seed",
+                                          "parameters",  "sweep",    "combine",
+                                          "description", "job_size", "kind"};
+  for_each_kind([&]<class Kind>(std::type_identity<Kind>) {
+    fields.insert(fields.end(), SpecKind<Kind>::kFields.begin(), SpecKind<Kind>::kFields.end());
+  });
+  fields.push_back("store");
   for (const Parameter& parameter : core::parameters()) {
     if (!parameter.sweepable) fields.push_back(parameter.name);
   }

@@ -3,11 +3,15 @@
 // a stability experiment does, but only those its trace of the stable region's boundary asks
 // for, level by level.
 
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "bikeofc/analysis/boundary_tracing.hpp"
+#include "bikeofc/spec/spec_kind.hpp"
 
 namespace bikeofc::spec {
 
@@ -34,6 +38,35 @@ struct BoundaryComputation {
     const std::int64_t n = analysis::boundary_lattice_points(settings);
     return n * n;
   }
+};
+
+/// Its spec: the "boundary" object (boundary_object.hpp), its plane's two axes, its planning
+/// cost; its results are counted as a stability experiment's (boundary_kind.cpp).
+template <>
+struct detail::SpecKind<BoundaryComputation> {
+  static constexpr std::array<std::string_view, 1> kFields{"boundary"};
+  static constexpr const char* kResultsNoun = "analyses";
+  static constexpr bool kAnalysesPoints = true;
+  static constexpr bool kStoresSummaries = false;
+  static std::optional<std::int64_t> read_trials(const ExperimentObject& object);
+  static void read_section(const ExperimentObject& object, ComputationSection& section);
+  static BoundaryComputation computation(const ComputationSection& section);
+  static std::optional<BoundaryComputation> stored(std::optional<std::int64_t> trials_per_point,
+                                                   std::string_view spec_json);
+  static std::optional<ResultsCount> results_count(const ExperimentObject& object,
+                                                   const ComputationSection& section,
+                                                   const std::vector<Axis>& axes,
+                                                   std::int64_t point_count);
+  static std::int64_t results_total(const BoundaryComputation&, std::int64_t points) {
+    return points;  // at most every lattice point
+  }
+  static std::optional<std::int64_t> trials_per_point(const BoundaryComputation&) {
+    return std::nullopt;
+  }
+  static bool add_axes(const ExperimentObject& object, const BoundaryComputation& boundary,
+                       bool zip, std::vector<Axis>& axes);
+  static PlanningCost planning_cost(const BoundaryComputation& boundary, std::int64_t point_count);
+  static PlanningLimitsAt planning_limits_at(const ExperimentObject& object);
 };
 
 }  // namespace bikeofc::spec

@@ -2,13 +2,16 @@
 // The threshold kind's computation ("kind": "threshold", docs/ADAPTIVE.md): trials too, but
 // placed by the experiment itself, round by round, at levels of its stimulus axis.
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "bikeofc/analysis/psychometric.hpp"
 #include "bikeofc/analysis/threshold_posterior.hpp"
+#include "bikeofc/spec/spec_kind.hpp"
 
 namespace bikeofc::spec {
 
@@ -34,6 +37,34 @@ struct ThresholdComputation {
 
   /// Thresholds per grid point: 1, or 2 for a window.
   std::int64_t thresholds_per_grid_point() const { return window_inside ? 2 : 1; }
+};
+
+/// Its spec: the "threshold" object (threshold_object.hpp), its stimulus axis, its planning
+/// cost (threshold_kind.cpp).
+template <>
+struct detail::SpecKind<ThresholdComputation> {
+  static constexpr std::array<std::string_view, 1> kFields{"threshold"};
+  static constexpr const char* kResultsNoun = "trials";
+  static constexpr bool kAnalysesPoints = false;
+  static constexpr bool kStoresSummaries = false;
+  static std::optional<std::int64_t> read_trials(const ExperimentObject& object);
+  static void read_section(const ExperimentObject& object, ComputationSection& section);
+  static ThresholdComputation computation(const ComputationSection& section);
+  static std::optional<ThresholdComputation> stored(std::optional<std::int64_t> trials_per_point,
+                                                    std::string_view spec_json);
+  static std::optional<ResultsCount> results_count(const ExperimentObject& object,
+                                                   const ComputationSection& section,
+                                                   const std::vector<Axis>& axes,
+                                                   std::int64_t point_count);
+  static std::int64_t results_total(const ThresholdComputation& threshold, std::int64_t points);
+  static std::optional<std::int64_t> trials_per_point(const ThresholdComputation&) {
+    return std::nullopt;
+  }
+  static bool add_axes(const ExperimentObject& object, const ThresholdComputation& threshold,
+                       bool zip, std::vector<Axis>& axes);
+  static PlanningCost planning_cost(const ThresholdComputation& threshold,
+                                    std::int64_t point_count);
+  static PlanningLimitsAt planning_limits_at(const ExperimentObject& object);
 };
 
 }  // namespace bikeofc::spec

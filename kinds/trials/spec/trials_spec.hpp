@@ -2,9 +2,13 @@
 // The trials kind's computation ("kind": "trials", the default): closed-loop trials of each
 // sweep point.
 
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <string_view>
 #include <vector>
+
+#include "bikeofc/spec/spec_kind.hpp"
 
 namespace bikeofc::spec {
 
@@ -23,6 +27,28 @@ struct TrialsComputation {
   std::int64_t trials_per_point = 0;
   TrialStore store = TrialStore::trials;
   bool operator==(const TrialsComputation&) const = default;
+};
+
+/// Its spec: "trials" is required, "store" may be "summary" (trials_kind.cpp).
+template <>
+struct detail::SpecKind<TrialsComputation> {
+  static constexpr std::array<std::string_view, 0> kFields{};
+  static constexpr const char* kResultsNoun = "trials";
+  static constexpr bool kAnalysesPoints = false;
+  static constexpr bool kStoresSummaries = true;
+  static std::optional<std::int64_t> read_trials(const ExperimentObject& object);
+  static void read_section(const ExperimentObject&, ComputationSection&) {}
+  static TrialsComputation computation(const ComputationSection& section);
+  static std::optional<TrialsComputation> stored(std::optional<std::int64_t> trials_per_point,
+                                                 std::string_view spec_json);
+  static std::optional<ResultsCount> results_count(const ExperimentObject& object,
+                                                   const ComputationSection& section,
+                                                   const std::vector<Axis>& axes,
+                                                   std::int64_t point_count);
+  static std::int64_t results_total(const TrialsComputation& trials, std::int64_t points);
+  static std::optional<std::int64_t> trials_per_point(const TrialsComputation& trials) {
+    return trials.trials_per_point;
+  }
 };
 
 }  // namespace bikeofc::spec

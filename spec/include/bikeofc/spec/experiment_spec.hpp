@@ -15,7 +15,7 @@
 // coordinator), kind ("trials", the default, or "stability": one linear stability analysis per
 // point, no trials; "trials" may then be left out or be 1, and the experiment has no trial
 // count: spec/computation.hpp; or "threshold": adaptive trials, "trials" left out, and the
-// "threshold" object, spec/src/threshold_spec.hpp).
+// "threshold" object, kinds/threshold/spec/threshold_object.hpp).
 //
 // Sweep axes are combined in the order of the "sweep" object's keys as nlohmann::json holds
 // them, i.e. sorted by name (nlohmann::json does not keep the order of the text, and the

@@ -1,6 +1,6 @@
-// The boundary object of a boundary experiment (boundary_spec.hpp).
+// The boundary object of a boundary experiment (boundary_object.hpp).
 
-#include "boundary_spec.hpp"
+#include "boundary/spec/boundary_object.hpp"
 
 #include "bikeofc/core/check.hpp"
 #include "field_reader.hpp"
@@ -15,7 +15,7 @@ constexpr std::int64_t kMaxCoarsePoints = 1025;
 constexpr std::int64_t kMaxLevels = 10;
 const analysis::BoundaryTracingSettings kDefaults{.coarse_points = 17, .levels = 3};
 
-const std::vector<std::string_view> kFields = {"x", "y", "coarse_points", "levels"};
+const std::vector<std::string_view> kBoundaryFields = {"x", "y", "coarse_points", "levels"};
 const std::vector<std::string_view> kAxisFields = {"parameter", "range"};
 
 struct PlaneAxis {
@@ -80,7 +80,7 @@ std::optional<PlaneAxis> parse_plane_axis(const json& value, const std::string& 
 
 }  // namespace
 
-const std::vector<std::string_view>& boundary_fields() { return kFields; }
+const std::vector<std::string_view>& boundary_fields() { return kBoundaryFields; }
 
 std::optional<BoundaryComputation> parse_boundary(const json& value, const std::string& pointer,
                                                   std::vector<SpecError>& errors) {
@@ -90,7 +90,7 @@ std::optional<BoundaryComputation> parse_boundary(const json& value, const std::
     read.add(pointer, "boundary = " + show(value) + ": must be an object with \"x\" and \"y\"");
     return std::nullopt;
   }
-  read.unknown_keys(value, pointer, "field of the boundary", kFields);
+  read.unknown_keys(value, pointer, "field of the boundary", kBoundaryFields);
   BoundaryComputation boundary;
   boundary.settings = kDefaults;
   std::optional<PlaneAxis> x, y;
@@ -172,9 +172,9 @@ nlohmann::json boundary_schema() {
       {"minimum", 0},
       {"maximum", detail::kMaxLevels},
       {"default", detail::kDefaults.levels}};
-  for (const std::string_view field : detail::kFields)
+  for (const std::string_view field : detail::kBoundaryFields)
     BIKEOFC_CHECK(properties.contains(field), "no schema for boundary." + std::string(field));
-  BIKEOFC_CHECK(properties.size() == detail::kFields.size(),
+  BIKEOFC_CHECK(properties.size() == detail::kBoundaryFields.size(),
                 "the boundary schema lists a field the parser does not read");
   return {{"description",
            "A boundary experiment's plane and resolution (docs/ADAPTIVE.md): the stable "

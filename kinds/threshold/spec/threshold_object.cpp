@@ -1,6 +1,6 @@
-// The threshold object of a threshold experiment (threshold_spec.hpp).
+// The threshold object of a threshold experiment (threshold_object.hpp).
 
-#include "threshold_spec.hpp"
+#include "threshold/spec/threshold_object.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -25,21 +25,21 @@ constexpr IntegerRange kRoundSize{1, 10'000};
 constexpr std::int64_t kDefaultTrialBudget = 10'000;
 constexpr double kMaxSlope = 1e6;
 
-const std::vector<std::string_view> kFields = {
+const std::vector<std::string_view> kThresholdFields = {
     "stimulus",       "range",        "scale",      "levels",      "target", "direction", "window",
     "interval_width", "trial_budget", "round_size", "credibility", "link",   "prior"};
-const std::vector<std::string_view> kPriorFields = {"threshold_points", "slope", "slope_points",
-                                                    "lapse_max", "lapse_points"};
+const std::vector<std::string_view> kThresholdPriorFields = {
+    "threshold_points", "slope", "slope_points", "lapse_max", "lapse_points"};
 
 std::optional<analysis::ThresholdPrior> parse_prior(const json& value, const std::string& pointer,
                                                     Reader& read) {
   analysis::ThresholdPrior prior;
   if (!value.is_object()) {
-    read.add(pointer,
-             "prior = " + show(value) + ": must be an object of " + quoted_list(kPriorFields));
+    read.add(pointer, "prior = " + show(value) + ": must be an object of " +
+                          quoted_list(kThresholdPriorFields));
     return std::nullopt;
   }
-  read.unknown_keys(value, pointer, "field of the prior", kPriorFields);
+  read.unknown_keys(value, pointer, "field of the prior", kThresholdPriorFields);
   bool ok = true;
   auto integer = [&](std::string_view key, int& field, std::int64_t low, std::int64_t high) {
     if (!value.contains(key)) return;
@@ -91,8 +91,8 @@ std::optional<analysis::ThresholdPrior> parse_prior(const json& value, const std
 
 }  // namespace
 
-const std::vector<std::string_view>& threshold_fields() { return kFields; }
-const std::vector<std::string_view>& threshold_prior_fields() { return kPriorFields; }
+const std::vector<std::string_view>& threshold_fields() { return kThresholdFields; }
+const std::vector<std::string_view>& threshold_prior_fields() { return kThresholdPriorFields; }
 
 }  // namespace bikeofc::spec::detail
 
@@ -197,11 +197,11 @@ nlohmann::json threshold_schema() {
                          {"additionalProperties", false},
                          {"properties", prior_properties}};
   // Every field the parser reads has its schema, and no other.
-  for (const std::string_view field : detail::kFields) {
+  for (const std::string_view field : detail::kThresholdFields) {
     BIKEOFC_CHECK(properties.contains(field), "no schema for threshold." + std::string(field));
   }
-  BIKEOFC_CHECK(properties.size() == detail::kFields.size() &&
-                    prior_properties.size() == detail::kPriorFields.size(),
+  BIKEOFC_CHECK(properties.size() == detail::kThresholdFields.size() &&
+                    prior_properties.size() == detail::kThresholdPriorFields.size(),
                 "the threshold schema lists a field the parser does not read");
   return {{"description",
            "A threshold experiment's stimulus, target and stopping rule (docs/ADAPTIVE.md). "
@@ -370,7 +370,7 @@ std::optional<ThresholdComputation> parse_threshold(const json& value, const std
                           "\"range\" and \"target\"");
     return std::nullopt;
   }
-  read.unknown_keys(value, pointer, "field of the threshold", kFields);
+  read.unknown_keys(value, pointer, "field of the threshold", kThresholdFields);
   ThresholdComputation threshold;
   const bool range_ok = read_stimulus_axis(value, read, threshold);
   read_levels_and_shape(value, read, threshold);

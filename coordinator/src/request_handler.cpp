@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "bikeofc/coordinator/job_plan.hpp"
+#include "bikeofc/kinds/coordinator_kinds.hpp"
 #include "bikeofc/storage/database_waits.hpp"
 #include "bikeofc/storage/experiment_progress.hpp"
 #include "coordinator_log.hpp"
@@ -150,14 +151,9 @@ void RequestHandler::take_accepted() {
     for (auto& [id, experiment] : finished.experiments) {
       log("experiment " + std::to_string(id) + " (" + experiment.name +
           "): " + std::to_string(experiment.point_count()) + " points, " +
-          (std::holds_alternative<spec::TrialsComputation>(experiment.computation)
-               ? std::to_string(experiment.results_total()) + " trials in jobs of up to " +
-                     std::to_string(job_size_for(experiment))
-           : std::holds_alternative<spec::ThresholdComputation>(experiment.computation)
-               ? "up to " + std::to_string(experiment.results_total()) + " trials in rounds"
-           : std::holds_alternative<spec::BoundaryComputation>(experiment.computation)
-               ? "the analyses a boundary trace asks for, level by level"
-               : std::string("one analysis each")));
+          std::visit(
+              [&]<class Kind>(const Kind&) { return CoordinatorKind<Kind>::accepted(experiment); },
+              experiment.computation));
       experiments_.add_accepted(id, std::move(experiment));
     }
     if (!finished.error.empty()) {

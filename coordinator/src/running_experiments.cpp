@@ -82,9 +82,7 @@ void RunningExperiments::resume_unfinished() {
 /// `bikeofc resume` tries it once more. True if it was marked failed.
 bool RunningExperiments::breaks_crash_loop(const storage::ExperimentRow& row) {
   // A sweep's jobs are planned a few points at a time (JobCursor): nothing to break.
-  if (!std::holds_alternative<spec::ThresholdComputation>(row.computation) &&
-      !std::holds_alternative<spec::BoundaryComputation>(row.computation))
-    return false;
+  if (!is_adaptive(row.computation)) return false;
   std::int64_t attempts = 0;
   try {
     attempts = store_.count_resume_attempt(row.id);

@@ -1,8 +1,8 @@
-// ThresholdRounds (coordinator/threshold_rounds.hpp) without processes: a round is published
-// only when the previous one is stored, depends on the stored outcomes alone, and a fresh
+// ThresholdRounds (kinds/threshold/coordinator/threshold_rounds.hpp) without processes: a round is
+// published only when the previous one is stored, depends on the stored outcomes alone, and a fresh
 // planner (a restarted coordinator) rebuilt from the stored trials continues identically.
 
-#include "bikeofc/coordinator/threshold_rounds.hpp"
+#include "threshold/coordinator/threshold_rounds.hpp"
 
 #include <gtest/gtest.h>
 

@@ -24,7 +24,9 @@ class AdaptiveRounds {
   virtual bool done() const = 0;
 };
 
-/// A threshold or boundary experiment: its jobs are placed round by round.
+/// A threshold or boundary experiment (a kind with rounds, coordinator_kind.hpp): its jobs are
+/// placed round by round.
+bool is_adaptive(const spec::Computation& computation);
 bool is_adaptive(const spec::ExperimentSpec& experiment);
 
 /// The rounds of `experiment`; null for a grid experiment (trials or stability), whose jobs

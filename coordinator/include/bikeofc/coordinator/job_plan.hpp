@@ -46,20 +46,8 @@ std::vector<Job> plan_jobs(const spec::ExperimentSpec& experiment, std::int64_t 
                            const TrialKeys& stored_trials = {},
                            const AnalysedPoints& analysed = {});
 
-/// As plan_jobs for the trials of the points [point_begin, point_end) only (`stored` holds
-/// keys of those points); `summarize`: the jobs return summary blocks (the job size is then
-/// a multiple of core::kSummaryBlockTrials, and what is stored whole blocks).
-std::vector<Job> plan_point_jobs(std::int64_t experiment_id, std::int64_t point_begin,
-                                 std::int64_t point_end, std::int64_t trials_per_point,
-                                 std::int64_t job_size, const TrialKeys& stored,
-                                 bool summarize = false);
-
-/// As plan_jobs for the analyses of the points [point_begin, point_end) only (`analysed`
-/// holds points of that range).
-std::vector<Job> plan_point_analyses(std::int64_t experiment_id, std::int64_t point_begin,
-                                     std::int64_t point_end, const AnalysedPoints& analysed);
-
-/// Plans an experiment's jobs a few points at a time, so that a sweep of a million points
+/// Plans an experiment's jobs a few points at a time (each kind's job source:
+/// CoordinatorKind<K>::plan_points, coordinator_kind.hpp), so that a sweep of a million points
 /// never has all its jobs in memory, and a resumed one never loads every stored key: the
 /// same jobs as plan_jobs, in the same order.
 class JobCursor {

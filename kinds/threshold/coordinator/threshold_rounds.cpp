@@ -1,4 +1,4 @@
-#include "bikeofc/coordinator/threshold_rounds.hpp"
+#include "threshold/coordinator/threshold_rounds.hpp"
 
 #include <algorithm>
 #include <map>

@@ -1,4 +1,4 @@
-#include "bikeofc/coordinator/boundary_rounds.hpp"
+#include "boundary/coordinator/boundary_rounds.hpp"
 
 #include <algorithm>
 #include <stdexcept>

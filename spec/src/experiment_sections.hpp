@@ -91,8 +91,9 @@ void read_trial_fields(const ExperimentObject& object, const SpecLimits& limits,
 /// (SpecKind<K>::kFields: "threshold", "boundary"), "store". Each kind reads its part
 /// (kinds/<kind>/spec/, bikeofc/spec/spec_kind.hpp).
 struct ComputationSection {
-  std::string kind = kind_name(TrialsComputation{});  // also when "kind" is invalid
-  std::optional<std::int64_t> trials;                 // per point; a trials experiment only
+  // The default kind, the list's first (a Computation{} holds it), also when "kind" is invalid.
+  std::string kind = kind_name(Computation{});
+  std::optional<std::int64_t> trials;  // per point; a trials experiment only
   /// The kind's own section object (a threshold's, a boundary's), when it is read and valid.
   std::optional<Computation> object;
   TrialStore store = TrialStore::trials;

@@ -35,6 +35,16 @@ std::string with_thousands(std::int64_t value) {
   return digits;
 }
 
+// Calls visit.template operator()<Kind, Spec>(index) for each kind, in the kinds' order, with
+// Spec its spec (bikeofc/spec/spec_kind.hpp): the schema's kind-specific parts are the kinds'.
+template <class Visitor>
+void for_each_kind_spec(Visitor&& visit) {
+  std::size_t index = 0;
+  bikeofc::spec::for_each_kind([&]<class Kind>(std::type_identity<Kind>) {
+    visit.template operator()<Kind, bikeofc::spec::detail::SpecKind<Kind>>(index++);
+  });
+}
+
 // The JSON Schema of one value of a parameter, with its help, range or choices and default.
 json value_schema(const Parameter& parameter) {
   const bikeofc::core::PointSpec defaults = parameter.default_point();
@@ -188,21 +198,21 @@ json experiment_schema() {
                            {"default", "grid"}};
   json kinds = json::array();
   for (const std::string_view kind : bikeofc::spec::kind_names()) kinds.push_back(kind);
-  properties["kind"] = {
-      {"description",
-       "What is computed at each sweep point: \"trials\" (closed-loop trials, the default), "
-       "\"stability\" (the "
-       "linear stability of the point's delayed closed loop, one analysis per point, no trials: "
-       "MODEL.md section 5; "
-       "`bikeofc results` and `bikeofc plot` show it as a table and a stability map) or "
-       "\"threshold\" (trials placed adaptively along the stimulus of the \"threshold\" "
-       "object, one threshold per point of the other axes: docs/ADAPTIVE.md) or \"boundary\" "
-       "(the stable region's boundary in the plane of the \"boundary\" object, traced with "
-       "stability analyses of only the points near it, one boundary per point of the other "
-       "axes: docs/ADAPTIVE.md)."},
-      {"type", "string"},
-      {"enum", kinds},
-      {"default", "trials"}};
+  // Each kind says what it computes: the default kind first, then the others, "or" between.
+  std::string kind_description = "What is computed at each sweep point: ";
+  for_each_kind_spec([&]<class Kind, class Spec>(std::size_t index) {
+    if (index > 1) kind_description += " or ";
+    kind_description.append("\"")
+        .append(Kind::kName)
+        .append("\" (")
+        .append(Spec::kSchemaDescription)
+        .append(index == 0 ? "), " : ")");
+  });
+  kind_description += ".";
+  properties["kind"] = {{"description", kind_description},
+                        {"type", "string"},
+                        {"enum", kinds},
+                        {"default", "trials"}};
   json stores = json::array();
   for (const std::string_view store : bikeofc::spec::store_names()) stores.push_back(store);
   properties["store"] = {
@@ -215,8 +225,11 @@ json experiment_schema() {
       {"type", "string"},
       {"enum", stores},
       {"default", "trials"}};
-  properties["threshold"] = reference("", "threshold");
-  properties["boundary"] = reference("", "boundary");
+  // Each kind's own object ("threshold", "boundary"), in $defs.
+  for_each_kind_spec([&]<class Kind, class Spec>(std::size_t) {
+    for (const std::string_view field : Spec::kFields)
+      properties[std::string(field)] = reference("", field);
+  });
   properties["$schema"] = schema_reference();
 
   json experiment;
@@ -228,27 +241,30 @@ json experiment_schema() {
   experiment["additionalProperties"] = false;
   experiment["required"] = json::array({"name", "model"});
   experiment["properties"] = properties;
-  // "trials" is required unless the experiment is a stability one (then it is 1 or absent)
-  // or a threshold one (then it is absent and "threshold" is required; no other kind has one).
+  // "trials" is required unless the experiment's kind has no trial count (then it is 1 or
+  // absent), and a kind's own object is required of its experiments ("trials" then absent)
+  // and of no other.
+  json without_trials = json::array();
+  for_each_kind_spec([&]<class Kind, class Spec>(std::size_t) {
+    if (!Spec::kHasTrialCount) without_trials.push_back(std::string(Kind::kName));
+  });
   json condition;
-  condition["if"]["properties"]["kind"]["enum"] =
-      json::array({"stability", "threshold", "boundary"});
+  condition["if"]["properties"]["kind"]["enum"] = without_trials;
   condition["if"]["required"] = json::array({"kind"});
   condition["then"]["properties"]["trials"]["const"] = 1;
   condition["else"]["required"] = json::array({"trials"});
-  json threshold_condition;
-  threshold_condition["if"]["properties"]["kind"]["const"] = "threshold";
-  threshold_condition["if"]["required"] = json::array({"kind"});
-  threshold_condition["then"]["required"] = json::array({"threshold"});
-  threshold_condition["then"]["not"]["required"] = json::array({"trials"});
-  threshold_condition["else"]["not"]["required"] = json::array({"threshold"});
-  json boundary_condition;
-  boundary_condition["if"]["properties"]["kind"]["const"] = "boundary";
-  boundary_condition["if"]["required"] = json::array({"kind"});
-  boundary_condition["then"]["required"] = json::array({"boundary"});
-  boundary_condition["then"]["not"]["required"] = json::array({"trials"});
-  boundary_condition["else"]["not"]["required"] = json::array({"boundary"});
-  experiment["allOf"] = json::array({condition, threshold_condition, boundary_condition});
+  experiment["allOf"] = json::array({condition});
+  for_each_kind_spec([&]<class Kind, class Spec>(std::size_t) {
+    for (const std::string_view field : Spec::kFields) {
+      json object_condition;
+      object_condition["if"]["properties"]["kind"]["const"] = std::string(Kind::kName);
+      object_condition["if"]["required"] = json::array({"kind"});
+      object_condition["then"]["required"] = json::array({std::string(field)});
+      object_condition["then"]["not"]["required"] = json::array({"trials"});
+      object_condition["else"]["not"]["required"] = json::array({std::string(field)});
+      experiment["allOf"].push_back(object_condition);
+    }
+  });
 
   json sweep;
   sweep["description"] =
@@ -334,8 +350,12 @@ json experiment_schema() {
                               {"type", "integer"},
                               {"minimum", 1},
                               {"maximum", limits.max_points}};
-  schema["$defs"]["threshold"] = json::parse(bikeofc::spec::threshold_schema().dump());
-  schema["$defs"]["boundary"] = json::parse(bikeofc::spec::boundary_schema().dump());
+  for_each_kind_spec([&]<class Kind, class Spec>(std::size_t) {
+    if constexpr (requires { Spec::object_schema(); }) {
+      for (const std::string_view field : Spec::kFields)
+        schema["$defs"][std::string(field)] = json::parse(Spec::object_schema().dump());
+    }
+  });
   schema["$defs"]["values"] = values;
   schema["$defs"]["axes"] = axes;
   return schema;

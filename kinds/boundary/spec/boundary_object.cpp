@@ -143,7 +143,7 @@ std::optional<BoundaryComputation> parse_boundary(const json& value, const std::
 
 namespace bikeofc::spec {
 
-nlohmann::json boundary_schema() {
+nlohmann::json detail::SpecKind<BoundaryComputation>::object_schema() {
   using nlohmann::json;
   const json axis = {
       {"description", "A numeric point parameter and its range, low < high."},

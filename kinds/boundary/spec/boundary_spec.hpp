@@ -47,6 +47,15 @@ struct detail::SpecKind<BoundaryComputation> {
   static constexpr std::array<std::string_view, 1> kFields{"boundary"};
   static constexpr const char* kResultsNoun = "analyses";
   static constexpr bool kAnalysesPoints = true;
+  /// What the schema says of the kind ("kind"'s description, schemas/experiment.schema.json).
+  static constexpr std::string_view kSchemaDescription =
+      "the stable region's boundary in the plane of the \"boundary\" object, traced with "
+      "stability analyses of only the points near it, one boundary per point of the other "
+      "axes: docs/ADAPTIVE.md";
+  /// Whether "trials" (its trial count) is required.
+  static constexpr bool kHasTrialCount = false;
+  /// The JSON Schema of its object ("boundary"), for schemas/experiment.schema.json.
+  static nlohmann::json object_schema();
   static constexpr bool kStoresSummaries = false;
   static std::optional<std::int64_t> read_trials(const ExperimentObject& object);
   static void read_section(const ExperimentObject& object, ComputationSection& section);

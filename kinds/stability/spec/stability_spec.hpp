@@ -26,6 +26,13 @@ struct detail::SpecKind<StabilityComputation> {
   static constexpr std::array<std::string_view, 0> kFields{};
   static constexpr const char* kResultsNoun = "analyses";
   static constexpr bool kAnalysesPoints = true;
+  /// What the schema says of the kind ("kind"'s description, schemas/experiment.schema.json).
+  static constexpr std::string_view kSchemaDescription =
+      "the linear stability of the point's delayed closed loop, one analysis per point, no "
+      "trials: MODEL.md section 5; `bikeofc results` and `bikeofc plot` show it as a table and a "
+      "stability map";
+  /// Whether "trials" (its trial count) is required.
+  static constexpr bool kHasTrialCount = false;
   static constexpr bool kStoresSummaries = false;
   static std::optional<std::int64_t> read_trials(const ExperimentObject& object);
   static void read_section(const ExperimentObject&, ComputationSection&) {}

@@ -145,7 +145,7 @@ json prior_schema_properties() {
 
 }  // namespace
 
-nlohmann::json threshold_schema() {
+nlohmann::json detail::SpecKind<ThresholdComputation>::object_schema() {
   const ThresholdComputation defaults;
   const json prior_properties = prior_schema_properties();
   json properties;

@@ -46,6 +46,14 @@ struct detail::SpecKind<ThresholdComputation> {
   static constexpr std::array<std::string_view, 1> kFields{"threshold"};
   static constexpr const char* kResultsNoun = "trials";
   static constexpr bool kAnalysesPoints = false;
+  /// What the schema says of the kind ("kind"'s description, schemas/experiment.schema.json).
+  static constexpr std::string_view kSchemaDescription =
+      "trials placed adaptively along the stimulus of the \"threshold\" object, one threshold "
+      "per point of the other axes: docs/ADAPTIVE.md";
+  /// Whether "trials" (its trial count) is required.
+  static constexpr bool kHasTrialCount = false;
+  /// The JSON Schema of its object ("threshold"), for schemas/experiment.schema.json.
+  static nlohmann::json object_schema();
   static constexpr bool kStoresSummaries = false;
   static std::optional<std::int64_t> read_trials(const ExperimentObject& object);
   static void read_section(const ExperimentObject& object, ComputationSection& section);

@@ -35,6 +35,10 @@ struct detail::SpecKind<TrialsComputation> {
   static constexpr std::array<std::string_view, 0> kFields{};
   static constexpr const char* kResultsNoun = "trials";
   static constexpr bool kAnalysesPoints = false;
+  /// What the schema says of the kind ("kind"'s description, schemas/experiment.schema.json).
+  static constexpr std::string_view kSchemaDescription = "closed-loop trials, the default";
+  /// Whether "trials" (its trial count) is required.
+  static constexpr bool kHasTrialCount = true;
   static constexpr bool kStoresSummaries = true;
   static std::optional<std::int64_t> read_trials(const ExperimentObject& object);
   static void read_section(const ExperimentObject&, ComputationSection&) {}

@@ -163,10 +163,6 @@ core::PointSpec point_from_json(const nlohmann::json& json);
 const std::vector<std::string>& point_parameter_names();
 /// The top-level fields of an experiment object listed at the top of this file.
 const std::vector<std::string>& top_level_fields();
-/// The JSON Schema of the "threshold" object of a threshold experiment (docs/ADAPTIVE.md).
-nlohmann::json threshold_schema();
-/// The JSON Schema of the "boundary" object of a boundary experiment (docs/ADAPTIVE.md).
-nlohmann::json boundary_schema();
 
 /// n values from a to b, a + i (b - a) / (n - 1); the last is b exactly; n = 1 gives {a}.
 std::vector<double> linspace(double a, double b, std::int64_t n);

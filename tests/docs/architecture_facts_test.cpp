@@ -94,9 +94,9 @@ TEST(ArchitectureFacts, ItsNumbersAreTheCodes) {
     double doc_unit = 1;  // the code's value of one of the doc's units (1000: ms for s)
   };
   const Fact facts[] = {
-      {"coordinator/src/job_plan.cpp", R"(target_job_seconds = ([\d.]+);)",
+      {"kinds/trials/coordinator/trials_jobs.cpp", R"(target_job_seconds = ([\d.]+);)",
        R"(about\s+([\d.]+)\s+s\s+of\s+estimated)"},
-      {"coordinator/src/job_plan.cpp", R"(min_jobs_per_experiment = (\d+);)",
+      {"kinds/trials/coordinator/trials_jobs.cpp", R"(min_jobs_per_experiment = (\d+);)",
        R"(at\s+most\s+1/(\d+)\s+of\s+the\s+experiment's)"},
       {"protocol/include/bikeofc/protocol/messages.hpp", R"(max_job_trials = ([\d']+);)",
        R"(min\(trials\s+per\s+point,\s+([\d,]+)\))"},

@@ -16,10 +16,13 @@
 //   stored(trials, json)     the computation as the store keeps it (computation_of_kind)
 //   results_count(...)       the results it stores, for max_results_per_experiment
 //   results_total(k, points), trials_per_point(k)
+//   kSchemaDescription       its part of "kind"'s description in the schema
+//   kHasTrialCount           whether "trials" is required (the schema's condition)
 // and, where the kind has them (an adaptive kind):
 //   add_axes(object, k, zip, axes)       the axes it adds to the sweep
 //   planning_cost(k, points)             what planning its rounds costs (planning_cost.hpp)
 //   planning_limits_at(object)           where and how that cost is refused
+//   object_schema()                      the JSON Schema of its section object
 
 #include <nlohmann/json_fwd.hpp>
 

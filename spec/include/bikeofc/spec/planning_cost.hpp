@@ -5,7 +5,10 @@
 // (the shipped MemoryMax is 2 GB) or hold its planner for minutes, at acceptance or at
 // every restart.
 //
-// A threshold experiment (coordinator/threshold_rounds.cpp, analysis/threshold_posterior.hpp):
+// Each adaptive kind gives its own (SpecKind<K>::planning_cost in
+// kinds/<kind>/spec/<kind>_kind.cpp).
+// A threshold experiment (kinds/threshold/coordinator/threshold_rounds.cpp,
+// analysis/threshold_posterior.hpp):
 //   grid points G = threshold_points x slope_points x lapse_points of the prior;
 //   bytes       = edges x levels x G x 3 x 8          the model grid's P(skid), ln P(skid),
 //                                                      ln P(survive) per level, per edge
@@ -17,9 +20,9 @@
 //   evaluations = thresholds x round trials x levels x G   of one round's Psi placement (each
 //                                                      trial of a round scans every level's
 //                                                      expected entropy over the grid).
-// A boundary experiment (coordinator/boundary_rounds.cpp): the analyses a round reads and a
-// plane's lattice, bytes = points x (8 + sizeof(core::PointStability)) + lattice points x 64;
-// its evaluations (a replay of the trace per grid point) are points x 4.
+// A boundary experiment (kinds/boundary/coordinator/boundary_rounds.cpp): the analyses a round
+// reads and a plane's lattice, bytes = points x (8 + sizeof(core::PointStability)) + lattice
+// points x 64; its evaluations (a replay of the trace per grid point) are points x 4.
 // A trials or stability sweep is planned a few points at a time (JobCursor): constant memory,
 // 0 here.
 

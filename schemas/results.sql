@@ -4,6 +4,10 @@
 -- (version 3 or later) is migrated forward in one transaction, and a newer one is opened if
 -- its compatible version is not newer than this build's (storage/src/schema_migration.hpp).
 -- Connections use WAL mode, a busy timeout and foreign keys (set per connection).
+-- Each list of names in a CHECK, CHECK (column IN (@<table>.<column>@)), is written in by storage
+-- from the names C++ spells (storage/src/check_lists.cpp: the kinds, the models, the
+-- statuses), so that each list exists once; a file whose list lacks a name of this build's is
+-- widened when opened read-write, with no migration step of its own.
 
 -- One row per submitted experiment. spec_json is the spec as submitted; spec_hash the FNV-1a
 -- 64-bit hex hash of its canonical dump; axes_json the swept parameter names in expansion
@@ -22,16 +26,14 @@ CREATE TABLE IF NOT EXISTS experiments (
   id               INTEGER PRIMARY KEY,
   name             TEXT    NOT NULL,
   status           TEXT    NOT NULL DEFAULT 'queued'
-                     CHECK (status IN ('accepting', 'queued', 'running', 'done', 'failed',
-                                       'cancelled')),
+                     CHECK (status IN (@experiments.status@)),
   status_message   TEXT    NOT NULL DEFAULT '',
   spec_json        TEXT    NOT NULL,
   spec_hash        TEXT    NOT NULL,
   core_version     TEXT    NOT NULL,
   axes_json        TEXT    NOT NULL DEFAULT '[]',
   seed             INTEGER NOT NULL,
-  kind             TEXT    NOT NULL DEFAULT 'trials' CHECK (kind IN ('trials', 'stability',
-                                                                 'threshold', 'boundary')),
+  kind             TEXT    NOT NULL DEFAULT 'trials' CHECK (kind IN (@experiments.kind@)),
   trials_per_point INTEGER CHECK (CASE kind
                                     WHEN 'trials' THEN trials_per_point IS NOT NULL
                                                        AND trials_per_point >= 1
@@ -54,7 +56,7 @@ CREATE TABLE IF NOT EXISTS points (
   experiment_id   INTEGER NOT NULL REFERENCES experiments (id) ON DELETE CASCADE,
   point           INTEGER NOT NULL CHECK (point >= 0),
   values_json     TEXT    NOT NULL,
-  model           TEXT    NOT NULL CHECK (model IN ('sdp', 'bdp', 'bikebot')),
+  model           TEXT    NOT NULL CHECK (model IN (@points.model@)),
   -- @point_parameter_columns@: one per point parameter of core's parameter registry, in its
   -- order (REAL for numbers, INTEGER for integers, TEXT for choices), written in here by
   -- storage (storage/src/results_schema.cpp) and added to an existing database that lacks one.
@@ -239,9 +241,9 @@ CREATE TABLE IF NOT EXISTS failed_jobs (
 CREATE TABLE IF NOT EXISTS thresholds (
   experiment_id   INTEGER NOT NULL REFERENCES experiments (id) ON DELETE CASCADE,
   grid_point      INTEGER NOT NULL CHECK (grid_point >= 0),
-  edge            TEXT    NOT NULL CHECK (edge IN ('single', 'lower', 'upper')),
+  edge            TEXT    NOT NULL CHECK (edge IN (@thresholds.edge@)),
   values_json     TEXT    NOT NULL,
-  status          TEXT    NOT NULL CHECK (status IN ('running', 'converged', 'budget_spent')),
+  status          TEXT    NOT NULL CHECK (status IN (@thresholds.status@)),
   estimate        REAL    NOT NULL,
   interval_low    REAL    NOT NULL,
   interval_high   REAL    NOT NULL,
@@ -267,7 +269,7 @@ CREATE TABLE IF NOT EXISTS boundaries (
   experiment_id   INTEGER NOT NULL REFERENCES experiments (id) ON DELETE CASCADE,
   grid_point      INTEGER NOT NULL CHECK (grid_point >= 0),
   values_json     TEXT    NOT NULL,
-  status          TEXT    NOT NULL CHECK (status IN ('tracing', 'done')),
+  status          TEXT    NOT NULL CHECK (status IN (@boundaries.status@)),
   level           INTEGER NOT NULL CHECK (level >= 0),
   evaluations     INTEGER NOT NULL CHECK (evaluations >= 0),
   lattice_points  INTEGER NOT NULL CHECK (lattice_points >= 2),

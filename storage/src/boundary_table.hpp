@@ -4,8 +4,10 @@
 // SELECT's columns and binds come from it, so that a column is named once here and once in the
 // schema. Statements only: ResultStore holds the transactions.
 
+#include <array>
 #include <cstdint>
 #include <span>
+#include <string_view>
 #include <tuple>
 #include <vector>
 
@@ -35,6 +37,9 @@ static_assert(field_count<storage::StoredBoundary> == member_count<storage::Stor
 }  // namespace bikeofc::core
 
 namespace bikeofc::storage::detail {
+
+/// What a boundary row's status may be (the CHECK list of boundaries.status, check_lists.hpp).
+inline constexpr std::array<std::string_view, 2> kBoundaryStatuses{"tracing", "done"};
 
 class BoundaryTable {
  public:

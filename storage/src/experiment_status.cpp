@@ -34,6 +34,14 @@ std::string_view to_string(ExperimentStatus status) {
   throw std::logic_error("ExperimentStatus out of range");
 }
 
+std::vector<std::string_view> stored_status_names() {
+  std::vector<std::string_view> names;
+  for (const ExperimentStatus status : kEveryStatus) {
+    if (status != ExperimentStatus::interrupted) names.push_back(to_string(status));
+  }
+  return names;
+}
+
 ExperimentStatus experiment_status_from_string(std::string_view text) {
   std::string allowed;
   for (const ExperimentStatus status : kEveryStatus) {

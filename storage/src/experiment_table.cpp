@@ -130,6 +130,13 @@ ExperimentRow ExperimentTable::read(StatementUse& row, bool with_progress) {
   out.seed = static_cast<std::uint64_t>(row->column_int64(13));
   const std::string kind = row->column_text(14);
   auto computation = spec::computation_of_kind(kind, trials_per_point, out.spec_json);
+  const auto& kinds = spec::kind_names();
+  if (std::find(kinds.begin(), kinds.end(), kind) == kinds.end()) {
+    // A kind that a newer build added, widening the file's list (check_lists.hpp): refused.
+    throw std::runtime_error("experiment " + std::to_string(out.id) + " has kind '" + kind +
+                             "', which this build does not know (a newer bikeofc's: read it "
+                             "with that one)");
+  }
   if (!computation) {
     throw std::runtime_error("experiment " + std::to_string(out.id) + " has kind '" + kind +
                              "' and trials_per_point " +

@@ -2,6 +2,7 @@
 
 #include "results_schema.hpp"
 
+#include <regex>
 #include <set>
 #include <stdexcept>
 
@@ -38,16 +39,38 @@ std::string point_parameter_columns_ddl() {
   return columns;
 }
 
+std::string quoted_names(const std::vector<std::string>& names) {
+  std::string list;
+  for (const std::string& name : names) {
+    if (!list.empty()) list += ", ";
+    list += "'" + name + "'";  // names C++ spells, never user text
+  }
+  return list;
+}
+
+std::string results_schema_sql(const std::vector<CheckList>& lists) {
+  std::string text(kResultsSchemaSql);
+  const std::size_t marker = text.find(kMarker);
+  if (marker == std::string::npos)
+    throw std::logic_error("schemas/results.sql has no " + std::string(kMarker));
+  const std::size_t line_start = text.rfind('\n', marker) + 1;
+  text.insert(line_start, point_parameter_columns_ddl());
+  for (const CheckList& list : lists) {
+    const std::string list_marker = list.marker();
+    const std::size_t at = text.find(list_marker);
+    if (at == std::string::npos || text.find(list_marker, at + 1) != std::string::npos)
+      throw std::logic_error("schemas/results.sql has not one " + list_marker);
+    text.replace(at, list_marker.size(), quoted_names(list.names));
+  }
+  // A marker of a list that C++ does not give.
+  std::smatch unknown;
+  if (std::regex_search(text, unknown, std::regex("@\\w+\\.\\w+@")))
+    throw std::logic_error("schemas/results.sql has " + unknown.str() + ", which no list fills");
+  return text;
+}
+
 const std::string& results_schema_sql() {
-  static const std::string sql = [] {
-    std::string text(kResultsSchemaSql);
-    const std::size_t marker = text.find(kMarker);
-    if (marker == std::string::npos)
-      throw std::logic_error("schemas/results.sql has no " + std::string(kMarker));
-    const std::size_t line_start = text.rfind('\n', marker) + 1;
-    text.insert(line_start, point_parameter_columns_ddl());
-    return text;
-  }();
+  static const std::string sql = results_schema_sql(check_lists());
   return sql;
 }
 

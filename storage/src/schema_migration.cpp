@@ -5,7 +5,9 @@
 #include <string>
 
 #include "bikeofc/storage/result_store.hpp"
+#include "check_lists.hpp"
 #include "results_schema.hpp"
+#include "table_rebuild.hpp"
 
 namespace bikeofc::storage::detail {
 
@@ -46,19 +48,6 @@ bool has_table(Connection& connection, const char* name) {
   row->bind(1, std::string_view(name));
   row->step();
   return row->column_int64(0) != 0;
-}
-
-// Throws, naming what a rebuild lost, unless `missing_sql` counts no row of the old table
-// missing from the new one. The migration's transaction then leaves the file as it was.
-void require_every_row_copied(Connection& connection, const std::string& missing_sql,
-                              const std::string& rebuilding, const std::string& rows) {
-  auto missing = connection.cached(missing_sql);
-  missing->step();
-  if (missing->column_int64(0) != 0) {
-    throw std::runtime_error("result database '" + connection.path() + "': " + rebuilding +
-                             " lost " + std::to_string(missing->column_int64(0)) + " " + rows +
-                             "; the file is unchanged");
-  }
 }
 
 bool has_column(Connection& connection, const char* table, const char* column) {
@@ -131,67 +120,12 @@ void recreate_point_summary(Connection& connection) {
   connection.execute_script("DROP VIEW point_summary");
 }
 
-// Version 8: points.model may be 'bikebot' (and the adjacent_comparison view, which the
-// schema script run after the steps makes). The points table is rebuilt as
-// rebuild_experiments rebuilds its table (foreign keys off and the legacy rename, so that
-// trials, stability, failed_jobs and the views keep naming `points`), its rows copied column
-// by column: every column of the old table that the new one has (the registry's columns the
-// old one lacks are NULL, as add_missing_point_columns would leave them).
-void rebuild_points(Connection& connection) {
-  connection.execute_script("ALTER TABLE points RENAME TO points_old");
-  connection.execute_script(results_schema_sql());  // the new points; the rest exists
-  std::string columns;
-  {
-    auto names = connection.cached(
-        "SELECT o.name FROM pragma_table_info('points_old') o "
-        "JOIN pragma_table_info('points') n ON n.name = o.name ORDER BY o.cid");
-    while (names->step()) {
-      if (!columns.empty()) columns += ", ";
-      // Identifiers of our own schema, quoted (appended piece by piece: GCC 12 misreads a
-      // concatenation of temporaries here as an overlapping copy, -Wrestrict).
-      columns += '"';
-      columns += names->column_text(0);
-      columns += '"';
-    }
-  }
-  connection.execute_script("INSERT INTO points (" + columns + ") SELECT " + columns +
-                            " FROM points_old");
-  require_every_row_copied(
-      connection, "SELECT (SELECT COUNT(*) FROM points_old) - (SELECT COUNT(*) FROM points)",
-      "rebuilding the points table", "points");
-  connection.execute_script("DROP TABLE points_old");
-}
-
-// Versions 9 and 10: experiments.kind may be 'threshold' (9), 'boundary' (10) (and their
-// tables, which the schema script run after the steps makes). The experiments table is
-// rebuilt as rebuild_points rebuilds its table, its rows copied as they are (the columns have
-// not changed since 7). The rebuilt table is this build's, which allows every kind, so after
-// one rebuild the next version's step finds nothing to do.
-void allow_every_kind(Connection& connection) {
-  {
-    auto sql = connection.cached(
-        "SELECT COUNT(*) FROM sqlite_schema WHERE type = 'table' AND name = 'experiments' "
-        "AND sql LIKE '%''boundary''%'");
-    sql->step();
-    if (sql->column_int64(0) != 0) return;
-  }
-  connection.execute_script(
-      "ALTER TABLE experiments RENAME TO experiments_old;"
-      "DROP INDEX experiments_by_hash;");  // moved with the renamed table; the schema remakes it
-  connection.execute_script(results_schema_sql());
-  connection.execute_script(
-      "INSERT INTO experiments (id, name, status, status_message, spec_json, spec_hash, "
-      "core_version, axes_json, seed, kind, trials_per_point, results_total, results_done, "
-      "created_at, updated_at) "
-      "SELECT id, name, status, status_message, spec_json, spec_hash, core_version, axes_json, "
-      "seed, kind, trials_per_point, results_total, results_done, created_at, updated_at "
-      "FROM experiments_old");
-  require_every_row_copied(
-      connection,
-      "SELECT (SELECT COUNT(*) FROM experiments_old) - (SELECT COUNT(*) FROM experiments)",
-      "rebuilding the experiments table", "experiments");
-  connection.execute_script("DROP TABLE experiments_old");
-}
+// Versions 8, 9 and 10: points.model may be 'bikebot' (8), experiments.kind 'threshold' (9)
+// and 'boundary' (10) (and the adjacent_comparison view and the thresholds and boundaries
+// tables, which the schema script run after the steps makes): lists of names that C++ spells,
+// widened by the one step that widens any list (check_lists.hpp), which rebuilds the points
+// and experiments tables with every row. It widens every list at once, so after the step to
+// 8 the next two find nothing to do.
 
 // Version 11: trials.balance_metric ([W]'s BM; NULL in the rows stored before, which is
 // what a trial without one stores), and point_sums and point_summary aggregate it: both views
@@ -248,7 +182,7 @@ using MigrationStep = void (*)(Connection&);
 // kMigrationSteps[v - kOldestMigratedSchemaVersion] takes a file from version v to v + 1.
 constexpr MigrationStep kMigrationSteps[] = {
     rebuild_experiments, drop_point_json,      recreate_point_summary, rebuild_experiments,
-    rebuild_points,      allow_every_kind,     allow_every_kind,       add_balance_metric,
+    widen_check_lists,   widen_check_lists,    widen_check_lists,      add_balance_metric,
     add_trial_blocks,    move_trial_provenance};
 static_assert(kOldestMigratedSchemaVersion +
                       static_cast<std::int64_t>(std::size(kMigrationSteps)) ==
@@ -286,16 +220,29 @@ std::optional<std::string> unreadable_reason(const std::string& path, const Sche
   return std::nullopt;
 }
 
+namespace {
+
+// Whether a file of `version` needs what migrate_to_current does: an older one its steps, a
+// current one whose lists lack a name of this build's their widening. A newer file's schema
+// is its writer's: left alone.
+bool needs_migration(Connection& connection, std::int64_t version) {
+  if (version < kOldestMigratedSchemaVersion || version > kResultSchemaVersion) return false;
+  return version < kResultSchemaVersion || !widened_check_lists(connection).empty();
+}
+
+}  // namespace
+
 void migrate_to_current(Connection& connection) {
-  const std::int64_t found = user_version(connection);
-  if (found < kOldestMigratedSchemaVersion || found >= kResultSchemaVersion) return;
+  if (!needs_migration(connection, user_version(connection))) return;
   RebuildPragmas pragmas(connection);
   Transaction transaction(connection);
   const std::int64_t version = user_version(connection);  // another process may have migrated it
-  if (version < kOldestMigratedSchemaVersion || version >= kResultSchemaVersion) return;
+  if (!needs_migration(connection, version)) return;
   for (std::int64_t step = version; step < kResultSchemaVersion; ++step) {
     kMigrationSteps[step - kOldestMigratedSchemaVersion](connection);
   }
+  // A list that this build has widened since the file's version (a kind, a model added).
+  widen_check_lists(connection);
   // What is new; stamps user_version and compatible_version.
   connection.execute_script(results_schema_sql());
   const std::int64_t reached = user_version(connection);

@@ -34,13 +34,16 @@ SchemaVersions read_schema_versions(Connection& connection);
 std::optional<std::string> unreadable_reason(const std::string& path, const SchemaVersions& found);
 
 /// Migrates the database to kResultSchemaVersion if it is of version
-/// kOldestMigratedSchemaVersion or later and older (a no-op otherwise), in one immediate
+/// kOldestMigratedSchemaVersion or later and older, or of this version with a narrower list
+/// (a no-op otherwise), in one immediate
 /// transaction: another process opening the file at once waits and then finds it migrated.
 /// Each version's step does what the schema file's CREATE ... IF NOT EXISTS cannot (rebuild
 /// a table, drop a column, drop a view that changed); the schema file then adds what is new
-/// and stamps both versions. Must be called outside a transaction (it switches foreign keys
-/// off meanwhile, which SQLite only allows there). @throws std::runtime_error,
-/// StorageUnavailable; the file is then unchanged.
+/// and stamps both versions. A file of this version whose CHECK lists lack a name of this
+/// build's (a kind or model added since it was made) has its tables rebuilt with them
+/// (widen_check_lists, check_lists.hpp) in the same transaction; a list is never narrowed. Must be
+/// called outside a transaction (it switches foreign keys off meanwhile, which SQLite only allows
+/// there). @throws std::runtime_error, StorageUnavailable; the file is then unchanged.
 void migrate_to_current(Connection& connection);
 
 }  // namespace bikeofc::storage::detail

@@ -4,8 +4,10 @@
 // SELECT's columns and binds come from it, so that a column is named once here and once in the
 // schema. Statements only: ResultStore holds the transactions.
 
+#include <array>
 #include <cstdint>
 #include <span>
+#include <string_view>
 #include <tuple>
 #include <vector>
 
@@ -40,6 +42,12 @@ static_assert(field_count<storage::StoredThreshold> == member_count<storage::Sto
 }  // namespace bikeofc::core
 
 namespace bikeofc::storage::detail {
+
+/// What a threshold row's edge and status may be (the CHECK lists of thresholds.edge and
+/// thresholds.status, check_lists.hpp).
+inline constexpr std::array<std::string_view, 3> kThresholdEdges{"single", "lower", "upper"};
+inline constexpr std::array<std::string_view, 3> kThresholdStatuses{"running", "converged",
+                                                                    "budget_spent"};
 
 class ThresholdTable {
  public:

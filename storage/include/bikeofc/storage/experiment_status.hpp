@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string_view>
+#include <vector>
 
 namespace bikeofc::storage {
 
@@ -23,6 +24,9 @@ enum class ExperimentStatus {
 
 /// "accepting", "queued", "running", "done", "failed", "cancelled", "interrupted".
 std::string_view to_string(ExperimentStatus status);
+/// The statuses the database stores (the CHECK list of experiments.status): to_string's
+/// names of every status but interrupted, in declaration order.
+std::vector<std::string_view> stored_status_names();
 /// The inverse of to_string. @throws std::invalid_argument naming the text and the allowed
 ///         values.
 ExperimentStatus experiment_status_from_string(std::string_view text);

@@ -19,4 +19,6 @@ add_library(bikeofc::storage ALIAS bikeofc_storage)
 target_include_directories(bikeofc_storage PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(bikeofc_storage PUBLIC bikeofc_spec PRIVATE SQLite::SQLite3)
+# Each kind's stored rows (kinds/<kind>/storage/, docs/KINDS.md).
+bikeofc_kind_layer(bikeofc_storage storage PRIVATE)
 set_target_properties(bikeofc_storage PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -6,12 +6,11 @@
 #include <regex>
 
 #include "bikeofc/core/parameter_registry.hpp"
+#include "bikeofc/kinds/storage_kinds.hpp"
 #include "bikeofc/spec/computation.hpp"
 #include "bikeofc/storage/experiment_status.hpp"
-#include "boundary_table.hpp"
 #include "results_schema.hpp"
 #include "table_rebuild.hpp"
-#include "threshold_table.hpp"
 
 namespace bikeofc::storage::detail {
 namespace {
@@ -26,14 +25,15 @@ std::vector<std::string> strings(const Names& names) {
 const std::vector<CheckList>& check_lists() {
   static const std::vector<CheckList> lists = [] {
     const core::Parameter* model = core::find_parameter("model");
-    return std::vector<CheckList>{
+    std::vector<CheckList> every{
         {"experiments", "status", strings(stored_status_names())},
         {"experiments", "kind", strings(spec::kind_names())},
         {"points", "model", strings(model->choices)},
-        {"thresholds", "edge", strings(kThresholdEdges)},
-        {"thresholds", "status", strings(kThresholdStatuses)},
-        {"boundaries", "status", strings(kBoundaryStatuses)},
     };
+    spec::for_each_kind([&]<class Kind>(std::type_identity<Kind>) {
+      for (CheckList& list : StorageKind<Kind>::check_lists()) every.push_back(std::move(list));
+    });
+    return every;
   }();
   return lists;
 }

@@ -22,8 +22,8 @@ struct CheckList {
 };
 
 /// This build's lists: experiments.status (the stored statuses), experiments.kind
-/// (spec::kind_names), points.model (core's models), thresholds.edge and .status,
-/// boundaries.status.
+/// (spec::kind_names), points.model (core's models), then each kind's of its own tables
+/// (StorageKind::check_lists: thresholds.edge and .status, boundaries.status).
 const std::vector<CheckList>& check_lists();
 
 /// The names of `list`'s column in the CHECK of its table as the file stores it

@@ -1,5 +1,7 @@
 #include "bikeofc/storage/experiment_progress.hpp"
 
+#include "bikeofc/kinds/storage_kinds.hpp"
+
 namespace bikeofc::storage {
 
 nlohmann::json progress_json(const ExperimentRow& row) {
@@ -16,18 +18,11 @@ nlohmann::json progress_json(const ExperimentRow& row) {
                        {progress_key::updated_at, row.updated_at}};
   if (!row.status_message.empty()) entry[progress_key::message] = row.status_message;
   if (row.adaptive) {
-    const AdaptiveProgress& a = *row.adaptive;
-    entry[progress_key::adaptive] =
-        std::holds_alternative<spec::ThresholdComputation>(row.computation)
-            ? nlohmann::json{{"rounds", a.rounds},
-                             {"rounds_limit", a.rounds_limit},
-                             {"thresholds", a.targets},
-                             {"converged", a.settled},
-                             {"budget_spent", a.budget_spent}}
-            : nlohmann::json{{"levels_done", a.rounds},
-                             {"levels", a.rounds_limit},
-                             {"boundaries", a.targets},
-                             {"traced", a.settled}};
+    entry[progress_key::adaptive] = std::visit(
+        [&]<class Kind>(const Kind&) {
+          return detail::StorageKind<Kind>::progress_json(*row.adaptive);
+        },
+        row.computation);
   }
   return entry;
 }

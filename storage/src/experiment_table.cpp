@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "bikeofc/kinds/storage_kinds.hpp"
 #include "failed_job_table.hpp"
 
 namespace bikeofc::storage::detail {
@@ -150,38 +151,13 @@ ExperimentRow ExperimentTable::read(StatementUse& row, bool with_progress) {
   return out;
 }
 
-// A threshold or boundary experiment's progress from its thresholds or boundaries rows (none
-// before its first round is planned; the tables came with schema versions 9 and 10).
+// The experiment's progress in its kind's own terms (a threshold's or boundary's), if any.
 void ExperimentTable::read_adaptive_progress(ExperimentRow& row) {
-  const auto* threshold = std::get_if<spec::ThresholdComputation>(&row.computation);
-  const auto* boundary = std::get_if<spec::BoundaryComputation>(&row.computation);
-  if (!threshold && !boundary) return;
-  AdaptiveProgress progress;
-  if (threshold) {
-    progress.rounds_limit =
-        (threshold->trial_budget + threshold->round_size - 1) / threshold->round_size;
-    progress.targets = row.results_total / std::max<std::int64_t>(threshold->trial_budget, 1);
-  } else {
-    progress.rounds_limit = boundary->settings.levels + 1;
-    progress.targets = row.results_total / std::max<std::int64_t>(boundary->plane_points(), 1);
-  }
-  if (schema_version_ >= (threshold ? 9 : 10)) {
-    auto select = db_.cached(
-        threshold ? "SELECT COALESCE(MAX(rounds), 0), COALESCE(SUM(status = 'converged'), 0), "
-                    "COALESCE(SUM(status = 'budget_spent'), 0) FROM thresholds "
-                    "WHERE experiment_id = ?"
-                  : "SELECT COALESCE(MAX(level), 0), COALESCE(SUM(status = 'done'), 0), 0 "
-                    "FROM boundaries WHERE experiment_id = ?");
-    select->bind(1, row.id);
-    if (select->step()) {
-      progress.rounds = select->column_int64(0);
-      progress.settled = select->column_int64(1);
-      progress.budget_spent = select->column_int64(2);
-    }
-    while (select->step()) {
-    }
-  }
-  row.adaptive = progress;
+  row.adaptive = std::visit(
+      [&]<class Kind>(const Kind& computation) {
+        return StorageKind<Kind>::progress(db_, schema_version_, computation, row);
+      },
+      row.computation);
 }
 
 std::vector<ExperimentRow> ExperimentTable::all() {

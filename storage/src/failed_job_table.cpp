@@ -2,17 +2,19 @@
 
 #include "failed_job_table.hpp"
 
+#include "bikeofc/kinds/storage_kinds.hpp"
 #include "record_columns.hpp"
 #include "store_support.hpp"
 
 namespace bikeofc::storage::detail {
 
 std::string failed_job_stored_sql(const std::string& kind) {
-  return "CASE WHEN " + kind +
-         " IN ('stability', 'boundary') THEN (SELECT COUNT(*) FROM stability s WHERE "
-         "s.experiment_id = f.experiment_id AND s.point = f.point) ELSE (SELECT COUNT(*) FROM "
-         "trials t WHERE t.experiment_id = f.experiment_id AND t.point = f.point AND t.trial >= "
-         "f.first_trial AND t.trial < f.first_trial + f.count) END";
+  std::string sql = "CASE " + kind;
+  spec::for_each_kind([&]<class Kind>(std::type_identity<Kind>) {
+    sql += " WHEN '" + std::string(Kind::kName) + "' THEN " +
+           StorageKind<Kind>::failed_job_stored_sql();
+  });
+  return sql + " END";
 }
 
 void FailedJobTable::insert(std::int64_t experiment_id, const FailedJob& job) {

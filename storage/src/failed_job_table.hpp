@@ -30,9 +30,9 @@ static_assert(field_count<storage::FailedJob> == member_count<storage::FailedJob
 
 namespace bikeofc::storage::detail {
 
-/// A failed job's results stored since (a resumed run computed them): its trials in the job's
-/// range, or its point's analysis (a failed analysis is first_trial 0, count 1). Of
-/// failed_jobs f, whose experiment's kind is `kind`.
+/// A failed job's results stored since (a resumed run computed them), as its experiment's kind
+/// `kind` counts them (StorageKind::failed_job_stored_sql): its trials in the job's range, or
+/// its point's analysis (a failed analysis is first_trial 0, count 1). Of failed_jobs f.
 std::string failed_job_stored_sql(const std::string& kind);
 
 class FailedJobTable {

@@ -1,7 +1,8 @@
 // The SQLite result database (result_store.hpp, schemas/results.sql): a facade over one
 // connection, whose tables are classes of their own (experiment_table.hpp, point_table.hpp,
-// trial_row_table.hpp, trial_block_table.hpp, stability_table.hpp, point_summary_view.hpp,
-// failed_job_table.hpp, resume_attempt_table.hpp, threshold_table.hpp, boundary_table.hpp),
+// point_summary_view.hpp, failed_job_table.hpp, resume_attempt_table.hpp, and each kind's in
+// kinds/<kind>/storage/: trial_row_table.hpp, trial_block_table.hpp, stability_table.hpp,
+// threshold_table.hpp, boundary_table.hpp),
 // as Chromium's history database is built from per-table classes. The facade checks that
 // the store is writable, holds the transactions of the writes that are not a storing path's
 // batch, and names what was not stored when the disk refuses it.
@@ -13,8 +14,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "bikeofc/kinds/storage_kinds.hpp"
 #include "bikeofc/storage/database_lock.hpp"
-#include "boundary_table.hpp"
 #include "experiment_table.hpp"
 #include "failed_job_table.hpp"
 #include "point_summary_view.hpp"
@@ -22,11 +23,7 @@
 #include "result_file.hpp"
 #include "resume_attempt_table.hpp"
 #include "sqlite_connection.hpp"
-#include "stability_table.hpp"
 #include "store_support.hpp"
-#include "threshold_table.hpp"
-#include "trial_block_table.hpp"
-#include "trial_row_table.hpp"
 
 namespace bikeofc::storage {
 

@@ -17,10 +17,10 @@
 #include "bikeofc/core/point_stability.hpp"
 #include "bikeofc/core/trial_result.hpp"
 #include "bikeofc/storage/result_store.hpp"
-#include "boundary_table.hpp"
+#include "boundary/storage/boundary_table.hpp"
 #include "failed_job_table.hpp"
 #include "storage_test_support.hpp"
-#include "threshold_table.hpp"
+#include "threshold/storage/threshold_table.hpp"
 
 namespace bikeofc::storage {
 namespace {

@@ -1,16 +1,16 @@
 // The trial_rows table (trial_row_table.hpp).
 
-#include "trial_row_table.hpp"
+#include "trials/storage/trial_row_table.hpp"
 
 #include <algorithm>
 #include <map>
 #include <string>
 
-#include "known_trial_points.hpp"
 #include "record_columns.hpp"
 #include "result_provenance.hpp"
 #include "result_row_inserts.hpp"
 #include "store_support.hpp"
+#include "trials/storage/known_trial_points.hpp"
 
 namespace bikeofc::storage::detail {
 namespace {
@@ -42,6 +42,11 @@ const InsertSql& trial_inserts() {
 }
 
 }  // namespace
+
+std::string TrialRowTable::failed_job_stored_sql() {
+  return "(SELECT COUNT(*) FROM trials t WHERE t.experiment_id = f.experiment_id AND t.point = "
+         "f.point AND t.trial >= f.first_trial AND t.trial < f.first_trial + f.count)";
+}
 
 std::string TrialRowTable::table() const {
   // Before version 13 the trials table itself, of a file read as it is.

@@ -1,6 +1,6 @@
 // The boundaries table (boundary_table.hpp).
 
-#include "boundary_table.hpp"
+#include "boundary/storage/boundary_table.hpp"
 
 #include <string>
 
@@ -35,6 +35,20 @@ std::vector<StoredBoundary> BoundaryTable::read(std::int64_t experiment_id) {
     rows.push_back(std::move(row));
   }
   return rows;
+}
+
+void BoundaryTable::read_progress(std::int64_t experiment_id, AdaptiveProgress& progress) {
+  auto select = db_.cached(
+      "SELECT COALESCE(MAX(level), 0), COALESCE(SUM(status = 'done'), 0), 0 "
+      "FROM boundaries WHERE experiment_id = ?");
+  select->bind(1, experiment_id);
+  if (select->step()) {
+    progress.rounds = select->column_int64(0);
+    progress.settled = select->column_int64(1);
+    progress.budget_spent = select->column_int64(2);
+  }
+  while (select->step()) {
+  }
 }
 
 }  // namespace bikeofc::storage::detail

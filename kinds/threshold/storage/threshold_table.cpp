@@ -1,6 +1,6 @@
 // The thresholds table (threshold_table.hpp).
 
-#include "threshold_table.hpp"
+#include "threshold/storage/threshold_table.hpp"
 
 #include <string>
 
@@ -36,6 +36,20 @@ std::vector<StoredThreshold> ThresholdTable::read(std::int64_t experiment_id) {
     rows.push_back(std::move(row));
   }
   return rows;
+}
+
+void ThresholdTable::read_progress(std::int64_t experiment_id, AdaptiveProgress& progress) {
+  auto select = db_.cached(
+      "SELECT COALESCE(MAX(rounds), 0), COALESCE(SUM(status = 'converged'), 0), "
+      "COALESCE(SUM(status = 'budget_spent'), 0) FROM thresholds WHERE experiment_id = ?");
+  select->bind(1, experiment_id);
+  if (select->step()) {
+    progress.rounds = select->column_int64(0);
+    progress.settled = select->column_int64(1);
+    progress.budget_spent = select->column_int64(2);
+  }
+  while (select->step()) {
+  }
 }
 
 }  // namespace bikeofc::storage::detail

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <span>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -17,6 +18,8 @@ namespace bikeofc::storage::detail {
 class StabilityTable {
  public:
   explicit StabilityTable(Connection& db) : db_(db) {}
+  /// The SQL count of a failed analysis (of failed_jobs f) stored since: its point's row.
+  static std::string failed_job_stored_sql();
   /// ResultStore::insert_stability.
   std::int64_t insert(std::span<const StoredStability> rows);
   /// ResultStore::point_stabilities: every point, with its analysis once stored.

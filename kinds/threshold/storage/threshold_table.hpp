@@ -45,6 +45,9 @@ namespace bikeofc::storage::detail {
 
 /// What a threshold row's edge and status may be (the CHECK lists of thresholds.edge and
 /// thresholds.status, check_lists.hpp).
+/// The schema version that added the thresholds table (and the kind).
+inline constexpr std::int64_t kThresholdsSchemaVersion = 9;
+
 inline constexpr std::array<std::string_view, 3> kThresholdEdges{"single", "lower", "upper"};
 inline constexpr std::array<std::string_view, 3> kThresholdStatuses{"running", "converged",
                                                                     "budget_spent"};
@@ -56,6 +59,9 @@ class ThresholdTable {
   void store(std::span<const StoredThreshold> rows);
   /// The experiment's rows by grid point then edge (lower before upper).
   std::vector<StoredThreshold> read(std::int64_t experiment_id);
+  /// The experiment's progress from its rows: rounds (the most of one threshold), settled
+  /// (converged) and budget_spent; left as they are when it has none.
+  void read_progress(std::int64_t experiment_id, AdaptiveProgress& progress);
 
  private:
   Connection& db_;

@@ -1,6 +1,6 @@
 // The trial_blocks table (trial_block_table.hpp).
 
-#include "trial_block_table.hpp"
+#include "trials/storage/trial_block_table.hpp"
 
 #include <stdexcept>
 #include <string>

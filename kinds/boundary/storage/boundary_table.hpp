@@ -38,6 +38,9 @@ static_assert(field_count<storage::StoredBoundary> == member_count<storage::Stor
 
 namespace bikeofc::storage::detail {
 
+/// The schema version that added the boundaries table (and the kind).
+inline constexpr std::int64_t kBoundariesSchemaVersion = 10;
+
 /// What a boundary row's status may be (the CHECK list of boundaries.status, check_lists.hpp).
 inline constexpr std::array<std::string_view, 2> kBoundaryStatuses{"tracing", "done"};
 
@@ -48,6 +51,9 @@ class BoundaryTable {
   void store(std::span<const StoredBoundary> rows);
   /// The experiment's rows by grid point.
   std::vector<StoredBoundary> read(std::int64_t experiment_id);
+  /// The experiment's progress from its rows: rounds (the most levels done of one boundary)
+  /// and settled (done); left as they are when it has none.
+  void read_progress(std::int64_t experiment_id, AdaptiveProgress& progress);
 
  private:
   Connection& db_;

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -19,6 +20,8 @@ class TrialRowTable {
  public:
   TrialRowTable(Connection& db, std::int64_t schema_version)
       : db_(db), schema_version_(schema_version) {}
+  /// The SQL count of a failed job's trials (of failed_jobs f) stored since: those in its range.
+  static std::string failed_job_stored_sql();
   /// ResultStore::insert_trials.
   std::int64_t insert(std::span<const StoredTrial> trials);
   /// ResultStore::trials.

@@ -1,6 +1,6 @@
 // The stability table (stability_table.hpp).
 
-#include "stability_table.hpp"
+#include "stability/storage/stability_table.hpp"
 
 #include <map>
 #include <nlohmann/json.hpp>
@@ -31,6 +31,11 @@ const InsertSql& stability_inserts() {
 }
 
 }  // namespace
+
+std::string StabilityTable::failed_job_stored_sql() {
+  return "(SELECT COUNT(*) FROM stability s WHERE s.experiment_id = f.experiment_id AND s.point "
+         "= f.point)";
+}
 
 std::int64_t StabilityTable::insert(std::span<const StoredStability> rows) {
   return insert_results(

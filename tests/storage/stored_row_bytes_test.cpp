@@ -112,5 +112,69 @@ TEST(StoredRowBytes, FailedJobRowsAreTheRowsOfBefore) {
             "1,1,0,4,'again'\n1,2,5,3,''");
 }
 
+// The experiments row of each kind, as stored by its INSERT and its status's UPDATE (but the
+// times, which are the clock's), recorded from the store before the row was bound from its
+// field list (commit 016a990); and read back.
+TEST(StoredRowBytes, ExperimentRowsAreTheRowsOfBefore) {
+  testing_support::TemporaryDirectory directory;
+  const std::string path = (directory.path() / "e.db").string();
+  {
+    ResultStore store(path);
+    spec::ExperimentSpec trials = testing_support::speed_sweep(2, 3, "it's \"quoted\"");
+    trials.seed = 0xfedcba9876543210ULL;  // above 2^63: stored as its two's complement
+    const std::int64_t a = store.create_experiment(trials, "0.1.0+abc");
+    store.create_experiment(speed_window_spec(30), "0.1.0");
+    const std::int64_t c = store.create_experiment(testing_support::boundary_plane_spec(), "0.2.0");
+    store.create_experiment(spec::parse_experiment({{"name", "map"},
+                                                    {"kind", "stability"},
+                                                    {"model", "bdp"},
+                                                    {"sweep", {{"speed_fraction", {0.9, 1.1}}}}}),
+                            "0.2.0");
+    store.set_status(a, ExperimentStatus::failed, "disk full: 'x'");
+    store.set_status(c, ExperimentStatus::running);
+    const auto row = store.experiment(a);
+    ASSERT_TRUE(row);
+    EXPECT_EQ(row->seed, 0xfedcba9876543210ULL);
+    EXPECT_EQ(row->status, ExperimentStatus::failed);
+    EXPECT_EQ(row->status_message, "disk full: 'x'");
+    EXPECT_EQ(row->axes, std::vector<std::string>{"speed_fraction"});
+    EXPECT_EQ(spec::trials_per_point(row->computation), 3);
+    EXPECT_EQ(row->results_total, 6);
+    EXPECT_EQ(row->spec_json, trials.document.dump());
+  }
+  // updated_at is created_at until the status is set.
+  const std::string rows =
+      query_text(path,
+                 "SELECT group_concat(quote(id) || ',' || quote(name) || ',' || quote(status) || "
+                 "',' || quote(status_message) || ',' || quote(spec_json) || ',' || "
+                 "quote(spec_hash) || ',' || quote(core_version) || ',' || quote(axes_json) || "
+                 "',' || quote(seed) || ',' || quote(kind) || ',' || quote(trials_per_point) || "
+                 "',' || quote(results_total) || ',' || quote(results_done) || ',' || "
+                 "(created_at = updated_at) || ',' || length(created_at), char(10)) FROM "
+                 "(SELECT * FROM experiments ORDER BY id)");
+  // Every column is named above.
+  EXPECT_EQ(query_text(path, "SELECT COUNT(*) FROM pragma_table_info('experiments')"), "15");
+  EXPECT_EQ(
+      rows,
+      R"(1,'it''s "quoted"','failed','disk full: ''x''','{"model":"sdp","name":"it''s \"quote)"
+      R"(d\"","sweep":{"speed_fraction":{"linspace":[0.9,1.1,2]}},"trials":3}','061ba2ddaffe5)"
+      R"(dd5','0.1.0+abc','["speed_fraction"]',-81985529216486896,'trials',3,6,0,0,24)"
+      "\n"
+      R"(2,'speed-window','queued','','{"kind":"threshold","model":"sdp","name":"speed-window)"
+      R"(","sweep":{"noise":[0.01,0.02]},"threshold":{"levels":11,"range":[0.9,1.1],"stimulus)"
+      R"(":"speed_fraction","target":0.5,"trial_budget":30,"window":{"inside":1.0}}}','7a45b5)"
+      R"(e53b9e526a','0.1.0','["noise","speed_fraction"]',1,'threshold',NULL,120,0,1,24)"
+      "\n"
+      R"(3,'plane','running','','{"boundary":{"coarse_points":3,"levels":1,"x":{"parameter":")"
+      R"(kb1","range":[0,30]},"y":{"parameter":"kb2","range":[0,10]}},"kind":"boundary","mode)"
+      R"(l":"sdp","name":"plane","parameters":{"controller":"pd_delay","subject":"A"},"sweep")"
+      R"(:{"tau3":[0.2,0.3]}}','b18097c4bcee7963','0.2.0','["tau3","kb1","kb2"]',1,'boundary')"
+      R"(,NULL,50,0,0,24)"
+      "\n"
+      R"(4,'map','queued','','{"kind":"stability","model":"bdp","name":"map","sweep":{"speed_)"
+      R"(fraction":[0.9,1.1]}}','2fd1edd0c5ab2d17','0.2.0','["speed_fraction"]',1,'stability')"
+      R"(,NULL,2,0,1,24)");
+}
+
 }  // namespace
 }  // namespace bikeofc::storage

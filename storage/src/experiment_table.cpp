@@ -8,31 +8,58 @@
 
 #include "bikeofc/kinds/storage_kinds.hpp"
 #include "failed_job_table.hpp"
+#include "record_columns.hpp"
+#include "store_support.hpp"
 
 namespace bikeofc::storage::detail {
 namespace {
 
-using nlohmann::json;
-
-// The columns of read(). Files of older versions are read as they are (opened read-only, so
-// not migrated): a version-3 file has no status_message, and before version 7 the counts
-// were named for trials and a stability experiment had trials_per_point 1.
-std::string experiment_columns(std::int64_t schema_version) {
-  const bool results = schema_version >= 7;
+// A field of read() as a file of `schema_version` has it: its column, or what an older file
+// (read as it is: opened read-only, so not migrated) has instead (a version-3 file has no
+// status_message; before version 7 the counts were named for trials), or a count of the
+// experiment's failed results.
+std::string field_sql(std::string_view field, std::int64_t schema_version) {
   const std::string stored = failed_job_stored_sql("e.kind");
-  return std::string(
-             "SELECT e.id, e.name, e.status, e.spec_json, e.spec_hash, e.core_version, "
-             "e.created_at, e.updated_at, ") +
-         (results ? "e.results_total, e.results_done, " : "e.trials_total, e.trials_done, ") +
-         // Failed results still missing, and those a resumed run stored since.
-         "COALESCE((SELECT SUM(f.count - (" + stored +
-         ")) FROM failed_jobs f WHERE f.experiment_id = e.id), 0), "
-         "e.axes_json, " +
-         (results ? "e.trials_per_point, "
-                  : "CASE e.kind WHEN 'stability' THEN NULL ELSE e.trials_per_point END, ") +
-         "e.seed, e.kind, " + (schema_version >= 4 ? "e.status_message" : "''") +
-         ", COALESCE((SELECT SUM(" + stored +
-         ") FROM failed_jobs f WHERE f.experiment_id = e.id), 0) FROM experiments e";
+  if (field == "results_failed") {  // still missing
+    return "COALESCE((SELECT SUM(f.count - (" + stored +
+           ")) FROM failed_jobs f WHERE f.experiment_id = e.id), 0)";
+  }
+  if (field == "results_retried") {  // stored since by a resumed run
+    return "COALESCE((SELECT SUM(" + stored +
+           ") FROM failed_jobs f WHERE f.experiment_id = e.id), 0)";
+  }
+  if (schema_version < 7 && field == "results_total") return "e.trials_total";
+  if (schema_version < 7 && field == "results_done") return "e.trials_done";
+  if (schema_version < 4 && field == "status_message") return "''";
+  return "e." + std::string(field);  // identifiers of the fixed field lists, never user text
+}
+
+template <class Record>
+std::string field_list_sql(std::int64_t schema_version) {
+  std::string sql;
+  core::for_each_field<Record>([&](const auto& field) {
+    if (!sql.empty()) sql += ", ";
+    sql += field_sql(field.name, schema_version);
+  });
+  return sql;
+}
+
+// The statement of read(): ExperimentState's fields, then ExperimentColumns'.
+std::string experiment_columns(std::int64_t schema_version) {
+  return "SELECT " + field_list_sql<ExperimentState>(schema_version) + ", " +
+         field_list_sql<ExperimentColumns>(schema_version) + " FROM experiments e";
+}
+
+// The experiment's computation from its stored kind, trials per point and spec. Before
+// version 7 every kind stored a trials_per_point (a stability experiment's was 1): a kind that
+// takes none is read without it.
+std::optional<spec::Computation> stored_computation(const ExperimentColumns& columns,
+                                                    std::int64_t schema_version) {
+  auto computation =
+      spec::computation_of_kind(columns.kind, columns.trials_per_point, columns.spec_json);
+  if (!computation && schema_version < 7 && columns.trials_per_point)
+    computation = spec::computation_of_kind(columns.kind, std::nullopt, columns.spec_json);
+  return computation;
 }
 
 }  // namespace
@@ -51,25 +78,23 @@ void add_results_done(
 std::int64_t ExperimentTable::insert_accepting(const spec::ExperimentSpec& experiment,
                                                std::string_view core_version,
                                                const std::string& now) {
-  auto insert = db_.cached(
-      "INSERT INTO experiments (name, status, spec_json, spec_hash, core_version, axes_json, "
-      "seed, trials_per_point, results_total, created_at, updated_at, kind) "
-      "VALUES (?, 'accepting', ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
-  insert->bind(1, experiment.name);
-  insert->bind(2, experiment.document.dump());
-  insert->bind(3, experiment.hash);
-  insert->bind(4, core_version);
-  insert->bind(5, json(experiment.axes).dump());
-  insert->bind(6, static_cast<std::int64_t>(experiment.seed));
-  if (auto trials = spec::trials_per_point(experiment.computation)) {
-    insert->bind(7, *trials);
-  } else {
-    insert->bind_null(7);  // a stability experiment has no trials
-  }
-  insert->bind(8, experiment.results_total());
-  insert->bind(9, now);
-  insert->bind(10, now);
-  insert->bind(11, std::string_view(spec::kind_name(experiment.computation)));
+  static const std::string sql = "INSERT INTO experiments (status" +
+                                 column_names<ExperimentColumns>() + ") VALUES ('accepting', " +
+                                 placeholders(core::field_count<ExperimentColumns>) + ")";
+  const ExperimentColumns columns{experiment.name,
+                                  experiment.document.dump(),
+                                  experiment.hash,
+                                  std::string(core_version),
+                                  experiment.axes,
+                                  experiment.seed,
+                                  spec::trials_per_point(experiment.computation),
+                                  experiment.results_total(),
+                                  now,
+                                  now,
+                                  spec::kind_name(experiment.computation)};
+  auto insert = db_.cached(sql);
+  int index = 1;
+  bind_fields(*insert, index, columns);
   insert->step();
   return db_.last_insert_id();
 }
@@ -112,41 +137,52 @@ void ExperimentTable::touch(std::int64_t id, const std::string& now) {
   touch->step();
 }
 
+void bind_value(Statement& statement, int index, ExperimentStatus status) {
+  statement.bind(index, to_string(status));
+}
+
+void read_value(const Statement& statement, int column, ExperimentStatus& status) {
+  status = experiment_status_from_string(statement.column_text(column));
+}
+
 ExperimentRow ExperimentTable::read(StatementUse& row, bool with_progress) {
+  ExperimentState state;
+  ExperimentColumns columns;
+  int column = 0;
+  read_fields(*row, column, state);
+  read_fields(*row, column, columns);
+  auto computation = stored_computation(columns, schema_version_);  // before the moves below
   ExperimentRow out;
-  out.id = row->column_int64(0);
-  out.name = row->column_text(1);
-  out.status = experiment_status_from_string(row->column_text(2));
-  out.spec_json = row->column_text(3);
-  out.spec_hash = row->column_text(4);
-  out.core_version = row->column_text(5);
-  out.created_at = row->column_text(6);
-  out.updated_at = row->column_text(7);
-  out.results_total = row->column_int64(8);
-  out.results_done = row->column_int64(9);
-  out.results_failed = row->column_int64(10);
-  out.axes = json::parse(row->column_text(11)).get<std::vector<std::string>>();
-  const std::optional<std::int64_t> trials_per_point =
-      row->is_null(12) ? std::nullopt : std::optional<std::int64_t>(row->column_int64(12));
-  out.seed = static_cast<std::uint64_t>(row->column_int64(13));
-  const std::string kind = row->column_text(14);
-  auto computation = spec::computation_of_kind(kind, trials_per_point, out.spec_json);
+  out.id = state.id;
+  out.name = std::move(columns.name);
+  out.status = state.status;
+  out.status_message = std::move(state.status_message);
+  out.spec_json = std::move(columns.spec_json);
+  out.spec_hash = std::move(columns.spec_hash);
+  out.core_version = std::move(columns.core_version);
+  out.created_at = std::move(columns.created_at);
+  out.updated_at = std::move(columns.updated_at);
+  out.results_total = columns.results_total;
+  out.results_done = state.results_done;
+  out.results_failed = state.results_failed;
+  out.results_retried = state.results_retried;
+  out.axes = std::move(columns.axes);
+  out.seed = columns.seed;
   const auto& kinds = spec::kind_names();
-  if (std::find(kinds.begin(), kinds.end(), kind) == kinds.end()) {
+  if (std::find(kinds.begin(), kinds.end(), columns.kind) == kinds.end()) {
     // A kind that a newer build added, widening the file's list (check_lists.hpp): refused.
-    throw std::runtime_error("experiment " + std::to_string(out.id) + " has kind '" + kind +
+    throw std::runtime_error("experiment " + std::to_string(out.id) + " has kind '" + columns.kind +
                              "', which this build does not know (a newer bikeofc's: read it "
                              "with that one)");
   }
   if (!computation) {
-    throw std::runtime_error("experiment " + std::to_string(out.id) + " has kind '" + kind +
-                             "' and trials_per_point " +
-                             (trials_per_point ? std::to_string(*trials_per_point) : "NULL") +
-                             ", which the schema does not allow");
+    throw std::runtime_error(
+        "experiment " + std::to_string(out.id) + " has kind '" + columns.kind +
+        "' and trials_per_point " +
+        (columns.trials_per_point ? std::to_string(*columns.trials_per_point) : "NULL") +
+        ", which the schema does not allow");
   }
   out.computation = *computation;
-  out.status_message = row->column_text(15);
-  out.results_retried = row->column_int64(16);
   if (with_progress) read_adaptive_progress(out);
   return out;
 }

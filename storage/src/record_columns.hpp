@@ -1,7 +1,9 @@
 #pragma once
 // The SQL columns of a stored record, from its field list (core/record_fields.hpp): one
 // column per field, named as the field, bound and read in the list's order. Flags and counts
-// are INTEGER (flags 0/1); numbers REAL, NaN and an absent optional stored as NULL; text TEXT;
+// are INTEGER (flags 0/1, a 64-bit unsigned value as its two's complement, read back exactly,
+// an absent optional count NULL); numbers REAL, NaN and an absent optional stored as NULL;
+// text TEXT; an enum TEXT, its name (its bind_value and read_value are where its names are);
 // any other value (a JSON document, a threshold's polylines) TEXT, its JSON as nlohmann dumps
 // it (17 significant digits, so that numbers read back bit for bit).
 
@@ -23,14 +25,16 @@ namespace bikeofc::storage::detail {
 template <class Value>
 inline constexpr bool is_json_column =
     !std::is_arithmetic_v<Value> && !std::is_same_v<Value, std::optional<double>> &&
-    !std::is_same_v<Value, std::string>;
+    !std::is_same_v<Value, std::optional<std::int64_t>> && !std::is_same_v<Value, std::string> &&
+    !std::is_enum_v<Value>;
 
 /// The declared type of a field's column in schemas/results.sql.
 template <class Value>
 constexpr std::string_view sql_type() {
   if constexpr (std::is_same_v<Value, double> || std::is_same_v<Value, std::optional<double>>) {
     return "REAL";
-  } else if constexpr (std::is_same_v<Value, std::string> || is_json_column<Value>) {
+  } else if constexpr (std::is_same_v<Value, std::string> || std::is_enum_v<Value> ||
+                       is_json_column<Value>) {
     return "TEXT";
   } else {
     return "INTEGER";
@@ -79,6 +83,16 @@ inline void bind_value(Statement& statement, int index, std::int32_t value) {
 inline void bind_value(Statement& statement, int index, std::int64_t value) {
   statement.bind(index, value);
 }
+inline void bind_value(Statement& statement, int index, std::uint64_t value) {
+  statement.bind(index, static_cast<std::int64_t>(value));  // two's complement
+}
+inline void bind_value(Statement& statement, int index, const std::optional<std::int64_t>& value) {
+  if (value) {
+    statement.bind(index, *value);
+  } else {
+    statement.bind_null(index);
+  }
+}
 inline void bind_value(Statement& statement, int index, double value) {
   statement.bind(index, value);
 }
@@ -123,6 +137,13 @@ inline void read_value(const Statement& statement, int column, std::int32_t& val
 }
 inline void read_value(const Statement& statement, int column, std::int64_t& value) {
   value = statement.column_int64(column);
+}
+inline void read_value(const Statement& statement, int column, std::uint64_t& value) {
+  value = static_cast<std::uint64_t>(statement.column_int64(column));
+}
+inline void read_value(const Statement& statement, int column, std::optional<std::int64_t>& value) {
+  value = statement.is_null(column) ? std::nullopt
+                                    : std::optional<std::int64_t>(statement.column_int64(column));
 }
 inline void read_value(const Statement& statement, int column, double& value) {
   value = statement.column_double(column);

@@ -18,6 +18,7 @@
 #include "bikeofc/core/trial_result.hpp"
 #include "bikeofc/storage/result_store.hpp"
 #include "boundary/storage/boundary_table.hpp"
+#include "experiment_table.hpp"
 #include "failed_job_table.hpp"
 #include "storage_test_support.hpp"
 #include "threshold/storage/threshold_table.hpp"
@@ -137,6 +138,17 @@ TEST_F(RecordColumnsTest, TrialRowsAreTheRowsOfBefore) {
   EXPECT_EQ(query_text(path_, row + "1"),
             "1,0,1,-7046029254386353132,1,1,12.5,0.020001,0.1,1.5,3.33333333333333314829e-01,0.3,"
             "1250,'worker-a',0.25");
+}
+
+// The experiments row is bound and read by two field lists (experiment_table.hpp): what its
+// INSERT writes, and what changes as it runs, two of whose fields are counts of failed jobs.
+TEST_F(RecordColumnsTest, ExperimentsTableIsTheExperimentColumnsAndStateFieldLists) {
+  auto experiments = columns("experiments");
+  expect_field_columns<detail::ExperimentColumns>(experiments, "experiments");
+  experiments["results_failed"] = detail::sql_type<std::int64_t>();
+  experiments["results_retried"] = detail::sql_type<std::int64_t>();
+  expect_field_columns<detail::ExperimentState>(experiments, "experiments");
+  expect_only(experiments, {}, "experiments");
 }
 
 }  // namespace

@@ -112,6 +112,69 @@ TEST(StoredRowBytes, FailedJobRowsAreTheRowsOfBefore) {
             "1,1,0,4,'again'\n1,2,5,3,''");
 }
 
+// The summary blocks of a "store": "summary" experiment, every value of both a block's counts
+// and bitmaps (one above 2^63) and each measure's moments, recorded from the store before the
+// counts and moments were bound from their field lists (commit 991d841).
+TEST(StoredRowBytes, TrialBlockRowsAreTheRowsOfBefore) {
+  testing_support::TemporaryDirectory directory;
+  const std::string path = (directory.path() / "blocks.db").string();
+  {
+    ResultStore store(path);
+    const std::int64_t id = store.create_experiment(
+        spec::parse_experiment({{"name", "summary"},
+                                {"model", "sdp"},
+                                {"trials", 70},
+                                {"store", "summary"},
+                                {"sweep", {{"speed_fraction", {0.9, 1.1}}}}}),
+        "0.1.0");
+    std::vector<StoredTrialBlock> rows(2);
+    for (int k = 0; k < 2; ++k) {
+      StoredTrialBlock& row = rows[k];
+      row.experiment_id = id;
+      row.point = 1 - k;
+      row.worker = "host/1";
+      row.core_version = "0.1.0+abc";
+      row.build_flags = "GNU";
+      core::TrialBlockSummary& block = row.block;
+      block.first_trial = 64 * k;
+      block.trials = k == 0 ? 64 : 6;
+      block.skids = 3 + k;
+      block.falls = 1;
+      block.skid_bits = k == 0 ? 0x8000000000000005ULL : 0x1fULL;
+      block.fell_bits = k == 0 ? 0x8000000000000000ULL : 0x1ULL;
+      int n = 0;
+      for (core::MeasureMoments* m :
+           {&block.skid_time, &block.rms_cog_lean, &block.max_curvature, &block.max_steer_rate,
+            &block.rms_steer, &block.rms_upper_lean, &block.balance_metric}) {
+        m->count = n + k;
+        m->mean = 1.0 / (3.0 + n);
+        m->m2 = 1e-300 * (n + 1);
+        m->min = -0.1 * n;
+        m->max = 0.1 + 0.2 * n;
+        ++n;
+      }
+      block.run_seconds = 0.5 + k;
+    }
+    EXPECT_EQ(store.insert_trial_blocks(rows), 70);
+    EXPECT_EQ(store.trial_blocks(id, 1).at(0).block, rows[0].block);
+  }
+  EXPECT_EQ(
+      quoted_rows(path, "trial_blocks", "point, first_trial", "stored_at"),
+      R"(1,0,64,6,4,1,31,1,1,3.33333333333333314829e-01,1.0e-300,0.0,0.1,2,0.25,2.0e-300,-0.1)"
+      R"(,3.00000000000000044408e-01,3,0.2,3.0e-300,-0.2,0.5,4,1.66666666666666657414e-01,4.0)"
+      R"(e-300,-3.00000000000000044408e-01,7.00000000000000066613e-01,5,1.4285714285714284921)"
+      R"(2e-01,5.0e-300,-0.4,0.9,6,0.125,6.0e-300,-0.5,1.1,7,1.11111111111111104943e-01,7.0e-)"
+      R"(300,-6.00000000000000088817e-01,1.30000000000000026645e+00,'host/1',1.5,'0.1.0+abc',)"
+      R"('GNU')"
+      "\n"
+      R"(1,1,0,64,3,1,-9223372036854775803,-9223372036854775808,0,3.33333333333333314829e-01,)"
+      R"(1.0e-300,0.0,0.1,1,0.25,2.0e-300,-0.1,3.00000000000000044408e-01,2,0.2,3.0e-300,-0.2)"
+      R"(,0.5,3,1.66666666666666657414e-01,4.0e-300,-3.00000000000000044408e-01,7.00000000000)"
+      R"(000066613e-01,4,1.42857142857142849212e-01,5.0e-300,-0.4,0.9,5,0.125,6.0e-300,-0.5,1)"
+      R"(.1,6,1.11111111111111104943e-01,7.0e-300,-6.00000000000000088817e-01,1.3000000000000)"
+      R"(0026645e+00,'host/1',0.5,'0.1.0+abc','GNU')");
+}
+
 // The experiments row of each kind, as stored by its INSERT and its status's UPDATE (but the
 // times, which are the clock's), recorded from the store before the row was bound from its
 // field list (commit 016a990); and read back.

@@ -4,61 +4,78 @@
 
 #include <stdexcept>
 #include <string>
+#include <tuple>
 
+#include "experiment_point_filter.hpp"
 #include "experiment_table.hpp"
+#include "record_columns.hpp"
 #include "result_provenance.hpp"
 #include "store_support.hpp"
 
 namespace bikeofc::storage::detail {
 namespace {
 
-// trial_blocks' columns from its first trial on, in table order: the counts and bitmaps, then
-// each measure's five (BIKEOFC_SUMMARY_MEASURES' order); run_seconds is a provenance column.
-std::string block_columns() {
-  std::string names = "first_trial, trials, skids, falls, skid_bits, fell_bits";
-#define BIKEOFC_MEASURE_COLUMNS(member, set)                            \
-  for (const char* part : {"_count", "_mean", "_m2", "_min", "_max"}) { \
-    names += std::string(", ") + #member + part;                        \
-  }
+// trial_blocks' columns from its first trial on, in table order: a block's counts and
+// outcome bitmaps, then each measure's moments (BIKEOFC_SUMMARY_MEASURES' order), its column
+// the measure's name and the moment's suffix; run_seconds is a provenance column. Each named
+// once here, bound and read in this order (record_columns.hpp's binds: a bitmap as its two's
+// complement, read back exactly).
+constexpr std::tuple kBlockCountFields{
+    core::RecordField{"first_trial", &core::TrialBlockSummary::first_trial, "", "its first trial"},
+    core::RecordField{"trials", &core::TrialBlockSummary::trials, "", "trials in the block"},
+    core::RecordField{"skids", &core::TrialBlockSummary::skids, "", "of which skidded"},
+    core::RecordField{"falls", &core::TrialBlockSummary::falls, "", "of which fell"},
+    core::RecordField{"skid_bits", &core::TrialBlockSummary::skid_bits, "", "bit k: skidded"},
+    core::RecordField{"fell_bits", &core::TrialBlockSummary::fell_bits, "", "bit k: fell"},
+};
+constexpr std::tuple kMomentFields{
+    core::RecordField{"_count", &core::MeasureMoments::count, "", "trials in the set"},
+    core::RecordField{"_mean", &core::MeasureMoments::mean, "", "their mean"},
+    core::RecordField{"_m2", &core::MeasureMoments::m2, "", "sum of squared deviations"},
+    core::RecordField{"_min", &core::MeasureMoments::min, "", "their least"},
+    core::RecordField{"_max", &core::MeasureMoments::max, "", "their greatest"},
+};
+static_assert(std::tuple_size_v<decltype(kMomentFields)> ==
+                  core::member_count<core::MeasureMoments>(),
+              "every moment is a column");
+
+// Calls visit(column name, value) for each of the block's columns above, in table order;
+// `Block` is const for binding, not for reading.
+template <class Block, class Visit>
+void for_each_block_column(Block& block, Visit visit) {
+  std::apply(
+      [&](const auto&... field) { (visit(std::string(field.name), block.*field.member), ...); },
+      kBlockCountFields);
+// (The macro's parameter is not `member`, which would replace field.member.)
+#define BIKEOFC_MEASURE_COLUMNS(measure, set)                                                 \
+  std::apply(                                                                                 \
+      [&](const auto&... field) {                                                             \
+        (visit(std::string(#measure) + std::string(field.name), block.measure.*field.member), \
+         ...);                                                                                \
+      },                                                                                      \
+      kMomentFields);
   BIKEOFC_SUMMARY_MEASURES(BIKEOFC_MEASURE_COLUMNS)
 #undef BIKEOFC_MEASURE_COLUMNS
+}
+
+std::string block_columns() {
+  std::string names;
+  const core::TrialBlockSummary names_only;
+  for_each_block_column(names_only, [&](const std::string& name, const auto&) {
+    names += (names.empty() ? "" : ", ") + name;
+  });
   return names;
 }
 
 void bind_block(Statement& insert, int& index, const core::TrialBlockSummary& block) {
-  insert.bind(index++, block.first_trial);
-  insert.bind(index++, std::int64_t{block.trials});
-  insert.bind(index++, std::int64_t{block.skids});
-  insert.bind(index++, std::int64_t{block.falls});
-  // Two's complement, read back exactly.
-  insert.bind(index++, static_cast<std::int64_t>(block.skid_bits));
-  insert.bind(index++, static_cast<std::int64_t>(block.fell_bits));
-#define BIKEOFC_BIND_MEASURE(member, set)   \
-  insert.bind(index++, block.member.count); \
-  insert.bind(index++, block.member.mean);  \
-  insert.bind(index++, block.member.m2);    \
-  insert.bind(index++, block.member.min);   \
-  insert.bind(index++, block.member.max);
-  BIKEOFC_SUMMARY_MEASURES(BIKEOFC_BIND_MEASURE)
-#undef BIKEOFC_BIND_MEASURE
+  for_each_block_column(
+      block, [&](const std::string&, const auto& value) { bind_value(insert, index++, value); });
 }
 
 core::TrialBlockSummary read_block(const Statement& select, int& column) {
   core::TrialBlockSummary block;
-  block.first_trial = select.column_int64(column++);
-  block.trials = static_cast<std::int32_t>(select.column_int64(column++));
-  block.skids = static_cast<std::int32_t>(select.column_int64(column++));
-  block.falls = static_cast<std::int32_t>(select.column_int64(column++));
-  block.skid_bits = static_cast<std::uint64_t>(select.column_int64(column++));
-  block.fell_bits = static_cast<std::uint64_t>(select.column_int64(column++));
-#define BIKEOFC_READ_MEASURE(member, set)             \
-  block.member.count = select.column_int64(column++); \
-  block.member.mean = select.column_double(column++); \
-  block.member.m2 = select.column_double(column++);   \
-  block.member.min = select.column_double(column++);  \
-  block.member.max = select.column_double(column++);
-  BIKEOFC_SUMMARY_MEASURES(BIKEOFC_READ_MEASURE)
-#undef BIKEOFC_READ_MEASURE
+  for_each_block_column(
+      block, [&](const std::string&, auto& value) { read_value(select, column++, value); });
   return block;
 }
 
@@ -122,16 +139,11 @@ std::vector<StoredTrialBlock> TrialBlockTable::read(std::int64_t experiment_id,
                                                     std::optional<std::int64_t> point) {
   std::vector<StoredTrialBlock> rows;
   if (schema_version_ < kTrialBlocksSchemaVersion) return rows;
-  auto select = db_.cached(
-      "SELECT experiment_id, point, " + block_columns() +
-      ", worker, run_seconds, core_version, build_flags FROM trial_blocks "
-      "WHERE experiment_id = ?1 AND (?2 IS NULL OR point = ?2) ORDER BY point, first_trial");
-  select->bind(1, experiment_id);
-  if (point) {
-    select->bind(2, *point);
-  } else {
-    select->bind_null(2);
-  }
+  auto select = db_.cached("SELECT experiment_id, point, " + block_columns() +
+                           ", worker, run_seconds, core_version, build_flags FROM trial_blocks "
+                           "WHERE " +
+                           std::string(kExperimentPointFilter) + " ORDER BY point, first_trial");
+  bind_experiment_point(*select, experiment_id, point);
   while (select->step()) {
     StoredTrialBlock row;
     row.experiment_id = select->column_int64(0);

@@ -6,6 +6,7 @@
 #include <map>
 #include <string>
 
+#include "experiment_point_filter.hpp"
 #include "record_columns.hpp"
 #include "result_provenance.hpp"
 #include "result_row_inserts.hpp"
@@ -82,16 +83,10 @@ std::vector<StoredTrial> TrialRowTable::read(std::int64_t experiment_id,
   std::vector<StoredTrial> rows;
   const std::string sql = "SELECT experiment_id, point, trial, seed" +
                           stored_trial_columns(schema_version_) +
-                          ", worker, run_seconds, core_version, build_flags FROM trials "
-                          "WHERE experiment_id = ?1 AND (?2 IS NULL OR point = ?2) "
-                          "ORDER BY point, trial";
+                          ", worker, run_seconds, core_version, build_flags FROM trials WHERE " +
+                          std::string(kExperimentPointFilter) + " ORDER BY point, trial";
   auto select = db_.cached(sql);
-  select->bind(1, experiment_id);
-  if (point) {
-    select->bind(2, *point);
-  } else {
-    select->bind_null(2);
-  }
+  bind_experiment_point(*select, experiment_id, point);
   while (select->step()) {
     StoredTrial t;
     t.experiment_id = select->column_int64(0);

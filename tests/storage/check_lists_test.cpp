@@ -190,5 +190,41 @@ TEST(CheckLists, ANewerBuildsKindIsNeverDroppedAndItsExperimentIsRefusedNotMisre
   EXPECT_EQ(query_text(path, "SELECT sql FROM sqlite_schema WHERE name = 'experiments'"), ddl);
 }
 
+// A points table whose model list lacks one, with a column this build's layout lacks (a
+// parameter that a newer build of the same version added): the rebuild keeps the column and
+// its values, as it keeps every row.
+TEST(CheckLists, ARebuiltTableKeepsAColumnThisBuildLacks) {
+  testing_support::TemporaryDirectory directory;
+  const std::string path = (directory.path() / "points.db").string();
+  make_two_experiments(path);
+  run_sql(path,
+          "ALTER TABLE points ADD COLUMN future_gain REAL; UPDATE points SET future_gain = point "
+          "+ 0.5 WHERE experiment_id = 1;"
+          "PRAGMA writable_schema = ON; UPDATE sqlite_schema SET sql = replace(sql, ', "
+          "''bikebot''', '') WHERE type = 'table' AND name = 'points'; PRAGMA writable_schema = "
+          "OFF;");
+  const std::string has_bikebot =
+      "SELECT instr(sql, '''bikebot''') > 0 FROM sqlite_schema WHERE name = 'points'";
+  const std::string gains =
+      "SELECT group_concat(quote(future_gain)) FROM (SELECT * FROM points ORDER BY "
+      "experiment_id, point)";
+  ASSERT_EQ(query_text(path, has_bikebot), "0");
+  const std::string before = rows_kept(path) + query_text(path, gains);
+  { ResultStore store(path); }
+  EXPECT_EQ(query_text(path, has_bikebot), "1");
+  EXPECT_EQ(rows_kept(path) + query_text(path, gains), before);
+  EXPECT_EQ(query_text(path,
+                       "SELECT group_concat(future_gain) FROM (SELECT * FROM points WHERE "
+                       "experiment_id = 1 ORDER BY point)"),
+            "0.5,1.5,2.5");
+  EXPECT_EQ(query_text(path, "PRAGMA integrity_check"), "ok");
+  EXPECT_EQ(query_text(path, "PRAGMA foreign_key_check"), "(no row)");
+  // The trigger that deletes a point's trials is there again.
+  EXPECT_EQ(query_text(path,
+                       "SELECT COUNT(*) FROM sqlite_schema WHERE type = 'trigger' AND name = "
+                       "'points_delete_trials' AND tbl_name = 'points'"),
+            "1");
+}
+
 }  // namespace
 }  // namespace bikeofc::storage

@@ -226,5 +226,20 @@ TEST(CheckLists, ARebuiltTableKeepsAColumnThisBuildLacks) {
             "1");
 }
 
+// The lists as earlier builds wrote them, by hand and broken over lines, are read as lists: a
+// file with every name of this build's is opened without a rebuild.
+TEST(CheckLists, AListBrokenOverLinesWithEveryNameIsNotRebuilt) {
+  testing_support::TemporaryDirectory directory;
+  const std::string path = (directory.path() / "wrapped.db").string();
+  make_two_experiments(path);
+  rewrite_experiments_ddl(path, "''stability'', ''threshold''",
+                          "''stability'',\n                                 ''threshold''");
+  const std::string ddl =
+      query_text(path, "SELECT sql FROM sqlite_schema WHERE name = 'experiments'");
+  ASSERT_NE(ddl.find("'stability',\n"), std::string::npos);
+  { ResultStore store(path); }
+  EXPECT_EQ(query_text(path, "SELECT sql FROM sqlite_schema WHERE name = 'experiments'"), ddl);
+}
+
 }  // namespace
 }  // namespace bikeofc::storage

@@ -19,13 +19,12 @@ namespace {
 // status_message; before version 7 the counts were named for trials), or a count of the
 // experiment's failed results.
 std::string field_sql(std::string_view field, std::int64_t schema_version) {
-  const std::string stored = failed_job_stored_sql("e.kind");
   if (field == "results_failed") {  // still missing
-    return "COALESCE((SELECT SUM(f.count - (" + stored +
+    return "COALESCE((SELECT SUM(f.count - (" + failed_job_stored_sql("e.kind") +
            ")) FROM failed_jobs f WHERE f.experiment_id = e.id), 0)";
   }
   if (field == "results_retried") {  // stored since by a resumed run
-    return "COALESCE((SELECT SUM(" + stored +
+    return "COALESCE((SELECT SUM(" + failed_job_stored_sql("e.kind") +
            ") FROM failed_jobs f WHERE f.experiment_id = e.id), 0)";
   }
   if (schema_version < 7 && field == "results_total") return "e.trials_total";

@@ -1,16 +1,17 @@
 // The trial_rows table (trial_row_table.hpp).
 
-#include "trial_row_table.hpp"
+#include "trials/storage/trial_row_table.hpp"
 
 #include <algorithm>
 #include <map>
 #include <string>
 
-#include "known_trial_points.hpp"
+#include "experiment_point_filter.hpp"
 #include "record_columns.hpp"
 #include "result_provenance.hpp"
 #include "result_row_inserts.hpp"
 #include "store_support.hpp"
+#include "trials/storage/known_trial_points.hpp"
 
 namespace bikeofc::storage::detail {
 namespace {
@@ -42,6 +43,11 @@ const InsertSql& trial_inserts() {
 }
 
 }  // namespace
+
+std::string TrialRowTable::failed_job_stored_sql() {
+  return "(SELECT COUNT(*) FROM trials t WHERE t.experiment_id = f.experiment_id AND t.point = "
+         "f.point AND t.trial >= f.first_trial AND t.trial < f.first_trial + f.count)";
+}
 
 std::string TrialRowTable::table() const {
   // Before version 13 the trials table itself, of a file read as it is.
@@ -77,16 +83,10 @@ std::vector<StoredTrial> TrialRowTable::read(std::int64_t experiment_id,
   std::vector<StoredTrial> rows;
   const std::string sql = "SELECT experiment_id, point, trial, seed" +
                           stored_trial_columns(schema_version_) +
-                          ", worker, run_seconds, core_version, build_flags FROM trials "
-                          "WHERE experiment_id = ?1 AND (?2 IS NULL OR point = ?2) "
-                          "ORDER BY point, trial";
+                          ", worker, run_seconds, core_version, build_flags FROM trials WHERE " +
+                          std::string(kExperimentPointFilter) + " ORDER BY point, trial";
   auto select = db_.cached(sql);
-  select->bind(1, experiment_id);
-  if (point) {
-    select->bind(2, *point);
-  } else {
-    select->bind_null(2);
-  }
+  bind_experiment_point(*select, experiment_id, point);
   while (select->step()) {
     StoredTrial t;
     t.experiment_id = select->column_int64(0);

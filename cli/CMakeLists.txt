@@ -15,6 +15,9 @@ set(BIKEOFC_CLI_COMMANDS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/commands)
 file(GLOB BIKEOFC_CLI_RESULTS_SOURCES CONFIGURE_DEPENDS ${BIKEOFC_CLI_REPORT_DIR}/*.cpp)
 add_library(bikeofc_cli_results STATIC ${BIKEOFC_CLI_RESULTS_SOURCES})
 target_include_directories(bikeofc_cli_results PUBLIC ${BIKEOFC_CLI_REPORT_DIR})
+# Each kind's reports (kinds/<kind>/report/, docs/KINDS.md): their sources, and the generated
+# bikeofc/kinds/report_kinds.hpp that includes each kind's ReportKind.
+bikeofc_kind_layer(bikeofc_cli_results report PUBLIC)
 target_link_libraries(bikeofc_cli_results PUBLIC bikeofc::core bikeofc_spec bikeofc_storage bikeofc::analysis
                                                  CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(bikeofc_cli_results bikeofc_analysis

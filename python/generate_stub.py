@@ -104,9 +104,8 @@ def main():
         ("points", "(self) -> pd.DataFrame"),
         ("trials", "(self, point: Optional[int] = None, parameters: bool = False) -> pd.DataFrame"),
         ("parameters", "(self) -> pd.DataFrame"),
-        ("stability", "(self) -> pd.DataFrame"),
-        ("thresholds", "(self) -> pd.DataFrame"),
-        ("boundaries", "(self) -> pd.DataFrame"),
+        # each kind's own table, in the kinds' order (python/bikeofc/_database.py)
+        *[(method, "(self) -> pd.DataFrame") for method, _ in bikeofc._bikeofc.kind_tables],
         ("failed_jobs", "(self) -> pd.DataFrame"),
         ("compare", "(self, a: _Point, b: _Point, confidence: float = 0.95) -> dict[str, Any]"),
     ]:

@@ -13,7 +13,7 @@
 #include "bikeofc/core/parameter_registry.hpp"
 #include "bikeofc/core/point_stability.hpp"
 #include "bikeofc/core/stability_rate.hpp"
-#include "boundary_plot.hpp"
+#include "boundary/report/boundary_plot.hpp"
 #include "commands.hpp"
 #include "json_output.hpp"
 #include "point_options.hpp"

@@ -15,9 +15,8 @@
 #include <thread>
 #include <vector>
 
-#include "bikeofc/core/batched_trials.hpp"
-#include "bikeofc/core/point_stability.hpp"
 #include "bikeofc/core/trial_summary.hpp"
+#include "bikeofc/kinds/report_kinds.hpp"
 #include "bikeofc/spec/experiment_spec.hpp"
 #include "commands.hpp"
 #include "json_output.hpp"
@@ -67,31 +66,19 @@ std::vector<AxisSummary> summarise_axes(const spec::ExperimentSpec& spec) {
 }
 
 /// Seconds of one result (a trial, or an analysis) on one core, from the sweep's first,
-/// middle and last points: a lane's width of trials each (the worker's batch), or one
-/// analysis each.
+/// middle and last points: a sample of its kind's work at each (ReportKind's time_sample: a
+/// lane's width of trials, the worker's batch, or one analysis).
 double seconds_per_result(const spec::ExperimentSpec& spec, std::int64_t& samples) {
   const std::int64_t points = spec.point_count();
   std::set<std::int64_t> sampled{0, points / 2, points - 1};
-  const bool analyses = spec::analyses_points(spec.computation);
   double seconds = 0.0;
   samples = 0;
   for (const std::int64_t index : sampled) {
     const spec::SweepPoint point = spec.point(index);
     const auto start = std::chrono::steady_clock::now();
-    if (analyses) {
-      core::point_stability(point.point);
-      ++samples;
-    } else {
-      const core::PreparedPoint prepared = core::prepare_point(point.point);
-      const int width = core::trial_lane_width();
-      std::vector<core::TrialKey> keys;
-      for (int t = 0; t < width; ++t)
-        keys.push_back(
-            {spec.seed, static_cast<std::uint64_t>(index), static_cast<std::uint64_t>(t)});
-      std::vector<core::TrialResult> results(keys.size());
-      core::run_trials(prepared, keys, results);
-      samples += width;
-    }
+    samples += std::visit(
+        [&]<class Kind>(const Kind&) { return ReportKind<Kind>::time_sample(spec, point); },
+        spec.computation);
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
   return seconds / static_cast<double>(std::max<std::int64_t>(samples, 1));
@@ -127,13 +114,14 @@ ordered_json check_experiment(const spec::ExperimentSpec& spec, const spec::Spec
   row["results"] = spec::results_noun(spec.computation);
   row["results_total"] = spec.results_total();
   // Adaptive kinds stop early: their total is a budget.
-  const bool budget = std::holds_alternative<spec::ThresholdComputation>(spec.computation) ||
-                      std::holds_alternative<spec::BoundaryComputation>(spec.computation);
+  const bool budget =
+      std::visit([]<class Kind>(const Kind&) { return ReportKind<Kind>::kResultsAreABudget; },
+                 spec.computation);
   row["results_total_is_a_budget"] = budget;
   // What a trials experiment stores: rows, or summary blocks (null for the other kinds).
-  const auto* trial_kind = std::get_if<spec::TrialsComputation>(&spec.computation);
-  row["store"] =
-      trial_kind ? ordered_json(spec::store_name(trial_kind->store)) : ordered_json(nullptr);
+  row["store"] = std::visit(
+      []<class Kind>(const Kind& computation) { return ReportKind<Kind>::store(computation); },
+      spec.computation);
   row["seed"] = spec.seed;
   row["spec_hash"] = spec.hash;  // how `run` finds the experiment again to resume it
   ordered_json axes = ordered_json::array();

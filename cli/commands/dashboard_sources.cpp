@@ -2,30 +2,22 @@
 
 #include <unistd.h>
 
-#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 #include <utility>
 #include <variant>
 
-#include "bikeofc/core/parameter_registry.hpp"
+#include "bikeofc/kinds/report_kinds.hpp"
 #include "bikeofc/protocol/child_process.hpp"
-#include "bikeofc/spec/threshold_edges.hpp"
 #include "bikeofc/storage/experiment_progress.hpp"
 #include "bikeofc/storage/result_store.hpp"
-#include "boundary_results.hpp"
 #include "commands.hpp"
 #include "conventions.hpp"
-#include "experiment_captions.hpp"
 #include "failed_jobs_report.hpp"
-#include "result_rows.hpp"
-#include "stability_plot.hpp"
 #include "status_report.hpp"
-#include "threshold_figure.hpp"
-#include "threshold_plot.hpp"
-#include "threshold_results.hpp"
 
 namespace bikeofc::cli {
 namespace {
@@ -52,126 +44,32 @@ std::optional<json> points_in(const std::string& database_path, std::int64_t id)
   json about = storage::progress_json(*experiment);
   about["axes"] = experiment->axes;
   // ordered_json: the rows as `results` builds them; json for the answer.
-  nlohmann::ordered_json points = nlohmann::ordered_json::array();
-  std::string caption;
-  if (std::holds_alternative<spec::StabilityComputation>(experiment->computation)) {
-    const auto rows = store.point_stabilities(id);
-    for (const auto& row : rows) points.push_back(point_stability_json(experiment->axes, row));
-    caption = stability_caption(*experiment, rows, {});
-  } else {
-    const auto summaries = store.point_summaries(id);
-    for (const auto& summary : summaries)
-      points.push_back(point_summary_json(experiment->axes, summary));
-    caption = trials_caption(*experiment, summaries, {});
-  }
+  const DashboardPoints answer = std::visit(
+      [&]<class Kind>(const Kind&) {
+        return ReportKind<Kind>::dashboard_points(store, *experiment);
+      },
+      experiment->computation);
   return json{{"experiment", std::move(about)},
-              {"points", json::parse(points.dump())},
-              {"caption", caption}};
+              {"points", json::parse(answer.points.dump())},
+              {"caption", answer.caption}};
 }
 
-/// What the figure needs of the spec: the stimulus axis, the target and each edge's part of
-/// the range (where an estimate pinned at an end of it lies).
-json threshold_axis_json(const spec::ThresholdComputation& computation) {
-  json edges = json::array();
-  for (const spec::ThresholdEdge& edge : spec::threshold_edges(computation)) {
-    edges.push_back({{"edge", edge.name},
-                     {"low", edge.axis.low},
-                     {"high", edge.axis.high},
-                     {"direction", analysis::to_string(edge.shape.direction)}});
-  }
-  return json{
-      {"stimulus", computation.stimulus},   {"low", computation.axis.low},
-      {"high", computation.axis.high},      {"scale", analysis::to_string(computation.axis.scale)},
-      {"levels", computation.levels},       {"link", analysis::to_string(computation.shape.link)},
-      {"target", computation.shape.target}, {"credibility", computation.credibility},
-      {"edges", std::move(edges)}};
-}
-
-/// The thresholds as `results` prints them, the trials binned by level (grid_point, level and
-/// the per-point row of `results`) and the fitted curves as `plot` draws them (grid_point,
-/// edge, samples: [stimulus, P(skid)] pairs), threshold_figure.hpp.
-std::optional<json> thresholds_in(const std::string& database_path, std::int64_t id) {
+/// The kind's own view `view` of the experiment (ReportKind's kDashboardView).
+std::optional<json> kind_view_in(const std::string& database_path, const std::string& view,
+                                 std::int64_t id) {
   storage::ResultStore store(database_path, storage::OpenMode::read_only);
   const auto experiment = store.experiment(id);
   if (!experiment) return std::nullopt;
-  const auto* computation = std::get_if<spec::ThresholdComputation>(&experiment->computation);
-  if (!computation)
-    throw std::invalid_argument("experiment " + std::to_string(id) + " is a " +
-                                spec::kind_name(experiment->computation) +
-                                " experiment: it has no thresholds");
-  json about = storage::progress_json(*experiment);
-  about["axes"] = experiment->axes;
-  about["threshold"] = threshold_axis_json(*computation);
-  const std::vector<storage::StoredThreshold> rows = store.thresholds(id);
-  nlohmann::ordered_json thresholds = nlohmann::ordered_json::array();
-  json curves = json::array();
-  for (const auto& row : rows) {
-    thresholds.push_back(threshold_row_json(*experiment, row));
-    json samples = json::array();
-    for (const CurveSample& sample : fitted_curve(*computation, row))
-      samples.push_back({sample.stimulus, sample.skid_probability});
-    curves.push_back(
-        {{"grid_point", row.grid_point}, {"edge", row.edge}, {"samples", std::move(samples)}});
-  }
-  // Every grid point's levels, also those of grid points without a threshold yet.
-  const std::vector<storage::PointSummary> points = store.point_summaries(id);
-  const std::int64_t grid_points =
-      static_cast<std::int64_t>(points.size()) / std::max<std::int64_t>(computation->levels, 1);
-  nlohmann::ordered_json levels = nlohmann::ordered_json::array();
-  for (std::int64_t grid_point = 0; grid_point < grid_points; ++grid_point) {
-    for (const ThresholdLevel& level : threshold_levels(*computation, grid_point, points)) {
-      nlohmann::ordered_json line;
-      line["grid_point"] = grid_point;
-      line["level"] = level.level;  // its stimulus value is the row's value of the stimulus axis
-      line.update(point_summary_json(experiment->axes, level.summary));
-      levels.push_back(std::move(line));
-    }
-  }
-  return json{{"experiment", std::move(about)},
-              {"thresholds", json::parse(thresholds.dump())},
-              {"levels", json::parse(levels.dump())},
-              {"curves", std::move(curves)},
-              {"caption", threshold_caption(*experiment, {})}};
-}
-
-/// The boundaries as `results` prints them and the analysed points as `plot` draws them.
-std::optional<json> boundaries_in(const std::string& database_path, std::int64_t id) {
-  storage::ResultStore store(database_path, storage::OpenMode::read_only);
-  const auto experiment = store.experiment(id);
-  if (!experiment) return std::nullopt;
-  if (!std::holds_alternative<spec::BoundaryComputation>(experiment->computation))
-    throw std::invalid_argument("experiment " + std::to_string(id) + " is a " +
-                                spec::kind_name(experiment->computation) +
-                                " experiment: it has no boundaries");
-  json about = storage::progress_json(*experiment);
-  about["axes"] = experiment->axes;
-  const PlaneAxes plane = boundary_plane(*experiment);
-  // Each axis's unit as the parameter registry gives it (as the stability maps' labels do).
-  const auto unit = [](const std::string& name) {
-    const core::Parameter* parameter = core::find_parameter(name);
-    return parameter ? std::string(parameter->unit) : std::string();
-  };
-  about["boundary"] = {{"x", plane.x},
-                       {"y", plane.y},
-                       {"x_range", {plane.x_range.low, plane.x_range.high}},
-                       {"y_range", {plane.y_range.low, plane.y_range.high}},
-                       {"x_unit", unit(plane.x)},
-                       {"y_unit", unit(plane.y)}};
-  const std::vector<storage::StoredBoundary> rows = store.boundaries(id);
-  nlohmann::ordered_json boundaries = nlohmann::ordered_json::array();
-  for (const auto& row : rows) boundaries.push_back(boundary_row_json(*experiment, row));
-  json samples = json::array();
-  const auto drawn = plane_boundaries(*experiment, rows, store.stored_analyses(id));
-  for (std::size_t k = 0; k < drawn.size(); ++k)
-    for (const auto& sample : drawn[k].samples)
-      samples.push_back({{"grid_point", rows[k].grid_point},
-                         {"x", sample.x},
-                         {"y", sample.y},
-                         {"stable", sample.stable}});
-  return json{{"experiment", std::move(about)},
-              {"boundaries", json::parse(boundaries.dump())},
-              {"samples", std::move(samples)},
-              {"caption", boundary_caption(*experiment, rows, {})}};
+  return std::visit(
+      [&]<class Kind>(const Kind&) -> json {
+        if constexpr (ReportKind<Kind>::kDashboardView != nullptr) {
+          if (view == ReportKind<Kind>::kDashboardView)
+            return ReportKind<Kind>::dashboard_view(store, *experiment);
+        }
+        throw std::invalid_argument("experiment " + std::to_string(id) + " is a " +
+                                    std::string(Kind::kName) + " experiment: it has no " + view);
+      },
+      experiment->computation);
 }
 
 /// The experiment's page header: its progress, the spec it was stored with and its
@@ -245,7 +143,11 @@ std::optional<json> DatabaseDashboardSource::points(std::int64_t id) {
 }
 
 std::optional<json> DatabaseDashboardSource::thresholds(std::int64_t id) {
-  return thresholds_in(database_path_, id);
+  return kind_view_in(database_path_, "thresholds", id);
+}
+
+std::optional<json> DatabaseDashboardSource::boundaries(std::int64_t id) {
+  return kind_view_in(database_path_, "boundaries", id);
 }
 
 std::optional<json> DatabaseDashboardSource::about(std::int64_t id) {
@@ -290,20 +192,16 @@ std::optional<json> CoordinatorDashboardSource::points(std::int64_t id) {
   return points_in(*database_path_, id);
 }
 
-std::optional<json> DatabaseDashboardSource::boundaries(std::int64_t id) {
-  return boundaries_in(database_path_, id);
-}
-
 std::optional<json> CoordinatorDashboardSource::thresholds(std::int64_t id) {
   if (!database_path_)
     throw std::runtime_error("no database: give the dashboard --db FILE for the thresholds");
-  return thresholds_in(*database_path_, id);
+  return kind_view_in(*database_path_, "thresholds", id);
 }
 
 std::optional<json> CoordinatorDashboardSource::boundaries(std::int64_t id) {
   if (!database_path_)
     throw std::runtime_error("no database: give the dashboard --db FILE for the boundaries");
-  return boundaries_in(*database_path_, id);
+  return kind_view_in(*database_path_, "boundaries", id);
 }
 
 const std::string& CoordinatorDashboardSource::database(const char* what) const {

@@ -1,8 +1,9 @@
 #pragma once
 // Where `bikeofc dashboard` (and `bikeofc-coordinator --http`, which runs it) gets what it
 // shows: the numbers of `bikeofc status --format json` (status_report.hpp) and of `bikeofc
-// results --format json` (result_rows.hpp, threshold_results.hpp), from a result database alone
-// (read-only) or from the deployment's coordinator, with its database for the per-point tables.
+// results --format json` (result_rows.hpp, and each kind's own view from its reports,
+// kinds/<kind>/report/), from a result database alone (read-only) or from the deployment's
+// coordinator, with its database for the per-point tables.
 
 #include <chrono>
 #include <memory>

@@ -9,6 +9,7 @@
 #include <variant>
 
 #include "bikeofc/analysis/distributions.hpp"
+#include "bikeofc/kinds/report_kinds.hpp"
 #include "usage_error.hpp"
 
 namespace bikeofc::cli {
@@ -52,7 +53,10 @@ ComparedPoint read_compared_point(storage::ResultStore& store, const std::string
   side.experiment = *experiment;
   const spec::ExperimentSpec spec =
       spec::parse_experiment(nlohmann::json::parse(experiment->spec_json));
-  if (!std::holds_alternative<spec::TrialsComputation>(spec.computation))
+  // The text says "stability" of every kind that compares no trials (kept byte for byte).
+  const bool compares = std::visit(
+      []<class Kind>(const Kind&) { return ReportKind<Kind>::kComparesTrials; }, spec.computation);
+  if (!compares)
     throw UsageError(text + ": experiment " + std::to_string(experiment_id) +
                      " is a stability experiment; compare compares trials");
   if (point < 0 || point >= spec.point_count())

@@ -136,19 +136,6 @@ class Experiment:
         with (the database's points table: the swept ones and those the experiment fixes)."""
         return _frame(self._database._native.point_parameters(self.id))
 
-    def stability(self):
-        """The analyses of a "kind": "stability" experiment (`results ID --format json`)."""
-        return _frame(self._database._native.stability(self.id))
-
-    def thresholds(self):
-        """The thresholds of a "kind": "threshold" experiment (`results ID --format json`)."""
-        return _frame(self._database._native.thresholds(self.id))
-
-    def boundaries(self):
-        """The traced boundaries of a "kind": "boundary" experiment (`results ID --format
-        json`); polylines as lists of [x, y] lists."""
-        return _frame(self._database._native.boundaries(self.id))
-
     def failed_jobs(self):
         """The jobs that failed for good: why results are missing."""
         rows = self._database._native.failed_jobs(self.id)
@@ -165,3 +152,22 @@ class Experiment:
             f"bikeofc.Experiment(id={self.id}, name={self.name!r}, kind={self.kind!r}, "
             f"status={self.status!r})"
         )
+
+
+def _kind_table(method, doc):
+    """Experiment's method `method`: the table of rows of its kind's own (the native module's
+    method of that name, `results ID --format json`)."""
+
+    def table(self):
+        return _frame(getattr(self._database._native, method)(self.id))
+
+    table.__name__ = method
+    table.__qualname__ = "Experiment." + method
+    table.__doc__ = doc
+    return table
+
+
+# Each kind's own table (stability, thresholds, boundaries), as the kinds' reports name it
+# (kinds/<kind>/report/<kind>_report.hpp's kPythonTable), in the kinds' order.
+for _method, _doc in _bikeofc.kind_tables:
+    setattr(Experiment, _method, _kind_table(_method, _doc))

@@ -13,20 +13,21 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
 #include "bikeofc/core/build_info.hpp"
 #include "bikeofc/core/parameter_registry.hpp"
+#include "bikeofc/kinds/report_kinds.hpp"
 #include "bikeofc/spec/experiment_spec.hpp"
 #include "bikeofc/storage/experiment_progress.hpp"
 #include "bikeofc/storage/result_store.hpp"
-#include "boundary_results.hpp"
 #include "module_parts.hpp"
 #include "point_comparison.hpp"
 #include "record_output.hpp"
 #include "result_rows.hpp"
-#include "threshold_results.hpp"
 #include "usage_error.hpp"
 
 namespace py = pybind11;
@@ -156,52 +157,24 @@ class Database {
     return table_of(rows, trial_row(experiment.axes, nullptr, {}));
   }
 
-  py::dict stability(std::int64_t id) {
+  /// The rows of a kind's own table (ReportKind's kPythonTable: stability(), thresholds(),
+  /// boundaries()), `results ID --format json`'s.
+  template <class Kind>
+  py::dict kind_table(std::int64_t id) {
     const storage::ExperimentRow experiment = find(id);
-    if (!std::holds_alternative<spec::StabilityComputation>(experiment.computation))
-      throw cli::UsageError(describe(experiment) + " is not a stability experiment");
-    std::vector<storage::PointStabilityRow> stabilities;
+    const bool of_kind =
+        std::visit([]<class Other>(const Other&) { return std::is_same_v<Other, Kind>; },
+                   experiment.computation);
+    if (!of_kind)
+      throw cli::UsageError(describe(experiment) + " is not a " + std::string(Kind::kName) +
+                            " experiment");
+    cli::KindTable table;
     {
       py::gil_scoped_release release;
       std::lock_guard lock(mutex_);
-      stabilities = store_->point_stabilities(id);
+      table = cli::ReportKind<Kind>::python_table(*store_, experiment);
     }
-    std::vector<nlohmann::ordered_json> rows;
-    for (const auto& row : stabilities)
-      rows.push_back(cli::point_stability_json(experiment.axes, row));
-    return table_of(rows, cli::point_stability_json(experiment.axes, {}));
-  }
-
-  py::dict thresholds(std::int64_t id) {
-    const storage::ExperimentRow experiment = find(id);
-    if (!std::holds_alternative<spec::ThresholdComputation>(experiment.computation))
-      throw cli::UsageError(describe(experiment) + " is not a threshold experiment");
-    std::vector<storage::StoredThreshold> thresholds;
-    {
-      py::gil_scoped_release release;
-      std::lock_guard lock(mutex_);
-      thresholds = store_->thresholds(id);
-    }
-    std::vector<nlohmann::ordered_json> rows;
-    for (const auto& row : thresholds) rows.push_back(cli::threshold_row_json(experiment, row));
-    storage::StoredThreshold shape;
-    shape.edge = "single";  // a row needs a valid edge to be written
-    return table_of(rows, cli::threshold_row_json(experiment, shape));
-  }
-
-  py::dict boundaries(std::int64_t id) {
-    const storage::ExperimentRow experiment = find(id);
-    if (!std::holds_alternative<spec::BoundaryComputation>(experiment.computation))
-      throw cli::UsageError(describe(experiment) + " is not a boundary experiment");
-    std::vector<storage::StoredBoundary> boundaries;
-    {
-      py::gil_scoped_release release;
-      std::lock_guard lock(mutex_);
-      boundaries = store_->boundaries(id);
-    }
-    std::vector<nlohmann::ordered_json> rows;
-    for (const auto& row : boundaries) rows.push_back(cli::boundary_row_json(experiment, row));
-    return table_of(rows, cli::boundary_row_json(experiment, {}));
+    return table_of(table.rows, table.shape);
   }
 
   /// Every point of a trials or stability experiment with every parameter it ran with (those
@@ -209,8 +182,10 @@ class Database {
   /// points table's parameter columns, from the spec's expansion as the store wrote them.
   py::dict point_parameters(std::int64_t id) {
     const storage::ExperimentRow experiment = find(id);
-    if (!std::holds_alternative<spec::TrialsComputation>(experiment.computation) &&
-        !std::holds_alternative<spec::StabilityComputation>(experiment.computation))
+    const bool lists_its_points =
+        std::visit([]<class Kind>(const Kind&) { return cli::ReportKind<Kind>::kListsItsPoints; },
+                   experiment.computation);
+    if (!lists_its_points)
       throw cli::UsageError("parameters: " + describe(experiment) +
                             " has no points of its own to list (a trials or stability "
                             "experiment has)");
@@ -286,13 +261,14 @@ class Database {
   }
 
   static void require_trials(const storage::ExperimentRow& experiment, const char* what) {
-    if (std::holds_alternative<spec::StabilityComputation>(experiment.computation) ||
-        std::holds_alternative<spec::BoundaryComputation>(experiment.computation))
-      throw cli::UsageError(
-          std::string(what) + ": " + describe(experiment) + " has no trials; its results are in " +
-          (std::holds_alternative<spec::StabilityComputation>(experiment.computation)
-               ? "stability()"
-               : "boundaries()"));
+    std::visit(
+        [&]<class Kind>(const Kind&) {
+          if constexpr (!cli::ReportKind<Kind>::kHasTrials)
+            throw cli::UsageError(std::string(what) + ": " + describe(experiment) +
+                                  " has no trials; its results are in " +
+                                  cli::ReportKind<Kind>::kPythonTable + "()");
+        },
+        experiment.computation);
   }
 
   static py::object experiment_json(const storage::ExperimentRow& e) {
@@ -375,19 +351,33 @@ py::object to_python(const nlohmann::ordered_json& value) { return json_to_pytho
 py::object to_python(const nlohmann::json& value) { return json_to_python(value); }
 
 void bind_database(py::module_& module) {
-  py::class_<Database>(module, "Database")
-      .def(py::init<std::string>(), py::arg("path"))
+  py::class_<Database> database(module, "Database");
+  database.def(py::init<std::string>(), py::arg("path"))
       .def_property_readonly("path", &Database::path)
       .def("experiments", &Database::experiments)
       .def("experiment", &Database::experiment, py::arg("id"))
       .def("points", &Database::points, py::arg("id"))
-      .def("trials", &Database::trials, py::arg("id"), py::arg("point") = py::none())
-      .def("stability", &Database::stability, py::arg("id"))
-      .def("thresholds", &Database::thresholds, py::arg("id"))
-      .def("boundaries", &Database::boundaries, py::arg("id"))
-      .def("point_parameters", &Database::point_parameters, py::arg("id"))
+      .def("trials", &Database::trials, py::arg("id"), py::arg("point") = py::none());
+  // Each kind's own table, as the kind names it (stability, thresholds, boundaries), and the
+  // list of them with their docstrings, from which _database.py gives bikeofc.Experiment its
+  // methods of the same names.
+  py::list kind_tables;
+  spec::for_each_kind([&]<class Kind>(std::type_identity<Kind>) {
+    using Report = cli::ReportKind<Kind>;
+    if constexpr (Report::kPythonTable != nullptr) {
+      database.def(Report::kPythonTable, &Database::kind_table<Kind>, py::arg("id"));
+      kind_tables.append(py::make_tuple(Report::kPythonTable, Report::kPythonDoc));
+    }
+  });
+  module.attr("kind_tables") = kind_tables;
+  database.def("point_parameters", &Database::point_parameters, py::arg("id"))
       .def("failed_jobs", &Database::failed_jobs, py::arg("id"))
       .def("compare", &Database::compare, py::arg("a"), py::arg("b"), py::arg("confidence"));
+  // The kinds as specs and the store spell them, in spec::Computation's order.
+  py::list kind_names;
+  for (const std::string_view name : spec::kind_names())
+    kind_names.append(py::str(std::string(name)));
+  module.attr("kind_names") = kind_names;
 }
 
 }  // namespace bikeofc::python

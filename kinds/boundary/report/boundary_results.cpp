@@ -1,4 +1,4 @@
-#include "boundary_results.hpp"
+#include "boundary/report/boundary_results.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -1,4 +1,4 @@
-#include "threshold_plot.hpp"
+#include "threshold/report/threshold_plot.hpp"
 
 #include <fstream>
 #include <map>
@@ -6,7 +6,7 @@
 #include "axis_label.hpp"
 #include "conventions.hpp"
 #include "table_format.hpp"
-#include "threshold_figure.hpp"
+#include "threshold/report/threshold_figure.hpp"
 
 namespace bikeofc::cli {
 namespace {

@@ -1,4 +1,4 @@
-#include "stability_plot.hpp"
+#include "stability/report/stability_plot.hpp"
 
 #include <algorithm>
 #include <array>

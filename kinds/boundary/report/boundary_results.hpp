@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "bikeofc/storage/result_store.hpp"
-#include "boundary_plot.hpp"
+#include "boundary/report/boundary_plot.hpp"
 
 namespace bikeofc::cli {
 

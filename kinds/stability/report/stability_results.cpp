@@ -1,4 +1,4 @@
-#include "stability_results.hpp"
+#include "stability/report/stability_results.hpp"
 
 #include <cmath>
 #include <limits>

@@ -1,4 +1,4 @@
-#include "boundary_plot.hpp"
+#include "boundary/report/boundary_plot.hpp"
 
 #include <fstream>
 

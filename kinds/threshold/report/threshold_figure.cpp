@@ -1,4 +1,4 @@
-#include "threshold_figure.hpp"
+#include "threshold/report/threshold_figure.hpp"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "threshold_results.hpp"
+#include "threshold/report/threshold_results.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -72,6 +72,16 @@ std::optional<json> kind_view_in(const std::string& database_path, const std::st
       experiment->computation);
 }
 
+/// Every kind's own view, in the kinds' order.
+std::vector<std::string> kind_views_of_the_kinds() {
+  std::vector<std::string> views;
+  spec::for_each_kind([&]<class Kind>(std::type_identity<Kind>) {
+    if constexpr (ReportKind<Kind>::kDashboardView != nullptr)
+      views.emplace_back(ReportKind<Kind>::kDashboardView);
+  });
+  return views;
+}
+
 /// The experiment's page header: its progress, the spec it was stored with and its
 /// conventions line (as results headers and figures name them).
 std::optional<json> about_in(const std::string& database_path, std::int64_t id) {
@@ -142,12 +152,12 @@ std::optional<json> DatabaseDashboardSource::points(std::int64_t id) {
   return points_in(database_path_, id);
 }
 
-std::optional<json> DatabaseDashboardSource::thresholds(std::int64_t id) {
-  return kind_view_in(database_path_, "thresholds", id);
+std::vector<std::string> DatabaseDashboardSource::kind_views() const {
+  return kind_views_of_the_kinds();
 }
 
-std::optional<json> DatabaseDashboardSource::boundaries(std::int64_t id) {
-  return kind_view_in(database_path_, "boundaries", id);
+std::optional<json> DatabaseDashboardSource::kind_view(const std::string& view, std::int64_t id) {
+  return kind_view_in(database_path_, view, id);
 }
 
 std::optional<json> DatabaseDashboardSource::about(std::int64_t id) {
@@ -192,16 +202,15 @@ std::optional<json> CoordinatorDashboardSource::points(std::int64_t id) {
   return points_in(*database_path_, id);
 }
 
-std::optional<json> CoordinatorDashboardSource::thresholds(std::int64_t id) {
-  if (!database_path_)
-    throw std::runtime_error("no database: give the dashboard --db FILE for the thresholds");
-  return kind_view_in(*database_path_, "thresholds", id);
+std::vector<std::string> CoordinatorDashboardSource::kind_views() const {
+  return kind_views_of_the_kinds();
 }
 
-std::optional<json> CoordinatorDashboardSource::boundaries(std::int64_t id) {
+std::optional<json> CoordinatorDashboardSource::kind_view(const std::string& view,
+                                                          std::int64_t id) {
   if (!database_path_)
-    throw std::runtime_error("no database: give the dashboard --db FILE for the boundaries");
-  return kind_view_in(*database_path_, "boundaries", id);
+    throw std::runtime_error("no database: give the dashboard --db FILE for the " + view);
+  return kind_view_in(*database_path_, view, id);
 }
 
 const std::string& CoordinatorDashboardSource::database(const char* what) const {

@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "bikeofc/dashboard/dashboard_source.hpp"
 #include "bikeofc/protocol/coordinator_client.hpp"
@@ -23,8 +24,9 @@ class DatabaseDashboardSource : public dashboard::DashboardSource {
   nlohmann::json workers() override;
   nlohmann::json failures() override;
   std::optional<nlohmann::json> points(std::int64_t experiment_id) override;
-  std::optional<nlohmann::json> thresholds(std::int64_t experiment_id) override;
-  std::optional<nlohmann::json> boundaries(std::int64_t experiment_id) override;
+  std::vector<std::string> kind_views() const override;
+  std::optional<nlohmann::json> kind_view(const std::string& view,
+                                          std::int64_t experiment_id) override;
   std::optional<nlohmann::json> about(std::int64_t experiment_id) override;
   std::optional<std::string> results_csv(std::int64_t experiment_id) override;
   std::optional<std::string> read_only_reason() const override;
@@ -46,8 +48,9 @@ class CoordinatorDashboardSource : public dashboard::DashboardSource {
   nlohmann::json workers() override;
   nlohmann::json failures() override;
   std::optional<nlohmann::json> points(std::int64_t experiment_id) override;
-  std::optional<nlohmann::json> thresholds(std::int64_t experiment_id) override;
-  std::optional<nlohmann::json> boundaries(std::int64_t experiment_id) override;
+  std::vector<std::string> kind_views() const override;
+  std::optional<nlohmann::json> kind_view(const std::string& view,
+                                          std::int64_t experiment_id) override;
   std::optional<nlohmann::json> about(std::int64_t experiment_id) override;
   std::optional<std::string> results_csv(std::int64_t experiment_id) override;
   std::optional<std::string> read_only_reason() const override;

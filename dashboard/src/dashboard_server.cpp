@@ -108,7 +108,7 @@ struct DashboardServer::Impl {
                  respond(response, [&] { send_json(response, 200, source.failures()); });
                }));
     // One experiment's view: a 404 for an unknown id.
-    const auto experiment_view = [this](const char* pattern, auto view) {
+    const auto experiment_view = [this](const std::string& pattern, auto view) {
       server.Get(pattern, guarded([this, view](const httplib::Request& request,
                                                httplib::Response& response) {
                    respond(response, [&] {
@@ -141,10 +141,13 @@ struct DashboardServer::Impl {
                }));
     experiment_view(R"(/api/experiments/(\d+)/points)",
                     [](DashboardSource& s, std::int64_t id) { return s.points(id); });
-    experiment_view(R"(/api/experiments/(\d+)/thresholds)",
-                    [](DashboardSource& s, std::int64_t id) { return s.thresholds(id); });
-    experiment_view(R"(/api/experiments/(\d+)/boundaries)",
-                    [](DashboardSource& s, std::int64_t id) { return s.boundaries(id); });
+    // The kinds' own views (a threshold experiment's thresholds, a boundary experiment's
+    // boundaries), as the source names them.
+    for (const std::string& view : source.kind_views()) {
+      experiment_view(
+          R"(/api/experiments/(\d+)/)" + view,
+          [view](DashboardSource& s, std::int64_t id) { return s.kind_view(view, id); });
+    }
     server.Post(R"(/api/experiments/(\d+)/cancel)",
                 guarded([this](const httplib::Request& request, httplib::Response& response) {
                   respond(response, [&] {

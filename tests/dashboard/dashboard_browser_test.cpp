@@ -404,9 +404,9 @@ class ScriptedThresholdSource : public bikeofc::dashboard::DashboardSource {
   json workers() override { return nullptr; }
   json failures() override { return {{"failed_jobs", json::array()}, {"stuck_jobs", nullptr}}; }
   std::optional<json> points(std::int64_t) override { return std::nullopt; }
-  std::optional<json> boundaries(std::int64_t) override { return std::nullopt; }
-  std::optional<json> thresholds(std::int64_t id) override {
-    if (id != 1) return std::nullopt;
+  std::vector<std::string> kind_views() const override { return {"thresholds", "boundaries"}; }
+  std::optional<json> kind_view(const std::string& view, std::int64_t id) override {
+    if (view != "thresholds" || id != 1) return std::nullopt;
     json about = experiment(1, "threshold");
     about["axes"] = json::array({"speed_fraction"});
     about["threshold"] = json::parse(R"({"stimulus": "speed_fraction", "low": 0.9, "high": 1.1,

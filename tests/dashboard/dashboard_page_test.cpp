@@ -428,8 +428,8 @@ class AdaptiveProgressSource : public bikeofc::dashboard::DashboardSource {
   json workers() override { return nullptr; }
   json failures() override { return {{"failed_jobs", json::array()}, {"stuck_jobs", nullptr}}; }
   std::optional<json> points(std::int64_t) override { return std::nullopt; }
-  std::optional<json> thresholds(std::int64_t) override { return std::nullopt; }
-  std::optional<json> boundaries(std::int64_t) override { return std::nullopt; }
+  std::vector<std::string> kind_views() const override { return {"thresholds", "boundaries"}; }
+  std::optional<json> kind_view(const std::string&, std::int64_t) override { return std::nullopt; }
   std::optional<std::string> read_only_reason() const override { return "read-only: a test"; }
   json cancel(std::int64_t) override { throw std::invalid_argument("read-only"); }
 

@@ -34,8 +34,8 @@ class CancelCountingSource : public bikeofc::dashboard::DashboardSource {
   json workers() override { return json::array(); }
   json failures() override { return {{"failed_jobs", json::array()}, {"stuck_jobs", nullptr}}; }
   std::optional<json> points(std::int64_t) override { return std::nullopt; }
-  std::optional<json> thresholds(std::int64_t) override { return std::nullopt; }
-  std::optional<json> boundaries(std::int64_t) override { return std::nullopt; }
+  std::vector<std::string> kind_views() const override { return {"thresholds", "boundaries"}; }
+  std::optional<json> kind_view(const std::string&, std::int64_t) override { return std::nullopt; }
   std::optional<std::string> read_only_reason() const override { return std::nullopt; }
   json cancel(std::int64_t id) override {
     ++cancels;

@@ -25,9 +25,10 @@ class ScriptedSource : public bikeofc::dashboard::DashboardSource {
     if (id != 1) return std::nullopt;
     return json{{"experiment", {{"id", 1}}}, {"points", json::array()}};
   }
-  std::optional<json> boundaries(std::int64_t) override { return std::nullopt; }
+  std::vector<std::string> kind_views() const override { return {"thresholds", "boundaries"}; }
   // Experiment 1 is a trials experiment, 2 a threshold experiment.
-  std::optional<json> thresholds(std::int64_t id) override {
+  std::optional<json> kind_view(const std::string& view, std::int64_t id) override {
+    if (view != "thresholds") return std::nullopt;
     if (id == 1) throw std::invalid_argument("experiment 1 is a trials experiment");
     if (id != 2) return std::nullopt;
     return json{{"experiment", {{"id", 2}}}, {"thresholds", json::array({{{"edge", "single"}}})}};

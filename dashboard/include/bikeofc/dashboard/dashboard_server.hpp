@@ -7,8 +7,8 @@
 //   GET  /api/experiments/ID              {"experiment": {...}, "spec": {...}, "conventions":
 //   "..."} GET  /api/experiments/ID/results.csv  `bikeofc results ID --format csv`, as a download
 //   GET  /api/experiments/ID/points       {"experiment": {...}, "points": [...]}
-//   GET  /api/experiments/ID/thresholds   {"experiment": {...}, "thresholds": [...], ...}
-//   GET  /api/experiments/ID/boundaries   {"experiment": {...}, "boundaries": [...], ...}
+//   GET  /api/experiments/ID/VIEW         a kind's own view, one per DashboardSource::kind_views()
+//                                         ("thresholds", "boundaries"): {"experiment": {...}, ...}
 //   POST /api/experiments/ID/cancel       the coordinator's reply; 403 when read-only
 // Errors are {"error": "..."}: 404 unknown experiment, 400 refused request (cancel of an
 // experiment that is not running, thresholds of one that has none), 503 the source

@@ -8,6 +8,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace bikeofc::dashboard {
 
@@ -29,19 +30,22 @@ class DashboardSource {
   /// plot ID` writes beside its figure (a source may leave it out); nullopt for an unknown
   /// experiment.
   virtual std::optional<nlohmann::json> points(std::int64_t experiment_id) = 0;
-  /// {"experiment": {..., "threshold": its stimulus axis, target and edges}, "thresholds":
-  /// [...], "levels": [...], "curves": [...], "caption": "..."} of a threshold experiment: the
-  /// thresholds as `bikeofc results ID --format json` prints them, the trials binned by level,
-  /// the fitted curves as `bikeofc plot` draws them and its caption; nullopt for an unknown
+  /// The views of their own that experiments of some kinds have, each served at
+  /// /api/experiments/ID/<view>: of a threshold experiment "thresholds" ({"experiment": {...,
+  /// "threshold": its stimulus axis, target and edges}, "thresholds": [...], "levels": [...],
+  /// "curves": [...], "caption": "..."}: the thresholds as `bikeofc results ID --format json`
+  /// prints them, the trials binned by level, the fitted curves as `bikeofc plot` draws them
+  /// and its caption), of a boundary experiment "boundaries" ({"experiment": {..., "boundary":
+  /// its plane (x, y, their ranges and units)}, "boundaries": [...], "samples": [...],
+  /// "caption": "..."}: the boundaries as `results` prints them, the analysed points as `plot`
+  /// draws them (grid_point, x, y, stable) and its caption). The command line's sources take
+  /// them from the kinds' reports (kinds/<kind>/report/, docs/KINDS.md).
+  virtual std::vector<std::string> kind_views() const = 0;
+  /// The view `view` (one of kind_views()) of an experiment; nullopt for an unknown
   /// experiment.
-  /// @throws std::invalid_argument for an experiment of another kind.
-  virtual std::optional<nlohmann::json> thresholds(std::int64_t experiment_id) = 0;
-  /// {"experiment": {..., "boundary": its plane (x, y, their ranges and units)}, "boundaries":
-  /// [...], "samples": [...], "caption": "..."} of a boundary experiment: the boundaries as
-  /// `bikeofc results ID --format json` prints them, the analysed points as `bikeofc plot`
-  /// draws them (grid_point, x, y, stable) and its caption; nullopt for an unknown experiment.
-  /// @throws std::invalid_argument for an experiment of another kind.
-  virtual std::optional<nlohmann::json> boundaries(std::int64_t experiment_id) = 0;
+  /// @throws std::invalid_argument for an experiment of a kind without that view.
+  virtual std::optional<nlohmann::json> kind_view(const std::string& view,
+                                                  std::int64_t experiment_id) = 0;
   /// {"experiment": {progress keys, "axes", "core_version", "seed"}, "spec": the stored spec,
   /// "conventions": the line every results header and figure names them in}: what the
   /// experiment's page shows above its figures; nullopt for an unknown experiment. The

@@ -7,7 +7,6 @@
 #include "bikeofc/storage/experiment_progress.hpp"
 #include "boundary/report/boundary_plot.hpp"
 #include "boundary/report/boundary_results.hpp"
-#include "experiment_captions.hpp"
 
 namespace bikeofc::cli {
 

@@ -3,6 +3,8 @@
 #include <nlohmann/json.hpp>
 
 #include "bikeofc/core/stability_rate.hpp"
+#include "conventions.hpp"
+#include "experiment_captions.hpp"
 #include "json_output.hpp"
 #include "table_format.hpp"
 
@@ -140,6 +142,18 @@ std::vector<PlaneBoundary> plane_boundaries(
     boundaries.push_back(std::move(drawn));
   }
   return boundaries;
+}
+
+std::string boundary_caption(const storage::ExperimentRow& experiment,
+                             const std::vector<storage::StoredBoundary>& rows,
+                             const FigureOptions& figure) {
+  std::int64_t evaluations = 0;
+  for (const auto& row : rows) evaluations += row.evaluations;
+  const std::int64_t n = rows.empty() ? 0 : rows.front().lattice_points;
+  return figure_caption({experiment.name, fixed_parameters(experiment),
+                         std::to_string(evaluations) + " stability analyses on a " +
+                             std::to_string(n) + " x " + std::to_string(n) + " lattice"},
+                        conventions_line(experiment), figure);
 }
 
 }  // namespace bikeofc::cli

@@ -31,4 +31,10 @@ std::vector<PlaneBoundary> plane_boundaries(
 /// The boundary experiment's plane: its two parameters and their ranges.
 PlaneAxes boundary_plane(const storage::ExperimentRow& experiment);
 
+/// The caption of the boundaries' figure (FILE.txt beside it; the dashboard's too): the
+/// traced boundaries, with the stability analyses they took and the fixed parameters.
+std::string boundary_caption(const storage::ExperimentRow& experiment,
+                             const std::vector<storage::StoredBoundary>& rows,
+                             const FigureOptions& figure);
+
 }  // namespace bikeofc::cli

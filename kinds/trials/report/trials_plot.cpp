@@ -14,9 +14,9 @@
 #include <stdexcept>
 
 #include "axis_label.hpp"
-#include "experiment_captions.hpp"
 #include "gnuplot.hpp"
 #include "table_format.hpp"
+#include "trials/report/trials_caption.hpp"
 #include "trials/report/trials_report.hpp"
 #include "usage_error.hpp"
 

@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "bikeofc/core/batched_trials.hpp"
-#include "experiment_captions.hpp"
 #include "result_rows.hpp"
+#include "trials/report/trials_caption.hpp"
 
 namespace bikeofc::cli {
 

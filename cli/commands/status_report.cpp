@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <optional>
+#include <type_traits>
 
+#include "bikeofc/kinds/report_kinds.hpp"
 #include "bikeofc/storage/experiment_progress.hpp"
 #include "commands.hpp"
 #include "failed_jobs_report.hpp"
@@ -58,18 +61,15 @@ std::optional<double> eta_seconds(const nlohmann::json& experiment) {
 std::string progress_text(const nlohmann::json& experiment) {
   namespace key = storage::progress_key;
   if (const auto adaptive = experiment.find(key::adaptive); adaptive != experiment.end()) {
-    const auto count = [&](const char* name) {
-      return std::to_string(adaptive->value(name, std::int64_t{0}));
-    };
-    if (adaptive->contains("thresholds")) {
-      std::string text = "round " + count("rounds") + ": " + count("converged") + "/" +
-                         count("thresholds") + " converged";
-      if (adaptive->value("budget_spent", std::int64_t{0}) > 0)
-        text += ", " + count("budget_spent") + " budget spent";
-      return text;
-    }
-    return "level " + count("levels_done") + "/" + count("levels") + ": " + count("traced") + "/" +
-           count("boundaries") + " traced";
+    // An adaptive kind's progress in its own terms (ReportKind's progress_text).
+    const std::string kind = experiment.value(key::kind, "");
+    std::optional<std::string> text;
+    spec::for_each_kind([&]<class Kind>(std::type_identity<Kind>) {
+      if constexpr (requires { ReportKind<Kind>::progress_text(*adaptive); }) {
+        if (kind == Kind::kName) text = ReportKind<Kind>::progress_text(*adaptive);
+      }
+    });
+    if (text) return *text;
   }
   const auto done = experiment.value(key::results_done, std::int64_t{0});
   const auto total = experiment.value(key::results_total, std::int64_t{0});

@@ -63,6 +63,9 @@ struct KindTable {
 ///       nullptr; where there is one, nlohmann::json dashboard_view(storage::ResultStore&,
 ///       const storage::ExperimentRow&) answers it;
 ///   bool kResultsAreABudget     `check`: its results total is a budget it may stop short of;
+///       where it is (an adaptive kind), std::string progress_text(const nlohmann::json&
+///       adaptive) is its progress in its own terms (`status`, `run`, `experiments`), from
+///       the "adaptive" object of its progress JSON;
 ///   nlohmann::ordered_json store(const Computation&)  `check`'s "store" (null for none);
 ///   std::int64_t time_sample(const spec::ExperimentSpec&, const spec::SweepPoint&)  `check`'s
 ///       estimate: computes one sample of the kind's work at the point and returns how many

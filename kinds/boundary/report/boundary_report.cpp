@@ -20,6 +20,14 @@ void BoundaryReport::print_results(storage::ResultStore& store,
   print_boundary_results(experiment, store.boundaries(request.id), request.format, out);
 }
 
+std::string BoundaryReport::progress_text(const nlohmann::json& adaptive) {
+  const auto count = [&](const char* name) {
+    return std::to_string(adaptive.value(name, std::int64_t{0}));
+  };
+  return "level " + count("levels_done") + "/" + count("levels") + ": " + count("traced") + "/" +
+         count("boundaries") + " traced";
+}
+
 void BoundaryReport::plot(storage::ResultStore& store, const storage::ExperimentRow& experiment,
                           const PlotRequest& request) {
   const auto rows = store.boundaries(request.id);

@@ -32,6 +32,9 @@ struct ReportKind<spec::BoundaryComputation> {
   static nlohmann::json dashboard_view(storage::ResultStore& store,
                                        const storage::ExperimentRow& experiment);
   static constexpr bool kResultsAreABudget = true;  // it stops where its boundaries close
+  /// Its progress as `status`, `run` and `experiments` print it, from the "adaptive" object
+  /// of its progress (storage/experiment_progress.hpp): "level 1/3: 0/1 traced".
+  static std::string progress_text(const nlohmann::json& adaptive);
   static nlohmann::ordered_json store(const spec::BoundaryComputation&) { return nullptr; }
   /// One analysis, as a stability experiment's.
   static std::int64_t time_sample(const spec::ExperimentSpec& spec, const spec::SweepPoint& point) {

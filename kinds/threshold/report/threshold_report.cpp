@@ -50,6 +50,17 @@ void ThresholdReport::print_results(storage::ResultStore& store,
   print_threshold_results(experiment, store.thresholds(request.id), request.format, out);
 }
 
+std::string ThresholdReport::progress_text(const nlohmann::json& adaptive) {
+  const auto count = [&](const char* name) {
+    return std::to_string(adaptive.value(name, std::int64_t{0}));
+  };
+  std::string text = "round " + count("rounds") + ": " + count("converged") + "/" +
+                     count("thresholds") + " converged";
+  if (adaptive.value("budget_spent", std::int64_t{0}) > 0)
+    text += ", " + count("budget_spent") + " budget spent";
+  return text;
+}
+
 void ThresholdReport::plot(storage::ResultStore& store, const storage::ExperimentRow& experiment,
                            const PlotRequest& request) {
   plot_thresholds(experiment, store.thresholds(request.id), store.point_summaries(request.id),

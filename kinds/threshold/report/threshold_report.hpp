@@ -32,6 +32,9 @@ struct ReportKind<spec::ThresholdComputation> {
   static nlohmann::json dashboard_view(storage::ResultStore& store,
                                        const storage::ExperimentRow& experiment);
   static constexpr bool kResultsAreABudget = true;  // it stops when its thresholds converge
+  /// Its progress as `status`, `run` and `experiments` print it, from the "adaptive" object
+  /// of its progress (storage/experiment_progress.hpp): "round 3: 1/2 converged, ...".
+  static std::string progress_text(const nlohmann::json& adaptive);
   static nlohmann::ordered_json store(const spec::ThresholdComputation&) { return nullptr; }
   /// Trials, as a trials experiment's.
   static std::int64_t time_sample(const spec::ExperimentSpec& spec, const spec::SweepPoint& point) {

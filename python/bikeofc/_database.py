@@ -155,8 +155,8 @@ class Experiment:
 
 
 def _kind_table(method, doc):
-    """Experiment's method `method`: the table of rows of its kind's own (the native module's
-    method of that name, `results ID --format json`)."""
+    """Experiment's method `method`: the rows of its kind's own table, `results ID --format
+    json`'s (the native module's method of that name)."""
 
     def table(self):
         return _frame(getattr(self._database._native, method)(self.id))

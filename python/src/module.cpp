@@ -13,7 +13,6 @@
 #include <mutex>
 #include <optional>
 #include <string>
-#include <string_view>
 #include <type_traits>
 #include <variant>
 #include <vector>
@@ -373,11 +372,6 @@ void bind_database(py::module_& module) {
   database.def("point_parameters", &Database::point_parameters, py::arg("id"))
       .def("failed_jobs", &Database::failed_jobs, py::arg("id"))
       .def("compare", &Database::compare, py::arg("a"), py::arg("b"), py::arg("confidence"));
-  // The kinds as specs and the store spell them, in spec::Computation's order.
-  py::list kind_names;
-  for (const std::string_view name : spec::kind_names())
-    kind_names.append(py::str(std::string(name)));
-  module.attr("kind_names") = kind_names;
 }
 
 }  // namespace bikeofc::python

@@ -7,10 +7,23 @@ pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 
-# The page, as a C++ string: edits of the HTML rebuild it.
+# The page, as a C++ string: edits of the HTML rebuild it. Each kind's view (its figure, table
+# and progress: kinds/<kind>/report/<kind>_view.js, docs/KINDS.md) is spliced in where the page
+# says /*@BIKEOFC_KIND_VIEWS@*/, in kinds/kinds.cmake's order.
 set(BIKEOFC_DASHBOARD_PAGE ${CMAKE_CURRENT_SOURCE_DIR}/src/dashboard_page.html)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${BIKEOFC_DASHBOARD_PAGE})
 file(READ ${BIKEOFC_DASHBOARD_PAGE} BIKEOFC_DASHBOARD_PAGE_TEXT)
+set(BIKEOFC_KIND_VIEWS "")
+foreach(kind IN LISTS BIKEOFC_KINDS)
+  set(view ${PROJECT_SOURCE_DIR}/kinds/${kind}/report/${kind}_view.js)
+  if(EXISTS ${view})
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${view})
+    file(READ ${view} text)
+    string(APPEND BIKEOFC_KIND_VIEWS "${text}\n")
+  endif()
+endforeach()
+string(REPLACE "/*@BIKEOFC_KIND_VIEWS@*/\n" "${BIKEOFC_KIND_VIEWS}" BIKEOFC_DASHBOARD_PAGE_TEXT
+       "${BIKEOFC_DASHBOARD_PAGE_TEXT}")
 configure_file(src/dashboard_page.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/dashboard_page.cpp @ONLY)
 
 add_library(bikeofc_dashboard STATIC src/dashboard_server.cpp src/connection_guard.cpp src/request_checks.cpp src/tcp_bytes.cpp ${CMAKE_CURRENT_BINARY_DIR}/dashboard_page.cpp)

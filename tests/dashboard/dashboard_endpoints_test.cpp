@@ -13,9 +13,12 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <string>
+#include <string_view>
 
 #include "bikeofc/core/parameter_registry.hpp"
 #include "bikeofc/core/stability_rate.hpp"
+#include "bikeofc/spec/computation.hpp"
 #include "cli_process.hpp"
 #include "dashboard_process.hpp"
 #include "runner_harness.hpp"
@@ -155,6 +158,21 @@ TEST_F(DashboardEndpoints, ThePageFetchesNothingButTheDashboard) {
   EXPECT_EQ(body.find("https:"), std::string::npos);
   EXPECT_EQ(body.find("//cdn"), std::string::npos);
   EXPECT_EQ(body.find("<script src"), std::string::npos);
+}
+
+// Every kind's view (kinds/<kind>/report/<kind>_view.js) is spliced into the served page, in
+// the kinds' order, so that no kind's experiments read "this page has no view".
+TEST_F(DashboardEndpoints, ThePageHasAViewOfEveryKindInTheKindsOrder) {
+  const auto page = client_.Get("/");
+  ASSERT_TRUE(page);
+  std::size_t previous = 0;
+  for (const std::string_view kind : bikeofc::spec::kind_names()) {
+    const std::size_t at = page->body.find("KIND_VIEWS." + std::string(kind) + " = {");
+    ASSERT_NE(at, std::string::npos) << "no view of " << kind;
+    EXPECT_GT(at, previous) << kind;
+    previous = at;
+  }
+  EXPECT_EQ(page->body.find("@BIKEOFC_KIND_VIEWS@"), std::string::npos);
 }
 
 // An experiment's page: its spec as stored, the conventions line `results` prints in its

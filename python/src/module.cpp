@@ -262,10 +262,14 @@ class Database {
   static void require_trials(const storage::ExperimentRow& experiment, const char* what) {
     std::visit(
         [&]<class Kind>(const Kind&) {
-          if constexpr (!cli::ReportKind<Kind>::kHasTrials)
+          using Report = cli::ReportKind<Kind>;
+          if constexpr (!Report::kHasTrials) {
+            static_assert(Report::kPythonTable != nullptr,
+                          "a kind without trials has its results in a Python table of its own");
             throw cli::UsageError(std::string(what) + ": " + describe(experiment) +
-                                  " has no trials; its results are in " +
-                                  cli::ReportKind<Kind>::kPythonTable + "()");
+                                  " has no trials; its results are in " + Report::kPythonTable +
+                                  "()");
+          }
         },
         experiment.computation);
   }

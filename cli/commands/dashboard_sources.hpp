@@ -1,13 +1,15 @@
 #pragma once
 // Where `bikeofc dashboard` (and `bikeofc-coordinator --http`, which runs it) gets what it
 // shows: the numbers of `bikeofc status --format json` (status_report.hpp) and of `bikeofc
-// results --format json` (result_rows.hpp, threshold_results.hpp), from a result database alone
-// (read-only) or from the deployment's coordinator, with its database for the per-point tables.
+// results --format json` (result_rows.hpp, and each kind's own view from its reports,
+// kinds/<kind>/report/), from a result database alone (read-only) or from the deployment's
+// coordinator, with its database for the per-point tables.
 
 #include <chrono>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "bikeofc/dashboard/dashboard_source.hpp"
 #include "bikeofc/protocol/coordinator_client.hpp"
@@ -22,8 +24,9 @@ class DatabaseDashboardSource : public dashboard::DashboardSource {
   nlohmann::json workers() override;
   nlohmann::json failures() override;
   std::optional<nlohmann::json> points(std::int64_t experiment_id) override;
-  std::optional<nlohmann::json> thresholds(std::int64_t experiment_id) override;
-  std::optional<nlohmann::json> boundaries(std::int64_t experiment_id) override;
+  std::vector<std::string> kind_views() const override;
+  std::optional<nlohmann::json> kind_view(const std::string& view,
+                                          std::int64_t experiment_id) override;
   std::optional<nlohmann::json> about(std::int64_t experiment_id) override;
   std::optional<std::string> results_csv(std::int64_t experiment_id) override;
   std::optional<std::string> read_only_reason() const override;
@@ -45,8 +48,9 @@ class CoordinatorDashboardSource : public dashboard::DashboardSource {
   nlohmann::json workers() override;
   nlohmann::json failures() override;
   std::optional<nlohmann::json> points(std::int64_t experiment_id) override;
-  std::optional<nlohmann::json> thresholds(std::int64_t experiment_id) override;
-  std::optional<nlohmann::json> boundaries(std::int64_t experiment_id) override;
+  std::vector<std::string> kind_views() const override;
+  std::optional<nlohmann::json> kind_view(const std::string& view,
+                                          std::int64_t experiment_id) override;
   std::optional<nlohmann::json> about(std::int64_t experiment_id) override;
   std::optional<std::string> results_csv(std::int64_t experiment_id) override;
   std::optional<std::string> read_only_reason() const override;

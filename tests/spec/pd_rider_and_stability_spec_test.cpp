@@ -114,9 +114,14 @@ TEST(StabilitySpec, RefusesTrialsAndUnknownKinds) {
   errors = errors_of(document);
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_EQ(errors[0].pointer, "/kind");
-  EXPECT_NE(errors[0].message.find("\"trials\", \"stability\", \"threshold\" or \"boundary\""),
-            std::string::npos)
-      << errors[0].message;
+  // Every kind is named, in the kinds' order: "\"trials\", \"stability\", ... or \"...\"".
+  std::string kinds;
+  const std::vector<std::string_view>& names = kind_names();
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) kinds += i + 1 == names.size() ? " or " : ", ";
+    kinds += "\"" + std::string(names[i]) + "\"";
+  }
+  EXPECT_NE(errors[0].message.find(kinds), std::string::npos) << errors[0].message;
   // Without a kind, trials stay required.
   document.erase("kind");
   document.erase("trials");

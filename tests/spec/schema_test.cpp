@@ -79,8 +79,11 @@ TEST(ExperimentSchema, IsDraft202012AndListsTheParsersTopLevelFields) {
   // required).
   EXPECT_EQ(experiment.at("required"), json({"name", "model"}));
   const json& condition = experiment.at("allOf").at(0);
-  EXPECT_EQ(condition.at("if").at("properties").at("kind").at("enum"),
-            json({"stability", "threshold", "boundary"}));
+  json without_trial_count = json::array();  // stability, threshold, boundary
+  for_each_kind([&]<class K>(std::type_identity<K>) {
+    if (!detail::SpecKind<K>::kHasTrialCount) without_trial_count.push_back(K::kName);
+  });
+  EXPECT_EQ(condition.at("if").at("properties").at("kind").at("enum"), without_trial_count);
   EXPECT_EQ(condition.at("then").at("properties").at("trials").at("const"), 1);
   EXPECT_EQ(condition.at("else").at("required"), json({"trials"}));
   const json& threshold = experiment.at("allOf").at(1);

@@ -9,6 +9,8 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "bikeofc/core/parameter_registry.hpp"
 #include "bikeofc/spec/computation.hpp"
@@ -50,6 +52,17 @@ std::string stored_kind_list(const std::string& path) {
                  "type = 'table' AND name = 'experiments'");
   return text.substr(0, text.find(')') + 1);
 }
+
+// "kind IN (...)" of `kinds`, as the schema script writes the list.
+std::string kind_list(const std::vector<std::string_view>& kinds) {
+  std::string list;
+  for (const std::string_view kind : kinds)
+    list += (list.empty() ? "'" : ", '") + std::string(kind) + "'";
+  return "kind IN (" + list + ")";
+}
+
+// The newest kind of this build's (the list's last), which a build with fewer kinds lacks.
+std::string newest_kind() { return std::string(spec::kind_names().back()); }
 
 // Every row of the tables the widening rebuilds, or that refer to them, as SQLite quotes it.
 std::string rows_kept(const std::string& path) {
@@ -101,10 +114,7 @@ TEST(CheckLists, ANewFileHasThisBuildsNamesInEachList) {
   testing_support::TemporaryDirectory directory;
   const std::string path = (directory.path() / "new.db").string();
   { ResultStore store(path); }
-  std::string kinds;
-  for (const std::string_view kind : spec::kind_names())
-    kinds += (kinds.empty() ? "'" : ", '") + std::string(kind) + "'";
-  EXPECT_EQ(stored_kind_list(path), "kind IN (" + kinds + ")");
+  EXPECT_EQ(stored_kind_list(path), kind_list(spec::kind_names()));
   int id = 1;
   for (const std::string_view kind : spec::kind_names()) {
     EXPECT_EQ(query_text(
@@ -129,9 +139,11 @@ TEST(CheckLists, AFileWhoseKindListLacksAKindIsWidenedOnOpenWithEveryRowKept) {
   testing_support::TemporaryDirectory directory;
   const std::string path = (directory.path() / "narrow.db").string();
   make_two_experiments(path);
-  rewrite_experiments_ddl(path, ", ''boundary''", "");
-  ASSERT_EQ(stored_kind_list(path), "kind IN ('trials', 'stability', 'threshold')");
-  ASSERT_NE(query_text(path, insert_experiment(9, "boundary"), true).find("CHECK constraint"),
+  std::vector<std::string_view> older_kinds = spec::kind_names();
+  older_kinds.pop_back();
+  rewrite_experiments_ddl(path, ", ''" + newest_kind() + "''", "");
+  ASSERT_EQ(stored_kind_list(path), kind_list(older_kinds));
+  ASSERT_NE(query_text(path, insert_experiment(9, newest_kind()), true).find("CHECK constraint"),
             std::string::npos);
   const std::string before = rows_kept(path);
   {
@@ -139,7 +151,7 @@ TEST(CheckLists, AFileWhoseKindListLacksAKindIsWidenedOnOpenWithEveryRowKept) {
     EXPECT_EQ(store.experiments().size(), 2u);
     EXPECT_EQ(store.thresholds(2).size(), 1u);
   }
-  EXPECT_EQ(stored_kind_list(path), "kind IN ('trials', 'stability', 'threshold', 'boundary')");
+  EXPECT_EQ(stored_kind_list(path), kind_list(spec::kind_names()));
   EXPECT_EQ(rows_kept(path), before);
   EXPECT_EQ(query_text(path, "PRAGMA user_version"), std::to_string(kResultSchemaVersion));
   EXPECT_EQ(query_text(path, "PRAGMA integrity_check"), "ok");
@@ -153,8 +165,9 @@ TEST(CheckLists, AFileWhoseKindListLacksAKindIsWidenedOnOpenWithEveryRowKept) {
                        "'experiments_by_hash'"),
             "1");
   // The kind is accepted now, and deleting an experiment still cascades to its rows.
-  EXPECT_EQ(query_text(path, std::string(insert_experiment(9, "boundary")) + " RETURNING id", true),
-            "9");
+  EXPECT_EQ(
+      query_text(path, std::string(insert_experiment(9, newest_kind())) + " RETURNING id", true),
+      "9");
   run_sql(path, "PRAGMA foreign_keys = ON; DELETE FROM experiments WHERE id IN (1, 2);");
   EXPECT_EQ(query_text(path, "SELECT COUNT(*) FROM points"), "0");
   EXPECT_EQ(query_text(path, "SELECT COUNT(*) FROM trials"), "0");
@@ -165,8 +178,8 @@ TEST(CheckLists, ANewerBuildsKindIsNeverDroppedAndItsExperimentIsRefusedNotMisre
   testing_support::TemporaryDirectory directory;
   const std::string path = (directory.path() / "newer.db").string();
   make_two_experiments(path);
-  // A build of the same schema version with a kind "fifth" and without "boundary".
-  rewrite_experiments_ddl(path, "''boundary''", "''fifth''");
+  // A build of the same schema version with a kind "fifth" and without the newest kind.
+  rewrite_experiments_ddl(path, "''" + newest_kind() + "''", "''fifth''");
   run_sql(path, insert_experiment(3, "fifth"));
   const std::string before = rows_kept(path);
   {
@@ -179,8 +192,9 @@ TEST(CheckLists, ANewerBuildsKindIsNeverDroppedAndItsExperimentIsRefusedNotMisre
       EXPECT_NE(std::string(error.what()).find("kind 'fifth'"), std::string::npos) << error.what();
     }
   }
-  EXPECT_EQ(stored_kind_list(path),
-            "kind IN ('trials', 'stability', 'threshold', 'boundary', 'fifth')");
+  std::vector<std::string_view> widened = spec::kind_names();
+  widened.push_back("fifth");
+  EXPECT_EQ(stored_kind_list(path), kind_list(widened));
   EXPECT_EQ(rows_kept(path), before);
   EXPECT_EQ(query_text(path, "PRAGMA integrity_check"), "ok");
   // Opened again, nothing is rebuilt: the list has every name of this build's.

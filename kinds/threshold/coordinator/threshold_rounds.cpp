@@ -14,7 +14,7 @@ namespace bikeofc::coordinator {
 
 struct ThresholdRounds::Threshold {
   std::int64_t grid_point = 0;
-  std::string edge;                  // "single", "lower" or "upper"
+  std::string edge;                  // spec::ThresholdEdgeName
   nlohmann::json values;             // the grid point's values
   analysis::StimulusAxis axis;       // the edge's part of the stimulus range
   std::vector<std::int64_t> levels;  // the spec's level index of each candidate level
@@ -24,7 +24,7 @@ struct ThresholdRounds::Threshold {
   std::int64_t trials = 0;  // in the rounds stored
   std::int64_t skids = 0;
   std::int64_t rounds = 0;
-  std::string status = "running";
+  std::string status{spec::ThresholdStatus::kRunning};
   std::vector<std::size_t> round{};  // the current round's candidate levels, ascending
 };
 
@@ -101,7 +101,7 @@ std::vector<Job> ThresholdRounds::advance(const std::vector<storage::TrialOutcom
   // round, so that a caller may pass only the trials stored since its last call.
   std::vector<char> keep(stored.size(), 0);
   for (Threshold& threshold : thresholds_) {
-    while (threshold.status == "running") {
+    while (threshold.status == spec::ThresholdStatus::kRunning) {
       // The round's trials and whether each is stored.
       std::map<std::size_t, std::pair<std::int64_t, std::int64_t>> counts;  // level: skids, n
       std::vector<std::int64_t> missing;                                // trial numbers, ascending
@@ -166,9 +166,9 @@ std::vector<Job> ThresholdRounds::advance(const std::vector<storage::TrialOutcom
       const double width = threshold.axis.from_unit(threshold.estimate.upper) -
                            threshold.axis.from_unit(threshold.estimate.lower);
       if (computation_.interval_width && width <= *computation_.interval_width) {
-        threshold.status = "converged";
+        threshold.status = spec::ThresholdStatus::kConverged;
       } else if (threshold.trials >= computation_.trial_budget) {
-        threshold.status = "budget_spent";
+        threshold.status = spec::ThresholdStatus::kBudgetSpent;
       } else {
         threshold.round = analysis::place_round(
             threshold.posterior,
@@ -185,8 +185,9 @@ std::vector<Job> ThresholdRounds::advance(const std::vector<storage::TrialOutcom
 }
 
 bool ThresholdRounds::done() const {
-  return std::all_of(thresholds_.begin(), thresholds_.end(),
-                     [](const Threshold& threshold) { return threshold.status != "running"; });
+  return std::all_of(thresholds_.begin(), thresholds_.end(), [](const Threshold& threshold) {
+    return threshold.status != spec::ThresholdStatus::kRunning;
+  });
 }
 
 std::vector<storage::StoredThreshold> ThresholdRounds::rows() const {

@@ -117,7 +117,8 @@ void plot_thresholds(const storage::ExperimentRow& experiment,
       const std::string where = grid_point_label(members.front()->values);
       std::string summary;
       for (const auto* row : members) {
-        summary += (summary.empty() ? "" : "; ") + (row->edge == "single" ? "" : row->edge + " ") +
+        summary += (summary.empty() ? "" : "; ") +
+                   (row->edge == spec::ThresholdEdgeName::kSingle ? "" : row->edge + " ") +
                    format_number(row->estimate, "%.4g") + " [" +
                    format_number(row->interval_low, "%.4g") + ", " +
                    format_number(row->interval_high, "%.4g") + "], " + std::to_string(row->trials) +

@@ -113,7 +113,7 @@ KindTable ThresholdReport::python_table(storage::ResultStore& store,
   for (const auto& row : store.thresholds(experiment.id))
     table.rows.push_back(threshold_row_json(experiment, row));
   storage::StoredThreshold shape;
-  shape.edge = "single";  // a row needs a valid edge to be written
+  shape.edge = spec::ThresholdEdgeName::kSingle;  // a row needs a valid edge to be written
   table.shape = threshold_row_json(experiment, shape);
   return table;
 }

@@ -9,14 +9,18 @@ namespace bikeofc::spec {
 std::vector<ThresholdEdge> threshold_edges(const ThresholdComputation& computation) {
   const analysis::StimulusAxis& axis = computation.axis;
   analysis::PsychometricShape shape = computation.shape;
-  if (!computation.window_inside) return {{"single", axis, shape, 0}};
+  if (!computation.window_inside)
+    return {{std::string(ThresholdEdgeName::kSingle), axis, shape, 0}};
   const double inside = *computation.window_inside;
   analysis::PsychometricShape falling = shape, rising = shape;
   falling.direction = analysis::SkidDirection::falling;
   rising.direction = analysis::SkidDirection::rising;
   // Each edge's trial numbers after the other's whole budget: they never share a key.
-  return {{"lower", {axis.low, inside, axis.scale}, falling, 0},
-          {"upper", {inside, axis.high, axis.scale}, rising, computation.trial_budget}};
+  return {{std::string(ThresholdEdgeName::kLower), {axis.low, inside, axis.scale}, falling, 0},
+          {std::string(ThresholdEdgeName::kUpper),
+           {inside, axis.high, axis.scale},
+           rising,
+           computation.trial_budget}};
 }
 
 const char* threshold_range_side(const ThresholdComputation& computation,

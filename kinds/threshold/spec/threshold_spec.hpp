@@ -39,6 +39,22 @@ struct ThresholdComputation {
   std::int64_t thresholds_per_grid_point() const { return window_inside ? 2 : 1; }
 };
 
+/// A threshold's edge as the store spells it (thresholds.edge, its CHECK list): a one-sided
+/// threshold's one edge, or a window's lower (falling) and upper (rising) edge
+/// (threshold_edges.hpp).
+struct ThresholdEdgeName {
+  static constexpr std::string_view kSingle = "single", kLower = "lower", kUpper = "upper";
+  static constexpr std::array<std::string_view, 3> kAll{kSingle, kLower, kUpper};
+};
+
+/// A threshold's status as the store spells it (thresholds.status, its CHECK list): running
+/// until its credible interval is narrow enough (converged) or its trial budget is spent.
+struct ThresholdStatus {
+  static constexpr std::string_view kRunning = "running", kConverged = "converged",
+                                    kBudgetSpent = "budget_spent";
+  static constexpr std::array<std::string_view, 3> kAll{kRunning, kConverged, kBudgetSpent};
+};
+
 /// Its spec: the "threshold" object (threshold_object.hpp), its stimulus axis, its planning
 /// cost (threshold_kind.cpp).
 template <>

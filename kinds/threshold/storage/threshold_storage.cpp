@@ -7,8 +7,9 @@
 namespace bikeofc::storage::detail {
 
 std::vector<CheckList> StorageKind<spec::ThresholdComputation>::check_lists() {
-  return {{"thresholds", "edge", {kThresholdEdges.begin(), kThresholdEdges.end()}},
-          {"thresholds", "status", {kThresholdStatuses.begin(), kThresholdStatuses.end()}}};
+  using spec::ThresholdEdgeName, spec::ThresholdStatus;
+  return {{"thresholds", "edge", {ThresholdEdgeName::kAll.begin(), ThresholdEdgeName::kAll.end()}},
+          {"thresholds", "status", {ThresholdStatus::kAll.begin(), ThresholdStatus::kAll.end()}}};
 }
 
 std::optional<AdaptiveProgress> StorageKind<spec::ThresholdComputation>::progress(

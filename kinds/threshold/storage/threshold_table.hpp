@@ -43,14 +43,8 @@ static_assert(field_count<storage::StoredThreshold> == member_count<storage::Sto
 
 namespace bikeofc::storage::detail {
 
-/// What a threshold row's edge and status may be (the CHECK lists of thresholds.edge and
-/// thresholds.status, check_lists.hpp).
 /// The schema version that added the thresholds table (and the kind).
 inline constexpr std::int64_t kThresholdsSchemaVersion = 9;
-
-inline constexpr std::array<std::string_view, 3> kThresholdEdges{"single", "lower", "upper"};
-inline constexpr std::array<std::string_view, 3> kThresholdStatuses{"running", "converged",
-                                                                    "budget_spent"};
 
 class ThresholdTable {
  public:

@@ -24,7 +24,7 @@ BoundaryRounds::BoundaryRounds(std::int64_t experiment_id, const spec::Experimen
     row.experiment_id = experiment_id_;
     row.grid_point = grid_point;
     row.values = std::move(values);
-    row.status = "tracing";
+    row.status = spec::BoundaryStatus::kTracing;
     row.lattice_points = lattice_points_;
     rows_.push_back(std::move(row));
   }
@@ -48,7 +48,7 @@ std::vector<Job> BoundaryRounds::advance(
         known, computation_.x_range, computation_.y_range, computation_.settings);
     for (const analysis::LatticePoint& p : progress.missing)
       jobs.push_back({experiment_id_, first_point + p.i * n + p.j, protocol::PointAnalysis{}});
-    row.status = progress.complete() ? "done" : "tracing";
+    row.status = progress.complete() ? spec::BoundaryStatus::kDone : spec::BoundaryStatus::kTracing;
     row.level = progress.level;
     row.evaluations = static_cast<std::int64_t>(progress.traced.samples.size());
     row.polylines = progress.traced.polylines;
@@ -71,8 +71,9 @@ std::vector<Job> BoundaryRounds::advance(
 }
 
 bool BoundaryRounds::done() const {
-  return std::all_of(rows_.begin(), rows_.end(),
-                     [](const storage::StoredBoundary& row) { return row.status == "done"; });
+  return std::all_of(rows_.begin(), rows_.end(), [](const storage::StoredBoundary& row) {
+    return row.status == spec::BoundaryStatus::kDone;
+  });
 }
 
 }  // namespace bikeofc::coordinator

@@ -40,6 +40,13 @@ struct BoundaryComputation {
   }
 };
 
+/// A traced boundary's status as the store spells it (boundaries.status, its CHECK list):
+/// tracing until its finest level is done.
+struct BoundaryStatus {
+  static constexpr std::string_view kTracing = "tracing", kDone = "done";
+  static constexpr std::array<std::string_view, 2> kAll{kTracing, kDone};
+};
+
 /// Its spec: the "boundary" object (boundary_object.hpp), its plane's two axes, its planning
 /// cost; its results are counted as a stability experiment's (boundary_kind.cpp).
 template <>

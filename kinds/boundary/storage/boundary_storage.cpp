@@ -7,7 +7,8 @@
 namespace bikeofc::storage::detail {
 
 std::vector<CheckList> StorageKind<spec::BoundaryComputation>::check_lists() {
-  return {{"boundaries", "status", {kBoundaryStatuses.begin(), kBoundaryStatuses.end()}}};
+  using spec::BoundaryStatus;
+  return {{"boundaries", "status", {BoundaryStatus::kAll.begin(), BoundaryStatus::kAll.end()}}};
 }
 
 std::optional<AdaptiveProgress> StorageKind<spec::BoundaryComputation>::progress(

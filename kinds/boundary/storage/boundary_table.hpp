@@ -41,9 +41,6 @@ namespace bikeofc::storage::detail {
 /// The schema version that added the boundaries table (and the kind).
 inline constexpr std::int64_t kBoundariesSchemaVersion = 10;
 
-/// What a boundary row's status may be (the CHECK list of boundaries.status, check_lists.hpp).
-inline constexpr std::array<std::string_view, 2> kBoundaryStatuses{"tracing", "done"};
-
 class BoundaryTable {
  public:
   explicit BoundaryTable(Connection& db) : db_(db) {}

@@ -37,8 +37,8 @@ constexpr void for_each_kind(Visitor&& visit) {
   (std::make_index_sequence<std::variant_size_v<Computation>>{});
 }
 
-/// The kind as specs ("kind") and the store (experiments.kind) spell it: "trials",
-/// "stability", "threshold", "boundary".
+/// The kind as specs ("kind") and the store (experiments.kind) spell it: its computation's
+/// kName ("trials", "stability", ...; kinds/kinds.cmake lists the kinds).
 const char* kind_name(const Computation& computation);
 /// The kind names, in the variant's order.
 const std::vector<std::string_view>& kind_names();

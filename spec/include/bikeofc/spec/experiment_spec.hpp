@@ -12,10 +12,9 @@
 // and delays) sets kh0..kh4, kb1..kb4 and tau1..tau4; either is overridden by what it sets.
 // Top-level spec fields: name, the registry's top-level fields, trials, seed, parameters,
 // sweep, combine ("grid"|"zip"), description, job_size (trials per job; default chosen by the
-// coordinator), kind ("trials", the default, or "stability": one linear stability analysis per
-// point, no trials; "trials" may then be left out or be 1, and the experiment has no trial
-// count: spec/computation.hpp; or "threshold": adaptive trials, "trials" left out, and the
-// "threshold" object, kinds/threshold/spec/threshold_object.hpp).
+// coordinator), kind ("trials", the default, or another kind's name; each kind's own fields,
+// such as a threshold experiment's "threshold" object, are read by the kind: docs/KINDS.md,
+// kinds/<kind>/spec/).
 //
 // Sweep axes are combined in the order of the "sweep" object's keys as nlohmann::json holds
 // them, i.e. sorted by name (nlohmann::json does not keep the order of the text, and the

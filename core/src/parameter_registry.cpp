@@ -23,6 +23,16 @@ Enum checked_choice(std::string_view name) {
   return *value;
 }
 
+// An integer setter's value as an int. Its callers check the range first (spec, options, the
+// Python module), as for a choice; a value that is no int (NaN, a fraction, beyond int) is their
+// error, refused here rather than converted with undefined behaviour.
+int checked_integer(double value) {
+  BIKEOFC_CHECK(value >= std::numeric_limits<int>::min() &&
+                    value <= std::numeric_limits<int>::max() && value == std::trunc(value),
+                "an integer setter was given " + std::to_string(value) + ", which is no int");
+  return static_cast<int>(value);
+}
+
 std::vector<std::string_view> subject_choices() {
   std::vector<std::string_view> choices = enum_names<RiderSubject>();
   choices.emplace_back("custom");  // keeps the rider values as they are
@@ -33,8 +43,8 @@ std::vector<std::string_view> subject_choices() {
 #define BIKEOFC_NUMBER(member)                                \
   .set_number = [](PointSpec& p, double v) { p.member = v; }, \
   .get_number = [](const PointSpec& p) { return static_cast<double>(p.member); }
-#define BIKEOFC_INTEGER(member)                                                 \
-  .set_number = [](PointSpec& p, double v) { p.member = static_cast<int>(v); }, \
+#define BIKEOFC_INTEGER(member)                                                \
+  .set_number = [](PointSpec& p, double v) { p.member = checked_integer(v); }, \
   .get_number = [](const PointSpec& p) { return static_cast<double>(p.member); }
 #define BIKEOFC_CHOICE(member)                                                                \
   .set_choice = [](PointSpec& p,                                                              \

@@ -124,10 +124,18 @@ TEST(ParameterRegistry, ValidateReportsAValueOutsideItsRangeByTheParametersName)
       EXPECT_TRUE(errors_at(range.high + 1).contains(std::string(parameter.name)))
           << parameter.name;
     }
-    EXPECT_TRUE(
-        errors_at(std::numeric_limits<double>::quiet_NaN()).contains(std::string(parameter.name)) ||
-        parameter.type == ParameterType::integer)
-        << parameter.name;
+    // An integer's setter takes no NaN (there is no int of it): its callers refuse it first.
+    if (parameter.type == ParameterType::integer) {
+      PointSpec point = parameter.default_point();
+      EXPECT_THROW(parameter.set_number(point, std::numeric_limits<double>::quiet_NaN()),
+                   InternalError)
+          << parameter.name;
+      EXPECT_THROW(parameter.set_number(point, range.low + 0.5), InternalError) << parameter.name;
+    } else {
+      EXPECT_TRUE(
+          errors_at(std::numeric_limits<double>::quiet_NaN()).contains(std::string(parameter.name)))
+          << parameter.name;
+    }
   }
 }
 

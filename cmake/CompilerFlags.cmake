@@ -3,6 +3,11 @@
 # no FMA contraction that differs between builds).
 add_compile_options(-Wall -Wextra -Wpedantic)
 add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-ffp-contract=off>)
+# At width 1 the lane code's masks are bools, and & and | are the masks' and and or (no
+# short circuit, as at every other width); clang (scripts/sanitize, scripts/fuzz) warns of each.
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 14)
+  add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wno-bitwise-instead-of-logical>)
+endif()
 if(BIKEOFC_NATIVE)
   add_compile_options(-march=native)
 endif()

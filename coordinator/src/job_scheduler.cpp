@@ -387,9 +387,9 @@ std::vector<WorkerView> JobScheduler::workers(SchedulerClock::time_point now) co
     view.worker_id = worker_id;
     view.name = record.name;
     view.slots = static_cast<std::int32_t>(record.slots.size());
-    view.blocked_slots = static_cast<std::int32_t>(
-        std::count_if(record.slots.begin(), record.slots.end(),
-                      [&](const auto& slot) { return slot && record.retired.contains(*slot); }));
+    view.blocked_slots = static_cast<std::int32_t>(std::count_if(
+        record.slots.begin(), record.slots.end(),
+        [&retired = record.retired](const auto& slot) { return slot && retired.contains(*slot); }));
     view.jobs_done = record.jobs_done;
     view.trials = record.trials;
     view.analyses = record.analyses;

@@ -151,9 +151,9 @@ void RequestHandler::take_accepted() {
     for (auto& [id, experiment] : finished.experiments) {
       log("experiment " + std::to_string(id) + " (" + experiment.name +
           "): " + std::to_string(experiment.point_count()) + " points, " +
-          std::visit(
-              [&]<class Kind>(const Kind&) { return CoordinatorKind<Kind>::accepted(experiment); },
-              experiment.computation));
+          std::visit([&accepted = experiment]<class Kind>(
+                         const Kind&) { return CoordinatorKind<Kind>::accepted(accepted); },
+                     experiment.computation));
       experiments_.add_accepted(id, std::move(experiment));
     }
     if (!finished.error.empty()) {

@@ -309,9 +309,9 @@ TEST(BdpRegistryParameters, EachSetsItsOwnFieldAndDefaultsToTheReference) {
     SCOPED_TRACE(name);
     const Parameter* parameter = find_parameter(name);
     ASSERT_NE(parameter, nullptr);
-    const auto field = std::find_if(fields.begin(), fields.end(), [&](const NamedField& f) {
-      return std::string(f.json_name) == symbol;
-    });
+    const auto field = std::find_if(
+        fields.begin(), fields.end(),
+        [&symbol = symbol](const NamedField& f) { return std::string(f.json_name) == symbol; });
     ASSERT_NE(field, fields.end());
     const PointSpec defaults = parameter->default_point();
     EXPECT_EQ(parameter->get_number(defaults), reference.at(symbol).get<double>());

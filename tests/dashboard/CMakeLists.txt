@@ -15,9 +15,10 @@ add_executable(dashboard_tests dashboard_server_test.cpp dashboard_endpoints_tes
                                dashboard_browser_test.cpp dashboard_coordinator_test.cpp dashboard_page_test.cpp
                                ${PROJECT_SOURCE_DIR}/tests/runner/runner_harness.cpp)
 target_include_directories(dashboard_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/runner ${PROJECT_SOURCE_DIR}/tests/cli)
-# Not batched: cpp-httplib includes <resolv.h>, whose macro _res renames Eigen's parameters of
-# that name in every later file of a batch that includes Eigen after it.
-set_target_properties(dashboard_tests PROPERTIES UNITY_BUILD OFF)
+# cpp-httplib includes <resolv.h>, whose macro _res would rename Eigen's parameters of that
+# name in every later file of a batch that includes Eigen after it: each batch includes
+# Eigen's core first, so that its parameters are read before the macro exists.
+set_target_properties(dashboard_tests PROPERTIES UNITY_BUILD_CODE_BEFORE_INCLUDE "#include <Eigen/Core>")
 target_link_libraries(dashboard_tests PRIVATE bikeofc_dashboard bikeofc_protocol bikeofc_storage bikeofc_spec bikeofc::core
                       SQLite::SQLite3 PkgConfig::CPP_HTTPLIB nlohmann_json::nlohmann_json GTest::gtest_main)
 add_dependencies(dashboard_tests bikeofc bikeofc-coordinator bikeofc-worker)

@@ -31,7 +31,6 @@ void FailedJobTable::insert(std::int64_t experiment_id, const FailedJob& job) {
 }
 
 std::vector<FailedJob> FailedJobTable::missing(std::int64_t experiment_id) {
-  std::vector<FailedJob> jobs;
   // A job whose results a resumed run has stored since is history, not a failure: left out.
   static const std::string sql =
       "SELECT " + column_list<FailedJob>("f.") +
@@ -40,13 +39,7 @@ std::vector<FailedJob> FailedJobTable::missing(std::int64_t experiment_id) {
       failed_job_stored_sql("e.kind") + " ORDER BY f.point, f.first_trial";
   auto select = db_.cached(sql);
   select->bind(1, experiment_id);
-  while (select->step()) {
-    FailedJob job;
-    int column = 0;
-    read_fields(*select, column, job);
-    jobs.push_back(std::move(job));
-  }
-  return jobs;
+  return read_rows<FailedJob>(*select);
 }
 
 }  // namespace bikeofc::storage::detail

@@ -11,9 +11,12 @@
 #include <initializer_list>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <type_traits>
+#include <utility>
+#include <vector>
 
 #include "bikeofc/core/record_fields.hpp"
 #include "sqlite_connection.hpp"
@@ -181,6 +184,30 @@ std::optional<Record> read_optional_fields(const Statement& statement, int& colu
   Record record;
   read_fields(statement, column, record);
   return record;
+}
+
+/// Inserts each record as one row with `insert`, whose parameters are the record's fields.
+template <class Record>
+void insert_rows(Statement& insert, std::span<const Record> records) {
+  for (const Record& record : records) {
+    insert.reset();
+    int index = 1;
+    bind_fields(insert, index, record);
+    insert.step();
+  }
+}
+
+/// The records of every row `select` gives, in its order; its columns are the record's fields.
+template <class Record>
+std::vector<Record> read_rows(Statement& select) {
+  std::vector<Record> records;
+  while (select.step()) {
+    Record record;
+    int column = 0;
+    read_fields(select, column, record);
+    records.push_back(std::move(record));
+  }
+  return records;
 }
 
 }  // namespace bikeofc::storage::detail

@@ -14,27 +14,15 @@ void BoundaryTable::store(std::span<const StoredBoundary> rows) {
                                  column_list<StoredBoundary>() + ") VALUES (" +
                                  placeholders(core::field_count<StoredBoundary>) + ")";
   auto insert = db_.cached(sql);
-  for (const StoredBoundary& row : rows) {
-    insert->reset();
-    int index = 1;
-    bind_fields(*insert, index, row);
-    insert->step();
-  }
+  insert_rows(*insert, rows);
 }
 
 std::vector<StoredBoundary> BoundaryTable::read(std::int64_t experiment_id) {
   static const std::string sql = "SELECT " + column_list<StoredBoundary>() +
                                  " FROM boundaries WHERE experiment_id = ? ORDER BY grid_point";
-  std::vector<StoredBoundary> rows;
   auto select = db_.cached(sql);
   select->bind(1, experiment_id);
-  while (select->step()) {
-    StoredBoundary row;
-    int column = 0;
-    read_fields(*select, column, row);
-    rows.push_back(std::move(row));
-  }
-  return rows;
+  return read_rows<StoredBoundary>(*select);
 }
 
 void BoundaryTable::read_progress(std::int64_t experiment_id, AdaptiveProgress& progress) {

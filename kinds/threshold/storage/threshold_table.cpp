@@ -14,28 +14,16 @@ void ThresholdTable::store(std::span<const StoredThreshold> rows) {
                                  column_list<StoredThreshold>() + ") VALUES (" +
                                  placeholders(core::field_count<StoredThreshold>) + ")";
   auto insert = db_.cached(sql);
-  for (const StoredThreshold& row : rows) {
-    insert->reset();
-    int index = 1;
-    bind_fields(*insert, index, row);
-    insert->step();
-  }
+  insert_rows(*insert, rows);
 }
 
 std::vector<StoredThreshold> ThresholdTable::read(std::int64_t experiment_id) {
   static const std::string sql = "SELECT " + column_list<StoredThreshold>() +
                                  " FROM thresholds WHERE experiment_id = ? "
                                  "ORDER BY grid_point, CASE edge WHEN 'upper' THEN 1 ELSE 0 END";
-  std::vector<StoredThreshold> rows;
   auto select = db_.cached(sql);
   select->bind(1, experiment_id);
-  while (select->step()) {
-    StoredThreshold row;
-    int column = 0;
-    read_fields(*select, column, row);
-    rows.push_back(std::move(row));
-  }
-  return rows;
+  return read_rows<StoredThreshold>(*select);
 }
 
 void ThresholdTable::read_progress(std::int64_t experiment_id, AdaptiveProgress& progress) {

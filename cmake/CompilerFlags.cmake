@@ -16,9 +16,10 @@ if(BIKEOFC_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(BIKEOFC_FUZZ)
-  # Coverage for libFuzzer in every library the fuzzers link; the fuzzers add the fuzzer's
-  # main (fuzz/CMakeLists.txt). Any undefined behaviour aborts, so that it counts as a crash.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+  # The fuzzers run under AddressSanitizer and UndefinedBehaviorSanitizer (scripts/sanitize's
+  # flags give them too); any undefined behaviour aborts, so that it counts as a crash.
+  # libFuzzer's coverage is added to the libraries the fuzzers exercise (fuzz/CMakeLists.txt).
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()

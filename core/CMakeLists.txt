@@ -19,7 +19,7 @@ add_custom_command(
   COMMENT "Hashing core's sources for the core version")
 # Core's values: the parameter registry, the point and controller specs and their checks, the
 # trial summaries' statistics and the benchmark bicycle's parameters. Spec
-# and protocol need these and nothing of the simulation, so the fuzz build (scripts/fuzz) and
+# and protocol need these and nothing of the simulation, so the fuzzers (scripts/fuzz) and
 # what links only spec or protocol compile no model, analysis or trial loop.
 set(BIKEOFC_CORE_VALUE_SOURCES check.cpp controller_spec.cpp enum_names.cpp meijaard_benchmark.cpp
                                parameter_registry.cpp pd_rider.cpp point_spec.cpp trial_summary.cpp)

@@ -5,8 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "bikeofc/storage/result_store.hpp"
@@ -193,6 +195,9 @@ TEST(StoredRowBytes, ExperimentRowsAreTheRowsOfBefore) {
                                                     {"model", "bdp"},
                                                     {"sweep", {{"speed_fraction", {0.9, 1.1}}}}}),
                             "0.2.0");
+    // The times are in milliseconds: a status set in the millisecond of the creation would
+    // leave updated_at equal to created_at (it did, once in CI).
+    std::this_thread::sleep_for(std::chrono::milliseconds(3));
     store.set_status(a, ExperimentStatus::failed, "disk full: 'x'");
     store.set_status(c, ExperimentStatus::running);
     const auto row = store.experiment(a);

@@ -22,7 +22,8 @@ add_custom_command(
 # and protocol need these and nothing of the simulation, so the fuzzers (scripts/fuzz) and
 # what links only spec or protocol compile no model, analysis or trial loop.
 set(BIKEOFC_CORE_VALUE_SOURCES check.cpp controller_spec.cpp enum_names.cpp meijaard_benchmark.cpp
-                               parameter_registry.cpp pd_rider.cpp point_spec.cpp trial_summary.cpp)
+                               number_text.cpp parameter_registry.cpp pd_rider.cpp point_spec.cpp
+                               trial_summary.cpp)
 list(TRANSFORM BIKEOFC_CORE_VALUE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/src/)
 list(REMOVE_ITEM BIKEOFC_CORE_SOURCES ${BIKEOFC_CORE_VALUE_SOURCES})
 add_library(bikeofc_core_values STATIC ${BIKEOFC_CORE_VALUE_SOURCES})

@@ -15,6 +15,7 @@
 #include <thread>
 #include <vector>
 
+#include "bikeofc/core/number_text.hpp"
 #include "bikeofc/core/trial_summary.hpp"
 #include "bikeofc/kinds/report_kinds.hpp"
 #include "bikeofc/spec/experiment_spec.hpp"
@@ -25,6 +26,7 @@
 namespace bikeofc::cli {
 namespace {
 
+using core::with_thousands;
 using nlohmann::ordered_json;
 
 struct CheckOptions {
@@ -85,19 +87,6 @@ double seconds_per_result(const spec::ExperimentSpec& spec, std::int64_t& sample
 }
 
 /// 1234567 as "1,234,567".
-std::string with_thousands(std::int64_t value) {
-  // Appended digit by digit: GCC 12 reports a false -Wrestrict on std::string::insert here
-  // once it inlines it (its bug 105651), an error in CI's warnings-as-errors build.
-  const std::string digits = std::to_string(value);
-  const std::size_t sign = value < 0 ? 1 : 0;
-  std::string grouped;
-  for (std::size_t i = 0; i < digits.size(); ++i) {
-    if (i > sign && (digits.size() - i) % 3 == 0) grouped.push_back(',');
-    grouped.push_back(digits[i]);
-  }
-  return grouped;
-}
-
 /// One limit of SpecLimits and the spec's value of it.
 ordered_json limit(const char* name, std::int64_t value, std::int64_t bound) {
   return {{"limit", name}, {"value", value}, {"bound", bound}, {"within", value <= bound}};

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 
+#include "bikeofc/core/number_text.hpp"
 #include "bikeofc/core/parameter_registry.hpp"
 #include "bikeofc/spec/experiment_spec.hpp"
 
@@ -19,6 +20,7 @@ namespace {
 
 using bikeofc::core::Parameter;
 using bikeofc::core::ParameterType;
+using bikeofc::core::with_thousands;
 using json = nlohmann::ordered_json;
 
 // An integral bound as an integer (10000, not 10000.0), as a person would write it.
@@ -26,13 +28,6 @@ json number(double value) {
   if (value == std::floor(value) && std::fabs(value) < 1e15)
     return static_cast<std::int64_t>(value);
   return value;
-}
-
-std::string with_thousands(std::int64_t value) {
-  std::string digits = std::to_string(value);
-  for (int i = static_cast<int>(digits.size()) - 3; i > 0; i -= 3)
-    digits.insert(static_cast<std::size_t>(i), 1, ',');
-  return digits;
 }
 
 // Calls visit.template operator()<Kind, Spec>(index) for each kind, in the kinds' order, with

@@ -11,15 +11,11 @@ endif()
 if(BIKEOFC_NATIVE)
   add_compile_options(-march=native)
 endif()
-if(BIKEOFC_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
-endif()
-if(BIKEOFC_FUZZ)
-  # The fuzzers run under AddressSanitizer and UndefinedBehaviorSanitizer (scripts/sanitize's
-  # flags give them too); any undefined behaviour aborts, so that it counts as a crash.
-  # libFuzzer's coverage is added to the libraries the fuzzers exercise (fuzz/CMakeLists.txt).
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer)
+# The sanitizers' flags, for scripts/sanitize's build-asan/ (-DBIKEOFC_SANITIZE=ON) and the
+# fuzzers (-DBIKEOFC_FUZZ=ON, which scripts/sanitize adds with clang): any undefined behaviour
+# aborts, so that a test fails and a fuzzer counts it as a crash. libFuzzer's coverage is
+# added to the libraries the fuzzers exercise (fuzz/CMakeLists.txt).
+if(BIKEOFC_SANITIZE OR BIKEOFC_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()

@@ -10,7 +10,9 @@
 // Testing only: BIKEOFC_TESTING_CORE_VERSION=V makes it claim core version V;
 // BIKEOFC_TESTING_ALLOW_SECOND_COORDINATOR=1 makes it start beside another coordinator;
 // BIKEOFC_TESTING_FAIL_JOB_WRITERS=N makes its first N job writer creations fail;
-// BIKEOFC_TESTING_CRASH_PLANNING=1 makes it SIGKILL itself when it starts planning a round.
+// BIKEOFC_TESTING_CRASH_PLANNING=1 makes it SIGKILL itself when it starts planning a round;
+// BIKEOFC_TESTING_INTAKE_PAUSE_MS=N makes it wait N ms after each transaction of a large
+// experiment's points.
 // Exit codes: 0 after SIGTERM/SIGINT, 2 bad usage, 1 anything else.
 
 #include <CLI/CLI.hpp>
@@ -136,6 +138,8 @@ int main(int argc, char** argv) {
     options.testing_job_writer_failures = std::atoi(failures);
   if (const char* crash = std::getenv("BIKEOFC_TESTING_CRASH_PLANNING"))
     options.testing_crash_planning = std::string(crash) == "1";
+  if (const char* pause = std::getenv("BIKEOFC_TESTING_INTAKE_PAUSE_MS"))
+    options.testing_intake_pause = std::chrono::milliseconds(std::atoi(pause));
   const char* allow_second = std::getenv("BIKEOFC_TESTING_ALLOW_SECOND_COORDINATOR");
   const bool refuse_second = !(allow_second && std::string(allow_second) == "1");
   try {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <exception>
+#include <thread>
 
 #include "bikeofc/protocol/service_log.hpp"
 #include "bikeofc/storage/result_store.hpp"
@@ -9,10 +10,12 @@
 namespace bikeofc::coordinator {
 
 ExperimentIntake::ExperimentIntake(std::string database_path, spec::SpecLimits limits,
-                                   std::string core_version)
+                                   std::string core_version,
+                                   std::chrono::milliseconds testing_pause)
     : database_path_(std::move(database_path)),
       limits_(limits),
       core_version_(std::move(core_version)),
+      testing_pause_(testing_pause),
       thread_([this] { run(); }) {}
 
 ExperimentIntake::~ExperimentIntake() {
@@ -111,6 +114,7 @@ ExperimentIntake::Finished ExperimentIntake::accept(const std::string& request_i
   try {
     storage::ResultStore store(database_path_);
     const storage::PointProgress accept_others = [this](std::int64_t, std::int64_t) {
+      if (testing_pause_.count() > 0) std::this_thread::sleep_for(testing_pause_);
       accept_queued();
       return true;
     };

@@ -8,6 +8,7 @@
 // connection of its own, so that a small spec submitted behind a million-point sweep waits
 // for one transaction of it (and its own parsing), not for all of it (25 s).
 
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
@@ -44,7 +45,9 @@ class ExperimentIntake {
     std::string error;     // set when nothing was accepted
   };
 
-  ExperimentIntake(std::string database_path, spec::SpecLimits limits, std::string core_version);
+  /// `testing_pause`: waited after each transaction of a large experiment's points (tests).
+  ExperimentIntake(std::string database_path, spec::SpecLimits limits, std::string core_version,
+                   std::chrono::milliseconds testing_pause = {});
   ~ExperimentIntake();
   ExperimentIntake(const ExperimentIntake&) = delete;
   ExperimentIntake& operator=(const ExperimentIntake&) = delete;
@@ -69,6 +72,7 @@ class ExperimentIntake {
   const std::string database_path_;
   const spec::SpecLimits limits_;
   const std::string core_version_;
+  const std::chrono::milliseconds testing_pause_;
   mutable std::mutex mutex_;
   std::condition_variable wake_;
   std::deque<std::pair<std::string, std::string>> queued_;  // (request id, text)

@@ -32,7 +32,7 @@ RequestHandler::RequestHandler(const protocol::Participant& participant,
       workers_(workers),
       refusals_(refusals),
       experiments_(experiments),
-      intake_(options.database_path, options.limits, core_version),
+      intake_(options.database_path, options.limits, core_version, options.testing_intake_pause),
       reply_writer_(participant) {}
 
 void RequestHandler::handle(const Request& request) {

@@ -62,14 +62,17 @@ TEST(FairShare, ASmallExperimentSubmittedAfterAHugeSweepIsDoneWhileTheSweepStill
 TEST(FairShare, ASmallSubmissionBehindAHugeOneIsAcceptedWithinSeconds) {
   RunnerHarness harness;
   const std::string database = harness.file("intake.db").string();
-  harness.start_coordinator(database, "coordinator.log");
+  // 40,000 points in 20 transactions, with 300 ms after each: the huge submission is
+  // accepting for at least 6 s however fast this machine stores (here it stored 200,000 points
+  // in 2.9 s once, before the small submission arrived), and the small one, which waits for
+  // one transaction at most, is asked to be accepted within 3 s.
+  harness.start_coordinator(database, "coordinator.log", {"BIKEOFC_TESTING_INTAKE_PAUSE_MS=300"});
   const std::string domain = std::to_string(harness.domain());
-  // 200,000 points: some 5 s of storing points here.
   nlohmann::json huge{{"name", "huge"},
                       {"model", "sdp"},
                       {"trials", 1},
                       {"duration", 1},
-                      {"sweep", {{"speed_fraction", {{"linspace", {0.9, 1.1, 200000}}}}}}};
+                      {"sweep", {{"speed_fraction", {{"linspace", {0.9, 1.1, 40000}}}}}}};
   auto& huge_submit = harness.start_cli({"submit", harness.write_file("huge.json", huge.dump()),
                                          "--domain", domain, "--timeout", "300"},
                                         "huge-submit.log");
@@ -95,7 +98,7 @@ TEST(FairShare, ASmallSubmissionBehindAHugeOneIsAcceptedWithinSeconds) {
   EXPECT_TRUE(has_status(database, 2, "queued"));
   EXPECT_EQ(huge_submit.wait_for(seconds(120)), 0) << harness.read_log("huge-submit.log");
   EXPECT_TRUE(has_status(database, 1, "queued"));
-  EXPECT_EQ(read_experiment(database, 1)->results_total, 200000);
+  EXPECT_EQ(read_experiment(database, 1)->results_total, 40000);
 }
 
 }  // namespace

@@ -38,6 +38,7 @@
 // Workers: every WorkerStatus is judged by its DDS participant first (worker_roster.hpp).
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <string>
 
@@ -63,6 +64,9 @@ struct CoordinatorOptions {
   std::string core_version_override;    // testing only: pretend this core version
   int testing_job_writer_failures = 0;  // testing only: fail this many job writer creations
   bool testing_crash_planning = false;  // testing only: die (SIGKILL) when planning a round
+  // Testing only: the intake waits this long after each transaction of a large experiment's
+  // points, so that a test of its fairness does not depend on how fast this machine stores.
+  std::chrono::milliseconds testing_intake_pause{0};
 };
 
 /// Runs until `stop` becomes true (polled at least every 50 ms), then stores what it has

@@ -99,8 +99,10 @@ class RunnerHarness {
   std::vector<std::string> logs_;
 };
 
-/// Polls `condition` every 50 ms until it holds (true) or `timeout` passes (false).
-bool wait_until(const std::function<bool()>& condition, std::chrono::milliseconds timeout);
+/// Polls `condition` every `interval` until it holds (true) or `timeout` passes (false); a
+/// longer interval where a look starts processes (a Slurm query).
+bool wait_until(const std::function<bool()>& condition, std::chrono::milliseconds timeout,
+                std::chrono::milliseconds interval = std::chrono::milliseconds(50));
 
 /// The experiment's row, read with a fresh connection (the coordinator writes meanwhile).
 std::optional<storage::ExperimentRow> read_experiment(const std::string& database, std::int64_t id);

@@ -149,8 +149,12 @@ class SlurmTest : public ::testing::Test {
     return state;
   }
 
+  // Once a second: each look is runuser (a PAM session) and an squeue RPC to slurmctld, whose
+  // job states change on Slurm's scale of seconds; at 50 ms, waiting out a one-minute limit
+  // cost 27 s of CPU (15 of them in the kernel), the CPU that the rest of CI shares.
+  static constexpr std::chrono::milliseconds kSlurmLook{1000};
   bool wait_until_gone(std::int64_t job, std::chrono::seconds timeout) {
-    return wait_until([&] { return job_state(job).empty(); }, timeout);
+    return wait_until([&] { return job_state(job).empty(); }, timeout, kSlurmLook);
   }
 
   std::string write_spec(const std::string& name, const std::string& text) {
@@ -233,7 +237,7 @@ TEST_F(SlurmTest, StoppedSweepContinuesWithAddedWorkersAndResume) {
   ASSERT_EQ(as_user({"scancel", std::to_string(first)}, "scancel-first").exit_code, 0);
   ASSERT_TRUE(wait_until_gone(first, 60s));
   // The added workers leave with the sweep's job.
-  EXPECT_TRUE(wait_until([&] { return job_state(helpers).empty(); }, 60s));
+  EXPECT_TRUE(wait_until_gone(helpers, 60s));
   const std::int64_t after_first = stored_trials(database(), 1);
   EXPECT_GE(after_first, before_stop);
   ASSERT_LT(after_first, total) << "the sweep finished before it could be stopped";

@@ -19,11 +19,15 @@ option(BIKEOFC_BUILD_BENCH "Build the Google Benchmark programs" ON)
 # (nlohmann/json, CLI11, Eigen, GoogleTest) is parsed and optimised once per batch rather than
 # once per file: cli's result library took 112 s of CPU as 14 files and 19.5 s as one batch.
 # The arithmetic is the same (no flag changes, -ffp-contract=off); the golden tests check it.
+# Batches of 32, so that each library but core is one batch: cli's `bikeofc` took 54.9 s of CPU
+# as two batches of 16 and 39.1 s as one, its result library 35.9 s and 24.5 s, storage 24.2 and
+# 19.1, spec 20.1 and 16.5, the coordinator 21.1 and 17.5 (ninja logs of clean builds). Core
+# keeps batches of 16 (core/CMakeLists.txt), the tests too (tests/CMakeLists.txt).
 # Turn it off for quick rebuilds of one edited file.
 option(BIKEOFC_UNITY_BUILD "Compile each target's sources in batches (faster clean builds)" ON)
 if(BIKEOFC_UNITY_BUILD)
   set(CMAKE_UNITY_BUILD ON)
-  set(CMAKE_UNITY_BUILD_BATCH_SIZE 16)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 32)
 endif()
 
 option(BIKEOFC_FUZZ "Add the libFuzzer targets of fuzz/ (clang; scripts/sanitize configures build-asan/ with it)" OFF)

@@ -40,6 +40,10 @@ set_target_properties(bikeofc_core_values PROPERTIES POSITION_INDEPENDENT_CODE O
 add_library(bikeofc_core STATIC ${BIKEOFC_CORE_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp
             ${BIKEOFC_CORE_HASH_FILE})
 add_library(bikeofc::core ALIAS bikeofc_core)
+# Batches of 16, not the other libraries' 32: GCC at -O3 took longer for the simulation's code in
+# one batch than in two (core's objects: 153 s of CPU, against 132 s and 143 s in two clean
+# builds), and the two are compiled side by side.
+set_target_properties(bikeofc_core PROPERTIES UNITY_BUILD_BATCH_SIZE 16)
 target_link_libraries(bikeofc_core PUBLIC bikeofc_core_values)
 # xsimd is found in the system's include path by an installed core's users (Debian's
 # /usr/include), so only the build names its directory.

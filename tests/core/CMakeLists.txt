@@ -1,3 +1,6 @@
+# At -O1 where the other tests' code is at -O0 (tests/CMakeLists.txt): core's tests instantiate
+# the lane kernel and Eigen's decompositions in their own code and run trials with them.
+add_compile_options($<$<CONFIG:Release>:-O1>)
 # One executable for the core's unit tests; every *_test.cpp here is part of it.
 file(GLOB BIKEOFC_CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(core_tests ${BIKEOFC_CORE_TEST_SOURCES})

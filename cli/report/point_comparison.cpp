@@ -53,12 +53,11 @@ ComparedPoint read_compared_point(storage::ResultStore& store, const std::string
   side.experiment = *experiment;
   const spec::ExperimentSpec spec =
       spec::parse_experiment(nlohmann::json::parse(experiment->spec_json));
-  // The text says "stability" of every kind that compares no trials (kept byte for byte).
   const bool compares = std::visit(
       []<class Kind>(const Kind&) { return ReportKind<Kind>::kComparesTrials; }, spec.computation);
   if (!compares)
-    throw UsageError(text + ": experiment " + std::to_string(experiment_id) +
-                     " is a stability experiment; compare compares trials");
+    throw UsageError(text + ": experiment " + std::to_string(experiment_id) + " is a " +
+                     spec::kind_name(spec.computation) + " experiment; compare compares trials");
   if (point < 0 || point >= spec.point_count())
     throw UsageError(text + ": experiment " + std::to_string(experiment_id) + " has points 0 to " +
                      std::to_string(spec.point_count() - 1));

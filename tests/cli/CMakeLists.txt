@@ -8,7 +8,7 @@ add_executable(cli_tests command_line_test.cpp conventions_test.cpp eigen_comman
                          man_page_and_completion_test.cpp figure_test.cpp boundary_command_test.cpp
                          threshold_output_test.cpp numeric_options_test.cpp one_json_test.cpp
                          figure_layout_test.cpp check_command_test.cpp
-                         experiment_states_output_test.cpp
+                         experiment_states_output_test.cpp compare_kinds_test.cpp
                          ${PROJECT_SOURCE_DIR}/cli/commands/progress_rate.cpp)
 # The tables, figures and axis labels from the command's own library (bikeofc_cli_results,
 # compiled once, there); run's rate (progress_rate.cpp) from the executable's cli/commands/.

@@ -86,7 +86,6 @@ double seconds_per_result(const spec::ExperimentSpec& spec, std::int64_t& sample
   return seconds / static_cast<double>(std::max<std::int64_t>(samples, 1));
 }
 
-/// 1234567 as "1,234,567".
 /// One limit of SpecLimits and the spec's value of it.
 ordered_json limit(const char* name, std::int64_t value, std::int64_t bound) {
   return {{"limit", name}, {"value", value}, {"bound", bound}, {"within", value <= bound}};
